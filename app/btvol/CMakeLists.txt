@@ -1,0 +1,13 @@
+add_executable(btvol
+  main.cpp
+  Common.cpp
+  CmdFilters.cpp
+  CmdFit.cpp
+  CmdConvert.cpp
+  CmdInfo.cpp
+  CmdProbe.cpp
+)
+target_link_libraries(btvol PRIVATE btv_filters CLI11::CLI11)
+target_compile_definitions(btvol PRIVATE BTV_VERSION="${PROJECT_VERSION}")
+target_compile_options(btvol PRIVATE -Wall -Wextra)
+install(TARGETS btvol RUNTIME DESTINATION bin)

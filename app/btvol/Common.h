@@ -1,0 +1,46 @@
+#pragma once
+/// @file Common.h
+/// @brief Shared pieces of the btvol subcommands: registration, option parsing, messages.
+
+#include "core/BTVolume.h"
+#include "core/Kernels.h"
+#include "core/Partition.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+#include <string>
+
+namespace btvol {
+
+/// A subcommand's action, run after parsing; returns the process exit status
+/// (0 success, 1 failure, 2 bad arguments).
+using Action = std::function<int()>;
+
+void addFilters(CLI::App &app, Action &action);
+void addFit(CLI::App &app, Action &action);
+void addConvert(CLI::App &app, Action &action);
+void addInfo(CLI::App &app, Action &action);
+void addProbe(CLI::App &app, Action &action);
+
+/// Raw-input options shared by subcommands that read scans.
+void addRawOptions(CLI::App *cmd, std::vector<int> &dims, std::string &type, std::string &endian,
+                   std::vector<double> &spacing, std::uint64_t &headerSkip);
+
+/// Check functions for CLI11 options, listing the accepted names.
+CLI::Validator filterValidator();
+CLI::Validator partitionValidator();
+CLI::Validator continuityValidator();
+
+/// Prints "btvol: message" to stderr and returns `status`.
+int fail(const std::string &message, int status = 1);
+
+/// Human-readable byte count ("12.3 MiB").
+std::string formatBytes(double bytes);
+
+/// Terminal progress bar on stderr (only when stderr is a terminal).
+std::function<void(double)> terminalProgress(const std::string &label);
+
+} // namespace btvol

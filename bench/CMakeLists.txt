@@ -1,0 +1,8 @@
+# Benchmarks (not tests): run them by hand and put the numbers in the issue notes.
+#   build/release/bench/btv_bench_convolve [--benchmark_filter=...]
+#   build/release/bench/btv_bench_fit
+add_executable(btv_bench_convolve ConvolveBench.cpp)
+target_link_libraries(btv_bench_convolve PRIVATE btv_filters benchmark::benchmark)
+target_compile_definitions(btv_bench_convolve PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(btv_bench_fit FitBench.cpp)
+target_link_libraries(btv_bench_fit PRIVATE btv_filters benchmark::benchmark)

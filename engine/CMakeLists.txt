@@ -1,0 +1,45 @@
+# btv_core: the BT volume mathematics. Depends on Eigen and the standard library only
+# (OpenMP for parallel loops).
+add_library(btv_core STATIC
+  core/Partition.cpp
+  core/BezierTet.cpp
+  core/BTVolume.cpp
+  core/C1Conditions.cpp
+  core/Kernels.cpp
+  core/Fit.cpp
+  core/Convolve.cpp
+)
+target_include_directories(btv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(btv_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+# btv_io: file formats (.btv, raw, NRRD).
+add_library(btv_io STATIC
+  io/BtvFile.cpp
+  io/RawReader.cpp
+  io/NrrdReader.cpp
+  io/LoadScan.cpp
+)
+target_link_libraries(btv_io PUBLIC btv_core ZLIB::ZLIB)
+
+# btv_filters: the prefit filter library, embedded from resources/filters/*.btv.
+file(GLOB BTV_FILTER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/filters/*.btv)
+list(SORT BTV_FILTER_FILES)
+list(LENGTH BTV_FILTER_FILES BTV_FILTER_COUNT)
+set(BTV_EMBED_CPP ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedFiltersData.cpp)
+string(REPLACE ";" "|" _btv_files_arg "${BTV_FILTER_FILES}")
+add_custom_command(
+  OUTPUT ${BTV_EMBED_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${BTV_EMBED_CPP} "-DFILES=${_btv_files_arg}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/filters/EmbedFilters.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/filters/EmbedFilters.cmake
+  COMMENT "Embedding ${BTV_FILTER_COUNT} prefit filters"
+  VERBATIM)
+set_source_files_properties(${BTV_EMBED_CPP} PROPERTIES OBJECT_DEPENDS "${BTV_FILTER_FILES}")
+add_library(btv_filters STATIC filters/FilterLibrary.cpp ${BTV_EMBED_CPP})
+target_link_libraries(btv_filters PUBLIC btv_io)
+set(BTV_FILTER_COUNT ${BTV_FILTER_COUNT} PARENT_SCOPE)
+
+foreach(t btv_core btv_io btv_filters)
+  target_compile_options(${t} PRIVATE -Wall -Wextra -Wpedantic)
+  set_target_properties(${t} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endforeach()

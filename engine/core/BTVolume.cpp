@@ -1,0 +1,127 @@
+#include "core/BTVolume.h"
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace btv {
+
+float halfToFloat(std::uint16_t h) {
+  return static_cast<float>(Eigen::numext::bit_cast<Eigen::half>(h));
+}
+
+std::uint16_t floatToHalf(float f) { return Eigen::numext::bit_cast<std::uint16_t>(Eigen::half(f)); }
+
+BTVolume::BTVolume(PartitionKind partition, const IVec3 &dims, const IVec3 &latticeOffset,
+                   Continuity continuity, Precision precision)
+    : m_partition(&Partition::get(partition)), m_continuity(continuity), m_precision(precision), m_dims(dims),
+      m_offset(latticeOffset) {
+  assert(dims.minCoeff() >= 1);
+  m_types = m_partition->pointTypeCount();
+  const IVec3 s = storageDims();
+  m_count = static_cast<std::size_t>(s[0]) * s[1] * s[2] * m_types;
+  if (precision == Precision::Float32)
+    m_w32.assign(m_count, 0.0f);
+  else
+    m_w16.assign(m_count, 0);
+  m_gather.resize(static_cast<std::size_t>(m_partition->tetCount()) * kCubicCount);
+  const std::int64_t base = static_cast<std::int64_t>(slot(IVec3::Zero(), 0));
+  for (int h = 0; h < m_partition->tetCount(); ++h)
+    for (int a = 0; a < kCubicCount; ++a) {
+      const PointRef &r = m_partition->pointRef(h, a);
+      m_gather[h * kCubicCount + a] = static_cast<std::int64_t>(slot(r.voxelOffset, r.type)) - base;
+    }
+}
+
+void BTVolume::slotCoords(std::size_t s, IVec3 &storageVoxel, int &type) const {
+  const IVec3 sd = storageDims();
+  type = static_cast<int>(s % m_types);
+  std::size_t v = s / m_types;
+  storageVoxel[0] = static_cast<int>(v % sd[0]);
+  v /= sd[0];
+  storageVoxel[1] = static_cast<int>(v % sd[1]);
+  storageVoxel[2] = static_cast<int>(v / sd[1]);
+}
+
+IVec3 BTVolume::slotPoint(std::size_t s) const {
+  IVec3 v;
+  int t = 0;
+  slotCoords(s, v, t);
+  return 6 * v + m_partition->pointType(t);
+}
+
+bool BTVolume::slotInDomain(std::size_t s) const {
+  const IVec3 p = slotPoint(s);
+  return (p.array() <= 6 * m_dims.array()).all();
+}
+
+std::int64_t BTVolume::slotOfPoint(const IVec3 &sixths) const {
+  if ((sixths.array() < 0).any() || (sixths.array() > 6 * m_dims.array()).any())
+    return -1;
+  auto ref = m_partition->classify(sixths);
+  if (!ref)
+    return -1;
+  return static_cast<std::int64_t>(slot(ref->voxelOffset, ref->type));
+}
+
+float BTVolume::weight(std::size_t s) const {
+  return m_precision == Precision::Float32 ? m_w32[s] : halfToFloat(m_w16[s]);
+}
+
+void BTVolume::setWeight(std::size_t s, float w) {
+  if (m_precision == Precision::Float32)
+    m_w32[s] = w;
+  else
+    m_w16[s] = floatToHalf(w);
+}
+
+void BTVolume::setPrecision(Precision p) {
+  if (p == m_precision)
+    return;
+  if (p == Precision::Float16) {
+    m_w16.resize(m_count);
+    for (std::size_t i = 0; i < m_count; ++i)
+      m_w16[i] = floatToHalf(m_w32[i]);
+    std::vector<float>().swap(m_w32);
+  } else {
+    m_w32.resize(m_count);
+    for (std::size_t i = 0; i < m_count; ++i)
+      m_w32[i] = halfToFloat(m_w16[i]);
+    std::vector<std::uint16_t>().swap(m_w16);
+  }
+  m_precision = p;
+}
+
+BezierTet::Weights BTVolume::gather(const IVec3 &voxel, int h) const {
+  BezierTet::Weights w{};
+  const auto base = static_cast<std::int64_t>(voxelBase(voxel));
+  for (int a = 0; a < kCubicCount; ++a)
+    w[a] = weight(static_cast<std::size_t>(base + m_gather[h * kCubicCount + a]));
+  return w;
+}
+
+bool BTVolume::contains(const Eigen::Vector3d &lattice) const {
+  constexpr double tol = 1e-9;
+  const Eigen::Vector3d u = lattice - m_offset.cast<double>();
+  return (u.array() >= -tol).all() && (u.array() <= m_dims.cast<double>().array() + tol).all();
+}
+
+BTVolume::Sample BTVolume::sample(const Eigen::Vector3d &lattice) const {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (!contains(lattice))
+    return {nan, Eigen::Vector3d::Constant(nan)};
+  const Eigen::Vector3d u = lattice - m_offset.cast<double>();
+  IVec3 voxel;
+  for (int c = 0; c < 3; ++c)
+    voxel[c] = std::clamp(static_cast<int>(std::floor(u[c])), 0, m_dims[c] - 1);
+  const Eigen::Vector3d q = u - voxel.cast<double>();
+  const Location loc = m_partition->locate(q);
+  const BezierTet::Weights w = gather(voxel, loc.tet);
+  return {BezierTet::evaluate(w, loc.bary),
+          BezierTet::gradient(w, loc.bary, m_partition->baryGradient(loc.tet))};
+}
+
+} // namespace btv

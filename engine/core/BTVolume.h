@@ -1,0 +1,135 @@
+#pragma once
+/// @file BTVolume.h
+/// @brief A BT volume: one cubic Bézier tetrahedron per tetrahedron of a κ-partition of an
+/// Nx×Ny×Nz voxel grid (thesis §4.1.3), with C0-shared weight storage.
+///
+/// Every distinct domain point is stored once. Weights live on a storage grid of
+/// (Nx+1)×(Ny+1)×(Nz+1) voxel slots × pointTypeCount() point types; slot (v, t) holds the domain
+/// point at 6·v + pointType(t) (in sixths of a voxel). Slots whose point falls outside the closed
+/// domain [0, N] are kept at zero and unused.
+///
+/// Voxel (0,0,0) of the volume spans lattice coordinates [latticeOffset, latticeOffset + 1].
+///
+/// Usage:
+/// @code
+///   BTVolume v(PartitionKind::FaceCentered, {63, 63, 92}, {0, 0, 0});
+///   v.setWeight(v.slot({1, 2, 3}, 5), 1.0f);
+///   auto s = v.sample({10.5, 3.25, 7.0}); // value and gradient in lattice units
+/// @endcode
+
+#include "core/BezierTet.h"
+#include "core/Partition.h"
+#include "core/Placement.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace btv {
+
+enum class Precision : int { Float32 = 0, Float16 = 1 };
+
+class BTVolume {
+public:
+  BTVolume() = default;
+  BTVolume(PartitionKind partition, const IVec3 &dims, const IVec3 &latticeOffset,
+           Continuity continuity = Continuity::C0, Precision precision = Precision::Float32);
+
+  [[nodiscard]] const Partition &partition() const { return *m_partition; }
+  [[nodiscard]] PartitionKind partitionKind() const { return m_partition->kind(); }
+  [[nodiscard]] Continuity continuity() const { return m_continuity; }
+  void setContinuity(Continuity c) { m_continuity = c; }
+  [[nodiscard]] const IVec3 &dims() const { return m_dims; }
+  [[nodiscard]] const IVec3 &latticeOffset() const { return m_offset; }
+  [[nodiscard]] IVec3 storageDims() const { return m_dims + IVec3::Ones(); }
+  [[nodiscard]] Precision precision() const { return m_precision; }
+  [[nodiscard]] std::int64_t voxelCount() const {
+    return static_cast<std::int64_t>(m_dims[0]) * m_dims[1] * m_dims[2];
+  }
+
+  Placement placement;
+  /// Near-background pruning of bricks (see docs/format.md, chunk PRUN); empty when not pruned.
+  struct Pruning {
+    float background = 0.0f;
+    float epsilon = 0.0f;
+    int brickSize = 0;                 ///< brick edge in voxels
+    IVec3 brickDims = IVec3::Zero();   ///< bricks per axis
+    std::vector<std::uint8_t> keep;    ///< one byte per brick, X fastest: 1 kept, 0 pruned
+    bool operator==(const Pruning &) const = default;
+  };
+  std::optional<Pruning> pruning;
+  /// Free-form provenance (filter, source scan, fit errors, ...), written to .btv files.
+  std::map<std::string, std::string> metadata;
+
+  // --- storage -------------------------------------------------------------------------------
+  [[nodiscard]] std::size_t weightCount() const { return m_count; }
+  [[nodiscard]] std::size_t slot(const IVec3 &storageVoxel, int type) const {
+    const IVec3 s = storageDims();
+    return ((static_cast<std::size_t>(storageVoxel[2]) * s[1] + storageVoxel[1]) * s[0] +
+            storageVoxel[0]) *
+               static_cast<std::size_t>(m_types) +
+           type;
+  }
+  /// Storage voxel and type of a slot.
+  void slotCoords(std::size_t slot, IVec3 &storageVoxel, int &type) const;
+  /// Position of a slot's domain point, in sixths relative to the domain's origin corner.
+  [[nodiscard]] IVec3 slotPoint(std::size_t slot) const;
+  /// Whether the slot's point lies inside the closed domain (otherwise it is unused).
+  [[nodiscard]] bool slotInDomain(std::size_t slot) const;
+  /// Slot of the domain point at `sixths` (relative to the domain origin); -1 if outside or no
+  /// domain point.
+  [[nodiscard]] std::int64_t slotOfPoint(const IVec3 &sixths) const;
+
+  [[nodiscard]] float weight(std::size_t slot) const;
+  void setWeight(std::size_t slot, float w);
+  /// fp32 weights; empty when precision() is Float16.
+  [[nodiscard]] const std::vector<float> &weights32() const { return m_w32; }
+  std::vector<float> &weights32() { return m_w32; }
+  /// fp16 weights as raw IEEE binary16 bits; empty when precision() is Float32.
+  [[nodiscard]] const std::vector<std::uint16_t> &weights16() const { return m_w16; }
+  std::vector<std::uint16_t> &weights16() { return m_w16; }
+  /// Converts storage precision. Shared points stay shared, so C0 is kept exactly.
+  void setPrecision(Precision p);
+  [[nodiscard]] std::size_t weightBytes() const {
+    return m_count * (m_precision == Precision::Float16 ? 2 : 4);
+  }
+
+  // --- tetrahedra ------------------------------------------------------------------------------
+  /// Offset (in slots) from slot(voxel, 0)'s base to the weight of tet h's multi-index a.
+  [[nodiscard]] std::int64_t gatherDelta(int h, int a) const { return m_gather[h * kCubicCount + a]; }
+  [[nodiscard]] std::size_t voxelBase(const IVec3 &voxel) const { return slot(voxel, 0); }
+  /// The 20 Bernstein weights of tetrahedron h of voxel v (0 ≤ v < dims).
+  [[nodiscard]] BezierTet::Weights gather(const IVec3 &voxel, int h) const;
+
+  // --- evaluation ------------------------------------------------------------------------------
+  struct Sample {
+    double value;
+    Eigen::Vector3d gradient; ///< per lattice unit
+  };
+  /// Whether lattice point p lies in the closed domain.
+  [[nodiscard]] bool contains(const Eigen::Vector3d &lattice) const;
+  /// Value and gradient at lattice point p; NaN outside the domain.
+  [[nodiscard]] Sample sample(const Eigen::Vector3d &lattice) const;
+  [[nodiscard]] double value(const Eigen::Vector3d &lattice) const { return sample(lattice).value; }
+
+private:
+  const Partition *m_partition = &Partition::get(PartitionKind::Freudenthal);
+  Continuity m_continuity = Continuity::C0;
+  Precision m_precision = Precision::Float32;
+  IVec3 m_dims = IVec3::Zero();
+  IVec3 m_offset = IVec3::Zero();
+  int m_types = 0;
+  std::size_t m_count = 0;
+  std::vector<float> m_w32;
+  std::vector<std::uint16_t> m_w16;
+  std::vector<std::int64_t> m_gather;
+};
+
+float halfToFloat(std::uint16_t h);
+std::uint16_t floatToHalf(float f);
+
+} // namespace btv

@@ -1,0 +1,225 @@
+#include "core/Convolve.h"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <string>
+
+namespace btv {
+
+namespace {
+
+struct Tap {
+  int dx;
+  float w;
+};
+struct TapRow {
+  int dy, dz;
+  std::vector<Tap> taps;
+};
+// For each point type: the filter weights of that type, as (dz, dy) rows of dx taps.
+// R_u[v] = Σ_taps w · Ã[v - d].
+struct Stencil {
+  std::vector<std::vector<TapRow>> rows; // [type]
+  IVec3 dMin = IVec3::Constant(1 << 20), dMax = IVec3::Constant(-(1 << 20));
+};
+
+Stencil buildStencil(const BTVolume &filter) {
+  const Partition &part = filter.partition();
+  const int types = part.pointTypeCount();
+  const IVec3 o = filter.latticeOffset();
+  const IVec3 m = filter.dims();
+  Stencil st;
+  st.rows.resize(types);
+  for (int u = 0; u < types; ++u) {
+    const IVec3 r = part.pointType(u);
+    // Filter point of type u for offset d: 6(d - o) + r, inside [0, 6m].
+    for (int dz = o[2]; dz <= o[2] + m[2]; ++dz)
+      for (int dy = o[1]; dy <= o[1] + m[1]; ++dy) {
+        TapRow row{dy, dz, {}};
+        for (int dx = o[0]; dx <= o[0] + m[0]; ++dx) {
+          const IVec3 d(dx, dy, dz);
+          const std::int64_t s = filter.slotOfPoint(6 * (d - o) + r);
+          if (s < 0)
+            continue;
+          const float w = filter.weight(static_cast<std::size_t>(s));
+          if (w == 0.0f)
+            continue;
+          row.taps.push_back({dx, w});
+          st.dMin = st.dMin.cwiseMin(d);
+          st.dMax = st.dMax.cwiseMax(d);
+        }
+        if (!row.taps.empty())
+          st.rows[u].push_back(std::move(row));
+      }
+  }
+  if ((st.dMin.array() > st.dMax.array()).any()) { // all-zero filter
+    st.dMin.setZero();
+    st.dMax.setZero();
+  }
+  return st;
+}
+
+// acc[x] += w * in[x] over a row; cloned for AVX2 where the CPU has it.
+__attribute__((target_clones("avx2", "default"))) void axpyRow(float *__restrict acc,
+                                                              const float *__restrict in, float w,
+                                                              int n) {
+  for (int x = 0; x < n; ++x)
+    acc[x] += w * in[x];
+}
+
+} // namespace
+
+float paddedSample(const ScalarVolume &scan, const IVec3 &i, const Padding &padding) {
+  const IVec3 &n = scan.dims;
+  if ((i.array() >= 0).all() && (i.array() < n.array()).all())
+    return scan.at(i[0], i[1], i[2]);
+  switch (padding.mode) {
+  case PadMode::Zero:
+    return 0.0f;
+  case PadMode::Constant:
+    return padding.value;
+  case PadMode::Edge:
+    break;
+  }
+  return scan.at(std::clamp(i[0], 0, n[0] - 1), std::clamp(i[1], 0, n[1] - 1),
+                 std::clamp(i[2], 0, n[2] - 1));
+}
+
+std::uint64_t availableMemoryBytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  std::uint64_t kb = 0;
+  std::string unit;
+  while (in >> key >> kb >> unit)
+    if (key == "MemAvailable:")
+      return kb * 1024ull;
+  const long pages = sysconf(_SC_AVPHYS_PAGES);
+  const long pageSize = sysconf(_SC_PAGESIZE);
+  return pages > 0 && pageSize > 0 ? static_cast<std::uint64_t>(pages) * pageSize : 0;
+}
+
+std::uint64_t estimateConvolutionBytes(const IVec3 &scanDims, const BTVolume &filter,
+                                       Precision precision) {
+  const std::uint64_t types = filter.partition().pointTypeCount();
+  const std::uint64_t slots = static_cast<std::uint64_t>(scanDims[0]) * scanDims[1] * scanDims[2] * types;
+  const IVec3 pad = filter.dims() + IVec3::Constant(2);
+  const std::uint64_t padded = static_cast<std::uint64_t>(scanDims[0] + 2 * pad[0]) *
+                               (scanDims[1] + 2 * pad[1]) * (scanDims[2] + 2 * pad[2]);
+  const std::uint64_t workers = static_cast<std::uint64_t>(omp_get_max_threads()) * types *
+                                static_cast<std::uint64_t>(scanDims[0]) * sizeof(float);
+  return slots * (precision == Precision::Float16 ? 2 : 4) + padded * sizeof(float) + workers;
+}
+
+Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
+                          const ConvolveOptions &options, const ProgressSink &progress) {
+  const IVec3 n = scan.dims;
+  const std::string name = scan.source.empty() ? std::string("scan") : scan.source;
+  if ((n.array() < 2).any()) {
+    std::ostringstream msg;
+    msg << "convolve " << name << ": needs at least 2 samples along each axis, the scan has "
+        << n[0] << "x" << n[1] << "x" << n[2];
+    return makeError(msg.str());
+  }
+  if (scan.data.size() != scan.sampleCount())
+    return makeError("convolve " + name + ": sample count does not match the dims");
+
+  const std::uint64_t need = estimateConvolutionBytes(n, filter, options.precision);
+  const std::uint64_t limit = options.memoryLimit ? options.memoryLimit : availableMemoryBytes();
+  if (limit != 0 && need > limit) {
+    std::ostringstream msg;
+    msg << "convolve " << name << ": needs about " << (need >> 20) << " MiB but only "
+        << (limit >> 20) << " MiB are available; use --fp16, a coarser partition, or crop the scan";
+    return makeError(msg.str());
+  }
+
+  const Stencil st = buildStencil(filter);
+  const Partition &part = filter.partition();
+  const int types = part.pointTypeCount();
+
+  // Padded input: Ã[v - d] for v ∈ [0, n-1], d ∈ [dMin, dMax].
+  const IVec3 lo = -st.dMax;                 // lowest index reached
+  const IVec3 hi = (n - IVec3::Ones()) - st.dMin; // highest index reached
+  const IVec3 pn = hi - lo + IVec3::Ones();
+  std::vector<float> padded(static_cast<std::size_t>(pn[0]) * pn[1] * pn[2]);
+#pragma omp parallel for collapse(2) schedule(static)
+  for (int z = 0; z < pn[2]; ++z)
+    for (int y = 0; y < pn[1]; ++y)
+      for (int x = 0; x < pn[0]; ++x)
+        padded[(static_cast<std::size_t>(z) * pn[1] + y) * pn[0] + x] =
+            paddedSample(scan, IVec3(x, y, z) + lo, options.padding);
+
+  BTVolume out(part.kind(), n - IVec3::Ones(), IVec3::Zero(), filter.continuity(), options.precision);
+  out.placement = scan.placement;
+
+  const int rowCount = n[1] * n[2];
+  std::atomic<int> done{0};
+  std::atomic<bool> cancelled{false};
+  std::mutex progressMutex;
+  const int nx = n[0];
+#pragma omp parallel
+  {
+    std::vector<float> acc(static_cast<std::size_t>(types) * nx);
+#pragma omp for schedule(dynamic, 4)
+    for (int row = 0; row < rowCount; ++row) {
+      if (cancelled.load(std::memory_order_relaxed))
+        continue;
+      const int y = row % n[1];
+      const int z = row / n[1];
+      std::fill(acc.begin(), acc.end(), 0.0f);
+      for (int u = 0; u < types; ++u) {
+        float *a = acc.data() + static_cast<std::size_t>(u) * nx;
+        for (const TapRow &tr : st.rows[u]) {
+          const int py = y - tr.dy - lo[1];
+          const int pz = z - tr.dz - lo[2];
+          const float *in = padded.data() + (static_cast<std::size_t>(pz) * pn[1] + py) * pn[0];
+          for (const Tap &t : tr.taps)
+            axpyRow(a, in + (-t.dx - lo[0]), t.w, nx);
+        }
+      }
+      const std::size_t base = out.slot(IVec3(0, y, z), 0);
+      if (options.precision == Precision::Float32) {
+        float *dst = out.weights32().data() + base;
+        for (int x = 0; x < nx; ++x)
+          for (int u = 0; u < types; ++u)
+            dst[static_cast<std::size_t>(x) * types + u] = acc[static_cast<std::size_t>(u) * nx + x];
+      } else {
+        std::uint16_t *dst = out.weights16().data() + base;
+        for (int x = 0; x < nx; ++x)
+          for (int u = 0; u < types; ++u)
+            dst[static_cast<std::size_t>(x) * types + u] =
+                floatToHalf(acc[static_cast<std::size_t>(u) * nx + x]);
+      }
+      const int d = done.fetch_add(1, std::memory_order_relaxed) + 1;
+      if (progress.cancelled())
+        cancelled.store(true, std::memory_order_relaxed);
+      if (progress.onProgress && (d % 64 == 0 || d == rowCount)) {
+        std::lock_guard lock(progressMutex);
+        progress.report(static_cast<double>(d) / rowCount);
+      }
+    }
+  }
+  if (cancelled.load())
+    return makeError("convolve " + name + ": cancelled");
+
+  // Slots whose point lies outside the closed domain are unused; keep them at zero.
+  for (std::size_t s = 0; s < out.weightCount(); s += 1) {
+    IVec3 v;
+    int t = 0;
+    out.slotCoords(s, v, t);
+    if (v[0] < out.dims()[0] && v[1] < out.dims()[1] && v[2] < out.dims()[2]) {
+      s += static_cast<std::size_t>(types) - 1 - t; // interior storage voxel: all in domain
+      continue;
+    }
+    if (!out.slotInDomain(s))
+      out.setWeight(s, 0.0f);
+  }
+  return out;
+}
+
+} // namespace btv

@@ -1,0 +1,57 @@
+#pragma once
+/// @file Convolve.h
+/// @brief Exact convolution of a scan with a BT filter, giving a BT volume (thesis §4.3, eq. 4.1).
+///
+/// Each result weight is a sum of scan samples times filter weights at the same domain-point
+/// type: R_w(6v + r) = Σ_i A(i) · F_w(6(v - i) + r). The result therefore equals
+/// R(P) = Σ_i A(i) F(P - i) everywhere, to floating-point rounding.
+///
+/// The result covers the scan's own domain: lattice [0, n-1] per axis (n-1 voxels). Samples
+/// outside the scan that the filter reaches are supplied by the padding mode. Edge padding (the
+/// default) repeats the border sample, so CT air at -1000 HU stays -1000 beyond the border and
+/// creates no false surface there.
+///
+/// Usage:
+/// @code
+///   ConvolveOptions o; o.padding = {PadMode::Edge};
+///   Result<BTVolume> r = convolve(scan, filterVolume, o, progress);
+/// @endcode
+
+#include "core/BTVolume.h"
+#include "core/Progress.h"
+#include "core/Result.h"
+#include "core/ScalarVolume.h"
+
+#include <cstdint>
+
+namespace btv {
+
+enum class PadMode { Zero, Edge, Constant };
+
+struct Padding {
+  PadMode mode = PadMode::Edge;
+  float value = 0.0f; ///< used by PadMode::Constant
+};
+
+struct ConvolveOptions {
+  Padding padding;
+  Precision precision = Precision::Float32;
+  /// Refuse to start when the estimate exceeds this many bytes; 0 means "available memory".
+  std::uint64_t memoryLimit = 0;
+};
+
+/// Bytes the convolution will allocate (result weights, padded input, worker buffers).
+std::uint64_t estimateConvolutionBytes(const IVec3 &scanDims, const BTVolume &filter,
+                                       Precision precision);
+/// Physical memory currently available to the process, in bytes (0 if unknown).
+std::uint64_t availableMemoryBytes();
+
+/// Convolves `scan` with the BT filter. Runs on all cores, reports progress, and returns an error
+/// (without allocating) if the memory estimate does not fit, or "cancelled" if cancelled.
+Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
+                          const ConvolveOptions &options, const ProgressSink &progress = {});
+
+/// Value of the padded scan at integer lattice point i (used by tests and by the reference sum).
+float paddedSample(const ScalarVolume &scan, const IVec3 &i, const Padding &padding);
+
+} // namespace btv

@@ -1,0 +1,24 @@
+#pragma once
+/// @file Placement.h
+/// @brief Where a lattice sits in patient space (DICOM LPS, millimetres).
+
+#include <Eigen/Core>
+
+namespace btv {
+
+/// @brief Maps lattice coordinates (sample (i,j,k) at (i,j,k)) to patient space:
+/// patient = origin + direction * diag(spacing) * lattice.
+///
+/// The columns of `direction` are the unit patient-space directions of the lattice x, y and z axes.
+struct Placement {
+  Eigen::Vector3d spacing = Eigen::Vector3d::Ones();
+  Eigen::Matrix3d direction = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+
+  [[nodiscard]] Eigen::Vector3d toPatient(const Eigen::Vector3d &lattice) const {
+    return origin + direction * spacing.cwiseProduct(lattice);
+  }
+  bool operator==(const Placement &o) const = default;
+};
+
+} // namespace btv

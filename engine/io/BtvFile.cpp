@@ -1,0 +1,461 @@
+#include "io/BtvFile.h"
+
+#include <zlib.h>
+
+#include <array>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace btv {
+
+namespace {
+
+constexpr std::array<unsigned char, 8> kMagic{0x89, 'B', 'T', 'V', '\r', '\n', 0x1a, '\n'};
+constexpr std::uint64_t kMaxMetaBytes = 1u << 20;
+
+// ---- writing ---------------------------------------------------------------------------------
+
+class ChunkWriter {
+public:
+  explicit ChunkWriter(std::ofstream &out) : m_out(out) {}
+  void begin(const char tag[4]) {
+    std::memcpy(m_tag, tag, 4);
+    m_buf.clear();
+  }
+  template <typename T> void put(const T &v) {
+    const auto *p = reinterpret_cast<const unsigned char *>(&v);
+    m_buf.insert(m_buf.end(), p, p + sizeof(T));
+  }
+  void putBytes(const void *p, std::size_t n) {
+    const auto *b = static_cast<const unsigned char *>(p);
+    m_buf.insert(m_buf.end(), b, b + n);
+  }
+  void end() { writeChunk(m_tag, m_buf.data(), m_buf.size()); }
+  // Large payloads are written straight from their storage.
+  void writeChunk(const char tag[4], const void *data, std::uint64_t n) {
+    m_out.write(tag, 4);
+    m_out.write(reinterpret_cast<const char *>(&n), sizeof n);
+    uLong crc = crc32(0L, reinterpret_cast<const Bytef *>(tag), 4);
+    const auto *p = static_cast<const unsigned char *>(data);
+    std::uint64_t left = n;
+    while (left > 0) {
+      const auto step = static_cast<uInt>(std::min<std::uint64_t>(left, 1u << 30));
+      crc = crc32(crc, p, step);
+      m_out.write(reinterpret_cast<const char *>(p), step);
+      p += step;
+      left -= step;
+    }
+    const auto c = static_cast<std::uint32_t>(crc);
+    m_out.write(reinterpret_cast<const char *>(&c), sizeof c);
+  }
+
+private:
+  std::ofstream &m_out;
+  char m_tag[4]{};
+  std::vector<unsigned char> m_buf;
+};
+
+// ---- reading ---------------------------------------------------------------------------------
+
+class Source {
+public:
+  virtual ~Source() = default;
+  virtual bool read(void *dst, std::uint64_t n) = 0;
+  virtual bool skip(std::uint64_t n) = 0;
+  [[nodiscard]] virtual std::uint64_t remaining() const = 0;
+};
+
+class FileSource final : public Source {
+public:
+  FileSource(std::ifstream &in, std::uint64_t size) : m_in(in), m_left(size) {}
+  bool read(void *dst, std::uint64_t n) override {
+    if (n > m_left)
+      return false;
+    m_in.read(static_cast<char *>(dst), static_cast<std::streamsize>(n));
+    m_left -= n;
+    return static_cast<bool>(m_in);
+  }
+  bool skip(std::uint64_t n) override {
+    if (n > m_left)
+      return false;
+    m_in.seekg(static_cast<std::streamoff>(n), std::ios::cur);
+    m_left -= n;
+    return static_cast<bool>(m_in);
+  }
+  [[nodiscard]] std::uint64_t remaining() const override { return m_left; }
+
+private:
+  std::ifstream &m_in;
+  std::uint64_t m_left;
+};
+
+class MemorySource final : public Source {
+public:
+  explicit MemorySource(std::span<const std::byte> b) : m_b(b) {}
+  bool read(void *dst, std::uint64_t n) override {
+    if (n > remaining())
+      return false;
+    std::memcpy(dst, m_b.data() + m_pos, n);
+    m_pos += n;
+    return true;
+  }
+  bool skip(std::uint64_t n) override {
+    if (n > remaining())
+      return false;
+    m_pos += n;
+    return true;
+  }
+  [[nodiscard]] std::uint64_t remaining() const override { return m_b.size() - m_pos; }
+
+private:
+  std::span<const std::byte> m_b;
+  std::uint64_t m_pos = 0;
+};
+
+// Cursor over a small in-memory chunk payload.
+class Cursor {
+public:
+  explicit Cursor(const std::vector<unsigned char> &b) : m_b(b) {}
+  template <typename T> bool get(T &v) {
+    if (m_pos + sizeof(T) > m_b.size())
+      return false;
+    std::memcpy(&v, m_b.data() + m_pos, sizeof(T));
+    m_pos += sizeof(T);
+    return true;
+  }
+
+private:
+  const std::vector<unsigned char> &m_b;
+  std::size_t m_pos = 0;
+};
+
+struct Parsed {
+  BtvHeader header;
+  std::vector<IVec3> points;
+  std::vector<std::array<IVec3, 4>> tets;
+  std::optional<BTVolume::Pruning> pruning;
+  BTVolume volume;
+  bool haveWeights = false;
+};
+
+std::string tagName(const char t[4]) {
+  std::string s(t, 4);
+  for (char &c : s)
+    if (c < 32 || c > 126)
+      c = '?';
+  return s;
+}
+
+Status parseHead(const std::vector<unsigned char> &b, BtvHeader &h, const std::string &name) {
+  Cursor c(b);
+  std::uint8_t part = 0, cont = 0, prec = 0, reserved = 0;
+  std::uint32_t types = 0, tets = 0;
+  bool ok = c.get(h.version);
+  for (int i = 0; i < 3; ++i)
+    ok = ok && c.get(h.dims[i]);
+  for (int i = 0; i < 3; ++i)
+    ok = ok && c.get(h.latticeOffset[i]);
+  for (int i = 0; i < 3; ++i)
+    ok = ok && c.get(h.placement.spacing[i]);
+  for (int col = 0; col < 3; ++col)
+    for (int row = 0; row < 3; ++row)
+      ok = ok && c.get(h.placement.direction(row, col));
+  for (int i = 0; i < 3; ++i)
+    ok = ok && c.get(h.placement.origin[i]);
+  ok = ok && c.get(part) && c.get(cont) && c.get(prec) && c.get(reserved) && c.get(types) &&
+       c.get(tets) && c.get(h.weightCount);
+  if (!ok)
+    return makeError("BTV " + name + ": header chunk is too short");
+  if (h.version == 0 || h.version > kBtvFormatVersion)
+    return makeError("BTV " + name + ": format version " + std::to_string(h.version) +
+                     " is not supported (this build reads up to " +
+                     std::to_string(kBtvFormatVersion) + ")");
+  if (part > 2 || cont > 2 || prec > 1)
+    return makeError("BTV " + name + ": unknown partition, continuity or precision code");
+  h.partition = static_cast<PartitionKind>(part);
+  h.continuity = static_cast<Continuity>(cont);
+  h.precision = static_cast<Precision>(prec);
+  if ((h.dims.array() < 1).any() || (h.dims.array() > (1 << 16)).any()) {
+    std::ostringstream m;
+    m << "BTV " << name << ": invalid dims " << h.dims[0] << "x" << h.dims[1] << "x" << h.dims[2];
+    return makeError(m.str());
+  }
+  const Partition &p = Partition::get(h.partition);
+  if (static_cast<int>(types) != p.pointTypeCount() || static_cast<int>(tets) != p.tetCount())
+    return makeError("BTV " + name + ": point or tetrahedron count does not match partition " +
+                     std::string(toString(h.partition)));
+  const std::uint64_t expect = static_cast<std::uint64_t>(h.dims[0] + 1) * (h.dims[1] + 1) *
+                               (h.dims[2] + 1) * types;
+  if (h.weightCount != expect)
+    return makeError("BTV " + name + ": weight count " + std::to_string(h.weightCount) +
+                     " does not match the dims (expected " + std::to_string(expect) + ")");
+  return Ok{};
+}
+
+void parseMeta(const std::vector<unsigned char> &b, std::map<std::string, std::string> &meta) {
+  std::istringstream in(std::string(b.begin(), b.end()));
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto eq = line.find('=');
+    if (eq != std::string::npos)
+      meta[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+}
+
+Status parsePrune(const std::vector<unsigned char> &b, BTVolume::Pruning &pr, const BtvHeader &h,
+                  const std::string &name) {
+  Cursor c(b);
+  std::int32_t brick = 0;
+  bool ok = c.get(pr.background) && c.get(pr.epsilon) && c.get(brick);
+  for (int i = 0; i < 3; ++i)
+    ok = ok && c.get(pr.brickDims[i]);
+  if (!ok || brick < 1 || (pr.brickDims.array() < 1).any())
+    return makeError("BTV " + name + ": malformed pruning chunk");
+  pr.brickSize = brick;
+  for (int i = 0; i < 3; ++i)
+    if (pr.brickDims[i] != (h.dims[i] + brick - 1) / brick)
+      return makeError("BTV " + name + ": pruning brick grid does not match the dims");
+  const std::size_t n = static_cast<std::size_t>(pr.brickDims[0]) * pr.brickDims[1] * pr.brickDims[2];
+  pr.keep.resize(n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!c.get(pr.keep[i]))
+      return makeError("BTV " + name + ": pruning chunk is truncated");
+  return Ok{};
+}
+
+Status parse(Source &src, const std::string &name, Parsed &out, bool headerOnly,
+             const ProgressSink &progress) {
+  std::array<unsigned char, 8> magic{};
+  if (!src.read(magic.data(), magic.size()) || magic != kMagic)
+    return makeError("BTV " + name + ": not a .btv file (bad signature)");
+  bool haveHead = false, haveEnd = false;
+  while (!haveEnd) {
+    char tag[4];
+    std::uint64_t len = 0;
+    if (!src.read(tag, 4) || !src.read(&len, sizeof len))
+      return makeError("BTV " + name + ": file is truncated (missing chunk or end marker)");
+    const std::string t = tagName(tag);
+    if (len > src.remaining() || src.remaining() - len < 4)
+      return makeError("BTV " + name + ": file is truncated (chunk " + t + " claims " +
+                       std::to_string(len) + " bytes, " + std::to_string(src.remaining()) +
+                       " remain)");
+    if (!haveHead && t != "HEAD")
+      return makeError("BTV " + name + ": first chunk is " + t + ", expected HEAD");
+    uLong crc = crc32(0L, reinterpret_cast<const Bytef *>(tag), 4);
+    std::vector<unsigned char> small;
+    if (t == "WGHT") {
+      if (headerOnly) {
+        if (!src.skip(len + 4))
+          return makeError("BTV " + name + ": cannot skip weights");
+        continue;
+      }
+      const std::uint64_t bytes =
+          out.header.weightCount * (out.header.precision == Precision::Float16 ? 2 : 4);
+      if (len != bytes)
+        return makeError("BTV " + name + ": weight chunk has " + std::to_string(len) +
+                         " bytes, the header implies " + std::to_string(bytes));
+      out.volume = BTVolume(out.header.partition, out.header.dims, out.header.latticeOffset,
+                            out.header.continuity, out.header.precision);
+      auto *dst = out.header.precision == Precision::Float16
+                      ? reinterpret_cast<unsigned char *>(out.volume.weights16().data())
+                      : reinterpret_cast<unsigned char *>(out.volume.weights32().data());
+      std::uint64_t left = len;
+      while (left > 0) {
+        if (progress.cancelled())
+          return makeError("BTV " + name + ": cancelled");
+        const auto step = static_cast<uInt>(std::min<std::uint64_t>(left, 64u << 20));
+        if (!src.read(dst, step))
+          return makeError("BTV " + name + ": weight data is truncated");
+        crc = crc32(crc, dst, step);
+        dst += step;
+        left -= step;
+        progress.report(1.0 - static_cast<double>(left) / static_cast<double>(len));
+      }
+      out.haveWeights = true;
+    } else {
+      if (len > kMaxMetaBytes && t != "PRUN")
+        return makeError("BTV " + name + ": chunk " + t + " is implausibly large");
+      small.resize(len);
+      if (!src.read(small.data(), len))
+        return makeError("BTV " + name + ": chunk " + t + " is truncated");
+      crc = crc32(crc, small.data(), static_cast<uInt>(len));
+    }
+    std::uint32_t stored = 0;
+    if (!src.read(&stored, sizeof stored))
+      return makeError("BTV " + name + ": file is truncated (chunk " + t + " has no checksum)");
+    if (stored != static_cast<std::uint32_t>(crc))
+      return makeError("BTV " + name + ": checksum mismatch in chunk " + t + " (file is corrupt)");
+
+    if (t == "HEAD") {
+      if (auto st = parseHead(small, out.header, name); !st)
+        return st;
+      haveHead = true;
+    } else if (t == "PNTS") {
+      Cursor c(small);
+      const Partition &p = Partition::get(out.header.partition);
+      for (int i = 0; i < p.pointTypeCount(); ++i) {
+        IVec3 v;
+        if (!c.get(v[0]) || !c.get(v[1]) || !c.get(v[2]))
+          return makeError("BTV " + name + ": point table is truncated");
+        if (v != p.pointType(i))
+          return makeError("BTV " + name + ": point table does not match partition " +
+                           std::string(toString(out.header.partition)));
+      }
+    } else if (t == "META") {
+      parseMeta(small, out.header.metadata);
+    } else if (t == "PRUN") {
+      BTVolume::Pruning pr;
+      if (auto st = parsePrune(small, pr, out.header, name); !st)
+        return st;
+      out.pruning = std::move(pr);
+      out.header.pruned = true;
+    } else if (t == "IEND") {
+      haveEnd = true;
+    }
+    // Unknown chunks (including TETS, which readers can derive) are skipped after their CRC check.
+  }
+  if (!headerOnly && !out.haveWeights)
+    return makeError("BTV " + name + ": no weight chunk");
+  return Ok{};
+}
+
+Result<BTVolume> finish(Parsed &p) {
+  p.volume.placement = p.header.placement;
+  p.volume.metadata = std::move(p.header.metadata);
+  p.volume.pruning = std::move(p.pruning);
+  return std::move(p.volume);
+}
+
+} // namespace
+
+Status writeBtv(const BTVolume &v, const std::string &path) {
+  const std::string tmp = path + ".part";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out)
+      return makeError("BTV " + path + ": cannot open for writing");
+    out.write(reinterpret_cast<const char *>(kMagic.data()), kMagic.size());
+    ChunkWriter w(out);
+    const Partition &p = v.partition();
+
+    w.begin("HEAD");
+    w.put(kBtvFormatVersion);
+    for (int i = 0; i < 3; ++i)
+      w.put(v.dims()[i]);
+    for (int i = 0; i < 3; ++i)
+      w.put(v.latticeOffset()[i]);
+    for (int i = 0; i < 3; ++i)
+      w.put(v.placement.spacing[i]);
+    for (int col = 0; col < 3; ++col)
+      for (int row = 0; row < 3; ++row)
+        w.put(v.placement.direction(row, col));
+    for (int i = 0; i < 3; ++i)
+      w.put(v.placement.origin[i]);
+    w.put(static_cast<std::uint8_t>(v.partitionKind()));
+    w.put(static_cast<std::uint8_t>(v.continuity()));
+    w.put(static_cast<std::uint8_t>(v.precision()));
+    w.put(static_cast<std::uint8_t>(0));
+    w.put(static_cast<std::uint32_t>(p.pointTypeCount()));
+    w.put(static_cast<std::uint32_t>(p.tetCount()));
+    w.put(static_cast<std::uint64_t>(v.weightCount()));
+    w.end();
+
+    w.begin("PNTS");
+    for (int t = 0; t < p.pointTypeCount(); ++t)
+      for (int c = 0; c < 3; ++c)
+        w.put(static_cast<std::int32_t>(p.pointType(t)[c]));
+    w.end();
+
+    w.begin("TETS");
+    for (int h = 0; h < p.tetCount(); ++h)
+      for (int m = 0; m < 4; ++m)
+        for (int c = 0; c < 3; ++c)
+          w.put(static_cast<std::int32_t>(p.tet(h)[m][c]));
+    w.end();
+
+    if (!v.metadata.empty()) {
+      std::string text;
+      for (const auto &[k, val] : v.metadata)
+        text += k + "=" + val + "\n";
+      w.begin("META");
+      w.putBytes(text.data(), text.size());
+      w.end();
+    }
+    if (v.pruning) {
+      const auto &pr = *v.pruning;
+      w.begin("PRUN");
+      w.put(pr.background);
+      w.put(pr.epsilon);
+      w.put(static_cast<std::int32_t>(pr.brickSize));
+      for (int i = 0; i < 3; ++i)
+        w.put(static_cast<std::int32_t>(pr.brickDims[i]));
+      w.putBytes(pr.keep.data(), pr.keep.size());
+      w.end();
+    }
+    if (v.precision() == Precision::Float16)
+      w.writeChunk("WGHT", v.weights16().data(), v.weights16().size() * 2);
+    else
+      w.writeChunk("WGHT", v.weights32().data(), v.weights32().size() * 4);
+    w.writeChunk("IEND", nullptr, 0);
+    out.flush();
+    if (!out)
+      return makeError("BTV " + path + ": write failed (disk full?)");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec)
+    return makeError("BTV " + path + ": cannot replace the file: " + ec.message());
+  return Ok{};
+}
+
+namespace {
+Result<std::uint64_t> openForRead(const std::string &path, std::ifstream &in) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    return makeError("BTV " + path + ": no such file");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec)
+    return makeError("BTV " + path + ": cannot stat: " + ec.message());
+  in.open(path, std::ios::binary);
+  if (!in)
+    return makeError("BTV " + path + ": cannot open for reading");
+  return static_cast<std::uint64_t>(size);
+}
+} // namespace
+
+Result<BTVolume> readBtv(const std::string &path, const ProgressSink &progress) {
+  std::ifstream in;
+  auto size = openForRead(path, in);
+  if (!size)
+    return size.error();
+  FileSource src(in, size.value());
+  Parsed p;
+  if (auto st = parse(src, path, p, false, progress); !st)
+    return st.error();
+  return finish(p);
+}
+
+Result<BTVolume> readBtvMemory(std::span<const std::byte> bytes, const std::string &name) {
+  MemorySource src(bytes);
+  Parsed p;
+  if (auto st = parse(src, name, p, false, {}); !st)
+    return st.error();
+  return finish(p);
+}
+
+Result<BtvHeader> readBtvHeader(const std::string &path) {
+  std::ifstream in;
+  auto size = openForRead(path, in);
+  if (!size)
+    return size.error();
+  FileSource src(in, size.value());
+  Parsed p;
+  if (auto st = parse(src, path, p, true, {}); !st)
+    return st.error();
+  return p.header;
+}
+
+} // namespace btv

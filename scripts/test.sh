@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs what BTView needs, builds it, and runs every test:
+#  1. a Release build with all tests (ctest, every label);
+#  2. an AddressSanitizer + UndefinedBehaviorSanitizer build of the engine unit tests.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/deps.sh
+jobs=$(nproc)
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+
+cmake --preset release "${launcher[@]}" >/dev/null
+cmake --build --preset release -j "$jobs"
+ctest --preset release -j "$jobs"
+
+cmake --preset asan "${launcher[@]}" >/dev/null
+cmake --build --preset asan -j "$jobs" --target btv_unit_tests
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --preset asan -j "$jobs"

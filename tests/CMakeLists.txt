@@ -1,0 +1,27 @@
+include(GoogleTest)
+
+# Unit tests: engine mathematics and I/O, no GL context (label "unit"; tests that read
+# ../shared/data also carry "data" and skip when it is absent).
+add_executable(btv_unit_tests
+  unit/PartitionTest.cpp
+  unit/BezierTetTest.cpp
+  unit/BTVolumeTest.cpp
+  unit/C1Test.cpp
+  unit/FitTest.cpp
+  unit/ConvolveTest.cpp
+  unit/BtvFileTest.cpp
+  unit/FilterLibraryTest.cpp
+  unit/RawReaderTest.cpp
+  unit/NrrdReaderTest.cpp
+)
+target_link_libraries(btv_unit_tests PRIVATE btv_filters GTest::gtest_main)
+target_compile_definitions(btv_unit_tests PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(btv_unit_tests
+  PROPERTIES LABELS unit
+  DISCOVERY_TIMEOUT 60)
+
+# Command-line contract tests for btvol (label "cli").
+add_test(NAME btvol_cli
+  COMMAND ${CMAKE_COMMAND} -DBTVOL=$<TARGET_FILE:btvol> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
+          -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/BtvolCliTest.cmake)
+set_tests_properties(btvol_cli PROPERTIES LABELS cli)

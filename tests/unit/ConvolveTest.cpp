@@ -1,0 +1,210 @@
+#include "core/Convolve.h"
+
+#include "TestUtil.h"
+#include "filters/FilterLibrary.h"
+#include "io/NrrdReader.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace btv;
+
+namespace {
+
+ScalarVolume randomScan(const IVec3 &dims, unsigned seed) {
+  ScalarVolume s;
+  s.dims = dims;
+  s.data.resize(s.sampleCount());
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-50.0f, 200.0f);
+  for (float &x : s.data)
+    x = u(rng);
+  s.source = "random";
+  return s;
+}
+
+// Brute force: Σ_i Ã(i) F(P - i), with F evaluated as a BT volume. Returns the sum and Σ|Ã F|.
+std::pair<double, double> bruteForce(const ScalarVolume &scan, const BTVolume &f, const Padding &pad,
+                                     const Eigen::Vector3d &p) {
+  double sum = 0.0, mag = 0.0;
+  const IVec3 lo = (p.array() - 3.0).floor().cast<int>();
+  for (int z = lo[2]; z <= lo[2] + 7; ++z)
+    for (int y = lo[1]; y <= lo[1] + 7; ++y)
+      for (int x = lo[0]; x <= lo[0] + 7; ++x) {
+        const Eigen::Vector3d d = p - Eigen::Vector3d(x, y, z);
+        if ((d.array().abs() > 3.0).any())
+          continue;
+        const double fv = f.value(d);
+        const double a = paddedSample(scan, {x, y, z}, pad);
+        sum += a * fv;
+        mag += std::abs(a * fv);
+      }
+  return {sum, mag};
+}
+
+double worstRelative(const ScalarVolume &scan, const BTVolume &filter, const BTVolume &r,
+                     const Padding &pad, int samples, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(0, scan.dims[0] - 1), uy(0, scan.dims[1] - 1),
+      uz(0, scan.dims[2] - 1);
+  double worst = 0.0;
+  for (int n = 0; n < samples; ++n) {
+    Eigen::Vector3d p(ux(rng), uy(rng), uz(rng));
+    if (n % 10 == 0)
+      p = p.array().round(); // lattice points and voxel faces too
+    const auto [ref, mag] = bruteForce(scan, filter, pad, p);
+    const double got = r.value(p);
+    worst = std::max(worst, std::abs(got - ref) / std::max(mag, 1e-30));
+  }
+  return worst;
+}
+
+} // namespace
+
+class ConvolveP : public ::testing::TestWithParam<std::tuple<PartitionKind, Continuity>> {};
+
+// Thesis eq. 4.1: the convolved BT volume equals Σ_i A(i) F(P - i) at every point. The error is
+// measured relative to Σ_i |A(i) F(P - i)|, the scale of the terms being summed in float.
+TEST_P(ConvolveP, EqualsBruteForceSumOnRandomInput) {
+  const auto [pk, ck] = GetParam();
+  const FilterKind fk = ck == Continuity::C1 ? FilterKind::Gauss06 : FilterKind::CatmullRom;
+  // Exact c1 is only usable on face-centred; on the others the zero fit still convolves exactly.
+  auto f = FilterLibrary::getAny(fk, pk, ck);
+  ASSERT_TRUE(f) << f.error().message;
+  const ScalarVolume scan = randomScan({9, 7, 6}, 3);
+  for (const Padding pad : {Padding{PadMode::Edge, 0}, Padding{PadMode::Zero, 0}, Padding{PadMode::Constant, -7.5f}}) {
+    ConvolveOptions o;
+    o.padding = pad;
+    auto r = convolve(scan, *f.value(), o);
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_EQ(r->dims(), IVec3(8, 6, 5));
+    EXPECT_EQ(r->partitionKind(), pk);
+    EXPECT_LT(worstRelative(scan, *f.value(), r.value(), pad, 150, 4), 1e-5);
+  }
+}
+
+TEST_P(ConvolveP, Fp16ResultIsTheRoundedFp32Result) {
+  const auto [pk, ck] = GetParam();
+  auto f = FilterLibrary::getAny(FilterKind::BSpline, pk, ck);
+  ASSERT_TRUE(f);
+  const ScalarVolume scan = randomScan({6, 6, 6}, 8);
+  ConvolveOptions o;
+  auto a = convolve(scan, *f.value(), o);
+  o.precision = Precision::Float16;
+  auto b = convolve(scan, *f.value(), o);
+  ASSERT_TRUE(a && b);
+  ASSERT_EQ(b->precision(), Precision::Float16);
+  for (std::size_t s = 0; s < a->weightCount(); ++s)
+    ASSERT_EQ(b->weights16()[s], floatToHalf(a->weights32()[s]));
+}
+
+INSTANTIATE_TEST_SUITE_P(All, ConvolveP,
+                         ::testing::Combine(::testing::Values(PartitionKind::Freudenthal,
+                                                              PartitionKind::FaceDivided,
+                                                              PartitionKind::FaceCentered),
+                                            ::testing::Values(Continuity::C0, Continuity::C1,
+                                                              Continuity::C1Soft)),
+                         [](const auto &info) {
+                           std::string s = std::string(toString(std::get<0>(info.param))) + "_" +
+                                           std::string(toString(std::get<1>(info.param)));
+                           std::erase(s, '-');
+                           return s;
+                         });
+
+TEST(Convolve, EqualsBruteForceSumOnRealCt) {
+  const std::string path = std::string(BTV_SOURCE_DIR) + "/tests/data/vtk-headsq/quarter.nhdr";
+  auto full = readNrrd(path);
+  ASSERT_TRUE(full) << full.error().message;
+  // A 12×10×8 block through the skull, to keep the brute force quick.
+  ScalarVolume scan;
+  scan.dims = {12, 10, 8};
+  scan.data.resize(scan.sampleCount());
+  for (int z = 0; z < 8; ++z)
+    for (int y = 0; y < 10; ++y)
+      for (int x = 0; x < 12; ++x)
+        scan.data[scan.index(x, y, z)] = full->at(x + 4, y + 26, z + 40);
+  for (PartitionKind pk : kAllPartitions)
+    for (Continuity ck : {Continuity::C0, Continuity::C1Soft}) {
+      auto f = FilterLibrary::get(FilterKind::BSpline, pk, ck);
+      ASSERT_TRUE(f);
+      auto r = convolve(scan, *f.value(), {});
+      ASSERT_TRUE(r);
+      EXPECT_LT(worstRelative(scan, *f.value(), r.value(), {}, 60, 5), 1e-5)
+          << toString(pk) << " " << toString(ck);
+    }
+}
+
+// CT air at -1000 HU with edge padding stays at -1000 beyond the border: no false surface at the
+// skin threshold (-500). Zero padding would create one.
+TEST(Convolve, EdgePaddingCreatesNoFalseBorderSurface) {
+  ScalarVolume scan;
+  scan.dims = {10, 10, 10};
+  scan.data.assign(scan.sampleCount(), -1000.0f);
+  auto f = FilterLibrary::get(FilterKind::BSpline, PartitionKind::Freudenthal, Continuity::C0);
+  ASSERT_TRUE(f);
+  auto edge = convolve(scan, *f.value(), {});
+  ASSERT_TRUE(edge);
+  ConvolveOptions zero;
+  zero.padding = {PadMode::Zero, 0};
+  auto z = convolve(scan, *f.value(), zero);
+  ASSERT_TRUE(z);
+  for (const Eigen::Vector3d p : {Eigen::Vector3d(0, 4.5, 4.5), Eigen::Vector3d(9, 3, 2)})
+    EXPECT_LT(edge->value(p), -990.0) << p.transpose();
+  // At a corner, zero padding keeps only (5/6)³ of the B-spline's mass: about -580 HU.
+  for (const Eigen::Vector3d p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(9, 9, 9), Eigen::Vector3d(0, 9, 0)}) {
+    EXPECT_LT(edge->value(p), -990.0) << p.transpose();
+    EXPECT_GT(z->value(p), -650.0) << p.transpose();
+  }
+}
+
+TEST(Convolve, RefusesWhenTheEstimateDoesNotFit) {
+  const ScalarVolume scan = randomScan({20, 20, 20}, 1);
+  auto f = FilterLibrary::get(FilterKind::BSpline, PartitionKind::FaceCentered, Continuity::C0);
+  ASSERT_TRUE(f);
+  ConvolveOptions o;
+  o.memoryLimit = 1 << 20;
+  auto r = convolve(scan, *f.value(), o);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("MiB"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("random"), std::string::npos);
+  EXPECT_GT(estimateConvolutionBytes(scan.dims, *f.value(), Precision::Float32),
+            estimateConvolutionBytes(scan.dims, *f.value(), Precision::Float16));
+}
+
+TEST(Convolve, ReportsProgressAndCancels) {
+  const ScalarVolume scan = randomScan({16, 16, 16}, 2);
+  auto f = FilterLibrary::get(FilterKind::Gauss05, PartitionKind::FaceDivided, Continuity::C0);
+  ASSERT_TRUE(f);
+  double last = 0.0;
+  ProgressSink p;
+  p.onProgress = [&](double x) {
+    EXPECT_GE(x, last);
+    last = x;
+  };
+  ASSERT_TRUE(convolve(scan, *f.value(), {}, p));
+  EXPECT_DOUBLE_EQ(last, 1.0);
+
+  CancelToken token;
+  ProgressSink c;
+  c.cancel = &token;
+  c.onProgress = [&](double x) {
+    if (x > 0.2)
+      token.cancel();
+  };
+  auto r = convolve(scan, *f.value(), {}, c);
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("cancelled"), std::string::npos);
+}
+
+TEST(Convolve, RejectsDegenerateScans) {
+  ScalarVolume scan;
+  scan.dims = {5, 5, 1};
+  scan.data.assign(25, 1.0f);
+  scan.source = "slice.raw";
+  auto f = FilterLibrary::get(FilterKind::BSpline, PartitionKind::Freudenthal, Continuity::C0);
+  ASSERT_TRUE(f);
+  auto r = convolve(scan, *f.value(), {});
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("slice.raw"), std::string::npos);
+}

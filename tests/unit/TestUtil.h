@@ -1,0 +1,90 @@
+#pragma once
+// Helpers shared by the unit tests.
+
+#include "core/BTVolume.h"
+#include "core/BezierTet.h"
+
+#include <Eigen/Dense>
+
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <string>
+
+namespace btv::test {
+
+/// Folder of the shared real-data sets (../shared/data), or empty if absent.
+inline std::string sharedDataDir() {
+  if (const char *env = std::getenv("BTV_SHARED_DATA"))
+    return env;
+  const std::filesystem::path p = std::filesystem::path(BTV_SOURCE_DIR) / ".." / "shared" / "data";
+  return std::filesystem::is_directory(p) ? p.lexically_normal().string() : std::string();
+}
+
+/// A fresh temporary folder for one test.
+inline std::filesystem::path tempDir(const std::string &name) {
+  auto p = std::filesystem::temp_directory_path() /
+           ("btv_test_" + name + "_" + std::to_string(std::random_device{}()));
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+/// Bernstein weights of a polynomial on tetrahedron h of voxel `voxel` (sixths geometry), found by
+/// collocation at the 20 domain points (exact for polynomials of degree ≤ 3).
+template <typename F>
+BezierTet::Weights collocate(const Partition &part, int h, const Eigen::Vector3d &voxelOrigin, F f) {
+  Eigen::Matrix<double, kCubicCount, kCubicCount> b;
+  Eigen::Matrix<double, kCubicCount, 1> g;
+  const auto &mi = cubicMultiIndices();
+  for (int r = 0; r < kCubicCount; ++r) {
+    const Eigen::Vector4d bary(mi[r][0] / 3.0, mi[r][1] / 3.0, mi[r][2] / 3.0, mi[r][3] / 3.0);
+    const auto row = BezierTet::basis(bary);
+    for (int c = 0; c < kCubicCount; ++c)
+      b(r, c) = row[c];
+    g[r] = f(voxelOrigin + part.domainPoint(h, r).cast<double>() / 6.0);
+  }
+  const Eigen::Matrix<double, kCubicCount, 1> w = b.fullPivLu().solve(g);
+  BezierTet::Weights out{};
+  for (int i = 0; i < kCubicCount; ++i)
+    out[i] = w[i];
+  return out;
+}
+
+/// A random cubic polynomial in three variables.
+struct RandomCubic {
+  double c[20];
+  explicit RandomCubic(unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (double &x : c)
+      x = u(rng);
+  }
+  double operator()(const Eigen::Vector3d &p) const {
+    double s = 0.0;
+    int n = 0;
+    for (int a = 0; a <= 3; ++a)
+      for (int b = 0; a + b <= 3; ++b)
+        for (int d = 0; a + b + d <= 3; ++d)
+          s += c[n++] * std::pow(p[0], a) * std::pow(p[1], b) * std::pow(p[2], d);
+    return s;
+  }
+};
+
+/// Fills every in-domain slot of v with the BT weights of polynomial f (shared points agree).
+template <typename F> void fillWithPolynomial(BTVolume &v, F f) {
+  const Partition &part = v.partition();
+  for (int z = 0; z < v.dims()[2]; ++z)
+    for (int y = 0; y < v.dims()[1]; ++y)
+      for (int x = 0; x < v.dims()[0]; ++x) {
+        const IVec3 vox(x, y, z);
+        const Eigen::Vector3d o = (v.latticeOffset() + vox).cast<double>();
+        const auto base = static_cast<std::int64_t>(v.voxelBase(vox));
+        for (int h = 0; h < part.tetCount(); ++h) {
+          const auto w = collocate(part, h, o, f);
+          for (int a = 0; a < kCubicCount; ++a)
+            v.setWeight(static_cast<std::size_t>(base + v.gatherDelta(h, a)), static_cast<float>(w[a]));
+        }
+      }
+}
+
+} // namespace btv::test
