@@ -281,7 +281,8 @@ Status parse(Source &src, const std::string &name, Parsed &out, bool headerOnly,
       small.resize(len);
       if (!src.read(small.data(), len))
         return makeError("BTV " + name + ": chunk " + t + " is truncated");
-      crc = crc32(crc, small.data(), static_cast<uInt>(len));
+      if (len > 0) // crc32 with a null buffer would reset the checksum
+        crc = crc32(crc, small.data(), static_cast<uInt>(len));
     }
     std::uint32_t stored = 0;
     if (!src.read(&stored, sizeof stored))

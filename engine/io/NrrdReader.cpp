@@ -133,8 +133,8 @@ struct RawHeader {
   std::map<std::string, Field> fields;
   std::vector<std::string> listFiles; ///< file names after "data file: LIST"
   bool listMode = false;
-  bool hasBlankLine = false;       ///< the header ended with a blank line (attached data follows)
-  std::uint64_t dataOffset = 0;    ///< byte offset just after the blank line
+  bool hasBlankLine = false;    ///< the header ended with a blank line (attached data follows)
+  std::uint64_t dataOffset = 0; ///< byte offset just after the blank line
 };
 
 /// One place that holds samples: a detached data file or the attached data section.
@@ -148,6 +148,8 @@ struct DataSource {
 struct Header {
   int dimension = 0;
   std::vector<std::int64_t> sizes;
+  std::vector<int> spatialAxes; ///< the NRRD axes that become lattice x, y (and z)
+  std::uint64_t sampleCount = 0;
   SampleType type = SampleType::UInt8;
   std::optional<Endian> endian;
   Encoding encoding = Encoding::Raw;
@@ -161,10 +163,11 @@ struct Header {
 
 std::string canonicalFieldName(std::string name) {
   static const std::map<std::string, std::string> kAliases = {
-      {"datafile", "data file"},     {"lineskip", "line skip"}, {"byteskip", "byte skip"},
-      {"centerings", "centers"},     {"oldmin", "old min"},     {"oldmax", "old max"},
-      {"blocksize", "block size"},   {"axismins", "axis mins"}, {"axismaxs", "axis maxs"},
-      {"spacedimension", "space dimension"}};
+      {"datafile", "data file"},   {"lineskip", "line skip"},
+      {"byteskip", "byte skip"},   {"centerings", "centers"},
+      {"oldmin", "old min"},       {"oldmax", "old max"},
+      {"blocksize", "block size"}, {"axismins", "axis mins"},
+      {"axismaxs", "axis maxs"},   {"spacedimension", "space dimension"}};
   const auto it = kAliases.find(name);
   return it == kAliases.end() ? name : it->second;
 }
@@ -206,8 +209,8 @@ Result<RawHeader> splitHeader(const std::string &text, bool truncatedRead) {
       continue;
     const std::size_t colon = line.find(':');
     if (colon == std::string_view::npos)
-      return makeError("header line " + std::to_string(lineNo) + " is not 'field: value': " +
-                       quote(line));
+      return makeError("header line " + std::to_string(lineNo) +
+                       " is not 'field: value': " + quote(line));
     if (colon + 1 < line.size() && line[colon + 1] == '=')
       continue; // key/value pair: not needed for reading the samples
     std::string name = canonicalFieldName(normalizeWords(line.substr(0, colon)));
@@ -442,28 +445,33 @@ std::uint64_t fileSizeOr(const std::string &path, std::uint64_t fallback) {
   return ec ? fallback : static_cast<std::uint64_t>(s);
 }
 
-/// Interprets the header fields. `headerPath` is the header file.
-Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPath) {
-  Header h;
-  const auto field = [&](const std::string &name) -> const std::string * {
-    const auto it = raw.fields.find(name);
-    return it == raw.fields.end() ? nullptr : &it->second.value;
-  };
-  const auto missing = [](const std::string &name) {
-    return makeError("missing field '" + name + "'");
-  };
+/// Looks header fields up by their canonical name.
+class Fields {
+public:
+  explicit Fields(const RawHeader &raw) : m_raw(raw) {}
+  [[nodiscard]] const std::string *get(const std::string &name) const {
+    const auto it = m_raw.fields.find(name);
+    return it == m_raw.fields.end() ? nullptr : &it->second.value;
+  }
 
-  // dimension and sizes
-  const std::string *dimText = field("dimension");
+private:
+  const RawHeader &m_raw;
+};
+
+Error missingField(const std::string &name) { return makeError("missing field '" + name + "'"); }
+
+/// "dimension" and "sizes": the lattice size and which NRRD axes are spatial.
+Status parseShape(const Fields &f, Header &h) {
+  const std::string *dimText = f.get("dimension");
   if (dimText == nullptr)
-    return missing("dimension");
+    return missingField("dimension");
   const std::optional<std::int64_t> dim = parseInt(*dimText);
   if (!dim || *dim < 1 || *dim > kMaxDimension)
     return makeError("bad dimension " + quote(*dimText));
   h.dimension = static_cast<int>(*dim);
-  const std::string *sizesText = field("sizes");
+  const std::string *sizesText = f.get("sizes");
   if (sizesText == nullptr)
-    return missing("sizes");
+    return missingField("sizes");
   const std::vector<std::string_view> sizeWords = splitWords(*sizesText);
   if (sizeWords.size() != static_cast<std::size_t>(h.dimension))
     return makeError("sizes " + quote(*sizesText) + " has " + std::to_string(sizeWords.size()) +
@@ -479,7 +487,7 @@ Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPa
   }
 
   // which axes are spatial
-  std::vector<int> spatial;
+  std::vector<int> &spatial = h.spatialAxes;
   if (h.dimension == 3) {
     spatial = {0, 1, 2};
   } else if (h.dimension == 2) {
@@ -496,12 +504,17 @@ Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPa
     h.dims[2] = 1;
   Result<std::uint64_t> count = checkedSampleCount(h.dims);
   if (!count)
-    return makeError(count.error().message);
+    return count.error();
+  h.sampleCount = count.value();
+  return Ok{};
 
-  // type, encoding, endian
-  const std::string *typeText = field("type");
+}
+
+/// "type", "encoding", "endian", "line skip" and "byte skip".
+Status parseFormat(const Fields &f, Header &h) {
+  const std::string *typeText = f.get("type");
   if (typeText == nullptr)
-    return missing("type");
+    return missingField("type");
   const std::optional<std::optional<SampleType>> type = lookupType(*typeText);
   if (!type)
     return makeError("unknown type " + quote(*typeText));
@@ -509,9 +522,9 @@ Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPa
     return makeError("type " + quote(*typeText) + " is not supported");
   h.type = **type;
 
-  const std::string *encText = field("encoding");
+  const std::string *encText = f.get("encoding");
   if (encText == nullptr)
-    return missing("encoding");
+    return missingField("encoding");
   const std::string enc = normalizeWords(*encText);
   if (enc == "raw")
     h.encoding = Encoding::Raw;
@@ -527,7 +540,7 @@ Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPa
   else
     return makeError("unknown encoding " + quote(*encText));
 
-  if (const std::string *e = field("endian")) {
+  if (const std::string *e = f.get("endian")) {
     const std::string v = normalizeWords(*e);
     if (v == "little")
       h.endian = Endian::Little;
@@ -541,13 +554,13 @@ Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPa
                      "-byte samples)");
 
   // skips
-  if (const std::string *s = field("line skip")) {
+  if (const std::string *s = f.get("line skip")) {
     const std::optional<std::int64_t> v = parseInt(*s);
     if (!v || *v < 0)
       return makeError("bad line skip " + quote(*s));
     h.lineSkip = *v;
   }
-  if (const std::string *s = field("byte skip")) {
+  if (const std::string *s = f.get("byte skip")) {
     const std::optional<std::int64_t> v = parseInt(*s);
     if (!v || *v < -1)
       return makeError("bad byte skip " + quote(*s));
@@ -556,17 +569,21 @@ Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPa
       return makeError("byte skip -1 is only supported with raw encoding");
   }
 
-  // space
+  return Ok{};
+}
+
+/// "space", "space dimension", "space directions", "spacings" and "space origin", in LPS.
+Status parsePlacement(const Fields &f, Header &h) {
   Space space = Space::None;
   int spaceDim = 0;
-  if (const std::string *s = field("space")) {
+  if (const std::string *s = f.get("space")) {
     Result<Space> sp = parseSpace(*s);
     if (!sp)
       return sp.error();
     space = sp.value();
     spaceDim = 3;
   }
-  if (const std::string *s = field("space dimension")) {
+  if (const std::string *s = f.get("space dimension")) {
     const std::optional<std::int64_t> v = parseInt(*s);
     if (!v || *v < 1 || *v > kMaxDimension)
       return makeError("bad space dimension " + quote(*s));
@@ -600,29 +617,29 @@ Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPa
   };
 
   Placement &pl = h.placement;
-  if (const std::string *s = field("space directions")) {
+  if (const std::string *s = f.get("space directions")) {
     Result<std::vector<std::optional<std::vector<double>>>> list = parseVectorList(*s);
     if (!list)
       return makeError("bad space directions: " + list.error().message);
     if (list->size() != static_cast<std::size_t>(h.dimension))
       return makeError("space directions has " + std::to_string(list->size()) +
                        " entries, dimension is " + std::to_string(h.dimension));
-    for (std::size_t i = 0; i < spatial.size(); ++i) {
-      const auto &entry = list.value()[static_cast<std::size_t>(spatial[i])];
+    for (std::size_t i = 0; i < h.spatialAxes.size(); ++i) {
+      const auto &entry = list.value()[static_cast<std::size_t>(h.spatialAxes[i])];
       if (!entry)
-        return makeError("space directions: spatial axis " + std::to_string(spatial[i]) +
+        return makeError("space directions: spatial axis " + std::to_string(h.spatialAxes[i]) +
                          " is 'none'");
       Result<Eigen::Vector3d> v =
-          toVector(*entry, "space direction of axis " + std::to_string(spatial[i]), spaceDim);
+          toVector(*entry, "space direction of axis " + std::to_string(h.spatialAxes[i]), spaceDim);
       if (!v)
         return v.error();
       const double n = v->norm();
       if (!(n > 0.0) || !std::isfinite(n))
-        return makeError("space direction of axis " + std::to_string(spatial[i]) + " is zero");
+        return makeError("space direction of axis " + std::to_string(h.spatialAxes[i]) + " is zero");
       pl.spacing[static_cast<int>(i)] = n;
       pl.direction.col(static_cast<int>(i)) = v.value() / n;
     }
-    if (spatial.size() == 2) {
+    if (h.spatialAxes.size() == 2) {
       const Eigen::Vector3d z = pl.direction.col(0).cross(pl.direction.col(1));
       if (z.norm() < 1e-9)
         return makeError("space directions of the two axes are parallel");
@@ -631,13 +648,13 @@ Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPa
     }
     if (std::abs(pl.direction.determinant()) < 1e-6)
       return makeError("space directions are degenerate (the axes are parallel)");
-  } else if (const std::string *spacingsText = field("spacings")) {
+  } else if (const std::string *spacingsText = f.get("spacings")) {
     const std::vector<std::string_view> words = splitWords(*spacingsText);
     if (words.size() != static_cast<std::size_t>(h.dimension))
       return makeError("spacings " + quote(*spacingsText) + " has " + std::to_string(words.size()) +
                        " entries, dimension is " + std::to_string(h.dimension));
-    for (std::size_t i = 0; i < spatial.size(); ++i) {
-      const std::string_view w = words[static_cast<std::size_t>(spatial[i])];
+    for (std::size_t i = 0; i < h.spatialAxes.size(); ++i) {
+      const std::string_view w = words[static_cast<std::size_t>(h.spatialAxes[i])];
       const std::optional<double> v = parseDouble(w);
       if (!v)
         return makeError("bad spacing " + quote(w) + " in spacings " + quote(*spacingsText));
@@ -650,7 +667,7 @@ Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPa
         pl.direction.col(static_cast<int>(i)) *= -1.0;
     }
   }
-  if (const std::string *s = field("space origin")) {
+  if (const std::string *s = f.get("space origin")) {
     std::size_t pos = 0;
     const std::string_view v = trim(*s);
     Result<std::vector<double>> o = parseVector(v, pos);
@@ -664,7 +681,12 @@ Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPa
     pl.origin = ov.value();
   }
 
-  // data sources
+  return Ok{};
+}
+
+/// "data file" (single, pattern or LIST) or the attached data section.
+Status parseDataSources(const Fields &f, const RawHeader &raw, const std::string &headerPath,
+                        Header &h) {
   const fs::path folder = fs::path(headerPath).parent_path();
   const auto resolve = [&](const std::string &name) {
     const fs::path p(name);
@@ -673,7 +695,7 @@ Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPa
   std::vector<std::string> names;
   std::optional<std::int64_t> subdim;
   bool multiFile = false;
-  const std::string *dataFile = field("data file");
+  const std::string *dataFile = f.get("data file");
   if (dataFile != nullptr) {
     const std::vector<std::string_view> words = splitWords(*dataFile);
     if (words.empty())
@@ -714,16 +736,16 @@ Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPa
       if ((step > 0 && last < first) || (step < 0 && last > first))
         return makeError("data file pattern range " + quote(*dataFile) + " names no files");
       // |range| < 2^64 and the count is checked against the sizes before names are made.
-      const std::uint64_t span = step > 0
-                                     ? static_cast<std::uint64_t>(last) - static_cast<std::uint64_t>(first)
-                                     : static_cast<std::uint64_t>(first) - static_cast<std::uint64_t>(last);
-      const std::uint64_t absStep =
-          step > 0 ? static_cast<std::uint64_t>(step) : std::uint64_t{0} - static_cast<std::uint64_t>(step);
+      const std::uint64_t span =
+          step > 0 ? static_cast<std::uint64_t>(last) - static_cast<std::uint64_t>(first)
+                   : static_cast<std::uint64_t>(first) - static_cast<std::uint64_t>(last);
+      const std::uint64_t absStep = step > 0 ? static_cast<std::uint64_t>(step)
+                                             : std::uint64_t{0} - static_cast<std::uint64_t>(step);
       const std::uint64_t files = span / absStep + 1;
-      if (files > count.value())
+      if (files > h.sampleCount)
         return makeError("data file pattern " + quote(*dataFile) + " names " +
                          std::to_string(files) + " files, more than the " +
-                         std::to_string(count.value()) + " samples");
+                         std::to_string(h.sampleCount) + " samples");
       names.reserve(static_cast<std::size_t>(files));
       // Unsigned arithmetic: every index lies between first and last, so the wrap-around sum is
       // the exact value.
@@ -740,8 +762,8 @@ Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPa
       return makeError("no data: the header has no 'data file' field and no blank line before "
                        "attached data");
     h.sources.push_back(DataSource{"attached data", headerPath, raw.dataOffset});
-    h.samplesPerSource = count.value();
-    return h;
+    h.samplesPerSource = h.sampleCount;
+    return Ok{};
   }
 
   // How many samples each file holds: the first SUBDIM axes (default: all but the slowest axis
@@ -750,15 +772,32 @@ Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPa
   std::uint64_t perFile = 1;
   std::uint64_t filesNeeded = 1;
   for (int a = 0; a < h.dimension; ++a)
-    (a < sub ? perFile : filesNeeded) *= static_cast<std::uint64_t>(h.sizes[static_cast<std::size_t>(a)]);
+    (a < sub ? perFile : filesNeeded) *=
+        static_cast<std::uint64_t>(h.sizes[static_cast<std::size_t>(a)]);
   if (names.size() != filesNeeded)
     return makeError("data file " + quote(*dataFile) + " gives " + std::to_string(names.size()) +
-                     " files, sizes " + quote(*sizesText) + " need " + std::to_string(filesNeeded) +
+                     " files, sizes " + quote(*f.get("sizes")) + " need " + std::to_string(filesNeeded) +
                      " (one per " + std::to_string(sub) + "-D block of " + std::to_string(perFile) +
                      " samples)");
   for (const std::string &name : names)
     h.sources.push_back(DataSource{"data file " + name, resolve(name), 0});
   h.samplesPerSource = perFile;
+  return Ok{};
+}
+
+
+/// Interprets the header fields. `headerPath` is the header file.
+Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPath) {
+  const Fields f(raw);
+  Header h;
+  if (Status s = parseShape(f, h); !s)
+    return s.error();
+  if (Status s = parseFormat(f, h); !s)
+    return s.error();
+  if (Status s = parsePlacement(f, h); !s)
+    return s.error();
+  if (Status s = parseDataSources(f, raw, headerPath, h); !s)
+    return s.error();
   return h;
 }
 
@@ -932,8 +971,7 @@ private:
     for (std::int64_t line = 0; line < m_h.lineSkip; ++line) {
       in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
       if (!in)
-        return fail(src.label + " ends during the " + std::to_string(m_h.lineSkip) +
-                    "-line skip");
+        return fail(src.label + " ends during the " + std::to_string(m_h.lineSkip) + "-line skip");
     }
     const std::uint64_t bps = static_cast<std::uint64_t>(sampleBytes(m_h.type));
     const std::uint64_t need = m_h.samplesPerSource * bps;
@@ -976,7 +1014,8 @@ private:
       std::vector<unsigned char> scratch(64 * 1024);
       auto left = static_cast<std::uint64_t>(m_h.byteSkip);
       while (left > 0) {
-        const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(left, scratch.size()));
+        const std::size_t n =
+            static_cast<std::size_t>(std::min<std::uint64_t>(left, scratch.size()));
         Result<std::size_t> got = gsrc.read(scratch.data(), n);
         if (!got)
           return fail(got.error().message);
@@ -1011,8 +1050,8 @@ private:
           return fail("gzip data in " + src.label + " ends after " + std::to_string(have) +
                       " bytes, " + std::to_string(need) + " expected" +
                       (gzip->truncated() ? " (the compressed stream is truncated)" : ""));
-        return fail(src.label + " has " + std::to_string(have) + " bytes, " +
-                    std::to_string(need) + " expected");
+        return fail(src.label + " has " + std::to_string(have) + " bytes, " + std::to_string(need) +
+                    " expected");
       }
       Status s = decodeSamples(m_buffer.data(), static_cast<std::size_t>(n), m_h.type, endian,
                                m_volume.data.data() + firstSample + done);
@@ -1100,29 +1139,27 @@ Status checkSources(const Header &h, const std::string &op) {
       const std::uint64_t minimum = saturatingAdd(saturatingAdd(lineSkip, byteSkip), need);
       if (avail < minimum)
         return makeError(op + src.label + " has " + std::to_string(avail) + " bytes, " +
-                         (lineSkip > 0 ? "at least " : "") + std::to_string(minimum) +
-                         " expected");
+                         (lineSkip > 0 ? "at least " : "") + std::to_string(minimum) + " expected");
       break;
     }
     case Encoding::Gzip: {
       // Deflate expands at most about 1032:1.
       const std::uint64_t most = avail > UINT64_MAX / 1100 ? UINT64_MAX : avail * 1100;
       if (most < saturatingAdd(byteSkip, need))
-        return makeError(op + "gzip data in " + src.label + " is too short: " +
-                         std::to_string(avail) + " compressed bytes cannot hold " +
-                         std::to_string(need) + " bytes");
+        return makeError(op + "gzip data in " + src.label +
+                         " is too short: " + std::to_string(avail) +
+                         " compressed bytes cannot hold " + std::to_string(need) + " bytes");
       break;
     }
     case Encoding::Text:
       if (avail < 2 * h.samplesPerSource - 1)
-        return makeError(op + src.label + " has " + std::to_string(avail) +
-                         " bytes, too few for " + std::to_string(h.samplesPerSource) +
-                         " text values");
+        return makeError(op + src.label + " has " + std::to_string(avail) + " bytes, too few for " +
+                         std::to_string(h.samplesPerSource) + " text values");
       break;
     case Encoding::Hex:
       if (avail / 2 < need)
-        return makeError(op + src.label + " has " + std::to_string(avail) +
-                         " bytes, too few for " + std::to_string(need) + " hex-encoded bytes");
+        return makeError(op + src.label + " has " + std::to_string(avail) + " bytes, too few for " +
+                         std::to_string(need) + " hex-encoded bytes");
       break;
     }
   }
@@ -1144,14 +1181,16 @@ Result<ScalarVolume> readNrrdImpl(const std::string &path, const std::string &op
   std::ifstream in(path, std::ios::binary);
   if (!in)
     return makeError(op + "cannot open the file");
-  const std::size_t headBytes = static_cast<std::size_t>(std::min<std::uint64_t>(fileSize, kMaxHeaderBytes));
+  const std::size_t headBytes =
+      static_cast<std::size_t>(std::min<std::uint64_t>(fileSize, kMaxHeaderBytes));
   std::string text(headBytes, '\0');
   in.read(text.data(), static_cast<std::streamsize>(headBytes));
   text.resize(static_cast<std::size_t>(in.gcount()));
   in.close();
 
   const std::size_t eol = text.find('\n');
-  const std::string_view magic = trim(std::string_view(text).substr(0, std::min<std::size_t>(eol, 64)));
+  const std::string_view magic =
+      trim(std::string_view(text).substr(0, std::min<std::size_t>(eol, 64)));
   if (magic.size() != 8 || magic.substr(0, 7) != "NRRD000" || magic[7] < '1' || magic[7] > '9') {
     if (magic.substr(0, 4) == "NRRD")
       return makeError(op + "unsupported NRRD magic " + quote(magic));

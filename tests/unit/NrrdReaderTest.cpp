@@ -469,8 +469,9 @@ TEST(NrrdReader, MissingHeaderFile) {
 TEST(NrrdReader, MalformedSizes) {
   NrrdTempDir dir;
   const std::string path = dir.file("sizes.nrrd");
-  const char *bad[] = {"4 x 2", "4 -2 2", "4 0 2", "4 2", "4 2 2 2", "99999999999999999999 1 1",
-                       "3000000000 1 1", "", "1e3 2 2"};
+  const char *bad[] = {
+      "4 x 2",          "4 -2 2", "4 0 2",  "4 2", "4 2 2 2", "99999999999999999999 1 1",
+      "3000000000 1 1", "",       "1e3 2 2"};
   for (const char *sizes : bad) {
     writeFile(path, std::string("NRRD0004\ntype: uchar\ndimension: 3\nsizes: ") + sizes +
                         "\nencoding: raw\n\n" + std::string(16, '\0'));
@@ -654,7 +655,7 @@ TEST(NrrdReader, SharedStanfordCThead) {
   EXPECT_EQ(r->dims, Eigen::Vector3i(256, 256, 113));
   EXPECT_TRUE(r->placement.spacing.isApprox(Eigen::Vector3d(1, 1, 2)));
   const auto [lo, hi] = std::minmax_element(r->data.begin(), r->data.end());
-  EXPECT_GE(*lo, 0.0f);  // big-endian read: no negative noise
+  EXPECT_GE(*lo, 0.0f); // big-endian read: no negative noise
   EXPECT_EQ(*hi, 3272.0f);
 }
 

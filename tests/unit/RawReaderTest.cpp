@@ -41,7 +41,8 @@ private:
 
 void writeBytes(const std::string &path, const std::vector<unsigned char> &bytes) {
   std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char *>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char *>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
 /// Appends `v` as `n` bytes in the given byte order.
@@ -69,8 +70,8 @@ std::string sharedDataDir() {
 }
 
 TEST(RawReader, SampleTypeNames) {
-  const SampleType all[] = {SampleType::UInt8,  SampleType::Int8,  SampleType::UInt16,
-                            SampleType::Int16,  SampleType::UInt32, SampleType::Int32,
+  const SampleType all[] = {SampleType::UInt8,   SampleType::Int8,   SampleType::UInt16,
+                            SampleType::Int16,   SampleType::UInt32, SampleType::Int32,
                             SampleType::Float32, SampleType::Float64};
   const int bytes[] = {1, 1, 2, 2, 4, 4, 4, 8};
   for (int i = 0; i < 8; ++i) {
