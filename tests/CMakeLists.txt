@@ -16,8 +16,14 @@ add_executable(btv_unit_tests
 )
 target_link_libraries(btv_unit_tests PRIVATE btv_filters GTest::gtest_main)
 target_compile_definitions(btv_unit_tests PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Tests named *.SharedData* read ../shared/data (and skip when it is absent): label "data".
 gtest_discover_tests(btv_unit_tests
+  TEST_FILTER "-*.SharedData*"
   PROPERTIES LABELS unit
+  DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(btv_unit_tests
+  TEST_FILTER "*.SharedData*"
+  PROPERTIES LABELS data
   DISCOVERY_TIMEOUT 60)
 
 # Command-line contract tests for btvol (label "cli").

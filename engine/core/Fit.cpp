@@ -155,22 +155,46 @@ Result<FitReport> fitFunction(const std::function<double(const Eigen::Vector3d &
 
 FitError fitError(const BTVolume &v, const std::function<double(const Eigen::Vector3d &)> &f,
                   int perVoxel) {
-  const IVec3 cells = perVoxel * v.dims();
+  // The grid is the same inside every voxel (shift invariance), so the tetrahedron and the
+  // Bernstein basis of each local grid point are computed once and reused for all voxels.
+  const Partition &part = v.partition();
+  const int local = perVoxel * perVoxel * perVoxel;
   const double h = 1.0 / perVoxel;
-  const Eigen::Vector3d origin = v.latticeOffset().cast<double>();
+  std::vector<int> tetOf(local);
+  std::vector<std::array<double, kCubicCount>> basisOf(local);
+  for (int n = 0; n < local; ++n) {
+    const Eigen::Vector3d q = h * Eigen::Vector3d(n % perVoxel + 0.5, (n / perVoxel) % perVoxel + 0.5,
+                                                  n / (perVoxel * perVoxel) + 0.5);
+    const Location loc = part.locate(q);
+    tetOf[n] = loc.tet;
+    basisOf[n] = BezierTet::basis(loc.bary);
+  }
+  const IVec3 &dims = v.dims();
+  const int voxels = dims[0] * dims[1] * dims[2];
   double sum = 0.0;
   double mx = 0.0;
-#pragma omp parallel for collapse(2) reduction(+ : sum) reduction(max : mx) schedule(static)
-  for (int z = 0; z < cells[2]; ++z)
-    for (int y = 0; y < cells[1]; ++y)
-      for (int x = 0; x < cells[0]; ++x) {
-        const Eigen::Vector3d p = origin + h * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
-        const double e = v.value(p) - f(p);
-        sum += e * e;
-        mx = std::max(mx, std::abs(e));
-      }
+#pragma omp parallel for reduction(+ : sum) reduction(max : mx) schedule(dynamic)
+  for (int vi = 0; vi < voxels; ++vi) {
+    const IVec3 vox(vi % dims[0], (vi / dims[0]) % dims[1], vi / (dims[0] * dims[1]));
+    std::vector<BezierTet::Weights> w(part.tetCount());
+    for (int t = 0; t < part.tetCount(); ++t)
+      w[t] = v.gather(vox, t);
+    const Eigen::Vector3d origin = (v.latticeOffset() + vox).cast<double>();
+    for (int n = 0; n < local; ++n) {
+      const auto &b = basisOf[n];
+      const auto &wt = w[tetOf[n]];
+      double val = 0.0;
+      for (int a = 0; a < kCubicCount; ++a)
+        val += wt[a] * b[a];
+      const Eigen::Vector3d p = origin + h * Eigen::Vector3d(n % perVoxel + 0.5, (n / perVoxel) % perVoxel + 0.5,
+                                                             n / (perVoxel * perVoxel) + 0.5);
+      const double e = val - f(p);
+      sum += e * e;
+      mx = std::max(mx, std::abs(e));
+    }
+  }
   FitError out;
-  out.mse = sum / (static_cast<double>(cells[0]) * cells[1] * cells[2]);
+  out.mse = sum / (static_cast<double>(voxels) * local);
   out.maxAbs = mx;
   out.gridPerVoxel = perVoxel;
   return out;

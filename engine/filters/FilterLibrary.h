@@ -23,8 +23,8 @@ namespace btv::FilterLibrary {
 
 /// Support of every library filter: 6×6×6 voxels centred on the origin.
 inline constexpr int kSupport = 6;
-/// Midpoint grid used for the reported errors: cells per voxel edge (120³ over the support).
-inline constexpr int kErrorGridPerVoxel = 20;
+/// Midpoint grid used for the reported errors: cells per voxel edge (240³ over the support).
+inline constexpr int kErrorGridPerVoxel = 40;
 /// Row weight of the C1 penalty rows for `c1-soft`.
 inline constexpr double kSoftWeight = 10.0;
 

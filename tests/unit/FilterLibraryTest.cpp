@@ -10,54 +10,54 @@
 using namespace btv;
 
 namespace {
-// Documented MSE of each fit (docs/filters.md, 120³ midpoint grid over the 6³ support).
+// Documented MSE of each fit (docs/filters.md, 240³ midpoint grid over the 6³ support).
 const std::map<std::string, double> &documentedMse() {
   static const std::map<std::string, double> table = {
-    {"bspline_freudenthal_c0", 1.441e-07},
-    {"bspline_freudenthal_c1", 5.100e-04},
-    {"bspline_freudenthal_c1-soft", 3.215e-05},
-    {"bspline_face-divided_c0", 1.995e-08},
-    {"bspline_face-divided_c1", 5.100e-04},
-    {"bspline_face-divided_c1-soft", 8.638e-06},
-    {"bspline_face-centered_c0", 1.998e-09},
-    {"bspline_face-centered_c1", 1.401e-06},
-    {"bspline_face-centered_c1-soft", 2.078e-07},
-    {"catmull-rom_freudenthal_c0", 7.663e-06},
-    {"catmull-rom_freudenthal_c1", 2.500e-03},
-    {"catmull-rom_freudenthal_c1-soft", 6.527e-04},
-    {"catmull-rom_face-divided_c0", 1.259e-06},
-    {"catmull-rom_face-divided_c1", 2.500e-03},
-    {"catmull-rom_face-divided_c1-soft", 2.860e-04},
-    {"catmull-rom_face-centered_c0", 6.305e-08},
-    {"catmull-rom_face-centered_c1", 1.521e-04},
-    {"catmull-rom_face-centered_c1-soft", 2.279e-05},
-    {"gauss0.5_freudenthal_c0", 1.264e-06},
-    {"gauss0.5_freudenthal_c1", 8.314e-04},
-    {"gauss0.5_freudenthal_c1-soft", 1.179e-04},
-    {"gauss0.5_face-divided_c0", 2.175e-07},
-    {"gauss0.5_face-divided_c1", 8.314e-04},
-    {"gauss0.5_face-divided_c1-soft", 4.599e-05},
-    {"gauss0.5_face-centered_c0", 1.315e-08},
-    {"gauss0.5_face-centered_c1", 1.798e-05},
-    {"gauss0.5_face-centered_c1-soft", 3.048e-06},
-    {"gauss0.6_freudenthal_c0", 1.766e-07},
-    {"gauss0.6_freudenthal_c1", 4.811e-04},
-    {"gauss0.6_freudenthal_c1-soft", 3.117e-05},
-    {"gauss0.6_face-divided_c0", 2.651e-08},
-    {"gauss0.6_face-divided_c1", 4.811e-04},
-    {"gauss0.6_face-divided_c1-soft", 9.011e-06},
-    {"gauss0.6_face-centered_c0", 2.407e-09},
-    {"gauss0.6_face-centered_c1", 1.697e-06},
-    {"gauss0.6_face-centered_c1-soft", 2.638e-07},
-    {"gauss0.7_freudenthal_c0", 3.405e-08},
-    {"gauss0.7_freudenthal_c1", 3.030e-04},
-    {"gauss0.7_freudenthal_c1-soft", 8.417e-06},
-    {"gauss0.7_face-divided_c0", 5.008e-09},
-    {"gauss0.7_face-divided_c1", 3.030e-04},
-    {"gauss0.7_face-divided_c1-soft", 1.801e-06},
-    {"gauss0.7_face-centered_c0", 6.337e-10},
-    {"gauss0.7_face-centered_c1", 1.549e-07},
-    {"gauss0.7_face-centered_c1-soft", 3.475e-08},
+    {"bspline_freudenthal_c0", 1.422144e-07},
+    {"bspline_freudenthal_c1", 5.099709e-04},
+    {"bspline_freudenthal_c1-soft", 3.214630e-05},
+    {"bspline_face-divided_c0", 2.004883e-08},
+    {"bspline_face-divided_c1", 5.099709e-04},
+    {"bspline_face-divided_c1-soft", 8.637369e-06},
+    {"bspline_face-centered_c0", 1.947934e-09},
+    {"bspline_face-centered_c1", 1.401284e-06},
+    {"bspline_face-centered_c1-soft", 2.078190e-07},
+    {"catmull-rom_freudenthal_c0", 7.579374e-06},
+    {"catmull-rom_freudenthal_c1", 2.499635e-03},
+    {"catmull-rom_freudenthal_c1-soft", 6.527103e-04},
+    {"catmull-rom_face-divided_c0", 1.265648e-06},
+    {"catmull-rom_face-divided_c1", 2.499635e-03},
+    {"catmull-rom_face-divided_c1-soft", 2.859317e-04},
+    {"catmull-rom_face-centered_c0", 5.984988e-08},
+    {"catmull-rom_face-centered_c1", 1.520970e-04},
+    {"catmull-rom_face-centered_c1-soft", 2.279355e-05},
+    {"gauss0.5_freudenthal_c0", 1.251718e-06},
+    {"gauss0.5_freudenthal_c1", 8.314219e-04},
+    {"gauss0.5_freudenthal_c1-soft", 1.178804e-04},
+    {"gauss0.5_face-divided_c0", 2.192227e-07},
+    {"gauss0.5_face-divided_c1", 8.314219e-04},
+    {"gauss0.5_face-divided_c1-soft", 4.598331e-05},
+    {"gauss0.5_face-centered_c0", 1.282302e-08},
+    {"gauss0.5_face-centered_c1", 1.798168e-05},
+    {"gauss0.5_face-centered_c1-soft", 3.048778e-06},
+    {"gauss0.6_freudenthal_c0", 1.745741e-07},
+    {"gauss0.6_freudenthal_c1", 4.811469e-04},
+    {"gauss0.6_freudenthal_c1-soft", 3.116692e-05},
+    {"gauss0.6_face-divided_c0", 2.663915e-08},
+    {"gauss0.6_face-divided_c1", 4.811469e-04},
+    {"gauss0.6_face-divided_c1-soft", 9.010462e-06},
+    {"gauss0.6_face-centered_c0", 2.354532e-09},
+    {"gauss0.6_face-centered_c1", 1.697498e-06},
+    {"gauss0.6_face-centered_c1-soft", 2.638132e-07},
+    {"gauss0.7_freudenthal_c0", 3.361872e-08},
+    {"gauss0.7_freudenthal_c1", 3.029963e-04},
+    {"gauss0.7_freudenthal_c1-soft", 8.417036e-06},
+    {"gauss0.7_face-divided_c0", 5.037643e-09},
+    {"gauss0.7_face-divided_c1", 3.029963e-04},
+    {"gauss0.7_face-divided_c1-soft", 1.800485e-06},
+    {"gauss0.7_face-centered_c0", 6.223593e-10},
+    {"gauss0.7_face-centered_c1", 1.548709e-07},
+    {"gauss0.7_face-centered_c1-soft", 3.476120e-08},
   };
   return table;
 }
@@ -86,20 +86,20 @@ TEST(FilterLibrary, RmsErrorStaysUnderTheDocumentedBound) {
         const std::string n = FilterLibrary::name(f, p, c);
         auto v = FilterLibrary::getAny(f, p, c);
         ASSERT_TRUE(v);
-        const FitError e = fitError(*v.value(), [f](const Eigen::Vector3d &x) { return kernelValue(f, x); }, 10);
-        const double bound = 1.15 * std::sqrt(documentedMse().at(n));
+        const FitError e = fitError(*v.value(), [f](const Eigen::Vector3d &x) { return kernelValue(f, x); }, 20);
+        const double bound = 1.10 * std::sqrt(documentedMse().at(n));
         EXPECT_LE(std::sqrt(e.mse), bound) << n;
       }
 }
 
-// Independent check against the thesis: every C0 and c1-soft fit is within 5% of Table 5.1.
+// Independent check against the thesis: every C0 and c1-soft fit is within 3% of Table 5.1.
 TEST(FilterLibrary, MatchesThesisTable51) {
   for (FilterKind f : kAllFilters)
     for (PartitionKind p : kAllPartitions)
       for (Continuity c : {Continuity::C0, Continuity::C1Soft}) {
         const double mse = documentedMse().at(FilterLibrary::name(f, p, c));
         const double thesis = *FilterLibrary::thesisTable51(f, p, c);
-        EXPECT_NEAR(mse / thesis, 1.0, 0.05) << FilterLibrary::name(f, p, c);
+        EXPECT_NEAR(mse / thesis, 1.0, 0.03) << FilterLibrary::name(f, p, c);
       }
 }
 

@@ -296,6 +296,36 @@ TEST(NrrdReader, RasIsConvertedToLps) {
   EXPECT_TRUE(p.toPatient({1, 1, 1}).isApprox(Eigen::Vector3d(-ras[0], -ras[1], ras[2])));
 }
 
+TEST(NrrdReader, SpaceDimensionWithoutNamedSpace) {
+  NrrdTempDir dir;
+  const std::string path = dir.file("scanner.nrrd");
+  writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nspace dimension: 3\n"
+                  "space directions: (1.5,0,0) (0,1.5,0) (0,0,2.5)\nencoding: raw\n\n" +
+                      std::string(1, '\0'));
+  Result<ScalarVolume> r = readNrrd(path);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_TRUE(r->placement.spacing.isApprox(Eigen::Vector3d(1.5, 1.5, 2.5)));
+  EXPECT_TRUE(r->placement.direction.isApprox(Eigen::Matrix3d::Identity()));
+}
+
+TEST(NrrdReader, LongHeaders) {
+  NrrdTempDir dir;
+  const std::string path = dir.file("long.nrrd");
+  std::string comments;
+  for (int i = 0; i < 5000; ++i)
+    comments += "# comment line " + std::to_string(i) + " padding padding padding\n";
+  ASSERT_GT(comments.size(), std::size_t{64} << 10);
+  writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 1 1\n" + comments +
+                      "encoding: raw\n\n\x07\x09");
+  Result<ScalarVolume> r = readNrrd(path);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->data, (std::vector<float>{7, 9}));
+
+  // A "header" of more than 16 MiB with no blank line.
+  writeFile(path, "NRRD0004\n" + std::string((std::size_t{16} << 20) + 10, 'a'));
+  expectError(readNrrd(path), path, "header is longer than 16 MiB");
+}
+
 TEST(NrrdReader, FourDimensionalWithSingletonFirstAxis) {
   NrrdTempDir dir;
   const std::string path = dir.file("4d.nrrd");
@@ -633,7 +663,7 @@ TEST(NrrdReader, SurvivesMutatedHeaders) {
 // ---------------------------------------------------------------------------------------------
 // Real data sets in the shared folder (skipped where absent).
 
-TEST(NrrdReader, SharedVtkHeadsq) {
+TEST(NrrdReader, SharedDataVtkHeadsq) {
   const std::string path = sharedDataDir() + "/vtk-headsq/quarter.nhdr";
   if (!fs::exists(path))
     GTEST_SKIP() << "shared data not found at " << sharedDataDir();
@@ -646,7 +676,7 @@ TEST(NrrdReader, SharedVtkHeadsq) {
   EXPECT_EQ(*hi, 3926.0f);
 }
 
-TEST(NrrdReader, SharedStanfordCThead) {
+TEST(NrrdReader, SharedDataStanfordCThead) {
   const std::string path = sharedDataDir() + "/stanford-CThead/CThead.nhdr";
   if (!fs::exists(path))
     GTEST_SKIP() << "shared data not found at " << sharedDataDir();
@@ -659,7 +689,7 @@ TEST(NrrdReader, SharedStanfordCThead) {
   EXPECT_EQ(*hi, 3272.0f);
 }
 
-TEST(NrrdReader, SharedGzipFloatWithSpaceDirections) {
+TEST(NrrdReader, SharedDataGzipFloatWithSpaceDirections) {
   const std::string path = sharedDataDir() + "/fnndsc-mr-avf-nrrd/avf_float_32.nrrd";
   if (!fs::exists(path))
     GTEST_SKIP() << "shared data not found at " << sharedDataDir();
@@ -676,7 +706,7 @@ TEST(NrrdReader, SharedGzipFloatWithSpaceDirections) {
   EXPECT_NEAR(*hi, 2509.886f, 0.01f);
 }
 
-TEST(NrrdReader, SharedVoreenNucleon) {
+TEST(NrrdReader, SharedDataVoreenNucleon) {
   const std::string path = sharedDataDir() + "/voreen-nucleon/nucleon.nrrd";
   if (!fs::exists(path))
     GTEST_SKIP() << "shared data not found at " << sharedDataDir();
