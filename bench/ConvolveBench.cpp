@@ -43,7 +43,8 @@ void runConvolve(benchmark::State &state, const ScalarVolume &scan, PartitionKin
     benchmark::DoNotOptimize(r->weightCount());
   }
   const double voxels = static_cast<double>(scan.sampleCount());
-  state.counters["voxels/s"] = benchmark::Counter(voxels, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["voxels/s"] =
+      benchmark::Counter(voxels, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["MB"] = static_cast<double>(bytes) / 1e6;
   state.counters["B/voxel"] = static_cast<double>(bytes) / voxels;
   // The thesis's independent storage: 20 weights per tetrahedron, per voxel.
@@ -68,12 +69,16 @@ int main(int argc, char **argv) {
       for (Precision prec : {Precision::Float32, Precision::Float16}) {
         const std::string name = "random" + std::to_string(n) + "/" + shortName(p) + "/c0/" +
                                  (prec == Precision::Float16 ? "fp16" : "fp32");
-        benchmark::RegisterBenchmark(name.c_str(), [s, p, prec](benchmark::State &st) {
-          runConvolve(st, *s, p, Continuity::C0, prec);
-        })->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+        benchmark::RegisterBenchmark(
+            name.c_str(),
+            [s, p, prec](benchmark::State &st) { runConvolve(st, *s, p, Continuity::C0, prec); })
+            ->Unit(benchmark::kMillisecond)
+            ->Iterations(1)
+            ->UseRealTime();
       }
   }
-  const std::string ct = std::string(BTV_SOURCE_DIR) + "/../shared/data/stanford-CThead/CThead.nhdr";
+  const std::string ct =
+      std::string(BTV_SOURCE_DIR) + "/../shared/data/stanford-CThead/CThead.nhdr";
   if (std::filesystem::exists(ct)) {
     auto r = readNrrd(ct);
     if (r) {
@@ -81,10 +86,14 @@ int main(int argc, char **argv) {
       const ScalarVolume *s = &scans.back();
       for (PartitionKind p : kAllPartitions)
         for (Continuity c : kAllContinuities) {
-          const std::string name = std::string("CThead/") + shortName(p) + "/" + std::string(toString(c));
-          benchmark::RegisterBenchmark(name.c_str(), [s, p, c](benchmark::State &st) {
-            runConvolve(st, *s, p, c, Precision::Float32);
-          })->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+          const std::string name =
+              std::string("CThead/") + shortName(p) + "/" + std::string(toString(c));
+          benchmark::RegisterBenchmark(
+              name.c_str(),
+              [s, p, c](benchmark::State &st) { runConvolve(st, *s, p, c, Precision::Float32); })
+              ->Unit(benchmark::kMillisecond)
+              ->Iterations(1)
+              ->UseRealTime();
         }
     }
   } else {

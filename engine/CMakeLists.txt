@@ -17,6 +17,7 @@ add_library(btv_io STATIC
   io/BtvFile.cpp
   io/RawReader.cpp
   io/NrrdReader.cpp
+  io/NrrdHeader.cpp
   io/LoadScan.cpp
 )
 target_link_libraries(btv_io PUBLIC btv_core ZLIB::ZLIB)

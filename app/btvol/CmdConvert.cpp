@@ -45,18 +45,18 @@ std::optional<btv::Padding> parsePad(const std::string &s) {
 void addRawOptions(CLI::App *cmd, std::vector<int> &dims, std::string &type, std::string &endian,
                    std::vector<double> &spacing, std::uint64_t &headerSkip) {
   cmd->add_option("--dims", dims, "Raw input: samples per axis X Y Z")->expected(3);
-  cmd->add_option("--type", type, "Raw input: uint8|int8|uint16|int16|float32 (also uint32, int32, float64)");
-  cmd->add_option("--endian", endian, "Raw input: little|big")->check(CLI::IsMember({"little", "big"}));
+  cmd->add_option("--type", type,
+                  "Raw input: uint8|int8|uint16|int16|float32 (also uint32, int32, float64)");
+  cmd->add_option("--endian", endian, "Raw input: little|big")
+      ->check(CLI::IsMember({"little", "big"}));
   cmd->add_option("--spacing", spacing, "Raw input: sample spacing SX SY SZ in mm")->expected(3);
   cmd->add_option("--header-skip", headerSkip, "Raw input: bytes to skip before the samples");
 }
 
 /// Builds a raw description from the options, or nullopt when no raw option was given.
-btv::Result<std::optional<btv::RawDescription>> rawDescription(const std::vector<int> &dims,
-                                                               const std::string &type,
-                                                               const std::string &endian,
-                                                               const std::vector<double> &spacing,
-                                                               std::uint64_t headerSkip) {
+btv::Result<std::optional<btv::RawDescription>>
+rawDescription(const std::vector<int> &dims, const std::string &type, const std::string &endian,
+               const std::vector<double> &spacing, std::uint64_t headerSkip) {
   if (dims.empty() && type.empty())
     return std::optional<btv::RawDescription>{};
   if (dims.size() != 3 || type.empty())
@@ -76,13 +76,21 @@ btv::Result<std::optional<btv::RawDescription>> rawDescription(const std::vector
 
 void addConvert(CLI::App &app, Action &action) {
   auto o = std::make_shared<ConvertOptions>();
-  auto *cmd = app.add_subcommand("convert", "Convolve a scan with a library filter into a .btv file");
+  auto *cmd =
+      app.add_subcommand("convert", "Convolve a scan with a library filter into a .btv file");
   cmd->add_option("input", o->input, "Scan: NRRD header (.nhdr/.nrrd) or raw file")->required();
   cmd->add_option("-o,--output", o->output, "Output .btv file")->required();
-  cmd->add_option("--filter", o->filter, "Reconstruction filter")->check(filterValidator())->capture_default_str();
-  cmd->add_option("--partition", o->partition, "Tetrahedral partition")->check(partitionValidator())->capture_default_str();
-  cmd->add_option("--continuity", o->continuity, "Continuity mode")->check(continuityValidator())->capture_default_str();
-  cmd->add_option("--pad", o->pad, "Samples outside the scan: zero|edge|VALUE")->capture_default_str();
+  cmd->add_option("--filter", o->filter, "Reconstruction filter")
+      ->check(filterValidator())
+      ->capture_default_str();
+  cmd->add_option("--partition", o->partition, "Tetrahedral partition")
+      ->check(partitionValidator())
+      ->capture_default_str();
+  cmd->add_option("--continuity", o->continuity, "Continuity mode")
+      ->check(continuityValidator())
+      ->capture_default_str();
+  cmd->add_option("--pad", o->pad, "Samples outside the scan: zero|edge|VALUE")
+      ->capture_default_str();
   cmd->add_flag("--fp16", o->fp16, "Store the weights as fp16");
   addRawOptions(cmd, o->dims, o->type, o->endian, o->spacing, o->headerSkip);
   cmd->callback([o, &action] {
@@ -128,12 +136,14 @@ void addConvert(CLI::App &app, Action &action) {
       std::printf("input:   %s (%dx%dx%d)\n", o->input.c_str(), d[0], d[1], d[2]);
       std::printf("filter:  %s, %s, %s%s\n", o->filter.c_str(), o->partition.c_str(),
                   o->continuity.c_str(), o->fp16 ? ", fp16" : "");
-      std::printf("output:  %s (%dx%dx%d voxels)\n", o->output.c_str(), v.dims()[0], v.dims()[1], v.dims()[2]);
+      std::printf("output:  %s (%dx%dx%d voxels)\n", o->output.c_str(), v.dims()[0], v.dims()[1],
+                  v.dims()[2]);
       std::printf("weights: %zu (%s, %.1f bytes/voxel)\n", v.weightCount(),
                   formatBytes(static_cast<double>(v.weightBytes())).c_str(),
                   static_cast<double>(v.weightBytes()) / static_cast<double>(v.voxelCount()));
-      std::printf("time:    read %.3f s, convolve %.3f s (%.3g voxels/s), write %.3f s\n", sec(t0, t1),
-                  sec(t1, t2), static_cast<double>(scan.value().sampleCount()) / sec(t1, t2), sec(t2, t3));
+      std::printf("time:    read %.3f s, convolve %.3f s (%.3g voxels/s), write %.3f s\n",
+                  sec(t0, t1), sec(t1, t2),
+                  static_cast<double>(scan.value().sampleCount()) / sec(t1, t2), sec(t2, t3));
       return 0;
     };
   });

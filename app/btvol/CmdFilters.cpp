@@ -22,7 +22,8 @@ void addFilters(CLI::App &app, Action &action) {
   cmd->add_flag("--export", o->exportFit, "Write one library filter as a .btv file");
   cmd->add_option("--filter", o->filter, "Filter to export")->check(filterValidator());
   cmd->add_option("--partition", o->partition, "Partition of the fit")->check(partitionValidator());
-  cmd->add_option("--continuity", o->continuity, "Continuity of the fit")->check(continuityValidator());
+  cmd->add_option("--continuity", o->continuity, "Continuity of the fit")
+      ->check(continuityValidator());
   cmd->add_option("-o,--output", o->output, "Output .btv file (with --export)");
   cmd->callback([o, &action] {
     action = [o]() -> int {
@@ -60,9 +61,10 @@ void addFilters(CLI::App &app, Action &action) {
               auto it = m.find(k);
               return it == m.end() ? std::string("-") : it->second;
             };
-            std::printf("%-12s %-14s %-8s %-13s %-13s %-13s %s\n", std::string(toString(fk)).c_str(),
-                        std::string(toString(pk)).c_str(), std::string(toString(ck)).c_str(),
-                        get("mse").c_str(), get("max_error").c_str(), get("thesis_table51").c_str(),
+            std::printf("%-12s %-14s %-8s %-13s %-13s %-13s %s\n",
+                        std::string(toString(fk)).c_str(), std::string(toString(pk)).c_str(),
+                        std::string(toString(ck)).c_str(), get("mse").c_str(),
+                        get("max_error").c_str(), get("thesis_table51").c_str(),
                         FilterLibrary::unusableReason(*f.value()) ? "unusable (zero fit)" : "ok");
           }
       return missing == 0 ? 0 : 1;

@@ -19,7 +19,8 @@ void addProbe(CLI::App &app, Action &action) {
   auto *cmd = app.add_subcommand(
       "probe", "Print 'value gx gy gz' at each 'x y z' line (lattice coordinates; nan outside)");
   cmd->add_option("file", o->file, "A .btv file")->required();
-  cmd->add_option("--points", o->points, "File of 'x y z' lines, or - for standard input")->required();
+  cmd->add_option("--points", o->points, "File of 'x y z' lines, or - for standard input")
+      ->required();
   cmd->callback([o, &action] {
     action = [o]() -> int {
       using namespace btv;

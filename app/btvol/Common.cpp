@@ -9,8 +9,8 @@
 namespace btvol {
 
 namespace {
-template <typename Parse> CLI::Validator nameValidator(const std::string &what, const std::string &names,
-                                                        Parse parse) {
+template <typename Parse>
+CLI::Validator nameValidator(const std::string &what, const std::string &names, Parse parse) {
   return CLI::Validator(
       [=](std::string &s) -> std::string {
         if (parse(s))

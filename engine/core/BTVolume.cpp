@@ -13,12 +13,14 @@ float halfToFloat(std::uint16_t h) {
   return static_cast<float>(Eigen::numext::bit_cast<Eigen::half>(h));
 }
 
-std::uint16_t floatToHalf(float f) { return Eigen::numext::bit_cast<std::uint16_t>(Eigen::half(f)); }
+std::uint16_t floatToHalf(float f) {
+  return Eigen::numext::bit_cast<std::uint16_t>(Eigen::half(f));
+}
 
 BTVolume::BTVolume(PartitionKind partition, const IVec3 &dims, const IVec3 &latticeOffset,
                    Continuity continuity, Precision precision)
-    : m_partition(&Partition::get(partition)), m_continuity(continuity), m_precision(precision), m_dims(dims),
-      m_offset(latticeOffset) {
+    : m_partition(&Partition::get(partition)), m_continuity(continuity), m_precision(precision),
+      m_dims(dims), m_offset(latticeOffset) {
   assert(dims.minCoeff() >= 1);
   m_types = m_partition->pointTypeCount();
   const IVec3 s = storageDims();

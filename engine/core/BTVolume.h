@@ -56,9 +56,9 @@ public:
   struct Pruning {
     float background = 0.0f;
     float epsilon = 0.0f;
-    int brickSize = 0;                 ///< brick edge in voxels
-    IVec3 brickDims = IVec3::Zero();   ///< bricks per axis
-    std::vector<std::uint8_t> keep;    ///< one byte per brick, X fastest: 1 kept, 0 pruned
+    int brickSize = 0;               ///< brick edge in voxels
+    IVec3 brickDims = IVec3::Zero(); ///< bricks per axis
+    std::vector<std::uint8_t> keep;  ///< one byte per brick, X fastest: 1 kept, 0 pruned
     bool operator==(const Pruning &) const = default;
   };
   std::optional<Pruning> pruning;
@@ -100,7 +100,9 @@ public:
 
   // --- tetrahedra ------------------------------------------------------------------------------
   /// Offset (in slots) from slot(voxel, 0)'s base to the weight of tet h's multi-index a.
-  [[nodiscard]] std::int64_t gatherDelta(int h, int a) const { return m_gather[h * kCubicCount + a]; }
+  [[nodiscard]] std::int64_t gatherDelta(int h, int a) const {
+    return m_gather[h * kCubicCount + a];
+  }
   [[nodiscard]] std::size_t voxelBase(const IVec3 &voxel) const { return slot(voxel, 0); }
   /// The 20 Bernstein weights of tetrahedron h of voxel v (0 ≤ v < dims).
   [[nodiscard]] BezierTet::Weights gather(const IVec3 &voxel, int h) const;

@@ -41,7 +41,8 @@ const Quad &quadratics() {
           t.mi[n] = {i, j, k, 2 - i - j - k};
           const auto &m = t.mi[n];
           t.up[n] = {cubicIndex(m[0] + 1, m[1], m[2], m[3]), cubicIndex(m[0], m[1] + 1, m[2], m[3]),
-                     cubicIndex(m[0], m[1], m[2] + 1, m[3]), cubicIndex(m[0], m[1], m[2], m[3] + 1)};
+                     cubicIndex(m[0], m[1], m[2] + 1, m[3]),
+                     cubicIndex(m[0], m[1], m[2], m[3] + 1)};
           ++n;
         }
     return t;
@@ -62,7 +63,8 @@ std::array<double, 10> stepCubic(const Weights &w, const Eigen::Vector4d &u) {
   const auto &q = quadratics();
   std::array<double, 10> out{};
   for (int n = 0; n < 10; ++n)
-    out[n] = u[0] * w[q.up[n][0]] + u[1] * w[q.up[n][1]] + u[2] * w[q.up[n][2]] + u[3] * w[q.up[n][3]];
+    out[n] =
+        u[0] * w[q.up[n][0]] + u[1] * w[q.up[n][1]] + u[2] * w[q.up[n][2]] + u[3] * w[q.up[n][3]];
   return out;
 }
 
@@ -97,7 +99,9 @@ std::array<double, kCubicCount> basis(const Eigen::Vector4d &b) {
   return out;
 }
 
-double evaluate(const Weights &w, const Eigen::Vector4d &b) { return blossom(w, b, b, b); }
+double evaluate(const Weights &w, const Eigen::Vector4d &b) {
+  return blossom(w, b, b, b);
+}
 
 Eigen::Vector4d baryDerivatives(const Weights &w, const Eigen::Vector4d &b) {
   // d/db_m f = 3 * (quadratic de Casteljau of the weights shifted by e_m), evaluated at b.

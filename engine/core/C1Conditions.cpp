@@ -133,7 +133,8 @@ Eigen::SparseMatrix<double, Eigen::RowMajor> c1ConditionMatrix(const BTVolume &v
           }
         }
       }
-  Eigen::SparseMatrix<double, Eigen::RowMajor> c(row, static_cast<Eigen::Index>(volume.weightCount()));
+  Eigen::SparseMatrix<double, Eigen::RowMajor> c(row,
+                                                 static_cast<Eigen::Index>(volume.weightCount()));
   c.setFromTriplets(trip.begin(), trip.end());
   return c;
 }

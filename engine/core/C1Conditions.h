@@ -22,8 +22,8 @@ class BTVolume;
 
 /// Two tetrahedra of the infinite shift-invariant partition that share a face.
 struct FaceAdjacency {
-  int tet = 0;       ///< tetrahedron of the canonical voxel
-  int apex = 0;      ///< vertex of `tet` opposite the shared face
+  int tet = 0;                          ///< tetrahedron of the canonical voxel
+  int apex = 0;                         ///< vertex of `tet` opposite the shared face
   IVec3 neighbourVoxel = IVec3::Zero(); ///< voxel offset of the neighbour (components -1..1)
   int neighbourTet = 0;
   int neighbourApex = 0;

@@ -66,9 +66,8 @@ Stencil buildStencil(const BTVolume &filter) {
 }
 
 // acc[x] += w * in[x] over a row; cloned for AVX2 where the CPU has it.
-__attribute__((target_clones("avx2", "default"))) void axpyRow(float *__restrict acc,
-                                                              const float *__restrict in, float w,
-                                                              int n) {
+__attribute__((target_clones("avx2", "default"))) void
+axpyRow(float *__restrict acc, const float *__restrict in, float w, int n) {
   for (int x = 0; x < n; ++x)
     acc[x] += w * in[x];
 }
@@ -107,7 +106,8 @@ std::uint64_t availableMemoryBytes() {
 std::uint64_t estimateConvolutionBytes(const IVec3 &scanDims, const BTVolume &filter,
                                        Precision precision) {
   const std::uint64_t types = filter.partition().pointTypeCount();
-  const std::uint64_t slots = static_cast<std::uint64_t>(scanDims[0]) * scanDims[1] * scanDims[2] * types;
+  const std::uint64_t slots =
+      static_cast<std::uint64_t>(scanDims[0]) * scanDims[1] * scanDims[2] * types;
   const IVec3 pad = filter.dims() + IVec3::Constant(2);
   const std::uint64_t padded = static_cast<std::uint64_t>(scanDims[0] + 2 * pad[0]) *
                                (scanDims[1] + 2 * pad[1]) * (scanDims[2] + 2 * pad[2]);
@@ -143,7 +143,7 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
   const int types = part.pointTypeCount();
 
   // Padded input: Ã[v - d] for v ∈ [0, n-1], d ∈ [dMin, dMax].
-  const IVec3 lo = -st.dMax;                 // lowest index reached
+  const IVec3 lo = -st.dMax;                      // lowest index reached
   const IVec3 hi = (n - IVec3::Ones()) - st.dMin; // highest index reached
   const IVec3 pn = hi - lo + IVec3::Ones();
   std::vector<float> padded(static_cast<std::size_t>(pn[0]) * pn[1] * pn[2]);
@@ -154,7 +154,8 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
         padded[(static_cast<std::size_t>(z) * pn[1] + y) * pn[0] + x] =
             paddedSample(scan, IVec3(x, y, z) + lo, options.padding);
 
-  BTVolume out(part.kind(), n - IVec3::Ones(), IVec3::Zero(), filter.continuity(), options.precision);
+  BTVolume out(part.kind(), n - IVec3::Ones(), IVec3::Zero(), filter.continuity(),
+               options.precision);
   out.placement = scan.placement;
 
   const int rowCount = n[1] * n[2];
@@ -187,7 +188,8 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
         float *dst = out.weights32().data() + base;
         for (int x = 0; x < nx; ++x)
           for (int u = 0; u < types; ++u)
-            dst[static_cast<std::size_t>(x) * types + u] = acc[static_cast<std::size_t>(u) * nx + x];
+            dst[static_cast<std::size_t>(x) * types + u] =
+                acc[static_cast<std::size_t>(u) * nx + x];
       } else {
         std::uint16_t *dst = out.weights16().data() + base;
         for (int x = 0; x < nx; ++x)

@@ -37,8 +37,8 @@ int boundaryDistance(const IVec3 &p, const IVec3 &dims6) {
 } // namespace
 
 Result<FitReport> fitFunction(const std::function<double(const Eigen::Vector3d &)> &f,
-                              PartitionKind partition, const IVec3 &dims, const IVec3 &latticeOffset,
-                              const FitOptions &options) {
+                              PartitionKind partition, const IVec3 &dims,
+                              const IVec3 &latticeOffset, const FitOptions &options) {
   const auto t0 = std::chrono::steady_clock::now();
   if (dims.minCoeff() < 1)
     return makeError("fit: volume dims must be positive");
@@ -49,7 +49,8 @@ Result<FitReport> fitFunction(const std::function<double(const Eigen::Vector3d &
   const IVec3 dims6 = 6 * dims;
 
   // Unknowns: in-domain slots not fixed at zero.
-  const int zeroDist = options.zeroLayers <= 0 ? -1 : (options.zeroLayers == 1 ? 0 : part.layerSpacing());
+  const int zeroDist =
+      options.zeroLayers <= 0 ? -1 : (options.zeroLayers == 1 ? 0 : part.layerSpacing());
   std::vector<int> unknown(vol.weightCount(), -1);
   int n = 0;
   for (std::size_t s = 0; s < vol.weightCount(); ++s) {
@@ -118,7 +119,8 @@ Result<FitReport> fitFunction(const std::function<double(const Eigen::Vector3d &
     x = solver.solve(rhs);
   } else if (options.continuity == Continuity::C1Soft) {
     const double w2 = options.softWeight * options.softWeight;
-    Eigen::SparseMatrix<double> m = normal + w2 * Eigen::SparseMatrix<double>(cond.transpose() * cond);
+    Eigen::SparseMatrix<double> m =
+        normal + w2 * Eigen::SparseMatrix<double>(cond.transpose() * cond);
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(m);
     if (solver.info() != Eigen::Success)
       return makeError("fit: the penalised normal equations are singular");
@@ -163,8 +165,9 @@ FitError fitError(const BTVolume &v, const std::function<double(const Eigen::Vec
   std::vector<int> tetOf(local);
   std::vector<std::array<double, kCubicCount>> basisOf(local);
   for (int n = 0; n < local; ++n) {
-    const Eigen::Vector3d q = h * Eigen::Vector3d(n % perVoxel + 0.5, (n / perVoxel) % perVoxel + 0.5,
-                                                  n / (perVoxel * perVoxel) + 0.5);
+    const Eigen::Vector3d q =
+        h * Eigen::Vector3d(n % perVoxel + 0.5, (n / perVoxel) % perVoxel + 0.5,
+                            n / (perVoxel * perVoxel) + 0.5);
     const Location loc = part.locate(q);
     tetOf[n] = loc.tet;
     basisOf[n] = BezierTet::basis(loc.bary);
@@ -186,8 +189,9 @@ FitError fitError(const BTVolume &v, const std::function<double(const Eigen::Vec
       double val = 0.0;
       for (int a = 0; a < kCubicCount; ++a)
         val += wt[a] * b[a];
-      const Eigen::Vector3d p = origin + h * Eigen::Vector3d(n % perVoxel + 0.5, (n / perVoxel) % perVoxel + 0.5,
-                                                             n / (perVoxel * perVoxel) + 0.5);
+      const Eigen::Vector3d p =
+          origin + h * Eigen::Vector3d(n % perVoxel + 0.5, (n / perVoxel) % perVoxel + 0.5,
+                                       n / (perVoxel * perVoxel) + 0.5);
       const double e = val - f(p);
       sum += e * e;
       mx = std::max(mx, std::abs(e));

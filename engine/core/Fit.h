@@ -12,7 +12,8 @@
 /// Usage:
 /// @code
 ///   FitOptions o; o.continuity = Continuity::C1Soft;
-///   auto r = fitFunction([](const Eigen::Vector3d &p) { return kernelValue(FilterKind::BSpline, p); },
+///   auto r = fitFunction([](const Eigen::Vector3d &p) { return kernelValue(FilterKind::BSpline,
+///   p); },
 ///                        PartitionKind::FaceCentered, {6, 6, 6}, {-3, -3, -3}, o);
 /// @endcode
 
@@ -32,17 +33,17 @@ struct FitOptions {
 struct FitReport {
   BTVolume volume;
   double seconds = 0.0;
-  double c1Residual = 0.0;  ///< max |C w| over the C1 conditions after the fit
+  double c1Residual = 0.0; ///< max |C w| over the C1 conditions after the fit
   int unknowns = 0;
   int conditions = 0;
 };
 
 Result<FitReport> fitFunction(const std::function<double(const Eigen::Vector3d &)> &f,
-                              PartitionKind partition, const IVec3 &dims, const IVec3 &latticeOffset,
-                              const FitOptions &options);
+                              PartitionKind partition, const IVec3 &dims,
+                              const IVec3 &latticeOffset, const FitOptions &options);
 
 struct FitError {
-  double mse = 0.0;    ///< mean of (fit - f)² over the grid = ∫(fit - f)² / volume (midpoint rule)
+  double mse = 0.0; ///< mean of (fit - f)² over the grid = ∫(fit - f)² / volume (midpoint rule)
   double maxAbs = 0.0; ///< max |fit - f| over the grid
   int gridPerVoxel = 0;
 };

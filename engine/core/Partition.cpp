@@ -86,7 +86,9 @@ std::vector<std::array<IVec3, 4>> faceCenteredTets() {
   return tets;
 }
 
-int floorDiv6(int x) { return x >= 0 ? x / 6 : -((-x + 5) / 6); }
+int floorDiv6(int x) {
+  return x >= 0 ? x / 6 : -((-x + 5) / 6);
+}
 
 } // namespace
 
@@ -230,9 +232,10 @@ std::optional<PointRef> Partition::classify(const IVec3 &sixths) const {
     local[c] = sixths[c] - 6 * ref.voxelOffset[c];
   }
   // m_types is sorted by (z, y, x); a binary search keeps this cheap.
-  auto it = std::lower_bound(m_types.begin(), m_types.end(), local, [](const IVec3 &a, const IVec3 &b) {
-    return std::tie(a[2], a[1], a[0]) < std::tie(b[2], b[1], b[0]);
-  });
+  auto it =
+      std::lower_bound(m_types.begin(), m_types.end(), local, [](const IVec3 &a, const IVec3 &b) {
+        return std::tie(a[2], a[1], a[0]) < std::tie(b[2], b[1], b[0]);
+      });
   if (it == m_types.end() || *it != local)
     return std::nullopt;
   ref.type = static_cast<int>(it - m_types.begin());
@@ -263,6 +266,8 @@ Location Partition::locate(const Eigen::Vector3d &q) const {
   return best;
 }
 
-double Partition::volume(int h) const { return orientedVolume6(m_tets[h]) / (6.0 * 216.0); }
+double Partition::volume(int h) const {
+  return orientedVolume6(m_tets[h]) / (6.0 * 216.0);
+}
 
 } // namespace btv

@@ -94,7 +94,9 @@ public:
   /// Barycentric coordinates of local point q (voxel units) with respect to tetrahedron h.
   [[nodiscard]] Eigen::Vector4d barycentric(int h, const Eigen::Vector3d &q) const;
   /// Gradients of the four barycentric coordinates of tetrahedron h (rows), per voxel unit.
-  [[nodiscard]] const Eigen::Matrix<double, 4, 3> &baryGradient(int h) const { return m_baryGrad[h]; }
+  [[nodiscard]] const Eigen::Matrix<double, 4, 3> &baryGradient(int h) const {
+    return m_baryGrad[h];
+  }
   /// Volume of tetrahedron h in voxel units.
   [[nodiscard]] double volume(int h) const;
 

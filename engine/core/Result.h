@@ -9,7 +9,8 @@
 
 namespace btv {
 
-/// @brief The error half of a Result: a human-readable message that names the operation and the input.
+/// @brief The error half of a Result: a human-readable message that names the operation and the
+/// input.
 struct Error {
   std::string message;
 };
@@ -24,8 +25,8 @@ struct Error {
 /// @endcode
 template <typename T> class [[nodiscard]] Result {
 public:
-  Result(T value) : m_data(std::move(value)) {}        // NOLINT(google-explicit-constructor)
-  Result(Error error) : m_data(std::move(error)) {}    // NOLINT(google-explicit-constructor)
+  Result(T value) : m_data(std::move(value)) {}     // NOLINT(google-explicit-constructor)
+  Result(Error error) : m_data(std::move(error)) {} // NOLINT(google-explicit-constructor)
 
   [[nodiscard]] bool ok() const { return std::holds_alternative<T>(m_data); }
   explicit operator bool() const { return ok(); }
@@ -46,6 +47,8 @@ private:
 struct Ok {};
 using Status = Result<Ok>;
 
-inline Error makeError(std::string message) { return Error{std::move(message)}; }
+inline Error makeError(std::string message) {
+  return Error{std::move(message)};
+}
 
 } // namespace btv

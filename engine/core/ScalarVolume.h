@@ -25,8 +25,9 @@ struct ScalarVolume {
     return static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
   }
   [[nodiscard]] std::size_t index(int i, int j, int k) const {
-    return static_cast<std::size_t>(i) + static_cast<std::size_t>(dims[0]) *
-                                             (static_cast<std::size_t>(j) + static_cast<std::size_t>(dims[1]) * k);
+    return static_cast<std::size_t>(i) +
+           static_cast<std::size_t>(dims[0]) *
+               (static_cast<std::size_t>(j) + static_cast<std::size_t>(dims[1]) * k);
   }
   [[nodiscard]] float at(int i, int j, int k) const { return data[index(i, j, k)]; }
 };

@@ -98,6 +98,8 @@ public:
   bool read(void *dst, std::uint64_t n) override {
     if (n > remaining())
       return false;
+    if (n == 0)
+      return true; // dst may be null for empty chunks
     std::memcpy(dst, m_b.data() + m_pos, n);
     m_pos += n;
     return true;
@@ -187,8 +189,8 @@ Status parseHead(const std::vector<unsigned char> &b, BtvHeader &h, const std::s
   if (static_cast<int>(types) != p.pointTypeCount() || static_cast<int>(tets) != p.tetCount())
     return makeError("BTV " + name + ": point or tetrahedron count does not match partition " +
                      std::string(toString(h.partition)));
-  const std::uint64_t expect = static_cast<std::uint64_t>(h.dims[0] + 1) * (h.dims[1] + 1) *
-                               (h.dims[2] + 1) * types;
+  const std::uint64_t expect =
+      static_cast<std::uint64_t>(h.dims[0] + 1) * (h.dims[1] + 1) * (h.dims[2] + 1) * types;
   if (h.weightCount != expect)
     return makeError("BTV " + name + ": weight count " + std::to_string(h.weightCount) +
                      " does not match the dims (expected " + std::to_string(expect) + ")");
@@ -218,7 +220,8 @@ Status parsePrune(const std::vector<unsigned char> &b, BTVolume::Pruning &pr, co
   for (int i = 0; i < 3; ++i)
     if (pr.brickDims[i] != (h.dims[i] + brick - 1) / brick)
       return makeError("BTV " + name + ": pruning brick grid does not match the dims");
-  const std::size_t n = static_cast<std::size_t>(pr.brickDims[0]) * pr.brickDims[1] * pr.brickDims[2];
+  const std::size_t n =
+      static_cast<std::size_t>(pr.brickDims[0]) * pr.brickDims[1] * pr.brickDims[2];
   pr.keep.resize(n);
   for (std::size_t i = 0; i < n; ++i)
     if (!c.get(pr.keep[i]))

@@ -12,7 +12,8 @@ Result<ScalarVolume> loadScan(const std::string &path, const std::optional<RawDe
   if (raw)
     return readRaw(path, *raw, progress);
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (ext == ".nrrd" || ext == ".nhdr")
     return readNrrd(path, progress);
   std::error_code ec;

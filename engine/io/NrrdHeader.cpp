@@ -69,6 +69,7 @@ std::vector<std::string_view> splitWords(std::string_view s) {
   }
   return words;
 }
+
 std::optional<std::int64_t> parseInt(std::string_view s) {
   s = trim(s);
   if (!s.empty() && s.front() == '+')
@@ -94,6 +95,7 @@ std::string quote(std::string_view s) {
   out += "'";
   return out;
 }
+
 std::optional<double> parseDouble(std::string_view s) {
   s = trim(s);
   if (!s.empty() && s.front() == '+')
@@ -126,6 +128,7 @@ std::string canonicalFieldName(std::string name) {
   const auto it = kAliases.find(name);
   return it == kAliases.end() ? name : it->second;
 }
+
 /// The NRRD spellings of each type; nullopt marks valid NRRD types this reader does not support.
 struct TypeNames {
   std::optional<SampleType> type;
@@ -308,6 +311,7 @@ Result<Space> parseSpace(std::string_view value) {
     return makeError("space " + quote(value) + " (with a time axis) is not supported");
   return makeError("unknown space " + quote(value));
 }
+
 /// Looks header fields up by their canonical name.
 class Fields {
 public:
@@ -321,7 +325,9 @@ private:
   const RawHeader &m_raw;
 };
 
-Error missingField(const std::string &name) { return makeError("missing field '" + name + "'"); }
+Error missingField(const std::string &name) {
+  return makeError("missing field '" + name + "'");
+}
 
 /// "dimension" and "sizes": the lattice size and which NRRD axes are spatial.
 Status parseShape(const Fields &f, Header &h) {
@@ -725,6 +731,7 @@ Result<RawHeader> splitHeader(const std::string &text, bool truncatedRead) {
   h.incomplete = !ended && truncatedRead;
   return h;
 }
+
 Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPath) {
   const Fields f(raw);
   Header h;
@@ -738,6 +745,7 @@ Result<Header> interpretHeader(const RawHeader &raw, const std::string &headerPa
     return s.error();
   return h;
 }
+
 } // namespace btv::nrrd
 
 namespace btv {

@@ -43,6 +43,7 @@ std::uint64_t fileSizeOr(const std::string &path, std::uint64_t fallback) {
   const std::uintmax_t s = fs::file_size(path, ec);
   return ec ? fallback : static_cast<std::uint64_t>(s);
 }
+
 // ---------------------------------------------------------------------------------------------
 // Byte sources
 

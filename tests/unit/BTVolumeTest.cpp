@@ -23,7 +23,8 @@ void randomize(BTVolume &v, unsigned seed) {
 // through each tetrahedron's own weights: C0 means the values agree.
 double maxFaceJump(const BTVolume &v, std::mt19937 &rng) {
   const Partition &p = v.partition();
-  std::uniform_int_distribution<int> vx(0, v.dims()[0] - 2), vy(0, v.dims()[1] - 2), vz(0, v.dims()[2] - 2);
+  std::uniform_int_distribution<int> vx(0, v.dims()[0] - 2), vy(0, v.dims()[1] - 2),
+      vz(0, v.dims()[2] - 2);
   std::exponential_distribution<double> e(1.0);
   double worst = 0.0;
   for (int n = 0; n < 300; ++n) {
@@ -37,7 +38,8 @@ double maxFaceJump(const BTVolume &v, std::mt19937 &rng) {
         for (int m = 0; m < 4; ++m)
           q += b[m] * p.tet(h)[m].cast<double>() / 6.0;
         const double a = BezierTet::evaluate(v.gather(vox, h), b);
-        // The other side: whichever tetrahedron (possibly in the next voxel) contains q + tiny step.
+        // The other side: whichever tetrahedron (possibly in the next voxel) contains q + tiny
+        // step.
         const Eigen::Vector3d outward = (q - p.tet(h)[apex].cast<double>() / 6.0).normalized();
         const Eigen::Vector3d q2 = q + 1e-9 * outward;
         IVec3 vox2 = vox;
@@ -79,7 +81,8 @@ TEST_P(BTVolumeP, SharedStorageCounts) {
           for (int a = 0; a < kCubicCount; ++a) {
             const IVec3 g = 6 * IVec3(x, y, z) + v.partition().domainPoint(h, a);
             distinct.insert({g[0], g[1], g[2]});
-            EXPECT_EQ(v.slotOfPoint(g), static_cast<std::int64_t>(v.voxelBase({x, y, z}) + v.gatherDelta(h, a)));
+            EXPECT_EQ(v.slotOfPoint(g),
+                      static_cast<std::int64_t>(v.voxelBase({x, y, z}) + v.gatherDelta(h, a)));
           }
   EXPECT_EQ(inDomain, distinct.size());
 }

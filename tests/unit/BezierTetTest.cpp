@@ -98,7 +98,8 @@ TEST(BezierTet, SegmentRestrictionIsTheBlossom) {
     const auto c = BezierTet::restrictToSegment(w, p, q);
     for (double t : {0.0, 0.1, 0.37, 0.5, 0.9, 1.0}) {
       const double s = 1 - t;
-      const double bern = c[0] * s * s * s + 3 * c[1] * s * s * t + 3 * c[2] * s * t * t + c[3] * t * t * t;
+      const double bern =
+          c[0] * s * s * s + 3 * c[1] * s * s * t + 3 * c[2] * s * t * t + c[3] * t * t * t;
       EXPECT_NEAR(bern, BezierTet::evaluate(w, p + t * (q - p)), 1e-12);
     }
     // The blossom is symmetric.

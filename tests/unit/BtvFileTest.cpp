@@ -133,7 +133,8 @@ TEST(BtvFile, DimsThatDoNotMatchTheData) {
   writeAll(path, b);
   auto r = readBtv(path.string());
   ASSERT_FALSE(r);
-  EXPECT_NE(r.error().message.find("does not match the dims"), std::string::npos) << r.error().message;
+  EXPECT_NE(r.error().message.find("does not match the dims"), std::string::npos)
+      << r.error().message;
   std::filesystem::remove_all(dir);
 }
 

@@ -81,14 +81,16 @@ TEST(C1, FittedC1VolumeHasContinuousGradient) {
               q += b[m] * p.tet(a.tet)[m].cast<double>() / 6.0;
             const Eigen::Vector3d g1 =
                 BezierTet::gradient(v.gather(vox, a.tet), b, p.baryGradient(a.tet));
-            const Eigen::Vector4d b2 = p.barycentric(a.neighbourTet, q - a.neighbourVoxel.cast<double>());
-            const Eigen::Vector3d g2 =
-                BezierTet::gradient(v.gather(vox2, a.neighbourTet), b2, p.baryGradient(a.neighbourTet));
+            const Eigen::Vector4d b2 =
+                p.barycentric(a.neighbourTet, q - a.neighbourVoxel.cast<double>());
+            const Eigen::Vector3d g2 = BezierTet::gradient(v.gather(vox2, a.neighbourTet), b2,
+                                                           p.baryGradient(a.neighbourTet));
             gmax = std::max(gmax, g1.norm());
             jump = std::max(jump, (g1 - g2).norm());
             ++checked;
           }
-    EXPECT_LT(jump, 1e-5 * gmax) << toString(fk) << ": gradient jump " << jump << " vs max " << gmax;
+    EXPECT_LT(jump, 1e-5 * gmax) << toString(fk) << ": gradient jump " << jump << " vs max "
+                                 << gmax;
   }
   EXPECT_GT(checked, 1000);
 }

@@ -25,8 +25,8 @@ ScalarVolume randomScan(const IVec3 &dims, unsigned seed) {
 }
 
 // Brute force: Σ_i Ã(i) F(P - i), with F evaluated as a BT volume. Returns the sum and Σ|Ã F|.
-std::pair<double, double> bruteForce(const ScalarVolume &scan, const BTVolume &f, const Padding &pad,
-                                     const Eigen::Vector3d &p) {
+std::pair<double, double> bruteForce(const ScalarVolume &scan, const BTVolume &f,
+                                     const Padding &pad, const Eigen::Vector3d &p) {
   double sum = 0.0, mag = 0.0;
   const IVec3 lo = (p.array() - 3.0).floor().cast<int>();
   for (int z = lo[2]; z <= lo[2] + 7; ++z)
@@ -73,7 +73,8 @@ TEST_P(ConvolveP, EqualsBruteForceSumOnRandomInput) {
   auto f = FilterLibrary::getAny(fk, pk, ck);
   ASSERT_TRUE(f) << f.error().message;
   const ScalarVolume scan = randomScan({9, 7, 6}, 3);
-  for (const Padding pad : {Padding{PadMode::Edge, 0}, Padding{PadMode::Zero, 0}, Padding{PadMode::Constant, -7.5f}}) {
+  for (const Padding pad :
+       {Padding{PadMode::Edge, 0}, Padding{PadMode::Zero, 0}, Padding{PadMode::Constant, -7.5f}}) {
     ConvolveOptions o;
     o.padding = pad;
     auto r = convolve(scan, *f.value(), o);
@@ -99,18 +100,17 @@ TEST_P(ConvolveP, Fp16ResultIsTheRoundedFp32Result) {
     ASSERT_EQ(b->weights16()[s], floatToHalf(a->weights32()[s]));
 }
 
-INSTANTIATE_TEST_SUITE_P(All, ConvolveP,
-                         ::testing::Combine(::testing::Values(PartitionKind::Freudenthal,
-                                                              PartitionKind::FaceDivided,
-                                                              PartitionKind::FaceCentered),
-                                            ::testing::Values(Continuity::C0, Continuity::C1,
-                                                              Continuity::C1Soft)),
-                         [](const auto &info) {
-                           std::string s = std::string(toString(std::get<0>(info.param))) + "_" +
-                                           std::string(toString(std::get<1>(info.param)));
-                           std::erase(s, '-');
-                           return s;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    All, ConvolveP,
+    ::testing::Combine(::testing::Values(PartitionKind::Freudenthal, PartitionKind::FaceDivided,
+                                         PartitionKind::FaceCentered),
+                       ::testing::Values(Continuity::C0, Continuity::C1, Continuity::C1Soft)),
+    [](const auto &info) {
+      std::string s = std::string(toString(std::get<0>(info.param))) + "_" +
+                      std::string(toString(std::get<1>(info.param)));
+      std::erase(s, '-');
+      return s;
+    });
 
 TEST(Convolve, EqualsBruteForceSumOnRealCt) {
   const std::string path = std::string(BTV_SOURCE_DIR) + "/tests/data/vtk-headsq/quarter.nhdr";
@@ -125,8 +125,9 @@ TEST(Convolve, EqualsBruteForceSumOnRealCt) {
       for (int x = 0; x < 12; ++x)
         scan.data[scan.index(x, y, z)] = full->at(x + 4, y + 26, z + 40);
   for (PartitionKind pk : kAllPartitions)
-    for (Continuity ck : {Continuity::C0, Continuity::C1Soft}) {
-      auto f = FilterLibrary::get(FilterKind::BSpline, pk, ck);
+    for (Continuity ck : kAllContinuities) {
+      // getAny: the zero exact-c1 fits of Freudenthal and face-divided must convolve exactly too.
+      auto f = FilterLibrary::getAny(FilterKind::BSpline, pk, ck);
       ASSERT_TRUE(f);
       auto r = convolve(scan, *f.value(), {});
       ASSERT_TRUE(r);
@@ -152,7 +153,8 @@ TEST(Convolve, EdgePaddingCreatesNoFalseBorderSurface) {
   for (const Eigen::Vector3d p : {Eigen::Vector3d(0, 4.5, 4.5), Eigen::Vector3d(9, 3, 2)})
     EXPECT_LT(edge->value(p), -990.0) << p.transpose();
   // At a corner, zero padding keeps only (5/6)³ of the B-spline's mass: about -580 HU.
-  for (const Eigen::Vector3d p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(9, 9, 9), Eigen::Vector3d(0, 9, 0)}) {
+  for (const Eigen::Vector3d p :
+       {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(9, 9, 9), Eigen::Vector3d(0, 9, 0)}) {
     EXPECT_LT(edge->value(p), -990.0) << p.transpose();
     EXPECT_GT(z->value(p), -650.0) << p.transpose();
   }

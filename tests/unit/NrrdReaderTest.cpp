@@ -88,7 +88,9 @@ std::vector<int> ramp(int n, int start, int step) {
   return v;
 }
 
-std::vector<float> toFloats(const std::vector<int> &v) { return {v.begin(), v.end()}; }
+std::vector<float> toFloats(const std::vector<int> &v) {
+  return {v.begin(), v.end()};
+}
 
 std::string sharedDataDir() {
   if (const char *env = std::getenv("BTV_SHARED_DATA"))

@@ -32,7 +32,8 @@ inline std::filesystem::path tempDir(const std::string &name) {
 /// Bernstein weights of a polynomial on tetrahedron h of voxel `voxel` (sixths geometry), found by
 /// collocation at the 20 domain points (exact for polynomials of degree ≤ 3).
 template <typename F>
-BezierTet::Weights collocate(const Partition &part, int h, const Eigen::Vector3d &voxelOrigin, F f) {
+BezierTet::Weights collocate(const Partition &part, int h, const Eigen::Vector3d &voxelOrigin,
+                             F f) {
   Eigen::Matrix<double, kCubicCount, kCubicCount> b;
   Eigen::Matrix<double, kCubicCount, 1> g;
   const auto &mi = cubicMultiIndices();
@@ -82,7 +83,8 @@ template <typename F> void fillWithPolynomial(BTVolume &v, F f) {
         for (int h = 0; h < part.tetCount(); ++h) {
           const auto w = collocate(part, h, o, f);
           for (int a = 0; a < kCubicCount; ++a)
-            v.setWeight(static_cast<std::size_t>(base + v.gatherDelta(h, a)), static_cast<float>(w[a]));
+            v.setWeight(static_cast<std::size_t>(base + v.gatherDelta(h, a)),
+                        static_cast<float>(w[a]));
         }
       }
 }
