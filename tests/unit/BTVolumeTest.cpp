@@ -128,14 +128,8 @@ TEST_P(BTVolumeP, NaNOutsideTheDomain) {
   EXPECT_TRUE(std::isnan(v.sample({3, 0, 0}).gradient[0]));
 }
 
-INSTANTIATE_TEST_SUITE_P(All, BTVolumeP,
-                         ::testing::Values(PartitionKind::Freudenthal, PartitionKind::FaceDivided,
-                                           PartitionKind::FaceCentered),
-                         [](const auto &info) {
-                           std::string s(toString(info.param));
-                           std::erase(s, '-');
-                           return s;
-                         });
+INSTANTIATE_TEST_SUITE_P(All, BTVolumeP, ::testing::ValuesIn(kAllPartitions),
+                         test::PartitionName());
 
 TEST(BTVolume, HalfConversionRoundsToNearest) {
   EXPECT_EQ(halfToFloat(floatToHalf(1.0f)), 1.0f);

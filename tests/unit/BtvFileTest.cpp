@@ -71,14 +71,7 @@ TEST_P(BtvFileP, RoundTripFp32AndFp16) {
   std::filesystem::remove_all(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(All, BtvFileP,
-                         ::testing::Values(PartitionKind::Freudenthal, PartitionKind::FaceDivided,
-                                           PartitionKind::FaceCentered),
-                         [](const auto &info) {
-                           std::string s(toString(info.param));
-                           std::erase(s, '-');
-                           return s;
-                         });
+INSTANTIATE_TEST_SUITE_P(All, BtvFileP, ::testing::ValuesIn(kAllPartitions), test::PartitionName());
 
 TEST(BtvFile, TruncatedFilesGiveClearErrors) {
   const auto dir = test::tempDir("btvtrunc");

@@ -45,14 +45,7 @@ TEST_P(C1P, PiecewiseCubicViolatesThem) {
   EXPECT_GT((c * w).cwiseAbs().maxCoeff(), 1e-2);
 }
 
-INSTANTIATE_TEST_SUITE_P(All, C1P,
-                         ::testing::Values(PartitionKind::Freudenthal, PartitionKind::FaceDivided,
-                                           PartitionKind::FaceCentered),
-                         [](const auto &info) {
-                           std::string s(toString(info.param));
-                           std::erase(s, '-');
-                           return s;
-                         });
+INSTANTIATE_TEST_SUITE_P(All, C1P, ::testing::ValuesIn(kAllPartitions), test::PartitionName());
 
 // The exact-C1 library fits that are usable have a continuous gradient across every face.
 TEST(C1, FittedC1VolumeHasContinuousGradient) {

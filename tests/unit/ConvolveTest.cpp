@@ -100,17 +100,10 @@ TEST_P(ConvolveP, Fp16ResultIsTheRoundedFp32Result) {
     ASSERT_EQ(b->weights16()[s], floatToHalf(a->weights32()[s]));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    All, ConvolveP,
-    ::testing::Combine(::testing::Values(PartitionKind::Freudenthal, PartitionKind::FaceDivided,
-                                         PartitionKind::FaceCentered),
-                       ::testing::Values(Continuity::C0, Continuity::C1, Continuity::C1Soft)),
-    [](const auto &info) {
-      std::string s = std::string(toString(std::get<0>(info.param))) + "_" +
-                      std::string(toString(std::get<1>(info.param)));
-      std::erase(s, '-');
-      return s;
-    });
+INSTANTIATE_TEST_SUITE_P(All, ConvolveP,
+                         ::testing::Combine(::testing::ValuesIn(kAllPartitions),
+                                            ::testing::ValuesIn(kAllContinuities)),
+                         test::PartitionContinuityName());
 
 TEST(Convolve, EqualsBruteForceSumOnRealCt) {
   const std::string path = std::string(BTV_SOURCE_DIR) + "/tests/data/vtk-headsq/quarter.nhdr";

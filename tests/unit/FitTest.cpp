@@ -28,17 +28,10 @@ TEST_P(FitP, ReproducesAGlobalCubic) {
     EXPECT_LT(r->c1Residual, 1e-9);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    All, FitP,
-    ::testing::Combine(::testing::Values(PartitionKind::Freudenthal, PartitionKind::FaceDivided,
-                                         PartitionKind::FaceCentered),
-                       ::testing::Values(Continuity::C0, Continuity::C1, Continuity::C1Soft)),
-    [](const auto &info) {
-      std::string s = std::string(toString(std::get<0>(info.param))) + "_" +
-                      std::string(toString(std::get<1>(info.param)));
-      std::erase(s, '-');
-      return s;
-    });
+INSTANTIATE_TEST_SUITE_P(All, FitP,
+                         ::testing::Combine(::testing::ValuesIn(kAllPartitions),
+                                            ::testing::ValuesIn(kAllContinuities)),
+                         test::PartitionContinuityName());
 
 TEST(Fit, ZeroBordersAreZero) {
   FitOptions o;

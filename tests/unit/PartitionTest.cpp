@@ -1,5 +1,7 @@
 #include "core/Partition.h"
 
+#include "TestUtil.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -115,14 +117,8 @@ TEST_P(PartitionP, DomainPointsClassify) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(All, PartitionP,
-                         ::testing::Values(PartitionKind::Freudenthal, PartitionKind::FaceDivided,
-                                           PartitionKind::FaceCentered),
-                         [](const auto &info) {
-                           std::string s(toString(info.param));
-                           std::erase(s, '-');
-                           return s;
-                         });
+INSTANTIATE_TEST_SUITE_P(All, PartitionP, ::testing::ValuesIn(kAllPartitions),
+                         test::PartitionName());
 
 TEST(Partition, FaceDividedRefinesFreudenthal) {
   // Each face-divided tetrahedron lies inside one Freudenthal tetrahedron (the orientation that

@@ -5,6 +5,7 @@
 #include "core/BezierTet.h"
 
 #include <Eigen/Dense>
+#include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +13,26 @@
 #include <string>
 
 namespace btv::test {
+
+/// Test-name suffix for a partition parameter ("facecentered").
+struct PartitionName {
+  std::string operator()(const ::testing::TestParamInfo<PartitionKind> &info) const {
+    std::string s(toString(info.param));
+    std::erase(s, '-');
+    return s;
+  }
+};
+
+/// Test-name suffix for a (partition, continuity) parameter ("facecentered_c1soft").
+struct PartitionContinuityName {
+  std::string
+  operator()(const ::testing::TestParamInfo<std::tuple<PartitionKind, Continuity>> &info) const {
+    std::string s = std::string(toString(std::get<0>(info.param))) + "_" +
+                    std::string(toString(std::get<1>(info.param)));
+    std::erase(s, '-');
+    return s;
+  }
+};
 
 /// Folder of the shared real-data sets (../shared/data), or empty if absent.
 inline std::string sharedDataDir() {
