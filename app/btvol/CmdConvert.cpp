@@ -39,9 +39,7 @@ std::optional<btv::Padding> parsePad(const std::string &s) {
   }
   return std::nullopt;
 }
-} // namespace
-
-/// Adds the raw-input options shared by convert and info.
+/// Adds the raw-input options.
 void addRawOptions(CLI::App *cmd, std::vector<int> &dims, std::string &type, std::string &endian,
                    std::vector<double> &spacing, std::uint64_t &headerSkip) {
   cmd->add_option("--dims", dims, "Raw input: samples per axis X Y Z")->expected(3);
@@ -73,6 +71,7 @@ rawDescription(const std::vector<int> &dims, const std::string &type, const std:
   d.headerSkip = headerSkip;
   return std::optional<btv::RawDescription>{d};
 }
+} // namespace
 
 void addConvert(CLI::App &app, Action &action) {
   auto o = std::make_shared<ConvertOptions>();

@@ -25,10 +25,6 @@ void addConvert(CLI::App &app, Action &action);
 void addInfo(CLI::App &app, Action &action);
 void addProbe(CLI::App &app, Action &action);
 
-/// Raw-input options shared by subcommands that read scans.
-void addRawOptions(CLI::App *cmd, std::vector<int> &dims, std::string &type, std::string &endian,
-                   std::vector<double> &spacing, std::uint64_t &headerSkip);
-
 /// Check functions for CLI11 options, listing the accepted names.
 CLI::Validator filterValidator();
 CLI::Validator partitionValidator();

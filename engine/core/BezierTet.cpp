@@ -99,6 +99,17 @@ std::array<double, kCubicCount> basis(const Eigen::Vector4d &b) {
   return out;
 }
 
+Eigen::Matrix<double, kCubicCount, kCubicCount> collocationMatrix() {
+  Eigen::Matrix<double, kCubicCount, kCubicCount> b;
+  const auto &mi = cubicMultiIndices();
+  for (int r = 0; r < kCubicCount; ++r) {
+    const auto row = basis(Eigen::Vector4d(mi[r][0], mi[r][1], mi[r][2], mi[r][3]) / 3.0);
+    for (int c = 0; c < kCubicCount; ++c)
+      b(r, c) = row[c];
+  }
+  return b;
+}
+
 double evaluate(const Weights &w, const Eigen::Vector4d &b) {
   return blossom(w, b, b, b);
 }

@@ -40,6 +40,11 @@ std::array<double, 4> restrictToSegment(const Weights &w, const Eigen::Vector4d 
 /// Bernstein basis functions B_α(b) for all 20 multi-indices.
 std::array<double, kCubicCount> basis(const Eigen::Vector4d &b);
 
+/// Collocation matrix: row α holds the Bernstein basis at the domain point α/3. It is the same for
+/// every tetrahedron, and nonsingular, so solving it with the values at the 20 domain points gives
+/// the cubic that interpolates them.
+Eigen::Matrix<double, kCubicCount, kCubicCount> collocationMatrix();
+
 struct Bounds {
   double min;
   double max;

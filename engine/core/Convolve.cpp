@@ -209,18 +209,20 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
   if (cancelled.load())
     return makeError("convolve " + name + ": cancelled");
 
-  // Slots whose point lies outside the closed domain are unused; keep them at zero.
-  for (std::size_t s = 0; s < out.weightCount(); s += 1) {
-    IVec3 v;
-    int t = 0;
-    out.slotCoords(s, v, t);
-    if (v[0] < out.dims()[0] && v[1] < out.dims()[1] && v[2] < out.dims()[2]) {
-      s += static_cast<std::size_t>(types) - 1 - t; // interior storage voxel: all in domain
-      continue;
-    }
-    if (!out.slotInDomain(s))
-      out.setWeight(s, 0.0f);
-  }
+  // Slots whose point lies outside the closed domain are unused; keep them at zero. Only the
+  // storage voxels on the far faces (index == dims) have such slots.
+  const IVec3 &nd = out.dims();
+  for (int z = 0; z <= nd[2]; ++z)
+    for (int y = 0; y <= nd[1]; ++y)
+      for (int x = 0; x <= nd[0]; ++x) {
+        if (x < nd[0] && y < nd[1] && z < nd[2])
+          continue;
+        for (int t = 0; t < types; ++t) {
+          const std::size_t s = out.slot(IVec3(x, y, z), t);
+          if (!out.slotInDomain(s))
+            out.setWeight(s, 0.0f);
+        }
+      }
   return out;
 }
 

@@ -13,20 +13,6 @@ namespace btv {
 
 namespace {
 
-// Collocation matrix of one tetrahedron: row α holds the Bernstein basis at domain point α/3.
-// It is the same for every tetrahedron.
-Eigen::Matrix<double, kCubicCount, kCubicCount> collocation() {
-  Eigen::Matrix<double, kCubicCount, kCubicCount> b;
-  const auto &mi = cubicMultiIndices();
-  for (int r = 0; r < kCubicCount; ++r) {
-    const Eigen::Vector4d bary(mi[r][0] / 3.0, mi[r][1] / 3.0, mi[r][2] / 3.0, mi[r][3] / 3.0);
-    const auto row = BezierTet::basis(bary);
-    for (int c = 0; c < kCubicCount; ++c)
-      b(r, c) = row[c];
-  }
-  return b;
-}
-
 int boundaryDistance(const IVec3 &p, const IVec3 &dims6) {
   int d = 1 << 30;
   for (int c = 0; c < 3; ++c)
@@ -65,7 +51,7 @@ Result<FitReport> fitFunction(const std::function<double(const Eigen::Vector3d &
     return makeError("fit: no free weights remain after fixing the border layers");
 
   // Normal equations AᵀA x = Aᵀb, assembled tetrahedron by tetrahedron.
-  const auto colloc = collocation();
+  const auto colloc = BezierTet::collocationMatrix();
   const Eigen::Matrix<double, kCubicCount, kCubicCount> gram = colloc.transpose() * colloc;
   std::vector<Eigen::Triplet<double>> trip;
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
@@ -162,13 +148,13 @@ FitError fitError(const BTVolume &v, const std::function<double(const Eigen::Vec
   const Partition &part = v.partition();
   const int local = perVoxel * perVoxel * perVoxel;
   const double h = 1.0 / perVoxel;
+  std::vector<Eigen::Vector3d> pointOf(local);
   std::vector<int> tetOf(local);
   std::vector<std::array<double, kCubicCount>> basisOf(local);
   for (int n = 0; n < local; ++n) {
-    const Eigen::Vector3d q =
-        h * Eigen::Vector3d(n % perVoxel + 0.5, (n / perVoxel) % perVoxel + 0.5,
-                            n / (perVoxel * perVoxel) + 0.5);
-    const Location loc = part.locate(q);
+    pointOf[n] = h * Eigen::Vector3d(n % perVoxel + 0.5, (n / perVoxel) % perVoxel + 0.5,
+                                     n / (perVoxel * perVoxel) + 0.5);
+    const Location loc = part.locate(pointOf[n]);
     tetOf[n] = loc.tet;
     basisOf[n] = BezierTet::basis(loc.bary);
   }
@@ -189,10 +175,7 @@ FitError fitError(const BTVolume &v, const std::function<double(const Eigen::Vec
       double val = 0.0;
       for (int a = 0; a < kCubicCount; ++a)
         val += wt[a] * b[a];
-      const Eigen::Vector3d p =
-          origin + h * Eigen::Vector3d(n % perVoxel + 0.5, (n / perVoxel) % perVoxel + 0.5,
-                                       n / (perVoxel * perVoxel) + 0.5);
-      const double e = val - f(p);
+      const double e = val - f(origin + pointOf[n]);
       sum += e * e;
       mx = std::max(mx, std::abs(e));
     }

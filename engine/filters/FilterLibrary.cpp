@@ -75,31 +75,14 @@ Result<const BTVolume *> get(FilterKind f, PartitionKind p, Continuity c) {
 std::optional<double> thesisTable51(FilterKind f, PartitionKind p, Continuity c) {
   if (c == Continuity::C1)
     return std::nullopt;
-  // Rows: gauss0.5, gauss0.6, gauss0.7, bspline, catmull-rom; columns: F C0, F C1, FD C0, FD C1,
-  // FC C0, FC C1 (thesis Table 5.1).
-  static const double table[5][6] = {{1.25e-6, 1.18e-4, 2.24e-7, 4.60e-5, 1.29e-8, 3.04e-6},
+  // Thesis Table 5.1, rows in FilterKind order (bspline, catmull-rom, gauss0.5, gauss0.6,
+  // gauss0.7); columns: F C0, F C1, FD C0, FD C1, FC C0, FC C1.
+  static const double table[5][6] = {{1.42e-7, 3.21e-5, 2.04e-8, 8.64e-6, 1.94e-9, 2.08e-7},
+                                     {7.56e-6, 6.53e-4, 1.30e-6, 2.86e-4, 5.94e-8, 2.28e-5},
+                                     {1.25e-6, 1.18e-4, 2.24e-7, 4.60e-5, 1.29e-8, 3.04e-6},
                                      {1.74e-7, 3.11e-5, 2.71e-8, 9.01e-6, 2.35e-9, 2.64e-7},
-                                     {3.35e-8, 8.42e-6, 5.10e-9, 1.80e-6, 6.19e-10, 3.50e-8},
-                                     {1.42e-7, 3.21e-5, 2.04e-8, 8.64e-6, 1.94e-9, 2.08e-7},
-                                     {7.56e-6, 6.53e-4, 1.30e-6, 2.86e-4, 5.94e-8, 2.28e-5}};
-  int row = 0;
-  switch (f) {
-  case FilterKind::Gauss05:
-    row = 0;
-    break;
-  case FilterKind::Gauss06:
-    row = 1;
-    break;
-  case FilterKind::Gauss07:
-    row = 2;
-    break;
-  case FilterKind::BSpline:
-    row = 3;
-    break;
-  case FilterKind::CatmullRom:
-    row = 4;
-    break;
-  }
+                                     {3.35e-8, 8.42e-6, 5.10e-9, 1.80e-6, 6.19e-10, 3.50e-8}};
+  const int row = static_cast<int>(f);
   const int col = 2 * static_cast<int>(p) + (c == Continuity::C0 ? 0 : 1);
   return table[row][col];
 }

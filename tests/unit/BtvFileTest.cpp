@@ -41,13 +41,13 @@ void writeAll(const std::filesystem::path &p, const std::vector<char> &b) {
 class BtvFileP : public ::testing::TestWithParam<PartitionKind> {};
 
 TEST_P(BtvFileP, RoundTripFp32AndFp16) {
-  const auto dir = test::tempDir("btv");
+  const test::TempDir dir;
   for (Precision prec : {Precision::Float32, Precision::Float16}) {
     BTVolume v = sampleVolume(GetParam());
     v.setPrecision(prec);
     if (prec == Precision::Float16)
       v.pruning = BTVolume::Pruning{-1000.0f, 2.0f, 2, {2, 2, 1}, {1, 0, 0, 1}};
-    const std::string path = (dir / "v.btv").string();
+    const std::string path = (dir.path() / "v.btv").string();
     ASSERT_TRUE(writeBtv(v, path));
     auto r = readBtv(path);
     ASSERT_TRUE(r) << r.error().message;
@@ -68,32 +68,30 @@ TEST_P(BtvFileP, RoundTripFp32AndFp16) {
     EXPECT_EQ(h->weightCount, v.weightCount());
     EXPECT_EQ(h->pruned, v.pruning.has_value());
   }
-  std::filesystem::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(All, BtvFileP, ::testing::ValuesIn(kAllPartitions), test::PartitionName());
 
 TEST(BtvFile, TruncatedFilesGiveClearErrors) {
-  const auto dir = test::tempDir("btvtrunc");
-  const auto full = dir / "full.btv";
+  const test::TempDir dir;
+  const auto full = dir.path() / "full.btv";
   ASSERT_TRUE(writeBtv(sampleVolume(PartitionKind::FaceDivided), full.string()));
   const auto bytes = readAll(full);
-  const auto cut = dir / "cut.btv";
+  const auto cut = dir.path() / "cut.btv";
   for (std::size_t n = 0; n + 1 < bytes.size(); n += (n < 400 ? 1 : 97)) {
     writeAll(cut, std::vector<char>(bytes.begin(), bytes.begin() + static_cast<long>(n)));
     auto r = readBtv(cut.string());
     ASSERT_FALSE(r) << "accepted a file cut at " << n << " bytes";
     EXPECT_NE(r.error().message.find("cut.btv"), std::string::npos) << r.error().message;
   }
-  std::filesystem::remove_all(dir);
 }
 
 TEST(BtvFile, CorruptBytesAreDetected) {
-  const auto dir = test::tempDir("btvcorrupt");
-  const auto full = dir / "full.btv";
+  const test::TempDir dir;
+  const auto full = dir.path() / "full.btv";
   ASSERT_TRUE(writeBtv(sampleVolume(PartitionKind::Freudenthal), full.string()));
   const auto bytes = readAll(full);
-  const auto bad = dir / "bad.btv";
+  const auto bad = dir.path() / "bad.btv";
   std::mt19937 rng(1);
   for (int n = 0; n < 200; ++n) {
     auto b = bytes;
@@ -103,14 +101,13 @@ TEST(BtvFile, CorruptBytesAreDetected) {
     auto r = readBtv(bad.string());
     EXPECT_FALSE(r) << "flipped byte " << at << " was not detected";
   }
-  std::filesystem::remove_all(dir);
 }
 
 // A header whose dims disagree with the stored weights (checksum recomputed, so only the
 // consistency checks can catch it).
 TEST(BtvFile, DimsThatDoNotMatchTheData) {
-  const auto dir = test::tempDir("btvdims");
-  const auto path = dir / "dims.btv";
+  const test::TempDir dir;
+  const auto path = dir.path() / "dims.btv";
   ASSERT_TRUE(writeBtv(sampleVolume(PartitionKind::Freudenthal), path.string()));
   auto b = readAll(path);
   // HEAD payload starts after magic (8) + tag (4) + length (8); dims follow the version (4).
@@ -128,19 +125,17 @@ TEST(BtvFile, DimsThatDoNotMatchTheData) {
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("does not match the dims"), std::string::npos)
       << r.error().message;
-  std::filesystem::remove_all(dir);
 }
 
 TEST(BtvFile, MissingAndForeignFiles) {
   auto r = readBtv("/nonexistent/x.btv");
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("/nonexistent/x.btv"), std::string::npos);
-  const auto dir = test::tempDir("btvforeign");
-  writeAll(dir / "empty.btv", {});
-  EXPECT_FALSE(readBtv((dir / "empty.btv").string()));
-  writeAll(dir / "text.btv", {'N', 'R', 'R', 'D', '0', '0', '0', '4', '\n'});
-  auto t = readBtv((dir / "text.btv").string());
+  const test::TempDir dir;
+  writeAll(dir.path() / "empty.btv", {});
+  EXPECT_FALSE(readBtv((dir.path() / "empty.btv").string()));
+  writeAll(dir.path() / "text.btv", {'N', 'R', 'R', 'D', '0', '0', '0', '4', '\n'});
+  auto t = readBtv((dir.path() / "text.btv").string());
   ASSERT_FALSE(t);
   EXPECT_NE(t.error().message.find("not a .btv file"), std::string::npos);
-  std::filesystem::remove_all(dir);
 }

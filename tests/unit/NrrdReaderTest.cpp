@@ -1,5 +1,7 @@
 #include "io/NrrdReader.h"
 
+#include "TestUtil.h"
+
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -18,28 +20,6 @@ namespace btv {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// A fresh folder under the system temp directory, removed at the end of the test.
-class NrrdTempDir {
-public:
-  NrrdTempDir() {
-    std::random_device rd;
-    m_path = fs::temp_directory_path() /
-             ("btv-nrrd-test-" + std::to_string(rd()) + "-" + std::to_string(rd()));
-    fs::create_directories(m_path);
-  }
-  ~NrrdTempDir() {
-    std::error_code ec;
-    fs::remove_all(m_path, ec);
-  }
-  NrrdTempDir(const NrrdTempDir &) = delete;
-  NrrdTempDir &operator=(const NrrdTempDir &) = delete;
-
-  [[nodiscard]] std::string file(const std::string &name) const { return (m_path / name).string(); }
-
-private:
-  fs::path m_path;
-};
 
 void writeFile(const std::string &path, const std::string &bytes) {
   std::ofstream out(path, std::ios::binary);
@@ -92,16 +72,6 @@ std::vector<float> toFloats(const std::vector<int> &v) {
   return {v.begin(), v.end()};
 }
 
-std::string sharedDataDir() {
-  if (const char *env = std::getenv("BTV_SHARED_DATA"))
-    return env;
-#ifdef BTV_SOURCE_DIR
-  return std::string(BTV_SOURCE_DIR) + "/../shared/data";
-#else
-  return "../shared/data";
-#endif
-}
-
 /// Expects `r` to be an error whose message names `path` and contains `fragment`.
 void expectError(const Result<ScalarVolume> &r, const std::string &path,
                  const std::string &fragment) {
@@ -115,7 +85,7 @@ void expectError(const Result<ScalarVolume> &r, const std::string &path,
 // Well-formed files
 
 TEST(NrrdReader, AttachedRawUInt8) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("small.nrrd");
   std::string data;
   for (int i = 0; i < 12; ++i)
@@ -136,7 +106,7 @@ TEST(NrrdReader, AttachedRawUInt8) {
 }
 
 TEST(NrrdReader, DetachedBigEndianInt16WithSpacings) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("be.nhdr");
   const std::vector<int> values = ramp(4 * 3 * 2, -1000, 97);
   writeFile(dir.file("be.raw"), int16Bytes(values, true));
@@ -151,7 +121,7 @@ TEST(NrrdReader, DetachedBigEndianInt16WithSpacings) {
 }
 
 TEST(NrrdReader, LittleAndBigEndianFloat32) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::vector<float> values = {-1.5f, 0.25f, 3.0e4f, 7.125f, -0.0f, 1e-3f, 42.0f, 9.5f};
   for (bool big : {false, true}) {
     const std::string path = dir.file(big ? "f32be.nrrd" : "f32le.nrrd");
@@ -165,7 +135,7 @@ TEST(NrrdReader, LittleAndBigEndianFloat32) {
 }
 
 TEST(NrrdReader, CrlfLinesAndOldFieldSpellings) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("old.nhdr");
   writeFile(dir.file("old.raw"), std::string("\x01\x02\x03\x04\x05\x06\x07\x08", 8));
   writeFile(path, "NRRD0001\r\ncontent: old\r\ndimension: 3\r\ntype: uchar\r\nsizes: 2 2 2\r\n"
@@ -176,7 +146,7 @@ TEST(NrrdReader, CrlfLinesAndOldFieldSpellings) {
 }
 
 TEST(NrrdReader, GzipAttached) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("gz.nrrd");
   std::vector<float> values(5 * 4 * 3);
   for (std::size_t i = 0; i < values.size(); ++i)
@@ -191,7 +161,7 @@ TEST(NrrdReader, GzipAttached) {
 }
 
 TEST(NrrdReader, GzipDetachedSlicesAndConcatenatedMembers) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::vector<int> values = ramp(3 * 2 * 4, 10, 3);
   // One gzip file per slice, written as pattern "s%02d.gz 0 6 2" (names s00, s02, s04, s06).
   for (int k = 0; k < 4; ++k) {
@@ -210,7 +180,7 @@ TEST(NrrdReader, GzipDetachedSlicesAndConcatenatedMembers) {
 }
 
 TEST(NrrdReader, PatternOfRawSlices) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::vector<int> values = ramp(4 * 4 * 5, 0, 41);
   for (int k = 0; k < 5; ++k)
     writeFile(dir.file("quarter." + std::to_string(k + 1)),
@@ -236,7 +206,7 @@ TEST(NrrdReader, PatternOfRawSlices) {
 }
 
 TEST(NrrdReader, ListOfFiles) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   fs::create_directories(dir.file("sub"));
   writeFile(dir.file("sub/a.raw"), std::string("\x01\x02\x03\x04", 4));
   writeFile(dir.file("b.raw"), std::string("\x05\x06\x07\x08", 4));
@@ -259,7 +229,7 @@ TEST(NrrdReader, ListOfFiles) {
 }
 
 TEST(NrrdReader, SpaceDirectionsGiveSpacingDirectionAndOrigin) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("lps.nrrd");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\n"
                   "space: left-posterior-superior\n"
@@ -278,7 +248,7 @@ TEST(NrrdReader, SpaceDirectionsGiveSpacingDirectionAndOrigin) {
 }
 
 TEST(NrrdReader, RasIsConvertedToLps) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("ras.nrrd");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\n"
                   "space: right-anterior-superior\n"
@@ -299,7 +269,7 @@ TEST(NrrdReader, RasIsConvertedToLps) {
 }
 
 TEST(NrrdReader, SpaceDimensionWithoutNamedSpace) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("scanner.nrrd");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nspace dimension: 3\n"
                   "space directions: (1.5,0,0) (0,1.5,0) (0,0,2.5)\nencoding: raw\n\n" +
@@ -311,7 +281,7 @@ TEST(NrrdReader, SpaceDimensionWithoutNamedSpace) {
 }
 
 TEST(NrrdReader, LongHeaders) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("long.nrrd");
   std::string comments;
   for (int i = 0; i < 5000; ++i)
@@ -329,7 +299,7 @@ TEST(NrrdReader, LongHeaders) {
 }
 
 TEST(NrrdReader, FourDimensionalWithSingletonFirstAxis) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("4d.nrrd");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 4\nsizes: 1 3 2 2\nspace: RAS\n"
                   "space directions: none (2,0,0) (0,2,0) (0,0,3)\n"
@@ -346,7 +316,7 @@ TEST(NrrdReader, FourDimensionalWithSingletonFirstAxis) {
 }
 
 TEST(NrrdReader, TwoDimensionalIsOneSlice) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("2d.nrrd");
   writeFile(path, "NRRD0004\ntype: ushort\ndimension: 2\nsizes: 3 2\nspacings: 0.5 0.25\n"
                   "endian: big\nencoding: raw\n\n" +
@@ -359,7 +329,7 @@ TEST(NrrdReader, TwoDimensionalIsOneSlice) {
 }
 
 TEST(NrrdReader, LineSkipAndByteSkip) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   writeFile(dir.file("skip.pgm"), "P5\n# junk\n2 2\nXYZ" + std::string("\x0a\x0b\x0c\x0d", 4));
   const std::string path = dir.file("skip.nhdr");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 2\nsizes: 2 2\nencoding: raw\n"
@@ -386,7 +356,7 @@ TEST(NrrdReader, LineSkipAndByteSkip) {
 }
 
 TEST(NrrdReader, TextAndHexEncodings) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("text.nrrd");
   writeFile(path, "NRRD0004\ntype: float\ndimension: 3\nsizes: 2 2 1\nencoding: text\n\n"
                   "1.5 -2\n3e2,\t4\n");
@@ -402,7 +372,7 @@ TEST(NrrdReader, TextAndHexEncodings) {
 }
 
 TEST(NrrdReader, ReportsProgressAndHonoursCancel) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("prog.nrrd");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1024 1024 9\nencoding: raw\n\n" +
                       std::string(std::size_t{9} << 20, '\x05'));
@@ -441,7 +411,7 @@ TEST(NrrdReader, TypeNames) {
 // Bad input: each error names the file and the problem.
 
 TEST(NrrdReader, TruncatedAttachedData) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("trunc.nrrd");
   writeFile(path, "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 4 4\nendian: little\n"
                   "encoding: raw\n\n" +
@@ -450,7 +420,7 @@ TEST(NrrdReader, TruncatedAttachedData) {
 }
 
 TEST(NrrdReader, TruncatedDetachedSlice) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   for (int k = 1; k <= 3; ++k)
     writeFile(dir.file("quarter." + std::to_string(k)), std::string(k == 2 ? 100 : 8192, '\0'));
   const std::string path = dir.file("quarter.nhdr");
@@ -460,7 +430,7 @@ TEST(NrrdReader, TruncatedDetachedSlice) {
 }
 
 TEST(NrrdReader, TruncatedGzip) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string gz = dir.file("t.gz");
   appendGzip(gz, std::string(4000, 'x'));
   const std::string path = dir.file("t.nhdr");
@@ -480,7 +450,7 @@ TEST(NrrdReader, TruncatedGzip) {
 }
 
 TEST(NrrdReader, MissingDataFile) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("missing.nhdr");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
                   "data file: nowhere.raw\n");
@@ -493,13 +463,13 @@ TEST(NrrdReader, MissingDataFile) {
 }
 
 TEST(NrrdReader, MissingHeaderFile) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("absent.nrrd");
   expectError(readNrrd(path), path, "not found");
 }
 
 TEST(NrrdReader, MalformedSizes) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("sizes.nrrd");
   const char *bad[] = {
       "4 x 2",          "4 -2 2", "4 0 2",  "4 2", "4 2 2 2", "99999999999999999999 1 1",
@@ -522,7 +492,7 @@ TEST(NrrdReader, MalformedSizes) {
 }
 
 TEST(NrrdReader, UnknownOrUnsupportedType) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("type.nrrd");
   writeFile(path, "NRRD0004\ntype: quaternion\ndimension: 3\nsizes: 1 1 1\nencoding: raw\n\n"
                   "\x01");
@@ -533,7 +503,7 @@ TEST(NrrdReader, UnknownOrUnsupportedType) {
 }
 
 TEST(NrrdReader, UnsupportedEncodingAndMissingFields) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("enc.nrrd");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nencoding: bzip2\n\nBZ");
   expectError(readNrrd(path), path, "encoding 'bzip2' is not supported");
@@ -555,7 +525,7 @@ TEST(NrrdReader, UnsupportedEncodingAndMissingFields) {
 }
 
 TEST(NrrdReader, BadOrientationAndDataFileFields) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("orient.nrrd");
   const std::string head = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nencoding: raw\n";
   const std::pair<const char *, const char *> cases[] = {
@@ -592,14 +562,14 @@ TEST(NrrdReader, BadOrientationAndDataFileFields) {
 }
 
 TEST(NrrdReader, ZeroLengthFile) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("empty.nrrd");
   writeFile(path, "");
   expectError(readNrrd(path), path, "empty");
 }
 
 TEST(NrrdReader, NotANrrdFile) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("image.png");
   writeFile(path, "\x89PNG\r\n\x1a\n" + std::string(64, '\0'));
   expectError(readNrrd(path), path, "not a NRRD file");
@@ -610,7 +580,7 @@ TEST(NrrdReader, NotANrrdFile) {
 }
 
 TEST(NrrdReader, SurvivesMutatedHeaders) {
-  NrrdTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("fuzz.nrrd");
   writeFile(dir.file("slice.1"), std::string(8, '\x01'));
   writeFile(dir.file("slice.2"), std::string(8, '\x02'));
@@ -666,9 +636,9 @@ TEST(NrrdReader, SurvivesMutatedHeaders) {
 // Real data sets in the shared folder (skipped where absent).
 
 TEST(NrrdReader, SharedDataVtkHeadsq) {
-  const std::string path = sharedDataDir() + "/vtk-headsq/quarter.nhdr";
+  const std::string path = test::sharedDataDir() + "/vtk-headsq/quarter.nhdr";
   if (!fs::exists(path))
-    GTEST_SKIP() << "shared data not found at " << sharedDataDir();
+    GTEST_SKIP() << "shared data not found at " << test::sharedDataDir();
   Result<ScalarVolume> r = readNrrd(path);
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_EQ(r->dims, Eigen::Vector3i(64, 64, 93));
@@ -679,9 +649,9 @@ TEST(NrrdReader, SharedDataVtkHeadsq) {
 }
 
 TEST(NrrdReader, SharedDataStanfordCThead) {
-  const std::string path = sharedDataDir() + "/stanford-CThead/CThead.nhdr";
+  const std::string path = test::sharedDataDir() + "/stanford-CThead/CThead.nhdr";
   if (!fs::exists(path))
-    GTEST_SKIP() << "shared data not found at " << sharedDataDir();
+    GTEST_SKIP() << "shared data not found at " << test::sharedDataDir();
   Result<ScalarVolume> r = readNrrd(path);
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_EQ(r->dims, Eigen::Vector3i(256, 256, 113));
@@ -692,9 +662,9 @@ TEST(NrrdReader, SharedDataStanfordCThead) {
 }
 
 TEST(NrrdReader, SharedDataGzipFloatWithSpaceDirections) {
-  const std::string path = sharedDataDir() + "/fnndsc-mr-avf-nrrd/avf_float_32.nrrd";
+  const std::string path = test::sharedDataDir() + "/fnndsc-mr-avf-nrrd/avf_float_32.nrrd";
   if (!fs::exists(path))
-    GTEST_SKIP() << "shared data not found at " << sharedDataDir();
+    GTEST_SKIP() << "shared data not found at " << test::sharedDataDir();
   Result<ScalarVolume> r = readNrrd(path);
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_EQ(r->dims, Eigen::Vector3i(74, 93, 20));
@@ -709,9 +679,9 @@ TEST(NrrdReader, SharedDataGzipFloatWithSpaceDirections) {
 }
 
 TEST(NrrdReader, SharedDataVoreenNucleon) {
-  const std::string path = sharedDataDir() + "/voreen-nucleon/nucleon.nrrd";
+  const std::string path = test::sharedDataDir() + "/voreen-nucleon/nucleon.nrrd";
   if (!fs::exists(path))
-    GTEST_SKIP() << "shared data not found at " << sharedDataDir();
+    GTEST_SKIP() << "shared data not found at " << test::sharedDataDir();
   Result<ScalarVolume> r = readNrrd(path);
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_EQ(r->dims, Eigen::Vector3i(41, 41, 41));

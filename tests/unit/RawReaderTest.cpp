@@ -1,5 +1,7 @@
 #include "io/RawReader.h"
 
+#include "TestUtil.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,28 +18,6 @@ namespace btv {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// A fresh folder under the system temp directory, removed at the end of the test.
-class RawTempDir {
-public:
-  RawTempDir() {
-    std::random_device rd;
-    m_path = fs::temp_directory_path() /
-             ("btv-raw-test-" + std::to_string(rd()) + "-" + std::to_string(rd()));
-    fs::create_directories(m_path);
-  }
-  ~RawTempDir() {
-    std::error_code ec;
-    fs::remove_all(m_path, ec);
-  }
-  RawTempDir(const RawTempDir &) = delete;
-  RawTempDir &operator=(const RawTempDir &) = delete;
-
-  [[nodiscard]] std::string file(const std::string &name) const { return (m_path / name).string(); }
-
-private:
-  fs::path m_path;
-};
 
 void writeBytes(const std::string &path, const std::vector<unsigned char> &bytes) {
   std::ofstream out(path, std::ios::binary);
@@ -57,16 +37,6 @@ template <typename T> std::uint64_t bitsOf(T v) {
   std::uint64_t bits = 0;
   std::memcpy(&bits, &v, sizeof(T));
   return bits;
-}
-
-std::string sharedDataDir() {
-  if (const char *env = std::getenv("BTV_SHARED_DATA"))
-    return env;
-#ifdef BTV_SOURCE_DIR
-  return std::string(BTV_SOURCE_DIR) + "/../shared/data";
-#else
-  return "../shared/data";
-#endif
 }
 
 TEST(RawReader, SampleTypeNames) {
@@ -147,7 +117,7 @@ TEST(RawReader, DecodeUnalignedInput) {
 }
 
 TEST(RawReader, ReadsLittleEndianInt16) {
-  RawTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("vol.raw");
   std::vector<unsigned char> b;
   for (int i = 0; i < 4 * 3 * 2; ++i)
@@ -173,7 +143,7 @@ TEST(RawReader, ReadsLittleEndianInt16) {
 }
 
 TEST(RawReader, ReadsBigEndianFloat32AfterHeader) {
-  RawTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("vol.bin");
   std::vector<unsigned char> b(7, 0xAB); // header to skip
   for (int i = 0; i < 8; ++i)
@@ -192,7 +162,7 @@ TEST(RawReader, ReadsBigEndianFloat32AfterHeader) {
 }
 
 TEST(RawReader, ReadsFloat64) {
-  RawTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("vol.f64");
   std::vector<unsigned char> b;
   for (int i = 0; i < 3; ++i)
@@ -207,7 +177,7 @@ TEST(RawReader, ReadsFloat64) {
 }
 
 TEST(RawReader, ShortFileNamesBothSizes) {
-  RawTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("short.raw");
   writeBytes(path, std::vector<unsigned char>(100, 0));
   RawDescription d;
@@ -223,7 +193,7 @@ TEST(RawReader, ShortFileNamesBothSizes) {
 }
 
 TEST(RawReader, LongFileIsAnError) {
-  RawTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("long.raw");
   writeBytes(path, std::vector<unsigned char>(30, 0));
   RawDescription d;
@@ -237,7 +207,7 @@ TEST(RawReader, LongFileIsAnError) {
 }
 
 TEST(RawReader, MissingFile) {
-  RawTempDir dir;
+  test::TempDir dir;
   RawDescription d;
   d.dims = {1, 1, 1};
   Result<ScalarVolume> r = readRaw(dir.file("absent.raw"), d);
@@ -247,7 +217,7 @@ TEST(RawReader, MissingFile) {
 }
 
 TEST(RawReader, ZeroLengthFile) {
-  RawTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("empty.raw");
   writeBytes(path, {});
   RawDescription d;
@@ -259,7 +229,7 @@ TEST(RawReader, ZeroLengthFile) {
 }
 
 TEST(RawReader, RejectsBadDimsAndSpacing) {
-  RawTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("one.raw");
   writeBytes(path, {7});
   RawDescription d;
@@ -285,7 +255,7 @@ TEST(RawReader, RejectsBadDimsAndSpacing) {
 }
 
 TEST(RawReader, RefusesHugeVolumes) {
-  RawTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("one.raw");
   writeBytes(path, {7});
   RawDescription d;
@@ -307,7 +277,7 @@ TEST(RawReader, RefusesHugeVolumes) {
 }
 
 TEST(RawReader, ReportsProgressAndHonoursCancel) {
-  RawTempDir dir;
+  test::TempDir dir;
   const std::string path = dir.file("big.raw");
   writeBytes(path, std::vector<unsigned char>(std::size_t{10} << 20, 1)); // several read blocks
   RawDescription d;
@@ -334,7 +304,7 @@ TEST(RawReader, ReportsProgressAndHonoursCancel) {
 }
 
 TEST(RawReader, SharedDataSlices) {
-  const std::string shared = sharedDataDir();
+  const std::string shared = test::sharedDataDir();
   const std::string quarter = shared + "/vtk-headsq/quarter.50";
   const std::string ct = shared + "/stanford-CThead/CThead.60";
   if (!fs::exists(quarter) || !fs::exists(ct))

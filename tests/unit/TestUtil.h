@@ -34,37 +34,48 @@ struct PartitionContinuityName {
   }
 };
 
-/// Folder of the shared real-data sets (../shared/data), or empty if absent.
+/// Folder of the shared real-data sets: $BTV_SHARED_DATA, else ../shared/data beside the
+/// source tree. It may not exist; tests that need it skip with this path in their message.
 inline std::string sharedDataDir() {
   if (const char *env = std::getenv("BTV_SHARED_DATA"))
     return env;
-  const std::filesystem::path p = std::filesystem::path(BTV_SOURCE_DIR) / ".." / "shared" / "data";
-  return std::filesystem::is_directory(p) ? p.lexically_normal().string() : std::string();
+  return (std::filesystem::path(BTV_SOURCE_DIR) / ".." / "shared" / "data")
+      .lexically_normal()
+      .string();
 }
 
-/// A fresh temporary folder for one test.
-inline std::filesystem::path tempDir(const std::string &name) {
-  auto p = std::filesystem::temp_directory_path() /
-           ("btv_test_" + name + "_" + std::to_string(std::random_device{}()));
-  std::filesystem::create_directories(p);
-  return p;
-}
+/// A fresh folder under the system temp directory, removed when the object goes out of scope.
+class TempDir {
+public:
+  TempDir() {
+    std::random_device rd;
+    m_path = std::filesystem::temp_directory_path() /
+             ("btv-test-" + std::to_string(rd()) + "-" + std::to_string(rd()));
+    std::filesystem::create_directories(m_path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(m_path, ec);
+  }
+  TempDir(const TempDir &) = delete;
+  TempDir &operator=(const TempDir &) = delete;
 
-/// Bernstein weights of a polynomial on tetrahedron h of voxel `voxel` (sixths geometry), found by
+  [[nodiscard]] const std::filesystem::path &path() const { return m_path; }
+  [[nodiscard]] std::string file(const std::string &name) const { return (m_path / name).string(); }
+
+private:
+  std::filesystem::path m_path;
+};
+
+/// Bernstein weights of a polynomial on tetrahedron h of the voxel at `voxelOrigin`, found by
 /// collocation at the 20 domain points (exact for polynomials of degree ≤ 3).
 template <typename F>
 BezierTet::Weights collocate(const Partition &part, int h, const Eigen::Vector3d &voxelOrigin,
                              F f) {
-  Eigen::Matrix<double, kCubicCount, kCubicCount> b;
+  static const auto b = BezierTet::collocationMatrix();
   Eigen::Matrix<double, kCubicCount, 1> g;
-  const auto &mi = cubicMultiIndices();
-  for (int r = 0; r < kCubicCount; ++r) {
-    const Eigen::Vector4d bary(mi[r][0] / 3.0, mi[r][1] / 3.0, mi[r][2] / 3.0, mi[r][3] / 3.0);
-    const auto row = BezierTet::basis(bary);
-    for (int c = 0; c < kCubicCount; ++c)
-      b(r, c) = row[c];
+  for (int r = 0; r < kCubicCount; ++r)
     g[r] = f(voxelOrigin + part.domainPoint(h, r).cast<double>() / 6.0);
-  }
   const Eigen::Matrix<double, kCubicCount, 1> w = b.fullPivLu().solve(g);
   BezierTet::Weights out{};
   for (int i = 0; i < kCubicCount; ++i)
