@@ -8,6 +8,7 @@ add_library(btv_core STATIC
   core/Kernels.cpp
   core/Fit.cpp
   core/Convolve.cpp
+  core/Orientation.cpp
 )
 target_include_directories(btv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(btv_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
@@ -18,9 +19,16 @@ add_library(btv_io STATIC
   io/RawReader.cpp
   io/NrrdReader.cpp
   io/NrrdHeader.cpp
+  io/MetaImageReader.cpp
+  io/NiftiReader.cpp
+  io/SlcReader.cpp
+  io/Synthetic.cpp
+  io/ReaderSupport.cpp
   io/LoadScan.cpp
+  io/Dicom.cpp
 )
-target_link_libraries(btv_io PUBLIC btv_core ZLIB::ZLIB)
+target_link_libraries(btv_io PUBLIC btv_core ZLIB::ZLIB
+  PRIVATE DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls)
 
 # btv_filters: the prefit filter library, embedded from resources/filters/*.btv.
 file(GLOB BTV_FILTER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/filters/*.btv)

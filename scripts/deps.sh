@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages BTView builds with. Idempotent: a second run only checks.
 set -euo pipefail
 packages=(cmake ninja-build g++ pkg-config libeigen3-dev zlib1g-dev libcli11-dev
-          libgtest-dev libgmock-dev libbenchmark-dev)
+          libdcmtk-dev libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev libomp-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

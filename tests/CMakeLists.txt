@@ -13,17 +13,33 @@ add_executable(btv_unit_tests
   unit/FilterLibraryTest.cpp
   unit/RawReaderTest.cpp
   unit/NrrdReaderTest.cpp
+  unit/FormatReadersTest.cpp
+  unit/DicomTest.cpp
+  unit/ImportSharedDataTest.cpp
+  unit/ThirdPartyDicomTest.cpp
 )
-target_link_libraries(btv_unit_tests PRIVATE btv_filters GTest::gtest_main)
-target_compile_definitions(btv_unit_tests PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# Tests named *.SharedData* read ../shared/data (and skip when it is absent): label "data".
+target_link_libraries(btv_unit_tests PRIVATE btv_filters GTest::gtest_main
+  DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls)
+target_compile_definitions(btv_unit_tests PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BTV_BINARY_DIR="${PROJECT_BINARY_DIR}")
+# Tests with SharedData in their name read ../shared/data (and skip when it is absent): label
+# "data". ThirdParty* tests read the pydicom test files that the fixture below fetches: label
+# "thirdparty".
 gtest_discover_tests(btv_unit_tests
-  TEST_FILTER "-*.SharedData*"
+  TEST_FILTER "-*SharedData*:ThirdParty*"
   PROPERTIES LABELS unit
   DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(btv_unit_tests
-  TEST_FILTER "*.SharedData*"
+  TEST_FILTER "*SharedData*"
   PROPERTIES LABELS data
+  DISCOVERY_TIMEOUT 60)
+add_test(NAME fetch_pydicom_files
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/thirdparty/fetch-pydicom.sh
+          ${PROJECT_BINARY_DIR}/thirdparty/pydicom)
+set_tests_properties(fetch_pydicom_files PROPERTIES LABELS thirdparty FIXTURES_SETUP pydicom)
+gtest_discover_tests(btv_unit_tests
+  TEST_FILTER "ThirdParty*"
+  PROPERTIES LABELS thirdparty FIXTURES_REQUIRED pydicom
   DISCOVERY_TIMEOUT 60)
 
 # Command-line contract tests for btvol (label "cli").

@@ -6,6 +6,7 @@ add_executable(btvol
   CmdConvert.cpp
   CmdInfo.cpp
   CmdProbe.cpp
+  CmdScan.cpp
 )
 target_link_libraries(btvol PRIVATE btv_filters CLI11::CLI11)
 target_compile_definitions(btvol PRIVATE BTV_VERSION="${PROJECT_VERSION}")

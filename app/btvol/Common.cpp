@@ -66,3 +66,49 @@ std::function<void(double)> terminalProgress(const std::string &label) {
 }
 
 } // namespace btvol
+
+namespace btvol {
+
+void addScanInput(CLI::App *cmd, ScanInput &in) {
+  cmd->add_option("input", in.input,
+                  "Scan: DICOM folder, file or DICOMDIR; .nrrd/.nhdr; .mhd/.mha; .nii/.nii.gz; "
+                  ".slc; a raw file with --dims and --type; or a signal ml:N / sphere:N")
+      ->required();
+  cmd->add_option("--series", in.series,
+                  "DICOM: the series to use, by index (as 'btvol scan' lists) or UID");
+  cmd->add_option("--dims", in.dims, "Raw input: samples per axis X Y Z")->expected(3);
+  cmd->add_option("--type", in.type,
+                  "Raw input: uint8|int8|uint16|int16|float32 (also uint32, int32, float64)");
+  cmd->add_option("--endian", in.endian, "Raw input: little|big")
+      ->check(CLI::IsMember({"little", "big"}));
+  cmd->add_option("--spacing", in.spacing, "Raw input: sample spacing SX SY SZ in mm")->expected(3);
+  cmd->add_option("--header-skip", in.headerSkip, "Raw input: bytes to skip before the samples");
+}
+
+btv::Result<btv::LoadOptions> loadOptions(const ScanInput &in) {
+  btv::LoadOptions o;
+  o.series = in.series;
+  if (in.dims.empty() && in.type.empty())
+    return o;
+  if (in.dims.size() != 3 || in.type.empty())
+    return btv::makeError("raw input needs both --dims X Y Z and --type");
+  auto t = btv::parseSampleType(in.type);
+  if (!t)
+    return btv::makeError("unknown sample type '" + in.type + "'");
+  btv::RawDescription d;
+  d.dims = {in.dims[0], in.dims[1], in.dims[2]};
+  d.type = *t;
+  d.endian = in.endian == "big" ? btv::Endian::Big : btv::Endian::Little;
+  if (in.spacing.size() == 3)
+    d.spacing = {in.spacing[0], in.spacing[1], in.spacing[2]};
+  d.headerSkip = in.headerSkip;
+  o.raw = d;
+  return o;
+}
+
+void printWarnings(const btv::ScalarVolume &volume) {
+  for (const std::string &w : volume.warnings)
+    std::fprintf(stderr, "btvol: warning: %s: %s\n", volume.source.c_str(), w.c_str());
+}
+
+} // namespace btvol

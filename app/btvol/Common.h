@@ -5,6 +5,8 @@
 #include "core/BTVolume.h"
 #include "core/Kernels.h"
 #include "core/Partition.h"
+#include "core/ScalarVolume.h"
+#include "io/LoadScan.h"
 
 #include <CLI/CLI.hpp>
 
@@ -24,6 +26,28 @@ void addFit(CLI::App &app, Action &action);
 void addConvert(CLI::App &app, Action &action);
 void addInfo(CLI::App &app, Action &action);
 void addProbe(CLI::App &app, Action &action);
+void addScan(CLI::App &app, Action &action);
+
+/// The options naming a scan: the input (file, folder or signal), a DICOM series, and the
+/// description of a raw file.
+struct ScanInput {
+  std::string input;
+  std::string series;
+  std::vector<int> dims;
+  std::string type;
+  std::string endian = "little";
+  std::vector<double> spacing;
+  std::uint64_t headerSkip = 0;
+};
+
+/// Adds the positional input and --series, --dims, --type, --endian, --spacing, --header-skip.
+void addScanInput(CLI::App *cmd, ScanInput &in);
+
+/// The engine's load options for `in`; an error (exit 2) for an incomplete raw description.
+btv::Result<btv::LoadOptions> loadOptions(const ScanInput &in);
+
+/// Prints a volume's warnings to stderr, one "btvol: warning: ..." line each.
+void printWarnings(const btv::ScalarVolume &volume);
 
 /// Check functions for CLI11 options, listing the accepted names.
 CLI::Validator filterValidator();

@@ -14,6 +14,7 @@ int main(int argc, char **argv) {
   btvol::addConvert(app, action);
   btvol::addInfo(app, action);
   btvol::addProbe(app, action);
+  btvol::addScan(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp &e) {

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,11 @@ struct ScalarVolume {
   std::vector<float> data;
   Placement placement;
   std::string source; ///< file or signal the volume came from, for messages
+  /// Things the reader corrected or could not honour (resampled slices, dropped 4-D volumes, ...),
+  /// one sentence each, for the user to see.
+  std::vector<std::string> warnings;
+  /// Descriptive fields from the file (modality, series description, units, ...), by name.
+  std::map<std::string, std::string> metadata;
 
   [[nodiscard]] std::size_t sampleCount() const {
     return static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];

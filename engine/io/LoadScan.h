@@ -1,6 +1,14 @@
 #pragma once
 /// @file LoadScan.h
-/// @brief Opens a scan from any supported input: NRRD (.nrrd/.nhdr) or raw with a description.
+/// @brief Opens a scan from any supported input: a DICOM folder, file or DICOMDIR; NRRD; MetaImage;
+/// NIfTI; VolVis SLC; raw with a description; or a synthetic signal such as "ml:41".
+///
+/// Usage:
+/// @code
+///   LoadOptions o;
+///   o.series = "2";                       // DICOM folders holding several series
+///   Result<ScalarVolume> r = loadScan("/data/ct", o, progress);
+/// @endcode
 
 #include "core/Progress.h"
 #include "core/Result.h"
@@ -9,12 +17,36 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 
 namespace btv {
 
-/// Loads `path`. A raw description, when given, forces raw reading; otherwise the format is taken
-/// from the file extension.
-Result<ScalarVolume> loadScan(const std::string &path, const std::optional<RawDescription> &raw,
+/// @brief The kinds of input loadScan understands.
+enum class ScanFormat { Dicom, Nrrd, MetaImage, Nifti, Slc, Raw, Synthetic, Unknown };
+
+/// @brief A short human name of a format ("DICOM", "NRRD", ...).
+std::string_view toString(ScanFormat format);
+
+/// @brief Options for loadScan.
+struct LoadOptions {
+  /// Forces raw reading with this description (dims, type, endianness, spacing, header skip).
+  std::optional<RawDescription> raw;
+  /// DICOM only: the series to load, by 1-based index or SeriesInstanceUID. May stay empty when
+  /// the input holds a single series.
+  std::string series;
+};
+
+/// @brief Works out the format of `input` from the synthetic-signal syntax, the file system
+/// (folders and DICOMDIRs are DICOM), the extension, and finally the file's first bytes.
+ScanFormat detectFormat(const std::string &input);
+
+/// @brief Loads `input` as a volume in LPS patient space. Every error names the input and the
+/// problem. Reports progress and returns "cancelled" when cancelled.
+Result<ScalarVolume> loadScan(const std::string &input, const LoadOptions &options = {},
                               const ProgressSink &progress = {});
+
+/// @brief Smallest and largest finite sample (both NaN for an empty volume).
+std::pair<float, float> valueRange(const ScalarVolume &volume);
 
 } // namespace btv

@@ -3,10 +3,13 @@
 
 #include "core/BTVolume.h"
 #include "core/BezierTet.h"
+#include "core/ScalarVolume.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <random>
@@ -61,6 +64,7 @@ public:
   TempDir &operator=(const TempDir &) = delete;
 
   [[nodiscard]] const std::filesystem::path &path() const { return m_path; }
+  [[nodiscard]] std::string str() const { return m_path.string(); }
   [[nodiscard]] std::string file(const std::string &name) const { return (m_path / name).string(); }
 
 private:
@@ -119,6 +123,36 @@ template <typename F> void fillWithPolynomial(BTVolume &v, F f) {
                         static_cast<float>(w[a]));
         }
       }
+}
+
+/// Trilinear sample of a scan at lattice coordinates; NaN outside the lattice.
+inline double trilinear(const ScalarVolume &v, const Eigen::Vector3d &p) {
+  Eigen::Vector3i i0;
+  Eigen::Vector3d t;
+  for (int a = 0; a < 3; ++a) {
+    if (!(p[a] >= -1e-5 && p[a] <= v.dims[a] - 1 + 1e-5)) // DS strings round positions
+      return std::nan("");
+    i0[a] = std::clamp(static_cast<int>(std::floor(p[a])), 0, std::max(0, v.dims[a] - 2));
+    t[a] = std::clamp(p[a] - i0[a], 0.0, 1.0);
+  }
+  double sum = 0;
+  for (int c = 0; c < 8; ++c) {
+    double w = 1;
+    int ijk[3];
+    for (int a = 0; a < 3; ++a) {
+      const int bit = (c >> a) & 1;
+      ijk[a] = std::min(i0[a] + bit, v.dims[a] - 1);
+      w *= bit ? t[a] : 1 - t[a];
+    }
+    if (w != 0)
+      sum += w * v.at(ijk[0], ijk[1], ijk[2]);
+  }
+  return sum;
+}
+
+/// Lattice coordinates of a patient-space point.
+inline Eigen::Vector3d toLattice(const Placement &p, const Eigen::Vector3d &patient) {
+  return (p.direction * p.spacing.asDiagonal()).inverse() * (patient - p.origin);
 }
 
 } // namespace btv::test

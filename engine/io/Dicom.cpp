@@ -1,0 +1,927 @@
+#include "io/Dicom.h"
+
+#include "core/Orientation.h"
+#include "io/RawReader.h"
+
+#include <dcmtk/config/osconfig.h> // must come first
+
+#include <dcmtk/dcmdata/dccodec.h>
+#include <dcmtk/dcmdata/dcdeftag.h>
+#include <dcmtk/dcmdata/dcfilefo.h>
+#include <dcmtk/dcmdata/dcistrmb.h>
+#include <dcmtk/dcmdata/dcmetinf.h>
+#include <dcmtk/dcmdata/dcpixel.h>
+#include <dcmtk/dcmdata/dcrledrg.h>
+#include <dcmtk/dcmdata/dcuid.h>
+#include <dcmtk/dcmdata/dcxfer.h>
+#include <dcmtk/dcmjpeg/djdecode.h>
+#include <dcmtk/dcmjpls/djdecode.h>
+#include <dcmtk/oflog/oflog.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <numeric>
+#include <sstream>
+
+namespace btv {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Registers DCMTK's decoders once and silences its console logger (errors reach the user through
+/// our own messages, which name the file).
+void initDcmtk() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    OFLog::configure(OFLogger::OFF_LOG_LEVEL);
+    DJDecoderRegistration::registerCodecs();
+    DJLSDecoderRegistration::registerCodecs();
+    DcmRLEDecoderRegistration::registerCodecs();
+  });
+}
+
+std::string str(DcmItem *item, const DcmTagKey &tag) {
+  OFString s;
+  if (item != nullptr && item->findAndGetOFStringArray(tag, s).good())
+    return std::string(s.c_str());
+  return {};
+}
+
+bool number(DcmItem *item, const DcmTagKey &tag, unsigned long pos, double &out) {
+  Float64 v = 0;
+  if (item == nullptr || item->findAndGetFloat64(tag, v, pos).bad() || !std::isfinite(v))
+    return false;
+  out = v;
+  return true;
+}
+
+bool vec3(DcmItem *item, const DcmTagKey &tag, unsigned long first, Eigen::Vector3d &out) {
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i)
+    if (!number(item, tag, first + static_cast<unsigned long>(i), v[i]))
+      return false;
+  out = v;
+  return true;
+}
+
+int integer(DcmItem *item, const DcmTagKey &tag, int fallback) {
+  Sint32 i = 0;
+  if (item != nullptr && item->findAndGetSint32(tag, i).good())
+    return static_cast<int>(i);
+  double v = 0;
+  if (!number(item, tag, 0, v) || std::abs(v) > 2.0e9)
+    return fallback;
+  return static_cast<int>(v);
+}
+
+DcmItem *sequenceItem(DcmItem *item, const DcmTagKey &seq, long index) {
+  DcmItem *out = nullptr;
+  if (item == nullptr || item->findAndGetSequenceItem(seq, out, index).bad())
+    return nullptr;
+  return out;
+}
+
+/// Looks an attribute up in a functional group (per-frame first, then shared), then at the top
+/// level of the dataset.
+struct FrameGroups {
+  DcmItem *perFrame = nullptr;
+  DcmItem *shared = nullptr;
+  DcmItem *top = nullptr;
+
+  template <typename F> bool find(const DcmTagKey &macro, F &&get) const {
+    for (DcmItem *g : {perFrame, shared})
+      if (DcmItem *m = sequenceItem(g, macro, 0); m != nullptr && get(m))
+        return true;
+    return false;
+  }
+};
+
+std::string sopClassName(const std::string &uid) {
+  if (uid.empty())
+    return "unknown SOP class";
+  const char *name = dcmFindNameOfUID(uid.c_str(), nullptr);
+  return name != nullptr ? std::string(name) + " (" + uid + ")" : uid;
+}
+
+std::string xferName(E_TransferSyntax xs) {
+  DcmXfer x(xs);
+  return std::string(x.getXferName()) + " (" + x.getXferID() + ")";
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+/// Series-level attributes taken from the first file of a series.
+void readSeriesAttributes(DcmDataset *ds, DicomSeries &s) {
+  s.seriesUid = str(ds, DCM_SeriesInstanceUID);
+  s.studyUid = str(ds, DCM_StudyInstanceUID);
+  s.sopClassUid = str(ds, DCM_SOPClassUID);
+  s.modality = str(ds, DCM_Modality);
+  s.description = str(ds, DCM_SeriesDescription);
+  s.date = str(ds, DCM_SeriesDate);
+  if (s.date.empty())
+    s.date = str(ds, DCM_StudyDate);
+  s.time = str(ds, DCM_SeriesTime);
+  s.patientPosition = str(ds, DCM_PatientPosition);
+  s.bodyPart = str(ds, DCM_BodyPartExamined);
+  s.seriesNumber = integer(ds, DCM_SeriesNumber, 0);
+  s.transferSyntax = xferName(ds->getOriginalXfer());
+}
+
+/// The image planes of one dataset (one per frame), with per-frame geometry and rescale from the
+/// enhanced functional groups where present. `notes` receives what had to be assumed.
+Result<std::vector<DicomSlice>> extractSlices(DcmDataset *ds, const std::string &file,
+                                              std::vector<std::string> &notes) {
+  const std::string where = "DICOM " + file + ": ";
+  const std::string sop = str(ds, DCM_SOPClassUID);
+  if (!ds->tagExists(DCM_PixelData) && !ds->tagExists(DCM_FloatPixelData) &&
+      !ds->tagExists(DCM_DoubleFloatPixelData))
+    return makeError(where + "no pixel data (" + sopClassName(sop) + "); not an image");
+  Uint16 rows = 0, cols = 0;
+  ds->findAndGetUint16(DCM_Rows, rows);
+  ds->findAndGetUint16(DCM_Columns, cols);
+  if (rows == 0 || cols == 0)
+    return makeError(where + "missing or zero Rows/Columns");
+  if (!ds->tagExists(DCM_PixelData))
+    return makeError(where + "float pixel data (FloatPixelData) is not supported");
+  Uint16 spp = 1;
+  if (ds->findAndGetUint16(DCM_SamplesPerPixel, spp).good() && spp != 1)
+    return makeError(where + "colour image (" + std::to_string(spp) +
+                     " samples per pixel); only greyscale images form volumes");
+  const int frames = std::max(1, integer(ds, DCM_NumberOfFrames, 1));
+  if (frames > 100000)
+    return makeError(where + "implausible NumberOfFrames " + std::to_string(frames));
+
+  DcmItem *shared = sequenceItem(ds, DCM_SharedFunctionalGroupsSequence, 0);
+  DicomSlice base;
+  base.file = file;
+  base.rows = rows;
+  base.columns = cols;
+  base.instanceNumber = integer(ds, DCM_InstanceNumber, 0);
+  base.hasPosition = vec3(ds, DCM_ImagePositionPatient, 0, base.position);
+  Eigen::Vector3d r, c;
+  if (vec3(ds, DCM_ImageOrientationPatient, 0, r) && vec3(ds, DCM_ImageOrientationPatient, 3, c)) {
+    base.rowDir = r;
+    base.columnDir = c;
+    base.hasOrientation = true;
+  }
+  double ps0 = 0, ps1 = 0;
+  if (number(ds, DCM_PixelSpacing, 0, ps0) && number(ds, DCM_PixelSpacing, 1, ps1))
+    base.pixelSpacing = {ps1, ps0};
+  else if (number(ds, DCM_ImagerPixelSpacing, 0, ps0) && number(ds, DCM_ImagerPixelSpacing, 1, ps1))
+    base.pixelSpacing = {ps1, ps0};
+  number(ds, DCM_RescaleSlope, 0, base.slope);
+  number(ds, DCM_RescaleIntercept, 0, base.intercept);
+  if (double scale = 0; sop == UID_RTDoseStorage && number(ds, DCM_DoseGridScaling, 0, scale))
+    base.slope = scale;
+
+  // Legacy multi-frame stacks: RT dose grid offsets, or a uniform stack at the slice spacing.
+  std::vector<double> frameOffsets;
+  if (frames > 1) {
+    for (unsigned long f = 0; f < static_cast<unsigned long>(frames); ++f) {
+      double o = 0;
+      if (!number(ds, DCM_GridFrameOffsetVector, f, o))
+        break;
+      frameOffsets.push_back(o);
+    }
+    if (frameOffsets.size() != static_cast<std::size_t>(frames))
+      frameOffsets.clear();
+  }
+
+  std::vector<DicomSlice> out;
+  out.reserve(static_cast<std::size_t>(frames));
+  bool stackedWithoutPosition = false;
+  double stackSpacing = 0;
+  for (int f = 0; f < frames; ++f) {
+    DicomSlice s = base;
+    s.frame = f;
+    FrameGroups g{sequenceItem(ds, DCM_PerFrameFunctionalGroupsSequence, f), shared, ds};
+    g.find(DCM_PlanePositionSequence, [&](DcmItem *m) {
+      return s.hasPosition = vec3(m, DCM_ImagePositionPatient, 0, s.position);
+    });
+    g.find(DCM_PlaneOrientationSequence, [&](DcmItem *m) {
+      Eigen::Vector3d fr, fc;
+      if (!vec3(m, DCM_ImageOrientationPatient, 0, fr) ||
+          !vec3(m, DCM_ImageOrientationPatient, 3, fc))
+        return false;
+      s.rowDir = fr;
+      s.columnDir = fc;
+      return s.hasOrientation = true;
+    });
+    g.find(DCM_PixelMeasuresSequence, [&](DcmItem *m) {
+      double a = 0, b = 0;
+      if (!number(m, DCM_PixelSpacing, 0, a) || !number(m, DCM_PixelSpacing, 1, b))
+        return false;
+      s.pixelSpacing = {b, a};
+      return true;
+    });
+    g.find(DCM_PixelValueTransformationSequence, [&](DcmItem *m) {
+      double slope = 1, icpt = 0;
+      if (!number(m, DCM_RescaleSlope, 0, slope))
+        return false;
+      number(m, DCM_RescaleIntercept, 0, icpt);
+      s.slope = slope;
+      s.intercept = icpt;
+      return true;
+    });
+    if (frames > 1 && g.perFrame == nullptr && base.hasPosition) {
+      // No per-frame positions: offset each frame along the normal.
+      const Eigen::Vector3d n = base.rowDir.cross(base.columnDir).normalized();
+      if (!frameOffsets.empty()) {
+        s.position = base.position + frameOffsets[static_cast<std::size_t>(f)] * n;
+      } else {
+        if (stackSpacing == 0 && !number(ds, DCM_SpacingBetweenSlices, 0, stackSpacing) &&
+            !number(ds, DCM_SliceThickness, 0, stackSpacing))
+          stackSpacing = 1.0;
+        s.position = base.position + f * stackSpacing * n;
+        stackedWithoutPosition = true;
+      }
+    }
+    out.push_back(s);
+  }
+  if (stackedWithoutPosition) {
+    std::ostringstream m;
+    m << file << ": " << frames << " frames carry no positions; stacked " << stackSpacing
+      << " mm apart along the slice normal";
+    notes.push_back(m.str());
+  }
+  return out;
+}
+
+/// Decodes frame `frame` of a loaded dataset to float (rescaled, MONOCHROME1 inverted).
+Result<std::vector<float>> decodeFrame(DcmDataset *ds, const DicomSlice &s,
+                                       const std::string &file) {
+  const std::string where = "DICOM " + file + ": ";
+  const E_TransferSyntax xs = ds->getOriginalXfer();
+  DcmXfer xfer(xs);
+  if (xfer.isEncapsulated() && !DcmCodecList::canChangeCoding(xs, EXS_LittleEndianExplicit))
+    return makeError(where + "transfer syntax " + xferName(xs) +
+                     " cannot be decoded (no decoder for it in this build); convert the file "
+                     "to an uncompressed or JPEG/JPEG-LS/RLE syntax first");
+  Uint16 bitsAllocated = 0, bitsStored = 0, highBit = 0, pixelRep = 0;
+  ds->findAndGetUint16(DCM_BitsAllocated, bitsAllocated);
+  if (ds->findAndGetUint16(DCM_BitsStored, bitsStored).bad())
+    bitsStored = bitsAllocated;
+  if (ds->findAndGetUint16(DCM_HighBit, highBit).bad())
+    highBit = static_cast<Uint16>(bitsStored - 1);
+  ds->findAndGetUint16(DCM_PixelRepresentation, pixelRep);
+  if (bitsAllocated != 8 && bitsAllocated != 16 && bitsAllocated != 32)
+    return makeError(where + "BitsAllocated " + std::to_string(bitsAllocated) +
+                     " is not supported (8, 16 and 32 are)");
+  if (bitsStored == 0 || bitsStored > bitsAllocated || highBit >= bitsAllocated ||
+      highBit + 1 < bitsStored)
+    return makeError(where + "inconsistent BitsStored " + std::to_string(bitsStored) +
+                     " / HighBit " + std::to_string(highBit) + " for BitsAllocated " +
+                     std::to_string(bitsAllocated));
+  const std::string photometric = str(ds, DCM_PhotometricInterpretation);
+  if (!photometric.empty() && photometric != "MONOCHROME1" && photometric != "MONOCHROME2")
+    return makeError(where + "photometric interpretation " + photometric +
+                     " is not supported (greyscale MONOCHROME1/2 only)");
+
+  DcmElement *element = nullptr;
+  if (ds->findAndGetElement(DCM_PixelData, element).bad() || element == nullptr)
+    return makeError(where + "no pixel data");
+  auto *pixels = OFstatic_cast(DcmPixelData *, element);
+  const std::size_t count = static_cast<std::size_t>(s.rows) * static_cast<std::size_t>(s.columns);
+  const std::size_t bytesPer = bitsAllocated / 8u;
+  Uint32 frameSize = 0;
+  if (pixels->getUncompressedFrameSize(ds, frameSize).bad() || frameSize < count * bytesPer)
+    return makeError(where + "cannot work out the frame size");
+  if (!xfer.isEncapsulated()) {
+    const std::uint64_t need = static_cast<std::uint64_t>(s.frame + 1) * count * bytesPer;
+    if (element->getLength() < need)
+      return makeError(where + "pixel data is truncated: " + std::to_string(element->getLength()) +
+                       " bytes where frame " + std::to_string(s.frame + 1) + " needs " +
+                       std::to_string(need));
+  }
+  std::vector<unsigned char> buffer(frameSize + 1u);
+  Uint32 startFragment = 0;
+  OFString colorModel;
+  OFCondition cond = pixels->getUncompressedFrame(ds, static_cast<Uint32>(s.frame), startFragment,
+                                                  buffer.data(), frameSize, colorModel);
+  if (cond.bad())
+    return makeError(where + "cannot decode frame " + std::to_string(s.frame + 1) + " (" +
+                     xferName(xs) + "): " + cond.text());
+
+  const unsigned shift = static_cast<unsigned>(highBit + 1 - bitsStored);
+  const std::uint32_t mask =
+      bitsStored >= 32 ? 0xffffffffu : ((std::uint32_t{1} << bitsStored) - 1u);
+  const bool isSigned = pixelRep == 1;
+  const double storedMin = isSigned ? -std::ldexp(1.0, bitsStored - 1) : 0.0;
+  const double storedMax =
+      isSigned ? std::ldexp(1.0, bitsStored - 1) - 1.0 : std::ldexp(1.0, bitsStored) - 1.0;
+  const bool invert = photometric == "MONOCHROME1";
+  std::vector<float> out(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    std::uint32_t raw = 0;
+    if (bytesPer == 1) {
+      raw = buffer[i];
+    } else if (bytesPer == 2) {
+      Uint16 v;
+      std::memcpy(&v, buffer.data() + 2 * i, 2);
+      raw = v;
+    } else {
+      Uint32 v;
+      std::memcpy(&v, buffer.data() + 4 * i, 4);
+      raw = v;
+    }
+    std::uint32_t bits = (raw >> shift) & mask;
+    double v;
+    if (isSigned && bitsStored < 32 && (bits & (std::uint32_t{1} << (bitsStored - 1))) != 0)
+      v = static_cast<double>(bits) - std::ldexp(1.0, bitsStored);
+    else if (isSigned && bitsStored == 32)
+      v = static_cast<double>(static_cast<std::int32_t>(bits));
+    else
+      v = static_cast<double>(bits);
+    if (invert)
+      v = storedMax + storedMin - v;
+    out[i] = static_cast<float>(s.slope * v + s.intercept);
+  }
+  return out;
+}
+
+OFCondition loadFull(DcmFileFormat &ff, const std::string &file) {
+  return ff.loadFile(file.c_str(), EXS_Unknown, EGL_noChange, DCM_MaxReadLength, ERM_autoDetect);
+}
+
+/// The referenced image files of a DICOMDIR, resolved against its folder.
+Result<std::vector<std::string>> dicomdirFiles(const std::string &path) {
+  DcmFileFormat ff;
+  OFCondition c = ff.loadFile(path.c_str());
+  if (c.bad())
+    return makeError("DICOMDIR " + path + ": cannot read (" + std::string(c.text()) + ")");
+  DcmDataset *ds = ff.getDataset();
+  const fs::path dir = fs::path(path).parent_path();
+  std::vector<std::string> files;
+  DcmSequenceOfItems *seq = nullptr;
+  if (ds->findAndGetSequence(DCM_DirectoryRecordSequence, seq).bad() || seq == nullptr)
+    return makeError("DICOMDIR " + path + ": no directory records");
+  for (unsigned long i = 0; i < seq->card(); ++i) {
+    DcmItem *rec = seq->getItem(i);
+    OFString id;
+    if (rec == nullptr || rec->findAndGetOFStringArray(DCM_ReferencedFileID, id).bad() ||
+        id.empty())
+      continue;
+    std::string rel(id.c_str());
+    std::replace(rel.begin(), rel.end(), '\\', '/');
+    fs::path p = dir / rel;
+    std::error_code ec;
+    if (!fs::exists(p, ec)) {
+      // Media written on case-insensitive systems: try the other case.
+      for (const std::string &alt : {lower(rel), std::string()}) {
+        if (alt.empty())
+          break;
+        if (fs::exists(dir / alt, ec)) {
+          p = dir / alt;
+          break;
+        }
+      }
+    }
+    files.push_back(p.string());
+  }
+  if (files.empty())
+    return makeError("DICOMDIR " + path + ": references no files");
+  return files;
+}
+
+bool isDicomdir(const std::string &path) {
+  const std::string name = fs::path(path).filename().string();
+  if (lower(name) == "dicomdir")
+    return true;
+  return false;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+std::string fmt(double v, int precision = 4) {
+  std::ostringstream o;
+  o.precision(precision);
+  o << v;
+  return o.str();
+}
+
+std::string sliceName(const DicomSlice &s, std::size_t index) {
+  std::string n = "slice " + std::to_string(index + 1);
+  if (s.instanceNumber != 0)
+    n += " (instance " + std::to_string(s.instanceNumber) + ")";
+  return n;
+}
+
+} // namespace
+
+bool looksLikeDicom(const std::string &path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return false;
+  char head[132] = {};
+  in.read(head, sizeof head);
+  const auto got = in.gcount();
+  if (got >= 132 && std::memcmp(head + 128, "DICM", 4) == 0)
+    return true;
+  // No preamble: a dataset starting with a group 0002 or 0008 element, little endian.
+  if (got >= 8) {
+    const auto group = static_cast<unsigned>(static_cast<unsigned char>(head[0])) |
+                       (static_cast<unsigned>(static_cast<unsigned char>(head[1])) << 8u);
+    const auto groupBE = (static_cast<unsigned>(static_cast<unsigned char>(head[0])) << 8u) |
+                         static_cast<unsigned>(static_cast<unsigned char>(head[1]));
+    return group == 0x0002 || group == 0x0008 || groupBE == 0x0008;
+  }
+  return false;
+}
+
+Result<DicomGeometry> planGeometry(std::vector<DicomSlice> &slices) {
+  if (slices.empty())
+    return makeError("no slices");
+  const DicomSlice &a = slices.front();
+  for (const DicomSlice &s : slices) {
+    if (s.rows != a.rows || s.columns != a.columns)
+      return makeError("slices differ in size: " + a.file + " is " + std::to_string(a.columns) +
+                       "x" + std::to_string(a.rows) + " but " + s.file + " is " +
+                       std::to_string(s.columns) + "x" + std::to_string(s.rows));
+    if ((s.rowDir - a.rowDir).norm() > 1e-3 || (s.columnDir - a.columnDir).norm() > 1e-3)
+      return makeError("slices have different orientations (" + a.file + " and " + s.file +
+                       "); a series that mixes orientations (e.g. localizers) cannot be stacked");
+    if ((s.pixelSpacing - a.pixelSpacing).norm() > 1e-3 * a.pixelSpacing.norm())
+      return makeError("slices have different pixel spacings (" + a.file + " and " + s.file + ")");
+    if (!s.hasPosition)
+      return makeError(s.file + " has no ImagePositionPatient; the series cannot be placed");
+  }
+  if (slices.size() < 2)
+    return makeError("only one slice (" + a.file +
+                     "); a volume needs at least two. Open the folder that holds the whole "
+                     "series");
+  if (a.pixelSpacing.minCoeff() <= 0)
+    return makeError("non-positive PixelSpacing in " + a.file);
+
+  DicomGeometry g;
+  Eigen::Vector3d r = a.rowDir, c = a.columnDir;
+  if (!a.hasOrientation) {
+    g.warnings.push_back("no ImageOrientationPatient: slices assumed axial (x: R→L, y: A→P)");
+  }
+  if (r.norm() < 1e-6 || c.norm() < 1e-6 || r.normalized().cross(c.normalized()).norm() < 0.5)
+    return makeError("degenerate ImageOrientationPatient in " + a.file);
+  r.normalize();
+  c = (c - c.dot(r) * r).normalized();
+  const Eigen::Vector3d n = r.cross(c);
+
+  std::stable_sort(slices.begin(), slices.end(), [&](const DicomSlice &x, const DicomSlice &y) {
+    const double wx = x.position.dot(n), wy = y.position.dot(n);
+    if (wx != wy)
+      return wx < wy;
+    return x.instanceNumber < y.instanceNumber;
+  });
+  const std::size_t count = slices.size();
+  const Eigen::Vector3d p0 = slices.front().position;
+  std::vector<double> w(count), su(count), sv(count), steps;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Eigen::Vector3d d = slices[k].position - p0;
+    w[k] = d.dot(n);
+    su[k] = d.dot(r);
+    sv[k] = d.dot(c);
+  }
+  const double dx = a.pixelSpacing[0], dy = a.pixelSpacing[1];
+  for (std::size_t k = 0; k + 1 < count; ++k) {
+    const double step = w[k + 1] - w[k];
+    if (step < 1e-3 * std::min(dx, dy))
+      return makeError("slices " + slices[k].file + " and " + slices[k + 1].file +
+                       " lie at the same position; the series holds several images per "
+                       "position (echoes, phases or time points), which cannot form one volume");
+    steps.push_back(step);
+  }
+  const double m = median(steps);
+  const double length = w.back() - w.front();
+
+  // Uneven spacing and gaps, reported as runs of equal steps.
+  bool uneven = false;
+  std::vector<std::string> gaps, irregular;
+  auto sameStep = [&](double x, double y) { return std::abs(x - y) <= 0.01 * m + 1e-4; };
+  for (std::size_t k = 0; k < steps.size();) {
+    std::size_t end = k + 1;
+    while (end < steps.size() && sameStep(steps[end], steps[k]))
+      ++end;
+    if (sameStep(steps[k], m)) {
+      k = end;
+      continue;
+    }
+    uneven = true;
+    const double ratio = steps[k] / m;
+    const std::string between =
+        end == k + 1 ? sliceName(slices[k], k) + " and " + sliceName(slices[k + 1], k + 1)
+                     : "slices " + std::to_string(k + 1) + " to " + std::to_string(end + 1) + " (" +
+                           std::to_string(end - k) + " steps)";
+    if (ratio > 1.5 && std::abs(ratio - std::round(ratio)) < 0.15)
+      gaps.push_back(std::to_string(static_cast<int>(std::round(ratio)) - 1) + " missing " +
+                     (end == k + 1 ? "between " : "in each step of ") + between + " (gap " +
+                     fmt(steps[k]) + " mm)");
+    else
+      irregular.push_back(between + ": " + fmt(steps[k]) + " mm");
+    k = end;
+  }
+  auto joinList = [](const std::vector<std::string> &v, std::size_t max) {
+    std::string s;
+    for (std::size_t i = 0; i < v.size() && i < max; ++i)
+      s += (i ? "; " : "") + v[i];
+    if (v.size() > max)
+      s += "; and " + std::to_string(v.size() - max) + " more";
+    return s;
+  };
+  if (!gaps.empty())
+    g.warnings.push_back("missing slices: " + joinList(gaps, 8) + "; resampled every " + fmt(m) +
+                         " mm");
+  if (!irregular.empty())
+    g.warnings.push_back("uneven slice spacing (usual step " + fmt(m) +
+                         " mm): " + joinList(irregular, 8) + "; resampled every " + fmt(m) + " mm");
+
+  // Gantry tilt: slice origins drift within the slice plane.
+  double maxShift = 0;
+  for (std::size_t k = 0; k < count; ++k)
+    maxShift = std::max(maxShift, std::hypot(su[k], sv[k]));
+  const bool tilted = maxShift > 0.01 * std::min(dx, dy);
+  if (tilted) {
+    const double drift = std::hypot(su.back(), sv.back());
+    g.tiltDegrees = std::atan2(drift, length) * 180.0 / 3.14159265358979323846;
+  }
+
+  const Eigen::Vector3d delta = slices.back().position - p0;
+  g.resampled = uneven || tilted;
+  Eigen::Vector3d origin = p0;
+  if (!g.resampled) {
+    g.dims = {a.columns, a.rows, static_cast<int>(count)};
+    g.placement.spacing = {dx, dy, length / static_cast<double>(count - 1)};
+  } else {
+    const double umin = *std::min_element(su.begin(), su.end());
+    const double vmin = *std::min_element(sv.begin(), sv.end());
+    const double umax = *std::max_element(su.begin(), su.end()) + (a.columns - 1) * dx;
+    const double vmax = *std::max_element(sv.begin(), sv.end()) + (a.rows - 1) * dy;
+    const double nz = std::round(length / m) + 1;
+    // Whole pixels that cover every slice's footprint.
+    const double nu = std::ceil((umax - umin) / dx - 1e-6) + 1;
+    const double nv = std::ceil((vmax - vmin) / dy - 1e-6) + 1;
+    if (nz > 65536 || nu > 65536 || nv > 65536)
+      return makeError("implausible series extent (" + fmt(length) + " mm in " +
+                       std::to_string(count) + " slices)");
+    g.dims = {static_cast<int>(nu), static_cast<int>(nv), static_cast<int>(nz)};
+    g.placement.spacing = {dx, dy, length / (nz - 1)};
+    origin = p0 + umin * r + vmin * c;
+    if (tilted)
+      g.warnings.push_back("gantry tilt of " + fmt(g.tiltDegrees, 3) +
+                           "° corrected: slices resampled onto an orthogonal grid of " +
+                           std::to_string(g.dims[0]) + "x" + std::to_string(g.dims[1]) + "x" +
+                           std::to_string(g.dims[2]));
+  }
+  (void)delta;
+  g.placement.direction.col(0) = r;
+  g.placement.direction.col(1) = c;
+  g.placement.direction.col(2) = n;
+  g.placement.origin = origin;
+  return g;
+}
+
+Result<DicomScan> scanDicom(const std::string &path, const ProgressSink &progress) {
+  initDcmtk();
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    return makeError("DICOM " + path + ": no such file or folder");
+  std::vector<std::string> files;
+  DicomScan scan;
+  scan.path = path;
+  if (fs::is_directory(path, ec)) {
+    fs::recursive_directory_iterator it(path, fs::directory_options::skip_permission_denied, ec);
+    if (ec)
+      return makeError("DICOM " + path + ": cannot list folder (" + ec.message() + ")");
+    for (const fs::recursive_directory_iterator end; it != end; it.increment(ec)) {
+      if (ec) {
+        scan.skipped.push_back(path + ": " + ec.message());
+        break;
+      }
+      std::error_code sec;
+      const fs::path p = it->path();
+      if (it->is_directory(sec))
+        continue;
+      if (!it->is_regular_file(sec)) {
+        scan.skipped.push_back(p.string() + ": not a regular file");
+        continue;
+      }
+      if (isDicomdir(p.string()))
+        continue; // the files it references are found by the walk itself
+      files.push_back(p.string());
+    }
+    std::sort(files.begin(), files.end());
+  } else if (isDicomdir(path)) {
+    auto listed = dicomdirFiles(path);
+    if (!listed)
+      return listed.error();
+    files = std::move(listed).value();
+  } else {
+    files.push_back(path);
+  }
+
+  std::map<std::string, DicomSeries> bySeries;
+  std::map<std::string, std::vector<std::string>> notes;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (progress.cancelled())
+      return makeError("cancelled");
+    progress.report(static_cast<double>(i) / static_cast<double>(files.size()));
+    const std::string &file = files[i];
+    ++scan.filesExamined;
+    std::error_code sec;
+    const auto size = fs::file_size(file, sec);
+    if (sec) {
+      scan.skipped.push_back(file + ": cannot read (" + sec.message() + ")");
+      continue;
+    }
+    if (size == 0) {
+      scan.skipped.push_back(file + ": empty file");
+      continue;
+    }
+    if (!looksLikeDicom(file)) {
+      std::ifstream probe(file, std::ios::binary);
+      scan.skipped.push_back(file + (probe ? ": not a DICOM file" : ": cannot be opened"));
+      continue;
+    }
+    DcmFileFormat ff;
+    OFCondition c = ff.loadFile(file.c_str(), EXS_Unknown, EGL_noChange, 4096, ERM_autoDetect);
+    if (c.bad()) {
+      scan.skipped.push_back(file + ": unreadable DICOM (" + std::string(c.text()) + ")");
+      continue;
+    }
+    DcmDataset *ds = ff.getDataset();
+    if (str(ff.getMetaInfo(), DCM_MediaStorageSOPClassUID) == UID_MediaStorageDirectoryStorage)
+      continue;
+    std::vector<std::string> fileNotes;
+    auto slices = extractSlices(ds, file, fileNotes);
+    if (!slices) {
+      std::string msg = slices.error().message;
+      if (msg.rfind("DICOM ", 0) == 0)
+        msg = msg.substr(6);
+      scan.skipped.push_back(msg);
+      continue;
+    }
+    std::string uid = str(ds, DCM_SeriesInstanceUID);
+    const std::string key = uid.empty() ? "(no SeriesInstanceUID) " + file : uid;
+    auto [entry, inserted] = bySeries.try_emplace(key);
+    if (inserted)
+      readSeriesAttributes(ds, entry->second);
+    for (DicomSlice &s : slices.value())
+      entry->second.slices.push_back(std::move(s));
+    for (std::string &n : fileNotes)
+      notes[key].push_back(std::move(n));
+  }
+  for (auto &[key, s] : bySeries) {
+    s.geometry = planGeometry(s.slices);
+    if (s.geometry)
+      for (const std::string &n : notes[key])
+        s.geometry.value().warnings.push_back(n);
+    scan.series.push_back(std::move(s));
+  }
+  std::stable_sort(scan.series.begin(), scan.series.end(),
+                   [](const DicomSeries &x, const DicomSeries &y) {
+                     if (x.studyUid != y.studyUid)
+                       return x.studyUid < y.studyUid;
+                     if (x.seriesNumber != y.seriesNumber)
+                       return x.seriesNumber < y.seriesNumber;
+                     return x.description < y.description;
+                   });
+  progress.report(1.0);
+  if (scan.series.empty()) {
+    std::string msg = "DICOM " + path + ": no image series found (" +
+                      std::to_string(scan.filesExamined) + " file(s) examined)";
+    for (std::size_t i = 0; i < scan.skipped.size() && i < 5; ++i)
+      msg += "\n  " + scan.skipped[i];
+    if (scan.skipped.size() > 5)
+      msg += "\n  ... and " + std::to_string(scan.skipped.size() - 5) + " more";
+    return makeError(msg);
+  }
+  return scan;
+}
+
+Result<const DicomSeries *> selectSeries(const DicomScan &scan, std::string_view selector) {
+  if (selector.empty()) {
+    if (scan.series.size() == 1)
+      return &scan.series.front();
+    std::string msg = "DICOM " + scan.path + ": holds " + std::to_string(scan.series.size()) +
+                      " series; choose one with --series INDEX or UID:";
+    for (std::size_t i = 0; i < scan.series.size(); ++i) {
+      const DicomSeries &s = scan.series[i];
+      msg += "\n  " + std::to_string(i + 1) + ": " + s.modality + " \"" + s.description + "\", " +
+             std::to_string(s.slices.size()) + " slice(s), " + s.seriesUid;
+    }
+    return makeError(msg);
+  }
+  for (const DicomSeries &s : scan.series)
+    if (s.seriesUid == selector)
+      return &s;
+  const std::string sel(selector);
+  if (std::all_of(sel.begin(), sel.end(), [](unsigned char ch) { return std::isdigit(ch); }) &&
+      sel.size() < 6) {
+    const std::size_t index = std::stoul(sel);
+    if (index >= 1 && index <= scan.series.size())
+      return &scan.series[index - 1];
+  }
+  return makeError("DICOM " + scan.path + ": no series '" + sel + "' (there are " +
+                   std::to_string(scan.series.size()) + "; give an index 1.." +
+                   std::to_string(scan.series.size()) + " or a SeriesInstanceUID)");
+}
+
+Result<std::vector<float>> readDicomFrame(const std::string &file, int frame) {
+  initDcmtk();
+  DcmFileFormat ff;
+  OFCondition c = loadFull(ff, file);
+  if (c.bad())
+    return makeError("DICOM " + file + ": unreadable (" + std::string(c.text()) + ")");
+  std::vector<std::string> notes;
+  auto slices = extractSlices(ff.getDataset(), file, notes);
+  if (!slices)
+    return slices.error();
+  if (frame < 0 || static_cast<std::size_t>(frame) >= slices.value().size())
+    return makeError("DICOM " + file + ": no frame " + std::to_string(frame + 1));
+  return decodeFrame(ff.getDataset(), slices.value()[static_cast<std::size_t>(frame)], file);
+}
+
+Result<ScalarVolume> loadDicomSeries(const DicomSeries &series, const ProgressSink &progress) {
+  initDcmtk();
+  const std::string name = series.slices.empty()
+                               ? std::string("(empty series)")
+                               : fs::path(series.slices[0].file).parent_path().string();
+  const std::string where = "DICOM series " + series.seriesUid + " in " + name + ": ";
+  if (!series.geometry)
+    return makeError(where + series.geometry.error().message);
+  const DicomGeometry &g = series.geometry.value();
+  auto samples = checkedSampleCount(g.dims);
+  if (!samples)
+    return makeError(where + samples.error().message);
+
+  ScalarVolume vol;
+  vol.dims = g.dims;
+  vol.placement = g.placement;
+  vol.source = name;
+  vol.warnings = g.warnings;
+  try {
+    vol.data.assign(samples.value(), std::numeric_limits<float>::quiet_NaN());
+  } catch (const std::bad_alloc &) {
+    return makeError(where + "not enough memory for " + std::to_string(samples.value()) +
+                     " samples");
+  }
+  vol.metadata["modality"] = series.modality;
+  vol.metadata["series.description"] = series.description;
+  vol.metadata["series.uid"] = series.seriesUid;
+  vol.metadata["series.date"] = series.date;
+  vol.metadata["patient.position"] = series.patientPosition;
+  vol.metadata["transfer.syntax"] = series.transferSyntax;
+  if (series.modality == "CT")
+    vol.metadata["units"] = "HU";
+
+  // Decoded-slice cache: the two slices bracketing the current output plane, and one loaded file.
+  std::map<std::size_t, std::vector<float>> cache;
+  std::string loadedFile;
+  auto fileFormat = std::make_unique<DcmFileFormat>();
+  auto slice = [&](std::size_t k) -> Result<const std::vector<float> *> {
+    if (auto it = cache.find(k); it != cache.end())
+      return &it->second;
+    const DicomSlice &s = series.slices[k];
+    if (s.file != loadedFile) {
+      fileFormat = std::make_unique<DcmFileFormat>();
+      loadedFile.clear();
+      OFCondition c = loadFull(*fileFormat, s.file);
+      if (c.bad())
+        return makeError("DICOM " + s.file + ": unreadable (" + std::string(c.text()) + ")");
+      loadedFile = s.file;
+    }
+    auto px = decodeFrame(fileFormat->getDataset(), s, s.file);
+    if (!px)
+      return px.error();
+    while (cache.size() >= 2)
+      cache.erase(cache.begin());
+    return &cache.emplace(k, std::move(px).value()).first->second;
+  };
+
+  const std::size_t nx = static_cast<std::size_t>(g.dims[0]);
+  const std::size_t ny = static_cast<std::size_t>(g.dims[1]);
+  const std::size_t plane = nx * ny;
+  const int cols = series.slices[0].columns, rows = series.slices[0].rows;
+  const Eigen::Vector3d r = g.placement.direction.col(0), c = g.placement.direction.col(1),
+                        n = g.placement.direction.col(2);
+  // Slice frames relative to the grid origin, in millimetres along r, c and n.
+  std::vector<Eigen::Vector3d> at(series.slices.size());
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    const Eigen::Vector3d d = series.slices[k].position - g.placement.origin;
+    at[k] = {d.dot(r), d.dot(c), d.dot(n)};
+  }
+  const double dx = g.placement.spacing[0], dy = g.placement.spacing[1],
+               dz = g.placement.spacing[2];
+  float lowest = std::numeric_limits<float>::infinity();
+  std::size_t k = 0;
+  for (int z = 0; z < g.dims[2]; ++z) {
+    if (progress.cancelled())
+      return makeError("cancelled");
+    progress.report(static_cast<double>(z) / g.dims[2]);
+    float *out = vol.data.data() + static_cast<std::size_t>(z) * plane;
+    if (!g.resampled) {
+      auto px = slice(static_cast<std::size_t>(z));
+      if (!px)
+        return px.error();
+      std::copy(px.value()->begin(), px.value()->end(), out);
+      for (float v : *px.value())
+        lowest = std::min(lowest, v);
+      continue;
+    }
+    const double wz = z * dz;
+    while (k + 2 < at.size() && at[k + 1][2] <= wz)
+      ++k;
+    const double span = at[k + 1][2] - at[k][2];
+    const double t = std::clamp((wz - at[k][2]) / span, 0.0, 1.0);
+    const std::size_t ks[2] = {k, k + 1};
+    const double weights[2] = {1.0 - t, t};
+    std::fill(out, out + plane, 0.0f);
+    std::vector<float> coverage(plane, 0.0f);
+    for (int e = 0; e < 2; ++e) {
+      if (weights[e] == 0.0)
+        continue;
+      auto px = slice(ks[e]);
+      if (!px)
+        return px.error();
+      const std::vector<float> &img = *px.value();
+      for (float v : img)
+        lowest = std::min(lowest, v);
+      const Eigen::Vector3d &o = at[ks[e]];
+      for (std::size_t y = 0; y < ny; ++y) {
+        const double fy = (static_cast<double>(y) * dy - o[1]) / dy;
+        if (fy < -1e-6 || fy > rows - 1 + 1e-6)
+          continue;
+        const int y0 = std::clamp(static_cast<int>(std::floor(fy)), 0, std::max(rows - 2, 0));
+        const double ty = std::clamp(fy - y0, 0.0, 1.0);
+        for (std::size_t x = 0; x < nx; ++x) {
+          const double fx = (static_cast<double>(x) * dx - o[0]) / dx;
+          if (fx < -1e-6 || fx > cols - 1 + 1e-6)
+            continue;
+          const int x0 = std::clamp(static_cast<int>(std::floor(fx)), 0, std::max(cols - 2, 0));
+          const double tx = std::clamp(fx - x0, 0.0, 1.0);
+          const std::size_t i00 = static_cast<std::size_t>(y0) * cols + x0;
+          const int x1 = std::min(x0 + 1, cols - 1), y1 = std::min(y0 + 1, rows - 1);
+          const double v0 =
+              img[i00] * (1 - tx) + img[static_cast<std::size_t>(y0) * cols + x1] * tx;
+          const double v1 = img[static_cast<std::size_t>(y1) * cols + x0] * (1 - tx) +
+                            img[static_cast<std::size_t>(y1) * cols + x1] * tx;
+          out[y * nx + x] += static_cast<float>(weights[e] * (v0 * (1 - ty) + v1 * ty));
+          coverage[y * nx + x] += static_cast<float>(weights[e]);
+        }
+      }
+    }
+    for (std::size_t i = 0; i < plane; ++i)
+      out[i] =
+          coverage[i] > 0.999f ? out[i] : std::numeric_limits<float>::quiet_NaN(); // filled below
+  }
+  // Grid points that no slice covers (the wedges a tilt correction opens) get the background.
+  for (float &v : vol.data)
+    if (std::isnan(v))
+      v = lowest;
+  progress.report(1.0);
+  return vol;
+}
+
+Status parseDicomBuffer(std::string_view bytes) {
+  initDcmtk();
+  DcmInputBufferStream stream;
+  stream.setBuffer(bytes.data(), static_cast<offile_off_t>(bytes.size()));
+  stream.setEos();
+  DcmFileFormat ff;
+  ff.transferInit();
+  OFCondition c = ff.read(stream, EXS_Unknown, EGL_noChange, DCM_MaxReadLength);
+  ff.transferEnd();
+  if (c.bad())
+    return makeError(std::string("unreadable: ") + c.text());
+  std::vector<std::string> notes;
+  auto slices = extractSlices(ff.getDataset(), "(buffer)", notes);
+  if (!slices)
+    return slices.error();
+  std::vector<DicomSlice> copy = slices.value();
+  (void)planGeometry(copy);
+  for (const DicomSlice &s : slices.value()) {
+    if (static_cast<std::uint64_t>(s.rows) * s.columns > (std::uint64_t{1} << 26))
+      return makeError("frame too large");
+    auto px = decodeFrame(ff.getDataset(), s, "(buffer)");
+    if (!px)
+      return px.error();
+    if (s.frame >= 8)
+      break;
+  }
+  return Ok{};
+}
+
+} // namespace btv

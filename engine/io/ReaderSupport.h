@@ -1,0 +1,157 @@
+#pragma once
+/// @file ReaderSupport.h
+/// @brief Internal to the MetaImage, NIfTI and SLC readers: byte sources (memory, file, zlib or
+/// gzip inflation), block-wise sample decoding with progress, and small text helpers.
+///
+/// Messages in the errors returned here carry no "<format> <path>: " prefix; the readers add it.
+
+#include "core/Placement.h"
+#include "core/Progress.h"
+#include "core/Result.h"
+#include "io/RawReader.h"
+
+#include <zlib.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace btv::detail {
+
+/// @brief A forward-only stream of bytes.
+class ByteSource {
+public:
+  virtual ~ByteSource() = default;
+  /// @brief Reads up to `n` bytes into `dst`; fewer only at the end of the data.
+  virtual Result<std::size_t> read(unsigned char *dst, std::size_t n) = 0;
+};
+
+/// @brief Bytes held in memory (not copied: `bytes` must outlive the source).
+class MemorySource : public ByteSource {
+public:
+  explicit MemorySource(std::string_view bytes) : m_bytes(bytes) {}
+  Result<std::size_t> read(unsigned char *dst, std::size_t n) override;
+
+private:
+  std::string_view m_bytes;
+  std::size_t m_pos = 0;
+};
+
+/// @brief Bytes read from an open file stream, from its current position, at most `limit` of them.
+class FileSource : public ByteSource {
+public:
+  explicit FileSource(std::ifstream &in, std::uint64_t limit = UINT64_MAX)
+      : m_in(in), m_left(limit) {}
+  Result<std::size_t> read(unsigned char *dst, std::size_t n) override;
+
+private:
+  std::ifstream &m_in;
+  std::uint64_t m_left;
+};
+
+/// @brief Inflates a zlib or gzip stream (the header is detected) read from another source. The
+/// data end at the end of the first compressed stream.
+class InflateSource : public ByteSource {
+public:
+  explicit InflateSource(ByteSource &in);
+  ~InflateSource() override;
+  InflateSource(const InflateSource &) = delete;
+  InflateSource &operator=(const InflateSource &) = delete;
+
+  Result<std::size_t> read(unsigned char *dst, std::size_t n) override;
+  /// @brief True once the compressed input ran out before the end of the compressed stream.
+  [[nodiscard]] bool truncated() const { return m_truncated; }
+
+private:
+  ByteSource &m_in;
+  z_stream m_z{};
+  bool m_ready = false;
+  bool m_inputEnded = false;
+  bool m_streamEnded = false;
+  bool m_truncated = false;
+  std::vector<unsigned char> m_buffer;
+};
+
+/// @brief Deflate expands data at most about 1032:1; a compressed region of `compressed` bytes
+/// cannot hold more than this many bytes.
+std::uint64_t inflateBound(std::uint64_t compressed);
+
+/// @brief Reads exactly `n` bytes; returns how many were available (less than `n` at the end).
+Result<std::size_t> readFully(ByteSource &src, unsigned char *dst, std::size_t n);
+
+/// @brief Reads and discards `n` bytes; returns how many were available.
+Result<std::uint64_t> skipBytes(ByteSource &src, std::uint64_t n);
+
+/// @brief Reads `src` to its end, discarding the bytes; returns how many there were. Used to reach
+/// the end of a compressed stream, where its checksum is verified.
+Result<std::uint64_t> drain(ByteSource &src);
+
+/// @brief Progress over a whole read, advanced in samples.
+class ProgressCounter {
+public:
+  ProgressCounter(const ProgressSink &sink, std::uint64_t total) : m_sink(sink), m_total(total) {}
+  void start() const { m_sink.report(0.0); }
+  void advance(std::uint64_t samples);
+  [[nodiscard]] bool cancelled() const { return m_sink.cancelled(); }
+
+private:
+  const ProgressSink &m_sink;
+  std::uint64_t m_total;
+  std::uint64_t m_done = 0;
+};
+
+/// @brief Builds the message for data that end early: `have` bytes read, `need` expected.
+using ShortReadMessage = std::function<std::string(std::uint64_t have, std::uint64_t need)>;
+
+/// @brief Reads `count` samples of `type` (byte order `endian`) from `src` in blocks, decoding
+/// them to float into `out`. Returns "cancelled" when cancelled and `shortRead(have, need)` when
+/// the source ends early.
+Status decodeFrom(ByteSource &src, std::uint64_t count, SampleType type, Endian endian, float *out,
+                  ProgressCounter &progress, const ShortReadMessage &shortRead);
+
+/// @brief Resizes `data` to `count` samples; returns an error instead of throwing.
+Status allocateSamples(std::vector<float> &data, std::uint64_t count);
+
+/// @brief Size of a regular file, or an error ("file not found", "not a regular file", ...).
+Result<std::uint64_t> regularFileSize(const std::string &path);
+
+/// @brief Reads up to `n` bytes of a file starting at `offset`.
+Result<std::string> readFileBytes(const std::string &path, std::uint64_t offset, std::size_t n);
+
+/// @brief Removes leading and trailing white space.
+std::string_view trim(std::string_view s);
+
+/// @brief Splits at runs of white space.
+std::vector<std::string_view> splitWords(std::string_view s);
+
+/// @brief An excerpt of input that is safe to put into a message: printable ASCII in single quotes,
+/// at most 60 characters.
+std::string quote(std::string_view s);
+
+/// @brief Parses a floating-point number that is the whole of `s` (surrounding spaces and a
+/// leading '+' allowed). Returns nullopt for anything else, including out-of-range values.
+std::optional<double> parseDouble(std::string_view s);
+
+/// @brief Parses a whole decimal integer; a leading '+' or '-' is allowed.
+std::optional<std::int64_t> parseInt(std::string_view s);
+
+/// @brief Case-insensitive comparison of ASCII text.
+bool equalsIgnoreCase(std::string_view a, std::string_view b);
+
+/// @brief Normalises the columns of `direction` in place. Fails for non-finite values, zero
+/// columns and (nearly) degenerate matrices; adds a warning to `warnings` when the columns are not
+/// orthogonal to within 1e-4.
+Status normaliseDirection(Eigen::Matrix3d &direction, std::vector<std::string> &warnings);
+
+/// @brief Normalises the columns of `m` into `placement` (spacing = column norms, direction =
+/// unit columns). Fails for non-finite values, zero columns and (nearly) degenerate matrices; adds
+/// a warning to `warnings` when the columns are not orthogonal to within 1e-4.
+Status setPlacementFromColumns(const Eigen::Matrix3d &m, const Eigen::Vector3d &origin,
+                               Placement &placement, std::vector<std::string> &warnings);
+
+} // namespace btv::detail
