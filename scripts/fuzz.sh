@@ -42,7 +42,8 @@ if [ -d "$shared" ]; then
   seed 5 "$shared"/vtk-neghip-slc/neghip.slc neghip.slc
   seed 6 "$shared"/cuda-bucky/Bucky.raw bucky.raw
 fi
-for f in tests/data/fuzz/*; do [ -f "$f" ] && cp "$f" "$seeds_headers"/; done
+for f in tests/data/fuzz-headers/*; do [ -f "$f" ] && cp "$f" "$seeds_headers"/; done
+for f in tests/data/fuzz-dicom/*; do [ -f "$f" ] && cp "$f" "$seeds_dicom"/; done
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

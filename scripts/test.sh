@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs what BTView needs, builds it, and runs every test:
 #  1. a Release build with all tests (ctest, every label);
-#  2. an AddressSanitizer + UndefinedBehaviorSanitizer build of the engine unit tests.
+#  2. an AddressSanitizer + UndefinedBehaviorSanitizer build of the engine unit tests, run on the
+#     unit and third-party tests and on the import tests over the real data;
+#  3. the libFuzzer targets for the DICOM and header paths, 60 s each (scripts/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/deps.sh
@@ -17,3 +19,9 @@ cmake --preset asan "${launcher[@]}" >/dev/null
 cmake --build --preset asan -j "$jobs" --target btv_unit_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --preset asan -j "$jobs"
+# The import tests on the real data sets, under the sanitizers too.
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build/asan -L data -R "Dicom|Manifest" -j "$jobs" --output-on-failure
+
+# libFuzzer targets (clang, ASan + UBSan), each run for FUZZ_SECONDS (default 60).
+./scripts/fuzz.sh

@@ -1,5 +1,6 @@
 #include "io/Dicom.h"
 
+#include "core/Convolve.h"
 #include "core/Orientation.h"
 #include "io/RawReader.h"
 
@@ -8,7 +9,6 @@
 #include <dcmtk/dcmdata/dccodec.h>
 #include <dcmtk/dcmdata/dcdeftag.h>
 #include <dcmtk/dcmdata/dcfilefo.h>
-#include <dcmtk/dcmdata/dcistrmb.h>
 #include <dcmtk/dcmdata/dcmetinf.h>
 #include <dcmtk/dcmdata/dcpixel.h>
 #include <dcmtk/dcmdata/dcrledrg.h>
@@ -261,6 +261,10 @@ Result<std::vector<DicomSlice>> extractSlices(DcmDataset *ds, const std::string 
   return out;
 }
 
+/// Largest decoded frame accepted: 16384 x 16384 pixels of 32 bits. A compressed frame is
+/// decoded into a buffer of this size before its data can be checked.
+constexpr std::uint32_t kMaxFrameBytes = 1u << 30;
+
 /// Decodes frame `frame` of a loaded dataset to float (rescaled, MONOCHROME1 inverted).
 Result<std::vector<float>> decodeFrame(DcmDataset *ds, const DicomSlice &s,
                                        const std::string &file) {
@@ -300,6 +304,11 @@ Result<std::vector<float>> decodeFrame(DcmDataset *ds, const DicomSlice &s,
   Uint32 frameSize = 0;
   if (pixels->getUncompressedFrameSize(ds, frameSize).bad() || frameSize < count * bytesPer)
     return makeError(where + "cannot work out the frame size");
+  if (frameSize > kMaxFrameBytes)
+    return makeError(where + "a frame of " + std::to_string(s.columns) + "x" +
+                     std::to_string(s.rows) + " pixels (" + std::to_string(frameSize >> 20) +
+                     " MiB) is larger than this reader accepts (" +
+                     std::to_string(kMaxFrameBytes >> 20) + " MiB)");
   if (!xfer.isEncapsulated()) {
     const std::uint64_t need = static_cast<std::uint64_t>(s.frame + 1) * count * bytesPer;
     if (element->getLength() < need)
@@ -767,6 +776,10 @@ Result<ScalarVolume> loadDicomSeries(const DicomSeries &series, const ProgressSi
   if (!samples)
     return makeError(where + samples.error().message);
 
+  const std::uint64_t need = samples.value() * sizeof(float);
+  if (const std::uint64_t avail = availableMemoryBytes(); avail > 0 && need > avail)
+    return makeError(where + "the volume needs " + std::to_string(need >> 20) + " MiB but only " +
+                     std::to_string(avail >> 20) + " MiB of memory are available");
   ScalarVolume vol;
   vol.dims = g.dims;
   vol.placement = g.placement;
@@ -893,35 +906,6 @@ Result<ScalarVolume> loadDicomSeries(const DicomSeries &series, const ProgressSi
       v = lowest;
   progress.report(1.0);
   return vol;
-}
-
-Status parseDicomBuffer(std::string_view bytes) {
-  initDcmtk();
-  DcmInputBufferStream stream;
-  stream.setBuffer(bytes.data(), static_cast<offile_off_t>(bytes.size()));
-  stream.setEos();
-  DcmFileFormat ff;
-  ff.transferInit();
-  OFCondition c = ff.read(stream, EXS_Unknown, EGL_noChange, DCM_MaxReadLength);
-  ff.transferEnd();
-  if (c.bad())
-    return makeError(std::string("unreadable: ") + c.text());
-  std::vector<std::string> notes;
-  auto slices = extractSlices(ff.getDataset(), "(buffer)", notes);
-  if (!slices)
-    return slices.error();
-  std::vector<DicomSlice> copy = slices.value();
-  (void)planGeometry(copy);
-  for (const DicomSlice &s : slices.value()) {
-    if (static_cast<std::uint64_t>(s.rows) * s.columns > (std::uint64_t{1} << 26))
-      return makeError("frame too large");
-    auto px = decodeFrame(ff.getDataset(), s, "(buffer)");
-    if (!px)
-      return px.error();
-    if (s.frame >= 8)
-      break;
-  }
-  return Ok{};
 }
 
 } // namespace btv

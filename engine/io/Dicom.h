@@ -108,8 +108,4 @@ Result<std::vector<float>> readDicomFrame(const std::string &file, int frame = 0
 /// returns "cancelled" when cancelled.
 Result<ScalarVolume> loadDicomSeries(const DicomSeries &series, const ProgressSink &progress = {});
 
-/// @brief Fuzzing entry point: parses `bytes` as a DICOM file, extracts its slices and decodes
-/// every frame. Returns an error for anything that is not a decodable image; never crashes.
-Status parseDicomBuffer(std::string_view bytes);
-
 } // namespace btv

@@ -501,5 +501,29 @@ TEST(Dicom, CancelStopsLoading) {
   EXPECT_DOUBLE_EQ(last, 1.0);
 }
 
+TEST(Dicom, FuzzFindingsFailCleanly) {
+  // Inputs the fuzzers found (tests/data/fuzz-*); each once made a reader misbehave.
+  int checked = 0;
+  for (const char *sub : {"fuzz-dicom", "fuzz-headers"}) {
+    const fs::path dir = fs::path(BTV_SOURCE_DIR) / "tests" / "data" / sub;
+    if (!fs::is_directory(dir))
+      continue;
+    for (const auto &entry : fs::directory_iterator(dir)) {
+      const std::string path = entry.path().string();
+      SCOPED_TRACE(path);
+      auto vol = loadScan(path);
+      if (!vol) {
+        EXPECT_NE(vol.error().message.find(path), std::string::npos) << vol.error().message;
+      }
+      auto px = readDicomFrame(path);
+      if (!px) {
+        EXPECT_NE(px.error().message.find(path), std::string::npos) << px.error().message;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 1);
+}
+
 } // namespace
 } // namespace btv
