@@ -1,8 +1,12 @@
 # Benchmarks (not tests): run them by hand and put the numbers in the issue notes.
 #   build/release/bench/btv_bench_convolve [--benchmark_filter=...]
 #   build/release/bench/btv_bench_fit
+#   build/release/bench/btv_bench_import
 add_executable(btv_bench_convolve ConvolveBench.cpp)
 target_link_libraries(btv_bench_convolve PRIVATE btv_filters benchmark::benchmark)
 target_compile_definitions(btv_bench_convolve PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(btv_bench_fit FitBench.cpp)
 target_link_libraries(btv_bench_fit PRIVATE btv_filters benchmark::benchmark)
+add_executable(btv_bench_import ImportBench.cpp)
+target_link_libraries(btv_bench_import PRIVATE btv_io benchmark::benchmark)
+target_compile_definitions(btv_bench_import PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

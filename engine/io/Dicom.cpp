@@ -873,6 +873,8 @@ Result<ScalarVolume> loadDicomSeries(const DicomSeries &series, const ProgressSi
       for (float v : img)
         lowest = std::min(lowest, v);
       const Eigen::Vector3d &o = at[ks[e]];
+      const double we = weights[e];
+#pragma omp parallel for schedule(static)
       for (std::size_t y = 0; y < ny; ++y) {
         const double fy = (static_cast<double>(y) * dy - o[1]) / dy;
         if (fy < -1e-6 || fy > rows - 1 + 1e-6)
@@ -891,8 +893,8 @@ Result<ScalarVolume> loadDicomSeries(const DicomSeries &series, const ProgressSi
               img[i00] * (1 - tx) + img[static_cast<std::size_t>(y0) * cols + x1] * tx;
           const double v1 = img[static_cast<std::size_t>(y1) * cols + x0] * (1 - tx) +
                             img[static_cast<std::size_t>(y1) * cols + x1] * tx;
-          out[y * nx + x] += static_cast<float>(weights[e] * (v0 * (1 - ty) + v1 * ty));
-          coverage[y * nx + x] += static_cast<float>(weights[e]);
+          out[y * nx + x] += static_cast<float>(we * (v0 * (1 - ty) + v1 * ty));
+          coverage[y * nx + x] += static_cast<float>(we);
         }
       }
     }
