@@ -24,15 +24,19 @@ mkdir -p "$seeds_dicom" "$seeds_headers" "$build/corpus-dicom" "$build/corpus-he
 if [ -d "$shared" ]; then
   cp "$shared"/mr-transfer-syntaxes-dcmqa/*.dcm "$seeds_dicom"/ 2>/dev/null || true
   for d in "$shared"/*dcmqa "$shared"/fnndsc-* "$shared"/lidc-*; do
+    [ -d "$d" ] || continue
     f=$(find "$d" -type f ! -name '*.md' ! -name '*.nrrd' | sort | head -n 1)
     [ -n "$f" ] && cp "$f" "$seeds_dicom/$(basename "$d")-$(basename "$f")"
   done
 fi
-pyd=build/thirdparty/pydicom/usr/lib/python3/dist-packages/pydicom/data/test_files
+pyd=build/release/thirdparty/pydicom/usr/lib/python3/dist-packages/pydicom/data/test_files
 [ -d "$pyd" ] && find "$pyd" -maxdepth 1 -type f -size -200k -exec cp {} "$seeds_dicom"/ \;
 
 # Header seeds: the first byte picks the reader (see tests/fuzz/FuzzHeaders.cpp).
-seed() { { printf "\\x$(printf %02x "$1")"; cat "$2"; } >"$seeds_headers/$3"; }
+seed() {
+  [ -f "$2" ] || return 0
+  { printf "\\x$(printf %02x "$1")"; cat "$2"; } >"$seeds_headers/$3"
+}
 seed 0 tests/data/vtk-headsq/quarter.nhdr headsq.nhdr
 if [ -d "$shared" ]; then
   seed 0 "$shared"/stanford-CThead/CThead.nhdr cthead.nhdr

@@ -1,5 +1,7 @@
 #include "io/NrrdHeader.h"
 
+#include "io/ReaderSupport.h"
+
 #include "io/NrrdReader.h"
 
 #include <Eigen/Dense>
@@ -26,17 +28,11 @@ namespace fs = std::filesystem;
 constexpr int kMaxDimension = 16;
 
 // ---------------------------------------------------------------------------------------------
-// Small string helpers
+// Small string helpers (the shared ones live in ReaderSupport)
 
-std::string_view trim(std::string_view s) {
-  std::size_t b = 0;
-  std::size_t e = s.size();
-  while (b < e && std::isspace(static_cast<unsigned char>(s[b])))
-    ++b;
-  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1])))
-    --e;
-  return s.substr(b, e - b);
-}
+using detail::parseInt;
+using detail::splitWords;
+using detail::trim;
 
 /// Lower-cases and collapses runs of whitespace to one space.
 std::string normalizeWords(std::string_view s) {
@@ -55,60 +51,15 @@ std::string normalizeWords(std::string_view s) {
   return out;
 }
 
-std::vector<std::string_view> splitWords(std::string_view s) {
-  std::vector<std::string_view> words;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i])))
-      ++i;
-    const std::size_t b = i;
-    while (i < s.size() && !std::isspace(static_cast<unsigned char>(s[i])))
-      ++i;
-    if (i > b)
-      words.push_back(s.substr(b, i - b));
-  }
-  return words;
-}
-
-std::optional<std::int64_t> parseInt(std::string_view s) {
-  s = trim(s);
-  if (!s.empty() && s.front() == '+')
-    s.remove_prefix(1);
-  std::int64_t v = 0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size() || s.empty())
-    return std::nullopt;
-  return v;
-}
 } // namespace
 
 /// A header excerpt that is safe to put into a message: printable ASCII, at most 60 characters.
 std::string quote(std::string_view s) {
-  std::string out = "'";
-  const std::size_t n = std::min<std::size_t>(s.size(), 60);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    out.push_back(c >= 32 && c < 127 ? static_cast<char>(c) : '?');
-  }
-  if (s.size() > n)
-    out += "...";
-  out += "'";
-  return out;
+  return detail::quote(s);
 }
 
 std::optional<double> parseDouble(std::string_view s) {
-  s = trim(s);
-  if (!s.empty() && s.front() == '+')
-    s.remove_prefix(1);
-  if (s.empty())
-    return std::nullopt;
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec == std::errc::result_out_of_range)
-    return std::nullopt;
-  if (ec != std::errc() || ptr != s.data() + s.size())
-    return std::nullopt;
-  return v;
+  return detail::parseDouble(s);
 }
 
 namespace {

@@ -1,5 +1,7 @@
 #include "io/RawReader.h"
 
+#include "io/ReaderSupport.h"
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -16,16 +18,7 @@ namespace btv {
 
 namespace {
 
-bool equalsIgnoreCase(std::string_view a, std::string_view b) {
-  if (a.size() != b.size())
-    return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (std::tolower(static_cast<unsigned char>(a[i])) !=
-        std::tolower(static_cast<unsigned char>(b[i])))
-      return false;
-  }
-  return true;
-}
+using detail::equalsIgnoreCase;
 
 /// Unsigned integer of the same width as T, used to swap bytes.
 template <std::size_t N> struct UIntOfSize;
