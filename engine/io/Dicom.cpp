@@ -1,8 +1,8 @@
 #include "io/Dicom.h"
 
-#include "core/Convolve.h"
 #include "core/Orientation.h"
 #include "io/RawReader.h"
+#include "io/ReaderSupport.h"
 
 #include <dcmtk/config/osconfig.h> // must come first
 
@@ -13,6 +13,7 @@
 #include <dcmtk/dcmdata/dcpixel.h>
 #include <dcmtk/dcmdata/dcrledrg.h>
 #include <dcmtk/dcmdata/dcuid.h>
+#include <dcmtk/dcmdata/dcvr.h>
 #include <dcmtk/dcmdata/dcxfer.h>
 #include <dcmtk/dcmjpeg/djdecode.h>
 #include <dcmtk/dcmjpls/djdecode.h>
@@ -45,6 +46,9 @@ void initDcmtk() {
   static std::once_flag once;
   std::call_once(once, [] {
     OFLog::configure(OFLogger::OFF_LOG_LEVEL);
+    // Attributes stored with VR "UN" (after passing through systems that did not know them) are
+    // read with their dictionary VR, so that their values can be used.
+    dcmEnableUnknownVRConversion.set(OFTrue);
     DJDecoderRegistration::registerCodecs();
     DJLSDecoderRegistration::registerCodecs();
     DcmRLEDecoderRegistration::registerCodecs();
@@ -776,21 +780,14 @@ Result<ScalarVolume> loadDicomSeries(const DicomSeries &series, const ProgressSi
   if (!samples)
     return makeError(where + samples.error().message);
 
-  const std::uint64_t need = samples.value() * sizeof(float);
-  if (const std::uint64_t avail = availableMemoryBytes(); avail > 0 && need > avail)
-    return makeError(where + "the volume needs " + std::to_string(need >> 20) + " MiB but only " +
-                     std::to_string(avail >> 20) + " MiB of memory are available");
   ScalarVolume vol;
   vol.dims = g.dims;
   vol.placement = g.placement;
   vol.source = name;
   vol.warnings = g.warnings;
-  try {
-    vol.data.assign(samples.value(), std::numeric_limits<float>::quiet_NaN());
-  } catch (const std::bad_alloc &) {
-    return makeError(where + "not enough memory for " + std::to_string(samples.value()) +
-                     " samples");
-  }
+  if (Status a = detail::allocateSamples(vol.data, samples.value()); !a)
+    return makeError(where + a.error().message);
+  std::fill(vol.data.begin(), vol.data.end(), std::numeric_limits<float>::quiet_NaN());
   vol.metadata["modality"] = series.modality;
   vol.metadata["series.description"] = series.description;
   vol.metadata["series.uid"] = series.seriesUid;

@@ -1,5 +1,7 @@
 #include "io/NrrdReader.h"
 
+#include "io/ReaderSupport.h"
+
 #include "io/NrrdHeader.h"
 
 #include <zlib.h>
@@ -459,13 +461,8 @@ Result<ScalarVolume> readNrrdImpl(const std::string &path, const std::string &op
 
   ScalarVolume volume;
   const std::uint64_t count = h.samplesPerSource * h.sources.size();
-  try {
-    volume.data.resize(static_cast<std::size_t>(count));
-  } catch (const std::bad_alloc &) {
-    return makeError(op + "not enough memory for " + std::to_string(count) + " samples");
-  } catch (const std::length_error &) {
-    return makeError(op + "not enough memory for " + std::to_string(count) + " samples");
-  }
+  if (Status a = detail::allocateSamples(volume.data, count); !a)
+    return makeError(op + a.error().message);
   volume.dims = h.dims;
   volume.placement = h.placement;
   volume.source = path;

@@ -213,13 +213,8 @@ Result<ScalarVolume> readRaw(const std::string &path, const RawDescription &d,
   }
 
   ScalarVolume volume;
-  try {
-    volume.data.resize(static_cast<std::size_t>(count));
-  } catch (const std::bad_alloc &) {
-    return makeError(op + "not enough memory for " + std::to_string(count) + " samples");
-  } catch (const std::length_error &) {
-    return makeError(op + "not enough memory for " + std::to_string(count) + " samples");
-  }
+  if (Status a = detail::allocateSamples(volume.data, count); !a)
+    return makeError(op + a.error().message);
   volume.dims = d.dims;
   volume.source = path;
   volume.placement.spacing = d.spacing;

@@ -1,5 +1,7 @@
 #include "io/ReaderSupport.h"
 
+#include "core/Convolve.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -171,6 +173,12 @@ Status decodeFrom(ByteSource &src, std::uint64_t count, SampleType type, Endian 
 }
 
 Status allocateSamples(std::vector<float> &data, std::uint64_t count) {
+  // Refuse up front what the machine cannot hold: on Linux a too-large allocation often succeeds
+  // and the process is killed later, when the pages are touched.
+  const std::uint64_t need = count * sizeof(float);
+  if (const std::uint64_t avail = availableMemoryBytes(); avail > 0 && need > avail)
+    return makeError("the volume needs " + std::to_string(need >> 20) + " MiB but only " +
+                     std::to_string(avail >> 20) + " MiB of memory are available");
   try {
     data.resize(static_cast<std::size_t>(count));
   } catch (const std::bad_alloc &) {

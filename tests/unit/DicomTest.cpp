@@ -7,6 +7,7 @@
 #include "core/Orientation.h"
 #include "io/Dicom.h"
 #include "io/LoadScan.h"
+#include "io/ReaderSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -523,6 +524,15 @@ TEST(Dicom, FuzzFindingsFailCleanly) {
     }
   }
   EXPECT_GE(checked, 1);
+}
+
+TEST(Import, VolumeTooLargeForMemoryIsRefusedBeforeAllocating) {
+  std::vector<float> data;
+  const Status s = detail::allocateSamples(data, std::uint64_t{1} << 36); // 256 GiB
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("MiB of memory are available"), std::string::npos)
+      << s.error().message;
+  EXPECT_TRUE(data.empty());
 }
 
 } // namespace

@@ -115,10 +115,11 @@ TEST(ThirdPartyDicom, MultiFrameDoseGridAndDicomdir) {
   auto dose = loadScan(file("rtdose.dcm"));
   ASSERT_TRUE(dose) << dose.error().message;
   EXPECT_EQ(dose->dims, Eigen::Vector3i(10, 10, 15));
+  // The same grid RLE-compressed, with its attributes stored as VR "UN".
   auto doseRle = loadScan(file("rtdose_rle.dcm"));
-  if (doseRle) {
-    EXPECT_EQ(doseRle->data, dose->data);
-  }
+  ASSERT_TRUE(doseRle) << doseRle.error().message;
+  EXPECT_EQ(doseRle->data, dose->data);
+  EXPECT_TRUE(doseRle->placement.origin.isApprox(dose->placement.origin));
   auto scan = scanDicom(file("dicomdirtests/DICOMDIR"));
   ASSERT_TRUE(scan) << scan.error().message;
   EXPECT_GE(scan->series.size(), 2u);
