@@ -52,3 +52,22 @@ foreach(t btv_core btv_io btv_filters)
   target_compile_options(${t} PRIVATE -Wall -Wextra -Wpedantic)
   set_target_properties(${t} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endforeach()
+
+# btv_render: the OpenGL renderer (headless through EGL). Built when libepoxy and EGL are found.
+if(BTV_HAVE_GL)
+  file(GLOB BTV_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl
+       ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.geom
+       ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+  set(BTV_SHADER_CPP ${CMAKE_CURRENT_BINARY_DIR}/ShaderSourcesData.cpp)
+  add_custom_command(
+    OUTPUT ${BTV_SHADER_CPP}
+    COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders -DOUTPUT=${BTV_SHADER_CPP}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/render/EmbedShaders.cmake
+    DEPENDS ${BTV_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/render/EmbedShaders.cmake
+    COMMENT "Embedding shaders"
+    VERBATIM)
+  add_library(btv_render STATIC render/HeadlessContext.cpp render/Renderer.cpp ${BTV_SHADER_CPP})
+  target_link_libraries(btv_render PUBLIC btv_core PkgConfig::EPOXY)
+  target_compile_options(btv_render PRIVATE -Wall -Wextra -Wpedantic)
+  set_target_properties(btv_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()

@@ -47,3 +47,10 @@ add_test(NAME btvol_cli
   COMMAND ${CMAKE_COMMAND} -DBTVOL=$<TARGET_FILE:btvol> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
           -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/BtvolCliTest.cmake)
 set_tests_properties(btvol_cli PROPERTIES LABELS cli)
+
+# Renderer tests against CPU references (label "gl"; headless EGL, Mesa llvmpipe in CI).
+if(BTV_HAVE_GL)
+  add_executable(btv_gl_tests gl/RendererTest.cpp)
+  target_link_libraries(btv_gl_tests PRIVATE btv_render btv_filters GTest::gtest_main)
+  gtest_discover_tests(btv_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,17 @@
+# Writes a C++ file that holds the text of every shader in SHADER_DIR (run at build time).
+file(GLOB files "${SHADER_DIR}/*.glsl" "${SHADER_DIR}/*.vert" "${SHADER_DIR}/*.geom"
+     "${SHADER_DIR}/*.frag")
+list(SORT files)
+set(out "// Generated from shaders/ by EmbedShaders.cmake. Do not edit.\n")
+string(APPEND out "#include \"render/ShaderSources.h\"\n#include <map>\nnamespace btv {\n")
+string(APPEND out "const std::string &shaderSource(const std::string &name) {\n")
+string(APPEND out "  static const std::map<std::string, std::string> sources = {\n")
+foreach(f ${files})
+  get_filename_component(name "${f}" NAME)
+  file(READ "${f}" text)
+  string(APPEND out "    {\"${name}\", R\"btvglsl(${text})btvglsl\"},\n")
+endforeach()
+string(APPEND out "  };\n  static const std::string empty;\n")
+string(APPEND out "  auto it = sources.find(name);\n  return it == sources.end() ? empty : it->second;\n}\n}\n")
+file(WRITE "${OUTPUT}.tmp" "${out}")
+execute_process(COMMAND ${CMAKE_COMMAND} -E copy_if_different "${OUTPUT}.tmp" "${OUTPUT}")

@@ -1,0 +1,103 @@
+#pragma once
+/// @file Renderer.h
+/// @brief The BT volume isosurface renderer: (1) cull by transform feedback, (2) exact ray–cubic
+/// intersection in a fragment shader, (3) deferred Gooch or Phong shading. Needs a current
+/// OpenGL 4.3 core context (HeadlessContext, or the workstation's QOpenGLWidget).
+///
+/// Usage:
+/// @code
+///   auto ctx = HeadlessContext::create();
+///   auto r = Renderer::create();
+///   r.value()->upload(volume);
+///   RenderOptions o;  o.iso = 500;
+///   auto image = r.value()->render(Camera::standard(volume, StandardView::Anterior), o);
+/// @endcode
+
+#include "core/BTVolume.h"
+#include "core/Result.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace btv {
+
+/// @brief The six standard views, named after the side of the patient the camera looks from.
+enum class StandardView { Anterior, Posterior, Left, Right, Superior, Inferior };
+
+/// @brief A camera in patient space (LPS, mm) looking at a BT volume.
+struct Camera {
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();   ///< look-at point
+  Eigen::Vector3d forward = Eigen::Vector3d::UnitY(); ///< unit view direction
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();      ///< unit image-up direction
+  double halfHeight = 100.0;                          ///< orthographic: half the visible height, mm
+  bool perspective = false;
+  double fovYDegrees = 30.0;
+
+  /// A standard view of the whole volume, then rotated by azimuth (about up) and elevation (about
+  /// the image's right axis), in degrees.
+  static Camera standard(const BTVolume &v, StandardView view, double azimuthDeg = 0.0,
+                         double elevationDeg = 0.0);
+};
+
+/// @brief The matrices of a camera for one BT volume and image size.
+struct ViewMatrices {
+  Eigen::Matrix4d latticeToPatient; ///< voxel coordinates of the BT volume -> patient (mm)
+  Eigen::Matrix4d latticeToEye;
+  Eigen::Matrix4d latticeToClip;
+  Eigen::Vector3d eyeLattice;       ///< perspective: the eye, in voxel coordinates
+  Eigen::Vector3d directionLattice; ///< orthographic: unit view direction, in voxel coordinates
+};
+
+/// The view matrices the renderer uses for `camera` on `volume` at `width` x `height`. Pixel
+/// (x, y) (from the top left) has its ray through NDC ((x + 0.5) / width * 2 - 1,
+/// 1 - (y + 0.5) / height * 2) from the near plane (NDC z = -1) to the far plane.
+ViewMatrices viewMatrices(const Camera &camera, const BTVolume &volume, int width, int height);
+
+/// @brief What to draw.
+struct RenderOptions {
+  int width = 256, height = 256;
+  float iso = 0.5f;
+  Eigen::Vector3f color{0.9f, 0.85f, 0.75f};
+  Eigen::Vector4f background{0.0f, 0.0f, 0.0f, 1.0f};
+  bool phong = false;
+};
+
+/// @brief A rendered image: RGBA8 rows from the top, and the first-hit distance per pixel
+/// (lattice units along the view ray from the near plane; NaN where the ray misses).
+struct RenderedImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;
+  std::vector<float> distance;
+  std::size_t survivors = 0; ///< tetrahedra that passed the cull
+};
+
+class Renderer {
+public:
+  /// Compiles the shaders. Fails with the GLSL log if a stage does not compile or link.
+  static Result<std::unique_ptr<Renderer>> create();
+  ~Renderer();
+  Renderer(const Renderer &) = delete;
+  Renderer &operator=(const Renderer &) = delete;
+
+  /// Uploads the shared weights and the per-tetrahedron tables. Refuses volumes whose tetrahedron
+  /// ids would not fit 32 bits.
+  Status upload(const BTVolume &volume);
+  /// Runs the cull pass for `iso` (only when the isovalue changed) and returns the survivors.
+  Result<std::size_t> cull(float iso);
+  /// Renders one isosurface.
+  Result<RenderedImage> render(const Camera &camera, const RenderOptions &options);
+
+  /// Bytes of GPU buffers held for the uploaded volume (weights, tables, cull output).
+  [[nodiscard]] std::uint64_t gpuBytes() const;
+
+private:
+  Renderer() = default;
+  struct Gl;
+  std::unique_ptr<Gl> m_gl;
+};
+
+} // namespace btv

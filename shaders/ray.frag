@@ -1,0 +1,138 @@
+// Pass 2 (ray): intersects the view ray with the cubic exactly. The ray's segment inside the
+// tetrahedron restricts the trivariate cubic to a univariate cubic in Bernstein form (four
+// blossoms of the 20 weights). Its first root is isolated by Bernstein subdivision (Descartes'
+// rule of signs on the Bernstein coefficients) and refined by bisection on an interval that holds
+// exactly one root, which is robust at double and grazing roots. Writes the depth, the exact
+// gradient normal and the hit's distance along the ray; misses are discarded.
+flat in uint gTet;
+in vec3 gLattice;
+layout(location = 0) out vec4 oNormal;   // xyz: unit normal in eye space
+layout(location = 1) out float oDistance; // lattice units along the ray from the view plane
+uniform float uIso;
+uniform mat4 uLatticeToClip;
+uniform mat3 uNormalToEye;       // lattice gradient -> eye-space normal
+uniform vec3 uRayDirLattice;     // orthographic: the view direction in lattice units (unit)
+uniform vec3 uEyeLattice;        // perspective: the eye in lattice coordinates
+uniform bool uPerspective;
+uniform mat4 uClipToLattice;
+uniform vec2 uViewport;
+
+int signChanges(vec4 c) {
+  int n = 0;
+  float last = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    if (c[i] == 0.0)
+      continue;
+    if (last != 0.0 && sign(c[i]) != sign(last))
+      ++n;
+    last = c[i];
+  }
+  return n;
+}
+
+float bernstein(vec4 c, float u) {
+  float v = 1.0 - u;
+  return v * v * v * c.x + 3.0 * v * v * u * c.y + 3.0 * v * u * u * c.z + u * u * u * c.w;
+}
+
+// One root of the local cubic k on (0, 1), where k(0) and k(1) differ in sign: bisection.
+float bisect(vec4 k) {
+  float l = 0.0, r = 1.0;
+  float fl = k.x;
+  for (int i = 0; i < 26; ++i) {
+    float m = 0.5 * (l + r);
+    float fm = bernstein(k, m);
+    if ((fm < 0.0) == (fl < 0.0)) {
+      l = m;
+      fl = fm;
+    } else {
+      r = m;
+    }
+  }
+  return 0.5 * (l + r);
+}
+
+// Smallest root in [0, 1] of the cubic with Bernstein coefficients c, or -1. Intervals are
+// visited left to right; one whose coefficients change sign once holds exactly one root.
+// Intervals narrower than 1e-6 that still show two changes (a tangency) count as a root only
+// when their end values differ in sign.
+float firstRoot(vec4 c) {
+  if (c.x == 0.0)
+    return 0.0;
+  float lo[24], hi[24];
+  vec4 cs[24];
+  lo[0] = 0.0;
+  hi[0] = 1.0;
+  cs[0] = c;
+  int sp = 1;
+  for (int iter = 0; iter < 256 && sp > 0; ++iter) {
+    --sp;
+    float a = lo[sp], b = hi[sp];
+    vec4 k = cs[sp];
+    int n = signChanges(k);
+    if (n == 0)
+      continue;
+    bool endsDiffer = (k.x < 0.0) != (k.w < 0.0) && k.w != 0.0;
+    if (n == 1)
+      return a + (b - a) * (k.w == 0.0 ? 1.0 : bisect(k));
+    if (b - a < 1e-6 || sp >= 22) {
+      if (endsDiffer)
+        return a + (b - a) * bisect(k);
+      continue;
+    }
+    // Split at the midpoint (de Casteljau) and look at the left half first.
+    vec3 d1 = 0.5 * (k.xyz + k.yzw);
+    vec2 d2 = 0.5 * (d1.xy + d1.yz);
+    float d3 = 0.5 * (d2.x + d2.y);
+    float m = 0.5 * (a + b);
+    lo[sp] = m;
+    hi[sp] = b;
+    cs[sp] = vec4(d3, d2.y, d1.z, k.w);
+    ++sp;
+    lo[sp] = a;
+    hi[sp] = m;
+    cs[sp] = vec4(k.x, d1.x, d2.x, d3);
+    ++sp;
+  }
+  return -1.0;
+}
+
+void main() {
+  uint voxelIndex = gTet / uint(uTetCount);
+  int h = int(gTet % uint(uTetCount));
+  vec3 voxel = vec3(voxelOf(voxelIndex));
+  vec3 dir = uPerspective ? normalize(gLattice - uEyeLattice) : uRayDirLattice;
+  vec4 lin = barycentric(h, gLattice - voxel);
+  vec4 dl = baryDelta(h, dir);
+  // Exit: the first barycentric coordinate to reach zero.
+  float tOut = 1e30;
+  for (int i = 0; i < 4; ++i)
+    if (dl[i] < -1e-12)
+      tOut = min(tOut, -max(lin[i], 0.0) / dl[i]);
+  if (tOut >= 1e29)
+    discard;
+  lin = max(lin, vec4(0.0));
+  vec4 lout = max(lin + tOut * dl, vec4(0.0));
+  float w[20];
+  gatherWeights(voxelIndex, h, w);
+  float qa[10], qb[10];
+  stepCubic(w, lin, qa);
+  stepCubic(w, lout, qb);
+  vec4 aa = stepQuadratic(qa, lin), ab = stepQuadratic(qa, lout), bb = stepQuadratic(qb, lout);
+  vec4 c = vec4(dot(aa, lin), dot(aa, lout), dot(ab, lout), dot(bb, lout)) - vec4(uIso);
+  if (all(greaterThan(c, vec4(0.0))) || all(lessThan(c, vec4(0.0))))
+    discard; // no root: same-sign Bernstein coefficients
+  float s = firstRoot(c);
+  if (s < 0.0)
+    discard;
+  vec3 hit = gLattice + s * tOut * dir;
+  vec4 clip = uLatticeToClip * vec4(hit, 1.0);
+  gl_FragDepth = 0.5 * (clip.z / clip.w) + 0.5;
+  vec3 g = cubicGradient(h, w, mix(lin, lout, s));
+  vec3 n = normalize(uNormalToEye * g);
+  oNormal = vec4(n, 1.0);
+  // Distance from the near plane along this pixel's ray, in lattice units.
+  vec2 ndc = 2.0 * gl_FragCoord.xy / uViewport - 1.0;
+  vec4 nearH = uClipToLattice * vec4(ndc, -1.0, 1.0);
+  oDistance = length(hit - nearH.xyz / nearH.w);
+}

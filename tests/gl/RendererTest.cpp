@@ -1,0 +1,160 @@
+// The GPU renderer against a CPU reference ray caster on the same BT volume (label "gl"; runs
+// headless on Mesa llvmpipe through EGL).
+#include "render/Renderer.h"
+#include "core/Convolve.h"
+#include "filters/FilterLibrary.h"
+#include "io/LoadScan.h"
+#include "render/HeadlessContext.h"
+
+#include <Eigen/LU>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+namespace btv {
+namespace {
+
+class RendererTest : public ::testing::Test {
+protected:
+  static void SetUpTestSuite() {
+    auto ctx = HeadlessContext::create();
+    ASSERT_TRUE(ctx) << ctx.error().message;
+    s_context = std::move(ctx).value();
+    std::printf("%s\n", s_context->description().c_str());
+  }
+  static void TearDownTestSuite() { s_context.reset(); }
+  static std::unique_ptr<HeadlessContext> s_context;
+};
+std::unique_ptr<HeadlessContext> RendererTest::s_context;
+
+BTVolume convertSignal(const std::string &spec, PartitionKind p, Continuity c, Precision prec) {
+  auto scan = loadScan(spec);
+  EXPECT_TRUE(scan) << scan.error().message;
+  auto f = FilterLibrary::get(FilterKind::BSpline, p, c);
+  EXPECT_TRUE(f) << f.error().message;
+  ConvolveOptions o;
+  o.precision = prec;
+  auto v = convolve(scan.value(), *f.value(), o);
+  EXPECT_TRUE(v) << v.error().message;
+  return std::move(v).value();
+}
+
+/// First-hit distance along each pixel's ray by dense sampling and bisection on the CPU.
+std::vector<float> referenceDistances(const BTVolume &v, const ViewMatrices &vm, int w, int h,
+                                      double iso) {
+  const Eigen::Matrix4d clipToLattice = vm.latticeToClip.inverse();
+  const Eigen::Vector3d offset = v.latticeOffset().cast<double>();
+  std::vector<float> out(static_cast<std::size_t>(w) * h, std::nanf(""));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const double nx = (x + 0.5) / w * 2 - 1, ny = 1 - (y + 0.5) / h * 2;
+      const Eigen::Vector4d a = clipToLattice * Eigen::Vector4d(nx, ny, -1, 1);
+      const Eigen::Vector4d b = clipToLattice * Eigen::Vector4d(nx, ny, 1, 1);
+      const Eigen::Vector3d p0 = a.head<3>() / a.w(), p1 = b.head<3>() / b.w();
+      const double len = (p1 - p0).norm();
+      const Eigen::Vector3d d = (p1 - p0) / len;
+      auto f = [&](double t) { return v.value(p0 + t * d + offset) - iso; };
+      const double step = 0.05;
+      double tPrev = 0, fPrev = std::nan("");
+      for (double t = 0; t <= len; t += step) {
+        const double ft = f(t);
+        if (!std::isnan(ft) && !std::isnan(fPrev) && (ft >= 0) != (fPrev >= 0)) {
+          double lo = tPrev, hi = t, flo = fPrev;
+          for (int i = 0; i < 50; ++i) {
+            const double m = 0.5 * (lo + hi), fm = f(m);
+            if ((fm >= 0) == (flo >= 0)) {
+              lo = m;
+              flo = fm;
+            } else {
+              hi = m;
+            }
+          }
+          out[static_cast<std::size_t>(y) * w + x] = static_cast<float>(0.5 * (lo + hi));
+          break;
+        }
+        tPrev = t;
+        fPrev = ft;
+      }
+    }
+  return out;
+}
+
+void compareWithCpu(const BTVolume &v, float iso, const Camera &cam, int size) {
+  auto r = Renderer::create();
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_TRUE(r.value()->upload(v));
+  RenderOptions o;
+  o.width = o.height = size;
+  o.iso = iso;
+  auto img = r.value()->render(cam, o);
+  ASSERT_TRUE(img) << img.error().message;
+  EXPECT_GT(img->survivors, 0u);
+  const auto ref = referenceDistances(v, viewMatrices(cam, v, size, size), size, size, iso);
+  int both = 0, onlyOne = 0;
+  double worst = 0;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    const bool g = !std::isnan(img->distance[i]), c = !std::isnan(ref[i]);
+    if (g && c) {
+      ++both;
+      worst = std::max(worst, static_cast<double>(std::abs(img->distance[i] - ref[i])));
+      if (std::abs(img->distance[i] - ref[i]) > 1e-3)
+        std::printf("pixel %zu,%zu: GPU %.5f, CPU %.5f voxels\n", i % size, i / size,
+                    img->distance[i], ref[i]);
+    } else if (g != c) {
+      ++onlyOne;
+    }
+  }
+  EXPECT_GT(both, 100) << "too few pixels hit to compare";
+  EXPECT_LT(worst, 1e-3) << "max |GPU - CPU| depth, voxels";
+  // Pixels where only one of the two hits can only be on the silhouette.
+  EXPECT_LE(onlyOne, size * 4) << "of " << both << " hit by both";
+  std::printf("%d pixels hit by both, max depth difference %.2e voxels, %d silhouette "
+              "disagreements\n",
+              both, worst, onlyOne);
+}
+
+TEST_F(RendererTest, SphereDepthMatchesCpuFaceDivided) {
+  const BTVolume v = convertSignal("sphere:16", PartitionKind::FaceDivided, Continuity::C1Soft,
+                                   Precision::Float32);
+  compareWithCpu(v, 4.5f, Camera::standard(v, StandardView::Superior, 10, -25), 48);
+}
+
+TEST_F(RendererTest, MirroredPlacementStillShowsTheNearSurface) {
+  BTVolume v =
+      convertSignal("sphere:16", PartitionKind::FaceCentered, Continuity::C0, Precision::Float32);
+  v.placement.direction.col(0) *= -1.0; // x runs the other way: a left-handed lattice
+  compareWithCpu(v, 5.0f, Camera::standard(v, StandardView::Anterior, 25, 10), 48);
+}
+
+TEST_F(RendererTest, SphereDepthMatchesCpuFaceCenteredFp16) {
+  const BTVolume v =
+      convertSignal("sphere:16", PartitionKind::FaceCentered, Continuity::C0, Precision::Float16);
+  compareWithCpu(v, 5.0f, Camera::standard(v, StandardView::Left, -30, 40), 48);
+}
+
+TEST_F(RendererTest, CullKeepsExactlyTheStraddlingTetrahedra) {
+  for (PartitionKind pk : kAllPartitions) {
+    const BTVolume v = convertSignal("sphere:12", pk, Continuity::C0, Precision::Float32);
+    auto r = Renderer::create();
+    ASSERT_TRUE(r) << r.error().message;
+    ASSERT_TRUE(r.value()->upload(v));
+    for (float iso : {2.0f, 3.5f, 5.0f}) {
+      std::size_t expected = 0;
+      for (int z = 0; z < v.dims()[2]; ++z)
+        for (int y = 0; y < v.dims()[1]; ++y)
+          for (int x = 0; x < v.dims()[0]; ++x)
+            for (int h = 0; h < v.partition().tetCount(); ++h) {
+              const auto w = v.gather({x, y, z}, h);
+              const auto [lo, hi] = std::minmax_element(w.begin(), w.end());
+              expected += (*lo <= iso && *hi >= iso) ? 1 : 0;
+            }
+      auto n = r.value()->cull(iso);
+      ASSERT_TRUE(n) << n.error().message;
+      EXPECT_EQ(n.value(), expected) << "iso " << iso;
+    }
+  }
+}
+
+} // namespace
+} // namespace btv
