@@ -5,7 +5,6 @@
 // exactly one root, which is robust at double and grazing roots. Writes the depth, the exact
 // gradient normal and the hit's distance along the ray; misses are discarded.
 flat in uint gTet;
-in vec3 gLattice;
 layout(location = 0) out vec4 oNormal;   // xyz: unit normal in eye space
 layout(location = 1) out float oDistance; // lattice units along the ray from the view plane
 uniform float uIso;
@@ -101,18 +100,28 @@ void main() {
   uint voxelIndex = gTet / uint(uTetCount);
   int h = int(gTet % uint(uTetCount));
   vec3 voxel = vec3(voxelOf(voxelIndex));
-  vec3 dir = uPerspective ? normalize(gLattice - uEyeLattice) : uRayDirLattice;
-  vec4 lin = barycentric(h, gLattice - voxel);
+  // This pixel's ray, from the near plane: the same ray for every tetrahedron it crosses, so
+  // neighbours agree exactly at shared faces, edges and vertices.
+  vec2 ndc = 2.0 * gl_FragCoord.xy / uViewport - 1.0;
+  vec4 nearH = uClipToLattice * vec4(ndc, -1.0, 1.0);
+  vec3 origin = nearH.xyz / nearH.w;
+  vec3 dir = uPerspective ? normalize(origin - uEyeLattice) : uRayDirLattice;
+  vec4 l0 = barycentric(h, origin - voxel);
   vec4 dl = baryDelta(h, dir);
-  // Exit: the first barycentric coordinate to reach zero.
-  float tOut = 1e30;
-  for (int i = 0; i < 4; ++i)
-    if (dl[i] < -1e-12)
-      tOut = min(tOut, -max(lin[i], 0.0) / dl[i]);
-  if (tOut >= 1e29)
-    discard;
-  lin = max(lin, vec4(0.0));
-  vec4 lout = max(lin + tOut * dl, vec4(0.0));
+  // Entry and exit: where the ray crosses the tetrahedron's four planes.
+  float tIn = -1e30, tOut = 1e30;
+  for (int i = 0; i < 4; ++i) {
+    if (dl[i] > 0.0)
+      tIn = max(tIn, -l0[i] / dl[i]);
+    else if (dl[i] < 0.0)
+      tOut = min(tOut, -l0[i] / dl[i]);
+    else if (l0[i] < 0.0)
+      discard; // parallel to a face, outside it
+  }
+  if (tIn > tOut)
+    discard; // the fragment lies on the tetrahedron's outline but the ray misses it
+  vec4 lin = max(l0 + tIn * dl, vec4(0.0));
+  vec4 lout = max(l0 + tOut * dl, vec4(0.0));
   float w[20];
   gatherWeights(voxelIndex, h, w);
   float qa[10], qb[10];
@@ -125,14 +134,12 @@ void main() {
   float s = firstRoot(c);
   if (s < 0.0)
     discard;
-  vec3 hit = gLattice + s * tOut * dir;
+  float tHit = mix(tIn, tOut, s);
+  vec3 hit = origin + tHit * dir;
   vec4 clip = uLatticeToClip * vec4(hit, 1.0);
   gl_FragDepth = 0.5 * (clip.z / clip.w) + 0.5;
   vec3 g = cubicGradient(h, w, mix(lin, lout, s));
   vec3 n = normalize(uNormalToEye * g);
   oNormal = vec4(n, 1.0);
-  // Distance from the near plane along this pixel's ray, in lattice units.
-  vec2 ndc = 2.0 * gl_FragCoord.xy / uViewport - 1.0;
-  vec4 nearH = uClipToLattice * vec4(ndc, -1.0, 1.0);
-  oDistance = length(hit - nearH.xyz / nearH.w);
+  oDistance = tHit; // lattice units along the ray from the near plane
 }

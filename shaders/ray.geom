@@ -5,7 +5,7 @@ layout(points) in;
 layout(triangle_strip, max_vertices = 12) out;
 in uint vTet[];
 flat out uint gTet;
-out vec3 gLattice; // lattice coordinates of the fragment on the entry face
+
 uniform mat4 uLatticeToClip;
 void main() {
   uint id = vTet[0];
@@ -28,7 +28,6 @@ void main() {
     vec3 tri[3] = vec3[3](a, b, c);
     for (int k = 0; k < 3; ++k) {
       gTet = id;
-      gLattice = tri[k];
       gl_Position = uLatticeToClip * vec4(tri[k], 1.0);
       EmitVertex();
     }

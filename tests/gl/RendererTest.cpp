@@ -114,6 +114,12 @@ void compareWithCpu(const BTVolume &v, float iso, const Camera &cam, int size) {
               both, worst, onlyOne);
 }
 
+TEST_F(RendererTest, SphereDepthMatchesCpuFreudenthal) {
+  const BTVolume v = convertSignal("sphere:16", PartitionKind::Freudenthal, Continuity::C0,
+                                   Precision::Float32);
+  compareWithCpu(v, 5.0f, Camera::standard(v, StandardView::Anterior, 20, 15), 48);
+}
+
 TEST_F(RendererTest, SphereDepthMatchesCpuFaceDivided) {
   const BTVolume v = convertSignal("sphere:16", PartitionKind::FaceDivided, Continuity::C1Soft,
                                    Precision::Float32);
