@@ -110,16 +110,21 @@ void main() {
   vec4 dl = baryDelta(h, dir);
   // Entry and exit: where the ray crosses the tetrahedron's four planes.
   float tIn = -1e30, tOut = 1e30;
+  // A ray that runs within a face's plane (axis-aligned views of the lattice) is kept by both
+  // tetrahedra that share the face, so that neither leaves a crack.
   for (int i = 0; i < 4; ++i) {
-    if (dl[i] > 0.0)
+    if (abs(dl[i]) <= 1e-6) {
+      if (l0[i] < -1e-5)
+        discard; // parallel to this face and outside it
+    } else if (dl[i] > 0.0) {
       tIn = max(tIn, -l0[i] / dl[i]);
-    else if (dl[i] < 0.0)
+    } else {
       tOut = min(tOut, -l0[i] / dl[i]);
-    else if (l0[i] < 0.0)
-      discard; // parallel to a face, outside it
+    }
   }
-  if (tIn > tOut)
+  if (tIn > tOut + 1e-6)
     discard; // the fragment lies on the tetrahedron's outline but the ray misses it
+  tOut = max(tOut, tIn);
   vec4 lin = max(l0 + tIn * dl, vec4(0.0));
   vec4 lout = max(l0 + tOut * dl, vec4(0.0));
   float w[20];

@@ -1,31 +1,61 @@
-// Pass 3 (shade): deferred Gooch cool-to-warm shading (or Phong) of the G-buffer's normals.
+// Pass 3 (shade): deferred shading of up to four isosurfaces. Each surface's G-buffer holds the
+// normal and the distance of its first hit; the hits are sorted by distance and composited front
+// to back with each surface's colour and opacity. Gooch cool-to-warm or Phong lighting.
 in vec2 vUv;
 out vec4 oColor;
-uniform sampler2D uNormal;
-uniform vec4 uSurfaceColor;   // rgb, opacity
-uniform vec4 uBackground;
+uniform sampler2D uNormal[4];
+uniform sampler2D uDistance[4];
+uniform int uCount;
+uniform vec4 uSurface[4];     // rgb, opacity
+uniform vec4 uBackground;     // rgb, alpha (0 for a transparent background)
 uniform bool uPhong;
 uniform vec3 uLightEye;       // unit vector towards the light, eye space
-void main() {
-  vec4 n4 = texture(uNormal, vUv);
-  if (n4.w == 0.0) {
-    oColor = uBackground;
-    return;
-  }
-  vec3 n = normalize(n4.xyz);
+
+vec3 shade(vec3 n, vec3 base) {
   if (n.z < 0.0)
     n = -n; // two-sided: the surface is seen from the camera's side
-  vec3 base = uSurfaceColor.rgb;
   float ndl = dot(n, uLightEye);
-  vec3 color;
   if (uPhong) {
     vec3 h = normalize(uLightEye + vec3(0.0, 0.0, 1.0));
-    color = base * (0.15 + 0.85 * max(ndl, 0.0)) + vec3(0.3) * pow(max(dot(n, h), 0.0), 40.0);
-  } else {
-    vec3 cool = vec3(0.0, 0.0, 0.55) + 0.25 * base;
-    vec3 warm = vec3(0.3, 0.3, 0.0) + 0.5 * base;
-    float t = 0.5 * (1.0 + ndl);
-    color = mix(cool, warm, t);
+    return base * (0.15 + 0.85 * max(ndl, 0.0)) + vec3(0.3) * pow(max(dot(n, h), 0.0), 40.0);
   }
-  oColor = vec4(color, 1.0);
+  vec3 cool = vec3(0.0, 0.0, 0.55) + 0.25 * base;
+  vec3 warm = vec3(0.3, 0.3, 0.0) + 0.5 * base;
+  return mix(cool, warm, 0.5 * (1.0 + ndl));
+}
+
+void main() {
+  float dist[4];
+  vec3 normal[4];
+  int order[4];
+  int hits = 0;
+  for (int k = 0; k < 4; ++k) {
+    if (k >= uCount)
+      break;
+    vec4 n4 = texture(uNormal[k], vUv);
+    float d = texture(uDistance[k], vUv).r;
+    if (n4.w == 0.0 || isnan(d))
+      continue;
+    // Insertion by distance.
+    int i = hits++;
+    while (i > 0 && dist[order[i - 1]] > d) {
+      order[i] = order[i - 1];
+      --i;
+    }
+    order[i] = k;
+    dist[k] = d;
+    normal[k] = normalize(n4.xyz);
+  }
+  vec3 color = vec3(0.0);
+  float alpha = 0.0;
+  for (int i = 0; i < hits; ++i) {
+    int k = order[i];
+    float a = uSurface[k].a * (1.0 - alpha);
+    color += a * shade(normal[k], uSurface[k].rgb);
+    alpha += a;
+  }
+  float bgA = uBackground.a * (1.0 - alpha);
+  color += bgA * uBackground.rgb;
+  alpha += bgA;
+  oColor = vec4(alpha > 0.0 ? color / alpha : vec3(0.0), alpha);
 }

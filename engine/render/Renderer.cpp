@@ -135,14 +135,18 @@ Eigen::Matrix4d latticeToPatient(const BTVolume &v) {
 struct Renderer::Gl {
   GLuint cullProgram = 0, rayProgram = 0, shadeProgram = 0;
   GLuint vao = 0, rayVao = 0;
-  GLuint weights = 0, gather = 0, geometry = 0, feedback = 0, tf = 0, query[2] = {0, 0};
-  GLuint fbo = 0, shadeFbo = 0, normalTex = 0, distTex = 0, depthTex = 0, colorTex = 0;
+  GLuint weights = 0, gather = 0, geometry = 0, tf = 0, query[2] = {0, 0};
+  // Per isosurface slot: the cull output and the G-buffer.
+  GLuint feedback[kMaxSurfaces] = {};
+  std::uint64_t feedbackCapacity[kMaxSurfaces] = {}; // tetrahedra
+  std::size_t survivors[kMaxSurfaces] = {};
+  float culledIso[kMaxSurfaces] = {};
+  bool culled[kMaxSurfaces] = {};
+  GLuint fbo[kMaxSurfaces] = {}, normalTex[kMaxSurfaces] = {}, distTex[kMaxSurfaces] = {};
+  GLuint depthTex = 0, shadeFbo = 0, colorTex = 0;
   int fbWidth = 0, fbHeight = 0;
-  std::uint64_t feedbackCapacity = 0; // tetrahedra
   std::uint64_t weightBytes = 0, tableBytes = 0;
   std::uint64_t tetTotal = 0;
-  std::size_t survivors = 0;
-  float culledIso = std::numeric_limits<float>::quiet_NaN();
   Eigen::Vector3i dims = Eigen::Vector3i::Zero();
   int tetCount = 0, typeCount = 0;
   bool half = false;
@@ -154,16 +158,26 @@ struct Renderer::Gl {
     glUniform1i(glGetUniformLocation(prog, "uTetCount"), tetCount);
     glUniform1i(glGetUniformLocation(prog, "uTypeCount"), typeCount);
     glUniform1i(glGetUniformLocation(prog, "uHalf"), half ? 1 : 0);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, half ? 1 : 0, weights);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, half ? 0 : 1, weights);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, gather);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, geometry);
+  }
+  void releaseTargets() {
+    if (shadeFbo == 0)
+      return;
+    glDeleteFramebuffers(kMaxSurfaces, fbo);
+    glDeleteTextures(kMaxSurfaces, normalTex);
+    glDeleteTextures(kMaxSurfaces, distTex);
+    glDeleteFramebuffers(1, &shadeFbo);
+    glDeleteTextures(1, &depthTex);
+    glDeleteTextures(1, &colorTex);
+    shadeFbo = 0;
   }
   void ensureTargets(int w, int h) {
-    if (w == fbWidth && h == fbHeight && fbo != 0)
+    if (w == fbWidth && h == fbHeight && shadeFbo != 0)
       return;
-    if (fbo != 0) {
-      glDeleteFramebuffers(1, &fbo);
-      glDeleteFramebuffers(1, &shadeFbo);
-      GLuint tex[4] = {normalTex, distTex, depthTex, colorTex};
-      glDeleteTextures(4, tex);
-    }
+    releaseTargets();
     auto makeTex = [&](GLenum fmt) {
       GLuint t = 0;
       glGenTextures(1, &t);
@@ -173,17 +187,19 @@ struct Renderer::Gl {
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
       return t;
     };
-    normalTex = makeTex(GL_RGBA16F);
-    distTex = makeTex(GL_R32F);
     depthTex = makeTex(GL_DEPTH_COMPONENT32F);
     colorTex = makeTex(GL_RGBA8);
-    glGenFramebuffers(1, &fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, normalTex, 0);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, distTex, 0);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depthTex, 0);
-    const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    glDrawBuffers(2, bufs);
+    for (int k = 0; k < kMaxSurfaces; ++k) {
+      normalTex[k] = makeTex(GL_RGBA16F);
+      distTex[k] = makeTex(GL_R32F);
+      glGenFramebuffers(1, &fbo[k]);
+      glBindFramebuffer(GL_FRAMEBUFFER, fbo[k]);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, normalTex[k], 0);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, distTex[k], 0);
+      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depthTex, 0);
+      const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+      glDrawBuffers(2, bufs);
+    }
     glGenFramebuffers(1, &shadeFbo);
     glBindFramebuffer(GL_FRAMEBUFFER, shadeFbo);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colorTex, 0);
@@ -216,6 +232,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
   glGenVertexArrays(1, &g.rayVao);
   glGenTransformFeedbacks(1, &g.tf);
   glGenQueries(2, g.query);
+  glGenBuffers(kMaxSurfaces, g.feedback);
   if (auto s = glStatus("renderer set-up"); !s)
     return s.error();
   return r;
@@ -230,20 +247,19 @@ Renderer::~Renderer() {
   glDeleteProgram(g.shadeProgram);
   glDeleteVertexArrays(1, &g.vao);
   glDeleteVertexArrays(1, &g.rayVao);
-  GLuint bufs[4] = {g.weights, g.gather, g.geometry, g.feedback};
-  glDeleteBuffers(4, bufs);
+  GLuint bufs[3] = {g.weights, g.gather, g.geometry};
+  glDeleteBuffers(3, bufs);
+  glDeleteBuffers(kMaxSurfaces, g.feedback);
   glDeleteTransformFeedbacks(1, &g.tf);
   glDeleteQueries(2, g.query);
-  if (g.fbo != 0) {
-    glDeleteFramebuffers(1, &g.fbo);
-    glDeleteFramebuffers(1, &g.shadeFbo);
-    GLuint tex[4] = {g.normalTex, g.distTex, g.depthTex, g.colorTex};
-    glDeleteTextures(4, tex);
-  }
+  g.releaseTargets();
 }
 
 std::uint64_t Renderer::gpuBytes() const {
-  return m_gl->weightBytes + m_gl->tableBytes + m_gl->feedbackCapacity * 4;
+  std::uint64_t feedback = 0;
+  for (std::uint64_t c : m_gl->feedbackCapacity)
+    feedback += c * 4;
+  return m_gl->weightBytes + m_gl->tableBytes + feedback;
 }
 
 Status Renderer::upload(const BTVolume &v) {
@@ -252,9 +268,10 @@ Status Renderer::upload(const BTVolume &v) {
   g.tetTotal = static_cast<std::uint64_t>(v.voxelCount()) * p.tetCount();
   if (g.tetTotal == 0)
     return makeError("render: the BT volume is empty");
-  if (g.tetTotal > 0xffffffffull)
+  if (g.tetTotal > 0x7fffffffull)
     return makeError("render: " + std::to_string(g.tetTotal) +
-                     " tetrahedra do not fit 32-bit ids; crop or downsample the scan");
+                     " tetrahedra are more than one draw call can address; crop or downsample "
+                     "the scan");
   g.dims = v.dims();
   g.tetCount = p.tetCount();
   g.typeCount = p.pointTypeCount();
@@ -264,17 +281,16 @@ Status Renderer::upload(const BTVolume &v) {
   for (GLuint *b : bufs)
     if (*b == 0)
       glGenBuffers(1, b);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights);
   if (g.half) {
     std::vector<std::uint16_t> w = v.weights16();
     if (w.size() % 2 != 0)
       w.push_back(0);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights);
     glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(w.size() * 2), w.data(),
                  GL_STATIC_DRAW);
     g.weightBytes = w.size() * 2;
   } else {
     const auto &w = v.weights32();
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights);
     glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(w.size() * 4), w.data(),
                  GL_STATIC_DRAW);
     g.weightBytes = w.size() * 4;
@@ -285,14 +301,13 @@ Status Renderer::upload(const BTVolume &v) {
     for (int a = 0; a < kCubicCount; ++a)
       gather[static_cast<std::size_t>(h * kCubicCount + a)] =
           static_cast<GLint>(v.gatherDelta(h, a));
-    for (int i = 0; i < 4; ++i)
-      for (int c = 0; c < 3; ++c)
-        geom[static_cast<std::size_t>((h * 8 + i) * 4 + c)] =
-            static_cast<float>(p.tet(h)[i][c]) / 6.0f;
     const auto &G = p.baryGradient(h);
     for (int i = 0; i < 4; ++i)
-      for (int c = 0; c < 3; ++c)
+      for (int c = 0; c < 3; ++c) {
+        geom[static_cast<std::size_t>((h * 8 + i) * 4 + c)] =
+            static_cast<float>(p.tet(h)[i][c]) / 6.0f;
         geom[static_cast<std::size_t>((h * 8 + 4 + i) * 4 + c)] = static_cast<float>(G(i, c));
+      }
   }
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.gather);
   glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(gather.size() * 4), gather.data(),
@@ -301,43 +316,38 @@ Status Renderer::upload(const BTVolume &v) {
   glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(geom.size() * 4), geom.data(),
                GL_STATIC_DRAW);
   g.tableBytes = (gather.size() + geom.size()) * 4;
-  g.culledIso = std::numeric_limits<float>::quiet_NaN();
+  for (bool &c : g.culled)
+    c = false;
   return glStatus("upload");
 }
 
-Result<std::size_t> Renderer::cull(float iso) {
+Result<std::size_t> Renderer::cull(float iso, int slot) {
   Gl &g = *m_gl;
   if (g.tetTotal == 0)
     return makeError("render: nothing uploaded");
-  if (iso == g.culledIso)
-    return g.survivors;
-  if (g.feedback == 0) {
-    glGenBuffers(1, &g.feedback);
-    g.feedbackCapacity = 0;
+  if (slot < 0 || slot >= kMaxSurfaces)
+    return makeError("render: at most " + std::to_string(kMaxSurfaces) + " isosurfaces");
+  if (g.culled[slot] && g.culledIso[slot] == iso)
+    return g.survivors[slot];
+  if (g.feedbackCapacity[slot] == 0) {
+    g.feedbackCapacity[slot] =
+        std::min<std::uint64_t>(g.tetTotal, std::max<std::uint64_t>(1u << 16, g.tetTotal / 8));
+    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, g.feedback[slot]);
+    glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER,
+                 static_cast<GLsizeiptr>(g.feedbackCapacity[slot] * 4), nullptr, GL_DYNAMIC_COPY);
   }
+  // Drawing needs a complete framebuffer even with rasterization off (surfaceless contexts have
+  // no default one).
+  if (g.shadeFbo == 0)
+    g.ensureTargets(16, 16);
+  glBindFramebuffer(GL_FRAMEBUFFER, g.shadeFbo);
   for (int attempt = 0; attempt < 2; ++attempt) {
-    if (g.feedbackCapacity == 0) {
-      g.feedbackCapacity =
-          std::min<std::uint64_t>(g.tetTotal, std::max<std::uint64_t>(1u << 16, g.tetTotal / 8));
-      glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, g.feedback);
-      glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(g.feedbackCapacity * 4),
-                   nullptr, GL_DYNAMIC_COPY);
-    }
-    // Drawing needs a complete framebuffer even with rasterization off (surfaceless contexts
-    // have no default one).
-    if (g.fbo == 0)
-      g.ensureTargets(16, 16);
-    glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
     g.setCommon(g.cullProgram);
     glUniform1f(glGetUniformLocation(g.cullProgram, "uIso"), iso);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, g.half ? 1 : 0, g.weights);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, g.half ? 0 : 1, g.weights);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, g.gather);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, g.geometry);
     glBindVertexArray(g.vao);
     glEnable(GL_RASTERIZER_DISCARD);
     glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, g.tf);
-    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, g.feedback);
+    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, g.feedback[slot]);
     glBeginQuery(GL_PRIMITIVES_GENERATED, g.query[0]);
     glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, g.query[1]);
     glBeginTransformFeedback(GL_POINTS);
@@ -346,22 +356,23 @@ Result<std::size_t> Renderer::cull(float iso) {
     glEndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
     glEndQuery(GL_PRIMITIVES_GENERATED);
     glDisable(GL_RASTERIZER_DISCARD);
+    glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, 0);
     GLuint64 generated = 0, written = 0;
     glGetQueryObjectui64v(g.query[0], GL_QUERY_RESULT, &generated);
     glGetQueryObjectui64v(g.query[1], GL_QUERY_RESULT, &written);
     if (auto s = glStatus("cull"); !s)
       return s.error();
-    if (generated <= g.feedbackCapacity) {
-      g.survivors = static_cast<std::size_t>(written);
-      g.culledIso = iso;
-      return g.survivors;
+    if (generated <= g.feedbackCapacity[slot]) {
+      g.survivors[slot] = static_cast<std::size_t>(written);
+      g.culledIso[slot] = iso;
+      g.culled[slot] = true;
+      return g.survivors[slot];
     }
-    g.feedbackCapacity = 0; // too small: grow to what the cull produced, then cull again
-    g.feedbackCapacity = 0;
-    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, g.feedback);
+    // Too small: grow to what the cull produced and run it again.
+    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, g.feedback[slot]);
     glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(generated * 4), nullptr,
                  GL_DYNAMIC_COPY);
-    g.feedbackCapacity = generated;
+    g.feedbackCapacity[slot] = generated;
   }
   return makeError("render: the cull output did not fit its buffer");
 }
@@ -463,83 +474,96 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   if (o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384)
     return makeError("render: image size " + std::to_string(o.width) + "x" +
                      std::to_string(o.height) + " is outside 1..16384");
-  auto survivors = cull(o.iso);
-  if (!survivors)
-    return survivors.error();
+  if (o.surfaces.empty() || o.surfaces.size() > static_cast<std::size_t>(kMaxSurfaces))
+    return makeError("render: give 1 to " + std::to_string(kMaxSurfaces) + " isosurfaces");
+  const int count = static_cast<int>(o.surfaces.size());
+  RenderedImage img;
+  for (int k = 0; k < count; ++k) {
+    auto n = cull(o.surfaces[static_cast<std::size_t>(k)].value, k);
+    if (!n)
+      return n.error();
+    img.survivors.push_back(n.value());
+  }
   g.ensureTargets(o.width, o.height);
 
   const ViewMatrices vm = viewMatricesFor(camera, g.model, o.width, o.height);
-  const Eigen::Matrix4d &latticeToClip = vm.latticeToClip;
-  const Eigen::Matrix4d clipToLattice = latticeToClip.inverse();
-  const Eigen::Matrix3d normalToEye = vm.latticeToEye.topLeftCorner<3, 3>().inverse().transpose();
-  const Eigen::Vector3d &dirLattice = vm.directionLattice;
-  const Eigen::Vector3d &eyeLattice = vm.eyeLattice;
+  const Eigen::Matrix4f l2c = vm.latticeToClip.cast<float>();
+  const Eigen::Matrix4f c2l = vm.latticeToClip.inverse().cast<float>();
+  const Eigen::Matrix3f n2e =
+      vm.latticeToEye.topLeftCorner<3, 3>().inverse().transpose().cast<float>();
+  const Eigen::Vector3f dir = vm.directionLattice.cast<float>();
+  const Eigen::Vector3f eyeL = vm.eyeLattice.cast<float>();
 
-  // Pass 2: ray casting into the G-buffer.
-  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
+  // Pass 2: ray casting, one G-buffer per isosurface.
   glViewport(0, 0, o.width, o.height);
-  const float zeros[4] = {0, 0, 0, 0};
-  const float nan[4] = {std::numeric_limits<float>::quiet_NaN(), 0, 0, 0};
-  glClearBufferfv(GL_COLOR, 0, zeros);
-  glClearBufferfv(GL_COLOR, 1, nan);
-  glClearDepth(1.0);
-  glClear(GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
-  // Faces are wound outward in voxel coordinates; a mirroring placement (negative determinant,
-  // e.g. an axis running R->L stored with a negative direction) flips what faces the camera.
+  // Faces are wound outward in voxel coordinates; a mirroring placement (negative determinant)
+  // flips which of them face the camera.
   glFrontFace(vm.latticeToEye.topLeftCorner<3, 3>().determinant() >= 0 ? GL_CCW : GL_CW);
   g.setCommon(g.rayProgram);
-  const Eigen::Matrix4f l2c = latticeToClip.cast<float>();
-  const Eigen::Matrix4f c2l = clipToLattice.cast<float>();
-  const Eigen::Matrix3f n2e = normalToEye.cast<float>();
-  glUniformMatrix4fv(glGetUniformLocation(g.rayProgram, "uLatticeToClip"), 1, GL_FALSE, l2c.data());
-  glUniformMatrix4fv(glGetUniformLocation(g.rayProgram, "uClipToLattice"), 1, GL_FALSE, c2l.data());
-  glUniformMatrix3fv(glGetUniformLocation(g.rayProgram, "uNormalToEye"), 1, GL_FALSE, n2e.data());
-  glUniform1f(glGetUniformLocation(g.rayProgram, "uIso"), o.iso);
-  glUniform3f(glGetUniformLocation(g.rayProgram, "uRayDirLattice"),
-              static_cast<float>(dirLattice.x()), static_cast<float>(dirLattice.y()),
-              static_cast<float>(dirLattice.z()));
-  glUniform3f(glGetUniformLocation(g.rayProgram, "uEyeLattice"), static_cast<float>(eyeLattice.x()),
-              static_cast<float>(eyeLattice.y()), static_cast<float>(eyeLattice.z()));
-  glUniform1i(glGetUniformLocation(g.rayProgram, "uPerspective"), camera.perspective ? 1 : 0);
-  glUniform2f(glGetUniformLocation(g.rayProgram, "uViewport"), static_cast<float>(o.width),
+  const GLuint rp = g.rayProgram;
+  glUniformMatrix4fv(glGetUniformLocation(rp, "uLatticeToClip"), 1, GL_FALSE, l2c.data());
+  glUniformMatrix4fv(glGetUniformLocation(rp, "uClipToLattice"), 1, GL_FALSE, c2l.data());
+  glUniformMatrix3fv(glGetUniformLocation(rp, "uNormalToEye"), 1, GL_FALSE, n2e.data());
+  glUniform3f(glGetUniformLocation(rp, "uRayDirLattice"), dir.x(), dir.y(), dir.z());
+  glUniform3f(glGetUniformLocation(rp, "uEyeLattice"), eyeL.x(), eyeL.y(), eyeL.z());
+  glUniform1i(glGetUniformLocation(rp, "uPerspective"), camera.perspective ? 1 : 0);
+  glUniform2f(glGetUniformLocation(rp, "uViewport"), static_cast<float>(o.width),
               static_cast<float>(o.height));
   glBindVertexArray(g.rayVao);
-  glBindBuffer(GL_ARRAY_BUFFER, g.feedback);
   glEnableVertexAttribArray(0);
-  glVertexAttribIPointer(0, 1, GL_UNSIGNED_INT, 4, nullptr);
-  glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(survivors.value()));
+  const float zeros[4] = {0, 0, 0, 0};
+  const float nan[4] = {std::numeric_limits<float>::quiet_NaN(), 0, 0, 0};
+  for (int k = 0; k < count; ++k) {
+    glBindFramebuffer(GL_FRAMEBUFFER, g.fbo[k]);
+    glClearBufferfv(GL_COLOR, 0, zeros);
+    glClearBufferfv(GL_COLOR, 1, nan);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glUniform1f(glGetUniformLocation(rp, "uIso"), o.surfaces[static_cast<std::size_t>(k)].value);
+    glBindBuffer(GL_ARRAY_BUFFER, g.feedback[k]);
+    glVertexAttribIPointer(0, 1, GL_UNSIGNED_INT, 4, nullptr);
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(g.survivors[k]));
+  }
   glDisable(GL_CULL_FACE);
   glDisable(GL_DEPTH_TEST);
 
-  // Pass 3: shading.
+  // Pass 3: shading and compositing.
   glBindFramebuffer(GL_FRAMEBUFFER, g.shadeFbo);
-  glUseProgram(g.shadeProgram);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, g.normalTex);
-  glUniform1i(glGetUniformLocation(g.shadeProgram, "uNormal"), 0);
-  glUniform4f(glGetUniformLocation(g.shadeProgram, "uSurfaceColor"), o.color.x(), o.color.y(),
-              o.color.z(), 1.0f);
-  glUniform4f(glGetUniformLocation(g.shadeProgram, "uBackground"), o.background.x(),
-              o.background.y(), o.background.z(), o.background.w());
-  glUniform1i(glGetUniformLocation(g.shadeProgram, "uPhong"), o.phong ? 1 : 0);
+  const GLuint sp = g.shadeProgram;
+  glUseProgram(sp);
+  for (int k = 0; k < kMaxSurfaces; ++k) {
+    const int kk = std::min(k, count - 1);
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + 2 * k));
+    glBindTexture(GL_TEXTURE_2D, g.normalTex[kk]);
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + 2 * k + 1));
+    glBindTexture(GL_TEXTURE_2D, g.distTex[kk]);
+    const std::string idx = "[" + std::to_string(k) + "]";
+    glUniform1i(glGetUniformLocation(sp, ("uNormal" + idx).c_str()), 2 * k);
+    glUniform1i(glGetUniformLocation(sp, ("uDistance" + idx).c_str()), 2 * k + 1);
+    const IsoSurface &s = o.surfaces[static_cast<std::size_t>(kk)];
+    glUniform4f(glGetUniformLocation(sp, ("uSurface" + idx).c_str()), s.color.x(), s.color.y(),
+                s.color.z(), std::clamp(s.opacity, 0.0f, 1.0f));
+  }
+  glUniform1i(glGetUniformLocation(sp, "uCount"), count);
+  glUniform4f(glGetUniformLocation(sp, "uBackground"), o.background.x(), o.background.y(),
+              o.background.z(), o.background.w());
+  glUniform1i(glGetUniformLocation(sp, "uPhong"), o.phong ? 1 : 0);
   const Eigen::Vector3f light = Eigen::Vector3f(-0.4f, 0.5f, 0.77f).normalized();
-  glUniform3f(glGetUniformLocation(g.shadeProgram, "uLightEye"), light.x(), light.y(), light.z());
+  glUniform3f(glGetUniformLocation(sp, "uLightEye"), light.x(), light.y(), light.z());
   glBindVertexArray(g.vao);
   glDrawArrays(GL_TRIANGLES, 0, 3);
 
-  RenderedImage img;
   img.width = o.width;
   img.height = o.height;
-  img.survivors = survivors.value();
   img.rgba.resize(static_cast<std::size_t>(o.width) * o.height * 4);
   img.distance.resize(static_cast<std::size_t>(o.width) * o.height);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, o.width, o.height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.fbo);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.fbo[0]);
   glReadBuffer(GL_COLOR_ATTACHMENT1);
   glReadPixels(0, 0, o.width, o.height, GL_RED, GL_FLOAT, img.distance.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -548,13 +572,14 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   // Rows from the top.
   const std::size_t rowBytes = static_cast<std::size_t>(o.width) * 4;
   for (int y = 0; y < o.height / 2; ++y) {
-    std::swap_ranges(img.rgba.begin() + static_cast<std::ptrdiff_t>(y * rowBytes),
-                     img.rgba.begin() + static_cast<std::ptrdiff_t>((y + 1) * rowBytes),
-                     img.rgba.begin() + static_cast<std::ptrdiff_t>((o.height - 1 - y) * rowBytes));
-    std::swap_ranges(img.distance.begin() + static_cast<std::ptrdiff_t>(y) * o.width,
-                     img.distance.begin() + static_cast<std::ptrdiff_t>(y + 1) * o.width,
-                     img.distance.begin() +
-                         static_cast<std::ptrdiff_t>(o.height - 1 - y) * o.width);
+    const auto top = static_cast<std::ptrdiff_t>(y),
+               bottom = static_cast<std::ptrdiff_t>(o.height - 1 - y);
+    std::swap_ranges(img.rgba.begin() + top * static_cast<std::ptrdiff_t>(rowBytes),
+                     img.rgba.begin() + (top + 1) * static_cast<std::ptrdiff_t>(rowBytes),
+                     img.rgba.begin() + bottom * static_cast<std::ptrdiff_t>(rowBytes));
+    std::swap_ranges(img.distance.begin() + top * o.width,
+                     img.distance.begin() + (top + 1) * o.width,
+                     img.distance.begin() + bottom * o.width);
   }
   return img;
 }

@@ -57,23 +57,34 @@ struct ViewMatrices {
 /// 1 - (y + 0.5) / height * 2) from the near plane (NDC z = -1) to the far plane.
 ViewMatrices viewMatrices(const Camera &camera, const BTVolume &volume, int width, int height);
 
+/// @brief One isosurface: its value, colour and opacity.
+struct IsoSurface {
+  float value = 0.5f;
+  Eigen::Vector3f color{0.9f, 0.85f, 0.75f};
+  float opacity = 1.0f;
+};
+
 /// @brief What to draw.
 struct RenderOptions {
   int width = 256, height = 256;
-  float iso = 0.5f;
-  Eigen::Vector3f color{0.9f, 0.85f, 0.75f};
-  Eigen::Vector4f background{0.0f, 0.0f, 0.0f, 1.0f};
+  /// Up to kMaxSurfaces isosurfaces; each one's first hit is composited in depth order.
+  std::vector<IsoSurface> surfaces{IsoSurface{}};
+  Eigen::Vector4f background{0.0f, 0.0f, 0.0f, 1.0f}; ///< alpha 0: transparent
   bool phong = false;
 };
 
-/// @brief A rendered image: RGBA8 rows from the top, and the first-hit distance per pixel
-/// (lattice units along the view ray from the near plane; NaN where the ray misses).
+/// @brief A rendered image: RGBA8 rows from the top, and the first isosurface's first-hit
+/// distance per pixel (lattice units along the view ray from the near plane; NaN where the ray
+/// misses).
 struct RenderedImage {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba;
   std::vector<float> distance;
-  std::size_t survivors = 0; ///< tetrahedra that passed the cull
+  std::vector<std::size_t> survivors; ///< tetrahedra that passed the cull, per isosurface
 };
+
+/// Most isosurfaces one render composites.
+inline constexpr int kMaxSurfaces = 4;
 
 class Renderer {
 public:
@@ -86,9 +97,10 @@ public:
   /// Uploads the shared weights and the per-tetrahedron tables. Refuses volumes whose tetrahedron
   /// ids would not fit 32 bits.
   Status upload(const BTVolume &volume);
-  /// Runs the cull pass for `iso` (only when the isovalue changed) and returns the survivors.
-  Result<std::size_t> cull(float iso);
-  /// Renders one isosurface.
+  /// Runs the cull pass of isosurface slot `slot` for `iso` (only when that slot's isovalue
+  /// changed) and returns the survivors.
+  Result<std::size_t> cull(float iso, int slot = 0);
+  /// Renders the isosurfaces of `options`.
   Result<RenderedImage> render(const Camera &camera, const RenderOptions &options);
 
   /// Bytes of GPU buffers held for the uploaded volume (weights, tables, cull output).

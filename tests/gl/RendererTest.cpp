@@ -86,10 +86,10 @@ void compareWithCpu(const BTVolume &v, float iso, const Camera &cam, int size) {
   ASSERT_TRUE(r.value()->upload(v));
   RenderOptions o;
   o.width = o.height = size;
-  o.iso = iso;
+  o.surfaces = {IsoSurface{iso}};
   auto img = r.value()->render(cam, o);
   ASSERT_TRUE(img) << img.error().message;
-  EXPECT_GT(img->survivors, 0u);
+  EXPECT_GT(img->survivors.at(0), 0u);
   const auto ref = referenceDistances(v, viewMatrices(cam, v, size, size), size, size, iso);
   int both = 0, onlyOne = 0;
   double worst = 0;
@@ -115,8 +115,8 @@ void compareWithCpu(const BTVolume &v, float iso, const Camera &cam, int size) {
 }
 
 TEST_F(RendererTest, SphereDepthMatchesCpuFreudenthal) {
-  const BTVolume v = convertSignal("sphere:16", PartitionKind::Freudenthal, Continuity::C0,
-                                   Precision::Float32);
+  const BTVolume v =
+      convertSignal("sphere:16", PartitionKind::Freudenthal, Continuity::C0, Precision::Float32);
   compareWithCpu(v, 5.0f, Camera::standard(v, StandardView::Anterior, 20, 15), 48);
 }
 
@@ -160,6 +160,91 @@ TEST_F(RendererTest, CullKeepsExactlyTheStraddlingTetrahedra) {
       EXPECT_EQ(n.value(), expected) << "iso " << iso;
     }
   }
+}
+
+TEST_F(RendererTest, Fp16SphereIsWatertightFromEveryAngle) {
+  const BTVolume v =
+      convertSignal("sphere:16", PartitionKind::FaceDivided, Continuity::C0, Precision::Float16);
+  auto r = Renderer::create();
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_TRUE(r.value()->upload(v));
+  const int size = 40;
+  for (auto [az, el] : {std::pair{0.0, 0.0}, {33.0, 17.0}, {71.0, -40.0}, {45.0, 45.0}}) {
+    SCOPED_TRACE(testing::Message() << "azimuth " << az << " elevation " << el);
+    const Camera cam = Camera::standard(v, StandardView::Anterior, az, el);
+    RenderOptions o;
+    o.width = o.height = size;
+    o.surfaces = {IsoSurface{5.0f}};
+    auto img = r.value()->render(cam, o);
+    ASSERT_TRUE(img) << img.error().message;
+    const auto ref = referenceDistances(v, viewMatrices(cam, v, size, size), size, size, 5.0);
+    auto hitRef = [&](int x, int y) {
+      return x >= 0 && y >= 0 && x < size && y < size &&
+             !std::isnan(ref[static_cast<std::size_t>(y) * size + x]);
+    };
+    int interior = 0, holes = 0;
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x) {
+        // Inside the silhouette: the pixel and its 8 neighbours hit on the CPU.
+        bool inside = true;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            inside = inside && hitRef(x + dx, y + dy);
+        if (!inside)
+          continue;
+        ++interior;
+        if (std::isnan(img->distance[static_cast<std::size_t>(y) * size + x])) {
+          ++holes;
+          std::printf("hole at %d,%d (CPU distance %.4f)\n", x, y,
+                      ref[static_cast<std::size_t>(y) * size + x]);
+        }
+      }
+    EXPECT_GT(interior, 100);
+    EXPECT_EQ(holes, 0) << "background pixels inside the silhouette";
+  }
+}
+
+TEST_F(RendererTest, InnerSurfaceShowsThroughTranslucentOuterOne) {
+  const BTVolume v =
+      convertSignal("sphere:20", PartitionKind::FaceCentered, Continuity::C0, Precision::Float32);
+  auto r = Renderer::create();
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_TRUE(r.value()->upload(v));
+  const int size = 48;
+  RenderOptions o;
+  o.width = o.height = size;
+  // Distance field: the inner sphere (radius 3) is isovalue 3, the outer (radius 7) isovalue 7.
+  o.surfaces = {IsoSurface{7.0f, {1.0f, 0.0f, 0.0f}, 0.3f},
+                IsoSurface{3.0f, {0.0f, 0.0f, 1.0f}, 1.0f}};
+  o.background = {0.0f, 0.0f, 0.0f, 1.0f};
+  auto img = r.value()->render(Camera::standard(v, StandardView::Anterior), o);
+  ASSERT_TRUE(img) << img.error().message;
+  ASSERT_EQ(img->survivors.size(), 2u);
+  auto px = [&](int x, int y) {
+    const std::uint8_t *p = &img->rgba[(static_cast<std::size_t>(y) * size + x) * 4];
+    return Eigen::Vector3i(p[0], p[1], p[2]);
+  };
+  // Reverse the order of the surfaces: the composite must not change.
+  RenderOptions swapped = o;
+  std::swap(swapped.surfaces[0], swapped.surfaces[1]);
+  auto img2 = r.value()->render(Camera::standard(v, StandardView::Anterior), swapped);
+  ASSERT_TRUE(img2) << img2.error().message;
+  const Eigen::Vector3i centre = px(size / 2, size / 2);
+  // Centre: 30% of the red outer surface over the opaque blue inner one: blue dominates, with
+  // some red. Gooch keeps some blue in every colour, so compare the channels' balance.
+  EXPECT_GT(centre[2], centre[0]) << centre.transpose();
+  // Half-way between the two radii (about 5 voxels out): only the outer surface over black
+  // background: red dominates blue minus Gooch's cool tone, and the pixel is dim (alpha 0.3).
+  const double voxelsPerPixel = 2.0 * Camera::standard(v, StandardView::Anterior).halfHeight / size;
+  const int ring = size / 2 + static_cast<int>(std::lround(5.0 / voxelsPerPixel));
+  const Eigen::Vector3i outer = px(ring, size / 2);
+  EXPECT_GT(outer[0], 0) << outer.transpose();
+  EXPECT_LT(outer.maxCoeff(), centre.maxCoeff())
+      << outer.transpose() << " vs " << centre.transpose();
+  EXPECT_GT(centre[0], outer[0] / 2) << "red of the outer surface over the centre";
+  // Outside both: background.
+  EXPECT_EQ(px(1, 1), Eigen::Vector3i(0, 0, 0));
+  EXPECT_EQ(img->rgba, img2->rgba) << "compositing depends on the order the surfaces are given";
 }
 
 } // namespace
