@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
-# Builds BTView and opens the bundled sample scan (VTK's quarter-resolution head CT).
-# Until the workstation lands, this converts the sample to a BT volume with btvol and prints
-# the path of the result.
+# Builds BTView and shows the bundled sample scan (VTK's quarter-resolution head CT): converts it
+# to a BT volume with btvol, renders skin (30% opaque) over bone headless to a PNG, and prints the
+# PNG's path. The workstation will open the same sample in a window where a display exists.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./scripts/deps.sh
+./scripts/deps.sh >&2
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake --preset release "${launcher[@]}" >/dev/null
-cmake --build --preset release -j "$(nproc)" --target btvol
+cmake --build --preset release -j "$(nproc)" --target btvol >&2
 out="${BTV_OUTPUT_DIR:-$PWD/build/sample}"
 mkdir -p "$out"
-./build/release/app/btvol/btvol convert tests/data/vtk-headsq/quarter.nhdr -o "$out/headsq.btv" \
-  --filter bspline --partition face-centered --continuity c0
-./build/release/app/btvol/btvol info "$out/headsq.btv"
-echo "$out/headsq.btv"
+btvol=./build/release/app/btvol/btvol
+$btvol convert tests/data/vtk-headsq/quarter-lps.nhdr -o "$out/headsq.btv" \
+  --filter bspline --partition face-centered --continuity c0 >&2
+$btvol render "$out/headsq.btv" -o "$out/headsq.png" --size 512x512 \
+  --iso 500:skin:0.3 --iso 1150:bone --view anterior --azimuth 30 --elevation 10 >/dev/null
+echo "$out/headsq.png"

@@ -9,6 +9,12 @@ add_executable(btvol
   CmdScan.cpp
 )
 target_link_libraries(btvol PRIVATE btv_filters CLI11::CLI11)
+if(BTV_HAVE_GL)
+  find_package(PNG REQUIRED)
+  target_sources(btvol PRIVATE CmdRender.cpp)
+  target_link_libraries(btvol PRIVATE btv_render PNG::PNG)
+  target_compile_definitions(btvol PRIVATE BTV_HAVE_GL=1)
+endif()
 target_compile_definitions(btvol PRIVATE BTV_VERSION="${PROJECT_VERSION}")
 target_compile_options(btvol PRIVATE -Wall -Wextra)
 install(TARGETS btvol RUNTIME DESTINATION bin)

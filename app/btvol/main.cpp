@@ -15,6 +15,9 @@ int main(int argc, char **argv) {
   btvol::addInfo(app, action);
   btvol::addProbe(app, action);
   btvol::addScan(app, action);
+#ifdef BTV_HAVE_GL
+  btvol::addRender(app, action);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp &e) {

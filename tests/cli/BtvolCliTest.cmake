@@ -111,6 +111,24 @@ run(0 "convert sphere" convert sphere:12 -o "${WORK}/sphere.btv" --partition fre
 run(0 "info btv orientation" info "${WORK}/sphere.btv")
 expect_match("info btv orientation" "orientation: +x: R→L" "${OUT}")
 
+# Headless rendering (when built with the renderer).
+run(0 "help render probe" --help)
+if(OUT MATCHES "render")
+  run(0 "render" render "${WORK}/sphere.btv" -o "${WORK}/sphere.png" --size 64x48
+      --iso 3:red:0.4 --iso "2:#3366ff" --depth "${WORK}/sphere.pfm" --view left --azimuth 20)
+  expect_match("render prints the png" "sphere.png" "${OUT}")
+  file(READ "${WORK}/sphere.png" png LIMIT 8 HEX)
+  expect_match("png signature" "^89504e470d0a1a0a" "${png}")
+  file(READ "${WORK}/sphere.pfm" pfm LIMIT 12)
+  expect_match("pfm header" "^Pf\n64 48\n" "${pfm}")
+  run(2 "render bad size" render "${WORK}/sphere.btv" -o "${WORK}/x.png" --size 64by48)
+  run(2 "render bad iso" render "${WORK}/sphere.btv" -o "${WORK}/x.png" --iso 3:mauve)
+  expect_match("render bad iso" "mauve" "${ERR}")
+  run(2 "render bad view" render "${WORK}/sphere.btv" -o "${WORK}/x.png" --view sideways)
+  run(1 "render missing" render "${WORK}/nope.btv" -o "${WORK}/x.png")
+  expect_match("render missing" "nope.btv" "${ERR}")
+endif()
+
 # DICOM from ../shared/data when it is there: scan blocks, info letters, convert keeps LPS.
 set(shared "${SOURCE}/../shared/data")
 if(EXISTS "${shared}/mr-head-t1-sag-HFP-dcmqa")

@@ -1,0 +1,235 @@
+// btvol render: render isosurfaces of a .btv headless (EGL) to a PNG, optionally with a depth
+// image (PFM).
+#include "Common.h"
+
+#include "io/BtvFile.h"
+#include "render/HeadlessContext.h"
+#include "render/Renderer.h"
+
+#include <png.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+namespace btvol {
+
+namespace {
+
+struct RenderCli {
+  std::string input, output, depth;
+  std::vector<std::string> iso;
+  std::string view = "anterior";
+  double azimuth = 0, elevation = 0;
+  std::string size = "800x600";
+  std::string projection = "ortho";
+  std::string shading = "gooch";
+  std::string background = "black";
+};
+
+std::optional<Eigen::Vector3f> parseColor(const std::string &s) {
+  static const std::map<std::string, Eigen::Vector3f> named = {{"white", {1, 1, 1}},
+                                                               {"black", {0, 0, 0}},
+                                                               {"red", {0.9f, 0.2f, 0.2f}},
+                                                               {"green", {0.2f, 0.8f, 0.3f}},
+                                                               {"blue", {0.2f, 0.4f, 0.9f}},
+                                                               {"skin", {0.95f, 0.75f, 0.62f}},
+                                                               {"bone", {0.95f, 0.92f, 0.84f}},
+                                                               {"yellow", {0.95f, 0.85f, 0.3f}},
+                                                               {"grey", {0.6f, 0.6f, 0.6f}}};
+  if (auto it = named.find(s); it != named.end())
+    return it->second;
+  std::string hex = s;
+  if (!hex.empty() && hex[0] == '#')
+    hex = hex.substr(1);
+  if (hex.size() != 6 || hex.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+    return std::nullopt;
+  const unsigned long v = std::stoul(hex, nullptr, 16);
+  return Eigen::Vector3f(((v >> 16) & 255) / 255.0f, ((v >> 8) & 255) / 255.0f, (v & 255) / 255.0f);
+}
+
+/// "V[:COLOR[:OPACITY]]"
+std::optional<btv::IsoSurface> parseIso(const std::string &s, std::string &why) {
+  std::vector<std::string> parts;
+  std::stringstream ss(s);
+  for (std::string p; std::getline(ss, p, ':');)
+    parts.push_back(p);
+  btv::IsoSurface iso;
+  try {
+    std::size_t used = 0;
+    if (parts.empty() || (iso.value = std::stof(parts[0], &used), used != parts[0].size()))
+      throw std::invalid_argument("value");
+    if (parts.size() > 1) {
+      auto c = parseColor(parts[1]);
+      if (!c) {
+        why = "unknown colour '" + parts[1] + "' (use a name or #rrggbb)";
+        return std::nullopt;
+      }
+      iso.color = *c;
+    }
+    if (parts.size() > 2) {
+      iso.opacity = std::stof(parts[2], &used);
+      if (used != parts[2].size() || iso.opacity < 0 || iso.opacity > 1)
+        throw std::invalid_argument("opacity");
+    }
+  } catch (const std::exception &) {
+    why = "--iso takes VALUE[:COLOR[:OPACITY]] with OPACITY in 0..1, not '" + s + "'";
+    return std::nullopt;
+  }
+  if (parts.size() > 3) {
+    why = "--iso takes VALUE[:COLOR[:OPACITY]], not '" + s + "'";
+    return std::nullopt;
+  }
+  return iso;
+}
+
+btv::Status writePng(const std::string &path, const btv::RenderedImage &img) {
+  const std::string tmp = path + ".part";
+  FILE *f = std::fopen(tmp.c_str(), "wb");
+  if (f == nullptr)
+    return btv::makeError("render: cannot write " + path);
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (png == nullptr || info == nullptr || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(f);
+    std::remove(tmp.c_str());
+    return btv::makeError("render: PNG encoding failed for " + path);
+  }
+  png_init_io(png, f);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height),
+               8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < img.height; ++y)
+    png_write_row(
+        png, const_cast<png_bytep>(img.rgba.data() + static_cast<std::size_t>(y) * img.width * 4));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    return btv::makeError("render: cannot write " + path);
+  }
+  return btv::Ok{};
+}
+
+/// Portable float map, one channel, little endian, rows from the bottom (as PFM defines).
+btv::Status writePfm(const std::string &path, const btv::RenderedImage &img) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out)
+    return btv::makeError("render: cannot write " + path);
+  out << "Pf\n" << img.width << " " << img.height << "\n-1.0\n";
+  for (int y = img.height - 1; y >= 0; --y)
+    out.write(reinterpret_cast<const char *>(img.distance.data() +
+                                             static_cast<std::size_t>(y) * img.width),
+              static_cast<std::streamsize>(img.width * sizeof(float)));
+  if (!out)
+    return btv::makeError("render: cannot write " + path);
+  return btv::Ok{};
+}
+
+} // namespace
+
+void addRender(CLI::App &app, Action &action) {
+  auto o = std::make_shared<RenderCli>();
+  auto *cmd = app.add_subcommand("render", "Render isosurfaces of a .btv file to a PNG, headless");
+  cmd->add_option("file", o->input, "A .btv file")->required();
+  cmd->add_option("-o,--output", o->output, "Output PNG")->required();
+  cmd->add_option("--iso", o->iso, "Isosurface VALUE[:COLOR[:OPACITY]], repeatable (up to 4)");
+  cmd->add_option("--view", o->view, "Standard view")
+      ->check(CLI::IsMember({"anterior", "posterior", "left", "right", "superior", "inferior"}))
+      ->capture_default_str();
+  cmd->add_option("--azimuth", o->azimuth, "Rotation about the view's up axis, degrees");
+  cmd->add_option("--elevation", o->elevation, "Rotation about the view's right axis, degrees");
+  cmd->add_option("--size", o->size, "Image size WxH")->capture_default_str();
+  cmd->add_option("--projection", o->projection, "ortho|perspective")
+      ->check(CLI::IsMember({"ortho", "perspective"}))
+      ->capture_default_str();
+  cmd->add_option("--shading", o->shading, "gooch|phong")
+      ->check(CLI::IsMember({"gooch", "phong"}))
+      ->capture_default_str();
+  cmd->add_option("--background", o->background, "COLOR or transparent")->capture_default_str();
+  cmd->add_option("--depth", o->depth,
+                  "Also write the first isosurface's first-hit distance (PFM, lattice units, "
+                  "nan where the ray misses)");
+  cmd->callback([o, &action] {
+    action = [o]() -> int {
+      using namespace btv;
+      RenderOptions ro;
+      int w = 0, h = 0;
+      char x = 0;
+      std::istringstream sz(o->size);
+      if (!(sz >> w >> x >> h) || x != 'x' || w < 1 || h < 1 || w > 16384 || h > 16384 || !sz.eof())
+        return fail("render: --size takes WxH (1..16384), not '" + o->size + "'", 2);
+      ro.width = w;
+      ro.height = h;
+      if (o->iso.size() > static_cast<std::size_t>(kMaxSurfaces))
+        return fail("render: at most " + std::to_string(kMaxSurfaces) + " --iso", 2);
+      ro.surfaces.clear();
+      for (const std::string &s : o->iso) {
+        std::string why;
+        auto iso = parseIso(s, why);
+        if (!iso)
+          return fail("render: " + why, 2);
+        ro.surfaces.push_back(*iso);
+      }
+      if (o->background == "transparent") {
+        ro.background = {0, 0, 0, 0};
+      } else {
+        auto c = parseColor(o->background);
+        if (!c)
+          return fail("render: unknown background '" + o->background + "'", 2);
+        ro.background = {c->x(), c->y(), c->z(), 1.0f};
+      }
+      ro.phong = o->shading == "phong";
+      auto vol = readBtv(o->input);
+      if (!vol)
+        return fail(vol.error().message);
+      if (ro.surfaces.empty()) {
+        // Default: the middle of the weight range.
+        float lo = INFINITY, hi = -INFINITY;
+        for (std::size_t i = 0; i < vol->weightCount(); ++i) {
+          const float v = vol->weight(i);
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        }
+        ro.surfaces.push_back(IsoSurface{0.5f * (lo + hi)});
+      }
+      const std::map<std::string, StandardView> views = {
+          {"anterior", StandardView::Anterior}, {"posterior", StandardView::Posterior},
+          {"left", StandardView::Left},         {"right", StandardView::Right},
+          {"superior", StandardView::Superior}, {"inferior", StandardView::Inferior}};
+      Camera cam = Camera::standard(vol.value(), views.at(o->view), o->azimuth, o->elevation);
+      cam.perspective = o->projection == "perspective";
+      auto ctx = HeadlessContext::create();
+      if (!ctx)
+        return fail("render: " + ctx.error().message);
+      auto r = Renderer::create();
+      if (!r)
+        return fail("render: " + r.error().message);
+      if (auto s = r.value()->upload(vol.value()); !s)
+        return fail(s.error().message);
+      auto img = r.value()->render(cam, ro);
+      if (!img)
+        return fail(img.error().message);
+      if (auto s = writePng(o->output, img.value()); !s)
+        return fail(s.error().message);
+      if (!o->depth.empty())
+        if (auto s = writePfm(o->depth, img.value()); !s)
+          return fail(s.error().message);
+      std::printf("%s\n", o->output.c_str());
+      std::fprintf(stderr, "btvol: %s; %dx%d; surviving tetrahedra",
+                   ctx.value()->description().c_str(), w, h);
+      for (std::size_t n : img->survivors)
+        std::fprintf(stderr, " %zu", n);
+      std::fprintf(stderr, "; GPU buffers %s\n",
+                   formatBytes(static_cast<double>(r.value()->gpuBytes())).c_str());
+      return 0;
+    };
+  });
+}
+
+} // namespace btvol
