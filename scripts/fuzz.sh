@@ -25,7 +25,7 @@ if [ -d "$shared" ]; then
   cp "$shared"/mr-transfer-syntaxes-dcmqa/*.dcm "$seeds_dicom"/ 2>/dev/null || true
   for d in "$shared"/*dcmqa "$shared"/fnndsc-* "$shared"/lidc-*; do
     [ -d "$d" ] || continue
-    f=$(find "$d" -type f ! -name '*.md' ! -name '*.nrrd' | sort | head -n 1)
+    f=$(find "$d" -type f ! -name '*.md' ! -name '*.nrrd' | sort | sed -n 1p)
     [ -n "$f" ] && cp "$f" "$seeds_dicom/$(basename "$d")-$(basename "$f")"
   done
 fi

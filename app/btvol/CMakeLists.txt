@@ -11,7 +11,7 @@ add_executable(btvol
 target_link_libraries(btvol PRIVATE btv_filters CLI11::CLI11)
 if(BTV_HAVE_GL)
   find_package(PNG REQUIRED)
-  target_sources(btvol PRIVATE CmdRender.cpp)
+  target_sources(btvol PRIVATE CmdRender.cpp CmdBench.cpp)
   target_link_libraries(btvol PRIVATE btv_render PNG::PNG)
   target_compile_definitions(btvol PRIVATE BTV_HAVE_GL=1)
 endif()

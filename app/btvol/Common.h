@@ -28,6 +28,7 @@ void addInfo(CLI::App &app, Action &action);
 void addProbe(CLI::App &app, Action &action);
 void addScan(CLI::App &app, Action &action);
 void addRender(CLI::App &app, Action &action);
+void addBench(CLI::App &app, Action &action);
 
 /// The options naming a scan: the input (file, folder or signal), a DICOM series, and the
 /// description of a raw file.

@@ -17,6 +17,7 @@ int main(int argc, char **argv) {
   btvol::addScan(app, action);
 #ifdef BTV_HAVE_GL
   btvol::addRender(app, action);
+  btvol::addBench(app, action);
 #endif
   try {
     app.parse(argc, argv);

@@ -11,6 +11,8 @@
 #include <dcmtk/dcmdata/dcfilefo.h>
 #include <dcmtk/dcmdata/dcmetinf.h>
 #include <dcmtk/dcmdata/dcpixel.h>
+#include <dcmtk/dcmdata/dcpixseq.h>
+#include <dcmtk/dcmdata/dcpxitem.h>
 #include <dcmtk/dcmdata/dcrledrg.h>
 #include <dcmtk/dcmdata/dcuid.h>
 #include <dcmtk/dcmdata/dcvr.h>
@@ -269,6 +271,43 @@ Result<std::vector<DicomSlice>> extractSlices(DcmDataset *ds, const std::string 
 /// decoded into a buffer of this size before its data can be checked.
 constexpr std::uint32_t kMaxFrameBytes = 1u << 30;
 
+/// Checks the RLE header of a frame before DCMTK decodes it: DCMTK's RLE decoder trusts the
+/// segment offsets and reads out of bounds when they point past the fragment.
+Status checkRleFrame(DcmPixelData *pixels, int frame, unsigned bytesPerSample) {
+  DcmPixelSequence *seq = nullptr;
+  if (pixels->getEncapsulatedRepresentation(EXS_RLELossless, nullptr, seq).bad() || seq == nullptr)
+    return makeError("RLE pixel data has no fragments");
+  DcmPixelItem *item = nullptr;
+  if (seq->card() < static_cast<unsigned long>(frame) + 2 ||
+      seq->getItem(item, static_cast<unsigned long>(frame) + 1).bad() || item == nullptr)
+    return makeError("RLE pixel data has no fragment for frame " + std::to_string(frame + 1));
+  Uint8 *data = nullptr;
+  const Uint32 length = item->getLength();
+  if (length < 64 || item->getUint8Array(data).bad() || data == nullptr)
+    return makeError("RLE fragment of frame " + std::to_string(frame + 1) +
+                     " is shorter than its 64-byte header");
+  auto le32 = [&](std::size_t at) {
+    return static_cast<std::uint32_t>(data[at]) | (static_cast<std::uint32_t>(data[at + 1]) << 8) |
+           (static_cast<std::uint32_t>(data[at + 2]) << 16) |
+           (static_cast<std::uint32_t>(data[at + 3]) << 24);
+  };
+  const std::uint32_t segments = le32(0);
+  if (segments != bytesPerSample)
+    return makeError("RLE frame " + std::to_string(frame + 1) + " has " + std::to_string(segments) +
+                     " segments where " + std::to_string(bytesPerSample) + " are expected");
+  std::uint32_t previous = 0;
+  for (std::uint32_t i = 0; i < segments; ++i) {
+    const std::uint32_t offset = le32(4 + 4 * i);
+    if (offset < 64 || offset >= length || (i > 0 && offset <= previous) ||
+        (i == 0 && offset != 64))
+      return makeError("RLE frame " + std::to_string(frame + 1) +
+                       " has a corrupt segment offset (" + std::to_string(offset) + " in a " +
+                       std::to_string(length) + "-byte fragment)");
+    previous = offset;
+  }
+  return Ok{};
+}
+
 /// Decodes frame `frame` of a loaded dataset to float (rescaled, MONOCHROME1 inverted).
 Result<std::vector<float>> decodeFrame(DcmDataset *ds, const DicomSlice &s,
                                        const std::string &file) {
@@ -320,6 +359,9 @@ Result<std::vector<float>> decodeFrame(DcmDataset *ds, const DicomSlice &s,
                        " bytes where frame " + std::to_string(s.frame + 1) + " needs " +
                        std::to_string(need));
   }
+  if (xs == EXS_RLELossless)
+    if (Status ok = checkRleFrame(pixels, s.frame, static_cast<unsigned>(bytesPer)); !ok)
+      return makeError(where + ok.error().message);
   std::vector<unsigned char> buffer(frameSize + 1u);
   Uint32 startFragment = 0;
   OFString colorModel;
@@ -538,8 +580,8 @@ Result<DicomGeometry> planGeometry(std::vector<DicomSlice> &slices) {
         end == k + 1 ? sliceName(slices[k], k) + " and " + sliceName(slices[k + 1], k + 1)
                      : "slices " + std::to_string(k + 1) + " to " + std::to_string(end + 1) + " (" +
                            std::to_string(end - k) + " steps)";
-    if (ratio > 1.5 && std::abs(ratio - std::round(ratio)) < 0.15)
-      gaps.push_back(std::to_string(static_cast<int>(std::round(ratio)) - 1) + " missing " +
+    if (ratio > 1.5 && ratio < 1e6 && std::abs(ratio - std::round(ratio)) < 0.15)
+      gaps.push_back(std::to_string(std::lround(ratio) - 1) + " missing " +
                      (end == k + 1 ? "between " : "in each step of ") + between + " (gap " +
                      fmt(steps[k]) + " mm)");
     else
@@ -769,9 +811,14 @@ Result<std::vector<float>> readDicomFrame(const std::string &file, int frame) {
 
 Result<ScalarVolume> loadDicomSeries(const DicomSeries &series, const ProgressSink &progress) {
   initDcmtk();
-  const std::string name = series.slices.empty()
-                               ? std::string("(empty series)")
-                               : fs::path(series.slices[0].file).parent_path().string();
+  // Messages name the file when the series is one (multi-frame) file, else its folder.
+  const bool oneFile =
+      !series.slices.empty() &&
+      std::all_of(series.slices.begin(), series.slices.end(),
+                  [&](const DicomSlice &x) { return x.file == series.slices[0].file; });
+  const std::string name = series.slices.empty() ? std::string("(empty series)")
+                           : oneFile             ? series.slices[0].file
+                                     : fs::path(series.slices[0].file).parent_path().string();
   const std::string where = "DICOM series " + series.seriesUid + " in " + name + ": ";
   if (!series.geometry)
     return makeError(where + series.geometry.error().message);

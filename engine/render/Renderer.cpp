@@ -277,6 +277,25 @@ Status Renderer::upload(const BTVolume &v) {
   g.typeCount = p.pointTypeCount();
   g.half = v.precision() == Precision::Float16;
   g.model = latticeToPatient(v);
+  // GPU memory budget: refuse before uploading what the driver cannot hold.
+  const std::uint64_t weightBytes = (v.weightCount() + 1) * (g.half ? 2u : 4u);
+  GLint64 maxBlock = 0;
+  glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
+  const std::uint64_t cullBytes = std::max<std::uint64_t>(1u << 16, g.tetTotal / 8) * 4u;
+  const std::uint64_t need = weightBytes + cullBytes;
+  auto mib = [](std::uint64_t b) { return std::to_string((b + (1u << 20) - 1) >> 20) + " MiB"; };
+  const std::string advice = g.half ? "crop the scan or prune near-background bricks"
+                                    : "convert with --fp16 (half the size) or crop the scan";
+  if (maxBlock > 0 && weightBytes > static_cast<std::uint64_t>(maxBlock))
+    return makeError("render: the weights need " + mib(weightBytes) + " but this GPU allows " +
+                     mib(static_cast<std::uint64_t>(maxBlock)) + " per shader buffer; " + advice);
+  if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) {
+    GLint availKiB = 0;
+    glGetIntegerv(0x9049 /* GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX */, &availKiB);
+    if (availKiB > 0 && need > static_cast<std::uint64_t>(availKiB) * 1024u)
+      return makeError("render: the volume needs about " + mib(need) + " of GPU memory but " +
+                       mib(static_cast<std::uint64_t>(availKiB) * 1024u) + " are free; " + advice);
+  }
   GLuint *bufs[3] = {&g.weights, &g.gather, &g.geometry};
   for (GLuint *b : bufs)
     if (*b == 0)

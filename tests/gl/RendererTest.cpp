@@ -7,6 +7,7 @@
 #include "render/HeadlessContext.h"
 
 #include <Eigen/LU>
+#include <epoxy/gl.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,6 +16,17 @@
 namespace btv {
 namespace {
 
+/// KHR_debug messages of high and medium severity (errors, undefined behaviour, performance
+/// warnings the driver considers serious) seen during a test.
+std::vector<std::string> g_debugMessages;
+
+void GLAPIENTRY onDebugMessage(GLenum, GLenum type, GLuint, GLenum severity, GLsizei,
+                               const GLchar *message, const void *) {
+  if (severity == GL_DEBUG_SEVERITY_HIGH || severity == GL_DEBUG_SEVERITY_MEDIUM ||
+      type == GL_DEBUG_TYPE_ERROR)
+    g_debugMessages.emplace_back(message);
+}
+
 class RendererTest : public ::testing::Test {
 protected:
   static void SetUpTestSuite() {
@@ -22,8 +34,19 @@ protected:
     ASSERT_TRUE(ctx) << ctx.error().message;
     s_context = std::move(ctx).value();
     std::printf("%s\n", s_context->description().c_str());
+    if (epoxy_has_gl_extension("GL_KHR_debug") || epoxy_gl_version() >= 43) {
+      glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+      glDebugMessageCallback(onDebugMessage, nullptr);
+      glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, 0, nullptr, GL_TRUE);
+    }
   }
   static void TearDownTestSuite() { s_context.reset(); }
+  void SetUp() override { g_debugMessages.clear(); }
+  void TearDown() override {
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    for (const std::string &m : g_debugMessages)
+      ADD_FAILURE() << "GL debug message: " << m;
+  }
   static std::unique_ptr<HeadlessContext> s_context;
 };
 std::unique_ptr<HeadlessContext> RendererTest::s_context;
@@ -245,6 +268,43 @@ TEST_F(RendererTest, InnerSurfaceShowsThroughTranslucentOuterOne) {
   // Outside both: background.
   EXPECT_EQ(px(1, 1), Eigen::Vector3i(0, 0, 0));
   EXPECT_EQ(img->rgba, img2->rgba) << "compositing depends on the order the surfaces are given";
+}
+
+TEST_F(RendererTest, MarschnerLobbDepthMatchesCpuExactC1) {
+  const BTVolume v =
+      convertSignal("ml:41", PartitionKind::FaceCentered, Continuity::C1, Precision::Float32);
+  compareWithCpu(v, 0.5f, Camera::standard(v, StandardView::Anterior, 35, 25), 40);
+}
+
+TEST_F(RendererTest, RealCtDepthMatchesCpu) {
+  // A 24^3 block of the bundled head CT (skin at 500).
+  auto scan = loadScan(std::string(BTV_SOURCE_DIR) + "/tests/data/vtk-headsq/quarter.nhdr");
+  ASSERT_TRUE(scan) << scan.error().message;
+  ScalarVolume block;
+  block.dims = {24, 24, 24};
+  block.placement = scan->placement;
+  block.data.resize(block.sampleCount());
+  for (int z = 0; z < 24; ++z)
+    for (int y = 0; y < 24; ++y)
+      for (int x = 0; x < 24; ++x)
+        block.data[block.index(x, y, z)] = scan->at(x + 4, y + 20, z + 30);
+  for (PartitionKind pk : kAllPartitions) {
+    SCOPED_TRACE(static_cast<int>(pk));
+    auto f = FilterLibrary::get(FilterKind::CatmullRom, pk, Continuity::C0);
+    ASSERT_TRUE(f) << f.error().message;
+    auto v = convolve(block, *f.value(), {});
+    ASSERT_TRUE(v) << v.error().message;
+    compareWithCpu(v.value(), 500.0f, Camera::standard(v.value(), StandardView::Right, 20, 10), 40);
+  }
+}
+
+TEST_F(RendererTest, RefusesWhatTheGpuCannotHold) {
+  auto r = Renderer::create();
+  ASSERT_TRUE(r) << r.error().message;
+  BTVolume empty;
+  auto s = r.value()->upload(empty);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("empty"), std::string::npos) << s.error().message;
 }
 
 } // namespace
