@@ -13,7 +13,7 @@ out="${BTV_OUTPUT_DIR:-$PWD/build/sample}"
 mkdir -p "$out"
 btvol=./build/release/app/btvol/btvol
 $btvol convert tests/data/vtk-headsq/quarter-lps.nhdr -o "$out/headsq.btv" \
-  --filter bspline --partition face-centered --continuity c0 >&2
+  --filter bspline --partition face-centered --continuity c0 --fp16 >&2
 $btvol render "$out/headsq.btv" -o "$out/headsq.png" --size 512x512 \
   --iso 500:skin:0.3 --iso 1150:bone --view anterior --azimuth 30 --elevation 10 >/dev/null
 echo "$out/headsq.png"

@@ -59,9 +59,11 @@ void addBench(CLI::App &app, Action &action) {
         auto r = Renderer::create();
         if (!r)
           return fail(r.error().message);
-        if (auto s = r.value()->upload(v); !s)
-          return fail(s.error().message);
         const char *name = prec == Precision::Float16 ? "fp16" : "fp32";
+        if (auto s = r.value()->upload(v); !s) {
+          std::printf("%s refused: %s\n", name, s.error().message.c_str());
+          continue;
+        }
         const Camera cam = Camera::standard(v, StandardView::Anterior, 30, 15);
         for (auto [w, h] : {std::pair{640, 480}, std::pair{1600, 1200}}) {
           RenderOptions ro;
