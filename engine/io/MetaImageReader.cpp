@@ -707,25 +707,13 @@ Result<ScalarVolume> readMemoryImpl(std::string_view bytes, const std::string &n
 
 Result<ScalarVolume> readMetaImage(const std::string &path, const ProgressSink &progress) {
   const std::string op = "MetaImage " + path + ": ";
-  try {
-    return readFileImpl(path, op, progress);
-  } catch (const std::bad_alloc &) {
-    return makeError(op + "not enough memory");
-  } catch (const std::exception &e) {
-    return makeError(op + "unexpected failure (" + std::string(e.what()) + ")");
-  }
+  return detail::guarded(op, [&] { return readFileImpl(path, op, progress); });
 }
 
 Result<ScalarVolume> readMetaImageMemory(std::string_view bytes, const std::string &nameForMessages,
                                          const ProgressSink &progress) {
   const std::string op = "MetaImage " + nameForMessages + ": ";
-  try {
-    return readMemoryImpl(bytes, nameForMessages, op, progress);
-  } catch (const std::bad_alloc &) {
-    return makeError(op + "not enough memory");
-  } catch (const std::exception &e) {
-    return makeError(op + "unexpected failure (" + std::string(e.what()) + ")");
-  }
+  return detail::guarded(op, [&] { return readMemoryImpl(bytes, nameForMessages, op, progress); });
 }
 
 } // namespace btv

@@ -477,13 +477,7 @@ Result<ScalarVolume> readNrrdImpl(const std::string &path, const std::string &op
 
 Result<ScalarVolume> readNrrd(const std::string &path, const ProgressSink &progress) {
   const std::string op = "NRRD " + path + ": ";
-  try {
-    return readNrrdImpl(path, op, progress);
-  } catch (const std::bad_alloc &) {
-    return makeError(op + "not enough memory");
-  } catch (const std::exception &e) {
-    return makeError(op + "unexpected failure (" + std::string(e.what()) + ")");
-  }
+  return detail::guarded(op, [&] { return readNrrdImpl(path, op, progress); });
 }
 
 } // namespace btv

@@ -8,14 +8,17 @@
 #include "core/Placement.h"
 #include "core/Progress.h"
 #include "core/Result.h"
+#include "core/ScalarVolume.h"
 #include "io/RawReader.h"
 
 #include <zlib.h>
 
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <fstream>
 #include <functional>
+#include <new>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -153,5 +156,17 @@ Status normaliseDirection(Eigen::Matrix3d &direction, std::vector<std::string> &
 /// a warning to `warnings` when the columns are not orthogonal to within 1e-4.
 Status setPlacementFromColumns(const Eigen::Matrix3d &m, const Eigen::Vector3d &origin,
                                Placement &placement, std::vector<std::string> &warnings);
+
+/// Runs a reader body, turning an allocation failure or any other exception into an error that
+/// starts with `op` (e.g. "NIfTI head.nii: "). Readers never let exceptions escape.
+template <typename F> Result<ScalarVolume> guarded(const std::string &op, F &&body) {
+  try {
+    return body();
+  } catch (const std::bad_alloc &) {
+    return makeError(op + "not enough memory");
+  } catch (const std::exception &e) {
+    return makeError(op + "unexpected failure (" + std::string(e.what()) + ")");
+  }
+}
 
 } // namespace btv::detail

@@ -257,13 +257,7 @@ Result<ScalarVolume> readSlc(const std::string &path, const ProgressSink &progre
 Result<ScalarVolume> readSlcMemory(std::string_view bytes, const std::string &nameForMessages,
                                    const ProgressSink &progress) {
   const std::string op = "SLC " + nameForMessages + ": ";
-  try {
-    return readSlcImpl(bytes, nameForMessages, op, progress);
-  } catch (const std::bad_alloc &) {
-    return makeError(op + "not enough memory");
-  } catch (const std::exception &e) {
-    return makeError(op + "unexpected failure (" + std::string(e.what()) + ")");
-  }
+  return detail::guarded(op, [&] { return readSlcImpl(bytes, nameForMessages, op, progress); });
 }
 
 } // namespace btv

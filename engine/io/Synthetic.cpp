@@ -143,13 +143,7 @@ bool isSyntheticSpec(std::string_view spec) {
 
 Result<ScalarVolume> makeSynthetic(std::string_view spec, const ProgressSink &progress) {
   const std::string op = "synthetic signal " + detail::quote(spec) + ": ";
-  try {
-    return makeImpl(spec, op, progress);
-  } catch (const std::bad_alloc &) {
-    return makeError(op + "not enough memory");
-  } catch (const std::exception &e) {
-    return makeError(op + "unexpected failure (" + std::string(e.what()) + ")");
-  }
+  return detail::guarded(op, [&] { return makeImpl(spec, op, progress); });
 }
 
 } // namespace btv
