@@ -510,18 +510,9 @@ TEST(MetaImageReader, ReportsProgressAndHonoursCancel) {
   writeFile(path, "NDims = 3\nDimSize = 1024 1024 9\nElementType = MET_UCHAR\n"
                   "ElementDataFile = LOCAL\n" +
                       std::string(std::size_t{9} << 20, '\x05'));
-  std::vector<double> fractions;
-  ProgressSink sink;
-  sink.onProgress = [&](double f) { fractions.push_back(f); };
-  Result<ScalarVolume> r = readMetaImage(path, sink);
-  ASSERT_TRUE(r) << r.error().message;
-  ASSERT_GE(fractions.size(), 3u);
-  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
-  EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
-  CancelToken token;
-  token.cancel();
-  sink.cancel = &token;
-  expectError(readMetaImage(path, sink), metaPrefix(path), "cancelled");
+  auto runs = test::runWithProgressThenCancel(
+      [&](const ProgressSink &s) { return readMetaImage(path, s); }, 3);
+  expectError(runs.cancelled, metaPrefix(path), "cancelled");
 }
 
 TEST(MetaImageReader, TruncatedZeroLengthAndGarbageFiles) {
@@ -1531,18 +1522,13 @@ TEST(Synthetic, BadSpecsGiveClearErrors) {
 }
 
 TEST(Synthetic, ReportsProgressAndHonoursCancel) {
-  std::vector<double> fractions;
-  ProgressSink sink;
-  sink.onProgress = [&](double f) { fractions.push_back(f); };
-  Result<ScalarVolume> r = makeSynthetic("ml:16", sink);
-  ASSERT_TRUE(r) << r.error().message;
-  EXPECT_GE(fractions.size(), 16u);
-  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
-  EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
+  auto runs = test::runWithProgressThenCancel(
+      [](const ProgressSink &s) { return makeSynthetic("ml:16", s); }, 16);
+  expectError(runs.cancelled, "synthetic signal 'ml:16': ", "cancelled");
   CancelToken token;
   token.cancel();
-  sink.cancel = &token;
-  expectError(makeSynthetic("sphere:16", sink), "synthetic signal 'sphere:16': ", "cancelled");
+  expectError(makeSynthetic("sphere:16", ProgressSink{nullptr, &token}),
+              "synthetic signal 'sphere:16': ", "cancelled");
 }
 
 } // namespace

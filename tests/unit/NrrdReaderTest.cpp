@@ -376,19 +376,9 @@ TEST(NrrdReader, ReportsProgressAndHonoursCancel) {
   const std::string path = dir.file("prog.nrrd");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1024 1024 9\nencoding: raw\n\n" +
                       std::string(std::size_t{9} << 20, '\x05'));
-  std::vector<double> fractions;
-  ProgressSink sink;
-  sink.onProgress = [&](double f) { fractions.push_back(f); };
-  Result<ScalarVolume> r = readNrrd(path, sink);
-  ASSERT_TRUE(r) << r.error().message;
-  ASSERT_GE(fractions.size(), 3u);
-  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
-  EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
-
-  CancelToken token;
-  token.cancel();
-  sink.cancel = &token;
-  expectError(readNrrd(path, sink), path, "cancelled");
+  auto runs =
+      test::runWithProgressThenCancel([&](const ProgressSink &s) { return readNrrd(path, s); }, 3);
+  expectError(runs.cancelled, path, "cancelled");
 }
 
 TEST(NrrdReader, TypeNames) {

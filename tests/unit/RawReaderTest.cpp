@@ -284,23 +284,13 @@ TEST(RawReader, ReportsProgressAndHonoursCancel) {
   d.dims = {1024, 1024, 5};
   d.type = SampleType::Int16;
 
-  std::vector<double> fractions;
-  ProgressSink sink;
-  sink.onProgress = [&](double f) { fractions.push_back(f); };
-  Result<ScalarVolume> r = readRaw(path, d, sink);
-  ASSERT_TRUE(r) << r.error().message;
-  ASSERT_GE(fractions.size(), 2u);
-  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
-  EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
-  EXPECT_EQ(r->data.back(), 257.0f);
-
-  CancelToken token;
-  token.cancel();
-  sink.cancel = &token;
-  r = readRaw(path, d, sink);
-  ASSERT_FALSE(r);
-  EXPECT_NE(r.error().message.find("cancelled"), std::string::npos);
-  EXPECT_NE(r.error().message.find("big.raw"), std::string::npos);
+  auto runs = test::runWithProgressThenCancel(
+      [&](const ProgressSink &s) { return readRaw(path, d, s); }, 2);
+  ASSERT_TRUE(runs.first);
+  EXPECT_EQ(runs.first->data.back(), 257.0f);
+  ASSERT_FALSE(runs.cancelled);
+  EXPECT_NE(runs.cancelled.error().message.find("cancelled"), std::string::npos);
+  EXPECT_NE(runs.cancelled.error().message.find("big.raw"), std::string::npos);
 }
 
 TEST(RawReader, SharedDataSlices) {

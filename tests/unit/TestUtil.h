@@ -3,6 +3,8 @@
 
 #include "core/BTVolume.h"
 #include "core/BezierTet.h"
+#include "core/Progress.h"
+#include "core/Result.h"
 #include "core/ScalarVolume.h"
 
 #include <Eigen/Dense>
@@ -14,6 +16,7 @@
 #include <filesystem>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace btv::test {
 
@@ -153,6 +156,31 @@ inline double trilinear(const ScalarVolume &v, const Eigen::Vector3d &p) {
 /// Lattice coordinates of a patient-space point.
 inline Eigen::Vector3d toLattice(const Placement &p, const Eigen::Vector3d &patient) {
   return (p.direction * p.spacing.asDiagonal()).inverse() * (patient - p.origin);
+}
+
+/// The two runs of a reader in a progress-and-cancel test.
+struct ProgressRuns {
+  Result<ScalarVolume> first;     ///< with a progress callback: must succeed
+  Result<ScalarVolume> cancelled; ///< with a cancelled token: the caller checks the error
+};
+
+/// Runs `read(sink)` with a progress callback and checks what it reported: at least `minReports`
+/// fractions, never decreasing, ending at exactly 1. Then runs it again with a cancelled token.
+template <typename Read> ProgressRuns runWithProgressThenCancel(Read read, std::size_t minReports) {
+  std::vector<double> fractions;
+  ProgressSink sink;
+  sink.onProgress = [&](double f) { fractions.push_back(f); };
+  Result<ScalarVolume> first = read(sink);
+  EXPECT_TRUE(first) << (first ? std::string() : first.error().message);
+  EXPECT_GE(fractions.size(), minReports);
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  EXPECT_FALSE(fractions.empty());
+  if (!fractions.empty())
+    EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
+  CancelToken token;
+  token.cancel();
+  sink.cancel = &token;
+  return {std::move(first), read(sink)};
 }
 
 } // namespace btv::test
