@@ -1,19 +1,29 @@
 // Shared declarations for the BT volume passes. The host prepends "#version 430 core" and the
 // generated tables (BTV_TETS, BTV_CUBIC_UP, BTV_QUAD_UP) before this file.
 
-// Weights: the C0/C1-shared storage grid, (N+1)^3 voxel slots x T point types, fp32 or fp16.
+// Weights: the C0/C1-shared storage grid, (N+1)^3 storage voxels x T point types, fp32 or fp16,
+// uploaded in bricks of 2^uBrickShift storage voxels per axis (the last brick on an axis may be
+// smaller). Bricks that no kept voxel brick reads are not uploaded (near-background pruning).
 layout(std430, binding = 0) readonly buffer Weights32 { float weights32[]; };
 layout(std430, binding = 1) readonly buffer Weights16 { uint weights16[]; }; // two halves each
-// Per canonical tetrahedron h: 20 gather offsets (slots from the voxel's base slot).
-layout(std430, binding = 2) readonly buffer Gather { int gatherDelta[]; };
+// Per canonical tetrahedron h: 20 codes, type * 8 + dx + 2 dy + 4 dz: the weight of multi-index a
+// is point type `type` of storage voxel voxel + (dx, dy, dz).
+layout(std430, binding = 2) readonly buffer Gather { int gatherCode[]; };
 // Per canonical tetrahedron h, 8 vec4: its four vertices (xyz, voxel units), then the four rows
 // of its barycentric gradient G, so that lambda = G (q - v0) + e0.
 layout(std430, binding = 3) readonly buffer TetGeometry { vec4 tetGeom[]; };
+// Per storage brick: the index of its first storage voxel in the uploaded weights.
+layout(std430, binding = 4) readonly buffer BrickOffsets { uint brickOffset[]; };
+// The voxel bricks the cull pass visits (kept, and whose range contains the isovalue).
+layout(std430, binding = 5) readonly buffer ActiveBricks { uint activeBrick[]; };
 
-uniform ivec3 uDims;     // voxels per axis
-uniform int uTetCount;   // tetrahedra per voxel (6, 12 or 24)
-uniform int uTypeCount;  // point types per voxel slot
-uniform bool uHalf;      // weights stored as fp16
+uniform ivec3 uDims;        // voxels per axis
+uniform int uTetCount;      // tetrahedra per voxel (6, 12 or 24)
+uniform int uTypeCount;     // point types per storage voxel
+uniform bool uHalf;         // weights stored as fp16
+uniform int uBrickShift;    // log2 of the brick edge
+uniform ivec3 uVoxelBricks; // voxel bricks per axis
+uniform ivec3 uSlotBricks;  // storage bricks per axis
 
 float fetchWeight(uint slot) {
   if (uHalf) {
@@ -28,15 +38,23 @@ ivec3 voxelOf(uint voxelIndex) {
   return ivec3(vi % uDims.x, (vi / uDims.x) % uDims.y, vi / (uDims.x * uDims.y));
 }
 
-uint baseSlot(ivec3 v) {
-  ivec3 s = uDims + ivec3(1);
-  return uint(((v.z * s.y + v.y) * s.x + v.x) * uTypeCount);
+// Index in the uploaded weights of point type `type` of storage voxel s.
+uint weightIndex(ivec3 s, int type) {
+  ivec3 b = s >> uBrickShift;
+  ivec3 o = b << uBrickShift;
+  ivec3 e = min(ivec3(1 << uBrickShift), uDims + ivec3(1) - o);
+  ivec3 l = s - o;
+  uint first = brickOffset[(b.z * uSlotBricks.y + b.y) * uSlotBricks.x + b.x];
+  return (first + uint((l.z * e.y + l.y) * e.x + l.x)) * uint(uTypeCount) + uint(type);
 }
 
 void gatherWeights(uint voxelIndex, int h, out float w[20]) {
-  uint base = baseSlot(voxelOf(voxelIndex));
-  for (int a = 0; a < 20; ++a)
-    w[a] = fetchWeight(uint(int(base) + gatherDelta[h * 20 + a]));
+  ivec3 v = voxelOf(voxelIndex);
+  for (int a = 0; a < 20; ++a) {
+    int code = gatherCode[h * 20 + a];
+    ivec3 d = ivec3(code & 1, (code >> 1) & 1, (code >> 2) & 1);
+    w[a] = fetchWeight(weightIndex(v + d, code >> 3));
+  }
 }
 
 vec3 tetVertex(int h, int i) { return tetGeom[h * 8 + i].xyz; }

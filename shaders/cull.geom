@@ -7,6 +7,8 @@ out uint tetId;
 uniform float uIso;
 void main() {
   uint id = vTet[0];
+  if (id == 0xffffffffu)
+    return;
   uint voxel = id / uint(uTetCount);
   int h = int(id % uint(uTetCount));
   float w[20];

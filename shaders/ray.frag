@@ -106,7 +106,11 @@ void main() {
   vec4 nearH = uClipToLattice * vec4(ndc, -1.0, 1.0);
   vec3 origin = nearH.xyz / nearH.w;
   vec3 dir = uPerspective ? normalize(origin - uEyeLattice) : uRayDirLattice;
-  vec4 l0 = barycentric(h, origin - voxel);
+  // Work from the point of the ray nearest the tetrahedron: barycentric coordinates taken from
+  // the far-away near plane cancel catastrophically in float (1e-5 in value on fine partitions).
+  float t0 = dot(voxel + tetVertex(h, 0) - origin, dir);
+  vec3 local = origin + t0 * dir;
+  vec4 l0 = barycentric(h, local - voxel);
   vec4 dl = baryDelta(h, dir);
   // Entry and exit: where the ray crosses the tetrahedron's four planes.
   float tIn = -1e30, tOut = 1e30;
@@ -125,8 +129,15 @@ void main() {
   if (tIn > tOut + 1e-6)
     discard; // the fragment lies on the tetrahedron's outline but the ray misses it
   tOut = max(tOut, tIn);
-  vec4 lin = max(l0 + tIn * dl, vec4(0.0));
-  vec4 lout = max(l0 + tOut * dl, vec4(0.0));
+  // Neighbours compute their shared face crossing from different plane equations, so in float
+  // one's exit and the other's entry can leave a gap of ~1e-5 voxel where a root would be lost.
+  // Overlap the segments instead: the cubic is extended just past the faces, where C0 continuity
+  // makes it agree with the neighbour's.
+  float pad = 1e-5;
+  tIn -= pad;
+  tOut += pad;
+  vec4 lin = l0 + tIn * dl;
+  vec4 lout = l0 + tOut * dl;
   float w[20];
   gatherWeights(voxelIndex, h, w);
   float qa[10], qb[10];
@@ -139,8 +150,9 @@ void main() {
   float s = firstRoot(c);
   if (s < 0.0)
     discard;
-  float tHit = mix(tIn, tOut, s);
-  vec3 hit = origin + tHit * dir;
+  float tLocal = mix(tIn, tOut, s);
+  vec3 hit = local + tLocal * dir;
+  float tHit = t0 + tLocal;
   vec4 clip = uLatticeToClip * vec4(hit, 1.0);
   gl_FragDepth = 0.5 * (clip.z / clip.w) + 0.5;
   vec3 g = cubicGradient(h, w, mix(lin, lout, s));

@@ -1,12 +1,17 @@
 // Pass 2 (ray): expands a tetrahedron into its four faces, each wound outward, so that with
-// back-face culling every pixel of the tetrahedron's projection gets exactly one fragment, on the
-// face where the view ray enters.
+// back-face culling every pixel of the tetrahedron's projection gets a fragment on the face where
+// the view ray enters. Each face is grown by a quarter pixel in screen space (conservative
+// coverage): the rasterizer snaps vertices to its sub-pixel grid, so a pixel whose ray crosses the
+// tetrahedron just inside an edge could otherwise go only to the neighbour, whose exact ray clip
+// then misses, and leave a hole. Fragments whose ray misses the tetrahedron are discarded.
 layout(points) in;
 layout(triangle_strip, max_vertices = 12) out;
 in uint vTet[];
 flat out uint gTet;
 
 uniform mat4 uLatticeToClip;
+uniform vec2 uViewport;
+const float kGrowPixels = 0.25;
 void main() {
   uint id = vTet[0];
   int h = int(id % uint(uTetCount));
@@ -25,10 +30,20 @@ void main() {
       b = c;
       c = t;
     }
-    vec3 tri[3] = vec3[3](a, b, c);
+    vec4 q[3] = vec4[3](uLatticeToClip * vec4(a, 1.0), uLatticeToClip * vec4(b, 1.0),
+                        uLatticeToClip * vec4(c, 1.0));
+    vec2 px[3];
+    for (int k = 0; k < 3; ++k)
+      px[k] = q[k].xy / q[k].w * 0.5 * uViewport;
+    vec2 centre = (px[0] + px[1] + px[2]) / 3.0;
     for (int k = 0; k < 3; ++k) {
+      // Moving each vertex away from the centroid grows the triangle by at least the distance
+      // moved times the sine of its half-angle; twice the target covers all but extreme slivers.
+      vec2 away = px[k] - centre;
+      float len = length(away);
+      vec2 grow = len > 1e-6 ? away / len * (2.0 * kGrowPixels) : vec2(0.0);
       gTet = id;
-      gl_Position = uLatticeToClip * vec4(tri[k], 1.0);
+      gl_Position = q[k] + vec4(grow / (0.5 * uViewport) * q[k].w, 0.0, 0.0);
       EmitVertex();
     }
     EndPrimitive();

@@ -17,6 +17,7 @@ add_executable(btv_unit_tests
   unit/DicomTest.cpp
   unit/ImportSharedDataTest.cpp
   unit/ThirdPartyDicomTest.cpp
+  unit/BricksTest.cpp
 )
 target_link_libraries(btv_unit_tests PRIVATE btv_filters GTest::gtest_main
   DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls)
@@ -50,8 +51,11 @@ set_tests_properties(btvol_cli PROPERTIES LABELS cli)
 
 # Renderer tests against CPU references (label "gl"; headless EGL, Mesa llvmpipe in CI).
 if(BTV_HAVE_GL)
-  add_executable(btv_gl_tests gl/RendererTest.cpp)
-  target_link_libraries(btv_gl_tests PRIVATE btv_render btv_filters GTest::gtest_main)
-  target_compile_definitions(btv_gl_tests PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_executable(btv_gl_tests gl/RendererTest.cpp gl/RendererMatrixTest.cpp gl/PruningTest.cpp
+    gl/ImageBaselineTest.cpp gl/ImageCompare.cpp)
+  find_package(PNG REQUIRED)
+  target_link_libraries(btv_gl_tests PRIVATE btv_render btv_filters GTest::gtest_main PNG::PNG)
+  target_compile_definitions(btv_gl_tests PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    BTV_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(btv_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 endif()

@@ -2,6 +2,8 @@
 
 #include "render/ShaderSources.h"
 
+#include "core/Bricks.h"
+
 #include <epoxy/gl.h>
 
 #include <Eigen/Geometry>
@@ -135,7 +137,17 @@ Eigen::Matrix4d latticeToPatient(const BTVolume &v) {
 struct Renderer::Gl {
   GLuint cullProgram = 0, rayProgram = 0, shadeProgram = 0;
   GLuint vao = 0, rayVao = 0;
-  GLuint weights = 0, gather = 0, geometry = 0, tf = 0, query[2] = {0, 0};
+  GLuint weights = 0, gather = 0, geometry = 0, brickOffsets = 0, activeBricks = 0, tf = 0,
+         query[2] = {0, 0};
+  // Bricks: the voxel-brick and storage-brick grids, per voxel brick its weight range and
+  // whether it was kept by pruning.
+  int brickShift = 2;
+  Eigen::Vector3i voxelBricks = Eigen::Vector3i::Zero(), slotBricks = Eigen::Vector3i::Zero();
+  std::vector<float> brickLo, brickHi;
+  std::vector<std::uint8_t> brickKeep;
+  std::vector<GLuint> active;
+  bool brickCull = true;
+  UploadStats stats;
   // Per isosurface slot: the cull output and the G-buffer.
   GLuint feedback[kMaxSurfaces] = {};
   std::uint64_t feedbackCapacity[kMaxSurfaces] = {}; // tetrahedra
@@ -162,6 +174,13 @@ struct Renderer::Gl {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, half ? 0 : 1, weights);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, gather);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, geometry);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, brickOffsets);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, activeBricks);
+    glUniform1i(glGetUniformLocation(prog, "uBrickShift"), brickShift);
+    glUniform3i(glGetUniformLocation(prog, "uVoxelBricks"), voxelBricks[0], voxelBricks[1],
+                voxelBricks[2]);
+    glUniform3i(glGetUniformLocation(prog, "uSlotBricks"), slotBricks[0], slotBricks[1],
+                slotBricks[2]);
   }
   void releaseTargets() {
     if (shadeFbo == 0)
@@ -247,8 +266,8 @@ Renderer::~Renderer() {
   glDeleteProgram(g.shadeProgram);
   glDeleteVertexArrays(1, &g.vao);
   glDeleteVertexArrays(1, &g.rayVao);
-  GLuint bufs[3] = {g.weights, g.gather, g.geometry};
-  glDeleteBuffers(3, bufs);
+  GLuint bufs[5] = {g.weights, g.gather, g.geometry, g.brickOffsets, g.activeBricks};
+  glDeleteBuffers(5, bufs);
   glDeleteBuffers(kMaxSurfaces, g.feedback);
   glDeleteTransformFeedbacks(1, &g.tf);
   glDeleteQueries(2, g.query);
@@ -262,32 +281,105 @@ std::uint64_t Renderer::gpuBytes() const {
   return m_gl->weightBytes + m_gl->tableBytes + feedback;
 }
 
-Status Renderer::upload(const BTVolume &v) {
+Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
   Gl &g = *m_gl;
   const Partition &p = v.partition();
-  g.tetTotal = static_cast<std::uint64_t>(v.voxelCount()) * p.tetCount();
-  if (g.tetTotal == 0)
+  const std::uint64_t tetTotal = static_cast<std::uint64_t>(v.voxelCount()) * p.tetCount();
+  if (tetTotal == 0)
     return makeError("render: the BT volume is empty");
-  if (g.tetTotal > 0x7fffffffull)
-    return makeError("render: " + std::to_string(g.tetTotal) +
+  if (tetTotal > 0x7fffffffull)
+    return makeError("render: " + std::to_string(tetTotal) +
                      " tetrahedra are more than one draw call can address; crop or downsample "
                      "the scan");
-  g.dims = v.dims();
-  g.tetCount = p.tetCount();
-  g.typeCount = p.pointTypeCount();
-  g.half = v.precision() == Precision::Float16;
-  g.model = latticeToPatient(v);
+  const int B = opt.brickSize;
+  if (B < 1 || B > 16 || (B & (B - 1)) != 0)
+    return makeError("render: brick size " + std::to_string(B) + " is not a power of two in 1..16");
+  // The shader addresses a weight by the storage voxel it lies in (voxel + 0/1 per axis) and its
+  // point type; the shared storage guarantees that layout.
+  std::vector<GLint> gather(static_cast<std::size_t>(p.tetCount()) * kCubicCount);
+  for (int h = 0; h < p.tetCount(); ++h)
+    for (int a = 0; a < kCubicCount; ++a) {
+      const PointRef &ref = p.pointRef(h, a);
+      if ((ref.voxelOffset.array() < 0).any() || (ref.voxelOffset.array() > 1).any())
+        return makeError("render: partition point outside the voxel's storage neighbourhood");
+      gather[static_cast<std::size_t>(h * kCubicCount + a)] =
+          ref.type * 8 + ref.voxelOffset[0] + 2 * ref.voxelOffset[1] + 4 * ref.voxelOffset[2];
+    }
+
+  // Bricks: ranges for culling, and near-background pruning.
+  BrickRanges ranges = brickRanges(v, B);
+  UploadStats st;
+  st.bricks = ranges.count();
+  st.tetrahedra = tetTotal;
+  st.pruned = opt.prune;
+  st.background = opt.background.value_or(defaultBackground(v, ranges));
+  st.epsilon = opt.epsilon.value_or(0.01f * (ranges.volumeHi - ranges.volumeLo));
+  if (ranges.count() * static_cast<std::uint64_t>(B) * B * B * p.tetCount() > 0x7fffffffull)
+    return makeError("render: the bricked volume has more tetrahedra than one draw call can "
+                     "address; crop or downsample the scan");
+  std::vector<std::uint8_t> keep(ranges.count(), 1);
+  if (opt.prune)
+    keep = pruneBackground(ranges, st.background, st.epsilon).keep;
+  const IVec3 dims = v.dims();
+  const IVec3 sdims = v.storageDims();
+  const IVec3 vb = ranges.brickDims;
+  IVec3 sb;
+  for (int c = 0; c < 3; ++c)
+    sb[c] = (sdims[c] + B - 1) / B;
+  auto sbIndex = [&](int x, int y, int z) {
+    return (static_cast<std::size_t>(z) * sb[1] + y) * sb[0] + x;
+  };
+  // A storage brick is uploaded when a kept voxel brick reads from it: its own, or the ones
+  // just below it on any axis (which read their +1 neighbours' shared points).
+  const std::size_t sbCount = static_cast<std::size_t>(sb.prod());
+  std::vector<std::uint8_t> stored(sbCount, 0);
+  for (int z = 0; z < vb[2]; ++z)
+    for (int y = 0; y < vb[1]; ++y)
+      for (int x = 0; x < vb[0]; ++x) {
+        if (keep[ranges.index({x, y, z})] == 0)
+          continue;
+        ++st.keptBricks;
+        const std::uint64_t nx = std::min(B, dims[0] - x * B), ny = std::min(B, dims[1] - y * B),
+                            nz = std::min(B, dims[2] - z * B);
+        st.keptTetrahedra += nx * ny * nz * static_cast<std::uint64_t>(p.tetCount());
+        for (int d = 0; d < 8; ++d) {
+          const int sx = x + (d & 1), sy = y + ((d >> 1) & 1), sz = z + ((d >> 2) & 1);
+          // The +1 storage brick exists only when this voxel brick ends on its first layer.
+          if (sx < sb[0] && sy < sb[1] && sz < sb[2])
+            stored[sbIndex(sx, sy, sz)] = 1;
+        }
+      }
+  auto extent = [&](int b, int c) { return std::min(B, sdims[c] - b * B); };
+  std::vector<GLuint> offsets(sbCount, 0xffffffffu);
+  std::uint64_t storedVoxels = 0;
+  for (int z = 0; z < sb[2]; ++z)
+    for (int y = 0; y < sb[1]; ++y)
+      for (int x = 0; x < sb[0]; ++x)
+        if (stored[sbIndex(x, y, z)] != 0) {
+          offsets[sbIndex(x, y, z)] = static_cast<GLuint>(storedVoxels);
+          storedVoxels += static_cast<std::uint64_t>(extent(x, 0)) * extent(y, 1) * extent(z, 2);
+        }
+  const int types = p.pointTypeCount();
+  const std::uint64_t storedWeights = std::max<std::uint64_t>(storedVoxels * types, 2);
+  if (storedWeights > 0xffffffffull)
+    return makeError("render: " + std::to_string(storedWeights) +
+                     " weights are more than the shaders can address; crop the scan");
+  const bool half = v.precision() == Precision::Float16;
+  const std::uint64_t elem = half ? 2u : 4u;
+  st.denseWeightBytes = v.weightCount() * elem;
+  st.weightBytes = (storedWeights + (storedWeights & 1u)) * elem;
+
   // GPU memory budget: refuse before uploading what the driver cannot hold.
-  const std::uint64_t weightBytes = (v.weightCount() + 1) * (g.half ? 2u : 4u);
   GLint64 maxBlock = 0;
   glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
-  const std::uint64_t cullBytes = std::max<std::uint64_t>(1u << 16, g.tetTotal / 8) * 4u;
-  const std::uint64_t need = weightBytes + cullBytes;
+  const std::uint64_t cullBytes = std::max<std::uint64_t>(1u << 16, st.keptTetrahedra / 8) * 4u;
+  const std::uint64_t need = st.weightBytes + cullBytes + sbCount * 4u;
   auto mib = [](std::uint64_t b) { return std::to_string((b + (1u << 20) - 1) >> 20) + " MiB"; };
-  const std::string advice = g.half ? "crop the scan or prune near-background bricks"
-                                    : "convert with --fp16 (half the size) or crop the scan";
-  if (maxBlock > 0 && weightBytes > static_cast<std::uint64_t>(maxBlock))
-    return makeError("render: the weights need " + mib(weightBytes) + " but this GPU allows " +
+  std::string advice = half ? "" : "convert with --fp16 (half the size), ";
+  advice += opt.prune ? "raise the pruning epsilon or crop the scan"
+                      : "enable near-background pruning or crop the scan";
+  if (maxBlock > 0 && st.weightBytes > static_cast<std::uint64_t>(maxBlock))
+    return makeError("render: the weights need " + mib(st.weightBytes) + " but this GPU allows " +
                      mib(static_cast<std::uint64_t>(maxBlock)) + " per shader buffer; " + advice);
   if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) {
     GLint availKiB = 0;
@@ -296,30 +388,67 @@ Status Renderer::upload(const BTVolume &v) {
       return makeError("render: the volume needs about " + mib(need) + " of GPU memory but " +
                        mib(static_cast<std::uint64_t>(availKiB) * 1024u) + " are free; " + advice);
   }
-  GLuint *bufs[3] = {&g.weights, &g.gather, &g.geometry};
+
+  // Pack the stored bricks: brick after brick, storage voxels X fastest inside each, all types.
+  std::vector<std::uint32_t> packed32;
+  std::vector<std::uint16_t> packed16;
+  if (half)
+    packed16.assign(storedWeights + (storedWeights & 1u), 0);
+  else
+    packed32.assign(storedWeights, 0);
+  const std::int64_t sbTotal = static_cast<std::int64_t>(sbCount);
+#pragma omp parallel for schedule(dynamic, 8)
+  for (std::int64_t i = 0; i < sbTotal; ++i) {
+    const GLuint off = offsets[static_cast<std::size_t>(i)];
+    if (off == 0xffffffffu)
+      continue;
+    const int bx = static_cast<int>(i % sb[0]), by = static_cast<int>((i / sb[0]) % sb[1]),
+              bz = static_cast<int>(i / (static_cast<std::int64_t>(sb[0]) * sb[1]));
+    const int ex = extent(bx, 0), ey = extent(by, 1), ez = extent(bz, 2);
+    std::size_t out = static_cast<std::size_t>(off) * types;
+    for (int z = 0; z < ez; ++z)
+      for (int y = 0; y < ey; ++y)
+        for (int x = 0; x < ex; ++x) {
+          const std::size_t src = v.slot({bx * B + x, by * B + y, bz * B + z}, 0);
+          if (half)
+            std::copy_n(v.weights16().begin() + static_cast<std::ptrdiff_t>(src), types,
+                        packed16.begin() + static_cast<std::ptrdiff_t>(out));
+          else
+            std::copy_n(reinterpret_cast<const std::uint32_t *>(v.weights32().data()) + src, types,
+                        packed32.begin() + static_cast<std::ptrdiff_t>(out));
+          out += static_cast<std::size_t>(types);
+        }
+  }
+
+  g.tetTotal = tetTotal;
+  g.dims = dims;
+  g.tetCount = p.tetCount();
+  g.typeCount = types;
+  g.half = half;
+  g.model = latticeToPatient(v);
+  g.brickShift = 0;
+  while ((1 << g.brickShift) < B)
+    ++g.brickShift;
+  g.voxelBricks = vb;
+  g.slotBricks = sb;
+  g.brickLo = std::move(ranges.lo);
+  g.brickHi = std::move(ranges.hi);
+  g.brickKeep = std::move(keep);
+  g.brickCull = opt.brickCull;
+  GLuint *bufs[5] = {&g.weights, &g.gather, &g.geometry, &g.brickOffsets, &g.activeBricks};
   for (GLuint *b : bufs)
     if (*b == 0)
       glGenBuffers(1, b);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights);
-  if (g.half) {
-    std::vector<std::uint16_t> w = v.weights16();
-    if (w.size() % 2 != 0)
-      w.push_back(0);
-    glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(w.size() * 2), w.data(),
-                 GL_STATIC_DRAW);
-    g.weightBytes = w.size() * 2;
-  } else {
-    const auto &w = v.weights32();
-    glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(w.size() * 4), w.data(),
-                 GL_STATIC_DRAW);
-    g.weightBytes = w.size() * 4;
-  }
-  std::vector<GLint> gather(static_cast<std::size_t>(p.tetCount()) * kCubicCount);
+  if (half)
+    glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(packed16.size() * 2),
+                 packed16.data(), GL_STATIC_DRAW);
+  else
+    glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(packed32.size() * 4),
+                 packed32.data(), GL_STATIC_DRAW);
+  g.weightBytes = st.weightBytes;
   std::vector<float> geom(static_cast<std::size_t>(p.tetCount()) * 8 * 4, 0.0f);
   for (int h = 0; h < p.tetCount(); ++h) {
-    for (int a = 0; a < kCubicCount; ++a)
-      gather[static_cast<std::size_t>(h * kCubicCount + a)] =
-          static_cast<GLint>(v.gatherDelta(h, a));
     const auto &G = p.baryGradient(h);
     for (int i = 0; i < 4; ++i)
       for (int c = 0; c < 3; ++c) {
@@ -334,10 +463,28 @@ Status Renderer::upload(const BTVolume &v) {
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.geometry);
   glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(geom.size() * 4), geom.data(),
                GL_STATIC_DRAW);
-  g.tableBytes = (gather.size() + geom.size()) * 4;
-  for (bool &c : g.culled)
-    c = false;
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.brickOffsets);
+  glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(offsets.size() * 4),
+               offsets.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.activeBricks);
+  glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(g.brickKeep.size() * 4), nullptr,
+               GL_DYNAMIC_DRAW);
+  g.tableBytes = (gather.size() + geom.size() + offsets.size() + g.brickKeep.size()) * 4;
+  st.tableBytes = g.tableBytes;
+  g.stats = st;
+  for (int k = 0; k < kMaxSurfaces; ++k) {
+    g.culled[k] = false;
+    if (g.feedbackCapacity[k] > st.keptTetrahedra) {
+      g.feedbackCapacity[k] = 0; // reallocated at the next cull, sized for this volume
+      glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, g.feedback[k]);
+      glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, 4, nullptr, GL_DYNAMIC_COPY);
+    }
+  }
   return glStatus("upload");
+}
+
+const UploadStats &Renderer::uploadStats() const {
+  return m_gl->stats;
 }
 
 Result<std::size_t> Renderer::cull(float iso, int slot) {
@@ -348,9 +495,31 @@ Result<std::size_t> Renderer::cull(float iso, int slot) {
     return makeError("render: at most " + std::to_string(kMaxSurfaces) + " isosurfaces");
   if (g.culled[slot] && g.culledIso[slot] == iso)
     return g.survivors[slot];
+  if (g.stats.pruned && iso <= g.stats.background + g.stats.epsilon)
+    return makeError("render: isovalue " + std::to_string(iso) +
+                     " lies in the pruned background band (at or below " +
+                     std::to_string(g.stats.background + g.stats.epsilon) +
+                     "); upload without pruning or with a smaller epsilon");
+  // Hierarchical cull: only the kept bricks whose weight range contains the isovalue go to the
+  // per-tetrahedron pass.
+  g.active.clear();
+  for (std::size_t b = 0; b < g.brickKeep.size(); ++b)
+    if (g.brickKeep[b] != 0 && (!g.brickCull || (g.brickLo[b] <= iso && g.brickHi[b] >= iso)))
+      g.active.push_back(static_cast<GLuint>(b));
+  if (g.active.empty()) {
+    g.survivors[slot] = 0;
+    g.culledIso[slot] = iso;
+    g.culled[slot] = true;
+    return std::size_t{0};
+  }
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.activeBricks);
+  glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLsizeiptr>(g.active.size() * 4),
+                  g.active.data());
+  const std::uint64_t brickTets = static_cast<std::uint64_t>(g.tetCount) << (3 * g.brickShift);
+  const std::uint64_t points = g.active.size() * brickTets;
   if (g.feedbackCapacity[slot] == 0) {
-    g.feedbackCapacity[slot] =
-        std::min<std::uint64_t>(g.tetTotal, std::max<std::uint64_t>(1u << 16, g.tetTotal / 8));
+    g.feedbackCapacity[slot] = std::min<std::uint64_t>(
+        g.stats.keptTetrahedra, std::max<std::uint64_t>(1u << 16, g.stats.keptTetrahedra / 8));
     glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, g.feedback[slot]);
     glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER,
                  static_cast<GLsizeiptr>(g.feedbackCapacity[slot] * 4), nullptr, GL_DYNAMIC_COPY);
@@ -370,7 +539,8 @@ Result<std::size_t> Renderer::cull(float iso, int slot) {
     glBeginQuery(GL_PRIMITIVES_GENERATED, g.query[0]);
     glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, g.query[1]);
     glBeginTransformFeedback(GL_POINTS);
-    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(g.tetTotal));
+    glUniform1i(glGetUniformLocation(g.cullProgram, "uBrickTets"), static_cast<GLint>(brickTets));
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points));
     glEndTransformFeedback();
     glEndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
     glEndQuery(GL_PRIMITIVES_GENERATED);

@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -86,6 +87,32 @@ struct RenderedImage {
 /// Most isosurfaces one render composites.
 inline constexpr int kMaxSurfaces = 4;
 
+/// @brief How a BT volume is laid out on the GPU.
+///
+/// Weights are stored in bricks of brickSize³ storage voxels. With pruning on, bricks whose
+/// weights all lie at or below background + epsilon are not uploaded at all (only the storage
+/// voxels that kept bricks share with them are); isosurfaces at or below that value are then
+/// refused by cull(). Brick culling skips, before the cull pass, the bricks whose weight range
+/// does not contain the isovalue.
+struct UploadOptions {
+  bool prune = true;
+  std::optional<float> background; ///< default: defaultBackground() (−1000 for CT, else 0)
+  std::optional<float> epsilon;    ///< default: 1% of the volume's weight span
+  bool brickCull = true;
+  int brickSize = 4; ///< a power of two, 1 to 16
+};
+
+/// @brief What the last upload put on the GPU.
+struct UploadStats {
+  std::uint64_t denseWeightBytes = 0; ///< the weights without pruning
+  std::uint64_t weightBytes = 0;      ///< the weights actually uploaded
+  std::uint64_t tableBytes = 0;       ///< per-tetrahedron tables, brick offsets and ranges
+  std::size_t bricks = 0, keptBricks = 0;
+  std::uint64_t tetrahedra = 0, keptTetrahedra = 0;
+  bool pruned = false;
+  float background = 0.0f, epsilon = 0.0f; ///< the pruned band is (−inf, background + epsilon]
+};
+
 class Renderer {
 public:
   /// Compiles the shaders. Fails with the GLSL log if a stage does not compile or link.
@@ -94,12 +121,14 @@ public:
   Renderer(const Renderer &) = delete;
   Renderer &operator=(const Renderer &) = delete;
 
-  /// Uploads the shared weights and the per-tetrahedron tables. Refuses volumes whose tetrahedron
-  /// ids would not fit 32 bits.
-  Status upload(const BTVolume &volume);
+  /// Uploads the shared weights (bricked, near-background bricks pruned) and the per-tetrahedron
+  /// tables. Refuses volumes whose tetrahedron ids would not fit 32 bits, and volumes that would
+  /// not fit the GPU (with a message that suggests fp16 or pruning).
+  Status upload(const BTVolume &volume, const UploadOptions &options = {});
   /// Runs the cull pass of isosurface slot `slot` for `iso` (only when that slot's isovalue
-  /// changed) and returns the survivors.
+  /// changed) and returns the survivors. Fails for an isovalue inside the pruned band.
   Result<std::size_t> cull(float iso, int slot = 0);
+  [[nodiscard]] const UploadStats &uploadStats() const;
   /// Renders the isosurfaces of `options`.
   Result<RenderedImage> render(const Camera &camera, const RenderOptions &options);
 

@@ -1,141 +1,12 @@
-// The GPU renderer against a CPU reference ray caster on the same BT volume (label "gl"; runs
-// headless on Mesa llvmpipe through EGL).
-#include "render/Renderer.h"
+// The GPU renderer against a CPU reference ray caster on the same BT volume (label "gl").
+#include "GLTestSupport.h"
+
 #include "core/Convolve.h"
 #include "filters/FilterLibrary.h"
 #include "io/LoadScan.h"
-#include "render/HeadlessContext.h"
-
-#include <Eigen/LU>
-#include <epoxy/gl.h>
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <memory>
 
 namespace btv {
 namespace {
-
-/// KHR_debug messages of high and medium severity (errors, undefined behaviour, performance
-/// warnings the driver considers serious) seen during a test.
-std::vector<std::string> g_debugMessages;
-
-void GLAPIENTRY onDebugMessage(GLenum, GLenum type, GLuint, GLenum severity, GLsizei,
-                               const GLchar *message, const void *) {
-  if (severity == GL_DEBUG_SEVERITY_HIGH || severity == GL_DEBUG_SEVERITY_MEDIUM ||
-      type == GL_DEBUG_TYPE_ERROR)
-    g_debugMessages.emplace_back(message);
-}
-
-class RendererTest : public ::testing::Test {
-protected:
-  static void SetUpTestSuite() {
-    auto ctx = HeadlessContext::create();
-    ASSERT_TRUE(ctx) << ctx.error().message;
-    s_context = std::move(ctx).value();
-    std::printf("%s\n", s_context->description().c_str());
-    if (epoxy_has_gl_extension("GL_KHR_debug") || epoxy_gl_version() >= 43) {
-      glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
-      glDebugMessageCallback(onDebugMessage, nullptr);
-      glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, 0, nullptr, GL_TRUE);
-    }
-  }
-  static void TearDownTestSuite() { s_context.reset(); }
-  void SetUp() override { g_debugMessages.clear(); }
-  void TearDown() override {
-    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
-    for (const std::string &m : g_debugMessages)
-      ADD_FAILURE() << "GL debug message: " << m;
-  }
-  static std::unique_ptr<HeadlessContext> s_context;
-};
-std::unique_ptr<HeadlessContext> RendererTest::s_context;
-
-BTVolume convertSignal(const std::string &spec, PartitionKind p, Continuity c, Precision prec) {
-  auto scan = loadScan(spec);
-  EXPECT_TRUE(scan) << scan.error().message;
-  auto f = FilterLibrary::get(FilterKind::BSpline, p, c);
-  EXPECT_TRUE(f) << f.error().message;
-  ConvolveOptions o;
-  o.precision = prec;
-  auto v = convolve(scan.value(), *f.value(), o);
-  EXPECT_TRUE(v) << v.error().message;
-  return std::move(v).value();
-}
-
-/// First-hit distance along each pixel's ray by dense sampling and bisection on the CPU.
-std::vector<float> referenceDistances(const BTVolume &v, const ViewMatrices &vm, int w, int h,
-                                      double iso) {
-  const Eigen::Matrix4d clipToLattice = vm.latticeToClip.inverse();
-  const Eigen::Vector3d offset = v.latticeOffset().cast<double>();
-  std::vector<float> out(static_cast<std::size_t>(w) * h, std::nanf(""));
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const double nx = (x + 0.5) / w * 2 - 1, ny = 1 - (y + 0.5) / h * 2;
-      const Eigen::Vector4d a = clipToLattice * Eigen::Vector4d(nx, ny, -1, 1);
-      const Eigen::Vector4d b = clipToLattice * Eigen::Vector4d(nx, ny, 1, 1);
-      const Eigen::Vector3d p0 = a.head<3>() / a.w(), p1 = b.head<3>() / b.w();
-      const double len = (p1 - p0).norm();
-      const Eigen::Vector3d d = (p1 - p0) / len;
-      auto f = [&](double t) { return v.value(p0 + t * d + offset) - iso; };
-      const double step = 0.05;
-      double tPrev = 0, fPrev = std::nan("");
-      for (double t = 0; t <= len; t += step) {
-        const double ft = f(t);
-        if (!std::isnan(ft) && !std::isnan(fPrev) && (ft >= 0) != (fPrev >= 0)) {
-          double lo = tPrev, hi = t, flo = fPrev;
-          for (int i = 0; i < 50; ++i) {
-            const double m = 0.5 * (lo + hi), fm = f(m);
-            if ((fm >= 0) == (flo >= 0)) {
-              lo = m;
-              flo = fm;
-            } else {
-              hi = m;
-            }
-          }
-          out[static_cast<std::size_t>(y) * w + x] = static_cast<float>(0.5 * (lo + hi));
-          break;
-        }
-        tPrev = t;
-        fPrev = ft;
-      }
-    }
-  return out;
-}
-
-void compareWithCpu(const BTVolume &v, float iso, const Camera &cam, int size) {
-  auto r = Renderer::create();
-  ASSERT_TRUE(r) << r.error().message;
-  ASSERT_TRUE(r.value()->upload(v));
-  RenderOptions o;
-  o.width = o.height = size;
-  o.surfaces = {IsoSurface{iso}};
-  auto img = r.value()->render(cam, o);
-  ASSERT_TRUE(img) << img.error().message;
-  EXPECT_GT(img->survivors.at(0), 0u);
-  const auto ref = referenceDistances(v, viewMatrices(cam, v, size, size), size, size, iso);
-  int both = 0, onlyOne = 0;
-  double worst = 0;
-  for (std::size_t i = 0; i < ref.size(); ++i) {
-    const bool g = !std::isnan(img->distance[i]), c = !std::isnan(ref[i]);
-    if (g && c) {
-      ++both;
-      worst = std::max(worst, static_cast<double>(std::abs(img->distance[i] - ref[i])));
-      if (std::abs(img->distance[i] - ref[i]) > 1e-3)
-        std::printf("pixel %zu,%zu: GPU %.5f, CPU %.5f voxels\n", i % size, i / size,
-                    img->distance[i], ref[i]);
-    } else if (g != c) {
-      ++onlyOne;
-    }
-  }
-  EXPECT_GT(both, 100) << "too few pixels hit to compare";
-  EXPECT_LT(worst, 1e-3) << "max |GPU - CPU| depth, voxels";
-  // Pixels where only one of the two hits can only be on the silhouette.
-  EXPECT_LE(onlyOne, size * 4) << "of " << both << " hit by both";
-  std::printf("%d pixels hit by both, max depth difference %.2e voxels, %d silhouette "
-              "disagreements\n",
-              both, worst, onlyOne);
-}
 
 TEST_F(RendererTest, SphereDepthMatchesCpuFreudenthal) {
   const BTVolume v =
@@ -278,16 +149,7 @@ TEST_F(RendererTest, MarschnerLobbDepthMatchesCpuExactC1) {
 
 TEST_F(RendererTest, RealCtDepthMatchesCpu) {
   // A 24^3 block of the bundled head CT (skin at 500).
-  auto scan = loadScan(std::string(BTV_SOURCE_DIR) + "/tests/data/vtk-headsq/quarter.nhdr");
-  ASSERT_TRUE(scan) << scan.error().message;
-  ScalarVolume block;
-  block.dims = {24, 24, 24};
-  block.placement = scan->placement;
-  block.data.resize(block.sampleCount());
-  for (int z = 0; z < 24; ++z)
-    for (int y = 0; y < 24; ++y)
-      for (int x = 0; x < 24; ++x)
-        block.data[block.index(x, y, z)] = scan->at(x + 4, y + 20, z + 30);
+  const ScalarVolume block = headScan(24, {4, 20, 30});
   for (PartitionKind pk : kAllPartitions) {
     SCOPED_TRACE(static_cast<int>(pk));
     auto f = FilterLibrary::get(FilterKind::CatmullRom, pk, Continuity::C0);

@@ -1,0 +1,51 @@
+#pragma once
+/// @file Bricks.h
+/// @brief Per-brick weight ranges of a BT volume, for hierarchical culling and near-background
+/// pruning.
+///
+/// A brick is a cube of B×B×B voxels (B a power of two; the last brick on each axis may be
+/// smaller). Its range bounds every Bernstein weight of every tetrahedron of its voxels, so by
+/// the convex hull property (thesis §3.3.1) no isosurface outside [lo, hi] passes through it.
+///
+/// Usage:
+/// @code
+///   BrickRanges r = brickRanges(volume, 4);
+///   BTVolume::Pruning p = pruneBackground(r, defaultBackground(volume), 0.01f * span);
+///   // p.keep[b] == 0: brick b holds no isosurface above background + epsilon.
+/// @endcode
+
+#include "core/BTVolume.h"
+
+#include <vector>
+
+namespace btv {
+
+/// @brief The weight range of each brick of a BT volume.
+struct BrickRanges {
+  int brickSize = 4;
+  IVec3 brickDims = IVec3::Zero(); ///< bricks per axis: ceil(dims / brickSize)
+  std::vector<float> lo, hi;       ///< per brick, X fastest
+  float volumeLo = 0.0f, volumeHi = 0.0f;
+
+  [[nodiscard]] std::size_t count() const { return lo.size(); }
+  [[nodiscard]] std::size_t index(const IVec3 &b) const {
+    return (static_cast<std::size_t>(b[2]) * brickDims[1] + b[1]) * brickDims[0] + b[0];
+  }
+};
+
+/// Computes the range of the weights each brick's tetrahedra use (a conservative bound: every
+/// in-domain slot of the brick's storage voxels and their +1 neighbours). `brickSize` must be a
+/// power of two from 1 to 64.
+BrickRanges brickRanges(const BTVolume &volume, int brickSize);
+
+/// The background value a scan's BT volume is pruned against: −1000 (air in HU) for CT, 0
+/// otherwise (8-bit and MR scans). CT is recognised from the metadata's modality or from weights
+/// below −500.
+float defaultBackground(const BTVolume &volume, const BrickRanges &ranges);
+
+/// Marks bricks whose weights all lie at or below background + epsilon as pruned: no isosurface
+/// above that value passes through them. The band includes everything below the background too,
+/// so CT padding outside the field of view (−2000, −3024 HU) is pruned with the air.
+BTVolume::Pruning pruneBackground(const BrickRanges &ranges, float background, float epsilon);
+
+} // namespace btv

@@ -1,0 +1,207 @@
+#pragma once
+// Shared by the renderer tests (label "gl"; headless on Mesa llvmpipe through EGL): the GL
+// fixture that fails a test on any GL error or KHR_debug message, signal conversion, and the CPU
+// reference ray caster.
+#include "core/Convolve.h"
+#include "filters/FilterLibrary.h"
+#include "io/LoadScan.h"
+#include "render/HeadlessContext.h"
+#include "render/Renderer.h"
+
+#include <Eigen/LU>
+#include <epoxy/gl.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+namespace btv {
+
+/// KHR_debug messages of high and medium severity (errors, undefined behaviour, performance
+/// warnings the driver considers serious) seen during a test.
+inline std::vector<std::string> g_debugMessages;
+
+inline void GLAPIENTRY onDebugMessage(GLenum, GLenum type, GLuint, GLenum severity, GLsizei,
+                                      const GLchar *message, const void *) {
+  if (severity == GL_DEBUG_SEVERITY_HIGH || severity == GL_DEBUG_SEVERITY_MEDIUM ||
+      type == GL_DEBUG_TYPE_ERROR)
+    g_debugMessages.emplace_back(message);
+}
+
+class RendererTest : public ::testing::Test {
+protected:
+  static void SetUpTestSuite() {
+    auto ctx = HeadlessContext::create();
+    ASSERT_TRUE(ctx) << ctx.error().message;
+    s_context = std::move(ctx).value();
+    std::printf("%s\n", s_context->description().c_str());
+    if (epoxy_has_gl_extension("GL_KHR_debug") || epoxy_gl_version() >= 43) {
+      glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+      glDebugMessageCallback(onDebugMessage, nullptr);
+      glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, 0, nullptr, GL_TRUE);
+    }
+  }
+  static void TearDownTestSuite() { s_context.reset(); }
+  void SetUp() override { g_debugMessages.clear(); }
+  void TearDown() override {
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    for (const std::string &m : g_debugMessages)
+      ADD_FAILURE() << "GL debug message: " << m;
+  }
+  inline static std::unique_ptr<HeadlessContext> s_context;
+};
+
+/// `scan` (a loadScan() input: a file or a synthetic signal) convolved with a library filter.
+inline BTVolume convertScan(const ScalarVolume &scan, FilterKind filter, PartitionKind p,
+                            Continuity c, Precision prec) {
+  auto f = FilterLibrary::get(filter, p, c);
+  EXPECT_TRUE(f) << f.error().message;
+  ConvolveOptions o;
+  o.precision = prec;
+  auto v = convolve(scan, *f.value(), o);
+  EXPECT_TRUE(v) << v.error().message;
+  return std::move(v).value();
+}
+
+inline BTVolume convertInput(const std::string &input, FilterKind filter, PartitionKind p,
+                             Continuity c, Precision prec) {
+  auto scan = loadScan(input);
+  EXPECT_TRUE(scan) << scan.error().message;
+  return convertScan(scan.value(), filter, p, c, prec);
+}
+
+/// A synthetic signal ("sphere:16", "ml:41") with the B-spline filter.
+inline BTVolume convertSignal(const std::string &spec, PartitionKind p, Continuity c,
+                              Precision prec) {
+  return convertInput(spec, FilterKind::BSpline, p, c, prec);
+}
+
+/// The bundled head CT (tests/data/vtk-headsq), or a block of it of `size`^3 from `corner`.
+inline ScalarVolume headScan(int size = 0, const IVec3 &corner = IVec3::Zero()) {
+  auto scan = loadScan(std::string(BTV_SOURCE_DIR) + "/tests/data/vtk-headsq/quarter.nhdr");
+  EXPECT_TRUE(scan) << scan.error().message;
+  if (size == 0)
+    return std::move(scan).value();
+  ScalarVolume block;
+  block.dims = {size, size, size};
+  block.placement = scan->placement;
+  block.data.resize(block.sampleCount());
+  for (int z = 0; z < size; ++z)
+    for (int y = 0; y < size; ++y)
+      for (int x = 0; x < size; ++x)
+        block.data[block.index(x, y, z)] = scan->at(x + corner[0], y + corner[1], z + corner[2]);
+  return block;
+}
+
+/// @brief Pixel (x, y)'s view ray in lattice coordinates (voxel units), from the near plane.
+struct PixelRay {
+  Eigen::Vector3d origin, direction;
+  double length = 0.0;
+};
+
+inline PixelRay pixelRay(const ViewMatrices &vm, int x, int y, int w, int h) {
+  const Eigen::Matrix4d clipToLattice = vm.latticeToClip.inverse();
+  const double nx = (x + 0.5) / w * 2 - 1, ny = 1 - (y + 0.5) / h * 2;
+  const Eigen::Vector4d a = clipToLattice * Eigen::Vector4d(nx, ny, -1, 1);
+  const Eigen::Vector4d b = clipToLattice * Eigen::Vector4d(nx, ny, 1, 1);
+  const Eigen::Vector3d p0 = a.head<3>() / a.w(), p1 = b.head<3>() / b.w();
+  return {p0, (p1 - p0).normalized(), (p1 - p0).norm()};
+}
+
+/// The first sign change of f on [t0, t1], sampled every `step` and refined by bisection; NaN if
+/// none. A pair of roots closer than `step` is missed.
+template <class F> double firstCrossing(const F &f, double t0, double t1, double step) {
+  double tPrev = t0, fPrev = std::nan("");
+  for (double t = t0; t <= t1; t += step) {
+    const double ft = f(t);
+    if (!std::isnan(ft) && !std::isnan(fPrev) && (ft >= 0) != (fPrev >= 0)) {
+      double lo = tPrev, hi = t, flo = fPrev;
+      for (int i = 0; i < 60; ++i) {
+        const double m = 0.5 * (lo + hi), fm = f(m);
+        if ((fm >= 0) == (flo >= 0)) {
+          lo = m;
+          flo = fm;
+        } else {
+          hi = m;
+        }
+      }
+      return 0.5 * (lo + hi);
+    }
+    tPrev = t;
+    fPrev = ft;
+  }
+  return std::nan("");
+}
+
+/// First-hit distance along each pixel's ray by dense sampling (every 0.05 voxel) and bisection
+/// on the CPU, in double precision.
+inline std::vector<float> referenceDistances(const BTVolume &v, const ViewMatrices &vm, int w,
+                                             int h, double iso) {
+  const Eigen::Vector3d offset = v.latticeOffset().cast<double>();
+  std::vector<float> out(static_cast<std::size_t>(w) * h, std::nanf(""));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const PixelRay r = pixelRay(vm, x, y, w, h);
+      auto f = [&](double t) { return v.value(r.origin + t * r.direction + offset) - iso; };
+      out[static_cast<std::size_t>(y) * w + x] =
+          static_cast<float>(firstCrossing(f, 0.0, r.length, 0.05));
+    }
+  return out;
+}
+
+/// Renders `v` at `iso` and checks the first-hit depth against the CPU reference: within 1e-3
+/// voxel wherever both hit, and disagreements about hitting only on the silhouette.
+inline void compareWithCpu(const BTVolume &v, float iso, const Camera &cam, int size,
+                           const UploadOptions &upload = {}) {
+  auto r = Renderer::create();
+  ASSERT_TRUE(r) << r.error().message;
+  auto up = r.value()->upload(v, upload);
+  ASSERT_TRUE(up) << up.error().message;
+  RenderOptions o;
+  o.width = o.height = size;
+  o.surfaces = {IsoSurface{iso}};
+  auto img = r.value()->render(cam, o);
+  ASSERT_TRUE(img) << img.error().message;
+  EXPECT_GT(img->survivors.at(0), 0u);
+  const ViewMatrices vm = viewMatrices(cam, v, size, size);
+  const auto ref = referenceDistances(v, vm, size, size, iso);
+  int both = 0, onlyOne = 0;
+  double worst = 0;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    const bool g = !std::isnan(img->distance[i]), c = !std::isnan(ref[i]);
+    if (g && c) {
+      ++both;
+      double cpu = ref[i];
+      const int px = static_cast<int>(i % static_cast<std::size_t>(size)),
+                py = static_cast<int>(i / static_cast<std::size_t>(size));
+      const PixelRay ray = pixelRay(vm, px, py, size, size);
+      const Eigen::Vector3d off = v.latticeOffset().cast<double>();
+      auto f = [&](double t) { return v.value(ray.origin + t * ray.direction + off) - iso; };
+      const double gpu = img->distance[i];
+      // The coarse scan misses root pairs closer than its step: where the GPU reports an earlier
+      // hit, scan that stretch again 100 times finer before calling it a disagreement.
+      if (gpu < cpu - 1e-3) {
+        const double fine = firstCrossing(f, std::max(0.0, gpu - 0.05), cpu, 5e-4);
+        if (!std::isnan(fine))
+          cpu = fine;
+      }
+      worst = std::max(worst, std::abs(gpu - cpu));
+      if (std::abs(gpu - cpu) > 1e-3) {
+        // The CPU value at the GPU's depth says whether the GPU's hit is a true root.
+        std::printf("pixel %d,%d: GPU %.5f (CPU value there %+.2e), CPU %.5f voxels\n", px, py, gpu,
+                    f(gpu), cpu);
+      }
+    } else if (g != c) {
+      ++onlyOne;
+    }
+  }
+  EXPECT_GT(both, 100) << "too few pixels hit to compare";
+  EXPECT_LT(worst, 1e-3) << "max |GPU - CPU| depth, voxels";
+  // Pixels where only one of the two hits can only be on the silhouette.
+  EXPECT_LE(onlyOne, size * 4) << "of " << both << " hit by both";
+  std::printf("%d pixels hit by both, max depth difference %.2e voxels, %d silhouette "
+              "disagreements\n",
+              both, worst, onlyOne);
+}
+
+} // namespace btv
