@@ -5,6 +5,7 @@
 // exactly one root, which is robust at double and grazing roots. Writes the depth, the exact
 // gradient normal and the hit's distance along the ray; misses are discarded.
 flat in uint gTet;
+flat in vec4 gW[5]; // the 20 weights, from the geometry shader
 layout(location = 0) out vec4 oNormal;   // xyz: unit normal in eye space
 layout(location = 1) out float oDistance; // lattice units along the ray from the view plane
 uniform float uIso;
@@ -139,7 +140,12 @@ void main() {
   vec4 lin = l0 + tIn * dl;
   vec4 lout = l0 + tOut * dl;
   float w[20];
-  gatherWeights(voxelIndex, h, w);
+  for (int k = 0; k < 5; ++k) {
+    w[4 * k] = gW[k].x;
+    w[4 * k + 1] = gW[k].y;
+    w[4 * k + 2] = gW[k].z;
+    w[4 * k + 3] = gW[k].w;
+  }
   float qa[10], qb[10];
   stepCubic(w, lin, qa);
   stepCubic(w, lout, qb);

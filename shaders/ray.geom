@@ -8,6 +8,7 @@ layout(points) in;
 layout(triangle_strip, max_vertices = 12) out;
 in uint vTet[];
 flat out uint gTet;
+flat out vec4 gW[5]; // the tetrahedron's 20 weights, gathered once here rather than per fragment
 
 uniform mat4 uLatticeToClip;
 uniform vec2 uViewport;
@@ -19,6 +20,11 @@ void main() {
   vec3 p[4];
   for (int i = 0; i < 4; ++i)
     p[i] = voxel + tetVertex(h, i);
+  float w[20];
+  gatherWeights(id / uint(uTetCount), h, w);
+  vec4 wpack[5];
+  for (int k = 0; k < 5; ++k)
+    wpack[k] = vec4(w[4 * k], w[4 * k + 1], w[4 * k + 2], w[4 * k + 3]);
   const ivec4 faces[4] = ivec4[4](ivec4(1, 2, 3, 0), ivec4(0, 3, 2, 1), ivec4(0, 1, 3, 2),
                                   ivec4(0, 2, 1, 3));
   for (int f = 0; f < 4; ++f) {
@@ -43,6 +49,7 @@ void main() {
       float len = length(away);
       vec2 grow = len > 1e-6 ? away / len * (2.0 * kGrowPixels) : vec2(0.0);
       gTet = id;
+      gW = wpack;
       gl_Position = q[k] + vec4(grow / (0.5 * uViewport) * q[k].w, 0.0, 0.0);
       EmitVertex();
     }

@@ -28,6 +28,8 @@ struct RenderCli {
   std::string projection = "ortho";
   std::string shading = "gooch";
   std::string background = "black";
+  bool noPrune = false;
+  float pruneEpsilon = -1.0f;
 };
 
 std::optional<Eigen::Vector3f> parseColor(const std::string &s) {
@@ -152,6 +154,9 @@ void addRender(CLI::App &app, Action &action) {
       ->check(CLI::IsMember({"gooch", "phong"}))
       ->capture_default_str();
   cmd->add_option("--background", o->background, "COLOR or transparent")->capture_default_str();
+  cmd->add_flag("--no-prune", o->noPrune, "Upload near-background bricks too");
+  cmd->add_option("--prune-epsilon", o->pruneEpsilon,
+                  "Pruning band above the background (default: 1% of the value span)");
   cmd->add_option("--depth", o->depth,
                   "Also write the first isosurface's first-hit distance (PFM, lattice units, "
                   "nan where the ray misses)");
@@ -210,8 +215,25 @@ void addRender(CLI::App &app, Action &action) {
       auto r = Renderer::create();
       if (!r)
         return fail("render: " + r.error().message);
-      if (auto s = r.value()->upload(vol.value()); !s)
+      UploadOptions up;
+      up.prune = !o->noPrune;
+      if (o->pruneEpsilon >= 0.0f)
+        up.epsilon = o->pruneEpsilon;
+      if (auto s = r.value()->upload(vol.value(), up); !s)
         return fail(s.error().message);
+      const UploadStats &st = r.value()->uploadStats();
+      float lowest = ro.surfaces.front().value;
+      for (const IsoSurface &s : ro.surfaces)
+        lowest = std::min(lowest, s.value);
+      if (st.pruned && lowest <= st.background + st.epsilon) {
+        std::fprintf(stderr,
+                     "btvol: isovalue %g lies in the near-background band (<= %g); rendering "
+                     "without pruning\n",
+                     lowest, st.background + st.epsilon);
+        up.prune = false;
+        if (auto s = r.value()->upload(vol.value(), up); !s)
+          return fail(s.error().message);
+      }
       auto img = r.value()->render(cam, ro);
       if (!img)
         return fail(img.error().message);

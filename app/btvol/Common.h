@@ -29,6 +29,8 @@ void addProbe(CLI::App &app, Action &action);
 void addScan(CLI::App &app, Action &action);
 void addRender(CLI::App &app, Action &action);
 void addBench(CLI::App &app, Action &action);
+/// `bench mc` and `bench quality` (the VTK baselines), added to the `bench` subcommand.
+void addBenchVtk(CLI::App *bench, Action &action);
 
 /// The options naming a scan: the input (file, folder or signal), a DICOM series, and the
 /// description of a raw file.

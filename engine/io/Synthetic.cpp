@@ -146,4 +146,11 @@ Result<ScalarVolume> makeSynthetic(std::string_view spec, const ProgressSink &pr
   return detail::guarded(op, [&] { return makeImpl(spec, op, progress); });
 }
 
+double marschnerLobb(double x, double y, double z) {
+  constexpr double pi = 3.14159265358979323846;
+  const double r = std::sqrt(x * x + y * y);
+  const double radial = std::cos(2.0 * pi * kMlFrequency * std::cos(pi * r / 2.0));
+  return (1.0 - std::sin(pi * z / 2.0) + kMlAlpha * (1.0 + radial)) / (2.0 * (1.0 + kMlAlpha));
+}
+
 } // namespace btv

@@ -39,4 +39,7 @@ bool isSyntheticSpec(std::string_view spec);
 /// the known ones). Reports progress and returns "cancelled" when cancelled.
 Result<ScalarVolume> makeSynthetic(std::string_view spec, const ProgressSink &progress = {});
 
+/// The analytic Marschner–Lobb signal rho at (x, y, z) in [-1,1]^3 (what "ml:N" samples).
+double marschnerLobb(double x, double y, double z);
+
 } // namespace btv

@@ -654,6 +654,15 @@ ViewMatrices viewMatricesFor(const Camera &camera, const Eigen::Matrix4d &model,
 }
 } // namespace
 
+PixelRay pixelRay(const ViewMatrices &vm, int x, int y, int width, int height) {
+  const Eigen::Matrix4d clipToLattice = vm.latticeToClip.inverse();
+  const double nx = (x + 0.5) / width * 2 - 1, ny = 1 - (y + 0.5) / height * 2;
+  const Eigen::Vector4d a = clipToLattice * Eigen::Vector4d(nx, ny, -1, 1);
+  const Eigen::Vector4d b = clipToLattice * Eigen::Vector4d(nx, ny, 1, 1);
+  const Eigen::Vector3d p0 = a.head<3>() / a.w(), p1 = b.head<3>() / b.w();
+  return {p0, (p1 - p0).normalized(), (p1 - p0).norm()};
+}
+
 ViewMatrices viewMatrices(const Camera &camera, const BTVolume &volume, int width, int height) {
   return viewMatricesFor(camera, latticeToPatient(volume), width, height);
 }

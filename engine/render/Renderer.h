@@ -58,6 +58,17 @@ struct ViewMatrices {
 /// 1 - (y + 0.5) / height * 2) from the near plane (NDC z = -1) to the far plane.
 ViewMatrices viewMatrices(const Camera &camera, const BTVolume &volume, int width, int height);
 
+/// @brief A pixel's view ray in the BT volume's voxel coordinates (lattice coordinates minus
+/// latticeOffset()): from the near plane, unit direction, and its length to the far plane.
+struct PixelRay {
+  Eigen::Vector3d origin, direction;
+  double length = 0.0;
+};
+
+/// The ray of pixel (x, y) (from the top left) of a `width` x `height` image: the one the renderer
+/// intersects, and along which RenderedImage::distance is measured.
+PixelRay pixelRay(const ViewMatrices &vm, int x, int y, int width, int height);
+
 /// @brief One isosurface: its value, colour and opacity.
 struct IsoSurface {
   float value = 0.5f;

@@ -3,6 +3,7 @@
 // fixture that fails a test on any GL error or KHR_debug message, signal conversion, and the CPU
 // reference ray caster.
 #include "core/Convolve.h"
+#include "core/RootScan.h"
 #include "filters/FilterLibrary.h"
 #include "io/LoadScan.h"
 #include "render/HeadlessContext.h"
@@ -91,46 +92,6 @@ inline ScalarVolume headScan(int size = 0, const IVec3 &corner = IVec3::Zero()) 
       for (int x = 0; x < size; ++x)
         block.data[block.index(x, y, z)] = scan->at(x + corner[0], y + corner[1], z + corner[2]);
   return block;
-}
-
-/// @brief Pixel (x, y)'s view ray in lattice coordinates (voxel units), from the near plane.
-struct PixelRay {
-  Eigen::Vector3d origin, direction;
-  double length = 0.0;
-};
-
-inline PixelRay pixelRay(const ViewMatrices &vm, int x, int y, int w, int h) {
-  const Eigen::Matrix4d clipToLattice = vm.latticeToClip.inverse();
-  const double nx = (x + 0.5) / w * 2 - 1, ny = 1 - (y + 0.5) / h * 2;
-  const Eigen::Vector4d a = clipToLattice * Eigen::Vector4d(nx, ny, -1, 1);
-  const Eigen::Vector4d b = clipToLattice * Eigen::Vector4d(nx, ny, 1, 1);
-  const Eigen::Vector3d p0 = a.head<3>() / a.w(), p1 = b.head<3>() / b.w();
-  return {p0, (p1 - p0).normalized(), (p1 - p0).norm()};
-}
-
-/// The first sign change of f on [t0, t1], sampled every `step` and refined by bisection; NaN if
-/// none. A pair of roots closer than `step` is missed.
-template <class F> double firstCrossing(const F &f, double t0, double t1, double step) {
-  double tPrev = t0, fPrev = std::nan("");
-  for (double t = t0; t <= t1; t += step) {
-    const double ft = f(t);
-    if (!std::isnan(ft) && !std::isnan(fPrev) && (ft >= 0) != (fPrev >= 0)) {
-      double lo = tPrev, hi = t, flo = fPrev;
-      for (int i = 0; i < 60; ++i) {
-        const double m = 0.5 * (lo + hi), fm = f(m);
-        if ((fm >= 0) == (flo >= 0)) {
-          lo = m;
-          flo = fm;
-        } else {
-          hi = m;
-        }
-      }
-      return 0.5 * (lo + hi);
-    }
-    tPrev = t;
-    fPrev = ft;
-  }
-  return std::nan("");
 }
 
 /// First-hit distance along each pixel's ray by dense sampling (every 0.05 voxel) and bisection
