@@ -40,6 +40,7 @@ set(BTV_HAVE_GL ${EPOXY_FOUND})
 
 add_subdirectory(engine)
 add_subdirectory(app)
+add_subdirectory(packaging)
 
 if(BTV_BUILD_TESTS)
   enable_testing()

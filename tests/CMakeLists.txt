@@ -59,3 +59,7 @@ if(BTV_HAVE_GL)
     BTV_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(btv_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 endif()
+
+# The Debian package: build, lintian, unpack, run the installed programs (label "package").
+add_test(NAME package COMMAND ${PROJECT_SOURCE_DIR}/packaging/test-package.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(package PROPERTIES LABELS package TIMEOUT 900 RUN_SERIAL ON)
