@@ -34,10 +34,10 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 
 namespace btvol {
@@ -53,12 +53,14 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-/// The scan's samples as VTK image data in lattice units (sample i at coordinate i), so that a
-/// point of the mesh is directly a lattice point of the BT volume.
-vtkNew<vtkImageData> toImage(const btv::ScalarVolume &scan) {
+/// The scan's samples as VTK image data: in lattice units (sample i at coordinate i, so that a
+/// point of the mesh is directly a lattice point of the BT volume), or with the scan's spacing
+/// (the same shape on screen as `bench render` gives).
+vtkNew<vtkImageData> toImage(const btv::ScalarVolume &scan, bool withSpacing = false) {
   vtkNew<vtkImageData> img;
   img->SetDimensions(scan.dims[0], scan.dims[1], scan.dims[2]);
-  img->SetSpacing(1, 1, 1);
+  const Eigen::Vector3d sp = withSpacing ? scan.placement.spacing : Eigen::Vector3d::Ones().eval();
+  img->SetSpacing(sp.x(), sp.y(), sp.z());
   img->SetOrigin(0, 0, 0);
   vtkNew<vtkFloatArray> values;
   values->SetNumberOfValues(static_cast<vtkIdType>(scan.data.size()));
@@ -85,7 +87,7 @@ int runMc(const McCli &o) {
   auto scan = btv::loadScan(o.scan.input, opts.value());
   if (!scan)
     return fail(scan.error().message);
-  vtkNew<vtkImageData> img = toImage(scan.value());
+  vtkNew<vtkImageData> img = toImage(scan.value(), true);
   vtkNew<vtkFlyingEdges3D> fe;
   fe->SetInputData(img);
   fe->ComputeNormalsOn();
