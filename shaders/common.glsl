@@ -4,8 +4,16 @@
 // Weights: the C0/C1-shared storage grid, (N+1)^3 storage voxels x T point types, fp32 or fp16,
 // uploaded in bricks of 2^uBrickShift storage voxels per axis (the last brick on an axis may be
 // smaller). Bricks that no kept voxel brick reads are not uploaded (near-background pruning).
-layout(std430, binding = 0) readonly buffer Weights32 { float weights32[]; };
-layout(std430, binding = 1) readonly buffer Weights16 { uint weights16[]; }; // two halves each
+// The weights are split over up to 8 buffers (whole bricks each); fp32 as bits, fp16 two to a
+// word (the first in the low half).
+layout(std430, binding = 6) readonly buffer Weights0 { uint weights0[]; };
+layout(std430, binding = 7) readonly buffer Weights1 { uint weights1[]; };
+layout(std430, binding = 8) readonly buffer Weights2 { uint weights2[]; };
+layout(std430, binding = 9) readonly buffer Weights3 { uint weights3[]; };
+layout(std430, binding = 10) readonly buffer Weights4 { uint weights4[]; };
+layout(std430, binding = 11) readonly buffer Weights5 { uint weights5[]; };
+layout(std430, binding = 12) readonly buffer Weights6 { uint weights6[]; };
+layout(std430, binding = 13) readonly buffer Weights7 { uint weights7[]; };
 // Per canonical tetrahedron h: 20 codes, type * 8 + dx + 2 dy + 4 dz: the weight of multi-index a
 // is point type `type` of storage voxel voxel + (dx, dy, dz).
 layout(std430, binding = 2) readonly buffer Gather { int gatherCode[]; };
@@ -25,12 +33,24 @@ uniform int uBrickShift;    // log2 of the brick edge
 uniform ivec3 uVoxelBricks; // voxel bricks per axis
 uniform ivec3 uSlotBricks;  // storage bricks per axis
 
-float fetchWeight(uint slot) {
+uint fetchWord(uint chunk, uint i) {
+  // Constant block names in each branch: arrays of buffer blocks need uniform indices.
+  if (chunk == 0u) return weights0[i];
+  if (chunk == 1u) return weights1[i];
+  if (chunk == 2u) return weights2[i];
+  if (chunk == 3u) return weights3[i];
+  if (chunk == 4u) return weights4[i];
+  if (chunk == 5u) return weights5[i];
+  if (chunk == 6u) return weights6[i];
+  return weights7[i];
+}
+
+float fetchWeight(uint chunk, uint e) {
   if (uHalf) {
-    vec2 pair = unpackHalf2x16(weights16[slot >> 1u]);
-    return (slot & 1u) == 0u ? pair.x : pair.y;
+    vec2 pair = unpackHalf2x16(fetchWord(chunk, e >> 1u));
+    return (e & 1u) == 0u ? pair.x : pair.y;
   }
-  return weights32[slot];
+  return uintBitsToFloat(fetchWord(chunk, e));
 }
 
 ivec3 voxelOf(uint voxelIndex) {
@@ -38,14 +58,15 @@ ivec3 voxelOf(uint voxelIndex) {
   return ivec3(vi % uDims.x, (vi / uDims.x) % uDims.y, vi / (uDims.x * uDims.y));
 }
 
-// Index in the uploaded weights of point type `type` of storage voxel s.
-uint weightIndex(ivec3 s, int type) {
+// Weight chunk and index in it of point type `type` of storage voxel s.
+uvec2 weightIndex(ivec3 s, int type) {
   ivec3 b = s >> uBrickShift;
   ivec3 o = b << uBrickShift;
   ivec3 e = min(ivec3(1 << uBrickShift), uDims + ivec3(1) - o);
   ivec3 l = s - o;
   uint first = brickOffset[(b.z * uSlotBricks.y + b.y) * uSlotBricks.x + b.x];
-  return (first + uint((l.z * e.y + l.y) * e.x + l.x)) * uint(uTypeCount) + uint(type);
+  uint local = (first & 0x0fffffffu) + uint((l.z * e.y + l.y) * e.x + l.x);
+  return uvec2(first >> 28u, local * uint(uTypeCount) + uint(type));
 }
 
 void gatherWeights(uint voxelIndex, int h, out float w[20]) {
@@ -53,7 +74,8 @@ void gatherWeights(uint voxelIndex, int h, out float w[20]) {
   for (int a = 0; a < 20; ++a) {
     int code = gatherCode[h * 20 + a];
     ivec3 d = ivec3(code & 1, (code >> 1) & 1, (code >> 2) & 1);
-    w[a] = fetchWeight(weightIndex(v + d, code >> 3));
+    uvec2 at = weightIndex(v + d, code >> 3);
+    w[a] = fetchWeight(at.x, at.y);
   }
 }
 

@@ -21,6 +21,10 @@ namespace btv {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// Weight chunks: a brick offset is chunk << kChunkShift | first storage voxel in the chunk.
+constexpr int kMaxWeightChunks = 8;
+constexpr int kChunkShift = 28;
+constexpr std::uint64_t kChunkVoxelMask = (1ull << kChunkShift) - 1;
 
 /// Generated GLSL tables: the de Casteljau index maps of the cubic and quadratic multi-indices.
 std::string tableSource() {
@@ -137,8 +141,8 @@ Eigen::Matrix4d latticeToPatient(const BTVolume &v) {
 struct Renderer::Gl {
   GLuint cullProgram = 0, rayProgram = 0, shadeProgram = 0;
   GLuint vao = 0, rayVao = 0;
-  GLuint weights = 0, gather = 0, geometry = 0, brickOffsets = 0, activeBricks = 0, tf = 0,
-         query[2] = {0, 0};
+  GLuint weights[kMaxWeightChunks] = {};
+  GLuint gather = 0, geometry = 0, brickOffsets = 0, activeBricks = 0, tf = 0, query[2] = {0, 0};
   // Bricks: the voxel-brick and storage-brick grids, per voxel brick its weight range and
   // whether it was kept by pruning.
   int brickShift = 2;
@@ -170,8 +174,8 @@ struct Renderer::Gl {
     glUniform1i(glGetUniformLocation(prog, "uTetCount"), tetCount);
     glUniform1i(glGetUniformLocation(prog, "uTypeCount"), typeCount);
     glUniform1i(glGetUniformLocation(prog, "uHalf"), half ? 1 : 0);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, half ? 1 : 0, weights);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, half ? 0 : 1, weights);
+    for (int c = 0; c < kMaxWeightChunks; ++c)
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, static_cast<GLuint>(6 + c), weights[c]);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, gather);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, geometry);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, brickOffsets);
@@ -266,8 +270,9 @@ Renderer::~Renderer() {
   glDeleteProgram(g.shadeProgram);
   glDeleteVertexArrays(1, &g.vao);
   glDeleteVertexArrays(1, &g.rayVao);
-  GLuint bufs[5] = {g.weights, g.gather, g.geometry, g.brickOffsets, g.activeBricks};
-  glDeleteBuffers(5, bufs);
+  GLuint bufs[4] = {g.gather, g.geometry, g.brickOffsets, g.activeBricks};
+  glDeleteBuffers(4, bufs);
+  glDeleteBuffers(kMaxWeightChunks, g.weights);
   glDeleteBuffers(kMaxSurfaces, g.feedback);
   glDeleteTransformFeedbacks(1, &g.tf);
   glDeleteQueries(2, g.query);
@@ -350,37 +355,52 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
         }
       }
   auto extent = [&](int b, int c) { return std::min(B, sdims[c] - b * B); };
+  const int types = p.pointTypeCount();
+  const bool half = v.precision() == Precision::Float16;
+  const std::uint64_t elem = half ? 2u : 4u;
+  // The weights go into up to kMaxWeightChunks shader storage buffers, whole bricks each, so
+  // that a volume larger than one buffer may hold (llvmpipe: 128 MiB) still renders. A brick's
+  // offset holds its chunk in the top bits and its first storage voxel in the chunk below.
+  GLint64 maxBlock = 0;
+  glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
+  std::uint64_t chunkBytes = maxBlock > 0 ? static_cast<std::uint64_t>(maxBlock) : (1ull << 31);
+  if (opt.maxChunkBytes > 0)
+    chunkBytes = std::min(chunkBytes, opt.maxChunkBytes);
+  const std::uint64_t chunkVoxels = std::min<std::uint64_t>(
+      (chunkBytes / 4 * 4) / (static_cast<std::uint64_t>(types) * elem), kChunkVoxelMask);
   std::vector<GLuint> offsets(sbCount, 0xffffffffu);
+  std::vector<std::uint64_t> chunkFill(1, 0); // storage voxels per chunk
   std::uint64_t storedVoxels = 0;
   for (int z = 0; z < sb[2]; ++z)
     for (int y = 0; y < sb[1]; ++y)
       for (int x = 0; x < sb[0]; ++x)
         if (stored[sbIndex(x, y, z)] != 0) {
-          offsets[sbIndex(x, y, z)] = static_cast<GLuint>(storedVoxels);
-          storedVoxels += static_cast<std::uint64_t>(extent(x, 0)) * extent(y, 1) * extent(z, 2);
+          const std::uint64_t n =
+              static_cast<std::uint64_t>(extent(x, 0)) * extent(y, 1) * extent(z, 2);
+          if (chunkFill.back() + n > chunkVoxels)
+            chunkFill.push_back(0);
+          offsets[sbIndex(x, y, z)] =
+              static_cast<GLuint>(((chunkFill.size() - 1) << kChunkShift) | chunkFill.back());
+          chunkFill.back() += n;
+          storedVoxels += n;
         }
-  const int types = p.pointTypeCount();
-  const std::uint64_t storedWeights = std::max<std::uint64_t>(storedVoxels * types, 2);
-  if (storedWeights > 0xffffffffull)
-    return makeError("render: " + std::to_string(storedWeights) +
-                     " weights are more than the shaders can address; crop the scan");
-  const bool half = v.precision() == Precision::Float16;
-  const std::uint64_t elem = half ? 2u : 4u;
   st.denseWeightBytes = v.weightCount() * elem;
-  st.weightBytes = (storedWeights + (storedWeights & 1u)) * elem;
+  st.weightBytes = 0;
+  for (std::uint64_t f : chunkFill)
+    st.weightBytes += (f * types * elem + 3) / 4 * 4;
+  st.weightChunks = chunkFill.size();
 
   // GPU memory budget: refuse before uploading what the driver cannot hold.
-  GLint64 maxBlock = 0;
-  glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
   const std::uint64_t cullBytes = std::max<std::uint64_t>(1u << 16, st.keptTetrahedra / 8) * 4u;
   const std::uint64_t need = st.weightBytes + cullBytes + sbCount * 4u;
   auto mib = [](std::uint64_t b) { return std::to_string((b + (1u << 20) - 1) >> 20) + " MiB"; };
   std::string advice = half ? "" : "convert with --fp16 (half the size), ";
   advice += opt.prune ? "raise the pruning epsilon or crop the scan"
                       : "enable near-background pruning or crop the scan";
-  if (maxBlock > 0 && st.weightBytes > static_cast<std::uint64_t>(maxBlock))
+  if (chunkFill.size() > static_cast<std::size_t>(kMaxWeightChunks))
     return makeError("render: the weights need " + mib(st.weightBytes) + " but this GPU allows " +
-                     mib(static_cast<std::uint64_t>(maxBlock)) + " per shader buffer; " + advice);
+                     std::to_string(kMaxWeightChunks) + " shader buffers of " + mib(chunkBytes) +
+                     "; " + advice);
   if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) {
     GLint availKiB = 0;
     glGetIntegerv(0x9049 /* GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX */, &availKiB);
@@ -389,13 +409,11 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
                        mib(static_cast<std::uint64_t>(availKiB) * 1024u) + " are free; " + advice);
   }
 
-  // Pack the stored bricks: brick after brick, storage voxels X fastest inside each, all types.
-  std::vector<std::uint32_t> packed32;
-  std::vector<std::uint16_t> packed16;
-  if (half)
-    packed16.assign(storedWeights + (storedWeights & 1u), 0);
-  else
-    packed32.assign(storedWeights, 0);
+  // Pack the stored bricks: brick after brick, storage voxels X fastest inside each, all types;
+  // fp16 weights two to a 32-bit word, the first in the low half (unpackHalf2x16's x).
+  std::vector<std::vector<std::uint32_t>> chunks(chunkFill.size());
+  for (std::size_t c = 0; c < chunks.size(); ++c)
+    chunks[c].assign(std::max<std::uint64_t>((chunkFill[c] * types * elem + 3) / 4, 1), 0u);
   const std::int64_t sbTotal = static_cast<std::int64_t>(sbCount);
 #pragma omp parallel for schedule(dynamic, 8)
   for (std::int64_t i = 0; i < sbTotal; ++i) {
@@ -405,17 +423,18 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
     const int bx = static_cast<int>(i % sb[0]), by = static_cast<int>((i / sb[0]) % sb[1]),
               bz = static_cast<int>(i / (static_cast<std::int64_t>(sb[0]) * sb[1]));
     const int ex = extent(bx, 0), ey = extent(by, 1), ez = extent(bz, 2);
-    std::size_t out = static_cast<std::size_t>(off) * types;
+    std::uint32_t *words = chunks[off >> kChunkShift].data();
+    std::size_t out = static_cast<std::size_t>(off & kChunkVoxelMask) * types;
     for (int z = 0; z < ez; ++z)
       for (int y = 0; y < ey; ++y)
         for (int x = 0; x < ex; ++x) {
           const std::size_t src = v.slot({bx * B + x, by * B + y, bz * B + z}, 0);
           if (half)
-            std::copy_n(v.weights16().begin() + static_cast<std::ptrdiff_t>(src), types,
-                        packed16.begin() + static_cast<std::ptrdiff_t>(out));
+            std::copy_n(v.weights16().data() + src, types,
+                        reinterpret_cast<std::uint16_t *>(words) + out);
           else
             std::copy_n(reinterpret_cast<const std::uint32_t *>(v.weights32().data()) + src, types,
-                        packed32.begin() + static_cast<std::ptrdiff_t>(out));
+                        words + out);
           out += static_cast<std::size_t>(types);
         }
   }
@@ -435,17 +454,21 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
   g.brickHi = std::move(ranges.hi);
   g.brickKeep = std::move(keep);
   g.brickCull = opt.brickCull;
-  GLuint *bufs[5] = {&g.weights, &g.gather, &g.geometry, &g.brickOffsets, &g.activeBricks};
+  GLuint *bufs[4] = {&g.gather, &g.geometry, &g.brickOffsets, &g.activeBricks};
   for (GLuint *b : bufs)
     if (*b == 0)
       glGenBuffers(1, b);
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights);
-  if (half)
-    glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(packed16.size() * 2),
-                 packed16.data(), GL_STATIC_DRAW);
-  else
-    glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(packed32.size() * 4),
-                 packed32.data(), GL_STATIC_DRAW);
+  if (g.weights[0] == 0)
+    glGenBuffers(kMaxWeightChunks, g.weights);
+  for (std::size_t c = 0; c < chunks.size(); ++c) {
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights[c]);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(chunks[c].size() * 4),
+                 chunks[c].data(), GL_STATIC_DRAW);
+  }
+  for (std::size_t c = chunks.size(); c < static_cast<std::size_t>(kMaxWeightChunks); ++c) {
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights[c]); // unused: a word, so every binding
+    glBufferData(GL_SHADER_STORAGE_BUFFER, 4, nullptr, GL_STATIC_DRAW); // has a buffer
+  }
   g.weightBytes = st.weightBytes;
   std::vector<float> geom(static_cast<std::size_t>(p.tetCount()) * 8 * 4, 0.0f);
   for (int h = 0; h < p.tetCount(); ++h) {

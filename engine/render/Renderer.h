@@ -111,6 +111,9 @@ struct UploadOptions {
   std::optional<float> epsilon;    ///< default: 1% of the volume's weight span
   bool brickCull = true;
   int brickSize = 4; ///< a power of two, 1 to 16
+  /// Largest shader storage buffer for the weights (0: the driver's limit). The weights are split
+  /// over up to 8 buffers, whole bricks each; tests set this low to exercise the split.
+  std::uint64_t maxChunkBytes = 0;
 };
 
 /// @brief What the last upload put on the GPU.
@@ -119,6 +122,7 @@ struct UploadStats {
   std::uint64_t weightBytes = 0;      ///< the weights actually uploaded
   std::uint64_t tableBytes = 0;       ///< per-tetrahedron tables, brick offsets and ranges
   std::size_t bricks = 0, keptBricks = 0;
+  std::size_t weightChunks = 0; ///< shader storage buffers the weights were split over
   std::uint64_t tetrahedra = 0, keptTetrahedra = 0;
   bool pruned = false;
   float background = 0.0f, epsilon = 0.0f; ///< the pruned band is (−inf, background + epsilon]

@@ -127,3 +127,47 @@ TEST_F(RendererTest, BrickCullingCountsTheSameSurvivors) {
 
 } // namespace
 } // namespace btv
+
+namespace btv {
+namespace {
+
+TEST_F(RendererTest, WeightsSplitOverSeveralBuffersRenderTheSame) {
+  for (Precision prec : {Precision::Float32, Precision::Float16}) {
+    SCOPED_TRACE(prec == Precision::Float16 ? "fp16" : "fp32");
+    const BTVolume v = convertScan(headScan(24, {4, 20, 30}), FilterKind::CatmullRom,
+                                   PartitionKind::FaceCentered, Continuity::C0, prec);
+    auto r = Renderer::create();
+    ASSERT_TRUE(r) << r.error().message;
+    RenderOptions o;
+    o.width = o.height = 48;
+    o.surfaces = {IsoSurface{500.0f}};
+    const Camera cam = Camera::standard(v, StandardView::Right, 20, 10);
+    ASSERT_TRUE(r.value()->upload(v));
+    EXPECT_EQ(r.value()->uploadStats().weightChunks, 1u);
+    auto one = r.value()->render(cam, o);
+    ASSERT_TRUE(one) << one.error().message;
+    // Buffers of at most 1/6 of the weights: six or seven of them.
+    UploadOptions split;
+    split.maxChunkBytes = r.value()->uploadStats().weightBytes / 6;
+    ASSERT_TRUE(r.value()->upload(v, split));
+    EXPECT_GE(r.value()->uploadStats().weightChunks, 6u);
+    auto many = r.value()->render(cam, o);
+    ASSERT_TRUE(many) << many.error().message;
+    EXPECT_GT(many->survivors.at(0), 0u);
+    EXPECT_EQ(one->survivors, many->survivors);
+    EXPECT_TRUE(sameDistances(one->distance, many->distance));
+    // More than eight buffers' worth is refused, and the last upload stays usable.
+    UploadOptions tooSmall;
+    tooSmall.maxChunkBytes = r.value()->uploadStats().weightBytes / 12;
+    auto refused = r.value()->upload(v, tooSmall);
+    ASSERT_FALSE(refused);
+    EXPECT_NE(refused.error().message.find("shader buffers"), std::string::npos)
+        << refused.error().message;
+    auto again = r.value()->render(cam, o);
+    ASSERT_TRUE(again) << again.error().message;
+    EXPECT_TRUE(sameDistances(one->distance, again->distance));
+  }
+}
+
+} // namespace
+} // namespace btv
