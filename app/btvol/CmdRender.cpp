@@ -219,21 +219,16 @@ void addRender(CLI::App &app, Action &action) {
       up.prune = !o->noPrune;
       if (o->pruneEpsilon >= 0.0f)
         up.epsilon = o->pruneEpsilon;
-      if (auto s = r.value()->upload(vol.value(), up); !s)
-        return fail(s.error().message);
-      const UploadStats &st = r.value()->uploadStats();
       float lowest = ro.surfaces.front().value;
       for (const IsoSurface &s : ro.surfaces)
         lowest = std::min(lowest, s.value);
-      if (st.pruned && lowest <= st.background + st.epsilon) {
+      if (auto s = uploadFor(*r.value(), vol.value(), lowest, up); !s)
+        return fail(s.error().message);
+      if (up.prune && !r.value()->uploadStats().pruned)
         std::fprintf(stderr,
-                     "btvol: isovalue %g lies in the near-background band (<= %g); rendering "
-                     "without pruning\n",
-                     lowest, st.background + st.epsilon);
-        up.prune = false;
-        if (auto s = r.value()->upload(vol.value(), up); !s)
-          return fail(s.error().message);
-      }
+                     "btvol: isovalue %g lies in the near-background band; rendered without "
+                     "pruning\n",
+                     lowest);
       auto img = r.value()->render(cam, ro);
       if (!img)
         return fail(img.error().message);

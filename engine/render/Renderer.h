@@ -95,6 +95,14 @@ struct RenderedImage {
   std::vector<std::size_t> survivors; ///< tetrahedra that passed the cull, per isosurface
 };
 
+class Renderer;
+
+/// Uploads `volume` for isosurfaces no lower than `lowestIso`: with the pruning of `options`,
+/// unless `lowestIso` falls in the pruned band, then again without pruning. Call it again when
+/// the isovalues move below what the current upload can draw (Renderer::canDraw).
+Status uploadFor(Renderer &renderer, const BTVolume &volume, float lowestIso,
+                 const UploadOptions &options = {});
+
 /// Most isosurfaces one render composites.
 inline constexpr int kMaxSurfaces = 4;
 
@@ -144,6 +152,9 @@ public:
   /// changed) and returns the survivors. Fails for an isovalue inside the pruned band.
   Result<std::size_t> cull(float iso, int slot = 0);
   [[nodiscard]] const UploadStats &uploadStats() const;
+  /// Whether an isosurface at `iso` can be drawn from the current upload (false inside the
+  /// pruned background band).
+  [[nodiscard]] bool canDraw(float iso) const;
   /// Renders the isosurfaces of `options`.
   Result<RenderedImage> render(const Camera &camera, const RenderOptions &options);
 

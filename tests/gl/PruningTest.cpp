@@ -171,3 +171,26 @@ TEST_F(RendererTest, WeightsSplitOverSeveralBuffersRenderTheSame) {
 
 } // namespace
 } // namespace btv
+
+namespace btv {
+namespace {
+
+TEST_F(RendererTest, UploadForFallsBackToUnprunedInTheBand) {
+  const BTVolume v =
+      convertSignal("sphere:16", PartitionKind::Freudenthal, Continuity::C0, Precision::Float32);
+  auto r = Renderer::create();
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_TRUE(uploadFor(*r.value(), v, 5.0f));
+  EXPECT_TRUE(r.value()->uploadStats().pruned);
+  const float band = r.value()->uploadStats().background + r.value()->uploadStats().epsilon;
+  EXPECT_TRUE(r.value()->canDraw(5.0f));
+  EXPECT_FALSE(r.value()->canDraw(0.5f * band));
+  ASSERT_TRUE(uploadFor(*r.value(), v, 0.5f * band));
+  EXPECT_FALSE(r.value()->uploadStats().pruned);
+  EXPECT_TRUE(r.value()->canDraw(0.5f * band));
+  auto n = r.value()->cull(0.5f * band);
+  ASSERT_TRUE(n) << n.error().message;
+}
+
+} // namespace
+} // namespace btv
