@@ -460,15 +460,15 @@ ViewMatrices viewMatricesFor(const Camera &camera, const Eigen::Matrix4d &model,
   const double farZ = distance + 1.05 * radius;
   Eigen::Matrix4d proj = Eigen::Matrix4d::Zero();
   if (camera.perspective) {
-    const double t = std::tan(0.5 * camera.fovYDegrees * kPi / 180.0);
+    const double t = std::tan(0.5 * camera.fovYDegrees * kPi / 180.0) / camera.zoom;
     proj(0, 0) = 1.0 / (aspect * t);
     proj(1, 1) = 1.0 / t;
     proj(2, 2) = -(farZ + nearZ) / (farZ - nearZ);
     proj(2, 3) = -2.0 * farZ * nearZ / (farZ - nearZ);
     proj(3, 2) = -1.0;
   } else {
-    proj(0, 0) = 1.0 / (aspect * radius);
-    proj(1, 1) = 1.0 / radius;
+    proj(0, 0) = camera.zoom / (aspect * radius);
+    proj(1, 1) = camera.zoom / radius;
     proj(2, 2) = -2.0 / (farZ - nearZ);
     proj(2, 3) = -(farZ + nearZ) / (farZ - nearZ);
     proj(3, 3) = 1.0;

@@ -34,6 +34,10 @@ struct Camera {
   Eigen::Vector3d forward = Eigen::Vector3d::UnitY(); ///< unit view direction
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();      ///< unit image-up direction
   double halfHeight = 100.0;                          ///< orthographic: half the visible height, mm
+  /// Magnification: the image shows halfHeight / zoom (orthographic) or fovY narrowed by the same
+  /// factor (perspective), while the near and far planes keep framing the halfHeight sphere, so
+  /// zooming in never clips the volume in depth.
+  double zoom = 1.0;
   bool perspective = false;
   double fovYDegrees = 30.0;
 

@@ -1,0 +1,55 @@
+#pragma once
+/// @file CommandLine.h
+/// @brief btview's command line, parsed before any QApplication exists so that batch mode never
+/// needs a display.
+
+#include "FilterChoice.h"
+#include "ViewConfig.h"
+
+#include "render/Renderer.h"
+
+#include <QCoreApplication>
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+#include <vector>
+
+namespace btview {
+
+/// @brief The parsed arguments of `btview [PATH] [options]`.
+///
+/// Usage:
+/// @code
+///   CommandLine cl = CommandLine::parse(args);   // args without the program name
+///   if (!cl.error.isEmpty()) { fputs(cl.error); return 2; }
+///   if (cl.batch()) return BatchMode::run(cl);
+/// @endcode
+struct CommandLine {
+  Q_DECLARE_TR_FUNCTIONS(btview::CommandLine)
+
+public:
+  QString path;       ///< scan to open; empty: none (GUI) or the bundled sample (batch)
+  QString series;     ///< DICOM series (index or UID)
+  QString screenshot; ///< batch mode: write this PNG and exit
+  QSize size{800, 600};
+  btv::StandardView view = btv::StandardView::Anterior;
+  double azimuth = 0.0, elevation = 0.0;
+  std::optional<FilterChoice> filter; ///< --filter (and --partition/--continuity)
+  std::vector<FilterChoice> filters;  ///< --filters a,b,c,d (one per view of the layout)
+  int layout = 1;                     ///< 1, 2 (1x2) or 4 (2x2)
+  std::vector<Surface> surfaces;      ///< --iso
+  bool transparent = false, phong = false, perspective = false;
+  bool help = false, version = false;
+  QString error; ///< non-empty when the arguments are wrong
+
+  [[nodiscard]] bool batch() const { return !screenshot.isEmpty(); }
+  static CommandLine parse(const QStringList &args);
+  static QString usage();
+  static std::optional<Surface> parseIso(const QString &text);
+  static std::optional<btv::StandardView> parseView(const QString &text);
+  static QString viewName(btv::StandardView view);
+};
+
+} // namespace btview

@@ -1,0 +1,113 @@
+#pragma once
+/// @file Converter.h
+/// @brief Loads scans and convolves them with library filters on a worker thread, with progress,
+/// an ETA and cancellation.
+
+#include "FilterChoice.h"
+#include "ScanStats.h"
+
+#include "core/BTVolume.h"
+#include "core/Progress.h"
+#include "core/ScalarVolume.h"
+#include "io/LoadScan.h"
+
+#include <QElapsedTimer>
+#include <QFutureWatcher>
+#include <QObject>
+#include <QString>
+#include <QStringList>
+
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace btview {
+
+/// @brief Where a scan comes from: a path and how to read it.
+struct ScanSource {
+  QString path;
+  btv::LoadOptions load;
+  /// Identifies the source in the volume cache: the path plus series or raw description.
+  [[nodiscard]] QString id() const;
+  /// True for `.btv` files, which hold an already converted volume.
+  [[nodiscard]] bool isBtv() const;
+};
+
+/// @brief One unit of background work: optionally load a scan, then convert it with each choice.
+struct ConversionRequest {
+  ScanSource source;
+  std::shared_ptr<const btv::ScalarVolume> scan; ///< null: load `source` first
+  std::shared_ptr<const ScanStats> stats;        ///< kept with `scan`; computed when loading
+  std::vector<FilterChoice> choices;
+  int tag = 0; ///< the caller's note of what the request is for
+};
+
+/// @brief What came of a request. On success `volumes` is parallel to `request.choices` (a `.btv`
+/// source changes the choice to the file's own).
+struct ConversionResult {
+  ConversionRequest request;
+  std::shared_ptr<const btv::ScalarVolume> scan;
+  std::shared_ptr<const ScanStats> stats;
+  std::vector<std::shared_ptr<const btv::BTVolume>> volumes;
+  QStringList warnings;
+  QString error;
+  bool cancelled = false;
+  [[nodiscard]] bool ok() const { return error.isEmpty() && !cancelled; }
+};
+
+/// @brief Runs ConversionRequests one at a time on Qt's global thread pool. The engine's
+/// convolution is parallel itself, so running two at once would only compete for cores. Starting
+/// a request while one runs cancels the running one; the new one starts as soon as the old one
+/// has stopped. Progress arrives on the GUI thread through queued calls.
+///
+/// Usage:
+/// @code
+///   connect(&converter, &Converter::progress, bar, [&](double f, double eta) { ... });
+///   connect(&converter, &Converter::finished, this, &Window::onConverted);
+///   converter.start(request);
+///   ...
+///   converter.cancel();
+/// @endcode
+class Converter : public QObject {
+  Q_OBJECT
+
+public:
+  explicit Converter(QObject *parent = nullptr);
+  /// Cancels and waits, so that no worker outlives its owner.
+  ~Converter() override;
+
+  void start(ConversionRequest request);
+  /// Cancels the running request (and drops a pending one). `finished` follows with `cancelled`.
+  void cancel();
+  [[nodiscard]] bool busy() const { return m_watcher.isRunning() || m_pending.has_value(); }
+  /// Blocks until the running request has returned (used on close).
+  void waitForWorker();
+
+  /// Above this size the converted weights are stored as fp16, which halves GPU memory (128 MiB
+  /// is the shader-buffer limit of Mesa's llvmpipe, the smallest common one).
+  static constexpr std::uint64_t kFp32LimitBytes = 128ull << 20;
+
+signals:
+  void started(const QString &description);
+  /// Fraction 0..1 of the whole request; `etaSeconds` is negative while unknown.
+  void progress(double fraction, double etaSeconds, const QString &stage);
+  void finished(const btview::ConversionResult &result);
+
+private:
+  void launch(ConversionRequest request);
+  void onWorkerFinished();
+  void post(double fraction, const QString &stage);
+  static ConversionResult run(ConversionRequest request, const btv::CancelToken *token,
+                              const std::function<void(double, const QString &)> &report);
+
+  QFutureWatcher<ConversionResult> m_watcher;
+  std::unique_ptr<btv::CancelToken> m_token;
+  std::optional<ConversionRequest> m_pending;
+  QElapsedTimer m_clock;
+  std::atomic<int> m_lastPermille{-1};
+};
+
+} // namespace btview
+
+Q_DECLARE_METATYPE(btview::ConversionResult)

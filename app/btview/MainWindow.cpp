@@ -1,0 +1,447 @@
+// MainWindow: construction, menus, docks, status bar, translations and settings. The actions
+// themselves (opening, conversion, screenshots, export) are in MainWindowActions.cpp.
+#include "MainWindow.h"
+
+#include "AboutDialog.h"
+#include "SampleScan.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileInfo>
+#include <QGridLayout>
+#include <QLabel>
+#include <QLibraryInfo>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStatusBar>
+#include <QThreadPool>
+
+namespace btview {
+
+namespace {
+constexpr int kMaxRecent = 8;
+const char *const kLanguages[] = {"en", "de", "fr"};
+} // namespace
+
+MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
+  setObjectName(QStringLiteral("MainWindow"));
+  setAcceptDrops(true);
+  auto *central = new QWidget(this);
+  m_grid = new QGridLayout(central);
+  m_grid->setContentsMargins(0, 0, 0, 0);
+  m_grid->setSpacing(2);
+  for (std::size_t i = 0; i < m_views.size(); ++i) {
+    auto *v = new ViewWidget(central);
+    v->setObjectName(QStringLiteral("view%1").arg(i));
+    ViewConfig c = ControlPanel::withFourSurfaces(ViewConfig{});
+    v->setConfig(c);
+    connect(v, &ViewWidget::activated, this, &MainWindow::onViewActivated);
+    connect(v, &ViewWidget::cameraEdited, this, &MainWindow::onCameraEdited);
+    connect(v, &ViewWidget::frameRendered, this, &MainWindow::updateStatus);
+    connect(v, &ViewWidget::renderError, this, [this](const QString &m) { log(m); });
+    m_views[i] = v;
+  }
+  setCentralWidget(central);
+
+  createDocks();
+  createActions();
+  createMenus();
+  createStatusBar();
+
+  connect(m_panel, &ControlPanel::configEdited, this,
+          [this](const ViewConfig &c) { applyConfig(m_active, c); });
+  connect(&m_converter, &Converter::started, this, &MainWindow::onConversionStarted);
+  connect(&m_converter, &Converter::progress, this, &MainWindow::onProgress);
+  connect(&m_converter, &Converter::finished, this, &MainWindow::onConversionFinished);
+  connect(&m_dicomWatcher, &QFutureWatcherBase::finished, this, &MainWindow::onDicomScanned);
+  connect(&m_meshWatcher, &QFutureWatcherBase::finished, this, [this] {
+    const QString message = m_meshWatcher.result();
+    if (message.startsWith(QLatin1String("!")))
+      showError(message.mid(1));
+    else
+      log(message);
+  });
+
+  loadSettings();
+  retranslateUi();
+  setLayoutMode(m_layout);
+  setActiveView(0);
+}
+
+MainWindow::~MainWindow() {
+  // No worker may outlive the window: cancel, then wait for every background task.
+  m_converter.cancel();
+  m_converter.waitForWorker();
+  m_dicomWatcher.waitForFinished();
+  m_meshWatcher.waitForFinished();
+}
+
+void MainWindow::createDocks() {
+  m_panel = new ControlPanel(this);
+  m_panel->setObjectName(QStringLiteral("controlPanel"));
+  auto *scroll = new QScrollArea(this);
+  scroll->setWidget(m_panel);
+  scroll->setWidgetResizable(true);
+  m_panelDock = new QDockWidget(this);
+  m_panelDock->setObjectName(QStringLiteral("panelDock"));
+  m_panelDock->setWidget(scroll);
+  addDockWidget(Qt::RightDockWidgetArea, m_panelDock);
+
+  m_log = new QPlainTextEdit(this);
+  m_log->setObjectName(QStringLiteral("log"));
+  m_log->setReadOnly(true);
+  m_log->setMaximumBlockCount(5000);
+  m_logDock = new QDockWidget(this);
+  m_logDock->setObjectName(QStringLiteral("logDock"));
+  m_logDock->setWidget(m_log);
+  addDockWidget(Qt::BottomDockWidgetArea, m_logDock);
+}
+
+void MainWindow::createActions() {
+  auto make = [this](QAction *&a, const QKeySequence &key, auto slot) {
+    a = new QAction(this);
+    a->setShortcut(key);
+    connect(a, &QAction::triggered, this, slot);
+  };
+  make(m_openAct, QKeySequence::Open, &MainWindow::openFileDialog);
+  make(m_openFolderAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O),
+       &MainWindow::openFolderDialog);
+  make(m_openSampleAct, QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_O), &MainWindow::openSample);
+  make(m_screenshotAct, QKeySequence::Save, &MainWindow::saveScreenshotDialog);
+  make(m_copyAct, QKeySequence::Copy, &MainWindow::copyToClipboard);
+  make(m_meshAct, QKeySequence(Qt::CTRL | Qt::Key_E), &MainWindow::exportMeshDialog);
+  make(m_quitAct, QKeySequence::Quit, &QWidget::close);
+  make(m_cancelAct, QKeySequence(Qt::Key_Escape), [this] { m_converter.cancel(); });
+  make(m_aboutAct, QKeySequence(), &MainWindow::showAbout);
+  make(m_resetAct, QKeySequence(Qt::CTRL | Qt::Key_R), [this] {
+    for (ViewWidget *v : m_linked ? shownViews() : std::vector<ViewWidget *>{view(m_active)})
+      v->resetCamera();
+  });
+  for (std::size_t i = 0; i < m_standardActs.size(); ++i) {
+    const auto sv = static_cast<btv::StandardView>(i);
+    make(m_standardActs[i], QKeySequence(Qt::CTRL | (Qt::Key_1 + static_cast<int>(i))),
+         [this, sv] { setStandardView(sv); });
+  }
+  const int layouts[] = {1, 2, 4};
+  for (std::size_t i = 0; i < m_layoutActs.size(); ++i) {
+    const int n = layouts[i];
+    make(m_layoutActs[i], QKeySequence(Qt::CTRL | Qt::ALT | (Qt::Key_0 + n)),
+         [this, n] { setLayoutMode(n); });
+    m_layoutActs[i]->setCheckable(true);
+  }
+  auto *layoutGroup = new QActionGroup(this);
+  for (QAction *a : m_layoutActs)
+    layoutGroup->addAction(a);
+
+  make(m_perspectiveAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P), [this](bool on) {
+    ViewConfig c = view(m_active)->config();
+    c.perspective = on;
+    applyConfig(m_active, c);
+  });
+  m_perspectiveAct->setCheckable(true);
+  m_lightingGroup = new QActionGroup(this);
+  make(m_goochAct, QKeySequence(Qt::CTRL | Qt::Key_G), [this] {
+    ViewConfig c = view(m_active)->config();
+    c.phong = false;
+    applyConfig(m_active, c);
+  });
+  make(m_phongAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_G), [this] {
+    ViewConfig c = view(m_active)->config();
+    c.phong = true;
+    applyConfig(m_active, c);
+  });
+  for (QAction *a : {m_goochAct, m_phongAct}) {
+    a->setCheckable(true);
+    m_lightingGroup->addAction(a);
+  }
+  m_goochAct->setChecked(true);
+  make(m_linkAct, QKeySequence(Qt::CTRL | Qt::Key_K), [this](bool on) { setCamerasLinked(on); });
+  m_linkAct->setCheckable(true);
+  m_linkAct->setChecked(m_linked);
+
+  auto *languageGroup = new QActionGroup(this);
+  for (std::size_t i = 0; i < m_languageActs.size(); ++i) {
+    const QString code = QString::fromLatin1(kLanguages[i]);
+    make(m_languageActs[i], QKeySequence(), [this, code] { setLanguage(code); });
+    m_languageActs[i]->setCheckable(true);
+    languageGroup->addAction(m_languageActs[i]);
+  }
+  // Language names are written in their own language, untranslated.
+  m_languageActs[0]->setText(QStringLiteral("English"));
+  m_languageActs[1]->setText(QStringLiteral("Deutsch"));
+  m_languageActs[2]->setText(QStringLiteral("Français"));
+  m_panelAct = m_panelDock->toggleViewAction();
+  m_logAct = m_logDock->toggleViewAction();
+  m_logAct->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_L));
+}
+
+void MainWindow::createMenus() {
+  m_fileMenu = menuBar()->addMenu(QString());
+  m_fileMenu->addAction(m_openAct);
+  m_fileMenu->addAction(m_openFolderAct);
+  m_fileMenu->addAction(m_openSampleAct);
+  m_recentMenu = m_fileMenu->addMenu(QString());
+  m_fileMenu->addSeparator();
+  m_fileMenu->addAction(m_screenshotAct);
+  m_fileMenu->addAction(m_copyAct);
+  m_fileMenu->addAction(m_meshAct);
+  m_fileMenu->addSeparator();
+  m_fileMenu->addAction(m_cancelAct);
+  m_fileMenu->addSeparator();
+  m_fileMenu->addAction(m_quitAct);
+
+  m_viewMenu = menuBar()->addMenu(QString());
+  for (QAction *a : m_standardActs)
+    m_viewMenu->addAction(a);
+  m_viewMenu->addAction(m_resetAct);
+  m_viewMenu->addSeparator();
+  m_viewMenu->addAction(m_perspectiveAct);
+  m_viewMenu->addAction(m_goochAct);
+  m_viewMenu->addAction(m_phongAct);
+  m_viewMenu->addSeparator();
+  m_layoutMenu = m_viewMenu->addMenu(QString());
+  for (QAction *a : m_layoutActs)
+    m_layoutMenu->addAction(a);
+  m_viewMenu->addAction(m_linkAct);
+  m_viewMenu->addSeparator();
+  m_viewMenu->addAction(m_panelAct);
+  m_viewMenu->addAction(m_logAct);
+
+  m_settingsMenu = menuBar()->addMenu(QString());
+  m_languageMenu = m_settingsMenu->addMenu(QString());
+  for (QAction *a : m_languageActs)
+    m_languageMenu->addAction(a);
+
+  m_helpMenu = menuBar()->addMenu(QString());
+  m_helpMenu->addAction(m_aboutAct);
+}
+
+void MainWindow::createStatusBar() {
+  m_stage = new QLabel(this);
+  m_progress = new QProgressBar(this);
+  m_progress->setObjectName(QStringLiteral("conversionProgress"));
+  m_progress->setRange(0, 1000);
+  m_progress->setMaximumWidth(220);
+  m_cancel = new QPushButton(this);
+  m_cancel->setObjectName(QStringLiteral("cancelButton"));
+  connect(m_cancel, &QPushButton::clicked, this, [this] { m_converter.cancel(); });
+  statusBar()->addWidget(m_stage);
+  statusBar()->addWidget(m_progress);
+  statusBar()->addWidget(m_cancel);
+  for (QWidget *w : {static_cast<QWidget *>(m_stage), static_cast<QWidget *>(m_progress),
+                     static_cast<QWidget *>(m_cancel)})
+    w->setVisible(false);
+  m_gpuLabel = new QLabel(this);
+  m_tetLabel = new QLabel(this);
+  m_timeLabel = new QLabel(this);
+  m_tetLabel->setObjectName(QStringLiteral("survivorsLabel"));
+  for (QLabel *l : {m_gpuLabel, m_tetLabel, m_timeLabel})
+    statusBar()->addPermanentWidget(l);
+}
+
+void MainWindow::retranslateUi() {
+  setWindowTitle(m_scanName.isEmpty() ? tr("BTView") : tr("%1 — BTView").arg(m_scanName));
+  m_fileMenu->setTitle(tr("&File"));
+  m_recentMenu->setTitle(tr("Open &Recent"));
+  m_viewMenu->setTitle(tr("&View"));
+  m_layoutMenu->setTitle(tr("&Layout"));
+  m_settingsMenu->setTitle(tr("&Settings"));
+  m_languageMenu->setTitle(tr("&Language"));
+  m_helpMenu->setTitle(tr("&Help"));
+  m_openAct->setText(tr("&Open Scan File…"));
+  m_openFolderAct->setText(tr("Open &DICOM Folder…"));
+  m_openSampleAct->setText(tr("Open &Sample Scan"));
+  m_screenshotAct->setText(tr("&Save Screenshot…"));
+  m_copyAct->setText(tr("&Copy View to Clipboard"));
+  m_meshAct->setText(tr("&Export Isosurface Mesh…"));
+  m_cancelAct->setText(tr("C&ancel Conversion"));
+  m_quitAct->setText(tr("&Quit"));
+  const QString views[] = {tr("&Anterior"), tr("&Posterior"), tr("&Left"),
+                           tr("&Right"),    tr("&Superior"),  tr("&Inferior")};
+  for (std::size_t i = 0; i < m_standardActs.size(); ++i)
+    m_standardActs[i]->setText(views[i]);
+  m_resetAct->setText(tr("Reset &Camera"));
+  m_perspectiveAct->setText(tr("&Perspective Projection"));
+  m_goochAct->setText(tr("&Gooch Lighting"));
+  m_phongAct->setText(tr("P&hong Lighting"));
+  m_layoutActs[0]->setText(tr("&Single View"));
+  m_layoutActs[1]->setText(tr("&1 × 2 Views"));
+  m_layoutActs[2]->setText(tr("&2 × 2 Views"));
+  m_linkAct->setText(tr("Lin&k Cameras"));
+  m_aboutAct->setText(tr("&About BTView"));
+  m_panelDock->setWindowTitle(tr("Controls"));
+  m_logDock->setWindowTitle(tr("Log"));
+  m_cancel->setText(tr("Cancel"));
+  for (ViewWidget *v : m_views)
+    v->setPlaceholder(tr("Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file "
+                         "here, or open the sample scan (Ctrl+Alt+O)."));
+  updateRecentMenu();
+  updateCaptions();
+  updateStatus();
+}
+
+void MainWindow::changeEvent(QEvent *event) {
+  if (event->type() == QEvent::LanguageChange)
+    retranslateUi();
+  QMainWindow::changeEvent(event);
+}
+
+void MainWindow::setLanguage(const QString &code) {
+  qApp->removeTranslator(&m_translator);
+  qApp->removeTranslator(&m_qtTranslator);
+  m_language = QStringLiteral("en");
+  if (code != QLatin1String("en")) {
+    if (m_translator.load(QStringLiteral(":/i18n/btview_") + code)) {
+      qApp->installTranslator(&m_translator);
+      m_language = code;
+      // Qt's own strings (standard buttons and dialogs), when the system has them.
+      if (m_qtTranslator.load(QStringLiteral("qtbase_") + code,
+                              QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+        qApp->installTranslator(&m_qtTranslator);
+    } else {
+      log(tr("No translation for '%1'; using English.").arg(code));
+    }
+  }
+  for (std::size_t i = 0; i < m_languageActs.size(); ++i)
+    m_languageActs[i]->setChecked(m_language == QLatin1String(kLanguages[i]));
+  // Installing a translator sends LanguageChange; English needs an explicit refresh.
+  retranslateUi();
+  QSettings().setValue(QStringLiteral("language"), m_language);
+}
+
+void MainWindow::loadSettings() {
+  QSettings s;
+  restoreGeometry(s.value(QStringLiteral("geometry")).toByteArray());
+  restoreState(s.value(QStringLiteral("windowState")).toByteArray());
+  m_recent = s.value(QStringLiteral("recentFiles")).toStringList();
+  m_layout = std::clamp(s.value(QStringLiteral("layout"), 1).toInt(), 1, 4);
+  if (m_layout == 3)
+    m_layout = 2;
+  m_linked = s.value(QStringLiteral("linkCameras"), true).toBool();
+  m_linkAct->setChecked(m_linked);
+  ViewConfig c = view(0)->config();
+  if (auto f = FilterChoice::parse(s.value(QStringLiteral("filter")).toString()); f && f->usable())
+    c.choice = *f;
+  const QStringList colors = s.value(QStringLiteral("colors")).toStringList();
+  for (int i = 0; i < colors.size() && i < 4; ++i)
+    if (QColor col = QColor::fromString(colors[i]); col.isValid())
+      c.surfaces[static_cast<std::size_t>(i)].color = col;
+  c.phong = s.value(QStringLiteral("phong"), false).toBool();
+  for (ViewWidget *v : m_views)
+    v->setConfig(c);
+  m_panel->setConfig(c);
+  const QString lang = s.value(QStringLiteral("language"), QStringLiteral("en")).toString();
+  setLanguage(lang);
+}
+
+void MainWindow::saveSettings() {
+  QSettings s;
+  s.setValue(QStringLiteral("geometry"), saveGeometry());
+  s.setValue(QStringLiteral("windowState"), saveState());
+  s.setValue(QStringLiteral("recentFiles"), m_recent);
+  s.setValue(QStringLiteral("layout"), m_layout);
+  s.setValue(QStringLiteral("linkCameras"), m_linked);
+  const ViewConfig &c = view(0)->config();
+  s.setValue(QStringLiteral("filter"), c.choice.id());
+  QStringList colors;
+  for (const Surface &surface : c.surfaces)
+    colors << surface.color.name();
+  s.setValue(QStringLiteral("colors"), colors);
+  s.setValue(QStringLiteral("phong"), c.phong);
+  s.setValue(QStringLiteral("language"), m_language);
+}
+
+void MainWindow::addRecent(const QString &path) {
+  m_recent.removeAll(path);
+  m_recent.prepend(path);
+  while (m_recent.size() > kMaxRecent)
+    m_recent.removeLast();
+  QSettings().setValue(QStringLiteral("recentFiles"), m_recent);
+  updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+  m_recentMenu->clear();
+  for (int i = 0; i < m_recent.size(); ++i) {
+    const QString path = m_recent[i];
+    QAction *a = m_recentMenu->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(path));
+    connect(a, &QAction::triggered, this, [this, path] { openPath(path); });
+  }
+  m_recentMenu->setEnabled(!m_recent.isEmpty());
+}
+
+void MainWindow::closeEvent(QCloseEvent *event) {
+  saveSettings();
+  m_converter.cancel();
+  m_converter.waitForWorker();
+  m_dicomWatcher.waitForFinished();
+  m_meshWatcher.waitForFinished();
+  event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent *event) {
+  if (event->mimeData()->hasUrls())
+    event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent *event) {
+  const QList<QUrl> urls = event->mimeData()->urls();
+  if (!urls.isEmpty() && urls.first().isLocalFile()) {
+    openPath(urls.first().toLocalFile());
+    event->acceptProposedAction();
+  }
+}
+
+void MainWindow::log(const QString &message) {
+  m_log->appendPlainText(QDateTime::currentDateTime().toString(QStringLiteral("HH:mm:ss  ")) +
+                         message);
+}
+
+QString MainWindow::logText() const {
+  return m_log->toPlainText();
+}
+
+void MainWindow::showError(const QString &message) {
+  log(tr("Error: %1").arg(message));
+  // Non-modal for the event loop: open() returns at once, so background work and tests go on.
+  auto *box = new QMessageBox(QMessageBox::Warning, tr("BTView"), message, QMessageBox::Ok, this);
+  box->setObjectName(QStringLiteral("errorBox"));
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+  emit errorShown(message);
+}
+
+void MainWindow::showAbout() {
+  AboutDialog d(view(0)->glDescription(), this);
+  d.exec();
+}
+
+void MainWindow::updateStatus() {
+  std::uint64_t gpu = 0;
+  for (ViewWidget *v : shownViews())
+    gpu += v->stats().gpuBytes;
+  const ViewWidget::FrameStats &s = view(m_active)->stats();
+  QStringList tets;
+  for (std::size_t n : s.survivors)
+    tets << QLocale().toString(static_cast<qulonglong>(n));
+  m_gpuLabel->setText(tr("GPU: %1 MiB").arg(static_cast<double>(gpu) / (1 << 20), 0, 'f', 1));
+  m_tetLabel->setText(
+      tr("Tetrahedra: %1")
+          .arg(tets.isEmpty() ? QStringLiteral("–") : tets.join(QStringLiteral(" + "))));
+  m_timeLabel->setText(tr("Frame: %1 ms").arg(s.milliseconds, 0, 'f', 1));
+}
+
+} // namespace btview

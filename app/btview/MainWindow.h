@@ -1,0 +1,179 @@
+#pragma once
+/// @file MainWindow.h
+/// @brief The BTView workstation window: views, side panel, log, menus and background work.
+
+#include "CommandLine.h"
+#include "ControlPanel.h"
+#include "Converter.h"
+#include "ViewWidget.h"
+#include "VolumeCache.h"
+
+#include "io/Dicom.h"
+
+#include <QFutureWatcher>
+#include <QMainWindow>
+#include <QTranslator>
+
+#include <array>
+#include <memory>
+#include <optional>
+
+class QAction;
+class QActionGroup;
+class QDockWidget;
+class QGridLayout;
+class QLabel;
+class QMenu;
+class QPlainTextEdit;
+class QProgressBar;
+class QPushButton;
+
+namespace btview {
+
+/// @brief The main window. It owns four ViewWidgets (one, two or four are shown), the control
+/// panel that edits the active view, the log panel and the Converter that loads and converts
+/// scans in the background. A view keeps showing its current volume until its new one is
+/// ready; a failed or cancelled conversion leaves every view as it was.
+///
+/// Usage:
+/// @code
+///   MainWindow w;
+///   w.show();
+///   w.openPath("/data/ct-folder");   // series picker, then background conversion
+///   w.setLayoutMode(4);              // 2x2 comparison
+/// @endcode
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+public:
+  explicit MainWindow(QWidget *parent = nullptr);
+  ~MainWindow() override;
+
+  /// Opens any input: a folder or DICOM file (series picker when it holds several), a raw file
+  /// (asks for its description), NRRD, MetaImage, NIfTI, SLC, .btv, or ":sample".
+  void openPath(const QString &path);
+  /// Loads and converts `source` in the background for every shown view.
+  void openScan(const ScanSource &source);
+  void openSample();
+  /// Applies PATH, --filter, --iso, --layout, --filters, --view, --phong, --perspective.
+  void applyCommandLine(const CommandLine &commandLine);
+
+  /// 1, 2 (1x2) or 4 (2x2) views.
+  void setLayoutMode(int views);
+  [[nodiscard]] int layoutMode() const { return m_layout; }
+  [[nodiscard]] ViewWidget *view(int index) const {
+    return m_views[static_cast<std::size_t>(index)];
+  }
+  [[nodiscard]] int activeView() const { return m_active; }
+  void setActiveView(int index);
+  /// Gives the active view a new configuration; a new filter choice converts in the background.
+  void applyConfig(int index, const ViewConfig &config);
+  void setStandardView(btv::StandardView view);
+  void setCamerasLinked(bool linked);
+
+  /// Renders the active view (or the layout) offscreen at `size` and writes a PNG with metadata.
+  bool saveScreenshot(const QString &path, QSize size, bool wholeLayout, bool transparent,
+                      QString *error = nullptr);
+  /// The image saveScreenshot would write.
+  btv::Result<QImage> renderScreenshot(QSize size, bool wholeLayout, bool transparent);
+  /// Switches the user interface language: "en", "de" or "fr".
+  void setLanguage(const QString &code);
+  [[nodiscard]] QString language() const { return m_language; }
+
+  [[nodiscard]] ControlPanel *controlPanel() const { return m_panel; }
+  [[nodiscard]] Converter &converter() { return m_converter; }
+  [[nodiscard]] VolumeCache &cache() { return m_cache; }
+  [[nodiscard]] const std::shared_ptr<const btv::ScalarVolume> &scan() const { return m_scan; }
+  [[nodiscard]] QString scanName() const { return m_scanName; }
+  [[nodiscard]] QMenu *fileMenu() const { return m_fileMenu; }
+  [[nodiscard]] QString logText() const;
+
+signals:
+  /// An error was shown to the user (dialog and log).
+  void errorShown(const QString &message);
+  /// A background conversion ended; `ok` is false when it failed or was cancelled.
+  void conversionEnded(bool ok);
+
+protected:
+  void closeEvent(QCloseEvent *event) override;
+  void changeEvent(QEvent *event) override;
+  void dragEnterEvent(QDragEnterEvent *event) override;
+  void dropEvent(QDropEvent *event) override;
+
+private:
+  enum Purpose { NewScan = 1, Refilter = 2 };
+  void createActions();
+  void createMenus();
+  void createDocks();
+  void createStatusBar();
+  void retranslateUi();
+  void loadSettings();
+  void saveSettings();
+  void updateRecentMenu();
+  void addRecent(const QString &path);
+
+  void showError(const QString &message);
+  void log(const QString &message);
+  void onConversionStarted(const QString &what);
+  void onProgress(double fraction, double eta, const QString &stage);
+  void onConversionFinished(const ConversionResult &result);
+  void onDicomScanned();
+  void assignVolumes(bool resetCameras);
+  void requestMissing();
+  void revertUnconverted();
+  void onViewActivated(ViewWidget *view);
+  void onCameraEdited(ViewWidget *view);
+  void updateStatus();
+  void updateCaptions();
+  [[nodiscard]] VolumeKey keyFor(const FilterChoice &choice) const;
+  [[nodiscard]] std::vector<ViewWidget *> shownViews() const;
+
+  void openFileDialog();
+  void openFolderDialog();
+  void saveScreenshotDialog();
+  void copyToClipboard();
+  void exportMeshDialog();
+  void showAbout();
+
+  std::array<ViewWidget *, 4> m_views{};
+  std::array<std::optional<FilterChoice>, 4> m_shownChoice; ///< the choice each view's volume has
+  QGridLayout *m_grid = nullptr;
+  int m_layout = 1, m_active = 0;
+  bool m_linked = true;
+  ControlPanel *m_panel = nullptr;
+  QDockWidget *m_panelDock = nullptr, *m_logDock = nullptr;
+  QPlainTextEdit *m_log = nullptr;
+  QProgressBar *m_progress = nullptr;
+  QLabel *m_stage = nullptr, *m_gpuLabel = nullptr, *m_tetLabel = nullptr, *m_timeLabel = nullptr;
+  QPushButton *m_cancel = nullptr;
+
+  QMenu *m_fileMenu = nullptr, *m_recentMenu = nullptr, *m_viewMenu = nullptr,
+        *m_layoutMenu = nullptr, *m_settingsMenu = nullptr, *m_languageMenu = nullptr,
+        *m_helpMenu = nullptr;
+  QAction *m_openAct = nullptr, *m_openFolderAct = nullptr, *m_openSampleAct = nullptr,
+          *m_screenshotAct = nullptr, *m_copyAct = nullptr, *m_meshAct = nullptr,
+          *m_quitAct = nullptr, *m_resetAct = nullptr, *m_perspectiveAct = nullptr,
+          *m_goochAct = nullptr, *m_phongAct = nullptr, *m_linkAct = nullptr,
+          *m_cancelAct = nullptr, *m_aboutAct = nullptr, *m_logAct = nullptr, *m_panelAct = nullptr;
+  std::array<QAction *, 6> m_standardActs{};
+  std::array<QAction *, 3> m_layoutActs{};
+  std::array<QAction *, 3> m_languageActs{};
+  QActionGroup *m_lightingGroup = nullptr;
+
+  Converter m_converter;
+  VolumeCache m_cache;
+  ScanSource m_source;
+  std::shared_ptr<const btv::ScalarVolume> m_scan;
+  std::shared_ptr<const ScanStats> m_stats;
+  QString m_scanName;
+  QString m_pendingName;                                 ///< display name of the scan being opened
+  std::optional<std::vector<Surface>> m_pendingSurfaces; ///< from --iso, for the next scan
+  QStringList m_recent;
+  QFutureWatcher<std::shared_ptr<btv::Result<btv::DicomScan>>> m_dicomWatcher;
+  QString m_dicomPath;
+  QFutureWatcher<QString> m_meshWatcher;
+  QTranslator m_translator, m_qtTranslator;
+  QString m_language = QStringLiteral("en");
+};
+
+} // namespace btview

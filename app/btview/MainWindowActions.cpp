@@ -1,0 +1,526 @@
+// MainWindow: what the actions do. Opening scans, background conversion and its results,
+// layouts and cameras, screenshots, clipboard and mesh export.
+#include "MainWindow.h"
+
+#include "MeshExport.h"
+#include "RawDialog.h"
+#include "SampleScan.h"
+#include "SceneRender.h"
+#include "ScreenshotDialog.h"
+#include "SeriesDialog.h"
+#include "SurfacePresets.h"
+
+#include <QApplication>
+#include <QClipboard>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QGridLayout>
+#include <QLabel>
+#include <QPainter>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QtConcurrent/QtConcurrentRun>
+
+namespace btview {
+
+// --- opening ---------------------------------------------------------------------------------
+
+void MainWindow::openSample() {
+  QString why;
+  const QString path = SampleScan::path(&why);
+  if (path.isEmpty()) {
+    showError(why);
+    return;
+  }
+  m_pendingName = SampleScan::displayName();
+  openScan(ScanSource{path, {}});
+}
+
+void MainWindow::openPath(const QString &path) {
+  if (SampleScan::isAlias(path)) {
+    openSample();
+    return;
+  }
+  const QFileInfo info(path);
+  if (!info.exists()) {
+    showError(tr("%1: no such file or folder").arg(path));
+    return;
+  }
+  const std::string p = path.toStdString();
+  const btv::ScanFormat format = btv::detectFormat(p);
+  m_pendingName = info.fileName();
+  if (format == btv::ScanFormat::Dicom) {
+    if (m_dicomWatcher.isRunning())
+      return;
+    log(tr("Looking for DICOM series in %1").arg(path));
+    m_dicomPath = path;
+    m_dicomWatcher.setFuture(QtConcurrent::run(
+        [p] { return std::make_shared<btv::Result<btv::DicomScan>>(btv::scanDicom(p)); }));
+    return;
+  }
+  if (format == btv::ScanFormat::Raw || format == btv::ScanFormat::Unknown) {
+    RawDialog d(path, this);
+    if (d.exec() != QDialog::Accepted)
+      return;
+    ScanSource s{path, {}};
+    s.load.raw = d.description();
+    openScan(s);
+    return;
+  }
+  openScan(ScanSource{path, {}});
+}
+
+void MainWindow::onDicomScanned() {
+  auto r = m_dicomWatcher.result();
+  if (!*r) {
+    showError(QString::fromStdString(r->error().message));
+    return;
+  }
+  const btv::DicomScan &scan = r->value();
+  for (const std::string &s : scan.skipped)
+    log(tr("Skipped %1").arg(QString::fromStdString(s)));
+  int index = 0;
+  if (scan.series.size() > 1) {
+    SeriesDialog d(scan, this);
+    if (d.exec() != QDialog::Accepted || d.selectedIndex() < 0)
+      return;
+    index = d.selectedIndex();
+  }
+  ScanSource s{m_dicomPath, {}};
+  s.load.series = std::to_string(index + 1);
+  const btv::DicomSeries &series = scan.series[static_cast<std::size_t>(index)];
+  m_pendingName = QFileInfo(m_dicomPath).fileName() + QStringLiteral(" — ") +
+                  QString::fromStdString(series.modality + " " + series.description).trimmed();
+  openScan(s);
+}
+
+void MainWindow::openScan(const ScanSource &source) {
+  ConversionRequest r;
+  r.source = source;
+  r.tag = NewScan;
+  for (ViewWidget *v : shownViews())
+    if (std::find(r.choices.begin(), r.choices.end(), v->config().choice) == r.choices.end())
+      r.choices.push_back(v->config().choice);
+  if (m_pendingName.isEmpty())
+    m_pendingName = QFileInfo(source.path).fileName();
+  log(tr("Opening %1").arg(source.path));
+  m_converter.start(std::move(r));
+}
+
+void MainWindow::applyCommandLine(const CommandLine &cl) {
+  std::vector<FilterChoice> choices = cl.filters;
+  if (cl.filter && choices.empty())
+    choices.push_back(*cl.filter);
+  for (std::size_t i = 0; i < m_views.size(); ++i) {
+    ViewConfig c = m_views[i]->config();
+    if (!choices.empty())
+      c.choice = choices[std::min(i, choices.size() - 1)];
+    c.phong = cl.phong;
+    c.perspective = cl.perspective;
+    m_views[i]->setConfig(c);
+    m_views[i]->setStandardView(cl.view);
+  }
+  if (!cl.surfaces.empty())
+    m_pendingSurfaces = cl.surfaces;
+  setLayoutMode(cl.layout);
+  m_panel->setConfig(view(m_active)->config());
+  if (!cl.path.isEmpty()) {
+    if (!cl.series.isEmpty()) {
+      ScanSource s{cl.path, {}};
+      s.load.series = cl.series.toStdString();
+      m_pendingName = QFileInfo(cl.path).fileName();
+      openScan(s);
+    } else {
+      openPath(cl.path);
+    }
+  }
+}
+
+// --- background conversion ---------------------------------------------------------------------
+
+void MainWindow::onConversionStarted(const QString &what) {
+  m_stage->setText(tr("Opening %1…").arg(what));
+  m_progress->setValue(0);
+  for (QWidget *w : {static_cast<QWidget *>(m_stage), static_cast<QWidget *>(m_progress),
+                     static_cast<QWidget *>(m_cancel)})
+    w->setVisible(true);
+}
+
+void MainWindow::onProgress(double fraction, double eta, const QString &stage) {
+  m_progress->setValue(static_cast<int>(fraction * 1000.0));
+  m_stage->setText(eta >= 0.0 ? tr("%1: %2 s left").arg(stage).arg(eta, 0, 'f', eta < 10 ? 1 : 0)
+                              : stage);
+}
+
+VolumeKey MainWindow::keyFor(const FilterChoice &choice) const {
+  return VolumeKey{m_source.id(), choice};
+}
+
+void MainWindow::onConversionFinished(const ConversionResult &result) {
+  if (!m_converter.busy())
+    for (QWidget *w : {static_cast<QWidget *>(m_stage), static_cast<QWidget *>(m_progress),
+                       static_cast<QWidget *>(m_cancel)})
+      w->setVisible(false);
+  for (const QString &w : result.warnings)
+    log(tr("Warning: %1").arg(w));
+  if (!result.ok()) {
+    if (result.cancelled)
+      log(tr("Cancelled; the views are unchanged."));
+    else
+      showError(result.error);
+    if (!m_converter.busy())
+      revertUnconverted();
+    emit conversionEnded(false);
+    return;
+  }
+  const bool newScan = result.request.tag == NewScan;
+  if (newScan) {
+    m_source = result.request.source;
+    m_scan = result.scan;
+    m_stats = result.stats;
+    m_scanName = m_pendingName;
+    m_pendingName.clear();
+    m_panel->setStats(m_stats);
+    if (result.request.source.isBtv()) {
+      // A .btv holds one conversion: every view shows it.
+      for (ViewWidget *v : m_views) {
+        ViewConfig c = v->config();
+        c.choice = result.request.choices.front();
+        v->setConfig(c);
+      }
+    }
+    // New scans get new isovalues: --iso if given, else skin over bone.
+    std::vector<Surface> surfaces;
+    if (m_pendingSurfaces)
+      surfaces = *m_pendingSurfaces;
+    else if (m_stats)
+      surfaces = SurfacePresets::make(SurfacePresets::SkinOverBone, *m_stats);
+    m_pendingSurfaces.reset();
+    if (!surfaces.empty())
+      for (ViewWidget *v : m_views) {
+        ViewConfig c = v->config();
+        c.surfaces = surfaces;
+        v->setConfig(ControlPanel::withFourSurfaces(c));
+      }
+    m_panel->setConfig(view(m_active)->config());
+    addRecent(m_source.path.startsWith(QDir::tempPath()) ? QStringLiteral(":sample")
+                                                         : m_source.path);
+    if (m_scan) {
+      const auto &d = m_scan->dims;
+      log(tr("Loaded %1: %2 × %3 × %4 samples, values %5 … %6")
+              .arg(m_scanName)
+              .arg(d[0])
+              .arg(d[1])
+              .arg(d[2])
+              .arg(static_cast<double>(m_stats->minimum))
+              .arg(static_cast<double>(m_stats->maximum)));
+    }
+  }
+  for (std::size_t i = 0; i < result.volumes.size(); ++i) {
+    const auto &v = result.volumes[i];
+    m_cache.insert(keyFor(result.request.choices[i]), v);
+    log(tr("Converted with %1: %2 MiB of weights")
+            .arg(result.request.choices[i].id())
+            .arg(static_cast<double>(v->weightBytes()) / (1 << 20), 0, 'f', 1));
+  }
+  assignVolumes(newScan);
+  retranslateUi(); // window title
+  requestMissing();
+  emit conversionEnded(true);
+}
+
+void MainWindow::assignVolumes(bool resetCameras) {
+  for (std::size_t i = 0; i < m_views.size(); ++i) {
+    ViewWidget *v = m_views[i];
+    auto vol = m_cache.find(keyFor(v->config().choice));
+    if (vol && vol != v->volume()) {
+      v->setVolume(vol, resetCameras);
+      m_shownChoice[i] = v->config().choice;
+    }
+  }
+  updateCaptions();
+}
+
+void MainWindow::requestMissing() {
+  if (m_converter.busy() || (!m_scan && !m_source.isBtv()))
+    return;
+  ConversionRequest r;
+  r.source = m_source;
+  r.scan = m_scan;
+  r.stats = m_stats;
+  r.tag = Refilter;
+  for (ViewWidget *v : shownViews()) {
+    const FilterChoice c = v->config().choice;
+    if (!m_cache.find(keyFor(c)) &&
+        std::find(r.choices.begin(), r.choices.end(), c) == r.choices.end())
+      r.choices.push_back(c);
+  }
+  if (r.choices.empty())
+    return;
+  if (!m_scan) {
+    showError(tr("%1 holds a volume that is already converted; open the original scan to use "
+                 "another filter.")
+                  .arg(m_source.path));
+    revertUnconverted();
+    return;
+  }
+  m_converter.start(std::move(r));
+}
+
+void MainWindow::revertUnconverted() {
+  // Views whose new filter never arrived go back to the filter of the volume they show.
+  for (std::size_t i = 0; i < m_views.size(); ++i) {
+    ViewConfig c = m_views[i]->config();
+    if (m_shownChoice[i] && !(c.choice == *m_shownChoice[i]) && !m_cache.find(keyFor(c.choice))) {
+      c.choice = *m_shownChoice[i];
+      m_views[i]->setConfig(c);
+    }
+  }
+  m_panel->setConfig(view(m_active)->config());
+  updateCaptions();
+}
+
+// --- views ----------------------------------------------------------------------------------
+
+std::vector<ViewWidget *> MainWindow::shownViews() const {
+  return {m_views.begin(), m_views.begin() + m_layout};
+}
+
+void MainWindow::setLayoutMode(int n) {
+  n = n >= 4 ? 4 : (n >= 2 ? 2 : 1);
+  const int before = m_layout;
+  m_layout = n;
+  for (ViewWidget *v : m_views)
+    m_grid->removeWidget(v);
+  for (int i = 0; i < 4; ++i) {
+    ViewWidget *v = m_views[static_cast<std::size_t>(i)];
+    if (i < n) {
+      m_grid->addWidget(v, n == 4 ? i / 2 : 0, n == 4 ? i % 2 : i);
+      // A view shown for the first time starts as a copy of the first one.
+      if (i >= before && !v->volume()) {
+        v->setConfig(view(0)->config());
+        v->setCamera(view(0)->camera());
+      }
+      v->show();
+    } else {
+      v->hide();
+    }
+  }
+  m_layoutActs[n == 1 ? 0 : (n == 2 ? 1 : 2)]->setChecked(true);
+  if (m_active >= n)
+    setActiveView(0);
+  assignVolumes(false);
+  for (int i = before; i < n; ++i)
+    if (view(0)->volume())
+      view(i)->setCamera(view(0)->camera());
+  requestMissing();
+  updateCaptions();
+}
+
+void MainWindow::setActiveView(int index) {
+  m_active = std::clamp(index, 0, m_layout - 1);
+  for (int i = 0; i < 4; ++i)
+    view(i)->setActive(m_layout > 1 && i == m_active);
+  const ViewConfig &c = view(m_active)->config();
+  m_panel->setConfig(c);
+  m_perspectiveAct->setChecked(c.perspective);
+  (c.phong ? m_phongAct : m_goochAct)->setChecked(true);
+  updateStatus();
+}
+
+void MainWindow::onViewActivated(ViewWidget *v) {
+  for (int i = 0; i < m_layout; ++i)
+    if (view(i) == v && i != m_active)
+      setActiveView(i);
+}
+
+void MainWindow::applyConfig(int index, const ViewConfig &config) {
+  ViewWidget *v = view(index);
+  v->setConfig(config);
+  if (index == m_active) {
+    m_panel->setConfig(config);
+    m_perspectiveAct->setChecked(config.perspective);
+    (config.phong ? m_phongAct : m_goochAct)->setChecked(true);
+  }
+  assignVolumes(false);
+  requestMissing();
+  updateCaptions();
+}
+
+void MainWindow::onCameraEdited(ViewWidget *source) {
+  if (!m_linked)
+    return;
+  for (ViewWidget *v : shownViews())
+    if (v != source)
+      v->setCamera(source->camera());
+}
+
+void MainWindow::setStandardView(btv::StandardView sv) {
+  ViewWidget *active = view(m_active);
+  active->setStandardView(sv);
+  if (m_linked)
+    for (ViewWidget *v : shownViews())
+      if (v != active) {
+        v->setStandardView(sv);
+        v->setCamera(active->camera());
+      }
+}
+
+void MainWindow::setCamerasLinked(bool linked) {
+  m_linked = linked;
+  m_linkAct->setChecked(linked);
+  if (linked)
+    onCameraEdited(view(m_active));
+}
+
+void MainWindow::updateCaptions() {
+  for (std::size_t i = 0; i < m_views.size(); ++i) {
+    ViewWidget *v = m_views[i];
+    const FilterChoice c = v->config().choice;
+    QString caption;
+    if (m_layout > 1 || (m_shownChoice[i] && !(c == *m_shownChoice[i])))
+      caption = FilterChoice::filterName(c.filter) + QStringLiteral(", ") +
+                FilterChoice::partitionName(c.partition) + QStringLiteral(", ") +
+                FilterChoice::continuityName(c.continuity);
+    if (v->volume() && m_shownChoice[i] && !(c == *m_shownChoice[i]))
+      caption += QLatin1Char('\n') + tr("(converting; showing the previous filter)");
+    v->setCaption(caption);
+  }
+}
+
+// --- export ---------------------------------------------------------------------------------
+
+btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, bool transparent) {
+  const QColor background = transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);
+  if (!wholeLayout || m_layout == 1)
+    return view(m_active)->renderOffscreen(size.width(), size.height(), background);
+  QImage out(size, QImage::Format_RGBA8888);
+  out.fill(background);
+  QPainter p(&out);
+  const int cols = 2, rows = m_layout == 4 ? 2 : 1;
+  for (int i = 0; i < m_layout; ++i) {
+    const int c = i % cols, r = i / cols;
+    const QRect tile(c * size.width() / cols, r * size.height() / rows,
+                     (c + 1) * size.width() / cols - c * size.width() / cols,
+                     (r + 1) * size.height() / rows - r * size.height() / rows);
+    auto img = view(i)->renderOffscreen(tile.width(), tile.height(), background);
+    if (!img)
+      return img.error();
+    p.setCompositionMode(QPainter::CompositionMode_Source);
+    p.drawImage(tile.topLeft(), img.value());
+    p.setCompositionMode(QPainter::CompositionMode_SourceOver);
+    QFont font = p.font();
+    font.setPixelSize(std::max(10, tile.height() / 28));
+    p.setFont(font);
+    p.setPen(Qt::white);
+    const FilterChoice ch = view(i)->config().choice;
+    p.drawText(tile.adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop,
+               FilterChoice::filterName(ch.filter) + QStringLiteral(", ") +
+                   FilterChoice::partitionName(ch.partition) + QStringLiteral(", ") +
+                   FilterChoice::continuityName(ch.continuity));
+  }
+  p.end();
+  return out;
+}
+
+bool MainWindow::saveScreenshot(const QString &path, QSize size, bool wholeLayout, bool transparent,
+                                QString *error) {
+  auto img = renderScreenshot(size, wholeLayout, transparent);
+  QString why;
+  if (img) {
+    QImage png = img.value();
+    auto text =
+        SceneRender::metadata(m_scanName, view(m_active)->config(), view(m_active)->camera());
+    if (wholeLayout && m_layout > 1) {
+      QStringList ids;
+      for (ViewWidget *v : shownViews())
+        ids << v->config().choice.id();
+      text[QStringLiteral("Layout")] =
+          m_layout == 2 ? QStringLiteral("1x2") : QStringLiteral("2x2");
+      text[QStringLiteral("Filters")] = ids.join(QLatin1Char(','));
+    }
+    SceneRender::setMetadata(png, text);
+    if (png.save(path, "PNG")) {
+      log(tr("Saved %1 (%2 × %3)").arg(path).arg(size.width()).arg(size.height()));
+      return true;
+    }
+    why = tr("screenshot: cannot write %1").arg(path);
+  } else {
+    why = QString::fromStdString(img.error().message);
+  }
+  if (error)
+    *error = why;
+  showError(why);
+  return false;
+}
+
+void MainWindow::saveScreenshotDialog() {
+  if (!view(m_active)->volume()) {
+    showError(tr("Nothing to save yet: open a scan first."));
+    return;
+  }
+  const qreal dpr = devicePixelRatioF();
+  ScreenshotDialog d(view(m_active)->size() * dpr, centralWidget()->size() * dpr, this);
+  if (d.exec() != QDialog::Accepted)
+    return;
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), QString(),
+                                                    tr("PNG images (*.png)"));
+  if (path.isEmpty())
+    return;
+  saveScreenshot(path.endsWith(QLatin1String(".png"), Qt::CaseInsensitive) ? path : path + ".png",
+                 d.imageSize(), d.wholeLayout(), d.transparent());
+}
+
+void MainWindow::copyToClipboard() {
+  if (!view(m_active)->volume())
+    return;
+  const qreal dpr = devicePixelRatioF();
+  auto img = renderScreenshot(view(m_active)->size() * dpr, false, false);
+  if (!img) {
+    showError(QString::fromStdString(img.error().message));
+    return;
+  }
+  QGuiApplication::clipboard()->setImage(img.value());
+  log(tr("Copied the view to the clipboard."));
+}
+
+void MainWindow::exportMeshDialog() {
+  auto vol = view(m_active)->volume();
+  const auto surfaces = view(m_active)->config().renderSurfaces();
+  if (!vol || surfaces.empty()) {
+    showError(tr("Nothing to export: open a scan and show an isosurface first."));
+    return;
+  }
+  if (m_meshWatcher.isRunning())
+    return;
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export isosurface mesh"), QString(),
+      tr("Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)"));
+  if (path.isEmpty())
+    return;
+  const float iso = surfaces.front().value;
+  log(tr("Exporting the isosurface at %1 to %2…").arg(static_cast<double>(iso)).arg(path));
+  m_meshWatcher.setFuture(QtConcurrent::run([vol, iso, path] {
+    auto n = MeshExport::write(*vol, iso, path, 2);
+    return n ? tr("Wrote %1 triangles to %2").arg(n.value()).arg(path)
+             : QStringLiteral("!") + QString::fromStdString(n.error().message);
+  }));
+}
+
+void MainWindow::openFileDialog() {
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open scan"), QString(),
+      tr("Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;"
+         "All files (*)"));
+  if (!path.isEmpty())
+    openPath(path);
+}
+
+void MainWindow::openFolderDialog() {
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open DICOM folder"));
+  if (!dir.isEmpty())
+    openPath(dir);
+}
+
+} // namespace btview

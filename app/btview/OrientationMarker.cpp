@@ -1,0 +1,88 @@
+#include "OrientationMarker.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace btview {
+
+namespace {
+// LPS: +x left, +y posterior, +z superior.
+QChar axisLetter(int axis, bool positive) {
+  static const char pos[] = {'L', 'P', 'S'}, neg[] = {'R', 'A', 'I'};
+  return QLatin1Char(positive ? pos[axis] : neg[axis]);
+}
+} // namespace
+
+QString OrientationMarker::letters(const Eigen::Vector3d &lps) {
+  std::array<int, 3> order{0, 1, 2};
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return std::abs(lps[a]) > std::abs(lps[b]); });
+  QString s(axisLetter(order[0], lps[order[0]] > 0));
+  if (std::abs(lps[order[1]]) > std::tan(30.0 * M_PI / 180.0) * std::abs(lps[order[0]]))
+    s += axisLetter(order[1], lps[order[1]] > 0);
+  return s;
+}
+
+OrientationMarker::Letters OrientationMarker::edgeLetters(const btv::Camera &c) {
+  const Eigen::Vector3d f = c.forward.normalized();
+  const Eigen::Vector3d right = f.cross(c.up).normalized();
+  const Eigen::Vector3d up = right.cross(f);
+  return {letters(-right), letters(right), letters(up), letters(-up)};
+}
+
+void OrientationMarker::paint(QPainter &p, const QRect &area, const btv::Camera &c) {
+  const Eigen::Vector3d f = c.forward.normalized();
+  const Eigen::Vector3d right = f.cross(c.up).normalized();
+  const Eigen::Vector3d up = right.cross(f);
+  p.save();
+  p.setRenderHint(QPainter::Antialiasing);
+  QFont font = p.font();
+  font.setBold(true);
+  font.setPixelSize(std::clamp(area.height() / 22, 10, 18));
+  p.setFont(font);
+  const QFontMetrics fm(font);
+
+  // Edge letters, centred on each edge.
+  const Letters l = edgeLetters(c);
+  p.setPen(QColor(255, 230, 120));
+  const int m = 4;
+  p.drawText(QRect(area.left() + m, area.top(), fm.horizontalAdvance(l.left) + 2, area.height()),
+             Qt::AlignVCenter | Qt::AlignLeft, l.left);
+  p.drawText(QRect(area.right() - m - fm.horizontalAdvance(l.right) - 2, area.top(),
+                   fm.horizontalAdvance(l.right) + 2, area.height()),
+             Qt::AlignVCenter | Qt::AlignRight, l.right);
+  p.drawText(QRect(area.left(), area.top() + m, area.width(), fm.height()), Qt::AlignHCenter,
+             l.top);
+  p.drawText(QRect(area.left(), area.bottom() - m - fm.height(), area.width(), fm.height()),
+             Qt::AlignHCenter, l.bottom);
+
+  // Axis triad: the L, P and S axes projected onto the image, drawn back to front.
+  const int r = std::clamp(area.height() / 12, 14, 40);
+  const QPointF o(area.left() + r + 2 * m + fm.height(), area.bottom() - r - 2 * m - fm.height());
+  struct Axis {
+    int index;
+    double depth;
+  };
+  std::array<Axis, 3> axes{};
+  for (int i = 0; i < 3; ++i)
+    axes[static_cast<std::size_t>(i)] = {i, Eigen::Vector3d::Unit(i).dot(f)};
+  std::sort(axes.begin(), axes.end(),
+            [](const Axis &a, const Axis &b) { return a.depth > b.depth; });
+  static const QColor colors[] = {QColor(230, 80, 80), QColor(90, 200, 90), QColor(90, 140, 240)};
+  for (const Axis &a : axes) {
+    const Eigen::Vector3d e = Eigen::Vector3d::Unit(a.index);
+    const QPointF tip = o + QPointF(e.dot(right), -e.dot(up)) * r;
+    p.setPen(QPen(colors[a.index], 2.0));
+    p.drawLine(o, tip);
+    const QPointF label = o + QPointF(e.dot(right), -e.dot(up)) * (r + fm.height() * 0.6);
+    p.drawText(QRectF(label.x() - fm.height(), label.y() - fm.height() / 2.0, 2.0 * fm.height(),
+                      fm.height()),
+               Qt::AlignCenter, QString(axisLetter(a.index, true)));
+  }
+  p.restore();
+}
+
+} // namespace btview

@@ -1,0 +1,78 @@
+#include "ScanStats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace btview {
+
+ScanStats ScanStats::compute(const btv::ScalarVolume &scan) {
+  ScanStats s;
+  float lo = INFINITY, hi = -INFINITY;
+  for (float v : scan.data)
+    if (std::isfinite(v)) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  if (!(lo <= hi)) {
+    lo = 0.0f;
+    hi = 1.0f;
+  }
+  if (hi == lo)
+    hi = lo + 1.0f;
+  s.minimum = lo;
+  s.maximum = hi;
+  s.bins.assign(kBins, 0.0);
+  const float scale = kBins / (hi - lo);
+  for (float v : scan.data)
+    if (std::isfinite(v))
+      s.bins[static_cast<std::size_t>(
+          std::clamp(static_cast<int>((v - lo) * scale), 0, kBins - 1))] += 1.0;
+  if (auto it = scan.metadata.find("modality"); it != scan.metadata.end())
+    s.modality = QString::fromStdString(it->second);
+  // CT in HU has air near -1000; other CT (e.g. raw scanner units starting at 0) does not.
+  s.hounsfield = s.modality.compare(QLatin1String("CT"), Qt::CaseInsensitive) == 0 && lo < -500.0f;
+  if (s.modality.isEmpty() && lo <= -900.0f && lo >= -3100.0f && hi > 300.0f)
+    s.hounsfield = true;
+  return s;
+}
+
+float ScanStats::percentile(double p) const {
+  const double total = std::accumulate(bins.begin(), bins.end(), 0.0);
+  double acc = 0.0;
+  for (int i = 0; i < kBins; ++i) {
+    acc += bins[static_cast<std::size_t>(i)];
+    if (acc >= total * p / 100.0)
+      return binCentre(i);
+  }
+  return maximum;
+}
+
+float ScanStats::otsu(float from) const {
+  int first = 0;
+  while (first < kBins - 1 && binCentre(first) < from)
+    ++first;
+  double total = 0.0, sumAll = 0.0;
+  for (int i = first; i < kBins; ++i) {
+    total += bins[static_cast<std::size_t>(i)];
+    sumAll += i * bins[static_cast<std::size_t>(i)];
+  }
+  double wB = 0.0, sumB = 0.0, best = -1.0;
+  int bestI = (first + kBins) / 2;
+  for (int i = first; i < kBins; ++i) {
+    wB += bins[static_cast<std::size_t>(i)];
+    const double wF = total - wB;
+    if (wB == 0.0 || wF == 0.0)
+      continue;
+    sumB += i * bins[static_cast<std::size_t>(i)];
+    const double mB = sumB / wB, mF = (sumAll - sumB) / wF;
+    const double between = wB * wF * (mB - mF) * (mB - mF);
+    if (between > best) {
+      best = between;
+      bestI = i;
+    }
+  }
+  return binCentre(bestI);
+}
+
+} // namespace btview

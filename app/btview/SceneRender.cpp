@@ -1,0 +1,96 @@
+#include "SceneRender.h"
+
+#include <QStringList>
+
+#include <cstring>
+
+namespace btview {
+
+btv::Result<QImage> SceneRender::render(btv::Renderer &renderer, const btv::Camera &camera,
+                                        const ViewConfig &config, int width, int height,
+                                        const QColor &background,
+                                        std::vector<std::size_t> *survivors) {
+  btv::RenderOptions o;
+  o.width = width;
+  o.height = height;
+  o.surfaces = config.renderSurfaces();
+  o.phong = config.phong;
+  o.background = {static_cast<float>(background.redF()), static_cast<float>(background.greenF()),
+                  static_cast<float>(background.blueF()), static_cast<float>(background.alphaF())};
+  if (survivors)
+    survivors->clear();
+  if (o.surfaces.empty()) {
+    QImage empty(width, height, QImage::Format_RGBA8888);
+    empty.fill(background);
+    return empty;
+  }
+  btv::Camera cam = camera;
+  cam.perspective = config.perspective;
+  auto img = renderer.render(cam, o);
+  if (!img)
+    return img.error();
+  if (survivors)
+    *survivors = img->survivors;
+  return toImage(img.value());
+}
+
+QImage SceneRender::toImage(const btv::RenderedImage &image) {
+  QImage out(image.width, image.height, QImage::Format_RGBA8888);
+  const std::size_t row = static_cast<std::size_t>(image.width) * 4;
+  for (int y = 0; y < image.height; ++y)
+    std::memcpy(out.scanLine(y), image.rgba.data() + row * static_cast<std::size_t>(y), row);
+  return out;
+}
+
+namespace {
+QString vec(const Eigen::Vector3d &v) {
+  return QStringLiteral("(%1,%2,%3)")
+      .arg(v.x(), 0, 'g', 6)
+      .arg(v.y(), 0, 'g', 6)
+      .arg(v.z(), 0, 'g', 6);
+}
+QString sv(std::string_view s) {
+  return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
+}
+} // namespace
+
+QString SceneRender::describeCamera(const btv::Camera &c) {
+  return QStringLiteral("target=%1 forward=%2 up=%3 halfHeight=%4 zoom=%5 projection=%6")
+      .arg(vec(c.target), vec(c.forward), vec(c.up))
+      .arg(c.halfHeight, 0, 'g', 6)
+      .arg(c.zoom, 0, 'g', 6)
+      .arg(c.perspective ? QStringLiteral("perspective") : QStringLiteral("ortho"));
+}
+
+QString SceneRender::describeSurfaces(const ViewConfig &config) {
+  QStringList parts;
+  for (const Surface &s : config.surfaces)
+    if (s.visible)
+      parts << QStringLiteral("%1:%2:%3")
+                   .arg(static_cast<double>(s.value), 0, 'g', 6)
+                   .arg(s.color.name())
+                   .arg(static_cast<double>(s.opacity), 0, 'g', 3);
+  return parts.join(QLatin1Char(' '));
+}
+
+std::map<QString, QString> SceneRender::metadata(const QString &scan, const ViewConfig &config,
+                                                 const btv::Camera &camera) {
+  btv::Camera cam = camera;
+  cam.perspective = config.perspective;
+  return {
+      {QStringLiteral("Scan"), scan},
+      {QStringLiteral("Filter"), sv(btv::toString(config.choice.filter))},
+      {QStringLiteral("Partition"), sv(btv::toString(config.choice.partition))},
+      {QStringLiteral("Continuity"), sv(btv::toString(config.choice.continuity))},
+      {QStringLiteral("Isovalues"), describeSurfaces(config)},
+      {QStringLiteral("Shading"), config.phong ? QStringLiteral("phong") : QStringLiteral("gooch")},
+      {QStringLiteral("Camera"), describeCamera(cam)},
+      {QStringLiteral("Software"), QStringLiteral("BTView " BTV_VERSION)}};
+}
+
+void SceneRender::setMetadata(QImage &image, const std::map<QString, QString> &text) {
+  for (const auto &[k, v] : text)
+    image.setText(k, v);
+}
+
+} // namespace btview

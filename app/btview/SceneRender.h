@@ -1,0 +1,49 @@
+#pragma once
+/// @file SceneRender.h
+/// @brief Turning a view's configuration into renderer options and images, and writing PNG
+/// screenshots with their metadata. Shared by the window, the offscreen export and batch mode.
+
+#include "ViewConfig.h"
+
+#include "render/Renderer.h"
+
+#include <QImage>
+#include <QString>
+
+#include <map>
+
+namespace btview {
+
+/// @brief Renders views with an existing btv::Renderer (whose context is current) and describes
+/// them in PNG text chunks.
+///
+/// Usage:
+/// @code
+///   auto img = SceneRender::render(renderer, camera, config, 1024, 1024, background);
+///   QImage png = img.value();
+///   SceneRender::setMetadata(png, SceneRender::metadata(scanName, config, camera));
+///   png.save("view.png");
+/// @endcode
+class SceneRender {
+public:
+  /// Renders the visible surfaces of `config`; with none visible the image is the background.
+  /// `survivors`, when given, receives the renderer's surviving tetrahedra per surface.
+  static btv::Result<QImage> render(btv::Renderer &renderer, const btv::Camera &camera,
+                                    const ViewConfig &config, int width, int height,
+                                    const QColor &background,
+                                    std::vector<std::size_t> *survivors = nullptr);
+
+  /// The renderer's RGBA rows (top-down, straight alpha) as a QImage that owns its pixels.
+  static QImage toImage(const btv::RenderedImage &image);
+
+  /// "Scan", "Filter", "Partition", "Continuity", "Isovalues", "Camera", "Software".
+  static std::map<QString, QString> metadata(const QString &scan, const ViewConfig &config,
+                                             const btv::Camera &camera);
+  static void setMetadata(QImage &image, const std::map<QString, QString> &text);
+  /// "target=(x,y,z) forward=(..) up=(..) halfHeight=.. zoom=.. projection=ortho".
+  static QString describeCamera(const btv::Camera &camera);
+  /// "-500:#f2bf9e:0.3 300:#f2ebd6:1" for the visible surfaces.
+  static QString describeSurfaces(const ViewConfig &config);
+};
+
+} // namespace btview

@@ -1,0 +1,54 @@
+#pragma once
+/// @file ViewConfig.h
+/// @brief What one view shows: its filter choice, its isosurfaces and its lighting.
+
+#include "FilterChoice.h"
+
+#include "render/Renderer.h"
+
+#include <QColor>
+
+#include <vector>
+
+namespace btview {
+
+/// @brief One isosurface as the user edits it. Hidden surfaces keep their settings.
+struct Surface {
+  float value = 0.0f;
+  QColor color{230, 217, 191};
+  float opacity = 1.0f;
+  bool visible = true;
+  bool operator==(const Surface &) const = default;
+};
+
+/// @brief Everything that distinguishes one view of a layout from another, except the camera
+/// (cameras can be linked across views).
+///
+/// Usage:
+/// @code
+///   ViewConfig c = view->config();
+///   c.surfaces = SurfacePresets::make(SurfacePresets::SkinOverBone, stats);
+///   view->setConfig(c);
+/// @endcode
+struct ViewConfig {
+  FilterChoice choice;
+  std::vector<Surface> surfaces; ///< at most btv::kMaxSurfaces
+  bool phong = false;
+  bool perspective = false;
+  bool operator==(const ViewConfig &) const = default;
+
+  /// The visible surfaces, as the renderer takes them.
+  [[nodiscard]] std::vector<btv::IsoSurface> renderSurfaces() const {
+    std::vector<btv::IsoSurface> out;
+    for (const Surface &s : surfaces)
+      if (s.visible && out.size() < static_cast<std::size_t>(btv::kMaxSurfaces))
+        out.push_back(btv::IsoSurface{s.value,
+                                      {static_cast<float>(s.color.redF()),
+                                       static_cast<float>(s.color.greenF()),
+                                       static_cast<float>(s.color.blueF())},
+                                      s.opacity});
+    return out;
+  }
+};
+
+} // namespace btview

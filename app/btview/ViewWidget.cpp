@@ -1,0 +1,259 @@
+#include "ViewWidget.h"
+
+#include "OrientationMarker.h"
+#include "SceneRender.h"
+
+#include <QElapsedTimer>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLExtraFunctions>
+#include <QPainter>
+#include <QWheelEvent>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+namespace btview {
+
+ViewWidget::ViewWidget(QWidget *parent) : QOpenGLWidget(parent) {
+  setMinimumSize(64, 64);
+  setFocusPolicy(Qt::ClickFocus);
+}
+
+ViewWidget::~ViewWidget() {
+  releaseGl();
+}
+
+void ViewWidget::releaseGl() {
+  if (!m_renderer)
+    return;
+  // GL objects must go while their context is current.
+  makeCurrent();
+  m_renderer.reset();
+  m_uploaded = nullptr;
+  doneCurrent();
+}
+
+void ViewWidget::initializeGL() {
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &ViewWidget::releaseGl,
+          Qt::DirectConnection);
+  auto *f = context()->functions();
+  m_glDescription = QStringLiteral("%1, OpenGL %2")
+                        .arg(reinterpret_cast<const char *>(f->glGetString(GL_RENDERER)),
+                             reinterpret_cast<const char *>(f->glGetString(GL_VERSION)));
+  m_failed = false;
+  m_dirty = true;
+}
+
+bool ViewWidget::prepareRenderer() {
+  if (m_failed)
+    return false;
+  if (!m_renderer) {
+    auto r = btv::Renderer::create();
+    if (!r) {
+      m_failed = true;
+      m_error = QString::fromStdString(r.error().message);
+      emit renderError(m_error);
+      return false;
+    }
+    m_renderer = std::move(r).value();
+    m_uploaded = nullptr;
+  }
+  if (m_volume && m_uploaded != m_volume.get()) {
+    if (auto s = m_renderer->upload(*m_volume); !s) {
+      m_error = QString::fromStdString(s.error().message);
+      m_uploaded = nullptr;
+      emit renderError(m_error);
+      return false;
+    }
+    m_uploaded = m_volume.get();
+    m_error.clear();
+  }
+  return m_volume != nullptr && m_uploaded == m_volume.get();
+}
+
+void ViewWidget::paintGL() {
+  QPainter painter(this);
+  const qreal dpr = devicePixelRatioF();
+  const int w = std::max(1, static_cast<int>(std::lround(width() * dpr)));
+  const int h = std::max(1, static_cast<int>(std::lround(height() * dpr)));
+  if (m_volume && (m_dirty || m_image.size() != QSize(w, h))) {
+    painter.beginNativePainting();
+    // The renderer binds its own vertex array and framebuffers; Qt's paint engine keeps its own
+    // vertex array bound, so hand it back afterwards.
+    auto *f = context()->extraFunctions();
+    GLint vao = 0;
+    f->glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
+    if (prepareRenderer()) {
+      QElapsedTimer clock;
+      clock.start();
+      std::vector<std::size_t> survivors;
+      auto img =
+          SceneRender::render(*m_renderer, m_camera, m_config, w, h, m_background, &survivors);
+      if (img) {
+        m_image = std::move(img).value();
+        m_image.setDevicePixelRatio(dpr);
+        m_stats.survivors = survivors;
+        m_stats.milliseconds = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+        m_stats.gpuBytes = m_renderer->gpuBytes();
+        ++m_stats.frames;
+        m_dirty = false;
+        m_error.clear();
+      } else {
+        m_error = QString::fromStdString(img.error().message);
+        m_dirty = false;
+        emit renderError(m_error);
+      }
+    }
+    f->glBindVertexArray(static_cast<GLuint>(vao));
+    f->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+    painter.endNativePainting();
+  }
+  painter.fillRect(rect(), m_background);
+  if (m_volume && !m_image.isNull())
+    painter.drawImage(QPointF(0, 0), m_image);
+  if (m_volume)
+    OrientationMarker::paint(painter, rect(), m_camera);
+  painter.setPen(QColor(220, 220, 220));
+  if (!m_caption.isEmpty())
+    painter.drawText(rect().adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop, m_caption);
+  const QString message = !m_error.isEmpty() ? m_error : (m_volume ? QString() : m_placeholder);
+  if (!message.isEmpty())
+    painter.drawText(rect().adjusted(16, 16, -16, -16), Qt::AlignCenter | Qt::TextWordWrap,
+                     message);
+  if (m_active) {
+    painter.setPen(QPen(palette().highlight().color(), 2));
+    painter.drawRect(rect().adjusted(1, 1, -1, -1));
+  }
+  if (!m_dirty && m_volume)
+    emit frameRendered(this);
+}
+
+void ViewWidget::resizeGL(int, int) {
+  m_dirty = true;
+}
+
+void ViewWidget::invalidate() {
+  m_dirty = true;
+  update();
+}
+
+void ViewWidget::setVolume(std::shared_ptr<const btv::BTVolume> volume, bool reset) {
+  const bool first = !m_volume;
+  m_volume = std::move(volume);
+  m_error.clear();
+  if (m_volume && (reset || first))
+    resetCamera();
+  invalidate();
+}
+
+void ViewWidget::setConfig(const ViewConfig &config) {
+  if (config == m_config)
+    return;
+  m_config = config;
+  invalidate();
+}
+
+void ViewWidget::setCamera(const btv::Camera &camera) {
+  m_camera = camera;
+  invalidate();
+}
+
+void ViewWidget::setStandardView(btv::StandardView view) {
+  m_standard = view;
+  resetCamera();
+}
+
+void ViewWidget::resetCamera() {
+  if (m_volume)
+    m_camera = btv::Camera::standard(*m_volume, m_standard);
+  invalidate();
+}
+
+void ViewWidget::setActive(bool active) {
+  m_active = active;
+  update();
+}
+
+void ViewWidget::setCaption(const QString &caption) {
+  m_caption = caption;
+  update();
+}
+
+void ViewWidget::setPlaceholder(const QString &text) {
+  m_placeholder = text;
+  update();
+}
+
+void ViewWidget::setBackground(const QColor &color) {
+  m_background = color;
+  invalidate();
+}
+
+btv::Result<QImage> ViewWidget::renderOffscreen(int width, int height, const QColor &background) {
+  if (!m_volume)
+    return btv::makeError(tr("screenshot: no volume is shown").toStdString());
+  makeCurrent();
+  auto *f = context()->extraFunctions();
+  GLint vao = 0;
+  f->glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
+  btv::Result<QImage> out = btv::makeError(m_error.toStdString());
+  if (prepareRenderer())
+    out = SceneRender::render(*m_renderer, m_camera, m_config, width, height, background);
+  f->glBindVertexArray(static_cast<GLuint>(vao));
+  doneCurrent();
+  m_dirty = true; // the renderer's targets now have the screenshot's size
+  update();
+  return out;
+}
+
+void ViewWidget::mousePressEvent(QMouseEvent *event) {
+  m_lastPos = event->position().toPoint();
+  emit activated(this);
+}
+
+void ViewWidget::mouseMoveEvent(QMouseEvent *event) {
+  if (!m_volume)
+    return;
+  const QPoint pos = event->position().toPoint();
+  const QPoint d = pos - m_lastPos;
+  m_lastPos = pos;
+  const Eigen::Vector3d f = m_camera.forward.normalized();
+  const Eigen::Vector3d right = f.cross(m_camera.up).normalized();
+  const Eigen::Vector3d up = right.cross(f);
+  const bool pan =
+      (event->buttons() & (Qt::RightButton | Qt::MiddleButton)) ||
+      ((event->buttons() & Qt::LeftButton) && (event->modifiers() & Qt::ShiftModifier));
+  if (pan) {
+    const double mmPerPixel = 2.0 * m_camera.halfHeight / m_camera.zoom / std::max(1, height());
+    m_camera.target += (-d.x() * right + d.y() * up) * mmPerPixel;
+  } else if (event->buttons() & Qt::LeftButton) {
+    // Turntable: horizontal motion turns about the image's up axis, vertical about its right axis.
+    const double k = M_PI / 360.0;
+    const Eigen::AngleAxisd yaw(-d.x() * k, up), pitch(-d.y() * k, right);
+    const Eigen::Matrix3d r = (pitch * yaw).toRotationMatrix();
+    m_camera.forward = (r * f).normalized();
+    m_camera.up = (r * up).normalized();
+  } else {
+    return;
+  }
+  invalidate();
+  emit cameraEdited(this);
+}
+
+void ViewWidget::mouseDoubleClickEvent(QMouseEvent *) {
+  resetCamera();
+  emit cameraEdited(this);
+}
+
+void ViewWidget::wheelEvent(QWheelEvent *event) {
+  if (!m_volume)
+    return;
+  const double steps = event->angleDelta().y() / 120.0;
+  m_camera.zoom = std::clamp(m_camera.zoom * std::pow(1.15, steps), 0.05, 50.0);
+  invalidate();
+  emit cameraEdited(this);
+}
+
+} // namespace btview

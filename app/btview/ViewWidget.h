@@ -1,0 +1,109 @@
+#pragma once
+/// @file ViewWidget.h
+/// @brief One 3D view: hosts the engine's Renderer in a QOpenGLWidget, with mouse camera
+/// control and the orientation overlay.
+
+#include "ViewConfig.h"
+
+#include "core/BTVolume.h"
+#include "render/Renderer.h"
+
+#include <QImage>
+#include <QOpenGLWidget>
+#include <QPoint>
+
+#include <memory>
+#include <vector>
+
+namespace btview {
+
+/// @brief Renders a BT volume's isosurfaces with btv::Renderer inside Qt's own OpenGL context.
+/// The renderer draws into its own framebuffers and returns the image, which the widget paints
+/// with QPainter together with the overlay. The image is re-rendered only when the volume,
+/// configuration, camera or size changes; moving an isovalue reruns the cull pass for that
+/// surface only (the renderer caches the others).
+///
+/// Mouse: left drag rotates, right or middle drag (or Shift + left) pans, the wheel zooms,
+/// a double click resets the camera.
+///
+/// Usage:
+/// @code
+///   auto *view = new ViewWidget(parent);
+///   view->setVolume(volume, true);        // shared with the cache
+///   view->setConfig(config);
+///   QImage big = view->renderOffscreen(4096, 4096, Qt::transparent).value();
+/// @endcode
+class ViewWidget : public QOpenGLWidget {
+  Q_OBJECT
+
+public:
+  explicit ViewWidget(QWidget *parent = nullptr);
+  ~ViewWidget() override;
+
+  /// Shows `volume` (null clears the view). `resetCamera` frames it from the current standard view.
+  void setVolume(std::shared_ptr<const btv::BTVolume> volume, bool resetCamera);
+  [[nodiscard]] const std::shared_ptr<const btv::BTVolume> &volume() const { return m_volume; }
+  void setConfig(const ViewConfig &config);
+  [[nodiscard]] const ViewConfig &config() const { return m_config; }
+  void setCamera(const btv::Camera &camera);
+  [[nodiscard]] const btv::Camera &camera() const { return m_camera; }
+  void setStandardView(btv::StandardView view);
+  void resetCamera();
+  void setActive(bool active);
+  /// A short caption drawn in the top-left corner (the filter, in comparison layouts).
+  void setCaption(const QString &caption);
+  /// The text shown while there is no volume.
+  void setPlaceholder(const QString &text);
+  void setBackground(const QColor &color);
+
+  /// Renders the current view at any size into the renderer's offscreen framebuffers.
+  btv::Result<QImage> renderOffscreen(int width, int height, const QColor &background);
+  /// The last image shown (without the overlay).
+  [[nodiscard]] const QImage &lastImage() const { return m_image; }
+
+  struct FrameStats {
+    std::vector<std::size_t> survivors;
+    double milliseconds = 0.0;
+    std::uint64_t gpuBytes = 0;
+    int frames = 0; ///< frames rendered so far
+  };
+  [[nodiscard]] const FrameStats &stats() const { return m_stats; }
+  /// GL_RENDERER and GL_VERSION of this widget's context, once initialised.
+  [[nodiscard]] const QString &glDescription() const { return m_glDescription; }
+
+signals:
+  void activated(btview::ViewWidget *view);
+  /// The user moved the camera (not emitted for setCamera).
+  void cameraEdited(btview::ViewWidget *view);
+  void frameRendered(btview::ViewWidget *view);
+  void renderError(const QString &message);
+
+protected:
+  void initializeGL() override;
+  void paintGL() override;
+  void resizeGL(int w, int h) override;
+  void mousePressEvent(QMouseEvent *event) override;
+  void mouseMoveEvent(QMouseEvent *event) override;
+  void mouseDoubleClickEvent(QMouseEvent *event) override;
+  void wheelEvent(QWheelEvent *event) override;
+
+private:
+  bool prepareRenderer();
+  void invalidate();
+  void releaseGl();
+
+  std::unique_ptr<btv::Renderer> m_renderer;
+  std::shared_ptr<const btv::BTVolume> m_volume;
+  const btv::BTVolume *m_uploaded = nullptr;
+  ViewConfig m_config;
+  btv::Camera m_camera;
+  btv::StandardView m_standard = btv::StandardView::Anterior;
+  QImage m_image;
+  bool m_dirty = true, m_active = false, m_failed = false;
+  QString m_caption, m_placeholder, m_glDescription, m_error;
+  QColor m_background{0, 0, 0};
+  QPoint m_lastPos;
+  FrameStats m_stats;
+};
+
+} // namespace btview

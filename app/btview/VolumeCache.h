@@ -1,0 +1,61 @@
+#pragma once
+/// @file VolumeCache.h
+/// @brief The converted BT volumes, kept per (scan, filter, partition, continuity) within a
+/// memory budget, least recently used first out.
+
+#include "FilterChoice.h"
+
+#include "core/BTVolume.h"
+
+#include <QString>
+
+#include <cstdint>
+#include <list>
+#include <memory>
+
+namespace btview {
+
+/// @brief Identifies one conversion: the scan (path plus series or raw description) and the filter.
+struct VolumeKey {
+  QString scan;
+  FilterChoice choice;
+  bool operator==(const VolumeKey &) const = default;
+};
+
+/// @brief A small LRU cache of converted volumes. Switching a view back to a filter it showed
+/// before is then instant. Volumes are shared: a view keeps its volume alive even after the cache
+/// has dropped it, so eviction never pulls a volume from under a view.
+///
+/// Usage:
+/// @code
+///   VolumeCache cache(2ull << 30);
+///   cache.insert(key, volume);
+///   if (auto v = cache.find(key)) view->setVolume(v);
+/// @endcode
+class VolumeCache {
+public:
+  explicit VolumeCache(std::uint64_t budgetBytes = 2ull << 30) : m_budget(budgetBytes) {}
+
+  /// The volume for `key`, made most recent, or null.
+  std::shared_ptr<const btv::BTVolume> find(const VolumeKey &key);
+  /// Adds or replaces, then evicts the least recently used entries beyond the budget. The entry
+  /// just inserted always stays, even when it alone exceeds the budget.
+  void insert(const VolumeKey &key, std::shared_ptr<const btv::BTVolume> volume);
+  void clear() { m_entries.clear(); }
+
+  [[nodiscard]] std::uint64_t bytes() const;
+  [[nodiscard]] std::size_t size() const { return m_entries.size(); }
+  [[nodiscard]] std::uint64_t budget() const { return m_budget; }
+  void setBudget(std::uint64_t bytes);
+
+private:
+  void evict();
+  struct Entry {
+    VolumeKey key;
+    std::shared_ptr<const btv::BTVolume> volume;
+  };
+  std::list<Entry> m_entries; ///< most recent first
+  std::uint64_t m_budget;
+};
+
+} // namespace btview

@@ -1,0 +1,51 @@
+// btview: the BTView workstation. Arguments are parsed before any QApplication exists, so that
+// batch mode (--screenshot) runs without a display.
+#include "BatchMode.h"
+#include "CommandLine.h"
+#include "MainWindow.h"
+
+#include <QApplication>
+#include <QGuiApplication>
+#include <QSurfaceFormat>
+
+#include <cstdio>
+
+int main(int argc, char **argv) {
+  QStringList args;
+  for (int i = 1; i < argc; ++i)
+    args << QString::fromLocal8Bit(argv[i]);
+  const btview::CommandLine cl = btview::CommandLine::parse(args);
+  if (!cl.error.isEmpty()) {
+    std::fprintf(stderr, "btview: %s\n\n%s", cl.error.toLocal8Bit().constData(),
+                 btview::CommandLine::usage().toLocal8Bit().constData());
+    return 2;
+  }
+  if (cl.help) {
+    std::fputs(btview::CommandLine::usage().toLocal8Bit().constData(), stdout);
+    return 0;
+  }
+  if (cl.version) {
+    std::printf("btview %s\n", BTV_VERSION);
+    return 0;
+  }
+  if (cl.batch()) {
+    // Text in layout captions needs a QGuiApplication; the offscreen platform needs no display.
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QGuiApplication app(argc, argv);
+    return btview::BatchMode::run(cl);
+  }
+
+  QSurfaceFormat format;
+  format.setVersion(4, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  QSurfaceFormat::setDefaultFormat(format);
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("BTView"));
+  QApplication::setApplicationName(QStringLiteral("btview"));
+  QApplication::setApplicationVersion(QStringLiteral(BTV_VERSION));
+  btview::MainWindow window;
+  window.show();
+  window.applyCommandLine(cl);
+  return app.exec();
+}
