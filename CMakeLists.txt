@@ -37,6 +37,16 @@ find_package(DCMTK 3.6 REQUIRED CONFIG)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY IMPORTED_TARGET epoxy)
 set(BTV_HAVE_GL ${EPOXY_FOUND})
+# The Qt workstation (app/btview) needs the renderer, Qt 6 and VTK (mesh export). Found here so
+# that the tests see the same imported targets.
+set(BTV_HAVE_BTVIEW OFF)
+if(BTV_HAVE_GL)
+  find_package(Qt6 6.4 COMPONENTS Widgets OpenGLWidgets Concurrent LinguistTools Test)
+  find_package(VTK COMPONENTS CommonCore CommonDataModel FiltersCore IOGeometry IOPLY)
+  if(Qt6_FOUND AND VTK_FOUND)
+    set(BTV_HAVE_BTVIEW ON)
+  endif()
+endif()
 
 add_subdirectory(engine)
 add_subdirectory(app)

@@ -55,3 +55,8 @@ if(BTV_HAVE_GL)
   target_compile_definitions(btv_gl_tests PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(btv_gl_tests PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
 endif()
+
+# The workstation's QtTests (label "app"): they drive the real window under Xvfb.
+if(TARGET btview_lib)
+  add_subdirectory(app)
+endif()

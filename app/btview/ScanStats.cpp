@@ -57,22 +57,23 @@ float ScanStats::otsu(float from) const {
     total += bins[static_cast<std::size_t>(i)];
     sumAll += i * bins[static_cast<std::size_t>(i)];
   }
-  double wB = 0.0, sumB = 0.0, best = -1.0;
-  int bestI = (first + kBins) / 2;
+  // The split with the largest between-class variance; the threshold is placed halfway between
+  // the two class means, so that it falls between the classes rather than on a bin edge.
+  double wB = 0.0, sumB = 0.0, best = -1.0, threshold = 0.5 * (first + kBins);
   for (int i = first; i < kBins; ++i) {
     wB += bins[static_cast<std::size_t>(i)];
     const double wF = total - wB;
+    sumB += i * bins[static_cast<std::size_t>(i)];
     if (wB == 0.0 || wF == 0.0)
       continue;
-    sumB += i * bins[static_cast<std::size_t>(i)];
     const double mB = sumB / wB, mF = (sumAll - sumB) / wF;
     const double between = wB * wF * (mB - mF) * (mB - mF);
     if (between > best) {
       best = between;
-      bestI = i;
+      threshold = 0.5 * (mB + mF);
     }
   }
-  return binCentre(bestI);
+  return minimum + (maximum - minimum) * static_cast<float>(threshold + 0.5) / kBins;
 }
 
 } // namespace btview

@@ -1,0 +1,41 @@
+// Runs one QtTest class of the workstation, named by the first argument (all when none is
+// given); the remaining arguments go to QTest.
+#include "CommandLineTest.h"
+#include "MainWindowTest.h"
+#include "ModelTest.h"
+
+#include <QApplication>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTest>
+
+#include <cstring>
+#include <vector>
+
+int main(int argc, char **argv) {
+  QSurfaceFormat format;
+  format.setVersion(4, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  QSurfaceFormat::setDefaultFormat(format);
+  // Settings go to a test location, not the user's.
+  QStandardPaths::setTestModeEnabled(true);
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("BTViewTest"));
+  QApplication::setApplicationName(QStringLiteral("btview-test"));
+
+  const char *only = argc > 1 && argv[1][0] != '-' ? argv[1] : nullptr;
+  std::vector<char *> rest{argv[0]};
+  for (int i = only ? 2 : 1; i < argc; ++i)
+    rest.push_back(argv[i]);
+  const int n = static_cast<int>(rest.size());
+  int status = 0;
+  auto run = [&](QObject &&test, const char *name) {
+    if (!only || std::strcmp(only, name) == 0)
+      status |= QTest::qExec(&test, n, rest.data());
+  };
+  run(btview::CommandLineTest{}, "CommandLineTest");
+  run(btview::ModelTest{}, "ModelTest");
+  run(btview::MainWindowTest{}, "MainWindowTest");
+  return status;
+}

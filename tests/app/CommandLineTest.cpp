@@ -1,0 +1,84 @@
+#include "CommandLineTest.h"
+
+#include "CommandLine.h"
+
+#include <QTest>
+
+namespace btview {
+
+void CommandLineTest::guiArguments() {
+  const CommandLine c = CommandLine::parse(
+      {QStringLiteral("scan.nhdr"), QStringLiteral("--filter"), QStringLiteral("catmull-rom"),
+       QStringLiteral("--iso"), QStringLiteral("500:skin:0.3"), QStringLiteral("1150")});
+  QVERIFY2(c.error.isEmpty(), qPrintable(c.error));
+  QVERIFY(!c.batch());
+  QCOMPARE(c.path, QStringLiteral("scan.nhdr"));
+  QVERIFY(c.filter.has_value());
+  QVERIFY(c.filter->filter == btv::FilterKind::CatmullRom);
+  QVERIFY(c.filter->partition == btv::PartitionKind::FaceCentered); // the default
+  QCOMPARE(c.surfaces.size(), std::size_t{2});
+  QCOMPARE(c.surfaces[0].value, 500.0f);
+  QCOMPARE(c.surfaces[0].opacity, 0.3f);
+  QCOMPARE(c.surfaces[1].value, 1150.0f);
+  QCOMPARE(c.surfaces[1].opacity, 1.0f);
+}
+
+void CommandLineTest::batchArguments() {
+  const CommandLine c = CommandLine::parse(
+      {QStringLiteral("--screenshot"), QStringLiteral("out.png"), QStringLiteral("--size"),
+       QStringLiteral("320x200"), QStringLiteral("--view"), QStringLiteral("left"),
+       QStringLiteral("--filter"), QStringLiteral("gauss0.6:face-divided:c1-soft"),
+       QStringLiteral("--transparent"), QStringLiteral("head.nrrd")});
+  QVERIFY2(c.error.isEmpty(), qPrintable(c.error));
+  QVERIFY(c.batch());
+  QCOMPARE(c.screenshot, QStringLiteral("out.png"));
+  QCOMPARE(c.size, QSize(320, 200));
+  QVERIFY(c.view == btv::StandardView::Left);
+  QVERIFY(c.filter->filter == btv::FilterKind::Gauss06);
+  QVERIFY(c.filter->partition == btv::PartitionKind::FaceDivided);
+  QVERIFY(c.filter->continuity == btv::Continuity::C1Soft);
+  QVERIFY(c.transparent);
+  QCOMPARE(c.path, QStringLiteral("head.nrrd"));
+}
+
+void CommandLineTest::layoutFromFilters() {
+  const CommandLine c = CommandLine::parse(
+      {QStringLiteral("--partition"), QStringLiteral("freudenthal"), QStringLiteral("--layout"),
+       QStringLiteral("2x2"), QStringLiteral("--filters"),
+       QStringLiteral("bspline,catmull-rom,gauss0.5,gauss0.7:face-divided")});
+  QVERIFY2(c.error.isEmpty(), qPrintable(c.error));
+  QCOMPARE(c.layout, 4);
+  QCOMPARE(c.filters.size(), std::size_t{4});
+  QVERIFY(c.filters[1].filter == btv::FilterKind::CatmullRom);
+  QVERIFY(c.filters[1].partition == btv::PartitionKind::Freudenthal);
+  QVERIFY(c.filters[3].filter == btv::FilterKind::Gauss07);
+  QVERIFY(c.filters[3].partition == btv::PartitionKind::FaceDivided);
+  // Two filters and no --layout: side by side.
+  const CommandLine two =
+      CommandLine::parse({QStringLiteral("--filters"), QStringLiteral("bspline,catmull-rom")});
+  QCOMPARE(two.layout, 2);
+}
+
+void CommandLineTest::errors_data() {
+  QTest::addColumn<QStringList>("args");
+  QTest::addColumn<QString>("message");
+  QTest::newRow("size") << QStringList{"--size", "0x10"} << "--size";
+  QTest::newRow("view") << QStringList{"--view", "top"} << "--view";
+  QTest::newRow("filter") << QStringList{"--filter", "lanczos"} << "lanczos";
+  QTest::newRow("partition") << QStringList{"--partition", "cubes"} << "cubes";
+  QTest::newRow("iso") << QStringList{"--iso", "abc"} << "--iso";
+  QTest::newRow("opacity") << QStringList{"--iso", "3:red:2"} << "--iso";
+  QTest::newRow("five isos") << QStringList{"--iso", "1", "2", "3", "4", "5"} << "at most";
+  QTest::newRow("layout") << QStringList{"--layout", "3x3"} << "--layout";
+  QTest::newRow("option") << QStringList{"--frobnicate"} << "--frobnicate";
+  QTest::newRow("two paths") << QStringList{"a", "b"} << "only one scan";
+}
+
+void CommandLineTest::errors() {
+  QFETCH(QStringList, args);
+  QFETCH(QString, message);
+  const CommandLine c = CommandLine::parse(args);
+  QVERIFY2(c.error.contains(message), qPrintable(c.error));
+}
+
+} // namespace btview

@@ -1,0 +1,309 @@
+#include "MainWindowTest.h"
+
+#include "MainWindow.h"
+#include "SampleScan.h"
+
+#include <QComboBox>
+#include <QFile>
+#include <QMenu>
+#include <QMessageBox>
+#include <QProcess>
+#include <QProgressBar>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QThreadPool>
+
+#include <set>
+
+namespace btview {
+
+namespace {
+// Freudenthal keeps llvmpipe quick: 6 tetrahedra per voxel instead of 24.
+const FilterChoice kBSpline{btv::FilterKind::BSpline, btv::PartitionKind::Freudenthal,
+                            btv::Continuity::C0};
+const FilterChoice kCatmullRom{btv::FilterKind::CatmullRom, btv::PartitionKind::Freudenthal,
+                               btv::Continuity::C0};
+constexpr int kTimeout = 120000; // ms; software GL on a shared machine
+
+/// Fraction of pixels that differ from the corner pixel (the background), and distinct colours.
+std::pair<double, std::size_t> content(const QImage &image) {
+  const QImage img = image.convertToFormat(QImage::Format_RGBA8888);
+  const QRgb bg = img.pixel(0, 0);
+  std::size_t differing = 0;
+  std::set<QRgb> colours;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const QRgb p = img.pixel(x, y);
+      differing += p != bg;
+      if (colours.size() < 10000)
+        colours.insert(p);
+    }
+  return {static_cast<double>(differing) / (img.width() * img.height()), colours.size()};
+}
+
+QMessageBox *errorBox(QWidget *parent) {
+  for (QMessageBox *b : parent->findChildren<QMessageBox *>())
+    if (b->objectName() == QLatin1String("errorBox") && b->isVisible())
+      return b;
+  return nullptr;
+}
+} // namespace
+
+MainWindowTest::MainWindowTest() = default;
+MainWindowTest::~MainWindowTest() = default;
+
+void MainWindowTest::initTestCase() {
+  QSettings().clear();
+  m_window = std::make_unique<MainWindow>();
+  m_window->resize(720, 480);
+  m_window->show();
+  QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+  ViewConfig c = m_window->view(0)->config();
+  c.choice = kBSpline;
+  m_window->applyConfig(0, c);
+}
+
+void MainWindowTest::openAndConvert() {
+  MainWindow &w = *m_window;
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  QSignalSpy progress(&w.converter(), &Converter::progress);
+  w.openPath(QStringLiteral(BTV_SOURCE_DIR "/tests/data/vtk-headsq/quarter-lps.nhdr"));
+  auto *bar = w.findChild<QProgressBar *>(QStringLiteral("conversionProgress"));
+  QVERIFY(bar);
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QCOMPARE(ended.first().first().toBool(), true);
+  QVERIFY(progress.count() > 0);
+  QCOMPARE(progress.last().first().toDouble(), 1.0);
+  QVERIFY(!bar->isVisible()); // hidden once idle
+  QVERIFY(w.scan());
+  QCOMPARE(w.scan()->dims, Eigen::Vector3i(64, 64, 93));
+  ViewWidget *v = w.view(0);
+  QVERIFY(v->volume());
+  QVERIFY(v->volume()->partitionKind() == btv::PartitionKind::Freudenthal);
+  QTRY_VERIFY_WITH_TIMEOUT(v->stats().frames > 0, kTimeout);
+  QVERIFY(!v->stats().survivors.empty());
+  QVERIFY(v->stats().survivors.front() > 0);
+  QVERIFY(w.logText().contains(QStringLiteral("quarter-lps.nhdr")));
+}
+
+void MainWindowTest::skinOverBonePreset() {
+  MainWindow &w = *m_window;
+  ViewWidget *v = w.view(0);
+  const int before = v->stats().frames;
+  w.controlPanel()->applyPreset(SurfacePresets::SkinOverBone);
+  const auto surfaces = v->config().renderSurfaces();
+  QCOMPARE(surfaces.size(), std::size_t{2});
+  QVERIFY(surfaces[0].opacity < 1.0f); // skin is translucent
+  QVERIFY(surfaces[0].value < surfaces[1].value);
+  QVERIFY(surfaces[0].value > w.scan()->data.front()); // above the air in the corner
+  QTRY_VERIFY_WITH_TIMEOUT(v->stats().frames > before, kTimeout);
+  QCOMPARE(v->stats().survivors.size(), std::size_t{2});
+  const auto [covered, colours] = content(v->lastImage());
+  QVERIFY2(covered > 0.1, qPrintable(QString::number(covered)));
+  QVERIFY(colours > 50);
+}
+
+void MainWindowTest::layout2x2WithAnotherFilter() {
+  MainWindow &w = *m_window;
+  w.setLayoutMode(4);
+  QCOMPARE(w.layoutMode(), 4);
+  // Views 2-4 start as copies of the first one and get its volume from the cache at once.
+  for (int i = 1; i < 4; ++i) {
+    QVERIFY(w.view(i)->isVisible());
+    QCOMPARE(w.view(i)->volume(), w.view(0)->volume());
+  }
+  QVERIFY(!w.converter().busy());
+
+  // Change the filter of view 2 through the panel, as a user would.
+  w.setActiveView(1);
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  auto *combo = w.controlPanel()->findChild<QComboBox *>(QStringLiteral("filterCombo"));
+  QVERIFY(combo);
+  combo->setCurrentIndex(combo->findData(static_cast<int>(btv::FilterKind::CatmullRom)));
+  QVERIFY(w.view(1)->config().choice == kCatmullRom);
+  // The old volume stays on screen until the new one is ready.
+  QCOMPARE(w.view(1)->volume(), w.view(0)->volume());
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QCOMPARE(ended.first().first().toBool(), true);
+  QVERIFY(w.view(1)->volume() != w.view(0)->volume());
+  QCOMPARE(w.view(1)->volume()->metadata.at("filter"), std::string("catmull-rom"));
+  QCOMPARE(w.view(2)->volume(), w.view(0)->volume());
+  QVERIFY(w.cache().find({QString(), kCatmullRom}) == nullptr); // keyed by scan too
+  for (int i = 0; i < 4; ++i)
+    QTRY_VERIFY_WITH_TIMEOUT(w.view(i)->stats().frames > 0, kTimeout);
+
+  // Switching back is instant: the B-spline volume is cached.
+  ViewConfig c = w.view(1)->config();
+  c.choice = kBSpline;
+  w.applyConfig(1, c);
+  QCOMPARE(w.view(1)->volume(), w.view(0)->volume());
+  QVERIFY(!w.converter().busy());
+  c.choice = kCatmullRom;
+  w.applyConfig(1, c);
+  QVERIFY(!w.converter().busy());
+  QCOMPARE(w.view(1)->volume()->metadata.at("filter"), std::string("catmull-rom"));
+}
+
+void MainWindowTest::screenshotCarriesMetadata() {
+  MainWindow &w = *m_window;
+  QTemporaryDir dir;
+  const QString layoutPng = dir.filePath(QStringLiteral("layout.png"));
+  QString error;
+  QVERIFY2(w.saveScreenshot(layoutPng, QSize(320, 256), true, false, &error), qPrintable(error));
+  QImage img(layoutPng);
+  QCOMPARE(img.size(), QSize(320, 256));
+  const auto [covered, colours] = content(img);
+  QVERIFY2(covered > 0.1, qPrintable(QString::number(covered)));
+  QVERIFY(colours > 50);
+  QCOMPARE(img.text(QStringLiteral("Layout")), QStringLiteral("2x2"));
+  QCOMPARE(img.text(QStringLiteral("Filters")),
+           QStringLiteral("bspline:freudenthal:c0,catmull-rom:freudenthal:c0,"
+                          "bspline:freudenthal:c0,bspline:freudenthal:c0"));
+  QCOMPARE(img.text(QStringLiteral("Scan")), QStringLiteral("quarter-lps.nhdr"));
+  // The active view (2) carries the Catmull-Rom filter and the preset's two isovalues.
+  QCOMPARE(img.text(QStringLiteral("Filter")), QStringLiteral("catmull-rom"));
+  QCOMPARE(img.text(QStringLiteral("Partition")), QStringLiteral("freudenthal"));
+  QCOMPARE(img.text(QStringLiteral("Continuity")), QStringLiteral("c0"));
+  QCOMPARE(img.text(QStringLiteral("Isovalues")).split(QLatin1Char(' ')).size(), 2);
+  QVERIFY(img.text(QStringLiteral("Camera")).contains(QStringLiteral("forward=")));
+  QVERIFY(img.text(QStringLiteral("Software")).startsWith(QStringLiteral("BTView")));
+
+  // One view, larger than the window, with a transparent background.
+  const QString viewPng = dir.filePath(QStringLiteral("view.png"));
+  QVERIFY2(w.saveScreenshot(viewPng, QSize(600, 500), false, true, &error), qPrintable(error));
+  QImage single(viewPng);
+  QCOMPARE(single.size(), QSize(600, 500));
+  QVERIFY(single.hasAlphaChannel());
+  QCOMPARE(qAlpha(single.pixel(0, 0)), 0);
+  QCOMPARE(qAlpha(single.pixel(300, 250)), 255); // the head in the middle is opaque
+}
+
+void MainWindowTest::cancelKeepsThePreviousView() {
+  MainWindow &w = *m_window;
+  w.setActiveView(0);
+  ViewWidget *v = w.view(0);
+  const auto before = v->volume();
+  const ViewConfig config = v->config();
+  // The face-centred partition converts long enough to be cancelled halfway.
+  ViewConfig slow = config;
+  slow.choice.partition = btv::PartitionKind::FaceCentered;
+  double cancelledAt = -1.0;
+  auto connection =
+      connect(&w.converter(), &Converter::progress, this, [&](double f, double, const QString &) {
+        if (f >= 0.3 && cancelledAt < 0.0) {
+          cancelledAt = f;
+          w.converter().cancel();
+        }
+      });
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  w.applyConfig(0, slow);
+  QVERIFY(w.converter().busy());
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  disconnect(connection);
+  QCOMPARE(ended.first().first().toBool(), false);
+  QVERIFY2(cancelledAt >= 0.3 && cancelledAt < 1.0, qPrintable(QString::number(cancelledAt)));
+  // The previous volume and filter are back, and the view still renders.
+  QCOMPARE(v->volume(), before);
+  QVERIFY(v->config().choice == config.choice);
+  QVERIFY(w.logText().contains(QStringLiteral("Cancelled")));
+  const int frames = v->stats().frames;
+  v->update();
+  QTRY_VERIFY_WITH_TIMEOUT(v->stats().frames >= frames, kTimeout);
+  // No worker left behind.
+  QVERIFY(!w.converter().busy());
+  QVERIFY(QThreadPool::globalInstance()->waitForDone(10000));
+  QCOMPARE(QThreadPool::globalInstance()->activeThreadCount(), 0);
+}
+
+void MainWindowTest::truncatedFileShowsAnError() {
+  MainWindow &w = *m_window;
+  const auto before = w.view(0)->volume();
+  const auto scanBefore = w.scan();
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("truncated.nrrd"));
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  f.write("NRRD0004\ntype: short\ndimension: 3\nsizes: 64 64 93\nendian: little\n"
+          "encoding: raw\n\n");
+  f.write(QByteArray(1000, '\0')); // far fewer than 64*64*93 samples
+  f.close();
+  QSignalSpy errors(&w, &MainWindow::errorShown);
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  w.openPath(path);
+  QTRY_VERIFY_WITH_TIMEOUT(errors.count() == 1, kTimeout);
+  QVERIFY2(errors.first().first().toString().contains(QStringLiteral("truncated.nrrd")),
+           qPrintable(errors.first().first().toString()));
+  QMessageBox *box = errorBox(&w);
+  QVERIFY(box);
+  QVERIFY(box->text().contains(QStringLiteral("truncated.nrrd")));
+  box->accept();
+  QTRY_VERIFY(!errorBox(&w));
+  QVERIFY(w.logText().contains(QStringLiteral("truncated.nrrd")));
+  // What was loaded before is still there.
+  QCOMPARE(w.scan(), scanBefore);
+  QCOMPARE(w.view(0)->volume(), before);
+  QVERIFY(w.isVisible());
+}
+
+void MainWindowTest::germanMenus() {
+  MainWindow &w = *m_window;
+  QCOMPARE(w.fileMenu()->title(), QStringLiteral("&File"));
+  w.setLanguage(QStringLiteral("de"));
+  QCOMPARE(w.language(), QStringLiteral("de"));
+  QCOMPARE(w.fileMenu()->title(), QStringLiteral("&Datei"));
+  auto *combo = w.controlPanel()->findChild<QComboBox *>(QStringLiteral("shadingCombo"));
+  QVERIFY(combo->itemText(0).contains(QStringLiteral("Gooch")));
+  QVERIFY(combo->itemText(0) != QStringLiteral("Gooch (cool to warm)"));
+  w.setLanguage(QStringLiteral("fr"));
+  QCOMPARE(w.fileMenu()->title(), QStringLiteral("&Fichier"));
+  w.setLanguage(QStringLiteral("en"));
+  QCOMPARE(w.fileMenu()->title(), QStringLiteral("&File"));
+}
+
+void MainWindowTest::batchScreenshot() {
+  // Batch mode needs no display: run it without DISPLAY at all.
+  QTemporaryDir dir;
+  const QString out = dir.filePath(QStringLiteral("batch.png"));
+  QProcess p;
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.remove(QStringLiteral("DISPLAY"));
+  env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+  p.setProcessEnvironment(env);
+  p.start(QStringLiteral(BTVIEW_EXE),
+          {QStringLiteral("--screenshot"), out, QStringLiteral("--size"), QStringLiteral("192x160"),
+           QStringLiteral("--layout"), QStringLiteral("1x2"), QStringLiteral("--filters"),
+           QStringLiteral("bspline:freudenthal,gauss0.7:freudenthal"), QStringLiteral("--iso"),
+           QStringLiteral("700:skin")});
+  QVERIFY(p.waitForFinished(kTimeout));
+  QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+  QImage img(out);
+  QCOMPARE(img.size(), QSize(192, 160));
+  QCOMPARE(img.text(QStringLiteral("Layout")), QStringLiteral("1x2"));
+  QCOMPARE(img.text(QStringLiteral("Filters")),
+           QStringLiteral("bspline:freudenthal:c0,gauss0.7:freudenthal:c0"));
+  QVERIFY(img.text(QStringLiteral("Isovalues")).startsWith(QStringLiteral("700:")));
+  QCOMPARE(img.text(QStringLiteral("Scan")), SampleScan::displayName());
+  // Both halves show the head.
+  QVERIFY(content(img.copy(0, 0, 96, 160)).first > 0.1);
+  QVERIFY(content(img.copy(96, 0, 96, 160)).first > 0.1);
+
+  // Bad arguments: status 2 and a message.
+  QProcess bad;
+  bad.setProcessEnvironment(env);
+  bad.start(QStringLiteral(BTVIEW_EXE),
+            {QStringLiteral("--screenshot"), out, QStringLiteral("--size"), QStringLiteral("0x0")});
+  QVERIFY(bad.waitForFinished(kTimeout));
+  QCOMPARE(bad.exitCode(), 2);
+  QVERIFY(bad.readAllStandardError().contains("--size"));
+}
+
+void MainWindowTest::cleanupTestCase() {
+  m_window->close();
+  m_window.reset();
+  QVERIFY(QThreadPool::globalInstance()->waitForDone(10000));
+  QCOMPARE(QThreadPool::globalInstance()->activeThreadCount(), 0);
+}
+
+} // namespace btview

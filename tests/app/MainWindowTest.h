@@ -1,0 +1,37 @@
+#pragma once
+// Drives the real btview window under Xvfb: open the bundled head CT, convert in the
+// background, presets, the 2x2 layout with another filter, screenshots with metadata, cancel,
+// a broken file, the German translation and batch mode. The functions run in order and build
+// on each other, as a user's session would.
+#include <QObject>
+
+#include <memory>
+
+namespace btview {
+
+class MainWindow;
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+
+public:
+  MainWindowTest();
+  ~MainWindowTest() override;
+
+private slots:
+  void initTestCase();
+  void openAndConvert();
+  void skinOverBonePreset();
+  void layout2x2WithAnotherFilter();
+  void screenshotCarriesMetadata();
+  void cancelKeepsThePreviousView();
+  void truncatedFileShowsAnError();
+  void germanMenus();
+  void batchScreenshot();
+  void cleanupTestCase();
+
+private:
+  std::unique_ptr<MainWindow> m_window;
+};
+
+} // namespace btview

@@ -1,0 +1,191 @@
+#include "ModelTest.h"
+
+#include "FilterChoice.h"
+#include "MeshExport.h"
+#include "OrientationMarker.h"
+#include "SceneRender.h"
+#include "SurfacePresets.h"
+#include "VolumeCache.h"
+
+#include "core/Convolve.h"
+#include "filters/FilterLibrary.h"
+#include "io/LoadScan.h"
+
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+namespace btview {
+
+namespace {
+std::shared_ptr<const btv::BTVolume> volumeOf(int n) {
+  // (n+1)^3 storage voxels × 27 point types (Freudenthal) × 4 bytes.
+  return std::make_shared<const btv::BTVolume>(btv::PartitionKind::Freudenthal, btv::IVec3(n, n, n),
+                                               btv::IVec3::Zero());
+}
+ScanStats statsOf(const std::vector<float> &values, const char *modality) {
+  btv::ScalarVolume v;
+  v.dims = {static_cast<int>(values.size()), 1, 1};
+  v.data = values;
+  if (modality)
+    v.metadata["modality"] = modality;
+  return ScanStats::compute(v);
+}
+} // namespace
+
+void ModelTest::cacheEvictsLeastRecentlyUsed() {
+  auto a = volumeOf(4), b = volumeOf(4), c = volumeOf(4);
+  VolumeCache cache(a->weightBytes() * 2);
+  FilterChoice fa, fb, fc;
+  fb.filter = btv::FilterKind::CatmullRom;
+  fc.filter = btv::FilterKind::Gauss07;
+  cache.insert({QStringLiteral("s"), fa}, a);
+  cache.insert({QStringLiteral("s"), fb}, b);
+  QCOMPARE(cache.find({QStringLiteral("s"), fa}), a); // a becomes the most recent
+  cache.insert({QStringLiteral("s"), fc}, c);         // over budget: b goes
+  QCOMPARE(cache.size(), std::size_t{2});
+  QVERIFY(!cache.find({QStringLiteral("s"), fb}));
+  QCOMPARE(cache.find({QStringLiteral("s"), fa}), a);
+  QCOMPARE(cache.find({QStringLiteral("s"), fc}), c);
+  QVERIFY(!cache.find({QStringLiteral("other scan"), fa}));
+  QVERIFY(cache.bytes() <= cache.budget());
+  // A single entry larger than the budget stays: the view needs it.
+  cache.setBudget(1);
+  QCOMPARE(cache.size(), std::size_t{1});
+}
+
+void ModelTest::filterChoiceRoundTrip() {
+  for (btv::FilterKind f : btv::kAllFilters)
+    for (btv::PartitionKind p : btv::kAllPartitions)
+      for (btv::Continuity c : btv::kAllContinuities) {
+        const FilterChoice choice{f, p, c};
+        const auto back = FilterChoice::parse(choice.id());
+        QVERIFY(back.has_value());
+        QVERIFY(*back == choice);
+        QVERIFY(!FilterChoice::filterTradeOff(f).isEmpty());
+        QVERIFY(!FilterChoice::partitionTradeOff(p).isEmpty());
+        QVERIFY(!FilterChoice::continuityTradeOff(c).isEmpty());
+      }
+  QVERIFY(!FilterChoice::parse(QStringLiteral("bspline:cubes")));
+}
+
+void ModelTest::usableChoices() {
+  // Exact C1 exists only on the face-centred partition (docs/filters.md).
+  QVERIFY(
+      (FilterChoice{btv::FilterKind::BSpline, btv::PartitionKind::FaceCentered, btv::Continuity::C1}
+           .usable()));
+  QVERIFY(
+      !(FilterChoice{btv::FilterKind::BSpline, btv::PartitionKind::Freudenthal, btv::Continuity::C1}
+            .usable()));
+  QVERIFY(
+      (FilterChoice{btv::FilterKind::BSpline, btv::PartitionKind::Freudenthal, btv::Continuity::C0}
+           .usable()));
+}
+
+void ModelTest::presetsInHounsfield() {
+  std::vector<float> ct;
+  for (int i = 0; i < 1000; ++i)
+    ct.push_back(-1000.0f + 2.5f * static_cast<float>(i));
+  const ScanStats s = statsOf(ct, "CT");
+  QVERIFY(s.hounsfield);
+  const auto both = SurfacePresets::make(SurfacePresets::SkinOverBone, s);
+  QCOMPARE(both.size(), std::size_t{2});
+  QCOMPARE(both[0].value, -500.0f);
+  QVERIFY(both[0].opacity < 1.0f);
+  QCOMPARE(both[1].value, 300.0f);
+  QCOMPARE(SurfacePresets::make(SurfacePresets::Bone, s).front().value, 300.0f);
+}
+
+void ModelTest::presetsFromHistogram() {
+  // Three classes (background 0, tissue 100, bright 200), as in an 8-bit MR or scanner-unit CT.
+  std::vector<float> v;
+  for (int i = 0; i < 6000; ++i)
+    v.push_back(i < 3000 ? 0.0f : (i < 5400 ? 100.0f : 200.0f));
+  const ScanStats s = statsOf(v, "MR");
+  QVERIFY(!s.hounsfield);
+  const float skin = SurfacePresets::skinValue(s), bone = SurfacePresets::boneValue(s);
+  QVERIFY2(skin > 0.0f && skin < 100.0f, qPrintable(QString::number(skin)));
+  QVERIFY2(bone > 100.0f && bone < 200.0f, qPrintable(QString::number(bone)));
+  QCOMPARE(s.percentile(50.0) < 50.0f, true);
+}
+
+void ModelTest::orientationLettersSupineAndProne() {
+  btv::BTVolume supine(btv::PartitionKind::Freudenthal, btv::IVec3(4, 4, 4), btv::IVec3::Zero());
+  btv::BTVolume prone = supine;
+  // Prone: the rows run to the patient's right and the columns to anterior.
+  prone.placement.direction = Eigen::Vector3d(-1, -1, 1).asDiagonal();
+  for (const btv::BTVolume *v : {&supine, &prone}) {
+    auto a = OrientationMarker::edgeLetters(btv::Camera::standard(*v, btv::StandardView::Anterior));
+    QCOMPARE(a.left, QStringLiteral("R"));
+    QCOMPARE(a.right, QStringLiteral("L"));
+    QCOMPARE(a.top, QStringLiteral("S"));
+    QCOMPARE(a.bottom, QStringLiteral("I"));
+    auto s = OrientationMarker::edgeLetters(btv::Camera::standard(*v, btv::StandardView::Superior));
+    QCOMPARE(s.left, QStringLiteral("L"));
+    QCOMPARE(s.right, QStringLiteral("R"));
+    QCOMPARE(s.top, QStringLiteral("A"));
+    QCOMPARE(s.bottom, QStringLiteral("P"));
+  }
+  // Turned 45° about the vertical axis: two letters.
+  auto t = OrientationMarker::edgeLetters(
+      btv::Camera::standard(supine, btv::StandardView::Anterior, 45.0, 0.0));
+  QCOMPARE(t.right.size(), 2);
+}
+
+void ModelTest::metadataNamesTheView() {
+  ViewConfig c;
+  c.choice = {btv::FilterKind::CatmullRom, btv::PartitionKind::FaceDivided,
+              btv::Continuity::C1Soft};
+  c.surfaces = {Surface{-500.0f, QColor(255, 0, 0), 0.3f, true},
+                Surface{300.0f, QColor(0, 0, 255), 1.0f, true},
+                Surface{999.0f, QColor(0, 255, 0), 1.0f, false}};
+  btv::Camera cam;
+  const auto text = SceneRender::metadata(QStringLiteral("head.nrrd"), c, cam);
+  QCOMPARE(text.at(QStringLiteral("Scan")), QStringLiteral("head.nrrd"));
+  QCOMPARE(text.at(QStringLiteral("Filter")), QStringLiteral("catmull-rom"));
+  QCOMPARE(text.at(QStringLiteral("Partition")), QStringLiteral("face-divided"));
+  QCOMPARE(text.at(QStringLiteral("Continuity")), QStringLiteral("c1-soft"));
+  QCOMPARE(text.at(QStringLiteral("Isovalues")), QStringLiteral("-500:#ff0000:0.3 300:#0000ff:1"));
+  QVERIFY(text.at(QStringLiteral("Camera")).contains(QStringLiteral("projection=ortho")));
+}
+
+void ModelTest::meshExportFromBtVolume() {
+  auto scan = btv::loadScan("sphere:12");
+  QVERIFY(scan.ok());
+  auto filter = btv::FilterLibrary::get(btv::FilterKind::BSpline, btv::PartitionKind::Freudenthal,
+                                        btv::Continuity::C0);
+  QVERIFY(filter.ok());
+  auto vol = btv::convolve(scan.value(), *filter.value(), btv::ConvolveOptions{});
+  QVERIFY(vol.ok());
+  QTemporaryDir dir;
+  for (const char *ext : {"stl", "ply", "obj"}) {
+    const QString path = dir.filePath(QStringLiteral("sphere.") + QLatin1String(ext));
+    auto n = MeshExport::write(vol.value(), 4.0f, path, 2);
+    QVERIFY2(n.ok(), n.ok() ? "" : n.error().message.c_str());
+    QVERIFY(n.value() > 100);
+    QVERIFY(QFile(path).size() > 1000);
+  }
+  // The OBJ vertices lie on the BT volume's isosurface: a sphere of radius about 4 voxels
+  // around the centre 5.5 (spacing 1, zero origin).
+  QFile obj(dir.filePath(QStringLiteral("sphere.obj")));
+  QVERIFY(obj.open(QIODevice::ReadOnly));
+  int vertices = 0;
+  double worst = 0.0;
+  while (!obj.atEnd()) {
+    const QList<QByteArray> f = obj.readLine().simplified().split(' ');
+    if (f.size() == 4 && f[0] == "v") {
+      const Eigen::Vector3d p(f[1].toDouble(), f[2].toDouble(), f[3].toDouble());
+      worst = std::max(worst, std::abs(vol->value(p) - 4.0));
+      ++vertices;
+    }
+  }
+  QVERIFY(vertices > 100);
+  // Linear interpolation between samples half a voxel apart of a smooth function: small error.
+  QVERIFY2(worst < 0.05, qPrintable(QString::number(worst)));
+  auto bad = MeshExport::write(vol.value(), 4.0f, dir.filePath(QStringLiteral("x.txt")));
+  QVERIFY(!bad.ok());
+}
+
+} // namespace btview

@@ -1,0 +1,22 @@
+#pragma once
+// The workstation's non-GUI pieces: volume cache, filter choices, presets, orientation letters,
+// screenshot metadata, and mesh export from the BT volume.
+#include <QObject>
+
+namespace btview {
+
+class ModelTest : public QObject {
+  Q_OBJECT
+
+private slots:
+  void cacheEvictsLeastRecentlyUsed();
+  void filterChoiceRoundTrip();
+  void usableChoices();
+  void presetsInHounsfield();
+  void presetsFromHistogram();
+  void orientationLettersSupineAndProne();
+  void metadataNamesTheView();
+  void meshExportFromBtVolume();
+};
+
+} // namespace btview
