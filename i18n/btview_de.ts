@@ -1,4 +1,919 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="de">
+<context>
+    <name>btview::AboutDialog</name>
+    <message>
+        <location filename="../app/btview/AboutDialog.cpp" line="11"/>
+        <source>BTView %1
+Qt %2 (built with %3)
+VTK %4
+DCMTK %5
+OpenGL: %6</source>
+        <translation>BTView %1
+Qt %2 (gebaut mit %3)
+VTK %4
+DCMTK %5
+OpenGL: %6</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/AboutDialog.cpp" line="14"/>
+        <source>not initialised yet</source>
+        <translation>noch nicht initialisiert</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/AboutDialog.cpp" line="18"/>
+        <source>About BTView</source>
+        <translation>Über BTView</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/AboutDialog.cpp" line="21"/>
+        <source>&lt;h3&gt;BTView&lt;/h3&gt;&lt;p&gt;Exact isosurfaces of CT and MR scans through Bézier-tetrahedron volumes.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;BTView&lt;/h3&gt;&lt;p&gt;Exakte Isoflächen von CT- und MR-Aufnahmen mit Bézier-Tetraeder-Volumen.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>btview::CommandLine</name>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="53"/>
+        <source>Usage: btview [PATH] [options]
+  PATH                   a scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC, .btv
+  --sample               open the bundled sample scan
+  --series S             DICOM series (1-based index or UID)
+  --filter F[:P[:C]]     filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7),
+                         partition and continuity
+  --partition P          freudenthal, face-divided, face-centered
+  --continuity C         c0, c1, c1-soft
+  --iso V[:COLOR[:OPACITY]]...  up to 4 isosurfaces
+  --layout 1|1x2|2x2     views side by side
+  --filters a,b,c,d      one filter per view of the layout
+  --view V               anterior, posterior, left, right, superior, inferior
+  --azimuth DEG, --elevation DEG
+  --perspective, --phong
+Batch mode (no window):
+  --screenshot OUT.png   render offscreen, write the PNG and exit
+  --size WxH             image size (default 800x600, up to 16384x16384)
+  --transparent          transparent background
+</source>
+        <translation>Aufruf: btview [PFAD] [Optionen]
+  PFAD                   eine Aufnahme: DICOM-Ordner oder -Datei, NRRD, MHD, NIfTI, SLC, .btv
+  --sample               die mitgelieferte Beispielaufnahme öffnen
+  --series S             DICOM-Serie (Index ab 1 oder UID)
+  --filter F[:P[:C]]     Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7),
+                         Zerlegung und Stetigkeit
+  --partition P          freudenthal, face-divided, face-centered
+  --continuity C         c0, c1, c1-soft
+  --iso V[:FARBE[:DECKKRAFT]]...  bis zu 4 Isoflächen
+  --layout 1|1x2|2x2     Ansichten nebeneinander
+  --filters a,b,c,d      ein Filter je Ansicht der Anordnung
+  --view V               anterior, posterior, left, right, superior, inferior
+  --azimuth GRAD, --elevation GRAD
+  --perspective, --phong
+Stapelbetrieb (ohne Fenster):
+  --screenshot AUS.png   ohne Bildschirm rendern, das PNG schreiben und beenden
+  --size BxH             Bildgröße (Standard 800x600, bis 16384x16384)
+  --transparent          transparenter Hintergrund
+</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="108"/>
+        <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
+        <translation>--iso erwartet WERT[:FARBE[:DECKKRAFT]], nicht „%1“</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="116"/>
+        <source>--iso needs a value</source>
+        <translation>--iso braucht einen Wert</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="119"/>
+        <source>--screenshot needs a file name</source>
+        <translation>--screenshot braucht einen Dateinamen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="122"/>
+        <source>--series needs a value</source>
+        <translation>--series braucht einen Wert</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="125"/>
+        <source>--filter needs a value</source>
+        <translation>--filter braucht einen Wert</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="128"/>
+        <source>--filters needs a value</source>
+        <translation>--filters braucht einen Wert</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="131"/>
+        <source>--partition needs a value</source>
+        <translation>--partition braucht einen Wert</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="134"/>
+        <source>--continuity needs a value</source>
+        <translation>--continuity braucht einen Wert</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="141"/>
+        <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
+        <translation>--size erwartet BxH (1..16384), nicht „%1“</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="146"/>
+        <source>--view takes anterior, posterior, left, right, superior or inferior</source>
+        <translation>--view erwartet anterior, posterior, left, right, superior oder inferior</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="152"/>
+        <source>%1 takes degrees, not &apos;%2&apos;</source>
+        <translation>%1 erwartet Grad, nicht „%2“</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="156"/>
+        <source>--layout needs a value</source>
+        <translation>--layout braucht einen Wert</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="164"/>
+        <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
+        <translation>--layout erwartet 1, 1x2 oder 2x2, nicht „%1“</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="166"/>
+        <source>unknown option &apos;%1&apos;</source>
+        <translation>unbekannte Option „%1“</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="170"/>
+        <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
+        <translation>nur eine Aufnahme ist möglich, nicht „%1“ und „%2“</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="174"/>
+        <source>at most %1 isosurfaces</source>
+        <translation>höchstens %1 Isoflächen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="180"/>
+        <source>unknown partition &apos;%1&apos;</source>
+        <translation>unbekannte Zerlegung „%1“</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="186"/>
+        <source>unknown continuity &apos;%1&apos;</source>
+        <translation>unbekannte Stetigkeit „%1“</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="193"/>
+        <source>unknown filter &apos;%1&apos;</source>
+        <translation>unbekannter Filter „%1“</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="200"/>
+        <source>unknown filter &apos;%1&apos; in --filters</source>
+        <translation>unbekannter Filter „%1“ in --filters</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="204"/>
+        <source>--filters takes at most 4 filters</source>
+        <translation>--filters nimmt höchstens 4 Filter</translation>
+    </message>
+</context>
+<context>
+    <name>btview::ControlPanel</name>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="137"/>
+        <source>Reconstruction filter</source>
+        <translation>Rekonstruktionsfilter</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="138"/>
+        <source>&amp;Filter:</source>
+        <translation>&amp;Filter:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="140"/>
+        <source>&amp;Partition:</source>
+        <translation>&amp;Zerlegung:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="142"/>
+        <source>&amp;Continuity:</source>
+        <translation>&amp;Stetigkeit:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="144"/>
+        <source>Isosurfaces</source>
+        <translation>Isoflächen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="147"/>
+        <source>Visible, value, colour, opacity</source>
+        <translation>Sichtbar, Wert, Farbe, Deckkraft</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="149"/>
+        <source>Choose the colour</source>
+        <translation>Farbe wählen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="150"/>
+        <source>Opacity</source>
+        <translation>Deckkraft</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="151"/>
+        <source>Isovalue</source>
+        <translation>Isowert</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="153"/>
+        <source>View</source>
+        <translation>Ansicht</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="154"/>
+        <source>&amp;Lighting:</source>
+        <translation>&amp;Beleuchtung:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="156"/>
+        <source>Gooch (cool to warm)</source>
+        <translation>Gooch (kalt nach warm)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="157"/>
+        <source>Phong</source>
+        <translation>Phong</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="158"/>
+        <source>Perspective projection</source>
+        <translation>Perspektivische Projektion</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="265"/>
+        <source>Surface colour</source>
+        <translation>Flächenfarbe</translation>
+    </message>
+</context>
+<context>
+    <name>btview::Converter</name>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="116"/>
+        <location filename="../app/btview/Converter.cpp" line="139"/>
+        <source>Reading</source>
+        <translation>Lesen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="170"/>
+        <source>Converting (%1)</source>
+        <translation>Umwandeln (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="188"/>
+        <source>Done</source>
+        <translation>Fertig</translation>
+    </message>
+</context>
+<context>
+    <name>btview::FilterChoice</name>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="51"/>
+        <source>Cubic B-spline</source>
+        <translation>Kubischer B-Spline</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="53"/>
+        <source>Catmull-Rom</source>
+        <translation>Catmull-Rom</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="55"/>
+        <source>Gaussian σ 0.5</source>
+        <translation>Gauß σ 0,5</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="57"/>
+        <source>Gaussian σ 0.6</source>
+        <translation>Gauß σ 0,6</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="59"/>
+        <source>Gaussian σ 0.7</source>
+        <translation>Gauß σ 0,7</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="67"/>
+        <source>Freudenthal (6 per voxel)</source>
+        <translation>Freudenthal (6 je Voxel)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="69"/>
+        <source>Face-divided (12 per voxel)</source>
+        <translation>Flächengeteilt (12 je Voxel)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="71"/>
+        <source>Face-centred (24 per voxel)</source>
+        <translation>Flächenzentriert (24 je Voxel)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="79"/>
+        <source>C0</source>
+        <translation>C0</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="81"/>
+        <source>C1 (exact)</source>
+        <translation>C1 (exakt)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="83"/>
+        <source>C1 (soft)</source>
+        <translation>C1 (weich)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="91"/>
+        <source>Smooth surfaces with little noise, but fine detail is slightly blurred.</source>
+        <translation>Glatte Flächen mit wenig Rauschen, feine Details werden aber leicht unscharf.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="93"/>
+        <source>Interpolates the samples: sharpest detail, with slight ringing at edges.</source>
+        <translation>Interpoliert die Abtastwerte: schärfste Details, mit leichtem Überschwingen an Kanten.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="95"/>
+        <source>The sharpest Gaussian; the hardest to fit, so its fit error is the largest.</source>
+        <translation>Der schärfste Gauß-Filter; am schwersten anzupassen, daher mit dem größten Anpassungsfehler.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="97"/>
+        <source>A balance between sharpness and smoothing.</source>
+        <translation>Ein Ausgleich zwischen Schärfe und Glättung.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="99"/>
+        <source>The smoothest surfaces and the lowest fit error; small structures fade.</source>
+        <translation>Die glattesten Flächen und der kleinste Anpassungsfehler; kleine Strukturen verblassen.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="107"/>
+        <source>Fewest tetrahedra: fastest and smallest, but the largest fit error.</source>
+        <translation>Die wenigsten Tetraeder: am schnellsten und kleinsten, aber mit dem größten Anpassungsfehler.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="109"/>
+        <source>Twice the tetrahedra of Freudenthal, with a clearly smaller fit error.</source>
+        <translation>Doppelt so viele Tetraeder wie Freudenthal, mit deutlich kleinerem Anpassungsfehler.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="111"/>
+        <source>The most accurate fit, and the only one with exact C1; four times the memory.</source>
+        <translation>Die genaueste Anpassung und die einzige mit exaktem C1; viermal so viel Speicher.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="119"/>
+        <source>Continuous values; normals may crease slightly between tetrahedra.</source>
+        <translation>Stetige Werte; die Normalen können zwischen Tetraedern leicht knicken.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="121"/>
+        <source>Smooth normals everywhere, exactly; needs the face-centred partition.</source>
+        <translation>Überall exakt glatte Normalen; erfordert die flächenzentrierte Zerlegung.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="123"/>
+        <source>Nearly smooth normals on every partition, at a small cost in accuracy.</source>
+        <translation>Nahezu glatte Normalen auf jeder Zerlegung, bei etwas geringerer Genauigkeit.</translation>
+    </message>
+</context>
+<context>
+    <name>btview::HistogramWidget</name>
+    <message>
+        <location filename="../app/btview/HistogramWidget.cpp" line="15"/>
+        <source>Drag a marker to move its isovalue</source>
+        <translation>Ziehen Sie eine Markierung, um ihren Isowert zu verschieben</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/HistogramWidget.cpp" line="53"/>
+        <source>No scan</source>
+        <translation>Keine Aufnahme</translation>
+    </message>
+</context>
+<context>
+    <name>btview::MainWindow</name>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="256"/>
+        <location filename="../app/btview/MainWindow.cpp" line="420"/>
+        <source>BTView</source>
+        <translation>BTView</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="256"/>
+        <source>%1 — BTView</source>
+        <translation>%1 — BTView</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="257"/>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="258"/>
+        <source>Open &amp;Recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="259"/>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="260"/>
+        <source>&amp;Layout</source>
+        <translation>An&amp;ordnung</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="261"/>
+        <source>&amp;Settings</source>
+        <translation>&amp;Einstellungen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="262"/>
+        <source>&amp;Language</source>
+        <translation>&amp;Sprache</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="263"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="264"/>
+        <source>&amp;Open Scan File…</source>
+        <translation>Aufnahme&amp;datei öffnen…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="265"/>
+        <source>Open &amp;DICOM Folder…</source>
+        <translation>&amp;DICOM-Ordner öffnen…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="266"/>
+        <source>Open &amp;Sample Scan</source>
+        <translation>&amp;Beispielaufnahme öffnen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="267"/>
+        <source>&amp;Save Screenshot…</source>
+        <translation>Bildschirmfoto &amp;speichern…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="268"/>
+        <source>&amp;Copy View to Clipboard</source>
+        <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="269"/>
+        <source>&amp;Export Isosurface Mesh…</source>
+        <translation>Isoflächen-Netz &amp;exportieren…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="270"/>
+        <source>C&amp;ancel Conversion</source>
+        <translation>Umwandlung a&amp;bbrechen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="271"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="272"/>
+        <source>&amp;Anterior</source>
+        <translation>&amp;Anterior</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="272"/>
+        <source>&amp;Posterior</source>
+        <translation>&amp;Posterior</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="272"/>
+        <source>&amp;Left</source>
+        <translation>&amp;Links</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="273"/>
+        <source>&amp;Right</source>
+        <translation>&amp;Rechts</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="273"/>
+        <source>&amp;Superior</source>
+        <translation>&amp;Superior</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="273"/>
+        <source>&amp;Inferior</source>
+        <translation>&amp;Inferior</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="276"/>
+        <source>Reset &amp;Camera</source>
+        <translation>&amp;Kamera zurücksetzen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="277"/>
+        <source>&amp;Perspective Projection</source>
+        <translation>P&amp;erspektivische Projektion</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="278"/>
+        <source>&amp;Gooch Lighting</source>
+        <translation>&amp;Gooch-Beleuchtung</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="279"/>
+        <source>P&amp;hong Lighting</source>
+        <translation>P&amp;hong-Beleuchtung</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="280"/>
+        <source>&amp;Single View</source>
+        <translation>&amp;Einzelansicht</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="281"/>
+        <source>&amp;1 × 2 Views</source>
+        <translation>&amp;1 × 2 Ansichten</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="282"/>
+        <source>&amp;2 × 2 Views</source>
+        <translation>&amp;2 × 2 Ansichten</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="283"/>
+        <source>Lin&amp;k Cameras</source>
+        <translation>Kameras &amp;verknüpfen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="284"/>
+        <source>&amp;About BTView</source>
+        <translation>Ü&amp;ber BTView</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="285"/>
+        <source>Controls</source>
+        <translation>Steuerung</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="286"/>
+        <source>Log</source>
+        <translation>Protokoll</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="287"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="289"/>
+        <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
+        <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="315"/>
+        <source>No translation for &apos;%1&apos;; using English.</source>
+        <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="418"/>
+        <source>Error: %1</source>
+        <translation>Fehler: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="440"/>
+        <source>GPU: %1 MiB</source>
+        <translation>GPU: %1 MiB</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="442"/>
+        <source>Tetrahedra: %1</source>
+        <translation>Tetraeder: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="444"/>
+        <source>Frame: %1 ms</source>
+        <translation>Bild: %1 ms</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="47"/>
+        <source>%1: no such file or folder</source>
+        <translation>%1: Datei oder Ordner nicht gefunden</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="56"/>
+        <source>Looking for DICOM series in %1</source>
+        <translation>Suche DICOM-Serien in %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="82"/>
+        <source>Skipped %1</source>
+        <translation>Übersprungen: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="107"/>
+        <source>Opening %1</source>
+        <translation>Öffne %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="143"/>
+        <source>Opening %1…</source>
+        <translation>Öffne %1…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="152"/>
+        <source>%1: %2 s left</source>
+        <translation>%1: noch %2 s</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="166"/>
+        <source>Warning: %1</source>
+        <translation>Warnung: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="169"/>
+        <source>Cancelled; the views are unchanged.</source>
+        <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="211"/>
+        <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
+        <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="223"/>
+        <source>Converted with %1: %2 MiB of weights</source>
+        <translation>Umgewandelt mit %1: %2 MiB Gewichte</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="262"/>
+        <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
+        <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="387"/>
+        <source>(converting; showing the previous filter)</source>
+        <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="445"/>
+        <source>Saved %1 (%2 × %3)</source>
+        <translation>%1 gespeichert (%2 × %3)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="448"/>
+        <source>screenshot: cannot write %1</source>
+        <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="460"/>
+        <source>Nothing to save yet: open a scan first.</source>
+        <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
+        <source>Save screenshot</source>
+        <translation>Bildschirmfoto speichern</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="468"/>
+        <source>PNG images (*.png)</source>
+        <translation>PNG-Bilder (*.png)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="485"/>
+        <source>Copied the view to the clipboard.</source>
+        <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="492"/>
+        <source>Nothing to export: open a scan and show an isosurface first.</source>
+        <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="498"/>
+        <source>Export isosurface mesh</source>
+        <translation>Isoflächen-Netz exportieren</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="499"/>
+        <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
+        <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
+        <source>Exporting the isosurface at %1 to %2…</source>
+        <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
+        <source>Wrote %1 triangles to %2</source>
+        <translation>%1 Dreiecke nach %2 geschrieben</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
+        <source>Open scan</source>
+        <translation>Aufnahme öffnen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="514"/>
+        <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
+        <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
+        <source>Open DICOM folder</source>
+        <translation>DICOM-Ordner öffnen</translation>
+    </message>
+</context>
+<context>
+    <name>btview::RawDialog</name>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="23"/>
+        <source>Read raw volume</source>
+        <translation>Rohvolumen lesen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="27"/>
+        <source>%1 (%2 bytes)</source>
+        <translation>%1 (%2 Byte)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="42"/>
+        <source>Dimensions (x, y, z):</source>
+        <translation>Abmessungen (x, y, z):</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="47"/>
+        <source>Sample type:</source>
+        <translation>Datentyp:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="49"/>
+        <source>Little endian</source>
+        <translation>Little Endian</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="49"/>
+        <source>Big endian</source>
+        <translation>Big Endian</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="50"/>
+        <source>Byte order:</source>
+        <translation>Bytereihenfolge:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="51"/>
+        <source>Spacing (mm):</source>
+        <translation>Abstand (mm):</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="54"/>
+        <source>Header bytes to skip:</source>
+        <translation>Zu überspringende Kopfbytes:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="85"/>
+        <source>The size matches the file.</source>
+        <translation>Die Größe passt zur Datei.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="86"/>
+        <source>This needs %1 bytes, the file has %2.</source>
+        <translation>Dafür sind %1 Byte nötig, die Datei hat %2.</translation>
+    </message>
+</context>
+<context>
+    <name>btview::ScreenshotDialog</name>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="14"/>
+        <source>Save screenshot</source>
+        <translation>Bildschirmfoto speichern</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="17"/>
+        <source>The active view</source>
+        <translation>Die aktive Ansicht</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="17"/>
+        <source>The whole layout</source>
+        <translation>Die ganze Anordnung</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="18"/>
+        <source>Show:</source>
+        <translation>Zeigen:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="20"/>
+        <source>Window size</source>
+        <translation>Fenstergröße</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="20"/>
+        <source>Chosen size</source>
+        <translation>Gewählte Größe</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="21"/>
+        <source>Size:</source>
+        <translation>Größe:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="31"/>
+        <source>Width × height:</source>
+        <translation>Breite × Höhe:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="32"/>
+        <source>Transparent background</source>
+        <translation>Transparenter Hintergrund</translation>
+    </message>
+</context>
+<context>
+    <name>btview::SeriesDialog</name>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="35"/>
+        <source>Choose a series</source>
+        <translation>Serie wählen</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/btview/SeriesDialog.cpp" line="38"/>
+        <source>%1 holds %n series.</source>
+        <translation>
+            <numerusform>%1 enthält %n Serie.</numerusform>
+            <numerusform>%1 enthält %n Serien.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <source>Preview</source>
+        <translation>Vorschau</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <source>Modality</source>
+        <translation>Modalität</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <source>Description</source>
+        <translation>Beschreibung</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <source>Slices</source>
+        <translation>Schichten</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <source>Notes</source>
+        <translation>Hinweise</translation>
+    </message>
+</context>
+<context>
+    <name>btview::SurfacePresets</name>
+    <message>
+        <location filename="../app/btview/SurfacePresets.cpp" line="41"/>
+        <source>Skin</source>
+        <translation>Haut</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SurfacePresets.cpp" line="43"/>
+        <source>Bone</source>
+        <translation>Knochen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SurfacePresets.cpp" line="45"/>
+        <source>Skin over bone</source>
+        <translation>Haut über Knochen</translation>
+    </message>
+</context>
+<context>
+    <name>btview::ViewWidget</name>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="196"/>
+        <source>screenshot: no volume is shown</source>
+        <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
+    </message>
+</context>
 </TS>

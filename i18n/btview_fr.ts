@@ -1,4 +1,919 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="fr">
+<context>
+    <name>btview::AboutDialog</name>
+    <message>
+        <location filename="../app/btview/AboutDialog.cpp" line="11"/>
+        <source>BTView %1
+Qt %2 (built with %3)
+VTK %4
+DCMTK %5
+OpenGL: %6</source>
+        <translation>BTView %1
+Qt %2 (compilé avec %3)
+VTK %4
+DCMTK %5
+OpenGL : %6</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/AboutDialog.cpp" line="14"/>
+        <source>not initialised yet</source>
+        <translation>pas encore initialisé</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/AboutDialog.cpp" line="18"/>
+        <source>About BTView</source>
+        <translation>À propos de BTView</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/AboutDialog.cpp" line="21"/>
+        <source>&lt;h3&gt;BTView&lt;/h3&gt;&lt;p&gt;Exact isosurfaces of CT and MR scans through Bézier-tetrahedron volumes.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;BTView&lt;/h3&gt;&lt;p&gt;Isosurfaces exactes d’examens CT et IRM grâce aux volumes de tétraèdres de Bézier.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>btview::CommandLine</name>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="53"/>
+        <source>Usage: btview [PATH] [options]
+  PATH                   a scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC, .btv
+  --sample               open the bundled sample scan
+  --series S             DICOM series (1-based index or UID)
+  --filter F[:P[:C]]     filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7),
+                         partition and continuity
+  --partition P          freudenthal, face-divided, face-centered
+  --continuity C         c0, c1, c1-soft
+  --iso V[:COLOR[:OPACITY]]...  up to 4 isosurfaces
+  --layout 1|1x2|2x2     views side by side
+  --filters a,b,c,d      one filter per view of the layout
+  --view V               anterior, posterior, left, right, superior, inferior
+  --azimuth DEG, --elevation DEG
+  --perspective, --phong
+Batch mode (no window):
+  --screenshot OUT.png   render offscreen, write the PNG and exit
+  --size WxH             image size (default 800x600, up to 16384x16384)
+  --transparent          transparent background
+</source>
+        <translation>Usage : btview [CHEMIN] [options]
+  CHEMIN                 un examen : dossier ou fichier DICOM, NRRD, MHD, NIfTI, SLC, .btv
+  --sample               ouvrir l’examen d’exemple fourni
+  --series S             série DICOM (indice à partir de 1 ou UID)
+  --filter F[:P[:C]]     filtre (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7),
+                         partition et continuité
+  --partition P          freudenthal, face-divided, face-centered
+  --continuity C         c0, c1, c1-soft
+  --iso V[:COULEUR[:OPACITÉ]]...  jusqu’à 4 isosurfaces
+  --layout 1|1x2|2x2     vues côte à côte
+  --filters a,b,c,d      un filtre par vue de la disposition
+  --view V               anterior, posterior, left, right, superior, inferior
+  --azimuth DEG, --elevation DEG
+  --perspective, --phong
+Mode batch (sans fenêtre) :
+  --screenshot SORTIE.png  rendre hors écran, écrire le PNG et quitter
+  --size LxH             taille de l’image (800x600 par défaut, jusqu’à 16384x16384)
+  --transparent          arrière-plan transparent
+</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="108"/>
+        <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
+        <translation>--iso attend VALEUR[:COULEUR[:OPACITÉ]], pas « %1 »</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="116"/>
+        <source>--iso needs a value</source>
+        <translation>--iso demande une valeur</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="119"/>
+        <source>--screenshot needs a file name</source>
+        <translation>--screenshot demande un nom de fichier</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="122"/>
+        <source>--series needs a value</source>
+        <translation>--series demande une valeur</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="125"/>
+        <source>--filter needs a value</source>
+        <translation>--filter demande une valeur</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="128"/>
+        <source>--filters needs a value</source>
+        <translation>--filters demande une valeur</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="131"/>
+        <source>--partition needs a value</source>
+        <translation>--partition demande une valeur</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="134"/>
+        <source>--continuity needs a value</source>
+        <translation>--continuity demande une valeur</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="141"/>
+        <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
+        <translation>--size attend LxH (1..16384), pas « %1 »</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="146"/>
+        <source>--view takes anterior, posterior, left, right, superior or inferior</source>
+        <translation>--view attend anterior, posterior, left, right, superior ou inferior</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="152"/>
+        <source>%1 takes degrees, not &apos;%2&apos;</source>
+        <translation>%1 attend des degrés, pas « %2 »</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="156"/>
+        <source>--layout needs a value</source>
+        <translation>--layout demande une valeur</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="164"/>
+        <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
+        <translation>--layout attend 1, 1x2 ou 2x2, pas « %1 »</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="166"/>
+        <source>unknown option &apos;%1&apos;</source>
+        <translation>option inconnue « %1 »</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="170"/>
+        <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
+        <translation>un seul examen peut être donné, pas « %1 » et « %2 »</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="174"/>
+        <source>at most %1 isosurfaces</source>
+        <translation>au plus %1 isosurfaces</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="180"/>
+        <source>unknown partition &apos;%1&apos;</source>
+        <translation>partition inconnue « %1 »</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="186"/>
+        <source>unknown continuity &apos;%1&apos;</source>
+        <translation>continuité inconnue « %1 »</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="193"/>
+        <source>unknown filter &apos;%1&apos;</source>
+        <translation>filtre inconnu « %1 »</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="200"/>
+        <source>unknown filter &apos;%1&apos; in --filters</source>
+        <translation>filtre inconnu « %1 » dans --filters</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="204"/>
+        <source>--filters takes at most 4 filters</source>
+        <translation>--filters accepte au plus 4 filtres</translation>
+    </message>
+</context>
+<context>
+    <name>btview::ControlPanel</name>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="137"/>
+        <source>Reconstruction filter</source>
+        <translation>Filtre de reconstruction</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="138"/>
+        <source>&amp;Filter:</source>
+        <translation>&amp;Filtre :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="140"/>
+        <source>&amp;Partition:</source>
+        <translation>&amp;Partition :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="142"/>
+        <source>&amp;Continuity:</source>
+        <translation>&amp;Continuité :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="144"/>
+        <source>Isosurfaces</source>
+        <translation>Isosurfaces</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="147"/>
+        <source>Visible, value, colour, opacity</source>
+        <translation>Visible, valeur, couleur, opacité</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="149"/>
+        <source>Choose the colour</source>
+        <translation>Choisir la couleur</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="150"/>
+        <source>Opacity</source>
+        <translation>Opacité</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="151"/>
+        <source>Isovalue</source>
+        <translation>Isovaleur</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="153"/>
+        <source>View</source>
+        <translation>Vue</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="154"/>
+        <source>&amp;Lighting:</source>
+        <translation>&amp;Éclairage :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="156"/>
+        <source>Gooch (cool to warm)</source>
+        <translation>Gooch (du froid au chaud)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="157"/>
+        <source>Phong</source>
+        <translation>Phong</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="158"/>
+        <source>Perspective projection</source>
+        <translation>Projection en perspective</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="265"/>
+        <source>Surface colour</source>
+        <translation>Couleur de la surface</translation>
+    </message>
+</context>
+<context>
+    <name>btview::Converter</name>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="116"/>
+        <location filename="../app/btview/Converter.cpp" line="139"/>
+        <source>Reading</source>
+        <translation>Lecture</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="170"/>
+        <source>Converting (%1)</source>
+        <translation>Conversion (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="188"/>
+        <source>Done</source>
+        <translation>Terminé</translation>
+    </message>
+</context>
+<context>
+    <name>btview::FilterChoice</name>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="51"/>
+        <source>Cubic B-spline</source>
+        <translation>B-spline cubique</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="53"/>
+        <source>Catmull-Rom</source>
+        <translation>Catmull-Rom</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="55"/>
+        <source>Gaussian σ 0.5</source>
+        <translation>Gaussienne σ 0,5</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="57"/>
+        <source>Gaussian σ 0.6</source>
+        <translation>Gaussienne σ 0,6</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="59"/>
+        <source>Gaussian σ 0.7</source>
+        <translation>Gaussienne σ 0,7</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="67"/>
+        <source>Freudenthal (6 per voxel)</source>
+        <translation>Freudenthal (6 par voxel)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="69"/>
+        <source>Face-divided (12 per voxel)</source>
+        <translation>Faces divisées (12 par voxel)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="71"/>
+        <source>Face-centred (24 per voxel)</source>
+        <translation>Centrée sur les faces (24 par voxel)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="79"/>
+        <source>C0</source>
+        <translation>C0</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="81"/>
+        <source>C1 (exact)</source>
+        <translation>C1 (exacte)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="83"/>
+        <source>C1 (soft)</source>
+        <translation>C1 (souple)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="91"/>
+        <source>Smooth surfaces with little noise, but fine detail is slightly blurred.</source>
+        <translation>Surfaces lisses et peu bruitées, mais les détails fins sont légèrement flous.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="93"/>
+        <source>Interpolates the samples: sharpest detail, with slight ringing at edges.</source>
+        <translation>Interpole les échantillons : détails les plus nets, avec un léger rebond aux bords.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="95"/>
+        <source>The sharpest Gaussian; the hardest to fit, so its fit error is the largest.</source>
+        <translation>La gaussienne la plus nette ; la plus difficile à ajuster, d’où la plus grande erreur d’ajustement.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="97"/>
+        <source>A balance between sharpness and smoothing.</source>
+        <translation>Un équilibre entre netteté et lissage.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="99"/>
+        <source>The smoothest surfaces and the lowest fit error; small structures fade.</source>
+        <translation>Les surfaces les plus lisses et la plus faible erreur d’ajustement ; les petites structures s’estompent.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="107"/>
+        <source>Fewest tetrahedra: fastest and smallest, but the largest fit error.</source>
+        <translation>Le moins de tétraèdres : le plus rapide et le plus compact, mais la plus grande erreur d’ajustement.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="109"/>
+        <source>Twice the tetrahedra of Freudenthal, with a clearly smaller fit error.</source>
+        <translation>Deux fois plus de tétraèdres que Freudenthal, avec une erreur d’ajustement nettement plus faible.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="111"/>
+        <source>The most accurate fit, and the only one with exact C1; four times the memory.</source>
+        <translation>L’ajustement le plus précis, le seul avec C1 exacte ; quatre fois plus de mémoire.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="119"/>
+        <source>Continuous values; normals may crease slightly between tetrahedra.</source>
+        <translation>Valeurs continues ; les normales peuvent former de légers plis entre les tétraèdres.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="121"/>
+        <source>Smooth normals everywhere, exactly; needs the face-centred partition.</source>
+        <translation>Normales exactement lisses partout ; nécessite la partition centrée sur les faces.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="123"/>
+        <source>Nearly smooth normals on every partition, at a small cost in accuracy.</source>
+        <translation>Normales presque lisses sur toutes les partitions, au prix d’une légère perte de précision.</translation>
+    </message>
+</context>
+<context>
+    <name>btview::HistogramWidget</name>
+    <message>
+        <location filename="../app/btview/HistogramWidget.cpp" line="15"/>
+        <source>Drag a marker to move its isovalue</source>
+        <translation>Faites glisser un repère pour déplacer son isovaleur</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/HistogramWidget.cpp" line="53"/>
+        <source>No scan</source>
+        <translation>Aucun examen</translation>
+    </message>
+</context>
+<context>
+    <name>btview::MainWindow</name>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="256"/>
+        <location filename="../app/btview/MainWindow.cpp" line="420"/>
+        <source>BTView</source>
+        <translation>BTView</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="256"/>
+        <source>%1 — BTView</source>
+        <translation>%1 — BTView</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="257"/>
+        <source>&amp;File</source>
+        <translation>&amp;Fichier</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="258"/>
+        <source>Open &amp;Recent</source>
+        <translation>Fichiers &amp;récents</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="259"/>
+        <source>&amp;View</source>
+        <translation>&amp;Affichage</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="260"/>
+        <source>&amp;Layout</source>
+        <translation>&amp;Disposition</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="261"/>
+        <source>&amp;Settings</source>
+        <translation>&amp;Paramètres</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="262"/>
+        <source>&amp;Language</source>
+        <translation>&amp;Langue</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="263"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Aide</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="264"/>
+        <source>&amp;Open Scan File…</source>
+        <translation>&amp;Ouvrir un fichier d’examen…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="265"/>
+        <source>Open &amp;DICOM Folder…</source>
+        <translation>Ouvrir un dossier &amp;DICOM…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="266"/>
+        <source>Open &amp;Sample Scan</source>
+        <translation>Ouvrir l’&amp;exemple</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="267"/>
+        <source>&amp;Save Screenshot…</source>
+        <translation>&amp;Enregistrer une capture…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="268"/>
+        <source>&amp;Copy View to Clipboard</source>
+        <translation>&amp;Copier la vue dans le presse-papiers</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="269"/>
+        <source>&amp;Export Isosurface Mesh…</source>
+        <translation>E&amp;xporter le maillage de l’isosurface…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="270"/>
+        <source>C&amp;ancel Conversion</source>
+        <translation>&amp;Annuler la conversion</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="271"/>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quitter</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="272"/>
+        <source>&amp;Anterior</source>
+        <translation>&amp;Antérieure</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="272"/>
+        <source>&amp;Posterior</source>
+        <translation>&amp;Postérieure</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="272"/>
+        <source>&amp;Left</source>
+        <translation>&amp;Gauche</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="273"/>
+        <source>&amp;Right</source>
+        <translation>&amp;Droite</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="273"/>
+        <source>&amp;Superior</source>
+        <translation>&amp;Supérieure</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="273"/>
+        <source>&amp;Inferior</source>
+        <translation>&amp;Inférieure</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="276"/>
+        <source>Reset &amp;Camera</source>
+        <translation>Réinitialiser la &amp;caméra</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="277"/>
+        <source>&amp;Perspective Projection</source>
+        <translation>Projection en p&amp;erspective</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="278"/>
+        <source>&amp;Gooch Lighting</source>
+        <translation>Éclairage &amp;Gooch</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="279"/>
+        <source>P&amp;hong Lighting</source>
+        <translation>Éclairage P&amp;hong</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="280"/>
+        <source>&amp;Single View</source>
+        <translation>Vue &amp;unique</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="281"/>
+        <source>&amp;1 × 2 Views</source>
+        <translation>&amp;1 × 2 vues</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="282"/>
+        <source>&amp;2 × 2 Views</source>
+        <translation>&amp;2 × 2 vues</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="283"/>
+        <source>Lin&amp;k Cameras</source>
+        <translation>&amp;Lier les caméras</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="284"/>
+        <source>&amp;About BTView</source>
+        <translation>À &amp;propos de BTView</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="285"/>
+        <source>Controls</source>
+        <translation>Commandes</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="286"/>
+        <source>Log</source>
+        <translation>Journal</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="287"/>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="289"/>
+        <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
+        <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="315"/>
+        <source>No translation for &apos;%1&apos;; using English.</source>
+        <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="418"/>
+        <source>Error: %1</source>
+        <translation>Erreur : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="440"/>
+        <source>GPU: %1 MiB</source>
+        <translation>GPU : %1 Mio</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="442"/>
+        <source>Tetrahedra: %1</source>
+        <translation>Tétraèdres : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="444"/>
+        <source>Frame: %1 ms</source>
+        <translation>Image : %1 ms</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="47"/>
+        <source>%1: no such file or folder</source>
+        <translation>%1 : fichier ou dossier introuvable</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="56"/>
+        <source>Looking for DICOM series in %1</source>
+        <translation>Recherche de séries DICOM dans %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="82"/>
+        <source>Skipped %1</source>
+        <translation>Ignoré : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="107"/>
+        <source>Opening %1</source>
+        <translation>Ouverture de %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="143"/>
+        <source>Opening %1…</source>
+        <translation>Ouverture de %1…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="152"/>
+        <source>%1: %2 s left</source>
+        <translation>%1 : encore %2 s</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="166"/>
+        <source>Warning: %1</source>
+        <translation>Avertissement : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="169"/>
+        <source>Cancelled; the views are unchanged.</source>
+        <translation>Annulé ; les vues sont inchangées.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="211"/>
+        <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
+        <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="223"/>
+        <source>Converted with %1: %2 MiB of weights</source>
+        <translation>Converti avec %1 : %2 Mio de poids</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="262"/>
+        <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
+        <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="387"/>
+        <source>(converting; showing the previous filter)</source>
+        <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="445"/>
+        <source>Saved %1 (%2 × %3)</source>
+        <translation>%1 enregistré (%2 × %3)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="448"/>
+        <source>screenshot: cannot write %1</source>
+        <translation>capture : impossible d’écrire %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="460"/>
+        <source>Nothing to save yet: open a scan first.</source>
+        <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
+        <source>Save screenshot</source>
+        <translation>Enregistrer une capture</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="468"/>
+        <source>PNG images (*.png)</source>
+        <translation>Images PNG (*.png)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="485"/>
+        <source>Copied the view to the clipboard.</source>
+        <translation>La vue a été copiée dans le presse-papiers.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="492"/>
+        <source>Nothing to export: open a scan and show an isosurface first.</source>
+        <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="498"/>
+        <source>Export isosurface mesh</source>
+        <translation>Exporter le maillage de l’isosurface</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="499"/>
+        <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
+        <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
+        <source>Exporting the isosurface at %1 to %2…</source>
+        <translation>Export de l’isosurface à %1 vers %2…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
+        <source>Wrote %1 triangles to %2</source>
+        <translation>%1 triangles écrits dans %2</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
+        <source>Open scan</source>
+        <translation>Ouvrir un examen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="514"/>
+        <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
+        <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
+        <source>Open DICOM folder</source>
+        <translation>Ouvrir un dossier DICOM</translation>
+    </message>
+</context>
+<context>
+    <name>btview::RawDialog</name>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="23"/>
+        <source>Read raw volume</source>
+        <translation>Lire un volume brut</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="27"/>
+        <source>%1 (%2 bytes)</source>
+        <translation>%1 (%2 octets)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="42"/>
+        <source>Dimensions (x, y, z):</source>
+        <translation>Dimensions (x, y, z) :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="47"/>
+        <source>Sample type:</source>
+        <translation>Type d’échantillon :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="49"/>
+        <source>Little endian</source>
+        <translation>Petit-boutiste</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="49"/>
+        <source>Big endian</source>
+        <translation>Gros-boutiste</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="50"/>
+        <source>Byte order:</source>
+        <translation>Ordre des octets :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="51"/>
+        <source>Spacing (mm):</source>
+        <translation>Espacement (mm) :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="54"/>
+        <source>Header bytes to skip:</source>
+        <translation>Octets d’en-tête à ignorer :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="85"/>
+        <source>The size matches the file.</source>
+        <translation>La taille correspond au fichier.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RawDialog.cpp" line="86"/>
+        <source>This needs %1 bytes, the file has %2.</source>
+        <translation>Il faut %1 octets, le fichier en a %2.</translation>
+    </message>
+</context>
+<context>
+    <name>btview::ScreenshotDialog</name>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="14"/>
+        <source>Save screenshot</source>
+        <translation>Enregistrer une capture</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="17"/>
+        <source>The active view</source>
+        <translation>La vue active</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="17"/>
+        <source>The whole layout</source>
+        <translation>Toute la disposition</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="18"/>
+        <source>Show:</source>
+        <translation>Montrer :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="20"/>
+        <source>Window size</source>
+        <translation>Taille de la fenêtre</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="20"/>
+        <source>Chosen size</source>
+        <translation>Taille choisie</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="21"/>
+        <source>Size:</source>
+        <translation>Taille :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="31"/>
+        <source>Width × height:</source>
+        <translation>Largeur × hauteur :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="32"/>
+        <source>Transparent background</source>
+        <translation>Arrière-plan transparent</translation>
+    </message>
+</context>
+<context>
+    <name>btview::SeriesDialog</name>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="35"/>
+        <source>Choose a series</source>
+        <translation>Choisir une série</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/btview/SeriesDialog.cpp" line="38"/>
+        <source>%1 holds %n series.</source>
+        <translation>
+            <numerusform>%1 contient %n série.</numerusform>
+            <numerusform>%1 contient %n séries.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <source>Preview</source>
+        <translation>Aperçu</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <source>Modality</source>
+        <translation>Modalité</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <source>Description</source>
+        <translation>Description</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <source>Slices</source>
+        <translation>Coupes</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <source>Notes</source>
+        <translation>Remarques</translation>
+    </message>
+</context>
+<context>
+    <name>btview::SurfacePresets</name>
+    <message>
+        <location filename="../app/btview/SurfacePresets.cpp" line="41"/>
+        <source>Skin</source>
+        <translation>Peau</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SurfacePresets.cpp" line="43"/>
+        <source>Bone</source>
+        <translation>Os</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SurfacePresets.cpp" line="45"/>
+        <source>Skin over bone</source>
+        <translation>Peau sur os</translation>
+    </message>
+</context>
+<context>
+    <name>btview::ViewWidget</name>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="196"/>
+        <source>screenshot: no volume is shown</source>
+        <translation>capture : aucun volume n’est affiché</translation>
+    </message>
+</context>
 </TS>

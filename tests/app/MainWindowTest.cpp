@@ -254,12 +254,13 @@ void MainWindowTest::germanMenus() {
   QCOMPARE(w.language(), QStringLiteral("de"));
   QCOMPARE(w.fileMenu()->title(), QStringLiteral("&Datei"));
   auto *combo = w.controlPanel()->findChild<QComboBox *>(QStringLiteral("shadingCombo"));
-  QVERIFY(combo->itemText(0).contains(QStringLiteral("Gooch")));
-  QVERIFY(combo->itemText(0) != QStringLiteral("Gooch (cool to warm)"));
+  // The panel follows through the LanguageChange event, which Qt delivers from the event loop.
+  QTRY_COMPARE(combo->itemText(0), QStringLiteral("Gooch (kalt nach warm)"));
   w.setLanguage(QStringLiteral("fr"));
   QCOMPARE(w.fileMenu()->title(), QStringLiteral("&Fichier"));
   w.setLanguage(QStringLiteral("en"));
   QCOMPARE(w.fileMenu()->title(), QStringLiteral("&File"));
+  QTRY_COMPARE(combo->itemText(0), QStringLiteral("Gooch (cool to warm)"));
 }
 
 void MainWindowTest::batchScreenshot() {
