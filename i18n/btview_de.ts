@@ -48,7 +48,7 @@ OpenGL: %6</translation>
   --layout 1|1x2|2x2     views side by side
   --filters a,b,c,d      one filter per view of the layout
   --view V               anterior, posterior, left, right, superior, inferior
-  --azimuth DEG, --elevation DEG
+  --azimuth DEG, --elevation DEG, --zoom FACTOR
   --perspective, --phong
 Batch mode (no window):
   --screenshot OUT.png   render offscreen, write the PNG and exit
@@ -67,7 +67,7 @@ Batch mode (no window):
   --layout 1|1x2|2x2     Ansichten nebeneinander
   --filters a,b,c,d      ein Filter je Ansicht der Anordnung
   --view V               anterior, posterior, left, right, superior, inferior
-  --azimuth GRAD, --elevation GRAD
+  --azimuth GRAD, --elevation GRAD, --zoom FAKTOR
   --perspective, --phong
 Stapelbetrieb (ohne Fenster):
   --screenshot AUS.png   ohne Bildschirm rendern, das PNG schreiben und beenden
@@ -131,52 +131,57 @@ Stapelbetrieb (ohne Fenster):
         <translation>%1 erwartet Grad, nicht „%2“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="156"/>
+        <location filename="../app/btview/CommandLine.cpp" line="158"/>
+        <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
+        <translation>--zoom erwartet einen Faktor zwischen 0,05 und 50, nicht „%1“</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="162"/>
         <source>--layout needs a value</source>
         <translation>--layout braucht einen Wert</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="164"/>
+        <location filename="../app/btview/CommandLine.cpp" line="170"/>
         <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
         <translation>--layout erwartet 1, 1x2 oder 2x2, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="166"/>
+        <location filename="../app/btview/CommandLine.cpp" line="172"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>unbekannte Option „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="170"/>
+        <location filename="../app/btview/CommandLine.cpp" line="176"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht „%1“ und „%2“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="174"/>
+        <location filename="../app/btview/CommandLine.cpp" line="180"/>
         <source>at most %1 isosurfaces</source>
         <translation>höchstens %1 Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="180"/>
+        <location filename="../app/btview/CommandLine.cpp" line="186"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>unbekannte Zerlegung „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="186"/>
+        <location filename="../app/btview/CommandLine.cpp" line="192"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>unbekannte Stetigkeit „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="193"/>
+        <location filename="../app/btview/CommandLine.cpp" line="199"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>unbekannter Filter „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="200"/>
+        <location filename="../app/btview/CommandLine.cpp" line="206"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>unbekannter Filter „%1“ in --filters</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="204"/>
+        <location filename="../app/btview/CommandLine.cpp" line="210"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters nimmt höchstens 4 Filter</translation>
     </message>
@@ -281,112 +286,132 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::FilterChoice</name>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="51"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="52"/>
+        <source>Freudenthal</source>
+        <translation>Freudenthal</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="55"/>
+        <source>face-divided</source>
+        <translation>flächengeteilt</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="58"/>
+        <source>face-centred</source>
+        <translation>flächenzentriert</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="61"/>
+        <source>%1, %2, %3</source>
+        <translation>%1, %2, %3</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="67"/>
         <source>Cubic B-spline</source>
         <translation>Kubischer B-Spline</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="53"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="69"/>
         <source>Catmull-Rom</source>
         <translation>Catmull-Rom</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="55"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="71"/>
         <source>Gaussian σ 0.5</source>
         <translation>Gauß σ 0,5</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="57"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="73"/>
         <source>Gaussian σ 0.6</source>
         <translation>Gauß σ 0,6</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="59"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="75"/>
         <source>Gaussian σ 0.7</source>
         <translation>Gauß σ 0,7</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="67"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="83"/>
         <source>Freudenthal (6 per voxel)</source>
         <translation>Freudenthal (6 je Voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="69"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="85"/>
         <source>Face-divided (12 per voxel)</source>
         <translation>Flächengeteilt (12 je Voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="71"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="87"/>
         <source>Face-centred (24 per voxel)</source>
         <translation>Flächenzentriert (24 je Voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="79"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="95"/>
         <source>C0</source>
         <translation>C0</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="81"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="97"/>
         <source>C1 (exact)</source>
         <translation>C1 (exakt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="83"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="99"/>
         <source>C1 (soft)</source>
         <translation>C1 (weich)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="91"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="107"/>
         <source>Smooth surfaces with little noise, but fine detail is slightly blurred.</source>
         <translation>Glatte Flächen mit wenig Rauschen, feine Details werden aber leicht unscharf.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="93"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="109"/>
         <source>Interpolates the samples: sharpest detail, with slight ringing at edges.</source>
         <translation>Interpoliert die Abtastwerte: schärfste Details, mit leichtem Überschwingen an Kanten.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="95"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="111"/>
         <source>The sharpest Gaussian; the hardest to fit, so its fit error is the largest.</source>
         <translation>Der schärfste Gauß-Filter; am schwersten anzupassen, daher mit dem größten Anpassungsfehler.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="97"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="113"/>
         <source>A balance between sharpness and smoothing.</source>
         <translation>Ein Ausgleich zwischen Schärfe und Glättung.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="99"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="115"/>
         <source>The smoothest surfaces and the lowest fit error; small structures fade.</source>
         <translation>Die glattesten Flächen und der kleinste Anpassungsfehler; kleine Strukturen verblassen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="107"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="123"/>
         <source>Fewest tetrahedra: fastest and smallest, but the largest fit error.</source>
         <translation>Die wenigsten Tetraeder: am schnellsten und kleinsten, aber mit dem größten Anpassungsfehler.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="109"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="125"/>
         <source>Twice the tetrahedra of Freudenthal, with a clearly smaller fit error.</source>
         <translation>Doppelt so viele Tetraeder wie Freudenthal, mit deutlich kleinerem Anpassungsfehler.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="111"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="127"/>
         <source>The most accurate fit, and the only one with exact C1; four times the memory.</source>
         <translation>Die genaueste Anpassung und die einzige mit exaktem C1; viermal so viel Speicher.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="119"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="135"/>
         <source>Continuous values; normals may crease slightly between tetrahedra.</source>
         <translation>Stetige Werte; die Normalen können zwischen Tetraedern leicht knicken.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="121"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="137"/>
         <source>Smooth normals everywhere, exactly; needs the face-centred partition.</source>
         <translation>Überall exakt glatte Normalen; erfordert die flächenzentrierte Zerlegung.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="123"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="139"/>
         <source>Nearly smooth normals on every partition, at a small cost in accuracy.</source>
         <translation>Nahezu glatte Normalen auf jeder Zerlegung, bei etwas geringerer Genauigkeit.</translation>
     </message>
@@ -407,338 +432,338 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="256"/>
-        <location filename="../app/btview/MainWindow.cpp" line="420"/>
+        <location filename="../app/btview/MainWindow.cpp" line="261"/>
+        <location filename="../app/btview/MainWindow.cpp" line="425"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="256"/>
+        <location filename="../app/btview/MainWindow.cpp" line="261"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="257"/>
+        <location filename="../app/btview/MainWindow.cpp" line="262"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="258"/>
+        <location filename="../app/btview/MainWindow.cpp" line="263"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="259"/>
+        <location filename="../app/btview/MainWindow.cpp" line="264"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="260"/>
+        <location filename="../app/btview/MainWindow.cpp" line="265"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="261"/>
+        <location filename="../app/btview/MainWindow.cpp" line="266"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="262"/>
+        <location filename="../app/btview/MainWindow.cpp" line="267"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="263"/>
+        <location filename="../app/btview/MainWindow.cpp" line="268"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="264"/>
+        <location filename="../app/btview/MainWindow.cpp" line="269"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="265"/>
+        <location filename="../app/btview/MainWindow.cpp" line="270"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="266"/>
+        <location filename="../app/btview/MainWindow.cpp" line="271"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="267"/>
+        <location filename="../app/btview/MainWindow.cpp" line="272"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="268"/>
+        <location filename="../app/btview/MainWindow.cpp" line="273"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="269"/>
+        <location filename="../app/btview/MainWindow.cpp" line="274"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="270"/>
+        <location filename="../app/btview/MainWindow.cpp" line="275"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="271"/>
+        <location filename="../app/btview/MainWindow.cpp" line="276"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="272"/>
+        <location filename="../app/btview/MainWindow.cpp" line="277"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="272"/>
+        <location filename="../app/btview/MainWindow.cpp" line="277"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="272"/>
+        <location filename="../app/btview/MainWindow.cpp" line="277"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="273"/>
+        <location filename="../app/btview/MainWindow.cpp" line="278"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="273"/>
+        <location filename="../app/btview/MainWindow.cpp" line="278"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="273"/>
+        <location filename="../app/btview/MainWindow.cpp" line="278"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="276"/>
+        <location filename="../app/btview/MainWindow.cpp" line="281"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="277"/>
+        <location filename="../app/btview/MainWindow.cpp" line="282"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="278"/>
+        <location filename="../app/btview/MainWindow.cpp" line="283"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="279"/>
+        <location filename="../app/btview/MainWindow.cpp" line="284"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="280"/>
+        <location filename="../app/btview/MainWindow.cpp" line="285"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="281"/>
+        <location filename="../app/btview/MainWindow.cpp" line="286"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="282"/>
+        <location filename="../app/btview/MainWindow.cpp" line="287"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="283"/>
+        <location filename="../app/btview/MainWindow.cpp" line="288"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="284"/>
+        <location filename="../app/btview/MainWindow.cpp" line="289"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="285"/>
+        <location filename="../app/btview/MainWindow.cpp" line="290"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="286"/>
+        <location filename="../app/btview/MainWindow.cpp" line="291"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="287"/>
+        <location filename="../app/btview/MainWindow.cpp" line="292"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="289"/>
+        <location filename="../app/btview/MainWindow.cpp" line="294"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="315"/>
+        <location filename="../app/btview/MainWindow.cpp" line="320"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="418"/>
+        <location filename="../app/btview/MainWindow.cpp" line="423"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="440"/>
+        <location filename="../app/btview/MainWindow.cpp" line="445"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="442"/>
+        <location filename="../app/btview/MainWindow.cpp" line="447"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="444"/>
+        <location filename="../app/btview/MainWindow.cpp" line="449"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="47"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="48"/>
         <source>%1: no such file or folder</source>
         <translation>%1: Datei oder Ordner nicht gefunden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="56"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="57"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Suche DICOM-Serien in %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="82"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="83"/>
         <source>Skipped %1</source>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="107"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="108"/>
         <source>Opening %1</source>
         <translation>Öffne %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="143"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="144"/>
         <source>Opening %1…</source>
         <translation>Öffne %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="152"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="153"/>
         <source>%1: %2 s left</source>
         <translation>%1: noch %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="166"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="167"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="169"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="170"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="211"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="212"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="223"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="224"/>
         <source>Converted with %1: %2 MiB of weights</source>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="262"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="263"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="387"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="386"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="445"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="448"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="448"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="451"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="460"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="463"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="470"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="468"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="485"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="488"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="492"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="495"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="498"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="501"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="499"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="502"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="509"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="516"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="514"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="517"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="524"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -911,7 +936,7 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="196"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="204"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>

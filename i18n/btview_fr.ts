@@ -48,7 +48,7 @@ OpenGL : %6</translation>
   --layout 1|1x2|2x2     views side by side
   --filters a,b,c,d      one filter per view of the layout
   --view V               anterior, posterior, left, right, superior, inferior
-  --azimuth DEG, --elevation DEG
+  --azimuth DEG, --elevation DEG, --zoom FACTOR
   --perspective, --phong
 Batch mode (no window):
   --screenshot OUT.png   render offscreen, write the PNG and exit
@@ -67,7 +67,7 @@ Batch mode (no window):
   --layout 1|1x2|2x2     vues côte à côte
   --filters a,b,c,d      un filtre par vue de la disposition
   --view V               anterior, posterior, left, right, superior, inferior
-  --azimuth DEG, --elevation DEG
+  --azimuth DEG, --elevation DEG, --zoom FACTEUR
   --perspective, --phong
 Mode batch (sans fenêtre) :
   --screenshot SORTIE.png  rendre hors écran, écrire le PNG et quitter
@@ -131,52 +131,57 @@ Mode batch (sans fenêtre) :
         <translation>%1 attend des degrés, pas « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="156"/>
+        <location filename="../app/btview/CommandLine.cpp" line="158"/>
+        <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
+        <translation>--zoom attend un facteur entre 0,05 et 50, pas « %1 »</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="162"/>
         <source>--layout needs a value</source>
         <translation>--layout demande une valeur</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="164"/>
+        <location filename="../app/btview/CommandLine.cpp" line="170"/>
         <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
         <translation>--layout attend 1, 1x2 ou 2x2, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="166"/>
+        <location filename="../app/btview/CommandLine.cpp" line="172"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>option inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="170"/>
+        <location filename="../app/btview/CommandLine.cpp" line="176"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>un seul examen peut être donné, pas « %1 » et « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="174"/>
+        <location filename="../app/btview/CommandLine.cpp" line="180"/>
         <source>at most %1 isosurfaces</source>
         <translation>au plus %1 isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="180"/>
+        <location filename="../app/btview/CommandLine.cpp" line="186"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>partition inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="186"/>
+        <location filename="../app/btview/CommandLine.cpp" line="192"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>continuité inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="193"/>
+        <location filename="../app/btview/CommandLine.cpp" line="199"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>filtre inconnu « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="200"/>
+        <location filename="../app/btview/CommandLine.cpp" line="206"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>filtre inconnu « %1 » dans --filters</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="204"/>
+        <location filename="../app/btview/CommandLine.cpp" line="210"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters accepte au plus 4 filtres</translation>
     </message>
@@ -281,112 +286,132 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::FilterChoice</name>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="51"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="52"/>
+        <source>Freudenthal</source>
+        <translation>Freudenthal</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="55"/>
+        <source>face-divided</source>
+        <translation>faces divisées</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="58"/>
+        <source>face-centred</source>
+        <translation>centrée sur les faces</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="61"/>
+        <source>%1, %2, %3</source>
+        <translation>%1, %2, %3</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterChoice.cpp" line="67"/>
         <source>Cubic B-spline</source>
         <translation>B-spline cubique</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="53"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="69"/>
         <source>Catmull-Rom</source>
         <translation>Catmull-Rom</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="55"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="71"/>
         <source>Gaussian σ 0.5</source>
         <translation>Gaussienne σ 0,5</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="57"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="73"/>
         <source>Gaussian σ 0.6</source>
         <translation>Gaussienne σ 0,6</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="59"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="75"/>
         <source>Gaussian σ 0.7</source>
         <translation>Gaussienne σ 0,7</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="67"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="83"/>
         <source>Freudenthal (6 per voxel)</source>
         <translation>Freudenthal (6 par voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="69"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="85"/>
         <source>Face-divided (12 per voxel)</source>
         <translation>Faces divisées (12 par voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="71"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="87"/>
         <source>Face-centred (24 per voxel)</source>
         <translation>Centrée sur les faces (24 par voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="79"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="95"/>
         <source>C0</source>
         <translation>C0</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="81"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="97"/>
         <source>C1 (exact)</source>
         <translation>C1 (exacte)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="83"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="99"/>
         <source>C1 (soft)</source>
         <translation>C1 (souple)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="91"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="107"/>
         <source>Smooth surfaces with little noise, but fine detail is slightly blurred.</source>
         <translation>Surfaces lisses et peu bruitées, mais les détails fins sont légèrement flous.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="93"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="109"/>
         <source>Interpolates the samples: sharpest detail, with slight ringing at edges.</source>
         <translation>Interpole les échantillons : détails les plus nets, avec un léger rebond aux bords.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="95"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="111"/>
         <source>The sharpest Gaussian; the hardest to fit, so its fit error is the largest.</source>
         <translation>La gaussienne la plus nette ; la plus difficile à ajuster, d’où la plus grande erreur d’ajustement.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="97"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="113"/>
         <source>A balance between sharpness and smoothing.</source>
         <translation>Un équilibre entre netteté et lissage.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="99"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="115"/>
         <source>The smoothest surfaces and the lowest fit error; small structures fade.</source>
         <translation>Les surfaces les plus lisses et la plus faible erreur d’ajustement ; les petites structures s’estompent.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="107"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="123"/>
         <source>Fewest tetrahedra: fastest and smallest, but the largest fit error.</source>
         <translation>Le moins de tétraèdres : le plus rapide et le plus compact, mais la plus grande erreur d’ajustement.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="109"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="125"/>
         <source>Twice the tetrahedra of Freudenthal, with a clearly smaller fit error.</source>
         <translation>Deux fois plus de tétraèdres que Freudenthal, avec une erreur d’ajustement nettement plus faible.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="111"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="127"/>
         <source>The most accurate fit, and the only one with exact C1; four times the memory.</source>
         <translation>L’ajustement le plus précis, le seul avec C1 exacte ; quatre fois plus de mémoire.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="119"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="135"/>
         <source>Continuous values; normals may crease slightly between tetrahedra.</source>
         <translation>Valeurs continues ; les normales peuvent former de légers plis entre les tétraèdres.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="121"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="137"/>
         <source>Smooth normals everywhere, exactly; needs the face-centred partition.</source>
         <translation>Normales exactement lisses partout ; nécessite la partition centrée sur les faces.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="123"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="139"/>
         <source>Nearly smooth normals on every partition, at a small cost in accuracy.</source>
         <translation>Normales presque lisses sur toutes les partitions, au prix d’une légère perte de précision.</translation>
     </message>
@@ -407,338 +432,338 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="256"/>
-        <location filename="../app/btview/MainWindow.cpp" line="420"/>
+        <location filename="../app/btview/MainWindow.cpp" line="261"/>
+        <location filename="../app/btview/MainWindow.cpp" line="425"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="256"/>
+        <location filename="../app/btview/MainWindow.cpp" line="261"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="257"/>
+        <location filename="../app/btview/MainWindow.cpp" line="262"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="258"/>
+        <location filename="../app/btview/MainWindow.cpp" line="263"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="259"/>
+        <location filename="../app/btview/MainWindow.cpp" line="264"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="260"/>
+        <location filename="../app/btview/MainWindow.cpp" line="265"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="261"/>
+        <location filename="../app/btview/MainWindow.cpp" line="266"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="262"/>
+        <location filename="../app/btview/MainWindow.cpp" line="267"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="263"/>
+        <location filename="../app/btview/MainWindow.cpp" line="268"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="264"/>
+        <location filename="../app/btview/MainWindow.cpp" line="269"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="265"/>
+        <location filename="../app/btview/MainWindow.cpp" line="270"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="266"/>
+        <location filename="../app/btview/MainWindow.cpp" line="271"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="267"/>
+        <location filename="../app/btview/MainWindow.cpp" line="272"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="268"/>
+        <location filename="../app/btview/MainWindow.cpp" line="273"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="269"/>
+        <location filename="../app/btview/MainWindow.cpp" line="274"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="270"/>
+        <location filename="../app/btview/MainWindow.cpp" line="275"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="271"/>
+        <location filename="../app/btview/MainWindow.cpp" line="276"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="272"/>
+        <location filename="../app/btview/MainWindow.cpp" line="277"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="272"/>
+        <location filename="../app/btview/MainWindow.cpp" line="277"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="272"/>
+        <location filename="../app/btview/MainWindow.cpp" line="277"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="273"/>
+        <location filename="../app/btview/MainWindow.cpp" line="278"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="273"/>
+        <location filename="../app/btview/MainWindow.cpp" line="278"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="273"/>
+        <location filename="../app/btview/MainWindow.cpp" line="278"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="276"/>
+        <location filename="../app/btview/MainWindow.cpp" line="281"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="277"/>
+        <location filename="../app/btview/MainWindow.cpp" line="282"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="278"/>
+        <location filename="../app/btview/MainWindow.cpp" line="283"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="279"/>
+        <location filename="../app/btview/MainWindow.cpp" line="284"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="280"/>
+        <location filename="../app/btview/MainWindow.cpp" line="285"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="281"/>
+        <location filename="../app/btview/MainWindow.cpp" line="286"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="282"/>
+        <location filename="../app/btview/MainWindow.cpp" line="287"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="283"/>
+        <location filename="../app/btview/MainWindow.cpp" line="288"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="284"/>
+        <location filename="../app/btview/MainWindow.cpp" line="289"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="285"/>
+        <location filename="../app/btview/MainWindow.cpp" line="290"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="286"/>
+        <location filename="../app/btview/MainWindow.cpp" line="291"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="287"/>
+        <location filename="../app/btview/MainWindow.cpp" line="292"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="289"/>
+        <location filename="../app/btview/MainWindow.cpp" line="294"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="315"/>
+        <location filename="../app/btview/MainWindow.cpp" line="320"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="418"/>
+        <location filename="../app/btview/MainWindow.cpp" line="423"/>
         <source>Error: %1</source>
         <translation>Erreur : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="440"/>
+        <location filename="../app/btview/MainWindow.cpp" line="445"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="442"/>
+        <location filename="../app/btview/MainWindow.cpp" line="447"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="444"/>
+        <location filename="../app/btview/MainWindow.cpp" line="449"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="47"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="48"/>
         <source>%1: no such file or folder</source>
         <translation>%1 : fichier ou dossier introuvable</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="56"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="57"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Recherche de séries DICOM dans %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="82"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="83"/>
         <source>Skipped %1</source>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="107"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="108"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="143"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="144"/>
         <source>Opening %1…</source>
         <translation>Ouverture de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="152"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="153"/>
         <source>%1: %2 s left</source>
         <translation>%1 : encore %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="166"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="167"/>
         <source>Warning: %1</source>
         <translation>Avertissement : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="169"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="170"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="211"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="212"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="223"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="224"/>
         <source>Converted with %1: %2 MiB of weights</source>
         <translation>Converti avec %1 : %2 Mio de poids</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="262"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="263"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="387"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="386"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="445"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="448"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="448"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="451"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="460"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="463"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="470"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="468"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="485"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="488"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="492"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="495"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="498"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="501"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="499"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="502"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="509"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="516"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="514"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="517"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="524"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -911,7 +936,7 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="196"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="204"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
     </message>

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds BTView and shows the bundled sample scan (VTK's quarter-resolution head CT): converts it
 # to a BT volume with btvol, renders skin (30% opaque) over bone headless to a PNG, and prints the
-# PNG's path. The workstation will open the same sample in a window where a display exists.
+# PNG's path. Where a display exists (and BTV_HEADLESS is unset) it then opens the same sample in
+# the workstation, btview.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/deps.sh >&2
@@ -17,3 +18,8 @@ $btvol convert tests/data/vtk-headsq/quarter-lps.nhdr -o "$out/headsq.btv" \
 $btvol render "$out/headsq.btv" -o "$out/headsq.png" --size 512x512 \
   --iso 500:skin:0.3 --iso 1150:bone --view anterior --azimuth 30 --elevation 10 >/dev/null
 echo "$out/headsq.png"
+if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -z "${BTV_HEADLESS:-}" ]; then
+  if cmake --build --preset release -j "$(nproc)" --target btview >&2; then
+    exec ./build/release/app/btview/btview --sample
+  fi
+fi

@@ -1,5 +1,6 @@
 #include "BatchMode.h"
 
+#include "OrientationMarker.h"
 #include "SampleScan.h"
 #include "ScanStats.h"
 #include "SceneRender.h"
@@ -28,7 +29,7 @@ int fail(const QString &message, int code = 1) {
 btv::ProgressSink terminal(const char *what) {
   return btv::ProgressSink{[what, last = -1](double f) mutable {
                              const int pct = static_cast<int>(f * 100.0);
-                             if (pct / 10 != last / 10)
+                             if (pct / 25 != last / 25)
                                std::fprintf(stderr, "btview: %s %d%%\n", what, pct);
                              last = pct;
                            },
@@ -142,6 +143,7 @@ int BatchMode::run(const CommandLine &cl) {
       uploaded = vol.get();
     }
     camera = btv::Camera::standard(*vol, cl.view, cl.azimuth, cl.elevation);
+    camera.zoom = cl.zoom;
     config.choice = choices[static_cast<std::size_t>(i)];
     const QRect r = tileRect(i, cl.layout, cl.size);
     auto img =
@@ -149,19 +151,18 @@ int BatchMode::run(const CommandLine &cl) {
     if (!img)
       return fail(QString::fromStdString(img.error().message));
     painter.drawImage(r.topLeft(), img.value());
+    painter.setCompositionMode(QPainter::CompositionMode_SourceOver);
+    QFont font = painter.font();
+    font.setPixelSize(std::max(10, r.height() / 28));
+    painter.setFont(font);
+    const int captionHeight = cl.layout > 1 ? QFontMetrics(font).height() + 6 : 0;
+    OrientationMarker::paint(painter, r, camera, captionHeight);
     if (cl.layout > 1) {
-      painter.setCompositionMode(QPainter::CompositionMode_SourceOver);
-      QFont font = painter.font();
-      font.setPixelSize(std::max(10, r.height() / 28));
-      painter.setFont(font);
       painter.setPen(Qt::white);
-      const QString label = FilterChoice::filterName(config.choice.filter) + QStringLiteral(", ") +
-                            FilterChoice::partitionName(config.choice.partition) +
-                            QStringLiteral(", ") +
-                            FilterChoice::continuityName(config.choice.continuity);
-      painter.drawText(r.adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop, label);
-      painter.setCompositionMode(QPainter::CompositionMode_Source);
+      painter.drawText(r.adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop,
+                       config.choice.caption());
     }
+    painter.setCompositionMode(QPainter::CompositionMode_Source);
   }
   painter.end();
 

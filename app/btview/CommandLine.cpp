@@ -63,7 +63,7 @@ QString CommandLine::usage() {
       "  --layout 1|1x2|2x2     views side by side\n"
       "  --filters a,b,c,d      one filter per view of the layout\n"
       "  --view V               anterior, posterior, left, right, superior, inferior\n"
-      "  --azimuth DEG, --elevation DEG\n"
+      "  --azimuth DEG, --elevation DEG, --zoom FACTOR\n"
       "  --perspective, --phong\n"
       "Batch mode (no window):\n"
       "  --screenshot OUT.png   render offscreen, write the PNG and exit\n"
@@ -151,6 +151,12 @@ CommandLine CommandLine::parse(const QStringList &args) {
       if (!ok)
         return fail(tr("%1 takes degrees, not '%2'").arg(a, v));
       (a == QLatin1String("--azimuth") ? c.azimuth : c.elevation) = d;
+    } else if (a == QLatin1String("--zoom")) {
+      bool ok = false;
+      const double z = value(v) ? v.toDouble(&ok) : 0.0;
+      if (!ok || z < 0.05 || z > 50.0)
+        return fail(tr("--zoom takes a factor between 0.05 and 50, not '%1'").arg(v));
+      c.zoom = z;
     } else if (a == QLatin1String("--layout")) {
       if (!value(v))
         return fail(tr("--layout needs a value"));

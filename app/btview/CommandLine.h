@@ -36,6 +36,7 @@ public:
   QSize size{800, 600};
   btv::StandardView view = btv::StandardView::Anterior;
   double azimuth = 0.0, elevation = 0.0;
+  double zoom = 1.0;                  ///< magnification of the standard framing
   std::optional<FilterChoice> filter; ///< --filter (and --partition/--continuity)
   std::vector<FilterChoice> filters;  ///< --filters a,b,c,d (one per view of the layout)
   int layout = 1;                     ///< 1, 2 (1x2) or 4 (2x2)

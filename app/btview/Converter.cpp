@@ -63,7 +63,9 @@ void Converter::start(ConversionRequest request) {
 
 void Converter::cancel() {
   m_pending.reset();
-  if (m_token && m_watcher.isRunning())
+  // Also when the worker has just returned and its notification is still queued: the user's
+  // cancel then discards that result (onWorkerFinished). A stale token is replaced on launch.
+  if (m_token)
     m_token->cancel();
 }
 
@@ -95,6 +97,10 @@ void Converter::launch(ConversionRequest request) {
 
 void Converter::onWorkerFinished() {
   ConversionResult result = m_watcher.result();
+  // A cancel that arrived after the worker returned, while this notification was queued, still
+  // wins: the user asked for the old state.
+  if (m_token && m_token->cancelled() && result.error.isEmpty())
+    result.cancelled = true;
   if (m_pending) {
     ConversionRequest next = std::move(*m_pending);
     m_pending.reset();

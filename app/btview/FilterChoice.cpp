@@ -45,6 +45,22 @@ std::optional<FilterChoice> FilterChoice::parse(const QString &text) {
   return parse(text, FilterChoice{});
 }
 
+QString FilterChoice::caption() const {
+  QString p;
+  switch (partition) {
+  case btv::PartitionKind::Freudenthal:
+    p = tr("Freudenthal");
+    break;
+  case btv::PartitionKind::FaceDivided:
+    p = tr("face-divided");
+    break;
+  case btv::PartitionKind::FaceCentered:
+    p = tr("face-centred");
+    break;
+  }
+  return tr("%1, %2, %3").arg(filterName(filter), p, continuityName(continuity));
+}
+
 QString FilterChoice::filterName(btv::FilterKind f) {
   switch (f) {
   case btv::FilterKind::BSpline:

@@ -39,6 +39,8 @@ public:
   static std::optional<FilterChoice> parse(const QString &text, const FilterChoice &defaults);
   static std::optional<FilterChoice> parse(const QString &text);
 
+  /// "Cubic B-spline, face-centred, C0": short enough for a view's caption.
+  [[nodiscard]] QString caption() const;
   static QString filterName(btv::FilterKind f);
   static QString partitionName(btv::PartitionKind p);
   static QString continuityName(btv::Continuity c);

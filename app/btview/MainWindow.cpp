@@ -97,6 +97,9 @@ void MainWindow::createDocks() {
   scroll->setWidgetResizable(true);
   m_panelDock = new QDockWidget(this);
   m_panelDock->setObjectName(QStringLiteral("panelDock"));
+  // Wide enough for the panel without a horizontal scroll bar.
+  scroll->setMinimumWidth(m_panel->sizeHint().width() + 24);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   m_panelDock->setWidget(scroll);
   addDockWidget(Qt::RightDockWidgetArea, m_panelDock);
 
@@ -108,6 +111,8 @@ void MainWindow::createDocks() {
   m_logDock->setObjectName(QStringLiteral("logDock"));
   m_logDock->setWidget(m_log);
   addDockWidget(Qt::BottomDockWidgetArea, m_logDock);
+  // The views get the space; the log is a few lines until the user drags it larger.
+  resizeDocks({m_logDock}, {110}, Qt::Vertical);
 }
 
 void MainWindow::createActions() {

@@ -3,6 +3,7 @@
 #include "MainWindow.h"
 
 #include "MeshExport.h"
+#include "OrientationMarker.h"
 #include "RawDialog.h"
 #include "SampleScan.h"
 #include "SceneRender.h"
@@ -119,7 +120,7 @@ void MainWindow::applyCommandLine(const CommandLine &cl) {
     c.phong = cl.phong;
     c.perspective = cl.perspective;
     m_views[i]->setConfig(c);
-    m_views[i]->setStandardView(cl.view);
+    m_views[i]->setStandardView(cl.view, cl.azimuth, cl.elevation, cl.zoom);
   }
   if (!cl.surfaces.empty())
     m_pendingSurfaces = cl.surfaces;
@@ -380,9 +381,7 @@ void MainWindow::updateCaptions() {
     const FilterChoice c = v->config().choice;
     QString caption;
     if (m_layout > 1 || (m_shownChoice[i] && !(c == *m_shownChoice[i])))
-      caption = FilterChoice::filterName(c.filter) + QStringLiteral(", ") +
-                FilterChoice::partitionName(c.partition) + QStringLiteral(", ") +
-                FilterChoice::continuityName(c.continuity);
+      caption = c.caption();
     if (v->volume() && m_shownChoice[i] && !(c == *m_shownChoice[i]))
       caption += QLatin1Char('\n') + tr("(converting; showing the previous filter)");
     v->setCaption(caption);
@@ -393,8 +392,14 @@ void MainWindow::updateCaptions() {
 
 btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, bool transparent) {
   const QColor background = transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);
-  if (!wholeLayout || m_layout == 1)
-    return view(m_active)->renderOffscreen(size.width(), size.height(), background);
+  if (!wholeLayout || m_layout == 1) {
+    auto img = view(m_active)->renderOffscreen(size.width(), size.height(), background);
+    if (img) {
+      QPainter p(&img.value());
+      OrientationMarker::paint(p, img->rect(), view(m_active)->camera());
+    }
+    return img;
+  }
   QImage out(size, QImage::Format_RGBA8888);
   out.fill(background);
   QPainter p(&out);
@@ -413,12 +418,10 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
     QFont font = p.font();
     font.setPixelSize(std::max(10, tile.height() / 28));
     p.setFont(font);
+    OrientationMarker::paint(p, tile, view(i)->camera(), QFontMetrics(font).height() + 6);
     p.setPen(Qt::white);
-    const FilterChoice ch = view(i)->config().choice;
     p.drawText(tile.adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop,
-               FilterChoice::filterName(ch.filter) + QStringLiteral(", ") +
-                   FilterChoice::partitionName(ch.partition) + QStringLiteral(", ") +
-                   FilterChoice::continuityName(ch.continuity));
+               view(i)->config().choice.caption());
   }
   p.end();
   return out;

@@ -33,7 +33,7 @@ OrientationMarker::Letters OrientationMarker::edgeLetters(const btv::Camera &c) 
   return {letters(-right), letters(right), letters(up), letters(-up)};
 }
 
-void OrientationMarker::paint(QPainter &p, const QRect &area, const btv::Camera &c) {
+void OrientationMarker::paint(QPainter &p, const QRect &area, const btv::Camera &c, int topMargin) {
   const Eigen::Vector3d f = c.forward.normalized();
   const Eigen::Vector3d right = f.cross(c.up).normalized();
   const Eigen::Vector3d up = right.cross(f);
@@ -54,8 +54,8 @@ void OrientationMarker::paint(QPainter &p, const QRect &area, const btv::Camera 
   p.drawText(QRect(area.right() - m - fm.horizontalAdvance(l.right) - 2, area.top(),
                    fm.horizontalAdvance(l.right) + 2, area.height()),
              Qt::AlignVCenter | Qt::AlignRight, l.right);
-  p.drawText(QRect(area.left(), area.top() + m, area.width(), fm.height()), Qt::AlignHCenter,
-             l.top);
+  p.drawText(QRect(area.left(), area.top() + m + topMargin, area.width(), fm.height()),
+             Qt::AlignHCenter, l.top);
   p.drawText(QRect(area.left(), area.bottom() - m - fm.height(), area.width(), fm.height()),
              Qt::AlignHCenter, l.bottom);
 

@@ -31,8 +31,10 @@ public:
   /// Letters for a patient-space direction: dominant component first, a second letter when the
   /// next component is more than tan(30°) of it.
   static QString letters(const Eigen::Vector3d &lps);
-  /// Draws the triad in the bottom-left corner of `area` and the edge letters.
-  static void paint(QPainter &painter, const QRect &area, const btv::Camera &camera);
+  /// Draws the triad in the bottom-left corner of `area` and the edge letters; the top letter
+  /// goes below the first `topMargin` pixels (kept for a caption).
+  static void paint(QPainter &painter, const QRect &area, const btv::Camera &camera,
+                    int topMargin = 0);
 };
 
 } // namespace btview

@@ -113,8 +113,10 @@ void ViewWidget::paintGL() {
   painter.fillRect(rect(), m_background);
   if (m_volume && !m_image.isNull())
     painter.drawImage(QPointF(0, 0), m_image);
+  const int captionHeight =
+      m_caption.isEmpty() ? 0 : painter.fontMetrics().height() * (m_caption.count('\n') + 1) + 4;
   if (m_volume)
-    OrientationMarker::paint(painter, rect(), m_camera);
+    OrientationMarker::paint(painter, rect(), m_camera, captionHeight);
   painter.setPen(QColor(220, 220, 220));
   if (!m_caption.isEmpty())
     painter.drawText(rect().adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop, m_caption);
@@ -160,14 +162,20 @@ void ViewWidget::setCamera(const btv::Camera &camera) {
   invalidate();
 }
 
-void ViewWidget::setStandardView(btv::StandardView view) {
+void ViewWidget::setStandardView(btv::StandardView view, double azimuth, double elevation,
+                                 double zoom) {
   m_standard = view;
+  m_azimuth = azimuth;
+  m_elevation = elevation;
+  m_zoom = zoom;
   resetCamera();
 }
 
 void ViewWidget::resetCamera() {
-  if (m_volume)
-    m_camera = btv::Camera::standard(*m_volume, m_standard);
+  if (m_volume) {
+    m_camera = btv::Camera::standard(*m_volume, m_standard, m_azimuth, m_elevation);
+    m_camera.zoom = m_zoom;
+  }
   invalidate();
 }
 

@@ -47,7 +47,10 @@ public:
   [[nodiscard]] const ViewConfig &config() const { return m_config; }
   void setCamera(const btv::Camera &camera);
   [[nodiscard]] const btv::Camera &camera() const { return m_camera; }
-  void setStandardView(btv::StandardView view);
+  /// Frames the volume from a standard view, turned by azimuth and elevation (degrees) and
+  /// magnified by zoom; later resets return to this framing.
+  void setStandardView(btv::StandardView view, double azimuth = 0.0, double elevation = 0.0,
+                       double zoom = 1.0);
   void resetCamera();
   void setActive(bool active);
   /// A short caption drawn in the top-left corner (the filter, in comparison layouts).
@@ -98,6 +101,7 @@ private:
   ViewConfig m_config;
   btv::Camera m_camera;
   btv::StandardView m_standard = btv::StandardView::Anterior;
+  double m_azimuth = 0.0, m_elevation = 0.0, m_zoom = 1.0;
   QImage m_image;
   bool m_dirty = true, m_active = false, m_failed = false;
   QString m_caption, m_placeholder, m_glDescription, m_error;
