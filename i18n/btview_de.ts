@@ -33,6 +33,14 @@ OpenGL: %6</translation>
     </message>
 </context>
 <context>
+    <name>btview::BatchMode</name>
+    <message>
+        <location filename="../app/btview/BatchMode.cpp" line="194"/>
+        <source>Marching cubes (VTK flying edges)</source>
+        <translation>Marching Cubes (VTK Flying Edges)</translation>
+    </message>
+</context>
+<context>
     <name>btview::CommandLine</name>
     <message>
         <location filename="../app/btview/CommandLine.cpp" line="53"/>
@@ -46,7 +54,8 @@ OpenGL: %6</translation>
   --continuity C         c0, c1, c1-soft
   --iso V[:COLOR[:OPACITY]]...  up to 4 isosurfaces
   --layout 1|1x2|2x2     views side by side
-  --filters a,b,c,d      one filter per view of the layout
+  --filters a,b,c,d      one filter per view of the layout; &quot;mc&quot; is the
+                         marching-cubes reference (VTK flying edges of the scan)
   --view V               anterior, posterior, left, right, superior, inferior
   --azimuth DEG, --elevation DEG, --zoom FACTOR
   --perspective, --phong
@@ -65,7 +74,8 @@ Batch mode (no window):
   --continuity C         c0, c1, c1-soft
   --iso V[:FARBE[:DECKKRAFT]]...  bis zu 4 Isoflächen
   --layout 1|1x2|2x2     Ansichten nebeneinander
-  --filters a,b,c,d      ein Filter je Ansicht der Anordnung
+  --filters a,b,c,d      ein Filter je Ansicht der Anordnung; „mc“ ist die
+                         Marching-Cubes-Referenz (VTK Flying Edges der Aufnahme)
   --view V               anterior, posterior, left, right, superior, inferior
   --azimuth GRAD, --elevation GRAD, --zoom FAKTOR
   --perspective, --phong
@@ -76,112 +86,112 @@ Stapelbetrieb (ohne Fenster):
 </translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="108"/>
+        <location filename="../app/btview/CommandLine.cpp" line="109"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso erwartet WERT[:FARBE[:DECKKRAFT]], nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="116"/>
+        <location filename="../app/btview/CommandLine.cpp" line="117"/>
         <source>--iso needs a value</source>
         <translation>--iso braucht einen Wert</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="119"/>
+        <location filename="../app/btview/CommandLine.cpp" line="120"/>
         <source>--screenshot needs a file name</source>
         <translation>--screenshot braucht einen Dateinamen</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="122"/>
+        <location filename="../app/btview/CommandLine.cpp" line="123"/>
         <source>--series needs a value</source>
         <translation>--series braucht einen Wert</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="125"/>
+        <location filename="../app/btview/CommandLine.cpp" line="126"/>
         <source>--filter needs a value</source>
         <translation>--filter braucht einen Wert</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="128"/>
+        <location filename="../app/btview/CommandLine.cpp" line="129"/>
         <source>--filters needs a value</source>
         <translation>--filters braucht einen Wert</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="131"/>
+        <location filename="../app/btview/CommandLine.cpp" line="132"/>
         <source>--partition needs a value</source>
         <translation>--partition braucht einen Wert</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="134"/>
+        <location filename="../app/btview/CommandLine.cpp" line="135"/>
         <source>--continuity needs a value</source>
         <translation>--continuity braucht einen Wert</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="141"/>
+        <location filename="../app/btview/CommandLine.cpp" line="142"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size erwartet BxH (1..16384), nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="146"/>
+        <location filename="../app/btview/CommandLine.cpp" line="147"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view erwartet anterior, posterior, left, right, superior oder inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="152"/>
+        <location filename="../app/btview/CommandLine.cpp" line="153"/>
         <source>%1 takes degrees, not &apos;%2&apos;</source>
         <translation>%1 erwartet Grad, nicht „%2“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="158"/>
+        <location filename="../app/btview/CommandLine.cpp" line="159"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom erwartet einen Faktor zwischen 0,05 und 50, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="162"/>
+        <location filename="../app/btview/CommandLine.cpp" line="163"/>
         <source>--layout needs a value</source>
         <translation>--layout braucht einen Wert</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="170"/>
+        <location filename="../app/btview/CommandLine.cpp" line="171"/>
         <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
         <translation>--layout erwartet 1, 1x2 oder 2x2, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="172"/>
+        <location filename="../app/btview/CommandLine.cpp" line="173"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>unbekannte Option „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="176"/>
+        <location filename="../app/btview/CommandLine.cpp" line="177"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht „%1“ und „%2“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="180"/>
+        <location filename="../app/btview/CommandLine.cpp" line="181"/>
         <source>at most %1 isosurfaces</source>
         <translation>höchstens %1 Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="186"/>
+        <location filename="../app/btview/CommandLine.cpp" line="187"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>unbekannte Zerlegung „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="192"/>
+        <location filename="../app/btview/CommandLine.cpp" line="193"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>unbekannte Stetigkeit „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="199"/>
+        <location filename="../app/btview/CommandLine.cpp" line="200"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>unbekannter Filter „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="206"/>
+        <location filename="../app/btview/CommandLine.cpp" line="212"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>unbekannter Filter „%1“ in --filters</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="210"/>
+        <location filename="../app/btview/CommandLine.cpp" line="216"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters nimmt höchstens 4 Filter</translation>
     </message>
@@ -189,77 +199,87 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::ControlPanel</name>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="137"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="144"/>
         <source>Reconstruction filter</source>
         <translation>Rekonstruktionsfilter</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="138"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="145"/>
         <source>&amp;Filter:</source>
         <translation>&amp;Filter:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="140"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="147"/>
         <source>&amp;Partition:</source>
         <translation>&amp;Zerlegung:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="142"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="149"/>
         <source>&amp;Continuity:</source>
         <translation>&amp;Stetigkeit:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="144"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="151"/>
         <source>Isosurfaces</source>
         <translation>Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="147"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="154"/>
         <source>Visible, value, colour, opacity</source>
         <translation>Sichtbar, Wert, Farbe, Deckkraft</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="149"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="156"/>
         <source>Choose the colour</source>
         <translation>Farbe wählen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="150"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="157"/>
         <source>Opacity</source>
         <translation>Deckkraft</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="151"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="158"/>
         <source>Isovalue</source>
         <translation>Isowert</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="153"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="160"/>
         <source>View</source>
         <translation>Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="154"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="161"/>
         <source>&amp;Lighting:</source>
         <translation>&amp;Beleuchtung:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="156"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="163"/>
         <source>Gooch (cool to warm)</source>
         <translation>Gooch (kalt nach warm)</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="157"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="164"/>
         <source>Phong</source>
         <translation>Phong</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="158"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="165"/>
         <source>Perspective projection</source>
         <translation>Perspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="265"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="166"/>
+        <source>Marching-cubes reference (VTK flying edges of the scan)</source>
+        <translation>Marching-Cubes-Referenz (VTK Flying Edges der Aufnahme)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="167"/>
+        <source>Shows the isosurface of the trilinear scan, as conventional viewers extract it, for comparison with the BT volume</source>
+        <translation>Zeigt die Isofläche der trilinear interpolierten Aufnahme, wie herkömmliche Betrachter sie extrahieren, zum Vergleich mit dem BT-Volumen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="278"/>
         <source>Surface colour</source>
         <translation>Flächenfarbe</translation>
     </message>
@@ -267,18 +287,18 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::Converter</name>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="116"/>
-        <location filename="../app/btview/Converter.cpp" line="139"/>
+        <location filename="../app/btview/Converter.cpp" line="122"/>
+        <location filename="../app/btview/Converter.cpp" line="145"/>
         <source>Reading</source>
         <translation>Lesen</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="170"/>
+        <location filename="../app/btview/Converter.cpp" line="176"/>
         <source>Converting (%1)</source>
         <translation>Umwandeln (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="188"/>
+        <location filename="../app/btview/Converter.cpp" line="194"/>
         <source>Done</source>
         <translation>Fertig</translation>
     </message>
@@ -629,6 +649,11 @@ Stapelbetrieb (ohne Fenster):
     </message>
     <message>
         <location filename="../app/btview/MainWindow.cpp" line="447"/>
+        <source>Triangles: %1</source>
+        <translation>Dreiecke: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="448"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
@@ -678,92 +703,98 @@ Stapelbetrieb (ohne Fenster):
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="212"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="214"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="224"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="226"/>
         <source>Converted with %1: %2 MiB of weights</source>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="263"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="265"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
         <location filename="../app/btview/MainWindowActions.cpp" line="386"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="426"/>
+        <source>Marching cubes (VTK flying edges)</source>
+        <translation>Marching Cubes (VTK Flying Edges)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="388"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="448"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="452"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="451"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="455"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="463"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="470"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="475"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="488"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="492"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="495"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="499"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="501"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="505"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="502"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="509"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="516"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="520"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="517"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="524"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="528"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -936,7 +967,12 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="204"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="168"/>
+        <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
+        <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="265"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>

@@ -1,5 +1,6 @@
 #include "BatchMode.h"
 
+#include "MarchingCubes.h"
 #include "OrientationMarker.h"
 #include "SampleScan.h"
 #include "ScanStats.h"
@@ -71,6 +72,7 @@ int BatchMode::run(const CommandLine &cl) {
 
   std::vector<std::shared_ptr<const btv::BTVolume>> volumes;
   std::optional<ScanStats> stats;
+  std::optional<btv::ScalarVolume> scanData; // kept for the marching-cubes reference
   const std::string input = path.toStdString();
   if (path.endsWith(QLatin1String(".btv"), Qt::CaseInsensitive)) {
     auto v = btv::readBtv(input);
@@ -91,6 +93,8 @@ int BatchMode::run(const CommandLine &cl) {
     for (const std::string &w : scan->warnings)
       std::fprintf(stderr, "btview: warning: %s\n", w.c_str());
     stats = ScanStats::compute(scan.value());
+    if (!cl.marchingCubesViews.empty())
+      scanData = scan.value();
     for (const FilterChoice &c : choices) {
       const auto same = std::find(choices.begin(), choices.end(), c) - choices.begin();
       if (static_cast<std::size_t>(same) < volumes.size()) {
@@ -134,6 +138,7 @@ int BatchMode::run(const CommandLine &cl) {
   QPainter painter(&out);
   painter.setCompositionMode(QPainter::CompositionMode_Source);
   const btv::BTVolume *uploaded = nullptr;
+  std::unique_ptr<MeshRenderer> meshRenderer;
   btv::Camera camera;
   for (int i = 0; i < cl.layout; ++i) {
     const auto &vol = volumes[static_cast<std::size_t>(i)];
@@ -145,9 +150,35 @@ int BatchMode::run(const CommandLine &cl) {
     camera = btv::Camera::standard(*vol, cl.view, cl.azimuth, cl.elevation);
     camera.zoom = cl.zoom;
     config.choice = choices[static_cast<std::size_t>(i)];
+    config.marchingCubes = std::find(cl.marchingCubesViews.begin(), cl.marchingCubesViews.end(),
+                                     i) != cl.marchingCubesViews.end();
     const QRect r = tileRect(i, cl.layout, cl.size);
-    auto img =
-        SceneRender::render(*renderer.value(), camera, config, r.width(), r.height(), background);
+    btv::Result<QImage> img = btv::makeError("batch: nothing rendered");
+    if (config.marchingCubes) {
+      if (!scanData)
+        return fail(QStringLiteral("batch: the marching-cubes reference needs a scan, not a .btv"));
+      if (!meshRenderer) {
+        auto m = MeshRenderer::create();
+        if (!m)
+          return fail(QString::fromStdString(m.error().message));
+        meshRenderer = std::move(m).value();
+      }
+      const auto surfaces = config.renderSurfaces();
+      for (std::size_t k = 0; k < surfaces.size(); ++k)
+        meshRenderer->setMesh(static_cast<int>(k),
+                              MarchingCubes::extract(*scanData, surfaces[k].value));
+      btv::Camera cam = camera;
+      cam.perspective = config.perspective;
+      img = meshRenderer->render(
+          btv::viewMatrices(cam, *vol, r.width(), r.height()), vol->latticeOffset().cast<float>(),
+          surfaces, r.width(), r.height(),
+          {static_cast<float>(background.redF()), static_cast<float>(background.greenF()),
+           static_cast<float>(background.blueF()), static_cast<float>(background.alphaF())},
+          config.phong);
+    } else {
+      img =
+          SceneRender::render(*renderer.value(), camera, config, r.width(), r.height(), background);
+    }
     if (!img)
       return fail(QString::fromStdString(img.error().message));
     painter.drawImage(r.topLeft(), img.value());
@@ -160,7 +191,8 @@ int BatchMode::run(const CommandLine &cl) {
     if (cl.layout > 1) {
       painter.setPen(Qt::white);
       painter.drawText(r.adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop,
-                       config.choice.caption());
+                       config.marchingCubes ? tr("Marching cubes (VTK flying edges)")
+                                            : config.choice.caption());
     }
     painter.setCompositionMode(QPainter::CompositionMode_Source);
   }
@@ -169,8 +201,10 @@ int BatchMode::run(const CommandLine &cl) {
   auto text = SceneRender::metadata(scanName, config, camera);
   if (cl.layout > 1) {
     QStringList ids;
-    for (const FilterChoice &c : choices)
-      ids << c.id();
+    for (int i = 0; i < cl.layout; ++i)
+      ids << (std::count(cl.marchingCubesViews.begin(), cl.marchingCubesViews.end(), i) > 0
+                  ? QStringLiteral("marching-cubes")
+                  : choices[static_cast<std::size_t>(i)].id());
     text[QStringLiteral("Layout")] = cl.layout == 2 ? QStringLiteral("1x2") : QStringLiteral("2x2");
     text[QStringLiteral("Filters")] = ids.join(QLatin1Char(','));
   }

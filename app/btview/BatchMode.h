@@ -4,6 +4,8 @@
 
 #include "CommandLine.h"
 
+#include <QCoreApplication>
+
 namespace btview {
 
 /// @brief Renders one view or a layout of views through a headless EGL context, exactly as
@@ -14,6 +16,8 @@ namespace btview {
 ///   return BatchMode::run(commandLine);   // 0 written, 1 failed, 2 bad arguments
 /// @endcode
 class BatchMode {
+  Q_DECLARE_TR_FUNCTIONS(btview::BatchMode)
+
 public:
   static int run(const CommandLine &commandLine);
 };

@@ -12,7 +12,9 @@ add_library(btview_lib STATIC
   HistogramWidget.cpp
   MainWindow.cpp
   MainWindowActions.cpp
+  MarchingCubes.cpp
   MeshExport.cpp
+  MeshRenderer.cpp
   OrientationMarker.cpp
   RawDialog.cpp
   SampleScan.cpp

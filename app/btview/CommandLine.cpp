@@ -61,7 +61,8 @@ QString CommandLine::usage() {
       "  --continuity C         c0, c1, c1-soft\n"
       "  --iso V[:COLOR[:OPACITY]]...  up to 4 isosurfaces\n"
       "  --layout 1|1x2|2x2     views side by side\n"
-      "  --filters a,b,c,d      one filter per view of the layout\n"
+      "  --filters a,b,c,d      one filter per view of the layout; \"mc\" is the\n"
+      "                         marching-cubes reference (VTK flying edges of the scan)\n"
       "  --view V               anterior, posterior, left, right, superior, inferior\n"
       "  --azimuth DEG, --elevation DEG, --zoom FACTOR\n"
       "  --perspective, --phong\n"
@@ -201,6 +202,11 @@ CommandLine CommandLine::parse(const QStringList &args) {
   }
   if (!filters.isEmpty()) {
     for (const QString &part : filters.split(QLatin1Char(','))) {
+      if (part == QLatin1String("mc") || part == QLatin1String("marching-cubes")) {
+        c.marchingCubesViews.push_back(static_cast<int>(c.filters.size()));
+        c.filters.push_back(c.filters.empty() ? c.filter.value_or(defaults) : c.filters.front());
+        continue;
+      }
       auto f = FilterChoice::parse(part, c.filter.value_or(defaults));
       if (!f)
         return fail(tr("unknown filter '%1' in --filters").arg(part));

@@ -39,8 +39,10 @@ public:
   double zoom = 1.0;                  ///< magnification of the standard framing
   std::optional<FilterChoice> filter; ///< --filter (and --partition/--continuity)
   std::vector<FilterChoice> filters;  ///< --filters a,b,c,d (one per view of the layout)
-  int layout = 1;                     ///< 1, 2 (1x2) or 4 (2x2)
-  std::vector<Surface> surfaces;      ///< --iso
+  /// Views (indices into `filters`) given as "mc": the marching-cubes reference.
+  std::vector<int> marchingCubesViews;
+  int layout = 1;                ///< 1, 2 (1x2) or 4 (2x2)
+  std::vector<Surface> surfaces; ///< --iso
   bool transparent = false, phong = false, perspective = false;
   bool help = false, version = false;
   QString error; ///< non-empty when the arguments are wrong

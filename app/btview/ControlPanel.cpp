@@ -104,6 +104,13 @@ ControlPanel::ControlPanel(QWidget *parent) : QWidget(parent) {
   vf->addRow(m_shadingLabel, m_shading);
   m_perspective = new QCheckBox(m_viewBox);
   vf->addRow(m_perspective);
+  m_marchingCubes = new QCheckBox(m_viewBox);
+  m_marchingCubes->setObjectName(QStringLiteral("marchingCubesCheck"));
+  vf->addRow(m_marchingCubes);
+  connect(m_marchingCubes, &QCheckBox::toggled, this, [this](bool on) {
+    m_filterBox->setEnabled(!on);
+    emitEdited();
+  });
   connect(m_shading, &QComboBox::currentIndexChanged, this, &ControlPanel::emitEdited);
   connect(m_perspective, &QCheckBox::toggled, this, &ControlPanel::emitEdited);
   layout->addWidget(m_viewBox);
@@ -156,6 +163,9 @@ void ControlPanel::retranslateUi() {
   m_shading->setItemText(0, tr("Gooch (cool to warm)"));
   m_shading->setItemText(1, tr("Phong"));
   m_perspective->setText(tr("Perspective projection"));
+  m_marchingCubes->setText(tr("Marching-cubes reference (VTK flying edges of the scan)"));
+  m_marchingCubes->setToolTip(tr("Shows the isosurface of the trilinear scan, as conventional "
+                                 "viewers extract it, for comparison with the BT volume"));
   fillCombos();
   updateAvailability();
   updateTradeOffs();
@@ -213,6 +223,8 @@ void ControlPanel::setConfig(const ViewConfig &in) {
   }
   m_shading->setCurrentIndex(config.phong ? 1 : 0);
   m_perspective->setChecked(config.perspective);
+  m_marchingCubes->setChecked(config.marchingCubes);
+  m_filterBox->setEnabled(!config.marchingCubes);
   m_updating = false;
   updateAvailability();
   updateTradeOffs();
@@ -229,6 +241,7 @@ ViewConfig ControlPanel::config() const {
                                  static_cast<float>(r.opacity->value()), r.visible->isChecked()});
   c.phong = m_shading->currentIndex() == 1;
   c.perspective = m_perspective->isChecked();
+  c.marchingCubes = m_marchingCubes->isChecked();
   return c;
 }
 

@@ -76,7 +76,7 @@ private:
   std::array<QPushButton *, 3> m_presets{};
   std::array<Row, 4> m_rows;
   QComboBox *m_shading = nullptr;
-  QCheckBox *m_perspective = nullptr;
+  QCheckBox *m_perspective = nullptr, *m_marchingCubes = nullptr;
   QLabel *m_shadingLabel = nullptr, *m_surfaceHeader = nullptr;
   std::shared_ptr<const ScanStats> m_stats;
   bool m_updating = false;

@@ -443,9 +443,9 @@ void MainWindow::updateStatus() {
   for (std::size_t n : s.survivors)
     tets << QLocale().toString(static_cast<qulonglong>(n));
   m_gpuLabel->setText(tr("GPU: %1 MiB").arg(static_cast<double>(gpu) / (1 << 20), 0, 'f', 1));
-  m_tetLabel->setText(
-      tr("Tetrahedra: %1")
-          .arg(tets.isEmpty() ? QStringLiteral("–") : tets.join(QStringLiteral(" + "))));
+  const QString counts = tets.isEmpty() ? QStringLiteral("–") : tets.join(QStringLiteral(" + "));
+  m_tetLabel->setText(view(m_active)->config().marchingCubes ? tr("Triangles: %1").arg(counts)
+                                                             : tr("Tetrahedra: %1").arg(counts));
   m_timeLabel->setText(tr("Frame: %1 ms").arg(s.milliseconds, 0, 'f', 1));
 }
 

@@ -183,6 +183,8 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
     m_scanName = m_pendingName;
     m_pendingName.clear();
     m_panel->setStats(m_stats);
+    for (ViewWidget *v : m_views)
+      v->setScan(m_scan);
     if (result.request.source.isBtv()) {
       // A .btv holds one conversion: every view shows it.
       for (ViewWidget *v : m_views) {
@@ -381,7 +383,7 @@ void MainWindow::updateCaptions() {
     const FilterChoice c = v->config().choice;
     QString caption;
     if (m_layout > 1 || (m_shownChoice[i] && !(c == *m_shownChoice[i])))
-      caption = c.caption();
+      caption = v->config().marchingCubes ? tr("Marching cubes (VTK flying edges)") : c.caption();
     if (v->volume() && m_shownChoice[i] && !(c == *m_shownChoice[i]))
       caption += QLatin1Char('\n') + tr("(converting; showing the previous filter)");
     v->setCaption(caption);
@@ -421,7 +423,8 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
     OrientationMarker::paint(p, tile, view(i)->camera(), QFontMetrics(font).height() + 6);
     p.setPen(Qt::white);
     p.drawText(tile.adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop,
-               view(i)->config().choice.caption());
+               view(i)->config().marchingCubes ? tr("Marching cubes (VTK flying edges)")
+                                               : view(i)->config().choice.caption());
   }
   p.end();
   return out;
@@ -438,7 +441,8 @@ bool MainWindow::saveScreenshot(const QString &path, QSize size, bool wholeLayou
     if (wholeLayout && m_layout > 1) {
       QStringList ids;
       for (ViewWidget *v : shownViews())
-        ids << v->config().choice.id();
+        ids << (v->config().marchingCubes ? QStringLiteral("marching-cubes")
+                                          : v->config().choice.id());
       text[QStringLiteral("Layout")] =
           m_layout == 2 ? QStringLiteral("1x2") : QStringLiteral("2x2");
       text[QStringLiteral("Filters")] = ids.join(QLatin1Char(','));

@@ -77,6 +77,16 @@ std::map<QString, QString> SceneRender::metadata(const QString &scan, const View
                                                  const btv::Camera &camera) {
   btv::Camera cam = camera;
   cam.perspective = config.perspective;
+  if (config.marchingCubes)
+    return {{QStringLiteral("Scan"), scan},
+            {QStringLiteral("Filter"), QStringLiteral("marching-cubes")},
+            {QStringLiteral("Reference"),
+             QStringLiteral("vtkFlyingEdges3D of the scan samples (trilinear)")},
+            {QStringLiteral("Isovalues"), describeSurfaces(config)},
+            {QStringLiteral("Shading"),
+             config.phong ? QStringLiteral("phong") : QStringLiteral("gooch")},
+            {QStringLiteral("Camera"), describeCamera(cam)},
+            {QStringLiteral("Software"), QStringLiteral("BTView " BTV_VERSION)}};
   return {
       {QStringLiteral("Scan"), scan},
       {QStringLiteral("Filter"), sv(btv::toString(config.choice.filter))},

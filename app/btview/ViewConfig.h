@@ -35,6 +35,8 @@ struct ViewConfig {
   std::vector<Surface> surfaces; ///< at most btv::kMaxSurfaces
   bool phong = false;
   bool perspective = false;
+  /// Show VTK's marching-cubes surface of the scan's samples instead of the BT volume's.
+  bool marchingCubes = false;
   bool operator==(const ViewConfig &) const = default;
 
   /// The visible surfaces, as the renderer takes them.

@@ -1,5 +1,6 @@
 #include "ViewWidget.h"
 
+#include "MarchingCubes.h"
 #include "OrientationMarker.h"
 #include "SceneRender.h"
 
@@ -26,12 +27,14 @@ ViewWidget::~ViewWidget() {
 }
 
 void ViewWidget::releaseGl() {
-  if (!m_renderer)
+  if (!m_renderer && !m_meshRenderer)
     return;
   // GL objects must go while their context is current.
   makeCurrent();
   m_renderer.reset();
+  m_meshRenderer.reset();
   m_uploaded = nullptr;
+  m_meshSlots = 0;
   doneCurrent();
 }
 
@@ -85,27 +88,25 @@ void ViewWidget::paintGL() {
     auto *f = context()->extraFunctions();
     GLint vao = 0;
     f->glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
-    if (prepareRenderer()) {
-      QElapsedTimer clock;
-      clock.start();
-      std::vector<std::size_t> survivors;
-      auto img =
-          SceneRender::render(*m_renderer, m_camera, m_config, w, h, m_background, &survivors);
-      if (img) {
-        m_image = std::move(img).value();
-        m_image.setDevicePixelRatio(dpr);
-        m_stats.survivors = survivors;
-        m_stats.milliseconds = static_cast<double>(clock.nsecsElapsed()) / 1e6;
-        m_stats.gpuBytes = m_renderer->gpuBytes();
-        ++m_stats.frames;
-        m_dirty = false;
-        m_error.clear();
-      } else {
-        m_error = QString::fromStdString(img.error().message);
-        m_dirty = false;
-        emit renderError(m_error);
-      }
+    QElapsedTimer clock;
+    clock.start();
+    std::vector<std::size_t> survivors;
+    auto img = renderFrame(w, h, m_background, survivors);
+    if (img) {
+      m_image = std::move(img).value();
+      m_image.setDevicePixelRatio(dpr);
+      m_stats.survivors = survivors;
+      m_stats.milliseconds = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+      m_stats.gpuBytes = (m_renderer ? m_renderer->gpuBytes() : 0) +
+                         (m_meshRenderer ? m_meshRenderer->gpuBytes() : 0);
+      ++m_stats.frames;
+      m_error.clear();
+    } else {
+      m_error = QString::fromStdString(img.error().message);
+      emit renderError(m_error);
     }
+    // Failures are shown, not retried in a loop; the next change tries again.
+    m_dirty = false;
     f->glBindVertexArray(static_cast<GLuint>(vao));
     f->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
     painter.endNativePainting();
@@ -148,6 +149,66 @@ void ViewWidget::setVolume(std::shared_ptr<const btv::BTVolume> volume, bool res
   if (m_volume && (reset || first))
     resetCamera();
   invalidate();
+}
+
+btv::Result<QImage> ViewWidget::renderFrame(int w, int h, const QColor &background,
+                                            std::vector<std::size_t> &survivors) {
+  if (m_config.marchingCubes)
+    return renderMarchingCubes(w, h, background, survivors);
+  if (!prepareRenderer())
+    return btv::makeError(m_error.isEmpty() ? std::string("render: no volume")
+                                            : m_error.toStdString());
+  return SceneRender::render(*m_renderer, m_camera, m_config, w, h, background, &survivors);
+}
+
+btv::Result<QImage> ViewWidget::renderMarchingCubes(int w, int h, const QColor &background,
+                                                    std::vector<std::size_t> &survivors) {
+  if (!m_scan || !m_volume)
+    return btv::makeError(
+        tr("marching cubes: the reference needs the original scan, not a converted .btv file")
+            .toStdString());
+  if (!m_meshRenderer) {
+    auto r = MeshRenderer::create();
+    if (!r)
+      return r.error();
+    m_meshRenderer = std::move(r).value();
+    m_meshSlots = 0;
+  }
+  const std::vector<btv::IsoSurface> surfaces = m_config.renderSurfaces();
+  if (m_meshScan != m_scan.get())
+    m_meshSlots = 0;
+  m_meshScan = m_scan.get();
+  survivors.clear();
+  for (std::size_t k = 0; k < surfaces.size(); ++k) {
+    // Only a surface whose isovalue changed is extracted again.
+    if (static_cast<int>(k) >= m_meshSlots || m_meshIso[k] != surfaces[k].value) {
+      const MeshRenderer::Mesh mesh = MarchingCubes::extract(*m_scan, surfaces[k].value);
+      m_meshRenderer->setMesh(static_cast<int>(k), mesh);
+      m_meshIso[k] = surfaces[k].value;
+      m_meshTriangles[k] = mesh.triangles();
+    }
+    survivors.push_back(m_meshTriangles[k]);
+  }
+  m_meshSlots = std::max(m_meshSlots, static_cast<int>(surfaces.size()));
+  if (surfaces.empty()) {
+    QImage empty(w, h, QImage::Format_RGBA8888);
+    empty.fill(background);
+    return empty;
+  }
+  btv::Camera cam = m_camera;
+  cam.perspective = m_config.perspective;
+  const Eigen::Vector4f bg(
+      static_cast<float>(background.redF()), static_cast<float>(background.greenF()),
+      static_cast<float>(background.blueF()), static_cast<float>(background.alphaF()));
+  return m_meshRenderer->render(btv::viewMatrices(cam, *m_volume, w, h),
+                                m_volume->latticeOffset().cast<float>(), surfaces, w, h, bg,
+                                m_config.phong);
+}
+
+void ViewWidget::setScan(std::shared_ptr<const btv::ScalarVolume> scan) {
+  m_scan = std::move(scan);
+  if (m_config.marchingCubes)
+    invalidate();
 }
 
 void ViewWidget::setConfig(const ViewConfig &config) {
@@ -206,9 +267,8 @@ btv::Result<QImage> ViewWidget::renderOffscreen(int width, int height, const QCo
   auto *f = context()->extraFunctions();
   GLint vao = 0;
   f->glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
-  btv::Result<QImage> out = btv::makeError(m_error.toStdString());
-  if (prepareRenderer())
-    out = SceneRender::render(*m_renderer, m_camera, m_config, width, height, background);
+  std::vector<std::size_t> survivors;
+  btv::Result<QImage> out = renderFrame(width, height, background, survivors);
   f->glBindVertexArray(static_cast<GLuint>(vao));
   doneCurrent();
   m_dirty = true; // the renderer's targets now have the screenshot's size

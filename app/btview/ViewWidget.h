@@ -3,15 +3,18 @@
 /// @brief One 3D view: hosts the engine's Renderer in a QOpenGLWidget, with mouse camera
 /// control and the orientation overlay.
 
+#include "MeshRenderer.h"
 #include "ViewConfig.h"
 
 #include "core/BTVolume.h"
+#include "core/ScalarVolume.h"
 #include "render/Renderer.h"
 
 #include <QImage>
 #include <QOpenGLWidget>
 #include <QPoint>
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -43,6 +46,8 @@ public:
   /// Shows `volume` (null clears the view). `resetCamera` frames it from the current standard view.
   void setVolume(std::shared_ptr<const btv::BTVolume> volume, bool resetCamera);
   [[nodiscard]] const std::shared_ptr<const btv::BTVolume> &volume() const { return m_volume; }
+  /// The scan the volume came from; the marching-cubes reference is extracted from it.
+  void setScan(std::shared_ptr<const btv::ScalarVolume> scan);
   void setConfig(const ViewConfig &config);
   [[nodiscard]] const ViewConfig &config() const { return m_config; }
   void setCamera(const btv::Camera &camera);
@@ -92,10 +97,21 @@ protected:
 
 private:
   bool prepareRenderer();
+  /// Renders the current view at w x h with either renderer.
+  btv::Result<QImage> renderFrame(int w, int h, const QColor &background,
+                                  std::vector<std::size_t> &survivors);
+  btv::Result<QImage> renderMarchingCubes(int w, int h, const QColor &background,
+                                          std::vector<std::size_t> &survivors);
   void invalidate();
   void releaseGl();
 
   std::unique_ptr<btv::Renderer> m_renderer;
+  std::unique_ptr<MeshRenderer> m_meshRenderer;
+  std::shared_ptr<const btv::ScalarVolume> m_scan;
+  const btv::ScalarVolume *m_meshScan = nullptr; ///< the scan the uploaded meshes came from
+  std::array<float, btv::kMaxSurfaces> m_meshIso{};
+  std::array<std::size_t, btv::kMaxSurfaces> m_meshTriangles{};
+  int m_meshSlots = 0; ///< slots holding meshes of m_meshIso
   std::shared_ptr<const btv::BTVolume> m_volume;
   const btv::BTVolume *m_uploaded = nullptr;
   ViewConfig m_config;

@@ -53,6 +53,14 @@ void CommandLineTest::layoutFromFilters() {
   QVERIFY(c.filters[1].partition == btv::PartitionKind::Freudenthal);
   QVERIFY(c.filters[3].filter == btv::FilterKind::Gauss07);
   QVERIFY(c.filters[3].partition == btv::PartitionKind::FaceDivided);
+  QVERIFY(c.marchingCubesViews.empty());
+  // "mc" is the marching-cubes reference, with the first view's filter for its geometry.
+  const CommandLine mc =
+      CommandLine::parse({QStringLiteral("--filters"), QStringLiteral("gauss0.7:face-divided,mc")});
+  QVERIFY2(mc.error.isEmpty(), qPrintable(mc.error));
+  QCOMPARE(mc.layout, 2);
+  QCOMPARE(mc.marchingCubesViews, std::vector<int>{1});
+  QVERIFY(mc.filters[1] == mc.filters[0]);
   // Two filters and no --layout: side by side.
   const CommandLine two =
       CommandLine::parse({QStringLiteral("--filters"), QStringLiteral("bspline,catmull-rom")});

@@ -3,6 +3,7 @@
 #include "MainWindow.h"
 #include "SampleScan.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFile>
 #include <QMenu>
@@ -180,6 +181,40 @@ void MainWindowTest::screenshotCarriesMetadata() {
   QCOMPARE(qAlpha(single.pixel(300, 250)), 255); // the head in the middle is opaque
 }
 
+void MainWindowTest::marchingCubesReference() {
+  MainWindow &w = *m_window;
+  w.setActiveView(3);
+  ViewWidget *mc = w.view(3);
+  const int before = mc->stats().frames;
+  auto *check = w.controlPanel()->findChild<QCheckBox *>(QStringLiteral("marchingCubesCheck"));
+  QVERIFY(check);
+  check->setChecked(true);
+  QVERIFY(mc->config().marchingCubes);
+  QTRY_VERIFY_WITH_TIMEOUT(mc->stats().frames > before, kTimeout);
+  // Two surfaces, each a non-empty flying-edges mesh of the scan.
+  QCOMPARE(mc->stats().survivors.size(), std::size_t{2});
+  QVERIFY(mc->stats().survivors[0] > 1000);
+  QVERIFY(mc->stats().survivors[1] > 1000);
+  // Same scan, isovalues, camera and size as view 1 (B-spline): the head covers about the same
+  // pixels; the surfaces differ in detail only.
+  const double coverMc = content(mc->lastImage()).first;
+  const double coverBt = content(w.view(0)->lastImage()).first;
+  QVERIFY2(coverMc > 0.1 && std::abs(coverMc - coverBt) < 0.05 * std::max(1.0, coverBt / 0.2),
+           qPrintable(QStringLiteral("%1 vs %2").arg(coverMc).arg(coverBt)));
+
+  QTemporaryDir dir;
+  const QString png = dir.filePath(QStringLiteral("mc.png"));
+  QString error;
+  QVERIFY2(w.saveScreenshot(png, QSize(256, 200), true, false, &error), qPrintable(error));
+  QImage img(png);
+  QVERIFY(img.text(QStringLiteral("Filters")).endsWith(QStringLiteral(",marching-cubes")));
+  QCOMPARE(img.text(QStringLiteral("Filter")), QStringLiteral("marching-cubes"));
+  QVERIFY(content(img.copy(128, 100, 128, 100)).first > 0.1);
+
+  check->setChecked(false);
+  QVERIFY(!mc->config().marchingCubes);
+}
+
 void MainWindowTest::cancelKeepsThePreviousView() {
   MainWindow &w = *m_window;
   w.setActiveView(0);
@@ -275,7 +310,7 @@ void MainWindowTest::batchScreenshot() {
   p.start(QStringLiteral(BTVIEW_EXE),
           {QStringLiteral("--screenshot"), out, QStringLiteral("--size"), QStringLiteral("192x160"),
            QStringLiteral("--layout"), QStringLiteral("1x2"), QStringLiteral("--filters"),
-           QStringLiteral("bspline:freudenthal,gauss0.7:freudenthal"), QStringLiteral("--iso"),
+           QStringLiteral("bspline:freudenthal,mc"), QStringLiteral("--iso"),
            QStringLiteral("700:skin")});
   QVERIFY(p.waitForFinished(kTimeout));
   QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
@@ -283,10 +318,10 @@ void MainWindowTest::batchScreenshot() {
   QCOMPARE(img.size(), QSize(192, 160));
   QCOMPARE(img.text(QStringLiteral("Layout")), QStringLiteral("1x2"));
   QCOMPARE(img.text(QStringLiteral("Filters")),
-           QStringLiteral("bspline:freudenthal:c0,gauss0.7:freudenthal:c0"));
+           QStringLiteral("bspline:freudenthal:c0,marching-cubes"));
   QVERIFY(img.text(QStringLiteral("Isovalues")).startsWith(QStringLiteral("700:")));
   QCOMPARE(img.text(QStringLiteral("Scan")), SampleScan::displayName());
-  // Both halves show the head.
+  // Both halves show the head: the BT volume's surface and VTK's marching cubes.
   QVERIFY(content(img.copy(0, 0, 96, 160)).first > 0.1);
   QVERIFY(content(img.copy(96, 0, 96, 160)).first > 0.1);
 

@@ -24,6 +24,7 @@ private slots:
   void skinOverBonePreset();
   void layout2x2WithAnotherFilter();
   void screenshotCarriesMetadata();
+  void marchingCubesReference();
   void cancelKeepsThePreviousView();
   void truncatedFileShowsAnError();
   void germanMenus();

@@ -1,0 +1,62 @@
+#include "MarchingCubes.h"
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkFloatArray.h>
+#include <vtkFlyingEdges3D.h>
+#include <vtkIdList.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+
+#include <cstring>
+
+namespace btview {
+
+MeshRenderer::Mesh MarchingCubes::extract(const btv::ScalarVolume &scan, float isovalue) {
+  MeshRenderer::Mesh mesh;
+  if (scan.sampleCount() == 0)
+    return mesh;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(scan.dims[0], scan.dims[1], scan.dims[2]);
+  image->SetOrigin(0.0, 0.0, 0.0);
+  image->SetSpacing(1.0, 1.0, 1.0);
+  vtkNew<vtkFloatArray> values;
+  values->SetName("value");
+  // VTK only reads the samples; the array does not take ownership (save flag 1).
+  values->SetArray(const_cast<float *>(scan.data.data()), static_cast<vtkIdType>(scan.data.size()),
+                   1);
+  image->GetPointData()->SetScalars(values);
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(image);
+  contour->SetValue(0, isovalue);
+  contour->ComputeNormalsOn();
+  contour->ComputeScalarsOff();
+  contour->Update();
+  vtkPolyData *out = contour->GetOutput();
+  const vtkIdType n = out->GetNumberOfPoints();
+  vtkDataArray *normals = out->GetPointData()->GetNormals();
+  mesh.positions.resize(static_cast<std::size_t>(n) * 3);
+  mesh.normals.resize(static_cast<std::size_t>(n) * 3);
+  for (vtkIdType i = 0; i < n; ++i) {
+    double p[3], q[3] = {0.0, 0.0, 1.0};
+    out->GetPoint(i, p);
+    if (normals)
+      normals->GetTuple(i, q);
+    for (int c = 0; c < 3; ++c) {
+      mesh.positions[static_cast<std::size_t>(i) * 3 + c] = static_cast<float>(p[c]);
+      mesh.normals[static_cast<std::size_t>(i) * 3 + c] = static_cast<float>(q[c]);
+    }
+  }
+  vtkCellArray *polys = out->GetPolys();
+  mesh.indices.reserve(static_cast<std::size_t>(polys->GetNumberOfCells()) * 3);
+  vtkNew<vtkIdList> ids;
+  for (polys->InitTraversal(); polys->GetNextCell(ids);)
+    if (ids->GetNumberOfIds() == 3)
+      for (int c = 0; c < 3; ++c)
+        mesh.indices.push_back(static_cast<std::uint32_t>(ids->GetId(c)));
+  return mesh;
+}
+
+} // namespace btview

@@ -1,0 +1,60 @@
+#pragma once
+/// @file MeshRenderer.h
+/// @brief Draws triangle meshes (the marching-cubes reference) in the BT renderer's style.
+
+#include "core/Result.h"
+#include "render/Renderer.h"
+
+#include <QImage>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace btview {
+
+/// @brief Renders up to four triangle meshes, one per isosurface, through the same deferred
+/// pass as btv::Renderer: each mesh writes its first hit (eye-space normal and depth) into its
+/// own G-buffer, and the engine's own shade.frag composites the hits front to back with the same
+/// Gooch or Phong lighting. A marching-cubes view and a BT view therefore differ only in their
+/// geometry. Needs a current OpenGL 4.3 core context.
+///
+/// Usage:
+/// @code
+///   auto r = MeshRenderer::create();
+///   r.value()->setMesh(0, MeshRenderer::Mesh{positions, normals, indices});
+///   auto img = r.value()->render(matrices, offset, surfaces, 256, 256, background, false);
+/// @endcode
+class MeshRenderer {
+public:
+  /// Positions in scan lattice coordinates, normals in lattice units, triangles as indices.
+  struct Mesh {
+    std::vector<float> positions, normals;
+    std::vector<std::uint32_t> indices;
+    [[nodiscard]] std::size_t triangles() const { return indices.size() / 3; }
+  };
+
+  static btv::Result<std::unique_ptr<MeshRenderer>> create();
+  ~MeshRenderer();
+  MeshRenderer(const MeshRenderer &) = delete;
+  MeshRenderer &operator=(const MeshRenderer &) = delete;
+
+  void setMesh(int slot, const Mesh &mesh);
+  /// Renders slots 0..surfaces.size()-1. `matrices` are the BT volume's (btv::viewMatrices), so
+  /// positions are shifted by -latticeOffset into its voxel coordinates first.
+  btv::Result<QImage> render(const btv::ViewMatrices &matrices,
+                             const Eigen::Vector3f &latticeOffset,
+                             const std::vector<btv::IsoSurface> &surfaces, int width, int height,
+                             const Eigen::Vector4f &background, bool phong);
+  [[nodiscard]] std::uint64_t gpuBytes() const;
+
+private:
+  MeshRenderer() = default;
+  struct Gl;
+  std::unique_ptr<Gl> m_gl;
+};
+
+} // namespace btview
