@@ -9,7 +9,10 @@ add_executable(btv_app_tests
   ModelTest.cpp
   MainWindowTest.cpp
 )
-target_link_libraries(btv_app_tests PRIVATE btview_lib Qt6::Test)
+target_link_libraries(btv_app_tests PRIVATE btview_lib Qt6::Test
+  DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls)
+# The synthetic DICOM writer of the import tests.
+target_include_directories(btv_app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
 target_compile_definitions(btv_app_tests PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BTVIEW_EXE="$<TARGET_FILE:btview>")
 add_dependencies(btv_app_tests btview)

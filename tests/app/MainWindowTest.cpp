@@ -1,10 +1,16 @@
+// DCMTK's configuration header must precede the other DCMTK headers (DicomTestUtil.h).
+#include "DicomTestUtil.h"
+
 #include "MainWindowTest.h"
 
+#include "AboutDialog.h"
 #include "MainWindow.h"
 #include "SampleScan.h"
+#include "SeriesDialog.h"
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
 #include <QFile>
 #include <QMenu>
 #include <QMessageBox>
@@ -15,6 +21,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QThreadPool>
+#include <QTimer>
+#include <QTreeWidget>
 
 #include <set>
 
@@ -298,6 +306,64 @@ void MainWindowTest::germanMenus() {
   QTRY_COMPARE(combo->itemText(0), QStringLiteral("Gooch (cool to warm)"));
 }
 
+void MainWindowTest::dicomFolderWithSeriesPicker() {
+  MainWindow &w = *m_window;
+  // Two series in one folder: a CT and an MR, each in its own subfolder.
+  QTemporaryDir dir;
+  QVERIFY(QDir().mkpath(dir.filePath(QStringLiteral("ct"))));
+  QVERIFY(QDir().mkpath(dir.filePath(QStringLiteral("mr"))));
+  btv::test::SeriesSpec ct;
+  ct.slices = 6;
+  btv::test::SeriesSpec mr = ct;
+  mr.modality = "MR";
+  mr.sopClass = UID_MRImageStorage;
+  mr.seriesUid = "1.2.826.0.1.3680043.2.1143.42.2";
+  mr.rows = 12;
+  QVERIFY(!btv::test::writeSeries(dir.filePath(QStringLiteral("ct")).toStdString(), ct).empty());
+  QVERIFY(!btv::test::writeSeries(dir.filePath(QStringLiteral("mr")).toStdString(), mr).empty());
+
+  // The picker is modal: answer it from a timer inside its own event loop.
+  int rows = -1;
+  bool thumbnails = true;
+  QTimer picker;
+  picker.setInterval(50);
+  connect(&picker, &QTimer::timeout, this, [&] {
+    for (SeriesDialog *d : w.findChildren<SeriesDialog *>()) {
+      if (!d->isVisible())
+        continue;
+      auto *list = d->findChild<QTreeWidget *>();
+      rows = list->topLevelItemCount();
+      for (int i = 0; i < rows; ++i) {
+        thumbnails = thumbnails && !list->topLevelItem(i)->icon(0).isNull();
+        if (list->topLevelItem(i)->text(1) == QLatin1String("MR"))
+          list->setCurrentItem(list->topLevelItem(i));
+      }
+      picker.stop();
+      d->accept();
+    }
+  });
+  picker.start();
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  w.openPath(dir.path());
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QCOMPARE(ended.first().first().toBool(), true);
+  QCOMPARE(rows, 2);
+  QVERIFY(thumbnails);
+  QVERIFY(w.scan());
+  QCOMPARE(w.scan()->dims, Eigen::Vector3i(10, 12, 6)); // the MR series was picked
+  QVERIFY(w.scanName().contains(QStringLiteral("MR")));
+  QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->volume() && w.view(0)->volume()->dims()[1] == 11, kTimeout);
+}
+
+void MainWindowTest::aboutNamesTheVersions() {
+  const QString text = AboutDialog::versions(m_window->view(0)->glDescription());
+  QVERIFY(text.contains(QStringLiteral("Qt ") + QString::fromLatin1(qVersion())));
+  QVERIFY(text.contains(QStringLiteral("VTK 9")));
+  QVERIFY(text.contains(QStringLiteral("DCMTK 3.6")));
+  QVERIFY(!m_window->view(0)->glDescription().isEmpty());
+  QVERIFY(text.contains(m_window->view(0)->glDescription()));
+}
+
 void MainWindowTest::batchScreenshot() {
   // Batch mode needs no display: run it without DISPLAY at all.
   QTemporaryDir dir;
@@ -338,6 +404,14 @@ void MainWindowTest::batchScreenshot() {
 void MainWindowTest::cleanupTestCase() {
   m_window->close();
   m_window.reset();
+  // Settings persist: recent files (newest first), layout and the preferred filter.
+  QSettings settings;
+  const QStringList recent = settings.value(QStringLiteral("recentFiles")).toStringList();
+  QVERIFY(recent.size() >= 2);
+  QVERIFY(recent.last().endsWith(QStringLiteral("quarter-lps.nhdr")));
+  QCOMPARE(settings.value(QStringLiteral("layout")).toInt(), 4);
+  QCOMPARE(settings.value(QStringLiteral("filter")).toString(),
+           QStringLiteral("bspline:freudenthal:c0"));
   QVERIFY(QThreadPool::globalInstance()->waitForDone(10000));
   QCOMPARE(QThreadPool::globalInstance()->activeThreadCount(), 0);
 }

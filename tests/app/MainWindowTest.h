@@ -28,6 +28,8 @@ private slots:
   void cancelKeepsThePreviousView();
   void truncatedFileShowsAnError();
   void germanMenus();
+  void dicomFolderWithSeriesPicker();
+  void aboutNamesTheVersions();
   void batchScreenshot();
   void cleanupTestCase();
 
