@@ -207,8 +207,8 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
         v->setConfig(ControlPanel::withFourSurfaces(c));
       }
     m_panel->setConfig(view(m_active)->config());
-    addRecent(m_source.path.startsWith(QDir::tempPath()) ? QStringLiteral(":sample")
-                                                         : m_source.path);
+    // The sample lives in a temporary folder; remember it by its alias.
+    addRecent(SampleScan::isExtracted(m_source.path) ? QStringLiteral(":sample") : m_source.path);
     if (m_scan) {
       const auto &d = m_scan->dims;
       log(tr("Loaded %1: %2 × %3 × %4 samples, values %5 … %6")

@@ -13,9 +13,20 @@ QString SampleScan::displayName() {
   return QStringLiteral("vtk-headsq/quarter-lps.nhdr");
 }
 
+namespace {
+QString &extractedHeader() {
+  static QString header;
+  return header;
+}
+} // namespace
+
+bool SampleScan::isExtracted(const QString &path) {
+  return !path.isEmpty() && path == extractedHeader();
+}
+
 QString SampleScan::path(QString *error) {
   static std::unique_ptr<QTemporaryDir> dir;
-  static QString header;
+  QString &header = extractedHeader();
   if (!header.isEmpty())
     return header;
   dir = std::make_unique<QTemporaryDir>(QDir::tempPath() + QStringLiteral("/btview-sample-XXXXXX"));

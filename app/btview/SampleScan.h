@@ -20,6 +20,8 @@ public:
   static QString path(QString *error = nullptr);
   /// The name shown for the sample in titles and screenshot metadata.
   static QString displayName();
+  /// Whether `path` is the header of the extracted sample (without extracting it).
+  static bool isExtracted(const QString &path);
   /// The path given on the command line for the sample (":sample").
   static bool isAlias(const QString &path) { return path == QLatin1String(":sample"); }
 };

@@ -407,7 +407,8 @@ void MainWindowTest::cleanupTestCase() {
   // Settings persist: recent files (newest first), layout and the preferred filter.
   QSettings settings;
   const QStringList recent = settings.value(QStringLiteral("recentFiles")).toStringList();
-  QVERIFY(recent.size() >= 2);
+  QCOMPARE(recent.size(), 2); // the DICOM folder, then the head; the broken file is not kept
+  QVERIFY(!recent.contains(QStringLiteral(":sample")));
   QVERIFY(recent.last().endsWith(QStringLiteral("quarter-lps.nhdr")));
   QCOMPARE(settings.value(QStringLiteral("layout")).toInt(), 4);
   QCOMPARE(settings.value(QStringLiteral("filter")).toString(),
