@@ -185,6 +185,11 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
     m_panel->setStats(m_stats);
     for (ViewWidget *v : m_views)
       v->setScan(m_scan);
+    // Hidden views drop the old scan; shown again, they start as copies of the first view.
+    for (std::size_t i = static_cast<std::size_t>(m_layout); i < m_views.size(); ++i) {
+      m_views[i]->setVolume(nullptr, false);
+      m_shownChoice[i].reset();
+    }
     if (result.request.source.isBtv()) {
       // A .btv holds one conversion: every view shows it.
       for (ViewWidget *v : m_views) {
@@ -222,7 +227,7 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
   }
   for (std::size_t i = 0; i < result.volumes.size(); ++i) {
     const auto &v = result.volumes[i];
-    m_cache.insert(keyFor(result.request.choices[i]), v);
+    m_cache.insert(VolumeKey{result.request.source.id(), result.request.choices[i]}, v);
     log(tr("Converted with %1: %2 MiB of weights")
             .arg(result.request.choices[i].id())
             .arg(static_cast<double>(v->weightBytes()) / (1 << 20), 0, 'f', 1));

@@ -33,7 +33,7 @@ void ViewWidget::releaseGl() {
   makeCurrent();
   m_renderer.reset();
   m_meshRenderer.reset();
-  m_uploaded = nullptr;
+  m_uploadedGeneration = 0;
   m_meshSlots = 0;
   doneCurrent();
 }
@@ -61,19 +61,19 @@ bool ViewWidget::prepareRenderer() {
       return false;
     }
     m_renderer = std::move(r).value();
-    m_uploaded = nullptr;
+    m_uploadedGeneration = 0;
   }
-  if (m_volume && m_uploaded != m_volume.get()) {
+  if (m_volume && m_uploadedGeneration != m_volumeGeneration) {
     if (auto s = m_renderer->upload(*m_volume); !s) {
       m_error = QString::fromStdString(s.error().message);
-      m_uploaded = nullptr;
+      m_uploadedGeneration = 0;
       emit renderError(m_error);
       return false;
     }
-    m_uploaded = m_volume.get();
+    m_uploadedGeneration = m_volumeGeneration;
     m_error.clear();
   }
-  return m_volume != nullptr && m_uploaded == m_volume.get();
+  return m_volume != nullptr && m_uploadedGeneration == m_volumeGeneration;
 }
 
 void ViewWidget::paintGL() {
@@ -144,6 +144,8 @@ void ViewWidget::invalidate() {
 
 void ViewWidget::setVolume(std::shared_ptr<const btv::BTVolume> volume, bool reset) {
   const bool first = !m_volume;
+  if (volume != m_volume)
+    ++m_volumeGeneration;
   m_volume = std::move(volume);
   m_error.clear();
   if (m_volume && (reset || first))
@@ -175,9 +177,9 @@ btv::Result<QImage> ViewWidget::renderMarchingCubes(int w, int h, const QColor &
     m_meshSlots = 0;
   }
   const std::vector<btv::IsoSurface> surfaces = m_config.renderSurfaces();
-  if (m_meshScan != m_scan.get())
+  if (m_meshScanGeneration != m_scanGeneration)
     m_meshSlots = 0;
-  m_meshScan = m_scan.get();
+  m_meshScanGeneration = m_scanGeneration;
   survivors.clear();
   for (std::size_t k = 0; k < surfaces.size(); ++k) {
     // Only a surface whose isovalue changed is extracted again.
@@ -206,6 +208,8 @@ btv::Result<QImage> ViewWidget::renderMarchingCubes(int w, int h, const QColor &
 }
 
 void ViewWidget::setScan(std::shared_ptr<const btv::ScalarVolume> scan) {
+  if (scan != m_scan)
+    ++m_scanGeneration;
   m_scan = std::move(scan);
   if (m_config.marchingCubes)
     invalidate();

@@ -108,12 +108,14 @@ private:
   std::unique_ptr<btv::Renderer> m_renderer;
   std::unique_ptr<MeshRenderer> m_meshRenderer;
   std::shared_ptr<const btv::ScalarVolume> m_scan;
-  const btv::ScalarVolume *m_meshScan = nullptr; ///< the scan the uploaded meshes came from
+  // Generations rather than pointers identify what the GPU holds: a freed volume's address can
+  // come back for the next one.
+  std::uint64_t m_scanGeneration = 1, m_meshScanGeneration = 0;
   std::array<float, btv::kMaxSurfaces> m_meshIso{};
   std::array<std::size_t, btv::kMaxSurfaces> m_meshTriangles{};
   int m_meshSlots = 0; ///< slots holding meshes of m_meshIso
   std::shared_ptr<const btv::BTVolume> m_volume;
-  const btv::BTVolume *m_uploaded = nullptr;
+  std::uint64_t m_volumeGeneration = 1, m_uploadedGeneration = 0;
   ViewConfig m_config;
   btv::Camera m_camera;
   btv::StandardView m_standard = btv::StandardView::Anterior;

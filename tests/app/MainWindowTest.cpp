@@ -114,6 +114,28 @@ void MainWindowTest::skinOverBonePreset() {
   QVERIFY(colours > 50);
 }
 
+void MainWindowTest::zoomMagnifiesWithoutClipping() {
+  ViewWidget *v = m_window->view(0);
+  const btv::Camera original = v->camera();
+  auto one = v->renderOffscreen(160, 160, Qt::black);
+  QVERIFY(one.ok());
+  btv::Camera zoomed = original;
+  zoomed.zoom = 2.0;
+  v->setCamera(zoomed);
+  auto two = v->renderOffscreen(160, 160, Qt::black);
+  QVERIFY(two.ok());
+  const double c1 = content(one.value()).first, c2 = content(two.value()).first;
+  // Twice the magnification covers more than twice the pixels (four times, less what leaves
+  // the frame), and the near plane still lies in front of the head: its centre stays opaque.
+  QVERIFY2(c2 > 2.0 * c1, qPrintable(QStringLiteral("%1 -> %2").arg(c1).arg(c2)));
+  zoomed.zoom = 6.0;
+  v->setCamera(zoomed);
+  auto six = v->renderOffscreen(64, 64, QColor(0, 0, 0, 0));
+  QVERIFY(six.ok());
+  QCOMPARE(qAlpha(six.value().pixel(32, 32)), 255);
+  v->setCamera(original);
+}
+
 void MainWindowTest::layout2x2WithAnotherFilter() {
   MainWindow &w = *m_window;
   w.setLayoutMode(4);

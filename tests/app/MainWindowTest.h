@@ -22,6 +22,7 @@ private slots:
   void initTestCase();
   void openAndConvert();
   void skinOverBonePreset();
+  void zoomMagnifiesWithoutClipping();
   void layout2x2WithAnotherFilter();
   void screenshotCarriesMetadata();
   void marchingCubesReference();
