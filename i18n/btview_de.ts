@@ -452,213 +452,228 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="261"/>
-        <location filename="../app/btview/MainWindow.cpp" line="425"/>
+        <location filename="../app/btview/MainWindow.cpp" line="285"/>
+        <location filename="../app/btview/MainWindow.cpp" line="453"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="261"/>
+        <location filename="../app/btview/MainWindow.cpp" line="285"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="262"/>
+        <location filename="../app/btview/MainWindow.cpp" line="286"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="263"/>
+        <location filename="../app/btview/MainWindow.cpp" line="287"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="264"/>
+        <location filename="../app/btview/MainWindow.cpp" line="288"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="265"/>
+        <location filename="../app/btview/MainWindow.cpp" line="289"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="266"/>
+        <location filename="../app/btview/MainWindow.cpp" line="290"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="267"/>
+        <location filename="../app/btview/MainWindow.cpp" line="291"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="268"/>
+        <location filename="../app/btview/MainWindow.cpp" line="292"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="269"/>
+        <location filename="../app/btview/MainWindow.cpp" line="293"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="270"/>
+        <location filename="../app/btview/MainWindow.cpp" line="294"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="271"/>
+        <location filename="../app/btview/MainWindow.cpp" line="295"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="272"/>
+        <location filename="../app/btview/MainWindow.cpp" line="296"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="273"/>
+        <location filename="../app/btview/MainWindow.cpp" line="297"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="274"/>
+        <location filename="../app/btview/MainWindow.cpp" line="298"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="275"/>
+        <location filename="../app/btview/MainWindow.cpp" line="299"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="276"/>
+        <location filename="../app/btview/MainWindow.cpp" line="300"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="277"/>
+        <location filename="../app/btview/MainWindow.cpp" line="301"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="277"/>
+        <location filename="../app/btview/MainWindow.cpp" line="301"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="277"/>
+        <location filename="../app/btview/MainWindow.cpp" line="301"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="278"/>
+        <location filename="../app/btview/MainWindow.cpp" line="302"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="278"/>
+        <location filename="../app/btview/MainWindow.cpp" line="302"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="278"/>
+        <location filename="../app/btview/MainWindow.cpp" line="302"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="281"/>
+        <location filename="../app/btview/MainWindow.cpp" line="305"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="282"/>
+        <location filename="../app/btview/MainWindow.cpp" line="306"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="283"/>
+        <location filename="../app/btview/MainWindow.cpp" line="307"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="284"/>
+        <location filename="../app/btview/MainWindow.cpp" line="308"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="285"/>
+        <location filename="../app/btview/MainWindow.cpp" line="309"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="286"/>
+        <location filename="../app/btview/MainWindow.cpp" line="310"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="287"/>
+        <location filename="../app/btview/MainWindow.cpp" line="311"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="288"/>
+        <location filename="../app/btview/MainWindow.cpp" line="312"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="289"/>
+        <location filename="../app/btview/MainWindow.cpp" line="313"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="290"/>
+        <location filename="../app/btview/MainWindow.cpp" line="314"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="291"/>
+        <location filename="../app/btview/MainWindow.cpp" line="315"/>
+        <source>Main toolbar</source>
+        <translation>Hauptwerkzeugleiste</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="317"/>
+        <source>Open a scan file (%1)</source>
+        <translation>Eine Aufnahmedatei öffnen (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="318"/>
+        <source>Open the built-in sample head CT</source>
+        <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="319"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="292"/>
+        <location filename="../app/btview/MainWindow.cpp" line="320"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="294"/>
+        <location filename="../app/btview/MainWindow.cpp" line="322"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="320"/>
+        <location filename="../app/btview/MainWindow.cpp" line="348"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="423"/>
+        <location filename="../app/btview/MainWindow.cpp" line="451"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="445"/>
+        <location filename="../app/btview/MainWindow.cpp" line="473"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="447"/>
+        <location filename="../app/btview/MainWindow.cpp" line="475"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="448"/>
+        <location filename="../app/btview/MainWindow.cpp" line="476"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="449"/>
+        <location filename="../app/btview/MainWindow.cpp" line="477"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -703,98 +718,98 @@ Stapelbetrieb (ohne Fenster):
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="214"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="219"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="226"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="231"/>
         <source>Converted with %1: %2 MiB of weights</source>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="265"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="270"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="386"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="426"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="391"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="431"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="388"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="393"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="452"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="457"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="455"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="460"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="472"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="475"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="492"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="499"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="505"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="515"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="518"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="520"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="525"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="526"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="528"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="533"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -967,12 +982,12 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="168"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="170"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="265"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="269"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>

@@ -452,213 +452,228 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="261"/>
-        <location filename="../app/btview/MainWindow.cpp" line="425"/>
+        <location filename="../app/btview/MainWindow.cpp" line="285"/>
+        <location filename="../app/btview/MainWindow.cpp" line="453"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="261"/>
+        <location filename="../app/btview/MainWindow.cpp" line="285"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="262"/>
+        <location filename="../app/btview/MainWindow.cpp" line="286"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="263"/>
+        <location filename="../app/btview/MainWindow.cpp" line="287"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="264"/>
+        <location filename="../app/btview/MainWindow.cpp" line="288"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="265"/>
+        <location filename="../app/btview/MainWindow.cpp" line="289"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="266"/>
+        <location filename="../app/btview/MainWindow.cpp" line="290"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="267"/>
+        <location filename="../app/btview/MainWindow.cpp" line="291"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="268"/>
+        <location filename="../app/btview/MainWindow.cpp" line="292"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="269"/>
+        <location filename="../app/btview/MainWindow.cpp" line="293"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="270"/>
+        <location filename="../app/btview/MainWindow.cpp" line="294"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="271"/>
+        <location filename="../app/btview/MainWindow.cpp" line="295"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="272"/>
+        <location filename="../app/btview/MainWindow.cpp" line="296"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="273"/>
+        <location filename="../app/btview/MainWindow.cpp" line="297"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="274"/>
+        <location filename="../app/btview/MainWindow.cpp" line="298"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="275"/>
+        <location filename="../app/btview/MainWindow.cpp" line="299"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="276"/>
+        <location filename="../app/btview/MainWindow.cpp" line="300"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="277"/>
+        <location filename="../app/btview/MainWindow.cpp" line="301"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="277"/>
+        <location filename="../app/btview/MainWindow.cpp" line="301"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="277"/>
+        <location filename="../app/btview/MainWindow.cpp" line="301"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="278"/>
+        <location filename="../app/btview/MainWindow.cpp" line="302"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="278"/>
+        <location filename="../app/btview/MainWindow.cpp" line="302"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="278"/>
+        <location filename="../app/btview/MainWindow.cpp" line="302"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="281"/>
+        <location filename="../app/btview/MainWindow.cpp" line="305"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="282"/>
+        <location filename="../app/btview/MainWindow.cpp" line="306"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="283"/>
+        <location filename="../app/btview/MainWindow.cpp" line="307"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="284"/>
+        <location filename="../app/btview/MainWindow.cpp" line="308"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="285"/>
+        <location filename="../app/btview/MainWindow.cpp" line="309"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="286"/>
+        <location filename="../app/btview/MainWindow.cpp" line="310"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="287"/>
+        <location filename="../app/btview/MainWindow.cpp" line="311"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="288"/>
+        <location filename="../app/btview/MainWindow.cpp" line="312"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="289"/>
+        <location filename="../app/btview/MainWindow.cpp" line="313"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="290"/>
+        <location filename="../app/btview/MainWindow.cpp" line="314"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="291"/>
+        <location filename="../app/btview/MainWindow.cpp" line="315"/>
+        <source>Main toolbar</source>
+        <translation>Barre d’outils principale</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="317"/>
+        <source>Open a scan file (%1)</source>
+        <translation>Ouvrir un fichier d’examen (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="318"/>
+        <source>Open the built-in sample head CT</source>
+        <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="319"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="292"/>
+        <location filename="../app/btview/MainWindow.cpp" line="320"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="294"/>
+        <location filename="../app/btview/MainWindow.cpp" line="322"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="320"/>
+        <location filename="../app/btview/MainWindow.cpp" line="348"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="423"/>
+        <location filename="../app/btview/MainWindow.cpp" line="451"/>
         <source>Error: %1</source>
         <translation>Erreur : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="445"/>
+        <location filename="../app/btview/MainWindow.cpp" line="473"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="447"/>
+        <location filename="../app/btview/MainWindow.cpp" line="475"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="448"/>
+        <location filename="../app/btview/MainWindow.cpp" line="476"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="449"/>
+        <location filename="../app/btview/MainWindow.cpp" line="477"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
@@ -703,98 +718,98 @@ Mode batch (sans fenêtre) :
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="214"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="219"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="226"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="231"/>
         <source>Converted with %1: %2 MiB of weights</source>
         <translation>Converti avec %1 : %2 Mio de poids</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="265"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="270"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="386"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="426"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="391"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="431"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="388"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="393"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="452"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="457"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="455"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="460"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="472"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="475"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="492"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="499"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="505"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="515"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="518"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="520"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="525"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="526"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="528"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="533"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -967,12 +982,12 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="168"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="170"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="265"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="269"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
     </message>

@@ -38,6 +38,8 @@ ControlPanel::ControlPanel(QWidget *parent) : QWidget(parent) {
   form->addRow(m_continuityLabel, m_continuity);
   m_tradeOff = new QLabel(m_filterBox);
   m_tradeOff->setWordWrap(true);
+  // Wraps to the panel's width instead of widening it.
+  m_tradeOff->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   m_tradeOff->setObjectName(QStringLiteral("tradeOffLabel"));
   form->addRow(m_tradeOff);
   layout->addWidget(m_filterBox);
@@ -169,6 +171,7 @@ void ControlPanel::retranslateUi() {
   fillCombos();
   updateAvailability();
   updateTradeOffs();
+  emit retranslated();
 }
 
 void ControlPanel::changeEvent(QEvent *event) {

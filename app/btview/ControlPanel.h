@@ -49,6 +49,8 @@ public slots:
 
 signals:
   void configEdited(const btview::ViewConfig &config);
+  /// The texts changed language (and with them the panel's size hint).
+  void retranslated();
 
 protected:
   void changeEvent(QEvent *event) override;

@@ -27,7 +27,9 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
+#include <QStyle>
 #include <QThreadPool>
+#include <QToolBar>
 
 namespace btview {
 
@@ -59,6 +61,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   createDocks();
   createActions();
   createMenus();
+  createToolBar();
   createStatusBar();
 
   connect(m_panel, &ControlPanel::configEdited, this,
@@ -97,9 +100,12 @@ void MainWindow::createDocks() {
   scroll->setWidgetResizable(true);
   m_panelDock = new QDockWidget(this);
   m_panelDock->setObjectName(QStringLiteral("panelDock"));
-  // Wide enough for the panel without a horizontal scroll bar.
-  scroll->setMinimumWidth(m_panel->sizeHint().width() + 24);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  m_panelScroll = scroll;
+  // Wide enough for the panel in the current language, without a horizontal scroll bar.
+  auto fit = [this] { m_panelScroll->setMinimumWidth(m_panel->sizeHint().width() + 24); };
+  connect(m_panel, &ControlPanel::retranslated, this, fit);
+  fit();
   m_panelDock->setWidget(scroll);
   addDockWidget(Qt::RightDockWidgetArea, m_panelDock);
 
@@ -130,7 +136,7 @@ void MainWindow::createActions() {
   make(m_meshAct, QKeySequence(Qt::CTRL | Qt::Key_E), &MainWindow::exportMeshDialog);
   make(m_quitAct, QKeySequence::Quit, &QWidget::close);
   make(m_cancelAct, QKeySequence(Qt::Key_Escape), [this] { m_converter.cancel(); });
-  make(m_aboutAct, QKeySequence(), &MainWindow::showAbout);
+  make(m_aboutAct, QKeySequence::HelpContents, &MainWindow::showAbout);
   make(m_resetAct, QKeySequence(Qt::CTRL | Qt::Key_R), [this] {
     for (ViewWidget *v : m_linked ? shownViews() : std::vector<ViewWidget *>{view(m_active)})
       v->resetCamera();
@@ -234,6 +240,27 @@ void MainWindow::createMenus() {
   m_helpMenu->addAction(m_aboutAct);
 }
 
+void MainWindow::createToolBar() {
+  // One click for the common actions, the sample scan among them.
+  m_toolBar = addToolBar(QString());
+  m_toolBar->setObjectName(QStringLiteral("mainToolBar"));
+  m_toolBar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  m_openAct->setIcon(style()->standardIcon(QStyle::SP_DialogOpenButton));
+  m_openFolderAct->setIcon(style()->standardIcon(QStyle::SP_DirOpenIcon));
+  m_openSampleAct->setIcon(style()->standardIcon(QStyle::SP_FileIcon));
+  m_screenshotAct->setIcon(style()->standardIcon(QStyle::SP_DialogSaveButton));
+  m_cancelAct->setIcon(style()->standardIcon(QStyle::SP_BrowserStop));
+  m_toolBar->addAction(m_openAct);
+  m_toolBar->addAction(m_openFolderAct);
+  m_toolBar->addAction(m_openSampleAct);
+  m_toolBar->addSeparator();
+  m_toolBar->addAction(m_screenshotAct);
+  m_toolBar->addSeparator();
+  for (QAction *a : m_layoutActs)
+    m_toolBar->addAction(a);
+  m_toolBar->addAction(m_linkAct);
+}
+
 void MainWindow::createStatusBar() {
   m_stage = new QLabel(this);
   m_progress = new QProgressBar(this);
@@ -288,6 +315,10 @@ void MainWindow::retranslateUi() {
   m_linkAct->setText(tr("Lin&k Cameras"));
   m_aboutAct->setText(tr("&About BTView"));
   m_panelDock->setWindowTitle(tr("Controls"));
+  m_toolBar->setWindowTitle(tr("Main toolbar"));
+  m_openAct->setToolTip(
+      tr("Open a scan file (%1)").arg(m_openAct->shortcut().toString(QKeySequence::NativeText)));
+  m_openSampleAct->setToolTip(tr("Open the built-in sample head CT"));
   m_logDock->setWindowTitle(tr("Log"));
   m_cancel->setText(tr("Cancel"));
   for (ViewWidget *v : m_views)

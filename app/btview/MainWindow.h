@@ -27,6 +27,7 @@ class QMenu;
 class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
+class QToolBar;
 
 namespace btview {
 
@@ -106,6 +107,7 @@ private:
   void createMenus();
   void createDocks();
   void createStatusBar();
+  void createToolBar();
   void retranslateUi();
   void loadSettings();
   void saveSettings();
@@ -142,11 +144,13 @@ private:
   bool m_linked = true;
   ControlPanel *m_panel = nullptr;
   QDockWidget *m_panelDock = nullptr, *m_logDock = nullptr;
+  QWidget *m_panelScroll = nullptr;
   QPlainTextEdit *m_log = nullptr;
   QProgressBar *m_progress = nullptr;
   QLabel *m_stage = nullptr, *m_gpuLabel = nullptr, *m_tetLabel = nullptr, *m_timeLabel = nullptr;
   QPushButton *m_cancel = nullptr;
 
+  QToolBar *m_toolBar = nullptr;
   QMenu *m_fileMenu = nullptr, *m_recentMenu = nullptr, *m_viewMenu = nullptr,
         *m_layoutMenu = nullptr, *m_settingsMenu = nullptr, *m_languageMenu = nullptr,
         *m_helpMenu = nullptr;
