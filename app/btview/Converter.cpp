@@ -71,8 +71,8 @@ void Converter::cancel() {
 
 void Converter::post(double fraction, const QString &stage) {
   // The convolution reports per row; one update per 0.2 % keeps the event queue short.
-  const int permille = static_cast<int>(fraction * 500.0);
-  if (permille == m_lastPermille.exchange(permille))
+  const int step = static_cast<int>(fraction * 500.0);
+  if (step == m_lastStep.exchange(step))
     return;
   QMetaObject::invokeMethod(
       this,
@@ -86,7 +86,7 @@ void Converter::post(double fraction, const QString &stage) {
 
 void Converter::launch(ConversionRequest request) {
   m_token = std::make_unique<btv::CancelToken>();
-  m_lastPermille = -1;
+  m_lastStep = -1;
   m_clock.start();
   const QString what = QFileInfo(request.source.path).fileName();
   emit started(what.isEmpty() ? request.source.path : what);

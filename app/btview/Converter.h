@@ -105,7 +105,7 @@ private:
   std::unique_ptr<btv::CancelToken> m_token;
   std::optional<ConversionRequest> m_pending;
   QElapsedTimer m_clock;
-  std::atomic<int> m_lastPermille{-1};
+  std::atomic<int> m_lastStep{-1}; ///< last posted progress, in 1/500
 };
 
 } // namespace btview

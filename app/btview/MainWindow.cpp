@@ -5,6 +5,8 @@
 #include "AboutDialog.h"
 #include "SampleScan.h"
 
+#include "core/Convolve.h"
+
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
@@ -40,6 +42,9 @@ const char *const kLanguages[] = {"en", "de", "fr"};
 
 MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   setObjectName(QStringLiteral("MainWindow"));
+  // Converted volumes stay cached within a quarter of the free memory (at most 4 GiB).
+  if (const std::uint64_t avail = btv::availableMemoryBytes(); avail > 0)
+    m_cache.setBudget(std::min<std::uint64_t>(avail / 4, 4ull << 30));
   setAcceptDrops(true);
   auto *central = new QWidget(this);
   m_grid = new QGridLayout(central);
