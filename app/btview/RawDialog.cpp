@@ -29,6 +29,7 @@ RawDialog::RawDialog(const QString &path, QWidget *parent) : QDialog(parent) {
   auto *spacing = new QHBoxLayout;
   for (int i = 0; i < 3; ++i) {
     m_dims[i] = new QSpinBox(this);
+    m_dims[i]->setObjectName(QStringLiteral("dim%1").arg(i));
     m_dims[i]->setRange(1, 100000);
     m_dims[i]->setValue(i == 2 ? 1 : 256);
     dims->addWidget(m_dims[i]);
@@ -41,6 +42,7 @@ RawDialog::RawDialog(const QString &path, QWidget *parent) : QDialog(parent) {
   }
   form->addRow(tr("Dimensions (x, y, z):"), dims);
   m_type = new QComboBox(this);
+  m_type->setObjectName(QStringLiteral("sampleType"));
   for (btv::SampleType t : kTypes)
     m_type->addItem(QString::fromUtf8(btv::toString(t).data()));
   m_type->setCurrentIndex(3);

@@ -4,20 +4,26 @@
 #include "MainWindowTest.h"
 
 #include "AboutDialog.h"
+#include "HistogramWidget.h"
 #include "MainWindow.h"
+#include "RawDialog.h"
 #include "SampleScan.h"
 #include "SeriesDialog.h"
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QFile>
 #include <QMenu>
 #include <QMessageBox>
 #include <QProcess>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QThreadPool>
@@ -377,6 +383,83 @@ void MainWindowTest::dicomFolderWithSeriesPicker() {
   QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->volume() && w.view(0)->volume()->dims()[1] == 11, kTimeout);
 }
 
+void MainWindowTest::rawFileThroughTheDialog() {
+  MainWindow &w = *m_window;
+  // A 12 x 10 x 8 uint8 ball in a headerless file.
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("ball.raw"));
+  QByteArray bytes;
+  for (int k = 0; k < 8; ++k)
+    for (int j = 0; j < 10; ++j)
+      for (int i = 0; i < 12; ++i) {
+        const double r =
+            std::sqrt((i - 5.5) * (i - 5.5) + (j - 4.5) * (j - 4.5) + (k - 3.5) * (k - 3.5));
+        bytes.append(static_cast<char>(r < 3.0 ? 200 : 10));
+      }
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::WriteOnly));
+  f.write(bytes);
+  f.close();
+
+  bool okEnabledBefore = true, okEnabledAfter = false;
+  QTimer answer;
+  answer.setInterval(50);
+  connect(&answer, &QTimer::timeout, this, [&] {
+    for (RawDialog *d : w.findChildren<RawDialog *>()) {
+      if (!d->isVisible())
+        continue;
+      answer.stop();
+      auto *ok = d->findChild<QDialogButtonBox *>()->button(QDialogButtonBox::Ok);
+      okEnabledBefore = ok->isEnabled(); // 256 x 256 x 1 int16 does not match 960 bytes
+      const int dims[3] = {12, 10, 8};
+      for (int i = 0; i < 3; ++i)
+        d->findChild<QSpinBox *>(QStringLiteral("dim%1").arg(i))->setValue(dims[i]);
+      auto *type = d->findChild<QComboBox *>(QStringLiteral("sampleType"));
+      type->setCurrentIndex(type->findText(QStringLiteral("uint8")));
+      okEnabledAfter = ok->isEnabled();
+      d->accept();
+    }
+  });
+  answer.start();
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  w.openPath(path);
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QCOMPARE(ended.first().first().toBool(), true);
+  QVERIFY(!okEnabledBefore);
+  QVERIFY(okEnabledAfter);
+  QCOMPARE(w.scan()->dims, Eigen::Vector3i(12, 10, 8));
+  QCOMPARE(w.scanName(), QStringLiteral("ball.raw"));
+  QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->volume() && w.view(0)->volume()->dims()[0] == 11, kTimeout);
+  // 8-bit data: the presets come from the histogram, between the two classes.
+  const auto surfaces = w.view(0)->config().renderSurfaces();
+  QVERIFY(!surfaces.empty());
+  QVERIFY(surfaces.front().value > 10.0f && surfaces.front().value < 200.0f);
+}
+
+void MainWindowTest::histogramMarkerMovesTheIsovalue() {
+  MainWindow &w = *m_window;
+  w.setActiveView(0);
+  auto *h = w.controlPanel()->findChild<HistogramWidget *>(QStringLiteral("histogram"));
+  QVERIFY(h);
+  const float before = w.view(0)->config().surfaces[0].value;
+  const int frames = w.view(0)->stats().frames;
+  const QPointF from(h->xOf(before), h->height() / 2.0);
+  const QPointF to(h->xOf(before) + 20.0, h->height() / 2.0);
+  QMouseEvent press(QEvent::MouseButtonPress, from, h->mapToGlobal(from), Qt::LeftButton,
+                    Qt::LeftButton, Qt::NoModifier);
+  QCoreApplication::sendEvent(h, &press);
+  QMouseEvent move(QEvent::MouseMove, to, h->mapToGlobal(to), Qt::NoButton, Qt::LeftButton,
+                   Qt::NoModifier);
+  QCoreApplication::sendEvent(h, &move);
+  QMouseEvent release(QEvent::MouseButtonRelease, to, h->mapToGlobal(to), Qt::LeftButton,
+                      Qt::NoButton, Qt::NoModifier);
+  QCoreApplication::sendEvent(h, &release);
+  const float after = w.view(0)->config().surfaces[0].value;
+  QVERIFY2(after > before, qPrintable(QStringLiteral("%1 -> %2").arg(before).arg(after)));
+  QVERIFY(std::abs(after - h->valueAt(to.x())) < 1.0f); // spin box rounding
+  QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->stats().frames > frames, kTimeout);
+}
+
 void MainWindowTest::aboutNamesTheVersions() {
   const QString text = AboutDialog::versions(m_window->view(0)->glDescription());
   QVERIFY(text.contains(QStringLiteral("Qt ") + QString::fromLatin1(qVersion())));
@@ -429,7 +512,9 @@ void MainWindowTest::cleanupTestCase() {
   // Settings persist: recent files (newest first), layout and the preferred filter.
   QSettings settings;
   const QStringList recent = settings.value(QStringLiteral("recentFiles")).toStringList();
-  QCOMPARE(recent.size(), 2); // the DICOM folder, then the head; the broken file is not kept
+  // The raw ball, the DICOM folder, then the head; the broken file is not kept.
+  QCOMPARE(recent.size(), 3);
+  QVERIFY(recent.first().endsWith(QStringLiteral("ball.raw")));
   QVERIFY(!recent.contains(QStringLiteral(":sample")));
   QVERIFY(recent.last().endsWith(QStringLiteral("quarter-lps.nhdr")));
   QCOMPARE(settings.value(QStringLiteral("layout")).toInt(), 4);

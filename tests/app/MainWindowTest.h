@@ -30,6 +30,8 @@ private slots:
   void truncatedFileShowsAnError();
   void germanMenus();
   void dicomFolderWithSeriesPicker();
+  void rawFileThroughTheDialog();
+  void histogramMarkerMovesTheIsovalue();
   void aboutNamesTheVersions();
   void batchScreenshot();
   void cleanupTestCase();
