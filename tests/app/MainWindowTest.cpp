@@ -15,9 +15,11 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
+#include <QDragEnterEvent>
 #include <QFile>
 #include <QMenu>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
@@ -383,7 +385,7 @@ void MainWindowTest::dicomFolderWithSeriesPicker() {
   QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->volume() && w.view(0)->volume()->dims()[1] == 11, kTimeout);
 }
 
-void MainWindowTest::rawFileThroughTheDialog() {
+void MainWindowTest::rawFileDroppedThroughTheDialog() {
   MainWindow &w = *m_window;
   // A 12 x 10 x 8 uint8 ball in a headerless file.
   QTemporaryDir dir;
@@ -422,7 +424,15 @@ void MainWindowTest::rawFileThroughTheDialog() {
   });
   answer.start();
   QSignalSpy ended(&w, &MainWindow::conversionEnded);
-  w.openPath(path);
+  // Dropped on the window as a user would: Qt delivers the drop to the widget that accepted the
+  // drag's enter event.
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(path)});
+  QDragEnterEvent enter(QPoint(20, 20), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QCoreApplication::sendEvent(&w, &enter);
+  QVERIFY(enter.isAccepted());
+  QDropEvent drop(QPointF(20, 20), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QCoreApplication::sendEvent(&w, &drop);
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
   QCOMPARE(ended.first().first().toBool(), true);
   QVERIFY(!okEnabledBefore);

@@ -30,7 +30,7 @@ private slots:
   void truncatedFileShowsAnError();
   void germanMenus();
   void dicomFolderWithSeriesPicker();
-  void rawFileThroughTheDialog();
+  void rawFileDroppedThroughTheDialog();
   void histogramMarkerMovesTheIsovalue();
   void aboutNamesTheVersions();
   void batchScreenshot();
