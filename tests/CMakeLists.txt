@@ -63,3 +63,7 @@ endif()
 # The Debian package: build, lintian, unpack, run the installed programs (label "package").
 add_test(NAME package COMMAND ${PROJECT_SOURCE_DIR}/packaging/test-package.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(package PROPERTIES LABELS package TIMEOUT 900 RUN_SERIAL ON)
+# The workstation's QtTests (label "app"): they drive the real window under Xvfb.
+if(TARGET btview_lib)
+  add_subdirectory(app)
+endif()
