@@ -42,7 +42,9 @@ set(BTV_HAVE_GL ${EPOXY_FOUND})
 set(BTV_HAVE_BTVIEW OFF)
 if(BTV_HAVE_GL)
   find_package(Qt6 6.4 COMPONENTS Widgets OpenGLWidgets Concurrent LinguistTools Test)
-  find_package(VTK COMPONENTS CommonCore CommonDataModel FiltersCore IOGeometry IOPLY)
+  # FiltersGeneral and the rendering modules serve btvol's VTK benchmark baselines.
+  find_package(VTK COMPONENTS CommonCore CommonDataModel FiltersCore FiltersGeneral IOGeometry
+               IOPLY RenderingCore RenderingOpenGL2)
   if(Qt6_FOUND AND VTK_FOUND)
     set(BTV_HAVE_BTVIEW ON)
   endif()

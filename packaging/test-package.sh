@@ -19,7 +19,7 @@ dpkg-deb --info "$deb" | sed -n '/Package:/,$p'
 
 echo "== lintian"
 # Errors fail the test; warnings and notes are printed for the record.
-lintian --fail-on error --no-tag-display-limit "$deb" | tee "$work/lintian.log"
+lintian --fail-on error --tag-display-limit 0 "$deb" | tee "$work/lintian.log"
 
 echo "== contents"
 root="$work/root"

@@ -14,9 +14,8 @@ if(BTV_HAVE_GL)
   target_sources(btvol PRIVATE CmdRender.cpp CmdBench.cpp)
   target_link_libraries(btvol PRIVATE btv_render PNG::PNG)
   target_compile_definitions(btvol PRIVATE BTV_HAVE_GL=1)
-  # The VTK baselines of the renderer benchmark (marching cubes, mesh rendering).
-  find_package(VTK 9.1 QUIET COMPONENTS CommonCore CommonDataModel FiltersCore FiltersGeneral
-               RenderingCore RenderingOpenGL2)
+  # The VTK baselines of the renderer benchmark (marching cubes, mesh rendering); VTK is found
+  # in the top-level CMakeLists.txt.
   if(VTK_FOUND)
     target_sources(btvol PRIVATE CmdBenchVtk.cpp)
     target_link_libraries(btvol PRIVATE ${VTK_LIBRARIES})

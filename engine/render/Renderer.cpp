@@ -510,6 +510,22 @@ const UploadStats &Renderer::uploadStats() const {
   return m_gl->stats;
 }
 
+bool Renderer::canDraw(float iso) const {
+  const UploadStats &st = m_gl->stats;
+  return m_gl->tetTotal > 0 && (!st.pruned || iso > st.background + st.epsilon);
+}
+
+Status uploadFor(Renderer &renderer, const BTVolume &volume, float lowestIso,
+                 const UploadOptions &options) {
+  if (auto s = renderer.upload(volume, options); !s)
+    return s;
+  if (renderer.canDraw(lowestIso))
+    return Ok{};
+  UploadOptions full = options;
+  full.prune = false;
+  return renderer.upload(volume, full);
+}
+
 Result<std::size_t> Renderer::cull(float iso, int slot) {
   Gl &g = *m_gl;
   if (g.tetTotal == 0)

@@ -99,14 +99,6 @@ struct RenderedImage {
   std::vector<std::size_t> survivors; ///< tetrahedra that passed the cull, per isosurface
 };
 
-class Renderer;
-
-/// Uploads `volume` for isosurfaces no lower than `lowestIso`: with the pruning of `options`,
-/// unless `lowestIso` falls in the pruned band, then again without pruning. Call it again when
-/// the isovalues move below what the current upload can draw (Renderer::canDraw).
-Status uploadFor(Renderer &renderer, const BTVolume &volume, float lowestIso,
-                 const UploadOptions &options = {});
-
 /// Most isosurfaces one render composites.
 inline constexpr int kMaxSurfaces = 4;
 
@@ -170,5 +162,11 @@ private:
   struct Gl;
   std::unique_ptr<Gl> m_gl;
 };
+
+/// Uploads `volume` for isosurfaces no lower than `lowestIso`: with the pruning of `options`,
+/// unless `lowestIso` falls in the pruned band, then again without pruning. Call it again when
+/// the isovalues move below what the current upload can draw (Renderer::canDraw).
+Status uploadFor(Renderer &renderer, const BTVolume &volume, float lowestIso,
+                 const UploadOptions &options = {});
 
 } // namespace btv
