@@ -360,8 +360,10 @@ void MainWindow::onCameraEdited(ViewWidget *source) {
   if (!m_linked)
     return;
   for (ViewWidget *v : shownViews())
-    if (v != source)
+    if (v != source) {
+      v->beginInteraction(); // linked views follow a drag at the same reduced resolution
       v->setCamera(source->camera());
+    }
 }
 
 void MainWindow::setStandardView(btv::StandardView sv) {

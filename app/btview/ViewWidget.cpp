@@ -20,6 +20,17 @@ namespace btview {
 ViewWidget::ViewWidget(QWidget *parent) : QOpenGLWidget(parent) {
   setMinimumSize(64, 64);
   setFocusPolicy(Qt::ClickFocus);
+  m_settle.setSingleShot(true);
+  m_settle.setInterval(300);
+  connect(&m_settle, &QTimer::timeout, this, [this] {
+    m_interacting = false;
+    invalidate(); // the full-resolution frame
+  });
+}
+
+void ViewWidget::beginInteraction() {
+  m_interacting = true;
+  m_settle.start();
 }
 
 ViewWidget::~ViewWidget() {
@@ -83,8 +94,14 @@ bool ViewWidget::prepareRenderer() {
 void ViewWidget::paintGL() {
   QPainter painter(this);
   const qreal dpr = devicePixelRatioF();
-  const int w = std::max(1, static_cast<int>(std::lround(width() * dpr)));
-  const int h = std::max(1, static_cast<int>(std::lround(height() * dpr)));
+  // While interacting, aim at about 40 ms a frame: scale the resolution by the square root of
+  // the time ratio (pixels scale with its square), down to a quarter.
+  constexpr double kInteractiveMs = 40.0;
+  double scale = 1.0;
+  if (m_interacting && m_fullFrameMs > kInteractiveMs)
+    scale = std::clamp(std::sqrt(kInteractiveMs / m_fullFrameMs), 0.25, 1.0);
+  const int w = std::max(1, static_cast<int>(std::lround(width() * dpr * scale)));
+  const int h = std::max(1, static_cast<int>(std::lround(height() * dpr * scale)));
   if (m_volume && (m_dirty || m_image.size() != QSize(w, h))) {
     painter.beginNativePainting();
     // The renderer binds its own vertex array and framebuffers; Qt's paint engine keeps its own
@@ -98,9 +115,12 @@ void ViewWidget::paintGL() {
     auto img = renderFrame(w, h, m_background, survivors);
     if (img) {
       m_image = std::move(img).value();
-      m_image.setDevicePixelRatio(dpr);
+      m_image.setDevicePixelRatio(dpr * scale);
+      m_frameScale = scale;
       m_stats.survivors = survivors;
       m_stats.milliseconds = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+      if (scale == 1.0)
+        m_fullFrameMs = m_stats.milliseconds;
       m_stats.gpuBytes = (m_renderer ? m_renderer->gpuBytes() : 0) +
                          (m_meshRenderer ? m_meshRenderer->gpuBytes() : 0);
       ++m_stats.frames;
@@ -116,8 +136,10 @@ void ViewWidget::paintGL() {
     painter.endNativePainting();
   }
   painter.fillRect(rect(), m_background);
-  if (m_volume && !m_image.isNull())
-    painter.drawImage(QPointF(0, 0), m_image);
+  if (m_volume && !m_image.isNull()) {
+    painter.setRenderHint(QPainter::SmoothPixmapTransform, m_frameScale < 1.0);
+    painter.drawImage(QRectF(rect()), m_image);
+  }
   const int captionHeight =
       m_caption.isEmpty() ? 0 : painter.fontMetrics().height() * (m_caption.count('\n') + 1) + 4;
   if (m_volume)
@@ -314,6 +336,7 @@ void ViewWidget::mouseMoveEvent(QMouseEvent *event) {
   } else {
     return;
   }
+  beginInteraction();
   invalidate();
   emit cameraEdited(this);
 }
@@ -328,6 +351,7 @@ void ViewWidget::wheelEvent(QWheelEvent *event) {
     return;
   const double steps = event->angleDelta().y() / 120.0;
   m_camera.zoom = std::clamp(m_camera.zoom * std::pow(1.15, steps), 0.05, 50.0);
+  beginInteraction();
   invalidate();
   emit cameraEdited(this);
 }

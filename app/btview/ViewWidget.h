@@ -13,6 +13,7 @@
 #include <QImage>
 #include <QOpenGLWidget>
 #include <QPoint>
+#include <QTimer>
 
 #include <array>
 #include <memory>
@@ -76,6 +77,10 @@ public:
     int frames = 0; ///< frames rendered so far
   };
   [[nodiscard]] const FrameStats &stats() const { return m_stats; }
+  /// Marks the view as being interacted with (for a while): frames render at reduced resolution.
+  void beginInteraction();
+  /// The scale of the last frame relative to the widget's size (1 when idle).
+  [[nodiscard]] double frameScale() const { return m_frameScale; }
   /// GL_RENDERER and GL_VERSION of this widget's context, once initialised.
   [[nodiscard]] const QString &glDescription() const { return m_glDescription; }
 
@@ -125,6 +130,12 @@ private:
   QString m_caption, m_placeholder, m_glDescription, m_error;
   QColor m_background{0, 0, 0};
   QPoint m_lastPos;
+  // Interaction (drag, wheel, a linked view's drag): frames are rendered at a reduced resolution
+  // chosen from the last full frame's time, so that a slow GPU (or software GL) keeps up; the
+  // full resolution follows once the interaction has settled.
+  bool m_interacting = false;
+  QTimer m_settle;
+  double m_fullFrameMs = 0.0, m_frameScale = 1.0;
   FrameStats m_stats;
 };
 

@@ -144,6 +144,35 @@ void MainWindowTest::zoomMagnifiesWithoutClipping() {
   v->setCamera(original);
 }
 
+void MainWindowTest::dragRendersAtReducedResolutionThenFull() {
+  ViewWidget *v = m_window->view(0);
+  const btv::Camera original = v->camera();
+  // A full frame first, so the view knows how long one takes (on software GL, far over the
+  // 40 ms a frame interaction aims at).
+  const auto initial = v->stats().frames;
+  v->setCamera(original); // a new frame, at full resolution
+  QTRY_VERIFY_WITH_TIMEOUT(v->stats().frames > initial && v->frameScale() == 1.0, 20000);
+  const auto before = v->stats().frames;
+  const double fullMs = v->stats().milliseconds;
+  QTest::mousePress(v, Qt::LeftButton, Qt::NoModifier, QPoint(40, 40));
+  QMouseEvent move(QEvent::MouseMove, QPointF(60, 45), v->mapToGlobal(QPointF(60, 45)),
+                   Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(v, &move);
+  QTRY_VERIFY_WITH_TIMEOUT(v->stats().frames > before, 20000);
+  if (fullMs > 40.0) {
+    QVERIFY2(v->frameScale() < 1.0, qPrintable(QString::number(v->frameScale())));
+    QVERIFY(v->lastImage().width() < v->width() * v->devicePixelRatioF());
+  }
+  QTest::mouseRelease(v, Qt::LeftButton, Qt::NoModifier, QPoint(60, 45));
+  // Once the interaction settles, the full resolution comes back.
+  QTRY_VERIFY_WITH_TIMEOUT(v->frameScale() == 1.0 &&
+                               v->lastImage().width() ==
+                                   std::lround(v->width() * v->devicePixelRatioF()),
+                           20000);
+  QVERIFY(v->camera().forward != original.forward);
+  v->setCamera(original);
+}
+
 void MainWindowTest::layout2x2WithAnotherFilter() {
   MainWindow &w = *m_window;
   w.setLayoutMode(4);

@@ -23,6 +23,7 @@ private slots:
   void openAndConvert();
   void skinOverBonePreset();
   void zoomMagnifiesWithoutClipping();
+  void dragRendersAtReducedResolutionThenFull();
   void layout2x2WithAnotherFilter();
   void screenshotCarriesMetadata();
   void marchingCubesReference();
