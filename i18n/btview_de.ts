@@ -35,7 +35,7 @@ OpenGL: %6</translation>
 <context>
     <name>btview::BatchMode</name>
     <message>
-        <location filename="../app/btview/BatchMode.cpp" line="194"/>
+        <location filename="../app/btview/BatchMode.cpp" line="196"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
@@ -199,87 +199,87 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::ControlPanel</name>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="144"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="146"/>
         <source>Reconstruction filter</source>
         <translation>Rekonstruktionsfilter</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="145"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="147"/>
         <source>&amp;Filter:</source>
         <translation>&amp;Filter:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="147"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="149"/>
         <source>&amp;Partition:</source>
         <translation>&amp;Zerlegung:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="149"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="151"/>
         <source>&amp;Continuity:</source>
         <translation>&amp;Stetigkeit:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="151"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="153"/>
         <source>Isosurfaces</source>
         <translation>Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="154"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="156"/>
         <source>Visible, value, colour, opacity</source>
         <translation>Sichtbar, Wert, Farbe, Deckkraft</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="156"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="158"/>
         <source>Choose the colour</source>
         <translation>Farbe wählen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="157"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="159"/>
         <source>Opacity</source>
         <translation>Deckkraft</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="158"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="160"/>
         <source>Isovalue</source>
         <translation>Isowert</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="160"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="162"/>
         <source>View</source>
         <translation>Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="161"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="163"/>
         <source>&amp;Lighting:</source>
         <translation>&amp;Beleuchtung:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="163"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="165"/>
         <source>Gooch (cool to warm)</source>
         <translation>Gooch (kalt nach warm)</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="164"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="166"/>
         <source>Phong</source>
         <translation>Phong</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="165"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="167"/>
         <source>Perspective projection</source>
         <translation>Perspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="166"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="168"/>
         <source>Marching-cubes reference (VTK flying edges of the scan)</source>
         <translation>Marching-Cubes-Referenz (VTK Flying Edges der Aufnahme)</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="167"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="169"/>
         <source>Shows the isosurface of the trilinear scan, as conventional viewers extract it, for comparison with the BT volume</source>
         <translation>Zeigt die Isofläche der trilinear interpolierten Aufnahme, wie herkömmliche Betrachter sie extrahieren, zum Vergleich mit dem BT-Volumen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="278"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="281"/>
         <source>Surface colour</source>
         <translation>Flächenfarbe</translation>
     </message>
@@ -452,228 +452,228 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="285"/>
-        <location filename="../app/btview/MainWindow.cpp" line="453"/>
+        <location filename="../app/btview/MainWindow.cpp" line="299"/>
+        <location filename="../app/btview/MainWindow.cpp" line="467"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="285"/>
+        <location filename="../app/btview/MainWindow.cpp" line="299"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="286"/>
+        <location filename="../app/btview/MainWindow.cpp" line="300"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="287"/>
+        <location filename="../app/btview/MainWindow.cpp" line="301"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="288"/>
+        <location filename="../app/btview/MainWindow.cpp" line="302"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="289"/>
+        <location filename="../app/btview/MainWindow.cpp" line="303"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="290"/>
+        <location filename="../app/btview/MainWindow.cpp" line="304"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="291"/>
+        <location filename="../app/btview/MainWindow.cpp" line="305"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="292"/>
+        <location filename="../app/btview/MainWindow.cpp" line="306"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="293"/>
+        <location filename="../app/btview/MainWindow.cpp" line="307"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="294"/>
+        <location filename="../app/btview/MainWindow.cpp" line="308"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="295"/>
+        <location filename="../app/btview/MainWindow.cpp" line="309"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="296"/>
+        <location filename="../app/btview/MainWindow.cpp" line="310"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="297"/>
+        <location filename="../app/btview/MainWindow.cpp" line="311"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="298"/>
+        <location filename="../app/btview/MainWindow.cpp" line="312"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="299"/>
+        <location filename="../app/btview/MainWindow.cpp" line="313"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="300"/>
+        <location filename="../app/btview/MainWindow.cpp" line="314"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="301"/>
+        <location filename="../app/btview/MainWindow.cpp" line="315"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="301"/>
+        <location filename="../app/btview/MainWindow.cpp" line="315"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="301"/>
+        <location filename="../app/btview/MainWindow.cpp" line="315"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="302"/>
+        <location filename="../app/btview/MainWindow.cpp" line="316"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="302"/>
+        <location filename="../app/btview/MainWindow.cpp" line="316"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="302"/>
+        <location filename="../app/btview/MainWindow.cpp" line="316"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="305"/>
+        <location filename="../app/btview/MainWindow.cpp" line="319"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="306"/>
+        <location filename="../app/btview/MainWindow.cpp" line="320"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="307"/>
+        <location filename="../app/btview/MainWindow.cpp" line="321"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="308"/>
+        <location filename="../app/btview/MainWindow.cpp" line="322"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="309"/>
+        <location filename="../app/btview/MainWindow.cpp" line="323"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="310"/>
+        <location filename="../app/btview/MainWindow.cpp" line="324"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="311"/>
+        <location filename="../app/btview/MainWindow.cpp" line="325"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="312"/>
+        <location filename="../app/btview/MainWindow.cpp" line="326"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="313"/>
+        <location filename="../app/btview/MainWindow.cpp" line="327"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="314"/>
+        <location filename="../app/btview/MainWindow.cpp" line="328"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="315"/>
+        <location filename="../app/btview/MainWindow.cpp" line="329"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="317"/>
+        <location filename="../app/btview/MainWindow.cpp" line="331"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="318"/>
+        <location filename="../app/btview/MainWindow.cpp" line="332"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="319"/>
+        <location filename="../app/btview/MainWindow.cpp" line="333"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="320"/>
+        <location filename="../app/btview/MainWindow.cpp" line="334"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="322"/>
+        <location filename="../app/btview/MainWindow.cpp" line="336"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="348"/>
+        <location filename="../app/btview/MainWindow.cpp" line="362"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="451"/>
+        <location filename="../app/btview/MainWindow.cpp" line="465"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="473"/>
+        <location filename="../app/btview/MainWindow.cpp" line="487"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="475"/>
+        <location filename="../app/btview/MainWindow.cpp" line="489"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="476"/>
+        <location filename="../app/btview/MainWindow.cpp" line="490"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="477"/>
+        <location filename="../app/btview/MainWindow.cpp" line="491"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -688,128 +688,133 @@ Stapelbetrieb (ohne Fenster):
         <translation>Suche DICOM-Serien in %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="83"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="82"/>
+        <source>DICOM search in %1 cancelled</source>
+        <translation>DICOM-Suche in %1 abgebrochen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="91"/>
         <source>Skipped %1</source>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="108"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="116"/>
         <source>Opening %1</source>
         <translation>Öffne %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="144"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="152"/>
         <source>Opening %1…</source>
         <translation>Öffne %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="153"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="161"/>
         <source>%1: %2 s left</source>
         <translation>%1: noch %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="167"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="175"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="170"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="178"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="219"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="227"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="231"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="239"/>
         <source>Converted with %1: %2 MiB of weights</source>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="270"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="278"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="391"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="431"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="401"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="441"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="393"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="403"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="457"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="460"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="470"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="472"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="482"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="489"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="514"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="520"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="515"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="525"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="518"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="528"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="525"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="535"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="526"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="536"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="533"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="543"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -827,47 +832,47 @@ Stapelbetrieb (ohne Fenster):
         <translation>%1 (%2 Byte)</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="42"/>
+        <location filename="../app/btview/RawDialog.cpp" line="43"/>
         <source>Dimensions (x, y, z):</source>
         <translation>Abmessungen (x, y, z):</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="47"/>
+        <location filename="../app/btview/RawDialog.cpp" line="49"/>
         <source>Sample type:</source>
         <translation>Datentyp:</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="49"/>
+        <location filename="../app/btview/RawDialog.cpp" line="51"/>
         <source>Little endian</source>
         <translation>Little Endian</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="49"/>
+        <location filename="../app/btview/RawDialog.cpp" line="51"/>
         <source>Big endian</source>
         <translation>Big Endian</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="50"/>
+        <location filename="../app/btview/RawDialog.cpp" line="52"/>
         <source>Byte order:</source>
         <translation>Bytereihenfolge:</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="51"/>
+        <location filename="../app/btview/RawDialog.cpp" line="53"/>
         <source>Spacing (mm):</source>
         <translation>Abstand (mm):</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="54"/>
+        <location filename="../app/btview/RawDialog.cpp" line="56"/>
         <source>Header bytes to skip:</source>
         <translation>Zu überspringende Kopfbytes:</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="85"/>
+        <location filename="../app/btview/RawDialog.cpp" line="87"/>
         <source>The size matches the file.</source>
         <translation>Die Größe passt zur Datei.</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="86"/>
+        <location filename="../app/btview/RawDialog.cpp" line="88"/>
         <source>This needs %1 bytes, the file has %2.</source>
         <translation>Dafür sind %1 Byte nötig, die Datei hat %2.</translation>
     </message>
@@ -982,12 +987,12 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="170"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="196"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="269"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="295"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>

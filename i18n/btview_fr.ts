@@ -35,7 +35,7 @@ OpenGL : %6</translation>
 <context>
     <name>btview::BatchMode</name>
     <message>
-        <location filename="../app/btview/BatchMode.cpp" line="194"/>
+        <location filename="../app/btview/BatchMode.cpp" line="196"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
@@ -199,87 +199,87 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::ControlPanel</name>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="144"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="146"/>
         <source>Reconstruction filter</source>
         <translation>Filtre de reconstruction</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="145"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="147"/>
         <source>&amp;Filter:</source>
         <translation>&amp;Filtre :</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="147"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="149"/>
         <source>&amp;Partition:</source>
         <translation>&amp;Partition :</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="149"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="151"/>
         <source>&amp;Continuity:</source>
         <translation>&amp;Continuité :</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="151"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="153"/>
         <source>Isosurfaces</source>
         <translation>Isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="154"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="156"/>
         <source>Visible, value, colour, opacity</source>
         <translation>Visible, valeur, couleur, opacité</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="156"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="158"/>
         <source>Choose the colour</source>
         <translation>Choisir la couleur</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="157"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="159"/>
         <source>Opacity</source>
         <translation>Opacité</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="158"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="160"/>
         <source>Isovalue</source>
         <translation>Isovaleur</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="160"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="162"/>
         <source>View</source>
         <translation>Vue</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="161"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="163"/>
         <source>&amp;Lighting:</source>
         <translation>&amp;Éclairage :</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="163"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="165"/>
         <source>Gooch (cool to warm)</source>
         <translation>Gooch (du froid au chaud)</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="164"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="166"/>
         <source>Phong</source>
         <translation>Phong</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="165"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="167"/>
         <source>Perspective projection</source>
         <translation>Projection en perspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="166"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="168"/>
         <source>Marching-cubes reference (VTK flying edges of the scan)</source>
         <translation>Référence marching cubes (flying edges de VTK sur l’examen)</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="167"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="169"/>
         <source>Shows the isosurface of the trilinear scan, as conventional viewers extract it, for comparison with the BT volume</source>
         <translation>Montre l’isosurface de l’examen interpolé trilinéairement, telle que l’extraient les visionneuses classiques, pour la comparer au volume BT</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="278"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="281"/>
         <source>Surface colour</source>
         <translation>Couleur de la surface</translation>
     </message>
@@ -452,228 +452,228 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="285"/>
-        <location filename="../app/btview/MainWindow.cpp" line="453"/>
+        <location filename="../app/btview/MainWindow.cpp" line="299"/>
+        <location filename="../app/btview/MainWindow.cpp" line="467"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="285"/>
+        <location filename="../app/btview/MainWindow.cpp" line="299"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="286"/>
+        <location filename="../app/btview/MainWindow.cpp" line="300"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="287"/>
+        <location filename="../app/btview/MainWindow.cpp" line="301"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="288"/>
+        <location filename="../app/btview/MainWindow.cpp" line="302"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="289"/>
+        <location filename="../app/btview/MainWindow.cpp" line="303"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="290"/>
+        <location filename="../app/btview/MainWindow.cpp" line="304"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="291"/>
+        <location filename="../app/btview/MainWindow.cpp" line="305"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="292"/>
+        <location filename="../app/btview/MainWindow.cpp" line="306"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="293"/>
+        <location filename="../app/btview/MainWindow.cpp" line="307"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="294"/>
+        <location filename="../app/btview/MainWindow.cpp" line="308"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="295"/>
+        <location filename="../app/btview/MainWindow.cpp" line="309"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="296"/>
+        <location filename="../app/btview/MainWindow.cpp" line="310"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="297"/>
+        <location filename="../app/btview/MainWindow.cpp" line="311"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="298"/>
+        <location filename="../app/btview/MainWindow.cpp" line="312"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="299"/>
+        <location filename="../app/btview/MainWindow.cpp" line="313"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="300"/>
+        <location filename="../app/btview/MainWindow.cpp" line="314"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="301"/>
+        <location filename="../app/btview/MainWindow.cpp" line="315"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="301"/>
+        <location filename="../app/btview/MainWindow.cpp" line="315"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="301"/>
+        <location filename="../app/btview/MainWindow.cpp" line="315"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="302"/>
+        <location filename="../app/btview/MainWindow.cpp" line="316"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="302"/>
+        <location filename="../app/btview/MainWindow.cpp" line="316"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="302"/>
+        <location filename="../app/btview/MainWindow.cpp" line="316"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="305"/>
+        <location filename="../app/btview/MainWindow.cpp" line="319"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="306"/>
+        <location filename="../app/btview/MainWindow.cpp" line="320"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="307"/>
+        <location filename="../app/btview/MainWindow.cpp" line="321"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="308"/>
+        <location filename="../app/btview/MainWindow.cpp" line="322"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="309"/>
+        <location filename="../app/btview/MainWindow.cpp" line="323"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="310"/>
+        <location filename="../app/btview/MainWindow.cpp" line="324"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="311"/>
+        <location filename="../app/btview/MainWindow.cpp" line="325"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="312"/>
+        <location filename="../app/btview/MainWindow.cpp" line="326"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="313"/>
+        <location filename="../app/btview/MainWindow.cpp" line="327"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="314"/>
+        <location filename="../app/btview/MainWindow.cpp" line="328"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="315"/>
+        <location filename="../app/btview/MainWindow.cpp" line="329"/>
         <source>Main toolbar</source>
         <translation>Barre d’outils principale</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="317"/>
+        <location filename="../app/btview/MainWindow.cpp" line="331"/>
         <source>Open a scan file (%1)</source>
         <translation>Ouvrir un fichier d’examen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="318"/>
+        <location filename="../app/btview/MainWindow.cpp" line="332"/>
         <source>Open the built-in sample head CT</source>
         <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="319"/>
+        <location filename="../app/btview/MainWindow.cpp" line="333"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="320"/>
+        <location filename="../app/btview/MainWindow.cpp" line="334"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="322"/>
+        <location filename="../app/btview/MainWindow.cpp" line="336"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="348"/>
+        <location filename="../app/btview/MainWindow.cpp" line="362"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="451"/>
+        <location filename="../app/btview/MainWindow.cpp" line="465"/>
         <source>Error: %1</source>
         <translation>Erreur : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="473"/>
+        <location filename="../app/btview/MainWindow.cpp" line="487"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="475"/>
+        <location filename="../app/btview/MainWindow.cpp" line="489"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="476"/>
+        <location filename="../app/btview/MainWindow.cpp" line="490"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="477"/>
+        <location filename="../app/btview/MainWindow.cpp" line="491"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
@@ -688,128 +688,133 @@ Mode batch (sans fenêtre) :
         <translation>Recherche de séries DICOM dans %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="83"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="82"/>
+        <source>DICOM search in %1 cancelled</source>
+        <translation>Recherche DICOM dans %1 annulée</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="91"/>
         <source>Skipped %1</source>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="108"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="116"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="144"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="152"/>
         <source>Opening %1…</source>
         <translation>Ouverture de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="153"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="161"/>
         <source>%1: %2 s left</source>
         <translation>%1 : encore %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="167"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="175"/>
         <source>Warning: %1</source>
         <translation>Avertissement : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="170"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="178"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="219"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="227"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="231"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="239"/>
         <source>Converted with %1: %2 MiB of weights</source>
         <translation>Converti avec %1 : %2 Mio de poids</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="270"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="278"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="391"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="431"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="401"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="441"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="393"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="403"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="457"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="460"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="470"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="472"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="482"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="489"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="514"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="520"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="515"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="525"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="518"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="528"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="525"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="535"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="526"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="536"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="533"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="543"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -827,47 +832,47 @@ Mode batch (sans fenêtre) :
         <translation>%1 (%2 octets)</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="42"/>
+        <location filename="../app/btview/RawDialog.cpp" line="43"/>
         <source>Dimensions (x, y, z):</source>
         <translation>Dimensions (x, y, z) :</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="47"/>
+        <location filename="../app/btview/RawDialog.cpp" line="49"/>
         <source>Sample type:</source>
         <translation>Type d’échantillon :</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="49"/>
+        <location filename="../app/btview/RawDialog.cpp" line="51"/>
         <source>Little endian</source>
         <translation>Petit-boutiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="49"/>
+        <location filename="../app/btview/RawDialog.cpp" line="51"/>
         <source>Big endian</source>
         <translation>Gros-boutiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="50"/>
+        <location filename="../app/btview/RawDialog.cpp" line="52"/>
         <source>Byte order:</source>
         <translation>Ordre des octets :</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="51"/>
+        <location filename="../app/btview/RawDialog.cpp" line="53"/>
         <source>Spacing (mm):</source>
         <translation>Espacement (mm) :</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="54"/>
+        <location filename="../app/btview/RawDialog.cpp" line="56"/>
         <source>Header bytes to skip:</source>
         <translation>Octets d’en-tête à ignorer :</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="85"/>
+        <location filename="../app/btview/RawDialog.cpp" line="87"/>
         <source>The size matches the file.</source>
         <translation>La taille correspond au fichier.</translation>
     </message>
     <message>
-        <location filename="../app/btview/RawDialog.cpp" line="86"/>
+        <location filename="../app/btview/RawDialog.cpp" line="88"/>
         <source>This needs %1 bytes, the file has %2.</source>
         <translation>Il faut %1 octets, le fichier en a %2.</translation>
     </message>
@@ -982,12 +987,12 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="170"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="196"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="269"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="295"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
     </message>

@@ -89,9 +89,15 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   setActiveView(0);
 }
 
+void MainWindow::cancelBackgroundWork() {
+  m_converter.cancel();
+  if (m_dicomCancel)
+    m_dicomCancel->cancel();
+}
+
 MainWindow::~MainWindow() {
   // No worker may outlive the window: cancel, then wait for every background task.
-  m_converter.cancel();
+  cancelBackgroundWork();
   m_converter.waitForWorker();
   m_dicomWatcher.waitForFinished();
   m_meshWatcher.waitForFinished();
@@ -140,7 +146,7 @@ void MainWindow::createActions() {
   make(m_copyAct, QKeySequence::Copy, &MainWindow::copyToClipboard);
   make(m_meshAct, QKeySequence(Qt::CTRL | Qt::Key_E), &MainWindow::exportMeshDialog);
   make(m_quitAct, QKeySequence::Quit, &QWidget::close);
-  make(m_cancelAct, QKeySequence(Qt::Key_Escape), [this] { m_converter.cancel(); });
+  make(m_cancelAct, QKeySequence(Qt::Key_Escape), [this] { cancelBackgroundWork(); });
   make(m_aboutAct, QKeySequence::HelpContents, &MainWindow::showAbout);
   make(m_resetAct, QKeySequence(Qt::CTRL | Qt::Key_R), [this] {
     for (ViewWidget *v : m_linked ? shownViews() : std::vector<ViewWidget *>{view(m_active)})
@@ -274,7 +280,7 @@ void MainWindow::createStatusBar() {
   m_progress->setMaximumWidth(220);
   m_cancel = new QPushButton(this);
   m_cancel->setObjectName(QStringLiteral("cancelButton"));
-  connect(m_cancel, &QPushButton::clicked, this, [this] { m_converter.cancel(); });
+  connect(m_cancel, &QPushButton::clicked, this, [this] { cancelBackgroundWork(); });
   statusBar()->addWidget(m_stage);
   statusBar()->addWidget(m_progress);
   statusBar()->addWidget(m_cancel);
@@ -426,7 +432,7 @@ void MainWindow::updateRecentMenu() {
 
 void MainWindow::closeEvent(QCloseEvent *event) {
   saveSettings();
-  m_converter.cancel();
+  cancelBackgroundWork();
   m_converter.waitForWorker();
   m_dicomWatcher.waitForFinished();
   m_meshWatcher.waitForFinished();

@@ -8,6 +8,7 @@
 #include "ViewWidget.h"
 #include "VolumeCache.h"
 
+#include "core/Progress.h"
 #include "io/Dicom.h"
 
 #include <QFutureWatcher>
@@ -97,6 +98,8 @@ signals:
 
 protected:
   void closeEvent(QCloseEvent *event) override;
+  /// Cancels the conversion and the DICOM folder search, whichever runs.
+  void cancelBackgroundWork();
   void changeEvent(QEvent *event) override;
   void dragEnterEvent(QDragEnterEvent *event) override;
   void dropEvent(QDropEvent *event) override;
@@ -174,6 +177,8 @@ private:
   std::optional<std::vector<Surface>> m_pendingSurfaces; ///< from --iso, for the next scan
   QStringList m_recent;
   QFutureWatcher<std::shared_ptr<btv::Result<btv::DicomScan>>> m_dicomWatcher;
+  /// Cancels the DICOM folder search (Esc, the Cancel button, closing the window).
+  std::shared_ptr<btv::CancelToken> m_dicomCancel;
   QString m_dicomPath;
   QFutureWatcher<QString> m_meshWatcher;
   QTranslator m_translator, m_qtTranslator;

@@ -56,8 +56,12 @@ void MainWindow::openPath(const QString &path) {
       return;
     log(tr("Looking for DICOM series in %1").arg(path));
     m_dicomPath = path;
-    m_dicomWatcher.setFuture(QtConcurrent::run(
-        [p] { return std::make_shared<btv::Result<btv::DicomScan>>(btv::scanDicom(p)); }));
+    m_dicomCancel = std::make_shared<btv::CancelToken>();
+    m_dicomWatcher.setFuture(QtConcurrent::run([p, cancel = m_dicomCancel] {
+      btv::ProgressSink sink;
+      sink.cancel = cancel.get();
+      return std::make_shared<btv::Result<btv::DicomScan>>(btv::scanDicom(p, sink));
+    }));
     return;
   }
   if (format == btv::ScanFormat::Raw || format == btv::ScanFormat::Unknown) {
@@ -74,6 +78,10 @@ void MainWindow::openPath(const QString &path) {
 
 void MainWindow::onDicomScanned() {
   auto r = m_dicomWatcher.result();
+  if (m_dicomCancel && m_dicomCancel->cancelled()) {
+    log(tr("DICOM search in %1 cancelled").arg(m_dicomPath));
+    return;
+  }
   if (!*r) {
     showError(QString::fromStdString(r->error().message));
     return;
