@@ -143,7 +143,9 @@ void MainWindow::createActions() {
        &MainWindow::openFolderDialog);
   make(m_openSampleAct, QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_O), &MainWindow::openSample);
   make(m_screenshotAct, QKeySequence::Save, &MainWindow::saveScreenshotDialog);
-  make(m_copyAct, QKeySequence::Copy, &MainWindow::copyToClipboard);
+  make(m_copyAct, QKeySequence::Copy, [this] { copyToClipboard(false); });
+  make(m_copyLayoutAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C),
+       [this] { copyToClipboard(true); });
   make(m_meshAct, QKeySequence(Qt::CTRL | Qt::Key_E), &MainWindow::exportMeshDialog);
   make(m_quitAct, QKeySequence::Quit, &QWidget::close);
   make(m_cancelAct, QKeySequence(Qt::Key_Escape), [this] { cancelBackgroundWork(); });
@@ -219,6 +221,7 @@ void MainWindow::createMenus() {
   m_fileMenu->addSeparator();
   m_fileMenu->addAction(m_screenshotAct);
   m_fileMenu->addAction(m_copyAct);
+  m_fileMenu->addAction(m_copyLayoutAct);
   m_fileMenu->addAction(m_meshAct);
   m_fileMenu->addSeparator();
   m_fileMenu->addAction(m_cancelAct);
@@ -309,6 +312,7 @@ void MainWindow::retranslateUi() {
   m_openSampleAct->setText(tr("Open &Sample Scan"));
   m_screenshotAct->setText(tr("&Save Screenshot…"));
   m_copyAct->setText(tr("&Copy View to Clipboard"));
+  m_copyLayoutAct->setText(tr("Copy &Layout to Clipboard"));
   m_meshAct->setText(tr("&Export Isosurface Mesh…"));
   m_cancelAct->setText(tr("C&ancel Conversion"));
   m_quitAct->setText(tr("&Quit"));

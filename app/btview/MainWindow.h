@@ -136,7 +136,8 @@ private:
   void openFileDialog();
   void openFolderDialog();
   void saveScreenshotDialog();
-  void copyToClipboard();
+  /// Copies the active view, or the whole layout, at the window's size.
+  void copyToClipboard(bool wholeLayout);
   void exportMeshDialog();
   void showAbout();
 
@@ -158,10 +159,11 @@ private:
         *m_layoutMenu = nullptr, *m_settingsMenu = nullptr, *m_languageMenu = nullptr,
         *m_helpMenu = nullptr;
   QAction *m_openAct = nullptr, *m_openFolderAct = nullptr, *m_openSampleAct = nullptr,
-          *m_screenshotAct = nullptr, *m_copyAct = nullptr, *m_meshAct = nullptr,
-          *m_quitAct = nullptr, *m_resetAct = nullptr, *m_perspectiveAct = nullptr,
-          *m_goochAct = nullptr, *m_phongAct = nullptr, *m_linkAct = nullptr,
-          *m_cancelAct = nullptr, *m_aboutAct = nullptr, *m_logAct = nullptr, *m_panelAct = nullptr;
+          *m_screenshotAct = nullptr, *m_copyAct = nullptr, *m_copyLayoutAct = nullptr,
+          *m_meshAct = nullptr, *m_quitAct = nullptr, *m_resetAct = nullptr,
+          *m_perspectiveAct = nullptr, *m_goochAct = nullptr, *m_phongAct = nullptr,
+          *m_linkAct = nullptr, *m_cancelAct = nullptr, *m_aboutAct = nullptr, *m_logAct = nullptr,
+          *m_panelAct = nullptr;
   std::array<QAction *, 6> m_standardActs{};
   std::array<QAction *, 3> m_layoutActs{};
   std::array<QAction *, 3> m_languageActs{};

@@ -494,17 +494,19 @@ void MainWindow::saveScreenshotDialog() {
                  d.imageSize(), d.wholeLayout(), d.transparent());
 }
 
-void MainWindow::copyToClipboard() {
+void MainWindow::copyToClipboard(bool wholeLayout) {
   if (!view(m_active)->volume())
     return;
   const qreal dpr = devicePixelRatioF();
-  auto img = renderScreenshot(view(m_active)->size() * dpr, false, false);
+  const bool layout = wholeLayout && m_layout > 1;
+  const QSize size = (layout ? centralWidget()->size() : view(m_active)->size()) * dpr;
+  auto img = renderScreenshot(size, layout, false);
   if (!img) {
     showError(QString::fromStdString(img.error().message));
     return;
   }
   QGuiApplication::clipboard()->setImage(img.value());
-  log(tr("Copied the view to the clipboard."));
+  log(layout ? tr("Copied the layout to the clipboard.") : tr("Copied the view to the clipboard."));
 }
 
 void MainWindow::exportMeshDialog() {

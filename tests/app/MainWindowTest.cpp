@@ -12,6 +12,7 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QClipboard>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
@@ -212,6 +213,21 @@ void MainWindowTest::layout2x2WithAnotherFilter() {
   w.applyConfig(1, c);
   QVERIFY(!w.converter().busy());
   QCOMPARE(w.view(1)->volume()->metadata.at("filter"), std::string("catmull-rom"));
+
+  // Copy Layout to Clipboard (Ctrl+Shift+C) takes all four views at the window's size.
+  QAction *copyLayout = nullptr;
+  for (QAction *a : w.findChildren<QAction *>())
+    if (a->shortcut() == QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C))
+      copyLayout = a;
+  QVERIFY(copyLayout != nullptr);
+  QGuiApplication::clipboard()->clear();
+  copyLayout->trigger();
+  const QImage copied = QGuiApplication::clipboard()->image();
+  QVERIFY(!copied.isNull());
+  const QSize expected = w.centralWidget()->size() * w.devicePixelRatioF();
+  QCOMPARE(copied.size(), expected);
+  QVERIFY(copied.width() > w.view(0)->width());
+  QVERIFY(content(copied).first > 0.05);
 }
 
 void MainWindowTest::screenshotCarriesMetadata() {
