@@ -683,148 +683,159 @@ Mode batch (sans fenêtre) :
         <translation>Image : %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="48"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="49"/>
         <source>%1: no such file or folder</source>
         <translation>%1 : fichier ou dossier introuvable</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="57"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="58"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Recherche de séries DICOM dans %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="82"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="83"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>Recherche DICOM dans %1 annulée</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="91"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="92"/>
         <source>Skipped %1</source>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="116"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="117"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="152"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="153"/>
         <source>Opening %1…</source>
         <translation>Ouverture de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="161"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="162"/>
         <source>%1: %2 s left</source>
         <translation>%1 : encore %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="175"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="176"/>
         <source>Warning: %1</source>
         <translation>Avertissement : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="178"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="179"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="227"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="228"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="239"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="240"/>
         <source>Converted with %1: %2 MiB of weights</source>
         <translation>Converti avec %1 : %2 Mio de poids</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="278"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="279"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="401"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="441"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="402"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="442"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="403"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="404"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="468"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="470"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="482"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="483"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="489"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="491"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="509"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="509"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="516"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="517"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="522"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="523"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="541"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="523"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="524"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="527"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="538"/>
+        <source>Isosurface %1 at %2</source>
+        <translation>Isosurface %1 à %2</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="541"/>
+        <source>Isosurface to export:</source>
+        <translation>Isosurface à exporter :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="548"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="530"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="551"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="537"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="558"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="538"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="559"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="566"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>

@@ -17,6 +17,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGridLayout>
+#include <QInputDialog>
 #include <QLabel>
 #include <QPainter>
 #include <QProgressBar>
@@ -523,7 +524,27 @@ void MainWindow::exportMeshDialog() {
       tr("Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)"));
   if (path.isEmpty())
     return;
-  const float iso = surfaces.front().value;
+  // With several surfaces, ask which; the first opaque one (bone under translucent skin) is the
+  // default.
+  std::size_t chosen = 0;
+  for (std::size_t i = 0; i < surfaces.size(); ++i)
+    if (surfaces[i].opacity >= 1.0f) {
+      chosen = i;
+      break;
+    }
+  if (surfaces.size() > 1) {
+    QStringList items;
+    for (std::size_t i = 0; i < surfaces.size(); ++i)
+      items << tr("Isosurface %1 at %2").arg(i + 1).arg(static_cast<double>(surfaces[i].value));
+    bool ok = false;
+    const QString item =
+        QInputDialog::getItem(this, tr("Export isosurface mesh"), tr("Isosurface to export:"),
+                              items, static_cast<int>(chosen), false, &ok);
+    if (!ok)
+      return;
+    chosen = static_cast<std::size_t>(items.indexOf(item));
+  }
+  const float iso = surfaces[chosen].value;
   log(tr("Exporting the isosurface at %1 to %2…").arg(static_cast<double>(iso)).arg(path));
   m_meshWatcher.setFuture(QtConcurrent::run([vol, iso, path] {
     auto n = MeshExport::write(*vol, iso, path, 2);
