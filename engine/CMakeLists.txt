@@ -68,7 +68,8 @@ if(BTV_HAVE_GL)
     DEPENDS ${BTV_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/render/EmbedShaders.cmake
     COMMENT "Embedding shaders"
     VERBATIM)
-  add_library(btv_render STATIC render/HeadlessContext.cpp render/Renderer.cpp ${BTV_SHADER_CPP})
+  add_library(btv_render STATIC render/HeadlessContext.cpp render/Renderer.cpp render/Camera.cpp
+    ${BTV_SHADER_CPP})
   target_link_libraries(btv_render PUBLIC btv_core PkgConfig::EPOXY)
   target_compile_options(btv_render PRIVATE -Wall -Wextra -Wpedantic)
   set_target_properties(btv_render PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -57,6 +57,13 @@ struct ViewMatrices {
   Eigen::Vector3d directionLattice; ///< orthographic: unit view direction, in voxel coordinates
 };
 
+/// Voxel coordinates of the BT volume (lattice minus latticeOffset()) -> patient (LPS, mm).
+Eigen::Matrix4d latticeToPatient(const BTVolume &volume);
+
+/// The view matrices for `camera` and a lattice -> patient matrix at `width` x `height`.
+ViewMatrices viewMatrices(const Camera &camera, const Eigen::Matrix4d &latticeToPatient, int width,
+                          int height);
+
 /// The view matrices the renderer uses for `camera` on `volume` at `width` x `height`. Pixel
 /// (x, y) (from the top left) has its ray through NDC ((x + 0.5) / width * 2 - 1,
 /// 1 - (y + 0.5) / height * 2) from the near plane (NDC z = -1) to the far plane.
