@@ -30,11 +30,11 @@
   <screenshots>
     <screenshot type="default">
       <caption>Translucent skin over bone of a head CT</caption>
-      <image>https://btview.example.org/screenshots/btview-main.png</image>
+      <image>https://btview.example.org/docs/images/btview-head.png</image>
     </screenshot>
     <screenshot>
       <caption>Four reconstruction filters side by side</caption>
-      <image>https://btview.example.org/screenshots/btview-compare.png</image>
+      <image>https://btview.example.org/docs/images/btview-filters-2x2.png</image>
     </screenshot>
   </screenshots>
   <provides>
