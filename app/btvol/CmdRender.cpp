@@ -222,13 +222,18 @@ void addRender(CLI::App &app, Action &action) {
       float lowest = ro.surfaces.front().value;
       for (const IsoSurface &s : ro.surfaces)
         lowest = std::min(lowest, s.value);
-      if (auto s = uploadFor(*r.value(), vol.value(), lowest, up); !s)
+      if (auto s = r.value()->upload(vol.value(), up); !s)
         return fail(s.error().message);
-      if (up.prune && !r.value()->uploadStats().pruned)
+      if (!r.value()->canDraw(lowest)) {
+        // What uploadFor does, saying so.
         std::fprintf(stderr,
-                     "btvol: isovalue %g lies in the near-background band; rendered without "
+                     "btvol: isovalue %g lies in the near-background band; rendering without "
                      "pruning\n",
                      lowest);
+        up.prune = false;
+        if (auto s = r.value()->upload(vol.value(), up); !s)
+          return fail(s.error().message);
+      }
       auto img = r.value()->render(cam, ro);
       if (!img)
         return fail(img.error().message);

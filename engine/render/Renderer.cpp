@@ -345,6 +345,8 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
             stored[sbIndex(sx, sy, sz)] = 1;
         }
       }
+  // Only a pruning that dropped something restricts the isovalues that can be drawn.
+  st.pruned = opt.prune && st.keptBricks < st.bricks;
   auto extent = [&](int b, int c) { return std::min(B, sdims[c] - b * B); };
   const int types = p.pointTypeCount();
   const bool half = v.precision() == Precision::Float16;

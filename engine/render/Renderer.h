@@ -135,7 +135,7 @@ struct UploadStats {
   std::size_t bricks = 0, keptBricks = 0;
   std::size_t weightChunks = 0; ///< shader storage buffers the weights were split over
   std::uint64_t tetrahedra = 0, keptTetrahedra = 0;
-  bool pruned = false;
+  bool pruned = false;                     ///< pruning was asked for and dropped at least one brick
   float background = 0.0f, epsilon = 0.0f; ///< the pruned band is (−inf, background + epsilon]
 };
 

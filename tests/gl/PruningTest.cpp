@@ -180,16 +180,28 @@ TEST_F(RendererTest, UploadForFallsBackToUnprunedInTheBand) {
       convertSignal("sphere:16", PartitionKind::Freudenthal, Continuity::C0, Precision::Float32);
   auto r = Renderer::create();
   ASSERT_TRUE(r) << r.error().message;
-  ASSERT_TRUE(uploadFor(*r.value(), v, 5.0f));
+  // The distance field is below 5 only in the 2^3 bricks around the centre: a band up to 5.
+  UploadOptions o;
+  o.brickSize = 2;
+  o.epsilon = 5.0f;
+  ASSERT_TRUE(uploadFor(*r.value(), v, 6.0f, o));
   EXPECT_TRUE(r.value()->uploadStats().pruned);
-  const float band = r.value()->uploadStats().background + r.value()->uploadStats().epsilon;
-  EXPECT_TRUE(r.value()->canDraw(5.0f));
-  EXPECT_FALSE(r.value()->canDraw(0.5f * band));
-  ASSERT_TRUE(uploadFor(*r.value(), v, 0.5f * band));
+  EXPECT_LT(r.value()->uploadStats().keptBricks, r.value()->uploadStats().bricks);
+  EXPECT_TRUE(r.value()->canDraw(6.0f));
+  EXPECT_FALSE(r.value()->canDraw(2.5f));
+  ASSERT_TRUE(uploadFor(*r.value(), v, 2.5f, o));
   EXPECT_FALSE(r.value()->uploadStats().pruned);
-  EXPECT_TRUE(r.value()->canDraw(0.5f * band));
-  auto n = r.value()->cull(0.5f * band);
+  EXPECT_TRUE(r.value()->canDraw(2.5f));
+  auto n = r.value()->cull(2.5f);
   ASSERT_TRUE(n) << n.error().message;
+  EXPECT_GT(n.value(), 0u);
+  // Pruning that drops nothing restricts nothing.
+  UploadOptions thin;
+  thin.epsilon = 1e-3f;
+  ASSERT_TRUE(r.value()->upload(v, thin));
+  EXPECT_EQ(r.value()->uploadStats().keptBricks, r.value()->uploadStats().bricks);
+  EXPECT_FALSE(r.value()->uploadStats().pruned);
+  EXPECT_TRUE(r.value()->canDraw(0.0f));
 }
 
 } // namespace
