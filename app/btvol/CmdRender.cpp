@@ -222,18 +222,14 @@ void addRender(CLI::App &app, Action &action) {
       float lowest = ro.surfaces.front().value;
       for (const IsoSurface &s : ro.surfaces)
         lowest = std::min(lowest, s.value);
-      if (auto s = r.value()->upload(vol.value(), up); !s)
-        return fail(s.error().message);
-      if (!r.value()->canDraw(lowest)) {
-        // What uploadFor does, saying so.
+      auto fellBack = uploadFor(*r.value(), vol.value(), lowest, up);
+      if (!fellBack)
+        return fail(fellBack.error().message);
+      if (fellBack.value())
         std::fprintf(stderr,
-                     "btvol: isovalue %g lies in the near-background band; rendering without "
+                     "btvol: isovalue %g lies in the near-background band; rendered without "
                      "pruning\n",
                      lowest);
-        up.prune = false;
-        if (auto s = r.value()->upload(vol.value(), up); !s)
-          return fail(s.error().message);
-      }
       auto img = r.value()->render(cam, ro);
       if (!img)
         return fail(img.error().message);

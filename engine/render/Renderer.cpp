@@ -508,15 +508,17 @@ bool Renderer::canDraw(float iso) const {
   return m_gl->tetTotal > 0 && (!st.pruned || iso > st.background + st.epsilon);
 }
 
-Status uploadFor(Renderer &renderer, const BTVolume &volume, float lowestIso,
-                 const UploadOptions &options) {
+Result<bool> uploadFor(Renderer &renderer, const BTVolume &volume, float lowestIso,
+                       const UploadOptions &options) {
   if (auto s = renderer.upload(volume, options); !s)
-    return s;
+    return s.error();
   if (renderer.canDraw(lowestIso))
-    return Ok{};
+    return false;
   UploadOptions full = options;
   full.prune = false;
-  return renderer.upload(volume, full);
+  if (auto s = renderer.upload(volume, full); !s)
+    return s.error();
+  return true;
 }
 
 Result<std::size_t> Renderer::cull(float iso, int slot) {

@@ -172,8 +172,9 @@ private:
 
 /// Uploads `volume` for isosurfaces no lower than `lowestIso`: with the pruning of `options`,
 /// unless `lowestIso` falls in the pruned band, then again without pruning. Call it again when
-/// the isovalues move below what the current upload can draw (Renderer::canDraw).
-Status uploadFor(Renderer &renderer, const BTVolume &volume, float lowestIso,
-                 const UploadOptions &options = {});
+/// the isovalues move below what the current upload can draw (Renderer::canDraw). The value is
+/// true when it fell back to the unpruned upload.
+Result<bool> uploadFor(Renderer &renderer, const BTVolume &volume, float lowestIso,
+                       const UploadOptions &options = {});
 
 } // namespace btv

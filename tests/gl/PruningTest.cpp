@@ -184,12 +184,16 @@ TEST_F(RendererTest, UploadForFallsBackToUnprunedInTheBand) {
   UploadOptions o;
   o.brickSize = 2;
   o.epsilon = 5.0f;
-  ASSERT_TRUE(uploadFor(*r.value(), v, 6.0f, o));
+  auto pruned = uploadFor(*r.value(), v, 6.0f, o);
+  ASSERT_TRUE(pruned) << pruned.error().message;
+  EXPECT_FALSE(pruned.value()) << "no fallback needed above the band";
   EXPECT_TRUE(r.value()->uploadStats().pruned);
   EXPECT_LT(r.value()->uploadStats().keptBricks, r.value()->uploadStats().bricks);
   EXPECT_TRUE(r.value()->canDraw(6.0f));
   EXPECT_FALSE(r.value()->canDraw(2.5f));
-  ASSERT_TRUE(uploadFor(*r.value(), v, 2.5f, o));
+  auto full = uploadFor(*r.value(), v, 2.5f, o);
+  ASSERT_TRUE(full) << full.error().message;
+  EXPECT_TRUE(full.value()) << "inside the band it falls back to the unpruned upload";
   EXPECT_FALSE(r.value()->uploadStats().pruned);
   EXPECT_TRUE(r.value()->canDraw(2.5f));
   auto n = r.value()->cull(2.5f);
