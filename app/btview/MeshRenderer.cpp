@@ -3,7 +3,8 @@
 
 #include "MeshRenderer.h"
 
-#include "render/ShaderSources.h"
+#include "render/GBuffer.h"
+#include "render/GlProgram.h"
 
 #include <Eigen/LU>
 
@@ -39,118 +40,29 @@ void main() {
 }
 )";
 
-btv::Result<GLuint> compile(GLenum type, const std::string &body, const char *name) {
-  const std::string text = "#version 430 core\n" + body;
-  const GLuint sh = glCreateShader(type);
-  const char *src = text.c_str();
-  glShaderSource(sh, 1, &src, nullptr);
-  glCompileShader(sh);
-  GLint ok = 0;
-  glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {};
-    glGetShaderInfoLog(sh, sizeof log, nullptr, log);
-    glDeleteShader(sh);
-    return btv::makeError(std::string("mesh renderer: ") + name + " does not compile: " + log);
-  }
-  return sh;
-}
-
-btv::Result<GLuint> program(const std::string &vert, const std::string &frag, const char *name) {
-  auto v = compile(GL_VERTEX_SHADER, vert, name);
-  if (!v)
-    return v.error();
-  auto f = compile(GL_FRAGMENT_SHADER, frag, name);
-  if (!f) {
-    glDeleteShader(v.value());
-    return f.error();
-  }
-  const GLuint p = glCreateProgram();
-  glAttachShader(p, v.value());
-  glAttachShader(p, f.value());
-  glLinkProgram(p);
-  glDeleteShader(v.value());
-  glDeleteShader(f.value());
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[4096] = {};
-    glGetProgramInfoLog(p, sizeof log, nullptr, log);
-    glDeleteProgram(p);
-    return btv::makeError(std::string("mesh renderer: ") + name + " does not link: " + log);
-  }
-  return p;
-}
 } // namespace
 
 struct MeshRenderer::Gl {
-  GLuint meshProgram = 0, shadeProgram = 0, emptyVao = 0;
+  GLuint meshProgram = 0;
   std::array<GLuint, btv::kMaxSurfaces> vao{}, vbo{}, ibo{};
   std::array<GLsizei, btv::kMaxSurfaces> indexCount{};
   std::array<std::uint64_t, btv::kMaxSurfaces> bytes{};
-  std::array<GLuint, btv::kMaxSurfaces> fbo{}, normalTex{}, distTex{};
-  GLuint depthTex = 0, shadeFbo = 0, colorTex = 0;
-  int width = 0, height = 0;
-
-  void releaseTargets() {
-    if (shadeFbo == 0)
-      return;
-    glDeleteFramebuffers(btv::kMaxSurfaces, fbo.data());
-    glDeleteTextures(btv::kMaxSurfaces, normalTex.data());
-    glDeleteTextures(btv::kMaxSurfaces, distTex.data());
-    glDeleteFramebuffers(1, &shadeFbo);
-    glDeleteTextures(1, &depthTex);
-    glDeleteTextures(1, &colorTex);
-    shadeFbo = 0;
-  }
-  void ensureTargets(int w, int h) {
-    if (w == width && h == height && shadeFbo != 0)
-      return;
-    releaseTargets();
-    auto tex = [&](GLenum format) {
-      GLuint t = 0;
-      glGenTextures(1, &t);
-      glBindTexture(GL_TEXTURE_2D, t);
-      glTexStorage2D(GL_TEXTURE_2D, 1, format, w, h);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-      return t;
-    };
-    depthTex = tex(GL_DEPTH_COMPONENT32F);
-    colorTex = tex(GL_RGBA8);
-    for (int k = 0; k < btv::kMaxSurfaces; ++k) {
-      normalTex[k] = tex(GL_RGBA16F);
-      distTex[k] = tex(GL_R32F);
-      glGenFramebuffers(1, &fbo[k]);
-      glBindFramebuffer(GL_FRAMEBUFFER, fbo[k]);
-      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, normalTex[k], 0);
-      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, distTex[k], 0);
-      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depthTex, 0);
-      const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-      glDrawBuffers(2, bufs);
-    }
-    glGenFramebuffers(1, &shadeFbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, shadeFbo);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colorTex, 0);
-    width = w;
-    height = h;
-  }
+  std::unique_ptr<btv::GBuffer> gbuffer; // the renderer's G-buffer and shading pass
 };
 
 btv::Result<std::unique_ptr<MeshRenderer>> MeshRenderer::create() {
   std::unique_ptr<MeshRenderer> r(new MeshRenderer);
   r->m_gl = std::make_unique<Gl>();
   Gl &g = *r->m_gl;
-  auto mesh = program(kMeshVert, kMeshFrag, "mesh pass");
+  auto mesh = btv::linkProgram({{GL_VERTEX_SHADER, "mesh pass vertex shader", kMeshVert},
+                                {GL_FRAGMENT_SHADER, "mesh pass fragment shader", kMeshFrag}});
   if (!mesh)
-    return mesh.error();
+    return btv::makeError("mesh renderer: " + mesh.error().message);
   g.meshProgram = mesh.value();
-  auto shade =
-      program(btv::shaderSource("shade.vert"), btv::shaderSource("shade.frag"), "shade pass");
-  if (!shade)
-    return shade.error();
-  g.shadeProgram = shade.value();
-  glGenVertexArrays(1, &g.emptyVao);
+  auto gbuffer = btv::GBuffer::create();
+  if (!gbuffer)
+    return btv::makeError("mesh renderer: " + gbuffer.error().message);
+  g.gbuffer = std::move(gbuffer).value();
   glGenVertexArrays(btv::kMaxSurfaces, g.vao.data());
   glGenBuffers(btv::kMaxSurfaces, g.vbo.data());
   glGenBuffers(btv::kMaxSurfaces, g.ibo.data());
@@ -159,13 +71,11 @@ btv::Result<std::unique_ptr<MeshRenderer>> MeshRenderer::create() {
 
 MeshRenderer::~MeshRenderer() {
   Gl &g = *m_gl;
-  g.releaseTargets();
+  g.gbuffer.reset();
   glDeleteBuffers(btv::kMaxSurfaces, g.vbo.data());
   glDeleteBuffers(btv::kMaxSurfaces, g.ibo.data());
   glDeleteVertexArrays(btv::kMaxSurfaces, g.vao.data());
-  glDeleteVertexArrays(1, &g.emptyVao);
   glDeleteProgram(g.meshProgram);
-  glDeleteProgram(g.shadeProgram);
 }
 
 void MeshRenderer::setMesh(int slot, const Mesh &mesh) {
@@ -213,7 +123,7 @@ btv::Result<QImage> MeshRenderer::render(const btv::ViewMatrices &vm, const Eige
   while (glGetError() != GL_NO_ERROR) {
     // Errors raised before this call are not ours to report.
   }
-  g.ensureTargets(w, h);
+  g.gbuffer->ensure(w, h);
   const Eigen::Matrix4f l2c = vm.latticeToClip.cast<float>();
   const Eigen::Matrix3f n2e =
       vm.latticeToEye.topLeftCorner<3, 3>().inverse().transpose().cast<float>();
@@ -228,46 +138,16 @@ btv::Result<QImage> MeshRenderer::render(const btv::ViewMatrices &vm, const Eige
                      l2c.data());
   glUniformMatrix3fv(glGetUniformLocation(g.meshProgram, "uNormalToEye"), 1, GL_FALSE, n2e.data());
   glUniform3f(glGetUniformLocation(g.meshProgram, "uOffset"), offset.x(), offset.y(), offset.z());
-  const float zeros[4] = {0, 0, 0, 0};
-  const float nan[4] = {std::numeric_limits<float>::quiet_NaN(), 0, 0, 0};
   for (int k = 0; k < count; ++k) {
-    glBindFramebuffer(GL_FRAMEBUFFER, g.fbo[static_cast<std::size_t>(k)]);
-    glClearBufferfv(GL_COLOR, 0, zeros);
-    glClearBufferfv(GL_COLOR, 1, nan);
-    glClearDepth(1.0);
-    glClear(GL_DEPTH_BUFFER_BIT);
+    g.gbuffer->beginSurface(k);
     glBindVertexArray(g.vao[static_cast<std::size_t>(k)]);
     glDrawElements(GL_TRIANGLES, g.indexCount[static_cast<std::size_t>(k)], GL_UNSIGNED_INT,
                    nullptr);
   }
   glDisable(GL_DEPTH_TEST);
 
-  // The engine's shading pass, with the same uniforms as btv::Renderer sets.
-  glBindFramebuffer(GL_FRAMEBUFFER, g.shadeFbo);
-  const GLuint sp = g.shadeProgram;
-  glUseProgram(sp);
-  for (int k = 0; k < btv::kMaxSurfaces; ++k) {
-    const int kk = std::min(k, count - 1);
-    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + 2 * k));
-    glBindTexture(GL_TEXTURE_2D, g.normalTex[static_cast<std::size_t>(kk)]);
-    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + 2 * k + 1));
-    glBindTexture(GL_TEXTURE_2D, g.distTex[static_cast<std::size_t>(kk)]);
-    const std::string idx = "[" + std::to_string(k) + "]";
-    glUniform1i(glGetUniformLocation(sp, ("uNormal" + idx).c_str()), 2 * k);
-    glUniform1i(glGetUniformLocation(sp, ("uDistance" + idx).c_str()), 2 * k + 1);
-    const btv::IsoSurface &s = surfaces[static_cast<std::size_t>(kk)];
-    glUniform4f(glGetUniformLocation(sp, ("uSurface" + idx).c_str()), s.color.x(), s.color.y(),
-                s.color.z(), std::clamp(s.opacity, 0.0f, 1.0f));
-  }
-  glActiveTexture(GL_TEXTURE0);
-  glUniform1i(glGetUniformLocation(sp, "uCount"), count);
-  glUniform4f(glGetUniformLocation(sp, "uBackground"), background.x(), background.y(),
-              background.z(), background.w());
-  glUniform1i(glGetUniformLocation(sp, "uPhong"), phong ? 1 : 0);
-  const Eigen::Vector3f light = Eigen::Vector3f(-0.4f, 0.5f, 0.77f).normalized();
-  glUniform3f(glGetUniformLocation(sp, "uLightEye"), light.x(), light.y(), light.z());
-  glBindVertexArray(g.emptyVao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  // The engine's shading pass, as btv::Renderer runs it.
+  g.gbuffer->shade(surfaces, background, phong);
 
   QImage out(w, h, QImage::Format_RGBA8888);
   std::vector<std::uint8_t> rgba(static_cast<std::size_t>(w) * h * 4);

@@ -1,5 +1,7 @@
 #include "render/Renderer.h"
 
+#include "render/GBuffer.h"
+#include "render/GlProgram.h"
 #include "render/ShaderSources.h"
 
 #include "core/Bricks.h"
@@ -60,77 +62,22 @@ std::string tableSource() {
   return s;
 }
 
-Result<GLuint> compile(GLenum type, const std::string &name, const std::string &body) {
-  const std::string src =
-      "#version 430 core\n" + tableSource() + shaderSource("common.glsl") + "\n#line 1\n" + body;
-  GLuint sh = glCreateShader(type);
-  const char *p = src.c_str();
-  glShaderSource(sh, 1, &p, nullptr);
-  glCompileShader(sh);
-  GLint ok = 0;
-  glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
-  if (ok == GL_FALSE) {
-    GLint len = 0;
-    glGetShaderiv(sh, GL_INFO_LOG_LENGTH, &len);
-    std::string log(static_cast<std::size_t>(std::max(len, 1)), '\0');
-    glGetShaderInfoLog(sh, len, nullptr, log.data());
-    glDeleteShader(sh);
-    return makeError("shader " + name + " does not compile:\n" + log);
-  }
-  return sh;
-}
-
+/// The renderer's passes: the generated tables and common.glsl before each stage's own source.
 Result<GLuint> program(const std::vector<std::pair<GLenum, std::string>> &stages,
                        const char *feedbackVarying = nullptr) {
-  GLuint prog = glCreateProgram();
-  std::vector<GLuint> shaders;
-  for (const auto &[type, name] : stages) {
-    auto sh = compile(type, name, shaderSource(name));
-    if (!sh) {
-      for (GLuint s : shaders)
-        glDeleteShader(s);
-      glDeleteProgram(prog);
-      return sh.error();
-    }
-    glAttachShader(prog, sh.value());
-    shaders.push_back(sh.value());
-  }
-  if (feedbackVarying != nullptr)
-    glTransformFeedbackVaryings(prog, 1, &feedbackVarying, GL_INTERLEAVED_ATTRIBS);
-  glLinkProgram(prog);
-  for (GLuint s : shaders)
-    glDeleteShader(s);
-  GLint ok = 0;
-  glGetProgramiv(prog, GL_LINK_STATUS, &ok);
-  if (ok == GL_FALSE) {
-    GLint len = 0;
-    glGetProgramiv(prog, GL_INFO_LOG_LENGTH, &len);
-    std::string log(static_cast<std::size_t>(std::max(len, 1)), '\0');
-    glGetProgramInfoLog(prog, len, nullptr, log.data());
-    glDeleteProgram(prog);
-    return makeError("shader program " + stages.front().second + " does not link:\n" + log);
-  }
-  return prog;
-}
-
-Status glStatus(const std::string &where) {
-  GLenum e = glGetError();
-  if (e == GL_NO_ERROR)
-    return Ok{};
-  std::string codes;
-  for (; e != GL_NO_ERROR; e = glGetError())
-    codes += " 0x" + [](GLenum v) {
-      char b[16];
-      std::snprintf(b, sizeof b, "%04x", v);
-      return std::string(b);
-    }(e);
-  return makeError("OpenGL error during " + where + ":" + codes);
+  std::vector<ShaderStage> full;
+  for (const auto &[type, name] : stages)
+    full.push_back(
+        {type, name,
+         tableSource() + shaderSource("common.glsl") + "\n#line 1\n" + shaderSource(name)});
+  return linkProgram(full, feedbackVarying);
 }
 
 } // namespace
 
 struct Renderer::Gl {
-  GLuint cullProgram = 0, rayProgram = 0, shadeProgram = 0;
+  GLuint cullProgram = 0, rayProgram = 0;
+  std::unique_ptr<GBuffer> gbuffer; // pass 3 and the G-buffer it reads
   GLuint vao = 0, rayVao = 0;
   GLuint weights[kMaxWeightChunks] = {};
   GLuint gather = 0, geometry = 0, brickOffsets = 0, activeBricks = 0, tf = 0, query[2] = {0, 0};
@@ -149,9 +96,6 @@ struct Renderer::Gl {
   std::size_t survivors[kMaxSurfaces] = {};
   float culledIso[kMaxSurfaces] = {};
   bool culled[kMaxSurfaces] = {};
-  GLuint fbo[kMaxSurfaces] = {}, normalTex[kMaxSurfaces] = {}, distTex[kMaxSurfaces] = {};
-  GLuint depthTex = 0, shadeFbo = 0, colorTex = 0;
-  int fbWidth = 0, fbHeight = 0;
   std::uint64_t weightBytes = 0, tableBytes = 0;
   std::uint64_t tetTotal = 0;
   Eigen::Vector3i dims = Eigen::Vector3i::Zero();
@@ -177,50 +121,6 @@ struct Renderer::Gl {
     glUniform3i(glGetUniformLocation(prog, "uSlotBricks"), slotBricks[0], slotBricks[1],
                 slotBricks[2]);
   }
-  void releaseTargets() {
-    if (shadeFbo == 0)
-      return;
-    glDeleteFramebuffers(kMaxSurfaces, fbo);
-    glDeleteTextures(kMaxSurfaces, normalTex);
-    glDeleteTextures(kMaxSurfaces, distTex);
-    glDeleteFramebuffers(1, &shadeFbo);
-    glDeleteTextures(1, &depthTex);
-    glDeleteTextures(1, &colorTex);
-    shadeFbo = 0;
-  }
-  void ensureTargets(int w, int h) {
-    if (w == fbWidth && h == fbHeight && shadeFbo != 0)
-      return;
-    releaseTargets();
-    auto makeTex = [&](GLenum fmt) {
-      GLuint t = 0;
-      glGenTextures(1, &t);
-      glBindTexture(GL_TEXTURE_2D, t);
-      glTexStorage2D(GL_TEXTURE_2D, 1, fmt, w, h);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-      return t;
-    };
-    depthTex = makeTex(GL_DEPTH_COMPONENT32F);
-    colorTex = makeTex(GL_RGBA8);
-    for (int k = 0; k < kMaxSurfaces; ++k) {
-      normalTex[k] = makeTex(GL_RGBA16F);
-      distTex[k] = makeTex(GL_R32F);
-      glGenFramebuffers(1, &fbo[k]);
-      glBindFramebuffer(GL_FRAMEBUFFER, fbo[k]);
-      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, normalTex[k], 0);
-      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, distTex[k], 0);
-      glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depthTex, 0);
-      const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-      glDrawBuffers(2, bufs);
-    }
-    glGenFramebuffers(1, &shadeFbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, shadeFbo);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colorTex, 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    fbWidth = w;
-    fbHeight = h;
-  }
 };
 
 Result<std::unique_ptr<Renderer>> Renderer::create() {
@@ -238,10 +138,10 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
   if (!ray)
     return ray.error();
   g.rayProgram = ray.value();
-  auto shade = program({{GL_VERTEX_SHADER, "shade.vert"}, {GL_FRAGMENT_SHADER, "shade.frag"}});
-  if (!shade)
-    return shade.error();
-  g.shadeProgram = shade.value();
+  auto gbuffer = GBuffer::create();
+  if (!gbuffer)
+    return gbuffer.error();
+  g.gbuffer = std::move(gbuffer).value();
   glGenVertexArrays(1, &g.vao);
   glGenVertexArrays(1, &g.rayVao);
   glGenTransformFeedbacks(1, &g.tf);
@@ -258,7 +158,6 @@ Renderer::~Renderer() {
   Gl &g = *m_gl;
   glDeleteProgram(g.cullProgram);
   glDeleteProgram(g.rayProgram);
-  glDeleteProgram(g.shadeProgram);
   glDeleteVertexArrays(1, &g.vao);
   glDeleteVertexArrays(1, &g.rayVao);
   GLuint bufs[4] = {g.gather, g.geometry, g.brickOffsets, g.activeBricks};
@@ -267,7 +166,7 @@ Renderer::~Renderer() {
   glDeleteBuffers(kMaxSurfaces, g.feedback);
   glDeleteTransformFeedbacks(1, &g.tf);
   glDeleteQueries(2, g.query);
-  g.releaseTargets();
+  g.gbuffer.reset();
 }
 
 std::uint64_t Renderer::gpuBytes() const {
@@ -560,9 +459,9 @@ Result<std::size_t> Renderer::cull(float iso, int slot) {
   }
   // Drawing needs a complete framebuffer even with rasterization off (surfaceless contexts have
   // no default one).
-  if (g.shadeFbo == 0)
-    g.ensureTargets(16, 16);
-  glBindFramebuffer(GL_FRAMEBUFFER, g.shadeFbo);
+  if (!g.gbuffer->allocated())
+    g.gbuffer->ensure(16, 16);
+  g.gbuffer->bindColor();
   for (int attempt = 0; attempt < 2; ++attempt) {
     g.setCommon(g.cullProgram);
     glUniform1f(glGetUniformLocation(g.cullProgram, "uIso"), iso);
@@ -615,7 +514,7 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
       return n.error();
     img.survivors.push_back(n.value());
   }
-  g.ensureTargets(o.width, o.height);
+  g.gbuffer->ensure(o.width, o.height);
 
   const ViewMatrices vm = viewMatrices(camera, g.model, o.width, o.height);
   const Eigen::Matrix4f l2c = vm.latticeToClip.cast<float>();
@@ -646,14 +545,8 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
               static_cast<float>(o.height));
   glBindVertexArray(g.rayVao);
   glEnableVertexAttribArray(0);
-  const float zeros[4] = {0, 0, 0, 0};
-  const float nan[4] = {std::numeric_limits<float>::quiet_NaN(), 0, 0, 0};
   for (int k = 0; k < count; ++k) {
-    glBindFramebuffer(GL_FRAMEBUFFER, g.fbo[k]);
-    glClearBufferfv(GL_COLOR, 0, zeros);
-    glClearBufferfv(GL_COLOR, 1, nan);
-    glClearDepth(1.0);
-    glClear(GL_DEPTH_BUFFER_BIT);
+    g.gbuffer->beginSurface(k);
     glUniform1f(glGetUniformLocation(rp, "uIso"), o.surfaces[static_cast<std::size_t>(k)].value);
     glBindBuffer(GL_ARRAY_BUFFER, g.feedback[k]);
     glVertexAttribIPointer(0, 1, GL_UNSIGNED_INT, 4, nullptr);
@@ -663,30 +556,7 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   glDisable(GL_DEPTH_TEST);
 
   // Pass 3: shading and compositing.
-  glBindFramebuffer(GL_FRAMEBUFFER, g.shadeFbo);
-  const GLuint sp = g.shadeProgram;
-  glUseProgram(sp);
-  for (int k = 0; k < kMaxSurfaces; ++k) {
-    const int kk = std::min(k, count - 1);
-    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + 2 * k));
-    glBindTexture(GL_TEXTURE_2D, g.normalTex[kk]);
-    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + 2 * k + 1));
-    glBindTexture(GL_TEXTURE_2D, g.distTex[kk]);
-    const std::string idx = "[" + std::to_string(k) + "]";
-    glUniform1i(glGetUniformLocation(sp, ("uNormal" + idx).c_str()), 2 * k);
-    glUniform1i(glGetUniformLocation(sp, ("uDistance" + idx).c_str()), 2 * k + 1);
-    const IsoSurface &s = o.surfaces[static_cast<std::size_t>(kk)];
-    glUniform4f(glGetUniformLocation(sp, ("uSurface" + idx).c_str()), s.color.x(), s.color.y(),
-                s.color.z(), std::clamp(s.opacity, 0.0f, 1.0f));
-  }
-  glUniform1i(glGetUniformLocation(sp, "uCount"), count);
-  glUniform4f(glGetUniformLocation(sp, "uBackground"), o.background.x(), o.background.y(),
-              o.background.z(), o.background.w());
-  glUniform1i(glGetUniformLocation(sp, "uPhong"), o.phong ? 1 : 0);
-  const Eigen::Vector3f light = Eigen::Vector3f(-0.4f, 0.5f, 0.77f).normalized();
-  glUniform3f(glGetUniformLocation(sp, "uLightEye"), light.x(), light.y(), light.z());
-  glBindVertexArray(g.vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  g.gbuffer->shade(o.surfaces, o.background, o.phong);
 
   img.width = o.width;
   img.height = o.height;
@@ -694,9 +564,7 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   img.distance.resize(static_cast<std::size_t>(o.width) * o.height);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, o.width, o.height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.fbo[0]);
-  glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glReadPixels(0, 0, o.width, o.height, GL_RED, GL_FLOAT, img.distance.data());
+  g.gbuffer->readDistance(0, img.distance.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (auto s = glStatus("render"); !s)
     return s.error();

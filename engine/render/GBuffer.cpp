@@ -1,0 +1,143 @@
+#include "render/GBuffer.h"
+
+#include "render/GlProgram.h"
+#include "render/ShaderSources.h"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <limits>
+#include <string>
+
+namespace btv {
+
+struct GBuffer::Gl {
+  GLuint program = 0, emptyVao = 0;
+  GLuint fbo[kMaxSurfaces] = {}, normalTex[kMaxSurfaces] = {}, distTex[kMaxSurfaces] = {};
+  GLuint depthTex = 0, shadeFbo = 0, colorTex = 0;
+  int width = 0, height = 0;
+
+  void release() {
+    if (shadeFbo == 0)
+      return;
+    glDeleteFramebuffers(kMaxSurfaces, fbo);
+    glDeleteTextures(kMaxSurfaces, normalTex);
+    glDeleteTextures(kMaxSurfaces, distTex);
+    glDeleteFramebuffers(1, &shadeFbo);
+    glDeleteTextures(1, &depthTex);
+    glDeleteTextures(1, &colorTex);
+    shadeFbo = 0;
+  }
+};
+
+Result<std::unique_ptr<GBuffer>> GBuffer::create() {
+  std::unique_ptr<GBuffer> gb(new GBuffer);
+  gb->m_gl = std::make_unique<Gl>();
+  auto p = linkProgram({{GL_VERTEX_SHADER, "shade.vert", shaderSource("shade.vert")},
+                        {GL_FRAGMENT_SHADER, "shade.frag", shaderSource("shade.frag")}});
+  if (!p)
+    return p.error();
+  gb->m_gl->program = p.value();
+  glGenVertexArrays(1, &gb->m_gl->emptyVao);
+  return gb;
+}
+
+GBuffer::~GBuffer() {
+  m_gl->release();
+  glDeleteVertexArrays(1, &m_gl->emptyVao);
+  glDeleteProgram(m_gl->program);
+}
+
+bool GBuffer::allocated() const {
+  return m_gl->shadeFbo != 0;
+}
+
+void GBuffer::ensure(int w, int h) {
+  Gl &g = *m_gl;
+  if (w == g.width && h == g.height && g.shadeFbo != 0)
+    return;
+  g.release();
+  auto makeTex = [&](GLenum fmt) {
+    GLuint t = 0;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexStorage2D(GL_TEXTURE_2D, 1, fmt, w, h);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    return t;
+  };
+  g.depthTex = makeTex(GL_DEPTH_COMPONENT32F);
+  g.colorTex = makeTex(GL_RGBA8);
+  for (int k = 0; k < kMaxSurfaces; ++k) {
+    g.normalTex[k] = makeTex(GL_RGBA16F);
+    g.distTex[k] = makeTex(GL_R32F);
+    glGenFramebuffers(1, &g.fbo[k]);
+    glBindFramebuffer(GL_FRAMEBUFFER, g.fbo[k]);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.normalTex[k], 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, g.distTex[k], 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, g.depthTex, 0);
+    const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(2, bufs);
+  }
+  glGenFramebuffers(1, &g.shadeFbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, g.shadeFbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.colorTex, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  g.width = w;
+  g.height = h;
+}
+
+void GBuffer::beginSurface(int k) {
+  const float zeros[4] = {0, 0, 0, 0};
+  const float nan[4] = {std::numeric_limits<float>::quiet_NaN(), 0, 0, 0};
+  glBindFramebuffer(GL_FRAMEBUFFER, m_gl->fbo[k]);
+  glClearBufferfv(GL_COLOR, 0, zeros);
+  glClearBufferfv(GL_COLOR, 1, nan);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
+}
+
+void GBuffer::bindColor() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, m_gl->shadeFbo);
+}
+
+void GBuffer::shade(const std::vector<IsoSurface> &surfaces, const Eigen::Vector4f &background,
+                    bool phong) {
+  const Gl &g = *m_gl;
+  const int count = static_cast<int>(surfaces.size());
+  bindColor();
+  const GLuint sp = g.program;
+  glUseProgram(sp);
+  for (int k = 0; k < kMaxSurfaces; ++k) {
+    const int kk = std::min(k, count - 1);
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + 2 * k));
+    glBindTexture(GL_TEXTURE_2D, g.normalTex[kk]);
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + 2 * k + 1));
+    glBindTexture(GL_TEXTURE_2D, g.distTex[kk]);
+    const std::string idx = "[" + std::to_string(k) + "]";
+    glUniform1i(glGetUniformLocation(sp, ("uNormal" + idx).c_str()), 2 * k);
+    glUniform1i(glGetUniformLocation(sp, ("uDistance" + idx).c_str()), 2 * k + 1);
+    const IsoSurface &s = surfaces[static_cast<std::size_t>(kk)];
+    glUniform4f(glGetUniformLocation(sp, ("uSurface" + idx).c_str()), s.color.x(), s.color.y(),
+                s.color.z(), std::clamp(s.opacity, 0.0f, 1.0f));
+  }
+  glActiveTexture(GL_TEXTURE0);
+  glUniform1i(glGetUniformLocation(sp, "uCount"), count);
+  glUniform4f(glGetUniformLocation(sp, "uBackground"), background.x(), background.y(),
+              background.z(), background.w());
+  glUniform1i(glGetUniformLocation(sp, "uPhong"), phong ? 1 : 0);
+  const Eigen::Vector3f light = Eigen::Vector3f(-0.4f, 0.5f, 0.77f).normalized();
+  glUniform3f(glGetUniformLocation(sp, "uLightEye"), light.x(), light.y(), light.z());
+  glBindVertexArray(g.emptyVao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+}
+
+void GBuffer::readDistance(int k, float *out) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m_gl->fbo[k]);
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, m_gl->width, m_gl->height, GL_RED, GL_FLOAT, out);
+}
+
+} // namespace btv

@@ -1,0 +1,56 @@
+#pragma once
+/// @file GBuffer.h
+/// @brief The G-buffer of the isosurface passes and the deferred shading pass (pass 3) that
+/// composites it. Per isosurface slot: the eye-space normal (w = 1 marks a hit) and a distance
+/// that orders hits along the pixel's ray, over one shared depth buffer; then one colour target.
+/// The renderer's ray pass and the workstation's marching-cubes mesh pass write the same
+/// G-buffer, so both are shaded alike (shaders/shade.frag).
+///
+/// Usage (a current OpenGL 4.3 context):
+/// @code
+///   auto gb = GBuffer::create();
+///   gb.value()->ensure(w, h);
+///   for (int k = 0; k < n; ++k) { gb.value()->beginSurface(k); /* draw surface k */ }
+///   gb.value()->shade(surfaces, background, phong); // the colour target is bound after
+///   glReadPixels(...);
+/// @endcode
+
+#include "core/Result.h"
+#include "render/Renderer.h"
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+namespace btv {
+
+class GBuffer {
+public:
+  /// Compiles the shading program.
+  static Result<std::unique_ptr<GBuffer>> create();
+  ~GBuffer();
+  GBuffer(const GBuffer &) = delete;
+  GBuffer &operator=(const GBuffer &) = delete;
+
+  /// Allocates the targets for width x height (nothing to do when they already have that size).
+  void ensure(int width, int height);
+  [[nodiscard]] bool allocated() const;
+  /// Binds slot k's framebuffer and clears it: normal 0, distance NaN, depth 1.
+  void beginSurface(int k);
+  /// Composites slots 0 .. surfaces.size() - 1 front to back with each surface's colour and
+  /// opacity, under Gooch or Phong lighting, into the colour target, and leaves it bound.
+  void shade(const std::vector<IsoSurface> &surfaces, const Eigen::Vector4f &background,
+             bool phong);
+  /// Binds the colour target as the framebuffer.
+  void bindColor() const;
+  /// Reads slot k's distance (rows from the bottom) into `out` (width x height floats).
+  void readDistance(int k, float *out) const;
+
+private:
+  GBuffer() = default;
+  struct Gl;
+  std::unique_ptr<Gl> m_gl;
+};
+
+} // namespace btv
