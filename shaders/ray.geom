@@ -20,6 +20,27 @@ void main() {
   vec3 p[4];
   for (int i = 0; i < 4; ++i)
     p[i] = voxel + tetVertex(h, i);
+  // Tetrahedra wholly outside the image (zoomed-in views, tiles of a large image) are dropped
+  // before their weights are gathered; the margin covers the faces' growth.
+  vec4 clip[4];
+  for (int i = 0; i < 4; ++i)
+    clip[i] = uLatticeToClip * vec4(p[i], 1.0);
+  vec2 margin = vec2(1.0) + 8.0 * kGrowPixels / uViewport;
+  // All four vertices beyond the right, top, left or bottom edge.
+  bool right = true, top = true, left = true, bottom = true;
+  for (int i = 0; i < 4; ++i) {
+    if (clip[i].w <= 0.0) {
+      right = top = left = bottom = false;
+      break;
+    }
+    vec2 ndc = clip[i].xy / clip[i].w;
+    right = right && ndc.x > margin.x;
+    top = top && ndc.y > margin.y;
+    left = left && ndc.x < -margin.x;
+    bottom = bottom && ndc.y < -margin.y;
+  }
+  if (right || top || left || bottom)
+    return;
   float w[20];
   gatherWeights(id / uint(uTetCount), h, w);
   vec4 wpack[5];

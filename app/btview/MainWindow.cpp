@@ -482,8 +482,8 @@ void MainWindow::showAbout() {
 
 void MainWindow::updateStatus() {
   std::uint64_t gpu = 0;
-  for (ViewWidget *v : shownViews())
-    gpu += v->stats().gpuBytes;
+  for (ViewWidget *v : m_views)
+    gpu += v->gpuBytes();
   const ViewWidget::FrameStats &s = view(m_active)->stats();
   QStringList tets;
   for (std::size_t n : s.survivors)

@@ -9,10 +9,12 @@ namespace btview {
 btv::Result<QImage> SceneRender::render(btv::Renderer &renderer, const btv::Camera &camera,
                                         const ViewConfig &config, int width, int height,
                                         const QColor &background,
-                                        std::vector<std::size_t> *survivors) {
+                                        std::vector<std::size_t> *survivors,
+                                        const btv::PixelRect &tile) {
   btv::RenderOptions o;
   o.width = width;
   o.height = height;
+  o.tile = tile;
   o.surfaces = config.renderSurfaces();
   o.phong = config.phong;
   o.background = {static_cast<float>(background.redF()), static_cast<float>(background.greenF()),
@@ -20,7 +22,8 @@ btv::Result<QImage> SceneRender::render(btv::Renderer &renderer, const btv::Came
   if (survivors)
     survivors->clear();
   if (o.surfaces.empty()) {
-    QImage empty(width, height, QImage::Format_RGBA8888);
+    QImage empty(tile.empty() ? width : tile.width, tile.empty() ? height : tile.height,
+                 QImage::Format_RGBA8888);
     empty.fill(background);
     return empty;
   }

@@ -27,11 +27,13 @@ namespace btview {
 class SceneRender {
 public:
   /// Renders the visible surfaces of `config`; with none visible the image is the background.
-  /// `survivors`, when given, receives the renderer's surviving tetrahedra per surface.
+  /// `survivors`, when given, receives the renderer's surviving tetrahedra per surface. With a
+  /// `tile`, only that part of the width x height image is rendered (and returned).
   static btv::Result<QImage> render(btv::Renderer &renderer, const btv::Camera &camera,
                                     const ViewConfig &config, int width, int height,
                                     const QColor &background,
-                                    std::vector<std::size_t> *survivors = nullptr);
+                                    std::vector<std::size_t> *survivors = nullptr,
+                                    const btv::PixelRect &tile = {});
 
   /// The renderer's RGBA rows (top-down, straight alpha) as a QImage that owns its pixels.
   static QImage toImage(const btv::RenderedImage &image);

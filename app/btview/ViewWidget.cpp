@@ -1,13 +1,8 @@
 #include "ViewWidget.h"
 
-#include "MarchingCubes.h"
 #include "OrientationMarker.h"
-#include "SceneRender.h"
 
-#include <QElapsedTimer>
 #include <QMouseEvent>
-#include <QOpenGLContext>
-#include <QOpenGLExtraFunctions>
 #include <QPainter>
 #include <QWheelEvent>
 
@@ -17,82 +12,50 @@
 
 namespace btview {
 
-ViewWidget::ViewWidget(QWidget *parent) : QOpenGLWidget(parent) {
+ViewWidget::ViewWidget(QWidget *parent) : QWidget(parent), m_worker(new RenderWorker(this)) {
   setMinimumSize(64, 64);
   setFocusPolicy(Qt::ClickFocus);
+  setAttribute(Qt::WA_OpaquePaintEvent);
   m_settle.setSingleShot(true);
   m_settle.setInterval(300);
   connect(&m_settle, &QTimer::timeout, this, [this] {
     m_interacting = false;
     invalidate(); // the full-resolution frame
   });
+  connect(m_worker, &RenderWorker::frameReady, this, &ViewWidget::onFrame);
+  connect(m_worker, &RenderWorker::failed, this, [this](const QString &message) {
+    m_error = message;
+    emit renderError(message);
+    update();
+  });
 }
+
+ViewWidget::~ViewWidget() = default;
 
 void ViewWidget::beginInteraction() {
   m_interacting = true;
   m_settle.start();
 }
 
-ViewWidget::~ViewWidget() {
-  releaseGl();
+FrameRequest ViewWidget::request(int width, int height, const QColor &background) const {
+  FrameRequest q;
+  q.volume = m_volume;
+  q.volumeGeneration = m_volumeGeneration;
+  q.scan = m_scan;
+  q.scanGeneration = m_scanGeneration;
+  q.config = m_config;
+  q.camera = m_camera;
+  q.width = width;
+  q.height = height;
+  q.background = background;
+  return q;
 }
 
-void ViewWidget::releaseGl() {
-  if (!m_renderer && !m_meshRenderer)
+void ViewWidget::invalidate() {
+  update();
+  // Hidden views render when they are shown again.
+  if (!m_volume || !isVisible())
     return;
-  // GL objects must go while their context is current.
-  makeCurrent();
-  m_renderer.reset();
-  m_meshRenderer.reset();
-  m_uploadedGeneration = 0;
-  m_meshSlots = 0;
-  doneCurrent();
-}
-
-void ViewWidget::initializeGL() {
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &ViewWidget::releaseGl,
-          Qt::DirectConnection);
-  auto *f = context()->functions();
-  m_glDescription = QStringLiteral("%1, OpenGL %2")
-                        .arg(reinterpret_cast<const char *>(f->glGetString(GL_RENDERER)),
-                             reinterpret_cast<const char *>(f->glGetString(GL_VERSION)));
-  m_failed = false;
-  m_dirty = true;
-}
-
-bool ViewWidget::prepareRenderer() {
-  if (m_failed)
-    return false;
-  if (!m_renderer) {
-    auto r = btv::Renderer::create();
-    if (!r) {
-      m_failed = true;
-      m_error = QString::fromStdString(r.error().message);
-      emit renderError(m_error);
-      return false;
-    }
-    m_renderer = std::move(r).value();
-    m_uploadedGeneration = 0;
-  }
-  // Upload a new volume, or upload again without pruning when an isovalue moved into the
-  // near-background band.
-  const float lowest = m_config.lowestValue();
-  if (m_volume && (m_uploadedGeneration != m_volumeGeneration ||
-                   (std::isfinite(lowest) && !m_renderer->canDraw(lowest)))) {
-    if (auto s = btv::uploadFor(*m_renderer, *m_volume, lowest); !s) {
-      m_error = QString::fromStdString(s.error().message);
-      m_uploadedGeneration = 0;
-      emit renderError(m_error);
-      return false;
-    }
-    m_uploadedGeneration = m_volumeGeneration;
-    m_error.clear();
-  }
-  return m_volume != nullptr && m_uploadedGeneration == m_volumeGeneration;
-}
-
-void ViewWidget::paintGL() {
-  QPainter painter(this);
   const qreal dpr = devicePixelRatioF();
   // While interacting, aim at about 40 ms a frame: scale the resolution by the square root of
   // the time ratio (pixels scale with its square), down to a quarter.
@@ -100,44 +63,42 @@ void ViewWidget::paintGL() {
   double scale = 1.0;
   if (m_interacting && m_fullFrameMs > kInteractiveMs)
     scale = std::clamp(std::sqrt(kInteractiveMs / m_fullFrameMs), 0.25, 1.0);
-  const int w = std::max(1, static_cast<int>(std::lround(width() * dpr * scale)));
-  const int h = std::max(1, static_cast<int>(std::lround(height() * dpr * scale)));
-  if (m_volume && (m_dirty || m_image.size() != QSize(w, h))) {
-    painter.beginNativePainting();
-    // The renderer binds its own vertex array and framebuffers; Qt's paint engine keeps its own
-    // vertex array bound, so hand it back afterwards.
-    auto *f = context()->extraFunctions();
-    GLint vao = 0;
-    f->glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
-    QElapsedTimer clock;
-    clock.start();
-    std::vector<std::size_t> survivors;
-    auto img = renderFrame(w, h, m_background, survivors);
-    if (img) {
-      m_image = std::move(img).value();
-      m_image.setDevicePixelRatio(dpr * scale);
-      m_frameScale = scale;
-      m_stats.survivors = survivors;
-      m_stats.milliseconds = static_cast<double>(clock.nsecsElapsed()) / 1e6;
-      if (scale == 1.0)
-        m_fullFrameMs = m_stats.milliseconds;
-      m_stats.gpuBytes = (m_renderer ? m_renderer->gpuBytes() : 0) +
-                         (m_meshRenderer ? m_meshRenderer->gpuBytes() : 0);
-      ++m_stats.frames;
-      m_error.clear();
-    } else {
-      m_error = QString::fromStdString(img.error().message);
-      emit renderError(m_error);
-    }
+  FrameRequest q =
+      request(std::max(1, static_cast<int>(std::lround(width() * dpr * scale))),
+              std::max(1, static_cast<int>(std::lround(height() * dpr * scale))), m_background);
+  q.scale = scale;
+  q.serial = ++m_serial;
+  m_worker->submit(std::move(q));
+}
+
+void ViewWidget::onFrame(const FrameResult &result) {
+  m_shownSerial = result.serial;
+  if (result.image.isNull()) {
     // Failures are shown, not retried in a loop; the next change tries again.
-    m_dirty = false;
-    f->glBindVertexArray(static_cast<GLuint>(vao));
-    f->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
-    painter.endNativePainting();
+    m_error = result.error;
+    emit renderError(m_error);
+  } else {
+    m_image = result.image;
+    m_image.setDevicePixelRatio(devicePixelRatioF() * result.scale);
+    m_frameScale = result.scale;
+    m_stats.survivors = result.survivors;
+    m_stats.milliseconds = result.milliseconds;
+    if (result.scale == 1.0)
+      m_fullFrameMs = result.milliseconds;
+    m_stats.gpuBytes = result.gpuBytes;
+    ++m_stats.frames;
+    m_error.clear();
   }
+  update();
+  emit frameRendered(this);
+}
+
+void ViewWidget::paintEvent(QPaintEvent *) {
+  QPainter painter(this);
   painter.fillRect(rect(), m_background);
   if (m_volume && !m_image.isNull()) {
-    painter.setRenderHint(QPainter::SmoothPixmapTransform, m_frameScale < 1.0);
+    // The last frame stays up, scaled to the view, until the next one arrives.
+    painter.setRenderHint(QPainter::SmoothPixmapTransform, true);
     painter.drawImage(QRectF(rect()), m_image);
   }
   const int captionHeight =
@@ -151,21 +112,32 @@ void ViewWidget::paintGL() {
   if (!message.isEmpty())
     painter.drawText(rect().adjusted(16, 16, -16, -16), Qt::AlignCenter | Qt::TextWordWrap,
                      message);
+  if (m_volume && m_image.isNull() && m_error.isEmpty())
+    painter.drawText(rect(), Qt::AlignCenter, tr("Rendering…"));
   if (m_active) {
     painter.setPen(QPen(palette().highlight().color(), 2));
     painter.drawRect(rect().adjusted(1, 1, -1, -1));
   }
-  if (!m_dirty && m_volume)
-    emit frameRendered(this);
 }
 
-void ViewWidget::resizeGL(int, int) {
-  m_dirty = true;
+void ViewWidget::resizeEvent(QResizeEvent *) {
+  invalidate();
 }
 
-void ViewWidget::invalidate() {
-  m_dirty = true;
-  update();
+void ViewWidget::showEvent(QShowEvent *) {
+  if (m_released || m_shownSerial != m_serial || m_image.isNull()) {
+    m_released = false;
+    invalidate();
+  }
+}
+
+void ViewWidget::hideEvent(QHideEvent *event) {
+  // A view hidden by the layout (not a minimised window) gives its GPU buffers back; showing it
+  // again uploads anew.
+  if (event->spontaneous() || !m_volume)
+    return;
+  m_worker->release();
+  m_released = true;
 }
 
 void ViewWidget::setVolume(std::shared_ptr<const btv::BTVolume> volume, bool reset) {
@@ -174,63 +146,11 @@ void ViewWidget::setVolume(std::shared_ptr<const btv::BTVolume> volume, bool res
     ++m_volumeGeneration;
   m_volume = std::move(volume);
   m_error.clear();
+  if (!m_volume)
+    m_image = QImage();
   if (m_volume && (reset || first))
     resetCamera();
   invalidate();
-}
-
-btv::Result<QImage> ViewWidget::renderFrame(int w, int h, const QColor &background,
-                                            std::vector<std::size_t> &survivors) {
-  if (m_config.marchingCubes)
-    return renderMarchingCubes(w, h, background, survivors);
-  if (!prepareRenderer())
-    return btv::makeError(m_error.isEmpty() ? std::string("render: no volume")
-                                            : m_error.toStdString());
-  return SceneRender::render(*m_renderer, m_camera, m_config, w, h, background, &survivors);
-}
-
-btv::Result<QImage> ViewWidget::renderMarchingCubes(int w, int h, const QColor &background,
-                                                    std::vector<std::size_t> &survivors) {
-  if (!m_scan || !m_volume)
-    return btv::makeError(
-        tr("marching cubes: the reference needs the original scan, not a converted .btv file")
-            .toStdString());
-  if (!m_meshRenderer) {
-    auto r = MeshRenderer::create();
-    if (!r)
-      return r.error();
-    m_meshRenderer = std::move(r).value();
-    m_meshSlots = 0;
-  }
-  const std::vector<btv::IsoSurface> surfaces = m_config.renderSurfaces();
-  if (m_meshScanGeneration != m_scanGeneration)
-    m_meshSlots = 0;
-  m_meshScanGeneration = m_scanGeneration;
-  survivors.clear();
-  for (std::size_t k = 0; k < surfaces.size(); ++k) {
-    // Only a surface whose isovalue changed is extracted again.
-    if (static_cast<int>(k) >= m_meshSlots || m_meshIso[k] != surfaces[k].value) {
-      const MeshRenderer::Mesh mesh = MarchingCubes::extract(*m_scan, surfaces[k].value);
-      m_meshRenderer->setMesh(static_cast<int>(k), mesh);
-      m_meshIso[k] = surfaces[k].value;
-      m_meshTriangles[k] = mesh.triangles();
-    }
-    survivors.push_back(m_meshTriangles[k]);
-  }
-  m_meshSlots = std::max(m_meshSlots, static_cast<int>(surfaces.size()));
-  if (surfaces.empty()) {
-    QImage empty(w, h, QImage::Format_RGBA8888);
-    empty.fill(background);
-    return empty;
-  }
-  btv::Camera cam = m_camera;
-  cam.perspective = m_config.perspective;
-  const Eigen::Vector4f bg(
-      static_cast<float>(background.redF()), static_cast<float>(background.greenF()),
-      static_cast<float>(background.blueF()), static_cast<float>(background.alphaF()));
-  return m_meshRenderer->render(btv::viewMatrices(cam, *m_volume, w, h),
-                                m_volume->latticeOffset().cast<float>(), surfaces, w, h, bg,
-                                m_config.phong);
 }
 
 void ViewWidget::setScan(std::shared_ptr<const btv::ScalarVolume> scan) {
@@ -290,20 +210,16 @@ void ViewWidget::setBackground(const QColor &color) {
   invalidate();
 }
 
-btv::Result<QImage> ViewWidget::renderOffscreen(int width, int height, const QColor &background) {
+btv::Result<QImage> ViewWidget::renderOffscreen(int width, int height, const QColor &background,
+                                                int maxTile) {
   if (!m_volume)
     return btv::makeError(tr("screenshot: no volume is shown").toStdString());
-  makeCurrent();
-  auto *f = context()->extraFunctions();
-  GLint vao = 0;
-  f->glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
-  std::vector<std::size_t> survivors;
-  btv::Result<QImage> out = renderFrame(width, height, background, survivors);
-  f->glBindVertexArray(static_cast<GLuint>(vao));
-  doneCurrent();
-  m_dirty = true; // the renderer's targets now have the screenshot's size
-  update();
-  return out;
+  if (width < 1 || height < 1 || width > 16384 || height > 16384)
+    return btv::makeError(
+        tr("screenshot: %1x%2 is outside 1..16384").arg(width).arg(height).toStdString());
+  FrameRequest q = request(width, height, background);
+  q.maxTile = maxTile;
+  return m_worker->renderAndWait(std::move(q));
 }
 
 void ViewWidget::mousePressEvent(QMouseEvent *event) {

@@ -1,9 +1,9 @@
 #pragma once
 /// @file ViewWidget.h
-/// @brief One 3D view: hosts the engine's Renderer in a QOpenGLWidget, with mouse camera
+/// @brief One 3D view: shows what its render thread (RenderWorker) renders, with mouse camera
 /// control and the orientation overlay.
 
-#include "MeshRenderer.h"
+#include "RenderWorker.h"
 #include "ViewConfig.h"
 
 #include "core/BTVolume.h"
@@ -11,9 +11,9 @@
 #include "render/Renderer.h"
 
 #include <QImage>
-#include <QOpenGLWidget>
 #include <QPoint>
 #include <QTimer>
+#include <QWidget>
 
 #include <array>
 #include <memory>
@@ -21,11 +21,11 @@
 
 namespace btview {
 
-/// @brief Renders a BT volume's isosurfaces with btv::Renderer inside Qt's own OpenGL context.
-/// The renderer draws into its own framebuffers and returns the image, which the widget paints
-/// with QPainter together with the overlay. The image is re-rendered only when the volume,
-/// configuration, camera or size changes; moving an isovalue reruns the cull pass for that
-/// surface only (the renderer caches the others).
+/// @brief Shows a BT volume's isosurfaces (or the marching-cubes reference), rendered by the
+/// view's RenderWorker on a thread of its own, and paints them with the overlay. The GUI thread
+/// never waits for the GPU: a new camera, configuration or size queues a frame, and the last
+/// frame stays on screen until the new one arrives. Moving an isovalue reruns the cull pass for
+/// that surface only (the renderer caches the others).
 ///
 /// Mouse: left drag rotates, right or middle drag (or Shift + left) pans, the wheel zooms,
 /// a double click resets the camera.
@@ -37,7 +37,7 @@ namespace btview {
 ///   view->setConfig(config);
 ///   QImage big = view->renderOffscreen(4096, 4096, Qt::transparent).value();
 /// @endcode
-class ViewWidget : public QOpenGLWidget {
+class ViewWidget : public QWidget {
   Q_OBJECT
 
 public:
@@ -65,8 +65,10 @@ public:
   void setPlaceholder(const QString &text);
   void setBackground(const QColor &color);
 
-  /// Renders the current view at any size into the renderer's offscreen framebuffers.
-  btv::Result<QImage> renderOffscreen(int width, int height, const QColor &background);
+  /// Renders the current view at any size (tile by tile above `maxTile` pixels a side) and
+  /// waits for it; the window keeps painting meanwhile.
+  btv::Result<QImage> renderOffscreen(int width, int height, const QColor &background,
+                                      int maxTile = 2048);
   /// The last image shown (without the overlay).
   [[nodiscard]] const QImage &lastImage() const { return m_image; }
 
@@ -81,8 +83,12 @@ public:
   void beginInteraction();
   /// The scale of the last frame relative to the widget's size (1 when idle).
   [[nodiscard]] double frameScale() const { return m_frameScale; }
-  /// GL_RENDERER and GL_VERSION of this widget's context, once initialised.
-  [[nodiscard]] const QString &glDescription() const { return m_glDescription; }
+  /// GL_VERSION and GL_RENDERER of the render thread's context, once created.
+  [[nodiscard]] QString glDescription() const { return m_worker->glDescription(); }
+  /// True while a frame is queued or being rendered.
+  [[nodiscard]] bool rendering() const { return m_worker->busy(); }
+  /// Bytes of GPU buffers this view holds now (none once a hidden view has released them).
+  [[nodiscard]] std::uint64_t gpuBytes() const { return m_worker->gpuBytes(); }
 
 signals:
   void activated(btview::ViewWidget *view);
@@ -92,42 +98,34 @@ signals:
   void renderError(const QString &message);
 
 protected:
-  void initializeGL() override;
-  void paintGL() override;
-  void resizeGL(int w, int h) override;
+  void paintEvent(QPaintEvent *event) override;
+  void resizeEvent(QResizeEvent *event) override;
+  void showEvent(QShowEvent *event) override;
+  void hideEvent(QHideEvent *event) override;
   void mousePressEvent(QMouseEvent *event) override;
   void mouseMoveEvent(QMouseEvent *event) override;
   void mouseDoubleClickEvent(QMouseEvent *event) override;
   void wheelEvent(QWheelEvent *event) override;
 
 private:
-  bool prepareRenderer();
-  /// Renders the current view at w x h with either renderer.
-  btv::Result<QImage> renderFrame(int w, int h, const QColor &background,
-                                  std::vector<std::size_t> &survivors);
-  btv::Result<QImage> renderMarchingCubes(int w, int h, const QColor &background,
-                                          std::vector<std::size_t> &survivors);
+  FrameRequest request(int width, int height, const QColor &background) const;
+  /// Queues a frame of the current state at the view's size (reduced while interacting).
   void invalidate();
-  void releaseGl();
+  void onFrame(const FrameResult &result);
 
-  std::unique_ptr<btv::Renderer> m_renderer;
-  std::unique_ptr<MeshRenderer> m_meshRenderer;
+  RenderWorker *m_worker = nullptr;
   std::shared_ptr<const btv::ScalarVolume> m_scan;
-  // Generations rather than pointers identify what the GPU holds: a freed volume's address can
-  // come back for the next one.
-  std::uint64_t m_scanGeneration = 1, m_meshScanGeneration = 0;
-  std::array<float, btv::kMaxSurfaces> m_meshIso{};
-  std::array<std::size_t, btv::kMaxSurfaces> m_meshTriangles{};
-  int m_meshSlots = 0; ///< slots holding meshes of m_meshIso
+  std::uint64_t m_scanGeneration = 1;
   std::shared_ptr<const btv::BTVolume> m_volume;
-  std::uint64_t m_volumeGeneration = 1, m_uploadedGeneration = 0;
+  std::uint64_t m_volumeGeneration = 1;
   ViewConfig m_config;
   btv::Camera m_camera;
   btv::StandardView m_standard = btv::StandardView::Anterior;
   double m_azimuth = 0.0, m_elevation = 0.0, m_zoom = 1.0;
   QImage m_image;
-  bool m_dirty = true, m_active = false, m_failed = false;
-  QString m_caption, m_placeholder, m_glDescription, m_error;
+  std::uint64_t m_serial = 0, m_shownSerial = 0; ///< the last frame queued, and shown
+  bool m_active = false, m_released = false;
+  QString m_caption, m_placeholder, m_error;
   QColor m_background{0, 0, 0};
   QPoint m_lastPos;
   // Interaction (drag, wheel, a linked view's drag): frames are rendered at a reduced resolution

@@ -1,7 +1,7 @@
 // btvol bench render: timings of the renderer on one .btv (not a test). For fp32 and fp16, and
 // for the dense layout without and with brick culling and the pruned layout: GPU memory,
 // surviving tetrahedra, median frame time at 640x480 and 1600x1200, and the isovalue-change
-// latency (the cull pass).
+// latency (the cull pass); then tiled rendering against the whole frame.
 #include "Common.h"
 
 #include "io/BtvFile.h"
@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <tuple>
 
 namespace btvol {
 
@@ -140,6 +141,52 @@ void addBench(CLI::App &app, Action &action) {
                         static_cast<double>(st.weightBytes) / 1048576.0,
                         static_cast<double>(st.denseWeightBytes) / 1048576.0);
         }
+      }
+      // Tiling (fp32, default upload) at 1600x1200: the whole frame, the same frame as 4 bands
+      // and as 4x4 tiles (the sum over the tiles; each tile expands all survivors again, less the
+      // ones outside it), and the whole frame zoomed 4x (most tetrahedra off screen).
+      auto r = Renderer::create();
+      if (!r)
+        return fail(r.error().message);
+      if (auto s = uploadFor(*r.value(), vol.value(), o->iso.front()); !s)
+        return fail(s.error().message);
+      const Camera cam = Camera::standard(vol.value(), StandardView::Anterior, 30, 15);
+      auto timeFrame = [&](const Camera &c, int cols, int rows) -> Result<double> {
+        std::vector<double> times;
+        for (int f = 0; f < o->frames + 1; ++f) {
+          double total = 0.0;
+          for (int ty = 0; ty < rows; ++ty)
+            for (int tx = 0; tx < cols; ++tx) {
+              RenderOptions ro;
+              ro.width = 1600;
+              ro.height = 1200;
+              ro.surfaces = {IsoSurface{o->iso.front()}};
+              ro.tile = {1600 * tx / cols, 1200 * ty / rows,
+                         1600 * (tx + 1) / cols - 1600 * tx / cols,
+                         1200 * (ty + 1) / rows - 1200 * ty / rows};
+              const auto t0 = clock::now();
+              auto img = r.value()->render(c, ro);
+              glFinish();
+              const auto t1 = clock::now();
+              if (!img)
+                return img.error();
+              total += ms(t0, t1);
+            }
+          if (f > 0)
+            times.push_back(total);
+        }
+        return medianMs(times);
+      };
+      Camera zoomed = cam;
+      zoomed.zoom = 4.0;
+      std::printf("\ntiling (fp32, default upload, 1600x1200, ms per frame):\n");
+      for (auto [label, c, cols, rows] :
+           {std::tuple{"whole", cam, 1, 1}, std::tuple{"4 bands", cam, 1, 4},
+            std::tuple{"4x4 tiles", cam, 4, 4}, std::tuple{"whole, zoom 4", zoomed, 1, 1}}) {
+        auto t = timeFrame(c, cols, rows);
+        if (!t)
+          return fail(t.error().message);
+        std::printf("  %-14s %10.1f\n", label, t.value());
       }
       return 0;
     };

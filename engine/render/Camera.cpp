@@ -120,4 +120,21 @@ ViewMatrices viewMatrices(const Camera &camera, const BTVolume &volume, int widt
   return viewMatrices(camera, latticeToPatient(volume), width, height);
 }
 
+ViewMatrices cropToTile(ViewMatrices vm, int width, int height, const PixelRect &tile) {
+  // A 2D scale and shift after the projection, so it holds for both projections: NDC x of the
+  // tile's span [x0, x0 + w] / width * 2 - 1 maps to [-1, 1], and y likewise from the top.
+  const double sx = static_cast<double>(tile.width) / width;
+  const double sy = static_cast<double>(tile.height) / height;
+  const double cx = (2.0 * tile.x + tile.width) / width - 1.0;
+  const double cy = 1.0 - (2.0 * tile.y + tile.height) / height;
+  Eigen::Matrix4d crop = Eigen::Matrix4d::Identity();
+  crop(0, 0) = 1.0 / sx;
+  crop(0, 3) = -cx / sx;
+  crop(1, 1) = 1.0 / sy;
+  crop(1, 3) = -cy / sy;
+  // Acting on homogeneous clip coordinates, the shift multiplies w: x' = (x - cx w) / sx.
+  vm.latticeToClip = crop * vm.latticeToClip;
+  return vm;
+}
+
 } // namespace btv

@@ -4,11 +4,27 @@
 #include <epoxy/gl.h>
 
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <vector>
 
 namespace btv {
 
 namespace {
+
+// eglInitialize is not reference counted: one eglTerminate ends every context on the display.
+// Views render on threads of their own, each with a context on the same display, so the display
+// is terminated only when its last context goes.
+std::mutex g_displayMutex;
+std::map<EGLDisplay, int> g_displayRefs;
+
+void releaseDisplay(EGLDisplay display) {
+  const std::lock_guard lock(g_displayMutex);
+  if (--g_displayRefs[display] <= 0) {
+    g_displayRefs.erase(display);
+    eglTerminate(display);
+  }
+}
 
 bool hasExtension(const char *list, const char *name) {
   if (list == nullptr)
@@ -21,12 +37,21 @@ bool hasExtension(const char *list, const char *name) {
 }
 
 /// Tries to create a 4.3 core context on `display`; returns it or EGL_NO_CONTEXT.
+/// On success the display holds one more reference (releaseDisplay gives it back).
 EGLContext tryContext(EGLDisplay display) {
   EGLint major = 0, minor = 0;
-  if (display == EGL_NO_DISPLAY || eglInitialize(display, &major, &minor) != EGL_TRUE)
+  if (display == EGL_NO_DISPLAY)
     return EGL_NO_CONTEXT;
-  if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE)
+  {
+    const std::lock_guard lock(g_displayMutex);
+    if (eglInitialize(display, &major, &minor) != EGL_TRUE)
+      return EGL_NO_CONTEXT;
+    ++g_displayRefs[display];
+  }
+  if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) {
+    releaseDisplay(display);
     return EGL_NO_CONTEXT;
+  }
   const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
                             4,
                             EGL_CONTEXT_MINOR_VERSION,
@@ -51,7 +76,7 @@ EGLContext tryContext(EGLDisplay display) {
     ctx = EGL_NO_CONTEXT;
   }
   if (ctx == EGL_NO_CONTEXT)
-    eglTerminate(display);
+    releaseDisplay(display);
   return ctx;
 }
 
@@ -86,7 +111,7 @@ Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create() {
     if (epoxy_gl_version() < 43) {
       eglMakeCurrent(c.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
       eglDestroyContext(c.display, ctx);
-      eglTerminate(c.display);
+      releaseDisplay(c.display);
       continue;
     }
     std::unique_ptr<HeadlessContext> out(new HeadlessContext);
@@ -106,7 +131,7 @@ HeadlessContext::~HeadlessContext() {
   auto display = static_cast<EGLDisplay>(m_display);
   eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(display, static_cast<EGLContext>(m_context));
-  eglTerminate(display);
+  releaseDisplay(display);
 }
 
 } // namespace btv

@@ -506,6 +506,12 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
                      std::to_string(o.height) + " is outside 1..16384");
   if (o.surfaces.empty() || o.surfaces.size() > static_cast<std::size_t>(kMaxSurfaces))
     return makeError("render: give 1 to " + std::to_string(kMaxSurfaces) + " isosurfaces");
+  const PixelRect tile = o.tile.empty() ? PixelRect{0, 0, o.width, o.height} : o.tile;
+  if (tile.x < 0 || tile.y < 0 || tile.x + tile.width > o.width || tile.y + tile.height > o.height)
+    return makeError("render: tile " + std::to_string(tile.width) + "x" +
+                     std::to_string(tile.height) + "+" + std::to_string(tile.x) + "+" +
+                     std::to_string(tile.y) + " lies outside the " + std::to_string(o.width) + "x" +
+                     std::to_string(o.height) + " image");
   const int count = static_cast<int>(o.surfaces.size());
   RenderedImage img;
   for (int k = 0; k < count; ++k) {
@@ -514,9 +520,12 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
       return n.error();
     img.survivors.push_back(n.value());
   }
-  g.gbuffer->ensure(o.width, o.height);
+  const int w = tile.width, h = tile.height;
+  g.gbuffer->ensure(w, h);
 
-  const ViewMatrices vm = viewMatrices(camera, g.model, o.width, o.height);
+  ViewMatrices vm = viewMatrices(camera, g.model, o.width, o.height);
+  if (!o.tile.empty())
+    vm = cropToTile(vm, o.width, o.height, tile);
   const Eigen::Matrix4f l2c = vm.latticeToClip.cast<float>();
   const Eigen::Matrix4f c2l = vm.latticeToClip.inverse().cast<float>();
   const Eigen::Matrix3f n2e =
@@ -525,7 +534,7 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   const Eigen::Vector3f eyeL = vm.eyeLattice.cast<float>();
 
   // Pass 2: ray casting, one G-buffer per isosurface.
-  glViewport(0, 0, o.width, o.height);
+  glViewport(0, 0, w, h);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glEnable(GL_CULL_FACE);
@@ -541,8 +550,7 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   glUniform3f(glGetUniformLocation(rp, "uRayDirLattice"), dir.x(), dir.y(), dir.z());
   glUniform3f(glGetUniformLocation(rp, "uEyeLattice"), eyeL.x(), eyeL.y(), eyeL.z());
   glUniform1i(glGetUniformLocation(rp, "uPerspective"), camera.perspective ? 1 : 0);
-  glUniform2f(glGetUniformLocation(rp, "uViewport"), static_cast<float>(o.width),
-              static_cast<float>(o.height));
+  glUniform2f(glGetUniformLocation(rp, "uViewport"), static_cast<float>(w), static_cast<float>(h));
   glBindVertexArray(g.rayVao);
   glEnableVertexAttribArray(0);
   for (int k = 0; k < count; ++k) {
@@ -558,27 +566,26 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   // Pass 3: shading and compositing.
   g.gbuffer->shade(o.surfaces, o.background, o.phong);
 
-  img.width = o.width;
-  img.height = o.height;
-  img.rgba.resize(static_cast<std::size_t>(o.width) * o.height * 4);
-  img.distance.resize(static_cast<std::size_t>(o.width) * o.height);
+  img.width = w;
+  img.height = h;
+  img.rgba.resize(static_cast<std::size_t>(w) * h * 4);
+  img.distance.resize(static_cast<std::size_t>(w) * h);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, o.width, o.height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
   g.gbuffer->readDistance(0, img.distance.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (auto s = glStatus("render"); !s)
     return s.error();
   // Rows from the top.
-  const std::size_t rowBytes = static_cast<std::size_t>(o.width) * 4;
-  for (int y = 0; y < o.height / 2; ++y) {
+  const std::size_t rowBytes = static_cast<std::size_t>(w) * 4;
+  for (int y = 0; y < h / 2; ++y) {
     const auto top = static_cast<std::ptrdiff_t>(y),
-               bottom = static_cast<std::ptrdiff_t>(o.height - 1 - y);
+               bottom = static_cast<std::ptrdiff_t>(h - 1 - y);
     std::swap_ranges(img.rgba.begin() + top * static_cast<std::ptrdiff_t>(rowBytes),
                      img.rgba.begin() + (top + 1) * static_cast<std::ptrdiff_t>(rowBytes),
                      img.rgba.begin() + bottom * static_cast<std::ptrdiff_t>(rowBytes));
-    std::swap_ranges(img.distance.begin() + top * o.width,
-                     img.distance.begin() + (top + 1) * o.width,
-                     img.distance.begin() + bottom * o.width);
+    std::swap_ranges(img.distance.begin() + top * w, img.distance.begin() + (top + 1) * w,
+                     img.distance.begin() + bottom * w);
   }
   return img;
 }

@@ -69,6 +69,12 @@ ViewMatrices viewMatrices(const Camera &camera, const Eigen::Matrix4d &latticeTo
 /// 1 - (y + 0.5) / height * 2) from the near plane (NDC z = -1) to the far plane.
 ViewMatrices viewMatrices(const Camera &camera, const BTVolume &volume, int width, int height);
 
+/// @brief A sub-rectangle of an image, in pixels from the top left.
+struct PixelRect {
+  int x = 0, y = 0, width = 0, height = 0;
+  [[nodiscard]] bool empty() const { return width <= 0 || height <= 0; }
+};
+
 /// @brief A pixel's view ray in the BT volume's voxel coordinates (lattice coordinates minus
 /// latticeOffset()): from the near plane, unit direction, and its length to the far plane.
 struct PixelRay {
@@ -80,6 +86,10 @@ struct PixelRay {
 /// intersects, and along which RenderedImage::distance is measured.
 PixelRay pixelRay(const ViewMatrices &vm, int x, int y, int width, int height);
 
+/// The matrices of `tile` of a `width` x `height` image, as if it were an image of its own: its
+/// pixel (x, y) has the ray of pixel (tile.x + x, tile.y + y) of the whole image.
+ViewMatrices cropToTile(ViewMatrices vm, int width, int height, const PixelRect &tile);
+
 /// @brief One isosurface: its value, colour and opacity.
 struct IsoSurface {
   float value = 0.5f;
@@ -90,6 +100,11 @@ struct IsoSurface {
 /// @brief What to draw.
 struct RenderOptions {
   int width = 256, height = 256;
+  /// Renders only this tile of the width x height image (empty: all of it). The result is the
+  /// tile's size and has, up to rounding, the pixels of the whole image at those places. Large
+  /// screenshots are rendered tile by tile, and the workstation refines a frame in tiles between
+  /// events.
+  PixelRect tile;
   /// Up to kMaxSurfaces isosurfaces; each one's first hit is composited in depth order.
   std::vector<IsoSurface> surfaces{IsoSurface{}};
   Eigen::Vector4f background{0.0f, 0.0f, 0.0f, 1.0f}; ///< alpha 0: transparent

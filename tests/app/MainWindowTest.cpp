@@ -150,26 +150,35 @@ void MainWindowTest::dragRendersAtReducedResolutionThenFull() {
   const btv::Camera original = v->camera();
   // A full frame first, so the view knows how long one takes (on software GL, far over the
   // 40 ms a frame interaction aims at).
+  QTRY_VERIFY_WITH_TIMEOUT(!v->rendering(), 20000);
   const auto initial = v->stats().frames;
   v->setCamera(original); // a new frame, at full resolution
-  QTRY_VERIFY_WITH_TIMEOUT(v->stats().frames > initial && v->frameScale() == 1.0, 20000);
-  const auto before = v->stats().frames;
+  // The frame renders on the view's own thread: setCamera returned without waiting for it.
+  QVERIFY(v->rendering());
+  QCOMPARE(v->stats().frames, initial);
+  QTRY_VERIFY_WITH_TIMEOUT(v->stats().frames > initial && !v->rendering(), 20000);
+  QCOMPARE(v->frameScale(), 1.0);
   const double fullMs = v->stats().milliseconds;
+  double smallest = 1.0;
+  int dragFrames = 0;
+  auto watch = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
+    smallest = std::min(smallest, v->frameScale());
+    ++dragFrames;
+  });
   QTest::mousePress(v, Qt::LeftButton, Qt::NoModifier, QPoint(40, 40));
   QMouseEvent move(QEvent::MouseMove, QPointF(60, 45), v->mapToGlobal(QPointF(60, 45)),
                    Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(v, &move);
-  QTRY_VERIFY_WITH_TIMEOUT(v->stats().frames > before, 20000);
-  if (fullMs > 40.0) {
-    QVERIFY2(v->frameScale() < 1.0, qPrintable(QString::number(v->frameScale())));
-    QVERIFY(v->lastImage().width() < v->width() * v->devicePixelRatioF());
-  }
+  QTRY_VERIFY_WITH_TIMEOUT(dragFrames > 0, 20000);
+  if (fullMs > 40.0)
+    QVERIFY2(smallest < 1.0, qPrintable(QString::number(smallest)));
   QTest::mouseRelease(v, Qt::LeftButton, Qt::NoModifier, QPoint(60, 45));
   // Once the interaction settles, the full resolution comes back.
-  QTRY_VERIFY_WITH_TIMEOUT(v->frameScale() == 1.0 &&
+  QTRY_VERIFY_WITH_TIMEOUT(!v->rendering() && v->frameScale() == 1.0 &&
                                v->lastImage().width() ==
                                    std::lround(v->width() * v->devicePixelRatioF()),
                            20000);
+  disconnect(watch);
   QVERIFY(v->camera().forward != original.forward);
   v->setCamera(original);
 }
@@ -262,6 +271,24 @@ void MainWindowTest::screenshotCarriesMetadata() {
   QVERIFY(single.hasAlphaChannel());
   QCOMPARE(qAlpha(single.pixel(0, 0)), 0);
   QCOMPARE(qAlpha(single.pixel(300, 250)), 255); // the head in the middle is opaque
+
+  // Large screenshots render tile by tile: 4 x 3 tiles of at most 64 pixels give the same image.
+  ViewWidget *v = w.view(0);
+  auto whole = v->renderOffscreen(200, 150, Qt::black);
+  auto tiled = v->renderOffscreen(200, 150, Qt::black, 64);
+  QVERIFY(whole.ok() && tiled.ok());
+  QCOMPARE(tiled.value().size(), QSize(200, 150));
+  QVERIFY(content(whole.value()).first > 0.1);
+  int differing = 0;
+  for (int y = 0; y < 150; ++y)
+    for (int x = 0; x < 200; ++x) {
+      const QRgb a = whole.value().pixel(x, y), b = tiled.value().pixel(x, y);
+      differing += std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
+                             std::abs(qBlue(a) - qBlue(b))}) > 8
+                       ? 1
+                       : 0;
+    }
+  QVERIFY2(differing < 200 * 150 / 100, qPrintable(QString::number(differing)));
 }
 
 void MainWindowTest::marchingCubesReference() {
@@ -296,6 +323,28 @@ void MainWindowTest::marchingCubesReference() {
 
   check->setChecked(false);
   QVERIFY(!mc->config().marchingCubes);
+}
+
+void MainWindowTest::hiddenViewsReleaseTheGpu() {
+  MainWindow &w = *m_window;
+  QCOMPARE(w.layoutMode(), 4);
+  for (int i = 0; i < 4; ++i)
+    QTRY_VERIFY_WITH_TIMEOUT(w.view(i)->gpuBytes() > 0, kTimeout);
+  const int frames = w.view(3)->stats().frames;
+  w.setLayoutMode(1);
+  QVERIFY(!w.view(3)->isVisible());
+  for (int i = 1; i < 4; ++i)
+    QTRY_VERIFY2_WITH_TIMEOUT(
+        w.view(i)->gpuBytes() == 0,
+        qPrintable(QStringLiteral("view %1 holds %2 bytes").arg(i).arg(w.view(i)->gpuBytes())),
+        kTimeout);
+  QVERIFY(w.view(0)->gpuBytes() > 0);
+  // Shown again, a view uploads anew and renders.
+  w.setLayoutMode(4);
+  QTRY_VERIFY_WITH_TIMEOUT(w.view(3)->gpuBytes() > 0 && w.view(3)->stats().frames > frames,
+                           kTimeout);
+  for (int i = 0; i < 4; ++i)
+    QTRY_VERIFY_WITH_TIMEOUT(!w.view(i)->rendering(), kTimeout);
 }
 
 void MainWindowTest::cancelKeepsThePreviousView() {

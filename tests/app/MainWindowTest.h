@@ -27,6 +27,7 @@ private slots:
   void layout2x2WithAnotherFilter();
   void screenshotCarriesMetadata();
   void marchingCubesReference();
+  void hiddenViewsReleaseTheGpu();
   void cancelKeepsThePreviousView();
   void truncatedFileShowsAnError();
   void germanMenus();

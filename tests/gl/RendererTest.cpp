@@ -160,6 +160,64 @@ TEST_F(RendererTest, RealCtDepthMatchesCpu) {
   }
 }
 
+// Tiles of an image, in both projections and zoomed in (tetrahedra outside the tile are
+// dropped by the ray pass), reassemble the image rendered whole.
+TEST_F(RendererTest, TilesReassembleTheWholeImage) {
+  const BTVolume v =
+      convertSignal("ml:21", PartitionKind::FaceDivided, Continuity::C1Soft, Precision::Float32);
+  auto r = Renderer::create();
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_TRUE(r.value()->upload(v));
+  const int w = 61, h = 47; // odd sizes: tiles of unequal widths
+  for (bool perspective : {false, true}) {
+    SCOPED_TRACE(perspective ? "perspective" : "orthographic");
+    Camera cam = Camera::standard(v, StandardView::Anterior, 30, 20);
+    cam.perspective = perspective;
+    cam.zoom = 1.6;
+    RenderOptions o;
+    o.width = w;
+    o.height = h;
+    o.surfaces = {IsoSurface{0.5f}};
+    auto whole = r.value()->render(cam, o);
+    ASSERT_TRUE(whole) << whole.error().message;
+    int hits = 0;
+    for (float d : whole->distance)
+      hits += std::isnan(d) ? 0 : 1;
+    ASSERT_GT(hits, w * h / 5);
+    int compared = 0, mismatched = 0;
+    double worst = 0.0;
+    for (const PixelRect t : {PixelRect{0, 0, 25, 20}, PixelRect{25, 0, 36, 20},
+                              PixelRect{0, 20, 25, 27}, PixelRect{25, 20, 36, 27}}) {
+      o.tile = t;
+      auto part = r.value()->render(cam, o);
+      ASSERT_TRUE(part) << part.error().message;
+      ASSERT_EQ(part->width, t.width);
+      ASSERT_EQ(part->height, t.height);
+      for (int y = 0; y < t.height; ++y)
+        for (int x = 0; x < t.width; ++x) {
+          const float a = part->distance[static_cast<std::size_t>(y) * t.width + x];
+          const float b = whole->distance[static_cast<std::size_t>(y + t.y) * w + x + t.x];
+          ++compared;
+          if (std::isnan(a) != std::isnan(b)) {
+            ++mismatched; // a ray grazing the silhouette, within rounding
+            continue;
+          }
+          if (!std::isnan(a))
+            worst = std::max(worst, static_cast<double>(std::abs(a - b)));
+        }
+    }
+    EXPECT_EQ(compared, w * h);
+    EXPECT_LE(mismatched, 2);
+    EXPECT_LT(worst, 1e-3) << "lattice units";
+  }
+  RenderOptions bad;
+  bad.width = bad.height = 32;
+  bad.tile = PixelRect{20, 0, 16, 16};
+  auto refused = r.value()->render(Camera::standard(v, StandardView::Anterior), bad);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("outside the 32x32 image"), std::string::npos);
+}
+
 TEST_F(RendererTest, RefusesWhatTheGpuCannotHold) {
   auto r = Renderer::create();
   ASSERT_TRUE(r) << r.error().message;

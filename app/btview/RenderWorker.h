@@ -1,0 +1,119 @@
+#pragma once
+/// @file RenderWorker.h
+/// @brief A view's render thread. It owns a headless OpenGL context, the view's btv::Renderer
+/// (or marching-cubes MeshRenderer) and their uploads, so that uploads, cull passes and frames,
+/// however slow the GPU, never block the GUI thread.
+
+#include "MeshRenderer.h"
+#include "ViewConfig.h"
+
+#include "core/BTVolume.h"
+#include "core/ScalarVolume.h"
+#include "render/Renderer.h"
+
+#include <QColor>
+#include <QImage>
+#include <QMetaType>
+#include <QObject>
+#include <QString>
+#include <QThread>
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+namespace btview {
+
+/// @brief One frame to render: everything the render thread needs, copied (the volumes are
+/// shared and immutable).
+struct FrameRequest {
+  std::shared_ptr<const btv::BTVolume> volume;
+  /// Generations rather than pointers identify what the GPU holds: a freed volume's address can
+  /// come back for the next one.
+  std::uint64_t volumeGeneration = 0;
+  std::shared_ptr<const btv::ScalarVolume> scan; ///< for the marching-cubes reference
+  std::uint64_t scanGeneration = 0;
+  ViewConfig config;
+  btv::Camera camera;
+  int width = 1, height = 1;
+  QColor background{0, 0, 0};
+  /// Images larger than this many pixels a side are rendered in tiles (bounded G-buffers).
+  int maxTile = 2048;
+  double scale = 1.0; ///< the frame's resolution relative to its view (reduced while dragging)
+  std::uint64_t serial = 0;
+};
+
+/// @brief A rendered frame (or why there is none).
+struct FrameResult {
+  std::uint64_t serial = 0;
+  double scale = 1.0;
+  QImage image; ///< null when rendering failed
+  QString error;
+  std::vector<std::size_t> survivors; ///< surviving tetrahedra (or triangles) per surface
+  double milliseconds = 0.0;          ///< render time on the render thread
+  std::uint64_t gpuBytes = 0;
+};
+
+/// @brief Renders frames on a thread of its own.
+///
+/// Only the newest frame counts: a frame submitted while another waits replaces it, so a fast
+/// drag on a slow GPU renders the latest camera rather than a backlog. Results arrive in the
+/// GUI thread through frameReady().
+///
+/// Usage:
+/// @code
+///   auto *worker = new RenderWorker(this);
+///   connect(worker, &RenderWorker::frameReady, this, &View::onFrame);
+///   worker->submit(request);                       // returns at once
+///   btv::Result<QImage> shot = worker->renderAndWait(big); // screenshots
+/// @endcode
+class RenderWorker : public QObject {
+  Q_OBJECT
+
+public:
+  explicit RenderWorker(QObject *parent = nullptr);
+  /// Frees the GL objects and the context on the render thread, then stops it (waiting for a
+  /// frame in progress).
+  ~RenderWorker() override;
+  RenderWorker(const RenderWorker &) = delete;
+  RenderWorker &operator=(const RenderWorker &) = delete;
+
+  /// Queues a frame, replacing one that has not started yet.
+  void submit(FrameRequest request);
+  /// Renders a frame after the queued ones and waits for it, processing events other than user
+  /// input meanwhile, so that the window keeps painting (screenshots).
+  btv::Result<QImage> renderAndWait(FrameRequest request);
+  /// Frees the GPU buffers (for a hidden view); the next frame uploads again.
+  void release();
+  /// The context's GL_VERSION and GL_RENDERER, once created (empty before; thread-safe).
+  [[nodiscard]] QString glDescription() const;
+  /// True while a frame is queued or being rendered.
+  [[nodiscard]] bool busy() const;
+  /// Bytes of GPU buffers the render thread holds (after its last frame or release).
+  [[nodiscard]] std::uint64_t gpuBytes() const { return m_gpuBytes.load(); }
+
+signals:
+  void frameReady(const btview::FrameResult &result);
+  /// The context could not be created or the renderer not compiled.
+  void failed(const QString &message);
+
+private:
+  class Engine; // lives on the render thread
+  void renderPending();
+
+  QThread m_thread;
+  QObject *m_context = nullptr; ///< receives the render thread's work (lives there)
+  std::unique_ptr<Engine> m_engine;
+  mutable std::mutex m_mutex;
+  std::optional<FrameRequest> m_pending;
+  bool m_scheduled = false, m_rendering = false;
+  QString m_glDescription;
+  std::atomic<std::uint64_t> m_gpuBytes{0};
+};
+
+} // namespace btview
+
+Q_DECLARE_METATYPE(btview::FrameResult)
