@@ -391,8 +391,23 @@ void MainWindow::loadSettings() {
     if (QColor col = QColor::fromString(colors[i]); col.isValid())
       c.surfaces[static_cast<std::size_t>(i)].color = col;
   c.phong = s.value(QStringLiteral("phong"), false).toBool();
+  c.perspective = s.value(QStringLiteral("perspective"), false).toBool();
   for (ViewWidget *v : m_views)
     v->setConfig(c);
+  // The other views of a comparison layout: their own filter, reference and lighting.
+  for (int i = 1; i < 4; ++i) {
+    const QString key = QStringLiteral("views/%1/").arg(i);
+    const auto f = FilterChoice::parse(s.value(key + QStringLiteral("filter")).toString());
+    if (!f || !f->usable())
+      continue;
+    ViewConfig vc = c;
+    vc.choice = *f;
+    vc.marchingCubes = s.value(key + QStringLiteral("marchingCubes"), false).toBool();
+    vc.phong = s.value(key + QStringLiteral("phong"), c.phong).toBool();
+    vc.perspective = s.value(key + QStringLiteral("perspective"), c.perspective).toBool();
+    view(i)->setConfig(vc);
+    m_restored[static_cast<std::size_t>(i)] = true;
+  }
   m_panel->setConfig(c);
   const QString lang = s.value(QStringLiteral("language"), QStringLiteral("en")).toString();
   setLanguage(lang);
@@ -412,6 +427,15 @@ void MainWindow::saveSettings() {
     colors << surface.color.name();
   s.setValue(QStringLiteral("colors"), colors);
   s.setValue(QStringLiteral("phong"), c.phong);
+  s.setValue(QStringLiteral("perspective"), c.perspective);
+  for (int i = 1; i < 4; ++i) {
+    const QString key = QStringLiteral("views/%1/").arg(i);
+    const ViewConfig &vc = view(i)->config();
+    s.setValue(key + QStringLiteral("filter"), vc.choice.id());
+    s.setValue(key + QStringLiteral("marchingCubes"), vc.marchingCubes);
+    s.setValue(key + QStringLiteral("phong"), vc.phong);
+    s.setValue(key + QStringLiteral("perspective"), vc.perspective);
+  }
   s.setValue(QStringLiteral("language"), m_language);
 }
 

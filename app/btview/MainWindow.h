@@ -143,6 +143,9 @@ private:
 
   std::array<ViewWidget *, 4> m_views{};
   std::array<std::optional<FilterChoice>, 4> m_shownChoice; ///< the choice each view's volume has
+  /// Views whose configuration came from the settings: shown for the first time, they keep it
+  /// rather than copying the first view's.
+  std::array<bool, 4> m_restored{};
   QGridLayout *m_grid = nullptr;
   int m_layout = 1, m_active = 0;
   bool m_linked = true;

@@ -316,7 +316,14 @@ void MainWindow::setLayoutMode(int n) {
       m_grid->addWidget(v, n == 4 ? i / 2 : 0, n == 4 ? i % 2 : i);
       // A view shown for the first time starts as a copy of the first one.
       if (i >= before && !v->volume()) {
-        v->setConfig(view(0)->config());
+        if (!m_restored[static_cast<std::size_t>(i)]) {
+          v->setConfig(view(0)->config());
+        } else {
+          // The restored filter and lighting, with the first view's isovalues for this scan.
+          ViewConfig c = v->config();
+          c.surfaces = view(0)->config().surfaces;
+          v->setConfig(c);
+        }
         v->setCamera(view(0)->camera());
       }
       v->show();

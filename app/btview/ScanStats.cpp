@@ -37,10 +37,13 @@ ScanStats ScanStats::compute(const btv::ScalarVolume &scan) {
   return s;
 }
 
-float ScanStats::percentile(double p) const {
-  const double total = std::accumulate(bins.begin(), bins.end(), 0.0);
+float ScanStats::percentile(double p, float from) const {
+  int first = 0;
+  while (first < kBins - 1 && binCentre(first) < from)
+    ++first;
+  const double total = std::accumulate(bins.begin() + first, bins.end(), 0.0);
   double acc = 0.0;
-  for (int i = 0; i < kBins; ++i) {
+  for (int i = first; i < kBins; ++i) {
     acc += bins[static_cast<std::size_t>(i)];
     if (acc >= total * p / 100.0)
       return binCentre(i);
@@ -48,32 +51,9 @@ float ScanStats::percentile(double p) const {
   return maximum;
 }
 
-float ScanStats::otsu(float from) const {
-  int first = 0;
-  while (first < kBins - 1 && binCentre(first) < from)
-    ++first;
-  double total = 0.0, sumAll = 0.0;
-  for (int i = first; i < kBins; ++i) {
-    total += bins[static_cast<std::size_t>(i)];
-    sumAll += i * bins[static_cast<std::size_t>(i)];
-  }
-  // The split with the largest between-class variance; the threshold is placed halfway between
-  // the two class means, so that it falls between the classes rather than on a bin edge.
-  double wB = 0.0, sumB = 0.0, best = -1.0, threshold = 0.5 * (first + kBins);
-  for (int i = first; i < kBins; ++i) {
-    wB += bins[static_cast<std::size_t>(i)];
-    const double wF = total - wB;
-    sumB += i * bins[static_cast<std::size_t>(i)];
-    if (wB == 0.0 || wF == 0.0)
-      continue;
-    const double mB = sumB / wB, mF = (sumAll - sumB) / wF;
-    const double between = wB * wF * (mB - mF) * (mB - mF);
-    if (between > best) {
-      best = between;
-      threshold = 0.5 * (mB + mF);
-    }
-  }
-  return minimum + (maximum - minimum) * static_cast<float>(threshold + 0.5) / kBins;
+float ScanStats::foregroundThreshold() const {
+  const float lo = percentile(2.0), hi = percentile(98.0);
+  return lo + 0.1f * (hi - lo);
 }
 
 } // namespace btview

@@ -27,11 +27,12 @@ struct ScanStats {
 
   static constexpr int kBins = 256;
   static ScanStats compute(const btv::ScalarVolume &scan);
-  /// Value below which `p` percent of the samples lie (bin resolution).
-  [[nodiscard]] float percentile(double p) const;
-  /// Otsu's threshold between the background and the rest, over the values above `from`
-  /// (a second call above the first threshold separates soft tissue from bone).
-  [[nodiscard]] float otsu(float from = -INFINITY) const;
+  /// Value below which `p` percent of the samples lie (bin resolution). With `from`, only the
+  /// samples at or above `from` count.
+  [[nodiscard]] float percentile(double p, float from = -INFINITY) const;
+  /// The threshold between background and foreground: 10% of the robust range (2nd to 98th
+  /// percentile) above its bottom, as FSL's BET separates a head from the air around it.
+  [[nodiscard]] float foregroundThreshold() const;
   [[nodiscard]] float binCentre(int i) const {
     return minimum + (maximum - minimum) * (static_cast<float>(i) + 0.5f) / kBins;
   }

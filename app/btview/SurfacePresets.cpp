@@ -8,14 +8,20 @@ const QColor SurfacePresets::kSkinColor{242, 191, 158};
 const QColor SurfacePresets::kBoneColor{242, 235, 214};
 
 float SurfacePresets::skinValue(const ScanStats &stats) {
-  return stats.hounsfield ? -500.0f : stats.otsu();
+  if (stats.hounsfield)
+    return -500.0f;
+  // Halfway between the background level and the foreground's median (the typical tissue).
+  const float background = stats.percentile(2.0);
+  const float tissue = stats.percentile(50.0, stats.foregroundThreshold());
+  return 0.5f * (background + tissue);
 }
 
 float SurfacePresets::boneValue(const ScanStats &stats) {
   if (stats.hounsfield)
     return 300.0f;
-  // A second Otsu split above the skin threshold separates soft tissue from the brightest class.
-  return stats.otsu(skinValue(stats));
+  // The brightest sixth of the foreground: bone in CT without Hounsfield units, the brightest
+  // tissue (fat, white matter) in MR.
+  return stats.percentile(85.0, stats.foregroundThreshold());
 }
 
 std::vector<Surface> SurfacePresets::make(Preset preset, const ScanStats &stats) {

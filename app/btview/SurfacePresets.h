@@ -14,8 +14,11 @@ namespace btview {
 
 /// @brief Builds the surfaces of a preset for a scan. CT in Hounsfield units gets fixed values
 /// (skin at -500 HU, bone at +300 HU). MR, 8-bit and other data have no such scale, so their
-/// values come from the histogram: skin at Otsu's threshold between background and tissue,
-/// bone at a second Otsu threshold above it (soft tissue against the brightest class).
+/// values are percentiles of the histogram. The foreground is the samples above 10% of the robust
+/// range (2nd to 98th percentile); skin lies halfway between the background level (the 2nd
+/// percentile) and the foreground's median, and bone at the foreground's 85th percentile (in MR,
+/// the brightest tissue). On VTK's head CT in scanner units this gives skin 544 and bone 1434,
+/// near the 500 and 1150 of VTK's own example.
 ///
 /// Usage:
 /// @code

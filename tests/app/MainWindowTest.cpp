@@ -624,6 +624,18 @@ void MainWindowTest::cleanupTestCase() {
   QCOMPARE(settings.value(QStringLiteral("layout")).toInt(), 4);
   QCOMPARE(settings.value(QStringLiteral("filter")).toString(),
            QStringLiteral("bspline:freudenthal:c0"));
+  // Each view of the comparison layout keeps its own filter.
+  QCOMPARE(settings.value(QStringLiteral("views/1/filter")).toString(),
+           QStringLiteral("catmull-rom:freudenthal:c0"));
+  QCOMPARE(settings.value(QStringLiteral("views/3/marchingCubes")).toBool(), false);
+  {
+    // A new window restores the layout and the views' filters.
+    MainWindow again;
+    QCOMPARE(again.layoutMode(), 4);
+    QVERIFY(again.view(0)->config().choice == kBSpline);
+    QVERIFY(again.view(1)->config().choice == kCatmullRom);
+    QVERIFY(again.view(2)->config().choice == kBSpline);
+  }
   QVERIFY(QThreadPool::globalInstance()->waitForDone(10000));
   QCOMPARE(QThreadPool::globalInstance()->activeThreadCount(), 0);
 }

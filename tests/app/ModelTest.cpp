@@ -99,16 +99,32 @@ void ModelTest::presetsInHounsfield() {
 }
 
 void ModelTest::presetsFromHistogram() {
-  // Three classes (background 0, tissue 100, bright 200), as in an 8-bit MR or scanner-unit CT.
+  // Noisy background (0-10, half the samples), tissue (90-110) and a bright class (180-220), as
+  // in an 8-bit MR: skin between background and tissue, bone in the bright class.
   std::vector<float> v;
-  for (int i = 0; i < 6000; ++i)
-    v.push_back(i < 3000 ? 0.0f : (i < 5400 ? 100.0f : 200.0f));
-  const ScanStats s = statsOf(v, "MR");
-  QVERIFY(!s.hounsfield);
-  const float skin = SurfacePresets::skinValue(s), bone = SurfacePresets::boneValue(s);
-  QVERIFY2(skin > 0.0f && skin < 100.0f, qPrintable(QString::number(skin)));
-  QVERIFY2(bone > 100.0f && bone < 200.0f, qPrintable(QString::number(bone)));
-  QCOMPARE(s.percentile(50.0) < 50.0f, true);
+  for (int i = 0; i < 20000; ++i) {
+    const float u = static_cast<float>((i * 7919) % 1000) / 1000.0f; // spread within a class
+    v.push_back(i < 10000 ? 10.0f * u : (i < 17000 ? 90.0f + 20.0f * u : 180.0f + 40.0f * u));
+  }
+  for (const char *modality : {"MR", ""}) {
+    const ScanStats s = statsOf(v, modality);
+    QVERIFY(!s.hounsfield);
+    const float skin = SurfacePresets::skinValue(s), bone = SurfacePresets::boneValue(s);
+    QVERIFY2(skin > 40.0f && skin < 65.0f, qPrintable(QString::number(skin)));
+    QVERIFY2(bone > 180.0f && bone < 220.0f, qPrintable(QString::number(bone)));
+    QVERIFY(s.foregroundThreshold() > 10.0f && s.foregroundThreshold() < 90.0f);
+    QVERIFY(s.percentile(50.0) < 11.0f);
+    QVERIFY(s.percentile(50.0, 50.0f) > 90.0f && s.percentile(50.0, 50.0f) < 111.0f);
+  }
+  // VTK's head CT in scanner units (no Hounsfield scale): near the skin 500 and bone 1150 that
+  // VTK's own example uses.
+  auto head = btv::loadScan(BTV_SOURCE_DIR "/tests/data/vtk-headsq/quarter-lps.nhdr");
+  QVERIFY2(head.ok(), head ? "" : head.error().message.c_str());
+  const ScanStats hs = ScanStats::compute(head.value());
+  QVERIFY(!hs.hounsfield);
+  const float skin = SurfacePresets::skinValue(hs), bone = SurfacePresets::boneValue(hs);
+  QVERIFY2(skin > 400.0f && skin < 700.0f, qPrintable(QString::number(skin)));
+  QVERIFY2(bone > 1100.0f && bone < 1600.0f, qPrintable(QString::number(bone)));
 }
 
 void ModelTest::orientationLettersSupineAndProne() {
