@@ -77,6 +77,7 @@ ControlPanel::ControlPanel(QWidget *parent) : QWidget(parent) {
     r.value->setRange(-1e6, 1e6);
     r.value->setKeyboardTracking(false);
     r.color = new QToolButton(m_surfaceBox);
+    r.color->setObjectName(QStringLiteral("colorButton%1").arg(i + 1));
     r.opacity = new QDoubleSpinBox(m_surfaceBox);
     r.opacity->setRange(0.0, 1.0);
     r.opacity->setSingleStep(0.05);

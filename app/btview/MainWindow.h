@@ -120,6 +120,8 @@ private:
   void showError(const QString &message);
   void log(const QString &message);
   void onConversionStarted(const QString &what);
+  /// Shows or hides the status bar's stage, progress bar and Cancel button.
+  void setProgressShown(bool shown);
   void onProgress(double fraction, double eta, const QString &stage);
   void onConversionFinished(const ConversionResult &result);
   void onDicomScanned();

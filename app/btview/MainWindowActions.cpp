@@ -58,9 +58,19 @@ void MainWindow::openPath(const QString &path) {
     log(tr("Looking for DICOM series in %1").arg(path));
     m_dicomPath = path;
     m_dicomCancel = std::make_shared<btv::CancelToken>();
-    m_dicomWatcher.setFuture(QtConcurrent::run([p, cancel = m_dicomCancel] {
+    // A large folder takes a while: the status bar shows the search's progress and Cancel.
+    m_progress->setValue(0);
+    m_stage->setText(tr("Looking for DICOM series in %1…").arg(info.fileName()));
+    setProgressShown(true);
+    // The window waits for the search before it goes, so the bar outlives it.
+    QProgressBar *bar = m_progress;
+    m_dicomWatcher.setFuture(QtConcurrent::run([p, bar, cancel = m_dicomCancel] {
       btv::ProgressSink sink;
       sink.cancel = cancel.get();
+      sink.onProgress = [bar](double f) {
+        QMetaObject::invokeMethod(
+            bar, [bar, f] { bar->setValue(static_cast<int>(f * 1000.0)); }, Qt::QueuedConnection);
+      };
       return std::make_shared<btv::Result<btv::DicomScan>>(btv::scanDicom(p, sink));
     }));
     return;
@@ -79,6 +89,7 @@ void MainWindow::openPath(const QString &path) {
 
 void MainWindow::onDicomScanned() {
   auto r = m_dicomWatcher.result();
+  setProgressShown(m_converter.busy());
   if (m_dicomCancel && m_dicomCancel->cancelled()) {
     log(tr("DICOM search in %1 cancelled").arg(m_dicomPath));
     return;
@@ -152,9 +163,13 @@ void MainWindow::applyCommandLine(const CommandLine &cl) {
 void MainWindow::onConversionStarted(const QString &what) {
   m_stage->setText(tr("Opening %1…").arg(what));
   m_progress->setValue(0);
+  setProgressShown(true);
+}
+
+void MainWindow::setProgressShown(bool shown) {
   for (QWidget *w : {static_cast<QWidget *>(m_stage), static_cast<QWidget *>(m_progress),
                      static_cast<QWidget *>(m_cancel)})
-    w->setVisible(true);
+    w->setVisible(shown);
 }
 
 void MainWindow::onProgress(double fraction, double eta, const QString &stage) {
@@ -168,10 +183,8 @@ VolumeKey MainWindow::keyFor(const FilterChoice &choice) const {
 }
 
 void MainWindow::onConversionFinished(const ConversionResult &result) {
-  if (!m_converter.busy())
-    for (QWidget *w : {static_cast<QWidget *>(m_stage), static_cast<QWidget *>(m_progress),
-                       static_cast<QWidget *>(m_cancel)})
-      w->setVisible(false);
+  if (!m_converter.busy() && !m_dicomWatcher.isRunning())
+    setProgressShown(false);
   for (const QString &w : result.warnings)
     log(tr("Warning: %1").arg(w));
   if (!result.ok()) {

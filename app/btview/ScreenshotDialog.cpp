@@ -14,14 +14,18 @@ ScreenshotDialog::ScreenshotDialog(QSize viewSize, QSize layoutSize, QWidget *pa
   setWindowTitle(tr("Save screenshot"));
   auto *form = new QFormLayout(this);
   m_what = new QComboBox(this);
+  m_what->setObjectName(QStringLiteral("screenshotWhat"));
   m_what->addItems({tr("The active view"), tr("The whole layout")});
   form->addRow(tr("Show:"), m_what);
   m_sizeMode = new QComboBox(this);
+  m_sizeMode->setObjectName(QStringLiteral("screenshotSizeMode"));
   m_sizeMode->addItems({tr("Window size"), tr("Chosen size")});
   form->addRow(tr("Size:"), m_sizeMode);
   auto *row = new QHBoxLayout;
   m_width = new QSpinBox(this);
   m_height = new QSpinBox(this);
+  m_width->setObjectName(QStringLiteral("screenshotWidth"));
+  m_height->setObjectName(QStringLiteral("screenshotHeight"));
   for (QSpinBox *s : {m_width, m_height}) {
     s->setRange(16, 16384);
     row->addWidget(s);
@@ -30,6 +34,7 @@ ScreenshotDialog::ScreenshotDialog(QSize viewSize, QSize layoutSize, QWidget *pa
   m_height->setValue(4096);
   form->addRow(tr("Width × height:"), row);
   m_transparent = new QCheckBox(tr("Transparent background"), this);
+  m_transparent->setObjectName(QStringLiteral("screenshotTransparent"));
   form->addRow(m_transparent);
   auto *buttons = new QDialogButtonBox(QDialogButtonBox::Save | QDialogButtonBox::Cancel, this);
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);

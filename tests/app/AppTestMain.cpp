@@ -20,6 +20,8 @@ int main(int argc, char **argv) {
   QSurfaceFormat::setDefaultFormat(format);
   // Settings go to a test location, not the user's.
   QStandardPaths::setTestModeEnabled(true);
+  // Qt's own file and colour dialogs, which the tests fill in, rather than a platform's.
+  QApplication::setAttribute(Qt::AA_DontUseNativeDialogs);
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("BTViewTest"));
   QApplication::setApplicationName(QStringLiteral("btview-test"));

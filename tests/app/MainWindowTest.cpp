@@ -8,19 +8,25 @@
 #include "MainWindow.h"
 #include "RawDialog.h"
 #include "SampleScan.h"
+#include "ScreenshotDialog.h"
 #include "SeriesDialog.h"
 
 #include <QApplication>
 #include <QCheckBox>
 #include <QClipboard>
+#include <QColorDialog>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDragEnterEvent>
 #include <QFile>
+#include <QFileDialog>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPlainTextEdit>
 #include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
@@ -31,8 +37,10 @@
 #include <QTest>
 #include <QThreadPool>
 #include <QTimer>
+#include <QToolButton>
 #include <QTreeWidget>
 
+#include <cstring>
 #include <set>
 
 namespace btview {
@@ -66,6 +74,30 @@ QMessageBox *errorBox(QWidget *parent) {
     if (b->objectName() == QLatin1String("errorBox") && b->isVisible())
       return b;
   return nullptr;
+}
+
+/// Types `path` into Qt's file dialog and accepts it, as a user would.
+void chooseFile(QFileDialog *d, const QString &path) {
+  auto *edit = d->findChild<QLineEdit *>(QStringLiteral("fileNameEdit"));
+  QVERIFY(edit);
+  edit->setText(path);
+  QTest::keyClick(edit, Qt::Key_Return);
+}
+
+/// Answers the next modal dialog of type T from a timer inside its own event loop: `answer`
+/// fills it in and accepts or rejects it. Returns the timer (stopped once answered).
+template <typename T, typename F> std::unique_ptr<QTimer> whenModal(F answer) {
+  auto timer = std::make_unique<QTimer>();
+  timer->setInterval(50);
+  QTimer *t = timer.get();
+  QObject::connect(t, &QTimer::timeout, [t, answer] {
+    if (auto *d = qobject_cast<T *>(QApplication::activeModalWidget()); d && d->isVisible()) {
+      t->stop();
+      answer(d);
+    }
+  });
+  timer->start();
+  return timer;
 }
 } // namespace
 
@@ -345,6 +377,130 @@ void MainWindowTest::hiddenViewsReleaseTheGpu() {
                            kTimeout);
   for (int i = 0; i < 4; ++i)
     QTRY_VERIFY_WITH_TIMEOUT(!w.view(i)->rendering(), kTimeout);
+}
+
+void MainWindowTest::screenshotThroughTheDialogs() {
+  MainWindow &w = *m_window;
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("dialog")); // the .png is added
+  // File > Save Screenshot (Ctrl+S): the whole layout at a chosen size, transparent.
+  auto options = whenModal<ScreenshotDialog>([](ScreenshotDialog *d) {
+    d->findChild<QComboBox *>(QStringLiteral("screenshotWhat"))->setCurrentIndex(1);
+    d->findChild<QComboBox *>(QStringLiteral("screenshotSizeMode"))->setCurrentIndex(1);
+    d->findChild<QSpinBox *>(QStringLiteral("screenshotWidth"))->setValue(300);
+    d->findChild<QSpinBox *>(QStringLiteral("screenshotHeight"))->setValue(180);
+    d->findChild<QCheckBox *>(QStringLiteral("screenshotTransparent"))->setChecked(true);
+    d->accept();
+  });
+  auto file = whenModal<QFileDialog>([path](QFileDialog *d) { chooseFile(d, path); });
+  QAction *save = nullptr;
+  for (QAction *a : w.findChildren<QAction *>())
+    if (a->shortcut() == QKeySequence(QKeySequence::Save))
+      save = a;
+  QVERIFY(save != nullptr);
+  save->trigger();
+  QVERIFY(!options->isActive() && !file->isActive());
+  QImage img(path + QStringLiteral(".png"));
+  QCOMPARE(img.size(), QSize(300, 180));
+  QVERIFY(img.hasAlphaChannel());
+  QCOMPARE(qAlpha(img.pixel(0, 0)), 0);
+  QCOMPARE(img.text(QStringLiteral("Layout")), QStringLiteral("2x2"));
+  QVERIFY(content(img).first > 0.05);
+
+  // The window size is the default: the dialog offers the active view's size.
+  auto defaults = whenModal<ScreenshotDialog>([&](ScreenshotDialog *d) {
+    QCOMPARE(d->imageSize(), w.view(w.activeView())->size() * w.devicePixelRatioF());
+    QVERIFY(!d->wholeLayout() && !d->transparent());
+    d->reject();
+  });
+  save->trigger();
+  QVERIFY(!defaults->isActive());
+}
+
+void MainWindowTest::surfaceColourThroughTheDialog() {
+  MainWindow &w = *m_window;
+  const int active = w.activeView();
+  auto *button = w.controlPanel()->findChild<QToolButton *>(QStringLiteral("colorButton2"));
+  QVERIFY(button);
+  const QColor chosen(20, 200, 120);
+  auto colour = whenModal<QColorDialog>([chosen](QColorDialog *d) {
+    d->setCurrentColor(chosen);
+    d->accept();
+  });
+  const int frames = w.view(active)->stats().frames;
+  button->click();
+  QVERIFY(!colour->isActive());
+  QCOMPARE(w.view(active)->config().surfaces[1].color, chosen);
+  QTRY_VERIFY_WITH_TIMEOUT(w.view(active)->stats().frames > frames, kTimeout);
+  // A cancelled dialog changes nothing.
+  auto cancelled = whenModal<QColorDialog>([](QColorDialog *d) {
+    d->setCurrentColor(Qt::red);
+    d->reject();
+  });
+  button->click();
+  QVERIFY(!cancelled->isActive());
+  QCOMPARE(w.view(active)->config().surfaces[1].color, chosen);
+}
+
+void MainWindowTest::meshExportThroughTheMenu() {
+  MainWindow &w = *m_window;
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("bone.stl"));
+  const auto surfaces = w.view(w.activeView())->config().renderSurfaces();
+  QCOMPARE(surfaces.size(), std::size_t{2}); // skin over bone
+  auto file = whenModal<QFileDialog>([path](QFileDialog *d) { chooseFile(d, path); });
+  // Two surfaces: the export asks which, offering the opaque bone first.
+  QString offered;
+  auto which = whenModal<QInputDialog>([&](QInputDialog *d) {
+    offered = d->textValue();
+    d->accept();
+  });
+  QAction *exportAct = nullptr;
+  for (QAction *a : w.findChildren<QAction *>())
+    if (a->shortcut() == QKeySequence(Qt::CTRL | Qt::Key_E))
+      exportAct = a;
+  QVERIFY(exportAct != nullptr);
+  exportAct->trigger();
+  QVERIFY(!file->isActive() && !which->isActive());
+  QVERIFY2(offered.contains(QString::number(static_cast<double>(surfaces[1].value))),
+           qPrintable(offered));
+  auto *log = w.findChild<QPlainTextEdit *>(QStringLiteral("log"));
+  QTRY_VERIFY_WITH_TIMEOUT(log->toPlainText().contains(QStringLiteral("triangles to")), kTimeout);
+  QFile stl(path);
+  QVERIFY(stl.open(QIODevice::ReadOnly));
+  // Binary STL: an 80-byte header, the triangle count, then 50 bytes per triangle.
+  const QByteArray bytes = stl.readAll();
+  QVERIFY(bytes.size() > 84);
+  quint32 triangles = 0;
+  std::memcpy(&triangles, bytes.constData() + 80, 4);
+  QVERIFY(triangles > 1000);
+  QCOMPARE(static_cast<qint64>(bytes.size()), 84 + 50 * static_cast<qint64>(triangles));
+}
+
+void MainWindowTest::dicomSearchCancelled() {
+  MainWindow &w = *m_window;
+  QTemporaryDir dir;
+  btv::test::SeriesSpec ct;
+  ct.slices = 40;
+  QVERIFY(!btv::test::writeSeries(dir.path().toStdString(), ct).empty());
+  const auto scanBefore = w.scan();
+  const auto volumeBefore = w.view(0)->volume();
+  auto *cancel = w.findChild<QPushButton *>(QStringLiteral("cancelButton"));
+  QVERIFY(cancel);
+  auto *log = w.findChild<QPlainTextEdit *>(QStringLiteral("log"));
+  w.openPath(dir.path());
+  // The search runs in the background with the status bar's Cancel button.
+  QVERIFY(cancel->isVisible());
+  QTest::mouseClick(cancel, Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(
+      log->toPlainText().contains(QStringLiteral("DICOM search in %1 cancelled").arg(dir.path())),
+      kTimeout);
+  QTRY_VERIFY(!cancel->isVisible());
+  QVERIFY(w.findChildren<SeriesDialog *>().isEmpty() ||
+          !w.findChildren<SeriesDialog *>().first()->isVisible());
+  QCOMPARE(w.scan(), scanBefore);
+  QCOMPARE(w.view(0)->volume(), volumeBefore);
+  QVERIFY(!errorBox(&w));
 }
 
 void MainWindowTest::cancelKeepsThePreviousView() {

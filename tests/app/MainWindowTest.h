@@ -28,6 +28,10 @@ private slots:
   void screenshotCarriesMetadata();
   void marchingCubesReference();
   void hiddenViewsReleaseTheGpu();
+  void screenshotThroughTheDialogs();
+  void surfaceColourThroughTheDialog();
+  void meshExportThroughTheMenu();
+  void dicomSearchCancelled();
   void cancelKeepsThePreviousView();
   void truncatedFileShowsAnError();
   void germanMenus();
