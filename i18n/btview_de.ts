@@ -199,87 +199,87 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::ControlPanel</name>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="146"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="147"/>
         <source>Reconstruction filter</source>
         <translation>Rekonstruktionsfilter</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="147"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="148"/>
         <source>&amp;Filter:</source>
         <translation>&amp;Filter:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="149"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="150"/>
         <source>&amp;Partition:</source>
         <translation>&amp;Zerlegung:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="151"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="152"/>
         <source>&amp;Continuity:</source>
         <translation>&amp;Stetigkeit:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="153"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="154"/>
         <source>Isosurfaces</source>
         <translation>Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="156"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="157"/>
         <source>Visible, value, colour, opacity</source>
         <translation>Sichtbar, Wert, Farbe, Deckkraft</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="158"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="159"/>
         <source>Choose the colour</source>
         <translation>Farbe wählen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="159"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="160"/>
         <source>Opacity</source>
         <translation>Deckkraft</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="160"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="161"/>
         <source>Isovalue</source>
         <translation>Isowert</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="162"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="163"/>
         <source>View</source>
         <translation>Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="163"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="164"/>
         <source>&amp;Lighting:</source>
         <translation>&amp;Beleuchtung:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="165"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="166"/>
         <source>Gooch (cool to warm)</source>
         <translation>Gooch (kalt nach warm)</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="166"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="167"/>
         <source>Phong</source>
         <translation>Phong</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="167"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="168"/>
         <source>Perspective projection</source>
         <translation>Perspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="168"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="169"/>
         <source>Marching-cubes reference (VTK flying edges of the scan)</source>
         <translation>Marching-Cubes-Referenz (VTK Flying Edges der Aufnahme)</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="169"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="170"/>
         <source>Shows the isosurface of the trilinear scan, as conventional viewers extract it, for comparison with the BT volume</source>
         <translation>Zeigt die Isofläche der trilinear interpolierten Aufnahme, wie herkömmliche Betrachter sie extrahieren, zum Vergleich mit dem BT-Volumen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="281"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="282"/>
         <source>Surface colour</source>
         <translation>Flächenfarbe</translation>
     </message>
@@ -453,7 +453,7 @@ Stapelbetrieb (ohne Fenster):
     <name>btview::MainWindow</name>
     <message>
         <location filename="../app/btview/MainWindow.cpp" line="302"/>
-        <location filename="../app/btview/MainWindow.cpp" line="471"/>
+        <location filename="../app/btview/MainWindow.cpp" line="495"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
@@ -658,27 +658,27 @@ Stapelbetrieb (ohne Fenster):
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="469"/>
+        <location filename="../app/btview/MainWindow.cpp" line="493"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="491"/>
+        <location filename="../app/btview/MainWindow.cpp" line="515"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="493"/>
+        <location filename="../app/btview/MainWindow.cpp" line="517"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="494"/>
+        <location filename="../app/btview/MainWindow.cpp" line="518"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="495"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -693,149 +693,154 @@ Stapelbetrieb (ohne Fenster):
         <translation>Suche DICOM-Serien in %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="83"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="63"/>
+        <source>Looking for DICOM series in %1…</source>
+        <translation>Suche DICOM-Serien in %1…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="94"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>DICOM-Suche in %1 abgebrochen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="92"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="103"/>
         <source>Skipped %1</source>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="117"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="128"/>
         <source>Opening %1</source>
         <translation>Öffne %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="153"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="164"/>
         <source>Opening %1…</source>
         <translation>Öffne %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="162"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="177"/>
         <source>%1: %2 s left</source>
         <translation>%1: noch %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="176"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="189"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="179"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="192"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="228"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="241"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="240"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="253"/>
         <source>Converted with %1: %2 MiB of weights</source>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="279"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="292"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="402"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="442"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="422"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="462"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="404"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="424"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="468"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="488"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="491"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="483"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="491"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="530"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="530"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="517"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="537"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="523"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="541"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="543"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="561"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="524"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="544"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="538"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="558"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="541"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="561"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="548"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="568"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="551"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="571"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="558"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="578"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="559"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="579"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="566"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="586"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -899,6 +904,19 @@ Stapelbetrieb (ohne Fenster):
     </message>
 </context>
 <context>
+    <name>btview::RenderWorker</name>
+    <message>
+        <location filename="../app/btview/RenderWorker.cpp" line="76"/>
+        <source>render: no volume</source>
+        <translation>Darstellung: kein Volumen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RenderWorker.cpp" line="126"/>
+        <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
+        <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
+    </message>
+</context>
+<context>
     <name>btview::ScreenshotDialog</name>
     <message>
         <location filename="../app/btview/ScreenshotDialog.cpp" line="14"/>
@@ -906,42 +924,42 @@ Stapelbetrieb (ohne Fenster):
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/ScreenshotDialog.cpp" line="17"/>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="18"/>
         <source>The active view</source>
         <translation>Die aktive Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/ScreenshotDialog.cpp" line="17"/>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="18"/>
         <source>The whole layout</source>
         <translation>Die ganze Anordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/ScreenshotDialog.cpp" line="18"/>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="19"/>
         <source>Show:</source>
         <translation>Zeigen:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ScreenshotDialog.cpp" line="20"/>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="22"/>
         <source>Window size</source>
         <translation>Fenstergröße</translation>
     </message>
     <message>
-        <location filename="../app/btview/ScreenshotDialog.cpp" line="20"/>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="22"/>
         <source>Chosen size</source>
         <translation>Gewählte Größe</translation>
     </message>
     <message>
-        <location filename="../app/btview/ScreenshotDialog.cpp" line="21"/>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="23"/>
         <source>Size:</source>
         <translation>Größe:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ScreenshotDialog.cpp" line="31"/>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="35"/>
         <source>Width × height:</source>
         <translation>Breite × Höhe:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ScreenshotDialog.cpp" line="32"/>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="36"/>
         <source>Transparent background</source>
         <translation>Transparenter Hintergrund</translation>
     </message>
@@ -990,17 +1008,17 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::SurfacePresets</name>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="41"/>
+        <location filename="../app/btview/SurfacePresets.cpp" line="47"/>
         <source>Skin</source>
         <translation>Haut</translation>
     </message>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="43"/>
+        <location filename="../app/btview/SurfacePresets.cpp" line="49"/>
         <source>Bone</source>
         <translation>Knochen</translation>
     </message>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="45"/>
+        <location filename="../app/btview/SurfacePresets.cpp" line="51"/>
         <source>Skin over bone</source>
         <translation>Haut über Knochen</translation>
     </message>
@@ -1008,14 +1026,19 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="196"/>
-        <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
-        <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
+        <location filename="../app/btview/ViewWidget.cpp" line="116"/>
+        <source>Rendering…</source>
+        <translation>Wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="295"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="216"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="219"/>
+        <source>screenshot: %1x%2 is outside 1..16384</source>
+        <translation>Bildschirmfoto: %1×%2 liegt außerhalb von 1..16384</translation>
     </message>
 </context>
 </TS>

@@ -199,87 +199,87 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::ControlPanel</name>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="146"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="147"/>
         <source>Reconstruction filter</source>
         <translation>Filtre de reconstruction</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="147"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="148"/>
         <source>&amp;Filter:</source>
         <translation>&amp;Filtre :</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="149"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="150"/>
         <source>&amp;Partition:</source>
         <translation>&amp;Partition :</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="151"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="152"/>
         <source>&amp;Continuity:</source>
         <translation>&amp;Continuité :</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="153"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="154"/>
         <source>Isosurfaces</source>
         <translation>Isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="156"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="157"/>
         <source>Visible, value, colour, opacity</source>
         <translation>Visible, valeur, couleur, opacité</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="158"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="159"/>
         <source>Choose the colour</source>
         <translation>Choisir la couleur</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="159"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="160"/>
         <source>Opacity</source>
         <translation>Opacité</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="160"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="161"/>
         <source>Isovalue</source>
         <translation>Isovaleur</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="162"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="163"/>
         <source>View</source>
         <translation>Vue</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="163"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="164"/>
         <source>&amp;Lighting:</source>
         <translation>&amp;Éclairage :</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="165"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="166"/>
         <source>Gooch (cool to warm)</source>
         <translation>Gooch (du froid au chaud)</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="166"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="167"/>
         <source>Phong</source>
         <translation>Phong</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="167"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="168"/>
         <source>Perspective projection</source>
         <translation>Projection en perspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="168"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="169"/>
         <source>Marching-cubes reference (VTK flying edges of the scan)</source>
         <translation>Référence marching cubes (flying edges de VTK sur l’examen)</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="169"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="170"/>
         <source>Shows the isosurface of the trilinear scan, as conventional viewers extract it, for comparison with the BT volume</source>
         <translation>Montre l’isosurface de l’examen interpolé trilinéairement, telle que l’extraient les visionneuses classiques, pour la comparer au volume BT</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="281"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="282"/>
         <source>Surface colour</source>
         <translation>Couleur de la surface</translation>
     </message>
@@ -453,7 +453,7 @@ Mode batch (sans fenêtre) :
     <name>btview::MainWindow</name>
     <message>
         <location filename="../app/btview/MainWindow.cpp" line="302"/>
-        <location filename="../app/btview/MainWindow.cpp" line="471"/>
+        <location filename="../app/btview/MainWindow.cpp" line="495"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
@@ -658,27 +658,27 @@ Mode batch (sans fenêtre) :
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="469"/>
+        <location filename="../app/btview/MainWindow.cpp" line="493"/>
         <source>Error: %1</source>
         <translation>Erreur : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="491"/>
+        <location filename="../app/btview/MainWindow.cpp" line="515"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="493"/>
+        <location filename="../app/btview/MainWindow.cpp" line="517"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="494"/>
+        <location filename="../app/btview/MainWindow.cpp" line="518"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="495"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
@@ -693,149 +693,154 @@ Mode batch (sans fenêtre) :
         <translation>Recherche de séries DICOM dans %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="83"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="63"/>
+        <source>Looking for DICOM series in %1…</source>
+        <translation>Recherche de séries DICOM dans %1…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="94"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>Recherche DICOM dans %1 annulée</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="92"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="103"/>
         <source>Skipped %1</source>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="117"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="128"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="153"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="164"/>
         <source>Opening %1…</source>
         <translation>Ouverture de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="162"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="177"/>
         <source>%1: %2 s left</source>
         <translation>%1 : encore %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="176"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="189"/>
         <source>Warning: %1</source>
         <translation>Avertissement : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="179"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="192"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="228"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="241"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="240"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="253"/>
         <source>Converted with %1: %2 MiB of weights</source>
         <translation>Converti avec %1 : %2 Mio de poids</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="279"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="292"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="402"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="442"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="422"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="462"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="404"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="424"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="468"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="488"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="491"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="483"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="491"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="530"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="530"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="517"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="537"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="523"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="541"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="543"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="561"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="524"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="544"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="538"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="558"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="541"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="561"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="548"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="568"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="551"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="571"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="558"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="578"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="559"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="579"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="566"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="586"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -899,6 +904,19 @@ Mode batch (sans fenêtre) :
     </message>
 </context>
 <context>
+    <name>btview::RenderWorker</name>
+    <message>
+        <location filename="../app/btview/RenderWorker.cpp" line="76"/>
+        <source>render: no volume</source>
+        <translation>rendu : aucun volume</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RenderWorker.cpp" line="126"/>
+        <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
+        <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
+    </message>
+</context>
+<context>
     <name>btview::ScreenshotDialog</name>
     <message>
         <location filename="../app/btview/ScreenshotDialog.cpp" line="14"/>
@@ -906,42 +924,42 @@ Mode batch (sans fenêtre) :
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/ScreenshotDialog.cpp" line="17"/>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="18"/>
         <source>The active view</source>
         <translation>La vue active</translation>
     </message>
     <message>
-        <location filename="../app/btview/ScreenshotDialog.cpp" line="17"/>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="18"/>
         <source>The whole layout</source>
         <translation>Toute la disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/ScreenshotDialog.cpp" line="18"/>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="19"/>
         <source>Show:</source>
         <translation>Montrer :</translation>
     </message>
     <message>
-        <location filename="../app/btview/ScreenshotDialog.cpp" line="20"/>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="22"/>
         <source>Window size</source>
         <translation>Taille de la fenêtre</translation>
     </message>
     <message>
-        <location filename="../app/btview/ScreenshotDialog.cpp" line="20"/>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="22"/>
         <source>Chosen size</source>
         <translation>Taille choisie</translation>
     </message>
     <message>
-        <location filename="../app/btview/ScreenshotDialog.cpp" line="21"/>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="23"/>
         <source>Size:</source>
         <translation>Taille :</translation>
     </message>
     <message>
-        <location filename="../app/btview/ScreenshotDialog.cpp" line="31"/>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="35"/>
         <source>Width × height:</source>
         <translation>Largeur × hauteur :</translation>
     </message>
     <message>
-        <location filename="../app/btview/ScreenshotDialog.cpp" line="32"/>
+        <location filename="../app/btview/ScreenshotDialog.cpp" line="36"/>
         <source>Transparent background</source>
         <translation>Arrière-plan transparent</translation>
     </message>
@@ -990,17 +1008,17 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::SurfacePresets</name>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="41"/>
+        <location filename="../app/btview/SurfacePresets.cpp" line="47"/>
         <source>Skin</source>
         <translation>Peau</translation>
     </message>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="43"/>
+        <location filename="../app/btview/SurfacePresets.cpp" line="49"/>
         <source>Bone</source>
         <translation>Os</translation>
     </message>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="45"/>
+        <location filename="../app/btview/SurfacePresets.cpp" line="51"/>
         <source>Skin over bone</source>
         <translation>Peau sur os</translation>
     </message>
@@ -1008,14 +1026,19 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="196"/>
-        <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
-        <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
+        <location filename="../app/btview/ViewWidget.cpp" line="116"/>
+        <source>Rendering…</source>
+        <translation>Rendu en cours…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="295"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="216"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="219"/>
+        <source>screenshot: %1x%2 is outside 1..16384</source>
+        <translation>capture : %1×%2 sort de 1..16384</translation>
     </message>
 </context>
 </TS>

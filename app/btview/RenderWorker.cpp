@@ -72,7 +72,8 @@ private:
       return btv::makeError(m_error.isEmpty() ? std::string("render: no OpenGL context")
                                               : m_error.toStdString());
     if (!q.volume)
-      return btv::makeError(tr("render: no volume").toStdString());
+      return btv::makeError(
+          QCoreApplication::translate("btview::RenderWorker", "render: no volume").toStdString());
     if (!m_renderer) {
       auto r = btv::Renderer::create();
       if (!r)
@@ -122,7 +123,9 @@ private:
       return btv::makeError(m_error.toStdString());
     if (!q.scan || !q.volume)
       return btv::makeError(
-          tr("marching cubes: the reference needs the original scan, not a converted .btv file")
+          QCoreApplication::translate(
+              "btview::RenderWorker",
+              "marching cubes: the reference needs the original scan, not a converted .btv file")
               .toStdString());
     if (!m_meshRenderer) {
       auto r = MeshRenderer::create();
@@ -161,10 +164,6 @@ private:
                                   {static_cast<float>(bg.redF()), static_cast<float>(bg.greenF()),
                                    static_cast<float>(bg.blueF()), static_cast<float>(bg.alphaF())},
                                   q.config.phong);
-  }
-
-  static QString tr(const char *text) {
-    return QCoreApplication::translate("btview::ViewWidget", text);
   }
 
   std::unique_ptr<btv::HeadlessContext> m_ctx;
