@@ -2,7 +2,7 @@
 /// @file Renderer.h
 /// @brief The BT volume isosurface renderer: (1) cull by transform feedback, (2) exact ray–cubic
 /// intersection in a fragment shader, (3) deferred Gooch or Phong shading. Needs a current
-/// OpenGL 4.3 core context (HeadlessContext, or the workstation's QOpenGLWidget).
+/// OpenGL 4.3 core context (HeadlessContext, on whichever thread renders).
 ///
 /// Usage:
 /// @code
