@@ -452,395 +452,421 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="302"/>
-        <location filename="../app/btview/MainWindow.cpp" line="495"/>
+        <location filename="../app/btview/MainWindow.cpp" line="83"/>
+        <source>Mesh export cancelled; nothing was written.</source>
+        <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="308"/>
+        <location filename="../app/btview/MainWindow.cpp" line="501"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="302"/>
+        <location filename="../app/btview/MainWindow.cpp" line="308"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="303"/>
+        <location filename="../app/btview/MainWindow.cpp" line="309"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="304"/>
+        <location filename="../app/btview/MainWindow.cpp" line="310"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="305"/>
+        <location filename="../app/btview/MainWindow.cpp" line="311"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="306"/>
+        <location filename="../app/btview/MainWindow.cpp" line="312"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="307"/>
+        <location filename="../app/btview/MainWindow.cpp" line="313"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="308"/>
+        <location filename="../app/btview/MainWindow.cpp" line="314"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="309"/>
+        <location filename="../app/btview/MainWindow.cpp" line="315"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="310"/>
+        <location filename="../app/btview/MainWindow.cpp" line="316"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="311"/>
+        <location filename="../app/btview/MainWindow.cpp" line="317"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="312"/>
+        <location filename="../app/btview/MainWindow.cpp" line="318"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="313"/>
+        <location filename="../app/btview/MainWindow.cpp" line="319"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="314"/>
+        <location filename="../app/btview/MainWindow.cpp" line="320"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="315"/>
+        <location filename="../app/btview/MainWindow.cpp" line="321"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="316"/>
+        <location filename="../app/btview/MainWindow.cpp" line="322"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="317"/>
+        <location filename="../app/btview/MainWindow.cpp" line="323"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="318"/>
+        <location filename="../app/btview/MainWindow.cpp" line="324"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="319"/>
+        <location filename="../app/btview/MainWindow.cpp" line="325"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="319"/>
+        <location filename="../app/btview/MainWindow.cpp" line="325"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="319"/>
+        <location filename="../app/btview/MainWindow.cpp" line="325"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="320"/>
+        <location filename="../app/btview/MainWindow.cpp" line="326"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="320"/>
+        <location filename="../app/btview/MainWindow.cpp" line="326"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="320"/>
+        <location filename="../app/btview/MainWindow.cpp" line="326"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="323"/>
+        <location filename="../app/btview/MainWindow.cpp" line="329"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="324"/>
+        <location filename="../app/btview/MainWindow.cpp" line="330"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="325"/>
+        <location filename="../app/btview/MainWindow.cpp" line="331"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="326"/>
+        <location filename="../app/btview/MainWindow.cpp" line="332"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="327"/>
+        <location filename="../app/btview/MainWindow.cpp" line="333"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="328"/>
+        <location filename="../app/btview/MainWindow.cpp" line="334"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="329"/>
+        <location filename="../app/btview/MainWindow.cpp" line="335"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="330"/>
+        <location filename="../app/btview/MainWindow.cpp" line="336"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="331"/>
+        <location filename="../app/btview/MainWindow.cpp" line="337"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="332"/>
+        <location filename="../app/btview/MainWindow.cpp" line="338"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="333"/>
+        <location filename="../app/btview/MainWindow.cpp" line="339"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="335"/>
+        <location filename="../app/btview/MainWindow.cpp" line="341"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="336"/>
+        <location filename="../app/btview/MainWindow.cpp" line="342"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="337"/>
+        <location filename="../app/btview/MainWindow.cpp" line="343"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="338"/>
+        <location filename="../app/btview/MainWindow.cpp" line="344"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="437"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="340"/>
+        <location filename="../app/btview/MainWindow.cpp" line="346"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="372"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="493"/>
+        <location filename="../app/btview/MainWindow.cpp" line="499"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="515"/>
+        <location filename="../app/btview/MainWindow.cpp" line="521"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="517"/>
+        <location filename="../app/btview/MainWindow.cpp" line="523"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="518"/>
+        <location filename="../app/btview/MainWindow.cpp" line="524"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="519"/>
+        <location filename="../app/btview/MainWindow.cpp" line="525"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="49"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="50"/>
         <source>%1: no such file or folder</source>
         <translation>%1: Datei oder Ordner nicht gefunden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="58"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="59"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Suche DICOM-Serien in %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="63"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="64"/>
         <source>Looking for DICOM series in %1…</source>
         <translation>Suche DICOM-Serien in %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="94"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="95"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>DICOM-Suche in %1 abgebrochen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="103"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="104"/>
         <source>Skipped %1</source>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="128"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="129"/>
         <source>Opening %1</source>
         <translation>Öffne %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="164"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="165"/>
         <source>Opening %1…</source>
         <translation>Öffne %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="177"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="178"/>
         <source>%1: %2 s left</source>
         <translation>%1: noch %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="189"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="190"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="192"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="193"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="241"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="242"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="253"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="254"/>
         <source>Converted with %1: %2 MiB of weights</source>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="292"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="293"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="422"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="462"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="423"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="484"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="424"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="425"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="488"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="437"/>
+        <source>Rendering the screenshot…</source>
+        <translation>Bildschirmfoto wird dargestellt…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="491"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="520"/>
+        <source>Screenshot cancelled; nothing was written.</source>
+        <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="528"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="535"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="536"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="530"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="553"/>
+        <source>Copy cancelled.</source>
+        <translation>Kopieren abgebrochen.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="559"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="530"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="559"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="537"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="566"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="543"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="561"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="572"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="590"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="544"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="573"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="558"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="587"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="561"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="590"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="568"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="597"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="571"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="600"/>
+        <source>Exporting the isosurface at %1…</source>
+        <translation>Isofläche bei %1 wird exportiert…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="614"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="578"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="621"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="579"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="622"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="586"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="629"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -906,12 +932,12 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::RenderWorker</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="76"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="75"/>
         <source>render: no volume</source>
         <translation>Darstellung: kein Volumen</translation>
     </message>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="126"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="112"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
     </message>
@@ -1031,12 +1057,12 @@ Stapelbetrieb (ohne Fenster):
         <translation>Wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="216"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="217"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="219"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="220"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>Bildschirmfoto: %1×%2 liegt außerhalb von 1..16384</translation>
     </message>

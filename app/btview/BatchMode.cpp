@@ -178,8 +178,8 @@ int BatchMode::run(const CommandLine &cl) {
            static_cast<float>(background.blueF()), static_cast<float>(background.alphaF())},
           config.phong);
     } else {
-      img =
-          SceneRender::render(*renderer.value(), camera, config, r.width(), r.height(), background);
+      img = SceneRender::renderTiled(*renderer.value(), camera, config, r.width(), r.height(),
+                                     background, 2048);
     }
     if (!img)
       return fail(QString::fromStdString(img.error().message));

@@ -77,7 +77,11 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   connect(&m_dicomWatcher, &QFutureWatcherBase::finished, this, &MainWindow::onDicomScanned);
   connect(&m_meshWatcher, &QFutureWatcherBase::finished, this, [this] {
     const QString message = m_meshWatcher.result();
-    if (message.startsWith(QLatin1String("!")))
+    setProgressShown(m_converter.busy() || m_dicomWatcher.isRunning());
+    // "-": cancelled, "!...": an error, else the summary.
+    if (message == QLatin1String("-"))
+      log(tr("Mesh export cancelled; nothing was written."));
+    else if (message.startsWith(QLatin1String("!")))
       showError(message.mid(1));
     else
       log(message);
@@ -93,6 +97,8 @@ void MainWindow::cancelBackgroundWork() {
   m_converter.cancel();
   if (m_dicomCancel)
     m_dicomCancel->cancel();
+  if (m_meshCancel)
+    m_meshCancel->cancel();
 }
 
 MainWindow::~MainWindow() {

@@ -67,6 +67,8 @@ public:
     return m_views[static_cast<std::size_t>(index)];
   }
   [[nodiscard]] int activeView() const { return m_active; }
+  /// How long a screenshot renders before its progress dialog (with Cancel) appears.
+  void setProgressDialogDelay(int milliseconds) { m_progressDelayMs = milliseconds; }
   void setActiveView(int index);
   /// Gives the active view a new configuration; a new filter choice converts in the background.
   void applyConfig(int index, const ViewConfig &config);
@@ -148,6 +150,7 @@ private:
   /// Views whose configuration came from the settings: shown for the first time, they keep it
   /// rather than copying the first view's.
   std::array<bool, 4> m_restored{};
+  int m_progressDelayMs = 500;
   QGridLayout *m_grid = nullptr;
   int m_layout = 1, m_active = 0;
   bool m_linked = true;
@@ -188,6 +191,7 @@ private:
   std::shared_ptr<btv::CancelToken> m_dicomCancel;
   QString m_dicomPath;
   QFutureWatcher<QString> m_meshWatcher;
+  std::shared_ptr<btv::CancelToken> m_meshCancel;
   QTranslator m_translator, m_qtTranslator;
   QString m_language = QStringLiteral("en");
 };

@@ -21,6 +21,7 @@
 #include <QLabel>
 #include <QPainter>
 #include <QProgressBar>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -89,7 +90,7 @@ void MainWindow::openPath(const QString &path) {
 
 void MainWindow::onDicomScanned() {
   auto r = m_dicomWatcher.result();
-  setProgressShown(m_converter.busy());
+  setProgressShown(m_converter.busy() || m_meshWatcher.isRunning());
   if (m_dicomCancel && m_dicomCancel->cancelled()) {
     log(tr("DICOM search in %1 cancelled").arg(m_dicomPath));
     return;
@@ -183,7 +184,7 @@ VolumeKey MainWindow::keyFor(const FilterChoice &choice) const {
 }
 
 void MainWindow::onConversionFinished(const ConversionResult &result) {
-  if (!m_converter.busy() && !m_dicomWatcher.isRunning())
+  if (!m_converter.busy() && !m_dicomWatcher.isRunning() && !m_meshWatcher.isRunning())
     setProgressShown(false);
   for (const QString &w : result.warnings)
     log(tr("Warning: %1").arg(w));
@@ -430,8 +431,26 @@ void MainWindow::updateCaptions() {
 
 btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, bool transparent) {
   const QColor background = transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);
+  // A large screenshot on a slow GPU takes a while: after half a second a progress dialog
+  // offers Cancel (it renders tile by tile, so Cancel takes effect at the next tile).
+  const int views = wholeLayout ? m_layout : 1;
+  QProgressDialog dialog(tr("Rendering the screenshot…"), tr("Cancel"), 0, 1000, this);
+  dialog.setWindowModality(Qt::WindowModal);
+  dialog.setMinimumDuration(m_progressDelayMs);
+  dialog.setAutoClose(false);
+  dialog.setValue(0);
+  int done = 0; // views finished
+  const auto poll = [&](double fraction) {
+    dialog.setValue(static_cast<int>(1000.0 * (done + fraction) / views));
+    // User input only once the dialog is up: it is window-modal, so it is the only target.
+    QCoreApplication::processEvents(
+        dialog.isVisible() ? QEventLoop::AllEvents : QEventLoop::ExcludeUserInputEvents, 10);
+    return !dialog.wasCanceled();
+  };
   if (!wholeLayout || m_layout == 1) {
-    auto img = view(m_active)->renderOffscreen(size.width(), size.height(), background);
+    auto img = view(m_active)->renderOffscreen(size.width(), size.height(), background, 2048, poll);
+    if (dialog.wasCanceled()) // also when it came too late to stop the last tile
+      return btv::makeError(SceneRender::kCancelled);
     if (img) {
       QPainter p(&img.value());
       OrientationMarker::paint(p, img->rect(), view(m_active)->camera());
@@ -447,9 +466,12 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
     const QRect tile(c * size.width() / cols, r * size.height() / rows,
                      (c + 1) * size.width() / cols - c * size.width() / cols,
                      (r + 1) * size.height() / rows - r * size.height() / rows);
-    auto img = view(i)->renderOffscreen(tile.width(), tile.height(), background);
+    auto img = view(i)->renderOffscreen(tile.width(), tile.height(), background, 2048, poll);
+    if (dialog.wasCanceled())
+      return btv::makeError(SceneRender::kCancelled);
     if (!img)
       return img.error();
+    ++done;
     p.setCompositionMode(QPainter::CompositionMode_Source);
     p.drawImage(tile.topLeft(), img.value());
     p.setCompositionMode(QPainter::CompositionMode_SourceOver);
@@ -494,7 +516,10 @@ bool MainWindow::saveScreenshot(const QString &path, QSize size, bool wholeLayou
   }
   if (error)
     *error = why;
-  showError(why);
+  if (why == QLatin1String(SceneRender::kCancelled))
+    log(tr("Screenshot cancelled; nothing was written."));
+  else
+    showError(why);
   return false;
 }
 
@@ -523,7 +548,11 @@ void MainWindow::copyToClipboard(bool wholeLayout) {
   const QSize size = (layout ? centralWidget()->size() : view(m_active)->size()) * dpr;
   auto img = renderScreenshot(size, layout, false);
   if (!img) {
-    showError(QString::fromStdString(img.error().message));
+    const QString why = QString::fromStdString(img.error().message);
+    if (why == QLatin1String(SceneRender::kCancelled))
+      log(tr("Copy cancelled."));
+    else
+      showError(why);
     return;
   }
   QGuiApplication::clipboard()->setImage(img.value());
@@ -566,8 +595,22 @@ void MainWindow::exportMeshDialog() {
   }
   const float iso = surfaces[chosen].value;
   log(tr("Exporting the isosurface at %1 to %2…").arg(static_cast<double>(iso)).arg(path));
-  m_meshWatcher.setFuture(QtConcurrent::run([vol, iso, path] {
-    auto n = MeshExport::write(*vol, iso, path, 2);
+  m_meshCancel = std::make_shared<btv::CancelToken>();
+  m_progress->setValue(0);
+  m_stage->setText(tr("Exporting the isosurface at %1…").arg(static_cast<double>(iso)));
+  setProgressShown(true);
+  // The window waits for the export before it goes, so the bar outlives it.
+  QProgressBar *bar = m_progress;
+  m_meshWatcher.setFuture(QtConcurrent::run([vol, iso, path, bar, cancel = m_meshCancel] {
+    btv::ProgressSink sink;
+    sink.cancel = cancel.get();
+    sink.onProgress = [bar](double f) {
+      QMetaObject::invokeMethod(
+          bar, [bar, f] { bar->setValue(static_cast<int>(f * 1000.0)); }, Qt::QueuedConnection);
+    };
+    auto n = MeshExport::write(*vol, iso, path, 2, sink);
+    if (!n && cancel->cancelled())
+      return QStringLiteral("-"); // stopped before anything was written
     return n ? tr("Wrote %1 triangles to %2").arg(n.value()).arg(path)
              : QStringLiteral("!") + QString::fromStdString(n.error().message);
   }));

@@ -8,7 +8,6 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
-#include <QPainter>
 
 #include <array>
 #include <chrono>
@@ -97,25 +96,12 @@ private:
   btv::Result<QImage> renderBt(const FrameRequest &q, std::vector<std::size_t> &survivors) {
     if (auto s = prepare(q); !s)
       return s.error();
-    const int tile = std::max(64, q.maxTile);
-    if (q.width <= tile && q.height <= tile)
-      return SceneRender::render(*m_renderer, q.camera, q.config, q.width, q.height, q.background,
-                                 &survivors);
-    // Tile by tile: the G-buffers stay at most tile x tile, whatever the screenshot's size.
-    QImage out(q.width, q.height, QImage::Format_RGBA8888);
-    QPainter painter(&out);
-    painter.setCompositionMode(QPainter::CompositionMode_Source);
-    for (int y = 0; y < q.height; y += tile)
-      for (int x = 0; x < q.width; x += tile) {
-        const btv::PixelRect r{x, y, std::min(tile, q.width - x), std::min(tile, q.height - y)};
-        auto part = SceneRender::render(*m_renderer, q.camera, q.config, q.width, q.height,
-                                        q.background, &survivors, r);
-        if (!part)
-          return part.error();
-        painter.drawImage(x, y, part.value());
-      }
-    painter.end();
-    return out;
+    btv::ProgressSink sink;
+    sink.cancel = q.cancel.get();
+    if (q.progress)
+      sink.onProgress = [p = q.progress](double f) { *p = f; };
+    return SceneRender::renderTiled(*m_renderer, q.camera, q.config, q.width, q.height,
+                                    q.background, q.maxTile, &survivors, sink);
   }
 
   btv::Result<QImage> renderMesh(const FrameRequest &q, std::vector<std::size_t> &survivors) {
@@ -236,7 +222,12 @@ void RenderWorker::renderPending() {
       this, [this, result = std::move(result)] { emit frameReady(result); }, Qt::QueuedConnection);
 }
 
-btv::Result<QImage> RenderWorker::renderAndWait(FrameRequest request) {
+btv::Result<QImage> RenderWorker::renderAndWait(FrameRequest request,
+                                                const std::function<bool(double)> &poll) {
+  auto progress = std::make_shared<std::atomic<double>>(0.0);
+  auto cancel = std::make_shared<btv::CancelToken>();
+  request.progress = progress;
+  request.cancel = cancel;
   auto promise = std::make_shared<std::promise<FrameResult>>();
   std::future<FrameResult> future = promise->get_future();
   QMetaObject::invokeMethod(
@@ -247,8 +238,12 @@ btv::Result<QImage> RenderWorker::renderAndWait(FrameRequest request) {
         promise->set_value(std::move(result));
       },
       Qt::QueuedConnection);
-  while (future.wait_for(std::chrono::milliseconds(10)) != std::future_status::ready)
-    QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents, 10);
+  while (future.wait_for(std::chrono::milliseconds(10)) != std::future_status::ready) {
+    if (!poll)
+      QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents, 10);
+    else if (!cancel->cancelled() && !poll(progress->load()))
+      cancel->cancel();
+  }
   FrameResult result = future.get();
   if (result.image.isNull())
     return btv::makeError(result.error.toStdString());

@@ -8,6 +8,7 @@
 #include "ViewConfig.h"
 
 #include "core/BTVolume.h"
+#include "core/Progress.h"
 #include "core/ScalarVolume.h"
 #include "render/Renderer.h"
 
@@ -20,6 +21,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -44,6 +46,9 @@ struct FrameRequest {
   int maxTile = 2048;
   double scale = 1.0; ///< the frame's resolution relative to its view (reduced while dragging)
   std::uint64_t serial = 0;
+  /// Screenshots: the fraction of tiles rendered so far, and a token that stops between tiles.
+  std::shared_ptr<std::atomic<double>> progress;
+  std::shared_ptr<btv::CancelToken> cancel;
 };
 
 /// @brief A rendered frame (or why there is none).
@@ -83,9 +88,12 @@ public:
 
   /// Queues a frame, replacing one that has not started yet.
   void submit(FrameRequest request);
-  /// Renders a frame after the queued ones and waits for it, processing events other than user
-  /// input meanwhile, so that the window keeps painting (screenshots).
-  btv::Result<QImage> renderAndWait(FrameRequest request);
+  /// Renders a frame after the queued ones and waits for it (screenshots). Meanwhile `poll`, when
+  /// given, is called every few milliseconds with the fraction done: it processes events and
+  /// returns false to cancel. Without it, events other than user input are processed, so that
+  /// the window keeps painting.
+  btv::Result<QImage> renderAndWait(FrameRequest request,
+                                    const std::function<bool(double)> &poll = {});
   /// Frees the GPU buffers (for a hidden view); the next frame uploads again.
   void release();
   /// The context's GL_VERSION and GL_RENDERER, once created (empty before; thread-safe).

@@ -1,5 +1,6 @@
 #include "SceneRender.h"
 
+#include <QPainter>
 #include <QStringList>
 
 #include <cstring>
@@ -35,6 +36,34 @@ btv::Result<QImage> SceneRender::render(btv::Renderer &renderer, const btv::Came
   if (survivors)
     *survivors = img->survivors;
   return toImage(img.value());
+}
+
+btv::Result<QImage> SceneRender::renderTiled(btv::Renderer &renderer, const btv::Camera &camera,
+                                             const ViewConfig &config, int width, int height,
+                                             const QColor &background, int maxTile,
+                                             std::vector<std::size_t> *survivors,
+                                             const btv::ProgressSink &progress) {
+  const int tile = std::max(64, maxTile);
+  if (width <= tile && height <= tile)
+    return render(renderer, camera, config, width, height, background, survivors);
+  QImage out(width, height, QImage::Format_RGBA8888);
+  QPainter painter(&out);
+  painter.setCompositionMode(QPainter::CompositionMode_Source);
+  const int cols = (width + tile - 1) / tile, rows = (height + tile - 1) / tile;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      if (progress.cancelled())
+        return btv::makeError(kCancelled);
+      const btv::PixelRect t{c * tile, r * tile, std::min(tile, width - c * tile),
+                             std::min(tile, height - r * tile)};
+      auto part = render(renderer, camera, config, width, height, background, survivors, t);
+      if (!part)
+        return part.error();
+      painter.drawImage(t.x, t.y, part.value());
+      progress.report(static_cast<double>(r * cols + c + 1) / (rows * cols));
+    }
+  painter.end();
+  return out;
 }
 
 QImage SceneRender::toImage(const btv::RenderedImage &image) {

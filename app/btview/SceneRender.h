@@ -5,6 +5,7 @@
 
 #include "ViewConfig.h"
 
+#include "core/Progress.h"
 #include "render/Renderer.h"
 
 #include <QImage>
@@ -26,6 +27,9 @@ namespace btview {
 /// @endcode
 class SceneRender {
 public:
+  /// The error message of a tiled render that was cancelled.
+  static constexpr const char *kCancelled = "screenshot: cancelled";
+
   /// Renders the visible surfaces of `config`; with none visible the image is the background.
   /// `survivors`, when given, receives the renderer's surviving tetrahedra per surface. With a
   /// `tile`, only that part of the width x height image is rendered (and returned).
@@ -34,6 +38,15 @@ public:
                                     const QColor &background,
                                     std::vector<std::size_t> *survivors = nullptr,
                                     const btv::PixelRect &tile = {});
+
+  /// Renders like render(), in tiles of at most `maxTile` pixels a side when the image is larger
+  /// (the G-buffers stay bounded whatever its size). Reports the fraction of tiles done to
+  /// `progress` and stops between tiles when it is cancelled.
+  static btv::Result<QImage> renderTiled(btv::Renderer &renderer, const btv::Camera &camera,
+                                         const ViewConfig &config, int width, int height,
+                                         const QColor &background, int maxTile,
+                                         std::vector<std::size_t> *survivors = nullptr,
+                                         const btv::ProgressSink &progress = {});
 
   /// The renderer's RGBA rows (top-down, straight alpha) as a QImage that owns its pixels.
   static QImage toImage(const btv::RenderedImage &image);

@@ -211,7 +211,8 @@ void ViewWidget::setBackground(const QColor &color) {
 }
 
 btv::Result<QImage> ViewWidget::renderOffscreen(int width, int height, const QColor &background,
-                                                int maxTile) {
+                                                int maxTile,
+                                                const std::function<bool(double)> &poll) {
   if (!m_volume)
     return btv::makeError(tr("screenshot: no volume is shown").toStdString());
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
@@ -219,7 +220,7 @@ btv::Result<QImage> ViewWidget::renderOffscreen(int width, int height, const QCo
         tr("screenshot: %1x%2 is outside 1..16384").arg(width).arg(height).toStdString());
   FrameRequest q = request(width, height, background);
   q.maxTile = maxTile;
-  return m_worker->renderAndWait(std::move(q));
+  return m_worker->renderAndWait(std::move(q), poll);
 }
 
 void ViewWidget::mousePressEvent(QMouseEvent *event) {

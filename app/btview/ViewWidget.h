@@ -66,9 +66,11 @@ public:
   void setBackground(const QColor &color);
 
   /// Renders the current view at any size (tile by tile above `maxTile` pixels a side) and
-  /// waits for it; the window keeps painting meanwhile.
+  /// waits for it; the window keeps painting meanwhile. `poll` (see RenderWorker::renderAndWait)
+  /// can show the progress and cancel.
   btv::Result<QImage> renderOffscreen(int width, int height, const QColor &background,
-                                      int maxTile = 2048);
+                                      int maxTile = 2048,
+                                      const std::function<bool(double)> &poll = {});
   /// The last image shown (without the overlay).
   [[nodiscard]] const QImage &lastImage() const { return m_image; }
 

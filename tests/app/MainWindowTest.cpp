@@ -8,6 +8,7 @@
 #include "MainWindow.h"
 #include "RawDialog.h"
 #include "SampleScan.h"
+#include "SceneRender.h"
 #include "ScreenshotDialog.h"
 #include "SeriesDialog.h"
 
@@ -29,6 +30,7 @@
 #include <QPlainTextEdit>
 #include <QProcess>
 #include <QProgressBar>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -417,6 +419,30 @@ void MainWindowTest::screenshotThroughTheDialogs() {
   QVERIFY(!defaults->isActive());
 }
 
+void MainWindowTest::screenshotCancelled() {
+  MainWindow &w = *m_window;
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("cancelled.png"));
+  w.setProgressDialogDelay(0); // the progress dialog at once, however fast the GPU
+  bool shown = false;
+  auto cancel = whenModal<QProgressDialog>([&](QProgressDialog *d) {
+    shown = true;
+    d->cancel();
+  });
+  QString error;
+  QVERIFY(!w.saveScreenshot(path, QSize(640, 480), true, false, &error));
+  w.setProgressDialogDelay(500);
+  QVERIFY(shown);
+  QCOMPARE(error, QString::fromLatin1(SceneRender::kCancelled));
+  QVERIFY(!QFile::exists(path));
+  QVERIFY(!errorBox(&w)); // a cancel is not an error
+  auto *log = w.findChild<QPlainTextEdit *>(QStringLiteral("log"));
+  QVERIFY(log->toPlainText().contains(QStringLiteral("Screenshot cancelled")));
+  // The views are untouched and the next screenshot works.
+  QVERIFY2(w.saveScreenshot(path, QSize(128, 96), true, false, &error), qPrintable(error));
+  QCOMPARE(QImage(path).size(), QSize(128, 96));
+}
+
 void MainWindowTest::surfaceColourThroughTheDialog() {
   MainWindow &w = *m_window;
   const int active = w.activeView();
@@ -475,6 +501,21 @@ void MainWindowTest::meshExportThroughTheMenu() {
   std::memcpy(&triangles, bytes.constData() + 80, 4);
   QVERIFY(triangles > 1000);
   QCOMPARE(static_cast<qint64>(bytes.size()), 84 + 50 * static_cast<qint64>(triangles));
+
+  // The export runs in the background with the status bar's progress and Cancel.
+  const QString other = dir.filePath(QStringLiteral("cancelled.ply"));
+  auto file2 = whenModal<QFileDialog>([other](QFileDialog *d) { chooseFile(d, other); });
+  auto which2 = whenModal<QInputDialog>([](QInputDialog *d) { d->accept(); });
+  exportAct->trigger();
+  auto *cancel = w.findChild<QPushButton *>(QStringLiteral("cancelButton"));
+  QVERIFY(cancel->isVisible());
+  QTest::mouseClick(cancel, Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(!cancel->isVisible(), kTimeout);
+  const QString text = log->toPlainText();
+  QVERIFY(text.contains(QStringLiteral("Mesh export cancelled")) ||
+          text.count(QStringLiteral("triangles to")) == 2); // finished before the click
+  QCOMPARE(QFile::exists(other), text.count(QStringLiteral("triangles to")) == 2);
+  QVERIFY(!errorBox(&w));
 }
 
 void MainWindowTest::dicomSearchCancelled() {

@@ -29,6 +29,7 @@ private slots:
   void marchingCubesReference();
   void hiddenViewsReleaseTheGpu();
   void screenshotThroughTheDialogs();
+  void screenshotCancelled();
   void surfaceColourThroughTheDialog();
   void meshExportThroughTheMenu();
   void dicomSearchCancelled();
