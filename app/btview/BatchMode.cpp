@@ -189,7 +189,8 @@ int BatchMode::run(const CommandLine &cl) {
     font.setPixelSize(std::max(10, r.height() / 28));
     painter.setFont(font);
     const int captionHeight = cl.layout > 1 ? QFontMetrics(font).height() + 6 : 0;
-    OrientationMarker::paint(painter, r, camera, captionHeight);
+    OrientationMarker::paint(painter, r, camera, captionHeight,
+                             OrientationMarker::exportScale(r.size()));
     if (cl.layout > 1) {
       painter.setPen(Qt::white);
       painter.drawText(r.adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop,

@@ -453,7 +453,8 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
       return btv::makeError(SceneRender::kCancelled);
     if (img) {
       QPainter p(&img.value());
-      OrientationMarker::paint(p, img->rect(), view(m_active)->camera());
+      OrientationMarker::paint(p, img->rect(), view(m_active)->camera(), 0,
+                               OrientationMarker::exportScale(img->size()));
     }
     return img;
   }
@@ -478,7 +479,8 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
     QFont font = p.font();
     font.setPixelSize(std::max(10, tile.height() / 28));
     p.setFont(font);
-    OrientationMarker::paint(p, tile, view(i)->camera(), QFontMetrics(font).height() + 6);
+    OrientationMarker::paint(p, tile, view(i)->camera(), QFontMetrics(font).height() + 6,
+                             OrientationMarker::exportScale(tile.size()));
     p.setPen(Qt::white);
     p.drawText(tile.adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop,
                view(i)->config().marchingCubes ? tr("Marching cubes (VTK flying edges)")

@@ -33,7 +33,12 @@ OrientationMarker::Letters OrientationMarker::edgeLetters(const btv::Camera &c) 
   return {letters(-right), letters(right), letters(up), letters(-up)};
 }
 
-void OrientationMarker::paint(QPainter &p, const QRect &area, const btv::Camera &c, int topMargin) {
+double OrientationMarker::exportScale(const QSize &size) {
+  return std::max(1.0, std::min(size.width(), size.height()) / 800.0);
+}
+
+void OrientationMarker::paint(QPainter &p, const QRect &area, const btv::Camera &c, int topMargin,
+                              double scale) {
   const Eigen::Vector3d f = c.forward.normalized();
   const Eigen::Vector3d right = f.cross(c.up).normalized();
   const Eigen::Vector3d up = right.cross(f);
@@ -41,14 +46,14 @@ void OrientationMarker::paint(QPainter &p, const QRect &area, const btv::Camera 
   p.setRenderHint(QPainter::Antialiasing);
   QFont font = p.font();
   font.setBold(true);
-  font.setPixelSize(std::clamp(area.height() / 22, 10, 18));
+  font.setPixelSize(std::clamp(area.height() / 22, 10, static_cast<int>(18 * scale)));
   p.setFont(font);
   const QFontMetrics fm(font);
 
   // Edge letters, centred on each edge.
   const Letters l = edgeLetters(c);
   p.setPen(QColor(255, 230, 120));
-  const int m = 4;
+  const int m = static_cast<int>(std::lround(4 * scale));
   p.drawText(QRect(area.left() + m, area.top(), fm.horizontalAdvance(l.left) + 2, area.height()),
              Qt::AlignVCenter | Qt::AlignLeft, l.left);
   p.drawText(QRect(area.right() - m - fm.horizontalAdvance(l.right) - 2, area.top(),
@@ -60,7 +65,7 @@ void OrientationMarker::paint(QPainter &p, const QRect &area, const btv::Camera 
              Qt::AlignHCenter, l.bottom);
 
   // Axis triad: the L, P and S axes projected onto the image, drawn back to front.
-  const int r = std::clamp(area.height() / 12, 14, 40);
+  const int r = std::clamp(area.height() / 12, 14, static_cast<int>(40 * scale));
   const QPointF o(area.left() + r + 2 * m + fm.height(), area.bottom() - r - 2 * m - fm.height());
   struct Axis {
     int index;
@@ -75,7 +80,7 @@ void OrientationMarker::paint(QPainter &p, const QRect &area, const btv::Camera 
   for (const Axis &a : axes) {
     const Eigen::Vector3d e = Eigen::Vector3d::Unit(a.index);
     const QPointF tip = o + QPointF(e.dot(right), -e.dot(up)) * r;
-    p.setPen(QPen(colors[a.index], 2.0));
+    p.setPen(QPen(colors[a.index], 2.0 * scale));
     p.drawLine(o, tip);
     const QPointF label = o + QPointF(e.dot(right), -e.dot(up)) * (r + fm.height() * 0.6);
     p.drawText(QRectF(label.x() - fm.height(), label.y() - fm.height() / 2.0, 2.0 * fm.height(),

@@ -32,9 +32,13 @@ public:
   /// next component is more than tan(30°) of it.
   static QString letters(const Eigen::Vector3d &lps);
   /// Draws the triad in the bottom-left corner of `area` and the edge letters; the top letter
-  /// goes below the first `topMargin` pixels (kept for a caption).
+  /// goes below the first `topMargin` pixels (kept for a caption). `scale` enlarges letters,
+  /// triad and lines beyond their on-screen sizes (exported images: exportScale()).
   static void paint(QPainter &painter, const QRect &area, const btv::Camera &camera,
-                    int topMargin = 0);
+                    int topMargin = 0, double scale = 1.0);
+  /// The scale of the marker on an exported image of `size`: 1 up to window sizes, growing with
+  /// the image beyond (a 4096² screenshot gets letters five times as large as on screen).
+  static double exportScale(const QSize &size);
 };
 
 } // namespace btview

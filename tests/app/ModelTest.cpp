@@ -12,6 +12,7 @@
 #include "io/LoadScan.h"
 
 #include <QFile>
+#include <QPainter>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -148,6 +149,30 @@ void ModelTest::orientationLettersSupineAndProne() {
   auto t = OrientationMarker::edgeLetters(
       btv::Camera::standard(supine, btv::StandardView::Anterior, 45.0, 0.0));
   QCOMPARE(t.right.size(), 2);
+}
+
+void ModelTest::orientationMarkerScalesWithExports() {
+  QCOMPARE(OrientationMarker::exportScale(QSize(640, 480)), 1.0);
+  QVERIFY(OrientationMarker::exportScale(QSize(4096, 4096)) > 5.0);
+  btv::BTVolume v(btv::PartitionKind::Freudenthal, btv::IVec3(4, 4, 4), btv::IVec3::Zero());
+  const btv::Camera cam = btv::Camera::standard(v, btv::StandardView::Anterior, 30, 10);
+  auto inked = [&](double scale) {
+    QImage img(4096, 4096, QImage::Format_ARGB32);
+    img.fill(Qt::transparent);
+    QPainter p(&img);
+    OrientationMarker::paint(p, img.rect(), cam, 0, scale);
+    p.end();
+    long n = 0;
+    for (int y = 0; y < img.height(); y += 2)
+      for (int x = 0; x < img.width(); x += 2)
+        n += qAlpha(img.pixel(x, y)) > 0 ? 1 : 0;
+    return n;
+  };
+  const long screen = inked(1.0), exported = inked(OrientationMarker::exportScale({4096, 4096}));
+  QVERIFY(screen > 0);
+  // Letters and triad five times as large cover about 25 times the pixels.
+  QVERIFY2(exported > 10 * screen,
+           qPrintable(QStringLiteral("%1 vs %2").arg(exported).arg(screen)));
 }
 
 void ModelTest::metadataNamesTheView() {

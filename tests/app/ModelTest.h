@@ -15,6 +15,7 @@ private slots:
   void presetsInHounsfield();
   void presetsFromHistogram();
   void orientationLettersSupineAndProne();
+  void orientationMarkerScalesWithExports();
   void metadataNamesTheView();
   void meshExportFromBtVolume();
 };
