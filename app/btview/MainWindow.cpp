@@ -69,8 +69,18 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   createToolBar();
   createStatusBar();
 
-  connect(m_panel, &ControlPanel::configEdited, this,
-          [this](const ViewConfig &c) { applyConfig(m_active, c); });
+  connect(m_panel, &ControlPanel::configEdited, this, [this](const ViewConfig &c) {
+    // Dragging an isovalue (histogram marker, spin box) is an interaction: reduced-resolution
+    // frames follow it, the full resolution comes once it settles.
+    std::vector<float> before, after;
+    for (const Surface &s : view(m_active)->config().surfaces)
+      before.push_back(s.value);
+    for (const Surface &s : c.surfaces)
+      after.push_back(s.value);
+    if (before != after)
+      view(m_active)->beginInteraction();
+    applyConfig(m_active, c);
+  });
   connect(&m_converter, &Converter::started, this, &MainWindow::onConversionStarted);
   connect(&m_converter, &Converter::progress, this, &MainWindow::onProgress);
   connect(&m_converter, &Converter::finished, this, &MainWindow::onConversionFinished);

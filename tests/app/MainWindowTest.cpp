@@ -743,7 +743,12 @@ void MainWindowTest::histogramMarkerMovesTheIsovalue() {
   auto *h = w.controlPanel()->findChild<HistogramWidget *>(QStringLiteral("histogram"));
   QVERIFY(h);
   const float before = w.view(0)->config().surfaces[0].value;
+  QTRY_VERIFY_WITH_TIMEOUT(!w.view(0)->rendering(), kTimeout);
   const int frames = w.view(0)->stats().frames;
+  const double fullMs = w.view(0)->stats().milliseconds;
+  double smallest = 1.0;
+  auto watch = connect(w.view(0), &ViewWidget::frameRendered, this,
+                       [&](ViewWidget *v) { smallest = std::min(smallest, v->frameScale()); });
   const QPointF from(h->xOf(before), h->height() / 2.0);
   const QPointF to(h->xOf(before) + 20.0, h->height() / 2.0);
   QMouseEvent press(QEvent::MouseButtonPress, from, h->mapToGlobal(from), Qt::LeftButton,
@@ -759,6 +764,11 @@ void MainWindowTest::histogramMarkerMovesTheIsovalue() {
   QVERIFY2(after > before, qPrintable(QStringLiteral("%1 -> %2").arg(before).arg(after)));
   QVERIFY(std::abs(after - h->valueAt(to.x())) < 1.0f); // spin box rounding
   QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->stats().frames > frames, kTimeout);
+  // The drag renders at reduced resolution (when a full frame is slow), then sharpens.
+  QTRY_VERIFY_WITH_TIMEOUT(!w.view(0)->rendering() && w.view(0)->frameScale() == 1.0, kTimeout);
+  disconnect(watch);
+  if (fullMs > 40.0)
+    QVERIFY2(smallest < 1.0, qPrintable(QString::number(smallest)));
 }
 
 void MainWindowTest::aboutNamesTheVersions() {
