@@ -169,14 +169,8 @@ int BatchMode::run(const CommandLine &cl) {
       for (std::size_t k = 0; k < surfaces.size(); ++k)
         meshRenderer->setMesh(static_cast<int>(k),
                               MarchingCubes::extract(*scanData, surfaces[k].value));
-      btv::Camera cam = camera;
-      cam.perspective = config.perspective;
-      img = meshRenderer->render(
-          btv::viewMatrices(cam, *vol, r.width(), r.height()), vol->latticeOffset().cast<float>(),
-          surfaces, r.width(), r.height(),
-          {static_cast<float>(background.redF()), static_cast<float>(background.greenF()),
-           static_cast<float>(background.blueF()), static_cast<float>(background.alphaF())},
-          config.phong);
+      img = SceneRender::renderMesh(*meshRenderer, *vol, camera, config, r.width(), r.height(),
+                                    background);
     } else {
       img = SceneRender::renderTiled(*renderer.value(), camera, config, r.width(), r.height(),
                                      background, 2048);

@@ -60,8 +60,7 @@ public:
       out.image = std::move(img).value();
     else
       out.error = QString::fromStdString(img.error().message);
-    out.gpuBytes = (m_renderer ? m_renderer->gpuBytes() : 0) +
-                   (m_meshRenderer ? m_meshRenderer->gpuBytes() : 0);
+    out.gpuBytes = gpuBytes();
     return out;
   }
 
@@ -136,20 +135,8 @@ private:
       survivors.push_back(m_meshTriangles[k]);
     }
     m_meshSlots = std::max(m_meshSlots, static_cast<int>(surfaces.size()));
-    if (surfaces.empty()) {
-      QImage empty(q.width, q.height, QImage::Format_RGBA8888);
-      empty.fill(q.background);
-      return empty;
-    }
-    btv::Camera cam = q.camera;
-    cam.perspective = q.config.perspective;
-    const QColor &bg = q.background;
-    return m_meshRenderer->render(btv::viewMatrices(cam, *q.volume, q.width, q.height),
-                                  q.volume->latticeOffset().cast<float>(), surfaces, q.width,
-                                  q.height,
-                                  {static_cast<float>(bg.redF()), static_cast<float>(bg.greenF()),
-                                   static_cast<float>(bg.blueF()), static_cast<float>(bg.alphaF())},
-                                  q.config.phong);
+    return SceneRender::renderMesh(*m_meshRenderer, *q.volume, q.camera, q.config, q.width,
+                                   q.height, q.background);
   }
 
   std::unique_ptr<btv::HeadlessContext> m_ctx;

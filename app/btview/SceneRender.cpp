@@ -1,11 +1,20 @@
 #include "SceneRender.h"
 
+#include "MeshRenderer.h"
+
 #include <QPainter>
 #include <QStringList>
 
 #include <cstring>
 
 namespace btview {
+
+namespace {
+Eigen::Vector4f rgba(const QColor &c) {
+  return {static_cast<float>(c.redF()), static_cast<float>(c.greenF()),
+          static_cast<float>(c.blueF()), static_cast<float>(c.alphaF())};
+}
+} // namespace
 
 btv::Result<QImage> SceneRender::render(btv::Renderer &renderer, const btv::Camera &camera,
                                         const ViewConfig &config, int width, int height,
@@ -18,8 +27,7 @@ btv::Result<QImage> SceneRender::render(btv::Renderer &renderer, const btv::Came
   o.tile = tile;
   o.surfaces = config.renderSurfaces();
   o.phong = config.phong;
-  o.background = {static_cast<float>(background.redF()), static_cast<float>(background.greenF()),
-                  static_cast<float>(background.blueF()), static_cast<float>(background.alphaF())};
+  o.background = rgba(background);
   if (survivors)
     survivors->clear();
   if (o.surfaces.empty()) {
@@ -64,6 +72,22 @@ btv::Result<QImage> SceneRender::renderTiled(btv::Renderer &renderer, const btv:
     }
   painter.end();
   return out;
+}
+
+btv::Result<QImage> SceneRender::renderMesh(MeshRenderer &meshes, const btv::BTVolume &volume,
+                                            const btv::Camera &camera, const ViewConfig &config,
+                                            int width, int height, const QColor &background) {
+  const std::vector<btv::IsoSurface> surfaces = config.renderSurfaces();
+  if (surfaces.empty()) {
+    QImage empty(width, height, QImage::Format_RGBA8888);
+    empty.fill(background);
+    return empty;
+  }
+  btv::Camera cam = camera;
+  cam.perspective = config.perspective;
+  return meshes.render(btv::viewMatrices(cam, volume, width, height),
+                       volume.latticeOffset().cast<float>(), surfaces, width, height,
+                       rgba(background), config.phong);
 }
 
 QImage SceneRender::toImage(const btv::RenderedImage &image) {

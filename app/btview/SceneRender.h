@@ -15,6 +15,8 @@
 
 namespace btview {
 
+class MeshRenderer;
+
 /// @brief Renders views with an existing btv::Renderer (whose context is current) and describes
 /// them in PNG text chunks.
 ///
@@ -47,6 +49,13 @@ public:
                                          const QColor &background, int maxTile,
                                          std::vector<std::size_t> *survivors = nullptr,
                                          const btv::ProgressSink &progress = {});
+
+  /// Renders the visible surfaces of `config` from the meshes in `meshes` (slot k holds surface
+  /// k, in the scan's lattice coordinates), in the same framing and shading as a BT view of
+  /// `volume`.
+  static btv::Result<QImage> renderMesh(MeshRenderer &meshes, const btv::BTVolume &volume,
+                                        const btv::Camera &camera, const ViewConfig &config,
+                                        int width, int height, const QColor &background);
 
   /// The renderer's RGBA rows (top-down, straight alpha) as a QImage that owns its pixels.
   static QImage toImage(const btv::RenderedImage &image);

@@ -85,7 +85,6 @@ void ViewWidget::onFrame(const FrameResult &result) {
     m_stats.milliseconds = result.milliseconds;
     if (result.scale == 1.0)
       m_fullFrameMs = result.milliseconds;
-    m_stats.gpuBytes = result.gpuBytes;
     ++m_stats.frames;
     m_error.clear();
   }

@@ -15,7 +15,6 @@
 #include <QTimer>
 #include <QWidget>
 
-#include <array>
 #include <memory>
 #include <vector>
 
@@ -77,7 +76,6 @@ public:
   struct FrameStats {
     std::vector<std::size_t> survivors;
     double milliseconds = 0.0;
-    std::uint64_t gpuBytes = 0;
     int frames = 0; ///< frames rendered so far
   };
   [[nodiscard]] const FrameStats &stats() const { return m_stats; }
