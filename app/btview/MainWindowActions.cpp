@@ -25,7 +25,19 @@
 #include <QPushButton>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <functional>
+
 namespace btview {
+
+namespace {
+/// A progress callback for background work that sets `bar` (0..1000) from the GUI thread.
+std::function<void(double)> reportTo(QProgressBar *bar) {
+  return [bar](double f) {
+    QMetaObject::invokeMethod(
+        bar, [bar, f] { bar->setValue(static_cast<int>(f * 1000.0)); }, Qt::QueuedConnection);
+  };
+}
+} // namespace
 
 // --- opening ---------------------------------------------------------------------------------
 
@@ -68,10 +80,7 @@ void MainWindow::openPath(const QString &path) {
     m_dicomWatcher.setFuture(QtConcurrent::run([p, bar, cancel = m_dicomCancel] {
       btv::ProgressSink sink;
       sink.cancel = cancel.get();
-      sink.onProgress = [bar](double f) {
-        QMetaObject::invokeMethod(
-            bar, [bar, f] { bar->setValue(static_cast<int>(f * 1000.0)); }, Qt::QueuedConnection);
-      };
+      sink.onProgress = reportTo(bar);
       return std::make_shared<btv::Result<btv::DicomScan>>(btv::scanDicom(p, sink));
     }));
     return;
@@ -606,10 +615,7 @@ void MainWindow::exportMeshDialog() {
   m_meshWatcher.setFuture(QtConcurrent::run([vol, iso, path, bar, cancel = m_meshCancel] {
     btv::ProgressSink sink;
     sink.cancel = cancel.get();
-    sink.onProgress = [bar](double f) {
-      QMetaObject::invokeMethod(
-          bar, [bar, f] { bar->setValue(static_cast<int>(f * 1000.0)); }, Qt::QueuedConnection);
-    };
+    sink.onProgress = reportTo(bar);
     auto n = MeshExport::write(*vol, iso, path, 2, sink);
     if (!n && cancel->cancelled())
       return QStringLiteral("-"); // stopped before anything was written

@@ -14,6 +14,13 @@ Eigen::Vector4f rgba(const QColor &c) {
   return {static_cast<float>(c.redF()), static_cast<float>(c.greenF()),
           static_cast<float>(c.blueF()), static_cast<float>(c.alphaF())};
 }
+
+/// An image of the background alone (no surface is visible).
+QImage filled(int width, int height, const QColor &background) {
+  QImage out(width, height, QImage::Format_RGBA8888);
+  out.fill(background);
+  return out;
+}
 } // namespace
 
 btv::Result<QImage> SceneRender::render(btv::Renderer &renderer, const btv::Camera &camera,
@@ -31,10 +38,8 @@ btv::Result<QImage> SceneRender::render(btv::Renderer &renderer, const btv::Came
   if (survivors)
     survivors->clear();
   if (o.surfaces.empty()) {
-    QImage empty(tile.empty() ? width : tile.width, tile.empty() ? height : tile.height,
-                 QImage::Format_RGBA8888);
-    empty.fill(background);
-    return empty;
+    return filled(tile.empty() ? width : tile.width, tile.empty() ? height : tile.height,
+                  background);
   }
   btv::Camera cam = camera;
   cam.perspective = config.perspective;
@@ -79,9 +84,7 @@ btv::Result<QImage> SceneRender::renderMesh(MeshRenderer &meshes, const btv::BTV
                                             int width, int height, const QColor &background) {
   const std::vector<btv::IsoSurface> surfaces = config.renderSurfaces();
   if (surfaces.empty()) {
-    QImage empty(width, height, QImage::Format_RGBA8888);
-    empty.fill(background);
-    return empty;
+    return filled(width, height, background);
   }
   btv::Camera cam = camera;
   cam.perspective = config.perspective;
