@@ -573,8 +573,9 @@ void MainWindowTest::cancelKeepsThePreviousView() {
   QVERIFY(v->config().choice == config.choice);
   QVERIFY(w.logText().contains(QStringLiteral("Cancelled")));
   const int frames = v->stats().frames;
-  v->update();
-  QTRY_VERIFY_WITH_TIMEOUT(v->stats().frames >= frames, kTimeout);
+  v->setCamera(v->camera()); // a new frame of the restored volume
+  QTRY_VERIFY_WITH_TIMEOUT(v->stats().frames > frames && !v->rendering(), kTimeout);
+  QVERIFY(content(v->lastImage()).first > 0.05);
   // No worker left behind.
   QVERIFY(!w.converter().busy());
   QVERIFY(QThreadPool::globalInstance()->waitForDone(10000));
