@@ -9,6 +9,7 @@ add_library(btview_lib STATIC
   ControlPanel.cpp
   Converter.cpp
   FilterChoice.cpp
+  FilterPlan.cpp
   HistogramWidget.cpp
   MainWindow.cpp
   MainWindowActions.cpp
@@ -44,6 +45,10 @@ foreach(i RANGE 1 93)
 endforeach()
 qt_add_resources(btview_lib btview_sample PREFIX /sample BASE ${_sample_dir}
   FILES ${_sample_files})
+
+# The user guide, compiled in for Help > User Guide.
+qt_add_resources(btview_lib btview_docs PREFIX /docs BASE ${PROJECT_SOURCE_DIR}/docs
+  FILES ${PROJECT_SOURCE_DIR}/docs/user-guide.md)
 
 # Translations, compiled in (":/i18n/btview_de.qm" and ":/i18n/btview_fr.qm").
 qt_add_translations(btview_lib

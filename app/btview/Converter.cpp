@@ -1,10 +1,15 @@
 #include "Converter.h"
 
+#include "FilterPlan.h"
+
 #include "core/Convolve.h"
 #include "filters/FilterLibrary.h"
 #include "io/BtvFile.h"
 
 #include <QFileInfo>
+
+#include <algorithm>
+#include <cmath>
 #include <QMetaObject>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -69,18 +74,15 @@ void Converter::cancel() {
     m_token->cancel();
 }
 
-void Converter::post(double fraction, const QString &stage) {
-  // The convolution reports per row; one update per 0.2 % keeps the event queue short.
+void Converter::post(double fraction, const QString &stage, double eta) {
+  // The convolution reports per row; one update per 0.2 % (or a new stage) keeps the event
+  // queue short.
   const int step = static_cast<int>(fraction * 500.0);
-  if (step == m_lastStep.exchange(step))
+  if (step == m_lastStep.exchange(step) && stage == m_lastStage)
     return;
+  m_lastStage = stage;
   QMetaObject::invokeMethod(
-      this,
-      [this, fraction, stage] {
-        const double elapsed = static_cast<double>(m_clock.elapsed()) / 1000.0;
-        const double eta = fraction > 0.02 ? elapsed / fraction * (1.0 - fraction) : -1.0;
-        emit progress(fraction, eta, stage);
-      },
+      this, [this, fraction, stage, eta] { emit progress(fraction, eta, stage); },
       Qt::QueuedConnection);
 }
 
@@ -88,10 +90,13 @@ void Converter::launch(ConversionRequest request) {
   m_token = std::make_unique<btv::CancelToken>();
   m_lastStep = -1;
   m_clock.start();
-  const QString what = QFileInfo(request.source.path).fileName();
-  emit started(what.isEmpty() ? request.source.path : what);
+  QString what = QFileInfo(request.source.path).fileName();
+  if (what.isEmpty())
+    what = request.source.path;
+  // A filter change converts the scan already in memory: it is not opened again.
+  emit started(request.scan ? tr("Converting %1…").arg(what) : tr("Opening %1…").arg(what));
   const btv::CancelToken *token = m_token.get();
-  auto report = [this](double f, const QString &stage) { post(f, stage); };
+  auto report = [this](double f, const QString &stage, double eta) { post(f, stage, eta); };
   m_watcher.setFuture(QtConcurrent::run(&Converter::run, std::move(request), token, report));
 }
 
@@ -110,17 +115,19 @@ void Converter::onWorkerFinished() {
 }
 
 ConversionResult Converter::run(ConversionRequest request, const btv::CancelToken *token,
-                                const std::function<void(double, const QString &)> &report) {
+                                const Report &report) {
   ConversionResult out;
   out.request = request;
   const std::string path = request.source.path.toStdString();
   auto cancelled = [&] {
     out.cancelled = true;
+    out.volumes.clear();
+    out.scan.reset();
     return out;
   };
   if (request.source.isBtv()) {
-    const QString stage = tr("Reading");
-    btv::ProgressSink sink{[&](double f) { report(f, stage); }, token};
+    const QString stage = tr("Reading %1").arg(QFileInfo(request.source.path).fileName());
+    btv::ProgressSink sink{[&](double f) { report(f, stage, -1.0); }, token};
     auto vol = btv::readBtv(path, sink);
     if (!vol) {
       if (token->cancelled())
@@ -136,16 +143,41 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
         c.filter = *k;
     out.request.choices = {c};
     out.volumes.push_back(std::make_shared<const btv::BTVolume>(std::move(vol).value()));
+    if (token->cancelled())
+      return cancelled();
     return out;
   }
 
   const bool load = !request.scan;
   const double loadShare = load ? 0.2 : 0.0;
   if (load) {
-    const QString stage = tr("Reading");
-    btv::ProgressSink sink{[&](double f) { report(loadShare * f, stage); }, token};
-    auto scan = btv::loadScan(path, request.source.load, sink);
-    if (!scan) {
+    btv::Result<btv::ScalarVolume> scan = btv::makeError("not read");
+    if (const auto &series = request.source.series) {
+      // The series the folder search found: its slices are read one by one.
+      const int slices = series->geometry ? series->geometry->dims[2]
+                                          : static_cast<int>(series->slices.size());
+      btv::ProgressSink sink{[&](double f) {
+                               report(loadShare * f,
+                                      tr("Reading slice %1 of %2")
+                                          .arg(static_cast<int>(std::lround(f * slices)))
+                                          .arg(slices),
+                                      -1.0);
+                             },
+                             token};
+      scan = btv::loadDicomSeries(*series, sink);
+    } else {
+      const QString name = QFileInfo(request.source.path).fileName();
+      btv::ProgressSink sink{[&](double f) {
+                               report(loadShare * f,
+                                      tr("Reading %1 (%2 %)")
+                                          .arg(name)
+                                          .arg(static_cast<int>(std::lround(f * 100))),
+                                      -1.0);
+                             },
+                             token};
+      scan = btv::loadScan(path, request.source.load, sink);
+    }
+    if (!scan || token->cancelled()) {
       if (token->cancelled())
         return cancelled();
       out.error = QString::fromStdString(scan.error().message);
@@ -153,6 +185,7 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
     }
     for (const std::string &w : scan->warnings)
       out.warnings << QString::fromStdString(w);
+    report(loadShare, tr("Measuring the value range"), -1.0);
     auto shared = std::make_shared<const btv::ScalarVolume>(std::move(scan).value());
     out.scan = shared;
     out.stats = std::make_shared<const ScanStats>(ScanStats::compute(*shared));
@@ -161,6 +194,33 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
     out.stats = request.stats
                     ? request.stats
                     : std::make_shared<const ScanStats>(ScanStats::compute(*request.scan));
+  }
+  if (token->cancelled())
+    return cancelled();
+
+  // Before any convolution: will each choice fit the GPU and the memory? (CThead face-centred
+  // does not fit llvmpipe's 8 x 128 MiB: convert it face-divided rather than refuse it after.)
+  {
+    std::vector<FilterChoice> planned;
+    const std::uint64_t free = btv::availableMemoryBytes();
+    for (const FilterChoice &c : request.choices) {
+      const FilterPlan plan =
+          FilterPlanner::plan(out.scan->dims, c, request.gpuBytes, free, kFp32LimitBytes);
+      FilterChoice use = c;
+      if (!plan.possible || (plan.changed && !request.adaptChoices)) {
+        out.error = QStringLiteral("%1: %2").arg(request.source.path, plan.refusal);
+        return out;
+      }
+      if (plan.changed) {
+        use = plan.chosen.choice;
+        out.substitutions.emplace_back(c, use);
+        out.notes << plan.message;
+      }
+      if (std::find(planned.begin(), planned.end(), use) == planned.end())
+        planned.push_back(use);
+    }
+    request.choices = planned;
+    out.request.choices = planned;
   }
 
   const std::size_t n = request.choices.size();
@@ -173,25 +233,46 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
     }
     const double base = loadShare + (1.0 - loadShare) * static_cast<double>(i) / n;
     const double share = (1.0 - loadShare) / static_cast<double>(n);
-    const QString stage = tr("Converting (%1)").arg(FilterChoice::filterName(c.filter));
-    btv::ProgressSink sink{[&](double f) { report(base + share * f, stage); }, token};
+    const QString what = n > 1 ? tr("Converting with %1 (%2 of %3)")
+                                     .arg(FilterChoice::filterName(c.filter))
+                                     .arg(i + 1)
+                                     .arg(n)
+                               : tr("Converting with %1").arg(FilterChoice::filterName(c.filter));
     btv::ConvolveOptions options;
+    // The precision is chosen before converting: no fp32 volume is made only to be halved.
+    const std::uint64_t types32 =
+        static_cast<std::uint64_t>(filter.value()->partition().pointTypeCount()) * 4u;
+    const std::uint64_t storage = static_cast<std::uint64_t>(out.scan->dims[0]) *
+                                  out.scan->dims[1] * out.scan->dims[2];
+    if (storage * types32 > kFp32LimitBytes)
+      options.precision = btv::Precision::Float16;
+    QElapsedTimer clock;
+    clock.start();
+    btv::ProgressSink sink{[&](double f) {
+                             // Rows take equal time: an ETA after two seconds of them.
+                             const double elapsed = static_cast<double>(clock.elapsed()) / 1e3;
+                             const double eta =
+                                 elapsed > 2.0 && f > 0.02 ? elapsed / f * (1.0 - f) : -1.0;
+                             report(base + share * f,
+                                    tr("%1: %2 %").arg(what).arg(static_cast<int>(f * 100)), eta);
+                           },
+                           token};
+    report(base, what, -1.0);
     auto vol = btv::convolve(*out.scan, *filter.value(), options, sink);
-    if (!vol) {
+    if (!vol || token->cancelled()) {
       if (token->cancelled())
         return cancelled();
       out.error = QString::fromStdString(vol.error().message);
       return out;
     }
-    if (vol->weightBytes() > kFp32LimitBytes)
-      vol->setPrecision(btv::Precision::Float16);
+    vol->metadata = out.scan->metadata; // modality, units, series: what the scan said
     vol->metadata["filter"] = std::string(btv::toString(c.filter));
     vol->metadata["source"] = path;
     out.volumes.push_back(std::make_shared<const btv::BTVolume>(std::move(vol).value()));
   }
   if (token->cancelled())
     return cancelled();
-  report(1.0, tr("Done"));
+  report(1.0, tr("Uploading to the GPU"), -1.0);
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include "core/BTVolume.h"
 #include "core/Progress.h"
 #include "core/ScalarVolume.h"
+#include "io/Dicom.h"
 #include "io/LoadScan.h"
 
 #include <QElapsedTimer>
@@ -28,6 +29,9 @@ namespace btview {
 struct ScanSource {
   QString path;
   btv::LoadOptions load;
+  /// The DICOM series as the folder search found it: loaded directly, without searching the
+  /// folder again (its slice count also makes the reading progress exact).
+  std::shared_ptr<const btv::DicomSeries> series;
   /// Identifies the source in the volume cache: the path plus series or raw description.
   [[nodiscard]] QString id() const;
   /// True for `.btv` files, which hold an already converted volume.
@@ -41,6 +45,11 @@ struct ConversionRequest {
   std::shared_ptr<const ScanStats> stats;        ///< kept with `scan`; computed when loading
   std::vector<FilterChoice> choices;
   int tag = 0; ///< the caller's note of what the request is for
+  /// The most weight bytes the GPU holds in one upload (0: unknown, not checked).
+  std::uint64_t gpuBytes = 0;
+  /// A choice that would not fit the GPU or the memory is replaced by the finest partition that
+  /// does (a new scan's defaults); otherwise such a request fails before converting.
+  bool adaptChoices = false;
 };
 
 /// @brief What came of a request. On success `volumes` is parallel to `request.choices` (a `.btv`
@@ -51,6 +60,9 @@ struct ConversionResult {
   std::shared_ptr<const ScanStats> stats;
   std::vector<std::shared_ptr<const btv::BTVolume>> volumes;
   QStringList warnings;
+  /// Choices replaced because they would not fit: (asked, used); `notes` says why.
+  std::vector<std::pair<FilterChoice, FilterChoice>> substitutions;
+  QStringList notes;
   QString error;
   bool cancelled = false;
   [[nodiscard]] bool ok() const { return error.isEmpty() && !cancelled; }
@@ -89,23 +101,28 @@ public:
   static constexpr std::uint64_t kFp32LimitBytes = 128ull << 20;
 
 signals:
+  /// "Opening NAME…" (reading a scan) or "Converting NAME…" (a scan already in memory).
   void started(const QString &description);
-  /// Fraction 0..1 of the whole request; `etaSeconds` is negative while unknown.
+  /// Fraction 0..1 of the whole request; `stage` says what runs now with its own count (slices
+  /// read, rows converted). `etaSeconds` is negative while it cannot be estimated: it is given
+  /// only for the convolution, whose rows take equal time, once a few seconds of it have run.
   void progress(double fraction, double etaSeconds, const QString &stage);
   void finished(const btview::ConversionResult &result);
 
 private:
   void launch(ConversionRequest request);
   void onWorkerFinished();
-  void post(double fraction, const QString &stage);
+  void post(double fraction, const QString &stage, double eta);
+  using Report = std::function<void(double fraction, const QString &stage, double eta)>;
   static ConversionResult run(ConversionRequest request, const btv::CancelToken *token,
-                              const std::function<void(double, const QString &)> &report);
+                              const Report &report);
 
   QFutureWatcher<ConversionResult> m_watcher;
   std::unique_ptr<btv::CancelToken> m_token;
   std::optional<ConversionRequest> m_pending;
   QElapsedTimer m_clock;
   std::atomic<int> m_lastStep{-1}; ///< last posted progress, in 1/500
+  QString m_lastStage;              ///< last posted stage (worker side)
 };
 
 } // namespace btview

@@ -1,5 +1,6 @@
 #include "HistogramWidget.h"
 
+#include <QLocale>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -67,9 +68,9 @@ void HistogramWidget::paintEvent(QPaintEvent *) {
   p.fillPath(path, palette().mid());
   p.setPen(palette().text().color());
   p.drawText(QRectF(r.left(), r.bottom(), r.width(), 16), Qt::AlignLeft | Qt::AlignVCenter,
-             QString::number(m_stats->minimum, 'g', 5));
+             QLocale().toString(m_stats->minimum, 'g', 5));
   p.drawText(QRectF(r.left(), r.bottom(), r.width(), 16), Qt::AlignRight | Qt::AlignVCenter,
-             QString::number(m_stats->maximum, 'g', 5));
+             QLocale().toString(m_stats->maximum, 'g', 5));
   for (std::size_t i = 0; i < m_surfaces.size(); ++i) {
     const Surface &s = m_surfaces[i];
     const double x = xOf(s.value);

@@ -7,6 +7,7 @@
 
 #include "core/Convolve.h"
 
+#include <QLocale>
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
@@ -17,7 +18,13 @@
 #include <QDropEvent>
 #include <QFileInfo>
 #include <QGridLayout>
+#include <QAbstractSpinBox>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QFile>
 #include <QLabel>
+#include <QTextBrowser>
+#include <QVBoxLayout>
 #include <QLibraryInfo>
 #include <QMenu>
 #include <QMenuBar>
@@ -165,7 +172,8 @@ void MainWindow::createActions() {
   make(m_meshAct, QKeySequence(Qt::CTRL | Qt::Key_E), &MainWindow::exportMeshDialog);
   make(m_quitAct, QKeySequence::Quit, &QWidget::close);
   make(m_cancelAct, QKeySequence(Qt::Key_Escape), [this] { cancelBackgroundWork(); });
-  make(m_aboutAct, QKeySequence::HelpContents, &MainWindow::showAbout);
+  make(m_guideAct, QKeySequence::HelpContents, &MainWindow::showUserGuide);
+  make(m_aboutAct, QKeySequence(), &MainWindow::showAbout);
   make(m_resetAct, QKeySequence(Qt::CTRL | Qt::Key_R), [this] {
     for (ViewWidget *v : m_linked ? shownViews() : std::vector<ViewWidget *>{view(m_active)})
       v->resetCamera();
@@ -267,6 +275,7 @@ void MainWindow::createMenus() {
     m_languageMenu->addAction(a);
 
   m_helpMenu = menuBar()->addMenu(QString());
+  m_helpMenu->addAction(m_guideAct);
   m_helpMenu->addAction(m_aboutAct);
 }
 
@@ -306,6 +315,10 @@ void MainWindow::createStatusBar() {
   for (QWidget *w : {static_cast<QWidget *>(m_stage), static_cast<QWidget *>(m_progress),
                      static_cast<QWidget *>(m_cancel)})
     w->setVisible(false);
+  m_warningLabel = new QLabel(this);
+  m_warningLabel->setObjectName(QStringLiteral("warningLabel"));
+  m_warningLabel->setVisible(false);
+  statusBar()->addWidget(m_warningLabel);
   m_gpuLabel = new QLabel(this);
   m_tetLabel = new QLabel(this);
   m_timeLabel = new QLabel(this);
@@ -345,6 +358,7 @@ void MainWindow::retranslateUi() {
   m_layoutActs[2]->setText(tr("&2 × 2 Views"));
   m_linkAct->setText(tr("Lin&k Cameras"));
   m_aboutAct->setText(tr("&About BTView"));
+  m_guideAct->setText(tr("BTView &User Guide"));
   m_panelDock->setWindowTitle(tr("Controls"));
   m_toolBar->setWindowTitle(tr("Main toolbar"));
   m_openAct->setToolTip(
@@ -382,6 +396,14 @@ void MainWindow::setLanguage(const QString &code) {
       log(tr("No translation for '%1'; using English.").arg(code));
     }
   }
+  // Numbers follow the interface language too (0,7 beside 544,4 in German).
+  QLocale locale(m_language);
+  locale.setNumberOptions(QLocale::OmitGroupSeparator); // isovalues read as 1433.9, not 1,433.9
+  QLocale::setDefault(locale);
+  for (QWidget *w : findChildren<QWidget *>())
+    if (qobject_cast<QAbstractSpinBox *>(w))
+      w->setLocale(locale);
+  setLocale(locale);
   for (std::size_t i = 0; i < m_languageActs.size(); ++i)
     m_languageActs[i]->setChecked(m_language == QLatin1String(kLanguages[i]));
   // Installing a translator sends LanguageChange; English needs an explicit refresh.
@@ -520,7 +542,66 @@ void MainWindow::showAbout() {
   d.exec();
 }
 
+void MainWindow::showScanWarnings() {
+  // Tilt, uneven spacing, missing slices: in the status bar (all of them in its tooltip) and in
+  // the log, so that nobody reads the surface without knowing the slices were resampled.
+  m_warningLabel->setVisible(!m_warnings.isEmpty());
+  if (m_warnings.isEmpty())
+    return;
+  m_warningLabel->setText(
+      QStringLiteral("⚠ ") +
+      (m_warnings.size() == 1 ? m_warnings.front()
+                              : tr("%n import warnings (hover for all)", nullptr,
+                                   static_cast<int>(m_warnings.size()))));
+  m_warningLabel->setToolTip(m_warnings.join(QLatin1Char('\n')));
+  m_warningLabel->setStyleSheet(QStringLiteral("color: #b36b00;"));
+}
+
+void MainWindow::noteSoftwareGl() {
+  if (m_softwareGlNoted)
+    return;
+  const QString gl = view(0)->glDescription();
+  if (gl.isEmpty())
+    return;
+  m_softwareGlNoted = true;
+  static const char *const kSoftware[] = {"llvmpipe", "softpipe", "SwiftShader", "Software"};
+  for (const char *name : kSoftware)
+    if (gl.contains(QLatin1String(name), Qt::CaseInsensitive)) {
+      const QString note = tr("OpenGL is software rendering here (%1): exact frames take "
+                              "seconds, drags show a preview. A GPU driver makes the views "
+                              "interactive.")
+                               .arg(gl);
+      log(note);
+      statusBar()->showMessage(note, 15000);
+      return;
+    }
+}
+
+void MainWindow::showUserGuide() {
+  // The guide is compiled in, so it is there without the source tree or a network.
+  QFile file(QStringLiteral(":/docs/user-guide.md"));
+  if (!file.open(QIODevice::ReadOnly)) {
+    showError(tr("The user guide is missing from this build."));
+    return;
+  }
+  auto *dialog = new QDialog(this);
+  dialog->setObjectName(QStringLiteral("userGuide"));
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->setWindowTitle(tr("BTView User Guide"));
+  auto *layout = new QVBoxLayout(dialog);
+  auto *text = new QTextBrowser(dialog);
+  text->setOpenExternalLinks(true);
+  text->setMarkdown(QString::fromUtf8(file.readAll()));
+  layout->addWidget(text);
+  auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, dialog);
+  connect(buttons, &QDialogButtonBox::rejected, dialog, &QDialog::reject);
+  layout->addWidget(buttons);
+  dialog->resize(760, 640);
+  dialog->show();
+}
+
 void MainWindow::updateStatus() {
+  noteSoftwareGl();
   std::uint64_t gpu = 0;
   for (ViewWidget *v : m_views)
     gpu += v->gpuBytes();
@@ -528,11 +609,11 @@ void MainWindow::updateStatus() {
   QStringList tets;
   for (std::size_t n : s.survivors)
     tets << QLocale().toString(static_cast<qulonglong>(n));
-  m_gpuLabel->setText(tr("GPU: %1 MiB").arg(static_cast<double>(gpu) / (1 << 20), 0, 'f', 1));
+  m_gpuLabel->setText(tr("GPU: %1 MiB").arg(QLocale().toString(static_cast<double>(gpu) / (1 << 20), 'f', 1)));
   const QString counts = tets.isEmpty() ? QStringLiteral("–") : tets.join(QStringLiteral(" + "));
   m_tetLabel->setText(view(m_active)->config().marchingCubes ? tr("Triangles: %1").arg(counts)
                                                              : tr("Tetrahedra: %1").arg(counts));
-  m_timeLabel->setText(tr("Frame: %1 ms").arg(s.milliseconds, 0, 'f', 1));
+  m_timeLabel->setText(tr("Frame: %1 ms").arg(QLocale().toString(s.milliseconds, 'f', 1)));
 }
 
 } // namespace btview

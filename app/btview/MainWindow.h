@@ -16,6 +16,7 @@
 #include <QTranslator>
 
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -89,6 +90,7 @@ public:
   [[nodiscard]] VolumeCache &cache() { return m_cache; }
   [[nodiscard]] const std::shared_ptr<const btv::ScalarVolume> &scan() const { return m_scan; }
   [[nodiscard]] QString scanName() const { return m_scanName; }
+  [[nodiscard]] std::uint64_t scanId() const { return m_scanId; }
   [[nodiscard]] QMenu *fileMenu() const { return m_fileMenu; }
   [[nodiscard]] QString logText() const;
 
@@ -127,7 +129,13 @@ private:
   void onProgress(double fraction, double eta, const QString &stage);
   void onConversionFinished(const ConversionResult &result);
   void onDicomScanned();
-  void assignVolumes(bool resetCameras);
+  /// Gives every shown view the volume of the current scan for its filter (`converted` first,
+  /// then the cache) with its configuration (`configs`, or its own). A view left without one
+  /// never keeps another scan's volume: it waits, naming the current scan.
+  void assignVolumes(bool resetCameras, const std::array<ViewConfig, 4> *configs,
+                     const std::map<QString, std::shared_ptr<const btv::BTVolume>> &converted);
+  /// Shows the scan's import warnings (tilt, uneven spacing, missing slices) in the status bar.
+  void showScanWarnings();
   void requestMissing();
   void revertUnconverted();
   void onViewActivated(ViewWidget *view);
@@ -144,6 +152,10 @@ private:
   void copyToClipboard(bool wholeLayout);
   void exportMeshDialog();
   void showAbout();
+  /// Help > User Guide: docs/user-guide.md, compiled in.
+  void showUserGuide();
+  /// Says once, in the log and the status bar, when OpenGL is software rendering.
+  void noteSoftwareGl();
 
   std::array<ViewWidget *, 4> m_views{};
   std::array<std::optional<FilterChoice>, 4> m_shownChoice; ///< the choice each view's volume has
@@ -159,6 +171,8 @@ private:
   QWidget *m_panelScroll = nullptr;
   QPlainTextEdit *m_log = nullptr;
   QProgressBar *m_progress = nullptr;
+  bool m_softwareGlNoted = false;
+  QLabel *m_warningLabel = nullptr;
   QLabel *m_stage = nullptr, *m_gpuLabel = nullptr, *m_tetLabel = nullptr, *m_timeLabel = nullptr;
   QPushButton *m_cancel = nullptr;
 
@@ -170,7 +184,7 @@ private:
           *m_screenshotAct = nullptr, *m_copyAct = nullptr, *m_copyLayoutAct = nullptr,
           *m_meshAct = nullptr, *m_quitAct = nullptr, *m_resetAct = nullptr,
           *m_perspectiveAct = nullptr, *m_goochAct = nullptr, *m_phongAct = nullptr,
-          *m_linkAct = nullptr, *m_cancelAct = nullptr, *m_aboutAct = nullptr, *m_logAct = nullptr,
+          *m_linkAct = nullptr, *m_cancelAct = nullptr, *m_aboutAct = nullptr, *m_guideAct = nullptr, *m_logAct = nullptr,
           *m_panelAct = nullptr;
   std::array<QAction *, 6> m_standardActs{};
   std::array<QAction *, 3> m_layoutActs{};
@@ -183,6 +197,8 @@ private:
   std::shared_ptr<const btv::ScalarVolume> m_scan;
   std::shared_ptr<const ScanStats> m_stats;
   QString m_scanName;
+  std::uint64_t m_scanId = 0; ///< counts the scans loaded; names frames (FrameIdentity)
+  QStringList m_warnings;     ///< the current scan's import warnings
   QString m_pendingName;                                 ///< display name of the scan being opened
   std::optional<std::vector<Surface>> m_pendingSurfaces; ///< from --iso, for the next scan
   QStringList m_recent;

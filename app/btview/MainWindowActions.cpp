@@ -11,6 +11,7 @@
 #include "SeriesDialog.h"
 #include "SurfacePresets.h"
 
+#include <QLocale>
 #include <QApplication>
 #include <QClipboard>
 #include <QDir>
@@ -23,6 +24,7 @@
 #include <QProgressBar>
 #include <QProgressDialog>
 #include <QPushButton>
+#include <QStatusBar>
 #include <QtConcurrent/QtConcurrentRun>
 
 #include <functional>
@@ -121,6 +123,7 @@ void MainWindow::onDicomScanned() {
   ScanSource s{m_dicomPath, {}};
   s.load.series = std::to_string(index + 1);
   const btv::DicomSeries &series = scan.series[static_cast<std::size_t>(index)];
+  s.series = std::make_shared<const btv::DicomSeries>(series);
   m_pendingName = QFileInfo(m_dicomPath).fileName() + QStringLiteral(" — ") +
                   QString::fromStdString(series.modality + " " + series.description).trimmed();
   openScan(s);
@@ -130,6 +133,8 @@ void MainWindow::openScan(const ScanSource &source) {
   ConversionRequest r;
   r.source = source;
   r.tag = NewScan;
+  r.gpuBytes = view(0)->weightCapacity();
+  r.adaptChoices = true;
   for (ViewWidget *v : shownViews())
     if (std::find(r.choices.begin(), r.choices.end(), v->config().choice) == r.choices.end())
       r.choices.push_back(v->config().choice);
@@ -171,7 +176,7 @@ void MainWindow::applyCommandLine(const CommandLine &cl) {
 // --- background conversion ---------------------------------------------------------------------
 
 void MainWindow::onConversionStarted(const QString &what) {
-  m_stage->setText(tr("Opening %1…").arg(what));
+  m_stage->setText(what);
   m_progress->setValue(0);
   setProgressShown(true);
 }
@@ -184,7 +189,8 @@ void MainWindow::setProgressShown(bool shown) {
 
 void MainWindow::onProgress(double fraction, double eta, const QString &stage) {
   m_progress->setValue(static_cast<int>(fraction * 1000.0));
-  m_stage->setText(eta >= 0.0 ? tr("%1: %2 s left").arg(stage).arg(eta, 0, 'f', eta < 10 ? 1 : 0)
+  m_stage->setText(eta >= 0.0 ? tr("%1, about %2 s left")
+                                    .arg(stage, QLocale().toString(std::ceil(eta), 'f', 0))
                               : stage);
 }
 
@@ -208,27 +214,34 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
     return;
   }
   const bool newScan = result.request.tag == NewScan;
+  // A refilter of a scan that is no longer the one named goes into the cache only.
+  const bool current = newScan || (result.request.source.id() == m_source.id() &&
+                                   (result.scan == m_scan || result.request.source.isBtv()));
+  std::array<ViewConfig, 4> configs;
+  for (std::size_t i = 0; i < m_views.size(); ++i)
+    configs[i] = m_views[i]->config();
   if (newScan) {
     m_source = result.request.source;
     m_scan = result.scan;
     m_stats = result.stats;
     m_scanName = m_pendingName;
     m_pendingName.clear();
+    ++m_scanId;
+    m_warnings = result.warnings;
     m_panel->setStats(m_stats);
-    for (ViewWidget *v : m_views)
-      v->setScan(m_scan);
-    // Hidden views drop the old scan; shown again, they start as copies of the first view.
-    for (std::size_t i = static_cast<std::size_t>(m_layout); i < m_views.size(); ++i) {
-      m_views[i]->setVolume(nullptr, false);
-      m_shownChoice[i].reset();
-    }
     if (result.request.source.isBtv()) {
       // A .btv holds one conversion: every view shows it.
-      for (ViewWidget *v : m_views) {
-        ViewConfig c = v->config();
+      for (ViewConfig &c : configs)
         c.choice = result.request.choices.front();
-        v->setConfig(c);
-      }
+    }
+    // Choices too large for this GPU or memory were replaced before converting: say so.
+    for (const auto &[asked, used] : result.substitutions)
+      for (ViewConfig &c : configs)
+        if (c.choice == asked)
+          c.choice = used;
+    for (const QString &note : result.notes) {
+      log(note);
+      statusBar()->showMessage(note, 20000);
     }
     // New scans get new isovalues: --iso if given, else skin over bone.
     std::vector<Surface> surfaces;
@@ -238,12 +251,10 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
       surfaces = SurfacePresets::make(SurfacePresets::SkinOverBone, *m_stats);
     m_pendingSurfaces.reset();
     if (!surfaces.empty())
-      for (ViewWidget *v : m_views) {
-        ViewConfig c = v->config();
+      for (ViewConfig &c : configs) {
         c.surfaces = surfaces;
-        v->setConfig(ControlPanel::withFourSurfaces(c));
+        c = ControlPanel::withFourSurfaces(c);
       }
-    m_panel->setConfig(view(m_active)->config());
     // The sample lives in a temporary folder; remember it by its alias.
     addRecent(SampleScan::isExtracted(m_source.path) ? QStringLiteral(":sample") : m_source.path);
     if (m_scan) {
@@ -253,30 +264,64 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
               .arg(d[0])
               .arg(d[1])
               .arg(d[2])
-              .arg(static_cast<double>(m_stats->minimum))
-              .arg(static_cast<double>(m_stats->maximum)));
+              .arg(QLocale().toString(static_cast<double>(m_stats->minimum)))
+              .arg(QLocale().toString(static_cast<double>(m_stats->maximum))));
     }
   }
+  std::map<QString, std::shared_ptr<const btv::BTVolume>> converted;
   for (std::size_t i = 0; i < result.volumes.size(); ++i) {
     const auto &v = result.volumes[i];
     m_cache.insert(VolumeKey{result.request.source.id(), result.request.choices[i]}, v);
-    log(tr("Converted with %1: %2 MiB of weights")
+    if (current)
+      converted[result.request.choices[i].id()] = v;
+    log(tr("Converted with %1: %2 MiB of weights (%3)")
             .arg(result.request.choices[i].id())
-            .arg(static_cast<double>(v->weightBytes()) / (1 << 20), 0, 'f', 1));
+            .arg(QLocale().toString(static_cast<double>(v->weightBytes()) / (1 << 20), 'f', 1))
+            .arg(v->precision() == btv::Precision::Float16 ? QStringLiteral("fp16")
+                                                           : QStringLiteral("fp32")));
   }
-  assignVolumes(newScan);
+  assignVolumes(newScan, &configs, converted);
+  if (newScan) {
+    m_panel->setConfig(view(m_active)->config());
+    showScanWarnings();
+  }
   retranslateUi(); // window title
   requestMissing();
   emit conversionEnded(true);
 }
 
-void MainWindow::assignVolumes(bool resetCameras) {
+void MainWindow::assignVolumes(
+    bool resetCameras, const std::array<ViewConfig, 4> *configs,
+    const std::map<QString, std::shared_ptr<const btv::BTVolume>> &converted) {
   for (std::size_t i = 0; i < m_views.size(); ++i) {
     ViewWidget *v = m_views[i];
-    auto vol = m_cache.find(keyFor(v->config().choice));
-    if (vol && vol != v->volume()) {
-      v->setVolume(vol, resetCameras);
-      m_shownChoice[i] = v->config().choice;
+    const ViewConfig c = configs ? (*configs)[i] : v->config();
+    const bool shown = static_cast<int>(i) < m_layout;
+    // A conversion just made is used directly: the cache may already have evicted it.
+    std::shared_ptr<const btv::BTVolume> vol;
+    if (auto it = converted.find(c.choice.id()); it != converted.end())
+      vol = it->second;
+    else
+      vol = m_cache.find(keyFor(c.choice));
+    if (vol && shown) {
+      if (vol != v->volume() || v->content().scanId != m_scanId || !(c == v->config()) ||
+          resetCameras)
+        v->setContent(ViewContent{vol, m_scan, m_scanId, m_scanName, c.choice}, c,
+                      resetCameras || v->content().scanId != m_scanId);
+      m_shownChoice[i] = c.choice;
+    } else if (v->content().scanId != m_scanId) {
+      // This view shows (or held) another scan: it never stays up under this scan's name.
+      // Hidden views drop it; shown again, they start as copies of the first view.
+      ViewContent waiting;
+      if (shown) {
+        waiting.scanId = m_scanId;
+        waiting.scanName = m_scanName;
+        waiting.choice = c.choice;
+      }
+      v->setContent(std::move(waiting), c, false);
+      m_shownChoice[i].reset();
+    } else if (configs) {
+      v->setConfig(c);
     }
   }
   updateCaptions();
@@ -290,6 +335,7 @@ void MainWindow::requestMissing() {
   r.scan = m_scan;
   r.stats = m_stats;
   r.tag = Refilter;
+  r.gpuBytes = view(0)->weightCapacity();
   for (ViewWidget *v : shownViews()) {
     const FilterChoice c = v->config().choice;
     if (!m_cache.find(keyFor(c)) &&
@@ -357,7 +403,7 @@ void MainWindow::setLayoutMode(int n) {
   m_layoutActs[n == 1 ? 0 : (n == 2 ? 1 : 2)]->setChecked(true);
   if (m_active >= n)
     setActiveView(0);
-  assignVolumes(false);
+  assignVolumes(false, nullptr, {});
   for (int i = before; i < n; ++i)
     if (view(0)->volume())
       view(i)->setCamera(view(0)->camera());
@@ -390,7 +436,7 @@ void MainWindow::applyConfig(int index, const ViewConfig &config) {
     m_perspectiveAct->setChecked(config.perspective);
     (config.phong ? m_phongAct : m_goochAct)->setChecked(true);
   }
-  assignVolumes(false);
+  assignVolumes(false, nullptr, {});
   requestMissing();
   updateCaptions();
 }
@@ -595,7 +641,7 @@ void MainWindow::exportMeshDialog() {
   if (surfaces.size() > 1) {
     QStringList items;
     for (std::size_t i = 0; i < surfaces.size(); ++i)
-      items << tr("Isosurface %1 at %2").arg(i + 1).arg(static_cast<double>(surfaces[i].value));
+      items << tr("Isosurface %1 at %2").arg(i + 1).arg(QLocale().toString(surfaces[i].value));
     bool ok = false;
     const QString item =
         QInputDialog::getItem(this, tr("Export isosurface mesh"), tr("Isosurface to export:"),
@@ -605,10 +651,10 @@ void MainWindow::exportMeshDialog() {
     chosen = static_cast<std::size_t>(items.indexOf(item));
   }
   const float iso = surfaces[chosen].value;
-  log(tr("Exporting the isosurface at %1 to %2…").arg(static_cast<double>(iso)).arg(path));
+  log(tr("Exporting the isosurface at %1 to %2…").arg(QLocale().toString(iso), path));
   m_meshCancel = std::make_shared<btv::CancelToken>();
   m_progress->setValue(0);
-  m_stage->setText(tr("Exporting the isosurface at %1…").arg(static_cast<double>(iso)));
+  m_stage->setText(tr("Exporting the isosurface at %1…").arg(QLocale().toString(iso)));
   setProgressShown(true);
   // The window waits for the export before it goes, so the bar outlives it.
   QProgressBar *bar = m_progress;

@@ -49,12 +49,16 @@ public:
 
   FrameResult render(const FrameRequest &q) {
     FrameResult out;
+    out.identity = q.identity;
+    out.camera = q.camera;
+    out.config = q.config;
+    out.proxy = q.proxy;
     out.serial = q.serial;
     out.scale = q.scale;
     QElapsedTimer clock;
     clock.start();
-    btv::Result<QImage> img =
-        q.config.marchingCubes ? renderMesh(q, out.survivors) : renderBt(q, out.survivors);
+    btv::Result<QImage> img = q.config.marchingCubes || q.proxy ? renderMesh(q, out.survivors)
+                                                                : renderBt(q, out.survivors);
     out.milliseconds = static_cast<double>(clock.nsecsElapsed()) / 1e6;
     if (img)
       out.image = std::move(img).value();
@@ -161,6 +165,8 @@ RenderWorker::RenderWorker(QObject *parent)
   m_thread.start();
   QMetaObject::invokeMethod(m_context, [this] {
     const QString error = m_engine->start();
+    if (error.isEmpty())
+      m_weightCapacity = btv::weightCapacityBytes();
     {
       const std::lock_guard lock(m_mutex);
       m_glDescription = m_engine->description();

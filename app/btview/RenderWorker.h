@@ -29,9 +29,22 @@
 
 namespace btview {
 
+/// @brief What a frame shows: the scan, the converted volume and the filter it was rendered
+/// from. A view draws a frame only when its identity is the one the view names now (see
+/// ViewWidget::matches), so a frame of a previous scan can never be shown under a new one.
+struct FrameIdentity {
+  std::uint64_t scanId = 0;   ///< the window's serial of the loaded scan (0: none)
+  QString scanName;           ///< as the window names it (drawn on the view with the frame)
+  std::uint64_t volumeGeneration = 0; ///< the view's generation of the volume it shows
+  FilterChoice choice;
+  bool marchingCubes = false;
+  bool operator==(const FrameIdentity &) const = default;
+};
+
 /// @brief One frame to render: everything the render thread needs, copied (the volumes are
 /// shared and immutable).
 struct FrameRequest {
+  FrameIdentity identity;
   std::shared_ptr<const btv::BTVolume> volume;
   /// Generations rather than pointers identify what the GPU holds: a freed volume's address can
   /// come back for the next one.
@@ -46,6 +59,9 @@ struct FrameRequest {
   int maxTile = 2048;
   double scale = 1.0; ///< the frame's resolution relative to its view (reduced while dragging)
   std::uint64_t serial = 0;
+  /// An interactive preview: the flying-edges mesh of the scan at the same isovalues instead of
+  /// the exact ray-cast (drawn while a drag outpaces the exact frames).
+  bool proxy = false;
   /// Screenshots: the fraction of tiles rendered so far, and a token that stops between tiles.
   std::shared_ptr<std::atomic<double>> progress;
   std::shared_ptr<btv::CancelToken> cancel;
@@ -53,6 +69,10 @@ struct FrameRequest {
 
 /// @brief A rendered frame (or why there is none).
 struct FrameResult {
+  FrameIdentity identity; ///< what the frame shows, copied from its request
+  btv::Camera camera;     ///< the pose it was rendered in (the orientation letters follow it)
+  ViewConfig config;      ///< the surfaces it was rendered with
+  bool proxy = false;
   std::uint64_t serial = 0;
   double scale = 1.0;
   QImage image; ///< null when rendering failed
@@ -100,6 +120,9 @@ public:
   [[nodiscard]] QString glDescription() const;
   /// True while a frame is queued or being rendered.
   [[nodiscard]] bool busy() const;
+  /// The most weight bytes one upload can hold on this context's GPU (0 until the context
+  /// exists; see btv::weightCapacityBytes).
+  [[nodiscard]] std::uint64_t weightCapacity() const { return m_weightCapacity.load(); }
   /// Bytes of GPU buffers the render thread holds (after its last frame or release).
   [[nodiscard]] std::uint64_t gpuBytes() const { return m_gpuBytes.load(); }
 
@@ -120,6 +143,7 @@ private:
   bool m_scheduled = false, m_rendering = false;
   QString m_glDescription;
   std::atomic<std::uint64_t> m_gpuBytes{0};
+  std::atomic<std::uint64_t> m_weightCapacity{0};
 };
 
 } // namespace btview

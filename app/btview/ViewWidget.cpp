@@ -2,6 +2,7 @@
 
 #include "OrientationMarker.h"
 
+#include <QLocale>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
@@ -37,11 +38,22 @@ void ViewWidget::beginInteraction() {
   m_settle.start();
 }
 
+FrameIdentity ViewWidget::identity() const {
+  FrameIdentity id;
+  id.scanId = m_content.scanId;
+  id.scanName = m_content.scanName;
+  id.volumeGeneration = m_volumeGeneration;
+  id.choice = m_content.choice;
+  id.marchingCubes = m_config.marchingCubes;
+  return id;
+}
+
 FrameRequest ViewWidget::request(int width, int height, const QColor &background) const {
   FrameRequest q;
-  q.volume = m_volume;
+  q.identity = identity();
+  q.volume = m_content.volume;
   q.volumeGeneration = m_volumeGeneration;
-  q.scan = m_scan;
+  q.scan = m_content.scan;
   q.scanGeneration = m_scanGeneration;
   q.config = m_config;
   q.camera = m_camera;
@@ -54,37 +66,63 @@ FrameRequest ViewWidget::request(int width, int height, const QColor &background
 void ViewWidget::invalidate() {
   update();
   // Hidden views render when they are shown again.
-  if (!m_volume || !isVisible())
+  if (!m_content.volume || !isVisible())
     return;
   const qreal dpr = devicePixelRatioF();
-  // While interacting, aim at about 40 ms a frame: scale the resolution by the square root of
-  // the time ratio (pixels scale with its square), down to a quarter.
+  // While interacting, a drag whose exact frames take longer than kProxyAboveMs draws the
+  // preview (the flying-edges mesh of the scan) instead; either kind aims at about 40 ms a frame
+  // by scaling the resolution with the square root of the time ratio (pixels scale with its
+  // square), down to a quarter.
   constexpr double kInteractiveMs = 40.0;
+  const bool proxy = m_interacting && m_fullFrameMs > kProxyAboveMs && m_content.scan &&
+                     !m_config.marchingCubes;
+  const double frameMs = proxy ? m_proxyFrameMs : m_fullFrameMs;
   double scale = 1.0;
-  if (m_interacting && m_fullFrameMs > kInteractiveMs)
-    scale = std::clamp(std::sqrt(kInteractiveMs / m_fullFrameMs), 0.25, 1.0);
+  if (m_interacting && frameMs > kInteractiveMs)
+    scale = std::clamp(std::sqrt(kInteractiveMs / frameMs), 0.25, 1.0);
   FrameRequest q =
       request(std::max(1, static_cast<int>(std::lround(width() * dpr * scale))),
               std::max(1, static_cast<int>(std::lround(height() * dpr * scale))), m_background);
   q.scale = scale;
+  q.proxy = proxy;
   q.serial = ++m_serial;
   m_worker->submit(std::move(q));
 }
 
+void ViewWidget::dropImage() {
+  m_image = QImage();
+  m_shown = FrameResult{};
+  m_frameScale = 1.0;
+}
+
 void ViewWidget::onFrame(const FrameResult &result) {
+  if (!(result.identity == identity())) {
+    // Rendered for a scan, volume or filter the view no longer names: never shown. The frame
+    // of what it names now is queued behind it.
+    ++m_stats.dropped;
+    return;
+  }
   m_shownSerial = result.serial;
   if (result.image.isNull()) {
-    // Failures are shown, not retried in a loop; the next change tries again.
+    // Failures are shown, not retried in a loop; the next change tries again. The previous
+    // frame goes: the message is about what the view names now.
+    dropImage();
     m_error = result.error;
     emit renderError(m_error);
   } else {
     m_image = result.image;
     m_image.setDevicePixelRatio(devicePixelRatioF() * result.scale);
+    m_shown = result;
+    m_shown.image = QImage();
     m_frameScale = result.scale;
     m_stats.survivors = result.survivors;
     m_stats.milliseconds = result.milliseconds;
-    if (result.scale == 1.0)
+    if (result.proxy) {
+      m_proxyFrameMs = result.milliseconds / (result.scale * result.scale);
+      ++m_stats.proxies;
+    } else if (result.scale == 1.0) {
       m_fullFrameMs = result.milliseconds;
+    }
     ++m_stats.frames;
     m_error.clear();
   }
@@ -95,24 +133,50 @@ void ViewWidget::onFrame(const FrameResult &result) {
 void ViewWidget::paintEvent(QPaintEvent *) {
   QPainter painter(this);
   painter.fillRect(rect(), m_background);
-  if (m_volume && !m_image.isNull()) {
+  // Only a frame of what the view names now is drawn (onFrame drops the others, and a new scan,
+  // volume or filter forgets the frame on screen; this is the last guard).
+  const bool drawn = m_content.volume && !m_image.isNull() && m_shown.identity == identity();
+  if (drawn) {
     // The last frame stays up, scaled to the view, until the next one arrives.
     painter.setRenderHint(QPainter::SmoothPixmapTransform, true);
     painter.drawImage(QRectF(rect()), m_image);
   }
   const int captionHeight =
       m_caption.isEmpty() ? 0 : painter.fontMetrics().height() * (m_caption.count('\n') + 1) + 4;
-  if (m_volume)
-    OrientationMarker::paint(painter, rect(), m_camera, captionHeight);
+  // The letters follow the pose of the frame on screen, not the camera it is moving to.
+  if (drawn)
+    OrientationMarker::paint(painter, rect(), m_shown.camera, captionHeight);
   painter.setPen(QColor(220, 220, 220));
   if (!m_caption.isEmpty())
     painter.drawText(rect().adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop, m_caption);
-  const QString message = !m_error.isEmpty() ? m_error : (m_volume ? QString() : m_placeholder);
+  if (drawn) {
+    // The scan the frame was rendered from, from the frame itself.
+    const QRect corner = rect().adjusted(8, 6, -8, -6);
+    painter.drawText(corner, Qt::AlignLeft | Qt::AlignBottom, m_shown.identity.scanName);
+    QStringList badges;
+    if (m_shown.proxy)
+      badges << tr("Preview (flying edges); exact image when you let go");
+    if (!(m_shown.config.surfaces == m_config.surfaces) || m_serial != m_shownSerial)
+      badges << tr("Updating…");
+    if (!badges.isEmpty()) {
+      painter.setPen(QColor(255, 210, 120));
+      painter.drawText(corner, Qt::AlignRight | Qt::AlignBottom, badges.join(QLatin1Char('\n')));
+      painter.setPen(QColor(220, 220, 220));
+    }
+  }
+  QString waiting = m_placeholder;
+  if (!m_content.scanName.isEmpty()) // named, but its conversion has not arrived yet
+    waiting = tr("Converting %1 (%2)…").arg(m_content.scanName, m_content.choice.caption());
+  const QString message =
+      !m_error.isEmpty() ? m_error : (m_content.volume ? QString() : waiting);
   if (!message.isEmpty())
     painter.drawText(rect().adjusted(16, 16, -16, -16), Qt::AlignCenter | Qt::TextWordWrap,
                      message);
-  if (m_volume && m_image.isNull() && m_error.isEmpty())
-    painter.drawText(rect(), Qt::AlignCenter, tr("Rendering…"));
+  if (m_content.volume && !drawn && m_error.isEmpty())
+    painter.drawText(rect().adjusted(16, 16, -16, -16), Qt::AlignCenter | Qt::TextWordWrap,
+                     m_content.scanName.isEmpty()
+                         ? tr("Rendering…")
+                         : tr("Rendering %1…").arg(m_content.scanName));
   if (m_active) {
     painter.setPen(QPen(palette().highlight().color(), 2));
     painter.drawRect(rect().adjusted(1, 1, -1, -1));
@@ -133,29 +197,47 @@ void ViewWidget::showEvent(QShowEvent *) {
 void ViewWidget::hideEvent(QHideEvent *event) {
   // A view hidden by the layout (not a minimised window) gives its GPU buffers back; showing it
   // again uploads anew.
-  if (event->spontaneous() || !m_volume)
+  if (event->spontaneous() || !m_content.volume)
     return;
   m_worker->release();
   m_released = true;
 }
 
-void ViewWidget::setVolume(std::shared_ptr<const btv::BTVolume> volume, bool reset) {
-  const bool first = !m_volume;
-  if (volume != m_volume)
+void ViewWidget::setContent(ViewContent content, const ViewConfig &config, bool reset) {
+  const bool first = !m_content.volume;
+  const bool other = content.volume != m_content.volume || content.scanId != m_content.scanId ||
+                     !(content.choice == m_content.choice);
+  if (other)
     ++m_volumeGeneration;
-  m_volume = std::move(volume);
-  m_error.clear();
-  if (!m_volume)
-    m_image = QImage();
-  if (m_volume && (reset || first))
-    resetCamera();
+  if (content.scan != m_content.scan)
+    ++m_scanGeneration;
+  m_content = std::move(content);
+  m_config = config;
+  if (other) {
+    // Nothing of what the view showed before stays on screen.
+    dropImage();
+    m_error.clear();
+  }
+  if (m_content.volume && (reset || first)) {
+    resetCamera(); // also queues the frame
+    return;
+  }
   invalidate();
 }
 
+void ViewWidget::setVolume(std::shared_ptr<const btv::BTVolume> volume, bool reset) {
+  ViewContent c = m_content;
+  c.volume = std::move(volume);
+  if (!c.volume)
+    c = ViewContent{};
+  setContent(std::move(c), m_config, reset);
+}
+
 void ViewWidget::setScan(std::shared_ptr<const btv::ScalarVolume> scan) {
-  if (scan != m_scan)
-    ++m_scanGeneration;
-  m_scan = std::move(scan);
+  if (scan == m_content.scan)
+    return;
+  ++m_scanGeneration;
+  m_content.scan = std::move(scan);
   if (m_config.marchingCubes)
     invalidate();
 }
@@ -163,6 +245,8 @@ void ViewWidget::setScan(std::shared_ptr<const btv::ScalarVolume> scan) {
 void ViewWidget::setConfig(const ViewConfig &config) {
   if (config == m_config)
     return;
+  if (config.marchingCubes != m_config.marchingCubes)
+    dropImage(); // the other kind of view: its frame is not this one's
   m_config = config;
   invalidate();
 }
@@ -182,8 +266,8 @@ void ViewWidget::setStandardView(btv::StandardView view, double azimuth, double 
 }
 
 void ViewWidget::resetCamera() {
-  if (m_volume) {
-    m_camera = btv::Camera::standard(*m_volume, m_standard, m_azimuth, m_elevation);
+  if (m_content.volume) {
+    m_camera = btv::Camera::standard(*m_content.volume, m_standard, m_azimuth, m_elevation);
     m_camera.zoom = m_zoom;
   }
   invalidate();
@@ -212,7 +296,7 @@ void ViewWidget::setBackground(const QColor &color) {
 btv::Result<QImage> ViewWidget::renderOffscreen(int width, int height, const QColor &background,
                                                 int maxTile,
                                                 const std::function<bool(double)> &poll) {
-  if (!m_volume)
+  if (!m_content.volume)
     return btv::makeError(tr("screenshot: no volume is shown").toStdString());
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
     return btv::makeError(
@@ -228,7 +312,7 @@ void ViewWidget::mousePressEvent(QMouseEvent *event) {
 }
 
 void ViewWidget::mouseMoveEvent(QMouseEvent *event) {
-  if (!m_volume)
+  if (!m_content.volume)
     return;
   const QPoint pos = event->position().toPoint();
   const QPoint d = pos - m_lastPos;
@@ -263,7 +347,7 @@ void ViewWidget::mouseDoubleClickEvent(QMouseEvent *) {
 }
 
 void ViewWidget::wheelEvent(QWheelEvent *event) {
-  if (!m_volume)
+  if (!m_content.volume)
     return;
   const double steps = event->angleDelta().y() / 120.0;
   m_camera.zoom = std::clamp(m_camera.zoom * std::pow(1.15, steps), 0.05, 50.0);

@@ -20,10 +20,28 @@
 
 namespace btview {
 
+/// @brief What a view shows, as the window names it: a scan's converted volume, the scan itself
+/// (for the marching-cubes reference and the interactive preview), the scan's identity and the
+/// filter the volume was converted with. It changes as one: a view never pairs one scan's name
+/// with another scan's volume.
+struct ViewContent {
+  std::shared_ptr<const btv::BTVolume> volume;
+  std::shared_ptr<const btv::ScalarVolume> scan;
+  std::uint64_t scanId = 0;
+  QString scanName;
+  FilterChoice choice;
+};
+
 /// @brief Shows a BT volume's isosurfaces (or the marching-cubes reference), rendered by the
 /// view's RenderWorker on a thread of its own, and paints them with the overlay. The GUI thread
 /// never waits for the GPU: a new camera, configuration or size queues a frame, and the last
-/// frame stays on screen until the new one arrives. Moving an isovalue reruns the cull pass for
+/// frame of the same scan and filter stays on screen until the new one arrives. Every frame
+/// carries the identity of what it was rendered from (FrameIdentity); the view draws it only
+/// while that is what the view names, so after a new scan or filter the previous one's frames
+/// are never shown: the view says "Rendering…" until its own frame arrives. While a drag
+/// outpaces the exact frames (over 100 ms each) the view draws a marked preview, the
+/// flying-edges mesh of the scan, and the exact frame once the drag settles. The orientation
+/// letters always follow the pose of the frame on screen. Moving an isovalue reruns the cull pass for
 /// that surface only (the renderer caches the others).
 ///
 /// Mouse: left drag rotates, right or middle drag (or Shift + left) pans, the wheel zooms,
@@ -43,9 +61,15 @@ public:
   explicit ViewWidget(QWidget *parent = nullptr);
   ~ViewWidget() override;
 
-  /// Shows `volume` (null clears the view). `resetCamera` frames it from the current standard view.
+  /// Shows `content` with `config` in one step (a null volume clears the view). `resetCamera`
+  /// frames it from the current standard view. Frames of anything else are dropped from now on.
+  void setContent(ViewContent content, const ViewConfig &config, bool resetCamera);
+  [[nodiscard]] const ViewContent &content() const { return m_content; }
+  /// Shows `volume` of the scan the view already names (null clears the view).
   void setVolume(std::shared_ptr<const btv::BTVolume> volume, bool resetCamera);
-  [[nodiscard]] const std::shared_ptr<const btv::BTVolume> &volume() const { return m_volume; }
+  [[nodiscard]] const std::shared_ptr<const btv::BTVolume> &volume() const {
+    return m_content.volume;
+  }
   /// The scan the volume came from; the marching-cubes reference is extracted from it.
   void setScan(std::shared_ptr<const btv::ScalarVolume> scan);
   void setConfig(const ViewConfig &config);
@@ -70,13 +94,25 @@ public:
   btv::Result<QImage> renderOffscreen(int width, int height, const QColor &background,
                                       int maxTile = 2048,
                                       const std::function<bool(double)> &poll = {});
-  /// The last image shown (without the overlay).
+  /// The last image shown (without the overlay); null when the view has no frame of what it
+  /// names now.
   [[nodiscard]] const QImage &lastImage() const { return m_image; }
+  /// What the view names now, and what its frame on screen was rendered from.
+  [[nodiscard]] FrameIdentity identity() const;
+  [[nodiscard]] const FrameIdentity &shownIdentity() const { return m_shown.identity; }
+  /// True when the frame on screen is the interactive preview, not the exact ray-cast.
+  [[nodiscard]] bool showingProxy() const { return !m_image.isNull() && m_shown.proxy; }
+  /// The pose of the frame on screen (the orientation letters are drawn for it).
+  [[nodiscard]] const btv::Camera &shownCamera() const { return m_shown.camera; }
+  /// Drag frames slower than this (exact, full resolution) are replaced by the preview.
+  static constexpr double kProxyAboveMs = 100.0;
 
   struct FrameStats {
     std::vector<std::size_t> survivors;
     double milliseconds = 0.0;
-    int frames = 0; ///< frames rendered so far
+    int frames = 0;  ///< frames shown so far
+    int dropped = 0; ///< frames that arrived for something the view no longer names
+    int proxies = 0; ///< preview frames shown
   };
   [[nodiscard]] const FrameStats &stats() const { return m_stats; }
   /// Marks the view as being interacted with (for a while): frames render at reduced resolution.
@@ -87,6 +123,8 @@ public:
   [[nodiscard]] QString glDescription() const { return m_worker->glDescription(); }
   /// True while a frame is queued or being rendered.
   [[nodiscard]] bool rendering() const { return m_worker->busy(); }
+  /// The most weight bytes this view's GPU can hold in one upload (0 while unknown).
+  [[nodiscard]] std::uint64_t weightCapacity() const { return m_worker->weightCapacity(); }
   /// Bytes of GPU buffers this view holds now (none once a hidden view has released them).
   [[nodiscard]] std::uint64_t gpuBytes() const { return m_worker->gpuBytes(); }
 
@@ -112,12 +150,14 @@ private:
   /// Queues a frame of the current state at the view's size (reduced while interacting).
   void invalidate();
   void onFrame(const FrameResult &result);
+  /// Forgets the frame on screen (it shows something the view no longer names).
+  void dropImage();
 
   RenderWorker *m_worker = nullptr;
-  std::shared_ptr<const btv::ScalarVolume> m_scan;
+  ViewContent m_content;
   std::uint64_t m_scanGeneration = 1;
-  std::shared_ptr<const btv::BTVolume> m_volume;
   std::uint64_t m_volumeGeneration = 1;
+  FrameResult m_shown; ///< what the frame on screen is (its image is in m_image)
   ViewConfig m_config;
   btv::Camera m_camera;
   btv::StandardView m_standard = btv::StandardView::Anterior;
@@ -133,7 +173,7 @@ private:
   // full resolution follows once the interaction has settled.
   bool m_interacting = false;
   QTimer m_settle;
-  double m_fullFrameMs = 0.0, m_frameScale = 1.0;
+  double m_fullFrameMs = 0.0, m_proxyFrameMs = 0.0, m_frameScale = 1.0;
   FrameStats m_stats;
 };
 

@@ -590,4 +590,19 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   return img;
 }
 
+std::uint64_t weightCapacityBytes() {
+  GLint64 maxBlock = 0;
+  glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
+  if (maxBlock <= 0)
+    return 0;
+  std::uint64_t bytes = static_cast<std::uint64_t>(maxBlock) * kMaxWeightChunks;
+  if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) {
+    GLint availKiB = 0;
+    glGetIntegerv(0x9049 /* GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX */, &availKiB);
+    if (availKiB > 0)
+      bytes = std::min(bytes, static_cast<std::uint64_t>(availKiB) * 1024u);
+  }
+  return bytes;
+}
+
 } // namespace btv

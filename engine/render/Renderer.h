@@ -192,4 +192,9 @@ private:
 Result<bool> uploadFor(Renderer &renderer, const BTVolume &volume, float lowestIso,
                        const UploadOptions &options = {});
 
+/// @brief The most weight bytes one upload can hold in the current context: kMaxWeightChunks
+/// shader storage buffers of GL_MAX_SHADER_STORAGE_BLOCK_SIZE each, and no more than the free
+/// video memory where the driver says (GL_NVX_gpu_memory_info). 0 without a context.
+std::uint64_t weightCapacityBytes();
+
 } // namespace btv

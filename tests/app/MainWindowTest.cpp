@@ -748,8 +748,11 @@ void MainWindowTest::histogramMarkerMovesTheIsovalue() {
   const int frames = w.view(0)->stats().frames;
   const double fullMs = w.view(0)->stats().milliseconds;
   double smallest = 1.0;
-  auto watch = connect(w.view(0), &ViewWidget::frameRendered, this,
-                       [&](ViewWidget *v) { smallest = std::min(smallest, v->frameScale()); });
+  bool preview = false;
+  auto watch = connect(w.view(0), &ViewWidget::frameRendered, this, [&](ViewWidget *v) {
+    smallest = std::min(smallest, v->frameScale());
+    preview = preview || v->showingProxy();
+  });
   const QPointF from(h->xOf(before), h->height() / 2.0);
   const QPointF to(h->xOf(before) + 20.0, h->height() / 2.0);
   QMouseEvent press(QEvent::MouseButtonPress, from, h->mapToGlobal(from), Qt::LeftButton,
@@ -766,9 +769,15 @@ void MainWindowTest::histogramMarkerMovesTheIsovalue() {
   QVERIFY(std::abs(after - h->valueAt(to.x())) < 1.0f); // spin box rounding
   QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->stats().frames > frames, kTimeout);
   // The drag renders at reduced resolution (when a full frame is slow), then sharpens.
-  QTRY_VERIFY_WITH_TIMEOUT(!w.view(0)->rendering() && w.view(0)->frameScale() == 1.0, kTimeout);
+  // The drag shows the preview (exact frames over 100 ms) or reduced resolution (over 40 ms),
+  // then the exact frame at full resolution.
+  QTRY_VERIFY_WITH_TIMEOUT(!w.view(0)->rendering() && w.view(0)->frameScale() == 1.0 &&
+                               !w.view(0)->showingProxy(),
+                           kTimeout);
   disconnect(watch);
-  if (fullMs > 40.0)
+  if (fullMs > ViewWidget::kProxyAboveMs)
+    QVERIFY(preview);
+  else if (fullMs > 40.0)
     QVERIFY2(smallest < 1.0, qPrintable(QString::number(smallest)));
 }
 

@@ -1,0 +1,108 @@
+#include "FilterPlan.h"
+
+#include "core/Convolve.h"
+#include "filters/FilterLibrary.h"
+
+#include <QCoreApplication>
+#include <QLocale>
+#include <QStringList>
+
+namespace btview {
+
+namespace {
+QString tr(const char *text) {
+  return QCoreApplication::translate("btview::FilterPlanner", text);
+}
+
+/// Finest first: the order in which partitions are tried.
+constexpr btv::PartitionKind kPartitions[] = {btv::PartitionKind::FaceCentered,
+                                              btv::PartitionKind::FaceDivided,
+                                              btv::PartitionKind::Freudenthal};
+} // namespace
+
+QString FilterPlanner::mib(std::uint64_t bytes) {
+  return QCoreApplication::translate("btview::FilterPlanner", "%1 MiB")
+      .arg(QLocale().toString(static_cast<qulonglong>((bytes + (1u << 20) - 1) >> 20)));
+}
+
+FilterCost FilterPlanner::cost(const btv::IVec3 &dims, const FilterChoice &choice,
+                               std::uint64_t gpuBytes, std::uint64_t cpuBytes,
+                               std::uint64_t fp32LimitBytes) {
+  FilterCost c;
+  c.choice = choice;
+  auto filter = btv::FilterLibrary::get(choice.filter, choice.partition, choice.continuity);
+  if (!filter) {
+    c.fitsGpu = c.fitsCpu = false;
+    return c;
+  }
+  // One weight per distinct domain point: pointTypeCount() per storage voxel (dims per axis).
+  const std::uint64_t storage = static_cast<std::uint64_t>(std::max(dims[0], 1)) *
+                                static_cast<std::uint64_t>(std::max(dims[1], 1)) *
+                                static_cast<std::uint64_t>(std::max(dims[2], 1));
+  const std::uint64_t types =
+      static_cast<std::uint64_t>(filter.value()->partition().pointTypeCount());
+  const std::uint64_t bytes32 = storage * types * 4u;
+  c.fp16 = bytes32 > fp32LimitBytes;
+  c.weightBytes = c.fp16 ? bytes32 / 2 : bytes32;
+  c.cpuBytes = btv::estimateConvolutionBytes(
+      dims, *filter.value(), c.fp16 ? btv::Precision::Float16 : btv::Precision::Float32);
+  // Whole bricks per buffer leave a little of each buffer unused.
+  c.fitsGpu = gpuBytes == 0 || c.weightBytes + c.weightBytes / 50 <= gpuBytes;
+  c.fitsCpu = cpuBytes == 0 || c.cpuBytes <= cpuBytes;
+  return c;
+}
+
+FilterPlan FilterPlanner::plan(const btv::IVec3 &dims, const FilterChoice &requested,
+                               std::uint64_t gpuBytes, std::uint64_t cpuBytes,
+                               std::uint64_t fp32LimitBytes) {
+  FilterPlan p;
+  for (btv::PartitionKind kind : kPartitions) {
+    FilterChoice c = requested;
+    c.partition = kind;
+    if (!c.usable())
+      c.continuity = btv::Continuity::C0; // exact C1 exists only face-centred
+    p.alternatives.push_back(cost(dims, c, gpuBytes, cpuBytes, fp32LimitBytes));
+  }
+  auto describe = [](const FilterCost &c) {
+    return tr("%1: %2 (%3)")
+        .arg(FilterChoice::partitionName(c.choice.partition), mib(c.weightBytes),
+             c.fp16 ? QStringLiteral("fp16") : QStringLiteral("fp32"));
+  };
+  QStringList all;
+  for (const FilterCost &c : p.alternatives)
+    all << describe(c) + (c.fits() ? QString() : tr(", does not fit"));
+  const QString limits =
+      tr("this GPU holds %1 of weights, and %2 of memory is free for the conversion")
+          .arg(gpuBytes ? mib(gpuBytes) : tr("an unknown amount"),
+               cpuBytes ? mib(cpuBytes) : tr("an unknown amount"));
+  const FilterCost asked = cost(dims, requested, gpuBytes, cpuBytes, fp32LimitBytes);
+  if (asked.fits()) {
+    p.chosen = asked;
+    return p;
+  }
+  const QString size = tr("%1 × %2 × %3").arg(dims[0]).arg(dims[1]).arg(dims[2]);
+  for (const FilterCost &c : p.alternatives)
+    if (c.fits()) {
+      p.chosen = c;
+      p.changed = true;
+      p.message = tr("The scan (%1 samples) is too large for the %2 partition: %3. Using %4 "
+                     "instead. The partitions: %5.")
+                      .arg(size, FilterChoice::partitionName(requested.partition), limits,
+                           FilterChoice::partitionName(c.choice.partition),
+                           all.join(QStringLiteral("; ")));
+      p.refusal = tr("The scan (%1 samples) is too large for the %2 partition: %3. The "
+                     "partitions: %4. Choose one that fits; the view keeps what it shows.")
+                      .arg(size, FilterChoice::partitionName(requested.partition), limits,
+                           all.join(QStringLiteral("; ")));
+      return p;
+    }
+  p.possible = false;
+  p.chosen = asked;
+  p.message = tr("The scan (%1 samples) is too large to convert whole with any partition: %2. "
+                 "The partitions: %3. Crop the scan, or open a subset of its slices.")
+                  .arg(size, limits, all.join(QStringLiteral("; ")));
+  p.refusal = p.message;
+  return p;
+}
+
+} // namespace btview

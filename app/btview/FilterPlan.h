@@ -1,0 +1,62 @@
+#pragma once
+/// @file FilterPlan.h
+/// @brief Before any conversion: how large the converted volume of a scan will be for a filter
+/// choice, whether it fits this machine's memory and GPU, and which choice to fall back to.
+
+#include "FilterChoice.h"
+
+#include "core/Kernels.h"
+
+#include <QString>
+
+#include <cstdint>
+#include <vector>
+
+namespace btview {
+
+/// @brief What one (filter, partition, precision) costs on a scan.
+struct FilterCost {
+  FilterChoice choice;
+  bool fp16 = false;
+  std::uint64_t weightBytes = 0; ///< the converted weights (also what the GPU holds, unpruned)
+  std::uint64_t cpuBytes = 0;    ///< the convolution's peak (padded scan plus weights)
+  bool fitsGpu = true, fitsCpu = true;
+  [[nodiscard]] bool fits() const { return fitsGpu && fitsCpu; }
+};
+
+/// @brief The plan for converting a scan: the choice to use, and why.
+struct FilterPlan {
+  FilterCost chosen;
+  bool changed = false; ///< the requested choice did not fit; `chosen` is the one that does
+  bool possible = true; ///< something fits at all
+  /// For the user: what was chosen and why, or why nothing fits, with the alternatives.
+  QString message;
+  /// For a choice the user made explicitly, which is not replaced: why it cannot be converted.
+  QString refusal;
+  std::vector<FilterCost> alternatives; ///< every partition, with its cost
+};
+
+/// @brief Estimates conversion sizes from the scan's dims alone (no convolution) and picks a
+/// choice that fits. The GPU holds at most `gpuBytes` of weights (0: unknown, not checked); the
+/// convolution may use at most `cpuBytes` (0: unknown). Weights above `fp32LimitBytes` are stored
+/// as fp16. The estimate is of the unpruned volume, so it never promises what cannot be uploaded.
+///
+/// Usage:
+/// @code
+///   FilterPlan p = FilterPlanner::plan(dims, requested, worker->weightCapacity(), avail / 2);
+///   if (!p.possible) showError(p.message);
+///   else if (p.changed) log(p.message);
+/// @endcode
+class FilterPlanner {
+public:
+  static FilterCost cost(const btv::IVec3 &scanDims, const FilterChoice &choice,
+                         std::uint64_t gpuBytes, std::uint64_t cpuBytes,
+                         std::uint64_t fp32LimitBytes);
+  static FilterPlan plan(const btv::IVec3 &scanDims, const FilterChoice &requested,
+                         std::uint64_t gpuBytes, std::uint64_t cpuBytes,
+                         std::uint64_t fp32LimitBytes);
+  /// "1180 MiB"
+  static QString mib(std::uint64_t bytes);
+};
+
+} // namespace btview
