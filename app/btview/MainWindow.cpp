@@ -49,9 +49,10 @@ const char *const kLanguages[] = {"en", "de", "fr"};
 
 MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   setObjectName(QStringLiteral("MainWindow"));
-  // Converted volumes stay cached within a quarter of the free memory (at most 4 GiB).
+  // Converted volumes of the current scan stay cached within a sixth of the free memory (at most
+  // 2 GiB); opening another scan drops the previous one's.
   if (const std::uint64_t avail = btv::availableMemoryBytes(); avail > 0)
-    m_cache.setBudget(std::min<std::uint64_t>(avail / 4, 4ull << 30));
+    m_cache.setBudget(std::min<std::uint64_t>(avail / 6, 2ull << 30));
   setAcceptDrops(true);
   auto *central = new QWidget(this);
   m_grid = new QGridLayout(central);

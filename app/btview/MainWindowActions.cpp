@@ -11,6 +11,8 @@
 #include "SeriesDialog.h"
 #include "SurfacePresets.h"
 
+#include "core/Convolve.h"
+
 #include <QLocale>
 #include <QApplication>
 #include <QClipboard>
@@ -60,6 +62,11 @@ void MainWindow::openPath(const QString &path) {
     return;
   }
   const QFileInfo info(path);
+  if (btv::detectFormat(path.toStdString()) == btv::ScanFormat::Synthetic) {
+    m_pendingName = path; // ml:N, sphere:N
+    openScan(ScanSource{path, {}});
+    return;
+  }
   if (!info.exists()) {
     showError(tr("%1: no such file or folder").arg(path));
     return;
@@ -280,8 +287,11 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
             .arg(v->precision() == btv::Precision::Float16 ? QStringLiteral("fp16")
                                                            : QStringLiteral("fp32")));
   }
+  if (newScan)
+    m_cache.retainScan(m_source.id());
   assignVolumes(newScan, &configs, converted);
   if (newScan) {
+    btv::returnFreedMemory(); // the previous scan's samples and volumes
     m_panel->setConfig(view(m_active)->config());
     showScanWarnings();
   }

@@ -4,6 +4,7 @@
 #include "MarchingCubes.h"
 #include "SceneRender.h"
 
+#include "core/Convolve.h"
 #include "render/HeadlessContext.h"
 
 #include <QCoreApplication>
@@ -92,6 +93,7 @@ private:
       if (auto s = btv::uploadFor(*m_renderer, *q.volume, lowest); !s)
         return s.error();
       m_uploadedGeneration = q.volumeGeneration;
+      btv::returnFreedMemory(); // the previous upload's staging and (on llvmpipe) its buffers
     }
     return btv::Ok{};
   }

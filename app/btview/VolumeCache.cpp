@@ -24,6 +24,10 @@ std::uint64_t VolumeCache::bytes() const {
   return total;
 }
 
+void VolumeCache::retainScan(const QString &scan) {
+  m_entries.remove_if([&](const Entry &e) { return e.key.scan != scan; });
+}
+
 void VolumeCache::setBudget(std::uint64_t bytes) {
   m_budget = bytes;
   evict();

@@ -42,6 +42,9 @@ public:
   /// just inserted always stays, even when it alone exceeds the budget.
   void insert(const VolumeKey &key, std::shared_ptr<const btv::BTVolume> volume);
   void clear() { m_entries.clear(); }
+  /// Drops the volumes of every scan but `scan` (a new scan was opened: the others' volumes
+  /// would only be used again by reopening them, which reads them anew).
+  void retainScan(const QString &scan);
 
   [[nodiscard]] std::uint64_t bytes() const;
   [[nodiscard]] std::size_t size() const { return m_entries.size(); }

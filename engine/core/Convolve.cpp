@@ -10,6 +10,10 @@
 #include <sstream>
 #include <string>
 
+#if __has_include(<malloc.h>)
+#include <malloc.h> // malloc_trim (glibc)
+#endif
+
 namespace btv {
 
 namespace {
@@ -224,6 +228,12 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
         }
       }
   return out;
+}
+
+void returnFreedMemory() {
+#if __has_include(<malloc.h>) && defined(__GLIBC__)
+  malloc_trim(0);
+#endif
 }
 
 } // namespace btv

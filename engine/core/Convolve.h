@@ -45,6 +45,9 @@ std::uint64_t estimateConvolutionBytes(const IVec3 &scanDims, const BTVolume &fi
                                        Precision precision);
 /// Physical memory currently available to the process, in bytes (0 if unknown).
 std::uint64_t availableMemoryBytes();
+/// Hands memory that was freed back to the system (glibc keeps freed large blocks in its heap
+/// otherwise, so a closed scan would stay in the resident size). Cheap; call after large frees.
+void returnFreedMemory();
 
 /// Convolves `scan` with the BT filter. Runs on all cores, reports progress, and returns an error
 /// (without allocating) if the memory estimate does not fit, or "cancelled" if cancelled.

@@ -12,6 +12,9 @@
 #include "ScreenshotDialog.h"
 #include "SeriesDialog.h"
 
+#include "render/HeadlessContext.h"
+#include "render/Renderer.h"
+
 #include <QApplication>
 #include <QCheckBox>
 #include <QClipboard>
@@ -43,6 +46,7 @@
 #include <QTreeWidget>
 
 #include <cstring>
+#include <fstream>
 #include <set>
 
 namespace btview {
@@ -100,6 +104,67 @@ template <typename T, typename F> std::unique_ptr<QTimer> whenModal(F answer) {
   });
   timer->start();
   return timer;
+}
+
+/// The view's frame rendered again, independently: a headless context and renderer of the
+/// test's own, the view's volume, configuration and the pose of the frame on screen.
+QImage batchRender(const ViewWidget *v) {
+  auto ctx = btv::HeadlessContext::create();
+  if (!ctx)
+    return {};
+  auto r = btv::Renderer::create();
+  if (!r || !btv::uploadFor(*r.value(), *v->volume(), v->config().lowestValue()))
+    return {};
+  auto img = SceneRender::render(*r.value(), v->shownCamera(), v->config(),
+                                 v->lastImage().width(), v->lastImage().height(), Qt::black);
+  return img ? img.value() : QImage();
+}
+
+/// Fraction of pixels whose channels differ by more than `tolerance`.
+double differingFraction(const QImage &a, const QImage &b, int tolerance = 8) {
+  if (a.size() != b.size())
+    return 1.0;
+  const QImage x = a.convertToFormat(QImage::Format_RGBA8888);
+  const QImage y = b.convertToFormat(QImage::Format_RGBA8888);
+  std::size_t bad = 0;
+  for (int j = 0; j < x.height(); ++j)
+    for (int i = 0; i < x.width(); ++i) {
+      const QRgb p = x.pixel(i, j), q = y.pixel(i, j);
+      bad += std::abs(qRed(p) - qRed(q)) > tolerance || std::abs(qGreen(p) - qGreen(q)) > tolerance ||
+             std::abs(qBlue(p) - qBlue(q)) > tolerance;
+    }
+  return static_cast<double>(bad) / (x.width() * x.height());
+}
+
+/// A second window, in one view with the quick Freudenthal B-spline, for tests that open scans
+/// of their own: the main window's state and recent files stay as the other tests left them.
+std::unique_ptr<MainWindow> freshWindow() {
+  auto w = std::make_unique<MainWindow>();
+  w->resize(520, 400);
+  w->show();
+  if (!QTest::qWaitForWindowExposed(w.get()))
+    return nullptr;
+  w->setLayoutMode(1);
+  ViewConfig c = w->view(0)->config();
+  c.choice = kBSpline;
+  c.marchingCubes = false;
+  w->applyConfig(0, c);
+  return w;
+}
+
+/// Resident memory of this process now (VmRSS), in bytes.
+std::uint64_t residentBytes() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "VmRSS:") {
+      std::uint64_t kib = 0;
+      status >> kib;
+      return kib * 1024u;
+    }
+    status.ignore(1 << 16, '\n');
+  }
+  return 0;
 }
 } // namespace
 
@@ -215,6 +280,50 @@ void MainWindowTest::dragRendersAtReducedResolutionThenFull() {
   disconnect(watch);
   QVERIFY(v->camera().forward != original.forward);
   v->setCamera(original);
+}
+
+void MainWindowTest::dragShowsPreviewThenExactFrame() {
+  ViewWidget *v = m_window->view(0);
+  QTRY_VERIFY_WITH_TIMEOUT(!v->rendering(), kTimeout);
+  v->setCamera(v->camera()); // an exact full frame, timed
+  QTRY_VERIFY_WITH_TIMEOUT(!v->rendering() && v->frameScale() == 1.0, kTimeout);
+  const double exactMs = v->stats().milliseconds;
+  if (exactMs <= ViewWidget::kProxyAboveMs)
+    QSKIP("exact frames are fast here: drags show them, not the preview");
+  // A drag of a second and a half, a move every 50 ms, as a hand would.
+  std::vector<double> previewMs;
+  bool lettersFollow = true;
+  auto watch = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
+    if (v->showingProxy())
+      previewMs.push_back(v->stats().milliseconds);
+    // The letters are drawn for the frame on screen: its pose is the one it was rendered in.
+    lettersFollow = lettersFollow && v->shownIdentity() == v->identity();
+  });
+  QTest::mousePress(v, Qt::LeftButton, Qt::NoModifier, QPoint(40, 40));
+  for (int i = 1; i <= 30; ++i) {
+    const QPointF at(40 + 2 * i, 40 + i / 3);
+    QMouseEvent move(QEvent::MouseMove, at, v->mapToGlobal(at), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(v, &move);
+    QTest::qWait(50);
+  }
+  QTest::mouseRelease(v, Qt::LeftButton, Qt::NoModifier, QPoint(100, 50));
+  QTRY_VERIFY_WITH_TIMEOUT(!v->rendering() && !v->showingProxy() && v->frameScale() == 1.0,
+                           kTimeout);
+  disconnect(watch);
+  QVERIFY(lettersFollow);
+  // Previews were shown, each far cheaper than an exact frame (the first includes extracting the
+  // mesh), and the drag ended on the exact frame at the final pose.
+  QVERIFY(!previewMs.empty());
+  std::sort(previewMs.begin(), previewMs.end());
+  const double median = previewMs[previewMs.size() / 2];
+  qInfo("exact frame %.0f ms; %zu previews, median %.0f ms", exactMs, previewMs.size(), median);
+  QVERIFY2(median < exactMs / 2, qPrintable(QStringLiteral("%1 vs %2").arg(median).arg(exactMs)));
+  QVERIFY(v->shownCamera().forward.isApprox(v->camera().forward));
+  const QImage batch = batchRender(v);
+  QVERIFY(!batch.isNull());
+  const double diff = differingFraction(v->lastImage(), batch);
+  QVERIFY2(diff < 0.01, qPrintable(QString::number(diff)));
 }
 
 void MainWindowTest::layout2x2WithAnotherFilter() {
@@ -628,6 +737,25 @@ void MainWindowTest::germanMenus() {
   QTRY_COMPARE(combo->itemText(0), QStringLiteral("Gooch (cool to warm)"));
 }
 
+void MainWindowTest::qtDialogsTranslated() {
+  // Qt's own strings (standard buttons, file dialogs) follow the interface language too.
+  MainWindow &w = *m_window;
+  const std::pair<const char *, QString> expected[] = {{"de", QStringLiteral("Abbrechen")},
+                                                       {"fr", QStringLiteral("Annuler")}};
+  for (const auto &[code, cancel] : expected) {
+    w.setLanguage(QString::fromLatin1(code));
+    QDialogButtonBox box(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    QCOMPARE(box.button(QDialogButtonBox::Cancel)->text().remove(QLatin1Char('&')), cancel);
+    // Numbers in the interface language: a decimal comma in both.
+    QCOMPARE(QLocale().toString(0.5, 'f', 1), QStringLiteral("0,5"));
+  }
+  w.setLanguage(QStringLiteral("en"));
+  QDialogButtonBox box(QDialogButtonBox::Cancel);
+  QCOMPARE(box.button(QDialogButtonBox::Cancel)->text().remove(QLatin1Char('&')),
+           QStringLiteral("Cancel"));
+  QCOMPARE(QLocale().toString(0.5, 'f', 1), QStringLiteral("0.5"));
+}
+
 void MainWindowTest::dicomFolderWithSeriesPicker() {
   MainWindow &w = *m_window;
   // Two series in one folder: a CT and an MR, each in its own subfolder.
@@ -779,6 +907,145 @@ void MainWindowTest::histogramMarkerMovesTheIsovalue() {
     QVERIFY(preview);
   else if (fullMs > 40.0)
     QVERIFY2(smallest < 1.0, qPrintable(QString::number(smallest)));
+}
+
+void MainWindowTest::newScanNeverShowsThePrevious() {
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  ViewWidget *v = w.view(0);
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  // Scan A: the sample head CT.
+  w.openSample();
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  const std::uint64_t a = w.scanId();
+  QTRY_VERIFY_WITH_TIMEOUT(v->shownIdentity().scanId == a && !v->rendering(), kTimeout);
+  // Every frame drawn from here on must be of the scan the window names at that moment.
+  int wrong = 0, shownOfB = 0;
+  std::uint64_t b = 0;
+  auto watch = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
+    wrong += v->shownIdentity().scanId != w.scanId();
+    shownOfB += b != 0 && v->shownIdentity().scanId == b;
+  });
+  // Scan B, a different one, opened while A's frames are still rendering.
+  bool aWasRendering = false;
+  int droppedBefore = 0;
+  auto named = connect(&w, &MainWindow::conversionEnded, v, [&](bool ok) {
+    if (!ok)
+      return;
+    b = w.scanId();
+    aWasRendering = v->rendering();
+    droppedBefore = v->stats().dropped;
+    // From the moment B is named, nothing of A is on screen: B's frame or "Rendering…".
+    QVERIFY(v->lastImage().isNull() || v->shownIdentity().scanId == b);
+  });
+  const int before = ended.count();
+  w.openScan(ScanSource{QStringLiteral("sphere:40"), {}});
+  for (int i = 0; i < 4; ++i) // A's frames in flight: camera changes queue them
+    v->setCamera(v->camera());
+  QVERIFY(v->rendering());
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == before + 1, kTimeout);
+  QCOMPARE(ended.last().first().toBool(), true);
+  QVERIFY(b != a);
+  QCOMPARE(v->content().scanId, b);
+  QTRY_VERIFY_WITH_TIMEOUT(shownOfB > 0 && !v->rendering(), kTimeout);
+  disconnect(watch);
+  disconnect(named);
+  QCOMPARE(wrong, 0);
+  if (aWasRendering)
+    QVERIFY(v->stats().dropped >= droppedBefore); // A's frame came back and was not shown
+  QCOMPARE(v->shownIdentity().scanName, w.scanName());
+  QVERIFY(w.scan()->dims == Eigen::Vector3i(40, 40, 40));
+  // What is on screen is B, as an independent render of B draws it.
+  const QImage batch = batchRender(v);
+  QVERIFY(!batch.isNull());
+  QVERIFY(content(v->lastImage()).first > 0.02);
+  const double diff = differingFraction(v->lastImage(), batch);
+  QVERIFY2(diff < 0.01, qPrintable(QString::number(diff)));
+}
+
+void MainWindowTest::cancelInEveryPhase() {
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  {
+    // What must survive the cancels: a scan on screen.
+    QSignalSpy ended(&w, &MainWindow::conversionEnded);
+    w.openScan(ScanSource{QStringLiteral("sphere:32"), {}});
+    QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1 && w.view(0)->volume(), kTimeout);
+  }
+  QTemporaryDir dir;
+  btv::test::SeriesSpec ct;
+  ct.slices = 40;
+  QVERIFY(!btv::test::writeSeries(dir.path().toStdString(), ct).empty());
+  const auto phases = {QStringLiteral("Reading slice"), QStringLiteral("Converting with")};
+  for (const QString &phase : phases) {
+    const auto scanBefore = w.scan();
+    const auto volumeBefore = w.view(0)->volume();
+    const std::uint64_t idBefore = w.scanId();
+    const QString nameBefore = w.scanName();
+    bool cancelled = false;
+    auto watch = connect(&w.converter(), &Converter::progress, this,
+                         [&](double, double, const QString &stage) {
+                           if (!cancelled && stage.startsWith(phase)) {
+                             cancelled = true;
+                             auto *button = w.findChild<QPushButton *>(QStringLiteral("cancelButton"));
+                             QVERIFY(button && button->isVisible());
+                             QTest::mouseClick(button, Qt::LeftButton);
+                           }
+                         });
+    QSignalSpy ended(&w, &MainWindow::conversionEnded);
+    w.openPath(dir.path());
+    QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+    disconnect(watch);
+    QVERIFY2(cancelled, qPrintable(phase));
+    QCOMPARE(ended.first().first().toBool(), false);
+    // The previous state, whole: scan, volume, name and identity.
+    QCOMPARE(w.scan(), scanBefore);
+    QCOMPARE(w.view(0)->volume(), volumeBefore);
+    QCOMPARE(w.scanId(), idBefore);
+    QCOMPARE(w.scanName(), nameBefore);
+    QVERIFY(w.logText().contains(QStringLiteral("Cancelled")));
+    QVERIFY(!errorBox(&w));
+  }
+}
+
+void MainWindowTest::memoryStaysWithinBudget() {
+  // Eight scans opened one after another: the converted volumes stay within the cache's budget
+  // (least recently used out), and what an evicted scan held is really freed.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  const std::uint64_t budget = 48ull << 20;
+  w.cache().setBudget(budget);
+  const QStringList scans = {"sphere:56", "ml:49", "sphere:60", "ml:53",
+                             "sphere:52", "ml:57", "sphere:64", "ml:45"};
+  std::uint64_t first = 0, peak = 0, largest = 0;
+  for (int i = 0; i < scans.size(); ++i) {
+    QSignalSpy ended(&w, &MainWindow::conversionEnded);
+    w.openScan(ScanSource{scans[i], {}});
+    QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+    QCOMPARE(ended.first().first().toBool(), true);
+    QTRY_VERIFY2_WITH_TIMEOUT(
+        w.view(0)->shownIdentity().scanId == w.scanId() && !w.view(0)->rendering(),
+        qPrintable(w.logText().right(600)), kTimeout);
+    QVERIFY(w.cache().bytes() <= std::max<std::uint64_t>(budget, w.view(0)->volume()->weightBytes()));
+    const std::uint64_t rss = residentBytes();
+    largest = std::max(largest, w.view(0)->volume()->weightBytes() +
+                                    w.scan()->sampleCount() * sizeof(float));
+    if (i == 0)
+      first = rss;
+    peak = std::max(peak, rss);
+    qInfo("%s: RSS %.0f MiB, cache %.0f MiB", qPrintable(scans[i]), rss / 1048576.0,
+          w.cache().bytes() / 1048576.0);
+  }
+  // Beyond the first scan, growth is bounded by the cache's budget plus one scan's working set
+  // (its samples, its weights and their GPU copy, which llvmpipe keeps in system memory), with
+  // slack for the allocator: not by the number of scans opened.
+  const std::uint64_t allowed = budget + 2 * largest + (64ull << 20);
+  QVERIFY2(peak - first <= allowed, qPrintable(QStringLiteral("grew %1 MiB, allowed %2 MiB")
+                                                   .arg((peak - first) >> 20)
+                                                   .arg(allowed >> 20)));
 }
 
 void MainWindowTest::aboutNamesTheVersions() {

@@ -24,6 +24,7 @@ private slots:
   void skinOverBonePreset();
   void zoomMagnifiesWithoutClipping();
   void dragRendersAtReducedResolutionThenFull();
+  void dragShowsPreviewThenExactFrame();
   void layout2x2WithAnotherFilter();
   void screenshotCarriesMetadata();
   void marchingCubesReference();
@@ -36,9 +37,13 @@ private slots:
   void cancelKeepsThePreviousView();
   void truncatedFileShowsAnError();
   void germanMenus();
+  void qtDialogsTranslated();
   void dicomFolderWithSeriesPicker();
   void rawFileDroppedThroughTheDialog();
   void histogramMarkerMovesTheIsovalue();
+  void newScanNeverShowsThePrevious();
+  void cancelInEveryPhase();
+  void memoryStaysWithinBudget();
   void aboutNamesTheVersions();
   void batchScreenshot();
   void cleanupTestCase();
