@@ -58,7 +58,7 @@ set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_HOMEPAGE ${PROJECT_HOMEPAGE_URL})
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # The GL driver is loaded at run time through libglvnd, so shlibdeps cannot see it.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri, libegl-mesa0")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri, libegl-mesa0, qt6-translations-l10n")
 # CPack puts the summary first as the synopsis and indents these lines; an empty line becomes
 # the " ." paragraph separator.
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION

@@ -21,8 +21,10 @@ constexpr btv::PartitionKind kPartitions[] = {btv::PartitionKind::FaceCentered,
 } // namespace
 
 QString FilterPlanner::mib(std::uint64_t bytes) {
+  QLocale locale;
+  locale.setNumberOptions(QLocale::OmitGroupSeparator);
   return QCoreApplication::translate("btview::FilterPlanner", "%1 MiB")
-      .arg(QLocale().toString(static_cast<qulonglong>((bytes + (1u << 20) - 1) >> 20)));
+      .arg(locale.toString(static_cast<qulonglong>((bytes + (1u << 20) - 1) >> 20)));
 }
 
 FilterCost FilterPlanner::cost(const btv::IVec3 &dims, const FilterChoice &choice,

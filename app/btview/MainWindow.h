@@ -151,6 +151,8 @@ private:
   /// Copies the active view, or the whole layout, at the window's size.
   void copyToClipboard(bool wholeLayout);
   void exportMeshDialog();
+  /// "<scan>_<filter>[_<what>]_<date>.<extension>" in the last folder saved to.
+  [[nodiscard]] QString suggestedFileName(const QString &what, const QString &extension) const;
   void showAbout();
   /// Help > User Guide: docs/user-guide.md, compiled in.
   void showUserGuide();
@@ -202,6 +204,7 @@ private:
   QString m_pendingName;                                 ///< display name of the scan being opened
   std::optional<std::vector<Surface>> m_pendingSurfaces; ///< from --iso, for the next scan
   QStringList m_recent;
+  QString m_lastSaveDir;
   QFutureWatcher<std::shared_ptr<btv::Result<btv::DicomScan>>> m_dicomWatcher;
   /// Cancels the DICOM folder search (Esc, the Cancel button, closing the window).
   std::shared_ptr<btv::CancelToken> m_dicomCancel;

@@ -16,7 +16,9 @@
 #include <QLocale>
 #include <QApplication>
 #include <QClipboard>
+#include <QDate>
 #include <QDir>
+#include <QRegularExpression>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGridLayout>
@@ -599,12 +601,32 @@ void MainWindow::saveScreenshotDialog() {
   ScreenshotDialog d(view(m_active)->size() * dpr, centralWidget()->size() * dpr, this);
   if (d.exec() != QDialog::Accepted)
     return;
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), QString(),
-                                                    tr("PNG images (*.png)"));
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Save screenshot"),
+      suggestedFileName(d.wholeLayout() && m_layout > 1 ? QStringLiteral("layout") : QString(),
+                        QStringLiteral("png")),
+      tr("PNG images (*.png)"));
   if (path.isEmpty())
     return;
+  m_lastSaveDir = QFileInfo(path).absolutePath();
   saveScreenshot(path.endsWith(QLatin1String(".png"), Qt::CaseInsensitive) ? path : path + ".png",
                  d.imageSize(), d.wholeLayout(), d.transparent());
+}
+
+QString MainWindow::suggestedFileName(const QString &what, const QString &extension) const {
+  // "<scan>_<filter>[_<what>]_<date>.<ext>" in the last folder used (or the home folder), with
+  // only characters every file system takes.
+  QString scan = m_scanName.isEmpty() ? QStringLiteral("btview") : m_scanName;
+  const FilterChoice &c = view(m_active)->config().choice;
+  QStringList parts{scan, view(m_active)->config().marchingCubes ? QStringLiteral("marching-cubes")
+                                                                 : c.id().replace(':', '-')};
+  if (!what.isEmpty())
+    parts << what;
+  parts << QDate::currentDate().toString(QStringLiteral("yyyy-MM-dd"));
+  QString name = parts.join(QLatin1Char('_'));
+  name.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9._+-]+")), QStringLiteral("-"));
+  const QString dir = m_lastSaveDir.isEmpty() ? QDir::homePath() : m_lastSaveDir;
+  return QDir(dir).filePath(name + QLatin1Char('.') + extension);
 }
 
 void MainWindow::copyToClipboard(bool wholeLayout) {
@@ -635,13 +657,8 @@ void MainWindow::exportMeshDialog() {
   }
   if (m_meshWatcher.isRunning())
     return;
-  const QString path = QFileDialog::getSaveFileName(
-      this, tr("Export isosurface mesh"), QString(),
-      tr("Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)"));
-  if (path.isEmpty())
-    return;
-  // With several surfaces, ask which; the first opaque one (bone under translucent skin) is the
-  // default.
+  // With several surfaces, ask which first (the file name can then say it); the first opaque
+  // one (bone under translucent skin) is the default.
   std::size_t chosen = 0;
   for (std::size_t i = 0; i < surfaces.size(); ++i)
     if (surfaces[i].opacity >= 1.0f) {
@@ -660,6 +677,14 @@ void MainWindow::exportMeshDialog() {
       return;
     chosen = static_cast<std::size_t>(items.indexOf(item));
   }
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export isosurface mesh"),
+      suggestedFileName(QStringLiteral("iso%1").arg(static_cast<double>(surfaces[chosen].value)),
+                        QStringLiteral("stl")),
+      tr("Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)"));
+  if (path.isEmpty())
+    return;
+  m_lastSaveDir = QFileInfo(path).absolutePath();
   const float iso = surfaces[chosen].value;
   log(tr("Exporting the isosurface at %1 to %2…").arg(QLocale().toString(iso), path));
   m_meshCancel = std::make_shared<btv::CancelToken>();

@@ -1,6 +1,9 @@
 #include "SeriesDialog.h"
 
+#include <QDate>
 #include <QDialogButtonBox>
+#include <QLocale>
+#include <QTime>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPixmap>
@@ -11,6 +14,17 @@
 #include <algorithm>
 
 namespace btview {
+
+QString SeriesDialog::dateTime(const std::string &date, const std::string &time) {
+  // DICOM DA (YYYYMMDD) and TM (HHMMSS.FFFFFF), in the interface's locale.
+  const QDate d = QDate::fromString(QString::fromStdString(date).left(8), QStringLiteral("yyyyMMdd"));
+  const QTime t = QTime::fromString(QString::fromStdString(time).left(6), QStringLiteral("HHmmss"));
+  QString out = d.isValid() ? QLocale().toString(d, QLocale::ShortFormat)
+                            : QString::fromStdString(date);
+  if (t.isValid())
+    out += QLatin1Char(' ') + QLocale().toString(t, QLocale::ShortFormat);
+  return out.trimmed();
+}
 
 QImage SeriesDialog::thumbnail(const btv::DicomSlice &slice, int size) {
   auto pixels = btv::readDicomFrame(slice.file, slice.frame);
@@ -39,8 +53,11 @@ SeriesDialog::SeriesDialog(const btv::DicomScan &scan, QWidget *parent) : QDialo
                      .arg(QString::fromStdString(scan.path)),
                  this));
   m_list = new QTreeWidget(this);
-  m_list->setHeaderLabels(
-      {tr("Preview"), tr("Modality"), tr("Description"), tr("Slices"), tr("Notes")});
+  // What tells series apart, as the browsers of Slicer and Horos show it: number, date and
+  // time, patient position (HFS and HFP of one patient differ only there), grid and spacing.
+  m_list->setHeaderLabels({tr("Preview"), tr("Series"), tr("Modality"), tr("Description"),
+                           tr("Date and time"), tr("Position"), tr("Samples"), tr("Spacing (mm)"),
+                           tr("Slices"), tr("Patient ID"), tr("Notes")});
   m_list->setRootIsDecorated(false);
   m_list->setIconSize(QSize(64, 64));
   for (std::size_t i = 0; i < scan.series.size(); ++i) {
@@ -51,14 +68,26 @@ SeriesDialog::SeriesDialog(const btv::DicomScan &scan, QWidget *parent) : QDialo
       if (!t.isNull())
         item->setIcon(0, QPixmap::fromImage(t));
     }
-    item->setText(1, QString::fromStdString(s.modality));
-    item->setText(2, QString::fromStdString(s.description));
-    item->setText(3, QString::number(s.slices.size()));
+    item->setText(1, s.seriesNumber ? QString::number(s.seriesNumber) : QString());
+    item->setText(2, QString::fromStdString(s.modality));
+    item->setText(3, QString::fromStdString(s.description));
+    item->setText(4, dateTime(s.date, s.time));
+    item->setText(5, QString::fromStdString(s.patientPosition));
+    if (s.geometry) {
+      const auto &d = s.geometry->dims;
+      const auto &sp = s.geometry->placement.spacing;
+      item->setText(6, QStringLiteral("%1 × %2 × %3").arg(d[0]).arg(d[1]).arg(d[2]));
+      item->setText(7, QStringLiteral("%1 × %2 × %3")
+                           .arg(QLocale().toString(sp[0], 'g', 4), QLocale().toString(sp[1], 'g', 4),
+                                QLocale().toString(sp[2], 'g', 4)));
+    }
+    item->setText(8, QString::number(s.slices.size()));
+    item->setText(9, QString::fromStdString(s.patientId));
     if (!s.geometry) {
-      item->setText(4, QString::fromStdString(s.geometry.error().message));
+      item->setText(10, QString::fromStdString(s.geometry.error().message));
       item->setFlags(item->flags() & ~Qt::ItemIsEnabled);
     } else if (!s.geometry->warnings.empty()) {
-      item->setText(4, QString::fromStdString(s.geometry->warnings.front()));
+      item->setText(10, QString::fromStdString(s.geometry->warnings.front()));
     }
     item->setData(0, Qt::UserRole, static_cast<int>(i));
   }
@@ -74,7 +103,7 @@ SeriesDialog::SeriesDialog(const btv::DicomScan &scan, QWidget *parent) : QDialo
       m_list->setCurrentItem(m_list->topLevelItem(i));
       break;
     }
-  resize(640, 400);
+  resize(900, 420);
 }
 
 int SeriesDialog::selectedIndex() const {

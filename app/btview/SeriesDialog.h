@@ -1,10 +1,13 @@
 #pragma once
 /// @file SeriesDialog.h
-/// @brief Picks one series of a DICOM folder: modality, description, slice count, thumbnail.
+/// @brief Picks one series of a DICOM folder: thumbnail, series number, modality, description,
+/// date and time, patient position, grid, spacing, slice count and patient ID.
 
 #include "io/Dicom.h"
 
 #include <QDialog>
+
+#include <string>
 
 class QTreeWidget;
 
@@ -27,6 +30,8 @@ public:
   [[nodiscard]] int selectedIndex() const;
   /// A grey-level thumbnail of one slice, windowed to its 1st..99th percentile.
   static QImage thumbnail(const btv::DicomSlice &slice, int size);
+  /// A DICOM date (DA) and time (TM) in the interface's locale ("16.12.26 14:03").
+  static QString dateTime(const std::string &date, const std::string &time);
 
 private:
   QTreeWidget *m_list = nullptr;

@@ -143,6 +143,8 @@ void readSeriesAttributes(DcmDataset *ds, DicomSeries &s) {
   s.time = str(ds, DCM_SeriesTime);
   s.patientPosition = str(ds, DCM_PatientPosition);
   s.bodyPart = str(ds, DCM_BodyPartExamined);
+  s.patientId = str(ds, DCM_PatientID);
+  s.patientName = str(ds, DCM_PatientName);
   s.seriesNumber = integer(ds, DCM_SeriesNumber, 0);
   s.transferSyntax = xferName(ds->getOriginalXfer());
 }

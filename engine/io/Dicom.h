@@ -65,6 +65,7 @@ struct DicomGeometry {
 struct DicomSeries {
   std::string seriesUid, studyUid, sopClassUid;
   std::string modality, description, date, time, patientPosition, bodyPart, transferSyntax;
+  std::string patientId, patientName;
   int seriesNumber = 0;
   std::vector<DicomSlice> slices;
   /// The grid the series would be loaded onto, or an error explaining why it cannot be loaded

@@ -21,6 +21,7 @@
 #include <QColorDialog>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDate>
 #include <QDir>
 #include <QDragEnterEvent>
 #include <QFile>
@@ -47,6 +48,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <set>
 
 namespace btview {
@@ -583,9 +585,15 @@ void MainWindowTest::meshExportThroughTheMenu() {
   const QString path = dir.filePath(QStringLiteral("bone.stl"));
   const auto surfaces = w.view(w.activeView())->config().renderSurfaces();
   QCOMPARE(surfaces.size(), std::size_t{2}); // skin over bone
-  auto file = whenModal<QFileDialog>([path](QFileDialog *d) { chooseFile(d, path); });
-  // Two surfaces: the export asks which, offering the opaque bone first.
-  QString offered;
+  // Two surfaces: the export asks which first (offering the opaque bone), then for the file,
+  // suggesting a name from the scan, the filter, the surface and the date.
+  QString offered, suggested;
+  bool askedFirst = false;
+  auto file = whenModal<QFileDialog>([&](QFileDialog *d) {
+    askedFirst = !offered.isEmpty();
+    suggested = d->selectedFiles().value(0);
+    chooseFile(d, path);
+  });
   auto which = whenModal<QInputDialog>([&](QInputDialog *d) {
     offered = d->textValue();
     d->accept();
@@ -599,6 +607,12 @@ void MainWindowTest::meshExportThroughTheMenu() {
   QVERIFY(!file->isActive() && !which->isActive());
   QVERIFY2(offered.contains(QString::number(static_cast<double>(surfaces[1].value))),
            qPrintable(offered));
+  QVERIFY(askedFirst);
+  QVERIFY2(suggested.endsWith(QStringLiteral(".stl")) &&
+               suggested.contains(QDate::currentDate().toString(QStringLiteral("yyyy-MM-dd"))) &&
+               suggested.contains(QStringLiteral("bspline-freudenthal-c0")) &&
+               suggested.contains(QStringLiteral("iso")),
+           qPrintable(suggested));
   auto *log = w.findChild<QPlainTextEdit *>(QStringLiteral("log"));
   QTRY_VERIFY_WITH_TIMEOUT(log->toPlainText().contains(QStringLiteral("triangles to")), kTimeout);
   QFile stl(path);
@@ -769,12 +783,15 @@ void MainWindowTest::dicomFolderWithSeriesPicker() {
   mr.sopClass = UID_MRImageStorage;
   mr.seriesUid = "1.2.826.0.1.3680043.2.1143.42.2";
   mr.rows = 12;
+  mr.patientPosition = "HFP";
+  mr.seriesNumber = 8;
   QVERIFY(!btv::test::writeSeries(dir.filePath(QStringLiteral("ct")).toStdString(), ct).empty());
   QVERIFY(!btv::test::writeSeries(dir.filePath(QStringLiteral("mr")).toStdString(), mr).empty());
 
   // The picker is modal: answer it from a timer inside its own event loop.
   int rows = -1;
   bool thumbnails = true;
+  std::map<QString, QStringList> columns;
   QTimer picker;
   picker.setInterval(50);
   connect(&picker, &QTimer::timeout, this, [&] {
@@ -784,9 +801,12 @@ void MainWindowTest::dicomFolderWithSeriesPicker() {
       auto *list = d->findChild<QTreeWidget *>();
       rows = list->topLevelItemCount();
       for (int i = 0; i < rows; ++i) {
-        thumbnails = thumbnails && !list->topLevelItem(i)->icon(0).isNull();
-        if (list->topLevelItem(i)->text(1) == QLatin1String("MR"))
-          list->setCurrentItem(list->topLevelItem(i));
+        QTreeWidgetItem *item = list->topLevelItem(i);
+        thumbnails = thumbnails && !item->icon(0).isNull();
+        for (int c = 0; c < list->columnCount(); ++c)
+          columns[list->headerItem()->text(c)] << item->text(c);
+        if (item->text(2) == QLatin1String("MR"))
+          list->setCurrentItem(item);
       }
       picker.stop();
       d->accept();
@@ -799,6 +819,14 @@ void MainWindowTest::dicomFolderWithSeriesPicker() {
   QCOMPARE(ended.first().first().toBool(), true);
   QCOMPARE(rows, 2);
   QVERIFY(thumbnails);
+  // What tells the two apart: series number, position, grid; and what they share.
+  QCOMPARE(columns[QStringLiteral("Series")], QStringList({"7", "8"}));
+  QCOMPARE(columns[QStringLiteral("Position")], QStringList({"HFS", "HFP"}));
+  QCOMPARE(columns[QStringLiteral("Samples")],
+           QStringList({QStringLiteral("10 × 8 × 6"), QStringLiteral("10 × 12 × 6")}));
+  QCOMPARE(columns[QStringLiteral("Patient ID")], QStringList({"BTV-0001", "BTV-0001"}));
+  QVERIFY(columns[QStringLiteral("Date and time")].front().contains(QStringLiteral("26")));
+  QVERIFY(columns[QStringLiteral("Spacing (mm)")].front().contains(QStringLiteral("0.75")));
   QVERIFY(w.scan());
   QCOMPARE(w.scan()->dims, Eigen::Vector3i(10, 12, 6)); // the MR series was picked
   QVERIFY(w.scanName().contains(QStringLiteral("MR")));

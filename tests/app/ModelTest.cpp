@@ -1,6 +1,7 @@
 #include "ModelTest.h"
 
 #include "FilterChoice.h"
+#include "FilterPlan.h"
 #include "MeshExport.h"
 #include "OrientationMarker.h"
 #include "SceneRender.h"
@@ -227,6 +228,78 @@ void ModelTest::meshExportFromBtVolume() {
   QVERIFY2(worst < 0.05, qPrintable(QString::number(worst)));
   auto bad = MeshExport::write(vol.value(), 4.0f, dir.filePath(QStringLiteral("x.txt")));
   QVERIFY(!bad.ok());
+}
+
+void ModelTest::planFitsTheGpuBeforeConverting() {
+  constexpr std::uint64_t kLlvmpipe = 8ull * (128ull << 20); // 8 shader buffers of 128 MiB
+  constexpr std::uint64_t kFp32Limit = 128ull << 20;
+  const FilterChoice faceCentred{btv::FilterKind::BSpline, btv::PartitionKind::FaceCentered,
+                                 btv::Continuity::C0};
+  // The sample (64 x 64 x 93): face-centred fits, in fp16 (169 MiB in fp32 is over the limit).
+  {
+    const FilterPlan p =
+        FilterPlanner::plan(btv::IVec3(64, 64, 93), faceCentred, kLlvmpipe, 0, kFp32Limit);
+    QVERIFY(p.possible && !p.changed);
+    QVERIFY(p.chosen.fp16);
+    QCOMPARE(p.chosen.weightBytes, std::uint64_t{64} * 64 * 93 * 111 * 2);
+  }
+  // CThead (256 x 256 x 113): face-centred needs 1.6 GiB even in fp16; face-divided fits.
+  {
+    const FilterPlan p =
+        FilterPlanner::plan(btv::IVec3(256, 256, 113), faceCentred, kLlvmpipe, 0, kFp32Limit);
+    QVERIFY(p.possible && p.changed);
+    QVERIFY(p.chosen.choice.partition == btv::PartitionKind::FaceDivided);
+    QVERIFY(p.chosen.choice.filter == btv::FilterKind::BSpline);
+    QVERIFY(p.chosen.fits() && p.chosen.fp16);
+    QCOMPARE(p.alternatives.size(), std::size_t{3});
+    QVERIFY(!p.alternatives[0].fitsGpu);
+    // The message names the numbers and every partition.
+    QVERIFY2(p.message.contains(QStringLiteral("256 × 256 × 113")) &&
+                 p.message.contains(QStringLiteral("1024 MiB")) &&
+                 p.message.contains(FilterChoice::partitionName(btv::PartitionKind::Freudenthal)),
+             qPrintable(p.message));
+    QVERIFY(!p.refusal.isEmpty());
+  }
+  // Exact C1 exists only face-centred: the fallback keeps C0.
+  {
+    FilterChoice c1 = faceCentred;
+    c1.continuity = btv::Continuity::C1;
+    const FilterPlan p =
+        FilterPlanner::plan(btv::IVec3(256, 256, 113), c1, kLlvmpipe, 0, kFp32Limit);
+    QVERIFY(p.changed && p.chosen.choice.usable());
+  }
+  // The whole chest CT (512 x 512 x 275) converted whole fits no partition: said before any work.
+  {
+    const FilterPlan p =
+        FilterPlanner::plan(btv::IVec3(512, 512, 275), faceCentred, kLlvmpipe, 0, kFp32Limit);
+    QVERIFY(!p.possible);
+    QVERIFY(p.message.contains(QStringLiteral("Crop")));
+  }
+  // Memory, too: a conversion larger than the free memory is not started.
+  {
+    const FilterPlan p = FilterPlanner::plan(btv::IVec3(64, 64, 93), faceCentred, 0,
+                                             std::uint64_t{16} << 20, kFp32Limit);
+    QVERIFY(p.changed || !p.possible);
+    QVERIFY(!p.alternatives[0].fitsCpu);
+  }
+  // Unknown limits are not checked.
+  QVERIFY(!FilterPlanner::plan(btv::IVec3(512, 512, 275), faceCentred, 0, 0, kFp32Limit).changed);
+}
+
+void ModelTest::cacheKeepsOnlyTheCurrentScan() {
+  VolumeCache cache(1ull << 30);
+  auto vol = std::make_shared<const btv::BTVolume>(btv::PartitionKind::Freudenthal,
+                                                   btv::IVec3(2, 2, 2), btv::IVec3::Zero(),
+                                                   btv::Continuity::C0, btv::Precision::Float32);
+  const FilterChoice a{}, b{btv::FilterKind::CatmullRom, btv::PartitionKind::Freudenthal,
+                            btv::Continuity::C0};
+  cache.insert(VolumeKey{QStringLiteral("scan1"), a}, vol);
+  cache.insert(VolumeKey{QStringLiteral("scan1"), b}, vol);
+  cache.insert(VolumeKey{QStringLiteral("scan2"), a}, vol);
+  cache.retainScan(QStringLiteral("scan2"));
+  QCOMPARE(cache.size(), std::size_t{1});
+  QVERIFY(cache.find(VolumeKey{QStringLiteral("scan2"), a}));
+  QVERIFY(!cache.find(VolumeKey{QStringLiteral("scan1"), b}));
 }
 
 } // namespace btview

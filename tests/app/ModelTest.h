@@ -18,6 +18,8 @@ private slots:
   void orientationMarkerScalesWithExports();
   void metadataNamesTheView();
   void meshExportFromBtVolume();
+  void planFitsTheGpuBeforeConverting();
+  void cacheKeepsOnlyTheCurrentScan();
 };
 
 } // namespace btview

@@ -46,6 +46,8 @@ struct SeriesSpec {
   double slope = 1.0, intercept = 0.0;
   std::string photometric = "MONOCHROME2";
   std::string modality = "CT";
+  std::string patientPosition = "HFS";
+  int seriesNumber = 7;
   std::string seriesUid = "1.2.826.0.1.3680043.2.1143.42.1";
   std::string sopClass = UID_CTImageStorage;
   E_TransferSyntax xfer = EXS_LittleEndianExplicit;
@@ -77,8 +79,11 @@ inline void fillImage(DcmDataset *ds, const SeriesSpec &s, int k) {
   ds->putAndInsertString(DCM_SeriesInstanceUID, s.seriesUid.c_str());
   ds->putAndInsertString(DCM_Modality, s.modality.c_str());
   ds->putAndInsertString(DCM_SeriesDescription, "synthetic test series");
-  ds->putAndInsertString(DCM_SeriesNumber, "7");
-  ds->putAndInsertString(DCM_PatientPosition, "HFS");
+  ds->putAndInsertString(DCM_SeriesNumber, std::to_string(s.seriesNumber).c_str());
+  ds->putAndInsertString(DCM_PatientPosition, s.patientPosition.c_str());
+  ds->putAndInsertString(DCM_PatientID, "BTV-0001");
+  ds->putAndInsertString(DCM_SeriesDate, "20261216");
+  ds->putAndInsertString(DCM_SeriesTime, "140312");
   ds->putAndInsertString(DCM_InstanceNumber, std::to_string(k + 1).c_str());
   ds->putAndInsertString(DCM_ImagePositionPatient, ds3(s.position(k)).c_str());
   ds->putAndInsertString(DCM_ImageOrientationPatient,
