@@ -35,7 +35,7 @@ OpenGL: %6</translation>
 <context>
     <name>btview::BatchMode</name>
     <message>
-        <location filename="../app/btview/BatchMode.cpp" line="196"/>
+        <location filename="../app/btview/BatchMode.cpp" line="191"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
@@ -287,20 +287,54 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::Converter</name>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="122"/>
-        <location filename="../app/btview/Converter.cpp" line="145"/>
-        <source>Reading</source>
-        <translation>Lesen</translation>
+        <location filename="../app/btview/Converter.cpp" line="97"/>
+        <source>Converting %1…</source>
+        <translation>%1 wird umgewandelt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="176"/>
-        <source>Converting (%1)</source>
-        <translation>Umwandeln (%1)</translation>
+        <location filename="../app/btview/Converter.cpp" line="97"/>
+        <source>Opening %1…</source>
+        <translation>%1 wird geöffnet…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="194"/>
-        <source>Done</source>
-        <translation>Fertig</translation>
+        <location filename="../app/btview/Converter.cpp" line="129"/>
+        <source>Reading %1</source>
+        <translation>%1 wird gelesen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="161"/>
+        <source>Reading slice %1 of %2</source>
+        <translation>Schicht %1 von %2 wird gelesen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="172"/>
+        <source>Reading %1 (%2 %)</source>
+        <translation>%1 wird gelesen (%2 %)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="188"/>
+        <source>Measuring the value range</source>
+        <translation>Wertebereich wird bestimmt</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="236"/>
+        <source>Converting with %1 (%2 of %3)</source>
+        <translation>Umwandlung mit %1 (%2 von %3)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="240"/>
+        <source>Converting with %1</source>
+        <translation>Umwandlung mit %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="257"/>
+        <source>%1: %2 %</source>
+        <translation>%1: %2 %</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="275"/>
+        <source>Uploading to the GPU</source>
+        <translation>Übertragung zur GPU</translation>
     </message>
 </context>
 <context>
@@ -437,14 +471,63 @@ Stapelbetrieb (ohne Fenster):
     </message>
 </context>
 <context>
+    <name>btview::FilterPlanner</name>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="26"/>
+        <source>%1 MiB</source>
+        <translation>%1 MiB</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="69"/>
+        <source>%1: %2 (%3)</source>
+        <translation>%1: %2 (%3)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="75"/>
+        <source>, does not fit</source>
+        <translation>, passt nicht</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="77"/>
+        <source>this GPU holds %1 of weights, and %2 of memory is free for the conversion</source>
+        <translation>diese GPU fasst %1 an Gewichten, und für die Umwandlung sind %2 Speicher frei</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="78"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="79"/>
+        <source>an unknown amount</source>
+        <translation>eine unbekannte Menge</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="85"/>
+        <source>%1 × %2 × %3</source>
+        <translation>%1 × %2 × %3</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="90"/>
+        <source>The scan (%1 samples) is too large for the %2 partition: %3. Using %4 instead. The partitions: %5.</source>
+        <translation>Die Aufnahme (%1 Abtastwerte) ist zu groß für die Zerlegung %2: %3. Stattdessen wird %4 verwendet. Die Zerlegungen: %5.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="95"/>
+        <source>The scan (%1 samples) is too large for the %2 partition: %3. The partitions: %4. Choose one that fits; the view keeps what it shows.</source>
+        <translation>Die Aufnahme (%1 Abtastwerte) ist zu groß für die Zerlegung %2: %3. Die Zerlegungen: %4. Wählen Sie eine, die passt; die Ansicht behält, was sie zeigt.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="103"/>
+        <source>The scan (%1 samples) is too large to convert whole with any partition: %2. The partitions: %3. Crop the scan, or open a subset of its slices.</source>
+        <translation>Die Aufnahme (%1 Abtastwerte) ist mit keiner Zerlegung als Ganzes umzuwandeln: %2. Die Zerlegungen: %3. Schneiden Sie die Aufnahme zu oder öffnen Sie einen Teil ihrer Schichten.</translation>
+    </message>
+</context>
+<context>
     <name>btview::HistogramWidget</name>
     <message>
-        <location filename="../app/btview/HistogramWidget.cpp" line="15"/>
+        <location filename="../app/btview/HistogramWidget.cpp" line="16"/>
         <source>Drag a marker to move its isovalue</source>
         <translation>Ziehen Sie eine Markierung, um ihren Isowert zu verschieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/HistogramWidget.cpp" line="53"/>
+        <location filename="../app/btview/HistogramWidget.cpp" line="54"/>
         <source>No scan</source>
         <translation>Keine Aufnahme</translation>
     </message>
@@ -452,421 +535,444 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="83"/>
+        <location filename="../app/btview/MainWindow.cpp" line="101"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="308"/>
-        <location filename="../app/btview/MainWindow.cpp" line="501"/>
+        <location filename="../app/btview/MainWindow.cpp" line="332"/>
+        <location filename="../app/btview/MainWindow.cpp" line="534"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="308"/>
+        <location filename="../app/btview/MainWindow.cpp" line="332"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="309"/>
+        <location filename="../app/btview/MainWindow.cpp" line="333"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="310"/>
+        <location filename="../app/btview/MainWindow.cpp" line="334"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="311"/>
+        <location filename="../app/btview/MainWindow.cpp" line="335"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="312"/>
+        <location filename="../app/btview/MainWindow.cpp" line="336"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="313"/>
+        <location filename="../app/btview/MainWindow.cpp" line="337"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="314"/>
+        <location filename="../app/btview/MainWindow.cpp" line="338"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="315"/>
+        <location filename="../app/btview/MainWindow.cpp" line="339"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="316"/>
+        <location filename="../app/btview/MainWindow.cpp" line="340"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="317"/>
+        <location filename="../app/btview/MainWindow.cpp" line="341"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="318"/>
+        <location filename="../app/btview/MainWindow.cpp" line="342"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="319"/>
+        <location filename="../app/btview/MainWindow.cpp" line="343"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="320"/>
+        <location filename="../app/btview/MainWindow.cpp" line="344"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="321"/>
+        <location filename="../app/btview/MainWindow.cpp" line="345"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="322"/>
+        <location filename="../app/btview/MainWindow.cpp" line="346"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="323"/>
+        <location filename="../app/btview/MainWindow.cpp" line="347"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="324"/>
+        <location filename="../app/btview/MainWindow.cpp" line="348"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="325"/>
+        <location filename="../app/btview/MainWindow.cpp" line="349"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="325"/>
+        <location filename="../app/btview/MainWindow.cpp" line="349"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="325"/>
+        <location filename="../app/btview/MainWindow.cpp" line="349"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="326"/>
+        <location filename="../app/btview/MainWindow.cpp" line="350"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="326"/>
+        <location filename="../app/btview/MainWindow.cpp" line="350"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="326"/>
+        <location filename="../app/btview/MainWindow.cpp" line="350"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="329"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="330"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="331"/>
+        <location filename="../app/btview/MainWindow.cpp" line="355"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="332"/>
+        <location filename="../app/btview/MainWindow.cpp" line="356"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="333"/>
+        <location filename="../app/btview/MainWindow.cpp" line="357"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="334"/>
+        <location filename="../app/btview/MainWindow.cpp" line="358"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="335"/>
+        <location filename="../app/btview/MainWindow.cpp" line="359"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="336"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="337"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="338"/>
+        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <source>BTView &amp;User Guide</source>
+        <translation>BTView-&amp;Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="339"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="341"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="342"/>
+        <location filename="../app/btview/MainWindow.cpp" line="367"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="343"/>
+        <location filename="../app/btview/MainWindow.cpp" line="368"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="344"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="437"/>
+        <location filename="../app/btview/MainWindow.cpp" line="369"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="346"/>
+        <location filename="../app/btview/MainWindow.cpp" line="371"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="372"/>
+        <location filename="../app/btview/MainWindow.cpp" line="397"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="499"/>
+        <location filename="../app/btview/MainWindow.cpp" line="532"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
+    <message numerus="yes">
+        <location filename="../app/btview/MainWindow.cpp" line="555"/>
+        <source>%n import warnings (hover for all)</source>
+        <translation>
+            <numerusform>%n Importwarnung (alle im Tooltip)</numerusform>
+            <numerusform>%n Importwarnungen (alle im Tooltip)</numerusform>
+        </translation>
+    </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="521"/>
+        <location filename="../app/btview/MainWindow.cpp" line="571"/>
+        <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
+        <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="585"/>
+        <source>The user guide is missing from this build.</source>
+        <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="591"/>
+        <source>BTView User Guide</source>
+        <translation>BTView-Benutzerhandbuch</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="613"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <location filename="../app/btview/MainWindow.cpp" line="615"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="524"/>
+        <location filename="../app/btview/MainWindow.cpp" line="616"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="525"/>
+        <location filename="../app/btview/MainWindow.cpp" line="617"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="50"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="73"/>
         <source>%1: no such file or folder</source>
         <translation>%1: Datei oder Ordner nicht gefunden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="59"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="82"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Suche DICOM-Serien in %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="64"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="87"/>
         <source>Looking for DICOM series in %1…</source>
         <translation>Suche DICOM-Serien in %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="95"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="115"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>DICOM-Suche in %1 abgebrochen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="104"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="124"/>
         <source>Skipped %1</source>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="129"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="152"/>
         <source>Opening %1</source>
         <translation>Öffne %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="165"/>
-        <source>Opening %1…</source>
-        <translation>Öffne %1…</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="178"/>
-        <source>%1: %2 s left</source>
-        <translation>%1: noch %2 s</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="190"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="214"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="193"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="217"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="242"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="271"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="254"/>
-        <source>Converted with %1: %2 MiB of weights</source>
-        <translation>Umgewandelt mit %1: %2 MiB Gewichte</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="293"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="360"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="423"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="484"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="553"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="425"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="492"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="437"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="579"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="582"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="520"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="589"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="528"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="597"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="535"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="605"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="536"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="608"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="553"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="642"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="559"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="648"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="559"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="648"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="566"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="655"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="572"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="590"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="674"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="681"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="573"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="684"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="587"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="671"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="590"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="201"/>
+        <source>%1, about %2 s left</source>
+        <translation>%1, noch etwa %2 s</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="286"/>
+        <source>Converted with %1: %2 MiB of weights (%3)</source>
+        <translation>Umgewandelt mit %1: %2 MiB Gewichte (%3)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="674"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="597"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="689"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="600"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="692"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="614"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="703"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="621"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="710"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="622"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="711"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="629"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="718"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -932,12 +1038,12 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::RenderWorker</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="75"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="79"/>
         <source>render: no volume</source>
         <translation>Darstellung: kein Volumen</translation>
     </message>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="112"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="117"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
     </message>
@@ -993,12 +1099,12 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::SeriesDialog</name>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="35"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="49"/>
         <source>Choose a series</source>
         <translation>Serie wählen</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/SeriesDialog.cpp" line="38"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="52"/>
         <source>%1 holds %n series.</source>
         <translation>
             <numerusform>%1 enthält %n Serie.</numerusform>
@@ -1006,29 +1112,59 @@ Stapelbetrieb (ohne Fenster):
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="58"/>
         <source>Preview</source>
         <translation>Vorschau</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="58"/>
         <source>Modality</source>
         <translation>Modalität</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="58"/>
         <source>Description</source>
         <translation>Beschreibung</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="58"/>
+        <source>Series</source>
+        <translation>Serie</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
+        <source>Date and time</source>
+        <translation>Datum und Uhrzeit</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
+        <source>Position</source>
+        <translation>Lage</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
+        <source>Samples</source>
+        <translation>Abtastwerte</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
+        <source>Spacing (mm)</source>
+        <translation>Abstand (mm)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
         <source>Slices</source>
         <translation>Schichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
         <source>Notes</source>
         <translation>Hinweise</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
+        <source>Patient ID</source>
+        <translation>Patienten-ID</translation>
     </message>
 </context>
 <context>
@@ -1052,17 +1188,37 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="116"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="158"/>
+        <source>Preview (flying edges); exact image when you let go</source>
+        <translation>Vorschau (Flying Edges); exaktes Bild nach dem Loslassen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="160"/>
+        <source>Updating…</source>
+        <translation>Wird aktualisiert…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="169"/>
+        <source>Converting %1 (%2)…</source>
+        <translation>%1 wird umgewandelt (%2)…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="178"/>
         <source>Rendering…</source>
         <translation>Wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="217"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="179"/>
+        <source>Rendering %1…</source>
+        <translation>%1 wird dargestellt…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="300"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="220"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="303"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>Bildschirmfoto: %1×%2 liegt außerhalb von 1..16384</translation>
     </message>

@@ -35,7 +35,7 @@ OpenGL : %6</translation>
 <context>
     <name>btview::BatchMode</name>
     <message>
-        <location filename="../app/btview/BatchMode.cpp" line="196"/>
+        <location filename="../app/btview/BatchMode.cpp" line="191"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
@@ -287,20 +287,54 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::Converter</name>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="122"/>
-        <location filename="../app/btview/Converter.cpp" line="145"/>
-        <source>Reading</source>
-        <translation>Lecture</translation>
+        <location filename="../app/btview/Converter.cpp" line="97"/>
+        <source>Converting %1…</source>
+        <translation>Conversion de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="176"/>
-        <source>Converting (%1)</source>
-        <translation>Conversion (%1)</translation>
+        <location filename="../app/btview/Converter.cpp" line="97"/>
+        <source>Opening %1…</source>
+        <translation>Ouverture de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="194"/>
-        <source>Done</source>
-        <translation>Terminé</translation>
+        <location filename="../app/btview/Converter.cpp" line="129"/>
+        <source>Reading %1</source>
+        <translation>Lecture de %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="161"/>
+        <source>Reading slice %1 of %2</source>
+        <translation>Lecture de la coupe %1 sur %2</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="172"/>
+        <source>Reading %1 (%2 %)</source>
+        <translation>Lecture de %1 (%2 %)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="188"/>
+        <source>Measuring the value range</source>
+        <translation>Mesure de la plage des valeurs</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="236"/>
+        <source>Converting with %1 (%2 of %3)</source>
+        <translation>Conversion avec %1 (%2 sur %3)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="240"/>
+        <source>Converting with %1</source>
+        <translation>Conversion avec %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="257"/>
+        <source>%1: %2 %</source>
+        <translation>%1 : %2 %</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="275"/>
+        <source>Uploading to the GPU</source>
+        <translation>Transfert vers le GPU</translation>
     </message>
 </context>
 <context>
@@ -437,14 +471,63 @@ Mode batch (sans fenêtre) :
     </message>
 </context>
 <context>
+    <name>btview::FilterPlanner</name>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="26"/>
+        <source>%1 MiB</source>
+        <translation>%1 Mio</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="69"/>
+        <source>%1: %2 (%3)</source>
+        <translation>%1 : %2 (%3)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="75"/>
+        <source>, does not fit</source>
+        <translation>, ne tient pas</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="77"/>
+        <source>this GPU holds %1 of weights, and %2 of memory is free for the conversion</source>
+        <translation>ce GPU contient %1 de poids, et %2 de mémoire sont libres pour la conversion</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="78"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="79"/>
+        <source>an unknown amount</source>
+        <translation>une quantité inconnue</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="85"/>
+        <source>%1 × %2 × %3</source>
+        <translation>%1 × %2 × %3</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="90"/>
+        <source>The scan (%1 samples) is too large for the %2 partition: %3. Using %4 instead. The partitions: %5.</source>
+        <translation>L’examen (%1 échantillons) est trop grand pour la partition %2 : %3. %4 est utilisée à la place. Les partitions : %5.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="95"/>
+        <source>The scan (%1 samples) is too large for the %2 partition: %3. The partitions: %4. Choose one that fits; the view keeps what it shows.</source>
+        <translation>L’examen (%1 échantillons) est trop grand pour la partition %2 : %3. Les partitions : %4. Choisissez-en une qui tient ; la vue garde ce qu’elle affiche.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="103"/>
+        <source>The scan (%1 samples) is too large to convert whole with any partition: %2. The partitions: %3. Crop the scan, or open a subset of its slices.</source>
+        <translation>L’examen (%1 échantillons) est trop grand pour être converti entier avec une partition quelconque : %2. Les partitions : %3. Recadrez l’examen, ou ouvrez une partie de ses coupes.</translation>
+    </message>
+</context>
+<context>
     <name>btview::HistogramWidget</name>
     <message>
-        <location filename="../app/btview/HistogramWidget.cpp" line="15"/>
+        <location filename="../app/btview/HistogramWidget.cpp" line="16"/>
         <source>Drag a marker to move its isovalue</source>
         <translation>Faites glisser un repère pour déplacer son isovaleur</translation>
     </message>
     <message>
-        <location filename="../app/btview/HistogramWidget.cpp" line="53"/>
+        <location filename="../app/btview/HistogramWidget.cpp" line="54"/>
         <source>No scan</source>
         <translation>Aucun examen</translation>
     </message>
@@ -452,421 +535,444 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="83"/>
+        <location filename="../app/btview/MainWindow.cpp" line="101"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Export du maillage annulé ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="308"/>
-        <location filename="../app/btview/MainWindow.cpp" line="501"/>
+        <location filename="../app/btview/MainWindow.cpp" line="332"/>
+        <location filename="../app/btview/MainWindow.cpp" line="534"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="308"/>
+        <location filename="../app/btview/MainWindow.cpp" line="332"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="309"/>
+        <location filename="../app/btview/MainWindow.cpp" line="333"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="310"/>
+        <location filename="../app/btview/MainWindow.cpp" line="334"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="311"/>
+        <location filename="../app/btview/MainWindow.cpp" line="335"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="312"/>
+        <location filename="../app/btview/MainWindow.cpp" line="336"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="313"/>
+        <location filename="../app/btview/MainWindow.cpp" line="337"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="314"/>
+        <location filename="../app/btview/MainWindow.cpp" line="338"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="315"/>
+        <location filename="../app/btview/MainWindow.cpp" line="339"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="316"/>
+        <location filename="../app/btview/MainWindow.cpp" line="340"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="317"/>
+        <location filename="../app/btview/MainWindow.cpp" line="341"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="318"/>
+        <location filename="../app/btview/MainWindow.cpp" line="342"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="319"/>
+        <location filename="../app/btview/MainWindow.cpp" line="343"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="320"/>
+        <location filename="../app/btview/MainWindow.cpp" line="344"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="321"/>
+        <location filename="../app/btview/MainWindow.cpp" line="345"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>Copier la &amp;disposition dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="322"/>
+        <location filename="../app/btview/MainWindow.cpp" line="346"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="323"/>
+        <location filename="../app/btview/MainWindow.cpp" line="347"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="324"/>
+        <location filename="../app/btview/MainWindow.cpp" line="348"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="325"/>
+        <location filename="../app/btview/MainWindow.cpp" line="349"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="325"/>
+        <location filename="../app/btview/MainWindow.cpp" line="349"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="325"/>
+        <location filename="../app/btview/MainWindow.cpp" line="349"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="326"/>
+        <location filename="../app/btview/MainWindow.cpp" line="350"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="326"/>
+        <location filename="../app/btview/MainWindow.cpp" line="350"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="326"/>
+        <location filename="../app/btview/MainWindow.cpp" line="350"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="329"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="330"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="331"/>
+        <location filename="../app/btview/MainWindow.cpp" line="355"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="332"/>
+        <location filename="../app/btview/MainWindow.cpp" line="356"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="333"/>
+        <location filename="../app/btview/MainWindow.cpp" line="357"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="334"/>
+        <location filename="../app/btview/MainWindow.cpp" line="358"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="335"/>
+        <location filename="../app/btview/MainWindow.cpp" line="359"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="336"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="337"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="338"/>
+        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <source>BTView &amp;User Guide</source>
+        <translation>&amp;Guide de l’utilisateur de BTView</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="339"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>Main toolbar</source>
         <translation>Barre d’outils principale</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="341"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>Open a scan file (%1)</source>
         <translation>Ouvrir un fichier d’examen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="342"/>
+        <location filename="../app/btview/MainWindow.cpp" line="367"/>
         <source>Open the built-in sample head CT</source>
         <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="343"/>
+        <location filename="../app/btview/MainWindow.cpp" line="368"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="344"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="437"/>
+        <location filename="../app/btview/MainWindow.cpp" line="369"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="346"/>
+        <location filename="../app/btview/MainWindow.cpp" line="371"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="372"/>
+        <location filename="../app/btview/MainWindow.cpp" line="397"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="499"/>
+        <location filename="../app/btview/MainWindow.cpp" line="532"/>
         <source>Error: %1</source>
         <translation>Erreur : %1</translation>
     </message>
+    <message numerus="yes">
+        <location filename="../app/btview/MainWindow.cpp" line="555"/>
+        <source>%n import warnings (hover for all)</source>
+        <translation>
+            <numerusform>%n avertissement d’importation (tous dans l’info-bulle)</numerusform>
+            <numerusform>%n avertissements d’importation (tous dans l’info-bulle)</numerusform>
+        </translation>
+    </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="521"/>
+        <location filename="../app/btview/MainWindow.cpp" line="571"/>
+        <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
+        <translation>OpenGL fait ici un rendu logiciel (%1) : les images exactes prennent des secondes, les glissements montrent un aperçu. Un pilote GPU rend les vues interactives.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="585"/>
+        <source>The user guide is missing from this build.</source>
+        <translation>Le guide de l’utilisateur manque dans cette version.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="591"/>
+        <source>BTView User Guide</source>
+        <translation>Guide de l’utilisateur de BTView</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="613"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <location filename="../app/btview/MainWindow.cpp" line="615"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="524"/>
+        <location filename="../app/btview/MainWindow.cpp" line="616"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="525"/>
+        <location filename="../app/btview/MainWindow.cpp" line="617"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="50"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="73"/>
         <source>%1: no such file or folder</source>
         <translation>%1 : fichier ou dossier introuvable</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="59"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="82"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Recherche de séries DICOM dans %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="64"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="87"/>
         <source>Looking for DICOM series in %1…</source>
         <translation>Recherche de séries DICOM dans %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="95"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="115"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>Recherche DICOM dans %1 annulée</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="104"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="124"/>
         <source>Skipped %1</source>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="129"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="152"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="165"/>
-        <source>Opening %1…</source>
-        <translation>Ouverture de %1…</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="178"/>
-        <source>%1: %2 s left</source>
-        <translation>%1 : encore %2 s</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="190"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="214"/>
         <source>Warning: %1</source>
         <translation>Avertissement : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="193"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="217"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="242"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="271"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="254"/>
-        <source>Converted with %1: %2 MiB of weights</source>
-        <translation>Converti avec %1 : %2 Mio de poids</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="293"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="360"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="423"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="484"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="553"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="425"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="492"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="437"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="579"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="582"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="520"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="589"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="528"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="597"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="535"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="605"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="536"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="608"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="553"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="642"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="559"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="648"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="559"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="648"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="566"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="655"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="572"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="590"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="674"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="681"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="573"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="684"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="587"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="671"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="590"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="201"/>
+        <source>%1, about %2 s left</source>
+        <translation>%1, encore environ %2 s</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="286"/>
+        <source>Converted with %1: %2 MiB of weights (%3)</source>
+        <translation>Converti avec %1 : %2 Mio de poids (%3)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="674"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="597"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="689"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="600"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="692"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="614"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="703"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="621"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="710"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="622"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="711"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="629"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="718"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -932,12 +1038,12 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::RenderWorker</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="75"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="79"/>
         <source>render: no volume</source>
         <translation>rendu : aucun volume</translation>
     </message>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="112"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="117"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
     </message>
@@ -993,12 +1099,12 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::SeriesDialog</name>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="35"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="49"/>
         <source>Choose a series</source>
         <translation>Choisir une série</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/SeriesDialog.cpp" line="38"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="52"/>
         <source>%1 holds %n series.</source>
         <translation>
             <numerusform>%1 contient %n série.</numerusform>
@@ -1006,29 +1112,59 @@ Mode batch (sans fenêtre) :
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="58"/>
         <source>Preview</source>
         <translation>Aperçu</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="58"/>
         <source>Modality</source>
         <translation>Modalité</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="58"/>
         <source>Description</source>
         <translation>Description</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="58"/>
+        <source>Series</source>
+        <translation>Série</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
+        <source>Date and time</source>
+        <translation>Date et heure</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
+        <source>Position</source>
+        <translation>Position</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
+        <source>Samples</source>
+        <translation>Échantillons</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
+        <source>Spacing (mm)</source>
+        <translation>Espacement (mm)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
         <source>Slices</source>
         <translation>Coupes</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="43"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
         <source>Notes</source>
         <translation>Remarques</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
+        <source>Patient ID</source>
+        <translation>ID patient</translation>
     </message>
 </context>
 <context>
@@ -1052,17 +1188,37 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="116"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="158"/>
+        <source>Preview (flying edges); exact image when you let go</source>
+        <translation>Aperçu (flying edges) ; image exacte au relâchement</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="160"/>
+        <source>Updating…</source>
+        <translation>Mise à jour…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="169"/>
+        <source>Converting %1 (%2)…</source>
+        <translation>Conversion de %1 (%2)…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="178"/>
         <source>Rendering…</source>
         <translation>Rendu en cours…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="217"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="179"/>
+        <source>Rendering %1…</source>
+        <translation>Rendu de %1…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="300"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="220"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="303"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>capture : %1×%2 sort de 1..16384</translation>
     </message>

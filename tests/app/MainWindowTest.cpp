@@ -23,6 +23,7 @@
 #include <QDialogButtonBox>
 #include <QDate>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QDragEnterEvent>
 #include <QFile>
 #include <QFileDialog>
@@ -968,6 +969,13 @@ void MainWindowTest::newScanNeverShowsThePrevious() {
     QVERIFY(v->lastImage().isNull() || v->shownIdentity().scanId == b);
   });
   const int before = ended.count();
+  QElapsedTimer clock;
+  clock.start();
+  qint64 firstOfB = -1;
+  auto timing = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
+    if (firstOfB < 0 && b != 0 && v->shownIdentity().scanId == b)
+      firstOfB = clock.elapsed();
+  });
   w.openScan(ScanSource{QStringLiteral("sphere:40"), {}});
   for (int i = 0; i < 4; ++i) // A's frames in flight: camera changes queue them
     v->setCamera(v->camera());
@@ -979,6 +987,9 @@ void MainWindowTest::newScanNeverShowsThePrevious() {
   QTRY_VERIFY_WITH_TIMEOUT(shownOfB > 0 && !v->rendering(), kTimeout);
   disconnect(watch);
   disconnect(named);
+  disconnect(timing);
+  qInfo("first frame of the new scan after %lld ms; %d frames of the old one dropped",
+        static_cast<long long>(firstOfB), v->stats().dropped - droppedBefore);
   QCOMPARE(wrong, 0);
   if (aWasRendering)
     QVERIFY(v->stats().dropped >= droppedBefore); // A's frame came back and was not shown
