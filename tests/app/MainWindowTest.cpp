@@ -28,6 +28,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QInputDialog>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
@@ -41,6 +42,7 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTemporaryDir>
+#include <QTextBrowser>
 #include <QTest>
 #include <QThreadPool>
 #include <QTimer>
@@ -1087,7 +1089,49 @@ void MainWindowTest::memoryStaysWithinBudget() {
                                                    .arg(allowed >> 20)));
 }
 
+void MainWindowTest::importWarningsInTheStatusBar() {
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  // A series with a missing slice (positions 0, 2, 4, 8, 10 mm) is resampled, with a warning.
+  QTemporaryDir dir;
+  btv::test::SeriesSpec ct;
+  ct.slices = 5;
+  ct.positions = {{0, 0, 0}, {0, 0, 2}, {0, 0, 4}, {0, 0, 8}, {0, 0, 10}};
+  QVERIFY(!btv::test::writeSeries(dir.path().toStdString(), ct).empty());
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  w.openPath(dir.path());
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QCOMPARE(ended.first().first().toBool(), true);
+  auto *label = w.findChild<QLabel *>(QStringLiteral("warningLabel"));
+  QVERIFY(label);
+  QVERIFY(label->isVisible());
+  QVERIFY(!label->text().isEmpty());
+  QVERIFY(!label->toolTip().isEmpty());
+  QVERIFY(w.logText().contains(QStringLiteral("Warning:")));
+  // A scan without warnings clears it.
+  w.openScan(ScanSource{QStringLiteral("sphere:24"), {}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 2, kTimeout);
+  QVERIFY(!label->isVisible());
+}
+
 void MainWindowTest::aboutNamesTheVersions() {
+  // Help > User Guide (F1): the guide built into the program.
+  QAction *guide = nullptr;
+  for (QAction *act : m_window->findChildren<QAction *>())
+    if (act->shortcut() == QKeySequence(QKeySequence::HelpContents))
+      guide = act;
+  QVERIFY(guide);
+  guide->trigger();
+  QDialog *dialog = m_window->findChild<QDialog *>(QStringLiteral("userGuide"));
+  QVERIFY(dialog && dialog->isVisible());
+  auto *browser = dialog->findChild<QTextBrowser *>();
+  QVERIFY(browser && browser->toPlainText().contains(QStringLiteral("Opening a scan")));
+  dialog->close();
+  // Software OpenGL is said once, with what it means for speed.
+  const QString gl = m_window->view(0)->glDescription();
+  if (gl.contains(QStringLiteral("llvmpipe")))
+    QCOMPARE(m_window->logText().count(QStringLiteral("OpenGL is software rendering")), 1);
   const QString text = AboutDialog::versions(m_window->view(0)->glDescription());
   QVERIFY(text.contains(QStringLiteral("Qt ") + QString::fromLatin1(qVersion())));
   QVERIFY(text.contains(QStringLiteral("VTK 9")));
