@@ -8,10 +8,10 @@
 
 #include <QFileInfo>
 
-#include <algorithm>
-#include <cmath>
 #include <QMetaObject>
 #include <QtConcurrent/QtConcurrentRun>
+#include <algorithm>
+#include <cmath>
 
 namespace btview {
 
@@ -154,8 +154,8 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
     btv::Result<btv::ScalarVolume> scan = btv::makeError("not read");
     if (const auto &series = request.source.series) {
       // The series the folder search found: its slices are read one by one.
-      const int slices = series->geometry ? series->geometry->dims[2]
-                                          : static_cast<int>(series->slices.size());
+      const int slices =
+          series->geometry ? series->geometry->dims[2] : static_cast<int>(series->slices.size());
       btv::ProgressSink sink{[&](double f) {
                                report(loadShare * f,
                                       tr("Reading slice %1 of %2")
@@ -167,14 +167,13 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
       scan = btv::loadDicomSeries(*series, sink);
     } else {
       const QString name = QFileInfo(request.source.path).fileName();
-      btv::ProgressSink sink{[&](double f) {
-                               report(loadShare * f,
-                                      tr("Reading %1 (%2 %)")
-                                          .arg(name)
-                                          .arg(static_cast<int>(std::lround(f * 100))),
-                                      -1.0);
-                             },
-                             token};
+      btv::ProgressSink sink{
+          [&](double f) {
+            report(loadShare * f,
+                   tr("Reading %1 (%2 %)").arg(name).arg(static_cast<int>(std::lround(f * 100))),
+                   -1.0);
+          },
+          token};
       scan = btv::loadScan(path, request.source.load, sink);
     }
     if (!scan || token->cancelled()) {
@@ -198,10 +197,12 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
   if (token->cancelled())
     return cancelled();
 
+  std::vector<bool> half; // per choice: store the weights as fp16 (from the plan)
   // Before any convolution: will each choice fit the GPU and the memory? (CThead face-centred
   // does not fit llvmpipe's 8 x 128 MiB: convert it face-divided rather than refuse it after.)
   {
     std::vector<FilterChoice> planned;
+    std::vector<bool> fp16;
     const std::uint64_t free = btv::availableMemoryBytes();
     for (const FilterChoice &c : request.choices) {
       const FilterPlan plan =
@@ -216,11 +217,14 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
         out.substitutions.emplace_back(c, use);
         out.notes << plan.message;
       }
-      if (std::find(planned.begin(), planned.end(), use) == planned.end())
+      if (std::find(planned.begin(), planned.end(), use) == planned.end()) {
         planned.push_back(use);
+        fp16.push_back(plan.chosen.fp16);
+      }
     }
     request.choices = planned;
     out.request.choices = planned;
+    half = std::move(fp16);
   }
 
   const std::size_t n = request.choices.size();
@@ -239,24 +243,19 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
                                      .arg(n)
                                : tr("Converting with %1").arg(FilterChoice::filterName(c.filter));
     btv::ConvolveOptions options;
-    // The precision is chosen before converting: no fp32 volume is made only to be halved.
-    const std::uint64_t types32 =
-        static_cast<std::uint64_t>(filter.value()->partition().pointTypeCount()) * 4u;
-    const std::uint64_t storage = static_cast<std::uint64_t>(out.scan->dims[0]) *
-                                  out.scan->dims[1] * out.scan->dims[2];
-    if (storage * types32 > kFp32LimitBytes)
+    // The precision was chosen by the plan: no fp32 volume is made only to be halved.
+    if (half[i])
       options.precision = btv::Precision::Float16;
     QElapsedTimer clock;
     clock.start();
-    btv::ProgressSink sink{[&](double f) {
-                             // Rows take equal time: an ETA after two seconds of them.
-                             const double elapsed = static_cast<double>(clock.elapsed()) / 1e3;
-                             const double eta =
-                                 elapsed > 2.0 && f > 0.02 ? elapsed / f * (1.0 - f) : -1.0;
-                             report(base + share * f,
-                                    tr("%1: %2 %").arg(what).arg(static_cast<int>(f * 100)), eta);
-                           },
-                           token};
+    btv::ProgressSink sink{
+        [&](double f) {
+          // Rows take equal time: an ETA after two seconds of them.
+          const double elapsed = static_cast<double>(clock.elapsed()) / 1e3;
+          const double eta = elapsed > 2.0 && f > 0.02 ? elapsed / f * (1.0 - f) : -1.0;
+          report(base + share * f, tr("%1: %2 %").arg(what).arg(static_cast<int>(f * 100)), eta);
+        },
+        token};
     report(base, what, -1.0);
     auto vol = btv::convolve(*out.scan, *filter.value(), options, sink);
     if (!vol || token->cancelled()) {

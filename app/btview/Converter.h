@@ -122,7 +122,7 @@ private:
   std::optional<ConversionRequest> m_pending;
   QElapsedTimer m_clock;
   std::atomic<int> m_lastStep{-1}; ///< last posted progress, in 1/500
-  QString m_lastStage;              ///< last posted stage (worker side)
+  QString m_lastStage;             ///< last posted stage (worker side)
 };
 
 } // namespace btview

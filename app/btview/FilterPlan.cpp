@@ -87,11 +87,11 @@ FilterPlan FilterPlanner::plan(const btv::IVec3 &dims, const FilterChoice &reque
     if (c.fits()) {
       p.chosen = c;
       p.changed = true;
-      p.message = tr("The scan (%1 samples) is too large for the %2 partition: %3. Using %4 "
-                     "instead. The partitions: %5.")
-                      .arg(size, FilterChoice::partitionName(requested.partition), limits,
-                           FilterChoice::partitionName(c.choice.partition),
-                           all.join(QStringLiteral("; ")));
+      p.message =
+          tr("The scan (%1 samples) is too large for the %2 partition: %3. Using %4 "
+             "instead. The partitions: %5.")
+              .arg(size, FilterChoice::partitionName(requested.partition), limits,
+                   FilterChoice::partitionName(c.choice.partition), all.join(QStringLiteral("; ")));
       p.refusal = tr("The scan (%1 samples) is too large for the %2 partition: %3. The "
                      "partitions: %4. Choose one that fits; the view keeps what it shows.")
                       .arg(size, FilterChoice::partitionName(requested.partition), limits,

@@ -7,25 +7,23 @@
 
 #include "core/Convolve.h"
 
-#include <QLocale>
+#include <QAbstractSpinBox>
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDateTime>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QFile>
 #include <QFileInfo>
 #include <QGridLayout>
-#include <QAbstractSpinBox>
-#include <QDialog>
-#include <QDialogButtonBox>
-#include <QFile>
 #include <QLabel>
-#include <QTextBrowser>
-#include <QVBoxLayout>
 #include <QLibraryInfo>
+#include <QLocale>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -37,8 +35,10 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTextBrowser>
 #include <QThreadPool>
 #include <QToolBar>
+#include <QVBoxLayout>
 
 namespace btview {
 
@@ -549,11 +549,11 @@ void MainWindow::showScanWarnings() {
   m_warningLabel->setVisible(!m_warnings.isEmpty());
   if (m_warnings.isEmpty())
     return;
-  m_warningLabel->setText(
-      QStringLiteral("⚠ ") +
-      (m_warnings.size() == 1 ? m_warnings.front()
-                              : tr("%n import warnings (hover for all)", nullptr,
-                                   static_cast<int>(m_warnings.size()))));
+  m_warningLabel->setText(QStringLiteral("⚠ ") +
+                          (m_warnings.size() == 1
+                               ? m_warnings.front()
+                               : tr("%n import warnings (hover for all)", nullptr,
+                                    static_cast<int>(m_warnings.size()))));
   m_warningLabel->setToolTip(m_warnings.join(QLatin1Char('\n')));
   m_warningLabel->setStyleSheet(QStringLiteral("color: #b36b00;"));
 }
@@ -610,7 +610,8 @@ void MainWindow::updateStatus() {
   QStringList tets;
   for (std::size_t n : s.survivors)
     tets << QLocale().toString(static_cast<qulonglong>(n));
-  m_gpuLabel->setText(tr("GPU: %1 MiB").arg(QLocale().toString(static_cast<double>(gpu) / (1 << 20), 'f', 1)));
+  m_gpuLabel->setText(
+      tr("GPU: %1 MiB").arg(QLocale().toString(static_cast<double>(gpu) / (1 << 20), 'f', 1)));
   const QString counts = tets.isEmpty() ? QStringLiteral("–") : tets.join(QStringLiteral(" + "));
   m_tetLabel->setText(view(m_active)->config().marchingCubes ? tr("Triangles: %1").arg(counts)
                                                              : tr("Tetrahedra: %1").arg(counts));

@@ -186,8 +186,8 @@ private:
           *m_screenshotAct = nullptr, *m_copyAct = nullptr, *m_copyLayoutAct = nullptr,
           *m_meshAct = nullptr, *m_quitAct = nullptr, *m_resetAct = nullptr,
           *m_perspectiveAct = nullptr, *m_goochAct = nullptr, *m_phongAct = nullptr,
-          *m_linkAct = nullptr, *m_cancelAct = nullptr, *m_aboutAct = nullptr, *m_guideAct = nullptr, *m_logAct = nullptr,
-          *m_panelAct = nullptr;
+          *m_linkAct = nullptr, *m_cancelAct = nullptr, *m_aboutAct = nullptr,
+          *m_guideAct = nullptr, *m_logAct = nullptr, *m_panelAct = nullptr;
   std::array<QAction *, 6> m_standardActs{};
   std::array<QAction *, 3> m_layoutActs{};
   std::array<QAction *, 3> m_languageActs{};
@@ -201,7 +201,7 @@ private:
   QString m_scanName;
   std::uint64_t m_scanId = 0; ///< counts the scans loaded; names frames (FrameIdentity)
   QStringList m_warnings;     ///< the current scan's import warnings
-  QString m_pendingName;                                 ///< display name of the scan being opened
+  QString m_pendingName;      ///< display name of the scan being opened
   std::optional<std::vector<Surface>> m_pendingSurfaces; ///< from --iso, for the next scan
   QStringList m_recent;
   QString m_lastSaveDir;

@@ -13,21 +13,21 @@
 
 #include "core/Convolve.h"
 
-#include <QLocale>
 #include <QApplication>
 #include <QClipboard>
 #include <QDate>
 #include <QDir>
-#include <QRegularExpression>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QGridLayout>
 #include <QInputDialog>
 #include <QLabel>
+#include <QLocale>
 #include <QPainter>
 #include <QProgressBar>
 #include <QProgressDialog>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QStatusBar>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -198,9 +198,9 @@ void MainWindow::setProgressShown(bool shown) {
 
 void MainWindow::onProgress(double fraction, double eta, const QString &stage) {
   m_progress->setValue(static_cast<int>(fraction * 1000.0));
-  m_stage->setText(eta >= 0.0 ? tr("%1, about %2 s left")
-                                    .arg(stage, QLocale().toString(std::ceil(eta), 'f', 0))
-                              : stage);
+  m_stage->setText(
+      eta >= 0.0 ? tr("%1, about %2 s left").arg(stage, QLocale().toString(std::ceil(eta), 'f', 0))
+                 : stage);
 }
 
 VolumeKey MainWindow::keyFor(const FilterChoice &choice) const {

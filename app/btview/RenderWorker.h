@@ -33,8 +33,8 @@ namespace btview {
 /// from. A view draws a frame only when its identity is the one the view names now (see
 /// ViewWidget::matches), so a frame of a previous scan can never be shown under a new one.
 struct FrameIdentity {
-  std::uint64_t scanId = 0;   ///< the window's serial of the loaded scan (0: none)
-  QString scanName;           ///< as the window names it (drawn on the view with the frame)
+  std::uint64_t scanId = 0;           ///< the window's serial of the loaded scan (0: none)
+  QString scanName;                   ///< as the window names it (drawn on the view with the frame)
   std::uint64_t volumeGeneration = 0; ///< the view's generation of the volume it shows
   FilterChoice choice;
   bool marchingCubes = false;

@@ -2,12 +2,12 @@
 
 #include <QDate>
 #include <QDialogButtonBox>
-#include <QLocale>
-#include <QTime>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLocale>
 #include <QPixmap>
 #include <QPushButton>
+#include <QTime>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
@@ -17,10 +17,11 @@ namespace btview {
 
 QString SeriesDialog::dateTime(const std::string &date, const std::string &time) {
   // DICOM DA (YYYYMMDD) and TM (HHMMSS.FFFFFF), in the interface's locale.
-  const QDate d = QDate::fromString(QString::fromStdString(date).left(8), QStringLiteral("yyyyMMdd"));
+  const QDate d =
+      QDate::fromString(QString::fromStdString(date).left(8), QStringLiteral("yyyyMMdd"));
   const QTime t = QTime::fromString(QString::fromStdString(time).left(6), QStringLiteral("HHmmss"));
-  QString out = d.isValid() ? QLocale().toString(d, QLocale::ShortFormat)
-                            : QString::fromStdString(date);
+  QString out =
+      d.isValid() ? QLocale().toString(d, QLocale::ShortFormat) : QString::fromStdString(date);
   if (t.isValid())
     out += QLatin1Char(' ') + QLocale().toString(t, QLocale::ShortFormat);
   return out.trimmed();
@@ -77,9 +78,10 @@ SeriesDialog::SeriesDialog(const btv::DicomScan &scan, QWidget *parent) : QDialo
       const auto &d = s.geometry->dims;
       const auto &sp = s.geometry->placement.spacing;
       item->setText(6, QStringLiteral("%1 × %2 × %3").arg(d[0]).arg(d[1]).arg(d[2]));
-      item->setText(7, QStringLiteral("%1 × %2 × %3")
-                           .arg(QLocale().toString(sp[0], 'g', 4), QLocale().toString(sp[1], 'g', 4),
-                                QLocale().toString(sp[2], 'g', 4)));
+      item->setText(7,
+                    QStringLiteral("%1 × %2 × %3")
+                        .arg(QLocale().toString(sp[0], 'g', 4), QLocale().toString(sp[1], 'g', 4),
+                             QLocale().toString(sp[2], 'g', 4)));
     }
     item->setText(8, QString::number(s.slices.size()));
     item->setText(9, QString::fromStdString(s.patientId));

@@ -74,8 +74,8 @@ void ViewWidget::invalidate() {
   // by scaling the resolution with the square root of the time ratio (pixels scale with its
   // square), down to a quarter.
   constexpr double kInteractiveMs = 40.0;
-  const bool proxy = m_interacting && m_fullFrameMs > kProxyAboveMs && m_content.scan &&
-                     !m_config.marchingCubes;
+  const bool proxy =
+      m_interacting && m_fullFrameMs > kProxyAboveMs && m_content.scan && !m_config.marchingCubes;
   const double frameMs = proxy ? m_proxyFrameMs : m_fullFrameMs;
   double scale = 1.0;
   if (m_interacting && frameMs > kInteractiveMs)
@@ -167,16 +167,14 @@ void ViewWidget::paintEvent(QPaintEvent *) {
   QString waiting = m_placeholder;
   if (!m_content.scanName.isEmpty()) // named, but its conversion has not arrived yet
     waiting = tr("Converting %1 (%2)…").arg(m_content.scanName, m_content.choice.caption());
-  const QString message =
-      !m_error.isEmpty() ? m_error : (m_content.volume ? QString() : waiting);
+  const QString message = !m_error.isEmpty() ? m_error : (m_content.volume ? QString() : waiting);
   if (!message.isEmpty())
     painter.drawText(rect().adjusted(16, 16, -16, -16), Qt::AlignCenter | Qt::TextWordWrap,
                      message);
   if (m_content.volume && !drawn && m_error.isEmpty())
     painter.drawText(rect().adjusted(16, 16, -16, -16), Qt::AlignCenter | Qt::TextWordWrap,
-                     m_content.scanName.isEmpty()
-                         ? tr("Rendering…")
-                         : tr("Rendering %1…").arg(m_content.scanName));
+                     m_content.scanName.isEmpty() ? tr("Rendering…")
+                                                  : tr("Rendering %1…").arg(m_content.scanName));
   if (m_active) {
     painter.setPen(QPen(palette().highlight().color(), 2));
     painter.drawRect(rect().adjusted(1, 1, -1, -1));
@@ -223,23 +221,6 @@ void ViewWidget::setContent(ViewContent content, const ViewConfig &config, bool 
     return;
   }
   invalidate();
-}
-
-void ViewWidget::setVolume(std::shared_ptr<const btv::BTVolume> volume, bool reset) {
-  ViewContent c = m_content;
-  c.volume = std::move(volume);
-  if (!c.volume)
-    c = ViewContent{};
-  setContent(std::move(c), m_config, reset);
-}
-
-void ViewWidget::setScan(std::shared_ptr<const btv::ScalarVolume> scan) {
-  if (scan == m_content.scan)
-    return;
-  ++m_scanGeneration;
-  m_content.scan = std::move(scan);
-  if (m_config.marchingCubes)
-    invalidate();
 }
 
 void ViewWidget::setConfig(const ViewConfig &config) {

@@ -41,8 +41,8 @@ struct ViewContent {
 /// are never shown: the view says "Rendering…" until its own frame arrives. While a drag
 /// outpaces the exact frames (over 100 ms each) the view draws a marked preview, the
 /// flying-edges mesh of the scan, and the exact frame once the drag settles. The orientation
-/// letters always follow the pose of the frame on screen. Moving an isovalue reruns the cull pass for
-/// that surface only (the renderer caches the others).
+/// letters always follow the pose of the frame on screen. Moving an isovalue reruns the cull pass
+/// for that surface only (the renderer caches the others).
 ///
 /// Mouse: left drag rotates, right or middle drag (or Shift + left) pans, the wheel zooms,
 /// a double click resets the camera.
@@ -50,8 +50,7 @@ struct ViewContent {
 /// Usage:
 /// @code
 ///   auto *view = new ViewWidget(parent);
-///   view->setVolume(volume, true);        // shared with the cache
-///   view->setConfig(config);
+///   view->setContent({volume, scan, scanId, name, choice}, config, true);
 ///   QImage big = view->renderOffscreen(4096, 4096, Qt::transparent).value();
 /// @endcode
 class ViewWidget : public QWidget {
@@ -65,13 +64,9 @@ public:
   /// frames it from the current standard view. Frames of anything else are dropped from now on.
   void setContent(ViewContent content, const ViewConfig &config, bool resetCamera);
   [[nodiscard]] const ViewContent &content() const { return m_content; }
-  /// Shows `volume` of the scan the view already names (null clears the view).
-  void setVolume(std::shared_ptr<const btv::BTVolume> volume, bool resetCamera);
   [[nodiscard]] const std::shared_ptr<const btv::BTVolume> &volume() const {
     return m_content.volume;
   }
-  /// The scan the volume came from; the marching-cubes reference is extracted from it.
-  void setScan(std::shared_ptr<const btv::ScalarVolume> scan);
   void setConfig(const ViewConfig &config);
   [[nodiscard]] const ViewConfig &config() const { return m_config; }
   void setCamera(const btv::Camera &camera);

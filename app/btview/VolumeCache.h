@@ -30,7 +30,7 @@ struct VolumeKey {
 /// @code
 ///   VolumeCache cache(2ull << 30);
 ///   cache.insert(key, volume);
-///   if (auto v = cache.find(key)) view->setVolume(v);
+///   if (auto v = cache.find(key)) view->setContent({v, scan, id, name, choice}, config, false);
 /// @endcode
 class VolumeCache {
 public:

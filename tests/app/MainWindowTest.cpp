@@ -20,11 +20,11 @@
 #include <QClipboard>
 #include <QColorDialog>
 #include <QComboBox>
-#include <QDialogButtonBox>
 #include <QDate>
+#include <QDialogButtonBox>
 #include <QDir>
-#include <QElapsedTimer>
 #include <QDragEnterEvent>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
 #include <QInputDialog>
@@ -42,8 +42,8 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTemporaryDir>
-#include <QTextBrowser>
 #include <QTest>
+#include <QTextBrowser>
 #include <QThreadPool>
 #include <QTimer>
 #include <QToolButton>
@@ -120,8 +120,8 @@ QImage batchRender(const ViewWidget *v) {
   auto r = btv::Renderer::create();
   if (!r || !btv::uploadFor(*r.value(), *v->volume(), v->config().lowestValue()))
     return {};
-  auto img = SceneRender::render(*r.value(), v->shownCamera(), v->config(),
-                                 v->lastImage().width(), v->lastImage().height(), Qt::black);
+  auto img = SceneRender::render(*r.value(), v->shownCamera(), v->config(), v->lastImage().width(),
+                                 v->lastImage().height(), Qt::black);
   return img ? img.value() : QImage();
 }
 
@@ -135,7 +135,8 @@ double differingFraction(const QImage &a, const QImage &b, int tolerance = 8) {
   for (int j = 0; j < x.height(); ++j)
     for (int i = 0; i < x.width(); ++i) {
       const QRgb p = x.pixel(i, j), q = y.pixel(i, j);
-      bad += std::abs(qRed(p) - qRed(q)) > tolerance || std::abs(qGreen(p) - qGreen(q)) > tolerance ||
+      bad += std::abs(qRed(p) - qRed(q)) > tolerance ||
+             std::abs(qGreen(p) - qGreen(q)) > tolerance ||
              std::abs(qBlue(p) - qBlue(q)) > tolerance;
     }
   return static_cast<double>(bad) / (x.width() * x.height());
@@ -1026,15 +1027,15 @@ void MainWindowTest::cancelInEveryPhase() {
     const std::uint64_t idBefore = w.scanId();
     const QString nameBefore = w.scanName();
     bool cancelled = false;
-    auto watch = connect(&w.converter(), &Converter::progress, this,
-                         [&](double, double, const QString &stage) {
-                           if (!cancelled && stage.startsWith(phase)) {
-                             cancelled = true;
-                             auto *button = w.findChild<QPushButton *>(QStringLiteral("cancelButton"));
-                             QVERIFY(button && button->isVisible());
-                             QTest::mouseClick(button, Qt::LeftButton);
-                           }
-                         });
+    auto watch = connect(
+        &w.converter(), &Converter::progress, this, [&](double, double, const QString &stage) {
+          if (!cancelled && stage.startsWith(phase)) {
+            cancelled = true;
+            auto *button = w.findChild<QPushButton *>(QStringLiteral("cancelButton"));
+            QVERIFY(button && button->isVisible());
+            QTest::mouseClick(button, Qt::LeftButton);
+          }
+        });
     QSignalSpy ended(&w, &MainWindow::conversionEnded);
     w.openPath(dir.path());
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
@@ -1067,10 +1068,11 @@ void MainWindowTest::memoryStaysWithinBudget() {
     w.openScan(ScanSource{scans[i], {}});
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
     QCOMPARE(ended.first().first().toBool(), true);
-    QTRY_VERIFY2_WITH_TIMEOUT(
-        w.view(0)->shownIdentity().scanId == w.scanId() && !w.view(0)->rendering(),
-        qPrintable(w.logText().right(600)), kTimeout);
-    QVERIFY(w.cache().bytes() <= std::max<std::uint64_t>(budget, w.view(0)->volume()->weightBytes()));
+    QTRY_VERIFY2_WITH_TIMEOUT(w.view(0)->shownIdentity().scanId == w.scanId() &&
+                                  !w.view(0)->rendering(),
+                              qPrintable(w.logText().right(600)), kTimeout);
+    QVERIFY(w.cache().bytes() <=
+            std::max<std::uint64_t>(budget, w.view(0)->volume()->weightBytes()));
     const std::uint64_t rss = residentBytes();
     largest = std::max(largest, w.view(0)->volume()->weightBytes() +
                                     w.scan()->sampleCount() * sizeof(float));

@@ -291,8 +291,8 @@ void ModelTest::cacheKeepsOnlyTheCurrentScan() {
   auto vol = std::make_shared<const btv::BTVolume>(btv::PartitionKind::Freudenthal,
                                                    btv::IVec3(2, 2, 2), btv::IVec3::Zero(),
                                                    btv::Continuity::C0, btv::Precision::Float32);
-  const FilterChoice a{}, b{btv::FilterKind::CatmullRom, btv::PartitionKind::Freudenthal,
-                            btv::Continuity::C0};
+  const FilterChoice a{},
+      b{btv::FilterKind::CatmullRom, btv::PartitionKind::Freudenthal, btv::Continuity::C0};
   cache.insert(VolumeKey{QStringLiteral("scan1"), a}, vol);
   cache.insert(VolumeKey{QStringLiteral("scan1"), b}, vol);
   cache.insert(VolumeKey{QStringLiteral("scan2"), a}, vol);
