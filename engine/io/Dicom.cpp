@@ -343,7 +343,13 @@ Result<std::vector<float>> decodeFrame(DcmDataset *ds, const DicomSlice &s,
   DcmElement *element = nullptr;
   if (ds->findAndGetElement(DCM_PixelData, element).bad() || element == nullptr)
     return makeError(where + "no pixel data");
-  auto *pixels = OFstatic_cast(DcmPixelData *, element);
+  // A damaged file can carry (7FE0,0010) with a VR other than OB/OW (OL, say); DCMTK then
+  // parses it as a plain element, not a DcmPixelData, and it has no frames to decode.
+  auto *pixels = dynamic_cast<DcmPixelData *>(element);
+  if (pixels == nullptr)
+    return makeError(where + "pixel data has value representation " +
+                     std::string(DcmVR(element->getVR()).getVRName()) +
+                     ", not OB or OW; the file is damaged or not an image");
   const std::size_t count = static_cast<std::size_t>(s.rows) * static_cast<std::size_t>(s.columns);
   const std::size_t bytesPer = bitsAllocated / 8u;
   Uint32 frameSize = 0;
