@@ -71,7 +71,7 @@ if(BTV_HAVE_GL)
   add_library(btv_render STATIC render/HeadlessContext.cpp render/Renderer.cpp render/Camera.cpp
     render/GBuffer.cpp render/GlProgram.cpp
     ${BTV_SHADER_CPP})
-  target_link_libraries(btv_render PUBLIC btv_core PkgConfig::EPOXY)
+  target_link_libraries(btv_render PUBLIC btv_core glm::glm PkgConfig::EPOXY)
   target_compile_options(btv_render PRIVATE -Wall -Wextra -Wpedantic)
   set_target_properties(btv_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()

@@ -55,7 +55,7 @@ void MainWindow::openSample() {
     return;
   }
   m_pendingName = SampleScan::displayName();
-  openScan(ScanSource{path, {}});
+  openScan(ScanSource{path, {}, {}});
 }
 
 void MainWindow::openPath(const QString &path) {
@@ -66,7 +66,7 @@ void MainWindow::openPath(const QString &path) {
   const QFileInfo info(path);
   if (btv::detectFormat(path.toStdString()) == btv::ScanFormat::Synthetic) {
     m_pendingName = path; // ml:N, sphere:N
-    openScan(ScanSource{path, {}});
+    openScan(ScanSource{path, {}, {}});
     return;
   }
   if (!info.exists()) {
@@ -100,12 +100,12 @@ void MainWindow::openPath(const QString &path) {
     RawDialog d(path, this);
     if (d.exec() != QDialog::Accepted)
       return;
-    ScanSource s{path, {}};
+    ScanSource s{path, {}, {}};
     s.load.raw = d.description();
     openScan(s);
     return;
   }
-  openScan(ScanSource{path, {}});
+  openScan(ScanSource{path, {}, {}});
 }
 
 void MainWindow::onDicomScanned() {
@@ -129,7 +129,7 @@ void MainWindow::onDicomScanned() {
       return;
     index = d.selectedIndex();
   }
-  ScanSource s{m_dicomPath, {}};
+  ScanSource s{m_dicomPath, {}, {}};
   s.load.series = std::to_string(index + 1);
   const btv::DicomSeries &series = scan.series[static_cast<std::size_t>(index)];
   s.series = std::make_shared<const btv::DicomSeries>(series);
@@ -172,7 +172,7 @@ void MainWindow::applyCommandLine(const CommandLine &cl) {
   m_panel->setConfig(view(m_active)->config());
   if (!cl.path.isEmpty()) {
     if (!cl.series.isEmpty()) {
-      ScanSource s{cl.path, {}};
+      ScanSource s{cl.path, {}, {}};
       s.load.series = cl.series.toStdString();
       m_pendingName = QFileInfo(cl.path).fileName();
       openScan(s);

@@ -6,7 +6,7 @@
 #include "render/GBuffer.h"
 #include "render/GlProgram.h"
 
-#include <Eigen/LU>
+#include <glm/gtc/type_ptr.hpp>
 
 #include <cmath>
 #include <cstring>
@@ -124,9 +124,8 @@ btv::Result<QImage> MeshRenderer::render(const btv::ViewMatrices &vm, const Eige
     // Errors raised before this call are not ours to report.
   }
   g.gbuffer->ensure(w, h);
-  const Eigen::Matrix4f l2c = vm.latticeToClip.cast<float>();
-  const Eigen::Matrix3f n2e =
-      vm.latticeToEye.topLeftCorner<3, 3>().inverse().transpose().cast<float>();
+  const glm::mat4 l2c(vm.latticeToClip);
+  const glm::mat3 n2e(btv::normalToEye(vm));
 
   glViewport(0, 0, w, h);
   glEnable(GL_DEPTH_TEST);
@@ -135,8 +134,9 @@ btv::Result<QImage> MeshRenderer::render(const btv::ViewMatrices &vm, const Eige
   glDisable(GL_BLEND);
   glUseProgram(g.meshProgram);
   glUniformMatrix4fv(glGetUniformLocation(g.meshProgram, "uLatticeToClip"), 1, GL_FALSE,
-                     l2c.data());
-  glUniformMatrix3fv(glGetUniformLocation(g.meshProgram, "uNormalToEye"), 1, GL_FALSE, n2e.data());
+                     glm::value_ptr(l2c));
+  glUniformMatrix3fv(glGetUniformLocation(g.meshProgram, "uNormalToEye"), 1, GL_FALSE,
+                     glm::value_ptr(n2e));
   glUniform3f(glGetUniformLocation(g.meshProgram, "uOffset"), offset.x(), offset.y(), offset.z());
   for (int k = 0; k < count; ++k) {
     g.gbuffer->beginSurface(k);

@@ -1,10 +1,11 @@
 #include "OrientationMarker.h"
 
-#include <Eigen/Geometry>
+#include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 namespace btview {
 
@@ -16,20 +17,18 @@ QChar axisLetter(int axis, bool positive) {
 }
 } // namespace
 
-QString OrientationMarker::letters(const Eigen::Vector3d &lps) {
+QString OrientationMarker::letters(const glm::dvec3 &lps) {
   std::array<int, 3> order{0, 1, 2};
   std::sort(order.begin(), order.end(),
             [&](int a, int b) { return std::abs(lps[a]) > std::abs(lps[b]); });
   QString s(axisLetter(order[0], lps[order[0]] > 0));
-  if (std::abs(lps[order[1]]) > std::tan(30.0 * M_PI / 180.0) * std::abs(lps[order[0]]))
+  if (std::abs(lps[order[1]]) > std::tan(std::numbers::pi / 6.0) * std::abs(lps[order[0]]))
     s += axisLetter(order[1], lps[order[1]] > 0);
   return s;
 }
 
 OrientationMarker::Letters OrientationMarker::edgeLetters(const btv::Camera &c) {
-  const Eigen::Vector3d f = c.forward.normalized();
-  const Eigen::Vector3d right = f.cross(c.up).normalized();
-  const Eigen::Vector3d up = right.cross(f);
+  const glm::dvec3 right = c.right(), up = c.imageUp();
   return {letters(-right), letters(right), letters(up), letters(-up)};
 }
 
@@ -39,9 +38,7 @@ double OrientationMarker::exportScale(const QSize &size) {
 
 void OrientationMarker::paint(QPainter &p, const QRect &area, const btv::Camera &c, int topMargin,
                               double scale) {
-  const Eigen::Vector3d f = c.forward.normalized();
-  const Eigen::Vector3d right = f.cross(c.up).normalized();
-  const Eigen::Vector3d up = right.cross(f);
+  const glm::dvec3 f = glm::normalize(c.forward), right = c.right(), up = c.imageUp();
   p.save();
   p.setRenderHint(QPainter::Antialiasing);
   QFont font = p.font();
@@ -73,16 +70,17 @@ void OrientationMarker::paint(QPainter &p, const QRect &area, const btv::Camera 
   };
   std::array<Axis, 3> axes{};
   for (int i = 0; i < 3; ++i)
-    axes[static_cast<std::size_t>(i)] = {i, Eigen::Vector3d::Unit(i).dot(f)};
+    axes[static_cast<std::size_t>(i)] = {i, f[i]};
   std::sort(axes.begin(), axes.end(),
             [](const Axis &a, const Axis &b) { return a.depth > b.depth; });
   static const QColor colors[] = {QColor(230, 80, 80), QColor(90, 200, 90), QColor(90, 140, 240)};
   for (const Axis &a : axes) {
-    const Eigen::Vector3d e = Eigen::Vector3d::Unit(a.index);
-    const QPointF tip = o + QPointF(e.dot(right), -e.dot(up)) * r;
+    // The patient axis a.index, projected onto the image's right and up axes.
+    const QPointF axis(right[a.index], -up[a.index]);
+    const QPointF tip = o + axis * r;
     p.setPen(QPen(colors[a.index], 2.0 * scale));
     p.drawLine(o, tip);
-    const QPointF label = o + QPointF(e.dot(right), -e.dot(up)) * (r + fm.height() * 0.6);
+    const QPointF label = o + axis * (r + fm.height() * 0.6);
     p.drawText(QRectF(label.x() - fm.height(), label.y() - fm.height() / 2.0, 2.0 * fm.height(),
                       fm.height()),
                Qt::AlignCenter, QString(axisLetter(a.index, true)));

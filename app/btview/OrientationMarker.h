@@ -30,7 +30,7 @@ public:
   static Letters edgeLetters(const btv::Camera &camera);
   /// Letters for a patient-space direction: dominant component first, a second letter when the
   /// next component is more than tan(30°) of it.
-  static QString letters(const Eigen::Vector3d &lps);
+  static QString letters(const glm::dvec3 &lps);
   /// Draws the triad in the bottom-left corner of `area` and the edge letters; the top letter
   /// goes below the first `topMargin` pixels (kept for a caption). `scale` enlarges letters,
   /// triad and lines beyond their on-screen sizes (exported images: exportScale()).

@@ -102,11 +102,8 @@ QImage SceneRender::toImage(const btv::RenderedImage &image) {
 }
 
 namespace {
-QString vec(const Eigen::Vector3d &v) {
-  return QStringLiteral("(%1,%2,%3)")
-      .arg(v.x(), 0, 'g', 6)
-      .arg(v.y(), 0, 'g', 6)
-      .arg(v.z(), 0, 'g', 6);
+QString vec(const glm::dvec3 &v) {
+  return QStringLiteral("(%1,%2,%3)").arg(v.x, 0, 'g', 6).arg(v.y, 0, 'g', 6).arg(v.z, 0, 'g', 6);
 }
 QString sv(std::string_view s) {
   return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));

@@ -7,7 +7,7 @@
 #include <QPainter>
 #include <QWheelEvent>
 
-#include <Eigen/Geometry>
+#include <glm/trigonometric.hpp>
 
 #include <cmath>
 
@@ -298,22 +298,15 @@ void ViewWidget::mouseMoveEvent(QMouseEvent *event) {
   const QPoint pos = event->position().toPoint();
   const QPoint d = pos - m_lastPos;
   m_lastPos = pos;
-  const Eigen::Vector3d f = m_camera.forward.normalized();
-  const Eigen::Vector3d right = f.cross(m_camera.up).normalized();
-  const Eigen::Vector3d up = right.cross(f);
   const bool pan =
       (event->buttons() & (Qt::RightButton | Qt::MiddleButton)) ||
       ((event->buttons() & Qt::LeftButton) && (event->modifiers() & Qt::ShiftModifier));
   if (pan) {
-    const double mmPerPixel = 2.0 * m_camera.halfHeight / m_camera.zoom / std::max(1, height());
-    m_camera.target += (-d.x() * right + d.y() * up) * mmPerPixel;
+    m_camera.pan(d.x(), d.y(), height());
   } else if (event->buttons() & Qt::LeftButton) {
-    // Turntable: horizontal motion turns about the image's up axis, vertical about its right axis.
-    const double k = M_PI / 360.0;
-    const Eigen::AngleAxisd yaw(-d.x() * k, up), pitch(-d.y() * k, right);
-    const Eigen::Matrix3d r = (pitch * yaw).toRotationMatrix();
-    m_camera.forward = (r * f).normalized();
-    m_camera.up = (r * up).normalized();
+    // Turntable: horizontal motion turns about the image's up axis, vertical about its right
+    // axis, half a degree per pixel.
+    m_camera.orbit(-glm::radians(0.5 * d.x()), -glm::radians(0.5 * d.y()));
   } else {
     return;
   }
@@ -331,7 +324,7 @@ void ViewWidget::wheelEvent(QWheelEvent *event) {
   if (!m_content.volume)
     return;
   const double steps = event->angleDelta().y() / 120.0;
-  m_camera.zoom = std::clamp(m_camera.zoom * std::pow(1.15, steps), 0.05, 50.0);
+  m_camera.zoomBy(std::pow(1.15, steps));
   beginInteraction();
   invalidate();
   emit cameraEdited(this);

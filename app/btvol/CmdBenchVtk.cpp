@@ -201,12 +201,12 @@ int runQuality(int size) {
   // Rays in lattice coordinates (sample i at i), and the analytic signal along one, inside the
   // sampled cube only (the analytic signal continues beyond it).
   auto shifted = [](btv::PixelRay r, const Eigen::Vector3d &offset) {
-    r.origin += offset;
+    r.origin += glm::dvec3(offset.x(), offset.y(), offset.z());
     return r;
   };
   auto analyticFirstHit = [&](const btv::PixelRay &ray) {
     auto f = [&](double t) {
-      const Eigen::Vector3d q = ray.origin + t * ray.direction;
+      const Eigen::Vector3d q = ray.at(t);
       if ((q.array() < 0).any() || (q.array() > kN - 1).any())
         return std::nan("");
       return ml(q) - kIso;
@@ -260,7 +260,7 @@ int runQuality(int size) {
         const double ta = analyticFirstHit(ray);
         if (std::isnan(ta))
           continue;
-        const Eigen::Vector3d hit = ray.origin + static_cast<double>(d) * ray.direction;
+        const Eigen::Vector3d hit = ray.at(static_cast<double>(d));
         e.add(d - ta, geometric(hit), ml(hit) - kIso);
       }
     e.print(label);
@@ -305,8 +305,8 @@ int runQuality(int size) {
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) {
       const btv::PixelRay ray = shifted(btv::pixelRay(vm, x, y, size, size), off);
-      const Eigen::Vector3d end = ray.origin + ray.length * ray.direction;
-      double a[3] = {ray.origin.x(), ray.origin.y(), ray.origin.z()};
+      const Eigen::Vector3d end = ray.at(ray.length);
+      double a[3] = {ray.origin.x, ray.origin.y, ray.origin.z};
       double b[3] = {end.x(), end.y(), end.z()};
       if (tree->IntersectWithLine(a, b, hits, nullptr) == 0 || hits->GetNumberOfPoints() == 0)
         continue;
@@ -314,12 +314,12 @@ int runQuality(int size) {
       for (vtkIdType i = 0; i < hits->GetNumberOfPoints(); ++i) {
         double p[3];
         hits->GetPoint(i, p);
-        tm = std::min(tm, (Eigen::Vector3d(p[0], p[1], p[2]) - ray.origin).norm());
+        tm = std::min(tm, (Eigen::Vector3d(p[0], p[1], p[2]) - ray.at(0.0)).norm());
       }
       const double ta = analyticFirstHit(ray);
       if (std::isnan(ta))
         continue;
-      const Eigen::Vector3d hit = ray.origin + tm * ray.direction;
+      const Eigen::Vector3d hit = ray.at(tm);
       e.add(tm - ta, geometric(hit), ml(hit) - kIso);
     }
   e.print("trilinear marching cubes (VTK)");

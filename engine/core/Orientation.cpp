@@ -1,6 +1,7 @@
 #include "core/Orientation.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace btv {
 
@@ -30,7 +31,7 @@ std::string axisLabel(const Eigen::Vector3d &lps) {
   s += "\u2192";
   s += to;
   const double n = lps.norm();
-  const double cos10 = std::cos(10.0 * 3.14159265358979323846 / 180.0);
+  const double cos10 = std::cos(10.0 * std::numbers::pi / 180.0);
   if (n > 0 && std::abs(lps[dominantAxis(lps)]) / n < cos10)
     s += " (oblique)";
   return s;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -146,7 +147,7 @@ Result<DicomGeometry> planGeometry(std::vector<DicomSlice> &slices) {
   const bool tilted = maxShift > 0.01 * std::min(dx, dy);
   if (tilted) {
     const double drift = std::hypot(su.back(), sv.back());
-    g.tiltDegrees = std::atan2(drift, length) * 180.0 / 3.14159265358979323846;
+    g.tiltDegrees = std::atan2(drift, length) * 180.0 / std::numbers::pi;
   }
 
   const Eigen::Vector3d delta = slices.back().position - p0;

@@ -147,7 +147,7 @@ Result<ScalarVolume> makeSynthetic(std::string_view spec, const ProgressSink &pr
 }
 
 double marschnerLobb(double x, double y, double z) {
-  constexpr double pi = 3.14159265358979323846;
+  constexpr double pi = std::numbers::pi;
   const double r = std::sqrt(x * x + y * y);
   const double radial = std::cos(2.0 * pi * kMlFrequency * std::cos(pi * r / 2.0));
   return (1.0 - std::sin(pi * z / 2.0) + kMlAlpha * (1.0 + radial)) / (2.0 * (1.0 + kMlAlpha));

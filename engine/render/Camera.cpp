@@ -1,37 +1,39 @@
 // Cameras and view matrices: the standard views in patient space, the lattice -> patient ->
-// eye -> clip chain, and each pixel's ray (docs/rendering.md, "Camera conventions").
-#include "render/Renderer.h"
+// eye -> clip chain, and each pixel's ray (docs/rendering.md, "Camera conventions"). GLM does the
+// matrix math; the placement (direction cosines, spacing) comes from the volume, in Eigen.
+#include "render/Camera.h"
 
-#include <Eigen/Geometry>
-#include <Eigen/LU>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace btv {
 
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-} // namespace
-
-Eigen::Matrix4d latticeToPatient(const BTVolume &v) {
-  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
-  m.topLeftCorner<3, 3>() = v.placement.direction * v.placement.spacing.asDiagonal();
-  m.topRightCorner<3, 1>() =
+glm::dmat4 latticeToPatient(const BTVolume &v) {
+  const Eigen::Matrix3d linear = v.placement.direction * v.placement.spacing.asDiagonal();
+  const Eigen::Vector3d origin =
       v.placement.toPatient(v.latticeOffset().cast<double>()); // voxel coords -> patient
+  glm::dmat4 m(1.0);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r)
+      m[c][r] = linear(r, c);
+  m[3] = glm::dvec4(origin.x(), origin.y(), origin.z(), 1.0);
   return m;
 }
 
 Camera Camera::standard(const BTVolume &v, StandardView view, double azimuthDeg,
                         double elevationDeg) {
   Camera c;
-  const Eigen::Matrix4d m = latticeToPatient(v);
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  const glm::dmat4 m = latticeToPatient(v);
+  glm::dvec3 lo(1e300), hi(-1e300);
   for (int corner = 0; corner < 8; ++corner) {
-    Eigen::Vector4d q(corner & 1 ? v.dims()[0] : 0, corner & 2 ? v.dims()[1] : 0,
-                      corner & 4 ? v.dims()[2] : 0, 1.0);
-    const Eigen::Vector3d p = (m * q).head<3>();
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
+    const glm::dvec4 q(corner & 1 ? v.dims()[0] : 0, corner & 2 ? v.dims()[1] : 0,
+                       corner & 4 ? v.dims()[2] : 0, 1.0);
+    const glm::dvec3 p(m * q);
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
   }
   c.target = 0.5 * (lo + hi);
   switch (view) {
@@ -54,66 +56,81 @@ Camera Camera::standard(const BTVolume &v, StandardView view, double azimuthDeg,
     c.forward = {0, 0, 1}, c.up = {0, -1, 0};
     break;
   }
-  const Eigen::AngleAxisd az(azimuthDeg * kPi / 180.0, c.up);
-  c.forward = az * c.forward;
-  const Eigen::Vector3d right = c.forward.cross(c.up).normalized();
-  const Eigen::AngleAxisd el(elevationDeg * kPi / 180.0, right);
-  c.forward = (el * c.forward).normalized();
-  c.up = (el * c.up).normalized();
-  c.halfHeight = 0.5 * (hi - lo).norm() * 1.02;
+  c.forward = glm::angleAxis(glm::radians(azimuthDeg), c.up) * c.forward;
+  const glm::dquat elevation = glm::angleAxis(glm::radians(elevationDeg), c.right());
+  c.forward = glm::normalize(elevation * c.forward);
+  c.up = glm::normalize(elevation * c.up);
+  c.halfHeight = 0.5 * glm::length(hi - lo) * 1.02;
   return c;
 }
 
-ViewMatrices viewMatrices(const Camera &camera, const Eigen::Matrix4d &model, int width,
-                          int height) {
+glm::dvec3 Camera::right() const {
+  return glm::normalize(glm::cross(glm::normalize(forward), up));
+}
+
+glm::dvec3 Camera::imageUp() const {
+  return glm::cross(right(), glm::normalize(forward));
+}
+
+double Camera::mmPerPixel(int viewHeight) const {
+  return 2.0 * halfHeight / zoom / std::max(1, viewHeight);
+}
+
+void Camera::orbit(double yaw, double pitch) {
+  const glm::dvec3 f = glm::normalize(forward), r = right(), u = imageUp();
+  const glm::dquat turn = glm::angleAxis(pitch, r) * glm::angleAxis(yaw, u);
+  forward = glm::normalize(turn * f);
+  up = glm::normalize(turn * u);
+}
+
+void Camera::pan(double dx, double dy, int viewHeight) {
+  target += (-dx * right() + dy * imageUp()) * mmPerPixel(viewHeight);
+}
+
+void Camera::zoomBy(double factor) {
+  zoom = std::clamp(zoom * factor, 0.05, 50.0);
+}
+
+ViewMatrices viewMatrices(const Camera &camera, const glm::dmat4 &model, int width, int height) {
   // lattice -> patient -> eye -> clip
-  const Eigen::Vector3d f = camera.forward.normalized();
-  const Eigen::Vector3d r = f.cross(camera.up).normalized();
-  const Eigen::Vector3d u = r.cross(f);
+  const glm::dvec3 f = glm::normalize(camera.forward);
   const double radius = camera.halfHeight;
-  const double distance =
-      camera.perspective ? radius / std::sin(0.5 * camera.fovYDegrees * kPi / 180.0) : 2.0 * radius;
-  const Eigen::Vector3d eye = camera.target - distance * f;
-  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
-  view.block<1, 3>(0, 0) = r.transpose();
-  view.block<1, 3>(1, 0) = u.transpose();
-  view.block<1, 3>(2, 0) = -f.transpose();
-  view.block<3, 1>(0, 3) = -view.topLeftCorner<3, 3>() * eye;
+  const double halfFov = glm::radians(0.5 * camera.fovYDegrees);
+  const double distance = camera.perspective ? radius / std::sin(halfFov) : 2.0 * radius;
+  const glm::dvec3 eye = camera.target - distance * f;
+  const glm::dmat4 view = glm::lookAt(eye, camera.target, camera.up);
   const double aspect = static_cast<double>(width) / height;
   const double nearZ = std::max(distance - 1.05 * radius, 1e-3 * radius);
   const double farZ = distance + 1.05 * radius;
-  Eigen::Matrix4d proj = Eigen::Matrix4d::Zero();
+  glm::dmat4 proj;
   if (camera.perspective) {
-    const double t = std::tan(0.5 * camera.fovYDegrees * kPi / 180.0) / camera.zoom;
-    proj(0, 0) = 1.0 / (aspect * t);
-    proj(1, 1) = 1.0 / t;
-    proj(2, 2) = -(farZ + nearZ) / (farZ - nearZ);
-    proj(2, 3) = -2.0 * farZ * nearZ / (farZ - nearZ);
-    proj(3, 2) = -1.0;
+    const double t = std::tan(halfFov) / camera.zoom * nearZ;
+    proj = glm::frustum(-aspect * t, aspect * t, -t, t, nearZ, farZ);
   } else {
-    proj(0, 0) = camera.zoom / (aspect * radius);
-    proj(1, 1) = camera.zoom / radius;
-    proj(2, 2) = -2.0 / (farZ - nearZ);
-    proj(2, 3) = -(farZ + nearZ) / (farZ - nearZ);
-    proj(3, 3) = 1.0;
+    const double h = radius / camera.zoom;
+    proj = glm::ortho(-aspect * h, aspect * h, -h, h, nearZ, farZ);
   }
   ViewMatrices vm;
   vm.latticeToPatient = model;
   vm.latticeToEye = view * model;
   vm.latticeToClip = proj * vm.latticeToEye;
-  const Eigen::Matrix4d patientToLattice = model.inverse();
-  vm.directionLattice = (patientToLattice.topLeftCorner<3, 3>() * f).normalized();
-  vm.eyeLattice = (patientToLattice * eye.homogeneous()).head<3>();
+  const glm::dmat4 patientToLattice = glm::inverse(model);
+  vm.directionLattice = glm::normalize(glm::dmat3(patientToLattice) * f);
+  vm.eyeLattice = glm::dvec3(patientToLattice * glm::dvec4(eye, 1.0));
   return vm;
 }
 
+glm::dmat3 normalToEye(const ViewMatrices &vm) {
+  return glm::transpose(glm::inverse(glm::dmat3(vm.latticeToEye)));
+}
+
 PixelRay pixelRay(const ViewMatrices &vm, int x, int y, int width, int height) {
-  const Eigen::Matrix4d clipToLattice = vm.latticeToClip.inverse();
+  const glm::dmat4 clipToLattice = glm::inverse(vm.latticeToClip);
   const double nx = (x + 0.5) / width * 2 - 1, ny = 1 - (y + 0.5) / height * 2;
-  const Eigen::Vector4d a = clipToLattice * Eigen::Vector4d(nx, ny, -1, 1);
-  const Eigen::Vector4d b = clipToLattice * Eigen::Vector4d(nx, ny, 1, 1);
-  const Eigen::Vector3d p0 = a.head<3>() / a.w(), p1 = b.head<3>() / b.w();
-  return {p0, (p1 - p0).normalized(), (p1 - p0).norm()};
+  const glm::dvec4 a = clipToLattice * glm::dvec4(nx, ny, -1, 1);
+  const glm::dvec4 b = clipToLattice * glm::dvec4(nx, ny, 1, 1);
+  const glm::dvec3 p0 = glm::dvec3(a) / a.w, p1 = glm::dvec3(b) / b.w;
+  return {p0, glm::normalize(p1 - p0), glm::length(p1 - p0)};
 }
 
 ViewMatrices viewMatrices(const Camera &camera, const BTVolume &volume, int width, int height) {
@@ -127,12 +144,12 @@ ViewMatrices cropToTile(ViewMatrices vm, int width, int height, const PixelRect 
   const double sy = static_cast<double>(tile.height) / height;
   const double cx = (2.0 * tile.x + tile.width) / width - 1.0;
   const double cy = 1.0 - (2.0 * tile.y + tile.height) / height;
-  Eigen::Matrix4d crop = Eigen::Matrix4d::Identity();
-  crop(0, 0) = 1.0 / sx;
-  crop(0, 3) = -cx / sx;
-  crop(1, 1) = 1.0 / sy;
-  crop(1, 3) = -cy / sy;
   // Acting on homogeneous clip coordinates, the shift multiplies w: x' = (x - cx w) / sx.
+  glm::dmat4 crop(1.0);
+  crop[0][0] = 1.0 / sx;
+  crop[3][0] = -cx / sx;
+  crop[1][1] = 1.0 / sy;
+  crop[3][1] = -cy / sy;
   vm.latticeToClip = crop * vm.latticeToClip;
   return vm;
 }

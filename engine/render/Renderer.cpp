@@ -8,8 +8,7 @@
 
 #include <epoxy/gl.h>
 
-#include <Eigen/Geometry>
-#include <Eigen/LU>
+#include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
 #include <array>
@@ -101,7 +100,7 @@ struct Renderer::Gl {
   Eigen::Vector3i dims = Eigen::Vector3i::Zero();
   int tetCount = 0, typeCount = 0;
   bool half = false;
-  Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
+  glm::dmat4 model{1.0};
 
   void setCommon(GLuint prog) const {
     glUseProgram(prog);
@@ -526,12 +525,11 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   ViewMatrices vm = viewMatrices(camera, g.model, o.width, o.height);
   if (!o.tile.empty())
     vm = cropToTile(vm, o.width, o.height, tile);
-  const Eigen::Matrix4f l2c = vm.latticeToClip.cast<float>();
-  const Eigen::Matrix4f c2l = vm.latticeToClip.inverse().cast<float>();
-  const Eigen::Matrix3f n2e =
-      vm.latticeToEye.topLeftCorner<3, 3>().inverse().transpose().cast<float>();
-  const Eigen::Vector3f dir = vm.directionLattice.cast<float>();
-  const Eigen::Vector3f eyeL = vm.eyeLattice.cast<float>();
+  const glm::mat4 l2c(vm.latticeToClip);
+  const glm::mat4 c2l(glm::inverse(vm.latticeToClip));
+  const glm::mat3 n2e(normalToEye(vm));
+  const glm::vec3 dir(vm.directionLattice);
+  const glm::vec3 eyeL(vm.eyeLattice);
 
   // Pass 2: ray casting, one G-buffer per isosurface.
   glViewport(0, 0, w, h);
@@ -541,14 +539,14 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   glCullFace(GL_BACK);
   // Faces are wound outward in voxel coordinates; a mirroring placement (negative determinant)
   // flips which of them face the camera.
-  glFrontFace(vm.latticeToEye.topLeftCorner<3, 3>().determinant() >= 0 ? GL_CCW : GL_CW);
+  glFrontFace(glm::determinant(glm::dmat3(vm.latticeToEye)) >= 0 ? GL_CCW : GL_CW);
   g.setCommon(g.rayProgram);
   const GLuint rp = g.rayProgram;
-  glUniformMatrix4fv(glGetUniformLocation(rp, "uLatticeToClip"), 1, GL_FALSE, l2c.data());
-  glUniformMatrix4fv(glGetUniformLocation(rp, "uClipToLattice"), 1, GL_FALSE, c2l.data());
-  glUniformMatrix3fv(glGetUniformLocation(rp, "uNormalToEye"), 1, GL_FALSE, n2e.data());
-  glUniform3f(glGetUniformLocation(rp, "uRayDirLattice"), dir.x(), dir.y(), dir.z());
-  glUniform3f(glGetUniformLocation(rp, "uEyeLattice"), eyeL.x(), eyeL.y(), eyeL.z());
+  glUniformMatrix4fv(glGetUniformLocation(rp, "uLatticeToClip"), 1, GL_FALSE, glm::value_ptr(l2c));
+  glUniformMatrix4fv(glGetUniformLocation(rp, "uClipToLattice"), 1, GL_FALSE, glm::value_ptr(c2l));
+  glUniformMatrix3fv(glGetUniformLocation(rp, "uNormalToEye"), 1, GL_FALSE, glm::value_ptr(n2e));
+  glUniform3fv(glGetUniformLocation(rp, "uRayDirLattice"), 1, glm::value_ptr(dir));
+  glUniform3fv(glGetUniformLocation(rp, "uEyeLattice"), 1, glm::value_ptr(eyeL));
   glUniform1i(glGetUniformLocation(rp, "uPerspective"), camera.perspective ? 1 : 0);
   glUniform2f(glGetUniformLocation(rp, "uViewport"), static_cast<float>(w), static_cast<float>(h));
   glBindVertexArray(g.rayVao);

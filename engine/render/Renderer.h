@@ -15,6 +15,7 @@
 
 #include "core/BTVolume.h"
 #include "core/Result.h"
+#include "render/Camera.h"
 
 #include <Eigen/Core>
 
@@ -25,70 +26,6 @@
 #include <vector>
 
 namespace btv {
-
-/// @brief The six standard views, named after the side of the patient the camera looks from.
-enum class StandardView { Anterior, Posterior, Left, Right, Superior, Inferior };
-
-/// @brief A camera in patient space (LPS, mm) looking at a BT volume.
-struct Camera {
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();   ///< look-at point
-  Eigen::Vector3d forward = Eigen::Vector3d::UnitY(); ///< unit view direction
-  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();      ///< unit image-up direction
-  double halfHeight = 100.0;                          ///< orthographic: half the visible height, mm
-  /// Magnification: the image shows halfHeight / zoom (orthographic) or fovY narrowed by the same
-  /// factor (perspective), while the near and far planes keep framing the halfHeight sphere, so
-  /// zooming in never clips the volume in depth.
-  double zoom = 1.0;
-  bool perspective = false;
-  double fovYDegrees = 30.0;
-
-  /// A standard view of the whole volume, then rotated by azimuth (about up) and elevation (about
-  /// the image's right axis), in degrees.
-  static Camera standard(const BTVolume &v, StandardView view, double azimuthDeg = 0.0,
-                         double elevationDeg = 0.0);
-};
-
-/// @brief The matrices of a camera for one BT volume and image size.
-struct ViewMatrices {
-  Eigen::Matrix4d latticeToPatient; ///< voxel coordinates of the BT volume -> patient (mm)
-  Eigen::Matrix4d latticeToEye;
-  Eigen::Matrix4d latticeToClip;
-  Eigen::Vector3d eyeLattice;       ///< perspective: the eye, in voxel coordinates
-  Eigen::Vector3d directionLattice; ///< orthographic: unit view direction, in voxel coordinates
-};
-
-/// Voxel coordinates of the BT volume (lattice minus latticeOffset()) -> patient (LPS, mm).
-Eigen::Matrix4d latticeToPatient(const BTVolume &volume);
-
-/// The view matrices for `camera` and a lattice -> patient matrix at `width` x `height`.
-ViewMatrices viewMatrices(const Camera &camera, const Eigen::Matrix4d &latticeToPatient, int width,
-                          int height);
-
-/// The view matrices the renderer uses for `camera` on `volume` at `width` x `height`. Pixel
-/// (x, y) (from the top left) has its ray through NDC ((x + 0.5) / width * 2 - 1,
-/// 1 - (y + 0.5) / height * 2) from the near plane (NDC z = -1) to the far plane.
-ViewMatrices viewMatrices(const Camera &camera, const BTVolume &volume, int width, int height);
-
-/// @brief A sub-rectangle of an image, in pixels from the top left.
-struct PixelRect {
-  int x = 0, y = 0, width = 0, height = 0;
-  [[nodiscard]] bool empty() const { return width <= 0 || height <= 0; }
-};
-
-/// @brief A pixel's view ray in the BT volume's voxel coordinates (lattice coordinates minus
-/// latticeOffset()): from the near plane, unit direction, and its length to the far plane.
-struct PixelRay {
-  Eigen::Vector3d origin, direction;
-  double length = 0.0;
-};
-
-/// The ray of pixel (x, y) (from the top left) of a `width` x `height` image: the one the renderer
-/// intersects, and along which RenderedImage::distance is measured.
-PixelRay pixelRay(const ViewMatrices &vm, int x, int y, int width, int height);
-
-/// The matrices of `tile` of a `width` x `height` image, as if it were an image of its own: its
-/// pixel (x, y) has the ray of pixel (tile.x + x, tile.y + y) of the whole image.
-ViewMatrices cropToTile(ViewMatrices vm, int width, int height, const PixelRect &tile);
 
 /// @brief One isosurface: its value, colour and opacity.
 struct IsoSurface {

@@ -325,7 +325,7 @@ void MainWindowTest::dragShowsPreviewThenExactFrame() {
   const double median = previewMs[previewMs.size() / 2];
   qInfo("exact frame %.0f ms; %zu previews, median %.0f ms", exactMs, previewMs.size(), median);
   QVERIFY2(median < exactMs / 2, qPrintable(QStringLiteral("%1 vs %2").arg(median).arg(exactMs)));
-  QVERIFY(v->shownCamera().forward.isApprox(v->camera().forward));
+  QVERIFY(glm::distance(v->shownCamera().forward, v->camera().forward) < 1e-12);
   const QImage batch = batchRender(v);
   QVERIFY(!batch.isNull());
   const double diff = differingFraction(v->lastImage(), batch);
@@ -979,7 +979,7 @@ void MainWindowTest::newScanNeverShowsThePrevious() {
     if (firstOfB < 0 && b != 0 && v->shownIdentity().scanId == b)
       firstOfB = clock.elapsed();
   });
-  w.openScan(ScanSource{QStringLiteral("sphere:40"), {}});
+  w.openScan(ScanSource{QStringLiteral("sphere:40"), {}, {}});
   for (int i = 0; i < 4; ++i) // A's frames in flight: camera changes queue them
     v->setCamera(v->camera());
   QVERIFY(v->rendering());
@@ -1013,7 +1013,7 @@ void MainWindowTest::cancelInEveryPhase() {
   {
     // What must survive the cancels: a scan on screen.
     QSignalSpy ended(&w, &MainWindow::conversionEnded);
-    w.openScan(ScanSource{QStringLiteral("sphere:32"), {}});
+    w.openScan(ScanSource{QStringLiteral("sphere:32"), {}, {}});
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1 && w.view(0)->volume(), kTimeout);
   }
   QTemporaryDir dir;
@@ -1065,7 +1065,7 @@ void MainWindowTest::memoryStaysWithinBudget() {
   std::uint64_t first = 0, peak = 0, largest = 0;
   for (int i = 0; i < scans.size(); ++i) {
     QSignalSpy ended(&w, &MainWindow::conversionEnded);
-    w.openScan(ScanSource{scans[i], {}});
+    w.openScan(ScanSource{scans[i], {}, {}});
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
     QCOMPARE(ended.first().first().toBool(), true);
     QTRY_VERIFY2_WITH_TIMEOUT(w.view(0)->shownIdentity().scanId == w.scanId() &&
@@ -1112,7 +1112,7 @@ void MainWindowTest::importWarningsInTheStatusBar() {
   QVERIFY(!label->toolTip().isEmpty());
   QVERIFY(w.logText().contains(QStringLiteral("Warning:")));
   // A scan without warnings clears it.
-  w.openScan(ScanSource{QStringLiteral("sphere:24"), {}});
+  w.openScan(ScanSource{QStringLiteral("sphere:24"), {}, {}});
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 2, kTimeout);
   QVERIFY(!label->isVisible());
 }

@@ -103,7 +103,7 @@ inline std::vector<float> referenceDistances(const BTVolume &v, const ViewMatric
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const PixelRay r = pixelRay(vm, x, y, w, h);
-      auto f = [&](double t) { return v.value(r.origin + t * r.direction + offset) - iso; };
+      auto f = [&](double t) { return v.value(r.at(t) + offset) - iso; };
       out[static_cast<std::size_t>(y) * w + x] =
           static_cast<float>(firstCrossing(f, 0.0, r.length, 0.05));
     }
@@ -137,7 +137,7 @@ inline void compareWithCpu(const BTVolume &v, float iso, const Camera &cam, int 
                 py = static_cast<int>(i / static_cast<std::size_t>(size));
       const PixelRay ray = pixelRay(vm, px, py, size, size);
       const Eigen::Vector3d off = v.latticeOffset().cast<double>();
-      auto f = [&](double t) { return v.value(ray.origin + t * ray.direction + off) - iso; };
+      auto f = [&](double t) { return v.value(ray.at(t) + off) - iso; };
       const double gpu = img->distance[i];
       // The coarse scan misses root pairs closer than its step: where the GPU reports an earlier
       // hit, scan that stretch again 100 times finer before calling it a disagreement.

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 namespace btv {
 namespace {
@@ -127,7 +128,7 @@ TEST(Dicom, UnevenSpacingAndMissingSlicesAreResampledWithWarnings) {
 /// A tilted CT: slices stacked along z while their planes are tilted about x by `degrees`.
 SeriesSpec tiltedSeries(double degrees) {
   SeriesSpec s;
-  const double t = degrees * 3.14159265358979323846 / 180.0;
+  const double t = degrees * std::numbers::pi / 180.0;
   s.rows = 24;
   s.columns = 16;
   s.slices = 9;
