@@ -54,8 +54,11 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 run() {
   local name=$1 corpus=$2 seeds=$3
   echo "== fuzzing $name for ${seconds}s"
+  # -malloc_limit_mb: DCMTK reserves an element's declared length before reading it (a deflated
+  # file can declare 3.5 GB in 2 KB); the pages are never touched and the read then fails
+  # cleanly. What must not happen is memory actually used, which -rss_limit_mb catches.
   "$build/tests/fuzz/btv_fuzz_$name" -max_total_time="$seconds" -max_len=65536 -timeout=25 \
-    -rss_limit_mb=3072 -print_final_stats=1 -artifact_prefix="$build/crash-$name-" \
+    -rss_limit_mb=3072 -malloc_limit_mb=16384 -print_final_stats=1 -artifact_prefix="$build/crash-$name-" \
     "$corpus" "$seeds" 2>"$build/fuzz-$name.log" || { tail -n 60 "$build/fuzz-$name.log"; exit 1; }
   grep -E "^Done|stat::number_of_executed_units|stat::peak_rss_mb" "$build/fuzz-$name.log" || true
 }
