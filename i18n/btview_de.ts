@@ -43,155 +43,172 @@ OpenGL: %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="53"/>
-        <source>Usage: btview [PATH] [options]
-  PATH                   a scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC, .btv
-  --sample               open the bundled sample scan
-  --series S             DICOM series (1-based index or UID)
-  --filter F[:P[:C]]     filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7),
-                         partition and continuity
-  --partition P          freudenthal, face-divided, face-centered
-  --continuity C         c0, c1, c1-soft
-  --iso V[:COLOR[:OPACITY]]...  up to 4 isosurfaces
-  --layout 1|1x2|2x2     views side by side
-  --filters a,b,c,d      one filter per view of the layout; &quot;mc&quot; is the
-                         marching-cubes reference (VTK flying edges of the scan)
-  --view V               anterior, posterior, left, right, superior, inferior
-  --azimuth DEG, --elevation DEG, --zoom FACTOR
-  --perspective, --phong
-Batch mode (no window):
-  --screenshot OUT.png   render offscreen, write the PNG and exit
-  --size WxH             image size (default 800x600, up to 16384x16384)
-  --transparent          transparent background
-</source>
-        <translation>Aufruf: btview [PFAD] [Optionen]
-  PFAD                   eine Aufnahme: DICOM-Ordner oder -Datei, NRRD, MHD, NIfTI, SLC, .btv
-  --sample               die mitgelieferte Beispielaufnahme öffnen
-  --series S             DICOM-Serie (Index ab 1 oder UID)
-  --filter F[:P[:C]]     Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7),
-                         Zerlegung und Stetigkeit
-  --partition P          freudenthal, face-divided, face-centered
-  --continuity C         c0, c1, c1-soft
-  --iso V[:FARBE[:DECKKRAFT]]...  bis zu 4 Isoflächen
-  --layout 1|1x2|2x2     Ansichten nebeneinander
-  --filters a,b,c,d      ein Filter je Ansicht der Anordnung; „mc“ ist die
-                         Marching-Cubes-Referenz (VTK Flying Edges der Aufnahme)
-  --view V               anterior, posterior, left, right, superior, inferior
-  --azimuth GRAD, --elevation GRAD, --zoom FAKTOR
-  --perspective, --phong
-Stapelbetrieb (ohne Fenster):
-  --screenshot AUS.png   ohne Bildschirm rendern, das PNG schreiben und beenden
-  --size BxH             Bildgröße (Standard 800x600, bis 16384x16384)
-  --transparent          transparenter Hintergrund
-</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="109"/>
+        <location filename="../app/btview/CommandLine.cpp" line="196"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso erwartet WERT[:FARBE[:DECKKRAFT]], nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="117"/>
-        <source>--iso needs a value</source>
-        <translation>--iso braucht einen Wert</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="120"/>
-        <source>--screenshot needs a file name</source>
-        <translation>--screenshot braucht einen Dateinamen</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="123"/>
-        <source>--series needs a value</source>
-        <translation>--series braucht einen Wert</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="126"/>
-        <source>--filter needs a value</source>
-        <translation>--filter braucht einen Wert</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="129"/>
-        <source>--filters needs a value</source>
-        <translation>--filters braucht einen Wert</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="132"/>
-        <source>--partition needs a value</source>
-        <translation>--partition braucht einen Wert</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="135"/>
-        <source>--continuity needs a value</source>
-        <translation>--continuity braucht einen Wert</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="142"/>
+        <location filename="../app/btview/CommandLine.cpp" line="209"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size erwartet BxH (1..16384), nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="147"/>
+        <location filename="../app/btview/CommandLine.cpp" line="215"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view erwartet anterior, posterior, left, right, superior oder inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="153"/>
-        <source>%1 takes degrees, not &apos;%2&apos;</source>
-        <translation>%1 erwartet Grad, nicht „%2“</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="159"/>
+        <location filename="../app/btview/CommandLine.cpp" line="232"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom erwartet einen Faktor zwischen 0,05 und 50, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="163"/>
-        <source>--layout needs a value</source>
-        <translation>--layout braucht einen Wert</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="171"/>
+        <location filename="../app/btview/CommandLine.cpp" line="244"/>
         <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
         <translation>--layout erwartet 1, 1x2 oder 2x2, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="173"/>
+        <location filename="../app/btview/CommandLine.cpp" line="167"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>unbekannte Option „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="177"/>
+        <location filename="../app/btview/CommandLine.cpp" line="61"/>
+        <source>Open the bundled sample scan.</source>
+        <translation>Die mitgelieferte Beispielaufnahme öffnen.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="63"/>
+        <source>DICOM series (1-based index or UID).</source>
+        <translation>DICOM-Serie (Index ab 1 oder UID).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="67"/>
+        <source>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optionally with partition and continuity.</source>
+        <translation>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optional mit Zerlegung und Stetigkeit.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="71"/>
+        <source>freudenthal, face-divided or face-centered.</source>
+        <translation>freudenthal, face-divided oder face-centered.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="74"/>
+        <source>c0, c1 or c1-soft.</source>
+        <translation>c0, c1 oder c1-soft.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="76"/>
+        <source>Up to 4 isosurfaces: --iso 500:skin:0.3 1150 (COLOR is skin, bone, a name or #rrggbb).</source>
+        <translation>Bis zu 4 Isoflächen: --iso 500:skin:0.3 1150 (FARBE ist skin, bone, ein Name oder #rrggbb).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="79"/>
+        <source>Views side by side.</source>
+        <translation>Ansichten nebeneinander.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="83"/>
+        <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
+        <translation>Ein Filter je Ansicht des Layouts; &quot;mc&quot; ist die Marching-Cubes-Referenz (VTK Flying Edges der Aufnahme).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="87"/>
+        <source>anterior, posterior, left, right, superior or inferior.</source>
+        <translation>anterior, posterior, left, right, superior oder inferior.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="91"/>
+        <source>Turn the view about the image&apos;s up axis.</source>
+        <translation>Die Ansicht um die Hochachse des Bildes drehen.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="94"/>
+        <source>Turn the view about the image&apos;s right axis.</source>
+        <translation>Die Ansicht um die Querachse des Bildes drehen.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="97"/>
+        <source>Magnify the standard framing (0.05 to 50).</source>
+        <translation>Den Standardausschnitt vergrößern (0,05 bis 50).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="100"/>
+        <source>Perspective projection (default: orthographic).</source>
+        <translation>Perspektivische Projektion (Standard: orthografisch).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="102"/>
+        <source>Phong shading (default: Gooch cool-to-warm).</source>
+        <translation>Phong-Schattierung (Standard: Gooch kalt-warm).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="105"/>
+        <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
+        <translation>Stapelbetrieb: ohne Fenster rendern, das PNG schreiben und beenden.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="108"/>
+        <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
+        <translation>Stapelbetrieb: Bildgröße (Standard 800x600, bis 16384x16384).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="112"/>
+        <source>Batch mode: transparent background.</source>
+        <translation>Stapelbetrieb: transparenter Hintergrund.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="115"/>
+        <source>BTView: isosurfaces of CT and MR scans.</source>
+        <translation>BTView: Isoflächen von CT- und MR-Aufnahmen.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="121"/>
+        <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
+        <translation>Eine Aufnahme: DICOM-Ordner oder -Datei, NRRD, MHD, NIfTI, SLC oder .btv.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="184"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht „%1“ und „%2“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="181"/>
+        <location filename="../app/btview/CommandLine.cpp" line="189"/>
+        <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
+        <translation>nur eine Aufnahme ist möglich, nicht --sample und &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="200"/>
         <source>at most %1 isosurfaces</source>
         <translation>höchstens %1 Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="187"/>
+        <location filename="../app/btview/CommandLine.cpp" line="225"/>
+        <source>--%1 takes degrees, not &apos;%2&apos;</source>
+        <translation>--%1 erwartet Grad, nicht &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="253"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>unbekannte Zerlegung „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="193"/>
+        <location filename="../app/btview/CommandLine.cpp" line="259"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>unbekannte Stetigkeit „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="200"/>
+        <location filename="../app/btview/CommandLine.cpp" line="266"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>unbekannter Filter „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="212"/>
+        <location filename="../app/btview/CommandLine.cpp" line="278"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>unbekannter Filter „%1“ in --filters</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="216"/>
+        <location filename="../app/btview/CommandLine.cpp" line="282"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters nimmt höchstens 4 Filter</translation>
     </message>
@@ -287,52 +304,52 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::Converter</name>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="97"/>
+        <location filename="../app/btview/Converter.cpp" line="84"/>
         <source>Converting %1…</source>
         <translation>%1 wird umgewandelt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="97"/>
+        <location filename="../app/btview/Converter.cpp" line="84"/>
         <source>Opening %1…</source>
         <translation>%1 wird geöffnet…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="129"/>
+        <location filename="../app/btview/Converter.cpp" line="134"/>
         <source>Reading %1</source>
         <translation>%1 wird gelesen</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="161"/>
+        <location filename="../app/btview/Converter.cpp" line="166"/>
         <source>Reading slice %1 of %2</source>
         <translation>Schicht %1 von %2 wird gelesen</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="172"/>
+        <location filename="../app/btview/Converter.cpp" line="178"/>
         <source>Reading %1 (%2 %)</source>
         <translation>%1 wird gelesen (%2 %)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="188"/>
+        <location filename="../app/btview/Converter.cpp" line="192"/>
         <source>Measuring the value range</source>
         <translation>Wertebereich wird bestimmt</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="236"/>
+        <location filename="../app/btview/Converter.cpp" line="245"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Umwandlung mit %1 (%2 von %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="240"/>
+        <location filename="../app/btview/Converter.cpp" line="249"/>
         <source>Converting with %1</source>
         <translation>Umwandlung mit %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="257"/>
+        <location filename="../app/btview/Converter.cpp" line="261"/>
         <source>%1: %2 %</source>
         <translation>%1: %2 %</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="275"/>
+        <location filename="../app/btview/Converter.cpp" line="279"/>
         <source>Uploading to the GPU</source>
         <translation>Übertragung zur GPU</translation>
     </message>
@@ -504,7 +521,7 @@ Stapelbetrieb (ohne Fenster):
         <translation>%1 × %2 × %3</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="90"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="91"/>
         <source>The scan (%1 samples) is too large for the %2 partition: %3. Using %4 instead. The partitions: %5.</source>
         <translation>Die Aufnahme (%1 Abtastwerte) ist zu groß für die Zerlegung %2: %3. Stattdessen wird %4 verwendet. Die Zerlegungen: %5.</translation>
     </message>
@@ -535,229 +552,229 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="101"/>
+        <location filename="../app/btview/MainWindow.cpp" line="103"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="332"/>
-        <location filename="../app/btview/MainWindow.cpp" line="534"/>
+        <location filename="../app/btview/MainWindow.cpp" line="336"/>
+        <location filename="../app/btview/MainWindow.cpp" line="538"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="332"/>
+        <location filename="../app/btview/MainWindow.cpp" line="336"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="333"/>
+        <location filename="../app/btview/MainWindow.cpp" line="337"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="334"/>
+        <location filename="../app/btview/MainWindow.cpp" line="338"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="335"/>
+        <location filename="../app/btview/MainWindow.cpp" line="339"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="336"/>
+        <location filename="../app/btview/MainWindow.cpp" line="340"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="337"/>
+        <location filename="../app/btview/MainWindow.cpp" line="341"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="338"/>
+        <location filename="../app/btview/MainWindow.cpp" line="342"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="339"/>
+        <location filename="../app/btview/MainWindow.cpp" line="343"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="340"/>
+        <location filename="../app/btview/MainWindow.cpp" line="344"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="341"/>
+        <location filename="../app/btview/MainWindow.cpp" line="345"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="342"/>
+        <location filename="../app/btview/MainWindow.cpp" line="346"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="343"/>
+        <location filename="../app/btview/MainWindow.cpp" line="347"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="344"/>
+        <location filename="../app/btview/MainWindow.cpp" line="348"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="345"/>
+        <location filename="../app/btview/MainWindow.cpp" line="349"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="346"/>
+        <location filename="../app/btview/MainWindow.cpp" line="350"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="347"/>
+        <location filename="../app/btview/MainWindow.cpp" line="351"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="348"/>
+        <location filename="../app/btview/MainWindow.cpp" line="352"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="349"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="349"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="349"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="350"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="350"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="350"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="357"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="358"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="355"/>
+        <location filename="../app/btview/MainWindow.cpp" line="359"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="356"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="357"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="358"/>
+        <location filename="../app/btview/MainWindow.cpp" line="362"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="359"/>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="361"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="363"/>
+        <location filename="../app/btview/MainWindow.cpp" line="367"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="368"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="370"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="367"/>
+        <location filename="../app/btview/MainWindow.cpp" line="371"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="368"/>
+        <location filename="../app/btview/MainWindow.cpp" line="372"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="369"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
+        <location filename="../app/btview/MainWindow.cpp" line="373"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="371"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="397"/>
+        <location filename="../app/btview/MainWindow.cpp" line="401"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="532"/>
+        <location filename="../app/btview/MainWindow.cpp" line="536"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="555"/>
+        <location filename="../app/btview/MainWindow.cpp" line="559"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n Importwarnung (alle im Tooltip)</numerusform>
@@ -765,37 +782,37 @@ Stapelbetrieb (ohne Fenster):
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="571"/>
+        <location filename="../app/btview/MainWindow.cpp" line="575"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="585"/>
+        <location filename="../app/btview/MainWindow.cpp" line="589"/>
         <source>The user guide is missing from this build.</source>
         <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="591"/>
+        <location filename="../app/btview/MainWindow.cpp" line="595"/>
         <source>BTView User Guide</source>
         <translation>BTView-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="613"/>
+        <location filename="../app/btview/MainWindow.cpp" line="618"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="615"/>
+        <location filename="../app/btview/MainWindow.cpp" line="620"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="616"/>
+        <location filename="../app/btview/MainWindow.cpp" line="621"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="617"/>
+        <location filename="../app/btview/MainWindow.cpp" line="622"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -815,164 +832,164 @@ Stapelbetrieb (ohne Fenster):
         <translation>Suche DICOM-Serien in %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="115"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="118"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>DICOM-Suche in %1 abgebrochen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="124"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="127"/>
         <source>Skipped %1</source>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="152"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="155"/>
         <source>Opening %1</source>
         <translation>Öffne %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="214"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="217"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="217"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="220"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="271"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="274"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="360"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="363"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="553"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="493"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="556"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="492"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="495"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="579"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="582"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="582"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="585"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="589"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="592"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="597"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="600"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="605"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="608"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="608"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="611"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="642"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="645"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="648"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="651"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="648"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="651"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="655"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="658"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="674"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="681"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="677"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="684"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="684"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="687"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="671"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="674"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="201"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="205"/>
         <source>%1, about %2 s left</source>
         <translation>%1, noch etwa %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="286"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="289"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="674"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="677"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="689"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="692"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="692"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="695"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="703"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="708"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="710"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="715"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="711"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="716"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="718"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="723"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -1038,12 +1055,12 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::RenderWorker</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="79"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="80"/>
         <source>render: no volume</source>
         <translation>Darstellung: kein Volumen</translation>
     </message>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="117"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="118"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
     </message>
@@ -1099,12 +1116,12 @@ Stapelbetrieb (ohne Fenster):
 <context>
     <name>btview::SeriesDialog</name>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="49"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="50"/>
         <source>Choose a series</source>
         <translation>Serie wählen</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/SeriesDialog.cpp" line="52"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="53"/>
         <source>%1 holds %n series.</source>
         <translation>
             <numerusform>%1 enthält %n Serie.</numerusform>
@@ -1112,57 +1129,57 @@ Stapelbetrieb (ohne Fenster):
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="58"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
         <source>Preview</source>
         <translation>Vorschau</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="58"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
         <source>Modality</source>
         <translation>Modalität</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="58"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
         <source>Description</source>
         <translation>Beschreibung</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="58"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
         <source>Series</source>
         <translation>Serie</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
         <source>Date and time</source>
         <translation>Datum und Uhrzeit</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
         <source>Position</source>
         <translation>Lage</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
         <source>Samples</source>
         <translation>Abtastwerte</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
         <source>Spacing (mm)</source>
         <translation>Abstand (mm)</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="61"/>
         <source>Slices</source>
         <translation>Schichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="61"/>
         <source>Notes</source>
         <translation>Hinweise</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="61"/>
         <source>Patient ID</source>
         <translation>Patienten-ID</translation>
     </message>
@@ -1203,22 +1220,22 @@ Stapelbetrieb (ohne Fenster):
         <translation>%1 wird umgewandelt (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="178"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="176"/>
         <source>Rendering…</source>
         <translation>Wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="179"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="177"/>
         <source>Rendering %1…</source>
         <translation>%1 wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="300"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="281"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="303"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="284"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>Bildschirmfoto: %1×%2 liegt außerhalb von 1..16384</translation>
     </message>

@@ -43,155 +43,172 @@ OpenGL : %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="53"/>
-        <source>Usage: btview [PATH] [options]
-  PATH                   a scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC, .btv
-  --sample               open the bundled sample scan
-  --series S             DICOM series (1-based index or UID)
-  --filter F[:P[:C]]     filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7),
-                         partition and continuity
-  --partition P          freudenthal, face-divided, face-centered
-  --continuity C         c0, c1, c1-soft
-  --iso V[:COLOR[:OPACITY]]...  up to 4 isosurfaces
-  --layout 1|1x2|2x2     views side by side
-  --filters a,b,c,d      one filter per view of the layout; &quot;mc&quot; is the
-                         marching-cubes reference (VTK flying edges of the scan)
-  --view V               anterior, posterior, left, right, superior, inferior
-  --azimuth DEG, --elevation DEG, --zoom FACTOR
-  --perspective, --phong
-Batch mode (no window):
-  --screenshot OUT.png   render offscreen, write the PNG and exit
-  --size WxH             image size (default 800x600, up to 16384x16384)
-  --transparent          transparent background
-</source>
-        <translation>Usage : btview [CHEMIN] [options]
-  CHEMIN                 un examen : dossier ou fichier DICOM, NRRD, MHD, NIfTI, SLC, .btv
-  --sample               ouvrir l’examen d’exemple fourni
-  --series S             série DICOM (indice à partir de 1 ou UID)
-  --filter F[:P[:C]]     filtre (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7),
-                         partition et continuité
-  --partition P          freudenthal, face-divided, face-centered
-  --continuity C         c0, c1, c1-soft
-  --iso V[:COULEUR[:OPACITÉ]]...  jusqu’à 4 isosurfaces
-  --layout 1|1x2|2x2     vues côte à côte
-  --filters a,b,c,d      un filtre par vue de la disposition ; « mc » est la
-                         référence marching cubes (flying edges de VTK sur l’examen)
-  --view V               anterior, posterior, left, right, superior, inferior
-  --azimuth DEG, --elevation DEG, --zoom FACTEUR
-  --perspective, --phong
-Mode batch (sans fenêtre) :
-  --screenshot SORTIE.png  rendre hors écran, écrire le PNG et quitter
-  --size LxH             taille de l’image (800x600 par défaut, jusqu’à 16384x16384)
-  --transparent          arrière-plan transparent
-</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="109"/>
+        <location filename="../app/btview/CommandLine.cpp" line="196"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso attend VALEUR[:COULEUR[:OPACITÉ]], pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="117"/>
-        <source>--iso needs a value</source>
-        <translation>--iso demande une valeur</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="120"/>
-        <source>--screenshot needs a file name</source>
-        <translation>--screenshot demande un nom de fichier</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="123"/>
-        <source>--series needs a value</source>
-        <translation>--series demande une valeur</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="126"/>
-        <source>--filter needs a value</source>
-        <translation>--filter demande une valeur</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="129"/>
-        <source>--filters needs a value</source>
-        <translation>--filters demande une valeur</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="132"/>
-        <source>--partition needs a value</source>
-        <translation>--partition demande une valeur</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="135"/>
-        <source>--continuity needs a value</source>
-        <translation>--continuity demande une valeur</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="142"/>
+        <location filename="../app/btview/CommandLine.cpp" line="209"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size attend LxH (1..16384), pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="147"/>
+        <location filename="../app/btview/CommandLine.cpp" line="215"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view attend anterior, posterior, left, right, superior ou inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="153"/>
-        <source>%1 takes degrees, not &apos;%2&apos;</source>
-        <translation>%1 attend des degrés, pas « %2 »</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="159"/>
+        <location filename="../app/btview/CommandLine.cpp" line="232"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom attend un facteur entre 0,05 et 50, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="163"/>
-        <source>--layout needs a value</source>
-        <translation>--layout demande une valeur</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/CommandLine.cpp" line="171"/>
+        <location filename="../app/btview/CommandLine.cpp" line="244"/>
         <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
         <translation>--layout attend 1, 1x2 ou 2x2, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="173"/>
+        <location filename="../app/btview/CommandLine.cpp" line="167"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>option inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="177"/>
+        <location filename="../app/btview/CommandLine.cpp" line="61"/>
+        <source>Open the bundled sample scan.</source>
+        <translation>Ouvrir l’examen d’exemple fourni.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="63"/>
+        <source>DICOM series (1-based index or UID).</source>
+        <translation>Série DICOM (index à partir de 1 ou UID).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="67"/>
+        <source>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optionally with partition and continuity.</source>
+        <translation>Filtre (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), avec partition et continuité en option.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="71"/>
+        <source>freudenthal, face-divided or face-centered.</source>
+        <translation>freudenthal, face-divided ou face-centered.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="74"/>
+        <source>c0, c1 or c1-soft.</source>
+        <translation>c0, c1 ou c1-soft.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="76"/>
+        <source>Up to 4 isosurfaces: --iso 500:skin:0.3 1150 (COLOR is skin, bone, a name or #rrggbb).</source>
+        <translation>Jusqu’à 4 isosurfaces : --iso 500:skin:0.3 1150 (COULEUR : skin, bone, un nom ou #rrggbb).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="79"/>
+        <source>Views side by side.</source>
+        <translation>Vues côte à côte.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="83"/>
+        <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
+        <translation>Un filtre par vue de la disposition ; « mc » est la référence marching cubes (flying edges de VTK sur l’examen).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="87"/>
+        <source>anterior, posterior, left, right, superior or inferior.</source>
+        <translation>anterior, posterior, left, right, superior ou inferior.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="91"/>
+        <source>Turn the view about the image&apos;s up axis.</source>
+        <translation>Tourner la vue autour de l’axe vertical de l’image.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="94"/>
+        <source>Turn the view about the image&apos;s right axis.</source>
+        <translation>Tourner la vue autour de l’axe horizontal de l’image.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="97"/>
+        <source>Magnify the standard framing (0.05 to 50).</source>
+        <translation>Agrandir le cadrage standard (0,05 à 50).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="100"/>
+        <source>Perspective projection (default: orthographic).</source>
+        <translation>Projection perspective (par défaut : orthographique).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="102"/>
+        <source>Phong shading (default: Gooch cool-to-warm).</source>
+        <translation>Ombrage de Phong (par défaut : Gooch froid-chaud).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="105"/>
+        <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
+        <translation>Mode batch : rendu hors écran, écrire le PNG et quitter (sans fenêtre).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="108"/>
+        <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
+        <translation>Mode batch : taille de l’image (800x600 par défaut, jusqu’à 16384x16384).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="112"/>
+        <source>Batch mode: transparent background.</source>
+        <translation>Mode batch : fond transparent.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="115"/>
+        <source>BTView: isosurfaces of CT and MR scans.</source>
+        <translation>BTView : isosurfaces d’examens CT et IRM.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="121"/>
+        <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
+        <translation>Un examen : dossier ou fichier DICOM, NRRD, MHD, NIfTI, SLC ou .btv.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="184"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>un seul examen peut être donné, pas « %1 » et « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="181"/>
+        <location filename="../app/btview/CommandLine.cpp" line="189"/>
+        <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
+        <translation>un seul examen possible, pas --sample et « %1 »</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="200"/>
         <source>at most %1 isosurfaces</source>
         <translation>au plus %1 isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="187"/>
+        <location filename="../app/btview/CommandLine.cpp" line="225"/>
+        <source>--%1 takes degrees, not &apos;%2&apos;</source>
+        <translation>--%1 attend des degrés, pas « %2 »</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="253"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>partition inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="193"/>
+        <location filename="../app/btview/CommandLine.cpp" line="259"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>continuité inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="200"/>
+        <location filename="../app/btview/CommandLine.cpp" line="266"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>filtre inconnu « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="212"/>
+        <location filename="../app/btview/CommandLine.cpp" line="278"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>filtre inconnu « %1 » dans --filters</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="216"/>
+        <location filename="../app/btview/CommandLine.cpp" line="282"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters accepte au plus 4 filtres</translation>
     </message>
@@ -287,52 +304,52 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::Converter</name>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="97"/>
+        <location filename="../app/btview/Converter.cpp" line="84"/>
         <source>Converting %1…</source>
         <translation>Conversion de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="97"/>
+        <location filename="../app/btview/Converter.cpp" line="84"/>
         <source>Opening %1…</source>
         <translation>Ouverture de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="129"/>
+        <location filename="../app/btview/Converter.cpp" line="134"/>
         <source>Reading %1</source>
         <translation>Lecture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="161"/>
+        <location filename="../app/btview/Converter.cpp" line="166"/>
         <source>Reading slice %1 of %2</source>
         <translation>Lecture de la coupe %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="172"/>
+        <location filename="../app/btview/Converter.cpp" line="178"/>
         <source>Reading %1 (%2 %)</source>
         <translation>Lecture de %1 (%2 %)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="188"/>
+        <location filename="../app/btview/Converter.cpp" line="192"/>
         <source>Measuring the value range</source>
         <translation>Mesure de la plage des valeurs</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="236"/>
+        <location filename="../app/btview/Converter.cpp" line="245"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Conversion avec %1 (%2 sur %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="240"/>
+        <location filename="../app/btview/Converter.cpp" line="249"/>
         <source>Converting with %1</source>
         <translation>Conversion avec %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="257"/>
+        <location filename="../app/btview/Converter.cpp" line="261"/>
         <source>%1: %2 %</source>
         <translation>%1 : %2 %</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="275"/>
+        <location filename="../app/btview/Converter.cpp" line="279"/>
         <source>Uploading to the GPU</source>
         <translation>Transfert vers le GPU</translation>
     </message>
@@ -504,7 +521,7 @@ Mode batch (sans fenêtre) :
         <translation>%1 × %2 × %3</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="90"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="91"/>
         <source>The scan (%1 samples) is too large for the %2 partition: %3. Using %4 instead. The partitions: %5.</source>
         <translation>L’examen (%1 échantillons) est trop grand pour la partition %2 : %3. %4 est utilisée à la place. Les partitions : %5.</translation>
     </message>
@@ -535,229 +552,229 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="101"/>
+        <location filename="../app/btview/MainWindow.cpp" line="103"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Export du maillage annulé ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="332"/>
-        <location filename="../app/btview/MainWindow.cpp" line="534"/>
+        <location filename="../app/btview/MainWindow.cpp" line="336"/>
+        <location filename="../app/btview/MainWindow.cpp" line="538"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="332"/>
+        <location filename="../app/btview/MainWindow.cpp" line="336"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="333"/>
+        <location filename="../app/btview/MainWindow.cpp" line="337"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="334"/>
+        <location filename="../app/btview/MainWindow.cpp" line="338"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="335"/>
+        <location filename="../app/btview/MainWindow.cpp" line="339"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="336"/>
+        <location filename="../app/btview/MainWindow.cpp" line="340"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="337"/>
+        <location filename="../app/btview/MainWindow.cpp" line="341"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="338"/>
+        <location filename="../app/btview/MainWindow.cpp" line="342"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="339"/>
+        <location filename="../app/btview/MainWindow.cpp" line="343"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="340"/>
+        <location filename="../app/btview/MainWindow.cpp" line="344"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="341"/>
+        <location filename="../app/btview/MainWindow.cpp" line="345"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="342"/>
+        <location filename="../app/btview/MainWindow.cpp" line="346"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="343"/>
+        <location filename="../app/btview/MainWindow.cpp" line="347"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="344"/>
+        <location filename="../app/btview/MainWindow.cpp" line="348"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="345"/>
+        <location filename="../app/btview/MainWindow.cpp" line="349"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>Copier la &amp;disposition dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="346"/>
+        <location filename="../app/btview/MainWindow.cpp" line="350"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="347"/>
+        <location filename="../app/btview/MainWindow.cpp" line="351"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="348"/>
+        <location filename="../app/btview/MainWindow.cpp" line="352"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="349"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="349"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="349"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="350"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="350"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="350"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="357"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="358"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="355"/>
+        <location filename="../app/btview/MainWindow.cpp" line="359"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="356"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="357"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="358"/>
+        <location filename="../app/btview/MainWindow.cpp" line="362"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="359"/>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="361"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>BTView &amp;User Guide</source>
         <translation>&amp;Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="363"/>
+        <location filename="../app/btview/MainWindow.cpp" line="367"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="368"/>
         <source>Main toolbar</source>
         <translation>Barre d’outils principale</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="370"/>
         <source>Open a scan file (%1)</source>
         <translation>Ouvrir un fichier d’examen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="367"/>
+        <location filename="../app/btview/MainWindow.cpp" line="371"/>
         <source>Open the built-in sample head CT</source>
         <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="368"/>
+        <location filename="../app/btview/MainWindow.cpp" line="372"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="369"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
+        <location filename="../app/btview/MainWindow.cpp" line="373"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="371"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="397"/>
+        <location filename="../app/btview/MainWindow.cpp" line="401"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="532"/>
+        <location filename="../app/btview/MainWindow.cpp" line="536"/>
         <source>Error: %1</source>
         <translation>Erreur : %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="555"/>
+        <location filename="../app/btview/MainWindow.cpp" line="559"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n avertissement d’importation (tous dans l’info-bulle)</numerusform>
@@ -765,37 +782,37 @@ Mode batch (sans fenêtre) :
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="571"/>
+        <location filename="../app/btview/MainWindow.cpp" line="575"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL fait ici un rendu logiciel (%1) : les images exactes prennent des secondes, les glissements montrent un aperçu. Un pilote GPU rend les vues interactives.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="585"/>
+        <location filename="../app/btview/MainWindow.cpp" line="589"/>
         <source>The user guide is missing from this build.</source>
         <translation>Le guide de l’utilisateur manque dans cette version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="591"/>
+        <location filename="../app/btview/MainWindow.cpp" line="595"/>
         <source>BTView User Guide</source>
         <translation>Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="613"/>
+        <location filename="../app/btview/MainWindow.cpp" line="618"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="615"/>
+        <location filename="../app/btview/MainWindow.cpp" line="620"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="616"/>
+        <location filename="../app/btview/MainWindow.cpp" line="621"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="617"/>
+        <location filename="../app/btview/MainWindow.cpp" line="622"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
@@ -815,164 +832,164 @@ Mode batch (sans fenêtre) :
         <translation>Recherche de séries DICOM dans %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="115"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="118"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>Recherche DICOM dans %1 annulée</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="124"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="127"/>
         <source>Skipped %1</source>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="152"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="155"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="214"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="217"/>
         <source>Warning: %1</source>
         <translation>Avertissement : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="217"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="220"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="271"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="274"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="360"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="363"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="553"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="493"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="556"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="492"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="495"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="579"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="582"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="582"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="585"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="589"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="592"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="597"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="600"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="605"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="608"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="608"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="611"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="642"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="645"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="648"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="651"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="648"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="651"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="655"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="658"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="674"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="681"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="677"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="684"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="684"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="687"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="671"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="674"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="201"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="205"/>
         <source>%1, about %2 s left</source>
         <translation>%1, encore environ %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="286"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="289"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Converti avec %1 : %2 Mio de poids (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="674"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="677"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="689"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="692"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="692"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="695"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="703"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="708"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="710"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="715"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="711"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="716"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="718"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="723"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -1038,12 +1055,12 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::RenderWorker</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="79"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="80"/>
         <source>render: no volume</source>
         <translation>rendu : aucun volume</translation>
     </message>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="117"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="118"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
     </message>
@@ -1099,12 +1116,12 @@ Mode batch (sans fenêtre) :
 <context>
     <name>btview::SeriesDialog</name>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="49"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="50"/>
         <source>Choose a series</source>
         <translation>Choisir une série</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/SeriesDialog.cpp" line="52"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="53"/>
         <source>%1 holds %n series.</source>
         <translation>
             <numerusform>%1 contient %n série.</numerusform>
@@ -1112,57 +1129,57 @@ Mode batch (sans fenêtre) :
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="58"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
         <source>Preview</source>
         <translation>Aperçu</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="58"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
         <source>Modality</source>
         <translation>Modalité</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="58"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
         <source>Description</source>
         <translation>Description</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="58"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
         <source>Series</source>
         <translation>Série</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
         <source>Date and time</source>
         <translation>Date et heure</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
         <source>Position</source>
         <translation>Position</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
         <source>Samples</source>
         <translation>Échantillons</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="59"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
         <source>Spacing (mm)</source>
         <translation>Espacement (mm)</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="61"/>
         <source>Slices</source>
         <translation>Coupes</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="61"/>
         <source>Notes</source>
         <translation>Remarques</translation>
     </message>
     <message>
-        <location filename="../app/btview/SeriesDialog.cpp" line="60"/>
+        <location filename="../app/btview/SeriesDialog.cpp" line="61"/>
         <source>Patient ID</source>
         <translation>ID patient</translation>
     </message>
@@ -1203,22 +1220,22 @@ Mode batch (sans fenêtre) :
         <translation>Conversion de %1 (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="178"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="176"/>
         <source>Rendering…</source>
         <translation>Rendu en cours…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="179"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="177"/>
         <source>Rendering %1…</source>
         <translation>Rendu de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="300"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="281"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="303"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="284"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>capture : %1×%2 sort de 1..16384</translation>
     </message>

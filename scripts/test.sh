@@ -3,7 +3,8 @@
 #  1. a Release build with all tests (ctest, every label);
 #  2. an AddressSanitizer + UndefinedBehaviorSanitizer build of the engine unit tests, run on the
 #     unit and third-party tests and on the import tests over the real data;
-#  3. the libFuzzer targets for the DICOM and header paths, 60 s each (scripts/fuzz.sh).
+#  3. a ThreadSanitizer build of the workstation, running its QtTests (label "app");
+#  4. the libFuzzer targets for the DICOM and header paths, 60 s each (scripts/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/deps.sh
@@ -22,6 +23,12 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 # The import tests on the real data sets, under the sanitizers too.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/asan -L data -R "Dicom|Manifest" -j "$jobs" --output-on-failure
+
+# The workstation's QtTests under ThreadSanitizer: the GUI thread, the render workers and the
+# background conversions, DICOM searches and mesh exports.
+cmake --preset tsan "${launcher[@]}" >/dev/null
+cmake --build --preset tsan -j "$jobs" --target btv_app_tests btview
+ctest --preset tsan -j "$jobs"
 
 # libFuzzer targets (clang, ASan + UBSan), each run for FUZZ_SECONDS (default 60).
 ./scripts/fuzz.sh

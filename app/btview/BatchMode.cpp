@@ -139,7 +139,7 @@ int BatchMode::run(const CommandLine &cl) {
   QPainter painter(&out);
   painter.setCompositionMode(QPainter::CompositionMode_Source);
   const btv::BTVolume *uploaded = nullptr;
-  std::unique_ptr<MeshRenderer> meshRenderer;
+  std::unique_ptr<btv::MeshRenderer> meshRenderer;
   btv::Camera camera;
   for (int i = 0; i < cl.layout; ++i) {
     const auto &vol = volumes[static_cast<std::size_t>(i)];
@@ -160,7 +160,7 @@ int BatchMode::run(const CommandLine &cl) {
       if (!scanData)
         return fail(QStringLiteral("batch: the marching-cubes reference needs a scan, not a .btv"));
       if (!meshRenderer) {
-        auto m = MeshRenderer::create();
+        auto m = btv::MeshRenderer::create();
         if (!m)
           return fail(QString::fromStdString(m.error().message));
         meshRenderer = std::move(m).value();

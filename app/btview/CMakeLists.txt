@@ -15,7 +15,6 @@ add_library(btview_lib STATIC
   MainWindowActions.cpp
   MarchingCubes.cpp
   MeshExport.cpp
-  MeshRenderer.cpp
   OrientationMarker.cpp
   RawDialog.cpp
   RenderWorker.cpp
@@ -25,12 +24,13 @@ add_library(btview_lib STATIC
   SeriesDialog.cpp
   ScanStats.cpp
   SurfacePresets.cpp
+  Threads.cpp
   VolumeCache.cpp
   ViewWidget.cpp
 )
 target_include_directories(btview_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(btview_lib PUBLIC btv_render btv_filters
-  Qt6::Widgets Qt6::Concurrent
+  Qt6::Widgets
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOGeometry VTK::IOPLY)
 target_compile_definitions(btview_lib PUBLIC BTV_VERSION="${PROJECT_VERSION}"
   PRIVATE DCMTK_VERSION_TEXT="${DCMTK_VERSION}" VTK_VERSION_TEXT="${VTK_VERSION}")

@@ -3,6 +3,10 @@
 #include "SurfacePresets.h"
 
 #include <QColor>
+#include <QCommandLineOption>
+#include <QCommandLineParser>
+
+#include <utility>
 
 namespace btview {
 
@@ -49,143 +53,206 @@ std::optional<Surface> CommandLine::parseIso(const QString &text) {
   return s;
 }
 
+namespace {
+
+/// The options, once: parse() reads them and usage() lists them.
+struct Options {
+  QCommandLineOption sample{QStringLiteral("sample"),
+                            CommandLine::tr("Open the bundled sample scan.")};
+  QCommandLineOption series{QStringLiteral("series"),
+                            CommandLine::tr("DICOM series (1-based index or UID)."),
+                            QStringLiteral("S")};
+  QCommandLineOption filter{
+      QStringLiteral("filter"),
+      CommandLine::tr("Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), "
+                      "optionally with partition and continuity."),
+      QStringLiteral("F[:P[:C]]")};
+  QCommandLineOption partition{QStringLiteral("partition"),
+                               CommandLine::tr("freudenthal, face-divided or face-centered."),
+                               QStringLiteral("P")};
+  QCommandLineOption continuity{QStringLiteral("continuity"), CommandLine::tr("c0, c1 or c1-soft."),
+                                QStringLiteral("C")};
+  QCommandLineOption iso{QStringLiteral("iso"),
+                         CommandLine::tr("Up to 4 isosurfaces: --iso 500:skin:0.3 1150 (COLOR is "
+                                         "skin, bone, a name or #rrggbb)."),
+                         QStringLiteral("V[:COLOR[:OPACITY]]")};
+  QCommandLineOption layout{QStringLiteral("layout"), CommandLine::tr("Views side by side."),
+                            QStringLiteral("1|1x2|2x2")};
+  QCommandLineOption filters{
+      QStringLiteral("filters"),
+      CommandLine::tr("One filter per view of the layout; \"mc\" is the marching-cubes "
+                      "reference (VTK flying edges of the scan)."),
+      QStringLiteral("a,b,c,d")};
+  QCommandLineOption view{QStringLiteral("view"),
+                          CommandLine::tr("anterior, posterior, left, right, superior or "
+                                          "inferior."),
+                          QStringLiteral("V")};
+  QCommandLineOption azimuth{QStringLiteral("azimuth"),
+                             CommandLine::tr("Turn the view about the image's up axis."),
+                             QStringLiteral("DEG")};
+  QCommandLineOption elevation{QStringLiteral("elevation"),
+                               CommandLine::tr("Turn the view about the image's right axis."),
+                               QStringLiteral("DEG")};
+  QCommandLineOption zoom{QStringLiteral("zoom"),
+                          CommandLine::tr("Magnify the standard framing (0.05 to 50)."),
+                          QStringLiteral("FACTOR")};
+  QCommandLineOption perspective{
+      QStringLiteral("perspective"),
+      CommandLine::tr("Perspective projection (default: orthographic).")};
+  QCommandLineOption phong{QStringLiteral("phong"),
+                           CommandLine::tr("Phong shading (default: Gooch cool-to-warm).")};
+  QCommandLineOption screenshot{
+      QStringLiteral("screenshot"),
+      CommandLine::tr("Batch mode: render offscreen, write the PNG and exit (no window)."),
+      QStringLiteral("OUT.png")};
+  QCommandLineOption size{QStringLiteral("size"),
+                          CommandLine::tr("Batch mode: image size (default 800x600, up to "
+                                          "16384x16384)."),
+                          QStringLiteral("WxH")};
+  QCommandLineOption transparent{QStringLiteral("transparent"),
+                                 CommandLine::tr("Batch mode: transparent background.")};
+
+  void addTo(QCommandLineParser &p) const {
+    p.setApplicationDescription(CommandLine::tr("BTView: isosurfaces of CT and MR scans."));
+    p.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+    p.addHelpOption();
+    p.addVersionOption();
+    p.addPositionalArgument(
+        QStringLiteral("PATH"),
+        CommandLine::tr("A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv."),
+        QStringLiteral("[PATH]"));
+    for (const QCommandLineOption *o :
+         {&sample, &series, &filter, &partition, &continuity, &iso, &layout, &filters, &view,
+          &azimuth, &elevation, &zoom, &perspective, &phong, &screenshot, &size, &transparent})
+      p.addOption(*o);
+  }
+};
+
+/// `--iso a b c` gives several surfaces to one option; QCommandLineParser takes one value per
+/// occurrence, so the list becomes `--iso a --iso b --iso c`. A word that is not an isosurface
+/// ends the list (it is the scan's path).
+QStringList expandIsoLists(const QStringList &args) {
+  QStringList out;
+  for (int i = 0; i < args.size(); ++i) {
+    out << args[i];
+    if (args[i] != QLatin1String("--iso") || i + 1 >= args.size())
+      continue;
+    out << args[++i]; // the first value, whatever it is: parse() reports a bad one
+    while (i + 1 < args.size() && !args[i + 1].startsWith(QLatin1String("--")) &&
+           CommandLine::parseIso(args[i + 1]))
+      out << QStringLiteral("--iso") << args[++i];
+  }
+  return out;
+}
+
+} // namespace
+
 QString CommandLine::usage() {
-  return tr(
-      "Usage: btview [PATH] [options]\n"
-      "  PATH                   a scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC, .btv\n"
-      "  --sample               open the bundled sample scan\n"
-      "  --series S             DICOM series (1-based index or UID)\n"
-      "  --filter F[:P[:C]]     filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7),\n"
-      "                         partition and continuity\n"
-      "  --partition P          freudenthal, face-divided, face-centered\n"
-      "  --continuity C         c0, c1, c1-soft\n"
-      "  --iso V[:COLOR[:OPACITY]]...  up to 4 isosurfaces\n"
-      "  --layout 1|1x2|2x2     views side by side\n"
-      "  --filters a,b,c,d      one filter per view of the layout; \"mc\" is the\n"
-      "                         marching-cubes reference (VTK flying edges of the scan)\n"
-      "  --view V               anterior, posterior, left, right, superior, inferior\n"
-      "  --azimuth DEG, --elevation DEG, --zoom FACTOR\n"
-      "  --perspective, --phong\n"
-      "Batch mode (no window):\n"
-      "  --screenshot OUT.png   render offscreen, write the PNG and exit\n"
-      "  --size WxH             image size (default 800x600, up to 16384x16384)\n"
-      "  --transparent          transparent background\n");
+  QCommandLineParser p;
+  Options().addTo(p);
+  return p.helpText();
 }
 
 CommandLine CommandLine::parse(const QStringList &args) {
   CommandLine c;
-  QString partition, continuity, filter, filters;
   auto fail = [&](const QString &why) {
     c.error = why;
     return c;
   };
-  for (int i = 0; i < args.size(); ++i) {
-    const QString &a = args[i];
-    auto value = [&](QString &out) {
-      if (i + 1 >= args.size())
-        return false;
-      out = args[++i];
-      return true;
-    };
-    QString v;
-    if (a == QLatin1String("-h") || a == QLatin1String("--help")) {
-      c.help = true;
-    } else if (a == QLatin1String("--version")) {
-      c.version = true;
-    } else if (a == QLatin1String("--sample")) {
-      c.path = QStringLiteral(":sample");
-    } else if (a == QLatin1String("--transparent")) {
-      c.transparent = true;
-    } else if (a == QLatin1String("--phong")) {
-      c.phong = true;
-    } else if (a == QLatin1String("--perspective")) {
-      c.perspective = true;
-    } else if (a == QLatin1String("--iso")) {
-      int taken = 0;
-      while (i + 1 < args.size() && !args[i + 1].startsWith(QLatin1String("--"))) {
-        auto s = parseIso(args[i + 1]);
-        if (!s) {
-          if (taken == 0)
-            return fail(tr("--iso takes VALUE[:COLOR[:OPACITY]], not '%1'").arg(args[i + 1]));
-          break;
-        }
-        c.surfaces.push_back(*s);
-        ++taken;
-        ++i;
-      }
-      if (taken == 0)
-        return fail(tr("--iso needs a value"));
-    } else if (a == QLatin1String("--screenshot")) {
-      if (!value(c.screenshot))
-        return fail(tr("--screenshot needs a file name"));
-    } else if (a == QLatin1String("--series")) {
-      if (!value(c.series))
-        return fail(tr("--series needs a value"));
-    } else if (a == QLatin1String("--filter")) {
-      if (!value(filter))
-        return fail(tr("--filter needs a value"));
-    } else if (a == QLatin1String("--filters")) {
-      if (!value(filters))
-        return fail(tr("--filters needs a value"));
-    } else if (a == QLatin1String("--partition")) {
-      if (!value(partition))
-        return fail(tr("--partition needs a value"));
-    } else if (a == QLatin1String("--continuity")) {
-      if (!value(continuity))
-        return fail(tr("--continuity needs a value"));
-    } else if (a == QLatin1String("--size")) {
-      const QStringList wh = value(v) ? v.split(QLatin1Char('x')) : QStringList{};
-      bool okW = false, okH = false;
-      const int w = wh.size() == 2 ? wh[0].toInt(&okW) : 0;
-      const int h = wh.size() == 2 ? wh[1].toInt(&okH) : 0;
-      if (!okW || !okH || w < 1 || h < 1 || w > 16384 || h > 16384)
-        return fail(tr("--size takes WxH (1..16384), not '%1'").arg(v));
-      c.size = QSize(w, h);
-    } else if (a == QLatin1String("--view")) {
-      auto view = value(v) ? parseView(v) : std::nullopt;
-      if (!view)
-        return fail(tr("--view takes anterior, posterior, left, right, superior or inferior"));
-      c.view = *view;
-    } else if (a == QLatin1String("--azimuth") || a == QLatin1String("--elevation")) {
-      bool ok = false;
-      const double d = value(v) ? v.toDouble(&ok) : 0.0;
-      if (!ok)
-        return fail(tr("%1 takes degrees, not '%2'").arg(a, v));
-      (a == QLatin1String("--azimuth") ? c.azimuth : c.elevation) = d;
-    } else if (a == QLatin1String("--zoom")) {
-      bool ok = false;
-      const double z = value(v) ? v.toDouble(&ok) : 0.0;
-      if (!ok || z < 0.05 || z > 50.0)
-        return fail(tr("--zoom takes a factor between 0.05 and 50, not '%1'").arg(v));
-      c.zoom = z;
-    } else if (a == QLatin1String("--layout")) {
-      if (!value(v))
-        return fail(tr("--layout needs a value"));
-      if (v == QLatin1String("1"))
-        c.layout = 1;
-      else if (v == QLatin1String("1x2"))
-        c.layout = 2;
-      else if (v == QLatin1String("2x2"))
-        c.layout = 4;
-      else
-        return fail(tr("--layout takes 1, 1x2 or 2x2, not '%1'").arg(v));
-    } else if (a.startsWith(QLatin1String("-")) && a != QLatin1String("-")) {
-      return fail(tr("unknown option '%1'").arg(a));
-    } else if (c.path.isEmpty()) {
-      c.path = a;
-    } else {
-      return fail(tr("only one scan can be given, not '%1' and '%2'").arg(c.path, a));
-    }
+  QCommandLineParser p;
+  const Options o;
+  o.addTo(p);
+  if (!p.parse(QStringList{QStringLiteral("btview")} + expandIsoLists(args))) {
+    const QStringList unknown = p.unknownOptionNames();
+    if (!unknown.isEmpty())
+      return fail(
+          tr("unknown option '%1'")
+              .arg((unknown.front().size() > 1 ? QStringLiteral("--") : QStringLiteral("-")) +
+                   unknown.front()));
+    return fail(p.errorText());
+  }
+  c.help = p.isSet(QStringLiteral("help")) || p.isSet(QStringLiteral("help-all"));
+  c.version = p.isSet(QStringLiteral("version"));
+  c.transparent = p.isSet(o.transparent);
+  c.phong = p.isSet(o.phong);
+  c.perspective = p.isSet(o.perspective);
+  c.screenshot = p.value(o.screenshot);
+  c.series = p.value(o.series);
+
+  const QStringList positional = p.positionalArguments();
+  if (positional.size() > 1)
+    return fail(
+        tr("only one scan can be given, not '%1' and '%2'").arg(positional[0], positional[1]));
+  if (!positional.isEmpty())
+    c.path = positional.front();
+  if (p.isSet(o.sample)) {
+    if (!c.path.isEmpty())
+      return fail(tr("only one scan can be given, not --sample and '%1'").arg(c.path));
+    c.path = QStringLiteral(":sample");
+  }
+
+  for (const QString &text : p.values(o.iso)) {
+    auto s = parseIso(text);
+    if (!s)
+      return fail(tr("--iso takes VALUE[:COLOR[:OPACITY]], not '%1'").arg(text));
+    c.surfaces.push_back(*s);
   }
   if (c.surfaces.size() > static_cast<std::size_t>(btv::kMaxSurfaces))
     return fail(tr("at most %1 isosurfaces").arg(btv::kMaxSurfaces));
 
+  if (p.isSet(o.size)) {
+    const QString v = p.value(o.size);
+    const QStringList wh = v.split(QLatin1Char('x'));
+    bool okW = false, okH = false;
+    const int w = wh.size() == 2 ? wh[0].toInt(&okW) : 0;
+    const int h = wh.size() == 2 ? wh[1].toInt(&okH) : 0;
+    if (!okW || !okH || w < 1 || h < 1 || w > 16384 || h > 16384)
+      return fail(tr("--size takes WxH (1..16384), not '%1'").arg(v));
+    c.size = QSize(w, h);
+  }
+  if (p.isSet(o.view)) {
+    auto view = parseView(p.value(o.view));
+    if (!view)
+      return fail(tr("--view takes anterior, posterior, left, right, superior or inferior"));
+    c.view = *view;
+  }
+  for (auto [option, out] : {std::pair{&o.azimuth, &c.azimuth}, {&o.elevation, &c.elevation}}) {
+    if (!p.isSet(*option))
+      continue;
+    bool ok = false;
+    const QString v = p.value(*option);
+    *out = v.toDouble(&ok);
+    if (!ok)
+      return fail(tr("--%1 takes degrees, not '%2'").arg(option->names().front(), v));
+  }
+  if (p.isSet(o.zoom)) {
+    bool ok = false;
+    const QString v = p.value(o.zoom);
+    const double z = v.toDouble(&ok);
+    if (!ok || z < 0.05 || z > 50.0)
+      return fail(tr("--zoom takes a factor between 0.05 and 50, not '%1'").arg(v));
+    c.zoom = z;
+  }
+  if (p.isSet(o.layout)) {
+    const QString v = p.value(o.layout);
+    if (v == QLatin1String("1"))
+      c.layout = 1;
+    else if (v == QLatin1String("1x2"))
+      c.layout = 2;
+    else if (v == QLatin1String("2x2"))
+      c.layout = 4;
+    else
+      return fail(tr("--layout takes 1, 1x2 or 2x2, not '%1'").arg(v));
+  }
+
+  const QString partition = p.value(o.partition), continuity = p.value(o.continuity),
+                filter = p.value(o.filter), filters = p.value(o.filters);
   FilterChoice defaults;
   if (!partition.isEmpty()) {
-    auto p = btv::parsePartition(partition.toStdString());
-    if (!p)
+    auto kind = btv::parsePartition(partition.toStdString());
+    if (!kind)
       return fail(tr("unknown partition '%1'").arg(partition));
-    defaults.partition = *p;
+    defaults.partition = *kind;
   }
   if (!continuity.isEmpty()) {
     auto k = btv::parseContinuity(continuity.toStdString());

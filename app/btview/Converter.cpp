@@ -1,6 +1,7 @@
 #include "Converter.h"
 
 #include "FilterPlan.h"
+#include "Threads.h"
 
 #include "core/Convolve.h"
 #include "filters/FilterLibrary.h"
@@ -9,7 +10,6 @@
 #include <QFileInfo>
 
 #include <QMetaObject>
-#include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <cmath>
 
@@ -74,21 +74,8 @@ void Converter::cancel() {
     m_token->cancel();
 }
 
-void Converter::post(double fraction, const QString &stage, double eta) {
-  // The convolution reports per row; one update per 0.2 % (or a new stage) keeps the event
-  // queue short.
-  const int step = static_cast<int>(fraction * 500.0);
-  if (step == m_lastStep.exchange(step) && stage == m_lastStage)
-    return;
-  m_lastStage = stage;
-  QMetaObject::invokeMethod(
-      this, [this, fraction, stage, eta] { emit progress(fraction, eta, stage); },
-      Qt::QueuedConnection);
-}
-
 void Converter::launch(ConversionRequest request) {
   m_token = std::make_unique<btv::CancelToken>();
-  m_lastStep = -1;
   m_clock.start();
   QString what = QFileInfo(request.source.path).fileName();
   if (what.isEmpty())
@@ -96,11 +83,29 @@ void Converter::launch(ConversionRequest request) {
   // A filter change converts the scan already in memory: it is not opened again.
   emit started(request.scan ? tr("Converting %1…").arg(what) : tr("Opening %1…").arg(what));
   const btv::CancelToken *token = m_token.get();
-  auto report = [this](double f, const QString &stage, double eta) { post(f, stage, eta); };
-  m_watcher.setFuture(QtConcurrent::run(&Converter::run, std::move(request), token, report));
+  // The convolution reports per row (one call at a time); one update per 0.2 % or a new stage
+  // keeps the event queue short. The last update is this run's own, on its worker thread.
+  struct Last {
+    int step = -1;
+    QString stage;
+  };
+  auto report = [this, last = std::make_shared<Last>()](double f, const QString &stage,
+                                                        double eta) {
+    const int step = static_cast<int>(f * 500.0);
+    if (step == last->step && stage == last->stage)
+      return;
+    last->step = step;
+    last->stage = stage;
+    m_inbox.post([this, f, stage, eta] { emit progress(f, eta, stage); });
+  };
+  m_watcher.setFuture(
+      threads::runInPool(&m_watcher, [request = std::move(request), token, report]() mutable {
+        return run(std::move(request), token, report);
+      }));
 }
 
 void Converter::onWorkerFinished() {
+  threads::acquire(&m_watcher);
   ConversionResult result = m_watcher.result();
   // A cancel that arrived after the worker returned, while this notification was queued, still
   // wins: the user asked for the old state.

@@ -5,6 +5,7 @@
 
 #include "FilterChoice.h"
 #include "ScanStats.h"
+#include "Threads.h"
 
 #include "core/BTVolume.h"
 #include "core/Progress.h"
@@ -112,7 +113,6 @@ signals:
 private:
   void launch(ConversionRequest request);
   void onWorkerFinished();
-  void post(double fraction, const QString &stage, double eta);
   using Report = std::function<void(double fraction, const QString &stage, double eta)>;
   static ConversionResult run(ConversionRequest request, const btv::CancelToken *token,
                               const Report &report);
@@ -121,8 +121,7 @@ private:
   std::unique_ptr<btv::CancelToken> m_token;
   std::optional<ConversionRequest> m_pending;
   QElapsedTimer m_clock;
-  std::atomic<int> m_lastStep{-1}; ///< last posted progress, in 1/500
-  QString m_lastStage;             ///< last posted stage (worker side)
+  threads::Mailbox m_inbox; ///< progress from the worker
 };
 
 } // namespace btview

@@ -4,6 +4,7 @@
 
 #include "AboutDialog.h"
 #include "SampleScan.h"
+#include "Threads.h"
 
 #include "core/Convolve.h"
 
@@ -94,6 +95,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   connect(&m_converter, &Converter::finished, this, &MainWindow::onConversionFinished);
   connect(&m_dicomWatcher, &QFutureWatcherBase::finished, this, &MainWindow::onDicomScanned);
   connect(&m_meshWatcher, &QFutureWatcherBase::finished, this, [this] {
+    threads::acquire(&m_meshWatcher);
     const QString message = m_meshWatcher.result();
     setProgressShown(m_converter.busy() || m_dicomWatcher.isRunning());
     // "-": cancelled, "!...": an error, else the summary.
@@ -310,16 +312,18 @@ void MainWindow::createStatusBar() {
   m_cancel = new QPushButton(this);
   m_cancel->setObjectName(QStringLiteral("cancelButton"));
   connect(m_cancel, &QPushButton::clicked, this, [this] { cancelBackgroundWork(); });
-  statusBar()->addWidget(m_stage);
-  statusBar()->addWidget(m_progress);
-  statusBar()->addWidget(m_cancel);
+  // Permanent widgets: a temporary note (showMessage) must never hide the progress, the Cancel
+  // button or an import warning.
+  statusBar()->addPermanentWidget(m_stage, 1);
+  statusBar()->addPermanentWidget(m_progress);
+  statusBar()->addPermanentWidget(m_cancel);
   for (QWidget *w : {static_cast<QWidget *>(m_stage), static_cast<QWidget *>(m_progress),
                      static_cast<QWidget *>(m_cancel)})
     w->setVisible(false);
   m_warningLabel = new QLabel(this);
   m_warningLabel->setObjectName(QStringLiteral("warningLabel"));
   m_warningLabel->setVisible(false);
-  statusBar()->addWidget(m_warningLabel);
+  statusBar()->addPermanentWidget(m_warningLabel);
   m_gpuLabel = new QLabel(this);
   m_tetLabel = new QLabel(this);
   m_timeLabel = new QLabel(this);

@@ -210,6 +210,7 @@ private:
   std::shared_ptr<btv::CancelToken> m_dicomCancel;
   QString m_dicomPath;
   QFutureWatcher<QString> m_meshWatcher;
+  threads::Mailbox m_inbox; ///< progress of the DICOM search and the mesh export
   std::shared_ptr<btv::CancelToken> m_meshCancel;
   QTranslator m_translator, m_qtTranslator;
   QString m_language = QStringLiteral("en");

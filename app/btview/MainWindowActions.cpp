@@ -10,6 +10,7 @@
 #include "ScreenshotDialog.h"
 #include "SeriesDialog.h"
 #include "SurfacePresets.h"
+#include "Threads.h"
 
 #include "core/Convolve.h"
 
@@ -29,18 +30,17 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QStatusBar>
-#include <QtConcurrent/QtConcurrentRun>
 
 #include <functional>
 
 namespace btview {
 
 namespace {
-/// A progress callback for background work that sets `bar` (0..1000) from the GUI thread.
-std::function<void(double)> reportTo(QProgressBar *bar) {
-  return [bar](double f) {
-    QMetaObject::invokeMethod(
-        bar, [bar, f] { bar->setValue(static_cast<int>(f * 1000.0)); }, Qt::QueuedConnection);
+/// A progress callback for background work that sets `bar` (0..1000) from the GUI thread,
+/// through the window's mailbox.
+std::function<void(double)> reportTo(threads::Mailbox *inbox, QProgressBar *bar) {
+  return [inbox, bar](double f) {
+    inbox->post([bar, f] { bar->setValue(static_cast<int>(f * 1000.0)); });
   };
 }
 } // namespace
@@ -86,14 +86,16 @@ void MainWindow::openPath(const QString &path) {
     m_progress->setValue(0);
     m_stage->setText(tr("Looking for DICOM series in %1…").arg(info.fileName()));
     setProgressShown(true);
-    // The window waits for the search before it goes, so the bar outlives it.
+    // The window waits for the search before it goes, so the bar and mailbox outlive it.
     QProgressBar *bar = m_progress;
-    m_dicomWatcher.setFuture(QtConcurrent::run([p, bar, cancel = m_dicomCancel] {
-      btv::ProgressSink sink;
-      sink.cancel = cancel.get();
-      sink.onProgress = reportTo(bar);
-      return std::make_shared<btv::Result<btv::DicomScan>>(btv::scanDicom(p, sink));
-    }));
+    threads::Mailbox *inbox = &m_inbox;
+    m_dicomWatcher.setFuture(
+        threads::runInPool(&m_dicomWatcher, [p, bar, inbox, cancel = m_dicomCancel] {
+          btv::ProgressSink sink;
+          sink.cancel = cancel.get();
+          sink.onProgress = reportTo(inbox, bar);
+          return std::make_shared<btv::Result<btv::DicomScan>>(btv::scanDicom(p, sink));
+        }));
     return;
   }
   if (format == btv::ScanFormat::Raw || format == btv::ScanFormat::Unknown) {
@@ -109,6 +111,7 @@ void MainWindow::openPath(const QString &path) {
 }
 
 void MainWindow::onDicomScanned() {
+  threads::acquire(&m_dicomWatcher);
   auto r = m_dicomWatcher.result();
   setProgressShown(m_converter.busy() || m_meshWatcher.isRunning());
   if (m_dicomCancel && m_dicomCancel->cancelled()) {
@@ -691,18 +694,20 @@ void MainWindow::exportMeshDialog() {
   m_progress->setValue(0);
   m_stage->setText(tr("Exporting the isosurface at %1…").arg(QLocale().toString(iso)));
   setProgressShown(true);
-  // The window waits for the export before it goes, so the bar outlives it.
+  // The window waits for the export before it goes, so the bar and mailbox outlive it.
   QProgressBar *bar = m_progress;
-  m_meshWatcher.setFuture(QtConcurrent::run([vol, iso, path, bar, cancel = m_meshCancel] {
-    btv::ProgressSink sink;
-    sink.cancel = cancel.get();
-    sink.onProgress = reportTo(bar);
-    auto n = MeshExport::write(*vol, iso, path, 2, sink);
-    if (!n && cancel->cancelled())
-      return QStringLiteral("-"); // stopped before anything was written
-    return n ? tr("Wrote %1 triangles to %2").arg(n.value()).arg(path)
-             : QStringLiteral("!") + QString::fromStdString(n.error().message);
-  }));
+  threads::Mailbox *inbox = &m_inbox;
+  m_meshWatcher.setFuture(
+      threads::runInPool(&m_meshWatcher, [vol, iso, path, bar, inbox, cancel = m_meshCancel] {
+        btv::ProgressSink sink;
+        sink.cancel = cancel.get();
+        sink.onProgress = reportTo(inbox, bar);
+        auto n = MeshExport::write(*vol, iso, path, 2, sink);
+        if (!n && cancel->cancelled())
+          return QStringLiteral("-"); // stopped before anything was written
+        return n ? tr("Wrote %1 triangles to %2").arg(n.value()).arg(path)
+                 : QStringLiteral("!") + QString::fromStdString(n.error().message);
+      }));
 }
 
 void MainWindow::openFileDialog() {

@@ -14,8 +14,8 @@
 
 namespace btview {
 
-MeshRenderer::Mesh MarchingCubes::extract(const btv::ScalarVolume &scan, float isovalue) {
-  MeshRenderer::Mesh mesh;
+btv::MeshRenderer::Mesh MarchingCubes::extract(const btv::ScalarVolume &scan, float isovalue) {
+  btv::MeshRenderer::Mesh mesh;
   if (scan.sampleCount() == 0)
     return mesh;
   vtkNew<vtkImageData> image;

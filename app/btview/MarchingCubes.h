@@ -2,7 +2,7 @@
 /// @file MarchingCubes.h
 /// @brief The marching-cubes reference: VTK's vtkFlyingEdges3D on the scan's own samples.
 
-#include "MeshRenderer.h"
+#include "render/MeshRenderer.h"
 
 #include "core/ScalarVolume.h"
 
@@ -14,14 +14,14 @@ namespace btview {
 ///
 /// Usage:
 /// @code
-///   MeshRenderer::Mesh m = MarchingCubes::extract(scan, 300.0f);
+///   btv::MeshRenderer::Mesh m = MarchingCubes::extract(scan, 300.0f);
 ///   renderer->setMesh(0, m);
 /// @endcode
 class MarchingCubes {
 public:
   /// Positions in lattice coordinates (sample (i,j,k) at (i,j,k)), unit normals along the
   /// gradient in lattice units. Empty when the isovalue is outside the data.
-  static MeshRenderer::Mesh extract(const btv::ScalarVolume &scan, float isovalue);
+  static btv::MeshRenderer::Mesh extract(const btv::ScalarVolume &scan, float isovalue);
 };
 
 } // namespace btview

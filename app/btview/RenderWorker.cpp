@@ -3,6 +3,7 @@
 
 #include "MarchingCubes.h"
 #include "SceneRender.h"
+#include "Threads.h"
 
 #include "core/Convolve.h"
 #include "render/HeadlessContext.h"
@@ -119,7 +120,7 @@ private:
               "marching cubes: the reference needs the original scan, not a converted .btv file")
               .toStdString());
     if (!m_meshRenderer) {
-      auto r = MeshRenderer::create();
+      auto r = btv::MeshRenderer::create();
       if (!r)
         return r.error();
       m_meshRenderer = std::move(r).value();
@@ -133,7 +134,7 @@ private:
     for (std::size_t k = 0; k < surfaces.size(); ++k) {
       // Only a surface whose isovalue changed is extracted again.
       if (static_cast<int>(k) >= m_meshSlots || m_meshIso[k] != surfaces[k].value) {
-        const MeshRenderer::Mesh mesh = MarchingCubes::extract(*q.scan, surfaces[k].value);
+        const btv::MeshRenderer::Mesh mesh = MarchingCubes::extract(*q.scan, surfaces[k].value);
         m_meshRenderer->setMesh(static_cast<int>(k), mesh);
         m_meshIso[k] = surfaces[k].value;
         m_meshTriangles[k] = mesh.triangles();
@@ -149,7 +150,7 @@ private:
   QString m_description, m_error;
   std::unique_ptr<btv::Renderer> m_renderer;
   std::uint64_t m_uploadedGeneration = 0;
-  std::unique_ptr<MeshRenderer> m_meshRenderer;
+  std::unique_ptr<btv::MeshRenderer> m_meshRenderer;
   std::uint64_t m_meshScanGeneration = 0;
   std::array<float, btv::kMaxSurfaces> m_meshIso{};
   std::array<std::size_t, btv::kMaxSurfaces> m_meshTriangles{};
@@ -161,11 +162,11 @@ RenderWorker::RenderWorker(QObject *parent)
   static const int registered = qRegisterMetaType<btview::FrameResult>();
   (void)registered;
   m_thread.setObjectName(QStringLiteral("btview render"));
-  m_context = new QObject;
+  m_context = new threads::Mailbox;
   m_context->moveToThread(&m_thread);
   connect(&m_thread, &QThread::finished, m_context, &QObject::deleteLater);
   m_thread.start();
-  QMetaObject::invokeMethod(m_context, [this] {
+  m_context->post([this] {
     const QString error = m_engine->start();
     if (error.isEmpty())
       m_weightCapacity = btv::weightCapacityBytes();
@@ -174,15 +175,13 @@ RenderWorker::RenderWorker(QObject *parent)
       m_glDescription = m_engine->description();
     }
     if (!error.isEmpty())
-      QMetaObject::invokeMethod(
-          this, [this, error] { emit failed(error); }, Qt::QueuedConnection);
+      m_inbox.post([this, error] { emit failed(error); });
   });
 }
 
 RenderWorker::~RenderWorker() {
   // GL objects must go on the thread whose context they belong to.
-  QMetaObject::invokeMethod(
-      m_context, [this] { m_engine->stop(); }, Qt::BlockingQueuedConnection);
+  m_context->call([this] { m_engine->stop(); });
   m_thread.quit();
   m_thread.wait();
 }
@@ -193,8 +192,7 @@ void RenderWorker::submit(FrameRequest request) {
   if (m_scheduled)
     return;
   m_scheduled = true;
-  QMetaObject::invokeMethod(
-      m_context, [this] { renderPending(); }, Qt::QueuedConnection);
+  m_context->post([this] { renderPending(); });
 }
 
 void RenderWorker::renderPending() {
@@ -213,8 +211,7 @@ void RenderWorker::renderPending() {
     const std::lock_guard lock(m_mutex);
     m_rendering = false;
   }
-  QMetaObject::invokeMethod(
-      this, [this, result = std::move(result)] { emit frameReady(result); }, Qt::QueuedConnection);
+  m_inbox.post([this, result = std::move(result)] { emit frameReady(result); });
 }
 
 btv::Result<QImage> RenderWorker::renderAndWait(FrameRequest request,
@@ -225,14 +222,11 @@ btv::Result<QImage> RenderWorker::renderAndWait(FrameRequest request,
   request.cancel = cancel;
   auto promise = std::make_shared<std::promise<FrameResult>>();
   std::future<FrameResult> future = promise->get_future();
-  QMetaObject::invokeMethod(
-      m_context,
-      [this, promise, request = std::move(request)] {
-        FrameResult result = m_engine->render(request);
-        m_gpuBytes = result.gpuBytes;
-        promise->set_value(std::move(result));
-      },
-      Qt::QueuedConnection);
+  m_context->post([this, promise, request = std::move(request)] {
+    FrameResult result = m_engine->render(request);
+    m_gpuBytes = result.gpuBytes;
+    promise->set_value(std::move(result));
+  });
   while (future.wait_for(std::chrono::milliseconds(10)) != std::future_status::ready) {
     if (!poll)
       QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents, 10);
@@ -246,13 +240,10 @@ btv::Result<QImage> RenderWorker::renderAndWait(FrameRequest request,
 }
 
 void RenderWorker::release() {
-  QMetaObject::invokeMethod(
-      m_context,
-      [this] {
-        m_engine->release();
-        m_gpuBytes = 0;
-      },
-      Qt::QueuedConnection);
+  m_context->post([this] {
+    m_engine->release();
+    m_gpuBytes = 0;
+  });
 }
 
 QString RenderWorker::glDescription() const {

@@ -1,10 +1,10 @@
 #pragma once
 /// @file RenderWorker.h
 /// @brief A view's render thread. It owns a headless OpenGL context, the view's btv::Renderer
-/// (or marching-cubes MeshRenderer) and their uploads, so that uploads, cull passes and frames,
-/// however slow the GPU, never block the GUI thread.
+/// (or marching-cubes btv::MeshRenderer) and their uploads, so that uploads, cull passes and
+/// frames, however slow the GPU, never block the GUI thread.
 
-#include "MeshRenderer.h"
+#include "Threads.h"
 #include "ViewConfig.h"
 
 #include "core/BTVolume.h"
@@ -136,7 +136,8 @@ private:
   void renderPending();
 
   QThread m_thread;
-  QObject *m_context = nullptr; ///< receives the render thread's work (lives there)
+  threads::Mailbox *m_context = nullptr; ///< the render thread's work (lives there)
+  threads::Mailbox m_inbox;              ///< frames and errors back to the GUI thread
   std::unique_ptr<Engine> m_engine;
   mutable std::mutex m_mutex;
   std::optional<FrameRequest> m_pending;

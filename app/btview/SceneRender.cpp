@@ -1,6 +1,6 @@
 #include "SceneRender.h"
 
-#include "MeshRenderer.h"
+#include "render/MeshRenderer.h"
 
 #include <QPainter>
 #include <QStringList>
@@ -79,7 +79,7 @@ btv::Result<QImage> SceneRender::renderTiled(btv::Renderer &renderer, const btv:
   return out;
 }
 
-btv::Result<QImage> SceneRender::renderMesh(MeshRenderer &meshes, const btv::BTVolume &volume,
+btv::Result<QImage> SceneRender::renderMesh(btv::MeshRenderer &meshes, const btv::BTVolume &volume,
                                             const btv::Camera &camera, const ViewConfig &config,
                                             int width, int height, const QColor &background) {
   const std::vector<btv::IsoSurface> surfaces = config.renderSurfaces();
@@ -88,9 +88,12 @@ btv::Result<QImage> SceneRender::renderMesh(MeshRenderer &meshes, const btv::BTV
   }
   btv::Camera cam = camera;
   cam.perspective = config.perspective;
-  return meshes.render(btv::viewMatrices(cam, volume, width, height),
-                       volume.latticeOffset().cast<float>(), surfaces, width, height,
-                       rgba(background), config.phong);
+  auto image = meshes.render(btv::viewMatrices(cam, volume, width, height),
+                             volume.latticeOffset().cast<float>(), surfaces, width, height,
+                             rgba(background), config.phong);
+  if (!image)
+    return image.error();
+  return toImage(image.value());
 }
 
 QImage SceneRender::toImage(const btv::RenderedImage &image) {

@@ -13,9 +13,11 @@
 
 #include <map>
 
-namespace btview {
-
+namespace btv {
 class MeshRenderer;
+} // namespace btv
+
+namespace btview {
 
 /// @brief Renders views with an existing btv::Renderer (whose context is current) and describes
 /// them in PNG text chunks.
@@ -53,7 +55,7 @@ public:
   /// Renders the visible surfaces of `config` from the meshes in `meshes` (slot k holds surface
   /// k, in the scan's lattice coordinates), in the same framing and shading as a BT view of
   /// `volume`.
-  static btv::Result<QImage> renderMesh(MeshRenderer &meshes, const btv::BTVolume &volume,
+  static btv::Result<QImage> renderMesh(btv::MeshRenderer &meshes, const btv::BTVolume &volume,
                                         const btv::Camera &camera, const ViewConfig &config,
                                         int width, int height, const QColor &background);
 

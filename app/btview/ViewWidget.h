@@ -113,6 +113,9 @@ public:
   /// Marks the view as being interacted with (for a while): frames render at reduced resolution.
   void beginInteraction();
   /// The scale of the last frame relative to the widget's size (1 when idle).
+  /// The time of the last exact full-resolution frame: what decides whether an interaction is
+  /// drawn as a preview (over kProxyAboveMs) or at a reduced resolution.
+  [[nodiscard]] double fullFrameMs() const { return m_fullFrameMs; }
   [[nodiscard]] double frameScale() const { return m_frameScale; }
   /// GL_VERSION and GL_RENDERER of the render thread's context, once created.
   [[nodiscard]] QString glDescription() const { return m_worker->glDescription(); }

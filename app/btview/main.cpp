@@ -5,6 +5,7 @@
 #include "MainWindow.h"
 
 #include <QApplication>
+#include <QCoreApplication>
 #include <QGuiApplication>
 #include <QSurfaceFormat>
 
@@ -15,18 +16,21 @@ int main(int argc, char **argv) {
   for (int i = 1; i < argc; ++i)
     args << QString::fromLocal8Bit(argv[i]);
   const btview::CommandLine cl = btview::CommandLine::parse(args);
-  if (!cl.error.isEmpty()) {
-    std::fprintf(stderr, "btview: %s\n\n%s", cl.error.toLocal8Bit().constData(),
-                 btview::CommandLine::usage().toLocal8Bit().constData());
+  if (!cl.error.isEmpty() || cl.help || cl.version) {
+    // The usage text names the program; it needs an application object but no display.
+    QCoreApplication core(argc, argv);
+    QCoreApplication::setApplicationVersion(QStringLiteral(BTV_VERSION));
+    if (cl.version) {
+      std::printf("btview %s\n", BTV_VERSION);
+      return 0;
+    }
+    if (cl.help) {
+      std::fputs(btview::CommandLine::usage().toLocal8Bit().constData(), stdout);
+      return 0;
+    }
+    std::fprintf(stderr, "btview: %s\nRun 'btview --help' for the options.\n",
+                 cl.error.toLocal8Bit().constData());
     return 2;
-  }
-  if (cl.help) {
-    std::fputs(btview::CommandLine::usage().toLocal8Bit().constData(), stdout);
-    return 0;
-  }
-  if (cl.version) {
-    std::printf("btview %s\n", BTV_VERSION);
-    return 0;
   }
   if (cl.batch()) {
     // Text in layout captions needs a QGuiApplication; the offscreen platform needs no display.

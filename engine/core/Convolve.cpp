@@ -69,9 +69,15 @@ Stencil buildStencil(const BTVolume &filter) {
   return st;
 }
 
-// acc[x] += w * in[x] over a row; cloned for AVX2 where the CPU has it.
-__attribute__((target_clones("avx2", "default"))) void
-axpyRow(float *__restrict acc, const float *__restrict in, float w, int n) {
+// acc[x] += w * in[x] over a row; cloned for AVX2 where the CPU has it. Not under
+// ThreadSanitizer: the clone's resolver runs while the program is being loaded, before the
+// sanitizer's runtime, and its instrumentation crashes there.
+#if defined(BTV_TSAN)
+#define BTV_CLONE_AVX2
+#else
+#define BTV_CLONE_AVX2 __attribute__((target_clones("avx2", "default")))
+#endif
+BTV_CLONE_AVX2 void axpyRow(float *__restrict acc, const float *__restrict in, float w, int n) {
   for (int x = 0; x < n; ++x)
     acc[x] += w * in[x];
 }

@@ -133,11 +133,29 @@ void GBuffer::shade(const std::vector<IsoSurface> &surfaces, const Eigen::Vector
   glBindVertexArray(0);
 }
 
+namespace {
+/// Reads the bound read framebuffer's current attachment and reverses the rows (GL's run from
+/// the bottom).
+template <class T>
+void readTopDown(int width, int height, GLenum format, GLenum type, int channels, T *out) {
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, format, type, out);
+  const auto row = static_cast<std::ptrdiff_t>(width) * channels;
+  for (int y = 0; y < height / 2; ++y)
+    std::swap_ranges(out + y * row, out + (y + 1) * row, out + (height - 1 - y) * row);
+}
+} // namespace
+
+void GBuffer::readColor(std::uint8_t *out) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m_gl->shadeFbo);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  readTopDown(m_gl->width, m_gl->height, GL_RGBA, GL_UNSIGNED_BYTE, 4, out);
+}
+
 void GBuffer::readDistance(int k, float *out) const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m_gl->fbo[k]);
   glReadBuffer(GL_COLOR_ATTACHMENT1);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, m_gl->width, m_gl->height, GL_RED, GL_FLOAT, out);
+  readTopDown(m_gl->width, m_gl->height, GL_RED, GL_FLOAT, 1, out);
 }
 
 } // namespace btv

@@ -3,16 +3,16 @@
 /// @brief The G-buffer of the isosurface passes and the deferred shading pass (pass 3) that
 /// composites it. Per isosurface slot: the eye-space normal (w = 1 marks a hit) and a distance
 /// that orders hits along the pixel's ray, over one shared depth buffer; then one colour target.
-/// The renderer's ray pass and the workstation's marching-cubes mesh pass write the same
-/// G-buffer, so both are shaded alike (shaders/shade.frag).
+/// The renderer's ray pass and the marching-cubes mesh pass (MeshRenderer) write the same
+/// G-buffer, so both are shaded alike (shaders/shade.frag). Private to engine/render.
 ///
 /// Usage (a current OpenGL 4.3 context):
 /// @code
 ///   auto gb = GBuffer::create();
 ///   gb.value()->ensure(w, h);
 ///   for (int k = 0; k < n; ++k) { gb.value()->beginSurface(k); /* draw surface k */ }
-///   gb.value()->shade(surfaces, background, phong); // the colour target is bound after
-///   glReadPixels(...);
+///   gb.value()->shade(surfaces, background, phong);
+///   gb.value()->readColor(rgba.data());
 /// @endcode
 
 #include "core/Result.h"
@@ -20,6 +20,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -44,7 +45,10 @@ public:
              bool phong);
   /// Binds the colour target as the framebuffer.
   void bindColor() const;
-  /// Reads slot k's distance (rows from the bottom) into `out` (width x height floats).
+  /// Reads the shaded colour target, RGBA8 rows from the top, into `out` (width x height x 4).
+  /// The one readback of both renderers.
+  void readColor(std::uint8_t *out) const;
+  /// Reads slot k's distance, rows from the top, into `out` (width x height floats).
   void readDistance(int k, float *out) const;
 
 private:

@@ -568,23 +568,11 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   img.height = h;
   img.rgba.resize(static_cast<std::size_t>(w) * h * 4);
   img.distance.resize(static_cast<std::size_t>(w) * h);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+  g.gbuffer->readColor(img.rgba.data());
   g.gbuffer->readDistance(0, img.distance.data());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (auto s = glStatus("render"); !s)
     return s.error();
-  // Rows from the top.
-  const std::size_t rowBytes = static_cast<std::size_t>(w) * 4;
-  for (int y = 0; y < h / 2; ++y) {
-    const auto top = static_cast<std::ptrdiff_t>(y),
-               bottom = static_cast<std::ptrdiff_t>(h - 1 - y);
-    std::swap_ranges(img.rgba.begin() + top * static_cast<std::ptrdiff_t>(rowBytes),
-                     img.rgba.begin() + (top + 1) * static_cast<std::ptrdiff_t>(rowBytes),
-                     img.rgba.begin() + bottom * static_cast<std::ptrdiff_t>(rowBytes));
-    std::swap_ranges(img.distance.begin() + top * w, img.distance.begin() + (top + 1) * w,
-                     img.distance.begin() + bottom * w);
-  }
   return img;
 }
 

@@ -25,3 +25,15 @@ set_tests_properties(app_CommandLine app_Model PROPERTIES LABELS app
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 set_tests_properties(app_MainWindow PROPERTIES LABELS app SKIP_RETURN_CODE 77 TIMEOUT 900
   ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# Under ThreadSanitizer (preset "tsan"): Qt, Mesa, VTK and DCMTK are not instrumented, so what
+# they do inside themselves is ignored (ignore_noninstrumented_modules) and our hand-overs are
+# made visible (Threads.h). OpenMP loops run on one thread: libgomp is not instrumented either,
+# and its barriers would read as races; the threads checked are the GUI's, the render workers'
+# and the pool's. Any report fails the test (exit code 66). QProcess forks to start btview.
+if(BTV_SANITIZE_THREAD)
+  set_property(TEST app_CommandLine app_Model app_MainWindow APPEND PROPERTY ENVIRONMENT
+    "TSAN_OPTIONS=ignore_noninstrumented_modules=1 second_deadlock_stack=1 die_after_fork=0 exitcode=66"
+    "OMP_NUM_THREADS=1")
+  set_tests_properties(app_MainWindow PROPERTIES TIMEOUT 2400)
+endif()

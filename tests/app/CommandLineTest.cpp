@@ -2,6 +2,7 @@
 
 #include "CommandLine.h"
 
+#include <QColor>
 #include <QTest>
 
 namespace btview {
@@ -67,6 +68,37 @@ void CommandLineTest::layoutFromFilters() {
   QCOMPARE(two.layout, 2);
 }
 
+void CommandLineTest::isoLists() {
+  // Several values after one --iso, negative ones too; the list ends at the next option or at a
+  // word that is not an isosurface (the path).
+  const CommandLine c = CommandLine::parse(
+      {QStringLiteral("--iso"), QStringLiteral("-500:skin"), QStringLiteral("300"),
+       QStringLiteral("head.nrrd"), QStringLiteral("--iso"), QStringLiteral("1200:#ff0000:0.5")});
+  QVERIFY2(c.error.isEmpty(), qPrintable(c.error));
+  QCOMPARE(c.path, QStringLiteral("head.nrrd"));
+  QCOMPARE(c.surfaces.size(), std::size_t{3});
+  QCOMPARE(c.surfaces[0].value, -500.0f);
+  QCOMPARE(c.surfaces[1].value, 300.0f);
+  QCOMPARE(c.surfaces[2].value, 1200.0f);
+  QCOMPARE(c.surfaces[2].color, QColor(255, 0, 0));
+  QCOMPARE(c.surfaces[2].opacity, 0.5f);
+  const CommandLine sample = CommandLine::parse({QStringLiteral("--sample")});
+  QCOMPARE(sample.path, QStringLiteral(":sample"));
+  QVERIFY(CommandLine::parse({QStringLiteral("--help")}).help);
+  QVERIFY(CommandLine::parse({QStringLiteral("--version")}).version);
+}
+
+void CommandLineTest::usageListsEveryOption() {
+  // The usage text is QCommandLineParser's, from the same options that parse() reads.
+  const QString usage = CommandLine::usage();
+  for (const char *option :
+       {"--sample",    "--series",      "--filter",      "--partition", "--continuity",
+        "--iso",       "--layout",      "--filters",     "--view",      "--azimuth",
+        "--elevation", "--zoom",        "--perspective", "--phong",     "--screenshot",
+        "--size",      "--transparent", "--help",        "--version",   "PATH"})
+    QVERIFY2(usage.contains(QLatin1String(option)), option);
+}
+
 void CommandLineTest::errors_data() {
   QTest::addColumn<QStringList>("args");
   QTest::addColumn<QString>("message");
@@ -80,6 +112,9 @@ void CommandLineTest::errors_data() {
   QTest::newRow("layout") << QStringList{"--layout", "3x3"} << "--layout";
   QTest::newRow("option") << QStringList{"--frobnicate"} << "--frobnicate";
   QTest::newRow("two paths") << QStringList{"a", "b"} << "only one scan";
+  QTest::newRow("sample and path") << QStringList{"--sample", "a"} << "only one scan";
+  QTest::newRow("missing value") << QStringList{"--series"} << "series";
+  QTest::newRow("azimuth") << QStringList{"--azimuth", "east"} << "--azimuth";
 }
 
 void CommandLineTest::errors() {

@@ -11,6 +11,8 @@ private slots:
   void guiArguments();
   void batchArguments();
   void layoutFromFilters();
+  void isoLists();
+  void usageListsEveryOption();
   void errors_data();
   void errors();
 };

@@ -41,6 +41,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
@@ -263,7 +264,7 @@ void MainWindowTest::dragRendersAtReducedResolutionThenFull() {
   QCOMPARE(v->stats().frames, initial);
   QTRY_VERIFY_WITH_TIMEOUT(v->stats().frames > initial && !v->rendering(), 20000);
   QCOMPARE(v->frameScale(), 1.0);
-  const double fullMs = v->stats().milliseconds;
+  const double fullMs = v->fullFrameMs();
   double smallest = 1.0;
   int dragFrames = 0;
   auto watch = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
@@ -293,7 +294,7 @@ void MainWindowTest::dragShowsPreviewThenExactFrame() {
   QTRY_VERIFY_WITH_TIMEOUT(!v->rendering(), kTimeout);
   v->setCamera(v->camera()); // an exact full frame, timed
   QTRY_VERIFY_WITH_TIMEOUT(!v->rendering() && v->frameScale() == 1.0, kTimeout);
-  const double exactMs = v->stats().milliseconds;
+  const double exactMs = v->fullFrameMs();
   if (exactMs <= ViewWidget::kProxyAboveMs)
     QSKIP("exact frames are fast here: drags show them, not the preview");
   // A drag of a second and a half, a move every 50 ms, as a hand would.
@@ -906,7 +907,8 @@ void MainWindowTest::histogramMarkerMovesTheIsovalue() {
   const float before = w.view(0)->config().surfaces[0].value;
   QTRY_VERIFY_WITH_TIMEOUT(!w.view(0)->rendering(), kTimeout);
   const int frames = w.view(0)->stats().frames;
-  const double fullMs = w.view(0)->stats().milliseconds;
+  // What the view decides from (the last exact full frame), not the last frame's time.
+  const double fullMs = w.view(0)->fullFrameMs();
   double smallest = 1.0;
   bool preview = false;
   auto watch = connect(w.view(0), &ViewWidget::frameRendered, this, [&](ViewWidget *v) {
@@ -918,6 +920,18 @@ void MainWindowTest::histogramMarkerMovesTheIsovalue() {
   QMouseEvent press(QEvent::MouseButtonPress, from, h->mapToGlobal(from), Qt::LeftButton,
                     Qt::LeftButton, Qt::NoModifier);
   QCoreApplication::sendEvent(h, &press);
+  // The hand keeps moving (every 50 ms, as in a real drag) until the view has drawn a frame of
+  // the drag, so that the interaction has not settled before its first frame.
+  QElapsedTimer dragging;
+  dragging.start();
+  for (int step = 0; w.view(0)->stats().frames == frames && dragging.elapsed() < kTimeout; ++step) {
+    const QPointF at(to.x() - (step % 2), to.y());
+    QMouseEvent move(QEvent::MouseMove, at, h->mapToGlobal(at), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QCoreApplication::sendEvent(h, &move);
+    QTest::qWait(50);
+  }
+  QVERIFY(w.view(0)->stats().frames > frames);
   QMouseEvent move(QEvent::MouseMove, to, h->mapToGlobal(to), Qt::NoButton, Qt::LeftButton,
                    Qt::NoModifier);
   QCoreApplication::sendEvent(h, &move);
@@ -927,7 +941,6 @@ void MainWindowTest::histogramMarkerMovesTheIsovalue() {
   const float after = w.view(0)->config().surfaces[0].value;
   QVERIFY2(after > before, qPrintable(QStringLiteral("%1 -> %2").arg(before).arg(after)));
   QVERIFY(std::abs(after - h->valueAt(to.x())) < 1.0f); // spin box rounding
-  QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->stats().frames > frames, kTimeout);
   // The drag renders at reduced resolution (when a full frame is slow), then sharpens.
   // The drag shows the preview (exact frames over 100 ms) or reduced resolution (over 40 ms),
   // then the exact frame at full resolution.
@@ -1110,6 +1123,10 @@ void MainWindowTest::importWarningsInTheStatusBar() {
   QVERIFY(label->isVisible());
   QVERIFY(!label->text().isEmpty());
   QVERIFY(!label->toolTip().isEmpty());
+  // A temporary note in the status bar does not hide the warning.
+  w.statusBar()->showMessage(QStringLiteral("a note"), 10000);
+  QVERIFY(label->isVisible());
+  w.statusBar()->clearMessage();
   QVERIFY(w.logText().contains(QStringLiteral("Warning:")));
   // A scan without warnings clears it.
   w.openScan(ScanSource{QStringLiteral("sphere:24"), {}, {}});

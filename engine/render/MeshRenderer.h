@@ -5,8 +5,6 @@
 #include "core/Result.h"
 #include "render/Renderer.h"
 
-#include <QImage>
-
 #include <Eigen/Core>
 
 #include <array>
@@ -14,10 +12,10 @@
 #include <memory>
 #include <vector>
 
-namespace btview {
+namespace btv {
 
 /// @brief Renders up to four triangle meshes, one per isosurface, through the same deferred
-/// pass as btv::Renderer: each mesh writes its first hit (eye-space normal and depth) into its
+/// pass as Renderer: each mesh writes its first hit (eye-space normal and depth) into its
 /// own G-buffer, and the engine's own shade.frag composites the hits front to back with the same
 /// Gooch or Phong lighting. A marching-cubes view and a BT view therefore differ only in their
 /// geometry. Needs a current OpenGL 4.3 core context.
@@ -37,18 +35,18 @@ public:
     [[nodiscard]] std::size_t triangles() const { return indices.size() / 3; }
   };
 
-  static btv::Result<std::unique_ptr<MeshRenderer>> create();
+  static Result<std::unique_ptr<MeshRenderer>> create();
   ~MeshRenderer();
   MeshRenderer(const MeshRenderer &) = delete;
   MeshRenderer &operator=(const MeshRenderer &) = delete;
 
   void setMesh(int slot, const Mesh &mesh);
-  /// Renders slots 0..surfaces.size()-1. `matrices` are the BT volume's (btv::viewMatrices), so
-  /// positions are shifted by -latticeOffset into its voxel coordinates first.
-  btv::Result<QImage> render(const btv::ViewMatrices &matrices,
-                             const Eigen::Vector3f &latticeOffset,
-                             const std::vector<btv::IsoSurface> &surfaces, int width, int height,
-                             const Eigen::Vector4f &background, bool phong);
+  /// Renders slots 0..surfaces.size()-1. `matrices` are the BT volume's (viewMatrices), so
+  /// positions are shifted by -latticeOffset into its voxel coordinates first. The image has
+  /// RGBA rows from the top; `distance` and `survivors` stay empty.
+  Result<RenderedImage> render(const ViewMatrices &matrices, const Eigen::Vector3f &latticeOffset,
+                               const std::vector<IsoSurface> &surfaces, int width, int height,
+                               const Eigen::Vector4f &background, bool phong);
   [[nodiscard]] std::uint64_t gpuBytes() const;
 
 private:
@@ -57,4 +55,4 @@ private:
   std::unique_ptr<Gl> m_gl;
 };
 
-} // namespace btview
+} // namespace btv
