@@ -50,7 +50,11 @@ add_library(btv_filters STATIC filters/FilterLibrary.cpp ${BTV_EMBED_CPP})
 target_link_libraries(btv_filters PUBLIC btv_io)
 set(BTV_FILTER_COUNT ${BTV_FILTER_COUNT} PARENT_SCOPE)
 
-foreach(t btv_core btv_io btv_filters)
+# btv_scene: what is shown, below both programs. Qt-free. Pipeline: scan -> BT volume.
+add_library(btv_scene STATIC scene/Pipeline.cpp)
+target_link_libraries(btv_scene PUBLIC btv_filters)
+
+foreach(t btv_core btv_io btv_filters btv_scene)
   target_compile_options(${t} PRIVATE -Wall -Wextra -Wpedantic)
   set_target_properties(${t} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endforeach()

@@ -102,16 +102,12 @@ int BatchMode::run(const CommandLine &cl) {
         volumes.push_back(volumes[static_cast<std::size_t>(same)]);
         continue;
       }
-      auto filter = btv::FilterLibrary::get(c.filter, c.partition, c.continuity);
-      if (!filter)
-        return fail(QString::fromStdString(filter.error().message));
       const QByteArray label = ("converting " + c.id()).toUtf8();
-      auto vol = btv::convolve(scan.value(), *filter.value(), btv::ConvolveOptions{},
-                               terminal(label.constData()));
+      btv::Pipeline::Options po; // fp16 above 128 MiB, as in the window
+      po.source = input;
+      auto vol = btv::Pipeline::convert(scan.value(), c.spec(), po, terminal(label.constData()));
       if (!vol)
         return fail(QString::fromStdString(vol.error().message));
-      if (vol->weightBytes() > (128ull << 20))
-        vol->setPrecision(btv::Precision::Float16);
       volumes.push_back(std::make_shared<const btv::BTVolume>(std::move(vol).value()));
     }
   }

@@ -29,7 +29,7 @@ add_library(btview_lib STATIC
   ViewWidget.cpp
 )
 target_include_directories(btview_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(btview_lib PUBLIC btv_render btv_filters
+target_link_libraries(btview_lib PUBLIC btv_render btv_scene
   Qt6::Widgets
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOGeometry VTK::IOPLY)
 target_compile_definitions(btview_lib PUBLIC BTV_VERSION="${PROJECT_VERSION}"

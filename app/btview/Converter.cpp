@@ -210,8 +210,7 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
     std::vector<bool> fp16;
     const std::uint64_t free = btv::availableMemoryBytes();
     for (const FilterChoice &c : request.choices) {
-      const FilterPlan plan =
-          FilterPlanner::plan(out.scan->dims, c, request.gpuBytes, free, kFp32LimitBytes);
+      const FilterPlan plan = FilterPlanner::plan(out.scan->dims, c, request.gpuBytes, free);
       FilterChoice use = c;
       if (!plan.possible || (plan.changed && !request.adaptChoices)) {
         out.error = QStringLiteral("%1: %2").arg(request.source.path, plan.refusal);
@@ -235,11 +234,6 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
   const std::size_t n = request.choices.size();
   for (std::size_t i = 0; i < n; ++i) {
     const FilterChoice &c = request.choices[i];
-    auto filter = btv::FilterLibrary::get(c.filter, c.partition, c.continuity);
-    if (!filter) {
-      out.error = QString::fromStdString(filter.error().message);
-      return out;
-    }
     const double base = loadShare + (1.0 - loadShare) * static_cast<double>(i) / n;
     const double share = (1.0 - loadShare) / static_cast<double>(n);
     const QString what = n > 1 ? tr("Converting with %1 (%2 of %3)")
@@ -247,10 +241,10 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
                                      .arg(i + 1)
                                      .arg(n)
                                : tr("Converting with %1").arg(FilterChoice::filterName(c.filter));
-    btv::ConvolveOptions options;
-    // The precision was chosen by the plan: no fp32 volume is made only to be halved.
-    if (half[i])
-      options.precision = btv::Precision::Float16;
+    btv::Pipeline::Options options;
+    // The precision was chosen by the plan (the pipeline's policy, against the GPU too).
+    options.precision = half[i] ? btv::PrecisionPolicy::Float16 : btv::PrecisionPolicy::Float32;
+    options.source = path;
     QElapsedTimer clock;
     clock.start();
     btv::ProgressSink sink{
@@ -262,16 +256,13 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
         },
         token};
     report(base, what, -1.0);
-    auto vol = btv::convolve(*out.scan, *filter.value(), options, sink);
+    auto vol = btv::Pipeline::convert(*out.scan, c.spec(), options, sink);
     if (!vol || token->cancelled()) {
       if (token->cancelled())
         return cancelled();
       out.error = QString::fromStdString(vol.error().message);
       return out;
     }
-    vol->metadata = out.scan->metadata; // modality, units, series: what the scan said
-    vol->metadata["filter"] = std::string(btv::toString(c.filter));
-    vol->metadata["source"] = path;
     out.volumes.push_back(std::make_shared<const btv::BTVolume>(std::move(vol).value()));
   }
   if (token->cancelled())

@@ -97,10 +97,6 @@ public:
   /// Blocks until the running request has returned (used on close).
   void waitForWorker();
 
-  /// Above this size the converted weights are stored as fp16, which halves GPU memory (128 MiB
-  /// is the shader-buffer limit of Mesa's llvmpipe, the smallest common one).
-  static constexpr std::uint64_t kFp32LimitBytes = 128ull << 20;
-
 signals:
   /// "Opening NAME…" (reading a scan) or "Converting NAME…" (a scan already in memory).
   void started(const QString &description);

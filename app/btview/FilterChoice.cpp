@@ -7,10 +7,7 @@
 namespace btview {
 
 QString FilterChoice::id() const {
-  return QStringLiteral("%1:%2:%3")
-      .arg(QString::fromUtf8(btv::toString(filter).data(), btv::toString(filter).size()),
-           QString::fromUtf8(btv::toString(partition).data(), btv::toString(partition).size()),
-           QString::fromUtf8(btv::toString(continuity).data(), btv::toString(continuity).size()));
+  return QString::fromStdString(spec().id());
 }
 
 bool FilterChoice::usable() const {

@@ -4,6 +4,7 @@
 
 #include "core/Kernels.h"
 #include "core/Partition.h"
+#include "scene/Pipeline.h"
 
 #include <QCoreApplication>
 #include <QString>
@@ -29,6 +30,9 @@ public:
   btv::Continuity continuity = btv::Continuity::C0;
 
   bool operator==(const FilterChoice &) const = default;
+
+  /// The engine's spec of the same triple (what the pipeline converts with).
+  [[nodiscard]] btv::FilterSpec spec() const { return {filter, partition, continuity}; }
 
   /// "bspline:face-centered:c0", the form parse() accepts.
   [[nodiscard]] QString id() const;

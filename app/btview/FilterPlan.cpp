@@ -37,13 +37,9 @@ FilterCost FilterPlanner::cost(const btv::IVec3 &dims, const FilterChoice &choic
     c.fitsGpu = c.fitsCpu = false;
     return c;
   }
-  // One weight per distinct domain point: pointTypeCount() per storage voxel (dims per axis).
-  const std::uint64_t storage = static_cast<std::uint64_t>(std::max(dims[0], 1)) *
-                                static_cast<std::uint64_t>(std::max(dims[1], 1)) *
-                                static_cast<std::uint64_t>(std::max(dims[2], 1));
-  const std::uint64_t types =
-      static_cast<std::uint64_t>(filter.value()->partition().pointTypeCount());
-  const std::uint64_t bytes32 = storage * types * 4u;
+  // The pipeline's own size and precision policy (the limit is a parameter for tests).
+  const std::uint64_t bytes32 =
+      btv::Pipeline::weightBytes(dims, *filter.value(), btv::Precision::Float32);
   c.fp16 = bytes32 > fp32LimitBytes;
   c.weightBytes = c.fp16 ? bytes32 / 2 : bytes32;
   c.cpuBytes = btv::estimateConvolutionBytes(

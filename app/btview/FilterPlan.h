@@ -51,10 +51,10 @@ class FilterPlanner {
 public:
   static FilterCost cost(const btv::IVec3 &scanDims, const FilterChoice &choice,
                          std::uint64_t gpuBytes, std::uint64_t cpuBytes,
-                         std::uint64_t fp32LimitBytes);
+                         std::uint64_t fp32LimitBytes = btv::Pipeline::kFp32LimitBytes);
   static FilterPlan plan(const btv::IVec3 &scanDims, const FilterChoice &requested,
                          std::uint64_t gpuBytes, std::uint64_t cpuBytes,
-                         std::uint64_t fp32LimitBytes);
+                         std::uint64_t fp32LimitBytes = btv::Pipeline::kFp32LimitBytes);
   /// "1180 MiB"
   static QString mib(std::uint64_t bytes);
 };

@@ -8,7 +8,7 @@ add_executable(btvol
   CmdProbe.cpp
   CmdScan.cpp
 )
-target_link_libraries(btvol PRIVATE btv_filters CLI11::CLI11)
+target_link_libraries(btvol PRIVATE btv_scene CLI11::CLI11)
 if(BTV_HAVE_GL)
   find_package(PNG REQUIRED)
   target_sources(btvol PRIVATE CmdRender.cpp CmdBench.cpp)

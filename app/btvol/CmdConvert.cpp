@@ -5,6 +5,7 @@
 #include "filters/FilterLibrary.h"
 #include "io/BtvFile.h"
 #include "io/LoadScan.h"
+#include "scene/Pipeline.h"
 
 #include <chrono>
 #include <cstdio>
@@ -67,8 +68,7 @@ void addConvert(CLI::App &app, Action &action) {
       const auto fk = *parseFilter(o->filter);
       const auto pk = *parsePartition(o->partition);
       const auto ck = *parseContinuity(o->continuity);
-      auto filter = FilterLibrary::get(fk, pk, ck);
-      if (!filter)
+      if (auto filter = FilterLibrary::get(fk, pk, ck); !filter)
         return fail("convert: " + filter.error().message);
 
       const auto t0 = std::chrono::steady_clock::now();
@@ -79,20 +79,16 @@ void addConvert(CLI::App &app, Action &action) {
       printWarnings(scan.value());
       const auto t1 = std::chrono::steady_clock::now();
 
-      ConvolveOptions co;
-      co.padding = *pad;
-      co.precision = o->fp16 ? Precision::Float16 : Precision::Float32;
+      Pipeline::Options po;
+      po.padding = *pad;
+      po.precision = o->fp16 ? PrecisionPolicy::Float16 : PrecisionPolicy::Float32;
+      po.source = o->scan.input;
       ProgressSink convProgress{terminalProgress("convolving"), nullptr};
-      auto vol = convolve(scan.value(), *filter.value(), co, convProgress);
+      auto vol = Pipeline::convert(scan.value(), FilterSpec{fk, pk, ck}, po, convProgress);
       if (!vol)
         return fail(vol.error().message);
       const auto t2 = std::chrono::steady_clock::now();
       BTVolume &v = vol.value();
-      for (const auto &[k, val] : scan.value().metadata)
-        if (!val.empty())
-          v.metadata[k] = val;
-      v.metadata["source"] = o->scan.input;
-      v.metadata["filter"] = o->filter;
       v.metadata["padding"] = o->pad;
       if (auto s = writeBtv(v, o->output); !s)
         return fail(s.error().message);
