@@ -24,6 +24,7 @@ add_library(btv_io STATIC
   io/NiftiReader.cpp
   io/SlcReader.cpp
   io/Synthetic.cpp
+  io/ByteSource.cpp
   io/ReaderSupport.cpp
   io/LoadScan.cpp
   io/Dicom.cpp

@@ -1,5 +1,7 @@
 #include "io/BtvFile.h"
 
+#include "io/ByteSource.h"
+
 #include <zlib.h>
 
 #include <array>
@@ -60,62 +62,10 @@ private:
 
 // ---- reading ---------------------------------------------------------------------------------
 
-class Source {
-public:
-  virtual ~Source() = default;
-  virtual bool read(void *dst, std::uint64_t n) = 0;
-  virtual bool skip(std::uint64_t n) = 0;
-  [[nodiscard]] virtual std::uint64_t remaining() const = 0;
-};
-
-class FileSource final : public Source {
-public:
-  FileSource(std::ifstream &in, std::uint64_t size) : m_in(in), m_left(size) {}
-  bool read(void *dst, std::uint64_t n) override {
-    if (n > m_left)
-      return false;
-    m_in.read(static_cast<char *>(dst), static_cast<std::streamsize>(n));
-    m_left -= n;
-    return static_cast<bool>(m_in);
-  }
-  bool skip(std::uint64_t n) override {
-    if (n > m_left)
-      return false;
-    m_in.seekg(static_cast<std::streamoff>(n), std::ios::cur);
-    m_left -= n;
-    return static_cast<bool>(m_in);
-  }
-  [[nodiscard]] std::uint64_t remaining() const override { return m_left; }
-
-private:
-  std::ifstream &m_in;
-  std::uint64_t m_left;
-};
-
-class MemorySource final : public Source {
-public:
-  explicit MemorySource(std::span<const std::byte> b) : m_b(b) {}
-  bool read(void *dst, std::uint64_t n) override {
-    if (n > remaining())
-      return false;
-    if (n == 0)
-      return true; // dst may be null for empty chunks
-    std::memcpy(dst, m_b.data() + m_pos, n);
-    m_pos += n;
-    return true;
-  }
-  bool skip(std::uint64_t n) override {
-    if (n > remaining())
-      return false;
-    m_pos += n;
-    return true;
-  }
-  [[nodiscard]] std::uint64_t remaining() const override { return m_b.size() - m_pos; }
-
-private:
-  std::span<const std::byte> m_b;
-  std::uint64_t m_pos = 0;
-};
+// Files and memory through the byte source every reader uses: exact reads, seeking skips, and
+// the bytes remaining (known for both), which bound every chunk before it is allocated.
+using detail::ByteSource;
+using detail::readExact;
 
 // Cursor over a small in-memory chunk payload.
 class Cursor {
@@ -229,29 +179,29 @@ Status parsePrune(const std::vector<unsigned char> &b, BTVolume::Pruning &pr, co
   return Ok{};
 }
 
-Status parse(Source &src, const std::string &name, Parsed &out, bool headerOnly,
+Status parse(ByteSource &src, const std::string &name, Parsed &out, bool headerOnly,
              const ProgressSink &progress) {
   std::array<unsigned char, 8> magic{};
-  if (!src.read(magic.data(), magic.size()) || magic != kMagic)
+  if (!readExact(src, magic.data(), magic.size()) || magic != kMagic)
     return makeError("BTV " + name + ": not a .btv file (bad signature)");
   bool haveHead = false, haveEnd = false;
   while (!haveEnd) {
     char tag[4];
     std::uint64_t len = 0;
-    if (!src.read(tag, 4) || !src.read(&len, sizeof len))
+    if (!readExact(src, tag, 4) || !readExact(src, &len, sizeof len))
       return makeError("BTV " + name + ": file is truncated (missing chunk or end marker)");
     const std::string t = tagName(tag);
-    if (len > src.remaining() || src.remaining() - len < 4)
+    const std::uint64_t remaining = src.remaining().value_or(0);
+    if (len > remaining || remaining - len < 4)
       return makeError("BTV " + name + ": file is truncated (chunk " + t + " claims " +
-                       std::to_string(len) + " bytes, " + std::to_string(src.remaining()) +
-                       " remain)");
+                       std::to_string(len) + " bytes, " + std::to_string(remaining) + " remain)");
     if (!haveHead && t != "HEAD")
       return makeError("BTV " + name + ": first chunk is " + t + ", expected HEAD");
     uLong crc = crc32(0L, reinterpret_cast<const Bytef *>(tag), 4);
     std::vector<unsigned char> small;
     if (t == "WGHT") {
       if (headerOnly) {
-        if (!src.skip(len + 4))
+        if (auto skipped = src.skip(len + 4); !skipped || skipped.value() != len + 4)
           return makeError("BTV " + name + ": cannot skip weights");
         continue;
       }
@@ -270,7 +220,7 @@ Status parse(Source &src, const std::string &name, Parsed &out, bool headerOnly,
         if (progress.cancelled())
           return makeError("BTV " + name + ": cancelled");
         const auto step = static_cast<uInt>(std::min<std::uint64_t>(left, 64u << 20));
-        if (!src.read(dst, step))
+        if (!readExact(src, dst, step))
           return makeError("BTV " + name + ": weight data is truncated");
         crc = crc32(crc, dst, step);
         dst += step;
@@ -282,13 +232,13 @@ Status parse(Source &src, const std::string &name, Parsed &out, bool headerOnly,
       if (len > kMaxMetaBytes && t != "PRUN")
         return makeError("BTV " + name + ": chunk " + t + " is implausibly large");
       small.resize(len);
-      if (!src.read(small.data(), len))
+      if (!readExact(src, small.data(), len))
         return makeError("BTV " + name + ": chunk " + t + " is truncated");
       if (len > 0) // crc32 with a null buffer would reset the checksum
         crc = crc32(crc, small.data(), static_cast<uInt>(len));
     }
     std::uint32_t stored = 0;
-    if (!src.read(&stored, sizeof stored))
+    if (!readExact(src, &stored, sizeof stored))
       return makeError("BTV " + name + ": file is truncated (chunk " + t + " has no checksum)");
     if (stored != static_cast<std::uint32_t>(crc))
       return makeError("BTV " + name + ": checksum mismatch in chunk " + t + " (file is corrupt)");
@@ -435,7 +385,7 @@ Result<BTVolume> readBtv(const std::string &path, const ProgressSink &progress) 
   auto size = openForRead(path, in);
   if (!size)
     return size.error();
-  FileSource src(in, size.value());
+  detail::FileSource src(in, size.value());
   Parsed p;
   if (auto st = parse(src, path, p, false, progress); !st)
     return st.error();
@@ -443,7 +393,8 @@ Result<BTVolume> readBtv(const std::string &path, const ProgressSink &progress) 
 }
 
 Result<BTVolume> readBtvMemory(std::span<const std::byte> bytes, const std::string &name) {
-  MemorySource src(bytes);
+  detail::MemorySource src(
+      std::string_view(reinterpret_cast<const char *>(bytes.data()), bytes.size()));
   Parsed p;
   if (auto st = parse(src, name, p, false, {}); !st)
     return st.error();
@@ -455,7 +406,7 @@ Result<BtvHeader> readBtvHeader(const std::string &path) {
   auto size = openForRead(path, in);
   if (!size)
     return size.error();
-  FileSource src(in, size.value());
+  detail::FileSource src(in, size.value());
   Parsed p;
   if (auto st = parse(src, path, p, true, {}); !st)
     return st.error();

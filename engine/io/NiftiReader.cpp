@@ -419,68 +419,18 @@ Result<Plan> interpret(const RawHeader &h) {
 // ---------------------------------------------------------------------------------------------
 // Data
 
-/// gzip-compressed (or plain) file data through zlib's gz* functions.
-class GzFileSource : public ByteSource {
-public:
-  explicit GzFileSource(const std::string &path) : m_file(gzopen(path.c_str(), "rb")) {
-    if (m_file != nullptr)
-      gzbuffer(m_file, 256 * 1024);
-  }
-  ~GzFileSource() override {
-    if (m_file != nullptr)
-      gzclose(m_file);
-  }
-  GzFileSource(const GzFileSource &) = delete;
-  GzFileSource &operator=(const GzFileSource &) = delete;
-
-  [[nodiscard]] bool isOpen() const { return m_file != nullptr; }
-  [[nodiscard]] bool truncated() const { return m_truncated; }
-
-  Result<std::size_t> read(unsigned char *dst, std::size_t n) override {
-    if (m_file == nullptr || m_ended)
-      return std::size_t{0};
-    std::size_t done = 0;
-    while (done < n) {
-      // Small reads: a read that meets the end of truncated data may lose what it decoded.
-      const auto want = static_cast<unsigned>(std::min<std::size_t>(n - done, 1u << 16));
-      const int r = gzread(m_file, dst + done, want);
-      if (r > 0) {
-        done += static_cast<std::size_t>(r);
-        continue;
-      }
-      int err = Z_OK;
-      const char *msg = gzerror(m_file, &err);
-      m_ended = true;
-      if (err == Z_OK && r == 0)
-        break; // the end of the data
-      if (err == Z_BUF_ERROR) {
-        m_truncated = true; // the compressed data end early
-        break;
-      }
-      return makeError("the gzip data are corrupt (" +
-                       std::string(msg != nullptr ? msg : "unknown error") + ")");
-    }
-    return done;
-  }
-
-private:
-  gzFile m_file;
-  bool m_ended = false;
-  bool m_truncated = false;
-};
-
 /// An opened file with its size, read through gzip when it is compressed.
 struct OpenedFile {
   std::uint64_t size = 0;
   bool compressed = false;
-  std::ifstream plainStream;
-  std::unique_ptr<detail::FileSource> plain;
-  std::unique_ptr<GzFileSource> gz;
+  std::ifstream stream;
+  std::unique_ptr<detail::FileSource> file;
+  std::unique_ptr<detail::InflateSource> gz; ///< over `file` when compressed
 
   ByteSource &source() {
     if (gz)
       return *gz;
-    return *plain;
+    return *file;
   }
 };
 
@@ -497,16 +447,12 @@ Status openFile(const std::string &path, OpenedFile &f) {
   const std::string &m = magic.value();
   f.compressed = m.size() == 2 && static_cast<unsigned char>(m[0]) == 0x1f &&
                  static_cast<unsigned char>(m[1]) == 0x8b;
-  if (f.compressed) {
-    f.gz = std::make_unique<GzFileSource>(path);
-    if (!f.gz->isOpen())
-      return makeError("cannot open the file");
-  } else {
-    f.plainStream.open(path, std::ios::binary);
-    if (!f.plainStream)
-      return makeError("cannot open the file");
-    f.plain = std::make_unique<detail::FileSource>(f.plainStream);
-  }
+  f.stream.open(path, std::ios::binary);
+  if (!f.stream)
+    return makeError("cannot open the file");
+  f.file = std::make_unique<detail::FileSource>(f.stream);
+  if (f.compressed)
+    f.gz = std::make_unique<detail::InflateSource>(*f.file);
   return Ok{};
 }
 
@@ -660,7 +606,7 @@ Result<ScalarVolume> readFileImpl(const std::string &path, const std::string &op
   if (raw->singleFile) {
     if (Status s = checkSize(p, header.size, header.compressed, headerLabel); !s)
       return makeError(op + s.error().message);
-    GzFileSource *gz = header.gz.get();
+    const detail::InflateSource *gz = header.gz.get();
     Result<ScalarVolume> v =
         readSamples(p, header.source(), raw->headerBytes, headerLabel, path, progress,
                     header.compressed, [gz]() { return gz != nullptr && gz->truncated(); });
@@ -677,7 +623,7 @@ Result<ScalarVolume> readFileImpl(const std::string &path, const std::string &op
                      "; the header says the image data are in a separate file)");
   if (Status s = checkSize(p, data.size, data.compressed, dataLabel); !s)
     return makeError(op + s.error().message);
-  GzFileSource *gz = data.gz.get();
+  const detail::InflateSource *gz = data.gz.get();
   Result<ScalarVolume> v =
       readSamples(p, data.source(), 0, dataLabel, path, progress, data.compressed,
                   [gz]() { return gz != nullptr && gz->truncated(); });

@@ -4,8 +4,6 @@
 
 #include "io/NrrdHeader.h"
 
-#include <zlib.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
@@ -49,91 +47,7 @@ std::uint64_t fileSizeOr(const std::string &path, std::uint64_t fallback) {
 // ---------------------------------------------------------------------------------------------
 // Byte sources
 
-class ByteSource {
-public:
-  virtual ~ByteSource() = default;
-  /// Reads up to n bytes; fewer only at the end of the data.
-  virtual Result<std::size_t> read(unsigned char *dst, std::size_t n) = 0;
-};
-
-class FileSource : public ByteSource {
-public:
-  explicit FileSource(std::ifstream &in) : m_in(in) {}
-  Result<std::size_t> read(unsigned char *dst, std::size_t n) override {
-    m_in.read(reinterpret_cast<char *>(dst), static_cast<std::streamsize>(n));
-    return static_cast<std::size_t>(m_in.gcount());
-  }
-
-private:
-  std::ifstream &m_in;
-};
-
-class GzipSource : public ByteSource {
-public:
-  GzipSource(std::ifstream &in, std::string label)
-      : m_in(in), m_label(std::move(label)), m_buffer(256 * 1024) {
-    m_ready = inflateInit2(&m_z, 15 + 32) == Z_OK; // gzip or zlib header, detected
-  }
-  ~GzipSource() override {
-    if (m_ready)
-      inflateEnd(&m_z);
-  }
-  GzipSource(const GzipSource &) = delete;
-  GzipSource &operator=(const GzipSource &) = delete;
-
-  Result<std::size_t> read(unsigned char *dst, std::size_t n) override {
-    if (!m_ready)
-      return makeError("cannot start gzip decompression");
-    std::size_t produced = 0;
-    while (produced < n) {
-      if (m_z.avail_in == 0 && !m_inputEnded) {
-        m_in.read(reinterpret_cast<char *>(m_buffer.data()),
-                  static_cast<std::streamsize>(m_buffer.size()));
-        const auto got = static_cast<std::size_t>(m_in.gcount());
-        if (got < m_buffer.size())
-          m_inputEnded = true;
-        m_z.next_in = m_buffer.data();
-        m_z.avail_in = static_cast<uInt>(got);
-      }
-      if (m_z.avail_in == 0 && m_inputEnded) {
-        m_truncated = !m_memberEnded;
-        break;
-      }
-      if (m_memberEnded) {
-        // Another gzip member follows (concatenated streams).
-        if (inflateReset(&m_z) != Z_OK)
-          return makeError("gzip data in " + m_label + " cannot be restarted");
-        m_memberEnded = false;
-      }
-      const std::size_t want = std::min<std::size_t>(n - produced, std::size_t{1} << 30);
-      m_z.next_out = dst + produced;
-      m_z.avail_out = static_cast<uInt>(want);
-      const int r = inflate(&m_z, Z_NO_FLUSH);
-      produced += want - m_z.avail_out;
-      if (r == Z_STREAM_END) {
-        m_memberEnded = true;
-      } else if (r == Z_BUF_ERROR) {
-        if (m_z.avail_in != 0)
-          return makeError("gzip data in " + m_label + " is corrupt");
-      } else if (r != Z_OK) {
-        return makeError("gzip data in " + m_label + " is corrupt (" +
-                         (m_z.msg != nullptr ? std::string(m_z.msg) : std::to_string(r)) + ")");
-      }
-    }
-    return produced;
-  }
-  [[nodiscard]] bool truncated() const { return m_truncated; }
-
-private:
-  std::ifstream &m_in;
-  std::string m_label;
-  z_stream m_z{};
-  bool m_ready = false;
-  bool m_inputEnded = false;
-  bool m_memberEnded = false;
-  bool m_truncated = false;
-  std::vector<unsigned char> m_buffer;
-};
+using detail::ByteSource;
 
 int hexValue(char c) {
   if (c >= '0' && c <= '9')
@@ -240,7 +154,7 @@ private:
       in.seekg(static_cast<std::streamoff>(start));
       if (!in)
         return fail("cannot seek in " + src.label);
-      FileSource fsrc(in);
+      detail::FileSource fsrc(in);
       return decodeFrom(fsrc, src, firstSample, nullptr);
     }
     if (m_h.encoding == Encoding::Text) {
@@ -254,7 +168,8 @@ private:
       HexSource hsrc(in, src.label);
       return decodeFrom(hsrc, src, firstSample, nullptr);
     }
-    GzipSource gsrc(in, src.label);
+    detail::FileSource compressed(in);
+    detail::InflateSource gsrc(compressed);
     if (m_h.byteSkip > 0) {
       std::vector<unsigned char> scratch(64 * 1024);
       auto left = static_cast<std::uint64_t>(m_h.byteSkip);
@@ -263,7 +178,7 @@ private:
             static_cast<std::size_t>(std::min<std::uint64_t>(left, scratch.size()));
         Result<std::size_t> got = gsrc.read(scratch.data(), n);
         if (!got)
-          return fail(got.error().message);
+          return fail("gzip data in " + src.label + ": " + got.error().message);
         if (got.value() < n)
           return fail("gzip data in " + src.label + " ends during the " +
                       std::to_string(m_h.byteSkip) + "-byte skip");
@@ -274,7 +189,7 @@ private:
   }
 
   Status decodeFrom(ByteSource &bytes, const DataSource &src, std::uint64_t firstSample,
-                    const GzipSource *gzip) {
+                    const detail::InflateSource *gzip) {
     const std::uint64_t bps = static_cast<std::uint64_t>(sampleBytes(m_h.type));
     const std::uint64_t blockSamples = std::max<std::uint64_t>(1, kBlockBytes / bps);
     if (m_buffer.size() < blockSamples * bps)
@@ -287,7 +202,8 @@ private:
       const std::size_t nBytes = static_cast<std::size_t>(n * bps);
       Result<std::size_t> got = bytes.read(m_buffer.data(), nBytes);
       if (!got)
-        return fail(got.error().message);
+        return fail(gzip != nullptr ? "gzip data in " + src.label + ": " + got.error().message
+                                    : got.error().message);
       if (got.value() < nBytes) {
         const std::uint64_t have = done * bps + got.value();
         const std::uint64_t need = m_h.samplesPerSource * bps;

@@ -1,7 +1,7 @@
 #pragma once
 /// @file ReaderSupport.h
-/// @brief Internal to the MetaImage, NIfTI and SLC readers: byte sources (memory, file, zlib or
-/// gzip inflation), block-wise sample decoding with progress, and small text helpers.
+/// @brief Internal to the MetaImage, NIfTI and SLC readers: block-wise sample decoding with
+/// progress, and small text helpers. The byte sources are in ByteSource.h.
 ///
 /// Messages in the errors returned here carry no "<format> <path>: " prefix; the readers add it.
 
@@ -9,6 +9,7 @@
 #include "core/Progress.h"
 #include "core/Result.h"
 #include "core/ScalarVolume.h"
+#include "io/ByteSource.h"
 #include "io/RawReader.h"
 
 #include <zlib.h>
@@ -25,74 +26,6 @@
 #include <vector>
 
 namespace btv::detail {
-
-/// @brief A forward-only stream of bytes.
-class ByteSource {
-public:
-  virtual ~ByteSource() = default;
-  /// @brief Reads up to `n` bytes into `dst`; fewer only at the end of the data.
-  virtual Result<std::size_t> read(unsigned char *dst, std::size_t n) = 0;
-};
-
-/// @brief Bytes held in memory (not copied: `bytes` must outlive the source).
-class MemorySource : public ByteSource {
-public:
-  explicit MemorySource(std::string_view bytes) : m_bytes(bytes) {}
-  Result<std::size_t> read(unsigned char *dst, std::size_t n) override;
-
-private:
-  std::string_view m_bytes;
-  std::size_t m_pos = 0;
-};
-
-/// @brief Bytes read from an open file stream, from its current position, at most `limit` of them.
-class FileSource : public ByteSource {
-public:
-  explicit FileSource(std::ifstream &in, std::uint64_t limit = UINT64_MAX)
-      : m_in(in), m_left(limit) {}
-  Result<std::size_t> read(unsigned char *dst, std::size_t n) override;
-
-private:
-  std::ifstream &m_in;
-  std::uint64_t m_left;
-};
-
-/// @brief Inflates a zlib or gzip stream (the header is detected) read from another source. The
-/// data end at the end of the first compressed stream.
-class InflateSource : public ByteSource {
-public:
-  explicit InflateSource(ByteSource &in);
-  ~InflateSource() override;
-  InflateSource(const InflateSource &) = delete;
-  InflateSource &operator=(const InflateSource &) = delete;
-
-  Result<std::size_t> read(unsigned char *dst, std::size_t n) override;
-  /// @brief True once the compressed input ran out before the end of the compressed stream.
-  [[nodiscard]] bool truncated() const { return m_truncated; }
-
-private:
-  ByteSource &m_in;
-  z_stream m_z{};
-  bool m_ready = false;
-  bool m_inputEnded = false;
-  bool m_streamEnded = false;
-  bool m_truncated = false;
-  std::vector<unsigned char> m_buffer;
-};
-
-/// @brief Deflate expands data at most about 1032:1; a compressed region of `compressed` bytes
-/// cannot hold more than this many bytes.
-std::uint64_t inflateBound(std::uint64_t compressed);
-
-/// @brief Reads exactly `n` bytes; returns how many were available (less than `n` at the end).
-Result<std::size_t> readFully(ByteSource &src, unsigned char *dst, std::size_t n);
-
-/// @brief Reads and discards `n` bytes; returns how many were available.
-Result<std::uint64_t> skipBytes(ByteSource &src, std::uint64_t n);
-
-/// @brief Reads `src` to its end, discarding the bytes; returns how many there were. Used to reach
-/// the end of a compressed stream, where its checksum is verified.
-Result<std::uint64_t> drain(ByteSource &src);
 
 /// @brief Progress over a whole read, advanced in samples.
 class ProgressCounter {
