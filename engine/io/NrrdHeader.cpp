@@ -516,6 +516,26 @@ Status parseDataSources(const Fields &f, const RawHeader &raw, const std::string
   std::optional<std::int64_t> subdim;
   bool multiFile = false;
   const std::string *dataFile = f.get("data file");
+  // How many samples each file holds: the first SUBDIM axes (default: all but the slowest axis
+  // for a pattern or a list, everything for a single file); and so how many files are needed.
+  struct Layout {
+    int sub = 0;
+    std::uint64_t perFile = 1, files = 1;
+  };
+  const auto layout = [&] {
+    Layout l;
+    l.sub = subdim ? static_cast<int>(*subdim) : (multiFile ? h.dimension - 1 : h.dimension);
+    for (int a = 0; a < h.dimension; ++a)
+      (a < l.sub ? l.perFile : l.files) *=
+          static_cast<std::uint64_t>(h.sizes[static_cast<std::size_t>(a)]);
+    return l;
+  };
+  const auto wrongCount = [&](std::uint64_t given, const Layout &l) {
+    return makeError("data file " + quote(*dataFile) + " gives " + std::to_string(given) +
+                     " files, sizes " + quote(*f.get("sizes")) + " need " +
+                     std::to_string(l.files) + " (one per " + std::to_string(l.sub) +
+                     "-D block of " + std::to_string(l.perFile) + " samples)");
+  };
   if (dataFile != nullptr) {
     const std::vector<std::string_view> words = splitWords(*dataFile);
     if (words.empty())
@@ -562,10 +582,9 @@ Status parseDataSources(const Fields &f, const RawHeader &raw, const std::string
       const std::uint64_t absStep = step > 0 ? static_cast<std::uint64_t>(step)
                                              : std::uint64_t{0} - static_cast<std::uint64_t>(step);
       const std::uint64_t files = span / absStep + 1;
-      if (files > h.sampleCount)
-        return makeError("data file pattern " + quote(*dataFile) + " names " +
-                         std::to_string(files) + " files, more than the " +
-                         std::to_string(h.sampleCount) + " samples");
+      // The count is checked before any name is made: a range can name millions of files.
+      if (const Layout l = layout(); files != l.files)
+        return wrongCount(files, l);
       names.reserve(static_cast<std::size_t>(files));
       // Unsigned arithmetic: every index lies between first and last, so the wrap-around sum is
       // the exact value.
@@ -586,22 +605,12 @@ Status parseDataSources(const Fields &f, const RawHeader &raw, const std::string
     return Ok{};
   }
 
-  // How many samples each file holds: the first SUBDIM axes (default: all but the slowest axis
-  // for a pattern or a list, everything for a single file).
-  const int sub = subdim ? static_cast<int>(*subdim) : (multiFile ? h.dimension - 1 : h.dimension);
-  std::uint64_t perFile = 1;
-  std::uint64_t filesNeeded = 1;
-  for (int a = 0; a < h.dimension; ++a)
-    (a < sub ? perFile : filesNeeded) *=
-        static_cast<std::uint64_t>(h.sizes[static_cast<std::size_t>(a)]);
-  if (names.size() != filesNeeded)
-    return makeError("data file " + quote(*dataFile) + " gives " + std::to_string(names.size()) +
-                     " files, sizes " + quote(*f.get("sizes")) + " need " +
-                     std::to_string(filesNeeded) + " (one per " + std::to_string(sub) +
-                     "-D block of " + std::to_string(perFile) + " samples)");
+  const Layout l = layout();
+  if (names.size() != l.files)
+    return wrongCount(names.size(), l);
   for (const std::string &name : names)
     h.sources.push_back(DataSource{"data file " + name, resolve(name), 0});
-  h.samplesPerSource = perFile;
+  h.samplesPerSource = l.perFile;
   return Ok{};
 }
 } // namespace

@@ -549,6 +549,11 @@ TEST(NrrdReader, BadOrientationAndDataFileFields) {
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
                   "data file: x%d 1 3 1\n");
   expectError(readNrrd(path), path, "gives 3 files");
+  // A range naming millions of files is refused on its count, before any name is made (the
+  // fuzzer found one that took 15 s to list).
+  writeFile(path, "NRRD0004\ntype: short\ndimension: 3\nsizes: 256 512 113\nencoding: raw\n"
+                  "endian: little\ndata file: CT.%d 2 8888106 1\n");
+  expectError(readNrrd(path), path, "gives 8888105 files, sizes '256 512 113' need 113");
 }
 
 TEST(NrrdReader, ZeroLengthFile) {
