@@ -18,9 +18,14 @@ target_compile_definitions(btv_app_tests PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURC
 add_dependencies(btv_app_tests btview)
 
 set(_xvfb ${CMAKE_CURRENT_SOURCE_DIR}/run-under-xvfb.sh)
-add_test(NAME app_CommandLine COMMAND btv_app_tests CommandLineTest)
-add_test(NAME app_Model COMMAND btv_app_tests ModelTest)
-add_test(NAME app_MainWindow COMMAND sh ${_xvfb} $<TARGET_FILE:btv_app_tests> MainWindowTest)
+set(_launch)
+if(BTV_SANITIZE_THREAD)
+  set(_launch sh ${CMAKE_CURRENT_SOURCE_DIR}/run-tsan.sh)
+endif()
+add_test(NAME app_CommandLine COMMAND ${_launch} $<TARGET_FILE:btv_app_tests> CommandLineTest)
+add_test(NAME app_Model COMMAND ${_launch} $<TARGET_FILE:btv_app_tests> ModelTest)
+add_test(NAME app_MainWindow
+  COMMAND ${_launch} sh ${_xvfb} $<TARGET_FILE:btv_app_tests> MainWindowTest)
 set_tests_properties(app_CommandLine app_Model PROPERTIES LABELS app
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 set_tests_properties(app_MainWindow PROPERTIES LABELS app SKIP_RETURN_CODE 77 TIMEOUT 900
@@ -31,6 +36,7 @@ set_tests_properties(app_MainWindow PROPERTIES LABELS app SKIP_RETURN_CODE 77 TI
 # made visible (Threads.h). OpenMP loops run on one thread: libgomp is not instrumented either,
 # and its barriers would read as races; the threads checked are the GUI's, the render workers'
 # and the pool's. Any report fails the test (exit code 66). QProcess forks to start btview.
+# run-tsan.sh turns address-space randomisation off where it can (see there).
 if(BTV_SANITIZE_THREAD)
   set_property(TEST app_CommandLine app_Model app_MainWindow APPEND PROPERTY ENVIRONMENT
     "TSAN_OPTIONS=ignore_noninstrumented_modules=1 second_deadlock_stack=1 die_after_fork=0 exitcode=66"

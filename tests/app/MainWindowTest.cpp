@@ -1104,6 +1104,75 @@ void MainWindowTest::memoryStaysWithinBudget() {
                                                    .arg(allowed >> 20)));
 }
 
+void MainWindowTest::sharedScansInTurn() {
+  // The steps on real scans of ../shared/data, one after another in one window, with the
+  // window's defaults (partition and precision planned against the GPU): each scan's first frame
+  // is its own, no frame of another scan is ever drawn after it is named, and memory stays
+  // bounded. Minutes on software GL, so only on request (scripts/measure-scans.sh).
+  if (qEnvironmentVariableIsEmpty("BTV_SHARED_SCANS"))
+    QSKIP("set BTV_SHARED_SCANS=1 to open the shared data's real scans in turn (minutes on "
+          "software GL; scripts/measure-scans.sh)");
+  const QString shared = QStringLiteral(BTV_SOURCE_DIR "/../shared/data");
+  if (!QFileInfo::exists(shared))
+    QSKIP("../shared/data is absent: no real scans to open");
+  struct Step {
+    const char *path, *series;
+  };
+  const Step steps[] = {{"fnndsc-mr-head-memprage", "1"},
+                        {"ct-head-phantom-philips-dcmqa", "1"},
+                        {"stanford-CThead/CThead.nhdr", ""},
+                        {"mr-head-t1-sag-HFS-dcmqa", "1"},
+                        {"mr-head-t1-sag-HFP-dcmqa", "1"},
+                        {"ct-head-ge-tilt-dcmqa", "1"},
+                        {"fnndsc-pet-wb", "1"},
+                        {"lidc-0314-chest-ct-every5th", "1"}};
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  ViewWidget *v = w.view(0);
+  int wrong = 0;
+  auto watch = connect(v, &ViewWidget::frameRendered, v,
+                       [&](ViewWidget *) { wrong += v->shownIdentity().scanId != w.scanId(); });
+  std::uint64_t first = 0, peak = 0, largest = 0;
+  for (const Step &step : steps) {
+    const QString path = shared + QLatin1Char('/') + QLatin1String(step.path);
+    if (!QFileInfo::exists(path))
+      QSKIP(qPrintable(QStringLiteral("%1 is absent").arg(path)));
+    ScanSource source{path, {}, {}};
+    source.load.series = step.series;
+    QSignalSpy ended(&w, &MainWindow::conversionEnded);
+    QElapsedTimer clock;
+    clock.start();
+    w.openScan(source);
+    QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, 3 * kTimeout);
+    QVERIFY2(ended.first().first().toBool(), qPrintable(w.logText().right(600)));
+    const qint64 converted = clock.elapsed();
+    QTRY_VERIFY_WITH_TIMEOUT(v->shownIdentity().scanId == w.scanId() && !v->rendering(),
+                             3 * kTimeout);
+    const qint64 shown = clock.elapsed();
+    QCOMPARE(v->shownIdentity().scanName, w.scanName());
+    const std::uint64_t rss = residentBytes();
+    const btv::BTVolume &vol = *v->volume();
+    largest = std::max(largest, vol.weightBytes() + w.scan()->sampleCount() * sizeof(float));
+    if (first == 0)
+      first = rss;
+    peak = std::max(peak, rss);
+    const auto &d = w.scan()->dims;
+    qInfo("%s: %dx%dx%d, %s %s, %.0f MiB of weights; converted after %lld ms, first frame of "
+          "it after %lld ms (exact frame %.0f ms); RSS %.0f MiB",
+          step.path, d[0], d[1], d[2], btv::toString(vol.partitionKind()).data(),
+          vol.precision() == btv::Precision::Float16 ? "fp16" : "fp32",
+          vol.weightBytes() / 1048576.0, static_cast<long long>(converted),
+          static_cast<long long>(shown), v->fullFrameMs(), rss / 1048576.0);
+  }
+  disconnect(watch);
+  QCOMPARE(wrong, 0);
+  const std::uint64_t allowed = w.cache().budget() + 2 * largest + (64ull << 20);
+  qInfo("RSS: first %.0f MiB, peak %.0f MiB over %zu scans (allowed growth %.0f MiB)",
+        first / 1048576.0, peak / 1048576.0, std::size(steps), allowed / 1048576.0);
+  QVERIFY(peak - first <= allowed);
+}
+
 void MainWindowTest::importWarningsInTheStatusBar() {
   auto window = freshWindow();
   QVERIFY(window);

@@ -44,6 +44,7 @@ private slots:
   void newScanNeverShowsThePrevious();
   void cancelInEveryPhase();
   void memoryStaysWithinBudget();
+  void sharedScansInTurn();
   void importWarningsInTheStatusBar();
   void aboutNamesTheVersions();
   void batchScreenshot();
