@@ -987,10 +987,18 @@ void MainWindowTest::newScanNeverShowsThePrevious() {
   const int before = ended.count();
   QElapsedTimer clock;
   clock.start();
-  qint64 firstOfB = -1;
+  qint64 firstOfB = -1, exactOfB = -1;
+  bool firstWasPreview = false;
+  const double exactMsOfA = v->fullFrameMs();
   auto timing = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
-    if (firstOfB < 0 && b != 0 && v->shownIdentity().scanId == b)
+    if (b == 0 || v->shownIdentity().scanId != b)
+      return;
+    if (firstOfB < 0) {
       firstOfB = clock.elapsed();
+      firstWasPreview = v->showingProxy();
+    }
+    if (exactOfB < 0 && !v->showingProxy())
+      exactOfB = clock.elapsed();
   });
   w.openScan(ScanSource{QStringLiteral("sphere:40"), {}, {}});
   for (int i = 0; i < 4; ++i) // A's frames in flight: camera changes queue them
@@ -1004,9 +1012,16 @@ void MainWindowTest::newScanNeverShowsThePrevious() {
   disconnect(watch);
   disconnect(named);
   disconnect(timing);
-  qInfo("first frame of the new scan after %lld ms; %d frames of the old one dropped",
-        static_cast<long long>(firstOfB), v->stats().dropped - droppedBefore);
+  qInfo("first frame of the new scan after %lld ms (%s), exact frame after %lld ms; %d frames "
+        "of the old one dropped",
+        static_cast<long long>(firstOfB), firstWasPreview ? "preview" : "exact",
+        static_cast<long long>(exactOfB), v->stats().dropped - droppedBefore);
   QCOMPARE(wrong, 0);
+  // Where exact frames are slow (software GL here), the new scan's preview comes first; the
+  // exact frame replaces it.
+  if (exactMsOfA > ViewWidget::kProxyAboveMs)
+    QVERIFY(firstWasPreview);
+  QVERIFY(!v->showingProxy());
   if (aWasRendering)
     QVERIFY(v->stats().dropped >= droppedBefore); // A's frame came back and was not shown
   QCOMPARE(v->shownIdentity().scanName, w.scanName());
@@ -1130,6 +1145,13 @@ void MainWindowTest::sharedScansInTurn() {
   QVERIFY(window);
   MainWindow &w = *window;
   ViewWidget *v = w.view(0);
+  {
+    // The workstation's own default filter (face-centred), not the suite's fast one: the plan
+    // must fall back where it does not fit.
+    ViewConfig c = v->config();
+    c.choice = FilterChoice{};
+    w.applyConfig(0, c);
+  }
   int wrong = 0;
   auto watch = connect(v, &ViewWidget::frameRendered, v,
                        [&](ViewWidget *) { wrong += v->shownIdentity().scanId != w.scanId(); });
