@@ -74,10 +74,8 @@ void ViewWidget::invalidate() {
   // by scaling the resolution with the square root of the time ratio (pixels scale with its
   // square), down to a quarter.
   constexpr double kInteractiveMs = 40.0;
-  // A new scan or filter, where exact frames are slow, shows the preview first as well: the
-  // exact frame follows as soon as the preview is up (onFrame).
-  const bool proxy = (m_interacting || m_previewFirst) && m_fullFrameMs > kProxyAboveMs &&
-                     m_content.scan && !m_config.marchingCubes;
+  const bool proxy =
+      m_interacting && m_fullFrameMs > kProxyAboveMs && m_content.scan && !m_config.marchingCubes;
   const double frameMs = proxy ? m_proxyFrameMs : m_fullFrameMs;
   double scale = 1.0;
   if (m_interacting && frameMs > kInteractiveMs)
@@ -128,15 +126,8 @@ void ViewWidget::onFrame(const FrameResult &result) {
     ++m_stats.frames;
     m_error.clear();
   }
-  const bool previewUp = m_previewFirst && result.proxy && !result.image.isNull();
-  if (!result.proxy || result.image.isNull())
-    m_previewFirst = false; // an exact frame (or an error) ends the first-preview phase
   update();
   emit frameRendered(this);
-  if (previewUp && !m_interacting) {
-    m_previewFirst = false;
-    invalidate(); // now the exact frame, with the preview on screen meanwhile
-  }
 }
 
 void ViewWidget::paintEvent(QPaintEvent *) {
@@ -224,7 +215,6 @@ void ViewWidget::setContent(ViewContent content, const ViewConfig &config, bool 
     // Nothing of what the view showed before stays on screen.
     dropImage();
     m_error.clear();
-    m_previewFirst = true; // takes effect where exact frames are slow (invalidate)
   }
   if (m_content.volume && (reset || first)) {
     resetCamera(); // also queues the frame

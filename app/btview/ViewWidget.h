@@ -170,7 +170,6 @@ private:
   // chosen from the last full frame's time, so that a slow GPU (or software GL) keeps up; the
   // full resolution follows once the interaction has settled.
   bool m_interacting = false;
-  bool m_previewFirst = false; ///< new content: a slow view shows the preview before the exact
   QTimer m_settle;
   double m_fullFrameMs = 0.0, m_proxyFrameMs = 0.0, m_frameScale = 1.0;
   FrameStats m_stats;

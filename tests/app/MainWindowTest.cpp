@@ -267,8 +267,10 @@ void MainWindowTest::dragRendersAtReducedResolutionThenFull() {
   const double fullMs = v->fullFrameMs();
   double smallest = 1.0;
   int dragFrames = 0;
+  bool preview = false;
   auto watch = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
     smallest = std::min(smallest, v->frameScale());
+    preview = preview || v->showingProxy();
     ++dragFrames;
   });
   QTest::mousePress(v, Qt::LeftButton, Qt::NoModifier, QPoint(40, 40));
@@ -276,7 +278,11 @@ void MainWindowTest::dragRendersAtReducedResolutionThenFull() {
                    Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(v, &move);
   QTRY_VERIFY_WITH_TIMEOUT(dragFrames > 0, 20000);
-  if (fullMs > 40.0)
+  // Exact frames over 40 ms are drawn at a reduced resolution while dragging; over
+  // kProxyAboveMs the preview is drawn instead, itself reduced only when it is slow too.
+  if (fullMs > ViewWidget::kProxyAboveMs)
+    QVERIFY2(preview || smallest < 1.0, qPrintable(QString::number(smallest)));
+  else if (fullMs > 40.0)
     QVERIFY2(smallest < 1.0, qPrintable(QString::number(smallest)));
   QTest::mouseRelease(v, Qt::LeftButton, Qt::NoModifier, QPoint(60, 45));
   // Once the interaction settles, the full resolution comes back.
@@ -989,7 +995,6 @@ void MainWindowTest::newScanNeverShowsThePrevious() {
   clock.start();
   qint64 firstOfB = -1, exactOfB = -1;
   bool firstWasPreview = false;
-  const double exactMsOfA = v->fullFrameMs();
   auto timing = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
     if (b == 0 || v->shownIdentity().scanId != b)
       return;
@@ -1017,10 +1022,7 @@ void MainWindowTest::newScanNeverShowsThePrevious() {
         static_cast<long long>(firstOfB), firstWasPreview ? "preview" : "exact",
         static_cast<long long>(exactOfB), v->stats().dropped - droppedBefore);
   QCOMPARE(wrong, 0);
-  // Where exact frames are slow (software GL here), the new scan's preview comes first; the
-  // exact frame replaces it.
-  if (exactMsOfA > ViewWidget::kProxyAboveMs)
-    QVERIFY(firstWasPreview);
+  QVERIFY(!firstWasPreview); // no drag: the first frame of the new scan is exact
   QVERIFY(!v->showingProxy());
   if (aWasRendering)
     QVERIFY(v->stats().dropped >= droppedBefore); // A's frame came back and was not shown
@@ -1153,8 +1155,14 @@ void MainWindowTest::sharedScansInTurn() {
     w.applyConfig(0, c);
   }
   int wrong = 0;
-  auto watch = connect(v, &ViewWidget::frameRendered, v,
-                       [&](ViewWidget *) { wrong += v->shownIdentity().scanId != w.scanId(); });
+  QElapsedTimer clock;
+  qint64 firstImage = -1; // the first frame of the scan being opened, preview or exact
+  std::uint64_t previous = 0;
+  auto watch = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
+    wrong += v->shownIdentity().scanId != w.scanId();
+    if (firstImage < 0 && w.scanId() != previous && v->shownIdentity().scanId == w.scanId())
+      firstImage = clock.elapsed();
+  });
   std::uint64_t first = 0, peak = 0, largest = 0;
   for (const Step &step : steps) {
     const QString path = shared + QLatin1Char('/') + QLatin1String(step.path);
@@ -1163,8 +1171,9 @@ void MainWindowTest::sharedScansInTurn() {
     ScanSource source{path, {}, {}};
     source.load.series = step.series;
     QSignalSpy ended(&w, &MainWindow::conversionEnded);
-    QElapsedTimer clock;
+    previous = w.scanId();
     clock.start();
+    firstImage = -1;
     w.openScan(source);
     QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, 3 * kTimeout);
     QVERIFY2(ended.first().first().toBool(), qPrintable(w.logText().right(600)));
@@ -1172,6 +1181,7 @@ void MainWindowTest::sharedScansInTurn() {
     QTRY_VERIFY_WITH_TIMEOUT(v->shownIdentity().scanId == w.scanId() && !v->rendering(),
                              3 * kTimeout);
     const qint64 shown = clock.elapsed();
+    QVERIFY(w.scanId() != previous);
     QCOMPARE(v->shownIdentity().scanName, w.scanName());
     const std::uint64_t rss = residentBytes();
     const btv::BTVolume &vol = *v->volume();
@@ -1180,12 +1190,14 @@ void MainWindowTest::sharedScansInTurn() {
       first = rss;
     peak = std::max(peak, rss);
     const auto &d = w.scan()->dims;
-    qInfo("%s: %dx%dx%d, %s %s, %.0f MiB of weights; converted after %lld ms, first frame of "
-          "it after %lld ms (exact frame %.0f ms); RSS %.0f MiB",
+    qInfo("%s: %dx%dx%d, %s %s, %.0f MiB of weights; converted after %lld ms, first image "
+          "after %lld ms, exact frame after %lld ms (it took %.0f ms; %s on screen); RSS %.0f "
+          "MiB",
           step.path, d[0], d[1], d[2], btv::toString(vol.partitionKind()).data(),
           vol.precision() == btv::Precision::Float16 ? "fp16" : "fp32",
           vol.weightBytes() / 1048576.0, static_cast<long long>(converted),
-          static_cast<long long>(shown), v->fullFrameMs(), rss / 1048576.0);
+          static_cast<long long>(firstImage), static_cast<long long>(shown), v->fullFrameMs(),
+          v->showingProxy() ? "preview" : "exact", rss / 1048576.0);
   }
   disconnect(watch);
   QCOMPARE(wrong, 0);
