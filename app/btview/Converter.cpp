@@ -105,8 +105,7 @@ void Converter::launch(ConversionRequest request) {
 }
 
 void Converter::onWorkerFinished() {
-  threads::acquire(&m_watcher);
-  ConversionResult result = m_watcher.result();
+  ConversionResult result = threads::takeResult(m_watcher);
   // A cancel that arrived after the worker returned, while this notification was queued, still
   // wins: the user asked for the old state.
   if (m_token && m_token->cancelled() && result.error.isEmpty())

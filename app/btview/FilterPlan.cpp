@@ -28,8 +28,7 @@ QString FilterPlanner::mib(std::uint64_t bytes) {
 }
 
 FilterCost FilterPlanner::cost(const btv::IVec3 &dims, const FilterChoice &choice,
-                               std::uint64_t gpuBytes, std::uint64_t cpuBytes,
-                               std::uint64_t fp32LimitBytes) {
+                               std::uint64_t gpuBytes, std::uint64_t cpuBytes) {
   FilterCost c;
   c.choice = choice;
   auto filter = btv::FilterLibrary::get(choice.filter, choice.partition, choice.continuity);
@@ -37,10 +36,11 @@ FilterCost FilterPlanner::cost(const btv::IVec3 &dims, const FilterChoice &choic
     c.fitsGpu = c.fitsCpu = false;
     return c;
   }
-  // The pipeline's own size and precision policy (the limit is a parameter for tests).
+  // The pipeline's own size and precision policy.
   const std::uint64_t bytes32 =
       btv::Pipeline::weightBytes(dims, *filter.value(), btv::Precision::Float32);
-  c.fp16 = bytes32 > fp32LimitBytes;
+  c.fp16 =
+      btv::Pipeline::precisionFor(bytes32, btv::PrecisionPolicy::Auto) == btv::Precision::Float16;
   c.weightBytes = c.fp16 ? bytes32 / 2 : bytes32;
   c.cpuBytes = btv::estimateConvolutionBytes(
       dims, *filter.value(), c.fp16 ? btv::Precision::Float16 : btv::Precision::Float32);
@@ -51,15 +51,14 @@ FilterCost FilterPlanner::cost(const btv::IVec3 &dims, const FilterChoice &choic
 }
 
 FilterPlan FilterPlanner::plan(const btv::IVec3 &dims, const FilterChoice &requested,
-                               std::uint64_t gpuBytes, std::uint64_t cpuBytes,
-                               std::uint64_t fp32LimitBytes) {
+                               std::uint64_t gpuBytes, std::uint64_t cpuBytes) {
   FilterPlan p;
   for (btv::PartitionKind kind : kPartitions) {
     FilterChoice c = requested;
     c.partition = kind;
     if (!c.usable())
       c.continuity = btv::Continuity::C0; // exact C1 exists only face-centred
-    p.alternatives.push_back(cost(dims, c, gpuBytes, cpuBytes, fp32LimitBytes));
+    p.alternatives.push_back(cost(dims, c, gpuBytes, cpuBytes));
   }
   auto describe = [](const FilterCost &c) {
     return tr("%1: %2 (%3)")
@@ -73,7 +72,7 @@ FilterPlan FilterPlanner::plan(const btv::IVec3 &dims, const FilterChoice &reque
       tr("this GPU holds %1 of weights, and %2 of memory is free for the conversion")
           .arg(gpuBytes ? mib(gpuBytes) : tr("an unknown amount"),
                cpuBytes ? mib(cpuBytes) : tr("an unknown amount"));
-  const FilterCost asked = cost(dims, requested, gpuBytes, cpuBytes, fp32LimitBytes);
+  const FilterCost asked = cost(dims, requested, gpuBytes, cpuBytes);
   if (asked.fits()) {
     p.chosen = asked;
     return p;

@@ -38,8 +38,9 @@ struct FilterPlan {
 
 /// @brief Estimates conversion sizes from the scan's dims alone (no convolution) and picks a
 /// choice that fits. The GPU holds at most `gpuBytes` of weights (0: unknown, not checked); the
-/// convolution may use at most `cpuBytes` (0: unknown). Weights above `fp32LimitBytes` are stored
-/// as fp16. The estimate is of the unpruned volume, so it never promises what cannot be uploaded.
+/// convolution may use at most `cpuBytes` (0: unknown). Weights above
+/// `btv::Pipeline::kFp32LimitBytes` are stored as fp16. The estimate is of the unpruned volume, so
+/// it never promises what cannot be uploaded.
 ///
 /// Usage:
 /// @code
@@ -50,11 +51,9 @@ struct FilterPlan {
 class FilterPlanner {
 public:
   static FilterCost cost(const btv::IVec3 &scanDims, const FilterChoice &choice,
-                         std::uint64_t gpuBytes, std::uint64_t cpuBytes,
-                         std::uint64_t fp32LimitBytes = btv::Pipeline::kFp32LimitBytes);
+                         std::uint64_t gpuBytes, std::uint64_t cpuBytes);
   static FilterPlan plan(const btv::IVec3 &scanDims, const FilterChoice &requested,
-                         std::uint64_t gpuBytes, std::uint64_t cpuBytes,
-                         std::uint64_t fp32LimitBytes = btv::Pipeline::kFp32LimitBytes);
+                         std::uint64_t gpuBytes, std::uint64_t cpuBytes);
   /// "1180 MiB"
   static QString mib(std::uint64_t bytes);
 };

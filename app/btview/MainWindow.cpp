@@ -95,8 +95,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   connect(&m_converter, &Converter::finished, this, &MainWindow::onConversionFinished);
   connect(&m_dicomWatcher, &QFutureWatcherBase::finished, this, &MainWindow::onDicomScanned);
   connect(&m_meshWatcher, &QFutureWatcherBase::finished, this, [this] {
-    threads::acquire(&m_meshWatcher);
-    const QString message = m_meshWatcher.result();
+    const QString message = threads::takeResult(m_meshWatcher);
     setProgressShown(m_converter.busy() || m_dicomWatcher.isRunning());
     // "-": cancelled, "!...": an error, else the summary.
     if (message == QLatin1String("-"))

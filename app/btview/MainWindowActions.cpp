@@ -111,8 +111,7 @@ void MainWindow::openPath(const QString &path) {
 }
 
 void MainWindow::onDicomScanned() {
-  threads::acquire(&m_dicomWatcher);
-  auto r = m_dicomWatcher.result();
+  auto r = threads::takeResult(m_dicomWatcher);
   setProgressShown(m_converter.busy() || m_meshWatcher.isRunning());
   if (m_dicomCancel && m_dicomCancel->cancelled()) {
     log(tr("DICOM search in %1 cancelled").arg(m_dicomPath));

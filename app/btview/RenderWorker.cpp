@@ -1,4 +1,3 @@
-// Only epoxy's GL header here (through the engine): Qt's OpenGL headers must not come first.
 #include "RenderWorker.h"
 
 #include "MarchingCubes.h"

@@ -19,11 +19,11 @@
 ///   m_renderThread->post([this] { renderPending(); });      // a Mailbox on the render thread
 ///   m_watcher.setFuture(threads::runInPool(&m_watcher, [request] { return work(request); }));
 ///   // in the watcher's finished() slot:
-///   threads::acquire(&m_watcher);
-///   const Result r = m_watcher.result();
+///   const Result r = threads::takeResult(m_watcher);
 /// @endcode
 
 #include <QFuture>
+#include <QFutureWatcher>
 #include <QObject>
 #include <QPromise>
 #include <QThreadPool>
@@ -84,7 +84,7 @@ private:
 };
 
 /// Runs `f` on Qt's global thread pool and returns the future of its result, for a
-/// QFutureWatcher. `sync` (that watcher) orders `f` before an acquire(sync) in the watcher's
+/// QFutureWatcher. `sync` (that watcher) orders `f` before takeResult(watcher) in the watcher's
 /// finished() slot. (QThreadPool and QPromise rather than QtConcurrent::run: the latter moves
 /// the stored call on the pool thread before any code of ours runs there.)
 template <class F> auto runInPool(const void *sync, F &&f) {
@@ -102,6 +102,13 @@ template <class F> auto runInPool(const void *sync, F &&f) {
   release(pool); // after the task is built: the pool thread reads it
   pool->start(std::move(task));
   return future;
+}
+
+/// The result of a runInPool task whose future `watcher` holds, from its finished() slot: what
+/// the task did happens before what the caller does with it.
+template <class T> T takeResult(const QFutureWatcher<T> &watcher) {
+  acquire(&watcher);
+  return watcher.result();
 }
 
 } // namespace btview::threads

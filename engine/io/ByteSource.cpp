@@ -136,10 +136,6 @@ Result<std::size_t> readFully(ByteSource &src, unsigned char *dst, std::size_t n
   return done;
 }
 
-Result<std::uint64_t> skipBytes(ByteSource &src, std::uint64_t n) {
-  return src.skip(n);
-}
-
 bool readExact(ByteSource &src, void *dst, std::size_t n) {
   if (n == 0)
     return true; // dst may be null for an empty chunk

@@ -110,8 +110,6 @@ std::uint64_t inflateBound(std::uint64_t compressed);
 /// @brief Reads exactly `n` bytes; returns how many were available (less than `n` at the end).
 Result<std::size_t> readFully(ByteSource &src, unsigned char *dst, std::size_t n);
 
-/// @brief Passes over `n` bytes (src.skip); returns how many were available.
-Result<std::uint64_t> skipBytes(ByteSource &src, std::uint64_t n);
 /// @brief True when exactly `n` bytes were read into `dst`.
 bool readExact(ByteSource &src, void *dst, std::size_t n);
 

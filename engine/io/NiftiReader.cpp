@@ -485,7 +485,7 @@ Result<ScalarVolume> readSamples(Plan &p, ByteSource &src, std::uint64_t consume
                : std::string();
   };
   if (p.voxOffset > consumed) {
-    Result<std::uint64_t> skipped = detail::skipBytes(src, p.voxOffset - consumed);
+    Result<std::uint64_t> skipped = src.skip(p.voxOffset - consumed);
     if (!skipped)
       return skipped.error();
     if (skipped.value() < p.voxOffset - consumed)

@@ -232,21 +232,18 @@ void ModelTest::meshExportFromBtVolume() {
 
 void ModelTest::planFitsTheGpuBeforeConverting() {
   constexpr std::uint64_t kLlvmpipe = 8ull * (128ull << 20); // 8 shader buffers of 128 MiB
-  constexpr std::uint64_t kFp32Limit = 128ull << 20;
   const FilterChoice faceCentred{btv::FilterKind::BSpline, btv::PartitionKind::FaceCentered,
                                  btv::Continuity::C0};
   // The sample (64 x 64 x 93): face-centred fits, in fp16 (169 MiB in fp32 is over the limit).
   {
-    const FilterPlan p =
-        FilterPlanner::plan(btv::IVec3(64, 64, 93), faceCentred, kLlvmpipe, 0, kFp32Limit);
+    const FilterPlan p = FilterPlanner::plan(btv::IVec3(64, 64, 93), faceCentred, kLlvmpipe, 0);
     QVERIFY(p.possible && !p.changed);
     QVERIFY(p.chosen.fp16);
     QCOMPARE(p.chosen.weightBytes, std::uint64_t{64} * 64 * 93 * 111 * 2);
   }
   // CThead (256 x 256 x 113): face-centred needs 1.6 GiB even in fp16; face-divided fits.
   {
-    const FilterPlan p =
-        FilterPlanner::plan(btv::IVec3(256, 256, 113), faceCentred, kLlvmpipe, 0, kFp32Limit);
+    const FilterPlan p = FilterPlanner::plan(btv::IVec3(256, 256, 113), faceCentred, kLlvmpipe, 0);
     QVERIFY(p.possible && p.changed);
     QVERIFY(p.chosen.choice.partition == btv::PartitionKind::FaceDivided);
     QVERIFY(p.chosen.choice.filter == btv::FilterKind::BSpline);
@@ -264,26 +261,24 @@ void ModelTest::planFitsTheGpuBeforeConverting() {
   {
     FilterChoice c1 = faceCentred;
     c1.continuity = btv::Continuity::C1;
-    const FilterPlan p =
-        FilterPlanner::plan(btv::IVec3(256, 256, 113), c1, kLlvmpipe, 0, kFp32Limit);
+    const FilterPlan p = FilterPlanner::plan(btv::IVec3(256, 256, 113), c1, kLlvmpipe, 0);
     QVERIFY(p.changed && p.chosen.choice.usable());
   }
   // The whole chest CT (512 x 512 x 275) converted whole fits no partition: said before any work.
   {
-    const FilterPlan p =
-        FilterPlanner::plan(btv::IVec3(512, 512, 275), faceCentred, kLlvmpipe, 0, kFp32Limit);
+    const FilterPlan p = FilterPlanner::plan(btv::IVec3(512, 512, 275), faceCentred, kLlvmpipe, 0);
     QVERIFY(!p.possible);
     QVERIFY(p.message.contains(QStringLiteral("Crop")));
   }
   // Memory, too: a conversion larger than the free memory is not started.
   {
-    const FilterPlan p = FilterPlanner::plan(btv::IVec3(64, 64, 93), faceCentred, 0,
-                                             std::uint64_t{16} << 20, kFp32Limit);
+    const FilterPlan p =
+        FilterPlanner::plan(btv::IVec3(64, 64, 93), faceCentred, 0, std::uint64_t{16} << 20);
     QVERIFY(p.changed || !p.possible);
     QVERIFY(!p.alternatives[0].fitsCpu);
   }
   // Unknown limits are not checked.
-  QVERIFY(!FilterPlanner::plan(btv::IVec3(512, 512, 275), faceCentred, 0, 0, kFp32Limit).changed);
+  QVERIFY(!FilterPlanner::plan(btv::IVec3(512, 512, 275), faceCentred, 0, 0).changed);
 }
 
 void ModelTest::cacheKeepsOnlyTheCurrentScan() {
