@@ -88,7 +88,12 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
       after.push_back(s.value);
     if (before != after)
       view(m_active)->beginInteraction();
-    applyConfig(m_active, c);
+    ViewConfig edited = c;
+    // The panel shows the filter in use; the user's own choice behind a plan's replacement
+    // stays until the user picks another filter.
+    if (edited.choice == view(m_active)->config().choice)
+      edited.requested = view(m_active)->config().requested;
+    applyConfig(m_active, edited);
   });
   connect(&m_converter, &Converter::started, this, &MainWindow::onConversionStarted);
   connect(&m_converter, &Converter::progress, this, &MainWindow::onProgress);
@@ -463,7 +468,7 @@ void MainWindow::saveSettings() {
   s.setValue(QStringLiteral("layout"), m_layout);
   s.setValue(QStringLiteral("linkCameras"), m_linked);
   const ViewConfig &c = view(0)->config();
-  s.setValue(QStringLiteral("filter"), c.choice.id());
+  s.setValue(QStringLiteral("filter"), c.askedChoice().id());
   QStringList colors;
   for (const Surface &surface : c.surfaces)
     colors << surface.color.name();
@@ -473,7 +478,7 @@ void MainWindow::saveSettings() {
   for (int i = 1; i < 4; ++i) {
     const QString key = QStringLiteral("views/%1/").arg(i);
     const ViewConfig &vc = view(i)->config();
-    s.setValue(key + QStringLiteral("filter"), vc.choice.id());
+    s.setValue(key + QStringLiteral("filter"), vc.askedChoice().id());
     s.setValue(key + QStringLiteral("marchingCubes"), vc.marchingCubes);
     s.setValue(key + QStringLiteral("phong"), vc.phong);
     s.setValue(key + QStringLiteral("perspective"), vc.perspective);

@@ -75,6 +75,11 @@ public:
   void applyConfig(int index, const ViewConfig &config);
   void setStandardView(btv::StandardView view);
   void setCamerasLinked(bool linked);
+  /// Plans conversions for at most `bytes` of GPU weights (0: what the driver allows), for a GPU
+  /// shared with other programs.
+  void setGpuBudget(std::uint64_t bytes) { m_gpuBudget = bytes; }
+  /// The weight bytes conversions are planned for: the budget, within what the driver allows.
+  [[nodiscard]] std::uint64_t gpuPlanningBytes() const;
 
   /// Renders the active view (or the layout) offscreen at `size` and writes a PNG with metadata.
   bool saveScreenshot(const QString &path, QSize size, bool wholeLayout, bool transparent,
@@ -164,6 +169,7 @@ private:
   /// Views whose configuration came from the settings: shown for the first time, they keep it
   /// rather than copying the first view's.
   std::array<bool, 4> m_restored{};
+  std::uint64_t m_gpuBudget = 0;
   int m_progressDelayMs = 500;
   QGridLayout *m_grid = nullptr;
   int m_layout = 1, m_active = 0;

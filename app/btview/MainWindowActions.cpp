@@ -140,15 +140,24 @@ void MainWindow::onDicomScanned() {
   openScan(s);
 }
 
+std::uint64_t MainWindow::gpuPlanningBytes() const {
+  const std::uint64_t driver = view(0)->weightCapacity();
+  if (m_gpuBudget == 0)
+    return driver;
+  return driver == 0 ? m_gpuBudget : std::min(driver, m_gpuBudget);
+}
+
 void MainWindow::openScan(const ScanSource &source) {
   ConversionRequest r;
   r.source = source;
   r.tag = NewScan;
-  r.gpuBytes = view(0)->weightCapacity();
+  r.gpuBytes = gpuPlanningBytes();
   r.adaptChoices = true;
+  // Each scan is planned from the user's own choices, not from a previous scan's fallback.
   for (ViewWidget *v : shownViews())
-    if (std::find(r.choices.begin(), r.choices.end(), v->config().choice) == r.choices.end())
-      r.choices.push_back(v->config().choice);
+    if (const FilterChoice c = v->config().askedChoice();
+        std::find(r.choices.begin(), r.choices.end(), c) == r.choices.end())
+      r.choices.push_back(c);
   if (m_pendingName.isEmpty())
     m_pendingName = QFileInfo(source.path).fileName();
   log(tr("Opening %1").arg(source.path));
@@ -161,8 +170,10 @@ void MainWindow::applyCommandLine(const CommandLine &cl) {
     choices.push_back(*cl.filter);
   for (std::size_t i = 0; i < m_views.size(); ++i) {
     ViewConfig c = m_views[i]->config();
-    if (!choices.empty())
+    if (!choices.empty()) {
       c.choice = choices[std::min(i, choices.size() - 1)];
+      c.requested.reset();
+    }
     c.phong = cl.phong;
     c.perspective = cl.perspective;
     m_views[i]->setConfig(c);
@@ -240,6 +251,8 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
     ++m_scanId;
     m_warnings = result.warnings;
     m_panel->setStats(m_stats);
+    for (ViewConfig &c : configs)
+      c = c.forNewScan();
     if (result.request.source.isBtv()) {
       // A .btv holds one conversion: every view shows it.
       for (ViewConfig &c : configs)
@@ -248,8 +261,7 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
     // Choices too large for this GPU or memory were replaced before converting: say so.
     for (const auto &[asked, used] : result.substitutions)
       for (ViewConfig &c : configs)
-        if (c.choice == asked)
-          c.choice = used;
+        c.substitute(asked, used);
     for (const QString &note : result.notes) {
       log(note);
       statusBar()->showMessage(note, 20000);
@@ -349,7 +361,7 @@ void MainWindow::requestMissing() {
   r.scan = m_scan;
   r.stats = m_stats;
   r.tag = Refilter;
-  r.gpuBytes = view(0)->weightCapacity();
+  r.gpuBytes = gpuPlanningBytes();
   for (ViewWidget *v : shownViews()) {
     const FilterChoice c = v->config().choice;
     if (!m_cache.find(keyFor(c)) &&

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace btview {
@@ -33,13 +34,36 @@ struct Surface {
 ///   view->setConfig(c);
 /// @endcode
 struct ViewConfig {
-  FilterChoice choice;
+  FilterChoice choice; ///< what the view's volume is converted with
+  /// The user's choice, where the plan replaced it for the current scan (it did not fit): the
+  /// next scan is planned from this again, so one large scan's fallback does not stick.
+  std::optional<FilterChoice> requested;
   std::vector<Surface> surfaces; ///< at most btv::kMaxSurfaces
   bool phong = false;
   bool perspective = false;
   /// Show VTK's marching-cubes surface of the scan's samples instead of the BT volume's.
   bool marchingCubes = false;
   bool operator==(const ViewConfig &) const = default;
+
+  /// What the user asked for (the choice a new scan is planned from).
+  [[nodiscard]] FilterChoice askedChoice() const { return requested.value_or(choice); }
+
+  /// The configuration for a newly opened scan: the user's own choice, before any plan.
+  [[nodiscard]] ViewConfig forNewScan() const {
+    ViewConfig c = *this;
+    c.choice = askedChoice();
+    c.requested.reset();
+    return c;
+  }
+
+  /// The plan replaced `asked` by `used` for this scan: a view that asked for it shows `used`
+  /// and remembers what it asked for.
+  void substitute(const FilterChoice &asked, const FilterChoice &used) {
+    if (choice != asked)
+      return;
+    requested = askedChoice();
+    choice = used;
+  }
 
   /// The lowest visible isovalue (+infinity when none is visible): what the upload must be able
   /// to draw (btv::uploadFor, Renderer::canDraw).

@@ -3,6 +3,8 @@
 
 #include "MainWindowTest.h"
 
+#include "FilterPlan.h"
+
 #include "AboutDialog.h"
 #include "HistogramWidget.h"
 #include "MainWindow.h"
@@ -1080,6 +1082,46 @@ void MainWindowTest::cancelInEveryPhase() {
     QVERIFY(w.logText().contains(QStringLiteral("Cancelled")));
     QVERIFY(!errorBox(&w));
   }
+}
+
+void MainWindowTest::planFallbackIsPerScan() {
+  // A scan too large for the GPU budget in the asked partition is converted in a coarser one;
+  // the next scan, which fits, gets the asked partition again (the fallback does not stick).
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  FilterChoice asked = kBSpline;
+  asked.partition = btv::PartitionKind::FaceCentered;
+  FilterChoice coarser = asked;
+  coarser.partition = btv::PartitionKind::FaceDivided;
+  const btv::IVec3 big{60, 60, 60}, small{40, 40, 40};
+  const std::uint64_t budget = FilterPlanner::cost(big, coarser, 0, 0).weightBytes * 21 / 20;
+  QVERIFY(FilterPlanner::cost(big, asked, budget, 0).fitsGpu == false);
+  QVERIFY(FilterPlanner::cost(big, coarser, budget, 0).fitsGpu);
+  QVERIFY(FilterPlanner::cost(small, asked, budget, 0).fitsGpu);
+  w.setGpuBudget(budget);
+  ViewConfig c = w.view(0)->config();
+  c.choice = asked;
+  w.applyConfig(0, c);
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  w.openScan(ScanSource{QStringLiteral("sphere:60"), {}, {}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QCOMPARE(ended.last().first().toBool(), true);
+  QCOMPARE(w.view(0)->content().choice, coarser);
+  QCOMPARE(w.view(0)->config().askedChoice(), asked);
+  QVERIFY(w.logText().contains(FilterChoice::partitionName(coarser.partition)));
+  w.openScan(ScanSource{QStringLiteral("sphere:40"), {}, {}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 2, kTimeout);
+  QCOMPARE(ended.last().first().toBool(), true);
+  QCOMPARE(w.view(0)->content().choice, asked);
+  QCOMPARE(w.view(0)->config().choice, asked);
+  QVERIFY(!w.view(0)->config().requested);
+  QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->shownIdentity().scanId == w.scanId(), kTimeout);
+  // Converted once, in the asked partition: not in the previous scan's fallback first.
+  const QString log = w.logText();
+  const QString second = log.mid(log.lastIndexOf(QStringLiteral("Opening sphere:40")));
+  QCOMPARE(second.count(QStringLiteral("Converted with")), 1);
+  QVERIFY(second.contains(QStringLiteral("Converted with ") + asked.id()));
 }
 
 void MainWindowTest::memoryStaysWithinBudget() {

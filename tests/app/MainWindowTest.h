@@ -43,6 +43,7 @@ private slots:
   void histogramMarkerMovesTheIsovalue();
   void newScanNeverShowsThePrevious();
   void cancelInEveryPhase();
+  void planFallbackIsPerScan();
   void memoryStaysWithinBudget();
   void sharedScansInTurn();
   void importWarningsInTheStatusBar();

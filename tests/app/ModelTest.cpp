@@ -6,6 +6,7 @@
 #include "OrientationMarker.h"
 #include "SceneRender.h"
 #include "SurfacePresets.h"
+#include "ViewConfig.h"
 #include "VolumeCache.h"
 
 #include "core/Convolve.h"
@@ -295,6 +296,32 @@ void ModelTest::cacheKeepsOnlyTheCurrentScan() {
   QCOMPARE(cache.size(), std::size_t{1});
   QVERIFY(cache.find(VolumeKey{QStringLiteral("scan2"), a}));
   QVERIFY(!cache.find(VolumeKey{QStringLiteral("scan1"), b}));
+}
+
+void ModelTest::planReplacementIsPerScan() {
+  FilterChoice asked; // face-centred B-spline
+  FilterChoice used = asked;
+  used.partition = btv::PartitionKind::FaceDivided;
+  FilterChoice other = asked;
+  other.filter = btv::FilterKind::CatmullRom;
+  ViewConfig c;
+  c.choice = asked;
+  c.substitute(other, used); // not what this view asked for
+  QCOMPARE(c.choice, asked);
+  QVERIFY(!c.requested);
+  c.substitute(asked, used);
+  QCOMPARE(c.choice, used);
+  QCOMPARE(c.askedChoice(), asked);
+  // A second replacement on the same scan still remembers the first request.
+  FilterChoice coarsest = asked;
+  coarsest.partition = btv::PartitionKind::Freudenthal;
+  c.substitute(used, coarsest);
+  QCOMPARE(c.choice, coarsest);
+  QCOMPARE(c.askedChoice(), asked);
+  // The next scan is planned from the request again.
+  const ViewConfig next = c.forNewScan();
+  QCOMPARE(next.choice, asked);
+  QVERIFY(!next.requested);
 }
 
 } // namespace btview

@@ -19,6 +19,7 @@ private slots:
   void metadataNamesTheView();
   void meshExportFromBtVolume();
   void planFitsTheGpuBeforeConverting();
+  void planReplacementIsPerScan();
   void cacheKeepsOnlyTheCurrentScan();
 };
 
