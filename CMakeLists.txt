@@ -53,7 +53,7 @@ set(BTV_HAVE_GL ${EPOXY_FOUND})
 # that the tests see the same imported targets.
 set(BTV_HAVE_BTVIEW OFF)
 if(BTV_HAVE_GL)
-  find_package(Qt6 6.4 COMPONENTS Widgets LinguistTools Test)
+  find_package(Qt6 6.4 COMPONENTS Widgets OpenGL OpenGLWidgets LinguistTools Test)
   # FiltersGeneral and the rendering modules serve btvol's VTK benchmark baselines.
   find_package(VTK COMPONENTS CommonCore CommonDataModel FiltersCore FiltersGeneral IOGeometry
                IOPLY RenderingCore RenderingOpenGL2)

@@ -31,6 +31,8 @@ add_library(btview_lib STATIC
 target_include_directories(btview_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(btview_lib PUBLIC btv_render btv_scene
   Qt6::Widgets
+  Qt6::OpenGL
+  Qt6::OpenGLWidgets
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOGeometry VTK::IOPLY)
 target_compile_definitions(btview_lib PUBLIC BTV_VERSION="${PROJECT_VERSION}"
   PRIVATE DCMTK_VERSION_TEXT="${DCMTK_VERSION}" VTK_VERSION_TEXT="${VTK_VERSION}")

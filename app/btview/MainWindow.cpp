@@ -55,12 +55,14 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   if (const std::uint64_t avail = btv::availableMemoryBytes(); avail > 0)
     m_cache.setBudget(std::min<std::uint64_t>(avail / 6, 2ull << 30));
   setAcceptDrops(true);
+  // One render thread and context for every view: a volume shown in two views is uploaded once.
+  m_renderer = new RenderWorker(this);
   auto *central = new QWidget(this);
   m_grid = new QGridLayout(central);
   m_grid->setContentsMargins(0, 0, 0, 0);
   m_grid->setSpacing(2);
   for (std::size_t i = 0; i < m_views.size(); ++i) {
-    auto *v = new ViewWidget(central);
+    auto *v = new ViewWidget(m_renderer, central);
     v->setObjectName(QStringLiteral("view%1").arg(i));
     ViewConfig c = ControlPanel::withFourSurfaces(ViewConfig{});
     v->setConfig(c);
@@ -329,6 +331,7 @@ void MainWindow::createStatusBar() {
   m_warningLabel->setVisible(false);
   statusBar()->addPermanentWidget(m_warningLabel);
   m_gpuLabel = new QLabel(this);
+  m_gpuLabel->setObjectName(QStringLiteral("gpuLabel"));
   m_tetLabel = new QLabel(this);
   m_timeLabel = new QLabel(this);
   m_tetLabel->setObjectName(QStringLiteral("survivorsLabel"));
@@ -547,7 +550,7 @@ void MainWindow::showError(const QString &message) {
 }
 
 void MainWindow::showAbout() {
-  AboutDialog d(view(0)->glDescription(), this);
+  AboutDialog d(m_renderer->glDescription(), this);
   d.exec();
 }
 
@@ -569,7 +572,7 @@ void MainWindow::showScanWarnings() {
 void MainWindow::noteSoftwareGl() {
   if (m_softwareGlNoted)
     return;
-  const QString gl = view(0)->glDescription();
+  const QString gl = m_renderer->glDescription();
   if (gl.isEmpty())
     return;
   m_softwareGlNoted = true;
@@ -611,9 +614,7 @@ void MainWindow::showUserGuide() {
 
 void MainWindow::updateStatus() {
   noteSoftwareGl();
-  std::uint64_t gpu = 0;
-  for (ViewWidget *v : m_views)
-    gpu += v->gpuBytes();
+  const std::uint64_t gpu = m_renderer->gpuBytes(); // each upload once, however many views
   const ViewWidget::FrameStats &s = view(m_active)->stats();
   QStringList tets;
   for (std::size_t n : s.survivors)

@@ -91,6 +91,7 @@ public:
   [[nodiscard]] QString language() const { return m_language; }
 
   [[nodiscard]] ControlPanel *controlPanel() const { return m_panel; }
+  [[nodiscard]] RenderWorker *renderWorker() const { return m_renderer; }
   [[nodiscard]] Converter &converter() { return m_converter; }
   [[nodiscard]] VolumeCache &cache() { return m_cache; }
   [[nodiscard]] const std::shared_ptr<const btv::ScalarVolume> &scan() const { return m_scan; }
@@ -169,6 +170,7 @@ private:
   /// Views whose configuration came from the settings: shown for the first time, they keep it
   /// rather than copying the first view's.
   std::array<bool, 4> m_restored{};
+  RenderWorker *m_renderer = nullptr; ///< renders every view (created before them)
   std::uint64_t m_gpuBudget = 0;
   int m_progressDelayMs = 500;
   QGridLayout *m_grid = nullptr;

@@ -141,7 +141,7 @@ void MainWindow::onDicomScanned() {
 }
 
 std::uint64_t MainWindow::gpuPlanningBytes() const {
-  const std::uint64_t driver = view(0)->weightCapacity();
+  const std::uint64_t driver = m_renderer->weightCapacity();
   if (m_gpuBudget == 0)
     return driver;
   return driver == 0 ? m_gpuBudget : std::min(driver, m_gpuBudget);

@@ -5,51 +5,108 @@
 #include "Threads.h"
 
 #include "core/Convolve.h"
-#include "render/HeadlessContext.h"
+#include "render/MeshRenderer.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <future>
+#include <set>
 
 namespace btview {
 
-/// The render thread's state: its context, renderers and what they hold.
+namespace {
+QString tr(const char *text) {
+  return QCoreApplication::translate("btview::RenderWorker", text);
+}
+} // namespace
+
+/// The render thread's state: its context, one renderer per volume shown and the mesh renderer.
 class RenderWorker::Engine {
 public:
-  /// Creates the context (on the render thread, where it becomes current).
-  QString start() {
-    auto ctx = btv::HeadlessContext::create();
-    if (!ctx)
-      return m_error = QString::fromStdString(ctx.error().message);
-    m_ctx = std::move(ctx).value();
-    m_description = QString::fromStdString(m_ctx->description());
+  /// Creates the context in the views' share group (on the render thread, where it becomes
+  /// current with `surface`).
+  QString start(QOffscreenSurface *surface) {
+    QOpenGLContext *share = QOpenGLContext::globalShareContext();
+    if (!share)
+      return m_error = tr("OpenGL: there is no context to share with the views (the application "
+                          "must set Qt::AA_ShareOpenGLContexts before it starts)");
+    auto ctx = std::make_unique<QOpenGLContext>();
+    ctx->setShareContext(share);
+    ctx->setFormat(share->format());
+    if (!ctx->create() || !ctx->makeCurrent(surface))
+      return m_error = tr("OpenGL: could not create a context shared with the views");
+    const QSurfaceFormat f = ctx->format();
+    auto *gl = ctx->functions();
+    const auto text = [gl](GLenum name) {
+      const auto *s = reinterpret_cast<const char *>(gl->glGetString(name));
+      return QString::fromLatin1(s ? s : "");
+    };
+    m_description =
+        QStringLiteral("%1, %2, shared with the views").arg(text(GL_VERSION), text(GL_RENDERER));
+    if (f.version() < qMakePair(4, 3) || f.profile() != QSurfaceFormat::CoreProfile) {
+      m_error = tr("OpenGL: BTView needs OpenGL 4.3 core; this driver gives %1").arg(m_description);
+      return m_error;
+    }
+    m_surface = surface;
+    m_ctx = std::move(ctx);
     return {};
   }
 
   [[nodiscard]] const QString &description() const { return m_description; }
 
-  void release() {
-    m_renderer.reset();
-    m_meshRenderer.reset();
-    m_uploadedGeneration = 0;
-    m_meshSlots = 0;
-  }
-
-  [[nodiscard]] std::uint64_t gpuBytes() const {
-    return (m_renderer ? m_renderer->gpuBytes() : 0) +
-           (m_meshRenderer ? m_meshRenderer->gpuBytes() : 0);
-  }
-
   void stop() {
-    release();
+    m_resident.clear();
+    m_meshRenderer.reset();
+    if (m_ctx)
+      m_ctx->doneCurrent();
     m_ctx.reset();
   }
 
-  FrameResult render(const FrameRequest &q) {
+  /// The view no longer shows anything (hidden or gone): what only it showed is freed.
+  void release(int client) {
+    m_shows.erase(client);
+    m_meshUsers.erase(client);
+    prune();
+  }
+
+  void discard(const GpuFrame &frame) {
+    if (m_ctx)
+      btv::releaseFrameTexture(frame.texture, frame.fence);
+  }
+
+  [[nodiscard]] std::uint64_t uploads() const { return m_uploads; }
+
+  /// Every residency once, and the meshes.
+  [[nodiscard]] std::uint64_t gpuBytes() const {
+    std::uint64_t bytes = m_meshRenderer ? m_meshRenderer->gpuBytes() : 0;
+    for (const Resident &r : m_resident)
+      bytes += r.renderer->gpuBytes();
+    return bytes;
+  }
+
+  /// What `client` shows, per view.
+  [[nodiscard]] std::map<int, std::uint64_t> clientBytes() const {
+    std::map<int, std::uint64_t> out;
+    for (const auto &[client, volume] : m_shows)
+      for (const Resident &r : m_resident)
+        if (!volume.owner_before(r.volume) && !r.volume.owner_before(volume))
+          out[client] += r.renderer->gpuBytes();
+    for (int client : m_meshUsers)
+      out[client] += m_meshRenderer ? m_meshRenderer->gpuBytes() : 0;
+    return out;
+  }
+
+  /// Renders `q`: into a texture for a view, or read back (`readback`, screenshots, tiled).
+  FrameResult render(const FrameRequest &q, bool readback) {
     FrameResult out;
+    out.client = q.client;
     out.identity = q.identity;
     out.camera = q.camera;
     out.config = q.config;
@@ -58,65 +115,109 @@ public:
     out.scale = q.scale;
     QElapsedTimer clock;
     clock.start();
-    btv::Result<QImage> img = q.config.marchingCubes || q.proxy ? renderMesh(q, out.survivors)
-                                                                : renderBt(q, out.survivors);
-    out.milliseconds = static_cast<double>(clock.nsecsElapsed()) / 1e6;
-    if (img)
-      out.image = std::move(img).value();
+    const bool mesh = q.config.marchingCubes || q.proxy;
+    // What the view shows now: the previous volume of this view leaves the GPU first, unless
+    // another view still shows it.
+    m_shows[q.client] = q.volume;
+    if (q.config.marchingCubes)
+      m_meshUsers.insert(q.client);
     else
-      out.error = QString::fromStdString(img.error().message);
-    out.gpuBytes = gpuBytes();
+      m_meshUsers.erase(q.client);
+    prune();
+    btv::Status status = btv::Ok{};
+    if (!m_ctx) {
+      status = btv::makeError(m_error.isEmpty() ? std::string("render: no OpenGL context")
+                                                : m_error.toStdString());
+    } else if (mesh) {
+      status = renderMesh(q, out, readback);
+    } else {
+      status = renderBt(q, out, readback);
+    }
+    out.milliseconds = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+    out.ok = static_cast<bool>(status);
+    if (!status)
+      out.error = QString::fromStdString(status.error().message);
     return out;
   }
 
 private:
-  btv::Status prepare(const FrameRequest &q) {
-    if (!m_ctx)
-      return btv::makeError(m_error.isEmpty() ? std::string("render: no OpenGL context")
-                                              : m_error.toStdString());
-    if (!q.volume)
-      return btv::makeError(
-          QCoreApplication::translate("btview::RenderWorker", "render: no volume").toStdString());
-    if (!m_renderer) {
-      auto r = btv::Renderer::create();
-      if (!r)
-        return r.error();
-      m_renderer = std::move(r).value();
-      m_uploadedGeneration = 0;
+  struct Resident {
+    std::weak_ptr<const btv::BTVolume> volume;
+    std::unique_ptr<btv::Renderer> renderer;
+  };
+
+  /// Frees the uploads that no view shows any more (or whose volume is gone).
+  void prune() {
+    std::erase_if(m_resident, [this](const Resident &r) {
+      if (r.volume.expired())
+        return true;
+      return std::none_of(m_shows.begin(), m_shows.end(), [&](const auto &shown) {
+        return !shown.second.owner_before(r.volume) && !r.volume.owner_before(shown.second);
+      });
+    });
+    if (m_meshUsers.empty() && m_meshScan.expired()) {
+      m_meshRenderer.reset();
+      m_meshSlots = 0;
     }
-    // Upload a new volume, or upload again without pruning when an isovalue moved into the
-    // near-background band.
-    const float lowest = q.config.lowestValue();
-    if (m_uploadedGeneration != q.volumeGeneration ||
-        (std::isfinite(lowest) && !m_renderer->canDraw(lowest))) {
-      m_uploadedGeneration = 0;
-      if (auto s = btv::uploadFor(*m_renderer, *q.volume, lowest); !s)
-        return s.error();
-      m_uploadedGeneration = q.volumeGeneration;
-      btv::returnFreedMemory(); // the previous upload's staging and (on llvmpipe) its buffers
-    }
-    return btv::Ok{};
+    btv::returnFreedMemory(); // staging copies and (on llvmpipe) the buffers themselves
   }
 
-  btv::Result<QImage> renderBt(const FrameRequest &q, std::vector<std::size_t> &survivors) {
-    if (auto s = prepare(q); !s)
+  /// The renderer holding `q.volume`, uploaded now if no view had it.
+  btv::Result<btv::Renderer *> resident(const FrameRequest &q) {
+    if (!q.volume)
+      return btv::makeError(tr("render: no volume").toStdString());
+    const float lowest = q.config.lowestValue();
+    auto it = std::find_if(m_resident.begin(), m_resident.end(),
+                           [&](const Resident &r) { return r.volume.lock() == q.volume; });
+    if (it != m_resident.end()) {
+      // Upload again without pruning when an isovalue moved into the near-background band.
+      if (std::isfinite(lowest) && !it->renderer->canDraw(lowest)) {
+        if (auto s = btv::uploadFor(*it->renderer, *q.volume, lowest); !s) {
+          m_resident.erase(it);
+          return s.error();
+        }
+        ++m_uploads;
+      }
+      return it->renderer.get();
+    }
+    auto r = btv::Renderer::create();
+    if (!r)
+      return r.error();
+    if (auto s = btv::uploadFor(*r.value(), *q.volume, lowest); !s)
       return s.error();
+    ++m_uploads;
+    m_resident.push_back(Resident{q.volume, std::move(r).value()});
+    return m_resident.back().renderer.get();
+  }
+
+  btv::Status renderBt(const FrameRequest &q, FrameResult &out, bool readback) {
+    auto renderer = resident(q);
+    if (!renderer)
+      return renderer.error();
+    if (!readback) {
+      auto frame = SceneRender::renderToTexture(*renderer.value(), q.camera, q.config, q.width,
+                                                q.height, q.background, &out.survivors);
+      if (!frame)
+        return frame.error();
+      out.frame = frame.value();
+      return btv::Ok{};
+    }
     btv::ProgressSink sink;
     sink.cancel = q.cancel.get();
     if (q.progress)
       sink.onProgress = [p = q.progress](double f) { *p = f; };
-    return SceneRender::renderTiled(*m_renderer, q.camera, q.config, q.width, q.height,
-                                    q.background, q.maxTile, &survivors, sink);
+    auto image = SceneRender::renderTiled(*renderer.value(), q.camera, q.config, q.width, q.height,
+                                          q.background, q.maxTile, &out.survivors, sink);
+    if (!image)
+      return image.error();
+    out.image = std::move(image).value();
+    return btv::Ok{};
   }
 
-  btv::Result<QImage> renderMesh(const FrameRequest &q, std::vector<std::size_t> &survivors) {
-    if (!m_ctx)
-      return btv::makeError(m_error.toStdString());
+  btv::Status renderMesh(const FrameRequest &q, FrameResult &out, bool readback) {
     if (!q.scan || !q.volume)
       return btv::makeError(
-          QCoreApplication::translate(
-              "btview::RenderWorker",
-              "marching cubes: the reference needs the original scan, not a converted .btv file")
+          tr("marching cubes: the reference needs the original scan, not a converted .btv file")
               .toStdString());
     if (!m_meshRenderer) {
       auto r = btv::MeshRenderer::create();
@@ -126,10 +227,10 @@ private:
       m_meshSlots = 0;
     }
     const std::vector<btv::IsoSurface> surfaces = q.config.renderSurfaces();
-    if (m_meshScanGeneration != q.scanGeneration)
+    if (m_meshScan.lock() != q.scan)
       m_meshSlots = 0;
-    m_meshScanGeneration = q.scanGeneration;
-    survivors.clear();
+    m_meshScan = q.scan;
+    out.survivors.clear();
     for (std::size_t k = 0; k < surfaces.size(); ++k) {
       // Only a surface whose isovalue changed is extracted again.
       if (static_cast<int>(k) >= m_meshSlots || m_meshIso[k] != surfaces[k].value) {
@@ -138,35 +239,56 @@ private:
         m_meshIso[k] = surfaces[k].value;
         m_meshTriangles[k] = mesh.triangles();
       }
-      survivors.push_back(m_meshTriangles[k]);
+      out.survivors.push_back(m_meshTriangles[k]);
     }
     m_meshSlots = std::max(m_meshSlots, static_cast<int>(surfaces.size()));
-    return SceneRender::renderMesh(*m_meshRenderer, *q.volume, q.camera, q.config, q.width,
-                                   q.height, q.background);
+    if (!readback) {
+      auto frame = SceneRender::renderMeshToTexture(*m_meshRenderer, *q.volume, q.camera, q.config,
+                                                    q.width, q.height, q.background);
+      if (!frame)
+        return frame.error();
+      out.frame = frame.value();
+      return btv::Ok{};
+    }
+    auto image = SceneRender::renderMesh(*m_meshRenderer, *q.volume, q.camera, q.config, q.width,
+                                         q.height, q.background);
+    if (!image)
+      return image.error();
+    out.image = std::move(image).value();
+    return btv::Ok{};
   }
 
-  std::unique_ptr<btv::HeadlessContext> m_ctx;
+  std::unique_ptr<QOpenGLContext> m_ctx;
+  QOffscreenSurface *m_surface = nullptr;
   QString m_description, m_error;
-  std::unique_ptr<btv::Renderer> m_renderer;
-  std::uint64_t m_uploadedGeneration = 0;
+  std::vector<Resident> m_resident;
+  std::map<int, std::weak_ptr<const btv::BTVolume>> m_shows; ///< per view: the volume it shows
+  std::set<int> m_meshUsers;                                 ///< views showing marching cubes
+  std::uint64_t m_uploads = 0;
   std::unique_ptr<btv::MeshRenderer> m_meshRenderer;
-  std::uint64_t m_meshScanGeneration = 0;
+  std::weak_ptr<const btv::ScalarVolume> m_meshScan;
   std::array<float, btv::kMaxSurfaces> m_meshIso{};
   std::array<std::size_t, btv::kMaxSurfaces> m_meshTriangles{};
   int m_meshSlots = 0; ///< slots holding meshes of m_meshIso
 };
 
 RenderWorker::RenderWorker(QObject *parent)
-    : QObject(parent), m_engine(std::make_unique<Engine>()) {
+    : QObject(parent), m_engine(std::make_unique<Engine>()),
+      m_surface(std::make_unique<QOffscreenSurface>()) {
   static const int registered = qRegisterMetaType<btview::FrameResult>();
   (void)registered;
+  // The surface is made here, on the GUI thread, as Qt requires; the context is made current
+  // with it on the render thread.
+  if (QOpenGLContext *share = QOpenGLContext::globalShareContext())
+    m_surface->setFormat(share->format());
+  m_surface->create();
   m_thread.setObjectName(QStringLiteral("btview render"));
   m_context = new threads::Mailbox;
   m_context->moveToThread(&m_thread);
   connect(&m_thread, &QThread::finished, m_context, &QObject::deleteLater);
   m_thread.start();
-  m_context->post([this] {
-    const QString error = m_engine->start();
+  m_context->post([this, surface = m_surface.get()] {
+    const QString error = m_engine->start(surface);
     if (error.isEmpty())
       m_weightCapacity = btv::weightCapacityBytes();
     {
@@ -185,32 +307,78 @@ RenderWorker::~RenderWorker() {
   m_thread.wait();
 }
 
-void RenderWorker::submit(FrameRequest request) {
-  const std::lock_guard lock(m_mutex);
-  m_pending = std::move(request);
-  if (m_scheduled)
-    return;
-  m_scheduled = true;
-  m_context->post([this] { renderPending(); });
+int RenderWorker::addClient() {
+  const int client = m_nextClient++;
+  m_clients.insert(client);
+  return client;
 }
 
-void RenderWorker::renderPending() {
+void RenderWorker::removeClient(int client) {
+  m_clients.remove(client);
+  {
+    const std::lock_guard lock(m_mutex);
+    m_pending.erase(client);
+    std::erase(m_turns, client);
+  }
+  m_context->post([this, client] {
+    m_engine->release(client);
+    const std::lock_guard lock(m_mutex);
+    noteGpuState();
+  });
+}
+
+void RenderWorker::noteGpuState() {
+  m_clientBytes = m_engine->clientBytes();
+  m_totalBytes = m_engine->gpuBytes();
+  m_uploads = m_engine->uploads();
+}
+
+void RenderWorker::submit(FrameRequest request) {
+  const std::lock_guard lock(m_mutex);
+  const int client = request.client;
+  if (m_pending.find(client) == m_pending.end())
+    m_turns.push_back(client);
+  m_pending.insert_or_assign(client, std::move(request));
+  schedule();
+}
+
+void RenderWorker::schedule() {
+  if (m_scheduled || m_turns.empty())
+    return;
+  m_scheduled = true;
+  m_context->post([this] { renderNext(); });
+}
+
+void RenderWorker::renderNext() {
   std::optional<FrameRequest> request;
   {
     const std::lock_guard lock(m_mutex);
-    request.swap(m_pending);
     m_scheduled = false;
-    m_rendering = request.has_value();
+    if (!m_turns.empty()) {
+      const int client = m_turns.front();
+      m_turns.erase(m_turns.begin());
+      auto it = m_pending.find(client);
+      request = std::move(it->second);
+      m_pending.erase(it);
+      m_rendering = client;
+    }
   }
   if (!request)
     return;
-  FrameResult result = m_engine->render(*request);
-  m_gpuBytes = result.gpuBytes;
+  FrameResult result = m_engine->render(*request, false);
   {
     const std::lock_guard lock(m_mutex);
-    m_rendering = false;
+    m_rendering = 0;
+    noteGpuState();
+    schedule(); // the next view's turn, after whatever else was posted meanwhile
   }
-  m_inbox.post([this, result = std::move(result)] { emit frameReady(result); });
+  m_inbox.post([this, result = std::move(result)] {
+    if (!m_clients.contains(result.client)) {
+      discard(result.frame); // its view is gone
+      return;
+    }
+    emit frameReady(result);
+  });
 }
 
 btv::Result<QImage> RenderWorker::renderAndWait(FrameRequest request,
@@ -222,8 +390,11 @@ btv::Result<QImage> RenderWorker::renderAndWait(FrameRequest request,
   auto promise = std::make_shared<std::promise<FrameResult>>();
   std::future<FrameResult> future = promise->get_future();
   m_context->post([this, promise, request = std::move(request)] {
-    FrameResult result = m_engine->render(request);
-    m_gpuBytes = result.gpuBytes;
+    FrameResult result = m_engine->render(request, true);
+    {
+      const std::lock_guard lock(m_mutex);
+      noteGpuState();
+    }
     promise->set_value(std::move(result));
   });
   while (future.wait_for(std::chrono::milliseconds(10)) != std::future_status::ready) {
@@ -233,16 +404,23 @@ btv::Result<QImage> RenderWorker::renderAndWait(FrameRequest request,
       cancel->cancel();
   }
   FrameResult result = future.get();
-  if (result.image.isNull())
+  if (!result.ok)
     return btv::makeError(result.error.toStdString());
   return std::move(result.image);
 }
 
-void RenderWorker::release() {
-  m_context->post([this] {
-    m_engine->release();
-    m_gpuBytes = 0;
+void RenderWorker::release(int client) {
+  m_context->post([this, client] {
+    m_engine->release(client);
+    const std::lock_guard lock(m_mutex);
+    noteGpuState();
   });
+}
+
+void RenderWorker::discard(const GpuFrame &frame) {
+  if (frame.texture == 0 && frame.fence == nullptr)
+    return;
+  m_context->post([this, frame] { m_engine->discard(frame); });
 }
 
 QString RenderWorker::glDescription() const {
@@ -250,9 +428,20 @@ QString RenderWorker::glDescription() const {
   return m_glDescription;
 }
 
-bool RenderWorker::busy() const {
+bool RenderWorker::busy(int client) const {
   const std::lock_guard lock(m_mutex);
-  return m_scheduled || m_rendering;
+  return m_rendering == client || m_pending.find(client) != m_pending.end();
+}
+
+std::uint64_t RenderWorker::gpuBytes() const {
+  const std::lock_guard lock(m_mutex);
+  return m_totalBytes;
+}
+
+std::uint64_t RenderWorker::gpuBytes(int client) const {
+  const std::lock_guard lock(m_mutex);
+  const auto it = m_clientBytes.find(client);
+  return it == m_clientBytes.end() ? 0 : it->second;
 }
 
 } // namespace btview

@@ -1,9 +1,11 @@
 #pragma once
 /// @file RenderWorker.h
-/// @brief A view's render thread. It owns a headless OpenGL context, the view's btv::Renderer
-/// (or marching-cubes btv::MeshRenderer) and their uploads, so that uploads, cull passes and
-/// frames, however slow the GPU, never block the GUI thread.
+/// @brief The window's render thread. It owns an OpenGL context in the views' share group, one
+/// btv::Renderer and upload per volume shown (whichever views show it) and the marching-cubes
+/// btv::MeshRenderer, so that uploads, cull passes and frames, however slow the GPU, never block
+/// the GUI thread. Frames stay on the GPU: each is a texture that the view's QOpenGLWidget draws.
 
+#include "SceneRender.h"
 #include "Threads.h"
 #include "ViewConfig.h"
 
@@ -16,16 +18,20 @@
 #include <QImage>
 #include <QMetaType>
 #include <QObject>
+#include <QSet>
 #include <QString>
 #include <QThread>
 
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <vector>
+
+class QOffscreenSurface;
 
 namespace btview {
 
@@ -44,13 +50,12 @@ struct FrameIdentity {
 /// @brief One frame to render: everything the render thread needs, copied (the volumes are
 /// shared and immutable).
 struct FrameRequest {
+  int client = 0; ///< the view it is for (RenderWorker::addClient)
   FrameIdentity identity;
+  /// The volume and scan, shared: the render thread keeps one upload per volume, whichever
+  /// views show it, for as long as one of them does.
   std::shared_ptr<const btv::BTVolume> volume;
-  /// Generations rather than pointers identify what the GPU holds: a freed volume's address can
-  /// come back for the next one.
-  std::uint64_t volumeGeneration = 0;
   std::shared_ptr<const btv::ScalarVolume> scan; ///< for the marching-cubes reference
-  std::uint64_t scanGeneration = 0;
   ViewConfig config;
   btv::Camera camera;
   int width = 1, height = 1;
@@ -69,30 +74,39 @@ struct FrameRequest {
 
 /// @brief A rendered frame (or why there is none).
 struct FrameResult {
+  int client = 0;
   FrameIdentity identity; ///< what the frame shows, copied from its request
   btv::Camera camera;     ///< the pose it was rendered in (the orientation letters follow it)
   ViewConfig config;      ///< the surfaces it was rendered with
   bool proxy = false;
   std::uint64_t serial = 0;
   double scale = 1.0;
-  QImage image; ///< null when rendering failed
+  bool ok = false;
+  /// The image, on the GPU (interactive frames; owned by whoever receives the result: the view
+  /// draws it, then releases it in its context, or hands it back with RenderWorker::discard).
+  GpuFrame frame;
+  QImage image; ///< screenshots (RenderWorker::renderAndWait) read the image back instead
   QString error;
   std::vector<std::size_t> survivors; ///< surviving tetrahedra (or triangles) per surface
   double milliseconds = 0.0;          ///< render time on the render thread
-  std::uint64_t gpuBytes = 0;
 };
 
-/// @brief Renders frames on a thread of its own.
+/// @brief Renders the frames of all views on one thread, in one OpenGL context of the
+/// application's share group (Qt::AA_ShareOpenGLContexts), so that the views draw its textures.
 ///
-/// Only the newest frame counts: a frame submitted while another waits replaces it, so a fast
-/// drag on a slow GPU renders the latest camera rather than a backlog. Results arrive in the
-/// GUI thread through frameReady().
+/// Only the newest frame of each view counts: a frame submitted while another of the same view
+/// waits replaces it, so a fast drag on a slow GPU renders the latest camera rather than a
+/// backlog. Views take turns. Results arrive in the GUI thread through frameReady().
+///
+/// A volume is uploaded once, whichever views show it, and freed when no view shows it any more
+/// (or the views that did were hidden: release()).
 ///
 /// Usage:
 /// @code
-///   auto *worker = new RenderWorker(this);
-///   connect(worker, &RenderWorker::frameReady, this, &View::onFrame);
-///   worker->submit(request);                       // returns at once
+///   auto *worker = new RenderWorker(window);        // before any view is shown
+///   const int client = worker->addClient();
+///   connect(worker, &RenderWorker::frameReady, view, &View::onFrame); // filters by client
+///   worker->submit(request);                        // request.client = client; returns at once
 ///   btv::Result<QImage> shot = worker->renderAndWait(big); // screenshots
 /// @endcode
 class RenderWorker : public QObject {
@@ -106,25 +120,37 @@ public:
   RenderWorker(const RenderWorker &) = delete;
   RenderWorker &operator=(const RenderWorker &) = delete;
 
-  /// Queues a frame, replacing one that has not started yet.
+  /// A new view: the id its requests carry.
+  int addClient();
+  /// A view goes: its queued frame is dropped, what only it showed is freed, and frames still
+  /// on their way to it are discarded.
+  void removeClient(int client);
+
+  /// Queues a frame, replacing one of the same view that has not started yet.
   void submit(FrameRequest request);
-  /// Renders a frame after the queued ones and waits for it (screenshots). Meanwhile `poll`, when
-  /// given, is called every few milliseconds with the fraction done: it processes events and
-  /// returns false to cancel. Without it, events other than user input are processed, so that
-  /// the window keeps painting.
+  /// Renders a frame after the queued ones and waits for it, reading it back (screenshots).
+  /// Meanwhile `poll`, when given, is called every few milliseconds with the fraction done: it
+  /// processes events and returns false to cancel. Without it, events other than user input
+  /// are processed, so that the window keeps painting.
   btv::Result<QImage> renderAndWait(FrameRequest request,
                                     const std::function<bool(double)> &poll = {});
-  /// Frees the GPU buffers (for a hidden view); the next frame uploads again.
-  void release();
+  /// The view is hidden: what only it showed leaves the GPU; its next frame uploads again.
+  void release(int client);
+  /// Deletes a frame's texture on the render thread (a view that never drew it).
+  void discard(const GpuFrame &frame);
   /// The context's GL_VERSION and GL_RENDERER, once created (empty before; thread-safe).
   [[nodiscard]] QString glDescription() const;
-  /// True while a frame is queued or being rendered.
-  [[nodiscard]] bool busy() const;
+  /// True while a frame of `client` is queued or being rendered.
+  [[nodiscard]] bool busy(int client) const;
   /// The most weight bytes one upload can hold on this context's GPU (0 until the context
   /// exists; see btv::weightCapacityBytes).
   [[nodiscard]] std::uint64_t weightCapacity() const { return m_weightCapacity.load(); }
-  /// Bytes of GPU buffers the render thread holds (after its last frame or release).
-  [[nodiscard]] std::uint64_t gpuBytes() const { return m_gpuBytes.load(); }
+  /// Bytes of GPU buffers the render thread holds, each upload counted once.
+  [[nodiscard]] std::uint64_t gpuBytes() const;
+  /// Bytes of GPU buffers of what `client` shows (shared with the views that show the same).
+  [[nodiscard]] std::uint64_t gpuBytes(int client) const;
+  /// Volumes uploaded so far (a second view of the same volume adds none).
+  [[nodiscard]] std::uint64_t uploads() const { return m_uploads.load(); }
 
 signals:
   void frameReady(const btview::FrameResult &result);
@@ -133,18 +159,27 @@ signals:
 
 private:
   class Engine; // lives on the render thread
-  void renderPending();
+  void renderNext();
+  void schedule();     // with m_mutex held
+  void noteGpuState(); // on the render thread, with m_mutex held
 
   QThread m_thread;
   threads::Mailbox *m_context = nullptr; ///< the render thread's work (lives there)
   threads::Mailbox m_inbox;              ///< frames and errors back to the GUI thread
   std::unique_ptr<Engine> m_engine;
+  std::unique_ptr<QOffscreenSurface> m_surface; ///< made on the GUI thread, current on the other
   mutable std::mutex m_mutex;
-  std::optional<FrameRequest> m_pending;
-  bool m_scheduled = false, m_rendering = false;
+  std::map<int, FrameRequest> m_pending; ///< the newest frame per view
+  std::vector<int> m_turns;              ///< views with a pending frame, oldest first
+  bool m_scheduled = false;
+  int m_rendering = 0; ///< the view whose frame is being rendered (0: none)
   QString m_glDescription;
-  std::atomic<std::uint64_t> m_gpuBytes{0};
+  std::map<int, std::uint64_t> m_clientBytes;
+  std::uint64_t m_totalBytes = 0;
+  QSet<int> m_clients; ///< GUI thread only
+  int m_nextClient = 1;
   std::atomic<std::uint64_t> m_weightCapacity{0};
+  std::atomic<std::uint64_t> m_uploads{0};
 };
 
 } // namespace btview

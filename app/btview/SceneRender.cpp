@@ -21,6 +21,27 @@ QImage filled(int width, int height, const QColor &background) {
   out.fill(background);
   return out;
 }
+
+btv::RenderOptions options(const ViewConfig &config, int width, int height,
+                           const QColor &background) {
+  btv::RenderOptions o;
+  o.width = width;
+  o.height = height;
+  o.surfaces = config.renderSurfaces();
+  o.phong = config.phong;
+  o.background = rgba(background);
+  return o;
+}
+
+btv::Camera withProjection(const btv::Camera &camera, const ViewConfig &config) {
+  btv::Camera cam = camera;
+  cam.perspective = config.perspective;
+  return cam;
+}
+
+GpuFrame gpuFrame(const btv::RenderedImage &image) {
+  return GpuFrame{image.texture, image.fence, image.width, image.height};
+}
 } // namespace
 
 btv::Result<QImage> SceneRender::render(btv::Renderer &renderer, const btv::Camera &camera,
@@ -28,27 +49,39 @@ btv::Result<QImage> SceneRender::render(btv::Renderer &renderer, const btv::Came
                                         const QColor &background,
                                         std::vector<std::size_t> *survivors,
                                         const btv::PixelRect &tile) {
-  btv::RenderOptions o;
-  o.width = width;
-  o.height = height;
+  btv::RenderOptions o = options(config, width, height, background);
   o.tile = tile;
-  o.surfaces = config.renderSurfaces();
-  o.phong = config.phong;
-  o.background = rgba(background);
   if (survivors)
     survivors->clear();
   if (o.surfaces.empty()) {
     return filled(tile.empty() ? width : tile.width, tile.empty() ? height : tile.height,
                   background);
   }
-  btv::Camera cam = camera;
-  cam.perspective = config.perspective;
-  auto img = renderer.render(cam, o);
+  auto img = renderer.render(withProjection(camera, config), o);
   if (!img)
     return img.error();
   if (survivors)
     *survivors = img->survivors;
   return toImage(img.value());
+}
+
+btv::Result<GpuFrame> SceneRender::renderToTexture(btv::Renderer &renderer,
+                                                   const btv::Camera &camera,
+                                                   const ViewConfig &config, int width, int height,
+                                                   const QColor &background,
+                                                   std::vector<std::size_t> *survivors) {
+  btv::RenderOptions o = options(config, width, height, background);
+  o.toTexture = true;
+  if (survivors)
+    survivors->clear();
+  if (o.surfaces.empty())
+    return GpuFrame{0, nullptr, width, height};
+  auto img = renderer.render(withProjection(camera, config), o);
+  if (!img)
+    return img.error();
+  if (survivors)
+    *survivors = img->survivors;
+  return gpuFrame(img.value());
 }
 
 btv::Result<QImage> SceneRender::renderTiled(btv::Renderer &renderer, const btv::Camera &camera,
@@ -86,14 +119,30 @@ btv::Result<QImage> SceneRender::renderMesh(btv::MeshRenderer &meshes, const btv
   if (surfaces.empty()) {
     return filled(width, height, background);
   }
-  btv::Camera cam = camera;
-  cam.perspective = config.perspective;
-  auto image = meshes.render(btv::viewMatrices(cam, volume, width, height),
-                             volume.latticeOffset().cast<float>(), surfaces, width, height,
-                             rgba(background), config.phong);
+  auto image =
+      meshes.render(btv::viewMatrices(withProjection(camera, config), volume, width, height),
+                    volume.latticeOffset().cast<float>(), surfaces, width, height, rgba(background),
+                    config.phong);
   if (!image)
     return image.error();
   return toImage(image.value());
+}
+
+btv::Result<GpuFrame> SceneRender::renderMeshToTexture(btv::MeshRenderer &meshes,
+                                                       const btv::BTVolume &volume,
+                                                       const btv::Camera &camera,
+                                                       const ViewConfig &config, int width,
+                                                       int height, const QColor &background) {
+  const std::vector<btv::IsoSurface> surfaces = config.renderSurfaces();
+  if (surfaces.empty())
+    return GpuFrame{0, nullptr, width, height};
+  auto image =
+      meshes.render(btv::viewMatrices(withProjection(camera, config), volume, width, height),
+                    volume.latticeOffset().cast<float>(), surfaces, width, height, rgba(background),
+                    config.phong, true);
+  if (!image)
+    return image.error();
+  return gpuFrame(image.value());
 }
 
 QImage SceneRender::toImage(const btv::RenderedImage &image) {

@@ -29,6 +29,15 @@ namespace btview {
 ///   SceneRender::setMetadata(png, SceneRender::metadata(scanName, config, camera));
 ///   png.save("view.png");
 /// @endcode
+/// @brief A frame left on the GPU for a view to draw (btv::RenderOptions::toTexture): a texture
+/// of the share group and the fence that signals its completion. No texture when no surface is
+/// visible: the view shows its background.
+struct GpuFrame {
+  unsigned texture = 0;
+  void *fence = nullptr;
+  int width = 0, height = 0;
+};
+
 class SceneRender {
 public:
   /// The error message of a tiled render that was cancelled.
@@ -58,6 +67,18 @@ public:
   static btv::Result<QImage> renderMesh(btv::MeshRenderer &meshes, const btv::BTVolume &volume,
                                         const btv::Camera &camera, const ViewConfig &config,
                                         int width, int height, const QColor &background);
+
+  /// Renders like render() (one tile) or renderMesh() (with `meshes`), leaving the image in a
+  /// texture: the interactive views' path, with no readback.
+  static btv::Result<GpuFrame> renderToTexture(btv::Renderer &renderer, const btv::Camera &camera,
+                                               const ViewConfig &config, int width, int height,
+                                               const QColor &background,
+                                               std::vector<std::size_t> *survivors = nullptr);
+  static btv::Result<GpuFrame> renderMeshToTexture(btv::MeshRenderer &meshes,
+                                                   const btv::BTVolume &volume,
+                                                   const btv::Camera &camera,
+                                                   const ViewConfig &config, int width, int height,
+                                                   const QColor &background);
 
   /// The renderer's RGBA rows (top-down, straight alpha) as a QImage that owns its pixels.
   static QImage toImage(const btv::RenderedImage &image);

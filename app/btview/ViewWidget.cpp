@@ -2,9 +2,13 @@
 
 #include "OrientationMarker.h"
 
+#include <QCoreApplication>
 #include <QLocale>
 #include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLExtraFunctions>
 #include <QPainter>
+#include <QSurfaceFormat>
 #include <QWheelEvent>
 
 #include <glm/trigonometric.hpp>
@@ -13,25 +17,44 @@
 
 namespace btview {
 
-ViewWidget::ViewWidget(QWidget *parent) : QWidget(parent), m_worker(new RenderWorker(this)) {
+ViewWidget::ViewWidget(RenderWorker *worker, QWidget *parent)
+    : QOpenGLWidget(parent), m_worker(worker), m_client(worker->addClient()) {
   setMinimumSize(64, 64);
   setFocusPolicy(Qt::ClickFocus);
-  setAttribute(Qt::WA_OpaquePaintEvent);
   m_settle.setSingleShot(true);
   m_settle.setInterval(300);
   connect(&m_settle, &QTimer::timeout, this, [this] {
     m_interacting = false;
     invalidate(); // the full-resolution frame
   });
-  connect(m_worker, &RenderWorker::frameReady, this, &ViewWidget::onFrame);
-  connect(m_worker, &RenderWorker::failed, this, [this](const QString &message) {
+  connect(worker, &RenderWorker::frameReady, this, &ViewWidget::onFrame);
+  connect(worker, &RenderWorker::failed, this, [this](const QString &message) {
     m_error = message;
     emit renderError(message);
     update();
   });
 }
 
-ViewWidget::~ViewWidget() = default;
+void ViewWidget::configureOpenGl() {
+  QSurfaceFormat format;
+  format.setVersion(4, 3);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setDepthBufferSize(24);
+  format.setStencilBufferSize(8);
+  QSurfaceFormat::setDefaultFormat(format);
+  QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+}
+
+ViewWidget::~ViewWidget() {
+  dropImage();
+  if (context()) {
+    makeCurrent();
+    m_blitter.destroy();
+    doneCurrent();
+  }
+  if (m_worker)
+    m_worker->removeClient(m_client);
+}
 
 void ViewWidget::beginInteraction() {
   m_interacting = true;
@@ -51,10 +74,9 @@ FrameIdentity ViewWidget::identity() const {
 FrameRequest ViewWidget::request(int width, int height, const QColor &background) const {
   FrameRequest q;
   q.identity = identity();
+  q.client = m_client;
   q.volume = m_content.volume;
-  q.volumeGeneration = m_volumeGeneration;
   q.scan = m_content.scan;
-  q.scanGeneration = m_scanGeneration;
   q.config = m_config;
   q.camera = m_camera;
   q.width = width;
@@ -66,7 +88,7 @@ FrameRequest ViewWidget::request(int width, int height, const QColor &background
 void ViewWidget::invalidate() {
   update();
   // Hidden views render when they are shown again.
-  if (!m_content.volume || !isVisible())
+  if (!m_content.volume || !isVisible() || !m_worker)
     return;
   const qreal dpr = devicePixelRatioF();
   // While interacting, a drag whose exact frames take longer than kProxyAboveMs draws the
@@ -89,31 +111,52 @@ void ViewWidget::invalidate() {
   m_worker->submit(std::move(q));
 }
 
+void ViewWidget::releaseFrame(const GpuFrame &frame) {
+  if (frame.texture == 0 && frame.fence == nullptr)
+    return;
+  if (context()) {
+    // In this context, after its own draws of the texture.
+    makeCurrent();
+    btv::releaseFrameTexture(frame.texture, frame.fence);
+    doneCurrent();
+  } else if (m_worker) {
+    m_worker->discard(frame); // never drawn here
+  }
+}
+
 void ViewWidget::dropImage() {
-  m_image = QImage();
+  releaseFrame(m_frame);
+  m_frame = GpuFrame{};
+  m_hasFrame = false;
+  m_frameSize = QSize();
   m_shown = FrameResult{};
   m_frameScale = 1.0;
 }
 
 void ViewWidget::onFrame(const FrameResult &result) {
+  if (result.client != m_client)
+    return; // another view's
   if (!(result.identity == identity())) {
     // Rendered for a scan, volume or filter the view no longer names: never shown. The frame
     // of what it names now is queued behind it.
+    releaseFrame(result.frame);
     ++m_stats.dropped;
     return;
   }
   m_shownSerial = result.serial;
-  if (result.image.isNull()) {
+  if (!result.ok) {
     // Failures are shown, not retried in a loop; the next change tries again. The previous
     // frame goes: the message is about what the view names now.
     dropImage();
     m_error = result.error;
     emit renderError(m_error);
   } else {
-    m_image = result.image;
-    m_image.setDevicePixelRatio(devicePixelRatioF() * result.scale);
+    releaseFrame(m_frame);
+    m_frame = result.frame;
+    m_hasFrame = true;
+    m_frameSize = QSize(result.frame.width, result.frame.height);
     m_shown = result;
-    m_shown.image = QImage();
+    m_shown.frame = GpuFrame{};
     m_frameScale = result.scale;
     m_stats.survivors = result.survivors;
     m_stats.milliseconds = result.milliseconds;
@@ -130,17 +173,73 @@ void ViewWidget::onFrame(const FrameResult &result) {
   emit frameRendered(this);
 }
 
-void ViewWidget::paintEvent(QPaintEvent *) {
-  QPainter painter(this);
-  painter.fillRect(rect(), m_background);
+void ViewWidget::initializeGL() {
+  m_blitter.create();
+}
+
+void ViewWidget::resizeGL(int, int) {
+  invalidate();
+}
+
+void ViewWidget::waitForFrame(QOpenGLExtraFunctions &gl) {
+  if (!m_frame.fence)
+    return;
+  // The render thread flushed its commands; this context's GPU queue waits for them, the GUI
+  // thread does not.
+  const auto sync = static_cast<GLsync>(m_frame.fence);
+  gl.glWaitSync(sync, 0, GL_TIMEOUT_IGNORED);
+  gl.glDeleteSync(sync);
+  m_frame.fence = nullptr;
+}
+
+void ViewWidget::paintGL() {
+  QOpenGLExtraFunctions *gl = context()->extraFunctions();
+  gl->glClearColor(static_cast<float>(m_background.redF()),
+                   static_cast<float>(m_background.greenF()),
+                   static_cast<float>(m_background.blueF()), 1.0f);
+  gl->glClear(GL_COLOR_BUFFER_BIT);
   // Only a frame of what the view names now is drawn (onFrame drops the others, and a new scan,
   // volume or filter forgets the frame on screen; this is the last guard).
-  const bool drawn = m_content.volume && !m_image.isNull() && m_shown.identity == identity();
-  if (drawn) {
+  const bool drawn = m_content.volume && m_hasFrame && m_shown.identity == identity();
+  if (drawn && m_frame.texture != 0 && m_blitter.isCreated()) {
+    waitForFrame(*gl);
     // The last frame stays up, scaled to the view, until the next one arrives.
-    painter.setRenderHint(QPainter::SmoothPixmapTransform, true);
-    painter.drawImage(QRectF(rect()), m_image);
+    m_blitter.bind();
+    m_blitter.blit(m_frame.texture, QMatrix4x4(), QOpenGLTextureBlitter::OriginBottomLeft);
+    m_blitter.release();
   }
+  paintOverlay();
+}
+
+QImage ViewWidget::readFrame() {
+  if (!m_hasFrame || !context())
+    return {};
+  if (m_frame.texture == 0) { // a blank frame: the background alone
+    QImage blank(m_frameSize, QImage::Format_RGBA8888);
+    blank.fill(m_background);
+    return blank;
+  }
+  makeCurrent();
+  QOpenGLExtraFunctions *gl = context()->extraFunctions();
+  waitForFrame(*gl);
+  GLuint fbo = 0;
+  gl->glGenFramebuffers(1, &fbo);
+  gl->glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  gl->glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_frame.texture,
+                             0);
+  QImage image(m_frameSize, QImage::Format_RGBA8888);
+  gl->glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl->glReadPixels(0, 0, m_frameSize.width(), m_frameSize.height(), GL_RGBA, GL_UNSIGNED_BYTE,
+                   image.bits());
+  gl->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+  gl->glDeleteFramebuffers(1, &fbo);
+  doneCurrent();
+  return image.mirrored(); // GL's rows run from the bottom
+}
+
+void ViewWidget::paintOverlay() {
+  QPainter painter(this);
+  const bool drawn = m_content.volume && m_hasFrame && m_shown.identity == identity();
   const int captionHeight =
       m_caption.isEmpty() ? 0 : painter.fontMetrics().height() * (m_caption.count('\n') + 1) + 4;
   // The letters follow the pose of the frame on screen, not the camera it is moving to.
@@ -181,23 +280,22 @@ void ViewWidget::paintEvent(QPaintEvent *) {
   }
 }
 
-void ViewWidget::resizeEvent(QResizeEvent *) {
-  invalidate();
-}
-
-void ViewWidget::showEvent(QShowEvent *) {
-  if (m_released || m_shownSerial != m_serial || m_image.isNull()) {
+void ViewWidget::showEvent(QShowEvent *event) {
+  QOpenGLWidget::showEvent(event);
+  if (m_released || m_shownSerial != m_serial || !m_hasFrame) {
     m_released = false;
     invalidate();
   }
 }
 
 void ViewWidget::hideEvent(QHideEvent *event) {
+  QOpenGLWidget::hideEvent(event);
   // A view hidden by the layout (not a minimised window) gives its GPU buffers back; showing it
   // again uploads anew.
   if (event->spontaneous() || !m_content.volume)
     return;
-  m_worker->release();
+  if (m_worker)
+    m_worker->release(m_client);
   m_released = true;
 }
 
@@ -207,8 +305,6 @@ void ViewWidget::setContent(ViewContent content, const ViewConfig &config, bool 
                      !(content.choice == m_content.choice);
   if (other)
     ++m_volumeGeneration;
-  if (content.scan != m_content.scan)
-    ++m_scanGeneration;
   m_content = std::move(content);
   m_config = config;
   if (other) {
@@ -284,6 +380,8 @@ btv::Result<QImage> ViewWidget::renderOffscreen(int width, int height, const QCo
         tr("screenshot: %1x%2 is outside 1..16384").arg(width).arg(height).toStdString());
   FrameRequest q = request(width, height, background);
   q.maxTile = maxTile;
+  if (!m_worker)
+    return btv::makeError(tr("screenshot: the renderer has stopped").toStdString());
   return m_worker->renderAndWait(std::move(q), poll);
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file ViewWidget.h
-/// @brief One 3D view: shows what its render thread (RenderWorker) renders, with mouse camera
-/// control and the orientation overlay.
+/// @brief One 3D view, a QOpenGLWidget: draws the textures that the window's render thread
+/// (RenderWorker) renders, with mouse camera control and the orientation overlay.
 
 #include "RenderWorker.h"
 #include "ViewConfig.h"
@@ -11,12 +11,16 @@
 #include "render/Renderer.h"
 
 #include <QImage>
+#include <QOpenGLTextureBlitter>
+#include <QOpenGLWidget>
 #include <QPoint>
+#include <QPointer>
 #include <QTimer>
-#include <QWidget>
 
 #include <memory>
 #include <vector>
+
+class QOpenGLExtraFunctions;
 
 namespace btview {
 
@@ -32,8 +36,9 @@ struct ViewContent {
   FilterChoice choice;
 };
 
-/// @brief Shows a BT volume's isosurfaces (or the marching-cubes reference), rendered by the
-/// view's RenderWorker on a thread of its own, and paints them with the overlay. The GUI thread
+/// @brief Shows a BT volume's isosurfaces (or the marching-cubes reference), rendered on the
+/// window's render thread (RenderWorker) into textures of the application's OpenGL share group,
+/// which paintGL() draws under the overlay: no frame is read back to the CPU. The GUI thread
 /// never waits for the GPU: a new camera, configuration or size queues a frame, and the last
 /// frame of the same scan and filter stays on screen until the new one arrives. Every frame
 /// carries the identity of what it was rendered from (FrameIdentity); the view draws it only
@@ -42,22 +47,26 @@ struct ViewContent {
 /// outpaces the exact frames (over 100 ms each) the view draws a marked preview, the
 /// flying-edges mesh of the scan, and the exact frame once the drag settles. The orientation
 /// letters always follow the pose of the frame on screen. Moving an isovalue reruns the cull pass
-/// for that surface only (the renderer caches the others).
+/// for that surface only (the renderer caches the others). Views of the same volume share its
+/// upload.
 ///
 /// Mouse: left drag rotates, right or middle drag (or Shift + left) pans, the wheel zooms,
 /// a double click resets the camera.
 ///
 /// Usage:
 /// @code
-///   auto *view = new ViewWidget(parent);
+///   auto *view = new ViewWidget(renderWorker, parent);
 ///   view->setContent({volume, scan, scanId, name, choice}, config, true);
 ///   QImage big = view->renderOffscreen(4096, 4096, Qt::transparent).value();
 /// @endcode
-class ViewWidget : public QWidget {
+class ViewWidget : public QOpenGLWidget {
   Q_OBJECT
 
 public:
-  explicit ViewWidget(QWidget *parent = nullptr);
+  ViewWidget(RenderWorker *worker, QWidget *parent = nullptr);
+  /// Before the QApplication exists: OpenGL 4.3 core for every context, and one share group
+  /// (Qt::AA_ShareOpenGLContexts), so that the views draw the render thread's textures.
+  static void configureOpenGl();
   ~ViewWidget() override;
 
   /// Shows `content` with `config` in one step (a null volume clears the view). `resetCamera`
@@ -89,14 +98,18 @@ public:
   btv::Result<QImage> renderOffscreen(int width, int height, const QColor &background,
                                       int maxTile = 2048,
                                       const std::function<bool(double)> &poll = {});
-  /// The last image shown (without the overlay); null when the view has no frame of what it
-  /// names now.
-  [[nodiscard]] const QImage &lastImage() const { return m_image; }
+  /// True when a frame of what the view names now is on screen.
+  [[nodiscard]] bool hasFrame() const { return m_hasFrame; }
+  /// The frame on screen, in pixels (the view's size times its scale).
+  [[nodiscard]] QSize frameSize() const { return m_frameSize; }
+  /// Reads the frame on screen back from the GPU (without the overlay; null without a frame).
+  /// For tests and diagnostics: drawing never reads back.
+  [[nodiscard]] QImage readFrame();
   /// What the view names now, and what its frame on screen was rendered from.
   [[nodiscard]] FrameIdentity identity() const;
   [[nodiscard]] const FrameIdentity &shownIdentity() const { return m_shown.identity; }
   /// True when the frame on screen is the interactive preview, not the exact ray-cast.
-  [[nodiscard]] bool showingProxy() const { return !m_image.isNull() && m_shown.proxy; }
+  [[nodiscard]] bool showingProxy() const { return m_hasFrame && m_shown.proxy; }
   /// The pose of the frame on screen (the orientation letters are drawn for it).
   [[nodiscard]] const btv::Camera &shownCamera() const { return m_shown.camera; }
   /// Drag frames slower than this (exact, full resolution) are replaced by the preview.
@@ -117,14 +130,13 @@ public:
   /// drawn as a preview (over kProxyAboveMs) or at a reduced resolution.
   [[nodiscard]] double fullFrameMs() const { return m_fullFrameMs; }
   [[nodiscard]] double frameScale() const { return m_frameScale; }
-  /// GL_VERSION and GL_RENDERER of the render thread's context, once created.
-  [[nodiscard]] QString glDescription() const { return m_worker->glDescription(); }
   /// True while a frame is queued or being rendered.
-  [[nodiscard]] bool rendering() const { return m_worker->busy(); }
-  /// The most weight bytes this view's GPU can hold in one upload (0 while unknown).
-  [[nodiscard]] std::uint64_t weightCapacity() const { return m_worker->weightCapacity(); }
-  /// Bytes of GPU buffers this view holds now (none once a hidden view has released them).
-  [[nodiscard]] std::uint64_t gpuBytes() const { return m_worker->gpuBytes(); }
+  [[nodiscard]] bool rendering() const { return m_worker && m_worker->busy(m_client); }
+  /// Bytes of GPU buffers of what this view shows now, shared with the views that show the same
+  /// (none once a hidden view has released them).
+  [[nodiscard]] std::uint64_t gpuBytes() const {
+    return m_worker ? m_worker->gpuBytes(m_client) : 0;
+  }
 
 signals:
   void activated(btview::ViewWidget *view);
@@ -134,8 +146,9 @@ signals:
   void renderError(const QString &message);
 
 protected:
-  void paintEvent(QPaintEvent *event) override;
-  void resizeEvent(QResizeEvent *event) override;
+  void initializeGL() override;
+  void paintGL() override;
+  void resizeGL(int width, int height) override;
   void showEvent(QShowEvent *event) override;
   void hideEvent(QHideEvent *event) override;
   void mousePressEvent(QMouseEvent *event) override;
@@ -150,17 +163,26 @@ private:
   void onFrame(const FrameResult &result);
   /// Forgets the frame on screen (it shows something the view no longer names).
   void dropImage();
+  /// Frees a frame's texture: in this view's context where it has one, else on the render thread.
+  void releaseFrame(const GpuFrame &frame);
+  /// Makes this context wait (on the GPU) for the render thread's commands of the frame shown.
+  void waitForFrame(QOpenGLExtraFunctions &gl);
+  /// Draws the overlay (caption, letters, scan name, messages) with QPainter.
+  void paintOverlay();
 
-  RenderWorker *m_worker = nullptr;
+  QPointer<RenderWorker> m_worker;
+  int m_client = 0;
   ViewContent m_content;
-  std::uint64_t m_scanGeneration = 1;
   std::uint64_t m_volumeGeneration = 1;
-  FrameResult m_shown; ///< what the frame on screen is (its image is in m_image)
+  FrameResult m_shown; ///< what the frame on screen is (its texture is in m_frame)
   ViewConfig m_config;
   btv::Camera m_camera;
   btv::StandardView m_standard = btv::StandardView::Anterior;
   double m_azimuth = 0.0, m_elevation = 0.0, m_zoom = 1.0;
-  QImage m_image;
+  GpuFrame m_frame; ///< the texture on screen (none for a blank frame)
+  bool m_hasFrame = false;
+  QSize m_frameSize;
+  QOpenGLTextureBlitter m_blitter;
   std::uint64_t m_serial = 0, m_shownSerial = 0; ///< the last frame queued, and shown
   bool m_active = false, m_released = false;
   QString m_caption, m_placeholder, m_error;

@@ -4,10 +4,11 @@
 #include "CommandLine.h"
 #include "MainWindow.h"
 
+#include "ViewWidget.h"
+
 #include <QApplication>
 #include <QCoreApplication>
 #include <QGuiApplication>
-#include <QSurfaceFormat>
 
 #include <cstdio>
 
@@ -39,11 +40,7 @@ int main(int argc, char **argv) {
     return btview::BatchMode::run(cl);
   }
 
-  QSurfaceFormat format;
-  format.setVersion(4, 3);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  QSurfaceFormat::setDefaultFormat(format);
+  btview::ViewWidget::configureOpenGl();
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("BTView"));
   QApplication::setApplicationName(QStringLiteral("btview"));

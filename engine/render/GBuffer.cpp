@@ -5,6 +5,8 @@
 
 #include <epoxy/gl.h>
 
+#include <atomic>
+
 #include <algorithm>
 #include <limits>
 #include <string>
@@ -146,13 +148,57 @@ void readTopDown(int width, int height, GLenum format, GLenum type, int channels
 }
 } // namespace
 
+namespace {
+std::atomic<std::uint64_t> g_readbacks{0};
+} // namespace
+
+std::uint64_t readbackCount() {
+  return g_readbacks.load();
+}
+
+void releaseFrameTexture(unsigned texture, void *fence) {
+  if (fence)
+    glDeleteSync(static_cast<GLsync>(fence));
+  if (texture) {
+    const GLuint t = texture;
+    glDeleteTextures(1, &t);
+  }
+}
+
+void GBuffer::copyColor(unsigned &texture, void *&fence) const {
+  const Gl &g = *m_gl;
+  GLuint t = 0, fbo = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, g.width, g.height);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
+  glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 0);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, g.shadeFbo);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glBlitFramebuffer(0, 0, g.width, g.height, 0, 0, g.width, g.height, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &fbo);
+  texture = t;
+  fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  glFlush();
+}
+
 void GBuffer::readColor(std::uint8_t *out) const {
+  ++g_readbacks;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m_gl->shadeFbo);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   readTopDown(m_gl->width, m_gl->height, GL_RGBA, GL_UNSIGNED_BYTE, 4, out);
 }
 
 void GBuffer::readDistance(int k, float *out) const {
+  ++g_readbacks;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m_gl->fbo[k]);
   glReadBuffer(GL_COLOR_ATTACHMENT1);
   readTopDown(m_gl->width, m_gl->height, GL_RED, GL_FLOAT, 1, out);

@@ -48,6 +48,11 @@ public:
   /// Reads the shaded colour target, RGBA8 rows from the top, into `out` (width x height x 4).
   /// The one readback of both renderers.
   void readColor(std::uint8_t *out) const;
+  /// Copies the shaded colour target into a new texture (linear filtering, rows from the
+  /// bottom) and returns it with a fence that signals when the copy is done (see
+  /// RenderedImage::texture). The commands are flushed, so that another context of the share
+  /// group can wait for the fence.
+  void copyColor(unsigned &texture, void *&fence) const;
   /// Reads slot k's distance, rows from the top, into `out` (width x height floats).
   void readDistance(int k, float *out) const;
 

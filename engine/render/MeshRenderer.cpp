@@ -90,7 +90,8 @@ std::uint64_t MeshRenderer::gpuBytes() const {
 
 Result<RenderedImage> MeshRenderer::render(const ViewMatrices &vm, const Eigen::Vector3f &offset,
                                            const std::vector<IsoSurface> &surfaces, int w, int h,
-                                           const Eigen::Vector4f &background, bool phong) {
+                                           const Eigen::Vector4f &background, bool phong,
+                                           bool toTexture) {
   Gl &g = *m_gl;
   if (surfaces.empty() || surfaces.size() > static_cast<std::size_t>(kMaxSurfaces))
     return makeError("mesh renderer: give 1 to 4 surfaces");
@@ -125,12 +126,18 @@ Result<RenderedImage> MeshRenderer::render(const ViewMatrices &vm, const Eigen::
   RenderedImage out;
   out.width = w;
   out.height = h;
-  out.rgba.resize(static_cast<std::size_t>(w) * h * 4);
-  g.gbuffer->readColor(out.rgba.data());
+  if (toTexture) {
+    g.gbuffer->copyColor(out.texture, out.fence);
+  } else {
+    out.rgba.resize(static_cast<std::size_t>(w) * h * 4);
+    g.gbuffer->readColor(out.rgba.data());
+  }
   glBindVertexArray(0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (auto s = glStatus("mesh renderer"); !s)
+  if (auto s = glStatus("mesh renderer"); !s) {
+    releaseFrameTexture(out.texture, out.fence);
     return s.error();
+  }
   return out;
 }
 

@@ -43,10 +43,12 @@ public:
   void setMesh(int slot, const Mesh &mesh);
   /// Renders slots 0..surfaces.size()-1. `matrices` are the BT volume's (viewMatrices), so
   /// positions are shifted by -latticeOffset into its voxel coordinates first. The image has
-  /// RGBA rows from the top; `distance` and `survivors` stay empty.
+  /// RGBA rows from the top; `distance` and `survivors` stay empty. With `toTexture` the image
+  /// is left in a texture instead (see RenderOptions::toTexture).
   Result<RenderedImage> render(const ViewMatrices &matrices, const Eigen::Vector3f &latticeOffset,
                                const std::vector<IsoSurface> &surfaces, int width, int height,
-                               const Eigen::Vector4f &background, bool phong);
+                               const Eigen::Vector4f &background, bool phong,
+                               bool toTexture = false);
   [[nodiscard]] std::uint64_t gpuBytes() const;
 
 private:

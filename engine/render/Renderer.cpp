@@ -566,13 +566,19 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
 
   img.width = w;
   img.height = h;
-  img.rgba.resize(static_cast<std::size_t>(w) * h * 4);
-  img.distance.resize(static_cast<std::size_t>(w) * h);
-  g.gbuffer->readColor(img.rgba.data());
-  g.gbuffer->readDistance(0, img.distance.data());
+  if (o.toTexture) {
+    g.gbuffer->copyColor(img.texture, img.fence);
+  } else {
+    img.rgba.resize(static_cast<std::size_t>(w) * h * 4);
+    img.distance.resize(static_cast<std::size_t>(w) * h);
+    g.gbuffer->readColor(img.rgba.data());
+    g.gbuffer->readDistance(0, img.distance.data());
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (auto s = glStatus("render"); !s)
+  if (auto s = glStatus("render"); !s) {
+    releaseFrameTexture(img.texture, img.fence);
     return s.error();
+  }
   return img;
 }
 

@@ -46,6 +46,9 @@ struct RenderOptions {
   std::vector<IsoSurface> surfaces{IsoSurface{}};
   Eigen::Vector4f background{0.0f, 0.0f, 0.0f, 1.0f}; ///< alpha 0: transparent
   bool phong = false;
+  /// Leave the shaded image in a new texture of the context's share group (RenderedImage::
+  /// texture, with a fence) instead of reading it back: the interactive views draw it directly.
+  bool toTexture = false;
 };
 
 /// @brief A rendered image: RGBA8 rows from the top, and the first isosurface's first-hit
@@ -56,7 +59,20 @@ struct RenderedImage {
   std::vector<std::uint8_t> rgba;
   std::vector<float> distance;
   std::vector<std::size_t> survivors; ///< tetrahedra that passed the cull, per isosurface
+  /// With RenderOptions::toTexture: an RGBA8 texture (rows from the bottom, as GL stores them)
+  /// holding the image, and a fence (a GLsync) that signals when it is complete; `rgba` and
+  /// `distance` stay empty. The caller owns both: releaseFrameTexture() in any context of the
+  /// share group.
+  unsigned texture = 0;
+  void *fence = nullptr;
 };
+
+/// Deletes a frame's texture and fence (RenderedImage::texture) in the current context.
+void releaseFrameTexture(unsigned texture, void *fence);
+
+/// How many images the renderers have read back from the GPU so far (the interactive path
+/// reads none).
+std::uint64_t readbackCount();
 
 /// Most isosurfaces one render composites.
 inline constexpr int kMaxSurfaces = 4;

@@ -4,20 +4,17 @@
 #include "MainWindowTest.h"
 #include "ModelTest.h"
 
+#include "ViewWidget.h"
+
 #include <QApplication>
 #include <QStandardPaths>
-#include <QSurfaceFormat>
 #include <QTest>
 
 #include <cstring>
 #include <vector>
 
 int main(int argc, char **argv) {
-  QSurfaceFormat format;
-  format.setVersion(4, 3);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setDepthBufferSize(24);
-  QSurfaceFormat::setDefaultFormat(format);
+  btview::ViewWidget::configureOpenGl();
   // Settings go to a test location, not the user's.
   QStandardPaths::setTestModeEnabled(true);
   // Qt's own file and colour dialogs, which the tests fill in, rather than a platform's.

@@ -35,6 +35,8 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QOpenGLContext>
+#include <QOpenGLWidget>
 #include <QPlainTextEdit>
 #include <QProcess>
 #include <QProgressBar>
@@ -117,14 +119,27 @@ template <typename T, typename F> std::unique_ptr<QTimer> whenModal(F answer) {
 /// The view's frame rendered again, independently: a headless context and renderer of the
 /// test's own, the view's volume, configuration and the pose of the frame on screen.
 QImage batchRender(const ViewWidget *v) {
+  // The views' context (GLX under Xvfb) goes off this thread before an EGL one comes on.
+  if (QOpenGLContext *current = QOpenGLContext::currentContext())
+    current->doneCurrent();
   auto ctx = btv::HeadlessContext::create();
-  if (!ctx)
+  if (!ctx) {
+    qWarning("batch render: %s", ctx.error().message.c_str());
     return {};
+  }
   auto r = btv::Renderer::create();
-  if (!r || !btv::uploadFor(*r.value(), *v->volume(), v->config().lowestValue()))
+  if (!r) {
+    qWarning("batch render: %s", r.error().message.c_str());
     return {};
-  auto img = SceneRender::render(*r.value(), v->shownCamera(), v->config(), v->lastImage().width(),
-                                 v->lastImage().height(), Qt::black);
+  }
+  if (auto s = btv::uploadFor(*r.value(), *v->volume(), v->config().lowestValue()); !s) {
+    qWarning("batch render: %s", s.error().message.c_str());
+    return {};
+  }
+  auto img = SceneRender::render(*r.value(), v->shownCamera(), v->config(), v->frameSize().width(),
+                                 v->frameSize().height(), Qt::black);
+  if (!img)
+    qWarning("batch render: %s", img.error().message.c_str());
   return img ? img.value() : QImage();
 }
 
@@ -226,7 +241,7 @@ void MainWindowTest::skinOverBonePreset() {
   QVERIFY(surfaces[0].value > w.scan()->data.front()); // above the air in the corner
   QTRY_VERIFY_WITH_TIMEOUT(v->stats().frames > before, kTimeout);
   QCOMPARE(v->stats().survivors.size(), std::size_t{2});
-  const auto [covered, colours] = content(v->lastImage());
+  const auto [covered, colours] = content(v->readFrame());
   QVERIFY2(covered > 0.1, qPrintable(QString::number(covered)));
   QVERIFY(colours > 50);
 }
@@ -289,7 +304,7 @@ void MainWindowTest::dragRendersAtReducedResolutionThenFull() {
   QTest::mouseRelease(v, Qt::LeftButton, Qt::NoModifier, QPoint(60, 45));
   // Once the interaction settles, the full resolution comes back.
   QTRY_VERIFY_WITH_TIMEOUT(!v->rendering() && v->frameScale() == 1.0 &&
-                               v->lastImage().width() ==
+                               v->frameSize().width() ==
                                    std::lround(v->width() * v->devicePixelRatioF()),
                            20000);
   disconnect(watch);
@@ -337,7 +352,7 @@ void MainWindowTest::dragShowsPreviewThenExactFrame() {
   QVERIFY(glm::distance(v->shownCamera().forward, v->camera().forward) < 1e-12);
   const QImage batch = batchRender(v);
   QVERIFY(!batch.isNull());
-  const double diff = differingFraction(v->lastImage(), batch);
+  const double diff = differingFraction(v->readFrame(), batch);
   QVERIFY2(diff < 0.01, qPrintable(QString::number(diff)));
 }
 
@@ -465,8 +480,8 @@ void MainWindowTest::marchingCubesReference() {
   QVERIFY(mc->stats().survivors[1] > 1000);
   // Same scan, isovalues, camera and size as view 1 (B-spline): the head covers about the same
   // pixels; the surfaces differ in detail only.
-  const double coverMc = content(mc->lastImage()).first;
-  const double coverBt = content(w.view(0)->lastImage()).first;
+  const double coverMc = content(mc->readFrame()).first;
+  const double coverBt = content(w.view(0)->readFrame()).first;
   QVERIFY2(coverMc > 0.1 && std::abs(coverMc - coverBt) < 0.05 * std::max(1.0, coverBt / 0.2),
            qPrintable(QStringLiteral("%1 vs %2").arg(coverMc).arg(coverBt)));
 
@@ -711,7 +726,7 @@ void MainWindowTest::cancelKeepsThePreviousView() {
   const int frames = v->stats().frames;
   v->setCamera(v->camera()); // a new frame of the restored volume
   QTRY_VERIFY_WITH_TIMEOUT(v->stats().frames > frames && !v->rendering(), kTimeout);
-  QVERIFY(content(v->lastImage()).first > 0.05);
+  QVERIFY(content(v->readFrame()).first > 0.05);
   // No worker left behind.
   QVERIFY(!w.converter().busy());
   QVERIFY(QThreadPool::globalInstance()->waitForDone(10000));
@@ -990,7 +1005,7 @@ void MainWindowTest::newScanNeverShowsThePrevious() {
     aWasRendering = v->rendering();
     droppedBefore = v->stats().dropped;
     // From the moment B is named, nothing of A is on screen: B's frame or "Rendering…".
-    QVERIFY(v->lastImage().isNull() || v->shownIdentity().scanId == b);
+    QVERIFY(!v->hasFrame() || v->shownIdentity().scanId == b);
   });
   const int before = ended.count();
   QElapsedTimer clock;
@@ -1033,8 +1048,8 @@ void MainWindowTest::newScanNeverShowsThePrevious() {
   // What is on screen is B, as an independent render of B draws it.
   const QImage batch = batchRender(v);
   QVERIFY(!batch.isNull());
-  QVERIFY(content(v->lastImage()).first > 0.02);
-  const double diff = differingFraction(v->lastImage(), batch);
+  QVERIFY(content(v->readFrame()).first > 0.02);
+  const double diff = differingFraction(v->readFrame(), batch);
   QVERIFY2(diff < 0.01, qPrintable(QString::number(diff)));
 }
 
@@ -1122,6 +1137,89 @@ void MainWindowTest::planFallbackIsPerScan() {
   const QString second = log.mid(log.lastIndexOf(QStringLiteral("Opening sphere:40")));
   QCOMPARE(second.count(QStringLiteral("Converted with")), 1);
   QVERIFY(second.contains(QStringLiteral("Converted with ") + asked.id()));
+}
+
+void MainWindowTest::viewsDrawTexturesWithoutReadback() {
+  // A view is a QOpenGLWidget that draws the render thread's texture: its framebuffer has the
+  // surface, and interactive frames read nothing back from the GPU.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  ViewWidget *v = w.view(0);
+  QVERIFY(qobject_cast<QOpenGLWidget *>(v));
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  w.openScan(ScanSource{QStringLiteral("sphere:40"), {}, {}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QTRY_VERIFY_WITH_TIMEOUT(
+      v->hasFrame() && v->shownIdentity().scanId == w.scanId() && !v->rendering(), kTimeout);
+  const QImage grabbed = v->grabFramebuffer();
+  QVERIFY(!grabbed.isNull());
+  QVERIFY2(content(grabbed).first > 0.02, "the view's framebuffer shows no surface");
+  // What the view draws is the frame the renderer made (grabbed without the overlay text at the
+  // centre, where the sphere is).
+  const QImage frame = v->readFrame();
+  QCOMPARE(frame.size(), v->frameSize());
+  QVERIFY(content(frame).first > 0.02);
+  const std::uint64_t readbacks = btv::readbackCount();
+  const int frames = v->stats().frames;
+  const QPoint c = v->rect().center();
+  QTest::mousePress(v, Qt::LeftButton, {}, c);
+  for (int i = 1; i <= 6; ++i) {
+    QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(8 * i, 3 * i)),
+                     v->mapToGlobal(QPointF(c + QPoint(8 * i, 3 * i))), Qt::NoButton,
+                     Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(v, &move);
+    QTRY_VERIFY_WITH_TIMEOUT(!v->rendering(), kTimeout);
+  }
+  QTest::mouseRelease(v, Qt::LeftButton, {}, c + QPoint(48, 18));
+  QTRY_VERIFY_WITH_TIMEOUT(!v->rendering() && v->frameScale() == 1.0 && !v->showingProxy(),
+                           kTimeout);
+  QVERIFY(v->stats().frames >= frames + 2);
+  QCOMPARE(btv::readbackCount(), readbacks);
+  qInfo("%d interactive frames drawn from textures, %llu readbacks", v->stats().frames - frames,
+        static_cast<unsigned long long>(btv::readbackCount() - readbacks));
+}
+
+void MainWindowTest::twoViewsOfOneVolumeUploadOnce() {
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  w.setLayoutMode(2);
+  const ViewConfig c = w.view(0)->config();
+  w.applyConfig(1, c);
+  RenderWorker *worker = w.renderWorker();
+  const std::uint64_t uploads = worker->uploads();
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  w.openScan(ScanSource{QStringLiteral("sphere:40"), {}, {}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  for (int i = 0; i < 2; ++i)
+    QTRY_VERIFY_WITH_TIMEOUT(w.view(i)->hasFrame() &&
+                                 w.view(i)->shownIdentity().scanId == w.scanId() &&
+                                 !w.view(i)->rendering(),
+                             kTimeout);
+  QCOMPARE(w.view(0)->volume(), w.view(1)->volume());
+  QCOMPARE(worker->uploads(), uploads + 1);
+  const std::uint64_t bytes = worker->gpuBytes();
+  QVERIFY(bytes > 0);
+  QCOMPARE(w.view(0)->gpuBytes(), bytes); // both show the one upload
+  QCOMPARE(w.view(1)->gpuBytes(), bytes);
+  // The status bar counts it once.
+  const auto *label = w.findChild<QLabel *>(QStringLiteral("gpuLabel"));
+  QVERIFY(label);
+  QVERIFY2(
+      label->text().contains(QLocale().toString(static_cast<double>(bytes) / (1 << 20), 'f', 1)),
+      qPrintable(label->text()));
+  // A second filter in the other view is a second residency; back to one when it goes.
+  ViewConfig other = c;
+  other.choice.filter = btv::FilterKind::CatmullRom;
+  w.applyConfig(1, other);
+  QTRY_VERIFY_WITH_TIMEOUT(w.view(1)->hasFrame() && w.view(1)->content().choice == other.choice &&
+                               !w.view(1)->rendering(),
+                           kTimeout);
+  QCOMPARE(worker->uploads(), uploads + 2);
+  QVERIFY(worker->gpuBytes() > bytes);
+  w.setLayoutMode(1);
+  QTRY_VERIFY_WITH_TIMEOUT(worker->gpuBytes() == bytes, kTimeout);
 }
 
 void MainWindowTest::memoryStaysWithinBudget() {
@@ -1293,15 +1391,15 @@ void MainWindowTest::aboutNamesTheVersions() {
   QVERIFY(browser && browser->toPlainText().contains(QStringLiteral("Opening a scan")));
   dialog->close();
   // Software OpenGL is said once, with what it means for speed.
-  const QString gl = m_window->view(0)->glDescription();
+  const QString gl = m_window->renderWorker()->glDescription();
   if (gl.contains(QStringLiteral("llvmpipe")))
     QCOMPARE(m_window->logText().count(QStringLiteral("OpenGL is software rendering")), 1);
-  const QString text = AboutDialog::versions(m_window->view(0)->glDescription());
+  const QString text = AboutDialog::versions(m_window->renderWorker()->glDescription());
   QVERIFY(text.contains(QStringLiteral("Qt ") + QString::fromLatin1(qVersion())));
   QVERIFY(text.contains(QStringLiteral("VTK 9")));
   QVERIFY(text.contains(QStringLiteral("DCMTK 3.6")));
-  QVERIFY(!m_window->view(0)->glDescription().isEmpty());
-  QVERIFY(text.contains(m_window->view(0)->glDescription()));
+  QVERIFY(!m_window->renderWorker()->glDescription().isEmpty());
+  QVERIFY(text.contains(m_window->renderWorker()->glDescription()));
 }
 
 void MainWindowTest::batchScreenshot() {

@@ -44,6 +44,8 @@ private slots:
   void newScanNeverShowsThePrevious();
   void cancelInEveryPhase();
   void planFallbackIsPerScan();
+  void viewsDrawTexturesWithoutReadback();
+  void twoViewsOfOneVolumeUploadOnce();
   void memoryStaysWithinBudget();
   void sharedScansInTurn();
   void importWarningsInTheStatusBar();
