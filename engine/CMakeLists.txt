@@ -52,8 +52,18 @@ target_link_libraries(btv_filters PUBLIC btv_io)
 set(BTV_FILTER_COUNT ${BTV_FILTER_COUNT} PARENT_SCOPE)
 
 # btv_scene: what is shown, below both programs. Qt-free. Pipeline: scan -> BT volume.
-add_library(btv_scene STATIC scene/Pipeline.cpp)
+add_library(btv_scene STATIC scene/Pipeline.cpp scene/IsoSpec.cpp)
 target_link_libraries(btv_scene PUBLIC btv_filters)
+
+# btv_mesh: the scan in VTK and VTK's flying edges (the marching-cubes reference, mesh export,
+# the VTK benchmark baselines).
+if(VTK_FOUND)
+  add_library(btv_mesh STATIC mesh/VtkSurface.cpp)
+  target_link_libraries(btv_mesh PUBLIC btv_core VTK::CommonCore VTK::CommonDataModel
+                        VTK::FiltersCore)
+  target_compile_options(btv_mesh PRIVATE -Wall -Wextra)
+  set_target_properties(btv_mesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 
 foreach(t btv_core btv_io btv_filters btv_scene)
   target_compile_options(${t} PRIVATE -Wall -Wextra -Wpedantic)
@@ -74,7 +84,7 @@ if(BTV_HAVE_GL)
     COMMENT "Embedding shaders"
     VERBATIM)
   add_library(btv_render STATIC render/HeadlessContext.cpp render/Renderer.cpp render/Camera.cpp
-    render/MeshRenderer.cpp
+    render/MeshRenderer.cpp render/Residency.cpp
     render/GBuffer.cpp render/GlProgram.cpp
     ${BTV_SHADER_CPP})
   target_link_libraries(btv_render PUBLIC btv_core glm::glm PkgConfig::EPOXY)

@@ -2,6 +2,14 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de">
 <context>
+    <name>btv</name>
+    <message>
+        <location filename="../app/btview/RenderWorker.cpp" line="176"/>
+        <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
+        <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
+    </message>
+</context>
+<context>
     <name>btview::AboutDialog</name>
     <message>
         <location filename="../app/btview/AboutDialog.cpp" line="11"/>
@@ -33,184 +41,184 @@ OpenGL: %6</translation>
     </message>
 </context>
 <context>
-    <name>btview::BatchMode</name>
-    <message>
-        <location filename="../app/btview/BatchMode.cpp" line="191"/>
-        <source>Marching cubes (VTK flying edges)</source>
-        <translation>Marching Cubes (VTK Flying Edges)</translation>
-    </message>
-</context>
-<context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="196"/>
+        <location filename="../app/btview/CommandLine.cpp" line="191"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso erwartet WERT[:FARBE[:DECKKRAFT]], nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="209"/>
+        <location filename="../app/btview/CommandLine.cpp" line="204"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size erwartet BxH (1..16384), nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="215"/>
+        <location filename="../app/btview/CommandLine.cpp" line="210"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view erwartet anterior, posterior, left, right, superior oder inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="232"/>
+        <location filename="../app/btview/CommandLine.cpp" line="227"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom erwartet einen Faktor zwischen 0,05 und 50, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="244"/>
+        <location filename="../app/btview/CommandLine.cpp" line="239"/>
         <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
         <translation>--layout erwartet 1, 1x2 oder 2x2, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="167"/>
+        <location filename="../app/btview/CommandLine.cpp" line="163"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>unbekannte Option „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="61"/>
+        <location filename="../app/btview/CommandLine.cpp" line="55"/>
         <source>Open the bundled sample scan.</source>
         <translation>Die mitgelieferte Beispielaufnahme öffnen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="63"/>
+        <location filename="../app/btview/CommandLine.cpp" line="57"/>
         <source>DICOM series (1-based index or UID).</source>
         <translation>DICOM-Serie (Index ab 1 oder UID).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="67"/>
+        <location filename="../app/btview/CommandLine.cpp" line="61"/>
         <source>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optionally with partition and continuity.</source>
         <translation>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optional mit Zerlegung und Stetigkeit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="71"/>
+        <location filename="../app/btview/CommandLine.cpp" line="65"/>
         <source>freudenthal, face-divided or face-centered.</source>
         <translation>freudenthal, face-divided oder face-centered.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="74"/>
+        <location filename="../app/btview/CommandLine.cpp" line="67"/>
         <source>c0, c1 or c1-soft.</source>
         <translation>c0, c1 oder c1-soft.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="76"/>
+        <location filename="../app/btview/CommandLine.cpp" line="70"/>
         <source>Up to 4 isosurfaces: --iso 500:skin:0.3 1150 (COLOR is skin, bone, a name or #rrggbb).</source>
         <translation>Bis zu 4 Isoflächen: --iso 500:skin:0.3 1150 (FARBE ist skin, bone, ein Name oder #rrggbb).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="79"/>
+        <location filename="../app/btview/CommandLine.cpp" line="73"/>
         <source>Views side by side.</source>
         <translation>Ansichten nebeneinander.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="83"/>
+        <location filename="../app/btview/CommandLine.cpp" line="77"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Ein Filter je Ansicht des Layouts; &quot;mc&quot; ist die Marching-Cubes-Referenz (VTK Flying Edges der Aufnahme).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="87"/>
+        <location filename="../app/btview/CommandLine.cpp" line="81"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior oder inferior.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="91"/>
+        <location filename="../app/btview/CommandLine.cpp" line="85"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Die Ansicht um die Hochachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="94"/>
+        <location filename="../app/btview/CommandLine.cpp" line="88"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Die Ansicht um die Querachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="97"/>
+        <location filename="../app/btview/CommandLine.cpp" line="91"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Den Standardausschnitt vergrößern (0,05 bis 50).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="100"/>
+        <location filename="../app/btview/CommandLine.cpp" line="95"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Perspektivische Projektion (Standard: orthografisch).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="102"/>
+        <location filename="../app/btview/CommandLine.cpp" line="97"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Phong-Schattierung (Standard: Gooch kalt-warm).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="105"/>
+        <location filename="../app/btview/CommandLine.cpp" line="100"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Stapelbetrieb: ohne Fenster rendern, das PNG schreiben und beenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="108"/>
+        <location filename="../app/btview/CommandLine.cpp" line="103"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Stapelbetrieb: Bildgröße (Standard 800x600, bis 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="112"/>
+        <location filename="../app/btview/CommandLine.cpp" line="107"/>
         <source>Batch mode: transparent background.</source>
         <translation>Stapelbetrieb: transparenter Hintergrund.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="115"/>
+        <location filename="../app/btview/CommandLine.cpp" line="110"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView: Isoflächen von CT- und MR-Aufnahmen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="121"/>
+        <location filename="../app/btview/CommandLine.cpp" line="116"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Eine Aufnahme: DICOM-Ordner oder -Datei, NRRD, MHD, NIfTI, SLC oder .btv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="184"/>
+        <location filename="../app/btview/CommandLine.cpp" line="179"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht „%1“ und „%2“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="189"/>
+        <location filename="../app/btview/CommandLine.cpp" line="184"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht --sample und &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="200"/>
+        <location filename="../app/btview/CommandLine.cpp" line="195"/>
         <source>at most %1 isosurfaces</source>
         <translation>höchstens %1 Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="225"/>
+        <location filename="../app/btview/CommandLine.cpp" line="220"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 erwartet Grad, nicht &apos;%2&apos;</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="253"/>
+        <location filename="../app/btview/CommandLine.cpp" line="248"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>unbekannte Zerlegung „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="259"/>
+        <location filename="../app/btview/CommandLine.cpp" line="254"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>unbekannte Stetigkeit „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="266"/>
+        <location filename="../app/btview/CommandLine.cpp" line="261"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>unbekannter Filter „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="278"/>
+        <location filename="../app/btview/CommandLine.cpp" line="273"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>unbekannter Filter „%1“ in --filters</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="282"/>
+        <location filename="../app/btview/CommandLine.cpp" line="277"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters nimmt höchstens 4 Filter</translation>
+    </message>
+</context>
+<context>
+    <name>btview::Compositor</name>
+    <message>
+        <location filename="../app/btview/Compositor.cpp" line="26"/>
+        <source>Marching cubes (VTK flying edges)</source>
+        <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
 </context>
 <context>
@@ -314,42 +322,42 @@ OpenGL: %6</translation>
         <translation>%1 wird geöffnet…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="134"/>
+        <location filename="../app/btview/Converter.cpp" line="133"/>
         <source>Reading %1</source>
         <translation>%1 wird gelesen</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="166"/>
+        <location filename="../app/btview/Converter.cpp" line="165"/>
         <source>Reading slice %1 of %2</source>
         <translation>Schicht %1 von %2 wird gelesen</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="178"/>
+        <location filename="../app/btview/Converter.cpp" line="177"/>
         <source>Reading %1 (%2 %)</source>
         <translation>%1 wird gelesen (%2 %)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="192"/>
+        <location filename="../app/btview/Converter.cpp" line="191"/>
         <source>Measuring the value range</source>
         <translation>Wertebereich wird bestimmt</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="245"/>
+        <location filename="../app/btview/Converter.cpp" line="238"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Umwandlung mit %1 (%2 von %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="249"/>
+        <location filename="../app/btview/Converter.cpp" line="242"/>
         <source>Converting with %1</source>
         <translation>Umwandlung mit %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="261"/>
+        <location filename="../app/btview/Converter.cpp" line="254"/>
         <source>%1: %2 %</source>
         <translation>%1: %2 %</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="279"/>
+        <location filename="../app/btview/Converter.cpp" line="269"/>
         <source>Uploading to the GPU</source>
         <translation>Übertragung zur GPU</translation>
     </message>
@@ -357,132 +365,132 @@ OpenGL: %6</translation>
 <context>
     <name>btview::FilterChoice</name>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="52"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="49"/>
         <source>Freudenthal</source>
         <translation>Freudenthal</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="55"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="52"/>
         <source>face-divided</source>
         <translation>flächengeteilt</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="58"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="55"/>
         <source>face-centred</source>
         <translation>flächenzentriert</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="61"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="58"/>
         <source>%1, %2, %3</source>
         <translation>%1, %2, %3</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="67"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="64"/>
         <source>Cubic B-spline</source>
         <translation>Kubischer B-Spline</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="69"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="66"/>
         <source>Catmull-Rom</source>
         <translation>Catmull-Rom</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="71"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="68"/>
         <source>Gaussian σ 0.5</source>
         <translation>Gauß σ 0,5</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="73"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="70"/>
         <source>Gaussian σ 0.6</source>
         <translation>Gauß σ 0,6</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="75"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="72"/>
         <source>Gaussian σ 0.7</source>
         <translation>Gauß σ 0,7</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="83"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="80"/>
         <source>Freudenthal (6 per voxel)</source>
         <translation>Freudenthal (6 je Voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="85"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="82"/>
         <source>Face-divided (12 per voxel)</source>
         <translation>Flächengeteilt (12 je Voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="87"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="84"/>
         <source>Face-centred (24 per voxel)</source>
         <translation>Flächenzentriert (24 je Voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="95"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="92"/>
         <source>C0</source>
         <translation>C0</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="97"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="94"/>
         <source>C1 (exact)</source>
         <translation>C1 (exakt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="99"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="96"/>
         <source>C1 (soft)</source>
         <translation>C1 (weich)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="107"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="104"/>
         <source>Smooth surfaces with little noise, but fine detail is slightly blurred.</source>
         <translation>Glatte Flächen mit wenig Rauschen, feine Details werden aber leicht unscharf.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="109"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="106"/>
         <source>Interpolates the samples: sharpest detail, with slight ringing at edges.</source>
         <translation>Interpoliert die Abtastwerte: schärfste Details, mit leichtem Überschwingen an Kanten.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="111"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="108"/>
         <source>The sharpest Gaussian; the hardest to fit, so its fit error is the largest.</source>
         <translation>Der schärfste Gauß-Filter; am schwersten anzupassen, daher mit dem größten Anpassungsfehler.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="113"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="110"/>
         <source>A balance between sharpness and smoothing.</source>
         <translation>Ein Ausgleich zwischen Schärfe und Glättung.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="115"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="112"/>
         <source>The smoothest surfaces and the lowest fit error; small structures fade.</source>
         <translation>Die glattesten Flächen und der kleinste Anpassungsfehler; kleine Strukturen verblassen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="123"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="120"/>
         <source>Fewest tetrahedra: fastest and smallest, but the largest fit error.</source>
         <translation>Die wenigsten Tetraeder: am schnellsten und kleinsten, aber mit dem größten Anpassungsfehler.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="125"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="122"/>
         <source>Twice the tetrahedra of Freudenthal, with a clearly smaller fit error.</source>
         <translation>Doppelt so viele Tetraeder wie Freudenthal, mit deutlich kleinerem Anpassungsfehler.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="127"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="124"/>
         <source>The most accurate fit, and the only one with exact C1; four times the memory.</source>
         <translation>Die genaueste Anpassung und die einzige mit exaktem C1; viermal so viel Speicher.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="135"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="132"/>
         <source>Continuous values; normals may crease slightly between tetrahedra.</source>
         <translation>Stetige Werte; die Normalen können zwischen Tetraedern leicht knicken.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="137"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="134"/>
         <source>Smooth normals everywhere, exactly; needs the face-centred partition.</source>
         <translation>Überall exakt glatte Normalen; erfordert die flächenzentrierte Zerlegung.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="139"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="136"/>
         <source>Nearly smooth normals on every partition, at a small cost in accuracy.</source>
         <translation>Nahezu glatte Normalen auf jeder Zerlegung, bei etwas geringerer Genauigkeit.</translation>
     </message>
@@ -495,43 +503,43 @@ OpenGL: %6</translation>
         <translation>%1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="69"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="64"/>
         <source>%1: %2 (%3)</source>
         <translation>%1: %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="75"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="70"/>
         <source>, does not fit</source>
         <translation>, passt nicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="77"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="72"/>
         <source>this GPU holds %1 of weights, and %2 of memory is free for the conversion</source>
         <translation>diese GPU fasst %1 an Gewichten, und für die Umwandlung sind %2 Speicher frei</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="78"/>
-        <location filename="../app/btview/FilterPlan.cpp" line="79"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="73"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="74"/>
         <source>an unknown amount</source>
         <translation>eine unbekannte Menge</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="85"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="80"/>
         <source>%1 × %2 × %3</source>
         <translation>%1 × %2 × %3</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="91"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="86"/>
         <source>The scan (%1 samples) is too large for the %2 partition: %3. Using %4 instead. The partitions: %5.</source>
         <translation>Die Aufnahme (%1 Abtastwerte) ist zu groß für die Zerlegung %2: %3. Stattdessen wird %4 verwendet. Die Zerlegungen: %5.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="95"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="90"/>
         <source>The scan (%1 samples) is too large for the %2 partition: %3. The partitions: %4. Choose one that fits; the view keeps what it shows.</source>
         <translation>Die Aufnahme (%1 Abtastwerte) ist zu groß für die Zerlegung %2: %3. Die Zerlegungen: %4. Wählen Sie eine, die passt; die Ansicht behält, was sie zeigt.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="103"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="98"/>
         <source>The scan (%1 samples) is too large to convert whole with any partition: %2. The partitions: %3. Crop the scan, or open a subset of its slices.</source>
         <translation>Die Aufnahme (%1 Abtastwerte) ist mit keiner Zerlegung als Ganzes umzuwandeln: %2. Die Zerlegungen: %3. Schneiden Sie die Aufnahme zu oder öffnen Sie einen Teil ihrer Schichten.</translation>
     </message>
@@ -552,229 +560,229 @@ OpenGL: %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="103"/>
+        <location filename="../app/btview/MainWindow.cpp" line="109"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="336"/>
-        <location filename="../app/btview/MainWindow.cpp" line="538"/>
+        <location filename="../app/btview/MainWindow.cpp" line="343"/>
+        <location filename="../app/btview/MainWindow.cpp" line="545"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="336"/>
+        <location filename="../app/btview/MainWindow.cpp" line="343"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="337"/>
+        <location filename="../app/btview/MainWindow.cpp" line="344"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="338"/>
+        <location filename="../app/btview/MainWindow.cpp" line="345"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="339"/>
+        <location filename="../app/btview/MainWindow.cpp" line="346"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="340"/>
+        <location filename="../app/btview/MainWindow.cpp" line="347"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="341"/>
+        <location filename="../app/btview/MainWindow.cpp" line="348"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="342"/>
+        <location filename="../app/btview/MainWindow.cpp" line="349"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="343"/>
+        <location filename="../app/btview/MainWindow.cpp" line="350"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="344"/>
+        <location filename="../app/btview/MainWindow.cpp" line="351"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="345"/>
+        <location filename="../app/btview/MainWindow.cpp" line="352"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="346"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="347"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="348"/>
+        <location filename="../app/btview/MainWindow.cpp" line="355"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="349"/>
+        <location filename="../app/btview/MainWindow.cpp" line="356"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="350"/>
+        <location filename="../app/btview/MainWindow.cpp" line="357"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="351"/>
+        <location filename="../app/btview/MainWindow.cpp" line="358"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="352"/>
+        <location filename="../app/btview/MainWindow.cpp" line="359"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="357"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="358"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="359"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="367"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="361"/>
+        <location filename="../app/btview/MainWindow.cpp" line="368"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <location filename="../app/btview/MainWindow.cpp" line="369"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="363"/>
+        <location filename="../app/btview/MainWindow.cpp" line="370"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="371"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="372"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="373"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="367"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="368"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="370"/>
+        <location filename="../app/btview/MainWindow.cpp" line="377"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="371"/>
+        <location filename="../app/btview/MainWindow.cpp" line="378"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="372"/>
+        <location filename="../app/btview/MainWindow.cpp" line="379"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="373"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
+        <location filename="../app/btview/MainWindow.cpp" line="380"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="382"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="401"/>
+        <location filename="../app/btview/MainWindow.cpp" line="408"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="536"/>
+        <location filename="../app/btview/MainWindow.cpp" line="543"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="559"/>
+        <location filename="../app/btview/MainWindow.cpp" line="566"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n Importwarnung (alle im Tooltip)</numerusform>
@@ -782,214 +790,213 @@ OpenGL: %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="575"/>
+        <location filename="../app/btview/MainWindow.cpp" line="582"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="589"/>
+        <location filename="../app/btview/MainWindow.cpp" line="596"/>
         <source>The user guide is missing from this build.</source>
         <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="595"/>
+        <location filename="../app/btview/MainWindow.cpp" line="602"/>
         <source>BTView User Guide</source>
         <translation>BTView-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="618"/>
+        <location filename="../app/btview/MainWindow.cpp" line="623"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="620"/>
+        <location filename="../app/btview/MainWindow.cpp" line="625"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="621"/>
+        <location filename="../app/btview/MainWindow.cpp" line="626"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="622"/>
+        <location filename="../app/btview/MainWindow.cpp" line="627"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="73"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="75"/>
         <source>%1: no such file or folder</source>
         <translation>%1: Datei oder Ordner nicht gefunden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="82"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="84"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Suche DICOM-Serien in %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="87"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="89"/>
         <source>Looking for DICOM series in %1…</source>
         <translation>Suche DICOM-Serien in %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="118"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="119"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>DICOM-Suche in %1 abgebrochen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="127"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="128"/>
         <source>Skipped %1</source>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="155"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="165"/>
         <source>Opening %1</source>
         <translation>Öffne %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="217"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="229"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="220"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="232"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="274"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="287"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="363"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="376"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="493"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="556"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="495"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="508"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="582"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="560"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="585"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="563"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="592"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="570"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="600"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="578"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="608"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="586"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="611"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="589"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="645"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="623"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="651"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="629"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="651"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="629"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="658"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="636"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="677"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="684"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="655"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="662"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="687"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="665"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="674"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="652"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="205"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="217"/>
         <source>%1, about %2 s left</source>
         <translation>%1, noch etwa %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="289"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="302"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="677"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="655"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="692"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="670"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="695"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="673"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="708"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="686"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="715"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="693"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="716"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="694"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="723"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="701"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -1055,14 +1062,19 @@ OpenGL: %6</translation>
 <context>
     <name>btview::RenderWorker</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="80"/>
-        <source>render: no volume</source>
-        <translation>Darstellung: kein Volumen</translation>
+        <location filename="../app/btview/RenderWorker.cpp" line="33"/>
+        <source>OpenGL: there is no context to share with the views (the application must set Qt::AA_ShareOpenGLContexts before it starts)</source>
+        <translation>OpenGL: Es gibt keinen Kontext, den die Ansichten teilen können (die Anwendung muss Qt::AA_ShareOpenGLContexts vor dem Start setzen)</translation>
     </message>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="118"/>
-        <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
-        <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
+        <location filename="../app/btview/RenderWorker.cpp" line="39"/>
+        <source>OpenGL: could not create a context shared with the views</source>
+        <translation>OpenGL: Ein mit den Ansichten geteilter Kontext konnte nicht erzeugt werden</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RenderWorker.cpp" line="49"/>
+        <source>OpenGL: BTView needs OpenGL 4.3 core; this driver gives %1</source>
+        <translation>OpenGL: BTView braucht OpenGL 4.3 Core; dieser Treiber bietet %1</translation>
     </message>
 </context>
 <context>
@@ -1187,17 +1199,17 @@ OpenGL: %6</translation>
 <context>
     <name>btview::SurfacePresets</name>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="47"/>
+        <location filename="../app/btview/SurfacePresets.cpp" line="56"/>
         <source>Skin</source>
         <translation>Haut</translation>
     </message>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="49"/>
+        <location filename="../app/btview/SurfacePresets.cpp" line="58"/>
         <source>Bone</source>
         <translation>Knochen</translation>
     </message>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="51"/>
+        <location filename="../app/btview/SurfacePresets.cpp" line="60"/>
         <source>Skin over bone</source>
         <translation>Haut über Knochen</translation>
     </message>
@@ -1205,39 +1217,44 @@ OpenGL: %6</translation>
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="158"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="257"/>
         <source>Preview (flying edges); exact image when you let go</source>
         <translation>Vorschau (Flying Edges); exaktes Bild nach dem Loslassen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="160"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="259"/>
         <source>Updating…</source>
         <translation>Wird aktualisiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="169"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="268"/>
         <source>Converting %1 (%2)…</source>
         <translation>%1 wird umgewandelt (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="176"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="275"/>
         <source>Rendering…</source>
         <translation>Wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="177"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="276"/>
         <source>Rendering %1…</source>
         <translation>%1 wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="281"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="377"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="284"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="380"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>Bildschirmfoto: %1×%2 liegt außerhalb von 1..16384</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="384"/>
+        <source>screenshot: the renderer has stopped</source>
+        <translation>Bildschirmfoto: der Renderer wurde beendet</translation>
     </message>
 </context>
 </TS>

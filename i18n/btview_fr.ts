@@ -2,6 +2,14 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr">
 <context>
+    <name>btv</name>
+    <message>
+        <location filename="../app/btview/RenderWorker.cpp" line="176"/>
+        <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
+        <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
+    </message>
+</context>
+<context>
     <name>btview::AboutDialog</name>
     <message>
         <location filename="../app/btview/AboutDialog.cpp" line="11"/>
@@ -33,184 +41,184 @@ OpenGL : %6</translation>
     </message>
 </context>
 <context>
-    <name>btview::BatchMode</name>
-    <message>
-        <location filename="../app/btview/BatchMode.cpp" line="191"/>
-        <source>Marching cubes (VTK flying edges)</source>
-        <translation>Marching cubes (flying edges de VTK)</translation>
-    </message>
-</context>
-<context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="196"/>
+        <location filename="../app/btview/CommandLine.cpp" line="191"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso attend VALEUR[:COULEUR[:OPACITÉ]], pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="209"/>
+        <location filename="../app/btview/CommandLine.cpp" line="204"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size attend LxH (1..16384), pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="215"/>
+        <location filename="../app/btview/CommandLine.cpp" line="210"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view attend anterior, posterior, left, right, superior ou inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="232"/>
+        <location filename="../app/btview/CommandLine.cpp" line="227"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom attend un facteur entre 0,05 et 50, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="244"/>
+        <location filename="../app/btview/CommandLine.cpp" line="239"/>
         <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
         <translation>--layout attend 1, 1x2 ou 2x2, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="167"/>
+        <location filename="../app/btview/CommandLine.cpp" line="163"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>option inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="61"/>
+        <location filename="../app/btview/CommandLine.cpp" line="55"/>
         <source>Open the bundled sample scan.</source>
         <translation>Ouvrir l’examen d’exemple fourni.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="63"/>
+        <location filename="../app/btview/CommandLine.cpp" line="57"/>
         <source>DICOM series (1-based index or UID).</source>
         <translation>Série DICOM (index à partir de 1 ou UID).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="67"/>
+        <location filename="../app/btview/CommandLine.cpp" line="61"/>
         <source>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optionally with partition and continuity.</source>
         <translation>Filtre (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), avec partition et continuité en option.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="71"/>
+        <location filename="../app/btview/CommandLine.cpp" line="65"/>
         <source>freudenthal, face-divided or face-centered.</source>
         <translation>freudenthal, face-divided ou face-centered.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="74"/>
+        <location filename="../app/btview/CommandLine.cpp" line="67"/>
         <source>c0, c1 or c1-soft.</source>
         <translation>c0, c1 ou c1-soft.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="76"/>
+        <location filename="../app/btview/CommandLine.cpp" line="70"/>
         <source>Up to 4 isosurfaces: --iso 500:skin:0.3 1150 (COLOR is skin, bone, a name or #rrggbb).</source>
         <translation>Jusqu’à 4 isosurfaces : --iso 500:skin:0.3 1150 (COULEUR : skin, bone, un nom ou #rrggbb).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="79"/>
+        <location filename="../app/btview/CommandLine.cpp" line="73"/>
         <source>Views side by side.</source>
         <translation>Vues côte à côte.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="83"/>
+        <location filename="../app/btview/CommandLine.cpp" line="77"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Un filtre par vue de la disposition ; « mc » est la référence marching cubes (flying edges de VTK sur l’examen).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="87"/>
+        <location filename="../app/btview/CommandLine.cpp" line="81"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior ou inferior.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="91"/>
+        <location filename="../app/btview/CommandLine.cpp" line="85"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Tourner la vue autour de l’axe vertical de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="94"/>
+        <location filename="../app/btview/CommandLine.cpp" line="88"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Tourner la vue autour de l’axe horizontal de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="97"/>
+        <location filename="../app/btview/CommandLine.cpp" line="91"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Agrandir le cadrage standard (0,05 à 50).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="100"/>
+        <location filename="../app/btview/CommandLine.cpp" line="95"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Projection perspective (par défaut : orthographique).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="102"/>
+        <location filename="../app/btview/CommandLine.cpp" line="97"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Ombrage de Phong (par défaut : Gooch froid-chaud).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="105"/>
+        <location filename="../app/btview/CommandLine.cpp" line="100"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Mode batch : rendu hors écran, écrire le PNG et quitter (sans fenêtre).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="108"/>
+        <location filename="../app/btview/CommandLine.cpp" line="103"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Mode batch : taille de l’image (800x600 par défaut, jusqu’à 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="112"/>
+        <location filename="../app/btview/CommandLine.cpp" line="107"/>
         <source>Batch mode: transparent background.</source>
         <translation>Mode batch : fond transparent.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="115"/>
+        <location filename="../app/btview/CommandLine.cpp" line="110"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView : isosurfaces d’examens CT et IRM.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="121"/>
+        <location filename="../app/btview/CommandLine.cpp" line="116"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Un examen : dossier ou fichier DICOM, NRRD, MHD, NIfTI, SLC ou .btv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="184"/>
+        <location filename="../app/btview/CommandLine.cpp" line="179"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>un seul examen peut être donné, pas « %1 » et « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="189"/>
+        <location filename="../app/btview/CommandLine.cpp" line="184"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>un seul examen possible, pas --sample et « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="200"/>
+        <location filename="../app/btview/CommandLine.cpp" line="195"/>
         <source>at most %1 isosurfaces</source>
         <translation>au plus %1 isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="225"/>
+        <location filename="../app/btview/CommandLine.cpp" line="220"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 attend des degrés, pas « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="253"/>
+        <location filename="../app/btview/CommandLine.cpp" line="248"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>partition inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="259"/>
+        <location filename="../app/btview/CommandLine.cpp" line="254"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>continuité inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="266"/>
+        <location filename="../app/btview/CommandLine.cpp" line="261"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>filtre inconnu « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="278"/>
+        <location filename="../app/btview/CommandLine.cpp" line="273"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>filtre inconnu « %1 » dans --filters</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="282"/>
+        <location filename="../app/btview/CommandLine.cpp" line="277"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters accepte au plus 4 filtres</translation>
+    </message>
+</context>
+<context>
+    <name>btview::Compositor</name>
+    <message>
+        <location filename="../app/btview/Compositor.cpp" line="26"/>
+        <source>Marching cubes (VTK flying edges)</source>
+        <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
 </context>
 <context>
@@ -314,42 +322,42 @@ OpenGL : %6</translation>
         <translation>Ouverture de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="134"/>
+        <location filename="../app/btview/Converter.cpp" line="133"/>
         <source>Reading %1</source>
         <translation>Lecture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="166"/>
+        <location filename="../app/btview/Converter.cpp" line="165"/>
         <source>Reading slice %1 of %2</source>
         <translation>Lecture de la coupe %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="178"/>
+        <location filename="../app/btview/Converter.cpp" line="177"/>
         <source>Reading %1 (%2 %)</source>
         <translation>Lecture de %1 (%2 %)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="192"/>
+        <location filename="../app/btview/Converter.cpp" line="191"/>
         <source>Measuring the value range</source>
         <translation>Mesure de la plage des valeurs</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="245"/>
+        <location filename="../app/btview/Converter.cpp" line="238"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Conversion avec %1 (%2 sur %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="249"/>
+        <location filename="../app/btview/Converter.cpp" line="242"/>
         <source>Converting with %1</source>
         <translation>Conversion avec %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="261"/>
+        <location filename="../app/btview/Converter.cpp" line="254"/>
         <source>%1: %2 %</source>
         <translation>%1 : %2 %</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="279"/>
+        <location filename="../app/btview/Converter.cpp" line="269"/>
         <source>Uploading to the GPU</source>
         <translation>Transfert vers le GPU</translation>
     </message>
@@ -357,132 +365,132 @@ OpenGL : %6</translation>
 <context>
     <name>btview::FilterChoice</name>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="52"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="49"/>
         <source>Freudenthal</source>
         <translation>Freudenthal</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="55"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="52"/>
         <source>face-divided</source>
         <translation>faces divisées</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="58"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="55"/>
         <source>face-centred</source>
         <translation>centrée sur les faces</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="61"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="58"/>
         <source>%1, %2, %3</source>
         <translation>%1, %2, %3</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="67"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="64"/>
         <source>Cubic B-spline</source>
         <translation>B-spline cubique</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="69"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="66"/>
         <source>Catmull-Rom</source>
         <translation>Catmull-Rom</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="71"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="68"/>
         <source>Gaussian σ 0.5</source>
         <translation>Gaussienne σ 0,5</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="73"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="70"/>
         <source>Gaussian σ 0.6</source>
         <translation>Gaussienne σ 0,6</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="75"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="72"/>
         <source>Gaussian σ 0.7</source>
         <translation>Gaussienne σ 0,7</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="83"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="80"/>
         <source>Freudenthal (6 per voxel)</source>
         <translation>Freudenthal (6 par voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="85"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="82"/>
         <source>Face-divided (12 per voxel)</source>
         <translation>Faces divisées (12 par voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="87"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="84"/>
         <source>Face-centred (24 per voxel)</source>
         <translation>Centrée sur les faces (24 par voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="95"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="92"/>
         <source>C0</source>
         <translation>C0</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="97"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="94"/>
         <source>C1 (exact)</source>
         <translation>C1 (exacte)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="99"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="96"/>
         <source>C1 (soft)</source>
         <translation>C1 (souple)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="107"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="104"/>
         <source>Smooth surfaces with little noise, but fine detail is slightly blurred.</source>
         <translation>Surfaces lisses et peu bruitées, mais les détails fins sont légèrement flous.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="109"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="106"/>
         <source>Interpolates the samples: sharpest detail, with slight ringing at edges.</source>
         <translation>Interpole les échantillons : détails les plus nets, avec un léger rebond aux bords.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="111"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="108"/>
         <source>The sharpest Gaussian; the hardest to fit, so its fit error is the largest.</source>
         <translation>La gaussienne la plus nette ; la plus difficile à ajuster, d’où la plus grande erreur d’ajustement.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="113"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="110"/>
         <source>A balance between sharpness and smoothing.</source>
         <translation>Un équilibre entre netteté et lissage.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="115"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="112"/>
         <source>The smoothest surfaces and the lowest fit error; small structures fade.</source>
         <translation>Les surfaces les plus lisses et la plus faible erreur d’ajustement ; les petites structures s’estompent.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="123"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="120"/>
         <source>Fewest tetrahedra: fastest and smallest, but the largest fit error.</source>
         <translation>Le moins de tétraèdres : le plus rapide et le plus compact, mais la plus grande erreur d’ajustement.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="125"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="122"/>
         <source>Twice the tetrahedra of Freudenthal, with a clearly smaller fit error.</source>
         <translation>Deux fois plus de tétraèdres que Freudenthal, avec une erreur d’ajustement nettement plus faible.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="127"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="124"/>
         <source>The most accurate fit, and the only one with exact C1; four times the memory.</source>
         <translation>L’ajustement le plus précis, le seul avec C1 exacte ; quatre fois plus de mémoire.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="135"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="132"/>
         <source>Continuous values; normals may crease slightly between tetrahedra.</source>
         <translation>Valeurs continues ; les normales peuvent former de légers plis entre les tétraèdres.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="137"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="134"/>
         <source>Smooth normals everywhere, exactly; needs the face-centred partition.</source>
         <translation>Normales exactement lisses partout ; nécessite la partition centrée sur les faces.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="139"/>
+        <location filename="../app/btview/FilterChoice.cpp" line="136"/>
         <source>Nearly smooth normals on every partition, at a small cost in accuracy.</source>
         <translation>Normales presque lisses sur toutes les partitions, au prix d’une légère perte de précision.</translation>
     </message>
@@ -495,43 +503,43 @@ OpenGL : %6</translation>
         <translation>%1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="69"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="64"/>
         <source>%1: %2 (%3)</source>
         <translation>%1 : %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="75"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="70"/>
         <source>, does not fit</source>
         <translation>, ne tient pas</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="77"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="72"/>
         <source>this GPU holds %1 of weights, and %2 of memory is free for the conversion</source>
         <translation>ce GPU contient %1 de poids, et %2 de mémoire sont libres pour la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="78"/>
-        <location filename="../app/btview/FilterPlan.cpp" line="79"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="73"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="74"/>
         <source>an unknown amount</source>
         <translation>une quantité inconnue</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="85"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="80"/>
         <source>%1 × %2 × %3</source>
         <translation>%1 × %2 × %3</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="91"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="86"/>
         <source>The scan (%1 samples) is too large for the %2 partition: %3. Using %4 instead. The partitions: %5.</source>
         <translation>L’examen (%1 échantillons) est trop grand pour la partition %2 : %3. %4 est utilisée à la place. Les partitions : %5.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="95"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="90"/>
         <source>The scan (%1 samples) is too large for the %2 partition: %3. The partitions: %4. Choose one that fits; the view keeps what it shows.</source>
         <translation>L’examen (%1 échantillons) est trop grand pour la partition %2 : %3. Les partitions : %4. Choisissez-en une qui tient ; la vue garde ce qu’elle affiche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="103"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="98"/>
         <source>The scan (%1 samples) is too large to convert whole with any partition: %2. The partitions: %3. Crop the scan, or open a subset of its slices.</source>
         <translation>L’examen (%1 échantillons) est trop grand pour être converti entier avec une partition quelconque : %2. Les partitions : %3. Recadrez l’examen, ou ouvrez une partie de ses coupes.</translation>
     </message>
@@ -552,229 +560,229 @@ OpenGL : %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="103"/>
+        <location filename="../app/btview/MainWindow.cpp" line="109"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Export du maillage annulé ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="336"/>
-        <location filename="../app/btview/MainWindow.cpp" line="538"/>
+        <location filename="../app/btview/MainWindow.cpp" line="343"/>
+        <location filename="../app/btview/MainWindow.cpp" line="545"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="336"/>
+        <location filename="../app/btview/MainWindow.cpp" line="343"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="337"/>
+        <location filename="../app/btview/MainWindow.cpp" line="344"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="338"/>
+        <location filename="../app/btview/MainWindow.cpp" line="345"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="339"/>
+        <location filename="../app/btview/MainWindow.cpp" line="346"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="340"/>
+        <location filename="../app/btview/MainWindow.cpp" line="347"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="341"/>
+        <location filename="../app/btview/MainWindow.cpp" line="348"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="342"/>
+        <location filename="../app/btview/MainWindow.cpp" line="349"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="343"/>
+        <location filename="../app/btview/MainWindow.cpp" line="350"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="344"/>
+        <location filename="../app/btview/MainWindow.cpp" line="351"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="345"/>
+        <location filename="../app/btview/MainWindow.cpp" line="352"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="346"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="347"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="348"/>
+        <location filename="../app/btview/MainWindow.cpp" line="355"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="349"/>
+        <location filename="../app/btview/MainWindow.cpp" line="356"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>Copier la &amp;disposition dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="350"/>
+        <location filename="../app/btview/MainWindow.cpp" line="357"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="351"/>
+        <location filename="../app/btview/MainWindow.cpp" line="358"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="352"/>
+        <location filename="../app/btview/MainWindow.cpp" line="359"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="357"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="358"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="359"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="367"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="361"/>
+        <location filename="../app/btview/MainWindow.cpp" line="368"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <location filename="../app/btview/MainWindow.cpp" line="369"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="363"/>
+        <location filename="../app/btview/MainWindow.cpp" line="370"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="371"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="372"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="373"/>
         <source>BTView &amp;User Guide</source>
         <translation>&amp;Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="367"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="368"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>Main toolbar</source>
         <translation>Barre d’outils principale</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="370"/>
+        <location filename="../app/btview/MainWindow.cpp" line="377"/>
         <source>Open a scan file (%1)</source>
         <translation>Ouvrir un fichier d’examen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="371"/>
+        <location filename="../app/btview/MainWindow.cpp" line="378"/>
         <source>Open the built-in sample head CT</source>
         <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="372"/>
+        <location filename="../app/btview/MainWindow.cpp" line="379"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="373"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
+        <location filename="../app/btview/MainWindow.cpp" line="380"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="382"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="401"/>
+        <location filename="../app/btview/MainWindow.cpp" line="408"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="536"/>
+        <location filename="../app/btview/MainWindow.cpp" line="543"/>
         <source>Error: %1</source>
         <translation>Erreur : %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="559"/>
+        <location filename="../app/btview/MainWindow.cpp" line="566"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n avertissement d’importation (tous dans l’info-bulle)</numerusform>
@@ -782,214 +790,213 @@ OpenGL : %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="575"/>
+        <location filename="../app/btview/MainWindow.cpp" line="582"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL fait ici un rendu logiciel (%1) : les images exactes prennent des secondes, les glissements montrent un aperçu. Un pilote GPU rend les vues interactives.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="589"/>
+        <location filename="../app/btview/MainWindow.cpp" line="596"/>
         <source>The user guide is missing from this build.</source>
         <translation>Le guide de l’utilisateur manque dans cette version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="595"/>
+        <location filename="../app/btview/MainWindow.cpp" line="602"/>
         <source>BTView User Guide</source>
         <translation>Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="618"/>
+        <location filename="../app/btview/MainWindow.cpp" line="623"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="620"/>
+        <location filename="../app/btview/MainWindow.cpp" line="625"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="621"/>
+        <location filename="../app/btview/MainWindow.cpp" line="626"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="622"/>
+        <location filename="../app/btview/MainWindow.cpp" line="627"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="73"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="75"/>
         <source>%1: no such file or folder</source>
         <translation>%1 : fichier ou dossier introuvable</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="82"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="84"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Recherche de séries DICOM dans %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="87"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="89"/>
         <source>Looking for DICOM series in %1…</source>
         <translation>Recherche de séries DICOM dans %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="118"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="119"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>Recherche DICOM dans %1 annulée</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="127"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="128"/>
         <source>Skipped %1</source>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="155"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="165"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="217"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="229"/>
         <source>Warning: %1</source>
         <translation>Avertissement : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="220"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="232"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="274"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="287"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="363"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="376"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="493"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="556"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="495"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="508"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="582"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="560"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="585"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="563"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="592"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="570"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="600"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="578"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="608"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="586"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="611"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="589"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="645"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="623"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="651"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="629"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="651"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="629"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="658"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="636"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="677"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="684"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="655"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="662"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="687"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="665"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="674"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="652"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="205"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="217"/>
         <source>%1, about %2 s left</source>
         <translation>%1, encore environ %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="289"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="302"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Converti avec %1 : %2 Mio de poids (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="677"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="655"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="692"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="670"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="695"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="673"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="708"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="686"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="715"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="693"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="716"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="694"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="723"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="701"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -1055,14 +1062,19 @@ OpenGL : %6</translation>
 <context>
     <name>btview::RenderWorker</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="80"/>
-        <source>render: no volume</source>
-        <translation>rendu : aucun volume</translation>
+        <location filename="../app/btview/RenderWorker.cpp" line="33"/>
+        <source>OpenGL: there is no context to share with the views (the application must set Qt::AA_ShareOpenGLContexts before it starts)</source>
+        <translation>OpenGL : aucun contexte à partager avec les vues (l’application doit activer Qt::AA_ShareOpenGLContexts avant de démarrer)</translation>
     </message>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="118"/>
-        <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
-        <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
+        <location filename="../app/btview/RenderWorker.cpp" line="39"/>
+        <source>OpenGL: could not create a context shared with the views</source>
+        <translation>OpenGL : impossible de créer un contexte partagé avec les vues</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RenderWorker.cpp" line="49"/>
+        <source>OpenGL: BTView needs OpenGL 4.3 core; this driver gives %1</source>
+        <translation>OpenGL : BTView nécessite OpenGL 4.3 core ; ce pilote fournit %1</translation>
     </message>
 </context>
 <context>
@@ -1187,17 +1199,17 @@ OpenGL : %6</translation>
 <context>
     <name>btview::SurfacePresets</name>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="47"/>
+        <location filename="../app/btview/SurfacePresets.cpp" line="56"/>
         <source>Skin</source>
         <translation>Peau</translation>
     </message>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="49"/>
+        <location filename="../app/btview/SurfacePresets.cpp" line="58"/>
         <source>Bone</source>
         <translation>Os</translation>
     </message>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="51"/>
+        <location filename="../app/btview/SurfacePresets.cpp" line="60"/>
         <source>Skin over bone</source>
         <translation>Peau sur os</translation>
     </message>
@@ -1205,39 +1217,44 @@ OpenGL : %6</translation>
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="158"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="257"/>
         <source>Preview (flying edges); exact image when you let go</source>
         <translation>Aperçu (flying edges) ; image exacte au relâchement</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="160"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="259"/>
         <source>Updating…</source>
         <translation>Mise à jour…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="169"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="268"/>
         <source>Converting %1 (%2)…</source>
         <translation>Conversion de %1 (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="176"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="275"/>
         <source>Rendering…</source>
         <translation>Rendu en cours…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="177"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="276"/>
         <source>Rendering %1…</source>
         <translation>Rendu de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="281"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="377"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="284"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="380"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>capture : %1×%2 sort de 1..16384</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="384"/>
+        <source>screenshot: the renderer has stopped</source>
+        <translation>capture : le moteur de rendu s’est arrêté</translation>
     </message>
 </context>
 </TS>

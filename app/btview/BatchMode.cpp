@@ -1,7 +1,7 @@
 #include "BatchMode.h"
 
+#include "Compositor.h"
 #include "MarchingCubes.h"
-#include "OrientationMarker.h"
 #include "SampleScan.h"
 #include "ScanStats.h"
 #include "SceneRender.h"
@@ -12,10 +12,11 @@
 #include "io/BtvFile.h"
 #include "io/LoadScan.h"
 #include "render/HeadlessContext.h"
+#include "render/MeshRenderer.h"
+#include "render/Residency.h"
 
 #include <QFileInfo>
 #include <QImage>
-#include <QPainter>
 
 #include <cmath>
 #include <cstdio>
@@ -38,17 +39,6 @@ btv::ProgressSink terminal(const char *what) {
                            nullptr};
 }
 
-QRect tileRect(int index, int layout, QSize size) {
-  if (layout == 1)
-    return QRect(QPoint(0, 0), size);
-  if (layout == 2) {
-    const int w = size.width() / 2;
-    return QRect(index * w, 0, index == 0 ? w : size.width() - w, size.height());
-  }
-  const int w = size.width() / 2, h = size.height() / 2;
-  const int col = index % 2, row = index / 2;
-  return QRect(col * w, row * h, col == 0 ? w : size.width() - w, row == 0 ? h : size.height() - h);
-}
 } // namespace
 
 int BatchMode::run(const CommandLine &cl) {
@@ -125,32 +115,19 @@ int BatchMode::run(const CommandLine &cl) {
   auto ctx = btv::HeadlessContext::create();
   if (!ctx)
     return fail(QString::fromStdString(ctx.error().message));
-  auto renderer = btv::Renderer::create();
-  if (!renderer)
-    return fail(QString::fromStdString(renderer.error().message));
 
   const QColor background = cl.transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);
-  QImage out(cl.size, QImage::Format_RGBA8888);
-  out.fill(background);
-  QPainter painter(&out);
-  painter.setCompositionMode(QPainter::CompositionMode_Source);
-  const btv::BTVolume *uploaded = nullptr;
+  btv::Residency gpu;
   std::unique_ptr<btv::MeshRenderer> meshRenderer;
-  btv::Camera camera;
+  std::vector<ComposedView> parts;
   for (int i = 0; i < cl.layout; ++i) {
     const auto &vol = volumes[static_cast<std::size_t>(i)];
-    const float lowest = config.lowestValue();
-    if (vol.get() != uploaded || (std::isfinite(lowest) && !renderer.value()->canDraw(lowest))) {
-      if (auto s = btv::uploadFor(*renderer.value(), *vol, lowest); !s)
-        return fail(QString::fromStdString(s.error().message));
-      uploaded = vol.get();
-    }
-    camera = btv::Camera::standard(*vol, cl.view, cl.azimuth, cl.elevation);
+    btv::Camera camera = btv::Camera::standard(*vol, cl.view, cl.azimuth, cl.elevation);
     camera.zoom = cl.zoom;
     config.choice = choices[static_cast<std::size_t>(i)];
     config.marchingCubes = std::find(cl.marchingCubesViews.begin(), cl.marchingCubesViews.end(),
                                      i) != cl.marchingCubesViews.end();
-    const QRect r = tileRect(i, cl.layout, cl.size);
+    const QRect r = Compositor::tile(i, cl.layout, cl.size);
     btv::Result<QImage> img = btv::makeError("batch: nothing rendered");
     if (config.marchingCubes) {
       if (!scanData)
@@ -168,40 +145,20 @@ int BatchMode::run(const CommandLine &cl) {
       img = SceneRender::renderMesh(*meshRenderer, *vol, camera, config, r.width(), r.height(),
                                     background);
     } else {
+      // One volume on the GPU at a time: views of the same one share its upload.
+      gpu.retain([&](const btv::BTVolume &v) { return &v == vol.get(); });
+      auto renderer = gpu.acquire(vol, config.lowestValue());
+      if (!renderer)
+        return fail(QString::fromStdString(renderer.error().message));
       img = SceneRender::renderTiled(*renderer.value(), camera, config, r.width(), r.height(),
                                      background, 2048);
     }
     if (!img)
       return fail(QString::fromStdString(img.error().message));
-    painter.drawImage(r.topLeft(), img.value());
-    painter.setCompositionMode(QPainter::CompositionMode_SourceOver);
-    QFont font = painter.font();
-    font.setPixelSize(std::max(10, r.height() / 28));
-    painter.setFont(font);
-    const int captionHeight = cl.layout > 1 ? QFontMetrics(font).height() + 6 : 0;
-    OrientationMarker::paint(painter, r, camera, captionHeight,
-                             OrientationMarker::exportScale(r.size()));
-    if (cl.layout > 1) {
-      painter.setPen(Qt::white);
-      painter.drawText(r.adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop,
-                       config.marchingCubes ? tr("Marching cubes (VTK flying edges)")
-                                            : config.choice.caption());
-    }
-    painter.setCompositionMode(QPainter::CompositionMode_Source);
+    parts.push_back(ComposedView{std::move(img).value(), camera, config});
   }
-  painter.end();
-
-  auto text = SceneRender::metadata(scanName, config, camera);
-  if (cl.layout > 1) {
-    QStringList ids;
-    for (int i = 0; i < cl.layout; ++i)
-      ids << (std::count(cl.marchingCubesViews.begin(), cl.marchingCubesViews.end(), i) > 0
-                  ? QStringLiteral("marching-cubes")
-                  : choices[static_cast<std::size_t>(i)].id());
-    text[QStringLiteral("Layout")] = cl.layout == 2 ? QStringLiteral("1x2") : QStringLiteral("2x2");
-    text[QStringLiteral("Filters")] = ids.join(QLatin1Char(','));
-  }
-  SceneRender::setMetadata(out, text);
+  QImage out = Compositor::compose(cl.size, background, parts);
+  SceneRender::setMetadata(out, Compositor::metadata(scanName, parts, 0));
   if (!out.save(cl.screenshot, "PNG"))
     return fail(QStringLiteral("screenshot: cannot write %1").arg(cl.screenshot));
   std::printf("%s\n", cl.screenshot.toLocal8Bit().constData());

@@ -6,6 +6,7 @@ add_library(btview_lib STATIC
   AboutDialog.cpp
   BatchMode.cpp
   CommandLine.cpp
+  Compositor.cpp
   ControlPanel.cpp
   Converter.cpp
   FilterChoice.cpp
@@ -29,7 +30,7 @@ add_library(btview_lib STATIC
   ViewWidget.cpp
 )
 target_include_directories(btview_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(btview_lib PUBLIC btv_render btv_scene
+target_link_libraries(btview_lib PUBLIC btv_render btv_scene btv_mesh
   Qt6::Widgets
   Qt6::OpenGL
   Qt6::OpenGLWidgets

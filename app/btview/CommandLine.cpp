@@ -2,6 +2,8 @@
 
 #include "SurfacePresets.h"
 
+#include "scene/IsoSpec.h"
+
 #include <QColor>
 #include <QCommandLineOption>
 #include <QCommandLineParser>
@@ -26,28 +28,20 @@ std::optional<btv::StandardView> CommandLine::parseView(const QString &text) {
 }
 
 std::optional<Surface> CommandLine::parseIso(const QString &text) {
-  const QStringList parts = text.split(QLatin1Char(':'));
-  if (parts.isEmpty() || parts.size() > 3)
+  // The grammar is btvol's (btv::parseIsoSpec); colours are any Qt colour name or #rrggbb, and
+  // the preset's skin and bone.
+  const auto spec = btv::parseIsoSpec(text.toStdString());
+  if (!spec)
     return std::nullopt;
-  bool ok = false;
   Surface s;
-  s.value = parts[0].toFloat(&ok);
-  if (!ok)
-    return std::nullopt;
+  s.value = spec->value;
+  s.opacity = spec->opacity;
   s.color = SurfacePresets::kBoneColor;
-  if (parts.size() > 1) {
-    if (parts[1] == QLatin1String("skin"))
-      s.color = SurfacePresets::kSkinColor;
-    else if (parts[1] == QLatin1String("bone"))
-      s.color = SurfacePresets::kBoneColor;
-    else
-      s.color = QColor::fromString(parts[1]);
+  if (!spec->color.empty()) {
+    const auto preset = btv::presetColor(spec->color);
+    s.color = preset ? QColor((*preset)[0], (*preset)[1], (*preset)[2])
+                     : QColor::fromString(QString::fromStdString(spec->color));
     if (!s.color.isValid())
-      return std::nullopt;
-  }
-  if (parts.size() > 2) {
-    s.opacity = parts[2].toFloat(&ok);
-    if (!ok || s.opacity < 0.0f || s.opacity > 1.0f)
       return std::nullopt;
   }
   return s;

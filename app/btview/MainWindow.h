@@ -85,7 +85,9 @@ public:
   bool saveScreenshot(const QString &path, QSize size, bool wholeLayout, bool transparent,
                       QString *error = nullptr);
   /// The image saveScreenshot would write.
-  btv::Result<QImage> renderScreenshot(QSize size, bool wholeLayout, bool transparent);
+  /// With `metadata`, also its PNG text (Compositor::metadata).
+  btv::Result<QImage> renderScreenshot(QSize size, bool wholeLayout, bool transparent,
+                                       std::map<QString, QString> *metadata = nullptr);
   /// Switches the user interface language: "en", "de" or "fr".
   void setLanguage(const QString &code);
   [[nodiscard]] QString language() const { return m_language; }

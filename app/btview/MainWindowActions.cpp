@@ -2,6 +2,8 @@
 // layouts and cameras, screenshots, clipboard and mesh export.
 #include "MainWindow.h"
 
+#include "Compositor.h"
+
 #include "MeshExport.h"
 #include "OrientationMarker.h"
 #include "RawDialog.h"
@@ -510,7 +512,8 @@ void MainWindow::updateCaptions() {
 
 // --- export ---------------------------------------------------------------------------------
 
-btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, bool transparent) {
+btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, bool transparent,
+                                                 std::map<QString, QString> *metadata) {
   const QColor background = transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);
   // A large screenshot on a slow GPU takes a while: after half a second a progress dialog
   // offers Cancel (it renders tile by tile, so Cancel takes effect at the next tile).
@@ -528,66 +531,30 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
         dialog.isVisible() ? QEventLoop::AllEvents : QEventLoop::ExcludeUserInputEvents, 10);
     return !dialog.wasCanceled();
   };
-  if (!wholeLayout || m_layout == 1) {
-    auto img = view(m_active)->renderOffscreen(size.width(), size.height(), background, 2048, poll);
+  std::vector<ComposedView> parts;
+  for (int i = 0; i < views; ++i) {
+    ViewWidget *v = views == 1 ? view(m_active) : view(i);
+    const QRect tile = Compositor::tile(i, views, size);
+    auto img = v->renderOffscreen(tile.width(), tile.height(), background, 2048, poll);
     if (dialog.wasCanceled()) // also when it came too late to stop the last tile
-      return btv::makeError(SceneRender::kCancelled);
-    if (img) {
-      QPainter p(&img.value());
-      OrientationMarker::paint(p, img->rect(), view(m_active)->camera(), 0,
-                               OrientationMarker::exportScale(img->size()));
-    }
-    return img;
-  }
-  QImage out(size, QImage::Format_RGBA8888);
-  out.fill(background);
-  QPainter p(&out);
-  const int cols = 2, rows = m_layout == 4 ? 2 : 1;
-  for (int i = 0; i < m_layout; ++i) {
-    const int c = i % cols, r = i / cols;
-    const QRect tile(c * size.width() / cols, r * size.height() / rows,
-                     (c + 1) * size.width() / cols - c * size.width() / cols,
-                     (r + 1) * size.height() / rows - r * size.height() / rows);
-    auto img = view(i)->renderOffscreen(tile.width(), tile.height(), background, 2048, poll);
-    if (dialog.wasCanceled())
       return btv::makeError(SceneRender::kCancelled);
     if (!img)
       return img.error();
     ++done;
-    p.setCompositionMode(QPainter::CompositionMode_Source);
-    p.drawImage(tile.topLeft(), img.value());
-    p.setCompositionMode(QPainter::CompositionMode_SourceOver);
-    QFont font = p.font();
-    font.setPixelSize(std::max(10, tile.height() / 28));
-    p.setFont(font);
-    OrientationMarker::paint(p, tile, view(i)->camera(), QFontMetrics(font).height() + 6,
-                             OrientationMarker::exportScale(tile.size()));
-    p.setPen(Qt::white);
-    p.drawText(tile.adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop,
-               view(i)->config().marchingCubes ? tr("Marching cubes (VTK flying edges)")
-                                               : view(i)->config().choice.caption());
+    parts.push_back(ComposedView{std::move(img).value(), v->camera(), v->config()});
   }
-  p.end();
-  return out;
+  if (metadata)
+    *metadata = Compositor::metadata(m_scanName, parts, views == 1 ? 0 : m_active);
+  return Compositor::compose(size, background, parts);
 }
 
 bool MainWindow::saveScreenshot(const QString &path, QSize size, bool wholeLayout, bool transparent,
                                 QString *error) {
-  auto img = renderScreenshot(size, wholeLayout, transparent);
+  std::map<QString, QString> text;
+  auto img = renderScreenshot(size, wholeLayout, transparent, &text);
   QString why;
   if (img) {
     QImage png = img.value();
-    auto text =
-        SceneRender::metadata(m_scanName, view(m_active)->config(), view(m_active)->camera());
-    if (wholeLayout && m_layout > 1) {
-      QStringList ids;
-      for (ViewWidget *v : shownViews())
-        ids << (v->config().marchingCubes ? QStringLiteral("marching-cubes")
-                                          : v->config().choice.id());
-      text[QStringLiteral("Layout")] =
-          m_layout == 2 ? QStringLiteral("1x2") : QStringLiteral("2x2");
-      text[QStringLiteral("Filters")] = ids.join(QLatin1Char(','));
-    }
     SceneRender::setMetadata(png, text);
     if (png.save(path, "PNG")) {
       log(tr("Saved %1 (%2 × %3)").arg(path).arg(size.width()).arg(size.height()));

@@ -1,11 +1,10 @@
 #include "MarchingCubes.h"
 
+#include "mesh/VtkSurface.h"
+
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
-#include <vtkFloatArray.h>
-#include <vtkFlyingEdges3D.h>
 #include <vtkIdList.h>
-#include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -18,21 +17,8 @@ btv::MeshRenderer::Mesh MarchingCubes::extract(const btv::ScalarVolume &scan, fl
   btv::MeshRenderer::Mesh mesh;
   if (scan.sampleCount() == 0)
     return mesh;
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(scan.dims[0], scan.dims[1], scan.dims[2]);
-  image->SetOrigin(0.0, 0.0, 0.0);
-  image->SetSpacing(1.0, 1.0, 1.0);
-  vtkNew<vtkFloatArray> values;
-  values->SetName("value");
-  // VTK only reads the samples; the array does not take ownership (save flag 1).
-  values->SetArray(const_cast<float *>(scan.data.data()), static_cast<vtkIdType>(scan.data.size()),
-                   1);
-  image->GetPointData()->SetScalars(values);
-  vtkNew<vtkFlyingEdges3D> contour;
-  contour->SetInputData(image);
-  contour->SetValue(0, isovalue);
-  contour->ComputeNormalsOn();
-  contour->ComputeScalarsOff();
+  vtkSmartPointer<vtkImageData> image = btv::vtk::wrapSamples(scan);
+  vtkSmartPointer<vtkFlyingEdges3D> contour = btv::vtk::flyingEdges(image, isovalue);
   contour->Update();
   vtkPolyData *out = contour->GetOutput();
   const vtkIdType n = out->GetNumberOfPoints();

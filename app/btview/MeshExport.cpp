@@ -1,5 +1,7 @@
 #include "MeshExport.h"
 
+#include "mesh/VtkSurface.h"
+
 #include <vtkFloatArray.h>
 #include <vtkFlyingEdges3D.h>
 #include <vtkImageData.h>
@@ -65,10 +67,8 @@ btv::Result<std::size_t> MeshExport::write(const btv::BTVolume &volume, float is
     return btv::makeError("cancelled");
   image->GetPointData()->SetScalars(values);
 
-  vtkNew<vtkFlyingEdges3D> contour;
-  contour->SetInputData(image);
-  contour->SetValue(0, isovalue);
-  contour->ComputeNormalsOn();
+  // Normals are dropped below (the writers' consumers recompute them from the faces).
+  vtkSmartPointer<vtkFlyingEdges3D> contour = btv::vtk::flyingEdges(image, isovalue, false);
   contour->Update();
   vtkPolyData *mesh = contour->GetOutput();
   if (mesh->GetNumberOfPolys() == 0)

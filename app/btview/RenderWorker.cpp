@@ -6,6 +6,7 @@
 
 #include "core/Convolve.h"
 #include "render/MeshRenderer.h"
+#include "render/Residency.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -20,12 +21,6 @@
 #include <set>
 
 namespace btview {
-
-namespace {
-QString tr(const char *text) {
-  return QCoreApplication::translate("btview::RenderWorker", text);
-}
-} // namespace
 
 /// The render thread's state: its context, one renderer per volume shown and the mesh renderer.
 class RenderWorker::Engine {
@@ -62,7 +57,7 @@ public:
   [[nodiscard]] const QString &description() const { return m_description; }
 
   void stop() {
-    m_resident.clear();
+    m_gpu.clear();
     m_meshRenderer.reset();
     if (m_ctx)
       m_ctx->doneCurrent();
@@ -81,23 +76,18 @@ public:
       btv::releaseFrameTexture(frame.texture, frame.fence);
   }
 
-  [[nodiscard]] std::uint64_t uploads() const { return m_uploads; }
+  [[nodiscard]] std::uint64_t uploads() const { return m_gpu.uploads(); }
 
-  /// Every residency once, and the meshes.
+  /// Every upload once, and the meshes.
   [[nodiscard]] std::uint64_t gpuBytes() const {
-    std::uint64_t bytes = m_meshRenderer ? m_meshRenderer->gpuBytes() : 0;
-    for (const Resident &r : m_resident)
-      bytes += r.renderer->gpuBytes();
-    return bytes;
+    return m_gpu.gpuBytes() + (m_meshRenderer ? m_meshRenderer->gpuBytes() : 0);
   }
 
   /// What `client` shows, per view.
   [[nodiscard]] std::map<int, std::uint64_t> clientBytes() const {
     std::map<int, std::uint64_t> out;
     for (const auto &[client, volume] : m_shows)
-      for (const Resident &r : m_resident)
-        if (!volume.owner_before(r.volume) && !r.volume.owner_before(volume))
-          out[client] += r.renderer->gpuBytes();
+      out[client] += m_gpu.gpuBytes(volume.lock().get());
     for (int client : m_meshUsers)
       out[client] += m_meshRenderer ? m_meshRenderer->gpuBytes() : 0;
     return out;
@@ -141,57 +131,23 @@ public:
   }
 
 private:
-  struct Resident {
-    std::weak_ptr<const btv::BTVolume> volume;
-    std::unique_ptr<btv::Renderer> renderer;
-  };
-
   /// Frees the uploads that no view shows any more (or whose volume is gone).
   void prune() {
-    std::erase_if(m_resident, [this](const Resident &r) {
-      if (r.volume.expired())
-        return true;
-      return std::none_of(m_shows.begin(), m_shows.end(), [&](const auto &shown) {
-        return !shown.second.owner_before(r.volume) && !r.volume.owner_before(shown.second);
-      });
+    std::size_t freed = m_gpu.retain([this](const btv::BTVolume &v) {
+      return std::any_of(m_shows.begin(), m_shows.end(),
+                         [&](const auto &shown) { return shown.second.lock().get() == &v; });
     });
-    if (m_meshUsers.empty() && m_meshScan.expired()) {
+    if (m_meshRenderer && m_meshUsers.empty() && m_meshScan.expired()) {
       m_meshRenderer.reset();
       m_meshSlots = 0;
+      ++freed;
     }
-    btv::returnFreedMemory(); // staging copies and (on llvmpipe) the buffers themselves
-  }
-
-  /// The renderer holding `q.volume`, uploaded now if no view had it.
-  btv::Result<btv::Renderer *> resident(const FrameRequest &q) {
-    if (!q.volume)
-      return btv::makeError(tr("render: no volume").toStdString());
-    const float lowest = q.config.lowestValue();
-    auto it = std::find_if(m_resident.begin(), m_resident.end(),
-                           [&](const Resident &r) { return r.volume.lock() == q.volume; });
-    if (it != m_resident.end()) {
-      // Upload again without pruning when an isovalue moved into the near-background band.
-      if (std::isfinite(lowest) && !it->renderer->canDraw(lowest)) {
-        if (auto s = btv::uploadFor(*it->renderer, *q.volume, lowest); !s) {
-          m_resident.erase(it);
-          return s.error();
-        }
-        ++m_uploads;
-      }
-      return it->renderer.get();
-    }
-    auto r = btv::Renderer::create();
-    if (!r)
-      return r.error();
-    if (auto s = btv::uploadFor(*r.value(), *q.volume, lowest); !s)
-      return s.error();
-    ++m_uploads;
-    m_resident.push_back(Resident{q.volume, std::move(r).value()});
-    return m_resident.back().renderer.get();
+    if (freed > 0)
+      btv::returnFreedMemory(); // staging copies and (on llvmpipe) the buffers themselves
   }
 
   btv::Status renderBt(const FrameRequest &q, FrameResult &out, bool readback) {
-    auto renderer = resident(q);
+    auto renderer = m_gpu.acquire(q.volume, q.config.lowestValue());
     if (!renderer)
       return renderer.error();
     if (!readback) {
@@ -261,10 +217,9 @@ private:
   std::unique_ptr<QOpenGLContext> m_ctx;
   QOffscreenSurface *m_surface = nullptr;
   QString m_description, m_error;
-  std::vector<Resident> m_resident;
+  btv::Residency m_gpu;                                      ///< one upload per volume shown
   std::map<int, std::weak_ptr<const btv::BTVolume>> m_shows; ///< per view: the volume it shows
   std::set<int> m_meshUsers;                                 ///< views showing marching cubes
-  std::uint64_t m_uploads = 0;
   std::unique_ptr<btv::MeshRenderer> m_meshRenderer;
   std::weak_ptr<const btv::ScalarVolume> m_meshScan;
   std::array<float, btv::kMaxSurfaces> m_meshIso{};

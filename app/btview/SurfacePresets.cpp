@@ -1,11 +1,20 @@
 #include "SurfacePresets.h"
 
+#include "scene/IsoSpec.h"
+
 #include <algorithm>
 
 namespace btview {
 
-const QColor SurfacePresets::kSkinColor{242, 191, 158};
-const QColor SurfacePresets::kBoneColor{242, 235, 214};
+namespace {
+QColor preset(const char *name) {
+  const auto c = btv::presetColor(name).value();
+  return {c[0], c[1], c[2]};
+}
+} // namespace
+
+const QColor SurfacePresets::kSkinColor = preset("skin");
+const QColor SurfacePresets::kBoneColor = preset("bone");
 
 float SurfacePresets::skinValue(const ScanStats &stats) {
   if (stats.hounsfield)

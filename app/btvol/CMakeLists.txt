@@ -18,7 +18,7 @@ if(BTV_HAVE_GL)
   # in the top-level CMakeLists.txt.
   if(VTK_FOUND)
     target_sources(btvol PRIVATE CmdBenchVtk.cpp)
-    target_link_libraries(btvol PRIVATE ${VTK_LIBRARIES})
+    target_link_libraries(btvol PRIVATE btv_mesh ${VTK_LIBRARIES})
     target_compile_definitions(btvol PRIVATE BTV_HAVE_VTK=1)
     vtk_module_autoinit(TARGETS btvol MODULES ${VTK_LIBRARIES})
   endif()

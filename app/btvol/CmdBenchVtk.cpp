@@ -16,9 +16,11 @@
 
 #include <Eigen/LU>
 
+#include "mesh/VtkSurface.h"
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkFloatArray.h>
+
 #include <vtkFlyingEdges3D.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -53,24 +55,6 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-/// The scan's samples as VTK image data: in lattice units (sample i at coordinate i, so that a
-/// point of the mesh is directly a lattice point of the BT volume), or with the scan's spacing
-/// (the same shape on screen as `bench render` gives).
-vtkNew<vtkImageData> toImage(const btv::ScalarVolume &scan, bool withSpacing = false) {
-  vtkNew<vtkImageData> img;
-  img->SetDimensions(scan.dims[0], scan.dims[1], scan.dims[2]);
-  const Eigen::Vector3d sp = withSpacing ? scan.placement.spacing : Eigen::Vector3d::Ones().eval();
-  img->SetSpacing(sp.x(), sp.y(), sp.z());
-  img->SetOrigin(0, 0, 0);
-  vtkNew<vtkFloatArray> values;
-  values->SetNumberOfValues(static_cast<vtkIdType>(scan.data.size()));
-  for (std::size_t i = 0; i < scan.data.size(); ++i)
-    values->SetValue(static_cast<vtkIdType>(i), scan.data[i]);
-  values->SetName("scalars");
-  img->GetPointData()->SetScalars(values);
-  return img;
-}
-
 struct McCli {
   ScanInput scan;
   std::vector<float> iso;
@@ -87,12 +71,9 @@ int runMc(const McCli &o) {
   auto scan = btv::loadScan(o.scan.input, opts.value());
   if (!scan)
     return fail(scan.error().message);
-  vtkNew<vtkImageData> img = toImage(scan.value(), true);
-  vtkNew<vtkFlyingEdges3D> fe;
-  fe->SetInputData(img);
-  fe->ComputeNormalsOn();
-  fe->ComputeScalarsOff();
-  fe->SetValue(0, o.iso.front());
+  // With the scan's spacing: the same shape on screen as `bench render` gives.
+  vtkSmartPointer<vtkImageData> img = btv::vtk::wrapSamples(scan.value(), true);
+  vtkSmartPointer<vtkFlyingEdges3D> fe = btv::vtk::flyingEdges(img, o.iso.front());
   std::vector<double> extract;
   for (int f = 0; f < o.frames; ++f) {
     fe->Modified();
@@ -289,10 +270,9 @@ int runQuality(int size) {
   auto v = btv::convolve(scan.value(), *bs.value(), {});
   if (!v)
     return fail(v.error().message);
-  vtkNew<vtkImageData> image = toImage(scan.value());
-  vtkNew<vtkFlyingEdges3D> fe;
-  fe->SetInputData(image);
-  fe->SetValue(0, kIso);
+  // In lattice units: a point of the mesh is directly a lattice point of the BT volume.
+  vtkSmartPointer<vtkImageData> image = btv::vtk::wrapSamples(scan.value());
+  vtkSmartPointer<vtkFlyingEdges3D> fe = btv::vtk::flyingEdges(image, kIso);
   fe->Update();
   vtkNew<vtkOBBTree> tree;
   tree->SetDataSet(fe->GetOutput());

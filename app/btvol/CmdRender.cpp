@@ -5,6 +5,7 @@
 #include "io/BtvFile.h"
 #include "render/HeadlessContext.h"
 #include "render/Renderer.h"
+#include "scene/IsoSpec.h"
 
 #include <png.h>
 
@@ -33,17 +34,14 @@ struct RenderCli {
 };
 
 std::optional<Eigen::Vector3f> parseColor(const std::string &s) {
-  static const std::map<std::string, Eigen::Vector3f> named = {{"white", {1, 1, 1}},
-                                                               {"black", {0, 0, 0}},
-                                                               {"red", {0.9f, 0.2f, 0.2f}},
-                                                               {"green", {0.2f, 0.8f, 0.3f}},
-                                                               {"blue", {0.2f, 0.4f, 0.9f}},
-                                                               {"skin", {0.95f, 0.75f, 0.62f}},
-                                                               {"bone", {0.95f, 0.92f, 0.84f}},
-                                                               {"yellow", {0.95f, 0.85f, 0.3f}},
-                                                               {"grey", {0.6f, 0.6f, 0.6f}}};
+  static const std::map<std::string, Eigen::Vector3f> named = {
+      {"white", {1, 1, 1}},          {"black", {0, 0, 0}},         {"red", {0.9f, 0.2f, 0.2f}},
+      {"green", {0.2f, 0.8f, 0.3f}}, {"blue", {0.2f, 0.4f, 0.9f}}, {"yellow", {0.95f, 0.85f, 0.3f}},
+      {"grey", {0.6f, 0.6f, 0.6f}}};
   if (auto it = named.find(s); it != named.end())
     return it->second;
+  if (const auto preset = btv::presetColor(s)) // skin and bone, as the workstation draws them
+    return Eigen::Vector3f((*preset)[0] / 255.0f, (*preset)[1] / 255.0f, (*preset)[2] / 255.0f);
   std::string hex = s;
   if (!hex.empty() && hex[0] == '#')
     hex = hex.substr(1);
@@ -53,37 +51,23 @@ std::optional<Eigen::Vector3f> parseColor(const std::string &s) {
   return Eigen::Vector3f(((v >> 16) & 255) / 255.0f, ((v >> 8) & 255) / 255.0f, (v & 255) / 255.0f);
 }
 
-/// "V[:COLOR[:OPACITY]]"
+/// "V[:COLOR[:OPACITY]]" (the grammar of btv::parseIsoSpec, shared with btview).
 std::optional<btv::IsoSurface> parseIso(const std::string &s, std::string &why) {
-  std::vector<std::string> parts;
-  std::stringstream ss(s);
-  for (std::string p; std::getline(ss, p, ':');)
-    parts.push_back(p);
-  btv::IsoSurface iso;
-  try {
-    std::size_t used = 0;
-    if (parts.empty() || (iso.value = std::stof(parts[0], &used), used != parts[0].size()))
-      throw std::invalid_argument("value");
-    if (parts.size() > 1) {
-      auto c = parseColor(parts[1]);
-      if (!c) {
-        why = "unknown colour '" + parts[1] + "' (use a name or #rrggbb)";
-        return std::nullopt;
-      }
-      iso.color = *c;
-    }
-    if (parts.size() > 2) {
-      iso.opacity = std::stof(parts[2], &used);
-      if (used != parts[2].size() || iso.opacity < 0 || iso.opacity > 1)
-        throw std::invalid_argument("opacity");
-    }
-  } catch (const std::exception &) {
-    why = "--iso takes VALUE[:COLOR[:OPACITY]] with OPACITY in 0..1, not '" + s + "'";
+  auto spec = btv::parseIsoSpec(s);
+  if (!spec) {
+    why = spec.error().message;
     return std::nullopt;
   }
-  if (parts.size() > 3) {
-    why = "--iso takes VALUE[:COLOR[:OPACITY]], not '" + s + "'";
-    return std::nullopt;
+  btv::IsoSurface iso;
+  iso.value = spec->value;
+  iso.opacity = spec->opacity;
+  if (!spec->color.empty()) {
+    auto c = parseColor(spec->color);
+    if (!c) {
+      why = "unknown colour '" + spec->color + "' (use a name or #rrggbb)";
+      return std::nullopt;
+    }
+    iso.color = *c;
   }
   return iso;
 }

@@ -1,5 +1,6 @@
 #include "ModelTest.h"
 
+#include "Compositor.h"
 #include "FilterChoice.h"
 #include "FilterPlan.h"
 #include "MeshExport.h"
@@ -322,6 +323,55 @@ void ModelTest::planReplacementIsPerScan() {
   const ViewConfig next = c.forNewScan();
   QCOMPARE(next.choice, asked);
   QVERIFY(!next.requested);
+}
+
+void ModelTest::compositorTilesAndMetadata() {
+  // The tiles of every layout cover the image once, whatever its size.
+  for (int views : {1, 2, 4})
+    for (const QSize size : {QSize(301, 199), QSize(64, 64), QSize(1, 3)}) {
+      std::vector<int> covered(static_cast<std::size_t>(size.width() * size.height()), 0);
+      for (int i = 0; i < views; ++i) {
+        const QRect t = Compositor::tile(i, views, size);
+        QVERIFY(QRect(QPoint(0, 0), size).contains(t) || t.isEmpty());
+        for (int y = t.top(); y <= t.bottom(); ++y)
+          for (int x = t.left(); x <= t.right(); ++x)
+            ++covered[static_cast<std::size_t>(y * size.width() + x)];
+      }
+      QVERIFY2(
+          std::all_of(covered.begin(), covered.end(), [](int n) { return n == 1; }),
+          qPrintable(
+              QStringLiteral("%1 views, %2x%3").arg(views).arg(size.width()).arg(size.height())));
+    }
+  QCOMPARE(Compositor::tile(1, 2, QSize(200, 100)), QRect(100, 0, 100, 100));
+  QCOMPARE(Compositor::tile(3, 4, QSize(200, 100)), QRect(100, 50, 100, 50));
+
+  // Each view's image lands in its tile; the text names the active view and the layout.
+  ViewConfig bt;
+  bt.surfaces = {Surface{500.0f}};
+  ViewConfig mc = bt;
+  mc.marchingCubes = true;
+  const QSize size(400, 200);
+  std::vector<ComposedView> views;
+  for (const auto &[config, colour] :
+       {std::pair{bt, QColor(200, 0, 0)}, std::pair{mc, QColor(0, 0, 200)}}) {
+    QImage img(Compositor::tile(static_cast<int>(views.size()), 2, size).size(),
+               QImage::Format_RGBA8888);
+    img.fill(colour);
+    views.push_back(ComposedView{img, btv::Camera{}, config});
+  }
+  const QImage out = Compositor::compose(size, Qt::black, views);
+  QCOMPARE(out.size(), size);
+  // Away from the caption, the letters and the axis triad.
+  QCOMPARE(QColor(out.pixel(150, 60)), QColor(200, 0, 0));
+  QCOMPARE(QColor(out.pixel(350, 60)), QColor(0, 0, 200));
+  const auto text = Compositor::metadata(QStringLiteral("head"), views, 1);
+  QCOMPARE(text.at(QStringLiteral("Layout")), QStringLiteral("1x2"));
+  QCOMPARE(text.at(QStringLiteral("Filters")), bt.choice.id() + QStringLiteral(",marching-cubes"));
+  QCOMPARE(text.at(QStringLiteral("Filter")), QStringLiteral("marching-cubes"));
+  QCOMPARE(text.at(QStringLiteral("Scan")), QStringLiteral("head"));
+  QVERIFY(
+      Compositor::metadata(QStringLiteral("head"), {views[0]}, 0).count(QStringLiteral("Layout")) ==
+      0);
 }
 
 } // namespace btview

@@ -20,6 +20,7 @@ private slots:
   void meshExportFromBtVolume();
   void planFitsTheGpuBeforeConverting();
   void planReplacementIsPerScan();
+  void compositorTilesAndMetadata();
   void cacheKeepsOnlyTheCurrentScan();
 };
 

@@ -1,6 +1,7 @@
 // The scan -> BT volume pipeline that btvol, the workstation and its batch mode share: its size
 // estimate, precision policy, metadata and keys.
 #include "scene/Pipeline.h"
+#include "scene/IsoSpec.h"
 
 #include "filters/FilterLibrary.h"
 #include "io/Synthetic.h"
@@ -79,4 +80,41 @@ TEST(Pipeline, KeysNameTheSourceAndTheWholeSpec) {
 }
 
 } // namespace
+} // namespace btv
+
+namespace btv {
+
+TEST(IsoSpec, ParsesValueColourAndOpacity) {
+  auto a = parseIsoSpec("-500:skin:0.3");
+  ASSERT_TRUE(a) << a.error().message;
+  EXPECT_EQ(a->value, -500.0f);
+  EXPECT_EQ(a->color, "skin");
+  EXPECT_FLOAT_EQ(a->opacity, 0.3f);
+  auto b = parseIsoSpec("1150");
+  ASSERT_TRUE(b);
+  EXPECT_EQ(b->value, 1150.0f);
+  EXPECT_TRUE(b->color.empty());
+  EXPECT_EQ(b->opacity, 1.0f);
+  auto c = parseIsoSpec("+2.5:#ff8000");
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->value, 2.5f);
+  EXPECT_EQ(c->color, "#ff8000");
+}
+
+TEST(IsoSpec, RefusesMalformedText) {
+  for (const char *bad : {"", "abc", "5x", "5:", "5:skin:1.5", "5:skin:-0.1", "5:skin:0.5:9", "nan",
+                          "inf", "5:skin:half"}) {
+    auto s = parseIsoSpec(bad);
+    EXPECT_FALSE(s) << bad;
+    if (!s)
+      EXPECT_NE(s.error().message.find(std::string("'") + bad + "'"), std::string::npos) << bad;
+  }
+}
+
+TEST(IsoSpec, PresetColoursAreSkinAndBone) {
+  EXPECT_EQ(presetColor("skin"), (std::array<std::uint8_t, 3>{242, 191, 158}));
+  EXPECT_EQ(presetColor("bone"), (std::array<std::uint8_t, 3>{242, 235, 214}));
+  EXPECT_FALSE(presetColor("red"));
+}
+
 } // namespace btv

@@ -1,0 +1,59 @@
+#include "render/Residency.h"
+
+#include "core/Convolve.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace btv {
+
+Result<Renderer *> Residency::acquire(const std::shared_ptr<const BTVolume> &volume,
+                                      float lowestIso, const UploadOptions &options) {
+  if (!volume)
+    return makeError("render: no volume");
+  auto it = std::find_if(m_resident.begin(), m_resident.end(),
+                         [&](const Resident &r) { return r.volume.lock() == volume; });
+  if (it != m_resident.end()) {
+    // Upload again without pruning when an isovalue moved into the near-background band.
+    if (std::isfinite(lowestIso) && !it->renderer->canDraw(lowestIso)) {
+      ++m_uploads;
+      if (auto s = uploadFor(*it->renderer, *volume, lowestIso, options); !s) {
+        m_resident.erase(it);
+        return s.error();
+      }
+    }
+    return it->renderer.get();
+  }
+  auto r = Renderer::create();
+  if (!r)
+    return r.error();
+  ++m_uploads;
+  if (auto s = uploadFor(*r.value(), *volume, lowestIso, options); !s)
+    return s.error();
+  returnFreedMemory(); // the upload's staging copies
+  m_resident.push_back(Resident{volume, std::move(r).value()});
+  return m_resident.back().renderer.get();
+}
+
+std::size_t Residency::retain(const std::function<bool(const BTVolume &)> &keep) {
+  return std::erase_if(m_resident, [&](const Resident &r) {
+    const std::shared_ptr<const BTVolume> v = r.volume.lock();
+    return !v || !keep(*v);
+  });
+}
+
+std::uint64_t Residency::gpuBytes() const {
+  std::uint64_t bytes = 0;
+  for (const Resident &r : m_resident)
+    bytes += r.renderer->gpuBytes();
+  return bytes;
+}
+
+std::uint64_t Residency::gpuBytes(const BTVolume *volume) const {
+  for (const Resident &r : m_resident)
+    if (const auto v = r.volume.lock(); v && v.get() == volume)
+      return r.renderer->gpuBytes();
+  return 0;
+}
+
+} // namespace btv

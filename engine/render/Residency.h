@@ -1,0 +1,55 @@
+#pragma once
+/// @file Residency.h
+/// @brief Which BT volumes are on the GPU: one renderer and upload per volume, whoever draws
+/// it, freed when nothing shows the volume any more.
+///
+/// Usage (a current OpenGL 4.3 context):
+/// @code
+///   Residency gpu;
+///   auto r = gpu.acquire(volume, config.lowestValue()); // uploads only the first time
+///   r.value()->render(camera, options);
+///   gpu.retain([&](const BTVolume &v) { return shown(v); }); // frees the others
+/// @endcode
+
+#include "core/BTVolume.h"
+#include "core/Result.h"
+#include "render/Renderer.h"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace btv {
+
+class Residency {
+public:
+  /// The renderer holding `volume`, uploaded now if none does (pruned, or unpruned when
+  /// `lowestIso` lies in the pruned band: uploadFor), and uploaded again without pruning when an
+  /// isovalue moved into that band since.
+  Result<Renderer *> acquire(const std::shared_ptr<const BTVolume> &volume, float lowestIso,
+                             const UploadOptions &options = {});
+  /// Frees the uploads of volumes that are gone, and of those for which `keep` is false; returns
+  /// how many it freed.
+  std::size_t retain(const std::function<bool(const BTVolume &)> &keep);
+  /// Frees everything.
+  void clear() { m_resident.clear(); }
+
+  /// Bytes of GPU buffers of all uploads (each once).
+  [[nodiscard]] std::uint64_t gpuBytes() const;
+  /// Bytes of GPU buffers of `volume`'s upload (0 when it has none).
+  [[nodiscard]] std::uint64_t gpuBytes(const BTVolume *volume) const;
+  /// Uploads made so far.
+  [[nodiscard]] std::uint64_t uploads() const { return m_uploads; }
+  [[nodiscard]] std::size_t size() const { return m_resident.size(); }
+
+private:
+  struct Resident {
+    std::weak_ptr<const BTVolume> volume;
+    std::unique_ptr<Renderer> renderer;
+  };
+  std::vector<Resident> m_resident;
+  std::uint64_t m_uploads = 0;
+};
+
+} // namespace btv
