@@ -216,7 +216,7 @@ OpenGL: %6</translation>
 <context>
     <name>btview::Compositor</name>
     <message>
-        <location filename="../app/btview/Compositor.cpp" line="26"/>
+        <location filename="../app/btview/Compositor.cpp" line="25"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
@@ -1217,42 +1217,47 @@ OpenGL: %6</translation>
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="257"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="260"/>
+        <source>Preview (flying edges); the exact image follows</source>
+        <translation>Vorschau (Flying Edges); das exakte Bild folgt</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="261"/>
         <source>Preview (flying edges); exact image when you let go</source>
         <translation>Vorschau (Flying Edges); exaktes Bild nach dem Loslassen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="259"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="263"/>
         <source>Updating…</source>
         <translation>Wird aktualisiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="268"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="272"/>
         <source>Converting %1 (%2)…</source>
         <translation>%1 wird umgewandelt (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="275"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="279"/>
         <source>Rendering…</source>
         <translation>Wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="276"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="280"/>
         <source>Rendering %1…</source>
         <translation>%1 wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="377"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="384"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="380"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="387"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>Bildschirmfoto: %1×%2 liegt außerhalb von 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="384"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="391"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>Bildschirmfoto: der Renderer wurde beendet</translation>
     </message>

@@ -216,7 +216,7 @@ OpenGL : %6</translation>
 <context>
     <name>btview::Compositor</name>
     <message>
-        <location filename="../app/btview/Compositor.cpp" line="26"/>
+        <location filename="../app/btview/Compositor.cpp" line="25"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
@@ -1217,42 +1217,47 @@ OpenGL : %6</translation>
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="257"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="260"/>
+        <source>Preview (flying edges); the exact image follows</source>
+        <translation>Aperçu (flying edges) ; l’image exacte suit</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="261"/>
         <source>Preview (flying edges); exact image when you let go</source>
         <translation>Aperçu (flying edges) ; image exacte au relâchement</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="259"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="263"/>
         <source>Updating…</source>
         <translation>Mise à jour…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="268"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="272"/>
         <source>Converting %1 (%2)…</source>
         <translation>Conversion de %1 (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="275"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="279"/>
         <source>Rendering…</source>
         <translation>Rendu en cours…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="276"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="280"/>
         <source>Rendering %1…</source>
         <translation>Rendu de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="377"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="384"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="380"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="387"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>capture : %1×%2 sort de 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="384"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="391"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>capture : le moteur de rendu s’est arrêté</translation>
     </message>

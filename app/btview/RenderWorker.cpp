@@ -320,6 +320,27 @@ void RenderWorker::renderNext() {
   }
   if (!request)
     return;
+  if (request->previewFirst && !request->proxy && !request->config.marchingCubes && request->scan) {
+    // The preview now (a flying-edges mesh draws in a fraction of the exact frame's time), then
+    // the exact frame, unless the view has asked for something newer meanwhile.
+    FrameRequest preview = *request;
+    preview.proxy = true;
+    FrameResult first = m_engine->render(preview, false);
+    first.exactFollows = first.ok;
+    bool superseded = false;
+    {
+      const std::lock_guard lock(m_mutex);
+      noteGpuState();
+      superseded = m_pending.find(request->client) != m_pending.end();
+    }
+    deliver(std::move(first));
+    if (superseded) {
+      const std::lock_guard lock(m_mutex);
+      m_rendering = 0;
+      schedule();
+      return;
+    }
+  }
   FrameResult result = m_engine->render(*request, false);
   {
     const std::lock_guard lock(m_mutex);
@@ -327,6 +348,10 @@ void RenderWorker::renderNext() {
     noteGpuState();
     schedule(); // the next view's turn, after whatever else was posted meanwhile
   }
+  deliver(std::move(result));
+}
+
+void RenderWorker::deliver(FrameResult result) {
   m_inbox.post([this, result = std::move(result)] {
     if (!m_clients.contains(result.client)) {
       discard(result.frame); // its view is gone

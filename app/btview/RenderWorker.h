@@ -67,6 +67,9 @@ struct FrameRequest {
   /// An interactive preview: the flying-edges mesh of the scan at the same isovalues instead of
   /// the exact ray-cast (drawn while a drag outpaces the exact frames).
   bool proxy = false;
+  /// A new scan or filter on a slow view: the preview first, at once, then the exact frame in
+  /// the same turn (unless the view has queued a newer frame meanwhile).
+  bool previewFirst = false;
   /// Screenshots: the fraction of tiles rendered so far, and a token that stops between tiles.
   std::shared_ptr<std::atomic<double>> progress;
   std::shared_ptr<btv::CancelToken> cancel;
@@ -79,6 +82,7 @@ struct FrameResult {
   btv::Camera camera;     ///< the pose it was rendered in (the orientation letters follow it)
   ViewConfig config;      ///< the surfaces it was rendered with
   bool proxy = false;
+  bool exactFollows = false; ///< a preview whose exact frame is being rendered now
   std::uint64_t serial = 0;
   double scale = 1.0;
   bool ok = false;
@@ -160,6 +164,8 @@ signals:
 private:
   class Engine; // lives on the render thread
   void renderNext();
+  /// Hands a frame to the GUI thread (its view's, or discarded when the view is gone).
+  void deliver(FrameResult result);
   void schedule();     // with m_mutex held
   void noteGpuState(); // on the render thread, with m_mutex held
 

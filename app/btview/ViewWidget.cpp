@@ -107,6 +107,7 @@ void ViewWidget::invalidate() {
               std::max(1, static_cast<int>(std::lround(height() * dpr * scale))), m_background);
   q.scale = scale;
   q.proxy = proxy;
+  q.previewFirst = m_previewFirst && !proxy;
   q.serial = ++m_serial;
   m_worker->submit(std::move(q));
 }
@@ -163,8 +164,10 @@ void ViewWidget::onFrame(const FrameResult &result) {
     if (result.proxy) {
       m_proxyFrameMs = result.milliseconds / (result.scale * result.scale);
       ++m_stats.proxies;
-    } else if (result.scale == 1.0) {
-      m_fullFrameMs = result.milliseconds;
+    } else {
+      m_previewFirst = false; // the exact frame of this content is here
+      if (result.scale == 1.0)
+        m_fullFrameMs = result.milliseconds;
     }
     ++m_stats.frames;
     m_error.clear();
@@ -254,7 +257,8 @@ void ViewWidget::paintOverlay() {
     painter.drawText(corner, Qt::AlignLeft | Qt::AlignBottom, m_shown.identity.scanName);
     QStringList badges;
     if (m_shown.proxy)
-      badges << tr("Preview (flying edges); exact image when you let go");
+      badges << (m_shown.exactFollows ? tr("Preview (flying edges); the exact image follows")
+                                      : tr("Preview (flying edges); exact image when you let go"));
     if (!(m_shown.config.surfaces == m_config.surfaces) || m_serial != m_shownSerial)
       badges << tr("Updating…");
     if (!badges.isEmpty()) {
@@ -311,6 +315,9 @@ void ViewWidget::setContent(ViewContent content, const ViewConfig &config, bool 
     // Nothing of what the view showed before stays on screen.
     dropImage();
     m_error.clear();
+    // Where exact frames are slow (software OpenGL, a large scan), the new content shows its
+    // preview first and its exact frame after it.
+    m_previewFirst = m_fullFrameMs > kProxyAboveMs && m_content.scan && !m_config.marchingCubes;
   }
   if (m_content.volume && (reset || first)) {
     resetCamera(); // also queues the frame

@@ -192,6 +192,7 @@ private:
   // chosen from the last full frame's time, so that a slow GPU (or software GL) keeps up; the
   // full resolution follows once the interaction has settled.
   bool m_interacting = false;
+  bool m_previewFirst = false; ///< the next frame of new content: preview, then exact
   QTimer m_settle;
   double m_fullFrameMs = 0.0, m_proxyFrameMs = 0.0, m_frameScale = 1.0;
   FrameStats m_stats;

@@ -1022,6 +1022,8 @@ void MainWindowTest::newScanNeverShowsThePrevious() {
     if (exactOfB < 0 && !v->showingProxy())
       exactOfB = clock.elapsed();
   });
+  // Where A's exact frames are slow (software OpenGL), B shows its preview first.
+  const bool slow = v->fullFrameMs() > ViewWidget::kProxyAboveMs;
   w.openScan(ScanSource{QStringLiteral("sphere:40"), {}, {}});
   for (int i = 0; i < 4; ++i) // A's frames in flight: camera changes queue them
     v->setCamera(v->camera());
@@ -1030,7 +1032,7 @@ void MainWindowTest::newScanNeverShowsThePrevious() {
   QCOMPARE(ended.last().first().toBool(), true);
   QVERIFY(b != a);
   QCOMPARE(v->content().scanId, b);
-  QTRY_VERIFY_WITH_TIMEOUT(shownOfB > 0 && !v->rendering(), kTimeout);
+  QTRY_VERIFY_WITH_TIMEOUT(shownOfB > 0 && !v->rendering() && !v->showingProxy(), kTimeout);
   disconnect(watch);
   disconnect(named);
   disconnect(timing);
@@ -1039,7 +1041,8 @@ void MainWindowTest::newScanNeverShowsThePrevious() {
         static_cast<long long>(firstOfB), firstWasPreview ? "preview" : "exact",
         static_cast<long long>(exactOfB), v->stats().dropped - droppedBefore);
   QCOMPARE(wrong, 0);
-  QVERIFY(!firstWasPreview); // no drag: the first frame of the new scan is exact
+  QCOMPARE(firstWasPreview, slow); // the preview first only where exact frames are slow
+  QVERIFY(exactOfB >= firstOfB);   // and the exact frame after it
   QVERIFY(!v->showingProxy());
   if (aWasRendering)
     QVERIFY(v->stats().dropped >= droppedBefore); // A's frame came back and was not shown
