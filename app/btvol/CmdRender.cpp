@@ -1,14 +1,18 @@
-// btvol render: render isosurfaces of a .btv headless (EGL) to a PNG, optionally with a depth
-// image (PFM).
+// btvol render: render isosurfaces of a .btv file, or of a scan converted on the way, headless
+// (EGL) to a PNG, optionally with a depth image (PFM) and the run's statistics (--stats).
 #include "Common.h"
 
 #include "io/BtvFile.h"
+#include "io/LoadScan.h"
 #include "render/HeadlessContext.h"
 #include "render/Renderer.h"
 #include "scene/IsoSpec.h"
+#include "scene/Pipeline.h"
 
 #include <png.h>
+#include <sys/resource.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -21,7 +25,10 @@ namespace btvol {
 namespace {
 
 struct RenderCli {
-  std::string input, output, depth;
+  ScanInput scan; ///< a .btv file, or a scan to convert first
+  std::string filter = "bspline", partition = "face-centered", continuity = "c0";
+  bool stats = false;
+  std::string output, depth;
   std::vector<std::string> iso;
   std::string view = "anterior";
   double azimuth = 0, elevation = 0;
@@ -102,6 +109,13 @@ btv::Status writePng(const std::string &path, const btv::RenderedImage &img) {
   return btv::Ok{};
 }
 
+/// The process's peak resident memory (getrusage: KiB on Linux).
+double peakResidentMiB() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss) / 1024.0;
+}
+
 /// Portable float map, one channel, little endian, rows from the bottom (as PFM defines).
 btv::Status writePfm(const std::string &path, const btv::RenderedImage &img) {
   std::ofstream out(path, std::ios::binary);
@@ -121,9 +135,22 @@ btv::Status writePfm(const std::string &path, const btv::RenderedImage &img) {
 
 void addRender(CLI::App &app, Action &action) {
   auto o = std::make_shared<RenderCli>();
-  auto *cmd = app.add_subcommand("render", "Render isosurfaces of a .btv file to a PNG, headless");
-  cmd->add_option("file", o->input, "A .btv file")->required();
+  auto *cmd = app.add_subcommand(
+      "render", "Render isosurfaces of a .btv file, or of a scan (converted first), to a PNG");
+  addScanInput(cmd, o->scan);
   cmd->add_option("-o,--output", o->output, "Output PNG")->required();
+  cmd->add_option("--filter", o->filter, "Reconstruction filter, for a scan")
+      ->check(filterValidator())
+      ->capture_default_str();
+  cmd->add_option("--partition", o->partition, "Tetrahedral partition, for a scan")
+      ->check(partitionValidator())
+      ->capture_default_str();
+  cmd->add_option("--continuity", o->continuity, "Continuity mode, for a scan")
+      ->check(continuityValidator())
+      ->capture_default_str();
+  cmd->add_flag("--stats", o->stats,
+                "Print, one per line: bricks converted and total, convolution seconds, peak CPU "
+                "MiB, GPU MiB, surviving tetrahedra, frame milliseconds");
   cmd->add_option("--iso", o->iso, "Isosurface VALUE[:COLOR[:OPACITY]], repeatable (up to 4)");
   cmd->add_option("--view", o->view, "Standard view")
       ->check(CLI::IsMember({"anterior", "posterior", "left", "right", "superior", "inferior"}))
@@ -174,7 +201,32 @@ void addRender(CLI::App &app, Action &action) {
         ro.background = {c->x(), c->y(), c->z(), 1.0f};
       }
       ro.phong = o->shading == "phong";
-      auto vol = readBtv(o->input);
+      const std::string &input = o->scan.input;
+      const bool isBtv = input.size() > 4 && input.compare(input.size() - 4, 4, ".btv") == 0;
+      double convolveSeconds = 0.0;
+      Result<BTVolume> vol = makeError("render: nothing read");
+      if (isBtv) {
+        vol = readBtv(input);
+      } else {
+        // A scan: converted whole here, through the workstation's pipeline (fp16 above 128 MiB).
+        auto lo = loadOptions(o->scan);
+        if (!lo)
+          return fail("render: " + lo.error().message, 2);
+        auto scan =
+            loadScan(input, lo.value(), ProgressSink{terminalProgress("reading   "), nullptr});
+        if (!scan)
+          return fail(scan.error().message);
+        printWarnings(scan.value());
+        const FilterSpec spec{*parseFilter(o->filter), *parsePartition(o->partition),
+                              *parseContinuity(o->continuity)};
+        Pipeline::Options po;
+        po.source = input;
+        const auto t0 = std::chrono::steady_clock::now();
+        vol = Pipeline::convert(scan.value(), spec, po,
+                                ProgressSink{terminalProgress("convolving"), nullptr});
+        convolveSeconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      }
       if (!vol)
         return fail(vol.error().message);
       if (ro.surfaces.empty()) {
@@ -214,7 +266,10 @@ void addRender(CLI::App &app, Action &action) {
                      "btvol: isovalue %g lies in the near-background band; rendered without "
                      "pruning\n",
                      lowest);
-      auto img = r.value()->render(cam, ro);
+      const auto f0 = std::chrono::steady_clock::now();
+      auto img = r.value()->render(cam, ro); // reads the image back: the frame is complete
+      const double frameMs =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count();
       if (!img)
         return fail(img.error().message);
       if (auto s = writePng(o->output, img.value()); !s)
@@ -229,6 +284,19 @@ void addRender(CLI::App &app, Action &action) {
         std::fprintf(stderr, " %zu", n);
       std::fprintf(stderr, "; GPU buffers %s\n",
                    formatBytes(static_cast<double>(r.value()->gpuBytes())).c_str());
+      if (o->stats) {
+        // The whole volume is converted (or read); bricks are the renderer's (4^3 voxels).
+        const UploadStats &st = r.value()->uploadStats();
+        std::printf("bricks: %zu of %zu converted\n", isBtv ? std::size_t{0} : st.bricks,
+                    st.bricks);
+        std::printf("convolution: %.3f s\n", convolveSeconds);
+        std::printf("peak CPU: %.1f MiB\n", peakResidentMiB());
+        std::printf("GPU: %.1f MiB\n", static_cast<double>(r.value()->gpuBytes()) / 1048576.0);
+        std::printf("survivors:");
+        for (std::size_t n : img->survivors)
+          std::printf(" %zu", n);
+        std::printf("\nframe: %.1f ms\n", frameMs);
+      }
       return 0;
     };
   });

@@ -82,6 +82,34 @@ BTV_CLONE_AVX2 void axpyRow(float *__restrict acc, const float *__restrict in, f
     acc[x] += w * in[x];
 }
 
+// Four taps of one row at once: acc[x] += w0·a[x], then w1·b[x], … in that order, so the sums are
+// those of four axpyRow calls bit for bit, but the accumulator is loaded and stored once instead
+// of four times (the convolution is bound by those loads and stores, not by the arithmetic).
+BTV_CLONE_AVX2 void axpyRow4(float *__restrict acc, const float *__restrict a,
+                             const float *__restrict b, const float *__restrict c,
+                             const float *__restrict d, float wa, float wb, float wc, float wd,
+                             int n) {
+  for (int x = 0; x < n; ++x) {
+    float s = acc[x];
+    s += wa * a[x];
+    s += wb * b[x];
+    s += wc * c[x];
+    s += wd * d[x];
+    acc[x] = s;
+  }
+}
+
+/// acc += Σ taps of one row, in tap order.
+void accumulateRow(float *acc, const float *in, const std::vector<Tap> &taps, int lo, int n) {
+  std::size_t t = 0;
+  for (; t + 4 <= taps.size(); t += 4)
+    axpyRow4(acc, in + (-taps[t].dx - lo), in + (-taps[t + 1].dx - lo), in + (-taps[t + 2].dx - lo),
+             in + (-taps[t + 3].dx - lo), taps[t].w, taps[t + 1].w, taps[t + 2].w, taps[t + 3].w,
+             n);
+  for (; t < taps.size(); ++t)
+    axpyRow(acc, in + (-taps[t].dx - lo), taps[t].w, n);
+}
+
 } // namespace
 
 float paddedSample(const ScalarVolume &scan, const IVec3 &i, const Padding &padding) {
@@ -189,8 +217,7 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
           const int py = y - tr.dy - lo[1];
           const int pz = z - tr.dz - lo[2];
           const float *in = padded.data() + (static_cast<std::size_t>(pz) * pn[1] + py) * pn[0];
-          for (const Tap &t : tr.taps)
-            axpyRow(a, in + (-t.dx - lo[0]), t.w, nx);
+          accumulateRow(a, in, tr.taps, lo[0], nx);
         }
       }
       const std::size_t base = out.slot(IVec3(0, y, z), 0);
