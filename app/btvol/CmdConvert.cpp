@@ -16,7 +16,7 @@ namespace btvol {
 namespace {
 struct ConvertOptions {
   std::string output;
-  std::string filter = "bspline", partition = "face-centered", continuity = "c0";
+  FilterInput filter;
   std::string pad = "edge";
   bool fp16 = false;
   ScanInput scan;
@@ -44,15 +44,7 @@ void addConvert(CLI::App &app, Action &action) {
       app.add_subcommand("convert", "Convolve a scan with a library filter into a .btv file");
   addScanInput(cmd, o->scan);
   cmd->add_option("-o,--output", o->output, "Output .btv file")->required();
-  cmd->add_option("--filter", o->filter, "Reconstruction filter")
-      ->check(filterValidator())
-      ->capture_default_str();
-  cmd->add_option("--partition", o->partition, "Tetrahedral partition")
-      ->check(partitionValidator())
-      ->capture_default_str();
-  cmd->add_option("--continuity", o->continuity, "Continuity mode")
-      ->check(continuityValidator())
-      ->capture_default_str();
+  addFilterInput(cmd, o->filter);
   cmd->add_option("--pad", o->pad, "Samples outside the scan: zero|edge|VALUE")
       ->capture_default_str();
   cmd->add_flag("--fp16", o->fp16, "Store the weights as fp16");
@@ -65,10 +57,8 @@ void addConvert(CLI::App &app, Action &action) {
       auto lo = loadOptions(o->scan);
       if (!lo)
         return fail("convert: " + lo.error().message, 2);
-      const auto fk = *parseFilter(o->filter);
-      const auto pk = *parsePartition(o->partition);
-      const auto ck = *parseContinuity(o->continuity);
-      if (auto filter = FilterLibrary::get(fk, pk, ck); !filter)
+      const FilterSpec spec = o->filter.spec();
+      if (auto filter = FilterLibrary::get(spec.filter, spec.partition, spec.continuity); !filter)
         return fail("convert: " + filter.error().message);
 
       const auto t0 = std::chrono::steady_clock::now();
@@ -84,7 +74,7 @@ void addConvert(CLI::App &app, Action &action) {
       po.precision = o->fp16 ? PrecisionPolicy::Float16 : PrecisionPolicy::Float32;
       po.source = o->scan.input;
       ProgressSink convProgress{terminalProgress("convolving"), nullptr};
-      auto vol = Pipeline::convert(scan.value(), FilterSpec{fk, pk, ck}, po, convProgress);
+      auto vol = Pipeline::convert(scan.value(), spec, po, convProgress);
       if (!vol)
         return fail(vol.error().message);
       const auto t2 = std::chrono::steady_clock::now();
@@ -96,8 +86,8 @@ void addConvert(CLI::App &app, Action &action) {
       auto sec = [](auto a, auto b) { return std::chrono::duration<double>(b - a).count(); };
       const auto &d = scan.value().dims;
       std::printf("input:   %s (%dx%dx%d)\n", o->scan.input.c_str(), d[0], d[1], d[2]);
-      std::printf("filter:  %s, %s, %s%s\n", o->filter.c_str(), o->partition.c_str(),
-                  o->continuity.c_str(), o->fp16 ? ", fp16" : "");
+      std::printf("filter:  %s, %s, %s%s\n", o->filter.filter.c_str(), o->filter.partition.c_str(),
+                  o->filter.continuity.c_str(), o->fp16 ? ", fp16" : "");
       std::printf("output:  %s (%dx%dx%d voxels)\n", o->output.c_str(), v.dims()[0], v.dims()[1],
                   v.dims()[2]);
       std::printf("weights: %zu (%s, %.1f bytes/voxel)\n", v.weightCount(),

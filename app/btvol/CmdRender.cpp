@@ -26,7 +26,7 @@ namespace {
 
 struct RenderCli {
   ScanInput scan; ///< a .btv file, or a scan to convert first
-  std::string filter = "bspline", partition = "face-centered", continuity = "c0";
+  FilterInput filter;
   bool stats = false;
   std::string output, depth;
   std::vector<std::string> iso;
@@ -139,15 +139,7 @@ void addRender(CLI::App &app, Action &action) {
       "render", "Render isosurfaces of a .btv file, or of a scan (converted first), to a PNG");
   addScanInput(cmd, o->scan);
   cmd->add_option("-o,--output", o->output, "Output PNG")->required();
-  cmd->add_option("--filter", o->filter, "Reconstruction filter, for a scan")
-      ->check(filterValidator())
-      ->capture_default_str();
-  cmd->add_option("--partition", o->partition, "Tetrahedral partition, for a scan")
-      ->check(partitionValidator())
-      ->capture_default_str();
-  cmd->add_option("--continuity", o->continuity, "Continuity mode, for a scan")
-      ->check(continuityValidator())
-      ->capture_default_str();
+  addFilterInput(cmd, o->filter, ", for a scan");
   cmd->add_flag("--stats", o->stats,
                 "Print, one per line: bricks converted and total, convolution seconds, peak CPU "
                 "MiB, GPU MiB, surviving tetrahedra, frame milliseconds");
@@ -217,8 +209,7 @@ void addRender(CLI::App &app, Action &action) {
         if (!scan)
           return fail(scan.error().message);
         printWarnings(scan.value());
-        const FilterSpec spec{*parseFilter(o->filter), *parsePartition(o->partition),
-                              *parseContinuity(o->continuity)};
+        const FilterSpec spec = o->filter.spec();
         Pipeline::Options po;
         po.source = input;
         const auto t0 = std::chrono::steady_clock::now();

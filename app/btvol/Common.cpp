@@ -21,6 +21,23 @@ CLI::Validator nameValidator(const std::string &what, const std::string &names, 
 }
 } // namespace
 
+btv::FilterSpec FilterInput::spec() const {
+  return {*btv::parseFilter(filter), *btv::parsePartition(partition),
+          *btv::parseContinuity(continuity)};
+}
+
+void addFilterInput(CLI::App *cmd, FilterInput &in, const std::string &what) {
+  cmd->add_option("--filter", in.filter, "Reconstruction filter" + what)
+      ->check(filterValidator())
+      ->capture_default_str();
+  cmd->add_option("--partition", in.partition, "Tetrahedral partition" + what)
+      ->check(partitionValidator())
+      ->capture_default_str();
+  cmd->add_option("--continuity", in.continuity, "Continuity mode" + what)
+      ->check(continuityValidator())
+      ->capture_default_str();
+}
+
 CLI::Validator filterValidator() {
   return nameValidator("filter", "bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7",
                        [](const std::string &s) { return btv::parseFilter(s).has_value(); });

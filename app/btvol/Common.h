@@ -8,6 +8,8 @@
 #include "core/ScalarVolume.h"
 #include "io/LoadScan.h"
 
+#include "scene/Pipeline.h"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
@@ -52,6 +54,17 @@ btv::Result<btv::LoadOptions> loadOptions(const ScanInput &in);
 
 /// Prints a volume's warnings to stderr, one "btvol: warning: ..." line each.
 void printWarnings(const btv::ScalarVolume &volume);
+
+/// The options naming a library filter: --filter, --partition, --continuity.
+struct FilterInput {
+  std::string filter = "bspline", partition = "face-centered", continuity = "c0";
+  /// The spec they name (the validators have checked the names).
+  [[nodiscard]] btv::FilterSpec spec() const;
+};
+
+/// Adds --filter, --partition and --continuity with their defaults; `what` ends each help text
+/// (", for a scan").
+void addFilterInput(CLI::App *cmd, FilterInput &in, const std::string &what = "");
 
 /// Check functions for CLI11 options, listing the accepted names.
 CLI::Validator filterValidator();
