@@ -2,6 +2,8 @@
 // (EGL) to a PNG, optionally with a depth image (PFM) and the run's statistics (--stats).
 #include "Common.h"
 
+#include "core/Convolve.h"
+#include "filters/FilterLibrary.h"
 #include "io/BtvFile.h"
 #include "io/LoadScan.h"
 #include "render/HeadlessContext.h"
@@ -12,6 +14,7 @@
 #include <png.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -210,6 +213,27 @@ void addRender(CLI::App &app, Action &action) {
           return fail(scan.error().message);
         printWarnings(scan.value());
         const FilterSpec spec = o->filter.spec();
+        if (o->stats) {
+          // What an on-demand conversion would need: the bricks whose bound, from the scan
+          // alone, meets an isovalue (convolutionBounds; the renderer's 4^3 bricks).
+          auto f = FilterLibrary::get(spec.filter, spec.partition, spec.continuity);
+          if (!f)
+            return fail("render: " + f.error().message);
+          const auto b0 = std::chrono::steady_clock::now();
+          const BrickRanges bound = convolutionBounds(scan.value(), *f.value(), 4);
+          const double boundMs =
+              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0)
+                  .count();
+          std::size_t needed = 0;
+          for (std::size_t k = 0; k < bound.count(); ++k)
+            needed += std::any_of(ro.surfaces.begin(), ro.surfaces.end(), [&](const IsoSurface &s) {
+              return bound.lo[k] <= s.value && bound.hi[k] >= s.value;
+            });
+          // Printed now: it is known before any conversion (which may then be refused).
+          std::printf("bricks needed: %zu of %zu (bound from the scan in %.0f ms)\n", needed,
+                      bound.count(), boundMs);
+          std::fflush(stdout);
+        }
         Pipeline::Options po;
         po.source = input;
         const auto t0 = std::chrono::steady_clock::now();

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -111,6 +113,140 @@ void accumulateRow(float *acc, const float *in, const std::vector<Tap> &taps, in
 }
 
 } // namespace
+
+BrickRanges convolutionBounds(const ScalarVolume &scan, const BTVolume &filter, int brickSize,
+                              const Padding &padding) {
+  const Stencil st = buildStencil(filter);
+  const int types = filter.partition().pointTypeCount();
+  // The fitted filters have a small core of significant weights and a tail of tiny ones (fit
+  // noise) out to the fit's domain. The core is bounded with the samples it reaches, exactly;
+  // the tail by its absolute sum times the largest sample magnitude of the wider box.
+  float peak = 0.0f;
+  for (const auto &rows : st.rows)
+    for (const TapRow &row : rows)
+      for (const Tap &t : row.taps)
+        peak = std::max(peak, std::abs(t.w));
+  const float significant = 1e-3f * peak;
+  IVec3 cMin = IVec3::Constant(1 << 20), cMax = IVec3::Constant(-(1 << 20));
+  std::vector<double> pos(static_cast<std::size_t>(types), 0.0),
+      neg(static_cast<std::size_t>(types), 0.0), tail(static_cast<std::size_t>(types), 0.0);
+  for (int u = 0; u < types; ++u)
+    for (const TapRow &row : st.rows[static_cast<std::size_t>(u)])
+      for (const Tap &t : row.taps) {
+        const auto k = static_cast<std::size_t>(u);
+        if (std::abs(t.w) < significant) {
+          tail[k] += std::abs(static_cast<double>(t.w));
+          continue;
+        }
+        (t.w > 0.0f ? pos : neg)[k] += std::abs(static_cast<double>(t.w));
+        const IVec3 d(t.dx, row.dy, row.dz);
+        cMin = cMin.cwiseMin(d);
+        cMax = cMax.cwiseMax(d);
+      }
+  if ((cMin.array() > cMax.array()).any()) {
+    cMin.setZero();
+    cMax.setZero();
+  }
+
+  const IVec3 n = scan.dims;
+  const IVec3 nv = n - IVec3::Ones(); // the result's voxels
+  const int B = brickSize;
+  BrickRanges r;
+  r.brickSize = B;
+  for (int c = 0; c < 3; ++c)
+    r.brickDims[c] = std::max(1, (nv[c] + B - 1) / B);
+  // Sample blocks of B³: their largest magnitude, for the tail.
+  IVec3 blocks;
+  for (int c = 0; c < 3; ++c)
+    blocks[c] = (n[c] + B - 1) / B;
+  const std::size_t blockCount = static_cast<std::size_t>(blocks.prod());
+  std::vector<float> bmag(blockCount);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t k = 0; k < static_cast<std::int64_t>(blockCount); ++k) {
+    const IVec3 b(static_cast<int>(k % blocks[0]), static_cast<int>((k / blocks[0]) % blocks[1]),
+                  static_cast<int>(k / (static_cast<std::int64_t>(blocks[0]) * blocks[1])));
+    float m = 0.0f;
+    for (int z = b[2] * B; z < std::min(n[2], b[2] * B + B); ++z)
+      for (int y = b[1] * B; y < std::min(n[1], b[1] * B + B); ++y)
+        for (int x = b[0] * B; x < std::min(n[0], b[0] * B + B); ++x)
+          m = std::max(m, std::abs(scan.at(x, y, z)));
+    bmag[static_cast<std::size_t>(k)] = m;
+  }
+  const float pad = padding.mode == PadMode::Zero       ? 0.0f
+                    : padding.mode == PadMode::Constant ? padding.value
+                                                        : 0.0f;
+  const std::size_t count = static_cast<std::size_t>(r.brickDims.prod());
+  r.lo.resize(count);
+  r.hi.resize(count);
+#pragma omp parallel for schedule(dynamic, 16)
+  for (std::int64_t k = 0; k < static_cast<std::int64_t>(count); ++k) {
+    const IVec3 b(
+        static_cast<int>(k % r.brickDims[0]),
+        static_cast<int>((k / r.brickDims[0]) % r.brickDims[1]),
+        static_cast<int>(k / (static_cast<std::int64_t>(r.brickDims[0]) * r.brickDims[1])));
+    // The brick's storage voxels v (with the +1 neighbours it shares) read samples v - d.
+    IVec3 v0, v1;
+    for (int c = 0; c < 3; ++c) {
+      v0[c] = b[c] * B;
+      v1[c] = std::min(b[c] * B + B, nv[c]);
+    }
+    // Core: the exact range of the samples it reaches (edge padding repeats the border ones).
+    float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+    bool outside = false;
+    IVec3 i0, i1;
+    for (int c = 0; c < 3; ++c) {
+      i0[c] = v0[c] - cMax[c];
+      i1[c] = v1[c] - cMin[c];
+      outside = outside || i0[c] < 0 || i1[c] > n[c] - 1;
+      i0[c] = std::clamp(i0[c], 0, n[c] - 1);
+      i1[c] = std::clamp(i1[c], 0, n[c] - 1);
+    }
+    for (int z = i0[2]; z <= i1[2]; ++z)
+      for (int y = i0[1]; y <= i1[1]; ++y) {
+        const float *row = scan.data.data() + (static_cast<std::size_t>(z) * n[1] + y) * n[0];
+        for (int x = i0[0]; x <= i1[0]; ++x) {
+          lo = std::min(lo, row[x]);
+          hi = std::max(hi, row[x]);
+        }
+      }
+    // Tail: the largest magnitude over the whole support (blocks: a superset, which is safe).
+    float mag = 0.0f;
+    bool outsideWide = false;
+    for (int c = 0; c < 3; ++c) {
+      i0[c] = v0[c] - st.dMax[c];
+      i1[c] = v1[c] - st.dMin[c];
+      outsideWide = outsideWide || i0[c] < 0 || i1[c] > n[c] - 1;
+      i0[c] = std::clamp(i0[c], 0, n[c] - 1) / B;
+      i1[c] = std::clamp(i1[c], 0, n[c] - 1) / B;
+    }
+    for (int z = i0[2]; z <= i1[2]; ++z)
+      for (int y = i0[1]; y <= i1[1]; ++y)
+        for (int x = i0[0]; x <= i1[0]; ++x)
+          mag = std::max(mag, bmag[(static_cast<std::size_t>(z) * blocks[1] + y) * blocks[0] + x]);
+    if (padding.mode != PadMode::Edge) {
+      if (outside) {
+        lo = std::min(lo, pad);
+        hi = std::max(hi, pad);
+      }
+      if (outsideWide)
+        mag = std::max(mag, std::abs(pad));
+    }
+    double wlo = std::numeric_limits<double>::infinity(), whi = -wlo;
+    for (int u = 0; u < types; ++u) {
+      const auto q = static_cast<std::size_t>(u);
+      const double t = tail[q] * mag;
+      wlo = std::min(wlo, pos[q] * lo - neg[q] * hi - t);
+      whi = std::max(whi, pos[q] * hi - neg[q] * lo + t);
+    }
+    // fp16 storage rounds to 11 significant bits, and fp32 sums round too.
+    const double slack = std::max(std::abs(wlo), std::abs(whi)) / 1024.0 + 1e-6;
+    r.lo[static_cast<std::size_t>(k)] = static_cast<float>(wlo - slack);
+    r.hi[static_cast<std::size_t>(k)] = static_cast<float>(whi + slack);
+  }
+  r.volumeLo = *std::min_element(r.lo.begin(), r.lo.end());
+  r.volumeHi = *std::max_element(r.hi.begin(), r.hi.end());
+  return r;
+}
 
 float paddedSample(const ScalarVolume &scan, const IVec3 &i, const Padding &padding) {
   const IVec3 &n = scan.dims;

@@ -18,6 +18,7 @@
 /// @endcode
 
 #include "core/BTVolume.h"
+#include "core/Bricks.h"
 #include "core/Progress.h"
 #include "core/Result.h"
 #include "core/ScalarVolume.h"
@@ -53,6 +54,17 @@ void returnFreedMemory();
 /// (without allocating) if the memory estimate does not fit, or "cancelled" if cancelled.
 Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
                           const ConvolveOptions &options, const ProgressSink &progress = {});
+
+/// @brief A bound, from the scan alone, of the weights each brick of `convolve(scan, filter)`
+/// will hold, in the layout of brickRanges(result, brickSize): per brick, every weight lies in
+/// [lo, hi]. A weight is Σ f·s over filter weights f and padded samples s, so with the samples
+/// that reach the brick in [smin, smax] it lies within [P·smin − N·smax, P·smax − N·smin], where P
+/// and N are the sums of the positive and of the negative filter weights of its point type
+/// (N > 0 for Catmull-Rom's negative lobes); the bound widens that by fp16's rounding. No
+/// convolution is run: a fraction of a second for a full clinical series. A brick whose bound
+/// does not contain an isovalue holds none of its surface, so only the others need converting.
+BrickRanges convolutionBounds(const ScalarVolume &scan, const BTVolume &filter, int brickSize,
+                              const Padding &padding = {});
 
 /// Value of the padded scan at integer lattice point i (used by tests and by the reference sum).
 float paddedSample(const ScalarVolume &scan, const IVec3 &i, const Padding &padding);

@@ -1,8 +1,13 @@
 // Brick ranges bound every tetrahedron's weights; pruning follows the background band.
 #include "core/Bricks.h"
+#include "core/Convolve.h"
+#include "filters/FilterLibrary.h"
+#include "io/LoadScan.h"
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <filesystem>
 #include <random>
 
 namespace btv {
@@ -66,6 +71,97 @@ TEST(Bricks, PruningKeepsBricksAboveTheBand) {
   EXPECT_EQ(pruneBackground(brickRanges(v, 4), -1000.0f, 2.0f).keep[0], 0);
   BTVolume mr(PartitionKind::Freudenthal, {4, 4, 4}, {0, 0, 0});
   EXPECT_EQ(defaultBackground(mr, brickRanges(mr, 4)), 0.0f);
+}
+
+} // namespace
+} // namespace btv
+
+namespace btv {
+namespace {
+
+/// The scans the bound is checked on: the bundled head CT, synthetic signals, and the small
+/// shared scans when ../shared/data is there.
+std::vector<std::pair<std::string, ScalarVolume>> boundScans() {
+  std::vector<std::pair<std::string, ScalarVolume>> out;
+  for (const std::string input :
+       {std::string(BTV_SOURCE_DIR) + "/tests/data/vtk-headsq/quarter.nhdr", std::string("ml:41"),
+        std::string("sphere:20")}) {
+    auto s = loadScan(input);
+    EXPECT_TRUE(s) << s.error().message;
+    if (s)
+      out.emplace_back(input, std::move(s).value());
+  }
+  const std::string shared = std::string(BTV_SOURCE_DIR) + "/../shared/data/";
+  for (const char *name : {"vtk-neghip-slc/neghip.slc", "vtk-HeadMRVolume/HeadMRVolume.mhd"}) {
+    if (!std::filesystem::exists(shared + name)) {
+      std::printf("../shared/data/%s is absent: bound checked on the bundled scans only\n", name);
+      continue;
+    }
+    auto s = loadScan(shared + name);
+    EXPECT_TRUE(s) << s.error().message;
+    if (s)
+      out.emplace_back(name, std::move(s).value());
+  }
+  return out;
+}
+
+TEST(Bricks, BoundFromTheScanContainsEveryConvertedBrick) {
+  // No brick whose true weight range (from the dense conversion) meets an isovalue may be left
+  // out by the bound: checked brick by brick, for every partition, with the B-spline and with
+  // Catmull-Rom's negative lobes, in fp32 and fp16.
+  for (const auto &[name, scan] : boundScans())
+    for (FilterKind fk : {FilterKind::BSpline, FilterKind::CatmullRom})
+      for (PartitionKind pk : kAllPartitions)
+        for (Precision prec : {Precision::Float32, Precision::Float16}) {
+          SCOPED_TRACE(testing::Message() << name << " " << toString(fk) << " " << toString(pk)
+                                          << (prec == Precision::Float16 ? " fp16" : " fp32"));
+          auto f = FilterLibrary::get(fk, pk, Continuity::C0);
+          ASSERT_TRUE(f) << f.error().message;
+          ConvolveOptions o;
+          o.precision = prec;
+          auto v = convolve(scan, *f.value(), o);
+          ASSERT_TRUE(v) << v.error().message;
+          for (int b : {4, 8}) {
+            const BrickRanges truth = brickRanges(v.value(), b);
+            const BrickRanges bound = convolutionBounds(scan, *f.value(), b);
+            ASSERT_EQ(bound.brickDims, truth.brickDims);
+            // Not trivially wide: at an isovalue a third of the way up the range, the bound
+            // keeps few more bricks than the surface really meets.
+            const float iso = truth.volumeLo + (truth.volumeHi - truth.volumeLo) / 3.0f;
+            std::size_t meets = 0, kept = 0;
+            for (std::size_t k = 0; k < truth.count(); ++k) {
+              ASSERT_LE(bound.lo[k], truth.lo[k]) << "brick " << k;
+              ASSERT_GE(bound.hi[k], truth.hi[k]) << "brick " << k;
+              meets += truth.lo[k] <= iso && truth.hi[k] >= iso;
+              kept += bound.lo[k] <= iso && bound.hi[k] >= iso;
+            }
+            std::printf("%s %s %s brick %d: %zu bricks meet %g, the bound keeps %zu of %zu\n",
+                        name.c_str(), std::string(toString(fk)).c_str(),
+                        std::string(toString(pk)).c_str(), b, meets, static_cast<double>(iso), kept,
+                        truth.count());
+            // The B-spline's weights are all positive: its bound stays within a small factor of
+            // the truth. Catmull-Rom's negative lobes widen every bound by their weight times
+            // the local contrast, so on smooth ramps (the sphere) it keeps most bricks.
+            if (fk == FilterKind::BSpline)
+              EXPECT_LE(kept, meets * 5 / 2 + 4);
+          }
+        }
+}
+
+TEST(Bricks, BoundLeavesOutBricksAwayFromTheSurface) {
+  // On the head CT, the skin isovalue meets a minority of the bricks: those are all that an
+  // on-demand conversion needs.
+  auto scan = loadScan(std::string(BTV_SOURCE_DIR) + "/tests/data/vtk-headsq/quarter.nhdr");
+  ASSERT_TRUE(scan);
+  auto f = FilterLibrary::get(FilterKind::BSpline, PartitionKind::Freudenthal, Continuity::C0);
+  ASSERT_TRUE(f);
+  const BrickRanges bound = convolutionBounds(scan.value(), *f.value(), 8);
+  std::size_t needed = 0;
+  for (std::size_t k = 0; k < bound.count(); ++k)
+    needed += bound.lo[k] <= 500.0f && bound.hi[k] >= 500.0f;
+  EXPECT_GT(needed, 0u);
+  EXPECT_LT(needed, bound.count() * 3 / 4);
+  std::printf("skin (500) meets %zu of %zu bricks of 8^3\n", needed, bound.count());
 }
 
 } // namespace
