@@ -225,6 +225,12 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
         fp16.push_back(plan.chosen.fp16);
       }
     }
+    for (const FilterChoice &c : request.planOnly) {
+      const FilterPlan plan = FilterPlanner::plan(out.scan->dims, c, request.gpuBytes, free);
+      // One that fits nothing is refused when a view shows it.
+      if (plan.possible && plan.changed && request.adaptChoices)
+        out.substitutions.emplace_back(c, plan.chosen.choice);
+    }
     request.choices = planned;
     out.request.choices = planned;
     half = std::move(fp16);

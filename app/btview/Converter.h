@@ -50,6 +50,9 @@ struct ConversionRequest {
   /// A choice that would not fit the GPU or the memory is replaced by the finest partition that
   /// does (a new scan's defaults); otherwise such a request fails before converting.
   bool adaptChoices = false;
+  /// The hidden views' choices: planned like `choices` (their replacements are reported in
+  /// `substitutions`), not converted. Converting them waits until a view shows them.
+  std::vector<FilterChoice> planOnly;
 };
 
 /// @brief What came of a request. On success `volumes` is parallel to `request.choices` (a `.btv`

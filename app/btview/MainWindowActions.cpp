@@ -155,11 +155,19 @@ void MainWindow::openScan(const ScanSource &source) {
   r.tag = NewScan;
   r.gpuBytes = gpuPlanningBytes();
   r.adaptChoices = true;
-  // Each scan is planned from the user's own choices, not from a previous scan's fallback.
-  for (ViewWidget *v : shownViews())
+  // Each scan is planned from the user's own choices, not from a previous scan's fallback; the
+  // hidden views' too (converted only when shown).
+  const std::vector<ViewWidget *> shown = shownViews();
+  for (ViewWidget *v : shown)
     if (const FilterChoice c = v->config().askedChoice();
         std::find(r.choices.begin(), r.choices.end(), c) == r.choices.end())
       r.choices.push_back(c);
+  for (ViewWidget *v : m_views)
+    if (const FilterChoice c = v->config().askedChoice();
+        std::find(shown.begin(), shown.end(), v) == shown.end() &&
+        std::find(r.choices.begin(), r.choices.end(), c) == r.choices.end() &&
+        std::find(r.planOnly.begin(), r.planOnly.end(), c) == r.planOnly.end())
+      r.planOnly.push_back(c);
   if (m_pendingName.isEmpty())
     m_pendingName = QFileInfo(source.path).fileName();
   log(tr("Opening %1").arg(source.path));
@@ -258,7 +266,10 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
     if (result.request.source.isBtv()) {
       // A .btv holds one conversion: every view shows it.
       for (ViewConfig &c : configs)
-        c.choice = result.request.choices.front();
+        if (const FilterChoice file = result.request.choices.front(); c.choice != file) {
+          c.requested = c.askedChoice(); // the user's filter for the next scan
+          c.choice = file;
+        }
     }
     // Choices too large for this GPU or memory were replaced before converting: say so.
     for (const auto &[asked, used] : result.substitutions)

@@ -109,10 +109,10 @@ public:
     // What the view shows now: the previous volume of this view leaves the GPU first, unless
     // another view still shows it.
     m_shows[q.client] = q.volume;
-    if (q.config.marchingCubes)
+    // The scan's meshes (the marching-cubes view, or the preview of a slow view's drags) stay
+    // while a view that drew them is shown: its next drag needs no new extraction.
+    if (mesh)
       m_meshUsers.insert(q.client);
-    else
-      m_meshUsers.erase(q.client);
     prune();
     btv::Status status = btv::Ok{};
     if (!m_ctx) {
@@ -137,7 +137,7 @@ private:
       return std::any_of(m_shows.begin(), m_shows.end(),
                          [&](const auto &shown) { return shown.second.lock().get() == &v; });
     });
-    if (m_meshRenderer && m_meshUsers.empty() && m_meshScan.expired()) {
+    if (m_meshRenderer && (m_meshUsers.empty() || m_meshScan.expired())) {
       m_meshRenderer.reset();
       m_meshSlots = 0;
       ++freed;
@@ -219,7 +219,7 @@ private:
   QString m_description, m_error;
   btv::Residency m_gpu;                                      ///< one upload per volume shown
   std::map<int, std::weak_ptr<const btv::BTVolume>> m_shows; ///< per view: the volume it shows
-  std::set<int> m_meshUsers;                                 ///< views showing marching cubes
+  std::set<int> m_meshUsers; ///< shown views that drew the scan's meshes
   std::unique_ptr<btv::MeshRenderer> m_meshRenderer;
   std::weak_ptr<const btv::ScalarVolume> m_meshScan;
   std::array<float, btv::kMaxSurfaces> m_meshIso{};
@@ -315,7 +315,7 @@ void RenderWorker::renderNext() {
       auto it = m_pending.find(client);
       request = std::move(it->second);
       m_pending.erase(it);
-      m_rendering = client;
+      ++m_inFlight[client]; // until its last result has reached the GUI thread
     }
   }
   if (!request)
@@ -333,10 +333,9 @@ void RenderWorker::renderNext() {
       noteGpuState();
       superseded = m_pending.find(request->client) != m_pending.end();
     }
-    deliver(std::move(first));
+    deliver(std::move(first), superseded);
     if (superseded) {
       const std::lock_guard lock(m_mutex);
-      m_rendering = 0;
       schedule();
       return;
     }
@@ -344,15 +343,20 @@ void RenderWorker::renderNext() {
   FrameResult result = m_engine->render(*request, false);
   {
     const std::lock_guard lock(m_mutex);
-    m_rendering = 0;
     noteGpuState();
     schedule(); // the next view's turn, after whatever else was posted meanwhile
   }
-  deliver(std::move(result));
+  deliver(std::move(result), true);
 }
 
-void RenderWorker::deliver(FrameResult result) {
-  m_inbox.post([this, result = std::move(result)] {
+void RenderWorker::deliver(FrameResult result, bool last) {
+  m_inbox.post([this, last, result = std::move(result)] {
+    if (last) {
+      // The view is busy until its frame is here, not merely rendered.
+      const std::lock_guard lock(m_mutex);
+      if (auto it = m_inFlight.find(result.client); it != m_inFlight.end() && --it->second <= 0)
+        m_inFlight.erase(it);
+    }
     if (!m_clients.contains(result.client)) {
       discard(result.frame); // its view is gone
       return;
@@ -390,6 +394,12 @@ btv::Result<QImage> RenderWorker::renderAndWait(FrameRequest request,
 }
 
 void RenderWorker::release(int client) {
+  {
+    // A frame it queued before it was hidden would show its volume again.
+    const std::lock_guard lock(m_mutex);
+    m_pending.erase(client);
+    std::erase(m_turns, client);
+  }
   m_context->post([this, client] {
     m_engine->release(client);
     const std::lock_guard lock(m_mutex);
@@ -410,7 +420,7 @@ QString RenderWorker::glDescription() const {
 
 bool RenderWorker::busy(int client) const {
   const std::lock_guard lock(m_mutex);
-  return m_rendering == client || m_pending.find(client) != m_pending.end();
+  return m_inFlight.find(client) != m_inFlight.end() || m_pending.find(client) != m_pending.end();
 }
 
 std::uint64_t RenderWorker::gpuBytes() const {

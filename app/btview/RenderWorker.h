@@ -144,7 +144,7 @@ public:
   void discard(const GpuFrame &frame);
   /// The context's GL_VERSION and GL_RENDERER, once created (empty before; thread-safe).
   [[nodiscard]] QString glDescription() const;
-  /// True while a frame of `client` is queued or being rendered.
+  /// True while a frame of `client` is queued, being rendered, or on its way to the view.
   [[nodiscard]] bool busy(int client) const;
   /// The most weight bytes one upload can hold on this context's GPU (0 until the context
   /// exists; see btv::weightCapacityBytes).
@@ -165,7 +165,8 @@ private:
   class Engine; // lives on the render thread
   void renderNext();
   /// Hands a frame to the GUI thread (its view's, or discarded when the view is gone).
-  void deliver(FrameResult result);
+  /// `last`: the request's last result (a preview-first request delivers two).
+  void deliver(FrameResult result, bool last);
   void schedule();     // with m_mutex held
   void noteGpuState(); // on the render thread, with m_mutex held
 
@@ -178,7 +179,7 @@ private:
   std::map<int, FrameRequest> m_pending; ///< the newest frame per view
   std::vector<int> m_turns;              ///< views with a pending frame, oldest first
   bool m_scheduled = false;
-  int m_rendering = 0; ///< the view whose frame is being rendered (0: none)
+  std::map<int, int> m_inFlight; ///< per view: requests taken whose last result is not yet in
   QString m_glDescription;
   std::map<int, std::uint64_t> m_clientBytes;
   std::uint64_t m_totalBytes = 0;

@@ -178,6 +178,14 @@ void ViewWidget::onFrame(const FrameResult &result) {
 
 void ViewWidget::initializeGL() {
   m_blitter.create();
+  // Qt makes a new context when the widget moves to another window: the blitter's program goes
+  // with the old one and initializeGL() runs again. The frame's texture belongs to the share
+  // group and stays.
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+    makeCurrent();
+    m_blitter.destroy();
+    doneCurrent();
+  });
 }
 
 void ViewWidget::resizeGL(int, int) {

@@ -15,6 +15,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -197,7 +198,10 @@ void addRender(CLI::App &app, Action &action) {
       }
       ro.phong = o->shading == "phong";
       const std::string &input = o->scan.input;
-      const bool isBtv = input.size() > 4 && input.compare(input.size() - 4, 4, ".btv") == 0;
+      std::string suffix = input.size() > 4 ? input.substr(input.size() - 4) : std::string();
+      std::transform(suffix.begin(), suffix.end(), suffix.begin(),
+                     [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+      const bool isBtv = suffix == ".btv";
       double convolveSeconds = 0.0;
       Result<BTVolume> vol = makeError("render: nothing read");
       if (isBtv) {
@@ -213,7 +217,9 @@ void addRender(CLI::App &app, Action &action) {
           return fail(scan.error().message);
         printWarnings(scan.value());
         const FilterSpec spec = o->filter.spec();
-        if (o->stats) {
+        if (o->stats && ro.surfaces.empty()) {
+          std::printf("bricks needed: all (no --iso given)\n");
+        } else if (o->stats) {
           // What an on-demand conversion would need: the bricks whose bound, from the scan
           // alone, meets an isovalue (convolutionBounds; the renderer's 4^3 bricks).
           auto f = FilterLibrary::get(spec.filter, spec.partition, spec.continuity);

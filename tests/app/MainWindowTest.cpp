@@ -1121,6 +1121,12 @@ void MainWindowTest::planFallbackIsPerScan() {
   ViewConfig c = w.view(0)->config();
   c.choice = asked;
   w.applyConfig(0, c);
+  // A view hidden by the layout asks for the same: it is planned with the scan, not converted.
+  QCOMPARE(w.layoutMode(), 1);
+  ViewConfig hidden = w.view(1)->config();
+  hidden.choice = asked;
+  hidden.marchingCubes = false;
+  w.view(1)->setConfig(hidden);
   QSignalSpy ended(&w, &MainWindow::conversionEnded);
   w.openScan(ScanSource{QStringLiteral("sphere:60"), {}, {}});
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
@@ -1128,12 +1134,16 @@ void MainWindowTest::planFallbackIsPerScan() {
   QCOMPARE(w.view(0)->content().choice, coarser);
   QCOMPARE(w.view(0)->config().askedChoice(), asked);
   QVERIFY(w.logText().contains(FilterChoice::partitionName(coarser.partition)));
+  QCOMPARE(w.view(1)->config().choice, coarser);
+  QCOMPARE(w.view(1)->config().askedChoice(), asked);
+  QVERIFY(!w.view(1)->volume());
   w.openScan(ScanSource{QStringLiteral("sphere:40"), {}, {}});
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 2, kTimeout);
   QCOMPARE(ended.last().first().toBool(), true);
   QCOMPARE(w.view(0)->content().choice, asked);
   QCOMPARE(w.view(0)->config().choice, asked);
   QVERIFY(!w.view(0)->config().requested);
+  QCOMPARE(w.view(1)->config().choice, asked);
   QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->shownIdentity().scanId == w.scanId(), kTimeout);
   // Converted once, in the asked partition: not in the previous scan's fallback first.
   const QString log = w.logText();
