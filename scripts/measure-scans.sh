@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
 # Opens eight real scans of ../shared/data one after another in one btview window (under Xvfb)
 # and prints, per scan, the partition and precision chosen, the time to its conversion and to its
-# first frame, and the resident memory; then the peak. Fails if any frame of another scan was
-# drawn after a scan was named, or if memory grew beyond the cache budget plus one scan.
+# first image (the preview, on a slow view) and exact frame, the frames per second of a 2 s drag
+# and the exact frame after it, and the resident memory; then the peak. Fails if any frame of
+# another scan was drawn after a scan was named, or if memory grew beyond the cache budget plus
+# two scans.
 # Needs a release build (cmake --preset release && cmake --build --preset release).
 set -uo pipefail
 cd "$(dirname "$0")/.."
-out=$(BTV_SHARED_SCANS=1 QT_QPA_PLATFORM=xcb sh tests/app/run-under-xvfb.sh \
+# Eight scans with a drag each take longer than QtTest's five minutes per function.
+out=$(BTV_SHARED_SCANS=1 QTEST_FUNCTION_TIMEOUT=1800000 QT_QPA_PLATFORM=xcb sh tests/app/run-under-xvfb.sh \
   build/release/tests/app/btv_app_tests MainWindowTest sharedScansInTurn 2>&1)
 # The suite's cleanupTestCase checks what the whole suite leaves behind; only this function's
 # verdict counts here.

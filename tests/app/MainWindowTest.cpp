@@ -1351,6 +1351,33 @@ void MainWindowTest::sharedScansInTurn() {
           vol.weightBytes() / 1048576.0, static_cast<long long>(converted),
           static_cast<long long>(firstImage), static_cast<long long>(shown), v->fullFrameMs(),
           v->showingProxy() ? "preview" : "exact", rss / 1048576.0);
+    // A two-second drag, as a hand turns the head: the frames shown while it lasts (previews on
+    // a slow view) and the exact frame after the release.
+    const int framesBefore = v->stats().frames, proxiesBefore = v->stats().proxies;
+    const QPoint centre = v->rect().center();
+    QTest::mousePress(v, Qt::LeftButton, {}, centre);
+    QElapsedTimer drag;
+    drag.start();
+    for (int i = 1; drag.elapsed() < 2000; ++i) {
+      const QPointF at(centre + QPoint((i % 40) * 3, (i % 20) - 10));
+      QMouseEvent move(QEvent::MouseMove, at, v->mapToGlobal(at), Qt::NoButton, Qt::LeftButton,
+                       Qt::NoModifier);
+      QApplication::sendEvent(v, &move);
+      QTest::qWait(40);
+    }
+    const qint64 dragMs = drag.elapsed();
+    const int dragFrames = v->stats().frames - framesBefore;
+    const int dragPreviews = v->stats().proxies - proxiesBefore;
+    QTest::mouseRelease(v, Qt::LeftButton, {}, centre);
+    QElapsedTimer settle;
+    settle.start();
+    QTRY_VERIFY_WITH_TIMEOUT(!v->rendering() && !v->showingProxy() && v->frameScale() == 1.0,
+                             3 * kTimeout);
+    QVERIFY(dragFrames > 0);
+    qInfo("%s: drag of %lld ms showed %d frames (%.1f per second, %d of them previews); exact "
+          "frame %lld ms after the release",
+          step.path, static_cast<long long>(dragMs), dragFrames, 1000.0 * dragFrames / dragMs,
+          dragPreviews, static_cast<long long>(settle.elapsed()));
   }
   disconnect(watch);
   QCOMPARE(wrong, 0);
