@@ -576,17 +576,14 @@ void MainWindow::noteSoftwareGl() {
   if (gl.isEmpty())
     return;
   m_softwareGlNoted = true;
-  static const char *const kSoftware[] = {"llvmpipe", "softpipe", "SwiftShader", "Software"};
-  for (const char *name : kSoftware)
-    if (gl.contains(QLatin1String(name), Qt::CaseInsensitive)) {
-      const QString note = tr("OpenGL is software rendering here (%1): exact frames take "
-                              "seconds, drags show a preview. A GPU driver makes the views "
-                              "interactive.")
-                               .arg(gl);
-      log(note);
-      statusBar()->showMessage(note, 15000);
-      return;
-    }
+  if (m_renderer->softwareRendering()) {
+    const QString note = tr("OpenGL is software rendering here (%1): exact frames take "
+                            "seconds, drags show a preview. A GPU driver makes the views "
+                            "interactive.")
+                             .arg(gl);
+    log(note);
+    statusBar()->showMessage(note, 15000);
+  }
 }
 
 void MainWindow::showUserGuide() {

@@ -418,6 +418,14 @@ QString RenderWorker::glDescription() const {
   return m_glDescription;
 }
 
+bool RenderWorker::softwareRendering() const {
+  const QString gl = glDescription();
+  static const char *const kSoftware[] = {"llvmpipe", "softpipe", "SwiftShader", "Software"};
+  return std::any_of(std::begin(kSoftware), std::end(kSoftware), [&](const char *name) {
+    return gl.contains(QLatin1String(name), Qt::CaseInsensitive);
+  });
+}
+
 bool RenderWorker::busy(int client) const {
   const std::lock_guard lock(m_mutex);
   return m_inFlight.find(client) != m_inFlight.end() || m_pending.find(client) != m_pending.end();

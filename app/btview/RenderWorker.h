@@ -144,6 +144,9 @@ public:
   void discard(const GpuFrame &frame);
   /// The context's GL_VERSION and GL_RENDERER, once created (empty before; thread-safe).
   [[nodiscard]] QString glDescription() const;
+  /// True when the context renders in software (Mesa llvmpipe or softpipe, SwiftShader): exact
+  /// frames of clinical scans then take seconds. False while unknown.
+  [[nodiscard]] bool softwareRendering() const;
   /// True while a frame of `client` is queued, being rendered, or on its way to the view.
   [[nodiscard]] bool busy(int client) const;
   /// The most weight bytes one upload can hold on this context's GPU (0 until the context

@@ -323,9 +323,12 @@ void ViewWidget::setContent(ViewContent content, const ViewConfig &config, bool 
     // Nothing of what the view showed before stays on screen.
     dropImage();
     m_error.clear();
-    // Where exact frames are slow (software OpenGL, a large scan), the new content shows its
-    // preview first and its exact frame after it.
-    m_previewFirst = m_fullFrameMs > kProxyAboveMs && m_content.scan && !m_config.marchingCubes;
+    // Where exact frames are slow (a large scan, or software OpenGL, where they take seconds
+    // before the first one has even been timed), the new content shows its preview first and
+    // its exact frame after it.
+    const bool slow = m_fullFrameMs > kProxyAboveMs ||
+                      (m_fullFrameMs == 0.0 && m_worker && m_worker->softwareRendering());
+    m_previewFirst = slow && m_content.scan && !m_config.marchingCubes;
   }
   if (m_content.volume && (reset || first)) {
     resetCamera(); // also queues the frame

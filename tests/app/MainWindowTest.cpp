@@ -983,11 +983,21 @@ void MainWindowTest::newScanNeverShowsThePrevious() {
   MainWindow &w = *window;
   ViewWidget *v = w.view(0);
   QSignalSpy ended(&w, &MainWindow::conversionEnded);
-  // Scan A: the sample head CT.
+  // Scan A: the sample head CT. On software OpenGL even the window's first scan shows its
+  // preview first (no frame has been timed yet).
+  int framesOfA = 0;
+  bool firstOfAWasPreview = false;
+  auto firstA = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
+    if (framesOfA++ == 0)
+      firstOfAWasPreview = v->showingProxy();
+  });
   w.openSample();
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
   const std::uint64_t a = w.scanId();
   QTRY_VERIFY_WITH_TIMEOUT(v->shownIdentity().scanId == a && !v->rendering(), kTimeout);
+  disconnect(firstA);
+  QCOMPARE(firstOfAWasPreview, w.renderWorker()->softwareRendering());
+  QVERIFY(!v->showingProxy()); // the exact frame followed
   // Every frame drawn from here on must be of the scan the window names at that moment.
   int wrong = 0, shownOfB = 0;
   std::uint64_t b = 0;
