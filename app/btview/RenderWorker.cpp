@@ -12,7 +12,6 @@
 #include <QElapsedTimer>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
-#include <QOpenGLFunctions>
 
 #include <algorithm>
 #include <array>
@@ -38,18 +37,12 @@ public:
     if (!ctx->create() || !ctx->makeCurrent(surface))
       return m_error = tr("OpenGL: could not create a context shared with the views");
     const QSurfaceFormat f = ctx->format();
-    auto *gl = ctx->functions();
-    const auto text = [gl](GLenum name) {
-      const auto *s = reinterpret_cast<const char *>(gl->glGetString(name));
-      return QString::fromLatin1(s ? s : "");
-    };
-    m_description =
-        QStringLiteral("%1, %2, shared with the views").arg(text(GL_VERSION), text(GL_RENDERER));
+    m_description = QString::fromStdString(btv::currentContextDescription()) +
+                    QStringLiteral(", shared with the views");
     if (f.version() < qMakePair(4, 3) || f.profile() != QSurfaceFormat::CoreProfile) {
       m_error = tr("OpenGL: BTView needs OpenGL 4.3 core; this driver gives %1").arg(m_description);
       return m_error;
     }
-    m_surface = surface;
     m_ctx = std::move(ctx);
     return {};
   }
@@ -215,7 +208,6 @@ private:
   }
 
   std::unique_ptr<QOpenGLContext> m_ctx;
-  QOffscreenSurface *m_surface = nullptr;
   QString m_description, m_error;
   btv::Residency m_gpu;                                      ///< one upload per volume shown
   std::map<int, std::weak_ptr<const btv::BTVolume>> m_shows; ///< per view: the volume it shows
@@ -269,17 +261,8 @@ int RenderWorker::addClient() {
 }
 
 void RenderWorker::removeClient(int client) {
-  m_clients.remove(client);
-  {
-    const std::lock_guard lock(m_mutex);
-    m_pending.erase(client);
-    std::erase(m_turns, client);
-  }
-  m_context->post([this, client] {
-    m_engine->release(client);
-    const std::lock_guard lock(m_mutex);
-    noteGpuState();
-  });
+  m_clients.remove(client); // frames still on their way to it are discarded (deliver)
+  release(client);
 }
 
 void RenderWorker::noteGpuState() {

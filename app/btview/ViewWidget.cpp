@@ -192,17 +192,6 @@ void ViewWidget::resizeGL(int, int) {
   invalidate();
 }
 
-void ViewWidget::waitForFrame(QOpenGLExtraFunctions &gl) {
-  if (!m_frame.fence)
-    return;
-  // The render thread flushed its commands; this context's GPU queue waits for them, the GUI
-  // thread does not.
-  const auto sync = static_cast<GLsync>(m_frame.fence);
-  gl.glWaitSync(sync, 0, GL_TIMEOUT_IGNORED);
-  gl.glDeleteSync(sync);
-  m_frame.fence = nullptr;
-}
-
 void ViewWidget::paintGL() {
   QOpenGLExtraFunctions *gl = context()->extraFunctions();
   gl->glClearColor(static_cast<float>(m_background.redF()),
@@ -213,7 +202,9 @@ void ViewWidget::paintGL() {
   // volume or filter forgets the frame on screen; this is the last guard).
   const bool drawn = m_content.volume && m_hasFrame && m_shown.identity == identity();
   if (drawn && m_frame.texture != 0 && m_blitter.isCreated()) {
-    waitForFrame(*gl);
+    // The render thread flushed its commands; this context's GPU queue waits for them, the GUI
+    // thread does not.
+    btv::waitForFrame(m_frame.fence);
     // The last frame stays up, scaled to the view, until the next one arrives.
     m_blitter.bind();
     m_blitter.blit(m_frame.texture, QMatrix4x4(), QOpenGLTextureBlitter::OriginBottomLeft);
@@ -231,21 +222,11 @@ QImage ViewWidget::readFrame() {
     return blank;
   }
   makeCurrent();
-  QOpenGLExtraFunctions *gl = context()->extraFunctions();
-  waitForFrame(*gl);
-  GLuint fbo = 0;
-  gl->glGenFramebuffers(1, &fbo);
-  gl->glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  gl->glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m_frame.texture,
-                             0);
+  btv::waitForFrame(m_frame.fence);
   QImage image(m_frameSize, QImage::Format_RGBA8888);
-  gl->glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  gl->glReadPixels(0, 0, m_frameSize.width(), m_frameSize.height(), GL_RGBA, GL_UNSIGNED_BYTE,
-                   image.bits());
-  gl->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
-  gl->glDeleteFramebuffers(1, &fbo);
+  btv::readFrameTexture(m_frame.texture, m_frameSize.width(), m_frameSize.height(), image.bits());
   doneCurrent();
-  return image.mirrored(); // GL's rows run from the bottom
+  return image;
 }
 
 void ViewWidget::paintOverlay() {

@@ -20,8 +20,6 @@
 #include <memory>
 #include <vector>
 
-class QOpenGLExtraFunctions;
-
 namespace btview {
 
 /// @brief What a view shows, as the window names it: a scan's converted volume, the scan itself
@@ -165,8 +163,6 @@ private:
   void dropImage();
   /// Frees a frame's texture: in this view's context where it has one, else on the render thread.
   void releaseFrame(const GpuFrame &frame);
-  /// Makes this context wait (on the GPU) for the render thread's commands of the frame shown.
-  void waitForFrame(QOpenGLExtraFunctions &gl);
   /// Draws the overlay (caption, letters, scan name, messages) with QPainter.
   void paintOverlay();
 

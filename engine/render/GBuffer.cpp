@@ -190,6 +190,39 @@ void GBuffer::copyColor(unsigned &texture, void *&fence) const {
   glFlush();
 }
 
+void waitForFrame(void *&fence) {
+  if (!fence)
+    return;
+  const auto sync = static_cast<GLsync>(fence);
+  glWaitSync(sync, 0, GL_TIMEOUT_IGNORED);
+  glDeleteSync(sync);
+  fence = nullptr;
+}
+
+void readFrameTexture(unsigned texture, int width, int height, std::uint8_t *out) {
+  GLint previous = 0;
+  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previous); // a widget's own framebuffer, say
+  GLuint fbo = 0;
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  readTopDown(width, height, GL_RGBA, GL_UNSIGNED_BYTE, 4, out);
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+  glDeleteFramebuffers(1, &fbo);
+}
+
+std::string currentContextDescription() {
+  std::string out = "OpenGL ";
+  for (const GLenum name : {GL_VERSION, GL_RENDERER}) {
+    if (name == GL_RENDERER)
+      out += ", ";
+    if (const auto *s = reinterpret_cast<const char *>(glGetString(name)))
+      out += s;
+  }
+  return out;
+}
+
 void GBuffer::readColor(std::uint8_t *out) const {
   ++g_readbacks;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m_gl->shadeFbo);

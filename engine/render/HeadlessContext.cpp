@@ -1,5 +1,7 @@
 #include "render/HeadlessContext.h"
 
+#include "render/Renderer.h"
+
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
@@ -117,9 +119,8 @@ Result<std::unique_ptr<HeadlessContext>> HeadlessContext::create() {
     std::unique_ptr<HeadlessContext> out(new HeadlessContext);
     out->m_display = c.display;
     out->m_context = ctx;
-    out->m_description = std::string("OpenGL ") +
-                         reinterpret_cast<const char *>(glGetString(GL_VERSION)) + ", " +
-                         reinterpret_cast<const char *>(glGetString(GL_RENDERER)) + ", " + c.name;
+    out->m_description = currentContextDescription();
+    out->m_description.append(", ").append(c.name);
     return out;
   }
   return makeError("OpenGL: no EGL display offers an OpenGL 4.3 core context (tried " +

@@ -69,6 +69,15 @@ struct RenderedImage {
 
 /// Deletes a frame's texture and fence (RenderedImage::texture) in the current context.
 void releaseFrameTexture(unsigned texture, void *fence);
+/// Makes the current context wait on the GPU for a frame's fence (the calling thread does not
+/// block), then deletes the fence and sets it to null. Nothing to do for a null fence.
+void waitForFrame(void *&fence);
+/// Reads a frame's texture (width x height RGBA8) back into `out`, rows from the top. For tests
+/// and diagnostics: not counted by readbackCount(), which counts the renderers' own readbacks.
+void readFrameTexture(unsigned texture, int width, int height, std::uint8_t *out);
+/// "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (…)": GL_VERSION and GL_RENDERER of the
+/// current context.
+std::string currentContextDescription();
 
 /// How many images the renderers have read back from the GPU so far (the interactive path
 /// reads none).
