@@ -10,6 +10,7 @@ add_library(btv_core STATIC
   core/Convolve.cpp
   core/Orientation.cpp
   core/Bricks.cpp
+  core/Region.cpp
 )
 target_include_directories(btv_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(btv_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

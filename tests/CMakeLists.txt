@@ -19,6 +19,7 @@ add_executable(btv_unit_tests
   unit/ThirdPartyDicomTest.cpp
   unit/BricksTest.cpp
   unit/PipelineTest.cpp
+  unit/RegionTest.cpp
 )
 target_link_libraries(btv_unit_tests PRIVATE btv_scene GTest::gtest_main
   DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls)

@@ -18,6 +18,7 @@ add_library(btview_lib STATIC
   MeshExport.cpp
   OrientationMarker.cpp
   RawDialog.cpp
+  RegionDialog.cpp
   RenderWorker.cpp
   SampleScan.cpp
   SceneRender.cpp

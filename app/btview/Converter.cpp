@@ -32,6 +32,8 @@ QString ScanSource::id() const {
              .arg(r.spacing[2])
              .arg(r.headerSkip);
   }
+  if (load.crop)
+    s += QStringLiteral("#crop=") + QString::fromStdString(load.crop->text());
   return s;
 }
 
@@ -81,7 +83,8 @@ void Converter::launch(ConversionRequest request) {
   if (what.isEmpty())
     what = request.source.path;
   // A filter change converts the scan already in memory: it is not opened again.
-  emit started(request.scan ? tr("Converting %1…").arg(what) : tr("Opening %1…").arg(what));
+  emit started(request.scan || request.uncropped ? tr("Converting %1…").arg(what)
+                                                 : tr("Opening %1…").arg(what));
   const btv::CancelToken *token = m_token.get();
   // The convolution reports per row (one call at a time); one update per 0.2 % or a new stage
   // keeps the event queue short. The last update is this run's own, on its worker thread.
@@ -152,9 +155,28 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
     return out;
   }
 
-  const bool load = !request.scan;
+  const bool load = !request.scan && !request.uncropped;
   const double loadShare = load ? 0.2 : 0.0;
-  if (load) {
+  const auto &crop = request.source.load.crop;
+  if (request.uncropped && !request.scan) {
+    // A new crop of the scan in memory: no file is read again.
+    report(0.0, tr("Cropping"), -1.0);
+    if (crop) {
+      auto cut = btv::cropScan(*request.uncropped, *crop);
+      if (!cut) {
+        out.error = QString::fromStdString(cut.error().message);
+        return out;
+      }
+      out.scan = std::make_shared<const btv::ScalarVolume>(std::move(cut).value());
+      out.uncropped = request.uncropped;
+    } else {
+      out.scan = request.uncropped;
+    }
+    if (token->cancelled())
+      return cancelled();
+    report(0.0, tr("Measuring the value range"), -1.0);
+    out.stats = std::make_shared<const ScanStats>(ScanStats::compute(*out.scan));
+  } else if (load) {
     btv::Result<btv::ScalarVolume> scan = btv::makeError("not read");
     if (const auto &series = request.source.series) {
       // The series the folder search found: its slices are read one by one.
@@ -178,7 +200,9 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
                    -1.0);
           },
           token};
-      scan = btv::loadScan(path, request.source.load, sink);
+      btv::LoadOptions whole = request.source.load;
+      whole.crop.reset(); // cropped below, keeping the whole scan for a later crop
+      scan = btv::loadScan(path, whole, sink);
     }
     if (!scan || token->cancelled()) {
       if (token->cancelled())
@@ -188,8 +212,17 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
     }
     for (const std::string &w : scan->warnings)
       out.warnings << QString::fromStdString(w);
-    report(loadShare, tr("Measuring the value range"), -1.0);
     auto shared = std::make_shared<const btv::ScalarVolume>(std::move(scan).value());
+    if (crop) {
+      auto cut = btv::cropScan(*shared, *crop);
+      if (!cut) {
+        out.error = QString::fromStdString(cut.error().message);
+        return out;
+      }
+      out.uncropped = shared;
+      shared = std::make_shared<const btv::ScalarVolume>(std::move(cut).value());
+    }
+    report(loadShare, tr("Measuring the value range"), -1.0);
     out.scan = shared;
     out.stats = std::make_shared<const ScanStats>(ScanStats::compute(*shared));
   } else {

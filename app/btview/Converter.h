@@ -42,7 +42,10 @@ struct ScanSource {
 struct ConversionRequest {
   ScanSource source;
   std::shared_ptr<const btv::ScalarVolume> scan; ///< null: load `source` first
-  std::shared_ptr<const ScanStats> stats;        ///< kept with `scan`; computed when loading
+  /// With `scan` null: the whole scan in memory, cropped here to `source.load.crop` (or taken as
+  /// it is without one) instead of reading the file again.
+  std::shared_ptr<const btv::ScalarVolume> uncropped;
+  std::shared_ptr<const ScanStats> stats; ///< kept with `scan`; computed when loading
   std::vector<FilterChoice> choices;
   int tag = 0; ///< the caller's note of what the request is for
   /// The most weight bytes the GPU holds in one upload (0: unknown, not checked).
@@ -60,6 +63,9 @@ struct ConversionRequest {
 struct ConversionResult {
   ConversionRequest request;
   std::shared_ptr<const btv::ScalarVolume> scan;
+  /// The whole scan `scan` was cropped from (null when it is not cropped): a later crop starts
+  /// from it.
+  std::shared_ptr<const btv::ScalarVolume> uncropped;
   std::shared_ptr<const ScanStats> stats;
   std::vector<std::shared_ptr<const btv::BTVolume>> volumes;
   QStringList warnings;

@@ -179,6 +179,7 @@ void MainWindow::createActions() {
   make(m_copyLayoutAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C),
        [this] { copyToClipboard(true); });
   make(m_meshAct, QKeySequence(Qt::CTRL | Qt::Key_E), &MainWindow::exportMeshDialog);
+  make(m_regionAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_X), &MainWindow::regionDialog);
   make(m_quitAct, QKeySequence::Quit, &QWidget::close);
   make(m_cancelAct, QKeySequence(Qt::Key_Escape), [this] { cancelBackgroundWork(); });
   make(m_guideAct, QKeySequence::HelpContents, &MainWindow::showUserGuide);
@@ -251,6 +252,7 @@ void MainWindow::createMenus() {
   m_fileMenu->addAction(m_openFolderAct);
   m_fileMenu->addAction(m_openSampleAct);
   m_recentMenu = m_fileMenu->addMenu(QString());
+  m_fileMenu->addAction(m_regionAct);
   m_fileMenu->addSeparator();
   m_fileMenu->addAction(m_screenshotAct);
   m_fileMenu->addAction(m_copyAct);
@@ -355,6 +357,9 @@ void MainWindow::retranslateUi() {
   m_copyAct->setText(tr("&Copy View to Clipboard"));
   m_copyLayoutAct->setText(tr("Copy &Layout to Clipboard"));
   m_meshAct->setText(tr("&Export Isosurface Mesh…"));
+  m_regionAct->setText(tr("C&rop and Pruning…"));
+  m_regionAct->setStatusTip(
+      tr("Keep a box of the scan's samples, or leave more of the background off the GPU"));
   m_cancelAct->setText(tr("C&ancel Conversion"));
   m_quitAct->setText(tr("&Quit"));
   const QString views[] = {tr("&Anterior"), tr("&Posterior"), tr("&Left"),

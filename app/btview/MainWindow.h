@@ -57,6 +57,9 @@ public:
   void openPath(const QString &path);
   /// Loads and converts `source` in the background for every shown view.
   void openScan(const ScanSource &source);
+  /// The same for a scan already in memory: `inMemory` is cropped to `source.load.crop` (or
+  /// used as it is) instead of reading the file.
+  void openScan(const ScanSource &source, std::shared_ptr<const btv::ScalarVolume> inMemory);
   void openSample();
   /// Applies PATH, --filter, --iso, --layout, --filters, --view, --phong, --perspective.
   void applyCommandLine(const CommandLine &commandLine);
@@ -88,6 +91,20 @@ public:
   /// With `metadata`, also its PNG text (Compositor::metadata).
   btv::Result<QImage> renderScreenshot(QSize size, bool wholeLayout, bool transparent,
                                        std::map<QString, QString> *metadata = nullptr);
+  /// Crops the current scan (from the whole scan in memory, no file is read again) to `region`,
+  /// or returns to the whole scan without one, and converts it for the shown views, keeping
+  /// their isosurfaces. The crop is a new scan: frames of the previous one are not shown.
+  void cropScan(const std::optional<btv::Region> &region);
+  /// The crop of the current scan (none: the whole scan).
+  [[nodiscard]] const std::optional<btv::Region> &crop() const { return m_source.load.crop; }
+  /// The near-background pruning of every view's upload (a change uploads again).
+  void setPruning(const btv::UploadOptions &options);
+  [[nodiscard]] const btv::UploadOptions &pruning() const { return m_upload; }
+  /// The whole scan the current one was cropped from (the current scan when it is not cropped).
+  [[nodiscard]] const std::shared_ptr<const btv::ScalarVolume> &wholeScan() const {
+    return m_fullScan ? m_fullScan : m_scan;
+  }
+
   /// Switches the user interface language: "en", "de" or "fr".
   void setLanguage(const QString &code);
   [[nodiscard]] QString language() const { return m_language; }
@@ -159,6 +176,8 @@ private:
   /// Copies the active view, or the whole layout, at the window's size.
   void copyToClipboard(bool wholeLayout);
   void exportMeshDialog();
+  /// File > Crop and Pruning: RegionDialog, then cropScan() and setPruning().
+  void regionDialog();
   /// "<scan>_<filter>[_<what>]_<date>.<extension>" in the last folder saved to.
   [[nodiscard]] QString suggestedFileName(const QString &what, const QString &extension) const;
   void showAbout();
@@ -194,7 +213,7 @@ private:
         *m_helpMenu = nullptr;
   QAction *m_openAct = nullptr, *m_openFolderAct = nullptr, *m_openSampleAct = nullptr,
           *m_screenshotAct = nullptr, *m_copyAct = nullptr, *m_copyLayoutAct = nullptr,
-          *m_meshAct = nullptr, *m_quitAct = nullptr, *m_resetAct = nullptr,
+          *m_meshAct = nullptr, *m_regionAct = nullptr, *m_quitAct = nullptr, *m_resetAct = nullptr,
           *m_perspectiveAct = nullptr, *m_goochAct = nullptr, *m_phongAct = nullptr,
           *m_linkAct = nullptr, *m_cancelAct = nullptr, *m_aboutAct = nullptr,
           *m_guideAct = nullptr, *m_logAct = nullptr, *m_panelAct = nullptr;
@@ -207,6 +226,9 @@ private:
   VolumeCache m_cache;
   ScanSource m_source;
   std::shared_ptr<const btv::ScalarVolume> m_scan;
+  std::shared_ptr<const btv::ScalarVolume> m_fullScan; ///< what m_scan was cropped from, or null
+  QString m_baseName;                                  ///< the scan's name without its crop
+  btv::UploadOptions m_upload;                         ///< every view's pruning
   std::shared_ptr<const ScanStats> m_stats;
   QString m_scanName;
   std::uint64_t m_scanId = 0; ///< counts the scans loaded; names frames (FrameIdentity)

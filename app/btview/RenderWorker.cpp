@@ -140,7 +140,7 @@ private:
   }
 
   btv::Status renderBt(const FrameRequest &q, FrameResult &out, bool readback) {
-    auto renderer = m_gpu.acquire(q.volume, q.config.lowestValue());
+    auto renderer = m_gpu.acquire(q.volume, q.config.lowestValue(), q.upload);
     if (!renderer)
       return renderer.error();
     if (!readback) {

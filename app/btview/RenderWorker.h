@@ -57,6 +57,8 @@ struct FrameRequest {
   std::shared_ptr<const btv::BTVolume> volume;
   std::shared_ptr<const btv::ScalarVolume> scan; ///< for the marching-cubes reference
   ViewConfig config;
+  /// How the volume is uploaded (the window's pruning): a change uploads it again.
+  btv::UploadOptions upload;
   btv::Camera camera;
   int width = 1, height = 1;
   QColor background{0, 0, 0};

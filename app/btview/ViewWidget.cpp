@@ -78,6 +78,7 @@ FrameRequest ViewWidget::request(int width, int height, const QColor &background
   q.volume = m_content.volume;
   q.scan = m_content.scan;
   q.config = m_config;
+  q.upload = m_upload;
   q.camera = m_camera;
   q.width = width;
   q.height = height;
@@ -324,6 +325,13 @@ void ViewWidget::setConfig(const ViewConfig &config) {
   if (config.marchingCubes != m_config.marchingCubes)
     dropImage(); // the other kind of view: its frame is not this one's
   m_config = config;
+  invalidate();
+}
+
+void ViewWidget::setUploadOptions(const btv::UploadOptions &options) {
+  if (options == m_upload)
+    return;
+  m_upload = options;
   invalidate();
 }
 

@@ -76,6 +76,9 @@ public:
   }
   void setConfig(const ViewConfig &config);
   [[nodiscard]] const ViewConfig &config() const { return m_config; }
+  /// How the volume is uploaded: the window's near-background pruning (shared by its views).
+  void setUploadOptions(const btv::UploadOptions &options);
+  [[nodiscard]] const btv::UploadOptions &uploadOptions() const { return m_upload; }
   void setCamera(const btv::Camera &camera);
   [[nodiscard]] const btv::Camera &camera() const { return m_camera; }
   /// Frames the volume from a standard view, turned by azimuth and elevation (degrees) and
@@ -172,6 +175,7 @@ private:
   std::uint64_t m_volumeGeneration = 1;
   FrameResult m_shown; ///< what the frame on screen is (its texture is in m_frame)
   ViewConfig m_config;
+  btv::UploadOptions m_upload;
   btv::Camera m_camera;
   btv::StandardView m_standard = btv::StandardView::Anterior;
   double m_azimuth = 0.0, m_elevation = 0.0, m_zoom = 1.0;

@@ -100,11 +100,20 @@ void addScanInput(CLI::App *cmd, ScanInput &in) {
       ->check(CLI::IsMember({"little", "big"}));
   cmd->add_option("--spacing", in.spacing, "Raw input: sample spacing SX SY SZ in mm")->expected(3);
   cmd->add_option("--header-skip", in.headerSkip, "Raw input: bytes to skip before the samples");
+  cmd->add_option("--crop", in.crop,
+                  "Keep only the samples X0:X1,Y0:Y1,Z0:Z1 (inclusive indices; an empty end runs "
+                  "to the edge, as in 0:,100:399,:)");
 }
 
 btv::Result<btv::LoadOptions> loadOptions(const ScanInput &in) {
   btv::LoadOptions o;
   o.series = in.series;
+  if (!in.crop.empty()) {
+    auto region = btv::Region::parse(in.crop);
+    if (!region)
+      return region.error();
+    o.crop = region.value();
+  }
   if (in.dims.empty() && in.type.empty())
     return o;
   if (in.dims.size() != 3 || in.type.empty())

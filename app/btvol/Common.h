@@ -44,9 +44,11 @@ struct ScanInput {
   std::string endian = "little";
   std::vector<double> spacing;
   std::uint64_t headerSkip = 0;
+  std::string crop; ///< "X0:X1,Y0:Y1,Z0:Z1" (Region::parse)
 };
 
-/// Adds the positional input and --series, --dims, --type, --endian, --spacing, --header-skip.
+/// Adds the positional input and --series, --dims, --type, --endian, --spacing, --header-skip,
+/// --crop.
 void addScanInput(CLI::App *cmd, ScanInput &in);
 
 /// The engine's load options for `in`; an error (exit 2) for an incomplete raw description.

@@ -73,8 +73,16 @@ ScanFormat detectFormat(const std::string &input) {
   return ScanFormat::Unknown;
 }
 
-Result<ScalarVolume> loadScan(const std::string &input, const LoadOptions &options,
-                              const ProgressSink &progress) {
+Result<ScalarVolume> applyCrop(Result<ScalarVolume> scan, const std::optional<Region> &crop) {
+  if (!scan || !crop)
+    return scan;
+  return cropScan(scan.value(), *crop);
+}
+
+namespace {
+
+Result<ScalarVolume> loadWhole(const std::string &input, const LoadOptions &options,
+                               const ProgressSink &progress) {
   if (options.raw)
     return readRaw(input, *options.raw, progress);
   const ScanFormat format = detectFormat(input);
@@ -111,6 +119,13 @@ Result<ScalarVolume> loadScan(const std::string &input, const LoadOptions &optio
   return makeError("open " + input + ": unknown format '" + lowerExtension(input) +
                    "' (give --dims and --type to read it as raw; known formats are DICOM, NRRD, "
                    "MetaImage, NIfTI and SLC, and the signals ml:N and sphere:N)");
+}
+
+} // namespace
+
+Result<ScalarVolume> loadScan(const std::string &input, const LoadOptions &options,
+                              const ProgressSink &progress) {
+  return applyCrop(loadWhole(input, options, progress), options.crop);
 }
 
 std::pair<float, float> valueRange(const ScalarVolume &volume) {

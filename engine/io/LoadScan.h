@@ -11,6 +11,7 @@
 /// @endcode
 
 #include "core/Progress.h"
+#include "core/Region.h"
 #include "core/Result.h"
 #include "core/ScalarVolume.h"
 #include "io/RawReader.h"
@@ -35,16 +36,21 @@ struct LoadOptions {
   /// DICOM only: the series to load, by 1-based index or SeriesInstanceUID. May stay empty when
   /// the input holds a single series.
   std::string series;
+  /// Keeps only these samples (cropScan): less memory and work for every later step.
+  std::optional<Region> crop;
 };
 
 /// @brief Works out the format of `input` from the synthetic-signal syntax, the file system
 /// (folders and DICOMDIRs are DICOM), the extension, and finally the file's first bytes.
 ScanFormat detectFormat(const std::string &input);
 
-/// @brief Loads `input` as a volume in LPS patient space. Every error names the input and the
-/// problem. Reports progress and returns "cancelled" when cancelled.
+/// @brief Loads `input` as a volume in LPS patient space, cropped to `options.crop`. Every error
+/// names the input and the problem. Reports progress and returns "cancelled" when cancelled.
 Result<ScalarVolume> loadScan(const std::string &input, const LoadOptions &options = {},
                               const ProgressSink &progress = {});
+
+/// @brief `scan` cropped to `crop` (unchanged without one, or for an error).
+Result<ScalarVolume> applyCrop(Result<ScalarVolume> scan, const std::optional<Region> &crop);
 
 /// @brief Smallest and largest finite sample (both NaN for an empty volume).
 std::pair<float, float> valueRange(const ScalarVolume &volume);

@@ -102,6 +102,7 @@ struct UploadOptions {
   /// Largest shader storage buffer for the weights (0: the driver's limit). The weights are split
   /// over up to 8 buffers, whole bricks each; tests set this low to exercise the split.
   std::uint64_t maxChunkBytes = 0;
+  bool operator==(const UploadOptions &) const = default;
 };
 
 /// @brief What the last upload put on the GPU.

@@ -14,8 +14,10 @@ Result<Renderer *> Residency::acquire(const std::shared_ptr<const BTVolume> &vol
   auto it = std::find_if(m_resident.begin(), m_resident.end(),
                          [&](const Resident &r) { return r.volume.lock() == volume; });
   if (it != m_resident.end()) {
-    // Upload again without pruning when an isovalue moved into the near-background band.
-    if (std::isfinite(lowestIso) && !it->renderer->canDraw(lowestIso)) {
+    // Upload again without pruning when an isovalue moved into the near-background band, and
+    // with the new options when they changed.
+    if (it->options != options || (std::isfinite(lowestIso) && !it->renderer->canDraw(lowestIso))) {
+      it->options = options;
       ++m_uploads;
       if (auto s = uploadFor(*it->renderer, *volume, lowestIso, options); !s) {
         m_resident.erase(it);
@@ -31,7 +33,7 @@ Result<Renderer *> Residency::acquire(const std::shared_ptr<const BTVolume> &vol
   if (auto s = uploadFor(*r.value(), *volume, lowestIso, options); !s)
     return s.error();
   returnFreedMemory(); // the upload's staging copies
-  m_resident.push_back(Resident{volume, std::move(r).value()});
+  m_resident.push_back(Resident{volume, std::move(r).value(), options});
   return m_resident.back().renderer.get();
 }
 

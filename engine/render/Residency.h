@@ -26,7 +26,8 @@ class Residency {
 public:
   /// The renderer holding `volume`, uploaded now if none does (pruned, or unpruned when
   /// `lowestIso` lies in the pruned band: uploadFor), and uploaded again without pruning when an
-  /// isovalue moved into that band since.
+  /// isovalue moved into that band since, or when `options` differ from the upload's (a new
+  /// pruning epsilon).
   Result<Renderer *> acquire(const std::shared_ptr<const BTVolume> &volume, float lowestIso,
                              const UploadOptions &options = {});
   /// Frees the uploads of volumes that are gone, and of those for which `keep` is false; returns
@@ -47,6 +48,7 @@ private:
   struct Resident {
     std::weak_ptr<const BTVolume> volume;
     std::unique_ptr<Renderer> renderer;
+    UploadOptions options; ///< what it was uploaded with
   };
   std::vector<Resident> m_resident;
   std::uint64_t m_uploads = 0;

@@ -9,6 +9,7 @@
 #include "HistogramWidget.h"
 #include "MainWindow.h"
 #include "RawDialog.h"
+#include "RegionDialog.h"
 #include "SampleScan.h"
 #include "SceneRender.h"
 #include "ScreenshotDialog.h"
@@ -1243,6 +1244,97 @@ void MainWindowTest::twoViewsOfOneVolumeUploadOnce() {
   QVERIFY(worker->gpuBytes() > bytes);
   w.setLayoutMode(1);
   QTRY_VERIFY_WITH_TIMEOUT(worker->gpuBytes() == bytes, kTimeout);
+}
+
+void MainWindowTest::cropAndPruningFromMemory() {
+  // File > Crop and Pruning: a crop is made from the scan in memory (no file is read again), is
+  // a new scan for the frames' identities, keeps the user's isovalues, and returns to the whole
+  // scan; the pruning epsilon uploads again and changes what is on the GPU.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  w.openScan(ScanSource{QStringLiteral("sphere:40"), {}, {}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->hasFrame() && !w.view(0)->rendering(), kTimeout);
+  const std::shared_ptr<const btv::ScalarVolume> whole = w.scan();
+  QCOMPARE(w.wholeScan(), whole);
+  ViewConfig c = w.view(0)->config();
+  for (std::size_t i = 0; i < c.surfaces.size(); ++i)
+    c.surfaces[i].value = 20.0f + static_cast<float>(i); // distances from the centre
+  w.applyConfig(0, c);
+  const std::uint64_t firstId = w.scanId();
+
+  // The dialog gives the region and the pruning it shows.
+  {
+    RegionDialog d(whole->dims, whole->placement.spacing, std::nullopt, w.pruning());
+    QVERIFY(!d.crop()); // the whole scan
+    d.setRange(0, 4, 33);
+    d.setRange(2, 10, 30);
+    QCOMPARE(d.crop().value(), (btv::Region{{4, 0, 10}, {33, 39, 30}}));
+    d.setEpsilon(0.25f);
+    QCOMPARE(d.pruning().epsilon.value(), 0.25f);
+    QVERIFY(d.pruning().prune);
+  }
+
+  const btv::Region region{{4, 0, 10}, {33, 39, 30}};
+  w.cropScan(region);
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 2, kTimeout);
+  QCOMPARE(ended.last().first().toBool(), true);
+  QCOMPARE(w.scan()->dims, Eigen::Vector3i(30, 40, 21));
+  QCOMPARE(w.scan()->at(0, 0, 0), whole->at(4, 0, 10));
+  QCOMPARE(w.scan()->at(29, 39, 20), whole->at(33, 39, 30));
+  QCOMPARE(w.wholeScan(), whole); // kept for the next crop, not read again
+  QVERIFY2(w.logText().count(QStringLiteral("Opening sphere:40")) == 1, qPrintable(w.logText()));
+  QCOMPARE(w.crop().value(), region);
+  QVERIFY(w.scanId() > firstId);
+  QVERIFY2(w.scanName().contains(QStringLiteral("30 × 40 × 21")), qPrintable(w.scanName()));
+  QCOMPARE(w.view(0)->config().surfaces.at(0).value, 20.0f); // the user's isovalue stays
+  QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->hasFrame() &&
+                               w.view(0)->shownIdentity().scanId == w.scanId() &&
+                               !w.view(0)->rendering(),
+                           kTimeout);
+  QCOMPARE(w.view(0)->volume()->dims(), Eigen::Vector3i(29, 39, 20)); // cells of the crop
+
+  // A crop outside the scan is refused with the scan's name; the crop on screen stays.
+  QSignalSpy errors(&w, &MainWindow::errorShown);
+  w.cropScan(btv::Region{{0, 0, 0}, {40, 39, 39}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 3, kTimeout);
+  QCOMPARE(ended.last().first().toBool(), false);
+  QCOMPARE(errors.count(), 1);
+  QVERIFY2(errors.first().first().toString().contains(QStringLiteral("beyond")),
+           qPrintable(errors.first().first().toString()));
+  QCOMPARE(w.scan()->dims, Eigen::Vector3i(30, 40, 21));
+  QVERIFY(w.view(0)->hasFrame());
+
+  // Back to the whole scan: the very samples loaded first.
+  w.cropScan(std::nullopt);
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 4, kTimeout);
+  QCOMPARE(w.scan(), whole);
+  QVERIFY(!w.crop());
+  QCOMPARE(w.scanName(), QStringLiteral("sphere:40"));
+  QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->hasFrame() &&
+                               w.view(0)->shownIdentity().scanId == w.scanId() &&
+                               !w.view(0)->rendering(),
+                           kTimeout);
+
+  // Pruning: an epsilon of 15 voxels leaves the bricks near the centre off the GPU (the
+  // automatic one, 1 % of the range, hardly any); no pruning uploads them all.
+  RenderWorker *worker = w.renderWorker();
+  const std::uint64_t uploads = worker->uploads(), automatic = worker->gpuBytes();
+  btv::UploadOptions wide = w.pruning();
+  wide.epsilon = 15.0f;
+  w.setPruning(wide);
+  QTRY_VERIFY_WITH_TIMEOUT(worker->uploads() == uploads + 1 && !w.view(0)->rendering(), kTimeout);
+  const std::uint64_t pruned = worker->gpuBytes();
+  QVERIFY2(pruned < automatic, qPrintable(QStringLiteral("%1 vs %2").arg(pruned).arg(automatic)));
+  btv::UploadOptions off = w.pruning();
+  off.prune = false;
+  w.setPruning(off);
+  QTRY_VERIFY_WITH_TIMEOUT(worker->uploads() == uploads + 2 && !w.view(0)->rendering(), kTimeout);
+  QVERIFY(worker->gpuBytes() > pruned);
+  QVERIFY(worker->gpuBytes() >= automatic);
+  QVERIFY(w.view(0)->hasFrame());
 }
 
 void MainWindowTest::memoryStaysWithinBudget() {

@@ -46,6 +46,7 @@ private slots:
   void planFallbackIsPerScan();
   void viewsDrawTexturesWithoutReadback();
   void twoViewsOfOneVolumeUploadOnce();
+  void cropAndPruningFromMemory();
   void memoryStaysWithinBudget();
   void sharedScansInTurn();
   void importWarningsInTheStatusBar();
