@@ -1111,6 +1111,40 @@ void MainWindowTest::cancelInEveryPhase() {
     QVERIFY(w.logText().contains(QStringLiteral("Cancelled")));
     QVERIFY(!errorBox(&w));
   }
+
+  // The case: the Philips phantom of ../shared/data, cancelled at 20 % of its reading.
+  const QString phantom =
+      QStringLiteral(BTV_SOURCE_DIR "/../shared/data/ct-head-phantom-philips-dcmqa");
+  if (!QFileInfo(phantom).isDir()) {
+    qInfo("../shared/data/ct-head-phantom-philips-dcmqa is absent: its Cancel is not checked");
+    return;
+  }
+  const auto scanBefore = w.scan();
+  QElapsedTimer sinceCancel;
+  double cancelledAt = -1.0;
+  auto watch = connect(&w.converter(), &Converter::progress, this,
+                       [&](double fraction, double, const QString &stage) {
+                         // Reading is the first fifth of the request: 20 % of it is 0.04.
+                         if (cancelledAt < 0.0 && stage.startsWith(QStringLiteral("Reading")) &&
+                             fraction >= 0.04) {
+                           cancelledAt = fraction;
+                           sinceCancel.start();
+                           auto *button =
+                               w.findChild<QPushButton *>(QStringLiteral("cancelButton"));
+                           QVERIFY(button && button->isVisible());
+                           QTest::mouseClick(button, Qt::LeftButton);
+                         }
+                       });
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  w.openPath(phantom);
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  disconnect(watch);
+  QVERIFY2(cancelledAt >= 0.0, "the phantom's reading reported no progress to cancel at");
+  QCOMPARE(ended.first().first().toBool(), false);
+  QCOMPARE(w.scan(), scanBefore);
+  qInfo("phantom: cancelled at %.0f %% of reading; the views were restored %lld ms later",
+        100.0 * cancelledAt / 0.2, static_cast<long long>(sinceCancel.elapsed()));
+  QVERIFY(sinceCancel.elapsed() < 10000);
 }
 
 void MainWindowTest::planFallbackIsPerScan() {
