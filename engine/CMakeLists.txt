@@ -85,7 +85,7 @@ if(BTV_HAVE_GL)
     COMMENT "Embedding shaders"
     VERBATIM)
   add_library(btv_render STATIC render/HeadlessContext.cpp render/Renderer.cpp render/Camera.cpp
-    render/MeshRenderer.cpp render/Residency.cpp
+    render/MeshRenderer.cpp render/Residency.cpp render/FramePresenter.cpp
     render/GBuffer.cpp render/GlProgram.cpp
     ${BTV_SHADER_CPP})
   target_link_libraries(btv_render PUBLIC btv_core glm::glm PkgConfig::EPOXY)

@@ -6,7 +6,6 @@
 #include <QLocale>
 #include <QMouseEvent>
 #include <QOpenGLContext>
-#include <QOpenGLExtraFunctions>
 #include <QPainter>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
@@ -49,7 +48,7 @@ ViewWidget::~ViewWidget() {
   dropImage();
   if (context()) {
     makeCurrent();
-    m_blitter.destroy();
+    m_presenter.reset();
     doneCurrent();
   }
   if (m_worker)
@@ -178,13 +177,18 @@ void ViewWidget::onFrame(const FrameResult &result) {
 }
 
 void ViewWidget::initializeGL() {
-  m_blitter.create();
-  // Qt makes a new context when the widget moves to another window: the blitter's program goes
-  // with the old one and initializeGL() runs again. The frame's texture belongs to the share
-  // group and stays.
+  auto presenter = btv::FramePresenter::create();
+  if (!presenter) {
+    m_presenterError = QString::fromStdString(presenter.error().message);
+    return;
+  }
+  m_presenter = std::move(presenter).value();
+  // Qt makes a new context when the widget moves to another window: the presenter's program
+  // goes with the old one and initializeGL() runs again. The frame's texture belongs to the
+  // share group and stays.
   connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
     makeCurrent();
-    m_blitter.destroy();
+    m_presenter.reset();
     doneCurrent();
   });
 }
@@ -194,22 +198,17 @@ void ViewWidget::resizeGL(int, int) {
 }
 
 void ViewWidget::paintGL() {
-  QOpenGLExtraFunctions *gl = context()->extraFunctions();
-  gl->glClearColor(static_cast<float>(m_background.redF()),
-                   static_cast<float>(m_background.greenF()),
-                   static_cast<float>(m_background.blueF()), 1.0f);
-  gl->glClear(GL_COLOR_BUFFER_BIT);
   // Only a frame of what the view names now is drawn (onFrame drops the others, and a new scan,
   // volume or filter forgets the frame on screen; this is the last guard).
   const bool drawn = m_content.volume && m_hasFrame && m_shown.identity == identity();
-  if (drawn && m_frame.texture != 0 && m_blitter.isCreated()) {
+  if (m_presenter) {
     // The render thread flushed its commands; this context's GPU queue waits for them, the GUI
-    // thread does not.
-    btv::waitForFrame(m_frame.fence);
-    // The last frame stays up, scaled to the view, until the next one arrives.
-    m_blitter.bind();
-    m_blitter.blit(m_frame.texture, QMatrix4x4(), QOpenGLTextureBlitter::OriginBottomLeft);
-    m_blitter.release();
+    // thread does not. The last frame stays up, scaled to the view, until the next one arrives.
+    void *noFence = nullptr;
+    m_presenter->present(drawn ? m_frame.texture : 0, drawn ? m_frame.fence : noFence,
+                         {static_cast<float>(m_background.redF()),
+                          static_cast<float>(m_background.greenF()),
+                          static_cast<float>(m_background.blueF())});
   }
   paintOverlay();
 }
@@ -232,7 +231,10 @@ QImage ViewWidget::readFrame() {
 
 void ViewWidget::paintOverlay() {
   QPainter painter(this);
-  const bool drawn = m_content.volume && m_hasFrame && m_shown.identity == identity();
+  if (!m_presenter)
+    painter.fillRect(rect(), m_background); // nothing cleared the framebuffer
+  const bool drawn =
+      m_content.volume && m_hasFrame && m_shown.identity == identity() && m_presenter;
   const int captionHeight =
       m_caption.isEmpty() ? 0 : painter.fontMetrics().height() * (m_caption.count('\n') + 1) + 4;
   // The letters follow the pose of the frame on screen, not the camera it is moving to.
@@ -260,11 +262,13 @@ void ViewWidget::paintOverlay() {
   QString waiting = m_placeholder;
   if (!m_content.scanName.isEmpty()) // named, but its conversion has not arrived yet
     waiting = tr("Converting %1 (%2)…").arg(m_content.scanName, m_content.choice.caption());
-  const QString message = !m_error.isEmpty() ? m_error : (m_content.volume ? QString() : waiting);
+  QString message = !m_error.isEmpty() ? m_error : (m_content.volume ? QString() : waiting);
+  if (!m_presenterError.isEmpty())
+    message = tr("This view cannot draw: %1").arg(m_presenterError);
   if (!message.isEmpty())
     painter.drawText(rect().adjusted(16, 16, -16, -16), Qt::AlignCenter | Qt::TextWordWrap,
                      message);
-  if (m_content.volume && !drawn && m_error.isEmpty())
+  if (m_content.volume && !drawn && m_error.isEmpty() && m_presenterError.isEmpty())
     painter.drawText(rect().adjusted(16, 16, -16, -16), Qt::AlignCenter | Qt::TextWordWrap,
                      m_content.scanName.isEmpty() ? tr("Rendering…")
                                                   : tr("Rendering %1…").arg(m_content.scanName));

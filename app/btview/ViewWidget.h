@@ -8,10 +8,10 @@
 
 #include "core/BTVolume.h"
 #include "core/ScalarVolume.h"
+#include "render/FramePresenter.h"
 #include "render/Renderer.h"
 
 #include <QImage>
-#include <QOpenGLTextureBlitter>
 #include <QOpenGLWidget>
 #include <QPoint>
 #include <QPointer>
@@ -182,7 +182,8 @@ private:
   GpuFrame m_frame; ///< the texture on screen (none for a blank frame)
   bool m_hasFrame = false;
   QSize m_frameSize;
-  QOpenGLTextureBlitter m_blitter;
+  std::unique_ptr<btv::FramePresenter> m_presenter; ///< draws the frames (in paintGL)
+  QString m_presenterError;                      ///< why there is no presenter (shown on the view)
   std::uint64_t m_serial = 0, m_shownSerial = 0; ///< the last frame queued, and shown
   bool m_active = false, m_released = false;
   QString m_caption, m_placeholder, m_error;

@@ -5,10 +5,9 @@
 #include "Common.h"
 
 #include "io/BtvFile.h"
+#include "render/FramePresenter.h"
 #include "render/HeadlessContext.h"
 #include "render/Renderer.h"
-
-#include <epoxy/gl.h>
 
 #include <algorithm>
 #include <chrono>
@@ -108,7 +107,7 @@ void addBench(CLI::App &app, Action &action) {
             for (int f = 0; f < o->frames + 1; ++f) {
               const auto t0 = clock::now();
               auto img = r.value()->render(cam, ro);
-              glFinish();
+              btv::finishGpu();
               const auto t1 = clock::now();
               if (!img)
                 return fail(img.error().message);
@@ -125,7 +124,7 @@ void addBench(CLI::App &app, Action &action) {
                               (o->iso.size() == 1 ? 1e-3f * static_cast<float>(f + 1) : 0.0f);
             const auto t0 = clock::now();
             auto n = r.value()->cull(iso);
-            glFinish();
+            btv::finishGpu();
             const auto t1 = clock::now();
             if (!n)
               return fail(n.error().message);
@@ -166,7 +165,7 @@ void addBench(CLI::App &app, Action &action) {
                          1200 * (ty + 1) / rows - 1200 * ty / rows};
               const auto t0 = clock::now();
               auto img = r.value()->render(c, ro);
-              glFinish();
+              btv::finishGpu();
               const auto t1 = clock::now();
               if (!img)
                 return img.error();

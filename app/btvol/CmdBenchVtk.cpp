@@ -33,8 +33,6 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 
-#include <epoxy/gl.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -129,12 +127,12 @@ int runMc(const McCli &o) {
     }
     frame[k++] = median(times);
   }
-  const auto *renderer = reinterpret_cast<const char *>(glGetString(GL_RENDERER));
+  const std::string renderer = btv::currentContextDescription();
   std::printf("%-5s %-22s %10s %10lld %12.1f %12.1f %10.1f\n", "VTK", "flying edges + mesh", "",
               static_cast<long long>(triangles), frame[0], frame[1], median(reextract));
   std::printf("      (survivors column: triangles; cull column: re-extraction after an isovalue "
               "change; first extraction %.1f ms; %s)\n",
-              median(extract), renderer != nullptr ? renderer : "unknown GL renderer");
+              median(extract), renderer.c_str());
   return 0;
 }
 
