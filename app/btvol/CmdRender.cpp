@@ -41,6 +41,8 @@ struct RenderCli {
   std::string shading = "gooch";
   std::string background = "black";
   bool noPrune = false;
+  bool dense = false;
+  int brickSize = 0; ///< 0: chosen for the GPU
   float pruneEpsilon = -1.0f;
 };
 
@@ -162,6 +164,15 @@ void addRender(CLI::App &app, Action &action) {
       ->capture_default_str();
   cmd->add_option("--background", o->background, "COLOR or transparent")->capture_default_str();
   cmd->add_flag("--no-prune", o->noPrune, "Upload near-background bricks too");
+  cmd->add_option("--brick-size", o->brickSize,
+                  "On demand: voxels per brick edge (1, 2, 4, 8 or 16; 0 chooses 4, or 2 when "
+                  "4 would not fit the GPU): finer bricks convert and upload less around a "
+                  "surface, for larger tables")
+      ->check(CLI::IsMember({0, 1, 2, 4, 8, 16}))
+      ->capture_default_str();
+  cmd->add_flag("--dense", o->dense,
+                "A scan: convert every brick, not only those the --iso values need (on demand, "
+                "the default: the same image)");
   cmd->add_option("--prune-epsilon", o->pruneEpsilon,
                   "Pruning band above the background (default: 1% of the value span)");
   cmd->add_option("--depth", o->depth,
@@ -202,8 +213,16 @@ void addRender(CLI::App &app, Action &action) {
       std::transform(suffix.begin(), suffix.end(), suffix.begin(),
                      [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
       const bool isBtv = suffix == ".btv";
+      // The context first: the on-demand conversion sizes its bricks for this GPU.
+      auto ctx = HeadlessContext::create();
+      if (!ctx)
+        return fail("render: " + ctx.error().message);
       double convolveSeconds = 0.0;
       Result<BTVolume> vol = makeError("render: nothing read");
+      std::optional<std::size_t> converted; // on demand: the bricks convolved
+      std::shared_ptr<const std::vector<std::uint8_t>> present;
+      int presentBrickSize = 4; // the renderer's bricks: those of the on-demand conversion
+      std::vector<float> activeFor;
       if (isBtv) {
         vol = readBtv(input);
       } else {
@@ -217,34 +236,58 @@ void addRender(CLI::App &app, Action &action) {
           return fail(scan.error().message);
         printWarnings(scan.value());
         const FilterSpec spec = o->filter.spec();
-        if (o->stats && ro.surfaces.empty()) {
-          std::printf("bricks needed: all (no --iso given)\n");
-        } else if (o->stats) {
-          // What an on-demand conversion would need: the bricks whose bound, from the scan
-          // alone, meets an isovalue (convolutionBounds; the renderer's 4^3 bricks).
-          auto f = FilterLibrary::get(spec.filter, spec.partition, spec.continuity);
-          if (!f)
-            return fail("render: " + f.error().message);
-          const auto b0 = std::chrono::steady_clock::now();
-          const BrickRanges bound = convolutionBounds(scan.value(), *f.value(), 4);
-          const double boundMs =
-              std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0)
-                  .count();
-          std::size_t needed = 0;
-          for (std::size_t k = 0; k < bound.count(); ++k)
-            needed += std::any_of(ro.surfaces.begin(), ro.surfaces.end(), [&](const IsoSurface &s) {
-              return bound.lo[k] <= s.value && bound.hi[k] >= s.value;
-            });
-          // Printed now: it is known before any conversion (which may then be refused).
-          std::printf("bricks needed: %zu of %zu (bound from the scan in %.0f ms)\n", needed,
-                      bound.count(), boundMs);
-          std::fflush(stdout);
-        }
         Pipeline::Options po;
         po.source = input;
         const auto t0 = std::chrono::steady_clock::now();
-        vol = Pipeline::convert(scan.value(), spec, po,
-                                ProgressSink{terminalProgress("convolving"), nullptr});
+        if (o->dense || ro.surfaces.empty()) {
+          if (o->stats)
+            std::printf("bricks needed: all (%s)\n", o->dense ? "--dense" : "no --iso given");
+          vol = Pipeline::convert(scan.value(), spec, po,
+                                  ProgressSink{terminalProgress("convolving"), nullptr});
+        } else {
+          // On demand: only the bricks whose bound, from the scan alone, meets an isovalue are
+          // convolved (the renderer's 4^3 bricks), and only those that hold a surface go to the
+          // GPU.
+          std::vector<float> isovalues;
+          for (const IsoSurface &s : ro.surfaces)
+            isovalues.push_back(s.value);
+          int brickSize = o->brickSize;
+          if (brickSize == 0) {
+            // Bricks of 4³ keep the tables small; around a surface as large as a whole chest
+            // CT's skin (its lungs' vessels included) their weights would not fit the GPU, and
+            // bricks of 2³ hold about 40 % less (measured). The estimate: the bricks the bound
+            // keeps, with the +1 neighbours their tetrahedra read (about 1.5 times).
+            auto f = FilterLibrary::get(spec.filter, spec.partition, spec.continuity);
+            if (!f)
+              return fail("render: " + f.error().message);
+            const auto need =
+                bricksFor(convolutionBounds(scan.value(), *f.value(), 4, po.padding), isovalues);
+            const auto kept = static_cast<double>(std::count(need.begin(), need.end(), 1));
+            const Precision p = Pipeline::precisionFor(
+                Pipeline::weightBytes(scan->dims, *f.value(), Precision::Float32), po.precision);
+            const double perVoxel =
+                static_cast<double>(Pipeline::weightBytes(scan->dims, *f.value(), p)) /
+                static_cast<double>(scan->sampleCount());
+            const double estimate = kept * 64.0 * 1.5 * perVoxel;
+            brickSize = estimate > static_cast<double>(weightCapacityBytes()) ? 2 : 4;
+            if (o->stats)
+              std::printf("brick size: %d (the 4^3 bricks' weights: about %.0f MiB)\n", brickSize,
+                          estimate / 1048576.0);
+          }
+          auto od = Pipeline::convertFor(scan.value(), spec, isovalues, po,
+                                         ProgressSink{terminalProgress("convolving"), nullptr},
+                                         brickSize);
+          if (!od)
+            return fail(od.error().message);
+          if (o->stats)
+            std::printf("bricks needed: %zu of %zu (bound from the scan in %.0f ms)\n",
+                        od->converted, od->total, od->boundSeconds * 1000.0);
+          converted = od->converted;
+          present = od->present;
+          presentBrickSize = brickSize;
+          activeFor = isovalues;
+          vol = std::move(od->volume);
+        }
         convolveSeconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       }
@@ -266,14 +309,14 @@ void addRender(CLI::App &app, Action &action) {
           {"superior", StandardView::Superior}, {"inferior", StandardView::Inferior}};
       Camera cam = Camera::standard(vol.value(), views.at(o->view), o->azimuth, o->elevation);
       cam.perspective = o->projection == "perspective";
-      auto ctx = HeadlessContext::create();
-      if (!ctx)
-        return fail("render: " + ctx.error().message);
       auto r = Renderer::create();
       if (!r)
         return fail("render: " + r.error().message);
       UploadOptions up;
       up.prune = !o->noPrune;
+      up.present = present;
+      up.brickSize = presentBrickSize;
+      up.activeFor = activeFor;
       if (o->pruneEpsilon >= 0.0f)
         up.epsilon = o->pruneEpsilon;
       float lowest = ro.surfaces.front().value;
@@ -308,8 +351,9 @@ void addRender(CLI::App &app, Action &action) {
       if (o->stats) {
         // The whole volume is converted (or read); bricks are the renderer's (4^3 voxels).
         const UploadStats &st = r.value()->uploadStats();
-        std::printf("bricks: %zu of %zu converted\n", isBtv ? std::size_t{0} : st.bricks,
-                    st.bricks);
+        std::printf("bricks: %zu of %zu converted\n",
+                    isBtv ? std::size_t{0} : converted.value_or(st.bricks), st.bricks);
+        std::printf("bricks on the GPU: %zu\n", st.keptBricks);
         std::printf("convolution: %.3f s\n", convolveSeconds);
         std::printf("peak CPU: %.1f MiB\n", peakResidentMiB());
         std::printf("GPU: %.1f MiB\n", static_cast<double>(r.value()->gpuBytes()) / 1048576.0);

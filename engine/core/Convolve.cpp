@@ -337,38 +337,79 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
   std::atomic<bool> cancelled{false};
   std::mutex progressMutex;
   const int nx = n[0];
+  const int B = options.brickSize;
+  IVec3 brickDims;
+  for (int c = 0; c < 3; ++c)
+    brickDims[c] = std::max(1, (n[c] - 1 + B - 1) / B);
+  if (options.bricks &&
+      (B < 1 || options.bricks->size() != static_cast<std::size_t>(brickDims.prod())))
+    return makeError("convolve " + name + ": the brick selection does not match the scan's " +
+                     std::to_string(brickDims.prod()) + " bricks of " + std::to_string(B) + "³");
 #pragma omp parallel
   {
     std::vector<float> acc(static_cast<std::size_t>(types) * nx);
+    std::vector<std::pair<int, int>> segments;
 #pragma omp for schedule(dynamic, 4)
     for (int row = 0; row < rowCount; ++row) {
       if (cancelled.load(std::memory_order_relaxed))
         continue;
       const int y = row % n[1];
       const int z = row / n[1];
-      std::fill(acc.begin(), acc.end(), 0.0f);
-      for (int u = 0; u < types; ++u) {
-        float *a = acc.data() + static_cast<std::size_t>(u) * nx;
-        for (const TapRow &tr : st.rows[u]) {
-          const int py = y - tr.dy - lo[1];
-          const int pz = z - tr.dz - lo[2];
-          const float *in = padded.data() + (static_cast<std::size_t>(pz) * pn[1] + py) * pn[0];
-          accumulateRow(a, in, tr.taps, lo[0], nx);
-        }
+      // The runs [x0, x1) of storage voxels this row needs: all of it, or (on demand) those of
+      // the selected bricks, each with its +1 layer.
+      segments.clear();
+      if (!options.bricks) {
+        segments.emplace_back(0, nx);
+      } else {
+        for (int bz : {z / B, (z % B == 0 && z > 0) ? z / B - 1 : -1})
+          for (int by : {y / B, (y % B == 0 && y > 0) ? y / B - 1 : -1}) {
+            if (bz < 0 || by < 0 || bz >= brickDims[2] || by >= brickDims[1])
+              continue;
+            for (int bx = 0; bx < brickDims[0]; ++bx)
+              if ((*options
+                        .bricks)[(static_cast<std::size_t>(bz) * brickDims[1] + by) * brickDims[0] +
+                                 bx] != 0) {
+                segments.emplace_back(bx * B, std::min(bx * B + B + 1, nx));
+              }
+          }
+        // Neighbouring bricks, and the two brick rows that share a storage row, overlap: merge.
+        std::sort(segments.begin(), segments.end());
+        std::size_t m = 0;
+        for (std::size_t i = 1; i < segments.size(); ++i)
+          if (segments[i].first <= segments[m].second)
+            segments[m].second = std::max(segments[m].second, segments[i].second);
+          else
+            segments[++m] = segments[i];
+        if (!segments.empty())
+          segments.resize(m + 1);
       }
       const std::size_t base = out.slot(IVec3(0, y, z), 0);
-      if (options.precision == Precision::Float32) {
-        float *dst = out.weights32().data() + base;
-        for (int x = 0; x < nx; ++x)
-          for (int u = 0; u < types; ++u)
-            dst[static_cast<std::size_t>(x) * types + u] =
-                acc[static_cast<std::size_t>(u) * nx + x];
-      } else {
-        std::uint16_t *dst = out.weights16().data() + base;
-        for (int x = 0; x < nx; ++x)
-          for (int u = 0; u < types; ++u)
-            dst[static_cast<std::size_t>(x) * types + u] =
-                floatToHalf(acc[static_cast<std::size_t>(u) * nx + x]);
+      for (const auto &[x0, x1] : segments) {
+        const int len = x1 - x0;
+        std::fill(acc.begin(), acc.end(), 0.0f);
+        for (int u = 0; u < types; ++u) {
+          float *a = acc.data() + static_cast<std::size_t>(u) * nx;
+          for (const TapRow &tr : st.rows[u]) {
+            const int py = y - tr.dy - lo[1];
+            const int pz = z - tr.dz - lo[2];
+            const float *in =
+                padded.data() + (static_cast<std::size_t>(pz) * pn[1] + py) * pn[0] + x0;
+            accumulateRow(a, in, tr.taps, lo[0], len);
+          }
+        }
+        if (options.precision == Precision::Float32) {
+          float *dst = out.weights32().data() + base + static_cast<std::size_t>(x0) * types;
+          for (int x = 0; x < len; ++x)
+            for (int u = 0; u < types; ++u)
+              dst[static_cast<std::size_t>(x) * types + u] =
+                  acc[static_cast<std::size_t>(u) * nx + x];
+        } else {
+          std::uint16_t *dst = out.weights16().data() + base + static_cast<std::size_t>(x0) * types;
+          for (int x = 0; x < len; ++x)
+            for (int u = 0; u < types; ++u)
+              dst[static_cast<std::size_t>(x) * types + u] =
+                  floatToHalf(acc[static_cast<std::size_t>(u) * nx + x]);
+        }
       }
       const int d = done.fetch_add(1, std::memory_order_relaxed) + 1;
       if (progress.cancelled())
@@ -397,6 +438,17 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
         }
       }
   return out;
+}
+
+std::vector<std::uint8_t> bricksFor(const BrickRanges &bound, const std::vector<float> &isovalues) {
+  std::vector<std::uint8_t> need(bound.count(), 0);
+  for (std::size_t i = 0; i < bound.count(); ++i)
+    for (float iso : isovalues)
+      if (bound.lo[i] <= iso && iso <= bound.hi[i]) {
+        need[i] = 1;
+        break;
+      }
+  return need;
 }
 
 void returnFreedMemory() {

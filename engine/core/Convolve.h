@@ -24,6 +24,7 @@
 #include "core/ScalarVolume.h"
 
 #include <cstdint>
+#include <vector>
 
 namespace btv {
 
@@ -39,7 +40,17 @@ struct ConvolveOptions {
   Precision precision = Precision::Float32;
   /// Refuse to start when the estimate exceeds this many bytes; 0 means "available memory".
   std::uint64_t memoryLimit = 0;
+  /// On demand: convolve only these voxel bricks (of `brickSize`³ voxels, in the layout of
+  /// brickRanges(result, brickSize); nonzero = convert), each with the +1 layer of storage
+  /// voxels it shares with its neighbours, so that every tetrahedron of a converted brick holds
+  /// exactly the weights of the dense conversion. The other weights stay zero. Null: all.
+  const std::vector<std::uint8_t> *bricks = nullptr;
+  int brickSize = 4;
 };
+
+/// The bricks of `bound` (convolutionBounds) whose range contains one of `isovalues`: what an
+/// on-demand conversion for those isosurfaces converts (ConvolveOptions::bricks).
+std::vector<std::uint8_t> bricksFor(const BrickRanges &bound, const std::vector<float> &isovalues);
 
 /// Bytes the convolution will allocate (result weights, padded input, worker buffers).
 std::uint64_t estimateConvolutionBytes(const IVec3 &scanDims, const BTVolume &filter,

@@ -214,6 +214,29 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
   std::vector<std::uint8_t> keep(ranges.count(), 1);
   if (opt.prune)
     keep = pruneBackground(ranges, st.background, st.epsilon).keep;
+  st.presentBricks = ranges.count();
+  if (opt.present && opt.activeFor.empty())
+    return makeError("render: an on-demand volume holds only the bricks of the isovalues it was "
+                     "converted for; name them (UploadOptions::activeFor)");
+  if (opt.present) {
+    if (opt.present->size() != ranges.count())
+      return makeError("render: the converted-brick table has " +
+                       std::to_string(opt.present->size()) + " entries for " +
+                       std::to_string(ranges.count()) + " bricks of " + std::to_string(B) + "³");
+    st.presentBricks = 0;
+    for (std::size_t i = 0; i < keep.size(); ++i) {
+      st.presentBricks += (*opt.present)[i] != 0 ? 1 : 0;
+      keep[i] = keep[i] != 0 && (*opt.present)[i] != 0 ? 1 : 0;
+    }
+  }
+  st.activeFor = opt.activeFor;
+  if (!opt.activeFor.empty())
+    for (std::size_t i = 0; i < keep.size(); ++i)
+      if (keep[i] != 0)
+        keep[i] = std::any_of(opt.activeFor.begin(), opt.activeFor.end(),
+                              [&](float iso) { return ranges.lo[i] <= iso && iso <= ranges.hi[i]; })
+                      ? 1
+                      : 0;
   const IVec3 dims = v.dims();
   const IVec3 sdims = v.storageDims();
   const IVec3 vb = ranges.brickDims;
@@ -244,7 +267,7 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
         }
       }
   // Only a pruning that dropped something restricts the isovalues that can be drawn.
-  st.pruned = opt.prune && st.keptBricks < st.bricks;
+  st.pruned = opt.prune && st.keptBricks < st.bricks && opt.activeFor.empty() && !opt.present;
   auto extent = [&](int b, int c) { return std::min(B, sdims[c] - b * B); };
   const int types = p.pointTypeCount();
   const bool half = v.precision() == Precision::Float16;
@@ -289,7 +312,9 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
   advice += opt.prune ? "raise the pruning epsilon or crop the scan"
                       : "enable near-background pruning or crop the scan";
   if (chunkFill.size() > static_cast<std::size_t>(kMaxWeightChunks))
-    return makeError("render: the weights need " + mib(st.weightBytes) + " but this GPU allows " +
+    return makeError("render: the weights need " + mib(st.weightBytes) + " (" +
+                     std::to_string(st.keptBricks) + " of " + std::to_string(st.bricks) +
+                     " bricks) but this GPU allows " +
                      std::to_string(kMaxWeightChunks) + " shader buffers of " + mib(chunkBytes) +
                      "; " + advice);
   if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) {
@@ -403,6 +428,9 @@ const UploadStats &Renderer::uploadStats() const {
 
 bool Renderer::canDraw(float iso) const {
   const UploadStats &st = m_gl->stats;
+  if (!st.activeFor.empty())
+    return m_gl->tetTotal > 0 &&
+           std::find(st.activeFor.begin(), st.activeFor.end(), iso) != st.activeFor.end();
   return m_gl->tetTotal > 0 && (!st.pruned || iso > st.background + st.epsilon);
 }
 
@@ -427,6 +455,9 @@ Result<std::size_t> Renderer::cull(float iso, int slot) {
     return makeError("render: at most " + std::to_string(kMaxSurfaces) + " isosurfaces");
   if (g.culled[slot] && g.culledIso[slot] == iso)
     return g.survivors[slot];
+  if (!g.stats.activeFor.empty() && !canDraw(iso))
+    return makeError("render: isovalue " + std::to_string(iso) +
+                     " is not one the upload holds the active bricks of; upload again for it");
   if (g.stats.pruned && iso <= g.stats.background + g.stats.epsilon)
     return makeError("render: isovalue " + std::to_string(iso) +
                      " lies in the pruned background band (at or below " +

@@ -102,6 +102,13 @@ struct UploadOptions {
   /// Largest shader storage buffer for the weights (0: the driver's limit). The weights are split
   /// over up to 8 buffers, whole bricks each; tests set this low to exercise the split.
   std::uint64_t maxChunkBytes = 0;
+  /// An on-demand volume (ConvolveOptions::bricks): the voxel bricks of `brickSize` that were
+  /// converted (nonzero). The others hold no weights and are never uploaded. Null: all.
+  std::shared_ptr<const std::vector<std::uint8_t>> present;
+  /// Only the active set: upload just the bricks whose weight range contains one of these
+  /// isovalues (the rest of the volume cannot show them). Only they can then be drawn. Empty:
+  /// every kept brick, for any isovalue.
+  std::vector<float> activeFor;
   bool operator==(const UploadOptions &) const = default;
 };
 
@@ -115,6 +122,8 @@ struct UploadStats {
   std::uint64_t tetrahedra = 0, keptTetrahedra = 0;
   bool pruned = false;                     ///< pruning was asked for and dropped at least one brick
   float background = 0.0f, epsilon = 0.0f; ///< the pruned band is (−inf, background + epsilon]
+  std::vector<float> activeFor;  ///< UploadOptions::activeFor: the only isovalues it can draw
+  std::size_t presentBricks = 0; ///< bricks converted (all of them for a dense volume)
 };
 
 class Renderer {

@@ -22,7 +22,9 @@
 #include "core/ScalarVolume.h"
 
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace btv {
 
@@ -41,6 +43,15 @@ enum class PrecisionPolicy {
   Auto,    ///< fp16 when the fp32 weights would exceed Pipeline::kFp32LimitBytes
   Float32, ///< always fp32
   Float16  ///< always fp16
+};
+
+/// @brief A BT volume converted only where some isosurfaces can be (Pipeline::convertFor).
+struct OnDemandVolume {
+  BTVolume volume; ///< the converted bricks' weights; zero elsewhere
+  /// The voxel bricks converted (nonzero), for the upload (UploadOptions::present).
+  std::shared_ptr<const std::vector<std::uint8_t>> present;
+  std::size_t converted = 0, total = 0; ///< bricks converted, and of how many
+  double boundSeconds = 0.0;            ///< the bound's time (convolutionBounds)
 };
 
 /// @brief Scan -> BT volume, one way for every program.
@@ -69,6 +80,16 @@ struct Pipeline {
   /// the volume with "filter" (the filter's name) and "source".
   static Result<BTVolume> convert(const ScalarVolume &scan, const FilterSpec &spec,
                                   const Options &options, const ProgressSink &progress = {});
+
+  /// On demand: bounds every brick of `brickSize`³ voxels from the scan alone
+  /// (convolutionBounds), then convolves only the bricks whose bound contains one of
+  /// `isovalues` (ConvolveOptions::bricks). Their weights equal the dense conversion's exactly,
+  /// so isosurfaces at those values render exactly as from convert(); drawing other isovalues
+  /// needs another conversion.
+  static Result<OnDemandVolume> convertFor(const ScalarVolume &scan, const FilterSpec &spec,
+                                           const std::vector<float> &isovalues,
+                                           const Options &options,
+                                           const ProgressSink &progress = {}, int brickSize = 4);
 
   /// The key of `spec`'s conversion of the source `sourceId` (a path plus series or raw
   /// description), for caches.

@@ -203,3 +203,58 @@ TEST(Convolve, RejectsDegenerateScans) {
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find("slice.raw"), std::string::npos);
 }
+
+namespace btv {
+namespace {
+
+// On demand: the selected bricks' tetrahedra hold exactly the dense conversion's weights (the
+// same sums, bit for bit), whatever the selection, on every partition; the rest stays zero.
+TEST(Convolve, SelectedBricksEqualTheDenseConversion) {
+  for (PartitionKind pk : kAllPartitions)
+    for (int B : {2, 4}) {
+      SCOPED_TRACE(testing::Message() << toString(pk) << " bricks of " << B);
+      const ScalarVolume scan = randomScan({14, 11, 10}, 7u + static_cast<unsigned>(pk));
+      auto f = FilterLibrary::get(FilterKind::CatmullRom, pk, Continuity::C0);
+      ASSERT_TRUE(f) << f.error().message;
+      ConvolveOptions dense;
+      auto all = convolve(scan, *f.value(), dense);
+      ASSERT_TRUE(all) << all.error().message;
+      const BrickRanges layout = brickRanges(all.value(), B);
+      std::mt19937 rng(3u * static_cast<unsigned>(B));
+      std::vector<std::uint8_t> pick(layout.count());
+      for (auto &p : pick)
+        p = rng() % 3 == 0 ? 1 : 0;
+      ConvolveOptions some;
+      some.bricks = &pick;
+      some.brickSize = B;
+      auto part = convolve(scan, *f.value(), some);
+      ASSERT_TRUE(part) << part.error().message;
+      const IVec3 d = all->dims();
+      std::size_t checked = 0, zero = 0;
+      for (int z = 0; z < d[2]; ++z)
+        for (int y = 0; y < d[1]; ++y)
+          for (int x = 0; x < d[0]; ++x) {
+            const bool selected = pick[layout.index({x / B, y / B, z / B})] != 0;
+            for (int h = 0; h < all->partition().tetCount(); ++h) {
+              const auto a = all->gather({x, y, z}, h), b = part->gather({x, y, z}, h);
+              for (std::size_t i = 0; i < a.size(); ++i) {
+                if (selected) {
+                  ASSERT_EQ(a[i], b[i]) << x << " " << y << " " << z << " tet " << h;
+                  ++checked;
+                } else if (b[i] == 0.0f) {
+                  ++zero;
+                }
+              }
+            }
+          }
+      EXPECT_GT(checked, 0u);
+      EXPECT_GT(zero, 0u); // the others were not converted
+      // A selection of the wrong size is refused.
+      std::vector<std::uint8_t> wrong(pick.size() + 1, 1);
+      some.bricks = &wrong;
+      EXPECT_FALSE(convolve(scan, *f.value(), some));
+    }
+}
+
+} // namespace
+} // namespace btv

@@ -1,0 +1,101 @@
+// On-demand conversion: only the bricks whose bound meets an isovalue are convolved, and only
+// those that hold a surface are uploaded; the image is the dense volume's, exactly.
+#include "GLTestSupport.h"
+
+#include "io/LoadScan.h"
+#include "scene/Pipeline.h"
+
+#include <cmath>
+
+namespace btv {
+
+TEST_F(RendererTest, OnDemandRendersAsTheDenseVolume) {
+  struct Case {
+    std::string name;
+    ScalarVolume scan;
+  };
+  std::vector<Case> cases;
+  cases.push_back({"head", headScan()});
+  for (const char *signal : {"ml:41", "sphere:24"}) {
+    auto s = loadScan(signal);
+    ASSERT_TRUE(s) << s.error().message;
+    cases.push_back({signal, std::move(s).value()});
+  }
+  for (const Case &c : cases) {
+    const auto [lo, hi] = valueRange(c.scan);
+    // Several isovalues, alone and together.
+    const std::vector<std::vector<float>> isoSets = {
+        {lo + 0.3f * (hi - lo)},
+        {lo + 0.55f * (hi - lo)},
+        {lo + 0.3f * (hi - lo), lo + 0.7f * (hi - lo)}};
+    for (PartitionKind pk : kAllPartitions) {
+      const FilterSpec spec{FilterKind::BSpline, pk, Continuity::C0};
+      Pipeline::Options po;
+      po.precision = PrecisionPolicy::Float32;
+      auto dense = Pipeline::convert(c.scan, spec, po);
+      ASSERT_TRUE(dense) << dense.error().message;
+      for (const std::vector<float> &isos : isoSets) {
+        SCOPED_TRACE(testing::Message() << c.name << " " << toString(pk) << " iso " << isos[0]
+                                        << (isos.size() > 1 ? " and more" : ""));
+        auto od = Pipeline::convertFor(c.scan, spec, isos, po);
+        ASSERT_TRUE(od) << od.error().message;
+        EXPECT_LT(od->converted, od->total);
+        RenderOptions o;
+        o.width = o.height = 48;
+        o.surfaces.clear();
+        for (float v : isos)
+          o.surfaces.push_back(IsoSurface{v});
+        const Camera cam = Camera::standard(dense.value(), StandardView::Anterior, 30.0, 20.0);
+        auto rd = Renderer::create();
+        ASSERT_TRUE(rd);
+        UploadOptions full;
+        full.prune = false;
+        ASSERT_TRUE(rd.value()->upload(dense.value(), full));
+        auto a = rd.value()->render(cam, o);
+        ASSERT_TRUE(a) << a.error().message;
+        auto rs = Renderer::create();
+        ASSERT_TRUE(rs);
+        UploadOptions sparse;
+        sparse.present = od->present;
+        sparse.activeFor = isos;
+        ASSERT_TRUE(rs.value()->upload(od->volume, sparse));
+        EXPECT_LE(rs.value()->uploadStats().keptBricks, od->converted);
+        EXPECT_LT(rs.value()->uploadStats().weightBytes, rd.value()->uploadStats().weightBytes);
+        auto b = rs.value()->render(cam, o);
+        ASSERT_TRUE(b) << b.error().message;
+        EXPECT_EQ(a->survivors, b->survivors);
+        ASSERT_EQ(a->distance.size(), b->distance.size());
+        std::size_t hits = 0;
+        for (std::size_t i = 0; i < a->distance.size(); ++i) {
+          const float da = a->distance[i], db = b->distance[i];
+          ASSERT_EQ(std::isnan(da), std::isnan(db)) << "pixel " << i;
+          if (!std::isnan(da)) {
+            ++hits;
+            ASSERT_LE(std::abs(da - db), 1e-6f) << "pixel " << i;
+          }
+        }
+        EXPECT_GT(hits, 0u);
+        // Other isovalues are not in the upload: refused, not drawn from missing bricks.
+        const float other = lo + 0.45f * (hi - lo);
+        EXPECT_FALSE(rs.value()->canDraw(other));
+        EXPECT_FALSE(rs.value()->cull(other));
+      }
+    }
+  }
+}
+
+TEST_F(RendererTest, OnDemandUploadNeedsItsIsovalues) {
+  auto scan = loadScan("sphere:16");
+  ASSERT_TRUE(scan);
+  auto od = Pipeline::convertFor(scan.value(), FilterSpec{}, {5.0f}, {});
+  ASSERT_TRUE(od) << od.error().message;
+  auto r = Renderer::create();
+  ASSERT_TRUE(r);
+  UploadOptions o;
+  o.present = od->present;
+  auto s = r.value()->upload(od->volume, o);
+  ASSERT_FALSE(s);
+  EXPECT_NE(s.error().message.find("activeFor"), std::string::npos) << s.error().message;
+}
+
+} // namespace btv
