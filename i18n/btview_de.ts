@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="176"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="169"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
     </message>
@@ -312,52 +312,58 @@ OpenGL: %6</translation>
 <context>
     <name>btview::Converter</name>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="84"/>
+        <location filename="../app/btview/Converter.cpp" line="86"/>
         <source>Converting %1…</source>
         <translation>%1 wird umgewandelt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="84"/>
+        <location filename="../app/btview/Converter.cpp" line="87"/>
         <source>Opening %1…</source>
         <translation>%1 wird geöffnet…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="133"/>
+        <location filename="../app/btview/Converter.cpp" line="136"/>
         <source>Reading %1</source>
         <translation>%1 wird gelesen</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="165"/>
+        <location filename="../app/btview/Converter.cpp" line="163"/>
+        <source>Cropping</source>
+        <translation>Zuschneiden</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="187"/>
         <source>Reading slice %1 of %2</source>
         <translation>Schicht %1 von %2 wird gelesen</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="177"/>
+        <location filename="../app/btview/Converter.cpp" line="199"/>
         <source>Reading %1 (%2 %)</source>
         <translation>%1 wird gelesen (%2 %)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="191"/>
+        <location filename="../app/btview/Converter.cpp" line="177"/>
+        <location filename="../app/btview/Converter.cpp" line="225"/>
         <source>Measuring the value range</source>
         <translation>Wertebereich wird bestimmt</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="238"/>
+        <location filename="../app/btview/Converter.cpp" line="277"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Umwandlung mit %1 (%2 von %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="242"/>
+        <location filename="../app/btview/Converter.cpp" line="281"/>
         <source>Converting with %1</source>
         <translation>Umwandlung mit %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="254"/>
+        <location filename="../app/btview/Converter.cpp" line="293"/>
         <source>%1: %2 %</source>
         <translation>%1: %2 %</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="269"/>
+        <location filename="../app/btview/Converter.cpp" line="308"/>
         <source>Uploading to the GPU</source>
         <translation>Übertragung zur GPU</translation>
     </message>
@@ -565,224 +571,234 @@ OpenGL: %6</translation>
         <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="343"/>
-        <location filename="../app/btview/MainWindow.cpp" line="545"/>
+        <location filename="../app/btview/MainWindow.cpp" line="345"/>
+        <location filename="../app/btview/MainWindow.cpp" line="550"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="343"/>
+        <location filename="../app/btview/MainWindow.cpp" line="345"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="344"/>
+        <location filename="../app/btview/MainWindow.cpp" line="346"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="345"/>
+        <location filename="../app/btview/MainWindow.cpp" line="347"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="346"/>
+        <location filename="../app/btview/MainWindow.cpp" line="348"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="347"/>
+        <location filename="../app/btview/MainWindow.cpp" line="349"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="348"/>
+        <location filename="../app/btview/MainWindow.cpp" line="350"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="349"/>
+        <location filename="../app/btview/MainWindow.cpp" line="351"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="350"/>
+        <location filename="../app/btview/MainWindow.cpp" line="352"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="351"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="352"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="355"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="356"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="355"/>
+        <location filename="../app/btview/MainWindow.cpp" line="357"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="356"/>
+        <location filename="../app/btview/MainWindow.cpp" line="358"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="357"/>
+        <location filename="../app/btview/MainWindow.cpp" line="359"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="358"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <source>C&amp;rop and Pruning…</source>
+        <translation>Zuschneiden und A&amp;usdünnen…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
+        <translation>Einen Quader der Messwerte behalten oder mehr Hintergrund von der GPU fernhalten</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="359"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="361"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="361"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="361"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="369"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="370"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="371"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="367"/>
+        <location filename="../app/btview/MainWindow.cpp" line="372"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="368"/>
+        <location filename="../app/btview/MainWindow.cpp" line="373"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="369"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="370"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="371"/>
+        <location filename="../app/btview/MainWindow.cpp" line="376"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="372"/>
+        <location filename="../app/btview/MainWindow.cpp" line="377"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="373"/>
+        <location filename="../app/btview/MainWindow.cpp" line="378"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="374"/>
+        <location filename="../app/btview/MainWindow.cpp" line="379"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="380"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="377"/>
+        <location filename="../app/btview/MainWindow.cpp" line="382"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="378"/>
+        <location filename="../app/btview/MainWindow.cpp" line="383"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="379"/>
+        <location filename="../app/btview/MainWindow.cpp" line="384"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="380"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
+        <location filename="../app/btview/MainWindow.cpp" line="385"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="382"/>
+        <location filename="../app/btview/MainWindow.cpp" line="387"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="408"/>
+        <location filename="../app/btview/MainWindow.cpp" line="413"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="543"/>
+        <location filename="../app/btview/MainWindow.cpp" line="548"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="566"/>
+        <location filename="../app/btview/MainWindow.cpp" line="571"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n Importwarnung (alle im Tooltip)</numerusform>
@@ -790,213 +806,248 @@ OpenGL: %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="582"/>
+        <location filename="../app/btview/MainWindow.cpp" line="585"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="596"/>
+        <location filename="../app/btview/MainWindow.cpp" line="598"/>
         <source>The user guide is missing from this build.</source>
         <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="602"/>
+        <location filename="../app/btview/MainWindow.cpp" line="604"/>
         <source>BTView User Guide</source>
         <translation>BTView-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="623"/>
+        <location filename="../app/btview/MainWindow.cpp" line="625"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="625"/>
+        <location filename="../app/btview/MainWindow.cpp" line="627"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="626"/>
+        <location filename="../app/btview/MainWindow.cpp" line="628"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="627"/>
+        <location filename="../app/btview/MainWindow.cpp" line="629"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="75"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="78"/>
         <source>%1: no such file or folder</source>
         <translation>%1: Datei oder Ordner nicht gefunden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="84"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="87"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Suche DICOM-Serien in %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="89"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="92"/>
         <source>Looking for DICOM series in %1…</source>
         <translation>Suche DICOM-Serien in %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="119"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="122"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>DICOM-Suche in %1 abgebrochen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="128"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="131"/>
         <source>Skipped %1</source>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="165"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="183"/>
         <source>Opening %1</source>
         <translation>Öffne %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="229"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="247"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="232"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="250"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="287"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="311"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="376"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="400"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="530"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="508"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="532"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="560"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="584"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="563"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="587"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="570"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="594"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="578"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="602"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="586"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="610"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="589"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="613"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="623"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="647"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="629"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="653"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="629"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="653"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="636"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="659"/>
+        <source>There is no scan to crop: a .btv file holds a converted volume, not its samples. Open the scan itself.</source>
+        <translation>Es gibt keinen Scan zum Zuschneiden: Eine .btv-Datei enthält ein konvertiertes Volumen, nicht seine Messwerte. Öffnen Sie den Scan selbst.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="669"/>
+        <source>%1 (cropped to %2 × %3 × %4)</source>
+        <translation>%1 (zugeschnitten auf %2 × %3 × %4)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="674"/>
+        <source>Cropping %1 to the samples %2</source>
+        <translation>%1 wird auf die Messwerte %2 zugeschnitten</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="679"/>
+        <source>Returning to the whole of %1</source>
+        <translation>Zurück zum ganzen %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="693"/>
+        <source>Pruning off: every brick is uploaded</source>
+        <translation>Ausdünnen aus: jeder Block wird hochgeladen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="695"/>
+        <source>Pruning the bricks within %1 of the background</source>
+        <translation>Blöcke innerhalb von %1 um den Hintergrund werden ausgelassen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="698"/>
+        <source>Pruning with the automatic epsilon (1 % of the weight range)</source>
+        <translation>Ausdünnen mit automatischem Epsilon (1 % des Gewichtsbereichs)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="718"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="655"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="662"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="737"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="744"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="665"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="747"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="652"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="734"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="217"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="235"/>
         <source>%1, about %2 s left</source>
         <translation>%1, noch etwa %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="302"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="326"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="655"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="737"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="670"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="752"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="673"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="755"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="686"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="768"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="693"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="775"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="694"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="776"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="701"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="783"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -1060,19 +1111,92 @@ OpenGL: %6</translation>
     </message>
 </context>
 <context>
+    <name>btview::RegionDialog</name>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="21"/>
+        <source>Crop and Pruning</source>
+        <translation>Zuschneiden und Ausdünnen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="24"/>
+        <source>Crop: the samples to keep</source>
+        <translation>Zuschnitt: die zu behaltenden Messwerte</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="26"/>
+        <source>From</source>
+        <translation>Von</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="27"/>
+        <source>To</source>
+        <translation>Bis</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="29"/>
+        <source>x (columns)</source>
+        <translation>x (Spalten)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="29"/>
+        <source>y (rows)</source>
+        <translation>y (Zeilen)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="29"/>
+        <source>z (slices)</source>
+        <translation>z (Schichten)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="54"/>
+        <source>Whole Scan</source>
+        <translation>Ganzer Scan</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="64"/>
+        <source>Near-background pruning</source>
+        <translation>Ausdünnen nahe dem Hintergrund</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="66"/>
+        <source>Leave out bricks whose weights all lie within epsilon of the background</source>
+        <translation>Blöcke auslassen, deren Gewichte alle innerhalb von Epsilon um den Hintergrund liegen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="70"/>
+        <source>Automatic epsilon (1 % of the weight range)</source>
+        <translation>Automatisches Epsilon (1 % des Gewichtsbereichs)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="86"/>
+        <source>Epsilon (scan units)</source>
+        <translation>Epsilon (Einheiten des Scans)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="87"/>
+        <source>A larger epsilon, or a crop, leaves more of the volume off the GPU. Isosurfaces within the pruned band are drawn from an unpruned upload.</source>
+        <translation>Ein größeres Epsilon oder ein Zuschnitt hält mehr vom Volumen von der GPU fern. Isoflächen im ausgelassenen Band werden aus einem vollständigen Upload gezeichnet.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="107"/>
+        <source>%1 samples, %2 mm</source>
+        <translation>%1 Messwerte, %2 mm</translation>
+    </message>
+</context>
+<context>
     <name>btview::RenderWorker</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="33"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="32"/>
         <source>OpenGL: there is no context to share with the views (the application must set Qt::AA_ShareOpenGLContexts before it starts)</source>
         <translation>OpenGL: Es gibt keinen Kontext, den die Ansichten teilen können (die Anwendung muss Qt::AA_ShareOpenGLContexts vor dem Start setzen)</translation>
     </message>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="39"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="38"/>
         <source>OpenGL: could not create a context shared with the views</source>
         <translation>OpenGL: Ein mit den Ansichten geteilter Kontext konnte nicht erzeugt werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="49"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="43"/>
         <source>OpenGL: BTView needs OpenGL 4.3 core; this driver gives %1</source>
         <translation>OpenGL: BTView braucht OpenGL 4.3 Core; dieser Treiber bietet %1</translation>
     </message>
@@ -1217,47 +1341,52 @@ OpenGL: %6</translation>
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="260"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="252"/>
         <source>Preview (flying edges); the exact image follows</source>
         <translation>Vorschau (Flying Edges); das exakte Bild folgt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="261"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="253"/>
         <source>Preview (flying edges); exact image when you let go</source>
         <translation>Vorschau (Flying Edges); exaktes Bild nach dem Loslassen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="263"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="255"/>
         <source>Updating…</source>
         <translation>Wird aktualisiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="272"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="264"/>
         <source>Converting %1 (%2)…</source>
         <translation>%1 wird umgewandelt (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="279"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="267"/>
+        <source>This view cannot draw: %1</source>
+        <translation>Diese Ansicht kann nicht zeichnen: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="273"/>
         <source>Rendering…</source>
         <translation>Wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="280"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="274"/>
         <source>Rendering %1…</source>
         <translation>%1 wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="384"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="388"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="387"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="391"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>Bildschirmfoto: %1×%2 liegt außerhalb von 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="391"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="395"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>Bildschirmfoto: der Renderer wurde beendet</translation>
     </message>

@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="176"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="169"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
     </message>
@@ -312,52 +312,58 @@ OpenGL : %6</translation>
 <context>
     <name>btview::Converter</name>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="84"/>
+        <location filename="../app/btview/Converter.cpp" line="86"/>
         <source>Converting %1…</source>
         <translation>Conversion de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="84"/>
+        <location filename="../app/btview/Converter.cpp" line="87"/>
         <source>Opening %1…</source>
         <translation>Ouverture de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="133"/>
+        <location filename="../app/btview/Converter.cpp" line="136"/>
         <source>Reading %1</source>
         <translation>Lecture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="165"/>
+        <location filename="../app/btview/Converter.cpp" line="163"/>
+        <source>Cropping</source>
+        <translation>Recadrage</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="187"/>
         <source>Reading slice %1 of %2</source>
         <translation>Lecture de la coupe %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="177"/>
+        <location filename="../app/btview/Converter.cpp" line="199"/>
         <source>Reading %1 (%2 %)</source>
         <translation>Lecture de %1 (%2 %)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="191"/>
+        <location filename="../app/btview/Converter.cpp" line="177"/>
+        <location filename="../app/btview/Converter.cpp" line="225"/>
         <source>Measuring the value range</source>
         <translation>Mesure de la plage des valeurs</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="238"/>
+        <location filename="../app/btview/Converter.cpp" line="277"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Conversion avec %1 (%2 sur %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="242"/>
+        <location filename="../app/btview/Converter.cpp" line="281"/>
         <source>Converting with %1</source>
         <translation>Conversion avec %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="254"/>
+        <location filename="../app/btview/Converter.cpp" line="293"/>
         <source>%1: %2 %</source>
         <translation>%1 : %2 %</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="269"/>
+        <location filename="../app/btview/Converter.cpp" line="308"/>
         <source>Uploading to the GPU</source>
         <translation>Transfert vers le GPU</translation>
     </message>
@@ -565,224 +571,234 @@ OpenGL : %6</translation>
         <translation>Export du maillage annulé ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="343"/>
-        <location filename="../app/btview/MainWindow.cpp" line="545"/>
+        <location filename="../app/btview/MainWindow.cpp" line="345"/>
+        <location filename="../app/btview/MainWindow.cpp" line="550"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="343"/>
+        <location filename="../app/btview/MainWindow.cpp" line="345"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="344"/>
+        <location filename="../app/btview/MainWindow.cpp" line="346"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="345"/>
+        <location filename="../app/btview/MainWindow.cpp" line="347"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="346"/>
+        <location filename="../app/btview/MainWindow.cpp" line="348"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="347"/>
+        <location filename="../app/btview/MainWindow.cpp" line="349"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="348"/>
+        <location filename="../app/btview/MainWindow.cpp" line="350"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="349"/>
+        <location filename="../app/btview/MainWindow.cpp" line="351"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="350"/>
+        <location filename="../app/btview/MainWindow.cpp" line="352"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="351"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="352"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="355"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="356"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="355"/>
+        <location filename="../app/btview/MainWindow.cpp" line="357"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="356"/>
+        <location filename="../app/btview/MainWindow.cpp" line="358"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>Copier la &amp;disposition dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="357"/>
+        <location filename="../app/btview/MainWindow.cpp" line="359"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="358"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <source>C&amp;rop and Pruning…</source>
+        <translation>Recadrage et é&amp;lagage…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
+        <translation>Garder une boîte des échantillons du scan, ou laisser plus de fond hors du GPU</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="359"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="361"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="361"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="361"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="369"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="370"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="371"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="367"/>
+        <location filename="../app/btview/MainWindow.cpp" line="372"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="368"/>
+        <location filename="../app/btview/MainWindow.cpp" line="373"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="369"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="370"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="371"/>
+        <location filename="../app/btview/MainWindow.cpp" line="376"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="372"/>
+        <location filename="../app/btview/MainWindow.cpp" line="377"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="373"/>
+        <location filename="../app/btview/MainWindow.cpp" line="378"/>
         <source>BTView &amp;User Guide</source>
         <translation>&amp;Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="374"/>
+        <location filename="../app/btview/MainWindow.cpp" line="379"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="380"/>
         <source>Main toolbar</source>
         <translation>Barre d’outils principale</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="377"/>
+        <location filename="../app/btview/MainWindow.cpp" line="382"/>
         <source>Open a scan file (%1)</source>
         <translation>Ouvrir un fichier d’examen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="378"/>
+        <location filename="../app/btview/MainWindow.cpp" line="383"/>
         <source>Open the built-in sample head CT</source>
         <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="379"/>
+        <location filename="../app/btview/MainWindow.cpp" line="384"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="380"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
+        <location filename="../app/btview/MainWindow.cpp" line="385"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="382"/>
+        <location filename="../app/btview/MainWindow.cpp" line="387"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="408"/>
+        <location filename="../app/btview/MainWindow.cpp" line="413"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="543"/>
+        <location filename="../app/btview/MainWindow.cpp" line="548"/>
         <source>Error: %1</source>
         <translation>Erreur : %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="566"/>
+        <location filename="../app/btview/MainWindow.cpp" line="571"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n avertissement d’importation (tous dans l’info-bulle)</numerusform>
@@ -790,213 +806,248 @@ OpenGL : %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="582"/>
+        <location filename="../app/btview/MainWindow.cpp" line="585"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL fait ici un rendu logiciel (%1) : les images exactes prennent des secondes, les glissements montrent un aperçu. Un pilote GPU rend les vues interactives.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="596"/>
+        <location filename="../app/btview/MainWindow.cpp" line="598"/>
         <source>The user guide is missing from this build.</source>
         <translation>Le guide de l’utilisateur manque dans cette version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="602"/>
+        <location filename="../app/btview/MainWindow.cpp" line="604"/>
         <source>BTView User Guide</source>
         <translation>Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="623"/>
+        <location filename="../app/btview/MainWindow.cpp" line="625"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="625"/>
+        <location filename="../app/btview/MainWindow.cpp" line="627"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="626"/>
+        <location filename="../app/btview/MainWindow.cpp" line="628"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="627"/>
+        <location filename="../app/btview/MainWindow.cpp" line="629"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="75"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="78"/>
         <source>%1: no such file or folder</source>
         <translation>%1 : fichier ou dossier introuvable</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="84"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="87"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Recherche de séries DICOM dans %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="89"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="92"/>
         <source>Looking for DICOM series in %1…</source>
         <translation>Recherche de séries DICOM dans %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="119"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="122"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>Recherche DICOM dans %1 annulée</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="128"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="131"/>
         <source>Skipped %1</source>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="165"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="183"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="229"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="247"/>
         <source>Warning: %1</source>
         <translation>Avertissement : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="232"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="250"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="287"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="311"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="376"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="400"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="530"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="508"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="532"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="560"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="584"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="563"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="587"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="570"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="594"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="578"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="602"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="586"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="610"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="589"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="613"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="623"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="647"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="629"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="653"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="629"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="653"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="636"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="659"/>
+        <source>There is no scan to crop: a .btv file holds a converted volume, not its samples. Open the scan itself.</source>
+        <translation>Il n’y a pas de scan à recadrer : un fichier .btv contient un volume converti, pas ses échantillons. Ouvrez le scan lui-même.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="669"/>
+        <source>%1 (cropped to %2 × %3 × %4)</source>
+        <translation>%1 (recadré à %2 × %3 × %4)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="674"/>
+        <source>Cropping %1 to the samples %2</source>
+        <translation>Recadrage de %1 aux échantillons %2</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="679"/>
+        <source>Returning to the whole of %1</source>
+        <translation>Retour à %1 en entier</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="693"/>
+        <source>Pruning off: every brick is uploaded</source>
+        <translation>Élagage désactivé : chaque brique est chargée</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="695"/>
+        <source>Pruning the bricks within %1 of the background</source>
+        <translation>Élagage des briques à moins de %1 du fond</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="698"/>
+        <source>Pruning with the automatic epsilon (1 % of the weight range)</source>
+        <translation>Élagage avec l’epsilon automatique (1 % de la plage des poids)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="718"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="655"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="662"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="737"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="744"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="665"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="747"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="652"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="734"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="217"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="235"/>
         <source>%1, about %2 s left</source>
         <translation>%1, encore environ %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="302"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="326"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Converti avec %1 : %2 Mio de poids (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="655"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="737"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="670"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="752"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="673"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="755"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="686"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="768"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="693"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="775"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="694"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="776"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="701"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="783"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -1060,19 +1111,92 @@ OpenGL : %6</translation>
     </message>
 </context>
 <context>
+    <name>btview::RegionDialog</name>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="21"/>
+        <source>Crop and Pruning</source>
+        <translation>Recadrage et élagage</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="24"/>
+        <source>Crop: the samples to keep</source>
+        <translation>Recadrage : les échantillons à garder</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="26"/>
+        <source>From</source>
+        <translation>De</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="27"/>
+        <source>To</source>
+        <translation>À</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="29"/>
+        <source>x (columns)</source>
+        <translation>x (colonnes)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="29"/>
+        <source>y (rows)</source>
+        <translation>y (lignes)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="29"/>
+        <source>z (slices)</source>
+        <translation>z (coupes)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="54"/>
+        <source>Whole Scan</source>
+        <translation>Scan entier</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="64"/>
+        <source>Near-background pruning</source>
+        <translation>Élagage près du fond</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="66"/>
+        <source>Leave out bricks whose weights all lie within epsilon of the background</source>
+        <translation>Omettre les briques dont tous les poids sont à moins d’epsilon du fond</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="70"/>
+        <source>Automatic epsilon (1 % of the weight range)</source>
+        <translation>Epsilon automatique (1 % de la plage des poids)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="86"/>
+        <source>Epsilon (scan units)</source>
+        <translation>Epsilon (unités du scan)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="87"/>
+        <source>A larger epsilon, or a crop, leaves more of the volume off the GPU. Isosurfaces within the pruned band are drawn from an unpruned upload.</source>
+        <translation>Un epsilon plus grand, ou un recadrage, laisse plus du volume hors du GPU. Les isosurfaces dans la bande élaguée sont dessinées depuis un chargement non élagué.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/RegionDialog.cpp" line="107"/>
+        <source>%1 samples, %2 mm</source>
+        <translation>%1 échantillons, %2 mm</translation>
+    </message>
+</context>
+<context>
     <name>btview::RenderWorker</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="33"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="32"/>
         <source>OpenGL: there is no context to share with the views (the application must set Qt::AA_ShareOpenGLContexts before it starts)</source>
         <translation>OpenGL : aucun contexte à partager avec les vues (l’application doit activer Qt::AA_ShareOpenGLContexts avant de démarrer)</translation>
     </message>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="39"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="38"/>
         <source>OpenGL: could not create a context shared with the views</source>
         <translation>OpenGL : impossible de créer un contexte partagé avec les vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="49"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="43"/>
         <source>OpenGL: BTView needs OpenGL 4.3 core; this driver gives %1</source>
         <translation>OpenGL : BTView nécessite OpenGL 4.3 core ; ce pilote fournit %1</translation>
     </message>
@@ -1217,47 +1341,52 @@ OpenGL : %6</translation>
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="260"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="252"/>
         <source>Preview (flying edges); the exact image follows</source>
         <translation>Aperçu (flying edges) ; l’image exacte suit</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="261"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="253"/>
         <source>Preview (flying edges); exact image when you let go</source>
         <translation>Aperçu (flying edges) ; image exacte au relâchement</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="263"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="255"/>
         <source>Updating…</source>
         <translation>Mise à jour…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="272"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="264"/>
         <source>Converting %1 (%2)…</source>
         <translation>Conversion de %1 (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="279"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="267"/>
+        <source>This view cannot draw: %1</source>
+        <translation>Cette vue ne peut pas dessiner : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="273"/>
         <source>Rendering…</source>
         <translation>Rendu en cours…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="280"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="274"/>
         <source>Rendering %1…</source>
         <translation>Rendu de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="384"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="388"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="387"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="391"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>capture : %1×%2 sort de 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="391"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="395"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>capture : le moteur de rendu s’est arrêté</translation>
     </message>
