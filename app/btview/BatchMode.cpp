@@ -1,6 +1,7 @@
 #include "BatchMode.h"
 
 #include "Compositor.h"
+#include "FilterPlan.h"
 #include "MarchingCubes.h"
 #include "SampleScan.h"
 #include "ScanStats.h"
@@ -61,8 +62,15 @@ int BatchMode::run(const CommandLine &cl) {
     choices.push_back(choices.empty() ? base : choices.back());
   choices.resize(static_cast<std::size_t>(cl.layout));
 
+  // The context first: conversions are planned for this GPU.
+  auto ctx = btv::HeadlessContext::create();
+  if (!ctx)
+    return fail(QString::fromStdString(ctx.error().message));
+  const std::uint64_t gpuBytes = btv::weightCapacityBytes();
+
   std::vector<std::shared_ptr<const btv::BTVolume>> volumes;
   std::optional<ScanStats> stats;
+  std::vector<Surface> surfaces = cl.surfaces;
   std::optional<btv::ScalarVolume> scanData; // kept for the marching-cubes reference
   const std::string input = path.toStdString();
   if (path.endsWith(QLatin1String(".btv"), Qt::CaseInsensitive)) {
@@ -84,18 +92,49 @@ int BatchMode::run(const CommandLine &cl) {
     for (const std::string &w : scan->warnings)
       std::fprintf(stderr, "btview: warning: %s\n", w.c_str());
     stats = ScanStats::compute(scan.value());
+    if (surfaces.empty())
+      surfaces = SurfacePresets::make(SurfacePresets::SkinOverBone, *stats);
+    std::vector<float> isovalues;
+    for (const Surface &s : surfaces)
+      if (s.visible)
+        isovalues.push_back(s.value);
     if (!cl.marchingCubesViews.empty())
       scanData = scan.value();
-    for (const FilterChoice &c : choices) {
-      const auto same = std::find(choices.begin(), choices.end(), c) - choices.begin();
-      if (static_cast<std::size_t>(same) < volumes.size()) {
-        volumes.push_back(volumes[static_cast<std::size_t>(same)]);
+    const std::vector<FilterChoice> asked = choices;
+    for (std::size_t i = 0; i < asked.size(); ++i) {
+      const FilterChoice &c = asked[i];
+      const auto same =
+          static_cast<std::size_t>(std::find(asked.begin(), asked.end(), c) - asked.begin());
+      if (same < i) {
+        volumes.push_back(volumes[same]);
+        choices[i] = choices[same];
         continue;
       }
       const QByteArray label = ("converting " + c.id()).toUtf8();
       btv::Pipeline::Options po; // fp16 above 128 MiB, as in the window
       po.source = input;
-      auto vol = btv::Pipeline::convert(scan.value(), c.spec(), po, terminal(label.constData()));
+      // As in the window: a scan too large to convert whole is converted on demand, only the
+      // bricks the isosurfaces can meet.
+      const FilterPlan plan =
+          FilterPlanner::plan(scan->dims, c, gpuBytes, btv::availableMemoryBytes());
+      btv::Result<btv::BTVolume> vol = btv::makeError("not converted");
+      if (plan.possible) {
+        if (plan.changed) {
+          std::fprintf(stderr, "btview: %s\n", plan.message.toLocal8Bit().constData());
+          choices[i] = plan.chosen.choice;
+        }
+        vol = btv::Pipeline::convert(scan.value(), choices[i].spec(), po,
+                                     terminal(label.constData()));
+      } else {
+        const OnDemandChoice od = FilterPlanner::planOnDemand(scan.value(), c, isovalues, gpuBytes,
+                                                              !cl.filter && cl.filters.empty());
+        std::fprintf(stderr, "btview: %s\n", od.message.toLocal8Bit().constData());
+        if (!od.possible)
+          return fail(plan.refusal);
+        vol = btv::Pipeline::convertOnDemand(scan.value(), od.choice.spec(), od.plan, isovalues, po,
+                                             terminal(label.constData()));
+        choices[i] = od.choice;
+      }
       if (!vol)
         return fail(QString::fromStdString(vol.error().message));
       volumes.push_back(std::make_shared<const btv::BTVolume>(std::move(vol).value()));
@@ -105,16 +144,7 @@ int BatchMode::run(const CommandLine &cl) {
   ViewConfig config;
   config.phong = cl.phong;
   config.perspective = cl.perspective;
-  if (!cl.surfaces.empty())
-    config.surfaces = cl.surfaces;
-  else if (stats)
-    config.surfaces = SurfacePresets::make(SurfacePresets::SkinOverBone, *stats);
-  else
-    config.surfaces = {Surface{}};
-
-  auto ctx = btv::HeadlessContext::create();
-  if (!ctx)
-    return fail(QString::fromStdString(ctx.error().message));
+  config.surfaces = surfaces.empty() ? std::vector<Surface>{Surface{}} : surfaces;
 
   const QColor background = cl.transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);
   btv::Residency gpu;

@@ -1,6 +1,7 @@
 #include "Converter.h"
 
 #include "FilterPlan.h"
+#include "SurfacePresets.h"
 #include "Threads.h"
 
 #include "core/Convolve.h"
@@ -12,6 +13,7 @@
 #include <QMetaObject>
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace btview {
 
@@ -234,6 +236,13 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
   if (token->cancelled())
     return cancelled();
 
+  // The isosurfaces an on-demand conversion is for: the views' own, or a new scan's preset.
+  std::vector<float> isovalues = request.isovalues;
+  if (isovalues.empty() && out.stats)
+    for (const Surface &s : SurfacePresets::make(SurfacePresets::SkinOverBone, *out.stats))
+      if (s.visible)
+        isovalues.push_back(s.value);
+  std::map<QString, btv::OnDemandPlan> onDemand; // by choice id: convert only these bricks
   std::vector<bool> half; // per choice: store the weights as fp16 (from the plan)
   // Before any convolution: will each choice fit the GPU and the memory? (CThead face-centred
   // does not fit llvmpipe's 8 x 128 MiB: convert it face-divided rather than refuse it after.)
@@ -244,6 +253,42 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
     for (const FilterChoice &c : request.choices) {
       const FilterPlan plan = FilterPlanner::plan(out.scan->dims, c, request.gpuBytes, free);
       FilterChoice use = c;
+      // Too large to convert whole in any partition (or more bricks for an on-demand volume):
+      // convert only the bricks the isosurfaces can meet, in the asked partition if its active
+      // set fits. A coarser partition that fits whole stays the first fallback: its isovalues
+      // move freely.
+      if ((request.base || !plan.possible) && !isovalues.empty()) {
+        report(loadShare, tr("Finding the bricks the isosurfaces need"), -1.0);
+        // More bricks for an on-demand volume keep its brick size (its bricks are kept), unless
+        // the new isovalues fit only finer ones: then it is converted afresh.
+        OnDemandChoice od;
+        if (request.base && request.base->coverage)
+          od = FilterPlanner::planOnDemand(*out.scan, c, isovalues, request.gpuBytes, false,
+                                           request.base->coverage->brickSize);
+        if (!od.possible)
+          od = FilterPlanner::planOnDemand(*out.scan, c, isovalues, request.gpuBytes,
+                                           request.adaptChoices && !request.base);
+        if (token->cancelled())
+          return cancelled();
+        if (od.possible) {
+          use = od.choice;
+          if (od.changed)
+            out.substitutions.emplace_back(c, use);
+          if (!request.base)
+            out.notes << od.message;
+          onDemand[use.id()] = od.plan;
+          if (std::find(planned.begin(), planned.end(), use) == planned.end()) {
+            planned.push_back(use);
+            fp16.push_back(od.plan.precision == btv::Precision::Float16);
+          }
+          continue;
+        }
+        if (!plan.possible || request.base) {
+          out.error =
+              QStringLiteral("%1: %2 %3").arg(request.source.path, plan.refusal, od.message);
+          return out;
+        }
+      }
       if (!plan.possible || (plan.changed && !request.adaptChoices)) {
         out.error = QStringLiteral("%1: %2").arg(request.source.path, plan.refusal);
         return out;
@@ -294,7 +339,14 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
         },
         token};
     report(base, what, -1.0);
-    auto vol = btv::Pipeline::convert(*out.scan, c.spec(), options, sink);
+    btv::Result<btv::BTVolume> vol = btv::makeError("not converted");
+    if (auto od = onDemand.find(c.id()); od != onDemand.end())
+      vol = btv::Pipeline::convertOnDemand(
+          *out.scan, c.spec(), od->second, isovalues, options, sink,
+          request.base && request.base->partitionKind() == c.partition ? request.base.get()
+                                                                       : nullptr);
+    else
+      vol = btv::Pipeline::convert(*out.scan, c.spec(), options, sink);
     if (!vol || token->cancelled()) {
       if (token->cancelled())
         return cancelled();

@@ -56,6 +56,12 @@ struct ConversionRequest {
   /// The hidden views' choices: planned like `choices` (their replacements are reported in
   /// `substitutions`), not converted. Converting them waits until a view shows them.
   std::vector<FilterChoice> planOnly;
+  /// The isosurfaces to convert a scan on demand for when it is too large to convert whole
+  /// (empty: a new scan's skin-over-bone preset).
+  std::vector<float> isovalues;
+  /// An earlier on-demand conversion of the scan with the one choice: its bricks are kept and
+  /// only those the new `isovalues` need are converted.
+  std::shared_ptr<const btv::BTVolume> base;
 };
 
 /// @brief What came of a request. On success `volumes` is parallel to `request.choices` (a `.btv`

@@ -102,4 +102,53 @@ FilterPlan FilterPlanner::plan(const btv::IVec3 &dims, const FilterChoice &reque
   return p;
 }
 
+OnDemandChoice FilterPlanner::planOnDemand(const btv::ScalarVolume &scan,
+                                           const FilterChoice &requested,
+                                           const std::vector<float> &isovalues,
+                                           std::uint64_t gpuBytes, bool adapt, int brickSize) {
+  OnDemandChoice out;
+  const QString size = tr("%1 × %2 × %3").arg(scan.dims[0]).arg(scan.dims[1]).arg(scan.dims[2]);
+  QStringList values, tried;
+  for (float v : isovalues)
+    values << QLocale().toString(static_cast<double>(v));
+  bool past = false; // the requested partition, then (with adapt) the coarser ones
+  for (btv::PartitionKind kind : kPartitions) {
+    past = past || kind == requested.partition;
+    if (!past || (!adapt && kind != requested.partition))
+      continue;
+    FilterChoice c = requested;
+    c.partition = kind;
+    if (!c.usable())
+      c.continuity = btv::Continuity::C0;
+    auto plan = btv::Pipeline::planOnDemand(scan, c.spec(), isovalues, {}, gpuBytes, brickSize);
+    if (!plan)
+      continue;
+    tried << tr("%1: %2 on demand").arg(FilterChoice::partitionName(kind), mib(plan->gpuBytes));
+    if (!plan->fitsGpu)
+      continue;
+    out.choice = c;
+    out.plan = std::move(plan).value();
+    out.possible = true;
+    out.changed = c != requested;
+    const double share = 100.0 * static_cast<double>(out.plan.neededCount) /
+                         static_cast<double>(std::max<std::size_t>(out.plan.total, 1));
+    out.message =
+        tr("The scan (%1 samples) is too large to convert whole. Converting %2 on demand: %3 % "
+           "of its bricks, those the isosurfaces at %4 can meet (about %5 on the GPU). Another "
+           "isovalue converts its bricks when you set it.")
+            .arg(size, c.caption(), QLocale().toString(share, 'f', 1),
+                 values.join(QStringLiteral(", ")), mib(out.plan.gpuBytes));
+    if (out.changed)
+      out.message += QLatin1Char(' ') + tr("The finer partitions do not fit even on demand: %1.")
+                                            .arg(tried.join(QStringLiteral("; ")));
+    return out;
+  }
+  out.message =
+      tr("The scan (%1 samples) is too large even on demand for the isosurfaces at %2: %3 (this "
+         "GPU holds %4). Crop the scan, or use fewer isosurfaces.")
+          .arg(size, values.join(QStringLiteral(", ")), tried.join(QStringLiteral("; ")),
+               mib(gpuBytes));
+  return out;
+}
+
 } // namespace btview

@@ -6,6 +6,8 @@
 #include "FilterChoice.h"
 
 #include "core/Kernels.h"
+#include "core/ScalarVolume.h"
+#include "scene/Pipeline.h"
 
 #include <QString>
 
@@ -36,6 +38,16 @@ struct FilterPlan {
   std::vector<FilterCost> alternatives; ///< every partition, with its cost
 };
 
+/// @brief The plan for converting a scan on demand (only the bricks its isosurfaces meet), for a
+/// scan whose whole conversion does not fit.
+struct OnDemandChoice {
+  FilterChoice choice;
+  btv::OnDemandPlan plan;
+  bool possible = false;
+  bool changed = false; ///< a coarser partition than requested
+  QString message;      ///< for the user: what is converted and why, or why nothing fits
+};
+
 /// @brief Estimates conversion sizes from the scan's dims alone (no convolution) and picks a
 /// choice that fits. The GPU holds at most `gpuBytes` of weights (0: unknown, not checked); the
 /// convolution may use at most `cpuBytes` (0: unknown). Weights above
@@ -54,6 +66,13 @@ public:
                          std::uint64_t gpuBytes, std::uint64_t cpuBytes);
   static FilterPlan plan(const btv::IVec3 &scanDims, const FilterChoice &requested,
                          std::uint64_t gpuBytes, std::uint64_t cpuBytes);
+  /// On demand: the requested choice when its active set for `isovalues` fits `gpuBytes`, else
+  /// (with `adapt`) the finest partition whose does; bricks of `brickSize` (0: 4³, or 2³ where
+  /// 4³ would not fit). Bounds the scan's bricks once per partition
+  /// tried (a fraction of a second to a few seconds for a full clinical series).
+  static OnDemandChoice planOnDemand(const btv::ScalarVolume &scan, const FilterChoice &requested,
+                                     const std::vector<float> &isovalues, std::uint64_t gpuBytes,
+                                     bool adapt, int brickSize = 0);
   /// "1180 MiB"
   static QString mib(std::uint64_t bytes);
 };

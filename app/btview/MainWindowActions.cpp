@@ -177,6 +177,12 @@ void MainWindow::openScan(const ScanSource &source,
         std::find(r.choices.begin(), r.choices.end(), c) == r.choices.end() &&
         std::find(r.planOnly.begin(), r.planOnly.end(), c) == r.planOnly.end())
       r.planOnly.push_back(c);
+  // A scan too large to convert whole is converted on demand for these isosurfaces (the
+  // preset's when none are given).
+  if (m_pendingSurfaces)
+    for (const Surface &s : *m_pendingSurfaces)
+      if (s.visible)
+        r.isovalues.push_back(s.value);
   if (m_pendingName.isEmpty())
     m_pendingName = QFileInfo(source.path).fileName();
   if (!r.uncropped)
@@ -323,11 +329,19 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
     m_cache.insert(VolumeKey{result.request.source.id(), result.request.choices[i]}, v);
     if (current)
       converted[result.request.choices[i].id()] = v;
-    log(tr("Converted with %1: %2 MiB of weights (%3)")
-            .arg(result.request.choices[i].id())
-            .arg(QLocale().toString(static_cast<double>(v->weightBytes()) / (1 << 20), 'f', 1))
-            .arg(v->precision() == btv::Precision::Float16 ? QStringLiteral("fp16")
-                                                           : QStringLiteral("fp32")));
+    const QString precision =
+        v->precision() == btv::Precision::Float16 ? QStringLiteral("fp16") : QStringLiteral("fp32");
+    const QString mib =
+        QLocale().toString(static_cast<double>(v->residentWeightBytes()) / (1 << 20), 'f', 1);
+    if (v->coverage)
+      log(tr("Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)")
+              .arg(result.request.choices[i].id())
+              .arg(v->coverage->converted)
+              .arg(v->coverage->present->size())
+              .arg(mib, precision));
+    else
+      log(tr("Converted with %1: %2 MiB of weights (%3)")
+              .arg(result.request.choices[i].id(), mib, precision));
   }
   if (newScan)
     m_cache.retainScan(m_source.id());
@@ -388,11 +402,37 @@ void MainWindow::requestMissing() {
   r.stats = m_stats;
   r.tag = Refilter;
   r.gpuBytes = gpuPlanningBytes();
+  ConversionRequest more = r; // the bricks an on-demand volume lacks for a new isovalue
   for (ViewWidget *v : shownViews()) {
     const FilterChoice c = v->config().choice;
-    if (!m_cache.find(keyFor(c)) &&
-        std::find(r.choices.begin(), r.choices.end(), c) == r.choices.end())
-      r.choices.push_back(c);
+    std::shared_ptr<const btv::BTVolume> have = m_cache.find(keyFor(c));
+    if (!have && v->content().scanId == m_scanId && v->content().choice == c)
+      have = v->volume(); // the cache may have let it go; the view still holds it
+    if (!have) {
+      if (std::find(r.choices.begin(), r.choices.end(), c) == r.choices.end())
+        r.choices.push_back(c);
+      continue;
+    }
+    if (!have->coverage || more.base)
+      continue;
+    const auto surfaces = v->config().renderSurfaces();
+    if (std::all_of(surfaces.begin(), surfaces.end(),
+                    [&](const btv::IsoSurface &s) { return have->coverage->covers(s.value); }))
+      continue;
+    more.base = have;
+    more.choices = {c};
+    for (const btv::IsoSurface &s : surfaces)
+      more.isovalues.push_back(s.value);
+  }
+  if (r.choices.empty() && more.base) {
+    log(tr("Converting the bricks for the isovalues %1").arg([&] {
+      QStringList values;
+      for (float iso : more.isovalues)
+        values << QLocale().toString(static_cast<double>(iso));
+      return values.join(QStringLiteral(", "));
+    }()));
+    m_converter.start(std::move(more));
+    return;
   }
   if (r.choices.empty())
     return;

@@ -140,7 +140,14 @@ private:
   }
 
   btv::Status renderBt(const FrameRequest &q, FrameResult &out, bool readback) {
-    auto renderer = m_gpu.acquire(q.volume, q.config.lowestValue(), q.upload);
+    // An on-demand volume uploads the active set of the isovalues shown (renderNext previews
+    // the others).
+    btv::UploadOptions upload = q.upload;
+    if (q.volume && q.volume->coverage)
+      for (const btv::IsoSurface &s : q.config.renderSurfaces())
+        if (q.volume->coverage->covers(s.value))
+          upload.activeFor.push_back(s.value);
+    auto renderer = m_gpu.acquire(q.volume, q.config.lowestValue(), upload);
     if (!renderer)
       return renderer.error();
     if (!readback) {
@@ -303,6 +310,17 @@ void RenderWorker::renderNext() {
   }
   if (!request)
     return;
+  // An on-demand volume draws only the isovalues it was converted for. While the window
+  // converts the bricks of another one, the preview stands in, marked as such.
+  bool awaitingBricks = false;
+  if (!request->proxy && !request->config.marchingCubes && request->volume &&
+      request->volume->coverage && request->scan)
+    for (const btv::IsoSurface &s : request->config.renderSurfaces())
+      awaitingBricks = awaitingBricks || !request->volume->coverage->covers(s.value);
+  if (awaitingBricks) {
+    request->proxy = true;
+    request->previewFirst = false;
+  }
   if (request->previewFirst && !request->proxy && !request->config.marchingCubes && request->scan) {
     // The preview now (a flying-edges mesh draws in a fraction of the exact frame's time), then
     // the exact frame, unless the view has asked for something newer meanwhile.
@@ -324,6 +342,7 @@ void RenderWorker::renderNext() {
     }
   }
   FrameResult result = m_engine->render(*request, false);
+  result.exactFollows = awaitingBricks && result.ok;
   {
     const std::lock_guard lock(m_mutex);
     noteGpuState();

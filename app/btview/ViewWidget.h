@@ -113,6 +113,8 @@ public:
   [[nodiscard]] bool showingProxy() const { return m_hasFrame && m_shown.proxy; }
   /// The pose of the frame on screen (the orientation letters are drawn for it).
   [[nodiscard]] const btv::Camera &shownCamera() const { return m_shown.camera; }
+  /// The configuration the frame on screen was rendered with.
+  [[nodiscard]] const ViewConfig &shownConfig() const { return m_shown.config; }
   /// Drag frames slower than this (exact, full resolution) are replaced by the preview.
   static constexpr double kProxyAboveMs = 100.0;
 

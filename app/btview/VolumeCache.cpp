@@ -20,7 +20,7 @@ void VolumeCache::insert(const VolumeKey &key, std::shared_ptr<const btv::BTVolu
 std::uint64_t VolumeCache::bytes() const {
   std::uint64_t total = 0;
   for (const Entry &e : m_entries)
-    total += e.volume ? e.volume->weightBytes() : 0;
+    total += e.volume ? e.volume->residentWeightBytes() : 0;
   return total;
 }
 

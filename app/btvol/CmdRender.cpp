@@ -220,9 +220,6 @@ void addRender(CLI::App &app, Action &action) {
       double convolveSeconds = 0.0;
       Result<BTVolume> vol = makeError("render: nothing read");
       std::optional<std::size_t> converted; // on demand: the bricks convolved
-      std::shared_ptr<const std::vector<std::uint8_t>> present;
-      int presentBrickSize = 4; // the renderer's bricks: those of the on-demand conversion
-      std::vector<float> activeFor;
       if (isBtv) {
         vol = readBtv(input);
       } else {
@@ -246,47 +243,28 @@ void addRender(CLI::App &app, Action &action) {
                                   ProgressSink{terminalProgress("convolving"), nullptr});
         } else {
           // On demand: only the bricks whose bound, from the scan alone, meets an isovalue are
-          // convolved (the renderer's 4^3 bricks), and only those that hold a surface go to the
-          // GPU.
+          // convolved, and only those that hold a surface go to the GPU (the volume's coverage).
           std::vector<float> isovalues;
           for (const IsoSurface &s : ro.surfaces)
             isovalues.push_back(s.value);
-          int brickSize = o->brickSize;
-          if (brickSize == 0) {
-            // Bricks of 4³ keep the tables small; around a surface as large as a whole chest
-            // CT's skin (its lungs' vessels included) their weights would not fit the GPU, and
-            // bricks of 2³ hold about 40 % less (measured). The estimate: the bricks the bound
-            // keeps, with the +1 neighbours their tetrahedra read (about 1.5 times).
-            auto f = FilterLibrary::get(spec.filter, spec.partition, spec.continuity);
-            if (!f)
-              return fail("render: " + f.error().message);
-            const auto need =
-                bricksFor(convolutionBounds(scan.value(), *f.value(), 4, po.padding), isovalues);
-            const auto kept = static_cast<double>(std::count(need.begin(), need.end(), 1));
-            const Precision p = Pipeline::precisionFor(
-                Pipeline::weightBytes(scan->dims, *f.value(), Precision::Float32), po.precision);
-            const double perVoxel =
-                static_cast<double>(Pipeline::weightBytes(scan->dims, *f.value(), p)) /
-                static_cast<double>(scan->sampleCount());
-            const double estimate = kept * 64.0 * 1.5 * perVoxel;
-            brickSize = estimate > static_cast<double>(weightCapacityBytes()) ? 2 : 4;
-            if (o->stats)
-              std::printf("brick size: %d (the 4^3 bricks' weights: about %.0f MiB)\n", brickSize,
-                          estimate / 1048576.0);
-          }
-          auto od = Pipeline::convertFor(scan.value(), spec, isovalues, po,
-                                         ProgressSink{terminalProgress("convolving"), nullptr},
-                                         brickSize);
-          if (!od)
-            return fail(od.error().message);
-          if (o->stats)
+          // Bricks of 4³ keep the tables small; around a surface as large as a whole chest CT's
+          // skin (its lungs' vessels included) their weights would not fit llvmpipe, and
+          // bricks of 2³ hold about 40 % less: planOnDemand takes 2³ then.
+          auto plan = Pipeline::planOnDemand(scan.value(), spec, isovalues, po,
+                                             weightCapacityBytes(), o->brickSize);
+          if (!plan)
+            return fail(plan.error().message);
+          if (o->stats) {
+            std::printf("brick size: %d (the active set: about %.0f MiB)\n", plan->brickSize,
+                        static_cast<double>(plan->gpuBytes) / 1048576.0);
             std::printf("bricks needed: %zu of %zu (bound from the scan in %.0f ms)\n",
-                        od->converted, od->total, od->boundSeconds * 1000.0);
-          converted = od->converted;
-          present = od->present;
-          presentBrickSize = brickSize;
-          activeFor = isovalues;
-          vol = std::move(od->volume);
+                        plan->neededCount, plan->total, plan->boundSeconds * 1000.0);
+            std::fflush(stdout);
+          }
+          vol = Pipeline::convertOnDemand(scan.value(), spec, plan.value(), isovalues, po,
+                                          ProgressSink{terminalProgress("convolving"), nullptr});
+          if (vol)
+            converted = vol->coverage->converted;
         }
         convolveSeconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -314,9 +292,6 @@ void addRender(CLI::App &app, Action &action) {
         return fail("render: " + r.error().message);
       UploadOptions up;
       up.prune = !o->noPrune;
-      up.present = present;
-      up.brickSize = presentBrickSize;
-      up.activeFor = activeFor;
       if (o->pruneEpsilon >= 0.0f)
         up.epsilon = o->pruneEpsilon;
       float lowest = ro.surfaces.front().value;

@@ -26,9 +26,9 @@ BTVolume::BTVolume(PartitionKind partition, const IVec3 &dims, const IVec3 &latt
   const IVec3 s = storageDims();
   m_count = static_cast<std::size_t>(s[0]) * s[1] * s[2] * m_types;
   if (precision == Precision::Float32)
-    m_w32.assign(m_count, 0.0f);
+    m_w32.resize(m_count); // zero, untouched until written
   else
-    m_w16.assign(m_count, 0);
+    m_w16.resize(m_count);
   m_gather.resize(static_cast<std::size_t>(m_partition->tetCount()) * kCubicCount);
   const std::int64_t base = static_cast<std::int64_t>(slot(IVec3::Zero(), 0));
   for (int h = 0; h < m_partition->tetCount(); ++h)
@@ -87,12 +87,12 @@ void BTVolume::setPrecision(Precision p) {
     m_w16.resize(m_count);
     for (std::size_t i = 0; i < m_count; ++i)
       m_w16[i] = floatToHalf(m_w32[i]);
-    std::vector<float>().swap(m_w32);
+    decltype(m_w32)().swap(m_w32);
   } else {
     m_w32.resize(m_count);
     for (std::size_t i = 0; i < m_count; ++i)
       m_w32[i] = halfToFloat(m_w16[i]);
-    std::vector<std::uint16_t>().swap(m_w16);
+    decltype(m_w16)().swap(m_w16);
   }
   m_precision = p;
 }

@@ -23,15 +23,42 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <map>
+#include <memory>
+#include <new>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace btv {
 
 enum class Precision : int { Float32 = 0, Float16 = 1 };
+
+/// @brief Allocates zeroed memory from the system (calloc) and leaves new elements as they are:
+/// large blocks come as fresh pages, which use no memory until written. Only for trivial types
+/// grown from empty (resize on an empty vector yields zeros).
+template <typename T> struct ZeroedAllocator {
+  using value_type = T;
+  ZeroedAllocator() = default;
+  template <typename U> ZeroedAllocator(const ZeroedAllocator<U> &) noexcept {} // NOLINT
+  T *allocate(std::size_t n) {
+    void *p = std::calloc(n, sizeof(T));
+    if (p == nullptr)
+      throw std::bad_alloc();
+    return static_cast<T *>(p);
+  }
+  void deallocate(T *p, std::size_t) noexcept { std::free(p); }
+  /// Value-initialisation writes nothing: the memory is zero already.
+  template <typename U> void construct(U *) noexcept {}
+  template <typename U, typename... A> void construct(U *p, A &&...args) {
+    ::new (static_cast<void *>(p)) U(std::forward<A>(args)...);
+  }
+  template <typename U> bool operator==(const ZeroedAllocator<U> &) const noexcept { return true; }
+};
 
 class BTVolume {
 public:
@@ -62,6 +89,20 @@ public:
     bool operator==(const Pruning &) const = default;
   };
   std::optional<Pruning> pruning;
+  /// @brief An on-demand conversion (Pipeline::convertOnDemand): only the voxel bricks of
+  /// `brickSize`³ marked in `present` hold weights (with the +1 layer they share), converted for
+  /// the isosurfaces at `isovalues`, which are the only ones it draws exactly.
+  struct Coverage {
+    int brickSize = 4;
+    std::shared_ptr<const std::vector<std::uint8_t>> present; ///< per voxel brick, X fastest
+    std::vector<float> isovalues;
+    std::size_t converted = 0; ///< bricks marked in `present`
+    [[nodiscard]] bool covers(float iso) const {
+      return std::find(isovalues.begin(), isovalues.end(), iso) != isovalues.end();
+    }
+  };
+  /// Set for an on-demand volume; a dense one holds every brick.
+  std::optional<Coverage> coverage;
   /// Free-form provenance (filter, source scan, fit errors, ...), written to .btv files.
   std::map<std::string, std::string> metadata;
 
@@ -87,15 +128,24 @@ public:
   [[nodiscard]] float weight(std::size_t slot) const;
   void setWeight(std::size_t slot, float w);
   /// fp32 weights; empty when precision() is Float16.
-  [[nodiscard]] const std::vector<float> &weights32() const { return m_w32; }
-  std::vector<float> &weights32() { return m_w32; }
+  [[nodiscard]] const auto &weights32() const { return m_w32; }
+  auto &weights32() { return m_w32; }
   /// fp16 weights as raw IEEE binary16 bits; empty when precision() is Float32.
-  [[nodiscard]] const std::vector<std::uint16_t> &weights16() const { return m_w16; }
-  std::vector<std::uint16_t> &weights16() { return m_w16; }
+  [[nodiscard]] const auto &weights16() const { return m_w16; }
+  auto &weights16() { return m_w16; }
   /// Converts storage precision. Shared points stay shared, so C0 is kept exactly.
   void setPrecision(Precision p);
   [[nodiscard]] std::size_t weightBytes() const {
     return m_count * (m_precision == Precision::Float16 ? 2 : 4);
+  }
+  /// The bytes of weights that hold values: all of them, or an on-demand volume's converted
+  /// bricks' share (the others take no memory).
+  [[nodiscard]] std::size_t residentWeightBytes() const {
+    if (!coverage || !coverage->present || coverage->present->empty())
+      return weightBytes();
+    return static_cast<std::size_t>(static_cast<double>(weightBytes()) *
+                                    static_cast<double>(coverage->converted) /
+                                    static_cast<double>(coverage->present->size()));
   }
 
   // --- tetrahedra ------------------------------------------------------------------------------
@@ -126,8 +176,10 @@ private:
   IVec3 m_offset = IVec3::Zero();
   int m_types = 0;
   std::size_t m_count = 0;
-  std::vector<float> m_w32;
-  std::vector<std::uint16_t> m_w16;
+  // Zeroed lazily by the system (calloc): an on-demand volume's unconverted weights take no
+  // memory until written.
+  std::vector<float, ZeroedAllocator<float>> m_w32;
+  std::vector<std::uint16_t, ZeroedAllocator<std::uint16_t>> m_w16;
   std::vector<std::int64_t> m_gather;
 };
 

@@ -112,7 +112,68 @@ void accumulateRow(float *acc, const float *in, const std::vector<Tap> &taps, in
     axpyRow(acc, in + (-taps[t].dx - lo), taps[t].w, n);
 }
 
+/// The runs [x0, x1) of storage row (y, z) that the selected voxel bricks (`bricks`, of B³, per
+/// axis `brickDims`) hold, each brick with its +1 layer: sorted and merged.
+void brickRowSegments(const std::vector<std::uint8_t> &bricks, const IVec3 &brickDims, int B,
+                      int nx, int y, int z, std::vector<std::pair<int, int>> &segments) {
+  segments.clear();
+  for (int bz : {z / B, (z % B == 0 && z > 0) ? z / B - 1 : -1})
+    for (int by : {y / B, (y % B == 0 && y > 0) ? y / B - 1 : -1}) {
+      if (bz < 0 || by < 0 || bz >= brickDims[2] || by >= brickDims[1])
+        continue;
+      const std::size_t first = (static_cast<std::size_t>(bz) * brickDims[1] + by) * brickDims[0];
+      for (int bx = 0; bx < brickDims[0]; ++bx)
+        if (bricks[first + static_cast<std::size_t>(bx)] != 0)
+          segments.emplace_back(bx * B, std::min(bx * B + B + 1, nx));
+    }
+  // Neighbouring bricks, and the two brick rows that share a storage row, overlap: merge.
+  std::sort(segments.begin(), segments.end());
+  std::size_t m = 0;
+  for (std::size_t i = 1; i < segments.size(); ++i)
+    if (segments[i].first <= segments[m].second)
+      segments[m].second = std::max(segments[m].second, segments[i].second);
+    else
+      segments[++m] = segments[i];
+  if (!segments.empty())
+    segments.resize(m + 1);
+}
+
 } // namespace
+
+Status copyBricks(const BTVolume &from, BTVolume &to, const std::vector<std::uint8_t> &bricks,
+                  int brickSize) {
+  const int B = brickSize;
+  if (from.dims() != to.dims() || from.partitionKind() != to.partitionKind() ||
+      from.precision() != to.precision())
+    return makeError("copy bricks: the volumes differ in size, partition or precision");
+  IVec3 brickDims;
+  for (int c = 0; c < 3; ++c)
+    brickDims[c] = std::max(1, (from.dims()[c] + B - 1) / B);
+  if (B < 1 || bricks.size() != static_cast<std::size_t>(brickDims.prod()))
+    return makeError("copy bricks: the selection does not match the volume's bricks");
+  const IVec3 sd = from.storageDims();
+  const auto types = static_cast<std::size_t>(from.partition().pointTypeCount());
+  const bool half = from.precision() == Precision::Float16;
+#pragma omp parallel
+  {
+    std::vector<std::pair<int, int>> segments;
+#pragma omp for schedule(dynamic, 16)
+    for (int row = 0; row < sd[1] * sd[2]; ++row) {
+      const int y = row % sd[1], z = row / sd[1];
+      brickRowSegments(bricks, brickDims, B, sd[0], y, z, segments);
+      const std::size_t base = from.slot(IVec3(0, y, z), 0);
+      for (const auto &[x0, x1] : segments) {
+        const std::size_t a = base + static_cast<std::size_t>(x0) * types,
+                          n = static_cast<std::size_t>(x1 - x0) * types;
+        if (half)
+          std::copy_n(from.weights16().data() + a, n, to.weights16().data() + a);
+        else
+          std::copy_n(from.weights32().data() + a, n, to.weights32().data() + a);
+      }
+    }
+  }
+  return Ok{};
+}
 
 BrickRanges convolutionBounds(const ScalarVolume &scan, const BTVolume &filter, int brickSize,
                               const Padding &padding) {
@@ -361,27 +422,7 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
       if (!options.bricks) {
         segments.emplace_back(0, nx);
       } else {
-        for (int bz : {z / B, (z % B == 0 && z > 0) ? z / B - 1 : -1})
-          for (int by : {y / B, (y % B == 0 && y > 0) ? y / B - 1 : -1}) {
-            if (bz < 0 || by < 0 || bz >= brickDims[2] || by >= brickDims[1])
-              continue;
-            for (int bx = 0; bx < brickDims[0]; ++bx)
-              if ((*options
-                        .bricks)[(static_cast<std::size_t>(bz) * brickDims[1] + by) * brickDims[0] +
-                                 bx] != 0) {
-                segments.emplace_back(bx * B, std::min(bx * B + B + 1, nx));
-              }
-          }
-        // Neighbouring bricks, and the two brick rows that share a storage row, overlap: merge.
-        std::sort(segments.begin(), segments.end());
-        std::size_t m = 0;
-        for (std::size_t i = 1; i < segments.size(); ++i)
-          if (segments[i].first <= segments[m].second)
-            segments[m].second = std::max(segments[m].second, segments[i].second);
-          else
-            segments[++m] = segments[i];
-        if (!segments.empty())
-          segments.resize(m + 1);
+        brickRowSegments(*options.bricks, brickDims, B, nx, y, z, segments);
       }
       const std::size_t base = out.slot(IVec3(0, y, z), 0);
       for (const auto &[x0, x1] : segments) {

@@ -48,6 +48,12 @@ struct ConvolveOptions {
   int brickSize = 4;
 };
 
+/// Copies the weights of the selected voxel bricks (of `brickSize`³, with their +1 layer) from
+/// one volume to another of the same size, partition and precision: an on-demand conversion
+/// keeps the bricks an earlier one converted.
+Status copyBricks(const BTVolume &from, BTVolume &to, const std::vector<std::uint8_t> &bricks,
+                  int brickSize);
+
 /// The bricks of `bound` (convolutionBounds) whose range contains one of `isovalues`: what an
 /// on-demand conversion for those isosurfaces converts (ConvolveOptions::bricks).
 std::vector<std::uint8_t> bricksFor(const BrickRanges &bound, const std::vector<float> &isovalues);

@@ -185,7 +185,13 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
     return makeError("render: " + std::to_string(tetTotal) +
                      " tetrahedra are more than one draw call can address; crop or downsample "
                      "the scan");
-  const int B = opt.brickSize;
+  // An on-demand volume brings its bricks and the isovalues it was converted for.
+  const BTVolume::Coverage *cov = v.coverage && !opt.present ? &*v.coverage : nullptr;
+  const std::shared_ptr<const std::vector<std::uint8_t>> present =
+      cov != nullptr ? cov->present : opt.present;
+  const std::vector<float> activeFor =
+      !opt.activeFor.empty() || cov == nullptr ? opt.activeFor : cov->isovalues;
+  const int B = cov != nullptr ? cov->brickSize : opt.brickSize;
   if (B < 1 || B > 16 || (B & (B - 1)) != 0)
     return makeError("render: brick size " + std::to_string(B) + " is not a power of two in 1..16");
   // The shader addresses a weight by the storage voxel it lies in (voxel + 0/1 per axis) and its
@@ -215,25 +221,25 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
   if (opt.prune)
     keep = pruneBackground(ranges, st.background, st.epsilon).keep;
   st.presentBricks = ranges.count();
-  if (opt.present && opt.activeFor.empty())
+  if (present && activeFor.empty())
     return makeError("render: an on-demand volume holds only the bricks of the isovalues it was "
                      "converted for; name them (UploadOptions::activeFor)");
-  if (opt.present) {
-    if (opt.present->size() != ranges.count())
-      return makeError("render: the converted-brick table has " +
-                       std::to_string(opt.present->size()) + " entries for " +
-                       std::to_string(ranges.count()) + " bricks of " + std::to_string(B) + "³");
+  if (present) {
+    if (present->size() != ranges.count())
+      return makeError("render: the converted-brick table has " + std::to_string(present->size()) +
+                       " entries for " + std::to_string(ranges.count()) + " bricks of " +
+                       std::to_string(B) + "³");
     st.presentBricks = 0;
     for (std::size_t i = 0; i < keep.size(); ++i) {
-      st.presentBricks += (*opt.present)[i] != 0 ? 1 : 0;
-      keep[i] = keep[i] != 0 && (*opt.present)[i] != 0 ? 1 : 0;
+      st.presentBricks += (*present)[i] != 0 ? 1 : 0;
+      keep[i] = keep[i] != 0 && (*present)[i] != 0 ? 1 : 0;
     }
   }
-  st.activeFor = opt.activeFor;
-  if (!opt.activeFor.empty())
+  st.activeFor = activeFor;
+  if (!activeFor.empty())
     for (std::size_t i = 0; i < keep.size(); ++i)
       if (keep[i] != 0)
-        keep[i] = std::any_of(opt.activeFor.begin(), opt.activeFor.end(),
+        keep[i] = std::any_of(activeFor.begin(), activeFor.end(),
                               [&](float iso) { return ranges.lo[i] <= iso && iso <= ranges.hi[i]; })
                       ? 1
                       : 0;
@@ -267,7 +273,7 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
         }
       }
   // Only a pruning that dropped something restricts the isovalues that can be drawn.
-  st.pruned = opt.prune && st.keptBricks < st.bricks && opt.activeFor.empty() && !opt.present;
+  st.pruned = opt.prune && st.keptBricks < st.bricks && activeFor.empty() && !present;
   auto extent = [&](int b, int c) { return std::min(B, sdims[c] - b * B); };
   const int types = p.pointTypeCount();
   const bool half = v.precision() == Precision::Float16;
@@ -314,9 +320,8 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
   if (chunkFill.size() > static_cast<std::size_t>(kMaxWeightChunks))
     return makeError("render: the weights need " + mib(st.weightBytes) + " (" +
                      std::to_string(st.keptBricks) + " of " + std::to_string(st.bricks) +
-                     " bricks) but this GPU allows " +
-                     std::to_string(kMaxWeightChunks) + " shader buffers of " + mib(chunkBytes) +
-                     "; " + advice);
+                     " bricks) but this GPU allows " + std::to_string(kMaxWeightChunks) +
+                     " shader buffers of " + mib(chunkBytes) + "; " + advice);
   if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) {
     GLint availKiB = 0;
     glGetIntegerv(0x9049 /* GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX */, &availKiB);
@@ -438,7 +443,8 @@ Result<bool> uploadFor(Renderer &renderer, const BTVolume &volume, float lowestI
                        const UploadOptions &options) {
   if (auto s = renderer.upload(volume, options); !s)
     return s.error();
-  if (renderer.canDraw(lowestIso))
+  // An active set (on demand) draws its isovalues only; no unpruned upload draws others.
+  if (renderer.canDraw(lowestIso) || !renderer.uploadStats().activeFor.empty())
     return false;
   UploadOptions full = options;
   full.prune = false;

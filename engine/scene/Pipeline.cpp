@@ -70,26 +70,95 @@ Result<BTVolume> Pipeline::convert(const ScalarVolume &scan, const FilterSpec &s
   return convertWith(scan, spec, *filter.value(), options, progress, nullptr, 4);
 }
 
-Result<OnDemandVolume> Pipeline::convertFor(const ScalarVolume &scan, const FilterSpec &spec,
+Result<OnDemandPlan> Pipeline::planOnDemand(const ScalarVolume &scan, const FilterSpec &spec,
                                             const std::vector<float> &isovalues,
-                                            const Options &options, const ProgressSink &progress,
+                                            const Options &options, std::uint64_t gpuBytes,
                                             int brickSize) {
   auto filter = FilterLibrary::get(spec.filter, spec.partition, spec.continuity);
   if (!filter)
     return filter.error();
+  if (isovalues.empty())
+    return makeError("plan " + scan.source + ": an on-demand conversion needs its isovalues");
+  OnDemandPlan plan;
+  plan.precision =
+      precisionFor(weightBytes(scan.dims, *filter.value(), Precision::Float32), options.precision);
+  const double perVoxel =
+      static_cast<double>(weightBytes(scan.dims, *filter.value(), plan.precision)) /
+      static_cast<double>(std::max<std::size_t>(scan.sampleCount(), 1));
   const auto t0 = std::chrono::steady_clock::now();
-  const BrickRanges bound = convolutionBounds(scan, *filter.value(), brickSize, options.padding);
-  auto present = std::make_shared<std::vector<std::uint8_t>>(bricksFor(bound, isovalues));
-  OnDemandVolume out{BTVolume{}, present, 0, bound.count(), 0.0};
-  out.converted = static_cast<std::size_t>(std::count(present->begin(), present->end(), 1));
-  out.boundSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  auto vol = convertWith(scan, spec, *filter.value(), options, progress, present.get(), brickSize);
+  for (int b : brickSize > 0 ? std::vector<int>{brickSize} : std::vector<int>{4, 2}) {
+    const BrickRanges bound = convolutionBounds(scan, *filter.value(), b, options.padding);
+    auto needed = std::make_shared<std::vector<std::uint8_t>>(bricksFor(bound, isovalues));
+    plan.brickSize = b;
+    plan.total = bound.count();
+    plan.neededCount = static_cast<std::size_t>(std::count(needed->begin(), needed->end(), 1));
+    plan.needed = std::move(needed);
+    plan.gpuBytes = static_cast<std::uint64_t>(static_cast<double>(plan.neededCount) * b * b * b *
+                                               1.25 * perVoxel);
+    plan.fitsGpu = gpuBytes == 0 || plan.gpuBytes <= gpuBytes;
+    if (plan.fitsGpu)
+      break;
+  }
+  plan.boundSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return plan;
+}
+
+Result<BTVolume> Pipeline::convertOnDemand(const ScalarVolume &scan, const FilterSpec &spec,
+                                           const OnDemandPlan &plan,
+                                           const std::vector<float> &isovalues,
+                                           const Options &options, const ProgressSink &progress,
+                                           const BTVolume *base) {
+  auto filter = FilterLibrary::get(spec.filter, spec.partition, spec.continuity);
+  if (!filter)
+    return filter.error();
+  if (!plan.needed)
+    return makeError("convert " + scan.source + ": the on-demand plan is empty");
+  const BTVolume::Coverage *had = base != nullptr && base->coverage ? &*base->coverage : nullptr;
+  if (had != nullptr &&
+      (had->brickSize != plan.brickSize || !had->present ||
+       had->present->size() != plan.needed->size() || base->partitionKind() != spec.partition ||
+       base->precision() != plan.precision))
+    had = nullptr; // not the same bricks: convert afresh
+  // Convolve what the plan needs and the earlier conversion does not hold.
+  std::vector<std::uint8_t> todo = *plan.needed;
+  auto present = std::make_shared<std::vector<std::uint8_t>>(*plan.needed);
+  if (had != nullptr)
+    for (std::size_t i = 0; i < todo.size(); ++i) {
+      if ((*had->present)[i] != 0) {
+        todo[i] = 0;
+        (*present)[i] = 1;
+      }
+    }
+  Options o = options;
+  o.precision =
+      plan.precision == Precision::Float16 ? PrecisionPolicy::Float16 : PrecisionPolicy::Float32;
+  auto vol = convertWith(scan, spec, *filter.value(), o, progress, &todo, plan.brickSize);
   if (!vol)
     return vol.error();
-  out.volume = std::move(vol).value();
-  out.volume.metadata["converted"] =
-      std::to_string(out.converted) + " of " + std::to_string(out.total) + " bricks";
-  return out;
+  if (had != nullptr)
+    if (auto s = copyBricks(*base, vol.value(), *had->present, plan.brickSize); !s)
+      return s.error();
+  BTVolume::Coverage c;
+  c.brickSize = plan.brickSize;
+  c.converted = static_cast<std::size_t>(std::count(present->begin(), present->end(), 1));
+  c.present = std::move(present);
+  c.isovalues = had != nullptr ? had->isovalues : std::vector<float>{};
+  for (float iso : isovalues)
+    if (!c.covers(iso))
+      c.isovalues.push_back(iso);
+  vol->metadata["converted"] =
+      std::to_string(c.converted) + " of " + std::to_string(plan.total) + " bricks";
+  vol->coverage = std::move(c);
+  return vol;
+}
+
+Result<BTVolume> Pipeline::convertFor(const ScalarVolume &scan, const FilterSpec &spec,
+                                      const std::vector<float> &isovalues, const Options &options,
+                                      const ProgressSink &progress, int brickSize) {
+  auto plan = planOnDemand(scan, spec, isovalues, options, 0, brickSize);
+  if (!plan)
+    return plan.error();
+  return convertOnDemand(scan, spec, plan.value(), isovalues, options, progress);
 }
 
 std::string Pipeline::cacheKey(const std::string &sourceId, const FilterSpec &spec) {

@@ -45,13 +45,19 @@ enum class PrecisionPolicy {
   Float16  ///< always fp16
 };
 
-/// @brief A BT volume converted only where some isosurfaces can be (Pipeline::convertFor).
-struct OnDemandVolume {
-  BTVolume volume; ///< the converted bricks' weights; zero elsewhere
-  /// The voxel bricks converted (nonzero), for the upload (UploadOptions::present).
-  std::shared_ptr<const std::vector<std::uint8_t>> present;
-  std::size_t converted = 0, total = 0; ///< bricks converted, and of how many
-  double boundSeconds = 0.0;            ///< the bound's time (convolutionBounds)
+/// @brief Which bricks an on-demand conversion converts (Pipeline::planOnDemand): known from
+/// the scan alone, before any convolution, with the size of what the GPU will hold.
+struct OnDemandPlan {
+  int brickSize = 4;
+  /// The voxel bricks whose bound contains an isovalue (nonzero), X fastest.
+  std::shared_ptr<const std::vector<std::uint8_t>> needed;
+  std::size_t neededCount = 0, total = 0;
+  Precision precision = Precision::Float32;
+  /// An estimate of the active set's weights on the GPU: the needed bricks' storage voxels with
+  /// the +1 neighbours their tetrahedra read (measured at most 1.25 times the needed voxels).
+  std::uint64_t gpuBytes = 0;
+  bool fitsGpu = true;       ///< gpuBytes within the capacity the plan was made for
+  double boundSeconds = 0.0; ///< the bound's time (convolutionBounds), all brick sizes tried
 };
 
 /// @brief Scan -> BT volume, one way for every program.
@@ -81,15 +87,29 @@ struct Pipeline {
   static Result<BTVolume> convert(const ScalarVolume &scan, const FilterSpec &spec,
                                   const Options &options, const ProgressSink &progress = {});
 
-  /// On demand: bounds every brick of `brickSize`³ voxels from the scan alone
-  /// (convolutionBounds), then convolves only the bricks whose bound contains one of
-  /// `isovalues` (ConvolveOptions::bricks). Their weights equal the dense conversion's exactly,
-  /// so isosurfaces at those values render exactly as from convert(); drawing other isovalues
-  /// needs another conversion.
-  static Result<OnDemandVolume> convertFor(const ScalarVolume &scan, const FilterSpec &spec,
+  /// On demand, the plan: bounds every brick from the scan alone (convolutionBounds) and keeps
+  /// those whose bound contains one of `isovalues`. With `brickSize` 0 the bricks are 4³, or 2³
+  /// when the 4³ bricks' active set would exceed `gpuBytes` (finer bricks follow a surface more
+  /// closely; 0 bytes: not checked, 4³).
+  static Result<OnDemandPlan> planOnDemand(const ScalarVolume &scan, const FilterSpec &spec,
                                            const std::vector<float> &isovalues,
-                                           const Options &options,
-                                           const ProgressSink &progress = {}, int brickSize = 4);
+                                           const Options &options, std::uint64_t gpuBytes = 0,
+                                           int brickSize = 0);
+  /// On demand, the conversion: convolves only the plan's bricks (ConvolveOptions::bricks; the
+  /// same weights as convert(), bit for bit) and marks the volume's coverage (the bricks and
+  /// `isovalues`), which the renderer uploads the active set of. With `base`, an earlier
+  /// on-demand conversion of the same scan and filter at the same brick size, its bricks are
+  /// copied rather than convolved again and its isovalues stay covered. The other weights are
+  /// zero and take no memory.
+  static Result<BTVolume> convertOnDemand(const ScalarVolume &scan, const FilterSpec &spec,
+                                          const OnDemandPlan &plan,
+                                          const std::vector<float> &isovalues,
+                                          const Options &options, const ProgressSink &progress = {},
+                                          const BTVolume *base = nullptr);
+  /// planOnDemand() with bricks of `brickSize`, then convertOnDemand().
+  static Result<BTVolume> convertFor(const ScalarVolume &scan, const FilterSpec &spec,
+                                     const std::vector<float> &isovalues, const Options &options,
+                                     const ProgressSink &progress = {}, int brickSize = 4);
 
   /// The key of `spec`'s conversion of the source `sourceId` (a path plus series or raw
   /// description), for caches.

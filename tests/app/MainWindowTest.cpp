@@ -14,7 +14,9 @@
 #include "SceneRender.h"
 #include "ScreenshotDialog.h"
 #include "SeriesDialog.h"
+#include "SurfacePresets.h"
 
+#include "io/LoadScan.h"
 #include "render/HeadlessContext.h"
 #include "render/Renderer.h"
 
@@ -1122,19 +1124,18 @@ void MainWindowTest::cancelInEveryPhase() {
   const auto scanBefore = w.scan();
   QElapsedTimer sinceCancel;
   double cancelledAt = -1.0;
-  auto watch = connect(&w.converter(), &Converter::progress, this,
-                       [&](double fraction, double, const QString &stage) {
-                         // Reading is the first fifth of the request: 20 % of it is 0.04.
-                         if (cancelledAt < 0.0 && stage.startsWith(QStringLiteral("Reading")) &&
-                             fraction >= 0.04) {
-                           cancelledAt = fraction;
-                           sinceCancel.start();
-                           auto *button =
-                               w.findChild<QPushButton *>(QStringLiteral("cancelButton"));
-                           QVERIFY(button && button->isVisible());
-                           QTest::mouseClick(button, Qt::LeftButton);
-                         }
-                       });
+  auto watch = connect(
+      &w.converter(), &Converter::progress, this,
+      [&](double fraction, double, const QString &stage) {
+        // Reading is the first fifth of the request: 20 % of it is 0.04.
+        if (cancelledAt < 0.0 && stage.startsWith(QStringLiteral("Reading")) && fraction >= 0.04) {
+          cancelledAt = fraction;
+          sinceCancel.start();
+          auto *button = w.findChild<QPushButton *>(QStringLiteral("cancelButton"));
+          QVERIFY(button && button->isVisible());
+          QTest::mouseClick(button, Qt::LeftButton);
+        }
+      });
   QSignalSpy ended(&w, &MainWindow::conversionEnded);
   w.openPath(phantom);
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
@@ -1369,6 +1370,63 @@ void MainWindowTest::cropAndPruningFromMemory() {
   QVERIFY(worker->gpuBytes() > pruned);
   QVERIFY(worker->gpuBytes() >= automatic);
   QVERIFY(w.view(0)->hasFrame());
+}
+
+void MainWindowTest::largeScanConvertsOnDemand() {
+  // A scan whose whole conversion fits no partition within the GPU budget is converted on
+  // demand: only the bricks its isosurfaces can meet, drawn exactly. A new isovalue shows the
+  // preview while its bricks are converted, keeping the others, then its exact frame.
+  const QString input = QStringLiteral("sphere:64");
+  auto scan = btv::loadScan(input.toStdString());
+  QVERIFY(scan);
+  const std::vector<float> isovalues{12.0f}; // a sphere of radius 12 in 64³
+  FilterChoice asked = kBSpline;
+  asked.partition = btv::PartitionKind::Freudenthal;
+  const OnDemandChoice od = FilterPlanner::planOnDemand(scan.value(), asked, isovalues, 0, false);
+  QVERIFY(od.possible);
+  const std::uint64_t budget = od.plan.gpuBytes * 3 / 2;
+  // Nothing fits whole: the test's premise.
+  QVERIFY2(!FilterPlanner::plan(scan->dims, asked, budget, 0).possible,
+           qPrintable(QStringLiteral("%1 of %2 bricks, %3 bytes")
+                          .arg(od.plan.neededCount)
+                          .arg(od.plan.total)
+                          .arg(od.plan.gpuBytes)));
+
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  w.setGpuBudget(budget);
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  CommandLine cl;
+  cl.path = input;
+  cl.filter = asked;
+  cl.surfaces = {Surface{12.0f}};
+  w.applyCommandLine(cl);
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QCOMPARE(ended.first().first().toBool(), true);
+  ViewWidget *v = w.view(0);
+  QVERIFY(v->volume() && v->volume()->coverage);
+  QCOMPARE(v->content().choice, asked);
+  const std::size_t first = v->volume()->coverage->converted;
+  QVERIFY(first < v->volume()->coverage->present->size());
+  QVERIFY2(w.logText().contains(QStringLiteral("on demand")), qPrintable(w.logText().right(800)));
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering(), kTimeout);
+  QVERIFY(w.renderWorker()->gpuBytes() <= budget + (8u << 20)); // weights plus tables
+
+  // A new isovalue: the preview first, then its bricks, then the exact frame.
+  ViewConfig c = v->config();
+  const float moved = c.surfaces.at(0).value + 1.5f; // within the budget's bricks of 4³
+  c.surfaces[0].value = moved;
+  w.applyConfig(0, c);
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 2, kTimeout);
+  QCOMPARE(ended.last().first().toBool(), true);
+  QVERIFY(v->volume()->coverage->covers(moved));
+  QVERIFY(v->volume()->coverage->covers(isovalues.front())); // kept
+  QVERIFY(v->volume()->coverage->converted >= first);
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering() &&
+                               v->shownConfig().surfaces == v->config().surfaces,
+                           kTimeout);
+  QVERIFY(v->stats().proxies > 0); // the preview stood in meanwhile
 }
 
 void MainWindowTest::memoryStaysWithinBudget() {

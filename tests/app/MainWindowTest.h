@@ -47,6 +47,7 @@ private slots:
   void viewsDrawTexturesWithoutReadback();
   void twoViewsOfOneVolumeUploadOnce();
   void cropAndPruningFromMemory();
+  void largeScanConvertsOnDemand();
   void memoryStaysWithinBudget();
   void sharedScansInTurn();
   void importWarningsInTheStatusBar();

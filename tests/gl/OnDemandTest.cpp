@@ -39,7 +39,8 @@ TEST_F(RendererTest, OnDemandRendersAsTheDenseVolume) {
                                         << (isos.size() > 1 ? " and more" : ""));
         auto od = Pipeline::convertFor(c.scan, spec, isos, po);
         ASSERT_TRUE(od) << od.error().message;
-        EXPECT_LT(od->converted, od->total);
+        ASSERT_TRUE(od->coverage);
+        EXPECT_LT(od->coverage->converted, od->coverage->present->size());
         RenderOptions o;
         o.width = o.height = 48;
         o.surfaces.clear();
@@ -55,11 +56,9 @@ TEST_F(RendererTest, OnDemandRendersAsTheDenseVolume) {
         ASSERT_TRUE(a) << a.error().message;
         auto rs = Renderer::create();
         ASSERT_TRUE(rs);
-        UploadOptions sparse;
-        sparse.present = od->present;
-        sparse.activeFor = isos;
-        ASSERT_TRUE(rs.value()->upload(od->volume, sparse));
-        EXPECT_LE(rs.value()->uploadStats().keptBricks, od->converted);
+        // The volume's coverage names its bricks and isovalues.
+        ASSERT_TRUE(rs.value()->upload(od.value()));
+        EXPECT_LE(rs.value()->uploadStats().keptBricks, od->coverage->converted);
         EXPECT_LT(rs.value()->uploadStats().weightBytes, rd.value()->uploadStats().weightBytes);
         auto b = rs.value()->render(cam, o);
         ASSERT_TRUE(b) << b.error().message;
@@ -92,10 +91,33 @@ TEST_F(RendererTest, OnDemandUploadNeedsItsIsovalues) {
   auto r = Renderer::create();
   ASSERT_TRUE(r);
   UploadOptions o;
-  o.present = od->present;
-  auto s = r.value()->upload(od->volume, o);
+  o.present = od->coverage->present;
+  auto s = r.value()->upload(od.value(), o);
   ASSERT_FALSE(s);
   EXPECT_NE(s.error().message.find("activeFor"), std::string::npos) << s.error().message;
+}
+
+TEST_F(RendererTest, OnDemandKeepsItsBricksForANewIsovalue) {
+  // An isovalue change converts the bricks newly needed; the earlier ones are copied, and both
+  // isovalues render as from the dense volume.
+  const ScalarVolume scan = headScan();
+  const auto [lo, hi] = valueRange(scan);
+  const float a = lo + 0.3f * (hi - lo), b = lo + 0.6f * (hi - lo);
+  const FilterSpec spec{FilterKind::BSpline, PartitionKind::Freudenthal, Continuity::C0};
+  Pipeline::Options po;
+  auto first = Pipeline::convertFor(scan, spec, {a}, po);
+  ASSERT_TRUE(first) << first.error().message;
+  auto plan = Pipeline::planOnDemand(scan, spec, {b}, po, 0, 4);
+  ASSERT_TRUE(plan) << plan.error().message;
+  auto both = Pipeline::convertOnDemand(scan, spec, plan.value(), {b}, po, {}, &first.value());
+  ASSERT_TRUE(both) << both.error().message;
+  EXPECT_TRUE(both->coverage->covers(a));
+  EXPECT_TRUE(both->coverage->covers(b));
+  auto together = Pipeline::convertFor(scan, spec, {a, b}, po);
+  ASSERT_TRUE(together) << together.error().message;
+  EXPECT_EQ(*both->coverage->present, *together->coverage->present);
+  EXPECT_EQ(both->weights16(), together->weights16());
+  EXPECT_EQ(both->weights32(), together->weights32());
 }
 
 } // namespace btv
