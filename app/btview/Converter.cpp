@@ -358,6 +358,10 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
   if (token->cancelled())
     return cancelled();
   report(1.0, tr("Uploading to the GPU"), -1.0);
+  // The result outlives this run (the watcher keeps it): it must not keep the earlier volume or
+  // the whole scan alive (out.uncropped names the latter where the window needs it).
+  out.request.base.reset();
+  out.request.uncropped.reset();
   return out;
 }
 

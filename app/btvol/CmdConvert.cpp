@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 namespace btvol {
 
@@ -19,6 +20,7 @@ struct ConvertOptions {
   FilterInput filter;
   std::string pad = "edge";
   bool fp16 = false;
+  std::vector<float> iso;
   ScanInput scan;
 };
 
@@ -48,6 +50,9 @@ void addConvert(CLI::App &app, Action &action) {
   cmd->add_option("--pad", o->pad, "Samples outside the scan: zero|edge|VALUE")
       ->capture_default_str();
   cmd->add_flag("--fp16", o->fp16, "Store the weights as fp16");
+  cmd->add_option("--iso", o->iso,
+                  "Convert on demand: only the bricks these isovalues can meet (repeatable); "
+                  "the file then draws just these isosurfaces");
   cmd->callback([o, &action] {
     action = [o]() -> int {
       using namespace btv;
@@ -74,7 +79,9 @@ void addConvert(CLI::App &app, Action &action) {
       po.precision = o->fp16 ? PrecisionPolicy::Float16 : PrecisionPolicy::Float32;
       po.source = o->scan.input;
       ProgressSink convProgress{terminalProgress("convolving"), nullptr};
-      auto vol = Pipeline::convert(scan.value(), spec, po, convProgress);
+      auto vol = o->iso.empty()
+                     ? Pipeline::convert(scan.value(), spec, po, convProgress)
+                     : Pipeline::convertFor(scan.value(), spec, o->iso, po, convProgress);
       if (!vol)
         return fail(vol.error().message);
       const auto t2 = std::chrono::steady_clock::now();
@@ -93,6 +100,10 @@ void addConvert(CLI::App &app, Action &action) {
       std::printf("weights: %zu (%s, %.1f bytes/voxel)\n", v.weightCount(),
                   formatBytes(static_cast<double>(v.weightBytes())).c_str(),
                   static_cast<double>(v.weightBytes()) / static_cast<double>(v.voxelCount()));
+      if (v.coverage)
+        std::printf("bricks:  %zu of %zu converted (%d^3 voxels), %s stored\n",
+                    v.coverage->converted, v.coverage->present->size(), v.coverage->brickSize,
+                    formatBytes(static_cast<double>(v.residentWeightBytes())).c_str());
       std::printf("time:    read %.3f s, convolve %.3f s (%.3g voxels/s), write %.3f s\n",
                   sec(t0, t1), sec(t1, t2),
                   static_cast<double>(scan.value().sampleCount()) / sec(t1, t2), sec(t2, t3));

@@ -83,4 +83,28 @@ BTVolume::Pruning pruneBackground(const BrickRanges &r, float background, float 
   return p;
 }
 
+void brickRowSegments(const std::vector<std::uint8_t> &bricks, const IVec3 &brickDims, int B,
+                      int nx, int y, int z, std::vector<std::pair<int, int>> &segments) {
+  segments.clear();
+  for (int bz : {z / B, (z % B == 0 && z > 0) ? z / B - 1 : -1})
+    for (int by : {y / B, (y % B == 0 && y > 0) ? y / B - 1 : -1}) {
+      if (bz < 0 || by < 0 || bz >= brickDims[2] || by >= brickDims[1])
+        continue;
+      const std::size_t first = (static_cast<std::size_t>(bz) * brickDims[1] + by) * brickDims[0];
+      for (int bx = 0; bx < brickDims[0]; ++bx)
+        if (bricks[first + static_cast<std::size_t>(bx)] != 0)
+          segments.emplace_back(bx * B, std::min(bx * B + B + 1, nx));
+    }
+  // Neighbouring bricks, and the two brick rows that share a storage row, overlap: merge.
+  std::sort(segments.begin(), segments.end());
+  std::size_t m = 0;
+  for (std::size_t i = 1; i < segments.size(); ++i)
+    if (segments[i].first <= segments[m].second)
+      segments[m].second = std::max(segments[m].second, segments[i].second);
+    else
+      segments[++m] = segments[i];
+  if (!segments.empty())
+    segments.resize(m + 1);
+}
+
 } // namespace btv

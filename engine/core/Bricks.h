@@ -16,6 +16,7 @@
 
 #include "core/BTVolume.h"
 
+#include <utility>
 #include <vector>
 
 namespace btv {
@@ -47,5 +48,12 @@ float defaultBackground(const BTVolume &volume, const BrickRanges &ranges);
 /// above that value passes through them. The band includes everything below the background too,
 /// so CT padding outside the field of view (−2000, −3024 HU) is pruned with the air.
 BTVolume::Pruning pruneBackground(const BrickRanges &ranges, float background, float epsilon);
+
+/// The runs [x0, x1) of storage row (y, z) of a volume `nx` storage voxels wide that the
+/// selected voxel bricks (`bricks`, nonzero, of B³ voxels, `brickDims` per axis, X fastest)
+/// hold, each brick with the +1 layer it shares with its neighbours: sorted and merged. What an
+/// on-demand conversion computes, copies and stores.
+void brickRowSegments(const std::vector<std::uint8_t> &bricks, const IVec3 &brickDims, int B,
+                      int nx, int y, int z, std::vector<std::pair<int, int>> &segments);
 
 } // namespace btv

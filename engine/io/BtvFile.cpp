@@ -1,5 +1,6 @@
 #include "io/BtvFile.h"
 
+#include "core/Bricks.h"
 #include "io/ByteSource.h"
 
 #include <zlib.h>
@@ -36,6 +37,20 @@ public:
     m_buf.insert(m_buf.end(), b, b + n);
   }
   void end() { writeChunk(m_tag, m_buf.data(), m_buf.size()); }
+  /// A large payload written in pieces: its length first, then stream() them, then endStream().
+  void beginStream(const char tag[4], std::uint64_t n) {
+    m_out.write(tag, 4);
+    m_out.write(reinterpret_cast<const char *>(&n), sizeof n);
+    m_crc = crc32(0L, reinterpret_cast<const Bytef *>(tag), 4);
+  }
+  void stream(const void *data, std::uint64_t n) {
+    m_crc = crc32(m_crc, static_cast<const Bytef *>(data), static_cast<uInt>(n));
+    m_out.write(static_cast<const char *>(data), static_cast<std::streamsize>(n));
+  }
+  void endStream() {
+    const auto c = static_cast<std::uint32_t>(m_crc);
+    m_out.write(reinterpret_cast<const char *>(&c), sizeof c);
+  }
   // Large payloads are written straight from their storage.
   void writeChunk(const char tag[4], const void *data, std::uint64_t n) {
     m_out.write(tag, 4);
@@ -58,6 +73,7 @@ private:
   std::ofstream &m_out;
   char m_tag[4]{};
   std::vector<unsigned char> m_buf;
+  uLong m_crc = 0;
 };
 
 // ---- reading ---------------------------------------------------------------------------------
@@ -89,6 +105,7 @@ struct Parsed {
   std::vector<IVec3> points;
   std::vector<std::array<IVec3, 4>> tets;
   std::optional<BTVolume::Pruning> pruning;
+  std::optional<BTVolume::Coverage> coverage; ///< BRIK: an on-demand volume (version 2)
   BTVolume volume;
   bool haveWeights = false;
 };
@@ -179,6 +196,51 @@ Status parsePrune(const std::vector<unsigned char> &b, BTVolume::Pruning &pr, co
   return Ok{};
 }
 
+Status parseBricks(const std::vector<unsigned char> &b, BTVolume::Coverage &cov, const BtvHeader &h,
+                   const std::string &name) {
+  Cursor c(b);
+  std::int32_t brick = 0;
+  IVec3 grid;
+  std::uint32_t isos = 0;
+  bool ok = c.get(brick) && c.get(grid[0]) && c.get(grid[1]) && c.get(grid[2]) && c.get(isos);
+  if (!ok || brick < 1 || brick > 16 || isos > 64)
+    return makeError("BTV " + name + ": malformed brick chunk");
+  for (int i = 0; i < 3; ++i)
+    if (grid[i] != std::max(1, (h.dims[i] + brick - 1) / brick))
+      return makeError("BTV " + name + ": brick grid does not match the dims");
+  cov.brickSize = brick;
+  cov.isovalues.resize(isos);
+  for (float &v : cov.isovalues)
+    if (!c.get(v))
+      return makeError("BTV " + name + ": brick chunk is truncated");
+  auto present = std::make_shared<std::vector<std::uint8_t>>(static_cast<std::size_t>(grid[0]) *
+                                                             grid[1] * grid[2]);
+  for (auto &p : *present) {
+    if (!c.get(p))
+      return makeError("BTV " + name + ": brick chunk is truncated");
+    cov.converted += p != 0 ? 1 : 0;
+  }
+  cov.present = std::move(present);
+  return Ok{};
+}
+
+/// An on-demand volume's weights in the file: the runs of its converted bricks, row by row.
+template <typename F>
+void forEachStoredRun(const BtvHeader &h, const BTVolume::Coverage &cov, F run) {
+  const IVec3 sd = h.dims + IVec3::Ones();
+  IVec3 grid;
+  for (int i = 0; i < 3; ++i)
+    grid[i] = std::max(1, (h.dims[i] + cov.brickSize - 1) / cov.brickSize);
+  std::vector<std::pair<int, int>> segments;
+  for (int z = 0; z < sd[2]; ++z)
+    for (int y = 0; y < sd[1]; ++y) {
+      brickRowSegments(*cov.present, grid, cov.brickSize, sd[0], y, z, segments);
+      const std::uint64_t row = (static_cast<std::uint64_t>(z) * sd[1] + y) * sd[0];
+      for (const auto &[x0, x1] : segments)
+        run(row + static_cast<std::uint64_t>(x0), static_cast<std::uint64_t>(x1 - x0));
+    }
+}
+
 Status parse(ByteSource &src, const std::string &name, Parsed &out, bool headerOnly,
              const ProgressSink &progress) {
   std::array<unsigned char, 8> magic{};
@@ -205,8 +267,15 @@ Status parse(ByteSource &src, const std::string &name, Parsed &out, bool headerO
           return makeError("BTV " + name + ": cannot skip weights");
         continue;
       }
-      const std::uint64_t bytes =
-          out.header.weightCount * (out.header.precision == Precision::Float16 ? 2 : 4);
+      const std::uint64_t elem = out.header.precision == Precision::Float16 ? 2 : 4;
+      const std::uint64_t types =
+          static_cast<std::uint64_t>(Partition::get(out.header.partition).pointTypeCount());
+      std::uint64_t bytes = out.header.weightCount * elem;
+      if (out.coverage) {
+        bytes = 0;
+        forEachStoredRun(out.header, *out.coverage,
+                         [&](std::uint64_t, std::uint64_t n) { bytes += n * types * elem; });
+      }
       if (len != bytes)
         return makeError("BTV " + name + ": weight chunk has " + std::to_string(len) +
                          " bytes, the header implies " + std::to_string(bytes));
@@ -215,7 +284,22 @@ Status parse(ByteSource &src, const std::string &name, Parsed &out, bool headerO
       auto *dst = out.header.precision == Precision::Float16
                       ? reinterpret_cast<unsigned char *>(out.volume.weights16().data())
                       : reinterpret_cast<unsigned char *>(out.volume.weights32().data());
-      std::uint64_t left = len;
+      if (out.coverage) {
+        // Only the converted bricks' runs are stored; the rest stays zero (and unallocated).
+        bool whole = true;
+        forEachStoredRun(out.header, *out.coverage, [&](std::uint64_t first, std::uint64_t n) {
+          unsigned char *at = dst + first * types * elem;
+          const std::uint64_t step = n * types * elem;
+          if (!whole || !readExact(src, at, step)) {
+            whole = false;
+            return;
+          }
+          crc = crc32(crc, at, static_cast<uInt>(step));
+        });
+        if (!whole)
+          return makeError("BTV " + name + ": weight data is truncated");
+      }
+      std::uint64_t left = out.coverage ? 0 : len;
       while (left > 0) {
         if (progress.cancelled())
           return makeError("BTV " + name + ": cancelled");
@@ -229,7 +313,7 @@ Status parse(ByteSource &src, const std::string &name, Parsed &out, bool headerO
       }
       out.haveWeights = true;
     } else {
-      if (len > kMaxMetaBytes && t != "PRUN")
+      if (len > kMaxMetaBytes && t != "PRUN" && t != "BRIK")
         return makeError("BTV " + name + ": chunk " + t + " is implausibly large");
       small.resize(len);
       if (!readExact(src, small.data(), len))
@@ -266,6 +350,13 @@ Status parse(ByteSource &src, const std::string &name, Parsed &out, bool headerO
         return st;
       out.pruning = std::move(pr);
       out.header.pruned = true;
+    } else if (t == "BRIK") {
+      if (out.haveWeights)
+        return makeError("BTV " + name + ": brick chunk after the weights");
+      BTVolume::Coverage cov;
+      if (auto st = parseBricks(small, cov, out.header, name); !st)
+        return st;
+      out.coverage = std::move(cov);
     } else if (t == "IEND") {
       haveEnd = true;
     }
@@ -280,6 +371,7 @@ Result<BTVolume> finish(Parsed &p) {
   p.volume.placement = p.header.placement;
   p.volume.metadata = std::move(p.header.metadata);
   p.volume.pruning = std::move(p.pruning);
+  p.volume.coverage = std::move(p.coverage);
   return std::move(p.volume);
 }
 
@@ -296,7 +388,8 @@ Status writeBtv(const BTVolume &v, const std::string &path) {
     const Partition &p = v.partition();
 
     w.begin("HEAD");
-    w.put(kBtvFormatVersion);
+    // Version 2 for an on-demand volume (BRIK); a dense one stays readable by version-1 readers.
+    w.put(v.coverage ? kBtvFormatVersion : std::uint32_t{1});
     for (int i = 0; i < 3; ++i)
       w.put(v.dims()[i]);
     for (int i = 0; i < 3; ++i)
@@ -349,10 +442,37 @@ Status writeBtv(const BTVolume &v, const std::string &path) {
       w.putBytes(pr.keep.data(), pr.keep.size());
       w.end();
     }
-    if (v.precision() == Precision::Float16)
+    if (v.coverage) {
+      const auto &cov = *v.coverage;
+      w.begin("BRIK");
+      w.put(static_cast<std::int32_t>(cov.brickSize));
+      for (int i = 0; i < 3; ++i)
+        w.put(static_cast<std::int32_t>(
+            std::max(1, (v.dims()[i] + cov.brickSize - 1) / cov.brickSize)));
+      w.put(static_cast<std::uint32_t>(cov.isovalues.size()));
+      for (float iso : cov.isovalues)
+        w.put(iso);
+      w.putBytes(cov.present->data(), cov.present->size());
+      w.end();
+      BtvHeader h;
+      h.dims = v.dims();
+      const std::uint64_t elem = v.precision() == Precision::Float16 ? 2 : 4;
+      const auto types = static_cast<std::uint64_t>(p.pointTypeCount());
+      const auto *base = v.precision() == Precision::Float16
+                             ? reinterpret_cast<const unsigned char *>(v.weights16().data())
+                             : reinterpret_cast<const unsigned char *>(v.weights32().data());
+      std::uint64_t bytes = 0;
+      forEachStoredRun(h, cov, [&](std::uint64_t, std::uint64_t n) { bytes += n * types * elem; });
+      w.beginStream("WGHT", bytes);
+      forEachStoredRun(h, cov, [&](std::uint64_t first, std::uint64_t n) {
+        w.stream(base + first * types * elem, n * types * elem);
+      });
+      w.endStream();
+    } else if (v.precision() == Precision::Float16) {
       w.writeChunk("WGHT", v.weights16().data(), v.weights16().size() * 2);
-    else
+    } else {
       w.writeChunk("WGHT", v.weights32().data(), v.weights32().size() * 4);
+    }
     w.writeChunk("IEND", nullptr, 0);
     out.flush();
     if (!out)

@@ -18,7 +18,7 @@
 
 namespace btv {
 
-inline constexpr std::uint32_t kBtvFormatVersion = 1;
+inline constexpr std::uint32_t kBtvFormatVersion = 2;
 
 Status writeBtv(const BTVolume &volume, const std::string &path);
 Result<BTVolume> readBtv(const std::string &path, const ProgressSink &progress = {});

@@ -1581,6 +1581,80 @@ void MainWindowTest::sharedScansInTurn() {
   QVERIFY(peak - first <= allowed);
 }
 
+void MainWindowTest::fullChestCtOnDemand() {
+  // The whole chest CT of ../shared/data (512×512×275) in the window with its defaults: it is
+  // converted on demand for skin and bone, drawn exactly, and moving the bone isovalue converts
+  // the new bricks only. Minutes on software GL, so only on request (scripts/measure-scans.sh).
+  if (qEnvironmentVariableIsEmpty("BTV_SHARED_SCANS"))
+    QSKIP("set BTV_SHARED_SCANS=1 to open the whole chest CT (minutes on software GL; "
+          "scripts/measure-scans.sh)");
+  const QString path = QStringLiteral(BTV_SOURCE_DIR "/../shared/data/lidc-0314-chest-ct-full");
+  if (!QFileInfo::exists(path))
+    QSKIP("../shared/data/lidc-0314-chest-ct-full is absent");
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  ViewWidget *v = w.view(0);
+  {
+    ViewConfig c = v->config();
+    c.choice = FilterChoice{}; // the workstation's default (face-centred)
+    w.applyConfig(0, c);
+  }
+  QElapsedTimer clock;
+  qint64 firstImage = -1, exact = -1;
+  auto watch = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
+    if (v->shownIdentity().scanId != w.scanId() || !v->hasFrame())
+      return;
+    if (firstImage < 0)
+      firstImage = clock.elapsed();
+    if (exact < 0 && !v->showingProxy())
+      exact = clock.elapsed();
+  });
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  clock.start();
+  w.openPath(path);
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, 5 * kTimeout);
+  QVERIFY2(ended.first().first().toBool(), qPrintable(w.logText().right(800)));
+  const qint64 converted = clock.elapsed();
+  QVERIFY(v->volume() && v->volume()->coverage);
+  QTRY_VERIFY_WITH_TIMEOUT(exact >= 0 && !v->rendering(), 10 * kTimeout);
+  const std::size_t bricks = v->volume()->coverage->converted,
+                    total = v->volume()->coverage->present->size();
+  qInfo("chest: %s; converted at %lld ms (%zu of %zu bricks), first image %lld ms, exact %lld "
+        "ms, GPU %.0f MiB, RSS %.0f MiB",
+        qPrintable(v->content().choice.id()), static_cast<long long>(converted), bricks, total,
+        static_cast<long long>(firstImage), static_cast<long long>(exact),
+        static_cast<double>(w.renderWorker()->gpuBytes()) / 1048576.0,
+        static_cast<double>(residentBytes()) / 1048576.0);
+  // Bone 300 -> 400: its bricks are converted, the others kept.
+  ViewConfig c = v->config();
+  std::size_t bone = 0;
+  for (std::size_t i = 0; i < c.surfaces.size(); ++i)
+    if (c.surfaces[i].visible && c.surfaces[i].value > c.surfaces[bone].value)
+      bone = i;
+  const float to = c.surfaces[bone].value + 100.0f;
+  c.surfaces[bone].value = to;
+  exact = -1;
+  firstImage = -1;
+  clock.start();
+  w.applyConfig(0, c);
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 2, 5 * kTimeout);
+  QVERIFY2(ended.last().first().toBool(), qPrintable(w.logText().right(800)));
+  const qint64 reconverted = clock.elapsed();
+  QVERIFY(v->volume()->coverage->covers(to));
+  QTRY_VERIFY_WITH_TIMEOUT(exact >= 0 && !v->rendering() &&
+                               v->shownConfig().surfaces == v->config().surfaces,
+                           10 * kTimeout);
+  qInfo("chest: bone to %g: bricks %zu -> %zu, converted at %lld ms, preview %lld ms, exact %lld "
+        "ms, GPU %.0f MiB, RSS %.0f MiB",
+        static_cast<double>(to), bricks, v->volume()->coverage->converted,
+        static_cast<long long>(reconverted), static_cast<long long>(firstImage),
+        static_cast<long long>(exact),
+        static_cast<double>(w.renderWorker()->gpuBytes()) / 1048576.0,
+        static_cast<double>(residentBytes()) / 1048576.0);
+  disconnect(watch);
+}
+
 void MainWindowTest::importWarningsInTheStatusBar() {
   auto window = freshWindow();
   QVERIFY(window);

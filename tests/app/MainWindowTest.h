@@ -50,6 +50,7 @@ private slots:
   void largeScanConvertsOnDemand();
   void memoryStaysWithinBudget();
   void sharedScansInTurn();
+  void fullChestCtOnDemand();
   void importWarningsInTheStatusBar();
   void aboutNamesTheVersions();
   void batchScreenshot();

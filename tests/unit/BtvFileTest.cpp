@@ -1,10 +1,13 @@
 #include "io/BtvFile.h"
 
 #include "TestUtil.h"
+#include "io/LoadScan.h"
+#include "scene/Pipeline.h"
 
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <filesystem>
 #include <fstream>
 #include <random>
 
@@ -139,3 +142,47 @@ TEST(BtvFile, MissingAndForeignFiles) {
   ASSERT_FALSE(t);
   EXPECT_NE(t.error().message.find("not a .btv file"), std::string::npos);
 }
+
+namespace btv {
+namespace {
+
+// Version 2: an on-demand volume stores its brick table and only its converted bricks' weights,
+// and reads back the same (the rest zero); version-1 files and dense volumes are unchanged.
+TEST(BtvFile, OnDemandVolumeStoresOnlyItsBricks) {
+  auto scan = loadScan("ml:24");
+  ASSERT_TRUE(scan) << scan.error().message;
+  for (PartitionKind pk : kAllPartitions)
+    for (PrecisionPolicy prec : {PrecisionPolicy::Float32, PrecisionPolicy::Float16}) {
+      SCOPED_TRACE(testing::Message() << toString(pk));
+      Pipeline::Options po;
+      po.precision = prec;
+      auto v = Pipeline::convertFor(scan.value(), {FilterKind::BSpline, pk, Continuity::C0}, {0.5f},
+                                    po, {}, 2);
+      ASSERT_TRUE(v) << v.error().message;
+      ASSERT_LT(v->coverage->converted, v->coverage->present->size());
+      const std::string path = testing::TempDir() + "/on-demand.btv";
+      ASSERT_TRUE(writeBtv(v.value(), path));
+      auto dense = Pipeline::convert(scan.value(), {FilterKind::BSpline, pk, Continuity::C0}, po);
+      ASSERT_TRUE(dense);
+      const std::string densePath = testing::TempDir() + "/dense.btv";
+      ASSERT_TRUE(writeBtv(dense.value(), densePath));
+      EXPECT_LT(std::filesystem::file_size(path), std::filesystem::file_size(densePath));
+      auto r = readBtv(path);
+      ASSERT_TRUE(r) << r.error().message;
+      ASSERT_TRUE(r->coverage);
+      EXPECT_EQ(*r->coverage->present, *v->coverage->present);
+      EXPECT_EQ(r->coverage->isovalues, v->coverage->isovalues);
+      EXPECT_EQ(r->coverage->brickSize, 2);
+      EXPECT_EQ(r->weights32(), v->weights32());
+      EXPECT_EQ(r->weights16(), v->weights16());
+      EXPECT_EQ(readBtvHeader(path)->version, 2u);
+      EXPECT_EQ(readBtvHeader(densePath)->version, 1u);
+      // A cut in the weights is reported, not read as zeros.
+      const auto size = std::filesystem::file_size(path);
+      std::filesystem::resize_file(path, size - 40);
+      EXPECT_FALSE(readBtv(path));
+    }
+}
+
+} // namespace
+} // namespace btv
