@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="169"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="176"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
     </message>
@@ -224,87 +224,92 @@ OpenGL: %6</translation>
 <context>
     <name>btview::ControlPanel</name>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="147"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="143"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="172"/>
         <source>Reconstruction filter</source>
         <translation>Rekonstruktionsfilter</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="148"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="173"/>
         <source>&amp;Filter:</source>
         <translation>&amp;Filter:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="150"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="175"/>
         <source>&amp;Partition:</source>
         <translation>&amp;Zerlegung:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="152"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="177"/>
         <source>&amp;Continuity:</source>
         <translation>&amp;Stetigkeit:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="154"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="179"/>
         <source>Isosurfaces</source>
         <translation>Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="157"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="182"/>
         <source>Visible, value, colour, opacity</source>
         <translation>Sichtbar, Wert, Farbe, Deckkraft</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="159"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="184"/>
         <source>Choose the colour</source>
         <translation>Farbe wählen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="160"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="185"/>
         <source>Opacity</source>
         <translation>Deckkraft</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="161"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="186"/>
         <source>Isovalue</source>
         <translation>Isowert</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="163"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="188"/>
         <source>View</source>
         <translation>Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="164"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="189"/>
         <source>&amp;Lighting:</source>
         <translation>&amp;Beleuchtung:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="166"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="191"/>
         <source>Gooch (cool to warm)</source>
         <translation>Gooch (kalt nach warm)</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="167"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="192"/>
         <source>Phong</source>
         <translation>Phong</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="168"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="193"/>
         <source>Perspective projection</source>
         <translation>Perspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="169"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="194"/>
         <source>Marching-cubes reference (VTK flying edges of the scan)</source>
         <translation>Marching-Cubes-Referenz (VTK Flying Edges der Aufnahme)</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="170"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="195"/>
         <source>Shows the isosurface of the trilinear scan, as conventional viewers extract it, for comparison with the BT volume</source>
         <translation>Zeigt die Isofläche der trilinear interpolierten Aufnahme, wie herkömmliche Betrachter sie extrahieren, zum Vergleich mit dem BT-Volumen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="282"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="305"/>
         <source>Surface colour</source>
         <translation>Flächenfarbe</translation>
     </message>
@@ -312,58 +317,63 @@ OpenGL: %6</translation>
 <context>
     <name>btview::Converter</name>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="86"/>
+        <location filename="../app/btview/Converter.cpp" line="88"/>
         <source>Converting %1…</source>
         <translation>%1 wird umgewandelt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="87"/>
+        <location filename="../app/btview/Converter.cpp" line="89"/>
         <source>Opening %1…</source>
         <translation>%1 wird geöffnet…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="136"/>
+        <location filename="../app/btview/Converter.cpp" line="138"/>
         <source>Reading %1</source>
         <translation>%1 wird gelesen</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="163"/>
+        <location filename="../app/btview/Converter.cpp" line="165"/>
         <source>Cropping</source>
         <translation>Zuschneiden</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="187"/>
+        <location filename="../app/btview/Converter.cpp" line="189"/>
         <source>Reading slice %1 of %2</source>
         <translation>Schicht %1 von %2 wird gelesen</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="199"/>
+        <location filename="../app/btview/Converter.cpp" line="201"/>
         <source>Reading %1 (%2 %)</source>
         <translation>%1 wird gelesen (%2 %)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="177"/>
-        <location filename="../app/btview/Converter.cpp" line="225"/>
+        <location filename="../app/btview/Converter.cpp" line="179"/>
+        <location filename="../app/btview/Converter.cpp" line="227"/>
         <source>Measuring the value range</source>
         <translation>Wertebereich wird bestimmt</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="277"/>
+        <location filename="../app/btview/Converter.cpp" line="261"/>
+        <source>Finding the bricks the isosurfaces need</source>
+        <translation>Die Blöcke der Isoflächen werden bestimmt</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="322"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Umwandlung mit %1 (%2 von %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="281"/>
+        <location filename="../app/btview/Converter.cpp" line="326"/>
         <source>Converting with %1</source>
         <translation>Umwandlung mit %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="293"/>
+        <location filename="../app/btview/Converter.cpp" line="338"/>
         <source>%1: %2 %</source>
         <translation>%1: %2 %</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="308"/>
+        <location filename="../app/btview/Converter.cpp" line="360"/>
         <source>Uploading to the GPU</source>
         <translation>Übertragung zur GPU</translation>
     </message>
@@ -531,6 +541,7 @@ OpenGL: %6</translation>
     </message>
     <message>
         <location filename="../app/btview/FilterPlan.cpp" line="80"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="110"/>
         <source>%1 × %2 × %3</source>
         <translation>%1 × %2 × %3</translation>
     </message>
@@ -549,6 +560,26 @@ OpenGL: %6</translation>
         <source>The scan (%1 samples) is too large to convert whole with any partition: %2. The partitions: %3. Crop the scan, or open a subset of its slices.</source>
         <translation>Die Aufnahme (%1 Abtastwerte) ist mit keiner Zerlegung als Ganzes umzuwandeln: %2. Die Zerlegungen: %3. Schneiden Sie die Aufnahme zu oder öffnen Sie einen Teil ihrer Schichten.</translation>
     </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="126"/>
+        <source>%1: %2 on demand</source>
+        <translation>%1: %2 bei Bedarf</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="136"/>
+        <source>The scan (%1 samples) is too large to convert whole. Converting %2 on demand: %3 % of its bricks, those the isosurfaces at %4 can meet (about %5 on the GPU). Another isovalue converts its bricks when you set it.</source>
+        <translation>Der Scan (%1 Messwerte) ist zu groß, um ihn ganz umzuwandeln. %2 wird bei Bedarf umgewandelt: %3 % seiner Blöcke, die, die die Isoflächen bei %4 treffen können (etwa %5 auf der GPU). Ein anderer Isowert wandelt seine Blöcke um, sobald Sie ihn setzen.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="142"/>
+        <source>The finer partitions do not fit even on demand: %1.</source>
+        <translation>Die feineren Zerlegungen passen auch bei Bedarf nicht: %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="147"/>
+        <source>The scan (%1 samples) is too large even on demand for the isosurfaces at %2: %3 (this GPU holds %4). Crop the scan, or use fewer isosurfaces.</source>
+        <translation>Der Scan (%1 Messwerte) ist auch bei Bedarf zu groß für die Isoflächen bei %2: %3 (diese GPU fasst %4). Schneiden Sie den Scan zu oder verwenden Sie weniger Isoflächen.</translation>
+    </message>
 </context>
 <context>
     <name>btview::HistogramWidget</name>
@@ -566,229 +597,229 @@ OpenGL: %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="109"/>
+        <location filename="../app/btview/MainWindow.cpp" line="110"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="345"/>
+        <location filename="../app/btview/MainWindow.cpp" line="343"/>
         <location filename="../app/btview/MainWindow.cpp" line="550"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="345"/>
+        <location filename="../app/btview/MainWindow.cpp" line="343"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="346"/>
+        <location filename="../app/btview/MainWindow.cpp" line="344"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="347"/>
+        <location filename="../app/btview/MainWindow.cpp" line="345"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="348"/>
+        <location filename="../app/btview/MainWindow.cpp" line="346"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="349"/>
+        <location filename="../app/btview/MainWindow.cpp" line="347"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="350"/>
+        <location filename="../app/btview/MainWindow.cpp" line="348"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="351"/>
+        <location filename="../app/btview/MainWindow.cpp" line="349"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="352"/>
+        <location filename="../app/btview/MainWindow.cpp" line="350"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="351"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="352"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="355"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="356"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="357"/>
+        <location filename="../app/btview/MainWindow.cpp" line="355"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="358"/>
+        <location filename="../app/btview/MainWindow.cpp" line="356"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="359"/>
+        <location filename="../app/btview/MainWindow.cpp" line="357"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="358"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Zuschneiden und A&amp;usdünnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Einen Quader der Messwerte behalten oder mehr Hintergrund von der GPU fernhalten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="363"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="362"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="369"/>
+        <location filename="../app/btview/MainWindow.cpp" line="367"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="370"/>
+        <location filename="../app/btview/MainWindow.cpp" line="368"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="371"/>
+        <location filename="../app/btview/MainWindow.cpp" line="369"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="372"/>
+        <location filename="../app/btview/MainWindow.cpp" line="370"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="373"/>
+        <location filename="../app/btview/MainWindow.cpp" line="371"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="374"/>
+        <location filename="../app/btview/MainWindow.cpp" line="372"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="373"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="376"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="377"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="378"/>
+        <location filename="../app/btview/MainWindow.cpp" line="376"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="379"/>
+        <location filename="../app/btview/MainWindow.cpp" line="377"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="380"/>
+        <location filename="../app/btview/MainWindow.cpp" line="378"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="382"/>
+        <location filename="../app/btview/MainWindow.cpp" line="380"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="383"/>
+        <location filename="../app/btview/MainWindow.cpp" line="381"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="384"/>
+        <location filename="../app/btview/MainWindow.cpp" line="382"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="385"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
+        <location filename="../app/btview/MainWindow.cpp" line="383"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="595"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="387"/>
+        <location filename="../app/btview/MainWindow.cpp" line="385"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="413"/>
+        <location filename="../app/btview/MainWindow.cpp" line="411"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
@@ -841,213 +872,233 @@ OpenGL: %6</translation>
         <translation>Bild: %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="78"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="79"/>
         <source>%1: no such file or folder</source>
         <translation>%1: Datei oder Ordner nicht gefunden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="87"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="88"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Suche DICOM-Serien in %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="92"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="93"/>
         <source>Looking for DICOM series in %1…</source>
         <translation>Suche DICOM-Serien in %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="122"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="123"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>DICOM-Suche in %1 abgebrochen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="131"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="132"/>
         <source>Skipped %1</source>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="183"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="190"/>
         <source>Opening %1</source>
         <translation>Öffne %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="247"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="254"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="250"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="257"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="311"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="319"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="400"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="339"/>
+        <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
+        <translation>Mit %1 bei Bedarf umgewandelt: %2 von %3 Blöcken, %4 MiB Gewichte (%5)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="430"/>
+        <source>Converting the bricks for the isovalues %1</source>
+        <translation>Die Blöcke für die Isowerte %1 werden umgewandelt</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="442"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="530"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="580"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="532"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="582"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="595"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="584"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="634"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="587"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="637"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="594"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="644"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="602"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="652"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="610"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="660"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="613"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="663"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="647"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="697"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="653"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="703"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="653"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="703"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="659"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="709"/>
         <source>There is no scan to crop: a .btv file holds a converted volume, not its samples. Open the scan itself.</source>
         <translation>Es gibt keinen Scan zum Zuschneiden: Eine .btv-Datei enthält ein konvertiertes Volumen, nicht seine Messwerte. Öffnen Sie den Scan selbst.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="669"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="719"/>
         <source>%1 (cropped to %2 × %3 × %4)</source>
         <translation>%1 (zugeschnitten auf %2 × %3 × %4)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="674"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="724"/>
         <source>Cropping %1 to the samples %2</source>
         <translation>%1 wird auf die Messwerte %2 zugeschnitten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="679"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="729"/>
         <source>Returning to the whole of %1</source>
         <translation>Zurück zum ganzen %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="693"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="748"/>
+        <source>on demand</source>
+        <translation>bei Bedarf</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="749"/>
+        <source>This scan&apos;s whole conversion needs %1 of weights; this GPU holds %2. It is converted on demand: only the bricks its isosurfaces can meet.</source>
+        <translation>Die ganze Umwandlung dieses Scans braucht %1 an Gewichten; diese GPU fasst %2. Er wird bei Bedarf umgewandelt: nur die Blöcke, die seine Isoflächen treffen können.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="764"/>
         <source>Pruning off: every brick is uploaded</source>
         <translation>Ausdünnen aus: jeder Block wird hochgeladen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="695"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="766"/>
         <source>Pruning the bricks within %1 of the background</source>
         <translation>Blöcke innerhalb von %1 um den Hintergrund werden ausgelassen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="698"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="769"/>
         <source>Pruning with the automatic epsilon (1 % of the weight range)</source>
         <translation>Ausdünnen mit automatischem Epsilon (1 % des Gewichtsbereichs)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="718"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="789"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="737"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="744"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="808"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="815"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="747"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="818"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="734"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="805"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="235"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="242"/>
         <source>%1, about %2 s left</source>
         <translation>%1, noch etwa %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="326"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="345"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="737"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="808"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="752"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="823"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="755"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="826"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="768"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="839"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="775"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="846"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="776"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="847"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="783"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="854"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -1376,17 +1427,17 @@ OpenGL: %6</translation>
         <translation>%1 wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="388"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="397"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="391"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="400"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>Bildschirmfoto: %1×%2 liegt außerhalb von 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="395"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="404"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>Bildschirmfoto: der Renderer wurde beendet</translation>
     </message>

@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="169"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="176"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
     </message>
@@ -224,87 +224,92 @@ OpenGL : %6</translation>
 <context>
     <name>btview::ControlPanel</name>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="147"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="143"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ControlPanel.cpp" line="172"/>
         <source>Reconstruction filter</source>
         <translation>Filtre de reconstruction</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="148"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="173"/>
         <source>&amp;Filter:</source>
         <translation>&amp;Filtre :</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="150"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="175"/>
         <source>&amp;Partition:</source>
         <translation>&amp;Partition :</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="152"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="177"/>
         <source>&amp;Continuity:</source>
         <translation>&amp;Continuité :</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="154"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="179"/>
         <source>Isosurfaces</source>
         <translation>Isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="157"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="182"/>
         <source>Visible, value, colour, opacity</source>
         <translation>Visible, valeur, couleur, opacité</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="159"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="184"/>
         <source>Choose the colour</source>
         <translation>Choisir la couleur</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="160"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="185"/>
         <source>Opacity</source>
         <translation>Opacité</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="161"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="186"/>
         <source>Isovalue</source>
         <translation>Isovaleur</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="163"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="188"/>
         <source>View</source>
         <translation>Vue</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="164"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="189"/>
         <source>&amp;Lighting:</source>
         <translation>&amp;Éclairage :</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="166"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="191"/>
         <source>Gooch (cool to warm)</source>
         <translation>Gooch (du froid au chaud)</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="167"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="192"/>
         <source>Phong</source>
         <translation>Phong</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="168"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="193"/>
         <source>Perspective projection</source>
         <translation>Projection en perspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="169"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="194"/>
         <source>Marching-cubes reference (VTK flying edges of the scan)</source>
         <translation>Référence marching cubes (flying edges de VTK sur l’examen)</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="170"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="195"/>
         <source>Shows the isosurface of the trilinear scan, as conventional viewers extract it, for comparison with the BT volume</source>
         <translation>Montre l’isosurface de l’examen interpolé trilinéairement, telle que l’extraient les visionneuses classiques, pour la comparer au volume BT</translation>
     </message>
     <message>
-        <location filename="../app/btview/ControlPanel.cpp" line="282"/>
+        <location filename="../app/btview/ControlPanel.cpp" line="305"/>
         <source>Surface colour</source>
         <translation>Couleur de la surface</translation>
     </message>
@@ -312,58 +317,63 @@ OpenGL : %6</translation>
 <context>
     <name>btview::Converter</name>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="86"/>
+        <location filename="../app/btview/Converter.cpp" line="88"/>
         <source>Converting %1…</source>
         <translation>Conversion de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="87"/>
+        <location filename="../app/btview/Converter.cpp" line="89"/>
         <source>Opening %1…</source>
         <translation>Ouverture de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="136"/>
+        <location filename="../app/btview/Converter.cpp" line="138"/>
         <source>Reading %1</source>
         <translation>Lecture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="163"/>
+        <location filename="../app/btview/Converter.cpp" line="165"/>
         <source>Cropping</source>
         <translation>Recadrage</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="187"/>
+        <location filename="../app/btview/Converter.cpp" line="189"/>
         <source>Reading slice %1 of %2</source>
         <translation>Lecture de la coupe %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="199"/>
+        <location filename="../app/btview/Converter.cpp" line="201"/>
         <source>Reading %1 (%2 %)</source>
         <translation>Lecture de %1 (%2 %)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="177"/>
-        <location filename="../app/btview/Converter.cpp" line="225"/>
+        <location filename="../app/btview/Converter.cpp" line="179"/>
+        <location filename="../app/btview/Converter.cpp" line="227"/>
         <source>Measuring the value range</source>
         <translation>Mesure de la plage des valeurs</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="277"/>
+        <location filename="../app/btview/Converter.cpp" line="261"/>
+        <source>Finding the bricks the isosurfaces need</source>
+        <translation>Recherche des briques nécessaires aux isosurfaces</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/Converter.cpp" line="322"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Conversion avec %1 (%2 sur %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="281"/>
+        <location filename="../app/btview/Converter.cpp" line="326"/>
         <source>Converting with %1</source>
         <translation>Conversion avec %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="293"/>
+        <location filename="../app/btview/Converter.cpp" line="338"/>
         <source>%1: %2 %</source>
         <translation>%1 : %2 %</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="308"/>
+        <location filename="../app/btview/Converter.cpp" line="360"/>
         <source>Uploading to the GPU</source>
         <translation>Transfert vers le GPU</translation>
     </message>
@@ -531,6 +541,7 @@ OpenGL : %6</translation>
     </message>
     <message>
         <location filename="../app/btview/FilterPlan.cpp" line="80"/>
+        <location filename="../app/btview/FilterPlan.cpp" line="110"/>
         <source>%1 × %2 × %3</source>
         <translation>%1 × %2 × %3</translation>
     </message>
@@ -549,6 +560,26 @@ OpenGL : %6</translation>
         <source>The scan (%1 samples) is too large to convert whole with any partition: %2. The partitions: %3. Crop the scan, or open a subset of its slices.</source>
         <translation>L’examen (%1 échantillons) est trop grand pour être converti entier avec une partition quelconque : %2. Les partitions : %3. Recadrez l’examen, ou ouvrez une partie de ses coupes.</translation>
     </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="126"/>
+        <source>%1: %2 on demand</source>
+        <translation>%1 : %2 à la demande</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="136"/>
+        <source>The scan (%1 samples) is too large to convert whole. Converting %2 on demand: %3 % of its bricks, those the isosurfaces at %4 can meet (about %5 on the GPU). Another isovalue converts its bricks when you set it.</source>
+        <translation>Le scan (%1 échantillons) est trop grand pour être converti en entier. Conversion de %2 à la demande : %3 % de ses briques, celles que les isosurfaces à %4 peuvent rencontrer (environ %5 sur le GPU). Une autre isovaleur convertit ses briques quand vous la choisissez.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="142"/>
+        <source>The finer partitions do not fit even on demand: %1.</source>
+        <translation>Les partitions plus fines ne tiennent pas, même à la demande : %1.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/FilterPlan.cpp" line="147"/>
+        <source>The scan (%1 samples) is too large even on demand for the isosurfaces at %2: %3 (this GPU holds %4). Crop the scan, or use fewer isosurfaces.</source>
+        <translation>Le scan (%1 échantillons) est trop grand, même à la demande, pour les isosurfaces à %2 : %3 (ce GPU contient %4). Recadrez le scan, ou utilisez moins d’isosurfaces.</translation>
+    </message>
 </context>
 <context>
     <name>btview::HistogramWidget</name>
@@ -566,229 +597,229 @@ OpenGL : %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="109"/>
+        <location filename="../app/btview/MainWindow.cpp" line="110"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Export du maillage annulé ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="345"/>
+        <location filename="../app/btview/MainWindow.cpp" line="343"/>
         <location filename="../app/btview/MainWindow.cpp" line="550"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="345"/>
+        <location filename="../app/btview/MainWindow.cpp" line="343"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="346"/>
+        <location filename="../app/btview/MainWindow.cpp" line="344"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="347"/>
+        <location filename="../app/btview/MainWindow.cpp" line="345"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="348"/>
+        <location filename="../app/btview/MainWindow.cpp" line="346"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="349"/>
+        <location filename="../app/btview/MainWindow.cpp" line="347"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="350"/>
+        <location filename="../app/btview/MainWindow.cpp" line="348"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="351"/>
+        <location filename="../app/btview/MainWindow.cpp" line="349"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="352"/>
+        <location filename="../app/btview/MainWindow.cpp" line="350"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="351"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="352"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="355"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="356"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="357"/>
+        <location filename="../app/btview/MainWindow.cpp" line="355"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="358"/>
+        <location filename="../app/btview/MainWindow.cpp" line="356"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>Copier la &amp;disposition dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="359"/>
+        <location filename="../app/btview/MainWindow.cpp" line="357"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="358"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Recadrage et é&amp;lagage…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Garder une boîte des échantillons du scan, ou laisser plus de fond hors du GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="363"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="362"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="369"/>
+        <location filename="../app/btview/MainWindow.cpp" line="367"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="370"/>
+        <location filename="../app/btview/MainWindow.cpp" line="368"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="371"/>
+        <location filename="../app/btview/MainWindow.cpp" line="369"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="372"/>
+        <location filename="../app/btview/MainWindow.cpp" line="370"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="373"/>
+        <location filename="../app/btview/MainWindow.cpp" line="371"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="374"/>
+        <location filename="../app/btview/MainWindow.cpp" line="372"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="373"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="376"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="377"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="378"/>
+        <location filename="../app/btview/MainWindow.cpp" line="376"/>
         <source>BTView &amp;User Guide</source>
         <translation>&amp;Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="379"/>
+        <location filename="../app/btview/MainWindow.cpp" line="377"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="380"/>
+        <location filename="../app/btview/MainWindow.cpp" line="378"/>
         <source>Main toolbar</source>
         <translation>Barre d’outils principale</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="382"/>
+        <location filename="../app/btview/MainWindow.cpp" line="380"/>
         <source>Open a scan file (%1)</source>
         <translation>Ouvrir un fichier d’examen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="383"/>
+        <location filename="../app/btview/MainWindow.cpp" line="381"/>
         <source>Open the built-in sample head CT</source>
         <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="384"/>
+        <location filename="../app/btview/MainWindow.cpp" line="382"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="385"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
+        <location filename="../app/btview/MainWindow.cpp" line="383"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="595"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="387"/>
+        <location filename="../app/btview/MainWindow.cpp" line="385"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="413"/>
+        <location filename="../app/btview/MainWindow.cpp" line="411"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
@@ -841,213 +872,233 @@ OpenGL : %6</translation>
         <translation>Image : %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="78"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="79"/>
         <source>%1: no such file or folder</source>
         <translation>%1 : fichier ou dossier introuvable</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="87"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="88"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Recherche de séries DICOM dans %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="92"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="93"/>
         <source>Looking for DICOM series in %1…</source>
         <translation>Recherche de séries DICOM dans %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="122"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="123"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>Recherche DICOM dans %1 annulée</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="131"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="132"/>
         <source>Skipped %1</source>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="183"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="190"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="247"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="254"/>
         <source>Warning: %1</source>
         <translation>Avertissement : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="250"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="257"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="311"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="319"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="400"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="339"/>
+        <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
+        <translation>Converti avec %1 à la demande : %2 briques sur %3, %4 Mio de poids (%5)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="430"/>
+        <source>Converting the bricks for the isovalues %1</source>
+        <translation>Conversion des briques pour les isovaleurs %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="442"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="530"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="580"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="532"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="582"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="595"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="584"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="634"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="587"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="637"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="594"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="644"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="602"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="652"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="610"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="660"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="613"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="663"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="647"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="697"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="653"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="703"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="653"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="703"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="659"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="709"/>
         <source>There is no scan to crop: a .btv file holds a converted volume, not its samples. Open the scan itself.</source>
         <translation>Il n’y a pas de scan à recadrer : un fichier .btv contient un volume converti, pas ses échantillons. Ouvrez le scan lui-même.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="669"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="719"/>
         <source>%1 (cropped to %2 × %3 × %4)</source>
         <translation>%1 (recadré à %2 × %3 × %4)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="674"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="724"/>
         <source>Cropping %1 to the samples %2</source>
         <translation>Recadrage de %1 aux échantillons %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="679"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="729"/>
         <source>Returning to the whole of %1</source>
         <translation>Retour à %1 en entier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="693"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="748"/>
+        <source>on demand</source>
+        <translation>à la demande</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="749"/>
+        <source>This scan&apos;s whole conversion needs %1 of weights; this GPU holds %2. It is converted on demand: only the bricks its isosurfaces can meet.</source>
+        <translation>La conversion entière de ce scan demande %1 de poids ; ce GPU contient %2. Il est converti à la demande : seules les briques que ses isosurfaces peuvent rencontrer.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="764"/>
         <source>Pruning off: every brick is uploaded</source>
         <translation>Élagage désactivé : chaque brique est chargée</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="695"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="766"/>
         <source>Pruning the bricks within %1 of the background</source>
         <translation>Élagage des briques à moins de %1 du fond</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="698"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="769"/>
         <source>Pruning with the automatic epsilon (1 % of the weight range)</source>
         <translation>Élagage avec l’epsilon automatique (1 % de la plage des poids)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="718"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="789"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="737"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="744"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="808"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="815"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="747"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="818"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="734"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="805"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="235"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="242"/>
         <source>%1, about %2 s left</source>
         <translation>%1, encore environ %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="326"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="345"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Converti avec %1 : %2 Mio de poids (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="737"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="808"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="752"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="823"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="755"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="826"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="768"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="839"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="775"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="846"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="776"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="847"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="783"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="854"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -1376,17 +1427,17 @@ OpenGL : %6</translation>
         <translation>Rendu de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="388"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="397"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="391"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="400"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>capture : %1×%2 sort de 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="395"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="404"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>capture : le moteur de rendu s’est arrêté</translation>
     </message>

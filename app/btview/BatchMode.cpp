@@ -143,7 +143,6 @@ int BatchMode::run(const CommandLine &cl) {
 
   ViewConfig config;
   config.phong = cl.phong;
-  config.perspective = cl.perspective;
   config.surfaces = surfaces.empty() ? std::vector<Surface>{Surface{}} : surfaces;
 
   const QColor background = cl.transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);
@@ -154,6 +153,7 @@ int BatchMode::run(const CommandLine &cl) {
     const auto &vol = volumes[static_cast<std::size_t>(i)];
     btv::Camera camera = btv::Camera::standard(*vol, cl.view, cl.azimuth, cl.elevation);
     camera.zoom = cl.zoom;
+    camera.perspective = cl.perspective;
     config.choice = choices[static_cast<std::size_t>(i)];
     config.marchingCubes = std::find(cl.marchingCubesViews.begin(), cl.marchingCubesViews.end(),
                                      i) != cl.marchingCubesViews.end();

@@ -106,6 +106,7 @@ ControlPanel::ControlPanel(QWidget *parent) : QWidget(parent) {
   m_shadingLabel = new QLabel(m_viewBox);
   vf->addRow(m_shadingLabel, m_shading);
   m_perspective = new QCheckBox(m_viewBox);
+  m_perspective->setObjectName(QStringLiteral("perspectiveCheck"));
   vf->addRow(m_perspective);
   m_marchingCubes = new QCheckBox(m_viewBox);
   m_marchingCubes->setObjectName(QStringLiteral("marchingCubesCheck"));
@@ -115,7 +116,10 @@ ControlPanel::ControlPanel(QWidget *parent) : QWidget(parent) {
     emitEdited();
   });
   connect(m_shading, &QComboBox::currentIndexChanged, this, &ControlPanel::emitEdited);
-  connect(m_perspective, &QCheckBox::toggled, this, &ControlPanel::emitEdited);
+  connect(m_perspective, &QCheckBox::toggled, this, [this](bool on) {
+    if (!m_updating)
+      emit projectionEdited(on);
+  });
   layout->addWidget(m_viewBox);
   layout->addStretch(1);
 
@@ -132,8 +136,16 @@ void ControlPanel::fillCombos() {
   for (btv::FilterKind k : btv::kAllFilters)
     m_filter->addItem(FilterChoice::filterName(k), static_cast<int>(k));
   m_partition->clear();
-  for (btv::PartitionKind k : btv::kAllPartitions)
-    m_partition->addItem(FilterChoice::partitionName(k), static_cast<int>(k));
+  for (btv::PartitionKind k : btv::kAllPartitions) {
+    const auto fit = m_partitionFit.find(k);
+    const bool marked = fit != m_partitionFit.end() && !fit->second.first.isEmpty();
+    m_partition->addItem(marked
+                             ? tr("%1 (%2)").arg(FilterChoice::partitionName(k), fit->second.first)
+                             : FilterChoice::partitionName(k),
+                         static_cast<int>(k));
+    if (marked)
+      m_partition->setItemData(m_partition->count() - 1, fit->second.second, Qt::ToolTipRole);
+  }
   m_continuity->clear();
   for (btv::Continuity k : btv::kAllContinuities)
     m_continuity->addItem(FilterChoice::continuityName(k), static_cast<int>(k));
@@ -141,6 +153,19 @@ void ControlPanel::fillCombos() {
   m_partition->setCurrentIndex(std::max(0, p));
   m_continuity->setCurrentIndex(std::max(0, c));
   m_updating = was;
+}
+
+void ControlPanel::setPerspective(bool perspective) {
+  const bool was = m_updating;
+  m_updating = true;
+  m_perspective->setChecked(perspective);
+  m_updating = was;
+}
+
+void ControlPanel::setPartitionFit(
+    const std::map<btv::PartitionKind, std::pair<QString, QString>> &notes) {
+  m_partitionFit = notes;
+  fillCombos();
 }
 
 void ControlPanel::retranslateUi() {
@@ -226,7 +251,6 @@ void ControlPanel::setConfig(const ViewConfig &in) {
     r.color->setStyleSheet(QStringLiteral("background-color: %1").arg(s.color.name()));
   }
   m_shading->setCurrentIndex(config.phong ? 1 : 0);
-  m_perspective->setChecked(config.perspective);
   m_marchingCubes->setChecked(config.marchingCubes);
   m_filterBox->setEnabled(!config.marchingCubes);
   m_updating = false;
@@ -244,7 +268,6 @@ ViewConfig ControlPanel::config() const {
     c.surfaces.push_back(Surface{static_cast<float>(r.value->value()), r.currentColor,
                                  static_cast<float>(r.opacity->value()), r.visible->isChecked()});
   c.phong = m_shading->currentIndex() == 1;
-  c.perspective = m_perspective->isChecked();
   c.marchingCubes = m_marchingCubes->isChecked();
   return c;
 }

@@ -10,7 +10,9 @@
 #include <QWidget>
 
 #include <array>
+#include <map>
 #include <memory>
+#include <utility>
 
 class QCheckBox;
 class QComboBox;
@@ -41,6 +43,11 @@ public:
   void setConfig(const ViewConfig &config);
   [[nodiscard]] ViewConfig config() const;
   void setStats(std::shared_ptr<const ScanStats> stats);
+  /// Shows the active view's projection (its camera's), without emitting projectionEdited.
+  void setPerspective(bool perspective);
+  /// Marks the partitions the current scan does not fit whole: `notes` (by partition, empty for
+  /// one that fits) is shown after its name, `details` in its tooltip.
+  void setPartitionFit(const std::map<btv::PartitionKind, std::pair<QString, QString>> &notes);
   /// Pads a configuration to the panel's four surface rows.
   static ViewConfig withFourSurfaces(ViewConfig config);
 
@@ -49,6 +56,8 @@ public slots:
 
 signals:
   void configEdited(const btview::ViewConfig &config);
+  /// The perspective box was toggled: the projection is the camera's, not the configuration's.
+  void projectionEdited(bool perspective);
   /// The texts changed language (and with them the panel's size hint).
   void retranslated();
 
@@ -73,6 +82,7 @@ private:
   QGroupBox *m_filterBox = nullptr, *m_surfaceBox = nullptr, *m_viewBox = nullptr;
   QLabel *m_filterLabel = nullptr, *m_partitionLabel = nullptr, *m_continuityLabel = nullptr;
   QComboBox *m_filter = nullptr, *m_partition = nullptr, *m_continuity = nullptr;
+  std::map<btv::PartitionKind, std::pair<QString, QString>> m_partitionFit;
   QLabel *m_tradeOff = nullptr;
   HistogramWidget *m_histogram = nullptr;
   std::array<QPushButton *, 3> m_presets{};

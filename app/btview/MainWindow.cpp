@@ -80,6 +80,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   createToolBar();
   createStatusBar();
 
+  connect(m_panel, &ControlPanel::projectionEdited, this, &MainWindow::setPerspective);
   connect(m_panel, &ControlPanel::configEdited, this, [this](const ViewConfig &c) {
     // Dragging an isovalue (histogram marker, spin box) is an interaction: reduced-resolution
     // frames follow it, the full resolution comes once it settles.
@@ -204,11 +205,8 @@ void MainWindow::createActions() {
   for (QAction *a : m_layoutActs)
     layoutGroup->addAction(a);
 
-  make(m_perspectiveAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P), [this](bool on) {
-    ViewConfig c = view(m_active)->config();
-    c.perspective = on;
-    applyConfig(m_active, c);
-  });
+  make(m_perspectiveAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P),
+       [this](bool on) { setPerspective(on); });
   m_perspectiveAct->setCheckable(true);
   m_lightingGroup = new QActionGroup(this);
   make(m_goochAct, QKeySequence(Qt::CTRL | Qt::Key_G), [this] {
@@ -446,9 +444,11 @@ void MainWindow::loadSettings() {
     if (QColor col = QColor::fromString(colors[i]); col.isValid())
       c.surfaces[static_cast<std::size_t>(i)].color = col;
   c.phong = s.value(QStringLiteral("phong"), false).toBool();
-  c.perspective = s.value(QStringLiteral("perspective"), false).toBool();
-  for (ViewWidget *v : m_views)
+  const bool perspective = s.value(QStringLiteral("perspective"), false).toBool();
+  for (ViewWidget *v : m_views) {
     v->setConfig(c);
+    v->setPerspective(perspective);
+  }
   // The other views of a comparison layout: their own filter, reference and lighting.
   for (int i = 1; i < 4; ++i) {
     const QString key = QStringLiteral("views/%1/").arg(i);
@@ -459,8 +459,8 @@ void MainWindow::loadSettings() {
     vc.choice = *f;
     vc.marchingCubes = s.value(key + QStringLiteral("marchingCubes"), false).toBool();
     vc.phong = s.value(key + QStringLiteral("phong"), c.phong).toBool();
-    vc.perspective = s.value(key + QStringLiteral("perspective"), c.perspective).toBool();
     view(i)->setConfig(vc);
+    view(i)->setPerspective(s.value(key + QStringLiteral("perspective"), perspective).toBool());
     m_restored[static_cast<std::size_t>(i)] = true;
   }
   m_panel->setConfig(c);
@@ -482,14 +482,14 @@ void MainWindow::saveSettings() {
     colors << surface.color.name();
   s.setValue(QStringLiteral("colors"), colors);
   s.setValue(QStringLiteral("phong"), c.phong);
-  s.setValue(QStringLiteral("perspective"), c.perspective);
+  s.setValue(QStringLiteral("perspective"), view(0)->perspective());
   for (int i = 1; i < 4; ++i) {
     const QString key = QStringLiteral("views/%1/").arg(i);
     const ViewConfig &vc = view(i)->config();
     s.setValue(key + QStringLiteral("filter"), vc.askedChoice().id());
     s.setValue(key + QStringLiteral("marchingCubes"), vc.marchingCubes);
     s.setValue(key + QStringLiteral("phong"), vc.phong);
-    s.setValue(key + QStringLiteral("perspective"), vc.perspective);
+    s.setValue(key + QStringLiteral("perspective"), view(i)->perspective());
   }
   s.setValue(QStringLiteral("language"), m_language);
 }

@@ -78,6 +78,8 @@ public:
   void applyConfig(int index, const ViewConfig &config);
   void setStandardView(btv::StandardView view);
   void setCamerasLinked(bool linked);
+  /// The active view's projection (and its linked views'): kept in their cameras.
+  void setPerspective(bool perspective);
   /// Plans conversions for at most `bytes` of GPU weights (0: what the driver allows), for a GPU
   /// shared with other programs.
   void setGpuBudget(std::uint64_t bytes) { m_gpuBudget = bytes; }
@@ -176,6 +178,8 @@ private:
   /// Copies the active view, or the whole layout, at the window's size.
   void copyToClipboard(bool wholeLayout);
   void exportMeshDialog();
+  /// Marks in the panel the partitions the scan does not fit whole (they convert on demand).
+  void updatePartitionFit();
   /// File > Crop and Pruning: RegionDialog, then cropScan() and setPruning().
   void regionDialog();
   /// "<scan>_<filter>[_<what>]_<date>.<extension>" in the last folder saved to.

@@ -6,6 +6,7 @@
 
 #include "Compositor.h"
 
+#include "FilterPlan.h"
 #include "MeshExport.h"
 #include "OrientationMarker.h"
 #include "RawDialog.h"
@@ -201,8 +202,8 @@ void MainWindow::applyCommandLine(const CommandLine &cl) {
       c.requested.reset();
     }
     c.phong = cl.phong;
-    c.perspective = cl.perspective;
     m_views[i]->setConfig(c);
+    m_views[i]->setPerspective(cl.perspective);
     m_views[i]->setStandardView(cl.view, cl.azimuth, cl.elevation, cl.zoom);
   }
   if (!cl.surfaces.empty())
@@ -280,6 +281,7 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
     ++m_scanId;
     m_warnings = result.warnings;
     m_panel->setStats(m_stats);
+    updatePartitionFit();
     for (ViewConfig &c : configs)
       c = c.forNewScan();
     if (result.request.source.isBtv()) {
@@ -509,7 +511,8 @@ void MainWindow::setActiveView(int index) {
     view(i)->setActive(m_layout > 1 && i == m_active);
   const ViewConfig &c = view(m_active)->config();
   m_panel->setConfig(c);
-  m_perspectiveAct->setChecked(c.perspective);
+  m_panel->setPerspective(view(m_active)->perspective());
+  m_perspectiveAct->setChecked(view(m_active)->perspective());
   (c.phong ? m_phongAct : m_goochAct)->setChecked(true);
   updateStatus();
 }
@@ -525,7 +528,6 @@ void MainWindow::applyConfig(int index, const ViewConfig &config) {
   v->setConfig(config);
   if (index == m_active) {
     m_panel->setConfig(config);
-    m_perspectiveAct->setChecked(config.perspective);
     (config.phong ? m_phongAct : m_goochAct)->setChecked(true);
   }
   assignVolumes(false, nullptr, {});
@@ -552,6 +554,14 @@ void MainWindow::setStandardView(btv::StandardView sv) {
         v->setStandardView(sv);
         v->setCamera(active->camera());
       }
+}
+
+void MainWindow::setPerspective(bool perspective) {
+  // Linked views share their camera, projection included.
+  for (ViewWidget *v : m_linked ? shownViews() : std::vector<ViewWidget *>{view(m_active)})
+    v->setPerspective(perspective);
+  m_perspectiveAct->setChecked(perspective);
+  m_panel->setPerspective(perspective);
 }
 
 void MainWindow::setCamerasLinked(bool linked) {
@@ -721,6 +731,27 @@ void MainWindow::cropScan(const std::optional<btv::Region> &region) {
   // A crop keeps the surfaces the user set.
   m_pendingSurfaces = view(m_active)->config().surfaces;
   openScan(source, whole);
+}
+
+void MainWindow::updatePartitionFit() {
+  std::map<btv::PartitionKind, std::pair<QString, QString>> notes;
+  if (m_scan) {
+    const std::uint64_t gpu = gpuPlanningBytes(), cpu = btv::availableMemoryBytes();
+    for (btv::PartitionKind k : btv::kAllPartitions) {
+      FilterChoice c = view(m_active)->config().askedChoice();
+      c.partition = k;
+      if (!c.usable())
+        c.continuity = btv::Continuity::C0;
+      const FilterCost cost = FilterPlanner::cost(m_scan->dims, c, gpu, cpu);
+      if (cost.fits())
+        continue;
+      notes[k] = {tr("on demand"),
+                  tr("This scan's whole conversion needs %1 of weights; this GPU holds %2. It is "
+                     "converted on demand: only the bricks its isosurfaces can meet.")
+                      .arg(FilterPlanner::mib(cost.weightBytes), FilterPlanner::mib(gpu))};
+    }
+  }
+  m_panel->setPartitionFit(notes);
 }
 
 void MainWindow::setPruning(const btv::UploadOptions &options) {

@@ -33,12 +33,6 @@ btv::RenderOptions options(const ViewConfig &config, int width, int height,
   return o;
 }
 
-btv::Camera withProjection(const btv::Camera &camera, const ViewConfig &config) {
-  btv::Camera cam = camera;
-  cam.perspective = config.perspective;
-  return cam;
-}
-
 GpuFrame gpuFrame(const btv::RenderedImage &image) {
   return GpuFrame{image.texture, image.fence, image.width, image.height};
 }
@@ -57,7 +51,7 @@ btv::Result<QImage> SceneRender::render(btv::Renderer &renderer, const btv::Came
     return filled(tile.empty() ? width : tile.width, tile.empty() ? height : tile.height,
                   background);
   }
-  auto img = renderer.render(withProjection(camera, config), o);
+  auto img = renderer.render(camera, o);
   if (!img)
     return img.error();
   if (survivors)
@@ -76,7 +70,7 @@ btv::Result<GpuFrame> SceneRender::renderToTexture(btv::Renderer &renderer,
     survivors->clear();
   if (o.surfaces.empty())
     return GpuFrame{0, nullptr, width, height};
-  auto img = renderer.render(withProjection(camera, config), o);
+  auto img = renderer.render(camera, o);
   if (!img)
     return img.error();
   if (survivors)
@@ -119,10 +113,9 @@ btv::Result<QImage> SceneRender::renderMesh(btv::MeshRenderer &meshes, const btv
   if (surfaces.empty()) {
     return filled(width, height, background);
   }
-  auto image =
-      meshes.render(btv::viewMatrices(withProjection(camera, config), volume, width, height),
-                    volume.latticeOffset().cast<float>(), surfaces, width, height, rgba(background),
-                    config.phong);
+  auto image = meshes.render(btv::viewMatrices(camera, volume, width, height),
+                             volume.latticeOffset().cast<float>(), surfaces, width, height,
+                             rgba(background), config.phong);
   if (!image)
     return image.error();
   return toImage(image.value());
@@ -136,10 +129,9 @@ btv::Result<GpuFrame> SceneRender::renderMeshToTexture(btv::MeshRenderer &meshes
   const std::vector<btv::IsoSurface> surfaces = config.renderSurfaces();
   if (surfaces.empty())
     return GpuFrame{0, nullptr, width, height};
-  auto image =
-      meshes.render(btv::viewMatrices(withProjection(camera, config), volume, width, height),
-                    volume.latticeOffset().cast<float>(), surfaces, width, height, rgba(background),
-                    config.phong, true);
+  auto image = meshes.render(btv::viewMatrices(camera, volume, width, height),
+                             volume.latticeOffset().cast<float>(), surfaces, width, height,
+                             rgba(background), config.phong, true);
   if (!image)
     return image.error();
   return gpuFrame(image.value());
@@ -183,8 +175,7 @@ QString SceneRender::describeSurfaces(const ViewConfig &config) {
 
 std::map<QString, QString> SceneRender::metadata(const QString &scan, const ViewConfig &config,
                                                  const btv::Camera &camera) {
-  btv::Camera cam = camera;
-  cam.perspective = config.perspective;
+  const btv::Camera &cam = camera;
   if (config.marchingCubes)
     return {{QStringLiteral("Scan"), scan},
             {QStringLiteral("Filter"), QStringLiteral("marching-cubes")},

@@ -25,7 +25,7 @@ struct Surface {
 };
 
 /// @brief Everything that distinguishes one view of a layout from another, except the camera
-/// (cameras can be linked across views).
+/// and its projection, which live in btv::Camera alone (cameras can be linked across views).
 ///
 /// Usage:
 /// @code
@@ -40,7 +40,6 @@ struct ViewConfig {
   std::optional<FilterChoice> requested;
   std::vector<Surface> surfaces; ///< at most btv::kMaxSurfaces
   bool phong = false;
-  bool perspective = false;
   /// Show VTK's marching-cubes surface of the scan's samples instead of the BT volume's.
   bool marchingCubes = false;
   bool operator==(const ViewConfig &) const = default;

@@ -355,9 +355,18 @@ void ViewWidget::setStandardView(btv::StandardView view, double azimuth, double 
 
 void ViewWidget::resetCamera() {
   if (m_content.volume) {
+    const bool perspective = m_camera.perspective;
     m_camera = btv::Camera::standard(*m_content.volume, m_standard, m_azimuth, m_elevation);
     m_camera.zoom = m_zoom;
+    m_camera.perspective = perspective;
   }
+  invalidate();
+}
+
+void ViewWidget::setPerspective(bool perspective) {
+  if (perspective == m_camera.perspective)
+    return;
+  m_camera.perspective = perspective;
   invalidate();
 }
 

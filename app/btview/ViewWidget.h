@@ -80,6 +80,10 @@ public:
   void setUploadOptions(const btv::UploadOptions &options);
   [[nodiscard]] const btv::UploadOptions &uploadOptions() const { return m_upload; }
   void setCamera(const btv::Camera &camera);
+  /// The projection: part of the camera (btv::Camera::perspective), the one place it is kept;
+  /// resetting the camera keeps it.
+  void setPerspective(bool perspective);
+  [[nodiscard]] bool perspective() const { return m_camera.perspective; }
   [[nodiscard]] const btv::Camera &camera() const { return m_camera; }
   /// Frames the volume from a standard view, turned by azimuth and elevation (degrees) and
   /// magnified by zoom; later resets return to this framing.

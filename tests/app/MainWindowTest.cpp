@@ -1410,6 +1410,12 @@ void MainWindowTest::largeScanConvertsOnDemand() {
   const std::size_t first = v->volume()->coverage->converted;
   QVERIFY(first < v->volume()->coverage->present->size());
   QVERIFY2(w.logText().contains(QStringLiteral("on demand")), qPrintable(w.logText().right(800)));
+  // The panel marks the partitions this scan does not fit whole.
+  auto *partitions = w.controlPanel()->findChild<QComboBox *>(QStringLiteral("partitionCombo"));
+  QVERIFY(partitions);
+  for (int i = 0; i < partitions->count(); ++i)
+    QVERIFY2(partitions->itemText(i).contains(QStringLiteral("on demand")),
+             qPrintable(partitions->itemText(i)));
   QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering(), kTimeout);
   QVERIFY(w.renderWorker()->gpuBytes() <= budget + (8u << 20)); // weights plus tables
 
@@ -1427,6 +1433,73 @@ void MainWindowTest::largeScanConvertsOnDemand() {
                                v->shownConfig().surfaces == v->config().surfaces,
                            kTimeout);
   QVERIFY(v->stats().proxies > 0); // the preview stood in meanwhile
+}
+
+void MainWindowTest::tooSmallGpuBudgetKeepsThePreviousScan() {
+  // A GPU budget that nothing fits, whole or on demand: the message says so with the numbers
+  // before any convolution, and the scan on screen stays, drawn.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  w.openScan(ScanSource{QStringLiteral("sphere:24"), {}, {}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->hasFrame() && !w.view(0)->rendering(), kTimeout);
+  const auto before = w.view(0)->volume();
+  const std::uint64_t id = w.scanId();
+  w.setGpuBudget(64u << 10); // 64 KiB
+  QSignalSpy errors(&w, &MainWindow::errorShown);
+  w.openScan(ScanSource{QStringLiteral("sphere:48"), {}, {}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 2, kTimeout);
+  QCOMPARE(ended.last().first().toBool(), false);
+  QCOMPARE(errors.count(), 1);
+  const QString message = errors.first().first().toString();
+  QVERIFY2(message.contains(QStringLiteral("even on demand")) &&
+               message.contains(QStringLiteral("MiB")) && message.contains(QStringLiteral("48")),
+           qPrintable(message));
+  QVERIFY2(!w.logText().contains(QStringLiteral("Converting with")), qPrintable(w.logText()));
+  QCOMPARE(w.scanId(), id);
+  QCOMPARE(w.view(0)->volume(), before);
+  QVERIFY(w.view(0)->hasFrame());
+  QMessageBox *box = errorBox(&w); // the same words in the dialog
+  QVERIFY(box && box->text().contains(QStringLiteral("even on demand")));
+  box->accept();
+}
+
+void MainWindowTest::projectionLivesInTheCamera() {
+  // The projection is kept once, in the camera: the panel's box and the menu set it, linked
+  // views follow, a camera reset keeps it, and the screenshot's metadata names it.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  w.setLayoutMode(2);
+  w.setCamerasLinked(true);
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  w.openScan(ScanSource{QStringLiteral("sphere:24"), {}, {}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  auto *box = w.controlPanel()->findChild<QCheckBox *>(QStringLiteral("perspectiveCheck"));
+  QVERIFY(box);
+  QVERIFY(!w.view(0)->perspective());
+  box->setChecked(true);
+  QVERIFY(w.view(0)->perspective());
+  QVERIFY(w.view(1)->perspective()); // linked
+  QVERIFY(w.view(0)->camera().perspective);
+  w.view(0)->resetCamera();
+  QVERIFY(w.view(0)->perspective());
+  QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->hasFrame() && !w.view(0)->rendering() &&
+                               w.view(0)->shownCamera().perspective,
+                           kTimeout);
+  std::map<QString, QString> meta;
+  auto shot = w.renderScreenshot(QSize(64, 48), false, false, &meta);
+  QVERIFY(shot);
+  QVERIFY2(meta[QStringLiteral("Camera")].contains(QStringLiteral("projection=perspective")),
+           qPrintable(meta[QStringLiteral("Camera")]));
+  // Unlinked, the other view keeps its own.
+  w.setCamerasLinked(false);
+  w.setPerspective(false);
+  QVERIFY(!w.view(0)->perspective());
+  QVERIFY(w.view(1)->perspective());
+  QVERIFY(!box->isChecked());
 }
 
 void MainWindowTest::memoryStaysWithinBudget() {

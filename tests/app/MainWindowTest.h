@@ -48,6 +48,8 @@ private slots:
   void twoViewsOfOneVolumeUploadOnce();
   void cropAndPruningFromMemory();
   void largeScanConvertsOnDemand();
+  void tooSmallGpuBudgetKeepsThePreviousScan();
+  void projectionLivesInTheCamera();
   void memoryStaysWithinBudget();
   void sharedScansInTurn();
   void fullChestCtOnDemand();
