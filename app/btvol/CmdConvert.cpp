@@ -101,7 +101,7 @@ void addConvert(CLI::App &app, Action &action) {
                   formatBytes(static_cast<double>(v.weightBytes())).c_str(),
                   static_cast<double>(v.weightBytes()) / static_cast<double>(v.voxelCount()));
       if (v.coverage)
-        std::printf("bricks:  %zu of %zu converted (%d^3 voxels), %s stored\n",
+        std::printf("bricks:  %zu of %zu converted (%d^3 voxels), about %s of weights\n",
                     v.coverage->converted, v.coverage->present->size(), v.coverage->brickSize,
                     formatBytes(static_cast<double>(v.residentWeightBytes())).c_str());
       std::printf("time:    read %.3f s, convolve %.3f s (%.3g voxels/s), write %.3f s\n",
