@@ -602,234 +602,234 @@ OpenGL: %6</translation>
         <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="343"/>
-        <location filename="../app/btview/MainWindow.cpp" line="550"/>
+        <location filename="../app/btview/MainWindow.cpp" line="345"/>
+        <location filename="../app/btview/MainWindow.cpp" line="552"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="343"/>
+        <location filename="../app/btview/MainWindow.cpp" line="345"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="344"/>
+        <location filename="../app/btview/MainWindow.cpp" line="346"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="345"/>
+        <location filename="../app/btview/MainWindow.cpp" line="347"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="346"/>
+        <location filename="../app/btview/MainWindow.cpp" line="348"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="347"/>
+        <location filename="../app/btview/MainWindow.cpp" line="349"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="348"/>
+        <location filename="../app/btview/MainWindow.cpp" line="350"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="349"/>
+        <location filename="../app/btview/MainWindow.cpp" line="351"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="350"/>
+        <location filename="../app/btview/MainWindow.cpp" line="352"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="351"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="352"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="355"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="356"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="355"/>
+        <location filename="../app/btview/MainWindow.cpp" line="357"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="356"/>
+        <location filename="../app/btview/MainWindow.cpp" line="358"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="357"/>
+        <location filename="../app/btview/MainWindow.cpp" line="359"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="358"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Zuschneiden und A&amp;usdünnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="362"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Einen Quader der Messwerte behalten oder mehr Hintergrund von der GPU fernhalten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="361"/>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="363"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="363"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="363"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="367"/>
+        <location filename="../app/btview/MainWindow.cpp" line="369"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="368"/>
+        <location filename="../app/btview/MainWindow.cpp" line="370"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="369"/>
+        <location filename="../app/btview/MainWindow.cpp" line="371"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="370"/>
+        <location filename="../app/btview/MainWindow.cpp" line="372"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="371"/>
+        <location filename="../app/btview/MainWindow.cpp" line="373"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="372"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="373"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="374"/>
+        <location filename="../app/btview/MainWindow.cpp" line="376"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="377"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="376"/>
+        <location filename="../app/btview/MainWindow.cpp" line="378"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="377"/>
+        <location filename="../app/btview/MainWindow.cpp" line="379"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="378"/>
+        <location filename="../app/btview/MainWindow.cpp" line="380"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="380"/>
+        <location filename="../app/btview/MainWindow.cpp" line="382"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="381"/>
+        <location filename="../app/btview/MainWindow.cpp" line="383"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="382"/>
+        <location filename="../app/btview/MainWindow.cpp" line="384"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="383"/>
+        <location filename="../app/btview/MainWindow.cpp" line="385"/>
         <location filename="../app/btview/MainWindowActions.cpp" line="595"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="385"/>
+        <location filename="../app/btview/MainWindow.cpp" line="387"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="411"/>
+        <location filename="../app/btview/MainWindow.cpp" line="413"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="548"/>
+        <location filename="../app/btview/MainWindow.cpp" line="550"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="571"/>
+        <location filename="../app/btview/MainWindow.cpp" line="573"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n Importwarnung (alle im Tooltip)</numerusform>
@@ -837,37 +837,42 @@ OpenGL: %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="585"/>
+        <location filename="../app/btview/MainWindow.cpp" line="587"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="598"/>
+        <location filename="../app/btview/MainWindow.cpp" line="600"/>
         <source>The user guide is missing from this build.</source>
         <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="604"/>
+        <location filename="../app/btview/MainWindow.cpp" line="606"/>
         <source>BTView User Guide</source>
         <translation>BTView-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="625"/>
+        <location filename="../app/btview/MainWindow.cpp" line="627"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="627"/>
+        <location filename="../app/btview/MainWindow.cpp" line="631"/>
+        <source>Memory: %1 MiB</source>
+        <translation>Speicher: %1 MiB</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="635"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="628"/>
+        <location filename="../app/btview/MainWindow.cpp" line="636"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="629"/>
+        <location filename="../app/btview/MainWindow.cpp" line="637"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>

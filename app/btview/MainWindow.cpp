@@ -335,7 +335,9 @@ void MainWindow::createStatusBar() {
   m_tetLabel = new QLabel(this);
   m_timeLabel = new QLabel(this);
   m_tetLabel->setObjectName(QStringLiteral("survivorsLabel"));
-  for (QLabel *l : {m_gpuLabel, m_tetLabel, m_timeLabel})
+  m_memoryLabel = new QLabel(this);
+  m_memoryLabel->setObjectName(QStringLiteral("memoryLabel"));
+  for (QLabel *l : {m_gpuLabel, m_memoryLabel, m_tetLabel, m_timeLabel})
     statusBar()->addPermanentWidget(l);
 }
 
@@ -623,6 +625,12 @@ void MainWindow::updateStatus() {
     tets << QLocale().toString(static_cast<qulonglong>(n));
   m_gpuLabel->setText(
       tr("GPU: %1 MiB").arg(QLocale().toString(static_cast<double>(gpu) / (1 << 20), 'f', 1)));
+  // The real figure: the process's resident memory (the scan, its volumes and, on software
+  // OpenGL, the GPU buffers too).
+  m_memoryLabel->setText(
+      tr("Memory: %1 MiB")
+          .arg(QLocale().toString(static_cast<double>(btv::residentMemoryBytes()) / (1 << 20), 'f',
+                                  0)));
   const QString counts = tets.isEmpty() ? QStringLiteral("–") : tets.join(QStringLiteral(" + "));
   m_tetLabel->setText(view(m_active)->config().marchingCubes ? tr("Triangles: %1").arg(counts)
                                                              : tr("Tetrahedra: %1").arg(counts));

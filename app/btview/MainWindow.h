@@ -208,6 +208,7 @@ private:
   QProgressBar *m_progress = nullptr;
   bool m_softwareGlNoted = false;
   QLabel *m_warningLabel = nullptr;
+  QLabel *m_memoryLabel = nullptr;
   QLabel *m_stage = nullptr, *m_gpuLabel = nullptr, *m_tetLabel = nullptr, *m_timeLabel = nullptr;
   QPushButton *m_cancel = nullptr;
 

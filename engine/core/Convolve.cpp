@@ -299,6 +299,15 @@ float paddedSample(const ScalarVolume &scan, const IVec3 &i, const Padding &padd
                  std::clamp(i[2], 0, n[2] - 1));
 }
 
+std::uint64_t residentMemoryBytes() {
+  std::ifstream in("/proc/self/statm");
+  std::uint64_t size = 0, resident = 0;
+  const long pageSize = sysconf(_SC_PAGESIZE);
+  if (!(in >> size >> resident) || pageSize <= 0)
+    return 0;
+  return resident * static_cast<std::uint64_t>(pageSize);
+}
+
 std::uint64_t availableMemoryBytes() {
   std::ifstream in("/proc/meminfo");
   std::string key;

@@ -63,6 +63,9 @@ std::uint64_t estimateConvolutionBytes(const IVec3 &scanDims, const BTVolume &fi
                                        Precision precision);
 /// Physical memory currently available to the process, in bytes (0 if unknown).
 std::uint64_t availableMemoryBytes();
+/// This process's resident memory now (its RSS), in bytes (0 if unknown). On software OpenGL it
+/// includes the GPU buffers.
+std::uint64_t residentMemoryBytes();
 /// Hands memory that was freed back to the system (glibc keeps freed large blocks in its heap
 /// otherwise, so a closed scan would stay in the resident size). Cheap; call after large frees.
 void returnFreedMemory();

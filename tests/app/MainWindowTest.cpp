@@ -1268,6 +1268,12 @@ void MainWindowTest::twoViewsOfOneVolumeUploadOnce() {
   QVERIFY2(
       label->text().contains(QLocale().toString(static_cast<double>(bytes) / (1 << 20), 'f', 1)),
       qPrintable(label->text()));
+  // Beside it, the process's real memory.
+  const auto *memory = w.findChild<QLabel *>(QStringLiteral("memoryLabel"));
+  QVERIFY(memory);
+  QTRY_VERIFY(memory->text().contains(QStringLiteral("MiB")));
+  const double mib = QLocale().toDouble(memory->text().section(QLatin1Char(' '), 1, 1));
+  QVERIFY2(mib > 50.0, qPrintable(memory->text()));
   // A second filter in the other view is a second residency; back to one when it goes.
   ViewConfig other = c;
   other.choice.filter = btv::FilterKind::CatmullRom;
