@@ -11,8 +11,7 @@ BrickRanges brickRanges(const BTVolume &v, int brickSize) {
   BrickRanges r;
   r.brickSize = brickSize;
   const IVec3 n = v.dims();
-  for (int c = 0; c < 3; ++c)
-    r.brickDims[c] = (n[c] + brickSize - 1) / brickSize;
+  r.brickDims = brickGrid(n, brickSize);
   const std::size_t count = static_cast<std::size_t>(r.brickDims.prod());
   r.lo.assign(count, std::numeric_limits<float>::infinity());
   r.hi.assign(count, -std::numeric_limits<float>::infinity());

@@ -16,6 +16,7 @@
 
 #include "core/BTVolume.h"
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -48,6 +49,14 @@ float defaultBackground(const BTVolume &volume, const BrickRanges &ranges);
 /// above that value passes through them. The band includes everything below the background too,
 /// so CT padding outside the field of view (−2000, −3024 HU) is pruned with the air.
 BTVolume::Pruning pruneBackground(const BrickRanges &ranges, float background, float epsilon);
+
+/// Bricks of `brickSize`³ (≥ 1) per axis over `voxels` voxels: at least one, the last one partial.
+inline IVec3 brickGrid(const IVec3 &voxels, int brickSize) {
+  IVec3 g;
+  for (int c = 0; c < 3; ++c)
+    g[c] = std::max(1, (voxels[c] + brickSize - 1) / brickSize);
+  return g;
+}
 
 /// The runs [x0, x1) of storage row (y, z) of a volume `nx` storage voxels wide that the
 /// selected voxel bricks (`bricks`, nonzero, of B³ voxels, `brickDims` per axis, X fastest)

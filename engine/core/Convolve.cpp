@@ -120,10 +120,10 @@ Status copyBricks(const BTVolume &from, BTVolume &to, const std::vector<std::uin
   if (from.dims() != to.dims() || from.partitionKind() != to.partitionKind() ||
       from.precision() != to.precision())
     return makeError("copy bricks: the volumes differ in size, partition or precision");
-  IVec3 brickDims;
-  for (int c = 0; c < 3; ++c)
-    brickDims[c] = std::max(1, (from.dims()[c] + B - 1) / B);
-  if (B < 1 || bricks.size() != static_cast<std::size_t>(brickDims.prod()))
+  if (B < 1)
+    return makeError("copy bricks: brick size " + std::to_string(B) + " is not positive");
+  const IVec3 brickDims = brickGrid(from.dims(), B);
+  if (bricks.size() != static_cast<std::size_t>(brickDims.prod()))
     return makeError("copy bricks: the selection does not match the volume's bricks");
   const IVec3 sd = from.storageDims();
   const auto types = static_cast<std::size_t>(from.partition().pointTypeCount());
@@ -188,8 +188,7 @@ BrickRanges convolutionBounds(const ScalarVolume &scan, const BTVolume &filter, 
   const int B = brickSize;
   BrickRanges r;
   r.brickSize = B;
-  for (int c = 0; c < 3; ++c)
-    r.brickDims[c] = std::max(1, (nv[c] + B - 1) / B);
+  r.brickDims = brickGrid(nv, B);
   // Sample blocks of B³: their largest magnitude, for the tail.
   IVec3 blocks;
   for (int c = 0; c < 3; ++c)
@@ -382,11 +381,10 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
   std::mutex progressMutex;
   const int nx = n[0];
   const int B = options.brickSize;
-  IVec3 brickDims;
-  for (int c = 0; c < 3; ++c)
-    brickDims[c] = std::max(1, (n[c] - 1 + B - 1) / B);
-  if (options.bricks &&
-      (B < 1 || options.bricks->size() != static_cast<std::size_t>(brickDims.prod())))
+  if (options.bricks && B < 1)
+    return makeError("convolve " + name + ": brick size " + std::to_string(B) + " is not positive");
+  const IVec3 brickDims = options.bricks ? brickGrid(n - IVec3::Ones(), B) : IVec3::Ones();
+  if (options.bricks && options.bricks->size() != static_cast<std::size_t>(brickDims.prod()))
     return makeError("convolve " + name + ": the brick selection does not match the scan's " +
                      std::to_string(brickDims.prod()) + " bricks of " + std::to_string(B) + "³");
 #pragma omp parallel

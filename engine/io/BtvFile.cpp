@@ -184,9 +184,8 @@ Status parsePrune(const std::vector<unsigned char> &b, BTVolume::Pruning &pr, co
   if (!ok || brick < 1 || (pr.brickDims.array() < 1).any())
     return makeError("BTV " + name + ": malformed pruning chunk");
   pr.brickSize = brick;
-  for (int i = 0; i < 3; ++i)
-    if (pr.brickDims[i] != (h.dims[i] + brick - 1) / brick)
-      return makeError("BTV " + name + ": pruning brick grid does not match the dims");
+  if (pr.brickDims != brickGrid(h.dims, brick))
+    return makeError("BTV " + name + ": pruning brick grid does not match the dims");
   const std::size_t n =
       static_cast<std::size_t>(pr.brickDims[0]) * pr.brickDims[1] * pr.brickDims[2];
   pr.keep.resize(n);
@@ -205,9 +204,8 @@ Status parseBricks(const std::vector<unsigned char> &b, BTVolume::Coverage &cov,
   bool ok = c.get(brick) && c.get(grid[0]) && c.get(grid[1]) && c.get(grid[2]) && c.get(isos);
   if (!ok || brick < 1 || brick > 16 || isos > 64)
     return makeError("BTV " + name + ": malformed brick chunk");
-  for (int i = 0; i < 3; ++i)
-    if (grid[i] != std::max(1, (h.dims[i] + brick - 1) / brick))
-      return makeError("BTV " + name + ": brick grid does not match the dims");
+  if (grid != brickGrid(h.dims, brick))
+    return makeError("BTV " + name + ": brick grid does not match the dims");
   cov.brickSize = brick;
   cov.isovalues.resize(isos);
   for (float &v : cov.isovalues)
@@ -228,9 +226,7 @@ Status parseBricks(const std::vector<unsigned char> &b, BTVolume::Coverage &cov,
 template <typename F>
 void forEachStoredRun(const BtvHeader &h, const BTVolume::Coverage &cov, F run) {
   const IVec3 sd = h.dims + IVec3::Ones();
-  IVec3 grid;
-  for (int i = 0; i < 3; ++i)
-    grid[i] = std::max(1, (h.dims[i] + cov.brickSize - 1) / cov.brickSize);
+  const IVec3 grid = brickGrid(h.dims, cov.brickSize);
   std::vector<std::pair<int, int>> segments;
   for (int z = 0; z < sd[2]; ++z)
     for (int y = 0; y < sd[1]; ++y) {
@@ -239,6 +235,14 @@ void forEachStoredRun(const BtvHeader &h, const BTVolume::Coverage &cov, F run) 
       for (const auto &[x0, x1] : segments)
         run(row + static_cast<std::uint64_t>(x0), static_cast<std::uint64_t>(x1 - x0));
     }
+}
+
+/// Bytes of the weights an on-demand volume stores: its runs' voxels times `types` times `elem`.
+std::uint64_t storedWeightBytes(const BtvHeader &h, const BTVolume::Coverage &cov,
+                                std::uint64_t types, std::uint64_t elem) {
+  std::uint64_t bytes = 0;
+  forEachStoredRun(h, cov, [&](std::uint64_t, std::uint64_t n) { bytes += n * types * elem; });
+  return bytes;
 }
 
 Status parse(ByteSource &src, const std::string &name, Parsed &out, bool headerOnly,
@@ -270,12 +274,9 @@ Status parse(ByteSource &src, const std::string &name, Parsed &out, bool headerO
       const std::uint64_t elem = out.header.precision == Precision::Float16 ? 2 : 4;
       const std::uint64_t types =
           static_cast<std::uint64_t>(Partition::get(out.header.partition).pointTypeCount());
-      std::uint64_t bytes = out.header.weightCount * elem;
-      if (out.coverage) {
-        bytes = 0;
-        forEachStoredRun(out.header, *out.coverage,
-                         [&](std::uint64_t, std::uint64_t n) { bytes += n * types * elem; });
-      }
+      const std::uint64_t bytes = out.coverage
+                                      ? storedWeightBytes(out.header, *out.coverage, types, elem)
+                                      : out.header.weightCount * elem;
       if (len != bytes)
         return makeError("BTV " + name + ": weight chunk has " + std::to_string(len) +
                          " bytes, the header implies " + std::to_string(bytes));
@@ -446,9 +447,9 @@ Status writeBtv(const BTVolume &v, const std::string &path) {
       const auto &cov = *v.coverage;
       w.begin("BRIK");
       w.put(static_cast<std::int32_t>(cov.brickSize));
+      const IVec3 grid = brickGrid(v.dims(), cov.brickSize);
       for (int i = 0; i < 3; ++i)
-        w.put(static_cast<std::int32_t>(
-            std::max(1, (v.dims()[i] + cov.brickSize - 1) / cov.brickSize)));
+        w.put(static_cast<std::int32_t>(grid[i]));
       w.put(static_cast<std::uint32_t>(cov.isovalues.size()));
       for (float iso : cov.isovalues)
         w.put(iso);
@@ -461,9 +462,7 @@ Status writeBtv(const BTVolume &v, const std::string &path) {
       const auto *base = v.precision() == Precision::Float16
                              ? reinterpret_cast<const unsigned char *>(v.weights16().data())
                              : reinterpret_cast<const unsigned char *>(v.weights32().data());
-      std::uint64_t bytes = 0;
-      forEachStoredRun(h, cov, [&](std::uint64_t, std::uint64_t n) { bytes += n * types * elem; });
-      w.beginStream("WGHT", bytes);
+      w.beginStream("WGHT", storedWeightBytes(h, cov, types, elem));
       forEachStoredRun(h, cov, [&](std::uint64_t first, std::uint64_t n) {
         w.stream(base + first * types * elem, n * types * elem);
       });
