@@ -809,7 +809,7 @@ OpenGL: %6</translation>
     </message>
     <message>
         <location filename="../app/btview/MainWindow.cpp" line="385"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="595"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="590"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
@@ -877,233 +877,233 @@ OpenGL: %6</translation>
         <translation>Bild: %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="79"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="74"/>
         <source>%1: no such file or folder</source>
         <translation>%1: Datei oder Ordner nicht gefunden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="88"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="83"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Suche DICOM-Serien in %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="93"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="88"/>
         <source>Looking for DICOM series in %1…</source>
         <translation>Suche DICOM-Serien in %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="123"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="118"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>DICOM-Suche in %1 abgebrochen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="132"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="127"/>
         <source>Skipped %1</source>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="190"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="185"/>
         <source>Opening %1</source>
         <translation>Öffne %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="254"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="249"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="257"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="252"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="319"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="314"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="339"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="334"/>
         <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
         <translation>Mit %1 bei Bedarf umgewandelt: %2 von %3 Blöcken, %4 MiB Gewichte (%5)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="430"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="425"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Die Blöcke für die Isowerte %1 werden umgewandelt</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="442"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="437"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="580"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="575"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="582"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="577"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="595"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="590"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="634"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="629"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="637"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="632"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="644"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="639"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="652"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="647"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="660"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="655"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="663"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="658"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="697"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="692"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="703"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="698"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="703"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="698"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="709"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="17"/>
         <source>There is no scan to crop: a .btv file holds a converted volume, not its samples. Open the scan itself.</source>
         <translation>Es gibt keinen Scan zum Zuschneiden: Eine .btv-Datei enthält ein konvertiertes Volumen, nicht seine Messwerte. Öffnen Sie den Scan selbst.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="719"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="27"/>
         <source>%1 (cropped to %2 × %3 × %4)</source>
         <translation>%1 (zugeschnitten auf %2 × %3 × %4)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="724"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="32"/>
         <source>Cropping %1 to the samples %2</source>
         <translation>%1 wird auf die Messwerte %2 zugeschnitten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="729"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="37"/>
         <source>Returning to the whole of %1</source>
         <translation>Zurück zum ganzen %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="748"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="56"/>
         <source>on demand</source>
         <translation>bei Bedarf</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="749"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="57"/>
         <source>This scan&apos;s whole conversion needs %1 of weights; this GPU holds %2. It is converted on demand: only the bricks its isosurfaces can meet.</source>
         <translation>Die ganze Umwandlung dieses Scans braucht %1 an Gewichten; diese GPU fasst %2. Er wird bei Bedarf umgewandelt: nur die Blöcke, die seine Isoflächen treffen können.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="764"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="72"/>
         <source>Pruning off: every brick is uploaded</source>
         <translation>Ausdünnen aus: jeder Block wird hochgeladen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="766"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="74"/>
         <source>Pruning the bricks within %1 of the background</source>
         <translation>Blöcke innerhalb von %1 um den Hintergrund werden ausgelassen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="769"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="77"/>
         <source>Pruning with the automatic epsilon (1 % of the weight range)</source>
         <translation>Ausdünnen mit automatischem Epsilon (1 % des Gewichtsbereichs)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="789"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="705"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="808"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="815"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="724"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="731"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="818"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="734"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="805"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="721"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="242"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="237"/>
         <source>%1, about %2 s left</source>
         <translation>%1, noch etwa %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="345"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="340"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="808"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="724"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="823"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="739"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="826"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="742"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="839"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="755"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="846"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="762"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="847"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="763"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="854"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="770"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>

@@ -809,7 +809,7 @@ OpenGL : %6</translation>
     </message>
     <message>
         <location filename="../app/btview/MainWindow.cpp" line="385"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="595"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="590"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
@@ -877,233 +877,233 @@ OpenGL : %6</translation>
         <translation>Image : %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="79"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="74"/>
         <source>%1: no such file or folder</source>
         <translation>%1 : fichier ou dossier introuvable</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="88"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="83"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Recherche de séries DICOM dans %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="93"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="88"/>
         <source>Looking for DICOM series in %1…</source>
         <translation>Recherche de séries DICOM dans %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="123"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="118"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>Recherche DICOM dans %1 annulée</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="132"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="127"/>
         <source>Skipped %1</source>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="190"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="185"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="254"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="249"/>
         <source>Warning: %1</source>
         <translation>Avertissement : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="257"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="252"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="319"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="314"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="339"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="334"/>
         <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
         <translation>Converti avec %1 à la demande : %2 briques sur %3, %4 Mio de poids (%5)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="430"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="425"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Conversion des briques pour les isovaleurs %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="442"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="437"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="580"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="575"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="582"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="577"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="595"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="590"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="634"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="629"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="637"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="632"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="644"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="639"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="652"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="647"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="660"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="655"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="663"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="658"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="697"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="692"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="703"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="698"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="703"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="698"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="709"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="17"/>
         <source>There is no scan to crop: a .btv file holds a converted volume, not its samples. Open the scan itself.</source>
         <translation>Il n’y a pas de scan à recadrer : un fichier .btv contient un volume converti, pas ses échantillons. Ouvrez le scan lui-même.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="719"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="27"/>
         <source>%1 (cropped to %2 × %3 × %4)</source>
         <translation>%1 (recadré à %2 × %3 × %4)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="724"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="32"/>
         <source>Cropping %1 to the samples %2</source>
         <translation>Recadrage de %1 aux échantillons %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="729"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="37"/>
         <source>Returning to the whole of %1</source>
         <translation>Retour à %1 en entier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="748"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="56"/>
         <source>on demand</source>
         <translation>à la demande</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="749"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="57"/>
         <source>This scan&apos;s whole conversion needs %1 of weights; this GPU holds %2. It is converted on demand: only the bricks its isosurfaces can meet.</source>
         <translation>La conversion entière de ce scan demande %1 de poids ; ce GPU contient %2. Il est converti à la demande : seules les briques que ses isosurfaces peuvent rencontrer.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="764"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="72"/>
         <source>Pruning off: every brick is uploaded</source>
         <translation>Élagage désactivé : chaque brique est chargée</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="766"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="74"/>
         <source>Pruning the bricks within %1 of the background</source>
         <translation>Élagage des briques à moins de %1 du fond</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="769"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="77"/>
         <source>Pruning with the automatic epsilon (1 % of the weight range)</source>
         <translation>Élagage avec l’epsilon automatique (1 % de la plage des poids)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="789"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="705"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="808"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="815"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="724"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="731"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="818"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="734"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="805"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="721"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="242"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="237"/>
         <source>%1, about %2 s left</source>
         <translation>%1, encore environ %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="345"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="340"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Converti avec %1 : %2 Mio de poids (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="808"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="724"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="823"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="739"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="826"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="742"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="839"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="755"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="846"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="762"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="847"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="763"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="854"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="770"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
