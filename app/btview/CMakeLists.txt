@@ -32,7 +32,7 @@ add_library(btview_lib STATIC
   ViewWidget.cpp
 )
 target_include_directories(btview_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(btview_lib PUBLIC btv_render btv_scene btv_mesh
+target_link_libraries(btview_lib PUBLIC btv_view btv_render btv_scene btv_mesh
   Qt6::Widgets
   Qt6::OpenGL
   Qt6::OpenGLWidgets

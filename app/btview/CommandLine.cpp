@@ -36,13 +36,14 @@ std::optional<Surface> CommandLine::parseIso(const QString &text) {
   Surface s;
   s.value = spec->value;
   s.opacity = spec->opacity;
-  s.color = SurfacePresets::kBoneColor;
+  s.color = toColor(SurfacePresets::kBoneColor);
   if (!spec->color.empty()) {
     const auto preset = btv::presetColor(spec->color);
-    s.color = preset ? QColor((*preset)[0], (*preset)[1], (*preset)[2])
-                     : QColor::fromString(QString::fromStdString(spec->color));
-    if (!s.color.isValid())
+    const QColor c = preset ? QColor((*preset)[0], (*preset)[1], (*preset)[2])
+                            : QColor::fromString(QString::fromStdString(spec->color));
+    if (!c.isValid())
       return std::nullopt;
+    s.color = toColor(c);
   }
   return s;
 }

@@ -24,7 +24,7 @@ QRect Compositor::tile(int index, int views, QSize size) {
 QString Compositor::caption(const ViewConfig &config) {
   return config.marchingCubes ? QCoreApplication::translate("btview::Compositor",
                                                             "Marching cubes (VTK flying edges)")
-                              : config.choice.caption();
+                              : FilterChoice(config.choice).caption();
 }
 
 QImage Compositor::compose(QSize size, const QColor &background,
@@ -64,7 +64,7 @@ Compositor::metadata(const QString &scan, const std::vector<ComposedView> &views
   if (views.size() > 1) {
     QStringList ids;
     for (const ComposedView &v : views)
-      ids << (v.config.marchingCubes ? QStringLiteral("marching-cubes") : v.config.choice.id());
+      ids << (v.config.marchingCubes ? QStringLiteral("marching-cubes") : FilterChoice(v.config.choice).id());
     text[QStringLiteral("Layout")] =
         views.size() == 2 ? QStringLiteral("1x2") : QStringLiteral("2x2");
     text[QStringLiteral("Filters")] = ids.join(QLatin1Char(','));

@@ -228,7 +228,7 @@ ViewConfig ControlPanel::withFourSurfaces(ViewConfig config) {
   while (config.surfaces.size() < 4) {
     Surface s;
     s.visible = false;
-    s.color = SurfacePresets::extraColor(static_cast<int>(config.surfaces.size()));
+    s.color = toColor(SurfacePresets::extraColor(static_cast<int>(config.surfaces.size())));
     config.surfaces.push_back(s);
   }
   config.surfaces.resize(4);
@@ -247,8 +247,8 @@ void ControlPanel::setConfig(const ViewConfig &in) {
     r.visible->setChecked(s.visible);
     r.value->setValue(s.value);
     r.opacity->setValue(s.opacity);
-    r.currentColor = s.color;
-    r.color->setStyleSheet(QStringLiteral("background-color: %1").arg(s.color.name()));
+    r.currentColor = toQColor(s.color);
+    r.color->setStyleSheet(QStringLiteral("background-color: %1").arg(r.currentColor.name()));
   }
   m_shading->setCurrentIndex(config.phong ? 1 : 0);
   m_marchingCubes->setChecked(config.marchingCubes);
@@ -265,7 +265,7 @@ ViewConfig ControlPanel::config() const {
   c.choice.partition = static_cast<btv::PartitionKind>(m_partition->currentData().toInt());
   c.choice.continuity = static_cast<btv::Continuity>(m_continuity->currentData().toInt());
   for (const Row &r : m_rows)
-    c.surfaces.push_back(Surface{static_cast<float>(r.value->value()), r.currentColor,
+    c.surfaces.push_back(Surface{static_cast<float>(r.value->value()), toColor(r.currentColor),
                                  static_cast<float>(r.opacity->value()), r.visible->isChecked()});
   c.phong = m_shading->currentIndex() == 1;
   c.marchingCubes = m_marchingCubes->isChecked();

@@ -21,18 +21,19 @@ namespace btview {
 ///   auto c = FilterChoice::parse("catmull-rom:face-divided:c1-soft");
 ///   if (c) label->setText(FilterChoice::filterTradeOff(c->filter));
 /// @endcode
-struct FilterChoice {
+struct FilterChoice : btv::FilterSpec {
   Q_DECLARE_TR_FUNCTIONS(btview::FilterChoice)
 
 public:
-  btv::FilterKind filter = btv::FilterKind::BSpline;
-  btv::PartitionKind partition = btv::PartitionKind::FaceCentered;
-  btv::Continuity continuity = btv::Continuity::C0;
+  FilterChoice() = default;
+  FilterChoice(const btv::FilterSpec &spec) : btv::FilterSpec(spec) {} // NOLINT: a view of it
+  FilterChoice(btv::FilterKind f, btv::PartitionKind p, btv::Continuity c)
+      : btv::FilterSpec{f, p, c} {}
 
   bool operator==(const FilterChoice &) const = default;
 
   /// The engine's spec of the same triple (what the pipeline converts with).
-  [[nodiscard]] btv::FilterSpec spec() const { return {filter, partition, continuity}; }
+  [[nodiscard]] btv::FilterSpec spec() const { return *this; }
 
   /// "bspline:face-centered:c0", the form parse() accepts.
   [[nodiscard]] QString id() const;

@@ -74,7 +74,7 @@ void HistogramWidget::paintEvent(QPaintEvent *) {
   for (std::size_t i = 0; i < m_surfaces.size(); ++i) {
     const Surface &s = m_surfaces[i];
     const double x = xOf(s.value);
-    p.setPen(QPen(s.visible ? s.color : palette().mid().color(), s.visible ? 3 : 1,
+    p.setPen(QPen(s.visible ? toQColor(s.color) : palette().mid().color(), s.visible ? 3 : 1,
                   s.visible ? Qt::SolidLine : Qt::DashLine));
     p.drawLine(QPointF(x, r.top()), QPointF(x, r.bottom()));
     p.drawText(QRectF(x - 10, r.top(), 20, 14), Qt::AlignCenter, QString::number(i + 1));

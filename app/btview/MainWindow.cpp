@@ -444,7 +444,7 @@ void MainWindow::loadSettings() {
   const QStringList colors = s.value(QStringLiteral("colors")).toStringList();
   for (int i = 0; i < colors.size() && i < 4; ++i)
     if (QColor col = QColor::fromString(colors[i]); col.isValid())
-      c.surfaces[static_cast<std::size_t>(i)].color = col;
+      c.surfaces[static_cast<std::size_t>(i)].color = toColor(col);
   c.phong = s.value(QStringLiteral("phong"), false).toBool();
   const bool perspective = s.value(QStringLiteral("perspective"), false).toBool();
   for (ViewWidget *v : m_views) {
@@ -478,17 +478,17 @@ void MainWindow::saveSettings() {
   s.setValue(QStringLiteral("layout"), m_layout);
   s.setValue(QStringLiteral("linkCameras"), m_linked);
   const ViewConfig &c = view(0)->config();
-  s.setValue(QStringLiteral("filter"), c.askedChoice().id());
+  s.setValue(QStringLiteral("filter"), FilterChoice(c.askedChoice()).id());
   QStringList colors;
   for (const Surface &surface : c.surfaces)
-    colors << surface.color.name();
+    colors << toQColor(surface.color).name();
   s.setValue(QStringLiteral("colors"), colors);
   s.setValue(QStringLiteral("phong"), c.phong);
   s.setValue(QStringLiteral("perspective"), view(0)->perspective());
   for (int i = 1; i < 4; ++i) {
     const QString key = QStringLiteral("views/%1/").arg(i);
     const ViewConfig &vc = view(i)->config();
-    s.setValue(key + QStringLiteral("filter"), vc.askedChoice().id());
+    s.setValue(key + QStringLiteral("filter"), FilterChoice(vc.askedChoice()).id());
     s.setValue(key + QStringLiteral("marchingCubes"), vc.marchingCubes);
     s.setValue(key + QStringLiteral("phong"), vc.phong);
     s.setValue(key + QStringLiteral("perspective"), view(i)->perspective());

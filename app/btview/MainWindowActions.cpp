@@ -362,7 +362,7 @@ void MainWindow::assignVolumes(
     const bool shown = static_cast<int>(i) < m_layout;
     // A conversion just made is used directly: the cache may already have evicted it.
     std::shared_ptr<const btv::BTVolume> vol;
-    if (auto it = converted.find(c.choice.id()); it != converted.end())
+    if (auto it = converted.find(FilterChoice(c.choice).id()); it != converted.end())
       vol = it->second;
     else
       vol = m_cache.find(keyFor(c.choice));

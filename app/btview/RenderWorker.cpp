@@ -91,14 +91,13 @@ public:
     FrameResult out;
     out.client = q.client;
     out.identity = q.identity;
-    out.camera = q.camera;
-    out.config = q.config;
+    out.view = q.view;
     out.proxy = q.proxy;
     out.serial = q.serial;
     out.scale = q.scale;
     QElapsedTimer clock;
     clock.start();
-    const bool mesh = q.config.marchingCubes || q.proxy;
+    const bool mesh = q.view.settings.marchingCubes || q.proxy;
     // What the view shows now: the previous volume of this view leaves the GPU first, unless
     // another view still shows it.
     m_shows[q.client] = q.volume;
@@ -144,15 +143,15 @@ private:
     // the others).
     btv::UploadOptions upload = q.upload;
     if (q.volume && q.volume->coverage)
-      for (const btv::IsoSurface &s : q.config.renderSurfaces())
+      for (const btv::IsoSurface &s : q.view.settings.renderSurfaces())
         if (q.volume->coverage->covers(s.value))
           upload.activeFor.push_back(s.value);
-    auto renderer = m_gpu.acquire(q.volume, q.config.lowestValue(), upload);
+    auto renderer = m_gpu.acquire(q.volume, q.view.settings.lowestValue(), upload);
     if (!renderer)
       return renderer.error();
     if (!readback) {
-      auto frame = SceneRender::renderToTexture(*renderer.value(), q.camera, q.config, q.width,
-                                                q.height, q.background, &out.survivors);
+      auto frame = SceneRender::renderToTexture(*renderer.value(), q.view.camera, q.view.settings,
+                                                q.width, q.height, q.background, &out.survivors);
       if (!frame)
         return frame.error();
       out.frame = frame.value();
@@ -162,8 +161,9 @@ private:
     sink.cancel = q.cancel.get();
     if (q.progress)
       sink.onProgress = [p = q.progress](double f) { *p = f; };
-    auto image = SceneRender::renderTiled(*renderer.value(), q.camera, q.config, q.width, q.height,
-                                          q.background, q.maxTile, &out.survivors, sink);
+    auto image =
+        SceneRender::renderTiled(*renderer.value(), q.view.camera, q.view.settings, q.width,
+                                 q.height, q.background, q.maxTile, &out.survivors, sink);
     if (!image)
       return image.error();
     out.image = std::move(image).value();
@@ -182,7 +182,7 @@ private:
       m_meshRenderer = std::move(r).value();
       m_meshSlots = 0;
     }
-    const std::vector<btv::IsoSurface> surfaces = q.config.renderSurfaces();
+    const std::vector<btv::IsoSurface> surfaces = q.view.settings.renderSurfaces();
     if (m_meshScan.lock() != q.scan)
       m_meshSlots = 0;
     m_meshScan = q.scan;
@@ -199,15 +199,16 @@ private:
     }
     m_meshSlots = std::max(m_meshSlots, static_cast<int>(surfaces.size()));
     if (!readback) {
-      auto frame = SceneRender::renderMeshToTexture(*m_meshRenderer, *q.volume, q.camera, q.config,
-                                                    q.width, q.height, q.background);
+      auto frame =
+          SceneRender::renderMeshToTexture(*m_meshRenderer, *q.volume, q.view.camera,
+                                           q.view.settings, q.width, q.height, q.background);
       if (!frame)
         return frame.error();
       out.frame = frame.value();
       return btv::Ok{};
     }
-    auto image = SceneRender::renderMesh(*m_meshRenderer, *q.volume, q.camera, q.config, q.width,
-                                         q.height, q.background);
+    auto image = SceneRender::renderMesh(*m_meshRenderer, *q.volume, q.view.camera, q.view.settings,
+                                         q.width, q.height, q.background);
     if (!image)
       return image.error();
     out.image = std::move(image).value();
@@ -313,15 +314,16 @@ void RenderWorker::renderNext() {
   // An on-demand volume draws only the isovalues it was converted for. While the window
   // converts the bricks of another one, the preview stands in, marked as such.
   bool awaitingBricks = false;
-  if (!request->proxy && !request->config.marchingCubes && request->volume &&
+  if (!request->proxy && !request->view.settings.marchingCubes && request->volume &&
       request->volume->coverage && request->scan)
-    for (const btv::IsoSurface &s : request->config.renderSurfaces())
+    for (const btv::IsoSurface &s : request->view.settings.renderSurfaces())
       awaitingBricks = awaitingBricks || !request->volume->coverage->covers(s.value);
   if (awaitingBricks) {
     request->proxy = true;
     request->previewFirst = false;
   }
-  if (request->previewFirst && !request->proxy && !request->config.marchingCubes && request->scan) {
+  if (request->previewFirst && !request->proxy && !request->view.settings.marchingCubes &&
+      request->scan) {
     // The preview now (a flying-edges mesh draws in a fraction of the exact frame's time), then
     // the exact frame, unless the view has asked for something newer meanwhile.
     FrameRequest preview = *request;

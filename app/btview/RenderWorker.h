@@ -56,10 +56,9 @@ struct FrameRequest {
   /// views show it, for as long as one of them does.
   std::shared_ptr<const btv::BTVolume> volume;
   std::shared_ptr<const btv::ScalarVolume> scan; ///< for the marching-cubes reference
-  ViewConfig config;
+  btv::ViewState view;                           ///< the settings and the camera to render with
   /// How the volume is uploaded (the window's pruning): a change uploads it again.
   btv::UploadOptions upload;
-  btv::Camera camera;
   int width = 1, height = 1;
   QColor background{0, 0, 0};
   /// Images larger than this many pixels a side are rendered in tiles (bounded G-buffers).
@@ -81,8 +80,8 @@ struct FrameRequest {
 struct FrameResult {
   int client = 0;
   FrameIdentity identity; ///< what the frame shows, copied from its request
-  btv::Camera camera;     ///< the pose it was rendered in (the orientation letters follow it)
-  ViewConfig config;      ///< the surfaces it was rendered with
+  /// The settings and the pose it was rendered with (the orientation letters follow the pose).
+  btv::ViewState view;
   bool proxy = false;
   bool exactFollows = false; ///< a preview whose exact frame is being rendered now
   std::uint64_t serial = 0;

@@ -168,7 +168,7 @@ QString SceneRender::describeSurfaces(const ViewConfig &config) {
     if (s.visible)
       parts << QStringLiteral("%1:%2:%3")
                    .arg(static_cast<double>(s.value), 0, 'g', 6)
-                   .arg(s.color.name())
+                   .arg(toQColor(s.color).name())
                    .arg(static_cast<double>(s.opacity), 0, 'g', 3);
   return parts.join(QLatin1Char(' '));
 }

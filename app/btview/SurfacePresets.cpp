@@ -34,8 +34,8 @@ float SurfacePresets::boneValue(const ScanStats &stats) {
 }
 
 std::vector<Surface> SurfacePresets::make(Preset preset, const ScanStats &stats) {
-  const Surface skin{skinValue(stats), kSkinColor, 1.0f, true};
-  const Surface bone{boneValue(stats), kBoneColor, 1.0f, true};
+  const Surface skin{skinValue(stats), toColor(kSkinColor), 1.0f, true};
+  const Surface bone{boneValue(stats), toColor(kBoneColor), 1.0f, true};
   switch (preset) {
   case Skin:
     return {skin};

@@ -66,7 +66,7 @@ FrameIdentity ViewWidget::identity() const {
   id.scanName = m_content.scanName;
   id.volumeGeneration = m_volumeGeneration;
   id.choice = m_content.choice;
-  id.marchingCubes = m_config.marchingCubes;
+  id.marchingCubes = m_state.settings.marchingCubes;
   return id;
 }
 
@@ -76,9 +76,8 @@ FrameRequest ViewWidget::request(int width, int height, const QColor &background
   q.client = m_client;
   q.volume = m_content.volume;
   q.scan = m_content.scan;
-  q.config = m_config;
+  q.view = m_state;
   q.upload = m_upload;
-  q.camera = m_camera;
   q.width = width;
   q.height = height;
   q.background = background;
@@ -96,8 +95,8 @@ void ViewWidget::invalidate() {
   // by scaling the resolution with the square root of the time ratio (pixels scale with its
   // square), down to a quarter.
   constexpr double kInteractiveMs = 40.0;
-  const bool proxy =
-      m_interacting && m_fullFrameMs > kProxyAboveMs && m_content.scan && !m_config.marchingCubes;
+  const bool proxy = m_interacting && m_fullFrameMs > kProxyAboveMs && m_content.scan &&
+                     !m_state.settings.marchingCubes;
   const double frameMs = proxy ? m_proxyFrameMs : m_fullFrameMs;
   double scale = 1.0;
   if (m_interacting && frameMs > kInteractiveMs)
@@ -239,7 +238,7 @@ void ViewWidget::paintOverlay() {
       m_caption.isEmpty() ? 0 : painter.fontMetrics().height() * (m_caption.count('\n') + 1) + 4;
   // The letters follow the pose of the frame on screen, not the camera it is moving to.
   if (drawn)
-    OrientationMarker::paint(painter, rect(), m_shown.camera, captionHeight);
+    OrientationMarker::paint(painter, rect(), m_shown.view.camera, captionHeight);
   painter.setPen(QColor(220, 220, 220));
   if (!m_caption.isEmpty())
     painter.drawText(rect().adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop, m_caption);
@@ -251,7 +250,7 @@ void ViewWidget::paintOverlay() {
     if (m_shown.proxy)
       badges << (m_shown.exactFollows ? tr("Preview (flying edges); the exact image follows")
                                       : tr("Preview (flying edges); exact image when you let go"));
-    if (!(m_shown.config.surfaces == m_config.surfaces) || m_serial != m_shownSerial)
+    if (!(m_shown.view.settings.surfaces == m_state.settings.surfaces) || m_serial != m_shownSerial)
       badges << tr("Updating…");
     if (!badges.isEmpty()) {
       painter.setPen(QColor(255, 210, 120));
@@ -304,7 +303,7 @@ void ViewWidget::setContent(ViewContent content, const ViewConfig &config, bool 
   if (other)
     ++m_volumeGeneration;
   m_content = std::move(content);
-  m_config = config;
+  m_state.settings = config;
   if (other) {
     // Nothing of what the view showed before stays on screen.
     dropImage();
@@ -314,7 +313,7 @@ void ViewWidget::setContent(ViewContent content, const ViewConfig &config, bool 
     // its exact frame after it.
     const bool slow = m_fullFrameMs > kProxyAboveMs ||
                       (m_fullFrameMs == 0.0 && m_worker && m_worker->softwareRendering());
-    m_previewFirst = slow && m_content.scan && !m_config.marchingCubes;
+    m_previewFirst = slow && m_content.scan && !m_state.settings.marchingCubes;
   }
   if (m_content.volume && (reset || first)) {
     resetCamera(); // also queues the frame
@@ -324,11 +323,11 @@ void ViewWidget::setContent(ViewContent content, const ViewConfig &config, bool 
 }
 
 void ViewWidget::setConfig(const ViewConfig &config) {
-  if (config == m_config)
+  if (config == m_state.settings)
     return;
-  if (config.marchingCubes != m_config.marchingCubes)
+  if (config.marchingCubes != m_state.settings.marchingCubes)
     dropImage(); // the other kind of view: its frame is not this one's
-  m_config = config;
+  m_state.settings = config;
   invalidate();
 }
 
@@ -340,33 +339,26 @@ void ViewWidget::setUploadOptions(const btv::UploadOptions &options) {
 }
 
 void ViewWidget::setCamera(const btv::Camera &camera) {
-  m_camera = camera;
+  m_state.camera = camera;
   invalidate();
 }
 
 void ViewWidget::setStandardView(btv::StandardView view, double azimuth, double elevation,
                                  double zoom) {
-  m_standard = view;
-  m_azimuth = azimuth;
-  m_elevation = elevation;
-  m_zoom = zoom;
+  m_state.home = btv::CameraHome{view, azimuth, elevation, zoom};
   resetCamera();
 }
 
 void ViewWidget::resetCamera() {
-  if (m_content.volume) {
-    const bool perspective = m_camera.perspective;
-    m_camera = btv::Camera::standard(*m_content.volume, m_standard, m_azimuth, m_elevation);
-    m_camera.zoom = m_zoom;
-    m_camera.perspective = perspective;
-  }
+  if (m_content.volume)
+    m_state.resetCamera(*m_content.volume);
   invalidate();
 }
 
 void ViewWidget::setPerspective(bool perspective) {
-  if (perspective == m_camera.perspective)
+  if (perspective == m_state.camera.perspective)
     return;
-  m_camera.perspective = perspective;
+  m_state.camera.perspective = perspective;
   invalidate();
 }
 
@@ -420,11 +412,9 @@ void ViewWidget::mouseMoveEvent(QMouseEvent *event) {
       (event->buttons() & (Qt::RightButton | Qt::MiddleButton)) ||
       ((event->buttons() & Qt::LeftButton) && (event->modifiers() & Qt::ShiftModifier));
   if (pan) {
-    m_camera.pan(d.x(), d.y(), height());
+    m_state.drag(btv::Manipulator::Pan, d.x(), d.y(), height());
   } else if (event->buttons() & Qt::LeftButton) {
-    // Turntable: horizontal motion turns about the image's up axis, vertical about its right
-    // axis, half a degree per pixel.
-    m_camera.orbit(-glm::radians(0.5 * d.x()), -glm::radians(0.5 * d.y()));
+    m_state.drag(btv::Manipulator::Orbit, d.x(), d.y(), height());
   } else {
     return;
   }
@@ -441,8 +431,7 @@ void ViewWidget::mouseDoubleClickEvent(QMouseEvent *) {
 void ViewWidget::wheelEvent(QWheelEvent *event) {
   if (!m_content.volume)
     return;
-  const double steps = event->angleDelta().y() / 120.0;
-  m_camera.zoomBy(std::pow(1.15, steps));
+  m_state.wheel(event->angleDelta().y() / 120.0);
   beginInteraction();
   invalidate();
   emit cameraEdited(this);

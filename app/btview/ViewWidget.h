@@ -75,7 +75,7 @@ public:
     return m_content.volume;
   }
   void setConfig(const ViewConfig &config);
-  [[nodiscard]] const ViewConfig &config() const { return m_config; }
+  [[nodiscard]] const ViewConfig &config() const { return m_state.settings; }
   /// How the volume is uploaded: the window's near-background pruning (shared by its views).
   void setUploadOptions(const btv::UploadOptions &options);
   [[nodiscard]] const btv::UploadOptions &uploadOptions() const { return m_upload; }
@@ -83,8 +83,10 @@ public:
   /// The projection: part of the camera (btv::Camera::perspective), the one place it is kept;
   /// resetting the camera keeps it.
   void setPerspective(bool perspective);
-  [[nodiscard]] bool perspective() const { return m_camera.perspective; }
-  [[nodiscard]] const btv::Camera &camera() const { return m_camera; }
+  [[nodiscard]] bool perspective() const { return m_state.camera.perspective; }
+  [[nodiscard]] const btv::Camera &camera() const { return m_state.camera; }
+  /// Everything the view shows: its settings, its camera and the camera's home.
+  [[nodiscard]] const btv::ViewState &state() const { return m_state; }
   /// Frames the volume from a standard view, turned by azimuth and elevation (degrees) and
   /// magnified by zoom; later resets return to this framing.
   void setStandardView(btv::StandardView view, double azimuth = 0.0, double elevation = 0.0,
@@ -116,9 +118,9 @@ public:
   /// True when the frame on screen is the interactive preview, not the exact ray-cast.
   [[nodiscard]] bool showingProxy() const { return m_hasFrame && m_shown.proxy; }
   /// The pose of the frame on screen (the orientation letters are drawn for it).
-  [[nodiscard]] const btv::Camera &shownCamera() const { return m_shown.camera; }
+  [[nodiscard]] const btv::Camera &shownCamera() const { return m_shown.view.camera; }
   /// The configuration the frame on screen was rendered with.
-  [[nodiscard]] const ViewConfig &shownConfig() const { return m_shown.config; }
+  [[nodiscard]] const ViewConfig &shownConfig() const { return m_shown.view.settings; }
   /// Drag frames slower than this (exact, full resolution) are replaced by the preview.
   static constexpr double kProxyAboveMs = 100.0;
 
@@ -180,11 +182,9 @@ private:
   ViewContent m_content;
   std::uint64_t m_volumeGeneration = 1;
   FrameResult m_shown; ///< what the frame on screen is (its texture is in m_frame)
-  ViewConfig m_config;
+  /// What the view shows: settings, camera (with its projection) and the camera's home.
+  btv::ViewState m_state;
   btv::UploadOptions m_upload;
-  btv::Camera m_camera;
-  btv::StandardView m_standard = btv::StandardView::Anterior;
-  double m_azimuth = 0.0, m_elevation = 0.0, m_zoom = 1.0;
   GpuFrame m_frame; ///< the texture on screen (none for a blank frame)
   bool m_hasFrame = false;
   QSize m_frameSize;

@@ -34,6 +34,8 @@ struct Camera {
   bool perspective = false;
   double fovYDegrees = 30.0;
 
+  bool operator==(const Camera &) const = default;
+
   /// A standard view of the whole volume, then rotated by azimuth (about up) and elevation (about
   /// the image's right axis), in degrees.
   static Camera standard(const BTVolume &v, StandardView view, double azimuthDeg = 0.0,

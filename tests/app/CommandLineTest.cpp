@@ -80,7 +80,7 @@ void CommandLineTest::isoLists() {
   QCOMPARE(c.surfaces[0].value, -500.0f);
   QCOMPARE(c.surfaces[1].value, 300.0f);
   QCOMPARE(c.surfaces[2].value, 1200.0f);
-  QCOMPARE(c.surfaces[2].color, QColor(255, 0, 0));
+  QCOMPARE(toQColor(c.surfaces[2].color), QColor(255, 0, 0));
   QCOMPARE(c.surfaces[2].opacity, 0.5f);
   const CommandLine sample = CommandLine::parse({QStringLiteral("--sample")});
   QCOMPARE(sample.path, QStringLiteral(":sample"));

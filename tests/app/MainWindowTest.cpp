@@ -598,7 +598,7 @@ void MainWindowTest::surfaceColourThroughTheDialog() {
   const int frames = w.view(active)->stats().frames;
   button->click();
   QVERIFY(!colour->isActive());
-  QCOMPARE(w.view(active)->config().surfaces[1].color, chosen);
+  QCOMPARE(toQColor(w.view(active)->config().surfaces[1].color), chosen);
   QTRY_VERIFY_WITH_TIMEOUT(w.view(active)->stats().frames > frames, kTimeout);
   // A cancelled dialog changes nothing.
   auto cancelled = whenModal<QColorDialog>([](QColorDialog *d) {
@@ -607,7 +607,7 @@ void MainWindowTest::surfaceColourThroughTheDialog() {
   });
   button->click();
   QVERIFY(!cancelled->isActive());
-  QCOMPARE(w.view(active)->config().surfaces[1].color, chosen);
+  QCOMPARE(toQColor(w.view(active)->config().surfaces[1].color), chosen);
 }
 
 void MainWindowTest::meshExportThroughTheMenu() {

@@ -182,9 +182,9 @@ void ModelTest::metadataNamesTheView() {
   ViewConfig c;
   c.choice = {btv::FilterKind::CatmullRom, btv::PartitionKind::FaceDivided,
               btv::Continuity::C1Soft};
-  c.surfaces = {Surface{-500.0f, QColor(255, 0, 0), 0.3f, true},
-                Surface{300.0f, QColor(0, 0, 255), 1.0f, true},
-                Surface{999.0f, QColor(0, 255, 0), 1.0f, false}};
+  c.surfaces = {Surface{-500.0f, toColor(QColor(255, 0, 0)), 0.3f, true},
+                Surface{300.0f, toColor(QColor(0, 0, 255)), 1.0f, true},
+                Surface{999.0f, toColor(QColor(0, 255, 0)), 1.0f, false}};
   btv::Camera cam;
   const auto text = SceneRender::metadata(QStringLiteral("head.nrrd"), c, cam);
   QCOMPARE(text.at(QStringLiteral("Scan")), QStringLiteral("head.nrrd"));
@@ -366,7 +366,7 @@ void ModelTest::compositorTilesAndMetadata() {
   QCOMPARE(QColor(out.pixel(350, 60)), QColor(0, 0, 200));
   const auto text = Compositor::metadata(QStringLiteral("head"), views, 1);
   QCOMPARE(text.at(QStringLiteral("Layout")), QStringLiteral("1x2"));
-  QCOMPARE(text.at(QStringLiteral("Filters")), bt.choice.id() + QStringLiteral(",marching-cubes"));
+  QCOMPARE(text.at(QStringLiteral("Filters")), FilterChoice(bt.choice).id() + QStringLiteral(",marching-cubes"));
   QCOMPARE(text.at(QStringLiteral("Filter")), QStringLiteral("marching-cubes"));
   QCOMPARE(text.at(QStringLiteral("Scan")), QStringLiteral("head"));
   QVERIFY(
