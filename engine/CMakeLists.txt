@@ -92,8 +92,9 @@ if(BTV_HAVE_GL)
   target_compile_options(btv_render PRIVATE -Wall -Wextra -Wpedantic)
   set_target_properties(btv_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-  # btv_view: what one view shows (scene/ViewState): settings, camera and manipulators.
-  add_library(btv_view STATIC scene/ViewState.cpp)
+  # btv_view: what one view shows (scene/ViewState: settings, camera and manipulators) and a
+  # view or layout to an image (scene/Compositor).
+  add_library(btv_view STATIC scene/ViewState.cpp scene/Compositor.cpp)
   target_link_libraries(btv_view PUBLIC btv_scene btv_render)
   target_compile_options(btv_view PRIVATE -Wall -Wextra -Wpedantic)
   set_target_properties(btv_view PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -17,7 +17,6 @@ add_library(btview_lib STATIC
   MainWindowRegion.cpp
   MarchingCubes.cpp
   MeshExport.cpp
-  OrientationMarker.cpp
   RawDialog.cpp
   RegionDialog.cpp
   RenderWorker.cpp

@@ -1,24 +1,110 @@
 #include "Compositor.h"
 
-#include "OrientationMarker.h"
-#include "SceneRender.h"
-
 #include <QCoreApplication>
-#include <QFont>
 #include <QFontMetrics>
-#include <QPainter>
-#include <QStringList>
+#include <QPen>
 
-#include <algorithm>
+#include <cstring>
 
 namespace btview {
 
+namespace {
+QColor qcolor(const std::array<int, 3> &rgb) {
+  return QColor(rgb[0], rgb[1], rgb[2]);
+}
+
+int qtAlign(btv::TextAlign a) {
+  switch (a) {
+  case btv::TextAlign::TopLeft:
+    return Qt::AlignLeft | Qt::AlignTop;
+  case btv::TextAlign::TopCentre:
+    return Qt::AlignHCenter;
+  case btv::TextAlign::Left:
+    return Qt::AlignVCenter | Qt::AlignLeft;
+  case btv::TextAlign::Right:
+    return Qt::AlignVCenter | Qt::AlignRight;
+  case btv::TextAlign::Centre:
+    return Qt::AlignCenter;
+  }
+  return Qt::AlignCenter;
+}
+
+btv::RgbaImage toRgba(const QImage &image) {
+  const QImage in = image.format() == QImage::Format_RGBA8888
+                        ? image
+                        : image.convertToFormat(QImage::Format_RGBA8888);
+  btv::RgbaImage out{in.width(), in.height(), {}};
+  const std::size_t row = static_cast<std::size_t>(in.width()) * 4;
+  out.rgba.resize(row * static_cast<std::size_t>(in.height()));
+  for (int y = 0; y < in.height(); ++y)
+    std::memcpy(out.rgba.data() + row * static_cast<std::size_t>(y), in.constScanLine(y), row);
+  return out;
+}
+
+QImage toQImage(const btv::RgbaImage &image) {
+  QImage out(image.width, image.height, QImage::Format_RGBA8888);
+  const std::size_t row = static_cast<std::size_t>(image.width) * 4;
+  for (int y = 0; y < image.height; ++y)
+    std::memcpy(out.scanLine(y), image.rgba.data() + row * static_cast<std::size_t>(y), row);
+  return out;
+}
+
+std::map<QString, QString> toQt(const std::map<std::string, std::string> &text) {
+  std::map<QString, QString> out;
+  for (const auto &[k, v] : text)
+    out[QString::fromStdString(k)] = QString::fromStdString(v);
+  return out;
+}
+
+btv::ViewState state(const ComposedView &v) {
+  btv::ViewState s;
+  s.settings = v.config;
+  s.camera = v.camera;
+  return s;
+}
+} // namespace
+
+QtCanvas::QtCanvas(QPainter &painter) : m_painter(painter), m_base(painter.font()) {
+  m_painter.save();
+  m_painter.setRenderHint(QPainter::Antialiasing);
+}
+
+QtCanvas::~QtCanvas() {
+  m_painter.restore();
+}
+
+QFont QtCanvas::font(const btv::TextStyle &style) const {
+  QFont f = m_base;
+  f.setBold(style.bold);
+  f.setPixelSize(style.pixelSize);
+  return f;
+}
+
+void QtCanvas::text(double x, double y, double w, double h, btv::TextAlign align,
+                    const std::string &text, const btv::TextStyle &style,
+                    const std::array<int, 3> &rgb) {
+  m_painter.setFont(font(style));
+  m_painter.setPen(qcolor(rgb));
+  m_painter.drawText(QRectF(x, y, w, h), qtAlign(align), QString::fromStdString(text));
+}
+
+void QtCanvas::line(const glm::dvec2 &a, const glm::dvec2 &b, double width,
+                    const std::array<int, 3> &rgb) {
+  m_painter.setPen(QPen(qcolor(rgb), width));
+  m_painter.drawLine(QPointF(a.x, a.y), QPointF(b.x, b.y));
+}
+
+int QtCanvas::textWidth(const std::string &text, const btv::TextStyle &style) const {
+  return QFontMetrics(font(style)).horizontalAdvance(QString::fromStdString(text));
+}
+
+int QtCanvas::lineHeight(const btv::TextStyle &style) const {
+  return QFontMetrics(font(style)).height();
+}
+
 QRect Compositor::tile(int index, int views, QSize size) {
-  const int cols = views == 1 ? 1 : 2, rows = views == 4 ? 2 : 1;
-  const int c = index % cols, r = index / cols;
-  const int x0 = c * size.width() / cols, x1 = (c + 1) * size.width() / cols;
-  const int y0 = r * size.height() / rows, y1 = (r + 1) * size.height() / rows;
-  return {x0, y0, x1 - x0, y1 - y0};
+  const btv::PixelRect t = btv::Compositor::tile(index, views, size.width(), size.height());
+  return {t.x, t.y, t.width, t.height};
 }
 
 QString Compositor::caption(const ViewConfig &config) {
@@ -27,49 +113,46 @@ QString Compositor::caption(const ViewConfig &config) {
                               : FilterChoice(config.choice).caption();
 }
 
+std::string Compositor::software() {
+  return "BTView " BTV_VERSION;
+}
+
 QImage Compositor::compose(QSize size, const QColor &background,
                            const std::vector<ComposedView> &views) {
-  QImage out(size, QImage::Format_RGBA8888);
-  out.fill(background);
+  std::vector<btv::ComposedView> parts;
+  parts.reserve(views.size());
+  for (const ComposedView &v : views)
+    parts.push_back({toRgba(v.image), state(v), caption(v.config).toStdString()});
+  const QColor bg = background.toRgb();
+  QImage out = toQImage(btv::Compositor::compose(
+      size.width(), size.height(),
+      {static_cast<std::uint8_t>(bg.red()), static_cast<std::uint8_t>(bg.green()),
+       static_cast<std::uint8_t>(bg.blue()), static_cast<std::uint8_t>(bg.alpha())},
+      parts));
   QPainter p(&out);
-  const int n = static_cast<int>(views.size());
-  for (int i = 0; i < n; ++i) {
-    const ComposedView &v = views[static_cast<std::size_t>(i)];
-    const QRect t = tile(i, n, size);
-    p.setCompositionMode(QPainter::CompositionMode_Source);
-    p.drawImage(t.topLeft(), v.image);
-    p.setCompositionMode(QPainter::CompositionMode_SourceOver);
-    QFont font = p.font();
-    font.setPixelSize(std::max(10, t.height() / 28));
-    p.setFont(font);
-    const int captionHeight = n > 1 ? QFontMetrics(font).height() + 6 : 0;
-    OrientationMarker::paint(p, t, v.camera, captionHeight,
-                             OrientationMarker::exportScale(t.size()));
-    if (n > 1) {
-      p.setPen(Qt::white);
-      p.drawText(t.adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop, caption(v.config));
-    }
+  {
+    QtCanvas canvas(p);
+    btv::Compositor::annotate(canvas, size.width(), size.height(), parts);
   }
   p.end();
   return out;
 }
 
+std::map<QString, QString> Compositor::metadata(const QString &scan, const ViewConfig &config,
+                                                const btv::Camera &camera) {
+  btv::ViewState s;
+  s.settings = config;
+  s.camera = camera;
+  return toQt(btv::Compositor::metadata(scan.toStdString(), s, software()));
+}
+
 std::map<QString, QString>
 Compositor::metadata(const QString &scan, const std::vector<ComposedView> &views, int active) {
-  if (views.empty())
-    return {};
-  const ComposedView &a =
-      views[static_cast<std::size_t>(std::clamp(active, 0, static_cast<int>(views.size()) - 1))];
-  auto text = SceneRender::metadata(scan, a.config, a.camera);
-  if (views.size() > 1) {
-    QStringList ids;
-    for (const ComposedView &v : views)
-      ids << (v.config.marchingCubes ? QStringLiteral("marching-cubes") : FilterChoice(v.config.choice).id());
-    text[QStringLiteral("Layout")] =
-        views.size() == 2 ? QStringLiteral("1x2") : QStringLiteral("2x2");
-    text[QStringLiteral("Filters")] = ids.join(QLatin1Char(','));
-  }
-  return text;
+  std::vector<btv::ComposedView> parts;
+  parts.reserve(views.size());
+  for (const ComposedView &v : views)
+    parts.push_back({{}, state(v), {}});
+  return toQt(btv::Compositor::metadata(scan.toStdString(), parts, active, software()));
 }
 
 } // namespace btview

@@ -4,7 +4,7 @@
 
 #include "Compositor.h"
 #include "MeshExport.h"
-#include "OrientationMarker.h"
+#include "Compositor.h"
 #include "RawDialog.h"
 #include "SampleScan.h"
 #include "SceneRender.h"

@@ -145,58 +145,6 @@ QImage SceneRender::toImage(const btv::RenderedImage &image) {
   return out;
 }
 
-namespace {
-QString vec(const glm::dvec3 &v) {
-  return QStringLiteral("(%1,%2,%3)").arg(v.x, 0, 'g', 6).arg(v.y, 0, 'g', 6).arg(v.z, 0, 'g', 6);
-}
-QString sv(std::string_view s) {
-  return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
-} // namespace
-
-QString SceneRender::describeCamera(const btv::Camera &c) {
-  return QStringLiteral("target=%1 forward=%2 up=%3 halfHeight=%4 zoom=%5 projection=%6")
-      .arg(vec(c.target), vec(c.forward), vec(c.up))
-      .arg(c.halfHeight, 0, 'g', 6)
-      .arg(c.zoom, 0, 'g', 6)
-      .arg(c.perspective ? QStringLiteral("perspective") : QStringLiteral("ortho"));
-}
-
-QString SceneRender::describeSurfaces(const ViewConfig &config) {
-  QStringList parts;
-  for (const Surface &s : config.surfaces)
-    if (s.visible)
-      parts << QStringLiteral("%1:%2:%3")
-                   .arg(static_cast<double>(s.value), 0, 'g', 6)
-                   .arg(toQColor(s.color).name())
-                   .arg(static_cast<double>(s.opacity), 0, 'g', 3);
-  return parts.join(QLatin1Char(' '));
-}
-
-std::map<QString, QString> SceneRender::metadata(const QString &scan, const ViewConfig &config,
-                                                 const btv::Camera &camera) {
-  const btv::Camera &cam = camera;
-  if (config.marchingCubes)
-    return {{QStringLiteral("Scan"), scan},
-            {QStringLiteral("Filter"), QStringLiteral("marching-cubes")},
-            {QStringLiteral("Reference"),
-             QStringLiteral("vtkFlyingEdges3D of the scan samples (trilinear)")},
-            {QStringLiteral("Isovalues"), describeSurfaces(config)},
-            {QStringLiteral("Shading"),
-             config.phong ? QStringLiteral("phong") : QStringLiteral("gooch")},
-            {QStringLiteral("Camera"), describeCamera(cam)},
-            {QStringLiteral("Software"), QStringLiteral("BTView " BTV_VERSION)}};
-  return {
-      {QStringLiteral("Scan"), scan},
-      {QStringLiteral("Filter"), sv(btv::toString(config.choice.filter))},
-      {QStringLiteral("Partition"), sv(btv::toString(config.choice.partition))},
-      {QStringLiteral("Continuity"), sv(btv::toString(config.choice.continuity))},
-      {QStringLiteral("Isovalues"), describeSurfaces(config)},
-      {QStringLiteral("Shading"), config.phong ? QStringLiteral("phong") : QStringLiteral("gooch")},
-      {QStringLiteral("Camera"), describeCamera(cam)},
-      {QStringLiteral("Software"), QStringLiteral("BTView " BTV_VERSION)}};
-}
-
 void SceneRender::setMetadata(QImage &image, const std::map<QString, QString> &text) {
   for (const auto &[k, v] : text)
     image.setText(k, v);

@@ -26,7 +26,7 @@ namespace btview {
 /// @code
 ///   auto img = SceneRender::render(renderer, camera, config, 1024, 1024, background);
 ///   QImage png = img.value();
-///   SceneRender::setMetadata(png, SceneRender::metadata(scanName, config, camera));
+///   SceneRender::setMetadata(png, Compositor::metadata(scanName, config, camera));
 ///   png.save("view.png");
 /// @endcode
 /// @brief A frame left on the GPU for a view to draw (btv::RenderOptions::toTexture): a texture
@@ -83,14 +83,7 @@ public:
   /// The renderer's RGBA rows (top-down, straight alpha) as a QImage that owns its pixels.
   static QImage toImage(const btv::RenderedImage &image);
 
-  /// "Scan", "Filter", "Partition", "Continuity", "Isovalues", "Camera", "Software".
-  static std::map<QString, QString> metadata(const QString &scan, const ViewConfig &config,
-                                             const btv::Camera &camera);
   static void setMetadata(QImage &image, const std::map<QString, QString> &text);
-  /// "target=(x,y,z) forward=(..) up=(..) halfHeight=.. zoom=.. projection=ortho".
-  static QString describeCamera(const btv::Camera &camera);
-  /// "-500:#f2bf9e:0.3 300:#f2ebd6:1" for the visible surfaces.
-  static QString describeSurfaces(const ViewConfig &config);
 };
 
 } // namespace btview

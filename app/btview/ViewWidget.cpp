@@ -1,6 +1,6 @@
 #include "ViewWidget.h"
 
-#include "OrientationMarker.h"
+#include "Compositor.h"
 
 #include <QCoreApplication>
 #include <QLocale>
@@ -237,8 +237,11 @@ void ViewWidget::paintOverlay() {
   const int captionHeight =
       m_caption.isEmpty() ? 0 : painter.fontMetrics().height() * (m_caption.count('\n') + 1) + 4;
   // The letters follow the pose of the frame on screen, not the camera it is moving to.
-  if (drawn)
-    OrientationMarker::paint(painter, rect(), m_shown.view.camera, captionHeight);
+  if (drawn) {
+    QtCanvas canvas(painter);
+    btv::OrientationMarker::paint(canvas, {0, 0, width(), height()}, m_shown.view.camera,
+                                  captionHeight);
+  }
   painter.setPen(QColor(220, 220, 220));
   if (!m_caption.isEmpty())
     painter.drawText(rect().adjusted(8, 6, -8, -6), Qt::AlignLeft | Qt::AlignTop, m_caption);

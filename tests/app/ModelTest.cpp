@@ -4,7 +4,6 @@
 #include "FilterChoice.h"
 #include "FilterPlan.h"
 #include "MeshExport.h"
-#include "OrientationMarker.h"
 #include "SceneRender.h"
 #include "SurfacePresets.h"
 #include "ViewConfig.h"
@@ -137,33 +136,38 @@ void ModelTest::orientationLettersSupineAndProne() {
   // Prone: the rows run to the patient's right and the columns to anterior.
   prone.placement.direction = Eigen::Vector3d(-1, -1, 1).asDiagonal();
   for (const btv::BTVolume *v : {&supine, &prone}) {
-    auto a = OrientationMarker::edgeLetters(btv::Camera::standard(*v, btv::StandardView::Anterior));
-    QCOMPARE(a.left, QStringLiteral("R"));
-    QCOMPARE(a.right, QStringLiteral("L"));
-    QCOMPARE(a.top, QStringLiteral("S"));
-    QCOMPARE(a.bottom, QStringLiteral("I"));
-    auto s = OrientationMarker::edgeLetters(btv::Camera::standard(*v, btv::StandardView::Superior));
-    QCOMPARE(s.left, QStringLiteral("L"));
-    QCOMPARE(s.right, QStringLiteral("R"));
-    QCOMPARE(s.top, QStringLiteral("A"));
-    QCOMPARE(s.bottom, QStringLiteral("P"));
+    auto a =
+        btv::OrientationMarker::edgeLetters(btv::Camera::standard(*v, btv::StandardView::Anterior));
+    QCOMPARE(a.left, std::string("R"));
+    QCOMPARE(a.right, std::string("L"));
+    QCOMPARE(a.top, std::string("S"));
+    QCOMPARE(a.bottom, std::string("I"));
+    auto s =
+        btv::OrientationMarker::edgeLetters(btv::Camera::standard(*v, btv::StandardView::Superior));
+    QCOMPARE(s.left, std::string("L"));
+    QCOMPARE(s.right, std::string("R"));
+    QCOMPARE(s.top, std::string("A"));
+    QCOMPARE(s.bottom, std::string("P"));
   }
   // Turned 45° about the vertical axis: two letters.
-  auto t = OrientationMarker::edgeLetters(
+  auto t = btv::OrientationMarker::edgeLetters(
       btv::Camera::standard(supine, btv::StandardView::Anterior, 45.0, 0.0));
-  QCOMPARE(t.right.size(), 2);
+  QCOMPARE(t.right.size(), std::size_t{2});
 }
 
 void ModelTest::orientationMarkerScalesWithExports() {
-  QCOMPARE(OrientationMarker::exportScale(QSize(640, 480)), 1.0);
-  QVERIFY(OrientationMarker::exportScale(QSize(4096, 4096)) > 5.0);
+  QCOMPARE(btv::OrientationMarker::exportScale(640, 480), 1.0);
+  QVERIFY(btv::OrientationMarker::exportScale(4096, 4096) > 5.0);
   btv::BTVolume v(btv::PartitionKind::Freudenthal, btv::IVec3(4, 4, 4), btv::IVec3::Zero());
   const btv::Camera cam = btv::Camera::standard(v, btv::StandardView::Anterior, 30, 10);
   auto inked = [&](double scale) {
     QImage img(4096, 4096, QImage::Format_ARGB32);
     img.fill(Qt::transparent);
     QPainter p(&img);
-    OrientationMarker::paint(p, img.rect(), cam, 0, scale);
+    {
+      QtCanvas canvas(p);
+      btv::OrientationMarker::paint(canvas, {0, 0, img.width(), img.height()}, cam, 0, scale);
+    }
     p.end();
     long n = 0;
     for (int y = 0; y < img.height(); y += 2)
@@ -171,7 +175,7 @@ void ModelTest::orientationMarkerScalesWithExports() {
         n += qAlpha(img.pixel(x, y)) > 0 ? 1 : 0;
     return n;
   };
-  const long screen = inked(1.0), exported = inked(OrientationMarker::exportScale({4096, 4096}));
+  const long screen = inked(1.0), exported = inked(btv::OrientationMarker::exportScale(4096, 4096));
   QVERIFY(screen > 0);
   // Letters and triad five times as large cover about 25 times the pixels.
   QVERIFY2(exported > 10 * screen,
@@ -186,7 +190,7 @@ void ModelTest::metadataNamesTheView() {
                 Surface{300.0f, toColor(QColor(0, 0, 255)), 1.0f, true},
                 Surface{999.0f, toColor(QColor(0, 255, 0)), 1.0f, false}};
   btv::Camera cam;
-  const auto text = SceneRender::metadata(QStringLiteral("head.nrrd"), c, cam);
+  const auto text = Compositor::metadata(QStringLiteral("head.nrrd"), c, cam);
   QCOMPARE(text.at(QStringLiteral("Scan")), QStringLiteral("head.nrrd"));
   QCOMPARE(text.at(QStringLiteral("Filter")), QStringLiteral("catmull-rom"));
   QCOMPARE(text.at(QStringLiteral("Partition")), QStringLiteral("face-divided"));
@@ -366,7 +370,8 @@ void ModelTest::compositorTilesAndMetadata() {
   QCOMPARE(QColor(out.pixel(350, 60)), QColor(0, 0, 200));
   const auto text = Compositor::metadata(QStringLiteral("head"), views, 1);
   QCOMPARE(text.at(QStringLiteral("Layout")), QStringLiteral("1x2"));
-  QCOMPARE(text.at(QStringLiteral("Filters")), FilterChoice(bt.choice).id() + QStringLiteral(",marching-cubes"));
+  QCOMPARE(text.at(QStringLiteral("Filters")),
+           FilterChoice(bt.choice).id() + QStringLiteral(",marching-cubes"));
   QCOMPARE(text.at(QStringLiteral("Filter")), QStringLiteral("marching-cubes"));
   QCOMPARE(text.at(QStringLiteral("Scan")), QStringLiteral("head"));
   QVERIFY(
