@@ -43,172 +43,177 @@ OpenGL: %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="191"/>
+        <location filename="../app/btview/CommandLine.cpp" line="197"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso erwartet WERT[:FARBE[:DECKKRAFT]], nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="204"/>
+        <location filename="../app/btview/CommandLine.cpp" line="210"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size erwartet BxH (1..16384), nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="210"/>
+        <location filename="../app/btview/CommandLine.cpp" line="216"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view erwartet anterior, posterior, left, right, superior oder inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="227"/>
+        <location filename="../app/btview/CommandLine.cpp" line="233"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom erwartet einen Faktor zwischen 0,05 und 50, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="239"/>
+        <location filename="../app/btview/CommandLine.cpp" line="245"/>
         <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
         <translation>--layout erwartet 1, 1x2 oder 2x2, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="163"/>
+        <location filename="../app/btview/CommandLine.cpp" line="168"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>unbekannte Option „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="55"/>
+        <location filename="../app/btview/CommandLine.cpp" line="56"/>
         <source>Open the bundled sample scan.</source>
         <translation>Die mitgelieferte Beispielaufnahme öffnen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="57"/>
+        <location filename="../app/btview/CommandLine.cpp" line="58"/>
         <source>DICOM series (1-based index or UID).</source>
         <translation>DICOM-Serie (Index ab 1 oder UID).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="61"/>
+        <location filename="../app/btview/CommandLine.cpp" line="62"/>
         <source>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optionally with partition and continuity.</source>
         <translation>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optional mit Zerlegung und Stetigkeit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="65"/>
+        <location filename="../app/btview/CommandLine.cpp" line="66"/>
         <source>freudenthal, face-divided or face-centered.</source>
         <translation>freudenthal, face-divided oder face-centered.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="67"/>
+        <location filename="../app/btview/CommandLine.cpp" line="68"/>
         <source>c0, c1 or c1-soft.</source>
         <translation>c0, c1 oder c1-soft.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="70"/>
+        <location filename="../app/btview/CommandLine.cpp" line="71"/>
         <source>Up to 4 isosurfaces: --iso 500:skin:0.3 1150 (COLOR is skin, bone, a name or #rrggbb).</source>
         <translation>Bis zu 4 Isoflächen: --iso 500:skin:0.3 1150 (FARBE ist skin, bone, ein Name oder #rrggbb).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="73"/>
+        <location filename="../app/btview/CommandLine.cpp" line="74"/>
         <source>Views side by side.</source>
         <translation>Ansichten nebeneinander.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="77"/>
+        <location filename="../app/btview/CommandLine.cpp" line="78"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Ein Filter je Ansicht des Layouts; &quot;mc&quot; ist die Marching-Cubes-Referenz (VTK Flying Edges der Aufnahme).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="81"/>
+        <location filename="../app/btview/CommandLine.cpp" line="82"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior oder inferior.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="85"/>
+        <location filename="../app/btview/CommandLine.cpp" line="86"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Die Ansicht um die Hochachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="88"/>
+        <location filename="../app/btview/CommandLine.cpp" line="89"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Die Ansicht um die Querachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="91"/>
+        <location filename="../app/btview/CommandLine.cpp" line="92"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Den Standardausschnitt vergrößern (0,05 bis 50).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="95"/>
+        <location filename="../app/btview/CommandLine.cpp" line="96"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Perspektivische Projektion (Standard: orthografisch).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="97"/>
+        <location filename="../app/btview/CommandLine.cpp" line="98"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Phong-Schattierung (Standard: Gooch kalt-warm).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="100"/>
+        <location filename="../app/btview/CommandLine.cpp" line="101"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Stapelbetrieb: ohne Fenster rendern, das PNG schreiben und beenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="103"/>
+        <location filename="../app/btview/CommandLine.cpp" line="104"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Stapelbetrieb: Bildgröße (Standard 800x600, bis 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="107"/>
+        <location filename="../app/btview/CommandLine.cpp" line="108"/>
         <source>Batch mode: transparent background.</source>
         <translation>Stapelbetrieb: transparenter Hintergrund.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="110"/>
+        <location filename="../app/btview/CommandLine.cpp" line="111"/>
+        <source>Batch mode: leave out the orientation letters and the captions.</source>
+        <translation>Stapelmodus: die Orientierungsbuchstaben und die Beschriftungen weglassen.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="114"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView: Isoflächen von CT- und MR-Aufnahmen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="116"/>
+        <location filename="../app/btview/CommandLine.cpp" line="120"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Eine Aufnahme: DICOM-Ordner oder -Datei, NRRD, MHD, NIfTI, SLC oder .btv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="179"/>
+        <location filename="../app/btview/CommandLine.cpp" line="185"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht „%1“ und „%2“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="184"/>
+        <location filename="../app/btview/CommandLine.cpp" line="190"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht --sample und &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="195"/>
+        <location filename="../app/btview/CommandLine.cpp" line="201"/>
         <source>at most %1 isosurfaces</source>
         <translation>höchstens %1 Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="220"/>
+        <location filename="../app/btview/CommandLine.cpp" line="226"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 erwartet Grad, nicht &apos;%2&apos;</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="248"/>
+        <location filename="../app/btview/CommandLine.cpp" line="254"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>unbekannte Zerlegung „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="254"/>
+        <location filename="../app/btview/CommandLine.cpp" line="260"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>unbekannte Stetigkeit „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="261"/>
+        <location filename="../app/btview/CommandLine.cpp" line="267"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>unbekannter Filter „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="273"/>
+        <location filename="../app/btview/CommandLine.cpp" line="279"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>unbekannter Filter „%1“ in --filters</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="277"/>
+        <location filename="../app/btview/CommandLine.cpp" line="283"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters nimmt höchstens 4 Filter</translation>
     </message>
@@ -216,7 +221,7 @@ OpenGL: %6</translation>
 <context>
     <name>btview::Compositor</name>
     <message>
-        <location filename="../app/btview/Compositor.cpp" line="25"/>
+        <location filename="../app/btview/Compositor.cpp" line="111"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
@@ -1397,52 +1402,52 @@ OpenGL: %6</translation>
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="252"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="254"/>
         <source>Preview (flying edges); the exact image follows</source>
         <translation>Vorschau (Flying Edges); das exakte Bild folgt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="253"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="255"/>
         <source>Preview (flying edges); exact image when you let go</source>
         <translation>Vorschau (Flying Edges); exaktes Bild nach dem Loslassen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="255"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="257"/>
         <source>Updating…</source>
         <translation>Wird aktualisiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="264"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="266"/>
         <source>Converting %1 (%2)…</source>
         <translation>%1 wird umgewandelt (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="267"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="269"/>
         <source>This view cannot draw: %1</source>
         <translation>Diese Ansicht kann nicht zeichnen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="273"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="275"/>
         <source>Rendering…</source>
         <translation>Wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="274"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="276"/>
         <source>Rendering %1…</source>
         <translation>%1 wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="397"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="392"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="400"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="395"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>Bildschirmfoto: %1×%2 liegt außerhalb von 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="404"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="399"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>Bildschirmfoto: der Renderer wurde beendet</translation>
     </message>

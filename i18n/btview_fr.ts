@@ -43,172 +43,177 @@ OpenGL : %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="191"/>
+        <location filename="../app/btview/CommandLine.cpp" line="197"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso attend VALEUR[:COULEUR[:OPACITÉ]], pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="204"/>
+        <location filename="../app/btview/CommandLine.cpp" line="210"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size attend LxH (1..16384), pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="210"/>
+        <location filename="../app/btview/CommandLine.cpp" line="216"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view attend anterior, posterior, left, right, superior ou inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="227"/>
+        <location filename="../app/btview/CommandLine.cpp" line="233"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom attend un facteur entre 0,05 et 50, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="239"/>
+        <location filename="../app/btview/CommandLine.cpp" line="245"/>
         <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
         <translation>--layout attend 1, 1x2 ou 2x2, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="163"/>
+        <location filename="../app/btview/CommandLine.cpp" line="168"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>option inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="55"/>
+        <location filename="../app/btview/CommandLine.cpp" line="56"/>
         <source>Open the bundled sample scan.</source>
         <translation>Ouvrir l’examen d’exemple fourni.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="57"/>
+        <location filename="../app/btview/CommandLine.cpp" line="58"/>
         <source>DICOM series (1-based index or UID).</source>
         <translation>Série DICOM (index à partir de 1 ou UID).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="61"/>
+        <location filename="../app/btview/CommandLine.cpp" line="62"/>
         <source>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optionally with partition and continuity.</source>
         <translation>Filtre (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), avec partition et continuité en option.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="65"/>
+        <location filename="../app/btview/CommandLine.cpp" line="66"/>
         <source>freudenthal, face-divided or face-centered.</source>
         <translation>freudenthal, face-divided ou face-centered.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="67"/>
+        <location filename="../app/btview/CommandLine.cpp" line="68"/>
         <source>c0, c1 or c1-soft.</source>
         <translation>c0, c1 ou c1-soft.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="70"/>
+        <location filename="../app/btview/CommandLine.cpp" line="71"/>
         <source>Up to 4 isosurfaces: --iso 500:skin:0.3 1150 (COLOR is skin, bone, a name or #rrggbb).</source>
         <translation>Jusqu’à 4 isosurfaces : --iso 500:skin:0.3 1150 (COULEUR : skin, bone, un nom ou #rrggbb).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="73"/>
+        <location filename="../app/btview/CommandLine.cpp" line="74"/>
         <source>Views side by side.</source>
         <translation>Vues côte à côte.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="77"/>
+        <location filename="../app/btview/CommandLine.cpp" line="78"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Un filtre par vue de la disposition ; « mc » est la référence marching cubes (flying edges de VTK sur l’examen).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="81"/>
+        <location filename="../app/btview/CommandLine.cpp" line="82"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior ou inferior.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="85"/>
+        <location filename="../app/btview/CommandLine.cpp" line="86"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Tourner la vue autour de l’axe vertical de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="88"/>
+        <location filename="../app/btview/CommandLine.cpp" line="89"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Tourner la vue autour de l’axe horizontal de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="91"/>
+        <location filename="../app/btview/CommandLine.cpp" line="92"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Agrandir le cadrage standard (0,05 à 50).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="95"/>
+        <location filename="../app/btview/CommandLine.cpp" line="96"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Projection perspective (par défaut : orthographique).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="97"/>
+        <location filename="../app/btview/CommandLine.cpp" line="98"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Ombrage de Phong (par défaut : Gooch froid-chaud).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="100"/>
+        <location filename="../app/btview/CommandLine.cpp" line="101"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Mode batch : rendu hors écran, écrire le PNG et quitter (sans fenêtre).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="103"/>
+        <location filename="../app/btview/CommandLine.cpp" line="104"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Mode batch : taille de l’image (800x600 par défaut, jusqu’à 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="107"/>
+        <location filename="../app/btview/CommandLine.cpp" line="108"/>
         <source>Batch mode: transparent background.</source>
         <translation>Mode batch : fond transparent.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="110"/>
+        <location filename="../app/btview/CommandLine.cpp" line="111"/>
+        <source>Batch mode: leave out the orientation letters and the captions.</source>
+        <translation>Mode batch : omettre les lettres d’orientation et les légendes.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/CommandLine.cpp" line="114"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView : isosurfaces d’examens CT et IRM.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="116"/>
+        <location filename="../app/btview/CommandLine.cpp" line="120"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Un examen : dossier ou fichier DICOM, NRRD, MHD, NIfTI, SLC ou .btv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="179"/>
+        <location filename="../app/btview/CommandLine.cpp" line="185"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>un seul examen peut être donné, pas « %1 » et « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="184"/>
+        <location filename="../app/btview/CommandLine.cpp" line="190"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>un seul examen possible, pas --sample et « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="195"/>
+        <location filename="../app/btview/CommandLine.cpp" line="201"/>
         <source>at most %1 isosurfaces</source>
         <translation>au plus %1 isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="220"/>
+        <location filename="../app/btview/CommandLine.cpp" line="226"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 attend des degrés, pas « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="248"/>
+        <location filename="../app/btview/CommandLine.cpp" line="254"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>partition inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="254"/>
+        <location filename="../app/btview/CommandLine.cpp" line="260"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>continuité inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="261"/>
+        <location filename="../app/btview/CommandLine.cpp" line="267"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>filtre inconnu « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="273"/>
+        <location filename="../app/btview/CommandLine.cpp" line="279"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>filtre inconnu « %1 » dans --filters</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="277"/>
+        <location filename="../app/btview/CommandLine.cpp" line="283"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters accepte au plus 4 filtres</translation>
     </message>
@@ -216,7 +221,7 @@ OpenGL : %6</translation>
 <context>
     <name>btview::Compositor</name>
     <message>
-        <location filename="../app/btview/Compositor.cpp" line="25"/>
+        <location filename="../app/btview/Compositor.cpp" line="111"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
@@ -1397,52 +1402,52 @@ OpenGL : %6</translation>
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="252"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="254"/>
         <source>Preview (flying edges); the exact image follows</source>
         <translation>Aperçu (flying edges) ; l’image exacte suit</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="253"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="255"/>
         <source>Preview (flying edges); exact image when you let go</source>
         <translation>Aperçu (flying edges) ; image exacte au relâchement</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="255"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="257"/>
         <source>Updating…</source>
         <translation>Mise à jour…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="264"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="266"/>
         <source>Converting %1 (%2)…</source>
         <translation>Conversion de %1 (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="267"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="269"/>
         <source>This view cannot draw: %1</source>
         <translation>Cette vue ne peut pas dessiner : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="273"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="275"/>
         <source>Rendering…</source>
         <translation>Rendu en cours…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="274"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="276"/>
         <source>Rendering %1…</source>
         <translation>Rendu de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="397"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="392"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="400"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="395"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>capture : %1×%2 sort de 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="404"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="399"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>capture : le moteur de rendu s’est arrêté</translation>
     </message>

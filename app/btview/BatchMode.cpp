@@ -187,7 +187,7 @@ int BatchMode::run(const CommandLine &cl) {
       return fail(QString::fromStdString(img.error().message));
     parts.push_back(ComposedView{std::move(img).value(), camera, config});
   }
-  QImage out = Compositor::compose(cl.size, background, parts);
+  QImage out = Compositor::compose(cl.size, background, parts, cl.overlay);
   SceneRender::setMetadata(out, Compositor::metadata(scanName, parts, 0));
   if (!out.save(cl.screenshot, "PNG"))
     return fail(QStringLiteral("screenshot: cannot write %1").arg(cl.screenshot));

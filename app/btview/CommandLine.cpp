@@ -106,6 +106,9 @@ struct Options {
                           QStringLiteral("WxH")};
   QCommandLineOption transparent{QStringLiteral("transparent"),
                                  CommandLine::tr("Batch mode: transparent background.")};
+  QCommandLineOption noOverlay{
+      QStringLiteral("no-overlay"),
+      CommandLine::tr("Batch mode: leave out the orientation letters and the captions.")};
 
   void addTo(QCommandLineParser &p) const {
     p.setApplicationDescription(CommandLine::tr("BTView: isosurfaces of CT and MR scans."));
@@ -118,7 +121,8 @@ struct Options {
         QStringLiteral("[PATH]"));
     for (const QCommandLineOption *o :
          {&sample, &series, &filter, &partition, &continuity, &iso, &layout, &filters, &view,
-          &azimuth, &elevation, &zoom, &perspective, &phong, &screenshot, &size, &transparent})
+          &azimuth, &elevation, &zoom, &perspective, &phong, &screenshot, &size, &transparent,
+          &noOverlay})
       p.addOption(*o);
   }
 };
@@ -169,6 +173,7 @@ CommandLine CommandLine::parse(const QStringList &args) {
   c.help = p.isSet(QStringLiteral("help")) || p.isSet(QStringLiteral("help-all"));
   c.version = p.isSet(QStringLiteral("version"));
   c.transparent = p.isSet(o.transparent);
+  c.overlay = !p.isSet(o.noOverlay);
   c.phong = p.isSet(o.phong);
   c.perspective = p.isSet(o.perspective);
   c.screenshot = p.value(o.screenshot);

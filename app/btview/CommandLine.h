@@ -44,6 +44,7 @@ public:
   int layout = 1;                ///< 1, 2 (1x2) or 4 (2x2)
   std::vector<Surface> surfaces; ///< --iso
   bool transparent = false, phong = false, perspective = false;
+  bool overlay = true; ///< the orientation letters and captions (--no-overlay leaves them out)
   bool help = false, version = false;
   QString error; ///< non-empty when the arguments are wrong
 

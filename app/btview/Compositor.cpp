@@ -118,7 +118,7 @@ std::string Compositor::software() {
 }
 
 QImage Compositor::compose(QSize size, const QColor &background,
-                           const std::vector<ComposedView> &views) {
+                           const std::vector<ComposedView> &views, bool annotate) {
   std::vector<btv::ComposedView> parts;
   parts.reserve(views.size());
   for (const ComposedView &v : views)
@@ -129,6 +129,8 @@ QImage Compositor::compose(QSize size, const QColor &background,
       {static_cast<std::uint8_t>(bg.red()), static_cast<std::uint8_t>(bg.green()),
        static_cast<std::uint8_t>(bg.blue()), static_cast<std::uint8_t>(bg.alpha())},
       parts));
+  if (!annotate)
+    return out;
   QPainter p(&out);
   {
     QtCanvas canvas(p);

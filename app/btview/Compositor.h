@@ -70,8 +70,9 @@ public:
   static QRect tile(int index, int views, QSize size);
   /// The image of `size`: each view in its tile, with the orientation letters and, in a
   /// layout, its caption (the filter, or the marching-cubes reference).
+  /// Without `annotate`, the views' images alone.
   static QImage compose(QSize size, const QColor &background,
-                        const std::vector<ComposedView> &views);
+                        const std::vector<ComposedView> &views, bool annotate = true);
   /// The caption of a view in a layout, translated.
   static QString caption(const ViewConfig &config);
   /// The PNG text of one view (btv::Compositor::metadata).

@@ -8,10 +8,13 @@
 #include "io/LoadScan.h"
 #include "render/HeadlessContext.h"
 #include "render/Renderer.h"
+#include "scene/Compositor.h"
 #include "scene/IsoSpec.h"
 #include "scene/Pipeline.h"
 
 #include <png.h>
+
+#include <filesystem>
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -85,7 +88,9 @@ std::optional<btv::IsoSurface> parseIso(const std::string &s, std::string &why) 
   return iso;
 }
 
-btv::Status writePng(const std::string &path, const btv::RenderedImage &img) {
+/// Writes the image with `text` as PNG text chunks (the workstation's keys, btv::Compositor).
+btv::Status writePng(const std::string &path, const btv::RenderedImage &img,
+                     const std::map<std::string, std::string> &text) {
   const std::string tmp = path + ".part";
   FILE *f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr)
@@ -102,6 +107,16 @@ btv::Status writePng(const std::string &path, const btv::RenderedImage &img) {
   png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height),
                8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
+  std::vector<png_text> chunks;
+  for (const auto &[key, value] : text) {
+    png_text t{};
+    t.compression = PNG_TEXT_COMPRESSION_NONE;
+    t.key = const_cast<char *>(key.c_str());
+    t.text = const_cast<char *>(value.c_str());
+    t.text_length = value.size();
+    chunks.push_back(t);
+  }
+  png_set_text(png, info, chunks.data(), static_cast<int>(chunks.size()));
   png_write_info(png, info);
   for (int y = 0; y < img.height; ++y)
     png_write_row(
@@ -285,8 +300,16 @@ void addRender(CLI::App &app, Action &action) {
           {"anterior", StandardView::Anterior}, {"posterior", StandardView::Posterior},
           {"left", StandardView::Left},         {"right", StandardView::Right},
           {"superior", StandardView::Superior}, {"inferior", StandardView::Inferior}};
-      Camera cam = Camera::standard(vol.value(), views.at(o->view), o->azimuth, o->elevation);
-      cam.perspective = o->projection == "perspective";
+      // The view as the workstation holds one (btv::ViewState): its PNG text is the same.
+      ViewState state;
+      state.settings.choice = {o->filter.spec().filter, vol->partitionKind(), vol->continuity()};
+      state.settings.phong = ro.phong;
+      for (const IsoSurface &s : ro.surfaces)
+        state.settings.surfaces.push_back(
+            Surface{s.value, {s.color.x(), s.color.y(), s.color.z()}, s.opacity, true});
+      state.camera.perspective = o->projection == "perspective";
+      state.setHome(vol.value(), {views.at(o->view), o->azimuth, o->elevation});
+      const Camera &cam = state.camera;
       auto r = Renderer::create();
       if (!r)
         return fail("render: " + r.error().message);
@@ -311,7 +334,10 @@ void addRender(CLI::App &app, Action &action) {
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count();
       if (!img)
         return fail(img.error().message);
-      if (auto s = writePng(o->output, img.value()); !s)
+      const std::string scanName = std::filesystem::path(input).filename().string();
+      if (auto s = writePng(o->output, img.value(),
+                            Compositor::metadata(scanName, state, "BTView " BTV_VERSION));
+          !s)
         return fail(s.error().message);
       if (!o->depth.empty())
         if (auto s = writePfm(o->depth, img.value()); !s)

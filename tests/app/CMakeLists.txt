@@ -14,8 +14,8 @@ target_link_libraries(btv_app_tests PRIVATE btview_lib Qt6::Test
 # The synthetic DICOM writer of the import tests.
 target_include_directories(btv_app_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
 target_compile_definitions(btv_app_tests PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  BTVIEW_EXE="$<TARGET_FILE:btview>")
-add_dependencies(btv_app_tests btview)
+  BTVIEW_EXE="$<TARGET_FILE:btview>" BTVOL_EXE="$<TARGET_FILE:btvol>")
+add_dependencies(btv_app_tests btview btvol)
 
 set(_xvfb ${CMAKE_CURRENT_SOURCE_DIR}/run-under-xvfb.sh)
 set(_launch)

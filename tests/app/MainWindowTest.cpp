@@ -1826,6 +1826,62 @@ void MainWindowTest::batchScreenshot() {
   QVERIFY(bad.readAllStandardError().contains("--size"));
 }
 
+void MainWindowTest::batchMatchesBtvolRender() {
+  // The same request through btview's batch mode and `btvol render`: both convert through
+  // btv::Pipeline, hold the view in a btv::ViewState and describe it with btv::Compositor, so
+  // the pixels and the PNG text agree.
+  QString why;
+  const QString scan = SampleScan::path(&why);
+  QVERIFY2(!scan.isEmpty(), qPrintable(why));
+  QTemporaryDir dir;
+  const QString fromBatch = dir.filePath(QStringLiteral("batch.png")),
+                fromBtvol = dir.filePath(QStringLiteral("btvol.png"));
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.remove(QStringLiteral("DISPLAY"));
+  env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+  auto run = [&](const QString &exe, const QStringList &args) {
+    QProcess p;
+    p.setProcessEnvironment(env);
+    p.start(exe, args);
+    if (!p.waitForFinished(kTimeout) || p.exitCode() != 0)
+      return QString::fromLocal8Bit(p.readAllStandardError());
+    return QString();
+  };
+  const QStringList common{QStringLiteral("--size"),    QStringLiteral("128x112"),
+                           QStringLiteral("--iso"),     QStringLiteral("700:skin"),
+                           QStringLiteral("--view"),    QStringLiteral("left"),
+                           QStringLiteral("--azimuth"), QStringLiteral("20")};
+  QString error =
+      run(QStringLiteral(BTVIEW_EXE),
+          QStringList{scan, QStringLiteral("--screenshot"), fromBatch, QStringLiteral("--filter"),
+                      QStringLiteral("bspline:freudenthal:c0"), QStringLiteral("--no-overlay")} +
+              common);
+  QVERIFY2(error.isEmpty(), qPrintable(error));
+  error = run(QStringLiteral(BTVOL_EXE),
+              QStringList{QStringLiteral("render"), scan, QStringLiteral("-o"), fromBtvol,
+                          QStringLiteral("--filter"), QStringLiteral("bspline"),
+                          QStringLiteral("--partition"), QStringLiteral("freudenthal"),
+                          QStringLiteral("--continuity"), QStringLiteral("c0")} +
+                  common);
+  QVERIFY2(error.isEmpty(), qPrintable(error));
+  const QImage a = QImage(fromBatch).convertToFormat(QImage::Format_RGBA8888),
+               b = QImage(fromBtvol).convertToFormat(QImage::Format_RGBA8888);
+  QCOMPARE(a.size(), QSize(128, 112));
+  QCOMPARE(b.size(), a.size());
+  QVERIFY(content(a).first > 0.05); // the head is in the picture
+  int differing = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x)
+      differing += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
+  QVERIFY2(differing == 0, qPrintable(QStringLiteral("%1 pixels differ").arg(differing)));
+  for (const char *key : {"Scan", "Filter", "Partition", "Continuity", "Isovalues", "Shading",
+                          "Camera", "Software"}) {
+    const QString k = QString::fromLatin1(key);
+    QVERIFY2(!a.text(k).isEmpty(), key);
+    QCOMPARE(b.text(k), a.text(k));
+  }
+}
+
 void MainWindowTest::cleanupTestCase() {
   m_window->close();
   m_window.reset();

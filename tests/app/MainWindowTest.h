@@ -56,6 +56,7 @@ private slots:
   void importWarningsInTheStatusBar();
   void aboutNamesTheVersions();
   void batchScreenshot();
+  void batchMatchesBtvolRender();
   void cleanupTestCase();
 
 private:

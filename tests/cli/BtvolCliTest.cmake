@@ -134,12 +134,14 @@ if(OUT MATCHES "render")
   run(2 "render bad view" render "${WORK}/sphere.btv" -o "${WORK}/x.png" --view sideways)
   run(1 "render missing" render "${WORK}/nope.btv" -o "${WORK}/x.png")
   expect_match("render missing" "nope.btv" "${ERR}")
-  # A scan renders directly: converted on the way, the same image as from its .btv file.
-  run(0 "render btv" render "${WORK}/sphere.btv" -o "${WORK}/from-btv.png" --size 48x40 --iso 4)
+  # A scan renders directly: converted on the way, the same image as from its .btv file (the
+  # depth images are compared: the PNGs' text names their different inputs).
+  run(0 "render btv" render "${WORK}/sphere.btv" -o "${WORK}/from-btv.png" --size 48x40 --iso 4
+      --depth "${WORK}/from-btv.pfm")
   run(0 "render scan" render sphere:12 -o "${WORK}/from-scan.png" --size 48x40 --iso 4
-      --partition freudenthal --stats)
-  file(SHA256 "${WORK}/from-btv.png" fromBtv)
-  file(SHA256 "${WORK}/from-scan.png" fromScan)
+      --partition freudenthal --stats --depth "${WORK}/from-scan.pfm")
+  file(SHA256 "${WORK}/from-btv.pfm" fromBtv)
+  file(SHA256 "${WORK}/from-scan.pfm" fromScan)
   if(NOT fromBtv STREQUAL fromScan)
     message(SEND_ERROR "render scan: the image differs from the one of its converted .btv")
   endif()
@@ -158,7 +160,7 @@ if(OUT MATCHES "render")
   # for the same image; convert --iso writes such a volume (format version 2), which renders the
   # same and refuses other isovalues.
   run(0 "render scan on demand" render sphere:40 -o "${WORK}/od.png" --size 48x40 --iso 9
-      --partition freudenthal --stats)
+      --partition freudenthal --stats --depth "${WORK}/od.pfm")
   string(REGEX MATCH "bricks: ([0-9]+) of ([0-9]+)" bricks "${OUT}")
   if(NOT CMAKE_MATCH_1 LESS CMAKE_MATCH_2)
     message(SEND_ERROR "render on demand: every brick was converted: ${bricks}")
@@ -172,11 +174,13 @@ if(OUT MATCHES "render")
   run(0 "convert on demand" convert sphere:40 --partition freudenthal --iso 9 -o "${WORK}/od.btv")
   expect_match("convert on demand bricks" "bricks: +[1-9][0-9]* of [1-9][0-9]* converted" "${OUT}")
   run(0 "render on-demand btv" render "${WORK}/od.btv" -o "${WORK}/od-btv.png" --size 48x40
-      --iso 9)
+      --iso 9 --depth "${WORK}/od-btv.pfm")
+  # The same scan: the same PNG, text included. The .btv: the same depth image.
   file(SHA256 "${WORK}/od.png" onDemand)
   file(SHA256 "${WORK}/dense.png" dense)
-  file(SHA256 "${WORK}/od-btv.png" onDemandBtv)
-  if(NOT onDemand STREQUAL dense OR NOT onDemandBtv STREQUAL dense)
+  file(SHA256 "${WORK}/od.pfm" onDemandDepth)
+  file(SHA256 "${WORK}/od-btv.pfm" onDemandBtv)
+  if(NOT onDemand STREQUAL dense OR NOT onDemandBtv STREQUAL onDemandDepth)
     message(SEND_ERROR "render on demand: the image differs from the dense conversion's")
   endif()
   run(1 "render on-demand btv other iso" render "${WORK}/od.btv" -o "${WORK}/x.png" --iso 15)
