@@ -22,6 +22,7 @@ add_library(btview_lib STATIC
   RenderWorker.cpp
   SampleScan.cpp
   SceneRender.cpp
+  Session.cpp
   ScreenshotDialog.cpp
   SeriesDialog.cpp
   ScanStats.cpp

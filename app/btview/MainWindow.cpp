@@ -53,7 +53,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   // Converted volumes of the current scan stay cached within a sixth of the free memory (at most
   // 2 GiB); opening another scan drops the previous one's.
   if (const std::uint64_t avail = btv::availableMemoryBytes(); avail > 0)
-    m_cache.setBudget(std::min<std::uint64_t>(avail / 6, 2ull << 30));
+    m_session.volumes().setBudget(std::min<std::uint64_t>(avail / 6, 2ull << 30));
   setAcceptDrops(true);
   // One render thread and context for every view: a volume shown in two views is uploaded once.
   m_renderer = new RenderWorker(this);
@@ -62,7 +62,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   m_grid->setContentsMargins(0, 0, 0, 0);
   m_grid->setSpacing(2);
   for (std::size_t i = 0; i < m_views.size(); ++i) {
-    auto *v = new ViewWidget(m_renderer, central);
+    auto *v = new ViewWidget(m_renderer, m_session.viewState(static_cast<int>(i)), central);
     v->setObjectName(QStringLiteral("view%1").arg(i));
     ViewConfig c = ControlPanel::withFourSurfaces(ViewConfig{});
     v->setConfig(c);
@@ -85,18 +85,18 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
     // Dragging an isovalue (histogram marker, spin box) is an interaction: reduced-resolution
     // frames follow it, the full resolution comes once it settles.
     std::vector<float> before, after;
-    for (const Surface &s : view(m_active)->config().surfaces)
+    for (const Surface &s : view(m_session.active())->config().surfaces)
       before.push_back(s.value);
     for (const Surface &s : c.surfaces)
       after.push_back(s.value);
     if (before != after)
-      view(m_active)->beginInteraction();
+      view(m_session.active())->beginInteraction();
     ViewConfig edited = c;
     // The panel shows the filter in use; the user's own choice behind a plan's replacement
     // stays until the user picks another filter.
-    if (edited.choice == view(m_active)->config().choice)
-      edited.requested = view(m_active)->config().requested;
-    applyConfig(m_active, edited);
+    if (edited.choice == view(m_session.active())->config().choice)
+      edited.requested = view(m_session.active())->config().requested;
+    applyConfig(m_session.active(), edited);
   });
   connect(&m_converter, &Converter::started, this, &MainWindow::onConversionStarted);
   connect(&m_converter, &Converter::progress, this, &MainWindow::onProgress);
@@ -116,7 +116,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
 
   loadSettings();
   retranslateUi();
-  setLayoutMode(m_layout);
+  setLayoutMode(m_session.layout());
   setActiveView(0);
 }
 
@@ -134,6 +134,11 @@ MainWindow::~MainWindow() {
   m_converter.waitForWorker();
   m_dicomWatcher.waitForFinished();
   m_meshWatcher.waitForFinished();
+  // The views draw the session's view states: they go before it does.
+  for (ViewWidget *&v : m_views) {
+    delete v;
+    v = nullptr;
+  }
 }
 
 void MainWindow::createDocks() {
@@ -186,7 +191,8 @@ void MainWindow::createActions() {
   make(m_guideAct, QKeySequence::HelpContents, &MainWindow::showUserGuide);
   make(m_aboutAct, QKeySequence(), &MainWindow::showAbout);
   make(m_resetAct, QKeySequence(Qt::CTRL | Qt::Key_R), [this] {
-    for (ViewWidget *v : m_linked ? shownViews() : std::vector<ViewWidget *>{view(m_active)})
+    for (ViewWidget *v :
+         m_session.linked() ? shownViews() : std::vector<ViewWidget *>{view(m_session.active())})
       v->resetCamera();
   });
   for (std::size_t i = 0; i < m_standardActs.size(); ++i) {
@@ -210,14 +216,14 @@ void MainWindow::createActions() {
   m_perspectiveAct->setCheckable(true);
   m_lightingGroup = new QActionGroup(this);
   make(m_goochAct, QKeySequence(Qt::CTRL | Qt::Key_G), [this] {
-    ViewConfig c = view(m_active)->config();
+    ViewConfig c = view(m_session.active())->config();
     c.phong = false;
-    applyConfig(m_active, c);
+    applyConfig(m_session.active(), c);
   });
   make(m_phongAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_G), [this] {
-    ViewConfig c = view(m_active)->config();
+    ViewConfig c = view(m_session.active())->config();
     c.phong = true;
-    applyConfig(m_active, c);
+    applyConfig(m_session.active(), c);
   });
   for (QAction *a : {m_goochAct, m_phongAct}) {
     a->setCheckable(true);
@@ -226,7 +232,7 @@ void MainWindow::createActions() {
   m_goochAct->setChecked(true);
   make(m_linkAct, QKeySequence(Qt::CTRL | Qt::Key_K), [this](bool on) { setCamerasLinked(on); });
   m_linkAct->setCheckable(true);
-  m_linkAct->setChecked(m_linked);
+  m_linkAct->setChecked(m_session.linked());
 
   auto *languageGroup = new QActionGroup(this);
   for (std::size_t i = 0; i < m_languageActs.size(); ++i) {
@@ -342,7 +348,8 @@ void MainWindow::createStatusBar() {
 }
 
 void MainWindow::retranslateUi() {
-  setWindowTitle(m_scanName.isEmpty() ? tr("BTView") : tr("%1 — BTView").arg(m_scanName));
+  setWindowTitle(m_session.scan().name.isEmpty() ? tr("BTView")
+                                                 : tr("%1 — BTView").arg(m_session.scan().name));
   m_fileMenu->setTitle(tr("&File"));
   m_recentMenu->setTitle(tr("Open &Recent"));
   m_viewMenu->setTitle(tr("&View"));
@@ -433,11 +440,9 @@ void MainWindow::loadSettings() {
   restoreGeometry(s.value(QStringLiteral("geometry")).toByteArray());
   restoreState(s.value(QStringLiteral("windowState")).toByteArray());
   m_recent = s.value(QStringLiteral("recentFiles")).toStringList();
-  m_layout = std::clamp(s.value(QStringLiteral("layout"), 1).toInt(), 1, 4);
-  if (m_layout == 3)
-    m_layout = 2;
-  m_linked = s.value(QStringLiteral("linkCameras"), true).toBool();
-  m_linkAct->setChecked(m_linked);
+  m_session.setLayout(std::clamp(s.value(QStringLiteral("layout"), 1).toInt(), 1, 4));
+  m_session.setLinked(s.value(QStringLiteral("linkCameras"), true).toBool());
+  m_linkAct->setChecked(m_session.linked());
   ViewConfig c = view(0)->config();
   if (auto f = FilterChoice::parse(s.value(QStringLiteral("filter")).toString()); f && f->usable())
     c.choice = *f;
@@ -475,8 +480,8 @@ void MainWindow::saveSettings() {
   s.setValue(QStringLiteral("geometry"), saveGeometry());
   s.setValue(QStringLiteral("windowState"), saveState());
   s.setValue(QStringLiteral("recentFiles"), m_recent);
-  s.setValue(QStringLiteral("layout"), m_layout);
-  s.setValue(QStringLiteral("linkCameras"), m_linked);
+  s.setValue(QStringLiteral("layout"), m_session.layout());
+  s.setValue(QStringLiteral("linkCameras"), m_session.linked());
   const ViewConfig &c = view(0)->config();
   s.setValue(QStringLiteral("filter"), FilterChoice(c.askedChoice()).id());
   QStringList colors;
@@ -564,15 +569,15 @@ void MainWindow::showAbout() {
 void MainWindow::showScanWarnings() {
   // Tilt, uneven spacing, missing slices: in the status bar (all of them in its tooltip) and in
   // the log, so that nobody reads the surface without knowing the slices were resampled.
-  m_warningLabel->setVisible(!m_warnings.isEmpty());
-  if (m_warnings.isEmpty())
+  m_warningLabel->setVisible(!m_session.scan().warnings.isEmpty());
+  if (m_session.scan().warnings.isEmpty())
     return;
   m_warningLabel->setText(QStringLiteral("⚠ ") +
-                          (m_warnings.size() == 1
-                               ? m_warnings.front()
+                          (m_session.scan().warnings.size() == 1
+                               ? m_session.scan().warnings.front()
                                : tr("%n import warnings (hover for all)", nullptr,
-                                    static_cast<int>(m_warnings.size()))));
-  m_warningLabel->setToolTip(m_warnings.join(QLatin1Char('\n')));
+                                    static_cast<int>(m_session.scan().warnings.size()))));
+  m_warningLabel->setToolTip(m_session.scan().warnings.join(QLatin1Char('\n')));
   m_warningLabel->setStyleSheet(QStringLiteral("color: #b36b00;"));
 }
 
@@ -619,7 +624,7 @@ void MainWindow::showUserGuide() {
 void MainWindow::updateStatus() {
   noteSoftwareGl();
   const std::uint64_t gpu = m_renderer->gpuBytes(); // each upload once, however many views
-  const ViewWidget::FrameStats &s = view(m_active)->stats();
+  const ViewWidget::FrameStats &s = view(m_session.active())->stats();
   QStringList tets;
   for (std::size_t n : s.survivors)
     tets << QLocale().toString(static_cast<qulonglong>(n));
@@ -632,8 +637,9 @@ void MainWindow::updateStatus() {
           .arg(QLocale().toString(static_cast<double>(btv::residentMemoryBytes()) / (1 << 20), 'f',
                                   0)));
   const QString counts = tets.isEmpty() ? QStringLiteral("–") : tets.join(QStringLiteral(" + "));
-  m_tetLabel->setText(view(m_active)->config().marchingCubes ? tr("Triangles: %1").arg(counts)
-                                                             : tr("Tetrahedra: %1").arg(counts));
+  m_tetLabel->setText(view(m_session.active())->config().marchingCubes
+                          ? tr("Triangles: %1").arg(counts)
+                          : tr("Tetrahedra: %1").arg(counts));
   m_timeLabel->setText(tr("Frame: %1 ms").arg(QLocale().toString(s.milliseconds, 'f', 1)));
 }
 

@@ -5,6 +5,7 @@
 #include "CommandLine.h"
 #include "ControlPanel.h"
 #include "Converter.h"
+#include "Session.h"
 #include "ViewWidget.h"
 #include "VolumeCache.h"
 
@@ -66,11 +67,11 @@ public:
 
   /// 1, 2 (1x2) or 4 (2x2) views.
   void setLayoutMode(int views);
-  [[nodiscard]] int layoutMode() const { return m_layout; }
+  [[nodiscard]] int layoutMode() const { return m_session.layout(); }
   [[nodiscard]] ViewWidget *view(int index) const {
     return m_views[static_cast<std::size_t>(index)];
   }
-  [[nodiscard]] int activeView() const { return m_active; }
+  [[nodiscard]] int activeView() const { return m_session.active(); }
   /// How long a screenshot renders before its progress dialog (with Cancel) appears.
   void setProgressDialogDelay(int milliseconds) { m_progressDelayMs = milliseconds; }
   void setActiveView(int index);
@@ -98,13 +99,15 @@ public:
   /// their isosurfaces. The crop is a new scan: frames of the previous one are not shown.
   void cropScan(const std::optional<btv::Region> &region);
   /// The crop of the current scan (none: the whole scan).
-  [[nodiscard]] const std::optional<btv::Region> &crop() const { return m_source.load.crop; }
+  [[nodiscard]] const std::optional<btv::Region> &crop() const {
+    return m_session.scan().source.load.crop;
+  }
   /// The near-background pruning of every view's upload (a change uploads again).
   void setPruning(const btv::UploadOptions &options);
-  [[nodiscard]] const btv::UploadOptions &pruning() const { return m_upload; }
+  [[nodiscard]] const btv::UploadOptions &pruning() const { return m_session.upload(); }
   /// The whole scan the current one was cropped from (the current scan when it is not cropped).
   [[nodiscard]] const std::shared_ptr<const btv::ScalarVolume> &wholeScan() const {
-    return m_fullScan ? m_fullScan : m_scan;
+    return m_session.scan().uncropped ? m_session.scan().uncropped : m_session.scan().samples;
   }
 
   /// Switches the user interface language: "en", "de" or "fr".
@@ -114,10 +117,14 @@ public:
   [[nodiscard]] ControlPanel *controlPanel() const { return m_panel; }
   [[nodiscard]] RenderWorker *renderWorker() const { return m_renderer; }
   [[nodiscard]] Converter &converter() { return m_converter; }
-  [[nodiscard]] VolumeCache &cache() { return m_cache; }
-  [[nodiscard]] const std::shared_ptr<const btv::ScalarVolume> &scan() const { return m_scan; }
-  [[nodiscard]] QString scanName() const { return m_scanName; }
-  [[nodiscard]] std::uint64_t scanId() const { return m_scanId; }
+  /// The model the window shows.
+  [[nodiscard]] const Session &session() const { return m_session; }
+  [[nodiscard]] VolumeCache &cache() { return m_session.volumes(); }
+  [[nodiscard]] const std::shared_ptr<const btv::ScalarVolume> &scan() const {
+    return m_session.scan().samples;
+  }
+  [[nodiscard]] QString scanName() const { return m_session.scan().name; }
+  [[nodiscard]] std::uint64_t scanId() const { return m_session.scan().id; }
   [[nodiscard]] QMenu *fileMenu() const { return m_fileMenu; }
   [[nodiscard]] QString logText() const;
 
@@ -191,7 +198,6 @@ private:
   void noteSoftwareGl();
 
   std::array<ViewWidget *, 4> m_views{};
-  std::array<std::optional<FilterChoice>, 4> m_shownChoice; ///< the choice each view's volume has
   /// Views whose configuration came from the settings: shown for the first time, they keep it
   /// rather than copying the first view's.
   std::array<bool, 4> m_restored{};
@@ -199,8 +205,6 @@ private:
   std::uint64_t m_gpuBudget = 0;
   int m_progressDelayMs = 500;
   QGridLayout *m_grid = nullptr;
-  int m_layout = 1, m_active = 0;
-  bool m_linked = true;
   ControlPanel *m_panel = nullptr;
   QDockWidget *m_panelDock = nullptr, *m_logDock = nullptr;
   QWidget *m_panelScroll = nullptr;
@@ -228,17 +232,10 @@ private:
   QActionGroup *m_lightingGroup = nullptr;
 
   Converter m_converter;
-  VolumeCache m_cache;
-  ScanSource m_source;
-  std::shared_ptr<const btv::ScalarVolume> m_scan;
-  std::shared_ptr<const btv::ScalarVolume> m_fullScan; ///< what m_scan was cropped from, or null
-  QString m_baseName;                                  ///< the scan's name without its crop
-  btv::UploadOptions m_upload;                         ///< every view's pruning
-  std::shared_ptr<const ScanStats> m_stats;
-  QString m_scanName;
-  std::uint64_t m_scanId = 0; ///< counts the scans loaded; names frames (FrameIdentity)
-  QStringList m_warnings;     ///< the current scan's import warnings
-  QString m_pendingName;      ///< display name of the scan being opened
+  /// The model: scan, volumes, views and layout. Declared before the views, which draw its
+  /// view states.
+  Session m_session;
+  QString m_pendingName;                                 ///< display name of the scan being opened
   std::optional<std::vector<Surface>> m_pendingSurfaces; ///< from --iso, for the next scan
   QStringList m_recent;
   QString m_lastSaveDir;

@@ -4,7 +4,6 @@
 
 #include "Compositor.h"
 #include "MeshExport.h"
-#include "Compositor.h"
 #include "RawDialog.h"
 #include "SampleScan.h"
 #include "SceneRender.h"
@@ -204,7 +203,7 @@ void MainWindow::applyCommandLine(const CommandLine &cl) {
   if (!cl.surfaces.empty())
     m_pendingSurfaces = cl.surfaces;
   setLayoutMode(cl.layout);
-  m_panel->setConfig(view(m_active)->config());
+  m_panel->setConfig(view(m_session.active())->config());
   if (!cl.path.isEmpty()) {
     if (!cl.series.isEmpty()) {
       ScanSource s{cl.path, {}, {}};
@@ -239,7 +238,7 @@ void MainWindow::onProgress(double fraction, double eta, const QString &stage) {
 }
 
 VolumeKey MainWindow::keyFor(const FilterChoice &choice) const {
-  return VolumeKey{m_source.id(), choice};
+  return m_session.keyFor(choice);
 }
 
 void MainWindow::onConversionFinished(const ConversionResult &result) {
@@ -259,23 +258,14 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
   }
   const bool newScan = result.request.tag == NewScan;
   // A refilter of a scan that is no longer the one named goes into the cache only.
-  const bool current = newScan || (result.request.source.id() == m_source.id() &&
-                                   (result.scan == m_scan || result.request.source.isBtv()));
+  const bool current = newScan || m_session.isCurrent(result);
   std::array<ViewConfig, 4> configs;
   for (std::size_t i = 0; i < m_views.size(); ++i)
     configs[i] = m_views[i]->config();
   if (newScan) {
-    m_source = result.request.source;
-    m_scan = result.scan;
-    m_stats = result.stats;
-    m_scanName = m_pendingName;
+    m_session.setScan(result, m_pendingName);
     m_pendingName.clear();
-    m_fullScan = result.uncropped;
-    if (!result.request.source.load.crop)
-      m_baseName = m_scanName;
-    ++m_scanId;
-    m_warnings = result.warnings;
-    m_panel->setStats(m_stats);
+    m_panel->setStats(m_session.scan().stats);
     updatePartitionFit();
     for (ViewConfig &c : configs)
       c = c.forNewScan();
@@ -299,8 +289,8 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
     std::vector<Surface> surfaces;
     if (m_pendingSurfaces)
       surfaces = *m_pendingSurfaces;
-    else if (m_stats)
-      surfaces = SurfacePresets::make(SurfacePresets::SkinOverBone, *m_stats);
+    else if (m_session.scan().stats)
+      surfaces = SurfacePresets::make(SurfacePresets::SkinOverBone, *m_session.scan().stats);
     m_pendingSurfaces.reset();
     if (!surfaces.empty())
       for (ViewConfig &c : configs) {
@@ -308,22 +298,23 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
         c = ControlPanel::withFourSurfaces(c);
       }
     // The sample lives in a temporary folder; remember it by its alias.
-    addRecent(SampleScan::isExtracted(m_source.path) ? QStringLiteral(":sample") : m_source.path);
-    if (m_scan) {
-      const auto &d = m_scan->dims;
+    addRecent(SampleScan::isExtracted(m_session.scan().source.path) ? QStringLiteral(":sample")
+                                                                    : m_session.scan().source.path);
+    if (m_session.scan().samples) {
+      const auto &d = m_session.scan().samples->dims;
       log(tr("Loaded %1: %2 × %3 × %4 samples, values %5 … %6")
-              .arg(m_scanName)
+              .arg(m_session.scan().name)
               .arg(d[0])
               .arg(d[1])
               .arg(d[2])
-              .arg(QLocale().toString(static_cast<double>(m_stats->minimum)))
-              .arg(QLocale().toString(static_cast<double>(m_stats->maximum))));
+              .arg(QLocale().toString(static_cast<double>(m_session.scan().stats->minimum)))
+              .arg(QLocale().toString(static_cast<double>(m_session.scan().stats->maximum))));
     }
   }
   std::map<QString, std::shared_ptr<const btv::BTVolume>> converted;
   for (std::size_t i = 0; i < result.volumes.size(); ++i) {
     const auto &v = result.volumes[i];
-    m_cache.insert(VolumeKey{result.request.source.id(), result.request.choices[i]}, v);
+    m_session.volumes().insert(VolumeKey{result.request.source.id(), result.request.choices[i]}, v);
     if (current)
       converted[result.request.choices[i].id()] = v;
     const QString precision =
@@ -340,12 +331,10 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
       log(tr("Converted with %1: %2 MiB of weights (%3)")
               .arg(result.request.choices[i].id(), mib, precision));
   }
-  if (newScan)
-    m_cache.retainScan(m_source.id());
   assignVolumes(newScan, &configs, converted);
   if (newScan) {
     btv::returnFreedMemory(); // the previous scan's samples and volumes
-    m_panel->setConfig(view(m_active)->config());
+    m_panel->setConfig(view(m_session.active())->config());
     showScanWarnings();
   }
   retranslateUi(); // window title
@@ -359,30 +348,31 @@ void MainWindow::assignVolumes(
   for (std::size_t i = 0; i < m_views.size(); ++i) {
     ViewWidget *v = m_views[i];
     const ViewConfig c = configs ? (*configs)[i] : v->config();
-    const bool shown = static_cast<int>(i) < m_layout;
+    const bool shown = static_cast<int>(i) < m_session.layout();
     // A conversion just made is used directly: the cache may already have evicted it.
     std::shared_ptr<const btv::BTVolume> vol;
     if (auto it = converted.find(FilterChoice(c.choice).id()); it != converted.end())
       vol = it->second;
     else
-      vol = m_cache.find(keyFor(c.choice));
+      vol = m_session.volumes().find(keyFor(c.choice));
     if (vol && shown) {
-      if (vol != v->volume() || v->content().scanId != m_scanId || !(c == v->config()) ||
+      if (vol != v->volume() || v->content().scanId != m_session.scan().id || !(c == v->config()) ||
           resetCameras)
-        v->setContent(ViewContent{vol, m_scan, m_scanId, m_scanName, c.choice}, c,
-                      resetCameras || v->content().scanId != m_scanId);
-      m_shownChoice[i] = c.choice;
-    } else if (v->content().scanId != m_scanId) {
+        v->setContent(ViewContent{vol, m_session.scan().samples, m_session.scan().id,
+                                  m_session.scan().name, c.choice},
+                      c, resetCameras || v->content().scanId != m_session.scan().id);
+      m_session.shownChoice(static_cast<int>(i)) = c.choice;
+    } else if (v->content().scanId != m_session.scan().id) {
       // This view shows (or held) another scan: it never stays up under this scan's name.
       // Hidden views drop it; shown again, they start as copies of the first view.
       ViewContent waiting;
       if (shown) {
-        waiting.scanId = m_scanId;
-        waiting.scanName = m_scanName;
+        waiting.scanId = m_session.scan().id;
+        waiting.scanName = m_session.scan().name;
         waiting.choice = c.choice;
       }
       v->setContent(std::move(waiting), c, false);
-      m_shownChoice[i].reset();
+      m_session.shownChoice(static_cast<int>(i)).reset();
     } else if (configs) {
       v->setConfig(c);
     }
@@ -391,19 +381,19 @@ void MainWindow::assignVolumes(
 }
 
 void MainWindow::requestMissing() {
-  if (m_converter.busy() || (!m_scan && !m_source.isBtv()))
+  if (m_converter.busy() || (!m_session.scan().samples && !m_session.scan().source.isBtv()))
     return;
   ConversionRequest r;
-  r.source = m_source;
-  r.scan = m_scan;
-  r.stats = m_stats;
+  r.source = m_session.scan().source;
+  r.scan = m_session.scan().samples;
+  r.stats = m_session.scan().stats;
   r.tag = Refilter;
   r.gpuBytes = gpuPlanningBytes();
   ConversionRequest more = r; // the bricks an on-demand volume lacks for a new isovalue
   for (ViewWidget *v : shownViews()) {
     const FilterChoice c = v->config().choice;
-    std::shared_ptr<const btv::BTVolume> have = m_cache.find(keyFor(c));
-    if (!have && v->content().scanId == m_scanId && v->content().choice == c)
+    std::shared_ptr<const btv::BTVolume> have = m_session.volumes().find(keyFor(c));
+    if (!have && v->content().scanId == m_session.scan().id && v->content().choice == c)
       have = v->volume(); // the cache may have let it go; the view still holds it
     if (!have) {
       if (std::find(r.choices.begin(), r.choices.end(), c) == r.choices.end())
@@ -433,10 +423,10 @@ void MainWindow::requestMissing() {
   }
   if (r.choices.empty())
     return;
-  if (!m_scan) {
+  if (!m_session.scan().samples) {
     showError(tr("%1 holds a volume that is already converted; open the original scan to use "
                  "another filter.")
-                  .arg(m_source.path));
+                  .arg(m_session.scan().source.path));
     revertUnconverted();
     return;
   }
@@ -447,25 +437,28 @@ void MainWindow::revertUnconverted() {
   // Views whose new filter never arrived go back to the filter of the volume they show.
   for (std::size_t i = 0; i < m_views.size(); ++i) {
     ViewConfig c = m_views[i]->config();
-    if (m_shownChoice[i] && !(c.choice == *m_shownChoice[i]) && !m_cache.find(keyFor(c.choice))) {
-      c.choice = *m_shownChoice[i];
+    if (m_session.shownChoice(static_cast<int>(i)) &&
+        !(c.choice == *m_session.shownChoice(static_cast<int>(i))) &&
+        !m_session.volumes().find(keyFor(c.choice))) {
+      c.choice = *m_session.shownChoice(static_cast<int>(i));
       m_views[i]->setConfig(c);
     }
   }
-  m_panel->setConfig(view(m_active)->config());
+  m_panel->setConfig(view(m_session.active())->config());
   updateCaptions();
 }
 
 // --- views ----------------------------------------------------------------------------------
 
 std::vector<ViewWidget *> MainWindow::shownViews() const {
-  return {m_views.begin(), m_views.begin() + m_layout};
+  return {m_views.begin(), m_views.begin() + m_session.layout()};
 }
 
 void MainWindow::setLayoutMode(int n) {
   n = n >= 4 ? 4 : (n >= 2 ? 2 : 1);
-  const int before = m_layout;
-  m_layout = n;
+  const int before = m_session.layout();
+  const bool activeHidden = m_session.active() >= n;
+  m_session.setLayout(n);
   for (ViewWidget *v : m_views)
     m_grid->removeWidget(v);
   for (int i = 0; i < 4; ++i) {
@@ -490,7 +483,7 @@ void MainWindow::setLayoutMode(int n) {
     }
   }
   m_layoutActs[n == 1 ? 0 : (n == 2 ? 1 : 2)]->setChecked(true);
-  if (m_active >= n)
+  if (activeHidden)
     setActiveView(0);
   assignVolumes(false, nullptr, {});
   for (int i = before; i < n; ++i)
@@ -501,27 +494,27 @@ void MainWindow::setLayoutMode(int n) {
 }
 
 void MainWindow::setActiveView(int index) {
-  m_active = std::clamp(index, 0, m_layout - 1);
+  m_session.setActive(index);
   for (int i = 0; i < 4; ++i)
-    view(i)->setActive(m_layout > 1 && i == m_active);
-  const ViewConfig &c = view(m_active)->config();
+    view(i)->setActive(m_session.layout() > 1 && i == m_session.active());
+  const ViewConfig &c = view(m_session.active())->config();
   m_panel->setConfig(c);
-  m_panel->setPerspective(view(m_active)->perspective());
-  m_perspectiveAct->setChecked(view(m_active)->perspective());
+  m_panel->setPerspective(view(m_session.active())->perspective());
+  m_perspectiveAct->setChecked(view(m_session.active())->perspective());
   (c.phong ? m_phongAct : m_goochAct)->setChecked(true);
   updateStatus();
 }
 
 void MainWindow::onViewActivated(ViewWidget *v) {
-  for (int i = 0; i < m_layout; ++i)
-    if (view(i) == v && i != m_active)
+  for (int i = 0; i < m_session.layout(); ++i)
+    if (view(i) == v && i != m_session.active())
       setActiveView(i);
 }
 
 void MainWindow::applyConfig(int index, const ViewConfig &config) {
   ViewWidget *v = view(index);
   v->setConfig(config);
-  if (index == m_active) {
+  if (index == m_session.active()) {
     m_panel->setConfig(config);
     (config.phong ? m_phongAct : m_goochAct)->setChecked(true);
   }
@@ -531,7 +524,7 @@ void MainWindow::applyConfig(int index, const ViewConfig &config) {
 }
 
 void MainWindow::onCameraEdited(ViewWidget *source) {
-  if (!m_linked)
+  if (!m_session.linked())
     return;
   for (ViewWidget *v : shownViews())
     if (v != source) {
@@ -541,9 +534,9 @@ void MainWindow::onCameraEdited(ViewWidget *source) {
 }
 
 void MainWindow::setStandardView(btv::StandardView sv) {
-  ViewWidget *active = view(m_active);
+  ViewWidget *active = view(m_session.active());
   active->setStandardView(sv);
-  if (m_linked)
+  if (m_session.linked())
     for (ViewWidget *v : shownViews())
       if (v != active) {
         v->setStandardView(sv);
@@ -553,17 +546,18 @@ void MainWindow::setStandardView(btv::StandardView sv) {
 
 void MainWindow::setPerspective(bool perspective) {
   // Linked views share their camera, projection included.
-  for (ViewWidget *v : m_linked ? shownViews() : std::vector<ViewWidget *>{view(m_active)})
+  for (ViewWidget *v :
+       m_session.linked() ? shownViews() : std::vector<ViewWidget *>{view(m_session.active())})
     v->setPerspective(perspective);
   m_perspectiveAct->setChecked(perspective);
   m_panel->setPerspective(perspective);
 }
 
 void MainWindow::setCamerasLinked(bool linked) {
-  m_linked = linked;
+  m_session.setLinked(linked);
   m_linkAct->setChecked(linked);
   if (linked)
-    onCameraEdited(view(m_active));
+    onCameraEdited(view(m_session.active()));
 }
 
 void MainWindow::updateCaptions() {
@@ -571,9 +565,11 @@ void MainWindow::updateCaptions() {
     ViewWidget *v = m_views[i];
     const FilterChoice c = v->config().choice;
     QString caption;
-    if (m_layout > 1 || (m_shownChoice[i] && !(c == *m_shownChoice[i])))
+    if (m_session.layout() > 1 || (m_session.shownChoice(static_cast<int>(i)) &&
+                                   !(c == *m_session.shownChoice(static_cast<int>(i)))))
       caption = v->config().marchingCubes ? tr("Marching cubes (VTK flying edges)") : c.caption();
-    if (v->volume() && m_shownChoice[i] && !(c == *m_shownChoice[i]))
+    if (v->volume() && m_session.shownChoice(static_cast<int>(i)) &&
+        !(c == *m_session.shownChoice(static_cast<int>(i))))
       caption += QLatin1Char('\n') + tr("(converting; showing the previous filter)");
     v->setCaption(caption);
   }
@@ -586,7 +582,7 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
   const QColor background = transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);
   // A large screenshot on a slow GPU takes a while: after half a second a progress dialog
   // offers Cancel (it renders tile by tile, so Cancel takes effect at the next tile).
-  const int views = wholeLayout ? m_layout : 1;
+  const int views = wholeLayout ? m_session.layout() : 1;
   QProgressDialog dialog(tr("Rendering the screenshot…"), tr("Cancel"), 0, 1000, this);
   dialog.setWindowModality(Qt::WindowModal);
   dialog.setMinimumDuration(m_progressDelayMs);
@@ -602,7 +598,7 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
   };
   std::vector<ComposedView> parts;
   for (int i = 0; i < views; ++i) {
-    ViewWidget *v = views == 1 ? view(m_active) : view(i);
+    ViewWidget *v = views == 1 ? view(m_session.active()) : view(i);
     const QRect tile = Compositor::tile(i, views, size);
     auto img = v->renderOffscreen(tile.width(), tile.height(), background, 2048, poll);
     if (dialog.wasCanceled()) // also when it came too late to stop the last tile
@@ -613,7 +609,8 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
     parts.push_back(ComposedView{std::move(img).value(), v->camera(), v->config()});
   }
   if (metadata)
-    *metadata = Compositor::metadata(m_scanName, parts, views == 1 ? 0 : m_active);
+    *metadata =
+        Compositor::metadata(m_session.scan().name, parts, views == 1 ? 0 : m_session.active());
   return Compositor::compose(size, background, parts);
 }
 
@@ -643,17 +640,18 @@ bool MainWindow::saveScreenshot(const QString &path, QSize size, bool wholeLayou
 }
 
 void MainWindow::saveScreenshotDialog() {
-  if (!view(m_active)->volume()) {
+  if (!view(m_session.active())->volume()) {
     showError(tr("Nothing to save yet: open a scan first."));
     return;
   }
   const qreal dpr = devicePixelRatioF();
-  ScreenshotDialog d(view(m_active)->size() * dpr, centralWidget()->size() * dpr, this);
+  ScreenshotDialog d(view(m_session.active())->size() * dpr, centralWidget()->size() * dpr, this);
   if (d.exec() != QDialog::Accepted)
     return;
   const QString path = QFileDialog::getSaveFileName(
       this, tr("Save screenshot"),
-      suggestedFileName(d.wholeLayout() && m_layout > 1 ? QStringLiteral("layout") : QString(),
+      suggestedFileName(d.wholeLayout() && m_session.layout() > 1 ? QStringLiteral("layout")
+                                                                  : QString(),
                         QStringLiteral("png")),
       tr("PNG images (*.png)"));
   if (path.isEmpty())
@@ -666,10 +664,11 @@ void MainWindow::saveScreenshotDialog() {
 QString MainWindow::suggestedFileName(const QString &what, const QString &extension) const {
   // "<scan>_<filter>[_<what>]_<date>.<ext>" in the last folder used (or the home folder), with
   // only characters every file system takes.
-  QString scan = m_scanName.isEmpty() ? QStringLiteral("btview") : m_scanName;
-  const FilterChoice &c = view(m_active)->config().choice;
-  QStringList parts{scan, view(m_active)->config().marchingCubes ? QStringLiteral("marching-cubes")
-                                                                 : c.id().replace(':', '-')};
+  QString scan = m_session.scan().name.isEmpty() ? QStringLiteral("btview") : m_session.scan().name;
+  const FilterChoice &c = view(m_session.active())->config().choice;
+  QStringList parts{scan, view(m_session.active())->config().marchingCubes
+                              ? QStringLiteral("marching-cubes")
+                              : c.id().replace(':', '-')};
   if (!what.isEmpty())
     parts << what;
   parts << QDate::currentDate().toString(QStringLiteral("yyyy-MM-dd"));
@@ -680,11 +679,11 @@ QString MainWindow::suggestedFileName(const QString &what, const QString &extens
 }
 
 void MainWindow::copyToClipboard(bool wholeLayout) {
-  if (!view(m_active)->volume())
+  if (!view(m_session.active())->volume())
     return;
   const qreal dpr = devicePixelRatioF();
-  const bool layout = wholeLayout && m_layout > 1;
-  const QSize size = (layout ? centralWidget()->size() : view(m_active)->size()) * dpr;
+  const bool layout = wholeLayout && m_session.layout() > 1;
+  const QSize size = (layout ? centralWidget()->size() : view(m_session.active())->size()) * dpr;
   auto img = renderScreenshot(size, layout, false);
   if (!img) {
     const QString why = QString::fromStdString(img.error().message);
@@ -699,8 +698,8 @@ void MainWindow::copyToClipboard(bool wholeLayout) {
 }
 
 void MainWindow::exportMeshDialog() {
-  auto vol = view(m_active)->volume();
-  const auto surfaces = view(m_active)->config().renderSurfaces();
+  auto vol = view(m_session.active())->volume();
+  const auto surfaces = view(m_session.active())->config().renderSurfaces();
   if (!vol || surfaces.empty()) {
     showError(tr("Nothing to export: open a scan and show an isosurface first."));
     return;

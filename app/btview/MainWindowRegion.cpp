@@ -18,39 +18,38 @@ void MainWindow::cropScan(const std::optional<btv::Region> &region) {
                  "samples. Open the scan itself."));
     return;
   }
-  if (region == m_source.load.crop)
+  if (region == m_session.scan().source.load.crop)
     return;
-  ScanSource source = m_source;
+  ScanSource source = m_session.scan().source;
   source.load.crop = region;
   if (region) {
     const Eigen::Vector3i d = btv::closedRegion(*region, whole->dims).dims();
     m_pendingName = tr("%1 (cropped to %2 × %3 × %4)")
-                        .arg(m_baseName.isEmpty() ? m_scanName : m_baseName)
+                        .arg(m_session.uncroppedName())
                         .arg(d[0])
                         .arg(d[1])
                         .arg(d[2]);
     log(tr("Cropping %1 to the samples %2")
-            .arg(m_baseName.isEmpty() ? m_scanName : m_baseName,
-                 QString::fromStdString(region->text())));
+            .arg(m_session.uncroppedName(), QString::fromStdString(region->text())));
   } else {
-    m_pendingName = m_baseName.isEmpty() ? m_scanName : m_baseName;
+    m_pendingName = m_session.uncroppedName();
     log(tr("Returning to the whole of %1").arg(m_pendingName));
   }
   // A crop keeps the surfaces the user set.
-  m_pendingSurfaces = view(m_active)->config().surfaces;
+  m_pendingSurfaces = view(m_session.active())->config().surfaces;
   openScan(source, whole);
 }
 
 void MainWindow::updatePartitionFit() {
   std::map<btv::PartitionKind, std::pair<QString, QString>> notes;
-  if (m_scan) {
+  if (m_session.scan().samples) {
     const std::uint64_t gpu = gpuPlanningBytes(), cpu = btv::availableMemoryBytes();
     for (btv::PartitionKind k : btv::kAllPartitions) {
-      FilterChoice c = view(m_active)->config().askedChoice();
+      FilterChoice c = view(m_session.active())->config().askedChoice();
       c.partition = k;
       if (!c.usable())
         c.continuity = btv::Continuity::C0;
-      const FilterCost cost = FilterPlanner::cost(m_scan->dims, c, gpu, cpu);
+      const FilterCost cost = FilterPlanner::cost(m_session.scan().samples->dims, c, gpu, cpu);
       if (cost.fits())
         continue;
       notes[k] = {tr("on demand"),
@@ -63,9 +62,9 @@ void MainWindow::updatePartitionFit() {
 }
 
 void MainWindow::setPruning(const btv::UploadOptions &options) {
-  if (options == m_upload)
+  if (options == m_session.upload())
     return;
-  m_upload = options;
+  m_session.setUpload(options);
   for (ViewWidget *v : m_views)
     v->setUploadOptions(options);
   if (!options.prune)
@@ -83,7 +82,8 @@ void MainWindow::regionDialog() {
     cropScan(std::nullopt); // says why
     return;
   }
-  RegionDialog d(whole->dims, whole->placement.spacing, m_source.load.crop, m_upload, this);
+  RegionDialog d(whole->dims, whole->placement.spacing, m_session.scan().source.load.crop,
+                 m_session.upload(), this);
   if (d.exec() != QDialog::Accepted)
     return;
   setPruning(d.pruning());

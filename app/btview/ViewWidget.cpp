@@ -16,8 +16,8 @@
 
 namespace btview {
 
-ViewWidget::ViewWidget(RenderWorker *worker, QWidget *parent)
-    : QOpenGLWidget(parent), m_worker(worker), m_client(worker->addClient()) {
+ViewWidget::ViewWidget(RenderWorker *worker, btv::ViewState &state, QWidget *parent)
+    : QOpenGLWidget(parent), m_worker(worker), m_client(worker->addClient()), m_state(state) {
   setMinimumSize(64, 64);
   setFocusPolicy(Qt::ClickFocus);
   m_settle.setSingleShot(true);

@@ -61,7 +61,8 @@ class ViewWidget : public QOpenGLWidget {
   Q_OBJECT
 
 public:
-  ViewWidget(RenderWorker *worker, QWidget *parent = nullptr);
+  /// Draws `state` (a Session's view, which must outlive the widget) through `worker`.
+  ViewWidget(RenderWorker *worker, btv::ViewState &state, QWidget *parent = nullptr);
   /// Before the QApplication exists: OpenGL 4.3 core for every context, and one share group
   /// (Qt::AA_ShareOpenGLContexts), so that the views draw the render thread's textures.
   static void configureOpenGl();
@@ -182,8 +183,9 @@ private:
   ViewContent m_content;
   std::uint64_t m_volumeGeneration = 1;
   FrameResult m_shown; ///< what the frame on screen is (its texture is in m_frame)
-  /// What the view shows: settings, camera (with its projection) and the camera's home.
-  btv::ViewState m_state;
+  /// What the view shows: settings, camera (with its projection) and the camera's home. The
+  /// session's; only this widget changes it.
+  btv::ViewState &m_state;
   btv::UploadOptions m_upload;
   GpuFrame m_frame; ///< the texture on screen (none for a blank frame)
   bool m_hasFrame = false;

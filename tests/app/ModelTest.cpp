@@ -5,6 +5,7 @@
 #include "FilterPlan.h"
 #include "MeshExport.h"
 #include "SceneRender.h"
+#include "Session.h"
 #include "SurfacePresets.h"
 #include "ViewConfig.h"
 #include "VolumeCache.h"
@@ -377,6 +378,51 @@ void ModelTest::compositorTilesAndMetadata() {
   QVERIFY(
       Compositor::metadata(QStringLiteral("head"), {views[0]}, 0).count(QStringLiteral("Layout")) ==
       0);
+}
+
+void ModelTest::sessionGivesEachScanItsOwnIdentity() {
+  Session session;
+  auto scanOf = [](const QString &path, int n) {
+    ConversionResult r;
+    r.request.source.path = path;
+    auto v = std::make_shared<btv::ScalarVolume>();
+    v->dims = btv::IVec3(n, n, n);
+    r.scan = v;
+    return r;
+  };
+  const ConversionResult head = scanOf(QStringLiteral("head.nrrd"), 4);
+  session.setScan(head, QStringLiteral("head"));
+  const std::uint64_t first = session.scan().id;
+  QCOMPARE(session.scan().name, QStringLiteral("head"));
+  QCOMPARE(session.uncroppedName(), QStringLiteral("head"));
+  QVERIFY(session.isCurrent(head));
+  const FilterChoice choice;
+  auto volume = std::make_shared<btv::BTVolume>(btv::PartitionKind::Freudenthal,
+                                                btv::IVec3(2, 2, 2), btv::IVec3::Zero());
+  session.volumes().insert(session.keyFor(choice), volume);
+  QVERIFY(session.volume(choice) == volume);
+
+  // Another scan: a new identity, the first one's volumes dropped, its results no longer current.
+  const ConversionResult chest = scanOf(QStringLiteral("chest.nrrd"), 5);
+  session.setScan(chest, QStringLiteral("chest"));
+  QVERIFY(session.scan().id > first);
+  QVERIFY(!session.volume(choice));
+  QVERIFY(!session.isCurrent(head));
+  QVERIFY(session.isCurrent(chest));
+  // The same file read again is a new scan too: its frames are not the previous reading's.
+  const std::uint64_t second = session.scan().id;
+  session.setScan(chest, QStringLiteral("chest"));
+  QVERIFY(session.scan().id > second);
+
+  // Layouts of 1, 2 or 4 views; the active view stays among those shown.
+  session.setLayout(4);
+  session.setActive(3);
+  QCOMPARE(session.active(), 3);
+  session.setLayout(3);
+  QCOMPARE(session.layout(), 2);
+  QCOMPARE(session.active(), 1);
+  session.setLayout(1);
+  QCOMPARE(session.active(), 0);
 }
 
 } // namespace btview

@@ -22,6 +22,7 @@ private slots:
   void planReplacementIsPerScan();
   void compositorTilesAndMetadata();
   void cacheKeepsOnlyTheCurrentScan();
+  void sessionGivesEachScanItsOwnIdentity();
 };
 
 } // namespace btview

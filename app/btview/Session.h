@@ -1,0 +1,106 @@
+#pragma once
+/// @file Session.h
+/// @brief The workstation's model: the scan on screen and where it came from, its converted
+/// volumes, the views and the layout. It holds no widget: MainWindow shows it, and each
+/// ViewWidget draws one of its btv::ViewStates.
+
+#include "Converter.h"
+#include "ScanStats.h"
+#include "ViewConfig.h"
+#include "VolumeCache.h"
+
+#include "core/ScalarVolume.h"
+#include "render/Renderer.h"
+#include "scene/ViewState.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+namespace btview {
+
+/// @brief The scan the views show.
+struct SessionScan {
+  ScanSource source;                                  ///< where it was read from
+  std::shared_ptr<const btv::ScalarVolume> samples;   ///< null for a .btv file
+  std::shared_ptr<const btv::ScalarVolume> uncropped; ///< what `samples` was cropped from
+  std::shared_ptr<const ScanStats> stats;
+  QString name;         ///< shown in captions, the title and the frames ("chest (cropped to …)")
+  QString baseName;     ///< the name without its crop
+  QStringList warnings; ///< the import's warnings (tilt, uneven spacing, missing slices)
+  /// Counts the scans loaded in this session: frames carry it (FrameIdentity), so that no
+  /// frame of one scan can pass for another's.
+  std::uint64_t id = 0;
+};
+
+/// @brief Scan, volumes, views and layout of one workstation window.
+///
+/// Usage:
+/// @code
+///   Session s;
+///   s.setScan(result, tr("chest"));           // a new identity; other scans' volumes go
+///   if (auto v = s.volume(choice)) show(v);
+///   s.setLayout(4);
+///   s.setActive(3);
+/// @endcode
+class Session {
+public:
+  static constexpr int kMaxViews = 4;
+
+  [[nodiscard]] const SessionScan &scan() const { return m_scan; }
+  /// Makes the loaded scan of `result` the session's, named `name`: a new scan id, and the
+  /// cached volumes of every other source dropped.
+  void setScan(const ConversionResult &result, const QString &name);
+  /// Whether `result` was made from the scan the session shows (a refilter of a scan that has
+  /// since been replaced is not).
+  [[nodiscard]] bool isCurrent(const ConversionResult &result) const;
+  /// The scan's name without a crop (what a new crop is named after).
+  [[nodiscard]] QString uncroppedName() const {
+    return m_scan.baseName.isEmpty() ? m_scan.name : m_scan.baseName;
+  }
+
+  /// The converted volumes, per (source, filter), least recently used first out.
+  [[nodiscard]] VolumeCache &volumes() { return m_cache; }
+  [[nodiscard]] VolumeKey keyFor(const FilterChoice &choice) const {
+    return VolumeKey{m_scan.source.id(), choice};
+  }
+  [[nodiscard]] std::shared_ptr<const btv::BTVolume> volume(const FilterChoice &choice) {
+    return m_cache.find(keyFor(choice));
+  }
+
+  /// View `index`'s state. Mutable only for the ViewWidget that draws it (which re-renders on
+  /// each change); everyone else edits it through that widget.
+  [[nodiscard]] btv::ViewState &viewState(int index) { return m_views.at(index); }
+  [[nodiscard]] const btv::ViewState &view(int index) const { return m_views.at(index); }
+  /// The filter view `index`'s volume was converted with (none while it waits for one).
+  [[nodiscard]] std::optional<FilterChoice> &shownChoice(int index) {
+    return m_shownChoice.at(index);
+  }
+
+  [[nodiscard]] int layout() const { return m_layout; }
+  /// 1, 2 (side by side) or 4 (2x2) views (3 counts as 2); the active view stays among them.
+  void setLayout(int views);
+  [[nodiscard]] int active() const { return m_active; }
+  void setActive(int index);
+  [[nodiscard]] bool linked() const { return m_linked; }
+  void setLinked(bool linked) { m_linked = linked; }
+
+  /// How every view's volume is uploaded (the pruning).
+  [[nodiscard]] const btv::UploadOptions &upload() const { return m_upload; }
+  void setUpload(const btv::UploadOptions &options) { m_upload = options; }
+
+private:
+  SessionScan m_scan;
+  VolumeCache m_cache;
+  std::array<btv::ViewState, kMaxViews> m_views;
+  std::array<std::optional<FilterChoice>, kMaxViews> m_shownChoice;
+  int m_layout = 1, m_active = 0;
+  bool m_linked = true;
+  btv::UploadOptions m_upload;
+};
+
+} // namespace btview
