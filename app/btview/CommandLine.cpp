@@ -38,12 +38,11 @@ std::optional<Surface> CommandLine::parseIso(const QString &text) {
   s.opacity = spec->opacity;
   s.color = toColor(SurfacePresets::kBoneColor);
   if (!spec->color.empty()) {
-    const auto preset = btv::presetColor(spec->color);
-    const QColor c = preset ? QColor((*preset)[0], (*preset)[1], (*preset)[2])
-                            : QColor::fromString(QString::fromStdString(spec->color));
-    if (!c.isValid())
+    // The same names as btvol's (btv::parseColor).
+    const auto c = btv::parseColor(spec->color);
+    if (!c)
       return std::nullopt;
-    s.color = toColor(c);
+    s.color = toColor(QColor((*c)[0], (*c)[1], (*c)[2]));
   }
   return s;
 }

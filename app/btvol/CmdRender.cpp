@@ -49,22 +49,12 @@ struct RenderCli {
   float pruneEpsilon = -1.0f;
 };
 
+/// A colour of the command line (btv::parseColor: the workstation's grammar), 0..1.
 std::optional<Eigen::Vector3f> parseColor(const std::string &s) {
-  static const std::map<std::string, Eigen::Vector3f> named = {
-      {"white", {1, 1, 1}},          {"black", {0, 0, 0}},         {"red", {0.9f, 0.2f, 0.2f}},
-      {"green", {0.2f, 0.8f, 0.3f}}, {"blue", {0.2f, 0.4f, 0.9f}}, {"yellow", {0.95f, 0.85f, 0.3f}},
-      {"grey", {0.6f, 0.6f, 0.6f}}};
-  if (auto it = named.find(s); it != named.end())
-    return it->second;
-  if (const auto preset = btv::presetColor(s)) // skin and bone, as the workstation draws them
-    return Eigen::Vector3f((*preset)[0] / 255.0f, (*preset)[1] / 255.0f, (*preset)[2] / 255.0f);
-  std::string hex = s;
-  if (!hex.empty() && hex[0] == '#')
-    hex = hex.substr(1);
-  if (hex.size() != 6 || hex.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+  const auto c = btv::parseColor(s);
+  if (!c)
     return std::nullopt;
-  const unsigned long v = std::stoul(hex, nullptr, 16);
-  return Eigen::Vector3f(((v >> 16) & 255) / 255.0f, ((v >> 8) & 255) / 255.0f, (v & 255) / 255.0f);
+  return Eigen::Vector3f((*c)[0] / 255.0f, (*c)[1] / 255.0f, (*c)[2] / 255.0f);
 }
 
 /// "V[:COLOR[:OPACITY]]" (the grammar of btv::parseIsoSpec, shared with btview).

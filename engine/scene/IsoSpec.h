@@ -34,4 +34,9 @@ Result<IsoSpec> parseIsoSpec(const std::string &text);
 /// (empty for any other name).
 std::optional<std::array<std::uint8_t, 3>> presetColor(const std::string &name);
 
+/// A colour as both programs take it on their command lines, as 8-bit sRGB: "#rrggbb", "#rgb",
+/// the preset's "skin" and "bone", or a CSS colour name ("red", "steelblue", ...; case does not
+/// matter). Empty for anything else.
+std::optional<std::array<std::uint8_t, 3>> parseColor(const std::string &text);
+
 } // namespace btv

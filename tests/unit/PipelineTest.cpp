@@ -117,4 +117,15 @@ TEST(IsoSpec, PresetColoursAreSkinAndBone) {
   EXPECT_FALSE(presetColor("red"));
 }
 
+TEST(IsoSpec, ColoursOfBothCommandLines) {
+  using Rgb = std::array<std::uint8_t, 3>;
+  EXPECT_EQ(parseColor("skin"), (Rgb{242, 191, 158}));
+  EXPECT_EQ(parseColor("Red"), (Rgb{255, 0, 0}));
+  EXPECT_EQ(parseColor("steelblue"), (Rgb{70, 130, 180}));
+  EXPECT_EQ(parseColor("#3366ff"), (Rgb{0x33, 0x66, 0xff}));
+  EXPECT_EQ(parseColor("#36F"), (Rgb{0x33, 0x66, 0xff}));
+  for (const char *bad : {"", "#", "#12345", "#gggggg", "reddish", "#1234567"})
+    EXPECT_FALSE(parseColor(bad)) << bad;
+}
+
 } // namespace btv
