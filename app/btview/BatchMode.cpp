@@ -71,7 +71,7 @@ int BatchMode::run(const CommandLine &cl) {
   std::vector<std::shared_ptr<const btv::BTVolume>> volumes;
   std::optional<ScanStats> stats;
   std::vector<Surface> surfaces = cl.surfaces;
-  std::optional<btv::ScalarVolume> scanData; // kept for the marching-cubes reference
+  std::shared_ptr<const btv::ScalarVolume> scanData; // kept for the marching-cubes reference
   const std::string input = path.toStdString();
   if (path.endsWith(QLatin1String(".btv"), Qt::CaseInsensitive)) {
     auto v = btv::readBtv(input);
@@ -99,7 +99,7 @@ int BatchMode::run(const CommandLine &cl) {
       if (s.visible)
         isovalues.push_back(s.value);
     if (!cl.marchingCubesViews.empty())
-      scanData = scan.value();
+      scanData = std::make_shared<const btv::ScalarVolume>(scan.value());
     const std::vector<FilterChoice> asked = choices;
     for (std::size_t i = 0; i < asked.size(); ++i) {
       const FilterChoice &c = asked[i];
@@ -147,7 +147,7 @@ int BatchMode::run(const CommandLine &cl) {
 
   const QColor background = cl.transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);
   btv::Residency gpu;
-  std::unique_ptr<btv::MeshRenderer> meshRenderer;
+  ScanMeshes meshes;
   std::vector<ComposedView> parts;
   for (int i = 0; i < cl.layout; ++i) {
     const auto &vol = volumes[static_cast<std::size_t>(i)];
@@ -162,17 +162,9 @@ int BatchMode::run(const CommandLine &cl) {
     if (config.marchingCubes) {
       if (!scanData)
         return fail(QStringLiteral("batch: the marching-cubes reference needs a scan, not a .btv"));
-      if (!meshRenderer) {
-        auto m = btv::MeshRenderer::create();
-        if (!m)
-          return fail(QString::fromStdString(m.error().message));
-        meshRenderer = std::move(m).value();
-      }
-      const auto surfaces = config.renderSurfaces();
-      for (std::size_t k = 0; k < surfaces.size(); ++k)
-        meshRenderer->setMesh(static_cast<int>(k),
-                              MarchingCubes::extract(*scanData, surfaces[k].value));
-      img = SceneRender::renderMesh(*meshRenderer, *vol, camera, config, r.width(), r.height(),
+      if (auto triangles = meshes.prepare(scanData, config.renderSurfaces()); !triangles)
+        return fail(QString::fromStdString(triangles.error().message));
+      img = SceneRender::renderMesh(meshes.renderer(), *vol, camera, config, r.width(), r.height(),
                                     background);
     } else {
       // One volume on the GPU at a time: views of the same one share its upload.

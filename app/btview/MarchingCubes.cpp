@@ -9,6 +9,7 @@
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cstring>
 
 namespace btview {
@@ -43,6 +44,38 @@ btv::MeshRenderer::Mesh MarchingCubes::extract(const btv::ScalarVolume &scan, fl
       for (int c = 0; c < 3; ++c)
         mesh.indices.push_back(static_cast<std::uint32_t>(ids->GetId(c)));
   return mesh;
+}
+
+btv::Result<std::vector<std::size_t>>
+ScanMeshes::prepare(const std::shared_ptr<const btv::ScalarVolume> &scan,
+                    const std::vector<btv::IsoSurface> &surfaces) {
+  if (!m_renderer) {
+    auto r = btv::MeshRenderer::create();
+    if (!r)
+      return r.error();
+    m_renderer = std::move(r).value();
+    m_slots = 0;
+  }
+  if (m_scan.lock() != scan)
+    m_slots = 0;
+  m_scan = scan;
+  std::vector<std::size_t> triangles;
+  for (std::size_t k = 0; k < surfaces.size() && k < m_iso.size(); ++k) {
+    if (static_cast<int>(k) >= m_slots || m_iso[k] != surfaces[k].value) {
+      const btv::MeshRenderer::Mesh mesh = MarchingCubes::extract(*scan, surfaces[k].value);
+      m_renderer->setMesh(static_cast<int>(k), mesh);
+      m_iso[k] = surfaces[k].value;
+      m_triangles[k] = mesh.triangles();
+    }
+    triangles.push_back(m_triangles[k]);
+  }
+  m_slots = std::max(m_slots, static_cast<int>(triangles.size()));
+  return triangles;
+}
+
+void ScanMeshes::reset() {
+  m_renderer.reset();
+  m_slots = 0;
 }
 
 } // namespace btview

@@ -51,7 +51,7 @@ public:
 
   void stop() {
     m_gpu.clear();
-    m_meshRenderer.reset();
+    m_meshes.reset();
     if (m_ctx)
       m_ctx->doneCurrent();
     m_ctx.reset();
@@ -72,9 +72,7 @@ public:
   [[nodiscard]] std::uint64_t uploads() const { return m_gpu.uploads(); }
 
   /// Every upload once, and the meshes.
-  [[nodiscard]] std::uint64_t gpuBytes() const {
-    return m_gpu.gpuBytes() + (m_meshRenderer ? m_meshRenderer->gpuBytes() : 0);
-  }
+  [[nodiscard]] std::uint64_t gpuBytes() const { return m_gpu.gpuBytes() + m_meshes.gpuBytes(); }
 
   /// What `client` shows, per view.
   [[nodiscard]] std::map<int, std::uint64_t> clientBytes() const {
@@ -82,7 +80,7 @@ public:
     for (const auto &[client, volume] : m_shows)
       out[client] += m_gpu.gpuBytes(volume.lock().get());
     for (int client : m_meshUsers)
-      out[client] += m_meshRenderer ? m_meshRenderer->gpuBytes() : 0;
+      out[client] += m_meshes.gpuBytes();
     return out;
   }
 
@@ -129,9 +127,8 @@ private:
       return std::any_of(m_shows.begin(), m_shows.end(),
                          [&](const auto &shown) { return shown.second.lock().get() == &v; });
     });
-    if (m_meshRenderer && (m_meshUsers.empty() || m_meshScan.expired())) {
-      m_meshRenderer.reset();
-      m_meshSlots = 0;
+    if (!m_meshes.empty() && (m_meshUsers.empty() || !m_meshes.holds())) {
+      m_meshes.reset();
       ++freed;
     }
     if (freed > 0)
@@ -175,40 +172,21 @@ private:
       return btv::makeError(
           tr("marching cubes: the reference needs the original scan, not a converted .btv file")
               .toStdString());
-    if (!m_meshRenderer) {
-      auto r = btv::MeshRenderer::create();
-      if (!r)
-        return r.error();
-      m_meshRenderer = std::move(r).value();
-      m_meshSlots = 0;
-    }
-    const std::vector<btv::IsoSurface> surfaces = q.view.settings.renderSurfaces();
-    if (m_meshScan.lock() != q.scan)
-      m_meshSlots = 0;
-    m_meshScan = q.scan;
-    out.survivors.clear();
-    for (std::size_t k = 0; k < surfaces.size(); ++k) {
-      // Only a surface whose isovalue changed is extracted again.
-      if (static_cast<int>(k) >= m_meshSlots || m_meshIso[k] != surfaces[k].value) {
-        const btv::MeshRenderer::Mesh mesh = MarchingCubes::extract(*q.scan, surfaces[k].value);
-        m_meshRenderer->setMesh(static_cast<int>(k), mesh);
-        m_meshIso[k] = surfaces[k].value;
-        m_meshTriangles[k] = mesh.triangles();
-      }
-      out.survivors.push_back(m_meshTriangles[k]);
-    }
-    m_meshSlots = std::max(m_meshSlots, static_cast<int>(surfaces.size()));
+    auto triangles = m_meshes.prepare(q.scan, q.view.settings.renderSurfaces());
+    if (!triangles)
+      return triangles.error();
+    out.survivors = std::move(triangles).value();
     if (!readback) {
       auto frame =
-          SceneRender::renderMeshToTexture(*m_meshRenderer, *q.volume, q.view.camera,
+          SceneRender::renderMeshToTexture(m_meshes.renderer(), *q.volume, q.view.camera,
                                            q.view.settings, q.width, q.height, q.background);
       if (!frame)
         return frame.error();
       out.frame = frame.value();
       return btv::Ok{};
     }
-    auto image = SceneRender::renderMesh(*m_meshRenderer, *q.volume, q.view.camera, q.view.settings,
-                                         q.width, q.height, q.background);
+    auto image = SceneRender::renderMesh(m_meshes.renderer(), *q.volume, q.view.camera,
+                                         q.view.settings, q.width, q.height, q.background);
     if (!image)
       return image.error();
     out.image = std::move(image).value();
@@ -220,11 +198,7 @@ private:
   btv::Residency m_gpu;                                      ///< one upload per volume shown
   std::map<int, std::weak_ptr<const btv::BTVolume>> m_shows; ///< per view: the volume it shows
   std::set<int> m_meshUsers; ///< shown views that drew the scan's meshes
-  std::unique_ptr<btv::MeshRenderer> m_meshRenderer;
-  std::weak_ptr<const btv::ScalarVolume> m_meshScan;
-  std::array<float, btv::kMaxSurfaces> m_meshIso{};
-  std::array<std::size_t, btv::kMaxSurfaces> m_meshTriangles{};
-  int m_meshSlots = 0; ///< slots holding meshes of m_meshIso
+  ScanMeshes m_meshes;       ///< the marching-cubes views' and the previews' meshes
 };
 
 RenderWorker::RenderWorker(QObject *parent)
