@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="176"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="173"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
     </message>
@@ -43,177 +43,177 @@ OpenGL: %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="197"/>
+        <location filename="../app/btview/CommandLine.cpp" line="196"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso erwartet WERT[:FARBE[:DECKKRAFT]], nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="210"/>
+        <location filename="../app/btview/CommandLine.cpp" line="209"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size erwartet BxH (1..16384), nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="216"/>
+        <location filename="../app/btview/CommandLine.cpp" line="215"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view erwartet anterior, posterior, left, right, superior oder inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="233"/>
+        <location filename="../app/btview/CommandLine.cpp" line="232"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom erwartet einen Faktor zwischen 0,05 und 50, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="245"/>
+        <location filename="../app/btview/CommandLine.cpp" line="244"/>
         <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
         <translation>--layout erwartet 1, 1x2 oder 2x2, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="168"/>
+        <location filename="../app/btview/CommandLine.cpp" line="167"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>unbekannte Option „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="56"/>
+        <location filename="../app/btview/CommandLine.cpp" line="55"/>
         <source>Open the bundled sample scan.</source>
         <translation>Die mitgelieferte Beispielaufnahme öffnen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="58"/>
+        <location filename="../app/btview/CommandLine.cpp" line="57"/>
         <source>DICOM series (1-based index or UID).</source>
         <translation>DICOM-Serie (Index ab 1 oder UID).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="62"/>
+        <location filename="../app/btview/CommandLine.cpp" line="61"/>
         <source>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optionally with partition and continuity.</source>
         <translation>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optional mit Zerlegung und Stetigkeit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="66"/>
+        <location filename="../app/btview/CommandLine.cpp" line="65"/>
         <source>freudenthal, face-divided or face-centered.</source>
         <translation>freudenthal, face-divided oder face-centered.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="68"/>
+        <location filename="../app/btview/CommandLine.cpp" line="67"/>
         <source>c0, c1 or c1-soft.</source>
         <translation>c0, c1 oder c1-soft.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="71"/>
+        <location filename="../app/btview/CommandLine.cpp" line="70"/>
         <source>Up to 4 isosurfaces: --iso 500:skin:0.3 1150 (COLOR is skin, bone, a name or #rrggbb).</source>
         <translation>Bis zu 4 Isoflächen: --iso 500:skin:0.3 1150 (FARBE ist skin, bone, ein Name oder #rrggbb).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="74"/>
+        <location filename="../app/btview/CommandLine.cpp" line="73"/>
         <source>Views side by side.</source>
         <translation>Ansichten nebeneinander.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="78"/>
+        <location filename="../app/btview/CommandLine.cpp" line="77"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Ein Filter je Ansicht des Layouts; &quot;mc&quot; ist die Marching-Cubes-Referenz (VTK Flying Edges der Aufnahme).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="82"/>
+        <location filename="../app/btview/CommandLine.cpp" line="81"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior oder inferior.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="86"/>
+        <location filename="../app/btview/CommandLine.cpp" line="85"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Die Ansicht um die Hochachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="89"/>
+        <location filename="../app/btview/CommandLine.cpp" line="88"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Die Ansicht um die Querachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="92"/>
+        <location filename="../app/btview/CommandLine.cpp" line="91"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Den Standardausschnitt vergrößern (0,05 bis 50).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="96"/>
+        <location filename="../app/btview/CommandLine.cpp" line="95"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Perspektivische Projektion (Standard: orthografisch).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="98"/>
+        <location filename="../app/btview/CommandLine.cpp" line="97"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Phong-Schattierung (Standard: Gooch kalt-warm).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="101"/>
+        <location filename="../app/btview/CommandLine.cpp" line="100"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Stapelbetrieb: ohne Fenster rendern, das PNG schreiben und beenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="104"/>
+        <location filename="../app/btview/CommandLine.cpp" line="103"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Stapelbetrieb: Bildgröße (Standard 800x600, bis 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="108"/>
+        <location filename="../app/btview/CommandLine.cpp" line="107"/>
         <source>Batch mode: transparent background.</source>
         <translation>Stapelbetrieb: transparenter Hintergrund.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="111"/>
+        <location filename="../app/btview/CommandLine.cpp" line="110"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Stapelmodus: die Orientierungsbuchstaben und die Beschriftungen weglassen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="114"/>
+        <location filename="../app/btview/CommandLine.cpp" line="113"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView: Isoflächen von CT- und MR-Aufnahmen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="120"/>
+        <location filename="../app/btview/CommandLine.cpp" line="119"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Eine Aufnahme: DICOM-Ordner oder -Datei, NRRD, MHD, NIfTI, SLC oder .btv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="185"/>
+        <location filename="../app/btview/CommandLine.cpp" line="184"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht „%1“ und „%2“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="190"/>
+        <location filename="../app/btview/CommandLine.cpp" line="189"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht --sample und &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="201"/>
+        <location filename="../app/btview/CommandLine.cpp" line="200"/>
         <source>at most %1 isosurfaces</source>
         <translation>höchstens %1 Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="226"/>
+        <location filename="../app/btview/CommandLine.cpp" line="225"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 erwartet Grad, nicht &apos;%2&apos;</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="254"/>
+        <location filename="../app/btview/CommandLine.cpp" line="253"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>unbekannte Zerlegung „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="260"/>
+        <location filename="../app/btview/CommandLine.cpp" line="259"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>unbekannte Stetigkeit „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="267"/>
+        <location filename="../app/btview/CommandLine.cpp" line="266"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>unbekannter Filter „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="279"/>
+        <location filename="../app/btview/CommandLine.cpp" line="278"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>unbekannter Filter „%1“ in --filters</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="283"/>
+        <location filename="../app/btview/CommandLine.cpp" line="282"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters nimmt höchstens 4 Filter</translation>
     </message>
@@ -373,12 +373,12 @@ OpenGL: %6</translation>
         <translation>Umwandlung mit %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="338"/>
+        <location filename="../app/btview/Converter.cpp" line="339"/>
         <source>%1: %2 %</source>
         <translation>%1: %2 %</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="360"/>
+        <location filename="../app/btview/Converter.cpp" line="361"/>
         <source>Uploading to the GPU</source>
         <translation>Übertragung zur GPU</translation>
     </message>
@@ -602,239 +602,239 @@ OpenGL: %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="110"/>
+        <location filename="../app/btview/MainWindow.cpp" line="112"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="345"/>
-        <location filename="../app/btview/MainWindow.cpp" line="552"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="559"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="345"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="346"/>
+        <location filename="../app/btview/MainWindow.cpp" line="355"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="347"/>
+        <location filename="../app/btview/MainWindow.cpp" line="356"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="348"/>
+        <location filename="../app/btview/MainWindow.cpp" line="357"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="349"/>
+        <location filename="../app/btview/MainWindow.cpp" line="358"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="350"/>
+        <location filename="../app/btview/MainWindow.cpp" line="359"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="351"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="352"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="362"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="355"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="356"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="357"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="358"/>
+        <location filename="../app/btview/MainWindow.cpp" line="367"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="359"/>
+        <location filename="../app/btview/MainWindow.cpp" line="368"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="369"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Zuschneiden und A&amp;usdünnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <location filename="../app/btview/MainWindow.cpp" line="371"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Einen Quader der Messwerte behalten oder mehr Hintergrund von der GPU fernhalten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="363"/>
+        <location filename="../app/btview/MainWindow.cpp" line="372"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="373"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="369"/>
+        <location filename="../app/btview/MainWindow.cpp" line="378"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="370"/>
+        <location filename="../app/btview/MainWindow.cpp" line="379"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="371"/>
+        <location filename="../app/btview/MainWindow.cpp" line="380"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="372"/>
+        <location filename="../app/btview/MainWindow.cpp" line="381"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="373"/>
+        <location filename="../app/btview/MainWindow.cpp" line="382"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="374"/>
+        <location filename="../app/btview/MainWindow.cpp" line="383"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="384"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="376"/>
+        <location filename="../app/btview/MainWindow.cpp" line="385"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="377"/>
+        <location filename="../app/btview/MainWindow.cpp" line="386"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="378"/>
+        <location filename="../app/btview/MainWindow.cpp" line="387"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="379"/>
+        <location filename="../app/btview/MainWindow.cpp" line="388"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="380"/>
+        <location filename="../app/btview/MainWindow.cpp" line="389"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="382"/>
+        <location filename="../app/btview/MainWindow.cpp" line="391"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="383"/>
+        <location filename="../app/btview/MainWindow.cpp" line="392"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="384"/>
+        <location filename="../app/btview/MainWindow.cpp" line="393"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="385"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="590"/>
+        <location filename="../app/btview/MainWindow.cpp" line="394"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="593"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="387"/>
+        <location filename="../app/btview/MainWindow.cpp" line="396"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="413"/>
+        <location filename="../app/btview/MainWindow.cpp" line="422"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="550"/>
+        <location filename="../app/btview/MainWindow.cpp" line="557"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="573"/>
+        <location filename="../app/btview/MainWindow.cpp" line="580"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n Importwarnung (alle im Tooltip)</numerusform>
@@ -842,67 +842,67 @@ OpenGL: %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="587"/>
+        <location filename="../app/btview/MainWindow.cpp" line="594"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="600"/>
+        <location filename="../app/btview/MainWindow.cpp" line="607"/>
         <source>The user guide is missing from this build.</source>
         <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="606"/>
+        <location filename="../app/btview/MainWindow.cpp" line="613"/>
         <source>BTView User Guide</source>
         <translation>BTView-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="627"/>
+        <location filename="../app/btview/MainWindow.cpp" line="634"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="631"/>
+        <location filename="../app/btview/MainWindow.cpp" line="638"/>
         <source>Memory: %1 MiB</source>
         <translation>Speicher: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="635"/>
+        <location filename="../app/btview/MainWindow.cpp" line="643"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="636"/>
+        <location filename="../app/btview/MainWindow.cpp" line="644"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="637"/>
+        <location filename="../app/btview/MainWindow.cpp" line="645"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="74"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="73"/>
         <source>%1: no such file or folder</source>
         <translation>%1: Datei oder Ordner nicht gefunden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="83"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="82"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Suche DICOM-Serien in %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="88"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="87"/>
         <source>Looking for DICOM series in %1…</source>
         <translation>Suche DICOM-Serien in %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="118"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="117"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>DICOM-Suche in %1 abgebrochen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="127"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="126"/>
         <source>Skipped %1</source>
         <translation>Übersprungen: %1</translation>
     </message>
@@ -922,82 +922,87 @@ OpenGL: %6</translation>
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="314"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="306"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="334"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="326"/>
         <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
         <translation>Mit %1 bei Bedarf umgewandelt: %2 von %3 Blöcken, %4 MiB Gewichte (%5)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="425"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="332"/>
+        <source>Dropped %1 bricks, the least recently used, to stay within %2 MiB of converted bricks</source>
+        <translation>%1 Bricks verworfen, die am längsten nicht gebrauchten, um innerhalb von %2 MiB umgerechneter Bricks zu bleiben</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="422"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Die Blöcke für die Isowerte %1 werden umgewandelt</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="437"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="434"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="575"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="577"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="577"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="580"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="590"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="593"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="629"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="633"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="632"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="636"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="639"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="643"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="647"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="651"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="655"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="659"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="658"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="663"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="692"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="698"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="698"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="704"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="698"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="704"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
@@ -1017,53 +1022,53 @@ OpenGL: %6</translation>
         <translation>%1 wird auf die Messwerte %2 zugeschnitten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="37"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="36"/>
         <source>Returning to the whole of %1</source>
         <translation>Zurück zum ganzen %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="56"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="55"/>
         <source>on demand</source>
         <translation>bei Bedarf</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="57"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="56"/>
         <source>This scan&apos;s whole conversion needs %1 of weights; this GPU holds %2. It is converted on demand: only the bricks its isosurfaces can meet.</source>
         <translation>Die ganze Umwandlung dieses Scans braucht %1 an Gewichten; diese GPU fasst %2. Er wird bei Bedarf umgewandelt: nur die Blöcke, die seine Isoflächen treffen können.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="72"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="71"/>
         <source>Pruning off: every brick is uploaded</source>
         <translation>Ausdünnen aus: jeder Block wird hochgeladen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="74"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="73"/>
         <source>Pruning the bricks within %1 of the background</source>
         <translation>Blöcke innerhalb von %1 um den Hintergrund werden ausgelassen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="77"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="76"/>
         <source>Pruning with the automatic epsilon (1 % of the weight range)</source>
         <translation>Ausdünnen mit automatischem Epsilon (1 % des Gewichtsbereichs)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="705"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="711"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="724"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="731"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="730"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="737"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="734"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="740"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="721"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="727"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
@@ -1073,42 +1078,42 @@ OpenGL: %6</translation>
         <translation>%1, noch etwa %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="340"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="337"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="724"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="730"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="739"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="745"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="742"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="748"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="755"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="761"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="762"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="768"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="763"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="769"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="770"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="776"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>

@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="176"/>
+        <location filename="../app/btview/RenderWorker.cpp" line="173"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
     </message>
@@ -43,177 +43,177 @@ OpenGL : %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="197"/>
+        <location filename="../app/btview/CommandLine.cpp" line="196"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso attend VALEUR[:COULEUR[:OPACITÉ]], pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="210"/>
+        <location filename="../app/btview/CommandLine.cpp" line="209"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size attend LxH (1..16384), pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="216"/>
+        <location filename="../app/btview/CommandLine.cpp" line="215"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view attend anterior, posterior, left, right, superior ou inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="233"/>
+        <location filename="../app/btview/CommandLine.cpp" line="232"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom attend un facteur entre 0,05 et 50, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="245"/>
+        <location filename="../app/btview/CommandLine.cpp" line="244"/>
         <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
         <translation>--layout attend 1, 1x2 ou 2x2, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="168"/>
+        <location filename="../app/btview/CommandLine.cpp" line="167"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>option inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="56"/>
+        <location filename="../app/btview/CommandLine.cpp" line="55"/>
         <source>Open the bundled sample scan.</source>
         <translation>Ouvrir l’examen d’exemple fourni.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="58"/>
+        <location filename="../app/btview/CommandLine.cpp" line="57"/>
         <source>DICOM series (1-based index or UID).</source>
         <translation>Série DICOM (index à partir de 1 ou UID).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="62"/>
+        <location filename="../app/btview/CommandLine.cpp" line="61"/>
         <source>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optionally with partition and continuity.</source>
         <translation>Filtre (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), avec partition et continuité en option.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="66"/>
+        <location filename="../app/btview/CommandLine.cpp" line="65"/>
         <source>freudenthal, face-divided or face-centered.</source>
         <translation>freudenthal, face-divided ou face-centered.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="68"/>
+        <location filename="../app/btview/CommandLine.cpp" line="67"/>
         <source>c0, c1 or c1-soft.</source>
         <translation>c0, c1 ou c1-soft.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="71"/>
+        <location filename="../app/btview/CommandLine.cpp" line="70"/>
         <source>Up to 4 isosurfaces: --iso 500:skin:0.3 1150 (COLOR is skin, bone, a name or #rrggbb).</source>
         <translation>Jusqu’à 4 isosurfaces : --iso 500:skin:0.3 1150 (COULEUR : skin, bone, un nom ou #rrggbb).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="74"/>
+        <location filename="../app/btview/CommandLine.cpp" line="73"/>
         <source>Views side by side.</source>
         <translation>Vues côte à côte.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="78"/>
+        <location filename="../app/btview/CommandLine.cpp" line="77"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Un filtre par vue de la disposition ; « mc » est la référence marching cubes (flying edges de VTK sur l’examen).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="82"/>
+        <location filename="../app/btview/CommandLine.cpp" line="81"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior ou inferior.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="86"/>
+        <location filename="../app/btview/CommandLine.cpp" line="85"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Tourner la vue autour de l’axe vertical de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="89"/>
+        <location filename="../app/btview/CommandLine.cpp" line="88"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Tourner la vue autour de l’axe horizontal de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="92"/>
+        <location filename="../app/btview/CommandLine.cpp" line="91"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Agrandir le cadrage standard (0,05 à 50).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="96"/>
+        <location filename="../app/btview/CommandLine.cpp" line="95"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Projection perspective (par défaut : orthographique).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="98"/>
+        <location filename="../app/btview/CommandLine.cpp" line="97"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Ombrage de Phong (par défaut : Gooch froid-chaud).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="101"/>
+        <location filename="../app/btview/CommandLine.cpp" line="100"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Mode batch : rendu hors écran, écrire le PNG et quitter (sans fenêtre).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="104"/>
+        <location filename="../app/btview/CommandLine.cpp" line="103"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Mode batch : taille de l’image (800x600 par défaut, jusqu’à 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="108"/>
+        <location filename="../app/btview/CommandLine.cpp" line="107"/>
         <source>Batch mode: transparent background.</source>
         <translation>Mode batch : fond transparent.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="111"/>
+        <location filename="../app/btview/CommandLine.cpp" line="110"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Mode batch : omettre les lettres d’orientation et les légendes.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="114"/>
+        <location filename="../app/btview/CommandLine.cpp" line="113"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView : isosurfaces d’examens CT et IRM.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="120"/>
+        <location filename="../app/btview/CommandLine.cpp" line="119"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Un examen : dossier ou fichier DICOM, NRRD, MHD, NIfTI, SLC ou .btv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="185"/>
+        <location filename="../app/btview/CommandLine.cpp" line="184"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>un seul examen peut être donné, pas « %1 » et « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="190"/>
+        <location filename="../app/btview/CommandLine.cpp" line="189"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>un seul examen possible, pas --sample et « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="201"/>
+        <location filename="../app/btview/CommandLine.cpp" line="200"/>
         <source>at most %1 isosurfaces</source>
         <translation>au plus %1 isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="226"/>
+        <location filename="../app/btview/CommandLine.cpp" line="225"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 attend des degrés, pas « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="254"/>
+        <location filename="../app/btview/CommandLine.cpp" line="253"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>partition inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="260"/>
+        <location filename="../app/btview/CommandLine.cpp" line="259"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>continuité inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="267"/>
+        <location filename="../app/btview/CommandLine.cpp" line="266"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>filtre inconnu « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="279"/>
+        <location filename="../app/btview/CommandLine.cpp" line="278"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>filtre inconnu « %1 » dans --filters</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="283"/>
+        <location filename="../app/btview/CommandLine.cpp" line="282"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters accepte au plus 4 filtres</translation>
     </message>
@@ -373,12 +373,12 @@ OpenGL : %6</translation>
         <translation>Conversion avec %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="338"/>
+        <location filename="../app/btview/Converter.cpp" line="339"/>
         <source>%1: %2 %</source>
         <translation>%1 : %2 %</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="360"/>
+        <location filename="../app/btview/Converter.cpp" line="361"/>
         <source>Uploading to the GPU</source>
         <translation>Transfert vers le GPU</translation>
     </message>
@@ -602,239 +602,239 @@ OpenGL : %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="110"/>
+        <location filename="../app/btview/MainWindow.cpp" line="112"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Export du maillage annulé ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="345"/>
-        <location filename="../app/btview/MainWindow.cpp" line="552"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="559"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="345"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="346"/>
+        <location filename="../app/btview/MainWindow.cpp" line="355"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="347"/>
+        <location filename="../app/btview/MainWindow.cpp" line="356"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="348"/>
+        <location filename="../app/btview/MainWindow.cpp" line="357"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="349"/>
+        <location filename="../app/btview/MainWindow.cpp" line="358"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="350"/>
+        <location filename="../app/btview/MainWindow.cpp" line="359"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="351"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="352"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="362"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="355"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="356"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="357"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="358"/>
+        <location filename="../app/btview/MainWindow.cpp" line="367"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>Copier la &amp;disposition dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="359"/>
+        <location filename="../app/btview/MainWindow.cpp" line="368"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="369"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Recadrage et é&amp;lagage…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <location filename="../app/btview/MainWindow.cpp" line="371"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Garder une boîte des échantillons du scan, ou laisser plus de fond hors du GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="363"/>
+        <location filename="../app/btview/MainWindow.cpp" line="372"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="373"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="369"/>
+        <location filename="../app/btview/MainWindow.cpp" line="378"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="370"/>
+        <location filename="../app/btview/MainWindow.cpp" line="379"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="371"/>
+        <location filename="../app/btview/MainWindow.cpp" line="380"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="372"/>
+        <location filename="../app/btview/MainWindow.cpp" line="381"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="373"/>
+        <location filename="../app/btview/MainWindow.cpp" line="382"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="374"/>
+        <location filename="../app/btview/MainWindow.cpp" line="383"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="384"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="376"/>
+        <location filename="../app/btview/MainWindow.cpp" line="385"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="377"/>
+        <location filename="../app/btview/MainWindow.cpp" line="386"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="378"/>
+        <location filename="../app/btview/MainWindow.cpp" line="387"/>
         <source>BTView &amp;User Guide</source>
         <translation>&amp;Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="379"/>
+        <location filename="../app/btview/MainWindow.cpp" line="388"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="380"/>
+        <location filename="../app/btview/MainWindow.cpp" line="389"/>
         <source>Main toolbar</source>
         <translation>Barre d’outils principale</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="382"/>
+        <location filename="../app/btview/MainWindow.cpp" line="391"/>
         <source>Open a scan file (%1)</source>
         <translation>Ouvrir un fichier d’examen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="383"/>
+        <location filename="../app/btview/MainWindow.cpp" line="392"/>
         <source>Open the built-in sample head CT</source>
         <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="384"/>
+        <location filename="../app/btview/MainWindow.cpp" line="393"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="385"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="590"/>
+        <location filename="../app/btview/MainWindow.cpp" line="394"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="593"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="387"/>
+        <location filename="../app/btview/MainWindow.cpp" line="396"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="413"/>
+        <location filename="../app/btview/MainWindow.cpp" line="422"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="550"/>
+        <location filename="../app/btview/MainWindow.cpp" line="557"/>
         <source>Error: %1</source>
         <translation>Erreur : %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="573"/>
+        <location filename="../app/btview/MainWindow.cpp" line="580"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n avertissement d’importation (tous dans l’info-bulle)</numerusform>
@@ -842,67 +842,67 @@ OpenGL : %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="587"/>
+        <location filename="../app/btview/MainWindow.cpp" line="594"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL fait ici un rendu logiciel (%1) : les images exactes prennent des secondes, les glissements montrent un aperçu. Un pilote GPU rend les vues interactives.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="600"/>
+        <location filename="../app/btview/MainWindow.cpp" line="607"/>
         <source>The user guide is missing from this build.</source>
         <translation>Le guide de l’utilisateur manque dans cette version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="606"/>
+        <location filename="../app/btview/MainWindow.cpp" line="613"/>
         <source>BTView User Guide</source>
         <translation>Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="627"/>
+        <location filename="../app/btview/MainWindow.cpp" line="634"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="631"/>
+        <location filename="../app/btview/MainWindow.cpp" line="638"/>
         <source>Memory: %1 MiB</source>
         <translation>Mémoire : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="635"/>
+        <location filename="../app/btview/MainWindow.cpp" line="643"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="636"/>
+        <location filename="../app/btview/MainWindow.cpp" line="644"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="637"/>
+        <location filename="../app/btview/MainWindow.cpp" line="645"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="74"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="73"/>
         <source>%1: no such file or folder</source>
         <translation>%1 : fichier ou dossier introuvable</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="83"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="82"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Recherche de séries DICOM dans %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="88"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="87"/>
         <source>Looking for DICOM series in %1…</source>
         <translation>Recherche de séries DICOM dans %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="118"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="117"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>Recherche DICOM dans %1 annulée</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="127"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="126"/>
         <source>Skipped %1</source>
         <translation>Ignoré : %1</translation>
     </message>
@@ -922,82 +922,87 @@ OpenGL : %6</translation>
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="314"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="306"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="334"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="326"/>
         <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
         <translation>Converti avec %1 à la demande : %2 briques sur %3, %4 Mio de poids (%5)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="425"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="332"/>
+        <source>Dropped %1 bricks, the least recently used, to stay within %2 MiB of converted bricks</source>
+        <translation>%1 briques écartées, les moins récemment utilisées, pour rester dans %2 Mio de briques converties</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="422"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Conversion des briques pour les isovaleurs %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="437"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="434"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="575"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="577"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="577"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="580"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="590"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="593"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="629"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="633"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="632"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="636"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="639"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="643"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="647"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="651"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="655"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="659"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="658"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="663"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="692"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="698"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="698"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="704"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="698"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="704"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
@@ -1017,53 +1022,53 @@ OpenGL : %6</translation>
         <translation>Recadrage de %1 aux échantillons %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="37"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="36"/>
         <source>Returning to the whole of %1</source>
         <translation>Retour à %1 en entier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="56"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="55"/>
         <source>on demand</source>
         <translation>à la demande</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="57"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="56"/>
         <source>This scan&apos;s whole conversion needs %1 of weights; this GPU holds %2. It is converted on demand: only the bricks its isosurfaces can meet.</source>
         <translation>La conversion entière de ce scan demande %1 de poids ; ce GPU contient %2. Il est converti à la demande : seules les briques que ses isosurfaces peuvent rencontrer.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="72"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="71"/>
         <source>Pruning off: every brick is uploaded</source>
         <translation>Élagage désactivé : chaque brique est chargée</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="74"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="73"/>
         <source>Pruning the bricks within %1 of the background</source>
         <translation>Élagage des briques à moins de %1 du fond</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="77"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="76"/>
         <source>Pruning with the automatic epsilon (1 % of the weight range)</source>
         <translation>Élagage avec l’epsilon automatique (1 % de la plage des poids)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="705"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="711"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="724"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="731"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="730"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="737"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="734"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="740"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="721"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="727"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
@@ -1073,42 +1078,42 @@ OpenGL : %6</translation>
         <translation>%1, encore environ %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="340"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="337"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Converti avec %1 : %2 Mio de poids (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="724"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="730"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="739"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="745"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="742"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="748"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="755"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="761"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="762"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="768"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="763"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="769"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="770"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="776"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>

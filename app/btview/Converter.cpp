@@ -328,6 +328,7 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
     // The precision was chosen by the plan (the pipeline's policy, against the GPU too).
     options.precision = half[i] ? btv::PrecisionPolicy::Float16 : btv::PrecisionPolicy::Float32;
     options.source = path;
+    options.brickBudgetBytes = request.brickBudgetBytes;
     QElapsedTimer clock;
     clock.start();
     btv::ProgressSink sink{

@@ -62,6 +62,9 @@ struct ConversionRequest {
   /// An earlier on-demand conversion of the scan with the one choice: its bricks are kept and
   /// only those the new `isovalues` need are converted.
   std::shared_ptr<const btv::BTVolume> base;
+  /// The most bytes of converted bricks an on-demand volume holds (0: no limit): extending
+  /// `base` beyond it drops its least recently needed bricks (Pipeline::Options).
+  std::uint64_t brickBudgetBytes = 0;
 };
 
 /// @brief What came of a request. On success `volumes` is parallel to `request.choices` (a `.btv`

@@ -52,8 +52,10 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   setObjectName(QStringLiteral("MainWindow"));
   // Converted volumes of the current scan stay cached within a sixth of the free memory (at most
   // 2 GiB); opening another scan drops the previous one's.
-  if (const std::uint64_t avail = btv::availableMemoryBytes(); avail > 0)
+  if (const std::uint64_t avail = btv::availableMemoryBytes(); avail > 0) {
     m_session.volumes().setBudget(std::min<std::uint64_t>(avail / 6, 2ull << 30));
+    m_brickBudget = avail / 2;
+  }
   setAcceptDrops(true);
   // One render thread and context for every view: a volume shown in two views is uploaded once.
   m_renderer = new RenderWorker(this);

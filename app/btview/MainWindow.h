@@ -84,6 +84,11 @@ public:
   /// Plans conversions for at most `bytes` of GPU weights (0: what the driver allows), for a GPU
   /// shared with other programs.
   void setGpuBudget(std::uint64_t bytes) { m_gpuBudget = bytes; }
+  /// The most bytes of converted bricks an on-demand volume holds (default: half the memory
+  /// free at start; 0: no limit). Beyond it the least recently needed bricks are dropped and
+  /// converted again when an isovalue needs them.
+  void setBrickBudget(std::uint64_t bytes) { m_brickBudget = bytes; }
+  [[nodiscard]] std::uint64_t brickBudget() const { return m_brickBudget; }
   /// The weight bytes conversions are planned for: the budget, within what the driver allows.
   [[nodiscard]] std::uint64_t gpuPlanningBytes() const;
 
@@ -203,6 +208,7 @@ private:
   std::array<bool, 4> m_restored{};
   RenderWorker *m_renderer = nullptr; ///< renders every view (created before them)
   std::uint64_t m_gpuBudget = 0;
+  std::uint64_t m_brickBudget = 0; ///< converted bricks per on-demand volume (setBrickBudget)
   int m_progressDelayMs = 500;
   QGridLayout *m_grid = nullptr;
   ControlPanel *m_panel = nullptr;

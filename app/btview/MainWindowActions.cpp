@@ -178,6 +178,7 @@ void MainWindow::openScan(const ScanSource &source,
     for (const Surface &s : *m_pendingSurfaces)
       if (s.visible)
         r.isovalues.push_back(s.value);
+  r.brickBudgetBytes = m_brickBudget;
   if (m_pendingName.isEmpty())
     m_pendingName = QFileInfo(source.path).fileName();
   if (!r.uncropped)
@@ -327,6 +328,11 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
               .arg(v->coverage->converted)
               .arg(v->coverage->present->size())
               .arg(mib, precision));
+    if (v->coverage && v->coverage->evicted > 0)
+      log(tr("Dropped %1 bricks, the least recently used, to stay within %2 MiB of converted "
+             "bricks")
+              .arg(v->coverage->evicted)
+              .arg(result.request.brickBudgetBytes >> 20));
     else
       log(tr("Converted with %1: %2 MiB of weights (%3)")
               .arg(result.request.choices[i].id(), mib, precision));
@@ -389,6 +395,7 @@ void MainWindow::requestMissing() {
   r.stats = m_session.scan().stats;
   r.tag = Refilter;
   r.gpuBytes = gpuPlanningBytes();
+  r.brickBudgetBytes = m_brickBudget;
   ConversionRequest more = r; // the bricks an on-demand volume lacks for a new isovalue
   for (ViewWidget *v : shownViews()) {
     const FilterChoice c = v->config().choice;

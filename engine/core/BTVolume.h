@@ -97,6 +97,13 @@ public:
     std::shared_ptr<const std::vector<std::uint8_t>> present; ///< per voxel brick, X fastest
     std::vector<float> isovalues;
     std::size_t converted = 0; ///< bricks marked in `present`
+    /// The conversions of this volume's lineage so far (each extension of an earlier one counts
+    /// one), and for each brick the last of them that needed it (0: none on record): the
+    /// least recently used bricks are the first evicted under a memory budget.
+    std::uint32_t generation = 0;
+    std::shared_ptr<const std::vector<std::uint32_t>> lastUsed;
+    /// Bricks the conversion that made this volume dropped to stay within its budget.
+    std::size_t evicted = 0;
     [[nodiscard]] bool covers(float iso) const {
       return std::find(isovalues.begin(), isovalues.end(), iso) != isovalues.end();
     }

@@ -119,15 +119,62 @@ Result<BTVolume> Pipeline::convertOnDemand(const ScalarVolume &scan, const Filte
        had->present->size() != plan.needed->size() || base->partitionKind() != spec.partition ||
        base->precision() != plan.precision))
     had = nullptr; // not the same bricks: convert afresh
-  // Convolve what the plan needs and the earlier conversion does not hold.
-  std::vector<std::uint8_t> todo = *plan.needed;
-  auto present = std::make_shared<std::vector<std::uint8_t>>(*plan.needed);
-  if (had != nullptr)
-    for (std::size_t i = 0; i < todo.size(); ++i) {
-      if ((*had->present)[i] != 0) {
-        todo[i] = 0;
-        (*present)[i] = 1;
+  const std::size_t n = plan.needed->size();
+  const std::vector<std::uint8_t> &needed = *plan.needed;
+  // The bricks kept from the earlier conversion, and when each was last needed.
+  std::vector<std::uint8_t> keep = had != nullptr ? *had->present : std::vector<std::uint8_t>(n, 0);
+  const std::uint32_t generation = had != nullptr ? had->generation + 1 : 1;
+  auto lastUsed = std::make_shared<std::vector<std::uint32_t>>(
+      had != nullptr && had->lastUsed && had->lastUsed->size() == n
+          ? *had->lastUsed
+          : std::vector<std::uint32_t>(n, 0));
+  for (std::size_t i = 0; i < n; ++i)
+    if (needed[i] != 0)
+      (*lastUsed)[i] = generation;
+  std::size_t evicted = 0;
+  if (options.brickBudgetBytes > 0 && n > 0) {
+    const double perBrick =
+        static_cast<double>(weightBytes(scan.dims, *filter.value(), plan.precision)) /
+        static_cast<double>(n);
+    const auto maxBricks =
+        static_cast<std::size_t>(static_cast<double>(options.brickBudgetBytes) / perBrick);
+    if (plan.neededCount > maxBricks)
+      return makeError("convert " + scan.source + ": the isosurfaces need " +
+                       std::to_string(plan.neededCount) + " bricks, about " +
+                       std::to_string(static_cast<std::uint64_t>(
+                           static_cast<double>(plan.neededCount) * perBrick / 1048576.0)) +
+                       " MiB, beyond the budget of " +
+                       std::to_string(options.brickBudgetBytes >> 20) +
+                       " MiB for converted bricks (fewer isosurfaces, a coarser partition or "
+                       "fp16 need less)");
+    std::vector<std::size_t> spare; // kept but not needed now: candidates for eviction
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (needed[i] != 0 || keep[i] != 0)
+        ++count;
+      if (needed[i] == 0 && keep[i] != 0)
+        spare.push_back(i);
+    }
+    if (count > maxBricks) {
+      evicted = count - maxBricks;
+      // Least recently needed first; ties by position, so the choice is reproducible.
+      std::nth_element(spare.begin(), spare.begin() + static_cast<std::ptrdiff_t>(evicted - 1),
+                       spare.end(), [&](std::size_t a, std::size_t b) {
+                         return std::pair((*lastUsed)[a], a) < std::pair((*lastUsed)[b], b);
+                       });
+      for (std::size_t k = 0; k < evicted; ++k) {
+        keep[spare[k]] = 0;
+        (*lastUsed)[spare[k]] = 0;
       }
+    }
+  }
+  // Convolve what the plan needs and the earlier conversion does not hold.
+  std::vector<std::uint8_t> todo = needed;
+  auto present = std::make_shared<std::vector<std::uint8_t>>(needed);
+  for (std::size_t i = 0; i < n; ++i)
+    if (keep[i] != 0) {
+      todo[i] = 0;
+      (*present)[i] = 1;
     }
   Options o = options;
   o.precision =
@@ -136,13 +183,17 @@ Result<BTVolume> Pipeline::convertOnDemand(const ScalarVolume &scan, const Filte
   if (!vol)
     return vol.error();
   if (had != nullptr)
-    if (auto s = copyBricks(*base, vol.value(), *had->present, plan.brickSize); !s)
+    if (auto s = copyBricks(*base, vol.value(), keep, plan.brickSize); !s)
       return s.error();
   BTVolume::Coverage c;
   c.brickSize = plan.brickSize;
   c.converted = static_cast<std::size_t>(std::count(present->begin(), present->end(), 1));
   c.present = std::move(present);
-  c.isovalues = had != nullptr ? had->isovalues : std::vector<float>{};
+  c.generation = generation;
+  c.lastUsed = std::move(lastUsed);
+  c.evicted = evicted;
+  // After an eviction only the isovalues asked for now are known to be whole.
+  c.isovalues = had != nullptr && evicted == 0 ? had->isovalues : std::vector<float>{};
   for (float iso : isovalues)
     if (!c.covers(iso))
       c.isovalues.push_back(iso);

@@ -71,6 +71,11 @@ struct Pipeline {
     PrecisionPolicy precision = PrecisionPolicy::Auto;
     Padding padding;    ///< how samples beyond the scan's edge are read
     std::string source; ///< recorded as metadata "source" (a path or a name)
+    /// On demand: the most bytes of converted bricks a volume holds (0: no limit). Extending
+    /// an earlier conversion beyond it drops the least recently needed bricks first; bricks the
+    /// isovalues asked for now are never dropped, and when they alone exceed the budget the
+    /// conversion is refused before any work.
+    std::uint64_t brickBudgetBytes = 0;
   };
 
   /// Bytes of the weights of a scan of `scanDims` samples converted with `filter`, at
@@ -99,8 +104,9 @@ struct Pipeline {
   /// same weights as convert(), bit for bit) and marks the volume's coverage (the bricks and
   /// `isovalues`), which the renderer uploads the active set of. With `base`, an earlier
   /// on-demand conversion of the same scan and filter at the same brick size, its bricks are
-  /// copied rather than convolved again and its isovalues stay covered. The other weights are
-  /// zero and take no memory.
+  /// copied rather than convolved again and its isovalues stay covered (unless bricks are
+  /// evicted under `options.brickBudgetBytes`: then only `isovalues` are). The other weights
+  /// are zero and take no memory.
   static Result<BTVolume> convertOnDemand(const ScalarVolume &scan, const FilterSpec &spec,
                                           const OnDemandPlan &plan,
                                           const std::vector<float> &isovalues,

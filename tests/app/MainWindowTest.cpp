@@ -165,6 +165,16 @@ double differingFraction(const QImage &a, const QImage &b, int tolerance = 8) {
 
 /// A second window, in one view with the quick Freudenthal B-spline, for tests that open scans
 /// of their own: the main window's state and recent files stay as the other tests left them.
+/// Opens `path` in `w` as the command line would, with `filter` and `surfaces`.
+void openWith(MainWindow &w, const QString &path, const FilterChoice &filter,
+              const std::vector<Surface> &surfaces) {
+  CommandLine cl;
+  cl.path = path;
+  cl.filter = filter;
+  cl.surfaces = surfaces;
+  w.applyCommandLine(cl);
+}
+
 std::unique_ptr<MainWindow> freshWindow() {
   auto w = std::make_unique<MainWindow>();
   w->resize(520, 400);
@@ -1403,11 +1413,7 @@ void MainWindowTest::largeScanConvertsOnDemand() {
   MainWindow &w = *window;
   w.setGpuBudget(budget);
   QSignalSpy ended(&w, &MainWindow::conversionEnded);
-  CommandLine cl;
-  cl.path = input;
-  cl.filter = asked;
-  cl.surfaces = {Surface{12.0f}};
-  w.applyCommandLine(cl);
+  openWith(w, input, asked, {Surface{12.0f}});
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
   QCOMPARE(ended.first().first().toBool(), true);
   ViewWidget *v = w.view(0);
@@ -1439,6 +1445,73 @@ void MainWindowTest::largeScanConvertsOnDemand() {
                                v->shownConfig().surfaces == v->config().surfaces,
                            kTimeout);
   QVERIFY(v->stats().proxies > 0); // the preview stood in meanwhile
+}
+
+void MainWindowTest::onDemandEvictsWithinTheBrickBudget() {
+  // Under a budget for converted bricks smaller than two isovalues' bricks together, moving the
+  // isovalue away and back drops the least recently used bricks and converts them again; the
+  // exact frame of the first isovalue is the same before and after.
+  const QString input = QStringLiteral("sphere:64");
+  auto scan = btv::loadScan(input.toStdString());
+  QVERIFY(scan);
+  FilterChoice asked = kBSpline;
+  asked.partition = btv::PartitionKind::Freudenthal;
+  const OnDemandChoice od = FilterPlanner::planOnDemand(scan.value(), asked, {12.0f}, 0, false);
+  QVERIFY(od.possible);
+  const std::uint64_t gpu = od.plan.gpuBytes * 3 / 2;
+  QVERIFY(!FilterPlanner::plan(scan->dims, asked, gpu, 0).possible); // on demand, not whole
+
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  w.setGpuBudget(gpu);
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  openWith(w, input, asked, {Surface{12.0f}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  ViewWidget *v = w.view(0);
+  QVERIFY(v->volume() && v->volume()->coverage);
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering(), kTimeout);
+  const QImage before = v->readFrame();
+
+  // The budget: one isovalue's bricks and half of what the other adds.
+  const btv::BTVolume::Coverage &cov = *v->volume()->coverage;
+  const float other = 13.5f;
+  btv::Pipeline::Options po;
+  auto a = btv::Pipeline::planOnDemand(scan.value(), asked.spec(), {12.0f}, po, 0, cov.brickSize);
+  auto b = btv::Pipeline::planOnDemand(scan.value(), asked.spec(), {other}, po, 0, cov.brickSize);
+  QVERIFY(a && b);
+  std::size_t both = 0;
+  for (std::size_t i = 0; i < a->needed->size(); ++i)
+    both += ((*a->needed)[i] | (*b->needed)[i]) != 0 ? 1 : 0;
+  const std::size_t larger = std::max(a->neededCount, b->neededCount);
+  const std::size_t bricks = larger + (both - larger) / 2;
+  QVERIFY2(bricks < both, qPrintable(QStringLiteral("%1 and %2 bricks, %3 together")
+                                         .arg(a->neededCount)
+                                         .arg(b->neededCount)
+                                         .arg(both)));
+  const double perBrick =
+      static_cast<double>(v->volume()->weightBytes()) / static_cast<double>(cov.present->size());
+  w.setBrickBudget(static_cast<std::uint64_t>(std::ceil(perBrick * static_cast<double>(bricks))));
+
+  for (const float iso : {other, 12.0f}) {
+    ViewConfig c = v->config();
+    c.surfaces[0].value = iso;
+    const int conversions = static_cast<int>(ended.count());
+    w.applyConfig(0, c);
+    QTRY_VERIFY_WITH_TIMEOUT(ended.count() == conversions + 1, kTimeout);
+    QCOMPARE(ended.last().first().toBool(), true);
+    const btv::BTVolume::Coverage &now = *v->volume()->coverage;
+    QVERIFY(now.covers(iso));
+    QVERIFY2(now.evicted > 0, qPrintable(w.logText().right(600)));
+    QVERIFY(now.converted <= bricks);
+  }
+  QVERIFY(!v->volume()->coverage->covers(other)); // some of its bricks made room again
+  QVERIFY2(w.logText().contains(QStringLiteral("least recently used")),
+           qPrintable(w.logText().right(600)));
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering() &&
+                               v->shownConfig().surfaces == v->config().surfaces,
+                           kTimeout);
+  QCOMPARE(v->readFrame(), before);
 }
 
 void MainWindowTest::tooSmallGpuBudgetKeepsThePreviousScan() {

@@ -48,6 +48,7 @@ private slots:
   void twoViewsOfOneVolumeUploadOnce();
   void cropAndPruningFromMemory();
   void largeScanConvertsOnDemand();
+  void onDemandEvictsWithinTheBrickBudget();
   void tooSmallGpuBudgetKeepsThePreviousScan();
   void projectionLivesInTheCamera();
   void memoryStaysWithinBudget();

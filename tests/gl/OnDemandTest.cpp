@@ -2,6 +2,7 @@
 // those that hold a surface are uploaded; the image is the dense volume's, exactly.
 #include "GLTestSupport.h"
 
+#include "core/Convolve.h"
 #include "io/LoadScan.h"
 #include "scene/Pipeline.h"
 
@@ -118,6 +119,100 @@ TEST_F(RendererTest, OnDemandKeepsItsBricksForANewIsovalue) {
   EXPECT_EQ(*both->coverage->present, *together->coverage->present);
   EXPECT_EQ(both->weights16(), together->weights16());
   EXPECT_EQ(both->weights32(), together->weights32());
+}
+
+TEST_F(RendererTest, OnDemandEvictsUnderABudgetAndReconverts) {
+  // A budget of about one isovalue's bricks: moving the isovalue back and forth drops the least
+  // recently needed bricks and converts them again, and every image is the dense volume's.
+  const ScalarVolume scan = headScan();
+  const auto [lo, hi] = valueRange(scan);
+  const float a = lo + 0.15f * (hi - lo), b = lo + 0.7f * (hi - lo);
+  const FilterSpec spec{FilterKind::BSpline, PartitionKind::Freudenthal, Continuity::C0};
+  Pipeline::Options po;
+  po.precision = PrecisionPolicy::Float32;
+  auto dense = Pipeline::convert(scan, spec, po);
+  ASSERT_TRUE(dense) << dense.error().message;
+  auto planA = Pipeline::planOnDemand(scan, spec, {a}, po, 0, 4);
+  auto planB = Pipeline::planOnDemand(scan, spec, {b}, po, 0, 4);
+  ASSERT_TRUE(planA && planB);
+  const double perBrick =
+      static_cast<double>(dense->weightBytes()) / static_cast<double>(planA->total);
+  std::size_t both = 0; // bricks either isovalue needs
+  for (std::size_t i = 0; i < planA->needed->size(); ++i)
+    both += ((*planA->needed)[i] | (*planB->needed)[i]) != 0 ? 1 : 0;
+  const std::size_t larger = std::max(planA->neededCount, planB->neededCount);
+  const std::size_t budgetBricks = larger + (both - larger) / 2;
+  ASSERT_LT(budgetBricks, both) << "the two sets together must not fit: " << planA->neededCount
+                                << " and " << planB->neededCount << ", " << both << " together";
+  po.brickBudgetBytes = static_cast<std::uint64_t>(std::ceil(perBrick * budgetBricks));
+
+  const Camera cam = Camera::standard(dense.value(), StandardView::Anterior, 30.0, 20.0);
+  auto depth = [&](const BTVolume &v, float iso) {
+    auto r = Renderer::create();
+    EXPECT_TRUE(r);
+    UploadOptions up;
+    up.prune = false;
+    if (v.coverage) {
+      up.present = v.coverage->present;
+      up.activeFor = {iso};
+    }
+    EXPECT_TRUE(r.value()->upload(v, up));
+    RenderOptions o;
+    o.width = o.height = 48;
+    o.surfaces = {IsoSurface{iso}};
+    auto img = r.value()->render(cam, o);
+    EXPECT_TRUE(img) << img.error().message;
+    return img ? img->distance : std::vector<float>{};
+  };
+  auto same = [](const std::vector<float> &x, const std::vector<float> &y) {
+    if (x.size() != y.size())
+      return false;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (std::isnan(x[i]) != std::isnan(y[i]) ||
+          (!std::isnan(x[i]) && std::abs(x[i] - y[i]) > 1e-6f))
+        return false;
+    return true;
+  };
+  const std::vector<float> denseA = depth(dense.value(), a), denseB = depth(dense.value(), b);
+
+  auto v1 = Pipeline::convertOnDemand(scan, spec, planA.value(), {a}, po);
+  ASSERT_TRUE(v1) << v1.error().message;
+  EXPECT_EQ(v1->coverage->evicted, 0u);
+  EXPECT_TRUE(same(depth(v1.value(), a), denseA));
+  // To b: a's bricks that b does not need make room, least recently used first.
+  auto v2 = Pipeline::convertOnDemand(scan, spec, planB.value(), {b}, po, {}, &v1.value());
+  ASSERT_TRUE(v2) << v2.error().message;
+  EXPECT_GT(v2->coverage->evicted, 0u);
+  EXPECT_LE(v2->coverage->converted, budgetBricks);
+  EXPECT_TRUE(v2->coverage->covers(b));
+  EXPECT_FALSE(v2->coverage->covers(a)); // some of its bricks are gone
+  EXPECT_TRUE(same(depth(v2.value(), b), denseB));
+  // Back to a: its evicted bricks are converted again.
+  auto v3 = Pipeline::convertOnDemand(scan, spec, planA.value(), {a}, po, {}, &v2.value());
+  ASSERT_TRUE(v3) << v3.error().message;
+  EXPECT_GT(v3->coverage->evicted, 0u);
+  EXPECT_LE(v3->coverage->converted, budgetBricks);
+  EXPECT_EQ(v3->coverage->generation, 3u);
+  EXPECT_TRUE(same(depth(v3.value(), a), denseA));
+  // The bricks a needs hold the dense conversion's weights exactly.
+  auto fresh = Pipeline::convertOnDemand(scan, spec, planA.value(), {a}, po);
+  ASSERT_TRUE(fresh);
+  std::vector<std::uint8_t> onlyA = *planA->needed;
+  auto copyA = [&](const BTVolume &from) {
+    BTVolume to = fresh.value();
+    std::fill(to.weights32().begin(), to.weights32().end(), 0.0f);
+    EXPECT_TRUE(copyBricks(from, to, onlyA, 4));
+    return to.weights32();
+  };
+  EXPECT_EQ(copyA(v3.value()), copyA(fresh.value()));
+
+  // A budget below what one isovalue needs is refused before any convolution, with numbers.
+  Pipeline::Options tiny = po;
+  tiny.brickBudgetBytes = static_cast<std::uint64_t>(perBrick * (planA->neededCount / 2));
+  auto refused = Pipeline::convertOnDemand(scan, spec, planA.value(), {a}, tiny);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("budget"), std::string::npos) << refused.error().message;
+  EXPECT_NE(refused.error().message.find("MiB"), std::string::npos);
 }
 
 } // namespace btv
