@@ -24,7 +24,7 @@ ScalarVolume randomScan(int n) {
 }
 
 void runConvolve(benchmark::State &state, const ScalarVolume &scan, PartitionKind p, Continuity c,
-                 Precision prec) {
+                 Precision prec, ConvolveKernel kernel = ConvolveKernel::Blocked) {
   auto f = FilterLibrary::getAny(FilterKind::BSpline, p, c);
   if (!f) {
     state.SkipWithError(f.error().message.c_str());
@@ -32,6 +32,9 @@ void runConvolve(benchmark::State &state, const ScalarVolume &scan, PartitionKin
   }
   ConvolveOptions o;
   o.precision = prec;
+  o.kernel = kernel;
+  // The reference is the convolution as it was before the blocked kernel: every stored tap.
+  o.dropNegligibleTaps = kernel == ConvolveKernel::Blocked;
   std::size_t bytes = 0;
   for (auto _ : state) {
     auto r = convolve(scan, *f.value(), o);
@@ -76,6 +79,20 @@ int main(int argc, char **argv) {
             ->Iterations(1)
             ->UseRealTime();
       }
+    // The reference (every tap, four at a time in memory) beside the blocked kernel, in the same
+    // run (fp32).
+    for (PartitionKind p : kAllPartitions) {
+      const std::string name =
+          "random" + std::to_string(n) + "/" + shortName(p) + "/c0/fp32/reference";
+      benchmark::RegisterBenchmark(name.c_str(),
+                                   [s, p](benchmark::State &st) {
+                                     runConvolve(st, *s, p, Continuity::C0, Precision::Float32,
+                                                 ConvolveKernel::Rows);
+                                   })
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(1)
+          ->UseRealTime();
+    }
   }
   const std::string ct =
       std::string(BTV_SOURCE_DIR) + "/../shared/data/stanford-CThead/CThead.nhdr";
@@ -94,6 +111,15 @@ int main(int argc, char **argv) {
               ->Unit(benchmark::kMillisecond)
               ->Iterations(1)
               ->UseRealTime();
+          if (c == Continuity::C0)
+            benchmark::RegisterBenchmark((name + "/reference").c_str(),
+                                         [s, p](benchmark::State &st) {
+                                           runConvolve(st, *s, p, Continuity::C0,
+                                                       Precision::Float32, ConvolveKernel::Rows);
+                                         })
+                ->Unit(benchmark::kMillisecond)
+                ->Iterations(1)
+                ->UseRealTime();
         }
     }
   } else {

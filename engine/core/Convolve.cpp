@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <limits>
 #include <mutex>
@@ -35,7 +36,18 @@ struct Stencil {
   IVec3 dMin = IVec3::Constant(1 << 20), dMax = IVec3::Constant(-(1 << 20));
 };
 
-Stencil buildStencil(const BTVolume &filter) {
+/// Taps whose weight is below this fraction of the filter's largest are the fits' zeros in
+/// floating point: in the prefit library they lie below 1e-15 (their sum per point type below
+/// 1e-16), the smallest significant weights above 1e-7, so the bound sits in the gap.
+constexpr float kNegligibleTap = 1e-10f;
+
+/// With `dropNegligible`, taps below kNegligibleTap of the largest weight are left out.
+Stencil buildStencil(const BTVolume &filter, bool dropNegligible = false) {
+  float largest = 0.0f;
+  if (dropNegligible)
+    for (std::size_t i = 0; i < filter.weightCount(); ++i)
+      largest = std::max(largest, std::abs(filter.weight(i)));
+  const float negligible = kNegligibleTap * largest;
   const Partition &part = filter.partition();
   const int types = part.pointTypeCount();
   const IVec3 o = filter.latticeOffset();
@@ -54,7 +66,7 @@ Stencil buildStencil(const BTVolume &filter) {
           if (s < 0)
             continue;
           const float w = filter.weight(static_cast<std::size_t>(s));
-          if (w == 0.0f)
+          if (w == 0.0f || std::abs(w) < negligible)
             continue;
           row.taps.push_back({dx, w});
           st.dMin = st.dMin.cwiseMin(d);
@@ -99,6 +111,70 @@ BTV_CLONE_AVX2 void axpyRow4(float *__restrict acc, const float *__restrict a,
     s += wd * d[x];
     acc[x] = s;
   }
+}
+
+/// out[x] = Σ_t w[t] · base[offset[t] + x] for x in [0, n), the taps summed in their order
+/// from zero, 32 points at a time in registers (the products and the order of their sums are
+/// accumulateRow's, so the result is the same bit for bit).
+BTV_CLONE_AVX2 void stencilRow(float *__restrict out, const float *__restrict base,
+                               const std::ptrdiff_t *__restrict offset, const float *__restrict w,
+                               int taps, int n) {
+  using v8 = float __attribute__((vector_size(32)));
+  int x = 0;
+  for (; x + 32 <= n; x += 32) {
+    v8 s0{}, s1{}, s2{}, s3{};
+    for (int t = 0; t < taps; ++t) {
+      const float *in = base + offset[t] + x;
+      v8 a, b, c, d;
+      std::memcpy(&a, in, sizeof a);
+      std::memcpy(&b, in + 8, sizeof b);
+      std::memcpy(&c, in + 16, sizeof c);
+      std::memcpy(&d, in + 24, sizeof d);
+      const v8 wt = v8{} + w[t];
+      s0 += wt * a;
+      s1 += wt * b;
+      s2 += wt * c;
+      s3 += wt * d;
+    }
+    std::memcpy(out + x, &s0, sizeof s0);
+    std::memcpy(out + x + 8, &s1, sizeof s1);
+    std::memcpy(out + x + 16, &s2, sizeof s2);
+    std::memcpy(out + x + 24, &s3, sizeof s3);
+  }
+  for (; x + 8 <= n; x += 8) {
+    v8 s{};
+    for (int t = 0; t < taps; ++t) {
+      v8 a;
+      std::memcpy(&a, base + offset[t] + x, sizeof a);
+      s += (v8{} + w[t]) * a;
+    }
+    std::memcpy(out + x, &s, sizeof s);
+  }
+  for (; x < n; ++x) {
+    float s = 0.0f;
+    for (int t = 0; t < taps; ++t)
+      s += w[t] * base[offset[t] + x];
+    out[x] = s;
+  }
+}
+
+/// One point type's stencil flattened in the order accumulateRow sums it: the input offset of
+/// each tap relative to the output's own position in the padded scan, and its weight.
+struct FlatStencil {
+  std::vector<std::ptrdiff_t> offset;
+  std::vector<float> weight;
+};
+
+std::vector<FlatStencil> flatten(const Stencil &st, const IVec3 &pn) {
+  std::vector<FlatStencil> out(st.rows.size());
+  for (std::size_t u = 0; u < st.rows.size(); ++u)
+    for (const TapRow &row : st.rows[u])
+      for (const Tap &t : row.taps) {
+        out[u].offset.push_back(
+            -((static_cast<std::ptrdiff_t>(row.dz) * pn[1] + row.dy) * pn[0] + t.dx));
+        out[u].weight.push_back(t.w);
+      }
+  return out;
 }
 
 /// acc += Σ taps of one row, in tap order.
@@ -355,7 +431,7 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
     return makeError(msg.str());
   }
 
-  const Stencil st = buildStencil(filter);
+  const Stencil st = buildStencil(filter, options.dropNegligibleTaps);
   const Partition &part = filter.partition();
   const int types = part.pointTypeCount();
 
@@ -375,6 +451,8 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
                options.precision);
   out.placement = scan.placement;
 
+  const std::vector<FlatStencil> flat = flatten(st, pn);
+  const bool blocked = options.kernel == ConvolveKernel::Blocked;
   const int rowCount = n[1] * n[2];
   std::atomic<int> done{0};
   std::atomic<bool> cancelled{false};
@@ -408,8 +486,22 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
       const std::size_t base = out.slot(IVec3(0, y, z), 0);
       for (const auto &[x0, x1] : segments) {
         const int len = x1 - x0;
-        std::fill(acc.begin(), acc.end(), 0.0f);
-        for (int u = 0; u < types; ++u) {
+        if (blocked) {
+          // The output's own position in the padded scan, at x0.
+          const float *origin =
+              padded.data() +
+              (static_cast<std::size_t>(z - lo[2]) * pn[1] + static_cast<std::size_t>(y - lo[1])) *
+                  pn[0] +
+              static_cast<std::size_t>(x0 - lo[0]);
+          for (int u = 0; u < types; ++u) {
+            const FlatStencil &f = flat[static_cast<std::size_t>(u)];
+            stencilRow(acc.data() + static_cast<std::size_t>(u) * nx, origin, f.offset.data(),
+                       f.weight.data(), static_cast<int>(f.weight.size()), len);
+          }
+        } else {
+          std::fill(acc.begin(), acc.end(), 0.0f);
+        }
+        for (int u = 0; u < types && !blocked; ++u) {
           float *a = acc.data() + static_cast<std::size_t>(u) * nx;
           for (const TapRow &tr : st.rows[u]) {
             const int py = y - tr.dy - lo[1];

@@ -35,8 +35,24 @@ struct Padding {
   float value = 0.0f; ///< used by PadMode::Constant
 };
 
+/// @brief How the convolution's inner loop runs. Both give the same weights, bit for bit (the
+/// same products summed in the same order).
+enum class ConvolveKernel {
+  /// Each output point's whole stencil is summed in registers, 32 points of a row at a time:
+  /// the accumulators are loaded and stored once per point instead of once per four taps.
+  Blocked,
+  /// Four taps at a time into a row of accumulators in memory (the reference).
+  Rows
+};
+
 struct ConvolveOptions {
   Padding padding;
+  ConvolveKernel kernel = ConvolveKernel::Blocked;
+  /// Leave out the filter's taps below 1e-10 of its largest weight: the prefit fits' zeros,
+  /// which come out of the solver as values below 1e-15 (their contribution to a weight is
+  /// below 1e-16 of the largest sample's magnitude). Many of them are subnormal numbers, whose
+  /// products cost the processor a hundred times a normal one's.
+  bool dropNegligibleTaps = true;
   Precision precision = Precision::Float32;
   /// Refuse to start when the estimate exceeds this many bytes; 0 means "available memory".
   std::uint64_t memoryLimit = 0;

@@ -85,6 +85,57 @@ TEST_P(ConvolveP, EqualsBruteForceSumOnRandomInput) {
   }
 }
 
+// The blocked kernel sums the same products in the same order as the reference rows: the same
+// weights bit for bit, on rows longer and shorter than its 32-point blocks, with and without
+// bricks.
+TEST_P(ConvolveP, BlockedKernelEqualsTheReferenceRows) {
+  const auto [pk, ck] = GetParam();
+  auto f = FilterLibrary::getAny(FilterKind::CatmullRom, pk, ck);
+  ASSERT_TRUE(f) << f.error().message;
+  for (const IVec3 &dims : {IVec3(75, 5, 4), IVec3(9, 6, 5)}) {
+    const ScalarVolume scan = randomScan(dims, 11);
+    ConvolveOptions blocked, rows;
+    rows.kernel = ConvolveKernel::Rows;
+    auto a = convolve(scan, *f.value(), blocked);
+    auto b = convolve(scan, *f.value(), rows);
+    ASSERT_TRUE(a && b);
+    EXPECT_EQ(a->weights32(), b->weights32()) << dims.transpose();
+    // Every other brick of 2³.
+    const IVec3 grid = brickGrid(dims - IVec3::Ones(), 2);
+    std::vector<std::uint8_t> some(static_cast<std::size_t>(grid.prod()));
+    for (std::size_t i = 0; i < some.size(); i += 2)
+      some[i] = 1;
+    blocked.bricks = rows.bricks = &some;
+    blocked.brickSize = rows.brickSize = 2;
+    a = convolve(scan, *f.value(), blocked);
+    b = convolve(scan, *f.value(), rows);
+    ASSERT_TRUE(a && b);
+    EXPECT_EQ(a->weights32(), b->weights32()) << dims.transpose() << " (bricks)";
+  }
+}
+
+// The taps left out are the fits' floating-point zeros: the weights move by no more than the
+// float sums' own rounding, under 1e-7 of the samples' scale (the terms summed reach it).
+TEST_P(ConvolveP, NegligibleTapsChangeNothingVisible) {
+  const auto [pk, ck] = GetParam();
+  for (FilterKind fk : {FilterKind::BSpline, FilterKind::CatmullRom, FilterKind::Gauss05}) {
+    auto f = FilterLibrary::getAny(fk, pk, ck);
+    ASSERT_TRUE(f) << f.error().message;
+    ScalarVolume scan = randomScan({10, 8, 7}, 5);
+    for (float &v : scan.data)
+      v = v * 16.0f - 1024.0f; // a CT's range
+    ConvolveOptions all, dropped;
+    all.dropNegligibleTaps = false;
+    auto a = convolve(scan, *f.value(), all);
+    auto b = convolve(scan, *f.value(), dropped);
+    ASSERT_TRUE(a && b);
+    float worst = 0.0f;
+    for (std::size_t i = 0; i < a->weightCount(); ++i)
+      worst = std::max(worst, std::abs(a->weights32()[i] - b->weights32()[i]));
+    EXPECT_LE(worst, 1e-7f * 4096.0f) << toString(fk);
+  }
+}
+
 TEST_P(ConvolveP, Fp16ResultIsTheRoundedFp32Result) {
   const auto [pk, ck] = GetParam();
   auto f = FilterLibrary::getAny(FilterKind::BSpline, pk, ck);
