@@ -53,7 +53,8 @@ target_link_libraries(btv_filters PUBLIC btv_io)
 set(BTV_FILTER_COUNT ${BTV_FILTER_COUNT} PARENT_SCOPE)
 
 # btv_scene: what is shown, below both programs. Qt-free. Pipeline: scan -> BT volume.
-add_library(btv_scene STATIC scene/Pipeline.cpp scene/IsoSpec.cpp)
+add_library(btv_scene STATIC scene/Pipeline.cpp scene/IsoSpec.cpp scene/ScanStats.cpp
+  scene/VolumeCache.cpp)
 target_link_libraries(btv_scene PUBLIC btv_filters)
 
 # btv_mesh: the scan in VTK and VTK's flying edges (the marching-cubes reference, mesh export,
@@ -94,7 +95,7 @@ if(BTV_HAVE_GL)
 
   # btv_view: what one view shows (scene/ViewState: settings, camera and manipulators) and a
   # view or layout to an image (scene/Compositor).
-  add_library(btv_view STATIC scene/ViewState.cpp scene/Compositor.cpp)
+  add_library(btv_view STATIC scene/ViewState.cpp scene/Compositor.cpp scene/SurfacePresets.cpp)
   target_link_libraries(btv_view PUBLIC btv_scene btv_render)
   target_compile_options(btv_view PRIVATE -Wall -Wextra -Wpedantic)
   set_target_properties(btv_view PROPERTIES POSITION_INDEPENDENT_CODE ON)

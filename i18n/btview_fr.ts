@@ -1389,17 +1389,17 @@ OpenGL : %6</translation>
 <context>
     <name>btview::SurfacePresets</name>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="56"/>
+        <location filename="../app/btview/SurfacePresets.cpp" line="11"/>
         <source>Skin</source>
         <translation>Peau</translation>
     </message>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="58"/>
+        <location filename="../app/btview/SurfacePresets.cpp" line="13"/>
         <source>Bone</source>
         <translation>Os</translation>
     </message>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="60"/>
+        <location filename="../app/btview/SurfacePresets.cpp" line="15"/>
         <source>Skin over bone</source>
         <translation>Peau sur os</translation>
     </message>

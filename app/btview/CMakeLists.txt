@@ -25,10 +25,8 @@ add_library(btview_lib STATIC
   Session.cpp
   ScreenshotDialog.cpp
   SeriesDialog.cpp
-  ScanStats.cpp
   SurfacePresets.cpp
   Threads.cpp
-  VolumeCache.cpp
   ViewWidget.cpp
 )
 target_include_directories(btview_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -315,7 +315,7 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
   std::map<QString, std::shared_ptr<const btv::BTVolume>> converted;
   for (std::size_t i = 0; i < result.volumes.size(); ++i) {
     const auto &v = result.volumes[i];
-    m_session.volumes().insert(VolumeKey{result.request.source.id(), result.request.choices[i]}, v);
+    m_session.volumes().insert(VolumeKey{result.request.source.id().toStdString(), result.request.choices[i]}, v);
     if (current)
       converted[result.request.choices[i].id()] = v;
     const QString precision =

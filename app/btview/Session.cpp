@@ -14,7 +14,7 @@ void Session::setScan(const ConversionResult &result, const QString &name) {
     m_scan.baseName = name;
   m_scan.warnings = result.warnings;
   ++m_scan.id;
-  m_cache.retainScan(m_scan.source.id());
+  m_cache.retainSource(m_scan.source.id().toStdString());
 }
 
 bool Session::isCurrent(const ConversionResult &result) const {

@@ -66,7 +66,7 @@ public:
   /// The converted volumes, per (source, filter), least recently used first out.
   [[nodiscard]] VolumeCache &volumes() { return m_cache; }
   [[nodiscard]] VolumeKey keyFor(const FilterChoice &choice) const {
-    return VolumeKey{m_scan.source.id(), choice};
+    return VolumeKey{m_scan.source.id().toStdString(), choice};
   }
   [[nodiscard]] std::shared_ptr<const btv::BTVolume> volume(const FilterChoice &choice) {
     return m_cache.find(keyFor(choice));

@@ -1,64 +1,12 @@
 #pragma once
 /// @file VolumeCache.h
-/// @brief The converted BT volumes, kept per (scan, filter, partition, continuity) within a
-/// memory budget, least recently used first out.
+/// @brief The workstation's names for the engine's volume cache (scene/VolumeCache.h).
 
-#include "FilterChoice.h"
-
-#include "core/BTVolume.h"
-
-#include <QString>
-
-#include <cstdint>
-#include <list>
-#include <memory>
+#include "scene/VolumeCache.h"
 
 namespace btview {
 
-/// @brief Identifies one conversion: the scan (path plus series or raw description) and the filter.
-struct VolumeKey {
-  QString scan;
-  FilterChoice choice;
-  bool operator==(const VolumeKey &) const = default;
-};
-
-/// @brief A small LRU cache of converted volumes. Switching a view back to a filter it showed
-/// before is then instant. Volumes are shared: a view keeps its volume alive even after the cache
-/// has dropped it, so eviction never pulls a volume from under a view.
-///
-/// Usage:
-/// @code
-///   VolumeCache cache(2ull << 30);
-///   cache.insert(key, volume);
-///   if (auto v = cache.find(key)) view->setContent({v, scan, id, name, choice}, config, false);
-/// @endcode
-class VolumeCache {
-public:
-  explicit VolumeCache(std::uint64_t budgetBytes = 2ull << 30) : m_budget(budgetBytes) {}
-
-  /// The volume for `key`, made most recent, or null.
-  std::shared_ptr<const btv::BTVolume> find(const VolumeKey &key);
-  /// Adds or replaces, then evicts the least recently used entries beyond the budget. The entry
-  /// just inserted always stays, even when it alone exceeds the budget.
-  void insert(const VolumeKey &key, std::shared_ptr<const btv::BTVolume> volume);
-  void clear() { m_entries.clear(); }
-  /// Drops the volumes of every scan but `scan` (a new scan was opened: the others' volumes
-  /// would only be used again by reopening them, which reads them anew).
-  void retainScan(const QString &scan);
-
-  [[nodiscard]] std::uint64_t bytes() const;
-  [[nodiscard]] std::size_t size() const { return m_entries.size(); }
-  [[nodiscard]] std::uint64_t budget() const { return m_budget; }
-  void setBudget(std::uint64_t bytes);
-
-private:
-  void evict();
-  struct Entry {
-    VolumeKey key;
-    std::shared_ptr<const btv::BTVolume> volume;
-  };
-  std::list<Entry> m_entries; ///< most recent first
-  std::uint64_t m_budget;
-};
+using VolumeKey = btv::VolumeKey;
+using VolumeCache = btv::VolumeCache;
 
 } // namespace btview

@@ -11,6 +11,8 @@
 #include "scene/Compositor.h"
 #include "scene/IsoSpec.h"
 #include "scene/Pipeline.h"
+#include "scene/ScanStats.h"
+#include "scene/SurfacePresets.h"
 
 #include <png.h>
 
@@ -154,7 +156,10 @@ void addRender(CLI::App &app, Action &action) {
   cmd->add_flag("--stats", o->stats,
                 "Print, one per line: bricks converted and total, convolution seconds, peak CPU "
                 "MiB, GPU MiB, surviving tetrahedra, frame milliseconds");
-  cmd->add_option("--iso", o->iso, "Isosurface VALUE[:COLOR[:OPACITY]], repeatable (up to 4)");
+  cmd->add_option(
+      "--iso", o->iso,
+      "Isosurface VALUE[:COLOR[:OPACITY]], repeatable (up to 4); default for a scan: skin over "
+      "bone, as btview");
   cmd->add_option("--view", o->view, "Standard view")
       ->check(CLI::IsMember({"anterior", "posterior", "left", "right", "superior", "inferior"}))
       ->capture_default_str();
@@ -237,13 +242,23 @@ void addRender(CLI::App &app, Action &action) {
         if (!scan)
           return fail(scan.error().message);
         printWarnings(scan.value());
+        if (ro.surfaces.empty()) {
+          // No --iso: the workstation's preset for a new scan, skin over bone.
+          for (const Surface &s :
+               SurfacePresets::make(SurfacePresets::SkinOverBone, ScanStats::compute(scan.value())))
+            ro.surfaces.push_back(
+                IsoSurface{s.value, {s.color.r, s.color.g, s.color.b}, s.opacity});
+          std::fprintf(stderr, "btvol: no --iso: skin over bone, at %g and %g\n",
+                       static_cast<double>(ro.surfaces[0].value),
+                       static_cast<double>(ro.surfaces[1].value));
+        }
         const FilterSpec spec = o->filter.spec();
         Pipeline::Options po;
         po.source = input;
         const auto t0 = std::chrono::steady_clock::now();
-        if (o->dense || ro.surfaces.empty()) {
+        if (o->dense) {
           if (o->stats)
-            std::printf("bricks needed: all (%s)\n", o->dense ? "--dense" : "no --iso given");
+            std::printf("bricks needed: all (--dense)\n");
           vol = Pipeline::convert(scan.value(), spec, po,
                                   ProgressSink{terminalProgress("convolving"), nullptr});
         } else {
@@ -277,7 +292,7 @@ void addRender(CLI::App &app, Action &action) {
       if (!vol)
         return fail(vol.error().message);
       if (ro.surfaces.empty()) {
-        // Default: the middle of the weight range.
+        // A .btv without --iso: the middle of the weight range.
         float lo = INFINITY, hi = -INFINITY;
         for (std::size_t i = 0; i < vol->weightCount(); ++i) {
           const float v = vol->weight(i);

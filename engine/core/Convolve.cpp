@@ -484,45 +484,62 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
         brickRowSegments(*options.bricks, brickDims, B, nx, y, z, segments);
       }
       const std::size_t base = out.slot(IVec3(0, y, z), 0);
-      for (const auto &[x0, x1] : segments) {
+      // Writes the run [x0, x1) from the accumulators, which hold the points from `from` on.
+      const auto write = [&](int x0, int x1, int from) {
         const int len = x1 - x0;
-        if (blocked) {
-          // The output's own position in the padded scan, at x0.
-          const float *origin =
-              padded.data() +
-              (static_cast<std::size_t>(z - lo[2]) * pn[1] + static_cast<std::size_t>(y - lo[1])) *
-                  pn[0] +
-              static_cast<std::size_t>(x0 - lo[0]);
-          for (int u = 0; u < types; ++u) {
-            const FlatStencil &f = flat[static_cast<std::size_t>(u)];
-            stencilRow(acc.data() + static_cast<std::size_t>(u) * nx, origin, f.offset.data(),
-                       f.weight.data(), static_cast<int>(f.weight.size()), len);
-          }
-        } else {
-          std::fill(acc.begin(), acc.end(), 0.0f);
-        }
-        for (int u = 0; u < types && !blocked; ++u) {
-          float *a = acc.data() + static_cast<std::size_t>(u) * nx;
-          for (const TapRow &tr : st.rows[u]) {
-            const int py = y - tr.dy - lo[1];
-            const int pz = z - tr.dz - lo[2];
-            const float *in =
-                padded.data() + (static_cast<std::size_t>(pz) * pn[1] + py) * pn[0] + x0;
-            accumulateRow(a, in, tr.taps, lo[0], len);
-          }
-        }
+        const float *a = acc.data() + (x0 - from);
         if (options.precision == Precision::Float32) {
           float *dst = out.weights32().data() + base + static_cast<std::size_t>(x0) * types;
           for (int x = 0; x < len; ++x)
             for (int u = 0; u < types; ++u)
               dst[static_cast<std::size_t>(x) * types + u] =
-                  acc[static_cast<std::size_t>(u) * nx + x];
+                  a[static_cast<std::size_t>(u) * nx + x];
         } else {
           std::uint16_t *dst = out.weights16().data() + base + static_cast<std::size_t>(x0) * types;
           for (int x = 0; x < len; ++x)
             for (int u = 0; u < types; ++u)
               dst[static_cast<std::size_t>(x) * types + u] =
-                  floatToHalf(acc[static_cast<std::size_t>(u) * nx + x]);
+                  floatToHalf(a[static_cast<std::size_t>(u) * nx + x]);
+        }
+      };
+      if (blocked) {
+        // Runs closer than kBridge points are computed as one range, gap included, so that the
+        // kernel runs whole blocks of 32 even over the runs of 3 that bricks of 2³ give; only
+        // the runs are written (the gaps' bricks stay unconverted, their memory untouched).
+        constexpr int kBridge = 32;
+        for (std::size_t i = 0; i < segments.size();) {
+          std::size_t j = i + 1;
+          while (j < segments.size() && segments[j].first - segments[j - 1].second < kBridge)
+            ++j;
+          const int c0 = segments[i].first, c1 = segments[j - 1].second;
+          // The output's own position in the padded scan, at c0.
+          const float *origin =
+              padded.data() +
+              (static_cast<std::size_t>(z - lo[2]) * pn[1] + static_cast<std::size_t>(y - lo[1])) *
+                  pn[0] +
+              static_cast<std::size_t>(c0 - lo[0]);
+          for (int u = 0; u < types; ++u) {
+            const FlatStencil &f = flat[static_cast<std::size_t>(u)];
+            stencilRow(acc.data() + static_cast<std::size_t>(u) * nx, origin, f.offset.data(),
+                       f.weight.data(), static_cast<int>(f.weight.size()), c1 - c0);
+          }
+          for (; i < j; ++i)
+            write(segments[i].first, segments[i].second, c0);
+        }
+      } else {
+        for (const auto &[x0, x1] : segments) {
+          std::fill(acc.begin(), acc.end(), 0.0f);
+          for (int u = 0; u < types; ++u) {
+            float *a = acc.data() + static_cast<std::size_t>(u) * nx;
+            for (const TapRow &tr : st.rows[u]) {
+              const int py = y - tr.dy - lo[1];
+              const int pz = z - tr.dz - lo[2];
+              const float *in =
+                  padded.data() + (static_cast<std::size_t>(pz) * pn[1] + py) * pn[0] + x0;
+              accumulateRow(a, in, tr.taps, lo[0], x1 - x0);
+            }
+          }
+          write(x0, x1, x0);
         }
       }
       const int d = done.fetch_add(1, std::memory_order_relaxed) + 1;

@@ -394,7 +394,7 @@ void MainWindowTest::layout2x2WithAnotherFilter() {
   QVERIFY(w.view(1)->volume() != w.view(0)->volume());
   QCOMPARE(w.view(1)->volume()->metadata.at("filter"), std::string("catmull-rom"));
   QCOMPARE(w.view(2)->volume(), w.view(0)->volume());
-  QVERIFY(w.cache().find({QString(), kCatmullRom}) == nullptr); // keyed by scan too
+  QVERIFY(w.cache().find({std::string(), kCatmullRom}) == nullptr); // keyed by scan too
   for (int i = 0; i < 4; ++i)
     QTRY_VERIFY_WITH_TIMEOUT(w.view(i)->stats().frames > 0, kTimeout);
 
@@ -1902,7 +1902,7 @@ void MainWindowTest::batchScreenshot() {
 void MainWindowTest::batchMatchesBtvolRender() {
   // The same request through btview's batch mode and `btvol render`: both convert through
   // btv::Pipeline, hold the view in a btv::ViewState and describe it with btv::Compositor, so
-  // the pixels and the PNG text agree.
+  // the pixels and the PNG text agree; without --iso both draw the same preset, skin over bone.
   QString why;
   const QString scan = SampleScan::path(&why);
   QVERIFY2(!scan.isEmpty(), qPrintable(why));
@@ -1920,38 +1920,43 @@ void MainWindowTest::batchMatchesBtvolRender() {
       return QString::fromLocal8Bit(p.readAllStandardError());
     return QString();
   };
-  const QStringList common{QStringLiteral("--size"),    QStringLiteral("128x112"),
-                           QStringLiteral("--iso"),     QStringLiteral("700:skin"),
-                           QStringLiteral("--view"),    QStringLiteral("left"),
-                           QStringLiteral("--azimuth"), QStringLiteral("20")};
-  QString error =
-      run(QStringLiteral(BTVIEW_EXE),
-          QStringList{scan, QStringLiteral("--screenshot"), fromBatch, QStringLiteral("--filter"),
-                      QStringLiteral("bspline:freudenthal:c0"), QStringLiteral("--no-overlay")} +
-              common);
-  QVERIFY2(error.isEmpty(), qPrintable(error));
-  error = run(QStringLiteral(BTVOL_EXE),
-              QStringList{QStringLiteral("render"), scan, QStringLiteral("-o"), fromBtvol,
-                          QStringLiteral("--filter"), QStringLiteral("bspline"),
-                          QStringLiteral("--partition"), QStringLiteral("freudenthal"),
-                          QStringLiteral("--continuity"), QStringLiteral("c0")} +
-                  common);
-  QVERIFY2(error.isEmpty(), qPrintable(error));
-  const QImage a = QImage(fromBatch).convertToFormat(QImage::Format_RGBA8888),
-               b = QImage(fromBtvol).convertToFormat(QImage::Format_RGBA8888);
-  QCOMPARE(a.size(), QSize(128, 112));
-  QCOMPARE(b.size(), a.size());
-  QVERIFY(content(a).first > 0.05); // the head is in the picture
-  int differing = 0;
-  for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x)
-      differing += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
-  QVERIFY2(differing == 0, qPrintable(QStringLiteral("%1 pixels differ").arg(differing)));
-  for (const char *key : {"Scan", "Filter", "Partition", "Continuity", "Isovalues", "Shading",
-                          "Camera", "Software"}) {
-    const QString k = QString::fromLatin1(key);
-    QVERIFY2(!a.text(k).isEmpty(), key);
-    QCOMPARE(b.text(k), a.text(k));
+  for (const QStringList &isos :
+       {QStringList{QStringLiteral("--iso"), QStringLiteral("700:skin")}, QStringList{}}) {
+    const QStringList common =
+        QStringList{QStringLiteral("--size"), QStringLiteral("128x112"),   QStringLiteral("--view"),
+                    QStringLiteral("left"),   QStringLiteral("--azimuth"), QStringLiteral("20")} +
+        isos;
+    QString error =
+        run(QStringLiteral(BTVIEW_EXE),
+            QStringList{scan, QStringLiteral("--screenshot"), fromBatch, QStringLiteral("--filter"),
+                        QStringLiteral("bspline:freudenthal:c0"), QStringLiteral("--no-overlay")} +
+                common);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    error = run(QStringLiteral(BTVOL_EXE),
+                QStringList{QStringLiteral("render"), scan, QStringLiteral("-o"), fromBtvol,
+                            QStringLiteral("--filter"), QStringLiteral("bspline"),
+                            QStringLiteral("--partition"), QStringLiteral("freudenthal"),
+                            QStringLiteral("--continuity"), QStringLiteral("c0")} +
+                    common);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    const QImage a = QImage(fromBatch).convertToFormat(QImage::Format_RGBA8888),
+                 b = QImage(fromBtvol).convertToFormat(QImage::Format_RGBA8888);
+    QCOMPARE(a.size(), QSize(128, 112));
+    QCOMPARE(b.size(), a.size());
+    QVERIFY(content(a).first > 0.05); // the head is in the picture
+    int differing = 0;
+    for (int y = 0; y < a.height(); ++y)
+      for (int x = 0; x < a.width(); ++x)
+        differing += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
+    QVERIFY2(differing == 0, qPrintable(QStringLiteral("%1 pixels differ").arg(differing)));
+    for (const char *key : {"Scan", "Filter", "Partition", "Continuity", "Isovalues", "Shading",
+                            "Camera", "Software"}) {
+      const QString k = QString::fromLatin1(key);
+      QVERIFY2(!a.text(k).isEmpty(), key);
+      QCOMPARE(b.text(k), a.text(k));
+    }
+    if (isos.isEmpty())
+      QCOMPARE(a.text(QStringLiteral("Isovalues")).count(QLatin1Char(':')), 4); // two surfaces
   }
 }
 

@@ -45,15 +45,15 @@ void ModelTest::cacheEvictsLeastRecentlyUsed() {
   FilterChoice fa, fb, fc;
   fb.filter = btv::FilterKind::CatmullRom;
   fc.filter = btv::FilterKind::Gauss07;
-  cache.insert({QStringLiteral("s"), fa}, a);
-  cache.insert({QStringLiteral("s"), fb}, b);
-  QCOMPARE(cache.find({QStringLiteral("s"), fa}), a); // a becomes the most recent
-  cache.insert({QStringLiteral("s"), fc}, c);         // over budget: b goes
+  cache.insert({"s", fa}, a);
+  cache.insert({"s", fb}, b);
+  QCOMPARE(cache.find({"s", fa}), a); // a becomes the most recent
+  cache.insert({"s", fc}, c);         // over budget: b goes
   QCOMPARE(cache.size(), std::size_t{2});
-  QVERIFY(!cache.find({QStringLiteral("s"), fb}));
-  QCOMPARE(cache.find({QStringLiteral("s"), fa}), a);
-  QCOMPARE(cache.find({QStringLiteral("s"), fc}), c);
-  QVERIFY(!cache.find({QStringLiteral("other scan"), fa}));
+  QVERIFY(!cache.find({"s", fb}));
+  QCOMPARE(cache.find({"s", fa}), a);
+  QCOMPARE(cache.find({"s", fc}), c);
+  QVERIFY(!cache.find({"other scan", fa}));
   QVERIFY(cache.bytes() <= cache.budget());
   // A single entry larger than the budget stays: the view needs it.
   cache.setBudget(1);
@@ -295,13 +295,13 @@ void ModelTest::cacheKeepsOnlyTheCurrentScan() {
                                                    btv::Continuity::C0, btv::Precision::Float32);
   const FilterChoice a{},
       b{btv::FilterKind::CatmullRom, btv::PartitionKind::Freudenthal, btv::Continuity::C0};
-  cache.insert(VolumeKey{QStringLiteral("scan1"), a}, vol);
-  cache.insert(VolumeKey{QStringLiteral("scan1"), b}, vol);
-  cache.insert(VolumeKey{QStringLiteral("scan2"), a}, vol);
-  cache.retainScan(QStringLiteral("scan2"));
+  cache.insert(VolumeKey{"scan1", a}, vol);
+  cache.insert(VolumeKey{"scan1", b}, vol);
+  cache.insert(VolumeKey{"scan2", a}, vol);
+  cache.retainSource("scan2");
   QCOMPARE(cache.size(), std::size_t{1});
-  QVERIFY(cache.find(VolumeKey{QStringLiteral("scan2"), a}));
-  QVERIFY(!cache.find(VolumeKey{QStringLiteral("scan1"), b}));
+  QVERIFY(cache.find(VolumeKey{"scan2", a}));
+  QVERIFY(!cache.find(VolumeKey{"scan1", b}));
 }
 
 void ModelTest::planReplacementIsPerScan() {

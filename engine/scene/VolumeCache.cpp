@@ -1,8 +1,8 @@
-#include "VolumeCache.h"
+#include "scene/VolumeCache.h"
 
-namespace btview {
+namespace btv {
 
-std::shared_ptr<const btv::BTVolume> VolumeCache::find(const VolumeKey &key) {
+std::shared_ptr<const BTVolume> VolumeCache::find(const VolumeKey &key) {
   for (auto it = m_entries.begin(); it != m_entries.end(); ++it)
     if (it->key == key) {
       m_entries.splice(m_entries.begin(), m_entries, it);
@@ -11,7 +11,7 @@ std::shared_ptr<const btv::BTVolume> VolumeCache::find(const VolumeKey &key) {
   return nullptr;
 }
 
-void VolumeCache::insert(const VolumeKey &key, std::shared_ptr<const btv::BTVolume> volume) {
+void VolumeCache::insert(const VolumeKey &key, std::shared_ptr<const BTVolume> volume) {
   m_entries.remove_if([&](const Entry &e) { return e.key == key; });
   m_entries.push_front(Entry{key, std::move(volume)});
   evict();
@@ -24,8 +24,8 @@ std::uint64_t VolumeCache::bytes() const {
   return total;
 }
 
-void VolumeCache::retainScan(const QString &scan) {
-  m_entries.remove_if([&](const Entry &e) { return e.key.scan != scan; });
+void VolumeCache::retainSource(const std::string &source) {
+  m_entries.remove_if([&](const Entry &e) { return e.key.source != source; });
 }
 
 void VolumeCache::setBudget(std::uint64_t bytes) {
@@ -38,4 +38,4 @@ void VolumeCache::evict() {
     m_entries.pop_back();
 }
 
-} // namespace btview
+} // namespace btv

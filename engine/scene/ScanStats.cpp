@@ -1,12 +1,13 @@
-#include "ScanStats.h"
+#include "scene/ScanStats.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <numeric>
 
-namespace btview {
+namespace btv {
 
-ScanStats ScanStats::compute(const btv::ScalarVolume &scan) {
+ScanStats ScanStats::compute(const ScalarVolume &scan) {
   ScanStats s;
   float lo = INFINITY, hi = -INFINITY;
   for (float v : scan.data)
@@ -29,10 +30,13 @@ ScanStats ScanStats::compute(const btv::ScalarVolume &scan) {
       s.bins[static_cast<std::size_t>(
           std::clamp(static_cast<int>((v - lo) * scale), 0, kBins - 1))] += 1.0;
   if (auto it = scan.metadata.find("modality"); it != scan.metadata.end())
-    s.modality = QString::fromStdString(it->second);
+    s.modality = it->second;
   // CT in HU has air near -1000; other CT (e.g. raw scanner units starting at 0) does not.
-  s.hounsfield = s.modality.compare(QLatin1String("CT"), Qt::CaseInsensitive) == 0 && lo < -500.0f;
-  if (s.modality.isEmpty() && lo <= -900.0f && lo >= -3100.0f && hi > 300.0f)
+  std::string upper = s.modality;
+  for (char &c : upper)
+    c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  s.hounsfield = upper == "CT" && lo < -500.0f;
+  if (s.modality.empty() && lo <= -900.0f && lo >= -3100.0f && hi > 300.0f)
     s.hounsfield = true;
   return s;
 }
@@ -56,4 +60,4 @@ float ScanStats::foregroundThreshold() const {
   return lo + 0.1f * (hi - lo);
 }
 
-} // namespace btview
+} // namespace btv
