@@ -103,9 +103,12 @@ void Converter::launch(ConversionRequest request) {
     last->stage = stage;
     m_inbox.post([this, f, stage, eta] { emit progress(f, eta, stage); });
   };
-  m_watcher.setFuture(
-      threads::runInPool(&m_watcher, [request = std::move(request), token, report]() mutable {
-        return run(std::move(request), token, report);
+  auto preview = [this](ConversionResult r) {
+    m_inbox.post([this, r = std::move(r)] { emit previewReady(r); });
+  };
+  m_watcher.setFuture(threads::runInPool(
+      &m_watcher, [request = std::move(request), token, report, preview]() mutable {
+        return run(std::move(request), token, report, preview);
       }));
 }
 
@@ -124,7 +127,7 @@ void Converter::onWorkerFinished() {
 }
 
 ConversionResult Converter::run(ConversionRequest request, const btv::CancelToken *token,
-                                const Report &report) {
+                                const Report &report, const Preview &preview) {
   ConversionResult out;
   out.request = request;
   const std::string path = request.source.path.toStdString();
@@ -315,6 +318,27 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
   }
 
   const std::size_t n = request.choices.size();
+  if (request.previewFirst && n > 0 && onDemand.size() == n && !token->cancelled()) {
+    // Every choice converts on demand, which takes a while on a large scan: the views show the
+    // scan's preview meanwhile, on volumes of the right geometry with no brick converted (their
+    // weights are allocated zeroed by the system and take no memory).
+    ConversionResult early = out;
+    early.request.base.reset();
+    early.request.uncropped.reset();
+    for (std::size_t i = 0; i < n; ++i) {
+      const FilterChoice &c = request.choices[i];
+      const btv::OnDemandPlan &plan = onDemand.at(c.id());
+      btv::BTVolume placeholder(c.partition, out.scan->dims - btv::IVec3::Ones(),
+                                btv::IVec3::Zero(), c.continuity, plan.precision);
+      placeholder.placement = out.scan->placement;
+      btv::BTVolume::Coverage none;
+      none.brickSize = plan.brickSize;
+      none.present = std::make_shared<const std::vector<std::uint8_t>>(plan.needed->size(), 0);
+      placeholder.coverage = std::move(none);
+      early.volumes.push_back(std::make_shared<const btv::BTVolume>(std::move(placeholder)));
+    }
+    preview(std::move(early));
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const FilterChoice &c = request.choices[i];
     const double base = loadShare + (1.0 - loadShare) * static_cast<double>(i) / n;

@@ -65,6 +65,10 @@ struct ConversionRequest {
   /// The most bytes of converted bricks an on-demand volume holds (0: no limit): extending
   /// `base` beyond it drops its least recently needed bricks (Pipeline::Options).
   std::uint64_t brickBudgetBytes = 0;
+  /// A new scan converted on demand shows its preview while its bricks convert: once the scan
+  /// is read and planned, Converter::previewReady carries it with placeholder volumes (their
+  /// geometry, no bricks), which the views draw as the flying-edges preview.
+  bool previewFirst = false;
 };
 
 /// @brief What came of a request. On success `volumes` is parallel to `request.choices` (a `.btv`
@@ -111,6 +115,8 @@ public:
   /// Cancels the running request (and drops a pending one). `finished` follows with `cancelled`.
   void cancel();
   [[nodiscard]] bool busy() const { return m_watcher.isRunning() || m_pending.has_value(); }
+  /// Whether the running request has been cancelled (its result is still to come).
+  [[nodiscard]] bool cancelling() const { return m_token && m_token->cancelled(); }
   /// Blocks until the running request has returned (used on close).
   void waitForWorker();
 
@@ -122,13 +128,18 @@ signals:
   /// only for the convolution, whose rows take equal time, once a few seconds of it have run.
   void progress(double fraction, double etaSeconds, const QString &stage);
   void finished(const btview::ConversionResult &result);
+  /// Before the bricks of an on-demand request with `previewFirst` are convolved: the result as
+  /// it will be (scan, statistics, choices, notes), its volumes placeholders with no brick
+  /// converted. `finished` follows with the real volumes (or the error, or the cancel).
+  void previewReady(const btview::ConversionResult &preview);
 
 private:
   void launch(ConversionRequest request);
   void onWorkerFinished();
   using Report = std::function<void(double fraction, const QString &stage, double eta)>;
+  using Preview = std::function<void(ConversionResult preview)>;
   static ConversionResult run(ConversionRequest request, const btv::CancelToken *token,
-                              const Report &report);
+                              const Report &report, const Preview &preview);
 
   QFutureWatcher<ConversionResult> m_watcher;
   std::unique_ptr<btv::CancelToken> m_token;

@@ -30,7 +30,6 @@ public:
   FilterChoice(btv::FilterKind f, btv::PartitionKind p, btv::Continuity c)
       : btv::FilterSpec{f, p, c} {}
 
-
   /// The engine's spec of the same triple (what the pipeline converts with).
   [[nodiscard]] btv::FilterSpec spec() const { return *this; }
 

@@ -103,6 +103,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   connect(&m_converter, &Converter::started, this, &MainWindow::onConversionStarted);
   connect(&m_converter, &Converter::progress, this, &MainWindow::onProgress);
   connect(&m_converter, &Converter::finished, this, &MainWindow::onConversionFinished);
+  connect(&m_converter, &Converter::previewReady, this, &MainWindow::onScanPreview);
   connect(&m_dicomWatcher, &QFutureWatcherBase::finished, this, &MainWindow::onDicomScanned);
   connect(&m_meshWatcher, &QFutureWatcherBase::finished, this, [this] {
     const QString message = threads::takeResult(m_meshWatcher);

@@ -167,6 +167,13 @@ private:
   void setProgressShown(bool shown);
   void onProgress(double fraction, double eta, const QString &stage);
   void onConversionFinished(const ConversionResult &result);
+  /// A new scan converted on demand, read and planned: it becomes the session's scan, and its
+  /// views show the preview while the bricks convert.
+  void onScanPreview(const ConversionResult &preview);
+  /// Makes `result`'s scan the session's: its name, statistics, the views' settings for it
+  /// (the user's filters, the plan's replacements, --iso or the preset), the log. Returns the
+  /// views' new settings.
+  std::array<ViewConfig, 4> adoptNewScan(const ConversionResult &result);
   void onDicomScanned();
   /// Gives every shown view the volume of the current scan for its filter (`converted` first,
   /// then the cache) with its configuration (`configs`, or its own). A view left without one
@@ -209,6 +216,7 @@ private:
   RenderWorker *m_renderer = nullptr; ///< renders every view (created before them)
   std::uint64_t m_gpuBudget = 0;
   std::uint64_t m_brickBudget = 0; ///< converted bricks per on-demand volume (setBrickBudget)
+  bool m_previewAdopted = false;   ///< the running new scan's preview is on screen
   int m_progressDelayMs = 500;
   QGridLayout *m_grid = nullptr;
   ControlPanel *m_panel = nullptr;

@@ -157,6 +157,7 @@ void MainWindow::openScan(const ScanSource &source,
   r.source = source;
   r.uncropped = std::move(inMemory);
   r.tag = NewScan;
+  r.previewFirst = true;
   r.gpuBytes = gpuPlanningBytes();
   r.adaptChoices = true;
   // Each scan is planned from the user's own choices, not from a previous scan's fallback; the
@@ -242,13 +243,94 @@ VolumeKey MainWindow::keyFor(const FilterChoice &choice) const {
   return m_session.keyFor(choice);
 }
 
+std::array<ViewConfig, 4> MainWindow::adoptNewScan(const ConversionResult &result) {
+  std::array<ViewConfig, 4> configs;
+  for (std::size_t i = 0; i < m_views.size(); ++i)
+    configs[i] = m_views[i]->config();
+  m_session.setScan(result, m_pendingName);
+  m_pendingName.clear();
+  m_panel->setStats(m_session.scan().stats);
+  updatePartitionFit();
+  for (ViewConfig &c : configs)
+    c = c.forNewScan();
+  if (result.request.source.isBtv()) {
+    // A .btv holds one conversion: every view shows it.
+    for (ViewConfig &c : configs)
+      if (const FilterChoice file = result.request.choices.front(); c.choice != file) {
+        c.requested = c.askedChoice(); // the user's filter for the next scan
+        c.choice = file;
+      }
+  }
+  // Choices too large for this GPU or memory were replaced before converting: say so.
+  for (const auto &[asked, used] : result.substitutions)
+    for (ViewConfig &c : configs)
+      c.substitute(asked, used);
+  for (const QString &note : result.notes) {
+    log(note);
+    statusBar()->showMessage(note, 20000);
+  }
+  // New scans get new isovalues: --iso if given, else skin over bone.
+  std::vector<Surface> surfaces;
+  if (m_pendingSurfaces)
+    surfaces = *m_pendingSurfaces;
+  else if (m_session.scan().stats)
+    surfaces = SurfacePresets::make(SurfacePresets::SkinOverBone, *m_session.scan().stats);
+  m_pendingSurfaces.reset();
+  if (!surfaces.empty())
+    for (ViewConfig &c : configs) {
+      c.surfaces = surfaces;
+      c = ControlPanel::withFourSurfaces(c);
+    }
+  // The sample lives in a temporary folder; remember it by its alias.
+  addRecent(SampleScan::isExtracted(m_session.scan().source.path) ? QStringLiteral(":sample")
+                                                                  : m_session.scan().source.path);
+  if (m_session.scan().samples) {
+    const auto &d = m_session.scan().samples->dims;
+    log(tr("Loaded %1: %2 × %3 × %4 samples, values %5 … %6")
+            .arg(m_session.scan().name)
+            .arg(d[0])
+            .arg(d[1])
+            .arg(d[2])
+            .arg(QLocale().toString(static_cast<double>(m_session.scan().stats->minimum)))
+            .arg(QLocale().toString(static_cast<double>(m_session.scan().stats->maximum))));
+  }
+  return configs;
+}
+
+void MainWindow::onScanPreview(const ConversionResult &preview) {
+  // Only a new scan's, and not once the user has cancelled it.
+  if (preview.request.tag != NewScan || m_previewAdopted || m_converter.cancelling())
+    return;
+  for (const QString &w : preview.warnings)
+    log(tr("Warning: %1").arg(w));
+  std::array<ViewConfig, 4> configs = adoptNewScan(preview);
+  m_previewAdopted = true;
+  // The placeholders (no brick converted) go to the views, not to the cache.
+  std::map<QString, std::shared_ptr<const btv::BTVolume>> placeholders;
+  for (std::size_t i = 0; i < preview.volumes.size(); ++i)
+    placeholders[preview.request.choices[i].id()] = preview.volumes[i];
+  assignVolumes(true, &configs, placeholders);
+  m_panel->setConfig(view(m_session.active())->config());
+  showScanWarnings();
+  retranslateUi(); // window title
+  log(tr("Showing the preview of %1 while its bricks are converted").arg(m_session.scan().name));
+}
+
 void MainWindow::onConversionFinished(const ConversionResult &result) {
   if (!m_converter.busy() && !m_dicomWatcher.isRunning() && !m_meshWatcher.isRunning())
     setProgressShown(false);
-  for (const QString &w : result.warnings)
-    log(tr("Warning: %1").arg(w));
+  // The scan of a new scan's preview is already the session's: this is its exact volumes.
+  const bool adopted = m_previewAdopted && result.request.tag == NewScan;
+  m_previewAdopted = false;
+  if (!adopted)
+    for (const QString &w : result.warnings)
+      log(tr("Warning: %1").arg(w));
   if (!result.ok()) {
-    if (result.cancelled)
+    if (result.cancelled && adopted)
+      log(tr("Cancelled; %1 shows its preview, without the exact image (any change of an "
+             "isovalue or the filter converts it)")
+              .arg(m_session.scan().name));
+    else if (result.cancelled)
       log(tr("Cancelled; the views are unchanged."));
     else
       showError(result.error);
@@ -257,65 +339,19 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
     emit conversionEnded(false);
     return;
   }
-  const bool newScan = result.request.tag == NewScan;
+  const bool newScan = result.request.tag == NewScan && !adopted;
   // A refilter of a scan that is no longer the one named goes into the cache only.
   const bool current = newScan || m_session.isCurrent(result);
   std::array<ViewConfig, 4> configs;
   for (std::size_t i = 0; i < m_views.size(); ++i)
     configs[i] = m_views[i]->config();
-  if (newScan) {
-    m_session.setScan(result, m_pendingName);
-    m_pendingName.clear();
-    m_panel->setStats(m_session.scan().stats);
-    updatePartitionFit();
-    for (ViewConfig &c : configs)
-      c = c.forNewScan();
-    if (result.request.source.isBtv()) {
-      // A .btv holds one conversion: every view shows it.
-      for (ViewConfig &c : configs)
-        if (const FilterChoice file = result.request.choices.front(); c.choice != file) {
-          c.requested = c.askedChoice(); // the user's filter for the next scan
-          c.choice = file;
-        }
-    }
-    // Choices too large for this GPU or memory were replaced before converting: say so.
-    for (const auto &[asked, used] : result.substitutions)
-      for (ViewConfig &c : configs)
-        c.substitute(asked, used);
-    for (const QString &note : result.notes) {
-      log(note);
-      statusBar()->showMessage(note, 20000);
-    }
-    // New scans get new isovalues: --iso if given, else skin over bone.
-    std::vector<Surface> surfaces;
-    if (m_pendingSurfaces)
-      surfaces = *m_pendingSurfaces;
-    else if (m_session.scan().stats)
-      surfaces = SurfacePresets::make(SurfacePresets::SkinOverBone, *m_session.scan().stats);
-    m_pendingSurfaces.reset();
-    if (!surfaces.empty())
-      for (ViewConfig &c : configs) {
-        c.surfaces = surfaces;
-        c = ControlPanel::withFourSurfaces(c);
-      }
-    // The sample lives in a temporary folder; remember it by its alias.
-    addRecent(SampleScan::isExtracted(m_session.scan().source.path) ? QStringLiteral(":sample")
-                                                                    : m_session.scan().source.path);
-    if (m_session.scan().samples) {
-      const auto &d = m_session.scan().samples->dims;
-      log(tr("Loaded %1: %2 × %3 × %4 samples, values %5 … %6")
-              .arg(m_session.scan().name)
-              .arg(d[0])
-              .arg(d[1])
-              .arg(d[2])
-              .arg(QLocale().toString(static_cast<double>(m_session.scan().stats->minimum)))
-              .arg(QLocale().toString(static_cast<double>(m_session.scan().stats->maximum))));
-    }
-  }
+  if (newScan)
+    configs = adoptNewScan(result);
   std::map<QString, std::shared_ptr<const btv::BTVolume>> converted;
   for (std::size_t i = 0; i < result.volumes.size(); ++i) {
     const auto &v = result.volumes[i];
-    m_session.volumes().insert(VolumeKey{result.request.source.id().toStdString(), result.request.choices[i]}, v);
+    m_session.volumes().insert(
+        VolumeKey{result.request.source.id().toStdString(), result.request.choices[i]}, v);
     if (current)
       converted[result.request.choices[i].id()] = v;
     const QString precision =

@@ -165,6 +165,19 @@ double differingFraction(const QImage &a, const QImage &b, int tolerance = 8) {
 
 /// A second window, in one view with the quick Freudenthal B-spline, for tests that open scans
 /// of their own: the main window's state and recent files stay as the other tests left them.
+/// sphere:64 and a GPU budget (1.5 times its active set at isovalue 12, Freudenthal) that it
+/// fits on demand but in no partition whole; 0 bytes when the premise fails.
+std::pair<btv::ScalarVolume, std::uint64_t> onDemandSphere() {
+  auto scan = btv::loadScan("sphere:64");
+  if (!scan)
+    return {};
+  const OnDemandChoice od = FilterPlanner::planOnDemand(scan.value(), kBSpline, {12.0f}, 0, false);
+  const std::uint64_t gpu = od.plan.gpuBytes * 3 / 2;
+  if (!od.possible || FilterPlanner::plan(scan->dims, kBSpline, gpu, 0).possible)
+    return {std::move(scan).value(), 0};
+  return {std::move(scan).value(), gpu};
+}
+
 /// Opens `path` in `w` as the command line would, with `filter` and `surfaces`.
 void openWith(MainWindow &w, const QString &path, const FilterChoice &filter,
               const std::vector<Surface> &surfaces) {
@@ -1452,14 +1465,9 @@ void MainWindowTest::onDemandEvictsWithinTheBrickBudget() {
   // isovalue away and back drops the least recently used bricks and converts them again; the
   // exact frame of the first isovalue is the same before and after.
   const QString input = QStringLiteral("sphere:64");
-  auto scan = btv::loadScan(input.toStdString());
-  QVERIFY(scan);
-  FilterChoice asked = kBSpline;
-  asked.partition = btv::PartitionKind::Freudenthal;
-  const OnDemandChoice od = FilterPlanner::planOnDemand(scan.value(), asked, {12.0f}, 0, false);
-  QVERIFY(od.possible);
-  const std::uint64_t gpu = od.plan.gpuBytes * 3 / 2;
-  QVERIFY(!FilterPlanner::plan(scan->dims, asked, gpu, 0).possible); // on demand, not whole
+  const FilterChoice asked = kBSpline;
+  const auto [scan, gpu] = onDemandSphere();
+  QVERIFY2(gpu > 0, "sphere:64 fits whole or not at all");
 
   auto window = freshWindow();
   QVERIFY(window);
@@ -1477,8 +1485,8 @@ void MainWindowTest::onDemandEvictsWithinTheBrickBudget() {
   const btv::BTVolume::Coverage &cov = *v->volume()->coverage;
   const float other = 13.5f;
   btv::Pipeline::Options po;
-  auto a = btv::Pipeline::planOnDemand(scan.value(), asked.spec(), {12.0f}, po, 0, cov.brickSize);
-  auto b = btv::Pipeline::planOnDemand(scan.value(), asked.spec(), {other}, po, 0, cov.brickSize);
+  auto a = btv::Pipeline::planOnDemand(scan, asked.spec(), {12.0f}, po, 0, cov.brickSize);
+  auto b = btv::Pipeline::planOnDemand(scan, asked.spec(), {other}, po, 0, cov.brickSize);
   QVERIFY(a && b);
   std::size_t both = 0;
   for (std::size_t i = 0; i < a->needed->size(); ++i)
@@ -1512,6 +1520,69 @@ void MainWindowTest::onDemandEvictsWithinTheBrickBudget() {
                                v->shownConfig().surfaces == v->config().surfaces,
                            kTimeout);
   QCOMPARE(v->readFrame(), before);
+}
+
+void MainWindowTest::largeScanShowsItsPreviewWhileConverting() {
+  // A new scan converted on demand becomes the window's scan as soon as it is read and planned:
+  // its views show its preview (named as the new scan, on placeholder volumes with no brick)
+  // while the bricks convert, then the exact frame. Cancelled meanwhile, the new scan stays as
+  // its preview, and the log says so; an isovalue change then converts its bricks.
+  const QString input = QStringLiteral("sphere:64");
+  const FilterChoice asked = kBSpline;
+  const auto [scan, gpu] = onDemandSphere();
+  QVERIFY2(gpu > 0, "sphere:64 fits whole or not at all");
+
+  for (const bool cancel : {false, true}) {
+    auto window = freshWindow();
+    QVERIFY(window);
+    MainWindow &w = *window;
+    w.setGpuBudget(gpu);
+    ViewWidget *v = w.view(0);
+    QSignalSpy ended(&w, &MainWindow::conversionEnded);
+    int previews = 0;
+    bool namedTheNewScan = false, placeholder = false;
+    // Connected after the window's own slot: runs once the window has taken the preview.
+    connect(&w.converter(), &Converter::previewReady, &w, [&](const ConversionResult &) {
+      ++previews;
+      namedTheNewScan = w.scanName() == input && v->content().scanId == w.scanId() &&
+                        v->content().scanName == input && ended.isEmpty();
+      placeholder = v->volume() && v->volume()->coverage && v->volume()->coverage->converted == 0;
+      if (cancel)
+        w.converter().cancel();
+    });
+    openWith(w, input, asked, {Surface{12.0f}});
+    QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+    QCOMPARE(previews, 1);
+    QVERIFY(namedTheNewScan);
+    QVERIFY(placeholder);
+    const QString log = w.logText();
+    QVERIFY2(log.contains(QStringLiteral("Showing the preview of ") + input), qPrintable(log));
+    if (!cancel) {
+      QCOMPARE(ended.first().first().toBool(), true);
+      QVERIFY(log.indexOf(QStringLiteral("Showing the preview")) <
+              log.indexOf(QStringLiteral("Converted with")));
+      QVERIFY(v->volume()->coverage->converted > 0);
+      QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering(), kTimeout);
+      QCOMPARE(v->shownIdentity().scanName, input);
+      continue;
+    }
+    QCOMPARE(ended.first().first().toBool(), false);
+    QVERIFY2(log.contains(QStringLiteral("shows its preview")), qPrintable(log.right(600)));
+    QCOMPARE(w.scanName(), input); // the new scan stays, as its preview
+    QCOMPARE(v->volume()->coverage->converted, std::size_t{0});
+    QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && v->showingProxy() && !v->rendering(), kTimeout);
+    QCOMPARE(v->shownIdentity().scanId, w.scanId());
+    // An isovalue change converts its bricks: the exact frame.
+    ViewConfig c = v->config();
+    c.surfaces[0].value = 12.5f;
+    w.applyConfig(0, c);
+    QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 2, kTimeout);
+    QCOMPARE(ended.last().first().toBool(), true);
+    QVERIFY(v->volume()->coverage->converted > 0);
+    QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering() &&
+                                 v->shownConfig().surfaces == v->config().surfaces,
+                             kTimeout);
+  }
 }
 
 void MainWindowTest::tooSmallGpuBudgetKeepsThePreviousScan() {

@@ -49,6 +49,7 @@ private slots:
   void cropAndPruningFromMemory();
   void largeScanConvertsOnDemand();
   void onDemandEvictsWithinTheBrickBudget();
+  void largeScanShowsItsPreviewWhileConverting();
   void tooSmallGpuBudgetKeepsThePreviousScan();
   void projectionLivesInTheCamera();
   void memoryStaysWithinBudget();
