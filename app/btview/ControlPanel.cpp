@@ -225,13 +225,7 @@ void ControlPanel::updateTradeOffs() {
 }
 
 ViewConfig ControlPanel::withFourSurfaces(ViewConfig config) {
-  while (config.surfaces.size() < 4) {
-    Surface s;
-    s.visible = false;
-    s.color = toColor(SurfacePresets::extraColor(static_cast<int>(config.surfaces.size())));
-    config.surfaces.push_back(s);
-  }
-  config.surfaces.resize(4);
+  config.surfaces = SurfacePresets::inFourSlots(std::move(config.surfaces));
   return config;
 }
 

@@ -251,36 +251,13 @@ std::array<ViewConfig, 4> MainWindow::adoptNewScan(const ConversionResult &resul
   m_pendingName.clear();
   m_panel->setStats(m_session.scan().stats);
   updatePartitionFit();
-  for (ViewConfig &c : configs)
-    c = c.forNewScan();
-  if (result.request.source.isBtv()) {
-    // A .btv holds one conversion: every view shows it.
-    for (ViewConfig &c : configs)
-      if (const FilterChoice file = result.request.choices.front(); c.choice != file) {
-        c.requested = c.askedChoice(); // the user's filter for the next scan
-        c.choice = file;
-      }
-  }
+  configs = Session::settingsForNewScan(configs, result, m_pendingSurfaces);
+  m_pendingSurfaces.reset();
   // Choices too large for this GPU or memory were replaced before converting: say so.
-  for (const auto &[asked, used] : result.substitutions)
-    for (ViewConfig &c : configs)
-      c.substitute(asked, used);
   for (const QString &note : result.notes) {
     log(note);
     statusBar()->showMessage(note, 20000);
   }
-  // New scans get new isovalues: --iso if given, else skin over bone.
-  std::vector<Surface> surfaces;
-  if (m_pendingSurfaces)
-    surfaces = *m_pendingSurfaces;
-  else if (m_session.scan().stats)
-    surfaces = SurfacePresets::make(SurfacePresets::SkinOverBone, *m_session.scan().stats);
-  m_pendingSurfaces.reset();
-  if (!surfaces.empty())
-    for (ViewConfig &c : configs) {
-      c.surfaces = surfaces;
-      c = ControlPanel::withFourSurfaces(c);
-    }
   // The sample lives in a temporary folder; remember it by its alias.
   addRecent(SampleScan::isExtracted(m_session.scan().source.path) ? QStringLiteral(":sample")
                                                                   : m_session.scan().source.path);

@@ -1,5 +1,7 @@
 #include "Session.h"
 
+#include "scene/SurfacePresets.h"
+
 #include <algorithm>
 
 namespace btview {
@@ -15,6 +17,34 @@ void Session::setScan(const ConversionResult &result, const QString &name) {
   m_scan.warnings = result.warnings;
   ++m_scan.id;
   m_cache.retainSource(m_scan.source.id().toStdString());
+}
+
+std::array<ViewConfig, Session::kMaxViews>
+Session::settingsForNewScan(std::array<ViewConfig, kMaxViews> views, const ConversionResult &result,
+                            const std::optional<std::vector<Surface>> &surfaces) {
+  for (ViewConfig &c : views)
+    c = c.forNewScan();
+  if (result.request.source.isBtv() && !result.request.choices.empty()) {
+    // A .btv holds one conversion: every view shows it.
+    for (ViewConfig &c : views)
+      if (const btv::FilterSpec file = result.request.choices.front(); c.choice != file) {
+        c.requested = c.askedChoice(); // the user's filter for the next scan
+        c.choice = file;
+      }
+  }
+  // Choices too large for this GPU or memory were replaced before converting.
+  for (const auto &[asked, used] : result.substitutions)
+    for (ViewConfig &c : views)
+      c.substitute(asked, used);
+  std::vector<Surface> fresh;
+  if (surfaces)
+    fresh = *surfaces;
+  else if (result.stats)
+    fresh = btv::SurfacePresets::make(btv::SurfacePresets::SkinOverBone, *result.stats);
+  if (!fresh.empty())
+    for (ViewConfig &c : views)
+      c.surfaces = btv::SurfacePresets::inFourSlots(fresh);
+  return views;
 }
 
 bool Session::isCurrent(const ConversionResult &result) const {

@@ -55,6 +55,13 @@ public:
   /// Makes the loaded scan of `result` the session's, named `name`: a new scan id, and the
   /// cached volumes of every other source dropped.
   void setScan(const ConversionResult &result, const QString &name);
+  /// The views' settings for the new scan of `result`, from their settings `views` now: each
+  /// view's own filter again (not the previous scan's replacement), a `.btv` file's own, the
+  /// plan's replacements for this scan, and new isosurfaces in four slots: `surfaces` (--iso)
+  /// when given, else the preset skin over bone from the scan's statistics.
+  static std::array<ViewConfig, kMaxViews>
+  settingsForNewScan(std::array<ViewConfig, kMaxViews> views, const ConversionResult &result,
+                     const std::optional<std::vector<Surface>> &surfaces);
   /// Whether `result` was made from the scan the session shows (a refilter of a scan that has
   /// since been replaced is not).
   [[nodiscard]] bool isCurrent(const ConversionResult &result) const;

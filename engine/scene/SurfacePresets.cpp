@@ -58,6 +58,17 @@ std::vector<Surface> SurfacePresets::make(Preset p, const ScanStats &stats) {
   return {skin};
 }
 
+std::vector<Surface> SurfacePresets::inFourSlots(std::vector<Surface> surfaces) {
+  while (surfaces.size() < static_cast<std::size_t>(kMaxSurfaces)) {
+    Surface s;
+    s.visible = false;
+    s.color = extraColor(static_cast<int>(surfaces.size()));
+    surfaces.push_back(s);
+  }
+  surfaces.resize(static_cast<std::size_t>(kMaxSurfaces));
+  return surfaces;
+}
+
 glm::vec3 SurfacePresets::extraColor(int index) {
   const glm::vec3 colors[] = {skinColor(), boneColor(), rgb(230, 90, 80), rgb(90, 150, 230)};
   return colors[std::clamp(index, 0, 3)];

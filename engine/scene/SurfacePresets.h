@@ -33,6 +33,9 @@ struct SurfacePresets {
   static glm::vec3 boneColor();
   /// The colours given to surfaces 1 to 4 a user adds: skin, bone, red, blue.
   static glm::vec3 extraColor(int index);
+  /// `surfaces` in exactly four slots (kMaxSurfaces): those beyond are dropped, missing ones
+  /// added hidden in the extra colours (the rows a user edits).
+  static std::vector<Surface> inFourSlots(std::vector<Surface> surfaces);
 };
 
 } // namespace btv

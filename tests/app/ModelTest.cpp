@@ -425,4 +425,37 @@ void ModelTest::sessionGivesEachScanItsOwnIdentity() {
   QCOMPARE(session.active(), 0);
 }
 
+void ModelTest::newScanSettingsFollowThePlanAndThePreset() {
+  // A view whose filter the last scan replaced asks for its own again; this scan's plan
+  // replaces it where it must; new isosurfaces come from --iso or the preset, in four slots.
+  FilterChoice asked; // face-centred
+  FilterChoice coarser = asked;
+  coarser.partition = btv::PartitionKind::Freudenthal;
+  std::array<ViewConfig, Session::kMaxViews> views;
+  views[0].choice = coarser;
+  views[0].requested = asked; // replaced for the previous scan
+  const FilterChoice catmullRom{btv::FilterKind::CatmullRom, btv::PartitionKind::FaceDivided,
+                                btv::Continuity::C0};
+  views[1].choice = catmullRom;
+  ConversionResult r;
+  r.request.source.path = QStringLiteral("chest");
+  auto stats = std::make_shared<ScanStats>();
+  stats->hounsfield = true;
+  r.stats = stats;
+  r.substitutions = {{asked, coarser}};
+  auto out = Session::settingsForNewScan(views, r, std::nullopt);
+  QCOMPARE(FilterChoice(out[0].choice), coarser);
+  QVERIFY(out[0].requested && FilterChoice(*out[0].requested) == asked);
+  QCOMPARE(FilterChoice(out[1].choice), catmullRom);
+  QVERIFY(!out[1].requested);
+  QCOMPARE(out[0].surfaces.size(), std::size_t{4});
+  QCOMPARE(out[0].surfaces[0].value, -500.0f); // skin over bone in HU
+  QCOMPARE(out[0].surfaces[1].value, 300.0f);
+  QVERIFY(!out[0].surfaces[2].visible && !out[0].surfaces[3].visible);
+  // --iso wins over the preset.
+  out = Session::settingsForNewScan(views, r, std::vector<Surface>{Surface{42.0f}});
+  QCOMPARE(out[1].surfaces[0].value, 42.0f);
+  QVERIFY(!out[1].surfaces[1].visible);
+}
+
 } // namespace btview

@@ -23,6 +23,7 @@ private slots:
   void compositorTilesAndMetadata();
   void cacheKeepsOnlyTheCurrentScan();
   void sessionGivesEachScanItsOwnIdentity();
+  void newScanSettingsFollowThePlanAndThePreset();
 };
 
 } // namespace btview
