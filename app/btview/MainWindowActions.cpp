@@ -221,6 +221,8 @@ void MainWindow::applyCommandLine(const CommandLine &cl) {
 // --- background conversion ---------------------------------------------------------------------
 
 void MainWindow::onConversionStarted(const QString &what) {
+  for (ViewWidget *v : m_views)
+    v->setConverting(true);
   m_stage->setText(what);
   m_progress->setValue(0);
   setProgressShown(true);
@@ -294,6 +296,8 @@ void MainWindow::onScanPreview(const ConversionResult &preview) {
 }
 
 void MainWindow::onConversionFinished(const ConversionResult &result) {
+  for (ViewWidget *v : m_views)
+    v->setConverting(m_converter.busy());
   if (!m_converter.busy() && !m_dicomWatcher.isRunning() && !m_meshWatcher.isRunning())
     setProgressShown(false);
   // The scan of a new scan's preview is already the session's: this is its exact volumes.
@@ -335,20 +339,21 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
         v->precision() == btv::Precision::Float16 ? QStringLiteral("fp16") : QStringLiteral("fp32");
     const QString mib =
         QLocale().toString(static_cast<double>(v->residentWeightBytes()) / (1 << 20), 'f', 1);
-    if (v->coverage)
+    if (v->coverage) {
       log(tr("Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)")
               .arg(result.request.choices[i].id())
               .arg(v->coverage->converted)
               .arg(v->coverage->present->size())
               .arg(mib, precision));
-    if (v->coverage && v->coverage->evicted > 0)
-      log(tr("Dropped %1 bricks, the least recently used, to stay within %2 MiB of converted "
-             "bricks")
-              .arg(v->coverage->evicted)
-              .arg(result.request.brickBudgetBytes >> 20));
-    else
+      if (v->coverage->evicted > 0)
+        log(tr("Dropped %1 bricks, the least recently used, to stay within %2 MiB of "
+               "converted bricks")
+                .arg(v->coverage->evicted)
+                .arg(result.request.brickBudgetBytes >> 20));
+    } else {
       log(tr("Converted with %1: %2 MiB of weights (%3)")
               .arg(result.request.choices[i].id(), mib, precision));
+    }
   }
   assignVolumes(newScan, &configs, converted);
   if (newScan) {
@@ -428,9 +433,17 @@ void MainWindow::requestMissing() {
       continue;
     more.base = have;
     more.choices = {c};
-    for (const btv::IsoSurface &s : surfaces)
-      more.isovalues.push_back(s.value);
   }
+  // The extension keeps the bricks of every shown view of that volume: under a memory budget
+  // it drops only bricks that none of them draws (one view's new isovalue must not evict
+  // another's surface).
+  if (more.base)
+    for (ViewWidget *v : shownViews())
+      if (v->config().choice == more.choices.front())
+        for (const btv::IsoSurface &s : v->config().renderSurfaces())
+          if (std::find(more.isovalues.begin(), more.isovalues.end(), s.value) ==
+              more.isovalues.end())
+            more.isovalues.push_back(s.value);
   if (r.choices.empty() && more.base) {
     log(tr("Converting the bricks for the isovalues %1").arg([&] {
       QStringList values;

@@ -319,6 +319,7 @@ void RenderWorker::renderNext() {
   }
   FrameResult result = m_engine->render(*request, false);
   result.exactFollows = awaitingBricks && result.ok;
+  result.awaitingBricks = awaitingBricks;
   {
     const std::lock_guard lock(m_mutex);
     noteGpuState();

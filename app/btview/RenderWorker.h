@@ -84,6 +84,9 @@ struct FrameResult {
   btv::ViewState view;
   bool proxy = false;
   bool exactFollows = false; ///< a preview whose exact frame is being rendered now
+  /// A preview standing in for isovalues the volume has no bricks for (converted, if at all,
+  /// by the window).
+  bool awaitingBricks = false;
   std::uint64_t serial = 0;
   double scale = 1.0;
   bool ok = false;

@@ -251,8 +251,11 @@ void ViewWidget::paintOverlay() {
     painter.drawText(corner, Qt::AlignLeft | Qt::AlignBottom, m_shown.identity.scanName);
     QStringList badges;
     if (m_shown.proxy)
-      badges << (m_shown.exactFollows ? tr("Preview (flying edges); the exact image follows")
-                                      : tr("Preview (flying edges); exact image when you let go"));
+      badges << (m_shown.awaitingBricks && !m_converting
+                     ? tr("Preview (flying edges); its bricks are not converted")
+                 : m_shown.exactFollows
+                     ? tr("Preview (flying edges); the exact image follows")
+                     : tr("Preview (flying edges); exact image when you let go"));
     if (!(m_shown.view.settings.surfaces == m_state.settings.surfaces) || m_serial != m_shownSerial)
       badges << tr("Updating…");
     if (!badges.isEmpty()) {
@@ -363,6 +366,13 @@ void ViewWidget::setPerspective(bool perspective) {
     return;
   m_state.camera.perspective = perspective;
   invalidate();
+}
+
+void ViewWidget::setConverting(bool converting) {
+  if (converting == m_converting)
+    return;
+  m_converting = converting;
+  update();
 }
 
 void ViewWidget::setActive(bool active) {

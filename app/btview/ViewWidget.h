@@ -94,6 +94,8 @@ public:
                        double zoom = 1.0);
   void resetCamera();
   void setActive(bool active);
+  /// Whether the window is converting (a preview awaiting bricks says whether they follow).
+  void setConverting(bool converting);
   /// A short caption drawn in the top-left corner (the filter, in comparison layouts).
   void setCaption(const QString &caption);
   /// The text shown while there is no volume.
@@ -118,6 +120,10 @@ public:
   [[nodiscard]] const FrameIdentity &shownIdentity() const { return m_shown.identity; }
   /// True when the frame on screen is the interactive preview, not the exact ray-cast.
   [[nodiscard]] bool showingProxy() const { return m_hasFrame && m_shown.proxy; }
+  /// The frame on screen is a preview for isovalues whose bricks no conversion is making.
+  [[nodiscard]] bool showingUnconvertedPreview() const {
+    return showingProxy() && m_shown.awaitingBricks && !m_converting;
+  }
   /// The pose of the frame on screen (the orientation letters are drawn for it).
   [[nodiscard]] const btv::Camera &shownCamera() const { return m_shown.view.camera; }
   /// The configuration the frame on screen was rendered with.
@@ -194,6 +200,7 @@ private:
   QString m_presenterError;                      ///< why there is no presenter (shown on the view)
   std::uint64_t m_serial = 0, m_shownSerial = 0; ///< the last frame queued, and shown
   bool m_active = false, m_released = false;
+  bool m_converting = false; ///< the window converts: awaited bricks follow
   QString m_caption, m_placeholder, m_error;
   QColor m_background{0, 0, 0};
   QPoint m_lastPos;

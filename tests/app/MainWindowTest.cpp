@@ -1520,6 +1520,24 @@ void MainWindowTest::onDemandEvictsWithinTheBrickBudget() {
                                v->shownConfig().surfaces == v->config().surfaces,
                            kTimeout);
   QCOMPARE(v->readFrame(), before);
+
+  // Two views of the volume, one at each isovalue: the extension keeps both views' bricks, and
+  // since they do not fit the budget together it is refused with the numbers, rather than one
+  // view's isovalue evicting the other's surface (and the two converting in turn without end).
+  w.setLayoutMode(2);
+  ViewWidget *second = w.view(1);
+  QTRY_VERIFY_WITH_TIMEOUT(!w.converter().busy(), kTimeout);
+  ViewConfig c = second->config();
+  c.surfaces[0].value = other;
+  const int before2 = static_cast<int>(ended.count());
+  w.applyConfig(1, c);
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == before2 + 1, kTimeout);
+  QCOMPARE(ended.last().first().toBool(), false);
+  QVERIFY2(w.logText().contains(QStringLiteral("beyond the budget")),
+           qPrintable(w.logText().right(600)));
+  QTest::qWait(500);
+  QCOMPARE(static_cast<int>(ended.count()), before2 + 1); // nothing more converts
+  QVERIFY(v->volume()->coverage->covers(12.0f));          // the first view keeps its surface
 }
 
 void MainWindowTest::largeScanShowsItsPreviewWhileConverting() {
@@ -1572,6 +1590,7 @@ void MainWindowTest::largeScanShowsItsPreviewWhileConverting() {
     QCOMPARE(v->volume()->coverage->converted, std::size_t{0});
     QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && v->showingProxy() && !v->rendering(), kTimeout);
     QCOMPARE(v->shownIdentity().scanId, w.scanId());
+    QVERIFY(v->showingUnconvertedPreview()); // not "the exact image follows"
     // An isovalue change converts its bricks: the exact frame.
     ViewConfig c = v->config();
     c.surfaces[0].value = 12.5f;
