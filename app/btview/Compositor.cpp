@@ -1,5 +1,7 @@
 #include "Compositor.h"
 
+#include "SceneRender.h"
+
 #include <QCoreApplication>
 #include <QFontMetrics>
 #include <QPen>
@@ -38,14 +40,6 @@ btv::RgbaImage toRgba(const QImage &image) {
   out.rgba.resize(row * static_cast<std::size_t>(in.height()));
   for (int y = 0; y < in.height(); ++y)
     std::memcpy(out.rgba.data() + row * static_cast<std::size_t>(y), in.constScanLine(y), row);
-  return out;
-}
-
-QImage toQImage(const btv::RgbaImage &image) {
-  QImage out(image.width, image.height, QImage::Format_RGBA8888);
-  const std::size_t row = static_cast<std::size_t>(image.width) * 4;
-  for (int y = 0; y < image.height; ++y)
-    std::memcpy(out.scanLine(y), image.rgba.data() + row * static_cast<std::size_t>(y), row);
   return out;
 }
 
@@ -124,11 +118,12 @@ QImage Compositor::compose(QSize size, const QColor &background,
   for (const ComposedView &v : views)
     parts.push_back({toRgba(v.image), state(v), caption(v.config).toStdString()});
   const QColor bg = background.toRgb();
-  QImage out = toQImage(btv::Compositor::compose(
+  const btv::RgbaImage composed = btv::Compositor::compose(
       size.width(), size.height(),
       {static_cast<std::uint8_t>(bg.red()), static_cast<std::uint8_t>(bg.green()),
        static_cast<std::uint8_t>(bg.blue()), static_cast<std::uint8_t>(bg.alpha())},
-      parts));
+      parts);
+  QImage out = SceneRender::toImage(composed.width, composed.height, composed.rgba);
   if (!annotate)
     return out;
   QPainter p(&out);

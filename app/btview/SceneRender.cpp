@@ -138,10 +138,14 @@ btv::Result<GpuFrame> SceneRender::renderMeshToTexture(btv::MeshRenderer &meshes
 }
 
 QImage SceneRender::toImage(const btv::RenderedImage &image) {
-  QImage out(image.width, image.height, QImage::Format_RGBA8888);
-  const std::size_t row = static_cast<std::size_t>(image.width) * 4;
-  for (int y = 0; y < image.height; ++y)
-    std::memcpy(out.scanLine(y), image.rgba.data() + row * static_cast<std::size_t>(y), row);
+  return toImage(image.width, image.height, image.rgba);
+}
+
+QImage SceneRender::toImage(int width, int height, const std::vector<std::uint8_t> &rgba) {
+  QImage out(width, height, QImage::Format_RGBA8888);
+  const std::size_t row = static_cast<std::size_t>(width) * 4;
+  for (int y = 0; y < height; ++y)
+    std::memcpy(out.scanLine(y), rgba.data() + row * static_cast<std::size_t>(y), row);
   return out;
 }
 

@@ -82,6 +82,8 @@ public:
 
   /// The renderer's RGBA rows (top-down, straight alpha) as a QImage that owns its pixels.
   static QImage toImage(const btv::RenderedImage &image);
+  /// Rows of width x height RGBA pixels (top-down) as a QImage that owns its pixels.
+  static QImage toImage(int width, int height, const std::vector<std::uint8_t> &rgba);
 
   static void setMetadata(QImage &image, const std::map<QString, QString> &text);
 };

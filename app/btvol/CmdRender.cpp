@@ -52,23 +52,24 @@ struct RenderCli {
 };
 
 /// A colour of the command line (btv::parseColor: the workstation's grammar), 0..1.
-std::optional<Eigen::Vector3f> parseColor(const std::string &s) {
+std::optional<glm::vec3> parseColor(const std::string &s) {
   const auto c = btv::parseColor(s);
   if (!c)
     return std::nullopt;
-  return Eigen::Vector3f((*c)[0] / 255.0f, (*c)[1] / 255.0f, (*c)[2] / 255.0f);
+  return glm::vec3((*c)[0] / 255.0f, (*c)[1] / 255.0f, (*c)[2] / 255.0f);
 }
 
+/// The colour of a surface given without one.
+constexpr glm::vec3 kDefaultColor{0.9f, 0.85f, 0.75f};
+
 /// "V[:COLOR[:OPACITY]]" (the grammar of btv::parseIsoSpec, shared with btview).
-std::optional<btv::IsoSurface> parseIso(const std::string &s, std::string &why) {
+std::optional<btv::Surface> parseIso(const std::string &s, std::string &why) {
   auto spec = btv::parseIsoSpec(s);
   if (!spec) {
     why = spec.error().message;
     return std::nullopt;
   }
-  btv::IsoSurface iso;
-  iso.value = spec->value;
-  iso.opacity = spec->opacity;
+  btv::Surface iso{spec->value, kDefaultColor, spec->opacity, true};
   if (!spec->color.empty()) {
     auto c = parseColor(spec->color);
     if (!c) {
@@ -191,33 +192,32 @@ void addRender(CLI::App &app, Action &action) {
   cmd->callback([o, &action] {
     action = [o]() -> int {
       using namespace btv;
-      RenderOptions ro;
+      // The view as the workstation holds one (btv::ViewState): the renderer's options and the
+      // PNG text both come from it.
+      ViewState state;
       int w = 0, h = 0;
       char x = 0;
       std::istringstream sz(o->size);
       if (!(sz >> w >> x >> h) || x != 'x' || w < 1 || h < 1 || w > 16384 || h > 16384 || !sz.eof())
         return fail("render: --size takes WxH (1..16384), not '" + o->size + "'", 2);
-      ro.width = w;
-      ro.height = h;
       if (o->iso.size() > static_cast<std::size_t>(kMaxSurfaces))
         return fail("render: at most " + std::to_string(kMaxSurfaces) + " --iso", 2);
-      ro.surfaces.clear();
+      std::vector<Surface> &surfaces = state.settings.surfaces;
       for (const std::string &s : o->iso) {
         std::string why;
         auto iso = parseIso(s, why);
         if (!iso)
           return fail("render: " + why, 2);
-        ro.surfaces.push_back(*iso);
+        surfaces.push_back(*iso);
       }
-      if (o->background == "transparent") {
-        ro.background = {0, 0, 0, 0};
-      } else {
+      glm::vec4 background{0.0f};
+      if (o->background != "transparent") {
         auto c = parseColor(o->background);
         if (!c)
           return fail("render: unknown background '" + o->background + "'", 2);
-        ro.background = {c->x(), c->y(), c->z(), 1.0f};
+        background = glm::vec4(*c, 1.0f);
       }
-      ro.phong = o->shading == "phong";
+      state.settings.phong = o->shading == "phong";
       const std::string &input = o->scan.input;
       std::string suffix = input.size() > 4 ? input.substr(input.size() - 4) : std::string();
       std::transform(suffix.begin(), suffix.end(), suffix.begin(),
@@ -242,15 +242,13 @@ void addRender(CLI::App &app, Action &action) {
         if (!scan)
           return fail(scan.error().message);
         printWarnings(scan.value());
-        if (ro.surfaces.empty()) {
+        if (surfaces.empty()) {
           // No --iso: the workstation's preset for a new scan, skin over bone.
-          for (const Surface &s :
-               SurfacePresets::make(SurfacePresets::SkinOverBone, ScanStats::compute(scan.value())))
-            ro.surfaces.push_back(
-                IsoSurface{s.value, {s.color.r, s.color.g, s.color.b}, s.opacity});
+          surfaces =
+              SurfacePresets::make(SurfacePresets::SkinOverBone, ScanStats::compute(scan.value()));
           std::fprintf(stderr, "btvol: no --iso: skin over bone, at %g and %g\n",
-                       static_cast<double>(ro.surfaces[0].value),
-                       static_cast<double>(ro.surfaces[1].value));
+                       static_cast<double>(surfaces[0].value),
+                       static_cast<double>(surfaces[1].value));
         }
         const FilterSpec spec = o->filter.spec();
         Pipeline::Options po;
@@ -265,7 +263,7 @@ void addRender(CLI::App &app, Action &action) {
           // On demand: only the bricks whose bound, from the scan alone, meets an isovalue are
           // convolved, and only those that hold a surface go to the GPU (the volume's coverage).
           std::vector<float> isovalues;
-          for (const IsoSurface &s : ro.surfaces)
+          for (const Surface &s : surfaces)
             isovalues.push_back(s.value);
           // Bricks of 4³ keep the tables small; around a surface as large as a whole chest CT's
           // skin (its lungs' vessels included) their weights would not fit llvmpipe, and
@@ -291,7 +289,7 @@ void addRender(CLI::App &app, Action &action) {
       }
       if (!vol)
         return fail(vol.error().message);
-      if (ro.surfaces.empty()) {
+      if (surfaces.empty()) {
         // A .btv without --iso: the middle of the weight range.
         float lo = INFINITY, hi = -INFINITY;
         for (std::size_t i = 0; i < vol->weightCount(); ++i) {
@@ -299,19 +297,13 @@ void addRender(CLI::App &app, Action &action) {
           lo = std::min(lo, v);
           hi = std::max(hi, v);
         }
-        ro.surfaces.push_back(IsoSurface{0.5f * (lo + hi)});
+        surfaces.push_back(Surface{0.5f * (lo + hi), kDefaultColor, 1.0f, true});
       }
       const std::map<std::string, StandardView> views = {
           {"anterior", StandardView::Anterior}, {"posterior", StandardView::Posterior},
           {"left", StandardView::Left},         {"right", StandardView::Right},
           {"superior", StandardView::Superior}, {"inferior", StandardView::Inferior}};
-      // The view as the workstation holds one (btv::ViewState): its PNG text is the same.
-      ViewState state;
       state.settings.choice = {o->filter.spec().filter, vol->partitionKind(), vol->continuity()};
-      state.settings.phong = ro.phong;
-      for (const IsoSurface &s : ro.surfaces)
-        state.settings.surfaces.push_back(
-            Surface{s.value, {s.color.x(), s.color.y(), s.color.z()}, s.opacity, true});
       state.camera.perspective = o->projection == "perspective";
       state.setHome(vol.value(), {views.at(o->view), o->azimuth, o->elevation});
       const Camera &cam = state.camera;
@@ -322,9 +314,7 @@ void addRender(CLI::App &app, Action &action) {
       up.prune = !o->noPrune;
       if (o->pruneEpsilon >= 0.0f)
         up.epsilon = o->pruneEpsilon;
-      float lowest = ro.surfaces.front().value;
-      for (const IsoSurface &s : ro.surfaces)
-        lowest = std::min(lowest, s.value);
+      const float lowest = state.settings.lowestValue();
       auto fellBack = uploadFor(*r.value(), vol.value(), lowest, up);
       if (!fellBack)
         return fail(fellBack.error().message);
@@ -334,7 +324,8 @@ void addRender(CLI::App &app, Action &action) {
                      "pruning\n",
                      lowest);
       const auto f0 = std::chrono::steady_clock::now();
-      auto img = r.value()->render(cam, ro); // reads the image back: the frame is complete
+      // Reads the image back: the frame is complete.
+      auto img = r.value()->render(cam, state.renderOptions(w, h, background));
       const double frameMs =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count();
       if (!img)
