@@ -221,7 +221,7 @@ OpenGL: %6</translation>
 <context>
     <name>btview::Compositor</name>
     <message>
-        <location filename="../app/btview/Compositor.cpp" line="111"/>
+        <location filename="../app/btview/Compositor.cpp" line="105"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
@@ -814,7 +814,7 @@ OpenGL: %6</translation>
     </message>
     <message>
         <location filename="../app/btview/MainWindow.cpp" line="395"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="619"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="356"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
@@ -912,108 +912,108 @@ OpenGL: %6</translation>
         <translation>Öffne %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="284"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="308"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="79"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="103"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="315"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="110"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="268"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="63"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="295"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="90"/>
         <source>Showing the preview of %1 while its bricks are converted</source>
         <translation>Vorschau von %1, während seine Bricks umgerechnet werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="311"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="106"/>
         <source>Cancelled; %1 shows its preview, without the exact image (any change of an isovalue or the filter converts it)</source>
         <translation>Abgebrochen; %1 zeigt seine Vorschau ohne das exakte Bild (jede Änderung eines Isowerts oder des Filters rechnet es um)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="343"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="138"/>
         <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
         <translation>Mit %1 bei Bedarf umgewandelt: %2 von %3 Blöcken, %4 MiB Gewichte (%5)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="349"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="144"/>
         <source>Dropped %1 bricks, the least recently used, to stay within %2 MiB of converted bricks</source>
         <translation>%1 Bricks verworfen, die am längsten nicht gebrauchten, um innerhalb von %2 MiB umgerechneter Bricks zu bleiben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="448"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="243"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Die Blöcke für die Isowerte %1 werden umgewandelt</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="460"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="255"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="603"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="340"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="606"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="343"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="619"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="356"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="659"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="396"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="662"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="399"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="669"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="406"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="677"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="414"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="685"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="422"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="689"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="426"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="724"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="461"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="730"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="730"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
@@ -1063,68 +1063,68 @@ OpenGL: %6</translation>
         <translation>Ausdünnen mit automatischem Epsilon (1 % des Gewichtsbereichs)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="737"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="756"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="763"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="493"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="500"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="766"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="753"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="240"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="35"/>
         <source>%1, about %2 s left</source>
         <translation>%1, noch etwa %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="354"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="149"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="756"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="493"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="771"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="508"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="774"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="787"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="524"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="794"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="531"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="795"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="532"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="802"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="539"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -1423,52 +1423,52 @@ OpenGL: %6</translation>
         <translation>Vorschau (Flying Edges); seine Bricks sind nicht umgerechnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="256"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="257"/>
         <source>Preview (flying edges); the exact image follows</source>
         <translation>Vorschau (Flying Edges); das exakte Bild folgt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="257"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="258"/>
         <source>Preview (flying edges); exact image when you let go</source>
         <translation>Vorschau (Flying Edges); exaktes Bild nach dem Loslassen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="259"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="260"/>
         <source>Updating…</source>
         <translation>Wird aktualisiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="268"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="269"/>
         <source>Converting %1 (%2)…</source>
         <translation>%1 wird umgewandelt (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="271"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="272"/>
         <source>This view cannot draw: %1</source>
         <translation>Diese Ansicht kann nicht zeichnen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="277"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="278"/>
         <source>Rendering…</source>
         <translation>Wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="278"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="279"/>
         <source>Rendering %1…</source>
         <translation>%1 wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="401"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="402"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="404"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="405"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>Bildschirmfoto: %1×%2 liegt außerhalb von 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="408"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="409"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>Bildschirmfoto: der Renderer wurde beendet</translation>
     </message>

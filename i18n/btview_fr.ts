@@ -221,7 +221,7 @@ OpenGL : %6</translation>
 <context>
     <name>btview::Compositor</name>
     <message>
-        <location filename="../app/btview/Compositor.cpp" line="111"/>
+        <location filename="../app/btview/Compositor.cpp" line="105"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
@@ -814,7 +814,7 @@ OpenGL : %6</translation>
     </message>
     <message>
         <location filename="../app/btview/MainWindow.cpp" line="395"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="619"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="356"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
@@ -912,108 +912,108 @@ OpenGL : %6</translation>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="284"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="308"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="79"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="103"/>
         <source>Warning: %1</source>
         <translation>Avertissement : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="315"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="110"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="268"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="63"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="295"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="90"/>
         <source>Showing the preview of %1 while its bricks are converted</source>
         <translation>Aperçu de %1 pendant la conversion de ses briques</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="311"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="106"/>
         <source>Cancelled; %1 shows its preview, without the exact image (any change of an isovalue or the filter converts it)</source>
         <translation>Annulé ; %1 montre son aperçu, sans l’image exacte (tout changement d’isovaleur ou de filtre la convertit)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="343"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="138"/>
         <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
         <translation>Converti avec %1 à la demande : %2 briques sur %3, %4 Mio de poids (%5)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="349"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="144"/>
         <source>Dropped %1 bricks, the least recently used, to stay within %2 MiB of converted bricks</source>
         <translation>%1 briques écartées, les moins récemment utilisées, pour rester dans %2 Mio de briques converties</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="448"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="243"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Conversion des briques pour les isovaleurs %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="460"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="255"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="603"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="340"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="606"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="343"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="619"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="356"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="659"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="396"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="662"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="399"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="669"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="406"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="677"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="414"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="685"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="422"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="689"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="426"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="724"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="461"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="730"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="730"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
@@ -1063,68 +1063,68 @@ OpenGL : %6</translation>
         <translation>Élagage avec l’epsilon automatique (1 % de la plage des poids)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="737"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="756"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="763"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="493"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="500"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="766"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="753"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="240"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="35"/>
         <source>%1, about %2 s left</source>
         <translation>%1, encore environ %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="354"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="149"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Converti avec %1 : %2 Mio de poids (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="756"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="493"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="771"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="508"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="774"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="787"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="524"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="794"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="531"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="795"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="532"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="802"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="539"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -1423,52 +1423,52 @@ OpenGL : %6</translation>
         <translation>Aperçu (flying edges) ; ses briques ne sont pas converties</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="256"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="257"/>
         <source>Preview (flying edges); the exact image follows</source>
         <translation>Aperçu (flying edges) ; l’image exacte suit</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="257"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="258"/>
         <source>Preview (flying edges); exact image when you let go</source>
         <translation>Aperçu (flying edges) ; image exacte au relâchement</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="259"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="260"/>
         <source>Updating…</source>
         <translation>Mise à jour…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="268"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="269"/>
         <source>Converting %1 (%2)…</source>
         <translation>Conversion de %1 (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="271"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="272"/>
         <source>This view cannot draw: %1</source>
         <translation>Cette vue ne peut pas dessiner : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="277"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="278"/>
         <source>Rendering…</source>
         <translation>Rendu en cours…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="278"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="279"/>
         <source>Rendering %1…</source>
         <translation>Rendu de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="401"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="402"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="404"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="405"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>capture : %1×%2 sort de 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="408"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="409"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>capture : le moteur de rendu s’est arrêté</translation>
     </message>

@@ -14,6 +14,7 @@ add_library(btview_lib STATIC
   HistogramWidget.cpp
   MainWindow.cpp
   MainWindowActions.cpp
+  MainWindowConversion.cpp
   MainWindowRegion.cpp
   MarchingCubes.cpp
   MeshExport.cpp
