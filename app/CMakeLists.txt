@@ -1,5 +1,6 @@
 add_subdirectory(btvol)
 if(BTV_HAVE_BTVIEW)
+  add_subdirectory(workstation)
   add_subdirectory(btview)
 else()
   message(STATUS "btview: needs libepoxy, Qt 6 and VTK; the workstation is not built")

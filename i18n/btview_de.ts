@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="173"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="173"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
     </message>
@@ -43,177 +43,177 @@ OpenGL: %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="196"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="196"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso erwartet WERT[:FARBE[:DECKKRAFT]], nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="209"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="209"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size erwartet BxH (1..16384), nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="215"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="215"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view erwartet anterior, posterior, left, right, superior oder inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="232"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="232"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom erwartet einen Faktor zwischen 0,05 und 50, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="244"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="244"/>
         <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
         <translation>--layout erwartet 1, 1x2 oder 2x2, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="167"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="167"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>unbekannte Option „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="55"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="55"/>
         <source>Open the bundled sample scan.</source>
         <translation>Die mitgelieferte Beispielaufnahme öffnen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="57"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="57"/>
         <source>DICOM series (1-based index or UID).</source>
         <translation>DICOM-Serie (Index ab 1 oder UID).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="61"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="61"/>
         <source>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optionally with partition and continuity.</source>
         <translation>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optional mit Zerlegung und Stetigkeit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="65"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="65"/>
         <source>freudenthal, face-divided or face-centered.</source>
         <translation>freudenthal, face-divided oder face-centered.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="67"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="67"/>
         <source>c0, c1 or c1-soft.</source>
         <translation>c0, c1 oder c1-soft.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="70"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="70"/>
         <source>Up to 4 isosurfaces: --iso 500:skin:0.3 1150 (COLOR is skin, bone, a name or #rrggbb).</source>
         <translation>Bis zu 4 Isoflächen: --iso 500:skin:0.3 1150 (FARBE ist skin, bone, ein Name oder #rrggbb).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="73"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="73"/>
         <source>Views side by side.</source>
         <translation>Ansichten nebeneinander.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="77"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="77"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Ein Filter je Ansicht des Layouts; &quot;mc&quot; ist die Marching-Cubes-Referenz (VTK Flying Edges der Aufnahme).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="81"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="81"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior oder inferior.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="85"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="85"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Die Ansicht um die Hochachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="88"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="88"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Die Ansicht um die Querachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="91"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="91"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Den Standardausschnitt vergrößern (0,05 bis 50).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="95"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="95"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Perspektivische Projektion (Standard: orthografisch).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="97"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="97"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Phong-Schattierung (Standard: Gooch kalt-warm).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="100"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="100"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Stapelbetrieb: ohne Fenster rendern, das PNG schreiben und beenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="103"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="103"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Stapelbetrieb: Bildgröße (Standard 800x600, bis 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="107"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="107"/>
         <source>Batch mode: transparent background.</source>
         <translation>Stapelbetrieb: transparenter Hintergrund.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="110"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="110"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Stapelmodus: die Orientierungsbuchstaben und die Beschriftungen weglassen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="113"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="113"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView: Isoflächen von CT- und MR-Aufnahmen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="119"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="119"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Eine Aufnahme: DICOM-Ordner oder -Datei, NRRD, MHD, NIfTI, SLC oder .btv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="184"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="184"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht „%1“ und „%2“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="189"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="189"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht --sample und &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="200"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="200"/>
         <source>at most %1 isosurfaces</source>
         <translation>höchstens %1 Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="225"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="225"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 erwartet Grad, nicht &apos;%2&apos;</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="253"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="253"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>unbekannte Zerlegung „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="259"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="259"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>unbekannte Stetigkeit „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="266"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="266"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>unbekannter Filter „%1“</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="278"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="278"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>unbekannter Filter „%1“ in --filters</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="282"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="282"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters nimmt höchstens 4 Filter</translation>
     </message>
@@ -221,7 +221,7 @@ OpenGL: %6</translation>
 <context>
     <name>btview::Compositor</name>
     <message>
-        <location filename="../app/btview/Compositor.cpp" line="105"/>
+        <location filename="../app/workstation/Compositor.cpp" line="105"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
@@ -322,63 +322,63 @@ OpenGL: %6</translation>
 <context>
     <name>btview::Converter</name>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="88"/>
+        <location filename="../app/workstation/Converter.cpp" line="88"/>
         <source>Converting %1…</source>
         <translation>%1 wird umgewandelt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="89"/>
+        <location filename="../app/workstation/Converter.cpp" line="89"/>
         <source>Opening %1…</source>
         <translation>%1 wird geöffnet…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="141"/>
+        <location filename="../app/workstation/Converter.cpp" line="141"/>
         <source>Reading %1</source>
         <translation>%1 wird gelesen</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="168"/>
+        <location filename="../app/workstation/Converter.cpp" line="168"/>
         <source>Cropping</source>
         <translation>Zuschneiden</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="192"/>
+        <location filename="../app/workstation/Converter.cpp" line="192"/>
         <source>Reading slice %1 of %2</source>
         <translation>Schicht %1 von %2 wird gelesen</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="204"/>
+        <location filename="../app/workstation/Converter.cpp" line="204"/>
         <source>Reading %1 (%2 %)</source>
         <translation>%1 wird gelesen (%2 %)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="182"/>
-        <location filename="../app/btview/Converter.cpp" line="230"/>
+        <location filename="../app/workstation/Converter.cpp" line="182"/>
+        <location filename="../app/workstation/Converter.cpp" line="230"/>
         <source>Measuring the value range</source>
         <translation>Wertebereich wird bestimmt</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="264"/>
+        <location filename="../app/workstation/Converter.cpp" line="264"/>
         <source>Finding the bricks the isosurfaces need</source>
         <translation>Die Blöcke der Isoflächen werden bestimmt</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="346"/>
+        <location filename="../app/workstation/Converter.cpp" line="346"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Umwandlung mit %1 (%2 von %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="350"/>
+        <location filename="../app/workstation/Converter.cpp" line="350"/>
         <source>Converting with %1</source>
         <translation>Umwandlung mit %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="363"/>
+        <location filename="../app/workstation/Converter.cpp" line="363"/>
         <source>%1: %2 %</source>
         <translation>%1: %2 %</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="385"/>
+        <location filename="../app/workstation/Converter.cpp" line="385"/>
         <source>Uploading to the GPU</source>
         <translation>Übertragung zur GPU</translation>
     </message>
@@ -386,132 +386,132 @@ OpenGL: %6</translation>
 <context>
     <name>btview::FilterChoice</name>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="49"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="49"/>
         <source>Freudenthal</source>
         <translation>Freudenthal</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="52"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="52"/>
         <source>face-divided</source>
         <translation>flächengeteilt</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="55"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="55"/>
         <source>face-centred</source>
         <translation>flächenzentriert</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="58"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="58"/>
         <source>%1, %2, %3</source>
         <translation>%1, %2, %3</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="64"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="64"/>
         <source>Cubic B-spline</source>
         <translation>Kubischer B-Spline</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="66"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="66"/>
         <source>Catmull-Rom</source>
         <translation>Catmull-Rom</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="68"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="68"/>
         <source>Gaussian σ 0.5</source>
         <translation>Gauß σ 0,5</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="70"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="70"/>
         <source>Gaussian σ 0.6</source>
         <translation>Gauß σ 0,6</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="72"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="72"/>
         <source>Gaussian σ 0.7</source>
         <translation>Gauß σ 0,7</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="80"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="80"/>
         <source>Freudenthal (6 per voxel)</source>
         <translation>Freudenthal (6 je Voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="82"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="82"/>
         <source>Face-divided (12 per voxel)</source>
         <translation>Flächengeteilt (12 je Voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="84"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="84"/>
         <source>Face-centred (24 per voxel)</source>
         <translation>Flächenzentriert (24 je Voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="92"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="92"/>
         <source>C0</source>
         <translation>C0</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="94"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="94"/>
         <source>C1 (exact)</source>
         <translation>C1 (exakt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="96"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="96"/>
         <source>C1 (soft)</source>
         <translation>C1 (weich)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="104"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="104"/>
         <source>Smooth surfaces with little noise, but fine detail is slightly blurred.</source>
         <translation>Glatte Flächen mit wenig Rauschen, feine Details werden aber leicht unscharf.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="106"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="106"/>
         <source>Interpolates the samples: sharpest detail, with slight ringing at edges.</source>
         <translation>Interpoliert die Abtastwerte: schärfste Details, mit leichtem Überschwingen an Kanten.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="108"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="108"/>
         <source>The sharpest Gaussian; the hardest to fit, so its fit error is the largest.</source>
         <translation>Der schärfste Gauß-Filter; am schwersten anzupassen, daher mit dem größten Anpassungsfehler.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="110"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="110"/>
         <source>A balance between sharpness and smoothing.</source>
         <translation>Ein Ausgleich zwischen Schärfe und Glättung.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="112"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="112"/>
         <source>The smoothest surfaces and the lowest fit error; small structures fade.</source>
         <translation>Die glattesten Flächen und der kleinste Anpassungsfehler; kleine Strukturen verblassen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="120"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="120"/>
         <source>Fewest tetrahedra: fastest and smallest, but the largest fit error.</source>
         <translation>Die wenigsten Tetraeder: am schnellsten und kleinsten, aber mit dem größten Anpassungsfehler.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="122"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="122"/>
         <source>Twice the tetrahedra of Freudenthal, with a clearly smaller fit error.</source>
         <translation>Doppelt so viele Tetraeder wie Freudenthal, mit deutlich kleinerem Anpassungsfehler.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="124"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="124"/>
         <source>The most accurate fit, and the only one with exact C1; four times the memory.</source>
         <translation>Die genaueste Anpassung und die einzige mit exaktem C1; viermal so viel Speicher.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="132"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="132"/>
         <source>Continuous values; normals may crease slightly between tetrahedra.</source>
         <translation>Stetige Werte; die Normalen können zwischen Tetraedern leicht knicken.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="134"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="134"/>
         <source>Smooth normals everywhere, exactly; needs the face-centred partition.</source>
         <translation>Überall exakt glatte Normalen; erfordert die flächenzentrierte Zerlegung.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="136"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="136"/>
         <source>Nearly smooth normals on every partition, at a small cost in accuracy.</source>
         <translation>Nahezu glatte Normalen auf jeder Zerlegung, bei etwas geringerer Genauigkeit.</translation>
     </message>
@@ -519,69 +519,69 @@ OpenGL: %6</translation>
 <context>
     <name>btview::FilterPlanner</name>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="26"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="26"/>
         <source>%1 MiB</source>
         <translation>%1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="64"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="64"/>
         <source>%1: %2 (%3)</source>
         <translation>%1: %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="70"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="70"/>
         <source>, does not fit</source>
         <translation>, passt nicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="72"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="72"/>
         <source>this GPU holds %1 of weights, and %2 of memory is free for the conversion</source>
         <translation>diese GPU fasst %1 an Gewichten, und für die Umwandlung sind %2 Speicher frei</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="73"/>
-        <location filename="../app/btview/FilterPlan.cpp" line="74"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="73"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="74"/>
         <source>an unknown amount</source>
         <translation>eine unbekannte Menge</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="80"/>
-        <location filename="../app/btview/FilterPlan.cpp" line="110"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="80"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="110"/>
         <source>%1 × %2 × %3</source>
         <translation>%1 × %2 × %3</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="86"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="86"/>
         <source>The scan (%1 samples) is too large for the %2 partition: %3. Using %4 instead. The partitions: %5.</source>
         <translation>Die Aufnahme (%1 Abtastwerte) ist zu groß für die Zerlegung %2: %3. Stattdessen wird %4 verwendet. Die Zerlegungen: %5.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="90"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="90"/>
         <source>The scan (%1 samples) is too large for the %2 partition: %3. The partitions: %4. Choose one that fits; the view keeps what it shows.</source>
         <translation>Die Aufnahme (%1 Abtastwerte) ist zu groß für die Zerlegung %2: %3. Die Zerlegungen: %4. Wählen Sie eine, die passt; die Ansicht behält, was sie zeigt.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="98"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="98"/>
         <source>The scan (%1 samples) is too large to convert whole with any partition: %2. The partitions: %3. Crop the scan, or open a subset of its slices.</source>
         <translation>Die Aufnahme (%1 Abtastwerte) ist mit keiner Zerlegung als Ganzes umzuwandeln: %2. Die Zerlegungen: %3. Schneiden Sie die Aufnahme zu oder öffnen Sie einen Teil ihrer Schichten.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="126"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="126"/>
         <source>%1: %2 on demand</source>
         <translation>%1: %2 bei Bedarf</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="136"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="136"/>
         <source>The scan (%1 samples) is too large to convert whole. Converting %2 on demand: %3 % of its bricks, those the isosurfaces at %4 can meet (about %5 on the GPU). Another isovalue converts its bricks when you set it.</source>
         <translation>Der Scan (%1 Messwerte) ist zu groß, um ihn ganz umzuwandeln. %2 wird bei Bedarf umgewandelt: %3 % seiner Blöcke, die, die die Isoflächen bei %4 treffen können (etwa %5 auf der GPU). Ein anderer Isowert wandelt seine Blöcke um, sobald Sie ihn setzen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="142"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="142"/>
         <source>The finer partitions do not fit even on demand: %1.</source>
         <translation>Die feineren Zerlegungen passen auch bei Bedarf nicht: %1.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="147"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="147"/>
         <source>The scan (%1 samples) is too large even on demand for the isosurfaces at %2: %3 (this GPU holds %4). Crop the scan, or use fewer isosurfaces.</source>
         <translation>Der Scan (%1 Messwerte) ist auch bei Bedarf zu groß für die Isoflächen bei %2: %3 (diese GPU fasst %4). Schneiden Sie den Scan zu oder verwenden Sie weniger Isoflächen.</translation>
     </message>
@@ -1263,17 +1263,17 @@ OpenGL: %6</translation>
 <context>
     <name>btview::RenderWorker</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="32"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="32"/>
         <source>OpenGL: there is no context to share with the views (the application must set Qt::AA_ShareOpenGLContexts before it starts)</source>
         <translation>OpenGL: Es gibt keinen Kontext, den die Ansichten teilen können (die Anwendung muss Qt::AA_ShareOpenGLContexts vor dem Start setzen)</translation>
     </message>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="38"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="38"/>
         <source>OpenGL: could not create a context shared with the views</source>
         <translation>OpenGL: Ein mit den Ansichten geteilter Kontext konnte nicht erzeugt werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="43"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="43"/>
         <source>OpenGL: BTView needs OpenGL 4.3 core; this driver gives %1</source>
         <translation>OpenGL: BTView braucht OpenGL 4.3 Core; dieser Treiber bietet %1</translation>
     </message>
@@ -1400,17 +1400,17 @@ OpenGL: %6</translation>
 <context>
     <name>btview::SurfacePresets</name>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="11"/>
+        <location filename="../app/workstation/SurfacePresets.cpp" line="11"/>
         <source>Skin</source>
         <translation>Haut</translation>
     </message>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="13"/>
+        <location filename="../app/workstation/SurfacePresets.cpp" line="13"/>
         <source>Bone</source>
         <translation>Knochen</translation>
     </message>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="15"/>
+        <location filename="../app/workstation/SurfacePresets.cpp" line="15"/>
         <source>Skin over bone</source>
         <translation>Haut über Knochen</translation>
     </message>

@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="173"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="173"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
     </message>
@@ -43,177 +43,177 @@ OpenGL : %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="196"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="196"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso attend VALEUR[:COULEUR[:OPACITÉ]], pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="209"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="209"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size attend LxH (1..16384), pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="215"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="215"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view attend anterior, posterior, left, right, superior ou inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="232"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="232"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom attend un facteur entre 0,05 et 50, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="244"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="244"/>
         <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
         <translation>--layout attend 1, 1x2 ou 2x2, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="167"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="167"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>option inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="55"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="55"/>
         <source>Open the bundled sample scan.</source>
         <translation>Ouvrir l’examen d’exemple fourni.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="57"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="57"/>
         <source>DICOM series (1-based index or UID).</source>
         <translation>Série DICOM (index à partir de 1 ou UID).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="61"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="61"/>
         <source>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optionally with partition and continuity.</source>
         <translation>Filtre (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), avec partition et continuité en option.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="65"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="65"/>
         <source>freudenthal, face-divided or face-centered.</source>
         <translation>freudenthal, face-divided ou face-centered.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="67"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="67"/>
         <source>c0, c1 or c1-soft.</source>
         <translation>c0, c1 ou c1-soft.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="70"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="70"/>
         <source>Up to 4 isosurfaces: --iso 500:skin:0.3 1150 (COLOR is skin, bone, a name or #rrggbb).</source>
         <translation>Jusqu’à 4 isosurfaces : --iso 500:skin:0.3 1150 (COULEUR : skin, bone, un nom ou #rrggbb).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="73"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="73"/>
         <source>Views side by side.</source>
         <translation>Vues côte à côte.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="77"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="77"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Un filtre par vue de la disposition ; « mc » est la référence marching cubes (flying edges de VTK sur l’examen).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="81"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="81"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior ou inferior.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="85"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="85"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Tourner la vue autour de l’axe vertical de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="88"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="88"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Tourner la vue autour de l’axe horizontal de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="91"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="91"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Agrandir le cadrage standard (0,05 à 50).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="95"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="95"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Projection perspective (par défaut : orthographique).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="97"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="97"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Ombrage de Phong (par défaut : Gooch froid-chaud).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="100"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="100"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Mode batch : rendu hors écran, écrire le PNG et quitter (sans fenêtre).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="103"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="103"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Mode batch : taille de l’image (800x600 par défaut, jusqu’à 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="107"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="107"/>
         <source>Batch mode: transparent background.</source>
         <translation>Mode batch : fond transparent.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="110"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="110"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Mode batch : omettre les lettres d’orientation et les légendes.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="113"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="113"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView : isosurfaces d’examens CT et IRM.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="119"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="119"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Un examen : dossier ou fichier DICOM, NRRD, MHD, NIfTI, SLC ou .btv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="184"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="184"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>un seul examen peut être donné, pas « %1 » et « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="189"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="189"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>un seul examen possible, pas --sample et « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="200"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="200"/>
         <source>at most %1 isosurfaces</source>
         <translation>au plus %1 isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="225"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="225"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 attend des degrés, pas « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="253"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="253"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>partition inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="259"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="259"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>continuité inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="266"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="266"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>filtre inconnu « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="278"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="278"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>filtre inconnu « %1 » dans --filters</translation>
     </message>
     <message>
-        <location filename="../app/btview/CommandLine.cpp" line="282"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="282"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters accepte au plus 4 filtres</translation>
     </message>
@@ -221,7 +221,7 @@ OpenGL : %6</translation>
 <context>
     <name>btview::Compositor</name>
     <message>
-        <location filename="../app/btview/Compositor.cpp" line="105"/>
+        <location filename="../app/workstation/Compositor.cpp" line="105"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
@@ -322,63 +322,63 @@ OpenGL : %6</translation>
 <context>
     <name>btview::Converter</name>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="88"/>
+        <location filename="../app/workstation/Converter.cpp" line="88"/>
         <source>Converting %1…</source>
         <translation>Conversion de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="89"/>
+        <location filename="../app/workstation/Converter.cpp" line="89"/>
         <source>Opening %1…</source>
         <translation>Ouverture de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="141"/>
+        <location filename="../app/workstation/Converter.cpp" line="141"/>
         <source>Reading %1</source>
         <translation>Lecture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="168"/>
+        <location filename="../app/workstation/Converter.cpp" line="168"/>
         <source>Cropping</source>
         <translation>Recadrage</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="192"/>
+        <location filename="../app/workstation/Converter.cpp" line="192"/>
         <source>Reading slice %1 of %2</source>
         <translation>Lecture de la coupe %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="204"/>
+        <location filename="../app/workstation/Converter.cpp" line="204"/>
         <source>Reading %1 (%2 %)</source>
         <translation>Lecture de %1 (%2 %)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="182"/>
-        <location filename="../app/btview/Converter.cpp" line="230"/>
+        <location filename="../app/workstation/Converter.cpp" line="182"/>
+        <location filename="../app/workstation/Converter.cpp" line="230"/>
         <source>Measuring the value range</source>
         <translation>Mesure de la plage des valeurs</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="264"/>
+        <location filename="../app/workstation/Converter.cpp" line="264"/>
         <source>Finding the bricks the isosurfaces need</source>
         <translation>Recherche des briques nécessaires aux isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="346"/>
+        <location filename="../app/workstation/Converter.cpp" line="346"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Conversion avec %1 (%2 sur %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="350"/>
+        <location filename="../app/workstation/Converter.cpp" line="350"/>
         <source>Converting with %1</source>
         <translation>Conversion avec %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="363"/>
+        <location filename="../app/workstation/Converter.cpp" line="363"/>
         <source>%1: %2 %</source>
         <translation>%1 : %2 %</translation>
     </message>
     <message>
-        <location filename="../app/btview/Converter.cpp" line="385"/>
+        <location filename="../app/workstation/Converter.cpp" line="385"/>
         <source>Uploading to the GPU</source>
         <translation>Transfert vers le GPU</translation>
     </message>
@@ -386,132 +386,132 @@ OpenGL : %6</translation>
 <context>
     <name>btview::FilterChoice</name>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="49"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="49"/>
         <source>Freudenthal</source>
         <translation>Freudenthal</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="52"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="52"/>
         <source>face-divided</source>
         <translation>faces divisées</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="55"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="55"/>
         <source>face-centred</source>
         <translation>centrée sur les faces</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="58"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="58"/>
         <source>%1, %2, %3</source>
         <translation>%1, %2, %3</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="64"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="64"/>
         <source>Cubic B-spline</source>
         <translation>B-spline cubique</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="66"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="66"/>
         <source>Catmull-Rom</source>
         <translation>Catmull-Rom</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="68"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="68"/>
         <source>Gaussian σ 0.5</source>
         <translation>Gaussienne σ 0,5</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="70"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="70"/>
         <source>Gaussian σ 0.6</source>
         <translation>Gaussienne σ 0,6</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="72"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="72"/>
         <source>Gaussian σ 0.7</source>
         <translation>Gaussienne σ 0,7</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="80"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="80"/>
         <source>Freudenthal (6 per voxel)</source>
         <translation>Freudenthal (6 par voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="82"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="82"/>
         <source>Face-divided (12 per voxel)</source>
         <translation>Faces divisées (12 par voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="84"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="84"/>
         <source>Face-centred (24 per voxel)</source>
         <translation>Centrée sur les faces (24 par voxel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="92"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="92"/>
         <source>C0</source>
         <translation>C0</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="94"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="94"/>
         <source>C1 (exact)</source>
         <translation>C1 (exacte)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="96"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="96"/>
         <source>C1 (soft)</source>
         <translation>C1 (souple)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="104"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="104"/>
         <source>Smooth surfaces with little noise, but fine detail is slightly blurred.</source>
         <translation>Surfaces lisses et peu bruitées, mais les détails fins sont légèrement flous.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="106"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="106"/>
         <source>Interpolates the samples: sharpest detail, with slight ringing at edges.</source>
         <translation>Interpole les échantillons : détails les plus nets, avec un léger rebond aux bords.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="108"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="108"/>
         <source>The sharpest Gaussian; the hardest to fit, so its fit error is the largest.</source>
         <translation>La gaussienne la plus nette ; la plus difficile à ajuster, d’où la plus grande erreur d’ajustement.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="110"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="110"/>
         <source>A balance between sharpness and smoothing.</source>
         <translation>Un équilibre entre netteté et lissage.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="112"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="112"/>
         <source>The smoothest surfaces and the lowest fit error; small structures fade.</source>
         <translation>Les surfaces les plus lisses et la plus faible erreur d’ajustement ; les petites structures s’estompent.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="120"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="120"/>
         <source>Fewest tetrahedra: fastest and smallest, but the largest fit error.</source>
         <translation>Le moins de tétraèdres : le plus rapide et le plus compact, mais la plus grande erreur d’ajustement.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="122"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="122"/>
         <source>Twice the tetrahedra of Freudenthal, with a clearly smaller fit error.</source>
         <translation>Deux fois plus de tétraèdres que Freudenthal, avec une erreur d’ajustement nettement plus faible.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="124"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="124"/>
         <source>The most accurate fit, and the only one with exact C1; four times the memory.</source>
         <translation>L’ajustement le plus précis, le seul avec C1 exacte ; quatre fois plus de mémoire.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="132"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="132"/>
         <source>Continuous values; normals may crease slightly between tetrahedra.</source>
         <translation>Valeurs continues ; les normales peuvent former de légers plis entre les tétraèdres.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="134"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="134"/>
         <source>Smooth normals everywhere, exactly; needs the face-centred partition.</source>
         <translation>Normales exactement lisses partout ; nécessite la partition centrée sur les faces.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterChoice.cpp" line="136"/>
+        <location filename="../app/workstation/FilterChoice.cpp" line="136"/>
         <source>Nearly smooth normals on every partition, at a small cost in accuracy.</source>
         <translation>Normales presque lisses sur toutes les partitions, au prix d’une légère perte de précision.</translation>
     </message>
@@ -519,69 +519,69 @@ OpenGL : %6</translation>
 <context>
     <name>btview::FilterPlanner</name>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="26"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="26"/>
         <source>%1 MiB</source>
         <translation>%1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="64"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="64"/>
         <source>%1: %2 (%3)</source>
         <translation>%1 : %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="70"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="70"/>
         <source>, does not fit</source>
         <translation>, ne tient pas</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="72"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="72"/>
         <source>this GPU holds %1 of weights, and %2 of memory is free for the conversion</source>
         <translation>ce GPU contient %1 de poids, et %2 de mémoire sont libres pour la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="73"/>
-        <location filename="../app/btview/FilterPlan.cpp" line="74"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="73"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="74"/>
         <source>an unknown amount</source>
         <translation>une quantité inconnue</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="80"/>
-        <location filename="../app/btview/FilterPlan.cpp" line="110"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="80"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="110"/>
         <source>%1 × %2 × %3</source>
         <translation>%1 × %2 × %3</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="86"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="86"/>
         <source>The scan (%1 samples) is too large for the %2 partition: %3. Using %4 instead. The partitions: %5.</source>
         <translation>L’examen (%1 échantillons) est trop grand pour la partition %2 : %3. %4 est utilisée à la place. Les partitions : %5.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="90"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="90"/>
         <source>The scan (%1 samples) is too large for the %2 partition: %3. The partitions: %4. Choose one that fits; the view keeps what it shows.</source>
         <translation>L’examen (%1 échantillons) est trop grand pour la partition %2 : %3. Les partitions : %4. Choisissez-en une qui tient ; la vue garde ce qu’elle affiche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="98"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="98"/>
         <source>The scan (%1 samples) is too large to convert whole with any partition: %2. The partitions: %3. Crop the scan, or open a subset of its slices.</source>
         <translation>L’examen (%1 échantillons) est trop grand pour être converti entier avec une partition quelconque : %2. Les partitions : %3. Recadrez l’examen, ou ouvrez une partie de ses coupes.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="126"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="126"/>
         <source>%1: %2 on demand</source>
         <translation>%1 : %2 à la demande</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="136"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="136"/>
         <source>The scan (%1 samples) is too large to convert whole. Converting %2 on demand: %3 % of its bricks, those the isosurfaces at %4 can meet (about %5 on the GPU). Another isovalue converts its bricks when you set it.</source>
         <translation>Le scan (%1 échantillons) est trop grand pour être converti en entier. Conversion de %2 à la demande : %3 % de ses briques, celles que les isosurfaces à %4 peuvent rencontrer (environ %5 sur le GPU). Une autre isovaleur convertit ses briques quand vous la choisissez.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="142"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="142"/>
         <source>The finer partitions do not fit even on demand: %1.</source>
         <translation>Les partitions plus fines ne tiennent pas, même à la demande : %1.</translation>
     </message>
     <message>
-        <location filename="../app/btview/FilterPlan.cpp" line="147"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="147"/>
         <source>The scan (%1 samples) is too large even on demand for the isosurfaces at %2: %3 (this GPU holds %4). Crop the scan, or use fewer isosurfaces.</source>
         <translation>Le scan (%1 échantillons) est trop grand, même à la demande, pour les isosurfaces à %2 : %3 (ce GPU contient %4). Recadrez le scan, ou utilisez moins d’isosurfaces.</translation>
     </message>
@@ -1263,17 +1263,17 @@ OpenGL : %6</translation>
 <context>
     <name>btview::RenderWorker</name>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="32"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="32"/>
         <source>OpenGL: there is no context to share with the views (the application must set Qt::AA_ShareOpenGLContexts before it starts)</source>
         <translation>OpenGL : aucun contexte à partager avec les vues (l’application doit activer Qt::AA_ShareOpenGLContexts avant de démarrer)</translation>
     </message>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="38"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="38"/>
         <source>OpenGL: could not create a context shared with the views</source>
         <translation>OpenGL : impossible de créer un contexte partagé avec les vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/RenderWorker.cpp" line="43"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="43"/>
         <source>OpenGL: BTView needs OpenGL 4.3 core; this driver gives %1</source>
         <translation>OpenGL : BTView nécessite OpenGL 4.3 core ; ce pilote fournit %1</translation>
     </message>
@@ -1400,17 +1400,17 @@ OpenGL : %6</translation>
 <context>
     <name>btview::SurfacePresets</name>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="11"/>
+        <location filename="../app/workstation/SurfacePresets.cpp" line="11"/>
         <source>Skin</source>
         <translation>Peau</translation>
     </message>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="13"/>
+        <location filename="../app/workstation/SurfacePresets.cpp" line="13"/>
         <source>Bone</source>
         <translation>Os</translation>
     </message>
     <message>
-        <location filename="../app/btview/SurfacePresets.cpp" line="15"/>
+        <location filename="../app/workstation/SurfacePresets.cpp" line="15"/>
         <source>Skin over bone</source>
         <translation>Peau sur os</translation>
     </message>
