@@ -814,7 +814,7 @@ OpenGL: %6</translation>
     </message>
     <message>
         <location filename="../app/btview/MainWindow.cpp" line="395"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="356"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="335"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
@@ -907,7 +907,7 @@ OpenGL: %6</translation>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="186"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="165"/>
         <source>Opening %1</source>
         <translation>Öffne %1</translation>
     </message>
@@ -948,72 +948,72 @@ OpenGL: %6</translation>
         <translation>%1 Bricks verworfen, die am längsten nicht gebrauchten, um innerhalb von %2 MiB umgerechneter Bricks zu bleiben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="243"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="214"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Die Blöcke für die Isowerte %1 werden umgewandelt</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="255"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="221"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="340"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="319"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="343"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="322"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="356"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="335"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="396"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="375"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="399"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="378"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="406"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="385"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="414"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="393"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="422"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="401"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="426"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="405"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="461"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="440"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="446"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="446"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
@@ -1063,23 +1063,23 @@ OpenGL: %6</translation>
         <translation>Ausdünnen mit automatischem Epsilon (1 % des Gewichtsbereichs)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="453"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="493"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="500"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="472"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="482"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="469"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
@@ -1094,37 +1094,37 @@ OpenGL: %6</translation>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="493"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="472"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="508"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="487"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="524"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="531"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="532"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="539"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="518"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>

@@ -814,7 +814,7 @@ OpenGL : %6</translation>
     </message>
     <message>
         <location filename="../app/btview/MainWindow.cpp" line="395"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="356"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="335"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
@@ -907,7 +907,7 @@ OpenGL : %6</translation>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="186"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="165"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
@@ -948,72 +948,72 @@ OpenGL : %6</translation>
         <translation>%1 briques écartées, les moins récemment utilisées, pour rester dans %2 Mio de briques converties</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="243"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="214"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Conversion des briques pour les isovaleurs %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="255"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="221"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="340"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="319"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="343"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="322"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="356"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="335"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="396"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="375"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="399"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="378"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="406"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="385"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="414"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="393"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="422"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="401"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="426"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="405"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="461"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="440"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="446"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="446"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
@@ -1063,23 +1063,23 @@ OpenGL : %6</translation>
         <translation>Élagage avec l’epsilon automatique (1 % de la plage des poids)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="453"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="493"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="500"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="472"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="482"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="469"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
@@ -1094,37 +1094,37 @@ OpenGL : %6</translation>
         <translation>Converti avec %1 : %2 Mio de poids (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="493"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="472"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="508"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="487"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="524"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="531"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="532"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="539"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="518"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>

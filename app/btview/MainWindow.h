@@ -91,6 +91,8 @@ public:
   [[nodiscard]] std::uint64_t brickBudget() const { return m_brickBudget; }
   /// The weight bytes conversions are planned for: the budget, within what the driver allows.
   [[nodiscard]] std::uint64_t gpuPlanningBytes() const;
+  /// The limits the next conversion is planned within (gpuPlanningBytes, the brick budget).
+  [[nodiscard]] ConversionBudgets budgets() const;
 
   /// Renders the active view (or the layout) offscreen at `size` and writes a PNG with metadata.
   bool saveScreenshot(const QString &path, QSize size, bool wholeLayout, bool transparent,
@@ -148,7 +150,6 @@ protected:
   void dropEvent(QDropEvent *event) override;
 
 private:
-  enum Purpose { NewScan = 1, Refilter = 2 };
   void createActions();
   void createMenus();
   void createDocks();

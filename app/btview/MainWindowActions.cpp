@@ -140,6 +140,10 @@ void MainWindow::onDicomScanned() {
   openScan(s);
 }
 
+ConversionBudgets MainWindow::budgets() const {
+  return ConversionBudgets{gpuPlanningBytes(), m_brickBudget};
+}
+
 std::uint64_t MainWindow::gpuPlanningBytes() const {
   const std::uint64_t driver = m_renderer->weightCapacity();
   if (m_gpuBudget == 0)
@@ -153,33 +157,8 @@ void MainWindow::openScan(const ScanSource &source) {
 
 void MainWindow::openScan(const ScanSource &source,
                           std::shared_ptr<const btv::ScalarVolume> inMemory) {
-  ConversionRequest r;
-  r.source = source;
-  r.uncropped = std::move(inMemory);
-  r.tag = NewScan;
-  r.previewFirst = true;
-  r.gpuBytes = gpuPlanningBytes();
-  r.adaptChoices = true;
-  // Each scan is planned from the user's own choices, not from a previous scan's fallback; the
-  // hidden views' too (converted only when shown).
-  const std::vector<ViewWidget *> shown = shownViews();
-  for (ViewWidget *v : shown)
-    if (const FilterChoice c = v->config().askedChoice();
-        std::find(r.choices.begin(), r.choices.end(), c) == r.choices.end())
-      r.choices.push_back(c);
-  for (ViewWidget *v : m_views)
-    if (const FilterChoice c = v->config().askedChoice();
-        std::find(shown.begin(), shown.end(), v) == shown.end() &&
-        std::find(r.choices.begin(), r.choices.end(), c) == r.choices.end() &&
-        std::find(r.planOnly.begin(), r.planOnly.end(), c) == r.planOnly.end())
-      r.planOnly.push_back(c);
-  // A scan too large to convert whole is converted on demand for these isosurfaces (the
-  // preset's when none are given).
-  if (m_pendingSurfaces)
-    for (const Surface &s : *m_pendingSurfaces)
-      if (s.visible)
-        r.isovalues.push_back(s.value);
-  r.brickBudgetBytes = m_brickBudget;
+  ConversionRequest r =
+      m_session.newScanRequest(source, std::move(inMemory), m_pendingSurfaces, budgets());
   if (m_pendingName.isEmpty())
     m_pendingName = QFileInfo(source.path).fileName();
   if (!r.uncropped)

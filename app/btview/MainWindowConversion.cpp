@@ -202,63 +202,29 @@ void MainWindow::assignVolumes(
 void MainWindow::requestMissing() {
   if (m_converter.busy() || (!m_session.scan().samples && !m_session.scan().source.isBtv()))
     return;
-  ConversionRequest r;
-  r.source = m_session.scan().source;
-  r.scan = m_session.scan().samples;
-  r.stats = m_session.scan().stats;
-  r.tag = Refilter;
-  r.gpuBytes = gpuPlanningBytes();
-  r.brickBudgetBytes = m_brickBudget;
-  ConversionRequest more = r; // the bricks an on-demand volume lacks for a new isovalue
-  for (ViewWidget *v : shownViews()) {
-    const FilterChoice c = v->config().choice;
-    std::shared_ptr<const btv::BTVolume> have = m_session.volumes().find(keyFor(c));
-    if (!have && v->content().scanId == m_session.scan().id && v->content().choice == c)
-      have = v->volume(); // the cache may have let it go; the view still holds it
-    if (!have) {
-      if (std::find(r.choices.begin(), r.choices.end(), c) == r.choices.end())
-        r.choices.push_back(c);
-      continue;
-    }
-    if (!have->coverage || more.base)
-      continue;
-    const auto surfaces = v->config().renderSurfaces();
-    if (std::all_of(surfaces.begin(), surfaces.end(),
-                    [&](const btv::IsoSurface &s) { return have->coverage->covers(s.value); }))
-      continue;
-    more.base = have;
-    more.choices = {c};
-  }
-  // The extension keeps the bricks of every shown view of that volume: under a memory budget
-  // it drops only bricks that none of them draws (one view's new isovalue must not evict
-  // another's surface).
-  if (more.base)
-    for (ViewWidget *v : shownViews())
-      if (v->config().choice == more.choices.front())
-        for (const btv::IsoSurface &s : v->config().renderSurfaces())
-          if (std::find(more.isovalues.begin(), more.isovalues.end(), s.value) ==
-              more.isovalues.end())
-            more.isovalues.push_back(s.value);
-  if (r.choices.empty() && more.base) {
+  std::array<std::shared_ptr<const btv::BTVolume>, Session::kMaxViews> held;
+  for (std::size_t i = 0; i < m_views.size(); ++i)
+    if (const ViewWidget *v = m_views[i];
+        v->content().scanId == m_session.scan().id && v->content().choice == v->config().choice)
+      held[i] = v->volume();
+  std::optional<ConversionRequest> r = m_session.missingConversion(held, budgets());
+  if (!r)
+    return;
+  if (r->base) {
     log(tr("Converting the bricks for the isovalues %1").arg([&] {
       QStringList values;
-      for (float iso : more.isovalues)
+      for (float iso : r->isovalues)
         values << QLocale().toString(static_cast<double>(iso));
       return values.join(QStringLiteral(", "));
     }()));
-    m_converter.start(std::move(more));
-    return;
-  }
-  if (r.choices.empty())
-    return;
-  if (!m_session.scan().samples) {
+  } else if (!m_session.scan().samples) {
     showError(tr("%1 holds a volume that is already converted; open the original scan to use "
                  "another filter.")
                   .arg(m_session.scan().source.path));
     revertUnconverted();
     return;
   }
-  m_converter.start(std::move(r));
+  m_converter.start(std::move(*r));
 }
 
 void MainWindow::revertUnconverted() {

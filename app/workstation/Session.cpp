@@ -47,6 +47,83 @@ Session::settingsForNewScan(std::array<ViewConfig, kMaxViews> views, const Conve
   return views;
 }
 
+ConversionRequest Session::newScanRequest(const ScanSource &source,
+                                          std::shared_ptr<const btv::ScalarVolume> inMemory,
+                                          const std::optional<std::vector<Surface>> &surfaces,
+                                          const ConversionBudgets &budgets) const {
+  ConversionRequest r;
+  r.source = source;
+  r.uncropped = std::move(inMemory);
+  r.tag = NewScan;
+  r.previewFirst = true;
+  r.gpuBytes = budgets.gpuBytes;
+  r.brickBudgetBytes = budgets.brickBytes;
+  r.adaptChoices = true;
+  auto absent = [](const std::vector<FilterChoice> &list, const FilterChoice &c) {
+    return std::find(list.begin(), list.end(), c) == list.end();
+  };
+  for (int i = 0; i < m_layout; ++i)
+    if (const FilterChoice c = m_views[static_cast<std::size_t>(i)].settings.askedChoice();
+        absent(r.choices, c))
+      r.choices.push_back(c);
+  for (int i = m_layout; i < kMaxViews; ++i)
+    if (const FilterChoice c = m_views[static_cast<std::size_t>(i)].settings.askedChoice();
+        absent(r.choices, c) && absent(r.planOnly, c))
+      r.planOnly.push_back(c);
+  if (surfaces)
+    for (const Surface &s : *surfaces)
+      if (s.visible)
+        r.isovalues.push_back(s.value);
+  return r;
+}
+
+std::optional<ConversionRequest>
+Session::missingConversion(const std::array<std::shared_ptr<const btv::BTVolume>, kMaxViews> &held,
+                           const ConversionBudgets &budgets) {
+  ConversionRequest r;
+  r.source = m_scan.source;
+  r.scan = m_scan.samples;
+  r.stats = m_scan.stats;
+  r.tag = Refilter;
+  r.gpuBytes = budgets.gpuBytes;
+  r.brickBudgetBytes = budgets.brickBytes;
+  ConversionRequest more = r; // the bricks an on-demand volume lacks for a new isovalue
+  for (int i = 0; i < m_layout; ++i) {
+    const ViewConfig &view = m_views[static_cast<std::size_t>(i)].settings;
+    std::shared_ptr<const btv::BTVolume> have = volume(view.choice);
+    if (!have)
+      have = held[static_cast<std::size_t>(i)];
+    if (!have) {
+      if (std::find(r.choices.begin(), r.choices.end(), view.choice) == r.choices.end())
+        r.choices.push_back(view.choice);
+      continue;
+    }
+    if (!have->coverage || more.base)
+      continue;
+    const auto surfaces = view.renderSurfaces();
+    if (std::all_of(surfaces.begin(), surfaces.end(),
+                    [&](const btv::IsoSurface &s) { return have->coverage->covers(s.value); }))
+      continue;
+    more.base = have;
+    more.choices = {view.choice};
+  }
+  if (!r.choices.empty())
+    return r;
+  if (!more.base)
+    return std::nullopt;
+  // The extension keeps the bricks of every shown view of that volume: under a memory budget
+  // it drops only bricks that none of them draws (one view's new isovalue must not evict
+  // another's surface).
+  for (int i = 0; i < m_layout; ++i)
+    if (const ViewConfig &view = m_views[static_cast<std::size_t>(i)].settings;
+        view.choice == more.choices.front())
+      for (const btv::IsoSurface &s : view.renderSurfaces())
+        if (std::find(more.isovalues.begin(), more.isovalues.end(), s.value) ==
+            more.isovalues.end())
+          more.isovalues.push_back(s.value);
+  return more;
+}
+
 bool Session::isCurrent(const ConversionResult &result) const {
   return result.request.source.id() == m_scan.source.id() &&
          (result.scan == m_scan.samples || result.request.source.isBtv());

@@ -37,6 +37,15 @@ struct SessionScan {
   std::uint64_t id = 0;
 };
 
+/// @brief What a ConversionRequest made by the session is for (its `tag`).
+enum ConversionPurpose { NewScan = 1, Refilter = 2 };
+
+/// @brief The limits a conversion is planned within.
+struct ConversionBudgets {
+  std::uint64_t gpuBytes = 0;   ///< the most weight bytes of one upload (0: not checked)
+  std::uint64_t brickBytes = 0; ///< the most converted bricks of an on-demand volume (0: none)
+};
+
 /// @brief Scan, volumes, views and layout of one workstation window.
 ///
 /// Usage:
@@ -62,6 +71,24 @@ public:
   static std::array<ViewConfig, kMaxViews>
   settingsForNewScan(std::array<ViewConfig, kMaxViews> views, const ConversionResult &result,
                      const std::optional<std::vector<Surface>> &surfaces);
+  /// The conversion that opens `source` (`inMemory`: the whole scan already read, cropped to the
+  /// source's crop instead of reading the file again): the shown views' filters as the user
+  /// asked them (not a previous scan's replacements) converted, the hidden views' only planned,
+  /// and a scan too large to convert whole converted on demand for `surfaces` (--iso; none: the
+  /// preset's), its preview first.
+  [[nodiscard]] ConversionRequest
+  newScanRequest(const ScanSource &source, std::shared_ptr<const btv::ScalarVolume> inMemory,
+                 const std::optional<std::vector<Surface>> &surfaces,
+                 const ConversionBudgets &budgets) const;
+  /// What the shown views still need converted: the filters no volume is converted with (a
+  /// refilter, tag Refilter), or else the bricks an on-demand volume lacks for a shown view's
+  /// isovalues (an extension: `base` set, `isovalues` those of every shown view of the volume,
+  /// so that under the brick budget none of them loses its surface). `held[i]` is the volume
+  /// view `i` holds of this scan with its filter now (the cache may have let it go). Nothing
+  /// when every shown view has what it draws.
+  [[nodiscard]] std::optional<ConversionRequest>
+  missingConversion(const std::array<std::shared_ptr<const btv::BTVolume>, kMaxViews> &held,
+                    const ConversionBudgets &budgets);
   /// Whether `result` was made from the scan the session shows (a refilter of a scan that has
   /// since been replaced is not).
   [[nodiscard]] bool isCurrent(const ConversionResult &result) const;

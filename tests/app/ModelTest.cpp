@@ -458,4 +458,76 @@ void ModelTest::newScanSettingsFollowThePlanAndThePreset() {
   QVERIFY(!out[1].surfaces[1].visible);
 }
 
+void ModelTest::sessionPlansWhatItsViewsNeed() {
+  Session session;
+  session.setLayout(2);
+  const FilterChoice faceCentred; // the default
+  FilterChoice freudenthal = faceCentred;
+  freudenthal.partition = btv::PartitionKind::Freudenthal;
+  const FilterChoice catmullRom{btv::FilterKind::CatmullRom, btv::PartitionKind::FaceDivided,
+                                btv::Continuity::C0};
+  const FilterChoice gaussian{btv::FilterKind::Gauss06, btv::PartitionKind::Freudenthal,
+                              btv::Continuity::C0};
+  session.viewState(0).settings.choice = freudenthal;
+  session.viewState(0).settings.requested = faceCentred; // the last scan's replacement
+  session.viewState(1).settings.choice = catmullRom;
+  session.viewState(2).settings.choice = gaussian; // hidden
+  session.viewState(3).settings.choice = catmullRom;
+
+  // A new scan: the shown views' own filters converted, the hidden ones' only planned (each
+  // once), on demand for the visible --iso values, within the budgets given.
+  ScanSource source;
+  source.path = QStringLiteral("chest.nrrd");
+  std::vector<Surface> iso{Surface{-500.0f}, Surface{300.0f}};
+  iso[1].visible = false;
+  ConversionRequest r = session.newScanRequest(source, nullptr, iso, ConversionBudgets{64, 128});
+  QCOMPARE(r.tag, int(NewScan));
+  QVERIFY(r.previewFirst && r.adaptChoices);
+  QCOMPARE(r.choices, (std::vector<FilterChoice>{faceCentred, catmullRom}));
+  QCOMPARE(r.planOnly, std::vector<FilterChoice>{gaussian});
+  QCOMPARE(r.isovalues, std::vector<float>{-500.0f});
+  QCOMPARE(r.gpuBytes, std::uint64_t{64});
+  QCOMPARE(r.brickBudgetBytes, std::uint64_t{128});
+  QVERIFY(session.newScanRequest(source, nullptr, std::nullopt, {}).isovalues.empty());
+
+  // The scan is shown; view 0 has its volume, view 1 none yet: a refilter for view 1 alone.
+  ConversionResult loaded;
+  loaded.request.source = source;
+  auto samples = std::make_shared<btv::ScalarVolume>();
+  samples->dims = btv::IVec3(4, 4, 4);
+  loaded.scan = samples;
+  session.setScan(loaded, QStringLiteral("chest"));
+  session.viewState(0).settings.requested.reset();
+  auto dense = std::make_shared<btv::BTVolume>(btv::PartitionKind::Freudenthal, btv::IVec3(2, 2, 2),
+                                               btv::IVec3::Zero());
+  session.volumes().insert(session.keyFor(freudenthal), dense);
+  std::array<std::shared_ptr<const btv::BTVolume>, Session::kMaxViews> held{};
+  std::optional<ConversionRequest> missing = session.missingConversion(held, {});
+  QVERIFY(missing);
+  QCOMPARE(missing->tag, int(Refilter));
+  QVERIFY(missing->scan == samples && !missing->base);
+  QCOMPARE(missing->choices, std::vector<FilterChoice>{catmullRom});
+
+  // Both views show one on-demand volume converted for -500: view 1 asks 300 as well, so its
+  // bricks are converted, for every shown view's isovalues (view 0 keeps its surface).
+  auto onDemand = std::make_shared<btv::BTVolume>(btv::PartitionKind::Freudenthal,
+                                                  btv::IVec3(2, 2, 2), btv::IVec3::Zero());
+  onDemand->coverage = btv::BTVolume::Coverage{};
+  onDemand->coverage->isovalues = {-500.0f};
+  session.volumes().clear();
+  session.viewState(1).settings.choice = freudenthal;
+  for (int i = 0; i < 2; ++i)
+    session.viewState(i).settings.surfaces = {Surface{-500.0f}};
+  held[0] = held[1] = onDemand;                  // the cache let it go; the views still hold it
+  QVERIFY(!session.missingConversion(held, {})); // each view has what it draws
+  session.viewState(1).settings.surfaces.push_back(Surface{300.0f});
+  missing = session.missingConversion(held, {});
+  QVERIFY(missing && missing->base == onDemand);
+  QCOMPARE(missing->choices, std::vector<FilterChoice>{freudenthal});
+  QCOMPARE(missing->isovalues, (std::vector<float>{-500.0f, 300.0f}));
+  // A hidden view's isovalue is not converted for.
+  session.setLayout(1);
+  QVERIFY(!session.missingConversion(held, {}));
+}
+
 } // namespace btview

@@ -24,6 +24,7 @@ private slots:
   void cacheKeepsOnlyTheCurrentScan();
   void sessionGivesEachScanItsOwnIdentity();
   void newScanSettingsFollowThePlanAndThePreset();
+  void sessionPlansWhatItsViewsNeed();
 };
 
 } // namespace btview
