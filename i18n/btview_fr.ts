@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="173"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="215"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
     </message>
@@ -1263,17 +1263,17 @@ OpenGL : %6</translation>
 <context>
     <name>btview::RenderWorker</name>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="32"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="46"/>
         <source>OpenGL: there is no context to share with the views (the application must set Qt::AA_ShareOpenGLContexts before it starts)</source>
         <translation>OpenGL : aucun contexte à partager avec les vues (l’application doit activer Qt::AA_ShareOpenGLContexts avant de démarrer)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="38"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="52"/>
         <source>OpenGL: could not create a context shared with the views</source>
         <translation>OpenGL : impossible de créer un contexte partagé avec les vues</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="43"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="57"/>
         <source>OpenGL: BTView needs OpenGL 4.3 core; this driver gives %1</source>
         <translation>OpenGL : BTView nécessite OpenGL 4.3 core ; ce pilote fournit %1</translation>
     </message>
@@ -1418,57 +1418,62 @@ OpenGL : %6</translation>
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="255"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="260"/>
+        <source>Refining: %1 % drawn</source>
+        <translation>Affinage : %1 % dessiné</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ViewWidget.cpp" line="264"/>
         <source>Preview (flying edges); its bricks are not converted</source>
         <translation>Aperçu (flying edges) ; ses briques ne sont pas converties</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="257"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="266"/>
         <source>Preview (flying edges); the exact image follows</source>
         <translation>Aperçu (flying edges) ; l’image exacte suit</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="258"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="267"/>
         <source>Preview (flying edges); exact image when you let go</source>
         <translation>Aperçu (flying edges) ; image exacte au relâchement</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="260"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="269"/>
         <source>Updating…</source>
         <translation>Mise à jour…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="269"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="278"/>
         <source>Converting %1 (%2)…</source>
         <translation>Conversion de %1 (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="272"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="281"/>
         <source>This view cannot draw: %1</source>
         <translation>Cette vue ne peut pas dessiner : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="278"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="287"/>
         <source>Rendering…</source>
         <translation>Rendu en cours…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="279"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="288"/>
         <source>Rendering %1…</source>
         <translation>Rendu de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="402"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="411"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="405"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="414"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>capture : %1×%2 sort de 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="409"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="418"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>capture : le moteur de rendu s’est arrêté</translation>
     </message>

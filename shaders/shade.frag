@@ -10,6 +10,8 @@ uniform vec4 uSurface[4];     // rgb, opacity
 uniform vec4 uBackground;     // rgb, alpha (0 for a transparent background)
 uniform bool uPhong;
 uniform vec3 uLightEye;       // unit vector towards the light, eye space
+uniform sampler2D uUnderlay;  // a frame still being refined: its preview, where nothing is drawn
+uniform bool uHasUnderlay;
 
 vec3 shade(vec3 n, vec3 base) {
   if (n.z < 0.0)
@@ -54,8 +56,9 @@ void main() {
     color += a * shade(normal[k], uSurface[k].rgb);
     alpha += a;
   }
-  float bgA = uBackground.a * (1.0 - alpha);
-  color += bgA * uBackground.rgb;
+  vec4 behind = uHasUnderlay && hits == 0 ? texture(uUnderlay, vUv) : uBackground;
+  float bgA = behind.a * (1.0 - alpha);
+  color += bgA * behind.rgb;
   alpha += bgA;
   oColor = vec4(alpha > 0.0 ? color / alpha : vec3(0.0), alpha);
 }

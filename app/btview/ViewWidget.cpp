@@ -158,11 +158,17 @@ void ViewWidget::onFrame(const FrameResult &result) {
     m_shown = result;
     m_shown.frame = GpuFrame{};
     m_frameScale = result.scale;
-    m_stats.survivors = result.survivors;
-    m_stats.milliseconds = result.milliseconds;
+    if (result.refined < 1.0) {
+      ++m_stats.partials; // the exact frame, part drawn: its time and survivors come with it
+    } else {
+      m_stats.survivors = result.survivors;
+      m_stats.milliseconds = result.milliseconds;
+    }
     if (result.proxy) {
       m_proxyFrameMs = result.milliseconds / (result.scale * result.scale);
       ++m_stats.proxies;
+    } else if (result.refined < 1.0) {
+      m_previewFirst = false;
     } else {
       m_previewFirst = false; // the exact frame of this content is here
       if (result.scale == 1.0)
@@ -250,6 +256,9 @@ void ViewWidget::paintOverlay() {
     const QRect corner = rect().adjusted(8, 6, -8, -6);
     painter.drawText(corner, Qt::AlignLeft | Qt::AlignBottom, m_shown.identity.scanName);
     QStringList badges;
+    if (m_shown.refined < 1.0)
+      badges << tr("Refining: %1 % drawn")
+                    .arg(QLocale().toString(std::floor(100.0 * m_shown.refined), 'f', 0));
     if (m_shown.proxy)
       badges << (m_shown.awaitingBricks && !m_converting
                      ? tr("Preview (flying edges); its bricks are not converted")

@@ -126,6 +126,10 @@ public:
   }
   /// The pose of the frame on screen (the orientation letters are drawn for it).
   [[nodiscard]] const btv::Camera &shownCamera() const { return m_shown.view.camera; }
+  /// The fraction of the exact frame on screen drawn so far (below 1 while it refines).
+  [[nodiscard]] double shownRefined() const { return m_hasFrame ? m_shown.refined : 1.0; }
+  /// The serial of the request the frame on screen was rendered for.
+  [[nodiscard]] std::uint64_t shownSerial() const { return m_shownSerial; }
   /// The configuration the frame on screen was rendered with.
   [[nodiscard]] const ViewConfig &shownConfig() const { return m_shown.view.settings; }
   /// Drag frames slower than this (exact, full resolution) are replaced by the preview.
@@ -134,9 +138,10 @@ public:
   struct FrameStats {
     std::vector<std::size_t> survivors;
     double milliseconds = 0.0;
-    int frames = 0;  ///< frames shown so far
-    int dropped = 0; ///< frames that arrived for something the view no longer names
-    int proxies = 0; ///< preview frames shown
+    int frames = 0;   ///< frames shown so far
+    int dropped = 0;  ///< frames that arrived for something the view no longer names
+    int proxies = 0;  ///< preview frames shown
+    int partials = 0; ///< partial frames of a slow exact frame shown while it refined
   };
   [[nodiscard]] const FrameStats &stats() const { return m_stats; }
   /// Marks the view as being interacted with (for a while): frames render at reduced resolution.

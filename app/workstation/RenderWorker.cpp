@@ -21,6 +21,20 @@
 
 namespace btview {
 
+namespace {
+/// A result for `q`, with what it shows copied from it.
+FrameResult resultFor(const FrameRequest &q) {
+  FrameResult out;
+  out.client = q.client;
+  out.identity = q.identity;
+  out.view = q.view;
+  out.proxy = q.proxy;
+  out.serial = q.serial;
+  out.scale = q.scale;
+  return out;
+}
+} // namespace
+
 /// The render thread's state: its context, one renderer per volume shown and the mesh renderer.
 class RenderWorker::Engine {
 public:
@@ -50,6 +64,7 @@ public:
   [[nodiscard]] const QString &description() const { return m_description; }
 
   void stop() {
+    dropUnderlay();
     m_gpu.clear();
     m_meshes.reset();
     if (m_ctx)
@@ -84,15 +99,10 @@ public:
     return out;
   }
 
-  /// Renders `q`: into a texture for a view, or read back (`readback`, screenshots, tiled).
-  FrameResult render(const FrameRequest &q, bool readback) {
-    FrameResult out;
-    out.client = q.client;
-    out.identity = q.identity;
-    out.view = q.view;
-    out.proxy = q.proxy;
-    out.serial = q.serial;
-    out.scale = q.scale;
+  /// Renders `q`: into a texture for a view, or read back (`readback`, screenshots, tiled). An
+  /// exact frame into a texture shows itself while it is drawn through `refine`.
+  FrameResult render(const FrameRequest &q, bool readback, const Refinement *refine = nullptr) {
+    FrameResult out = resultFor(q);
     QElapsedTimer clock;
     clock.start();
     const bool mesh = q.view.settings.marchingCubes || q.proxy;
@@ -111,18 +121,48 @@ public:
     } else if (mesh) {
       status = renderMesh(q, out, readback);
     } else {
-      status = renderBt(q, out, readback);
+      status = renderBt(q, out, readback, refine);
     }
     out.milliseconds = static_cast<double>(clock.nsecsElapsed()) / 1e6;
     out.ok = static_cast<bool>(status);
+    out.refined = out.frame.refined;
+    if (out.ok && !mesh && !readback && out.refined == 1.0 && q.volume)
+      m_exactMsPerPixel[q.volume.get()] =
+          out.milliseconds / (static_cast<double>(q.width) * static_cast<double>(q.height));
     if (!status)
       out.error = QString::fromStdString(status.error().message);
     return out;
   }
 
+  /// Whether the exact frame of `q` is expected to take longer than a refinement step (its
+  /// volume's last exact frame, per pixel).
+  [[nodiscard]] bool slow(const FrameRequest &q, double everyMs) const {
+    const auto it = m_exactMsPerPixel.find(q.volume.get());
+    return it != m_exactMsPerPixel.end() &&
+           it->second * static_cast<double>(q.width) * static_cast<double>(q.height) >= everyMs;
+  }
+
+  /// Keeps a copy of `frame` (a preview just rendered) for the refinement that follows it.
+  void keepUnderlay(const GpuFrame &frame) {
+    dropUnderlay();
+    if (m_ctx && frame.texture != 0)
+      m_underlay = btv::copyFrameTexture(frame.texture, frame.width, frame.height);
+  }
+  [[nodiscard]] unsigned underlay() const { return m_underlay; }
+  void dropUnderlay() {
+    if (m_ctx && m_underlay != 0)
+      btv::releaseFrameTexture(m_underlay, nullptr);
+    m_underlay = 0;
+  }
+
 private:
   /// Frees the uploads that no view shows any more (or whose volume is gone).
   void prune() {
+    std::erase_if(m_exactMsPerPixel, [this](const auto &timed) {
+      return std::none_of(m_shows.begin(), m_shows.end(), [&](const auto &shown) {
+        return shown.second.lock().get() == timed.first;
+      });
+    });
     std::size_t freed = m_gpu.retain([this](const btv::BTVolume &v) {
       return std::any_of(m_shows.begin(), m_shows.end(),
                          [&](const auto &shown) { return shown.second.lock().get() == &v; });
@@ -135,7 +175,8 @@ private:
       btv::returnFreedMemory(); // staging copies and (on llvmpipe) the buffers themselves
   }
 
-  btv::Status renderBt(const FrameRequest &q, FrameResult &out, bool readback) {
+  btv::Status renderBt(const FrameRequest &q, FrameResult &out, bool readback,
+                       const Refinement *refine) {
     // An on-demand volume uploads the active set of the isovalues shown (renderNext previews
     // the others).
     btv::UploadOptions upload = q.upload;
@@ -147,8 +188,9 @@ private:
     if (!renderer)
       return renderer.error();
     if (!readback) {
-      auto frame = SceneRender::renderToTexture(*renderer.value(), q.view.camera, q.view.settings,
-                                                q.width, q.height, q.background, &out.survivors);
+      auto frame =
+          SceneRender::renderToTexture(*renderer.value(), q.view.camera, q.view.settings, q.width,
+                                       q.height, q.background, &out.survivors, refine);
       if (!frame)
         return frame.error();
       out.frame = frame.value();
@@ -199,6 +241,9 @@ private:
   std::map<int, std::weak_ptr<const btv::BTVolume>> m_shows; ///< per view: the volume it shows
   std::set<int> m_meshUsers; ///< shown views that drew the scan's meshes
   ScanMeshes m_meshes;       ///< the marching-cubes views' and the previews' meshes
+  /// Per volume shown: its last exact frame's milliseconds per pixel (which frames refine).
+  std::map<const btv::BTVolume *, double> m_exactMsPerPixel;
+  unsigned m_underlay = 0; ///< the preview under the frame being refined
 };
 
 RenderWorker::RenderWorker(QObject *parent)
@@ -296,10 +341,12 @@ void RenderWorker::renderNext() {
     request->proxy = true;
     request->previewFirst = false;
   }
-  if (request->previewFirst && !request->proxy && !request->view.settings.marchingCubes &&
-      request->scan) {
+  const bool exact = !request->proxy && !request->view.settings.marchingCubes;
+  if (exact && request->scan &&
+      (request->previewFirst || m_engine->slow(*request, m_refineEveryMs.load()))) {
     // The preview now (a flying-edges mesh draws in a fraction of the exact frame's time), then
-    // the exact frame, unless the view has asked for something newer meanwhile.
+    // the exact frame refining over it, unless the view has asked for something newer
+    // meanwhile.
     FrameRequest preview = *request;
     preview.proxy = true;
     FrameResult first = m_engine->render(preview, false);
@@ -310,6 +357,8 @@ void RenderWorker::renderNext() {
       noteGpuState();
       superseded = m_pending.find(request->client) != m_pending.end();
     }
+    if (!superseded && first.ok)
+      m_engine->keepUnderlay(first.frame);
     deliver(std::move(first), superseded);
     if (superseded) {
       const std::lock_guard lock(m_mutex);
@@ -317,7 +366,44 @@ void RenderWorker::renderNext() {
       return;
     }
   }
-  FrameResult result = m_engine->render(*request, false);
+  // A slow exact frame shows itself about every second while it is drawn, and stops for a
+  // newer request of its view.
+  Refinement refine;
+  refine.underlay = m_engine->underlay();
+  refine.everyMs = m_refineEveryMs.load();
+  refine.firstChunk = m_refineFirstChunk.load();
+  QElapsedTimer clock;
+  clock.start();
+  refine.onPartial = [&](GpuFrame partial) {
+    bool superseded = false;
+    {
+      const std::lock_guard lock(m_mutex);
+      noteGpuState();
+      superseded = m_pending.find(request->client) != m_pending.end();
+    }
+    if (superseded) {
+      m_engine->discard(partial);
+      return false;
+    }
+    FrameResult shown = resultFor(*request);
+    shown.ok = true;
+    shown.frame = partial;
+    shown.refined = partial.refined;
+    shown.exactFollows = true;
+    shown.milliseconds = static_cast<double>(clock.nsecsElapsed()) / 1e6;
+    deliver(std::move(shown), false);
+    return true;
+  };
+  FrameResult result = m_engine->render(*request, false, exact ? &refine : nullptr);
+  m_engine->dropUnderlay();
+  if (result.ok && result.refined < 1.0) {
+    // Stopped for a newer frame of the view: nothing more of this one is shown.
+    const std::lock_guard lock(m_mutex);
+    if (auto it = m_inFlight.find(request->client); it != m_inFlight.end() && --it->second <= 0)
+      m_inFlight.erase(it);
+    schedule();
+    return;
+  }
   result.exactFollows = awaitingBricks && result.ok;
   result.awaitingBricks = awaitingBricks;
   {

@@ -83,7 +83,10 @@ struct FrameResult {
   /// The settings and the pose it was rendered with (the orientation letters follow the pose).
   btv::ViewState view;
   bool proxy = false;
-  bool exactFollows = false; ///< a preview whose exact frame is being rendered now
+  bool exactFollows = false; ///< a preview or partial frame whose exact frame is being rendered
+  /// The fraction of the exact frame's surfaces drawn (below 1: a partial frame, refined further
+  /// by the frames that follow it).
+  double refined = 1.0;
   /// A preview standing in for isovalues the volume has no bricks for (converted, if at all,
   /// by the window).
   bool awaitingBricks = false;
@@ -160,6 +163,14 @@ public:
   [[nodiscard]] std::uint64_t gpuBytes() const;
   /// Bytes of GPU buffers of what `client` shows (shared with the views that show the same).
   [[nodiscard]] std::uint64_t gpuBytes(int client) const;
+  /// About how often a slow exact frame shows how far it has come (FrameResult::refined; 1 s by
+  /// default). Exact frames expected to take longer than this show their preview first and
+  /// refine over it. `firstChunk`: the survivors ray-cast before the first partial frame (0:
+  /// about 100 ms' worth, as measured).
+  void setRefineInterval(double milliseconds, std::size_t firstChunk = 0) {
+    m_refineEveryMs = milliseconds;
+    m_refineFirstChunk = firstChunk;
+  }
   /// Volumes uploaded so far (a second view of the same volume adds none).
   [[nodiscard]] std::uint64_t uploads() const { return m_uploads.load(); }
 
@@ -194,6 +205,8 @@ private:
   int m_nextClient = 1;
   std::atomic<std::uint64_t> m_weightCapacity{0};
   std::atomic<std::uint64_t> m_uploads{0};
+  std::atomic<double> m_refineEveryMs{1000.0};
+  std::atomic<std::size_t> m_refineFirstChunk{0};
 };
 
 } // namespace btview

@@ -34,7 +34,7 @@ btv::RenderOptions options(const ViewConfig &config, int width, int height,
 }
 
 GpuFrame gpuFrame(const btv::RenderedImage &image) {
-  return GpuFrame{image.texture, image.fence, image.width, image.height};
+  return GpuFrame{image.texture, image.fence, image.width, image.height, image.refined};
 }
 } // namespace
 
@@ -63,9 +63,18 @@ btv::Result<GpuFrame> SceneRender::renderToTexture(btv::Renderer &renderer,
                                                    const btv::Camera &camera,
                                                    const ViewConfig &config, int width, int height,
                                                    const QColor &background,
-                                                   std::vector<std::size_t> *survivors) {
+                                                   std::vector<std::size_t> *survivors,
+                                                   const Refinement *refine) {
   btv::RenderOptions o = options(config, width, height, background);
   o.toTexture = true;
+  if (refine && refine->onPartial) {
+    o.onRefine = [refine](btv::RenderedImage &&partial) {
+      return refine->onPartial(gpuFrame(partial));
+    };
+    o.underlay = refine->underlay;
+    o.refineEveryMs = refine->everyMs;
+    o.refineFirstChunk = refine->firstChunk;
+  }
   if (survivors)
     survivors->clear();
   if (o.surfaces.empty())

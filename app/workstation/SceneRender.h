@@ -11,6 +11,7 @@
 #include <QImage>
 #include <QString>
 
+#include <functional>
 #include <map>
 
 namespace btv {
@@ -36,6 +37,18 @@ struct GpuFrame {
   unsigned texture = 0;
   void *fence = nullptr;
   int width = 0, height = 0;
+  /// The fraction of the surfaces drawn: below 1 for a frame still being refined (or one
+  /// stopped before it was complete, which has no texture).
+  double refined = 1.0;
+};
+
+/// @brief How a slow exact frame shows itself while it is drawn (btv::RenderOptions::onRefine).
+struct Refinement {
+  /// Receives each partial frame (owning its texture); returns false to stop the frame.
+  std::function<bool(GpuFrame partial)> onPartial;
+  unsigned underlay = 0;   ///< the preview the partial frames show where nothing is drawn yet
+  double everyMs = 1000.0; ///< about how often a partial frame comes
+  std::size_t firstChunk = 0; ///< btv::RenderOptions::refineFirstChunk
 };
 
 class SceneRender {
@@ -73,7 +86,8 @@ public:
   static btv::Result<GpuFrame> renderToTexture(btv::Renderer &renderer, const btv::Camera &camera,
                                                const ViewConfig &config, int width, int height,
                                                const QColor &background,
-                                               std::vector<std::size_t> *survivors = nullptr);
+                                               std::vector<std::size_t> *survivors = nullptr,
+                                               const Refinement *refine = nullptr);
   static btv::Result<GpuFrame> renderMeshToTexture(btv::MeshRenderer &meshes,
                                                    const btv::BTVolume &volume,
                                                    const btv::Camera &camera,

@@ -99,12 +99,16 @@ void GBuffer::beginSurface(int k) {
   glClear(GL_DEPTH_BUFFER_BIT);
 }
 
+void GBuffer::continueSurface(int k) {
+  glBindFramebuffer(GL_FRAMEBUFFER, m_gl->fbo[k]);
+}
+
 void GBuffer::bindColor() const {
   glBindFramebuffer(GL_FRAMEBUFFER, m_gl->shadeFbo);
 }
 
 void GBuffer::shade(const std::vector<IsoSurface> &surfaces, const Eigen::Vector4f &background,
-                    bool phong) {
+                    bool phong, unsigned underlay) {
   const Gl &g = *m_gl;
   const int count = static_cast<int>(surfaces.size());
   bindColor();
@@ -123,6 +127,10 @@ void GBuffer::shade(const std::vector<IsoSurface> &surfaces, const Eigen::Vector
     glUniform4f(glGetUniformLocation(sp, ("uSurface" + idx).c_str()), s.color.x(), s.color.y(),
                 s.color.z(), std::clamp(s.opacity, 0.0f, 1.0f));
   }
+  glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + 2 * kMaxSurfaces));
+  glBindTexture(GL_TEXTURE_2D, underlay);
+  glUniform1i(glGetUniformLocation(sp, "uUnderlay"), 2 * kMaxSurfaces);
+  glUniform1i(glGetUniformLocation(sp, "uHasUnderlay"), underlay != 0 ? 1 : 0);
   glActiveTexture(GL_TEXTURE0);
   glUniform1i(glGetUniformLocation(sp, "uCount"), count);
   glUniform4f(glGetUniformLocation(sp, "uBackground"), background.x(), background.y(),
@@ -165,17 +173,26 @@ void releaseFrameTexture(unsigned texture, void *fence) {
   }
 }
 
-void GBuffer::copyColor(unsigned &texture, void *&fence) const {
-  const Gl &g = *m_gl;
-  GLuint t = 0, fbo = 0;
+namespace {
+/// A frame's texture: RGBA8, linear filtering (views scale it), clamped at the edges.
+GLuint newFrameTexture(int width, int height) {
+  GLuint t = 0;
   glGenTextures(1, &t);
   glBindTexture(GL_TEXTURE_2D, t);
-  glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, g.width, g.height);
+  glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, width, height);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glBindTexture(GL_TEXTURE_2D, 0);
+  return t;
+}
+} // namespace
+
+void GBuffer::copyColor(unsigned &texture, void *&fence) const {
+  const Gl &g = *m_gl;
+  const GLuint t = newFrameTexture(g.width, g.height);
+  GLuint fbo = 0;
   glGenFramebuffers(1, &fbo);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo);
   glFramebufferTexture2D(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 0);
@@ -188,6 +205,13 @@ void GBuffer::copyColor(unsigned &texture, void *&fence) const {
   texture = t;
   fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
   glFlush();
+}
+
+unsigned copyFrameTexture(unsigned texture, int width, int height) {
+  const GLuint t = newFrameTexture(width, height);
+  glCopyImageSubData(texture, GL_TEXTURE_2D, 0, 0, 0, 0, t, GL_TEXTURE_2D, 0, 0, 0, 0, width,
+                     height, 1);
+  return t;
 }
 
 void waitForFrame(void *&fence) {

@@ -39,10 +39,14 @@ public:
   [[nodiscard]] bool allocated() const;
   /// Binds slot k's framebuffer and clears it: normal 0, distance NaN, depth 1.
   void beginSurface(int k);
+  /// Binds slot k's framebuffer as it is, to draw more of the surface it holds (the slots share
+  /// one depth target: the surface drawn last).
+  void continueSurface(int k);
   /// Composites slots 0 .. surfaces.size() - 1 front to back with each surface's colour and
-  /// opacity, under Gooch or Phong lighting, into the colour target, and leaves it bound.
-  void shade(const std::vector<IsoSurface> &surfaces, const Eigen::Vector4f &background,
-             bool phong);
+  /// opacity, under Gooch or Phong lighting, into the colour target, and leaves it bound. With
+  /// an `underlay` texture, it shows where no surface is hit instead of the background.
+  void shade(const std::vector<IsoSurface> &surfaces, const Eigen::Vector4f &background, bool phong,
+             unsigned underlay = 0);
   /// Binds the colour target as the framebuffer.
   void bindColor() const;
   /// Reads the shaded colour target, RGBA8 rows from the top, into `out` (width x height x 4).

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -95,6 +96,8 @@ struct Renderer::Gl {
   std::size_t survivors[kMaxSurfaces] = {};
   float culledIso[kMaxSurfaces] = {};
   bool culled[kMaxSurfaces] = {};
+  // Refinement: the survivors a chunk of about 100 ms held in the last refined frame.
+  std::size_t survivorsPerChunk = 0;
   std::uint64_t weightBytes = 0, tableBytes = 0;
   std::uint64_t tetTotal = 0;
   Eigen::Vector3i dims = Eigen::Vector3i::Zero();
@@ -569,48 +572,132 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   const glm::vec3 eyeL(vm.eyeLattice);
 
   // Pass 2: ray casting, one G-buffer per isosurface.
-  glViewport(0, 0, w, h);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
-  // Faces are wound outward in voxel coordinates; a mirroring placement (negative determinant)
-  // flips which of them face the camera.
-  glFrontFace(glm::determinant(glm::dmat3(vm.latticeToEye)) >= 0 ? GL_CCW : GL_CW);
-  g.setCommon(g.rayProgram);
-  const GLuint rp = g.rayProgram;
-  glUniformMatrix4fv(glGetUniformLocation(rp, "uLatticeToClip"), 1, GL_FALSE, glm::value_ptr(l2c));
-  glUniformMatrix4fv(glGetUniformLocation(rp, "uClipToLattice"), 1, GL_FALSE, glm::value_ptr(c2l));
-  glUniformMatrix3fv(glGetUniformLocation(rp, "uNormalToEye"), 1, GL_FALSE, glm::value_ptr(n2e));
-  glUniform3fv(glGetUniformLocation(rp, "uRayDirLattice"), 1, glm::value_ptr(dir));
-  glUniform3fv(glGetUniformLocation(rp, "uEyeLattice"), 1, glm::value_ptr(eyeL));
-  glUniform1i(glGetUniformLocation(rp, "uPerspective"), camera.perspective ? 1 : 0);
-  glUniform2f(glGetUniformLocation(rp, "uViewport"), static_cast<float>(w), static_cast<float>(h));
-  glBindVertexArray(g.rayVao);
-  glEnableVertexAttribArray(0);
-  for (int k = 0; k < count; ++k) {
-    g.gbuffer->beginSurface(k);
-    glUniform1f(glGetUniformLocation(rp, "uIso"), o.surfaces[static_cast<std::size_t>(k)].value);
+  auto beginRays = [&] {
+    glViewport(0, 0, w, h);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    // Faces are wound outward in voxel coordinates; a mirroring placement (negative
+    // determinant) flips which of them face the camera.
+    glFrontFace(glm::determinant(glm::dmat3(vm.latticeToEye)) >= 0 ? GL_CCW : GL_CW);
+    g.setCommon(g.rayProgram);
+    const GLuint rp = g.rayProgram;
+    glUniformMatrix4fv(glGetUniformLocation(rp, "uLatticeToClip"), 1, GL_FALSE,
+                       glm::value_ptr(l2c));
+    glUniformMatrix4fv(glGetUniformLocation(rp, "uClipToLattice"), 1, GL_FALSE,
+                       glm::value_ptr(c2l));
+    glUniformMatrix3fv(glGetUniformLocation(rp, "uNormalToEye"), 1, GL_FALSE, glm::value_ptr(n2e));
+    glUniform3fv(glGetUniformLocation(rp, "uRayDirLattice"), 1, glm::value_ptr(dir));
+    glUniform3fv(glGetUniformLocation(rp, "uEyeLattice"), 1, glm::value_ptr(eyeL));
+    glUniform1i(glGetUniformLocation(rp, "uPerspective"), camera.perspective ? 1 : 0);
+    glUniform2f(glGetUniformLocation(rp, "uViewport"), static_cast<float>(w),
+                static_cast<float>(h));
+    glBindVertexArray(g.rayVao);
+    glEnableVertexAttribArray(0);
+  };
+  auto surfaceRays = [&](int k) {
+    glUniform1f(glGetUniformLocation(g.rayProgram, "uIso"),
+                o.surfaces[static_cast<std::size_t>(k)].value);
     glBindBuffer(GL_ARRAY_BUFFER, g.feedback[k]);
     glVertexAttribIPointer(0, 1, GL_UNSIGNED_INT, 4, nullptr);
-    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(g.survivors[k]));
+  };
+  auto endRays = [] {
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_DEPTH_TEST);
+  };
+  // Leaves the shaded image in `out`: a texture of the share group, or read back.
+  auto take = [&](RenderedImage &out, bool withDistance) {
+    out.width = w;
+    out.height = h;
+    if (o.toTexture) {
+      g.gbuffer->copyColor(out.texture, out.fence);
+    } else {
+      out.rgba.resize(static_cast<std::size_t>(w) * h * 4);
+      g.gbuffer->readColor(out.rgba.data());
+      if (withDistance) {
+        out.distance.resize(static_cast<std::size_t>(w) * h);
+        g.gbuffer->readDistance(0, out.distance.data());
+      }
+    }
+  };
+  beginRays();
+  if (!o.onRefine) {
+    for (int k = 0; k < count; ++k) {
+      g.gbuffer->beginSurface(k);
+      surfaceRays(k);
+      glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(g.survivors[k]));
+    }
+  } else {
+    // In chunks that each take about kChunkMs (measured: glFinish after each), nearest the
+    // camera first: the survivors run in brick order, z slowest.
+    constexpr double kChunkMs = 100.0;
+    using Clock = std::chrono::steady_clock;
+    auto msSince = [](Clock::time_point t) {
+      return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+    };
+    const bool fromTheEnd = dir.z < 0.0f; // looking down z: the last bricks are nearest
+    std::size_t total = 0, done = 0;
+    for (int k = 0; k < count; ++k) {
+      total += g.survivors[k];
+      g.gbuffer->beginSurface(k); // partial images read every slot
+    }
+    std::size_t chunk = o.refineFirstChunk > 0    ? o.refineFirstChunk
+                        : g.survivorsPerChunk > 0 ? g.survivorsPerChunk
+                                                  : std::size_t{1} << 16;
+    Clock::time_point shown = Clock::now();
+    for (int k = 0; k < count; ++k) {
+      g.gbuffer->beginSurface(k);
+      surfaceRays(k);
+      const std::size_t n = g.survivors[k];
+      for (std::size_t drawn = 0; drawn < n;) {
+        const std::size_t part = std::min(chunk, n - drawn);
+        const std::size_t first = fromTheEnd ? n - drawn - part : drawn;
+        const Clock::time_point start = Clock::now();
+        glDrawArrays(GL_POINTS, static_cast<GLint>(first), static_cast<GLsizei>(part));
+        glFinish();
+        const double ms = msSince(start);
+        drawn += part;
+        done += part;
+        if (ms > 0.0 && part == chunk) {
+          const std::size_t lo = std::max<std::size_t>(256, chunk / 4);
+          chunk = std::clamp(static_cast<std::size_t>(static_cast<double>(chunk) * kChunkMs / ms),
+                             lo, std::max(lo, chunk * 4));
+        }
+        if (done == total || msSince(shown) < o.refineEveryMs)
+          continue;
+        endRays();
+        g.gbuffer->shade(o.surfaces, o.background, o.phong, o.underlay);
+        RenderedImage partial;
+        partial.survivors = img.survivors;
+        partial.refined = static_cast<double>(done) / static_cast<double>(total);
+        take(partial, false);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        if (auto st = glStatus("render"); !st) {
+          releaseFrameTexture(partial.texture, partial.fence);
+          return st.error();
+        }
+        g.survivorsPerChunk = chunk;
+        if (!o.onRefine(std::move(partial))) {
+          RenderedImage stopped;
+          stopped.survivors = img.survivors;
+          stopped.refined = static_cast<double>(done) / static_cast<double>(total);
+          return stopped;
+        }
+        shown = Clock::now();
+        beginRays();
+        g.gbuffer->continueSurface(k);
+        surfaceRays(k);
+      }
+    }
+    g.survivorsPerChunk = chunk;
   }
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_DEPTH_TEST);
+  endRays();
 
   // Pass 3: shading and compositing.
   g.gbuffer->shade(o.surfaces, o.background, o.phong);
 
-  img.width = w;
-  img.height = h;
-  if (o.toTexture) {
-    g.gbuffer->copyColor(img.texture, img.fence);
-  } else {
-    img.rgba.resize(static_cast<std::size_t>(w) * h * 4);
-    img.distance.resize(static_cast<std::size_t>(w) * h);
-    g.gbuffer->readColor(img.rgba.data());
-    g.gbuffer->readDistance(0, img.distance.data());
-  }
+  take(img, true);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (auto s = glStatus("render"); !s) {
     releaseFrameTexture(img.texture, img.fence);

@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -33,6 +34,8 @@ struct IsoSurface {
   Eigen::Vector3f color{0.9f, 0.85f, 0.75f};
   float opacity = 1.0f;
 };
+
+struct RenderedImage;
 
 /// @brief What to draw.
 struct RenderOptions {
@@ -49,6 +52,21 @@ struct RenderOptions {
   /// Leave the shaded image in a new texture of the context's share group (RenderedImage::
   /// texture, with a fence) instead of reading it back: the interactive views draw it directly.
   bool toTexture = false;
+  /// Refinement, for frames that take seconds (a full-size scan on a slow GPU): with `onRefine`
+  /// set, each surface's survivors are ray-cast in chunks, nearest the camera first (the cull
+  /// keeps them in brick order, slab by slab along z), and about every `refineEveryMs` the
+  /// image so far goes to `onRefine` (shaded like the final one, with RenderedImage::refined
+  /// the fraction of the survivors drawn, and `underlay` where nothing is drawn yet). It returns
+  /// false to stop: render() then returns an image with no pixels and `refined` below 1. The
+  /// final image is the same as without refinement.
+  std::function<bool(RenderedImage &&partial)> onRefine;
+  double refineEveryMs = 1000.0;
+  /// The survivors of the first chunk (0: about 100 ms by the last refined frame's measure,
+  /// 65536 before any); later chunks follow the time each one took.
+  std::size_t refineFirstChunk = 0;
+  /// A texture of the image's size (0: none) that partial images show where no surface is drawn
+  /// yet, instead of the background: a preview of the frame that refines over it.
+  unsigned underlay = 0;
 };
 
 /// @brief A rendered image: RGBA8 rows from the top, and the first isosurface's first-hit
@@ -65,10 +83,16 @@ struct RenderedImage {
   /// share group.
   unsigned texture = 0;
   void *fence = nullptr;
+  /// The fraction of the survivors drawn (RenderOptions::onRefine): 1 for a complete image.
+  double refined = 1.0;
 };
 
 /// Deletes a frame's texture and fence (RenderedImage::texture) in the current context.
 void releaseFrameTexture(unsigned texture, void *fence);
+/// A new texture of the current context's share group holding a copy of the width x height
+/// RGBA8 frame texture `texture` (release it with releaseFrameTexture): kept as an underlay
+/// (RenderOptions::underlay) after the frame itself has gone to a view.
+unsigned copyFrameTexture(unsigned texture, int width, int height);
 /// Makes the current context wait on the GPU for a frame's fence (the calling thread does not
 /// block), then deletes the fence and sets it to null. Nothing to do for a null fence.
 void waitForFrame(void *&fence);

@@ -1262,6 +1262,67 @@ void MainWindowTest::viewsDrawTexturesWithoutReadback() {
         static_cast<unsigned long long>(btv::readbackCount() - readbacks));
 }
 
+void MainWindowTest::slowFramesRefineAndStopForNewerOnes() {
+  // An exact frame slower than the refinement interval shows its preview, then itself partly
+  // drawn over it, and ends as the frame drawn at once; a newer request of the view stops it.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  ViewWidget *v = w.view(0);
+  RenderWorker *worker = w.renderWorker();
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  w.openScan(ScanSource{QStringLiteral("sphere:64"), {}, {}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QTRY_VERIFY_WITH_TIMEOUT(
+      v->hasFrame() && v->shownIdentity().scanId == w.scanId() && !v->rendering(), kTimeout);
+  worker->setRefineInterval(1e9); // never: the reference frame, drawn at once
+  v->setCamera(v->camera());
+  QTRY_VERIFY_WITH_TIMEOUT(!v->rendering() && v->frameScale() == 1.0, kTimeout);
+  QCOMPARE(v->shownRefined(), 1.0);
+  const QImage whole = v->readFrame();
+
+  worker->setRefineInterval(0.0, 1000); // every chunk of the ray pass shows, from a small one
+  const int partials = v->stats().partials, previews = v->stats().proxies;
+  std::vector<double> fractions;
+  auto watch = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
+    if (!v->showingProxy())
+      fractions.push_back(v->shownRefined());
+  });
+  v->setCamera(v->camera());
+  QTRY_VERIFY_WITH_TIMEOUT(!v->rendering(), kTimeout);
+  disconnect(watch);
+  QVERIFY2(v->stats().partials > partials, "no partial frame was shown");
+  QVERIFY(v->stats().proxies > previews); // the preview it refined over came first
+  QVERIFY(std::is_sorted(fractions.begin(), fractions.end()));
+  QCOMPARE(fractions.back(), 1.0);
+  QCOMPARE(v->shownRefined(), 1.0);
+  QCOMPARE(differingFraction(v->readFrame(), whole, 0), 0.0);
+  qInfo("%d partial frames before the exact one", v->stats().partials - partials);
+
+  // On its first partial frame the camera turns: that frame stops, the newer one completes.
+  bool turned = false, stoppedOneCompleted = false;
+  std::uint64_t stopped = 0;
+  btv::Camera turnedTo = v->camera();
+  turnedTo.orbit(0.4, 0.1);
+  watch = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
+    if (!turned && !v->showingProxy() && v->shownRefined() < 1.0) {
+      turned = true;
+      stopped = v->shownSerial();
+      v->setCamera(turnedTo);
+    } else if (turned && v->shownSerial() == stopped && v->shownRefined() == 1.0) {
+      stoppedOneCompleted = true;
+    }
+  });
+  v->setCamera(v->camera());
+  QTRY_VERIFY_WITH_TIMEOUT(turned && !v->rendering(), kTimeout);
+  disconnect(watch);
+  QVERIFY2(!stoppedOneCompleted, "the frame went on after a newer one was asked");
+  QVERIFY(v->shownSerial() > stopped);
+  QCOMPARE(v->shownRefined(), 1.0);
+  QVERIFY(glm::distance(v->shownCamera().forward, turnedTo.forward) < 1e-12);
+  worker->setRefineInterval(1000.0);
+}
+
 void MainWindowTest::twoViewsOfOneVolumeUploadOnce() {
   auto window = freshWindow();
   QVERIFY(window);

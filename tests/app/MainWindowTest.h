@@ -45,6 +45,7 @@ private slots:
   void cancelInEveryPhase();
   void planFallbackIsPerScan();
   void viewsDrawTexturesWithoutReadback();
+  void slowFramesRefineAndStopForNewerOnes();
   void twoViewsOfOneVolumeUploadOnce();
   void cropAndPruningFromMemory();
   void largeScanConvertsOnDemand();

@@ -227,5 +227,104 @@ TEST_F(RendererTest, RefusesWhatTheGpuCannotHold) {
   EXPECT_NE(s.error().message.find("empty"), std::string::npos) << s.error().message;
 }
 
+// A frame refined in chunks (the interactive path for slow frames) shows partial images that
+// grow towards the whole one, can be stopped between chunks, shows its preview where nothing is
+// drawn yet, and ends as the frame drawn at once.
+TEST_F(RendererTest, RefinedFrameEndsAsTheWholeFrame) {
+  const BTVolume v =
+      convertSignal("sphere:20", PartitionKind::Freudenthal, Continuity::C0, Precision::Float32);
+  auto r = Renderer::create();
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_TRUE(r.value()->upload(v));
+  const int size = 40;
+  RenderOptions o;
+  o.width = o.height = size;
+  o.surfaces = {IsoSurface{7.0f, {1.0f, 0.6f, 0.4f}, 0.4f}, IsoSurface{3.0f}};
+  o.background = {1.0f, 0.0f, 1.0f, 1.0f};
+  for (const Camera &cam : {Camera::standard(v, StandardView::Anterior),
+                            Camera::standard(v, StandardView::Superior, 20, 30),
+                            Camera::standard(v, StandardView::Inferior, 10, 20)}) {
+    auto whole = r.value()->render(cam, o);
+    ASSERT_TRUE(whole) << whole.error().message;
+    ASSERT_GT(whole->survivors[0] + whole->survivors[1], 4000u);
+    RenderOptions refining = o;
+    refining.refineEveryMs = 0.0; // every chunk
+    refining.refineFirstChunk = 500;
+    std::vector<double> fractions;
+    refining.onRefine = [&](RenderedImage &&partial) {
+      EXPECT_EQ(partial.rgba.size(), static_cast<std::size_t>(size) * size * 4);
+      EXPECT_TRUE(partial.distance.empty());
+      fractions.push_back(partial.refined);
+      return true;
+    };
+    auto refined = r.value()->render(cam, refining);
+    ASSERT_TRUE(refined) << refined.error().message;
+    EXPECT_EQ(refined->refined, 1.0);
+    ASSERT_GE(fractions.size(), 3u);
+    EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+    EXPECT_GT(fractions.front(), 0.0);
+    EXPECT_LT(fractions.back(), 1.0);
+    EXPECT_EQ(refined->survivors, whole->survivors);
+    int differ = 0;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < whole->distance.size(); ++i) {
+      const float a = whole->distance[i], b = refined->distance[i];
+      if (std::isnan(a) != std::isnan(b))
+        ++differ;
+      else if (!std::isnan(a))
+        worst = std::max(worst, static_cast<double>(std::abs(a - b)));
+    }
+    EXPECT_EQ(differ, 0);
+    EXPECT_LT(worst, 1e-6) << "lattice units";
+  }
+
+  // Stopped at the first partial image: no image, the fraction drawn; the next frame is whole.
+  const Camera cam = Camera::standard(v, StandardView::Anterior, 30, 20);
+  RenderOptions stopping = o;
+  stopping.refineEveryMs = 0.0;
+  stopping.refineFirstChunk = 500;
+  std::vector<std::uint8_t> plain, over;
+  stopping.onRefine = [&](RenderedImage &&partial) {
+    plain = partial.rgba;
+    return false;
+  };
+  auto stopped = r.value()->render(cam, stopping);
+  ASSERT_TRUE(stopped) << stopped.error().message;
+  EXPECT_LT(stopped->refined, 1.0);
+  EXPECT_TRUE(stopped->rgba.empty());
+  ASSERT_FALSE(plain.empty());
+
+  // The preview under a partial image: where no surface is drawn yet, its pixels.
+  RenderOptions toTexture = o;
+  toTexture.toTexture = true;
+  toTexture.surfaces = {IsoSurface{5.0f, {0.2f, 0.9f, 0.2f}, 1.0f}};
+  auto preview = r.value()->render(cam, toTexture);
+  ASSERT_TRUE(preview) << preview.error().message;
+  const unsigned underlay = copyFrameTexture(preview->texture, size, size);
+  releaseFrameTexture(preview->texture, preview->fence);
+  std::vector<std::uint8_t> previewPixels(static_cast<std::size_t>(size) * size * 4);
+  readFrameTexture(underlay, size, size, previewPixels.data());
+  stopping.underlay = underlay;
+  stopping.onRefine = [&](RenderedImage &&partial) {
+    over = partial.rgba;
+    return false;
+  };
+  ASSERT_TRUE(r.value()->render(cam, stopping));
+  releaseFrameTexture(underlay, nullptr);
+  ASSERT_EQ(over.size(), plain.size());
+  int fromPreview = 0, wrong = 0;
+  for (std::size_t p = 0; p < plain.size(); p += 4) {
+    const bool background = plain[p] == 255 && plain[p + 1] == 0 && plain[p + 2] == 255;
+    const std::uint8_t *expected = background ? &previewPixels[p] : &plain[p];
+    wrong += std::equal(expected, expected + 4, &over[p]) ? 0 : 1;
+    fromPreview += background && !(over[p] == 255 && over[p + 1] == 0 && over[p + 2] == 255);
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(fromPreview, 0) << "the preview shows nowhere";
+  auto after = r.value()->render(cam, o);
+  ASSERT_TRUE(after) << after.error().message;
+  EXPECT_EQ(after->refined, 1.0);
+}
+
 } // namespace
 } // namespace btv
