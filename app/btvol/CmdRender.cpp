@@ -156,7 +156,7 @@ void addRender(CLI::App &app, Action &action) {
   addFilterInput(cmd, o->filter, ", for a scan");
   cmd->add_flag("--stats", o->stats,
                 "Print, one per line: bricks converted and total, convolution seconds, peak CPU "
-                "MiB, GPU MiB, surviving tetrahedra, frame milliseconds");
+                "MiB, GPU MiB, surviving tetrahedra, frame milliseconds, of them the cull pass's");
   cmd->add_option(
       "--iso", o->iso,
       "Isosurface VALUE[:COLOR[:OPACITY]], repeatable (up to 4); default for a scan: skin over "
@@ -324,8 +324,16 @@ void addRender(CLI::App &app, Action &action) {
                      "pruning\n",
                      lowest);
       const auto f0 = std::chrono::steady_clock::now();
+      const RenderOptions ro = state.renderOptions(w, h, background);
+      // The cull pass first, timed on its own (it waits for its query results); render() then
+      // reuses its output.
+      for (std::size_t k = 0; k < ro.surfaces.size(); ++k)
+        if (auto n = r.value()->cull(ro.surfaces[k].value, static_cast<int>(k)); !n)
+          return fail(n.error().message);
+      const double cullMs =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count();
       // Reads the image back: the frame is complete.
-      auto img = r.value()->render(cam, state.renderOptions(w, h, background));
+      auto img = r.value()->render(cam, ro);
       const double frameMs =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count();
       if (!img)
@@ -358,6 +366,7 @@ void addRender(CLI::App &app, Action &action) {
         for (std::size_t n : img->survivors)
           std::printf(" %zu", n);
         std::printf("\nframe: %.1f ms\n", frameMs);
+        std::printf("cull: %.1f ms\n", cullMs);
       }
       return 0;
     };

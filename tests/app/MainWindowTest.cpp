@@ -1904,13 +1904,15 @@ void MainWindowTest::fullChestCtOnDemand() {
     w.applyConfig(0, c);
   }
   QElapsedTimer clock;
-  qint64 firstImage = -1, exact = -1;
+  qint64 firstImage = -1, firstExact = -1, exact = -1;
   auto watch = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
     if (v->shownIdentity().scanId != w.scanId() || !v->hasFrame())
       return;
     if (firstImage < 0)
       firstImage = clock.elapsed();
-    if (exact < 0 && !v->showingProxy())
+    if (firstExact < 0 && !v->showingProxy()) // the exact frame, partly drawn
+      firstExact = clock.elapsed();
+    if (exact < 0 && !v->showingProxy() && v->shownRefined() == 1.0)
       exact = clock.elapsed();
   });
   QSignalSpy ended(&w, &MainWindow::conversionEnded);
@@ -1923,10 +1925,11 @@ void MainWindowTest::fullChestCtOnDemand() {
   QTRY_VERIFY_WITH_TIMEOUT(exact >= 0 && !v->rendering(), 10 * kTimeout);
   const std::size_t bricks = v->volume()->coverage->converted,
                     total = v->volume()->coverage->present->size();
-  qInfo("chest: %s; converted at %lld ms (%zu of %zu bricks), first image %lld ms, exact %lld "
-        "ms, GPU %.0f MiB, RSS %.0f MiB",
+  qInfo("chest: %s; converted at %lld ms (%zu of %zu bricks), first image %lld ms, first "
+        "partial exact %lld ms, exact %lld ms (%d partial frames), GPU %.0f MiB, RSS %.0f MiB",
         qPrintable(v->content().choice.id()), static_cast<long long>(converted), bricks, total,
-        static_cast<long long>(firstImage), static_cast<long long>(exact),
+        static_cast<long long>(firstImage), static_cast<long long>(firstExact),
+        static_cast<long long>(exact), v->stats().partials,
         static_cast<double>(w.renderWorker()->gpuBytes()) / 1048576.0,
         static_cast<double>(residentBytes()) / 1048576.0);
   // Bone 300 -> 400: its bricks are converted, the others kept.
@@ -1938,6 +1941,7 @@ void MainWindowTest::fullChestCtOnDemand() {
   const float to = c.surfaces[bone].value + 100.0f;
   c.surfaces[bone].value = to;
   exact = -1;
+  firstExact = -1;
   firstImage = -1;
   clock.start();
   w.applyConfig(0, c);
@@ -1948,11 +1952,11 @@ void MainWindowTest::fullChestCtOnDemand() {
   QTRY_VERIFY_WITH_TIMEOUT(exact >= 0 && !v->rendering() &&
                                v->shownConfig().surfaces == v->config().surfaces,
                            10 * kTimeout);
-  qInfo("chest: bone to %g: bricks %zu -> %zu, converted at %lld ms, preview %lld ms, exact %lld "
-        "ms, GPU %.0f MiB, RSS %.0f MiB",
+  qInfo("chest: bone to %g: bricks %zu -> %zu, converted at %lld ms, preview %lld ms, first "
+        "partial exact %lld ms, exact %lld ms, GPU %.0f MiB, RSS %.0f MiB",
         static_cast<double>(to), bricks, v->volume()->coverage->converted,
         static_cast<long long>(reconverted), static_cast<long long>(firstImage),
-        static_cast<long long>(exact),
+        static_cast<long long>(firstExact), static_cast<long long>(exact),
         static_cast<double>(w.renderWorker()->gpuBytes()) / 1048576.0,
         static_cast<double>(residentBytes()) / 1048576.0);
   disconnect(watch);
