@@ -88,6 +88,7 @@ struct Renderer::Gl {
   std::vector<float> brickLo, brickHi;
   std::vector<std::uint8_t> brickKeep;
   std::vector<GLuint> active;
+  float activeIso = 0.0f; // what `active` was chosen for
   bool brickCull = true;
   UploadStats stats;
   // Per isosurface slot: the cull output and the G-buffer.
@@ -96,8 +97,9 @@ struct Renderer::Gl {
   std::size_t survivors[kMaxSurfaces] = {};
   float culledIso[kMaxSurfaces] = {};
   bool culled[kMaxSurfaces] = {};
-  // Refinement: the survivors a chunk of about 100 ms held in the last refined frame.
-  std::size_t survivorsPerChunk = 0;
+  // Refinement: the survivors (and, culling as it draws, the active bricks) a chunk of about
+  // 100 ms held in the last refined frame.
+  std::size_t survivorsPerChunk = 0, bricksPerChunk = 0;
   std::uint64_t weightBytes = 0, tableBytes = 0;
   std::uint64_t tetTotal = 0;
   Eigen::Vector3i dims = Eigen::Vector3i::Zero();
@@ -458,12 +460,26 @@ Result<bool> uploadFor(Renderer &renderer, const BTVolume &volume, float lowestI
 
 Result<std::size_t> Renderer::cull(float iso, int slot) {
   Gl &g = *m_gl;
+  if (slot >= 0 && slot < kMaxSurfaces && g.culled[slot] && g.culledIso[slot] == iso)
+    return g.survivors[slot];
+  auto active = beginCull(iso, slot);
+  if (!active)
+    return active.error();
+  auto n = cullBricks(slot, 0, active.value(), 0);
+  if (!n)
+    return n.error();
+  g.survivors[slot] = n.value();
+  g.culledIso[slot] = iso;
+  g.culled[slot] = true;
+  return n.value();
+}
+
+Result<std::size_t> Renderer::beginCull(float iso, int slot) {
+  Gl &g = *m_gl;
   if (g.tetTotal == 0)
     return makeError("render: nothing uploaded");
   if (slot < 0 || slot >= kMaxSurfaces)
     return makeError("render: at most " + std::to_string(kMaxSurfaces) + " isosurfaces");
-  if (g.culled[slot] && g.culledIso[slot] == iso)
-    return g.survivors[slot];
   if (!g.stats.activeFor.empty() && !canDraw(iso))
     return makeError("render: isovalue " + std::to_string(iso) +
                      " is not one the upload holds the active bricks of; upload again for it");
@@ -472,23 +488,19 @@ Result<std::size_t> Renderer::cull(float iso, int slot) {
                      " lies in the pruned background band (at or below " +
                      std::to_string(g.stats.background + g.stats.epsilon) +
                      "); upload without pruning or with a smaller epsilon");
+  g.culled[slot] = false; // until all of its bricks are culled
   // Hierarchical cull: only the kept bricks whose weight range contains the isovalue go to the
   // per-tetrahedron pass.
   g.active.clear();
   for (std::size_t b = 0; b < g.brickKeep.size(); ++b)
     if (g.brickKeep[b] != 0 && (!g.brickCull || (g.brickLo[b] <= iso && g.brickHi[b] >= iso)))
       g.active.push_back(static_cast<GLuint>(b));
-  if (g.active.empty()) {
-    g.survivors[slot] = 0;
-    g.culledIso[slot] = iso;
-    g.culled[slot] = true;
+  g.activeIso = iso;
+  if (g.active.empty())
     return std::size_t{0};
-  }
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.activeBricks);
   glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLsizeiptr>(g.active.size() * 4),
                   g.active.data());
-  const std::uint64_t brickTets = static_cast<std::uint64_t>(g.tetCount) << (3 * g.brickShift);
-  const std::uint64_t points = g.active.size() * brickTets;
   if (g.feedbackCapacity[slot] == 0) {
     g.feedbackCapacity[slot] = std::min<std::uint64_t>(
         g.stats.keptTetrahedra, std::max<std::uint64_t>(1u << 16, g.stats.keptTetrahedra / 8));
@@ -496,6 +508,15 @@ Result<std::size_t> Renderer::cull(float iso, int slot) {
     glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER,
                  static_cast<GLsizeiptr>(g.feedbackCapacity[slot] * 4), nullptr, GL_DYNAMIC_COPY);
   }
+  return g.active.size();
+}
+
+Result<std::size_t> Renderer::cullBricks(int slot, std::size_t first, std::size_t count,
+                                         std::size_t offset) {
+  Gl &g = *m_gl;
+  if (count == 0)
+    return std::size_t{0};
+  const std::uint64_t brickTets = static_cast<std::uint64_t>(g.tetCount) << (3 * g.brickShift);
   // Drawing needs a complete framebuffer even with rasterization off (surfaceless contexts have
   // no default one).
   if (!g.gbuffer->allocated())
@@ -503,37 +524,51 @@ Result<std::size_t> Renderer::cull(float iso, int slot) {
   g.gbuffer->bindColor();
   for (int attempt = 0; attempt < 2; ++attempt) {
     g.setCommon(g.cullProgram);
-    glUniform1f(glGetUniformLocation(g.cullProgram, "uIso"), iso);
+    glUniform1f(glGetUniformLocation(g.cullProgram, "uIso"), g.activeIso);
     glBindVertexArray(g.vao);
     glEnable(GL_RASTERIZER_DISCARD);
     glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, g.tf);
-    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, g.feedback[slot]);
-    glBeginQuery(GL_PRIMITIVES_GENERATED, g.query[0]);
-    glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, g.query[1]);
-    glBeginTransformFeedback(GL_POINTS);
-    glUniform1i(glGetUniformLocation(g.cullProgram, "uBrickTets"), static_cast<GLint>(brickTets));
-    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(points));
-    glEndTransformFeedback();
-    glEndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
-    glEndQuery(GL_PRIMITIVES_GENERATED);
+    const std::uint64_t room = g.feedbackCapacity[slot] - offset;
+    GLuint64 generated = count * brickTets, written = 0; // room 0: grow first
+    if (room > 0) {
+      glBindBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, g.feedback[slot],
+                        static_cast<GLintptr>(offset * 4), static_cast<GLsizeiptr>(room * 4));
+      glBeginQuery(GL_PRIMITIVES_GENERATED, g.query[0]);
+      glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, g.query[1]);
+      glBeginTransformFeedback(GL_POINTS);
+      glUniform1i(glGetUniformLocation(g.cullProgram, "uBrickTets"), static_cast<GLint>(brickTets));
+      glDrawArrays(GL_POINTS, static_cast<GLint>(first * brickTets),
+                   static_cast<GLsizei>(count * brickTets));
+      glEndTransformFeedback();
+      glEndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
+      glEndQuery(GL_PRIMITIVES_GENERATED);
+      glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, 0);
+      glGetQueryObjectui64v(g.query[0], GL_QUERY_RESULT, &generated);
+      glGetQueryObjectui64v(g.query[1], GL_QUERY_RESULT, &written);
+    }
     glDisable(GL_RASTERIZER_DISCARD);
-    glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, 0);
-    GLuint64 generated = 0, written = 0;
-    glGetQueryObjectui64v(g.query[0], GL_QUERY_RESULT, &generated);
-    glGetQueryObjectui64v(g.query[1], GL_QUERY_RESULT, &written);
     if (auto s = glStatus("cull"); !s)
       return s.error();
-    if (generated <= g.feedbackCapacity[slot]) {
-      g.survivors[slot] = static_cast<std::size_t>(written);
-      g.culledIso[slot] = iso;
-      g.culled[slot] = true;
-      return g.survivors[slot];
-    }
-    // Too small: grow to what the cull produced and run it again.
-    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, g.feedback[slot]);
-    glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(generated * 4), nullptr,
+    if (generated <= room)
+      return static_cast<std::size_t>(written);
+    // Too small: grow to what the cull produced, keep the survivors before `offset`, and run
+    // these bricks again.
+    const std::uint64_t capacity = std::max<std::uint64_t>(
+        offset + generated,
+        std::min<std::uint64_t>(2 * g.feedbackCapacity[slot], g.stats.keptTetrahedra));
+    GLuint grown = 0;
+    glGenBuffers(1, &grown);
+    glBindBuffer(GL_COPY_WRITE_BUFFER, grown);
+    glBufferData(GL_COPY_WRITE_BUFFER, static_cast<GLsizeiptr>(capacity * 4), nullptr,
                  GL_DYNAMIC_COPY);
-    g.feedbackCapacity[slot] = generated;
+    if (offset > 0) {
+      glBindBuffer(GL_COPY_READ_BUFFER, g.feedback[slot]);
+      glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, 0, 0,
+                          static_cast<GLsizeiptr>(offset * 4));
+    }
+    glDeleteBuffers(1, &g.feedback[slot]);
+    g.feedback[slot] = grown;
+    g.feedbackCapacity[slot] = capacity;
   }
   return makeError("render: the cull output did not fit its buffer");
 }
@@ -553,7 +588,16 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
                      std::to_string(o.height) + " image");
   const int count = static_cast<int>(o.surfaces.size());
   RenderedImage img;
+  // A refined frame culls the isovalues not culled yet chunk by chunk, ray-casting each
+  // chunk's survivors as they come (below).
+  auto cached = [&](int k) {
+    return g.culled[k] && g.culledIso[k] == o.surfaces[static_cast<std::size_t>(k)].value;
+  };
   for (int k = 0; k < count; ++k) {
+    if (o.onRefine && !cached(k)) {
+      img.survivors.push_back(0);
+      continue;
+    }
     auto n = cull(o.surfaces[static_cast<std::size_t>(k)].value, k);
     if (!n)
       return n.error();
@@ -630,67 +674,120 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
     }
   } else {
     // In chunks that each take about kChunkMs (measured: glFinish after each), nearest the
-    // camera first: the survivors run in brick order, z slowest.
+    // camera first: the cull keeps brick order, z slowest. An isovalue not culled yet is culled
+    // chunk by chunk of its active bricks, each chunk's survivors ray-cast at once, so that the
+    // first partial image does not wait for the whole cull.
     constexpr double kChunkMs = 100.0;
     using Clock = std::chrono::steady_clock;
     auto msSince = [](Clock::time_point t) {
       return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
     };
+    auto adapt = [](std::size_t &chunk, std::size_t part, double ms, std::size_t least) {
+      if (ms <= 0.0 || part != chunk)
+        return;
+      const std::size_t lo = std::max(least, chunk / 4);
+      chunk = std::clamp(static_cast<std::size_t>(static_cast<double>(chunk) * kChunkMs / ms), lo,
+                         std::max(lo, chunk * 4));
+    };
     const bool fromTheEnd = dir.z < 0.0f; // looking down z: the last bricks are nearest
-    std::size_t total = 0, done = 0;
-    for (int k = 0; k < count; ++k) {
-      total += g.survivors[k];
+    const std::size_t brickTets = static_cast<std::size_t>(g.tetCount) << (3 * g.brickShift);
+    for (int k = 0; k < count; ++k)
       g.gbuffer->beginSurface(k); // partial images read every slot
-    }
     std::size_t chunk = o.refineFirstChunk > 0    ? o.refineFirstChunk
                         : g.survivorsPerChunk > 0 ? g.survivorsPerChunk
                                                   : std::size_t{1} << 16;
+    std::size_t bricksPerChunk = o.refineFirstChunk > 0
+                                     ? std::max<std::size_t>(1, o.refineFirstChunk / brickTets)
+                                 : g.bricksPerChunk > 0 ? g.bricksPerChunk
+                                                        : 256;
     Clock::time_point shown = Clock::now();
+    // After a chunk of surface k, `fraction` of it drawn: the image so far, about every
+    // refineEveryMs. False when onRefine stops the frame.
+    auto showSoFar = [&](int k, double fraction) -> Result<bool> {
+      if (msSince(shown) < o.refineEveryMs)
+        return true;
+      endRays();
+      g.gbuffer->shade(o.surfaces, o.background, o.phong, o.underlay);
+      RenderedImage partial;
+      partial.survivors = img.survivors;
+      partial.refined = (k + fraction) / count;
+      take(partial, false);
+      glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      if (auto st = glStatus("render"); !st) {
+        releaseFrameTexture(partial.texture, partial.fence);
+        return st.error();
+      }
+      g.survivorsPerChunk = chunk;
+      g.bricksPerChunk = bricksPerChunk;
+      if (!o.onRefine(std::move(partial)))
+        return false;
+      shown = Clock::now();
+      beginRays();
+      g.gbuffer->continueSurface(k);
+      surfaceRays(k);
+      return true;
+    };
     for (int k = 0; k < count; ++k) {
+      const bool lastSurface = k + 1 == count;
       g.gbuffer->beginSurface(k);
       surfaceRays(k);
-      const std::size_t n = g.survivors[k];
-      for (std::size_t drawn = 0; drawn < n;) {
-        const std::size_t part = std::min(chunk, n - drawn);
-        const std::size_t first = fromTheEnd ? n - drawn - part : drawn;
-        const Clock::time_point start = Clock::now();
-        glDrawArrays(GL_POINTS, static_cast<GLint>(first), static_cast<GLsizei>(part));
-        glFinish();
-        const double ms = msSince(start);
-        drawn += part;
-        done += part;
-        if (ms > 0.0 && part == chunk) {
-          const std::size_t lo = std::max<std::size_t>(256, chunk / 4);
-          chunk = std::clamp(static_cast<std::size_t>(static_cast<double>(chunk) * kChunkMs / ms),
-                             lo, std::max(lo, chunk * 4));
+      Result<bool> goOn = true;
+      if (cached(k)) {
+        const std::size_t n = g.survivors[k];
+        for (std::size_t drawn = 0; drawn < n && goOn && goOn.value();) {
+          const std::size_t part = std::min(chunk, n - drawn);
+          const std::size_t first = fromTheEnd ? n - drawn - part : drawn;
+          const Clock::time_point start = Clock::now();
+          glDrawArrays(GL_POINTS, static_cast<GLint>(first), static_cast<GLsizei>(part));
+          glFinish();
+          adapt(chunk, part, msSince(start), 256);
+          drawn += part;
+          if (drawn < n || !lastSurface)
+            goOn = showSoFar(k, static_cast<double>(drawn) / static_cast<double>(n));
         }
-        if (done == total || msSince(shown) < o.refineEveryMs)
-          continue;
-        endRays();
-        g.gbuffer->shade(o.surfaces, o.background, o.phong, o.underlay);
-        RenderedImage partial;
-        partial.survivors = img.survivors;
-        partial.refined = static_cast<double>(done) / static_cast<double>(total);
-        take(partial, false);
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-        if (auto st = glStatus("render"); !st) {
-          releaseFrameTexture(partial.texture, partial.fence);
-          return st.error();
+      } else {
+        const float iso = o.surfaces[static_cast<std::size_t>(k)].value;
+        auto active = beginCull(iso, k);
+        if (!active)
+          return active.error();
+        const std::size_t bricks = active.value();
+        std::size_t written = 0;
+        for (std::size_t done = 0; done < bricks && goOn && goOn.value();) {
+          const std::size_t part = std::min(bricksPerChunk, bricks - done);
+          const std::size_t first = fromTheEnd ? bricks - done - part : done;
+          const Clock::time_point start = Clock::now();
+          auto n = cullBricks(k, first, part, written);
+          if (!n)
+            return n.error();
+          beginRays();
+          g.gbuffer->continueSurface(k);
+          surfaceRays(k); // the cull output may have grown into a new buffer
+          glDrawArrays(GL_POINTS, static_cast<GLint>(written), static_cast<GLsizei>(n.value()));
+          glFinish();
+          adapt(bricksPerChunk, part, msSince(start), 1);
+          written += n.value();
+          done += part;
+          img.survivors[static_cast<std::size_t>(k)] = written;
+          if (done < bricks || !lastSurface)
+            goOn = showSoFar(k, static_cast<double>(done) / static_cast<double>(bricks));
         }
-        g.survivorsPerChunk = chunk;
-        if (!o.onRefine(std::move(partial))) {
-          RenderedImage stopped;
-          stopped.survivors = img.survivors;
-          stopped.refined = static_cast<double>(done) / static_cast<double>(total);
-          return stopped;
+        if (goOn && goOn.value()) {
+          g.survivors[k] = written;
+          g.culledIso[k] = iso;
+          g.culled[k] = true;
         }
-        shown = Clock::now();
-        beginRays();
-        g.gbuffer->continueSurface(k);
-        surfaceRays(k);
+      }
+      if (!goOn)
+        return goOn.error();
+      if (!goOn.value()) {
+        RenderedImage stopped;
+        stopped.survivors = img.survivors;
+        stopped.refined = 0.0; // not shown: a newer frame replaces it
+        return stopped;
       }
     }
     g.survivorsPerChunk = chunk;
+    g.bricksPerChunk = bricksPerChunk;
   }
   endRays();
 

@@ -177,6 +177,12 @@ public:
 
 private:
   Renderer() = default;
+  /// The cull pass in parts: the checks and the active bricks of `iso` for slot `slot` (their
+  /// count), then the bricks [first, first + count) of them, written after `offset` survivors
+  /// (the output grows, keeping what is before `offset`); returns the survivors written.
+  Result<std::size_t> beginCull(float iso, int slot);
+  Result<std::size_t> cullBricks(int slot, std::size_t first, std::size_t count,
+                                 std::size_t offset);
   struct Gl;
   std::unique_ptr<Gl> m_gl;
 };

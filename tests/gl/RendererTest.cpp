@@ -294,10 +294,11 @@ TEST_F(RendererTest, RefinedFrameEndsAsTheWholeFrame) {
   EXPECT_TRUE(stopped->rgba.empty());
   ASSERT_FALSE(plain.empty());
 
-  // The preview under a partial image: where no surface is drawn yet, its pixels.
+  // The preview under a partial image: where no surface is drawn yet, its pixels (here the
+  // whole frame on green).
   RenderOptions toTexture = o;
   toTexture.toTexture = true;
-  toTexture.surfaces = {IsoSurface{5.0f, {0.2f, 0.9f, 0.2f}, 1.0f}};
+  toTexture.background = {0.0f, 1.0f, 0.0f, 1.0f};
   auto preview = r.value()->render(cam, toTexture);
   ASSERT_TRUE(preview) << preview.error().message;
   const unsigned underlay = copyFrameTexture(preview->texture, size, size);
@@ -324,6 +325,41 @@ TEST_F(RendererTest, RefinedFrameEndsAsTheWholeFrame) {
   auto after = r.value()->render(cam, o);
   ASSERT_TRUE(after) << after.error().message;
   EXPECT_EQ(after->refined, 1.0);
+
+  // Isovalues not culled yet are culled chunk by chunk as the frame refines: stopped half-way,
+  // nothing of the partial cull stays; completed, the same survivors and image as drawn at once.
+  auto fresh = Renderer::create();
+  ASSERT_TRUE(fresh) << fresh.error().message;
+  ASSERT_TRUE(fresh.value()->upload(v));
+  int shown = 0;
+  stopping.underlay = 0;
+  stopping.onRefine = [&](RenderedImage &&) { return ++shown < 3; };
+  auto halfway = fresh.value()->render(cam, stopping);
+  ASSERT_TRUE(halfway) << halfway.error().message;
+  EXPECT_EQ(shown, 3);
+  EXPECT_LT(halfway->refined, 1.0);
+  std::vector<double> fractions;
+  stopping.onRefine = [&](RenderedImage &&partial) {
+    fractions.push_back(partial.refined);
+    return true;
+  };
+  auto culledAsDrawn = fresh.value()->render(cam, stopping);
+  ASSERT_TRUE(culledAsDrawn) << culledAsDrawn.error().message;
+  EXPECT_GE(fractions.size(), 3u);
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  EXPECT_EQ(culledAsDrawn->survivors, after->survivors);
+  EXPECT_EQ(culledAsDrawn->distance.size(), after->distance.size());
+  int differ = 0;
+  for (std::size_t i = 0; i < after->distance.size(); ++i) {
+    const float a = after->distance[i], b = culledAsDrawn->distance[i];
+    differ += std::isnan(a) != std::isnan(b) || (!std::isnan(a) && std::abs(a - b) > 1e-6f);
+  }
+  EXPECT_EQ(differ, 0);
+  // Its cull output is kept: the next frame draws it at once.
+  auto again = fresh.value()->render(cam, o);
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_EQ(again->survivors, after->survivors);
+  EXPECT_EQ(again->rgba, after->rgba);
 }
 
 } // namespace
