@@ -90,23 +90,14 @@ void ViewWidget::invalidate() {
   if (!m_content.volume || !isVisible() || !m_worker)
     return;
   const qreal dpr = devicePixelRatioF();
-  // While interacting, a drag whose exact frames take longer than kProxyAboveMs draws the
-  // preview (the flying-edges mesh of the scan) instead; either kind aims at about 40 ms a frame
-  // by scaling the resolution with the square root of the time ratio (pixels scale with its
-  // square), down to a quarter.
-  constexpr double kInteractiveMs = 40.0;
-  const bool proxy = m_interacting && m_fullFrameMs > kProxyAboveMs && m_content.scan &&
-                     !m_state.settings.marchingCubes;
-  const double frameMs = proxy ? m_proxyFrameMs : m_fullFrameMs;
-  double scale = 1.0;
-  if (m_interacting && frameMs > kInteractiveMs)
-    scale = std::clamp(std::sqrt(kInteractiveMs / frameMs), 0.25, 1.0);
-  FrameRequest q =
-      request(std::max(1, static_cast<int>(std::lround(width() * dpr * scale))),
-              std::max(1, static_cast<int>(std::lround(height() * dpr * scale))), m_background);
-  q.scale = scale;
-  q.proxy = proxy;
-  q.previewFirst = m_previewFirst && !proxy;
+  // While interacting, a slow view draws the preview, both at a resolution for about 40 ms.
+  const FramePacing::Next next = m_pacing.next(m_interacting, canPreview());
+  FrameRequest q = request(std::max(1, static_cast<int>(std::lround(width() * dpr * next.scale))),
+                           std::max(1, static_cast<int>(std::lround(height() * dpr * next.scale))),
+                           m_background);
+  q.scale = next.scale;
+  q.proxy = next.proxy;
+  q.previewFirst = next.previewFirst;
   q.serial = ++m_serial;
   m_worker->submit(std::move(q));
 }
@@ -164,16 +155,9 @@ void ViewWidget::onFrame(const FrameResult &result) {
       m_stats.survivors = result.survivors;
       m_stats.milliseconds = result.milliseconds;
     }
-    if (result.proxy) {
-      m_proxyFrameMs = result.milliseconds / (result.scale * result.scale);
+    m_pacing.shown(result.proxy, result.refined, result.milliseconds, result.scale);
+    if (result.proxy)
       ++m_stats.proxies;
-    } else if (result.refined < 1.0) {
-      m_previewFirst = false;
-    } else {
-      m_previewFirst = false; // the exact frame of this content is here
-      if (result.scale == 1.0)
-        m_fullFrameMs = result.milliseconds;
-    }
     ++m_stats.frames;
     m_error.clear();
   }
@@ -323,12 +307,8 @@ void ViewWidget::setContent(ViewContent content, const ViewConfig &config, bool 
     // Nothing of what the view showed before stays on screen.
     dropImage();
     m_error.clear();
-    // Where exact frames are slow (a large scan, or software OpenGL, where they take seconds
-    // before the first one has even been timed), the new content shows its preview first and
-    // its exact frame after it.
-    const bool slow = m_fullFrameMs > kProxyAboveMs ||
-                      (m_fullFrameMs == 0.0 && m_worker && m_worker->softwareRendering());
-    m_previewFirst = slow && m_content.scan && !m_state.settings.marchingCubes;
+    // Where exact frames are slow, the new content shows its preview first.
+    m_pacing.newContent(m_worker && m_worker->softwareRendering(), canPreview());
   }
   if (m_content.volume && (reset || first)) {
     resetCamera(); // also queues the frame

@@ -3,6 +3,7 @@
 /// @brief One 3D view, a QOpenGLWidget: draws the textures that the window's render thread
 /// (RenderWorker) renders, with mouse camera control and the orientation overlay.
 
+#include "FramePacing.h"
 #include "RenderWorker.h"
 #include "ViewConfig.h"
 
@@ -133,7 +134,7 @@ public:
   /// The configuration the frame on screen was rendered with.
   [[nodiscard]] const ViewConfig &shownConfig() const { return m_shown.view.settings; }
   /// Drag frames slower than this (exact, full resolution) are replaced by the preview.
-  static constexpr double kProxyAboveMs = 100.0;
+  static constexpr double kProxyAboveMs = FramePacing::kProxyAboveMs;
 
   struct FrameStats {
     std::vector<std::size_t> survivors;
@@ -149,7 +150,7 @@ public:
   /// The scale of the last frame relative to the widget's size (1 when idle).
   /// The time of the last exact full-resolution frame: what decides whether an interaction is
   /// drawn as a preview (over kProxyAboveMs) or at a reduced resolution.
-  [[nodiscard]] double fullFrameMs() const { return m_fullFrameMs; }
+  [[nodiscard]] double fullFrameMs() const { return m_pacing.fullFrameMs(); }
   [[nodiscard]] double frameScale() const { return m_frameScale; }
   /// True while a frame is queued or being rendered.
   [[nodiscard]] bool rendering() const { return m_worker && m_worker->busy(m_client); }
@@ -178,6 +179,10 @@ protected:
   void wheelEvent(QWheelEvent *event) override;
 
 private:
+  /// The scan is at hand and the view is not the marching-cubes one: a preview can stand in.
+  [[nodiscard]] bool canPreview() const {
+    return m_content.scan && !m_state.settings.marchingCubes;
+  }
   FrameRequest request(int width, int height, const QColor &background) const;
   /// Queues a frame of the current state at the view's size (reduced while interacting).
   void invalidate();
@@ -213,9 +218,9 @@ private:
   // chosen from the last full frame's time, so that a slow GPU (or software GL) keeps up; the
   // full resolution follows once the interaction has settled.
   bool m_interacting = false;
-  bool m_previewFirst = false; ///< the next frame of new content: preview, then exact
   QTimer m_settle;
-  double m_fullFrameMs = 0.0, m_proxyFrameMs = 0.0, m_frameScale = 1.0;
+  FramePacing m_pacing; ///< which frame to ask for next, learnt from those shown
+  double m_frameScale = 1.0;
   FrameStats m_stats;
 };
 

@@ -10,6 +10,7 @@ add_library(btv_workstation STATIC
   Converter.cpp
   FilterChoice.cpp
   FilterPlan.cpp
+  FramePacing.cpp
   MarchingCubes.cpp
   MeshExport.cpp
   RenderWorker.cpp

@@ -3,6 +3,7 @@
 #include "Compositor.h"
 #include "FilterChoice.h"
 #include "FilterPlan.h"
+#include "FramePacing.h"
 #include "MeshExport.h"
 #include "SceneRender.h"
 #include "Session.h"
@@ -528,6 +529,50 @@ void ModelTest::sessionPlansWhatItsViewsNeed() {
   // A hidden view's isovalue is not converted for.
   session.setLayout(1);
   QVERIFY(!session.missingConversion(held, {}));
+}
+
+void ModelTest::framePacingLearnsFromTheFramesShown() {
+  FramePacing p;
+  // Nothing timed yet: exact frames at full resolution; software GL shows new content's preview
+  // first (when a scan is at hand to preview).
+  FramePacing::Next n = p.next(true, true);
+  QVERIFY(!n.proxy && !n.previewFirst);
+  QCOMPARE(n.scale, 1.0);
+  p.newContent(true, true);
+  QVERIFY(p.next(false, true).previewFirst);
+  QVERIFY(!p.next(false, false).previewFirst);
+  // A partial exact frame ends the preview-first but times nothing.
+  p.shown(false, 0.3, 5000.0, 1.0);
+  QVERIFY(!p.next(false, true).previewFirst);
+  QCOMPARE(p.fullFrameMs(), 0.0);
+  // A slow exact frame: drags draw the preview, then at a resolution for about 40 ms.
+  p.shown(false, 1.0, 1600.0, 1.0);
+  QCOMPARE(p.fullFrameMs(), 1600.0);
+  n = p.next(true, true);
+  QVERIFY(n.proxy);
+  QCOMPARE(n.scale, 1.0);        // no preview timed yet
+  p.shown(true, 1.0, 40.0, 0.5); // 160 ms at full resolution
+  QCOMPARE(p.proxyFrameMs(), 160.0);
+  n = p.next(true, true);
+  QVERIFY(n.proxy);
+  QCOMPARE(n.scale, 0.5);
+  // No scan to preview (a .btv file): the exact frame, reduced down to a quarter.
+  n = p.next(true, false);
+  QVERIFY(!n.proxy);
+  QCOMPARE(n.scale, 0.25);
+  // Settled: the exact frame at full resolution; new content on this slow view, preview first.
+  n = p.next(false, true);
+  QVERIFY(!n.proxy && !n.previewFirst);
+  QCOMPARE(n.scale, 1.0);
+  p.newContent(false, true);
+  QVERIFY(p.next(false, true).previewFirst);
+  // A fast view never previews, and a reduced exact frame does not time the full one.
+  FramePacing fast;
+  fast.shown(false, 1.0, 20.0, 1.0);
+  fast.newContent(true, true);
+  QVERIFY(!fast.next(true, true).proxy && !fast.next(false, true).previewFirst);
+  fast.shown(false, 1.0, 500.0, 0.5);
+  QCOMPARE(fast.fullFrameMs(), 20.0);
 }
 
 } // namespace btview

@@ -25,6 +25,7 @@ private slots:
   void sessionGivesEachScanItsOwnIdentity();
   void newScanSettingsFollowThePlanAndThePreset();
   void sessionPlansWhatItsViewsNeed();
+  void framePacingLearnsFromTheFramesShown();
 };
 
 } // namespace btview

@@ -1,0 +1,33 @@
+#include "FramePacing.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace btview {
+
+FramePacing::Next FramePacing::next(bool interacting, bool canPreview) const {
+  Next n;
+  n.proxy = interacting && m_fullFrameMs > kProxyAboveMs && canPreview;
+  const double frameMs = n.proxy ? m_proxyFrameMs : m_fullFrameMs;
+  if (interacting && frameMs > kInteractiveMs)
+    n.scale = std::clamp(std::sqrt(kInteractiveMs / frameMs), 0.25, 1.0);
+  n.previewFirst = m_previewFirst && !n.proxy && canPreview;
+  return n;
+}
+
+void FramePacing::newContent(bool softwareRendering, bool canPreview) {
+  const bool slow = m_fullFrameMs > kProxyAboveMs || (m_fullFrameMs == 0.0 && softwareRendering);
+  m_previewFirst = slow && canPreview;
+}
+
+void FramePacing::shown(bool proxy, double refined, double milliseconds, double scale) {
+  if (proxy) {
+    m_proxyFrameMs = milliseconds / (scale * scale);
+    return;
+  }
+  m_previewFirst = false; // the exact frame of this content is here, or part of it
+  if (refined == 1.0 && scale == 1.0)
+    m_fullFrameMs = milliseconds;
+}
+
+} // namespace btview
