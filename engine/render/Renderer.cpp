@@ -553,9 +553,12 @@ Result<std::size_t> Renderer::cullBricks(int slot, std::size_t first, std::size_
       return static_cast<std::size_t>(written);
     // Too small: grow to what the cull produced, keep the survivors before `offset`, and run
     // these bricks again.
-    const std::uint64_t capacity = std::max<std::uint64_t>(
-        offset + generated,
-        std::min<std::uint64_t>(2 * g.feedbackCapacity[slot], g.stats.keptTetrahedra));
+    // A whole cull grows to what it produced; one in chunks at least doubles (fewer copies).
+    const std::uint64_t capacity =
+        offset == 0 ? generated
+                    : std::max<std::uint64_t>(offset + generated,
+                                              std::min<std::uint64_t>(2 * g.feedbackCapacity[slot],
+                                                                      g.stats.keptTetrahedra));
     GLuint grown = 0;
     glGenBuffers(1, &grown);
     glBindBuffer(GL_COPY_WRITE_BUFFER, grown);
