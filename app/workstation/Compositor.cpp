@@ -31,18 +31,6 @@ int qtAlign(btv::TextAlign a) {
   return Qt::AlignCenter;
 }
 
-btv::RgbaImage toRgba(const QImage &image) {
-  const QImage in = image.format() == QImage::Format_RGBA8888
-                        ? image
-                        : image.convertToFormat(QImage::Format_RGBA8888);
-  btv::RgbaImage out{in.width(), in.height(), {}};
-  const std::size_t row = static_cast<std::size_t>(in.width()) * 4;
-  out.rgba.resize(row * static_cast<std::size_t>(in.height()));
-  for (int y = 0; y < in.height(); ++y)
-    std::memcpy(out.rgba.data() + row * static_cast<std::size_t>(y), in.constScanLine(y), row);
-  return out;
-}
-
 std::map<QString, QString> toQt(const std::map<std::string, std::string> &text) {
   std::map<QString, QString> out;
   for (const auto &[k, v] : text)
@@ -113,17 +101,27 @@ std::string Compositor::software() {
 
 QImage Compositor::compose(QSize size, const QColor &background,
                            const std::vector<ComposedView> &views, bool annotate) {
+  // The views' pixels are read where they are and copied once, into the output.
+  std::vector<QImage> images;
+  images.reserve(views.size());
   std::vector<btv::ComposedView> parts;
   parts.reserve(views.size());
-  for (const ComposedView &v : views)
-    parts.push_back({toRgba(v.image), state(v), caption(v.config).toStdString()});
+  for (const ComposedView &v : views) {
+    images.push_back(v.image.format() == QImage::Format_RGBA8888
+                         ? v.image
+                         : v.image.convertToFormat(QImage::Format_RGBA8888));
+    const QImage &in = images.back();
+    parts.push_back({btv::RgbaView{in.constBits(), in.width(), in.height(),
+                                   static_cast<std::size_t>(in.bytesPerLine())},
+                     state(v), caption(v.config).toStdString()});
+  }
   const QColor bg = background.toRgb();
-  const btv::RgbaImage composed = btv::Compositor::compose(
-      size.width(), size.height(),
+  QImage out(size, QImage::Format_RGBA8888);
+  btv::Compositor::composeInto(
+      out.bits(), size.width(), size.height(), static_cast<std::size_t>(out.bytesPerLine()),
       {static_cast<std::uint8_t>(bg.red()), static_cast<std::uint8_t>(bg.green()),
        static_cast<std::uint8_t>(bg.blue()), static_cast<std::uint8_t>(bg.alpha())},
       parts);
-  QImage out = SceneRender::toImage(composed.width, composed.height, composed.rgba);
   if (!annotate)
     return out;
   QPainter p(&out);

@@ -104,19 +104,31 @@ RgbaImage Compositor::compose(int width, int height, const std::array<std::uint8
                               const std::vector<ComposedView> &views) {
   RgbaImage out{width, height, {}};
   out.rgba.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
-  for (std::size_t i = 0; i < out.rgba.size(); i += 4)
-    std::memcpy(out.rgba.data() + i, background.data(), 4);
+  composeInto(out.rgba.data(), width, height, static_cast<std::size_t>(width) * 4, background,
+              views);
+  return out;
+}
+
+void Compositor::composeInto(std::uint8_t *out, int width, int height, std::size_t stride,
+                             const std::array<std::uint8_t, 4> &background,
+                             const std::vector<ComposedView> &views) {
+  for (int y = 0; y < height; ++y) {
+    std::uint8_t *row = out + static_cast<std::size_t>(y) * stride;
+    for (int x = 0; x < width; ++x)
+      std::memcpy(row + static_cast<std::size_t>(x) * 4, background.data(), 4);
+  }
   const int n = static_cast<int>(views.size());
   for (int i = 0; i < n; ++i) {
-    const RgbaImage &img = views[static_cast<std::size_t>(i)].image;
+    const RgbaView &img = views[static_cast<std::size_t>(i)].image;
+    if (img.rgba == nullptr)
+      continue;
     const PixelRect t = tile(i, n, width, height);
     const int w = std::min(t.width, img.width), h = std::min(t.height, img.height);
     for (int y = 0; y < h; ++y)
-      std::memcpy(out.rgba.data() + (static_cast<std::size_t>(t.y + y) * width + t.x) * 4,
-                  img.rgba.data() + static_cast<std::size_t>(y) * img.width * 4,
-                  static_cast<std::size_t>(w) * 4);
+      std::memcpy(
+          out + static_cast<std::size_t>(t.y + y) * stride + static_cast<std::size_t>(t.x) * 4,
+          img.rgba + static_cast<std::size_t>(y) * img.stride, static_cast<std::size_t>(w) * 4);
   }
-  return out;
 }
 
 TextStyle Compositor::captionStyle(const PixelRect &tile) {

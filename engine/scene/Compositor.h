@@ -25,6 +25,7 @@
 #include <glm/vec2.hpp>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -36,6 +37,20 @@ namespace btv {
 struct RgbaImage {
   int width = 0, height = 0;
   std::vector<std::uint8_t> rgba;
+};
+
+/// @brief 8-bit RGBA pixels that another object owns (an RgbaImage, a QImage), rows top-down and
+/// `stride` bytes apart: a layout is composed from its views' images without copying them first.
+struct RgbaView {
+  const std::uint8_t *rgba = nullptr;
+  int width = 0, height = 0;
+  std::size_t stride = 0; ///< bytes from one row to the next
+  /// The pixels of `image`, which must outlive the view.
+  static RgbaView of(const RgbaImage &image) {
+    return {image.rgba.data(), image.width, image.height,
+            static_cast<std::size_t>(image.width) * 4};
+  }
+  static RgbaView of(const RgbaImage &&) = delete; // a temporary would be gone
 };
 
 /// @brief How a Canvas places text in its rectangle.
@@ -94,7 +109,7 @@ public:
 /// @brief One view's part of a composed image: its rendered image (the tile's size), what it
 /// shows, and its caption in a layout (translated by the program).
 struct ComposedView {
-  RgbaImage image;
+  RgbaView image; ///< the rendered view, the tile's size (its owner outlives the composing)
   ViewState view;
   std::string caption;
 };
@@ -108,6 +123,11 @@ public:
   /// Each view's image in its tile, on `background` (RGBA, 0..255) where a tile is short.
   static RgbaImage compose(int width, int height, const std::array<std::uint8_t, 4> &background,
                            const std::vector<ComposedView> &views);
+  /// compose() into `out`, width x height pixels `stride` bytes a row (a QImage's bits, say):
+  /// the one copy of the views' pixels.
+  static void composeInto(std::uint8_t *out, int width, int height, std::size_t stride,
+                          const std::array<std::uint8_t, 4> &background,
+                          const std::vector<ComposedView> &views);
   /// Draws each tile's orientation letters and, in a layout, its caption.
   static void annotate(Canvas &canvas, int width, int height,
                        const std::vector<ComposedView> &views);

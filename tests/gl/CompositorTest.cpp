@@ -64,8 +64,10 @@ TEST(Compositor, TilesCoverTheImageOnce) {
 TEST(Compositor, ViewsLandInTheirTilesAndAreAnnotated) {
   const BTVolume v(PartitionKind::Freudenthal, IVec3(4, 4, 4), IVec3::Zero());
   std::vector<ComposedView> views(2);
-  views[0].image = filled(100, 100, {200, 0, 0, 255});
-  views[1].image = filled(100, 100, {0, 0, 200, 255});
+  const RgbaImage red = filled(100, 100, {200, 0, 0, 255}),
+                  blue = filled(100, 100, {0, 0, 200, 255});
+  views[0].image = RgbaView::of(red);
+  views[1].image = RgbaView::of(blue);
   views[0].view.setHome(v, {StandardView::Anterior});
   views[1].view.setHome(v, {StandardView::Superior});
   views[0].caption = "Cubic B-spline";
@@ -74,6 +76,18 @@ TEST(Compositor, ViewsLandInTheirTilesAndAreAnnotated) {
   ASSERT_EQ(out.rgba.size(), 200u * 100u * 4u);
   EXPECT_EQ(out.rgba[(50 * 200 + 50) * 4 + 0], 200);
   EXPECT_EQ(out.rgba[(50 * 200 + 150) * 4 + 2], 200);
+  // Into rows of another stride (a QImage's, padded), the same pixels; short tiles show the
+  // background.
+  const std::size_t stride = 200 * 4 + 12;
+  std::vector<std::uint8_t> padded(stride * 100, 7);
+  std::vector<ComposedView> shortOne = views;
+  const RgbaImage small = filled(60, 40, {0, 200, 0, 255});
+  shortOne[1].image = RgbaView::of(small);
+  Compositor::composeInto(padded.data(), 200, 100, stride, {1, 2, 3, 255}, shortOne);
+  EXPECT_EQ(padded[50 * stride + 50 * 4 + 0], 200);
+  EXPECT_EQ(padded[20 * stride + 130 * 4 + 1], 200); // inside the green 60x40
+  EXPECT_EQ(padded[80 * stride + 180 * 4 + 2], 3);   // beyond it: the background
+  EXPECT_EQ(padded[80 * stride + 200 * 4], 7);       // the row's padding untouched
 
   RecordingCanvas canvas;
   Compositor::annotate(canvas, 200, 100, views);
