@@ -221,7 +221,7 @@ OpenGL: %6</translation>
 <context>
     <name>btview::Compositor</name>
     <message>
-        <location filename="../app/workstation/Compositor.cpp" line="105"/>
+        <location filename="../app/workstation/Compositor.cpp" line="93"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
@@ -602,239 +602,239 @@ OpenGL: %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="113"/>
+        <location filename="../app/btview/MainWindow.cpp" line="114"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
-        <location filename="../app/btview/MainWindow.cpp" line="560"/>
+        <location filename="../app/btview/MainWindow.cpp" line="355"/>
+        <location filename="../app/btview/MainWindow.cpp" line="561"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="355"/>
+        <location filename="../app/btview/MainWindow.cpp" line="356"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="356"/>
+        <location filename="../app/btview/MainWindow.cpp" line="357"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="357"/>
+        <location filename="../app/btview/MainWindow.cpp" line="358"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="358"/>
+        <location filename="../app/btview/MainWindow.cpp" line="359"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="359"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="361"/>
+        <location filename="../app/btview/MainWindow.cpp" line="362"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="363"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="367"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="367"/>
+        <location filename="../app/btview/MainWindow.cpp" line="368"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="368"/>
+        <location filename="../app/btview/MainWindow.cpp" line="369"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="369"/>
+        <location filename="../app/btview/MainWindow.cpp" line="370"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="370"/>
+        <location filename="../app/btview/MainWindow.cpp" line="371"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Zuschneiden und A&amp;usdünnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="372"/>
+        <location filename="../app/btview/MainWindow.cpp" line="373"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Einen Quader der Messwerte behalten oder mehr Hintergrund von der GPU fernhalten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="373"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="374"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="376"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="376"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="376"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="376"/>
+        <location filename="../app/btview/MainWindow.cpp" line="377"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="376"/>
+        <location filename="../app/btview/MainWindow.cpp" line="377"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="376"/>
+        <location filename="../app/btview/MainWindow.cpp" line="377"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="379"/>
+        <location filename="../app/btview/MainWindow.cpp" line="380"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="380"/>
+        <location filename="../app/btview/MainWindow.cpp" line="381"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="381"/>
+        <location filename="../app/btview/MainWindow.cpp" line="382"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="382"/>
+        <location filename="../app/btview/MainWindow.cpp" line="383"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="383"/>
+        <location filename="../app/btview/MainWindow.cpp" line="384"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="384"/>
+        <location filename="../app/btview/MainWindow.cpp" line="385"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="385"/>
+        <location filename="../app/btview/MainWindow.cpp" line="386"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="386"/>
+        <location filename="../app/btview/MainWindow.cpp" line="387"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="387"/>
+        <location filename="../app/btview/MainWindow.cpp" line="388"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="388"/>
+        <location filename="../app/btview/MainWindow.cpp" line="389"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="389"/>
+        <location filename="../app/btview/MainWindow.cpp" line="390"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="390"/>
+        <location filename="../app/btview/MainWindow.cpp" line="391"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="392"/>
+        <location filename="../app/btview/MainWindow.cpp" line="393"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="393"/>
+        <location filename="../app/btview/MainWindow.cpp" line="394"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="394"/>
+        <location filename="../app/btview/MainWindow.cpp" line="395"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="395"/>
+        <location filename="../app/btview/MainWindow.cpp" line="396"/>
         <location filename="../app/btview/MainWindowActions.cpp" line="335"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="397"/>
+        <location filename="../app/btview/MainWindow.cpp" line="398"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="423"/>
+        <location filename="../app/btview/MainWindow.cpp" line="424"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="558"/>
+        <location filename="../app/btview/MainWindow.cpp" line="559"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="581"/>
+        <location filename="../app/btview/MainWindow.cpp" line="582"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n Importwarnung (alle im Tooltip)</numerusform>
@@ -842,42 +842,42 @@ OpenGL: %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="595"/>
+        <location filename="../app/btview/MainWindow.cpp" line="596"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="608"/>
+        <location filename="../app/btview/MainWindow.cpp" line="609"/>
         <source>The user guide is missing from this build.</source>
         <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="614"/>
+        <location filename="../app/btview/MainWindow.cpp" line="615"/>
         <source>BTView User Guide</source>
         <translation>BTView-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="635"/>
+        <location filename="../app/btview/MainWindow.cpp" line="636"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="639"/>
+        <location filename="../app/btview/MainWindow.cpp" line="640"/>
         <source>Memory: %1 MiB</source>
         <translation>Speicher: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="644"/>
+        <location filename="../app/btview/MainWindow.cpp" line="645"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="645"/>
+        <location filename="../app/btview/MainWindow.cpp" line="646"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="646"/>
+        <location filename="../app/btview/MainWindow.cpp" line="647"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -948,12 +948,12 @@ OpenGL: %6</translation>
         <translation>%1 Bricks verworfen, die am längsten nicht gebrauchten, um innerhalb von %2 MiB umgerechneter Bricks zu bleiben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="214"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="209"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Die Blöcke für die Isowerte %1 werden umgewandelt</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="221"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="216"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
@@ -1418,62 +1418,62 @@ OpenGL: %6</translation>
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="260"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="246"/>
         <source>Refining: %1 % drawn</source>
         <translation>Verfeinerung: %1 % gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="264"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="250"/>
         <source>Preview (flying edges); its bricks are not converted</source>
         <translation>Vorschau (Flying Edges); seine Bricks sind nicht umgerechnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="266"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="252"/>
         <source>Preview (flying edges); the exact image follows</source>
         <translation>Vorschau (Flying Edges); das exakte Bild folgt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="267"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="253"/>
         <source>Preview (flying edges); exact image when you let go</source>
         <translation>Vorschau (Flying Edges); exaktes Bild nach dem Loslassen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="269"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="255"/>
         <source>Updating…</source>
         <translation>Wird aktualisiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="278"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="264"/>
         <source>Converting %1 (%2)…</source>
         <translation>%1 wird umgewandelt (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="281"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="267"/>
         <source>This view cannot draw: %1</source>
         <translation>Diese Ansicht kann nicht zeichnen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="287"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="273"/>
         <source>Rendering…</source>
         <translation>Wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="288"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="274"/>
         <source>Rendering %1…</source>
         <translation>%1 wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="411"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="393"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="414"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="396"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>Bildschirmfoto: %1×%2 liegt außerhalb von 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="418"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="400"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>Bildschirmfoto: der Renderer wurde beendet</translation>
     </message>

@@ -64,7 +64,8 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   m_grid->setContentsMargins(0, 0, 0, 0);
   m_grid->setSpacing(2);
   for (std::size_t i = 0; i < m_views.size(); ++i) {
-    auto *v = new ViewWidget(m_renderer, m_session.viewState(static_cast<int>(i)), central);
+    auto *v = new ViewWidget(m_renderer, m_session.viewState(static_cast<int>(i)),
+                             m_session.content(static_cast<int>(i)), central);
     v->setObjectName(QStringLiteral("view%1").arg(i));
     ViewConfig c = ControlPanel::withFourSurfaces(ViewConfig{});
     v->setConfig(c);

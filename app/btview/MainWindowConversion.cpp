@@ -202,12 +202,7 @@ void MainWindow::assignVolumes(
 void MainWindow::requestMissing() {
   if (m_converter.busy() || (!m_session.scan().samples && !m_session.scan().source.isBtv()))
     return;
-  std::array<std::shared_ptr<const btv::BTVolume>, Session::kMaxViews> held;
-  for (std::size_t i = 0; i < m_views.size(); ++i)
-    if (const ViewWidget *v = m_views[i];
-        v->content().scanId == m_session.scan().id && v->content().choice == v->config().choice)
-      held[i] = v->volume();
-  std::optional<ConversionRequest> r = m_session.missingConversion(held, budgets());
+  std::optional<ConversionRequest> r = m_session.missingConversion(budgets());
   if (!r)
     return;
   if (r->base) {

@@ -16,8 +16,10 @@
 
 namespace btview {
 
-ViewWidget::ViewWidget(RenderWorker *worker, btv::ViewState &state, QWidget *parent)
-    : QOpenGLWidget(parent), m_worker(worker), m_client(worker->addClient()), m_state(state) {
+ViewWidget::ViewWidget(RenderWorker *worker, btv::ViewState &state, ViewContent &content,
+                       QWidget *parent)
+    : QOpenGLWidget(parent), m_worker(worker), m_client(worker->addClient()), m_content(content),
+      m_state(state) {
   setMinimumSize(64, 64);
   setFocusPolicy(Qt::ClickFocus);
   m_settle.setSingleShot(true);

@@ -5,6 +5,7 @@
 
 #include "FramePacing.h"
 #include "RenderWorker.h"
+#include "Session.h"
 #include "ViewConfig.h"
 
 #include "core/BTVolume.h"
@@ -22,18 +23,6 @@
 #include <vector>
 
 namespace btview {
-
-/// @brief What a view shows, as the window names it: a scan's converted volume, the scan itself
-/// (for the marching-cubes reference and the interactive preview), the scan's identity and the
-/// filter the volume was converted with. It changes as one: a view never pairs one scan's name
-/// with another scan's volume.
-struct ViewContent {
-  std::shared_ptr<const btv::BTVolume> volume;
-  std::shared_ptr<const btv::ScalarVolume> scan;
-  std::uint64_t scanId = 0;
-  QString scanName;
-  FilterChoice choice;
-};
 
 /// @brief Shows a BT volume's isosurfaces (or the marching-cubes reference), rendered on the
 /// window's render thread (RenderWorker) into textures of the application's OpenGL share group,
@@ -54,7 +43,7 @@ struct ViewContent {
 ///
 /// Usage:
 /// @code
-///   auto *view = new ViewWidget(renderWorker, parent);
+///   auto *view = new ViewWidget(renderWorker, session.viewState(0), session.content(0), parent);
 ///   view->setContent({volume, scan, scanId, name, choice}, config, true);
 ///   QImage big = view->renderOffscreen(4096, 4096, Qt::transparent).value();
 /// @endcode
@@ -62,8 +51,10 @@ class ViewWidget : public QOpenGLWidget {
   Q_OBJECT
 
 public:
-  /// Draws `state` (a Session's view, which must outlive the widget) through `worker`.
-  ViewWidget(RenderWorker *worker, btv::ViewState &state, QWidget *parent = nullptr);
+  /// Draws `state` and `content` (a Session's view, which must outlive the widget) through
+  /// `worker`.
+  ViewWidget(RenderWorker *worker, btv::ViewState &state, ViewContent &content,
+             QWidget *parent = nullptr);
   /// Before the QApplication exists: OpenGL 4.3 core for every context, and one share group
   /// (Qt::AA_ShareOpenGLContexts), so that the views draw the render thread's textures.
   static void configureOpenGl();
@@ -196,7 +187,7 @@ private:
 
   QPointer<RenderWorker> m_worker;
   int m_client = 0;
-  ViewContent m_content;
+  ViewContent &m_content; ///< the session's: what this view shows
   std::uint64_t m_volumeGeneration = 1;
   FrameResult m_shown; ///< what the frame on screen is (its texture is in m_frame)
   /// What the view shows: settings, camera (with its projection) and the camera's home. The

@@ -77,9 +77,7 @@ ConversionRequest Session::newScanRequest(const ScanSource &source,
   return r;
 }
 
-std::optional<ConversionRequest>
-Session::missingConversion(const std::array<std::shared_ptr<const btv::BTVolume>, kMaxViews> &held,
-                           const ConversionBudgets &budgets) {
+std::optional<ConversionRequest> Session::missingConversion(const ConversionBudgets &budgets) {
   ConversionRequest r;
   r.source = m_scan.source;
   r.scan = m_scan.samples;
@@ -91,8 +89,9 @@ Session::missingConversion(const std::array<std::shared_ptr<const btv::BTVolume>
   for (int i = 0; i < m_layout; ++i) {
     const ViewConfig &view = m_views[static_cast<std::size_t>(i)].settings;
     std::shared_ptr<const btv::BTVolume> have = volume(view.choice);
-    if (!have)
-      have = held[static_cast<std::size_t>(i)];
+    if (const ViewContent &shown = m_content[static_cast<std::size_t>(i)];
+        !have && shown.scanId == m_scan.id && shown.choice == view.choice)
+      have = shown.volume; // the cache may have let it go; the view still shows it
     if (!have) {
       if (std::find(r.choices.begin(), r.choices.end(), view.choice) == r.choices.end())
         r.choices.push_back(view.choice);

@@ -37,6 +37,18 @@ struct SessionScan {
   std::uint64_t id = 0;
 };
 
+/// @brief What a view shows, as the window names it: a scan's converted volume, the scan itself
+/// (for the marching-cubes reference and the interactive preview), the scan's identity and the
+/// filter the volume was converted with. It changes as one: a view never pairs one scan's name
+/// with another scan's volume.
+struct ViewContent {
+  std::shared_ptr<const btv::BTVolume> volume;
+  std::shared_ptr<const btv::ScalarVolume> scan;
+  std::uint64_t scanId = 0;
+  QString scanName;
+  FilterChoice choice;
+};
+
 /// @brief What a ConversionRequest made by the session is for (its `tag`).
 enum ConversionPurpose { NewScan = 1, Refilter = 2 };
 
@@ -83,12 +95,11 @@ public:
   /// What the shown views still need converted: the filters no volume is converted with (a
   /// refilter, tag Refilter), or else the bricks an on-demand volume lacks for a shown view's
   /// isovalues (an extension: `base` set, `isovalues` those of every shown view of the volume,
-  /// so that under the brick budget none of them loses its surface). `held[i]` is the volume
-  /// view `i` holds of this scan with its filter now (the cache may have let it go). Nothing
-  /// when every shown view has what it draws.
+  /// so that under the brick budget none of them loses its surface). A volume a view shows of
+  /// this scan with its filter counts even when the cache has let it go. Nothing when every
+  /// shown view has what it draws.
   [[nodiscard]] std::optional<ConversionRequest>
-  missingConversion(const std::array<std::shared_ptr<const btv::BTVolume>, kMaxViews> &held,
-                    const ConversionBudgets &budgets);
+  missingConversion(const ConversionBudgets &budgets);
   /// Whether `result` was made from the scan the session shows (a refilter of a scan that has
   /// since been replaced is not).
   [[nodiscard]] bool isCurrent(const ConversionResult &result) const;
@@ -110,6 +121,10 @@ public:
   /// each change); everyone else edits it through that widget.
   [[nodiscard]] btv::ViewState &viewState(int index) { return m_views.at(index); }
   [[nodiscard]] const btv::ViewState &view(int index) const { return m_views.at(index); }
+  /// What view `index` shows. Mutable only for the ViewWidget that draws it (ViewWidget::
+  /// setContent); everyone else reads it.
+  [[nodiscard]] ViewContent &content(int index) { return m_content.at(index); }
+  [[nodiscard]] const ViewContent &content(int index) const { return m_content.at(index); }
   /// The filter view `index`'s volume was converted with (none while it waits for one).
   [[nodiscard]] std::optional<FilterChoice> &shownChoice(int index) {
     return m_shownChoice.at(index);
@@ -131,6 +146,7 @@ private:
   SessionScan m_scan;
   VolumeCache m_cache;
   std::array<btv::ViewState, kMaxViews> m_views;
+  std::array<ViewContent, kMaxViews> m_content;
   std::array<std::optional<FilterChoice>, kMaxViews> m_shownChoice;
   int m_layout = 1, m_active = 0;
   bool m_linked = true;

@@ -502,8 +502,7 @@ void ModelTest::sessionPlansWhatItsViewsNeed() {
   auto dense = std::make_shared<btv::BTVolume>(btv::PartitionKind::Freudenthal, btv::IVec3(2, 2, 2),
                                                btv::IVec3::Zero());
   session.volumes().insert(session.keyFor(freudenthal), dense);
-  std::array<std::shared_ptr<const btv::BTVolume>, Session::kMaxViews> held{};
-  std::optional<ConversionRequest> missing = session.missingConversion(held, {});
+  std::optional<ConversionRequest> missing = session.missingConversion({});
   QVERIFY(missing);
   QCOMPARE(missing->tag, int(Refilter));
   QVERIFY(missing->scan == samples && !missing->base);
@@ -519,16 +518,25 @@ void ModelTest::sessionPlansWhatItsViewsNeed() {
   session.viewState(1).settings.choice = freudenthal;
   for (int i = 0; i < 2; ++i)
     session.viewState(i).settings.surfaces = {Surface{-500.0f}};
-  held[0] = held[1] = onDemand;                  // the cache let it go; the views still hold it
-  QVERIFY(!session.missingConversion(held, {})); // each view has what it draws
+  // The cache let it go; the views still show it.
+  for (int i = 0; i < 2; ++i)
+    session.content(i) =
+        ViewContent{onDemand, samples, session.scan().id, QStringLiteral("chest"), freudenthal};
+  QVERIFY(!session.missingConversion({})); // each view has what it draws
   session.viewState(1).settings.surfaces.push_back(Surface{300.0f});
-  missing = session.missingConversion(held, {});
+  missing = session.missingConversion({});
   QVERIFY(missing && missing->base == onDemand);
   QCOMPARE(missing->choices, std::vector<FilterChoice>{freudenthal});
   QCOMPARE(missing->isovalues, (std::vector<float>{-500.0f, 300.0f}));
   // A hidden view's isovalue is not converted for.
   session.setLayout(1);
-  QVERIFY(!session.missingConversion(held, {}));
+  QVERIFY(!session.missingConversion({}));
+  // A volume a view shows of another scan, or with another filter, does not count.
+  session.setLayout(2);
+  session.content(1).choice = catmullRom;
+  missing = session.missingConversion({});
+  QVERIFY(missing && !missing->base);
+  QCOMPARE(missing->choices, std::vector<FilterChoice>{freudenthal});
 }
 
 void ModelTest::framePacingLearnsFromTheFramesShown() {
