@@ -137,9 +137,14 @@ public:
   /// Whether the exact frame of `q` is expected to take longer than a refinement step (its
   /// volume's last exact frame, per pixel).
   [[nodiscard]] bool slow(const FrameRequest &q, double everyMs) const {
-    const auto it = m_exactMsPerPixel.find(q.volume.get());
-    return it != m_exactMsPerPixel.end() &&
-           it->second * static_cast<double>(q.width) * static_cast<double>(q.height) >= everyMs;
+    const std::optional<double> ms = expectedMs(q);
+    return ms && *ms >= everyMs;
+  }
+  /// The exact frame of `q` is known to be quick (well under a refinement step): drawn at once,
+  /// without the refinement's waits between chunks.
+  [[nodiscard]] bool quick(const FrameRequest &q, double everyMs) const {
+    const std::optional<double> ms = expectedMs(q);
+    return ms && *ms < everyMs / 4;
   }
 
   /// Keeps a copy of `frame` (a preview just rendered) for the refinement that follows it.
@@ -156,6 +161,14 @@ public:
   }
 
 private:
+  /// The exact frame's time of `q` from its volume's last one, per pixel (none yet: unknown).
+  [[nodiscard]] std::optional<double> expectedMs(const FrameRequest &q) const {
+    const auto it = m_exactMsPerPixel.find(q.volume.get());
+    if (it == m_exactMsPerPixel.end())
+      return std::nullopt;
+    return it->second * static_cast<double>(q.width) * static_cast<double>(q.height);
+  }
+
   /// Frees the uploads that no view shows any more (or whose volume is gone).
   void prune() {
     std::erase_if(m_exactMsPerPixel, [this](const auto &timed) {
@@ -394,7 +407,8 @@ void RenderWorker::renderNext() {
     deliver(std::move(shown), false);
     return true;
   };
-  FrameResult result = m_engine->render(*request, false, exact ? &refine : nullptr);
+  const bool refining = exact && !m_engine->quick(*request, refine.everyMs);
+  FrameResult result = m_engine->render(*request, false, refining ? &refine : nullptr);
   m_engine->dropUnderlay();
   if (result.ok && result.refined < 1.0) {
     // Stopped for a newer frame of the view: nothing more of this one is shown.
