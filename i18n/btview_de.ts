@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="215"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="228"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
     </message>
@@ -948,17 +948,17 @@ OpenGL: %6</translation>
         <translation>%1 Bricks verworfen, die am längsten nicht gebrauchten, um innerhalb von %2 MiB umgerechneter Bricks zu bleiben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="209"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="207"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Die Blöcke für die Isowerte %1 werden umgewandelt</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="216"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="214"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="319"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="320"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>

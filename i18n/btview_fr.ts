@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="215"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="228"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
     </message>
@@ -948,17 +948,17 @@ OpenGL : %6</translation>
         <translation>%1 briques écartées, les moins récemment utilisées, pour rester dans %2 Mio de briques converties</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="209"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="207"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Conversion des briques pour les isovaleurs %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="216"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="214"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="319"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="320"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>

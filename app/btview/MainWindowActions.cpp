@@ -313,12 +313,12 @@ void MainWindow::updateCaptions() {
   for (std::size_t i = 0; i < m_views.size(); ++i) {
     ViewWidget *v = m_views[i];
     const FilterChoice c = v->config().choice;
+    const std::optional<FilterChoice> shownWith = m_session.shownChoice(static_cast<int>(i));
+    const bool other = shownWith && !(c == *shownWith); // a new filter is converting
     QString caption;
-    if (m_session.layout() > 1 || (m_session.shownChoice(static_cast<int>(i)) &&
-                                   !(c == *m_session.shownChoice(static_cast<int>(i)))))
+    if (m_session.layout() > 1 || other)
       caption = v->config().marchingCubes ? tr("Marching cubes (VTK flying edges)") : c.caption();
-    if (v->volume() && m_session.shownChoice(static_cast<int>(i)) &&
-        !(c == *m_session.shownChoice(static_cast<int>(i))))
+    if (other)
       caption += QLatin1Char('\n') + tr("(converting; showing the previous filter)");
     v->setCaption(caption);
   }

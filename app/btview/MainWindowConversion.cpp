@@ -180,7 +180,6 @@ void MainWindow::assignVolumes(
         v->setContent(ViewContent{vol, m_session.scan().samples, m_session.scan().id,
                                   m_session.scan().name, c.choice},
                       c, resetCameras || v->content().scanId != m_session.scan().id);
-      m_session.shownChoice(static_cast<int>(i)) = c.choice;
     } else if (v->content().scanId != m_session.scan().id) {
       // This view shows (or held) another scan: it never stays up under this scan's name.
       // Hidden views drop it; shown again, they start as copies of the first view.
@@ -191,7 +190,6 @@ void MainWindow::assignVolumes(
         waiting.choice = c.choice;
       }
       v->setContent(std::move(waiting), c, false);
-      m_session.shownChoice(static_cast<int>(i)).reset();
     } else if (configs) {
       v->setConfig(c);
     }
@@ -226,10 +224,9 @@ void MainWindow::revertUnconverted() {
   // Views whose new filter never arrived go back to the filter of the volume they show.
   for (std::size_t i = 0; i < m_views.size(); ++i) {
     ViewConfig c = m_views[i]->config();
-    if (m_session.shownChoice(static_cast<int>(i)) &&
-        !(c.choice == *m_session.shownChoice(static_cast<int>(i))) &&
-        !m_session.volumes().find(keyFor(c.choice))) {
-      c.choice = *m_session.shownChoice(static_cast<int>(i));
+    if (const std::optional<FilterChoice> shownWith = m_session.shownChoice(static_cast<int>(i));
+        shownWith && !(c.choice == *shownWith) && !m_session.volumes().find(keyFor(c.choice))) {
+      c.choice = *shownWith;
       m_views[i]->setConfig(c);
     }
   }

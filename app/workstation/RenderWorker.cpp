@@ -364,12 +364,7 @@ void RenderWorker::renderNext() {
     preview.proxy = true;
     FrameResult first = m_engine->render(preview, false);
     first.exactFollows = first.ok;
-    bool superseded = false;
-    {
-      const std::lock_guard lock(m_mutex);
-      noteGpuState();
-      superseded = m_pending.find(request->client) != m_pending.end();
-    }
+    const bool superseded = newerQueued(request->client);
     if (!superseded && first.ok)
       m_engine->keepUnderlay(first.frame);
     deliver(std::move(first), superseded);
@@ -388,13 +383,7 @@ void RenderWorker::renderNext() {
   QElapsedTimer clock;
   clock.start();
   refine.onPartial = [&](GpuFrame partial) {
-    bool superseded = false;
-    {
-      const std::lock_guard lock(m_mutex);
-      noteGpuState();
-      superseded = m_pending.find(request->client) != m_pending.end();
-    }
-    if (superseded) {
+    if (newerQueued(request->client)) {
       m_engine->discard(partial);
       return false;
     }
@@ -413,8 +402,7 @@ void RenderWorker::renderNext() {
   if (result.ok && result.refined < 1.0) {
     // Stopped for a newer frame of the view: nothing more of this one is shown.
     const std::lock_guard lock(m_mutex);
-    if (auto it = m_inFlight.find(request->client); it != m_inFlight.end() && --it->second <= 0)
-      m_inFlight.erase(it);
+    lastResultIn(request->client);
     schedule();
     return;
   }
@@ -428,13 +416,23 @@ void RenderWorker::renderNext() {
   deliver(std::move(result), true);
 }
 
+bool RenderWorker::newerQueued(int client) {
+  const std::lock_guard lock(m_mutex);
+  noteGpuState();
+  return m_pending.find(client) != m_pending.end();
+}
+
+void RenderWorker::lastResultIn(int client) {
+  if (auto it = m_inFlight.find(client); it != m_inFlight.end() && --it->second <= 0)
+    m_inFlight.erase(it);
+}
+
 void RenderWorker::deliver(FrameResult result, bool last) {
   m_inbox.post([this, last, result = std::move(result)] {
     if (last) {
       // The view is busy until its frame is here, not merely rendered.
       const std::lock_guard lock(m_mutex);
-      if (auto it = m_inFlight.find(result.client); it != m_inFlight.end() && --it->second <= 0)
-        m_inFlight.erase(it);
+      lastResultIn(result.client);
     }
     if (!m_clients.contains(result.client)) {
       discard(result.frame); // its view is gone

@@ -185,6 +185,12 @@ private:
   /// Hands a frame to the GUI thread (its view's, or discarded when the view is gone).
   /// `last`: the request's last result (a preview-first request delivers two).
   void deliver(FrameResult result, bool last);
+  /// On the render thread, between the parts of a frame: notes the GPU state and says whether
+  /// the view has queued a newer frame (the one in hand is then superseded).
+  bool newerQueued(int client);
+  /// A request of `client` has given its last result (delivered, or stopped unseen); with
+  /// m_mutex held.
+  void lastResultIn(int client);
   void schedule();     // with m_mutex held
   void noteGpuState(); // on the render thread, with m_mutex held
 

@@ -46,8 +46,8 @@ struct GpuFrame {
 struct Refinement {
   /// Receives each partial frame (owning its texture); returns false to stop the frame.
   std::function<bool(GpuFrame partial)> onPartial;
-  unsigned underlay = 0;   ///< the preview the partial frames show where nothing is drawn yet
-  double everyMs = 1000.0; ///< about how often a partial frame comes
+  unsigned underlay = 0;      ///< the preview the partial frames show where nothing is drawn yet
+  double everyMs = 1000.0;    ///< about how often a partial frame comes
   std::size_t firstChunk = 0; ///< btv::RenderOptions::refineFirstChunk
 };
 

@@ -126,8 +126,9 @@ public:
   [[nodiscard]] ViewContent &content(int index) { return m_content.at(index); }
   [[nodiscard]] const ViewContent &content(int index) const { return m_content.at(index); }
   /// The filter view `index`'s volume was converted with (none while it waits for one).
-  [[nodiscard]] std::optional<FilterChoice> &shownChoice(int index) {
-    return m_shownChoice.at(index);
+  [[nodiscard]] std::optional<FilterChoice> shownChoice(int index) const {
+    const ViewContent &c = m_content.at(index);
+    return c.volume ? std::optional<FilterChoice>(c.choice) : std::nullopt;
   }
 
   [[nodiscard]] int layout() const { return m_layout; }
@@ -147,7 +148,6 @@ private:
   VolumeCache m_cache;
   std::array<btv::ViewState, kMaxViews> m_views;
   std::array<ViewContent, kMaxViews> m_content;
-  std::array<std::optional<FilterChoice>, kMaxViews> m_shownChoice;
   int m_layout = 1, m_active = 0;
   bool m_linked = true;
   btv::UploadOptions m_upload;

@@ -107,6 +107,15 @@ struct Renderer::Gl {
   bool half = false;
   glm::dmat4 model{1.0};
 
+  /// Whether slot k's cull output is that of `iso` (complete).
+  [[nodiscard]] bool culledFor(int k, float iso) const { return culled[k] && culledIso[k] == iso; }
+  /// Slot k's cull output is complete: `n` survivors of `iso`.
+  void markCulled(int k, float iso, std::size_t n) {
+    survivors[k] = n;
+    culledIso[k] = iso;
+    culled[k] = true;
+  }
+
   void setCommon(GLuint prog) const {
     glUseProgram(prog);
     glUniform3i(glGetUniformLocation(prog, "uDims"), dims[0], dims[1], dims[2]);
@@ -460,7 +469,7 @@ Result<bool> uploadFor(Renderer &renderer, const BTVolume &volume, float lowestI
 
 Result<std::size_t> Renderer::cull(float iso, int slot) {
   Gl &g = *m_gl;
-  if (slot >= 0 && slot < kMaxSurfaces && g.culled[slot] && g.culledIso[slot] == iso)
+  if (slot >= 0 && slot < kMaxSurfaces && g.culledFor(slot, iso))
     return g.survivors[slot];
   auto active = beginCull(iso, slot);
   if (!active)
@@ -468,9 +477,7 @@ Result<std::size_t> Renderer::cull(float iso, int slot) {
   auto n = cullBricks(slot, 0, active.value(), 0);
   if (!n)
     return n.error();
-  g.survivors[slot] = n.value();
-  g.culledIso[slot] = iso;
-  g.culled[slot] = true;
+  g.markCulled(slot, iso, n.value());
   return n.value();
 }
 
@@ -594,7 +601,7 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   // A refined frame culls the isovalues not culled yet chunk by chunk, ray-casting each
   // chunk's survivors as they come (below).
   auto cached = [&](int k) {
-    return g.culled[k] && g.culledIso[k] == o.surfaces[static_cast<std::size_t>(k)].value;
+    return g.culledFor(k, o.surfaces[static_cast<std::size_t>(k)].value);
   };
   for (int k = 0; k < count; ++k) {
     if (o.onRefine && !cached(k)) {
@@ -774,11 +781,8 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
           if (done < bricks || !lastSurface)
             goOn = showSoFar(k, static_cast<double>(done) / static_cast<double>(bricks));
         }
-        if (goOn && goOn.value()) {
-          g.survivors[k] = written;
-          g.culledIso[k] = iso;
-          g.culled[k] = true;
-        }
+        if (goOn && goOn.value())
+          g.markCulled(k, iso, written);
       }
       if (!goOn)
         return goOn.error();
