@@ -85,7 +85,8 @@ if(BTV_HAVE_GL)
     DEPENDS ${BTV_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/render/EmbedShaders.cmake
     COMMENT "Embedding shaders"
     VERBATIM)
-  add_library(btv_render STATIC render/HeadlessContext.cpp render/Renderer.cpp render/Camera.cpp
+  add_library(btv_render STATIC render/HeadlessContext.cpp render/Renderer.cpp render/RendererCull.cpp
+    render/Camera.cpp
     render/MeshRenderer.cpp render/Residency.cpp render/FramePresenter.cpp
     render/GBuffer.cpp render/GlProgram.cpp
     ${BTV_SHADER_CPP})

@@ -2,6 +2,7 @@
 
 #include "render/GBuffer.h"
 #include "render/GlProgram.h"
+#include "render/RendererGl.h"
 #include "render/ShaderSources.h"
 
 #include "core/Bricks.h"
@@ -21,11 +22,6 @@
 namespace btv {
 
 namespace {
-
-// Weight chunks: a brick offset is chunk << kChunkShift | first storage voxel in the chunk.
-constexpr int kMaxWeightChunks = 8;
-constexpr int kChunkShift = 28;
-constexpr std::uint64_t kChunkVoxelMask = (1ull << kChunkShift) - 1;
 
 /// Generated GLSL tables: the de Casteljau index maps of the cubic and quadratic multi-indices.
 std::string tableSource() {
@@ -74,67 +70,6 @@ Result<GLuint> program(const std::vector<std::pair<GLenum, std::string>> &stages
 }
 
 } // namespace
-
-struct Renderer::Gl {
-  GLuint cullProgram = 0, rayProgram = 0;
-  std::unique_ptr<GBuffer> gbuffer; // pass 3 and the G-buffer it reads
-  GLuint vao = 0, rayVao = 0;
-  GLuint weights[kMaxWeightChunks] = {};
-  GLuint gather = 0, geometry = 0, brickOffsets = 0, activeBricks = 0, tf = 0, query[2] = {0, 0};
-  // Bricks: the voxel-brick and storage-brick grids, per voxel brick its weight range and
-  // whether it was kept by pruning.
-  int brickShift = 2;
-  Eigen::Vector3i voxelBricks = Eigen::Vector3i::Zero(), slotBricks = Eigen::Vector3i::Zero();
-  std::vector<float> brickLo, brickHi;
-  std::vector<std::uint8_t> brickKeep;
-  std::vector<GLuint> active;
-  float activeIso = 0.0f; // what `active` was chosen for
-  bool brickCull = true;
-  UploadStats stats;
-  // Per isosurface slot: the cull output and the G-buffer.
-  GLuint feedback[kMaxSurfaces] = {};
-  std::uint64_t feedbackCapacity[kMaxSurfaces] = {}; // tetrahedra
-  std::size_t survivors[kMaxSurfaces] = {};
-  float culledIso[kMaxSurfaces] = {};
-  bool culled[kMaxSurfaces] = {};
-  // Refinement: the survivors (and, culling as it draws, the active bricks) a chunk of about
-  // 100 ms held in the last refined frame.
-  std::size_t survivorsPerChunk = 0, bricksPerChunk = 0;
-  std::uint64_t weightBytes = 0, tableBytes = 0;
-  std::uint64_t tetTotal = 0;
-  Eigen::Vector3i dims = Eigen::Vector3i::Zero();
-  int tetCount = 0, typeCount = 0;
-  bool half = false;
-  glm::dmat4 model{1.0};
-
-  /// Whether slot k's cull output is that of `iso` (complete).
-  [[nodiscard]] bool culledFor(int k, float iso) const { return culled[k] && culledIso[k] == iso; }
-  /// Slot k's cull output is complete: `n` survivors of `iso`.
-  void markCulled(int k, float iso, std::size_t n) {
-    survivors[k] = n;
-    culledIso[k] = iso;
-    culled[k] = true;
-  }
-
-  void setCommon(GLuint prog) const {
-    glUseProgram(prog);
-    glUniform3i(glGetUniformLocation(prog, "uDims"), dims[0], dims[1], dims[2]);
-    glUniform1i(glGetUniformLocation(prog, "uTetCount"), tetCount);
-    glUniform1i(glGetUniformLocation(prog, "uTypeCount"), typeCount);
-    glUniform1i(glGetUniformLocation(prog, "uHalf"), half ? 1 : 0);
-    for (int c = 0; c < kMaxWeightChunks; ++c)
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, static_cast<GLuint>(6 + c), weights[c]);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, gather);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, geometry);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, brickOffsets);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, activeBricks);
-    glUniform1i(glGetUniformLocation(prog, "uBrickShift"), brickShift);
-    glUniform3i(glGetUniformLocation(prog, "uVoxelBricks"), voxelBricks[0], voxelBricks[1],
-                voxelBricks[2]);
-    glUniform3i(glGetUniformLocation(prog, "uSlotBricks"), slotBricks[0], slotBricks[1],
-                slotBricks[2]);
-  }
-};
 
 Result<std::unique_ptr<Renderer>> Renderer::create() {
   std::unique_ptr<Renderer> r(new Renderer);
@@ -465,122 +400,6 @@ Result<bool> uploadFor(Renderer &renderer, const BTVolume &volume, float lowestI
   if (auto s = renderer.upload(volume, full); !s)
     return s.error();
   return true;
-}
-
-Result<std::size_t> Renderer::cull(float iso, int slot) {
-  Gl &g = *m_gl;
-  if (slot >= 0 && slot < kMaxSurfaces && g.culledFor(slot, iso))
-    return g.survivors[slot];
-  auto active = beginCull(iso, slot);
-  if (!active)
-    return active.error();
-  auto n = cullBricks(slot, 0, active.value(), 0);
-  if (!n)
-    return n.error();
-  g.markCulled(slot, iso, n.value());
-  return n.value();
-}
-
-Result<std::size_t> Renderer::beginCull(float iso, int slot) {
-  Gl &g = *m_gl;
-  if (g.tetTotal == 0)
-    return makeError("render: nothing uploaded");
-  if (slot < 0 || slot >= kMaxSurfaces)
-    return makeError("render: at most " + std::to_string(kMaxSurfaces) + " isosurfaces");
-  if (!g.stats.activeFor.empty() && !canDraw(iso))
-    return makeError("render: isovalue " + std::to_string(iso) +
-                     " is not one the upload holds the active bricks of; upload again for it");
-  if (g.stats.pruned && iso <= g.stats.background + g.stats.epsilon)
-    return makeError("render: isovalue " + std::to_string(iso) +
-                     " lies in the pruned background band (at or below " +
-                     std::to_string(g.stats.background + g.stats.epsilon) +
-                     "); upload without pruning or with a smaller epsilon");
-  g.culled[slot] = false; // until all of its bricks are culled
-  // Hierarchical cull: only the kept bricks whose weight range contains the isovalue go to the
-  // per-tetrahedron pass.
-  g.active.clear();
-  for (std::size_t b = 0; b < g.brickKeep.size(); ++b)
-    if (g.brickKeep[b] != 0 && (!g.brickCull || (g.brickLo[b] <= iso && g.brickHi[b] >= iso)))
-      g.active.push_back(static_cast<GLuint>(b));
-  g.activeIso = iso;
-  if (g.active.empty())
-    return std::size_t{0};
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.activeBricks);
-  glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLsizeiptr>(g.active.size() * 4),
-                  g.active.data());
-  if (g.feedbackCapacity[slot] == 0) {
-    g.feedbackCapacity[slot] = std::min<std::uint64_t>(
-        g.stats.keptTetrahedra, std::max<std::uint64_t>(1u << 16, g.stats.keptTetrahedra / 8));
-    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, g.feedback[slot]);
-    glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER,
-                 static_cast<GLsizeiptr>(g.feedbackCapacity[slot] * 4), nullptr, GL_DYNAMIC_COPY);
-  }
-  return g.active.size();
-}
-
-Result<std::size_t> Renderer::cullBricks(int slot, std::size_t first, std::size_t count,
-                                         std::size_t offset) {
-  Gl &g = *m_gl;
-  if (count == 0)
-    return std::size_t{0};
-  const std::uint64_t brickTets = static_cast<std::uint64_t>(g.tetCount) << (3 * g.brickShift);
-  // Drawing needs a complete framebuffer even with rasterization off (surfaceless contexts have
-  // no default one).
-  if (!g.gbuffer->allocated())
-    g.gbuffer->ensure(16, 16);
-  g.gbuffer->bindColor();
-  for (int attempt = 0; attempt < 2; ++attempt) {
-    g.setCommon(g.cullProgram);
-    glUniform1f(glGetUniformLocation(g.cullProgram, "uIso"), g.activeIso);
-    glBindVertexArray(g.vao);
-    glEnable(GL_RASTERIZER_DISCARD);
-    glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, g.tf);
-    const std::uint64_t room = g.feedbackCapacity[slot] - offset;
-    GLuint64 generated = count * brickTets, written = 0; // room 0: grow first
-    if (room > 0) {
-      glBindBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, g.feedback[slot],
-                        static_cast<GLintptr>(offset * 4), static_cast<GLsizeiptr>(room * 4));
-      glBeginQuery(GL_PRIMITIVES_GENERATED, g.query[0]);
-      glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, g.query[1]);
-      glBeginTransformFeedback(GL_POINTS);
-      glUniform1i(glGetUniformLocation(g.cullProgram, "uBrickTets"), static_cast<GLint>(brickTets));
-      glDrawArrays(GL_POINTS, static_cast<GLint>(first * brickTets),
-                   static_cast<GLsizei>(count * brickTets));
-      glEndTransformFeedback();
-      glEndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
-      glEndQuery(GL_PRIMITIVES_GENERATED);
-      glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, 0);
-      glGetQueryObjectui64v(g.query[0], GL_QUERY_RESULT, &generated);
-      glGetQueryObjectui64v(g.query[1], GL_QUERY_RESULT, &written);
-    }
-    glDisable(GL_RASTERIZER_DISCARD);
-    if (auto s = glStatus("cull"); !s)
-      return s.error();
-    if (generated <= room)
-      return static_cast<std::size_t>(written);
-    // Too small: grow to what the cull produced, keep the survivors before `offset`, and run
-    // these bricks again.
-    // A whole cull grows to what it produced; one in chunks at least doubles (fewer copies).
-    const std::uint64_t capacity =
-        offset == 0 ? generated
-                    : std::max<std::uint64_t>(offset + generated,
-                                              std::min<std::uint64_t>(2 * g.feedbackCapacity[slot],
-                                                                      g.stats.keptTetrahedra));
-    GLuint grown = 0;
-    glGenBuffers(1, &grown);
-    glBindBuffer(GL_COPY_WRITE_BUFFER, grown);
-    glBufferData(GL_COPY_WRITE_BUFFER, static_cast<GLsizeiptr>(capacity * 4), nullptr,
-                 GL_DYNAMIC_COPY);
-    if (offset > 0) {
-      glBindBuffer(GL_COPY_READ_BUFFER, g.feedback[slot]);
-      glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, 0, 0,
-                          static_cast<GLsizeiptr>(offset * 4));
-    }
-    glDeleteBuffers(1, &g.feedback[slot]);
-    g.feedback[slot] = grown;
-    g.feedbackCapacity[slot] = capacity;
-  }
-  return makeError("render: the cull output did not fit its buffer");
 }
 
 Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions &o) {

@@ -1,0 +1,86 @@
+#pragma once
+/// @file RendererGl.h
+/// @brief The renderer's OpenGL state (Renderer::Gl), shared by its upload and frames
+/// (Renderer.cpp) and its cull pass (RendererCull.cpp). Private to engine/render.
+
+#include "render/GBuffer.h"
+#include "render/Renderer.h"
+
+#include <Eigen/Core>
+#include <epoxy/gl.h>
+#include <glm/mat4x4.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace btv {
+
+// Weight chunks: a brick offset is chunk << kChunkShift | first storage voxel in the chunk.
+inline constexpr int kMaxWeightChunks = 8;
+inline constexpr int kChunkShift = 28;
+inline constexpr std::uint64_t kChunkVoxelMask = (1ull << kChunkShift) - 1;
+
+struct Renderer::Gl {
+  GLuint cullProgram = 0, rayProgram = 0;
+  std::unique_ptr<GBuffer> gbuffer; // pass 3 and the G-buffer it reads
+  GLuint vao = 0, rayVao = 0;
+  GLuint weights[kMaxWeightChunks] = {};
+  GLuint gather = 0, geometry = 0, brickOffsets = 0, activeBricks = 0, tf = 0, query[2] = {0, 0};
+  // Bricks: the voxel-brick and storage-brick grids, per voxel brick its weight range and
+  // whether it was kept by pruning.
+  int brickShift = 2;
+  Eigen::Vector3i voxelBricks = Eigen::Vector3i::Zero(), slotBricks = Eigen::Vector3i::Zero();
+  std::vector<float> brickLo, brickHi;
+  std::vector<std::uint8_t> brickKeep;
+  std::vector<GLuint> active;
+  float activeIso = 0.0f; // what `active` was chosen for
+  bool brickCull = true;
+  UploadStats stats;
+  // Per isosurface slot: the cull output and the G-buffer.
+  GLuint feedback[kMaxSurfaces] = {};
+  std::uint64_t feedbackCapacity[kMaxSurfaces] = {}; // tetrahedra
+  std::size_t survivors[kMaxSurfaces] = {};
+  float culledIso[kMaxSurfaces] = {};
+  bool culled[kMaxSurfaces] = {};
+  // Refinement: the survivors (and, culling as it draws, the active bricks) a chunk of about
+  // 100 ms held in the last refined frame.
+  std::size_t survivorsPerChunk = 0, bricksPerChunk = 0;
+  std::uint64_t weightBytes = 0, tableBytes = 0;
+  std::uint64_t tetTotal = 0;
+  Eigen::Vector3i dims = Eigen::Vector3i::Zero();
+  int tetCount = 0, typeCount = 0;
+  bool half = false;
+  glm::dmat4 model{1.0};
+
+  /// Whether slot k's cull output is that of `iso` (complete).
+  [[nodiscard]] bool culledFor(int k, float iso) const { return culled[k] && culledIso[k] == iso; }
+  /// Slot k's cull output is complete: `n` survivors of `iso`.
+  void markCulled(int k, float iso, std::size_t n) {
+    survivors[k] = n;
+    culledIso[k] = iso;
+    culled[k] = true;
+  }
+
+  void setCommon(GLuint prog) const {
+    glUseProgram(prog);
+    glUniform3i(glGetUniformLocation(prog, "uDims"), dims[0], dims[1], dims[2]);
+    glUniform1i(glGetUniformLocation(prog, "uTetCount"), tetCount);
+    glUniform1i(glGetUniformLocation(prog, "uTypeCount"), typeCount);
+    glUniform1i(glGetUniformLocation(prog, "uHalf"), half ? 1 : 0);
+    for (int c = 0; c < kMaxWeightChunks; ++c)
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, static_cast<GLuint>(6 + c), weights[c]);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, gather);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, geometry);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, brickOffsets);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, activeBricks);
+    glUniform1i(glGetUniformLocation(prog, "uBrickShift"), brickShift);
+    glUniform3i(glGetUniformLocation(prog, "uVoxelBricks"), voxelBricks[0], voxelBricks[1],
+                voxelBricks[2]);
+    glUniform3i(glGetUniformLocation(prog, "uSlotBricks"), slotBricks[0], slotBricks[1],
+                slotBricks[2]);
+  }
+};
+
+} // namespace btv
