@@ -6,11 +6,19 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace btv {
 
-float halfToFloat(std::uint16_t h) {
-  return static_cast<float>(Eigen::numext::bit_cast<Eigen::half>(h));
+const float *halfToFloatTable() {
+  static const std::vector<float> table = [] {
+    std::vector<float> t(65536);
+    for (std::size_t h = 0; h < t.size(); ++h)
+      t[h] =
+          static_cast<float>(Eigen::numext::bit_cast<Eigen::half>(static_cast<std::uint16_t>(h)));
+    return t;
+  }();
+  return table.data();
 }
 
 std::uint16_t floatToHalf(float f) {

@@ -190,7 +190,14 @@ private:
   std::vector<std::int64_t> m_gather;
 };
 
-float halfToFloat(std::uint16_t h);
+/// The 65536 binary16 values as floats, indexed by their bits (exact).
+const float *halfToFloatTable();
+/// An IEEE binary16 value (its bits) as a float: a table lookup, exact.
+inline float halfToFloat(std::uint16_t h) {
+  static const float *const table = halfToFloatTable();
+  return table[h];
+}
+/// A float rounded to the nearest binary16 value (its bits).
 std::uint16_t floatToHalf(float f);
 
 } // namespace btv

@@ -6,7 +6,8 @@
 
 namespace btv {
 
-BrickRanges brickRanges(const BTVolume &v, int brickSize) {
+BrickRanges brickRanges(const BTVolume &v, int brickSize,
+                        const std::vector<std::uint8_t> *present) {
   assert(brickSize >= 1 && brickSize <= 64 && (brickSize & (brickSize - 1)) == 0);
   BrickRanges r;
   r.brickSize = brickSize;
@@ -25,13 +26,20 @@ BrickRanges brickRanges(const BTVolume &v, int brickSize) {
   const bool half = v.precision() == Precision::Float16;
   const auto &w32 = v.weights32();
   const auto &w16 = v.weights16();
+  const float *halfTable = halfToFloatTable();
   const std::int64_t bricks = static_cast<std::int64_t>(count);
+  assert(present == nullptr || present->size() == count);
 #pragma omp parallel for schedule(dynamic, 16)
   for (std::int64_t bi = 0; bi < bricks; ++bi) {
     const IVec3 b(
         static_cast<int>(bi % r.brickDims[0]),
         static_cast<int>((bi / r.brickDims[0]) % r.brickDims[1]),
         static_cast<int>(bi / (static_cast<std::int64_t>(r.brickDims[0]) * r.brickDims[1])));
+    if (present != nullptr && (*present)[static_cast<std::size_t>(bi)] == 0) {
+      r.lo[static_cast<std::size_t>(bi)] = 0.0f;
+      r.hi[static_cast<std::size_t>(bi)] = 0.0f;
+      continue;
+    }
     float lo = std::numeric_limits<float>::infinity(), hi = -lo;
     IVec3 s0, s1;
     for (int c = 0; c < 3; ++c) {
@@ -49,7 +57,7 @@ BrickRanges brickRanges(const BTVolume &v, int brickSize) {
                 (s[2] == n[2] && pt[2] > 0))
               continue;
             const std::size_t k = base + static_cast<std::size_t>(t);
-            const float w = half ? halfToFloat(w16[k]) : w32[k];
+            const float w = half ? halfTable[w16[k]] : w32[k];
             lo = std::min(lo, w);
             hi = std::max(hi, w);
           }
@@ -80,6 +88,94 @@ BTVolume::Pruning pruneBackground(const BrickRanges &r, float background, float 
   for (std::size_t i = 0; i < r.count(); ++i)
     p.keep[i] = r.hi[i] > background + epsilon ? 1 : 0;
   return p;
+}
+
+void boxMinMax(const float *values, const IVec3 &dims, const std::array<AxisWindows, 3> &windows,
+               std::vector<float> *lo, std::vector<float> &hi) {
+  const auto &[wx, wy, wz] = windows;
+  const std::size_t nx = wx.size(), ny = wy.size(), nz = wz.size();
+  const std::size_t outCount = nx * ny * nz;
+  if (lo != nullptr)
+    lo->assign(outCount, 0.0f);
+  hi.assign(outCount, 0.0f);
+  if (outCount == 0)
+    return;
+  const bool wantLo = lo != nullptr;
+  const auto rowLength = static_cast<std::size_t>(dims[0]);
+  const auto sliceRows = static_cast<std::size_t>(dims[1]);
+  // Output z-slabs of this many, each reading the input slices its windows span: a slice two
+  // slabs share is reduced twice, a small part of the work.
+  constexpr std::size_t kSlab = 8;
+  std::vector<float> xyLo, xyHi; // per input slice of the slab: nx * ny
+  for (std::size_t k0 = 0; k0 < nz; k0 += kSlab) {
+    const std::size_t k1 = std::min(nz, k0 + kSlab);
+    int z0 = wz[k0].first, z1 = wz[k0].second;
+    for (std::size_t k = k0; k < k1; ++k) {
+      z0 = std::min(z0, wz[k].first);
+      z1 = std::max(z1, wz[k].second);
+    }
+    const auto slices = static_cast<std::size_t>(z1 - z0 + 1);
+    xyLo.resize(wantLo ? slices * nx * ny : 0);
+    xyHi.resize(slices * nx * ny);
+    // Passes X and Y, slice by slice.
+#pragma omp parallel
+    {
+      std::vector<float> rowLo(wantLo ? nx * sliceRows : 0), rowHi(nx * sliceRows);
+#pragma omp for schedule(static)
+      for (std::int64_t zi = 0; zi < static_cast<std::int64_t>(slices); ++zi) {
+        const float *slice = values + static_cast<std::size_t>(z0 + zi) * sliceRows * rowLength;
+        for (std::size_t y = 0; y < sliceRows; ++y) {
+          const float *row = slice + y * rowLength;
+          for (std::size_t i = 0; i < nx; ++i) {
+            float l = row[wx[i].first], h = l;
+            for (int x = wx[i].first + 1; x <= wx[i].second; ++x) {
+              l = std::min(l, row[x]);
+              h = std::max(h, row[x]);
+            }
+            if (wantLo)
+              rowLo[y * nx + i] = l;
+            rowHi[y * nx + i] = h;
+          }
+        }
+        const std::size_t out = static_cast<std::size_t>(zi) * nx * ny;
+        for (std::size_t j = 0; j < ny; ++j)
+          for (std::size_t i = 0; i < nx; ++i) {
+            const std::size_t first = static_cast<std::size_t>(wy[j].first) * nx + i;
+            float l = wantLo ? rowLo[first] : 0.0f, h = rowHi[first];
+            for (int y = wy[j].first + 1; y <= wy[j].second; ++y) {
+              const std::size_t at = static_cast<std::size_t>(y) * nx + i;
+              if (wantLo)
+                l = std::min(l, rowLo[at]);
+              h = std::max(h, rowHi[at]);
+            }
+            if (wantLo)
+              xyLo[out + j * nx + i] = l;
+            xyHi[out + j * nx + i] = h;
+          }
+      }
+    }
+    // Pass Z.
+    const std::size_t plane = nx * ny;
+#pragma omp parallel for schedule(static)
+    for (std::int64_t kj = 0; kj < static_cast<std::int64_t>((k1 - k0) * ny); ++kj) {
+      const std::size_t k = k0 + static_cast<std::size_t>(kj) / ny,
+                        j = static_cast<std::size_t>(kj) % ny;
+      const std::size_t first = static_cast<std::size_t>(wz[k].first - z0) * plane + j * nx;
+      const std::size_t out = (k * ny + j) * nx;
+      for (std::size_t i = 0; i < nx; ++i) {
+        float l = wantLo ? xyLo[first + i] : 0.0f, h = xyHi[first + i];
+        for (int z = wz[k].first + 1; z <= wz[k].second; ++z) {
+          const std::size_t at = static_cast<std::size_t>(z - z0) * plane + j * nx + i;
+          if (wantLo)
+            l = std::min(l, xyLo[at]);
+          h = std::max(h, xyHi[at]);
+        }
+        if (wantLo)
+          (*lo)[out + i] = l;
+        hi[out + i] = h;
+      }
+    }
+  }
 }
 
 void brickRowSegments(const std::vector<std::uint8_t> &bricks, const IVec3 &brickDims, int B,

@@ -17,6 +17,7 @@
 #include "core/BTVolume.h"
 
 #include <algorithm>
+#include <array>
 #include <utility>
 #include <vector>
 
@@ -37,8 +38,10 @@ struct BrickRanges {
 
 /// Computes the range of the weights each brick's tetrahedra use (a conservative bound: every
 /// in-domain slot of the brick's storage voxels and their +1 neighbours). `brickSize` must be a
-/// power of two from 1 to 64.
-BrickRanges brickRanges(const BTVolume &volume, int brickSize);
+/// power of two from 1 to 64. With `present` (an on-demand volume's converted bricks, of
+/// `brickSize`³), only those are read: the others hold zeros and get the range [0, 0].
+BrickRanges brickRanges(const BTVolume &volume, int brickSize,
+                        const std::vector<std::uint8_t> *present = nullptr);
 
 /// The background value a scan's BT volume is pruned against: −1000 (air in HU) for CT, 0
 /// otherwise (8-bit and MR scans). CT is recognised from the metadata's modality or from weights
@@ -57,6 +60,17 @@ inline IVec3 brickGrid(const IVec3 &voxels, int brickSize) {
     g[c] = std::max(1, (voxels[c] + brickSize - 1) / brickSize);
   return g;
 }
+
+/// Inclusive input ranges [first, second] along one axis, one per output index.
+using AxisWindows = std::vector<std::pair<int, int>>;
+
+/// The minimum and maximum of `values` (`dims`, X fastest) over boxes: output (i, j, k) is the
+/// box windows[0][i] × windows[1][j] × windows[2][k] (each within [0, dims[c] − 1] and not
+/// empty). Separable, in three passes on all cores, in z-slabs: the work is about the input's
+/// size times the windows' overlap, and the memory a few slices. `lo` and `hi` are resized to
+/// the output (X fastest); `lo` may be null when only the maximum is needed.
+void boxMinMax(const float *values, const IVec3 &dims, const std::array<AxisWindows, 3> &windows,
+               std::vector<float> *lo, std::vector<float> &hi);
 
 /// The runs [x0, x1) of storage row (y, z) of a volume `nx` storage voxels wide that the
 /// selected voxel bricks (`bricks`, nonzero, of B³ voxels, `brickDims` per axis, X fastest)

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -285,60 +286,50 @@ BrickRanges convolutionBounds(const ScalarVolume &scan, const BTVolume &filter, 
   const float pad = padding.mode == PadMode::Zero       ? 0.0f
                     : padding.mode == PadMode::Constant ? padding.value
                                                         : 0.0f;
+  // Per axis, for each brick: the samples its storage voxels v (with the +1 neighbours it
+  // shares) read, v - d, clamped to the scan (edge padding repeats the border ones), and
+  // whether the window reached beyond it; for the core's offsets d, and in blocks for the whole
+  // support's.
+  std::array<AxisWindows, 3> core, wide;
+  std::array<std::vector<std::uint8_t>, 3> coreOut, wideOut;
+  for (int c = 0; c < 3; ++c) {
+    const auto count = static_cast<std::size_t>(r.brickDims[c]);
+    core[c].resize(count);
+    wide[c].resize(count);
+    coreOut[c].resize(count);
+    wideOut[c].resize(count);
+    for (std::size_t b = 0; b < count; ++b) {
+      const int v0 = static_cast<int>(b) * B, v1 = std::min(v0 + B, nv[c]);
+      const int a = v0 - cMax[c], e = v1 - cMin[c];
+      core[c][b] = {std::clamp(a, 0, n[c] - 1), std::clamp(e, 0, n[c] - 1)};
+      coreOut[c][b] = a < 0 || e > n[c] - 1;
+      const int wa = v0 - st.dMax[c], we = v1 - st.dMin[c];
+      wide[c][b] = {std::clamp(wa, 0, n[c] - 1) / B, std::clamp(we, 0, n[c] - 1) / B};
+      wideOut[c][b] = wa < 0 || we > n[c] - 1;
+    }
+  }
+  // Core: the exact range of the samples each brick reaches. Tail: the largest magnitude over
+  // the whole support (blocks: a superset, which is safe).
+  std::vector<float> coreLo, coreHi, tailMag;
+  boxMinMax(scan.data.data(), n, core, &coreLo, coreHi);
+  boxMinMax(bmag.data(), blocks, wide, nullptr, tailMag);
   const std::size_t count = static_cast<std::size_t>(r.brickDims.prod());
   r.lo.resize(count);
   r.hi.resize(count);
-#pragma omp parallel for schedule(dynamic, 16)
+#pragma omp parallel for schedule(static)
   for (std::int64_t k = 0; k < static_cast<std::int64_t>(count); ++k) {
     const IVec3 b(
         static_cast<int>(k % r.brickDims[0]),
         static_cast<int>((k / r.brickDims[0]) % r.brickDims[1]),
         static_cast<int>(k / (static_cast<std::int64_t>(r.brickDims[0]) * r.brickDims[1])));
-    // The brick's storage voxels v (with the +1 neighbours it shares) read samples v - d.
-    IVec3 v0, v1;
-    for (int c = 0; c < 3; ++c) {
-      v0[c] = b[c] * B;
-      v1[c] = std::min(b[c] * B + B, nv[c]);
-    }
-    // Core: the exact range of the samples it reaches (edge padding repeats the border ones).
-    float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-    bool outside = false;
-    IVec3 i0, i1;
-    for (int c = 0; c < 3; ++c) {
-      i0[c] = v0[c] - cMax[c];
-      i1[c] = v1[c] - cMin[c];
-      outside = outside || i0[c] < 0 || i1[c] > n[c] - 1;
-      i0[c] = std::clamp(i0[c], 0, n[c] - 1);
-      i1[c] = std::clamp(i1[c], 0, n[c] - 1);
-    }
-    for (int z = i0[2]; z <= i1[2]; ++z)
-      for (int y = i0[1]; y <= i1[1]; ++y) {
-        const float *row = scan.data.data() + (static_cast<std::size_t>(z) * n[1] + y) * n[0];
-        for (int x = i0[0]; x <= i1[0]; ++x) {
-          lo = std::min(lo, row[x]);
-          hi = std::max(hi, row[x]);
-        }
-      }
-    // Tail: the largest magnitude over the whole support (blocks: a superset, which is safe).
-    float mag = 0.0f;
-    bool outsideWide = false;
-    for (int c = 0; c < 3; ++c) {
-      i0[c] = v0[c] - st.dMax[c];
-      i1[c] = v1[c] - st.dMin[c];
-      outsideWide = outsideWide || i0[c] < 0 || i1[c] > n[c] - 1;
-      i0[c] = std::clamp(i0[c], 0, n[c] - 1) / B;
-      i1[c] = std::clamp(i1[c], 0, n[c] - 1) / B;
-    }
-    for (int z = i0[2]; z <= i1[2]; ++z)
-      for (int y = i0[1]; y <= i1[1]; ++y)
-        for (int x = i0[0]; x <= i1[0]; ++x)
-          mag = std::max(mag, bmag[(static_cast<std::size_t>(z) * blocks[1] + y) * blocks[0] + x]);
+    const auto at = static_cast<std::size_t>(k);
+    float lo = coreLo[at], hi = coreHi[at], mag = tailMag[at];
     if (padding.mode != PadMode::Edge) {
-      if (outside) {
+      if (coreOut[0][b[0]] || coreOut[1][b[1]] || coreOut[2][b[2]]) {
         lo = std::min(lo, pad);
         hi = std::max(hi, pad);
       }
-      if (outsideWide)
+      if (wideOut[0][b[0]] || wideOut[1][b[1]] || wideOut[2][b[2]])
         mag = std::max(mag, std::abs(pad));
     }
     double wlo = std::numeric_limits<double>::infinity(), whi = -wlo;

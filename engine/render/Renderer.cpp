@@ -156,7 +156,12 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
     }
 
   // Bricks: ranges for culling, and near-background pruning.
-  BrickRanges ranges = brickRanges(v, B);
+  // An on-demand volume's unconverted bricks hold zeros: only the converted ones are read.
+  if (present && present->size() != static_cast<std::size_t>(brickGrid(v.dims(), B).prod()))
+    return makeError("render: the converted-brick table has " + std::to_string(present->size()) +
+                     " entries for " + std::to_string(brickGrid(v.dims(), B).prod()) +
+                     " bricks of " + std::to_string(B) + "³");
+  BrickRanges ranges = brickRanges(v, B, present.get());
   UploadStats st;
   st.bricks = ranges.count();
   st.tetrahedra = tetTotal;
@@ -174,10 +179,6 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
     return makeError("render: an on-demand volume holds only the bricks of the isovalues it was "
                      "converted for; name them (UploadOptions::activeFor)");
   if (present) {
-    if (present->size() != ranges.count())
-      return makeError("render: the converted-brick table has " + std::to_string(present->size()) +
-                       " entries for " + std::to_string(ranges.count()) + " bricks of " +
-                       std::to_string(B) + "³");
     st.presentBricks = 0;
     for (std::size_t i = 0; i < keep.size(); ++i) {
       st.presentBricks += (*present)[i] != 0 ? 1 : 0;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -49,6 +50,16 @@ TEST(Bricks, RangesBoundEveryTetrahedronOfTheBrick) {
           for (std::size_t i = 0; i < r.count(); ++i)
             someTight = someTight || (r.lo[i] == lo[i] && r.hi[i] == hi[i]);
           EXPECT_TRUE(someTight);
+        }
+        // An on-demand volume's table: the converted bricks' ranges are read as before, the
+        // others (zeros) are [0, 0] without reading them.
+        std::vector<std::uint8_t> present(r.count(), 0);
+        for (std::size_t i = 0; i < r.count(); i += 3)
+          present[i] = 1;
+        const BrickRanges some = brickRanges(v, b, &present);
+        for (std::size_t i = 0; i < r.count(); ++i) {
+          EXPECT_EQ(some.lo[i], present[i] != 0 ? r.lo[i] : 0.0f) << "brick " << i;
+          EXPECT_EQ(some.hi[i], present[i] != 0 ? r.hi[i] : 0.0f) << "brick " << i;
         }
       }
 }
@@ -103,6 +114,49 @@ std::vector<std::pair<std::string, ScalarVolume>> boundScans() {
       out.emplace_back(name, std::move(s).value());
   }
   return out;
+}
+
+TEST(Bricks, BoxMinMaxIsTheMinAndMaxOfEachBox) {
+  // The separable passes against the boxes summed one by one: random values, windows that
+  // overlap, touch the edges and are one sample wide, over more z-slabs than one (more than 8
+  // output slices).
+  const IVec3 dims(13, 9, 37);
+  std::vector<float> values(static_cast<std::size_t>(dims.prod()));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-100.0f, 100.0f);
+  for (float &v : values)
+    v = u(rng);
+  std::array<AxisWindows, 3> windows;
+  for (int c = 0; c < 3; ++c) {
+    std::uniform_int_distribution<int> at(0, dims[c] - 1), width(0, 6);
+    const int count = c == 2 ? 19 : 5;
+    for (int i = 0; i < count; ++i) {
+      const int a = at(rng);
+      windows[static_cast<std::size_t>(c)].emplace_back(a, std::min(dims[c] - 1, a + width(rng)));
+    }
+    windows[static_cast<std::size_t>(c)].emplace_back(0, dims[c] - 1);
+  }
+  std::vector<float> lo, hi, hiOnly;
+  boxMinMax(values.data(), dims, windows, &lo, hi);
+  boxMinMax(values.data(), dims, windows, nullptr, hiOnly);
+  const std::size_t nx = windows[0].size(), ny = windows[1].size(), nz = windows[2].size();
+  ASSERT_EQ(lo.size(), nx * ny * nz);
+  EXPECT_EQ(hiOnly, hi);
+  for (std::size_t k = 0; k < nz; ++k)
+    for (std::size_t j = 0; j < ny; ++j)
+      for (std::size_t i = 0; i < nx; ++i) {
+        float l = 1e30f, h = -1e30f;
+        for (int z = windows[2][k].first; z <= windows[2][k].second; ++z)
+          for (int y = windows[1][j].first; y <= windows[1][j].second; ++y)
+            for (int x = windows[0][i].first; x <= windows[0][i].second; ++x) {
+              const float v = values[(static_cast<std::size_t>(z) * dims[1] + y) * dims[0] + x];
+              l = std::min(l, v);
+              h = std::max(h, v);
+            }
+        const std::size_t at = (k * ny + j) * nx + i;
+        ASSERT_EQ(lo[at], l) << i << " " << j << " " << k;
+        ASSERT_EQ(hi[at], h) << i << " " << j << " " << k;
+      }
 }
 
 TEST(Bricks, BoundFromTheScanContainsEveryConvertedBrick) {
