@@ -141,7 +141,8 @@ void MainWindow::onDicomScanned() {
 }
 
 ConversionBudgets MainWindow::budgets() const {
-  return ConversionBudgets{gpuPlanningBytes(), m_brickBudget};
+  return ConversionBudgets{gpuPlanningBytes(), m_brickBudget, m_memoryBudget,
+                           m_renderer->softwareRendering()};
 }
 
 std::uint64_t MainWindow::gpuPlanningBytes() const {

@@ -141,10 +141,8 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
               .arg(v->coverage->present->size())
               .arg(mib, precision));
       if (v->coverage->evicted > 0)
-        log(tr("Dropped %1 bricks, the least recently used, to stay within %2 MiB of "
-               "converted bricks")
-                .arg(v->coverage->evicted)
-                .arg(result.request.brickBudgetBytes >> 20));
+        log(tr("Dropped %1 bricks, the least recently used, to stay within the memory budget")
+                .arg(v->coverage->evicted));
     } else {
       log(tr("Converted with %1: %2 MiB of weights (%3)")
               .arg(result.request.choices[i].id(), mib, precision));

@@ -353,6 +353,12 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
     options.precision = half[i] ? btv::PrecisionPolicy::Float16 : btv::PrecisionPolicy::Float32;
     options.source = path;
     options.brickBudgetBytes = request.brickBudgetBytes;
+    if (auto od = onDemand.find(c.id()); od != onDemand.end() && request.memoryBudgetBytes > 0) {
+      // On software OpenGL the upload that follows lands in this process's memory too.
+      const std::uint64_t upload = request.gpuInProcessMemory ? od->second.gpuBytes : 0;
+      options.memoryBudgetBytes =
+          request.memoryBudgetBytes > upload ? request.memoryBudgetBytes - upload : 1;
+    }
     QElapsedTimer clock;
     clock.start();
     btv::ProgressSink sink{

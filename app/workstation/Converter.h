@@ -65,6 +65,13 @@ struct ConversionRequest {
   /// The most bytes of converted bricks an on-demand volume holds (0: no limit): extending
   /// `base` beyond it drops its least recently needed bricks (Pipeline::Options).
   std::uint64_t brickBudgetBytes = 0;
+  /// The most memory the process holds while it converts on demand (0: no limit; Pipeline::
+  /// Options::memoryBudgetBytes): the converted bricks get what the scan, the volumes and
+  /// everything else held then leave.
+  std::uint64_t memoryBudgetBytes = 0;
+  /// The GPU's buffers live in this process's memory (software OpenGL): an on-demand
+  /// conversion leaves room in the memory budget for its active set's upload too.
+  bool gpuInProcessMemory = false;
   /// A new scan converted on demand shows its preview while its bricks convert: once the scan
   /// is read and planned, Converter::previewReady carries it with placeholder volumes (their
   /// geometry, no bricks), which the views draw as the flying-edges preview.

@@ -58,6 +58,8 @@ ConversionRequest Session::newScanRequest(const ScanSource &source,
   r.previewFirst = true;
   r.gpuBytes = budgets.gpuBytes;
   r.brickBudgetBytes = budgets.brickBytes;
+  r.memoryBudgetBytes = budgets.memoryBytes;
+  r.gpuInProcessMemory = budgets.gpuInProcessMemory;
   r.adaptChoices = true;
   auto absent = [](const std::vector<FilterChoice> &list, const FilterChoice &c) {
     return std::find(list.begin(), list.end(), c) == list.end();
@@ -85,6 +87,8 @@ std::optional<ConversionRequest> Session::missingConversion(const ConversionBudg
   r.tag = Refilter;
   r.gpuBytes = budgets.gpuBytes;
   r.brickBudgetBytes = budgets.brickBytes;
+  r.memoryBudgetBytes = budgets.memoryBytes;
+  r.gpuInProcessMemory = budgets.gpuInProcessMemory;
   ConversionRequest more = r; // the bricks an on-demand volume lacks for a new isovalue
   for (int i = 0; i < m_layout; ++i) {
     const ViewConfig &view = m_views[static_cast<std::size_t>(i)].settings;

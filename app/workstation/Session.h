@@ -56,6 +56,9 @@ enum ConversionPurpose { NewScan = 1, Refilter = 2 };
 struct ConversionBudgets {
   std::uint64_t gpuBytes = 0;   ///< the most weight bytes of one upload (0: not checked)
   std::uint64_t brickBytes = 0; ///< the most converted bricks of an on-demand volume (0: none)
+  /// The most memory the process may hold while it converts on demand (0: no limit).
+  std::uint64_t memoryBytes = 0;
+  bool gpuInProcessMemory = false; ///< software OpenGL: the GPU's buffers are process memory
 };
 
 /// @brief Scan, volumes, views and layout of one workstation window.

@@ -104,6 +104,9 @@ public:
     std::shared_ptr<const std::vector<std::uint32_t>> lastUsed;
     /// Bricks the conversion that made this volume dropped to stay within its budget.
     std::size_t evicted = 0;
+    /// The memory its converted bricks' weights take: whole pages (touchedWeightBytes). 0: not
+    /// known, then their share of the weights.
+    std::uint64_t residentBytes = 0;
     [[nodiscard]] bool covers(float iso) const {
       return std::find(isovalues.begin(), isovalues.end(), iso) != isovalues.end();
     }
@@ -145,11 +148,13 @@ public:
   [[nodiscard]] std::size_t weightBytes() const {
     return m_count * (m_precision == Precision::Float16 ? 2 : 4);
   }
-  /// The bytes of weights that hold values: all of them, or an on-demand volume's converted
-  /// bricks' share (the others take no memory).
+  /// The bytes of weights that take memory: all of them, or the pages an on-demand volume's
+  /// converted bricks write (the others are never written and take none).
   [[nodiscard]] std::size_t residentWeightBytes() const {
     if (!coverage || !coverage->present || coverage->present->empty())
       return weightBytes();
+    if (coverage->residentBytes > 0)
+      return std::min<std::size_t>(coverage->residentBytes, weightBytes());
     return static_cast<std::size_t>(static_cast<double>(weightBytes()) *
                                     static_cast<double>(coverage->converted) /
                                     static_cast<double>(coverage->present->size()));

@@ -202,4 +202,52 @@ void brickRowSegments(const std::vector<std::uint8_t> &bricks, const IVec3 &bric
     segments.resize(m + 1);
 }
 
+std::uint64_t touchedWeightBytes(const std::vector<std::uint8_t> &bricks, const IVec3 &brickDims,
+                                 int B, const IVec3 &storageDims, int types, int elementBytes) {
+  const IVec3 &sd = storageDims;
+  const std::uint64_t voxelBytes = static_cast<std::uint64_t>(types) * elementBytes;
+  // Per storage slice: its pages, and its first and last, to count once a page that the last
+  // row of one slice shares with the first row of the next. Rows ascend in memory, so within a
+  // slice a page is shared only with the one counted just before.
+  struct Slice {
+    std::uint64_t pages = 0;
+    std::int64_t first = -1, last = -1;
+  };
+  std::vector<Slice> slices(static_cast<std::size_t>(sd[2]));
+#pragma omp parallel
+  {
+    std::vector<std::pair<int, int>> segments;
+#pragma omp for schedule(dynamic, 4)
+    for (int z = 0; z < sd[2]; ++z) {
+      Slice &out = slices[static_cast<std::size_t>(z)];
+      for (int y = 0; y < sd[1]; ++y) {
+        brickRowSegments(bricks, brickDims, B, sd[0], y, z, segments);
+        const std::uint64_t row =
+            ((static_cast<std::uint64_t>(z) * sd[1] + y) * sd[0]) * voxelBytes;
+        for (const auto &[x0, x1] : segments) {
+          auto p0 = static_cast<std::int64_t>((row + x0 * voxelBytes) / kPageBytes);
+          const auto p1 = static_cast<std::int64_t>((row + x1 * voxelBytes - 1) / kPageBytes);
+          if (p0 <= out.last)
+            p0 = out.last + 1;
+          if (p0 > p1)
+            continue;
+          if (out.first < 0)
+            out.first = p0;
+          out.pages += static_cast<std::uint64_t>(p1 - p0 + 1);
+          out.last = p1;
+        }
+      }
+    }
+  }
+  std::uint64_t pages = 0;
+  std::int64_t last = -1;
+  for (const Slice &s : slices) {
+    if (s.first < 0)
+      continue;
+    pages += s.pages - (s.first == last ? 1 : 0);
+    last = s.last;
+  }
+  return pages * kPageBytes;
+}
+
 } // namespace btv

@@ -387,17 +387,23 @@ std::uint64_t availableMemoryBytes() {
   return pages > 0 && pageSize > 0 ? static_cast<std::uint64_t>(pages) * pageSize : 0;
 }
 
-std::uint64_t estimateConvolutionBytes(const IVec3 &scanDims, const BTVolume &filter,
-                                       Precision precision) {
+std::uint64_t convolutionBufferBytes(const IVec3 &scanDims, const BTVolume &filter) {
   const std::uint64_t types = filter.partition().pointTypeCount();
-  const std::uint64_t slots =
-      static_cast<std::uint64_t>(scanDims[0]) * scanDims[1] * scanDims[2] * types;
   const IVec3 pad = filter.dims() + IVec3::Constant(2);
   const std::uint64_t padded = static_cast<std::uint64_t>(scanDims[0] + 2 * pad[0]) *
                                (scanDims[1] + 2 * pad[1]) * (scanDims[2] + 2 * pad[2]);
   const std::uint64_t workers = static_cast<std::uint64_t>(omp_get_max_threads()) * types *
                                 static_cast<std::uint64_t>(scanDims[0]) * sizeof(float);
-  return slots * (precision == Precision::Float16 ? 2 : 4) + padded * sizeof(float) + workers;
+  return padded * sizeof(float) + workers;
+}
+
+std::uint64_t estimateConvolutionBytes(const IVec3 &scanDims, const BTVolume &filter,
+                                       Precision precision) {
+  const std::uint64_t types = filter.partition().pointTypeCount();
+  const std::uint64_t slots =
+      static_cast<std::uint64_t>(scanDims[0]) * scanDims[1] * scanDims[2] * types;
+  return slots * (precision == Precision::Float16 ? 2 : 4) +
+         convolutionBufferBytes(scanDims, filter);
 }
 
 Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
@@ -413,7 +419,20 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
   if (scan.data.size() != scan.sampleCount())
     return makeError("convolve " + name + ": sample count does not match the dims");
 
-  const std::uint64_t need = estimateConvolutionBytes(n, filter, options.precision);
+  const int B = options.brickSize;
+  if (options.bricks && B < 1)
+    return makeError("convolve " + name + ": brick size " + std::to_string(B) + " is not positive");
+  const IVec3 brickDims = options.bricks ? brickGrid(n - IVec3::Ones(), B) : IVec3::Ones();
+  if (options.bricks && options.bricks->size() != static_cast<std::size_t>(brickDims.prod()))
+    return makeError("convolve " + name + ": the brick selection does not match the scan's " +
+                     std::to_string(brickDims.prod()) + " bricks of " + std::to_string(B) + "³");
+  // On demand, only the selected bricks' pages of the weights are written.
+  const std::uint64_t need =
+      options.bricks ? touchedWeightBytes(*options.bricks, brickDims, B, n,
+                                          filter.partition().pointTypeCount(),
+                                          options.precision == Precision::Float16 ? 2 : 4) +
+                           convolutionBufferBytes(n, filter)
+                     : estimateConvolutionBytes(n, filter, options.precision);
   const std::uint64_t limit = options.memoryLimit ? options.memoryLimit : availableMemoryBytes();
   if (limit != 0 && need > limit) {
     std::ostringstream msg;
@@ -430,7 +449,9 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
   const IVec3 lo = -st.dMax;                      // lowest index reached
   const IVec3 hi = (n - IVec3::Ones()) - st.dMin; // highest index reached
   const IVec3 pn = hi - lo + IVec3::Ones();
-  std::vector<float> padded(static_cast<std::size_t>(pn[0]) * pn[1] * pn[2]);
+  // Every sample is written below: fresh pages from the system, not zeroed first.
+  std::vector<float, ZeroedAllocator<float>> padded(static_cast<std::size_t>(pn[0]) * pn[1] *
+                                                    pn[2]);
 #pragma omp parallel for collapse(2) schedule(static)
   for (int z = 0; z < pn[2]; ++z)
     for (int y = 0; y < pn[1]; ++y)
@@ -449,13 +470,6 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
   std::atomic<bool> cancelled{false};
   std::mutex progressMutex;
   const int nx = n[0];
-  const int B = options.brickSize;
-  if (options.bricks && B < 1)
-    return makeError("convolve " + name + ": brick size " + std::to_string(B) + " is not positive");
-  const IVec3 brickDims = options.bricks ? brickGrid(n - IVec3::Ones(), B) : IVec3::Ones();
-  if (options.bricks && options.bricks->size() != static_cast<std::size_t>(brickDims.prod()))
-    return makeError("convolve " + name + ": the brick selection does not match the scan's " +
-                     std::to_string(brickDims.prod()) + " bricks of " + std::to_string(B) + "³");
 #pragma omp parallel
   {
     std::vector<float> acc(static_cast<std::size_t>(types) * nx);
@@ -546,7 +560,9 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
     return makeError("convolve " + name + ": cancelled");
 
   // Slots whose point lies outside the closed domain are unused; keep them at zero. Only the
-  // storage voxels on the far faces (index == dims) have such slots.
+  // storage voxels on the far faces (index == dims) have such slots. Only those written are
+  // cleared: writing a zero to an on-demand volume's untouched page would make the system hand
+  // it out (a page per storage row on the x face alone).
   const IVec3 &nd = out.dims();
   for (int z = 0; z <= nd[2]; ++z)
     for (int y = 0; y <= nd[1]; ++y)
@@ -555,7 +571,7 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
           continue;
         for (int t = 0; t < types; ++t) {
           const std::size_t s = out.slot(IVec3(x, y, z), t);
-          if (!out.slotInDomain(s))
+          if (!out.slotInDomain(s) && out.weight(s) != 0.0f)
             out.setWeight(s, 0.0f);
         }
       }

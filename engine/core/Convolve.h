@@ -54,7 +54,8 @@ struct ConvolveOptions {
   /// products cost the processor a hundred times a normal one's.
   bool dropNegligibleTaps = true;
   Precision precision = Precision::Float32;
-  /// Refuse to start when the estimate exceeds this many bytes; 0 means "available memory".
+  /// Refuse to start when the estimate (on demand: the selected bricks' pages of the weights,
+  /// touchedWeightBytes, and the buffers) exceeds this many bytes; 0 means "available memory".
   std::uint64_t memoryLimit = 0;
   /// On demand: convolve only these voxel bricks (of `brickSize`³ voxels, in the layout of
   /// brickRanges(result, brickSize); nonzero = convert), each with the +1 layer of storage
@@ -74,6 +75,9 @@ Status copyBricks(const BTVolume &from, BTVolume &to, const std::vector<std::uin
 /// on-demand conversion for those isosurfaces converts (ConvolveOptions::bricks).
 std::vector<std::uint8_t> bricksFor(const BrickRanges &bound, const std::vector<float> &isovalues);
 
+/// Bytes of the convolution's own buffers (the padded input, the workers' rows), which it
+/// frees when done.
+std::uint64_t convolutionBufferBytes(const IVec3 &scanDims, const BTVolume &filter);
 /// Bytes the convolution will allocate (result weights, padded input, worker buffers).
 std::uint64_t estimateConvolutionBytes(const IVec3 &scanDims, const BTVolume &filter,
                                        Precision precision);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace btv {
 
@@ -131,40 +132,67 @@ Result<BTVolume> Pipeline::convertOnDemand(const ScalarVolume &scan, const Filte
   for (std::size_t i = 0; i < n; ++i)
     if (needed[i] != 0)
       (*lastUsed)[i] = generation;
+  // The memory the selected bricks' weights take: whole pages (the rest is never written).
+  const IVec3 brickDims = brickGrid(scan.dims - IVec3::Ones(), plan.brickSize);
+  const int types = filter.value()->partition().pointTypeCount();
+  const int elementBytes = plan.precision == Precision::Float16 ? 2 : 4;
+  auto pagesOf = [&](const std::vector<std::uint8_t> &selection) {
+    return touchedWeightBytes(selection, brickDims, plan.brickSize, scan.dims, types, elementBytes);
+  };
+  auto mib = [](std::uint64_t bytes) { return std::to_string((bytes + (1u << 19)) >> 20); };
+  // The room for converted bricks: the brick budget, and what the memory budget leaves beside
+  // what the process holds now and the convolution's buffers.
+  std::uint64_t room = options.brickBudgetBytes;
+  if (options.memoryBudgetBytes > 0) {
+    returnFreedMemory();
+    const std::uint64_t held = residentMemoryBytes();
+    const std::uint64_t buffers = convolutionBufferBytes(scan.dims, *filter.value());
+    if (held + buffers >= options.memoryBudgetBytes)
+      return makeError("convert " + scan.source + ": " + mib(held) +
+                       " MiB are held already and the convolution's buffers need " + mib(buffers) +
+                       " MiB, beyond the memory budget of " + mib(options.memoryBudgetBytes) +
+                       " MiB (close other scans, or crop this one)");
+    const std::uint64_t left = options.memoryBudgetBytes - held - buffers;
+    room = room == 0 ? left : std::min(room, left);
+  }
   std::size_t evicted = 0;
-  if (options.brickBudgetBytes > 0 && n > 0) {
-    const double perBrick =
-        static_cast<double>(weightBytes(scan.dims, *filter.value(), plan.precision)) /
-        static_cast<double>(n);
-    const auto maxBricks =
-        static_cast<std::size_t>(static_cast<double>(options.brickBudgetBytes) / perBrick);
-    if (plan.neededCount > maxBricks)
+  std::uint64_t residentBytes = 0; // of the bricks the new volume holds, when known
+  if (room > 0 && n > 0) {
+    const std::uint64_t neededBytes = pagesOf(needed);
+    if (neededBytes > room)
       return makeError("convert " + scan.source + ": the isosurfaces need " +
-                       std::to_string(plan.neededCount) + " bricks, about " +
-                       std::to_string(static_cast<std::uint64_t>(
-                           static_cast<double>(plan.neededCount) * perBrick / 1048576.0)) +
-                       " MiB, beyond the budget of " +
-                       std::to_string(options.brickBudgetBytes >> 20) +
-                       " MiB for converted bricks (fewer isosurfaces, a coarser partition or "
-                       "fp16 need less)");
-    std::vector<std::size_t> spare; // kept but not needed now: candidates for eviction
-    std::size_t count = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (needed[i] != 0 || keep[i] != 0)
-        ++count;
-      if (needed[i] == 0 && keep[i] != 0)
+                       std::to_string(plan.neededCount) + " bricks, whose weights take about " +
+                       mib(neededBytes) + " MiB, beyond the " + mib(room) +
+                       " MiB the memory budget leaves for converted bricks (fewer isosurfaces, a "
+                       "coarser partition or fp16 need less)");
+    std::vector<std::uint8_t> holds = needed; // what the new volume will hold
+    std::vector<std::size_t> spare;           // kept but not needed now: candidates for eviction
+    for (std::size_t i = 0; i < n; ++i)
+      if (needed[i] == 0 && keep[i] != 0) {
+        holds[i] = 1;
         spare.push_back(i);
-    }
-    if (count > maxBricks) {
-      evicted = count - maxBricks;
-      // Least recently needed first; ties by position, so the choice is reproducible.
-      std::nth_element(spare.begin(), spare.begin() + static_cast<std::ptrdiff_t>(evicted - 1),
-                       spare.end(), [&](std::size_t a, std::size_t b) {
-                         return std::pair((*lastUsed)[a], a) < std::pair((*lastUsed)[b], b);
-                       });
-      for (std::size_t k = 0; k < evicted; ++k) {
-        keep[spare[k]] = 0;
-        (*lastUsed)[spare[k]] = 0;
+      }
+    residentBytes = spare.empty() ? neededBytes : pagesOf(holds);
+    if (residentBytes > room) {
+      // Least recently needed first; ties by position, so the choice is reproducible. A page
+      // is freed only with every brick on it, so evict by the average and check again.
+      std::sort(spare.begin(), spare.end(), [&](std::size_t a, std::size_t b) {
+        return std::pair((*lastUsed)[a], a) < std::pair((*lastUsed)[b], b);
+      });
+      while (residentBytes > room && evicted < spare.size()) {
+        const std::size_t count = plan.neededCount + spare.size() - evicted;
+        const double perBrick = static_cast<double>(residentBytes) / static_cast<double>(count);
+        const auto more =
+            std::min(spare.size() - evicted,
+                     static_cast<std::size_t>(std::ceil(static_cast<double>(residentBytes - room) /
+                                                        std::max(perBrick, 1.0))));
+        for (std::size_t k = evicted; k < evicted + more; ++k) {
+          keep[spare[k]] = 0;
+          holds[spare[k]] = 0;
+          (*lastUsed)[spare[k]] = 0;
+        }
+        evicted += more;
+        residentBytes = pagesOf(holds);
       }
     }
   }
@@ -192,6 +220,7 @@ Result<BTVolume> Pipeline::convertOnDemand(const ScalarVolume &scan, const Filte
   c.generation = generation;
   c.lastUsed = std::move(lastUsed);
   c.evicted = evicted;
+  c.residentBytes = residentBytes > 0 ? residentBytes : pagesOf(*c.present);
   // After an eviction only the isovalues asked for now are known to be whole.
   c.isovalues = had != nullptr && evicted == 0 ? had->isovalues : std::vector<float>{};
   for (float iso : isovalues)

@@ -76,6 +76,11 @@ struct Pipeline {
     /// isovalues asked for now are never dropped, and when they alone exceed the budget the
     /// conversion is refused before any work.
     std::uint64_t brickBudgetBytes = 0;
+    /// On demand: the most memory the process may hold while it converts (0: no limit): what
+    /// it holds when the conversion starts (the scan, an extension's earlier volume, everything
+    /// else), the convolution's buffers and the converted bricks' pages together. The bricks
+    /// get what the rest leaves, evicted within it like the brick budget.
+    std::uint64_t memoryBudgetBytes = 0;
   };
 
   /// Bytes of the weights of a scan of `scanDims` samples converted with `filter`, at

@@ -16,6 +16,7 @@
 #include "SeriesDialog.h"
 #include "SurfacePresets.h"
 
+#include "core/Bricks.h"
 #include "io/LoadScan.h"
 #include "render/HeadlessContext.h"
 #include "render/Renderer.h"
@@ -1522,47 +1523,85 @@ void MainWindowTest::largeScanConvertsOnDemand() {
 }
 
 void MainWindowTest::onDemandEvictsWithinTheBrickBudget() {
-  // Under a budget for converted bricks smaller than two isovalues' bricks together, moving the
-  // isovalue away and back drops the least recently used bricks and converts them again; the
-  // exact frame of the first isovalue is the same before and after.
-  const QString input = QStringLiteral("sphere:64");
+  // Under a budget for converted bricks (the pages their weights take) smaller than two
+  // isovalues' together, moving the isovalue away and back drops the least recently used bricks
+  // and converts them again; the exact frame of the first isovalue is the same before and after.
+  // The scan: 256 x 32 x 32, two bumps far apart along x, one rising from 0 to 100 and one from
+  // 1000 to 1100, so that the isovalues 50 and 1050 each meet one bump (and the step between
+  // the halves): rows of 27 KiB, on whose pages the two bumps' bricks lie apart. The GPU holds
+  // either active set but not the whole volume.
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  const QString input = dir.filePath(QStringLiteral("bumps.nrrd"));
+  {
+    const int nx = 256, ny = 32, nz = 32;
+    std::vector<float> data(static_cast<std::size_t>(nx) * ny * nz);
+    for (int z = 0; z < nz; ++z)
+      for (int y = 0; y < ny; ++y)
+        for (int x = 0; x < nx; ++x) {
+          const bool left = x < nx / 2;
+          const double cx = left ? 40.0 : 216.0;
+          const double d2 = (x - cx) * (x - cx) + (y - 15.5) * (y - 15.5) + (z - 15.5) * (z - 15.5);
+          data[(static_cast<std::size_t>(z) * ny + y) * nx + x] =
+              static_cast<float>((left ? 0.0 : 1000.0) + 100.0 * std::exp(-d2 / 72.0));
+        }
+    QFile f(input);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("NRRD0004\ntype: float\ndimension: 3\nsizes: 256 32 32\nencoding: raw\n"
+            "endian: little\n\n");
+    f.write(reinterpret_cast<const char *>(data.data()),
+            static_cast<qint64>(data.size() * sizeof(float)));
+  }
+  const float first = 50.0f, other = 1050.0f;
   const FilterChoice asked = kBSpline;
-  const auto [scan, gpu] = onDemandSphere();
-  QVERIFY2(gpu > 0, "sphere:64 fits whole or not at all");
+  auto loaded = btv::loadScan(input.toStdString());
+  QVERIFY2(loaded, loaded ? "" : loaded.error().message.c_str());
+  const btv::ScalarVolume &scan = loaded.value();
+  const OnDemandChoice odA = FilterPlanner::planOnDemand(scan, asked, {first}, 0, false);
+  const OnDemandChoice odB = FilterPlanner::planOnDemand(scan, asked, {other}, 0, false);
+  QVERIFY(odA.possible && odB.possible);
+  const std::uint64_t gpu = std::max(odA.plan.gpuBytes, odB.plan.gpuBytes) * 3 / 2;
+  QVERIFY2(!FilterPlanner::plan(scan.dims, asked, gpu, 0).possible, "the scan fits whole");
 
   auto window = freshWindow();
   QVERIFY(window);
   MainWindow &w = *window;
   w.setGpuBudget(gpu);
   QSignalSpy ended(&w, &MainWindow::conversionEnded);
-  openWith(w, input, asked, {Surface{12.0f}});
+  openWith(w, input, asked, {Surface{first}});
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
   ViewWidget *v = w.view(0);
   QVERIFY(v->volume() && v->volume()->coverage);
   QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering(), kTimeout);
   const QImage before = v->readFrame();
 
-  // The budget: one isovalue's bricks and half of what the other adds.
-  const btv::BTVolume::Coverage &cov = *v->volume()->coverage;
-  const float other = 13.5f;
+  // The budget: one isovalue's bricks' pages and half of what the other adds.
+  const btv::BTVolume::Coverage cov = *v->volume()->coverage; // a copy: the volume changes
   btv::Pipeline::Options po;
-  auto a = btv::Pipeline::planOnDemand(scan, asked.spec(), {12.0f}, po, 0, cov.brickSize);
+  auto a = btv::Pipeline::planOnDemand(scan, asked.spec(), {first}, po, 0, cov.brickSize);
   auto b = btv::Pipeline::planOnDemand(scan, asked.spec(), {other}, po, 0, cov.brickSize);
   QVERIFY(a && b);
+  const btv::IVec3 brickDims = btv::brickGrid(scan.dims - btv::IVec3::Ones(), cov.brickSize);
+  auto pagesOf = [&](const std::vector<std::uint8_t> &bricks) {
+    return btv::touchedWeightBytes(bricks, brickDims, cov.brickSize, scan.dims,
+                                   v->volume()->partition().pointTypeCount(),
+                                   v->volume()->precision() == btv::Precision::Float16 ? 2 : 4);
+  };
+  std::vector<std::uint8_t> either = *a->needed;
   std::size_t both = 0;
-  for (std::size_t i = 0; i < a->needed->size(); ++i)
-    both += ((*a->needed)[i] | (*b->needed)[i]) != 0 ? 1 : 0;
-  const std::size_t larger = std::max(a->neededCount, b->neededCount);
-  const std::size_t bricks = larger + (both - larger) / 2;
-  QVERIFY2(bricks < both, qPrintable(QStringLiteral("%1 and %2 bricks, %3 together")
-                                         .arg(a->neededCount)
-                                         .arg(b->neededCount)
-                                         .arg(both)));
-  const double perBrick =
-      static_cast<double>(v->volume()->weightBytes()) / static_cast<double>(cov.present->size());
-  w.setBrickBudget(static_cast<std::uint64_t>(std::ceil(perBrick * static_cast<double>(bricks))));
+  for (std::size_t i = 0; i < either.size(); ++i) {
+    either[i] |= (*b->needed)[i];
+    both += either[i] != 0 ? 1 : 0;
+  }
+  const std::uint64_t larger = std::max(pagesOf(*a->needed), pagesOf(*b->needed));
+  const std::uint64_t budget = larger + (pagesOf(either) - larger) / 2;
+  QVERIFY2(budget < pagesOf(either), qPrintable(QStringLiteral("%1 and %2 bytes, %3 together")
+                                                    .arg(pagesOf(*a->needed))
+                                                    .arg(pagesOf(*b->needed))
+                                                    .arg(pagesOf(either))));
+  w.setBrickBudget(budget);
 
-  for (const float iso : {other, 12.0f}) {
+  for (const float iso : {other, first}) {
     ViewConfig c = v->config();
     c.surfaces[0].value = iso;
     const int conversions = static_cast<int>(ended.count());
@@ -1572,7 +1611,8 @@ void MainWindowTest::onDemandEvictsWithinTheBrickBudget() {
     const btv::BTVolume::Coverage &now = *v->volume()->coverage;
     QVERIFY(now.covers(iso));
     QVERIFY2(now.evicted > 0, qPrintable(w.logText().right(600)));
-    QVERIFY(now.converted <= bricks);
+    QVERIFY(now.converted < both);
+    QVERIFY(now.residentBytes <= budget);
   }
   QVERIFY(!v->volume()->coverage->covers(other)); // some of its bricks made room again
   QVERIFY2(w.logText().contains(QStringLiteral("least recently used")),
@@ -1582,9 +1622,10 @@ void MainWindowTest::onDemandEvictsWithinTheBrickBudget() {
                            kTimeout);
   QCOMPARE(v->readFrame(), before);
 
-  // Two views of the volume, one at each isovalue: the extension keeps both views' bricks, and
-  // since they do not fit the budget together it is refused with the numbers, rather than one
-  // view's isovalue evicting the other's surface (and the two converting in turn without end).
+  // Two views of the volume, one at each isovalue: the conversion keeps both views' bricks
+  // (rather than one view's isovalue evicting the other's surface, and the two converting in
+  // turn without end). Together they do not fit the budget in bricks of this size, so the
+  // volume is converted afresh in finer bricks, which fit: fewer of their pages are touched.
   w.setLayoutMode(2);
   ViewWidget *second = w.view(1);
   QTRY_VERIFY_WITH_TIMEOUT(!w.converter().busy(), kTimeout);
@@ -1593,12 +1634,14 @@ void MainWindowTest::onDemandEvictsWithinTheBrickBudget() {
   const int before2 = static_cast<int>(ended.count());
   w.applyConfig(1, c);
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == before2 + 1, kTimeout);
-  QCOMPARE(ended.last().first().toBool(), false);
-  QVERIFY2(w.logText().contains(QStringLiteral("beyond the budget")),
-           qPrintable(w.logText().right(600)));
+  QVERIFY2(ended.last().first().toBool(), qPrintable(w.logText().right(900)));
   QTest::qWait(500);
   QCOMPARE(static_cast<int>(ended.count()), before2 + 1); // nothing more converts
-  QVERIFY(v->volume()->coverage->covers(12.0f));          // the first view keeps its surface
+  const btv::BTVolume::Coverage &together = *v->volume()->coverage;
+  QVERIFY(together.covers(first) && together.covers(other)); // each view keeps its surface
+  QVERIFY2(together.brickSize < cov.brickSize, qPrintable(w.logText().right(900)));
+  QVERIFY(together.residentBytes <= budget);
+  QCOMPARE(second->volume(), v->volume());
 }
 
 void MainWindowTest::largeScanShowsItsPreviewWhileConverting() {

@@ -481,7 +481,8 @@ void ModelTest::sessionPlansWhatItsViewsNeed() {
   source.path = QStringLiteral("chest.nrrd");
   std::vector<Surface> iso{Surface{-500.0f}, Surface{300.0f}};
   iso[1].visible = false;
-  ConversionRequest r = session.newScanRequest(source, nullptr, iso, ConversionBudgets{64, 128});
+  ConversionRequest r =
+      session.newScanRequest(source, nullptr, iso, ConversionBudgets{64, 128, 4096, true});
   QCOMPARE(r.tag, int(NewScan));
   QVERIFY(r.previewFirst && r.adaptChoices);
   QCOMPARE(r.choices, (std::vector<FilterChoice>{faceCentred, catmullRom}));
@@ -489,6 +490,8 @@ void ModelTest::sessionPlansWhatItsViewsNeed() {
   QCOMPARE(r.isovalues, std::vector<float>{-500.0f});
   QCOMPARE(r.gpuBytes, std::uint64_t{64});
   QCOMPARE(r.brickBudgetBytes, std::uint64_t{128});
+  QCOMPARE(r.memoryBudgetBytes, std::uint64_t{4096});
+  QVERIFY(r.gpuInProcessMemory);
   QVERIFY(session.newScanRequest(source, nullptr, std::nullopt, {}).isovalues.empty());
 
   // The scan is shown; view 0 has its volume, view 1 none yet: a refilter for view 1 alone.

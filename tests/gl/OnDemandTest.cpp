@@ -4,6 +4,7 @@
 
 #include "core/Convolve.h"
 #include "io/LoadScan.h"
+#include "io/Synthetic.h"
 #include "scene/Pipeline.h"
 
 #include <cmath>
@@ -122,11 +123,15 @@ TEST_F(RendererTest, OnDemandKeepsItsBricksForANewIsovalue) {
 }
 
 TEST_F(RendererTest, OnDemandEvictsUnderABudgetAndReconverts) {
-  // A budget of about one isovalue's bricks: moving the isovalue back and forth drops the least
-  // recently needed bricks and converts them again, and every image is the dense volume's.
-  const ScalarVolume scan = headScan();
-  const auto [lo, hi] = valueRange(scan);
-  const float a = lo + 0.15f * (hi - lo), b = lo + 0.7f * (hi - lo);
+  // A budget of about one isovalue's bricks' pages: moving the isovalue back and forth drops
+  // the least recently needed bricks and converts them again, and every image is the dense
+  // volume's.
+  // Two spheres, of radius 20 and 40: rows long enough (96 storage voxels, 10 KiB) that the
+  // bricks of the one lie on pages the other's do not touch.
+  auto sphere = makeSynthetic("sphere:96");
+  ASSERT_TRUE(sphere);
+  const ScalarVolume &scan = sphere.value();
+  const float a = 20.0f, b = 40.0f;
   const FilterSpec spec{FilterKind::BSpline, PartitionKind::Freudenthal, Continuity::C0};
   Pipeline::Options po;
   po.precision = PrecisionPolicy::Float32;
@@ -135,16 +140,22 @@ TEST_F(RendererTest, OnDemandEvictsUnderABudgetAndReconverts) {
   auto planA = Pipeline::planOnDemand(scan, spec, {a}, po, 0, 4);
   auto planB = Pipeline::planOnDemand(scan, spec, {b}, po, 0, 4);
   ASSERT_TRUE(planA && planB);
-  const double perBrick =
-      static_cast<double>(dense->weightBytes()) / static_cast<double>(planA->total);
+  // The budget counts the pages the bricks' weights take (touchedWeightBytes): about one
+  // isovalue's, halfway to both.
+  const IVec3 brickDims = brickGrid(scan.dims - IVec3::Ones(), 4);
+  const int types = dense->partition().pointTypeCount();
+  auto pagesOf = [&](const std::vector<std::uint8_t> &bricks) {
+    return touchedWeightBytes(bricks, brickDims, 4, scan.dims, types, 4);
+  };
+  std::vector<std::uint8_t> either = *planA->needed;
   std::size_t both = 0; // bricks either isovalue needs
-  for (std::size_t i = 0; i < planA->needed->size(); ++i)
-    both += ((*planA->needed)[i] | (*planB->needed)[i]) != 0 ? 1 : 0;
-  const std::size_t larger = std::max(planA->neededCount, planB->neededCount);
-  const std::size_t budgetBricks = larger + (both - larger) / 2;
-  ASSERT_LT(budgetBricks, both) << "the two sets together must not fit: " << planA->neededCount
-                                << " and " << planB->neededCount << ", " << both << " together";
-  po.brickBudgetBytes = static_cast<std::uint64_t>(std::ceil(perBrick * budgetBricks));
+  for (std::size_t i = 0; i < either.size(); ++i) {
+    either[i] |= (*planB->needed)[i];
+    both += either[i] != 0 ? 1 : 0;
+  }
+  const std::uint64_t larger = std::max(pagesOf(*planA->needed), pagesOf(*planB->needed));
+  po.brickBudgetBytes = larger + (pagesOf(either) - larger) / 2;
+  ASSERT_LT(po.brickBudgetBytes, pagesOf(either)) << "the two sets together must not fit";
 
   const Camera cam = Camera::standard(dense.value(), StandardView::Anterior, 30.0, 20.0);
   auto depth = [&](const BTVolume &v, float iso) {
@@ -183,7 +194,9 @@ TEST_F(RendererTest, OnDemandEvictsUnderABudgetAndReconverts) {
   auto v2 = Pipeline::convertOnDemand(scan, spec, planB.value(), {b}, po, {}, &v1.value());
   ASSERT_TRUE(v2) << v2.error().message;
   EXPECT_GT(v2->coverage->evicted, 0u);
-  EXPECT_LE(v2->coverage->converted, budgetBricks);
+  EXPECT_LT(v2->coverage->converted, both);
+  EXPECT_LE(v2->coverage->residentBytes, po.brickBudgetBytes);
+  EXPECT_EQ(v2->coverage->residentBytes, pagesOf(*v2->coverage->present));
   EXPECT_TRUE(v2->coverage->covers(b));
   EXPECT_FALSE(v2->coverage->covers(a)); // some of its bricks are gone
   EXPECT_TRUE(same(depth(v2.value(), b), denseB));
@@ -191,7 +204,8 @@ TEST_F(RendererTest, OnDemandEvictsUnderABudgetAndReconverts) {
   auto v3 = Pipeline::convertOnDemand(scan, spec, planA.value(), {a}, po, {}, &v2.value());
   ASSERT_TRUE(v3) << v3.error().message;
   EXPECT_GT(v3->coverage->evicted, 0u);
-  EXPECT_LE(v3->coverage->converted, budgetBricks);
+  EXPECT_LT(v3->coverage->converted, both);
+  EXPECT_LE(v3->coverage->residentBytes, po.brickBudgetBytes);
   EXPECT_EQ(v3->coverage->generation, 3u);
   EXPECT_TRUE(same(depth(v3.value(), a), denseA));
   // The bricks a needs hold the dense conversion's weights exactly.
@@ -208,7 +222,7 @@ TEST_F(RendererTest, OnDemandEvictsUnderABudgetAndReconverts) {
 
   // A budget below what one isovalue needs is refused before any convolution, with numbers.
   Pipeline::Options tiny = po;
-  tiny.brickBudgetBytes = static_cast<std::uint64_t>(perBrick * (planA->neededCount / 2));
+  tiny.brickBudgetBytes = pagesOf(*planA->needed) / 2;
   auto refused = Pipeline::convertOnDemand(scan, spec, planA.value(), {a}, tiny);
   ASSERT_FALSE(refused);
   EXPECT_NE(refused.error().message.find("budget"), std::string::npos) << refused.error().message;

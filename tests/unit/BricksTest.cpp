@@ -159,6 +159,47 @@ TEST(Bricks, BoxMinMaxIsTheMinAndMaxOfEachBox) {
       }
 }
 
+TEST(Bricks, TouchedBytesAreThePagesTheBricksWeightsLieIn) {
+  // Against the pages counted storage voxel by storage voxel: each selected brick's voxels and
+  // its +1 layer, every weight's bytes. Rows of several pages and of less than one, bricks that
+  // share pages, and the last partial bricks.
+  struct Case {
+    IVec3 storage;
+    int B, types, bytes;
+  };
+  for (const Case &c : {Case{{97, 20, 11}, 2, 27, 2}, Case{{33, 9, 17}, 4, 7, 4},
+                        Case{{200, 6, 5}, 2, 111, 4}, Case{{5, 5, 5}, 1, 3, 2}}) {
+    const IVec3 brickDims = brickGrid(c.storage - IVec3::Ones(), c.B);
+    std::vector<std::uint8_t> bricks(static_cast<std::size_t>(brickDims.prod()), 0);
+    std::mt19937 rng(static_cast<unsigned>(c.types));
+    for (auto &b : bricks)
+      b = rng() % 5 == 0 ? 1 : 0;
+    const std::uint64_t voxelBytes = static_cast<std::uint64_t>(c.types) * c.bytes;
+    const std::uint64_t total = static_cast<std::uint64_t>(c.storage.prod()) * voxelBytes;
+    std::vector<std::uint8_t> page(static_cast<std::size_t>(total / kPageBytes + 1), 0);
+    for (int bz = 0; bz < brickDims[2]; ++bz)
+      for (int by = 0; by < brickDims[1]; ++by)
+        for (int bx = 0; bx < brickDims[0]; ++bx) {
+          if (bricks[(static_cast<std::size_t>(bz) * brickDims[1] + by) * brickDims[0] + bx] == 0)
+            continue;
+          for (int z = bz * c.B; z <= std::min(bz * c.B + c.B, c.storage[2] - 1); ++z)
+            for (int y = by * c.B; y <= std::min(by * c.B + c.B, c.storage[1] - 1); ++y)
+              for (int x = bx * c.B; x <= std::min(bx * c.B + c.B, c.storage[0] - 1); ++x) {
+                const std::uint64_t at =
+                    ((static_cast<std::uint64_t>(z) * c.storage[1] + y) * c.storage[0] + x) *
+                    voxelBytes;
+                for (std::uint64_t p = at / kPageBytes; p <= (at + voxelBytes - 1) / kPageBytes;
+                     ++p)
+                  page[p] = 1;
+              }
+        }
+    const auto pages = static_cast<std::uint64_t>(std::count(page.begin(), page.end(), 1));
+    EXPECT_EQ(touchedWeightBytes(bricks, brickDims, c.B, c.storage, c.types, c.bytes),
+              pages * kPageBytes)
+        << c.storage.transpose() << " brick " << c.B;
+  }
+}
+
 TEST(Bricks, BoundFromTheScanContainsEveryConvertedBrick) {
   // No brick whose true weight range (from the dense conversion) meets an isovalue may be left
   // out by the bound: checked brick by brick, for every partition, with the B-spline and with

@@ -6,7 +6,14 @@
 #include "filters/FilterLibrary.h"
 #include "io/Synthetic.h"
 
+#include "core/Bricks.h"
+#include "core/Convolve.h"
+
 #include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
 
 namespace btv {
 namespace {
@@ -83,6 +90,91 @@ TEST(Pipeline, KeysNameTheSourceAndTheWholeSpec) {
 } // namespace btv
 
 namespace btv {
+
+namespace {
+// The process's peak resident memory since resetPeak(), in bytes (0 where Linux does not say).
+std::uint64_t peakResident() {
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  while (in >> key)
+    if (key == "VmHWM:") {
+      std::uint64_t kb = 0;
+      in >> kb;
+      return kb * 1024;
+    }
+  return 0;
+}
+bool resetPeak() {
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
+  out.flush();
+  return out.good();
+}
+} // namespace
+
+TEST(Pipeline, OnDemandStaysWithinTheMemoryBudget) {
+  // The process's peak memory (VmHWM, reset before each conversion) stays within the budget:
+  // what it held at the start, the convolution's buffers and the bricks' pages. An extension
+  // keeps its earlier volume alive beside the new one and evicts to fit; a budget that leaves no
+  // room is refused before any work, with the numbers.
+  auto scan = makeSynthetic("sphere:112");
+  ASSERT_TRUE(scan);
+  const FilterSpec spec{FilterKind::BSpline, PartitionKind::Freudenthal, Continuity::C0};
+  Pipeline::Options o;
+  o.precision = PrecisionPolicy::Float32;
+  auto planA = Pipeline::planOnDemand(scan.value(), spec, {20.0f}, o, 0, 4);
+  auto planB = Pipeline::planOnDemand(scan.value(), spec, {45.0f}, o, 0, 4);
+  ASSERT_TRUE(planA && planB);
+  auto filter = FilterLibrary::get(spec.filter, spec.partition, spec.continuity);
+  ASSERT_TRUE(filter);
+  const std::uint64_t buffers = convolutionBufferBytes(scan->dims, *filter.value());
+  const IVec3 brickDims = brickGrid(scan->dims - IVec3::Ones(), 4);
+  auto pagesOf = [&](const std::vector<std::uint8_t> &b) {
+    return touchedWeightBytes(b, brickDims, 4, scan->dims, 27, 4);
+  };
+  ASSERT_EQ(filter.value()->partition().pointTypeCount(), 27);
+  const std::uint64_t pagesA = pagesOf(*planA->needed), pagesB = pagesOf(*planB->needed);
+  if (!resetPeak() || peakResident() == 0)
+    GTEST_SKIP() << "this system does not let a process reset and read its peak memory "
+                    "(/proc/self/clear_refs, VmHWM)";
+  constexpr std::uint64_t kSlack = 16u << 20; // the allocator's and the threads' own
+  returnFreedMemory();
+  const std::uint64_t start = residentMemoryBytes();
+  // The extension to b holds a beside it: room for a, and halfway between b's pages and those
+  // of a and b together, so that it must drop some of a's bricks.
+  std::vector<std::uint8_t> both = *planA->needed;
+  for (std::size_t i = 0; i < both.size(); ++i)
+    both[i] |= (*planB->needed)[i];
+  const std::uint64_t pagesBoth = pagesOf(both);
+  ASSERT_GT(pagesBoth, pagesB);
+  o.memoryBudgetBytes = start + buffers + pagesA + (pagesB + pagesBoth) / 2;
+  resetPeak();
+  auto a = Pipeline::convertOnDemand(scan.value(), spec, planA.value(), {20.0f}, o);
+  ASSERT_TRUE(a) << a.error().message;
+  EXPECT_EQ(a->coverage->evicted, 0u);
+  EXPECT_LE(peakResident(), o.memoryBudgetBytes + kSlack);
+  std::printf("a: peak %.1f MiB above the start, budget %.1f MiB; bricks %.1f MiB\n",
+              static_cast<double>(peakResident() - start) / 1048576.0,
+              static_cast<double>(o.memoryBudgetBytes - start) / 1048576.0,
+              static_cast<double>(a->coverage->residentBytes) / 1048576.0);
+  resetPeak();
+  auto b = Pipeline::convertOnDemand(scan.value(), spec, planB.value(), {45.0f}, o, {}, &a.value());
+  ASSERT_TRUE(b) << b.error().message;
+  EXPECT_GT(b->coverage->evicted, 0u);
+  EXPECT_TRUE(b->coverage->covers(45.0f));
+  EXPECT_LE(peakResident(), o.memoryBudgetBytes + kSlack);
+  std::printf("b beside a: peak %.1f MiB above the start, budget %.1f MiB; evicted %zu bricks\n",
+              static_cast<double>(peakResident() - start) / 1048576.0,
+              static_cast<double>(o.memoryBudgetBytes - start) / 1048576.0, b->coverage->evicted);
+  // No room beside what is held: refused, naming the budget.
+  Pipeline::Options none = o;
+  none.memoryBudgetBytes = residentMemoryBytes();
+  auto refused = Pipeline::convertOnDemand(scan.value(), spec, planA.value(), {20.0f}, none);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("memory budget"), std::string::npos)
+      << refused.error().message;
+  EXPECT_NE(refused.error().message.find("MiB"), std::string::npos);
+}
 
 TEST(IsoSpec, ParsesValueColourAndOpacity) {
   auto a = parseIsoSpec("-500:skin:0.3");
