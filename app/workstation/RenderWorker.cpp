@@ -496,11 +496,7 @@ QString RenderWorker::glDescription() const {
 }
 
 bool RenderWorker::softwareRendering() const {
-  const QString gl = glDescription();
-  static const char *const kSoftware[] = {"llvmpipe", "softpipe", "SwiftShader", "Software"};
-  return std::any_of(std::begin(kSoftware), std::end(kSoftware), [&](const char *name) {
-    return gl.contains(QLatin1String(name), Qt::CaseInsensitive);
-  });
+  return btv::isSoftwareRenderer(glDescription().toStdString());
 }
 
 bool RenderWorker::busy(int client) const {

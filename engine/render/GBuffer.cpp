@@ -8,6 +8,7 @@
 #include <atomic>
 
 #include <algorithm>
+#include <cctype>
 #include <limits>
 #include <string>
 
@@ -234,6 +235,16 @@ void readFrameTexture(unsigned texture, int width, int height, std::uint8_t *out
   readTopDown(width, height, GL_RGBA, GL_UNSIGNED_BYTE, 4, out);
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
   glDeleteFramebuffers(1, &fbo);
+}
+
+bool isSoftwareRenderer(std::string_view description) {
+  std::string lower(description);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  for (const char *name : {"llvmpipe", "softpipe", "swiftshader", "software"})
+    if (lower.find(name) != std::string::npos)
+      return true;
+  return false;
 }
 
 std::string currentContextDescription() {

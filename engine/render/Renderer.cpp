@@ -282,9 +282,31 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
 
   // Pack the stored bricks: brick after brick, storage voxels X fastest inside each, all types;
   // fp16 weights two to a 32-bit word, the first in the low half (unpackHalf2x16's x).
-  std::vector<std::vector<std::uint32_t>> chunks(chunkFill.size());
-  for (std::size_t c = 0; c < chunks.size(); ++c)
-    chunks[c].assign(std::max<std::uint64_t>((chunkFill[c] * types * elem + 3) / 4, 1), 0u);
+  // The weights are written straight into the buffers, mapped (on software GL that is the
+  // buffer's own memory: no staging copy of the whole active set beside it), or into a staging
+  // copy where the driver does not map.
+  GLuint *bufs[4] = {&g.gather, &g.geometry, &g.brickOffsets, &g.activeBricks};
+  for (GLuint *b : bufs)
+    if (*b == 0)
+      glGenBuffers(1, b);
+  if (g.weights[0] == 0)
+    glGenBuffers(kMaxWeightChunks, g.weights);
+  std::vector<std::uint32_t *> dst(chunkFill.size(), nullptr);
+  std::vector<std::vector<std::uint32_t>> staging(chunkFill.size());
+  for (std::size_t c = 0; c < dst.size(); ++c) {
+    const std::uint64_t words = std::max<std::uint64_t>((chunkFill[c] * types * elem + 3) / 4, 1);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights[c]);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(words * 4), nullptr,
+                 GL_STATIC_DRAW);
+    dst[c] = static_cast<std::uint32_t *>(
+        glMapBufferRange(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLsizeiptr>(words * 4),
+                         GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
+    if (dst[c] == nullptr) {
+      staging[c].assign(words, 0u);
+      dst[c] = staging[c].data();
+    }
+    dst[c][words - 1] = 0; // the padding after an odd count of fp16 weights
+  }
   const std::int64_t sbTotal = static_cast<std::int64_t>(sbCount);
 #pragma omp parallel for schedule(dynamic, 8)
   for (std::int64_t i = 0; i < sbTotal; ++i) {
@@ -294,7 +316,7 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
     const int bx = static_cast<int>(i % sb[0]), by = static_cast<int>((i / sb[0]) % sb[1]),
               bz = static_cast<int>(i / (static_cast<std::int64_t>(sb[0]) * sb[1]));
     const int ex = extent(bx, 0), ey = extent(by, 1), ez = extent(bz, 2);
-    std::uint32_t *words = chunks[off >> kChunkShift].data();
+    std::uint32_t *words = dst[off >> kChunkShift];
     std::size_t out = static_cast<std::size_t>(off & kChunkVoxelMask) * types;
     for (int z = 0; z < ez; ++z)
       for (int y = 0; y < ey; ++y)
@@ -325,18 +347,19 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
   g.brickHi = std::move(ranges.hi);
   g.brickKeep = std::move(keep);
   g.brickCull = opt.brickCull;
-  GLuint *bufs[4] = {&g.gather, &g.geometry, &g.brickOffsets, &g.activeBricks};
-  for (GLuint *b : bufs)
-    if (*b == 0)
-      glGenBuffers(1, b);
-  if (g.weights[0] == 0)
-    glGenBuffers(kMaxWeightChunks, g.weights);
-  for (std::size_t c = 0; c < chunks.size(); ++c) {
+  for (std::size_t c = 0; c < dst.size(); ++c) {
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights[c]);
-    glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(chunks[c].size() * 4),
-                 chunks[c].data(), GL_STATIC_DRAW);
+    if (staging[c].empty()) {
+      if (glUnmapBuffer(GL_SHADER_STORAGE_BUFFER) == GL_FALSE)
+        return makeError("render: the weights' buffer was lost while it was written (the "
+                         "display changed mode); upload again");
+    } else {
+      glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0,
+                      static_cast<GLsizeiptr>(staging[c].size() * 4), staging[c].data());
+    }
   }
-  for (std::size_t c = chunks.size(); c < static_cast<std::size_t>(kMaxWeightChunks); ++c) {
+  staging.clear();
+  for (std::size_t c = dst.size(); c < static_cast<std::size_t>(kMaxWeightChunks); ++c) {
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights[c]); // unused: a word, so every binding
     glBufferData(GL_SHADER_STORAGE_BUFFER, 4, nullptr, GL_STATIC_DRAW); // has a buffer
   }

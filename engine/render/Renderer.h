@@ -24,6 +24,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace btv {
@@ -102,6 +103,9 @@ void readFrameTexture(unsigned texture, int width, int height, std::uint8_t *out
 /// "OpenGL 4.5 (Core Profile) Mesa 22.3.6, llvmpipe (…)": GL_VERSION and GL_RENDERER of the
 /// current context.
 std::string currentContextDescription();
+/// Whether a context description (currentContextDescription) names a software renderer (Mesa
+/// llvmpipe or softpipe, SwiftShader): its GPU buffers are then this process's memory.
+bool isSoftwareRenderer(std::string_view description);
 
 /// How many images the renderers have read back from the GPU so far (the interactive path
 /// reads none).
