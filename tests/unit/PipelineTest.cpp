@@ -134,6 +134,11 @@ TEST(Pipeline, OnDemandStaysWithinTheMemoryBudget) {
   };
   ASSERT_EQ(filter.value()->partition().pointTypeCount(), 27);
   const std::uint64_t pagesA = pagesOf(*planA->needed), pagesB = pagesOf(*planB->needed);
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "under AddressSanitizer freed memory stays in its quarantine and the shadow "
+                  "memory grows with every allocation: the process's resident size does not "
+                  "measure what the conversion holds (the Release build runs this test)";
+#endif
   if (!resetPeak() || peakResident() == 0)
     GTEST_SKIP() << "this system does not let a process reset and read its peak memory "
                     "(/proc/self/clear_refs, VmHWM)";
