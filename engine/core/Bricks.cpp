@@ -92,7 +92,7 @@ BTVolume::Pruning pruneBackground(const BrickRanges &r, float background, float 
 
 void boxMinMax(const float *values, const IVec3 &dims, const std::array<AxisWindows, 3> &windows,
                std::vector<float> *lo, std::vector<float> &hi) {
-  const auto &[wx, wy, wz] = windows;
+  const AxisWindows &wx = windows[0], &wy = windows[1], &wz = windows[2];
   const std::size_t nx = wx.size(), ny = wy.size(), nz = wz.size();
   const std::size_t outCount = nx * ny * nz;
   if (lo != nullptr)

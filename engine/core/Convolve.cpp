@@ -42,6 +42,9 @@ struct Stencil {
 /// 1e-16), the smallest significant weights above 1e-7, so the bound sits in the gap.
 constexpr float kNegligibleTap = 1e-10f;
 
+/// Output slices convolved from one padded copy of the slices they read.
+constexpr int kSlab = 32;
+
 /// With `dropNegligible`, taps below kNegligibleTap of the largest weight are left out.
 Stencil buildStencil(const BTVolume &filter, bool dropNegligible = false) {
   float largest = 0.0f;
@@ -390,8 +393,10 @@ std::uint64_t availableMemoryBytes() {
 std::uint64_t convolutionBufferBytes(const IVec3 &scanDims, const BTVolume &filter) {
   const std::uint64_t types = filter.partition().pointTypeCount();
   const IVec3 pad = filter.dims() + IVec3::Constant(2);
-  const std::uint64_t padded = static_cast<std::uint64_t>(scanDims[0] + 2 * pad[0]) *
-                               (scanDims[1] + 2 * pad[1]) * (scanDims[2] + 2 * pad[2]);
+  // The padded copy of one slab's slices (convolve).
+  const std::uint64_t padded =
+      static_cast<std::uint64_t>(scanDims[0] + 2 * pad[0]) * (scanDims[1] + 2 * pad[1]) *
+      static_cast<std::uint64_t>(std::min(kSlab + 2 * pad[2], scanDims[2] + 2 * pad[2]));
   const std::uint64_t workers = static_cast<std::uint64_t>(omp_get_max_threads()) * types *
                                 static_cast<std::uint64_t>(scanDims[0]) * sizeof(float);
   return padded * sizeof(float) + workers;
@@ -445,19 +450,17 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
   const Partition &part = filter.partition();
   const int types = part.pointTypeCount();
 
-  // Padded input: Ã[v - d] for v ∈ [0, n-1], d ∈ [dMin, dMax].
+  // Padded input: Ã[v - d] for v ∈ [0, n-1], d ∈ [dMin, dMax]. Output slice z reads the padded
+  // slices [z, z + span]; the output is computed in slabs of kSlab slices, each from a padded
+  // copy of just the slices it reads, so the copy takes a few dozen slices, not the whole scan.
   const IVec3 lo = -st.dMax;                      // lowest index reached
   const IVec3 hi = (n - IVec3::Ones()) - st.dMin; // highest index reached
   const IVec3 pn = hi - lo + IVec3::Ones();
-  // Every sample is written below: fresh pages from the system, not zeroed first.
-  std::vector<float, ZeroedAllocator<float>> padded(static_cast<std::size_t>(pn[0]) * pn[1] *
-                                                    pn[2]);
-#pragma omp parallel for collapse(2) schedule(static)
-  for (int z = 0; z < pn[2]; ++z)
-    for (int y = 0; y < pn[1]; ++y)
-      for (int x = 0; x < pn[0]; ++x)
-        padded[(static_cast<std::size_t>(z) * pn[1] + y) * pn[0] + x] =
-            paddedSample(scan, IVec3(x, y, z) + lo, options.padding);
+  const int span = st.dMax[2] - st.dMin[2];
+  const std::size_t slicePoints = static_cast<std::size_t>(pn[0]) * pn[1];
+  // Every sample of a slab is written before it is read: fresh pages, not zeroed first.
+  std::vector<float, ZeroedAllocator<float>> padded(
+      slicePoints * static_cast<std::size_t>(std::min(kSlab + span, pn[2])));
 
   BTVolume out(part.kind(), n - IVec3::Ones(), IVec3::Zero(), filter.continuity(),
                options.precision);
@@ -470,89 +473,103 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
   std::atomic<bool> cancelled{false};
   std::mutex progressMutex;
   const int nx = n[0];
+  for (int z0 = 0; z0 < n[2] && !cancelled.load(); z0 += kSlab) {
+    const int z1 = std::min(n[2], z0 + kSlab);
+    // The padded slices [z0, z1 + span) this slab reads.
+    const int slices = std::min(z1 + span, pn[2]) - z0;
+#pragma omp parallel for collapse(2) schedule(static)
+    for (int s = 0; s < slices; ++s)
+      for (int y = 0; y < pn[1]; ++y) {
+        float *row = padded.data() + static_cast<std::size_t>(s) * slicePoints +
+                     static_cast<std::size_t>(y) * pn[0];
+        for (int x = 0; x < pn[0]; ++x)
+          row[x] = paddedSample(scan, IVec3(x, y, z0 + s) + lo, options.padding);
+      }
 #pragma omp parallel
-  {
-    std::vector<float> acc(static_cast<std::size_t>(types) * nx);
-    std::vector<std::pair<int, int>> segments;
+    {
+      std::vector<float> acc(static_cast<std::size_t>(types) * nx);
+      std::vector<std::pair<int, int>> segments;
 #pragma omp for schedule(dynamic, 4)
-    for (int row = 0; row < rowCount; ++row) {
-      if (cancelled.load(std::memory_order_relaxed))
-        continue;
-      const int y = row % n[1];
-      const int z = row / n[1];
-      // The runs [x0, x1) of storage voxels this row needs: all of it, or (on demand) those of
-      // the selected bricks, each with its +1 layer.
-      segments.clear();
-      if (!options.bricks) {
-        segments.emplace_back(0, nx);
-      } else {
-        brickRowSegments(*options.bricks, brickDims, B, nx, y, z, segments);
-      }
-      const std::size_t base = out.slot(IVec3(0, y, z), 0);
-      // Writes the run [x0, x1) from the accumulators, which hold the points from `from` on.
-      const auto write = [&](int x0, int x1, int from) {
-        const int len = x1 - x0;
-        const float *a = acc.data() + (x0 - from);
-        if (options.precision == Precision::Float32) {
-          float *dst = out.weights32().data() + base + static_cast<std::size_t>(x0) * types;
-          for (int x = 0; x < len; ++x)
-            for (int u = 0; u < types; ++u)
-              dst[static_cast<std::size_t>(x) * types + u] =
-                  a[static_cast<std::size_t>(u) * nx + x];
+      for (int row = z0 * n[1]; row < z1 * n[1]; ++row) {
+        if (cancelled.load(std::memory_order_relaxed))
+          continue;
+        const int y = row % n[1];
+        const int z = row / n[1];
+        // The runs [x0, x1) of storage voxels this row needs: all of it, or (on demand) those of
+        // the selected bricks, each with its +1 layer.
+        segments.clear();
+        if (!options.bricks) {
+          segments.emplace_back(0, nx);
         } else {
-          std::uint16_t *dst = out.weights16().data() + base + static_cast<std::size_t>(x0) * types;
-          for (int x = 0; x < len; ++x)
-            for (int u = 0; u < types; ++u)
-              dst[static_cast<std::size_t>(x) * types + u] =
-                  floatToHalf(a[static_cast<std::size_t>(u) * nx + x]);
+          brickRowSegments(*options.bricks, brickDims, B, nx, y, z, segments);
         }
-      };
-      if (blocked) {
-        // Runs closer than kBridge points are computed as one range, gap included, so that the
-        // kernel runs whole blocks of 32 even over the runs of 3 that bricks of 2³ give; only
-        // the runs are written (the gaps' bricks stay unconverted, their memory untouched).
-        constexpr int kBridge = 32;
-        for (std::size_t i = 0; i < segments.size();) {
-          std::size_t j = i + 1;
-          while (j < segments.size() && segments[j].first - segments[j - 1].second < kBridge)
-            ++j;
-          const int c0 = segments[i].first, c1 = segments[j - 1].second;
-          // The output's own position in the padded scan, at c0.
-          const float *origin =
-              padded.data() +
-              (static_cast<std::size_t>(z - lo[2]) * pn[1] + static_cast<std::size_t>(y - lo[1])) *
-                  pn[0] +
-              static_cast<std::size_t>(c0 - lo[0]);
-          for (int u = 0; u < types; ++u) {
-            const FlatStencil &f = flat[static_cast<std::size_t>(u)];
-            stencilRow(acc.data() + static_cast<std::size_t>(u) * nx, origin, f.offset.data(),
-                       f.weight.data(), static_cast<int>(f.weight.size()), c1 - c0);
+        const std::size_t base = out.slot(IVec3(0, y, z), 0);
+        // Writes the run [x0, x1) from the accumulators, which hold the points from `from` on.
+        const auto write = [&](int x0, int x1, int from) {
+          const int len = x1 - x0;
+          const float *a = acc.data() + (x0 - from);
+          if (options.precision == Precision::Float32) {
+            float *dst = out.weights32().data() + base + static_cast<std::size_t>(x0) * types;
+            for (int x = 0; x < len; ++x)
+              for (int u = 0; u < types; ++u)
+                dst[static_cast<std::size_t>(x) * types + u] =
+                    a[static_cast<std::size_t>(u) * nx + x];
+          } else {
+            std::uint16_t *dst =
+                out.weights16().data() + base + static_cast<std::size_t>(x0) * types;
+            for (int x = 0; x < len; ++x)
+              for (int u = 0; u < types; ++u)
+                dst[static_cast<std::size_t>(x) * types + u] =
+                    floatToHalf(a[static_cast<std::size_t>(u) * nx + x]);
           }
-          for (; i < j; ++i)
-            write(segments[i].first, segments[i].second, c0);
-        }
-      } else {
-        for (const auto &[x0, x1] : segments) {
-          std::fill(acc.begin(), acc.end(), 0.0f);
-          for (int u = 0; u < types; ++u) {
-            float *a = acc.data() + static_cast<std::size_t>(u) * nx;
-            for (const TapRow &tr : st.rows[u]) {
-              const int py = y - tr.dy - lo[1];
-              const int pz = z - tr.dz - lo[2];
-              const float *in =
-                  padded.data() + (static_cast<std::size_t>(pz) * pn[1] + py) * pn[0] + x0;
-              accumulateRow(a, in, tr.taps, lo[0], x1 - x0);
+        };
+        if (blocked) {
+          // Runs closer than kBridge points are computed as one range, gap included, so that the
+          // kernel runs whole blocks of 32 even over the runs of 3 that bricks of 2³ give; only
+          // the runs are written (the gaps' bricks stay unconverted, their memory untouched).
+          constexpr int kBridge = 32;
+          for (std::size_t i = 0; i < segments.size();) {
+            std::size_t j = i + 1;
+            while (j < segments.size() && segments[j].first - segments[j - 1].second < kBridge)
+              ++j;
+            const int c0 = segments[i].first, c1 = segments[j - 1].second;
+            // The output's own position in the padded scan, at c0.
+            const float *origin = padded.data() +
+                                  (static_cast<std::size_t>(z - lo[2] - z0) * pn[1] +
+                                   static_cast<std::size_t>(y - lo[1])) *
+                                      pn[0] +
+                                  static_cast<std::size_t>(c0 - lo[0]);
+            for (int u = 0; u < types; ++u) {
+              const FlatStencil &f = flat[static_cast<std::size_t>(u)];
+              stencilRow(acc.data() + static_cast<std::size_t>(u) * nx, origin, f.offset.data(),
+                         f.weight.data(), static_cast<int>(f.weight.size()), c1 - c0);
             }
+            for (; i < j; ++i)
+              write(segments[i].first, segments[i].second, c0);
           }
-          write(x0, x1, x0);
+        } else {
+          for (const auto &[x0, x1] : segments) {
+            std::fill(acc.begin(), acc.end(), 0.0f);
+            for (int u = 0; u < types; ++u) {
+              float *a = acc.data() + static_cast<std::size_t>(u) * nx;
+              for (const TapRow &tr : st.rows[u]) {
+                const int py = y - tr.dy - lo[1];
+                const int pz = z - tr.dz - lo[2] - z0;
+                const float *in =
+                    padded.data() + (static_cast<std::size_t>(pz) * pn[1] + py) * pn[0] + x0;
+                accumulateRow(a, in, tr.taps, lo[0], x1 - x0);
+              }
+            }
+            write(x0, x1, x0);
+          }
         }
-      }
-      const int d = done.fetch_add(1, std::memory_order_relaxed) + 1;
-      if (progress.cancelled())
-        cancelled.store(true, std::memory_order_relaxed);
-      if (progress.onProgress && (d % 64 == 0 || d == rowCount)) {
-        std::lock_guard lock(progressMutex);
-        progress.report(static_cast<double>(d) / rowCount);
+        const int d = done.fetch_add(1, std::memory_order_relaxed) + 1;
+        if (progress.cancelled())
+          cancelled.store(true, std::memory_order_relaxed);
+        if (progress.onProgress && (d % 64 == 0 || d == rowCount)) {
+          std::lock_guard lock(progressMutex);
+          progress.report(static_cast<double>(d) / rowCount);
+        }
       }
     }
   }
