@@ -55,7 +55,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   // holds now and three quarters of the free memory while it converts on demand.
   if (const std::uint64_t avail = btv::availableMemoryBytes(); avail > 0) {
     m_session.volumes().setBudget(std::min<std::uint64_t>(avail / 6, 2ull << 30));
-    m_memoryBudget = btv::residentMemoryBytes() + avail / 4 * 3;
+    m_memoryBudget = btv::Pipeline::memoryBudget();
   }
   setAcceptDrops(true);
   // One render thread and context for every view: a volume shown in two views is uploaded once.

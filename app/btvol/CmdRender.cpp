@@ -281,11 +281,9 @@ void addRender(CLI::App &app, Action &action) {
           }
           // The process holds at most what it holds now and three quarters of the free memory,
           // as in the workstation; on software GL the upload that follows lands in it too.
-          if (const std::uint64_t free = availableMemoryBytes(); free > 0) {
-            const std::uint64_t upload =
-                isSoftwareRenderer(currentContextDescription()) ? plan->gpuBytes : 0;
-            po.memoryBudgetBytes =
-                residentMemoryBytes() + free / 4 * 3 - std::min(upload, free / 2);
+          po.memoryBudgetBytes = Pipeline::memoryBudget(
+              isSoftwareRenderer(currentContextDescription()) ? plan->gpuBytes : 0);
+          if (po.memoryBudgetBytes > 0) {
             if (o->stats)
               std::printf("memory budget: %.0f MiB\n",
                           static_cast<double>(po.memoryBudgetBytes) / 1048576.0);

@@ -241,6 +241,13 @@ Result<BTVolume> Pipeline::convertFor(const ScalarVolume &scan, const FilterSpec
   return convertOnDemand(scan, spec, plan.value(), isovalues, options, progress);
 }
 
+std::uint64_t Pipeline::memoryBudget(std::uint64_t softwareUpload) {
+  const std::uint64_t free = availableMemoryBytes();
+  if (free == 0)
+    return 0;
+  return residentMemoryBytes() + free / 4 * 3 - std::min(softwareUpload, free / 2);
+}
+
 std::string Pipeline::cacheKey(const std::string &sourceId, const FilterSpec &spec) {
   return sourceId + "|" + spec.id();
 }

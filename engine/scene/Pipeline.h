@@ -122,6 +122,12 @@ struct Pipeline {
                                      const std::vector<float> &isovalues, const Options &options,
                                      const ProgressSink &progress = {}, int brickSize = 4);
 
+  /// The memory budget the workstation, its batch mode and `btvol render` convert on demand
+  /// within (Options::memoryBudgetBytes): what the process holds now and three quarters of the
+  /// memory free now; less `softwareUpload`, the upload that follows on software OpenGL (at most
+  /// half the free memory). 0 when the free memory is unknown.
+  static std::uint64_t memoryBudget(std::uint64_t softwareUpload = 0);
+
   /// The key of `spec`'s conversion of the source `sourceId` (a path plus series or raw
   /// description), for caches.
   static std::string cacheKey(const std::string &sourceId, const FilterSpec &spec);
