@@ -279,6 +279,17 @@ void addRender(CLI::App &app, Action &action) {
                         plan->neededCount, plan->total, plan->boundSeconds * 1000.0);
             std::fflush(stdout);
           }
+          // Even the active set cannot fit: say so before any convolution, with the numbers.
+          if (!plan->fitsGpu)
+            return fail(
+                "render " + input + ": the bricks the isosurfaces need (" +
+                std::to_string(plan->neededCount) + " of " + std::to_string(plan->total) +
+                ", bricks of " + std::to_string(plan->brickSize) + "³) take about " +
+                std::to_string(plan->gpuBytes >> 20) + " MiB on the GPU, which holds " +
+                std::to_string(weightCapacityBytes() >> 20) + " MiB; " +
+                (plan->brickSize > 2 ? "--brick-size 2, " : "") +
+                "a coarser --partition (face-divided, freudenthal) or fewer --iso values need "
+                "less");
           // The process holds at most what it holds now and three quarters of the free memory,
           // as in the workstation; on software GL the upload that follows lands in it too.
           po.memoryBudgetBytes = Pipeline::memoryBudget(

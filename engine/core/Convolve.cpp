@@ -316,6 +316,35 @@ BrickRanges convolutionBounds(const ScalarVolume &scan, const BTVolume &filter, 
   std::vector<float> coreLo, coreHi, tailMag;
   boxMinMax(scan.data.data(), n, core, &coreLo, coreHi);
   boxMinMax(bmag.data(), blocks, wide, nullptr, tailMag);
+  // Point types whose sums agree to 1e-9 of the largest bound alike: one box of their sums
+  // each, taken at its corners, so the bound is the per-type one or wider by that much. The
+  // face-centred partition's 111 types fall into a few groups by the filter's symmetry.
+  struct TypeGroup {
+    double pLo, pHi, nLo, nHi, t;
+  };
+  std::vector<TypeGroup> groups;
+  {
+    double scale = 0.0;
+    for (int u = 0; u < types; ++u)
+      scale = std::max({scale, pos[static_cast<std::size_t>(u)], neg[static_cast<std::size_t>(u)]});
+    const double tol = 1e-9 * scale;
+    for (int u = 0; u < types; ++u) {
+      const auto q = static_cast<std::size_t>(u);
+      auto g = std::find_if(groups.begin(), groups.end(), [&](const TypeGroup &h) {
+        return pos[q] >= h.pLo - tol && pos[q] <= h.pHi + tol && neg[q] >= h.nLo - tol &&
+               neg[q] <= h.nHi + tol;
+      });
+      if (g == groups.end()) {
+        groups.push_back({pos[q], pos[q], neg[q], neg[q], tail[q]});
+        continue;
+      }
+      g->pLo = std::min(g->pLo, pos[q]);
+      g->pHi = std::max(g->pHi, pos[q]);
+      g->nLo = std::min(g->nLo, neg[q]);
+      g->nHi = std::max(g->nHi, neg[q]);
+      g->t = std::max(g->t, tail[q]);
+    }
+  }
   const std::size_t count = static_cast<std::size_t>(r.brickDims.prod());
   r.lo.resize(count);
   r.hi.resize(count);
@@ -336,11 +365,13 @@ BrickRanges convolutionBounds(const ScalarVolume &scan, const BTVolume &filter, 
         mag = std::max(mag, std::abs(pad));
     }
     double wlo = std::numeric_limits<double>::infinity(), whi = -wlo;
-    for (int u = 0; u < types; ++u) {
-      const auto q = static_cast<std::size_t>(u);
-      const double t = tail[q] * mag;
-      wlo = std::min(wlo, pos[q] * lo - neg[q] * hi - t);
-      whi = std::max(whi, pos[q] * hi - neg[q] * lo + t);
+    for (const TypeGroup &g : groups) {
+      // The extremes of P·lo − N·hi − T·mag and P·hi − N·lo + T·mag over the group's box.
+      const double t = g.t * mag;
+      wlo =
+          std::min(wlo, (lo >= 0.0f ? g.pLo : g.pHi) * lo - (hi >= 0.0f ? g.nHi : g.nLo) * hi - t);
+      whi =
+          std::max(whi, (hi >= 0.0f ? g.pHi : g.pLo) * hi - (lo >= 0.0f ? g.nLo : g.nHi) * lo + t);
     }
     // fp16 storage rounds to 11 significant bits, and fp32 sums round too.
     const double slack = std::max(std::abs(wlo), std::abs(whi)) / 1024.0 + 1e-6;
