@@ -87,18 +87,29 @@ Result<OnDemandPlan> Pipeline::planOnDemand(const ScalarVolume &scan, const Filt
       static_cast<double>(weightBytes(scan.dims, *filter.value(), plan.precision)) /
       static_cast<double>(std::max<std::size_t>(scan.sampleCount(), 1));
   const auto t0 = std::chrono::steady_clock::now();
-  for (int b : brickSize > 0 ? std::vector<int>{brickSize} : std::vector<int>{4, 2}) {
+  auto planFor = [&](int b) {
     const BrickRanges bound = convolutionBounds(scan, *filter.value(), b, options.padding);
+    OnDemandPlan p = plan;
     auto needed = std::make_shared<std::vector<std::uint8_t>>(bricksFor(bound, isovalues));
-    plan.brickSize = b;
-    plan.total = bound.count();
-    plan.neededCount = static_cast<std::size_t>(std::count(needed->begin(), needed->end(), 1));
-    plan.needed = std::move(needed);
-    plan.gpuBytes = static_cast<std::uint64_t>(static_cast<double>(plan.neededCount) * b * b * b *
-                                               1.25 * perVoxel);
-    plan.fitsGpu = gpuBytes == 0 || plan.gpuBytes <= gpuBytes;
+    p.brickSize = b;
+    p.total = bound.count();
+    p.neededCount = static_cast<std::size_t>(std::count(needed->begin(), needed->end(), 1));
+    p.needed = std::move(needed);
+    p.gpuBytes = static_cast<std::uint64_t>(static_cast<double>(p.neededCount) * b * b * b * 1.25 *
+                                            perVoxel);
+    p.fitsGpu = gpuBytes == 0 || p.gpuBytes <= gpuBytes;
+    return p;
+  };
+  if (brickSize > 0 || gpuBytes == 0) {
+    plan = planFor(brickSize > 0 ? brickSize : 4);
+  } else {
+    // 4³ where it fits, else 2³. A 2³ brick is needed only where its 4³ parent is (the parent
+    // reads every sample the child does), so when 2³ does not fit, 4³ does not either: 2³ is
+    // bounded first, and 4³ only when 2³ fits.
+    plan = planFor(2);
     if (plan.fitsGpu)
-      break;
+      if (OnDemandPlan coarse = planFor(4); coarse.fitsGpu)
+        plan = std::move(coarse);
   }
   plan.boundSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return plan;
