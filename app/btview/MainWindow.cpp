@@ -51,12 +51,9 @@ const char *const kLanguages[] = {"en", "de", "fr"};
 MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   setObjectName(QStringLiteral("MainWindow"));
   // Converted volumes of the current scan stay cached within a sixth of the free memory (at most
-  // 2 GiB); opening another scan drops the previous one's. The process holds at most what it
-  // holds now and three quarters of the free memory while it converts on demand.
-  if (const std::uint64_t avail = btv::availableMemoryBytes(); avail > 0) {
+  // 2 GiB); opening another scan drops the previous one's.
+  if (const std::uint64_t avail = btv::availableMemoryBytes(); avail > 0)
     m_session.volumes().setBudget(std::min<std::uint64_t>(avail / 6, 2ull << 30));
-    m_memoryBudget = btv::Pipeline::memoryBudget();
-  }
   setAcceptDrops(true);
   // One render thread and context for every view: a volume shown in two views is uploaded once.
   m_renderer = new RenderWorker(this);

@@ -89,7 +89,8 @@ public:
   /// converted again when an isovalue needs them.
   void setBrickBudget(std::uint64_t bytes) { m_brickBudget = bytes; }
   [[nodiscard]] std::uint64_t brickBudget() const { return m_brickBudget; }
-  /// The most memory the process may hold while it converts on demand (0: no limit).
+  /// The most memory the process may hold while it converts on demand (0: what the process
+  /// holds and three quarters of the free memory when a conversion is asked for).
   void setMemoryBudget(std::uint64_t bytes) { m_memoryBudget = bytes; }
   [[nodiscard]] std::uint64_t memoryBudget() const { return m_memoryBudget; }
   /// The weight bytes conversions are planned for: the budget, within what the driver allows.
@@ -219,9 +220,11 @@ private:
   std::array<bool, 4> m_restored{};
   RenderWorker *m_renderer = nullptr; ///< renders every view (created before them)
   std::uint64_t m_gpuBudget = 0;
-  std::uint64_t m_brickBudget = 0;  ///< converted bricks per on-demand volume (setBrickBudget)
-  std::uint64_t m_memoryBudget = 0; ///< the process's memory while converting (setMemoryBudget)
-  bool m_previewAdopted = false;    ///< the running new scan's preview is on screen
+  std::uint64_t m_brickBudget = 0; ///< converted bricks per on-demand volume (setBrickBudget)
+  /// The process's memory while converting (setMemoryBudget); 0: btv::Pipeline::memoryBudget()
+  /// when each conversion is asked for.
+  std::uint64_t m_memoryBudget = 0;
+  bool m_previewAdopted = false; ///< the running new scan's preview is on screen
   int m_progressDelayMs = 500;
   QGridLayout *m_grid = nullptr;
   ControlPanel *m_panel = nullptr;

@@ -141,7 +141,9 @@ void MainWindow::onDicomScanned() {
 }
 
 ConversionBudgets MainWindow::budgets() const {
-  return ConversionBudgets{gpuPlanningBytes(), m_brickBudget, m_memoryBudget,
+  // The memory budget from the memory free now (unless set), as batch mode and btvol plan.
+  return ConversionBudgets{gpuPlanningBytes(), m_brickBudget,
+                           m_memoryBudget > 0 ? m_memoryBudget : btv::Pipeline::memoryBudget(),
                            m_renderer->softwareRendering()};
 }
 

@@ -354,10 +354,12 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
     options.source = path;
     options.brickBudgetBytes = request.brickBudgetBytes;
     if (auto od = onDemand.find(c.id()); od != onDemand.end() && request.memoryBudgetBytes > 0) {
-      // On software OpenGL the upload that follows lands in this process's memory too.
-      const std::uint64_t upload = request.gpuInProcessMemory ? od->second.gpuBytes : 0;
-      options.memoryBudgetBytes =
-          request.memoryBudgetBytes > upload ? request.memoryBudgetBytes - upload : 1;
+      // On software OpenGL the upload that follows lands in this process's memory too (at most
+      // half the budget, as Pipeline::memoryBudget counts it).
+      const std::uint64_t upload =
+          request.gpuInProcessMemory ? std::min(od->second.gpuBytes, request.memoryBudgetBytes / 2)
+                                     : 0;
+      options.memoryBudgetBytes = request.memoryBudgetBytes - upload;
     }
     QElapsedTimer clock;
     clock.start();

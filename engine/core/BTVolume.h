@@ -38,6 +38,11 @@ namespace btv {
 
 enum class Precision : int { Float32 = 0, Float16 = 1 };
 
+/// Asks the system to back [p, p + bytes) with ordinary pages, not transparent huge pages: a
+/// huge page would make one written weight take 2 MiB of an on-demand volume's memory, beyond
+/// what its budget counts (touchedWeightBytes). Nothing for small blocks or other systems.
+void adviseOrdinaryPages(void *p, std::size_t bytes) noexcept;
+
 /// @brief Allocates zeroed memory from the system (calloc) and leaves new elements as they are:
 /// large blocks come as fresh pages, which use no memory until written. Only for trivial types
 /// grown from empty (resize on an empty vector yields zeros).
@@ -49,6 +54,7 @@ template <typename T> struct ZeroedAllocator {
     void *p = std::calloc(n, sizeof(T));
     if (p == nullptr)
       throw std::bad_alloc();
+    adviseOrdinaryPages(p, n * sizeof(T));
     return static_cast<T *>(p);
   }
   void deallocate(T *p, std::size_t) noexcept { std::free(p); }

@@ -4,6 +4,8 @@
 #include <cassert>
 #include <limits>
 
+#include <unistd.h>
+
 namespace btv {
 
 BrickRanges brickRanges(const BTVolume &v, int brickSize,
@@ -202,10 +204,19 @@ void brickRowSegments(const std::vector<std::uint8_t> &bricks, const IVec3 &bric
     segments.resize(m + 1);
 }
 
+std::uint64_t pageBytes() {
+  static const std::uint64_t bytes = [] {
+    const long page = sysconf(_SC_PAGESIZE);
+    return page > 0 ? static_cast<std::uint64_t>(page) : std::uint64_t{4096};
+  }();
+  return bytes;
+}
+
 std::uint64_t touchedWeightBytes(const std::vector<std::uint8_t> &bricks, const IVec3 &brickDims,
                                  int B, const IVec3 &storageDims, int types, int elementBytes) {
   const IVec3 &sd = storageDims;
   const std::uint64_t voxelBytes = static_cast<std::uint64_t>(types) * elementBytes;
+  const std::uint64_t pageSize = pageBytes();
   // Per storage slice: its pages, and its first and last, to count once a page that the last
   // row of one slice shares with the first row of the next. Rows ascend in memory, so within a
   // slice a page is shared only with the one counted just before.
@@ -225,8 +236,8 @@ std::uint64_t touchedWeightBytes(const std::vector<std::uint8_t> &bricks, const 
         const std::uint64_t row =
             ((static_cast<std::uint64_t>(z) * sd[1] + y) * sd[0]) * voxelBytes;
         for (const auto &[x0, x1] : segments) {
-          auto p0 = static_cast<std::int64_t>((row + x0 * voxelBytes) / kPageBytes);
-          const auto p1 = static_cast<std::int64_t>((row + x1 * voxelBytes - 1) / kPageBytes);
+          auto p0 = static_cast<std::int64_t>((row + x0 * voxelBytes) / pageSize);
+          const auto p1 = static_cast<std::int64_t>((row + x1 * voxelBytes - 1) / pageSize);
           if (p0 <= out.last)
             p0 = out.last + 1;
           if (p0 > p1)
@@ -247,7 +258,7 @@ std::uint64_t touchedWeightBytes(const std::vector<std::uint8_t> &bricks, const 
     pages += s.pages - (s.first == last ? 1 : 0);
     last = s.last;
   }
-  return pages * kPageBytes;
+  return pages * pageSize;
 }
 
 } // namespace btv

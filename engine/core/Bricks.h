@@ -80,13 +80,15 @@ void boxMinMax(const float *values, const IVec3 &dims, const std::array<AxisWind
 void brickRowSegments(const std::vector<std::uint8_t> &bricks, const IVec3 &brickDims, int B,
                       int nx, int y, int z, std::vector<std::pair<int, int>> &segments);
 
+/// The system's page size in bytes (4096 where it does not say).
+std::uint64_t pageBytes();
 /// The memory the weights of the selected voxel bricks (`bricks`, as for brickRowSegments)
 /// take in a volume's storage of `storageDims` storage voxels of `types` weights of
-/// `elementBytes` each: whole pages of kPageBytes, as the system hands them out, since an
+/// `elementBytes` each: whole pages (pageBytes(); the weights ask for no huge pages,
+/// adviseOrdinaryPages), as the system hands them out, since an
 /// on-demand volume's other weights are never written and take none. Bricks whose rows meet
 /// in a page share it; a storage row of 2³ bricks is often a page or two, so this can be a few
 /// times the selected bricks' own share of the weights.
-inline constexpr std::uint64_t kPageBytes = 4096;
 std::uint64_t touchedWeightBytes(const std::vector<std::uint8_t> &bricks, const IVec3 &brickDims,
                                  int B, const IVec3 &storageDims, int types, int elementBytes);
 

@@ -291,21 +291,47 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
       glGenBuffers(1, b);
   if (g.weights[0] == 0)
     glGenBuffers(kMaxWeightChunks, g.weights);
+  // From here until the weights are in, the renderer holds no drawable volume: a failure
+  // leaves it empty (cull and render refuse), not half the new volume's state.
+  g.tetTotal = 0;
   std::vector<std::uint32_t *> dst(chunkFill.size(), nullptr);
   std::vector<std::vector<std::uint32_t>> staging(chunkFill.size());
-  for (std::size_t c = 0; c < dst.size(); ++c) {
-    const std::uint64_t words = std::max<std::uint64_t>((chunkFill[c] * types * elem + 3) / 4, 1);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights[c]);
-    glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(words * 4), nullptr,
-                 GL_STATIC_DRAW);
-    dst[c] = static_cast<std::uint32_t *>(
-        glMapBufferRange(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLsizeiptr>(words * 4),
-                         GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
-    if (dst[c] == nullptr) {
-      staging[c].assign(words, 0u);
-      dst[c] = staging[c].data();
+  // Unmaps every mapped chunk and sends the staged ones; false when a mapping was lost.
+  auto finish = [&](bool send) {
+    bool kept = true;
+    for (std::size_t c = 0; c < dst.size(); ++c) {
+      if (dst[c] == nullptr)
+        continue;
+      glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights[c]);
+      if (staging[c].empty())
+        kept = glUnmapBuffer(GL_SHADER_STORAGE_BUFFER) == GL_TRUE && kept;
+      else if (send)
+        glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLsizeiptr>(staging[c].size() * 4),
+                        staging[c].data());
     }
-    dst[c][words - 1] = 0; // the padding after an odd count of fp16 weights
+    staging.clear();
+    return kept;
+  };
+  try {
+    for (std::size_t c = 0; c < dst.size(); ++c) {
+      const std::uint64_t words = std::max<std::uint64_t>((chunkFill[c] * types * elem + 3) / 4, 1);
+      glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights[c]);
+      glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(words * 4), nullptr,
+                   GL_STATIC_DRAW);
+      dst[c] = static_cast<std::uint32_t *>(
+          glMapBufferRange(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLsizeiptr>(words * 4),
+                           GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
+      if (dst[c] == nullptr) {
+        while (glGetError() != GL_NO_ERROR) {
+        } // the failed mapping's error: the staging copy below stands in
+        staging[c].assign(words, 0u);
+        dst[c] = staging[c].data();
+      }
+      dst[c][words - 1] = 0; // the padding after an odd count of fp16 weights
+    }
+  } catch (const std::bad_alloc &) {
+    finish(false);
+    return makeError("render: no memory for the staging copy of the weights (" + mib(need) + ")");
   }
   const std::int64_t sbTotal = static_cast<std::int64_t>(sbCount);
 #pragma omp parallel for schedule(dynamic, 8)
@@ -331,6 +357,9 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
           out += static_cast<std::size_t>(types);
         }
   }
+  if (!finish(true))
+    return makeError("render: the weights' buffer was lost while it was written (the display "
+                     "changed mode); upload again");
 
   g.tetTotal = tetTotal;
   g.dims = dims;
@@ -347,18 +376,6 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
   g.brickHi = std::move(ranges.hi);
   g.brickKeep = std::move(keep);
   g.brickCull = opt.brickCull;
-  for (std::size_t c = 0; c < dst.size(); ++c) {
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights[c]);
-    if (staging[c].empty()) {
-      if (glUnmapBuffer(GL_SHADER_STORAGE_BUFFER) == GL_FALSE)
-        return makeError("render: the weights' buffer was lost while it was written (the "
-                         "display changed mode); upload again");
-    } else {
-      glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0,
-                      static_cast<GLsizeiptr>(staging[c].size() * 4), staging[c].data());
-    }
-  }
-  staging.clear();
   for (std::size_t c = dst.size(); c < static_cast<std::size_t>(kMaxWeightChunks); ++c) {
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights[c]); // unused: a word, so every binding
     glBufferData(GL_SHADER_STORAGE_BUFFER, 4, nullptr, GL_STATIC_DRAW); // has a buffer

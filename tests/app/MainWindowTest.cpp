@@ -1624,8 +1624,9 @@ void MainWindowTest::onDemandEvictsWithinTheBrickBudget() {
 
   // Two views of the volume, one at each isovalue: the conversion keeps both views' bricks
   // (rather than one view's isovalue evicting the other's surface, and the two converting in
-  // turn without end). Together they do not fit the budget in bricks of this size, so the
-  // volume is converted afresh in finer bricks, which fit: fewer of their pages are touched.
+  // turn without end). Together their 4³ bricks fit neither the GPU (1.5 times the larger set)
+  // nor the brick budget, so the volume is converted afresh in 2³ bricks, which fit both: they
+  // follow the surfaces more closely and touch fewer pages.
   w.setLayoutMode(2);
   ViewWidget *second = w.view(1);
   QTRY_VERIFY_WITH_TIMEOUT(!w.converter().busy(), kTimeout);
@@ -1641,6 +1642,7 @@ void MainWindowTest::onDemandEvictsWithinTheBrickBudget() {
   QVERIFY(together.covers(first) && together.covers(other)); // each view keeps its surface
   QVERIFY2(together.brickSize < cov.brickSize, qPrintable(w.logText().right(900)));
   QVERIFY(together.residentBytes <= budget);
+  QVERIFY(pagesOf(either) > budget); // in 4³ bricks they would not have fitted the budget either
   QCOMPARE(second->volume(), v->volume());
 }
 

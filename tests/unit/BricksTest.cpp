@@ -176,7 +176,7 @@ TEST(Bricks, TouchedBytesAreThePagesTheBricksWeightsLieIn) {
       b = rng() % 5 == 0 ? 1 : 0;
     const std::uint64_t voxelBytes = static_cast<std::uint64_t>(c.types) * c.bytes;
     const std::uint64_t total = static_cast<std::uint64_t>(c.storage.prod()) * voxelBytes;
-    std::vector<std::uint8_t> page(static_cast<std::size_t>(total / kPageBytes + 1), 0);
+    std::vector<std::uint8_t> page(static_cast<std::size_t>(total / pageBytes() + 1), 0);
     for (int bz = 0; bz < brickDims[2]; ++bz)
       for (int by = 0; by < brickDims[1]; ++by)
         for (int bx = 0; bx < brickDims[0]; ++bx) {
@@ -188,14 +188,14 @@ TEST(Bricks, TouchedBytesAreThePagesTheBricksWeightsLieIn) {
                 const std::uint64_t at =
                     ((static_cast<std::uint64_t>(z) * c.storage[1] + y) * c.storage[0] + x) *
                     voxelBytes;
-                for (std::uint64_t p = at / kPageBytes; p <= (at + voxelBytes - 1) / kPageBytes;
+                for (std::uint64_t p = at / pageBytes(); p <= (at + voxelBytes - 1) / pageBytes();
                      ++p)
                   page[p] = 1;
               }
         }
     const auto pages = static_cast<std::uint64_t>(std::count(page.begin(), page.end(), 1));
     EXPECT_EQ(touchedWeightBytes(bricks, brickDims, c.B, c.storage, c.types, c.bytes),
-              pages * kPageBytes)
+              pages * pageBytes())
         << c.storage.transpose() << " brick " << c.B;
   }
 }

@@ -157,7 +157,8 @@ TEST(Pipeline, OnDemandStaysWithinTheMemoryBudget) {
   auto a = Pipeline::convertOnDemand(scan.value(), spec, planA.value(), {20.0f}, o);
   ASSERT_TRUE(a) << a.error().message;
   EXPECT_EQ(a->coverage->evicted, 0u);
-  EXPECT_LE(peakResident(), o.memoryBudgetBytes + kSlack);
+  // Tighter than the budget: what a alone should take, its bricks' pages and the buffers.
+  EXPECT_LE(peakResident(), start + buffers + pagesA + kSlack);
   std::printf("a: peak %.1f MiB above the start, budget %.1f MiB; bricks %.1f MiB\n",
               static_cast<double>(peakResident() - start) / 1048576.0,
               static_cast<double>(o.memoryBudgetBytes - start) / 1048576.0,
