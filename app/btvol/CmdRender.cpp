@@ -292,13 +292,12 @@ void addRender(CLI::App &app, Action &action) {
                 "less");
           // The process holds at most what it holds now and three quarters of the free memory,
           // as in the workstation; on software GL the upload that follows lands in it too.
-          po.memoryBudgetBytes = Pipeline::memoryBudget(
-              isSoftwareRenderer(currentContextDescription()) ? plan->gpuBytes : 0);
-          if (po.memoryBudgetBytes > 0) {
-            if (o->stats)
-              std::printf("memory budget: %.0f MiB\n",
-                          static_cast<double>(po.memoryBudgetBytes) / 1048576.0);
-          }
+          po.memoryBudgetBytes = Pipeline::memoryBudget();
+          if (isSoftwareRenderer(currentContextDescription()))
+            po.uploadBytes = plan->gpuBytes;
+          if (po.memoryBudgetBytes > 0 && o->stats)
+            std::printf("memory budget: %.0f MiB\n",
+                        static_cast<double>(po.memoryBudgetBytes) / 1048576.0);
           vol = Pipeline::convertOnDemand(scan.value(), spec, plan.value(), isovalues, po,
                                           ProgressSink{terminalProgress("convolving"), nullptr});
           if (vol)

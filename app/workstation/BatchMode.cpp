@@ -132,8 +132,9 @@ int BatchMode::run(const CommandLine &cl) {
         if (!od.possible)
           return fail(plan.refusal);
         // Within the window's memory budget (on software GL the upload lands in it too).
-        po.memoryBudgetBytes = btv::Pipeline::memoryBudget(
-            btv::isSoftwareRenderer(btv::currentContextDescription()) ? od.plan.gpuBytes : 0);
+        po.memoryBudgetBytes = btv::Pipeline::memoryBudget();
+        if (btv::isSoftwareRenderer(btv::currentContextDescription()))
+          po.uploadBytes = od.plan.gpuBytes;
         vol = btv::Pipeline::convertOnDemand(scan.value(), od.choice.spec(), od.plan, isovalues, po,
                                              terminal(label.constData()));
         choices[i] = od.choice;

@@ -353,14 +353,10 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
     options.precision = half[i] ? btv::PrecisionPolicy::Float16 : btv::PrecisionPolicy::Float32;
     options.source = path;
     options.brickBudgetBytes = request.brickBudgetBytes;
-    if (auto od = onDemand.find(c.id()); od != onDemand.end() && request.memoryBudgetBytes > 0) {
-      // On software OpenGL the upload that follows lands in this process's memory too (at most
-      // half the budget, as Pipeline::memoryBudget counts it).
-      const std::uint64_t upload =
-          request.gpuInProcessMemory ? std::min(od->second.gpuBytes, request.memoryBudgetBytes / 2)
-                                     : 0;
-      options.memoryBudgetBytes = request.memoryBudgetBytes - upload;
-    }
+    options.memoryBudgetBytes = request.memoryBudgetBytes;
+    // On software OpenGL the upload that follows lands in this process's memory too.
+    if (auto od = onDemand.find(c.id()); od != onDemand.end() && request.gpuInProcessMemory)
+      options.uploadBytes = od->second.gpuBytes;
     QElapsedTimer clock;
     clock.start();
     btv::ProgressSink sink{

@@ -47,6 +47,16 @@ Session::settingsForNewScan(std::array<ViewConfig, kMaxViews> views, const Conve
   return views;
 }
 
+namespace {
+// The limits `budgets` set on a conversion the session asks for.
+void withBudgets(ConversionRequest &r, const ConversionBudgets &budgets) {
+  r.gpuBytes = budgets.gpuBytes;
+  r.brickBudgetBytes = budgets.brickBytes;
+  r.memoryBudgetBytes = budgets.memoryBytes;
+  r.gpuInProcessMemory = budgets.gpuInProcessMemory;
+}
+} // namespace
+
 ConversionRequest Session::newScanRequest(const ScanSource &source,
                                           std::shared_ptr<const btv::ScalarVolume> inMemory,
                                           const std::optional<std::vector<Surface>> &surfaces,
@@ -56,10 +66,7 @@ ConversionRequest Session::newScanRequest(const ScanSource &source,
   r.uncropped = std::move(inMemory);
   r.tag = NewScan;
   r.previewFirst = true;
-  r.gpuBytes = budgets.gpuBytes;
-  r.brickBudgetBytes = budgets.brickBytes;
-  r.memoryBudgetBytes = budgets.memoryBytes;
-  r.gpuInProcessMemory = budgets.gpuInProcessMemory;
+  withBudgets(r, budgets);
   r.adaptChoices = true;
   auto absent = [](const std::vector<FilterChoice> &list, const FilterChoice &c) {
     return std::find(list.begin(), list.end(), c) == list.end();
@@ -85,10 +92,7 @@ std::optional<ConversionRequest> Session::missingConversion(const ConversionBudg
   r.scan = m_scan.samples;
   r.stats = m_scan.stats;
   r.tag = Refilter;
-  r.gpuBytes = budgets.gpuBytes;
-  r.brickBudgetBytes = budgets.brickBytes;
-  r.memoryBudgetBytes = budgets.memoryBytes;
-  r.gpuInProcessMemory = budgets.gpuInProcessMemory;
+  withBudgets(r, budgets);
   ConversionRequest more = r; // the bricks an on-demand volume lacks for a new isovalue
   for (int i = 0; i < m_layout; ++i) {
     const ViewConfig &view = m_views[static_cast<std::size_t>(i)].settings;

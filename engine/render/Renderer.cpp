@@ -157,10 +157,11 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
 
   // Bricks: ranges for culling, and near-background pruning.
   // An on-demand volume's unconverted bricks hold zeros: only the converted ones are read.
-  if (present && present->size() != static_cast<std::size_t>(brickGrid(v.dims(), B).prod()))
+  if (const auto bricks = static_cast<std::size_t>(brickGrid(v.dims(), B).prod());
+      present && present->size() != bricks)
     return makeError("render: the converted-brick table has " + std::to_string(present->size()) +
-                     " entries for " + std::to_string(brickGrid(v.dims(), B).prod()) +
-                     " bricks of " + std::to_string(B) + "³");
+                     " entries for " + std::to_string(bricks) + " bricks of " + std::to_string(B) +
+                     "³");
   BrickRanges ranges = brickRanges(v, B, present.get());
   UploadStats st;
   st.bricks = ranges.count();

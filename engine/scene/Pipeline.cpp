@@ -152,18 +152,20 @@ Result<BTVolume> Pipeline::convertOnDemand(const ScalarVolume &scan, const Filte
   };
   auto mib = [](std::uint64_t bytes) { return std::to_string((bytes + (1u << 19)) >> 20); };
   // The room for converted bricks: the brick budget, and what the memory budget leaves beside
-  // what the process holds now and the convolution's buffers.
+  // what the process holds now, the convolution's buffers and the upload that follows.
   std::uint64_t room = options.brickBudgetBytes;
   if (options.memoryBudgetBytes > 0) {
     returnFreedMemory();
     const std::uint64_t held = residentMemoryBytes();
     const std::uint64_t buffers = convolutionBufferBytes(scan.dims, *filter.value());
-    if (held + buffers >= options.memoryBudgetBytes)
+    const std::uint64_t upload = std::min(options.uploadBytes, options.memoryBudgetBytes / 2);
+    if (held + buffers + upload >= options.memoryBudgetBytes)
       return makeError("convert " + scan.source + ": " + mib(held) +
                        " MiB are held already and the convolution's buffers need " + mib(buffers) +
-                       " MiB, beyond the memory budget of " + mib(options.memoryBudgetBytes) +
+                       " MiB" + (upload > 0 ? " and the upload " + mib(upload) + " MiB" : "") +
+                       ", beyond the memory budget of " + mib(options.memoryBudgetBytes) +
                        " MiB (close other scans, or crop this one)");
-    const std::uint64_t left = options.memoryBudgetBytes - held - buffers;
+    const std::uint64_t left = options.memoryBudgetBytes - held - buffers - upload;
     room = room == 0 ? left : std::min(room, left);
   }
   std::size_t evicted = 0;
@@ -252,11 +254,9 @@ Result<BTVolume> Pipeline::convertFor(const ScalarVolume &scan, const FilterSpec
   return convertOnDemand(scan, spec, plan.value(), isovalues, options, progress);
 }
 
-std::uint64_t Pipeline::memoryBudget(std::uint64_t softwareUpload) {
+std::uint64_t Pipeline::memoryBudget() {
   const std::uint64_t free = availableMemoryBytes();
-  if (free == 0)
-    return 0;
-  return residentMemoryBytes() + free / 4 * 3 - std::min(softwareUpload, free / 2);
+  return free == 0 ? 0 : residentMemoryBytes() + free / 4 * 3;
 }
 
 std::string Pipeline::cacheKey(const std::string &sourceId, const FilterSpec &spec) {

@@ -81,6 +81,10 @@ struct Pipeline {
     /// else), the convolution's buffers and the converted bricks' pages together. The bricks
     /// get what the rest leaves, evicted within it like the brick budget.
     std::uint64_t memoryBudgetBytes = 0;
+    /// On demand, with a memory budget: the upload that follows the conversion, where it lands
+    /// in this process's memory (software OpenGL: the plan's OnDemandPlan::gpuBytes), counted
+    /// beside the buffers, at most half the budget.
+    std::uint64_t uploadBytes = 0;
   };
 
   /// Bytes of the weights of a scan of `scanDims` samples converted with `filter`, at
@@ -124,9 +128,8 @@ struct Pipeline {
 
   /// The memory budget the workstation, its batch mode and `btvol render` convert on demand
   /// within (Options::memoryBudgetBytes): what the process holds now and three quarters of the
-  /// memory free now; less `softwareUpload`, the upload that follows on software OpenGL (at most
-  /// half the free memory). 0 when the free memory is unknown.
-  static std::uint64_t memoryBudget(std::uint64_t softwareUpload = 0);
+  /// memory free now. 0 when the free memory is unknown.
+  static std::uint64_t memoryBudget();
 
   /// The key of `spec`'s conversion of the source `sourceId` (a path plus series or raw
   /// description), for caches.
