@@ -54,6 +54,7 @@ set(BTV_FILTER_COUNT ${BTV_FILTER_COUNT} PARENT_SCOPE)
 
 # btv_scene: what is shown, below both programs. Qt-free. Pipeline: scan -> BT volume.
 add_library(btv_scene STATIC scene/Pipeline.cpp scene/IsoSpec.cpp scene/ScanStats.cpp
+  scene/BrickStream.cpp
   scene/VolumeCache.cpp)
 target_link_libraries(btv_scene PUBLIC btv_filters)
 
@@ -86,6 +87,7 @@ if(BTV_HAVE_GL)
     COMMENT "Embedding shaders"
     VERBATIM)
   add_library(btv_render STATIC render/HeadlessContext.cpp render/Renderer.cpp render/RendererCull.cpp
+    render/RendererStream.cpp
     render/Camera.cpp
     render/MeshRenderer.cpp render/Residency.cpp render/FramePresenter.cpp
     render/GBuffer.cpp render/GlProgram.cpp

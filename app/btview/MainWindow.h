@@ -219,6 +219,8 @@ private:
   /// rather than copying the first view's.
   std::array<bool, 4> m_restored{};
   RenderWorker *m_renderer = nullptr; ///< renders every view (created before them)
+  /// The bricks of the new scan's conversion on their way to the views (onScanPreview).
+  std::vector<std::shared_ptr<btv::BrickStream>> m_streams;
   std::uint64_t m_gpuBudget = 0;
   std::uint64_t m_brickBudget = 0; ///< converted bricks per on-demand volume (setBrickBudget)
   /// The process's memory while converting (setMemoryBudget); 0: btv::Pipeline::memoryBudget()

@@ -84,6 +84,10 @@ void MainWindow::onScanPreview(const ConversionResult &preview) {
   for (std::size_t i = 0; i < preview.volumes.size(); ++i)
     placeholders[preview.request.choices[i].id()] = preview.volumes[i];
   assignVolumes(true, &configs, placeholders);
+  // Their bricks are drawn as they convert, slab by slab, over the preview.
+  m_streams = preview.streams;
+  for (std::size_t i = 0; i < preview.streams.size() && i < preview.volumes.size(); ++i)
+    m_renderer->attachStream(preview.volumes[i], preview.streams[i]);
   m_panel->setConfig(view(m_session.active())->config());
   showScanWarnings();
   retranslateUi(); // window title
@@ -98,6 +102,15 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
   // The scan of a new scan's preview is already the session's: this is its exact volumes.
   const bool adopted = m_previewAdopted && result.request.tag == NewScan;
   m_previewAdopted = false;
+  if (adopted) {
+    // The finished volumes take over the uploads their bricks streamed to (before the views
+    // ask for frames of them); a cancelled or failed conversion's go.
+    for (std::size_t i = 0; i < m_streams.size(); ++i)
+      m_renderer->endStream(m_streams[i], result.ok() && i < result.volumes.size()
+                                              ? result.volumes[i]
+                                              : std::shared_ptr<const btv::BTVolume>{});
+    m_streams.clear();
+  }
   if (!adopted)
     for (const QString &w : result.warnings)
       log(tr("Warning: %1").arg(w));

@@ -29,6 +29,11 @@ ViewWidget::ViewWidget(RenderWorker *worker, btv::ViewState &state, ViewContent 
     invalidate(); // the full-resolution frame
   });
   connect(worker, &RenderWorker::frameReady, this, &ViewWidget::onFrame);
+  // The volume shown gained bricks (streamed while it converts): draw them.
+  connect(worker, &RenderWorker::streamAdvanced, this, [this](const btv::BTVolume *volume) {
+    if (m_content.volume.get() == volume)
+      invalidate();
+  });
   connect(worker, &RenderWorker::failed, this, [this](const QString &message) {
     m_error = message;
     emit renderError(message);

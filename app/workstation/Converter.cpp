@@ -17,6 +17,14 @@
 
 namespace btview {
 
+namespace {
+/// The most bytes of bricks on their way to the views at a time (BrickStream): an eighth of the
+/// active set, 16 to 256 MiB.
+std::uint64_t streamQueueBytes(const btv::OnDemandPlan &plan) {
+  return std::clamp<std::uint64_t>(plan.gpuBytes / 8, 16ull << 20, 256ull << 20);
+}
+} // namespace
+
 QString ScanSource::id() const {
   QString s = QFileInfo(path).exists() ? QFileInfo(path).absoluteFilePath() : path;
   if (!load.series.empty())
@@ -318,6 +326,7 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
   }
 
   const std::size_t n = request.choices.size();
+  std::vector<std::shared_ptr<btv::BrickStream>> streams; // parallel to the choices, or empty
   if (request.previewFirst && n > 0 && onDemand.size() == n && !token->cancelled()) {
     // Every choice converts on demand, which takes a while on a large scan: the views show the
     // scan's preview meanwhile, on volumes of the right geometry with no brick converted (their
@@ -336,7 +345,11 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
       none.present = std::make_shared<const std::vector<std::uint8_t>>(plan.needed->size(), 0);
       placeholder.coverage = std::move(none);
       early.volumes.push_back(std::make_shared<const btv::BTVolume>(std::move(placeholder)));
+      // Its bricks go to the views slab by slab as they convert.
+      streams.push_back(std::make_shared<btv::BrickStream>(plan.brickSize, plan.needed, isovalues,
+                                                           streamQueueBytes(plan)));
     }
+    early.streams = streams;
     preview(std::move(early));
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -357,6 +370,16 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
     // On software OpenGL the upload that follows lands in this process's memory too.
     if (auto od = onDemand.find(c.id()); od != onDemand.end() && request.gpuInProcessMemory)
       options.uploadBytes = od->second.gpuBytes;
+    if (i < streams.size()) {
+      // The views draw each slab's bricks while the next converts; the queue of bricks on
+      // their way is counted with the upload.
+      btv::BrickStream *stream = streams[i].get();
+      options.onSlab = [stream](const btv::BTVolume &v, int z0, int z1) {
+        stream->onSlab(v, z0, z1);
+      };
+      if (request.gpuInProcessMemory)
+        options.uploadBytes += streamQueueBytes(onDemand.at(c.id()));
+    }
     QElapsedTimer clock;
     clock.start();
     btv::ProgressSink sink{
@@ -391,6 +414,7 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
   // the whole scan alive (out.uncropped names the latter where the window needs it).
   out.request.base.reset();
   out.request.uncropped.reset();
+  out.streams = std::move(streams);
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include "core/ScalarVolume.h"
 #include "io/Dicom.h"
 #include "io/LoadScan.h"
+#include "scene/BrickStream.h"
 
 #include <QElapsedTimer>
 #include <QFutureWatcher>
@@ -88,6 +89,11 @@ struct ConversionResult {
   std::shared_ptr<const btv::ScalarVolume> uncropped;
   std::shared_ptr<const ScanStats> stats;
   std::vector<std::shared_ptr<const btv::BTVolume>> volumes;
+  /// Parallel to `volumes` for a request with `previewFirst`: the stream of each placeholder's
+  /// bricks, converted slab by slab (null where none). The preview carries them so that the
+  /// views draw the bricks as they arrive; the result carries them so that the finished volumes
+  /// take over the streamed uploads (RenderWorker::endStream).
+  std::vector<std::shared_ptr<btv::BrickStream>> streams;
   QStringList warnings;
   /// Choices replaced because they would not fit: (asked, used); `notes` says why.
   std::vector<std::pair<FilterChoice, FilterChoice>> substitutions;

@@ -65,6 +65,10 @@ public:
 
   void stop() {
     dropUnderlay();
+    dropStreamUnderlay();
+    for (Streamed &st : m_streams)
+      st.stream->setNotify({});
+    m_streams.clear();
     m_gpu.clear();
     m_meshes.reset();
     if (m_ctx)
@@ -160,7 +164,151 @@ public:
     m_underlay = 0;
   }
 
+  // --- streams: an on-demand conversion's bricks, drawn as they arrive ---------------------
+  void attachStream(const std::shared_ptr<const btv::BTVolume> &volume,
+                    const std::shared_ptr<btv::BrickStream> &stream) {
+    m_streams.push_back(Streamed{volume, stream, {}});
+  }
+
+  /// Appends what each stream has queued; the volumes that gained bricks.
+  std::vector<const btv::BTVolume *> drainStreams() {
+    std::vector<const btv::BTVolume *> advanced;
+    for (Streamed &s : m_streams) {
+      const std::shared_ptr<const btv::BTVolume> volume = s.volume.lock();
+      if (!volume || !s.error.isEmpty() || !m_ctx)
+        continue;
+      const std::vector<std::shared_ptr<const btv::BrickBatch>> batches = s.stream->take();
+      if (batches.empty())
+        continue;
+      btv::StreamOptions so;
+      so.brickSize = s.stream->brickSize();
+      so.planned = s.stream->planned();
+      so.isovalues = s.stream->isovalues();
+      auto renderer = m_gpu.acquireStream(volume, so);
+      btv::Status status = btv::Ok{};
+      if (!renderer)
+        status = renderer.error();
+      for (std::size_t i = 0; i < batches.size() && status; ++i)
+        if (auto kept = renderer.value()->append(*batches[i]); !kept)
+          status = kept.error();
+      if (!status) {
+        // The views go on showing the preview; the finished volume uploads as usual.
+        s.error = QString::fromStdString(status.error().message);
+        s.stream->setNotify({});
+        m_gpu.retain([&](const btv::BTVolume &v) { return &v != volume.get(); });
+        continue;
+      }
+      advanced.push_back(volume.get());
+    }
+    return advanced;
+  }
+
+  /// The conversion behind `stream` is done (`finished`) or abandoned (null).
+  void endStream(const std::shared_ptr<btv::BrickStream> &stream,
+                 const std::shared_ptr<const btv::BTVolume> &finished) {
+    const auto it = std::find_if(m_streams.begin(), m_streams.end(),
+                                 [&](const Streamed &s) { return s.stream == stream; });
+    if (it == m_streams.end())
+      return;
+    stream->setNotify({});
+    const std::shared_ptr<const btv::BTVolume> placeholder = it->volume.lock();
+    btv::Renderer *renderer =
+        placeholder && it->error.isEmpty() ? m_gpu.find(placeholder.get()) : nullptr;
+    bool adopted = false;
+    if (renderer != nullptr && finished) {
+      btv::Status status = btv::Ok{};
+      for (const auto &batch : stream->take())
+        if (auto kept = renderer->append(*batch); !kept)
+          status = kept.error();
+      // What no slab sent (the render thread was behind) comes from the finished volume.
+      if (const std::vector<std::uint32_t> rest = stream->unsent(); status && !rest.empty())
+        if (auto kept = renderer->append(
+                btv::packBricks(*finished, stream->brickSize(), rest, stream->isovalues()));
+            !kept)
+          status = kept.error();
+      adopted = status && m_gpu.adopt(placeholder.get(), finished);
+    }
+    m_streams.erase(it);
+    if (!adopted && placeholder)
+      m_gpu.retain([&](const btv::BTVolume &v) { return &v != placeholder.get(); });
+    dropStreamUnderlay();
+    btv::returnFreedMemory();
+  }
+
+  /// Whether `q` draws a stream's volume: its bricks began to arrive and it is converted for
+  /// every isovalue `q` shows.
+  [[nodiscard]] bool streamed(const FrameRequest &q) const { return streamFor(q) != nullptr; }
+  /// The fraction of a streamed volume's planned bricks on the GPU.
+  [[nodiscard]] double streamedFraction(const FrameRequest &q) const {
+    const Streamed *s = streamFor(q);
+    const btv::Renderer *r = s != nullptr ? m_gpu.find(q.volume.get()) : nullptr;
+    if (r == nullptr || !s->stream->planned())
+      return 0.0;
+    const auto planned = static_cast<double>(
+        std::count(s->stream->planned()->begin(), s->stream->planned()->end(), 1));
+    return planned > 0
+               ? std::min(1.0, static_cast<double>(r->uploadStats().presentBricks) / planned)
+               : 1.0;
+  }
+
+  /// The preview under a streamed frame of `q`: kept while the view's camera, size and surfaces
+  /// stay, rendered again otherwise.
+  void prepareStreamUnderlay(const FrameRequest &q) {
+    StreamUnderlay key{
+        q.client, q.view.camera, q.width, q.height, q.view.settings.renderSurfaces().size(), 0};
+    std::vector<float> isos;
+    for (const btv::IsoSurface &s : q.view.settings.renderSurfaces())
+      isos.push_back(s.value);
+    if (m_streamUnderlay.texture != 0 && m_streamUnderlay.same(key) && m_streamIsos == isos)
+      return;
+    dropStreamUnderlay();
+    FrameRequest preview = q;
+    preview.proxy = true;
+    FrameResult first = render(preview, false);
+    if (!first.ok || first.frame.texture == 0)
+      return;
+    key.texture = btv::copyFrameTexture(first.frame.texture, first.frame.width, first.frame.height);
+    discard(first.frame);
+    m_streamUnderlay = key;
+    m_streamIsos = isos;
+  }
+
 private:
+  struct Streamed {
+    std::weak_ptr<const btv::BTVolume> volume; ///< the placeholder the views show
+    std::shared_ptr<btv::BrickStream> stream;
+    QString error; ///< why its bricks stopped going to the GPU
+  };
+  struct StreamUnderlay {
+    int client = 0;
+    btv::Camera camera;
+    int width = 0, height = 0;
+    std::size_t surfaces = 0;
+    unsigned texture = 0;
+    [[nodiscard]] bool same(const StreamUnderlay &o) const {
+      return client == o.client && camera == o.camera && width == o.width && height == o.height &&
+             surfaces == o.surfaces;
+    }
+  };
+  [[nodiscard]] const Streamed *streamFor(const FrameRequest &q) const {
+    if (!q.volume || q.proxy || q.view.settings.marchingCubes || !m_ctx)
+      return nullptr;
+    for (const Streamed &s : m_streams)
+      if (s.error.isEmpty() && s.volume.lock() == q.volume && m_gpu.find(q.volume.get())) {
+        const std::vector<float> &isos = s.stream->isovalues();
+        for (const btv::IsoSurface &surface : q.view.settings.renderSurfaces())
+          if (std::find(isos.begin(), isos.end(), surface.value) == isos.end())
+            return nullptr;
+        return &s;
+      }
+    return nullptr;
+  }
+  void dropStreamUnderlay() {
+    if (m_ctx && m_streamUnderlay.texture != 0)
+      btv::releaseFrameTexture(m_streamUnderlay.texture, nullptr);
+    m_streamUnderlay = StreamUnderlay{};
+  }
+
   /// The exact frame's time of `q` from its volume's last one, per pixel (none yet: unknown).
   [[nodiscard]] std::optional<double> expectedMs(const FrameRequest &q) const {
     const auto it = m_exactMsPerPixel.find(q.volume.get());
@@ -176,9 +324,12 @@ private:
         return shown.second.lock().get() == timed.first;
       });
     });
+    std::erase_if(m_streams, [](const Streamed &s) { return s.volume.expired(); });
     std::size_t freed = m_gpu.retain([this](const btv::BTVolume &v) {
       return std::any_of(m_shows.begin(), m_shows.end(),
-                         [&](const auto &shown) { return shown.second.lock().get() == &v; });
+                         [&](const auto &shown) { return shown.second.lock().get() == &v; }) ||
+             std::any_of(m_streams.begin(), m_streams.end(),
+                         [&](const Streamed &s) { return s.volume.lock().get() == &v; });
     });
     if (!m_meshes.empty() && (m_meshUsers.empty() || !m_meshes.holds())) {
       m_meshes.reset();
@@ -197,13 +348,27 @@ private:
       for (const btv::IsoSurface &s : q.view.settings.renderSurfaces())
         if (q.volume->coverage->covers(s.value))
           upload.activeFor.push_back(s.value);
-    auto renderer = m_gpu.acquire(q.volume, q.view.settings.lowestValue(), upload);
+    const Streamed *streamed = streamFor(q);
+    btv::Result<btv::Renderer *> renderer = btv::makeError("render: no upload");
+    if (streamed != nullptr)
+      renderer = m_gpu.find(q.volume.get()); // the bricks arrived so far
+    else
+      renderer = m_gpu.acquire(q.volume, q.view.settings.lowestValue(), upload);
     if (!renderer)
       return renderer.error();
     if (!readback) {
+      // A streamed upload's frame of the same view as its last one draws only the survivors
+      // that the bricks appended since brought: the first frame of the finished volume, which
+      // took the upload over, draws just the bricks no slab sent.
+      Refinement local = refine != nullptr ? *refine : Refinement{};
+      local.continueFrame = renderer.value()->streaming();
+      if (streamed != nullptr) {
+        local.partialVolume = true;
+        local.underlay = m_streamUnderlay.texture;
+      }
       auto frame =
           SceneRender::renderToTexture(*renderer.value(), q.view.camera, q.view.settings, q.width,
-                                       q.height, q.background, &out.survivors, refine);
+                                       q.height, q.background, &out.survivors, &local);
       if (!frame)
         return frame.error();
       out.frame = frame.value();
@@ -256,7 +421,10 @@ private:
   ScanMeshes m_meshes;       ///< the marching-cubes views' and the previews' meshes
   /// Per volume shown: its last exact frame's milliseconds per pixel (which frames refine).
   std::map<const btv::BTVolume *, double> m_exactMsPerPixel;
-  unsigned m_underlay = 0; ///< the preview under the frame being refined
+  unsigned m_underlay = 0;         ///< the preview under the frame being refined
+  std::vector<Streamed> m_streams; ///< conversions whose bricks arrive as they convert
+  StreamUnderlay m_streamUnderlay; ///< the preview under the streamed frames
+  std::vector<float> m_streamIsos; ///< the isovalues it shows
 };
 
 RenderWorker::RenderWorker(QObject *parent)
@@ -343,6 +511,23 @@ void RenderWorker::renderNext() {
   }
   if (!request)
     return;
+  if (m_engine->streamed(*request)) {
+    // Bricks still arrive: those on the GPU are drawn exactly over the preview, continuing the
+    // view's last frame; each arrival renders again (streamAdvanced).
+    m_engine->prepareStreamUnderlay(*request);
+    FrameResult result = m_engine->render(*request, false);
+    result.refined = std::min(result.refined, m_engine->streamedFraction(*request));
+    if (result.refined >= 1.0)
+      result.refined = 0.999; // complete only once the conversion is done
+    result.exactFollows = result.ok;
+    {
+      const std::lock_guard lock(m_mutex);
+      noteGpuState();
+      schedule();
+    }
+    deliver(std::move(result), true);
+    return;
+  }
   // An on-demand volume draws only the isovalues it was converted for. While the window
   // converts the bricks of another one, the preview stands in, marked as such.
   bool awaitingBricks = false;
@@ -482,6 +667,39 @@ void RenderWorker::release(int client) {
     const std::lock_guard lock(m_mutex);
     noteGpuState();
   });
+}
+
+void RenderWorker::attachStream(std::shared_ptr<const btv::BTVolume> placeholder,
+                                std::shared_ptr<btv::BrickStream> stream) {
+  if (!placeholder || !stream)
+    return;
+  m_context->post([this, placeholder = std::move(placeholder), stream] {
+    m_engine->attachStream(placeholder, stream);
+    // Each batch a slab queues brings the render thread here; what was queued before now.
+    stream->setNotify([this] { m_context->post([this] { drainStreams(); }); });
+    drainStreams();
+  });
+}
+
+void RenderWorker::endStream(const std::shared_ptr<btv::BrickStream> &stream,
+                             std::shared_ptr<const btv::BTVolume> finished) {
+  if (!stream)
+    return;
+  m_context->post([this, stream, finished = std::move(finished)] {
+    m_engine->endStream(stream, finished);
+    const std::lock_guard lock(m_mutex);
+    noteGpuState();
+  });
+}
+
+void RenderWorker::drainStreams() {
+  const std::vector<const btv::BTVolume *> advanced = m_engine->drainStreams();
+  {
+    const std::lock_guard lock(m_mutex);
+    noteGpuState();
+  }
+  for (const btv::BTVolume *v : advanced)
+    m_inbox.post([this, v] { emit streamAdvanced(v); });
 }
 
 void RenderWorker::discard(const GpuFrame &frame) {

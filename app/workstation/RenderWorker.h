@@ -13,6 +13,7 @@
 #include "core/Progress.h"
 #include "core/ScalarVolume.h"
 #include "render/Renderer.h"
+#include "scene/BrickStream.h"
 
 #include <QColor>
 #include <QImage>
@@ -171,17 +172,31 @@ public:
     m_refineEveryMs = milliseconds;
     m_refineFirstChunk = firstChunk;
   }
+  /// An on-demand conversion streams its bricks to `placeholder`, the volume the views show
+  /// while it converts: the render thread appends them as they come, and the views that show
+  /// it draw the bricks arrived so far exactly, over the preview (streamAdvanced).
+  void attachStream(std::shared_ptr<const btv::BTVolume> placeholder,
+                    std::shared_ptr<btv::BrickStream> stream);
+  /// The stream's conversion is done: `finished` takes over its upload, with the bricks no slab
+  /// sent appended from it, so that it is not uploaded again. With `finished` null (cancelled,
+  /// failed) the stream and its upload are dropped.
+  void endStream(const std::shared_ptr<btv::BrickStream> &stream,
+                 std::shared_ptr<const btv::BTVolume> finished);
   /// Volumes uploaded so far (a second view of the same volume adds none).
   [[nodiscard]] std::uint64_t uploads() const { return m_uploads.load(); }
 
 signals:
   void frameReady(const btview::FrameResult &result);
+  /// Bricks of a stream (attachStream) reached the GPU: views showing `volume` render again.
+  void streamAdvanced(const btv::BTVolume *volume);
   /// The context could not be created or the renderer not compiled.
   void failed(const QString &message);
 
 private:
   class Engine; // lives on the render thread
   void renderNext();
+  /// On the render thread: appends the bricks that arrived, then tells the views.
+  void drainStreams();
   /// Hands a frame to the GUI thread (its view's, or discarded when the view is gone).
   /// `last`: the request's last result (a preview-first request delivers two).
   void deliver(FrameResult result, bool last);

@@ -75,6 +75,12 @@ btv::Result<GpuFrame> SceneRender::renderToTexture(btv::Renderer &renderer,
     o.refineEveryMs = refine->everyMs;
     o.refineFirstChunk = refine->firstChunk;
   }
+  if (refine) {
+    o.continueFrame = refine->continueFrame;
+    o.partialVolume = refine->partialVolume;
+    if (refine->partialVolume)
+      o.underlay = refine->underlay;
+  }
   if (survivors)
     survivors->clear();
   if (o.surfaces.empty())

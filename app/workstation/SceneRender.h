@@ -49,6 +49,12 @@ struct Refinement {
   unsigned underlay = 0;      ///< the preview the partial frames show where nothing is drawn yet
   double everyMs = 1000.0;    ///< about how often a partial frame comes
   std::size_t firstChunk = 0; ///< btv::RenderOptions::refineFirstChunk
+  /// btv::RenderOptions::continueFrame: draw only what was appended since the renderer's last
+  /// frame, when that frame had the same view.
+  bool continueFrame = false;
+  /// btv::RenderOptions::partialVolume: bricks still arrive, the underlay shows through where
+  /// nothing is drawn yet (without `onPartial` too).
+  bool partialVolume = false;
 };
 
 class SceneRender {

@@ -2,11 +2,62 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstring>
 #include <limits>
 
 #include <unistd.h>
 
 namespace btv {
+
+namespace {
+
+/// The range of the in-domain weights voxel brick `bi` reads (its storage voxels and the +1
+/// neighbours' shared points).
+std::pair<float, float> rangeOf(const BTVolume &v, int brickSize, const IVec3 &brickDims,
+                                std::size_t bi, const std::vector<IVec3> &typePoint,
+                                const float *halfTable) {
+  const IVec3 n = v.dims();
+  const int types = static_cast<int>(typePoint.size());
+  const bool half = v.precision() == Precision::Float16;
+  const auto &w32 = v.weights32();
+  const auto &w16 = v.weights16();
+  const IVec3 b(static_cast<int>(bi % static_cast<std::size_t>(brickDims[0])),
+                static_cast<int>((bi / static_cast<std::size_t>(brickDims[0])) %
+                                 static_cast<std::size_t>(brickDims[1])),
+                static_cast<int>(bi / (static_cast<std::size_t>(brickDims[0]) * brickDims[1])));
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  IVec3 s0, s1;
+  for (int c = 0; c < 3; ++c) {
+    s0[c] = b[c] * brickSize;
+    s1[c] = std::min(s0[c] + brickSize, n[c]); // inclusive: the +1 neighbours' shared points
+  }
+  for (int z = s0[2]; z <= s1[2]; ++z)
+    for (int y = s0[1]; y <= s1[1]; ++y)
+      for (int x = s0[0]; x <= s1[0]; ++x) {
+        const IVec3 s(x, y, z);
+        const std::size_t base = v.slot(s, 0);
+        for (int t = 0; t < types; ++t) {
+          const IVec3 &pt = typePoint[static_cast<std::size_t>(t)];
+          if ((s[0] == n[0] && pt[0] > 0) || (s[1] == n[1] && pt[1] > 0) ||
+              (s[2] == n[2] && pt[2] > 0))
+            continue;
+          const std::size_t k = base + static_cast<std::size_t>(t);
+          const float w = half ? halfTable[w16[k]] : w32[k];
+          lo = std::min(lo, w);
+          hi = std::max(hi, w);
+        }
+      }
+  return {lo, hi};
+}
+
+std::vector<IVec3> typePoints(const Partition &p) {
+  std::vector<IVec3> points(static_cast<std::size_t>(p.pointTypeCount()));
+  for (int t = 0; t < p.pointTypeCount(); ++t)
+    points[static_cast<std::size_t>(t)] = p.pointType(t);
+  return points;
+}
+
+} // namespace
 
 BrickRanges brickRanges(const BTVolume &v, int brickSize,
                         const std::vector<std::uint8_t> *present) {
@@ -18,54 +69,23 @@ BrickRanges brickRanges(const BTVolume &v, int brickSize,
   const std::size_t count = static_cast<std::size_t>(r.brickDims.prod());
   r.lo.assign(count, std::numeric_limits<float>::infinity());
   r.hi.assign(count, -std::numeric_limits<float>::infinity());
-  const Partition &p = v.partition();
-  const int types = p.pointTypeCount();
   // A slot (storage voxel s, type t) holds the point 6s + pointType(t); it is in the domain when
   // that point lies in [0, 6N]. Only the last storage layer on each axis can fall outside.
-  std::vector<IVec3> typePoint(static_cast<std::size_t>(types));
-  for (int t = 0; t < types; ++t)
-    typePoint[static_cast<std::size_t>(t)] = p.pointType(t);
-  const bool half = v.precision() == Precision::Float16;
-  const auto &w32 = v.weights32();
-  const auto &w16 = v.weights16();
+  const std::vector<IVec3> typePoint = typePoints(v.partition());
   const float *halfTable = halfToFloatTable();
   const std::int64_t bricks = static_cast<std::int64_t>(count);
   assert(present == nullptr || present->size() == count);
 #pragma omp parallel for schedule(dynamic, 16)
   for (std::int64_t bi = 0; bi < bricks; ++bi) {
-    const IVec3 b(
-        static_cast<int>(bi % r.brickDims[0]),
-        static_cast<int>((bi / r.brickDims[0]) % r.brickDims[1]),
-        static_cast<int>(bi / (static_cast<std::int64_t>(r.brickDims[0]) * r.brickDims[1])));
     if (present != nullptr && (*present)[static_cast<std::size_t>(bi)] == 0) {
       r.lo[static_cast<std::size_t>(bi)] = 0.0f;
       r.hi[static_cast<std::size_t>(bi)] = 0.0f;
       continue;
     }
-    float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-    IVec3 s0, s1;
-    for (int c = 0; c < 3; ++c) {
-      s0[c] = b[c] * brickSize;
-      s1[c] = std::min(s0[c] + brickSize, n[c]); // inclusive: the +1 neighbours' shared points
-    }
-    for (int z = s0[2]; z <= s1[2]; ++z)
-      for (int y = s0[1]; y <= s1[1]; ++y)
-        for (int x = s0[0]; x <= s1[0]; ++x) {
-          const IVec3 s(x, y, z);
-          const std::size_t base = v.slot(s, 0);
-          for (int t = 0; t < types; ++t) {
-            const IVec3 &pt = typePoint[static_cast<std::size_t>(t)];
-            if ((s[0] == n[0] && pt[0] > 0) || (s[1] == n[1] && pt[1] > 0) ||
-                (s[2] == n[2] && pt[2] > 0))
-              continue;
-            const std::size_t k = base + static_cast<std::size_t>(t);
-            const float w = half ? halfTable[w16[k]] : w32[k];
-            lo = std::min(lo, w);
-            hi = std::max(hi, w);
-          }
-        }
-    r.lo[static_cast<std::size_t>(bi)] = lo;
-    r.hi[static_cast<std::size_t>(bi)] = hi;
+    const std::pair<float, float> range =
+        rangeOf(v, brickSize, r.brickDims, static_cast<std::size_t>(bi), typePoint, halfTable);
+    r.lo[static_cast<std::size_t>(bi)] = range.first;
+    r.hi[static_cast<std::size_t>(bi)] = range.second;
   }
   if (count > 0) {
     r.volumeLo = *std::min_element(r.lo.begin(), r.lo.end());
@@ -259,6 +279,114 @@ std::uint64_t touchedWeightBytes(const std::vector<std::uint8_t> &bricks, const 
     last = s.last;
   }
   return pages * pageSize;
+}
+
+void storageBricksOf(const IVec3 &b, const IVec3 &sb, std::vector<std::uint32_t> &out) {
+  for (int d = 0; d < 8; ++d) {
+    const int x = b[0] + (d & 1), y = b[1] + ((d >> 1) & 1), z = b[2] + ((d >> 2) & 1);
+    // The +1 storage brick exists only when the voxel brick ends on its first layer.
+    if (x < sb[0] && y < sb[1] && z < sb[2])
+      out.push_back(static_cast<std::uint32_t>((static_cast<std::size_t>(z) * sb[1] + y) * sb[0] +
+                                               static_cast<std::size_t>(x)));
+  }
+}
+
+std::vector<std::uint32_t> bricksInSlices(const IVec3 &voxels, int B,
+                                          const std::vector<std::uint8_t> *selected, int zFrom,
+                                          int zTo) {
+  const IVec3 grid = brickGrid(voxels, B);
+  std::vector<std::uint32_t> out;
+  for (int bz = 0; bz < grid[2]; ++bz) {
+    // Storage slices [bz·B, min(bz·B + B, voxels)] (inclusive).
+    const int first = bz * B, last = std::min(first + B, voxels[2]);
+    if (first < zFrom || last >= zTo)
+      continue;
+    const std::size_t begin = static_cast<std::size_t>(bz) * grid[1] * grid[0];
+    const std::size_t end = begin + static_cast<std::size_t>(grid[1]) * grid[0];
+    for (std::size_t i = begin; i < end; ++i)
+      if (selected == nullptr || (*selected)[i] != 0)
+        out.push_back(static_cast<std::uint32_t>(i));
+  }
+  return out;
+}
+
+BrickBatch packBricks(const BTVolume &v, int B, const std::vector<std::uint32_t> &bricks,
+                      const std::vector<float> &isovalues) {
+  BrickBatch batch;
+  batch.brickSize = B;
+  batch.precision = v.precision();
+  batch.types = v.partition().pointTypeCount();
+  batch.bricks = bricks;
+  const IVec3 grid = brickGrid(v.dims(), B);
+  const IVec3 sb = storageBrickGrid(v.dims(), B);
+  const IVec3 sdims = v.storageDims();
+  const std::vector<IVec3> typePoint = typePoints(v.partition());
+  const float *halfTable = halfToFloatTable();
+  const auto count = static_cast<std::int64_t>(bricks.size());
+  batch.lo.resize(bricks.size());
+  batch.hi.resize(bricks.size());
+  batch.holds.resize(bricks.size());
+#pragma omp parallel for schedule(dynamic, 16)
+  for (std::int64_t i = 0; i < count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const std::pair<float, float> range = rangeOf(v, B, grid, bricks[k], typePoint, halfTable);
+    batch.lo[k] = range.first;
+    batch.hi[k] = range.second;
+    batch.holds[k] =
+        std::any_of(isovalues.begin(), isovalues.end(),
+                    [&](float iso) { return range.first <= iso && iso <= range.second; })
+            ? 1
+            : 0;
+  }
+  for (std::size_t k = 0; k < bricks.size(); ++k)
+    if (batch.holds[k] != 0) {
+      const std::size_t b = bricks[k];
+      const IVec3 c(static_cast<int>(b % static_cast<std::size_t>(grid[0])),
+                    static_cast<int>((b / static_cast<std::size_t>(grid[0])) %
+                                     static_cast<std::size_t>(grid[1])),
+                    static_cast<int>(b / (static_cast<std::size_t>(grid[0]) * grid[1])));
+      storageBricksOf(c, sb, batch.storage);
+    }
+  std::sort(batch.storage.begin(), batch.storage.end());
+  batch.storage.erase(std::unique(batch.storage.begin(), batch.storage.end()), batch.storage.end());
+  const std::size_t elem = v.precision() == Precision::Float16 ? 2 : 4;
+  const std::size_t voxelBytes = static_cast<std::size_t>(batch.types) * elem;
+  auto corner = [&](std::uint32_t s) {
+    return IVec3(static_cast<int>(s % static_cast<std::uint32_t>(sb[0])) * B,
+                 static_cast<int>((s / static_cast<std::uint32_t>(sb[0])) %
+                                  static_cast<std::uint32_t>(sb[1])) *
+                     B,
+                 static_cast<int>(s / (static_cast<std::uint32_t>(sb[0]) * sb[1])) * B);
+  };
+  batch.start.resize(batch.storage.size());
+  std::uint64_t bytes = 0;
+  for (std::size_t k = 0; k < batch.storage.size(); ++k) {
+    const IVec3 c = corner(batch.storage[k]);
+    batch.start[k] = bytes;
+    bytes += static_cast<std::uint64_t>(std::min(B, sdims[0] - c[0])) *
+             std::min(B, sdims[1] - c[1]) * std::min(B, sdims[2] - c[2]) * voxelBytes;
+  }
+  batch.data.resize(bytes);
+  const auto *src = v.precision() == Precision::Float16
+                        ? reinterpret_cast<const std::uint8_t *>(v.weights16().data())
+                        : reinterpret_cast<const std::uint8_t *>(v.weights32().data());
+  const auto storageCount = static_cast<std::int64_t>(batch.storage.size());
+#pragma omp parallel for schedule(dynamic, 8)
+  for (std::int64_t i = 0; i < storageCount; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const IVec3 c = corner(batch.storage[k]);
+    const int ex = std::min(B, sdims[0] - c[0]), ey = std::min(B, sdims[1] - c[1]),
+              ez = std::min(B, sdims[2] - c[2]);
+    std::uint8_t *out = batch.data.data() + batch.start[k];
+    for (int z = 0; z < ez; ++z)
+      for (int y = 0; y < ey; ++y) {
+        // A row of a storage brick is contiguous in the volume's storage: ex voxels, all types.
+        std::memcpy(out, src + v.slot({c[0], c[1] + y, c[2] + z}, 0) * elem,
+                    static_cast<std::size_t>(ex) * voxelBytes);
+        out += static_cast<std::size_t>(ex) * voxelBytes;
+      }
+  }
+  return batch;
 }
 
 } // namespace btv

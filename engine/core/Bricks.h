@@ -92,4 +92,51 @@ std::uint64_t pageBytes();
 std::uint64_t touchedWeightBytes(const std::vector<std::uint8_t> &bricks, const IVec3 &brickDims,
                                  int B, const IVec3 &storageDims, int types, int elementBytes);
 
+/// @brief Converted bricks on their way to the renderer while the rest still convert
+/// (ConvolveOptions::onSlab, Renderer::append): the voxel bricks' weight ranges, and the weights
+/// of the storage bricks the ones that hold an isovalue read, packed as the renderer stores them
+/// (storage voxels X fastest inside each storage brick, every point type of a voxel together).
+/// An immutable copy: the conversion goes on writing the volume meanwhile.
+struct BrickBatch {
+  int brickSize = 4;
+  Precision precision = Precision::Float32;
+  int types = 0;                      ///< weights per storage voxel
+  std::vector<std::uint32_t> bricks;  ///< voxel bricks, in the layout of brickRanges
+  std::vector<float> lo, hi;          ///< per voxel brick: the range of its weights
+  std::vector<std::uint8_t> holds;    ///< per voxel brick: its range contains an isovalue
+  std::vector<std::uint32_t> storage; ///< storage bricks (of brickSize³ storage voxels, X fastest)
+  std::vector<std::uint64_t> start;   ///< per storage brick: its first byte in `data`
+  std::vector<std::uint8_t> data;     ///< the storage bricks' weights, one after the other
+  [[nodiscard]] std::uint64_t bytes() const {
+    return data.size() + (bricks.size() + storage.size()) * 16u;
+  }
+};
+
+/// The storage bricks per axis of a volume of `voxels` voxels: its (voxels + 1) storage voxels in
+/// bricks of `brickSize`³ (a voxel brick reads its own and, on its last layer, the next ones').
+inline IVec3 storageBrickGrid(const IVec3 &voxels, int brickSize) {
+  IVec3 g;
+  for (int c = 0; c < 3; ++c)
+    g[c] = (voxels[c] + 1 + brickSize - 1) / brickSize;
+  return g;
+}
+
+/// The storage bricks voxel brick `b` reads (its own and its +1 neighbours that exist), appended
+/// to `out` as indices X fastest.
+void storageBricksOf(const IVec3 &b, const IVec3 &storageBricks, std::vector<std::uint32_t> &out);
+
+/// The voxel bricks (of `brickSize`³, nonzero in `selected`, which may be null: all) whose
+/// weights lie wholly in the storage slices [zFrom, zTo) of `volume`'s storage: a voxel brick
+/// reads the storage slices from its first to one past its last voxel.
+std::vector<std::uint32_t> bricksInSlices(const IVec3 &voxels, int brickSize,
+                                          const std::vector<std::uint8_t> *selected, int zFrom,
+                                          int zTo);
+
+/// Packs `bricks` of `volume` (voxel bricks of `brickSize`³, their weights final) for the
+/// renderer: their ranges and, for those whose range contains one of `isovalues`, the storage
+/// bricks they read.
+BrickBatch packBricks(const BTVolume &volume, int brickSize,
+                      const std::vector<std::uint32_t> &bricks,
+                      const std::vector<float> &isovalues);
+
 } // namespace btv

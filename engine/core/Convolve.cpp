@@ -504,7 +504,10 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
   std::atomic<bool> cancelled{false};
   std::mutex progressMutex;
   const int nx = n[0];
-  for (int z0 = 0; z0 < n[2] && !cancelled.load(); z0 += kSlab) {
+  const int slabCount = (n[2] + kSlab - 1) / kSlab;
+  int doneFrom = options.fromTheEnd ? n[2] : 0, doneTo = doneFrom; // storage slices converted
+  for (int slab = 0; slab < slabCount && !cancelled.load(); ++slab) {
+    const int z0 = (options.fromTheEnd ? slabCount - 1 - slab : slab) * kSlab;
     const int z1 = std::min(n[2], z0 + kSlab);
     // The padded slices [z0, z1 + span) this slab reads.
     const int slices = std::min(z1 + span, pn[2]) - z0;
@@ -603,6 +606,10 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
         }
       }
     }
+    doneFrom = std::min(doneFrom, z0);
+    doneTo = std::max(doneTo, z1);
+    if (options.onSlab && !cancelled.load())
+      options.onSlab(out, doneFrom, doneTo);
   }
   if (cancelled.load())
     return makeError("convolve " + name + ": cancelled");

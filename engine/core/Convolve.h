@@ -24,6 +24,7 @@
 #include "core/ScalarVolume.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace btv {
@@ -63,6 +64,14 @@ struct ConvolveOptions {
   /// exactly the weights of the dense conversion. The other weights stay zero. Null: all.
   const std::vector<std::uint8_t> *bricks = nullptr;
   int brickSize = 4;
+  /// After each slab of output storage slices, on the calling thread while no worker writes:
+  /// the volume so far, whose storage slices [zFrom, zTo) are converted (the weights of the
+  /// bricks that lie wholly in them are final: bricksInSlices, packBricks). Converted bricks
+  /// stream to the renderer from here while the rest convert.
+  std::function<void(const BTVolume &partial, int zFrom, int zTo)> onSlab;
+  /// Converts the slabs from the last storage slice down: a camera looking down −z sees those
+  /// first. The weights are the same.
+  bool fromTheEnd = false;
 };
 
 /// Copies the weights of the selected voxel bricks (of `brickSize`³, with their +1 layer) from

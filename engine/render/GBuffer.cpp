@@ -17,7 +17,10 @@ namespace btv {
 struct GBuffer::Gl {
   GLuint program = 0, emptyVao = 0;
   GLuint fbo[kMaxSurfaces] = {}, normalTex[kMaxSurfaces] = {}, distTex[kMaxSurfaces] = {};
-  GLuint depthTex = 0, shadeFbo = 0, colorTex = 0;
+  // A depth buffer per surface: a frame continued later (RenderOptions::continueFrame) draws
+  // into every surface's again.
+  GLuint depthTex[kMaxSurfaces] = {};
+  GLuint shadeFbo = 0, colorTex = 0;
   int width = 0, height = 0;
 
   void release() {
@@ -27,7 +30,7 @@ struct GBuffer::Gl {
     glDeleteTextures(kMaxSurfaces, normalTex);
     glDeleteTextures(kMaxSurfaces, distTex);
     glDeleteFramebuffers(1, &shadeFbo);
-    glDeleteTextures(1, &depthTex);
+    glDeleteTextures(kMaxSurfaces, depthTex);
     glDeleteTextures(1, &colorTex);
     shadeFbo = 0;
   }
@@ -69,16 +72,16 @@ void GBuffer::ensure(int w, int h) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     return t;
   };
-  g.depthTex = makeTex(GL_DEPTH_COMPONENT32F);
   g.colorTex = makeTex(GL_RGBA8);
   for (int k = 0; k < kMaxSurfaces; ++k) {
     g.normalTex[k] = makeTex(GL_RGBA16F);
     g.distTex[k] = makeTex(GL_R32F);
+    g.depthTex[k] = makeTex(GL_DEPTH_COMPONENT32F);
     glGenFramebuffers(1, &g.fbo[k]);
     glBindFramebuffer(GL_FRAMEBUFFER, g.fbo[k]);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.normalTex[k], 0);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, g.distTex[k], 0);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, g.depthTex, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, g.depthTex[k], 0);
     const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
     glDrawBuffers(2, bufs);
   }

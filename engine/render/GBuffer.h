@@ -2,7 +2,7 @@
 /// @file GBuffer.h
 /// @brief The G-buffer of the isosurface passes and the deferred shading pass (pass 3) that
 /// composites it. Per isosurface slot: the eye-space normal (w = 1 marks a hit) and a distance
-/// that orders hits along the pixel's ray, over one shared depth buffer; then one colour target.
+/// that orders hits along the pixel's ray, over its own depth buffer; then one colour target.
 /// The renderer's ray pass and the marching-cubes mesh pass (MeshRenderer) write the same
 /// G-buffer, so both are shaded alike (shaders/shade.frag). Private to engine/render.
 ///
@@ -39,8 +39,8 @@ public:
   [[nodiscard]] bool allocated() const;
   /// Binds slot k's framebuffer and clears it: normal 0, distance NaN, depth 1.
   void beginSurface(int k);
-  /// Binds slot k's framebuffer as it is, to draw more of the surface it holds (the slots share
-  /// one depth target: the surface drawn last).
+  /// Binds slot k's framebuffer as it is, to draw more of the surface it holds (each slot keeps
+  /// its own depth, so any slot can be continued after others were drawn).
   void continueSurface(int k);
   /// Composites slots 0 .. surfaces.size() - 1 front to back with each surface's colour and
   /// opacity, under Gooch or Phong lighting, into the colour target, and leaves it bound. With

@@ -71,6 +71,115 @@ Result<GLuint> program(const std::vector<std::pair<GLenum, std::string>> &stages
 
 } // namespace
 
+std::uint64_t weightChunkBytes(std::uint64_t maxChunkBytes) {
+  GLint64 maxBlock = 0;
+  glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
+  std::uint64_t chunkBytes = maxBlock > 0 ? static_cast<std::uint64_t>(maxBlock) : (1ull << 31);
+  if (maxChunkBytes > 0)
+    chunkBytes = std::min(chunkBytes, maxChunkBytes);
+  return chunkBytes;
+}
+
+std::vector<std::uint64_t> assignWeightChunks(const std::vector<std::uint8_t> &stored,
+                                              const Eigen::Vector3i &sb,
+                                              const Eigen::Vector3i &sdims, int B,
+                                              std::uint64_t chunkVoxels,
+                                              std::vector<GLuint> &offsets) {
+  auto extent = [&](int b, int c) { return std::min(B, sdims[c] - b * B); };
+  offsets.assign(stored.size(), 0xffffffffu);
+  std::vector<std::uint64_t> chunkFill(1, 0); // storage voxels per chunk
+  std::size_t i = 0;
+  for (int z = 0; z < sb[2]; ++z)
+    for (int y = 0; y < sb[1]; ++y)
+      for (int x = 0; x < sb[0]; ++x, ++i)
+        if (stored[i] != 0) {
+          const std::uint64_t n =
+              static_cast<std::uint64_t>(extent(x, 0)) * extent(y, 1) * extent(z, 2);
+          if (chunkFill.back() + n > chunkVoxels)
+            chunkFill.push_back(0);
+          offsets[i] =
+              static_cast<GLuint>(((chunkFill.size() - 1) << kChunkShift) | chunkFill.back());
+          chunkFill.back() += n;
+        }
+  return chunkFill;
+}
+
+Status checkDrawable(const BTVolume &v, int B) {
+  const std::uint64_t tetTotal =
+      static_cast<std::uint64_t>(v.voxelCount()) * v.partition().tetCount();
+  if (tetTotal == 0)
+    return makeError("render: the BT volume is empty");
+  if (tetTotal > 0x7fffffffull)
+    return makeError("render: " + std::to_string(tetTotal) +
+                     " tetrahedra are more than one draw call can address; crop or downsample "
+                     "the scan");
+  if (B < 1 || B > 16 || (B & (B - 1)) != 0)
+    return makeError("render: brick size " + std::to_string(B) + " is not a power of two in 1..16");
+  return Ok{};
+}
+
+std::uint64_t freeVideoBytes() {
+  if (!epoxy_has_gl_extension("GL_NVX_gpu_memory_info"))
+    return 0;
+  GLint availKiB = 0;
+  glGetIntegerv(0x9049 /* GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX */, &availKiB);
+  return availKiB > 0 ? static_cast<std::uint64_t>(availKiB) * 1024u : 0;
+}
+
+void Renderer::Gl::ensureBuffers() {
+  GLuint *bufs[4] = {&gather, &geometry, &brickOffsets, &activeBricks};
+  for (GLuint *b : bufs)
+    if (*b == 0)
+      glGenBuffers(1, b);
+  if (weights[0] == 0)
+    glGenBuffers(kMaxWeightChunks, weights);
+}
+
+void Renderer::Gl::setVolume(const BTVolume &v, int B) {
+  dims = v.dims();
+  tetCount = v.partition().tetCount();
+  typeCount = v.partition().pointTypeCount();
+  half = v.precision() == Precision::Float16;
+  model = latticeToPatient(v);
+  brickShift = 0;
+  while ((1 << brickShift) < B)
+    ++brickShift;
+  voxelBricks = brickGrid(dims, B);
+  slotBricks = storageBrickGrid(dims, B);
+}
+
+Status Renderer::Gl::setPartition(const Partition &p) {
+  // The shader addresses a weight by the storage voxel it lies in (voxel + 0/1 per axis) and its
+  // point type; the shared storage guarantees that layout.
+  std::vector<GLint> table(static_cast<std::size_t>(p.tetCount()) * kCubicCount);
+  for (int h = 0; h < p.tetCount(); ++h)
+    for (int a = 0; a < kCubicCount; ++a) {
+      const PointRef &ref = p.pointRef(h, a);
+      if ((ref.voxelOffset.array() < 0).any() || (ref.voxelOffset.array() > 1).any())
+        return makeError("render: partition point outside the voxel's storage neighbourhood");
+      table[static_cast<std::size_t>(h * kCubicCount + a)] =
+          ref.type * 8 + ref.voxelOffset[0] + 2 * ref.voxelOffset[1] + 4 * ref.voxelOffset[2];
+    }
+  std::vector<float> geom(static_cast<std::size_t>(p.tetCount()) * 8 * 4, 0.0f);
+  for (int h = 0; h < p.tetCount(); ++h) {
+    const auto &G = p.baryGradient(h);
+    for (int i = 0; i < 4; ++i)
+      for (int c = 0; c < 3; ++c) {
+        geom[static_cast<std::size_t>((h * 8 + i) * 4 + c)] =
+            static_cast<float>(p.tet(h)[i][c]) / 6.0f;
+        geom[static_cast<std::size_t>((h * 8 + 4 + i) * 4 + c)] = static_cast<float>(G(i, c));
+      }
+  }
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, gather);
+  glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(table.size() * 4), table.data(),
+               GL_STATIC_DRAW);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, geometry);
+  glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(geom.size() * 4), geom.data(),
+               GL_STATIC_DRAW);
+  partitionTableBytes = (table.size() + geom.size()) * 4;
+  return Ok{};
+}
+
 Result<std::unique_ptr<Renderer>> Renderer::create() {
   std::unique_ptr<Renderer> r(new Renderer);
   r->m_gl = std::make_unique<Gl>();
@@ -128,12 +237,8 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
   Gl &g = *m_gl;
   const Partition &p = v.partition();
   const std::uint64_t tetTotal = static_cast<std::uint64_t>(v.voxelCount()) * p.tetCount();
-  if (tetTotal == 0)
-    return makeError("render: the BT volume is empty");
-  if (tetTotal > 0x7fffffffull)
-    return makeError("render: " + std::to_string(tetTotal) +
-                     " tetrahedra are more than one draw call can address; crop or downsample "
-                     "the scan");
+  if (auto s = checkDrawable(v, 1); !s)
+    return s;
   // An on-demand volume brings its bricks and the isovalues it was converted for.
   const BTVolume::Coverage *cov = v.coverage && !opt.present ? &*v.coverage : nullptr;
   const std::shared_ptr<const std::vector<std::uint8_t>> present =
@@ -141,20 +246,8 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
   const std::vector<float> activeFor =
       !opt.activeFor.empty() || cov == nullptr ? opt.activeFor : cov->isovalues;
   const int B = cov != nullptr ? cov->brickSize : opt.brickSize;
-  if (B < 1 || B > 16 || (B & (B - 1)) != 0)
-    return makeError("render: brick size " + std::to_string(B) + " is not a power of two in 1..16");
-  // The shader addresses a weight by the storage voxel it lies in (voxel + 0/1 per axis) and its
-  // point type; the shared storage guarantees that layout.
-  std::vector<GLint> gather(static_cast<std::size_t>(p.tetCount()) * kCubicCount);
-  for (int h = 0; h < p.tetCount(); ++h)
-    for (int a = 0; a < kCubicCount; ++a) {
-      const PointRef &ref = p.pointRef(h, a);
-      if ((ref.voxelOffset.array() < 0).any() || (ref.voxelOffset.array() > 1).any())
-        return makeError("render: partition point outside the voxel's storage neighbourhood");
-      gather[static_cast<std::size_t>(h * kCubicCount + a)] =
-          ref.type * 8 + ref.voxelOffset[0] + 2 * ref.voxelOffset[1] + 4 * ref.voxelOffset[2];
-    }
-
+  if (auto s = checkDrawable(v, B); !s)
+    return s;
   // Bricks: ranges for culling, and near-background pruning.
   // An on-demand volume's unconverted bricks hold zeros: only the converted ones are read.
   if (const auto bricks = static_cast<std::size_t>(brickGrid(v.dims(), B).prod());
@@ -232,29 +325,12 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
   // The weights go into up to kMaxWeightChunks shader storage buffers, whole bricks each, so
   // that a volume larger than one buffer may hold (llvmpipe: 128 MiB) still renders. A brick's
   // offset holds its chunk in the top bits and its first storage voxel in the chunk below.
-  GLint64 maxBlock = 0;
-  glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
-  std::uint64_t chunkBytes = maxBlock > 0 ? static_cast<std::uint64_t>(maxBlock) : (1ull << 31);
-  if (opt.maxChunkBytes > 0)
-    chunkBytes = std::min(chunkBytes, opt.maxChunkBytes);
+  const std::uint64_t chunkBytes = weightChunkBytes(opt.maxChunkBytes);
   const std::uint64_t chunkVoxels = std::min<std::uint64_t>(
       (chunkBytes / 4 * 4) / (static_cast<std::uint64_t>(types) * elem), kChunkVoxelMask);
-  std::vector<GLuint> offsets(sbCount, 0xffffffffu);
-  std::vector<std::uint64_t> chunkFill(1, 0); // storage voxels per chunk
-  std::uint64_t storedVoxels = 0;
-  for (int z = 0; z < sb[2]; ++z)
-    for (int y = 0; y < sb[1]; ++y)
-      for (int x = 0; x < sb[0]; ++x)
-        if (stored[sbIndex(x, y, z)] != 0) {
-          const std::uint64_t n =
-              static_cast<std::uint64_t>(extent(x, 0)) * extent(y, 1) * extent(z, 2);
-          if (chunkFill.back() + n > chunkVoxels)
-            chunkFill.push_back(0);
-          offsets[sbIndex(x, y, z)] =
-              static_cast<GLuint>(((chunkFill.size() - 1) << kChunkShift) | chunkFill.back());
-          chunkFill.back() += n;
-          storedVoxels += n;
-        }
+  std::vector<GLuint> offsets;
+  const std::vector<std::uint64_t> chunkFill =
+      assignWeightChunks(stored, sb, sdims, B, chunkVoxels, offsets);
   st.denseWeightBytes = v.weightCount() * elem;
   st.weightBytes = 0;
   for (std::uint64_t f : chunkFill)
@@ -273,28 +349,22 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
                      std::to_string(st.keptBricks) + " of " + std::to_string(st.bricks) +
                      " bricks) but this GPU allows " + std::to_string(kMaxWeightChunks) +
                      " shader buffers of " + mib(chunkBytes) + "; " + advice);
-  if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) {
-    GLint availKiB = 0;
-    glGetIntegerv(0x9049 /* GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX */, &availKiB);
-    if (availKiB > 0 && need > static_cast<std::uint64_t>(availKiB) * 1024u)
-      return makeError("render: the volume needs about " + mib(need) + " of GPU memory but " +
-                       mib(static_cast<std::uint64_t>(availKiB) * 1024u) + " are free; " + advice);
-  }
+  if (const std::uint64_t free = freeVideoBytes(); free > 0 && need > free)
+    return makeError("render: the volume needs about " + mib(need) + " of GPU memory but " +
+                     mib(free) + " are free; " + advice);
 
   // Pack the stored bricks: brick after brick, storage voxels X fastest inside each, all types;
   // fp16 weights two to a 32-bit word, the first in the low half (unpackHalf2x16's x).
   // The weights are written straight into the buffers, mapped (on software GL that is the
   // buffer's own memory: no staging copy of the whole active set beside it), or into a staging
   // copy where the driver does not map.
-  GLuint *bufs[4] = {&g.gather, &g.geometry, &g.brickOffsets, &g.activeBricks};
-  for (GLuint *b : bufs)
-    if (*b == 0)
-      glGenBuffers(1, b);
-  if (g.weights[0] == 0)
-    glGenBuffers(kMaxWeightChunks, g.weights);
+  g.ensureBuffers();
   // From here until the weights are in, the renderer holds no drawable volume: a failure
   // leaves it empty (cull and render refuse), not half the new volume's state.
   g.tetTotal = 0;
+  g.lastFrame.reset();
+  g.streamOffsets.clear();
+  g.streamArrived.clear();
   std::vector<std::uint32_t *> dst(chunkFill.size(), nullptr);
   std::vector<std::vector<std::uint32_t>> staging(chunkFill.size());
   // Unmaps every mapped chunk and sends the staged ones; false when a mapping was lost.
@@ -363,16 +433,7 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
                      "changed mode); upload again");
 
   g.tetTotal = tetTotal;
-  g.dims = dims;
-  g.tetCount = p.tetCount();
-  g.typeCount = types;
-  g.half = half;
-  g.model = latticeToPatient(v);
-  g.brickShift = 0;
-  while ((1 << g.brickShift) < B)
-    ++g.brickShift;
-  g.voxelBricks = vb;
-  g.slotBricks = sb;
+  g.setVolume(v, B);
   g.brickLo = std::move(ranges.lo);
   g.brickHi = std::move(ranges.hi);
   g.brickKeep = std::move(keep);
@@ -382,29 +443,15 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
     glBufferData(GL_SHADER_STORAGE_BUFFER, 4, nullptr, GL_STATIC_DRAW); // has a buffer
   }
   g.weightBytes = st.weightBytes;
-  std::vector<float> geom(static_cast<std::size_t>(p.tetCount()) * 8 * 4, 0.0f);
-  for (int h = 0; h < p.tetCount(); ++h) {
-    const auto &G = p.baryGradient(h);
-    for (int i = 0; i < 4; ++i)
-      for (int c = 0; c < 3; ++c) {
-        geom[static_cast<std::size_t>((h * 8 + i) * 4 + c)] =
-            static_cast<float>(p.tet(h)[i][c]) / 6.0f;
-        geom[static_cast<std::size_t>((h * 8 + 4 + i) * 4 + c)] = static_cast<float>(G(i, c));
-      }
-  }
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.gather);
-  glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(gather.size() * 4), gather.data(),
-               GL_STATIC_DRAW);
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.geometry);
-  glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(geom.size() * 4), geom.data(),
-               GL_STATIC_DRAW);
+  if (auto t = g.setPartition(p); !t)
+    return t;
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.brickOffsets);
   glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(offsets.size() * 4),
                offsets.data(), GL_STATIC_DRAW);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.activeBricks);
   glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(g.brickKeep.size() * 4), nullptr,
                GL_DYNAMIC_DRAW);
-  g.tableBytes = (gather.size() + geom.size() + offsets.size() + g.brickKeep.size()) * 4;
+  g.tableBytes = g.partitionTableBytes + (offsets.size() + g.brickKeep.size()) * 4;
   st.tableBytes = g.tableBytes;
   g.stats = st;
   for (int k = 0; k < kMaxSurfaces; ++k) {
@@ -486,6 +533,19 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   const glm::vec3 dir(vm.directionLattice);
   const glm::vec3 eyeL(vm.eyeLattice);
 
+  // What the G-buffer will hold: a later frame with the same key continues it.
+  Gl::FrameKey key;
+  key.latticeToClip = l2c;
+  key.width = o.width;
+  key.height = o.height;
+  key.tile = tile;
+  for (const IsoSurface &s : o.surfaces)
+    key.isovalues.push_back(s.value);
+  bool continuing = o.continueFrame && g.lastFrame && *g.lastFrame == key;
+  for (int k = 0; k < count && continuing; ++k)
+    continuing = cached(k) && g.drawn[k] <= g.survivors[k];
+  g.lastFrame.reset(); // until this frame is drawn whole
+
   // Pass 2: ray casting, one G-buffer per isosurface.
   auto beginRays = [&] {
     glViewport(0, 0, w, h);
@@ -537,7 +597,16 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
     }
   };
   beginRays();
-  if (!o.onRefine) {
+  if (continuing) {
+    // Only the survivors that appended bricks added since the last frame.
+    for (int k = 0; k < count; ++k) {
+      g.gbuffer->continueSurface(k);
+      surfaceRays(k);
+      glDrawArrays(GL_POINTS, static_cast<GLint>(g.drawn[k]),
+                   static_cast<GLsizei>(g.survivors[k] - g.drawn[k]));
+      img.survivors[static_cast<std::size_t>(k)] = g.survivors[k];
+    }
+  } else if (!o.onRefine) {
     for (int k = 0; k < count; ++k) {
       g.gbuffer->beginSurface(k);
       surfaceRays(k);
@@ -658,9 +727,12 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
     g.bricksPerChunk = bricksPerChunk;
   }
   endRays();
+  g.lastFrame = key;
+  for (int k = 0; k < count; ++k)
+    g.drawn[k] = img.survivors[static_cast<std::size_t>(k)];
 
   // Pass 3: shading and compositing.
-  g.gbuffer->shade(o.surfaces, o.background, o.phong);
+  g.gbuffer->shade(o.surfaces, o.background, o.phong, o.partialVolume ? o.underlay : 0u);
 
   take(img, true);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -677,12 +749,8 @@ std::uint64_t weightCapacityBytes() {
   if (maxBlock <= 0)
     return 0;
   std::uint64_t bytes = static_cast<std::uint64_t>(maxBlock) * kMaxWeightChunks;
-  if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) {
-    GLint availKiB = 0;
-    glGetIntegerv(0x9049 /* GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX */, &availKiB);
-    if (availKiB > 0)
-      bytes = std::min(bytes, static_cast<std::uint64_t>(availKiB) * 1024u);
-  }
+  if (const std::uint64_t free = freeVideoBytes(); free > 0)
+    bytes = std::min(bytes, free);
   return bytes;
 }
 

@@ -14,6 +14,7 @@
 /// @endcode
 
 #include "core/BTVolume.h"
+#include "core/Bricks.h"
 #include "core/Result.h"
 #include "render/Camera.h"
 
@@ -68,6 +69,14 @@ struct RenderOptions {
   /// A texture of the image's size (0: none) that partial images show where no surface is drawn
   /// yet, instead of the background: a preview of the frame that refines over it.
   unsigned underlay = 0;
+  /// The G-buffer still holds this renderer's last frame, if it had the same camera, size, tile
+  /// and isovalues and was drawn whole: draw only the survivors that bricks appended since
+  /// (append) added, then shade. The image is the same as a frame drawn whole. Otherwise the
+  /// frame is drawn whole.
+  bool continueFrame = false;
+  /// The volume is still arriving (a stream, beginStream): the underlay shows where no surface
+  /// is drawn yet in the finished image too.
+  bool partialVolume = false;
 };
 
 /// @brief A rendered image: RGBA8 rows from the top, and the first isosurface's first-hit
@@ -140,6 +149,18 @@ struct UploadOptions {
   bool operator==(const UploadOptions &) const = default;
 };
 
+/// @brief A streamed upload (Renderer::beginStream): the bricks arrive while they convert.
+struct StreamOptions {
+  int brickSize = 4;
+  /// The voxel bricks that will arrive (the plan's; nonzero), X fastest: the GPU holds room for
+  /// them and what they read from the start.
+  std::shared_ptr<const std::vector<std::uint8_t>> planned;
+  /// The isovalues the bricks are converted for: only bricks whose range contains one are kept.
+  std::vector<float> isovalues;
+  std::uint64_t maxChunkBytes = 0; ///< as UploadOptions::maxChunkBytes
+  bool brickCull = true;
+};
+
 /// @brief What the last upload put on the GPU.
 struct UploadStats {
   std::uint64_t denseWeightBytes = 0; ///< the weights without pruning
@@ -166,6 +187,19 @@ public:
   /// tables. Refuses volumes whose tetrahedron ids would not fit 32 bits, and volumes that would
   /// not fit the GPU (with a message that suggests fp16 or pruning).
   Status upload(const BTVolume &volume, const UploadOptions &options = {});
+  /// Starts a streamed upload of an on-demand volume of `geometry`'s size, partition and
+  /// precision (its weights are not read): room on the GPU for the planned bricks, none of them
+  /// drawn yet. Refuses, as upload() does, a plan that would not fit.
+  Status beginStream(const BTVolume &geometry, const StreamOptions &options);
+  /// Adds converted bricks to a streamed upload: their weights, and for each isosurface slot
+  /// already culled, the survivors of the bricks that hold its isovalue (appended to its cull
+  /// output; the next frame with continueFrame draws just those). Bricks may arrive in any
+  /// order; a storage brick sent again (its neighbours converted since) is overwritten. With
+  /// every planned brick appended, frames are the same as those of an upload() of the finished
+  /// volume. Returns the bricks kept.
+  Result<std::size_t> append(const BrickBatch &batch);
+  /// Whether the upload is a stream (beginStream).
+  [[nodiscard]] bool streaming() const;
   /// Runs the cull pass of isosurface slot `slot` for `iso` (only when that slot's isovalue
   /// changed) and returns the survivors. Fails for an isovalue inside the pruned band.
   Result<std::size_t> cull(float iso, int slot = 0);

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace btv {
@@ -21,6 +22,25 @@ namespace btv {
 inline constexpr int kMaxWeightChunks = 8;
 inline constexpr int kChunkShift = 28;
 inline constexpr std::uint64_t kChunkVoxelMask = (1ull << kChunkShift) - 1;
+
+/// The largest weight chunk (GL_MAX_SHADER_STORAGE_BLOCK_SIZE, at most `maxChunkBytes` when that
+/// is not 0) in the current context.
+std::uint64_t weightChunkBytes(std::uint64_t maxChunkBytes);
+/// Places the storage bricks marked in `stored` (of B³ storage voxels, `sb` per axis, X fastest)
+/// one after the other in chunks of at most `chunkVoxels` storage voxels: `offsets` gets each
+/// one's chunk << kChunkShift | first storage voxel (0xffffffff: not stored); the value is the
+/// storage voxels per chunk.
+std::vector<std::uint64_t> assignWeightChunks(const std::vector<std::uint8_t> &stored,
+                                              const Eigen::Vector3i &sb,
+                                              const Eigen::Vector3i &sdims, int B,
+                                              std::uint64_t chunkVoxels,
+                                              std::vector<GLuint> &offsets);
+
+/// Refuses volumes the renderer cannot draw: empty, more tetrahedra than a draw call addresses,
+/// or bricks of `B`³ that are not a power of two in 1..16.
+Status checkDrawable(const BTVolume &volume, int B);
+/// The free video memory where the driver says (GL_NVX_gpu_memory_info), else 0.
+std::uint64_t freeVideoBytes();
 
 struct Renderer::Gl {
   GLuint cullProgram = 0, rayProgram = 0;
@@ -53,6 +73,33 @@ struct Renderer::Gl {
   int tetCount = 0, typeCount = 0;
   bool half = false;
   glm::dmat4 model{1.0};
+  std::uint64_t partitionTableBytes = 0;
+  // A streamed upload (beginStream): every storage brick's place, reserved for the plan.
+  std::vector<GLuint> streamOffsets;
+  std::uint64_t streamVoxelBytes = 0;
+  std::vector<std::uint8_t> streamArrived; // per voxel brick: appended already
+  // The frame the G-buffer holds (continued by RenderOptions::continueFrame): its view, size
+  // and isovalues, and the survivors of each surface drawn into it.
+  struct FrameKey {
+    glm::mat4 latticeToClip{1.0f};
+    int width = 0, height = 0;
+    PixelRect tile;
+    std::vector<float> isovalues;
+    bool operator==(const FrameKey &o) const {
+      return latticeToClip == o.latticeToClip && width == o.width && height == o.height &&
+             tile.x == o.tile.x && tile.y == o.tile.y && tile.width == o.tile.width &&
+             tile.height == o.tile.height && isovalues == o.isovalues;
+    }
+  };
+  std::optional<FrameKey> lastFrame;
+  std::size_t drawn[kMaxSurfaces] = {};
+
+  /// Creates the buffers the first upload needs.
+  void ensureBuffers();
+  /// The volume's size, partition, precision and placement, in bricks of `B`³.
+  void setVolume(const BTVolume &v, int B);
+  /// Uploads the partition's tables (the gather map and the tetrahedra's geometry).
+  Status setPartition(const Partition &p);
 
   /// Whether slot k's cull output is that of `iso` (complete).
   [[nodiscard]] bool culledFor(int k, float iso) const { return culled[k] && culledIso[k] == iso; }

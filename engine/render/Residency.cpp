@@ -13,6 +13,11 @@ Result<Renderer *> Residency::acquire(const std::shared_ptr<const BTVolume> &vol
     return makeError("render: no volume");
   auto it = std::find_if(m_resident.begin(), m_resident.end(),
                          [&](const Resident &r) { return r.volume.lock() == volume; });
+  if (it != m_resident.end() && it->adopted) {
+    // A stream's upload holds the finished volume's bricks already, for its isovalues.
+    it->adopted = false;
+    it->options = options;
+  }
   if (it != m_resident.end()) {
     // Upload again without pruning when an isovalue moved into the near-background band, and
     // with the new options when they changed.
@@ -35,6 +40,39 @@ Result<Renderer *> Residency::acquire(const std::shared_ptr<const BTVolume> &vol
   returnFreedMemory(); // the upload's staging copies
   m_resident.push_back(Resident{volume, std::move(r).value(), options});
   return m_resident.back().renderer.get();
+}
+
+Result<Renderer *> Residency::acquireStream(const std::shared_ptr<const BTVolume> &volume,
+                                            const StreamOptions &options) {
+  if (!volume)
+    return makeError("render: no volume");
+  if (Renderer *r = find(volume.get()))
+    return r;
+  auto r = Renderer::create();
+  if (!r)
+    return r.error();
+  ++m_uploads;
+  if (auto s = r.value()->beginStream(*volume, options); !s)
+    return s.error();
+  m_resident.push_back(Resident{volume, std::move(r).value(), UploadOptions{}});
+  return m_resident.back().renderer.get();
+}
+
+Renderer *Residency::find(const BTVolume *volume) const {
+  for (const Resident &r : m_resident)
+    if (const auto v = r.volume.lock(); v && v.get() == volume)
+      return r.renderer.get();
+  return nullptr;
+}
+
+bool Residency::adopt(const BTVolume *from, const std::shared_ptr<const BTVolume> &to) {
+  for (Resident &r : m_resident)
+    if (const auto v = r.volume.lock(); v && v.get() == from) {
+      r.volume = to;
+      r.adopted = true;
+      return true;
+    }
+  return false;
 }
 
 std::size_t Residency::retain(const std::function<bool(const BTVolume &)> &keep) {

@@ -30,6 +30,16 @@ public:
   /// pruning epsilon).
   Result<Renderer *> acquire(const std::shared_ptr<const BTVolume> &volume, float lowestIso,
                              const UploadOptions &options = {});
+  /// The streamed upload of `volume` (a placeholder shown while its bricks convert): begun now
+  /// (Renderer::beginStream) when none holds it. The caller appends the bricks as they come.
+  Result<Renderer *> acquireStream(const std::shared_ptr<const BTVolume> &volume,
+                                   const StreamOptions &options);
+  /// The renderer holding `volume`, or null.
+  [[nodiscard]] Renderer *find(const BTVolume *volume) const;
+  /// The conversion behind the stream of `from` is done: `to`, the finished volume, takes over
+  /// its upload (every brick appended), and the first acquire(to) takes it with the options it
+  /// asks for, without uploading again. False when `from` has no upload.
+  bool adopt(const BTVolume *from, const std::shared_ptr<const BTVolume> &to);
   /// Frees the uploads of volumes that are gone, and of those for which `keep` is false; returns
   /// how many it freed.
   std::size_t retain(const std::function<bool(const BTVolume &)> &keep);
@@ -49,6 +59,7 @@ private:
     std::weak_ptr<const BTVolume> volume;
     std::unique_ptr<Renderer> renderer;
     UploadOptions options; ///< what it was uploaded with
+    bool adopted = false;  ///< a stream's upload, taken over by the finished volume (adopt)
   };
   std::vector<Resident> m_resident;
   std::uint64_t m_uploads = 0;

@@ -47,6 +47,10 @@ Result<BTVolume> convertWith(const ScalarVolume &scan, const FilterSpec &spec,
       Pipeline::weightBytes(scan.dims, filter, Precision::Float32), options.precision);
   co.bricks = bricks;
   co.brickSize = brickSize;
+  if (bricks != nullptr) {
+    co.onSlab = options.onSlab;
+    co.fromTheEnd = options.fromTheEnd;
+  }
   auto vol = convolve(scan, filter, co, progress);
   if (!vol)
     return vol.error();

@@ -22,6 +22,7 @@
 #include "core/ScalarVolume.h"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -85,6 +86,12 @@ struct Pipeline {
     /// in this process's memory (software OpenGL: the plan's OnDemandPlan::gpuBytes), counted
     /// beside the buffers, at most half the budget.
     std::uint64_t uploadBytes = 0;
+    /// On demand: called after each slab of converted storage slices (ConvolveOptions::onSlab),
+    /// for a BrickStream to hand the finished bricks to the renderer while the rest convert.
+    /// An extension's earlier bricks are copied after the last slab.
+    std::function<void(const BTVolume &partial, int zFrom, int zTo)> onSlab;
+    /// On demand: convert the slabs from the last slice down (ConvolveOptions::fromTheEnd).
+    bool fromTheEnd = false;
   };
 
   /// Bytes of the weights of a scan of `scanDims` samples converted with `filter`, at

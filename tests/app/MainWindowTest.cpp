@@ -20,6 +20,8 @@
 #include "io/LoadScan.h"
 #include "render/HeadlessContext.h"
 #include "render/Renderer.h"
+#include "scene/BrickStream.h"
+#include "scene/Pipeline.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -1520,6 +1522,107 @@ void MainWindowTest::largeScanConvertsOnDemand() {
                                v->shownConfig().surfaces == v->config().surfaces,
                            kTimeout);
   QVERIFY(v->stats().proxies > 0); // the preview stood in meanwhile
+}
+
+void MainWindowTest::streamedBricksDrawAsTheyArrive() {
+  // The render thread draws an on-demand conversion's bricks as they arrive: a frame of the
+  // placeholder shows the first slab's bricks exactly (partial), and when the conversion is done
+  // the finished volume takes over the streamed upload, with the bricks no slab sent, and draws
+  // the frame of a fresh upload without uploading again.
+  auto window = freshWindow();
+  QVERIFY(window);
+  RenderWorker *worker = window->renderWorker();
+  auto loaded = btv::loadScan("sphere:96"); // three slabs of 32 storage slices
+  QVERIFY(loaded);
+  auto scan = std::make_shared<const btv::ScalarVolume>(std::move(loaded).value());
+  const std::vector<float> isos{30.0f};
+  const btv::FilterSpec spec{btv::FilterKind::BSpline, btv::PartitionKind::Freudenthal,
+                             btv::Continuity::C0};
+  btv::Pipeline::Options po;
+  auto plan = btv::Pipeline::planOnDemand(*scan, spec, isos, po, 0, 4);
+  QVERIFY(plan);
+  btv::BTVolume geometry(spec.partition, scan->dims - btv::IVec3::Ones(), btv::IVec3::Zero(),
+                         spec.continuity, plan->precision);
+  geometry.placement = scan->placement;
+  btv::BTVolume::Coverage none;
+  none.brickSize = plan->brickSize;
+  none.present = std::make_shared<const std::vector<std::uint8_t>>(plan->needed->size(), 0);
+  geometry.coverage = none;
+  auto placeholder = std::make_shared<const btv::BTVolume>(std::move(geometry));
+  auto stream = std::make_shared<btv::BrickStream>(plan->brickSize, plan->needed, isos, 1ull << 30);
+  // Only the first slab goes through the stream; the rest follow from the finished volume.
+  int slabs = 0;
+  po.onSlab = [&](const btv::BTVolume &v, int z0, int z1) {
+    if (slabs++ == 0)
+      stream->onSlab(v, z0, z1);
+  };
+  auto converted = btv::Pipeline::convertOnDemand(*scan, spec, plan.value(), isos, po);
+  QVERIFY(converted);
+  auto finished = std::make_shared<const btv::BTVolume>(std::move(converted).value());
+  QVERIFY(slabs >= 3);
+  QCOMPARE(stream->batches(), std::size_t{1});
+  QVERIFY(!stream->unsent().empty());
+
+  const int client = worker->addClient();
+  QSignalSpy advanced(worker, &RenderWorker::streamAdvanced);
+  QSignalSpy frames(worker, &RenderWorker::frameReady);
+  const std::uint64_t uploads = worker->uploads();
+  worker->attachStream(placeholder, stream);
+  QTRY_VERIFY_WITH_TIMEOUT(advanced.count() == 1, kTimeout);
+  QCOMPARE(advanced.first().first().value<const btv::BTVolume *>(), placeholder.get());
+  QCOMPARE(worker->uploads(), uploads + 1); // the stream's
+
+  FrameRequest q;
+  q.client = client;
+  q.identity.scanId = 1;
+  q.volume = placeholder;
+  q.scan = scan;
+  q.view.settings.choice = spec;
+  q.view.settings.surfaces = {Surface{isos[0]}};
+  q.view.camera = btv::Camera::standard(*placeholder, btv::StandardView::Left, 20.0, 10.0);
+  q.width = q.height = 128;
+  auto take = [&]() -> FrameResult {
+    const FrameResult r = frames.takeFirst().first().value<FrameResult>();
+    worker->discard(r.frame);
+    return r;
+  };
+  q.serial = 1;
+  worker->submit(q);
+  QTRY_VERIFY_WITH_TIMEOUT(frames.count() == 1 && !worker->busy(client), kTimeout);
+  const FrameResult partial = take();
+  QVERIFY2(partial.ok, qPrintable(partial.error));
+  QVERIFY(!partial.proxy && !partial.awaitingBricks);
+  QVERIFY(partial.exactFollows);
+  QVERIFY2(partial.refined > 0.0 && partial.refined < 1.0,
+           qPrintable(QString::number(partial.refined)));
+  QCOMPARE(partial.survivors.size(), std::size_t{1});
+  QVERIFY(partial.survivors[0] > 0);
+
+  // Done: the finished volume takes the stream's upload over.
+  worker->endStream(stream, finished);
+  q.volume = finished;
+  q.serial = 2;
+  worker->submit(q);
+  QTRY_VERIFY_WITH_TIMEOUT(frames.count() == 1 && !worker->busy(client), kTimeout);
+  const FrameResult whole = take();
+  QVERIFY2(whole.ok, qPrintable(whole.error));
+  QVERIFY(!whole.proxy);
+  QCOMPARE(whole.refined, 1.0);
+  QVERIFY(whole.survivors[0] > partial.survivors[0]);
+  QCOMPARE(worker->uploads(), uploads + 1); // not uploaded again
+  auto streamed = worker->renderAndWait(q);
+  QVERIFY(streamed);
+
+  // The same volume uploaded afresh draws the same frame.
+  FrameRequest fresh = q;
+  fresh.client = worker->addClient();
+  fresh.volume = std::make_shared<const btv::BTVolume>(*finished);
+  auto uploaded = worker->renderAndWait(fresh);
+  QVERIFY(uploaded);
+  QCOMPARE(worker->uploads(), uploads + 2);
+  QCOMPARE(differingFraction(streamed.value(), uploaded.value(), 0), 0.0);
+  worker->removeClient(client);
+  worker->removeClient(fresh.client);
 }
 
 void MainWindowTest::onDemandEvictsWithinTheBrickBudget() {

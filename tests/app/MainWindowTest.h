@@ -49,6 +49,7 @@ private slots:
   void twoViewsOfOneVolumeUploadOnce();
   void cropAndPruningFromMemory();
   void largeScanConvertsOnDemand();
+  void streamedBricksDrawAsTheyArrive();
   void onDemandEvictsWithinTheBrickBudget();
   void largeScanShowsItsPreviewWhileConverting();
   void tooSmallGpuBudgetKeepsThePreviousScan();
