@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="228"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="393"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
     </message>
@@ -322,63 +322,63 @@ OpenGL: %6</translation>
 <context>
     <name>btview::Converter</name>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="88"/>
+        <location filename="../app/workstation/Converter.cpp" line="96"/>
         <source>Converting %1…</source>
         <translation>%1 wird umgewandelt…</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="89"/>
+        <location filename="../app/workstation/Converter.cpp" line="97"/>
         <source>Opening %1…</source>
         <translation>%1 wird geöffnet…</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="141"/>
+        <location filename="../app/workstation/Converter.cpp" line="149"/>
         <source>Reading %1</source>
         <translation>%1 wird gelesen</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="168"/>
+        <location filename="../app/workstation/Converter.cpp" line="176"/>
         <source>Cropping</source>
         <translation>Zuschneiden</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="192"/>
+        <location filename="../app/workstation/Converter.cpp" line="200"/>
         <source>Reading slice %1 of %2</source>
         <translation>Schicht %1 von %2 wird gelesen</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="204"/>
+        <location filename="../app/workstation/Converter.cpp" line="212"/>
         <source>Reading %1 (%2 %)</source>
         <translation>%1 wird gelesen (%2 %)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="182"/>
-        <location filename="../app/workstation/Converter.cpp" line="230"/>
+        <location filename="../app/workstation/Converter.cpp" line="190"/>
+        <location filename="../app/workstation/Converter.cpp" line="238"/>
         <source>Measuring the value range</source>
         <translation>Wertebereich wird bestimmt</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="264"/>
+        <location filename="../app/workstation/Converter.cpp" line="272"/>
         <source>Finding the bricks the isosurfaces need</source>
         <translation>Die Blöcke der Isoflächen werden bestimmt</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="346"/>
+        <location filename="../app/workstation/Converter.cpp" line="360"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Umwandlung mit %1 (%2 von %3)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="350"/>
+        <location filename="../app/workstation/Converter.cpp" line="364"/>
         <source>Converting with %1</source>
         <translation>Umwandlung mit %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="369"/>
+        <location filename="../app/workstation/Converter.cpp" line="391"/>
         <source>%1: %2 %</source>
         <translation>%1: %2 %</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="391"/>
+        <location filename="../app/workstation/Converter.cpp" line="413"/>
         <source>Uploading to the GPU</source>
         <translation>Übertragung zur GPU</translation>
     </message>
@@ -602,239 +602,239 @@ OpenGL: %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="115"/>
+        <location filename="../app/btview/MainWindow.cpp" line="112"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="356"/>
-        <location filename="../app/btview/MainWindow.cpp" line="562"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="559"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="357"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="358"/>
+        <location filename="../app/btview/MainWindow.cpp" line="355"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="359"/>
+        <location filename="../app/btview/MainWindow.cpp" line="356"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="357"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="361"/>
+        <location filename="../app/btview/MainWindow.cpp" line="358"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <location filename="../app/btview/MainWindow.cpp" line="359"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="363"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="362"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="367"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="368"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="369"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="370"/>
+        <location filename="../app/btview/MainWindow.cpp" line="367"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="371"/>
+        <location filename="../app/btview/MainWindow.cpp" line="368"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="372"/>
+        <location filename="../app/btview/MainWindow.cpp" line="369"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Zuschneiden und A&amp;usdünnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="374"/>
+        <location filename="../app/btview/MainWindow.cpp" line="371"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Einen Quader der Messwerte behalten oder mehr Hintergrund von der GPU fernhalten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="372"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="376"/>
+        <location filename="../app/btview/MainWindow.cpp" line="373"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="377"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="377"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="377"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="378"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="378"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="378"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="381"/>
+        <location filename="../app/btview/MainWindow.cpp" line="378"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="382"/>
+        <location filename="../app/btview/MainWindow.cpp" line="379"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="383"/>
+        <location filename="../app/btview/MainWindow.cpp" line="380"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="384"/>
+        <location filename="../app/btview/MainWindow.cpp" line="381"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="385"/>
+        <location filename="../app/btview/MainWindow.cpp" line="382"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="386"/>
+        <location filename="../app/btview/MainWindow.cpp" line="383"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="387"/>
+        <location filename="../app/btview/MainWindow.cpp" line="384"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="388"/>
+        <location filename="../app/btview/MainWindow.cpp" line="385"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="389"/>
+        <location filename="../app/btview/MainWindow.cpp" line="386"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="390"/>
+        <location filename="../app/btview/MainWindow.cpp" line="387"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="391"/>
+        <location filename="../app/btview/MainWindow.cpp" line="388"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="392"/>
+        <location filename="../app/btview/MainWindow.cpp" line="389"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="394"/>
+        <location filename="../app/btview/MainWindow.cpp" line="391"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="395"/>
+        <location filename="../app/btview/MainWindow.cpp" line="392"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="396"/>
+        <location filename="../app/btview/MainWindow.cpp" line="393"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="397"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="336"/>
+        <location filename="../app/btview/MainWindow.cpp" line="394"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="342"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="399"/>
+        <location filename="../app/btview/MainWindow.cpp" line="396"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="425"/>
+        <location filename="../app/btview/MainWindow.cpp" line="422"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="560"/>
+        <location filename="../app/btview/MainWindow.cpp" line="557"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="583"/>
+        <location filename="../app/btview/MainWindow.cpp" line="580"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n Importwarnung (alle im Tooltip)</numerusform>
@@ -842,42 +842,42 @@ OpenGL: %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="597"/>
+        <location filename="../app/btview/MainWindow.cpp" line="594"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="610"/>
+        <location filename="../app/btview/MainWindow.cpp" line="607"/>
         <source>The user guide is missing from this build.</source>
         <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="616"/>
+        <location filename="../app/btview/MainWindow.cpp" line="613"/>
         <source>BTView User Guide</source>
         <translation>BTView-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="637"/>
+        <location filename="../app/btview/MainWindow.cpp" line="634"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="641"/>
+        <location filename="../app/btview/MainWindow.cpp" line="638"/>
         <source>Memory: %1 MiB</source>
         <translation>Speicher: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="646"/>
+        <location filename="../app/btview/MainWindow.cpp" line="643"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="647"/>
+        <location filename="../app/btview/MainWindow.cpp" line="644"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="648"/>
+        <location filename="../app/btview/MainWindow.cpp" line="645"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -907,18 +907,18 @@ OpenGL: %6</translation>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="166"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="172"/>
         <source>Opening %1</source>
         <translation>Öffne %1</translation>
     </message>
     <message>
         <location filename="../app/btview/MainWindowConversion.cpp" line="79"/>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="103"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="119"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="110"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="126"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
@@ -928,87 +928,92 @@ OpenGL: %6</translation>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="90"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="95"/>
         <source>Showing the preview of %1 while its bricks are converted</source>
         <translation>Vorschau von %1, während seine Bricks umgerechnet werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="106"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="96"/>
+        <source>Showing the preview of %1, and its exact surfaces as its bricks are converted</source>
+        <translation>Zeige die Vorschau von %1 und seine exakten Flächen, während seine Bricks umgerechnet werden</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="122"/>
         <source>Cancelled; %1 shows its preview, without the exact image (any change of an isovalue or the filter converts it)</source>
         <translation>Abgebrochen; %1 zeigt seine Vorschau ohne das exakte Bild (jede Änderung eines Isowerts oder des Filters rechnet es um)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="138"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="154"/>
         <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
         <translation>Mit %1 bei Bedarf umgewandelt: %2 von %3 Blöcken, %4 MiB Gewichte (%5)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="205"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="221"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Die Blöcke für die Isowerte %1 werden umgewandelt</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="212"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="228"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="321"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="327"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="323"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="329"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="336"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="342"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="376"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="382"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="379"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="385"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="386"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="392"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="394"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="400"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="402"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="408"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="406"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="412"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="441"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="447"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="447"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="453"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="447"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="453"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
@@ -1058,23 +1063,23 @@ OpenGL: %6</translation>
         <translation>Ausdünnen mit automatischem Epsilon (1 % des Gewichtsbereichs)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="454"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="460"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="473"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="486"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="483"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="489"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="470"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="476"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
@@ -1084,47 +1089,47 @@ OpenGL: %6</translation>
         <translation>%1, noch etwa %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="144"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="160"/>
         <source>Dropped %1 bricks, the least recently used, to stay within the memory budget</source>
         <translation>%1 Bricks verworfen, die am längsten nicht gebrauchten, um im Speicherbudget zu bleiben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="147"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="163"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="473"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="488"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="494"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="491"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="517"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="512"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="518"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="519"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="525"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -1418,62 +1423,62 @@ OpenGL: %6</translation>
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="246"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="251"/>
         <source>Refining: %1 % drawn</source>
         <translation>Verfeinerung: %1 % gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="250"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="255"/>
         <source>Preview (flying edges); its bricks are not converted</source>
         <translation>Vorschau (Flying Edges); seine Bricks sind nicht umgerechnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="252"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="257"/>
         <source>Preview (flying edges); the exact image follows</source>
         <translation>Vorschau (Flying Edges); das exakte Bild folgt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="253"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="258"/>
         <source>Preview (flying edges); exact image when you let go</source>
         <translation>Vorschau (Flying Edges); exaktes Bild nach dem Loslassen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="255"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="260"/>
         <source>Updating…</source>
         <translation>Wird aktualisiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="264"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="269"/>
         <source>Converting %1 (%2)…</source>
         <translation>%1 wird umgewandelt (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="267"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="272"/>
         <source>This view cannot draw: %1</source>
         <translation>Diese Ansicht kann nicht zeichnen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="273"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="278"/>
         <source>Rendering…</source>
         <translation>Wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="274"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="279"/>
         <source>Rendering %1…</source>
         <translation>%1 wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="393"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="398"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="396"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="401"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>Bildschirmfoto: %1×%2 liegt außerhalb von 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="400"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="405"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>Bildschirmfoto: der Renderer wurde beendet</translation>
     </message>

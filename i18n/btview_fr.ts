@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="228"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="393"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
     </message>
@@ -322,63 +322,63 @@ OpenGL : %6</translation>
 <context>
     <name>btview::Converter</name>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="88"/>
+        <location filename="../app/workstation/Converter.cpp" line="96"/>
         <source>Converting %1…</source>
         <translation>Conversion de %1…</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="89"/>
+        <location filename="../app/workstation/Converter.cpp" line="97"/>
         <source>Opening %1…</source>
         <translation>Ouverture de %1…</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="141"/>
+        <location filename="../app/workstation/Converter.cpp" line="149"/>
         <source>Reading %1</source>
         <translation>Lecture de %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="168"/>
+        <location filename="../app/workstation/Converter.cpp" line="176"/>
         <source>Cropping</source>
         <translation>Recadrage</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="192"/>
+        <location filename="../app/workstation/Converter.cpp" line="200"/>
         <source>Reading slice %1 of %2</source>
         <translation>Lecture de la coupe %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="204"/>
+        <location filename="../app/workstation/Converter.cpp" line="212"/>
         <source>Reading %1 (%2 %)</source>
         <translation>Lecture de %1 (%2 %)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="182"/>
-        <location filename="../app/workstation/Converter.cpp" line="230"/>
+        <location filename="../app/workstation/Converter.cpp" line="190"/>
+        <location filename="../app/workstation/Converter.cpp" line="238"/>
         <source>Measuring the value range</source>
         <translation>Mesure de la plage des valeurs</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="264"/>
+        <location filename="../app/workstation/Converter.cpp" line="272"/>
         <source>Finding the bricks the isosurfaces need</source>
         <translation>Recherche des briques nécessaires aux isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="346"/>
+        <location filename="../app/workstation/Converter.cpp" line="360"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Conversion avec %1 (%2 sur %3)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="350"/>
+        <location filename="../app/workstation/Converter.cpp" line="364"/>
         <source>Converting with %1</source>
         <translation>Conversion avec %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="369"/>
+        <location filename="../app/workstation/Converter.cpp" line="391"/>
         <source>%1: %2 %</source>
         <translation>%1 : %2 %</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="391"/>
+        <location filename="../app/workstation/Converter.cpp" line="413"/>
         <source>Uploading to the GPU</source>
         <translation>Transfert vers le GPU</translation>
     </message>
@@ -602,239 +602,239 @@ OpenGL : %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="115"/>
+        <location filename="../app/btview/MainWindow.cpp" line="112"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Export du maillage annulé ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="356"/>
-        <location filename="../app/btview/MainWindow.cpp" line="562"/>
+        <location filename="../app/btview/MainWindow.cpp" line="353"/>
+        <location filename="../app/btview/MainWindow.cpp" line="559"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="357"/>
+        <location filename="../app/btview/MainWindow.cpp" line="354"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="358"/>
+        <location filename="../app/btview/MainWindow.cpp" line="355"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="359"/>
+        <location filename="../app/btview/MainWindow.cpp" line="356"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="357"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="361"/>
+        <location filename="../app/btview/MainWindow.cpp" line="358"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <location filename="../app/btview/MainWindow.cpp" line="359"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="363"/>
+        <location filename="../app/btview/MainWindow.cpp" line="360"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="361"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="362"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="363"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="367"/>
+        <location filename="../app/btview/MainWindow.cpp" line="364"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="368"/>
+        <location filename="../app/btview/MainWindow.cpp" line="365"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="369"/>
+        <location filename="../app/btview/MainWindow.cpp" line="366"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="370"/>
+        <location filename="../app/btview/MainWindow.cpp" line="367"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>Copier la &amp;disposition dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="371"/>
+        <location filename="../app/btview/MainWindow.cpp" line="368"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="372"/>
+        <location filename="../app/btview/MainWindow.cpp" line="369"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Recadrage et é&amp;lagage…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="374"/>
+        <location filename="../app/btview/MainWindow.cpp" line="371"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Garder une boîte des échantillons du scan, ou laisser plus de fond hors du GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="372"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="376"/>
+        <location filename="../app/btview/MainWindow.cpp" line="373"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="377"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="377"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="377"/>
+        <location filename="../app/btview/MainWindow.cpp" line="374"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="378"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="378"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="378"/>
+        <location filename="../app/btview/MainWindow.cpp" line="375"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="381"/>
+        <location filename="../app/btview/MainWindow.cpp" line="378"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="382"/>
+        <location filename="../app/btview/MainWindow.cpp" line="379"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="383"/>
+        <location filename="../app/btview/MainWindow.cpp" line="380"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="384"/>
+        <location filename="../app/btview/MainWindow.cpp" line="381"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="385"/>
+        <location filename="../app/btview/MainWindow.cpp" line="382"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="386"/>
+        <location filename="../app/btview/MainWindow.cpp" line="383"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="387"/>
+        <location filename="../app/btview/MainWindow.cpp" line="384"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="388"/>
+        <location filename="../app/btview/MainWindow.cpp" line="385"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="389"/>
+        <location filename="../app/btview/MainWindow.cpp" line="386"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="390"/>
+        <location filename="../app/btview/MainWindow.cpp" line="387"/>
         <source>BTView &amp;User Guide</source>
         <translation>&amp;Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="391"/>
+        <location filename="../app/btview/MainWindow.cpp" line="388"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="392"/>
+        <location filename="../app/btview/MainWindow.cpp" line="389"/>
         <source>Main toolbar</source>
         <translation>Barre d’outils principale</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="394"/>
+        <location filename="../app/btview/MainWindow.cpp" line="391"/>
         <source>Open a scan file (%1)</source>
         <translation>Ouvrir un fichier d’examen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="395"/>
+        <location filename="../app/btview/MainWindow.cpp" line="392"/>
         <source>Open the built-in sample head CT</source>
         <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="396"/>
+        <location filename="../app/btview/MainWindow.cpp" line="393"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="397"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="336"/>
+        <location filename="../app/btview/MainWindow.cpp" line="394"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="342"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="399"/>
+        <location filename="../app/btview/MainWindow.cpp" line="396"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="425"/>
+        <location filename="../app/btview/MainWindow.cpp" line="422"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="560"/>
+        <location filename="../app/btview/MainWindow.cpp" line="557"/>
         <source>Error: %1</source>
         <translation>Erreur : %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="583"/>
+        <location filename="../app/btview/MainWindow.cpp" line="580"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n avertissement d’importation (tous dans l’info-bulle)</numerusform>
@@ -842,42 +842,42 @@ OpenGL : %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="597"/>
+        <location filename="../app/btview/MainWindow.cpp" line="594"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL fait ici un rendu logiciel (%1) : les images exactes prennent des secondes, les glissements montrent un aperçu. Un pilote GPU rend les vues interactives.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="610"/>
+        <location filename="../app/btview/MainWindow.cpp" line="607"/>
         <source>The user guide is missing from this build.</source>
         <translation>Le guide de l’utilisateur manque dans cette version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="616"/>
+        <location filename="../app/btview/MainWindow.cpp" line="613"/>
         <source>BTView User Guide</source>
         <translation>Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="637"/>
+        <location filename="../app/btview/MainWindow.cpp" line="634"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="641"/>
+        <location filename="../app/btview/MainWindow.cpp" line="638"/>
         <source>Memory: %1 MiB</source>
         <translation>Mémoire : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="646"/>
+        <location filename="../app/btview/MainWindow.cpp" line="643"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="647"/>
+        <location filename="../app/btview/MainWindow.cpp" line="644"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="648"/>
+        <location filename="../app/btview/MainWindow.cpp" line="645"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
@@ -907,18 +907,18 @@ OpenGL : %6</translation>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="166"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="172"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
         <location filename="../app/btview/MainWindowConversion.cpp" line="79"/>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="103"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="119"/>
         <source>Warning: %1</source>
         <translation>Avertissement : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="110"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="126"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
@@ -928,87 +928,92 @@ OpenGL : %6</translation>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="90"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="95"/>
         <source>Showing the preview of %1 while its bricks are converted</source>
         <translation>Aperçu de %1 pendant la conversion de ses briques</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="106"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="96"/>
+        <source>Showing the preview of %1, and its exact surfaces as its bricks are converted</source>
+        <translation>Aperçu de %1 affiché, puis ses surfaces exactes à mesure que ses briques sont converties</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="122"/>
         <source>Cancelled; %1 shows its preview, without the exact image (any change of an isovalue or the filter converts it)</source>
         <translation>Annulé ; %1 montre son aperçu, sans l’image exacte (tout changement d’isovaleur ou de filtre la convertit)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="138"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="154"/>
         <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
         <translation>Converti avec %1 à la demande : %2 briques sur %3, %4 Mio de poids (%5)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="205"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="221"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Conversion des briques pour les isovaleurs %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="212"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="228"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="321"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="327"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="323"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="329"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="336"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="342"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="376"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="382"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="379"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="385"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="386"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="392"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="394"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="400"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="402"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="408"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="406"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="412"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="441"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="447"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="447"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="453"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="447"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="453"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
@@ -1058,23 +1063,23 @@ OpenGL : %6</translation>
         <translation>Élagage avec l’epsilon automatique (1 % de la plage des poids)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="454"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="460"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="473"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="486"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="483"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="489"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="470"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="476"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
@@ -1084,47 +1089,47 @@ OpenGL : %6</translation>
         <translation>%1, encore environ %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="144"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="160"/>
         <source>Dropped %1 bricks, the least recently used, to stay within the memory budget</source>
         <translation>%1 briques abandonnées, les moins récemment utilisées, pour rester dans le budget mémoire</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="147"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="163"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Converti avec %1 : %2 Mio de poids (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="473"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="488"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="494"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="491"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="517"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="512"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="518"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="519"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="525"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -1418,62 +1423,62 @@ OpenGL : %6</translation>
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="246"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="251"/>
         <source>Refining: %1 % drawn</source>
         <translation>Affinage : %1 % dessiné</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="250"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="255"/>
         <source>Preview (flying edges); its bricks are not converted</source>
         <translation>Aperçu (flying edges) ; ses briques ne sont pas converties</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="252"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="257"/>
         <source>Preview (flying edges); the exact image follows</source>
         <translation>Aperçu (flying edges) ; l’image exacte suit</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="253"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="258"/>
         <source>Preview (flying edges); exact image when you let go</source>
         <translation>Aperçu (flying edges) ; image exacte au relâchement</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="255"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="260"/>
         <source>Updating…</source>
         <translation>Mise à jour…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="264"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="269"/>
         <source>Converting %1 (%2)…</source>
         <translation>Conversion de %1 (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="267"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="272"/>
         <source>This view cannot draw: %1</source>
         <translation>Cette vue ne peut pas dessiner : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="273"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="278"/>
         <source>Rendering…</source>
         <translation>Rendu en cours…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="274"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="279"/>
         <source>Rendering %1…</source>
         <translation>Rendu de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="393"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="398"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="396"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="401"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>capture : %1×%2 sort de 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="400"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="405"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>capture : le moteur de rendu s’est arrêté</translation>
     </message>

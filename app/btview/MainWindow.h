@@ -92,6 +92,9 @@ public:
   /// The most memory the process may hold while it converts on demand (0: what the process
   /// holds and three quarters of the free memory when a conversion is asked for).
   void setMemoryBudget(std::uint64_t bytes) { m_memoryBudget = bytes; }
+  /// Whether a new scan converted on demand streams its bricks to the views as they convert
+  /// (unset: where the GPU is hardware, not software OpenGL).
+  void setStreamBricks(std::optional<bool> on) { m_streamBricks = on; }
   [[nodiscard]] std::uint64_t memoryBudget() const { return m_memoryBudget; }
   /// The weight bytes conversions are planned for: the budget, within what the driver allows.
   [[nodiscard]] std::uint64_t gpuPlanningBytes() const;
@@ -221,6 +224,7 @@ private:
   RenderWorker *m_renderer = nullptr; ///< renders every view (created before them)
   /// The bricks of the new scan's conversion on their way to the views (onScanPreview).
   std::vector<std::shared_ptr<btv::BrickStream>> m_streams;
+  std::optional<bool> m_streamBricks; ///< setStreamBricks
   std::uint64_t m_gpuBudget = 0;
   std::uint64_t m_brickBudget = 0; ///< converted bricks per on-demand volume (setBrickBudget)
   /// The process's memory while converting (setMemoryBudget); 0: btv::Pipeline::memoryBudget()

@@ -142,9 +142,13 @@ void MainWindow::onDicomScanned() {
 
 ConversionBudgets MainWindow::budgets() const {
   // The memory budget from the memory free now (unless set), as batch mode and btvol plan.
+  // Bricks stream to the views while they convert where the GPU is not the processor itself:
+  // on software OpenGL the render thread's culls take the cores the convolution runs on (the
+  // chest CT's first exact pixels came later, 37 s instead of 15 s, measured).
+  const bool software = m_renderer->softwareRendering();
   return ConversionBudgets{gpuPlanningBytes(), m_brickBudget,
                            m_memoryBudget > 0 ? m_memoryBudget : btv::Pipeline::memoryBudget(),
-                           m_renderer->softwareRendering()};
+                           software, m_streamBricks.value_or(!software)};
 }
 
 std::uint64_t MainWindow::gpuPlanningBytes() const {

@@ -91,7 +91,11 @@ void MainWindow::onScanPreview(const ConversionResult &preview) {
   m_panel->setConfig(view(m_session.active())->config());
   showScanWarnings();
   retranslateUi(); // window title
-  log(tr("Showing the preview of %1 while its bricks are converted").arg(m_session.scan().name));
+  log(m_streams.empty()
+          ? tr("Showing the preview of %1 while its bricks are converted")
+                .arg(m_session.scan().name)
+          : tr("Showing the preview of %1, and its exact surfaces as its bricks are converted")
+                .arg(m_session.scan().name));
 }
 
 void MainWindow::onConversionFinished(const ConversionResult &result) {

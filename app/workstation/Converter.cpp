@@ -346,8 +346,9 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
       placeholder.coverage = std::move(none);
       early.volumes.push_back(std::make_shared<const btv::BTVolume>(std::move(placeholder)));
       // Its bricks go to the views slab by slab as they convert.
-      streams.push_back(std::make_shared<btv::BrickStream>(plan.brickSize, plan.needed, isovalues,
-                                                           streamQueueBytes(plan)));
+      if (request.streamBricks)
+        streams.push_back(std::make_shared<btv::BrickStream>(plan.brickSize, plan.needed, isovalues,
+                                                             streamQueueBytes(plan)));
     }
     early.streams = streams;
     preview(std::move(early));

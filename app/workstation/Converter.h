@@ -77,6 +77,9 @@ struct ConversionRequest {
   /// is read and planned, Converter::previewReady carries it with placeholder volumes (their
   /// geometry, no bricks), which the views draw as the flying-edges preview.
   bool previewFirst = false;
+  /// With `previewFirst`: the placeholders' bricks go to the views slab by slab as they convert
+  /// (ConversionResult::streams).
+  bool streamBricks = false;
 };
 
 /// @brief What came of a request. On success `volumes` is parallel to `request.choices` (a `.btv`

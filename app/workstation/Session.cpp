@@ -54,6 +54,7 @@ void withBudgets(ConversionRequest &r, const ConversionBudgets &budgets) {
   r.brickBudgetBytes = budgets.brickBytes;
   r.memoryBudgetBytes = budgets.memoryBytes;
   r.gpuInProcessMemory = budgets.gpuInProcessMemory;
+  r.streamBricks = budgets.streamBricks;
 }
 } // namespace
 

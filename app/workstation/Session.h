@@ -59,6 +59,7 @@ struct ConversionBudgets {
   /// The most memory the process may hold while it converts on demand (0: no limit).
   std::uint64_t memoryBytes = 0;
   bool gpuInProcessMemory = false; ///< software OpenGL: the GPU's buffers are process memory
+  bool streamBricks = false;       ///< ConversionRequest::streamBricks
 };
 
 /// @brief Scan, volumes, views and layout of one workstation window.

@@ -1489,6 +1489,7 @@ void MainWindowTest::largeScanConvertsOnDemand() {
   QVERIFY(window);
   MainWindow &w = *window;
   w.setGpuBudget(budget);
+  w.setStreamBricks(true); // as on a hardware GPU: the bricks are drawn as they convert
   QSignalSpy ended(&w, &MainWindow::conversionEnded);
   openWith(w, input, asked, {Surface{12.0f}});
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
@@ -1499,6 +1500,8 @@ void MainWindowTest::largeScanConvertsOnDemand() {
   const std::size_t first = v->volume()->coverage->converted;
   QVERIFY(first < v->volume()->coverage->present->size());
   QVERIFY2(w.logText().contains(QStringLiteral("on demand")), qPrintable(w.logText().right(800)));
+  QVERIFY2(w.logText().contains(QStringLiteral("as its bricks are converted")),
+           qPrintable(w.logText().right(800)));
   // The panel marks the partitions this scan does not fit whole.
   auto *partitions = w.controlPanel()->findChild<QComboBox *>(QStringLiteral("partitionCombo"));
   QVERIFY(partitions);
