@@ -244,8 +244,7 @@ public:
     const btv::Renderer *r = s != nullptr ? m_gpu.find(q.volume.get()) : nullptr;
     if (r == nullptr || !s->stream->planned())
       return 0.0;
-    const auto planned = static_cast<double>(
-        std::count(s->stream->planned()->begin(), s->stream->planned()->end(), 1));
+    const auto planned = static_cast<double>(s->stream->plannedCount());
     return planned > 0
                ? std::min(1.0, static_cast<double>(r->uploadStats().presentBricks) / planned)
                : 1.0;

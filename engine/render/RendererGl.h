@@ -76,7 +76,6 @@ struct Renderer::Gl {
   std::uint64_t partitionTableBytes = 0;
   // A streamed upload (beginStream): every storage brick's place, reserved for the plan.
   std::vector<GLuint> streamOffsets;
-  std::uint64_t streamVoxelBytes = 0;
   std::vector<std::uint8_t> streamArrived; // per voxel brick: appended already
   // The frame the G-buffer holds (continued by RenderOptions::continueFrame): its view, size
   // and isovalues, and the survivors of each surface drawn into it.

@@ -109,7 +109,6 @@ Status Renderer::beginStream(const BTVolume &v, const StreamOptions &opt) {
   st.tableBytes = g.tableBytes;
   g.stats = st;
   g.streamOffsets = std::move(offsets);
-  g.streamVoxelBytes = static_cast<std::uint64_t>(types) * elem;
   for (int k = 0; k < kMaxSurfaces; ++k) {
     g.culled[k] = false;
     g.feedbackCapacity[k] = 0; // sized by the first cull
@@ -132,6 +131,7 @@ Result<std::size_t> Renderer::append(const BrickBatch &batch) {
                      "precision");
   const IVec3 dims = g.dims;
   const int B = batch.brickSize;
+  const std::uint64_t voxelBytes = static_cast<std::uint64_t>(g.typeCount) * (g.half ? 2u : 4u);
   for (std::size_t k = 0; k < batch.storage.size(); ++k) {
     const std::uint32_t s = batch.storage[k];
     if (s >= g.streamOffsets.size() || g.streamOffsets[s] == 0xffffffffu)
@@ -139,10 +139,9 @@ Result<std::size_t> Renderer::append(const BrickBatch &batch) {
     const GLuint off = g.streamOffsets[s];
     const std::uint64_t end = k + 1 < batch.storage.size() ? batch.start[k + 1] : batch.data.size();
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights[off >> kChunkShift]);
-    glBufferSubData(GL_SHADER_STORAGE_BUFFER,
-                    static_cast<GLintptr>((off & kChunkVoxelMask) * g.streamVoxelBytes),
-                    static_cast<GLsizeiptr>(end - batch.start[k]),
-                    batch.data.data() + batch.start[k]);
+    glBufferSubData(
+        GL_SHADER_STORAGE_BUFFER, static_cast<GLintptr>((off & kChunkVoxelMask) * voxelBytes),
+        static_cast<GLsizeiptr>(end - batch.start[k]), batch.data.data() + batch.start[k]);
   }
   // The bricks that arrive: their ranges, and those that hold an isovalue join the kept ones.
   std::vector<std::uint32_t> kept;

@@ -1,5 +1,6 @@
 #include "scene/BrickStream.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace btv {
@@ -7,7 +8,12 @@ namespace btv {
 BrickStream::BrickStream(int brickSize, std::shared_ptr<const std::vector<std::uint8_t>> planned,
                          std::vector<float> isovalues, std::uint64_t pendingLimitBytes)
     : m_brickSize(brickSize), m_planned(std::move(planned)), m_isovalues(std::move(isovalues)),
-      m_limit(pendingLimitBytes), m_sent(m_planned ? m_planned->size() : 0, 0) {}
+      m_limit(pendingLimitBytes),
+      m_plannedCount(
+          m_planned ? static_cast<std::size_t>(std::count_if(m_planned->begin(), m_planned->end(),
+                                                             [](std::uint8_t b) { return b != 0; }))
+                    : 0),
+      m_sent(m_planned ? m_planned->size() : 0, 0) {}
 
 void BrickStream::setNotify(std::function<void()> notify) {
   const std::lock_guard lock(m_mutex);

@@ -52,6 +52,8 @@ public:
     return m_planned;
   }
   [[nodiscard]] const std::vector<float> &isovalues() const { return m_isovalues; }
+  /// Bricks planned (nonzero in planned()).
+  [[nodiscard]] std::size_t plannedCount() const { return m_plannedCount; }
   /// Bricks queued so far (taken or not).
   [[nodiscard]] std::size_t sentBricks() const;
   /// Slabs after which bricks were queued.
@@ -62,6 +64,7 @@ private:
   const std::shared_ptr<const std::vector<std::uint8_t>> m_planned;
   const std::vector<float> m_isovalues;
   const std::uint64_t m_limit;
+  const std::size_t m_plannedCount;
   mutable std::mutex m_mutex;
   std::vector<std::uint8_t> m_sent; ///< per voxel brick
   std::vector<std::shared_ptr<const BrickBatch>> m_queue;
