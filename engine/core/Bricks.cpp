@@ -281,6 +281,44 @@ std::uint64_t touchedWeightBytes(const std::vector<std::uint8_t> &bricks, const 
   return pages * pageSize;
 }
 
+namespace {
+/// The first storage voxel of storage brick `s` and its extent per axis.
+std::pair<IVec3, IVec3> storageBrickBox(const BTVolume &v, int B, std::size_t s) {
+  const IVec3 sb = storageBrickGrid(v.dims(), B);
+  const IVec3 sdims = v.storageDims();
+  const IVec3 corner(
+      static_cast<int>(s % static_cast<std::size_t>(sb[0])) * B,
+      static_cast<int>((s / static_cast<std::size_t>(sb[0])) % static_cast<std::size_t>(sb[1])) * B,
+      static_cast<int>(s / (static_cast<std::size_t>(sb[0]) * sb[1])) * B);
+  IVec3 extent;
+  for (int c = 0; c < 3; ++c)
+    extent[c] = std::min(B, sdims[c] - corner[c]);
+  return {corner, extent};
+}
+} // namespace
+
+std::uint64_t storageBrickVoxels(const BTVolume &v, int B, std::size_t s) {
+  const IVec3 e = storageBrickBox(v, B, s).second;
+  return static_cast<std::uint64_t>(e[0]) * e[1] * e[2];
+}
+
+void copyStorageBrick(const BTVolume &v, int B, std::size_t s, std::uint8_t *dst) {
+  const std::pair<IVec3, IVec3> box = storageBrickBox(v, B, s);
+  const IVec3 &c = box.first, &e = box.second;
+  const std::size_t elem = v.precision() == Precision::Float16 ? 2 : 4;
+  const auto *src = v.precision() == Precision::Float16
+                        ? reinterpret_cast<const std::uint8_t *>(v.weights16().data())
+                        : reinterpret_cast<const std::uint8_t *>(v.weights32().data());
+  const std::size_t row = static_cast<std::size_t>(e[0]) *
+                          static_cast<std::size_t>(v.partition().pointTypeCount()) * elem;
+  for (int z = 0; z < e[2]; ++z)
+    for (int y = 0; y < e[1]; ++y) {
+      // A row of a storage brick is contiguous in the volume's storage: e[0] voxels, all types.
+      std::memcpy(dst, src + v.slot({c[0], c[1] + y, c[2] + z}, 0) * elem, row);
+      dst += row;
+    }
+}
+
 void storageBricksOf(const IVec3 &b, const IVec3 &sb, std::vector<std::uint32_t> &out) {
   for (int d = 0; d < 8; ++d) {
     const int x = b[0] + (d & 1), y = b[1] + ((d >> 1) & 1), z = b[2] + ((d >> 2) & 1);
@@ -319,7 +357,6 @@ BrickBatch packBricks(const BTVolume &v, int B, const std::vector<std::uint32_t>
   batch.bricks = bricks;
   const IVec3 grid = brickGrid(v.dims(), B);
   const IVec3 sb = storageBrickGrid(v.dims(), B);
-  const IVec3 sdims = v.storageDims();
   const std::vector<IVec3> typePoint = typePoints(v.partition());
   const float *halfTable = halfToFloatTable();
   const auto count = static_cast<std::int64_t>(bricks.size());
@@ -349,43 +386,20 @@ BrickBatch packBricks(const BTVolume &v, int B, const std::vector<std::uint32_t>
     }
   std::sort(batch.storage.begin(), batch.storage.end());
   batch.storage.erase(std::unique(batch.storage.begin(), batch.storage.end()), batch.storage.end());
-  const std::size_t elem = v.precision() == Precision::Float16 ? 2 : 4;
-  const std::size_t voxelBytes = static_cast<std::size_t>(batch.types) * elem;
-  auto corner = [&](std::uint32_t s) {
-    return IVec3(static_cast<int>(s % static_cast<std::uint32_t>(sb[0])) * B,
-                 static_cast<int>((s / static_cast<std::uint32_t>(sb[0])) %
-                                  static_cast<std::uint32_t>(sb[1])) *
-                     B,
-                 static_cast<int>(s / (static_cast<std::uint32_t>(sb[0]) * sb[1])) * B);
-  };
+  const std::uint64_t voxelBytes =
+      static_cast<std::uint64_t>(batch.types) * (v.precision() == Precision::Float16 ? 2u : 4u);
   batch.start.resize(batch.storage.size());
   std::uint64_t bytes = 0;
   for (std::size_t k = 0; k < batch.storage.size(); ++k) {
-    const IVec3 c = corner(batch.storage[k]);
     batch.start[k] = bytes;
-    bytes += static_cast<std::uint64_t>(std::min(B, sdims[0] - c[0])) *
-             std::min(B, sdims[1] - c[1]) * std::min(B, sdims[2] - c[2]) * voxelBytes;
+    bytes += storageBrickVoxels(v, B, batch.storage[k]) * voxelBytes;
   }
   batch.data.resize(bytes);
-  const auto *src = v.precision() == Precision::Float16
-                        ? reinterpret_cast<const std::uint8_t *>(v.weights16().data())
-                        : reinterpret_cast<const std::uint8_t *>(v.weights32().data());
   const auto storageCount = static_cast<std::int64_t>(batch.storage.size());
 #pragma omp parallel for schedule(dynamic, 8)
-  for (std::int64_t i = 0; i < storageCount; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const IVec3 c = corner(batch.storage[k]);
-    const int ex = std::min(B, sdims[0] - c[0]), ey = std::min(B, sdims[1] - c[1]),
-              ez = std::min(B, sdims[2] - c[2]);
-    std::uint8_t *out = batch.data.data() + batch.start[k];
-    for (int z = 0; z < ez; ++z)
-      for (int y = 0; y < ey; ++y) {
-        // A row of a storage brick is contiguous in the volume's storage: ex voxels, all types.
-        std::memcpy(out, src + v.slot({c[0], c[1] + y, c[2] + z}, 0) * elem,
-                    static_cast<std::size_t>(ex) * voxelBytes);
-        out += static_cast<std::size_t>(ex) * voxelBytes;
-      }
-  }
+  for (std::int64_t i = 0; i < storageCount; ++i)
+    copyStorageBrick(v, B, batch.storage[static_cast<std::size_t>(i)],
+                     batch.data.data() + batch.start[static_cast<std::size_t>(i)]);
   return batch;
 }
 

@@ -121,6 +121,14 @@ inline IVec3 storageBrickGrid(const IVec3 &voxels, int brickSize) {
   return g;
 }
 
+/// The storage voxels in storage brick `s` (of `brickSize`³, X fastest over storageBrickGrid) of
+/// `volume`: fewer on the last layer of each axis.
+std::uint64_t storageBrickVoxels(const BTVolume &volume, int brickSize, std::size_t s);
+/// Copies the weights of storage brick `s` of `volume` to `dst` as the renderer stores them:
+/// storage voxels X fastest, every point type of a voxel together (storageBrickVoxels times a
+/// voxel's weights, in the volume's precision).
+void copyStorageBrick(const BTVolume &volume, int brickSize, std::size_t s, std::uint8_t *dst);
+
 /// The storage bricks voxel brick `b` reads (its own and its +1 neighbours that exist), appended
 /// to `out` as indices X fastest.
 void storageBricksOf(const IVec3 &b, const IVec3 &storageBricks, std::vector<std::uint32_t> &out);

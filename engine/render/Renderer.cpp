@@ -71,37 +71,30 @@ Result<GLuint> program(const std::vector<std::pair<GLenum, std::string>> &stages
 
 } // namespace
 
-std::uint64_t weightChunkBytes(std::uint64_t maxChunkBytes) {
+WeightLayout layoutWeights(const std::vector<std::uint8_t> &stored, const BTVolume &volume, int B,
+                           std::uint64_t maxChunkBytes) {
+  WeightLayout out;
   GLint64 maxBlock = 0;
   glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
-  std::uint64_t chunkBytes = maxBlock > 0 ? static_cast<std::uint64_t>(maxBlock) : (1ull << 31);
+  out.chunkBytes = maxBlock > 0 ? static_cast<std::uint64_t>(maxBlock) : (1ull << 31);
   if (maxChunkBytes > 0)
-    chunkBytes = std::min(chunkBytes, maxChunkBytes);
-  return chunkBytes;
-}
-
-std::vector<std::uint64_t> assignWeightChunks(const std::vector<std::uint8_t> &stored,
-                                              const Eigen::Vector3i &sb,
-                                              const Eigen::Vector3i &sdims, int B,
-                                              std::uint64_t chunkVoxels,
-                                              std::vector<GLuint> &offsets) {
-  auto extent = [&](int b, int c) { return std::min(B, sdims[c] - b * B); };
-  offsets.assign(stored.size(), 0xffffffffu);
-  std::vector<std::uint64_t> chunkFill(1, 0); // storage voxels per chunk
-  std::size_t i = 0;
-  for (int z = 0; z < sb[2]; ++z)
-    for (int y = 0; y < sb[1]; ++y)
-      for (int x = 0; x < sb[0]; ++x, ++i)
-        if (stored[i] != 0) {
-          const std::uint64_t n =
-              static_cast<std::uint64_t>(extent(x, 0)) * extent(y, 1) * extent(z, 2);
-          if (chunkFill.back() + n > chunkVoxels)
-            chunkFill.push_back(0);
-          offsets[i] =
-              static_cast<GLuint>(((chunkFill.size() - 1) << kChunkShift) | chunkFill.back());
-          chunkFill.back() += n;
-        }
-  return chunkFill;
+    out.chunkBytes = std::min(out.chunkBytes, maxChunkBytes);
+  out.voxelBytes = static_cast<std::uint64_t>(volume.partition().pointTypeCount()) *
+                   (volume.precision() == Precision::Float16 ? 2u : 4u);
+  const std::uint64_t chunkVoxels =
+      std::min<std::uint64_t>((out.chunkBytes / 4 * 4) / out.voxelBytes, kChunkVoxelMask);
+  out.offsets.assign(stored.size(), 0xffffffffu);
+  out.chunkFill.assign(1, 0);
+  for (std::size_t i = 0; i < stored.size(); ++i)
+    if (stored[i] != 0) {
+      const std::uint64_t n = storageBrickVoxels(volume, B, i);
+      if (out.chunkFill.back() + n > chunkVoxels)
+        out.chunkFill.push_back(0);
+      out.offsets[i] =
+          static_cast<GLuint>(((out.chunkFill.size() - 1) << kChunkShift) | out.chunkFill.back());
+      out.chunkFill.back() += n;
+    }
+  return out;
 }
 
 Status checkDrawable(const BTVolume &v, int B) {
@@ -288,18 +281,13 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
                       ? 1
                       : 0;
   const IVec3 dims = v.dims();
-  const IVec3 sdims = v.storageDims();
   const IVec3 vb = ranges.brickDims;
-  IVec3 sb;
-  for (int c = 0; c < 3; ++c)
-    sb[c] = (sdims[c] + B - 1) / B;
-  auto sbIndex = [&](int x, int y, int z) {
-    return (static_cast<std::size_t>(z) * sb[1] + y) * sb[0] + x;
-  };
+  const IVec3 sb = storageBrickGrid(dims, B);
   // A storage brick is uploaded when a kept voxel brick reads from it: its own, or the ones
   // just below it on any axis (which read their +1 neighbours' shared points).
   const std::size_t sbCount = static_cast<std::size_t>(sb.prod());
   std::vector<std::uint8_t> stored(sbCount, 0);
+  std::vector<std::uint32_t> reads;
   for (int z = 0; z < vb[2]; ++z)
     for (int y = 0; y < vb[1]; ++y)
       for (int x = 0; x < vb[0]; ++x) {
@@ -309,32 +297,22 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
         const std::uint64_t nx = std::min(B, dims[0] - x * B), ny = std::min(B, dims[1] - y * B),
                             nz = std::min(B, dims[2] - z * B);
         st.keptTetrahedra += nx * ny * nz * static_cast<std::uint64_t>(p.tetCount());
-        for (int d = 0; d < 8; ++d) {
-          const int sx = x + (d & 1), sy = y + ((d >> 1) & 1), sz = z + ((d >> 2) & 1);
-          // The +1 storage brick exists only when this voxel brick ends on its first layer.
-          if (sx < sb[0] && sy < sb[1] && sz < sb[2])
-            stored[sbIndex(sx, sy, sz)] = 1;
-        }
+        reads.clear();
+        storageBricksOf({x, y, z}, sb, reads);
+        for (std::uint32_t s : reads)
+          stored[s] = 1;
       }
   // Only a pruning that dropped something restricts the isovalues that can be drawn.
   st.pruned = opt.prune && st.keptBricks < st.bricks && activeFor.empty() && !present;
-  auto extent = [&](int b, int c) { return std::min(B, sdims[c] - b * B); };
-  const int types = p.pointTypeCount();
   const bool half = v.precision() == Precision::Float16;
   const std::uint64_t elem = half ? 2u : 4u;
-  // The weights go into up to kMaxWeightChunks shader storage buffers, whole bricks each, so
-  // that a volume larger than one buffer may hold (llvmpipe: 128 MiB) still renders. A brick's
-  // offset holds its chunk in the top bits and its first storage voxel in the chunk below.
-  const std::uint64_t chunkBytes = weightChunkBytes(opt.maxChunkBytes);
-  const std::uint64_t chunkVoxels = std::min<std::uint64_t>(
-      (chunkBytes / 4 * 4) / (static_cast<std::uint64_t>(types) * elem), kChunkVoxelMask);
-  std::vector<GLuint> offsets;
-  const std::vector<std::uint64_t> chunkFill =
-      assignWeightChunks(stored, sb, sdims, B, chunkVoxels, offsets);
+  // A brick's offset holds its chunk in the top bits and its first storage voxel in the chunk
+  // below.
+  const WeightLayout layout = layoutWeights(stored, v, B, opt.maxChunkBytes);
+  const std::vector<GLuint> &offsets = layout.offsets;
+  const std::vector<std::uint64_t> &chunkFill = layout.chunkFill;
   st.denseWeightBytes = v.weightCount() * elem;
-  st.weightBytes = 0;
-  for (std::uint64_t f : chunkFill)
-    st.weightBytes += (f * types * elem + 3) / 4 * 4;
+  st.weightBytes = layout.bytes();
   st.weightChunks = chunkFill.size();
 
   // GPU memory budget: refuse before uploading what the driver cannot hold.
@@ -348,7 +326,7 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
     return makeError("render: the weights need " + mib(st.weightBytes) + " (" +
                      std::to_string(st.keptBricks) + " of " + std::to_string(st.bricks) +
                      " bricks) but this GPU allows " + std::to_string(kMaxWeightChunks) +
-                     " shader buffers of " + mib(chunkBytes) + "; " + advice);
+                     " shader buffers of " + mib(layout.chunkBytes) + "; " + advice);
   if (const std::uint64_t free = freeVideoBytes(); free > 0 && need > free)
     return makeError("render: the volume needs about " + mib(need) + " of GPU memory but " +
                      mib(free) + " are free; " + advice);
@@ -385,7 +363,7 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
   };
   try {
     for (std::size_t c = 0; c < dst.size(); ++c) {
-      const std::uint64_t words = std::max<std::uint64_t>((chunkFill[c] * types * elem + 3) / 4, 1);
+      const std::uint64_t words = layout.words(c);
       glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights[c]);
       glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(words * 4), nullptr,
                    GL_STATIC_DRAW);
@@ -410,23 +388,9 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
     const GLuint off = offsets[static_cast<std::size_t>(i)];
     if (off == 0xffffffffu)
       continue;
-    const int bx = static_cast<int>(i % sb[0]), by = static_cast<int>((i / sb[0]) % sb[1]),
-              bz = static_cast<int>(i / (static_cast<std::int64_t>(sb[0]) * sb[1]));
-    const int ex = extent(bx, 0), ey = extent(by, 1), ez = extent(bz, 2);
-    std::uint32_t *words = dst[off >> kChunkShift];
-    std::size_t out = static_cast<std::size_t>(off & kChunkVoxelMask) * types;
-    for (int z = 0; z < ez; ++z)
-      for (int y = 0; y < ey; ++y)
-        for (int x = 0; x < ex; ++x) {
-          const std::size_t src = v.slot({bx * B + x, by * B + y, bz * B + z}, 0);
-          if (half)
-            std::copy_n(v.weights16().data() + src, types,
-                        reinterpret_cast<std::uint16_t *>(words) + out);
-          else
-            std::copy_n(reinterpret_cast<const std::uint32_t *>(v.weights32().data()) + src, types,
-                        words + out);
-          out += static_cast<std::size_t>(types);
-        }
+    copyStorageBrick(v, B, static_cast<std::size_t>(i),
+                     reinterpret_cast<std::uint8_t *>(dst[off >> kChunkShift]) +
+                         (off & kChunkVoxelMask) * layout.voxelBytes);
   }
   if (!finish(true))
     return makeError("render: the weights' buffer was lost while it was written (the display "

@@ -10,6 +10,7 @@
 #include <epoxy/gl.h>
 #include <glm/mat4x4.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -23,18 +24,33 @@ inline constexpr int kMaxWeightChunks = 8;
 inline constexpr int kChunkShift = 28;
 inline constexpr std::uint64_t kChunkVoxelMask = (1ull << kChunkShift) - 1;
 
-/// The largest weight chunk (GL_MAX_SHADER_STORAGE_BLOCK_SIZE, at most `maxChunkBytes` when that
-/// is not 0) in the current context.
-std::uint64_t weightChunkBytes(std::uint64_t maxChunkBytes);
-/// Places the storage bricks marked in `stored` (of B³ storage voxels, `sb` per axis, X fastest)
-/// one after the other in chunks of at most `chunkVoxels` storage voxels: `offsets` gets each
-/// one's chunk << kChunkShift | first storage voxel (0xffffffff: not stored); the value is the
-/// storage voxels per chunk.
-std::vector<std::uint64_t> assignWeightChunks(const std::vector<std::uint8_t> &stored,
-                                              const Eigen::Vector3i &sb,
-                                              const Eigen::Vector3i &sdims, int B,
-                                              std::uint64_t chunkVoxels,
-                                              std::vector<GLuint> &offsets);
+/// @brief Where the weights of the stored storage bricks go: up to kMaxWeightChunks shader
+/// storage buffers, whole bricks each, so that a volume larger than one buffer may hold
+/// (llvmpipe: 128 MiB) still renders.
+struct WeightLayout {
+  /// Per storage brick: its chunk << kChunkShift | its first storage voxel in the chunk
+  /// (0xffffffff: not stored).
+  std::vector<GLuint> offsets;
+  std::vector<std::uint64_t> chunkFill; ///< storage voxels per chunk
+  std::uint64_t chunkBytes = 0;         ///< the largest chunk the driver allows
+  std::uint64_t voxelBytes = 0;         ///< bytes of one storage voxel's weights
+  /// 32-bit words of chunk c (at least one; fp16 weights two to a word).
+  [[nodiscard]] std::uint64_t words(std::size_t c) const {
+    return std::max<std::uint64_t>((chunkFill[c] * voxelBytes + 3) / 4, 1);
+  }
+  /// Bytes of all chunks.
+  [[nodiscard]] std::uint64_t bytes() const {
+    std::uint64_t total = 0;
+    for (std::uint64_t f : chunkFill)
+      total += (f * voxelBytes + 3) / 4 * 4;
+    return total;
+  }
+};
+/// Places the storage bricks of `volume` marked in `stored` (of B³ storage voxels, X fastest
+/// over storageBrickGrid) one after the other in chunks of at most the driver's largest shader
+/// storage block (and `maxChunkBytes` when that is not 0), in the current context.
+WeightLayout layoutWeights(const std::vector<std::uint8_t> &stored, const BTVolume &volume, int B,
+                           std::uint64_t maxChunkBytes);
 
 /// Refuses volumes the renderer cannot draw: empty, more tetrahedra than a draw call addresses,
 /// or bricks of `B`³ that are not a power of two in 1..16.

@@ -43,49 +43,29 @@ Status Renderer::beginStream(const BTVolume &v, const StreamOptions &opt) {
           for (std::uint32_t s : reads)
             stored[s] = 1;
         }
-  const int types = p.pointTypeCount();
-  const bool half = v.precision() == Precision::Float16;
-  const std::uint64_t elem = half ? 2u : 4u;
-  const std::uint64_t chunkBytes = weightChunkBytes(opt.maxChunkBytes);
-  const std::uint64_t chunkVoxels = std::min<std::uint64_t>(
-      (chunkBytes / 4 * 4) / (static_cast<std::uint64_t>(types) * elem), kChunkVoxelMask);
-  std::vector<GLuint> offsets;
-  const std::vector<std::uint64_t> chunkFill =
-      assignWeightChunks(stored, sb, v.storageDims(), B, chunkVoxels, offsets);
+  WeightLayout layout = layoutWeights(stored, v, B, opt.maxChunkBytes);
   UploadStats st;
   st.bricks = bricks;
   st.tetrahedra = tetTotal;
   st.activeFor = opt.isovalues;
-  st.denseWeightBytes = v.weightCount() * elem;
-  for (std::uint64_t f : chunkFill)
-    st.weightBytes += (f * types * elem + 3) / 4 * 4;
-  st.weightChunks = chunkFill.size();
+  st.denseWeightBytes = v.weightCount() * (v.precision() == Precision::Float16 ? 2u : 4u);
+  st.weightBytes = layout.bytes();
+  st.weightChunks = layout.chunkFill.size();
   auto mib = [](std::uint64_t b) { return std::to_string((b + (1u << 20) - 1) >> 20) + " MiB"; };
-  if (chunkFill.size() > static_cast<std::size_t>(kMaxWeightChunks))
+  if (layout.chunkFill.size() > static_cast<std::size_t>(kMaxWeightChunks))
     return makeError("render: the planned bricks' weights need " + mib(st.weightBytes) +
                      " but this GPU allows " + std::to_string(kMaxWeightChunks) +
-                     " shader buffers of " + mib(chunkBytes) +
+                     " shader buffers of " + mib(layout.chunkBytes) +
                      "; convert with fp16, bricks of 2³, a coarser partition or fewer isovalues");
-  if (epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) {
-    GLint availKiB = 0;
-    glGetIntegerv(0x9049 /* GL_GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX */, &availKiB);
-    if (availKiB > 0 && st.weightBytes > static_cast<std::uint64_t>(availKiB) * 1024u)
-      return makeError("render: the planned bricks need about " + mib(st.weightBytes) +
-                       " of GPU memory but " + mib(static_cast<std::uint64_t>(availKiB) * 1024u) +
-                       " are free");
-  }
-  GLuint *bufs[4] = {&g.gather, &g.geometry, &g.brickOffsets, &g.activeBricks};
-  for (GLuint *b : bufs)
-    if (*b == 0)
-      glGenBuffers(1, b);
-  if (g.weights[0] == 0)
-    glGenBuffers(kMaxWeightChunks, g.weights);
+  if (const std::uint64_t free = freeVideoBytes(); free > 0 && st.weightBytes > free)
+    return makeError("render: the planned bricks need about " + mib(st.weightBytes) +
+                     " of GPU memory but " + mib(free) + " are free");
+  g.ensureBuffers();
   g.tetTotal = 0; // nothing drawable until the stream is set up
   g.lastFrame.reset();
   for (std::size_t c = 0; c < static_cast<std::size_t>(kMaxWeightChunks); ++c) {
-    const std::uint64_t words =
-        c < chunkFill.size() ? std::max<std::uint64_t>((chunkFill[c] * types * elem + 3) / 4, 1)
-                             : 1; // unused: a word, so every binding has a buffer
+    // An unused chunk gets a word, so that every binding has a buffer.
+    const std::uint64_t words = c < layout.chunkFill.size() ? layout.words(c) : 1;
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.weights[c]);
     glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(words * 4), nullptr,
                  GL_STATIC_DRAW);
@@ -93,8 +73,8 @@ Status Renderer::beginStream(const BTVolume &v, const StreamOptions &opt) {
   if (auto t = g.setPartition(p); !t)
     return t;
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.brickOffsets);
-  glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(offsets.size() * 4),
-               offsets.data(), GL_STATIC_DRAW);
+  glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(layout.offsets.size() * 4),
+               layout.offsets.data(), GL_STATIC_DRAW);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.activeBricks);
   glBufferData(GL_SHADER_STORAGE_BUFFER, static_cast<GLsizeiptr>(bricks * 4), nullptr,
                GL_DYNAMIC_DRAW);
@@ -105,10 +85,10 @@ Status Renderer::beginStream(const BTVolume &v, const StreamOptions &opt) {
   g.streamArrived.assign(bricks, 0);
   g.brickCull = opt.brickCull;
   g.weightBytes = st.weightBytes;
-  g.tableBytes = g.partitionTableBytes + (offsets.size() + bricks) * 4;
+  g.tableBytes = g.partitionTableBytes + (layout.offsets.size() + bricks) * 4;
   st.tableBytes = g.tableBytes;
   g.stats = st;
-  g.streamOffsets = std::move(offsets);
+  g.streamOffsets = std::move(layout.offsets);
   for (int k = 0; k < kMaxSurfaces; ++k) {
     g.culled[k] = false;
     g.feedbackCapacity[k] = 0; // sized by the first cull
