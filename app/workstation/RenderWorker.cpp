@@ -253,12 +253,10 @@ public:
   /// The preview under a streamed frame of `q`: kept while the view's camera, size and surfaces
   /// stay, rendered again otherwise.
   void prepareStreamUnderlay(const FrameRequest &q) {
-    StreamUnderlay key{
-        q.client, q.view.camera, q.width, q.height, q.view.settings.renderSurfaces().size(), 0};
-    std::vector<float> isos;
+    StreamUnderlay key{q.client, q.view.camera, q.width, q.height, {}, 0};
     for (const btv::IsoSurface &s : q.view.settings.renderSurfaces())
-      isos.push_back(s.value);
-    if (m_streamUnderlay.texture != 0 && m_streamUnderlay.same(key) && m_streamIsos == isos)
+      key.isovalues.push_back(s.value);
+    if (m_streamUnderlay.texture != 0 && m_streamUnderlay.same(key))
       return;
     dropStreamUnderlay();
     FrameRequest preview = q;
@@ -268,8 +266,7 @@ public:
       return;
     key.texture = btv::copyFrameTexture(first.frame.texture, first.frame.width, first.frame.height);
     discard(first.frame);
-    m_streamUnderlay = key;
-    m_streamIsos = isos;
+    m_streamUnderlay = std::move(key);
   }
 
 private:
@@ -282,11 +279,12 @@ private:
     int client = 0;
     btv::Camera camera;
     int width = 0, height = 0;
-    std::size_t surfaces = 0;
+    std::vector<float> isovalues; ///< of the surfaces it shows
     unsigned texture = 0;
+    /// Whether it shows the frame `o` asks for.
     [[nodiscard]] bool same(const StreamUnderlay &o) const {
       return client == o.client && camera == o.camera && width == o.width && height == o.height &&
-             surfaces == o.surfaces;
+             isovalues == o.isovalues;
     }
   };
   [[nodiscard]] const Streamed *streamFor(const FrameRequest &q) const {
@@ -423,7 +421,6 @@ private:
   unsigned m_underlay = 0;         ///< the preview under the frame being refined
   std::vector<Streamed> m_streams; ///< conversions whose bricks arrive as they convert
   StreamUnderlay m_streamUnderlay; ///< the preview under the streamed frames
-  std::vector<float> m_streamIsos; ///< the isovalues it shows
 };
 
 RenderWorker::RenderWorker(QObject *parent)
