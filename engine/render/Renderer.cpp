@@ -173,6 +173,30 @@ Status Renderer::Gl::setPartition(const Partition &p) {
   return Ok{};
 }
 
+void Renderer::Gl::drawRays(std::size_t first, std::size_t count, std::size_t part) const {
+  if (part == 0)
+    part = software ? kSoftwareRayPart : count;
+  if (part >= count) {
+    glDrawArrays(GL_POINTS, static_cast<GLint>(first), static_cast<GLsizei>(count));
+    return;
+  }
+  GLsync queued[2] = {nullptr, nullptr};
+  for (std::size_t done = 0, i = 0; done < count; ++i) {
+    const std::size_t n = std::min(part, count - done);
+    GLsync &slot = queued[i % 2];
+    if (slot) {
+      glClientWaitSync(slot, GL_SYNC_FLUSH_COMMANDS_BIT, GL_TIMEOUT_IGNORED);
+      glDeleteSync(slot);
+    }
+    glDrawArrays(GL_POINTS, static_cast<GLint>(first + done), static_cast<GLsizei>(n));
+    slot = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+    done += n;
+  }
+  for (GLsync s : queued)
+    if (s)
+      glDeleteSync(s);
+}
+
 Result<std::unique_ptr<Renderer>> Renderer::create() {
   std::unique_ptr<Renderer> r(new Renderer);
   r->m_gl = std::make_unique<Gl>();
@@ -192,6 +216,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
   if (!gbuffer)
     return gbuffer.error();
   g.gbuffer = std::move(gbuffer).value();
+  g.software = isSoftwareRenderer(currentContextDescription());
   glGenVertexArrays(1, &g.vao);
   glGenVertexArrays(1, &g.rayVao);
   glGenTransformFeedbacks(1, &g.tf);
@@ -566,15 +591,14 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
     for (int k = 0; k < count; ++k) {
       g.gbuffer->continueSurface(k);
       surfaceRays(k);
-      glDrawArrays(GL_POINTS, static_cast<GLint>(g.drawn[k]),
-                   static_cast<GLsizei>(g.survivors[k] - g.drawn[k]));
+      g.drawRays(g.drawn[k], g.survivors[k] - g.drawn[k], o.rayDrawPart);
       img.survivors[static_cast<std::size_t>(k)] = g.survivors[k];
     }
   } else if (!o.onRefine) {
     for (int k = 0; k < count; ++k) {
       g.gbuffer->beginSurface(k);
       surfaceRays(k);
-      glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(g.survivors[k]));
+      g.drawRays(0, g.survivors[k], o.rayDrawPart);
     }
   } else {
     // In chunks that each take about kChunkMs (measured: glFinish after each), nearest the

@@ -77,6 +77,11 @@ struct RenderOptions {
   /// The volume is still arriving (a stream, beginStream): the underlay shows where no surface
   /// is drawn yet in the finished image too.
   bool partialVolume = false;
+  /// Survivors per ray-cast draw call, when a frame is not refined (0: the renderer's choice,
+  /// one draw per surface on a GPU and kSoftwareRayPart on a software renderer, whose binning
+  /// of a whole surface would hold gigabytes). The image is the same for any value; a GPU
+  /// whose driver stops long draws may want parts too.
+  std::size_t rayDrawPart = 0;
 };
 
 /// @brief A rendered image: RGBA8 rows from the top, and the first isosurface's first-hit
@@ -122,6 +127,10 @@ std::uint64_t readbackCount();
 
 /// Most isosurfaces one render composites.
 inline constexpr int kMaxSurfaces = 4;
+/// Survivors per ray-cast draw call on a software renderer (RenderOptions::rayDrawPart): a
+/// single draw of the chest CT's skin had llvmpipe bin about 700 MiB before its threads
+/// rasterized any of it; parts of this size, two queued, hold about 100 MiB.
+inline constexpr std::size_t kSoftwareRayPart = std::size_t{1} << 15;
 
 /// @brief How a BT volume is laid out on the GPU.
 ///

@@ -73,6 +73,8 @@ struct Renderer::Gl {
   std::vector<GLuint> active;
   float activeIso = 0.0f; // what `active` was chosen for
   bool brickCull = true;
+  // A software renderer (llvmpipe): its queued draws are this process's memory.
+  bool software = false;
   UploadStats stats;
   // Per isosurface slot: the cull output and the G-buffer.
   GLuint feedback[kMaxSurfaces] = {};
@@ -109,6 +111,10 @@ struct Renderer::Gl {
   std::optional<FrameKey> lastFrame;
   std::size_t drawn[kMaxSurfaces] = {};
 
+  /// Draws `count` survivors from `first` with the bound ray program, in draw calls of `part`
+  /// survivors (0: RenderOptions::rayDrawPart's default), at most two of them queued. Where the
+  /// driver bins draws in this process's memory (llvmpipe), that bounds what it holds.
+  void drawRays(std::size_t first, std::size_t count, std::size_t part) const;
   /// Creates the buffers the first upload needs.
   void ensureBuffers();
   /// The volume's size, partition, precision and placement, in bricks of `B`³.

@@ -5,6 +5,8 @@
 #include "filters/FilterLibrary.h"
 #include "io/LoadScan.h"
 
+#include <limits>
+
 namespace btv {
 namespace {
 
@@ -225,6 +227,40 @@ TEST_F(RendererTest, RefusesWhatTheGpuCannotHold) {
   auto s = r.value()->upload(empty);
   ASSERT_FALSE(s);
   EXPECT_NE(s.error().message.find("empty"), std::string::npos) << s.error().message;
+}
+
+// The ray-cast pass drawn in parts (a software renderer's default, so that its binning stays
+// bounded) gives the image of one draw per surface: the same depths and the same pixels.
+TEST_F(RendererTest, RayDrawPartsGiveTheSameImage) {
+  const BTVolume v =
+      convertSignal("sphere:20", PartitionKind::Freudenthal, Continuity::C0, Precision::Float32);
+  auto r = Renderer::create();
+  ASSERT_TRUE(r) << r.error().message;
+  ASSERT_TRUE(r.value()->upload(v));
+  RenderOptions o;
+  o.width = o.height = 48;
+  o.surfaces = {IsoSurface{7.0f, {1.0f, 0.6f, 0.4f}, 0.4f}, IsoSurface{3.0f}};
+  const Camera cam = Camera::standard(v, StandardView::Superior, 20, 30);
+  o.rayDrawPart = std::numeric_limits<std::size_t>::max();
+  auto whole = r.value()->render(cam, o);
+  ASSERT_TRUE(whole) << whole.error().message;
+  ASSERT_GT(whole->survivors[0], 3000u);
+  ASSERT_GT(whole->survivors[1], 600u);
+  for (const std::size_t part : {std::size_t{0}, std::size_t{257}, std::size_t{1}}) {
+    o.rayDrawPart = part;
+    auto parts = r.value()->render(cam, o);
+    ASSERT_TRUE(parts) << parts.error().message;
+    EXPECT_EQ(parts->survivors, whole->survivors) << "part " << part;
+    EXPECT_EQ(parts->rgba, whole->rgba) << "part " << part;
+    ASSERT_EQ(parts->distance.size(), whole->distance.size());
+    int differ = 0;
+    for (std::size_t i = 0; i < whole->distance.size(); ++i) {
+      const float a = whole->distance[i], b = parts->distance[i];
+      if (std::isnan(a) != std::isnan(b) || (!std::isnan(a) && a != b))
+        ++differ;
+    }
+    EXPECT_EQ(differ, 0) << "part " << part;
+  }
 }
 
 // A frame refined in chunks (the interactive path for slow frames) shows partial images that
