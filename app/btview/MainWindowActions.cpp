@@ -166,6 +166,7 @@ void MainWindow::openScan(const ScanSource &source,
                           std::shared_ptr<const btv::ScalarVolume> inMemory) {
   ConversionRequest r =
       m_session.newScanRequest(source, std::move(inMemory), m_pendingSurfaces, budgets());
+  r.streamFrom = view(m_session.active())->state().home; // a new scan is framed from its home
   if (m_pendingName.isEmpty())
     m_pendingName = QFileInfo(source.path).fileName();
   if (!r.uncropped)

@@ -327,6 +327,7 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
 
   const std::size_t n = request.choices.size();
   std::vector<std::shared_ptr<btv::BrickStream>> streams; // parallel to the choices, or empty
+  bool streamFromTheEnd = false;                          // the view the streams go to looks down z
   if (request.previewFirst && n > 0 && onDemand.size() == n && !token->cancelled()) {
     // Every choice converts on demand, which takes a while on a large scan: the views show the
     // scan's preview meanwhile, on volumes of the right geometry with no brick converted (their
@@ -344,11 +345,16 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
       none.brickSize = plan.brickSize;
       none.present = std::make_shared<const std::vector<std::uint8_t>>(plan.needed->size(), 0);
       placeholder.coverage = std::move(none);
-      early.volumes.push_back(std::make_shared<const btv::BTVolume>(std::move(placeholder)));
-      // Its bricks go to the views slab by slab as they convert.
-      if (request.streamBricks)
+      // Its bricks go to the views slab by slab as they convert, nearest the view first.
+      if (request.streamBricks) {
         streams.push_back(std::make_shared<btv::BrickStream>(plan.brickSize, plan.needed, isovalues,
                                                              streamQueueBytes(plan)));
+        const btv::CameraHome &home = request.streamFrom;
+        streamFromTheEnd = btv::looksDownZ(
+            btv::Camera::standard(placeholder, home.view, home.azimuth, home.elevation),
+            btv::latticeToPatient(placeholder));
+      }
+      early.volumes.push_back(std::make_shared<const btv::BTVolume>(std::move(placeholder)));
     }
     early.streams = streams;
     preview(std::move(early));
@@ -378,6 +384,7 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
       options.onSlab = [stream](const btv::BTVolume &v, int z0, int z1) {
         stream->onSlab(v, z0, z1);
       };
+      options.fromTheEnd = streamFromTheEnd; // nearest the view first: the same weights
       if (request.gpuInProcessMemory)
         options.uploadBytes += streamQueueBytes(onDemand.at(c.id()));
     }

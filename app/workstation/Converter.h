@@ -13,6 +13,7 @@
 #include "io/Dicom.h"
 #include "io/LoadScan.h"
 #include "scene/BrickStream.h"
+#include "scene/ViewState.h"
 
 #include <QElapsedTimer>
 #include <QFutureWatcher>
@@ -80,6 +81,9 @@ struct ConversionRequest {
   /// With `previewFirst`: the placeholders' bricks go to the views slab by slab as they convert
   /// (ConversionResult::streams).
   bool streamBricks = false;
+  /// With `streamBricks`: the camera home of the view that shows the stream (the active one).
+  /// The slabs nearest it convert first (Pipeline::Options::fromTheEnd when it looks down z).
+  btv::CameraHome streamFrom;
 };
 
 /// @brief What came of a request. On success `volumes` is parallel to `request.choices` (a `.btv`

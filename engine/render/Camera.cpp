@@ -120,6 +120,10 @@ ViewMatrices viewMatrices(const Camera &camera, const glm::dmat4 &model, int wid
   return vm;
 }
 
+bool looksDownZ(const Camera &camera, const glm::dmat4 &latticeToPatient) {
+  return viewMatrices(camera, latticeToPatient, 1, 1).directionLattice.z < -1e-9;
+}
+
 glm::dmat3 normalToEye(const ViewMatrices &vm) {
   return glm::transpose(glm::inverse(glm::dmat3(vm.latticeToEye)));
 }

@@ -79,6 +79,12 @@ glm::dmat4 latticeToPatient(const BTVolume &volume);
 ViewMatrices viewMatrices(const Camera &camera, const glm::dmat4 &latticeToPatient, int width,
                           int height);
 
+/// Whether `camera` looks down the lattice's z axis, so that the volume's last slices are nearest
+/// it. The bricks go nearest first in that order: the renderer refines a frame from the end
+/// (RenderOptions::onRefine), and an on-demand conversion streamed to the view converts from the
+/// end (ConvolveOptions::fromTheEnd).
+bool looksDownZ(const Camera &camera, const glm::dmat4 &latticeToPatient);
+
 /// The view matrices the renderer uses for `camera` on `volume` at `width` x `height`. Pixel
 /// (x, y) (from the top left) has its ray through NDC ((x + 0.5) / width * 2 - 1,
 /// 1 - (y + 0.5) / height * 2) from the near plane (NDC z = -1) to the far plane.

@@ -617,7 +617,7 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
       chunk = std::clamp(static_cast<std::size_t>(static_cast<double>(chunk) * kChunkMs / ms), lo,
                          std::max(lo, chunk * 4));
     };
-    const bool fromTheEnd = dir.z < 0.0f; // looking down z: the last bricks are nearest
+    const bool fromTheEnd = dir.z < 0.0f; // looksDownZ: the last bricks are nearest
     const std::size_t brickTets = static_cast<std::size_t>(g.tetCount) << (3 * g.brickShift);
     for (int k = 0; k < count; ++k)
       g.gbuffer->beginSurface(k); // partial images read every slot

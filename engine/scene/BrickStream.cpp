@@ -38,7 +38,7 @@ void BrickStream::onSlab(const BTVolume &partial, int zFrom, int zTo) {
   for (std::uint32_t b : bricks)
     m_sent[b] = 1;
   m_sentBricks += bricks.size();
-  ++m_batches;
+  m_slices.emplace_back(zFrom, zTo);
   m_queuedBytes += batch->bytes();
   m_queue.push_back(std::move(batch));
   // Under the lock, so that no call follows setNotify({}) (the receiver going away).
@@ -70,7 +70,12 @@ std::size_t BrickStream::sentBricks() const {
 
 std::size_t BrickStream::batches() const {
   const std::lock_guard lock(m_mutex);
-  return m_batches;
+  return m_slices.size();
+}
+
+std::vector<std::pair<int, int>> BrickStream::batchSlices() const {
+  const std::lock_guard lock(m_mutex);
+  return m_slices;
 }
 
 } // namespace btv

@@ -25,6 +25,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <utility>
 #include <vector>
 
 namespace btv {
@@ -58,6 +59,8 @@ public:
   [[nodiscard]] std::size_t sentBricks() const;
   /// Slabs after which bricks were queued.
   [[nodiscard]] std::size_t batches() const;
+  /// Per batch queued, oldest first: the storage slices [zFrom, zTo) converted by then (onSlab).
+  [[nodiscard]] std::vector<std::pair<int, int>> batchSlices() const;
 
 private:
   const int m_brickSize;
@@ -69,7 +72,8 @@ private:
   std::vector<std::uint8_t> m_sent; ///< per voxel brick
   std::vector<std::shared_ptr<const BrickBatch>> m_queue;
   std::uint64_t m_queuedBytes = 0;
-  std::size_t m_sentBricks = 0, m_batches = 0;
+  std::size_t m_sentBricks = 0;
+  std::vector<std::pair<int, int>> m_slices; ///< per batch queued
   std::function<void()> m_notify;
 };
 

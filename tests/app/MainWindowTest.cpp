@@ -1527,6 +1527,67 @@ void MainWindowTest::largeScanConvertsOnDemand() {
   QVERIFY(v->stats().proxies > 0); // the preview stood in meanwhile
 }
 
+void MainWindowTest::streamedSlabsComeNearestTheViewFirst() {
+  // A new scan's streamed bricks convert from the slices nearest the view it opens in: from the
+  // top down for a view from above (the sphere's slices run feet to head), from the bottom up
+  // otherwise; the volume is the same either way.
+  const QString input = QStringLiteral("sphere:96"); // three slabs of 32 storage slices
+  auto scan = btv::loadScan(input.toStdString());
+  QVERIFY(scan);
+  FilterChoice asked = kBSpline;
+  asked.partition = btv::PartitionKind::Freudenthal;
+  const std::vector<float> isovalues{30.0f};
+  const OnDemandChoice od = FilterPlanner::planOnDemand(scan.value(), asked, isovalues, 0, false);
+  QVERIFY(od.possible);
+  const std::uint64_t budget = od.plan.gpuBytes * 3 / 2;
+  QVERIFY(!FilterPlanner::plan(scan->dims, asked, budget, 0).possible); // on demand
+  std::vector<std::size_t> converted;
+  for (const btv::StandardView view : {btv::StandardView::Superior, btv::StandardView::Anterior}) {
+    auto window = freshWindow();
+    QVERIFY(window);
+    MainWindow &w = *window;
+    w.setGpuBudget(budget);
+    w.setStreamBricks(true);
+    std::shared_ptr<btv::BrickStream> stream;
+    connect(&w.converter(), &Converter::previewReady, &w, [&](const ConversionResult &preview) {
+      if (!preview.streams.empty())
+        stream = preview.streams.front();
+    });
+    QSignalSpy ended(&w, &MainWindow::conversionEnded);
+    CommandLine cl;
+    cl.path = input;
+    cl.filter = asked;
+    cl.surfaces = {Surface{isovalues.front()}};
+    cl.view = view;
+    w.applyCommandLine(cl);
+    QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+    QCOMPARE(ended.first().first().toBool(), true);
+    QVERIFY(stream);
+    const auto slices = stream->batchSlices();
+    QVERIFY2(slices.size() >= 2, qPrintable(QString::number(slices.size())));
+    // The slices converted when each batch was queued: growing down from the top, or up from
+    // the bottom.
+    const bool fromTheTop = view == btv::StandardView::Superior;
+    if (fromTheTop)
+      QVERIFY(slices.front().second >= scan->dims.z() - 1); // the last storage slice
+    else
+      QCOMPARE(slices.front().first, 0);
+    for (std::size_t i = 1; i < slices.size(); ++i) {
+      QCOMPARE(fromTheTop ? slices[i].second : slices[i].first,
+               fromTheTop ? slices.front().second : slices.front().first);
+      if (fromTheTop)
+        QVERIFY(slices[i].first < slices[i - 1].first);
+      else
+        QVERIFY(slices[i].second > slices[i - 1].second);
+    }
+    ViewWidget *v = w.view(0);
+    QVERIFY(v->volume() && v->volume()->coverage);
+    converted.push_back(v->volume()->coverage->converted);
+    QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering(), kTimeout);
+  }
+  QCOMPARE(converted.front(), converted.back());
+}
+
 void MainWindowTest::streamedBricksDrawAsTheyArrive() {
   // The render thread draws an on-demand conversion's bricks as they arrive: a frame of the
   // placeholder shows the first slab's bricks exactly (partial), and when the conversion is done

@@ -127,5 +127,30 @@ TEST(Camera, StandardViewsMatchGlmLookAt) {
     EXPECT_LT(glm::distance(vm.latticeToEye[col], expected[col]), 1e-9);
 }
 
+// The views from above look down the lattice's z where the slices run feet to head, and up it
+// where they run head to feet; the views from the side look along neither way.
+TEST(Camera, LooksDownZFollowsTheSliceOrder) {
+  BTVolume feetToHead = cube(8, Eigen::Vector3d(0.7, 0.7, 2.5));
+  BTVolume headToFeet = feetToHead;
+  headToFeet.placement.direction.col(2) = -headToFeet.placement.direction.col(2);
+  auto down = [](const BTVolume &v, StandardView view, double azimuth, double elevation) {
+    return looksDownZ(Camera::standard(v, view, azimuth, elevation), latticeToPatient(v));
+  };
+  EXPECT_TRUE(down(feetToHead, StandardView::Superior, 0, 0));
+  EXPECT_FALSE(down(feetToHead, StandardView::Inferior, 0, 0));
+  EXPECT_FALSE(down(headToFeet, StandardView::Superior, 0, 0));
+  EXPECT_TRUE(down(headToFeet, StandardView::Inferior, 0, 0));
+  // From the front, tilted: looking down (towards the feet) or up.
+  for (const double tilt : {0.3, -0.3}) {
+    Camera c = Camera::standard(feetToHead, StandardView::Anterior);
+    c.forward = glm::normalize(glm::dvec3(0.0, 1.0, -tilt));
+    EXPECT_EQ(looksDownZ(c, latticeToPatient(feetToHead)), tilt > 0) << tilt;
+    EXPECT_EQ(looksDownZ(c, latticeToPatient(headToFeet)), tilt < 0) << tilt;
+  }
+  for (StandardView side :
+       {StandardView::Anterior, StandardView::Posterior, StandardView::Left, StandardView::Right})
+    EXPECT_FALSE(down(feetToHead, side, 40, 0)) << static_cast<int>(side);
+}
+
 } // namespace
 } // namespace btv
