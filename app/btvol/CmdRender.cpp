@@ -49,6 +49,7 @@ struct RenderCli {
   bool dense = false;
   int brickSize = 0; ///< 0: chosen for the GPU
   float pruneEpsilon = -1.0f;
+  std::size_t rayDrawPart = 0; ///< 0: the renderer's choice
 };
 
 /// A colour of the command line (btv::parseColor: the workstation's grammar), 0..1.
@@ -186,6 +187,10 @@ void addRender(CLI::App &app, Action &action) {
                 "the default: the same image)");
   cmd->add_option("--prune-epsilon", o->pruneEpsilon,
                   "Pruning band above the background (default: 1% of the value span)");
+  cmd->add_option("--ray-draw-part", o->rayDrawPart,
+                  "Surviving tetrahedra per ray-cast draw call (0: one draw per surface on a GPU, "
+                  "32768 on software OpenGL); the image is the same")
+      ->capture_default_str();
   cmd->add_option("--depth", o->depth,
                   "Also write the first isosurface's first-hit distance (PFM, lattice units, "
                   "nan where the ray misses)");
@@ -343,7 +348,8 @@ void addRender(CLI::App &app, Action &action) {
                      "pruning\n",
                      lowest);
       const auto f0 = std::chrono::steady_clock::now();
-      const RenderOptions ro = state.renderOptions(w, h, background);
+      RenderOptions ro = state.renderOptions(w, h, background);
+      ro.rayDrawPart = o->rayDrawPart;
       // The cull pass first, timed on its own (it waits for its query results); render() then
       // reuses its output.
       for (std::size_t k = 0; k < ro.surfaces.size(); ++k)

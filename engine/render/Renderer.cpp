@@ -180,10 +180,11 @@ void Renderer::Gl::drawRays(std::size_t first, std::size_t count, std::size_t pa
     glDrawArrays(GL_POINTS, static_cast<GLint>(first), static_cast<GLsizei>(count));
     return;
   }
-  GLsync queued[2] = {nullptr, nullptr};
+  // At most kRayDrawsQueued draws queued: the next waits for the oldest.
+  GLsync queued[kRayDrawsQueued] = {};
   for (std::size_t done = 0, i = 0; done < count; ++i) {
     const std::size_t n = std::min(part, count - done);
-    GLsync &slot = queued[i % 2];
+    GLsync &slot = queued[i % kRayDrawsQueued];
     if (slot) {
       glClientWaitSync(slot, GL_SYNC_FLUSH_COMMANDS_BIT, GL_TIMEOUT_IGNORED);
       glDeleteSync(slot);

@@ -127,10 +127,9 @@ std::uint64_t readbackCount();
 
 /// Most isosurfaces one render composites.
 inline constexpr int kMaxSurfaces = 4;
-/// Survivors per ray-cast draw call on a software renderer (RenderOptions::rayDrawPart): a
-/// single draw of the chest CT's skin had llvmpipe bin about 700 MiB before its threads
-/// rasterized any of it; parts of this size, two queued, hold about 100 MiB.
-inline constexpr std::size_t kSoftwareRayPart = std::size_t{1} << 15;
+/// Survivors per ray-cast draw call on a software renderer (RenderOptions::rayDrawPart): one
+/// draw of a whole surface has llvmpipe bin it all before its threads rasterize it.
+inline constexpr std::size_t kSoftwareRayPart = std::size_t{1} << 16;
 
 /// @brief How a BT volume is laid out on the GPU.
 ///

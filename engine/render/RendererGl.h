@@ -23,6 +23,11 @@ namespace btv {
 inline constexpr int kMaxWeightChunks = 8;
 inline constexpr int kChunkShift = 28;
 inline constexpr std::uint64_t kChunkVoxelMask = (1ull << kChunkShift) - 1;
+// Ray-cast draws in flight at once when a frame is drawn in parts (Gl::drawRays). Measured on
+// CThead's two surfaces on llvmpipe, 2 cores (btvol render --ray-draw-part, three runs each):
+// parts of 65536, 4 queued, cast 3 % slower than one draw per surface with a peak of 1080 MiB
+// instead of 2070 MiB; parts of 32768 were 7 % slower (930 MiB), and 2 queued slower still.
+inline constexpr int kRayDrawsQueued = 4;
 
 /// @brief Where the weights of the stored storage bricks go: up to kMaxWeightChunks shader
 /// storage buffers, whole bricks each, so that a volume larger than one buffer may hold
@@ -112,8 +117,9 @@ struct Renderer::Gl {
   std::size_t drawn[kMaxSurfaces] = {};
 
   /// Draws `count` survivors from `first` with the bound ray program, in draw calls of `part`
-  /// survivors (0: RenderOptions::rayDrawPart's default), at most two of them queued. Where the
-  /// driver bins draws in this process's memory (llvmpipe), that bounds what it holds.
+  /// survivors (0: RenderOptions::rayDrawPart's default), at most kRayDrawsQueued of them
+  /// queued. Where the driver bins draws in this process's memory (llvmpipe), that bounds what
+  /// it holds.
   void drawRays(std::size_t first, std::size_t count, std::size_t part) const;
   /// Creates the buffers the first upload needs.
   void ensureBuffers();
