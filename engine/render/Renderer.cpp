@@ -60,12 +60,12 @@ std::string tableSource() {
 
 /// The renderer's passes: the generated tables and common.glsl before each stage's own source.
 Result<GLuint> program(const std::vector<std::pair<GLenum, std::string>> &stages,
-                       const char *feedbackVarying = nullptr) {
+                       const char *feedbackVarying = nullptr, const std::string &defines = {}) {
   std::vector<ShaderStage> full;
   for (const auto &[type, name] : stages)
-    full.push_back(
-        {type, name,
-         tableSource() + shaderSource("common.glsl") + "\n#line 1\n" + shaderSource(name)});
+    full.push_back({type, name,
+                    defines + tableSource() + shaderSource("common.glsl") + "\n#line 1\n" +
+                        shaderSource(name)});
   return linkProgram(full, feedbackVarying);
 }
 
@@ -153,6 +153,21 @@ Status Renderer::Gl::setPartition(const Partition &p) {
       table[static_cast<std::size_t>(h * kCubicCount + a)] =
           ref.type * 8 + ref.voxelOffset[0] + 2 * ref.voxelOffset[1] + 4 * ref.voxelOffset[2];
     }
+  // For the cull, after the tetrahedra's codes: the distinct codes a voxel reads (their count,
+  // then the codes), and per tetrahedron and multi-index the place of its code among them.
+  {
+    const std::size_t codes = table.size();
+    std::vector<GLint> distinct(table.begin(), table.end());
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    if (distinct.size() > kMaxVoxelCodes)
+      return makeError("render: the partition's voxels read more weights than the cull holds");
+    table.push_back(static_cast<GLint>(distinct.size()));
+    table.insert(table.end(), distinct.begin(), distinct.end());
+    for (std::size_t i = 0; i < codes; ++i)
+      table.push_back(static_cast<GLint>(
+          std::lower_bound(distinct.begin(), distinct.end(), table[i]) - distinct.begin()));
+  }
   std::vector<float> geom(static_cast<std::size_t>(p.tetCount()) * 8 * 4, 0.0f);
   for (int h = 0; h < p.tetCount(); ++h) {
     const auto &G = p.baryGradient(h);
@@ -198,12 +213,16 @@ void Renderer::Gl::drawRays(std::size_t first, std::size_t count, std::size_t pa
       glDeleteSync(s);
 }
 
-Result<std::unique_ptr<Renderer>> Renderer::create() {
+Result<std::unique_ptr<Renderer>> Renderer::create(CullPass pass) {
   std::unique_ptr<Renderer> r(new Renderer);
   r->m_gl = std::make_unique<Gl>();
   Gl &g = *r->m_gl;
-  auto cull =
-      program({{GL_VERTEX_SHADER, "cull.vert"}, {GL_GEOMETRY_SHADER, "cull.geom"}}, "tetId");
+  g.software = isSoftwareRenderer(currentContextDescription());
+  g.cullPerVoxel = pass == CullPass::PerVoxel || (pass == CullPass::ForTheDriver && g.software);
+  auto cull = program({{GL_VERTEX_SHADER, "cull.vert"}, {GL_GEOMETRY_SHADER, "cull.geom"}}, "tetId",
+                      g.cullPerVoxel ? "#define BTV_CULL_PER_VOXEL\n#define BTV_MAX_VOXEL_CODES " +
+                                           std::to_string(kMaxVoxelCodes) + "\n"
+                                     : std::string{});
   if (!cull)
     return cull.error();
   g.cullProgram = cull.value();
@@ -217,7 +236,6 @@ Result<std::unique_ptr<Renderer>> Renderer::create() {
   if (!gbuffer)
     return gbuffer.error();
   g.gbuffer = std::move(gbuffer).value();
-  g.software = isSoftwareRenderer(currentContextDescription());
   glGenVertexArrays(1, &g.vao);
   glGenVertexArrays(1, &g.rayVao);
   glGenTransformFeedbacks(1, &g.tf);

@@ -183,10 +183,20 @@ struct UploadStats {
   std::size_t presentBricks = 0; ///< bricks converted (all of them for a dense volume)
 };
 
+/// @brief How pass 1 visits the tetrahedra. The survivors are the same, in the same order.
+enum class CullPass {
+  ForTheDriver,   ///< per voxel on a software renderer, per tetrahedron on a GPU
+  PerTetrahedron, ///< one geometry-shader invocation per tetrahedron, its 20 weights gathered
+  /// One invocation per voxel, its tetrahedra culled in order from the distinct weights they
+  /// read, each fetched once (Freudenthal: 64 fetches for 120 weights, face-centred: 175 for
+  /// 480), for renderers (llvmpipe) whose geometry stage runs on one thread.
+  PerVoxel
+};
+
 class Renderer {
 public:
   /// Compiles the shaders. Fails with the GLSL log if a stage does not compile or link.
-  static Result<std::unique_ptr<Renderer>> create();
+  static Result<std::unique_ptr<Renderer>> create(CullPass cull = CullPass::ForTheDriver);
   ~Renderer();
   Renderer(const Renderer &) = delete;
   Renderer &operator=(const Renderer &) = delete;
@@ -211,6 +221,9 @@ public:
   /// Runs the cull pass of isosurface slot `slot` for `iso` (only when that slot's isovalue
   /// changed) and returns the survivors. Fails for an isovalue inside the pruned band.
   Result<std::size_t> cull(float iso, int slot = 0);
+  /// The ids (voxel · tetrahedra per voxel + h) of slot `slot`'s survivors, in the order the
+  /// cull wrote them, read back from the GPU. For tests and diagnostics.
+  [[nodiscard]] std::vector<std::uint32_t> survivorIds(int slot) const;
   [[nodiscard]] const UploadStats &uploadStats() const;
   /// Whether an isosurface at `iso` can be drawn from the current upload (false inside the
   /// pruned background band).

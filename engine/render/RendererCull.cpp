@@ -22,6 +22,16 @@ Result<std::size_t> Renderer::cull(float iso, int slot) {
   return n.value();
 }
 
+std::vector<std::uint32_t> Renderer::survivorIds(int slot) const {
+  const Gl &g = *m_gl;
+  if (slot < 0 || slot >= kMaxSurfaces || g.survivors[slot] == 0)
+    return {};
+  std::vector<std::uint32_t> ids(g.survivors[slot]);
+  glBindBuffer(GL_COPY_READ_BUFFER, g.feedback[slot]);
+  glGetBufferSubData(GL_COPY_READ_BUFFER, 0, static_cast<GLsizeiptr>(ids.size() * 4), ids.data());
+  return ids;
+}
+
 Result<std::size_t> Renderer::beginCull(float iso, int slot) {
   Gl &g = *m_gl;
   if (g.tetTotal == 0)
@@ -64,7 +74,10 @@ Result<std::size_t> Renderer::cullBricks(int slot, std::size_t first, std::size_
   Gl &g = *m_gl;
   if (count == 0)
     return std::size_t{0};
+  // One point per tetrahedron of the bricks, or per voxel (which may emit all of its own).
   const std::uint64_t brickTets = static_cast<std::uint64_t>(g.tetCount) << (3 * g.brickShift);
+  const std::uint64_t brickPoints =
+      g.cullPerVoxel ? std::uint64_t{1} << (3 * g.brickShift) : brickTets;
   // Drawing needs a complete framebuffer even with rasterization off (surfaceless contexts have
   // no default one).
   if (!g.gbuffer->allocated())
@@ -84,9 +97,10 @@ Result<std::size_t> Renderer::cullBricks(int slot, std::size_t first, std::size_
       glBeginQuery(GL_PRIMITIVES_GENERATED, g.query[0]);
       glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, g.query[1]);
       glBeginTransformFeedback(GL_POINTS);
-      glUniform1i(glGetUniformLocation(g.cullProgram, "uBrickTets"), static_cast<GLint>(brickTets));
-      glDrawArrays(GL_POINTS, static_cast<GLint>(first * brickTets),
-                   static_cast<GLsizei>(count * brickTets));
+      glUniform1i(glGetUniformLocation(g.cullProgram, "uBrickPoints"),
+                  static_cast<GLint>(brickPoints));
+      glDrawArrays(GL_POINTS, static_cast<GLint>(first * brickPoints),
+                   static_cast<GLsizei>(count * brickPoints));
       glEndTransformFeedback();
       glEndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
       glEndQuery(GL_PRIMITIVES_GENERATED);

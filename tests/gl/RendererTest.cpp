@@ -5,6 +5,7 @@
 #include "filters/FilterLibrary.h"
 #include "io/LoadScan.h"
 
+#include <algorithm>
 #include <limits>
 
 namespace btv {
@@ -227,6 +228,47 @@ TEST_F(RendererTest, RefusesWhatTheGpuCannotHold) {
   auto s = r.value()->upload(empty);
   ASSERT_FALSE(s);
   EXPECT_NE(s.error().message.find("empty"), std::string::npos) << s.error().message;
+}
+
+// Pass 1 per voxel (the software renderers' cull) keeps the tetrahedra that the cull per
+// tetrahedron keeps, in the same order (the order refined frames draw them in), on every
+// partition, with C0 and C1 storage, in fp32 and fp16; the frames are the same.
+TEST_F(RendererTest, CullPerVoxelKeepsWhatTheCullPerTetrahedronKeeps) {
+  auto perTet = Renderer::create(CullPass::PerTetrahedron);
+  auto perVoxel = Renderer::create(CullPass::PerVoxel);
+  ASSERT_TRUE(perTet) << perTet.error().message;
+  ASSERT_TRUE(perVoxel) << perVoxel.error().message;
+  struct Case {
+    PartitionKind partition;
+    Continuity continuity;
+    Precision precision;
+  };
+  for (const Case &c : {Case{PartitionKind::Freudenthal, Continuity::C0, Precision::Float32},
+                        Case{PartitionKind::FaceDivided, Continuity::C1Soft, Precision::Float16},
+                        Case{PartitionKind::FaceCentered, Continuity::C0, Precision::Float16},
+                        Case{PartitionKind::FaceCentered, Continuity::C1, Precision::Float32}}) {
+    const BTVolume v = convertSignal("ml:14", c.partition, c.continuity, c.precision);
+    SCOPED_TRACE(static_cast<int>(c.partition) * 10 + static_cast<int>(c.continuity));
+    ASSERT_TRUE(perTet.value()->upload(v));
+    ASSERT_TRUE(perVoxel.value()->upload(v));
+    RenderOptions o;
+    o.width = o.height = 40;
+    o.surfaces = {IsoSurface{0.5f, {1.0f, 0.6f, 0.4f}, 0.5f}, IsoSurface{0.2f}};
+    const Camera cam = Camera::standard(v, StandardView::Anterior, 25, 15);
+    auto a = perTet.value()->render(cam, o);
+    auto b = perVoxel.value()->render(cam, o);
+    ASSERT_TRUE(a) << a.error().message;
+    ASSERT_TRUE(b) << b.error().message;
+    for (int k = 0; k < 2; ++k) {
+      const std::vector<std::uint32_t> ids = perTet.value()->survivorIds(k);
+      EXPECT_GT(ids.size(), 500u);
+      EXPECT_EQ(ids.size(), a->survivors[static_cast<std::size_t>(k)]);
+      EXPECT_TRUE(ids == perVoxel.value()->survivorIds(k)) << "surface " << k;
+    }
+    EXPECT_EQ(a->survivors, b->survivors);
+    EXPECT_EQ(a->rgba, b->rgba);
+    EXPECT_EQ(a->distance.size(), b->distance.size());
+  }
 }
 
 // The ray-cast pass drawn in parts (a software renderer's default, so that its binning stays
