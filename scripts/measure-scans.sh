@@ -5,7 +5,9 @@
 # and the exact frame after it, and the resident memory; then the peak. Fails if any frame of
 # another scan was drawn after a scan was named, or if memory grew beyond the cache budget plus
 # two scans. Then opens the whole chest CT (512×512×275) with the window's defaults, converted on
-# demand, and moves its bone isovalue: times, bricks, GPU and resident memory.
+# demand, and moves its bone isovalue: times, bricks, GPU and resident memory. BTV_STREAM_BRICKS=1
+# (or 0) in the environment measures the chest with its bricks streamed to the view (or not)
+# whatever the GPU.
 # Needs a release build (cmake --preset release && cmake --build --preset release).
 set -uo pipefail
 cd "$(dirname "$0")/.."

@@ -2109,6 +2109,9 @@ void MainWindowTest::fullChestCtOnDemand() {
   auto window = freshWindow();
   QVERIFY(window);
   MainWindow &w = *window;
+  // BTV_STREAM_BRICKS=1 or 0 measures with streaming on or off (default: the window's own).
+  if (qEnvironmentVariableIsSet("BTV_STREAM_BRICKS"))
+    w.setStreamBricks(qEnvironmentVariableIntValue("BTV_STREAM_BRICKS") != 0);
   ViewWidget *v = w.view(0);
   {
     ViewConfig c = v->config();
