@@ -110,7 +110,12 @@ int BatchMode::run(const CommandLine &cl) {
         choices[i] = choices[same];
         continue;
       }
-      const QByteArray label = ("converting " + c.id()).toUtf8();
+      // The progress names the filter converted, which the plan may have changed.
+      QByteArray label;
+      auto progress = [&label](const FilterChoice &converted) {
+        label = ("converting " + converted.id()).toUtf8();
+        return terminal(label.constData());
+      };
       btv::Pipeline::Options po; // fp16 above 128 MiB, as in the window
       po.source = input;
       // As in the window: a scan too large to convert whole is converted on demand, only the
@@ -123,8 +128,7 @@ int BatchMode::run(const CommandLine &cl) {
           std::fprintf(stderr, "btview: %s\n", plan.message.toLocal8Bit().constData());
           choices[i] = plan.chosen.choice;
         }
-        vol = btv::Pipeline::convert(scan.value(), choices[i].spec(), po,
-                                     terminal(label.constData()));
+        vol = btv::Pipeline::convert(scan.value(), choices[i].spec(), po, progress(choices[i]));
       } else {
         const OnDemandChoice od = FilterPlanner::planOnDemand(scan.value(), c, isovalues, gpuBytes,
                                                               !cl.filter && cl.filters.empty());
@@ -136,7 +140,7 @@ int BatchMode::run(const CommandLine &cl) {
         if (btv::isSoftwareRenderer(btv::currentContextDescription()))
           po.uploadBytes = od.plan.gpuBytes;
         vol = btv::Pipeline::convertOnDemand(scan.value(), od.choice.spec(), od.plan, isovalues, po,
-                                             terminal(label.constData()));
+                                             progress(od.choice));
         choices[i] = od.choice;
       }
       if (!vol)
