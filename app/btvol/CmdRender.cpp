@@ -28,6 +28,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <string>
 
 namespace btvol {
 
@@ -187,9 +188,10 @@ void addRender(CLI::App &app, Action &action) {
                 "the default: the same image)");
   cmd->add_option("--prune-epsilon", o->pruneEpsilon,
                   "Pruning band above the background (default: 1% of the value span)");
-  cmd->add_option("--ray-draw-part", o->rayDrawPart,
-                  "Surviving tetrahedra per ray-cast draw call (0: one draw per surface on a GPU, "
-                  "32768 on software OpenGL); the image is the same")
+  cmd->add_option(
+         "--ray-draw-part", o->rayDrawPart,
+         "Surviving tetrahedra per ray-cast draw call (0: one draw per surface on a GPU, " +
+             std::to_string(btv::kSoftwareRayPart) + " on software OpenGL); the image is the same")
       ->capture_default_str();
   cmd->add_option("--depth", o->depth,
                   "Also write the first isosurface's first-hit distance (PFM, lattice units, "

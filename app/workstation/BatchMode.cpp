@@ -21,6 +21,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace btview {
 
@@ -30,11 +31,11 @@ int fail(const QString &message, int code = 1) {
   return code;
 }
 
-btv::ProgressSink terminal(const char *what) {
-  return btv::ProgressSink{[what, last = -1](double f) mutable {
+btv::ProgressSink terminal(std::string what) {
+  return btv::ProgressSink{[what = std::move(what), last = -1](double f) mutable {
                              const int pct = static_cast<int>(f * 100.0);
                              if (pct / 25 != last / 25)
-                               std::fprintf(stderr, "btview: %s %d%%\n", what, pct);
+                               std::fprintf(stderr, "btview: %s %d%%\n", what.c_str(), pct);
                              last = pct;
                            },
                            nullptr};
@@ -111,10 +112,8 @@ int BatchMode::run(const CommandLine &cl) {
         continue;
       }
       // The progress names the filter converted, which the plan may have changed.
-      QByteArray label;
-      auto progress = [&label](const FilterChoice &converted) {
-        label = ("converting " + converted.id()).toUtf8();
-        return terminal(label.constData());
+      auto progress = [](const FilterChoice &converted) {
+        return terminal(("converting " + converted.id()).toStdString());
       };
       btv::Pipeline::Options po; // fp16 above 128 MiB, as in the window
       po.source = input;

@@ -82,7 +82,8 @@ struct ConversionRequest {
   /// (ConversionResult::streams).
   bool streamBricks = false;
   /// With `streamBricks`: the camera home of the view that shows the stream (the active one).
-  /// The slabs nearest it convert first (Pipeline::Options::fromTheEnd when it looks down z).
+  /// The slabs nearest it convert first (Pipeline::Options::fromTheEnd when it looks down z);
+  /// every choice's stream follows that one view, the others' being drawn as they arrive too.
   btv::CameraHome streamFrom;
 };
 

@@ -120,8 +120,12 @@ ViewMatrices viewMatrices(const Camera &camera, const glm::dmat4 &model, int wid
   return vm;
 }
 
+bool looksDownZ(const ViewMatrices &vm) {
+  return vm.directionLattice.z < -1e-9; // a view across z, within rounding: either way
+}
+
 bool looksDownZ(const Camera &camera, const glm::dmat4 &latticeToPatient) {
-  return viewMatrices(camera, latticeToPatient, 1, 1).directionLattice.z < -1e-9;
+  return looksDownZ(viewMatrices(camera, latticeToPatient, 1, 1));
 }
 
 glm::dmat3 normalToEye(const ViewMatrices &vm) {

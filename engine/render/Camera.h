@@ -84,6 +84,8 @@ ViewMatrices viewMatrices(const Camera &camera, const glm::dmat4 &latticeToPatie
 /// (RenderOptions::onRefine), and an on-demand conversion streamed to the view converts from the
 /// end (ConvolveOptions::fromTheEnd).
 bool looksDownZ(const Camera &camera, const glm::dmat4 &latticeToPatient);
+/// The same for a camera's view matrices.
+bool looksDownZ(const ViewMatrices &vm);
 
 /// The view matrices the renderer uses for `camera` on `volume` at `width` x `height`. Pixel
 /// (x, y) (from the top left) has its ray through NDC ((x + 0.5) / width * 2 - 1,

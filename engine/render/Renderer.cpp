@@ -160,8 +160,9 @@ Status Renderer::Gl::setPartition(const Partition &p) {
     std::vector<GLint> distinct(table.begin(), table.end());
     std::sort(distinct.begin(), distinct.end());
     distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
-    if (distinct.size() > kMaxVoxelCodes)
-      return makeError("render: the partition's voxels read more weights than the cull holds");
+    if (cullPerVoxel && (distinct.size() > kMaxVoxelCodes || p.tetCount() > kMaxVoxelTets))
+      return makeError("render: the partition's voxels have more tetrahedra or weights than the "
+                       "cull per voxel holds");
     table.push_back(static_cast<GLint>(distinct.size()));
     table.insert(table.end(), distinct.begin(), distinct.end());
     for (std::size_t i = 0; i < codes; ++i)
@@ -636,7 +637,7 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
       chunk = std::clamp(static_cast<std::size_t>(static_cast<double>(chunk) * kChunkMs / ms), lo,
                          std::max(lo, chunk * 4));
     };
-    const bool fromTheEnd = dir.z < 0.0f; // looksDownZ: the last bricks are nearest
+    const bool fromTheEnd = looksDownZ(vm); // the last bricks are nearest
     const std::size_t brickTets = static_cast<std::size_t>(g.tetCount) << (3 * g.brickShift);
     for (int k = 0; k < count; ++k)
       g.gbuffer->beginSurface(k); // partial images read every slot

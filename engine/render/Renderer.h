@@ -222,7 +222,8 @@ public:
   /// changed) and returns the survivors. Fails for an isovalue inside the pruned band.
   Result<std::size_t> cull(float iso, int slot = 0);
   /// The ids (voxel · tetrahedra per voxel + h) of slot `slot`'s survivors, in the order the
-  /// cull wrote them, read back from the GPU. For tests and diagnostics.
+  /// cull wrote them, read back from the GPU (during a frame culled chunk by chunk, those so
+  /// far). For tests and diagnostics.
   [[nodiscard]] std::vector<std::uint32_t> survivorIds(int slot) const;
   [[nodiscard]] const UploadStats &uploadStats() const;
   /// Whether an isosurface at `iso` can be drawn from the current upload (false inside the

@@ -230,6 +230,20 @@ TEST_F(RendererTest, RefusesWhatTheGpuCannotHold) {
   EXPECT_NE(s.error().message.find("empty"), std::string::npos) << s.error().message;
 }
 
+// Pixels whose ray distance differs between two images of one size (NaN where either misses
+// and the other hits); all of them when the sizes differ.
+int differingDistances(const RenderedImage &a, const RenderedImage &b) {
+  if (a.distance.size() != b.distance.size() || a.distance.empty())
+    return static_cast<int>(std::max(a.distance.size(), std::size_t{1}));
+  int differ = 0;
+  for (std::size_t i = 0; i < a.distance.size(); ++i) {
+    const float x = a.distance[i], y = b.distance[i];
+    if (std::isnan(x) != std::isnan(y) || (!std::isnan(x) && x != y))
+      ++differ;
+  }
+  return differ;
+}
+
 // Pass 1 per voxel (the software renderers' cull) keeps the tetrahedra that the cull per
 // tetrahedron keeps, in the same order (the order refined frames draw them in), on every
 // partition, with C0 and C1 storage, in fp32 and fp16; the frames are the same.
@@ -267,12 +281,57 @@ TEST_F(RendererTest, CullPerVoxelKeepsWhatTheCullPerTetrahedronKeeps) {
     }
     EXPECT_EQ(a->survivors, b->survivors);
     EXPECT_EQ(a->rgba, b->rgba);
-    EXPECT_EQ(a->distance.size(), b->distance.size());
+    EXPECT_EQ(differingDistances(a.value(), b.value()), 0);
+  }
+
+  // More survivors than the cull output holds (65536), culled chunk by chunk of bricks (a
+  // refined frame, the output growing in place) and whole: the same ids either way.
+  const BTVolume big =
+      convertSignal("sphere:64", PartitionKind::FaceCentered, Continuity::C0, Precision::Float16);
+  RenderOptions o;
+  o.width = o.height = 32;
+  o.surfaces = {IsoSurface{20.0f}};
+  // From the front: the chunks go in brick order (a view down z would take them from the end),
+  // so the survivors of a chunked cull come in the order of a whole one.
+  const Camera cam = Camera::standard(big, StandardView::Anterior, 10, 0);
+  ASSERT_FALSE(looksDownZ(cam, latticeToPatient(big)));
+  std::vector<std::uint32_t> whole;
+  for (const bool refined : {true, false}) {
+    SCOPED_TRACE(refined ? "refined" : "whole");
+    // The cull outputs were sized for ml:14 (65536): the chunked cull grows them as it goes.
+    Renderer *tets = perTet.value().get(), *voxels = perVoxel.value().get();
+    ASSERT_TRUE(tets->upload(big));
+    ASSERT_TRUE(voxels->upload(big));
+    RenderOptions ro = o;
+    int partials = 0;
+    if (refined) {
+      ro.refineEveryMs = 0.0;
+      ro.refineFirstChunk = 4000;
+      ro.onRefine = [&](RenderedImage &&) {
+        ++partials;
+        return true;
+      };
+    }
+    auto a = tets->render(cam, ro);
+    auto b = voxels->render(cam, ro);
+    ASSERT_TRUE(a) << a.error().message;
+    ASSERT_TRUE(b) << b.error().message;
+    if (refined)
+      EXPECT_GE(partials, 4); // culled in chunks
+    const std::vector<std::uint32_t> ids = tets->survivorIds(0);
+    EXPECT_GT(ids.size(), 65536u);
+    EXPECT_TRUE(ids == voxels->survivorIds(0));
+    if (whole.empty())
+      whole = ids;
+    else
+      EXPECT_TRUE(ids == whole) << "chunked and whole culls differ";
+    EXPECT_EQ(a->rgba, b->rgba);
+    EXPECT_EQ(differingDistances(a.value(), b.value()), 0);
   }
 }
 
-// The ray-cast pass drawn in parts (a software renderer's default, so that its binning stays
-// bounded) gives the image of one draw per surface: the same depths and the same pixels.
+// The ray-cast pass drawn in parts (as a software renderer draws a large frame, so that its
+// binning stays bounded) gives the image of one draw per surface: the same depths and pixels.
 TEST_F(RendererTest, RayDrawPartsGiveTheSameImage) {
   const BTVolume v =
       convertSignal("sphere:20", PartitionKind::Freudenthal, Continuity::C0, Precision::Float32);
@@ -288,20 +347,13 @@ TEST_F(RendererTest, RayDrawPartsGiveTheSameImage) {
   ASSERT_TRUE(whole) << whole.error().message;
   ASSERT_GT(whole->survivors[0], 3000u);
   ASSERT_GT(whole->survivors[1], 600u);
-  for (const std::size_t part : {std::size_t{0}, std::size_t{257}, std::size_t{1}}) {
+  for (const std::size_t part : {std::size_t{0}, std::size_t{257}, std::size_t{13}}) {
     o.rayDrawPart = part;
     auto parts = r.value()->render(cam, o);
     ASSERT_TRUE(parts) << parts.error().message;
     EXPECT_EQ(parts->survivors, whole->survivors) << "part " << part;
     EXPECT_EQ(parts->rgba, whole->rgba) << "part " << part;
-    ASSERT_EQ(parts->distance.size(), whole->distance.size());
-    int differ = 0;
-    for (std::size_t i = 0; i < whole->distance.size(); ++i) {
-      const float a = whole->distance[i], b = parts->distance[i];
-      if (std::isnan(a) != std::isnan(b) || (!std::isnan(a) && a != b))
-        ++differ;
-    }
-    EXPECT_EQ(differ, 0) << "part " << part;
+    EXPECT_EQ(differingDistances(parts.value(), whole.value()), 0) << "part " << part;
   }
 }
 
