@@ -9,7 +9,7 @@
 // multi-index the place of its code among them).
 layout(points) in;
 #ifdef BTV_CULL_PER_VOXEL
-layout(points, max_vertices = 24) out; // the face-centred partition's 24 tetrahedra
+layout(points, max_vertices = BTV_MAX_VOXEL_TETS) out; // kMaxVoxelTets: face-centred's 24
 #else
 layout(points, max_vertices = 1) out;
 #endif

@@ -345,16 +345,19 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
       none.brickSize = plan.brickSize;
       none.present = std::make_shared<const std::vector<std::uint8_t>>(plan.needed->size(), 0);
       placeholder.coverage = std::move(none);
-      // Its bricks go to the views slab by slab as they convert, nearest the view first.
-      if (request.streamBricks) {
+      // Its bricks go to the views slab by slab as they convert.
+      if (request.streamBricks)
         streams.push_back(std::make_shared<btv::BrickStream>(plan.brickSize, plan.needed, isovalues,
                                                              streamQueueBytes(plan)));
-        const btv::CameraHome &home = request.streamFrom;
-        streamFromTheEnd = btv::looksDownZ(
-            btv::Camera::standard(placeholder, home.view, home.azimuth, home.elevation),
-            btv::latticeToPatient(placeholder));
-      }
       early.volumes.push_back(std::make_shared<const btv::BTVolume>(std::move(placeholder)));
+    }
+    // Nearest the view first: every placeholder has the scan's geometry.
+    if (request.streamBricks) {
+      const btv::BTVolume &geometry = *early.volumes.front();
+      const btv::CameraHome &home = request.streamFrom;
+      streamFromTheEnd =
+          btv::looksDownZ(btv::Camera::standard(geometry, home.view, home.azimuth, home.elevation),
+                          btv::latticeToPatient(geometry));
     }
     early.streams = streams;
     preview(std::move(early));

@@ -221,9 +221,11 @@ Result<std::unique_ptr<Renderer>> Renderer::create(CullPass pass) {
   g.software = isSoftwareRenderer(currentContextDescription());
   g.cullPerVoxel = pass == CullPass::PerVoxel || (pass == CullPass::ForTheDriver && g.software);
   auto cull = program({{GL_VERTEX_SHADER, "cull.vert"}, {GL_GEOMETRY_SHADER, "cull.geom"}}, "tetId",
-                      g.cullPerVoxel ? "#define BTV_CULL_PER_VOXEL\n#define BTV_MAX_VOXEL_CODES " +
-                                           std::to_string(kMaxVoxelCodes) + "\n"
-                                     : std::string{});
+                      g.cullPerVoxel
+                          ? "#define BTV_CULL_PER_VOXEL\n#define BTV_MAX_VOXEL_CODES " +
+                                std::to_string(kMaxVoxelCodes) + "\n#define BTV_MAX_VOXEL_TETS " +
+                                std::to_string(kMaxVoxelTets) + "\n"
+                          : std::string{});
   if (!cull)
     return cull.error();
   g.cullProgram = cull.value();

@@ -28,8 +28,8 @@ inline constexpr std::uint64_t kChunkVoxelMask = (1ull << kChunkShift) - 1;
 // parts of 65536, 4 queued, cast 3 % slower than one draw per surface with a peak of 1080 MiB
 // instead of 2070 MiB; parts of 32768 were 7 % slower (930 MiB), and 2 queued slower still.
 inline constexpr int kRayDrawsQueued = 4;
-// The cull per voxel: most distinct weights one voxel's tetrahedra read (cull.geom's
-// BTV_MAX_VOXEL_CODES), and most tetrahedra per voxel (its max_vertices).
+// The cull per voxel: most distinct weights one voxel's tetrahedra read, and most tetrahedra
+// per voxel (cull.geom's BTV_MAX_VOXEL_CODES and BTV_MAX_VOXEL_TETS, its max_vertices).
 inline constexpr std::size_t kMaxVoxelCodes = 256;
 inline constexpr int kMaxVoxelTets = 24;
 

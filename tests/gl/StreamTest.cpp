@@ -31,6 +31,23 @@ void expectSameDepth(const RenderedImage &a, const RenderedImage &b) {
   }
 }
 
+// `got`, a frame of `streamed` after every brick arrived, is the frame of a fresh upload of the
+// finished volume `v` drawn whole: the same survivors and depths, the same bricks and tetrahedra
+// kept.
+void expectAsUploaded(const Renderer &streamed, const RenderedImage &got, const BTVolume &v,
+                      const Camera &cam, RenderOptions o) {
+  auto uploaded = Renderer::create();
+  ASSERT_TRUE(uploaded);
+  ASSERT_TRUE(uploaded.value()->upload(v));
+  o.continueFrame = false;
+  auto want = uploaded.value()->render(cam, o);
+  ASSERT_TRUE(want) << want.error().message;
+  EXPECT_EQ(got.survivors, want->survivors);
+  expectSameDepth(got, want.value());
+  EXPECT_EQ(streamed.uploadStats().keptBricks, uploaded.value()->uploadStats().keptBricks);
+  EXPECT_EQ(streamed.uploadStats().keptTetrahedra, uploaded.value()->uploadStats().keptTetrahedra);
+}
+
 } // namespace
 
 TEST_F(RendererTest, StreamedBricksRenderAsTheFinishedVolume) {
@@ -117,22 +134,10 @@ TEST_F(RendererTest, StreamedBricksRenderAsTheFinishedVolume) {
     EXPECT_TRUE(stream->unsent().empty());
     EXPECT_EQ(stream->sentBricks(), plan->neededCount);
 
-    auto uploaded = Renderer::create();
-    ASSERT_TRUE(uploaded);
-    ASSERT_TRUE(uploaded.value()->upload(vol.value()));
-    RenderOptions fresh = o;
-    fresh.continueFrame = false;
-    auto want = uploaded.value()->render(cam, fresh);
-    ASSERT_TRUE(want) << want.error().message;
     auto got = streamed.value()->render(cam, o);
     ASSERT_TRUE(got) << got.error().message;
-    EXPECT_EQ(got->survivors, want->survivors);
     SCOPED_TRACE("the stream, against the upload of the finished volume");
-    expectSameDepth(got.value(), want.value());
-    EXPECT_EQ(streamed.value()->uploadStats().keptBricks,
-              uploaded.value()->uploadStats().keptBricks);
-    EXPECT_EQ(streamed.value()->uploadStats().keptTetrahedra,
-              uploaded.value()->uploadStats().keptTetrahedra);
+    expectAsUploaded(*streamed.value(), got.value(), vol.value(), cam, o);
   }
 }
 
@@ -179,22 +184,16 @@ TEST_F(RendererTest, StreamHoldsBackWhatTheRendererHasNotTakenAndSendsTheRestAft
   EXPECT_LT(part->survivors[0], whole->survivors[0]);
   EXPECT_LT(hitCount(part.value()), hitCount(whole.value()));
 
-  auto uploaded = Renderer::create();
-  ASSERT_TRUE(uploaded);
-  ASSERT_TRUE(uploaded.value()->upload(vol.value()));
-  RenderOptions fresh = o;
-  fresh.continueFrame = false;
-  auto want = uploaded.value()->render(cam, fresh);
-  ASSERT_TRUE(want) << want.error().message;
-  EXPECT_EQ(whole->survivors, want->survivors);
-  expectSameDepth(whole.value(), want.value());
+  expectAsUploaded(*r.value(), whole.value(), vol.value(), cam, o);
 
   // Bricks of another brick size are refused; the stream stays drawable.
   BrickBatch other = packBricks(vol.value(), 2, {0}, isos);
   EXPECT_FALSE(r.value()->append(other));
+  RenderOptions fresh = o;
+  fresh.continueFrame = false;
   auto again = r.value()->render(cam, fresh);
   ASSERT_TRUE(again) << again.error().message;
-  EXPECT_EQ(again->survivors, want->survivors);
+  EXPECT_EQ(again->survivors, whole->survivors); // the upload's, as checked above
 }
 
 } // namespace btv
