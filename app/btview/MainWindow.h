@@ -176,8 +176,17 @@ private:
   void onProgress(double fraction, double eta, const QString &stage);
   void onConversionFinished(const ConversionResult &result);
   /// A new scan converted on demand, read and planned: it becomes the session's scan, and its
-  /// views show the preview while the bricks convert.
+  /// views show the preview while the bricks convert. A streamed refilter or extension of the
+  /// current scan: onStreamPreview.
   void onScanPreview(const ConversionResult &preview);
+  /// The current scan's conversion on demand (another filter, or the bricks of a new isovalue
+  /// with the kept ones) streams its bricks: the views of its filters show its placeholders,
+  /// drawing the bricks as they arrive over the preview. The volumes they showed come back if
+  /// it is cancelled or fails.
+  void onStreamPreview(const ConversionResult &preview);
+  /// The streams of the request that ended go: the finished volumes (null: none) take over
+  /// their uploads, and the placeholders are no longer the views' to fall back on.
+  void endStreams(const ConversionResult &result);
   /// Makes `result`'s scan the session's: its name, statistics, the views' settings for it
   /// (the user's filters, the plan's replacements, --iso or the preset), the log. Returns the
   /// views' new settings.
@@ -222,8 +231,13 @@ private:
   /// rather than copying the first view's.
   std::array<bool, 4> m_restored{};
   RenderWorker *m_renderer = nullptr; ///< renders every view (created before them)
-  /// The bricks of the new scan's conversion on their way to the views (onScanPreview).
+  /// The bricks of the running conversion on their way to the views (onScanPreview,
+  /// onStreamPreview).
   std::vector<std::shared_ptr<btv::BrickStream>> m_streams;
+  /// By choice id, while its bricks stream: the placeholder the views of that filter show
+  /// (assignVolumes takes it before the cache), and for a refilter or an extension the volume
+  /// they showed before, which comes back if the conversion does not finish.
+  std::map<QString, std::shared_ptr<const btv::BTVolume>> m_streamed, m_beforeStream;
   std::optional<bool> m_streamBricks; ///< setStreamBricks
   std::uint64_t m_gpuBudget = 0;
   std::uint64_t m_brickBudget = 0; ///< converted bricks per on-demand volume (setBrickBudget)

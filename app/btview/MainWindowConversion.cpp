@@ -13,6 +13,8 @@
 #include <QPushButton>
 #include <QStatusBar>
 
+#include <utility>
+
 namespace btview {
 
 void MainWindow::onConversionStarted(const QString &what) {
@@ -72,6 +74,10 @@ std::array<ViewConfig, 4> MainWindow::adoptNewScan(const ConversionResult &resul
 }
 
 void MainWindow::onScanPreview(const ConversionResult &preview) {
+  if (preview.request.tag == Refilter) {
+    onStreamPreview(preview);
+    return;
+  }
   // Only a new scan's, and not once the user has cancelled it.
   if (preview.request.tag != NewScan || m_previewAdopted || m_converter.cancelling())
     return;
@@ -88,6 +94,8 @@ void MainWindow::onScanPreview(const ConversionResult &preview) {
   m_streams = preview.streams;
   for (std::size_t i = 0; i < preview.streams.size() && i < preview.volumes.size(); ++i)
     m_renderer->attachStream(preview.volumes[i], preview.streams[i]);
+  m_streamed = std::move(placeholders);
+  m_beforeStream.clear();
   m_panel->setConfig(view(m_session.active())->config());
   showScanWarnings();
   retranslateUi(); // window title
@@ -98,6 +106,44 @@ void MainWindow::onScanPreview(const ConversionResult &preview) {
                 .arg(m_session.scan().name));
 }
 
+void MainWindow::onStreamPreview(const ConversionResult &preview) {
+  // Only a stream of the scan shown, not once the user has cancelled it.
+  if (preview.streams.empty() || !m_streams.empty() || m_converter.cancelling() ||
+      !m_session.isCurrent(preview))
+    return;
+  std::map<QString, std::shared_ptr<const btv::BTVolume>> placeholders;
+  for (std::size_t i = 0; i < preview.volumes.size() && i < preview.streams.size(); ++i)
+    placeholders[preview.request.choices[i].id()] = preview.volumes[i];
+  // What the views of those filters show now comes back if the conversion does not finish.
+  m_beforeStream.clear();
+  for (int i = 0; i < m_session.layout(); ++i) {
+    const ViewWidget *v = view(i);
+    const QString id = FilterChoice(v->config().choice).id();
+    if (placeholders.count(id) != 0 && v->volume() && v->content().scanId == m_session.scan().id)
+      m_beforeStream.emplace(id, v->volume());
+  }
+  m_streamed = placeholders;
+  assignVolumes(false, nullptr, placeholders);
+  m_streams = preview.streams;
+  for (std::size_t i = 0; i < preview.streams.size() && i < preview.volumes.size(); ++i)
+    m_renderer->attachStream(preview.volumes[i], preview.streams[i]);
+}
+
+void MainWindow::endStreams(const ConversionResult &result) {
+  for (std::size_t i = 0; i < m_streams.size(); ++i)
+    m_renderer->endStream(m_streams[i], result.ok() && i < result.volumes.size()
+                                            ? result.volumes[i]
+                                            : std::shared_ptr<const btv::BTVolume>{});
+  m_streams.clear();
+  m_streamed.clear();
+  if (!result.ok() && !m_beforeStream.empty()) {
+    // The views show again what they showed before the placeholders.
+    const auto before = std::exchange(m_beforeStream, {});
+    assignVolumes(false, nullptr, before);
+  }
+  m_beforeStream.clear();
+}
+
 void MainWindow::onConversionFinished(const ConversionResult &result) {
   for (ViewWidget *v : m_views)
     v->setConverting(m_converter.busy());
@@ -106,15 +152,10 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
   // The scan of a new scan's preview is already the session's: this is its exact volumes.
   const bool adopted = m_previewAdopted && result.request.tag == NewScan;
   m_previewAdopted = false;
-  if (adopted) {
-    // The finished volumes take over the uploads their bricks streamed to (before the views
-    // ask for frames of them); a cancelled or failed conversion's go.
-    for (std::size_t i = 0; i < m_streams.size(); ++i)
-      m_renderer->endStream(m_streams[i], result.ok() && i < result.volumes.size()
-                                              ? result.volumes[i]
-                                              : std::shared_ptr<const btv::BTVolume>{});
-    m_streams.clear();
-  }
+  // The finished volumes take over the uploads their bricks streamed to (before the views ask
+  // for frames of them); a cancelled or failed conversion's go.
+  if (adopted || result.request.tag == Refilter)
+    endStreams(result);
   if (!adopted)
     for (const QString &w : result.warnings)
       log(tr("Warning: %1").arg(w));
@@ -184,9 +225,13 @@ void MainWindow::assignVolumes(
     const ViewConfig c = configs ? (*configs)[i] : v->config();
     const bool shown = static_cast<int>(i) < m_session.layout();
     // A conversion just made is used directly: the cache may already have evicted it.
+    // While its bricks stream, the placeholder of a filter is its views' volume.
     std::shared_ptr<const btv::BTVolume> vol;
-    if (auto it = converted.find(FilterChoice(c.choice).id()); it != converted.end())
+    const QString id = FilterChoice(c.choice).id();
+    if (auto it = converted.find(id); it != converted.end())
       vol = it->second;
+    else if (auto st = m_streamed.find(id); st != m_streamed.end())
+      vol = st->second;
     else
       vol = m_session.volumes().find(keyFor(c.choice));
     if (vol && shown) {
@@ -231,6 +276,13 @@ void MainWindow::requestMissing() {
                   .arg(m_session.scan().source.path));
     revertUnconverted();
     return;
+  }
+  // Streamed, the slabs nearest the camera of a view that shows them convert first: the active
+  // view's, or the first showing one of the filters.
+  for (int k = -1; k < m_session.layout() && !r->streamCamera; ++k) {
+    const ViewWidget *v = view(k < 0 ? m_session.active() : k);
+    if (std::find(r->choices.begin(), r->choices.end(), v->config().choice) != r->choices.end())
+      r->streamCamera = v->state().camera;
   }
   m_converter.start(std::move(*r));
 }

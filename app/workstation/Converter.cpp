@@ -331,7 +331,9 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
   if (request.previewFirst && n > 0 && onDemand.size() == n && !token->cancelled()) {
     // Every choice converts on demand, which takes a while on a large scan: the views show the
     // scan's preview meanwhile, on volumes of the right geometry with no brick converted (their
-    // weights are allocated zeroed by the system and take no memory).
+    // weights are allocated zeroed by the system and take no memory), and the bricks as they
+    // arrive where they stream (an extension's kept bricks too: copied in before the first
+    // slab, they go with the slab they lie in).
     ConversionResult early = out;
     early.request.base.reset();
     early.request.uncropped.reset();
@@ -355,9 +357,11 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
     if (request.streamBricks) {
       const btv::BTVolume &geometry = *early.volumes.front();
       const btv::CameraHome &home = request.streamFrom;
-      streamFromTheEnd =
-          btv::looksDownZ(btv::Camera::standard(geometry, home.view, home.azimuth, home.elevation),
-                          btv::latticeToPatient(geometry));
+      streamFromTheEnd = btv::looksDownZ(
+          request.streamCamera
+              ? *request.streamCamera
+              : btv::Camera::standard(geometry, home.view, home.azimuth, home.elevation),
+          btv::latticeToPatient(geometry));
     }
     early.streams = streams;
     preview(std::move(early));

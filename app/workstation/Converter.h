@@ -74,9 +74,11 @@ struct ConversionRequest {
   /// The GPU's buffers live in this process's memory (software OpenGL): an on-demand
   /// conversion leaves room in the memory budget for its active set's upload too.
   bool gpuInProcessMemory = false;
-  /// A new scan converted on demand shows its preview while its bricks convert: once the scan
-  /// is read and planned, Converter::previewReady carries it with placeholder volumes (their
-  /// geometry, no bricks), which the views draw as the flying-edges preview.
+  /// A conversion on demand hands its placeholders to the views while its bricks convert: once
+  /// the scan is read and planned, Converter::previewReady carries it with placeholder volumes
+  /// (their geometry, no bricks), which the views draw as the flying-edges preview (a new scan),
+  /// or with the bricks streamed to them (`streamBricks`; an extension of `base` too: its kept
+  /// bricks stream with the new ones).
   bool previewFirst = false;
   /// With `previewFirst`: the placeholders' bricks go to the views slab by slab as they convert
   /// (ConversionResult::streams).
@@ -85,6 +87,9 @@ struct ConversionRequest {
   /// The slabs nearest it convert first (Pipeline::Options::fromTheEnd when it looks down z);
   /// every choice's stream follows that one view, the others' being drawn as they arrive too.
   btv::CameraHome streamFrom;
+  /// The camera of that view where the scan is shown already (an isovalue change, another
+  /// filter): used instead of `streamFrom`.
+  std::optional<btv::Camera> streamCamera;
 };
 
 /// @brief What came of a request. On success `volumes` is parallel to `request.choices` (a `.btv`

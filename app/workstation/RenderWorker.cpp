@@ -493,9 +493,11 @@ void RenderWorker::schedule() {
 
 void RenderWorker::renderNext() {
   std::optional<FrameRequest> request;
+  std::vector<StreamEnding> endings; // asked for before the frame taken: handed over first
   {
     const std::lock_guard lock(m_mutex);
     m_scheduled = false;
+    endings.swap(m_streamEndings);
     if (!m_turns.empty()) {
       const int client = m_turns.front();
       m_turns.erase(m_turns.begin());
@@ -505,6 +507,7 @@ void RenderWorker::renderNext() {
       ++m_inFlight[client]; // until its last result has reached the GUI thread
     }
   }
+  finishStreams(std::move(endings));
   if (!request)
     return;
   if (m_engine->streamed(*request)) {
@@ -669,6 +672,7 @@ void RenderWorker::attachStream(std::shared_ptr<const btv::BTVolume> placeholder
                                 std::shared_ptr<btv::BrickStream> stream) {
   if (!placeholder || !stream)
     return;
+  m_streamPlaceholders[stream.get()] = placeholder;
   m_context->post([this, placeholder = std::move(placeholder), stream] {
     m_engine->attachStream(placeholder, stream);
     // Each batch a slab queues brings the render thread here; what was queued before now.
@@ -681,11 +685,36 @@ void RenderWorker::endStream(const std::shared_ptr<btv::BrickStream> &stream,
                              std::shared_ptr<const btv::BTVolume> finished) {
   if (!stream)
     return;
-  m_context->post([this, stream, finished = std::move(finished)] {
-    m_engine->endStream(stream, finished);
+  // The views may let the placeholder go before the render thread hands its upload over.
+  std::shared_ptr<const btv::BTVolume> placeholder;
+  if (auto it = m_streamPlaceholders.find(stream.get()); it != m_streamPlaceholders.end()) {
+    placeholder = std::move(it->second);
+    m_streamPlaceholders.erase(it);
+  }
+  // Queued with the frames, not behind them: a frame of `finished` asked for after this call
+  // finds the upload handed over, whichever turn of the render thread takes it.
+  {
     const std::lock_guard lock(m_mutex);
-    noteGpuState();
+    m_streamEndings.push_back(StreamEnding{stream, std::move(finished), std::move(placeholder)});
+  }
+  m_context->post([this] {
+    std::vector<StreamEnding> due;
+    {
+      const std::lock_guard lock(m_mutex);
+      due.swap(m_streamEndings);
+    }
+    finishStreams(std::move(due));
   });
+}
+
+void RenderWorker::finishStreams(std::vector<StreamEnding> due) {
+  if (due.empty())
+    return;
+  for (const StreamEnding &e : due)
+    m_engine->endStream(e.stream, e.finished);
+  due.clear(); // the placeholders go on the render thread, after the handover
+  const std::lock_guard lock(m_mutex);
+  noteGpuState();
 }
 
 void RenderWorker::drainStreams() {

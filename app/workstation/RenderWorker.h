@@ -179,7 +179,8 @@ public:
                     std::shared_ptr<btv::BrickStream> stream);
   /// The stream's conversion is done: `finished` takes over its upload, with the bricks no slab
   /// sent appended from it, so that it is not uploaded again. With `finished` null (cancelled,
-  /// failed) the stream and its upload are dropped.
+  /// failed) the stream and its upload are dropped. The placeholder lives until then, whoever
+  /// else lets it go.
   void endStream(const std::shared_ptr<btv::BrickStream> &stream,
                  std::shared_ptr<const btv::BTVolume> finished);
   /// Volumes uploaded so far (a second view of the same volume adds none).
@@ -197,6 +198,14 @@ private:
   void renderNext();
   /// On the render thread: appends the bricks that arrived, then tells the views.
   void drainStreams();
+  /// A stream's end (endStream), queued under m_mutex with the frames so that a frame asked
+  /// for after it is drawn after it.
+  struct StreamEnding {
+    std::shared_ptr<btv::BrickStream> stream;
+    std::shared_ptr<const btv::BTVolume> finished, placeholder;
+  };
+  /// On the render thread: hands the ended streams' uploads over (Engine::endStream).
+  void finishStreams(std::vector<StreamEnding> due);
   /// Hands a frame to the GUI thread (its view's, or discarded when the view is gone).
   /// `last`: the request's last result (a preview-first request delivers two).
   void deliver(FrameResult result, bool last);
@@ -215,14 +224,18 @@ private:
   std::unique_ptr<Engine> m_engine;
   std::unique_ptr<QOffscreenSurface> m_surface; ///< made on the GUI thread, current on the other
   mutable std::mutex m_mutex;
-  std::map<int, FrameRequest> m_pending; ///< the newest frame per view
-  std::vector<int> m_turns;              ///< views with a pending frame, oldest first
+  std::map<int, FrameRequest> m_pending;     ///< the newest frame per view
+  std::vector<int> m_turns;                  ///< views with a pending frame, oldest first
+  std::vector<StreamEnding> m_streamEndings; ///< ended streams the render thread has not seen
   bool m_scheduled = false;
   std::map<int, int> m_inFlight; ///< per view: requests taken whose last result is not yet in
   QString m_glDescription;
   std::map<int, std::uint64_t> m_clientBytes;
   std::uint64_t m_totalBytes = 0;
   QSet<int> m_clients; ///< GUI thread only
+  /// GUI thread only: each attached stream's placeholder, kept until endStream has reached the
+  /// render thread (the views drop it as the finished volume replaces it, before that).
+  std::map<const btv::BrickStream *, std::shared_ptr<const btv::BTVolume>> m_streamPlaceholders;
   int m_nextClient = 1;
   std::atomic<std::uint64_t> m_weightCapacity{0};
   std::atomic<std::uint64_t> m_uploads{0};

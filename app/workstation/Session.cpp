@@ -94,6 +94,9 @@ std::optional<ConversionRequest> Session::missingConversion(const ConversionBudg
   r.stats = m_scan.stats;
   r.tag = Refilter;
   withBudgets(r, budgets);
+  // Converted on demand, the bricks stream to the views as they convert (an extension's kept
+  // ones with them).
+  r.previewFirst = r.streamBricks;
   ConversionRequest more = r; // the bricks an on-demand volume lacks for a new isovalue
   for (int i = 0; i < m_layout; ++i) {
     const ViewConfig &view = m_views[static_cast<std::size_t>(i)].settings;
@@ -115,8 +118,17 @@ std::optional<ConversionRequest> Session::missingConversion(const ConversionBudg
     more.base = have;
     more.choices = {view.choice};
   }
-  if (!r.choices.empty())
+  if (!r.choices.empty()) {
+    // Converted on demand, for the isosurfaces of the views that wait for those filters (not a
+    // new scan's preset).
+    for (int i = 0; i < m_layout; ++i)
+      if (const ViewConfig &view = m_views[static_cast<std::size_t>(i)].settings;
+          std::find(r.choices.begin(), r.choices.end(), view.choice) != r.choices.end())
+        for (const btv::IsoSurface &s : view.renderSurfaces())
+          if (std::find(r.isovalues.begin(), r.isovalues.end(), s.value) == r.isovalues.end())
+            r.isovalues.push_back(s.value);
     return r;
+  }
   if (!more.base)
     return std::nullopt;
   // The extension keeps the bricks of every shown view of that volume: under a memory budget

@@ -97,7 +97,8 @@ public:
                  const std::optional<std::vector<Surface>> &surfaces,
                  const ConversionBudgets &budgets) const;
   /// What the shown views still need converted: the filters no volume is converted with (a
-  /// refilter, tag Refilter), or else the bricks an on-demand volume lacks for a shown view's
+  /// refilter, tag Refilter; on demand, for the isovalues of the views that wait for them), or
+  /// else the bricks an on-demand volume lacks for a shown view's
   /// isovalues (an extension: `base` set, `isovalues` those of every shown view of the volume,
   /// so that under the brick budget none of them loses its surface). A volume a view shows of
   /// this scan with its filter counts even when the cache has let it go. Nothing when every

@@ -496,6 +496,9 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
   BTVolume out(part.kind(), n - IVec3::Ones(), IVec3::Zero(), filter.continuity(),
                options.precision);
   out.placement = scan.placement;
+  if (options.prefill)
+    if (Status s = options.prefill(out); !s)
+      return s.error();
 
   const std::vector<FlatStencil> flat = flatten(st, pn);
   const bool blocked = options.kernel == ConvolveKernel::Blocked;

@@ -72,6 +72,11 @@ struct ConvolveOptions {
   /// Converts the slabs from the last storage slice down: a camera looking down −z sees those
   /// first. The weights are the same.
   bool fromTheEnd = false;
+  /// Once the result is allocated, before the first slab, on the calling thread: writes the
+  /// weights the convolution does not compute (an on-demand extension copies the bricks an
+  /// earlier conversion holds, copyBricks), so that each slab's partial volume holds them with
+  /// the new ones. A failure ends the convolution with its error.
+  std::function<Status(BTVolume &result)> prefill;
 };
 
 /// Copies the weights of the selected voxel bricks (of `brickSize`³, with their +1 layer) from

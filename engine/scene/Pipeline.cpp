@@ -40,7 +40,7 @@ namespace {
 Result<BTVolume> convertWith(const ScalarVolume &scan, const FilterSpec &spec,
                              const BTVolume &filter, const Pipeline::Options &options,
                              const ProgressSink &progress, const std::vector<std::uint8_t> *bricks,
-                             int brickSize) {
+                             int brickSize, const std::function<Status(BTVolume &)> &prefill = {}) {
   ConvolveOptions co;
   co.padding = options.padding;
   co.precision = Pipeline::precisionFor(
@@ -50,6 +50,7 @@ Result<BTVolume> convertWith(const ScalarVolume &scan, const FilterSpec &spec,
   if (bricks != nullptr) {
     co.onSlab = options.onSlab;
     co.fromTheEnd = options.fromTheEnd;
+    co.prefill = prefill;
   }
   auto vol = convolve(scan, filter, co, progress);
   if (!vol)
@@ -224,12 +225,14 @@ Result<BTVolume> Pipeline::convertOnDemand(const ScalarVolume &scan, const Filte
   Options o = options;
   o.precision =
       plan.precision == Precision::Float16 ? PrecisionPolicy::Float16 : PrecisionPolicy::Float32;
-  auto vol = convertWith(scan, spec, *filter.value(), o, progress, &todo, plan.brickSize);
+  // The kept bricks are copied in before the first slab: a slab's partial volume (onSlab, the
+  // stream to the views) holds them with the bricks it converted.
+  std::function<Status(BTVolume &)> prefill;
+  if (had != nullptr)
+    prefill = [&](BTVolume &to) { return copyBricks(*base, to, keep, plan.brickSize); };
+  auto vol = convertWith(scan, spec, *filter.value(), o, progress, &todo, plan.brickSize, prefill);
   if (!vol)
     return vol.error();
-  if (had != nullptr)
-    if (auto s = copyBricks(*base, vol.value(), keep, plan.brickSize); !s)
-      return s.error();
   BTVolume::Coverage c;
   c.brickSize = plan.brickSize;
   c.converted = static_cast<std::size_t>(std::count(present->begin(), present->end(), 1));

@@ -88,7 +88,8 @@ struct Pipeline {
     std::uint64_t uploadBytes = 0;
     /// On demand: called after each slab of converted storage slices (ConvolveOptions::onSlab),
     /// for a BrickStream to hand the finished bricks to the renderer while the rest convert.
-    /// An extension's earlier bricks are copied after the last slab.
+    /// An extension's earlier bricks are copied in before the first slab: the bricks of a slab
+    /// that lie wholly in the slices converted so far are final, kept or converted.
     std::function<void(const BTVolume &partial, int zFrom, int zTo)> onSlab;
     /// On demand: convert the slabs from the last slice down (ConvolveOptions::fromTheEnd).
     bool fromTheEnd = false;

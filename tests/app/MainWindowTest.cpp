@@ -166,19 +166,22 @@ double differingFraction(const QImage &a, const QImage &b, int tolerance = 8) {
   return static_cast<double>(bad) / (x.width() * x.height());
 }
 
-/// A second window, in one view with the quick Freudenthal B-spline, for tests that open scans
-/// of their own: the main window's state and recent files stay as the other tests left them.
-/// sphere:64 and a GPU budget (1.5 times its active set at isovalue 12, Freudenthal) that it
-/// fits on demand but in no partition whole; 0 bytes when the premise fails.
-std::pair<btv::ScalarVolume, std::uint64_t> onDemandSphere() {
-  auto scan = btv::loadScan("sphere:64");
+/// The scan `input` and a GPU budget (1.5 times its active set at `iso`, Freudenthal B-spline)
+/// that it fits on demand but in no partition whole; 0 bytes when the premise fails.
+std::pair<btv::ScalarVolume, std::uint64_t> onDemandScan(const std::string &input, float iso) {
+  auto scan = btv::loadScan(input);
   if (!scan)
     return {};
-  const OnDemandChoice od = FilterPlanner::planOnDemand(scan.value(), kBSpline, {12.0f}, 0, false);
+  const OnDemandChoice od = FilterPlanner::planOnDemand(scan.value(), kBSpline, {iso}, 0, false);
   const std::uint64_t gpu = od.plan.gpuBytes * 3 / 2;
   if (!od.possible || FilterPlanner::plan(scan->dims, kBSpline, gpu, 0).possible)
     return {std::move(scan).value(), 0};
   return {std::move(scan).value(), gpu};
+}
+
+/// sphere:64 with its budget at isovalue 12 (onDemandScan).
+std::pair<btv::ScalarVolume, std::uint64_t> onDemandSphere() {
+  return onDemandScan("sphere:64", 12.0f);
 }
 
 /// Opens `path` in `w` as the command line would, with `filter` and `surfaces`.
@@ -191,6 +194,8 @@ void openWith(MainWindow &w, const QString &path, const FilterChoice &filter,
   w.applyCommandLine(cl);
 }
 
+/// A second window, in one view with the quick Freudenthal B-spline, for tests that open scans
+/// of their own: the main window's state and recent files stay as the other tests left them.
 std::unique_ptr<MainWindow> freshWindow() {
   auto w = std::make_unique<MainWindow>();
   w->resize(520, 400);
@@ -1532,15 +1537,10 @@ void MainWindowTest::streamedSlabsComeNearestTheViewFirst() {
   // top down for a view from above (the sphere's slices run feet to head), from the bottom up
   // otherwise; the volume is the same either way.
   const QString input = QStringLiteral("sphere:96"); // three slabs of 32 storage slices
-  auto scan = btv::loadScan(input.toStdString());
-  QVERIFY(scan);
-  FilterChoice asked = kBSpline;
-  asked.partition = btv::PartitionKind::Freudenthal;
   const std::vector<float> isovalues{30.0f};
-  const OnDemandChoice od = FilterPlanner::planOnDemand(scan.value(), asked, isovalues, 0, false);
-  QVERIFY(od.possible);
-  const std::uint64_t budget = od.plan.gpuBytes * 3 / 2;
-  QVERIFY(!FilterPlanner::plan(scan->dims, asked, budget, 0).possible); // on demand
+  const auto [scan, budget] = onDemandScan(input.toStdString(), isovalues.front());
+  QVERIFY(budget > 0); // on demand
+  const FilterChoice asked = kBSpline;
   std::vector<std::size_t> converted;
   for (const btv::StandardView view : {btv::StandardView::Superior, btv::StandardView::Anterior}) {
     auto window = freshWindow();
@@ -1569,7 +1569,7 @@ void MainWindowTest::streamedSlabsComeNearestTheViewFirst() {
     // the bottom.
     const bool fromTheTop = view == btv::StandardView::Superior;
     if (fromTheTop)
-      QVERIFY(slices.front().second >= scan->dims.z() - 1); // the last storage slice
+      QVERIFY(slices.front().second >= scan.dims.z() - 1); // the last storage slice
     else
       QCOMPARE(slices.front().first, 0);
     for (std::size_t i = 1; i < slices.size(); ++i) {
@@ -1687,6 +1687,150 @@ void MainWindowTest::streamedBricksDrawAsTheyArrive() {
   QCOMPARE(differingFraction(streamed.value(), uploaded.value(), 0), 0.0);
   worker->removeClient(client);
   worker->removeClient(fresh.client);
+}
+
+void MainWindowTest::isovalueChangeStreamsItsBricks() {
+  // Where bricks stream (a hardware GPU), an isovalue the volume does not cover streams its
+  // bricks too: the view shows a placeholder, drawing the kept bricks and the new ones as they
+  // arrive, and the finished volume takes the streamed upload over (no second upload) and draws
+  // the frame of a fresh upload. An extension that fails gives the view back the volume it
+  // showed.
+  const QString input = QStringLiteral("sphere:96"); // three slabs of 32 storage slices
+  const std::vector<float> isovalues{30.0f};
+  const auto [scan, budget] = onDemandScan(input.toStdString(), isovalues.front());
+  QVERIFY(budget > 0); // on demand
+  const FilterChoice asked = kBSpline;
+
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  w.setGpuBudget(budget);
+  w.setStreamBricks(true);
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  openWith(w, input, asked, {Surface{isovalues.front()}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QCOMPARE(ended.first().first().toBool(), true);
+  ViewWidget *v = w.view(0);
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering(), kTimeout);
+  const std::shared_ptr<const btv::BTVolume> first = v->volume();
+  QVERIFY(first && first->coverage);
+
+  // What the view shows once the stream's placeholders are handed out (the window's own
+  // handler of previewReady runs first).
+  std::shared_ptr<btv::BrickStream> stream;
+  std::shared_ptr<const btv::BTVolume> placeholder, shownWhileStreaming;
+  connect(&w.converter(), &Converter::previewReady, &w, [&](const ConversionResult &preview) {
+    if (preview.streams.empty() || preview.volumes.empty())
+      return;
+    stream = preview.streams.front();
+    placeholder = preview.volumes.front();
+    shownWhileStreaming = v->volume();
+  });
+  RenderWorker *worker = w.renderWorker();
+  const std::uint64_t uploads = worker->uploads();
+  QCOMPARE(uploads, std::uint64_t{1}); // the new scan's stream, taken over as well
+  QSignalSpy advanced(worker, &RenderWorker::streamAdvanced);
+  ViewConfig c = v->config();
+  const float moved = isovalues.front() + 1.5f;
+  c.surfaces[0].value = moved;
+  w.applyConfig(0, c);
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 2, kTimeout);
+  QCOMPARE(ended.last().first().toBool(), true);
+  QVERIFY(stream && placeholder);
+  QCOMPARE(shownWhileStreaming, placeholder);
+  QCOMPARE(placeholder->coverage->converted, std::size_t{0});
+  QVERIFY(advanced.count() >= 1);
+  // Every brick of the new isovalue went through the slabs, the kept ones with the new.
+  const std::shared_ptr<const btv::BTVolume> extended = v->volume();
+  QVERIFY(extended && extended != first && extended->coverage);
+  QVERIFY(extended->coverage->covers(moved) && extended->coverage->covers(isovalues.front()));
+  std::size_t kept = 0;
+  const std::vector<std::uint8_t> &planned = *stream->planned();
+  for (std::size_t i = 0; i < planned.size(); ++i)
+    kept += planned[i] != 0 && (*first->coverage->present)[i] != 0 ? 1 : 0;
+  QVERIFY(kept > 0 && kept < stream->plannedCount());
+  QCOMPARE(stream->sentBricks(), stream->plannedCount());
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering() &&
+                               v->shownConfig().surfaces == v->config().surfaces,
+                           kTimeout);
+  QCOMPARE(worker->uploads(), uploads + 1); // the stream's, taken over by the finished volume
+
+  // The finished volume's frame is that of a fresh upload.
+  FrameRequest q;
+  q.client = worker->addClient();
+  q.identity.scanId = w.scanId();
+  q.volume = extended;
+  q.scan = w.scan();
+  q.view = v->state();
+  q.upload = v->uploadOptions();
+  q.width = q.height = 96;
+  auto streamed = worker->renderAndWait(q);
+  QVERIFY(streamed);
+  QCOMPARE(worker->uploads(), uploads + 1);
+  FrameRequest fresh = q;
+  fresh.client = worker->addClient();
+  fresh.volume = std::make_shared<const btv::BTVolume>(*extended);
+  auto uploaded = worker->renderAndWait(fresh);
+  QVERIFY(uploaded);
+  QCOMPARE(differingFraction(streamed.value(), uploaded.value(), 0), 0.0);
+  worker->removeClient(q.client);
+  worker->removeClient(fresh.client);
+
+  // Refused after its placeholder was shown (a budget for converted bricks far below what the
+  // isovalue needs): the view shows the extended volume again, and its exact surface when the
+  // isovalue comes back.
+  stream.reset();
+  placeholder.reset();
+  shownWhileStreaming.reset();
+  w.setBrickBudget(4096);
+  c.surfaces[0].value = moved + 1.5f;
+  w.applyConfig(0, c);
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 3, kTimeout);
+  QCOMPARE(ended.last().first().toBool(), false);
+  QVERIFY(placeholder);
+  QCOMPARE(shownWhileStreaming, placeholder);
+  QTRY_VERIFY_WITH_TIMEOUT(errorBox(&w), kTimeout);
+  QVERIFY2(errorBox(&w)->text().contains(QStringLiteral("memory budget")),
+           qPrintable(errorBox(&w)->text()));
+  errorBox(&w)->accept();
+  QCOMPARE(v->volume(), extended);
+  w.setBrickBudget(0);
+  c.surfaces[0].value = moved;
+  w.applyConfig(0, c);
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering() &&
+                               v->shownConfig().surfaces == v->config().surfaces,
+                           kTimeout);
+  QCOMPARE(ended.count(), 3); // nothing more to convert
+  QCOMPARE(v->volume(), extended);
+
+  // Another filter streams the same way, converted for the view's isovalue (not the preset's).
+  FilterChoice other = asked;
+  other.filter = btv::FilterKind::Gauss05;
+  QVERIFY(other.usable());
+  const OnDemandChoice od1 = FilterPlanner::planOnDemand(scan, other, {moved}, 0, false);
+  QVERIFY(od1.possible && od1.plan.gpuBytes <= budget);
+  QVERIFY(!FilterPlanner::plan(scan.dims, other, budget, 0).possible);
+  stream.reset();
+  placeholder.reset();
+  shownWhileStreaming.reset();
+  const std::uint64_t uploadsBefore = worker->uploads();
+  c = v->config();
+  c.choice = other;
+  w.applyConfig(0, c);
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 4, kTimeout);
+  QCOMPARE(ended.last().first().toBool(), true);
+  QVERIFY(stream && placeholder);
+  QCOMPARE(shownWhileStreaming, placeholder);
+  QCOMPARE(stream->sentBricks(), stream->plannedCount());
+  const std::shared_ptr<const btv::BTVolume> refiltered = v->volume();
+  QVERIFY(refiltered && refiltered->coverage && refiltered->coverage->covers(moved));
+  QCOMPARE(refiltered->coverage->isovalues, std::vector<float>{moved});
+  QCOMPARE(v->content().choice, other);
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering() &&
+                               v->shownConfig().choice == other,
+                           kTimeout);
+  QCOMPARE(ended.count(), 4);
+  QCOMPARE(worker->uploads(), uploadsBefore + 1);
 }
 
 void MainWindowTest::onDemandEvictsWithinTheBrickBudget() {

@@ -50,6 +50,7 @@ private slots:
   void cropAndPruningFromMemory();
   void largeScanConvertsOnDemand();
   void streamedBricksDrawAsTheyArrive();
+  void isovalueChangeStreamsItsBricks();
   void streamedSlabsComeNearestTheViewFirst();
   void onDemandEvictsWithinTheBrickBudget();
   void largeScanShowsItsPreviewWhileConverting();
