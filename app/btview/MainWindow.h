@@ -20,6 +20,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 
 class QAction;
 class QActionGroup;
@@ -185,8 +186,9 @@ private:
   /// it is cancelled or fails.
   void onStreamPreview(const ConversionResult &preview);
   /// The streams of the request that ended go: the finished volumes (null: none) take over
-  /// their uploads, and the placeholders are no longer the views' to fall back on.
-  void endStreams(const ConversionResult &result);
+  /// their uploads, and the placeholders are no longer the views' to fall back on. Returns the
+  /// placeholders whose finished volumes took their uploads over.
+  std::set<const btv::BTVolume *> endStreams(const ConversionResult &result);
   /// Makes `result`'s scan the session's: its name, statistics, the views' settings for it
   /// (the user's filters, the plan's replacements, --iso or the preset), the log. Returns the
   /// views' new settings.
@@ -195,8 +197,11 @@ private:
   /// Gives every shown view the volume of the current scan for its filter (`converted` first,
   /// then the cache) with its configuration (`configs`, or its own). A view left without one
   /// never keeps another scan's volume: it waits, naming the current scan.
+  /// A view that shows one of the placeholders `continued` goes on to the converted volume of
+  /// its filter as the same content (ViewWidget::setContent's `continues`).
   void assignVolumes(bool resetCameras, const std::array<ViewConfig, 4> *configs,
-                     const std::map<QString, std::shared_ptr<const btv::BTVolume>> &converted);
+                     const std::map<QString, std::shared_ptr<const btv::BTVolume>> &converted,
+                     const std::set<const btv::BTVolume *> &continued = {});
   /// Shows the scan's import warnings (tilt, uneven spacing, missing slices) in the status bar.
   void showScanWarnings();
   void requestMissing();

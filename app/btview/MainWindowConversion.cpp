@@ -129,11 +129,16 @@ void MainWindow::onStreamPreview(const ConversionResult &preview) {
     m_renderer->attachStream(preview.volumes[i], preview.streams[i]);
 }
 
-void MainWindow::endStreams(const ConversionResult &result) {
-  for (std::size_t i = 0; i < m_streams.size(); ++i)
-    m_renderer->endStream(m_streams[i], result.ok() && i < result.volumes.size()
-                                            ? result.volumes[i]
-                                            : std::shared_ptr<const btv::BTVolume>{});
+std::set<const btv::BTVolume *> MainWindow::endStreams(const ConversionResult &result) {
+  std::set<const btv::BTVolume *> continued;
+  for (std::size_t i = 0; i < m_streams.size(); ++i) {
+    const bool done = result.ok() && i < result.volumes.size();
+    m_renderer->endStream(m_streams[i],
+                          done ? result.volumes[i] : std::shared_ptr<const btv::BTVolume>{});
+    if (done && i < result.request.choices.size())
+      if (auto it = m_streamed.find(result.request.choices[i].id()); it != m_streamed.end())
+        continued.insert(it->second.get());
+  }
   m_streams.clear();
   m_streamed.clear();
   if (!result.ok() && !m_beforeStream.empty()) {
@@ -142,6 +147,7 @@ void MainWindow::endStreams(const ConversionResult &result) {
     assignVolumes(false, nullptr, before);
   }
   m_beforeStream.clear();
+  return continued;
 }
 
 void MainWindow::onConversionFinished(const ConversionResult &result) {
@@ -154,8 +160,9 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
   m_previewAdopted = false;
   // The finished volumes take over the uploads their bricks streamed to (before the views ask
   // for frames of them); a cancelled or failed conversion's go.
+  std::set<const btv::BTVolume *> continued;
   if (adopted || result.request.tag == Refilter)
-    endStreams(result);
+    continued = endStreams(result);
   if (!adopted)
     for (const QString &w : result.warnings)
       log(tr("Warning: %1").arg(w));
@@ -206,7 +213,7 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
               .arg(result.request.choices[i].id(), mib, precision));
     }
   }
-  assignVolumes(newScan, &configs, converted);
+  assignVolumes(newScan, &configs, converted, continued);
   if (newScan) {
     btv::returnFreedMemory(); // the previous scan's samples and volumes
     m_panel->setConfig(view(m_session.active())->config());
@@ -219,7 +226,8 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
 
 void MainWindow::assignVolumes(
     bool resetCameras, const std::array<ViewConfig, 4> *configs,
-    const std::map<QString, std::shared_ptr<const btv::BTVolume>> &converted) {
+    const std::map<QString, std::shared_ptr<const btv::BTVolume>> &converted,
+    const std::set<const btv::BTVolume *> &continued) {
   for (std::size_t i = 0; i < m_views.size(); ++i) {
     ViewWidget *v = m_views[i];
     const ViewConfig c = configs ? (*configs)[i] : v->config();
@@ -239,7 +247,8 @@ void MainWindow::assignVolumes(
           resetCameras)
         v->setContent(ViewContent{vol, m_session.scan().samples, m_session.scan().id,
                                   m_session.scan().name, c.choice},
-                      c, resetCameras || v->content().scanId != m_session.scan().id);
+                      c, resetCameras || v->content().scanId != m_session.scan().id,
+                      continued.count(v->volume().get()) != 0 && converted.count(id) != 0);
     } else if (v->content().scanId != m_session.scan().id) {
       // This view shows (or held) another scan: it never stays up under this scan's name.
       // Hidden views drop it; shown again, they start as copies of the first view.

@@ -302,10 +302,12 @@ void ViewWidget::hideEvent(QHideEvent *event) {
   m_released = true;
 }
 
-void ViewWidget::setContent(ViewContent content, const ViewConfig &config, bool reset) {
+void ViewWidget::setContent(ViewContent content, const ViewConfig &config, bool reset,
+                            bool continues) {
   const bool first = !m_content.volume;
-  const bool other = content.volume != m_content.volume || content.scanId != m_content.scanId ||
-                     !(content.choice == m_content.choice);
+  const bool same = content.scanId == m_content.scanId && content.choice == m_content.choice &&
+                    content.scanName == m_content.scanName;
+  const bool other = !same || (content.volume != m_content.volume && !(continues && !first));
   if (other)
     ++m_volumeGeneration;
   m_content = std::move(content);

@@ -62,7 +62,11 @@ public:
 
   /// Shows `content` with `config` in one step (a null volume clears the view). `resetCamera`
   /// frames it from the current standard view. Frames of anything else are dropped from now on.
-  void setContent(ViewContent content, const ViewConfig &config, bool resetCamera);
+  /// `continues`: the volume is the finished one of the placeholder shown, of the same scan and
+  /// filter, which took the placeholder's streamed upload over: the image stays, and the
+  /// placeholder's frames still on their way are shown (they are of the same content).
+  void setContent(ViewContent content, const ViewConfig &config, bool resetCamera,
+                  bool continues = false);
   [[nodiscard]] const ViewContent &content() const { return m_content; }
   [[nodiscard]] const std::shared_ptr<const btv::BTVolume> &volume() const {
     return m_content.volume;

@@ -493,11 +493,11 @@ void RenderWorker::schedule() {
 
 void RenderWorker::renderNext() {
   std::optional<FrameRequest> request;
-  std::vector<StreamEnding> endings; // asked for before the frame taken: handed over first
+  std::vector<StreamEvent> events; // asked for before the frame taken: handled first
   {
     const std::lock_guard lock(m_mutex);
     m_scheduled = false;
-    endings.swap(m_streamEndings);
+    events.swap(m_streamEvents);
     if (!m_turns.empty()) {
       const int client = m_turns.front();
       m_turns.erase(m_turns.begin());
@@ -507,15 +507,42 @@ void RenderWorker::renderNext() {
       ++m_inFlight[client]; // until its last result has reached the GUI thread
     }
   }
-  finishStreams(std::move(endings));
+  handleStreamEvents(std::move(events));
   if (!request)
     return;
   if (m_engine->streamed(*request)) {
     // Bricks still arrive: those on the GPU are drawn exactly over the preview, continuing the
-    // view's last frame; each arrival renders again (streamAdvanced).
+    // view's last frame; each arrival renders again (streamAdvanced). A slow first frame of
+    // them shows itself about every second, like any exact frame; it stops for a newer request
+    // of another view of the scene, not for one that only asks for the bricks arrived since
+    // (the next frame continues this one with them).
     m_engine->prepareStreamUnderlay(*request);
-    FrameResult result = m_engine->render(*request, false);
-    result.refined = std::min(result.refined, m_engine->streamedFraction(*request));
+    const double arrived = m_engine->streamedFraction(*request);
+    Refinement refine;
+    refine.everyMs = m_refineEveryMs.load();
+    refine.firstChunk = m_refineFirstChunk.load();
+    refine.onPartial = [&](GpuFrame partial) {
+      if (newerQueuedElsewhere(*request)) {
+        m_engine->discard(partial);
+        return false;
+      }
+      FrameResult shown = resultFor(*request);
+      shown.ok = true;
+      shown.frame = partial;
+      shown.refined = std::min(partial.refined, arrived);
+      shown.exactFollows = true;
+      deliver(std::move(shown), false);
+      return true;
+    };
+    FrameResult result = m_engine->render(*request, false, &refine);
+    if (result.ok && result.refined < 1.0) {
+      // Stopped for a newer frame of the view: nothing more of this one is shown.
+      const std::lock_guard lock(m_mutex);
+      lastResultIn(request->client);
+      schedule();
+      return;
+    }
+    result.refined = std::min(result.refined, arrived);
     if (result.refined >= 1.0)
       result.refined = 0.999; // complete only once the conversion is done
     result.exactFollows = result.ok;
@@ -606,6 +633,18 @@ bool RenderWorker::newerQueued(int client) {
   return m_pending.find(client) != m_pending.end();
 }
 
+bool RenderWorker::newerQueuedElsewhere(const FrameRequest &q) {
+  const std::lock_guard lock(m_mutex);
+  noteGpuState();
+  const auto it = m_pending.find(q.client);
+  if (it == m_pending.end())
+    return false;
+  const FrameRequest &next = it->second;
+  return next.volume != q.volume || !(next.view == q.view) || next.width != q.width ||
+         next.height != q.height || next.proxy != q.proxy || next.background != q.background ||
+         !(next.identity == q.identity) || !(next.upload == q.upload);
+}
+
 void RenderWorker::lastResultIn(int client) {
   if (auto it = m_inFlight.find(client); it != m_inFlight.end() && --it->second <= 0)
     m_inFlight.erase(it);
@@ -673,12 +712,7 @@ void RenderWorker::attachStream(std::shared_ptr<const btv::BTVolume> placeholder
   if (!placeholder || !stream)
     return;
   m_streamPlaceholders[stream.get()] = placeholder;
-  m_context->post([this, placeholder = std::move(placeholder), stream] {
-    m_engine->attachStream(placeholder, stream);
-    // Each batch a slab queues brings the render thread here; what was queued before now.
-    stream->setNotify([this] { m_context->post([this] { drainStreams(); }); });
-    drainStreams();
-  });
+  queueStreamEvent(StreamEvent{std::move(stream), std::move(placeholder), {}, false});
 }
 
 void RenderWorker::endStream(const std::shared_ptr<btv::BrickStream> &stream,
@@ -691,27 +725,40 @@ void RenderWorker::endStream(const std::shared_ptr<btv::BrickStream> &stream,
     placeholder = std::move(it->second);
     m_streamPlaceholders.erase(it);
   }
-  // Queued with the frames, not behind them: a frame of `finished` asked for after this call
-  // finds the upload handed over, whichever turn of the render thread takes it.
+  queueStreamEvent(StreamEvent{stream, std::move(placeholder), std::move(finished), true});
+}
+
+void RenderWorker::queueStreamEvent(StreamEvent event) {
+  // Queued with the frames, not behind them: a frame asked for after this call is drawn after
+  // it (a stream attached, a finished volume holding the upload), whichever turn of the render
+  // thread takes it, and an end never overtakes its stream's start.
   {
     const std::lock_guard lock(m_mutex);
-    m_streamEndings.push_back(StreamEnding{stream, std::move(finished), std::move(placeholder)});
+    m_streamEvents.push_back(std::move(event));
   }
   m_context->post([this] {
-    std::vector<StreamEnding> due;
+    std::vector<StreamEvent> due;
     {
       const std::lock_guard lock(m_mutex);
-      due.swap(m_streamEndings);
+      due.swap(m_streamEvents);
     }
-    finishStreams(std::move(due));
+    handleStreamEvents(std::move(due));
   });
 }
 
-void RenderWorker::finishStreams(std::vector<StreamEnding> due) {
+void RenderWorker::handleStreamEvents(std::vector<StreamEvent> due) {
   if (due.empty())
     return;
-  for (const StreamEnding &e : due)
-    m_engine->endStream(e.stream, e.finished);
+  for (const StreamEvent &e : due) {
+    if (e.end) {
+      m_engine->endStream(e.stream, e.finished);
+      continue;
+    }
+    m_engine->attachStream(e.placeholder, e.stream);
+    // Each batch a slab queues brings the render thread here; what was queued before now.
+    e.stream->setNotify([this] { m_context->post([this] { drainStreams(); }); });
+    drainStreams();
+  }
   due.clear(); // the placeholders go on the render thread, after the handover
   const std::lock_guard lock(m_mutex);
   noteGpuState();

@@ -198,20 +198,26 @@ private:
   void renderNext();
   /// On the render thread: appends the bricks that arrived, then tells the views.
   void drainStreams();
-  /// A stream's end (endStream), queued under m_mutex with the frames so that a frame asked
-  /// for after it is drawn after it.
-  struct StreamEnding {
+  /// A stream's start (attachStream) or end (endStream), queued under m_mutex with the frames
+  /// so that a frame asked for after it is drawn after it.
+  struct StreamEvent {
     std::shared_ptr<btv::BrickStream> stream;
-    std::shared_ptr<const btv::BTVolume> finished, placeholder;
+    std::shared_ptr<const btv::BTVolume> placeholder, finished;
+    bool end = false;
   };
-  /// On the render thread: hands the ended streams' uploads over (Engine::endStream).
-  void finishStreams(std::vector<StreamEnding> due);
+  void queueStreamEvent(StreamEvent event);
+  /// On the render thread: attaches the streams begun, hands the ended ones' uploads over.
+  void handleStreamEvents(std::vector<StreamEvent> due);
   /// Hands a frame to the GUI thread (its view's, or discarded when the view is gone).
   /// `last`: the request's last result (a preview-first request delivers two).
   void deliver(FrameResult result, bool last);
   /// On the render thread, between the parts of a frame: notes the GPU state and says whether
   /// the view has queued a newer frame (the one in hand is then superseded).
   bool newerQueued(int client);
+  /// Whether the view of `q` has queued a frame of something else than `q` asks for (another
+  /// camera, size, surface or volume): a streamed frame goes on for one that asks only for the
+  /// bricks arrived since.
+  bool newerQueuedElsewhere(const FrameRequest &q);
   /// A request of `client` has given its last result (delivered, or stopped unseen); with
   /// m_mutex held.
   void lastResultIn(int client);
@@ -224,9 +230,9 @@ private:
   std::unique_ptr<Engine> m_engine;
   std::unique_ptr<QOffscreenSurface> m_surface; ///< made on the GUI thread, current on the other
   mutable std::mutex m_mutex;
-  std::map<int, FrameRequest> m_pending;     ///< the newest frame per view
-  std::vector<int> m_turns;                  ///< views with a pending frame, oldest first
-  std::vector<StreamEnding> m_streamEndings; ///< ended streams the render thread has not seen
+  std::map<int, FrameRequest> m_pending;   ///< the newest frame per view
+  std::vector<int> m_turns;                ///< views with a pending frame, oldest first
+  std::vector<StreamEvent> m_streamEvents; ///< stream events the render thread has not seen
   bool m_scheduled = false;
   std::map<int, int> m_inFlight; ///< per view: requests taken whose last result is not yet in
   QString m_glDescription;

@@ -1650,14 +1650,26 @@ void MainWindowTest::streamedBricksDrawAsTheyArrive() {
     worker->discard(r.frame);
     return r;
   };
+  // The first frame of the bricks arrived shows itself as it is drawn, as a slow exact frame
+  // does (here after every chunk of the ray pass), each part marked as partial.
+  worker->setRefineInterval(0.0, 64);
   q.serial = 1;
   worker->submit(q);
-  QTRY_VERIFY_WITH_TIMEOUT(frames.count() == 1 && !worker->busy(client), kTimeout);
+  QTRY_VERIFY_WITH_TIMEOUT(frames.count() >= 1 && !worker->busy(client), kTimeout);
+  QVERIFY2(frames.count() >= 2, qPrintable(QString::number(frames.count())));
+  double last = 0.0;
+  while (frames.count() > 1) {
+    const FrameResult part = take();
+    QVERIFY2(part.ok && !part.proxy && part.exactFollows, qPrintable(part.error));
+    QVERIFY(part.refined >= last && part.refined < 1.0);
+    last = part.refined;
+  }
+  worker->setRefineInterval(1000.0);
   const FrameResult partial = take();
   QVERIFY2(partial.ok, qPrintable(partial.error));
   QVERIFY(!partial.proxy && !partial.awaitingBricks);
   QVERIFY(partial.exactFollows);
-  QVERIFY2(partial.refined > 0.0 && partial.refined < 1.0,
+  QVERIFY2(partial.refined > 0.0 && partial.refined < 1.0 && partial.refined >= last,
            qPrintable(QString::number(partial.refined)));
   QCOMPARE(partial.survivors.size(), std::size_t{1});
   QVERIFY(partial.survivors[0] > 0);
@@ -1831,6 +1843,21 @@ void MainWindowTest::isovalueChangeStreamsItsBricks() {
                            kTimeout);
   QCOMPARE(ended.count(), 4);
   QCOMPARE(worker->uploads(), uploadsBefore + 1);
+
+  // A finished volume continues its placeholder's content: the image stays, and frames still on
+  // their way keep the view's identity. Another volume drops the image at once.
+  const std::uint64_t dropped = v->stats().dropped;
+  ViewContent same = v->content();
+  same.volume = std::make_shared<const btv::BTVolume>(*refiltered);
+  v->setContent(same, v->config(), false, true);
+  QVERIFY(v->hasFrame());
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering(), kTimeout);
+  QCOMPARE(v->stats().dropped, dropped);
+  ViewContent another = same;
+  another.volume = std::make_shared<const btv::BTVolume>(*refiltered);
+  v->setContent(another, v->config(), false);
+  QVERIFY(!v->hasFrame());
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->rendering(), kTimeout);
 }
 
 void MainWindowTest::onDemandEvictsWithinTheBrickBudget() {
