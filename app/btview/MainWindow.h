@@ -185,10 +185,12 @@ private:
   /// drawing the bricks as they arrive over the preview. The volumes they showed come back if
   /// it is cancelled or fails.
   void onStreamPreview(const ConversionResult &preview);
+  /// Hands `preview`'s streams to the render thread (m_streams, m_streamVolumes).
+  void attachStreams(const ConversionResult &preview);
   /// The streams of the request that ended go: the finished volumes (null: none) take over
-  /// their uploads, and the placeholders are no longer the views' to fall back on. Returns the
-  /// placeholders whose finished volumes took their uploads over.
-  std::set<const btv::BTVolume *> endStreams(const ConversionResult &result);
+  /// their uploads, and the views on a placeholder go on to its finished volume as the same
+  /// content, or (a refilter or extension that did not finish) back to what they showed.
+  void endStreams(const ConversionResult &result);
   /// Makes `result`'s scan the session's: its name, statistics, the views' settings for it
   /// (the user's filters, the plan's replacements, --iso or the preset), the log. Returns the
   /// views' new settings.
@@ -197,11 +199,8 @@ private:
   /// Gives every shown view the volume of the current scan for its filter (`converted` first,
   /// then the cache) with its configuration (`configs`, or its own). A view left without one
   /// never keeps another scan's volume: it waits, naming the current scan.
-  /// A view that shows one of the placeholders `continued` goes on to the converted volume of
-  /// its filter as the same content (ViewWidget::setContent's `continues`).
   void assignVolumes(bool resetCameras, const std::array<ViewConfig, 4> *configs,
-                     const std::map<QString, std::shared_ptr<const btv::BTVolume>> &converted,
-                     const std::set<const btv::BTVolume *> &continued = {});
+                     const std::map<QString, std::shared_ptr<const btv::BTVolume>> &converted);
   /// Shows the scan's import warnings (tilt, uneven spacing, missing slices) in the status bar.
   void showScanWarnings();
   void requestMissing();
@@ -237,12 +236,15 @@ private:
   std::array<bool, 4> m_restored{};
   RenderWorker *m_renderer = nullptr; ///< renders every view (created before them)
   /// The bricks of the running conversion on their way to the views (onScanPreview,
-  /// onStreamPreview).
+  /// onStreamPreview), and the placeholders they stream to.
   std::vector<std::shared_ptr<btv::BrickStream>> m_streams;
+  std::vector<std::shared_ptr<const btv::BTVolume>> m_streamVolumes;
   /// By choice id, while its bricks stream: the placeholder the views of that filter show
-  /// (assignVolumes takes it before the cache), and for a refilter or an extension the volume
-  /// they showed before, which comes back if the conversion does not finish.
-  std::map<QString, std::shared_ptr<const btv::BTVolume>> m_streamed, m_beforeStream;
+  /// (assignVolumes takes it before the cache).
+  std::map<QString, std::shared_ptr<const btv::BTVolume>> m_streamed;
+  /// Per view, for a refilter or an extension while it streams: what the view showed before,
+  /// which comes back if the conversion does not finish.
+  std::array<std::optional<ViewContent>, 4> m_beforeStream;
   std::optional<bool> m_streamBricks; ///< setStreamBricks
   std::uint64_t m_gpuBudget = 0;
   std::uint64_t m_brickBudget = 0; ///< converted bricks per on-demand volume (setBrickBudget)

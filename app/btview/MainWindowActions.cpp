@@ -144,7 +144,8 @@ ConversionBudgets MainWindow::budgets() const {
   // The memory budget from the memory free now (unless set), as batch mode and btvol plan.
   // Bricks stream to the views while they convert where the GPU is not the processor itself:
   // on software OpenGL the render thread's culls take the cores the convolution runs on (the
-  // chest CT's first exact pixels came later, 37 s instead of 15 s, measured).
+  // chest CT, measured: first exact pixels earlier, 10 s instead of 15 s, but complete later,
+  // 59 s instead of 56 s, with 370 MiB more held; an isovalue change slower throughout).
   const bool software = m_renderer->softwareRendering();
   return ConversionBudgets{gpuPlanningBytes(), m_brickBudget,
                            m_memoryBudget > 0 ? m_memoryBudget : btv::Pipeline::memoryBudget(),

@@ -13,8 +13,6 @@
 #include <QPushButton>
 #include <QStatusBar>
 
-#include <utility>
-
 namespace btview {
 
 void MainWindow::onConversionStarted(const QString &what) {
@@ -91,11 +89,9 @@ void MainWindow::onScanPreview(const ConversionResult &preview) {
     placeholders[preview.request.choices[i].id()] = preview.volumes[i];
   assignVolumes(true, &configs, placeholders);
   // Their bricks are drawn as they convert, slab by slab, over the preview.
-  m_streams = preview.streams;
-  for (std::size_t i = 0; i < preview.streams.size() && i < preview.volumes.size(); ++i)
-    m_renderer->attachStream(preview.volumes[i], preview.streams[i]);
+  attachStreams(preview);
   m_streamed = std::move(placeholders);
-  m_beforeStream.clear();
+  m_beforeStream = {};
   m_panel->setConfig(view(m_session.active())->config());
   showScanWarnings();
   retranslateUi(); // window title
@@ -114,40 +110,61 @@ void MainWindow::onStreamPreview(const ConversionResult &preview) {
   std::map<QString, std::shared_ptr<const btv::BTVolume>> placeholders;
   for (std::size_t i = 0; i < preview.volumes.size() && i < preview.streams.size(); ++i)
     placeholders[preview.request.choices[i].id()] = preview.volumes[i];
-  // What the views of those filters show now comes back if the conversion does not finish.
-  m_beforeStream.clear();
-  for (int i = 0; i < m_session.layout(); ++i) {
-    const ViewWidget *v = view(i);
-    const QString id = FilterChoice(v->config().choice).id();
-    if (placeholders.count(id) != 0 && v->volume() && v->content().scanId == m_session.scan().id)
-      m_beforeStream.emplace(id, v->volume());
-  }
+  // What the views of those filters show now, exactly, comes back if the conversion does not
+  // finish (a volume of another filter keeps its own name).
+  m_beforeStream = {};
+  for (int i = 0; i < m_session.layout(); ++i)
+    if (const ViewWidget *v = view(i);
+        placeholders.count(FilterChoice(v->config().choice).id()) != 0 &&
+        v->content().scanId == m_session.scan().id)
+      m_beforeStream[static_cast<std::size_t>(i)] = v->content();
   m_streamed = placeholders;
+  // Attached first: the views' first frames of the placeholders find their streams.
+  attachStreams(preview);
   assignVolumes(false, nullptr, placeholders);
-  m_streams = preview.streams;
-  for (std::size_t i = 0; i < preview.streams.size() && i < preview.volumes.size(); ++i)
-    m_renderer->attachStream(preview.volumes[i], preview.streams[i]);
 }
 
-std::set<const btv::BTVolume *> MainWindow::endStreams(const ConversionResult &result) {
-  std::set<const btv::BTVolume *> continued;
+void MainWindow::attachStreams(const ConversionResult &preview) {
+  m_streams.clear();
+  m_streamVolumes.clear();
+  for (std::size_t i = 0; i < preview.streams.size() && i < preview.volumes.size(); ++i) {
+    m_streams.push_back(preview.streams[i]);
+    m_streamVolumes.push_back(preview.volumes[i]);
+    m_renderer->attachStream(preview.volumes[i], preview.streams[i]);
+  }
+}
+
+void MainWindow::endStreams(const ConversionResult &result) {
+  const bool refilter = result.request.tag == Refilter;
   for (std::size_t i = 0; i < m_streams.size(); ++i) {
-    const bool done = result.ok() && i < result.volumes.size();
-    m_renderer->endStream(m_streams[i],
-                          done ? result.volumes[i] : std::shared_ptr<const btv::BTVolume>{});
-    if (done && i < result.request.choices.size())
-      if (auto it = m_streamed.find(result.request.choices[i].id()); it != m_streamed.end())
-        continued.insert(it->second.get());
+    const std::shared_ptr<const btv::BTVolume> finished =
+        result.ok() && i < result.volumes.size() ? result.volumes[i] : nullptr;
+    m_renderer->endStream(m_streams[i], finished);
+    // Every view still on the placeholder, whatever filter it asks for now: the finished
+    // volume as the same content, or (a refilter or extension that did not finish) exactly
+    // what it showed before; a new scan's stays as its preview.
+    for (int k = 0; k < static_cast<int>(m_views.size()); ++k) {
+      ViewWidget *v = view(k);
+      if (v->volume() != m_streamVolumes[i])
+        continue;
+      if (finished) {
+        ViewContent c = v->content();
+        c.volume = finished;
+        v->setContent(std::move(c), v->config(), false, true);
+      } else if (refilter) {
+        const std::optional<ViewContent> &before = m_beforeStream[static_cast<std::size_t>(k)];
+        ViewContent waiting;
+        waiting.scanId = m_session.scan().id;
+        waiting.scanName = m_session.scan().name;
+        waiting.choice = v->content().choice;
+        v->setContent(before ? *before : std::move(waiting), v->config(), false);
+      }
+    }
   }
   m_streams.clear();
+  m_streamVolumes.clear();
   m_streamed.clear();
-  if (!result.ok() && !m_beforeStream.empty()) {
-    // The views show again what they showed before the placeholders.
-    const auto before = std::exchange(m_beforeStream, {});
-    assignVolumes(false, nullptr, before);
-  }
-  m_beforeStream.clear();
-  return continued;
+  m_beforeStream = {};
 }
 
 void MainWindow::onConversionFinished(const ConversionResult &result) {
@@ -160,9 +177,8 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
   m_previewAdopted = false;
   // The finished volumes take over the uploads their bricks streamed to (before the views ask
   // for frames of them); a cancelled or failed conversion's go.
-  std::set<const btv::BTVolume *> continued;
   if (adopted || result.request.tag == Refilter)
-    continued = endStreams(result);
+    endStreams(result);
   if (!adopted)
     for (const QString &w : result.warnings)
       log(tr("Warning: %1").arg(w));
@@ -213,7 +229,7 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
               .arg(result.request.choices[i].id(), mib, precision));
     }
   }
-  assignVolumes(newScan, &configs, converted, continued);
+  assignVolumes(newScan, &configs, converted);
   if (newScan) {
     btv::returnFreedMemory(); // the previous scan's samples and volumes
     m_panel->setConfig(view(m_session.active())->config());
@@ -226,8 +242,7 @@ void MainWindow::onConversionFinished(const ConversionResult &result) {
 
 void MainWindow::assignVolumes(
     bool resetCameras, const std::array<ViewConfig, 4> *configs,
-    const std::map<QString, std::shared_ptr<const btv::BTVolume>> &converted,
-    const std::set<const btv::BTVolume *> &continued) {
+    const std::map<QString, std::shared_ptr<const btv::BTVolume>> &converted) {
   for (std::size_t i = 0; i < m_views.size(); ++i) {
     ViewWidget *v = m_views[i];
     const ViewConfig c = configs ? (*configs)[i] : v->config();
@@ -247,8 +262,7 @@ void MainWindow::assignVolumes(
           resetCameras)
         v->setContent(ViewContent{vol, m_session.scan().samples, m_session.scan().id,
                                   m_session.scan().name, c.choice},
-                      c, resetCameras || v->content().scanId != m_session.scan().id,
-                      continued.count(v->volume().get()) != 0 && converted.count(id) != 0);
+                      c, resetCameras || v->content().scanId != m_session.scan().id);
     } else if (v->content().scanId != m_session.scan().id) {
       // This view shows (or held) another scan: it never stays up under this scan's name.
       // Hidden views drop it; shown again, they start as copies of the first view.

@@ -513,9 +513,9 @@ void RenderWorker::renderNext() {
   if (m_engine->streamed(*request)) {
     // Bricks still arrive: those on the GPU are drawn exactly over the preview, continuing the
     // view's last frame; each arrival renders again (streamAdvanced). A slow first frame of
-    // them shows itself about every second, like any exact frame; it stops for a newer request
-    // of another view of the scene, not for one that only asks for the bricks arrived since
-    // (the next frame continues this one with them).
+    // them shows itself about every second, like any exact frame; it stops when the view asks
+    // for another camera, size or surface, not when it asks again for the same (for the bricks
+    // arrived since, or the finished volume: the next frame continues this one).
     m_engine->prepareStreamUnderlay(*request);
     const double arrived = m_engine->streamedFraction(*request);
     Refinement refine;
@@ -640,9 +640,11 @@ bool RenderWorker::newerQueuedElsewhere(const FrameRequest &q) {
   if (it == m_pending.end())
     return false;
   const FrameRequest &next = it->second;
-  return next.volume != q.volume || !(next.view == q.view) || next.width != q.width ||
+  // The volume alone may differ: the finished volume continues its placeholder's content
+  // (the same identity) and its first frame continues this one.
+  return !(next.identity == q.identity) || !(next.view == q.view) || next.width != q.width ||
          next.height != q.height || next.proxy != q.proxy || next.background != q.background ||
-         !(next.identity == q.identity) || !(next.upload == q.upload);
+         !(next.upload == q.upload);
 }
 
 void RenderWorker::lastResultIn(int client) {

@@ -1741,7 +1741,6 @@ void MainWindowTest::isovalueChangeStreamsItsBricks() {
   RenderWorker *worker = w.renderWorker();
   const std::uint64_t uploads = worker->uploads();
   QCOMPARE(uploads, std::uint64_t{1}); // the new scan's stream, taken over as well
-  QSignalSpy advanced(worker, &RenderWorker::streamAdvanced);
   ViewConfig c = v->config();
   const float moved = isovalues.front() + 1.5f;
   c.surfaces[0].value = moved;
@@ -1751,7 +1750,7 @@ void MainWindowTest::isovalueChangeStreamsItsBricks() {
   QVERIFY(stream && placeholder);
   QCOMPARE(shownWhileStreaming, placeholder);
   QCOMPARE(placeholder->coverage->converted, std::size_t{0});
-  QVERIFY(advanced.count() >= 1);
+  QVERIFY(stream->batches() >= 1);
   // Every brick of the new isovalue went through the slabs, the kept ones with the new.
   const std::shared_ptr<const btv::BTVolume> extended = v->volume();
   QVERIFY(extended && extended != first && extended->coverage);
@@ -1843,6 +1842,30 @@ void MainWindowTest::isovalueChangeStreamsItsBricks() {
                            kTimeout);
   QCOMPARE(ended.count(), 4);
   QCOMPARE(worker->uploads(), uploadsBefore + 1);
+
+  // Another filter refused after its placeholder was shown: the view shows exactly what it
+  // showed, under its own filter's name, and the panel goes back to that filter.
+  FilterChoice third = asked;
+  third.filter = btv::FilterKind::Gauss06;
+  QVERIFY(!FilterPlanner::plan(scan.dims, third, budget, 0).possible);
+  stream.reset();
+  placeholder.reset();
+  shownWhileStreaming.reset();
+  w.setBrickBudget(4096);
+  c = v->config();
+  c.choice = third;
+  w.applyConfig(0, c);
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 5, kTimeout);
+  QCOMPARE(ended.last().first().toBool(), false);
+  QVERIFY(placeholder);
+  QCOMPARE(shownWhileStreaming, placeholder);
+  QTRY_VERIFY_WITH_TIMEOUT(errorBox(&w), kTimeout);
+  errorBox(&w)->accept();
+  QCOMPARE(v->volume(), refiltered);
+  QCOMPARE(v->content().choice, other);
+  QCOMPARE(v->config().choice, other);
+  w.setBrickBudget(0);
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering(), kTimeout);
 
   // A finished volume continues its placeholder's content: the image stays, and frames still on
   // their way keep the view's identity. Another volume drops the image at once.
