@@ -141,6 +141,17 @@ void ViewWidget::onFrame(const FrameResult &result) {
     ++m_stats.dropped;
     return;
   }
+  if (m_holdPartials) {
+    if (result.ok && !result.proxy && result.refined < 1.0 && result.refined <= m_shown.refined &&
+        m_hasFrame && result.view == m_shown.view &&
+        QSize(result.frame.width, result.frame.height) == m_frameSize) {
+      // The finished volume of a stream drawn again whole (its first frame could not continue
+      // the streamed one): the image on screen, as complete, stays until the complete frame.
+      releaseFrame(result.frame);
+      return;
+    }
+    m_holdPartials = false;
+  }
   m_shownSerial = result.serial;
   if (!result.ok) {
     // Failures are shown, not retried in a loop; the next change tries again. The previous
@@ -310,6 +321,7 @@ void ViewWidget::setContent(ViewContent content, const ViewConfig &config, bool 
   const bool other = !same || (content.volume != m_content.volume && !(continues && !first));
   if (other)
     ++m_volumeGeneration;
+  m_holdPartials = !other && (m_holdPartials || (continues && m_hasFrame));
   m_content = std::move(content);
   m_state.settings = config;
   if (other) {

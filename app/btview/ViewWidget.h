@@ -63,8 +63,9 @@ public:
   /// Shows `content` with `config` in one step (a null volume clears the view). `resetCamera`
   /// frames it from the current standard view. Frames of anything else are dropped from now on.
   /// `continues`: the volume is the finished one of the placeholder shown, of the same scan and
-  /// filter, which took the placeholder's streamed upload over: the image stays, and the
-  /// placeholder's frames still on their way are shown (they are of the same content).
+  /// filter, which took the placeholder's streamed upload over: the image stays, the
+  /// placeholder's frames still on their way are shown (they are of the same content), and a
+  /// frame of the same camera drawn again whole shows no partial image less complete than it.
   void setContent(ViewContent content, const ViewConfig &config, bool resetCamera,
                   bool continues = false);
   [[nodiscard]] const ViewContent &content() const { return m_content; }
@@ -193,6 +194,9 @@ private:
   int m_client = 0;
   ViewContent &m_content; ///< the session's: what this view shows
   std::uint64_t m_volumeGeneration = 1;
+  /// After a content continued (setContent's `continues`): a partial frame of the image on
+  /// screen, no more complete than it, waits for the complete frame instead of replacing it.
+  bool m_holdPartials = false;
   FrameResult m_shown; ///< what the frame on screen is (its texture is in m_frame)
   /// What the view shows: settings, camera (with its projection) and the camera's home. The
   /// session's; only this widget changes it.

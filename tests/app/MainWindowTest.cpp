@@ -1867,20 +1867,28 @@ void MainWindowTest::isovalueChangeStreamsItsBricks() {
   w.setBrickBudget(0);
   QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering(), kTimeout);
 
-  // A finished volume continues its placeholder's content: the image stays, and frames still on
-  // their way keep the view's identity. Another volume drops the image at once.
-  const std::uint64_t dropped = v->stats().dropped;
+  // A finished volume continues its placeholder's content: the image stays, frames still on
+  // their way keep the view's identity, and a frame drawn again whole (a volume uploaded afresh
+  // here, refining after every chunk) shows no partial image over it. Another volume drops the
+  // image at once, and its partial frames show.
+  worker->setRefineInterval(0.0, 64);
+  const ViewWidget::FrameStats before = v->stats();
   ViewContent same = v->content();
   same.volume = std::make_shared<const btv::BTVolume>(*refiltered);
   v->setContent(same, v->config(), false, true);
   QVERIFY(v->hasFrame());
-  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering(), kTimeout);
-  QCOMPARE(v->stats().dropped, dropped);
+  QTRY_VERIFY_WITH_TIMEOUT(v->stats().frames > before.frames && !v->rendering(), kTimeout);
+  QCOMPARE(v->stats().dropped, before.dropped);
+  QCOMPARE(v->stats().partials, before.partials);
+  QCOMPARE(v->shownRefined(), 1.0);
   ViewContent another = same;
   another.volume = std::make_shared<const btv::BTVolume>(*refiltered);
   v->setContent(another, v->config(), false);
   QVERIFY(!v->hasFrame());
-  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->rendering(), kTimeout);
+  QTRY_VERIFY_WITH_TIMEOUT(
+      v->hasFrame() && !v->showingProxy() && v->shownRefined() == 1.0 && !v->rendering(), kTimeout);
+  QVERIFY(v->stats().partials > before.partials);
+  worker->setRefineInterval(1000.0);
 }
 
 void MainWindowTest::onDemandEvictsWithinTheBrickBudget() {
