@@ -20,7 +20,6 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <set>
 
 class QAction;
 class QActionGroup;
@@ -185,8 +184,10 @@ private:
   /// drawing the bricks as they arrive over the preview. The volumes they showed come back if
   /// it is cancelled or fails.
   void onStreamPreview(const ConversionResult &preview);
-  /// Hands `preview`'s streams to the render thread (m_streams, m_streamVolumes).
+  /// Keeps `preview`'s placeholders (m_streams) and hands their streams to the render thread.
   void attachStreams(const ConversionResult &preview);
+  /// What a view of the current scan shows while its volume for `choice` is not there.
+  [[nodiscard]] ViewContent waitingContent(const FilterChoice &choice) const;
   /// The streams of the request that ended go: the finished volumes (null: none) take over
   /// their uploads, and the views on a placeholder go on to its finished volume as the same
   /// content, or (a refilter or extension that did not finish) back to what they showed.
@@ -235,13 +236,15 @@ private:
   /// rather than copying the first view's.
   std::array<bool, 4> m_restored{};
   RenderWorker *m_renderer = nullptr; ///< renders every view (created before them)
-  /// The bricks of the running conversion on their way to the views (onScanPreview,
-  /// onStreamPreview), and the placeholders they stream to.
-  std::vector<std::shared_ptr<btv::BrickStream>> m_streams;
-  std::vector<std::shared_ptr<const btv::BTVolume>> m_streamVolumes;
-  /// By choice id, while its bricks stream: the placeholder the views of that filter show
-  /// (assignVolumes takes it before the cache).
-  std::map<QString, std::shared_ptr<const btv::BTVolume>> m_streamed;
+  /// The running conversion's placeholders (onScanPreview, onStreamPreview): each with the
+  /// stream of its bricks on their way to the views (null where they do not stream) and its
+  /// filter's id. The views of that filter show it (assignVolumes takes it before the cache).
+  struct Streamed {
+    std::shared_ptr<btv::BrickStream> stream;
+    std::shared_ptr<const btv::BTVolume> placeholder;
+    QString choice;
+  };
+  std::vector<Streamed> m_streams;
   /// Per view, for a refilter or an extension while it streams: what the view showed before,
   /// which comes back if the conversion does not finish.
   std::array<std::optional<ViewContent>, 4> m_beforeStream;

@@ -87,15 +87,15 @@ void MainWindow::onScanPreview(const ConversionResult &preview) {
   std::map<QString, std::shared_ptr<const btv::BTVolume>> placeholders;
   for (std::size_t i = 0; i < preview.volumes.size(); ++i)
     placeholders[preview.request.choices[i].id()] = preview.volumes[i];
-  assignVolumes(true, &configs, placeholders);
-  // Their bricks are drawn as they convert, slab by slab, over the preview.
+  // Their bricks are drawn as they convert, slab by slab, over the preview (attached first:
+  // the views' first frames of the placeholders find their streams).
   attachStreams(preview);
-  m_streamed = std::move(placeholders);
   m_beforeStream = {};
+  assignVolumes(true, &configs, placeholders);
   m_panel->setConfig(view(m_session.active())->config());
   showScanWarnings();
   retranslateUi(); // window title
-  log(m_streams.empty()
+  log(preview.streams.empty()
           ? tr("Showing the preview of %1 while its bricks are converted")
                 .arg(m_session.scan().name)
           : tr("Showing the preview of %1, and its exact surfaces as its bricks are converted")
@@ -118,7 +118,6 @@ void MainWindow::onStreamPreview(const ConversionResult &preview) {
         placeholders.count(FilterChoice(v->config().choice).id()) != 0 &&
         v->content().scanId == m_session.scan().id)
       m_beforeStream[static_cast<std::size_t>(i)] = v->content();
-  m_streamed = placeholders;
   // Attached first: the views' first frames of the placeholders find their streams.
   attachStreams(preview);
   assignVolumes(false, nullptr, placeholders);
@@ -126,12 +125,19 @@ void MainWindow::onStreamPreview(const ConversionResult &preview) {
 
 void MainWindow::attachStreams(const ConversionResult &preview) {
   m_streams.clear();
-  m_streamVolumes.clear();
-  for (std::size_t i = 0; i < preview.streams.size() && i < preview.volumes.size(); ++i) {
-    m_streams.push_back(preview.streams[i]);
-    m_streamVolumes.push_back(preview.volumes[i]);
-    m_renderer->attachStream(preview.volumes[i], preview.streams[i]);
+  for (std::size_t i = 0; i < preview.volumes.size() && i < preview.request.choices.size(); ++i) {
+    const auto stream = i < preview.streams.size() ? preview.streams[i] : nullptr;
+    m_streams.push_back(Streamed{stream, preview.volumes[i], preview.request.choices[i].id()});
+    m_renderer->attachStream(preview.volumes[i], stream); // none: drawn as the preview
   }
+}
+
+ViewContent MainWindow::waitingContent(const FilterChoice &choice) const {
+  ViewContent waiting;
+  waiting.scanId = m_session.scan().id;
+  waiting.scanName = m_session.scan().name;
+  waiting.choice = choice;
+  return waiting;
 }
 
 void MainWindow::endStreams(const ConversionResult &result) {
@@ -139,13 +145,15 @@ void MainWindow::endStreams(const ConversionResult &result) {
   for (std::size_t i = 0; i < m_streams.size(); ++i) {
     const std::shared_ptr<const btv::BTVolume> finished =
         result.ok() && i < result.volumes.size() ? result.volumes[i] : nullptr;
-    m_renderer->endStream(m_streams[i], finished);
+    if (!m_streams[i].stream)
+      continue; // drawn as the preview only: the finished volume is new content (assignVolumes)
+    m_renderer->endStream(m_streams[i].stream, finished);
     // Every view still on the placeholder, whatever filter it asks for now: the finished
     // volume as the same content, or (a refilter or extension that did not finish) exactly
     // what it showed before; a new scan's stays as its preview.
     for (int k = 0; k < static_cast<int>(m_views.size()); ++k) {
       ViewWidget *v = view(k);
-      if (v->volume() != m_streamVolumes[i])
+      if (v->volume() != m_streams[i].placeholder)
         continue;
       if (finished) {
         ViewContent c = v->content();
@@ -153,17 +161,11 @@ void MainWindow::endStreams(const ConversionResult &result) {
         v->setContent(std::move(c), v->config(), false, true);
       } else if (refilter) {
         const std::optional<ViewContent> &before = m_beforeStream[static_cast<std::size_t>(k)];
-        ViewContent waiting;
-        waiting.scanId = m_session.scan().id;
-        waiting.scanName = m_session.scan().name;
-        waiting.choice = v->content().choice;
-        v->setContent(before ? *before : std::move(waiting), v->config(), false);
+        v->setContent(before ? *before : waitingContent(v->content().choice), v->config(), false);
       }
     }
   }
   m_streams.clear();
-  m_streamVolumes.clear();
-  m_streamed.clear();
   m_beforeStream = {};
 }
 
@@ -253,8 +255,10 @@ void MainWindow::assignVolumes(
     const QString id = FilterChoice(c.choice).id();
     if (auto it = converted.find(id); it != converted.end())
       vol = it->second;
-    else if (auto st = m_streamed.find(id); st != m_streamed.end())
-      vol = st->second;
+    else if (auto st = std::find_if(m_streams.begin(), m_streams.end(),
+                                    [&](const Streamed &x) { return x.choice == id; });
+             st != m_streams.end())
+      vol = st->placeholder;
     else
       vol = m_session.volumes().find(keyFor(c.choice));
     if (vol && shown) {
@@ -266,13 +270,7 @@ void MainWindow::assignVolumes(
     } else if (v->content().scanId != m_session.scan().id) {
       // This view shows (or held) another scan: it never stays up under this scan's name.
       // Hidden views drop it; shown again, they start as copies of the first view.
-      ViewContent waiting;
-      if (shown) {
-        waiting.scanId = m_session.scan().id;
-        waiting.scanName = m_session.scan().name;
-        waiting.choice = c.choice;
-      }
-      v->setContent(std::move(waiting), c, false);
+      v->setContent(shown ? waitingContent(c.choice) : ViewContent{}, c, false);
     } else if (configs) {
       v->setConfig(c);
     }

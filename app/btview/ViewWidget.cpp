@@ -143,7 +143,7 @@ void ViewWidget::onFrame(const FrameResult &result) {
   }
   if (m_holdPartials) {
     if (result.ok && !result.proxy && result.refined < 1.0 && result.refined <= m_shown.refined &&
-        m_hasFrame && result.view == m_shown.view &&
+        m_hasFrame && !m_shown.proxy && result.view == m_shown.view &&
         QSize(result.frame.width, result.frame.height) == m_frameSize) {
       // The finished volume of a stream drawn again whole (its first frame could not continue
       // the streamed one): the image on screen, as complete, stays until the complete frame.

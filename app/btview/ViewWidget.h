@@ -194,8 +194,9 @@ private:
   int m_client = 0;
   ViewContent &m_content; ///< the session's: what this view shows
   std::uint64_t m_volumeGeneration = 1;
-  /// After a content continued (setContent's `continues`): a partial frame of the image on
-  /// screen, no more complete than it, waits for the complete frame instead of replacing it.
+  /// After a content continued (setContent's `continues`): a partial frame of the exact image
+  /// on screen, no more complete than it, waits for the complete frame instead of replacing it
+  /// (a preview on screen gives way to any exact frame).
   bool m_holdPartials = false;
   FrameResult m_shown; ///< what the frame on screen is (its texture is in m_frame)
   /// What the view shows: settings, camera (with its projection) and the camera's home. The

@@ -526,20 +526,12 @@ void RenderWorker::renderNext() {
         m_engine->discard(partial);
         return false;
       }
-      FrameResult shown = resultFor(*request);
-      shown.ok = true;
-      shown.frame = partial;
-      shown.refined = std::min(partial.refined, arrived);
-      shown.exactFollows = true;
-      deliver(std::move(shown), false);
+      deliverPartial(*request, partial, std::min(partial.refined, arrived), 0.0);
       return true;
     };
     FrameResult result = m_engine->render(*request, false, &refine);
     if (result.ok && result.refined < 1.0) {
-      // Stopped for a newer frame of the view: nothing more of this one is shown.
-      const std::lock_guard lock(m_mutex);
-      lastResultIn(request->client);
-      schedule();
+      stoppedUnseen(request->client);
       return;
     }
     result.refined = std::min(result.refined, arrived);
@@ -598,23 +590,15 @@ void RenderWorker::renderNext() {
       m_engine->discard(partial);
       return false;
     }
-    FrameResult shown = resultFor(*request);
-    shown.ok = true;
-    shown.frame = partial;
-    shown.refined = partial.refined;
-    shown.exactFollows = true;
-    shown.milliseconds = static_cast<double>(clock.nsecsElapsed()) / 1e6;
-    deliver(std::move(shown), false);
+    deliverPartial(*request, partial, partial.refined,
+                   static_cast<double>(clock.nsecsElapsed()) / 1e6);
     return true;
   };
   const bool refining = exact && !m_engine->quick(*request, refine.everyMs);
   FrameResult result = m_engine->render(*request, false, refining ? &refine : nullptr);
   m_engine->dropUnderlay();
   if (result.ok && result.refined < 1.0) {
-    // Stopped for a newer frame of the view: nothing more of this one is shown.
-    const std::lock_guard lock(m_mutex);
-    lastResultIn(request->client);
-    schedule();
+    stoppedUnseen(request->client);
     return;
   }
   result.exactFollows = awaitingBricks && result.ok;
@@ -625,6 +609,24 @@ void RenderWorker::renderNext() {
     schedule(); // the next view's turn, after whatever else was posted meanwhile
   }
   deliver(std::move(result), true);
+}
+
+void RenderWorker::deliverPartial(const FrameRequest &q, const GpuFrame &partial, double refined,
+                                  double milliseconds) {
+  FrameResult shown = resultFor(q);
+  shown.ok = true;
+  shown.frame = partial;
+  shown.refined = refined;
+  shown.exactFollows = true;
+  shown.milliseconds = milliseconds;
+  deliver(std::move(shown), false);
+}
+
+void RenderWorker::stoppedUnseen(int client) {
+  // Stopped for a newer frame of the view: nothing more of this one is shown.
+  const std::lock_guard lock(m_mutex);
+  lastResultIn(client);
+  schedule();
 }
 
 bool RenderWorker::newerQueued(int client) {

@@ -211,6 +211,11 @@ private:
   /// Hands a frame to the GUI thread (its view's, or discarded when the view is gone).
   /// `last`: the request's last result (a preview-first request delivers two).
   void deliver(FrameResult result, bool last);
+  /// Delivers a partial frame of `q` (its image so far, `refined` of it drawn).
+  void deliverPartial(const FrameRequest &q, const GpuFrame &partial, double refined,
+                      double milliseconds);
+  /// A frame of `client` stopped for a newer one, nothing of it delivered last.
+  void stoppedUnseen(int client);
   /// On the render thread, between the parts of a frame: notes the GPU state and says whether
   /// the view has queued a newer frame (the one in hand is then superseded).
   bool newerQueued(int client);

@@ -118,15 +118,19 @@ std::optional<ConversionRequest> Session::missingConversion(const ConversionBudg
     more.base = have;
     more.choices = {view.choice};
   }
+  // The isovalues of every shown view of the request's filters, each once.
+  auto shownIsovalues = [this](ConversionRequest &q) {
+    for (int i = 0; i < m_layout; ++i)
+      if (const ViewConfig &view = m_views[static_cast<std::size_t>(i)].settings;
+          std::find(q.choices.begin(), q.choices.end(), view.choice) != q.choices.end())
+        for (const btv::IsoSurface &s : view.renderSurfaces())
+          if (std::find(q.isovalues.begin(), q.isovalues.end(), s.value) == q.isovalues.end())
+            q.isovalues.push_back(s.value);
+  };
   if (!r.choices.empty()) {
     // Converted on demand, for the isosurfaces of the views that wait for those filters (not a
     // new scan's preset).
-    for (int i = 0; i < m_layout; ++i)
-      if (const ViewConfig &view = m_views[static_cast<std::size_t>(i)].settings;
-          std::find(r.choices.begin(), r.choices.end(), view.choice) != r.choices.end())
-        for (const btv::IsoSurface &s : view.renderSurfaces())
-          if (std::find(r.isovalues.begin(), r.isovalues.end(), s.value) == r.isovalues.end())
-            r.isovalues.push_back(s.value);
+    shownIsovalues(r);
     return r;
   }
   if (!more.base)
@@ -134,13 +138,7 @@ std::optional<ConversionRequest> Session::missingConversion(const ConversionBudg
   // The extension keeps the bricks of every shown view of that volume: under a memory budget
   // it drops only bricks that none of them draws (one view's new isovalue must not evict
   // another's surface).
-  for (int i = 0; i < m_layout; ++i)
-    if (const ViewConfig &view = m_views[static_cast<std::size_t>(i)].settings;
-        view.choice == more.choices.front())
-      for (const btv::IsoSurface &s : view.renderSurfaces())
-        if (std::find(more.isovalues.begin(), more.isovalues.end(), s.value) ==
-            more.isovalues.end())
-          more.isovalues.push_back(s.value);
+  shownIsovalues(more);
   return more;
 }
 

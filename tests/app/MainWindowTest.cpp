@@ -210,6 +210,17 @@ std::unique_ptr<MainWindow> freshWindow() {
   return w;
 }
 
+/// A fresh window that plans within `gpuBudget` and streams the bricks to the views as they
+/// convert, as on a hardware GPU.
+std::unique_ptr<MainWindow> streamingWindow(std::uint64_t gpuBudget) {
+  auto w = freshWindow();
+  if (w) {
+    w->setGpuBudget(gpuBudget);
+    w->setStreamBricks(true);
+  }
+  return w;
+}
+
 /// Resident memory of this process now (VmRSS), in bytes.
 std::uint64_t residentBytes() {
   std::ifstream status("/proc/self/status");
@@ -1490,11 +1501,9 @@ void MainWindowTest::largeScanConvertsOnDemand() {
                           .arg(od.plan.total)
                           .arg(od.plan.gpuBytes)));
 
-  auto window = freshWindow();
+  auto window = streamingWindow(budget);
   QVERIFY(window);
   MainWindow &w = *window;
-  w.setGpuBudget(budget);
-  w.setStreamBricks(true); // as on a hardware GPU: the bricks are drawn as they convert
   QSignalSpy ended(&w, &MainWindow::conversionEnded);
   openWith(w, input, asked, {Surface{12.0f}});
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
@@ -1543,11 +1552,9 @@ void MainWindowTest::streamedSlabsComeNearestTheViewFirst() {
   const FilterChoice asked = kBSpline;
   std::vector<std::size_t> converted;
   for (const btv::StandardView view : {btv::StandardView::Superior, btv::StandardView::Anterior}) {
-    auto window = freshWindow();
+    auto window = streamingWindow(budget);
     QVERIFY(window);
     MainWindow &w = *window;
-    w.setGpuBudget(budget);
-    w.setStreamBricks(true);
     std::shared_ptr<btv::BrickStream> stream;
     connect(&w.converter(), &Converter::previewReady, &w, [&](const ConversionResult &preview) {
       if (!preview.streams.empty())
@@ -1713,11 +1720,9 @@ void MainWindowTest::isovalueChangeStreamsItsBricks() {
   QVERIFY(budget > 0); // on demand
   const FilterChoice asked = kBSpline;
 
-  auto window = freshWindow();
+  auto window = streamingWindow(budget);
   QVERIFY(window);
   MainWindow &w = *window;
-  w.setGpuBudget(budget);
-  w.setStreamBricks(true);
   QSignalSpy ended(&w, &MainWindow::conversionEnded);
   openWith(w, input, asked, {Surface{isovalues.front()}});
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
