@@ -38,6 +38,9 @@ FrameResult resultFor(const FrameRequest &q) {
 /// The render thread's state: its context, one renderer per volume shown and the mesh renderer.
 class RenderWorker::Engine {
 public:
+  /// RenderWorker::setMinimumExactMs (set on the GUI thread, read on the render thread).
+  std::atomic<double> minExactMs{0.0};
+
   /// Creates the context in the views' share group (on the render thread, where it becomes
   /// current with `surface`).
   QString start(QOffscreenSurface *surface) {
@@ -126,6 +129,11 @@ public:
       status = renderMesh(q, out, readback);
     } else {
       status = renderBt(q, out, readback, refine);
+      // A slowed renderer (setMinimumExactMs): a complete exact frame waits out the rest.
+      const double least = minExactMs.load();
+      if (status && !readback && least > 0.0 && out.frame.refined >= 1.0)
+        if (const double ms = static_cast<double>(clock.nsecsElapsed()) / 1e6; ms < least)
+          QThread::usleep(static_cast<unsigned long>((least - ms) * 1000.0));
     }
     out.milliseconds = static_cast<double>(clock.nsecsElapsed()) / 1e6;
     out.ok = static_cast<bool>(status);
@@ -609,6 +617,10 @@ void RenderWorker::renderNext() {
     schedule(); // the next view's turn, after whatever else was posted meanwhile
   }
   deliver(std::move(result), true);
+}
+
+void RenderWorker::setMinimumExactMs(double milliseconds) {
+  m_engine->minExactMs.store(std::max(0.0, milliseconds));
 }
 
 void RenderWorker::deliverPartial(const FrameRequest &q, const GpuFrame &partial, double refined,

@@ -172,6 +172,10 @@ public:
     m_refineEveryMs = milliseconds;
     m_refineFirstChunk = firstChunk;
   }
+  /// A slowed renderer, for tests whose claims are about slow frames: every complete exact frame
+  /// into a view takes at least `milliseconds` (the render thread waits out the rest), whatever
+  /// the GPU's speed. 0, the default: frames take what they take.
+  void setMinimumExactMs(double milliseconds);
   /// An on-demand conversion streams its bricks to `placeholder`, the volume the views show
   /// while it converts: the render thread appends them as they come, and the views that show
   /// it draw the bricks arrived so far exactly, over the preview (streamAdvanced).

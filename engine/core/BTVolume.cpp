@@ -16,20 +16,29 @@
 
 namespace btv {
 
-void adviseOrdinaryPages(void *p, std::size_t bytes) noexcept {
+void *allocateZeroed(std::size_t bytes) noexcept {
 #if defined(__linux__) && defined(MADV_NOHUGEPAGE)
-  constexpr std::size_t kLarge = 4u << 20;
-  if (bytes < kLarge)
-    return;
-  const auto page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
-  const auto begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) / page * page;
-  const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) / page * page;
-  if (end > begin)
-    madvise(reinterpret_cast<void *>(begin), end - begin, MADV_NOHUGEPAGE);
-#else
-  (void)p;
-  (void)bytes;
+  if (bytes >= kPagedBlockBytes) {
+    void *p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED)
+      return nullptr;
+    madvise(p, bytes, MADV_NOHUGEPAGE);
+    return p;
+  }
 #endif
+  return std::calloc(std::max<std::size_t>(bytes, 1), 1);
+}
+
+void freeZeroed(void *p, std::size_t bytes) noexcept {
+  if (p == nullptr)
+    return;
+#if defined(__linux__) && defined(MADV_NOHUGEPAGE)
+  if (bytes >= kPagedBlockBytes) {
+    munmap(p, bytes);
+    return;
+  }
+#endif
+  std::free(p);
 }
 
 const float *halfToFloatTable() {

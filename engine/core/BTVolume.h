@@ -26,6 +26,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <memory>
 #include <new>
@@ -38,26 +39,33 @@ namespace btv {
 
 enum class Precision : int { Float32 = 0, Float16 = 1 };
 
-/// Asks the system to back [p, p + bytes) with ordinary pages, not transparent huge pages: a
-/// huge page would make one written weight take 2 MiB of an on-demand volume's memory, beyond
-/// what its budget counts (touchedWeightBytes). Nothing for small blocks or other systems.
-void adviseOrdinaryPages(void *p, std::size_t bytes) noexcept;
+/// Zeroed memory for `bytes`: a block of at least kPagedBlockBytes is mapped from the system on
+/// its own pages, page-aligned and backed by ordinary pages rather than transparent huge pages
+/// (a huge page would make one written weight take 2 MiB of an on-demand volume's memory), so
+/// that its pages are exactly those touchedWeightBytes counts and use no memory until written.
+/// Smaller blocks come from calloc. Null when the system refuses.
+void *allocateZeroed(std::size_t bytes) noexcept;
+/// Frees a block of allocateZeroed(`bytes`).
+void freeZeroed(void *p, std::size_t bytes) noexcept;
+/// Blocks from this size on are mapped on pages of their own (allocateZeroed).
+inline constexpr std::size_t kPagedBlockBytes = std::size_t{4} << 20;
 
-/// @brief Allocates zeroed memory from the system (calloc) and leaves new elements as they are:
-/// large blocks come as fresh pages, which use no memory until written. Only for trivial types
-/// grown from empty (resize on an empty vector yields zeros).
+/// @brief Allocates zeroed memory from the system (allocateZeroed) and leaves new elements as they
+/// are: large blocks come as fresh pages, which use no memory until written. Only for trivial
+/// types grown from empty (resize on an empty vector yields zeros).
 template <typename T> struct ZeroedAllocator {
   using value_type = T;
   ZeroedAllocator() = default;
   template <typename U> ZeroedAllocator(const ZeroedAllocator<U> &) noexcept {} // NOLINT
   T *allocate(std::size_t n) {
-    void *p = std::calloc(n, sizeof(T));
+    if (n > std::numeric_limits<std::size_t>::max() / sizeof(T))
+      throw std::bad_alloc();
+    void *p = allocateZeroed(n * sizeof(T));
     if (p == nullptr)
       throw std::bad_alloc();
-    adviseOrdinaryPages(p, n * sizeof(T));
     return static_cast<T *>(p);
   }
-  void deallocate(T *p, std::size_t) noexcept { std::free(p); }
+  void deallocate(T *p, std::size_t n) noexcept { freeZeroed(p, n * sizeof(T)); }
   /// Value-initialisation writes nothing: the memory is zero already.
   template <typename U> void construct(U *) noexcept {}
   template <typename U, typename... A> void construct(U *p, A &&...args) {

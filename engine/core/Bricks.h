@@ -84,9 +84,9 @@ void brickRowSegments(const std::vector<std::uint8_t> &bricks, const IVec3 &bric
 std::uint64_t pageBytes();
 /// The memory the weights of the selected voxel bricks (`bricks`, as for brickRowSegments)
 /// take in a volume's storage of `storageDims` storage voxels of `types` weights of
-/// `elementBytes` each: whole pages (pageBytes(); the weights ask for no huge pages,
-/// adviseOrdinaryPages), as the system hands them out, since an
-/// on-demand volume's other weights are never written and take none. Bricks whose rows meet
+/// `elementBytes` each: whole pages (pageBytes(); the weights lie on page-aligned ordinary
+/// pages of their own, allocateZeroed), as the system hands them out, since an on-demand
+/// volume's other weights are never written (nor read) and take none. Bricks whose rows meet
 /// in a page share it; a storage row of 2³ bricks is often a page or two, so this can be a few
 /// times the selected bricks' own share of the weights.
 std::uint64_t touchedWeightBytes(const std::vector<std::uint8_t> &bricks, const IVec3 &brickDims,

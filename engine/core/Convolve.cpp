@@ -618,21 +618,27 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
     return makeError("convolve " + name + ": cancelled");
 
   // Slots whose point lies outside the closed domain are unused; keep them at zero. Only the
-  // storage voxels on the far faces (index == dims) have such slots. Only those written are
-  // cleared: writing a zero to an on-demand volume's untouched page would make the system hand
-  // it out (a page per storage row on the x face alone).
+  // storage voxels on the far faces (index == dims) have such slots, and only those the slabs
+  // wrote are cleared, found from the brick selection rather than by reading the weights: a read
+  // of an on-demand volume's untouched page makes some systems hand it out as well (a page per
+  // storage row on the x face alone).
   const IVec3 &nd = out.dims();
+  std::vector<std::pair<int, int>> written;
   for (int z = 0; z <= nd[2]; ++z)
-    for (int y = 0; y <= nd[1]; ++y)
-      for (int x = 0; x <= nd[0]; ++x) {
-        if (x < nd[0] && y < nd[1] && z < nd[2])
-          continue;
-        for (int t = 0; t < types; ++t) {
-          const std::size_t s = out.slot(IVec3(x, y, z), t);
-          if (!out.slotInDomain(s) && out.weight(s) != 0.0f)
-            out.setWeight(s, 0.0f);
-        }
-      }
+    for (int y = 0; y <= nd[1]; ++y) {
+      const bool farRow = y == nd[1] || z == nd[2];
+      if (options.bricks)
+        brickRowSegments(*options.bricks, brickDims, B, nx, y, z, written);
+      else
+        written.assign(1, {0, nx});
+      for (const auto &[x0, x1] : written)
+        for (int x = farRow ? x0 : std::max(x0, nd[0]); x < x1; ++x)
+          for (int t = 0; t < types; ++t) {
+            const std::size_t s = out.slot(IVec3(x, y, z), t);
+            if (!out.slotInDomain(s))
+              out.setWeight(s, 0.0f);
+          }
+    }
   return out;
 }
 

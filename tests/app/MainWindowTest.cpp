@@ -122,9 +122,10 @@ template <typename T, typename F> std::unique_ptr<QTimer> whenModal(F answer) {
   return timer;
 }
 
-/// The view's frame rendered again, independently: a headless context and renderer of the
-/// test's own, the view's volume, configuration and the pose of the frame on screen.
-QImage batchRender(const ViewWidget *v) {
+/// `volume` rendered independently of any view: a headless context and renderer of the test's
+/// own, with `config` from `camera` at `size`, on black.
+QImage independentRender(const btv::BTVolume &volume, const ViewConfig &config,
+                         const btv::Camera &camera, QSize size) {
   // The views' context (GLX under Xvfb) goes off this thread before an EGL one comes on.
   if (QOpenGLContext *current = QOpenGLContext::currentContext())
     current->doneCurrent();
@@ -138,15 +139,21 @@ QImage batchRender(const ViewWidget *v) {
     qWarning("batch render: %s", r.error().message.c_str());
     return {};
   }
-  if (auto s = btv::uploadFor(*r.value(), *v->volume(), v->config().lowestValue()); !s) {
+  if (auto s = btv::uploadFor(*r.value(), volume, config.lowestValue()); !s) {
     qWarning("batch render: %s", s.error().message.c_str());
     return {};
   }
-  auto img = SceneRender::render(*r.value(), v->shownCamera(), v->config(), v->frameSize().width(),
-                                 v->frameSize().height(), Qt::black);
+  auto img =
+      SceneRender::render(*r.value(), camera, config, size.width(), size.height(), Qt::black);
   if (!img)
     qWarning("batch render: %s", img.error().message.c_str());
   return img ? img.value() : QImage();
+}
+
+/// The view's frame rendered again, independently: the view's volume, configuration and the
+/// pose of the frame on screen.
+QImage batchRender(const ViewWidget *v) {
+  return independentRender(*v->volume(), v->config(), v->shownCamera(), v->frameSize());
 }
 
 /// Fraction of pixels whose channels differ by more than `tolerance`.
@@ -210,6 +217,15 @@ std::unique_ptr<MainWindow> freshWindow() {
   return w;
 }
 
+/// Opens `source` in `w` as a new scan and waits for its conversion to end: whether it ended
+/// converted.
+bool openAndWait(MainWindow &w, const QString &source) {
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  w.openScan(ScanSource{source, {}, {}});
+  return QTest::qWaitFor([&] { return ended.count() > 0; }, kTimeout) &&
+         ended.first().first().toBool();
+}
+
 /// A fresh window that plans within `gpuBudget` and streams the bricks to the views as they
 /// convert, as on a hardware GPU.
 std::unique_ptr<MainWindow> streamingWindow(std::uint64_t gpuBudget) {
@@ -220,6 +236,24 @@ std::unique_ptr<MainWindow> streamingWindow(std::uint64_t gpuBudget) {
   }
   return w;
 }
+
+/// Slows the exact frames of a window's render thread to at least kSlowFrameMs for its scope
+/// (RenderWorker::setMinimumExactMs): the claims about slow frames then hold by construction,
+/// on a GPU as on software OpenGL, instead of only where this machine happens to be slow.
+class SlowRenderer {
+public:
+  /// Three times the time above which drags show the preview.
+  static constexpr double kSlowFrameMs = 3.0 * ViewWidget::kProxyAboveMs;
+  explicit SlowRenderer(MainWindow &w) : m_worker(w.renderWorker()) {
+    m_worker->setMinimumExactMs(kSlowFrameMs);
+  }
+  ~SlowRenderer() { m_worker->setMinimumExactMs(0.0); }
+  SlowRenderer(const SlowRenderer &) = delete;
+  SlowRenderer &operator=(const SlowRenderer &) = delete;
+
+private:
+  RenderWorker *m_worker;
+};
 
 /// Resident memory of this process now (VmRSS), in bytes.
 std::uint64_t residentBytes() {
@@ -316,8 +350,9 @@ void MainWindowTest::zoomMagnifiesWithoutClipping() {
 void MainWindowTest::dragRendersAtReducedResolutionThenFull() {
   ViewWidget *v = m_window->view(0);
   const btv::Camera original = v->camera();
-  // A full frame first, so the view knows how long one takes (on software GL, far over the
-  // 40 ms a frame interaction aims at).
+  // Exact frames as slow as on software GL, whatever this machine: a full frame first, so the
+  // view knows how long one takes.
+  const SlowRenderer slow(*m_window);
   QTRY_VERIFY_WITH_TIMEOUT(!v->rendering(), 20000);
   const auto initial = v->stats().frames;
   v->setCamera(original); // a new frame, at full resolution
@@ -327,12 +362,14 @@ void MainWindowTest::dragRendersAtReducedResolutionThenFull() {
   QTRY_VERIFY_WITH_TIMEOUT(v->stats().frames > initial && !v->rendering(), 20000);
   QCOMPARE(v->frameScale(), 1.0);
   const double fullMs = v->fullFrameMs();
+  QVERIFY2(fullMs >= SlowRenderer::kSlowFrameMs, qPrintable(QString::number(fullMs)));
   double smallest = 1.0;
-  int dragFrames = 0;
+  int dragFrames = 0, exactDragFrames = 0;
   bool preview = false;
   auto watch = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
     smallest = std::min(smallest, v->frameScale());
     preview = preview || v->showingProxy();
+    exactDragFrames += !v->showingProxy() && v->frameScale() < 1.0;
     ++dragFrames;
   });
   QTest::mousePress(v, Qt::LeftButton, Qt::NoModifier, QPoint(40, 40));
@@ -340,31 +377,33 @@ void MainWindowTest::dragRendersAtReducedResolutionThenFull() {
                    Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(v, &move);
   QTRY_VERIFY_WITH_TIMEOUT(dragFrames > 0, 20000);
-  // Exact frames over 40 ms are drawn at a reduced resolution while dragging; over
-  // kProxyAboveMs the preview is drawn instead, itself reduced only when it is slow too.
-  if (fullMs > ViewWidget::kProxyAboveMs)
-    QVERIFY2(preview || smallest < 1.0, qPrintable(QString::number(smallest)));
-  else if (fullMs > 40.0)
-    QVERIFY2(smallest < 1.0, qPrintable(QString::number(smallest)));
+  // Exact frames this slow (over kProxyAboveMs) make the drag draw the preview, itself reduced
+  // only when it is slow too: never the full-resolution exact frame. (How the resolution
+  // follows the frame time between 40 and 100 ms is FramePacing's, tested in ModelTest.)
+  QVERIFY2(preview,
+           qPrintable(
+               QStringLiteral("%1 drag frames, smallest scale %2").arg(dragFrames).arg(smallest)));
   QTest::mouseRelease(v, Qt::LeftButton, Qt::NoModifier, QPoint(60, 45));
-  // Once the interaction settles, the full resolution comes back.
-  QTRY_VERIFY_WITH_TIMEOUT(!v->rendering() && v->frameScale() == 1.0 &&
+  // Once the interaction settles, the full resolution and the exact frame come back.
+  QTRY_VERIFY_WITH_TIMEOUT(!v->rendering() && v->frameScale() == 1.0 && !v->showingProxy() &&
                                v->frameSize().width() ==
                                    std::lround(v->width() * v->devicePixelRatioF()),
                            20000);
   disconnect(watch);
+  QCOMPARE(exactDragFrames, 0);
   QVERIFY(v->camera().forward != original.forward);
   v->setCamera(original);
 }
 
 void MainWindowTest::dragShowsPreviewThenExactFrame() {
   ViewWidget *v = m_window->view(0);
+  // Exact frames as slow as on software GL, whatever this machine.
+  const SlowRenderer slow(*m_window);
   QTRY_VERIFY_WITH_TIMEOUT(!v->rendering(), kTimeout);
   v->setCamera(v->camera()); // an exact full frame, timed
   QTRY_VERIFY_WITH_TIMEOUT(!v->rendering() && v->frameScale() == 1.0, kTimeout);
   const double exactMs = v->fullFrameMs();
-  if (exactMs <= ViewWidget::kProxyAboveMs)
-    QSKIP("exact frames are fast here: drags show them, not the preview");
+  QVERIFY2(exactMs >= SlowRenderer::kSlowFrameMs, qPrintable(QString::number(exactMs)));
   // A drag of a second and a half, a move every 50 ms, as a hand would.
   std::vector<double> previewMs;
   bool lettersFollow = true;
@@ -544,10 +583,26 @@ void MainWindowTest::marchingCubesReference() {
 }
 
 void MainWindowTest::hiddenViewsReleaseTheGpu() {
-  MainWindow &w = *m_window;
+  // A window of its own, four views of one scan with four filters: what this test starts from
+  // does not depend on the tests before it.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  QVERIFY(openAndWait(w, QStringLiteral("sphere:24")));
+  w.setLayoutMode(4);
   QCOMPARE(w.layoutMode(), 4);
+  const btv::FilterKind filters[] = {btv::FilterKind::BSpline, btv::FilterKind::CatmullRom,
+                                     btv::FilterKind::Gauss05, btv::FilterKind::Gauss07};
+  for (int i = 1; i < 4; ++i) {
+    ViewConfig c = w.view(i)->config();
+    c.choice.filter = filters[i];
+    c.marchingCubes = false;
+    w.applyConfig(i, c);
+  }
   for (int i = 0; i < 4; ++i)
-    QTRY_VERIFY_WITH_TIMEOUT(w.view(i)->gpuBytes() > 0, kTimeout);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        w.view(i)->volume() && w.view(i)->gpuBytes() > 0 && !w.view(i)->rendering(), kTimeout);
+  const std::uint64_t shown = w.renderWorker()->gpuBytes();
   const int frames = w.view(3)->stats().frames;
   w.setLayoutMode(1);
   QVERIFY(!w.view(3)->isVisible());
@@ -557,6 +612,9 @@ void MainWindowTest::hiddenViewsReleaseTheGpu() {
         qPrintable(QStringLiteral("view %1 holds %2 bytes").arg(i).arg(w.view(i)->gpuBytes())),
         kTimeout);
   QVERIFY(w.view(0)->gpuBytes() > 0);
+  // The render thread holds the first view's upload alone now.
+  QTRY_COMPARE_WITH_TIMEOUT(w.renderWorker()->gpuBytes(), w.view(0)->gpuBytes(), kTimeout);
+  QVERIFY(w.renderWorker()->gpuBytes() < shown);
   // Shown again, a view uploads anew and renders.
   w.setLayoutMode(4);
   QTRY_VERIFY_WITH_TIMEOUT(w.view(3)->gpuBytes() > 0 && w.view(3)->stats().frames > frames,
@@ -973,10 +1031,15 @@ void MainWindowTest::histogramMarkerMovesTheIsovalue() {
   auto *h = w.controlPanel()->findChild<HistogramWidget *>(QStringLiteral("histogram"));
   QVERIFY(h);
   const float before = w.view(0)->config().surfaces[0].value;
+  // Exact frames as slow as on software GL, whatever this machine: one of them timed first.
+  const SlowRenderer slow(w);
   QTRY_VERIFY_WITH_TIMEOUT(!w.view(0)->rendering(), kTimeout);
+  w.view(0)->setCamera(w.view(0)->camera());
+  QTRY_VERIFY_WITH_TIMEOUT(!w.view(0)->rendering() && w.view(0)->frameScale() == 1.0, kTimeout);
   const int frames = w.view(0)->stats().frames;
   // What the view decides from (the last exact full frame), not the last frame's time.
   const double fullMs = w.view(0)->fullFrameMs();
+  QVERIFY2(fullMs >= SlowRenderer::kSlowFrameMs, qPrintable(QString::number(fullMs)));
   double smallest = 1.0;
   bool preview = false;
   auto watch = connect(w.view(0), &ViewWidget::frameRendered, this, [&](ViewWidget *v) {
@@ -1009,17 +1072,13 @@ void MainWindowTest::histogramMarkerMovesTheIsovalue() {
   const float after = w.view(0)->config().surfaces[0].value;
   QVERIFY2(after > before, qPrintable(QStringLiteral("%1 -> %2").arg(before).arg(after)));
   QVERIFY(std::abs(after - h->valueAt(to.x())) < 1.0f); // spin box rounding
-  // The drag renders at reduced resolution (when a full frame is slow), then sharpens.
-  // The drag shows the preview (exact frames over 100 ms) or reduced resolution (over 40 ms),
-  // then the exact frame at full resolution.
+  // Exact frames this slow make the drag show the preview, then the exact frame at full
+  // resolution once it ends.
   QTRY_VERIFY_WITH_TIMEOUT(!w.view(0)->rendering() && w.view(0)->frameScale() == 1.0 &&
                                !w.view(0)->showingProxy(),
                            kTimeout);
   disconnect(watch);
-  if (fullMs > ViewWidget::kProxyAboveMs)
-    QVERIFY(preview);
-  else if (fullMs > 40.0)
-    QVERIFY2(smallest < 1.0, qPrintable(QString::number(smallest)));
+  QVERIFY2(preview, qPrintable(QStringLiteral("smallest scale %1").arg(smallest)));
 }
 
 void MainWindowTest::newScanNeverShowsThePrevious() {
@@ -1043,14 +1102,40 @@ void MainWindowTest::newScanNeverShowsThePrevious() {
   disconnect(firstA);
   QCOMPARE(firstOfAWasPreview, w.renderWorker()->softwareRendering());
   QVERIFY(!v->showingProxy()); // the exact frame followed
-  // Every frame drawn from here on must be of the scan the window names at that moment.
-  int wrong = 0, shownOfB = 0;
+  // From here on A's exact frames are slow on any machine and are never cut short (no partial
+  // frames, no stop between parts): a frame of A still being drawn when B is named comes back
+  // whole, and the view must not show it.
+  const SlowRenderer slow(w);
+  w.renderWorker()->setRefineInterval(1e9);
+  v->setCamera(v->camera());
+  QTRY_VERIFY_WITH_TIMEOUT(!v->rendering() && v->fullFrameMs() >= SlowRenderer::kSlowFrameMs,
+                           kTimeout);
+  const QImage imageOfA = v->readFrame();
+  // Every frame drawn from here on must be of the scan the window names at that moment; every
+  // one drawn once B is named is kept, with the pose it was drawn from, to be checked against
+  // an independent render of B's scan below.
+  struct Shown {
+    QImage image;
+    btv::Camera camera;
+    bool preview = false;
+  };
+  std::vector<Shown> afterB;
+  std::vector<bool> previewsOfB; // in the order shown
+  int wrong = 0, wrongVolume = 0;
   std::uint64_t b = 0;
   auto watch = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
     wrong += v->shownIdentity().scanId != w.scanId();
-    shownOfB += b != 0 && v->shownIdentity().scanId == b;
+    if (b == 0)
+      return;
+    afterB.push_back({v->readFrame(), v->shownCamera(), v->showingProxy()});
+    previewsOfB.push_back(v->showingProxy());
+    // The volume the view holds is B's own conversion: its size and its source.
+    wrongVolume += !v->volume() || v->volume()->dims() != Eigen::Vector3i(39, 39, 39) ||
+                   v->volume()->metadata.count("source") == 0 ||
+                   v->volume()->metadata.at("source").find("sphere:40") == std::string::npos;
   });
-  // Scan B, a different one, opened while A's frames are still rendering.
+  // Scan B, a different one, opened while A's frames are still rendering: the camera is moved
+  // again and again until B is named, so that a frame of A is always being drawn then.
   bool aWasRendering = false;
   int droppedBefore = 0;
   auto named = connect(&w, &MainWindow::conversionEnded, v, [&](bool ok) {
@@ -1062,53 +1147,64 @@ void MainWindowTest::newScanNeverShowsThePrevious() {
     // From the moment B is named, nothing of A is on screen: B's frame or "Rendering…".
     QVERIFY(!v->hasFrame() || v->shownIdentity().scanId == b);
   });
-  const int before = ended.count();
-  QElapsedTimer clock;
-  clock.start();
-  qint64 firstOfB = -1, exactOfB = -1;
-  bool firstWasPreview = false;
-  auto timing = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
-    if (b == 0 || v->shownIdentity().scanId != b)
-      return;
-    if (firstOfB < 0) {
-      firstOfB = clock.elapsed();
-      firstWasPreview = v->showingProxy();
-    }
-    if (exactOfB < 0 && !v->showingProxy())
-      exactOfB = clock.elapsed();
+  QTimer keepA;
+  keepA.setInterval(20);
+  connect(&keepA, &QTimer::timeout, v, [&] {
+    if (b == 0)
+      v->setCamera(v->camera());
   });
-  // Where A's exact frames are slow (software OpenGL), B shows its preview first.
-  const bool slow = v->fullFrameMs() > ViewWidget::kProxyAboveMs;
+  const int before = ended.count();
   w.openScan(ScanSource{QStringLiteral("sphere:40"), {}, {}});
-  for (int i = 0; i < 4; ++i) // A's frames in flight: camera changes queue them
-    v->setCamera(v->camera());
+  v->setCamera(v->camera());
+  keepA.start();
   QVERIFY(v->rendering());
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == before + 1, kTimeout);
+  keepA.stop();
   QCOMPARE(ended.last().first().toBool(), true);
   QVERIFY(b != a);
   QCOMPARE(v->content().scanId, b);
-  QTRY_VERIFY_WITH_TIMEOUT(shownOfB > 0 && !v->rendering() && !v->showingProxy(), kTimeout);
+  QTRY_VERIFY_WITH_TIMEOUT(!previewsOfB.empty() && !v->rendering() && !v->showingProxy(), kTimeout);
   disconnect(watch);
   disconnect(named);
-  disconnect(timing);
-  qInfo("first frame of the new scan after %lld ms (%s), exact frame after %lld ms; %d frames "
-        "of the old one dropped",
-        static_cast<long long>(firstOfB), firstWasPreview ? "preview" : "exact",
-        static_cast<long long>(exactOfB), v->stats().dropped - droppedBefore);
+  qInfo("%zu frames shown of the new scan (%s first); %d frames of the old one dropped",
+        previewsOfB.size(), previewsOfB.front() ? "preview" : "exact",
+        v->stats().dropped - droppedBefore);
   QCOMPARE(wrong, 0);
-  QCOMPARE(firstWasPreview, slow); // the preview first only where exact frames are slow
-  QVERIFY(exactOfB >= firstOfB);   // and the exact frame after it
-  QVERIFY(!v->showingProxy());
-  if (aWasRendering)
-    QVERIFY(v->stats().dropped >= droppedBefore); // A's frame came back and was not shown
+  QCOMPARE(wrongVolume, 0);
+  // A's frame in flight when B was named came back and was not shown.
+  QVERIFY(aWasRendering);
+  QVERIFY2(v->stats().dropped > droppedBefore,
+           qPrintable(QStringLiteral("%1 dropped").arg(v->stats().dropped)));
+  // Exact frames are slow, so B's preview came first, then its exact frame.
+  QVERIFY(previewsOfB.front());
+  QVERIFY(std::find(previewsOfB.begin(), previewsOfB.end(), false) != previewsOfB.end());
+  QVERIFY(!previewsOfB.back());
   QCOMPARE(v->shownIdentity().scanName, w.scanName());
   QVERIFY(w.scan()->dims == Eigen::Vector3i(40, 40, 40));
-  // What is on screen is B, as an independent render of B draws it.
-  const QImage batch = batchRender(v);
-  QVERIFY(!batch.isNull());
+  // What was on screen once B was named is B, as an independent conversion and render of B's
+  // scan draws it, frame by frame: exact frames to within 1% of the pixels, previews (the
+  // scan's flying-edges mesh) to within 5%. The last frame of A on screen is far from it.
+  auto scanB = btv::loadScan("sphere:40");
+  QVERIFY(scanB);
+  auto volumeB = btv::Pipeline::convert(scanB.value(), kBSpline.spec(), {});
+  QVERIFY(volumeB);
+  QVERIFY(v->volume().get() != &volumeB.value());
+  for (std::size_t i = 0; i < afterB.size(); ++i) {
+    const Shown &f = afterB[i];
+    const QImage ref = independentRender(volumeB.value(), v->config(), f.camera, f.image.size());
+    QVERIFY(!ref.isNull());
+    const double diff = differingFraction(f.image, ref);
+    qInfo("frame %zu of B (%s): %.4f of the pixels differ from B's own render", i,
+          f.preview ? "preview" : "exact", diff);
+    QVERIFY2(diff < (f.preview ? 0.05 : 0.01),
+             qPrintable(QStringLiteral("frame %1: %2").arg(i).arg(diff)));
+  }
+  const QImage last =
+      independentRender(volumeB.value(), v->config(), v->shownCamera(), v->frameSize());
   QVERIFY(content(v->readFrame()).first > 0.02);
-  const double diff = differingFraction(v->readFrame(), batch);
-  QVERIFY2(diff < 0.01, qPrintable(QString::number(diff)));
+  QVERIFY2(differingFraction(v->readFrame(), last) < 0.01, "the final frame");
+  QVERIFY2(differingFraction(imageOfA.scaled(last.size()), last) > 0.1,
+           "A's frame would have passed for B's");
 }
 
 void MainWindowTest::cancelInEveryPhase() {
@@ -2153,7 +2249,12 @@ void MainWindowTest::projectionLivesInTheCamera() {
 
 void MainWindowTest::memoryStaysWithinBudget() {
   // Eight scans opened one after another: the converted volumes stay within the cache's budget
-  // (least recently used out), and what an evicted scan held is really freed.
+  // (least recently used out), and what a scan held is really freed once another replaces it:
+  // its samples and volumes are destroyed (no owner is left anywhere: cache, views, render
+  // thread, converter) and the GPU holds only what the view shows. These are checked through
+  // the objects themselves, not the process's resident size, which also counts the allocator's
+  // and (under ThreadSanitizer) the sanitizer's own memory and differs between systems: that is
+  // reported only.
   auto window = freshWindow();
   QVERIFY(window);
   MainWindow &w = *window;
@@ -2161,33 +2262,40 @@ void MainWindowTest::memoryStaysWithinBudget() {
   w.cache().setBudget(budget);
   const QStringList scans = {"sphere:56", "ml:49", "sphere:60", "ml:53",
                              "sphere:52", "ml:57", "sphere:64", "ml:45"};
-  std::uint64_t first = 0, peak = 0, largest = 0;
+  std::vector<std::weak_ptr<const btv::ScalarVolume>> samples;
+  std::vector<std::weak_ptr<const btv::BTVolume>> volumes;
+  std::uint64_t first = 0, peak = 0;
   for (int i = 0; i < scans.size(); ++i) {
-    QSignalSpy ended(&w, &MainWindow::conversionEnded);
-    w.openScan(ScanSource{scans[i], {}, {}});
-    QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
-    QCOMPARE(ended.first().first().toBool(), true);
+    QVERIFY2(openAndWait(w, scans[i]), qPrintable(w.logText().right(600)));
     QTRY_VERIFY2_WITH_TIMEOUT(w.view(0)->shownIdentity().scanId == w.scanId() &&
                                   !w.view(0)->rendering(),
                               qPrintable(w.logText().right(600)), kTimeout);
     QVERIFY(w.cache().bytes() <=
             std::max<std::uint64_t>(budget, w.view(0)->volume()->weightBytes()));
+    samples.push_back(w.scan());
+    volumes.push_back(w.view(0)->volume());
+    // Every earlier scan's samples and volume are gone (the render thread lets go of a volume
+    // when the view's next frame shows another, which it has by now).
+    for (int j = 0; j < i; ++j) {
+      QTRY_VERIFY2_WITH_TIMEOUT(samples[j].expired(),
+                                qPrintable(scans[j] + QStringLiteral("'s samples are still held")),
+                                kTimeout);
+      QTRY_VERIFY2_WITH_TIMEOUT(volumes[j].expired(),
+                                qPrintable(scans[j] + QStringLiteral("'s volume is still held")),
+                                kTimeout);
+    }
+    // The GPU holds the shown volume's upload alone.
+    QTRY_COMPARE_WITH_TIMEOUT(w.renderWorker()->gpuBytes(), w.view(0)->gpuBytes(), kTimeout);
+    QVERIFY(w.view(0)->gpuBytes() > 0);
     const std::uint64_t rss = residentBytes();
-    largest = std::max(largest, w.view(0)->volume()->weightBytes() +
-                                    w.scan()->sampleCount() * sizeof(float));
     if (i == 0)
       first = rss;
     peak = std::max(peak, rss);
-    qInfo("%s: RSS %.0f MiB, cache %.0f MiB", qPrintable(scans[i]), rss / 1048576.0,
-          w.cache().bytes() / 1048576.0);
+    qInfo("%s: RSS %.0f MiB, cache %.0f MiB, GPU %.0f MiB", qPrintable(scans[i]), rss / 1048576.0,
+          w.cache().bytes() / 1048576.0, w.renderWorker()->gpuBytes() / 1048576.0);
   }
-  // Beyond the first scan, growth is bounded by the cache's budget plus one scan's working set
-  // (its samples, its weights and their GPU copy, which llvmpipe keeps in system memory), with
-  // slack for the allocator: not by the number of scans opened.
-  const std::uint64_t allowed = budget + 2 * largest + (64ull << 20);
-  QVERIFY2(peak - first <= allowed, qPrintable(QStringLiteral("grew %1 MiB, allowed %2 MiB")
-                                                   .arg((peak - first) >> 20)
-                                                   .arg(allowed >> 20)));
+  qInfo("resident size grew %.0f MiB beyond the first scan's over %lld scans (reported only)",
+        (peak - first) / 1048576.0, static_cast<long long>(scans.size()));
 }
 
 void MainWindowTest::sharedScansInTurn() {

@@ -110,6 +110,27 @@ inline std::vector<float> referenceDistances(const BTVolume &v, const ViewMatric
   return out;
 }
 
+/// Whether pixel `i` of a size² image lies on the silhouette of both hit masks: within its 3×3
+/// neighbourhood each mask has a hit and a miss.
+inline bool onBothSilhouettes(const std::vector<float> &a, const std::vector<float> &b,
+                              std::size_t i, int size) {
+  const int px = static_cast<int>(i % static_cast<std::size_t>(size));
+  const int py = static_cast<int>(i / static_cast<std::size_t>(size));
+  bool hitA = false, missA = false, hitB = false, missB = false;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int x = px + dx, y = py + dy;
+      if (x < 0 || y < 0 || x >= size || y >= size) {
+        missA = missB = true; // beyond the image nothing is hit
+        continue;
+      }
+      const std::size_t j = static_cast<std::size_t>(y) * size + x;
+      (std::isnan(a[j]) ? missA : hitA) = true;
+      (std::isnan(b[j]) ? missB : hitB) = true;
+    }
+  return hitA && missA && hitB && missB;
+}
+
 /// Renders `v` at `iso` and checks the first-hit depth against the CPU reference: within 1e-3
 /// voxel wherever both hit, and disagreements about hitting only on the silhouette.
 inline void compareWithCpu(const BTVolume &v, float iso, const Camera &cam, int size,
@@ -126,7 +147,7 @@ inline void compareWithCpu(const BTVolume &v, float iso, const Camera &cam, int 
   EXPECT_GT(img->survivors.at(0), 0u);
   const ViewMatrices vm = viewMatrices(cam, v, size, size);
   const auto ref = referenceDistances(v, vm, size, size, iso);
-  int both = 0, onlyOne = 0;
+  int both = 0, onlyOne = 0, inside = 0;
   double worst = 0;
   for (std::size_t i = 0; i < ref.size(); ++i) {
     const bool g = !std::isnan(img->distance[i]), c = !std::isnan(ref[i]);
@@ -154,12 +175,38 @@ inline void compareWithCpu(const BTVolume &v, float iso, const Camera &cam, int 
       }
     } else if (g != c) {
       ++onlyOne;
+      // A pixel hit by one side only is a ray that grazes the surface: where the GPU alone
+      // hits, a root pair closer than the reference's step that a scan 100 times finer around
+      // the GPU's depth finds; anywhere else it lies where both images pass from hits to misses.
+      // Any other is a hole or a stray hit, whichever side it is on.
+      bool grazing = false;
+      if (g) {
+        const PixelRay ray =
+            pixelRay(vm, static_cast<int>(i % static_cast<std::size_t>(size)),
+                     static_cast<int>(i / static_cast<std::size_t>(size)), size, size);
+        const Eigen::Vector3d off = v.latticeOffset().cast<double>();
+        auto f = [&](double t) { return v.value(ray.at(t) + off) - iso; };
+        const double gpu = img->distance[i];
+        const double fine = firstCrossing(f, std::max(0.0, gpu - 0.05), gpu + 0.05, 5e-4);
+        grazing = !std::isnan(fine) && std::abs(fine - gpu) < 1e-3;
+      }
+      if (!grazing && !onBothSilhouettes(img->distance, ref, i, size)) {
+        ++inside;
+        ADD_FAILURE() << "pixel " << i % static_cast<std::size_t>(size) << ","
+                      << i / static_cast<std::size_t>(size) << " is hit by the "
+                      << (g ? "GPU" : "CPU reference") << " alone, away from the silhouette";
+      }
     }
   }
+  // The views of the renderer tests show 112 to 700 pixels of surface (of 40² to 56²).
   EXPECT_GT(both, 100) << "too few pixels hit to compare";
   EXPECT_LT(worst, 1e-3) << "max |GPU - CPU| depth, voxels";
-  // Pixels where only one of the two hits can only be on the silhouette.
-  EXPECT_LE(onlyOne, size * 4) << "of " << both << " hit by both";
+  // Rays that graze the surface are decided differently by the exact root and the 0.05-voxel
+  // scan (a root pair closer than the step, or a tangent): a few pixels of the silhouette. Over
+  // the renderer tests' views at most 4 pixels, 1% of those hit, disagree; the bound is 4 or
+  // 2%, whichever is more.
+  EXPECT_LE(onlyOne, std::max(4, both / 50)) << "of " << both << " hit by both";
+  EXPECT_EQ(inside, 0);
   std::printf("%d pixels hit by both, max depth difference %.2e voxels, %d silhouette "
               "disagreements\n",
               both, worst, onlyOne);

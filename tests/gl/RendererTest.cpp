@@ -228,6 +228,39 @@ TEST_F(RendererTest, RefusesWhatTheGpuCannotHold) {
   auto s = r.value()->upload(empty);
   ASSERT_FALSE(s);
   EXPECT_NE(s.error().message.find("empty"), std::string::npos) << s.error().message;
+
+  // A volume of 15×15×31 voxels has 16×16×32 storage voxels: 128 full storage bricks of 4³,
+  // 64 × 27 weights of 4 bytes each (Freudenthal, fp32). Unpruned, all of them are uploaded,
+  // whole bricks to a buffer, in at most 8 buffers (the renderer's limit, as its refusal says).
+  ScalarVolume scan;
+  scan.dims = {16, 16, 32};
+  scan.data.resize(scan.sampleCount());
+  for (int z = 0; z < 32; ++z)
+    for (int y = 0; y < 16; ++y)
+      for (int x = 0; x < 16; ++x)
+        scan.data[scan.index(x, y, z)] = static_cast<float>(x + 2 * y + 3 * z);
+  const BTVolume v = convertScan(scan, FilterKind::BSpline, PartitionKind::Freudenthal,
+                                 Continuity::C0, Precision::Float32);
+  ASSERT_EQ(v.partition().pointTypeCount(), 27);
+  constexpr std::uint64_t kBrickBytes = 64u * 27u * 4u, kBricks = 128;
+  constexpr std::uint64_t kMaxWeightChunks = 8;
+  UploadOptions fits;
+  fits.prune = false;
+  // Buffers of exactly 16 bricks: the 128 bricks fill the 8 buffers allowed.
+  fits.maxChunkBytes = kBricks / kMaxWeightChunks * kBrickBytes;
+  auto ok = r.value()->upload(v, fits);
+  ASSERT_TRUE(ok) << ok.error().message;
+  EXPECT_EQ(r.value()->uploadStats().weightChunks, kMaxWeightChunks);
+  EXPECT_EQ(r.value()->uploadStats().weightBytes, kBricks * kBrickBytes);
+  // One byte less a buffer holds 15 bricks: 9 buffers, one more than allowed, refused by name.
+  UploadOptions over = fits;
+  over.maxChunkBytes = fits.maxChunkBytes - 1;
+  auto refused = r.value()->upload(v, over);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find(std::to_string(kMaxWeightChunks) + " shader buffers"),
+            std::string::npos)
+      << refused.error().message;
+  EXPECT_NE(refused.error().message.find("MiB"), std::string::npos) << refused.error().message;
 }
 
 // Pixels whose ray distance differs between two images of one size (NaN where either misses

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 using namespace btv;
@@ -24,6 +25,23 @@ ScalarVolume randomScan(const IVec3 &dims, unsigned seed) {
   return s;
 }
 
+// The padded scan Ã at any lattice point, written out here for each mode rather than taken from
+// the library (paddedSample), so that the brute force checks the convolution's padding too.
+double paddedReference(const ScalarVolume &scan, const IVec3 &i, const Padding &pad) {
+  IVec3 c = i;
+  bool inside = true;
+  for (int k = 0; k < 3; ++k) {
+    if (c[k] < 0 || c[k] >= scan.dims[k])
+      inside = false;
+    c[k] = std::clamp(c[k], 0, scan.dims[k] - 1);
+  }
+  if (!inside && pad.mode == PadMode::Zero)
+    return 0.0;
+  if (!inside && pad.mode == PadMode::Constant)
+    return pad.value;
+  return scan.data[(static_cast<std::size_t>(c[2]) * scan.dims[1] + c[1]) * scan.dims[0] + c[0]];
+}
+
 // Brute force: Σ_i Ã(i) F(P - i), with F evaluated as a BT volume. Returns the sum and Σ|Ã F|.
 std::pair<double, double> bruteForce(const ScalarVolume &scan, const BTVolume &f,
                                      const Padding &pad, const Eigen::Vector3d &p) {
@@ -36,7 +54,7 @@ std::pair<double, double> bruteForce(const ScalarVolume &scan, const BTVolume &f
         if ((d.array().abs() > 3.0).any())
           continue;
         const double fv = f.value(d);
-        const double a = paddedSample(scan, {x, y, z}, pad);
+        const double a = paddedReference(scan, {x, y, z}, pad);
         sum += a * fv;
         mag += std::abs(a * fv);
       }
@@ -63,6 +81,23 @@ double worstRelative(const ScalarVolume &scan, const BTVolume &filter, const BTV
 } // namespace
 
 class ConvolveP : public ::testing::TestWithParam<std::tuple<PartitionKind, Continuity>> {};
+
+// The library's padding agrees with the reference on and around the scan, in every mode.
+TEST(Convolve, PaddedSamplesFollowTheirMode) {
+  const ScalarVolume scan = randomScan({5, 4, 3}, 9);
+  for (const Padding pad :
+       {Padding{PadMode::Edge, 0}, Padding{PadMode::Zero, 0}, Padding{PadMode::Constant, -7.5f}})
+    for (int z = -4; z < 7; ++z)
+      for (int y = -4; y < 8; ++y)
+        for (int x = -4; x < 9; ++x)
+          ASSERT_EQ(paddedSample(scan, {x, y, z}, pad), paddedReference(scan, {x, y, z}, pad))
+              << x << " " << y << " " << z << " mode " << static_cast<int>(pad.mode);
+  // Spot values that do not depend on the reference: a corner beyond the scan.
+  EXPECT_EQ(paddedSample(scan, {-2, -1, -3}, {PadMode::Edge, 0}), scan.at(0, 0, 0));
+  EXPECT_EQ(paddedSample(scan, {7, 9, 5}, {PadMode::Edge, 0}), scan.at(4, 3, 2));
+  EXPECT_EQ(paddedSample(scan, {7, 1, 1}, {PadMode::Zero, 0}), 0.0f);
+  EXPECT_EQ(paddedSample(scan, {1, 1, -1}, {PadMode::Constant, -7.5f}), -7.5f);
+}
 
 // Thesis eq. 4.1: the convolved BT volume equals Σ_i A(i) F(P - i) at every point. The error is
 // measured relative to Σ_i |A(i) F(P - i)|, the scale of the terms being summed in float.
@@ -280,26 +315,37 @@ TEST(Convolve, SelectedBricksEqualTheDenseConversion) {
       some.brickSize = B;
       auto part = convolve(scan, *f.value(), some);
       ASSERT_TRUE(part) << part.error().message;
+      // Every weight, slot by slot: a storage voxel is written when a voxel of a selected brick
+      // reads it (the voxel's own corner or one of its +1 neighbours, decided here from the
+      // selection alone); it then holds the dense weight bit for bit, and every other slot,
+      // on every storage voxel, is still zero.
       const IVec3 d = all->dims();
-      std::size_t checked = 0, zero = 0;
-      for (int z = 0; z < d[2]; ++z)
-        for (int y = 0; y < d[1]; ++y)
-          for (int x = 0; x < d[0]; ++x) {
-            const bool selected = pick[layout.index({x / B, y / B, z / B})] != 0;
-            for (int h = 0; h < all->partition().tetCount(); ++h) {
-              const auto a = all->gather({x, y, z}, h), b = part->gather({x, y, z}, h);
-              for (std::size_t i = 0; i < a.size(); ++i) {
-                if (selected) {
-                  ASSERT_EQ(a[i], b[i]) << x << " " << y << " " << z << " tet " << h;
-                  ++checked;
-                } else if (b[i] == 0.0f) {
-                  ++zero;
-                }
+      const int types = all->partition().pointTypeCount();
+      ASSERT_EQ(part->weightCount(), all->weightCount());
+      std::size_t written = 0, untouched = 0;
+      for (int z = 0; z <= d[2]; ++z)
+        for (int y = 0; y <= d[1]; ++y)
+          for (int x = 0; x <= d[0]; ++x) {
+            bool read = false;
+            for (int e = 0; e < 8 && !read; ++e) {
+              const IVec3 v(x - (e & 1), y - ((e >> 1) & 1), z - ((e >> 2) & 1));
+              read = (v.array() >= 0).all() && (v.array() < d.array()).all() &&
+                     pick[layout.index({v[0] / B, v[1] / B, v[2] / B})] != 0;
+            }
+            for (int t = 0; t < types; ++t) {
+              const std::size_t s = part->slot({x, y, z}, t);
+              if (read) {
+                ASSERT_EQ(part->weight(s), all->weight(s))
+                    << x << " " << y << " " << z << " type " << t;
+                ++written;
+              } else {
+                ASSERT_EQ(part->weight(s), 0.0f) << x << " " << y << " " << z << " type " << t;
+                ++untouched;
               }
             }
           }
-      EXPECT_GT(checked, 0u);
-      EXPECT_GT(zero, 0u); // the others were not converted
+      EXPECT_GT(written, 0u);
+      EXPECT_GT(untouched, 0u); // the others were not converted
       // A selection of the wrong size is refused.
       std::vector<std::uint8_t> wrong(pick.size() + 1, 1);
       some.bricks = &wrong;

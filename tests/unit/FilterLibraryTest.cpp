@@ -4,8 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
 
 using namespace btv;
 
@@ -77,31 +85,80 @@ TEST(FilterLibrary, AllFortyFiveFitsAreEmbedded) {
       }
 }
 
-// RMS error of every fit, recomputed here on a 60³ midpoint grid, stays within 15% of the
-// documented RMS (which used a 120³ grid; the two grids estimate the same integral).
+// The error of an embedded fit against its kernel on a midpoint grid of `perVoxel` cells per
+// voxel edge over the 6³ support, computed here (once per fit and grid).
+const FitError &computedError(FilterKind f, PartitionKind p, Continuity c, int perVoxel) {
+  static std::map<std::pair<std::string, int>, FitError> errors;
+  const auto key = std::make_pair(FilterLibrary::name(f, p, c), perVoxel);
+  auto it = errors.find(key);
+  if (it == errors.end()) {
+    auto v = FilterLibrary::getAny(f, p, c);
+    EXPECT_TRUE(v) << key.first;
+    const FitError e =
+        v ? fitError(
+                *v.value(), [f](const Eigen::Vector3d &x) { return kernelValue(f, x); }, perVoxel)
+          : FitError{};
+    it = errors.emplace(key, e).first;
+  }
+  return it->second;
+}
+
+// Every fit's RMS error, computed on a coarser grid than the documented one (120³ instead of
+// 240³; both estimate the same integral), stays within 10% of the documented RMS.
 TEST(FilterLibrary, RmsErrorStaysUnderTheDocumentedBound) {
   for (FilterKind f : kAllFilters)
     for (PartitionKind p : kAllPartitions)
       for (Continuity c : kAllContinuities) {
         const std::string n = FilterLibrary::name(f, p, c);
-        auto v = FilterLibrary::getAny(f, p, c);
-        ASSERT_TRUE(v);
-        const FitError e = fitError(
-            *v.value(), [f](const Eigen::Vector3d &x) { return kernelValue(f, x); }, 20);
-        const double bound = 1.10 * std::sqrt(documentedMse().at(n));
-        EXPECT_LE(std::sqrt(e.mse), bound) << n;
+        const FitError &e = computedError(f, p, c, 20);
+        EXPECT_EQ(e.gridPerVoxel, 20) << n;
+        EXPECT_LE(std::sqrt(e.mse), 1.10 * std::sqrt(documentedMse().at(n))) << n;
       }
 }
 
-// Independent check against the thesis: every C0 and c1-soft fit is within 3% of Table 5.1.
-TEST(FilterLibrary, MatchesThesisTable51) {
+// Against the thesis: the MSE of every C0 and c1-soft fit (the thesis's C1 column is the soft
+// one), computed on the documented 240³ grid, is the documented figure and within 3% of Table
+// 5.1, so the fits are as good as the thesis's.
+TEST(FilterLibrary, ComputedErrorsMatchThesisTable51) {
+  double worst = 0.0;
   for (FilterKind f : kAllFilters)
     for (PartitionKind p : kAllPartitions)
       for (Continuity c : {Continuity::C0, Continuity::C1Soft}) {
-        const double mse = documentedMse().at(FilterLibrary::name(f, p, c));
-        const double thesis = *FilterLibrary::thesisTable51(f, p, c);
-        EXPECT_NEAR(mse / thesis, 1.0, 0.03) << FilterLibrary::name(f, p, c);
+        const std::string n = FilterLibrary::name(f, p, c);
+        const double mse = computedError(f, p, c, 40).mse;
+        EXPECT_NEAR(mse / documentedMse().at(n), 1.0, 1e-4) << n << ": computed " << mse;
+        const std::optional<double> thesis = FilterLibrary::thesisTable51(f, p, c);
+        ASSERT_TRUE(thesis) << n;
+        worst = std::max(worst, std::abs(mse / *thesis - 1.0));
+        EXPECT_NEAR(mse / *thesis, 1.0, 0.03)
+            << n << ": computed " << mse << ", thesis " << *thesis;
       }
+  std::printf("computed MSE against Table 5.1: at most %.1f%% apart\n", 100.0 * worst);
+}
+
+// The table above is the one docs/filters.md publishes: every fit's row, the same MSE.
+TEST(FilterLibrary, DocumentedTableIsTheDocs) {
+  std::ifstream in(std::string(BTV_SOURCE_DIR) + "/docs/filters.md");
+  ASSERT_TRUE(in) << "docs/filters.md";
+  std::map<std::string, double> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, '|');) {
+      const auto b = cell.find_first_not_of(' '), e = cell.find_last_not_of(' ');
+      cells.push_back(b == std::string::npos ? std::string() : cell.substr(b, e - b + 1));
+    }
+    // "| filter | partition | continuity | MSE | ...": cells[0] is what precedes the first bar.
+    if (cells.size() > 4 && cells[0].empty() && !cells[4].empty() &&
+        std::isdigit(static_cast<unsigned char>(cells[4][0])) &&
+        cells[4].find("e-") != std::string::npos)
+      rows[cells[1] + "_" + cells[2] + "_" + cells[3]] = std::stod(cells[4]);
+  }
+  EXPECT_EQ(rows.size(), documentedMse().size());
+  for (const auto &[name, mse] : documentedMse()) {
+    ASSERT_EQ(rows.count(name), 1u) << name << " has no row in docs/filters.md";
+    EXPECT_DOUBLE_EQ(rows.at(name), mse) << name;
+  }
 }
 
 TEST(FilterLibrary, ExactC1IsUnusableExceptOnFaceCentered) {

@@ -13,7 +13,12 @@
 
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <string>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace btv {
 namespace {
@@ -110,30 +115,133 @@ bool resetPeak() {
   out.flush();
   return out.good();
 }
+
+// The bytes of the volume's weights that the system has handed pages for, whether they were
+// written or only read (mincore; the weights lie on page-aligned pages of their own). Unlike the
+// process's resident size it depends neither on the allocator nor on how the kernel counts a
+// read of an untouched page. nullopt where mincore is not available.
+std::optional<std::uint64_t> residentWeightBytes(const BTVolume &v) {
+#if defined(__linux__)
+  const void *data = v.precision() == Precision::Float16
+                         ? static_cast<const void *>(v.weights16().data())
+                         : static_cast<const void *>(v.weights32().data());
+  const std::size_t bytes = v.weightBytes();
+  const std::size_t page = pageBytes();
+  if (bytes < kPagedBlockBytes || reinterpret_cast<std::uintptr_t>(data) % page != 0)
+    return std::nullopt;
+  std::vector<unsigned char> in((bytes + page - 1) / page);
+  if (mincore(const_cast<void *>(data), bytes, in.data()) != 0)
+    return std::nullopt;
+  std::uint64_t pages = 0;
+  for (unsigned char c : in)
+    pages += c & 1u;
+  return pages * page;
+#else
+  (void)v;
+  return std::nullopt;
+#endif
+}
+
+double mib(std::uint64_t bytes) {
+  return static_cast<double>(bytes) / 1048576.0;
+}
 } // namespace
 
-TEST(Pipeline, OnDemandStaysWithinTheMemoryBudget) {
-  // The process's peak memory (VmHWM, reset before each conversion) stays within the budget:
-  // what it held at the start, the convolution's buffers and the bricks' pages. An extension
-  // keeps its earlier volume alive beside the new one and evicts to fit; a budget that leaves no
-  // room is refused before any work, with the numbers.
+// What the memory budget promises, measured independently of the system's memory accounting:
+// an on-demand conversion hands out pages for exactly the weights of the bricks it converts, and
+// these are what the budget counts (touchedWeightBytes); nothing else of the weights is written
+// or read. An extension keeps its earlier volume alive beside the new one and evicts to fit,
+// within the same count; a budget that leaves no room is refused before any work, with the
+// numbers.
+TEST(Pipeline, OnDemandTouchesOnlyWhatTheBudgetCounts) {
   auto scan = makeSynthetic("sphere:112");
   ASSERT_TRUE(scan);
-  const FilterSpec spec{FilterKind::BSpline, PartitionKind::Freudenthal, Continuity::C0};
-  Pipeline::Options o;
-  o.precision = PrecisionPolicy::Float32;
-  auto planA = Pipeline::planOnDemand(scan.value(), spec, {20.0f}, o, 0, 4);
-  auto planB = Pipeline::planOnDemand(scan.value(), spec, {45.0f}, o, 0, 4);
-  ASSERT_TRUE(planA && planB);
-  auto filter = FilterLibrary::get(spec.filter, spec.partition, spec.continuity);
-  ASSERT_TRUE(filter);
-  const std::uint64_t buffers = convolutionBufferBytes(scan->dims, *filter.value());
-  const IVec3 brickDims = brickGrid(scan->dims - IVec3::Ones(), 4);
-  auto pagesOf = [&](const std::vector<std::uint8_t> &b) {
-    return touchedWeightBytes(b, brickDims, 4, scan->dims, 27, 4);
-  };
-  ASSERT_EQ(filter.value()->partition().pointTypeCount(), 27);
-  const std::uint64_t pagesA = pagesOf(*planA->needed), pagesB = pagesOf(*planB->needed);
+  for (const PrecisionPolicy precision : {PrecisionPolicy::Float32, PrecisionPolicy::Float16}) {
+    SCOPED_TRACE(precision == PrecisionPolicy::Float32 ? "fp32" : "fp16");
+    const FilterSpec spec{FilterKind::BSpline, PartitionKind::Freudenthal, Continuity::C0};
+    Pipeline::Options o;
+    o.precision = precision;
+    const int bytesPerWeight = precision == PrecisionPolicy::Float32 ? 4 : 2;
+    auto planA = Pipeline::planOnDemand(scan.value(), spec, {20.0f}, o, 0, 4);
+    auto planB = Pipeline::planOnDemand(scan.value(), spec, {45.0f}, o, 0, 4);
+    ASSERT_TRUE(planA && planB);
+    auto filter = FilterLibrary::get(spec.filter, spec.partition, spec.continuity);
+    ASSERT_TRUE(filter);
+    const IVec3 brickDims = brickGrid(scan->dims - IVec3::Ones(), 4);
+    ASSERT_EQ(filter.value()->partition().pointTypeCount(), 27);
+    auto pagesOf = [&](const std::vector<std::uint8_t> &b) {
+      return touchedWeightBytes(b, brickDims, 4, scan->dims, 27, bytesPerWeight);
+    };
+    const std::uint64_t pagesA = pagesOf(*planA->needed), pagesB = pagesOf(*planB->needed);
+    std::vector<std::uint8_t> both = *planA->needed;
+    for (std::size_t i = 0; i < both.size(); ++i)
+      both[i] |= (*planB->needed)[i];
+
+    auto a = Pipeline::convertOnDemand(scan.value(), spec, planA.value(), {20.0f}, o);
+    ASSERT_TRUE(a) << a.error().message;
+    EXPECT_EQ(a->coverage->evicted, 0u);
+    EXPECT_EQ(a->coverage->residentBytes, pagesA);
+    const auto residentA = residentWeightBytes(a.value());
+    if (!residentA)
+      GTEST_SKIP() << "the weights' pages cannot be counted here (mincore)";
+    std::printf("%s: a's weights %.1f MiB resident, %.1f MiB counted\n",
+                bytesPerWeight == 4 ? "fp32" : "fp16", mib(*residentA), mib(pagesA));
+    // Exactly the counted pages: none beyond them (the budget holds), none short of them (the
+    // count is not an overestimate that hides a page touched elsewhere).
+    EXPECT_EQ(*residentA, pagesA) << mib(*residentA) << " MiB resident, " << mib(pagesA)
+                                  << " MiB counted";
+
+    // The extension to b beside a, with room for a, b's pages and half of what a and b would
+    // take together beyond b alone: it must drop some of a's bricks, and what it keeps and adds
+    // stays within that room. In fp16 the pages of a's bricks are nearly all b's too (a and b
+    // together take 5.8 MiB beyond b alone in fp32, 20 KiB in fp16): too little to tell from
+    // what the process holds.
+    if (precision == PrecisionPolicy::Float16)
+      continue;
+    ASSERT_GT(pagesOf(both) - pagesB, 4u << 20);
+    Pipeline::Options tight = o;
+    returnFreedMemory();
+    const std::uint64_t held = residentMemoryBytes();
+    const std::uint64_t buffers = convolutionBufferBytes(scan->dims, *filter.value());
+    const std::uint64_t room = pagesB + (pagesOf(both) - pagesB) / 2;
+    tight.memoryBudgetBytes = held + buffers + room;
+    auto b = Pipeline::convertOnDemand(scan.value(), spec, planB.value(), {45.0f}, tight, {},
+                                       &a.value());
+    ASSERT_TRUE(b) << b.error().message;
+    EXPECT_GT(b->coverage->evicted, 0u);
+    EXPECT_TRUE(b->coverage->covers(45.0f));
+    const auto residentB = residentWeightBytes(b.value());
+    ASSERT_TRUE(residentB);
+    EXPECT_EQ(*residentB, b->coverage->residentBytes);
+    EXPECT_LE(*residentB, room) << mib(*residentB) << " MiB resident, room " << mib(room);
+    std::printf("a: %.1f MiB of weights resident (%.1f counted); b beside a: %.1f MiB (room "
+                "%.1f), %zu bricks evicted\n",
+                mib(*residentA), mib(pagesA), mib(*residentB), mib(room), b->coverage->evicted);
+  }
+  {
+    // No room beside what is held: refused, naming the budget.
+    const FilterSpec spec{FilterKind::BSpline, PartitionKind::Freudenthal, Continuity::C0};
+    Pipeline::Options o;
+    auto planA = Pipeline::planOnDemand(scan.value(), spec, {20.0f}, o, 0, 4);
+    ASSERT_TRUE(planA);
+    Pipeline::Options none = o;
+    none.memoryBudgetBytes = residentMemoryBytes();
+    auto refused = Pipeline::convertOnDemand(scan.value(), spec, planA.value(), {20.0f}, none);
+    ASSERT_FALSE(refused);
+    EXPECT_NE(refused.error().message.find("memory budget"), std::string::npos)
+        << refused.error().message;
+    EXPECT_NE(refused.error().message.find("MiB"), std::string::npos);
+  }
+}
+
+// The process's peak memory during an on-demand conversion (VmHWM, reset before it), against
+// the budget's figure for it: the convolution's buffers and the bricks' pages, above what the
+// process held at the start. The process's resident size also counts what the allocator keeps
+// and the threads' stacks, so this is a figure to agree with, not one to match: measured on a
+// 2-core machine (kernel 6.18, 1, 2 and 8 threads) the peak was 19.4-19.5 MiB against a figure
+// of 20.5 MiB. The margin, 8 MiB, leaves room for more threads' stacks and arenas and is under
+// half the bricks' 17 MiB: a page per storage row read by mistake (50 MiB here) fails it.
+TEST(Pipeline, OnDemandPeakAgreesWithTheBudgetsFigure) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "under AddressSanitizer freed memory stays in its quarantine and the shadow "
                   "memory grows with every allocation: the process's resident size does not "
@@ -142,44 +250,31 @@ TEST(Pipeline, OnDemandStaysWithinTheMemoryBudget) {
   if (!resetPeak() || peakResident() == 0)
     GTEST_SKIP() << "this system does not let a process reset and read its peak memory "
                     "(/proc/self/clear_refs, VmHWM)";
-  constexpr std::uint64_t kSlack = 16u << 20; // the allocator's and the threads' own
+  auto scan = makeSynthetic("sphere:112");
+  ASSERT_TRUE(scan);
+  const FilterSpec spec{FilterKind::BSpline, PartitionKind::Freudenthal, Continuity::C0};
+  Pipeline::Options o;
+  o.precision = PrecisionPolicy::Float32;
+  auto plan = Pipeline::planOnDemand(scan.value(), spec, {20.0f}, o, 0, 4);
+  ASSERT_TRUE(plan);
+  auto filter = FilterLibrary::get(spec.filter, spec.partition, spec.continuity);
+  ASSERT_TRUE(filter);
+  const std::uint64_t buffers = convolutionBufferBytes(scan->dims, *filter.value());
+  const IVec3 brickDims = brickGrid(scan->dims - IVec3::Ones(), 4);
+  const std::uint64_t pages = touchedWeightBytes(*plan->needed, brickDims, 4, scan->dims, 27, 4);
+  constexpr std::uint64_t kMargin = 8u << 20;
   returnFreedMemory();
   const std::uint64_t start = residentMemoryBytes();
-  // The extension to b holds a beside it: room for a, and halfway between b's pages and those
-  // of a and b together, so that it must drop some of a's bricks.
-  std::vector<std::uint8_t> both = *planA->needed;
-  for (std::size_t i = 0; i < both.size(); ++i)
-    both[i] |= (*planB->needed)[i];
-  const std::uint64_t pagesBoth = pagesOf(both);
-  ASSERT_GT(pagesBoth, pagesB);
-  o.memoryBudgetBytes = start + buffers + pagesA + (pagesB + pagesBoth) / 2;
   resetPeak();
-  auto a = Pipeline::convertOnDemand(scan.value(), spec, planA.value(), {20.0f}, o);
+  auto a = Pipeline::convertOnDemand(scan.value(), spec, plan.value(), {20.0f}, o);
   ASSERT_TRUE(a) << a.error().message;
-  EXPECT_EQ(a->coverage->evicted, 0u);
-  // Tighter than the budget: what a alone should take, its bricks' pages and the buffers.
-  EXPECT_LE(peakResident(), start + buffers + pagesA + kSlack);
-  std::printf("a: peak %.1f MiB above the start, budget %.1f MiB; bricks %.1f MiB\n",
-              static_cast<double>(peakResident() - start) / 1048576.0,
-              static_cast<double>(o.memoryBudgetBytes - start) / 1048576.0,
-              static_cast<double>(a->coverage->residentBytes) / 1048576.0);
-  resetPeak();
-  auto b = Pipeline::convertOnDemand(scan.value(), spec, planB.value(), {45.0f}, o, {}, &a.value());
-  ASSERT_TRUE(b) << b.error().message;
-  EXPECT_GT(b->coverage->evicted, 0u);
-  EXPECT_TRUE(b->coverage->covers(45.0f));
-  EXPECT_LE(peakResident(), o.memoryBudgetBytes + kSlack);
-  std::printf("b beside a: peak %.1f MiB above the start, budget %.1f MiB; evicted %zu bricks\n",
-              static_cast<double>(peakResident() - start) / 1048576.0,
-              static_cast<double>(o.memoryBudgetBytes - start) / 1048576.0, b->coverage->evicted);
-  // No room beside what is held: refused, naming the budget.
-  Pipeline::Options none = o;
-  none.memoryBudgetBytes = residentMemoryBytes();
-  auto refused = Pipeline::convertOnDemand(scan.value(), spec, planA.value(), {20.0f}, none);
-  ASSERT_FALSE(refused);
-  EXPECT_NE(refused.error().message.find("memory budget"), std::string::npos)
-      << refused.error().message;
-  EXPECT_NE(refused.error().message.find("MiB"), std::string::npos);
+  const std::uint64_t figure = buffers + pages;
+  const std::uint64_t peak = peakResident() - std::min(peakResident(), start);
+  std::printf("peak %.1f MiB above the start; the budget's figure %.1f MiB (bricks %.1f, "
+              "buffers %.1f)\n",
+              mib(peak), mib(figure), mib(pages), mib(buffers));
+  EXPECT_LE(peak, figure + kMargin);
+  EXPECT_GE(peak, pages); // the bricks' weights were written
 }
 
 TEST(IsoSpec, ParsesValueColourAndOpacity) {
