@@ -74,6 +74,9 @@ const FilterChoice kBSpline{btv::FilterKind::BSpline, btv::PartitionKind::Freude
 const FilterChoice kCatmullRom{btv::FilterKind::CatmullRom, btv::PartitionKind::Freudenthal,
                                btv::Continuity::C0};
 constexpr int kTimeout = 120000; // ms; software GL on a shared machine
+/// ms for what is let go of at once (no conversion or frame to wait for): a failure is then
+/// reported well within the test function's time limit.
+constexpr int kReleaseTimeout = 20000;
 
 /// Fraction of pixels that differ from the corner pixel (the background), and distinct colours.
 std::pair<double, std::size_t> content(const QImage &image) {
@@ -610,10 +613,11 @@ void MainWindowTest::hiddenViewsReleaseTheGpu() {
     QTRY_VERIFY2_WITH_TIMEOUT(
         w.view(i)->gpuBytes() == 0,
         qPrintable(QStringLiteral("view %1 holds %2 bytes").arg(i).arg(w.view(i)->gpuBytes())),
-        kTimeout);
+        kReleaseTimeout);
   QVERIFY(w.view(0)->gpuBytes() > 0);
   // The render thread holds the first view's upload alone now.
-  QTRY_COMPARE_WITH_TIMEOUT(w.renderWorker()->gpuBytes(), w.view(0)->gpuBytes(), kTimeout);
+  QTRY_COMPARE_WITH_TIMEOUT(w.renderWorker()->gpuBytes(), w.view(0)->gpuBytes(),
+                            kReleaseTimeout);
   QVERIFY(w.renderWorker()->gpuBytes() < shown);
   // Shown again, a view uploads anew and renders.
   w.setLayoutMode(4);
@@ -2279,13 +2283,14 @@ void MainWindowTest::memoryStaysWithinBudget() {
     for (int j = 0; j < i; ++j) {
       QTRY_VERIFY2_WITH_TIMEOUT(samples[j].expired(),
                                 qPrintable(scans[j] + QStringLiteral("'s samples are still held")),
-                                kTimeout);
+                                kReleaseTimeout);
       QTRY_VERIFY2_WITH_TIMEOUT(volumes[j].expired(),
                                 qPrintable(scans[j] + QStringLiteral("'s volume is still held")),
-                                kTimeout);
+                                kReleaseTimeout);
     }
     // The GPU holds the shown volume's upload alone.
-    QTRY_COMPARE_WITH_TIMEOUT(w.renderWorker()->gpuBytes(), w.view(0)->gpuBytes(), kTimeout);
+    QTRY_COMPARE_WITH_TIMEOUT(w.renderWorker()->gpuBytes(), w.view(0)->gpuBytes(),
+                              kReleaseTimeout);
     QVERIFY(w.view(0)->gpuBytes() > 0);
     const std::uint64_t rss = residentBytes();
     if (i == 0)
