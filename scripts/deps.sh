@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages BTView builds with. Idempotent: a second run only checks.
 set -euo pipefail
-packages=(cmake ninja-build g++ pkg-config libeigen3-dev zlib1g-dev libcli11-dev
+packages=(cmake ninja-build ccache g++ pkg-config libeigen3-dev zlib1g-dev libcli11-dev
           libdcmtk-dev libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev libomp-14-dev
           libglm-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libpng-dev
           qt6-base-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libqt6opengl6-dev libgl-dev

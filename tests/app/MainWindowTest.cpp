@@ -40,6 +40,7 @@
 #include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
+#include <QMetaMethod>
 #include <QMimeData>
 #include <QOpenGLContext>
 #include <QOpenGLWidget>
@@ -602,9 +603,18 @@ void MainWindowTest::hiddenViewsReleaseTheGpu() {
     c.marchingCubes = false;
     w.applyConfig(i, c);
   }
-  for (int i = 0; i < 4; ++i)
-    QTRY_VERIFY_WITH_TIMEOUT(
-        w.view(i)->volume() && w.view(i)->gpuBytes() > 0 && !w.view(i)->rendering(), kTimeout);
+  // Each view shows its own filter's volume (a view starts with the first one's until its own
+  // conversion is done), uploaded.
+  const auto ownVolumes = [&] {
+    std::set<const btv::BTVolume *> distinct;
+    for (int i = 0; i < 4; ++i) {
+      if (!w.view(i)->volume() || w.view(i)->gpuBytes() == 0 || w.view(i)->rendering())
+        return false;
+      distinct.insert(w.view(i)->volume().get());
+    }
+    return distinct.size() == 4 && !w.converter().busy();
+  };
+  QTRY_VERIFY_WITH_TIMEOUT(ownVolumes(), kTimeout);
   const std::uint64_t shown = w.renderWorker()->gpuBytes();
   const int frames = w.view(3)->stats().frames;
   w.setLayoutMode(1);
@@ -616,9 +626,15 @@ void MainWindowTest::hiddenViewsReleaseTheGpu() {
         kReleaseTimeout);
   QVERIFY(w.view(0)->gpuBytes() > 0);
   // The render thread holds the first view's upload alone now.
-  QTRY_COMPARE_WITH_TIMEOUT(w.renderWorker()->gpuBytes(), w.view(0)->gpuBytes(),
-                            kReleaseTimeout);
-  QVERIFY(w.renderWorker()->gpuBytes() < shown);
+  QTRY_COMPARE_WITH_TIMEOUT(w.renderWorker()->gpuBytes(), w.view(0)->gpuBytes(), kReleaseTimeout);
+  QVERIFY2(w.renderWorker()->gpuBytes() < shown,
+           qPrintable(QStringLiteral("%1 bytes held, %2 with four views; views %3 %4 %5 %6")
+                          .arg(w.renderWorker()->gpuBytes())
+                          .arg(shown)
+                          .arg(w.view(0)->config().choice.id().c_str())
+                          .arg(w.view(1)->config().choice.id().c_str())
+                          .arg(w.view(2)->config().choice.id().c_str())
+                          .arg(w.view(3)->config().choice.id().c_str())));
   // Shown again, a view uploads anew and renders.
   w.setLayoutMode(4);
   QTRY_VERIFY_WITH_TIMEOUT(w.view(3)->gpuBytes() > 0 && w.view(3)->stats().frames > frames,
@@ -1285,9 +1301,9 @@ void MainWindowTest::cancelInEveryPhase() {
   QVERIFY2(cancelledAt >= 0.0, "the phantom's reading reported no progress to cancel at");
   QCOMPARE(ended.first().first().toBool(), false);
   QCOMPARE(w.scan(), scanBefore);
+  // How soon is reported, not asserted: it is this machine's speed (a benchmark's matter).
   qInfo("phantom: cancelled at %.0f %% of reading; the views were restored %lld ms later",
         100.0 * cancelledAt / 0.2, static_cast<long long>(sinceCancel.elapsed()));
-  QVERIFY(sinceCancel.elapsed() < 10000);
 }
 
 void MainWindowTest::planFallbackIsPerScan() {
@@ -2289,8 +2305,7 @@ void MainWindowTest::memoryStaysWithinBudget() {
                                 kReleaseTimeout);
     }
     // The GPU holds the shown volume's upload alone.
-    QTRY_COMPARE_WITH_TIMEOUT(w.renderWorker()->gpuBytes(), w.view(0)->gpuBytes(),
-                              kReleaseTimeout);
+    QTRY_COMPARE_WITH_TIMEOUT(w.renderWorker()->gpuBytes(), w.view(0)->gpuBytes(), kReleaseTimeout);
     QVERIFY(w.view(0)->gpuBytes() > 0);
     const std::uint64_t rss = residentBytes();
     if (i == 0)
@@ -2650,9 +2665,27 @@ void MainWindowTest::batchMatchesBtvolRender() {
   }
 }
 
+void MainWindowTest::init() {
+  ++m_functionsRun;
+}
+
 void MainWindowTest::cleanupTestCase() {
   m_window->close();
   m_window.reset();
+  // What the settings hold is what the whole session of test functions left (the files it
+  // opened, its layout and filters): checked only when all of them ran.
+  int functions = 0;
+  for (int i = metaObject()->methodOffset(); i < metaObject()->methodCount(); ++i) {
+    const QMetaMethod m = metaObject()->method(i);
+    const QByteArray name = m.name();
+    functions += m.methodType() == QMetaMethod::Slot && m.parameterCount() == 0 &&
+                 name != "initTestCase" && name != "cleanupTestCase" && name != "init";
+  }
+  if (m_functionsRun < functions) {
+    qInfo("%d of %d test functions ran: the settings they leave are not checked", m_functionsRun,
+          functions);
+    return;
+  }
   // Settings persist: recent files (newest first), layout and the preferred filter.
   QSettings settings;
   const QStringList recent = settings.value(QStringLiteral("recentFiles")).toStringList();

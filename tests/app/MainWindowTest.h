@@ -20,6 +20,7 @@ public:
 
 private slots:
   void initTestCase();
+  void init();
   void openAndConvert();
   void skinOverBonePreset();
   void zoomMagnifiesWithoutClipping();
@@ -67,6 +68,7 @@ private slots:
 
 private:
   std::unique_ptr<MainWindow> m_window;
+  int m_functionsRun = 0; ///< test functions run so far (init)
 };
 
 } // namespace btview
