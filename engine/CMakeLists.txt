@@ -73,6 +73,13 @@ foreach(t btv_core btv_io btv_filters btv_scene)
   set_target_properties(${t} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endforeach()
 
+# btv_cpu: what needs no GL: the camera and its view matrices, and the CPU ray caster of BT
+# volumes (render/CpuRayCaster), the backend where there is no GPU.
+add_library(btv_cpu STATIC render/Camera.cpp render/CpuRayCaster.cpp)
+target_link_libraries(btv_cpu PUBLIC btv_core glm::glm)
+target_compile_options(btv_cpu PRIVATE -Wall -Wextra -Wpedantic)
+set_target_properties(btv_cpu PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # btv_render: the OpenGL renderer (headless through EGL). Built when libepoxy and EGL are found.
 if(BTV_HAVE_GL)
   file(GLOB BTV_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl
@@ -88,11 +95,10 @@ if(BTV_HAVE_GL)
     VERBATIM)
   add_library(btv_render STATIC render/HeadlessContext.cpp render/Renderer.cpp render/RendererCull.cpp
     render/RendererStream.cpp
-    render/Camera.cpp
     render/MeshRenderer.cpp render/Residency.cpp render/FramePresenter.cpp
     render/GBuffer.cpp render/GlProgram.cpp
     ${BTV_SHADER_CPP})
-  target_link_libraries(btv_render PUBLIC btv_core glm::glm PkgConfig::EPOXY)
+  target_link_libraries(btv_render PUBLIC btv_cpu PkgConfig::EPOXY)
   target_compile_options(btv_render PRIVATE -Wall -Wextra -Wpedantic)
   set_target_properties(btv_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -20,8 +20,9 @@ add_executable(btv_unit_tests
   unit/BricksTest.cpp
   unit/PipelineTest.cpp
   unit/RegionTest.cpp
+  unit/CpuRayCastTest.cpp
 )
-target_link_libraries(btv_unit_tests PRIVATE btv_scene GTest::gtest_main
+target_link_libraries(btv_unit_tests PRIVATE btv_scene btv_cpu GTest::gtest_main
   DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls)
 target_compile_definitions(btv_unit_tests PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BTV_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -6,6 +6,7 @@
 #include "filters/FilterLibrary.h"
 #include "io/BtvFile.h"
 #include "io/LoadScan.h"
+#include "render/CpuRayCaster.h"
 #include "render/HeadlessContext.h"
 #include "render/Renderer.h"
 #include "scene/Compositor.h"
@@ -27,6 +28,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <omp.h>
 #include <sstream>
 #include <string>
 
@@ -51,6 +53,8 @@ struct RenderCli {
   int brickSize = 0; ///< 0: chosen for the GPU
   float pruneEpsilon = -1.0f;
   std::size_t rayDrawPart = 0; ///< 0: the renderer's choice
+  /// gl: the GPU's three passes; cpu: CpuRayCaster; auto: cpu on a software renderer.
+  std::string backend = "gl";
 };
 
 /// A colour of the command line (btv::parseColor: the workstation's grammar), 0..1.
@@ -193,6 +197,11 @@ void addRender(CLI::App &app, Action &action) {
          "Surviving tetrahedra per ray-cast draw call (0: one draw per surface on a GPU, " +
              std::to_string(btv::kSoftwareRayPart) + " on software OpenGL); the image is the same")
       ->capture_default_str();
+  cmd->add_option("--backend", o->backend,
+                  "gl: the GPU's three passes; cpu: the CPU ray caster (the same image, no GPU "
+                  "memory needed); auto: cpu where the GL context is a software renderer")
+      ->check(CLI::IsMember({"gl", "cpu", "auto"}))
+      ->capture_default_str();
   cmd->add_option("--depth", o->depth,
                   "Also write the first isosurface's first-hit distance (PFM, lattice units, "
                   "nan where the ray misses)");
@@ -230,10 +239,16 @@ void addRender(CLI::App &app, Action &action) {
       std::transform(suffix.begin(), suffix.end(), suffix.begin(),
                      [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
       const bool isBtv = suffix == ".btv";
-      // The context first: the on-demand conversion sizes its bricks for this GPU.
+      // The context first: the on-demand conversion sizes its bricks for this GPU, and `auto`
+      // asks it whether it is one.
       auto ctx = HeadlessContext::create();
-      if (!ctx)
+      const bool cpu =
+          o->backend == "cpu" ||
+          (o->backend == "auto" && (!ctx || isSoftwareRenderer(currentContextDescription())));
+      if (!ctx && !cpu)
         return fail("render: " + ctx.error().message);
+      // The CPU backend reads the volume in memory: no GPU capacity bounds its bricks.
+      const std::uint64_t gpuCapacity = cpu ? 0 : weightCapacityBytes();
       double convolveSeconds = 0.0;
       Result<BTVolume> vol = makeError("render: nothing read");
       std::optional<std::size_t> converted; // on demand: the bricks convolved
@@ -275,8 +290,8 @@ void addRender(CLI::App &app, Action &action) {
           // Bricks of 4³ keep the tables small; around a surface as large as a whole chest CT's
           // skin (its lungs' vessels included) their weights would not fit llvmpipe, and
           // bricks of 2³ hold about 40 % less: planOnDemand takes 2³ then.
-          auto plan = Pipeline::planOnDemand(scan.value(), spec, isovalues, po,
-                                             weightCapacityBytes(), o->brickSize);
+          auto plan =
+              Pipeline::planOnDemand(scan.value(), spec, isovalues, po, gpuCapacity, o->brickSize);
           if (!plan)
             return fail(plan.error().message);
           if (o->stats) {
@@ -300,7 +315,7 @@ void addRender(CLI::App &app, Action &action) {
           // The process holds at most what it holds now and three quarters of the free memory,
           // as in the workstation; on software GL the upload that follows lands in it too.
           po.memoryBudgetBytes = Pipeline::memoryBudget();
-          if (isSoftwareRenderer(currentContextDescription()))
+          if (!cpu && isSoftwareRenderer(currentContextDescription()))
             po.uploadBytes = plan->gpuBytes;
           if (po.memoryBudgetBytes > 0 && o->stats)
             std::printf("memory budget: %.0f MiB\n",
@@ -333,6 +348,48 @@ void addRender(CLI::App &app, Action &action) {
       state.camera.perspective = o->projection == "perspective";
       state.setHome(vol.value(), {views.at(o->view), o->azimuth, o->elevation});
       const Camera &cam = state.camera;
+      const std::string scanName = std::filesystem::path(input).filename().string();
+      // The PNG with the view's metadata, the depth file if asked for, and the PNG's path.
+      const auto writeImage = [&](const RenderedImage &img, const std::string &software) {
+        if (auto s = writePng(o->output, img, Compositor::metadata(scanName, state, software)); !s)
+          return fail(s.error().message);
+        if (!o->depth.empty())
+          if (auto s = writePfm(o->depth, img); !s)
+            return fail(s.error().message);
+        std::printf("%s\n", o->output.c_str());
+        return 0;
+      };
+      if (cpu) {
+        // The CPU backend: the same rays, roots, shading and compositing, in memory.
+        const auto f0 = std::chrono::steady_clock::now();
+        const CpuRayCaster caster(vol.value());
+        const double prepareMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0)
+                .count();
+        auto img = caster.render(cam, state.renderOptions(w, h, background));
+        const double frameMs =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0)
+                .count();
+        if (!img)
+          return fail(img.error().message);
+        if (const int rc = writeImage(img.value(), "BTView " BTV_VERSION " (CPU ray caster)"))
+          return rc;
+        std::fprintf(stderr, "btvol: CPU backend, %d threads; %dx%d; tetrahedra solved",
+                     omp_get_max_threads(), w, h);
+        for (std::size_t n : img->survivors)
+          std::fprintf(stderr, " %zu", n);
+        std::fprintf(stderr, "\n");
+        if (o->stats) {
+          std::printf("backend: cpu (%d threads)\n", omp_get_max_threads());
+          std::printf("bricks: %zu of %zu converted\n", converted.value_or(caster.ranges().count()),
+                      caster.ranges().count());
+          std::printf("convolution: %.3f s\n", convolveSeconds);
+          std::printf("peak CPU: %.1f MiB\n", peakResidentMiB());
+          std::printf("brick ranges: %.1f ms\n", prepareMs);
+          std::printf("frame: %.1f ms\n", frameMs);
+        }
+        return 0;
+      }
       auto r = Renderer::create();
       if (!r)
         return fail("render: " + r.error().message);
@@ -365,15 +422,8 @@ void addRender(CLI::App &app, Action &action) {
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count();
       if (!img)
         return fail(img.error().message);
-      const std::string scanName = std::filesystem::path(input).filename().string();
-      if (auto s = writePng(o->output, img.value(),
-                            Compositor::metadata(scanName, state, "BTView " BTV_VERSION));
-          !s)
-        return fail(s.error().message);
-      if (!o->depth.empty())
-        if (auto s = writePfm(o->depth, img.value()); !s)
-          return fail(s.error().message);
-      std::printf("%s\n", o->output.c_str());
+      if (const int rc = writeImage(img.value(), "BTView " BTV_VERSION))
+        return rc;
       std::fprintf(stderr, "btvol: %s; %dx%d; surviving tetrahedra",
                    ctx.value()->description().c_str(), w, h);
       for (std::size_t n : img->survivors)
@@ -385,6 +435,7 @@ void addRender(CLI::App &app, Action &action) {
         const UploadStats &st = r.value()->uploadStats();
         std::printf("bricks: %zu of %zu converted\n",
                     isBtv ? std::size_t{0} : converted.value_or(st.bricks), st.bricks);
+        std::printf("backend: gl\n");
         std::printf("bricks on the GPU: %zu\n", st.keptBricks);
         std::printf("convolution: %.3f s\n", convolveSeconds);
         std::printf("peak CPU: %.1f MiB\n", peakResidentMiB());

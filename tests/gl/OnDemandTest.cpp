@@ -2,6 +2,8 @@
 // those that hold a surface are uploaded; the image is the dense volume's, exactly.
 #include "GLTestSupport.h"
 
+#include "render/CpuRayCaster.h"
+
 #include "core/Convolve.h"
 #include "io/LoadScan.h"
 #include "io/Synthetic.h"
@@ -76,6 +78,18 @@ TEST_F(RendererTest, OnDemandRendersAsTheDenseVolume) {
           }
         }
         EXPECT_GT(hits, 0u);
+        // The CPU backend draws the on-demand volume from its converted bricks alone: the
+        // GPU's image of it, pixel for pixel within 2/255 and 1e-3 voxel.
+        auto c = CpuRayCaster(od.value()).render(cam, o);
+        ASSERT_TRUE(c) << c.error().message;
+        for (std::size_t i = 0; i < b->distance.size(); ++i) {
+          const float db = b->distance[i], dc = c->distance[i];
+          ASSERT_EQ(std::isnan(db), std::isnan(dc)) << "pixel " << i;
+          if (!std::isnan(db))
+            ASSERT_LE(std::abs(db - dc), 1e-3f) << "pixel " << i;
+          for (int ch = 0; ch < 4; ++ch)
+            ASSERT_LE(std::abs(b->rgba[i * 4 + ch] - c->rgba[i * 4 + ch]), 2) << "pixel " << i;
+        }
         // Other isovalues are not in the upload: refused, not drawn from missing bricks.
         const float other = lo + 0.45f * (hi - lo);
         EXPECT_FALSE(rs.value()->canDraw(other));

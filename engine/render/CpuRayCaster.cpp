@@ -1,0 +1,378 @@
+#include "render/CpuRayCaster.h"
+
+#include "core/BezierTet.h"
+#include "core/Progress.h"
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+
+namespace btv {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+int signChanges(const std::array<double, 4> &c) {
+  int n = 0;
+  double last = 0.0;
+  for (double x : c) {
+    if (x == 0.0)
+      continue;
+    if (last != 0.0 && (x < 0.0) != (last < 0.0))
+      ++n;
+    last = x;
+  }
+  return n;
+}
+
+double bernstein(const std::array<double, 4> &c, double u) {
+  const double v = 1.0 - u;
+  return v * v * v * c[0] + 3.0 * v * v * u * c[1] + 3.0 * v * u * u * c[2] + u * u * u * c[3];
+}
+
+// One root on (0, 1) of a cubic whose end values differ in sign.
+double bisect(const std::array<double, 4> &k) {
+  double l = 0.0, r = 1.0, fl = k[0];
+  for (int i = 0; i < 52; ++i) {
+    const double m = 0.5 * (l + r), fm = bernstein(k, m);
+    if ((fm < 0.0) == (fl < 0.0)) {
+      l = m;
+      fl = fm;
+    } else {
+      r = m;
+    }
+  }
+  return 0.5 * (l + r);
+}
+
+// The segment of `ray` inside the box [lo, hi]: [t0, t1], empty when t0 > t1.
+std::pair<double, double> clipToBox(const glm::dvec3 &o, const glm::dvec3 &d, const glm::dvec3 &lo,
+                                    const glm::dvec3 &hi, double t0, double t1) {
+  for (int a = 0; a < 3; ++a) {
+    if (d[a] == 0.0) {
+      if (o[a] < lo[a] || o[a] > hi[a])
+        return {1.0, 0.0};
+      continue;
+    }
+    double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+    if (ta > tb)
+      std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return {t0, t1};
+}
+
+/// Visits, front to back, the cells of edge `cell` of the grid [lo, hi) (cell units from `lo`;
+/// `cells` per axis) that the ray crosses within [t0, t1], with the parameter where it enters
+/// each. `visit(cell, tEnter, tExit)` returns false to stop.
+template <class F>
+void traverse(const glm::dvec3 &o, const glm::dvec3 &d, const glm::dvec3 &lo, double cell,
+              const IVec3 &cells, double t0, double t1, const F &visit) {
+  if (t0 > t1)
+    return;
+  const glm::dvec3 start = o + (t0 + 0.5 * (std::min(t1 - t0, 1e-9))) * d;
+  IVec3 c;
+  glm::dvec3 tMax, tDelta;
+  IVec3 step;
+  for (int a = 0; a < 3; ++a) {
+    c[a] = std::clamp(static_cast<int>(std::floor((start[a] - lo[a]) / cell)), 0, cells[a] - 1);
+    if (d[a] > 0.0) {
+      step[a] = 1;
+      tMax[a] = (lo[a] + (c[a] + 1) * cell - o[a]) / d[a];
+      tDelta[a] = cell / d[a];
+    } else if (d[a] < 0.0) {
+      step[a] = -1;
+      tMax[a] = (lo[a] + c[a] * cell - o[a]) / d[a];
+      tDelta[a] = -cell / d[a];
+    } else {
+      step[a] = 0;
+      tMax[a] = kInf;
+      tDelta[a] = kInf;
+    }
+  }
+  double t = t0;
+  while (t <= t1) {
+    const int a = tMax[0] < tMax[1] ? (tMax[0] < tMax[2] ? 0 : 2) : (tMax[1] < tMax[2] ? 1 : 2);
+    const double exit = std::min(tMax[a], t1);
+    if (!visit(c, t, exit))
+      return;
+    t = tMax[a];
+    c[a] += step[a];
+    if (c[a] < 0 || c[a] >= cells[a])
+      return;
+    tMax[a] += tDelta[a];
+  }
+}
+
+} // namespace
+
+double firstBernsteinRoot(const std::array<double, 4> &c) {
+  if (c[0] == 0.0)
+    return 0.0;
+  struct Piece {
+    double a, b;
+    std::array<double, 4> k;
+  };
+  std::array<Piece, 64> stack;
+  int sp = 0;
+  stack[sp++] = {0.0, 1.0, c};
+  for (int iter = 0; iter < 1024 && sp > 0; ++iter) {
+    const Piece p = stack[--sp];
+    const int n = signChanges(p.k);
+    if (n == 0)
+      continue;
+    const bool endsDiffer = (p.k[0] < 0.0) != (p.k[3] < 0.0) && p.k[3] != 0.0;
+    if (n == 1)
+      return p.a + (p.b - p.a) * (p.k[3] == 0.0 ? 1.0 : bisect(p.k));
+    if (p.b - p.a < 1e-9 || sp >= 62) {
+      if (endsDiffer)
+        return p.a + (p.b - p.a) * bisect(p.k);
+      continue;
+    }
+    // Split at the midpoint (de Casteljau) and look at the left half first.
+    const std::array<double, 3> d1{0.5 * (p.k[0] + p.k[1]), 0.5 * (p.k[1] + p.k[2]),
+                                   0.5 * (p.k[2] + p.k[3])};
+    const std::array<double, 2> d2{0.5 * (d1[0] + d1[1]), 0.5 * (d1[1] + d1[2])};
+    const double d3 = 0.5 * (d2[0] + d2[1]);
+    const double m = 0.5 * (p.a + p.b);
+    stack[sp++] = {m, p.b, {d3, d2[1], d1[2], p.k[3]}};
+    stack[sp++] = {p.a, m, {p.k[0], d1[0], d2[0], d3}};
+  }
+  return -1.0;
+}
+
+Eigen::Vector3f shadeSurface(Eigen::Vector3f n, const Eigen::Vector3f &base, bool phong) {
+  if (n.z() < 0.0f)
+    n = -n; // two-sided: the surface is seen from the camera's side
+  const Eigen::Vector3f light = Eigen::Vector3f(-0.4f, 0.5f, 0.77f).normalized();
+  const float ndl = n.dot(light);
+  if (phong) {
+    const Eigen::Vector3f h = (light + Eigen::Vector3f(0.0f, 0.0f, 1.0f)).normalized();
+    return base * (0.15f + 0.85f * std::max(ndl, 0.0f)) +
+           Eigen::Vector3f::Constant(0.3f * std::pow(std::max(n.dot(h), 0.0f), 40.0f));
+  }
+  const Eigen::Vector3f cool = Eigen::Vector3f(0.0f, 0.0f, 0.55f) + 0.25f * base;
+  const Eigen::Vector3f warm = Eigen::Vector3f(0.3f, 0.3f, 0.0f) + 0.5f * base;
+  const float s = 0.5f * (1.0f + ndl);
+  return cool + s * (warm - cool);
+}
+
+CpuRayCaster::CpuRayCaster(const BTVolume &volume, int brickSize)
+    : m_volume(volume), m_ranges(brickRanges(volume, brickSize,
+                                             volume.coverage && volume.coverage->present &&
+                                                     volume.coverage->brickSize == brickSize
+                                                 ? volume.coverage->present.get()
+                                                 : nullptr)) {}
+
+void CpuRayCaster::walk(const PixelRay &ray, const std::vector<float> &isovalues,
+                        std::vector<std::optional<SurfaceHit>> &hits, std::size_t *solved) const {
+  const BTVolume &v = m_volume;
+  const Partition &part = v.partition();
+  const IVec3 &dims = v.dims();
+  const glm::dvec3 o = ray.origin, d = ray.direction;
+  hits.assign(isovalues.size(), std::nullopt);
+  const auto [t0, t1] =
+      clipToBox(o, d, glm::dvec3(0.0), glm::dvec3(dims[0], dims[1], dims[2]), 0.0, ray.length);
+  if (t0 > t1 || isovalues.empty())
+    return;
+  const std::vector<std::uint8_t> *present =
+      v.coverage && v.coverage->present ? v.coverage->present.get() : nullptr;
+  const int B = m_ranges.brickSize;
+  std::size_t pending = isovalues.size();
+  const Eigen::Vector3d dir(d.x, d.y, d.z);
+  std::vector<double> best(isovalues.size());
+  std::vector<SurfaceHit> found(isovalues.size());
+  traverse(
+      o, d, glm::dvec3(0.0), B, m_ranges.brickDims, t0, t1,
+      [&](const IVec3 &brick, double b0, double b1) {
+        const std::size_t bi = m_ranges.index(brick);
+        if (present != nullptr && v.coverage->brickSize == B && (*present)[bi] == 0)
+          return true; // not converted: no surface the volume holds
+        bool active = false;
+        for (std::size_t k = 0; k < isovalues.size(); ++k)
+          active = active ||
+                   (!hits[k] && m_ranges.lo[bi] <= isovalues[k] && isovalues[k] <= m_ranges.hi[bi]);
+        if (!active)
+          return true;
+        const IVec3 first = brick * B;
+        const IVec3 count = (dims - first).cwiseMin(IVec3::Constant(B));
+        traverse(o, d, glm::dvec3(first[0], first[1], first[2]), 1.0, count, b0, b1,
+                 [&](const IVec3 &local, double tv, double) {
+                   const IVec3 voxel = first + local;
+                   const glm::dvec3 pv = o + tv * d;
+                   const Eigen::Vector3d q(pv.x - voxel[0], pv.y - voxel[1], pv.z - voxel[2]);
+                   // The first root per surface within this voxel: the smallest over its
+                   // tetrahedra, which the ray crosses one after another.
+                   std::fill(best.begin(), best.end(), kInf);
+                   for (int h = 0; h < part.tetCount(); ++h) {
+                     const Eigen::Vector4d l0 = part.barycentric(h, q);
+                     const Eigen::Vector4d dl = part.baryGradient(h) * dir;
+                     double tIn = -kInf, tOut = kInf;
+                     bool outside = false;
+                     for (int i = 0; i < 4 && !outside; ++i) {
+                       if (std::abs(dl[i]) <= 1e-12)
+                         outside = l0[i] < -1e-9; // parallel to this face
+                       else if (dl[i] > 0.0)
+                         tIn = std::max(tIn, -l0[i] / dl[i]);
+                       else
+                         tOut = std::min(tOut, -l0[i] / dl[i]);
+                     }
+                     if (outside || tIn > tOut + 1e-9)
+                       continue;
+                     tOut = std::max(tOut, tIn);
+                     // Overlap the neighbours' segments a little, as the GPU pass does: C0
+                     // continuity makes the cubics agree just past the shared faces.
+                     tIn -= 1e-9;
+                     tOut += 1e-9;
+                     if (tv + tOut < 0.0 || tv + tIn > ray.length)
+                       continue;
+                     const BezierTet::Weights w = v.gather(voxel, h);
+                     const BezierTet::Bounds range = BezierTet::bounds(w);
+                     const Eigen::Vector4d bIn = l0 + tIn * dl, bOut = l0 + tOut * dl;
+                     std::optional<std::array<double, 4>> c;
+                     for (std::size_t k = 0; k < isovalues.size(); ++k) {
+                       const double iso = isovalues[k];
+                       if (hits[k] || range.min > iso || range.max < iso)
+                         continue;
+                       if (!c)
+                         c = BezierTet::restrictToSegment(w, bIn, bOut);
+                       if (solved != nullptr)
+                         ++solved[k];
+                       const std::array<double, 4> ck{(*c)[0] - iso, (*c)[1] - iso, (*c)[2] - iso,
+                                                      (*c)[3] - iso};
+                       const double s = firstBernsteinRoot(ck);
+                       if (s < 0.0)
+                         continue;
+                       const double t = tv + tIn + s * (tOut - tIn);
+                       if (t < best[k] && t >= 0.0 && t <= ray.length) {
+                         best[k] = t;
+                         const Eigen::Vector4d b = bIn + s * (bOut - bIn);
+                         found[k] = {t, BezierTet::gradient(w, b, part.baryGradient(h)), voxel, h};
+                       }
+                     }
+                   }
+                   for (std::size_t k = 0; k < isovalues.size(); ++k)
+                     if (!hits[k] && best[k] < kInf) {
+                       hits[k] = found[k];
+                       --pending;
+                     }
+                   return pending > 0;
+                 });
+        return pending > 0;
+      });
+}
+
+std::optional<SurfaceHit> CpuRayCaster::firstHit(const PixelRay &ray, float iso) const {
+  std::vector<std::optional<SurfaceHit>> hits;
+  walk(ray, {iso}, hits, nullptr);
+  return hits.front();
+}
+
+std::vector<std::optional<SurfaceHit>>
+CpuRayCaster::firstHits(const PixelRay &ray, const std::vector<float> &isovalues) const {
+  std::vector<std::optional<SurfaceHit>> hits;
+  walk(ray, isovalues, hits, nullptr);
+  return hits;
+}
+
+Result<RenderedImage> CpuRayCaster::render(const Camera &camera, const RenderOptions &o,
+                                           const CancelToken *cancel) const {
+  if (o.toTexture)
+    return makeError("render: the CPU backend draws into memory, not into a texture");
+  if (o.surfaces.empty() || o.surfaces.size() > static_cast<std::size_t>(kMaxSurfaces))
+    return makeError("render: 1 to " + std::to_string(kMaxSurfaces) + " isosurfaces, not " +
+                     std::to_string(o.surfaces.size()));
+  if (o.width < 1 || o.height < 1)
+    return makeError("render: an image of " + std::to_string(o.width) + "x" +
+                     std::to_string(o.height) + " pixels");
+  if (m_volume.weightCount() == 0)
+    return makeError("render: the BT volume is empty");
+  const PixelRect tile = o.tile.empty() ? PixelRect{0, 0, o.width, o.height} : o.tile;
+  const ViewMatrices vm = viewMatrices(camera, m_volume, o.width, o.height);
+  const glm::dmat3 toEye = normalToEye(vm);
+  std::vector<float> isovalues;
+  for (const IsoSurface &s : o.surfaces)
+    isovalues.push_back(s.value);
+  const std::size_t n = isovalues.size();
+
+  RenderedImage img;
+  img.width = tile.width;
+  img.height = tile.height;
+  img.rgba.assign(static_cast<std::size_t>(tile.width) * tile.height * 4, 0);
+  img.distance.assign(static_cast<std::size_t>(tile.width) * tile.height,
+                      std::numeric_limits<float>::quiet_NaN());
+  std::vector<std::size_t> solved(n, 0);
+  std::atomic<bool> stopped{false};
+#pragma omp parallel
+  {
+    std::vector<std::size_t> mine(n, 0);
+    std::vector<std::optional<SurfaceHit>> hits;
+#pragma omp for schedule(dynamic, 1)
+    for (int y = 0; y < tile.height; ++y) {
+      if (stopped.load(std::memory_order_relaxed))
+        continue;
+      if (cancel != nullptr && cancel->cancelled()) {
+        stopped.store(true, std::memory_order_relaxed);
+        continue;
+      }
+      for (int x = 0; x < tile.width; ++x) {
+        const PixelRay ray = pixelRay(vm, tile.x + x, tile.y + y, o.width, o.height);
+        walk(ray, isovalues, hits, mine.data());
+        const std::size_t at = static_cast<std::size_t>(y) * tile.width + x;
+        if (hits[0])
+          img.distance[at] = static_cast<float>(hits[0]->distance);
+        // Front to back, in depth order, as the deferred pass composites.
+        std::array<int, kMaxSurfaces> order{};
+        int count = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+          if (!hits[k])
+            continue;
+          int i = count++;
+          while (i > 0 &&
+                 hits[static_cast<std::size_t>(order[i - 1])]->distance > hits[k]->distance) {
+            order[i] = order[i - 1];
+            --i;
+          }
+          order[i] = static_cast<int>(k);
+        }
+        Eigen::Vector3f color = Eigen::Vector3f::Zero();
+        float alpha = 0.0f;
+        for (int i = 0; i < count; ++i) {
+          const auto k = static_cast<std::size_t>(order[i]);
+          const glm::dvec3 g(hits[k]->gradient.x(), hits[k]->gradient.y(), hits[k]->gradient.z());
+          const glm::dvec3 ne = glm::normalize(toEye * g);
+          const IsoSurface &s = o.surfaces[k];
+          const float a = std::clamp(s.opacity, 0.0f, 1.0f) * (1.0f - alpha);
+          color +=
+              a * shadeSurface(Eigen::Vector3f(static_cast<float>(ne.x), static_cast<float>(ne.y),
+                                               static_cast<float>(ne.z)),
+                               s.color, o.phong);
+          alpha += a;
+        }
+        const float bgA = o.background.w() * (1.0f - alpha);
+        color += bgA * o.background.head<3>();
+        alpha += bgA;
+        if (alpha > 0.0f)
+          color /= alpha;
+        std::uint8_t *px = img.rgba.data() + at * 4;
+        for (int c = 0; c < 3; ++c)
+          px[c] = static_cast<std::uint8_t>(std::lround(std::clamp(color[c], 0.0f, 1.0f) * 255.0f));
+        px[3] = static_cast<std::uint8_t>(std::lround(std::clamp(alpha, 0.0f, 1.0f) * 255.0f));
+      }
+    }
+#pragma omp critical
+    for (std::size_t k = 0; k < n; ++k)
+      solved[k] += mine[k];
+  }
+  if (stopped.load())
+    return makeError("render: cancelled");
+  img.survivors = solved;
+  return img;
+}
+
+} // namespace btv

@@ -1,0 +1,89 @@
+#pragma once
+/// @file CpuRayCaster.h
+/// @brief Exact isosurfaces of a BT volume without a GPU: each pixel's ray walks the volume in
+/// image order, skips bricks whose weight range holds no isovalue, crosses the partition's
+/// tetrahedra voxel by voxel (entry and exit by the faces' planes) and intersects the cubic
+/// exactly, with the root method of the GPU's ray pass (Bernstein subdivision and bisection), in
+/// double precision. Shading and compositing are those of the GPU's deferred pass (Gooch or
+/// Phong, up to kMaxSurfaces surfaces in depth order), so the two backends draw the same image.
+/// GL-free: it needs no context and uploads nothing; it reads the volume in memory, dense or on
+/// demand, fp32 or fp16.
+///
+/// Usage:
+/// @code
+///   CpuRayCaster caster(volume);                   // the bricks' ranges, once
+///   RenderOptions o;  o.surfaces = {IsoSurface{500.0f}};
+///   Result<RenderedImage> image = caster.render(camera, o);
+///   std::optional<SurfaceHit> hit = caster.firstHit(pixelRay(vm, x, y, w, h), 500.0f);
+/// @endcode
+
+#include "core/BTVolume.h"
+#include "core/Bricks.h"
+#include "core/Progress.h"
+#include "core/Result.h"
+#include "render/Camera.h"
+#include "render/Renderer.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <optional>
+#include <vector>
+
+namespace btv {
+
+/// @brief Where a ray first meets an isosurface.
+struct SurfaceHit {
+  double distance = 0.0;    ///< along the ray from its origin, in voxel units
+  Eigen::Vector3d gradient; ///< the cubic's exact gradient there, per voxel unit
+  IVec3 voxel = IVec3::Zero();
+  int tet = 0; ///< the partition's tetrahedron within that voxel
+};
+
+/// The smallest root in [0, 1] of the cubic with Bernstein coefficients `c`, or a negative value
+/// where there is none: the GPU ray pass's method (Descartes' rule of signs on subdivided
+/// Bernstein coefficients, then bisection on an interval with exactly one root), so that double
+/// and grazing roots are found or missed alike. A tangency narrower than 1e-9 counts as a root
+/// only where its end values differ in sign.
+double firstBernsteinRoot(const std::array<double, 4> &c);
+
+/// @brief Ray-casts a BT volume on the CPU, on every core (OpenMP over rows).
+class CpuRayCaster {
+public:
+  /// Keeps a reference to `volume`, which must outlive the caster. `brickSize`: the bricks whose
+  /// ranges skip empty space (a power of two, 1 to 64). An on-demand volume reads only its
+  /// converted bricks; the others hold no surface.
+  explicit CpuRayCaster(const BTVolume &volume, int brickSize = 4);
+
+  /// The exact first hit of `ray` (voxel coordinates, PixelRay) with the isosurface at `iso`
+  /// within [0, ray.length], or nullopt.
+  [[nodiscard]] std::optional<SurfaceHit> firstHit(const PixelRay &ray, float iso) const;
+  /// The first hit of `ray` with each of `isovalues`, in one walk (a miss: nullopt).
+  [[nodiscard]] std::vector<std::optional<SurfaceHit>>
+  firstHits(const PixelRay &ray, const std::vector<float> &isovalues) const;
+
+  /// Renders the image that Renderer::render draws for the same camera and options: the same
+  /// rays (pixelRay), first-hit distances (RenderedImage::distance, the first surface's), normals,
+  /// shading and compositing, RenderOptions::tile included. Textures, refinement and underlays
+  /// are the GL renderer's and are refused or ignored: `toTexture` is refused. `survivors`: per
+  /// surface, the tetrahedra whose cubic was solved. Stops between rows when `cancel` is set and
+  /// returns an error.
+  [[nodiscard]] Result<RenderedImage> render(const Camera &camera, const RenderOptions &options,
+                                             const CancelToken *cancel = nullptr) const;
+
+  [[nodiscard]] const BrickRanges &ranges() const { return m_ranges; }
+
+private:
+  struct Walk;
+  void walk(const PixelRay &ray, const std::vector<float> &isovalues,
+            std::vector<std::optional<SurfaceHit>> &hits, std::size_t *solved) const;
+
+  const BTVolume &m_volume;
+  BrickRanges m_ranges;
+};
+
+/// The colour the GPU's deferred pass gives a surface of `base` colour with eye-space unit normal
+/// `normal` (two-sided; Gooch cool-to-warm, or Phong with `phong`).
+Eigen::Vector3f shadeSurface(Eigen::Vector3f normal, const Eigen::Vector3f &base, bool phong);
+
+} // namespace btv

@@ -1,0 +1,172 @@
+// The CPU ray caster (render/CpuRayCaster) without a GL context: its root finder, and exact hits
+// on a BT volume that holds a sphere exactly (a quadratic is a cubic on every tetrahedron).
+#include "render/CpuRayCaster.h"
+
+#include "core/BezierTet.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace btv {
+namespace {
+
+// f(x) = |x - c|² - r² on a dims³ lattice, exactly: every tetrahedron's 20 weights are the
+// blossom of f (degree-raised to a cubic) at its vertices, F(u1, u2, u3) = (Q(u1, u2) +
+// Q(u1, u3) + Q(u2, u3)) / 3 with Q(a, b) = (a - c)·(b - c) - r². Weights shared between
+// tetrahedra get the same value from each, since f is one polynomial.
+BTVolume exactSphere(PartitionKind p, int dims, const Eigen::Vector3d &c, double r,
+                     Precision precision = Precision::Float32) {
+  BTVolume v(p, IVec3::Constant(dims), IVec3::Zero(), Continuity::C0, precision);
+  const Partition &part = v.partition();
+  const auto q = [&](const Eigen::Vector3d &a, const Eigen::Vector3d &b) {
+    return (a - c).dot(b - c) - r * r;
+  };
+  for (int z = 0; z < dims; ++z)
+    for (int y = 0; y < dims; ++y)
+      for (int x = 0; x < dims; ++x)
+        for (int h = 0; h < part.tetCount(); ++h) {
+          std::array<Eigen::Vector3d, 4> corner;
+          for (int i = 0; i < 4; ++i)
+            corner[i] = part.tet(h)[i].cast<double>() / 6.0 + Eigen::Vector3d(x, y, z);
+          for (int a = 0; a < kCubicCount; ++a) {
+            std::vector<Eigen::Vector3d> u;
+            for (int i = 0; i < 4; ++i)
+              for (int k = 0; k < cubicMultiIndices()[a][i]; ++k)
+                u.push_back(corner[i]);
+            const double f = (q(u[0], u[1]) + q(u[0], u[2]) + q(u[1], u[2])) / 3.0;
+            const PointRef &ref = part.pointRef(h, a);
+            v.setWeight(v.slot(IVec3(x, y, z) + ref.voxelOffset, ref.type), static_cast<float>(f));
+          }
+        }
+  return v;
+}
+
+TEST(CpuRayCast, BernsteinRootsAreTheFirstOnes) {
+  // (t - 0.25)(t - 0.5)(t - 0.75) in Bernstein form: its first root is 0.25.
+  const auto bernsteinOf = [](double a, double b, double c) {
+    // The power basis p(t) = (t - a)(t - b)(t - c) = t³ + e2 t² + e1 t + e0.
+    const double e2 = -(a + b + c), e1 = a * b + a * c + b * c, e0 = -a * b * c;
+    return std::array<double, 4>{e0, e0 + e1 / 3.0, e0 + 2.0 * e1 / 3.0 + e2 / 3.0,
+                                 e0 + e1 + e2 + 1.0};
+  };
+  EXPECT_NEAR(firstBernsteinRoot(bernsteinOf(0.25, 0.5, 0.75)), 0.25, 1e-12);
+  EXPECT_NEAR(firstBernsteinRoot(bernsteinOf(0.9, 1.5, 2.0)), 0.9, 1e-12);
+  // Two roots 1e-4 apart, then a third: the first of the pair.
+  EXPECT_NEAR(firstBernsteinRoot(bernsteinOf(0.3, 0.3001, 0.8)), 0.3, 1e-12);
+  // No root in [0, 1].
+  EXPECT_LT(firstBernsteinRoot(bernsteinOf(1.2, 1.5, -0.5)), 0.0);
+  EXPECT_LT(firstBernsteinRoot({1.0, 0.5, 0.5, 1.0}), 0.0);
+  // A double root (tangency) at 0.5: found, or missed, never elsewhere.
+  const double touch = firstBernsteinRoot(bernsteinOf(0.5, 0.5, 3.0));
+  EXPECT_TRUE(touch < 0.0 || std::abs(touch - 0.5) < 1e-6) << touch;
+}
+
+TEST(CpuRayCast, ExactSphereIsHitAtItsRadius) {
+  const Eigen::Vector3d c(6.3, 5.8, 6.1);
+  const double r = 4.2;
+  for (PartitionKind p : kAllPartitions) {
+    SCOPED_TRACE(std::string(toString(p)));
+    const BTVolume v = exactSphere(p, 12, c, r);
+    // The volume holds f exactly (up to fp32 weights).
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 12.0);
+    for (int i = 0; i < 50; ++i) {
+      const Eigen::Vector3d x(u(rng), u(rng), u(rng));
+      EXPECT_NEAR(v.value(x), (x - c).squaredNorm() - r * r, 1e-4);
+    }
+    const CpuRayCaster caster(v);
+    std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI), lift(-1.0, 1.0),
+        offset(-1.2 * r, 1.2 * r);
+    int hits = 0, misses = 0;
+    for (int i = 0; i < 400; ++i) {
+      // A ray from outside the lattice towards a point near the centre.
+      const double phi = angle(rng), zc = lift(rng);
+      const Eigen::Vector3d dir(std::sqrt(1 - zc * zc) * std::cos(phi),
+                                std::sqrt(1 - zc * zc) * std::sin(phi), zc);
+      Eigen::Vector3d side = dir.unitOrthogonal();
+      const Eigen::Vector3d aim = c + offset(rng) * side;
+      const Eigen::Vector3d from = aim - 20.0 * dir;
+      PixelRay ray;
+      ray.origin = {from.x(), from.y(), from.z()};
+      ray.direction = {dir.x(), dir.y(), dir.z()};
+      ray.length = 40.0;
+      const double miss = ((aim - c) - (aim - c).dot(dir) * dir).norm(); // closest approach
+      const auto hit = caster.firstHit(ray, 0.0f);
+      if (miss < r - 1e-3) {
+        ASSERT_TRUE(hit) << "a ray " << miss << " from the centre";
+        ++hits;
+        const Eigen::Vector3d at = ray.at(hit->distance);
+        EXPECT_NEAR((at - c).norm(), r, 1e-4);
+        // The first of the two crossings: the near side.
+        const double expected = (c - from).dot(dir) - std::sqrt(r * r - miss * miss);
+        EXPECT_NEAR(hit->distance, expected, 1e-4);
+        // The gradient is f's, 2 (x - c).
+        EXPECT_NEAR((hit->gradient - 2.0 * (at - c)).norm(), 0.0, 1e-2);
+      } else if (miss > r + 1e-3) {
+        EXPECT_FALSE(hit) << "a ray " << miss << " from the centre hit at "
+                          << (ray.at(hit->distance) - c).norm();
+        ++misses;
+      }
+    }
+    EXPECT_GT(hits, 100);
+    EXPECT_GT(misses, 20);
+  }
+}
+
+TEST(CpuRayCast, GrazingRaysFindTheDoubleRootOrMiss) {
+  const Eigen::Vector3d c(6.3, 5.8, 6.1);
+  const double r = 4.2;
+  const BTVolume v = exactSphere(PartitionKind::FaceCentered, 12, c, r);
+  const CpuRayCaster caster(v);
+  int found = 0;
+  for (int i = 0; i < 64; ++i) {
+    // Tangent to the sphere: the closest approach is the radius.
+    const double phi = 2.0 * M_PI * i / 64.0;
+    const Eigen::Vector3d dir(std::cos(phi), std::sin(phi), 0.3);
+    const Eigen::Vector3d d = dir.normalized();
+    const Eigen::Vector3d side = d.cross(Eigen::Vector3d(0.2, -0.4, 1.0)).normalized();
+    const Eigen::Vector3d touch = c + r * side;
+    const Eigen::Vector3d from = touch - 20.0 * d;
+    PixelRay ray;
+    ray.origin = {from.x(), from.y(), from.z()};
+    ray.direction = {d.x(), d.y(), d.z()};
+    ray.length = 40.0;
+    if (const auto hit = caster.firstHit(ray, 0.0f)) {
+      ++found;
+      // Only the point of contact: no spurious hit elsewhere along the ray.
+      EXPECT_NEAR(hit->distance, 20.0, 2e-2) << i;
+      EXPECT_NEAR((ray.at(hit->distance) - c).norm(), r, 1e-4) << i;
+    }
+  }
+  std::printf("%d of 64 grazing rays found the double root, the others missed\n", found);
+}
+
+TEST(CpuRayCast, SeveralSurfacesInOneWalk) {
+  const Eigen::Vector3d c(6.0, 6.0, 6.0);
+  const BTVolume v = exactSphere(PartitionKind::Freudenthal, 12, c, 0.0);
+  const CpuRayCaster caster(v);
+  // f = |x - c|²: the isovalue s² is the sphere of radius s.
+  PixelRay ray;
+  ray.origin = {-1.0, 6.0, 6.0};
+  ray.direction = {1.0, 0.0, 0.0};
+  ray.length = 20.0;
+  const auto hits = caster.firstHits(ray, {16.0f, 4.0f, 100.0f});
+  ASSERT_EQ(hits.size(), 3u);
+  ASSERT_TRUE(hits[0] && hits[1]);
+  EXPECT_NEAR(hits[0]->distance, 7.0 - 4.0, 1e-4);
+  EXPECT_NEAR(hits[1]->distance, 7.0 - 2.0, 1e-4);
+  EXPECT_FALSE(hits[2]); // radius 10 lies outside the lattice
+  // An on-demand volume holds only its converted bricks: none, no hit.
+  BTVolume none = v;
+  BTVolume::Coverage cov;
+  cov.present = std::make_shared<std::vector<std::uint8_t>>(27, 0);
+  none.coverage = cov;
+  const CpuRayCaster empty(none);
+  EXPECT_FALSE(empty.firstHit(ray, 16.0f));
+}
+
+} // namespace
+} // namespace btv
