@@ -366,9 +366,11 @@ void addRender(CLI::App &app, Action &action) {
         const double prepareMs =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0)
                 .count();
+        // The frame alone: the ranges are the volume's, made once (the workstation keeps them).
+        const auto r0 = std::chrono::steady_clock::now();
         auto img = caster.render(cam, state.renderOptions(w, h, background));
         const double frameMs =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0)
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r0)
                 .count();
         if (!img)
           return fail(img.error().message);

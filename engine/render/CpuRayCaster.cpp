@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cassert>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -15,6 +17,8 @@ namespace btv {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+/// The most tetrahedra a voxel holds (face-centred).
+constexpr int kMaxVoxelTetrahedra = 24;
 
 int signChanges(const std::array<double, 4> &c) {
   int n = 0;
@@ -167,7 +171,9 @@ CpuRayCaster::CpuRayCaster(const BTVolume &volume, int brickSize)
                                              volume.coverage && volume.coverage->present &&
                                                      volume.coverage->brickSize == brickSize
                                                  ? volume.coverage->present.get()
-                                                 : nullptr)) {}
+                                                 : nullptr)) {
+  assert(volume.partition().tetCount() <= kMaxVoxelTetrahedra);
+}
 
 void CpuRayCaster::walk(const PixelRay &ray, const std::vector<float> &isovalues,
                         std::vector<std::optional<SurfaceHit>> &hits, std::size_t *solved) const {
@@ -187,6 +193,20 @@ void CpuRayCaster::walk(const PixelRay &ray, const std::vector<float> &isovalues
   const Eigen::Vector3d dir(d.x, d.y, d.z);
   std::vector<double> best(isovalues.size());
   std::vector<SurfaceHit> found(isovalues.size());
+  struct Crossing {
+    double tIn, tOut;
+    int h;
+    Eigen::Vector4d l0, dl;
+  };
+  std::array<Crossing, kMaxVoxelTetrahedra> crossings;
+  // How the barycentric coordinates of each tetrahedron change along the ray: the same in every
+  // voxel.
+  std::array<Eigen::Vector4d, kMaxVoxelTetrahedra> along;
+  for (int h = 0; h < part.tetCount(); ++h)
+    along[static_cast<std::size_t>(h)] = part.baryGradient(h) * dir;
+  const float *w32 = v.precision() == Precision::Float32 ? v.weights32().data() : nullptr;
+  const std::uint16_t *w16 = v.precision() == Precision::Float16 ? v.weights16().data() : nullptr;
+  const float *halfTable = halfToFloatTable();
   traverse(
       o, d, glm::dvec3(0.0), B, m_ranges.brickDims, t0, t1,
       [&](const IVec3 &brick, double b0, double b1) {
@@ -201,68 +221,86 @@ void CpuRayCaster::walk(const PixelRay &ray, const std::vector<float> &isovalues
           return true;
         const IVec3 first = brick * B;
         const IVec3 count = (dims - first).cwiseMin(IVec3::Constant(B));
-        traverse(o, d, glm::dvec3(first[0], first[1], first[2]), 1.0, count, b0, b1,
-                 [&](const IVec3 &local, double tv, double) {
-                   const IVec3 voxel = first + local;
-                   const glm::dvec3 pv = o + tv * d;
-                   const Eigen::Vector3d q(pv.x - voxel[0], pv.y - voxel[1], pv.z - voxel[2]);
-                   // The first root per surface within this voxel: the smallest over its
-                   // tetrahedra, which the ray crosses one after another.
-                   std::fill(best.begin(), best.end(), kInf);
-                   for (int h = 0; h < part.tetCount(); ++h) {
-                     const Eigen::Vector4d l0 = part.barycentric(h, q);
-                     const Eigen::Vector4d dl = part.baryGradient(h) * dir;
-                     double tIn = -kInf, tOut = kInf;
-                     bool outside = false;
-                     for (int i = 0; i < 4 && !outside; ++i) {
-                       if (std::abs(dl[i]) <= 1e-12)
-                         outside = l0[i] < -1e-9; // parallel to this face
-                       else if (dl[i] > 0.0)
-                         tIn = std::max(tIn, -l0[i] / dl[i]);
-                       else
-                         tOut = std::min(tOut, -l0[i] / dl[i]);
-                     }
-                     if (outside || tIn > tOut + 1e-9)
-                       continue;
-                     tOut = std::max(tOut, tIn);
-                     // Overlap the neighbours' segments a little, as the GPU pass does: C0
-                     // continuity makes the cubics agree just past the shared faces.
-                     tIn -= 1e-9;
-                     tOut += 1e-9;
-                     if (tv + tOut < 0.0 || tv + tIn > ray.length)
-                       continue;
-                     const BezierTet::Weights w = v.gather(voxel, h);
-                     const BezierTet::Bounds range = BezierTet::bounds(w);
-                     const Eigen::Vector4d bIn = l0 + tIn * dl, bOut = l0 + tOut * dl;
-                     std::optional<std::array<double, 4>> c;
-                     for (std::size_t k = 0; k < isovalues.size(); ++k) {
-                       const double iso = isovalues[k];
-                       if (hits[k] || range.min > iso || range.max < iso)
-                         continue;
-                       if (!c)
-                         c = BezierTet::restrictToSegment(w, bIn, bOut);
-                       if (solved != nullptr)
-                         ++solved[k];
-                       const std::array<double, 4> ck{(*c)[0] - iso, (*c)[1] - iso, (*c)[2] - iso,
-                                                      (*c)[3] - iso};
-                       const double s = firstBernsteinRoot(ck);
-                       if (s < 0.0)
-                         continue;
-                       const double t = tv + tIn + s * (tOut - tIn);
-                       if (t < best[k] && t >= 0.0 && t <= ray.length) {
-                         best[k] = t;
-                         const Eigen::Vector4d b = bIn + s * (bOut - bIn);
-                         found[k] = {t, BezierTet::gradient(w, b, part.baryGradient(h)), voxel, h};
-                       }
-                     }
-                   }
-                   for (std::size_t k = 0; k < isovalues.size(); ++k)
-                     if (!hits[k] && best[k] < kInf) {
-                       hits[k] = found[k];
-                       --pending;
-                     }
-                   return pending > 0;
-                 });
+        traverse(
+            o, d, glm::dvec3(first[0], first[1], first[2]), 1.0, count, b0, b1,
+            [&](const IVec3 &local, double tv, double) {
+              const IVec3 voxel = first + local;
+              const glm::dvec3 pv = o + tv * d;
+              const Eigen::Vector3d q(pv.x - voxel[0], pv.y - voxel[1], pv.z - voxel[2]);
+              // The tetrahedra the ray crosses in this voxel, in the order it crosses
+              // them: the first root per surface is the first found in that order.
+              int crossed = 0;
+              for (int h = 0; h < part.tetCount(); ++h) {
+                const Eigen::Vector4d l0 = part.barycentric(h, q);
+                const Eigen::Vector4d &dl = along[static_cast<std::size_t>(h)];
+                double tIn = -kInf, tOut = kInf;
+                bool outside = false;
+                for (int i = 0; i < 4 && !outside; ++i) {
+                  if (std::abs(dl[i]) <= 1e-12)
+                    outside = l0[i] < -1e-9; // parallel to this face
+                  else if (dl[i] > 0.0)
+                    tIn = std::max(tIn, -l0[i] / dl[i]);
+                  else
+                    tOut = std::min(tOut, -l0[i] / dl[i]);
+                }
+                if (outside || tIn > tOut + 1e-9)
+                  continue;
+                tOut = std::max(tOut, tIn);
+                // Overlap the neighbours' segments a little, as the GPU pass does: C0
+                // continuity makes the cubics agree just past the shared faces.
+                tIn -= 1e-9;
+                tOut += 1e-9;
+                if (tv + tOut < 0.0 || tv + tIn > ray.length)
+                  continue;
+                int at = crossed++;
+                for (; at > 0 && crossings[at - 1].tIn > tIn; --at)
+                  crossings[at] = crossings[at - 1];
+                crossings[at] = {tIn, tOut, h, l0, dl};
+              }
+              std::fill(best.begin(), best.end(), kInf);
+              std::size_t here = 0; // surfaces found in this voxel
+              const std::size_t base = v.voxelBase(voxel);
+              for (int i = 0; i < crossed && here < pending; ++i) {
+                const Crossing &x = crossings[i];
+                BezierTet::Weights w;
+                if (w32 != nullptr)
+                  for (int a = 0; a < kCubicCount; ++a)
+                    w[a] = w32[base + static_cast<std::size_t>(v.gatherDelta(x.h, a))];
+                else
+                  for (int a = 0; a < kCubicCount; ++a)
+                    w[a] = halfTable[w16[base + static_cast<std::size_t>(v.gatherDelta(x.h, a))]];
+                const BezierTet::Bounds range = BezierTet::bounds(w);
+                const Eigen::Vector4d bIn = x.l0 + x.tIn * x.dl, bOut = x.l0 + x.tOut * x.dl;
+                std::optional<std::array<double, 4>> c;
+                for (std::size_t k = 0; k < isovalues.size(); ++k) {
+                  const double iso = isovalues[k];
+                  if (hits[k] || best[k] < kInf || range.min > iso || range.max < iso)
+                    continue;
+                  if (!c)
+                    c = BezierTet::restrictToSegment(w, bIn, bOut);
+                  if (solved != nullptr)
+                    ++solved[k];
+                  const std::array<double, 4> ck{(*c)[0] - iso, (*c)[1] - iso, (*c)[2] - iso,
+                                                 (*c)[3] - iso};
+                  const double s = firstBernsteinRoot(ck);
+                  if (s < 0.0)
+                    continue;
+                  const double t = tv + x.tIn + s * (x.tOut - x.tIn);
+                  if (t < 0.0 || t > ray.length)
+                    continue;
+                  best[k] = t;
+                  ++here;
+                  const Eigen::Vector4d b = bIn + s * (bOut - bIn);
+                  found[k] = {t, BezierTet::gradient(w, b, part.baryGradient(x.h)), voxel, x.h};
+                }
+              }
+              for (std::size_t k = 0; k < isovalues.size(); ++k)
+                if (!hits[k] && best[k] < kInf) {
+                  hits[k] = found[k];
+                  --pending;
+                }
+              return pending > 0;
+            });
         return pending > 0;
       });
 }
@@ -280,6 +318,51 @@ CpuRayCaster::firstHits(const PixelRay &ray, const std::vector<float> &isovalues
   return hits;
 }
 
+void CpuRayCaster::shadePixel(const Frame &f, int x, int y,
+                              std::vector<std::optional<SurfaceHit>> &hits, std::size_t *solved,
+                              std::uint8_t *px, float *distance) const {
+  const RenderOptions &o = *f.options;
+  const std::size_t n = f.isovalues.size();
+  const PixelRay ray = pixelRay(f.vm, x, y, o.width, o.height);
+  walk(ray, f.isovalues, hits, solved);
+  *distance =
+      hits[0] ? static_cast<float>(hits[0]->distance) : std::numeric_limits<float>::quiet_NaN();
+  // Front to back, in depth order, as the deferred pass composites.
+  std::array<int, kMaxSurfaces> order{};
+  int count = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!hits[k])
+      continue;
+    int i = count++;
+    while (i > 0 && hits[static_cast<std::size_t>(order[i - 1])]->distance > hits[k]->distance) {
+      order[i] = order[i - 1];
+      --i;
+    }
+    order[i] = static_cast<int>(k);
+  }
+  Eigen::Vector3f color = Eigen::Vector3f::Zero();
+  float alpha = 0.0f;
+  for (int i = 0; i < count; ++i) {
+    const auto k = static_cast<std::size_t>(order[i]);
+    const glm::dvec3 g(hits[k]->gradient.x(), hits[k]->gradient.y(), hits[k]->gradient.z());
+    const glm::dvec3 ne = glm::normalize(f.toEye * g);
+    const IsoSurface &s = o.surfaces[k];
+    const float a = std::clamp(s.opacity, 0.0f, 1.0f) * (1.0f - alpha);
+    color += a * shadeSurface(Eigen::Vector3f(static_cast<float>(ne.x), static_cast<float>(ne.y),
+                                              static_cast<float>(ne.z)),
+                              s.color, o.phong);
+    alpha += a;
+  }
+  const float bgA = o.background.w() * (1.0f - alpha);
+  color += bgA * o.background.head<3>();
+  alpha += bgA;
+  if (alpha > 0.0f)
+    color /= alpha;
+  for (int c = 0; c < 3; ++c)
+    px[c] = static_cast<std::uint8_t>(std::lround(std::clamp(color[c], 0.0f, 1.0f) * 255.0f));
+  px[3] = static_cast<std::uint8_t>(std::lround(std::clamp(alpha, 0.0f, 1.0f) * 255.0f));
+}
+
 Result<RenderedImage> CpuRayCaster::render(const Camera &camera, const RenderOptions &o,
                                            const CancelToken *cancel) const {
   if (o.toTexture)
@@ -293,12 +376,13 @@ Result<RenderedImage> CpuRayCaster::render(const Camera &camera, const RenderOpt
   if (m_volume.weightCount() == 0)
     return makeError("render: the BT volume is empty");
   const PixelRect tile = o.tile.empty() ? PixelRect{0, 0, o.width, o.height} : o.tile;
-  const ViewMatrices vm = viewMatrices(camera, m_volume, o.width, o.height);
-  const glm::dmat3 toEye = normalToEye(vm);
-  std::vector<float> isovalues;
+  Frame f;
+  f.options = &o;
+  f.vm = viewMatrices(camera, m_volume, o.width, o.height);
+  f.toEye = normalToEye(f.vm);
   for (const IsoSurface &s : o.surfaces)
-    isovalues.push_back(s.value);
-  const std::size_t n = isovalues.size();
+    f.isovalues.push_back(s.value);
+  const std::size_t n = f.isovalues.size();
 
   RenderedImage img;
   img.width = tile.width;
@@ -308,66 +392,83 @@ Result<RenderedImage> CpuRayCaster::render(const Camera &camera, const RenderOpt
                       std::numeric_limits<float>::quiet_NaN());
   std::vector<std::size_t> solved(n, 0);
   std::atomic<bool> stopped{false};
+  const auto at = [&](int x, int y) { return static_cast<std::size_t>(y) * tile.width + x; };
+  // Rows [y0, y1) at full resolution, or (`step` 4) the pixels of every fourth row and column,
+  // each drawn over its 4×4 block: the quarter-resolution pass. Pixels the quarter pass drew
+  // are not drawn again.
+  const auto pass = [&](int y0, int y1, int step, bool skipQuarter) {
 #pragma omp parallel
-  {
-    std::vector<std::size_t> mine(n, 0);
-    std::vector<std::optional<SurfaceHit>> hits;
+    {
+      std::vector<std::size_t> mine(n, 0);
+      std::vector<std::optional<SurfaceHit>> hits;
 #pragma omp for schedule(dynamic, 1)
-    for (int y = 0; y < tile.height; ++y) {
-      if (stopped.load(std::memory_order_relaxed))
-        continue;
-      if (cancel != nullptr && cancel->cancelled()) {
-        stopped.store(true, std::memory_order_relaxed);
-        continue;
-      }
-      for (int x = 0; x < tile.width; ++x) {
-        const PixelRay ray = pixelRay(vm, tile.x + x, tile.y + y, o.width, o.height);
-        walk(ray, isovalues, hits, mine.data());
-        const std::size_t at = static_cast<std::size_t>(y) * tile.width + x;
-        if (hits[0])
-          img.distance[at] = static_cast<float>(hits[0]->distance);
-        // Front to back, in depth order, as the deferred pass composites.
-        std::array<int, kMaxSurfaces> order{};
-        int count = 0;
-        for (std::size_t k = 0; k < n; ++k) {
-          if (!hits[k])
+      for (int y = y0; y < y1; y += step) {
+        if (stopped.load(std::memory_order_relaxed))
+          continue;
+        if (cancel != nullptr && cancel->cancelled()) {
+          stopped.store(true, std::memory_order_relaxed);
+          continue;
+        }
+        for (int x = 0; x < tile.width; x += step) {
+          if (skipQuarter && x % 4 == 0 && y % 4 == 0)
             continue;
-          int i = count++;
-          while (i > 0 &&
-                 hits[static_cast<std::size_t>(order[i - 1])]->distance > hits[k]->distance) {
-            order[i] = order[i - 1];
-            --i;
+          float d = 0.0f;
+          std::uint8_t px[4];
+          shadePixel(f, tile.x + x, tile.y + y, hits, mine.data(), px, &d);
+          if (step == 1) {
+            std::copy(px, px + 4, img.rgba.data() + at(x, y) * 4);
+            img.distance[at(x, y)] = d;
+            continue;
           }
-          order[i] = static_cast<int>(k);
+          for (int by = y; by < std::min(y + step, tile.height); ++by)
+            for (int bx = x; bx < std::min(x + step, tile.width); ++bx) {
+              std::copy(px, px + 4, img.rgba.data() + at(bx, by) * 4);
+              img.distance[at(bx, by)] = d;
+            }
         }
-        Eigen::Vector3f color = Eigen::Vector3f::Zero();
-        float alpha = 0.0f;
-        for (int i = 0; i < count; ++i) {
-          const auto k = static_cast<std::size_t>(order[i]);
-          const glm::dvec3 g(hits[k]->gradient.x(), hits[k]->gradient.y(), hits[k]->gradient.z());
-          const glm::dvec3 ne = glm::normalize(toEye * g);
-          const IsoSurface &s = o.surfaces[k];
-          const float a = std::clamp(s.opacity, 0.0f, 1.0f) * (1.0f - alpha);
-          color +=
-              a * shadeSurface(Eigen::Vector3f(static_cast<float>(ne.x), static_cast<float>(ne.y),
-                                               static_cast<float>(ne.z)),
-                               s.color, o.phong);
-          alpha += a;
-        }
-        const float bgA = o.background.w() * (1.0f - alpha);
-        color += bgA * o.background.head<3>();
-        alpha += bgA;
-        if (alpha > 0.0f)
-          color /= alpha;
-        std::uint8_t *px = img.rgba.data() + at * 4;
-        for (int c = 0; c < 3; ++c)
-          px[c] = static_cast<std::uint8_t>(std::lround(std::clamp(color[c], 0.0f, 1.0f) * 255.0f));
-        px[3] = static_cast<std::uint8_t>(std::lround(std::clamp(alpha, 0.0f, 1.0f) * 255.0f));
       }
-    }
 #pragma omp critical
-    for (std::size_t k = 0; k < n; ++k)
-      solved[k] += mine[k];
+      for (std::size_t k = 0; k < n; ++k)
+        solved[k] += mine[k];
+    }
+  };
+  if (!o.onRefine) {
+    pass(0, tile.height, 1, false);
+  } else {
+    // Progressive: the quarter-resolution image first, then bands of full-resolution rows,
+    // each shown about every refineEveryMs. Every partial image holds every surface; the last
+    // is the image drawn at once.
+    using Clock = std::chrono::steady_clock;
+    auto last = Clock::now();
+    const auto show = [&](double refined) {
+      RenderedImage partial = img;
+      partial.refined = refined;
+      partial.survivors = solved;
+      last = Clock::now();
+      return o.onRefine(std::move(partial));
+    };
+    pass(0, tile.height, 4, false);
+    if (!stopped.load() && !show(1.0 / 16.0))
+      stopped.store(true);
+    constexpr int kBand = 16;
+    for (int y0 = 0; y0 < tile.height && !stopped.load(); y0 += kBand) {
+      // The quarter pass drew rows divisible by 4 at every fourth pixel: the band redraws the
+      // rest of them.
+      pass(y0, std::min(tile.height, y0 + kBand), 1, true);
+      const double done = static_cast<double>(std::min(tile.height, y0 + kBand)) / tile.height;
+      if (done < 1.0 && !stopped.load() &&
+          std::chrono::duration<double, std::milli>(Clock::now() - last).count() >=
+              o.refineEveryMs &&
+          !show(done))
+        stopped.store(true);
+    }
+    if (stopped.load() && (cancel == nullptr || !cancel->cancelled())) {
+      // Stopped for something newer: no pixels, and how far it came.
+      RenderedImage none;
+      none.refined = 0.0;
+      none.survivors = solved;
+      return none;
+    }
   }
   if (stopped.load())
     return makeError("render: cancelled");

@@ -27,6 +27,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -64,17 +65,32 @@ public:
 
   /// Renders the image that Renderer::render draws for the same camera and options: the same
   /// rays (pixelRay), first-hit distances (RenderedImage::distance, the first surface's), normals,
-  /// shading and compositing, RenderOptions::tile included. Textures, refinement and underlays
-  /// are the GL renderer's and are refused or ignored: `toTexture` is refused. `survivors`: per
-  /// surface, the tetrahedra whose cubic was solved. Stops between rows when `cancel` is set and
-  /// returns an error.
+  /// shading and compositing, RenderOptions::tile included. `survivors`: per surface, the
+  /// tetrahedra whose cubic was solved. Stops between rows when `cancel` is set and returns an
+  /// error. `toTexture` is refused and the underlay ignored (a GL renderer's).
+  ///
+  /// With RenderOptions::onRefine the frame is progressive: a quarter-resolution image first
+  /// (every fourth pixel of every fourth row, each drawn over its 4×4 block; `refined` 1/16),
+  /// then bands of 16 full-resolution rows, an image about every `refineEveryMs`. Each partial
+  /// image has every surface, so none shows less than the one before. When onRefine returns
+  /// false the frame stops: an image with no pixels and `refined` below 1 is returned, as the
+  /// GL renderer does. The last image is the one drawn at once, byte for byte.
   [[nodiscard]] Result<RenderedImage> render(const Camera &camera, const RenderOptions &options,
                                              const CancelToken *cancel = nullptr) const;
 
   [[nodiscard]] const BrickRanges &ranges() const { return m_ranges; }
 
 private:
-  struct Walk;
+  /// One frame's view: the options, matrices and isovalues every pixel shares.
+  struct Frame {
+    const RenderOptions *options = nullptr;
+    ViewMatrices vm;
+    glm::dmat3 toEye{1.0};
+    std::vector<float> isovalues;
+  };
+  /// Pixel (x, y) of the whole image: its RGBA and first surface's distance.
+  void shadePixel(const Frame &f, int x, int y, std::vector<std::optional<SurfaceHit>> &hits,
+                  std::size_t *solved, std::uint8_t *px, float *distance) const;
   void walk(const PixelRay &ray, const std::vector<float> &isovalues,
             std::vector<std::optional<SurfaceHit>> &hits, std::size_t *solved) const;
 

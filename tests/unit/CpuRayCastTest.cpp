@@ -170,3 +170,80 @@ TEST(CpuRayCast, SeveralSurfacesInOneWalk) {
 
 } // namespace
 } // namespace btv
+
+namespace btv {
+namespace {
+
+// A progressive frame (RenderOptions::onRefine): the quarter-resolution image first, bands of
+// full-resolution rows after it, and the last image the one drawn at once, byte for byte; a
+// frame stopped after its first image returns no pixels and how far it came.
+TEST(CpuRayCast, ProgressiveFrameEndsAsTheFrameDrawnAtOnce) {
+  const BTVolume v = exactSphere(PartitionKind::FaceDivided, 10, {5.2, 4.9, 5.1}, 0.0);
+  const CpuRayCaster caster(v);
+  const Camera cam = Camera::standard(v, StandardView::Anterior, 25.0, 15.0);
+  RenderOptions o;
+  o.width = 61;
+  o.height = 47;
+  o.surfaces = {IsoSurface{9.0f, Eigen::Vector3f(0.9f, 0.7f, 0.6f), 0.4f}, IsoSurface{4.0f}};
+  auto once = caster.render(cam, o);
+  ASSERT_TRUE(once) << once.error().message;
+  std::vector<RenderedImage> partials;
+  RenderOptions p = o;
+  p.refineEveryMs = 0.0; // every band shows
+  p.onRefine = [&](RenderedImage &&img) {
+    partials.push_back(std::move(img));
+    return true;
+  };
+  auto progressive = caster.render(cam, p);
+  ASSERT_TRUE(progressive) << progressive.error().message;
+  EXPECT_EQ(progressive->refined, 1.0);
+  EXPECT_EQ(progressive->rgba, once->rgba);
+  ASSERT_EQ(progressive->distance.size(), once->distance.size());
+  for (std::size_t i = 0; i < once->distance.size(); ++i)
+    ASSERT_TRUE(progressive->distance[i] == once->distance[i] ||
+                (std::isnan(progressive->distance[i]) && std::isnan(once->distance[i])))
+        << i;
+  // The quarter pass, then one image per band of 16 rows but the last.
+  ASSERT_EQ(partials.size(), 1u + 2u);
+  EXPECT_DOUBLE_EQ(partials[0].refined, 1.0 / 16.0);
+  EXPECT_LT(partials[1].refined, partials[2].refined);
+  // The quarter image: uniform 4×4 blocks, each the pixel at its corner of the final image.
+  const RenderedImage &q = partials[0];
+  int covered = 0;
+  for (int y = 0; y < o.height; ++y)
+    for (int x = 0; x < o.width; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * o.width + x;
+      const std::size_t c = static_cast<std::size_t>(y / 4 * 4) * o.width + x / 4 * 4;
+      for (int ch = 0; ch < 4; ++ch)
+        ASSERT_EQ(q.rgba[i * 4 + ch], once->rgba[c * 4 + ch]) << x << "," << y;
+      covered += q.rgba[i * 4 + 3] != 0;
+    }
+  EXPECT_GT(covered, o.width * o.height / 10);
+  // Each later image has the rows done so far at full resolution.
+  const int rows = static_cast<int>(partials[1].refined * o.height);
+  EXPECT_EQ(rows, 16);
+  EXPECT_TRUE(std::equal(partials[1].rgba.begin(),
+                         partials[1].rgba.begin() + static_cast<std::ptrdiff_t>(rows) * o.width * 4,
+                         once->rgba.begin()));
+  // Stopped after the first image (a newer frame came): no pixels, not complete.
+  RenderOptions stop = o;
+  int shown = 0;
+  stop.onRefine = [&](RenderedImage &&) {
+    ++shown;
+    return false;
+  };
+  auto stopped = caster.render(cam, stop);
+  ASSERT_TRUE(stopped) << stopped.error().message;
+  EXPECT_EQ(shown, 1);
+  EXPECT_LT(stopped->refined, 1.0);
+  EXPECT_TRUE(stopped->rgba.empty());
+  // Cancelled: an error that says so.
+  CancelToken token;
+  token.cancel();
+  auto cancelled = caster.render(cam, o, &token);
+  ASSERT_FALSE(cancelled);
+  EXPECT_NE(cancelled.error().message.find("cancelled"), std::string::npos);
+}
+
+} // namespace
+} // namespace btv
