@@ -41,6 +41,8 @@
 #include <QToolBar>
 #include <QVBoxLayout>
 
+#include <omp.h>
+
 namespace btview {
 
 namespace {
@@ -213,6 +215,18 @@ void MainWindow::createActions() {
   for (QAction *a : m_layoutActs)
     layoutGroup->addAction(a);
 
+  const RenderWorker::Backend backends[] = {RenderWorker::Backend::Auto, RenderWorker::Backend::Gl,
+                                            RenderWorker::Backend::Cpu};
+  auto *backendGroup = new QActionGroup(this);
+  for (std::size_t i = 0; i < m_backendActs.size(); ++i) {
+    const RenderWorker::Backend b = backends[i];
+    make(m_backendActs[i], QKeySequence(), [this, b] { setBackend(b); });
+    m_backendActs[i]->setCheckable(true);
+    m_backendActs[i]->setObjectName(QStringLiteral("backendAction%1").arg(i));
+    backendGroup->addAction(m_backendActs[i]);
+  }
+  m_backendActs[1]->setChecked(true);
+
   make(m_perspectiveAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P),
        [this](bool on) { setPerspective(on); });
   m_perspectiveAct->setCheckable(true);
@@ -282,6 +296,9 @@ void MainWindow::createMenus() {
   for (QAction *a : m_layoutActs)
     m_layoutMenu->addAction(a);
   m_viewMenu->addAction(m_linkAct);
+  m_backendMenu = m_viewMenu->addMenu(QString());
+  for (QAction *a : m_backendActs)
+    m_backendMenu->addAction(a);
   m_viewMenu->addSeparator();
   m_viewMenu->addAction(m_panelAct);
   m_viewMenu->addAction(m_logAct);
@@ -356,6 +373,10 @@ void MainWindow::retranslateUi() {
   m_recentMenu->setTitle(tr("Open &Recent"));
   m_viewMenu->setTitle(tr("&View"));
   m_layoutMenu->setTitle(tr("&Layout"));
+  m_backendMenu->setTitle(tr("&Renderer"));
+  m_backendActs[0]->setText(tr("&Automatic (CPU on software OpenGL)"));
+  m_backendActs[1]->setText(tr("&GPU"));
+  m_backendActs[2]->setText(tr("&CPU Ray Caster"));
   m_settingsMenu->setTitle(tr("&Settings"));
   m_languageMenu->setTitle(tr("&Language"));
   m_helpMenu->setTitle(tr("&Help"));
@@ -631,7 +652,10 @@ void MainWindow::updateStatus() {
   for (std::size_t n : s.survivors)
     tets << QLocale().toString(static_cast<qulonglong>(n));
   m_gpuLabel->setText(
-      tr("GPU: %1 MiB").arg(QLocale().toString(static_cast<double>(gpu) / (1 << 20), 'f', 1)));
+      m_renderer->cpuBackend()
+          ? tr("CPU ray caster, %n thread(s)", nullptr, omp_get_max_threads())
+          : tr("GPU: %1 MiB")
+                .arg(QLocale().toString(static_cast<double>(gpu) / (1 << 20), 'f', 1)));
   // The real figure: the process's resident memory (the scan, its volumes and, on software
   // OpenGL, the GPU buffers too).
   m_memoryLabel->setText(

@@ -81,6 +81,9 @@ public:
   void setCamerasLinked(bool linked);
   /// The active view's projection (and its linked views'): kept in their cameras.
   void setPerspective(bool perspective);
+  /// Who draws the exact frames (RenderWorker::setBackend; View > Renderer, --backend): the views
+  /// draw again with it, and the status bar says which.
+  void setBackend(RenderWorker::Backend backend);
   /// Plans conversions for at most `bytes` of GPU weights (0: what the driver allows), for a GPU
   /// shared with other programs.
   void setGpuBudget(std::uint64_t bytes) { m_gpuBudget = bytes; }
@@ -270,8 +273,8 @@ private:
 
   QToolBar *m_toolBar = nullptr;
   QMenu *m_fileMenu = nullptr, *m_recentMenu = nullptr, *m_viewMenu = nullptr,
-        *m_layoutMenu = nullptr, *m_settingsMenu = nullptr, *m_languageMenu = nullptr,
-        *m_helpMenu = nullptr;
+        *m_layoutMenu = nullptr, *m_backendMenu = nullptr, *m_settingsMenu = nullptr,
+        *m_languageMenu = nullptr, *m_helpMenu = nullptr;
   QAction *m_openAct = nullptr, *m_openFolderAct = nullptr, *m_openSampleAct = nullptr,
           *m_screenshotAct = nullptr, *m_copyAct = nullptr, *m_copyLayoutAct = nullptr,
           *m_meshAct = nullptr, *m_regionAct = nullptr, *m_quitAct = nullptr, *m_resetAct = nullptr,
@@ -280,6 +283,7 @@ private:
           *m_guideAct = nullptr, *m_logAct = nullptr, *m_panelAct = nullptr;
   std::array<QAction *, 6> m_standardActs{};
   std::array<QAction *, 3> m_layoutActs{};
+  std::array<QAction *, 3> m_backendActs{}; ///< View > Renderer: automatic, GPU, CPU
   std::array<QAction *, 3> m_languageActs{};
   QActionGroup *m_lightingGroup = nullptr;
 

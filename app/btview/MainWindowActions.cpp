@@ -176,6 +176,12 @@ void MainWindow::openScan(const ScanSource &source,
 }
 
 void MainWindow::applyCommandLine(const CommandLine &cl) {
+  if (cl.backend == QLatin1String("cpu"))
+    setBackend(RenderWorker::Backend::Cpu);
+  else if (cl.backend == QLatin1String("auto"))
+    setBackend(RenderWorker::Backend::Auto);
+  else if (cl.backend == QLatin1String("gl"))
+    setBackend(RenderWorker::Backend::Gl);
   std::vector<FilterChoice> choices = cl.filters;
   if (cl.filter && choices.empty())
     choices.push_back(*cl.filter);
@@ -309,6 +315,18 @@ void MainWindow::setPerspective(bool perspective) {
     v->setPerspective(perspective);
   m_perspectiveAct->setChecked(perspective);
   m_panel->setPerspective(perspective);
+}
+
+void MainWindow::setBackend(RenderWorker::Backend backend) {
+  m_renderer->setBackend(backend);
+  const RenderWorker::Backend order[] = {RenderWorker::Backend::Auto, RenderWorker::Backend::Gl,
+                                         RenderWorker::Backend::Cpu};
+  for (std::size_t i = 0; i < m_backendActs.size(); ++i)
+    m_backendActs[i]->setChecked(order[i] == backend);
+  // Every shown view draws again, by the backend now in charge.
+  for (ViewWidget *v : shownViews())
+    v->setCamera(v->camera());
+  updateStatus();
 }
 
 void MainWindow::setCamerasLinked(bool linked) {

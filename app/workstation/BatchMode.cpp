@@ -153,6 +153,9 @@ int BatchMode::run(const CommandLine &cl) {
   config.surfaces = surfaces.empty() ? std::vector<Surface>{Surface{}} : surfaces;
 
   const QColor background = cl.transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);
+  const bool cpu = cl.backend == QLatin1String("cpu") ||
+                   (cl.backend == QLatin1String("auto") &&
+                    btv::isSoftwareRenderer(btv::currentContextDescription()));
   btv::Residency gpu;
   ScanMeshes meshes;
   std::vector<ComposedView> parts;
@@ -173,6 +176,10 @@ int BatchMode::run(const CommandLine &cl) {
         return fail(QString::fromStdString(triangles.error().message));
       img = SceneRender::renderMesh(meshes.renderer(), *vol, camera, config, r.width(), r.height(),
                                     background);
+    } else if (cpu) {
+      // The CPU backend: the same image from the volume in memory, nothing uploaded.
+      img = SceneRender::renderCpu(btv::CpuRayCaster(*vol), camera, config, r.width(), r.height(),
+                                   background);
     } else {
       // One volume on the GPU at a time: views of the same one share its upload.
       gpu.retain([&](const btv::BTVolume &v) { return &v == vol.get(); });

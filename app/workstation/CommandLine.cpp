@@ -95,6 +95,11 @@ struct Options {
       CommandLine::tr("Perspective projection (default: orthographic).")};
   QCommandLineOption phong{QStringLiteral("phong"),
                            CommandLine::tr("Phong shading (default: Gooch cool-to-warm).")};
+  QCommandLineOption backend{
+      QStringLiteral("backend"),
+      CommandLine::tr("Who draws the exact isosurfaces: gl (the GPU, the default), cpu (the CPU "
+                      "ray caster) or auto (the CPU on software OpenGL)."),
+      QStringLiteral("gl|cpu|auto")};
   QCommandLineOption screenshot{
       QStringLiteral("screenshot"),
       CommandLine::tr("Batch mode: render offscreen, write the PNG and exit (no window)."),
@@ -120,8 +125,8 @@ struct Options {
         QStringLiteral("[PATH]"));
     for (const QCommandLineOption *o :
          {&sample, &series, &filter, &partition, &continuity, &iso, &layout, &filters, &view,
-          &azimuth, &elevation, &zoom, &perspective, &phong, &screenshot, &size, &transparent,
-          &noOverlay})
+          &azimuth, &elevation, &zoom, &perspective, &phong, &backend, &screenshot, &size,
+          &transparent, &noOverlay})
       p.addOption(*o);
   }
 };
@@ -176,6 +181,10 @@ CommandLine CommandLine::parse(const QStringList &args) {
   c.phong = p.isSet(o.phong);
   c.perspective = p.isSet(o.perspective);
   c.screenshot = p.value(o.screenshot);
+  c.backend = p.value(o.backend);
+  if (!c.backend.isEmpty() && c.backend != QLatin1String("gl") &&
+      c.backend != QLatin1String("cpu") && c.backend != QLatin1String("auto"))
+    return fail(tr("--backend takes gl, cpu or auto, not '%1'").arg(c.backend));
   c.series = p.value(o.series);
 
   const QStringList positional = p.positionalArguments();

@@ -33,6 +33,8 @@ public:
   QString path;       ///< scan to open; empty: none (GUI) or the bundled sample (batch)
   QString series;     ///< DICOM series (index or UID)
   QString screenshot; ///< batch mode: write this PNG and exit
+  /// --backend: who draws the exact frames, "gl", "cpu" or "auto" (empty: the GPU).
+  QString backend;
   QSize size{800, 600};
   btv::StandardView view = btv::StandardView::Anterior;
   double azimuth = 0.0, elevation = 0.0;

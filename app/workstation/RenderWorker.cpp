@@ -40,6 +40,8 @@ class RenderWorker::Engine {
 public:
   /// RenderWorker::setMinimumExactMs (set on the GUI thread, read on the render thread).
   std::atomic<double> minExactMs{0.0};
+  /// Exact frames come from the CPU backend (RenderWorker::setBackend).
+  std::atomic<bool> cpuBackend{false};
 
   /// Creates the context in the views' share group (on the render thread, where it becomes
   /// current with `surface`).
@@ -330,6 +332,11 @@ private:
       });
     });
     std::erase_if(m_streams, [](const Streamed &s) { return s.volume.expired(); });
+    std::erase_if(m_casters, [this](const auto &c) {
+      return c.second.first.expired() ||
+             std::none_of(m_shows.begin(), m_shows.end(),
+                          [&](const auto &shown) { return shown.second.lock().get() == c.first; });
+    });
     std::size_t freed = m_gpu.retain([this](const btv::BTVolume &v) {
       return std::any_of(m_shows.begin(), m_shows.end(),
                          [&](const auto &shown) { return shown.second.lock().get() == &v; }) ||
@@ -344,8 +351,40 @@ private:
       btv::returnFreedMemory(); // staging copies and (on llvmpipe) the buffers themselves
   }
 
+  /// The CPU backend's frame of `q`: from the volume in memory, nothing uploaded.
+  btv::Status renderCpu(const FrameRequest &q, FrameResult &out, bool readback,
+                        const Refinement *refine) {
+    if (!q.volume)
+      return btv::makeError("render: no volume");
+    auto it = m_casters.find(q.volume.get());
+    if (it == m_casters.end() || it->second.first.expired())
+      it = m_casters
+               .insert_or_assign(q.volume.get(),
+                                 std::make_pair(std::weak_ptr<const btv::BTVolume>(q.volume),
+                                                std::make_unique<btv::CpuRayCaster>(*q.volume)))
+               .first;
+    const btv::CpuRayCaster &caster = *it->second.second;
+    if (!readback) {
+      auto frame = SceneRender::renderCpuToTexture(caster, q.view.camera, q.view.settings, q.width,
+                                                   q.height, q.background, &out.survivors, refine);
+      if (!frame)
+        return frame.error();
+      out.frame = frame.value();
+      return btv::Ok{};
+    }
+    auto image = SceneRender::renderCpu(caster, q.view.camera, q.view.settings, q.width, q.height,
+                                        q.background, &out.survivors, q.cancel.get());
+    if (!image)
+      return image.error();
+    out.image = std::move(image).value();
+    return btv::Ok{};
+  }
+
   btv::Status renderBt(const FrameRequest &q, FrameResult &out, bool readback,
                        const Refinement *refine) {
+    // A stream's bricks go to the GPU as they convert: its frames stay there.
+    if (cpuBackend.load() && streamFor(q) == nullptr)
+      return renderCpu(q, out, readback, refine);
     // An on-demand volume uploads the active set of the isovalues shown (renderNext previews
     // the others).
     btv::UploadOptions upload = q.upload;
@@ -420,7 +459,11 @@ private:
 
   std::unique_ptr<QOpenGLContext> m_ctx;
   QString m_description, m_error;
-  btv::Residency m_gpu;                                      ///< one upload per volume shown
+  btv::Residency m_gpu; ///< one upload per volume shown
+  /// The CPU backend's casters (their bricks' ranges), one per volume shown, kept with it.
+  std::map<const btv::BTVolume *,
+           std::pair<std::weak_ptr<const btv::BTVolume>, std::unique_ptr<btv::CpuRayCaster>>>
+      m_casters;
   std::map<int, std::weak_ptr<const btv::BTVolume>> m_shows; ///< per view: the volume it shows
   std::set<int> m_meshUsers; ///< shown views that drew the scan's meshes
   ScanMeshes m_meshes;       ///< the marching-cubes views' and the previews' meshes
@@ -454,6 +497,8 @@ RenderWorker::RenderWorker(QObject *parent)
       const std::lock_guard lock(m_mutex);
       m_glDescription = m_engine->description();
     }
+    if (m_backend.load() == Backend::Auto)
+      m_engine->cpuBackend.store(btv::isSoftwareRenderer(m_engine->description().toStdString()));
     if (!error.isEmpty())
       m_inbox.post([this, error] { emit failed(error); });
   });
@@ -617,6 +662,16 @@ void RenderWorker::renderNext() {
     schedule(); // the next view's turn, after whatever else was posted meanwhile
   }
   deliver(std::move(result), true);
+}
+
+void RenderWorker::setBackend(Backend backend) {
+  m_backend.store(backend);
+  m_engine->cpuBackend.store(backend == Backend::Cpu ||
+                             (backend == Backend::Auto && softwareRendering()));
+}
+
+bool RenderWorker::cpuBackend() const {
+  return m_engine->cpuBackend.load();
 }
 
 void RenderWorker::setMinimumExactMs(double milliseconds) {

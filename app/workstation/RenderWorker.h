@@ -172,6 +172,15 @@ public:
     m_refineEveryMs = milliseconds;
     m_refineFirstChunk = firstChunk;
   }
+  /// Who draws the exact frames: the GPU's three passes, the CPU ray caster (btv::CpuRayCaster,
+  /// which reads the volume in memory and uploads nothing), or the CPU where the context is a
+  /// software renderer (Auto, resolved once the context exists). Frames asked for from now on
+  /// follow it; previews and the marching-cubes views stay on the GPU.
+  enum class Backend { Gl, Cpu, Auto };
+  void setBackend(Backend backend);
+  [[nodiscard]] Backend backend() const { return m_backend.load(); }
+  /// Whether exact frames come from the CPU backend now (Auto resolved).
+  [[nodiscard]] bool cpuBackend() const;
   /// A slowed renderer, for tests whose claims are about slow frames: every complete exact frame
   /// into a view takes at least `milliseconds` (the render thread waits out the rest), whatever
   /// the GPU's speed. 0, the default: frames take what they take.
@@ -255,6 +264,7 @@ private:
   std::atomic<std::uint64_t> m_weightCapacity{0};
   std::atomic<std::uint64_t> m_uploads{0};
   std::atomic<double> m_refineEveryMs{1000.0};
+  std::atomic<Backend> m_backend{Backend::Gl};
   std::atomic<std::size_t> m_refineFirstChunk{0};
 };
 

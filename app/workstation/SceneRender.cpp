@@ -59,6 +59,53 @@ btv::Result<QImage> SceneRender::render(btv::Renderer &renderer, const btv::Came
   return toImage(img.value());
 }
 
+btv::Result<QImage> SceneRender::renderCpu(const btv::CpuRayCaster &caster,
+                                           const btv::Camera &camera, const ViewConfig &config,
+                                           int width, int height, const QColor &background,
+                                           std::vector<std::size_t> *survivors,
+                                           const btv::CancelToken *cancel) {
+  const btv::RenderOptions o = options(config, width, height, background);
+  if (survivors)
+    survivors->clear();
+  if (o.surfaces.empty())
+    return filled(width, height, background);
+  auto img = caster.render(camera, o, cancel);
+  if (!img)
+    return img.error();
+  if (survivors)
+    *survivors = img->survivors;
+  return toImage(img.value());
+}
+
+btv::Result<GpuFrame> SceneRender::renderCpuToTexture(const btv::CpuRayCaster &caster,
+                                                      const btv::Camera &camera,
+                                                      const ViewConfig &config, int width,
+                                                      int height, const QColor &background,
+                                                      std::vector<std::size_t> *survivors,
+                                                      const Refinement *refine) {
+  btv::RenderOptions o = options(config, width, height, background);
+  if (refine && refine->onPartial) {
+    o.onRefine = [refine](btv::RenderedImage &&partial) {
+      btv::frameTextureFromImage(partial);
+      return refine->onPartial(gpuFrame(partial));
+    };
+    o.refineEveryMs = refine->everyMs;
+  }
+  if (survivors)
+    survivors->clear();
+  if (o.surfaces.empty())
+    return GpuFrame{0, nullptr, width, height};
+  auto img = caster.render(camera, o);
+  if (!img)
+    return img.error();
+  if (survivors)
+    *survivors = img->survivors;
+  if (img->refined < 1.0)
+    return gpuFrame(img.value()); // stopped: no pixels
+  btv::frameTextureFromImage(img.value());
+  return gpuFrame(img.value());
+}
+
 btv::Result<GpuFrame> SceneRender::renderToTexture(btv::Renderer &renderer,
                                                    const btv::Camera &camera,
                                                    const ViewConfig &config, int width, int height,

@@ -6,6 +6,7 @@
 #include "ViewConfig.h"
 
 #include "core/Progress.h"
+#include "render/CpuRayCaster.h"
 #include "render/Renderer.h"
 
 #include <QImage>
@@ -99,6 +100,23 @@ public:
                                                    const btv::Camera &camera,
                                                    const ViewConfig &config, int width, int height,
                                                    const QColor &background);
+
+  /// What render() draws, drawn by the CPU backend (btv::CpuRayCaster): the same image, with no
+  /// upload. Stops between rows when `cancel` is set.
+  static btv::Result<QImage> renderCpu(const btv::CpuRayCaster &caster, const btv::Camera &camera,
+                                       const ViewConfig &config, int width, int height,
+                                       const QColor &background,
+                                       std::vector<std::size_t> *survivors = nullptr,
+                                       const btv::CancelToken *cancel = nullptr);
+  /// The CPU backend's frame moved into a texture of the current context, as renderToTexture
+  /// leaves the GPU's. With `refine`, progressive: a quarter-resolution frame first, then bands
+  /// of full-resolution rows about every refine->everyMs, each complete with every surface.
+  static btv::Result<GpuFrame> renderCpuToTexture(const btv::CpuRayCaster &caster,
+                                                  const btv::Camera &camera,
+                                                  const ViewConfig &config, int width, int height,
+                                                  const QColor &background,
+                                                  std::vector<std::size_t> *survivors = nullptr,
+                                                  const Refinement *refine = nullptr);
 
   /// The renderer's RGBA rows (top-down, straight alpha) as a QImage that owns its pixels.
   static QImage toImage(const btv::RenderedImage &image);

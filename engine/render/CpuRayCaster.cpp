@@ -447,8 +447,12 @@ Result<RenderedImage> CpuRayCaster::render(const Camera &camera, const RenderOpt
       last = Clock::now();
       return o.onRefine(std::move(partial));
     };
+    const auto due = [&] {
+      return std::chrono::duration<double, std::milli>(Clock::now() - last).count() >=
+             o.refineEveryMs;
+    };
     pass(0, tile.height, 4, false);
-    if (!stopped.load() && !show(1.0 / 16.0))
+    if (!stopped.load() && due() && !show(1.0 / 16.0))
       stopped.store(true);
     constexpr int kBand = 16;
     for (int y0 = 0; y0 < tile.height && !stopped.load(); y0 += kBand) {
@@ -456,10 +460,7 @@ Result<RenderedImage> CpuRayCaster::render(const Camera &camera, const RenderOpt
       // rest of them.
       pass(y0, std::min(tile.height, y0 + kBand), 1, true);
       const double done = static_cast<double>(std::min(tile.height, y0 + kBand)) / tile.height;
-      if (done < 1.0 && !stopped.load() &&
-          std::chrono::duration<double, std::milli>(Clock::now() - last).count() >=
-              o.refineEveryMs &&
-          !show(done))
+      if (done < 1.0 && !stopped.load() && due() && !show(done))
         stopped.store(true);
     }
     if (stopped.load() && (cancel == nullptr || !cancel->cancelled())) {

@@ -71,7 +71,8 @@ public:
   ///
   /// With RenderOptions::onRefine the frame is progressive: a quarter-resolution image first
   /// (every fourth pixel of every fourth row, each drawn over its 4×4 block; `refined` 1/16),
-  /// then bands of 16 full-resolution rows, an image about every `refineEveryMs`. Each partial
+  /// then bands of 16 full-resolution rows; as on the GPU, the image so far goes to onRefine
+  /// after a pass or band only once `refineEveryMs` have passed since the last. Each partial
   /// image has every surface, so none shows less than the one before. When onRefine returns
   /// false the frame stops: an image with no pixels and `refined` below 1 is returned, as the
   /// GL renderer does. The last image is the one drawn at once, byte for byte.

@@ -218,6 +218,25 @@ unsigned copyFrameTexture(unsigned texture, int width, int height) {
   return t;
 }
 
+void frameTextureFromImage(RenderedImage &image) {
+  const GLuint t = newFrameTexture(image.width, image.height);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  // GL's rows run from the bottom: the image's last row first.
+  const std::size_t row = static_cast<std::size_t>(image.width) * 4;
+  for (int y = 0; y < image.height; ++y)
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, image.height - 1 - y, image.width, 1, GL_RGBA,
+                    GL_UNSIGNED_BYTE, image.rgba.data() + static_cast<std::size_t>(y) * row);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  image.texture = t;
+  image.fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  glFlush();
+  image.rgba.clear();
+  image.rgba.shrink_to_fit();
+  image.distance.clear();
+  image.distance.shrink_to_fit();
+}
+
 void waitForFrame(void *&fence) {
   if (!fence)
     return;

@@ -108,6 +108,11 @@ void releaseFrameTexture(unsigned texture, void *fence);
 /// RGBA8 frame texture `texture` (release it with releaseFrameTexture): kept as an underlay
 /// (RenderOptions::underlay) after the frame itself has gone to a view.
 unsigned copyFrameTexture(unsigned texture, int width, int height);
+/// Moves an image drawn in memory (the CPU backend's, CpuRayCaster) into a new frame texture of
+/// the current context's share group, as RenderOptions::toTexture leaves the GPU's: `texture`
+/// and `fence` are set, `rgba` and `distance` emptied. The caller owns both
+/// (releaseFrameTexture).
+void frameTextureFromImage(RenderedImage &image);
 /// Makes the current context wait on the GPU for a frame's fence (the calling thread does not
 /// block), then deletes the fence and sets it to null. Nothing to do for a null fence.
 void waitForFrame(void *&fence);

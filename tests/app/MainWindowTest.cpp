@@ -18,6 +18,7 @@
 
 #include "core/Bricks.h"
 #include "io/LoadScan.h"
+#include "render/CpuRayCaster.h"
 #include "render/HeadlessContext.h"
 #include "render/Renderer.h"
 #include "scene/BrickStream.h"
@@ -1102,9 +1103,19 @@ void MainWindowTest::histogramMarkerMovesTheIsovalue() {
 }
 
 void MainWindowTest::newScanNeverShowsThePrevious() {
+  checkNewScanNeverShowsThePrevious(RenderWorker::Backend::Gl);
+}
+
+void MainWindowTest::newScanNeverShowsThePreviousOnTheCpu() {
+  checkNewScanNeverShowsThePrevious(RenderWorker::Backend::Cpu);
+}
+
+void MainWindowTest::checkNewScanNeverShowsThePrevious(RenderWorker::Backend backend) {
   auto window = freshWindow();
   QVERIFY(window);
   MainWindow &w = *window;
+  w.setBackend(backend);
+  QCOMPARE(w.renderWorker()->cpuBackend(), backend == RenderWorker::Backend::Cpu);
   ViewWidget *v = w.view(0);
   QSignalSpy ended(&w, &MainWindow::conversionEnded);
   // Scan A: the sample head CT. On software OpenGL even the window's first scan shows its
@@ -1225,6 +1236,55 @@ void MainWindowTest::newScanNeverShowsThePrevious() {
   QVERIFY2(differingFraction(v->readFrame(), last) < 0.01, "the final frame");
   QVERIFY2(differingFraction(imageOfA.scaled(last.size()), last) > 0.1,
            "A's frame would have passed for B's");
+}
+
+void MainWindowTest::cpuBackendDrawsTheScan() {
+  // View > Renderer > CPU: the exact frames come from the CPU ray caster, which uploads no
+  // volume, and are the image an independent conversion and render of the scan gives, by the
+  // CPU backend and by the GPU alike; the status bar says who draws. Automatic takes the CPU
+  // on software OpenGL.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  auto *cpuAct = w.findChild<QAction *>(QStringLiteral("backendAction2"));
+  QVERIFY(cpuAct);
+  cpuAct->trigger();
+  QCOMPARE(w.renderWorker()->backend(), RenderWorker::Backend::Cpu);
+  QVERIFY(w.renderWorker()->cpuBackend());
+  QVERIFY(cpuAct->isChecked());
+  const std::uint64_t uploads = w.renderWorker()->uploads();
+  QVERIFY(openAndWait(w, QStringLiteral("sphere:40")));
+  ViewWidget *v = w.view(0);
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->rendering() && !v->showingProxy(), kTimeout);
+  QCOMPARE(w.renderWorker()->uploads(), uploads); // the BT volume never went to the GPU
+  auto *label = w.findChild<QLabel *>(QStringLiteral("gpuLabel"));
+  QVERIFY(label);
+  QTRY_VERIFY(label->text().contains(QStringLiteral("CPU")));
+  auto scan = btv::loadScan("sphere:40");
+  QVERIFY(scan);
+  auto own = btv::Pipeline::convert(scan.value(), v->config().choice, {});
+  QVERIFY(own);
+  auto cpu = SceneRender::renderCpu(btv::CpuRayCaster(own.value()), v->shownCamera(), v->config(),
+                                    v->frameSize().width(), v->frameSize().height(), Qt::black);
+  QVERIFY(cpu);
+  const QImage frame = v->readFrame();
+  QVERIFY(content(frame).first > 0.02);
+  const double vsCpu = differingFraction(frame, cpu.value(), 2);
+  const double vsGpu = differingFraction(
+      frame, independentRender(own.value(), v->config(), v->shownCamera(), v->frameSize()));
+  qInfo("the CPU backend's frame against its own render: %.4f of the pixels differ; against "
+        "the GPU's: %.4f",
+        vsCpu, vsGpu);
+  QCOMPARE(vsCpu, 0.0);
+  QVERIFY2(vsGpu < 0.01, qPrintable(QString::number(vsGpu)));
+  // Back to the GPU: the volume is uploaded and the frame drawn there.
+  w.setBackend(RenderWorker::Backend::Gl);
+  QVERIFY(!w.renderWorker()->cpuBackend());
+  QTRY_VERIFY_WITH_TIMEOUT(w.renderWorker()->uploads() > uploads && !v->rendering(), kTimeout);
+  QTRY_VERIFY(label->text().contains(QStringLiteral("GPU")));
+  // Automatic: the CPU where the context renders in software.
+  w.setBackend(RenderWorker::Backend::Auto);
+  QCOMPARE(w.renderWorker()->cpuBackend(), w.renderWorker()->softwareRendering());
 }
 
 void MainWindowTest::cancelInEveryPhase() {

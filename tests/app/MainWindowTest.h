@@ -3,6 +3,8 @@
 // background, presets, the 2x2 layout with another filter, screenshots with metadata, cancel,
 // a broken file, the German translation and batch mode. The functions run in order and build
 // on each other, as a user's session would.
+#include "RenderWorker.h"
+
 #include <QObject>
 
 #include <memory>
@@ -43,6 +45,8 @@ private slots:
   void rawFileDroppedThroughTheDialog();
   void histogramMarkerMovesTheIsovalue();
   void newScanNeverShowsThePrevious();
+  void newScanNeverShowsThePreviousOnTheCpu();
+  void cpuBackendDrawsTheScan();
   void cancelInEveryPhase();
   void planFallbackIsPerScan();
   void viewsDrawTexturesWithoutReadback();
@@ -67,6 +71,8 @@ private slots:
   void cleanupTestCase();
 
 private:
+  /// newScanNeverShowsThePrevious with the exact frames drawn by `backend`.
+  void checkNewScanNeverShowsThePrevious(RenderWorker::Backend backend);
   std::unique_ptr<MainWindow> m_window;
   int m_functionsRun = 0; ///< test functions run so far (init)
 };

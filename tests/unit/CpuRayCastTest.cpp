@@ -227,6 +227,7 @@ TEST(CpuRayCast, ProgressiveFrameEndsAsTheFrameDrawnAtOnce) {
                          once->rgba.begin()));
   // Stopped after the first image (a newer frame came): no pixels, not complete.
   RenderOptions stop = o;
+  stop.refineEveryMs = 0.0;
   int shown = 0;
   stop.onRefine = [&](RenderedImage &&) {
     ++shown;
@@ -237,6 +238,17 @@ TEST(CpuRayCast, ProgressiveFrameEndsAsTheFrameDrawnAtOnce) {
   EXPECT_EQ(shown, 1);
   EXPECT_LT(stopped->refined, 1.0);
   EXPECT_TRUE(stopped->rgba.empty());
+  // With the default interval (1 s) a frame this quick shows no partial image at all.
+  RenderOptions quiet = o;
+  int early = 0;
+  quiet.onRefine = [&](RenderedImage &&) {
+    ++early;
+    return true;
+  };
+  auto whole = caster.render(cam, quiet);
+  ASSERT_TRUE(whole);
+  EXPECT_EQ(early, 0);
+  EXPECT_EQ(whole->rgba, once->rgba);
   // Cancelled: an error that says so.
   CancelToken token;
   token.cancel();
