@@ -43,6 +43,14 @@ OpenGL: %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
+        <source>Who draws the exact isosurfaces: gl (the GPU, the default), cpu (the CPU ray caster) or auto (the CPU on software OpenGL).</source>
+        <translation>Wer die exakten Isoflächen zeichnet: gl (die GPU, Standard), cpu (der CPU-Raycaster) oder auto (die CPU bei Software-OpenGL).</translation>
+    </message>
+    <message>
+        <source>--backend takes gl, cpu or auto, not &apos;%1&apos;</source>
+        <translation>--backend erwartet gl, cpu oder auto, nicht &apos;%1&apos;</translation>
+    </message>
+    <message>
         <location filename="../app/workstation/CommandLine.cpp" line="196"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso erwartet WERT[:FARBE[:DECKKRAFT]], nicht „%1“</translation>
@@ -601,6 +609,26 @@ OpenGL: %6</translation>
 </context>
 <context>
     <name>btview::MainWindow</name>
+    <message>
+        <source>&amp;Renderer</source>
+        <translation>&amp;Renderer</translation>
+    </message>
+    <message>
+        <source>&amp;Automatic (CPU on software OpenGL)</source>
+        <translation>&amp;Automatisch (CPU bei Software-OpenGL)</translation>
+    </message>
+    <message>
+        <source>&amp;GPU</source>
+        <translation>&amp;GPU</translation>
+    </message>
+    <message>
+        <source>&amp;CPU Ray Caster</source>
+        <translation>&amp;CPU-Raycaster</translation>
+    </message>
+    <message>
+        <source>CPU ray caster: %1 threads</source>
+        <translation>CPU-Raycaster: %1 Threads</translation>
+    </message>
     <message>
         <location filename="../app/btview/MainWindow.cpp" line="112"/>
         <source>Mesh export cancelled; nothing was written.</source>

@@ -43,6 +43,14 @@ OpenGL : %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
+        <source>Who draws the exact isosurfaces: gl (the GPU, the default), cpu (the CPU ray caster) or auto (the CPU on software OpenGL).</source>
+        <translation>Qui dessine les isosurfaces exactes : gl (le GPU, par défaut), cpu (le lancer de rayons sur CPU) ou auto (le CPU en OpenGL logiciel).</translation>
+    </message>
+    <message>
+        <source>--backend takes gl, cpu or auto, not &apos;%1&apos;</source>
+        <translation>--backend attend gl, cpu ou auto, pas &apos;%1&apos;</translation>
+    </message>
+    <message>
         <location filename="../app/workstation/CommandLine.cpp" line="196"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso attend VALEUR[:COULEUR[:OPACITÉ]], pas « %1 »</translation>
@@ -601,6 +609,26 @@ OpenGL : %6</translation>
 </context>
 <context>
     <name>btview::MainWindow</name>
+    <message>
+        <source>&amp;Renderer</source>
+        <translation>&amp;Rendu</translation>
+    </message>
+    <message>
+        <source>&amp;Automatic (CPU on software OpenGL)</source>
+        <translation>&amp;Automatique (CPU en OpenGL logiciel)</translation>
+    </message>
+    <message>
+        <source>&amp;GPU</source>
+        <translation>&amp;GPU</translation>
+    </message>
+    <message>
+        <source>&amp;CPU Ray Caster</source>
+        <translation>Lancer de rayons sur &amp;CPU</translation>
+    </message>
+    <message>
+        <source>CPU ray caster: %1 threads</source>
+        <translation>Lancer de rayons sur CPU : %1 fils</translation>
+    </message>
     <message>
         <location filename="../app/btview/MainWindow.cpp" line="112"/>
         <source>Mesh export cancelled; nothing was written.</source>

@@ -653,7 +653,7 @@ void MainWindow::updateStatus() {
     tets << QLocale().toString(static_cast<qulonglong>(n));
   m_gpuLabel->setText(
       m_renderer->cpuBackend()
-          ? tr("CPU ray caster, %n thread(s)", nullptr, omp_get_max_threads())
+          ? tr("CPU ray caster: %1 threads").arg(omp_get_max_threads())
           : tr("GPU: %1 MiB")
                 .arg(QLocale().toString(static_cast<double>(gpu) / (1 << 20), 'f', 1)));
   // The real figure: the process's resident memory (the scan, its volumes and, on software
