@@ -97,8 +97,10 @@ void ViewWidget::invalidate() {
   if (!m_content.volume || !isVisible() || !m_worker)
     return;
   const qreal dpr = devicePixelRatioF();
-  // While interacting, a slow view draws the preview, both at a resolution for about 40 ms.
-  const FramePacing::Next next = m_pacing.next(m_interacting, canPreview());
+  // While interacting, a slow view draws the preview, both at a resolution for about 40 ms; on
+  // the CPU backend it draws exact frames at that resolution instead.
+  const bool preview = canPreview() && !(m_interacting && m_worker->cpuBackend());
+  const FramePacing::Next next = m_pacing.next(m_interacting, preview);
   FrameRequest q = request(std::max(1, static_cast<int>(std::lround(width() * dpr * next.scale))),
                            std::max(1, static_cast<int>(std::lround(height() * dpr * next.scale))),
                            m_background);

@@ -1277,6 +1277,40 @@ void MainWindowTest::cpuBackendDrawsTheScan() {
         vsCpu, vsGpu);
   QCOMPARE(vsCpu, 0.0);
   QVERIFY2(vsGpu < 0.01, qPrintable(QString::number(vsGpu)));
+  {
+    // A drag where exact frames are slow shows exact frames at a reduced resolution, not the
+    // preview, then the full resolution once it ends.
+    const SlowRenderer slow(w);
+    v->setCamera(v->camera());
+    QTRY_VERIFY_WITH_TIMEOUT(!v->rendering() && v->fullFrameMs() >= SlowRenderer::kSlowFrameMs,
+                             kTimeout);
+    double smallest = 1.0;
+    bool preview = false;
+    int dragFrames = 0;
+    auto watch = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
+      smallest = std::min(smallest, v->frameScale());
+      preview = preview || v->showingProxy();
+      ++dragFrames;
+    });
+    QTest::mousePress(v, Qt::LeftButton, Qt::NoModifier, QPoint(40, 40));
+    for (int i = 1; i <= 40 && dragFrames < 2; ++i) {
+      const QPointF at(40 + 2 * i, 40 + i / 3);
+      QMouseEvent move(QEvent::MouseMove, at, v->mapToGlobal(at), Qt::NoButton, Qt::LeftButton,
+                       Qt::NoModifier);
+      QApplication::sendEvent(v, &move);
+      QTest::qWait(50);
+    }
+    QTRY_VERIFY_WITH_TIMEOUT(dragFrames > 0, kTimeout);
+    // The frames drawn while the button is down. (The one after the drag may show the preview
+    // first: a slowed frame's time does not scale with its pixels, so after the small frames the
+    // full one is predicted to be slow.)
+    disconnect(watch);
+    QTest::mouseRelease(v, Qt::LeftButton, Qt::NoModifier, QPoint(60, 45));
+    QVERIFY(!preview);
+    QVERIFY2(smallest < 1.0, qPrintable(QString::number(smallest)));
+    QTRY_VERIFY_WITH_TIMEOUT(!v->rendering() && v->frameScale() == 1.0 && !v->showingProxy(),
+                             kTimeout);
+  }
   // Back to the GPU: the volume is uploaded and the frame drawn there.
   w.setBackend(RenderWorker::Backend::Gl);
   QVERIFY(!w.renderWorker()->cpuBackend());
