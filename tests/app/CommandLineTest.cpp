@@ -22,6 +22,13 @@ void CommandLineTest::guiArguments() {
   QCOMPARE(c.surfaces[0].opacity, 0.3f);
   QCOMPARE(c.surfaces[1].value, 1150.0f);
   QCOMPARE(c.surfaces[1].opacity, 1.0f);
+  QVERIFY(c.backend.isEmpty()); // the GPU
+  for (const char *b : {"gl", "cpu", "auto"}) {
+    const CommandLine with =
+        CommandLine::parse({QStringLiteral("--backend"), QString::fromLatin1(b)});
+    QVERIFY2(with.error.isEmpty(), qPrintable(with.error));
+    QCOMPARE(with.backend, QString::fromLatin1(b));
+  }
 }
 
 void CommandLineTest::batchArguments() {
@@ -115,6 +122,7 @@ void CommandLineTest::errors_data() {
   QTest::newRow("sample and path") << QStringList{"--sample", "a"} << "only one scan";
   QTest::newRow("missing value") << QStringList{"--series"} << "series";
   QTest::newRow("azimuth") << QStringList{"--azimuth", "east"} << "--azimuth";
+  QTest::newRow("backend") << QStringList{"--backend", "vulkan"} << "vulkan";
 }
 
 void CommandLineTest::errors() {
