@@ -14,6 +14,11 @@
 #include <vector>
 
 int main(int argc, char **argv) {
+  // The tests need no session bus. Without one, Qt's accessibility bridge asks libdbus for it,
+  // and libdbus forks dbus-launch from Qt's D-Bus thread; under ThreadSanitizer a fork from a
+  // threaded process can deadlock in the child (its allocator's lock held by another thread at
+  // the fork), and the test would hang. A bus that cannot be reached fails at once, no fork.
+  qputenv("DBUS_SESSION_BUS_ADDRESS", "unix:path=/nonexistent/btview-tests-have-no-session-bus");
   btview::ViewWidget::configureOpenGl();
   // Settings go to a test location, not the user's.
   QStandardPaths::setTestModeEnabled(true);
