@@ -222,6 +222,7 @@ void MainWindow::createActions() {
     const RenderWorker::Backend b = backends[i];
     make(m_backendActs[i], QKeySequence(), [this, b] { setBackend(b); });
     m_backendActs[i]->setCheckable(true);
+    m_backendActs[i]->setData(static_cast<int>(b));
     m_backendActs[i]->setObjectName(QStringLiteral("backendAction%1").arg(i));
     backendGroup->addAction(m_backendActs[i]);
   }

@@ -319,10 +319,8 @@ void MainWindow::setPerspective(bool perspective) {
 
 void MainWindow::setBackend(RenderWorker::Backend backend) {
   m_renderer->setBackend(backend);
-  const RenderWorker::Backend order[] = {RenderWorker::Backend::Auto, RenderWorker::Backend::Gl,
-                                         RenderWorker::Backend::Cpu};
-  for (std::size_t i = 0; i < m_backendActs.size(); ++i)
-    m_backendActs[i]->setChecked(order[i] == backend);
+  for (QAction *a : m_backendActs)
+    a->setChecked(a->data().toInt() == static_cast<int>(backend));
   // Every shown view draws again, by the backend now in charge.
   for (ViewWidget *v : shownViews())
     v->setCamera(v->camera());

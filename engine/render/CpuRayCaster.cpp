@@ -153,7 +153,7 @@ double firstBernsteinRoot(const std::array<double, 4> &c) {
 Eigen::Vector3f shadeSurface(Eigen::Vector3f n, const Eigen::Vector3f &base, bool phong) {
   if (n.z() < 0.0f)
     n = -n; // two-sided: the surface is seen from the camera's side
-  const Eigen::Vector3f light = Eigen::Vector3f(-0.4f, 0.5f, 0.77f).normalized();
+  const Eigen::Vector3f light = lightEye();
   const float ndl = n.dot(light);
   if (phong) {
     const Eigen::Vector3f h = (light + Eigen::Vector3f(0.0f, 0.0f, 1.0f)).normalized();
@@ -167,11 +167,10 @@ Eigen::Vector3f shadeSurface(Eigen::Vector3f n, const Eigen::Vector3f &base, boo
 }
 
 CpuRayCaster::CpuRayCaster(const BTVolume &volume, int brickSize)
-    : m_volume(volume), m_ranges(brickRanges(volume, brickSize,
-                                             volume.coverage && volume.coverage->present &&
-                                                     volume.coverage->brickSize == brickSize
-                                                 ? volume.coverage->present.get()
-                                                 : nullptr)) {
+    : m_volume(volume),
+      m_ranges(volume.coverage && volume.coverage->present
+                   ? brickRanges(volume, volume.coverage->brickSize, volume.coverage->present.get())
+                   : brickRanges(volume, brickSize)) {
   assert(volume.partition().tetCount() <= kMaxVoxelTetrahedra);
 }
 
@@ -211,7 +210,7 @@ void CpuRayCaster::walk(const PixelRay &ray, const std::vector<float> &isovalues
       o, d, glm::dvec3(0.0), B, m_ranges.brickDims, t0, t1,
       [&](const IVec3 &brick, double b0, double b1) {
         const std::size_t bi = m_ranges.index(brick);
-        if (present != nullptr && v.coverage->brickSize == B && (*present)[bi] == 0)
+        if (present != nullptr && (*present)[bi] == 0)
           return true; // not converted: no surface the volume holds
         bool active = false;
         for (std::size_t k = 0; k < isovalues.size(); ++k)

@@ -52,8 +52,8 @@ double firstBernsteinRoot(const std::array<double, 4> &c);
 class CpuRayCaster {
 public:
   /// Keeps a reference to `volume`, which must outlive the caster. `brickSize`: the bricks whose
-  /// ranges skip empty space (a power of two, 1 to 64). An on-demand volume reads only its
-  /// converted bricks; the others hold no surface.
+  /// ranges skip empty space (a power of two, 1 to 64). An on-demand volume skips with its own
+  /// bricks (Coverage::brickSize) and reads only those converted; the others hold no surface.
   explicit CpuRayCaster(const BTVolume &volume, int brickSize = 4);
 
   /// The exact first hit of `ray` (voxel coordinates, PixelRay) with the isosurface at `iso`

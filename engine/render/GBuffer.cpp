@@ -140,7 +140,7 @@ void GBuffer::shade(const std::vector<IsoSurface> &surfaces, const Eigen::Vector
   glUniform4f(glGetUniformLocation(sp, "uBackground"), background.x(), background.y(),
               background.z(), background.w());
   glUniform1i(glGetUniformLocation(sp, "uPhong"), phong ? 1 : 0);
-  const Eigen::Vector3f light = Eigen::Vector3f(-0.4f, 0.5f, 0.77f).normalized();
+  const Eigen::Vector3f light = lightEye();
   glUniform3f(glGetUniformLocation(sp, "uLightEye"), light.x(), light.y(), light.z());
   glBindVertexArray(g.emptyVao);
   glDrawArrays(GL_TRIANGLES, 0, 3);

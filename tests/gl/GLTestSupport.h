@@ -149,17 +149,17 @@ inline void compareWithCpu(const BTVolume &v, float iso, const Camera &cam, int 
   const auto ref = referenceDistances(v, vm, size, size, iso);
   int both = 0, onlyOne = 0, inside = 0;
   double worst = 0;
+  const Eigen::Vector3d off = v.latticeOffset().cast<double>();
   for (std::size_t i = 0; i < ref.size(); ++i) {
     const bool g = !std::isnan(img->distance[i]), c = !std::isnan(ref[i]);
+    const int px = static_cast<int>(i % static_cast<std::size_t>(size)),
+              py = static_cast<int>(i / static_cast<std::size_t>(size));
+    const PixelRay ray = pixelRay(vm, px, py, size, size);
+    auto f = [&](double t) { return v.value(ray.at(t) + off) - iso; };
+    const double gpu = img->distance[i];
     if (g && c) {
       ++both;
       double cpu = ref[i];
-      const int px = static_cast<int>(i % static_cast<std::size_t>(size)),
-                py = static_cast<int>(i / static_cast<std::size_t>(size));
-      const PixelRay ray = pixelRay(vm, px, py, size, size);
-      const Eigen::Vector3d off = v.latticeOffset().cast<double>();
-      auto f = [&](double t) { return v.value(ray.at(t) + off) - iso; };
-      const double gpu = img->distance[i];
       // The coarse scan misses root pairs closer than its step: where the GPU reports an earlier
       // hit, scan that stretch again 100 times finer before calling it a disagreement.
       if (gpu < cpu - 1e-3) {
@@ -181,19 +181,12 @@ inline void compareWithCpu(const BTVolume &v, float iso, const Camera &cam, int 
       // Any other is a hole or a stray hit, whichever side it is on.
       bool grazing = false;
       if (g) {
-        const PixelRay ray =
-            pixelRay(vm, static_cast<int>(i % static_cast<std::size_t>(size)),
-                     static_cast<int>(i / static_cast<std::size_t>(size)), size, size);
-        const Eigen::Vector3d off = v.latticeOffset().cast<double>();
-        auto f = [&](double t) { return v.value(ray.at(t) + off) - iso; };
-        const double gpu = img->distance[i];
         const double fine = firstCrossing(f, std::max(0.0, gpu - 0.05), gpu + 0.05, 5e-4);
         grazing = !std::isnan(fine) && std::abs(fine - gpu) < 1e-3;
       }
       if (!grazing && !onBothSilhouettes(img->distance, ref, i, size)) {
         ++inside;
-        ADD_FAILURE() << "pixel " << i % static_cast<std::size_t>(size) << ","
-                      << i / static_cast<std::size_t>(size) << " is hit by the "
+        ADD_FAILURE() << "pixel " << px << "," << py << " is hit by the "
                       << (g ? "GPU" : "CPU reference") << " alone, away from the silhouette";
       }
     }
