@@ -19,6 +19,7 @@ add_executable(btv_unit_tests
   unit/ThirdPartyDicomTest.cpp
   unit/BricksTest.cpp
   unit/PipelineTest.cpp
+  unit/PlannerTest.cpp
   unit/RegionTest.cpp
   unit/CpuRayCastTest.cpp
 )

@@ -220,13 +220,17 @@ void MainWindow::createActions() {
   auto *backendGroup = new QActionGroup(this);
   for (std::size_t i = 0; i < m_backendActs.size(); ++i) {
     const RenderWorker::Backend b = backends[i];
-    make(m_backendActs[i], QKeySequence(), [this, b] { setBackend(b); });
+    make(m_backendActs[i], QKeySequence(), [this, b] {
+      setBackend(b);
+      // The menu's choice is the user's setting (the command line's is for one run).
+      QSettings().setValue(QStringLiteral("renderer"), RenderWorker::backendName(b));
+    });
     m_backendActs[i]->setCheckable(true);
     m_backendActs[i]->setData(static_cast<int>(b));
     m_backendActs[i]->setObjectName(QStringLiteral("backendAction%1").arg(i));
     backendGroup->addAction(m_backendActs[i]);
   }
-  m_backendActs[1]->setChecked(true);
+  m_backendActs[0]->setChecked(true);
 
   make(m_perspectiveAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P),
        [this](bool on) { setPerspective(on); });
@@ -495,6 +499,9 @@ void MainWindow::loadSettings() {
     m_restored[static_cast<std::size_t>(i)] = true;
   }
   m_panel->setConfig(c);
+  // Automatic unless the user chose: the CPU ray caster on software OpenGL, the GPU otherwise.
+  setBackend(RenderWorker::parseBackend(s.value(QStringLiteral("renderer")).toString())
+                 .value_or(RenderWorker::Backend::Auto));
   const QString lang = s.value(QStringLiteral("language"), QStringLiteral("en")).toString();
   setLanguage(lang);
 }

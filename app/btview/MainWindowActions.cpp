@@ -146,10 +146,17 @@ ConversionBudgets MainWindow::budgets() const {
   // on software OpenGL the render thread's culls take the cores the convolution runs on (the
   // chest CT, measured: first exact pixels earlier, 10 s instead of 15 s, but complete later,
   // 59 s instead of 56 s, with 370 MiB more held; an isovalue change slower throughout).
+  m_renderer->waitForContext(); // Auto resolved: plan for the backend that will draw
   const bool software = m_renderer->softwareRendering();
-  return ConversionBudgets{gpuPlanningBytes(), m_brickBudget,
+  // The CPU ray caster draws from memory: the planner keeps the asked partition wherever the
+  // memory fits it, with no GPU bound.
+  return ConversionBudgets{gpuPlanningBytes(),
+                           m_brickBudget,
                            m_memoryBudget > 0 ? m_memoryBudget : btv::Pipeline::memoryBudget(),
-                           software, m_streamBricks.value_or(!software)};
+                           software,
+                           m_streamBricks.value_or(!software),
+                           m_renderer->cpuBackend() ? btv::RenderBackend::Cpu
+                                                    : btv::RenderBackend::Gl};
 }
 
 std::uint64_t MainWindow::gpuPlanningBytes() const {

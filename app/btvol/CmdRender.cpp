@@ -12,6 +12,7 @@
 #include "scene/Compositor.h"
 #include "scene/IsoSpec.h"
 #include "scene/Pipeline.h"
+#include "scene/Planner.h"
 #include "scene/ScanStats.h"
 #include "scene/SurfacePresets.h"
 
@@ -54,7 +55,7 @@ struct RenderCli {
   float pruneEpsilon = -1.0f;
   std::size_t rayDrawPart = 0; ///< 0: the renderer's choice
   /// gl: the GPU's three passes; cpu: CpuRayCaster; auto: cpu on a software renderer.
-  std::string backend = "gl";
+  std::string backend = "auto";
 };
 
 /// A colour of the command line (btv::parseColor: the workstation's grammar), 0..1.
@@ -199,14 +200,15 @@ void addRender(CLI::App &app, Action &action) {
       ->capture_default_str();
   cmd->add_option("--backend", o->backend,
                   "gl: the GPU's three passes; cpu: the CPU ray caster (the same image, no GPU "
-                  "memory needed); auto: cpu where the GL context is a software renderer")
+                  "memory needed); auto: cpu where the GL context is a software renderer or there "
+                  "is none, gl on a GPU")
       ->check(CLI::IsMember({"gl", "cpu", "auto"}))
       ->capture_default_str();
   cmd->add_option("--depth", o->depth,
                   "Also write the first isosurface's first-hit distance (PFM, lattice units, "
                   "nan where the ray misses)");
-  cmd->callback([o, &action] {
-    action = [o]() -> int {
+  cmd->callback([o, cmd, &action] {
+    action = [o, cmd]() -> int {
       using namespace btv;
       // The view as the workstation holds one (btv::ViewState): the renderer's options and the
       // PNG text both come from it.
@@ -272,11 +274,37 @@ void addRender(CLI::App &app, Action &action) {
                        static_cast<double>(surfaces[0].value),
                        static_cast<double>(surfaces[1].value));
         }
-        const FilterSpec spec = o->filter.spec();
+        // One planner for every program (btv::Planner): the partition, precision and bricks
+        // for this backend within its budgets. A --partition given is kept; the default one
+        // gives way to a coarser partition where it does not fit.
+        PlanRequest q;
+        q.asked = o->filter.spec();
+        q.adapt = cmd->count("--partition") == 0;
+        q.mode = o->dense ? PlanMode::Whole : PlanMode::OnDemand;
+        for (const Surface &s : surfaces)
+          q.isovalues.push_back(s.value);
+        q.brickSize = o->brickSize;
+        PlanBudget budget;
+        budget.backend = cpu ? RenderBackend::Cpu : RenderBackend::Gl;
+        budget.gpuBytes = gpuCapacity;
+        budget.memoryBytes = PlanBudget::freeMemory();
+        budget.gpuInMemory = !cpu && isSoftwareRenderer(currentContextDescription());
+        const ConversionPlan plan = Planner::plan(scan.value(), q, budget);
+        std::fprintf(stderr, "btvol: plan: %s\n", Planner::describe(plan).c_str());
+        // Nothing fits: said before any convolution, with the numbers.
+        if (!plan.possible())
+          return fail(
+              "render " + input + ": " + Planner::describe(plan) +
+              (o->brickSize > 2 || o->brickSize == 0 ? " (--brick-size 2 needs less)" : ""));
+        const FilterSpec spec = plan.chosen.spec;
         Pipeline::Options po;
         po.source = input;
         const auto t0 = std::chrono::steady_clock::now();
-        if (o->dense) {
+        if (o->stats)
+          std::printf("plan: %s %s%s\n", std::string(toString(spec.partition)).c_str(),
+                      plan.onDemand() ? "on demand" : "whole",
+                      plan.changed() ? " (coarser than asked)" : "");
+        if (!plan.onDemand()) {
           if (o->stats)
             std::printf("bricks needed: all (--dense)\n");
           vol = Pipeline::convert(scan.value(), spec, po,
@@ -284,43 +312,23 @@ void addRender(CLI::App &app, Action &action) {
         } else {
           // On demand: only the bricks whose bound, from the scan alone, meets an isovalue are
           // convolved, and only those that hold a surface go to the GPU (the volume's coverage).
-          std::vector<float> isovalues;
-          for (const Surface &s : surfaces)
-            isovalues.push_back(s.value);
-          // Bricks of 4³ keep the tables small; around a surface as large as a whole chest CT's
-          // skin (its lungs' vessels included) their weights would not fit llvmpipe, and
-          // bricks of 2³ hold about 40 % less: planOnDemand takes 2³ then.
-          auto plan =
-              Pipeline::planOnDemand(scan.value(), spec, isovalues, po, gpuCapacity, o->brickSize);
-          if (!plan)
-            return fail(plan.error().message);
+          const OnDemandPlan &bricks = *plan.bricks;
           if (o->stats) {
-            std::printf("brick size: %d (the active set: about %.0f MiB)\n", plan->brickSize,
-                        static_cast<double>(plan->gpuBytes) / 1048576.0);
+            std::printf("brick size: %d (the active set: about %.0f MiB)\n", bricks.brickSize,
+                        static_cast<double>(bricks.gpuBytes) / 1048576.0);
             std::printf("bricks needed: %zu of %zu (bound from the scan in %.0f ms)\n",
-                        plan->neededCount, plan->total, plan->boundSeconds * 1000.0);
+                        bricks.neededCount, bricks.total, bricks.boundSeconds * 1000.0);
             std::fflush(stdout);
           }
-          // Even the active set cannot fit: say so before any convolution, with the numbers.
-          if (!plan->fitsGpu)
-            return fail(
-                "render " + input + ": the bricks the isosurfaces need (" +
-                std::to_string(plan->neededCount) + " of " + std::to_string(plan->total) +
-                ", bricks of " + std::to_string(plan->brickSize) + "³) take about " +
-                std::to_string(plan->gpuBytes >> 20) + " MiB on the GPU, which holds " +
-                std::to_string(weightCapacityBytes() >> 20) + " MiB; " +
-                (plan->brickSize > 2 ? "--brick-size 2, " : "") +
-                "a coarser --partition (face-divided, freudenthal) or fewer --iso values need "
-                "less");
           // The process holds at most what it holds now and three quarters of the free memory,
           // as in the workstation; on software GL the upload that follows lands in it too.
           po.memoryBudgetBytes = Pipeline::memoryBudget();
-          if (!cpu && isSoftwareRenderer(currentContextDescription()))
-            po.uploadBytes = plan->gpuBytes;
+          if (budget.gpuInMemory)
+            po.uploadBytes = bricks.gpuBytes;
           if (po.memoryBudgetBytes > 0 && o->stats)
             std::printf("memory budget: %.0f MiB\n",
                         static_cast<double>(po.memoryBudgetBytes) / 1048576.0);
-          vol = Pipeline::convertOnDemand(scan.value(), spec, plan.value(), isovalues, po,
+          vol = Pipeline::convertOnDemand(scan.value(), spec, bricks, q.isovalues, po,
                                           ProgressSink{terminalProgress("convolving"), nullptr});
           if (vol)
             converted = vol->coverage->converted;

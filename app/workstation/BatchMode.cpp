@@ -63,11 +63,19 @@ int BatchMode::run(const CommandLine &cl) {
     choices.push_back(choices.empty() ? base : choices.back());
   choices.resize(static_cast<std::size_t>(cl.layout));
 
-  // The context first: conversions are planned for this GPU.
+  // The context first: conversions are planned for the backend that draws them, and `auto`
+  // (the default) asks the context whether it is a software renderer.
   auto ctx = btv::HeadlessContext::create();
   if (!ctx)
     return fail(QString::fromStdString(ctx.error().message));
-  const std::uint64_t gpuBytes = btv::weightCapacityBytes();
+  const bool software = btv::isSoftwareRenderer(btv::currentContextDescription());
+  const bool cpu = cl.backend == QLatin1String("cpu") ||
+                   ((cl.backend.isEmpty() || cl.backend == QLatin1String("auto")) && software);
+  btv::PlanBudget budget;
+  budget.backend = cpu ? btv::RenderBackend::Cpu : btv::RenderBackend::Gl;
+  budget.gpuBytes = btv::weightCapacityBytes();
+  budget.memoryBytes = btv::PlanBudget::freeMemory();
+  budget.gpuInMemory = !cpu && software;
 
   std::vector<std::shared_ptr<const btv::BTVolume>> volumes;
   std::optional<ScanStats> stats;
@@ -102,6 +110,11 @@ int BatchMode::run(const CommandLine &cl) {
     if (!cl.marchingCubesViews.empty())
       scanData = std::make_shared<const btv::ScalarVolume>(scan.value());
     const std::vector<FilterChoice> asked = choices;
+    std::vector<FilterChoice> distinct;
+    for (const FilterChoice &c : asked)
+      if (std::find(distinct.begin(), distinct.end(), c) == distinct.end())
+        distinct.push_back(c);
+    budget.shares = static_cast<int>(distinct.size());
     for (std::size_t i = 0; i < asked.size(); ++i) {
       const FilterChoice &c = asked[i];
       const auto same =
@@ -117,30 +130,30 @@ int BatchMode::run(const CommandLine &cl) {
       };
       btv::Pipeline::Options po; // fp16 above 128 MiB, as in the window
       po.source = input;
-      // As in the window: a scan too large to convert whole is converted on demand, only the
-      // bricks the isosurfaces can meet.
-      const FilterPlan plan =
-          FilterPlanner::plan(scan->dims, c, gpuBytes, btv::availableMemoryBytes());
+      // As in the window (btv::Planner): whole where it fits, else on demand, only the bricks
+      // the isosurfaces can meet; a partition the command line did not name gives way to a
+      // coarser one that fits. The views' volumes share the memory.
+      btv::PlanRequest q;
+      q.asked = c.spec();
+      q.adapt = !cl.partitionGiven;
+      q.isovalues = isovalues;
+      const btv::ConversionPlan plan = btv::Planner::plan(scan.value(), q, budget);
+      const QString why = FilterPlanner::message(plan);
+      if (!plan.possible())
+        return fail(QStringLiteral("%1: %2").arg(path, why));
+      if (!why.isEmpty())
+        std::fprintf(stderr, "btview: %s\n", why.toLocal8Bit().constData());
+      choices[i] = plan.chosen.spec;
       btv::Result<btv::BTVolume> vol = btv::makeError("not converted");
-      if (plan.possible) {
-        if (plan.changed) {
-          std::fprintf(stderr, "btview: %s\n", plan.message.toLocal8Bit().constData());
-          choices[i] = plan.chosen.choice;
-        }
+      if (!plan.onDemand()) {
         vol = btv::Pipeline::convert(scan.value(), choices[i].spec(), po, progress(choices[i]));
       } else {
-        const OnDemandChoice od = FilterPlanner::planOnDemand(scan.value(), c, isovalues, gpuBytes,
-                                                              !cl.filter && cl.filters.empty());
-        std::fprintf(stderr, "btview: %s\n", od.message.toLocal8Bit().constData());
-        if (!od.possible)
-          return fail(plan.refusal);
         // Within the window's memory budget (on software GL the upload lands in it too).
         po.memoryBudgetBytes = btv::Pipeline::memoryBudget();
-        if (btv::isSoftwareRenderer(btv::currentContextDescription()))
-          po.uploadBytes = od.plan.gpuBytes;
-        vol = btv::Pipeline::convertOnDemand(scan.value(), od.choice.spec(), od.plan, isovalues, po,
-                                             progress(od.choice));
-        choices[i] = od.choice;
+        if (budget.gpuInMemory)
+          po.uploadBytes = plan.bricks->gpuBytes;
+        vol = btv::Pipeline::convertOnDemand(scan.value(), choices[i].spec(), *plan.bricks,
+                                             isovalues, po, progress(choices[i]));
       }
       if (!vol)
         return fail(QString::fromStdString(vol.error().message));
@@ -153,9 +166,6 @@ int BatchMode::run(const CommandLine &cl) {
   config.surfaces = surfaces.empty() ? std::vector<Surface>{Surface{}} : surfaces;
 
   const QColor background = cl.transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);
-  const bool cpu = cl.backend == QLatin1String("cpu") ||
-                   (cl.backend == QLatin1String("auto") &&
-                    btv::isSoftwareRenderer(btv::currentContextDescription()));
   btv::Residency gpu;
   ScanMeshes meshes;
   std::vector<ComposedView> parts;

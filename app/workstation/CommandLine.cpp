@@ -256,6 +256,8 @@ CommandLine CommandLine::parse(const QStringList &args) {
   const QString partition = p.value(o.partition), continuity = p.value(o.continuity),
                 filter = p.value(o.filter), filters = p.value(o.filters);
   FilterChoice defaults;
+  c.partitionGiven = !partition.isEmpty() || filter.contains(QLatin1Char(':')) ||
+                     filters.contains(QLatin1Char(':'));
   if (!partition.isEmpty()) {
     auto kind = btv::parsePartition(partition.toStdString());
     if (!kind)

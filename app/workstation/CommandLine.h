@@ -33,7 +33,8 @@ public:
   QString path;       ///< scan to open; empty: none (GUI) or the bundled sample (batch)
   QString series;     ///< DICOM series (index or UID)
   QString screenshot; ///< batch mode: write this PNG and exit
-  /// --backend: who draws the exact frames, "gl", "cpu" or "auto" (empty: the GPU).
+  /// --backend: who draws the exact frames, "gl", "cpu" or "auto" (empty: auto, the CPU ray
+  /// caster on a software renderer and the GPU otherwise).
   QString backend;
   QSize size{800, 600};
   btv::StandardView view = btv::StandardView::Anterior;
@@ -41,6 +42,9 @@ public:
   double zoom = 1.0;                  ///< magnification of the standard framing
   std::optional<FilterChoice> filter; ///< --filter (and --partition/--continuity)
   std::vector<FilterChoice> filters;  ///< --filters a,b,c,d (one per view of the layout)
+  /// A partition was named (--partition, or FILTER:PARTITION): it is kept; otherwise the
+  /// planner may take a coarser one that fits.
+  bool partitionGiven = false;
   /// Views (indices into `filters`) given as "mc": the marching-cubes reference.
   std::vector<int> marchingCubesViews;
   int layout = 1;                ///< 1, 2 (1x2) or 4 (2x2)

@@ -255,70 +255,73 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
         isovalues.push_back(s.value);
   std::map<QString, btv::OnDemandPlan> onDemand; // by choice id: convert only these bricks
   std::vector<bool> half; // per choice: store the weights as fp16 (from the plan)
-  // Before any convolution: will each choice fit the GPU and the memory? (CThead face-centred
-  // does not fit llvmpipe's 8 x 128 MiB: convert it face-divided rather than refuse it after.)
+  // Before any convolution: the engine's planner (btv::Planner, as batch mode and btvol) decides
+  // each choice's partition, precision and bricks for the backend that draws it. On the GPU a
+  // partition that does not fit is converted coarser (CThead face-centred does not fit
+  // llvmpipe's 8 x 128 MiB) or on demand rather than refused after; on the CPU ray caster the
+  // asked partition is kept wherever the memory fits it.
   {
     std::vector<FilterChoice> planned;
     std::vector<bool> fp16;
-    const std::uint64_t free = btv::availableMemoryBytes();
+    btv::PlanBudget budget;
+    budget.backend = request.backend;
+    budget.gpuBytes = request.gpuBytes;
+    // The memory the conversions may take: three quarters of the free memory, and within the
+    // window's memory budget what the process does not hold already (convertOnDemand's own
+    // condition, checked here before any work).
+    budget.memoryBytes = btv::PlanBudget::freeMemory();
+    if (request.memoryBudgetBytes > 0) {
+      const std::uint64_t held = btv::residentMemoryBytes();
+      const std::uint64_t left =
+          request.memoryBudgetBytes > held ? request.memoryBudgetBytes - held : 1;
+      budget.memoryBytes = budget.memoryBytes == 0 ? left : std::min(budget.memoryBytes, left);
+    }
+    budget.gpuInMemory = request.gpuInProcessMemory;
+    budget.shares = static_cast<int>(std::max<std::size_t>(request.choices.size(), 1));
+    if (!isovalues.empty())
+      report(loadShare, tr("Planning the conversion"), -1.0);
     for (const FilterChoice &c : request.choices) {
-      const FilterPlan plan = FilterPlanner::plan(out.scan->dims, c, request.gpuBytes, free);
-      FilterChoice use = c;
-      // Too large to convert whole in any partition (or more bricks for an on-demand volume):
-      // convert only the bricks the isosurfaces can meet, in the asked partition if its active
-      // set fits. A coarser partition that fits whole stays the first fallback: its isovalues
-      // move freely.
-      if ((request.base || !plan.possible) && !isovalues.empty()) {
-        report(loadShare, tr("Finding the bricks the isosurfaces need"), -1.0);
-        // More bricks for an on-demand volume keep its brick size (its bricks are kept), unless
-        // the new isovalues fit only finer ones: then it is converted afresh.
-        OnDemandChoice od;
-        if (request.base && request.base->coverage)
-          od = FilterPlanner::planOnDemand(*out.scan, c, isovalues, request.gpuBytes, false,
-                                           request.base->coverage->brickSize);
-        if (!od.possible)
-          od = FilterPlanner::planOnDemand(*out.scan, c, isovalues, request.gpuBytes,
-                                           request.adaptChoices && !request.base);
-        if (token->cancelled())
-          return cancelled();
-        if (od.possible) {
-          use = od.choice;
-          if (od.changed)
-            out.substitutions.emplace_back(c, use);
-          if (!request.base)
-            out.notes << od.message;
-          onDemand[use.id()] = od.plan;
-          if (std::find(planned.begin(), planned.end(), use) == planned.end()) {
-            planned.push_back(use);
-            fp16.push_back(od.plan.precision == btv::Precision::Float16);
-          }
-          continue;
-        }
-        if (!plan.possible || request.base) {
-          out.error =
-              QStringLiteral("%1: %2 %3").arg(request.source.path, plan.refusal, od.message);
-          return out;
-        }
+      btv::PlanRequest q;
+      q.asked = c.spec();
+      q.adapt = request.adaptChoices && !request.base;
+      q.isovalues = isovalues;
+      btv::ConversionPlan plan;
+      if (request.base && request.base->coverage) {
+        // More bricks for an on-demand volume keep its brick size (its bricks are kept),
+        // unless the new isovalues fit only finer ones: then it is converted afresh.
+        q.mode = btv::PlanMode::OnDemand;
+        q.brickSize = request.base->coverage->brickSize;
+        plan = btv::Planner::plan(*out.scan, q, budget);
+        q.brickSize = 0;
       }
-      if (!plan.possible || (plan.changed && !request.adaptChoices)) {
-        out.error = QStringLiteral("%1: %2").arg(request.source.path, plan.refusal);
+      if (!plan.possible())
+        plan = btv::Planner::plan(*out.scan, q, budget);
+      if (token->cancelled())
+        return cancelled();
+      if (!plan.possible()) {
+        out.error = QStringLiteral("%1: %2").arg(request.source.path, FilterPlanner::message(plan));
         return out;
       }
-      if (plan.changed) {
-        use = plan.chosen.choice;
+      const FilterChoice use = plan.chosen.spec;
+      if (plan.changed())
         out.substitutions.emplace_back(c, use);
-        out.notes << plan.message;
-      }
+      if (!request.base)
+        if (const QString why = FilterPlanner::message(plan); !why.isEmpty())
+          out.notes << why;
+      if (plan.onDemand())
+        onDemand[use.id()] = *plan.bricks;
       if (std::find(planned.begin(), planned.end(), use) == planned.end()) {
         planned.push_back(use);
-        fp16.push_back(plan.chosen.fp16);
+        fp16.push_back(plan.chosen.precision == btv::Precision::Float16);
       }
     }
     for (const FilterChoice &c : request.planOnly) {
-      const FilterPlan plan = FilterPlanner::plan(out.scan->dims, c, request.gpuBytes, free);
+      btv::PlanRequest q;
+      q.asked = c.spec();
+      const btv::ConversionPlan plan = btv::Planner::planWhole(out.scan->dims, q, budget);
       // One that fits nothing is refused when a view shows it.
-      if (plan.possible && plan.changed && request.adaptChoices)
-        out.substitutions.emplace_back(c, plan.chosen.choice);
+      if (plan.possible() && plan.changed() && request.adaptChoices)
+        out.substitutions.emplace_back(c, FilterChoice(plan.chosen.spec));
     }
     request.choices = planned;
     out.request.choices = planned;

@@ -13,6 +13,7 @@
 #include "io/Dicom.h"
 #include "io/LoadScan.h"
 #include "scene/BrickStream.h"
+#include "scene/Planner.h"
 #include "scene/ViewState.h"
 
 #include <QElapsedTimer>
@@ -74,6 +75,9 @@ struct ConversionRequest {
   /// The GPU's buffers live in this process's memory (software OpenGL): an on-demand
   /// conversion leaves room in the memory budget for its active set's upload too.
   bool gpuInProcessMemory = false;
+  /// Who draws the volumes: the GL backend's upload must fit `gpuBytes`; the CPU ray caster
+  /// reads them in memory, where the planner keeps the asked partition wherever it fits.
+  btv::RenderBackend backend = btv::RenderBackend::Gl;
   /// A conversion on demand hands its placeholders to the views while its bricks convert: once
   /// the scan is read and planned, Converter::previewReady carries it with placeholder volumes
   /// (their geometry, no bricks), which the views draw as the flying-edges preview (a new scan),

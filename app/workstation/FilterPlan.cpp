@@ -1,8 +1,5 @@
 #include "FilterPlan.h"
 
-#include "core/Convolve.h"
-#include "filters/FilterLibrary.h"
-
 #include <QCoreApplication>
 #include <QLocale>
 #include <QStringList>
@@ -14,10 +11,53 @@ QString tr(const char *text) {
   return QCoreApplication::translate("btview::FilterPlanner", text);
 }
 
-/// Finest first: the order in which partitions are tried.
-constexpr btv::PartitionKind kPartitions[] = {btv::PartitionKind::FaceCentered,
-                                              btv::PartitionKind::FaceDivided,
-                                              btv::PartitionKind::Freudenthal};
+/// The GL backend's budgets (what plan() and planOnDemand() weigh).
+btv::PlanBudget glBudget(std::uint64_t gpuBytes, std::uint64_t cpuBytes) {
+  btv::PlanBudget b;
+  b.backend = btv::RenderBackend::Gl;
+  b.gpuBytes = gpuBytes;
+  b.memoryBytes = cpuBytes;
+  return b;
+}
+
+FilterCost costOf(const btv::PlanOption &o) {
+  FilterCost c;
+  c.choice = o.spec;
+  c.fp16 = o.precision == btv::Precision::Float16;
+  c.weightBytes = o.weightBytes;
+  c.cpuBytes = o.memoryBytes;
+  c.fitsGpu = o.fitsGpu;
+  c.fitsCpu = o.fitsMemory;
+  return c;
+}
+
+QString sizeOf(const btv::IVec3 &dims) {
+  return tr("%1 × %2 × %3").arg(dims[0]).arg(dims[1]).arg(dims[2]);
+}
+
+QString valuesOf(const std::vector<float> &isovalues) {
+  QStringList values;
+  for (float v : isovalues)
+    values << QLocale().toString(static_cast<double>(v));
+  return values.join(QStringLiteral(", "));
+}
+
+/// "Face-centred on demand: 3579 MiB on the GPU, which holds 1024 MiB"
+QString passedOver(const btv::PlanOption &o, const btv::PlanBudget &b) {
+  QStringList why;
+  if (!o.fitsGpu)
+    why << tr("%1 on the GPU, which holds %2")
+               .arg(FilterPlanner::mib(o.weightBytes), FilterPlanner::mib(b.gpuBytes));
+  if (!o.fitsMemory)
+    why << tr("%1 of memory, beyond its share of %2")
+               .arg(FilterPlanner::mib(o.memoryBytes), FilterPlanner::mib(b.memoryShare()));
+  if (!o.wholeSizeOk)
+    why << tr("%1 of weights, above the %2 the CPU ray caster converts whole")
+               .arg(FilterPlanner::mib(o.weightBytes), FilterPlanner::mib(b.cpuWholeBytes));
+  const QString how = o.onDemand ? tr("%1 on demand") : tr("%1 whole");
+  return tr("%1: %2").arg(how.arg(FilterChoice::partitionName(o.spec.partition)),
+                          why.join(QLatin1Char(' ') + tr("and") + QLatin1Char(' ')));
+}
 } // namespace
 
 QString FilterPlanner::mib(std::uint64_t bytes) {
@@ -29,76 +69,79 @@ QString FilterPlanner::mib(std::uint64_t bytes) {
 
 FilterCost FilterPlanner::cost(const btv::IVec3 &dims, const FilterChoice &choice,
                                std::uint64_t gpuBytes, std::uint64_t cpuBytes) {
-  FilterCost c;
-  c.choice = choice;
-  auto filter = btv::FilterLibrary::get(choice.filter, choice.partition, choice.continuity);
-  if (!filter) {
-    c.fitsGpu = c.fitsCpu = false;
-    return c;
+  return costOf(btv::Planner::whole(dims, choice.spec(), glBudget(gpuBytes, cpuBytes)));
+}
+
+QString FilterPlanner::message(const btv::ConversionPlan &p) {
+  const btv::PlanBudget &b = p.budget;
+  QStringList passed;
+  for (const btv::PlanOption &o : p.weighed)
+    if (!o.fits())
+      passed << passedOver(o, b);
+  const QString size = sizeOf(p.dims);
+  const QString drawer =
+      b.backend == btv::RenderBackend::Cpu ? tr("the CPU ray caster") : tr("the GPU");
+  if (!p.possible()) {
+    if (!p.request.isovalues.empty() && p.request.mode != btv::PlanMode::Whole)
+      return tr("The scan (%1 samples) is too large even on demand for the isosurfaces at %2, "
+                "drawn by %3: %4. Crop the scan, or use fewer isosurfaces.")
+          .arg(size, valuesOf(p.request.isovalues), drawer, passed.join(QStringLiteral("; ")));
+    if (!p.request.adapt)
+      return tr("The scan (%1 samples) is too large for the %2 partition, drawn by %3: %4. "
+                "Choose a partition that fits; the view keeps what it shows.")
+          .arg(size, FilterChoice::partitionName(p.request.asked.partition), drawer,
+               passed.join(QStringLiteral("; ")));
+    return tr("The scan (%1 samples) is too large to convert whole with any partition, drawn "
+              "by %2: %3. Crop the scan, or open a subset of its slices.")
+        .arg(size, drawer, passed.join(QStringLiteral("; ")));
   }
-  // The pipeline's own size and precision policy.
-  const std::uint64_t bytes32 =
-      btv::Pipeline::weightBytes(dims, *filter.value(), btv::Precision::Float32);
-  c.fp16 =
-      btv::Pipeline::precisionFor(bytes32, btv::PrecisionPolicy::Auto) == btv::Precision::Float16;
-  c.weightBytes = c.fp16 ? bytes32 / 2 : bytes32;
-  c.cpuBytes = btv::estimateConvolutionBytes(
-      dims, *filter.value(), c.fp16 ? btv::Precision::Float16 : btv::Precision::Float32);
-  // Whole bricks per buffer leave a little of each buffer unused.
-  c.fitsGpu = gpuBytes == 0 || c.weightBytes + c.weightBytes / 50 <= gpuBytes;
-  c.fitsCpu = cpuBytes == 0 || c.cpuBytes <= cpuBytes;
-  return c;
+  const btv::PlanOption &c = p.chosen;
+  if (!c.onDemand && !p.changed())
+    return {};
+  QString text;
+  const FilterChoice chosen(c.spec);
+  if (c.onDemand) {
+    const double share = 100.0 * static_cast<double>(c.neededBricks) /
+                         static_cast<double>(std::max<std::size_t>(c.totalBricks, 1));
+    text = tr("Converting %1 on demand for %2: %3 % of its bricks, those the isosurfaces at %4 "
+              "can meet (about %5 of weights, %6 of memory). Another isovalue converts its "
+              "bricks when you set it.")
+               .arg(chosen.caption(), drawer, QLocale().toString(share, 'f', 1),
+                    valuesOf(p.request.isovalues), mib(c.weightBytes), mib(c.memoryBytes));
+  } else {
+    text = tr("The scan (%1 samples) is too large for the %2 partition, drawn by %3. Using %4 "
+              "instead (%5 of weights).")
+               .arg(size, FilterChoice::partitionName(p.request.asked.partition), drawer,
+                    FilterChoice::partitionName(c.spec.partition), mib(c.weightBytes));
+  }
+  if (!passed.isEmpty())
+    text += QLatin1Char(' ') + tr("Passed over: %1.").arg(passed.join(QStringLiteral("; ")));
+  return text;
 }
 
 FilterPlan FilterPlanner::plan(const btv::IVec3 &dims, const FilterChoice &requested,
                                std::uint64_t gpuBytes, std::uint64_t cpuBytes) {
+  const btv::PlanBudget budget = glBudget(gpuBytes, cpuBytes);
   FilterPlan p;
-  for (btv::PartitionKind kind : kPartitions) {
+  // Every partition's cost, for the panel's marks and the messages.
+  for (btv::PartitionKind kind : {btv::PartitionKind::FaceCentered, btv::PartitionKind::FaceDivided,
+                                  btv::PartitionKind::Freudenthal}) {
     FilterChoice c = requested;
     c.partition = kind;
     if (!c.usable())
       c.continuity = btv::Continuity::C0; // exact C1 exists only face-centred
     p.alternatives.push_back(cost(dims, c, gpuBytes, cpuBytes));
   }
-  auto describe = [](const FilterCost &c) {
-    return tr("%1: %2 (%3)")
-        .arg(FilterChoice::partitionName(c.choice.partition), mib(c.weightBytes),
-             c.fp16 ? QStringLiteral("fp16") : QStringLiteral("fp32"));
-  };
-  QStringList all;
-  for (const FilterCost &c : p.alternatives)
-    all << describe(c) + (c.fits() ? QString() : tr(", does not fit"));
-  const QString limits =
-      tr("this GPU holds %1 of weights, and %2 of memory is free for the conversion")
-          .arg(gpuBytes ? mib(gpuBytes) : tr("an unknown amount"),
-               cpuBytes ? mib(cpuBytes) : tr("an unknown amount"));
-  const FilterCost asked = cost(dims, requested, gpuBytes, cpuBytes);
-  if (asked.fits()) {
-    p.chosen = asked;
-    return p;
-  }
-  const QString size = tr("%1 × %2 × %3").arg(dims[0]).arg(dims[1]).arg(dims[2]);
-  for (const FilterCost &c : p.alternatives)
-    if (c.fits()) {
-      p.chosen = c;
-      p.changed = true;
-      p.message =
-          tr("The scan (%1 samples) is too large for the %2 partition: %3. Using %4 "
-             "instead. The partitions: %5.")
-              .arg(size, FilterChoice::partitionName(requested.partition), limits,
-                   FilterChoice::partitionName(c.choice.partition), all.join(QStringLiteral("; ")));
-      p.refusal = tr("The scan (%1 samples) is too large for the %2 partition: %3. The "
-                     "partitions: %4. Choose one that fits; the view keeps what it shows.")
-                      .arg(size, FilterChoice::partitionName(requested.partition), limits,
-                           all.join(QStringLiteral("; ")));
-      return p;
-    }
-  p.possible = false;
-  p.chosen = asked;
-  p.message = tr("The scan (%1 samples) is too large to convert whole with any partition: %2. "
-                 "The partitions: %3. Crop the scan, or open a subset of its slices.")
-                  .arg(size, limits, all.join(QStringLiteral("; ")));
-  p.refusal = p.message;
+  btv::PlanRequest q;
+  q.asked = requested.spec();
+  const btv::ConversionPlan adapted = btv::Planner::planWhole(dims, q, budget);
+  q.adapt = false;
+  const btv::ConversionPlan asked = btv::Planner::planWhole(dims, q, budget);
+  p.possible = adapted.possible();
+  p.chosen = adapted.possible() ? costOf(adapted.chosen) : costOf(adapted.weighed.front());
+  p.changed = adapted.changed();
+  p.message = message(adapted);
+  p.refusal = asked.possible() ? QString() : message(asked);
   return p;
 }
 
@@ -106,48 +149,21 @@ OnDemandChoice FilterPlanner::planOnDemand(const btv::ScalarVolume &scan,
                                            const FilterChoice &requested,
                                            const std::vector<float> &isovalues,
                                            std::uint64_t gpuBytes, bool adapt, int brickSize) {
+  btv::PlanRequest q;
+  q.asked = requested.spec();
+  q.adapt = adapt;
+  q.mode = btv::PlanMode::OnDemand;
+  q.isovalues = isovalues;
+  q.brickSize = brickSize;
+  const btv::ConversionPlan p = btv::Planner::plan(scan, q, glBudget(gpuBytes, 0));
   OnDemandChoice out;
-  const QString size = tr("%1 × %2 × %3").arg(scan.dims[0]).arg(scan.dims[1]).arg(scan.dims[2]);
-  QStringList values, tried;
-  for (float v : isovalues)
-    values << QLocale().toString(static_cast<double>(v));
-  bool past = false; // the requested partition, then (with adapt) the coarser ones
-  for (btv::PartitionKind kind : kPartitions) {
-    past = past || kind == requested.partition;
-    if (!past || (!adapt && kind != requested.partition))
-      continue;
-    FilterChoice c = requested;
-    c.partition = kind;
-    if (!c.usable())
-      c.continuity = btv::Continuity::C0;
-    auto plan = btv::Pipeline::planOnDemand(scan, c.spec(), isovalues, {}, gpuBytes, brickSize);
-    if (!plan)
-      continue;
-    tried << tr("%1: %2 on demand").arg(FilterChoice::partitionName(kind), mib(plan->gpuBytes));
-    if (!plan->fitsGpu)
-      continue;
-    out.choice = c;
-    out.plan = std::move(plan).value();
-    out.possible = true;
-    out.changed = c != requested;
-    const double share = 100.0 * static_cast<double>(out.plan.neededCount) /
-                         static_cast<double>(std::max<std::size_t>(out.plan.total, 1));
-    out.message =
-        tr("The scan (%1 samples) is too large to convert whole. Converting %2 on demand: %3 % "
-           "of its bricks, those the isosurfaces at %4 can meet (about %5 on the GPU). Another "
-           "isovalue converts its bricks when you set it.")
-            .arg(size, c.caption(), QLocale().toString(share, 'f', 1),
-                 values.join(QStringLiteral(", ")), mib(out.plan.gpuBytes));
-    if (out.changed)
-      out.message += QLatin1Char(' ') + tr("The finer partitions do not fit even on demand: %1.")
-                                            .arg(tried.join(QStringLiteral("; ")));
+  out.possible = p.possible();
+  out.message = message(p);
+  if (!p.possible())
     return out;
-  }
-  out.message =
-      tr("The scan (%1 samples) is too large even on demand for the isosurfaces at %2: %3 (this "
-         "GPU holds %4). Crop the scan, or use fewer isosurfaces.")
-          .arg(size, values.join(QStringLiteral(", ")), tried.join(QStringLiteral("; ")),
-               mib(gpuBytes));
+  out.choice = p.chosen.spec;
+  out.plan = *p.bricks;
+  out.changed = p.changed();
   return out;
 }
 

@@ -1,13 +1,14 @@
 #pragma once
 /// @file FilterPlan.h
-/// @brief Before any conversion: how large the converted volume of a scan will be for a filter
-/// choice, whether it fits this machine's memory and GPU, and which choice to fall back to.
+/// @brief The engine's conversion plan (btv::Planner) in the workstation's words, and the
+/// GL-budget views of it that the panel and the tests ask for.
 
 #include "FilterChoice.h"
 
 #include "core/Kernels.h"
 #include "core/ScalarVolume.h"
 #include "scene/Pipeline.h"
+#include "scene/Planner.h"
 
 #include <QString>
 
@@ -48,11 +49,14 @@ struct OnDemandChoice {
   QString message;      ///< for the user: what is converted and why, or why nothing fits
 };
 
-/// @brief Estimates conversion sizes from the scan's dims alone (no convolution) and picks a
-/// choice that fits. The GPU holds at most `gpuBytes` of weights (0: unknown, not checked); the
-/// convolution may use at most `cpuBytes` (0: unknown). Weights above
-/// `btv::Pipeline::kFp32LimitBytes` are stored as fp16. The estimate is of the unpruned volume, so
-/// it never promises what cannot be uploaded.
+/// @brief The planner for the workstation: btv::Planner's decision, in its words. plan() and
+/// planOnDemand() weigh the GL backend's budgets; the converter plans for its backend with
+/// btv::Planner::plan and says why with message().
+///
+/// From the scan's dims alone (no convolution) plan() picks a whole conversion that fits. The GPU
+/// holds at most `gpuBytes` of weights (0: unknown, not checked); the convolution may use at most
+/// `cpuBytes` (0: unknown). Weights above `btv::Pipeline::kFp32LimitBytes` are stored as fp16. The
+/// estimate is of the unpruned volume, so it never promises what cannot be uploaded.
 ///
 /// Usage:
 /// @code
@@ -75,6 +79,9 @@ public:
                                      bool adapt, int brickSize = 0);
   /// "1180 MiB"
   static QString mib(std::uint64_t bytes);
+  /// What a plan chose and why, for the log (empty where the asked choice converts whole), or
+  /// why nothing fits, with the options weighed: the same reasons as btv::Planner::describe.
+  static QString message(const btv::ConversionPlan &plan);
 };
 
 } // namespace btview

@@ -499,6 +499,7 @@ RenderWorker::RenderWorker(QObject *parent)
     }
     if (m_backend.load() == Backend::Auto)
       m_engine->cpuBackend.store(btv::isSoftwareRenderer(m_engine->description().toStdString()));
+    m_contextMade.store(true);
     if (!error.isEmpty())
       m_inbox.post([this, error] { emit failed(error); });
   });
@@ -668,6 +669,30 @@ void RenderWorker::setBackend(Backend backend) {
   m_backend.store(backend);
   m_engine->cpuBackend.store(backend == Backend::Cpu ||
                              (backend == Backend::Auto && softwareRendering()));
+}
+
+QString RenderWorker::backendName(Backend backend) {
+  switch (backend) {
+  case Backend::Gl:
+    return QStringLiteral("gl");
+  case Backend::Cpu:
+    return QStringLiteral("cpu");
+  case Backend::Auto:
+    break;
+  }
+  return QStringLiteral("auto");
+}
+
+std::optional<RenderWorker::Backend> RenderWorker::parseBackend(const QString &name) {
+  for (Backend b : {Backend::Gl, Backend::Cpu, Backend::Auto})
+    if (name == backendName(b))
+      return b;
+  return std::nullopt;
+}
+
+void RenderWorker::waitForContext() {
+  if (!m_contextMade.load())
+    m_context->call([] {}); // runs after the start, posted first
 }
 
 bool RenderWorker::cpuBackend() const {

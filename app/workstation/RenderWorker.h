@@ -177,7 +177,15 @@ public:
   /// software renderer (Auto, resolved once the context exists). Frames asked for from now on
   /// follow it; previews and the marching-cubes views stay on the GPU.
   enum class Backend { Gl, Cpu, Auto };
+  /// Auto (the default): the CPU ray caster where the GL context is a software renderer.
   void setBackend(Backend backend);
+  /// "gl", "cpu", "auto"
+  static QString backendName(Backend backend);
+  /// The backend `name` names (backendName), or none.
+  static std::optional<Backend> parseBackend(const QString &name);
+  /// Blocks until the render thread has made its context, so that cpuBackend() is resolved
+  /// for Auto (conversions are planned for the backend that draws them).
+  void waitForContext();
   [[nodiscard]] Backend backend() const { return m_backend.load(); }
   /// Whether exact frames come from the CPU backend now (Auto resolved).
   [[nodiscard]] bool cpuBackend() const;
@@ -264,7 +272,8 @@ private:
   std::atomic<std::uint64_t> m_weightCapacity{0};
   std::atomic<std::uint64_t> m_uploads{0};
   std::atomic<double> m_refineEveryMs{1000.0};
-  std::atomic<Backend> m_backend{Backend::Gl};
+  std::atomic<Backend> m_backend{Backend::Auto};
+  std::atomic<bool> m_contextMade{false}; ///< the render thread's start has run
   std::atomic<std::size_t> m_refineFirstChunk{0};
 };
 

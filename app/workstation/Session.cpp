@@ -55,6 +55,7 @@ void withBudgets(ConversionRequest &r, const ConversionBudgets &budgets) {
   r.memoryBudgetBytes = budgets.memoryBytes;
   r.gpuInProcessMemory = budgets.gpuInProcessMemory;
   r.streamBricks = budgets.streamBricks;
+  r.backend = budgets.backend;
 }
 } // namespace
 

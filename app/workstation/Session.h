@@ -60,6 +60,7 @@ struct ConversionBudgets {
   std::uint64_t memoryBytes = 0;
   bool gpuInProcessMemory = false; ///< software OpenGL: the GPU's buffers are process memory
   bool streamBricks = false;       ///< ConversionRequest::streamBricks
+  btv::RenderBackend backend = btv::RenderBackend::Gl; ///< ConversionRequest::backend
 };
 
 /// @brief Scan, volumes, views and layout of one workstation window.

@@ -374,6 +374,13 @@ Result<RenderedImage> CpuRayCaster::render(const Camera &camera, const RenderOpt
                      std::to_string(o.height) + " pixels");
   if (m_volume.weightCount() == 0)
     return makeError("render: the BT volume is empty");
+  // An on-demand volume holds the bricks of its isovalues alone: another would be drawn with
+  // holes where its bricks were never converted.
+  if (m_volume.coverage)
+    for (const IsoSurface &s : o.surfaces)
+      if (!m_volume.coverage->covers(s.value))
+        return makeError("render: isovalue " + std::to_string(s.value) +
+                         " is not one the volume's converted bricks cover; convert them for it");
   const PixelRect tile = o.tile.empty() ? PixelRect{0, 0, o.width, o.height} : o.tile;
   Frame f;
   f.options = &o;

@@ -260,6 +260,13 @@ private:
   RenderWorker *m_worker;
 };
 
+/// The windows the tests make draw with the GPU's passes (the renderer setting, which a window
+/// reads when it is made): most claims here are about them. The default, Automatic, takes the
+/// CPU ray caster on software OpenGL; the tests of that set it themselves.
+void pinTheGpuBackend() {
+  QSettings().setValue(QStringLiteral("renderer"), QStringLiteral("gl"));
+}
+
 /// Resident memory of this process now (VmRSS), in bytes.
 std::uint64_t residentBytes() {
   std::ifstream status("/proc/self/status");
@@ -281,6 +288,7 @@ MainWindowTest::~MainWindowTest() = default;
 
 void MainWindowTest::initTestCase() {
   QSettings().clear();
+  pinTheGpuBackend();
   m_window = std::make_unique<MainWindow>();
   m_window->resize(720, 480);
   m_window->show();
@@ -2761,6 +2769,7 @@ void MainWindowTest::batchMatchesBtvolRender() {
 
 void MainWindowTest::init() {
   ++m_functionsRun;
+  pinTheGpuBackend();
 }
 
 void MainWindowTest::cleanupTestCase() {

@@ -258,11 +258,13 @@ void ModelTest::planFitsTheGpuBeforeConverting() {
     QVERIFY(p.chosen.fits() && p.chosen.fp16);
     QCOMPARE(p.alternatives.size(), std::size_t{3});
     QVERIFY(!p.alternatives[0].fitsGpu);
-    // The message names the numbers and every partition.
-    QVERIFY2(p.message.contains(QStringLiteral("256 × 256 × 113")) &&
-                 p.message.contains(QStringLiteral("1024 MiB")) &&
-                 p.message.contains(FilterChoice::partitionName(btv::PartitionKind::Freudenthal)),
-             qPrintable(p.message));
+    // The message names the numbers, the partition passed over and the one taken.
+    QVERIFY2(
+        p.message.contains(QStringLiteral("256 × 256 × 113")) &&
+            p.message.contains(QStringLiteral("1024 MiB")) &&
+            p.message.contains(FilterChoice::partitionName(btv::PartitionKind::FaceCentered)) &&
+            p.message.contains(FilterChoice::partitionName(btv::PartitionKind::FaceDivided)),
+        qPrintable(p.message));
     QVERIFY(!p.refusal.isEmpty());
   }
   // Exact C1 exists only face-centred: the fallback keeps C0.

@@ -137,9 +137,10 @@ if(OUT MATCHES "render")
   # A scan renders directly: converted on the way, the same image as from its .btv file (the
   # depth images are compared: the PNGs' text names their different inputs).
   run(0 "render btv" render "${WORK}/sphere.btv" -o "${WORK}/from-btv.png" --size 48x40 --iso 4
-      --depth "${WORK}/from-btv.pfm")
+      --backend gl --depth "${WORK}/from-btv.pfm")
+  # The GPU's passes (--backend gl): their statistics and draw parts.
   run(0 "render scan" render sphere:12 -o "${WORK}/from-scan.png" --size 48x40 --iso 4
-      --partition freudenthal --stats --depth "${WORK}/from-scan.pfm")
+      --partition freudenthal --stats --backend gl --depth "${WORK}/from-scan.pfm")
   file(SHA256 "${WORK}/from-btv.pfm" fromBtv)
   file(SHA256 "${WORK}/from-scan.pfm" fromScan)
   if(NOT fromBtv STREQUAL fromScan)
@@ -160,13 +161,13 @@ if(OUT MATCHES "render")
   # for the same image; convert --iso writes such a volume (format version 2), which renders the
   # same and refuses other isovalues.
   run(0 "render scan on demand" render sphere:40 -o "${WORK}/od.png" --size 48x40 --iso 9
-      --partition freudenthal --stats --depth "${WORK}/od.pfm")
+      --partition freudenthal --stats --backend gl --depth "${WORK}/od.pfm")
   string(REGEX MATCH "bricks: ([0-9]+) of ([0-9]+)" bricks "${OUT}")
   if(NOT CMAKE_MATCH_1 LESS CMAKE_MATCH_2)
     message(SEND_ERROR "render on demand: every brick was converted: ${bricks}")
   endif()
   run(0 "render scan dense" render sphere:40 -o "${WORK}/dense.png" --size 48x40 --iso 9
-      --partition freudenthal --stats --dense)
+      --partition freudenthal --stats --backend gl --dense)
   string(REGEX MATCH "bricks: ([0-9]+) of ([0-9]+)" bricks "${OUT}")
   if(NOT CMAKE_MATCH_1 STREQUAL CMAKE_MATCH_2)
     message(SEND_ERROR "render --dense: not every brick was converted: ${bricks}")
@@ -174,7 +175,7 @@ if(OUT MATCHES "render")
   run(0 "convert on demand" convert sphere:40 --partition freudenthal --iso 9 -o "${WORK}/od.btv")
   expect_match("convert on demand bricks" "bricks: +[1-9][0-9]* of [1-9][0-9]* converted" "${OUT}")
   run(0 "render on-demand btv" render "${WORK}/od.btv" -o "${WORK}/od-btv.png" --size 48x40
-      --iso 9 --depth "${WORK}/od-btv.pfm")
+      --iso 9 --backend gl --depth "${WORK}/od-btv.pfm")
   # The same scan: the same PNG, text included. The .btv: the same depth image.
   file(SHA256 "${WORK}/od.png" onDemand)
   file(SHA256 "${WORK}/dense.png" dense)
@@ -185,7 +186,8 @@ if(OUT MATCHES "render")
   endif()
   # Ray-cast in draws of 7 tetrahedra: the same PNG and depths as the renderer's own choice.
   run(0 "render ray draw parts" render sphere:40 -o "${WORK}/parts.png" --size 48x40 --iso 9
-      --partition freudenthal --ray-draw-part 7 --depth "${WORK}/parts.pfm")
+      --partition freudenthal --backend gl --ray-draw-part 7 --depth "${WORK}/parts.pfm")
+  set(probed "${ERR}") # "btvol: <GL renderer>; 48x40; ..."
   file(SHA256 "${WORK}/parts.png" parts)
   file(SHA256 "${WORK}/parts.pfm" partsDepth)
   if(NOT parts STREQUAL onDemand OR NOT partsDepth STREQUAL onDemandDepth)
@@ -205,8 +207,25 @@ if(OUT MATCHES "render")
     message(SEND_ERROR "render --backend cpu: a depth file of ${cpuDepthSize} bytes, not ${glDepthSize}")
   endif()
   run(2 "render bad backend" render sphere:12 -o "${WORK}/x.png" --backend vulkan)
-  run(1 "render on-demand btv other iso" render "${WORK}/od.btv" -o "${WORK}/x.png" --iso 15)
+  run(1 "render on-demand btv other iso" render "${WORK}/od.btv" -o "${WORK}/x.png" --iso 15
+      --backend gl)
   expect_match("render on-demand other iso" "not one the upload holds" "${ERR}")
+  # The CPU backend refuses it too: the bricks of that isovalue were never converted.
+  run(1 "render on-demand btv other iso cpu" render "${WORK}/od.btv" -o "${WORK}/x.png"
+      --iso 15 --backend cpu)
+  expect_match("render on-demand other iso cpu" "not one the volume's converted bricks cover"
+               "${ERR}")
+  # The default backend is auto: the CPU ray caster where the GL context is a software
+  # renderer (the GL backend's line names it), the GPU's passes otherwise; --stats says which drew.
+  run(0 "render auto" render sphere:40 -o "${WORK}/auto.png" --size 48x40 --iso 9 --stats)
+  if(probed MATCHES "llvmpipe|softpipe|swrast|Software")
+    expect_match("render auto on software GL" "backend: cpu" "${OUT}")
+  else()
+    expect_match("render auto on a GPU" "backend: gl" "${OUT}")
+  endif()
+  # One planner: a partition not named gives way to one that fits (the plan says why), a named
+  # one is kept or refused with the numbers.
+  expect_match("render auto plans" "btvol: plan: .*sphere:40.*converting bspline" "${ERR}")
   run(2 "render scan bad filter" render sphere:12 -o "${WORK}/x.png" --filter cubic)
   run(1 "render scan missing" render "${WORK}/no-such-scan.nrrd" -o "${WORK}/x.png")
   expect_match("render scan missing" "no-such-scan.nrrd" "${ERR}")
