@@ -73,6 +73,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
     connect(v, &ViewWidget::cameraEdited, this, &MainWindow::onCameraEdited);
     connect(v, &ViewWidget::frameRendered, this, &MainWindow::updateStatus);
     connect(v, &ViewWidget::renderError, this, [this](const QString &m) { log(m); });
+    connect(v, &ViewWidget::renderNote, this, [this](const QString &m) { log(m); });
     m_views[i] = v;
   }
   setCentralWidget(central);

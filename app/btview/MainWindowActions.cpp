@@ -331,6 +331,7 @@ void MainWindow::setBackend(RenderWorker::Backend backend) {
   // Every shown view draws again, by the backend now in charge.
   for (ViewWidget *v : shownViews())
     v->setCamera(v->camera());
+  updatePartitionFit(); // what fits whole depends on who draws
   updateStatus();
 }
 
@@ -378,6 +379,7 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
     return !dialog.wasCanceled();
   };
   std::vector<ComposedView> parts;
+  const bool drawnByCpu = m_renderer->cpuBackend(); // the PNG's "Software" names who drew
   for (int i = 0; i < views; ++i) {
     ViewWidget *v = views == 1 ? view(m_session.active()) : view(i);
     const QRect tile = Compositor::tile(i, views, size);
@@ -390,8 +392,8 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
     parts.push_back(ComposedView{std::move(img).value(), v->camera(), v->config()});
   }
   if (metadata)
-    *metadata =
-        Compositor::metadata(m_session.scan().name, parts, views == 1 ? 0 : m_session.active());
+    *metadata = Compositor::metadata(m_session.scan().name, parts,
+                                     views == 1 ? 0 : m_session.active(), drawnByCpu);
   return Compositor::compose(size, background, parts);
 }
 

@@ -43,19 +43,35 @@ void MainWindow::cropScan(const std::optional<btv::Region> &region) {
 void MainWindow::updatePartitionFit() {
   std::map<btv::PartitionKind, std::pair<QString, QString>> notes;
   if (m_session.scan().samples) {
-    const std::uint64_t gpu = gpuPlanningBytes(), cpu = btv::availableMemoryBytes();
+    // The planner's budgets for the backend that draws (btv::Planner::whole).
+    btv::PlanBudget budget;
+    budget.backend = m_renderer->cpuBackend() ? btv::RenderBackend::Cpu : btv::RenderBackend::Gl;
+    budget.gpuBytes = gpuPlanningBytes();
+    budget.memoryBytes = btv::PlanBudget::freeMemory();
     for (btv::PartitionKind k : btv::kAllPartitions) {
       FilterChoice c = view(m_session.active())->config().askedChoice();
       c.partition = k;
       if (!c.usable())
         c.continuity = btv::Continuity::C0;
-      const FilterCost cost = FilterPlanner::cost(m_session.scan().samples->dims, c, gpu, cpu);
-      if (cost.fits())
+      const btv::PlanOption o =
+          btv::Planner::whole(m_session.scan().samples->dims, c.spec(), budget);
+      if (o.fits())
         continue;
-      notes[k] = {tr("on demand"),
-                  tr("This scan's whole conversion needs %1 of weights; this GPU holds %2. It is "
-                     "converted on demand: only the bricks its isosurfaces can meet.")
-                      .arg(FilterPlanner::mib(cost.weightBytes), FilterPlanner::mib(gpu))};
+      const QString then =
+          tr("It is converted on demand: only the bricks its isosurfaces can meet.");
+      QString why;
+      if (!o.fitsGpu)
+        why = tr("This scan's whole conversion needs %1 of weights; this GPU holds %2.")
+                  .arg(FilterPlanner::mib(o.weightBytes), FilterPlanner::mib(budget.gpuBytes));
+      else if (!o.fitsMemory)
+        why = tr("This scan's whole conversion needs %1 of memory; %2 is free for it.")
+                  .arg(FilterPlanner::mib(o.memoryBytes), FilterPlanner::mib(budget.memoryBytes));
+      else
+        why = tr("This scan's whole conversion has %1 of weights, more than the CPU ray caster "
+                 "converts whole (%2).")
+                  .arg(FilterPlanner::mib(o.weightBytes),
+                       FilterPlanner::mib(budget.cpuWholeBytes));
+      notes[k] = {tr("on demand"), why + QLatin1Char(' ') + then};
     }
   }
   m_panel->setPartitionFit(notes);

@@ -155,6 +155,8 @@ void ViewWidget::onFrame(const FrameResult &result) {
     m_holdPartials = false;
   }
   m_shownSerial = result.serial;
+  if (!result.note.isEmpty())
+    emit renderNote(result.note);
   if (!result.ok) {
     // Failures are shown, not retried in a loop; the next change tries again. The previous
     // frame goes: the message is about what the view names now.

@@ -162,6 +162,8 @@ signals:
   void cameraEdited(btview::ViewWidget *view);
   void frameRendered(btview::ViewWidget *view);
   void renderError(const QString &message);
+  /// How a frame was drawn where that was not the asked way (FrameResult::note), for the log.
+  void renderNote(const QString &message);
 
 protected:
   void initializeGL() override;

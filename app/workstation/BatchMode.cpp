@@ -204,7 +204,7 @@ int BatchMode::run(const CommandLine &cl) {
     parts.push_back(ComposedView{std::move(img).value(), camera, config});
   }
   QImage out = Compositor::compose(cl.size, background, parts, cl.overlay);
-  SceneRender::setMetadata(out, Compositor::metadata(scanName, parts, 0));
+  SceneRender::setMetadata(out, Compositor::metadata(scanName, parts, 0, cpu));
   if (!out.save(cl.screenshot, "PNG"))
     return fail(QStringLiteral("screenshot: cannot write %1").arg(cl.screenshot));
   std::printf("%s\n", cl.screenshot.toLocal8Bit().constData());

@@ -95,8 +95,8 @@ QString Compositor::caption(const ViewConfig &config) {
                               : FilterChoice(config.choice).caption();
 }
 
-std::string Compositor::software() {
-  return "BTView " BTV_VERSION;
+std::string Compositor::software(bool cpu) {
+  return cpu ? "BTView " BTV_VERSION " (CPU ray caster)" : "BTView " BTV_VERSION;
 }
 
 QImage Compositor::compose(QSize size, const QColor &background,
@@ -142,12 +142,13 @@ std::map<QString, QString> Compositor::metadata(const QString &scan, const ViewC
 }
 
 std::map<QString, QString>
-Compositor::metadata(const QString &scan, const std::vector<ComposedView> &views, int active) {
+Compositor::metadata(const QString &scan, const std::vector<ComposedView> &views, int active,
+                     bool cpu) {
   std::vector<btv::ComposedView> parts;
   parts.reserve(views.size());
   for (const ComposedView &v : views)
     parts.push_back({{}, state(v), {}});
-  return toQt(btv::Compositor::metadata(scan.toStdString(), parts, active, software()));
+  return toQt(btv::Compositor::metadata(scan.toStdString(), parts, active, software(cpu)));
 }
 
 } // namespace btview

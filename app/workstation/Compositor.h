@@ -80,10 +80,13 @@ public:
                                              const btv::Camera &camera);
   /// The PNG text: the scan and view `active` (filter, isovalues, camera), and for a layout
   /// "Layout" (1x2, 2x2) and "Filters" (each view's, in order).
+  /// "Software" names the backend that drew the BT views (`cpu`: the CPU ray caster).
   static std::map<QString, QString> metadata(const QString &scan,
-                                             const std::vector<ComposedView> &views, int active);
-  /// "BTView <version>", the PNG's "Software".
-  static std::string software();
+                                             const std::vector<ComposedView> &views, int active,
+                                             bool cpu = false);
+  /// "BTView <version>", the PNG's "Software", with " (CPU ray caster)" where it drew (as
+  /// `btvol render` writes it).
+  static std::string software(bool cpu = false);
 };
 
 } // namespace btview

@@ -332,6 +332,7 @@ private:
       });
     });
     std::erase_if(m_streams, [](const Streamed &s) { return s.volume.expired(); });
+    std::erase_if(m_gpuRefused, [](const auto &r) { return r.second.expired(); });
     std::erase_if(m_casters, [this](const auto &c) {
       return c.second.first.expired() ||
              std::none_of(m_shows.begin(), m_shows.end(),
@@ -393,11 +394,23 @@ private:
         if (q.volume->coverage->covers(s.value))
           upload.activeFor.push_back(s.value);
     const Streamed *streamed = streamFor(q);
+    // A volume the GPU refused (planned for the CPU ray caster, then View > Renderer > GPU) is
+    // drawn by the CPU ray caster, the same image, rather than not at all.
+    if (auto refused = m_gpuRefused.find(q.volume.get());
+        streamed == nullptr && refused != m_gpuRefused.end() && !refused->second.expired())
+      return renderCpu(q, out, readback, refine);
     btv::Result<btv::Renderer *> renderer = btv::makeError("render: no upload");
     if (streamed != nullptr)
       renderer = m_gpu.find(q.volume.get()); // the bricks arrived so far
     else
       renderer = m_gpu.acquire(q.volume, q.view.settings.lowestValue(), upload);
+    if (!renderer && streamed == nullptr && q.volume) {
+      m_gpuRefused.insert_or_assign(q.volume.get(), q.volume);
+      out.note = tr("The GPU cannot take this view's volume, so the CPU ray caster draws it (the "
+                    "same image): %1")
+                     .arg(QString::fromStdString(renderer.error().message));
+      return renderCpu(q, out, readback, refine);
+    }
     if (!renderer)
       return renderer.error();
     if (!readback) {
@@ -464,6 +477,8 @@ private:
   std::map<const btv::BTVolume *,
            std::pair<std::weak_ptr<const btv::BTVolume>, std::unique_ptr<btv::CpuRayCaster>>>
       m_casters;
+  /// Volumes whose upload the GPU refused: the CPU ray caster draws them on the GL backend too.
+  std::map<const btv::BTVolume *, std::weak_ptr<const btv::BTVolume>> m_gpuRefused;
   std::map<int, std::weak_ptr<const btv::BTVolume>> m_shows; ///< per view: the volume it shows
   std::set<int> m_meshUsers; ///< shown views that drew the scan's meshes
   ScanMeshes m_meshes;       ///< the marching-cubes views' and the previews' meshes

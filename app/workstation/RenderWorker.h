@@ -99,6 +99,9 @@ struct FrameResult {
   GpuFrame frame;
   QImage image; ///< screenshots (RenderWorker::renderAndWait) read the image back instead
   QString error;
+  /// For the log, once: how the frame was drawn where that was not the asked way (the GPU
+  /// refused the volume and the CPU ray caster drew it).
+  QString note;
   std::vector<std::size_t> survivors; ///< surviving tetrahedra (or triangles) per surface
   double milliseconds = 0.0;          ///< render time on the render thread
 };

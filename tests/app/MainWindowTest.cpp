@@ -51,6 +51,8 @@
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSettings>
+
+#include <array>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -1246,6 +1248,92 @@ void MainWindowTest::checkNewScanNeverShowsThePrevious(RenderWorker::Backend bac
            "A's frame would have passed for B's");
 }
 
+void MainWindowTest::automaticPlansForTheCpu() {
+  // With no renderer chosen the window is Automatic: on software OpenGL the CPU ray caster
+  // draws and the status bar says so, and the conversions are planned for it (btv::Planner): a
+  // GPU budget that nothing fits does not change the asked partition, and a 2x2 comparison of
+  // four filters opens with each view in its asked filter and partition. The menu's choice is
+  // kept for the next window.
+  QSettings().remove(QStringLiteral("renderer"));
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  auto *autoAct = w.findChild<QAction *>(QStringLiteral("backendAction0"));
+  QVERIFY(autoAct && autoAct->isChecked());
+  QCOMPARE(w.renderWorker()->backend(), RenderWorker::Backend::Auto);
+  w.renderWorker()->waitForContext();
+  QCOMPARE(w.renderWorker()->cpuBackend(), w.renderWorker()->softwareRendering());
+  if (!w.renderWorker()->softwareRendering()) {
+    qInfo("a hardware GPU: Automatic draws with it; the CPU's plans are checked on the CPU");
+    w.setBackend(RenderWorker::Backend::Cpu);
+  }
+  w.setGpuBudget(64u << 10); // 64 KiB: the GPU would refuse every partition, even on demand
+  w.setLayoutMode(4);
+  std::array<FilterChoice, 4> asked;
+  const btv::FilterKind filters[] = {btv::FilterKind::BSpline, btv::FilterKind::CatmullRom,
+                                     btv::FilterKind::Gauss05, btv::FilterKind::Gauss07};
+  for (int i = 0; i < 4; ++i) {
+    asked[static_cast<std::size_t>(i)] = FilterChoice{
+        filters[i], btv::PartitionKind::FaceCentered, btv::Continuity::C0};
+    ViewConfig c = w.view(i)->config();
+    c.choice = asked[static_cast<std::size_t>(i)];
+    c.marchingCubes = false;
+    w.applyConfig(i, c);
+  }
+  const std::uint64_t uploads = w.renderWorker()->uploads();
+  QVERIFY2(openAndWait(w, QStringLiteral("sphere:32")), qPrintable(w.logText().right(800)));
+  for (int i = 0; i < 4; ++i) {
+    ViewWidget *v = w.view(i);
+    QCOMPARE(v->content().choice, asked[static_cast<std::size_t>(i)]);
+    QVERIFY(!v->config().requested); // nothing was replaced
+    QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->rendering() && !v->showingProxy(), kTimeout);
+    QVERIFY(content(v->readFrame()).first > 0.02);
+  }
+  QCOMPARE(w.renderWorker()->uploads(), uploads); // drawn from memory
+  auto *label = w.findChild<QLabel *>(QStringLiteral("gpuLabel"));
+  QVERIFY(label);
+  QTRY_VERIFY(label->text().contains(QStringLiteral("CPU")));
+  // The user's choice in the menu is the setting a new window starts with.
+  auto *cpuAct = w.findChild<QAction *>(QStringLiteral("backendAction2"));
+  QVERIFY(cpuAct);
+  cpuAct->trigger();
+  QCOMPARE(QSettings().value(QStringLiteral("renderer")).toString(), QStringLiteral("cpu"));
+  window.reset();
+  MainWindow again;
+  QCOMPARE(again.renderWorker()->backend(), RenderWorker::Backend::Cpu);
+  auto *againCpu = again.findChild<QAction *>(QStringLiteral("backendAction2"));
+  QVERIFY(againCpu && againCpu->isChecked());
+}
+
+void MainWindowTest::gpuRefusalFallsBackToTheCpu() {
+  // On the GPU backend a volume the GPU cannot take (here: weight buffers of 4 KiB, of which the
+  // driver allows 8; in use, a volume planned for the CPU ray caster and then View > Renderer >
+  // GPU) is drawn by the CPU ray caster, the same image, and the log says so once.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  QVERIFY(!w.renderWorker()->cpuBackend());
+  btv::UploadOptions tiny;
+  tiny.maxChunkBytes = 4096;
+  w.setPruning(tiny);
+  QVERIFY(openAndWait(w, QStringLiteral("sphere:40")));
+  ViewWidget *v = w.view(0);
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->rendering() && !v->showingProxy(), kTimeout);
+  QVERIFY2(w.logText().count(QStringLiteral("the CPU ray caster draws it")) == 1,
+           qPrintable(w.logText().right(800)));
+  const QImage frame = v->readFrame();
+  auto cpu = SceneRender::renderCpu(btv::CpuRayCaster(*v->volume()), v->shownCamera(),
+                                    v->config(), v->frameSize().width(),
+                                    v->frameSize().height(), Qt::black);
+  QVERIFY(cpu);
+  QVERIFY(content(frame).first > 0.02);
+  QCOMPARE(differingFraction(frame, cpu.value(), 2), 0.0);
+  // Another frame of it goes to the CPU directly, without a second message.
+  v->setCamera(v->camera());
+  QTRY_VERIFY_WITH_TIMEOUT(!v->rendering(), kTimeout);
+  QCOMPARE(w.logText().count(QStringLiteral("the CPU ray caster draws it")), 1);
+}
+
 void MainWindowTest::cpuBackendDrawsTheScan() {
   // View > Renderer > CPU: the exact frames come from the CPU ray caster, which uploads no
   // volume, and are the image an independent conversion and render of the scan gives, by the
@@ -1318,6 +1406,17 @@ void MainWindowTest::cpuBackendDrawsTheScan() {
     QVERIFY2(smallest < 1.0, qPrintable(QString::number(smallest)));
     QTRY_VERIFY_WITH_TIMEOUT(!v->rendering() && v->frameScale() == 1.0 && !v->showingProxy(),
                              kTimeout);
+  }
+  {
+    // A screenshot is drawn by the same backend, and its text says so.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("cpu.png"));
+    QString error;
+    QVERIFY2(w.saveScreenshot(path, QSize(64, 48), false, false, &error), qPrintable(error));
+    const QImage saved(path);
+    QVERIFY2(saved.text(QStringLiteral("Software")).contains(QStringLiteral("CPU ray caster")),
+             qPrintable(saved.text(QStringLiteral("Software"))));
+    QCOMPARE(w.renderWorker()->uploads(), uploads);
   }
   // Back to the GPU: the volume is uploaded and the frame drawn there.
   w.setBackend(RenderWorker::Backend::Gl);

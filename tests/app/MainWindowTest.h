@@ -47,6 +47,8 @@ private slots:
   void newScanNeverShowsThePrevious();
   void newScanNeverShowsThePreviousOnTheCpu();
   void cpuBackendDrawsTheScan();
+  void automaticPlansForTheCpu();
+  void gpuRefusalFallsBackToTheCpu();
   void cancelInEveryPhase();
   void planFallbackIsPerScan();
   void viewsDrawTexturesWithoutReadback();
