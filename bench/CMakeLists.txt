@@ -2,6 +2,7 @@
 #   build/release/bench/btv_bench_convolve [--benchmark_filter=...]
 #   build/release/bench/btv_bench_fit
 #   build/release/bench/btv_bench_import
+#   build/release/bench/btv_bench_drag   (a drag on the CPU backend, paced as in the window)
 add_executable(btv_bench_convolve ConvolveBench.cpp)
 target_link_libraries(btv_bench_convolve PRIVATE btv_filters benchmark::benchmark)
 target_compile_definitions(btv_bench_convolve PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -10,3 +11,6 @@ target_link_libraries(btv_bench_fit PRIVATE btv_filters benchmark::benchmark)
 add_executable(btv_bench_import ImportBench.cpp)
 target_link_libraries(btv_bench_import PRIVATE btv_io benchmark::benchmark)
 target_compile_definitions(btv_bench_import PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(btv_bench_drag DragBench.cpp)
+target_link_libraries(btv_bench_drag PRIVATE btv_workstation benchmark::benchmark)
+target_compile_definitions(btv_bench_drag PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

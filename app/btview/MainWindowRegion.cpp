@@ -69,8 +69,7 @@ void MainWindow::updatePartitionFit() {
       else
         why = tr("This scan's whole conversion has %1 of weights, more than the CPU ray caster "
                  "converts whole (%2).")
-                  .arg(FilterPlanner::mib(o.weightBytes),
-                       FilterPlanner::mib(budget.cpuWholeBytes));
+                  .arg(FilterPlanner::mib(o.weightBytes), FilterPlanner::mib(budget.cpuWholeBytes));
       notes[k] = {tr("on demand"), why + QLatin1Char(' ') + then};
     }
   }

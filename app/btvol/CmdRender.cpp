@@ -27,6 +27,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <omp.h>
@@ -56,6 +57,10 @@ struct RenderCli {
   std::size_t rayDrawPart = 0; ///< 0: the renderer's choice
   /// gl: the GPU's three passes; cpu: CpuRayCaster; auto: cpu on a software renderer.
   std::string backend = "auto";
+  /// "K:V": after the image, surface K's isovalue becomes V; the change is timed to its exact
+  /// image (the CPU backend: the bricks V adds on demand, their ranges, the frame), which the
+  /// output files then hold.
+  std::string thenIso;
 };
 
 /// A colour of the command line (btv::parseColor: the workstation's grammar), 0..1.
@@ -152,6 +157,78 @@ btv::Status writePfm(const std::string &path, const btv::RenderedImage &img) {
   return btv::Ok{};
 }
 
+/// The PNG's "Software" where the CPU backend drew (as the workstation writes it).
+constexpr const char *kCpuSoftware = "BTView " BTV_VERSION " (CPU ray caster)";
+
+/// --then-iso K:V on the CPU backend: surface K moves to V; prints the change's time to its
+/// exact image, and its parts. An on-demand volume converts the bricks V adds (its earlier
+/// bricks kept, Pipeline::convertOnDemand with the volume as base) for the same planner's
+/// brick size; the caster then makes its ranges and draws.
+int changeIsovalue(const RenderCli &o, const btv::ScalarVolume *scan,
+                   const btv::Pipeline::Options &po, const btv::BTVolume &before,
+                   btv::ViewState state, int w, int h, const glm::vec4 &background,
+                   const std::function<int(const btv::RenderedImage &)> &write) {
+  using namespace btv;
+  using Clock = std::chrono::steady_clock;
+  const auto ms = [](Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+  std::size_t k = 0;
+  float value = 0.0f;
+  char colon = 0;
+  std::istringstream in(o.thenIso);
+  std::vector<Surface> &surfaces = state.settings.surfaces;
+  if (!(in >> k >> colon >> value) || colon != ':' || !in.eof() || k >= surfaces.size())
+    return fail("render: --then-iso takes K:V with K below " + std::to_string(surfaces.size()) +
+                    ", not '" + o.thenIso + "'",
+                2);
+  surfaces[k].value = value;
+  const auto t0 = Clock::now();
+  const BTVolume *shown = &before;
+  Result<BTVolume> extended = makeError("not extended");
+  std::size_t added = 0;
+  double convertMs = 0.0;
+  if (before.coverage && !before.coverage->covers(value)) {
+    if (scan == nullptr)
+      return fail("render: --then-iso on an on-demand .btv needs the scan it came from");
+    PlanRequest q;
+    q.asked = {o.filter.spec().filter, before.partitionKind(), before.continuity()};
+    q.adapt = false;
+    q.mode = PlanMode::OnDemand;
+    q.brickSize = before.coverage->brickSize;
+    for (const Surface &s : surfaces)
+      q.isovalues.push_back(s.value);
+    PlanBudget budget;
+    budget.backend = RenderBackend::Cpu;
+    budget.memoryBytes = PlanBudget::freeMemory();
+    const ConversionPlan plan = Planner::plan(*scan, q, budget);
+    if (!plan.onDemand())
+      return fail("render: --then-iso: " + Planner::describe(plan));
+    Pipeline::Options more = po;
+    more.memoryBudgetBytes = Pipeline::memoryBudget();
+    extended = Pipeline::convertOnDemand(*scan, plan.chosen.spec, *plan.bricks, q.isovalues, more,
+                                         {}, &before);
+    if (!extended)
+      return fail(extended.error().message);
+    added = extended->coverage->converted - before.coverage->converted;
+    shown = &extended.value();
+    convertMs = ms(t0, Clock::now());
+  }
+  const auto r0 = Clock::now();
+  const CpuRayCaster caster(*shown);
+  const double rangesMs = ms(r0, Clock::now());
+  const auto f0 = Clock::now();
+  auto img = caster.render(state.camera, state.renderOptions(w, h, background));
+  if (!img)
+    return fail(img.error().message);
+  const auto f1 = Clock::now();
+  std::printf("isovalue change: %.1f ms (%zu bricks added in %.1f ms, brick ranges %.1f ms, "
+              "frame %.1f ms)\n",
+              ms(t0, f1), added, convertMs, rangesMs, ms(f0, f1));
+  std::printf("peak CPU: %.1f MiB\n", peakResidentMiB());
+  return write(img.value());
+}
+
 } // namespace
 
 void addRender(CLI::App &app, Action &action) {
@@ -204,6 +281,10 @@ void addRender(CLI::App &app, Action &action) {
                   "is none, gl on a GPU")
       ->check(CLI::IsMember({"gl", "cpu", "auto"}))
       ->capture_default_str();
+  cmd->add_option("--then-iso", o->thenIso,
+                  "K:V, with --stats and the CPU backend: then set surface K's isovalue to V and "
+                  "time the change to its exact image (the bricks it adds, their ranges, the "
+                  "frame); the PNG and --depth hold the image after the change");
   cmd->add_option("--depth", o->depth,
                   "Also write the first isosurface's first-hit distance (PFM, lattice units, "
                   "nan where the ray misses)");
@@ -249,11 +330,15 @@ void addRender(CLI::App &app, Action &action) {
           (o->backend == "auto" && (!ctx || isSoftwareRenderer(currentContextDescription())));
       if (!ctx && !cpu)
         return fail("render: " + ctx.error().message);
+      if (!o->thenIso.empty() && !cpu)
+        return fail("render: --then-iso times the CPU backend (--backend cpu)", 2);
       // The CPU backend reads the volume in memory: no GPU capacity bounds its bricks.
       const std::uint64_t gpuCapacity = cpu ? 0 : weightCapacityBytes();
       double convolveSeconds = 0.0;
       Result<BTVolume> vol = makeError("render: nothing read");
       std::optional<std::size_t> converted; // on demand: the bricks convolved
+      std::optional<ScalarVolume> kept;     // the scan, for --then-iso's extension
+      Pipeline::Options keptOptions;
       if (isBtv) {
         vol = readBtv(input);
       } else {
@@ -335,6 +420,10 @@ void addRender(CLI::App &app, Action &action) {
         }
         convolveSeconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (!o->thenIso.empty()) {
+          keptOptions = po;
+          kept = std::move(scan).value();
+        }
       }
       if (!vol)
         return fail(vol.error().message);
@@ -382,22 +471,43 @@ void addRender(CLI::App &app, Action &action) {
                 .count();
         if (!img)
           return fail(img.error().message);
-        if (const int rc = writeImage(img.value(), "BTView " BTV_VERSION " (CPU ray caster)"))
-          return rc;
+        // With --then-iso the files hold the image after the change.
+        if (o->thenIso.empty())
+          if (const int rc = writeImage(img.value(), kCpuSoftware))
+            return rc;
         std::fprintf(stderr, "btvol: CPU backend, %d threads; %dx%d; tetrahedra solved",
                      omp_get_max_threads(), w, h);
         for (std::size_t n : img->survivors)
           std::fprintf(stderr, " %zu", n);
         std::fprintf(stderr, "\n");
         if (o->stats) {
+          // The progressive frame's first partial image (the quarter-resolution pass), as the
+          // window shows it: the frame is stopped there.
+          RenderOptions progressive = state.renderOptions(w, h, background);
+          progressive.refineEveryMs = 0.0;
+          double firstMs = -1.0;
+          const auto p0 = std::chrono::steady_clock::now();
+          progressive.onRefine = [&](RenderedImage &&) {
+            firstMs =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - p0)
+                    .count();
+            return false;
+          };
+          if (auto partial = caster.render(cam, progressive); !partial)
+            return fail(partial.error().message);
           std::printf("backend: cpu (%d threads)\n", omp_get_max_threads());
           std::printf("bricks: %zu of %zu converted\n", converted.value_or(caster.ranges().count()),
                       caster.ranges().count());
           std::printf("convolution: %.3f s\n", convolveSeconds);
           std::printf("peak CPU: %.1f MiB\n", peakResidentMiB());
           std::printf("brick ranges: %.1f ms\n", prepareMs);
+          std::printf("first partial: %.1f ms\n", firstMs);
           std::printf("frame: %.1f ms\n", frameMs);
         }
+        if (!o->thenIso.empty())
+          return changeIsovalue(
+              *o, kept ? &*kept : nullptr, keptOptions, vol.value(), state, w, h, background,
+              [&](const RenderedImage &after) { return writeImage(after, kCpuSoftware); });
         return 0;
       }
       auto r = Renderer::create();

@@ -141,9 +141,9 @@ std::map<QString, QString> Compositor::metadata(const QString &scan, const ViewC
   return toQt(btv::Compositor::metadata(scan.toStdString(), s, software()));
 }
 
-std::map<QString, QString>
-Compositor::metadata(const QString &scan, const std::vector<ComposedView> &views, int active,
-                     bool cpu) {
+std::map<QString, QString> Compositor::metadata(const QString &scan,
+                                                const std::vector<ComposedView> &views, int active,
+                                                bool cpu) {
   std::vector<btv::ComposedView> parts;
   parts.reserve(views.size());
   for (const ComposedView &v : views)

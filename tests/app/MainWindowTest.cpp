@@ -52,7 +52,6 @@
 #include <QPushButton>
 #include <QSettings>
 
-#include <array>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -63,6 +62,7 @@
 #include <QTimer>
 #include <QToolButton>
 #include <QTreeWidget>
+#include <array>
 
 #include <cstring>
 #include <fstream>
@@ -1273,8 +1273,8 @@ void MainWindowTest::automaticPlansForTheCpu() {
   const btv::FilterKind filters[] = {btv::FilterKind::BSpline, btv::FilterKind::CatmullRom,
                                      btv::FilterKind::Gauss05, btv::FilterKind::Gauss07};
   for (int i = 0; i < 4; ++i) {
-    asked[static_cast<std::size_t>(i)] = FilterChoice{
-        filters[i], btv::PartitionKind::FaceCentered, btv::Continuity::C0};
+    asked[static_cast<std::size_t>(i)] =
+        FilterChoice{filters[i], btv::PartitionKind::FaceCentered, btv::Continuity::C0};
     ViewConfig c = w.view(i)->config();
     c.choice = asked[static_cast<std::size_t>(i)];
     c.marchingCubes = false;
@@ -1322,9 +1322,8 @@ void MainWindowTest::gpuRefusalFallsBackToTheCpu() {
   QVERIFY2(w.logText().count(QStringLiteral("the CPU ray caster draws it")) == 1,
            qPrintable(w.logText().right(800)));
   const QImage frame = v->readFrame();
-  auto cpu = SceneRender::renderCpu(btv::CpuRayCaster(*v->volume()), v->shownCamera(),
-                                    v->config(), v->frameSize().width(),
-                                    v->frameSize().height(), Qt::black);
+  auto cpu = SceneRender::renderCpu(btv::CpuRayCaster(*v->volume()), v->shownCamera(), v->config(),
+                                    v->frameSize().width(), v->frameSize().height(), Qt::black);
   QVERIFY(cpu);
   QVERIFY(content(frame).first > 0.02);
   QCOMPARE(differingFraction(frame, cpu.value(), 2), 0.0);

@@ -215,6 +215,19 @@ if(OUT MATCHES "render")
       --iso 15 --backend cpu)
   expect_match("render on-demand other iso cpu" "not one the volume's converted bricks cover"
                "${ERR}")
+  # An isovalue change on the CPU backend converts the bricks the new value adds and draws it:
+  # the same depths as a render at that value from the start.
+  run(0 "render then iso" render sphere:40 -o "${WORK}/then.png" --size 48x40 --iso 9 --iso 12
+      --partition freudenthal --backend cpu --stats --then-iso 0:18 --depth "${WORK}/then.pfm")
+  expect_match("render then iso" "isovalue change: [0-9.]+ ms [(][1-9][0-9]* bricks added" "${OUT}")
+  run(0 "render at the new iso" render sphere:40 -o "${WORK}/direct.png" --size 48x40 --iso 18
+      --iso 12 --partition freudenthal --backend cpu --depth "${WORK}/direct.pfm")
+  file(SHA256 "${WORK}/then.pfm" thenDepth)
+  file(SHA256 "${WORK}/direct.pfm" directDepth)
+  if(NOT thenDepth STREQUAL directDepth)
+    message(SEND_ERROR "render --then-iso: the depths differ from a render at the new isovalue")
+  endif()
+  run(2 "render then iso on gl" render sphere:12 -o "${WORK}/x.png" --backend gl --then-iso 0:3)
   # The default backend is auto: the CPU ray caster where the GL context is a software
   # renderer (the GL backend's line names it), the GPU's passes otherwise; --stats says which drew.
   run(0 "render auto" render sphere:40 -o "${WORK}/auto.png" --size 48x40 --iso 9 --stats)
