@@ -68,7 +68,8 @@ const Prepared *prepare(const std::string &rel, const std::vector<float> &isoval
   Prepared p;
   p.volume = std::make_unique<BTVolume>(std::move(vol).value());
   p.caster = std::make_unique<CpuRayCaster>(*p.volume);
-  p.plan = Planner::describe(plan);
+  p.plan = std::string(toString(plan.chosen.spec.partition)) +
+           (plan.onDemand() ? " on demand" : " whole");
   return &cache.emplace(rel, std::move(p)).first->second;
 }
 
@@ -112,7 +113,7 @@ void drag(benchmark::State &state, const std::string &rel, const std::vector<Sur
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["scale"] =
       scales / static_cast<double>(std::max<std::int64_t>(state.iterations(), 1));
-  state.SetLabel(p->plan.substr(0, p->plan.find(':')));
+  state.SetLabel(p->plan);
 }
 
 const std::vector<Surface> kCtHead = {{600.0f, {0.9f, 0.75f, 0.65f}, 0.4f, true},

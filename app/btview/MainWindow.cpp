@@ -74,6 +74,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
     connect(v, &ViewWidget::frameRendered, this, &MainWindow::updateStatus);
     connect(v, &ViewWidget::renderError, this, [this](const QString &m) { log(m); });
     connect(v, &ViewWidget::renderNote, this, [this](const QString &m) { log(m); });
+    connect(v, &ViewWidget::picked, this, &MainWindow::onPicked);
     m_views[i] = v;
   }
   setCentralWidget(central);
@@ -368,8 +369,47 @@ void MainWindow::createStatusBar() {
   m_tetLabel->setObjectName(QStringLiteral("survivorsLabel"));
   m_memoryLabel = new QLabel(this);
   m_memoryLabel->setObjectName(QStringLiteral("memoryLabel"));
-  for (QLabel *l : {m_gpuLabel, m_memoryLabel, m_tetLabel, m_timeLabel})
+  m_cursorLabel = new QLabel(this);
+  m_cursorLabel->setObjectName(QStringLiteral("cursorLabel"));
+  for (QLabel *l : {m_cursorLabel, m_gpuLabel, m_memoryLabel, m_tetLabel, m_timeLabel})
     statusBar()->addPermanentWidget(l);
+}
+
+QString MainWindow::patientText(const Eigen::Vector3d &p) {
+  // LPS: +x left, +y posterior, +z superior.
+  const auto axis = [](double v, QChar plus, QChar minus) {
+    return QStringLiteral("%1 %2")
+        .arg(v >= 0.0 ? plus : minus)
+        .arg(QLocale().toString(std::abs(v), 'f', 1));
+  };
+  return tr("%1  %2  %3 mm")
+      .arg(axis(p[0], QLatin1Char('L'), QLatin1Char('R')),
+           axis(p[1], QLatin1Char('P'), QLatin1Char('A')),
+           axis(p[2], QLatin1Char('S'), QLatin1Char('I')));
+}
+
+void MainWindow::setCursorPoint(const std::optional<Eigen::Vector3d> &patient) {
+  m_cursor = patient;
+  for (ViewWidget *v : m_views)
+    v->setCursorPoint(patient);
+  m_cursorLabel->setText(patient ? tr("Cursor: %1").arg(patientText(*patient)) : QString());
+  emit cursorChanged();
+}
+
+void MainWindow::onPicked(ViewWidget *view, const PickResult &result) {
+  if (!result.error.isEmpty()) {
+    log(result.error);
+    return;
+  }
+  if (!result.hit) {
+    statusBar()->showMessage(tr("No surface under the pointer"), 3000);
+    return;
+  }
+  // The exact root of the cubic under the pointer, whichever backend draws the view.
+  setCursorPoint(result.patient);
+  log(tr("Cursor at %1, on the surface at %2 (%3)")
+          .arg(patientText(result.patient), QLocale().toString(static_cast<double>(result.value)),
+               FilterChoice(view->config().choice).caption()));
 }
 
 void MainWindow::retranslateUi() {

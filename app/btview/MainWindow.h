@@ -144,8 +144,16 @@ public:
   [[nodiscard]] std::uint64_t scanId() const { return m_session.scan().id; }
   [[nodiscard]] QMenu *fileMenu() const { return m_fileMenu; }
   [[nodiscard]] QString logText() const;
+  /// The cursor: the exact surface point a click on a 3D view found (RenderWorker::pick), in
+  /// patient coordinates (LPS, mm); none before a click or after a new scan.
+  [[nodiscard]] const std::optional<Eigen::Vector3d> &cursorPoint() const { return m_cursor; }
+  void setCursorPoint(const std::optional<Eigen::Vector3d> &patient);
+  /// "R 12.3  A 45.6  S 78.9 mm": patient coordinates with their directions.
+  static QString patientText(const Eigen::Vector3d &patient);
 
 signals:
+  /// The cursor moved (a click on a surface, a new scan's reset).
+  void cursorChanged();
   /// An error was shown to the user (dialog and log).
   void errorShown(const QString &message);
   /// A background conversion ended; `ok` is false when it failed or was cancelled.
@@ -211,6 +219,7 @@ private:
   void revertUnconverted();
   void onViewActivated(ViewWidget *view);
   void onCameraEdited(ViewWidget *view);
+  void onPicked(ViewWidget *view, const PickResult &result);
   void updateStatus();
   void updateCaptions();
   [[nodiscard]] VolumeKey keyFor(const FilterChoice &choice) const;
@@ -268,6 +277,8 @@ private:
   bool m_softwareGlNoted = false;
   QLabel *m_warningLabel = nullptr;
   QLabel *m_memoryLabel = nullptr;
+  std::optional<Eigen::Vector3d> m_cursor;
+  QLabel *m_cursorLabel = nullptr;
   QLabel *m_stage = nullptr, *m_gpuLabel = nullptr, *m_tetLabel = nullptr, *m_timeLabel = nullptr;
   QPushButton *m_cancel = nullptr;
 

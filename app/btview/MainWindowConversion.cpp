@@ -46,6 +46,8 @@ std::array<ViewConfig, 4> MainWindow::adoptNewScan(const ConversionResult &resul
     configs[i] = m_views[i]->config();
   m_session.setScan(result, m_pendingName);
   m_pendingName.clear();
+  setCursorPoint(std::nullopt); // a point of the previous scan
+
   m_panel->setStats(m_session.scan().stats);
   updatePartitionFit();
   configs = Session::settingsForNewScan(configs, result, m_pendingSurfaces);

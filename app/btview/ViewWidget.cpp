@@ -10,8 +10,10 @@
 #include <QSurfaceFormat>
 #include <QWheelEvent>
 
+#include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace btview {
@@ -292,6 +294,20 @@ void ViewWidget::paintOverlay() {
     painter.drawText(rect().adjusted(16, 16, -16, -16), Qt::AlignCenter | Qt::TextWordWrap,
                      m_content.scanName.isEmpty() ? tr("Rendering…")
                                                   : tr("Rendering %1…").arg(m_content.scanName));
+  if (const auto at = drawn ? cursorOnScreen() : std::nullopt) {
+    // The cursor: a ring with a cross, dark under light so that it shows on any surface.
+    painter.setRenderHint(QPainter::Antialiasing);
+    for (const auto &[colour, width] :
+         {std::pair{QColor(0, 0, 0, 160), 4.0}, std::pair{QColor(255, 230, 0), 1.5}}) {
+      painter.setPen(QPen(colour, width));
+      painter.drawEllipse(*at, 6.0, 6.0);
+      painter.drawLine(*at - QPointF(12, 0), *at - QPointF(7, 0));
+      painter.drawLine(*at + QPointF(7, 0), *at + QPointF(12, 0));
+      painter.drawLine(*at - QPointF(0, 12), *at - QPointF(0, 7));
+      painter.drawLine(*at + QPointF(0, 7), *at + QPointF(0, 12));
+    }
+    painter.setRenderHint(QPainter::Antialiasing, false);
+  }
   if (m_active) {
     painter.setPen(QPen(palette().highlight().color(), 2));
     painter.drawRect(rect().adjusted(1, 1, -1, -1));
@@ -426,7 +442,52 @@ btv::Result<QImage> ViewWidget::renderOffscreen(int width, int height, const QCo
 
 void ViewWidget::mousePressEvent(QMouseEvent *event) {
   m_lastPos = event->position().toPoint();
+  m_pressPos = m_lastPos;
+  m_moved = false;
   emit activated(this);
+}
+
+void ViewWidget::mouseReleaseEvent(QMouseEvent *event) {
+  // A click, not a drag, puts the cursor on the surface under it.
+  if (event->button() == Qt::LeftButton && !m_moved && event->modifiers() == Qt::NoModifier &&
+      !m_state.settings.marchingCubes)
+    pickAt(event->position());
+}
+
+void ViewWidget::pickAt(QPointF pos) {
+  if (!m_content.volume || !m_worker)
+    return;
+  const qreal dpr = devicePixelRatioF();
+  const int w = std::max(1, static_cast<int>(std::lround(width() * dpr)));
+  const int h = std::max(1, static_cast<int>(std::lround(height() * dpr)));
+  const QPoint pixel(std::clamp(static_cast<int>(pos.x() * dpr), 0, w - 1),
+                     std::clamp(static_cast<int>(pos.y() * dpr), 0, h - 1));
+  QPointer<ViewWidget> self(this);
+  m_worker->pick(m_content.volume, m_state, w, h, pixel, [self](const PickResult &r) {
+    if (self)
+      emit self->picked(self, r);
+  });
+}
+
+void ViewWidget::setCursorPoint(const std::optional<Eigen::Vector3d> &patient) {
+  m_cursor = patient;
+  update();
+}
+
+std::optional<QPointF> ViewWidget::cursorOnScreen() const {
+  if (!m_cursor || !m_content.volume || !m_hasFrame)
+    return std::nullopt;
+  // The pose of the frame on screen, as the letters.
+  const btv::ViewMatrices vm =
+      btv::viewMatrices(m_shown.view.camera, *m_content.volume, width(), height());
+  const glm::dvec4 lattice = glm::inverse(vm.latticeToPatient) *
+                             glm::dvec4((*m_cursor)[0], (*m_cursor)[1], (*m_cursor)[2], 1.0);
+  const glm::dvec4 clip = vm.latticeToClip * lattice;
+  if (clip.w <= 0.0)
+    return std::nullopt;
+  const double x = (clip.x / clip.w + 1.0) * 0.5 * width();
+  const double y = (1.0 - clip.y / clip.w) * 0.5 * height();
+  return QPointF(x, y);
 }
 
 void ViewWidget::mouseMoveEvent(QMouseEvent *event) {
@@ -435,6 +496,7 @@ void ViewWidget::mouseMoveEvent(QMouseEvent *event) {
   const QPoint pos = event->position().toPoint();
   const QPoint d = pos - m_lastPos;
   m_lastPos = pos;
+  m_moved = m_moved || (pos - m_pressPos).manhattanLength() > 3;
   const bool pan =
       (event->buttons() & (Qt::RightButton | Qt::MiddleButton)) ||
       ((event->buttons() & Qt::LeftButton) && (event->modifiers() & Qt::ShiftModifier));

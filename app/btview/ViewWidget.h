@@ -20,6 +20,7 @@
 #include <QTimer>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace btview {
@@ -156,8 +157,21 @@ public:
     return m_worker ? m_worker->gpuBytes(m_client) : 0;
   }
 
+  /// The cursor, in patient coordinates (LPS, mm): a marker drawn where it lies in this view
+  /// (none: no marker).
+  void setCursorPoint(const std::optional<Eigen::Vector3d> &patient);
+  [[nodiscard]] const std::optional<Eigen::Vector3d> &cursorPoint() const { return m_cursor; }
+  /// Where the cursor lies in this view's frame on screen, in widget pixels (none: no cursor,
+  /// no frame, or behind the camera).
+  [[nodiscard]] std::optional<QPointF> cursorOnScreen() const;
+  /// Asks for the exact surface point under `pos` (widget pixels), as a click does: `picked`
+  /// follows with the answer.
+  void pickAt(QPointF pos);
+
 signals:
   void activated(btview::ViewWidget *view);
+  /// A click (no drag) on the view found this exact surface point, or none (RenderWorker::pick).
+  void picked(btview::ViewWidget *view, const btview::PickResult &result);
   /// The user moved the camera (not emitted for setCamera).
   void cameraEdited(btview::ViewWidget *view);
   void frameRendered(btview::ViewWidget *view);
@@ -173,6 +187,7 @@ protected:
   void hideEvent(QHideEvent *event) override;
   void mousePressEvent(QMouseEvent *event) override;
   void mouseMoveEvent(QMouseEvent *event) override;
+  void mouseReleaseEvent(QMouseEvent *event) override;
   void mouseDoubleClickEvent(QMouseEvent *event) override;
   void wheelEvent(QWheelEvent *event) override;
 
@@ -216,6 +231,9 @@ private:
   QString m_caption, m_placeholder, m_error;
   QColor m_background{0, 0, 0};
   QPoint m_lastPos;
+  QPoint m_pressPos;                       ///< where the button went down
+  bool m_moved = false;                    ///< the pointer moved since: a drag, not a click
+  std::optional<Eigen::Vector3d> m_cursor; ///< patient coordinates
   // Interaction (drag, wheel, a linked view's drag): frames are rendered at a reduced resolution
   // chosen from the last full frame's time, so that a slow GPU (or software GL) keeps up; the
   // full resolution follows once the interaction has settled.

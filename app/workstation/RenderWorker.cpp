@@ -352,19 +352,74 @@ private:
       btv::returnFreedMemory(); // staging copies and (on llvmpipe) the buffers themselves
   }
 
+  /// The CPU ray caster of `volume`, with its brick ranges (made once per volume).
+  const btv::CpuRayCaster &casterFor(const std::shared_ptr<const btv::BTVolume> &volume) {
+    auto it = m_casters.find(volume.get());
+    if (it == m_casters.end() || it->second.first.expired())
+      it = m_casters
+               .insert_or_assign(volume.get(),
+                                 std::make_pair(std::weak_ptr<const btv::BTVolume>(volume),
+                                                std::make_unique<btv::CpuRayCaster>(*volume)))
+               .first;
+    return *it->second.second;
+  }
+
+public:
+  PickResult pick(const std::shared_ptr<const btv::BTVolume> &volume, const btv::ViewState &view,
+                  int width, int height, QPoint pixel) {
+    PickResult r;
+    if (!volume) {
+      r.error = tr("No volume is shown.");
+      return r;
+    }
+    const std::vector<btv::IsoSurface> surfaces = view.settings.renderSurfaces();
+    std::vector<float> values;
+    std::vector<int> slotOf; // the view's surface slot of each value
+    for (int k = 0; k < static_cast<int>(surfaces.size()); ++k)
+      if (!volume->coverage ||
+          volume->coverage->covers(surfaces[static_cast<std::size_t>(k)].value)) {
+        values.push_back(surfaces[static_cast<std::size_t>(k)].value);
+        slotOf.push_back(k);
+      }
+    if (values.empty())
+      return r;
+    const btv::CpuRayCaster &caster = casterFor(volume);
+    const btv::ViewMatrices vm = btv::viewMatrices(view.camera, *volume, width, height);
+    const btv::PixelRay ray = btv::pixelRay(vm, pixel.x(), pixel.y(), width, height);
+    const auto hits = caster.firstHits(ray, values);
+    int best = -1;
+    bool bestOpaque = false;
+    for (int i = 0; i < static_cast<int>(hits.size()); ++i) {
+      const auto &h = hits[static_cast<std::size_t>(i)];
+      if (!h)
+        continue;
+      const bool opaque =
+          surfaces[static_cast<std::size_t>(slotOf[static_cast<std::size_t>(i)])].opacity >= 0.999f;
+      const bool nearer = best < 0 || h->distance < hits[static_cast<std::size_t>(best)]->distance;
+      if (best < 0 || (opaque && !bestOpaque) || (opaque == bestOpaque && nearer)) {
+        best = i;
+        bestOpaque = opaque;
+      }
+    }
+    if (best < 0)
+      return r;
+    r.hit = true;
+    r.lattice = ray.at(hits[static_cast<std::size_t>(best)]->distance);
+    const glm::dvec4 p =
+        vm.latticeToPatient * glm::dvec4(r.lattice.x(), r.lattice.y(), r.lattice.z(), 1.0);
+    r.patient = {p.x, p.y, p.z};
+    r.surface = slotOf[static_cast<std::size_t>(best)];
+    r.value = values[static_cast<std::size_t>(best)];
+    return r;
+  }
+
+private:
   /// The CPU backend's frame of `q`: from the volume in memory, nothing uploaded.
   btv::Status renderCpu(const FrameRequest &q, FrameResult &out, bool readback,
                         const Refinement *refine) {
     if (!q.volume)
       return btv::makeError("render: no volume");
-    auto it = m_casters.find(q.volume.get());
-    if (it == m_casters.end() || it->second.first.expired())
-      it = m_casters
-               .insert_or_assign(q.volume.get(),
-                                 std::make_pair(std::weak_ptr<const btv::BTVolume>(q.volume),
-                                                std::make_unique<btv::CpuRayCaster>(*q.volume)))
-               .first;
-    const btv::CpuRayCaster &caster = *it->second.second;
+    const btv::CpuRayCaster &caster = casterFor(q.volume);
     if (!readback) {
       auto frame = SceneRender::renderCpuToTexture(caster, q.view.camera, q.view.settings, q.width,
                                                    q.height, q.background, &out.survivors, refine);
@@ -883,6 +938,17 @@ void RenderWorker::drainStreams() {
   }
   for (const btv::BTVolume *v : advanced)
     m_inbox.post([this, v] { emit streamAdvanced(v); });
+}
+
+void RenderWorker::pick(std::shared_ptr<const btv::BTVolume> volume, const btv::ViewState &view,
+                        int width, int height, QPoint pixel,
+                        std::function<void(const PickResult &)> done) {
+  m_context->post([this, volume = std::move(volume), view, width, height, pixel,
+                   done = std::move(done)]() mutable {
+    PickResult r = m_engine->pick(volume, view, width, height, pixel);
+    volume.reset(); // not kept on this thread past its answer
+    m_inbox.post([r = std::move(r), done = std::move(done)] { done(r); });
+  });
 }
 
 void RenderWorker::discard(const GpuFrame &frame) {

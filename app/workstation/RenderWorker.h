@@ -106,6 +106,16 @@ struct FrameResult {
   double milliseconds = 0.0;          ///< render time on the render thread
 };
 
+/// @brief The exact point of a surface under a pixel of a view (RenderWorker::pick).
+struct PickResult {
+  bool hit = false;
+  Eigen::Vector3d patient = Eigen::Vector3d::Zero(); ///< the point, patient coordinates (LPS, mm)
+  Eigen::Vector3d lattice = Eigen::Vector3d::Zero(); ///< the same, the volume's voxel coordinates
+  int surface = -1;                                  ///< the view's surface slot it lies on
+  float value = 0.0f;                                ///< that surface's isovalue
+  QString error; ///< why there is no answer (not a miss: a miss has no error)
+};
+
 /// @brief Renders the frames of all views on one thread, in one OpenGL context of the
 /// application's share group (Qt::AA_ShareOpenGLContexts), so that the views draw its textures.
 ///
@@ -153,6 +163,15 @@ public:
   void release(int client);
   /// Deletes a frame's texture on the render thread (a view that never drew it).
   void discard(const GpuFrame &frame);
+  /// The exact first hit of the ray of `pixel` (device pixels from the top left of a
+  /// `width` x `height` frame) with the visible surfaces of `view`, whichever backend draws: the
+  /// CPU ray caster's root of the cubic (btv::CpuRayCaster::firstHits), on the render thread
+  /// with the ranges it keeps per volume. The hit is the nearest opaque surface's where the ray
+  /// meets one, else the nearest translucent one's (what the user sees through a veil of skin).
+  /// An on-demand volume answers for the isovalues its bricks cover. `done` runs on the GUI
+  /// thread.
+  void pick(std::shared_ptr<const btv::BTVolume> volume, const btv::ViewState &view, int width,
+            int height, QPoint pixel, std::function<void(const PickResult &)> done);
   /// The context's GL_VERSION and GL_RENDERER, once created (empty before; thread-safe).
   [[nodiscard]] QString glDescription() const;
   /// True when the context renders in software (Mesa llvmpipe or softpipe, SwiftShader): exact

@@ -18,6 +18,7 @@
 
 #include "core/Bricks.h"
 #include "io/LoadScan.h"
+#include "render/Camera.h"
 #include "render/CpuRayCaster.h"
 #include "render/HeadlessContext.h"
 #include "render/Renderer.h"
@@ -63,6 +64,8 @@
 #include <QToolButton>
 #include <QTreeWidget>
 #include <array>
+
+#include <glm/matrix.hpp>
 
 #include <cstring>
 #include <fstream>
@@ -1331,6 +1334,64 @@ void MainWindowTest::gpuRefusalFallsBackToTheCpu() {
   v->setCamera(v->camera());
   QTRY_VERIFY_WITH_TIMEOUT(!v->rendering(), kTimeout);
   QCOMPARE(w.logText().count(QStringLiteral("the CPU ray caster draws it")), 1);
+}
+
+void MainWindowTest::clickPutsTheCursorOnTheExactSurface() {
+  // A click (not a drag) on a 3D view puts the cursor on the exact surface under the pointer:
+  // the root of the cubic on the pixel's ray (RenderWorker::pick, the CPU ray caster's
+  // firstHits), whichever backend draws. The BT volume's value there is the isovalue, the point
+  // projects back under the click, the status bar names it, a drag
+  // moves no cursor, and a new scan clears it. (The marker is drawn where cursorOnScreen says.)
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  QVERIFY(!w.renderWorker()->cpuBackend()); // the GPU draws; the pick is exact all the same
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  constexpr float kIso = 12.0f;
+  openWith(w, QStringLiteral("sphere:40"), kBSpline, {Surface{kIso}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  ViewWidget *v = w.view(0);
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering(), kTimeout);
+  QSignalSpy moved(&w, &MainWindow::cursorChanged);
+  const QPoint at(v->width() / 2 + 7, v->height() / 2 - 5);
+  QTest::mouseClick(v, Qt::LeftButton, Qt::NoModifier, at);
+  QTRY_VERIFY_WITH_TIMEOUT(w.cursorPoint().has_value(), kTimeout);
+  const Eigen::Vector3d patient = *w.cursorPoint();
+  const btv::BTVolume &vol = *v->volume();
+  const glm::dvec4 l = glm::inverse(btv::latticeToPatient(vol)) *
+                       glm::dvec4(patient[0], patient[1], patient[2], 1.0);
+  const double value = vol.value(Eigen::Vector3d(l.x, l.y, l.z));
+  qInfo("cursor at %.4f %.4f %.4f mm; the volume's value there %.7f (isovalue %g)", patient[0],
+        patient[1], patient[2], value, static_cast<double>(kIso));
+  QVERIFY2(std::abs(value - kIso) < 1e-4, qPrintable(QString::number(value, 'g', 10)));
+  const auto onScreen = v->cursorOnScreen();
+  QVERIFY(onScreen.has_value());
+  QVERIFY2(std::abs(onScreen->x() - (at.x() + 0.5)) <= 1.0 &&
+               std::abs(onScreen->y() - (at.y() + 0.5)) <= 1.0,
+           qPrintable(QStringLiteral("%1, %2").arg(onScreen->x()).arg(onScreen->y())));
+  auto *label = w.findChild<QLabel *>(QStringLiteral("cursorLabel"));
+  QVERIFY(label && label->text() == QStringLiteral("Cursor: ") + MainWindow::patientText(patient));
+  // A drag turns the camera and leaves the cursor where it was.
+  const int before = static_cast<int>(moved.count());
+  QTest::mousePress(v, Qt::LeftButton, Qt::NoModifier, QPoint(40, 40));
+  for (int i = 1; i <= 5; ++i) {
+    const QPointF to(40 + 4 * i, 40);
+    QMouseEvent move(QEvent::MouseMove, to, v->mapToGlobal(to), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(v, &move);
+  }
+  QTest::mouseRelease(v, Qt::LeftButton, Qt::NoModifier, QPoint(60, 40));
+  QTest::qWait(200);
+  QCOMPARE(static_cast<int>(moved.count()), before);
+  QCOMPARE(*w.cursorPoint(), patient);
+  // A click beside the sphere finds no surface: the cursor stays.
+  QTest::mouseClick(v, Qt::LeftButton, Qt::NoModifier, QPoint(2, 2));
+  QTest::qWait(300);
+  QCOMPARE(*w.cursorPoint(), patient);
+  // A new scan: the cursor was a point of the previous one.
+  QVERIFY(openAndWait(w, QStringLiteral("sphere:24")));
+  QVERIFY(!w.cursorPoint().has_value());
+  QVERIFY(label->text().isEmpty());
 }
 
 void MainWindowTest::cpuBackendDrawsTheScan() {

@@ -49,6 +49,7 @@ private slots:
   void cpuBackendDrawsTheScan();
   void automaticPlansForTheCpu();
   void gpuRefusalFallsBackToTheCpu();
+  void clickPutsTheCursorOnTheExactSurface();
   void cancelInEveryPhase();
   void planFallbackIsPerScan();
   void viewsDrawTexturesWithoutReadback();
