@@ -65,9 +65,9 @@ BTVolume::BTVolume(PartitionKind partition, const IVec3 &dims, const IVec3 &latt
   const IVec3 s = storageDims();
   m_count = static_cast<std::size_t>(s[0]) * s[1] * s[2] * m_types;
   if (precision == Precision::Float32)
-    m_w32.resize(m_count); // zero, untouched until written
+    m_store.w32().resize(m_count); // zero, untouched until written
   else
-    m_w16.resize(m_count);
+    m_store.w16().resize(m_count);
   m_gather.resize(static_cast<std::size_t>(m_partition->tetCount()) * kCubicCount);
   const std::int64_t base = static_cast<std::int64_t>(slot(IVec3::Zero(), 0));
   for (int h = 0; h < m_partition->tetCount(); ++h)
@@ -109,31 +109,49 @@ std::int64_t BTVolume::slotOfPoint(const IVec3 &sixths) const {
 }
 
 float BTVolume::weight(std::size_t s) const {
-  return m_precision == Precision::Float32 ? m_w32[s] : halfToFloat(m_w16[s]);
+  return m_precision == Precision::Float32 ? m_store.w32()[s] : halfToFloat(m_store.w16()[s]);
 }
 
 void BTVolume::setWeight(std::size_t s, float w) {
   if (m_precision == Precision::Float32)
-    m_w32[s] = w;
+    m_store.w32()[s] = w;
   else
-    m_w16[s] = floatToHalf(w);
+    m_store.w16()[s] = floatToHalf(w);
 }
 
 void BTVolume::setPrecision(Precision p) {
   if (p == m_precision)
     return;
+  // A volume of its own afterwards: the converted weights are new storage.
+  WeightStorage converted;
   if (p == Precision::Float16) {
-    m_w16.resize(m_count);
+    auto &w16 = converted.w16();
+    w16.resize(m_count);
+    const auto &w32 = m_store.w32();
     for (std::size_t i = 0; i < m_count; ++i)
-      m_w16[i] = floatToHalf(m_w32[i]);
-    decltype(m_w32)().swap(m_w32);
+      w16[i] = floatToHalf(w32[i]);
   } else {
-    m_w32.resize(m_count);
+    auto &w32 = converted.w32();
+    w32.resize(m_count);
+    const auto &w16 = std::as_const(m_store).w16();
     for (std::size_t i = 0; i < m_count; ++i)
-      m_w32[i] = halfToFloat(m_w16[i]);
-    decltype(m_w16)().swap(m_w16);
+      w32[i] = halfToFloat(w16[i]);
   }
+  m_store = std::move(converted);
   m_precision = p;
+}
+
+bool BTVolume::shareWeights(const BTVolume &earlier) {
+  if (earlier.m_dims != m_dims || earlier.m_partition != m_partition ||
+      earlier.m_precision != m_precision || earlier.m_count != m_count)
+    return false;
+  m_store.share(earlier.m_store);
+  return true;
+}
+
+const WeightStorage::Store &WeightStorage::empty() {
+  static const Store none;
+  return none;
 }
 
 BezierTet::Weights BTVolume::gather(const IVec3 &voxel, int h) const {

@@ -74,6 +74,59 @@ template <typename T> struct ZeroedAllocator {
   template <typename U> bool operator==(const ZeroedAllocator<U> &) const noexcept { return true; }
 };
 
+/// @brief A BT volume's weights: copied with the volume, or shared with the earlier on-demand
+/// volume that an extension continues (BTVolume::shareWeights). An extension writes only the
+/// storage that no volume sharing it has written (`written`), so the earlier volume's weights
+/// never change under a reader, and its kept bricks are not copied.
+class WeightStorage {
+public:
+  using Floats = std::vector<float, ZeroedAllocator<float>>;
+  using Halves = std::vector<std::uint16_t, ZeroedAllocator<std::uint16_t>>;
+  WeightStorage() = default;
+  WeightStorage(const WeightStorage &o) : m_p(o.m_p ? std::make_shared<Store>(*o.m_p) : nullptr) {}
+  WeightStorage &operator=(const WeightStorage &o) {
+    if (this != &o)
+      m_p = o.m_p ? std::make_shared<Store>(*o.m_p) : nullptr;
+    return *this;
+  }
+  WeightStorage(WeightStorage &&) noexcept = default;
+  WeightStorage &operator=(WeightStorage &&) noexcept = default;
+  ~WeightStorage() = default;
+
+  [[nodiscard]] const Floats &w32() const { return m_p ? m_p->w32 : empty().w32; }
+  Floats &w32() { return own().w32; }
+  [[nodiscard]] const Halves &w16() const { return m_p ? m_p->w16 : empty().w16; }
+  Halves &w16() { return own().w16; }
+  /// On demand: the voxel bricks whose storage, +1 layers included, conversions have written
+  /// into these weights, for every volume that shares them.
+  struct Written {
+    std::vector<std::uint8_t> bricks; ///< nonzero: written
+    int brickSize = 0;
+  };
+  /// The weights' record of what is written (null: no weights). Shared, so a const volume's too:
+  /// read and written by conversions only, which run one at a time.
+  [[nodiscard]] Written *written() const { return m_p ? &m_p->written : nullptr; }
+  /// Shares `other`'s weights (what is written here shows there, and the other way).
+  void share(const WeightStorage &other) { m_p = other.m_p; }
+  [[nodiscard]] bool sharedWith(const WeightStorage &other) const {
+    return m_p != nullptr && m_p == other.m_p;
+  }
+
+private:
+  struct Store {
+    Floats w32;
+    Halves w16;
+    Written written;
+  };
+  static const Store &empty();
+  Store &own() {
+    if (!m_p)
+      m_p = std::make_shared<Store>();
+    return *m_p;
+  }
+  std::shared_ptr<Store> m_p;
+};
+
 class BTVolume {
 public:
   BTVolume() = default;
@@ -152,11 +205,23 @@ public:
   [[nodiscard]] float weight(std::size_t slot) const;
   void setWeight(std::size_t slot, float w);
   /// fp32 weights; empty when precision() is Float16.
-  [[nodiscard]] const auto &weights32() const { return m_w32; }
-  auto &weights32() { return m_w32; }
+  [[nodiscard]] const auto &weights32() const { return m_store.w32(); }
+  auto &weights32() { return m_store.w32(); }
   /// fp16 weights as raw IEEE binary16 bits; empty when precision() is Float32.
-  [[nodiscard]] const auto &weights16() const { return m_w16; }
-  auto &weights16() { return m_w16; }
+  [[nodiscard]] const auto &weights16() const { return m_store.w16(); }
+  auto &weights16() { return m_store.w16(); }
+  /// The weights' storage, for an on-demand extension that continues this volume's
+  /// (shareWeights) rather than copying its bricks.
+  [[nodiscard]] const WeightStorage &storage() const { return m_store; }
+  WeightStorage &storage() { return m_store; }
+  /// Takes `earlier`'s weights as this volume's own, shared (same geometry, partition and
+  /// precision): an extension writes its new bricks into them. False, and nothing changed,
+  /// where the volumes differ.
+  bool shareWeights(const BTVolume &earlier);
+  /// Whether this volume's weights are `other`'s (shareWeights).
+  [[nodiscard]] bool sharesWeightsWith(const BTVolume &other) const {
+    return m_store.sharedWith(other.m_store);
+  }
   /// Converts storage precision. Shared points stay shared, so C0 is kept exactly.
   void setPrecision(Precision p);
   [[nodiscard]] std::size_t weightBytes() const {
@@ -202,10 +267,9 @@ private:
   IVec3 m_offset = IVec3::Zero();
   int m_types = 0;
   std::size_t m_count = 0;
-  // Zeroed lazily by the system (calloc): an on-demand volume's unconverted weights take no
-  // memory until written.
-  std::vector<float, ZeroedAllocator<float>> m_w32;
-  std::vector<std::uint16_t, ZeroedAllocator<std::uint16_t>> m_w16;
+  // Zeroed lazily by the system (allocateZeroed): an on-demand volume's unconverted weights
+  // take no memory until written.
+  WeightStorage m_store;
   std::vector<std::int64_t> m_gather;
 };
 

@@ -224,6 +224,27 @@ void brickRowSegments(const std::vector<std::uint8_t> &bricks, const IVec3 &bric
     segments.resize(m + 1);
 }
 
+void subtractSegments(std::vector<std::pair<int, int>> &runs,
+                      const std::vector<std::pair<int, int>> &remove) {
+  if (remove.empty() || runs.empty())
+    return;
+  std::vector<std::pair<int, int>> left;
+  left.reserve(runs.size() + remove.size());
+  std::size_t j = 0;
+  for (auto [a, b] : runs) {
+    while (j < remove.size() && remove[j].second <= a)
+      ++j;
+    for (std::size_t k = j; k < remove.size() && remove[k].first < b; ++k) {
+      if (remove[k].first > a)
+        left.emplace_back(a, remove[k].first);
+      a = std::max(a, remove[k].second);
+    }
+    if (a < b)
+      left.emplace_back(a, b);
+  }
+  runs = std::move(left);
+}
+
 std::uint64_t pageBytes() {
   static const std::uint64_t bytes = [] {
     const long page = sysconf(_SC_PAGESIZE);

@@ -80,6 +80,11 @@ void boxMinMax(const float *values, const IVec3 &dims, const std::array<AxisWind
 void brickRowSegments(const std::vector<std::uint8_t> &bricks, const IVec3 &brickDims, int B,
                       int nx, int y, int z, std::vector<std::pair<int, int>> &segments);
 
+/// Removes from the sorted, disjoint half-open runs `runs` every point of the sorted, disjoint
+/// runs `remove` (what brickRowSegments gives): the runs left, sorted.
+void subtractSegments(std::vector<std::pair<int, int>> &runs,
+                      const std::vector<std::pair<int, int>> &remove);
+
 /// The system's page size in bytes (4096 where it does not say).
 std::uint64_t pageBytes();
 /// The memory the weights of the selected voxel bricks (`bricks`, as for brickRowSegments)

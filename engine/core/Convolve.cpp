@@ -507,11 +507,50 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
   std::atomic<bool> cancelled{false};
   std::mutex progressMutex;
   const int nx = n[0];
+  if (options.skip && (!options.bricks || options.skip->size() != options.bricks->size()))
+    return makeError("convolve " + name + ": the bricks held do not match the selection");
+  // The runs of storage row (y, z) to compute and write: the selected bricks' (each with its +1
+  // layer), less those of the bricks the result holds already.
+  const auto rowSegments = [&](int y, int z, std::vector<std::pair<int, int>> &out,
+                               std::vector<std::pair<int, int>> &scratch) {
+    brickRowSegments(*options.bricks, brickDims, B, nx, y, z, out);
+    if (!options.skip)
+      return;
+    brickRowSegments(*options.skip, brickDims, B, nx, y, z, scratch);
+    subtractSegments(out, scratch);
+  };
+  // On demand: the storage slices some selected brick writes (a brick of layer k writes the
+  // slices [kB, kB + B]); the slabs without any are neither padded nor visited.
+  std::vector<std::uint8_t> sliceWritten;
+  if (options.bricks) {
+    sliceWritten.assign(static_cast<std::size_t>(n[2]), 0);
+    const std::size_t layer = static_cast<std::size_t>(brickDims[0]) * brickDims[1];
+    for (int k = 0; k < brickDims[2]; ++k) {
+      const auto *first = options.bricks->data() + static_cast<std::size_t>(k) * layer;
+      if (std::any_of(first, first + layer, [](std::uint8_t b) { return b != 0; }))
+        for (int z = k * B; z <= std::min(n[2] - 1, k * B + B); ++z)
+          sliceWritten[static_cast<std::size_t>(z)] = 1;
+    }
+  }
   const int slabCount = (n[2] + kSlab - 1) / kSlab;
   int doneFrom = options.fromTheEnd ? n[2] : 0, doneTo = doneFrom; // storage slices converted
   for (int slab = 0; slab < slabCount && !cancelled.load(); ++slab) {
     const int z0 = (options.fromTheEnd ? slabCount - 1 - slab : slab) * kSlab;
     const int z1 = std::min(n[2], z0 + kSlab);
+    if (!sliceWritten.empty() && std::none_of(sliceWritten.begin() + z0, sliceWritten.begin() + z1,
+                                              [](std::uint8_t w) { return w != 0; })) {
+      // No selected brick here: nothing to read or write (its rows count as done).
+      const int d = done.fetch_add((z1 - z0) * n[1], std::memory_order_relaxed) + (z1 - z0) * n[1];
+      if (progress.cancelled())
+        cancelled.store(true, std::memory_order_relaxed);
+      if (progress.onProgress)
+        progress.report(static_cast<double>(d) / rowCount);
+      doneFrom = std::min(doneFrom, z0);
+      doneTo = std::max(doneTo, z1);
+      if (options.onSlab && !cancelled.load())
+        options.onSlab(out, doneFrom, doneTo);
+      continue;
+    }
     // The padded slices [z0, z1 + span) this slab reads.
     const int slices = std::min(z1 + span, pn[2]) - z0;
 #pragma omp parallel for collapse(2) schedule(static)
@@ -525,7 +564,7 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
 #pragma omp parallel
     {
       std::vector<float> acc(static_cast<std::size_t>(types) * nx);
-      std::vector<std::pair<int, int>> segments;
+      std::vector<std::pair<int, int>> segments, held;
 #pragma omp for schedule(dynamic, 4)
       for (int row = z0 * n[1]; row < z1 * n[1]; ++row) {
         if (cancelled.load(std::memory_order_relaxed))
@@ -538,7 +577,7 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
         if (!options.bricks) {
           segments.emplace_back(0, nx);
         } else {
-          brickRowSegments(*options.bricks, brickDims, B, nx, y, z, segments);
+          rowSegments(y, z, segments, held);
         }
         const std::size_t base = out.slot(IVec3(0, y, z), 0);
         // Writes the run [x0, x1) from the accumulators, which hold the points from `from` on.
@@ -623,12 +662,12 @@ Result<BTVolume> convolve(const ScalarVolume &scan, const BTVolume &filter,
   // of an on-demand volume's untouched page makes some systems hand it out as well (a page per
   // storage row on the x face alone).
   const IVec3 &nd = out.dims();
-  std::vector<std::pair<int, int>> written;
+  std::vector<std::pair<int, int>> written, held;
   for (int z = 0; z <= nd[2]; ++z)
     for (int y = 0; y <= nd[1]; ++y) {
       const bool farRow = y == nd[1] || z == nd[2];
       if (options.bricks)
-        brickRowSegments(*options.bricks, brickDims, B, nx, y, z, written);
+        rowSegments(y, z, written, held);
       else
         written.assign(1, {0, nx});
       for (const auto &[x0, x1] : written)

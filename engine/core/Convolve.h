@@ -77,6 +77,11 @@ struct ConvolveOptions {
   /// earlier conversion holds, copyBricks), so that each slab's partial volume holds them with
   /// the new ones. A failure ends the convolution with its error.
   std::function<Status(BTVolume &result)> prefill;
+  /// On demand: voxel bricks (the layout of `bricks`) whose storage, +1 layers included, the
+  /// result holds already (its weights shared with an earlier volume that shows them,
+  /// BTVolume::shareWeights): not computed and never written, so that a reader of the earlier
+  /// volume sees no write. Null: none.
+  const std::vector<std::uint8_t> *skip = nullptr;
 };
 
 /// Copies the weights of the selected voxel bricks (of `brickSize`³, with their +1 layer) from

@@ -40,7 +40,8 @@ namespace {
 Result<BTVolume> convertWith(const ScalarVolume &scan, const FilterSpec &spec,
                              const BTVolume &filter, const Pipeline::Options &options,
                              const ProgressSink &progress, const std::vector<std::uint8_t> *bricks,
-                             int brickSize, const std::function<Status(BTVolume &)> &prefill = {}) {
+                             int brickSize, const std::function<Status(BTVolume &)> &prefill = {},
+                             const std::vector<std::uint8_t> *skip = nullptr) {
   ConvolveOptions co;
   co.padding = options.padding;
   co.precision = Pipeline::precisionFor(
@@ -51,6 +52,7 @@ Result<BTVolume> convertWith(const ScalarVolume &scan, const FilterSpec &spec,
     co.onSlab = options.onSlab;
     co.fromTheEnd = options.fromTheEnd;
     co.prefill = prefill;
+    co.skip = skip;
   }
   auto vol = convolve(scan, filter, co, progress);
   if (!vol)
@@ -159,11 +161,12 @@ Result<BTVolume> Pipeline::convertOnDemand(const ScalarVolume &scan, const Filte
   // The room for converted bricks: the brick budget, and what the memory budget leaves beside
   // what the process holds now, the convolution's buffers and the upload that follows.
   std::uint64_t room = options.brickBudgetBytes;
+  std::uint64_t held = 0, buffers = 0, upload = 0;
   if (options.memoryBudgetBytes > 0) {
     returnFreedMemory();
-    const std::uint64_t held = residentMemoryBytes();
-    const std::uint64_t buffers = convolutionBufferBytes(scan.dims, *filter.value());
-    const std::uint64_t upload = std::min(options.uploadBytes, options.memoryBudgetBytes / 2);
+    held = residentMemoryBytes();
+    buffers = convolutionBufferBytes(scan.dims, *filter.value());
+    upload = std::min(options.uploadBytes, options.memoryBudgetBytes / 2);
     if (held + buffers + upload >= options.memoryBudgetBytes)
       return makeError("convert " + scan.source + ": " + mib(held) +
                        " MiB are held already and the convolution's buffers need " + mib(buffers) +
@@ -173,9 +176,30 @@ Result<BTVolume> Pipeline::convertOnDemand(const ScalarVolume &scan, const Filte
     const std::uint64_t left = options.memoryBudgetBytes - held - buffers - upload;
     room = room == 0 ? left : std::min(room, left);
   }
-  std::size_t evicted = 0;
+  // An extension that keeps every earlier brick continues the earlier volume's weights instead
+  // of copying them: it writes only the storage no volume sharing them has written, so the
+  // earlier volume, which the views may be drawing, sees no write. It holds, beyond what the
+  // process holds already, only the new bricks' pages.
+  WeightStorage::Written *sharedRecord = had != nullptr ? base->storage().written() : nullptr;
+  std::vector<std::uint8_t> writtenBefore; // the bricks the shared weights hold
+  bool share = false;
   std::uint64_t residentBytes = 0; // of the bricks the new volume holds, when known
-  if (room > 0 && n > 0) {
+  if (sharedRecord != nullptr && n > 0) {
+    writtenBefore = sharedRecord->brickSize == plan.brickSize && sharedRecord->bricks.size() == n
+                        ? sharedRecord->bricks
+                        : *had->present; // its own weights: what it holds is what it wrote
+    std::vector<std::uint8_t> holds = needed;
+    for (std::size_t i = 0; i < n; ++i)
+      holds[i] = holds[i] != 0 || keep[i] != 0 ? 1 : 0;
+    const std::uint64_t all = pagesOf(holds), added = all - std::min(all, pagesOf(writtenBefore));
+    share = (options.brickBudgetBytes == 0 || all <= options.brickBudgetBytes) &&
+            (options.memoryBudgetBytes == 0 ||
+             held + buffers + upload + added <= options.memoryBudgetBytes);
+    if (share)
+      residentBytes = all;
+  }
+  std::size_t evicted = 0;
+  if (!share && room > 0 && n > 0) {
     const std::uint64_t neededBytes = pagesOf(needed);
     if (neededBytes > room)
       return makeError("convert " + scan.source + ": the isosurfaces need " +
@@ -228,11 +252,30 @@ Result<BTVolume> Pipeline::convertOnDemand(const ScalarVolume &scan, const Filte
   // The kept bricks are copied in before the first slab: a slab's partial volume (onSlab, the
   // stream to the views) holds them with the bricks it converted.
   std::function<Status(BTVolume &)> prefill;
-  if (had != nullptr)
+  if (share)
+    prefill = [&](BTVolume &to) -> Status {
+      if (!to.shareWeights(*base))
+        return makeError("convert " + scan.source + ": the earlier volume's weights differ");
+      return Ok{};
+    };
+  else if (had != nullptr)
     prefill = [&](BTVolume &to) { return copyBricks(*base, to, keep, plan.brickSize); };
-  auto vol = convertWith(scan, spec, *filter.value(), o, progress, &todo, plan.brickSize, prefill);
+  auto vol = convertWith(scan, spec, *filter.value(), o, progress, &todo, plan.brickSize, prefill,
+                         share ? &writtenBefore : nullptr);
   if (!vol)
     return vol.error();
+  // What the weights now hold, for the next extension that shares them.
+  if (WeightStorage::Written *record = vol->storage().written()) {
+    if (!share) {
+      record->bricks = *present;
+    } else {
+      record->bricks = std::move(writtenBefore);
+      for (std::size_t i = 0; i < n; ++i)
+        if (todo[i] != 0)
+          record->bricks[i] = 1;
+    }
+    record->brickSize = plan.brickSize;
+  }
   BTVolume::Coverage c;
   c.brickSize = plan.brickSize;
   c.converted = static_cast<std::size_t>(std::count(present->begin(), present->end(), 1));

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -150,9 +151,9 @@ double mib(std::uint64_t bytes) {
 // What the memory budget promises, measured independently of the system's memory accounting:
 // an on-demand conversion hands out pages for exactly the weights of the bricks it converts, and
 // these are what the budget counts (touchedWeightBytes); nothing else of the weights is written
-// or read. An extension keeps its earlier volume alive beside the new one and evicts to fit,
-// within the same count; a budget that leaves no room is refused before any work, with the
-// numbers.
+// or read. An extension continues its earlier volume's weights and adds only its new bricks'
+// pages; within a brick budget it evicts into weights of its own, within the same count; a
+// budget that leaves no room is refused before any work, with the numbers.
 TEST(Pipeline, OnDemandTouchesOnlyWhatTheBudgetCounts) {
   auto scan = makeSynthetic("sphere:112");
   ASSERT_TRUE(scan);
@@ -191,32 +192,75 @@ TEST(Pipeline, OnDemandTouchesOnlyWhatTheBudgetCounts) {
     EXPECT_EQ(*residentA, pagesA) << mib(*residentA) << " MiB resident, " << mib(pagesA)
                                   << " MiB counted";
 
-    // The extension to b beside a, with room for a, b's pages and half of what a and b would
-    // take together beyond b alone: it must drop some of a's bricks, and what it keeps and adds
-    // stays within that room. In fp16 the pages of a's bricks are nearly all b's too (a and b
-    // together take 5.8 MiB beyond b alone in fp32, 20 KiB in fp16): too little to tell from
-    // what the process holds.
+    // The extension to b continues a's weights (they are shared, not copied): within a memory
+    // budget that leaves room beside what the process holds (a included) for b's new pages
+    // alone, it keeps every brick of a, writes only the new ones, and the weights' pages are
+    // exactly a's and b's together. a's weights are not changed by it.
     if (precision == PrecisionPolicy::Float16)
       continue;
     ASSERT_GT(pagesOf(both) - pagesB, 4u << 20);
-    Pipeline::Options tight = o;
-    returnFreedMemory();
-    const std::uint64_t held = residentMemoryBytes();
-    const std::uint64_t buffers = convolutionBufferBytes(scan->dims, *filter.value());
-    const std::uint64_t room = pagesB + (pagesOf(both) - pagesB) / 2;
-    tight.memoryBudgetBytes = held + buffers + room;
-    auto b = Pipeline::convertOnDemand(scan.value(), spec, planB.value(), {45.0f}, tight, {},
-                                       &a.value());
-    ASSERT_TRUE(b) << b.error().message;
-    EXPECT_GT(b->coverage->evicted, 0u);
-    EXPECT_TRUE(b->coverage->covers(45.0f));
-    const auto residentB = residentWeightBytes(b.value());
-    ASSERT_TRUE(residentB);
-    EXPECT_EQ(*residentB, b->coverage->residentBytes);
-    EXPECT_LE(*residentB, room) << mib(*residentB) << " MiB resident, room " << mib(room);
-    std::printf("a: %.1f MiB of weights resident (%.1f counted); b beside a: %.1f MiB (room "
-                "%.1f), %zu bricks evicted\n",
-                mib(*residentA), mib(pagesA), mib(*residentB), mib(room), b->coverage->evicted);
+    // a's own bricks' weights, read by rows of its bricks only: a read of the other pages
+    // would make them resident here.
+    const auto ownWeights = [&](const BTVolume &v, const std::vector<std::uint8_t> &bricks) {
+      std::vector<float> out;
+      std::vector<std::pair<int, int>> segments;
+      const IVec3 sd = v.storageDims();
+      for (int z = 0; z < sd[2]; ++z)
+        for (int y = 0; y < sd[1]; ++y) {
+          brickRowSegments(bricks, brickDims, 4, sd[0], y, z, segments);
+          const std::size_t base = v.slot(IVec3(0, y, z), 0);
+          for (const auto &[x0, x1] : segments)
+            out.insert(out.end(),
+                       v.weights32().begin() + static_cast<std::ptrdiff_t>(base + x0 * 27u),
+                       v.weights32().begin() + static_cast<std::ptrdiff_t>(base + x1 * 27u));
+        }
+      return out;
+    };
+    const std::vector<float> aBefore = ownWeights(a.value(), *planA->needed);
+    {
+      Pipeline::Options tight = o;
+      returnFreedMemory();
+      const std::uint64_t held = residentMemoryBytes();
+      const std::uint64_t buffers = convolutionBufferBytes(scan->dims, *filter.value());
+      const std::uint64_t added = pagesOf(both) - pagesA;
+      tight.memoryBudgetBytes = held + buffers + added + (1u << 20);
+      auto b = Pipeline::convertOnDemand(scan.value(), spec, planB.value(), {45.0f}, tight, {},
+                                         &a.value());
+      ASSERT_TRUE(b) << b.error().message;
+      EXPECT_TRUE(b->sharesWeightsWith(a.value()));
+      EXPECT_EQ(b->coverage->evicted, 0u);
+      EXPECT_TRUE(b->coverage->covers(20.0f) && b->coverage->covers(45.0f));
+      const auto residentB = residentWeightBytes(b.value());
+      ASSERT_TRUE(residentB);
+      EXPECT_EQ(*residentB, pagesOf(both)) << mib(*residentB) << " MiB resident";
+      EXPECT_EQ(b->coverage->residentBytes, pagesOf(both));
+      std::printf("b continues a's weights: %.1f MiB resident (a's %.1f and %.1f new)\n",
+                  mib(*residentB), mib(pagesA), mib(added));
+    }
+    EXPECT_TRUE(ownWeights(a.value(), *planA->needed) == aBefore)
+        << "the extension changed the earlier volume's bricks";
+
+    // The extension to b within a brick budget of b's pages and half of what a and b would take
+    // together beyond b alone: it must drop some of a's bricks (into weights of its own), and
+    // what it keeps and adds stays within that budget.
+    {
+      const std::uint64_t room = pagesB + (pagesOf(both) - pagesB) / 2;
+      Pipeline::Options tight = o;
+      tight.brickBudgetBytes = room;
+      auto b = Pipeline::convertOnDemand(scan.value(), spec, planB.value(), {45.0f}, tight, {},
+                                         &a.value());
+      ASSERT_TRUE(b) << b.error().message;
+      EXPECT_FALSE(b->sharesWeightsWith(a.value()));
+      EXPECT_GT(b->coverage->evicted, 0u);
+      EXPECT_TRUE(b->coverage->covers(45.0f));
+      const auto residentB = residentWeightBytes(b.value());
+      ASSERT_TRUE(residentB);
+      EXPECT_EQ(*residentB, b->coverage->residentBytes);
+      EXPECT_LE(*residentB, room) << mib(*residentB) << " MiB resident, room " << mib(room);
+      std::printf("a: %.1f MiB of weights resident (%.1f counted); b beside a: %.1f MiB (room "
+                  "%.1f), %zu bricks evicted\n",
+                  mib(*residentA), mib(pagesA), mib(*residentB), mib(room), b->coverage->evicted);
+    }
   }
   {
     // No room beside what is held: refused, naming the budget.
