@@ -165,7 +165,7 @@ constexpr const char *kCpuSoftware = "BTView " BTV_VERSION " (CPU ray caster)";
 /// bricks kept, Pipeline::convertOnDemand with the volume as base) for the same planner's
 /// brick size; the caster then makes its ranges and draws.
 int changeIsovalue(const RenderCli &o, const btv::ScalarVolume *scan,
-                   const btv::Pipeline::Options &po, const btv::BTVolume &before,
+                   const btv::Pipeline::Options &po, const btv::CpuRayCaster &earlier,
                    btv::ViewState state, int w, int h, const glm::vec4 &background,
                    const std::function<int(const btv::RenderedImage &)> &write) {
   using namespace btv;
@@ -184,6 +184,7 @@ int changeIsovalue(const RenderCli &o, const btv::ScalarVolume *scan,
                 2);
   surfaces[k].value = value;
   const auto t0 = Clock::now();
+  const BTVolume &before = earlier.volume();
   const BTVolume *shown = &before;
   Result<BTVolume> extended = makeError("not extended");
   std::size_t added = 0;
@@ -214,8 +215,10 @@ int changeIsovalue(const RenderCli &o, const btv::ScalarVolume *scan,
     shown = &extended.value();
     convertMs = ms(t0, Clock::now());
   }
+  // The extension's ranges: the kept bricks' from the earlier caster (the workstation keeps it
+  // too), the new bricks' computed.
   const auto r0 = Clock::now();
-  const CpuRayCaster caster(*shown);
+  const CpuRayCaster caster(*shown, earlier);
   const double rangesMs = ms(r0, Clock::now());
   const auto f0 = Clock::now();
   auto img = caster.render(state.camera, state.renderOptions(w, h, background));
@@ -506,7 +509,7 @@ void addRender(CLI::App &app, Action &action) {
         }
         if (!o->thenIso.empty())
           return changeIsovalue(
-              *o, kept ? &*kept : nullptr, keptOptions, vol.value(), state, w, h, background,
+              *o, kept ? &*kept : nullptr, keptOptions, caster, state, w, h, background,
               [&](const RenderedImage &after) { return writeImage(after, kCpuSoftware); });
         return 0;
       }

@@ -355,13 +355,24 @@ private:
   /// The CPU ray caster of `volume`, with its brick ranges (made once per volume).
   const btv::CpuRayCaster &casterFor(const std::shared_ptr<const btv::BTVolume> &volume) {
     auto it = m_casters.find(volume.get());
-    if (it == m_casters.end() || it->second.first.expired())
-      it = m_casters
-               .insert_or_assign(volume.get(),
-                                 std::make_pair(std::weak_ptr<const btv::BTVolume>(volume),
-                                                std::make_unique<btv::CpuRayCaster>(*volume)))
-               .first;
-    return *it->second.second;
+    if (it != m_casters.end() && !it->second.first.expired())
+      return *it->second.second;
+    // An extension that shares an earlier volume's weights takes its kept bricks' ranges from
+    // that volume's caster: an isovalue change then reads only the new bricks.
+    std::unique_ptr<btv::CpuRayCaster> made;
+    for (const auto &[key, entry] : m_casters)
+      if (const auto earlier = entry.first.lock();
+          earlier && key != volume.get() && volume->sharesWeightsWith(*earlier)) {
+        made = std::make_unique<btv::CpuRayCaster>(*volume, *entry.second);
+        break;
+      }
+    if (!made)
+      made = std::make_unique<btv::CpuRayCaster>(*volume);
+    return *m_casters
+                .insert_or_assign(
+                    volume.get(),
+                    std::make_pair(std::weak_ptr<const btv::BTVolume>(volume), std::move(made)))
+                .first->second.second;
   }
 
 public:

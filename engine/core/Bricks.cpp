@@ -59,8 +59,29 @@ std::vector<IVec3> typePoints(const Partition &p) {
 
 } // namespace
 
+namespace {
+BrickRanges rangesWith(const BTVolume &v, int brickSize, const std::vector<std::uint8_t> *present,
+                       const BrickRanges *earlier, const std::vector<std::uint8_t> *earlierPresent);
+} // namespace
+
 BrickRanges brickRanges(const BTVolume &v, int brickSize,
                         const std::vector<std::uint8_t> *present) {
+  return rangesWith(v, brickSize, present, nullptr, nullptr);
+}
+
+BrickRanges extendBrickRanges(const BTVolume &v, const BrickRanges &earlier,
+                              const std::vector<std::uint8_t> &earlierPresent,
+                              const std::vector<std::uint8_t> &present) {
+  if (earlier.brickDims != brickGrid(v.dims(), earlier.brickSize) ||
+      earlierPresent.size() != earlier.count() || present.size() != earlier.count())
+    return brickRanges(v, earlier.brickSize, &present);
+  return rangesWith(v, earlier.brickSize, &present, &earlier, &earlierPresent);
+}
+
+namespace {
+BrickRanges rangesWith(const BTVolume &v, int brickSize, const std::vector<std::uint8_t> *present,
+                       const BrickRanges *earlier,
+                       const std::vector<std::uint8_t> *earlierPresent) {
   assert(brickSize >= 1 && brickSize <= 64 && (brickSize & (brickSize - 1)) == 0);
   BrickRanges r;
   r.brickSize = brickSize;
@@ -82,6 +103,11 @@ BrickRanges brickRanges(const BTVolume &v, int brickSize,
       r.hi[static_cast<std::size_t>(bi)] = 0.0f;
       continue;
     }
+    if (earlier != nullptr && (*earlierPresent)[static_cast<std::size_t>(bi)] != 0) {
+      r.lo[static_cast<std::size_t>(bi)] = earlier->lo[static_cast<std::size_t>(bi)];
+      r.hi[static_cast<std::size_t>(bi)] = earlier->hi[static_cast<std::size_t>(bi)];
+      continue;
+    }
     const std::pair<float, float> range =
         rangeOf(v, brickSize, r.brickDims, static_cast<std::size_t>(bi), typePoint, halfTable);
     r.lo[static_cast<std::size_t>(bi)] = range.first;
@@ -93,6 +119,7 @@ BrickRanges brickRanges(const BTVolume &v, int brickSize,
   }
   return r;
 }
+} // namespace
 
 float defaultBackground(const BTVolume &v, const BrickRanges &ranges) {
   const auto m = v.metadata.find("modality");

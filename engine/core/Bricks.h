@@ -43,6 +43,13 @@ struct BrickRanges {
 /// `brickSize`³), only those are read: the others hold zeros and get the range [0, 0].
 BrickRanges brickRanges(const BTVolume &volume, int brickSize,
                         const std::vector<std::uint8_t> *present = nullptr);
+/// brickRanges(volume, earlier.brickSize, &present), with the ranges of the bricks present in
+/// both `earlierPresent` and `present` taken from `earlier`: for an on-demand extension that
+/// shares the earlier volume's weights (BTVolume::shareWeights), whose kept bricks are unchanged.
+/// Only the new bricks are read.
+BrickRanges extendBrickRanges(const BTVolume &volume, const BrickRanges &earlier,
+                              const std::vector<std::uint8_t> &earlierPresent,
+                              const std::vector<std::uint8_t> &present);
 
 /// The background value a scan's BT volume is pruned against: −1000 (air in HU) for CT, 0
 /// otherwise (8-bit and MR scans). CT is recognised from the metadata's modality or from weights

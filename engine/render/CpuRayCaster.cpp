@@ -174,6 +174,26 @@ CpuRayCaster::CpuRayCaster(const BTVolume &volume, int brickSize)
   assert(volume.partition().tetCount() <= kMaxVoxelTetrahedra);
 }
 
+namespace {
+BrickRanges rangesAfter(const BTVolume &volume, const CpuRayCaster &earlier) {
+  const BTVolume &was = earlier.volume();
+  if (volume.sharesWeightsWith(was) && volume.coverage && volume.coverage->present &&
+      was.coverage && was.coverage->present &&
+      was.coverage->brickSize == volume.coverage->brickSize &&
+      earlier.ranges().brickSize == volume.coverage->brickSize)
+    return extendBrickRanges(volume, earlier.ranges(), *was.coverage->present,
+                             *volume.coverage->present);
+  return volume.coverage && volume.coverage->present
+             ? brickRanges(volume, volume.coverage->brickSize, volume.coverage->present.get())
+             : brickRanges(volume, earlier.ranges().brickSize);
+}
+} // namespace
+
+CpuRayCaster::CpuRayCaster(const BTVolume &volume, const CpuRayCaster &earlier)
+    : m_volume(volume), m_ranges(rangesAfter(volume, earlier)) {
+  assert(volume.partition().tetCount() <= kMaxVoxelTetrahedra);
+}
+
 void CpuRayCaster::walk(const PixelRay &ray, const std::vector<float> &isovalues,
                         std::vector<std::optional<SurfaceHit>> &hits, std::size_t *solved) const {
   const BTVolume &v = m_volume;

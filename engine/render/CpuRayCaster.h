@@ -55,6 +55,13 @@ public:
   /// ranges skip empty space (a power of two, 1 to 64). An on-demand volume skips with its own
   /// bricks (Coverage::brickSize) and reads only those converted; the others hold no surface.
   explicit CpuRayCaster(const BTVolume &volume, int brickSize = 4);
+  /// For an on-demand extension of `earlier`'s volume that shares its weights
+  /// (BTVolume::shareWeights): the kept bricks' ranges are taken from `earlier`, only the new
+  /// bricks' are computed (otherwise as the constructor above). `earlier`'s volume must be alive
+  /// while this constructor runs.
+  CpuRayCaster(const BTVolume &volume, const CpuRayCaster &earlier);
+  /// The volume it draws.
+  [[nodiscard]] const BTVolume &volume() const { return m_volume; }
 
   /// The exact first hit of `ray` (voxel coordinates, PixelRay) with the isosurface at `iso`
   /// within [0, ray.length], or nullopt.

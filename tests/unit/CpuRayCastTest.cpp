@@ -3,11 +3,14 @@
 #include "render/CpuRayCaster.h"
 
 #include "core/BezierTet.h"
+#include "io/Synthetic.h"
+#include "scene/Pipeline.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 namespace btv {
@@ -255,6 +258,49 @@ TEST(CpuRayCast, ProgressiveFrameEndsAsTheFrameDrawnAtOnce) {
   auto cancelled = caster.render(cam, o, &token);
   ASSERT_FALSE(cancelled);
   EXPECT_NE(cancelled.error().message.find("cancelled"), std::string::npos);
+}
+
+TEST(CpuRayCast, AnExtensionSharesTheWeightsAndReusesTheRanges) {
+  // An isovalue change on an on-demand volume: the extension continues the earlier volume's
+  // weights (no copy), its caster takes the kept bricks' ranges from the earlier caster, and
+  // both give exactly what a volume converted afresh for the new isovalues gives: the same
+  // ranges, and the same image.
+  auto scan = makeSynthetic("sphere:40");
+  ASSERT_TRUE(scan);
+  const FilterSpec spec{FilterKind::BSpline, PartitionKind::FaceDivided, Continuity::C0};
+  Pipeline::Options o;
+  auto planA = Pipeline::planOnDemand(scan.value(), spec, {9.0f}, o, 0, 4);
+  auto planB = Pipeline::planOnDemand(scan.value(), spec, {9.0f, 15.0f}, o, 0, 4);
+  ASSERT_TRUE(planA && planB);
+  auto a = Pipeline::convertOnDemand(scan.value(), spec, planA.value(), {9.0f}, o);
+  ASSERT_TRUE(a) << a.error().message;
+  const CpuRayCaster first(a.value());
+  auto b = Pipeline::convertOnDemand(scan.value(), spec, planB.value(), {9.0f, 15.0f}, o, {},
+                                     &a.value());
+  ASSERT_TRUE(b) << b.error().message;
+  ASSERT_TRUE(b->sharesWeightsWith(a.value()));
+  auto fresh = Pipeline::convertOnDemand(scan.value(), spec, planB.value(), {9.0f, 15.0f}, o);
+  ASSERT_TRUE(fresh) << fresh.error().message;
+  ASSERT_EQ(*b->coverage->present, *fresh->coverage->present);
+  const CpuRayCaster extended(b.value(), first), afresh(fresh.value());
+  EXPECT_EQ(extended.ranges().lo, afresh.ranges().lo);
+  EXPECT_EQ(extended.ranges().hi, afresh.ranges().hi);
+  Camera cam = Camera::standard(fresh.value(), StandardView::Anterior, 30.0, 20.0);
+  RenderOptions ro;
+  ro.width = 48;
+  ro.height = 40;
+  ro.surfaces = {IsoSurface{15.0f}, IsoSurface{9.0f}};
+  auto x = extended.render(cam, ro), y = afresh.render(cam, ro);
+  ASSERT_TRUE(x && y);
+  EXPECT_EQ(x->rgba, y->rgba);
+  EXPECT_EQ(std::memcmp(x->distance.data(), y->distance.data(), x->distance.size() * 4), 0);
+  // The earlier volume still draws what it drew: the extension wrote none of its bricks.
+  RenderOptions inner = ro;
+  inner.surfaces = {IsoSurface{9.0f}};
+  auto before = first.render(cam, inner);
+  auto expected = afresh.render(cam, inner);
+  ASSERT_TRUE(before && expected);
+  EXPECT_EQ(before->rgba, expected->rgba);
 }
 
 } // namespace
