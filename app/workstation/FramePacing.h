@@ -21,8 +21,14 @@ public:
   /// Exact frames slower than this make drags draw the preview (the scan's flying-edges mesh).
   static constexpr double kProxyAboveMs = 100.0;
   /// What a frame during a drag aims at: its resolution scales with the square root of the
-  /// time ratio (pixels scale with its square), down to a quarter.
+  /// time ratio (pixels scale with its square), learnt from the latest exact frame.
   static constexpr double kInteractiveMs = 40.0;
+  /// The smallest resolution of a drag's frames where a preview can stand in (slower frames
+  /// draw it instead)...
+  static constexpr double kSmallestScale = 0.25;
+  /// ...and where exact frames draw the drag (the CPU backend, or no scan to preview): an
+  /// eighth, so that a full-size view keeps near kInteractiveMs.
+  static constexpr double kSmallestExactScale = 0.125;
 
   /// @brief The kind of frame to ask for.
   struct Next {
@@ -47,6 +53,8 @@ public:
 
 private:
   double m_fullFrameMs = 0.0, m_proxyFrameMs = 0.0;
+  /// The latest complete exact frame's time, scaled to the full resolution (ms / scale²).
+  double m_exactFrameMs = 0.0;
   bool m_previewFirst = false;
 };
 

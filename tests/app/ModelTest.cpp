@@ -569,10 +569,23 @@ void ModelTest::framePacingLearnsFromTheFramesShown() {
   n = p.next(true, true);
   QVERIFY(n.proxy);
   QCOMPARE(n.scale, 0.5);
-  // No scan to preview (a .btv file): the exact frame, reduced down to a quarter.
+  // No scan to preview (a .btv file, or the CPU backend's drags): the exact frame, reduced for
+  // about 40 ms (sqrt(40 / 1600)), down to an eighth.
   n = p.next(true, false);
   QVERIFY(!n.proxy);
-  QCOMPARE(n.scale, 0.25);
+  QVERIFY(std::abs(n.scale - std::sqrt(40.0 / 1600.0)) < 1e-12);
+  {
+    // The drag's own frames teach it: a reduced frame slower than its share of the full one
+    // makes the next one smaller, down to an eighth.
+    FramePacing drag = p;
+    drag.shown(false, 1.0, 40.0, 0.125);  // 2560 ms at full resolution
+    QCOMPARE(drag.fullFrameMs(), 1600.0); // still the full frame's own time
+    n = drag.next(true, false);
+    QCOMPARE(n.scale, 0.125);
+    drag.shown(false, 1.0, 20.0, 0.25); // 320 ms at full resolution
+    n = drag.next(true, false);
+    QVERIFY(std::abs(n.scale - std::sqrt(40.0 / 320.0)) < 1e-12);
+  }
   // Settled: the exact frame at full resolution; new content on this slow view, preview first.
   n = p.next(false, true);
   QVERIFY(!n.proxy && !n.previewFirst);
