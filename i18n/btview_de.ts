@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="393"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="517"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
     </message>
@@ -43,40 +43,42 @@ OpenGL: %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="100"/>
         <source>Who draws the exact isosurfaces: gl (the GPU, the default), cpu (the CPU ray caster) or auto (the CPU on software OpenGL).</source>
         <translation>Wer die exakten Isoflächen zeichnet: gl (die GPU, Standard), cpu (der CPU-Raycaster) oder auto (die CPU bei Software-OpenGL).</translation>
     </message>
     <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="187"/>
         <source>--backend takes gl, cpu or auto, not &apos;%1&apos;</source>
         <translation>--backend erwartet gl, cpu oder auto, nicht &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="196"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="205"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso erwartet WERT[:FARBE[:DECKKRAFT]], nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="209"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="218"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size erwartet BxH (1..16384), nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="215"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="224"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view erwartet anterior, posterior, left, right, superior oder inferior</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="232"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="241"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom erwartet einen Faktor zwischen 0,05 und 50, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="244"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="253"/>
         <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
         <translation>--layout erwartet 1, 1x2 oder 2x2, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="167"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="172"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>unbekannte Option „%1“</translation>
     </message>
@@ -151,77 +153,77 @@ OpenGL: %6</translation>
         <translation>Phong-Schattierung (Standard: Gooch kalt-warm).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="100"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="105"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Stapelbetrieb: ohne Fenster rendern, das PNG schreiben und beenden.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="103"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="108"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Stapelbetrieb: Bildgröße (Standard 800x600, bis 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="107"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="112"/>
         <source>Batch mode: transparent background.</source>
         <translation>Stapelbetrieb: transparenter Hintergrund.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="110"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="115"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Stapelmodus: die Orientierungsbuchstaben und die Beschriftungen weglassen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="113"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="118"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView: Isoflächen von CT- und MR-Aufnahmen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="119"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="124"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Eine Aufnahme: DICOM-Ordner oder -Datei, NRRD, MHD, NIfTI, SLC oder .btv.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="184"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="193"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht „%1“ und „%2“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="189"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="198"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht --sample und &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="200"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="209"/>
         <source>at most %1 isosurfaces</source>
         <translation>höchstens %1 Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="225"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="234"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 erwartet Grad, nicht &apos;%2&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="253"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="264"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>unbekannte Zerlegung „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="259"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="270"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>unbekannte Stetigkeit „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="266"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="277"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>unbekannter Filter „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="278"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="289"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>unbekannter Filter „%1“ in --filters</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="282"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="293"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters nimmt höchstens 4 Filter</translation>
     </message>
@@ -360,33 +362,33 @@ OpenGL: %6</translation>
         <translation>%1 wird gelesen (%2 %)</translation>
     </message>
     <message>
+        <location filename="../app/workstation/Converter.cpp" line="282"/>
+        <source>Planning the conversion</source>
+        <translation>Konvertierung wird geplant</translation>
+    </message>
+    <message>
         <location filename="../app/workstation/Converter.cpp" line="190"/>
         <location filename="../app/workstation/Converter.cpp" line="238"/>
         <source>Measuring the value range</source>
         <translation>Wertebereich wird bestimmt</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="272"/>
-        <source>Finding the bricks the isosurfaces need</source>
-        <translation>Die Blöcke der Isoflächen werden bestimmt</translation>
-    </message>
-    <message>
-        <location filename="../app/workstation/Converter.cpp" line="360"/>
+        <location filename="../app/workstation/Converter.cpp" line="376"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Umwandlung mit %1 (%2 von %3)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="364"/>
+        <location filename="../app/workstation/Converter.cpp" line="380"/>
         <source>Converting with %1</source>
         <translation>Umwandlung mit %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="391"/>
+        <location filename="../app/workstation/Converter.cpp" line="408"/>
         <source>%1: %2 %</source>
         <translation>%1: %2 %</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="413"/>
+        <location filename="../app/workstation/Converter.cpp" line="430"/>
         <source>Uploading to the GPU</source>
         <translation>Übertragung zur GPU</translation>
     </message>
@@ -527,71 +529,89 @@ OpenGL: %6</translation>
 <context>
     <name>btview::FilterPlanner</name>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="26"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="49"/>
+        <source>%1 on the GPU, which holds %2</source>
+        <translation>%1 auf der GPU, die %2 fasst</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/FilterPlan.cpp" line="52"/>
+        <source>%1 of memory, beyond its share of %2</source>
+        <translation>%1 Speicher, mehr als ihr Anteil von %2</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/FilterPlan.cpp" line="55"/>
+        <source>%1 of weights, above the %2 the CPU ray caster converts whole</source>
+        <translation>%1 Gewichte, mehr als die %2, die der CPU-Raycaster ganz konvertiert</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/FilterPlan.cpp" line="57"/>
+        <source>%1 on demand</source>
+        <translation>%1 bei Bedarf</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/FilterPlan.cpp" line="57"/>
+        <source>%1 whole</source>
+        <translation>%1 ganz</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/FilterPlan.cpp" line="58"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/FilterPlan.cpp" line="59"/>
+        <source>and</source>
+        <translation>und</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/FilterPlan.cpp" line="66"/>
         <source>%1 MiB</source>
         <translation>%1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="64"/>
-        <source>%1: %2 (%3)</source>
-        <translation>%1: %2 (%3)</translation>
+        <location filename="../app/workstation/FilterPlan.cpp" line="83"/>
+        <source>the CPU ray caster</source>
+        <translation>den CPU-Raycaster</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="70"/>
-        <source>, does not fit</source>
-        <translation>, passt nicht</translation>
-    </message>
-    <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="72"/>
-        <source>this GPU holds %1 of weights, and %2 of memory is free for the conversion</source>
-        <translation>diese GPU fasst %1 an Gewichten, und für die Umwandlung sind %2 Speicher frei</translation>
-    </message>
-    <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="73"/>
-        <location filename="../app/workstation/FilterPlan.cpp" line="74"/>
-        <source>an unknown amount</source>
-        <translation>eine unbekannte Menge</translation>
-    </message>
-    <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="80"/>
-        <location filename="../app/workstation/FilterPlan.cpp" line="110"/>
-        <source>%1 × %2 × %3</source>
-        <translation>%1 × %2 × %3</translation>
+        <location filename="../app/workstation/FilterPlan.cpp" line="83"/>
+        <source>the GPU</source>
+        <translation>die GPU</translation>
     </message>
     <message>
         <location filename="../app/workstation/FilterPlan.cpp" line="86"/>
-        <source>The scan (%1 samples) is too large for the %2 partition: %3. Using %4 instead. The partitions: %5.</source>
-        <translation>Die Aufnahme (%1 Abtastwerte) ist zu groß für die Zerlegung %2: %3. Stattdessen wird %4 verwendet. Die Zerlegungen: %5.</translation>
+        <source>The scan (%1 samples) is too large even on demand for the isosurfaces at %2, drawn by %3: %4. Crop the scan, or use fewer isosurfaces.</source>
+        <translation>Der Scan (%1 Abtastwerte) ist selbst bei Bedarf zu groß für die Isoflächen bei %2, gezeichnet durch %3: %4. Beschneiden Sie den Scan oder verwenden Sie weniger Isoflächen.</translation>
     </message>
     <message>
         <location filename="../app/workstation/FilterPlan.cpp" line="90"/>
-        <source>The scan (%1 samples) is too large for the %2 partition: %3. The partitions: %4. Choose one that fits; the view keeps what it shows.</source>
-        <translation>Die Aufnahme (%1 Abtastwerte) ist zu groß für die Zerlegung %2: %3. Die Zerlegungen: %4. Wählen Sie eine, die passt; die Ansicht behält, was sie zeigt.</translation>
+        <source>The scan (%1 samples) is too large for the %2 partition, drawn by %3: %4. Choose a partition that fits; the view keeps what it shows.</source>
+        <translation>Der Scan (%1 Abtastwerte) ist zu groß für die Partition %2, gezeichnet durch %3: %4. Wählen Sie eine passende Partition; die Ansicht behält, was sie zeigt.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="98"/>
-        <source>The scan (%1 samples) is too large to convert whole with any partition: %2. The partitions: %3. Crop the scan, or open a subset of its slices.</source>
-        <translation>Die Aufnahme (%1 Abtastwerte) ist mit keiner Zerlegung als Ganzes umzuwandeln: %2. Die Zerlegungen: %3. Schneiden Sie die Aufnahme zu oder öffnen Sie einen Teil ihrer Schichten.</translation>
+        <location filename="../app/workstation/FilterPlan.cpp" line="94"/>
+        <source>The scan (%1 samples) is too large to convert whole with any partition, drawn by %2: %3. Crop the scan, or open a subset of its slices.</source>
+        <translation>Der Scan (%1 Abtastwerte) ist mit keiner Partition ganz konvertierbar, gezeichnet durch %2: %3. Beschneiden Sie den Scan oder öffnen Sie einen Teil seiner Schichten.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="126"/>
-        <source>%1: %2 on demand</source>
-        <translation>%1: %2 bei Bedarf</translation>
+        <location filename="../app/workstation/FilterPlan.cpp" line="106"/>
+        <source>Converting %1 on demand for %2: %3 % of its bricks, those the isosurfaces at %4 can meet (about %5 of weights, %6 of memory). Another isovalue converts its bricks when you set it.</source>
+        <translation>%1 wird bei Bedarf für %2 konvertiert: %3 % der Bricks, die die Isoflächen bei %4 treffen können (etwa %5 Gewichte, %6 Speicher). Ein anderer Isowert konvertiert seine Bricks, wenn Sie ihn setzen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="136"/>
-        <source>The scan (%1 samples) is too large to convert whole. Converting %2 on demand: %3 % of its bricks, those the isosurfaces at %4 can meet (about %5 on the GPU). Another isovalue converts its bricks when you set it.</source>
-        <translation>Der Scan (%1 Messwerte) ist zu groß, um ihn ganz umzuwandeln. %2 wird bei Bedarf umgewandelt: %3 % seiner Blöcke, die, die die Isoflächen bei %4 treffen können (etwa %5 auf der GPU). Ein anderer Isowert wandelt seine Blöcke um, sobald Sie ihn setzen.</translation>
+        <location filename="../app/workstation/FilterPlan.cpp" line="112"/>
+        <source>The scan (%1 samples) is too large for the %2 partition, drawn by %3. Using %4 instead (%5 of weights).</source>
+        <translation>Der Scan (%1 Abtastwerte) ist zu groß für die Partition %2, gezeichnet durch %3. Stattdessen wird %4 verwendet (%5 Gewichte).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="142"/>
-        <source>The finer partitions do not fit even on demand: %1.</source>
-        <translation>Die feineren Zerlegungen passen auch bei Bedarf nicht: %1.</translation>
+        <location filename="../app/workstation/FilterPlan.cpp" line="118"/>
+        <source>Passed over: %1.</source>
+        <translation>Verworfen: %1.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="147"/>
-        <source>The scan (%1 samples) is too large even on demand for the isosurfaces at %2: %3 (this GPU holds %4). Crop the scan, or use fewer isosurfaces.</source>
-        <translation>Der Scan (%1 Messwerte) ist auch bei Bedarf zu groß für die Isoflächen bei %2: %3 (diese GPU fasst %4). Schneiden Sie den Scan zu oder verwenden Sie weniger Isoflächen.</translation>
+        <location filename="../app/workstation/FilterPlan.cpp" line="35"/>
+        <source>%1 × %2 × %3</source>
+        <translation>%1 × %2 × %3</translation>
     </message>
 </context>
 <context>
@@ -610,259 +630,284 @@ OpenGL: %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
+        <location filename="../app/btview/MainWindow.cpp" line="422"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Renderer</translation>
     </message>
     <message>
+        <location filename="../app/btview/MainWindow.cpp" line="423"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatisch (CPU bei Software-OpenGL)</translation>
     </message>
     <message>
+        <location filename="../app/btview/MainWindow.cpp" line="424"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
+        <location filename="../app/btview/MainWindow.cpp" line="425"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>&amp;CPU-Raycaster</translation>
     </message>
     <message>
+        <location filename="../app/btview/MainWindow.cpp" line="705"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>CPU-Raycaster: %1 Threads</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="112"/>
+        <location filename="../app/btview/MainWindow.cpp" line="116"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
-        <location filename="../app/btview/MainWindow.cpp" line="559"/>
+        <location filename="../app/btview/MainWindow.cpp" line="385"/>
+        <source>%1  %2  %3 mm</source>
+        <translation>%1  %2  %3 mm</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="395"/>
+        <source>Cursor: %1</source>
+        <translation>Cursor: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="405"/>
+        <source>No surface under the pointer</source>
+        <translation>Keine Fläche unter dem Zeiger</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="410"/>
+        <source>Cursor at %1, on the surface at %2 (%3)</source>
+        <translation>Cursor bei %1, auf der Fläche bei %2 (%3)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="416"/>
+        <location filename="../app/btview/MainWindow.cpp" line="629"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="417"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="355"/>
+        <location filename="../app/btview/MainWindow.cpp" line="418"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="356"/>
+        <location filename="../app/btview/MainWindow.cpp" line="419"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="357"/>
+        <location filename="../app/btview/MainWindow.cpp" line="420"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="358"/>
+        <location filename="../app/btview/MainWindow.cpp" line="421"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="359"/>
+        <location filename="../app/btview/MainWindow.cpp" line="426"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="427"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="361"/>
+        <location filename="../app/btview/MainWindow.cpp" line="428"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <location filename="../app/btview/MainWindow.cpp" line="429"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="363"/>
+        <location filename="../app/btview/MainWindow.cpp" line="430"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="431"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="432"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="433"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="367"/>
+        <location filename="../app/btview/MainWindow.cpp" line="434"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="368"/>
+        <location filename="../app/btview/MainWindow.cpp" line="435"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="369"/>
+        <location filename="../app/btview/MainWindow.cpp" line="436"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Zuschneiden und A&amp;usdünnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="371"/>
+        <location filename="../app/btview/MainWindow.cpp" line="438"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Einen Quader der Messwerte behalten oder mehr Hintergrund von der GPU fernhalten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="372"/>
+        <location filename="../app/btview/MainWindow.cpp" line="439"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="373"/>
+        <location filename="../app/btview/MainWindow.cpp" line="440"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="374"/>
+        <location filename="../app/btview/MainWindow.cpp" line="441"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="374"/>
+        <location filename="../app/btview/MainWindow.cpp" line="441"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="374"/>
+        <location filename="../app/btview/MainWindow.cpp" line="441"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="442"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="442"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="442"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="378"/>
+        <location filename="../app/btview/MainWindow.cpp" line="445"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="379"/>
+        <location filename="../app/btview/MainWindow.cpp" line="446"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="380"/>
+        <location filename="../app/btview/MainWindow.cpp" line="447"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="381"/>
+        <location filename="../app/btview/MainWindow.cpp" line="448"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="382"/>
+        <location filename="../app/btview/MainWindow.cpp" line="449"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="383"/>
+        <location filename="../app/btview/MainWindow.cpp" line="450"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="384"/>
+        <location filename="../app/btview/MainWindow.cpp" line="451"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="385"/>
+        <location filename="../app/btview/MainWindow.cpp" line="452"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="386"/>
+        <location filename="../app/btview/MainWindow.cpp" line="453"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="387"/>
+        <location filename="../app/btview/MainWindow.cpp" line="454"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="388"/>
+        <location filename="../app/btview/MainWindow.cpp" line="455"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="389"/>
+        <location filename="../app/btview/MainWindow.cpp" line="456"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="391"/>
+        <location filename="../app/btview/MainWindow.cpp" line="458"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="392"/>
+        <location filename="../app/btview/MainWindow.cpp" line="459"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="393"/>
+        <location filename="../app/btview/MainWindow.cpp" line="460"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="394"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="342"/>
+        <location filename="../app/btview/MainWindow.cpp" line="461"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="368"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="396"/>
+        <location filename="../app/btview/MainWindow.cpp" line="463"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="422"/>
+        <location filename="../app/btview/MainWindow.cpp" line="489"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="557"/>
+        <location filename="../app/btview/MainWindow.cpp" line="627"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="580"/>
+        <location filename="../app/btview/MainWindow.cpp" line="650"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n Importwarnung (alle im Tooltip)</numerusform>
@@ -870,42 +915,42 @@ OpenGL: %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="594"/>
+        <location filename="../app/btview/MainWindow.cpp" line="664"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="607"/>
+        <location filename="../app/btview/MainWindow.cpp" line="677"/>
         <source>The user guide is missing from this build.</source>
         <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="613"/>
+        <location filename="../app/btview/MainWindow.cpp" line="683"/>
         <source>BTView User Guide</source>
         <translation>BTView-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="634"/>
+        <location filename="../app/btview/MainWindow.cpp" line="706"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="638"/>
+        <location filename="../app/btview/MainWindow.cpp" line="711"/>
         <source>Memory: %1 MiB</source>
         <translation>Speicher: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="643"/>
+        <location filename="../app/btview/MainWindow.cpp" line="716"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="644"/>
+        <location filename="../app/btview/MainWindow.cpp" line="717"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="645"/>
+        <location filename="../app/btview/MainWindow.cpp" line="718"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -935,113 +980,113 @@ OpenGL: %6</translation>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="172"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="181"/>
         <source>Opening %1</source>
         <translation>Öffne %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="79"/>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="119"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="85"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="188"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="126"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="195"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="63"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="65"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="95"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="101"/>
         <source>Showing the preview of %1 while its bricks are converted</source>
         <translation>Vorschau von %1, während seine Bricks umgerechnet werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="96"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="103"/>
         <source>Showing the preview of %1, and its exact surfaces as its bricks are converted</source>
         <translation>Zeige die Vorschau von %1 und seine exakten Flächen, während seine Bricks umgerechnet werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="122"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="191"/>
         <source>Cancelled; %1 shows its preview, without the exact image (any change of an isovalue or the filter converts it)</source>
         <translation>Abgebrochen; %1 zeigt seine Vorschau ohne das exakte Bild (jede Änderung eines Isowerts oder des Filters rechnet es um)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="154"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="223"/>
         <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
         <translation>Mit %1 bei Bedarf umgewandelt: %2 von %3 Blöcken, %4 MiB Gewichte (%5)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="221"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="290"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Die Blöcke für die Isowerte %1 werden umgewandelt</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="228"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="297"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="327"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="353"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="329"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="355"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="342"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="368"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="382"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="409"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="385"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="412"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="392"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="419"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="400"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="427"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="408"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="435"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="412"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="439"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="447"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="453"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="453"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
@@ -1066,48 +1111,63 @@ OpenGL: %6</translation>
         <translation>Zurück zum ganzen %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="55"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="61"/>
+        <source>It is converted on demand: only the bricks its isosurfaces can meet.</source>
+        <translation>Er wird bei Bedarf konvertiert: nur die Bricks, die seine Isoflächen treffen können.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="64"/>
+        <source>This scan&apos;s whole conversion needs %1 of weights; this GPU holds %2.</source>
+        <translation>Die ganze Konvertierung dieses Scans braucht %1 Gewichte; diese GPU fasst %2.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="67"/>
+        <source>This scan&apos;s whole conversion needs %1 of memory; %2 is free for it.</source>
+        <translation>Die ganze Konvertierung dieses Scans braucht %1 Speicher; %2 sind dafür frei.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="70"/>
+        <source>This scan&apos;s whole conversion has %1 of weights, more than the CPU ray caster converts whole (%2).</source>
+        <translation>Die ganze Konvertierung dieses Scans hat %1 Gewichte, mehr als der CPU-Raycaster ganz konvertiert (%2).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="73"/>
         <source>on demand</source>
         <translation>bei Bedarf</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="56"/>
-        <source>This scan&apos;s whole conversion needs %1 of weights; this GPU holds %2. It is converted on demand: only the bricks its isosurfaces can meet.</source>
-        <translation>Die ganze Umwandlung dieses Scans braucht %1 an Gewichten; diese GPU fasst %2. Er wird bei Bedarf umgewandelt: nur die Blöcke, die seine Isoflächen treffen können.</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="71"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="86"/>
         <source>Pruning off: every brick is uploaded</source>
         <translation>Ausdünnen aus: jeder Block wird hochgeladen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="73"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="88"/>
         <source>Pruning the bricks within %1 of the background</source>
         <translation>Blöcke innerhalb von %1 um den Hintergrund werden ausgelassen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="76"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="91"/>
         <source>Pruning with the automatic epsilon (1 % of the weight range)</source>
         <translation>Ausdünnen mit automatischem Epsilon (1 % des Gewichtsbereichs)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="460"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="487"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="486"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="489"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="516"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="476"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
@@ -1117,47 +1177,47 @@ OpenGL: %6</translation>
         <translation>%1, noch etwa %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="160"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="229"/>
         <source>Dropped %1 bricks, the least recently used, to stay within the memory budget</source>
         <translation>%1 Bricks verworfen, die am längsten nicht gebrauchten, um im Speicherbudget zu bleiben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="163"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="232"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="494"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="524"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="537"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="517"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="544"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="518"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="525"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="552"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -1296,19 +1356,29 @@ OpenGL: %6</translation>
 <context>
     <name>btview::RenderWorker</name>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="46"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="51"/>
         <source>OpenGL: there is no context to share with the views (the application must set Qt::AA_ShareOpenGLContexts before it starts)</source>
         <translation>OpenGL: Es gibt keinen Kontext, den die Ansichten teilen können (die Anwendung muss Qt::AA_ShareOpenGLContexts vor dem Start setzen)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="52"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="57"/>
         <source>OpenGL: could not create a context shared with the views</source>
         <translation>OpenGL: Ein mit den Ansichten geteilter Kontext konnte nicht erzeugt werden</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="57"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="62"/>
         <source>OpenGL: BTView needs OpenGL 4.3 core; this driver gives %1</source>
         <translation>OpenGL: BTView braucht OpenGL 4.3 Core; dieser Treiber bietet %1</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/RenderWorker.cpp" line="383"/>
+        <source>No volume is shown.</source>
+        <translation>Es wird kein Volumen gezeigt.</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/RenderWorker.cpp" line="475"/>
+        <source>The GPU cannot take this view&apos;s volume, so the CPU ray caster draws it (the same image): %1</source>
+        <translation>Die GPU kann das Volumen dieser Ansicht nicht aufnehmen, daher zeichnet es der CPU-Raycaster (dasselbe Bild): %1</translation>
     </message>
 </context>
 <context>
@@ -1451,62 +1521,62 @@ OpenGL: %6</translation>
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="251"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="268"/>
         <source>Refining: %1 % drawn</source>
         <translation>Verfeinerung: %1 % gezeichnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="255"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="272"/>
         <source>Preview (flying edges); its bricks are not converted</source>
         <translation>Vorschau (Flying Edges); seine Bricks sind nicht umgerechnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="257"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="274"/>
         <source>Preview (flying edges); the exact image follows</source>
         <translation>Vorschau (Flying Edges); das exakte Bild folgt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="258"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="275"/>
         <source>Preview (flying edges); exact image when you let go</source>
         <translation>Vorschau (Flying Edges); exaktes Bild nach dem Loslassen</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="260"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="277"/>
         <source>Updating…</source>
         <translation>Wird aktualisiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="269"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="286"/>
         <source>Converting %1 (%2)…</source>
         <translation>%1 wird umgewandelt (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="272"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="289"/>
         <source>This view cannot draw: %1</source>
         <translation>Diese Ansicht kann nicht zeichnen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="278"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="295"/>
         <source>Rendering…</source>
         <translation>Wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="279"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="296"/>
         <source>Rendering %1…</source>
         <translation>%1 wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="398"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="432"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="401"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="435"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>Bildschirmfoto: %1×%2 liegt außerhalb von 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="405"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="439"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>Bildschirmfoto: der Renderer wurde beendet</translation>
     </message>

@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="393"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="517"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
     </message>
@@ -43,40 +43,42 @@ OpenGL : %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="100"/>
         <source>Who draws the exact isosurfaces: gl (the GPU, the default), cpu (the CPU ray caster) or auto (the CPU on software OpenGL).</source>
         <translation>Qui dessine les isosurfaces exactes : gl (le GPU, par défaut), cpu (le lancer de rayons sur CPU) ou auto (le CPU en OpenGL logiciel).</translation>
     </message>
     <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="187"/>
         <source>--backend takes gl, cpu or auto, not &apos;%1&apos;</source>
         <translation>--backend attend gl, cpu ou auto, pas &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="196"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="205"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso attend VALEUR[:COULEUR[:OPACITÉ]], pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="209"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="218"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size attend LxH (1..16384), pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="215"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="224"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view attend anterior, posterior, left, right, superior ou inferior</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="232"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="241"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom attend un facteur entre 0,05 et 50, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="244"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="253"/>
         <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
         <translation>--layout attend 1, 1x2 ou 2x2, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="167"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="172"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>option inconnue « %1 »</translation>
     </message>
@@ -151,77 +153,77 @@ OpenGL : %6</translation>
         <translation>Ombrage de Phong (par défaut : Gooch froid-chaud).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="100"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="105"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Mode batch : rendu hors écran, écrire le PNG et quitter (sans fenêtre).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="103"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="108"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Mode batch : taille de l’image (800x600 par défaut, jusqu’à 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="107"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="112"/>
         <source>Batch mode: transparent background.</source>
         <translation>Mode batch : fond transparent.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="110"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="115"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Mode batch : omettre les lettres d’orientation et les légendes.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="113"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="118"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView : isosurfaces d’examens CT et IRM.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="119"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="124"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Un examen : dossier ou fichier DICOM, NRRD, MHD, NIfTI, SLC ou .btv.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="184"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="193"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>un seul examen peut être donné, pas « %1 » et « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="189"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="198"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>un seul examen possible, pas --sample et « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="200"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="209"/>
         <source>at most %1 isosurfaces</source>
         <translation>au plus %1 isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="225"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="234"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 attend des degrés, pas « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="253"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="264"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>partition inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="259"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="270"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>continuité inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="266"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="277"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>filtre inconnu « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="278"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="289"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>filtre inconnu « %1 » dans --filters</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="282"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="293"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters accepte au plus 4 filtres</translation>
     </message>
@@ -360,33 +362,33 @@ OpenGL : %6</translation>
         <translation>Lecture de %1 (%2 %)</translation>
     </message>
     <message>
+        <location filename="../app/workstation/Converter.cpp" line="282"/>
+        <source>Planning the conversion</source>
+        <translation>Planification de la conversion</translation>
+    </message>
+    <message>
         <location filename="../app/workstation/Converter.cpp" line="190"/>
         <location filename="../app/workstation/Converter.cpp" line="238"/>
         <source>Measuring the value range</source>
         <translation>Mesure de la plage des valeurs</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="272"/>
-        <source>Finding the bricks the isosurfaces need</source>
-        <translation>Recherche des briques nécessaires aux isosurfaces</translation>
-    </message>
-    <message>
-        <location filename="../app/workstation/Converter.cpp" line="360"/>
+        <location filename="../app/workstation/Converter.cpp" line="376"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Conversion avec %1 (%2 sur %3)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="364"/>
+        <location filename="../app/workstation/Converter.cpp" line="380"/>
         <source>Converting with %1</source>
         <translation>Conversion avec %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="391"/>
+        <location filename="../app/workstation/Converter.cpp" line="408"/>
         <source>%1: %2 %</source>
         <translation>%1 : %2 %</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="413"/>
+        <location filename="../app/workstation/Converter.cpp" line="430"/>
         <source>Uploading to the GPU</source>
         <translation>Transfert vers le GPU</translation>
     </message>
@@ -527,71 +529,89 @@ OpenGL : %6</translation>
 <context>
     <name>btview::FilterPlanner</name>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="26"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="49"/>
+        <source>%1 on the GPU, which holds %2</source>
+        <translation>%1 sur le GPU, qui contient %2</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/FilterPlan.cpp" line="52"/>
+        <source>%1 of memory, beyond its share of %2</source>
+        <translation>%1 de mémoire, au-delà de sa part de %2</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/FilterPlan.cpp" line="55"/>
+        <source>%1 of weights, above the %2 the CPU ray caster converts whole</source>
+        <translation>%1 de poids, au-delà des %2 que le lancer de rayons CPU convertit en entier</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/FilterPlan.cpp" line="57"/>
+        <source>%1 on demand</source>
+        <translation>%1 à la demande</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/FilterPlan.cpp" line="57"/>
+        <source>%1 whole</source>
+        <translation>%1 en entier</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/FilterPlan.cpp" line="58"/>
+        <source>%1: %2</source>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/FilterPlan.cpp" line="59"/>
+        <source>and</source>
+        <translation>et</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/FilterPlan.cpp" line="66"/>
         <source>%1 MiB</source>
         <translation>%1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="64"/>
-        <source>%1: %2 (%3)</source>
-        <translation>%1 : %2 (%3)</translation>
+        <location filename="../app/workstation/FilterPlan.cpp" line="83"/>
+        <source>the CPU ray caster</source>
+        <translation>le lancer de rayons CPU</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="70"/>
-        <source>, does not fit</source>
-        <translation>, ne tient pas</translation>
-    </message>
-    <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="72"/>
-        <source>this GPU holds %1 of weights, and %2 of memory is free for the conversion</source>
-        <translation>ce GPU contient %1 de poids, et %2 de mémoire sont libres pour la conversion</translation>
-    </message>
-    <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="73"/>
-        <location filename="../app/workstation/FilterPlan.cpp" line="74"/>
-        <source>an unknown amount</source>
-        <translation>une quantité inconnue</translation>
-    </message>
-    <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="80"/>
-        <location filename="../app/workstation/FilterPlan.cpp" line="110"/>
-        <source>%1 × %2 × %3</source>
-        <translation>%1 × %2 × %3</translation>
+        <location filename="../app/workstation/FilterPlan.cpp" line="83"/>
+        <source>the GPU</source>
+        <translation>le GPU</translation>
     </message>
     <message>
         <location filename="../app/workstation/FilterPlan.cpp" line="86"/>
-        <source>The scan (%1 samples) is too large for the %2 partition: %3. Using %4 instead. The partitions: %5.</source>
-        <translation>L’examen (%1 échantillons) est trop grand pour la partition %2 : %3. %4 est utilisée à la place. Les partitions : %5.</translation>
+        <source>The scan (%1 samples) is too large even on demand for the isosurfaces at %2, drawn by %3: %4. Crop the scan, or use fewer isosurfaces.</source>
+        <translation>Le scan (%1 échantillons) est trop grand, même à la demande, pour les isosurfaces à %2, dessinées par %3 : %4. Recadrez le scan ou utilisez moins d’isosurfaces.</translation>
     </message>
     <message>
         <location filename="../app/workstation/FilterPlan.cpp" line="90"/>
-        <source>The scan (%1 samples) is too large for the %2 partition: %3. The partitions: %4. Choose one that fits; the view keeps what it shows.</source>
-        <translation>L’examen (%1 échantillons) est trop grand pour la partition %2 : %3. Les partitions : %4. Choisissez-en une qui tient ; la vue garde ce qu’elle affiche.</translation>
+        <source>The scan (%1 samples) is too large for the %2 partition, drawn by %3: %4. Choose a partition that fits; the view keeps what it shows.</source>
+        <translation>Le scan (%1 échantillons) est trop grand pour la partition %2, dessinée par %3 : %4. Choisissez une partition qui convient ; la vue garde ce qu’elle montre.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="98"/>
-        <source>The scan (%1 samples) is too large to convert whole with any partition: %2. The partitions: %3. Crop the scan, or open a subset of its slices.</source>
-        <translation>L’examen (%1 échantillons) est trop grand pour être converti entier avec une partition quelconque : %2. Les partitions : %3. Recadrez l’examen, ou ouvrez une partie de ses coupes.</translation>
+        <location filename="../app/workstation/FilterPlan.cpp" line="94"/>
+        <source>The scan (%1 samples) is too large to convert whole with any partition, drawn by %2: %3. Crop the scan, or open a subset of its slices.</source>
+        <translation>Le scan (%1 échantillons) est trop grand pour être converti en entier avec une partition quelconque, dessiné par %2 : %3. Recadrez le scan ou ouvrez une partie de ses coupes.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="126"/>
-        <source>%1: %2 on demand</source>
-        <translation>%1 : %2 à la demande</translation>
+        <location filename="../app/workstation/FilterPlan.cpp" line="106"/>
+        <source>Converting %1 on demand for %2: %3 % of its bricks, those the isosurfaces at %4 can meet (about %5 of weights, %6 of memory). Another isovalue converts its bricks when you set it.</source>
+        <translation>Conversion de %1 à la demande pour %2 : %3 % de ses briques, celles que les isosurfaces à %4 peuvent rencontrer (environ %5 de poids, %6 de mémoire). Une autre valeur d’isosurface convertit ses briques quand vous la choisissez.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="136"/>
-        <source>The scan (%1 samples) is too large to convert whole. Converting %2 on demand: %3 % of its bricks, those the isosurfaces at %4 can meet (about %5 on the GPU). Another isovalue converts its bricks when you set it.</source>
-        <translation>Le scan (%1 échantillons) est trop grand pour être converti en entier. Conversion de %2 à la demande : %3 % de ses briques, celles que les isosurfaces à %4 peuvent rencontrer (environ %5 sur le GPU). Une autre isovaleur convertit ses briques quand vous la choisissez.</translation>
+        <location filename="../app/workstation/FilterPlan.cpp" line="112"/>
+        <source>The scan (%1 samples) is too large for the %2 partition, drawn by %3. Using %4 instead (%5 of weights).</source>
+        <translation>Le scan (%1 échantillons) est trop grand pour la partition %2, dessinée par %3. %4 est utilisée à la place (%5 de poids).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="142"/>
-        <source>The finer partitions do not fit even on demand: %1.</source>
-        <translation>Les partitions plus fines ne tiennent pas, même à la demande : %1.</translation>
+        <location filename="../app/workstation/FilterPlan.cpp" line="118"/>
+        <source>Passed over: %1.</source>
+        <translation>Écartées : %1.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="147"/>
-        <source>The scan (%1 samples) is too large even on demand for the isosurfaces at %2: %3 (this GPU holds %4). Crop the scan, or use fewer isosurfaces.</source>
-        <translation>Le scan (%1 échantillons) est trop grand, même à la demande, pour les isosurfaces à %2 : %3 (ce GPU contient %4). Recadrez le scan, ou utilisez moins d’isosurfaces.</translation>
+        <location filename="../app/workstation/FilterPlan.cpp" line="35"/>
+        <source>%1 × %2 × %3</source>
+        <translation>%1 × %2 × %3</translation>
     </message>
 </context>
 <context>
@@ -610,259 +630,284 @@ OpenGL : %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
+        <location filename="../app/btview/MainWindow.cpp" line="422"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Rendu</translation>
     </message>
     <message>
+        <location filename="../app/btview/MainWindow.cpp" line="423"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatique (CPU en OpenGL logiciel)</translation>
     </message>
     <message>
+        <location filename="../app/btview/MainWindow.cpp" line="424"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
+        <location filename="../app/btview/MainWindow.cpp" line="425"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>Lancer de rayons sur &amp;CPU</translation>
     </message>
     <message>
+        <location filename="../app/btview/MainWindow.cpp" line="705"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>Lancer de rayons sur CPU : %1 fils</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="112"/>
+        <location filename="../app/btview/MainWindow.cpp" line="116"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Export du maillage annulé ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="353"/>
-        <location filename="../app/btview/MainWindow.cpp" line="559"/>
+        <location filename="../app/btview/MainWindow.cpp" line="385"/>
+        <source>%1  %2  %3 mm</source>
+        <translation>%1  %2  %3 mm</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="395"/>
+        <source>Cursor: %1</source>
+        <translation>Curseur : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="405"/>
+        <source>No surface under the pointer</source>
+        <translation>Aucune surface sous le pointeur</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="410"/>
+        <source>Cursor at %1, on the surface at %2 (%3)</source>
+        <translation>Curseur à %1, sur la surface à %2 (%3)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="416"/>
+        <location filename="../app/btview/MainWindow.cpp" line="629"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="354"/>
+        <location filename="../app/btview/MainWindow.cpp" line="417"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="355"/>
+        <location filename="../app/btview/MainWindow.cpp" line="418"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="356"/>
+        <location filename="../app/btview/MainWindow.cpp" line="419"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="357"/>
+        <location filename="../app/btview/MainWindow.cpp" line="420"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="358"/>
+        <location filename="../app/btview/MainWindow.cpp" line="421"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="359"/>
+        <location filename="../app/btview/MainWindow.cpp" line="426"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="360"/>
+        <location filename="../app/btview/MainWindow.cpp" line="427"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="361"/>
+        <location filename="../app/btview/MainWindow.cpp" line="428"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="362"/>
+        <location filename="../app/btview/MainWindow.cpp" line="429"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="363"/>
+        <location filename="../app/btview/MainWindow.cpp" line="430"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="364"/>
+        <location filename="../app/btview/MainWindow.cpp" line="431"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="365"/>
+        <location filename="../app/btview/MainWindow.cpp" line="432"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="366"/>
+        <location filename="../app/btview/MainWindow.cpp" line="433"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="367"/>
+        <location filename="../app/btview/MainWindow.cpp" line="434"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>Copier la &amp;disposition dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="368"/>
+        <location filename="../app/btview/MainWindow.cpp" line="435"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="369"/>
+        <location filename="../app/btview/MainWindow.cpp" line="436"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Recadrage et é&amp;lagage…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="371"/>
+        <location filename="../app/btview/MainWindow.cpp" line="438"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Garder une boîte des échantillons du scan, ou laisser plus de fond hors du GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="372"/>
+        <location filename="../app/btview/MainWindow.cpp" line="439"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="373"/>
+        <location filename="../app/btview/MainWindow.cpp" line="440"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="374"/>
+        <location filename="../app/btview/MainWindow.cpp" line="441"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="374"/>
+        <location filename="../app/btview/MainWindow.cpp" line="441"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="374"/>
+        <location filename="../app/btview/MainWindow.cpp" line="441"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="442"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="442"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="375"/>
+        <location filename="../app/btview/MainWindow.cpp" line="442"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="378"/>
+        <location filename="../app/btview/MainWindow.cpp" line="445"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="379"/>
+        <location filename="../app/btview/MainWindow.cpp" line="446"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="380"/>
+        <location filename="../app/btview/MainWindow.cpp" line="447"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="381"/>
+        <location filename="../app/btview/MainWindow.cpp" line="448"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="382"/>
+        <location filename="../app/btview/MainWindow.cpp" line="449"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="383"/>
+        <location filename="../app/btview/MainWindow.cpp" line="450"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="384"/>
+        <location filename="../app/btview/MainWindow.cpp" line="451"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="385"/>
+        <location filename="../app/btview/MainWindow.cpp" line="452"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="386"/>
+        <location filename="../app/btview/MainWindow.cpp" line="453"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="387"/>
+        <location filename="../app/btview/MainWindow.cpp" line="454"/>
         <source>BTView &amp;User Guide</source>
         <translation>&amp;Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="388"/>
+        <location filename="../app/btview/MainWindow.cpp" line="455"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="389"/>
+        <location filename="../app/btview/MainWindow.cpp" line="456"/>
         <source>Main toolbar</source>
         <translation>Barre d’outils principale</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="391"/>
+        <location filename="../app/btview/MainWindow.cpp" line="458"/>
         <source>Open a scan file (%1)</source>
         <translation>Ouvrir un fichier d’examen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="392"/>
+        <location filename="../app/btview/MainWindow.cpp" line="459"/>
         <source>Open the built-in sample head CT</source>
         <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="393"/>
+        <location filename="../app/btview/MainWindow.cpp" line="460"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="394"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="342"/>
+        <location filename="../app/btview/MainWindow.cpp" line="461"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="368"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="396"/>
+        <location filename="../app/btview/MainWindow.cpp" line="463"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="422"/>
+        <location filename="../app/btview/MainWindow.cpp" line="489"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="557"/>
+        <location filename="../app/btview/MainWindow.cpp" line="627"/>
         <source>Error: %1</source>
         <translation>Erreur : %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="580"/>
+        <location filename="../app/btview/MainWindow.cpp" line="650"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n avertissement d’importation (tous dans l’info-bulle)</numerusform>
@@ -870,42 +915,42 @@ OpenGL : %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="594"/>
+        <location filename="../app/btview/MainWindow.cpp" line="664"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL fait ici un rendu logiciel (%1) : les images exactes prennent des secondes, les glissements montrent un aperçu. Un pilote GPU rend les vues interactives.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="607"/>
+        <location filename="../app/btview/MainWindow.cpp" line="677"/>
         <source>The user guide is missing from this build.</source>
         <translation>Le guide de l’utilisateur manque dans cette version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="613"/>
+        <location filename="../app/btview/MainWindow.cpp" line="683"/>
         <source>BTView User Guide</source>
         <translation>Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="634"/>
+        <location filename="../app/btview/MainWindow.cpp" line="706"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="638"/>
+        <location filename="../app/btview/MainWindow.cpp" line="711"/>
         <source>Memory: %1 MiB</source>
         <translation>Mémoire : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="643"/>
+        <location filename="../app/btview/MainWindow.cpp" line="716"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="644"/>
+        <location filename="../app/btview/MainWindow.cpp" line="717"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="645"/>
+        <location filename="../app/btview/MainWindow.cpp" line="718"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
@@ -935,113 +980,113 @@ OpenGL : %6</translation>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="172"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="181"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="79"/>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="119"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="85"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="188"/>
         <source>Warning: %1</source>
         <translation>Avertissement : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="126"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="195"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="63"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="65"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="95"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="101"/>
         <source>Showing the preview of %1 while its bricks are converted</source>
         <translation>Aperçu de %1 pendant la conversion de ses briques</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="96"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="103"/>
         <source>Showing the preview of %1, and its exact surfaces as its bricks are converted</source>
         <translation>Aperçu de %1 affiché, puis ses surfaces exactes à mesure que ses briques sont converties</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="122"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="191"/>
         <source>Cancelled; %1 shows its preview, without the exact image (any change of an isovalue or the filter converts it)</source>
         <translation>Annulé ; %1 montre son aperçu, sans l’image exacte (tout changement d’isovaleur ou de filtre la convertit)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="154"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="223"/>
         <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
         <translation>Converti avec %1 à la demande : %2 briques sur %3, %4 Mio de poids (%5)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="221"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="290"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Conversion des briques pour les isovaleurs %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="228"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="297"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="327"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="353"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="329"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="355"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="342"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="368"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="382"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="409"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="385"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="412"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="392"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="419"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="400"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="427"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="408"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="435"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="412"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="439"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="447"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="453"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="453"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
@@ -1066,48 +1111,63 @@ OpenGL : %6</translation>
         <translation>Retour à %1 en entier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="55"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="61"/>
+        <source>It is converted on demand: only the bricks its isosurfaces can meet.</source>
+        <translation>Il est converti à la demande : seulement les briques que ses isosurfaces peuvent rencontrer.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="64"/>
+        <source>This scan&apos;s whole conversion needs %1 of weights; this GPU holds %2.</source>
+        <translation>La conversion entière de ce scan demande %1 de poids ; ce GPU contient %2.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="67"/>
+        <source>This scan&apos;s whole conversion needs %1 of memory; %2 is free for it.</source>
+        <translation>La conversion entière de ce scan demande %1 de mémoire ; %2 sont libres pour elle.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="70"/>
+        <source>This scan&apos;s whole conversion has %1 of weights, more than the CPU ray caster converts whole (%2).</source>
+        <translation>La conversion entière de ce scan a %1 de poids, plus que le lancer de rayons CPU ne convertit en entier (%2).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="73"/>
         <source>on demand</source>
         <translation>à la demande</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="56"/>
-        <source>This scan&apos;s whole conversion needs %1 of weights; this GPU holds %2. It is converted on demand: only the bricks its isosurfaces can meet.</source>
-        <translation>La conversion entière de ce scan demande %1 de poids ; ce GPU contient %2. Il est converti à la demande : seules les briques que ses isosurfaces peuvent rencontrer.</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="71"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="86"/>
         <source>Pruning off: every brick is uploaded</source>
         <translation>Élagage désactivé : chaque brique est chargée</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="73"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="88"/>
         <source>Pruning the bricks within %1 of the background</source>
         <translation>Élagage des briques à moins de %1 du fond</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="76"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="91"/>
         <source>Pruning with the automatic epsilon (1 % of the weight range)</source>
         <translation>Élagage avec l’epsilon automatique (1 % de la plage des poids)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="460"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="487"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="486"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="489"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="516"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="476"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
@@ -1117,47 +1177,47 @@ OpenGL : %6</translation>
         <translation>%1, encore environ %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="160"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="229"/>
         <source>Dropped %1 bricks, the least recently used, to stay within the memory budget</source>
         <translation>%1 briques abandonnées, les moins récemment utilisées, pour rester dans le budget mémoire</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="163"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="232"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Converti avec %1 : %2 Mio de poids (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="494"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="524"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="537"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="517"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="544"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="518"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="525"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="552"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -1296,19 +1356,29 @@ OpenGL : %6</translation>
 <context>
     <name>btview::RenderWorker</name>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="46"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="51"/>
         <source>OpenGL: there is no context to share with the views (the application must set Qt::AA_ShareOpenGLContexts before it starts)</source>
         <translation>OpenGL : aucun contexte à partager avec les vues (l’application doit activer Qt::AA_ShareOpenGLContexts avant de démarrer)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="52"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="57"/>
         <source>OpenGL: could not create a context shared with the views</source>
         <translation>OpenGL : impossible de créer un contexte partagé avec les vues</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="57"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="62"/>
         <source>OpenGL: BTView needs OpenGL 4.3 core; this driver gives %1</source>
         <translation>OpenGL : BTView nécessite OpenGL 4.3 core ; ce pilote fournit %1</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/RenderWorker.cpp" line="383"/>
+        <source>No volume is shown.</source>
+        <translation>Aucun volume n’est affiché.</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/RenderWorker.cpp" line="475"/>
+        <source>The GPU cannot take this view&apos;s volume, so the CPU ray caster draws it (the same image): %1</source>
+        <translation>Le GPU ne peut pas prendre le volume de cette vue ; le lancer de rayons CPU le dessine (la même image) : %1</translation>
     </message>
 </context>
 <context>
@@ -1451,62 +1521,62 @@ OpenGL : %6</translation>
 <context>
     <name>btview::ViewWidget</name>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="251"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="268"/>
         <source>Refining: %1 % drawn</source>
         <translation>Affinage : %1 % dessiné</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="255"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="272"/>
         <source>Preview (flying edges); its bricks are not converted</source>
         <translation>Aperçu (flying edges) ; ses briques ne sont pas converties</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="257"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="274"/>
         <source>Preview (flying edges); the exact image follows</source>
         <translation>Aperçu (flying edges) ; l’image exacte suit</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="258"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="275"/>
         <source>Preview (flying edges); exact image when you let go</source>
         <translation>Aperçu (flying edges) ; image exacte au relâchement</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="260"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="277"/>
         <source>Updating…</source>
         <translation>Mise à jour…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="269"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="286"/>
         <source>Converting %1 (%2)…</source>
         <translation>Conversion de %1 (%2)…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="272"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="289"/>
         <source>This view cannot draw: %1</source>
         <translation>Cette vue ne peut pas dessiner : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="278"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="295"/>
         <source>Rendering…</source>
         <translation>Rendu en cours…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="279"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="296"/>
         <source>Rendering %1…</source>
         <translation>Rendu de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="398"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="432"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="401"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="435"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>capture : %1×%2 sort de 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="405"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="439"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>capture : le moteur de rendu s’est arrêté</translation>
     </message>

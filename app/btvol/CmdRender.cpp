@@ -459,116 +459,117 @@ void addRender(CLI::App &app, Action &action) {
         std::printf("%s\n", o->output.c_str());
         return 0;
       };
+      using Clock = std::chrono::steady_clock;
+      const auto msSince = [](Clock::time_point t0) {
+        return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      };
+      // The backend, prepared: the CPU ray caster makes its bricks' ranges; the GPU uploads.
+      // The frame is then drawn through the one interface both keep (btv::FrameRenderer).
+      std::unique_ptr<CpuRayCaster> caster;
+      std::unique_ptr<Renderer> gl;
+      FrameRenderer *backend = nullptr;
+      const auto p0 = Clock::now();
       if (cpu) {
-        // The CPU backend: the same rays, roots, shading and compositing, in memory.
-        const auto f0 = std::chrono::steady_clock::now();
-        const CpuRayCaster caster(vol.value());
-        const double prepareMs =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0)
-                .count();
-        // The frame alone: the ranges are the volume's, made once (the workstation keeps them).
-        const auto r0 = std::chrono::steady_clock::now();
-        auto img = caster.render(cam, state.renderOptions(w, h, background));
-        const double frameMs =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - r0)
-                .count();
-        if (!img)
-          return fail(img.error().message);
-        // With --then-iso the files hold the image after the change.
-        if (o->thenIso.empty())
-          if (const int rc = writeImage(img.value(), kCpuSoftware))
-            return rc;
+        caster = std::make_unique<CpuRayCaster>(vol.value());
+        backend = caster.get();
+      } else {
+        auto r = Renderer::create();
+        if (!r)
+          return fail("render: " + r.error().message);
+        gl = std::move(r).value();
+        UploadOptions up;
+        up.prune = !o->noPrune;
+        if (o->pruneEpsilon >= 0.0f)
+          up.epsilon = o->pruneEpsilon;
+        const float lowest = state.settings.lowestValue();
+        auto fellBack = uploadFor(*gl, vol.value(), lowest, up);
+        if (!fellBack)
+          return fail(fellBack.error().message);
+        if (fellBack.value())
+          std::fprintf(stderr,
+                       "btvol: isovalue %g lies in the near-background band; rendered without "
+                       "pruning\n",
+                       lowest);
+        backend = gl.get();
+      }
+      const double prepareMs = msSince(p0);
+      RenderOptions ro = state.renderOptions(w, h, background);
+      ro.rayDrawPart = o->rayDrawPart;
+      const auto f0 = Clock::now();
+      double cullMs = 0.0;
+      if (gl) {
+        // The GPU's cull pass first, timed on its own (it waits for its query results);
+        // render() then reuses its output. The frame's time includes it.
+        for (std::size_t k = 0; k < ro.surfaces.size(); ++k)
+          if (auto n = gl->cull(ro.surfaces[k].value, static_cast<int>(k)); !n)
+            return fail(n.error().message);
+        cullMs = msSince(f0);
+      }
+      // The frame, read back complete (the CPU's ranges are the volume's, made once above).
+      auto img = backend->render(cam, ro);
+      const double frameMs = msSince(f0);
+      if (!img)
+        return fail(img.error().message);
+      const std::string software = cpu ? kCpuSoftware : "BTView " BTV_VERSION;
+      // With --then-iso the files hold the image after the change.
+      if (o->thenIso.empty())
+        if (const int rc = writeImage(img.value(), software))
+          return rc;
+      if (cpu)
         std::fprintf(stderr, "btvol: CPU backend, %d threads; %dx%d; tetrahedra solved",
                      omp_get_max_threads(), w, h);
-        for (std::size_t n : img->survivors)
-          std::fprintf(stderr, " %zu", n);
-        std::fprintf(stderr, "\n");
-        if (o->stats) {
+      else
+        std::fprintf(stderr, "btvol: %s; %dx%d; surviving tetrahedra",
+                     ctx.value()->description().c_str(), w, h);
+      for (std::size_t n : img->survivors)
+        std::fprintf(stderr, " %zu", n);
+      if (gl)
+        std::fprintf(stderr, "; GPU buffers %s",
+                     formatBytes(static_cast<double>(gl->gpuBytes())).c_str());
+      std::fprintf(stderr, "\n");
+      if (o->stats) {
+        if (cpu) {
           // The progressive frame's first partial image (the quarter-resolution pass), as the
           // window shows it: the frame is stopped there.
-          RenderOptions progressive = state.renderOptions(w, h, background);
+          RenderOptions progressive = ro;
           progressive.refineEveryMs = 0.0;
           double firstMs = -1.0;
-          const auto p0 = std::chrono::steady_clock::now();
+          const auto q0 = Clock::now();
           progressive.onRefine = [&](RenderedImage &&) {
-            firstMs =
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - p0)
-                    .count();
+            firstMs = msSince(q0);
             return false;
           };
-          if (auto partial = caster.render(cam, progressive); !partial)
+          if (auto partial = backend->render(cam, progressive); !partial)
             return fail(partial.error().message);
           std::printf("backend: cpu (%d threads)\n", omp_get_max_threads());
-          std::printf("bricks: %zu of %zu converted\n", converted.value_or(caster.ranges().count()),
-                      caster.ranges().count());
+          std::printf("bricks: %zu of %zu converted\n",
+                      converted.value_or(caster->ranges().count()), caster->ranges().count());
           std::printf("convolution: %.3f s\n", convolveSeconds);
           std::printf("peak CPU: %.1f MiB\n", peakResidentMiB());
           std::printf("brick ranges: %.1f ms\n", prepareMs);
           std::printf("first partial: %.1f ms\n", firstMs);
           std::printf("frame: %.1f ms\n", frameMs);
+        } else {
+          // The whole volume is converted (or read); bricks are the renderer's (4^3 voxels).
+          const UploadStats &st = gl->uploadStats();
+          std::printf("bricks: %zu of %zu converted\n",
+                      isBtv ? std::size_t{0} : converted.value_or(st.bricks), st.bricks);
+          std::printf("backend: gl\n");
+          std::printf("bricks on the GPU: %zu\n", st.keptBricks);
+          std::printf("convolution: %.3f s\n", convolveSeconds);
+          std::printf("peak CPU: %.1f MiB\n", peakResidentMiB());
+          std::printf("GPU: %.1f MiB\n", static_cast<double>(gl->gpuBytes()) / 1048576.0);
+          std::printf("survivors:");
+          for (std::size_t n : img->survivors)
+            std::printf(" %zu", n);
+          std::printf("\nframe: %.1f ms\n", frameMs);
+          std::printf("cull: %.1f ms\n", cullMs);
         }
-        if (!o->thenIso.empty())
-          return changeIsovalue(
-              *o, kept ? &*kept : nullptr, keptOptions, caster, state, w, h, background,
-              [&](const RenderedImage &after) { return writeImage(after, kCpuSoftware); });
-        return 0;
       }
-      auto r = Renderer::create();
-      if (!r)
-        return fail("render: " + r.error().message);
-      UploadOptions up;
-      up.prune = !o->noPrune;
-      if (o->pruneEpsilon >= 0.0f)
-        up.epsilon = o->pruneEpsilon;
-      const float lowest = state.settings.lowestValue();
-      auto fellBack = uploadFor(*r.value(), vol.value(), lowest, up);
-      if (!fellBack)
-        return fail(fellBack.error().message);
-      if (fellBack.value())
-        std::fprintf(stderr,
-                     "btvol: isovalue %g lies in the near-background band; rendered without "
-                     "pruning\n",
-                     lowest);
-      const auto f0 = std::chrono::steady_clock::now();
-      RenderOptions ro = state.renderOptions(w, h, background);
-      ro.rayDrawPart = o->rayDrawPart;
-      // The cull pass first, timed on its own (it waits for its query results); render() then
-      // reuses its output.
-      for (std::size_t k = 0; k < ro.surfaces.size(); ++k)
-        if (auto n = r.value()->cull(ro.surfaces[k].value, static_cast<int>(k)); !n)
-          return fail(n.error().message);
-      const double cullMs =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count();
-      // Reads the image back: the frame is complete.
-      auto img = r.value()->render(cam, ro);
-      const double frameMs =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count();
-      if (!img)
-        return fail(img.error().message);
-      if (const int rc = writeImage(img.value(), "BTView " BTV_VERSION))
-        return rc;
-      std::fprintf(stderr, "btvol: %s; %dx%d; surviving tetrahedra",
-                   ctx.value()->description().c_str(), w, h);
-      for (std::size_t n : img->survivors)
-        std::fprintf(stderr, " %zu", n);
-      std::fprintf(stderr, "; GPU buffers %s\n",
-                   formatBytes(static_cast<double>(r.value()->gpuBytes())).c_str());
-      if (o->stats) {
-        // The whole volume is converted (or read); bricks are the renderer's (4^3 voxels).
-        const UploadStats &st = r.value()->uploadStats();
-        std::printf("bricks: %zu of %zu converted\n",
-                    isBtv ? std::size_t{0} : converted.value_or(st.bricks), st.bricks);
-        std::printf("backend: gl\n");
-        std::printf("bricks on the GPU: %zu\n", st.keptBricks);
-        std::printf("convolution: %.3f s\n", convolveSeconds);
-        std::printf("peak CPU: %.1f MiB\n", peakResidentMiB());
-        std::printf("GPU: %.1f MiB\n", static_cast<double>(r.value()->gpuBytes()) / 1048576.0);
-        std::printf("survivors:");
-        for (std::size_t n : img->survivors)
-          std::printf(" %zu", n);
-        std::printf("\nframe: %.1f ms\n", frameMs);
-        std::printf("cull: %.1f ms\n", cullMs);
-      }
+      if (!o->thenIso.empty())
+        return changeIsovalue(
+            *o, kept ? &*kept : nullptr, keptOptions, *caster, state, w, h, background,
+            [&](const RenderedImage &after) { return writeImage(after, kCpuSoftware); });
       return 0;
     };
   });

@@ -12,6 +12,7 @@
 #include "filters/FilterLibrary.h"
 #include "io/BtvFile.h"
 #include "io/LoadScan.h"
+#include "render/CpuRayCaster.h"
 #include "render/HeadlessContext.h"
 #include "render/MeshRenderer.h"
 #include "render/Residency.h"
@@ -21,6 +22,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 namespace btview {
@@ -186,18 +188,24 @@ int BatchMode::run(const CommandLine &cl) {
         return fail(QString::fromStdString(triangles.error().message));
       img = SceneRender::renderMesh(meshes.renderer(), *vol, camera, config, r.width(), r.height(),
                                     background);
-    } else if (cpu) {
-      // The CPU backend: the same image from the volume in memory, nothing uploaded.
-      img = SceneRender::renderCpu(btv::CpuRayCaster(*vol), camera, config, r.width(), r.height(),
-                                   background);
     } else {
-      // One volume on the GPU at a time: views of the same one share its upload.
-      gpu.retain([&](const btv::BTVolume &v) { return &v == vol.get(); });
-      auto renderer = gpu.acquire(vol, config.lowestValue());
-      if (!renderer)
-        return fail(QString::fromStdString(renderer.error().message));
-      img = SceneRender::renderTiled(*renderer.value(), camera, config, r.width(), r.height(),
-                                     background, 2048);
+      // The backend draws through one interface (btv::FrameRenderer): the CPU ray caster from
+      // the volume in memory, or the GPU, one volume at a time (views of the same one share its
+      // upload).
+      std::unique_ptr<btv::CpuRayCaster> caster;
+      btv::FrameRenderer *renderer = nullptr;
+      if (cpu) {
+        caster = std::make_unique<btv::CpuRayCaster>(*vol);
+        renderer = caster.get();
+      } else {
+        gpu.retain([&](const btv::BTVolume &v) { return &v == vol.get(); });
+        auto uploaded = gpu.acquire(vol, config.lowestValue());
+        if (!uploaded)
+          return fail(QString::fromStdString(uploaded.error().message));
+        renderer = uploaded.value();
+      }
+      img = SceneRender::renderTiled(*renderer, camera, config, r.width(), r.height(), background,
+                                     2048);
     }
     if (!img)
       return fail(QString::fromStdString(img.error().message));

@@ -32,7 +32,10 @@ FilterCost costOf(const btv::PlanOption &o) {
 }
 
 QString sizeOf(const btv::IVec3 &dims) {
-  return tr("%1 × %2 × %3").arg(dims[0]).arg(dims[1]).arg(dims[2]);
+  return QCoreApplication::translate("btview::FilterPlanner", "%1 × %2 × %3")
+      .arg(dims[0])
+      .arg(dims[1])
+      .arg(dims[2]);
 }
 
 QString valuesOf(const std::vector<float> &isovalues) {
@@ -46,17 +49,24 @@ QString valuesOf(const std::vector<float> &isovalues) {
 QString passedOver(const btv::PlanOption &o, const btv::PlanBudget &b) {
   QStringList why;
   if (!o.fitsGpu)
-    why << tr("%1 on the GPU, which holds %2")
+    why << QCoreApplication::translate("btview::FilterPlanner", "%1 on the GPU, which holds %2")
                .arg(FilterPlanner::mib(o.weightBytes), FilterPlanner::mib(b.gpuBytes));
   if (!o.fitsMemory)
-    why << tr("%1 of memory, beyond its share of %2")
+    why << QCoreApplication::translate("btview::FilterPlanner",
+                                       "%1 of memory, beyond its share of %2")
                .arg(FilterPlanner::mib(o.memoryBytes), FilterPlanner::mib(b.memoryShare()));
   if (!o.wholeSizeOk)
-    why << tr("%1 of weights, above the %2 the CPU ray caster converts whole")
+    why << QCoreApplication::translate(
+               "btview::FilterPlanner",
+               "%1 of weights, above the %2 the CPU ray caster converts whole")
                .arg(FilterPlanner::mib(o.weightBytes), FilterPlanner::mib(b.cpuWholeBytes));
-  const QString how = o.onDemand ? tr("%1 on demand") : tr("%1 whole");
-  return tr("%1: %2").arg(how.arg(FilterChoice::partitionName(o.spec.partition)),
-                          why.join(QLatin1Char(' ') + tr("and") + QLatin1Char(' ')));
+  const QString how = o.onDemand
+                          ? QCoreApplication::translate("btview::FilterPlanner", "%1 on demand")
+                          : QCoreApplication::translate("btview::FilterPlanner", "%1 whole");
+  return QCoreApplication::translate("btview::FilterPlanner", "%1: %2")
+      .arg(how.arg(FilterChoice::partitionName(o.spec.partition)),
+           why.join(QLatin1Char(' ') + QCoreApplication::translate("btview::FilterPlanner", "and") +
+                    QLatin1Char(' ')));
 }
 } // namespace
 

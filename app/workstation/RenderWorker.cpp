@@ -353,7 +353,7 @@ private:
   }
 
   /// The CPU ray caster of `volume`, with its brick ranges (made once per volume).
-  const btv::CpuRayCaster &casterFor(const std::shared_ptr<const btv::BTVolume> &volume) {
+  btv::CpuRayCaster &casterFor(const std::shared_ptr<const btv::BTVolume> &volume) {
     auto it = m_casters.find(volume.get());
     if (it != m_casters.end() && !it->second.first.expired())
       return *it->second.second;
@@ -430,7 +430,7 @@ private:
                         const Refinement *refine) {
     if (!q.volume)
       return btv::makeError("render: no volume");
-    const btv::CpuRayCaster &caster = casterFor(q.volume);
+    btv::CpuRayCaster &caster = casterFor(q.volume);
     if (!readback) {
       auto frame = SceneRender::renderCpuToTexture(caster, q.view.camera, q.view.settings, q.width,
                                                    q.height, q.background, &out.survivors, refine);
@@ -439,8 +439,18 @@ private:
       out.frame = frame.value();
       return btv::Ok{};
     }
-    auto image = SceneRender::renderCpu(caster, q.view.camera, q.view.settings, q.width, q.height,
-                                        q.background, &out.survivors, q.cancel.get());
+    return readBack(caster, q, out);
+  }
+
+  /// A screenshot's frame, by either backend (btv::FrameRenderer): in tiles of q.maxTile, with
+  /// its progress and cancel.
+  btv::Status readBack(btv::FrameRenderer &renderer, const FrameRequest &q, FrameResult &out) {
+    btv::ProgressSink sink;
+    sink.cancel = q.cancel.get();
+    if (q.progress)
+      sink.onProgress = [p = q.progress](double f) { *p = f; };
+    auto image = SceneRender::renderTiled(renderer, q.view.camera, q.view.settings, q.width,
+                                          q.height, q.background, q.maxTile, &out.survivors, sink);
     if (!image)
       return image.error();
     out.image = std::move(image).value();
@@ -472,8 +482,9 @@ private:
       renderer = m_gpu.acquire(q.volume, q.view.settings.lowestValue(), upload);
     if (!renderer && streamed == nullptr && q.volume) {
       m_gpuRefused.insert_or_assign(q.volume.get(), q.volume);
-      out.note = tr("The GPU cannot take this view's volume, so the CPU ray caster draws it (the "
-                    "same image): %1")
+      out.note = QCoreApplication::translate("btview::RenderWorker",
+                                             "The GPU cannot take this view's volume, so the CPU "
+                                             "ray caster draws it (the same image): %1")
                      .arg(QString::fromStdString(renderer.error().message));
       return renderCpu(q, out, readback, refine);
     }
@@ -497,17 +508,7 @@ private:
       out.frame = frame.value();
       return btv::Ok{};
     }
-    btv::ProgressSink sink;
-    sink.cancel = q.cancel.get();
-    if (q.progress)
-      sink.onProgress = [p = q.progress](double f) { *p = f; };
-    auto image =
-        SceneRender::renderTiled(*renderer.value(), q.view.camera, q.view.settings, q.width,
-                                 q.height, q.background, q.maxTile, &out.survivors, sink);
-    if (!image)
-      return image.error();
-    out.image = std::move(image).value();
-    return btv::Ok{};
+    return readBack(*renderer.value(), q, out);
   }
 
   btv::Status renderMesh(const FrameRequest &q, FrameResult &out, bool readback) {

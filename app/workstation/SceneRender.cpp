@@ -38,11 +38,12 @@ GpuFrame gpuFrame(const btv::RenderedImage &image) {
 }
 } // namespace
 
-btv::Result<QImage> SceneRender::render(btv::Renderer &renderer, const btv::Camera &camera,
+btv::Result<QImage> SceneRender::render(btv::FrameRenderer &renderer, const btv::Camera &camera,
                                         const ViewConfig &config, int width, int height,
                                         const QColor &background,
                                         std::vector<std::size_t> *survivors,
-                                        const btv::PixelRect &tile) {
+                                        const btv::PixelRect &tile,
+                                        const btv::CancelToken *cancel) {
   btv::RenderOptions o = options(config, width, height, background);
   o.tile = tile;
   if (survivors)
@@ -51,25 +52,7 @@ btv::Result<QImage> SceneRender::render(btv::Renderer &renderer, const btv::Came
     return filled(tile.empty() ? width : tile.width, tile.empty() ? height : tile.height,
                   background);
   }
-  auto img = renderer.render(camera, o);
-  if (!img)
-    return img.error();
-  if (survivors)
-    *survivors = img->survivors;
-  return toImage(img.value());
-}
-
-btv::Result<QImage> SceneRender::renderCpu(const btv::CpuRayCaster &caster,
-                                           const btv::Camera &camera, const ViewConfig &config,
-                                           int width, int height, const QColor &background,
-                                           std::vector<std::size_t> *survivors,
-                                           const btv::CancelToken *cancel) {
-  const btv::RenderOptions o = options(config, width, height, background);
-  if (survivors)
-    survivors->clear();
-  if (o.surfaces.empty())
-    return filled(width, height, background);
-  auto img = caster.render(camera, o, cancel);
+  auto img = renderer.render(camera, o, cancel);
   if (!img)
     return img.error();
   if (survivors)
@@ -140,14 +123,15 @@ btv::Result<GpuFrame> SceneRender::renderToTexture(btv::Renderer &renderer,
   return gpuFrame(img.value());
 }
 
-btv::Result<QImage> SceneRender::renderTiled(btv::Renderer &renderer, const btv::Camera &camera,
-                                             const ViewConfig &config, int width, int height,
-                                             const QColor &background, int maxTile,
-                                             std::vector<std::size_t> *survivors,
+btv::Result<QImage> SceneRender::renderTiled(btv::FrameRenderer &renderer,
+                                             const btv::Camera &camera, const ViewConfig &config,
+                                             int width, int height, const QColor &background,
+                                             int maxTile, std::vector<std::size_t> *survivors,
                                              const btv::ProgressSink &progress) {
   const int tile = std::max(64, maxTile);
   if (width <= tile && height <= tile)
-    return render(renderer, camera, config, width, height, background, survivors);
+    return render(renderer, camera, config, width, height, background, survivors, {},
+                  progress.cancel);
   QImage out(width, height, QImage::Format_RGBA8888);
   QPainter painter(&out);
   painter.setCompositionMode(QPainter::CompositionMode_Source);
@@ -158,7 +142,8 @@ btv::Result<QImage> SceneRender::renderTiled(btv::Renderer &renderer, const btv:
         return btv::makeError(kCancelled);
       const btv::PixelRect t{c * tile, r * tile, std::min(tile, width - c * tile),
                              std::min(tile, height - r * tile)};
-      auto part = render(renderer, camera, config, width, height, background, survivors, t);
+      auto part = render(renderer, camera, config, width, height, background, survivors, t,
+                         progress.cancel);
       if (!part)
         return part.error();
       painter.drawImage(t.x, t.y, part.value());

@@ -63,19 +63,22 @@ public:
   /// The error message of a tiled render that was cancelled.
   static constexpr const char *kCancelled = "screenshot: cancelled";
 
-  /// Renders the visible surfaces of `config`; with none visible the image is the background.
-  /// `survivors`, when given, receives the renderer's surviving tetrahedra per surface. With a
-  /// `tile`, only that part of the width x height image is rendered (and returned).
-  static btv::Result<QImage> render(btv::Renderer &renderer, const btv::Camera &camera,
+  /// Renders the visible surfaces of `config` with either backend (btv::FrameRenderer: the
+  /// GPU's passes or the CPU ray caster, the same image); with none visible the image is the
+  /// background. `survivors`, when given, receives the renderer's solved tetrahedra per surface.
+  /// With a `tile`, only that part of the width x height image is rendered (and returned).
+  /// `cancel` stops a backend that can stop midway (the CPU, between rows).
+  static btv::Result<QImage> render(btv::FrameRenderer &renderer, const btv::Camera &camera,
                                     const ViewConfig &config, int width, int height,
                                     const QColor &background,
                                     std::vector<std::size_t> *survivors = nullptr,
-                                    const btv::PixelRect &tile = {});
+                                    const btv::PixelRect &tile = {},
+                                    const btv::CancelToken *cancel = nullptr);
 
   /// Renders like render(), in tiles of at most `maxTile` pixels a side when the image is larger
   /// (the G-buffers stay bounded whatever its size). Reports the fraction of tiles done to
   /// `progress` and stops between tiles when it is cancelled.
-  static btv::Result<QImage> renderTiled(btv::Renderer &renderer, const btv::Camera &camera,
+  static btv::Result<QImage> renderTiled(btv::FrameRenderer &renderer, const btv::Camera &camera,
                                          const ViewConfig &config, int width, int height,
                                          const QColor &background, int maxTile,
                                          std::vector<std::size_t> *survivors = nullptr,
@@ -101,13 +104,6 @@ public:
                                                    const ViewConfig &config, int width, int height,
                                                    const QColor &background);
 
-  /// What render() draws, drawn by the CPU backend (btv::CpuRayCaster): the same image, with no
-  /// upload. Stops between rows when `cancel` is set.
-  static btv::Result<QImage> renderCpu(const btv::CpuRayCaster &caster, const btv::Camera &camera,
-                                       const ViewConfig &config, int width, int height,
-                                       const QColor &background,
-                                       std::vector<std::size_t> *survivors = nullptr,
-                                       const btv::CancelToken *cancel = nullptr);
   /// The CPU backend's frame moved into a texture of the current context, as renderToTexture
   /// leaves the GPU's. With `refine`, progressive: a quarter-resolution frame first, then bands
   /// of full-resolution rows about every refine->everyMs, each complete with every surface.

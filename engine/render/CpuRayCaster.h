@@ -22,6 +22,7 @@
 #include "core/Progress.h"
 #include "core/Result.h"
 #include "render/Camera.h"
+#include "render/Frame.h"
 #include "render/Renderer.h"
 
 #include <Eigen/Core>
@@ -49,7 +50,7 @@ struct SurfaceHit {
 double firstBernsteinRoot(const std::array<double, 4> &c);
 
 /// @brief Ray-casts a BT volume on the CPU, on every core (OpenMP over rows).
-class CpuRayCaster {
+class CpuRayCaster final : public FrameRenderer {
 public:
   /// Keeps a reference to `volume`, which must outlive the caster. `brickSize`: the bricks whose
   /// ranges skip empty space (a power of two, 1 to 64). An on-demand volume skips with its own
@@ -85,6 +86,12 @@ public:
   /// GL renderer does. The last image is the one drawn at once, byte for byte.
   [[nodiscard]] Result<RenderedImage> render(const Camera &camera, const RenderOptions &options,
                                              const CancelToken *cancel = nullptr) const;
+  /// The FrameRenderer's frame: the same as the const render().
+  Result<RenderedImage> render(const Camera &camera, const RenderOptions &options,
+                               const CancelToken *cancel = nullptr) override {
+    return static_cast<const CpuRayCaster &>(*this).render(camera, options, cancel);
+  }
+  [[nodiscard]] RenderBackend backend() const override { return RenderBackend::Cpu; }
 
   [[nodiscard]] const BrickRanges &ranges() const { return m_ranges; }
 

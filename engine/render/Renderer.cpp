@@ -502,7 +502,8 @@ Result<bool> uploadFor(Renderer &renderer, const BTVolume &volume, float lowestI
   return true;
 }
 
-Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions &o) {
+Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions &o,
+                                       const CancelToken * /*cancel: a GPU frame runs whole*/) {
   Gl &g = *m_gl;
   if (o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384)
     return makeError("render: image size " + std::to_string(o.width) + "x" +

@@ -17,6 +17,7 @@
 #include "core/Bricks.h"
 #include "core/Result.h"
 #include "render/Camera.h"
+#include "render/Frame.h"
 
 #include <Eigen/Core>
 
@@ -29,78 +30,6 @@
 #include <vector>
 
 namespace btv {
-
-/// @brief One isosurface: its value, colour and opacity.
-struct IsoSurface {
-  float value = 0.5f;
-  Eigen::Vector3f color{0.9f, 0.85f, 0.75f};
-  float opacity = 1.0f;
-};
-
-struct RenderedImage;
-
-/// @brief What to draw.
-struct RenderOptions {
-  int width = 256, height = 256;
-  /// Renders only this tile of the width x height image (empty: all of it). The result is the
-  /// tile's size and has, up to rounding, the pixels of the whole image at those places. Large
-  /// screenshots are rendered tile by tile, and the workstation refines a frame in tiles between
-  /// events.
-  PixelRect tile;
-  /// Up to kMaxSurfaces isosurfaces; each one's first hit is composited in depth order.
-  std::vector<IsoSurface> surfaces{IsoSurface{}};
-  Eigen::Vector4f background{0.0f, 0.0f, 0.0f, 1.0f}; ///< alpha 0: transparent
-  bool phong = false;
-  /// Leave the shaded image in a new texture of the context's share group (RenderedImage::
-  /// texture, with a fence) instead of reading it back: the interactive views draw it directly.
-  bool toTexture = false;
-  /// Refinement, for frames that take seconds (a full-size scan on a slow GPU): with `onRefine`
-  /// set, each surface's survivors are ray-cast in chunks, nearest the camera first (the cull
-  /// keeps them in brick order, slab by slab along z), and about every `refineEveryMs` the
-  /// image so far goes to `onRefine` (shaded like the final one, with RenderedImage::refined
-  /// the fraction of the survivors drawn, and `underlay` where nothing is drawn yet). It returns
-  /// false to stop: render() then returns an image with no pixels and `refined` below 1. The
-  /// final image is the same as without refinement.
-  std::function<bool(RenderedImage &&partial)> onRefine;
-  double refineEveryMs = 1000.0;
-  /// The survivors of the first chunk (0: about 100 ms by the last refined frame's measure,
-  /// 65536 before any); later chunks follow the time each one took.
-  std::size_t refineFirstChunk = 0;
-  /// A texture of the image's size (0: none) that partial images show where no surface is drawn
-  /// yet, instead of the background: a preview of the frame that refines over it.
-  unsigned underlay = 0;
-  /// The G-buffer still holds this renderer's last frame, if it had the same camera, size, tile
-  /// and isovalues and was drawn whole: draw only the survivors that bricks appended since
-  /// (append) added, then shade. The image is the same as a frame drawn whole. Otherwise the
-  /// frame is drawn whole.
-  bool continueFrame = false;
-  /// The volume is still arriving (a stream, beginStream): the underlay shows where no surface
-  /// is drawn yet in the finished image too.
-  bool partialVolume = false;
-  /// Survivors per ray-cast draw call, when a frame is not refined (0: the renderer's choice,
-  /// one draw per surface on a GPU and kSoftwareRayPart on a software renderer, whose binning
-  /// of a whole surface would hold gigabytes). The image is the same for any value; a GPU
-  /// whose driver stops long draws may want parts too.
-  std::size_t rayDrawPart = 0;
-};
-
-/// @brief A rendered image: RGBA8 rows from the top, and the first isosurface's first-hit
-/// distance per pixel (lattice units along the view ray from the near plane; NaN where the ray
-/// misses).
-struct RenderedImage {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgba;
-  std::vector<float> distance;
-  std::vector<std::size_t> survivors; ///< tetrahedra that passed the cull, per isosurface
-  /// With RenderOptions::toTexture: an RGBA8 texture (rows from the bottom, as GL stores them)
-  /// holding the image, and a fence (a GLsync) that signals when it is complete; `rgba` and
-  /// `distance` stay empty. The caller owns both: releaseFrameTexture() in any context of the
-  /// share group.
-  unsigned texture = 0;
-  void *fence = nullptr;
-  /// The fraction of the survivors drawn (RenderOptions::onRefine): 1 for a complete image.
-  double refined = 1.0;
-};
 
 /// Deletes a frame's texture and fence (RenderedImage::texture) in the current context.
 void releaseFrameTexture(unsigned texture, void *fence);
@@ -130,8 +59,6 @@ bool isSoftwareRenderer(std::string_view description);
 /// reads none).
 std::uint64_t readbackCount();
 
-/// Most isosurfaces one render composites.
-inline constexpr int kMaxSurfaces = 4;
 /// The unit vector towards the light in eye space, of both backends' shading (the deferred
 /// pass's uLightEye and shadeSurface).
 inline Eigen::Vector3f lightEye() {
@@ -203,11 +130,11 @@ enum class CullPass {
   PerVoxel
 };
 
-class Renderer {
+class Renderer final : public FrameRenderer {
 public:
   /// Compiles the shaders. Fails with the GLSL log if a stage does not compile or link.
   static Result<std::unique_ptr<Renderer>> create(CullPass cull = CullPass::ForTheDriver);
-  ~Renderer();
+  ~Renderer() override;
   Renderer(const Renderer &) = delete;
   Renderer &operator=(const Renderer &) = delete;
 
@@ -239,8 +166,11 @@ public:
   /// Whether an isosurface at `iso` can be drawn from the current upload (false inside the
   /// pruned background band).
   [[nodiscard]] bool canDraw(float iso) const;
-  /// Renders the isosurfaces of `options`.
-  Result<RenderedImage> render(const Camera &camera, const RenderOptions &options);
+  /// Renders the isosurfaces of `options` (FrameRenderer: `cancel` is not checked, a frame of
+  /// the GPU's is not stopped midway; RenderOptions::onRefine stops a refined one).
+  Result<RenderedImage> render(const Camera &camera, const RenderOptions &options,
+                               const CancelToken *cancel = nullptr) override;
+  [[nodiscard]] RenderBackend backend() const override { return RenderBackend::Gl; }
 
   /// Bytes of GPU buffers held for the uploaded volume (weights, tables, cull output).
   [[nodiscard]] std::uint64_t gpuBytes() const;

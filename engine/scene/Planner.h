@@ -17,6 +17,7 @@
 ///   else Pipeline::convert(scan, p.chosen.spec, ...);
 /// @endcode
 
+#include "render/Frame.h"
 #include "scene/Pipeline.h"
 
 #include <cstdint>
@@ -27,12 +28,7 @@
 
 namespace btv {
 
-/// @brief The renderer a plan's volume is drawn by: what bounds it.
-enum class RenderBackend {
-  Gl, ///< the GPU's three passes: the volume's upload must fit the GPU's buffers
-  Cpu ///< the CPU ray caster: it reads the volume in memory, so only memory bounds it
-};
-/// "gl", "cpu"
+/// "gl", "cpu" (the backend a plan's volume is drawn by: what bounds it)
 std::string_view toString(RenderBackend backend);
 
 /// @brief What the conversions of one scan may use.

@@ -1325,8 +1325,9 @@ void MainWindowTest::gpuRefusalFallsBackToTheCpu() {
   QVERIFY2(w.logText().count(QStringLiteral("the CPU ray caster draws it")) == 1,
            qPrintable(w.logText().right(800)));
   const QImage frame = v->readFrame();
-  auto cpu = SceneRender::renderCpu(btv::CpuRayCaster(*v->volume()), v->shownCamera(), v->config(),
-                                    v->frameSize().width(), v->frameSize().height(), Qt::black);
+  btv::CpuRayCaster caster(*v->volume());
+  auto cpu = SceneRender::render(caster, v->shownCamera(), v->config(), v->frameSize().width(),
+                                 v->frameSize().height(), Qt::black);
   QVERIFY(cpu);
   QVERIFY(content(frame).first > 0.02);
   QCOMPARE(differingFraction(frame, cpu.value(), 2), 0.0);
@@ -1420,8 +1421,9 @@ void MainWindowTest::cpuBackendDrawsTheScan() {
   QVERIFY(scan);
   auto own = btv::Pipeline::convert(scan.value(), v->config().choice, {});
   QVERIFY(own);
-  auto cpu = SceneRender::renderCpu(btv::CpuRayCaster(own.value()), v->shownCamera(), v->config(),
-                                    v->frameSize().width(), v->frameSize().height(), Qt::black);
+  btv::CpuRayCaster caster(own.value());
+  auto cpu = SceneRender::render(caster, v->shownCamera(), v->config(), v->frameSize().width(),
+                                 v->frameSize().height(), Qt::black);
   QVERIFY(cpu);
   const QImage frame = v->readFrame();
   QVERIFY(content(frame).first > 0.02);

@@ -1,0 +1,126 @@
+#pragma once
+/// @file Frame.h
+/// @brief What a frame is, for both backends and the scene model, without GL: the isosurfaces
+/// and the options of a frame (RenderOptions), the image it gives (RenderedImage), and the
+/// interface the two backends draw it through (FrameRenderer: the GL Renderer, the
+/// CpuRayCaster). btvol, batch mode and the workstation choose a backend and draw through it.
+///
+/// Usage:
+/// @code
+///   std::unique_ptr<FrameRenderer> r = cpu ? std::make_unique<CpuRayCaster>(volume) : gl();
+///   RenderOptions o;
+///   o.surfaces = {IsoSurface{-500.0f, skin, 0.3f}, IsoSurface{300.0f}};
+///   auto image = r->render(Camera::standard(volume, StandardView::Anterior), o);
+/// @endcode
+
+#include "core/Progress.h"
+#include "core/Result.h"
+#include "render/Camera.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace btv {
+
+/// @brief The renderer a frame is drawn by.
+enum class RenderBackend {
+  Gl, ///< the GPU's three passes (Renderer): the volume's upload must fit the GPU's buffers
+  Cpu ///< the CPU ray caster (CpuRayCaster): it reads the volume in memory
+};
+
+/// Most isosurfaces one render composites.
+inline constexpr int kMaxSurfaces = 4;
+
+/// @brief One isosurface: its value, colour and opacity.
+struct IsoSurface {
+  float value = 0.5f;
+  Eigen::Vector3f color{0.9f, 0.85f, 0.75f};
+  float opacity = 1.0f;
+};
+
+struct RenderedImage;
+
+/// @brief What to draw.
+struct RenderOptions {
+  int width = 256, height = 256;
+  /// Renders only this tile of the width x height image (empty: all of it). The result is the
+  /// tile's size and has, up to rounding, the pixels of the whole image at those places. Large
+  /// screenshots are rendered tile by tile, and the workstation refines a frame in tiles between
+  /// events.
+  PixelRect tile;
+  /// Up to kMaxSurfaces isosurfaces; each one's first hit is composited in depth order.
+  std::vector<IsoSurface> surfaces{IsoSurface{}};
+  Eigen::Vector4f background{0.0f, 0.0f, 0.0f, 1.0f}; ///< alpha 0: transparent
+  bool phong = false;
+  /// Leave the shaded image in a new texture of the context's share group (RenderedImage::
+  /// texture, with a fence) instead of reading it back: the interactive views draw it directly.
+  bool toTexture = false;
+  /// Refinement, for frames that take seconds (a full-size scan on a slow GPU): with `onRefine`
+  /// set, each surface's survivors are ray-cast in chunks, nearest the camera first (the cull
+  /// keeps them in brick order, slab by slab along z), and about every `refineEveryMs` the
+  /// image so far goes to `onRefine` (shaded like the final one, with RenderedImage::refined
+  /// the fraction of the survivors drawn, and `underlay` where nothing is drawn yet). It returns
+  /// false to stop: render() then returns an image with no pixels and `refined` below 1. The
+  /// final image is the same as without refinement.
+  std::function<bool(RenderedImage &&partial)> onRefine;
+  double refineEveryMs = 1000.0;
+  /// The survivors of the first chunk (0: about 100 ms by the last refined frame's measure,
+  /// 65536 before any); later chunks follow the time each one took.
+  std::size_t refineFirstChunk = 0;
+  /// A texture of the image's size (0: none) that partial images show where no surface is drawn
+  /// yet, instead of the background: a preview of the frame that refines over it.
+  unsigned underlay = 0;
+  /// The G-buffer still holds this renderer's last frame, if it had the same camera, size, tile
+  /// and isovalues and was drawn whole: draw only the survivors that bricks appended since
+  /// (append) added, then shade. The image is the same as a frame drawn whole. Otherwise the
+  /// frame is drawn whole.
+  bool continueFrame = false;
+  /// The volume is still arriving (a stream, beginStream): the underlay shows where no surface
+  /// is drawn yet in the finished image too.
+  bool partialVolume = false;
+  /// Survivors per ray-cast draw call, when a frame is not refined (0: the renderer's choice,
+  /// one draw per surface on a GPU and kSoftwareRayPart on a software renderer, whose binning
+  /// of a whole surface would hold gigabytes). The image is the same for any value; a GPU
+  /// whose driver stops long draws may want parts too.
+  std::size_t rayDrawPart = 0;
+};
+
+/// @brief A rendered image: RGBA8 rows from the top, and the first isosurface's first-hit
+/// distance per pixel (lattice units along the view ray from the near plane; NaN where the ray
+/// misses).
+struct RenderedImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;
+  std::vector<float> distance;
+  std::vector<std::size_t> survivors; ///< tetrahedra that passed the cull, per isosurface
+  /// With RenderOptions::toTexture: an RGBA8 texture (rows from the bottom, as GL stores them)
+  /// holding the image, and a fence (a GLsync) that signals when it is complete; `rgba` and
+  /// `distance` stay empty. The caller owns both: releaseFrameTexture() in any context of the
+  /// share group.
+  unsigned texture = 0;
+  void *fence = nullptr;
+  /// The fraction of the survivors drawn (RenderOptions::onRefine): 1 for a complete image.
+  double refined = 1.0;
+};
+
+/// @brief The frame contract both backends keep: the same camera and RenderOptions give the
+/// same RenderedImage (RGBA, first-hit distances, survivors per surface), with the same rays,
+/// roots, shading and compositing. What each draws from is its own: the GL Renderer its upload,
+/// the CpuRayCaster the volume in memory.
+class FrameRenderer {
+public:
+  FrameRenderer() = default;
+  FrameRenderer(const FrameRenderer &) = delete;
+  FrameRenderer &operator=(const FrameRenderer &) = delete;
+  virtual ~FrameRenderer() = default;
+  /// Draws the isosurfaces of `options` as `camera` sees them. `cancel`, where the backend can
+  /// stop between parts of a frame (the CPU between rows), ends it with an error.
+  virtual Result<RenderedImage> render(const Camera &camera, const RenderOptions &options,
+                                       const CancelToken *cancel = nullptr) = 0;
+  [[nodiscard]] virtual RenderBackend backend() const = 0;
+};
+
+} // namespace btv
