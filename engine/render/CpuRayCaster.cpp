@@ -218,11 +218,19 @@ void CpuRayCaster::walk(const PixelRay &ray, const std::vector<float> &isovalues
     Eigen::Vector4d l0, dl;
   };
   std::array<Crossing, kMaxVoxelTetrahedra> crossings;
-  // How the barycentric coordinates of each tetrahedron change along the ray: the same in every
-  // voxel.
-  std::array<Eigen::Vector4d, kMaxVoxelTetrahedra> along;
-  for (int h = 0; h < part.tetCount(); ++h)
-    along[static_cast<std::size_t>(h)] = part.baryGradient(h) * dir;
+  // Each tetrahedron's barycentric coordinates as an affine function of the voxel-local point
+  // (gradient rows and the value at the voxel's corner), how they change along the ray (the same
+  // in every voxel), and those rates' reciprocals: a face's crossing is a product, not a
+  // quotient.
+  const int tets = part.tetCount();
+  std::array<Eigen::Vector4d, kMaxVoxelTetrahedra> along, atCorner, perRate;
+  for (int h = 0; h < tets; ++h) {
+    const auto k = static_cast<std::size_t>(h);
+    along[k] = part.baryGradient(h) * dir;
+    atCorner[k] = part.barycentric(h, Eigen::Vector3d::Zero());
+    for (int i = 0; i < 4; ++i)
+      perRate[k][i] = std::abs(along[k][i]) <= 1e-12 ? 0.0 : 1.0 / along[k][i];
+  }
   const float *w32 = v.precision() == Precision::Float32 ? v.weights32().data() : nullptr;
   const std::uint16_t *w16 = v.precision() == Precision::Float16 ? v.weights16().data() : nullptr;
   const float *halfTable = halfToFloatTable();
@@ -249,18 +257,19 @@ void CpuRayCaster::walk(const PixelRay &ray, const std::vector<float> &isovalues
               // The tetrahedra the ray crosses in this voxel, in the order it crosses
               // them: the first root per surface is the first found in that order.
               int crossed = 0;
-              for (int h = 0; h < part.tetCount(); ++h) {
-                const Eigen::Vector4d l0 = part.barycentric(h, q);
-                const Eigen::Vector4d &dl = along[static_cast<std::size_t>(h)];
+              for (int h = 0; h < tets; ++h) {
+                const auto k = static_cast<std::size_t>(h);
+                const Eigen::Vector4d l0 = atCorner[k] + part.baryGradient(h) * q;
+                const Eigen::Vector4d &dl = along[k];
                 double tIn = -kInf, tOut = kInf;
                 bool outside = false;
                 for (int i = 0; i < 4 && !outside; ++i) {
-                  if (std::abs(dl[i]) <= 1e-12)
+                  if (perRate[k][i] == 0.0)
                     outside = l0[i] < -1e-9; // parallel to this face
                   else if (dl[i] > 0.0)
-                    tIn = std::max(tIn, -l0[i] / dl[i]);
+                    tIn = std::max(tIn, -l0[i] * perRate[k][i]);
                   else
-                    tOut = std::min(tOut, -l0[i] / dl[i]);
+                    tOut = std::min(tOut, -l0[i] * perRate[k][i]);
                 }
                 if (outside || tIn > tOut + 1e-9)
                   continue;
