@@ -223,7 +223,8 @@ TEST(Pipeline, OnDemandTouchesOnlyWhatTheBudgetCounts) {
       const std::uint64_t held = residentMemoryBytes();
       const std::uint64_t buffers = convolutionBufferBytes(scan->dims, *filter.value());
       const std::uint64_t added = pagesOf(both) - pagesA;
-      tight.memoryBudgetBytes = held + buffers + added + (1u << 20);
+      // 8 MiB beside them for what the process allocates meanwhile (as in the peak test).
+      tight.memoryBudgetBytes = held + buffers + added + (8u << 20);
       auto b = Pipeline::convertOnDemand(scan.value(), spec, planB.value(), {45.0f}, tight, {},
                                          &a.value());
       ASSERT_TRUE(b) << b.error().message;
