@@ -1,4 +1,5 @@
 #include "scene/Pipeline.h"
+#include "scene/Planner.h"
 
 #include "filters/FilterLibrary.h"
 
@@ -305,8 +306,9 @@ Result<BTVolume> Pipeline::convertFor(const ScalarVolume &scan, const FilterSpec
 }
 
 std::uint64_t Pipeline::memoryBudget() {
-  const std::uint64_t free = availableMemoryBytes();
-  return free == 0 ? 0 : residentMemoryBytes() + free / 4 * 3;
+  // The conversions' share of the free memory is the planner's (PlanBudget::freeMemory).
+  const std::uint64_t free = PlanBudget::freeMemory();
+  return free == 0 ? 0 : residentMemoryBytes() + free;
 }
 
 std::string Pipeline::cacheKey(const std::string &sourceId, const FilterSpec &spec) {
