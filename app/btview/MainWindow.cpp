@@ -52,25 +52,22 @@ const char *const kLanguages[] = {"en", "de", "fr"};
 
 MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   setObjectName(QStringLiteral("MainWindow"));
-  // Converted volumes of the current scan stay cached within a sixth of the free memory (at most
-  // 2 GiB); opening another scan drops the previous one's.
-  if (const std::uint64_t avail = btv::availableMemoryBytes(); avail > 0)
-    m_session.volumes().setBudget(std::min<std::uint64_t>(avail / 6, 2ull << 30));
   setAcceptDrops(true);
   // One render thread and context for every view: a volume shown in two views is uploaded once.
   m_renderer = new RenderWorker(this);
+  m_model = std::make_unique<WorkstationModel>(m_renderer);
   auto *central = new QWidget(this);
   m_grid = new QGridLayout(central);
   m_grid->setContentsMargins(0, 0, 0, 0);
   m_grid->setSpacing(2);
   for (std::size_t i = 0; i < m_views.size(); ++i) {
-    auto *v = new ViewWidget(m_renderer, m_session.viewState(static_cast<int>(i)),
-                             m_session.content(static_cast<int>(i)), central);
+    auto *v = new ViewWidget(m_renderer, m_model->session().viewState(static_cast<int>(i)),
+                             m_model->session().content(static_cast<int>(i)), central);
     v->setObjectName(QStringLiteral("view%1").arg(i));
-    ViewConfig c = ControlPanel::withFourSurfaces(ViewConfig{});
-    v->setConfig(c);
+    m_model->setConfig(static_cast<int>(i), ControlPanel::withFourSurfaces(ViewConfig{}));
     connect(v, &ViewWidget::activated, this, &MainWindow::onViewActivated);
-    connect(v, &ViewWidget::cameraEdited, this, &MainWindow::onCameraEdited);
+    connect(v, &ViewWidget::cameraEdited, this,
+            [this, i] { m_model->cameraEdited(static_cast<int>(i)); });
     connect(v, &ViewWidget::frameRendered, this, &MainWindow::updateStatus);
     connect(v, &ViewWidget::renderError, this, [this](const QString &m) { log(m); });
     connect(v, &ViewWidget::renderNote, this, [this](const QString &m) { log(m); });
@@ -90,27 +87,46 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
     // Dragging an isovalue (histogram marker, spin box) is an interaction: reduced-resolution
     // frames follow it, the full resolution comes once it settles.
     std::vector<float> before, after;
-    for (const Surface &s : view(m_session.active())->config().surfaces)
+    for (const Surface &s : view(session().active())->config().surfaces)
       before.push_back(s.value);
     for (const Surface &s : c.surfaces)
       after.push_back(s.value);
     if (before != after)
-      view(m_session.active())->beginInteraction();
+      view(session().active())->beginInteraction();
     ViewConfig edited = c;
     // The panel shows the filter in use; the user's own choice behind a plan's replacement
     // stays until the user picks another filter.
-    if (edited.choice == view(m_session.active())->config().choice)
-      edited.requested = view(m_session.active())->config().requested;
-    applyConfig(m_session.active(), edited);
+    if (edited.choice == view(session().active())->config().choice)
+      edited.requested = view(session().active())->config().requested;
+    m_model->editConfig(m_model->active(), edited);
   });
-  connect(&m_converter, &Converter::started, this, &MainWindow::onConversionStarted);
-  connect(&m_converter, &Converter::progress, this, &MainWindow::onProgress);
-  connect(&m_converter, &Converter::finished, this, &MainWindow::onConversionFinished);
-  connect(&m_converter, &Converter::previewReady, this, &MainWindow::onScanPreview);
+  Converter &converter = m_model->converter();
+  connect(&converter, &Converter::started, this, &MainWindow::onConversionStarted);
+  connect(&converter, &Converter::progress, this, &MainWindow::onProgress);
+  connect(m_model.get(), &WorkstationModel::conversionEnded, this, [this](bool ok) {
+    onConversionFinished();
+    emit conversionEnded(ok);
+  });
+  connect(m_model.get(), &WorkstationModel::viewChanged, this, &MainWindow::onViewChanged);
+  connect(m_model.get(), &WorkstationModel::captionsChanged, this, &MainWindow::updateCaptions);
+  connect(m_model.get(), &WorkstationModel::activeConfigChanged, this, [this] {
+    const ViewConfig &c = m_model->config(m_model->active());
+    m_panel->setConfig(c);
+    (c.phong ? m_phongAct : m_goochAct)->setChecked(true);
+  });
+  connect(m_model.get(), &WorkstationModel::activeChanged, this, &MainWindow::onActiveChanged);
+  connect(m_model.get(), &WorkstationModel::scanAdopted, this, &MainWindow::onScanAdopted);
+  connect(m_model.get(), &WorkstationModel::cursorChanged, this, &MainWindow::onCursorChanged);
+  connect(m_model.get(), &WorkstationModel::message, this, &MainWindow::log);
+  connect(m_model.get(), &WorkstationModel::notice, this, [this](const QString &text) {
+    log(text);
+    statusBar()->showMessage(text, 20000);
+  });
+  connect(m_model.get(), &WorkstationModel::errorRaised, this, &MainWindow::showError);
   connect(&m_dicomWatcher, &QFutureWatcherBase::finished, this, &MainWindow::onDicomScanned);
   connect(&m_meshWatcher, &QFutureWatcherBase::finished, this, [this] {
     const QString message = threads::takeResult(m_meshWatcher);
-    setProgressShown(m_converter.busy() || m_dicomWatcher.isRunning());
+    setProgressShown(m_model->converter().busy() || m_dicomWatcher.isRunning());
     // "-": cancelled, "!...": an error, else the summary.
     if (message == QLatin1String("-"))
       log(tr("Mesh export cancelled; nothing was written."));
@@ -122,12 +138,12 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
 
   loadSettings();
   retranslateUi();
-  setLayoutMode(m_session.layout());
+  setLayoutMode(session().layout());
   setActiveView(0);
 }
 
 void MainWindow::cancelBackgroundWork() {
-  m_converter.cancel();
+  m_model->converter().cancel();
   if (m_dicomCancel)
     m_dicomCancel->cancel();
   if (m_meshCancel)
@@ -137,7 +153,7 @@ void MainWindow::cancelBackgroundWork() {
 MainWindow::~MainWindow() {
   // No worker may outlive the window: cancel, then wait for every background task.
   cancelBackgroundWork();
-  m_converter.waitForWorker();
+  m_model->converter().waitForWorker();
   m_dicomWatcher.waitForFinished();
   m_meshWatcher.waitForFinished();
   // The views draw the session's view states: they go before it does.
@@ -198,7 +214,7 @@ void MainWindow::createActions() {
   make(m_aboutAct, QKeySequence(), &MainWindow::showAbout);
   make(m_resetAct, QKeySequence(Qt::CTRL | Qt::Key_R), [this] {
     for (ViewWidget *v :
-         m_session.linked() ? shownViews() : std::vector<ViewWidget *>{view(m_session.active())})
+         session().linked() ? shownViews() : std::vector<ViewWidget *>{view(session().active())})
       v->resetCamera();
   });
   for (std::size_t i = 0; i < m_standardActs.size(); ++i) {
@@ -239,14 +255,14 @@ void MainWindow::createActions() {
   m_perspectiveAct->setCheckable(true);
   m_lightingGroup = new QActionGroup(this);
   make(m_goochAct, QKeySequence(Qt::CTRL | Qt::Key_G), [this] {
-    ViewConfig c = view(m_session.active())->config();
+    ViewConfig c = view(session().active())->config();
     c.phong = false;
-    applyConfig(m_session.active(), c);
+    applyConfig(session().active(), c);
   });
   make(m_phongAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_G), [this] {
-    ViewConfig c = view(m_session.active())->config();
+    ViewConfig c = view(session().active())->config();
     c.phong = true;
-    applyConfig(m_session.active(), c);
+    applyConfig(session().active(), c);
   });
   for (QAction *a : {m_goochAct, m_phongAct}) {
     a->setCheckable(true);
@@ -255,7 +271,7 @@ void MainWindow::createActions() {
   m_goochAct->setChecked(true);
   make(m_linkAct, QKeySequence(Qt::CTRL | Qt::Key_K), [this](bool on) { setCamerasLinked(on); });
   m_linkAct->setCheckable(true);
-  m_linkAct->setChecked(m_session.linked());
+  m_linkAct->setChecked(session().linked());
 
   auto *languageGroup = new QActionGroup(this);
   for (std::size_t i = 0; i < m_languageActs.size(); ++i) {
@@ -389,7 +405,11 @@ QString MainWindow::patientText(const Eigen::Vector3d &p) {
 }
 
 void MainWindow::setCursorPoint(const std::optional<Eigen::Vector3d> &patient) {
-  m_cursor = patient;
+  m_model->setCursor(patient);
+}
+
+void MainWindow::onCursorChanged() {
+  const std::optional<Eigen::Vector3d> &patient = m_model->cursor();
   for (ViewWidget *v : m_views)
     v->setCursorPoint(patient);
   m_cursorLabel->setText(patient ? tr("Cursor: %1").arg(patientText(*patient)) : QString());
@@ -413,8 +433,8 @@ void MainWindow::onPicked(ViewWidget *view, const PickResult &result) {
 }
 
 void MainWindow::retranslateUi() {
-  setWindowTitle(m_session.scan().name.isEmpty() ? tr("BTView")
-                                                 : tr("%1 — BTView").arg(m_session.scan().name));
+  setWindowTitle(session().scan().name.isEmpty() ? tr("BTView")
+                                                 : tr("%1 — BTView").arg(session().scan().name));
   m_fileMenu->setTitle(tr("&File"));
   m_recentMenu->setTitle(tr("Open &Recent"));
   m_viewMenu->setTitle(tr("&View"));
@@ -509,9 +529,9 @@ void MainWindow::loadSettings() {
   restoreGeometry(s.value(QStringLiteral("geometry")).toByteArray());
   restoreState(s.value(QStringLiteral("windowState")).toByteArray());
   m_recent = s.value(QStringLiteral("recentFiles")).toStringList();
-  m_session.setLayout(std::clamp(s.value(QStringLiteral("layout"), 1).toInt(), 1, 4));
-  m_session.setLinked(s.value(QStringLiteral("linkCameras"), true).toBool());
-  m_linkAct->setChecked(m_session.linked());
+  m_model->session().setLayout(std::clamp(s.value(QStringLiteral("layout"), 1).toInt(), 1, 4));
+  m_model->session().setLinked(s.value(QStringLiteral("linkCameras"), true).toBool());
+  m_linkAct->setChecked(session().linked());
   ViewConfig c = view(0)->config();
   if (auto f = FilterChoice::parse(s.value(QStringLiteral("filter")).toString()); f && f->usable())
     c.choice = *f;
@@ -521,9 +541,9 @@ void MainWindow::loadSettings() {
       c.surfaces[static_cast<std::size_t>(i)].color = toColor(col);
   c.phong = s.value(QStringLiteral("phong"), false).toBool();
   const bool perspective = s.value(QStringLiteral("perspective"), false).toBool();
-  for (ViewWidget *v : m_views) {
-    v->setConfig(c);
-    v->setPerspective(perspective);
+  for (int i = 0; i < static_cast<int>(m_views.size()); ++i) {
+    m_model->setConfig(i, c);
+    view(i)->setPerspective(perspective);
   }
   // The other views of a comparison layout: their own filter, reference and lighting.
   for (int i = 1; i < 4; ++i) {
@@ -535,9 +555,9 @@ void MainWindow::loadSettings() {
     vc.choice = *f;
     vc.marchingCubes = s.value(key + QStringLiteral("marchingCubes"), false).toBool();
     vc.phong = s.value(key + QStringLiteral("phong"), c.phong).toBool();
-    view(i)->setConfig(vc);
+    m_model->setConfig(i, vc);
     view(i)->setPerspective(s.value(key + QStringLiteral("perspective"), perspective).toBool());
-    m_restored[static_cast<std::size_t>(i)] = true;
+    m_model->setRestored(i, true);
   }
   m_panel->setConfig(c);
   // Automatic unless the user chose: the CPU ray caster on software OpenGL, the GPU otherwise.
@@ -552,8 +572,8 @@ void MainWindow::saveSettings() {
   s.setValue(QStringLiteral("geometry"), saveGeometry());
   s.setValue(QStringLiteral("windowState"), saveState());
   s.setValue(QStringLiteral("recentFiles"), m_recent);
-  s.setValue(QStringLiteral("layout"), m_session.layout());
-  s.setValue(QStringLiteral("linkCameras"), m_session.linked());
+  s.setValue(QStringLiteral("layout"), session().layout());
+  s.setValue(QStringLiteral("linkCameras"), session().linked());
   const ViewConfig &c = view(0)->config();
   s.setValue(QStringLiteral("filter"), FilterChoice(c.askedChoice()).id());
   QStringList colors;
@@ -595,7 +615,7 @@ void MainWindow::updateRecentMenu() {
 void MainWindow::closeEvent(QCloseEvent *event) {
   saveSettings();
   cancelBackgroundWork();
-  m_converter.waitForWorker();
+  m_model->converter().waitForWorker();
   m_dicomWatcher.waitForFinished();
   m_meshWatcher.waitForFinished();
   event->accept();
@@ -641,15 +661,15 @@ void MainWindow::showAbout() {
 void MainWindow::showScanWarnings() {
   // Tilt, uneven spacing, missing slices: in the status bar (all of them in its tooltip) and in
   // the log, so that nobody reads the surface without knowing the slices were resampled.
-  m_warningLabel->setVisible(!m_session.scan().warnings.isEmpty());
-  if (m_session.scan().warnings.isEmpty())
+  m_warningLabel->setVisible(!session().scan().warnings.isEmpty());
+  if (session().scan().warnings.isEmpty())
     return;
   m_warningLabel->setText(QStringLiteral("⚠ ") +
-                          (m_session.scan().warnings.size() == 1
-                               ? m_session.scan().warnings.front()
+                          (session().scan().warnings.size() == 1
+                               ? session().scan().warnings.front()
                                : tr("%n import warnings (hover for all)", nullptr,
-                                    static_cast<int>(m_session.scan().warnings.size()))));
-  m_warningLabel->setToolTip(m_session.scan().warnings.join(QLatin1Char('\n')));
+                                    static_cast<int>(session().scan().warnings.size()))));
+  m_warningLabel->setToolTip(session().scan().warnings.join(QLatin1Char('\n')));
   m_warningLabel->setStyleSheet(QStringLiteral("color: #b36b00;"));
 }
 
@@ -696,7 +716,7 @@ void MainWindow::showUserGuide() {
 void MainWindow::updateStatus() {
   noteSoftwareGl();
   const std::uint64_t gpu = m_renderer->gpuBytes(); // each upload once, however many views
-  const ViewWidget::FrameStats &s = view(m_session.active())->stats();
+  const ViewWidget::FrameStats &s = view(session().active())->stats();
   QStringList tets;
   for (std::size_t n : s.survivors)
     tets << QLocale().toString(static_cast<qulonglong>(n));
@@ -712,7 +732,7 @@ void MainWindow::updateStatus() {
           .arg(QLocale().toString(static_cast<double>(btv::residentMemoryBytes()) / (1 << 20), 'f',
                                   0)));
   const QString counts = tets.isEmpty() ? QStringLiteral("–") : tets.join(QStringLiteral(" + "));
-  m_tetLabel->setText(view(m_session.active())->config().marchingCubes
+  m_tetLabel->setText(view(session().active())->config().marchingCubes
                           ? tr("Triangles: %1").arg(counts)
                           : tr("Tetrahedra: %1").arg(counts));
   m_timeLabel->setText(tr("Frame: %1 ms").arg(QLocale().toString(s.milliseconds, 'f', 1)));

@@ -8,6 +8,7 @@
 #include "Session.h"
 #include "ViewWidget.h"
 #include "VolumeCache.h"
+#include "WorkstationModel.h"
 
 #include "core/Progress.h"
 #include "io/Dicom.h"
@@ -67,11 +68,11 @@ public:
 
   /// 1, 2 (1x2) or 4 (2x2) views.
   void setLayoutMode(int views);
-  [[nodiscard]] int layoutMode() const { return m_session.layout(); }
+  [[nodiscard]] int layoutMode() const { return m_model->layout(); }
   [[nodiscard]] ViewWidget *view(int index) const {
     return m_views[static_cast<std::size_t>(index)];
   }
-  [[nodiscard]] int activeView() const { return m_session.active(); }
+  [[nodiscard]] int activeView() const { return m_model->active(); }
   /// How long a screenshot renders before its progress dialog (with Cancel) appears.
   void setProgressDialogDelay(int milliseconds) { m_progressDelayMs = milliseconds; }
   void setActiveView(int index);
@@ -86,23 +87,23 @@ public:
   void setBackend(RenderWorker::Backend backend);
   /// Plans conversions for at most `bytes` of GPU weights (0: what the driver allows), for a GPU
   /// shared with other programs.
-  void setGpuBudget(std::uint64_t bytes) { m_gpuBudget = bytes; }
+  void setGpuBudget(std::uint64_t bytes) { m_model->setGpuBudget(bytes); }
   /// The most bytes of converted bricks an on-demand volume holds (default: half the memory
   /// free at start; 0: no limit). Beyond it the least recently needed bricks are dropped and
   /// converted again when an isovalue needs them.
-  void setBrickBudget(std::uint64_t bytes) { m_brickBudget = bytes; }
-  [[nodiscard]] std::uint64_t brickBudget() const { return m_brickBudget; }
+  void setBrickBudget(std::uint64_t bytes) { m_model->setBrickBudget(bytes); }
+  [[nodiscard]] std::uint64_t brickBudget() const { return m_model->brickBudget(); }
   /// The most memory the process may hold while it converts on demand (0: what the process
   /// holds and three quarters of the free memory when a conversion is asked for).
-  void setMemoryBudget(std::uint64_t bytes) { m_memoryBudget = bytes; }
+  void setMemoryBudget(std::uint64_t bytes) { m_model->setMemoryBudget(bytes); }
   /// Whether a new scan converted on demand streams its bricks to the views as they convert
   /// (unset: where the GPU is hardware, not software OpenGL).
-  void setStreamBricks(std::optional<bool> on) { m_streamBricks = on; }
-  [[nodiscard]] std::uint64_t memoryBudget() const { return m_memoryBudget; }
+  void setStreamBricks(std::optional<bool> on) { m_model->setStreamBricks(on); }
+  [[nodiscard]] std::uint64_t memoryBudget() const { return m_model->memoryBudget(); }
   /// The weight bytes conversions are planned for: the budget, within what the driver allows.
-  [[nodiscard]] std::uint64_t gpuPlanningBytes() const;
+  [[nodiscard]] std::uint64_t gpuPlanningBytes() const { return m_model->gpuPlanningBytes(); }
   /// The limits the next conversion is planned within (gpuPlanningBytes, the brick budget).
-  [[nodiscard]] ConversionBudgets budgets() const;
+  [[nodiscard]] ConversionBudgets budgets() const { return m_model->budgets(); }
 
   /// Renders the active view (or the layout) offscreen at `size` and writes a PNG with metadata.
   bool saveScreenshot(const QString &path, QSize size, bool wholeLayout, bool transparent,
@@ -117,14 +118,14 @@ public:
   void cropScan(const std::optional<btv::Region> &region);
   /// The crop of the current scan (none: the whole scan).
   [[nodiscard]] const std::optional<btv::Region> &crop() const {
-    return m_session.scan().source.load.crop;
+    return session().scan().source.load.crop;
   }
   /// The near-background pruning of every view's upload (a change uploads again).
   void setPruning(const btv::UploadOptions &options);
-  [[nodiscard]] const btv::UploadOptions &pruning() const { return m_session.upload(); }
+  [[nodiscard]] const btv::UploadOptions &pruning() const { return session().upload(); }
   /// The whole scan the current one was cropped from (the current scan when it is not cropped).
   [[nodiscard]] const std::shared_ptr<const btv::ScalarVolume> &wholeScan() const {
-    return m_session.scan().uncropped ? m_session.scan().uncropped : m_session.scan().samples;
+    return session().scan().uncropped ? session().scan().uncropped : session().scan().samples;
   }
 
   /// Switches the user interface language: "en", "de" or "fr".
@@ -133,20 +134,23 @@ public:
 
   [[nodiscard]] ControlPanel *controlPanel() const { return m_panel; }
   [[nodiscard]] RenderWorker *renderWorker() const { return m_renderer; }
-  [[nodiscard]] Converter &converter() { return m_converter; }
+  [[nodiscard]] Converter &converter() { return m_model->converter(); }
   /// The model the window shows.
-  [[nodiscard]] const Session &session() const { return m_session; }
-  [[nodiscard]] VolumeCache &cache() { return m_session.volumes(); }
+  [[nodiscard]] WorkstationModel &model() { return *m_model; }
+  [[nodiscard]] const Session &session() const { return m_model->session(); }
+  [[nodiscard]] VolumeCache &cache() { return m_model->session().volumes(); }
   [[nodiscard]] const std::shared_ptr<const btv::ScalarVolume> &scan() const {
-    return m_session.scan().samples;
+    return session().scan().samples;
   }
-  [[nodiscard]] QString scanName() const { return m_session.scan().name; }
-  [[nodiscard]] std::uint64_t scanId() const { return m_session.scan().id; }
+  [[nodiscard]] QString scanName() const { return session().scan().name; }
+  [[nodiscard]] std::uint64_t scanId() const { return session().scan().id; }
   [[nodiscard]] QMenu *fileMenu() const { return m_fileMenu; }
   [[nodiscard]] QString logText() const;
   /// The cursor: the exact surface point a click on a 3D view found (RenderWorker::pick), in
   /// patient coordinates (LPS, mm); none before a click or after a new scan.
-  [[nodiscard]] const std::optional<Eigen::Vector3d> &cursorPoint() const { return m_cursor; }
+  [[nodiscard]] const std::optional<Eigen::Vector3d> &cursorPoint() const {
+    return m_model->cursor();
+  }
   void setCursorPoint(const std::optional<Eigen::Vector3d> &patient);
   /// "R 12.3  A 45.6  S 78.9 mm": patient coordinates with their directions.
   static QString patientText(const Eigen::Vector3d &patient);
@@ -185,44 +189,21 @@ private:
   /// Shows or hides the status bar's stage, progress bar and Cancel button.
   void setProgressShown(bool shown);
   void onProgress(double fraction, double eta, const QString &stage);
-  void onConversionFinished(const ConversionResult &result);
-  /// A new scan converted on demand, read and planned: it becomes the session's scan, and its
-  /// views show the preview while the bricks convert. A streamed refilter or extension of the
-  /// current scan: onStreamPreview.
-  void onScanPreview(const ConversionResult &preview);
-  /// The current scan's conversion on demand (another filter, or the bricks of a new isovalue
-  /// with the kept ones) streams its bricks: the views of its filters show its placeholders,
-  /// drawing the bricks as they arrive over the preview. The volumes they showed come back if
-  /// it is cancelled or fails.
-  void onStreamPreview(const ConversionResult &preview);
-  /// Keeps `preview`'s placeholders (m_streams) and hands their streams to the render thread.
-  void attachStreams(const ConversionResult &preview);
-  /// What a view of the current scan shows while its volume for `choice` is not there.
-  [[nodiscard]] ViewContent waitingContent(const FilterChoice &choice) const;
-  /// The streams of the request that ended go: the finished volumes (null: none) take over
-  /// their uploads, and the views on a placeholder go on to its finished volume as the same
-  /// content, or (a refilter or extension that did not finish) back to what they showed.
-  void endStreams(const ConversionResult &result);
-  /// Makes `result`'s scan the session's: its name, statistics, the views' settings for it
-  /// (the user's filters, the plan's replacements, --iso or the preset), the log. Returns the
-  /// views' new settings.
-  std::array<ViewConfig, 4> adoptNewScan(const ConversionResult &result);
+  void onConversionFinished();
+  /// A new scan became the session's: its statistics, partitions, recent entry and warnings.
+  void onScanAdopted();
+  /// View `index` of the model changed: its widget draws the change.
+  void onViewChanged(int index, const ViewChange &change);
+  void onCursorChanged();
   void onDicomScanned();
-  /// Gives every shown view the volume of the current scan for its filter (`converted` first,
-  /// then the cache) with its configuration (`configs`, or its own). A view left without one
-  /// never keeps another scan's volume: it waits, naming the current scan.
-  void assignVolumes(bool resetCameras, const std::array<ViewConfig, 4> *configs,
-                     const std::map<QString, std::shared_ptr<const btv::BTVolume>> &converted);
   /// Shows the scan's import warnings (tilt, uneven spacing, missing slices) in the status bar.
   void showScanWarnings();
-  void requestMissing();
-  void revertUnconverted();
   void onViewActivated(ViewWidget *view);
-  void onCameraEdited(ViewWidget *view);
+  /// The model's active view changed: frames, panel, lighting and projection follow it.
+  void onActiveChanged();
   void onPicked(ViewWidget *view, const PickResult &result);
   void updateStatus();
   void updateCaptions();
-  [[nodiscard]] VolumeKey keyFor(const FilterChoice &choice) const;
   [[nodiscard]] std::vector<ViewWidget *> shownViews() const;
 
   void openFileDialog();
@@ -244,29 +225,10 @@ private:
   void noteSoftwareGl();
 
   std::array<ViewWidget *, 4> m_views{};
-  /// Views whose configuration came from the settings: shown for the first time, they keep it
-  /// rather than copying the first view's.
-  std::array<bool, 4> m_restored{};
   RenderWorker *m_renderer = nullptr; ///< renders every view (created before them)
-  /// The running conversion's placeholders (onScanPreview, onStreamPreview): each with the
-  /// stream of its bricks on their way to the views (null where they do not stream) and its
-  /// filter's id. The views of that filter show it (assignVolumes takes it before the cache).
-  struct Streamed {
-    std::shared_ptr<btv::BrickStream> stream;
-    std::shared_ptr<const btv::BTVolume> placeholder;
-    QString choice;
-  };
-  std::vector<Streamed> m_streams;
-  /// Per view, for a refilter or an extension while it streams: what the view showed before,
-  /// which comes back if the conversion does not finish.
-  std::array<std::optional<ViewContent>, 4> m_beforeStream;
-  std::optional<bool> m_streamBricks; ///< setStreamBricks
-  std::uint64_t m_gpuBudget = 0;
-  std::uint64_t m_brickBudget = 0; ///< converted bricks per on-demand volume (setBrickBudget)
-  /// The process's memory while converting (setMemoryBudget); 0: btv::Pipeline::memoryBudget()
-  /// when each conversion is asked for.
-  std::uint64_t m_memoryBudget = 0;
-  bool m_previewAdopted = false; ///< the running new scan's preview is on screen
+  /// The model: session, conversions, layout, linking, cursor and undo. Created before the
+  /// views, which draw its view states.
+  std::unique_ptr<WorkstationModel> m_model;
   int m_progressDelayMs = 500;
   QGridLayout *m_grid = nullptr;
   ControlPanel *m_panel = nullptr;
@@ -277,7 +239,6 @@ private:
   bool m_softwareGlNoted = false;
   QLabel *m_warningLabel = nullptr;
   QLabel *m_memoryLabel = nullptr;
-  std::optional<Eigen::Vector3d> m_cursor;
   QLabel *m_cursorLabel = nullptr;
   QLabel *m_stage = nullptr, *m_gpuLabel = nullptr, *m_tetLabel = nullptr, *m_timeLabel = nullptr;
   QPushButton *m_cancel = nullptr;
@@ -298,12 +259,7 @@ private:
   std::array<QAction *, 3> m_languageActs{};
   QActionGroup *m_lightingGroup = nullptr;
 
-  Converter m_converter;
-  /// The model: scan, volumes, views and layout. Declared before the views, which draw its
-  /// view states.
-  Session m_session;
-  QString m_pendingName;                                 ///< display name of the scan being opened
-  std::optional<std::vector<Surface>> m_pendingSurfaces; ///< from --iso, for the next scan
+  QString m_pendingName; ///< display name of the scan being opened
   QStringList m_recent;
   QString m_lastSaveDir;
   QFutureWatcher<std::shared_ptr<btv::Result<btv::DicomScan>>> m_dicomWatcher;

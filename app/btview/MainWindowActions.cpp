@@ -112,7 +112,7 @@ void MainWindow::openPath(const QString &path) {
 
 void MainWindow::onDicomScanned() {
   auto r = threads::takeResult(m_dicomWatcher);
-  setProgressShown(m_converter.busy() || m_meshWatcher.isRunning());
+  setProgressShown(m_model->converter().busy() || m_meshWatcher.isRunning());
   if (m_dicomCancel && m_dicomCancel->cancelled()) {
     log(tr("DICOM search in %1 cancelled").arg(m_dicomPath));
     return;
@@ -140,46 +140,14 @@ void MainWindow::onDicomScanned() {
   openScan(s);
 }
 
-ConversionBudgets MainWindow::budgets() const {
-  // The memory budget from the memory free now (unless set), as batch mode and btvol plan.
-  // Bricks stream to the views while they convert where the GPU is not the processor itself:
-  // on software OpenGL the render thread's culls take the cores the convolution runs on (the
-  // chest CT, measured: first exact pixels earlier, 10 s instead of 15 s, but complete later,
-  // 59 s instead of 56 s, with 370 MiB more held; an isovalue change slower throughout).
-  m_renderer->waitForContext(); // Auto resolved: plan for the backend that will draw
-  const bool software = m_renderer->softwareRendering();
-  // The CPU ray caster draws from memory: the planner keeps the asked partition wherever the
-  // memory fits it, with no GPU bound.
-  return ConversionBudgets{gpuPlanningBytes(),
-                           m_brickBudget,
-                           m_memoryBudget > 0 ? m_memoryBudget : btv::Pipeline::memoryBudget(),
-                           software,
-                           m_streamBricks.value_or(!software),
-                           m_renderer->cpuBackend() ? btv::RenderBackend::Cpu
-                                                    : btv::RenderBackend::Gl};
-}
-
-std::uint64_t MainWindow::gpuPlanningBytes() const {
-  const std::uint64_t driver = m_renderer->weightCapacity();
-  if (m_gpuBudget == 0)
-    return driver;
-  return driver == 0 ? m_gpuBudget : std::min(driver, m_gpuBudget);
-}
-
 void MainWindow::openScan(const ScanSource &source) {
   openScan(source, nullptr);
 }
 
 void MainWindow::openScan(const ScanSource &source,
                           std::shared_ptr<const btv::ScalarVolume> inMemory) {
-  ConversionRequest r =
-      m_session.newScanRequest(source, std::move(inMemory), m_pendingSurfaces, budgets());
-  r.streamFrom = view(m_session.active())->state().home; // a new scan is framed from its home
-  if (m_pendingName.isEmpty())
-    m_pendingName = QFileInfo(source.path).fileName();
-  if (!r.uncropped)
-    log(tr("Opening %1").arg(source.path));
-  m_converter.start(std::move(r));
+  m_model->openScan(source, std::move(inMemory), m_pendingName);
+  m_pendingName.clear();
 }
 
 void MainWindow::applyCommandLine(const CommandLine &cl) {
@@ -199,14 +167,14 @@ void MainWindow::applyCommandLine(const CommandLine &cl) {
       c.requested.reset();
     }
     c.phong = cl.phong;
-    m_views[i]->setConfig(c);
+    m_model->setConfig(static_cast<int>(i), c);
     m_views[i]->setPerspective(cl.perspective);
     m_views[i]->setStandardView(cl.view, cl.azimuth, cl.elevation, cl.zoom);
   }
   if (!cl.surfaces.empty())
-    m_pendingSurfaces = cl.surfaces;
+    m_model->setPendingSurfaces(cl.surfaces);
   setLayoutMode(cl.layout);
-  m_panel->setConfig(view(m_session.active())->config());
+  m_panel->setConfig(view(session().active())->config());
   if (!cl.path.isEmpty()) {
     if (!cl.series.isEmpty()) {
       ScanSource s{cl.path, {}, {}};
@@ -222,92 +190,56 @@ void MainWindow::applyCommandLine(const CommandLine &cl) {
 // --- views ----------------------------------------------------------------------------------
 
 std::vector<ViewWidget *> MainWindow::shownViews() const {
-  return {m_views.begin(), m_views.begin() + m_session.layout()};
+  return {m_views.begin(), m_views.begin() + session().layout()};
 }
 
 void MainWindow::setLayoutMode(int n) {
   n = n >= 4 ? 4 : (n >= 2 ? 2 : 1);
-  const int before = m_session.layout();
-  const bool activeHidden = m_session.active() >= n;
-  m_session.setLayout(n);
   for (ViewWidget *v : m_views)
     m_grid->removeWidget(v);
   for (int i = 0; i < 4; ++i) {
     ViewWidget *v = m_views[static_cast<std::size_t>(i)];
     if (i < n) {
       m_grid->addWidget(v, n == 4 ? i / 2 : 0, n == 4 ? i % 2 : i);
-      // A view shown for the first time starts as a copy of the first one.
-      if (i >= before && !v->volume()) {
-        if (!m_restored[static_cast<std::size_t>(i)]) {
-          v->setConfig(view(0)->config());
-        } else {
-          // The restored filter and lighting, with the first view's isovalues for this scan.
-          ViewConfig c = v->config();
-          c.surfaces = view(0)->config().surfaces;
-          v->setConfig(c);
-        }
-        v->setCamera(view(0)->camera());
-      }
       v->show();
     } else {
       v->hide();
     }
   }
   m_layoutActs[n == 1 ? 0 : (n == 2 ? 1 : 2)]->setChecked(true);
-  if (activeHidden)
-    setActiveView(0);
-  assignVolumes(false, nullptr, {});
-  for (int i = before; i < n; ++i)
-    if (view(0)->volume())
-      view(i)->setCamera(view(0)->camera());
-  requestMissing();
+  m_model->setLayout(n);
   updateCaptions();
 }
 
 void MainWindow::setActiveView(int index) {
-  m_session.setActive(index);
+  m_model->setActive(index);
+}
+
+void MainWindow::onActiveChanged() {
   for (int i = 0; i < 4; ++i)
-    view(i)->setActive(m_session.layout() > 1 && i == m_session.active());
-  const ViewConfig &c = view(m_session.active())->config();
+    view(i)->setActive(session().layout() > 1 && i == session().active());
+  const ViewConfig &c = view(session().active())->config();
   m_panel->setConfig(c);
-  m_panel->setPerspective(view(m_session.active())->perspective());
-  m_perspectiveAct->setChecked(view(m_session.active())->perspective());
+  m_panel->setPerspective(view(session().active())->perspective());
+  m_perspectiveAct->setChecked(view(session().active())->perspective());
   (c.phong ? m_phongAct : m_goochAct)->setChecked(true);
   updateStatus();
 }
 
 void MainWindow::onViewActivated(ViewWidget *v) {
-  for (int i = 0; i < m_session.layout(); ++i)
-    if (view(i) == v && i != m_session.active())
+  for (int i = 0; i < session().layout(); ++i)
+    if (view(i) == v && i != session().active())
       setActiveView(i);
 }
 
 void MainWindow::applyConfig(int index, const ViewConfig &config) {
-  ViewWidget *v = view(index);
-  v->setConfig(config);
-  if (index == m_session.active()) {
-    m_panel->setConfig(config);
-    (config.phong ? m_phongAct : m_goochAct)->setChecked(true);
-  }
-  assignVolumes(false, nullptr, {});
-  requestMissing();
-  updateCaptions();
-}
-
-void MainWindow::onCameraEdited(ViewWidget *source) {
-  if (!m_session.linked())
-    return;
-  for (ViewWidget *v : shownViews())
-    if (v != source) {
-      v->beginInteraction(); // linked views follow a drag at the same reduced resolution
-      v->setCamera(source->camera());
-    }
+  m_model->editConfig(index, config);
 }
 
 void MainWindow::setStandardView(btv::StandardView sv) {
-  ViewWidget *active = view(m_session.active());
+  ViewWidget *active = view(session().active());
   active->setStandardView(sv);
-  if (m_session.linked())
+  if (session().linked())
     for (ViewWidget *v : shownViews())
       if (v != active) {
         v->setStandardView(sv);
@@ -318,7 +250,7 @@ void MainWindow::setStandardView(btv::StandardView sv) {
 void MainWindow::setPerspective(bool perspective) {
   // Linked views share their camera, projection included.
   for (ViewWidget *v :
-       m_session.linked() ? shownViews() : std::vector<ViewWidget *>{view(m_session.active())})
+       session().linked() ? shownViews() : std::vector<ViewWidget *>{view(session().active())})
     v->setPerspective(perspective);
   m_perspectiveAct->setChecked(perspective);
   m_panel->setPerspective(perspective);
@@ -336,20 +268,18 @@ void MainWindow::setBackend(RenderWorker::Backend backend) {
 }
 
 void MainWindow::setCamerasLinked(bool linked) {
-  m_session.setLinked(linked);
+  m_model->setLinked(linked);
   m_linkAct->setChecked(linked);
-  if (linked)
-    onCameraEdited(view(m_session.active()));
 }
 
 void MainWindow::updateCaptions() {
   for (std::size_t i = 0; i < m_views.size(); ++i) {
     ViewWidget *v = m_views[i];
     const FilterChoice c = v->config().choice;
-    const std::optional<FilterChoice> shownWith = m_session.shownChoice(static_cast<int>(i));
+    const std::optional<FilterChoice> shownWith = session().shownChoice(static_cast<int>(i));
     const bool other = shownWith && !(c == *shownWith); // a new filter is converting
     QString caption;
-    if (m_session.layout() > 1 || other)
+    if (session().layout() > 1 || other)
       caption = v->config().marchingCubes ? tr("Marching cubes (VTK flying edges)") : c.caption();
     if (other)
       caption += QLatin1Char('\n') + tr("(converting; showing the previous filter)");
@@ -364,7 +294,7 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
   const QColor background = transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);
   // A large screenshot on a slow GPU takes a while: after half a second a progress dialog
   // offers Cancel (it renders tile by tile, so Cancel takes effect at the next tile).
-  const int views = wholeLayout ? m_session.layout() : 1;
+  const int views = wholeLayout ? session().layout() : 1;
   QProgressDialog dialog(tr("Rendering the screenshot…"), tr("Cancel"), 0, 1000, this);
   dialog.setWindowModality(Qt::WindowModal);
   dialog.setMinimumDuration(m_progressDelayMs);
@@ -381,7 +311,7 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
   std::vector<ComposedView> parts;
   const bool drawnByCpu = m_renderer->cpuBackend(); // the PNG's "Software" names who drew
   for (int i = 0; i < views; ++i) {
-    ViewWidget *v = views == 1 ? view(m_session.active()) : view(i);
+    ViewWidget *v = views == 1 ? view(session().active()) : view(i);
     const QRect tile = Compositor::tile(i, views, size);
     auto img = v->renderOffscreen(tile.width(), tile.height(), background, 2048, poll);
     if (dialog.wasCanceled()) // also when it came too late to stop the last tile
@@ -392,8 +322,8 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
     parts.push_back(ComposedView{std::move(img).value(), v->camera(), v->config()});
   }
   if (metadata)
-    *metadata = Compositor::metadata(m_session.scan().name, parts,
-                                     views == 1 ? 0 : m_session.active(), drawnByCpu);
+    *metadata = Compositor::metadata(session().scan().name, parts,
+                                     views == 1 ? 0 : session().active(), drawnByCpu);
   return Compositor::compose(size, background, parts);
 }
 
@@ -423,17 +353,17 @@ bool MainWindow::saveScreenshot(const QString &path, QSize size, bool wholeLayou
 }
 
 void MainWindow::saveScreenshotDialog() {
-  if (!view(m_session.active())->volume()) {
+  if (!view(session().active())->volume()) {
     showError(tr("Nothing to save yet: open a scan first."));
     return;
   }
   const qreal dpr = devicePixelRatioF();
-  ScreenshotDialog d(view(m_session.active())->size() * dpr, centralWidget()->size() * dpr, this);
+  ScreenshotDialog d(view(session().active())->size() * dpr, centralWidget()->size() * dpr, this);
   if (d.exec() != QDialog::Accepted)
     return;
   const QString path = QFileDialog::getSaveFileName(
       this, tr("Save screenshot"),
-      suggestedFileName(d.wholeLayout() && m_session.layout() > 1 ? QStringLiteral("layout")
+      suggestedFileName(d.wholeLayout() && session().layout() > 1 ? QStringLiteral("layout")
                                                                   : QString(),
                         QStringLiteral("png")),
       tr("PNG images (*.png)"));
@@ -447,9 +377,9 @@ void MainWindow::saveScreenshotDialog() {
 QString MainWindow::suggestedFileName(const QString &what, const QString &extension) const {
   // "<scan>_<filter>[_<what>]_<date>.<ext>" in the last folder used (or the home folder), with
   // only characters every file system takes.
-  QString scan = m_session.scan().name.isEmpty() ? QStringLiteral("btview") : m_session.scan().name;
-  const FilterChoice &c = view(m_session.active())->config().choice;
-  QStringList parts{scan, view(m_session.active())->config().marchingCubes
+  QString scan = session().scan().name.isEmpty() ? QStringLiteral("btview") : session().scan().name;
+  const FilterChoice &c = view(session().active())->config().choice;
+  QStringList parts{scan, view(session().active())->config().marchingCubes
                               ? QStringLiteral("marching-cubes")
                               : c.id().replace(':', '-')};
   if (!what.isEmpty())
@@ -462,11 +392,11 @@ QString MainWindow::suggestedFileName(const QString &what, const QString &extens
 }
 
 void MainWindow::copyToClipboard(bool wholeLayout) {
-  if (!view(m_session.active())->volume())
+  if (!view(session().active())->volume())
     return;
   const qreal dpr = devicePixelRatioF();
-  const bool layout = wholeLayout && m_session.layout() > 1;
-  const QSize size = (layout ? centralWidget()->size() : view(m_session.active())->size()) * dpr;
+  const bool layout = wholeLayout && session().layout() > 1;
+  const QSize size = (layout ? centralWidget()->size() : view(session().active())->size()) * dpr;
   auto img = renderScreenshot(size, layout, false);
   if (!img) {
     const QString why = QString::fromStdString(img.error().message);
@@ -481,8 +411,8 @@ void MainWindow::copyToClipboard(bool wholeLayout) {
 }
 
 void MainWindow::exportMeshDialog() {
-  auto vol = view(m_session.active())->volume();
-  const auto surfaces = view(m_session.active())->config().renderSurfaces();
+  auto vol = view(session().active())->volume();
+  const auto surfaces = view(session().active())->config().renderSurfaces();
   if (!vol || surfaces.empty()) {
     showError(tr("Nothing to export: open a scan and show an isosurface first."));
     return;

@@ -18,43 +18,43 @@ void MainWindow::cropScan(const std::optional<btv::Region> &region) {
                  "samples. Open the scan itself."));
     return;
   }
-  if (region == m_session.scan().source.load.crop)
+  if (region == session().scan().source.load.crop)
     return;
-  ScanSource source = m_session.scan().source;
+  ScanSource source = session().scan().source;
   source.load.crop = region;
   if (region) {
     const Eigen::Vector3i d = btv::closedRegion(*region, whole->dims).dims();
     m_pendingName = tr("%1 (cropped to %2 × %3 × %4)")
-                        .arg(m_session.uncroppedName())
+                        .arg(session().uncroppedName())
                         .arg(d[0])
                         .arg(d[1])
                         .arg(d[2]);
     log(tr("Cropping %1 to the samples %2")
-            .arg(m_session.uncroppedName(), QString::fromStdString(region->text())));
+            .arg(session().uncroppedName(), QString::fromStdString(region->text())));
   } else {
-    m_pendingName = m_session.uncroppedName();
+    m_pendingName = session().uncroppedName();
     log(tr("Returning to the whole of %1").arg(m_pendingName));
   }
   // A crop keeps the surfaces the user set.
-  m_pendingSurfaces = view(m_session.active())->config().surfaces;
+  m_model->setPendingSurfaces(view(session().active())->config().surfaces);
   openScan(source, whole);
 }
 
 void MainWindow::updatePartitionFit() {
   std::map<btv::PartitionKind, std::pair<QString, QString>> notes;
-  if (m_session.scan().samples) {
+  if (session().scan().samples) {
     // The planner's budgets for the backend that draws (btv::Planner::whole).
     btv::PlanBudget budget;
     budget.backend = m_renderer->cpuBackend() ? btv::RenderBackend::Cpu : btv::RenderBackend::Gl;
     budget.gpuBytes = gpuPlanningBytes();
     budget.memoryBytes = btv::PlanBudget::freeMemory();
     for (btv::PartitionKind k : btv::kAllPartitions) {
-      FilterChoice c = view(m_session.active())->config().askedChoice();
+      FilterChoice c = view(session().active())->config().askedChoice();
       c.partition = k;
       if (!c.usable())
         c.continuity = btv::Continuity::C0;
       const btv::PlanOption o =
-          btv::Planner::whole(m_session.scan().samples->dims, c.spec(), budget);
+          btv::Planner::whole(session().scan().samples->dims, c.spec(), budget);
       if (o.fits())
         continue;
       const QString then =
@@ -77,9 +77,9 @@ void MainWindow::updatePartitionFit() {
 }
 
 void MainWindow::setPruning(const btv::UploadOptions &options) {
-  if (options == m_session.upload())
+  if (options == session().upload())
     return;
-  m_session.setUpload(options);
+  m_model->session().setUpload(options);
   for (ViewWidget *v : m_views)
     v->setUploadOptions(options);
   if (!options.prune)
@@ -97,8 +97,8 @@ void MainWindow::regionDialog() {
     cropScan(std::nullopt); // says why
     return;
   }
-  RegionDialog d(whole->dims, whole->placement.spacing, m_session.scan().source.load.crop,
-                 m_session.upload(), this);
+  RegionDialog d(whole->dims, whole->placement.spacing, session().scan().source.load.crop,
+                 session().upload(), this);
   if (d.exec() != QDialog::Accepted)
     return;
   setPruning(d.pruning());

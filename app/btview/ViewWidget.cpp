@@ -335,35 +335,39 @@ void ViewWidget::hideEvent(QHideEvent *event) {
 
 void ViewWidget::setContent(ViewContent content, const ViewConfig &config, bool reset,
                             bool continues) {
-  const bool first = !m_content.volume;
-  const bool same = content.scanId == m_content.scanId && content.choice == m_content.choice &&
-                    content.scanName == m_content.scanName;
-  const bool other = !same || (content.volume != m_content.volume && !(continues && !first));
-  if (other)
-    ++m_volumeGeneration;
-  m_holdPartials = !other && (m_holdPartials || (continues && m_hasFrame));
-  m_content = std::move(content);
-  m_state.settings = config;
-  if (other) {
-    // Nothing of what the view showed before stays on screen.
-    dropImage();
-    m_error.clear();
-    // Where exact frames are slow, the new content shows its preview first.
-    m_pacing.newContent(m_worker && m_worker->softwareRendering(), canPreview());
-  }
-  if (m_content.volume && (reset || first)) {
-    resetCamera(); // also queues the frame
-    return;
-  }
-  invalidate();
+  apply(assignContent(m_content, m_state, std::move(content), config, reset, continues));
 }
 
 void ViewWidget::setConfig(const ViewConfig &config) {
   if (config == m_state.settings)
     return;
-  if (config.marchingCubes != m_state.settings.marchingCubes)
-    dropImage(); // the other kind of view: its frame is not this one's
+  ViewChange change;
+  change.kindChanged = config.marchingCubes != m_state.settings.marchingCubes;
   m_state.settings = config;
+  apply(change);
+}
+
+void ViewWidget::apply(const ViewChange &change) {
+  if (change.content) {
+    if (change.other)
+      ++m_volumeGeneration;
+    m_holdPartials = !change.other && (m_holdPartials || (change.continues && m_hasFrame));
+    if (change.other) {
+      // Nothing of what the view showed before stays on screen.
+      dropImage();
+      m_error.clear();
+      // Where exact frames are slow, the new content shows its preview first.
+      m_pacing.newContent(m_worker && m_worker->softwareRendering(), canPreview());
+    }
+    if (change.resetCamera) {
+      resetCamera(); // also queues the frame
+      return;
+    }
+  } else if (change.kindChanged) {
+    dropImage(); // the other kind of view: its frame is not this one's
+  }
+  if (change.interacting)
+    beginInteraction(); // a linked view follows a drag at the same reduced resolution
   invalidate();
 }
 

@@ -6,6 +6,7 @@
 #include "FramePacing.h"
 #include "RenderWorker.h"
 #include "Session.h"
+#include "WorkstationModel.h"
 #include "ViewConfig.h"
 
 #include "core/BTVolume.h"
@@ -74,6 +75,9 @@ public:
     return m_content.volume;
   }
   void setConfig(const ViewConfig &config);
+  /// Draws what changed in the view state and content it shows (WorkstationModel::viewChanged):
+  /// the model changed them already.
+  void apply(const ViewChange &change);
   [[nodiscard]] const ViewConfig &config() const { return m_state.settings; }
   /// How the volume is uploaded: the window's near-background pruning (shared by its views).
   void setUploadOptions(const btv::UploadOptions &options);

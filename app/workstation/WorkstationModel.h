@@ -1,0 +1,218 @@
+#pragma once
+/// @file WorkstationModel.h
+/// @brief The workstation's model, with no widget: the session it shows, the conversions and
+/// the volumes they stream, the layout, the camera linking, the cursor and the undo stack of
+/// the user's edits. The window's widgets show it and send it the user's edits; it tells them
+/// through signals what changed.
+
+#include "Converter.h"
+#include "RenderWorker.h"
+#include "Session.h"
+#include "ViewConfig.h"
+
+#include <Eigen/Core>
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+
+#include <array>
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace btview {
+
+/// @brief What changed in one view of the session (WorkstationModel::viewChanged): what the
+/// widget that draws it must do.
+struct ViewChange {
+  bool content = false; ///< its content was replaced (else its settings or camera)
+  /// The content names something else than before (another scan, filter or volume): nothing of
+  /// the frame on screen stays.
+  bool other = false;
+  bool first = false;       ///< the view had no volume before
+  bool resetCamera = false; ///< frame the content from the current standard view
+  /// The volume is the finished one of the placeholder shown (ViewWidget::setContent).
+  bool continues = false;
+  bool kindChanged = false; ///< the marching-cubes reference was switched on or off
+  bool camera = false;      ///< the camera was replaced
+  bool interacting = false; ///< a linked view follows a drag: reduced-resolution frames
+};
+
+/// Makes `next` with `config` what `content` and `state` hold, and says what changed: the one
+/// rule of "another content" (ViewWidget::setContent, WorkstationModel::assignVolumes).
+ViewChange assignContent(ViewContent &content, btv::ViewState &state, ViewContent next,
+                         const ViewConfig &config, bool resetCamera, bool continues);
+
+/// @brief A volume the running conversion makes: the placeholder the views of its filter show
+/// meanwhile, and the stream of its bricks on their way to them.
+struct PendingVolume {
+  enum class State {
+    Preview,   ///< drawn as the scan's preview until it is converted (no stream)
+    Streaming, ///< its bricks are drawn as they convert, over the preview
+    Finished,  ///< the finished volume took its views and upload over
+    Abandoned, ///< cancelled or failed: its views went back to what they showed
+  };
+  QString choice; ///< FilterChoice::id of its filter
+  std::shared_ptr<btv::BrickStream> stream;
+  std::shared_ptr<const btv::BTVolume> placeholder;
+  State state = State::Preview;
+};
+
+/// @brief The workstation: session, conversions, layout, linking, cursor and undo.
+///
+/// Every edit of a view's settings by the user goes through editConfig() as a command on
+/// undoStack(); the programme's own changes (a new scan's settings, a plan's replacement) use
+/// applyConfig() and are not undone.
+///
+/// Usage:
+/// @code
+///   WorkstationModel model(renderWorker);
+///   QObject::connect(&model, &WorkstationModel::viewChanged, [&](int i, const ViewChange &c) {
+///     views[i]->apply(c);
+///   });
+///   model.openScan(source, nullptr, "chest");      // converts in the background
+///   model.editConfig(0, withNewIsovalue);            // undoable
+///   model.undoStack().undo();
+/// @endcode
+class WorkstationModel : public QObject {
+  Q_OBJECT
+
+public:
+  static constexpr int kMaxViews = Session::kMaxViews;
+
+  /// `renderer` draws the views (the streams are attached to it); it must outlive the model.
+  explicit WorkstationModel(RenderWorker *renderer, QObject *parent = nullptr);
+  ~WorkstationModel() override;
+
+  [[nodiscard]] Session &session() { return m_session; }
+  [[nodiscard]] const Session &session() const { return m_session; }
+  [[nodiscard]] Converter &converter() { return m_converter; }
+  [[nodiscard]] const Converter &converter() const { return m_converter; }
+  [[nodiscard]] QUndoStack &undoStack() { return m_undo; }
+  /// The running conversion's volumes, in the order of its filters (empty: none streams).
+  [[nodiscard]] const std::vector<PendingVolume> &pending() const { return m_pending; }
+
+  // --- budgets ---
+  void setGpuBudget(std::uint64_t bytes) { m_gpuBudget = bytes; }
+  void setBrickBudget(std::uint64_t bytes) { m_brickBudget = bytes; }
+  [[nodiscard]] std::uint64_t brickBudget() const { return m_brickBudget; }
+  void setMemoryBudget(std::uint64_t bytes) { m_memoryBudget = bytes; }
+  [[nodiscard]] std::uint64_t memoryBudget() const { return m_memoryBudget; }
+  void setStreamBricks(std::optional<bool> on) { m_streamBricks = on; }
+  /// The weight bytes conversions are planned for: the budget, within what the driver allows.
+  [[nodiscard]] std::uint64_t gpuPlanningBytes() const;
+  /// The limits the next conversion is planned within.
+  [[nodiscard]] ConversionBudgets budgets() const;
+
+  // --- scans ---
+  /// Loads and converts `source` (or `inMemory`, cropped to its crop) for every shown view, in
+  /// the background; `name` is shown for it (empty: the file's name).
+  void openScan(const ScanSource &source, std::shared_ptr<const btv::ScalarVolume> inMemory,
+                const QString &name = {});
+  /// Isosurfaces (--iso) for the next scan instead of the preset's.
+  void setPendingSurfaces(std::optional<std::vector<Surface>> surfaces) {
+    m_pendingSurfaces = std::move(surfaces);
+  }
+  [[nodiscard]] const std::optional<std::vector<Surface>> &pendingSurfaces() const {
+    return m_pendingSurfaces;
+  }
+  /// Converts what the shown views lack (Session::missingConversion), unless a conversion runs.
+  void requestMissing();
+
+  // --- views ---
+  [[nodiscard]] const ViewConfig &config(int index) const {
+    return m_session.view(index).settings;
+  }
+  [[nodiscard]] const ViewContent &content(int index) const { return m_session.content(index); }
+  /// Replaces view `index`'s settings as the programme does (not undoable), without converting.
+  void setConfig(int index, const ViewConfig &config);
+  /// View `index`'s settings, then the volumes the shown views lack (converting in the
+  /// background); not undoable.
+  void applyConfig(int index, const ViewConfig &config);
+  /// The user's edit of view `index`'s settings: an undoable command (applyConfig). The steps
+  /// of one isovalue's drag merge into one.
+  void editConfig(int index, const ViewConfig &config);
+  /// Shows `content` with `config` in view `index` (ViewWidget::setContent).
+  void showContent(int index, ViewContent content, const ViewConfig &config, bool resetCamera,
+                   bool continues = false);
+  /// Replaces view `index`'s camera.
+  void setCamera(int index, const btv::Camera &camera, bool interacting = false);
+  /// View `index`'s camera was moved by the user: the linked views follow.
+  void cameraEdited(int index);
+
+  // --- layout ---
+  [[nodiscard]] int layout() const { return m_session.layout(); }
+  /// 1, 2 or 4 views: a view shown for the first time starts as a copy of the first one (its
+  /// restored settings excepted), and the shown views get their volumes.
+  void setLayout(int views);
+  [[nodiscard]] int active() const { return m_session.active(); }
+  void setActive(int index);
+  [[nodiscard]] bool linked() const { return m_session.linked(); }
+  void setLinked(bool linked);
+  /// View `index`'s settings came from the saved settings: shown for the first time, it keeps
+  /// them rather than copying the first view's.
+  void setRestored(int index, bool restored) {
+    m_restored.at(static_cast<std::size_t>(index)) = restored;
+  }
+
+  // --- cursor ---
+  /// The cursor, in patient coordinates (LPS, mm); none before a pick or after a new scan.
+  [[nodiscard]] const std::optional<Eigen::Vector3d> &cursor() const { return m_cursor; }
+  void setCursor(const std::optional<Eigen::Vector3d> &patient);
+
+signals:
+  /// View `index`'s content, settings or camera changed (already in the session).
+  void viewChanged(int index, const btview::ViewChange &change);
+  /// The views' filters or shown volumes changed: their captions may differ.
+  void captionsChanged();
+  /// The active view's settings changed (the panel shows them).
+  void activeConfigChanged();
+  void activeChanged();
+  void linkingChanged();
+  void cursorChanged();
+  /// A new scan became the session's (its name, statistics and warnings).
+  void scanAdopted();
+  /// For the log.
+  void message(const QString &text);
+  /// For the log and the status bar: a plan's replacement.
+  void notice(const QString &text);
+  /// An error for the user (dialog and log).
+  void errorRaised(const QString &text);
+  /// A background conversion ended; `ok` is false when it failed or was cancelled.
+  void conversionEnded(bool ok);
+
+private:
+  void onPreview(const ConversionResult &preview);
+  void onStreamPreview(const ConversionResult &preview);
+  void onFinished(const ConversionResult &result);
+  void attachStreams(const ConversionResult &preview);
+  void endStreams(const ConversionResult &result);
+  /// Makes `result`'s scan the session's; returns the views' new settings.
+  std::array<ViewConfig, kMaxViews> adoptNewScan(const ConversionResult &result);
+  /// Gives every shown view the volume of the current scan for its filter (`converted` first,
+  /// then the pending volumes, then the cache) with its configuration (`configs`, or its own).
+  /// A view left without one never keeps another scan's volume: it waits, naming the scan.
+  void assignVolumes(bool resetCameras, const std::array<ViewConfig, kMaxViews> *configs,
+                     const std::map<QString, std::shared_ptr<const btv::BTVolume>> &converted);
+  /// Views whose new filter never arrived go back to the filter of the volume they show.
+  void revertUnconverted();
+  [[nodiscard]] ViewContent waitingContent(const FilterChoice &choice) const;
+
+  RenderWorker *m_renderer;
+  Session m_session;
+  Converter m_converter;
+  QUndoStack m_undo;
+  std::vector<PendingVolume> m_pending;
+  /// Per view, for a refilter or an extension while it streams: what it showed before.
+  std::array<std::optional<ViewContent>, kMaxViews> m_beforeStream;
+  std::array<bool, kMaxViews> m_restored{};
+  std::optional<Eigen::Vector3d> m_cursor;
+  std::optional<bool> m_streamBricks;
+  std::uint64_t m_gpuBudget = 0, m_brickBudget = 0, m_memoryBudget = 0;
+  bool m_previewAdopted = false;
+  QString m_pendingName;
+  std::optional<std::vector<Surface>> m_pendingSurfaces;
+};
+
+} // namespace btview
