@@ -529,82 +529,82 @@ OpenGL: %6</translation>
 <context>
     <name>btview::FilterPlanner</name>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="49"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="52"/>
         <source>%1 on the GPU, which holds %2</source>
         <translation>%1 auf der GPU, die %2 fasst</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="52"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="55"/>
         <source>%1 of memory, beyond its share of %2</source>
         <translation>%1 Speicher, mehr als ihr Anteil von %2</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="55"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="59"/>
         <source>%1 of weights, above the %2 the CPU ray caster converts whole</source>
         <translation>%1 Gewichte, mehr als die %2, die der CPU-Raycaster ganz konvertiert</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="57"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="64"/>
         <source>%1 on demand</source>
         <translation>%1 bei Bedarf</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="57"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="65"/>
         <source>%1 whole</source>
         <translation>%1 ganz</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="58"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="66"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="59"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="68"/>
         <source>and</source>
         <translation>und</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="66"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="76"/>
         <source>%1 MiB</source>
         <translation>%1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="83"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="93"/>
         <source>the CPU ray caster</source>
         <translation>den CPU-Raycaster</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="83"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="93"/>
         <source>the GPU</source>
         <translation>die GPU</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="86"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="96"/>
         <source>The scan (%1 samples) is too large even on demand for the isosurfaces at %2, drawn by %3: %4. Crop the scan, or use fewer isosurfaces.</source>
         <translation>Der Scan (%1 Abtastwerte) ist selbst bei Bedarf zu groß für die Isoflächen bei %2, gezeichnet durch %3: %4. Beschneiden Sie den Scan oder verwenden Sie weniger Isoflächen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="90"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="100"/>
         <source>The scan (%1 samples) is too large for the %2 partition, drawn by %3: %4. Choose a partition that fits; the view keeps what it shows.</source>
         <translation>Der Scan (%1 Abtastwerte) ist zu groß für die Partition %2, gezeichnet durch %3: %4. Wählen Sie eine passende Partition; die Ansicht behält, was sie zeigt.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="94"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="104"/>
         <source>The scan (%1 samples) is too large to convert whole with any partition, drawn by %2: %3. Crop the scan, or open a subset of its slices.</source>
         <translation>Der Scan (%1 Abtastwerte) ist mit keiner Partition ganz konvertierbar, gezeichnet durch %2: %3. Beschneiden Sie den Scan oder öffnen Sie einen Teil seiner Schichten.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="106"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="116"/>
         <source>Converting %1 on demand for %2: %3 % of its bricks, those the isosurfaces at %4 can meet (about %5 of weights, %6 of memory). Another isovalue converts its bricks when you set it.</source>
         <translation>%1 wird bei Bedarf für %2 konvertiert: %3 % der Bricks, die die Isoflächen bei %4 treffen können (etwa %5 Gewichte, %6 Speicher). Ein anderer Isowert konvertiert seine Bricks, wenn Sie ihn setzen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="112"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="122"/>
         <source>The scan (%1 samples) is too large for the %2 partition, drawn by %3. Using %4 instead (%5 of weights).</source>
         <translation>Der Scan (%1 Abtastwerte) ist zu groß für die Partition %2, gezeichnet durch %3. Stattdessen wird %4 verwendet (%5 Gewichte).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="118"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="128"/>
         <source>Passed over: %1.</source>
         <translation>Verworfen: %1.</translation>
     </message>
@@ -630,284 +630,309 @@ OpenGL: %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="422"/>
+        <location filename="../app/btview/MainWindow.cpp" line="462"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Renderer</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="423"/>
+        <location filename="../app/btview/MainWindow.cpp" line="463"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatisch (CPU bei Software-OpenGL)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="424"/>
+        <location filename="../app/btview/MainWindow.cpp" line="464"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="425"/>
+        <location filename="../app/btview/MainWindow.cpp" line="465"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>&amp;CPU-Raycaster</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="705"/>
+        <location filename="../app/btview/MainWindow.cpp" line="745"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>CPU-Raycaster: %1 Threads</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="116"/>
+        <location filename="../app/btview/MainWindow.cpp" line="132"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="385"/>
+        <location filename="../app/btview/MainWindow.cpp" line="411"/>
         <source>%1  %2  %3 mm</source>
         <translation>%1  %2  %3 mm</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="395"/>
+        <location filename="../app/btview/MainWindow.cpp" line="425"/>
         <source>Cursor: %1</source>
         <translation>Cursor: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="405"/>
+        <location filename="../app/btview/MainWindow.cpp" line="435"/>
         <source>No surface under the pointer</source>
         <translation>Keine Fläche unter dem Zeiger</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="410"/>
+        <location filename="../app/btview/MainWindow.cpp" line="440"/>
         <source>Cursor at %1, on the surface at %2 (%3)</source>
         <translation>Cursor bei %1, auf der Fläche bei %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="416"/>
-        <location filename="../app/btview/MainWindow.cpp" line="629"/>
+        <location filename="../app/btview/MainWindow.cpp" line="449"/>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Rückgängig: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="449"/>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="450"/>
+        <source>&amp;Redo %1</source>
+        <translation>&amp;Wiederholen: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="450"/>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederholen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="454"/>
+        <location filename="../app/btview/MainWindow.cpp" line="669"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="417"/>
+        <location filename="../app/btview/MainWindow.cpp" line="455"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="418"/>
+        <location filename="../app/btview/MainWindow.cpp" line="456"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="419"/>
+        <location filename="../app/btview/MainWindow.cpp" line="457"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="420"/>
+        <location filename="../app/btview/MainWindow.cpp" line="458"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="421"/>
+        <location filename="../app/btview/MainWindow.cpp" line="459"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="461"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="426"/>
+        <location filename="../app/btview/MainWindow.cpp" line="466"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="427"/>
+        <location filename="../app/btview/MainWindow.cpp" line="467"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="428"/>
+        <location filename="../app/btview/MainWindow.cpp" line="468"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="429"/>
+        <location filename="../app/btview/MainWindow.cpp" line="469"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="430"/>
+        <location filename="../app/btview/MainWindow.cpp" line="470"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="431"/>
+        <location filename="../app/btview/MainWindow.cpp" line="471"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="432"/>
+        <location filename="../app/btview/MainWindow.cpp" line="472"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="433"/>
+        <location filename="../app/btview/MainWindow.cpp" line="473"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="434"/>
+        <location filename="../app/btview/MainWindow.cpp" line="474"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="435"/>
+        <location filename="../app/btview/MainWindow.cpp" line="475"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="436"/>
+        <location filename="../app/btview/MainWindow.cpp" line="476"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Zuschneiden und A&amp;usdünnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="438"/>
+        <location filename="../app/btview/MainWindow.cpp" line="478"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Einen Quader der Messwerte behalten oder mehr Hintergrund von der GPU fernhalten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="439"/>
+        <location filename="../app/btview/MainWindow.cpp" line="479"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="440"/>
+        <location filename="../app/btview/MainWindow.cpp" line="480"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="441"/>
+        <location filename="../app/btview/MainWindow.cpp" line="481"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="441"/>
+        <location filename="../app/btview/MainWindow.cpp" line="481"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="441"/>
+        <location filename="../app/btview/MainWindow.cpp" line="481"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="442"/>
+        <location filename="../app/btview/MainWindow.cpp" line="482"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="442"/>
+        <location filename="../app/btview/MainWindow.cpp" line="482"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="442"/>
+        <location filename="../app/btview/MainWindow.cpp" line="482"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="445"/>
+        <location filename="../app/btview/MainWindow.cpp" line="485"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="446"/>
+        <location filename="../app/btview/MainWindow.cpp" line="486"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="447"/>
+        <location filename="../app/btview/MainWindow.cpp" line="487"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="448"/>
+        <location filename="../app/btview/MainWindow.cpp" line="488"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="449"/>
+        <location filename="../app/btview/MainWindow.cpp" line="489"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="450"/>
+        <location filename="../app/btview/MainWindow.cpp" line="490"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="451"/>
+        <location filename="../app/btview/MainWindow.cpp" line="491"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="452"/>
+        <location filename="../app/btview/MainWindow.cpp" line="492"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="453"/>
+        <location filename="../app/btview/MainWindow.cpp" line="493"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="454"/>
+        <location filename="../app/btview/MainWindow.cpp" line="494"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="455"/>
+        <location filename="../app/btview/MainWindow.cpp" line="495"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="456"/>
+        <location filename="../app/btview/MainWindow.cpp" line="496"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="458"/>
+        <location filename="../app/btview/MainWindow.cpp" line="498"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="459"/>
+        <location filename="../app/btview/MainWindow.cpp" line="499"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="460"/>
+        <location filename="../app/btview/MainWindow.cpp" line="500"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="461"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="368"/>
+        <location filename="../app/btview/MainWindow.cpp" line="501"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="298"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="463"/>
+        <location filename="../app/btview/MainWindow.cpp" line="503"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="489"/>
+        <location filename="../app/btview/MainWindow.cpp" line="529"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="627"/>
+        <location filename="../app/btview/MainWindow.cpp" line="667"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="650"/>
+        <location filename="../app/btview/MainWindow.cpp" line="690"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n Importwarnung (alle im Tooltip)</numerusform>
@@ -915,42 +940,42 @@ OpenGL: %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="664"/>
+        <location filename="../app/btview/MainWindow.cpp" line="704"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="677"/>
+        <location filename="../app/btview/MainWindow.cpp" line="717"/>
         <source>The user guide is missing from this build.</source>
         <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="683"/>
+        <location filename="../app/btview/MainWindow.cpp" line="723"/>
         <source>BTView User Guide</source>
         <translation>BTView-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="706"/>
+        <location filename="../app/btview/MainWindow.cpp" line="746"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="711"/>
+        <location filename="../app/btview/MainWindow.cpp" line="751"/>
         <source>Memory: %1 MiB</source>
         <translation>Speicher: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="716"/>
+        <location filename="../app/btview/MainWindow.cpp" line="756"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="717"/>
+        <location filename="../app/btview/MainWindow.cpp" line="757"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="718"/>
+        <location filename="../app/btview/MainWindow.cpp" line="758"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -980,113 +1005,62 @@ OpenGL: %6</translation>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="181"/>
-        <source>Opening %1</source>
-        <translation>Öffne %1</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="85"/>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="188"/>
-        <source>Warning: %1</source>
-        <translation>Warnung: %1</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="195"/>
-        <source>Cancelled; the views are unchanged.</source>
-        <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="65"/>
-        <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
-        <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="101"/>
-        <source>Showing the preview of %1 while its bricks are converted</source>
-        <translation>Vorschau von %1, während seine Bricks umgerechnet werden</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="103"/>
-        <source>Showing the preview of %1, and its exact surfaces as its bricks are converted</source>
-        <translation>Zeige die Vorschau von %1 und seine exakten Flächen, während seine Bricks umgerechnet werden</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="191"/>
-        <source>Cancelled; %1 shows its preview, without the exact image (any change of an isovalue or the filter converts it)</source>
-        <translation>Abgebrochen; %1 zeigt seine Vorschau ohne das exakte Bild (jede Änderung eines Isowerts oder des Filters rechnet es um)</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="223"/>
-        <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
-        <translation>Mit %1 bei Bedarf umgewandelt: %2 von %3 Blöcken, %4 MiB Gewichte (%5)</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="290"/>
-        <source>Converting the bricks for the isovalues %1</source>
-        <translation>Die Blöcke für die Isowerte %1 werden umgewandelt</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="297"/>
-        <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
-        <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="353"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="283"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="355"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="285"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="368"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="298"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="409"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="339"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="412"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="342"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="419"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="349"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="427"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="357"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="435"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="365"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="439"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="369"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="404"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="410"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="410"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
@@ -1151,73 +1125,63 @@ OpenGL: %6</translation>
         <translation>Ausdünnen mit automatischem Epsilon (1 % des Gewichtsbereichs)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="487"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="417"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="436"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="443"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="516"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="446"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="433"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="35"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="32"/>
         <source>%1, about %2 s left</source>
         <translation>%1, noch etwa %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="229"/>
-        <source>Dropped %1 bricks, the least recently used, to stay within the memory budget</source>
-        <translation>%1 Bricks verworfen, die am längsten nicht gebrauchten, um im Speicherbudget zu bleiben</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="232"/>
-        <source>Converted with %1: %2 MiB of weights (%3)</source>
-        <translation>Umgewandelt mit %1: %2 MiB Gewichte (%3)</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="436"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="451"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="524"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="454"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="537"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="544"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="475"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="552"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="482"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -1376,7 +1340,7 @@ OpenGL: %6</translation>
         <translation>Es wird kein Volumen gezeigt.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="475"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="485"/>
         <source>The GPU cannot take this view&apos;s volume, so the CPU ray caster draws it (the same image): %1</source>
         <translation>Die GPU kann das Volumen dieser Ansicht nicht aufnehmen, daher zeichnet es der CPU-Raycaster (dasselbe Bild): %1</translation>
     </message>
@@ -1566,19 +1530,103 @@ OpenGL: %6</translation>
         <translation>%1 wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="432"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="436"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="435"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="439"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>Bildschirmfoto: %1×%2 liegt außerhalb von 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="439"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="443"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>Bildschirmfoto: der Renderer wurde beendet</translation>
+    </message>
+</context>
+<context>
+    <name>btview::WorkstationModel</name>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="81"/>
+        <source>filter %1</source>
+        <translation>Filter %1</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="83"/>
+        <source>isovalue</source>
+        <translation>Isowert</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="85"/>
+        <source>isosurfaces</source>
+        <translation>Isoflächen</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="86"/>
+        <source>view settings</source>
+        <translation>Ansichtseinstellungen</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="147"/>
+        <source>Opening %1</source>
+        <translation>Öffne %1</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="168"/>
+        <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
+        <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="190"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="292"/>
+        <source>Warning: %1</source>
+        <translation>Warnung: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="205"/>
+        <source>Showing the preview of %1 while its bricks are converted</source>
+        <translation>Vorschau von %1, während seine Bricks umgerechnet werden</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="207"/>
+        <source>Showing the preview of %1, and its exact surfaces as its bricks are converted</source>
+        <translation>Zeige die Vorschau von %1 und seine exakten Flächen, während seine Bricks umgerechnet werden</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="295"/>
+        <source>Cancelled; %1 shows its preview, without the exact image (any change of an isovalue or the filter converts it)</source>
+        <translation>Abgebrochen; %1 zeigt seine Vorschau ohne das exakte Bild (jede Änderung eines Isowerts oder des Filters rechnet es um)</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="299"/>
+        <source>Cancelled; the views are unchanged.</source>
+        <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="327"/>
+        <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
+        <translation>Mit %1 bei Bedarf umgewandelt: %2 von %3 Blöcken, %4 MiB Gewichte (%5)</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="334"/>
+        <source>Dropped %1 bricks, the least recently used, to stay within the memory budget</source>
+        <translation>%1 Bricks verworfen, die am längsten nicht gebrauchten, um im Speicherbudget zu bleiben</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="337"/>
+        <source>Converted with %1: %2 MiB of weights (%3)</source>
+        <translation>Umgewandelt mit %1: %2 MiB Gewichte (%3)</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="392"/>
+        <source>Converting the bricks for the isovalues %1</source>
+        <translation>Die Blöcke für die Isowerte %1 werden umgewandelt</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="399"/>
+        <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
+        <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
 </context>
 </TS>

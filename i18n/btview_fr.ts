@@ -529,82 +529,82 @@ OpenGL : %6</translation>
 <context>
     <name>btview::FilterPlanner</name>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="49"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="52"/>
         <source>%1 on the GPU, which holds %2</source>
         <translation>%1 sur le GPU, qui contient %2</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="52"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="55"/>
         <source>%1 of memory, beyond its share of %2</source>
         <translation>%1 de mémoire, au-delà de sa part de %2</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="55"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="59"/>
         <source>%1 of weights, above the %2 the CPU ray caster converts whole</source>
         <translation>%1 de poids, au-delà des %2 que le lancer de rayons CPU convertit en entier</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="57"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="64"/>
         <source>%1 on demand</source>
         <translation>%1 à la demande</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="57"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="65"/>
         <source>%1 whole</source>
         <translation>%1 en entier</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="58"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="66"/>
         <source>%1: %2</source>
         <translation>%1 : %2</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="59"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="68"/>
         <source>and</source>
         <translation>et</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="66"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="76"/>
         <source>%1 MiB</source>
         <translation>%1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="83"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="93"/>
         <source>the CPU ray caster</source>
         <translation>le lancer de rayons CPU</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="83"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="93"/>
         <source>the GPU</source>
         <translation>le GPU</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="86"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="96"/>
         <source>The scan (%1 samples) is too large even on demand for the isosurfaces at %2, drawn by %3: %4. Crop the scan, or use fewer isosurfaces.</source>
         <translation>Le scan (%1 échantillons) est trop grand, même à la demande, pour les isosurfaces à %2, dessinées par %3 : %4. Recadrez le scan ou utilisez moins d’isosurfaces.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="90"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="100"/>
         <source>The scan (%1 samples) is too large for the %2 partition, drawn by %3: %4. Choose a partition that fits; the view keeps what it shows.</source>
         <translation>Le scan (%1 échantillons) est trop grand pour la partition %2, dessinée par %3 : %4. Choisissez une partition qui convient ; la vue garde ce qu’elle montre.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="94"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="104"/>
         <source>The scan (%1 samples) is too large to convert whole with any partition, drawn by %2: %3. Crop the scan, or open a subset of its slices.</source>
         <translation>Le scan (%1 échantillons) est trop grand pour être converti en entier avec une partition quelconque, dessiné par %2 : %3. Recadrez le scan ou ouvrez une partie de ses coupes.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="106"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="116"/>
         <source>Converting %1 on demand for %2: %3 % of its bricks, those the isosurfaces at %4 can meet (about %5 of weights, %6 of memory). Another isovalue converts its bricks when you set it.</source>
         <translation>Conversion de %1 à la demande pour %2 : %3 % de ses briques, celles que les isosurfaces à %4 peuvent rencontrer (environ %5 de poids, %6 de mémoire). Une autre valeur d’isosurface convertit ses briques quand vous la choisissez.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="112"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="122"/>
         <source>The scan (%1 samples) is too large for the %2 partition, drawn by %3. Using %4 instead (%5 of weights).</source>
         <translation>Le scan (%1 échantillons) est trop grand pour la partition %2, dessinée par %3. %4 est utilisée à la place (%5 de poids).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/FilterPlan.cpp" line="118"/>
+        <location filename="../app/workstation/FilterPlan.cpp" line="128"/>
         <source>Passed over: %1.</source>
         <translation>Écartées : %1.</translation>
     </message>
@@ -630,284 +630,309 @@ OpenGL : %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="422"/>
+        <location filename="../app/btview/MainWindow.cpp" line="462"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Rendu</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="423"/>
+        <location filename="../app/btview/MainWindow.cpp" line="463"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatique (CPU en OpenGL logiciel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="424"/>
+        <location filename="../app/btview/MainWindow.cpp" line="464"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="425"/>
+        <location filename="../app/btview/MainWindow.cpp" line="465"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>Lancer de rayons sur &amp;CPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="705"/>
+        <location filename="../app/btview/MainWindow.cpp" line="745"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>Lancer de rayons sur CPU : %1 fils</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="116"/>
+        <location filename="../app/btview/MainWindow.cpp" line="132"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Export du maillage annulé ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="385"/>
+        <location filename="../app/btview/MainWindow.cpp" line="411"/>
         <source>%1  %2  %3 mm</source>
         <translation>%1  %2  %3 mm</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="395"/>
+        <location filename="../app/btview/MainWindow.cpp" line="425"/>
         <source>Cursor: %1</source>
         <translation>Curseur : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="405"/>
+        <location filename="../app/btview/MainWindow.cpp" line="435"/>
         <source>No surface under the pointer</source>
         <translation>Aucune surface sous le pointeur</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="410"/>
+        <location filename="../app/btview/MainWindow.cpp" line="440"/>
         <source>Cursor at %1, on the surface at %2 (%3)</source>
         <translation>Curseur à %1, sur la surface à %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="416"/>
-        <location filename="../app/btview/MainWindow.cpp" line="629"/>
+        <location filename="../app/btview/MainWindow.cpp" line="449"/>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Annuler : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="449"/>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="450"/>
+        <source>&amp;Redo %1</source>
+        <translation>&amp;Rétablir : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="450"/>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rétablir</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="454"/>
+        <location filename="../app/btview/MainWindow.cpp" line="669"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="417"/>
+        <location filename="../app/btview/MainWindow.cpp" line="455"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="418"/>
+        <location filename="../app/btview/MainWindow.cpp" line="456"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="419"/>
+        <location filename="../app/btview/MainWindow.cpp" line="457"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="420"/>
+        <location filename="../app/btview/MainWindow.cpp" line="458"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="421"/>
+        <location filename="../app/btview/MainWindow.cpp" line="459"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Édition</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="461"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="426"/>
+        <location filename="../app/btview/MainWindow.cpp" line="466"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="427"/>
+        <location filename="../app/btview/MainWindow.cpp" line="467"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="428"/>
+        <location filename="../app/btview/MainWindow.cpp" line="468"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="429"/>
+        <location filename="../app/btview/MainWindow.cpp" line="469"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="430"/>
+        <location filename="../app/btview/MainWindow.cpp" line="470"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="431"/>
+        <location filename="../app/btview/MainWindow.cpp" line="471"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="432"/>
+        <location filename="../app/btview/MainWindow.cpp" line="472"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="433"/>
+        <location filename="../app/btview/MainWindow.cpp" line="473"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="434"/>
+        <location filename="../app/btview/MainWindow.cpp" line="474"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>Copier la &amp;disposition dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="435"/>
+        <location filename="../app/btview/MainWindow.cpp" line="475"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="436"/>
+        <location filename="../app/btview/MainWindow.cpp" line="476"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Recadrage et é&amp;lagage…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="438"/>
+        <location filename="../app/btview/MainWindow.cpp" line="478"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Garder une boîte des échantillons du scan, ou laisser plus de fond hors du GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="439"/>
+        <location filename="../app/btview/MainWindow.cpp" line="479"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="440"/>
+        <location filename="../app/btview/MainWindow.cpp" line="480"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="441"/>
+        <location filename="../app/btview/MainWindow.cpp" line="481"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="441"/>
+        <location filename="../app/btview/MainWindow.cpp" line="481"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="441"/>
+        <location filename="../app/btview/MainWindow.cpp" line="481"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="442"/>
+        <location filename="../app/btview/MainWindow.cpp" line="482"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="442"/>
+        <location filename="../app/btview/MainWindow.cpp" line="482"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="442"/>
+        <location filename="../app/btview/MainWindow.cpp" line="482"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="445"/>
+        <location filename="../app/btview/MainWindow.cpp" line="485"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="446"/>
+        <location filename="../app/btview/MainWindow.cpp" line="486"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="447"/>
+        <location filename="../app/btview/MainWindow.cpp" line="487"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="448"/>
+        <location filename="../app/btview/MainWindow.cpp" line="488"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="449"/>
+        <location filename="../app/btview/MainWindow.cpp" line="489"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="450"/>
+        <location filename="../app/btview/MainWindow.cpp" line="490"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="451"/>
+        <location filename="../app/btview/MainWindow.cpp" line="491"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="452"/>
+        <location filename="../app/btview/MainWindow.cpp" line="492"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="453"/>
+        <location filename="../app/btview/MainWindow.cpp" line="493"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="454"/>
+        <location filename="../app/btview/MainWindow.cpp" line="494"/>
         <source>BTView &amp;User Guide</source>
         <translation>&amp;Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="455"/>
+        <location filename="../app/btview/MainWindow.cpp" line="495"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="456"/>
+        <location filename="../app/btview/MainWindow.cpp" line="496"/>
         <source>Main toolbar</source>
         <translation>Barre d’outils principale</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="458"/>
+        <location filename="../app/btview/MainWindow.cpp" line="498"/>
         <source>Open a scan file (%1)</source>
         <translation>Ouvrir un fichier d’examen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="459"/>
+        <location filename="../app/btview/MainWindow.cpp" line="499"/>
         <source>Open the built-in sample head CT</source>
         <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="460"/>
+        <location filename="../app/btview/MainWindow.cpp" line="500"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="461"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="368"/>
+        <location filename="../app/btview/MainWindow.cpp" line="501"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="298"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="463"/>
+        <location filename="../app/btview/MainWindow.cpp" line="503"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="489"/>
+        <location filename="../app/btview/MainWindow.cpp" line="529"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="627"/>
+        <location filename="../app/btview/MainWindow.cpp" line="667"/>
         <source>Error: %1</source>
         <translation>Erreur : %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="650"/>
+        <location filename="../app/btview/MainWindow.cpp" line="690"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n avertissement d’importation (tous dans l’info-bulle)</numerusform>
@@ -915,42 +940,42 @@ OpenGL : %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="664"/>
+        <location filename="../app/btview/MainWindow.cpp" line="704"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL fait ici un rendu logiciel (%1) : les images exactes prennent des secondes, les glissements montrent un aperçu. Un pilote GPU rend les vues interactives.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="677"/>
+        <location filename="../app/btview/MainWindow.cpp" line="717"/>
         <source>The user guide is missing from this build.</source>
         <translation>Le guide de l’utilisateur manque dans cette version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="683"/>
+        <location filename="../app/btview/MainWindow.cpp" line="723"/>
         <source>BTView User Guide</source>
         <translation>Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="706"/>
+        <location filename="../app/btview/MainWindow.cpp" line="746"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="711"/>
+        <location filename="../app/btview/MainWindow.cpp" line="751"/>
         <source>Memory: %1 MiB</source>
         <translation>Mémoire : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="716"/>
+        <location filename="../app/btview/MainWindow.cpp" line="756"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="717"/>
+        <location filename="../app/btview/MainWindow.cpp" line="757"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="718"/>
+        <location filename="../app/btview/MainWindow.cpp" line="758"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
@@ -980,113 +1005,62 @@ OpenGL : %6</translation>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="181"/>
-        <source>Opening %1</source>
-        <translation>Ouverture de %1</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="85"/>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="188"/>
-        <source>Warning: %1</source>
-        <translation>Avertissement : %1</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="195"/>
-        <source>Cancelled; the views are unchanged.</source>
-        <translation>Annulé ; les vues sont inchangées.</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="65"/>
-        <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
-        <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="101"/>
-        <source>Showing the preview of %1 while its bricks are converted</source>
-        <translation>Aperçu de %1 pendant la conversion de ses briques</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="103"/>
-        <source>Showing the preview of %1, and its exact surfaces as its bricks are converted</source>
-        <translation>Aperçu de %1 affiché, puis ses surfaces exactes à mesure que ses briques sont converties</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="191"/>
-        <source>Cancelled; %1 shows its preview, without the exact image (any change of an isovalue or the filter converts it)</source>
-        <translation>Annulé ; %1 montre son aperçu, sans l’image exacte (tout changement d’isovaleur ou de filtre la convertit)</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="223"/>
-        <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
-        <translation>Converti avec %1 à la demande : %2 briques sur %3, %4 Mio de poids (%5)</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="290"/>
-        <source>Converting the bricks for the isovalues %1</source>
-        <translation>Conversion des briques pour les isovaleurs %1</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="297"/>
-        <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
-        <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="353"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="283"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="355"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="285"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="368"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="298"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="409"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="339"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="412"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="342"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="419"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="349"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="427"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="357"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="435"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="365"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="439"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="369"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="404"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="410"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="410"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
@@ -1151,73 +1125,63 @@ OpenGL : %6</translation>
         <translation>Élagage avec l’epsilon automatique (1 % de la plage des poids)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="487"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="417"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="436"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="443"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="516"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="446"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="433"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="35"/>
+        <location filename="../app/btview/MainWindowConversion.cpp" line="32"/>
         <source>%1, about %2 s left</source>
         <translation>%1, encore environ %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="229"/>
-        <source>Dropped %1 bricks, the least recently used, to stay within the memory budget</source>
-        <translation>%1 briques abandonnées, les moins récemment utilisées, pour rester dans le budget mémoire</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowConversion.cpp" line="232"/>
-        <source>Converted with %1: %2 MiB of weights (%3)</source>
-        <translation>Converti avec %1 : %2 Mio de poids (%3)</translation>
-    </message>
-    <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="506"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="436"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="521"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="451"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="524"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="454"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="537"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="544"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="475"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="552"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="482"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -1376,7 +1340,7 @@ OpenGL : %6</translation>
         <translation>Aucun volume n’est affiché.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="475"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="485"/>
         <source>The GPU cannot take this view&apos;s volume, so the CPU ray caster draws it (the same image): %1</source>
         <translation>Le GPU ne peut pas prendre le volume de cette vue ; le lancer de rayons CPU le dessine (la même image) : %1</translation>
     </message>
@@ -1566,19 +1530,103 @@ OpenGL : %6</translation>
         <translation>Rendu de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="432"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="436"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="435"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="439"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>capture : %1×%2 sort de 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="439"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="443"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>capture : le moteur de rendu s’est arrêté</translation>
+    </message>
+</context>
+<context>
+    <name>btview::WorkstationModel</name>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="81"/>
+        <source>filter %1</source>
+        <translation>filtre %1</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="83"/>
+        <source>isovalue</source>
+        <translation>isovaleur</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="85"/>
+        <source>isosurfaces</source>
+        <translation>isosurfaces</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="86"/>
+        <source>view settings</source>
+        <translation>réglages de la vue</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="147"/>
+        <source>Opening %1</source>
+        <translation>Ouverture de %1</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="168"/>
+        <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
+        <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="190"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="292"/>
+        <source>Warning: %1</source>
+        <translation>Avertissement : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="205"/>
+        <source>Showing the preview of %1 while its bricks are converted</source>
+        <translation>Aperçu de %1 pendant la conversion de ses briques</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="207"/>
+        <source>Showing the preview of %1, and its exact surfaces as its bricks are converted</source>
+        <translation>Aperçu de %1 affiché, puis ses surfaces exactes à mesure que ses briques sont converties</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="295"/>
+        <source>Cancelled; %1 shows its preview, without the exact image (any change of an isovalue or the filter converts it)</source>
+        <translation>Annulé ; %1 montre son aperçu, sans l’image exacte (tout changement d’isovaleur ou de filtre la convertit)</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="299"/>
+        <source>Cancelled; the views are unchanged.</source>
+        <translation>Annulé ; les vues sont inchangées.</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="327"/>
+        <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
+        <translation>Converti avec %1 à la demande : %2 briques sur %3, %4 Mio de poids (%5)</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="334"/>
+        <source>Dropped %1 bricks, the least recently used, to stay within the memory budget</source>
+        <translation>%1 briques abandonnées, les moins récemment utilisées, pour rester dans le budget mémoire</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="337"/>
+        <source>Converted with %1: %2 MiB of weights (%3)</source>
+        <translation>Converti avec %1 : %2 Mio de poids (%3)</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="392"/>
+        <source>Converting the bricks for the isovalues %1</source>
+        <translation>Conversion des briques pour les isovaleurs %1</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="399"/>
+        <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
+        <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
 </context>
 </TS>

@@ -202,6 +202,12 @@ void MainWindow::createActions() {
   make(m_openFolderAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O),
        &MainWindow::openFolderDialog);
   make(m_openSampleAct, QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_O), &MainWindow::openSample);
+  make(m_undoAct, QKeySequence::Undo, [this] { m_model->undoStack().undo(); });
+  make(m_redoAct, QKeySequence::Redo, [this] { m_model->undoStack().redo(); });
+  m_undoAct->setObjectName(QStringLiteral("undoAction"));
+  m_redoAct->setObjectName(QStringLiteral("redoAction"));
+  connect(&m_model->undoStack(), &QUndoStack::indexChanged, this, &MainWindow::updateUndoActions);
+  connect(&m_model->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateUndoActions);
   make(m_screenshotAct, QKeySequence::Save, &MainWindow::saveScreenshotDialog);
   make(m_copyAct, QKeySequence::Copy, [this] { copyToClipboard(false); });
   make(m_copyLayoutAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C),
@@ -305,6 +311,10 @@ void MainWindow::createMenus() {
   m_fileMenu->addAction(m_cancelAct);
   m_fileMenu->addSeparator();
   m_fileMenu->addAction(m_quitAct);
+
+  m_editMenu = menuBar()->addMenu(QString());
+  m_editMenu->addAction(m_undoAct);
+  m_editMenu->addAction(m_redoAct);
 
   m_viewMenu = menuBar()->addMenu(QString());
   for (QAction *a : m_standardActs)
@@ -432,12 +442,22 @@ void MainWindow::onPicked(ViewWidget *view, const PickResult &result) {
                FilterChoice(view->config().choice).caption()));
 }
 
+void MainWindow::updateUndoActions() {
+  const QUndoStack &stack = m_model->undoStack();
+  m_undoAct->setEnabled(stack.canUndo());
+  m_redoAct->setEnabled(stack.canRedo());
+  m_undoAct->setText(stack.canUndo() ? tr("&Undo %1").arg(stack.undoText()) : tr("&Undo"));
+  m_redoAct->setText(stack.canRedo() ? tr("&Redo %1").arg(stack.redoText()) : tr("&Redo"));
+}
+
 void MainWindow::retranslateUi() {
   setWindowTitle(session().scan().name.isEmpty() ? tr("BTView")
                                                  : tr("%1 — BTView").arg(session().scan().name));
   m_fileMenu->setTitle(tr("&File"));
   m_recentMenu->setTitle(tr("Open &Recent"));
   m_viewMenu->setTitle(tr("&View"));
+  m_editMenu->setTitle(tr("&Edit"));
+  updateUndoActions();
   m_layoutMenu->setTitle(tr("&Layout"));
   m_backendMenu->setTitle(tr("&Renderer"));
   m_backendActs[0]->setText(tr("&Automatic (CPU on software OpenGL)"));

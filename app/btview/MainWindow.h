@@ -178,6 +178,8 @@ private:
   void createStatusBar();
   void createToolBar();
   void retranslateUi();
+  /// Edit > Undo and Redo name the command they undo or redo.
+  void updateUndoActions();
   void loadSettings();
   void saveSettings();
   void updateRecentMenu();
@@ -244,6 +246,7 @@ private:
   QPushButton *m_cancel = nullptr;
 
   QToolBar *m_toolBar = nullptr;
+  QMenu *m_editMenu = nullptr;
   QMenu *m_fileMenu = nullptr, *m_recentMenu = nullptr, *m_viewMenu = nullptr,
         *m_layoutMenu = nullptr, *m_backendMenu = nullptr, *m_settingsMenu = nullptr,
         *m_languageMenu = nullptr, *m_helpMenu = nullptr;
@@ -252,7 +255,8 @@ private:
           *m_meshAct = nullptr, *m_regionAct = nullptr, *m_quitAct = nullptr, *m_resetAct = nullptr,
           *m_perspectiveAct = nullptr, *m_goochAct = nullptr, *m_phongAct = nullptr,
           *m_linkAct = nullptr, *m_cancelAct = nullptr, *m_aboutAct = nullptr,
-          *m_guideAct = nullptr, *m_logAct = nullptr, *m_panelAct = nullptr;
+          *m_guideAct = nullptr, *m_logAct = nullptr, *m_panelAct = nullptr, *m_undoAct = nullptr,
+          *m_redoAct = nullptr;
   std::array<QAction *, 6> m_standardActs{};
   std::array<QAction *, 3> m_layoutActs{};
   std::array<QAction *, 3> m_backendActs{}; ///< View > Renderer: automatic, GPU, CPU

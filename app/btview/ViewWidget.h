@@ -6,8 +6,8 @@
 #include "FramePacing.h"
 #include "RenderWorker.h"
 #include "Session.h"
-#include "WorkstationModel.h"
 #include "ViewConfig.h"
+#include "WorkstationModel.h"
 
 #include "core/BTVolume.h"
 #include "core/ScalarVolume.h"

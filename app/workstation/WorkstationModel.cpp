@@ -39,6 +39,20 @@ bool onlyIsovalues(const ViewConfig &a, const ViewConfig &b) {
   return c == a;
 }
 
+/// The one surface whose isovalue alone `b` changes from `a` (-1: none, or more than that).
+int draggedSurface(const ViewConfig &a, const ViewConfig &b) {
+  if (!onlyIsovalues(a, b))
+    return -1;
+  int changed = -1;
+  for (std::size_t i = 0; i < a.surfaces.size(); ++i)
+    if (a.surfaces[i].value != b.surfaces[i].value) {
+      if (changed >= 0)
+        return -1;
+      changed = static_cast<int>(i);
+    }
+  return changed;
+}
+
 /// One user edit of a view's settings.
 class ConfigCommand : public QUndoCommand {
 public:
@@ -51,9 +65,10 @@ public:
   [[nodiscard]] int id() const override { return 1; }
   bool mergeWith(const QUndoCommand *other) override {
     const auto *o = static_cast<const ConfigCommand *>(other);
-    // The steps of one isovalue's drag (the same view, isovalues only, from where this ended).
-    if (o->m_index != m_index || !(o->m_before == m_after) || !onlyIsovalues(m_before, m_after) ||
-        !onlyIsovalues(o->m_before, o->m_after))
+    // The steps of one isovalue's drag: the same view and surface, from where this one ended.
+    const int dragged = draggedSurface(m_before, m_after);
+    if (o->m_index != m_index || !(o->m_before == m_after) || dragged < 0 ||
+        draggedSurface(o->m_before, o->m_after) != dragged)
       return false;
     m_after = o->m_after;
     setText(describe());
@@ -150,14 +165,14 @@ WorkstationModel::adoptNewScan(const ConversionResult &result) {
     emit notice(note);
   if (m_session.scan().samples) {
     const auto &d = m_session.scan().samples->dims;
-    emit message(tr("Loaded %1: %2 × %3 × %4 samples, values %5 … %6")
-                     .arg(m_session.scan().name)
-                     .arg(d[0])
-                     .arg(d[1])
-                     .arg(d[2])
-                     .arg(QLocale().toString(static_cast<double>(m_session.scan().stats->minimum)))
-                     .arg(QLocale().toString(
-                         static_cast<double>(m_session.scan().stats->maximum))));
+    emit message(
+        tr("Loaded %1: %2 × %3 × %4 samples, values %5 … %6")
+            .arg(m_session.scan().name)
+            .arg(d[0])
+            .arg(d[1])
+            .arg(d[2])
+            .arg(QLocale().toString(static_cast<double>(m_session.scan().stats->minimum)))
+            .arg(QLocale().toString(static_cast<double>(m_session.scan().stats->maximum))));
   }
   emit scanAdopted();
   return configs;
@@ -217,9 +232,9 @@ void WorkstationModel::attachStreams(const ConversionResult &preview) {
   m_pending.clear();
   for (std::size_t i = 0; i < preview.volumes.size() && i < preview.request.choices.size(); ++i) {
     const auto stream = i < preview.streams.size() ? preview.streams[i] : nullptr;
-    m_pending.push_back(PendingVolume{preview.request.choices[i].id(), stream, preview.volumes[i],
-                                      stream ? PendingVolume::State::Streaming
-                                             : PendingVolume::State::Preview});
+    m_pending.push_back(
+        PendingVolume{preview.request.choices[i].id(), stream, preview.volumes[i],
+                      stream ? PendingVolume::State::Streaming : PendingVolume::State::Preview});
     if (m_renderer)
       m_renderer->attachStream(preview.volumes[i], stream); // none: drawn as the preview
   }

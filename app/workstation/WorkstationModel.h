@@ -121,9 +121,7 @@ public:
   void requestMissing();
 
   // --- views ---
-  [[nodiscard]] const ViewConfig &config(int index) const {
-    return m_session.view(index).settings;
-  }
+  [[nodiscard]] const ViewConfig &config(int index) const { return m_session.view(index).settings; }
   [[nodiscard]] const ViewContent &content(int index) const { return m_session.content(index); }
   /// Replaces view `index`'s settings as the programme does (not undoable), without converting.
   void setConfig(int index, const ViewConfig &config);

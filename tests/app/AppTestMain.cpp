@@ -3,6 +3,7 @@
 #include "CommandLineTest.h"
 #include "MainWindowTest.h"
 #include "ModelTest.h"
+#include "WorkstationModelTest.h"
 
 #include "ViewWidget.h"
 
@@ -40,6 +41,7 @@ int main(int argc, char **argv) {
   };
   run(btview::CommandLineTest{}, "CommandLineTest");
   run(btview::ModelTest{}, "ModelTest");
+  run(btview::WorkstationModelTest{}, "WorkstationModelTest");
   run(btview::MainWindowTest{}, "MainWindowTest");
   return status;
 }

@@ -8,6 +8,7 @@ add_executable(btv_app_tests
   CommandLineTest.cpp
   ModelTest.cpp
   MainWindowTest.cpp
+  WorkstationModelTest.cpp
 )
 target_link_libraries(btv_app_tests PRIVATE btview_lib Qt6::Test
   DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls)
@@ -24,9 +25,11 @@ if(BTV_SANITIZE_THREAD)
 endif()
 add_test(NAME app_CommandLine COMMAND ${_launch} $<TARGET_FILE:btv_app_tests> CommandLineTest)
 add_test(NAME app_Model COMMAND ${_launch} $<TARGET_FILE:btv_app_tests> ModelTest)
+add_test(NAME app_WorkstationModel
+  COMMAND ${_launch} $<TARGET_FILE:btv_app_tests> WorkstationModelTest)
 add_test(NAME app_MainWindow
   COMMAND ${_launch} sh ${_xvfb} $<TARGET_FILE:btv_app_tests> MainWindowTest)
-set_tests_properties(app_CommandLine app_Model PROPERTIES LABELS app
+set_tests_properties(app_CommandLine app_Model app_WorkstationModel PROPERTIES LABELS app
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 set_tests_properties(app_MainWindow PROPERTIES LABELS app SKIP_RETURN_CODE 77 TIMEOUT 900
   ENVIRONMENT "QT_QPA_PLATFORM=xcb")
@@ -38,7 +41,7 @@ set_tests_properties(app_MainWindow PROPERTIES LABELS app SKIP_RETURN_CODE 77 TI
 # and the pool's. Any report fails the test (exit code 66). QProcess forks to start btview.
 # run-tsan.sh turns address-space randomisation off where it can (see there).
 if(BTV_SANITIZE_THREAD)
-  set_property(TEST app_CommandLine app_Model app_MainWindow APPEND PROPERTY ENVIRONMENT
+  set_property(TEST app_CommandLine app_Model app_WorkstationModel app_MainWindow APPEND PROPERTY ENVIRONMENT
     "TSAN_OPTIONS=ignore_noninstrumented_modules=1 second_deadlock_stack=1 die_after_fork=0 exitcode=66"
     "OMP_NUM_THREADS=1")
   set_tests_properties(app_MainWindow PROPERTIES TIMEOUT 2400)

@@ -2978,3 +2978,57 @@ void MainWindowTest::cleanupTestCase() {
 }
 
 } // namespace btview
+
+namespace btview {
+
+void MainWindowTest::editMenuUndoesThePanelsEdits() {
+  // An isovalue edited in the panel, then a lighting change: Edit > Undo (Ctrl+Z) takes them
+  // back one by one, the view and the panel show each state, and Redo (Ctrl+Shift+Z) brings
+  // them back. The actions name what they undo.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  openWith(w, QStringLiteral("sphere:24"), kBSpline, {Surface{12.0f}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  auto *undo = w.findChild<QAction *>(QStringLiteral("undoAction"));
+  auto *redo = w.findChild<QAction *>(QStringLiteral("redoAction"));
+  QVERIFY(undo && redo);
+  QVERIFY(!undo->isEnabled() && !redo->isEnabled());
+  const ViewConfig original = w.view(0)->config();
+
+  ViewConfig iso = original;
+  iso.surfaces[0].value = 9.0f;
+  emit w.controlPanel()->configEdited(iso);
+  QCOMPARE(w.view(0)->config().surfaces[0].value, 9.0f);
+  QVERIFY(undo->isEnabled());
+  QVERIFY2(undo->text().contains(QStringLiteral("isovalue")), qPrintable(undo->text()));
+  ViewConfig lit = w.view(0)->config();
+  lit.phong = !lit.phong;
+  emit w.controlPanel()->configEdited(lit);
+  QCOMPARE(w.view(0)->config().phong, lit.phong);
+
+  w.activateWindow();
+  QVERIFY(QTest::qWaitForWindowActive(&w));
+  QTest::keySequence(&w, QKeySequence::Undo);
+  QCOMPARE(w.view(0)->config().phong, original.phong);
+  QCOMPARE(w.controlPanel()->config().phong, original.phong);
+  QCOMPARE(w.view(0)->config().surfaces[0].value, 9.0f);
+  undo->trigger();
+  QCOMPARE(w.view(0)->config(), original);
+  QCOMPARE(w.controlPanel()->config().surfaces[0].value, original.surfaces[0].value);
+  QVERIFY(!undo->isEnabled() && redo->isEnabled());
+  QTRY_VERIFY_WITH_TIMEOUT(!w.converter().busy(), kTimeout);
+
+  redo->trigger();
+  redo->trigger();
+  QCOMPARE(w.view(0)->config().surfaces[0].value, 9.0f);
+  QCOMPARE(w.view(0)->config().phong, lit.phong);
+  QVERIFY(!redo->isEnabled());
+  // The view draws what it names after the edits.
+  QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->hasFrame() && !w.view(0)->rendering() &&
+                               w.view(0)->shownConfig() == w.view(0)->config(),
+                           kTimeout);
+}
+
+} // namespace btview

@@ -50,6 +50,7 @@ private slots:
   void automaticPlansForTheCpu();
   void gpuRefusalFallsBackToTheCpu();
   void clickPutsTheCursorOnTheExactSurface();
+  void editMenuUndoesThePanelsEdits();
   void cancelInEveryPhase();
   void planFallbackIsPerScan();
   void viewsDrawTexturesWithoutReadback();
