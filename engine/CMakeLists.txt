@@ -54,7 +54,7 @@ set(BTV_FILTER_COUNT ${BTV_FILTER_COUNT} PARENT_SCOPE)
 
 # btv_scene: what is shown, below both programs. Qt-free. Pipeline: scan -> BT volume.
 add_library(btv_scene STATIC scene/Pipeline.cpp scene/Planner.cpp scene/IsoSpec.cpp
-  scene/ScanStats.cpp scene/BrickStream.cpp
+  scene/ScanStats.cpp scene/BrickStream.cpp scene/Slice.cpp
   scene/VolumeCache.cpp)
 target_link_libraries(btv_scene PUBLIC btv_filters)
 

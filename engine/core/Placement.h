@@ -14,6 +14,10 @@ struct Placement {
   Eigen::Vector3d spacing = Eigen::Vector3d::Ones();
   Eigen::Matrix3d direction = Eigen::Matrix3d::Identity();
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  /// The file gave no orientation (a NRRD without "space", a NIfTI with qform and sform codes 0,
+  /// a raw file, a DICOM series without ImageOrientationPatient): the lattice axes were taken as
+  /// the patient's L, P and S, and every orientation letter is a guess.
+  bool assumed = false;
 
   [[nodiscard]] Eigen::Vector3d toPatient(const Eigen::Vector3d &lattice) const {
     return origin + direction * spacing.cwiseProduct(lattice);

@@ -182,6 +182,7 @@ Result<DicomGeometry> planGeometry(std::vector<DicomSlice> &slices) {
   g.placement.direction.col(1) = c;
   g.placement.direction.col(2) = n;
   g.placement.origin = origin;
+  g.placement.assumed = !a.hasOrientation;
   return g;
 }
 

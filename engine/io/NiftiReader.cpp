@@ -326,6 +326,7 @@ Status interpretOrientation(const RawHeader &h, const Eigen::Vector3i &dims, Pla
       p.placement.spacing[a] = pixdimSpacing(h, dims, a, p.warnings) * toMm;
     p.placement.direction.setIdentity();
     p.placement.origin.setZero();
+    p.placement.assumed = true;
     p.warnings.push_back(
         std::string(h.kind == Kind::Analyze ? "The Analyze 7.5 header" : "The file") +
         " has no orientation (qform_code and sform_code are 0); the lattice axes are taken as "

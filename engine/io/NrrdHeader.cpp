@@ -500,7 +500,8 @@ Status parsePlacement(const Fields &f, Header &h) {
       return ov.error();
     pl.origin = ov.value();
   }
-
+  // Without a space, the axes are not tied to the patient's.
+  pl.assumed = space == Space::None;
   return Ok{};
 }
 

@@ -218,6 +218,7 @@ Result<ScalarVolume> readRaw(const std::string &path, const RawDescription &d,
   volume.dims = d.dims;
   volume.source = path;
   volume.placement.spacing = d.spacing;
+  volume.placement.assumed = true; // a raw file carries no orientation
 
   constexpr std::uint64_t kBlockBytes = std::uint64_t{4} << 20;
   const std::uint64_t blockSamples = std::max<std::uint64_t>(1, kBlockBytes / bytesPerSample);

@@ -189,6 +189,7 @@ Result<ScalarVolume> readSlcImpl(std::string_view bytes, const std::string &sour
     return fail(s.error().message);
   v.dims = dims;
   v.placement.spacing = spacing;
+  v.placement.assumed = true; // SLC carries no orientation
   v.source = source;
 
   detail::ProgressCounter counter(progress, count.value());

@@ -101,7 +101,14 @@ TEST(NrrdReader, AttachedRawUInt8) {
   EXPECT_EQ(r->at(2, 0, 0), 40.0f);
   EXPECT_EQ(r->at(0, 1, 0), 60.0f);
   EXPECT_EQ(r->at(2, 1, 1), 220.0f);
-  EXPECT_EQ(r->placement, Placement{});
+  // No "space": the lattice axes stand for the patient's, and the file says so.
+  Placement assumed;
+  assumed.assumed = true;
+  EXPECT_EQ(r->placement, assumed);
+  ASSERT_EQ(r->warnings.size(), 1u);
+  EXPECT_NE(r->warnings[0].find("has no \"space\" field"), std::string::npos);
+  EXPECT_NE(r->warnings[0].find(std::filesystem::path(path).filename().string()),
+            std::string::npos);
   EXPECT_EQ(r->source, path);
 }
 

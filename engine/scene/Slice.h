@@ -1,0 +1,111 @@
+#pragma once
+/// @file Slice.h
+/// @brief Slices of a scan in patient orientation (multiplanar reformatting): the plane and
+/// its pixel grid, the scan's samples or a BT volume's reconstruction on it, a window/level
+/// ramp, and the exact contours of an isosurface on the plane.
+///
+/// The planes are the patient's axial, coronal and sagittal planes (LPS), whatever the scan's
+/// lattice: a tilted or oblique scan is resampled. They are shown as radiologists read them:
+/// axial from the feet (the patient's right on the screen's left, anterior up), coronal from
+/// the front (right on the left, superior up), sagittal from the patient's left (anterior on
+/// the left, superior up).
+///
+/// Usage:
+/// @code
+///   SliceGeometry g = SliceGeometry::of(scan.dims, scan.placement, SliceAxis::Axial, 40);
+///   std::vector<float> v = sliceSamples(scan, g);             // NaN outside the scan
+///   std::vector<std::uint8_t> grey = windowed(v, {400, 40});   // width, level
+///   std::vector<ContourSegment> c = contours(volume, g, 300.0f);
+/// @endcode
+
+#include "core/BTVolume.h"
+#include "core/Placement.h"
+#include "core/ScalarVolume.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace btv {
+
+enum class SliceAxis { Axial, Coronal, Sagittal };
+
+/// "axial", "coronal", "sagittal".
+const char *sliceAxisName(SliceAxis axis);
+std::optional<SliceAxis> parseSliceAxis(const std::string &name);
+
+/// @brief One slice plane and its pixel grid, in patient space (LPS, mm).
+///
+/// Pixel (c, r) is centred at origin + c·right + r·down; the image's rows run down the screen.
+struct SliceGeometry {
+  SliceAxis axis = SliceAxis::Axial;
+  int index = 0; ///< the slice, 0 … count-1 along the axis
+  int count = 0; ///< slices through the scan along the axis
+  int width = 0, height = 0;
+  double pixelMm = 1.0;                              ///< the pixels are square, this many mm a side
+  double spacingMm = 1.0;                            ///< between neighbouring slices
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  ///< centre of pixel (0, 0)
+  Eigen::Vector3d right = Eigen::Vector3d::UnitX();  ///< one pixel to the right (mm)
+  Eigen::Vector3d down = Eigen::Vector3d::UnitY();   ///< one pixel down (mm)
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< unit, towards higher indices
+  /// The patient directions at the image's left, right, top and bottom edges ('R', 'L', …).
+  std::array<char, 4> letters{'R', 'L', 'A', 'P'};
+  /// The scan's orientation is not given by its file (Placement::assumed): so are the letters.
+  bool assumed = false;
+
+  /// The slices of a scan of `dims` samples placed by `placement` along `axis`: they cover
+  /// the scan's patient-space bounding box, one slice per sample spacing along the lattice axis
+  /// nearest the plane's normal, and pixels of the finest in-plane spacing. `index` is clamped.
+  static SliceGeometry of(const Eigen::Vector3i &dims, const Placement &placement, SliceAxis axis,
+                          int index);
+  /// The slice through `patient` (the nearest one).
+  static SliceGeometry through(const Eigen::Vector3i &dims, const Placement &placement,
+                               SliceAxis axis, const Eigen::Vector3d &patient);
+
+  [[nodiscard]] Eigen::Vector3d patient(double column, double row) const {
+    return origin + column * right + row * down;
+  }
+  /// Where `patient` projects on the image (pixel units, the centre of pixel 0 at 0).
+  [[nodiscard]] Eigen::Vector2d pixel(const Eigen::Vector3d &patient) const;
+  /// The plane's position along its normal (mm; normal · point).
+  [[nodiscard]] double position() const { return normal.dot(origin); }
+};
+
+/// The scan's samples at the pixels' centres, trilinearly interpolated; NaN outside the scan.
+std::vector<float> sliceSamples(const ScalarVolume &scan, const SliceGeometry &geometry);
+/// The BT volume's reconstruction at the pixels' centres (`placement`: the scan's, which the
+/// volume's lattice offset is counted from); NaN outside its domain.
+std::vector<float> sliceReconstruction(const BTVolume &volume, const SliceGeometry &geometry);
+
+/// @brief A window/level ramp: `level` ± width/2 maps to black … white.
+struct Window {
+  double width = 400.0, level = 40.0;
+};
+/// Grey levels of `values` under `window` (NaN: 0).
+std::vector<std::uint8_t> windowed(const std::vector<float> &values, const Window &window);
+
+/// @brief A piece of a contour: both ends lie on the isosurface, in the slice's plane.
+struct ContourSegment {
+  Eigen::Vector2d a, b; ///< pixel coordinates (SliceGeometry::pixel)
+  Eigen::Vector3d patientA, patientB;
+};
+/// The intersection of `volume`'s isosurface at `isovalue` with the slice plane. The grid of
+/// the pixels' centres finds the cells the surface crosses (marching squares, saddles decided by
+/// the cell's centre); each crossing is then the root of the BT volume's exact function on the
+/// cell's edge, found to 1e-6 pixel, so every end point lies on the smooth surface itself, not
+/// on a piecewise-linear approximation of it. `values`: the reconstruction on the grid when the
+/// caller has it (sliceReconstruction), else computed. Where `volume` converted only some bricks
+/// (BTVolume::coverage), only cells inside converted bricks are followed.
+std::vector<ContourSegment> contours(const BTVolume &volume, const SliceGeometry &geometry,
+                                     float isovalue, const std::vector<float> *values = nullptr);
+
+/// Patient (mm) → the volume's voxel coordinates (BTVolume::sample's argument).
+Eigen::Vector3d patientToVoxel(const BTVolume &volume, const Eigen::Vector3d &patient);
+/// Patient (mm) → the scan's lattice coordinates (sample (i, j, k) at (i, j, k)).
+Eigen::Vector3d patientToLattice(const Placement &placement, const Eigen::Vector3d &patient);
+
+} // namespace btv
