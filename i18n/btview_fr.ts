@@ -43,187 +43,197 @@ OpenGL : %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="100"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="101"/>
         <source>Who draws the exact isosurfaces: gl (the GPU, the default), cpu (the CPU ray caster) or auto (the CPU on software OpenGL).</source>
         <translation>Qui dessine les isosurfaces exactes : gl (le GPU, par défaut), cpu (le lancer de rayons sur CPU) ou auto (le CPU en OpenGL logiciel).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="187"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="193"/>
         <source>--backend takes gl, cpu or auto, not &apos;%1&apos;</source>
         <translation>--backend attend gl, cpu ou auto, pas &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="205"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="215"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso attend VALEUR[:COULEUR[:OPACITÉ]], pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="218"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="228"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size attend LxH (1..16384), pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="224"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="234"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view attend anterior, posterior, left, right, superior ou inferior</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="241"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="251"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom attend un facteur entre 0,05 et 50, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="253"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="263"/>
         <source>--layout takes 1, 1x2 or 2x2, not &apos;%1&apos;</source>
         <translation>--layout attend 1, 1x2 ou 2x2, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="172"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="178"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>option inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="55"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="56"/>
         <source>Open the bundled sample scan.</source>
         <translation>Ouvrir l’examen d’exemple fourni.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="57"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="58"/>
         <source>DICOM series (1-based index or UID).</source>
         <translation>Série DICOM (index à partir de 1 ou UID).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="61"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="62"/>
         <source>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optionally with partition and continuity.</source>
         <translation>Filtre (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), avec partition et continuité en option.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="65"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="66"/>
         <source>freudenthal, face-divided or face-centered.</source>
         <translation>freudenthal, face-divided ou face-centered.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="67"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="68"/>
         <source>c0, c1 or c1-soft.</source>
         <translation>c0, c1 ou c1-soft.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="70"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="71"/>
         <source>Up to 4 isosurfaces: --iso 500:skin:0.3 1150 (COLOR is skin, bone, a name or #rrggbb).</source>
         <translation>Jusqu’à 4 isosurfaces : --iso 500:skin:0.3 1150 (COULEUR : skin, bone, un nom ou #rrggbb).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="73"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="74"/>
         <source>Views side by side.</source>
         <translation>Vues côte à côte.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="77"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="78"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Un filtre par vue de la disposition ; « mc » est la référence marching cubes (flying edges de VTK sur l’examen).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="81"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="82"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior ou inferior.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="85"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="86"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Tourner la vue autour de l’axe vertical de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="88"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="89"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Tourner la vue autour de l’axe horizontal de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="91"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="92"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Agrandir le cadrage standard (0,05 à 50).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="95"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="96"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Projection perspective (par défaut : orthographique).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="97"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="98"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Ombrage de Phong (par défaut : Gooch froid-chaud).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="105"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="106"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Mode batch : rendu hors écran, écrire le PNG et quitter (sans fenêtre).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="108"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="109"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Mode batch : taille de l’image (800x600 par défaut, jusqu’à 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="112"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="113"/>
         <source>Batch mode: transparent background.</source>
         <translation>Mode batch : fond transparent.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="115"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="116"/>
+        <source>For a scan whose file gives no orientation: the patient directions of its x, y and z axes, such as LPI (x left, y back, z down).</source>
+        <translation>Pour un examen dont le fichier ne donne pas d’orientation : les directions patient de ses axes x, y et z, par exemple LPI (x vers la gauche, y vers l’arrière, z vers le bas).</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="121"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Mode batch : omettre les lettres d’orientation et les légendes.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="118"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="124"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView : isosurfaces d’examens CT et IRM.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="124"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="130"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Un examen : dossier ou fichier DICOM, NRRD, MHD, NIfTI, SLC ou .btv.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="193"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="198"/>
+        <source>--orientation: %1</source>
+        <translation>--orientation : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="203"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>un seul examen peut être donné, pas « %1 » et « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="198"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="208"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>un seul examen possible, pas --sample et « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="209"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="219"/>
         <source>at most %1 isosurfaces</source>
         <translation>au plus %1 isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="234"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="244"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 attend des degrés, pas « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="264"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="274"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>partition inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="270"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="280"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>continuité inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="277"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="287"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>filtre inconnu « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="289"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="299"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>filtre inconnu « %1 » dans --filters</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="293"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="303"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters accepte au plus 4 filtres</translation>
     </message>
@@ -332,63 +342,63 @@ OpenGL : %6</translation>
 <context>
     <name>btview::Converter</name>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="96"/>
+        <location filename="../app/workstation/Converter.cpp" line="98"/>
         <source>Converting %1…</source>
         <translation>Conversion de %1…</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="97"/>
+        <location filename="../app/workstation/Converter.cpp" line="99"/>
         <source>Opening %1…</source>
         <translation>Ouverture de %1…</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="149"/>
+        <location filename="../app/workstation/Converter.cpp" line="151"/>
         <source>Reading %1</source>
         <translation>Lecture de %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="176"/>
+        <location filename="../app/workstation/Converter.cpp" line="178"/>
         <source>Cropping</source>
         <translation>Recadrage</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="200"/>
+        <location filename="../app/workstation/Converter.cpp" line="202"/>
         <source>Reading slice %1 of %2</source>
         <translation>Lecture de la coupe %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="212"/>
+        <location filename="../app/workstation/Converter.cpp" line="214"/>
         <source>Reading %1 (%2 %)</source>
         <translation>Lecture de %1 (%2 %)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="282"/>
+        <location filename="../app/workstation/Converter.cpp" line="284"/>
         <source>Planning the conversion</source>
         <translation>Planification de la conversion</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="190"/>
-        <location filename="../app/workstation/Converter.cpp" line="238"/>
+        <location filename="../app/workstation/Converter.cpp" line="192"/>
+        <location filename="../app/workstation/Converter.cpp" line="240"/>
         <source>Measuring the value range</source>
         <translation>Mesure de la plage des valeurs</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="376"/>
+        <location filename="../app/workstation/Converter.cpp" line="378"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Conversion avec %1 (%2 sur %3)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="380"/>
+        <location filename="../app/workstation/Converter.cpp" line="382"/>
         <source>Converting with %1</source>
         <translation>Conversion avec %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="408"/>
+        <location filename="../app/workstation/Converter.cpp" line="410"/>
         <source>%1: %2 %</source>
         <translation>%1 : %2 %</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="430"/>
+        <location filename="../app/workstation/Converter.cpp" line="432"/>
         <source>Uploading to the GPU</source>
         <translation>Transfert vers le GPU</translation>
     </message>
@@ -630,27 +640,27 @@ OpenGL : %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="462"/>
+        <location filename="../app/btview/MainWindow.cpp" line="465"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Rendu</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="463"/>
+        <location filename="../app/btview/MainWindow.cpp" line="466"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatique (CPU en OpenGL logiciel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="464"/>
+        <location filename="../app/btview/MainWindow.cpp" line="467"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="465"/>
+        <location filename="../app/btview/MainWindow.cpp" line="468"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>Lancer de rayons sur &amp;CPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="745"/>
+        <location filename="../app/btview/MainWindow.cpp" line="751"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>Lancer de rayons sur CPU : %1 fils</translation>
     </message>
@@ -660,279 +670,289 @@ OpenGL : %6</translation>
         <translation>Export du maillage annulé ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="411"/>
+        <location filename="../app/btview/MainWindow.cpp" line="414"/>
         <source>%1  %2  %3 mm</source>
         <translation>%1  %2  %3 mm</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="425"/>
+        <location filename="../app/btview/MainWindow.cpp" line="428"/>
         <source>Cursor: %1</source>
         <translation>Curseur : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="435"/>
+        <location filename="../app/btview/MainWindow.cpp" line="438"/>
         <source>No surface under the pointer</source>
         <translation>Aucune surface sous le pointeur</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="440"/>
+        <location filename="../app/btview/MainWindow.cpp" line="443"/>
         <source>Cursor at %1, on the surface at %2 (%3)</source>
         <translation>Curseur à %1, sur la surface à %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="449"/>
+        <location filename="../app/btview/MainWindow.cpp" line="452"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Annuler : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="449"/>
+        <location filename="../app/btview/MainWindow.cpp" line="452"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="450"/>
+        <location filename="../app/btview/MainWindow.cpp" line="453"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Rétablir : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="450"/>
+        <location filename="../app/btview/MainWindow.cpp" line="453"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="454"/>
-        <location filename="../app/btview/MainWindow.cpp" line="669"/>
+        <location filename="../app/btview/MainWindow.cpp" line="457"/>
+        <location filename="../app/btview/MainWindow.cpp" line="675"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="455"/>
+        <location filename="../app/btview/MainWindow.cpp" line="458"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="456"/>
+        <location filename="../app/btview/MainWindow.cpp" line="459"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="457"/>
+        <location filename="../app/btview/MainWindow.cpp" line="460"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="458"/>
+        <location filename="../app/btview/MainWindow.cpp" line="461"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="459"/>
+        <location filename="../app/btview/MainWindow.cpp" line="462"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="461"/>
+        <location filename="../app/btview/MainWindow.cpp" line="464"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="466"/>
+        <location filename="../app/btview/MainWindow.cpp" line="469"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="467"/>
+        <location filename="../app/btview/MainWindow.cpp" line="470"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="468"/>
+        <location filename="../app/btview/MainWindow.cpp" line="471"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="469"/>
+        <location filename="../app/btview/MainWindow.cpp" line="472"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="470"/>
+        <location filename="../app/btview/MainWindow.cpp" line="473"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="471"/>
+        <location filename="../app/btview/MainWindow.cpp" line="474"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="472"/>
+        <location filename="../app/btview/MainWindow.cpp" line="475"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="473"/>
+        <location filename="../app/btview/MainWindow.cpp" line="476"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="474"/>
+        <location filename="../app/btview/MainWindow.cpp" line="477"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>Copier la &amp;disposition dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="475"/>
+        <location filename="../app/btview/MainWindow.cpp" line="478"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="476"/>
+        <location filename="../app/btview/MainWindow.cpp" line="479"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Recadrage et é&amp;lagage…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="478"/>
+        <location filename="../app/btview/MainWindow.cpp" line="481"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Garder une boîte des échantillons du scan, ou laisser plus de fond hors du GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="479"/>
+        <location filename="../app/btview/MainWindow.cpp" line="482"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="480"/>
+        <location filename="../app/btview/MainWindow.cpp" line="483"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="481"/>
+        <location filename="../app/btview/MainWindow.cpp" line="484"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="481"/>
+        <location filename="../app/btview/MainWindow.cpp" line="484"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="481"/>
+        <location filename="../app/btview/MainWindow.cpp" line="484"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="482"/>
+        <location filename="../app/btview/MainWindow.cpp" line="485"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="482"/>
+        <location filename="../app/btview/MainWindow.cpp" line="485"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="482"/>
+        <location filename="../app/btview/MainWindow.cpp" line="485"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="485"/>
+        <location filename="../app/btview/MainWindow.cpp" line="488"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="486"/>
+        <location filename="../app/btview/MainWindow.cpp" line="489"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="487"/>
+        <location filename="../app/btview/MainWindow.cpp" line="490"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="488"/>
+        <location filename="../app/btview/MainWindow.cpp" line="491"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="489"/>
+        <location filename="../app/btview/MainWindow.cpp" line="492"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="490"/>
+        <location filename="../app/btview/MainWindow.cpp" line="493"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="491"/>
+        <location filename="../app/btview/MainWindow.cpp" line="494"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="492"/>
+        <location filename="../app/btview/MainWindow.cpp" line="495"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="493"/>
+        <location filename="../app/btview/MainWindow.cpp" line="496"/>
+        <source>&amp;Orientation of Scans Without One…</source>
+        <translation>&amp;Orientation des examens qui n’en ont pas…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="497"/>
+        <source>Flip or permute the axes of a scan whose file gives no orientation (its letters are marked with ?)</source>
+        <translation>Retourner ou permuter les axes d’un examen sans orientation (ses lettres portent un ?)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="499"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="494"/>
+        <location filename="../app/btview/MainWindow.cpp" line="500"/>
         <source>BTView &amp;User Guide</source>
         <translation>&amp;Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="495"/>
+        <location filename="../app/btview/MainWindow.cpp" line="501"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="496"/>
+        <location filename="../app/btview/MainWindow.cpp" line="502"/>
         <source>Main toolbar</source>
         <translation>Barre d’outils principale</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="498"/>
+        <location filename="../app/btview/MainWindow.cpp" line="504"/>
         <source>Open a scan file (%1)</source>
         <translation>Ouvrir un fichier d’examen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="499"/>
+        <location filename="../app/btview/MainWindow.cpp" line="505"/>
         <source>Open the built-in sample head CT</source>
         <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="500"/>
+        <location filename="../app/btview/MainWindow.cpp" line="506"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="501"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="298"/>
+        <location filename="../app/btview/MainWindow.cpp" line="507"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="300"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="503"/>
+        <location filename="../app/btview/MainWindow.cpp" line="509"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="529"/>
+        <location filename="../app/btview/MainWindow.cpp" line="535"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="667"/>
+        <location filename="../app/btview/MainWindow.cpp" line="673"/>
         <source>Error: %1</source>
         <translation>Erreur : %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="690"/>
+        <location filename="../app/btview/MainWindow.cpp" line="696"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n avertissement d’importation (tous dans l’info-bulle)</numerusform>
@@ -940,42 +960,42 @@ OpenGL : %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="704"/>
+        <location filename="../app/btview/MainWindow.cpp" line="710"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL fait ici un rendu logiciel (%1) : les images exactes prennent des secondes, les glissements montrent un aperçu. Un pilote GPU rend les vues interactives.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="717"/>
+        <location filename="../app/btview/MainWindow.cpp" line="723"/>
         <source>The user guide is missing from this build.</source>
         <translation>Le guide de l’utilisateur manque dans cette version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="723"/>
+        <location filename="../app/btview/MainWindow.cpp" line="729"/>
         <source>BTView User Guide</source>
         <translation>Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="746"/>
+        <location filename="../app/btview/MainWindow.cpp" line="752"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="751"/>
+        <location filename="../app/btview/MainWindow.cpp" line="757"/>
         <source>Memory: %1 MiB</source>
         <translation>Mémoire : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="756"/>
+        <location filename="../app/btview/MainWindow.cpp" line="762"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="757"/>
+        <location filename="../app/btview/MainWindow.cpp" line="763"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="758"/>
+        <location filename="../app/btview/MainWindow.cpp" line="764"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
@@ -1005,143 +1025,158 @@ OpenGL : %6</translation>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="283"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="285"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="285"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="287"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="298"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="300"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="339"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="342"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="342"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="345"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="349"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="352"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="357"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="360"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="365"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="368"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="369"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="372"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="404"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="407"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="410"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="413"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="410"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="413"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="17"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="19"/>
         <source>There is no scan to crop: a .btv file holds a converted volume, not its samples. Open the scan itself.</source>
         <translation>Il n’y a pas de scan à recadrer : un fichier .btv contient un volume converti, pas ses échantillons. Ouvrez le scan lui-même.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="27"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="29"/>
         <source>%1 (cropped to %2 × %3 × %4)</source>
         <translation>%1 (recadré à %2 × %3 × %4)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="32"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="34"/>
         <source>Cropping %1 to the samples %2</source>
         <translation>Recadrage de %1 aux échantillons %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="36"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="38"/>
         <source>Returning to the whole of %1</source>
         <translation>Retour à %1 en entier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="61"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="63"/>
         <source>It is converted on demand: only the bricks its isosurfaces can meet.</source>
         <translation>Il est converti à la demande : seulement les briques que ses isosurfaces peuvent rencontrer.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="64"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="66"/>
         <source>This scan&apos;s whole conversion needs %1 of weights; this GPU holds %2.</source>
         <translation>La conversion entière de ce scan demande %1 de poids ; ce GPU contient %2.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="67"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="69"/>
         <source>This scan&apos;s whole conversion needs %1 of memory; %2 is free for it.</source>
         <translation>La conversion entière de ce scan demande %1 de mémoire ; %2 sont libres pour elle.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="70"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="72"/>
         <source>This scan&apos;s whole conversion has %1 of weights, more than the CPU ray caster converts whole (%2).</source>
         <translation>La conversion entière de ce scan a %1 de poids, plus que le lancer de rayons CPU ne convertit en entier (%2).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="73"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="75"/>
         <source>on demand</source>
         <translation>à la demande</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="86"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="88"/>
         <source>Pruning off: every brick is uploaded</source>
         <translation>Élagage désactivé : chaque brique est chargée</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="88"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="90"/>
         <source>Pruning the bricks within %1 of the background</source>
         <translation>Élagage des briques à moins de %1 du fond</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="91"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="93"/>
         <source>Pruning with the automatic epsilon (1 % of the weight range)</source>
         <translation>Élagage avec l’epsilon automatique (1 % de la plage des poids)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="417"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="123"/>
+        <source>Orientation of Scans Without One</source>
+        <translation>Orientation des examens qui n’en ont pas</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="124"/>
+        <source>Where the axes x, y and z of a scan whose file gives no orientation run, as patient directions (L/R, P/A, S/I; LPI: x to the left, y to the back, z downwards):</source>
+        <translation>Direction des axes x, y et z d’un examen sans orientation, en directions patient (L/R, P/A, S/I ; LPI : x vers la gauche, y vers l’arrière, z vers le bas) :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="139"/>
+        <source>Scans whose files give no orientation are taken as %1</source>
+        <translation>Les examens sans orientation sont lus comme %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="420"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="436"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="443"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="439"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="446"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="446"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="449"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="433"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="436"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
@@ -1151,37 +1186,37 @@ OpenGL : %6</translation>
         <translation>%1, encore environ %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="436"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="439"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="451"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="454"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="454"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="457"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="467"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="470"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="477"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="475"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="478"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="482"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="485"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -1568,63 +1603,63 @@ OpenGL : %6</translation>
         <translation>réglages de la vue</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="147"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="150"/>
         <source>Opening %1</source>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="168"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="172"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="190"/>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="292"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="193"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="295"/>
         <source>Warning: %1</source>
         <translation>Avertissement : %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="205"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="208"/>
         <source>Showing the preview of %1 while its bricks are converted</source>
         <translation>Aperçu de %1 pendant la conversion de ses briques</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="207"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="210"/>
         <source>Showing the preview of %1, and its exact surfaces as its bricks are converted</source>
         <translation>Aperçu de %1 affiché, puis ses surfaces exactes à mesure que ses briques sont converties</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="295"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="298"/>
         <source>Cancelled; %1 shows its preview, without the exact image (any change of an isovalue or the filter converts it)</source>
         <translation>Annulé ; %1 montre son aperçu, sans l’image exacte (tout changement d’isovaleur ou de filtre la convertit)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="299"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="302"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="327"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="330"/>
         <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
         <translation>Converti avec %1 à la demande : %2 briques sur %3, %4 Mio de poids (%5)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="334"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="337"/>
         <source>Dropped %1 bricks, the least recently used, to stay within the memory budget</source>
         <translation>%1 briques abandonnées, les moins récemment utilisées, pour rester dans le budget mémoire</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="337"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="340"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Converti avec %1 : %2 Mio de poids (%3)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="392"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="395"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Conversion des briques pour les isovaleurs %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="399"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="402"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>

@@ -202,6 +202,8 @@ void MainWindow::createActions() {
   make(m_openFolderAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O),
        &MainWindow::openFolderDialog);
   make(m_openSampleAct, QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_O), &MainWindow::openSample);
+  make(m_orientationAct, QKeySequence(), &MainWindow::assumedOrientationDialog);
+  m_orientationAct->setObjectName(QStringLiteral("orientationAction"));
   make(m_undoAct, QKeySequence::Undo, [this] { m_model->undoStack().undo(); });
   make(m_redoAct, QKeySequence::Redo, [this] { m_model->undoStack().redo(); });
   m_undoAct->setObjectName(QStringLiteral("undoAction"));
@@ -329,6 +331,7 @@ void MainWindow::createMenus() {
   for (QAction *a : m_layoutActs)
     m_layoutMenu->addAction(a);
   m_viewMenu->addAction(m_linkAct);
+  m_viewMenu->addAction(m_orientationAct);
   m_backendMenu = m_viewMenu->addMenu(QString());
   for (QAction *a : m_backendActs)
     m_backendMenu->addAction(a);
@@ -490,6 +493,9 @@ void MainWindow::retranslateUi() {
   m_layoutActs[1]->setText(tr("&1 × 2 Views"));
   m_layoutActs[2]->setText(tr("&2 × 2 Views"));
   m_linkAct->setText(tr("Lin&k Cameras"));
+  m_orientationAct->setText(tr("&Orientation of Scans Without One…"));
+  m_orientationAct->setStatusTip(tr("Flip or permute the axes of a scan whose file gives no "
+                                    "orientation (its letters are marked with ?)"));
   m_aboutAct->setText(tr("&About BTView"));
   m_guideAct->setText(tr("BTView &User Guide"));
   m_panelDock->setWindowTitle(tr("Controls"));

@@ -128,6 +128,9 @@ public:
     return session().scan().uncropped ? session().scan().uncropped : session().scan().samples;
   }
 
+  /// Applies `letters` (such as "LPI", btv::LoadOptions::orientation) to scans whose files give
+  /// no orientation, from now on and to the scan shown if it is one (it opens again).
+  void setAssumedOrientation(const QString &letters);
   /// Switches the user interface language: "en", "de" or "fr".
   void setLanguage(const QString &code);
   [[nodiscard]] QString language() const { return m_language; }
@@ -220,6 +223,9 @@ private:
   void regionDialog();
   /// "<scan>_<filter>[_<what>]_<date>.<extension>" in the last folder saved to.
   [[nodiscard]] QString suggestedFileName(const QString &what, const QString &extension) const;
+  /// View > Orientation of Scans Without One: the patient directions of such a scan's axes
+  /// (btv::LoadOptions::orientation); the scan shown, if it is one, opens again with them.
+  void assumedOrientationDialog();
   void showAbout();
   /// Help > User Guide: docs/user-guide.md, compiled in.
   void showUserGuide();
@@ -256,7 +262,7 @@ private:
           *m_perspectiveAct = nullptr, *m_goochAct = nullptr, *m_phongAct = nullptr,
           *m_linkAct = nullptr, *m_cancelAct = nullptr, *m_aboutAct = nullptr,
           *m_guideAct = nullptr, *m_logAct = nullptr, *m_panelAct = nullptr, *m_undoAct = nullptr,
-          *m_redoAct = nullptr;
+          *m_redoAct = nullptr, *m_orientationAct = nullptr;
   std::array<QAction *, 6> m_standardActs{};
   std::array<QAction *, 3> m_layoutActs{};
   std::array<QAction *, 3> m_backendActs{}; ///< View > Renderer: automatic, GPU, CPU

@@ -173,6 +173,8 @@ void MainWindow::applyCommandLine(const CommandLine &cl) {
   }
   if (!cl.surfaces.empty())
     m_model->setPendingSurfaces(cl.surfaces);
+  if (!cl.orientation.isEmpty())
+    m_model->setAssumedOrientation(cl.orientation.toStdString());
   setLayoutMode(cl.layout);
   m_panel->setConfig(view(session().active())->config());
   if (!cl.path.isEmpty()) {
@@ -319,7 +321,8 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
     if (!img)
       return img.error();
     ++done;
-    parts.push_back(ComposedView{std::move(img).value(), v->camera(), v->config()});
+    parts.push_back(ComposedView{std::move(img).value(), v->camera(), v->config(),
+                                 v->volume() && v->volume()->placement.assumed});
   }
   if (metadata)
     *metadata = Compositor::metadata(session().scan().name, parts,

@@ -6,7 +6,9 @@
 #include "RegionDialog.h"
 
 #include "core/Convolve.h"
+#include "io/LoadScan.h"
 
+#include <QInputDialog>
 #include <QLocale>
 
 namespace btview {
@@ -103,6 +105,50 @@ void MainWindow::regionDialog() {
     return;
   setPruning(d.pruning());
   cropScan(d.crop());
+}
+
+} // namespace btview
+
+namespace btview {
+
+void MainWindow::assumedOrientationDialog() {
+  // The usual guesses first: as read (L, P, S), the slices stacked downwards (S flipped), and
+  // the other flips; any three letters may be typed.
+  const QStringList choices{QStringLiteral("LPS"), QStringLiteral("LPI"), QStringLiteral("LAS"),
+                            QStringLiteral("LAI"), QStringLiteral("RPS"), QStringLiteral("RAS"),
+                            QStringLiteral("LSP"), QStringLiteral("LIA"), QStringLiteral("PSL")};
+  const QString now = QString::fromStdString(m_model->assumedOrientation());
+  bool ok = false;
+  const QString letters = QInputDialog::getItem(
+      this, tr("Orientation of Scans Without One"),
+      tr("Where the axes x, y and z of a scan whose file gives no orientation run, as patient "
+         "directions (L/R, P/A, S/I; LPI: x to the left, y to the back, z downwards):"),
+      choices, std::max(0, static_cast<int>(choices.indexOf(now.isEmpty() ? "LPS" : now))), true,
+      &ok);
+  if (ok)
+    setAssumedOrientation(letters.trimmed().toUpper());
+}
+
+void MainWindow::setAssumedOrientation(const QString &letters) {
+  if (auto m = btv::orientationMatrix(letters.toStdString()); !m) {
+    showError(QString::fromStdString(m.error().message));
+    return;
+  }
+  m_model->setAssumedOrientation(letters == QLatin1String("LPS") ? std::string()
+                                                                 : letters.toStdString());
+  log(tr("Scans whose files give no orientation are taken as %1").arg(letters));
+  // The scan shown opens again with it, if its orientation is a guess (read from its file: the
+  // samples in memory carry the previous guess).
+  const SessionScan &scan = session().scan();
+  if (!scan.samples || !scan.samples->placement.assumed)
+    return;
+  ScanSource source = scan.source;
+  source.load.orientation = m_model->assumedOrientation();
+  if (source.load.orientation == scan.source.load.orientation)
+    return;
+  m_model->setPendingSurfaces(view(session().active())->config().surfaces);
+  m_pendingName = scan.name;
+  openScan(source);
 }
 
 } // namespace btview

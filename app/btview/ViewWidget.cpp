@@ -254,7 +254,7 @@ void ViewWidget::paintOverlay() {
   if (drawn) {
     QtCanvas canvas(painter);
     btv::OrientationMarker::paint(canvas, {0, 0, width(), height()}, m_shown.view.camera,
-                                  captionHeight);
+                                  captionHeight, 1.0, m_content.volume->placement.assumed);
   }
   painter.setPen(QColor(220, 220, 220));
   if (!m_caption.isEmpty())

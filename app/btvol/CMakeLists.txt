@@ -7,12 +7,14 @@ add_executable(btvol
   CmdInfo.cpp
   CmdProbe.cpp
   CmdScan.cpp
+  CmdSlice.cpp
+  Png.cpp
 )
-target_link_libraries(btvol PRIVATE btv_scene CLI11::CLI11)
+find_package(PNG REQUIRED)
+target_link_libraries(btvol PRIVATE btv_scene CLI11::CLI11 PNG::PNG)
 if(BTV_HAVE_GL)
-  find_package(PNG REQUIRED)
   target_sources(btvol PRIVATE CmdRender.cpp CmdBench.cpp)
-  target_link_libraries(btvol PRIVATE btv_view btv_render PNG::PNG)
+  target_link_libraries(btvol PRIVATE btv_view btv_render)
   target_compile_definitions(btvol PRIVATE BTV_HAVE_GL=1)
   # The VTK baselines of the renderer benchmark (marching cubes, mesh rendering); VTK is found
   # in the top-level CMakeLists.txt.

@@ -1,6 +1,7 @@
 // btvol render: render isosurfaces of a .btv file, or of a scan converted on the way, headless
 // (EGL) to a PNG, optionally with a depth image (PFM) and the run's statistics (--stats).
 #include "Common.h"
+#include "Png.h"
 
 #include "core/Convolve.h"
 #include "filters/FilterLibrary.h"
@@ -15,8 +16,6 @@
 #include "scene/Planner.h"
 #include "scene/ScanStats.h"
 #include "scene/SurfacePresets.h"
-
-#include <png.h>
 
 #include <filesystem>
 #include <sys/resource.h>
@@ -96,43 +95,7 @@ std::optional<btv::Surface> parseIso(const std::string &s, std::string &why) {
 /// Writes the image with `text` as PNG text chunks (the workstation's keys, btv::Compositor).
 btv::Status writePng(const std::string &path, const btv::RenderedImage &img,
                      const std::map<std::string, std::string> &text) {
-  const std::string tmp = path + ".part";
-  FILE *f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr)
-    return btv::makeError("render: cannot write " + path);
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (png == nullptr || info == nullptr || setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    std::fclose(f);
-    std::remove(tmp.c_str());
-    return btv::makeError("render: PNG encoding failed for " + path);
-  }
-  png_init_io(png, f);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(img.width), static_cast<png_uint_32>(img.height),
-               8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  std::vector<png_text> chunks;
-  for (const auto &[key, value] : text) {
-    png_text t{};
-    t.compression = PNG_TEXT_COMPRESSION_NONE;
-    t.key = const_cast<char *>(key.c_str());
-    t.text = const_cast<char *>(value.c_str());
-    t.text_length = value.size();
-    chunks.push_back(t);
-  }
-  png_set_text(png, info, chunks.data(), static_cast<int>(chunks.size()));
-  png_write_info(png, info);
-  for (int y = 0; y < img.height; ++y)
-    png_write_row(
-        png, const_cast<png_bytep>(img.rgba.data() + static_cast<std::size_t>(y) * img.width * 4));
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  if (std::fclose(f) != 0 || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return btv::makeError("render: cannot write " + path);
-  }
-  return btv::Ok{};
+  return btvol::writePng(path, img.width, img.height, img.rgba.data(), text, "render");
 }
 
 /// The process's peak resident memory (getrusage: KiB on Linux).

@@ -103,11 +103,19 @@ void addScanInput(CLI::App *cmd, ScanInput &in) {
   cmd->add_option("--crop", in.crop,
                   "Keep only the samples X0:X1,Y0:Y1,Z0:Z1 (inclusive indices; an empty end runs "
                   "to the edge, as in 0:,100:399,:)");
+  cmd->add_option("--orientation", in.orientation,
+                  "For a file that gives no orientation: the patient directions its x, y and z "
+                  "run towards, such as LPI (x left, y back, z down); default LPS");
 }
 
 btv::Result<btv::LoadOptions> loadOptions(const ScanInput &in) {
   btv::LoadOptions o;
   o.series = in.series;
+  if (!in.orientation.empty()) {
+    if (auto m = btv::orientationMatrix(in.orientation); !m)
+      return m.error();
+    o.orientation = in.orientation;
+  }
   if (!in.crop.empty()) {
     auto region = btv::Region::parse(in.crop);
     if (!region)

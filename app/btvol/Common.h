@@ -30,6 +30,7 @@ void addInfo(CLI::App &app, Action &action);
 void addProbe(CLI::App &app, Action &action);
 void addScan(CLI::App &app, Action &action);
 void addRender(CLI::App &app, Action &action);
+void addSlice(CLI::App &app, Action &action);
 void addBench(CLI::App &app, Action &action);
 /// `bench mc` and `bench quality` (the VTK baselines), added to the `bench` subcommand.
 void addBenchVtk(CLI::App *bench, Action &action);
@@ -44,11 +45,12 @@ struct ScanInput {
   std::string endian = "little";
   std::vector<double> spacing;
   std::uint64_t headerSkip = 0;
-  std::string crop; ///< "X0:X1,Y0:Y1,Z0:Z1" (Region::parse)
+  std::string crop;        ///< "X0:X1,Y0:Y1,Z0:Z1" (Region::parse)
+  std::string orientation; ///< LoadOptions::orientation
 };
 
 /// Adds the positional input and --series, --dims, --type, --endian, --spacing, --header-skip,
-/// --crop.
+/// --crop, --orientation.
 void addScanInput(CLI::App *cmd, ScanInput &in);
 
 /// The engine's load options for `in`; an error (exit 2) for an incomplete raw description.

@@ -15,6 +15,7 @@ int main(int argc, char **argv) {
   btvol::addInfo(app, action);
   btvol::addProbe(app, action);
   btvol::addScan(app, action);
+  btvol::addSlice(app, action);
 #ifdef BTV_HAVE_GL
   btvol::addRender(app, action);
   btvol::addBench(app, action);

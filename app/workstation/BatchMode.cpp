@@ -97,6 +97,7 @@ int BatchMode::run(const CommandLine &cl) {
   } else {
     btv::LoadOptions lo;
     lo.series = cl.series.toStdString();
+    lo.orientation = cl.orientation.toStdString();
     auto scan = btv::loadScan(input, lo, terminal("reading"));
     if (!scan)
       return fail(QString::fromStdString(scan.error().message));
@@ -209,7 +210,7 @@ int BatchMode::run(const CommandLine &cl) {
     }
     if (!img)
       return fail(QString::fromStdString(img.error().message));
-    parts.push_back(ComposedView{std::move(img).value(), camera, config});
+    parts.push_back(ComposedView{std::move(img).value(), camera, config, vol->placement.assumed});
   }
   QImage out = Compositor::compose(cl.size, background, parts, cl.overlay);
   SceneRender::setMetadata(out, Compositor::metadata(scanName, parts, 0, cpu));

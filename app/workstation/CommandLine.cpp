@@ -2,6 +2,7 @@
 
 #include "SurfacePresets.h"
 
+#include "io/LoadScan.h"
 #include "scene/IsoSpec.h"
 
 #include <QColor>
@@ -110,6 +111,11 @@ struct Options {
                           QStringLiteral("WxH")};
   QCommandLineOption transparent{QStringLiteral("transparent"),
                                  CommandLine::tr("Batch mode: transparent background.")};
+  QCommandLineOption orientation{
+      QStringLiteral("orientation"),
+      CommandLine::tr("For a scan whose file gives no orientation: the patient directions of its "
+                      "x, y and z axes, such as LPI (x left, y back, z down)."),
+      QStringLiteral("XYZ")};
   QCommandLineOption noOverlay{
       QStringLiteral("no-overlay"),
       CommandLine::tr("Batch mode: leave out the orientation letters and the captions.")};
@@ -124,9 +130,9 @@ struct Options {
         CommandLine::tr("A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv."),
         QStringLiteral("[PATH]"));
     for (const QCommandLineOption *o :
-         {&sample, &series, &filter, &partition, &continuity, &iso, &layout, &filters, &view,
-          &azimuth, &elevation, &zoom, &perspective, &phong, &backend, &screenshot, &size,
-          &transparent, &noOverlay})
+         {&sample,  &series,     &filter,  &partition,   &continuity,  &iso,         &layout,
+          &filters, &view,       &azimuth, &elevation,   &zoom,        &perspective, &phong,
+          &backend, &screenshot, &size,    &transparent, &orientation, &noOverlay})
       p.addOption(*o);
   }
 };
@@ -186,6 +192,10 @@ CommandLine CommandLine::parse(const QStringList &args) {
       c.backend != QLatin1String("cpu") && c.backend != QLatin1String("auto"))
     return fail(tr("--backend takes gl, cpu or auto, not '%1'").arg(c.backend));
   c.series = p.value(o.series);
+  c.orientation = p.value(o.orientation).toUpper();
+  if (!c.orientation.isEmpty())
+    if (auto m = btv::orientationMatrix(c.orientation.toStdString()); !m)
+      return fail(tr("--orientation: %1").arg(QString::fromStdString(m.error().message)));
 
   const QStringList positional = p.positionalArguments();
   if (positional.size() > 1)

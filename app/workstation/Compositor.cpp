@@ -113,7 +113,7 @@ QImage Compositor::compose(QSize size, const QColor &background,
     const QImage &in = images.back();
     parts.push_back({btv::RgbaView{in.constBits(), in.width(), in.height(),
                                    static_cast<std::size_t>(in.bytesPerLine())},
-                     state(v), caption(v.config).toStdString()});
+                     state(v), caption(v.config).toStdString(), v.orientationAssumed});
   }
   const QColor bg = background.toRgb();
   QImage out(size, QImage::Format_RGBA8888);

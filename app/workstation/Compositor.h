@@ -50,6 +50,7 @@ struct ComposedView {
   QImage image;
   btv::Camera camera;
   ViewConfig config;
+  bool orientationAssumed = false; ///< btv::ComposedView::orientationAssumed
 };
 
 /// @brief Lays out and annotates rendered views (btv::Compositor, with Qt images and text).

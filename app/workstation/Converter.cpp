@@ -44,6 +44,8 @@ QString ScanSource::id() const {
   }
   if (load.crop)
     s += QStringLiteral("#crop=") + QString::fromStdString(load.crop->text());
+  if (!load.orientation.empty())
+    s += QStringLiteral("#orientation=") + QString::fromStdString(load.orientation);
   return s;
 }
 

@@ -136,9 +136,12 @@ std::uint64_t WorkstationModel::gpuPlanningBytes() const {
 
 // --- scans ----------------------------------------------------------------------------------
 
-void WorkstationModel::openScan(const ScanSource &source,
+void WorkstationModel::openScan(const ScanSource &given,
                                 std::shared_ptr<const btv::ScalarVolume> inMemory,
                                 const QString &name) {
+  ScanSource source = given;
+  if (source.load.orientation.empty() && !inMemory)
+    source.load.orientation = m_assumedOrientation;
   ConversionRequest r =
       m_session.newScanRequest(source, std::move(inMemory), m_pendingSurfaces, budgets());
   r.streamFrom = m_session.view(m_session.active()).home; // a new scan is framed from its home

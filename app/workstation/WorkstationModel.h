@@ -110,6 +110,10 @@ public:
   /// the background; `name` is shown for it (empty: the file's name).
   void openScan(const ScanSource &source, std::shared_ptr<const btv::ScalarVolume> inMemory,
                 const QString &name = {});
+  /// The orientation given to scans whose files give none (btv::LoadOptions::orientation, such
+  /// as "LPI"; empty: L, P, S), for every scan opened from now on.
+  void setAssumedOrientation(const std::string &letters) { m_assumedOrientation = letters; }
+  [[nodiscard]] const std::string &assumedOrientation() const { return m_assumedOrientation; }
   /// Isosurfaces (--iso) for the next scan instead of the preset's.
   void setPendingSurfaces(std::optional<std::vector<Surface>> surfaces) {
     m_pendingSurfaces = std::move(surfaces);
@@ -210,6 +214,7 @@ private:
   std::uint64_t m_gpuBudget = 0, m_brickBudget = 0, m_memoryBudget = 0;
   bool m_previewAdopted = false;
   QString m_pendingName;
+  std::string m_assumedOrientation;
   std::optional<std::vector<Surface>> m_pendingSurfaces;
 };
 

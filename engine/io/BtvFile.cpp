@@ -371,6 +371,8 @@ Status parse(ByteSource &src, const std::string &name, Parsed &out, bool headerO
 Result<BTVolume> finish(Parsed &p) {
   p.volume.placement = p.header.placement;
   p.volume.metadata = std::move(p.header.metadata);
+  // The scan's orientation was a guess (Placement::assumed), kept as metadata.
+  p.volume.placement.assumed = p.volume.metadata.count("placement.assumed") != 0;
   p.volume.pruning = std::move(p.pruning);
   p.volume.coverage = std::move(p.coverage);
   return std::move(p.volume);
@@ -424,9 +426,14 @@ Status writeBtv(const BTVolume &v, const std::string &path) {
           w.put(static_cast<std::int32_t>(p.tet(h)[m][c]));
     w.end();
 
-    if (!v.metadata.empty()) {
+    std::map<std::string, std::string> meta = v.metadata;
+    if (v.placement.assumed)
+      meta["placement.assumed"] = "1";
+    else
+      meta.erase("placement.assumed");
+    if (!meta.empty()) {
       std::string text;
-      for (const auto &[k, val] : v.metadata)
+      for (const auto &[k, val] : meta)
         text += k + "=" + val + "\n";
       w.begin("META");
       w.putBytes(text.data(), text.size());

@@ -146,6 +146,12 @@ void readSeriesAttributes(DcmDataset *ds, DicomSeries &s) {
   s.patientId = str(ds, DCM_PatientID);
   s.patientName = str(ds, DCM_PatientName);
   s.seriesNumber = integer(ds, DCM_SeriesNumber, 0);
+  double center = 0.0, width = 0.0;
+  if (number(ds, DCM_WindowCenter, 0, center) && number(ds, DCM_WindowWidth, 0, width) &&
+      width > 0.0 && std::isfinite(center) && std::isfinite(width)) {
+    s.windowCenter = center;
+    s.windowWidth = width;
+  }
   s.transferSyntax = xferName(ds->getOriginalXfer());
 }
 
@@ -681,6 +687,10 @@ Result<ScalarVolume> loadDicomSeries(const DicomSeries &series, const ProgressSi
   vol.metadata["series.uid"] = series.seriesUid;
   vol.metadata["series.date"] = series.date;
   vol.metadata["patient.position"] = series.patientPosition;
+  if (series.windowWidth > 0.0) {
+    vol.metadata["window.center"] = std::to_string(series.windowCenter);
+    vol.metadata["window.width"] = std::to_string(series.windowWidth);
+  }
   vol.metadata["transfer.syntax"] = series.transferSyntax;
   if (series.modality == "CT")
     vol.metadata["units"] = "HU";

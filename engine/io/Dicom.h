@@ -67,6 +67,8 @@ struct DicomSeries {
   std::string modality, description, date, time, patientPosition, bodyPart, transferSyntax;
   std::string patientId, patientName;
   int seriesNumber = 0;
+  /// The first WindowCenter and WindowWidth of the first file (0 width: none given).
+  double windowCenter = 0.0, windowWidth = 0.0;
   std::vector<DicomSlice> slices;
   /// The grid the series would be loaded onto, or an error explaining why it cannot be loaded
   /// as a volume (a single slice, inconsistent sizes, ...).

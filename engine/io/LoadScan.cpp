@@ -125,7 +125,50 @@ Result<ScalarVolume> loadWhole(const std::string &input, const LoadOptions &opti
 
 Result<ScalarVolume> loadScan(const std::string &input, const LoadOptions &options,
                               const ProgressSink &progress) {
-  return applyCrop(loadWhole(input, options, progress), options.crop);
+  if (!options.orientation.empty())
+    if (auto m = orientationMatrix(options.orientation); !m)
+      return makeError(input + ": " + m.error().message);
+  return applyCrop(applyOrientation(loadWhole(input, options, progress), options.orientation),
+                   options.crop);
+}
+
+Result<Eigen::Matrix3d> orientationMatrix(const std::string &letters) {
+  const std::string usage = "orientation '" + letters +
+                            "' is not three letters of L/R, P/A and S/I, one of each pair "
+                            "(such as LPS or LPI)";
+  if (letters.size() != 3)
+    return makeError(usage);
+  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+  bool used[3] = {false, false, false};
+  for (int a = 0; a < 3; ++a) {
+    const char c = static_cast<char>(std::toupper(static_cast<unsigned char>(letters[a])));
+    const int axis = (c == 'L' || c == 'R')   ? 0
+                     : (c == 'P' || c == 'A') ? 1
+                     : (c == 'S' || c == 'I') ? 2
+                                              : -1;
+    if (axis < 0 || used[axis])
+      return makeError(usage);
+    used[axis] = true;
+    m(axis, a) = (c == 'L' || c == 'P' || c == 'S') ? 1.0 : -1.0;
+  }
+  return m;
+}
+
+Result<ScalarVolume> applyOrientation(Result<ScalarVolume> scan, const std::string &letters) {
+  if (!scan || letters.empty())
+    return scan;
+  auto m = orientationMatrix(letters);
+  if (!m)
+    return makeError(scan->source + ": " + m.error().message);
+  if (!scan->placement.assumed) {
+    scan->warnings.push_back("the orientation " + letters + " was not applied: " +
+                             std::filesystem::path(scan->source).filename().string() +
+                             " gives its own");
+    return scan;
+  }
+  scan->placement.direction = m.value();
+  scan->metadata["orientation.assumed"] = letters;
+  return scan;
 }
 
 std::pair<float, float> valueRange(const ScalarVolume &volume) {

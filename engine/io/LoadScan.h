@@ -38,7 +38,20 @@ struct LoadOptions {
   std::string series;
   /// Keeps only these samples (cropScan): less memory and work for every later step.
   std::optional<Region> crop;
+  /// For a file that gives no orientation (Placement::assumed): the patient directions its
+  /// lattice x, y and z run towards, three letters of L/R, P/A, S/I ("LPI": x to the left, y to
+  /// the back, z down), which flip or permute the assumed axes. Empty: L, P, S. A file that
+  /// gives its orientation keeps it (a warning says the setting was not used).
+  std::string orientation;
 };
+
+/// @brief The direction matrix of an orientation such as "LPI" (LoadOptions::orientation):
+/// column a is the unit LPS direction of lattice axis a. An error names what is wrong.
+Result<Eigen::Matrix3d> orientationMatrix(const std::string &letters);
+
+/// @brief `scan` with `letters` applied to an assumed orientation (unchanged without letters,
+/// or for an error).
+Result<ScalarVolume> applyOrientation(Result<ScalarVolume> scan, const std::string &letters);
 
 /// @brief Works out the format of `input` from the synthetic-signal syntax, the file system
 /// (folders and DICOMDIRs are DICOM), the extension, and finally the file's first bytes.

@@ -500,8 +500,9 @@ Status parsePlacement(const Fields &f, Header &h) {
       return ov.error();
     pl.origin = ov.value();
   }
-  // Without a space, the axes are not tied to the patient's.
-  pl.assumed = space == Space::None;
+  // Without an anatomical space (none, or "3D-right-handed" and the like), the axes are not
+  // tied to the patient's.
+  pl.assumed = space == Space::None || space == Space::Other;
   return Ok{};
 }
 

@@ -385,8 +385,9 @@ Result<ScalarVolume> readNrrdImpl(const std::string &path, const std::string &op
   if (h.placement.assumed)
     volume.warnings.push_back(
         fs::path(path).filename().string() +
-        " has no \"space\" field, so its orientation is unknown: its axes are taken as the "
-        "patient's left, posterior and superior, and the orientation letters are a guess");
+        " gives no patient orientation (its \"space\" field is absent or not anatomical): its "
+        "axes are taken as the patient's left, posterior and superior, and the orientation "
+        "letters are a guess");
 
   Reader reader(h, op, progress, volume);
   if (Status s = reader.readAll(); !s)

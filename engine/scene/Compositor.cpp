@@ -48,15 +48,19 @@ double OrientationMarker::exportScale(int width, int height) {
 }
 
 void OrientationMarker::paint(Canvas &canvas, const PixelRect &area, const Camera &c, int topMargin,
-                              double scale) {
+                              double scale, bool assumed) {
   const glm::dvec3 f = glm::normalize(c.forward), right = c.right(), up = c.imageUp();
   const TextStyle font{std::clamp(area.height / 22, 10, static_cast<int>(18 * scale)), true};
   const int lineHeight = canvas.lineHeight(font);
   const int areaRight = area.x + area.width - 1, areaBottom = area.y + area.height - 1;
 
   // Edge letters, centred on each edge.
-  const Letters l = edgeLetters(c);
-  const std::array<int, 3> letterColor{255, 230, 120};
+  Letters l = edgeLetters(c);
+  if (assumed)
+    for (std::string *s : {&l.left, &l.right, &l.top, &l.bottom})
+      *s += '?';
+  const std::array<int, 3> letterColor =
+      assumed ? std::array<int, 3>{170, 170, 170} : std::array<int, 3>{255, 230, 120};
   const int m = static_cast<int>(std::lround(4 * scale));
   canvas.text(area.x + m, area.y, canvas.textWidth(l.left, font) + 2, area.height, TextAlign::Left,
               l.left, font, letterColor);
@@ -144,7 +148,8 @@ void Compositor::annotate(Canvas &canvas, int width, int height,
     const TextStyle font = captionStyle(t);
     const int captionHeight = n > 1 ? canvas.lineHeight(font) + 6 : 0;
     OrientationMarker::paint(canvas, t, v.view.camera, captionHeight,
-                             OrientationMarker::exportScale(t.width, t.height));
+                             OrientationMarker::exportScale(t.width, t.height),
+                             v.orientationAssumed);
     if (n > 1)
       canvas.text(t.x + 8, t.y + 6, t.width - 16, t.height - 12, TextAlign::TopLeft, v.caption,
                   font, {255, 255, 255});

@@ -98,8 +98,10 @@ public:
   /// Draws the triad in the bottom-left corner of `area` and the edge letters; the top letter
   /// goes below the first `topMargin` pixels (kept for a caption). `scale` enlarges letters,
   /// triad and lines beyond their on-screen sizes (exported images: exportScale()).
+  /// `assumed`: the scan's orientation is a guess (Placement::assumed); its letters are then
+  /// grey with a question mark ("S?"), never the known letters' yellow.
   static void paint(Canvas &canvas, const PixelRect &area, const Camera &camera, int topMargin = 0,
-                    double scale = 1.0);
+                    double scale = 1.0, bool assumed = false);
   /// The scale of the marker on an exported image of width x height: 1 up to window sizes,
   /// growing with the image beyond (a 4096² screenshot gets letters five times as large as on
   /// screen).
@@ -112,6 +114,8 @@ struct ComposedView {
   RgbaView image; ///< the rendered view, the tile's size (its owner outlives the composing)
   ViewState view;
   std::string caption;
+  /// The scan's orientation is a guess (Placement::assumed): its letters are marked so.
+  bool orientationAssumed = false;
 };
 
 /// @brief Lays out, annotates and describes rendered views.

@@ -167,6 +167,55 @@ std::vector<float> sliceReconstruction(const BTVolume &volume, const SliceGeomet
   return out;
 }
 
+std::vector<WindowPreset> windowPresets(const ScalarVolume &scan, const ScanStats &stats) {
+  std::vector<WindowPreset> out;
+  const auto c = scan.metadata.find("window.center"), w = scan.metadata.find("window.width");
+  if (c != scan.metadata.end() && w != scan.metadata.end()) {
+    try {
+      const Window series{std::stod(w->second), std::stod(c->second)};
+      if (series.width > 0.0)
+        out.push_back({"series", series});
+    } catch (const std::exception &) {
+      // not numbers: no series window
+    }
+  }
+  if (stats.hounsfield) {
+    out.push_back({"abdomen", {350.0, 40.0}});
+    out.push_back({"brain", {100.0, 50.0}});
+    out.push_back({"bone", {1000.0, 400.0}});
+    out.push_back({"lung", {1400.0, -500.0}});
+  } else {
+    const float from = stats.foregroundThreshold();
+    const double lo = stats.percentile(1.0, from), hi = stats.percentile(99.0, from);
+    out.push_back({"histogram", {std::max(hi - lo, 1e-6), (hi + lo) / 2.0}});
+  }
+  return out;
+}
+
+Result<Window> parseWindow(const std::string &text, const std::vector<WindowPreset> &presets) {
+  for (const WindowPreset &p : presets)
+    if (p.name == text)
+      return p.window;
+  const std::size_t slash = text.find('/');
+  if (slash != std::string::npos) {
+    try {
+      std::size_t a = 0, b = 0;
+      const std::string ws = text.substr(0, slash), ls = text.substr(slash + 1);
+      const double width = std::stod(ws, &a), level = std::stod(ls, &b);
+      if (a == ws.size() && b == ls.size() && width > 0.0 && std::isfinite(width) &&
+          std::isfinite(level))
+        return Window{width, level};
+    } catch (const std::exception &) {
+      // falls through to the error
+    }
+  }
+  std::string names;
+  for (const WindowPreset &p : presets)
+    names += (names.empty() ? "" : ", ") + p.name;
+  return makeError("window '" + text + "' is not WIDTH/LEVEL (such as 400/40)" +
+                   (names.empty() ? std::string() : " or one of " + names));
+}
+
 std::vector<std::uint8_t> windowed(const std::vector<float> &values, const Window &window) {
   std::vector<std::uint8_t> out(values.size());
   const double width = std::max(window.width, 1e-9);

@@ -20,7 +20,9 @@
 
 #include "core/BTVolume.h"
 #include "core/Placement.h"
+#include "core/Result.h"
 #include "core/ScalarVolume.h"
+#include "scene/ScanStats.h"
 
 #include <Eigen/Core>
 
@@ -85,6 +87,21 @@ std::vector<float> sliceReconstruction(const BTVolume &volume, const SliceGeomet
 struct Window {
   double width = 400.0, level = 40.0;
 };
+/// @brief A named window: a preset of the modality, or the series' own.
+struct WindowPreset {
+  std::string name; ///< "abdomen", "brain", "bone", "lung", "series", "histogram"
+  Window window;
+};
+/// The windows a scan offers, the default first: for CT in Hounsfield units the series' own
+/// (DICOM WindowCenter/WindowWidth, metadata "window.center"/"window.width") where given, then
+/// 3D Slicer's CT presets (level/width: abdomen 40/350, brain 50/100, bone 400/1000, lung
+/// −500/1400); for any other scan the series' own, then one from the histogram (the 1st to the
+/// 99th percentile of the foreground).
+std::vector<WindowPreset> windowPresets(const ScalarVolume &scan, const ScanStats &stats);
+/// "W/L" (width/level, the form of `btview --window` and `btvol slice --window`), or a
+/// preset's name among `presets`.
+Result<Window> parseWindow(const std::string &text, const std::vector<WindowPreset> &presets = {});
+
 /// Grey levels of `values` under `window` (NaN: 0).
 std::vector<std::uint8_t> windowed(const std::vector<float> &values, const Window &window);
 

@@ -3032,3 +3032,53 @@ void MainWindowTest::editMenuUndoesThePanelsEdits() {
 }
 
 } // namespace btview
+
+namespace btview {
+
+void MainWindowTest::assumedOrientationIsMarkedAndCanBeChanged() {
+  // A NRRD whose space is not anatomical ("3D-left-handed"): its volume says that its
+  // orientation is a guess, the import warning names the file, and View > Orientation of Scans
+  // Without One opens it again with its z axis flipped. A scan that gives its orientation is
+  // left alone.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  w.openPath(QStringLiteral(BTV_SOURCE_DIR "/tests/data/vtk-headsq/quarter.nhdr"));
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QVERIFY(ended.last().first().toBool());
+  QVERIFY(w.view(0)->volume());
+  QVERIFY(w.view(0)->volume()->placement.assumed);
+  QVERIFY(w.scan()->placement.assumed);
+  auto *label = w.findChild<QLabel *>(QStringLiteral("warningLabel"));
+  QVERIFY(label && label->isVisible());
+  QVERIFY2(label->toolTip().contains(QStringLiteral("quarter.nhdr gives no patient orientation")),
+           qPrintable(label->toolTip()));
+  QCOMPARE(w.scan()->placement.direction(2, 2), 1.0);
+  const QString name = w.scanName();
+
+  w.setAssumedOrientation(QStringLiteral("LPI"));
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 2, kTimeout);
+  QVERIFY(ended.last().first().toBool());
+  QCOMPARE(w.scan()->placement.direction(2, 2), -1.0);
+  QCOMPARE(w.view(0)->volume()->placement.direction(2, 2), -1.0);
+  QVERIFY(w.view(0)->volume()->placement.assumed);
+  QCOMPARE(w.scanName(), name);
+  // Bad letters: an error, nothing reopened.
+  QSignalSpy errors(&w, &MainWindow::errorShown);
+  w.setAssumedOrientation(QStringLiteral("LPL"));
+  QCOMPARE(errors.count(), 1);
+  QVERIFY(!w.converter().busy());
+
+  // A scan that gives its orientation: the setting does not touch it.
+  w.openPath(QStringLiteral(BTV_SOURCE_DIR "/tests/data/vtk-headsq/quarter-lps.nhdr"));
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 3, kTimeout);
+  QVERIFY(!w.scan()->placement.assumed);
+  QCOMPARE(w.scan()->placement.direction(2, 2), -1.0); // its own: z from superior to inferior
+  w.setAssumedOrientation(QStringLiteral("LPS"));
+  QVERIFY(!w.converter().busy());
+  // Back to the default for the next tests.
+  QVERIFY(w.model().assumedOrientation().empty());
+}
+
+} // namespace btview

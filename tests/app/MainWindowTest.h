@@ -51,6 +51,7 @@ private slots:
   void gpuRefusalFallsBackToTheCpu();
   void clickPutsTheCursorOnTheExactSurface();
   void editMenuUndoesThePanelsEdits();
+  void assumedOrientationIsMarkedAndCanBeChanged();
   void cancelInEveryPhase();
   void planFallbackIsPerScan();
   void viewsDrawTexturesWithoutReadback();

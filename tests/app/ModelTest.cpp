@@ -157,6 +157,39 @@ void ModelTest::orientationLettersSupineAndProne() {
   QCOMPARE(t.right.size(), std::size_t{2});
 }
 
+void ModelTest::orientationMarkerMarksAssumedLetters() {
+  // A scan without an orientation (Placement::assumed): the letters are grey with a question
+  // mark, none of the known letters' yellow.
+  btv::BTVolume v(btv::PartitionKind::Freudenthal, btv::IVec3(4, 4, 4), btv::IVec3::Zero());
+  const btv::Camera cam = btv::Camera::standard(v, btv::StandardView::Anterior);
+  auto paint = [&](bool assumed, long &yellow, long &grey) {
+    QImage img(256, 256, QImage::Format_ARGB32);
+    img.fill(Qt::black);
+    QPainter p(&img);
+    {
+      QtCanvas canvas(p);
+      btv::OrientationMarker::paint(canvas, {0, 0, 256, 256}, cam, 0, 1.0, assumed);
+    }
+    p.end();
+    yellow = grey = 0;
+    for (int y = 0; y < 256; ++y)
+      for (int x = 0; x < 256; ++x) {
+        const QColor c = img.pixelColor(x, y);
+        if (c.red() > 200 && c.green() > 180 && c.blue() < 150)
+          ++yellow;
+        else if (c.red() > 120 && std::abs(c.red() - c.green()) < 8 &&
+                 std::abs(c.green() - c.blue()) < 8)
+          ++grey;
+      }
+  };
+  long knownYellow = 0, knownGrey = 0, assumedYellow = 0, assumedGrey = 0;
+  paint(false, knownYellow, knownGrey);
+  paint(true, assumedYellow, assumedGrey);
+  QVERIFY(knownYellow > 50);
+  QCOMPARE(assumedYellow, 0L);
+  QVERIFY(assumedGrey > knownGrey + 50);
+}
+
 void ModelTest::orientationMarkerScalesWithExports() {
   QCOMPARE(btv::OrientationMarker::exportScale(640, 480), 1.0);
   QVERIFY(btv::OrientationMarker::exportScale(4096, 4096) > 5.0);

@@ -16,6 +16,7 @@ private slots:
   void presetsFromHistogram();
   void orientationLettersSupineAndProne();
   void orientationMarkerScalesWithExports();
+  void orientationMarkerMarksAssumedLetters();
   void metadataNamesTheView();
   void meshExportFromBtVolume();
   void planFitsTheGpuBeforeConverting();

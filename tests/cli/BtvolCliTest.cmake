@@ -22,7 +22,7 @@ function(expect_match name regex text)
 endfunction()
 
 # --help on every subcommand; bad arguments exit 2.
-foreach(sub "" filters fit convert info probe scan)
+foreach(sub "" filters fit convert info probe scan slice)
   if(sub STREQUAL "")
     run(0 "help" --help)
   else()
@@ -271,6 +271,51 @@ if(EXISTS "${shared}/mr-head-t1-sag-HFP-dcmqa")
 else()
   message(STATUS "../shared/data not available: skipping the DICOM command-line checks")
 endif()
+
+# btvol slice: the plane in patient orientation, its letters, the window, and contours whose
+# every point is on the exact surface (sphere:24 holds distances: the 7 mm sphere).
+run(0 "slice sphere" slice sphere:24 --axis coronal --index 11 -o "${WORK}/slice.png" --iso 7
+    --iso 4:red --stats)
+expect_match("slice names the plane" "slice: +coronal 11 of 24" "${OUT}")
+expect_match("slice letters" "letters: +left R, right L, top S, bottom I \\(known\\)" "${OUT}")
+expect_match("slice window from the histogram" "window: .*\\(histogram\\)" "${OUT}")
+expect_match("slice contour" "contour: +7: [1-9][0-9]+ segments, max \\|f - iso\\| / \\|grad\\| [0-9.e-]+ voxel" "${OUT}")
+if(NOT OUT MATCHES "7: [0-9]+ segments, max [^\n]* ([0-9.]+e-0[5-9]|[0-9.]+e-[1-9][0-9]|0) voxel")
+  message(SEND_ERROR "slice: the contour's points are not on the surface to 1e-5 voxel:\n${OUT}")
+  math(EXPR failures "${failures} + 1")
+endif()
+if(NOT EXISTS "${WORK}/slice.png")
+  message(SEND_ERROR "slice: no PNG written")
+  math(EXPR failures "${failures} + 1")
+endif()
+run(0 "slice shows the filter" slice sphere:24 --axis sagittal -o "${WORK}/slice-bt.png"
+    --show filter --window 20/10 --stats)
+expect_match("slice sagittal letters" "letters: +left A, right P, top S, bottom I" "${OUT}")
+expect_match("slice given window" "window: +20/10" "${OUT}")
+expect_match("slice shows the filter" "shows: +filter bspline:face-centered:c0" "${OUT}")
+run(2 "slice index beyond" slice sphere:24 --index 24 -o "${WORK}/x.png")
+expect_match("slice index beyond says so" "beyond the 24 axial slices of sphere:24" "${ERR}")
+run(2 "slice bad window" slice sphere:24 -o "${WORK}/x.png" --window wide)
+expect_match("slice bad window names it" "window 'wide' is not WIDTH/LEVEL" "${ERR}")
+run(2 "slice bad axis" slice sphere:24 -o "${WORK}/x.png" --axis oblique)
+# A NRRD whose space is not anatomical ("3D-left-handed"): its letters are a guess, and the warning names the file.
+run(0 "slice assumed orientation" slice "${SOURCE}/tests/data/vtk-headsq/quarter.nhdr"
+    -o "${WORK}/assumed.png" --stats)
+expect_match("slice letters assumed" "letters: .*\\(assumed\\)" "${OUT}")
+expect_match("slice warns of the guess" "warning: .*quarter.nhdr gives no patient orientation" "${ERR}")
+# --orientation flips such a scan's axes: its coronal slice turns upside down.
+run(0 "slice coronal as read" slice "${SOURCE}/tests/data/vtk-headsq/quarter.nhdr" --axis coronal
+    -o "${WORK}/as-read.png")
+run(0 "slice coronal flipped" slice "${SOURCE}/tests/data/vtk-headsq/quarter.nhdr" --axis coronal
+    --orientation LPI -o "${WORK}/flipped.png")
+file(SHA256 "${WORK}/as-read.png" asRead)
+file(SHA256 "${WORK}/flipped.png" flipped)
+if(asRead STREQUAL flipped)
+  message(SEND_ERROR "slice --orientation LPI: the coronal slice did not change")
+  math(EXPR failures "${failures} + 1")
+endif()
+run(2 "slice bad orientation" slice sphere:24 -o "${WORK}/x.png" --orientation LPL)
+expect_match("slice bad orientation says so" "orientation 'LPL' is not three letters" "${ERR}")
 
 if(failures GREATER 0)
   message(FATAL_ERROR "${failures} btvol contract checks failed")

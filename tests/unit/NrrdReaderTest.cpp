@@ -106,7 +106,7 @@ TEST(NrrdReader, AttachedRawUInt8) {
   assumed.assumed = true;
   EXPECT_EQ(r->placement, assumed);
   ASSERT_EQ(r->warnings.size(), 1u);
-  EXPECT_NE(r->warnings[0].find("has no \"space\" field"), std::string::npos);
+  EXPECT_NE(r->warnings[0].find("gives no patient orientation"), std::string::npos);
   EXPECT_NE(r->warnings[0].find(std::filesystem::path(path).filename().string()),
             std::string::npos);
   EXPECT_EQ(r->source, path);
