@@ -15,6 +15,7 @@ add_library(btview_lib STATIC
   RegionDialog.cpp
   ScreenshotDialog.cpp
   SeriesDialog.cpp
+  SliceWidget.cpp
   ViewWidget.cpp
 )
 target_include_directories(btview_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include "Threads.h"
 
 #include "core/Convolve.h"
+#include "scene/Slice.h"
 
 #include <QAbstractSpinBox>
 #include <QAction>
@@ -74,6 +75,12 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
     connect(v, &ViewWidget::picked, this, &MainWindow::onPicked);
     m_views[i] = v;
   }
+  for (btv::SliceAxis axis :
+       {btv::SliceAxis::Axial, btv::SliceAxis::Coronal, btv::SliceAxis::Sagittal}) {
+    auto *s = new SliceWidget(m_model.get(), axis, central);
+    s->hide();
+    m_slices[static_cast<std::size_t>(axis)] = s;
+  }
   setCentralWidget(central);
 
   createDocks();
@@ -116,6 +123,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   });
   connect(m_model.get(), &WorkstationModel::activeChanged, this, &MainWindow::onActiveChanged);
   connect(m_model.get(), &WorkstationModel::scanAdopted, this, &MainWindow::onScanAdopted);
+  connect(m_model.get(), &WorkstationModel::sliceChanged, this, &MainWindow::updateWindowChecks);
   connect(m_model.get(), &WorkstationModel::cursorChanged, this, &MainWindow::onCursorChanged);
   connect(m_model.get(), &WorkstationModel::message, this, &MainWindow::log);
   connect(m_model.get(), &WorkstationModel::notice, this, [this](const QString &text) {
@@ -138,7 +146,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
 
   loadSettings();
   retranslateUi();
-  setLayoutMode(session().layout());
+  setLayoutMode(m_savedLayout);
   setActiveView(0);
 }
 
@@ -160,6 +168,10 @@ MainWindow::~MainWindow() {
   for (ViewWidget *&v : m_views) {
     delete v;
     v = nullptr;
+  }
+  for (SliceWidget *&s : m_slices) {
+    delete s;
+    s = nullptr;
   }
 }
 
@@ -230,10 +242,11 @@ void MainWindow::createActions() {
     make(m_standardActs[i], QKeySequence(Qt::CTRL | (Qt::Key_1 + static_cast<int>(i))),
          [this, sv] { setStandardView(sv); });
   }
-  const int layouts[] = {1, 2, 4};
+  const int layouts[] = {1, 2, 4, kMprLayout};
   for (std::size_t i = 0; i < m_layoutActs.size(); ++i) {
     const int n = layouts[i];
-    make(m_layoutActs[i], QKeySequence(Qt::CTRL | Qt::ALT | (Qt::Key_0 + n)),
+    make(m_layoutActs[i],
+         QKeySequence(Qt::CTRL | Qt::ALT | (Qt::Key_0 + (n == kMprLayout ? 5 : n))),
          [this, n] { setLayoutMode(n); });
     m_layoutActs[i]->setCheckable(true);
   }
@@ -331,6 +344,7 @@ void MainWindow::createMenus() {
   for (QAction *a : m_layoutActs)
     m_layoutMenu->addAction(a);
   m_viewMenu->addAction(m_linkAct);
+  m_windowMenu = m_viewMenu->addMenu(QString());
   m_viewMenu->addAction(m_orientationAct);
   m_backendMenu = m_viewMenu->addMenu(QString());
   for (QAction *a : m_backendActs)
@@ -425,7 +439,25 @@ void MainWindow::onCursorChanged() {
   const std::optional<Eigen::Vector3d> &patient = m_model->cursor();
   for (ViewWidget *v : m_views)
     v->setCursorPoint(patient);
-  m_cursorLabel->setText(patient ? tr("Cursor: %1").arg(patientText(*patient)) : QString());
+  QString text;
+  if (patient) {
+    text = tr("Cursor: %1").arg(patientText(*patient));
+    // The sample nearest it, and the scan's value there.
+    if (const auto &scan = session().scan().samples) {
+      const Eigen::Vector3d l = btv::patientToLattice(scan->placement, *patient);
+      const Eigen::Vector3i i(static_cast<int>(std::lround(l[0])),
+                              static_cast<int>(std::lround(l[1])),
+                              static_cast<int>(std::lround(l[2])));
+      if ((i.array() >= 0).all() && (i.array() < scan->dims.array()).all())
+        text +=
+            tr("  voxel %1, %2, %3: %4")
+                .arg(i[0])
+                .arg(i[1])
+                .arg(i[2])
+                .arg(QLocale().toString(static_cast<double>(scan->at(i[0], i[1], i[2])), 'g', 6));
+    }
+  }
+  m_cursorLabel->setText(text);
   emit cursorChanged();
 }
 
@@ -492,6 +524,9 @@ void MainWindow::retranslateUi() {
   m_layoutActs[0]->setText(tr("&Single View"));
   m_layoutActs[1]->setText(tr("&1 × 2 Views"));
   m_layoutActs[2]->setText(tr("&2 × 2 Views"));
+  m_layoutActs[3]->setText(tr("&MPR + 3D (Axial, Sagittal, Coronal)"));
+  m_windowMenu->setTitle(tr("&Window/Level"));
+  updateWindowMenu();
   m_linkAct->setText(tr("Lin&k Cameras"));
   m_orientationAct->setText(tr("&Orientation of Scans Without One…"));
   m_orientationAct->setStatusTip(tr("Flip or permute the axes of a scan whose file gives no "
@@ -555,7 +590,8 @@ void MainWindow::loadSettings() {
   restoreGeometry(s.value(QStringLiteral("geometry")).toByteArray());
   restoreState(s.value(QStringLiteral("windowState")).toByteArray());
   m_recent = s.value(QStringLiteral("recentFiles")).toStringList();
-  m_model->session().setLayout(std::clamp(s.value(QStringLiteral("layout"), 1).toInt(), 1, 4));
+  m_savedLayout = std::clamp(s.value(QStringLiteral("layout"), 1).toInt(), 1, kMprLayout);
+  m_model->session().setLayout(std::min(m_savedLayout, 4));
   m_model->session().setLinked(s.value(QStringLiteral("linkCameras"), true).toBool());
   m_linkAct->setChecked(session().linked());
   ViewConfig c = view(0)->config();
@@ -598,7 +634,7 @@ void MainWindow::saveSettings() {
   s.setValue(QStringLiteral("geometry"), saveGeometry());
   s.setValue(QStringLiteral("windowState"), saveState());
   s.setValue(QStringLiteral("recentFiles"), m_recent);
-  s.setValue(QStringLiteral("layout"), session().layout());
+  s.setValue(QStringLiteral("layout"), layoutMode());
   s.setValue(QStringLiteral("linkCameras"), session().linked());
   const ViewConfig &c = view(0)->config();
   s.setValue(QStringLiteral("filter"), FilterChoice(c.askedChoice()).id());

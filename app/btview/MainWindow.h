@@ -6,6 +6,7 @@
 #include "ControlPanel.h"
 #include "Converter.h"
 #include "Session.h"
+#include "SliceWidget.h"
 #include "ViewWidget.h"
 #include "VolumeCache.h"
 #include "WorkstationModel.h"
@@ -66,9 +67,16 @@ public:
   /// Applies PATH, --filter, --iso, --layout, --filters, --view, --phong, --perspective.
   void applyCommandLine(const CommandLine &commandLine);
 
-  /// 1, 2 (1x2) or 4 (2x2) views.
+  /// setLayoutMode's value of the MPR layout: the axial, sagittal and coronal slices beside the
+  /// first 3D view.
+  static constexpr int kMprLayout = 5;
+  /// 1, 2 (1x2) or 4 (2x2) 3D views, or kMprLayout.
   void setLayoutMode(int views);
-  [[nodiscard]] int layoutMode() const { return m_model->layout(); }
+  [[nodiscard]] int layoutMode() const { return m_model->mpr() ? kMprLayout : m_model->layout(); }
+  /// The slice view of `axis` (shown in the MPR layout).
+  [[nodiscard]] SliceWidget *sliceView(btv::SliceAxis axis) const {
+    return m_slices[static_cast<std::size_t>(axis)];
+  }
   [[nodiscard]] ViewWidget *view(int index) const {
     return m_views[static_cast<std::size_t>(index)];
   }
@@ -183,6 +191,9 @@ private:
   void retranslateUi();
   /// Edit > Undo and Redo name the command they undo or redo.
   void updateUndoActions();
+  /// View > Window/Level: the scan's presets (btv::windowPresets), the one in use checked.
+  void updateWindowMenu();
+  void updateWindowChecks();
   void loadSettings();
   void saveSettings();
   void updateRecentMenu();
@@ -264,7 +275,10 @@ private:
           *m_guideAct = nullptr, *m_logAct = nullptr, *m_panelAct = nullptr, *m_undoAct = nullptr,
           *m_redoAct = nullptr, *m_orientationAct = nullptr;
   std::array<QAction *, 6> m_standardActs{};
-  std::array<QAction *, 3> m_layoutActs{};
+  std::array<QAction *, 4> m_layoutActs{};
+  std::array<SliceWidget *, 3> m_slices{}; ///< by btv::SliceAxis
+  int m_savedLayout = 1;
+  QMenu *m_windowMenu = nullptr;            ///< View > Window/Level: the scan's presets
   std::array<QAction *, 3> m_backendActs{}; ///< View > Renderer: automatic, GPU, CPU
   std::array<QAction *, 3> m_languageActs{};
   QActionGroup *m_lightingGroup = nullptr;

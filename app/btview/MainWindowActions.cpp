@@ -175,7 +175,8 @@ void MainWindow::applyCommandLine(const CommandLine &cl) {
     m_model->setPendingSurfaces(cl.surfaces);
   if (!cl.orientation.isEmpty())
     m_model->setAssumedOrientation(cl.orientation.toStdString());
-  setLayoutMode(cl.layout);
+  m_model->setPendingView(cl.cursor, cl.window);
+  setLayoutMode(cl.mpr ? kMprLayout : cl.layout);
   m_panel->setConfig(view(session().active())->config());
   if (!cl.path.isEmpty()) {
     if (!cl.series.isEmpty()) {
@@ -196,9 +197,30 @@ std::vector<ViewWidget *> MainWindow::shownViews() const {
 }
 
 void MainWindow::setLayoutMode(int n) {
-  n = n >= 4 ? 4 : (n >= 2 ? 2 : 1);
   for (ViewWidget *v : m_views)
     m_grid->removeWidget(v);
+  for (SliceWidget *s : m_slices)
+    m_grid->removeWidget(s);
+  if (n == kMprLayout) {
+    // As 3D Slicer's four-up: axial | 3D over sagittal | coronal.
+    m_grid->addWidget(sliceView(btv::SliceAxis::Axial), 0, 0);
+    m_grid->addWidget(view(0), 0, 1);
+    m_grid->addWidget(sliceView(btv::SliceAxis::Sagittal), 1, 0);
+    m_grid->addWidget(sliceView(btv::SliceAxis::Coronal), 1, 1);
+    for (int i = 1; i < 4; ++i)
+      view(i)->hide();
+    view(0)->show();
+    for (SliceWidget *s : m_slices)
+      s->show();
+    m_layoutActs[3]->setChecked(true);
+    m_model->setMpr(true);
+    updateCaptions();
+    return;
+  }
+  m_model->setMpr(false);
+  for (SliceWidget *s : m_slices)
+    s->hide();
+  n = n >= 4 ? 4 : (n >= 2 ? 2 : 1);
   for (int i = 0; i < 4; ++i) {
     ViewWidget *v = m_views[static_cast<std::size_t>(i)];
     if (i < n) {

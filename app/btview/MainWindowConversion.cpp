@@ -47,7 +47,7 @@ void MainWindow::onScanAdopted() {
   addRecent(SampleScan::isExtracted(session().scan().source.path) ? QStringLiteral(":sample")
                                                                   : session().scan().source.path);
   showScanWarnings();
-  retranslateUi(); // window title
+  retranslateUi(); // window title, the scan's window presets
 }
 
 void MainWindow::onViewChanged(int index, const ViewChange &change) {

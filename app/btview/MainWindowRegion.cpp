@@ -10,6 +10,7 @@
 
 #include <QInputDialog>
 #include <QLocale>
+#include <QMenu>
 
 namespace btview {
 
@@ -149,6 +150,39 @@ void MainWindow::setAssumedOrientation(const QString &letters) {
   m_model->setPendingSurfaces(view(session().active())->config().surfaces);
   m_pendingName = scan.name;
   openScan(source);
+}
+
+} // namespace btview
+
+namespace btview {
+
+void MainWindow::updateWindowMenu() {
+  m_windowMenu->clear();
+  const btv::Window now = m_model->window();
+  const std::map<std::string, QString> names{
+      {"series", tr("Series")}, {"abdomen", tr("Abdomen")},
+      {"brain", tr("Brain")},   {"bone", tr("Bone")},
+      {"lung", tr("Lung")},     {"histogram", tr("From the histogram")}};
+  for (const btv::WindowPreset &p : m_model->windowPresets()) {
+    const auto it = names.find(p.name);
+    QAction *a = m_windowMenu->addAction(
+        tr("%1 (%2/%3)")
+            .arg(it != names.end() ? it->second : QString::fromStdString(p.name))
+            .arg(QLocale().toString(p.window.width, 'g', 5))
+            .arg(QLocale().toString(p.window.level, 'g', 5)));
+    a->setCheckable(true);
+    a->setChecked(p.window.width == now.width && p.window.level == now.level);
+    const btv::Window w = p.window;
+    a->setData(QPointF(w.width, w.level));
+    connect(a, &QAction::triggered, this, [this, w] { m_model->editWindow(m_model->window(), w); });
+  }
+  m_windowMenu->setEnabled(!m_model->windowPresets().empty());
+}
+
+void MainWindow::updateWindowChecks() {
+  const btv::Window now = m_model->window();
+  for (QAction *a : m_windowMenu->actions())
+    a->setChecked(a->data().toPointF() == QPointF(now.width, now.level));
 }
 
 } // namespace btview

@@ -6,6 +6,7 @@
 #include "SampleScan.h"
 #include "ScanStats.h"
 #include "SceneRender.h"
+#include "SliceRender.h"
 #include "SurfacePresets.h"
 
 #include "core/Convolve.h"
@@ -19,6 +20,7 @@
 
 #include <QFileInfo>
 #include <QImage>
+#include <QPainter>
 
 #include <cmath>
 #include <cstdio>
@@ -110,7 +112,7 @@ int BatchMode::run(const CommandLine &cl) {
     for (const Surface &s : surfaces)
       if (s.visible)
         isovalues.push_back(s.value);
-    if (!cl.marchingCubesViews.empty())
+    if (!cl.marchingCubesViews.empty() || cl.mpr)
       scanData = std::make_shared<const btv::ScalarVolume>(scan.value());
     const std::vector<FilterChoice> asked = choices;
     std::vector<FilterChoice> distinct;
@@ -164,6 +166,11 @@ int BatchMode::run(const CommandLine &cl) {
     }
   }
 
+  if (cl.mpr && !scanData)
+    return fail(QStringLiteral("batch: the MPR layout needs a scan's samples, not a .btv"));
+  // The MPR layout: the 3D view in the top-right quarter, the slices in the others.
+  const QSize viewSize = cl.mpr ? QSize(cl.size.width() / 2, cl.size.height() / 2) : cl.size;
+
   ViewConfig config;
   config.phong = cl.phong;
   config.surfaces = surfaces.empty() ? std::vector<Surface>{Surface{}} : surfaces;
@@ -180,7 +187,7 @@ int BatchMode::run(const CommandLine &cl) {
     config.choice = choices[static_cast<std::size_t>(i)];
     config.marchingCubes = std::find(cl.marchingCubesViews.begin(), cl.marchingCubesViews.end(),
                                      i) != cl.marchingCubesViews.end();
-    const QRect r = Compositor::tile(i, cl.layout, cl.size);
+    const QRect r = Compositor::tile(i, cl.layout, viewSize);
     btv::Result<QImage> img = btv::makeError("batch: nothing rendered");
     if (config.marchingCubes) {
       if (!scanData)
@@ -212,8 +219,62 @@ int BatchMode::run(const CommandLine &cl) {
       return fail(QString::fromStdString(img.error().message));
     parts.push_back(ComposedView{std::move(img).value(), camera, config, vol->placement.assumed});
   }
-  QImage out = Compositor::compose(cl.size, background, parts, cl.overlay);
-  SceneRender::setMetadata(out, Compositor::metadata(scanName, parts, 0, cpu));
+  QImage out = Compositor::compose(viewSize, background, parts, cl.overlay);
+  std::map<QString, QString> text = Compositor::metadata(scanName, parts, 0, cpu);
+  if (cl.mpr) {
+    // The slices through the cursor (or the middle ones), under the window asked for (or the
+    // scan's first preset), with the isosurfaces' contours on them.
+    const std::vector<btv::WindowPreset> presets = btv::windowPresets(*scanData, *stats);
+    btv::Window window = presets.front().window;
+    if (!cl.window.isEmpty()) {
+      auto w = btv::parseWindow(cl.window.toStdString(), presets);
+      if (!w)
+        return fail(QStringLiteral("--window: %1").arg(QString::fromStdString(w.error().message)),
+                    2);
+      window = w.value();
+    }
+    SliceScene scene;
+    scene.scan = scanData;
+    scene.volume = volumes.front();
+    scene.surfaces = config.surfaces;
+    scene.window = window;
+    scene.cursor = cl.cursor;
+    std::array<SliceViewState, 3> slices{
+        {{btv::SliceAxis::Axial}, {btv::SliceAxis::Sagittal}, {btv::SliceAxis::Coronal}}};
+    for (SliceViewState &s : slices) {
+      s.index = cl.cursor ? btv::SliceGeometry::through(scanData->dims, scanData->placement, s.axis,
+                                                        *cl.cursor)
+                                .index
+                          : -1;
+      scene.planes.emplace_back(s.axis, sliceGeometry(*scanData, s).index);
+    }
+    QImage whole(cl.size, QImage::Format_RGBA8888);
+    whole.fill(background);
+    QPainter p(&whole);
+    const int tiles[] = {0, 2, 3}; // axial top left, sagittal bottom left, coronal bottom right
+    QStringList names;
+    for (std::size_t k = 0; k < slices.size(); ++k) {
+      const QRect t = Compositor::tile(tiles[k], 4, cl.size);
+      const SliceFrame f = renderSlice(scene, slices[k], t.size(), cl.overlay);
+      p.drawImage(t.topLeft(), f.image);
+      names << QStringLiteral("%1 %2/%3")
+                   .arg(QString::fromLatin1(btv::sliceAxisName(slices[k].axis)))
+                   .arg(f.geometry.index)
+                   .arg(f.geometry.count);
+    }
+    p.drawImage(Compositor::tile(1, 4, cl.size).topLeft(), out);
+    p.end();
+    out = whole;
+    text[QStringLiteral("Layout")] = QStringLiteral("mpr");
+    text[QStringLiteral("Slices")] = names.join(QStringLiteral(", "));
+    text[QStringLiteral("Window")] = QStringLiteral("%1/%2").arg(window.width).arg(window.level);
+    if (cl.cursor)
+      text[QStringLiteral("Cursor")] = QStringLiteral("%1 %2 %3 mm (LPS)")
+                                           .arg((*cl.cursor)[0])
+                                           .arg((*cl.cursor)[1])
+                                           .arg((*cl.cursor)[2]);
+  }
+  SceneRender::setMetadata(out, text);
   if (!out.save(cl.screenshot, "PNG"))
     return fail(QStringLiteral("screenshot: cannot write %1").arg(cl.screenshot));
   std::printf("%s\n", cl.screenshot.toLocal8Bit().constData());

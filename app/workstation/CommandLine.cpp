@@ -71,8 +71,20 @@ struct Options {
                          CommandLine::tr("Up to 4 isosurfaces: --iso 500:skin:0.3 1150 (COLOR is "
                                          "skin, bone, a name or #rrggbb)."),
                          QStringLiteral("V[:COLOR[:OPACITY]]")};
-  QCommandLineOption layout{QStringLiteral("layout"), CommandLine::tr("Views side by side."),
-                            QStringLiteral("1|1x2|2x2")};
+  QCommandLineOption layout{
+      QStringLiteral("layout"),
+      CommandLine::tr("Views side by side; mpr: the axial, sagittal and coronal slices beside "
+                      "the 3D view."),
+      QStringLiteral("1|1x2|2x2|mpr")};
+  QCommandLineOption cursor{
+      QStringLiteral("cursor"),
+      CommandLine::tr("The cursor at the patient point X Y Z (LPS, mm): the slices go through it."),
+      QStringLiteral("X Y Z")};
+  QCommandLineOption window{
+      QStringLiteral("window"),
+      CommandLine::tr("The slices' window: WIDTH/LEVEL (400/40) or a preset (series, abdomen, "
+                      "brain, bone, lung; histogram for MR)."),
+      QStringLiteral("W/L")};
   QCommandLineOption filters{
       QStringLiteral("filters"),
       CommandLine::tr("One filter per view of the layout; \"mc\" is the marching-cubes "
@@ -130,9 +142,10 @@ struct Options {
         CommandLine::tr("A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv."),
         QStringLiteral("[PATH]"));
     for (const QCommandLineOption *o :
-         {&sample,  &series,     &filter,  &partition,   &continuity,  &iso,         &layout,
-          &filters, &view,       &azimuth, &elevation,   &zoom,        &perspective, &phong,
-          &backend, &screenshot, &size,    &transparent, &orientation, &noOverlay})
+         {&sample,      &series,  &filter,  &partition,  &continuity, &iso,
+          &layout,      &filters, &view,    &azimuth,    &elevation,  &zoom,
+          &perspective, &phong,   &backend, &screenshot, &size,       &transparent,
+          &orientation, &cursor,  &window,  &noOverlay})
       p.addOption(*o);
   }
 };
@@ -144,6 +157,12 @@ QStringList expandIsoLists(const QStringList &args) {
   QStringList out;
   for (int i = 0; i < args.size(); ++i) {
     out << args[i];
+    // --cursor X Y Z: one value "X Y Z".
+    if (args[i] == QLatin1String("--cursor") && i + 3 < args.size()) {
+      out << QStringList{args[i + 1], args[i + 2], args[i + 3]}.join(QLatin1Char(' '));
+      i += 3;
+      continue;
+    }
     if (args[i] != QLatin1String("--iso") || i + 1 >= args.size())
       continue;
     out << args[++i]; // the first value, whatever it is: parse() reports a bad one
@@ -259,9 +278,22 @@ CommandLine CommandLine::parse(const QStringList &args) {
       c.layout = 2;
     else if (v == QLatin1String("2x2"))
       c.layout = 4;
+    else if (v == QLatin1String("mpr"))
+      c.layout = 1, c.mpr = true;
     else
-      return fail(tr("--layout takes 1, 1x2 or 2x2, not '%1'").arg(v));
+      return fail(tr("--layout takes 1, 1x2, 2x2 or mpr, not '%1'").arg(v));
   }
+  if (p.isSet(o.cursor)) {
+    const QStringList xyz = p.value(o.cursor).split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    bool ok = xyz.size() == 3;
+    Eigen::Vector3d at;
+    for (int a = 0; ok && a < 3; ++a)
+      at[a] = xyz[a].toDouble(&ok);
+    if (!ok || !at.allFinite())
+      return fail(tr("--cursor takes X Y Z in mm, not '%1'").arg(p.value(o.cursor)));
+    c.cursor = at;
+  }
+  c.window = p.value(o.window);
 
   const QString partition = p.value(o.partition), continuity = p.value(o.continuity),
                 filter = p.value(o.filter), filters = p.value(o.filters);

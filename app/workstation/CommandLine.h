@@ -8,6 +8,7 @@
 
 #include "render/Renderer.h"
 
+#include <Eigen/Core>
 #include <QCoreApplication>
 #include <QSize>
 #include <QString>
@@ -48,8 +49,11 @@ public:
   bool partitionGiven = false;
   /// Views (indices into `filters`) given as "mc": the marching-cubes reference.
   std::vector<int> marchingCubesViews;
-  int layout = 1;                ///< 1, 2 (1x2) or 4 (2x2)
-  std::vector<Surface> surfaces; ///< --iso
+  int layout = 1;                        ///< 1, 2 (1x2) or 4 (2x2)
+  bool mpr = false;                      ///< --layout mpr: slices beside the first 3D view
+  std::optional<Eigen::Vector3d> cursor; ///< --cursor X Y Z (LPS, mm)
+  QString window;                        ///< --window W/L or a preset's name
+  std::vector<Surface> surfaces;         ///< --iso
   bool transparent = false, phong = false, perspective = false;
   bool overlay = true; ///< the orientation letters and captions (--no-overlay leaves them out)
   bool help = false, version = false;

@@ -8,6 +8,7 @@
 #include <QUndoCommand>
 
 #include <algorithm>
+#include <utility>
 
 namespace btview {
 
@@ -91,6 +92,23 @@ private:
   ViewConfig m_before, m_after;
 };
 
+/// One user change of the slice views' window (a right-drag, a preset).
+class WindowCommand : public QUndoCommand {
+public:
+  WindowCommand(WorkstationModel &model, const btv::Window &before, const btv::Window &after)
+      : m_model(model), m_before(before), m_after(after) {
+    setText(WorkstationModel::tr("window %1/%2")
+                .arg(QLocale().toString(after.width, 'g', 4))
+                .arg(QLocale().toString(after.level, 'g', 4)));
+  }
+  void redo() override { m_model.setWindow(m_after); }
+  void undo() override { m_model.setWindow(m_before); }
+
+private:
+  WorkstationModel &m_model;
+  btv::Window m_before, m_after;
+};
+
 } // namespace
 
 WorkstationModel::WorkstationModel(RenderWorker *renderer, QObject *parent)
@@ -161,6 +179,24 @@ WorkstationModel::adoptNewScan(const ConversionResult &result) {
   setCursor(std::nullopt); // a point of the previous scan
   // The edits were of the previous scan's views.
   m_undo.clear();
+  // The slice views: the middle slices, the scan's own window.
+  for (SliceViewState &s : m_slices)
+    s = SliceViewState{s.axis};
+  m_presets = m_session.scan().samples && m_session.scan().stats
+                  ? btv::windowPresets(*m_session.scan().samples, *m_session.scan().stats)
+                  : std::vector<btv::WindowPreset>{};
+  if (!m_presets.empty())
+    m_window = m_presets.front().window;
+  if (!m_pendingWindow.isEmpty()) {
+    if (auto w = btv::parseWindow(m_pendingWindow.toStdString(), m_presets))
+      m_window = w.value();
+    else
+      emit notice(QString::fromStdString(w.error().message));
+    m_pendingWindow.clear();
+  }
+  if (m_pendingCursor)
+    setCursor(std::exchange(m_pendingCursor, std::nullopt));
+  emit sliceChanged(-1);
   configs = Session::settingsForNewScan(configs, result, m_pendingSurfaces);
   m_pendingSurfaces.reset();
   // Choices too large for this GPU or memory were replaced before converting: say so.
@@ -522,7 +558,78 @@ void WorkstationModel::setLinked(bool linked) {
 
 void WorkstationModel::setCursor(const std::optional<Eigen::Vector3d> &patient) {
   m_cursor = patient;
+  if (patient && m_session.scan().samples) {
+    const btv::ScalarVolume &scan = *m_session.scan().samples;
+    for (SliceViewState &s : m_slices)
+      s.index = btv::SliceGeometry::through(scan.dims, scan.placement, s.axis, *patient).index;
+  }
   emit cursorChanged();
+  emit sliceChanged(-1);
+}
+
+// --- slice views ----------------------------------------------------------------------------
+
+void WorkstationModel::setMpr(bool on) {
+  if (on == m_mpr)
+    return;
+  m_mpr = on;
+  if (on)
+    setLayout(1);
+  emit mprChanged();
+}
+
+void WorkstationModel::setSlice(btv::SliceAxis axis, const SliceViewState &state) {
+  SliceViewState &s = m_slices.at(static_cast<std::size_t>(axis));
+  if (s == state)
+    return;
+  s = state;
+  s.axis = axis;
+  emit sliceChanged(-1); // the others draw its plane
+}
+
+void WorkstationModel::scrollSlice(btv::SliceAxis axis, int steps) {
+  if (!m_session.scan().samples)
+    return;
+  SliceViewState s = slice(axis);
+  const btv::SliceGeometry g = sliceGeometry(*m_session.scan().samples, s);
+  s.index = std::clamp(g.index + steps, 0, g.count - 1);
+  setSlice(axis, s);
+}
+
+void WorkstationModel::setWindow(const btv::Window &window) {
+  if (window.width == m_window.width && window.level == m_window.level)
+    return;
+  m_window = window;
+  emit sliceChanged(-1);
+}
+
+void WorkstationModel::editWindow(const btv::Window &before, const btv::Window &after) {
+  if (before.width == after.width && before.level == after.level)
+    return;
+  m_undo.push(new WindowCommand(*this, before, after));
+}
+
+SliceScene WorkstationModel::sliceScene(btv::SliceAxis axis) const {
+  SliceScene scene;
+  scene.scan = m_session.scan().samples;
+  const ViewContent &c = content(0);
+  // A placeholder's bricks are written while it streams: its slices wait for the volume.
+  const bool streaming =
+      std::any_of(m_pending.begin(), m_pending.end(),
+                  [&](const PendingVolume &p) { return p.placeholder == c.volume; });
+  // On demand, its contours follow the converted bricks only (btv::contours).
+  if (c.volume && c.scanId == m_session.scan().id && !streaming)
+    scene.volume = c.volume;
+  for (const Surface &s : config(0).surfaces)
+    if (s.visible && s.opacity > 0.0f)
+      scene.surfaces.push_back(s);
+  scene.window = m_window;
+  scene.cursor = m_cursor;
+  for (const SliceViewState &s : m_slices)
+    if (s.axis != axis)
+      scene.planes.emplace_back(
+          s.axis, m_session.scan().samples ? sliceGeometry(*m_session.scan().samples, s).index : 0);
+  return scene;
 }
 
 } // namespace btview

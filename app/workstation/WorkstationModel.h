@@ -8,6 +8,7 @@
 #include "Converter.h"
 #include "RenderWorker.h"
 #include "Session.h"
+#include "SliceRender.h"
 #include "ViewConfig.h"
 
 #include <Eigen/Core>
@@ -114,6 +115,12 @@ public:
   /// as "LPI"; empty: L, P, S), for every scan opened from now on.
   void setAssumedOrientation(const std::string &letters) { m_assumedOrientation = letters; }
   [[nodiscard]] const std::string &assumedOrientation() const { return m_assumedOrientation; }
+  /// The cursor (--cursor) and the slices' window (--window: W/L or a preset's name) of the
+  /// next scan.
+  void setPendingView(std::optional<Eigen::Vector3d> cursor, const QString &window) {
+    m_pendingCursor = cursor;
+    m_pendingWindow = window;
+  }
   /// Isosurfaces (--iso) for the next scan instead of the preset's.
   void setPendingSurfaces(std::optional<std::vector<Surface>> surfaces) {
     m_pendingSurfaces = std::move(surfaces);
@@ -158,9 +165,32 @@ public:
     m_restored.at(static_cast<std::size_t>(index)) = restored;
   }
 
+  // --- slice views (the MPR layout) ---
+  /// The MPR layout: the axial, sagittal and coronal slice views beside the first 3D view.
+  [[nodiscard]] bool mpr() const { return m_mpr; }
+  /// The MPR layout (the 3D views are then one), or back to the 3D layout of `setLayout`.
+  void setMpr(bool on);
+  [[nodiscard]] const SliceViewState &slice(btv::SliceAxis axis) const {
+    return m_slices.at(static_cast<std::size_t>(axis));
+  }
+  void setSlice(btv::SliceAxis axis, const SliceViewState &state);
+  /// Moves slice view `axis` by `steps` slices (within the scan).
+  void scrollSlice(btv::SliceAxis axis, int steps);
+  /// The slice views' window (shared by the three): the scan's first preset until one is set.
+  [[nodiscard]] const btv::Window &window() const { return m_window; }
+  void setWindow(const btv::Window &window);
+  /// The user's change of the window (a drag from `before`, or a preset): undoable.
+  void editWindow(const btv::Window &before, const btv::Window &after);
+  /// The windows the scan offers (btv::windowPresets), the default first.
+  [[nodiscard]] const std::vector<btv::WindowPreset> &windowPresets() const { return m_presets; }
+  /// What slice view `axis` is drawn from: the scan, the first 3D view's volume (not while its
+  /// bricks stream in) and isosurfaces, the window, the cursor and the other views' planes.
+  [[nodiscard]] SliceScene sliceScene(btv::SliceAxis axis) const;
+
   // --- cursor ---
   /// The cursor, in patient coordinates (LPS, mm); none before a pick or after a new scan.
   [[nodiscard]] const std::optional<Eigen::Vector3d> &cursor() const { return m_cursor; }
+  /// Moves the cursor; the slice views jump to the slices through it.
   void setCursor(const std::optional<Eigen::Vector3d> &patient);
 
 signals:
@@ -173,6 +203,10 @@ signals:
   void activeChanged();
   void linkingChanged();
   void cursorChanged();
+  /// The MPR layout was switched on or off.
+  void mprChanged();
+  /// Slice view `axis` changed (its plane or framing), or what every slice view shows (-1).
+  void sliceChanged(int axis);
   /// A new scan became the session's (its name, statistics and warnings).
   void scanAdopted();
   /// For the log.
@@ -210,11 +244,18 @@ private:
   std::array<std::optional<ViewContent>, kMaxViews> m_beforeStream;
   std::array<bool, kMaxViews> m_restored{};
   std::optional<Eigen::Vector3d> m_cursor;
+  bool m_mpr = false;
+  std::array<SliceViewState, 3> m_slices{
+      {{btv::SliceAxis::Axial}, {btv::SliceAxis::Coronal}, {btv::SliceAxis::Sagittal}}};
+  btv::Window m_window;
+  std::vector<btv::WindowPreset> m_presets;
   std::optional<bool> m_streamBricks;
   std::uint64_t m_gpuBudget = 0, m_brickBudget = 0, m_memoryBudget = 0;
   bool m_previewAdopted = false;
   QString m_pendingName;
   std::string m_assumedOrientation;
+  std::optional<Eigen::Vector3d> m_pendingCursor;
+  QString m_pendingWindow;
   std::optional<std::vector<Surface>> m_pendingSurfaces;
 };
 

@@ -133,3 +133,30 @@ void CommandLineTest::errors() {
 }
 
 } // namespace btview
+
+namespace btview {
+
+void CommandLineTest::mprCursorWindowAndOrientation() {
+  const CommandLine c = CommandLine::parse(
+      {QStringLiteral("chest"), QStringLiteral("--layout"), QStringLiteral("mpr"),
+       QStringLiteral("--cursor"), QStringLiteral("-12.5"), QStringLiteral("40"),
+       QStringLiteral("-540"), QStringLiteral("--window"), QStringLiteral("1500/-600"),
+       QStringLiteral("--orientation"), QStringLiteral("lpi")});
+  QVERIFY2(c.error.isEmpty(), qPrintable(c.error));
+  QCOMPARE(c.path, QStringLiteral("chest")); // the cursor's three numbers are not the path
+  QVERIFY(c.mpr);
+  QCOMPARE(c.layout, 1);
+  QVERIFY(c.cursor.has_value());
+  QCOMPARE((*c.cursor)[0], -12.5);
+  QCOMPARE((*c.cursor)[2], -540.0);
+  QCOMPARE(c.window, QStringLiteral("1500/-600"));
+  QCOMPARE(c.orientation, QStringLiteral("LPI"));
+  for (const QStringList &bad :
+       {QStringList{QStringLiteral("--cursor"), QStringLiteral("1"), QStringLiteral("two"),
+                    QStringLiteral("3")},
+        QStringList{QStringLiteral("--orientation"), QStringLiteral("LPL")},
+        QStringList{QStringLiteral("--layout"), QStringLiteral("3x3")}})
+    QVERIFY2(!CommandLine::parse(bad).error.isEmpty(), qPrintable(bad.join(' ')));
+}
+
+} // namespace btview

@@ -13,6 +13,7 @@ private slots:
   void layoutFromFilters();
   void isoLists();
   void usageListsEveryOption();
+  void mprCursorWindowAndOrientation();
   void errors_data();
   void errors();
 };

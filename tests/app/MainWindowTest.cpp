@@ -3,6 +3,9 @@
 
 #include "MainWindowTest.h"
 
+#include "io/Synthetic.h"
+#include "scene/Slice.h"
+
 #include "FilterPlan.h"
 
 #include "AboutDialog.h"
@@ -1371,7 +1374,20 @@ void MainWindowTest::clickPutsTheCursorOnTheExactSurface() {
                std::abs(onScreen->y() - (at.y() + 0.5)) <= 1.0,
            qPrintable(QStringLiteral("%1, %2").arg(onScreen->x()).arg(onScreen->y())));
   auto *label = w.findChild<QLabel *>(QStringLiteral("cursorLabel"));
-  QVERIFY(label && label->text() == QStringLiteral("Cursor: ") + MainWindow::patientText(patient));
+  // The position (LPS, mm), the nearest sample and the scan's value there.
+  QVERIFY(label);
+  const btv::ScalarVolume &scan = *w.scan();
+  const Eigen::Vector3d lattice = btv::patientToLattice(scan.placement, patient);
+  const Eigen::Vector3i s(static_cast<int>(std::lround(lattice[0])),
+                          static_cast<int>(std::lround(lattice[1])),
+                          static_cast<int>(std::lround(lattice[2])));
+  QCOMPARE(label->text(), QStringLiteral("Cursor: %1  voxel %2, %3, %4: %5")
+                              .arg(MainWindow::patientText(patient))
+                              .arg(s[0])
+                              .arg(s[1])
+                              .arg(s[2])
+                              .arg(QLocale().toString(static_cast<double>(scan.at(s[0], s[1], s[2])),
+                                                      'g', 6)));
   // A drag turns the camera and leaves the cursor where it was.
   const int before = static_cast<int>(moved.count());
   QTest::mousePress(v, Qt::LeftButton, Qt::NoModifier, QPoint(40, 40));
@@ -3079,6 +3095,171 @@ void MainWindowTest::assumedOrientationIsMarkedAndCanBeChanged() {
   QVERIFY(!w.converter().busy());
   // Back to the default for the next tests.
   QVERIFY(w.model().assumedOrientation().empty());
+}
+
+} // namespace btview
+
+namespace btview {
+
+namespace {
+void sendMouse(QWidget *w, QEvent::Type type, QPointF pos, Qt::MouseButton button,
+               Qt::MouseButtons buttons) {
+  QMouseEvent e(type, pos, w->mapToGlobal(pos), button, buttons, Qt::NoModifier);
+  QCoreApplication::sendEvent(w, &e);
+}
+} // namespace
+
+void MainWindowTest::mprLayoutLinksTheSlicesAndTheCursor() {
+  // The MPR layout: axial, sagittal and coronal slices beside the 3D view, each with the exact
+  // contours of the isosurface. A click on the 3D surface moves the cursor there and every
+  // slice to the slices through it; a click on a slice moves the cursor within its plane and
+  // the other slices follow; the keys scroll; a right drag sets the window, and Edit > Undo
+  // takes it back.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  openWith(w, QStringLiteral("sphere:40"), kBSpline, {Surface{12.0f}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  w.setLayoutMode(MainWindow::kMprLayout);
+  QCOMPARE(w.layoutMode(), MainWindow::kMprLayout);
+  SliceWidget *axial = w.sliceView(btv::SliceAxis::Axial);
+  SliceWidget *coronal = w.sliceView(btv::SliceAxis::Coronal);
+  SliceWidget *sagittal = w.sliceView(btv::SliceAxis::Sagittal);
+  for (SliceWidget *s : {axial, coronal, sagittal})
+    QVERIFY(s->isVisible());
+  QVERIFY(w.view(0)->isVisible());
+  QVERIFY(!w.view(1)->isVisible());
+  QTRY_VERIFY_WITH_TIMEOUT(axial->frames() > 0 && !axial->rendering() && coronal->frames() > 0 &&
+                               !coronal->rendering() && sagittal->frames() > 0 &&
+                               !sagittal->rendering(),
+                           kTimeout);
+  for (SliceWidget *s : {axial, coronal, sagittal})
+    QVERIFY2(s->frame().contourSegments > 20, s->objectName().toLatin1().constData());
+  const btv::ScalarVolume &scan = *w.scan();
+  const auto through = [&](btv::SliceAxis a, const Eigen::Vector3d &p) {
+    return btv::SliceGeometry::through(scan.dims, scan.placement, a, p).index;
+  };
+
+  // A click on the sphere in 3D: the cursor on the surface, the slices through it.
+  ViewWidget *v = w.view(0);
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering(), kTimeout);
+  QTest::mouseClick(v, Qt::LeftButton, Qt::NoModifier, QPoint(v->width() / 2 + 5, v->height() / 2));
+  QTRY_VERIFY_WITH_TIMEOUT(w.cursorPoint().has_value(), kTimeout);
+  Eigen::Vector3d c = *w.cursorPoint();
+  for (btv::SliceAxis a :
+       {btv::SliceAxis::Axial, btv::SliceAxis::Coronal, btv::SliceAxis::Sagittal})
+    QCOMPARE(w.model().slice(a).index, through(a, c));
+  QVERIFY(w.findChild<QLabel *>(QStringLiteral("cursorLabel"))
+              ->text()
+              .contains(QStringLiteral("voxel")));
+
+  // A click on the axial slice: the cursor there, in its plane; the others follow.
+  QTRY_VERIFY_WITH_TIMEOUT(!axial->rendering(), kTimeout);
+  const QPointF at(axial->width() * 0.4, axial->height() * 0.6);
+  const std::optional<Eigen::Vector3d> expected = axial->patientAt(at);
+  QVERIFY(expected);
+  QTest::mouseClick(axial, Qt::LeftButton, Qt::NoModifier, at.toPoint());
+  c = *w.cursorPoint();
+  QVERIFY((c - *axial->patientAt(at.toPoint())).norm() < 1e-9);
+  const int axialIndex = w.model().slice(btv::SliceAxis::Axial).index;
+  QCOMPARE(axialIndex, through(btv::SliceAxis::Axial, c));
+  QCOMPARE(w.model().slice(btv::SliceAxis::Coronal).index, through(btv::SliceAxis::Coronal, c));
+  QCOMPARE(w.model().slice(btv::SliceAxis::Sagittal).index, through(btv::SliceAxis::Sagittal, c));
+  const std::optional<QPointF> back = coronal->viewPoint(c);
+  QVERIFY(back);
+
+  // Keys scroll the slice under focus.
+  axial->setFocus();
+  QTest::keyClick(axial, Qt::Key_Up);
+  QCOMPARE(w.model().slice(btv::SliceAxis::Axial).index, axialIndex + 1);
+  QTest::keyClick(axial, Qt::Key_Home);
+  QCOMPARE(w.model().slice(btv::SliceAxis::Axial).index, 0);
+
+  // A right drag sets the window of all three; one undo step takes it back.
+  const btv::Window before = w.model().window();
+  const QPointF p0(axial->width() / 2.0, axial->height() / 2.0);
+  sendMouse(axial, QEvent::MouseButtonPress, p0, Qt::RightButton, Qt::RightButton);
+  sendMouse(axial, QEvent::MouseMove, p0 + QPointF(40, -20), Qt::NoButton, Qt::RightButton);
+  sendMouse(axial, QEvent::MouseButtonRelease, p0 + QPointF(40, -20), Qt::RightButton,
+            Qt::NoButton);
+  const btv::Window after = w.model().window();
+  QVERIFY(after.width > before.width);
+  QVERIFY(after.level > before.level);
+  QVERIFY(w.model().undoStack().canUndo());
+  w.model().undoStack().undo();
+  QCOMPARE(w.model().window().width, before.width);
+  QCOMPARE(w.model().window().level, before.level);
+  QTRY_VERIFY_WITH_TIMEOUT(!axial->rendering(), kTimeout);
+
+  // Back to one view: the slices go.
+  w.setLayoutMode(1);
+  QCOMPARE(w.layoutMode(), 1);
+  QVERIFY(!axial->isVisible());
+  QVERIFY(w.view(0)->isVisible());
+}
+
+} // namespace btview
+
+namespace btview {
+
+void MainWindowTest::batchWritesTheMprLayout() {
+  // `btview SCAN --layout mpr --screenshot OUT --cursor X Y Z --window W/L`: the slices through
+  // the cursor in three quarters (their frames in their colours), the 3D view in the fourth, and
+  // the PNG text names the layout, the slices and the window.
+  QTemporaryDir dir;
+  const QString out = dir.filePath(QStringLiteral("mpr.png"));
+  QProcess p;
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.remove(QStringLiteral("DISPLAY"));
+  env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+  p.setProcessEnvironment(env);
+  // sphere:32: samples 0 … 31 at 1 mm from the origin; (10, 12, 20) mm is sample (10, 12, 20).
+  p.start(QStringLiteral(BTVIEW_EXE),
+          {QStringLiteral("sphere:32"), QStringLiteral("--layout"), QStringLiteral("mpr"),
+           QStringLiteral("--screenshot"), out, QStringLiteral("--size"), QStringLiteral("256x256"),
+           QStringLiteral("--iso"), QStringLiteral("10"), QStringLiteral("--cursor"),
+           QStringLiteral("10"), QStringLiteral("12"), QStringLiteral("20"),
+           QStringLiteral("--window"), QStringLiteral("30/10")});
+  QVERIFY(p.waitForFinished(kTimeout));
+  QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+  QImage img(out);
+  QCOMPARE(img.size(), QSize(256, 256));
+  QCOMPARE(img.text(QStringLiteral("Layout")), QStringLiteral("mpr"));
+  QCOMPARE(img.text(QStringLiteral("Window")), QStringLiteral("30/10"));
+  const btv::Placement placement = [] {
+    auto s = btv::makeSynthetic("sphere:32");
+    return s->placement;
+  }();
+  const auto index = [&](btv::SliceAxis a) {
+    return btv::SliceGeometry::through({32, 32, 32}, placement, a, Eigen::Vector3d(10, 12, 20))
+        .index;
+  };
+  QCOMPARE(img.text(QStringLiteral("Slices")),
+           QStringLiteral("axial %1/32, sagittal %2/32, coronal %3/32")
+               .arg(index(btv::SliceAxis::Axial))
+               .arg(index(btv::SliceAxis::Sagittal))
+               .arg(index(btv::SliceAxis::Coronal)));
+  // The frames: axial red at the top left, sagittal yellow at the bottom left, coronal green at
+  // the bottom right; the 3D view at the top right shows the sphere.
+  const auto near = [](QColor a, QColor b) {
+    return std::abs(a.red() - b.red()) < 30 && std::abs(a.green() - b.green()) < 30 &&
+           std::abs(a.blue() - b.blue()) < 30;
+  };
+  QVERIFY(near(img.pixelColor(64, 1), sliceColor(btv::SliceAxis::Axial)));
+  QVERIFY(near(img.pixelColor(64, 129), sliceColor(btv::SliceAxis::Sagittal)));
+  QVERIFY(near(img.pixelColor(192, 129), sliceColor(btv::SliceAxis::Coronal)));
+  QVERIFY(content(img.copy(128, 0, 128, 128)).first > 0.05);
+  // A bad window: status 2, naming it.
+  QProcess bad;
+  bad.setProcessEnvironment(env);
+  bad.start(QStringLiteral(BTVIEW_EXE),
+            {QStringLiteral("sphere:16"), QStringLiteral("--layout"), QStringLiteral("mpr"),
+             QStringLiteral("--screenshot"), out, QStringLiteral("--window"),
+             QStringLiteral("wide")});
+  QVERIFY(bad.waitForFinished(kTimeout));
+  QCOMPARE(bad.exitCode(), 2);
+  QVERIFY(bad.readAllStandardError().contains("window 'wide'"));
 }
 
 } // namespace btview

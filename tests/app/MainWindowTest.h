@@ -52,6 +52,8 @@ private slots:
   void clickPutsTheCursorOnTheExactSurface();
   void editMenuUndoesThePanelsEdits();
   void assumedOrientationIsMarkedAndCanBeChanged();
+  void mprLayoutLinksTheSlicesAndTheCursor();
+  void batchWritesTheMprLayout();
   void cancelInEveryPhase();
   void planFallbackIsPerScan();
   void viewsDrawTexturesWithoutReadback();

@@ -1,0 +1,175 @@
+#include "SliceWidget.h"
+
+#include "Threads.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace btview {
+
+SliceWidget::SliceWidget(WorkstationModel *model, btv::SliceAxis axis, QWidget *parent)
+    : QOpenGLWidget(parent), m_model(model), m_axis(axis) {
+  setObjectName(QStringLiteral("slice-%1").arg(QString::fromLatin1(btv::sliceAxisName(axis))));
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(64, 64);
+  connect(&m_watcher, &QFutureWatcherBase::finished, this, &SliceWidget::onRendered);
+  connect(m_model, &WorkstationModel::sliceChanged, this, [this](int) { invalidate(); });
+  connect(m_model, &WorkstationModel::viewChanged, this, [this](int index, const ViewChange &) {
+    if (index == 0)
+      invalidate(); // its volume and isosurfaces are the contours'
+  });
+  connect(m_model, &WorkstationModel::scanAdopted, this, &SliceWidget::invalidate);
+}
+
+SliceWidget::~SliceWidget() {
+  m_watcher.waitForFinished();
+}
+
+void SliceWidget::invalidate() {
+  if (!isVisible())
+    return;
+  if (m_watcher.isRunning()) {
+    m_dirty = true; // the latest wins: drawn once this one is done
+    return;
+  }
+  m_dirty = false;
+  const QSize size = this->size() * devicePixelRatioF();
+  m_watcher.setFuture(threads::runInPool(
+      &m_watcher, [scene = m_model->sliceScene(m_axis), state = m_model->slice(m_axis), size] {
+        return renderSlice(scene, state, size, true);
+      }));
+}
+
+void SliceWidget::onRendered() {
+  m_frame = threads::takeResult(m_watcher);
+  ++m_frames;
+  update();
+  emit frameRendered(this);
+  if (m_dirty)
+    invalidate();
+}
+
+void SliceWidget::paintGL() {
+  QPainter p(this);
+  if (m_frame.image.isNull()) {
+    p.fillRect(rect(), Qt::black);
+    return;
+  }
+  p.drawImage(rect(), m_frame.image);
+}
+
+void SliceWidget::resizeGL(int, int) {
+  invalidate();
+}
+
+void SliceWidget::showEvent(QShowEvent *event) {
+  QOpenGLWidget::showEvent(event);
+  invalidate();
+}
+
+std::optional<Eigen::Vector3d> SliceWidget::patientAt(QPointF pos) const {
+  if (m_frame.image.isNull() || m_frame.geometry.width == 0)
+    return std::nullopt;
+  bool invertible = false;
+  const QPointF px = m_frame.toView.inverted(&invertible).map(pos * devicePixelRatioF());
+  if (!invertible)
+    return std::nullopt;
+  return m_frame.geometry.patient(px.x(), px.y());
+}
+
+std::optional<QPointF> SliceWidget::viewPoint(const Eigen::Vector3d &patient) const {
+  if (m_frame.image.isNull() || m_frame.geometry.width == 0)
+    return std::nullopt;
+  const Eigen::Vector2d px = m_frame.geometry.pixel(patient);
+  return m_frame.toView.map(QPointF(px.x(), px.y())) / devicePixelRatioF();
+}
+
+void SliceWidget::mousePressEvent(QMouseEvent *event) {
+  m_button = event->button();
+  if (m_button == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier))
+    m_button = Qt::MiddleButton;
+  m_lastPos = m_pressPos = event->position().toPoint();
+  m_windowAtPress = m_model->window();
+  if (m_button == Qt::LeftButton)
+    if (auto p = patientAt(event->position()))
+      m_model->setCursor(p);
+}
+
+void SliceWidget::mouseMoveEvent(QMouseEvent *event) {
+  const QPoint pos = event->position().toPoint();
+  const QPoint d = pos - m_lastPos;
+  m_lastPos = pos;
+  if (m_button == Qt::LeftButton) {
+    if (auto p = patientAt(event->position()))
+      m_model->setCursor(p);
+  } else if (m_button == Qt::RightButton) {
+    // Across: the width, up and down: the level, by a part of the window per pixel.
+    btv::Window w = m_model->window();
+    const double step = std::max(w.width, 1.0) / 200.0;
+    w.width = std::max(1.0, w.width + d.x() * step);
+    w.level -= d.y() * step;
+    m_model->setWindow(w);
+  } else if (m_button == Qt::MiddleButton) {
+    SliceViewState s = m_model->slice(m_axis);
+    s.pan += QPointF(d) * devicePixelRatioF();
+    m_model->setSlice(m_axis, s);
+  }
+}
+
+void SliceWidget::mouseReleaseEvent(QMouseEvent *) {
+  if (m_button == Qt::RightButton) // one undo step for the drag
+    m_model->editWindow(m_windowAtPress, m_model->window());
+  m_button = Qt::NoButton;
+}
+
+void SliceWidget::mouseDoubleClickEvent(QMouseEvent *) {
+  SliceViewState s = m_model->slice(m_axis);
+  s.zoom = 1.0;
+  s.pan = {};
+  m_model->setSlice(m_axis, s);
+}
+
+void SliceWidget::wheelEvent(QWheelEvent *event) {
+  const int steps = event->angleDelta().y() / 120;
+  if (steps == 0)
+    return;
+  if (event->modifiers() & Qt::ControlModifier) {
+    SliceViewState s = m_model->slice(m_axis);
+    s.zoom = std::clamp(s.zoom * std::pow(1.15, steps), 0.25, 32.0);
+    m_model->setSlice(m_axis, s);
+  } else {
+    m_model->scrollSlice(m_axis, steps);
+  }
+  event->accept();
+}
+
+void SliceWidget::keyPressEvent(QKeyEvent *event) {
+  switch (event->key()) {
+  case Qt::Key_Up:
+    m_model->scrollSlice(m_axis, 1);
+    break;
+  case Qt::Key_Down:
+    m_model->scrollSlice(m_axis, -1);
+    break;
+  case Qt::Key_PageUp:
+    m_model->scrollSlice(m_axis, 10);
+    break;
+  case Qt::Key_PageDown:
+    m_model->scrollSlice(m_axis, -10);
+    break;
+  case Qt::Key_Home:
+    m_model->scrollSlice(m_axis, -(1 << 20));
+    break;
+  case Qt::Key_End:
+    m_model->scrollSlice(m_axis, 1 << 20);
+    break;
+  default:
+    QOpenGLWidget::keyPressEvent(event);
+  }
+}
+
+} // namespace btview

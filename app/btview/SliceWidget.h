@@ -1,0 +1,78 @@
+#pragma once
+/// @file SliceWidget.h
+/// @brief One slice view of the MPR layout, a QOpenGLWidget: the model's axial, coronal or
+/// sagittal slice drawn by renderSlice on a worker thread, with the mouse and keys of a
+/// clinical viewer.
+
+#include "SliceRender.h"
+#include "WorkstationModel.h"
+
+#include <QFutureWatcher>
+#include <QOpenGLWidget>
+#include <QPoint>
+
+namespace btview {
+
+/// @brief Shows slice view `axis` of a WorkstationModel. The GUI thread never draws a slice
+/// itself: each change queues one render (the latest wins) on the thread pool, and the last
+/// frame stays on screen until the new one arrives.
+///
+/// Mouse: a left click or drag puts the cursor there (the other views jump to it), a right drag
+/// sets the window (across: width, up and down: level), a middle drag (or Shift + left) pans,
+/// the wheel scrolls through the slices, Ctrl + wheel zooms, a double click resets the framing.
+/// Keys: Up/Down and Page Up/Down scroll, Home and End go to the first and last slice.
+///
+/// Usage:
+/// @code
+///   auto *axial = new SliceWidget(&model, btv::SliceAxis::Axial, parent);
+/// @endcode
+class SliceWidget : public QOpenGLWidget {
+  Q_OBJECT
+
+public:
+  SliceWidget(WorkstationModel *model, btv::SliceAxis axis, QWidget *parent = nullptr);
+  ~SliceWidget() override;
+
+  [[nodiscard]] btv::SliceAxis axis() const { return m_axis; }
+  /// The frame on screen (its image, geometry and contour count); empty before the first.
+  [[nodiscard]] const SliceFrame &frame() const { return m_frame; }
+  /// Frames shown so far.
+  [[nodiscard]] int frames() const { return m_frames; }
+  /// True while a frame is being drawn or queued.
+  [[nodiscard]] bool rendering() const { return m_watcher.isRunning() || m_dirty; }
+  /// The patient point (LPS, mm) under `pos` (widget pixels) on the slice on screen.
+  [[nodiscard]] std::optional<Eigen::Vector3d> patientAt(QPointF pos) const;
+  /// Where `patient` lies on the view (widget pixels), projected onto its plane.
+  [[nodiscard]] std::optional<QPointF> viewPoint(const Eigen::Vector3d &patient) const;
+
+signals:
+  void frameRendered(btview::SliceWidget *view);
+
+protected:
+  void paintGL() override;
+  void resizeGL(int width, int height) override;
+  void mousePressEvent(QMouseEvent *event) override;
+  void mouseMoveEvent(QMouseEvent *event) override;
+  void mouseReleaseEvent(QMouseEvent *event) override;
+  void mouseDoubleClickEvent(QMouseEvent *event) override;
+  void wheelEvent(QWheelEvent *event) override;
+  void keyPressEvent(QKeyEvent *event) override;
+  void showEvent(QShowEvent *event) override;
+
+private:
+  /// Queues a render of the model's slice at the view's size.
+  void invalidate();
+  void onRendered();
+
+  WorkstationModel *m_model;
+  btv::SliceAxis m_axis;
+  QFutureWatcher<SliceFrame> m_watcher;
+  bool m_dirty = false;
+  SliceFrame m_frame;
+  int m_frames = 0;
+  Qt::MouseButton m_button = Qt::NoButton;
+  QPoint m_lastPos, m_pressPos;
+  btv::Window m_windowAtPress;
+};
+
+} // namespace btview

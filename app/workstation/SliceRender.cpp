@@ -1,0 +1,166 @@
+#include "SliceRender.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QPainter>
+#include <QPainterPath>
+
+#include <algorithm>
+#include <cmath>
+
+namespace btview {
+
+QColor sliceColor(btv::SliceAxis axis) {
+  switch (axis) {
+  case btv::SliceAxis::Axial:
+    return {240, 80, 70};
+  case btv::SliceAxis::Sagittal:
+    return {240, 210, 60};
+  case btv::SliceAxis::Coronal:
+    return {90, 200, 90};
+  }
+  return {200, 200, 200};
+}
+
+btv::SliceGeometry sliceGeometry(const btv::ScalarVolume &scan, const SliceViewState &state) {
+  const btv::SliceGeometry first = btv::SliceGeometry::of(scan.dims, scan.placement, state.axis, 0);
+  return btv::SliceGeometry::of(scan.dims, scan.placement, state.axis,
+                                state.index < 0 ? first.count / 2 : state.index);
+}
+
+QTransform sliceToView(const btv::SliceGeometry &g, QSize size, const SliceViewState &state) {
+  // Pixel centres 0 … width-1: the plane spans width × height pixels, each pixelMm square.
+  const double scale = std::min(size.width() / static_cast<double>(g.width),
+                                size.height() / static_cast<double>(g.height)) *
+                       state.zoom;
+  QTransform t;
+  t.translate(size.width() / 2.0 + state.pan.x(), size.height() / 2.0 + state.pan.y());
+  t.scale(scale, scale);
+  t.translate(-(g.width - 1) / 2.0, -(g.height - 1) / 2.0);
+  return t;
+}
+
+SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSize size,
+                       bool annotate) {
+  QElapsedTimer timer;
+  timer.start();
+  SliceFrame frame;
+  frame.image = QImage(size, QImage::Format_RGB32);
+  frame.image.fill(Qt::black);
+  if (!scene.scan || size.isEmpty())
+    return frame;
+  const btv::ScalarVolume &scan = *scene.scan;
+  const btv::SliceGeometry g = sliceGeometry(scan, state);
+  frame.geometry = g;
+  frame.toView = sliceToView(g, size, state);
+
+  // The grey values: the samples, or the BT reconstruction where there is a volume.
+  const bool bt = state.reconstruction && scene.volume;
+  std::vector<float> reconstruction;
+  if (scene.volume && (bt || !scene.surfaces.empty()))
+    reconstruction = btv::sliceReconstruction(*scene.volume, g);
+  const std::vector<std::uint8_t> grey =
+      btv::windowed(bt ? reconstruction : btv::sliceSamples(scan, g), scene.window);
+  QImage plane(g.width, g.height, QImage::Format_Grayscale8);
+  for (int r = 0; r < g.height; ++r)
+    std::copy_n(grey.data() + static_cast<std::size_t>(r) * g.width, g.width, plane.scanLine(r));
+
+  QPainter p(&frame.image);
+  p.setRenderHint(QPainter::SmoothPixmapTransform, true);
+  p.setRenderHint(QPainter::Antialiasing, true);
+  // The image's pixel (c, r) is centred at slice pixel (c, r): its square spans ±0.5.
+  p.setTransform(QTransform::fromTranslate(-0.5, -0.5) * frame.toView);
+  p.drawImage(QPointF(0, 0), plane);
+  p.setTransform(frame.toView);
+
+  // The isosurfaces' exact contours, in their colours.
+  if (scene.volume)
+    for (const Surface &s : scene.surfaces) {
+      if (!s.visible)
+        continue;
+      const std::vector<btv::ContourSegment> segments =
+          btv::contours(*scene.volume, g, s.value, &reconstruction);
+      frame.contourSegments += segments.size();
+      QPainterPath path;
+      for (const btv::ContourSegment &c : segments) {
+        path.moveTo(c.a.x(), c.a.y());
+        path.lineTo(c.b.x(), c.b.y());
+      }
+      QPen pen(toQColor(s.color), 1.5);
+      pen.setCosmetic(true);
+      p.strokePath(path, pen);
+    }
+
+  // The other slice views' planes, and the cursor.
+  const auto line = [&](const btv::SliceGeometry &other, const QColor &color) {
+    // The plane normal·x = position meets this plane in a line; both are patient axis planes.
+    const Eigen::Vector3d o = g.origin;
+    const double along = (other.position() - other.normal.dot(o));
+    QPen pen(color, 1.0);
+    pen.setCosmetic(true);
+    p.setPen(pen);
+    if (std::abs(other.normal.dot(g.right)) > 1e-9) {
+      const double c = along / other.normal.dot(g.right);
+      p.drawLine(QPointF(c, -0.5), QPointF(c, g.height - 0.5));
+    } else if (std::abs(other.normal.dot(g.down)) > 1e-9) {
+      const double r = along / other.normal.dot(g.down);
+      p.drawLine(QPointF(-0.5, r), QPointF(g.width - 0.5, r));
+    }
+  };
+  for (const auto &[axis, index] : scene.planes)
+    if (axis != state.axis)
+      line(sliceGeometry(scan, SliceViewState{axis, index}), sliceColor(axis));
+  if (scene.cursor) {
+    const Eigen::Vector2d c = g.pixel(*scene.cursor);
+    p.resetTransform();
+    const QPointF at = frame.toView.map(QPointF(c.x(), c.y()));
+    QPen pen(QColor(255, 255, 255), 1.5);
+    p.setPen(pen);
+    p.setBrush(Qt::NoBrush);
+    p.drawEllipse(at, 5.0, 5.0);
+    p.drawLine(at + QPointF(-12, 0), at + QPointF(-6, 0));
+    p.drawLine(at + QPointF(6, 0), at + QPointF(12, 0));
+    p.drawLine(at + QPointF(0, -12), at + QPointF(0, -6));
+    p.drawLine(at + QPointF(0, 6), at + QPointF(0, 12));
+  }
+  p.resetTransform();
+
+  if (annotate) {
+    // The letters at the edges: yellow, or grey with "?" where the orientation is a guess.
+    QFont f = p.font();
+    f.setBold(true);
+    f.setPixelSize(std::clamp(size.height() / 22, 10, 18));
+    p.setFont(f);
+    p.setPen(g.assumed ? QColor(170, 170, 170) : QColor(255, 230, 120));
+    const QString q = g.assumed ? QStringLiteral("?") : QString();
+    const QRect area = QRect(QPoint(0, 0), size).adjusted(4, 4, -4, -4);
+    p.drawText(area, Qt::AlignLeft | Qt::AlignVCenter, QChar(g.letters[0]) + q);
+    p.drawText(area, Qt::AlignRight | Qt::AlignVCenter, QChar(g.letters[1]) + q);
+    p.drawText(area, Qt::AlignHCenter | Qt::AlignTop, QChar(g.letters[2]) + q);
+    p.drawText(area, Qt::AlignHCenter | Qt::AlignBottom, QChar(g.letters[3]) + q);
+    // Which plane, and where: "Axial 137/275  S −542.8 mm", in the view's colour.
+    f.setBold(false);
+    f.setPixelSize(std::clamp(size.height() / 28, 9, 14));
+    p.setFont(f);
+    p.setPen(sliceColor(state.axis));
+    static const char *const names[] = {QT_TRANSLATE_NOOP("btview::SliceRender", "Axial"),
+                                        QT_TRANSLATE_NOOP("btview::SliceRender", "Coronal"),
+                                        QT_TRANSLATE_NOOP("btview::SliceRender", "Sagittal")};
+    p.drawText(area, Qt::AlignLeft | Qt::AlignTop,
+               QStringLiteral("%1 %2/%3")
+                   .arg(QCoreApplication::translate("btview::SliceRender",
+                                                    names[static_cast<int>(state.axis)]))
+                   .arg(g.index + 1)
+                   .arg(g.count));
+    // The frame in the view's colour.
+    QPen frame(sliceColor(state.axis), 2.0);
+    p.setPen(frame);
+    p.setBrush(Qt::NoBrush);
+    p.drawRect(QRectF(1, 1, size.width() - 2, size.height() - 2));
+  }
+  p.end();
+  frame.milliseconds = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+  return frame;
+}
+
+} // namespace btview

@@ -1,0 +1,75 @@
+#pragma once
+/// @file SliceRender.h
+/// @brief Draws one slice view of the MPR layout: the scan's samples (or the BT reconstruction)
+/// on an axial, coronal or sagittal plane, windowed, with the exact contours of the
+/// isosurfaces, the other slice views' planes in their colours, the cursor and the edge
+/// letters. The window's slice views and batch mode draw through it; it needs no widget and
+/// runs on any thread.
+
+#include "ViewConfig.h"
+
+#include "core/BTVolume.h"
+#include "core/ScalarVolume.h"
+#include "scene/Slice.h"
+
+#include <Eigen/Core>
+#include <QColor>
+#include <QImage>
+#include <QPointF>
+#include <QSize>
+#include <QString>
+#include <QTransform>
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace btview {
+
+/// @brief What one slice view shows, apart from the scan: its plane and how it is framed.
+struct SliceViewState {
+  btv::SliceAxis axis = btv::SliceAxis::Axial;
+  int index = -1;              ///< the slice (-1: the middle one)
+  double zoom = 1.0;           ///< 1: the plane fits the view
+  QPointF pan{0.0, 0.0};       ///< the plane's centre moved by this many view pixels
+  bool reconstruction = false; ///< the BT reconstruction instead of the samples
+  bool operator==(const SliceViewState &) const = default;
+};
+
+/// The colour of each slice view's frame and plane: axial red, sagittal yellow, coronal green
+/// (as 3D Slicer's).
+QColor sliceColor(btv::SliceAxis axis);
+
+/// @brief Everything a slice is drawn from (shared, immutable while drawn).
+struct SliceScene {
+  std::shared_ptr<const btv::ScalarVolume> scan;
+  /// The 3D view's volume: contours and the reconstruction (none: samples only).
+  std::shared_ptr<const btv::BTVolume> volume;
+  std::vector<Surface> surfaces;
+  btv::Window window;
+  std::optional<Eigen::Vector3d> cursor; ///< patient (LPS, mm)
+  /// The other slice views' planes, drawn as lines in their colours (axis and index).
+  std::vector<std::pair<btv::SliceAxis, int>> planes;
+};
+
+/// @brief A drawn slice: the image, and where its plane lies in it.
+struct SliceFrame {
+  QImage image;                ///< the view's size, RGB
+  btv::SliceGeometry geometry; ///< of the slice drawn
+  /// Slice pixel coordinates (SliceGeometry::pixel) → view pixels.
+  QTransform toView;
+  std::size_t contourSegments = 0;
+  double milliseconds = 0.0;
+};
+
+/// The geometry of `state`'s slice of `scan` (the middle one for index -1).
+btv::SliceGeometry sliceGeometry(const btv::ScalarVolume &scan, const SliceViewState &state);
+/// Where the slice's pixels go in a view of `size`: the plane fitted, then zoomed and panned.
+QTransform sliceToView(const btv::SliceGeometry &geometry, QSize size, const SliceViewState &state);
+/// Draws `state`'s slice of `scene` at `size`. `annotate`: the letters (grey with "?" where the
+/// scan's orientation is a guess) and the slice's name and number.
+SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSize size,
+                       bool annotate = true);
+
+} // namespace btview
