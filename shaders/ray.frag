@@ -16,6 +16,10 @@ uniform vec3 uEyeLattice;        // perspective: the eye in lattice coordinates
 uniform bool uPerspective;
 uniform mat4 uClipToLattice;
 uniform vec2 uViewport;
+// Clipping (btv::Clipping): half-spaces a · v + b >= 0 of voxel coordinates that stay. They
+// bound the ray's segment before its root is sought, so a surface ends exactly at a plane.
+uniform vec4 uClip[7];
+uniform int uClipCount;
 
 int signChanges(vec4 c) {
   int n = 0;
@@ -137,6 +141,20 @@ void main() {
   float pad = 1e-5;
   tIn -= pad;
   tOut += pad;
+  for (int i = 0; i < uClipCount; ++i) {
+    float at = dot(uClip[i].xyz, local) + uClip[i].w;
+    float rate = dot(uClip[i].xyz, dir);
+    if (rate == 0.0) {
+      if (at < 0.0)
+        discard; // parallel to the plane, on the side cut away
+    } else if (rate > 0.0) {
+      tIn = max(tIn, -at / rate);
+    } else {
+      tOut = min(tOut, -at / rate);
+    }
+  }
+  if (tIn > tOut)
+    discard; // this tetrahedron's part of the ray is cut away
   vec4 lin = l0 + tIn * dl;
   vec4 lout = l0 + tOut * dl;
   float w[20];

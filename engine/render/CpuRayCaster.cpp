@@ -195,14 +195,31 @@ CpuRayCaster::CpuRayCaster(const BTVolume &volume, const CpuRayCaster &earlier)
 }
 
 void CpuRayCaster::walk(const PixelRay &ray, const std::vector<float> &isovalues,
-                        std::vector<std::optional<SurfaceHit>> &hits, std::size_t *solved) const {
+                        std::vector<std::optional<SurfaceHit>> &hits, std::size_t *solved,
+                        const std::vector<Eigen::Vector4d> &clip) const {
   const BTVolume &v = m_volume;
   const Partition &part = v.partition();
   const IVec3 &dims = v.dims();
   const glm::dvec3 o = ray.origin, d = ray.direction;
   hits.assign(isovalues.size(), std::nullopt);
-  const auto [t0, t1] =
+  auto [t0, t1] =
       clipToBox(o, d, glm::dvec3(0.0), glm::dvec3(dims[0], dims[1], dims[2]), 0.0, ray.length);
+  // The clip planes bound the interval: no root is sought beyond them.
+  double c0 = 0.0, c1 = ray.length;
+  for (const Eigen::Vector4d &h : clip) {
+    const double at = h.x() * o.x + h.y() * o.y + h.z() * o.z + h.w();
+    const double rate = h.x() * d.x + h.y() * d.y + h.z() * d.z;
+    if (rate == 0.0) {
+      if (at < 0.0)
+        return; // parallel, and outside
+    } else if (rate > 0.0) {
+      c0 = std::max(c0, -at / rate);
+    } else {
+      c1 = std::min(c1, -at / rate);
+    }
+  }
+  t0 = std::max(t0, c0);
+  t1 = std::min(t1, c1);
   if (t0 > t1 || isovalues.empty())
     return;
   const std::vector<std::uint8_t> *present =
@@ -278,7 +295,10 @@ void CpuRayCaster::walk(const PixelRay &ray, const std::vector<float> &isovalues
                 // continuity makes the cubics agree just past the shared faces.
                 tIn -= 1e-9;
                 tOut += 1e-9;
-                if (tv + tOut < 0.0 || tv + tIn > ray.length)
+                // Within the clipped interval only: a surface ends exactly at a plane.
+                tIn = std::max(tIn, c0 - tv);
+                tOut = std::min(tOut, c1 - tv);
+                if (tIn > tOut || tv + tOut < 0.0 || tv + tIn > ray.length)
                   continue;
                 int at = crossed++;
                 for (; at > 0 && crossings[at - 1].tIn > tIn; --at)
@@ -333,16 +353,18 @@ void CpuRayCaster::walk(const PixelRay &ray, const std::vector<float> &isovalues
       });
 }
 
-std::optional<SurfaceHit> CpuRayCaster::firstHit(const PixelRay &ray, float iso) const {
+std::optional<SurfaceHit> CpuRayCaster::firstHit(const PixelRay &ray, float iso,
+                                                  const std::vector<Eigen::Vector4d> &clip) const {
   std::vector<std::optional<SurfaceHit>> hits;
-  walk(ray, {iso}, hits, nullptr);
+  walk(ray, {iso}, hits, nullptr, clip);
   return hits.front();
 }
 
 std::vector<std::optional<SurfaceHit>>
-CpuRayCaster::firstHits(const PixelRay &ray, const std::vector<float> &isovalues) const {
+CpuRayCaster::firstHits(const PixelRay &ray, const std::vector<float> &isovalues,
+                        const std::vector<Eigen::Vector4d> &clip) const {
   std::vector<std::optional<SurfaceHit>> hits;
-  walk(ray, isovalues, hits, nullptr);
+  walk(ray, isovalues, hits, nullptr, clip);
   return hits;
 }
 
@@ -352,7 +374,7 @@ void CpuRayCaster::shadePixel(const Frame &f, int x, int y,
   const RenderOptions &o = *f.options;
   const std::size_t n = f.isovalues.size();
   const PixelRay ray = pixelRay(f.vm, x, y, o.width, o.height);
-  walk(ray, f.isovalues, hits, solved);
+  walk(ray, f.isovalues, hits, solved, f.clip);
   *distance =
       hits[0] ? static_cast<float>(hits[0]->distance) : std::numeric_limits<float>::quiet_NaN();
   // Front to back, in depth order, as the deferred pass composites.
@@ -417,6 +439,7 @@ Result<RenderedImage> CpuRayCaster::render(const Camera &camera, const RenderOpt
   f.toEye = normalToEye(f.vm);
   for (const IsoSurface &s : o.surfaces)
     f.isovalues.push_back(s.value);
+  f.clip = o.clipping.latticeHalfSpaces(latticeToPatient(m_volume));
   const std::size_t n = f.isovalues.size();
 
   RenderedImage img;

@@ -66,10 +66,14 @@ public:
 
   /// The exact first hit of `ray` (voxel coordinates, PixelRay) with the isosurface at `iso`
   /// within [0, ray.length], or nullopt.
-  [[nodiscard]] std::optional<SurfaceHit> firstHit(const PixelRay &ray, float iso) const;
+  /// `clip`: half-spaces of voxel coordinates that stay (Clipping::latticeHalfSpaces of
+  /// latticeToPatient(volume)); the ray's interval is bounded by them before the roots.
+  [[nodiscard]] std::optional<SurfaceHit> firstHit(const PixelRay &ray, float iso,
+                                                   const std::vector<Eigen::Vector4d> &clip = {}) const;
   /// The first hit of `ray` with each of `isovalues`, in one walk (a miss: nullopt).
   [[nodiscard]] std::vector<std::optional<SurfaceHit>>
-  firstHits(const PixelRay &ray, const std::vector<float> &isovalues) const;
+  firstHits(const PixelRay &ray, const std::vector<float> &isovalues,
+            const std::vector<Eigen::Vector4d> &clip = {}) const;
 
   /// Renders the image that Renderer::render draws for the same camera and options: the same
   /// rays (pixelRay), first-hit distances (RenderedImage::distance, the first surface's), normals,
@@ -102,12 +106,14 @@ private:
     ViewMatrices vm;
     glm::dmat3 toEye{1.0};
     std::vector<float> isovalues;
+    std::vector<Eigen::Vector4d> clip; ///< RenderOptions::clipping in voxel coordinates
   };
   /// Pixel (x, y) of the whole image: its RGBA and first surface's distance.
   void shadePixel(const Frame &f, int x, int y, std::vector<std::optional<SurfaceHit>> &hits,
                   std::size_t *solved, std::uint8_t *px, float *distance) const;
   void walk(const PixelRay &ray, const std::vector<float> &isovalues,
-            std::vector<std::optional<SurfaceHit>> &hits, std::size_t *solved) const;
+            std::vector<std::optional<SurfaceHit>> &hits, std::size_t *solved,
+            const std::vector<Eigen::Vector4d> &clip) const;
 
   const BTVolume &m_volume;
   BrickRanges m_ranges;

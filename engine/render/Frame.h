@@ -21,6 +21,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace btv {
@@ -41,6 +43,36 @@ struct IsoSurface {
   float opacity = 1.0f;
 };
 
+/// @brief A half-space of patient space (LPS, mm) that stays: the points x with
+/// normal · x ≤ offset.
+struct ClipPlane {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< unit, towards what is cut away
+  double offset = 0.0;
+  bool operator==(const ClipPlane &) const = default;
+};
+
+/// @brief What a frame keeps of the volume: a box of patient space (a crop box) and one free
+/// plane. Each ray's interval is bounded by them before its root is sought, so a clipped
+/// surface ends exactly at a plane, in both backends; moving them runs no cull.
+struct Clipping {
+  /// The crop box, lo and hi corners in patient space (mm); none: no box.
+  std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> box;
+  std::optional<ClipPlane> plane;
+  bool operator==(const Clipping &) const = default;
+  [[nodiscard]] bool empty() const { return !box && !plane; }
+  /// The box's six planes and the free one.
+  [[nodiscard]] std::vector<ClipPlane> planes() const;
+  /// Whether `patient` stays (within `tolerance` mm of a plane counts as kept).
+  [[nodiscard]] bool keeps(const Eigen::Vector3d &patient, double tolerance = 0.0) const;
+  /// The planes in a lattice whose points map to patient space by `latticeToPatient`: rows
+  /// (a, b) with a · v + b ≥ 0 for the points v that stay.
+  [[nodiscard]] std::vector<Eigen::Vector4d>
+  latticeHalfSpaces(const glm::dmat4 &latticeToPatient) const;
+};
+
+/// The most clip planes a frame takes (a box and one plane).
+inline constexpr int kMaxClipPlanes = 7;
+
 struct RenderedImage;
 
 /// @brief What to draw.
@@ -53,6 +85,8 @@ struct RenderOptions {
   PixelRect tile;
   /// Up to kMaxSurfaces isosurfaces; each one's first hit is composited in depth order.
   std::vector<IsoSurface> surfaces{IsoSurface{}};
+  /// What of the volume the rays see (none: all of it).
+  Clipping clipping;
   Eigen::Vector4f background{0.0f, 0.0f, 0.0f, 1.0f}; ///< alpha 0: transparent
   bool phong = false;
   /// Leave the shaded image in a new texture of the context's share group (RenderedImage::

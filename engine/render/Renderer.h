@@ -162,6 +162,9 @@ public:
   /// cull wrote them, read back from the GPU (during a frame culled chunk by chunk, those so
   /// far). For tests and diagnostics.
   [[nodiscard]] std::vector<std::uint32_t> survivorIds(int slot) const;
+  /// Cull passes begun since the upload (a frame that only moves the camera or the clipping
+  /// runs none).
+  [[nodiscard]] std::uint64_t cullPasses() const { return m_cullPasses; }
   [[nodiscard]] const UploadStats &uploadStats() const;
   /// Whether an isosurface at `iso` can be drawn from the current upload (false inside the
   /// pruned background band).
@@ -185,6 +188,7 @@ private:
                                  std::size_t offset);
   struct Gl;
   std::unique_ptr<Gl> m_gl;
+  std::uint64_t m_cullPasses = 0;
 };
 
 /// Uploads `volume` for isosurfaces no lower than `lowestIso`: with the pruning of `options`,

@@ -34,6 +34,7 @@ std::vector<std::uint32_t> Renderer::survivorIds(int slot) const {
 
 Result<std::size_t> Renderer::beginCull(float iso, int slot) {
   Gl &g = *m_gl;
+  ++m_cullPasses;
   if (g.tetTotal == 0)
     return makeError("render: nothing uploaded");
   if (slot < 0 || slot >= kMaxSurfaces)

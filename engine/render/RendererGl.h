@@ -112,10 +112,11 @@ struct Renderer::Gl {
     int width = 0, height = 0;
     PixelRect tile;
     std::vector<float> isovalues;
+    Clipping clipping;
     bool operator==(const FrameKey &o) const {
       return latticeToClip == o.latticeToClip && width == o.width && height == o.height &&
              tile.x == o.tile.x && tile.y == o.tile.y && tile.width == o.tile.width &&
-             tile.height == o.tile.height && isovalues == o.isovalues;
+             tile.height == o.tile.height && isovalues == o.isovalues && clipping == o.clipping;
     }
   };
   std::optional<FrameKey> lastFrame;

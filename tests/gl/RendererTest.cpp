@@ -1,6 +1,8 @@
 // The GPU renderer against a CPU reference ray caster on the same BT volume (label "gl").
 #include "GLTestSupport.h"
 
+#include "render/CpuRayCaster.h"
+
 #include "core/Convolve.h"
 #include "filters/FilterLibrary.h"
 #include "io/LoadScan.h"
@@ -523,6 +525,70 @@ TEST_F(RendererTest, RefinedFrameEndsAsTheWholeFrame) {
   ASSERT_TRUE(again) << again.error().message;
   EXPECT_EQ(again->survivors, after->survivors);
   EXPECT_EQ(again->rgba, after->rgba);
+}
+
+} // namespace
+} // namespace btv
+
+namespace btv {
+namespace {
+
+TEST_F(RendererTest, ClippingIsTheCpuBackendsAndRunsNoCull) {
+  // A sphere cut by a plane facing the camera and a crop box: the GPU's image is the CPU ray
+  // caster's (the same rays, bounded by the same planes before their roots), no hit lies beyond
+  // a plane, and moving the plane runs no cull pass.
+  const BTVolume v =
+      convertSignal("sphere:24", PartitionKind::FaceCentered, Continuity::C0, Precision::Float32);
+  const Camera cam = Camera::standard(v, StandardView::Anterior, 20, 10);
+  auto gl = Renderer::create();
+  ASSERT_TRUE(gl) << gl.error().message;
+  ASSERT_TRUE(gl.value()->upload(v));
+  const CpuRayCaster cpu(v);
+  const glm::dmat4 toPatient = latticeToPatient(v);
+  const glm::dvec4 centre = toPatient * glm::dvec4(11.5 - v.latticeOffset()[0],
+                                                   11.5 - v.latticeOffset()[1],
+                                                   11.5 - v.latticeOffset()[2], 1.0);
+  RenderOptions o;
+  o.width = o.height = 48;
+  o.surfaces = {IsoSurface{8.0f}};
+  ClipPlane plane;
+  plane.normal = -Eigen::Vector3d(cam.forward.x, cam.forward.y, cam.forward.z).normalized();
+  plane.offset = plane.normal.dot(Eigen::Vector3d(centre.x, centre.y, centre.z)) + 2.0;
+  o.clipping.plane = plane;
+  o.clipping.box = {Eigen::Vector3d(centre.x - 30, centre.y - 30, centre.z - 5.0),
+                    Eigen::Vector3d(centre.x + 30, centre.y + 30, centre.z + 30)};
+  auto a = gl.value()->render(cam, o);
+  ASSERT_TRUE(a) << a.error().message;
+  const std::uint64_t culls = gl.value()->cullPasses();
+  auto b = cpu.render(cam, o);
+  ASSERT_TRUE(b) << b.error().message;
+  const ViewMatrices vm = viewMatrices(cam, v, o.width, o.height);
+  int both = 0, close = 0, onlyOne = 0;
+  for (int y = 0; y < o.height; ++y)
+    for (int x = 0; x < o.width; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * o.width + x;
+      const bool g = !std::isnan(a->distance[i]), c = !std::isnan(b->distance[i]);
+      onlyOne += g != c;
+      if (!g || !c)
+        continue;
+      ++both;
+      close += std::abs(a->distance[i] - b->distance[i]) <= 1e-3f;
+      // The GPU's hit is kept by the clipping.
+      const PixelRay ray = pixelRay(vm, x, y, o.width, o.height);
+      const Eigen::Vector3d l = ray.at(a->distance[i]);
+      const glm::dvec4 p = toPatient * glm::dvec4(l.x(), l.y(), l.z(), 1.0);
+      EXPECT_TRUE(o.clipping.keeps(Eigen::Vector3d(p.x, p.y, p.z), 1e-3))
+          << "pixel " << x << "," << y;
+    }
+  EXPECT_GT(both, 150);
+  EXPECT_GE(close, both - both / 100);
+  EXPECT_LT(onlyOne, o.width); // silhouettes only
+  // Moving the plane: a new image, the same survivors.
+  o.clipping.plane->offset -= 3.0;
+  auto moved = gl.value()->render(cam, o);
+  ASSERT_TRUE(moved) << moved.error().message;
+  EXPECT_EQ(gl.value()->cullPasses(), culls);
+  EXPECT_NE(moved->distance, a->distance);
 }
 
 } // namespace

@@ -305,3 +305,73 @@ TEST(CpuRayCast, AnExtensionSharesTheWeightsAndReusesTheRanges) {
 
 } // namespace
 } // namespace btv
+
+namespace btv {
+namespace {
+
+TEST(CpuRayCast, ClippingEndsTheSurfaceExactlyAtThePlanes) {
+  // An exact sphere cut by a free plane and a crop box: along every ray the hit is the first
+  // crossing of the sphere that the clipping keeps (the near one, else the far one behind the
+  // cut), found exactly, and nothing beyond a plane is ever hit.
+  const Eigen::Vector3d c(6.3, 5.8, 6.1);
+  const double r = 4.2;
+  Clipping clip;
+  clip.plane = ClipPlane{Eigen::Vector3d(0.3, -0.5, 0.81).normalized(), 0.0};
+  clip.plane->offset = clip.plane->normal.dot(c) + 1.1; // off the centre
+  clip.box = {Eigen::Vector3d(1.0, 2.5, 0.5), Eigen::Vector3d(11.0, 9.0, 9.3)};
+  for (PartitionKind p : kAllPartitions) {
+    SCOPED_TRACE(std::string(toString(p)));
+    const BTVolume v = exactSphere(p, 12, c, r);
+    const CpuRayCaster caster(v);
+    const std::vector<Eigen::Vector4d> halfSpaces = clip.latticeHalfSpaces(latticeToPatient(v));
+    ASSERT_EQ(halfSpaces.size(), 7u);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI), lift(-1.0, 1.0),
+        offset(-1.1 * r, 1.1 * r);
+    int nearKept = 0, farBehindTheCut = 0, cutAway = 0;
+    for (int i = 0; i < 600; ++i) {
+      const double phi = angle(rng), zc = lift(rng);
+      const Eigen::Vector3d dir(std::sqrt(1 - zc * zc) * std::cos(phi),
+                                std::sqrt(1 - zc * zc) * std::sin(phi), zc);
+      const Eigen::Vector3d aim = c + offset(rng) * dir.unitOrthogonal();
+      const Eigen::Vector3d from = aim - 20.0 * dir;
+      PixelRay ray;
+      ray.origin = {from.x(), from.y(), from.z()};
+      ray.direction = {dir.x(), dir.y(), dir.z()};
+      ray.length = 40.0;
+      const double miss = ((aim - c) - (aim - c).dot(dir) * dir).norm();
+      if (std::abs(miss - r) < 1e-2)
+        continue; // grazing
+      const auto hit = caster.firstHit(ray, 0.0f, halfSpaces);
+      // The expected hit: the first of the two crossings that the clipping keeps.
+      std::optional<double> expected;
+      if (miss < r) {
+        const double mid = (c - from).dot(dir), half = std::sqrt(r * r - miss * miss);
+        for (double t : {mid - half, mid + half})
+          if (!expected && clip.keeps(ray.at(t), 1e-9)) {
+            expected = t;
+            (t == mid - half ? nearKept : farBehindTheCut) += 1;
+          }
+        if (!expected)
+          ++cutAway;
+      }
+      if (!expected) {
+        // A crossing within 1e-6 of a plane may be kept either way.
+        if (hit)
+          EXPECT_TRUE(clip.keeps(ray.at(hit->distance), 1e-6) &&
+                      !clip.keeps(ray.at(hit->distance), -1e-6))
+              << "hit at " << hit->distance << " where the clipping keeps nothing";
+        continue;
+      }
+      ASSERT_TRUE(hit) << "ray " << i << " misses the kept crossing at " << *expected;
+      EXPECT_NEAR(hit->distance, *expected, 1e-4);
+      EXPECT_TRUE(clip.keeps(ray.at(hit->distance), 1e-9));
+    }
+    EXPECT_GT(nearKept, 30);
+    EXPECT_GT(farBehindTheCut, 10);
+    EXPECT_GT(cutAway, 10);
+  }
+}
+
+} // namespace
+} // namespace btv
