@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="517"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="519"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
     </message>
@@ -41,39 +41,92 @@ OpenGL: %6</translation>
     </message>
 </context>
 <context>
+    <name>btview::ClipDialog</name>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="23"/>
+        <source>Clipping</source>
+        <translation>Zuschnitt</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="26"/>
+        <source>Crop box (patient LPS, mm)</source>
+        <translation>Zuschnittquader (Patient LPS, mm)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="28"/>
+        <source>Keep only the box</source>
+        <translation>Nur den Quader behalten</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="31"/>
+        <source>x (R → L):</source>
+        <translation>x (R → L):</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="31"/>
+        <source>y (A → P):</source>
+        <translation>y (A → P):</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="31"/>
+        <source>z (I → S):</source>
+        <translation>z (I → S):</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="51"/>
+        <source>Clip plane</source>
+        <translation>Schnittebene</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="53"/>
+        <source>Cut away the side towards the viewer</source>
+        <translation>Die Seite zum Betrachter hin wegschneiden</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="55"/>
+        <source>&amp;Facing the View</source>
+        <translation>&amp;Zur Ansicht gewandt</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="63"/>
+        <source>Along its normal:</source>
+        <translation>Entlang ihrer Normalen:</translation>
+    </message>
+</context>
+<context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="113"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="122"/>
         <source>Who draws the exact isosurfaces: gl (the GPU, the default), cpu (the CPU ray caster) or auto (the CPU on software OpenGL).</source>
         <translation>Wer die exakten Isoflächen zeichnet: gl (die GPU, Standard), cpu (der CPU-Raycaster) oder auto (die CPU bei Software-OpenGL).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="212"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="225"/>
         <source>--backend takes gl, cpu or auto, not &apos;%1&apos;</source>
         <translation>--backend erwartet gl, cpu oder auto, nicht &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="234"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="247"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso erwartet WERT[:FARBE[:DECKKRAFT]], nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="247"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="260"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size erwartet BxH (1..16384), nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="253"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="266"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view erwartet anterior, posterior, left, right, superior oder inferior</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="270"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="283"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom erwartet einen Faktor zwischen 0,05 und 50, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="197"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="210"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>unbekannte Option „%1“</translation>
     </message>
@@ -119,136 +172,151 @@ OpenGL: %6</translation>
     </message>
     <message>
         <location filename="../app/workstation/CommandLine.cpp" line="85"/>
+        <source>Keep the box X0 X1 Y0 Y1 Z0 Z1 (patient LPS, mm) of the volume: the surfaces end exactly at its faces.</source>
+        <translation>Den Quader X0 X1 Y0 Y1 Z0 Z1 (Patient LPS, mm) des Volumens behalten: die Flächen enden genau an seinen Seiten.</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="90"/>
+        <source>Keep the half-space NX x + NY y + NZ z &lt;= D (patient LPS, mm).</source>
+        <translation>Den Halbraum NX x + NY y + NZ z &lt;= D (Patient LPS, mm) behalten.</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="94"/>
         <source>The slices&apos; window: WIDTH/LEVEL (400/40) or a preset (series, abdomen, brain, bone, lung; histogram for MR).</source>
         <translation>Das Fenster der Schichten: BREITE/LAGE (400/40) oder eine Vorgabe (series, abdomen, brain, bone, lung; histogram für MR).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="90"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="99"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Ein Filter je Ansicht des Layouts; &quot;mc&quot; ist die Marching-Cubes-Referenz (VTK Flying Edges der Aufnahme).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="94"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="103"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior oder inferior.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="98"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="107"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Die Ansicht um die Hochachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="101"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="110"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Die Ansicht um die Querachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="104"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="113"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Den Standardausschnitt vergrößern (0,05 bis 50).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="108"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="117"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Perspektivische Projektion (Standard: orthografisch).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="110"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="119"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Phong-Schattierung (Standard: Gooch kalt-warm).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="118"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="127"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Stapelbetrieb: ohne Fenster rendern, das PNG schreiben und beenden.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="121"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="130"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Stapelbetrieb: Bildgröße (Standard 800x600, bis 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="125"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="134"/>
         <source>Batch mode: transparent background.</source>
         <translation>Stapelbetrieb: transparenter Hintergrund.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="128"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="137"/>
         <source>For a scan whose file gives no orientation: the patient directions of its x, y and z axes, such as LPI (x left, y back, z down).</source>
         <translation>Für eine Aufnahme, deren Datei keine Orientierung angibt: die Patientenrichtungen ihrer x-, y- und z-Achse, etwa LPI (x nach links, y nach hinten, z nach unten).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="133"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="142"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Stapelmodus: die Orientierungsbuchstaben und die Beschriftungen weglassen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="136"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="145"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView: Isoflächen von CT- und MR-Aufnahmen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="142"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="151"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Eine Aufnahme: DICOM-Ordner oder -Datei, NRRD, MHD, NIfTI, SLC oder .btv.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="217"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="230"/>
         <source>--orientation: %1</source>
         <translation>--orientation: %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="222"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="235"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht „%1“ und „%2“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="227"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="240"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht --sample und &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="238"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="251"/>
         <source>at most %1 isosurfaces</source>
         <translation>höchstens %1 Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="263"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="276"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 erwartet Grad, nicht &apos;%2&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="284"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="297"/>
         <source>--layout takes 1, 1x2, 2x2 or mpr, not &apos;%1&apos;</source>
         <translation>--layout erwartet 1, 1x2, 2x2 oder mpr, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="293"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="306"/>
         <source>--cursor takes X Y Z in mm, not &apos;%1&apos;</source>
         <translation>--cursor erwartet X Y Z in mm, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="306"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="323"/>
+        <source>--clip-box and --clip-plane take numbers (mm)</source>
+        <translation>--clip-box und --clip-plane erwarten Zahlen (mm)</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="337"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>unbekannte Zerlegung „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="312"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="343"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>unbekannte Stetigkeit „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="319"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="350"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>unbekannter Filter „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="331"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="362"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>unbekannter Filter „%1“ in --filters</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="335"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="366"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters nimmt höchstens 4 Filter</translation>
     </message>
@@ -655,27 +723,27 @@ OpenGL: %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="497"/>
+        <location filename="../app/btview/MainWindow.cpp" line="500"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Renderer</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="498"/>
+        <location filename="../app/btview/MainWindow.cpp" line="501"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatisch (CPU bei Software-OpenGL)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="499"/>
+        <location filename="../app/btview/MainWindow.cpp" line="502"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="500"/>
+        <location filename="../app/btview/MainWindow.cpp" line="503"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>&amp;CPU-Raycaster</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="787"/>
+        <location filename="../app/btview/MainWindow.cpp" line="792"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>CPU-Raycaster: %1 Threads</translation>
     </message>
@@ -685,304 +753,314 @@ OpenGL: %6</translation>
         <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="428"/>
+        <location filename="../app/btview/MainWindow.cpp" line="431"/>
         <source>%1  %2  %3 mm</source>
         <translation>%1  %2  %3 mm</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="444"/>
+        <location filename="../app/btview/MainWindow.cpp" line="447"/>
         <source>Cursor: %1</source>
         <translation>Cursor: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="453"/>
+        <location filename="../app/btview/MainWindow.cpp" line="456"/>
         <source>  voxel %1, %2, %3: %4</source>
         <translation>  Voxel %1, %2, %3: %4</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="470"/>
+        <location filename="../app/btview/MainWindow.cpp" line="473"/>
         <source>No surface under the pointer</source>
         <translation>Keine Fläche unter dem Zeiger</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="475"/>
+        <location filename="../app/btview/MainWindow.cpp" line="478"/>
         <source>Cursor at %1, on the surface at %2 (%3)</source>
         <translation>Cursor bei %1, auf der Fläche bei %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="484"/>
+        <location filename="../app/btview/MainWindow.cpp" line="487"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Rückgängig: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="484"/>
+        <location filename="../app/btview/MainWindow.cpp" line="487"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="485"/>
+        <location filename="../app/btview/MainWindow.cpp" line="488"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Wiederholen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="485"/>
+        <location filename="../app/btview/MainWindow.cpp" line="488"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="489"/>
-        <location filename="../app/btview/MainWindow.cpp" line="711"/>
+        <location filename="../app/btview/MainWindow.cpp" line="492"/>
+        <location filename="../app/btview/MainWindow.cpp" line="716"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="490"/>
+        <location filename="../app/btview/MainWindow.cpp" line="493"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="491"/>
+        <location filename="../app/btview/MainWindow.cpp" line="494"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="492"/>
+        <location filename="../app/btview/MainWindow.cpp" line="495"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="493"/>
+        <location filename="../app/btview/MainWindow.cpp" line="496"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="494"/>
+        <location filename="../app/btview/MainWindow.cpp" line="497"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="496"/>
+        <location filename="../app/btview/MainWindow.cpp" line="499"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="501"/>
+        <location filename="../app/btview/MainWindow.cpp" line="504"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="502"/>
+        <location filename="../app/btview/MainWindow.cpp" line="505"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="503"/>
+        <location filename="../app/btview/MainWindow.cpp" line="506"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="504"/>
+        <location filename="../app/btview/MainWindow.cpp" line="507"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="505"/>
+        <location filename="../app/btview/MainWindow.cpp" line="508"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="506"/>
+        <location filename="../app/btview/MainWindow.cpp" line="509"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="507"/>
+        <location filename="../app/btview/MainWindow.cpp" line="510"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="508"/>
+        <location filename="../app/btview/MainWindow.cpp" line="511"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="509"/>
+        <location filename="../app/btview/MainWindow.cpp" line="512"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="510"/>
+        <location filename="../app/btview/MainWindow.cpp" line="513"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="511"/>
+        <location filename="../app/btview/MainWindow.cpp" line="514"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Zuschneiden und A&amp;usdünnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="513"/>
+        <location filename="../app/btview/MainWindow.cpp" line="516"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Einen Quader der Messwerte behalten oder mehr Hintergrund von der GPU fernhalten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="514"/>
+        <location filename="../app/btview/MainWindow.cpp" line="517"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="515"/>
+        <location filename="../app/btview/MainWindow.cpp" line="518"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="516"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="516"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="516"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="517"/>
+        <location filename="../app/btview/MainWindow.cpp" line="520"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="517"/>
+        <location filename="../app/btview/MainWindow.cpp" line="520"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="517"/>
+        <location filename="../app/btview/MainWindow.cpp" line="520"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="520"/>
+        <location filename="../app/btview/MainWindow.cpp" line="523"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="521"/>
+        <location filename="../app/btview/MainWindow.cpp" line="524"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="522"/>
+        <location filename="../app/btview/MainWindow.cpp" line="525"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <location filename="../app/btview/MainWindow.cpp" line="526"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="524"/>
+        <location filename="../app/btview/MainWindow.cpp" line="527"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="525"/>
+        <location filename="../app/btview/MainWindow.cpp" line="528"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="526"/>
+        <location filename="../app/btview/MainWindow.cpp" line="529"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="527"/>
+        <location filename="../app/btview/MainWindow.cpp" line="530"/>
         <source>&amp;MPR + 3D (Axial, Sagittal, Coronal)</source>
         <translation>&amp;MPR + 3D (axial, sagittal, koronal)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="528"/>
+        <location filename="../app/btview/MainWindow.cpp" line="531"/>
         <source>&amp;Window/Level</source>
         <translation>&amp;Fenster/Lage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="530"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="531"/>
+        <location filename="../app/btview/MainWindow.cpp" line="534"/>
         <source>&amp;Orientation of Scans Without One…</source>
         <translation>&amp;Orientierung von Aufnahmen ohne Angabe…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="532"/>
+        <location filename="../app/btview/MainWindow.cpp" line="535"/>
+        <source>&amp;Clipping…</source>
+        <translation>&amp;Zuschnitt…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="536"/>
+        <source>Crop box and clip plane: the surfaces end exactly at them</source>
+        <translation>Zuschnittquader und Schnittebene: die Flächen enden genau an ihnen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="537"/>
         <source>Flip or permute the axes of a scan whose file gives no orientation (its letters are marked with ?)</source>
         <translation>Die Achsen einer Aufnahme ohne Orientierungsangabe spiegeln oder vertauschen (ihre Buchstaben tragen ein ?)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="534"/>
+        <location filename="../app/btview/MainWindow.cpp" line="539"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="535"/>
+        <location filename="../app/btview/MainWindow.cpp" line="540"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="536"/>
+        <location filename="../app/btview/MainWindow.cpp" line="541"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="537"/>
+        <location filename="../app/btview/MainWindow.cpp" line="542"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="539"/>
+        <location filename="../app/btview/MainWindow.cpp" line="544"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="540"/>
+        <location filename="../app/btview/MainWindow.cpp" line="545"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="541"/>
+        <location filename="../app/btview/MainWindow.cpp" line="546"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="542"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="322"/>
+        <location filename="../app/btview/MainWindow.cpp" line="547"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="323"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="544"/>
+        <location filename="../app/btview/MainWindow.cpp" line="549"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="570"/>
+        <location filename="../app/btview/MainWindow.cpp" line="575"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="709"/>
+        <location filename="../app/btview/MainWindow.cpp" line="714"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="732"/>
+        <location filename="../app/btview/MainWindow.cpp" line="737"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n Importwarnung (alle im Tooltip)</numerusform>
@@ -990,42 +1068,42 @@ OpenGL: %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="746"/>
+        <location filename="../app/btview/MainWindow.cpp" line="751"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="759"/>
+        <location filename="../app/btview/MainWindow.cpp" line="764"/>
         <source>The user guide is missing from this build.</source>
         <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="765"/>
+        <location filename="../app/btview/MainWindow.cpp" line="770"/>
         <source>BTView User Guide</source>
         <translation>BTView-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="788"/>
+        <location filename="../app/btview/MainWindow.cpp" line="793"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="793"/>
+        <location filename="../app/btview/MainWindow.cpp" line="798"/>
         <source>Memory: %1 MiB</source>
         <translation>Speicher: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="798"/>
+        <location filename="../app/btview/MainWindow.cpp" line="803"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="799"/>
+        <location filename="../app/btview/MainWindow.cpp" line="804"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="800"/>
+        <location filename="../app/btview/MainWindow.cpp" line="805"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -1055,193 +1133,198 @@ OpenGL: %6</translation>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="307"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="308"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="309"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="310"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="322"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="323"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="364"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="365"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="367"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="368"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="374"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="375"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="382"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="383"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="390"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="391"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="394"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="395"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="429"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="430"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="435"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="436"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="435"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="436"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="20"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="21"/>
         <source>There is no scan to crop: a .btv file holds a converted volume, not its samples. Open the scan itself.</source>
         <translation>Es gibt keinen Scan zum Zuschneiden: Eine .btv-Datei enthält ein konvertiertes Volumen, nicht seine Messwerte. Öffnen Sie den Scan selbst.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="30"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="31"/>
         <source>%1 (cropped to %2 × %3 × %4)</source>
         <translation>%1 (zugeschnitten auf %2 × %3 × %4)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="35"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="36"/>
         <source>Cropping %1 to the samples %2</source>
         <translation>%1 wird auf die Messwerte %2 zugeschnitten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="39"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="40"/>
         <source>Returning to the whole of %1</source>
         <translation>Zurück zum ganzen %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="64"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="65"/>
         <source>It is converted on demand: only the bricks its isosurfaces can meet.</source>
         <translation>Er wird bei Bedarf konvertiert: nur die Bricks, die seine Isoflächen treffen können.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="67"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="68"/>
         <source>This scan&apos;s whole conversion needs %1 of weights; this GPU holds %2.</source>
         <translation>Die ganze Konvertierung dieses Scans braucht %1 Gewichte; diese GPU fasst %2.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="70"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="71"/>
         <source>This scan&apos;s whole conversion needs %1 of memory; %2 is free for it.</source>
         <translation>Die ganze Konvertierung dieses Scans braucht %1 Speicher; %2 sind dafür frei.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="73"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="74"/>
         <source>This scan&apos;s whole conversion has %1 of weights, more than the CPU ray caster converts whole (%2).</source>
         <translation>Die ganze Konvertierung dieses Scans hat %1 Gewichte, mehr als der CPU-Raycaster ganz konvertiert (%2).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="76"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="77"/>
         <source>on demand</source>
         <translation>bei Bedarf</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="89"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="90"/>
         <source>Pruning off: every brick is uploaded</source>
         <translation>Ausdünnen aus: jeder Block wird hochgeladen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="91"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="92"/>
         <source>Pruning the bricks within %1 of the background</source>
         <translation>Blöcke innerhalb von %1 um den Hintergrund werden ausgelassen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="94"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="95"/>
         <source>Pruning with the automatic epsilon (1 % of the weight range)</source>
         <translation>Ausdünnen mit automatischem Epsilon (1 % des Gewichtsbereichs)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="124"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="125"/>
         <source>Orientation of Scans Without One</source>
         <translation>Orientierung von Aufnahmen ohne Angabe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="125"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="126"/>
         <source>Where the axes x, y and z of a scan whose file gives no orientation run, as patient directions (L/R, P/A, S/I; LPI: x to the left, y to the back, z downwards):</source>
         <translation>Wohin die Achsen x, y und z einer Aufnahme ohne Orientierungsangabe laufen, als Patientenrichtungen (L/R, P/A, S/I; LPI: x nach links, y nach hinten, z nach unten):</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="140"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="141"/>
         <source>Scans whose files give no orientation are taken as %1</source>
         <translation>Aufnahmen ohne Orientierungsangabe werden als %1 gelesen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="163"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="164"/>
         <source>Series</source>
         <translation>Serie</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="163"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="164"/>
         <source>Abdomen</source>
         <translation>Abdomen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="164"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="165"/>
         <source>Brain</source>
         <translation>Gehirn</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="164"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="165"/>
         <source>Bone</source>
         <translation>Knochen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="165"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="166"/>
         <source>Lung</source>
         <translation>Lunge</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="165"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="166"/>
         <source>From the histogram</source>
         <translation>Aus dem Histogramm</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="169"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="170"/>
         <source>%1 (%2/%3)</source>
         <translation>%1 (%2/%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="442"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="207"/>
+        <source>Open a scan first: the clipping is set within its box.</source>
+        <translation>Öffnen Sie zuerst eine Aufnahme: der Zuschnitt liegt in ihrem Quader.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="443"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="461"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="468"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="462"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="469"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="472"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="458"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="459"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
@@ -1251,37 +1334,37 @@ OpenGL: %6</translation>
         <translation>%1, noch etwa %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="461"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="462"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="476"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="477"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="492"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="494"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="499"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="501"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="500"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="502"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="509"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -1440,7 +1523,7 @@ OpenGL: %6</translation>
         <translation>Es wird kein Volumen gezeigt.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="485"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="487"/>
         <source>The GPU cannot take this view&apos;s volume, so the CPU ray caster draws it (the same image): %1</source>
         <translation>Die GPU kann das Volumen dieser Ansicht nicht aufnehmen, daher zeichnet es der CPU-Raycaster (dasselbe Bild): %1</translation>
     </message>
@@ -1696,58 +1779,58 @@ OpenGL: %6</translation>
         <translation>Öffne %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="208"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="212"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 geladen: %2 × %3 × %4 Abtastwerte, Werte %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="229"/>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="331"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="233"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="335"/>
         <source>Warning: %1</source>
         <translation>Warnung: %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="244"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="248"/>
         <source>Showing the preview of %1 while its bricks are converted</source>
         <translation>Vorschau von %1, während seine Bricks umgerechnet werden</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="246"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="250"/>
         <source>Showing the preview of %1, and its exact surfaces as its bricks are converted</source>
         <translation>Zeige die Vorschau von %1 und seine exakten Flächen, während seine Bricks umgerechnet werden</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="334"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="338"/>
         <source>Cancelled; %1 shows its preview, without the exact image (any change of an isovalue or the filter converts it)</source>
         <translation>Abgebrochen; %1 zeigt seine Vorschau ohne das exakte Bild (jede Änderung eines Isowerts oder des Filters rechnet es um)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="338"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="342"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Abgebrochen; die Ansichten sind unverändert.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="366"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="370"/>
         <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
         <translation>Mit %1 bei Bedarf umgewandelt: %2 von %3 Blöcken, %4 MiB Gewichte (%5)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="373"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="377"/>
         <source>Dropped %1 bricks, the least recently used, to stay within the memory budget</source>
         <translation>%1 Bricks verworfen, die am längsten nicht gebrauchten, um im Speicherbudget zu bleiben</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="376"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="380"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Umgewandelt mit %1: %2 MiB Gewichte (%3)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="431"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="435"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Die Blöcke für die Isowerte %1 werden umgewandelt</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="438"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="442"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>

@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="517"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="519"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
     </message>
@@ -41,39 +41,92 @@ OpenGL : %6</translation>
     </message>
 </context>
 <context>
+    <name>btview::ClipDialog</name>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="23"/>
+        <source>Clipping</source>
+        <translation>Découpe</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="26"/>
+        <source>Crop box (patient LPS, mm)</source>
+        <translation>Boîte de découpe (patient LPS, mm)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="28"/>
+        <source>Keep only the box</source>
+        <translation>Ne garder que la boîte</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="31"/>
+        <source>x (R → L):</source>
+        <translation>x (R → L) :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="31"/>
+        <source>y (A → P):</source>
+        <translation>y (A → P) :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="31"/>
+        <source>z (I → S):</source>
+        <translation>z (I → S) :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="51"/>
+        <source>Clip plane</source>
+        <translation>Plan de coupe</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="53"/>
+        <source>Cut away the side towards the viewer</source>
+        <translation>Retirer le côté tourné vers l’observateur</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="55"/>
+        <source>&amp;Facing the View</source>
+        <translation>&amp;Face à la vue</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="63"/>
+        <source>Along its normal:</source>
+        <translation>Le long de sa normale :</translation>
+    </message>
+</context>
+<context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="113"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="122"/>
         <source>Who draws the exact isosurfaces: gl (the GPU, the default), cpu (the CPU ray caster) or auto (the CPU on software OpenGL).</source>
         <translation>Qui dessine les isosurfaces exactes : gl (le GPU, par défaut), cpu (le lancer de rayons sur CPU) ou auto (le CPU en OpenGL logiciel).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="212"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="225"/>
         <source>--backend takes gl, cpu or auto, not &apos;%1&apos;</source>
         <translation>--backend attend gl, cpu ou auto, pas &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="234"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="247"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso attend VALEUR[:COULEUR[:OPACITÉ]], pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="247"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="260"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size attend LxH (1..16384), pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="253"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="266"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view attend anterior, posterior, left, right, superior ou inferior</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="270"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="283"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom attend un facteur entre 0,05 et 50, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="197"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="210"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>option inconnue « %1 »</translation>
     </message>
@@ -119,136 +172,151 @@ OpenGL : %6</translation>
     </message>
     <message>
         <location filename="../app/workstation/CommandLine.cpp" line="85"/>
+        <source>Keep the box X0 X1 Y0 Y1 Z0 Z1 (patient LPS, mm) of the volume: the surfaces end exactly at its faces.</source>
+        <translation>Garder la boîte X0 X1 Y0 Y1 Z0 Z1 (patient LPS, mm) du volume : les surfaces s’arrêtent exactement à ses faces.</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="90"/>
+        <source>Keep the half-space NX x + NY y + NZ z &lt;= D (patient LPS, mm).</source>
+        <translation>Garder le demi-espace NX x + NY y + NZ z &lt;= D (patient LPS, mm).</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="94"/>
         <source>The slices&apos; window: WIDTH/LEVEL (400/40) or a preset (series, abdomen, brain, bone, lung; histogram for MR).</source>
         <translation>La fenêtre des coupes : LARGEUR/NIVEAU (400/40) ou un préréglage (series, abdomen, brain, bone, lung ; histogram pour l’IRM).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="90"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="99"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Un filtre par vue de la disposition ; « mc » est la référence marching cubes (flying edges de VTK sur l’examen).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="94"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="103"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior ou inferior.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="98"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="107"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Tourner la vue autour de l’axe vertical de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="101"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="110"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Tourner la vue autour de l’axe horizontal de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="104"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="113"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Agrandir le cadrage standard (0,05 à 50).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="108"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="117"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Projection perspective (par défaut : orthographique).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="110"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="119"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Ombrage de Phong (par défaut : Gooch froid-chaud).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="118"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="127"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Mode batch : rendu hors écran, écrire le PNG et quitter (sans fenêtre).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="121"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="130"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Mode batch : taille de l’image (800x600 par défaut, jusqu’à 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="125"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="134"/>
         <source>Batch mode: transparent background.</source>
         <translation>Mode batch : fond transparent.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="128"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="137"/>
         <source>For a scan whose file gives no orientation: the patient directions of its x, y and z axes, such as LPI (x left, y back, z down).</source>
         <translation>Pour un examen dont le fichier ne donne pas d’orientation : les directions patient de ses axes x, y et z, par exemple LPI (x vers la gauche, y vers l’arrière, z vers le bas).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="133"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="142"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Mode batch : omettre les lettres d’orientation et les légendes.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="136"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="145"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView : isosurfaces d’examens CT et IRM.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="142"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="151"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Un examen : dossier ou fichier DICOM, NRRD, MHD, NIfTI, SLC ou .btv.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="217"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="230"/>
         <source>--orientation: %1</source>
         <translation>--orientation : %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="222"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="235"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>un seul examen peut être donné, pas « %1 » et « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="227"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="240"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>un seul examen possible, pas --sample et « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="238"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="251"/>
         <source>at most %1 isosurfaces</source>
         <translation>au plus %1 isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="263"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="276"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 attend des degrés, pas « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="284"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="297"/>
         <source>--layout takes 1, 1x2, 2x2 or mpr, not &apos;%1&apos;</source>
         <translation>--layout attend 1, 1x2, 2x2 ou mpr, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="293"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="306"/>
         <source>--cursor takes X Y Z in mm, not &apos;%1&apos;</source>
         <translation>--cursor attend X Y Z en mm, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="306"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="323"/>
+        <source>--clip-box and --clip-plane take numbers (mm)</source>
+        <translation>--clip-box et --clip-plane attendent des nombres (mm)</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="337"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>partition inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="312"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="343"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>continuité inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="319"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="350"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>filtre inconnu « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="331"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="362"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>filtre inconnu « %1 » dans --filters</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="335"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="366"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters accepte au plus 4 filtres</translation>
     </message>
@@ -655,27 +723,27 @@ OpenGL : %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="497"/>
+        <location filename="../app/btview/MainWindow.cpp" line="500"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Rendu</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="498"/>
+        <location filename="../app/btview/MainWindow.cpp" line="501"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatique (CPU en OpenGL logiciel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="499"/>
+        <location filename="../app/btview/MainWindow.cpp" line="502"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="500"/>
+        <location filename="../app/btview/MainWindow.cpp" line="503"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>Lancer de rayons sur &amp;CPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="787"/>
+        <location filename="../app/btview/MainWindow.cpp" line="792"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>Lancer de rayons sur CPU : %1 fils</translation>
     </message>
@@ -685,304 +753,314 @@ OpenGL : %6</translation>
         <translation>Export du maillage annulé ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="428"/>
+        <location filename="../app/btview/MainWindow.cpp" line="431"/>
         <source>%1  %2  %3 mm</source>
         <translation>%1  %2  %3 mm</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="444"/>
+        <location filename="../app/btview/MainWindow.cpp" line="447"/>
         <source>Cursor: %1</source>
         <translation>Curseur : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="453"/>
+        <location filename="../app/btview/MainWindow.cpp" line="456"/>
         <source>  voxel %1, %2, %3: %4</source>
         <translation>  voxel %1, %2, %3 : %4</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="470"/>
+        <location filename="../app/btview/MainWindow.cpp" line="473"/>
         <source>No surface under the pointer</source>
         <translation>Aucune surface sous le pointeur</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="475"/>
+        <location filename="../app/btview/MainWindow.cpp" line="478"/>
         <source>Cursor at %1, on the surface at %2 (%3)</source>
         <translation>Curseur à %1, sur la surface à %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="484"/>
+        <location filename="../app/btview/MainWindow.cpp" line="487"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Annuler : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="484"/>
+        <location filename="../app/btview/MainWindow.cpp" line="487"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="485"/>
+        <location filename="../app/btview/MainWindow.cpp" line="488"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Rétablir : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="485"/>
+        <location filename="../app/btview/MainWindow.cpp" line="488"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="489"/>
-        <location filename="../app/btview/MainWindow.cpp" line="711"/>
+        <location filename="../app/btview/MainWindow.cpp" line="492"/>
+        <location filename="../app/btview/MainWindow.cpp" line="716"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="490"/>
+        <location filename="../app/btview/MainWindow.cpp" line="493"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="491"/>
+        <location filename="../app/btview/MainWindow.cpp" line="494"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="492"/>
+        <location filename="../app/btview/MainWindow.cpp" line="495"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="493"/>
+        <location filename="../app/btview/MainWindow.cpp" line="496"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="494"/>
+        <location filename="../app/btview/MainWindow.cpp" line="497"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="496"/>
+        <location filename="../app/btview/MainWindow.cpp" line="499"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="501"/>
+        <location filename="../app/btview/MainWindow.cpp" line="504"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="502"/>
+        <location filename="../app/btview/MainWindow.cpp" line="505"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="503"/>
+        <location filename="../app/btview/MainWindow.cpp" line="506"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="504"/>
+        <location filename="../app/btview/MainWindow.cpp" line="507"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="505"/>
+        <location filename="../app/btview/MainWindow.cpp" line="508"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="506"/>
+        <location filename="../app/btview/MainWindow.cpp" line="509"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="507"/>
+        <location filename="../app/btview/MainWindow.cpp" line="510"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="508"/>
+        <location filename="../app/btview/MainWindow.cpp" line="511"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="509"/>
+        <location filename="../app/btview/MainWindow.cpp" line="512"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>Copier la &amp;disposition dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="510"/>
+        <location filename="../app/btview/MainWindow.cpp" line="513"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="511"/>
+        <location filename="../app/btview/MainWindow.cpp" line="514"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Recadrage et é&amp;lagage…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="513"/>
+        <location filename="../app/btview/MainWindow.cpp" line="516"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Garder une boîte des échantillons du scan, ou laisser plus de fond hors du GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="514"/>
+        <location filename="../app/btview/MainWindow.cpp" line="517"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="515"/>
+        <location filename="../app/btview/MainWindow.cpp" line="518"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="516"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="516"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="516"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="517"/>
+        <location filename="../app/btview/MainWindow.cpp" line="520"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="517"/>
+        <location filename="../app/btview/MainWindow.cpp" line="520"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="517"/>
+        <location filename="../app/btview/MainWindow.cpp" line="520"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="520"/>
+        <location filename="../app/btview/MainWindow.cpp" line="523"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="521"/>
+        <location filename="../app/btview/MainWindow.cpp" line="524"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="522"/>
+        <location filename="../app/btview/MainWindow.cpp" line="525"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <location filename="../app/btview/MainWindow.cpp" line="526"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="524"/>
+        <location filename="../app/btview/MainWindow.cpp" line="527"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="525"/>
+        <location filename="../app/btview/MainWindow.cpp" line="528"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="526"/>
+        <location filename="../app/btview/MainWindow.cpp" line="529"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="527"/>
+        <location filename="../app/btview/MainWindow.cpp" line="530"/>
         <source>&amp;MPR + 3D (Axial, Sagittal, Coronal)</source>
         <translation>&amp;MPR + 3D (axiale, sagittale, coronale)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="528"/>
+        <location filename="../app/btview/MainWindow.cpp" line="531"/>
         <source>&amp;Window/Level</source>
         <translation>&amp;Fenêtre/niveau</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="530"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="531"/>
+        <location filename="../app/btview/MainWindow.cpp" line="534"/>
         <source>&amp;Orientation of Scans Without One…</source>
         <translation>&amp;Orientation des examens qui n’en ont pas…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="532"/>
+        <location filename="../app/btview/MainWindow.cpp" line="535"/>
+        <source>&amp;Clipping…</source>
+        <translation>&amp;Découpe…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="536"/>
+        <source>Crop box and clip plane: the surfaces end exactly at them</source>
+        <translation>Boîte et plan de découpe : les surfaces s’arrêtent exactement sur eux</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="537"/>
         <source>Flip or permute the axes of a scan whose file gives no orientation (its letters are marked with ?)</source>
         <translation>Retourner ou permuter les axes d’un examen sans orientation (ses lettres portent un ?)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="534"/>
+        <location filename="../app/btview/MainWindow.cpp" line="539"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="535"/>
+        <location filename="../app/btview/MainWindow.cpp" line="540"/>
         <source>BTView &amp;User Guide</source>
         <translation>&amp;Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="536"/>
+        <location filename="../app/btview/MainWindow.cpp" line="541"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="537"/>
+        <location filename="../app/btview/MainWindow.cpp" line="542"/>
         <source>Main toolbar</source>
         <translation>Barre d’outils principale</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="539"/>
+        <location filename="../app/btview/MainWindow.cpp" line="544"/>
         <source>Open a scan file (%1)</source>
         <translation>Ouvrir un fichier d’examen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="540"/>
+        <location filename="../app/btview/MainWindow.cpp" line="545"/>
         <source>Open the built-in sample head CT</source>
         <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="541"/>
+        <location filename="../app/btview/MainWindow.cpp" line="546"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="542"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="322"/>
+        <location filename="../app/btview/MainWindow.cpp" line="547"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="323"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="544"/>
+        <location filename="../app/btview/MainWindow.cpp" line="549"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="570"/>
+        <location filename="../app/btview/MainWindow.cpp" line="575"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="709"/>
+        <location filename="../app/btview/MainWindow.cpp" line="714"/>
         <source>Error: %1</source>
         <translation>Erreur : %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="732"/>
+        <location filename="../app/btview/MainWindow.cpp" line="737"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n avertissement d’importation (tous dans l’info-bulle)</numerusform>
@@ -990,42 +1068,42 @@ OpenGL : %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="746"/>
+        <location filename="../app/btview/MainWindow.cpp" line="751"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL fait ici un rendu logiciel (%1) : les images exactes prennent des secondes, les glissements montrent un aperçu. Un pilote GPU rend les vues interactives.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="759"/>
+        <location filename="../app/btview/MainWindow.cpp" line="764"/>
         <source>The user guide is missing from this build.</source>
         <translation>Le guide de l’utilisateur manque dans cette version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="765"/>
+        <location filename="../app/btview/MainWindow.cpp" line="770"/>
         <source>BTView User Guide</source>
         <translation>Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="788"/>
+        <location filename="../app/btview/MainWindow.cpp" line="793"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="793"/>
+        <location filename="../app/btview/MainWindow.cpp" line="798"/>
         <source>Memory: %1 MiB</source>
         <translation>Mémoire : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="798"/>
+        <location filename="../app/btview/MainWindow.cpp" line="803"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="799"/>
+        <location filename="../app/btview/MainWindow.cpp" line="804"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="800"/>
+        <location filename="../app/btview/MainWindow.cpp" line="805"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
@@ -1055,193 +1133,198 @@ OpenGL : %6</translation>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="307"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="308"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="309"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="310"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="322"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="323"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="364"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="365"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="367"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="368"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="374"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="375"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="382"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="383"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="390"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="391"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="394"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="395"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="429"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="430"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="435"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="436"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="435"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="436"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="20"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="21"/>
         <source>There is no scan to crop: a .btv file holds a converted volume, not its samples. Open the scan itself.</source>
         <translation>Il n’y a pas de scan à recadrer : un fichier .btv contient un volume converti, pas ses échantillons. Ouvrez le scan lui-même.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="30"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="31"/>
         <source>%1 (cropped to %2 × %3 × %4)</source>
         <translation>%1 (recadré à %2 × %3 × %4)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="35"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="36"/>
         <source>Cropping %1 to the samples %2</source>
         <translation>Recadrage de %1 aux échantillons %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="39"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="40"/>
         <source>Returning to the whole of %1</source>
         <translation>Retour à %1 en entier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="64"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="65"/>
         <source>It is converted on demand: only the bricks its isosurfaces can meet.</source>
         <translation>Il est converti à la demande : seulement les briques que ses isosurfaces peuvent rencontrer.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="67"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="68"/>
         <source>This scan&apos;s whole conversion needs %1 of weights; this GPU holds %2.</source>
         <translation>La conversion entière de ce scan demande %1 de poids ; ce GPU contient %2.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="70"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="71"/>
         <source>This scan&apos;s whole conversion needs %1 of memory; %2 is free for it.</source>
         <translation>La conversion entière de ce scan demande %1 de mémoire ; %2 sont libres pour elle.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="73"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="74"/>
         <source>This scan&apos;s whole conversion has %1 of weights, more than the CPU ray caster converts whole (%2).</source>
         <translation>La conversion entière de ce scan a %1 de poids, plus que le lancer de rayons CPU ne convertit en entier (%2).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="76"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="77"/>
         <source>on demand</source>
         <translation>à la demande</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="89"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="90"/>
         <source>Pruning off: every brick is uploaded</source>
         <translation>Élagage désactivé : chaque brique est chargée</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="91"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="92"/>
         <source>Pruning the bricks within %1 of the background</source>
         <translation>Élagage des briques à moins de %1 du fond</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="94"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="95"/>
         <source>Pruning with the automatic epsilon (1 % of the weight range)</source>
         <translation>Élagage avec l’epsilon automatique (1 % de la plage des poids)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="124"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="125"/>
         <source>Orientation of Scans Without One</source>
         <translation>Orientation des examens qui n’en ont pas</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="125"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="126"/>
         <source>Where the axes x, y and z of a scan whose file gives no orientation run, as patient directions (L/R, P/A, S/I; LPI: x to the left, y to the back, z downwards):</source>
         <translation>Direction des axes x, y et z d’un examen sans orientation, en directions patient (L/R, P/A, S/I ; LPI : x vers la gauche, y vers l’arrière, z vers le bas) :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="140"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="141"/>
         <source>Scans whose files give no orientation are taken as %1</source>
         <translation>Les examens sans orientation sont lus comme %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="163"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="164"/>
         <source>Series</source>
         <translation>Série</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="163"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="164"/>
         <source>Abdomen</source>
         <translation>Abdomen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="164"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="165"/>
         <source>Brain</source>
         <translation>Cerveau</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="164"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="165"/>
         <source>Bone</source>
         <translation>Os</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="165"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="166"/>
         <source>Lung</source>
         <translation>Poumon</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="165"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="166"/>
         <source>From the histogram</source>
         <translation>D’après l’histogramme</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="169"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="170"/>
         <source>%1 (%2/%3)</source>
         <translation>%1 (%2/%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="442"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="207"/>
+        <source>Open a scan first: the clipping is set within its box.</source>
+        <translation>Ouvrez d’abord un examen : la découpe se règle dans sa boîte.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowActions.cpp" line="443"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="461"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="468"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="462"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="469"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="472"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="458"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="459"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
@@ -1251,37 +1334,37 @@ OpenGL : %6</translation>
         <translation>%1, encore environ %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="461"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="462"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="476"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="477"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="492"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="494"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="499"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="501"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="500"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="502"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="509"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -1440,7 +1523,7 @@ OpenGL : %6</translation>
         <translation>Aucun volume n’est affiché.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="485"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="487"/>
         <source>The GPU cannot take this view&apos;s volume, so the CPU ray caster draws it (the same image): %1</source>
         <translation>Le GPU ne peut pas prendre le volume de cette vue ; le lancer de rayons CPU le dessine (la même image) : %1</translation>
     </message>
@@ -1696,58 +1779,58 @@ OpenGL : %6</translation>
         <translation>Ouverture de %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="208"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="212"/>
         <source>Loaded %1: %2 × %3 × %4 samples, values %5 … %6</source>
         <translation>%1 chargé : %2 × %3 × %4 échantillons, valeurs %5 … %6</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="229"/>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="331"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="233"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="335"/>
         <source>Warning: %1</source>
         <translation>Avertissement : %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="244"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="248"/>
         <source>Showing the preview of %1 while its bricks are converted</source>
         <translation>Aperçu de %1 pendant la conversion de ses briques</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="246"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="250"/>
         <source>Showing the preview of %1, and its exact surfaces as its bricks are converted</source>
         <translation>Aperçu de %1 affiché, puis ses surfaces exactes à mesure que ses briques sont converties</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="334"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="338"/>
         <source>Cancelled; %1 shows its preview, without the exact image (any change of an isovalue or the filter converts it)</source>
         <translation>Annulé ; %1 montre son aperçu, sans l’image exacte (tout changement d’isovaleur ou de filtre la convertit)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="338"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="342"/>
         <source>Cancelled; the views are unchanged.</source>
         <translation>Annulé ; les vues sont inchangées.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="366"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="370"/>
         <source>Converted with %1 on demand: %2 of %3 bricks, %4 MiB of weights (%5)</source>
         <translation>Converti avec %1 à la demande : %2 briques sur %3, %4 Mio de poids (%5)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="373"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="377"/>
         <source>Dropped %1 bricks, the least recently used, to stay within the memory budget</source>
         <translation>%1 briques abandonnées, les moins récemment utilisées, pour rester dans le budget mémoire</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="376"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="380"/>
         <source>Converted with %1: %2 MiB of weights (%3)</source>
         <translation>Converti avec %1 : %2 Mio de poids (%3)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="431"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="435"/>
         <source>Converting the bricks for the isovalues %1</source>
         <translation>Conversion des briques pour les isovaleurs %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="438"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="442"/>
         <source>%1 holds a volume that is already converted; open the original scan to use another filter.</source>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>

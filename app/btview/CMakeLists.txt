@@ -15,6 +15,7 @@ add_library(btview_lib STATIC
   RegionDialog.cpp
   ScreenshotDialog.cpp
   SeriesDialog.cpp
+  ClipDialog.cpp
   SliceWidget.cpp
   ViewWidget.cpp
 )

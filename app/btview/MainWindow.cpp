@@ -215,6 +215,8 @@ void MainWindow::createActions() {
        &MainWindow::openFolderDialog);
   make(m_openSampleAct, QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_O), &MainWindow::openSample);
   make(m_orientationAct, QKeySequence(), &MainWindow::assumedOrientationDialog);
+  make(m_clipAct, QKeySequence(Qt::CTRL | Qt::Key_K), &MainWindow::clipDialog);
+  m_clipAct->setObjectName(QStringLiteral("clipAction"));
   m_orientationAct->setObjectName(QStringLiteral("orientationAction"));
   make(m_undoAct, QKeySequence::Undo, [this] { m_model->undoStack().undo(); });
   make(m_redoAct, QKeySequence::Redo, [this] { m_model->undoStack().redo(); });
@@ -346,6 +348,7 @@ void MainWindow::createMenus() {
   m_viewMenu->addAction(m_linkAct);
   m_windowMenu = m_viewMenu->addMenu(QString());
   m_viewMenu->addAction(m_orientationAct);
+  m_viewMenu->addAction(m_clipAct);
   m_backendMenu = m_viewMenu->addMenu(QString());
   for (QAction *a : m_backendActs)
     m_backendMenu->addAction(a);
@@ -529,6 +532,8 @@ void MainWindow::retranslateUi() {
   updateWindowMenu();
   m_linkAct->setText(tr("Lin&k Cameras"));
   m_orientationAct->setText(tr("&Orientation of Scans Without One…"));
+  m_clipAct->setText(tr("&Clipping…"));
+  m_clipAct->setStatusTip(tr("Crop box and clip plane: the surfaces end exactly at them"));
   m_orientationAct->setStatusTip(tr("Flip or permute the axes of a scan whose file gives no "
                                     "orientation (its letters are marked with ?)"));
   m_aboutAct->setText(tr("&About BTView"));

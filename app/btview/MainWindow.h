@@ -139,6 +139,9 @@ public:
   /// Applies `letters` (such as "LPI", btv::LoadOptions::orientation) to scans whose files give
   /// no orientation, from now on and to the scan shown if it is one (it opens again).
   void setAssumedOrientation(const QString &letters);
+  /// The shown views keep only what `clipping` keeps (an undoable edit of each view's settings).
+  void setClipping(const btv::Clipping &clipping);
+
   /// Switches the user interface language: "en", "de" or "fr".
   void setLanguage(const QString &code);
   [[nodiscard]] QString language() const { return m_language; }
@@ -237,6 +240,8 @@ private:
   /// View > Orientation of Scans Without One: the patient directions of such a scan's axes
   /// (btv::LoadOptions::orientation); the scan shown, if it is one, opens again with them.
   void assumedOrientationDialog();
+  /// View > Clipping: the crop box and the clip plane of the shown views (ClipDialog).
+  void clipDialog();
   void showAbout();
   /// Help > User Guide: docs/user-guide.md, compiled in.
   void showUserGuide();
@@ -273,7 +278,7 @@ private:
           *m_perspectiveAct = nullptr, *m_goochAct = nullptr, *m_phongAct = nullptr,
           *m_linkAct = nullptr, *m_cancelAct = nullptr, *m_aboutAct = nullptr,
           *m_guideAct = nullptr, *m_logAct = nullptr, *m_panelAct = nullptr, *m_undoAct = nullptr,
-          *m_redoAct = nullptr, *m_orientationAct = nullptr;
+          *m_redoAct = nullptr, *m_orientationAct = nullptr, *m_clipAct = nullptr;
   std::array<QAction *, 6> m_standardActs{};
   std::array<QAction *, 4> m_layoutActs{};
   std::array<SliceWidget *, 3> m_slices{}; ///< by btv::SliceAxis

@@ -176,6 +176,7 @@ void MainWindow::applyCommandLine(const CommandLine &cl) {
   if (!cl.orientation.isEmpty())
     m_model->setAssumedOrientation(cl.orientation.toStdString());
   m_model->setPendingView(cl.cursor, cl.window);
+  m_model->setPendingClipping(cl.clipping);
   setLayoutMode(cl.mpr ? kMprLayout : cl.layout);
   m_panel->setConfig(view(session().active())->config());
   if (!cl.path.isEmpty()) {
@@ -482,11 +483,12 @@ void MainWindow::exportMeshDialog() {
   QProgressBar *bar = m_progress;
   threads::Mailbox *inbox = &m_inbox;
   m_meshWatcher.setFuture(
-      threads::runInPool(&m_meshWatcher, [vol, iso, path, bar, inbox, cancel = m_meshCancel] {
+      threads::runInPool(&m_meshWatcher, [vol, iso, path, bar, inbox, cancel = m_meshCancel,
+                                          clipping = view(session().active())->config().clipping] {
         btv::ProgressSink sink;
         sink.cancel = cancel.get();
         sink.onProgress = reportTo(inbox, bar);
-        auto n = MeshExport::write(*vol, iso, path, 2, sink);
+        auto n = MeshExport::write(*vol, iso, path, 2, sink, clipping);
         if (!n && cancel->cancelled())
           return QStringLiteral("-"); // stopped before anything was written
         return n ? tr("Wrote %1 triangles to %2").arg(n.value()).arg(path)

@@ -2,6 +2,7 @@
 // and the partitions the scan does not fit whole.
 #include "MainWindow.h"
 
+#include "ClipDialog.h"
 #include "FilterPlan.h"
 #include "RegionDialog.h"
 
@@ -183,6 +184,49 @@ void MainWindow::updateWindowChecks() {
   const btv::Window now = m_model->window();
   for (QAction *a : m_windowMenu->actions())
     a->setChecked(a->data().toPointF() == QPointF(now.width, now.level));
+}
+
+} // namespace btview
+
+namespace btview {
+
+void MainWindow::setClipping(const btv::Clipping &clipping) {
+  // Every shown view, as one look at the scan; each view's edit can be undone.
+  for (int i = 0; i < session().layout(); ++i) {
+    ViewConfig c = view(i)->config();
+    if (c.clipping == clipping)
+      continue;
+    c.clipping = clipping;
+    m_model->editConfig(i, c);
+  }
+}
+
+void MainWindow::clipDialog() {
+  const auto &scan = session().scan().samples;
+  if (!scan) {
+    showError(tr("Open a scan first: the clipping is set within its box."));
+    return;
+  }
+  // The scan's bounding box in patient space.
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d l((c & 1) ? scan->dims[0] - 1 : 0, (c & 2) ? scan->dims[1] - 1 : 0,
+                            (c & 4) ? scan->dims[2] - 1 : 0);
+    const Eigen::Vector3d p = scan->placement.toPatient(l);
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  auto *d = new ClipDialog(lo, hi, view(session().active())->config().clipping, this);
+  d->setAttribute(Qt::WA_DeleteOnClose);
+  d->setFacing([this] {
+    const glm::dvec3 f = view(session().active())->camera().forward;
+    return Eigen::Vector3d(-f.x, -f.y, -f.z); // towards the viewer: that side is cut away
+  });
+  connect(d, &ClipDialog::clippingEdited, this, &MainWindow::setClipping);
+  // An undo or a new scan shows in the dialog.
+  connect(m_model.get(), &WorkstationModel::activeConfigChanged, d,
+          [this, d] { d->setClipping(view(session().active())->config().clipping); });
+  d->show();
 }
 
 } // namespace btview

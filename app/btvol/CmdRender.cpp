@@ -43,6 +43,7 @@ struct RenderCli {
   bool stats = false;
   std::string output, depth;
   std::vector<std::string> iso;
+  std::vector<double> clipBox, clipPlane; ///< --clip-box, --clip-plane
   std::string view = "anterior";
   double azimuth = 0, elevation = 0;
   std::string size = "800x600";
@@ -207,6 +208,13 @@ void addRender(CLI::App &app, Action &action) {
   cmd->add_flag("--stats", o->stats,
                 "Print, one per line: bricks converted and total, convolution seconds, peak CPU "
                 "MiB, GPU MiB, surviving tetrahedra, frame milliseconds, of them the cull pass's");
+  cmd->add_option("--clip-box", o->clipBox,
+                  "Keep the box X0 X1 Y0 Y1 Z0 Z1 (patient LPS, mm): the surfaces end exactly at "
+                  "its faces")
+      ->expected(6);
+  cmd->add_option("--clip-plane", o->clipPlane,
+                  "Keep the half-space NX x + NY y + NZ z <= D (patient LPS, mm)")
+      ->expected(4);
   cmd->add_option(
       "--iso", o->iso,
       "Isosurface VALUE[:COLOR[:OPACITY]], repeatable (up to 4); default for a scan: skin over "
@@ -283,6 +291,10 @@ void addRender(CLI::App &app, Action &action) {
         background = glm::vec4(*c, 1.0f);
       }
       state.settings.phong = o->shading == "phong";
+      auto clipping = Clipping::fromArguments(o->clipBox, o->clipPlane);
+      if (!clipping)
+        return fail("render: " + clipping.error().message, 2);
+      state.settings.clipping = clipping.value();
       const std::string &input = o->scan.input;
       std::string suffix = input.size() > 4 ? input.substr(input.size() - 4) : std::string();
       std::transform(suffix.begin(), suffix.end(), suffix.begin(),

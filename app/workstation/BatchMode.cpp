@@ -173,6 +173,7 @@ int BatchMode::run(const CommandLine &cl) {
 
   ViewConfig config;
   config.phong = cl.phong;
+  config.clipping = cl.clipping;
   config.surfaces = surfaces.empty() ? std::vector<Surface>{Surface{}} : surfaces;
 
   const QColor background = cl.transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);

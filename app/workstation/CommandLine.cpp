@@ -80,6 +80,15 @@ struct Options {
       QStringLiteral("cursor"),
       CommandLine::tr("The cursor at the patient point X Y Z (LPS, mm): the slices go through it."),
       QStringLiteral("X Y Z")};
+  QCommandLineOption clipBox{
+      QStringLiteral("clip-box"),
+      CommandLine::tr("Keep the box X0 X1 Y0 Y1 Z0 Z1 (patient LPS, mm) of the volume: the "
+                      "surfaces end exactly at its faces."),
+      QStringLiteral("X0 X1 Y0 Y1 Z0 Z1")};
+  QCommandLineOption clipPlane{
+      QStringLiteral("clip-plane"),
+      CommandLine::tr("Keep the half-space NX x + NY y + NZ z <= D (patient LPS, mm)."),
+      QStringLiteral("NX NY NZ D")};
   QCommandLineOption window{
       QStringLiteral("window"),
       CommandLine::tr("The slices' window: WIDTH/LEVEL (400/40) or a preset (series, abdomen, "
@@ -145,7 +154,7 @@ struct Options {
          {&sample,      &series,  &filter,  &partition,  &continuity, &iso,
           &layout,      &filters, &view,    &azimuth,    &elevation,  &zoom,
           &perspective, &phong,   &backend, &screenshot, &size,       &transparent,
-          &orientation, &cursor,  &window,  &noOverlay})
+          &orientation, &cursor,  &window,  &clipBox,    &clipPlane,  &noOverlay})
       p.addOption(*o);
   }
 };
@@ -157,10 +166,14 @@ QStringList expandIsoLists(const QStringList &args) {
   QStringList out;
   for (int i = 0; i < args.size(); ++i) {
     out << args[i];
-    // --cursor X Y Z: one value "X Y Z".
-    if (args[i] == QLatin1String("--cursor") && i + 3 < args.size()) {
-      out << QStringList{args[i + 1], args[i + 2], args[i + 3]}.join(QLatin1Char(' '));
-      i += 3;
+    // --cursor X Y Z, --clip-box X0 X1 Y0 Y1 Z0 Z1, --clip-plane NX NY NZ D: one value each.
+    const int words = args[i] == QLatin1String("--cursor")       ? 3
+                      : args[i] == QLatin1String("--clip-box")   ? 6
+                      : args[i] == QLatin1String("--clip-plane") ? 4
+                                                                 : 0;
+    if (words > 0 && i + words < args.size()) {
+      out << args.mid(i + 1, words).join(QLatin1Char(' '));
+      i += words;
       continue;
     }
     if (args[i] != QLatin1String("--iso") || i + 1 >= args.size())
@@ -294,6 +307,24 @@ CommandLine CommandLine::parse(const QStringList &args) {
     c.cursor = at;
   }
   c.window = p.value(o.window);
+  const auto numbers = [&](const QCommandLineOption &option, std::vector<double> &out) {
+    if (!p.isSet(option))
+      return true;
+    for (const QString &w : p.value(option).split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+      bool ok = false;
+      out.push_back(w.toDouble(&ok));
+      if (!ok)
+        return false;
+    }
+    return true;
+  };
+  std::vector<double> box, plane;
+  if (!numbers(o.clipBox, box) || !numbers(o.clipPlane, plane))
+    return fail(tr("--clip-box and --clip-plane take numbers (mm)"));
+  auto clipping = btv::Clipping::fromArguments(box, plane);
+  if (!clipping)
+    return fail(QString::fromStdString(clipping.error().message));
+  c.clipping = clipping.value();
 
   const QString partition = p.value(o.partition), continuity = p.value(o.continuity),
                 filter = p.value(o.filter), filters = p.value(o.filters);

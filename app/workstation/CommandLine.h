@@ -53,6 +53,7 @@ public:
   bool mpr = false;                      ///< --layout mpr: slices beside the first 3D view
   std::optional<Eigen::Vector3d> cursor; ///< --cursor X Y Z (LPS, mm)
   QString window;                        ///< --window W/L or a preset's name
+  btv::Clipping clipping;                ///< --clip-box, --clip-plane
   std::vector<Surface> surfaces;         ///< --iso
   bool transparent = false, phong = false, perspective = false;
   bool overlay = true; ///< the orientation letters and captions (--no-overlay leaves them out)

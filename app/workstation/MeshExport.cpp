@@ -2,16 +2,19 @@
 
 #include "mesh/VtkSurface.h"
 
+#include <vtkClipPolyData.h>
 #include <vtkFloatArray.h>
 #include <vtkFlyingEdges3D.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkOBJWriter.h>
 #include <vtkPLYWriter.h>
+#include <vtkPlane.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSTLWriter.h>
+#include <vtkSmartPointer.h>
 
 #include <QFileInfo>
 
@@ -22,7 +25,8 @@ namespace btview {
 
 btv::Result<std::size_t> MeshExport::write(const btv::BTVolume &volume, float isovalue,
                                            const QString &path, int refinement,
-                                           const btv::ProgressSink &progress) {
+                                           const btv::ProgressSink &progress,
+                                           const btv::Clipping &clipping) {
   const std::string name = path.toStdString();
   const QString ext = QFileInfo(path).suffix().toLower();
   if (ext != QLatin1String("stl") && ext != QLatin1String("ply") && ext != QLatin1String("obj"))
@@ -70,7 +74,7 @@ btv::Result<std::size_t> MeshExport::write(const btv::BTVolume &volume, float is
   // Normals are dropped below (the writers' consumers recompute them from the faces).
   vtkSmartPointer<vtkFlyingEdges3D> contour = btv::vtk::flyingEdges(image, isovalue, false);
   contour->Update();
-  vtkPolyData *mesh = contour->GetOutput();
+  vtkSmartPointer<vtkPolyData> mesh = contour->GetOutput();
   if (mesh->GetNumberOfPolys() == 0)
     return btv::makeError("mesh export: the isosurface at " + std::to_string(isovalue) +
                           " is empty");
@@ -83,6 +87,24 @@ btv::Result<std::size_t> MeshExport::write(const btv::BTVolume &volume, float is
     points->SetPoint(i, p.data());
   }
   mesh->GetPointData()->SetNormals(nullptr);
+  // The clipping's planes cut the triangles: what stays is n · x <= offset.
+  vtkSmartPointer<vtkPolyData> kept = mesh;
+  for (const btv::ClipPlane &p : clipping.planes()) {
+    vtkNew<vtkPlane> plane;
+    const Eigen::Vector3d origin = p.normal * p.offset;
+    plane->SetOrigin(origin.data());
+    plane->SetNormal(p.normal.x(), p.normal.y(), p.normal.z());
+    vtkNew<vtkClipPolyData> clip;
+    clip->SetInputData(kept);
+    clip->SetClipFunction(plane);
+    clip->InsideOutOn(); // keeps the negative side
+    clip->Update();
+    kept = clip->GetOutput();
+  }
+  if (kept->GetNumberOfPolys() == 0)
+    return btv::makeError("mesh export: the clipping keeps none of the isosurface at " +
+                          std::to_string(isovalue));
+  mesh = kept;
 
   int ok = 0;
   if (ext == QLatin1String("stl")) {

@@ -5,6 +5,7 @@
 #include "core/BTVolume.h"
 #include "core/Progress.h"
 #include "core/Result.h"
+#include "render/Frame.h"
 
 #include <QString>
 
@@ -14,6 +15,8 @@ namespace btview {
 /// scan) on a grid `refinement` times finer than its voxels, runs VTK's vtkFlyingEdges3D on
 /// those samples and writes the triangles in patient coordinates (mm, LPS) with VTK's writer for
 /// the file's extension. The finer grid is what keeps the mesh close to the exact surface.
+/// `clipping` (the view's crop box and plane) cuts the triangles at its planes (vtkClipPolyData):
+/// no vertex lies beyond them.
 ///
 /// Usage:
 /// @code
@@ -23,7 +26,8 @@ class MeshExport {
 public:
   static btv::Result<std::size_t> write(const btv::BTVolume &volume, float isovalue,
                                         const QString &path, int refinement = 2,
-                                        const btv::ProgressSink &progress = {});
+                                        const btv::ProgressSink &progress = {},
+                                        const btv::Clipping &clipping = {});
 };
 
 } // namespace btview

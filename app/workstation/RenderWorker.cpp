@@ -397,7 +397,9 @@ public:
     const btv::CpuRayCaster &caster = casterFor(volume);
     const btv::ViewMatrices vm = btv::viewMatrices(view.camera, *volume, width, height);
     const btv::PixelRay ray = btv::pixelRay(vm, pixel.x(), pixel.y(), width, height);
-    const auto hits = caster.firstHits(ray, values);
+    // A surface the clipping cuts away is not picked.
+    const auto hits = caster.firstHits(
+        ray, values, view.settings.clipping.latticeHalfSpaces(btv::latticeToPatient(*volume)));
     int best = -1;
     bool bestOpaque = false;
     for (int i = 0; i < static_cast<int>(hits.size()); ++i) {

@@ -27,8 +27,7 @@ btv::RenderOptions options(const ViewConfig &config, int width, int height,
   btv::RenderOptions o;
   o.width = width;
   o.height = height;
-  o.surfaces = config.renderSurfaces();
-  o.phong = config.phong;
+  config.applyTo(o);
   o.background = rgba(background);
   return o;
 }
@@ -162,7 +161,8 @@ btv::Result<QImage> SceneRender::renderMesh(btv::MeshRenderer &meshes, const btv
   }
   auto image = meshes.render(btv::viewMatrices(camera, volume, width, height),
                              volume.latticeOffset().cast<float>(), surfaces, width, height,
-                             rgba(background), config.phong);
+                             rgba(background), config.phong, false,
+                             config.clipping.latticeHalfSpaces(btv::latticeToPatient(volume)));
   if (!image)
     return image.error();
   return toImage(image.value());
@@ -178,7 +178,8 @@ btv::Result<GpuFrame> SceneRender::renderMeshToTexture(btv::MeshRenderer &meshes
     return GpuFrame{0, nullptr, width, height};
   auto image = meshes.render(btv::viewMatrices(camera, volume, width, height),
                              volume.latticeOffset().cast<float>(), surfaces, width, height,
-                             rgba(background), config.phong, true);
+                             rgba(background), config.phong, true,
+                             config.clipping.latticeHalfSpaces(btv::latticeToPatient(volume)));
   if (!image)
     return image.error();
   return gpuFrame(image.value());

@@ -199,6 +199,10 @@ WorkstationModel::adoptNewScan(const ConversionResult &result) {
   emit sliceChanged(-1);
   configs = Session::settingsForNewScan(configs, result, m_pendingSurfaces);
   m_pendingSurfaces.reset();
+  // The clipping was in the previous scan's space: none, or the command line's.
+  for (ViewConfig &c : configs)
+    c.clipping = m_pendingClipping;
+  m_pendingClipping = {};
   // Choices too large for this GPU or memory were replaced before converting: say so.
   for (const QString &note : result.notes)
     emit notice(note);

@@ -121,6 +121,9 @@ public:
     m_pendingCursor = cursor;
     m_pendingWindow = window;
   }
+  /// The clipping of the next scan's views (--clip-box, --clip-plane; a new scan's views
+  /// otherwise keep nothing of the previous one's).
+  void setPendingClipping(const btv::Clipping &clipping) { m_pendingClipping = clipping; }
   /// Isosurfaces (--iso) for the next scan instead of the preset's.
   void setPendingSurfaces(std::optional<std::vector<Surface>> surfaces) {
     m_pendingSurfaces = std::move(surfaces);
@@ -256,6 +259,7 @@ private:
   std::string m_assumedOrientation;
   std::optional<Eigen::Vector3d> m_pendingCursor;
   QString m_pendingWindow;
+  btv::Clipping m_pendingClipping;
   std::optional<std::vector<Surface>> m_pendingSurfaces;
 };
 

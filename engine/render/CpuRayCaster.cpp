@@ -354,7 +354,7 @@ void CpuRayCaster::walk(const PixelRay &ray, const std::vector<float> &isovalues
 }
 
 std::optional<SurfaceHit> CpuRayCaster::firstHit(const PixelRay &ray, float iso,
-                                                  const std::vector<Eigen::Vector4d> &clip) const {
+                                                 const std::vector<Eigen::Vector4d> &clip) const {
   std::vector<std::optional<SurfaceHit>> hits;
   walk(ray, {iso}, hits, nullptr, clip);
   return hits.front();

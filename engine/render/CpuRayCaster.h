@@ -68,8 +68,8 @@ public:
   /// within [0, ray.length], or nullopt.
   /// `clip`: half-spaces of voxel coordinates that stay (Clipping::latticeHalfSpaces of
   /// latticeToPatient(volume)); the ray's interval is bounded by them before the roots.
-  [[nodiscard]] std::optional<SurfaceHit> firstHit(const PixelRay &ray, float iso,
-                                                   const std::vector<Eigen::Vector4d> &clip = {}) const;
+  [[nodiscard]] std::optional<SurfaceHit>
+  firstHit(const PixelRay &ray, float iso, const std::vector<Eigen::Vector4d> &clip = {}) const;
   /// The first hit of `ray` with each of `isovalues`, in one walk (a miss: nullopt).
   [[nodiscard]] std::vector<std::optional<SurfaceHit>>
   firstHits(const PixelRay &ray, const std::vector<float> &isovalues,

@@ -1,5 +1,9 @@
 #include "render/Frame.h"
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+
 namespace btv {
 
 std::vector<ClipPlane> Clipping::planes() const {
@@ -37,6 +41,33 @@ std::vector<Eigen::Vector4d> Clipping::latticeHalfSpaces(const glm::dmat4 &m) co
     out.emplace_back(a.x(), a.y(), a.z(), p.offset - p.normal.dot(origin));
   }
   return out;
+}
+
+Result<Clipping> Clipping::fromArguments(const std::vector<double> &box,
+                                         const std::vector<double> &plane) {
+  Clipping c;
+  if (!box.empty()) {
+    if (box.size() != 6)
+      return makeError("--clip-box takes X0 X1 Y0 Y1 Z0 Z1 (mm)");
+    Eigen::Vector3d lo, hi;
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(box[2 * a], box[2 * a + 1]);
+      hi[a] = std::max(box[2 * a], box[2 * a + 1]);
+      if (!(hi[a] > lo[a]) || !std::isfinite(lo[a]) || !std::isfinite(hi[a]))
+        return makeError("--clip-box: the box is empty along axis " + std::string(1, "xyz"[a]));
+    }
+    c.box = {lo, hi};
+  }
+  if (!plane.empty()) {
+    if (plane.size() != 4)
+      return makeError("--clip-plane takes NX NY NZ D: it keeps NX x + NY y + NZ z <= D");
+    const Eigen::Vector3d n(plane[0], plane[1], plane[2]);
+    const double norm = n.norm();
+    if (!(norm > 0.0) || !std::isfinite(norm) || !std::isfinite(plane[3]))
+      return makeError("--clip-plane: the normal is zero");
+    c.plane = ClipPlane{n / norm, plane[3] / norm};
+  }
+  return c;
 }
 
 } // namespace btv

@@ -68,6 +68,10 @@ struct Clipping {
   /// (a, b) with a · v + b ≥ 0 for the points v that stay.
   [[nodiscard]] std::vector<Eigen::Vector4d>
   latticeHalfSpaces(const glm::dmat4 &latticeToPatient) const;
+  /// The clipping of the command lines' `--clip-box X0 X1 Y0 Y1 Z0 Z1` (empty: none) and
+  /// `--clip-plane NX NY NZ D` (keeps NX·x + NY·y + NZ·z ≤ D; empty: none), in LPS mm.
+  static Result<Clipping> fromArguments(const std::vector<double> &box,
+                                        const std::vector<double> &plane);
 };
 
 /// The most clip planes a frame takes (a box and one plane).

@@ -91,7 +91,8 @@ std::uint64_t MeshRenderer::gpuBytes() const {
 Result<RenderedImage> MeshRenderer::render(const ViewMatrices &vm, const Eigen::Vector3f &offset,
                                            const std::vector<IsoSurface> &surfaces, int w, int h,
                                            const Eigen::Vector4f &background, bool phong,
-                                           bool toTexture) {
+                                           bool toTexture,
+                                           const std::vector<Eigen::Vector4d> &clip) {
   Gl &g = *m_gl;
   if (surfaces.empty() || surfaces.size() > static_cast<std::size_t>(kMaxSurfaces))
     return makeError("mesh renderer: give 1 to 4 surfaces");
@@ -112,6 +113,17 @@ Result<RenderedImage> MeshRenderer::render(const ViewMatrices &vm, const Eigen::
   glUniformMatrix3fv(glGetUniformLocation(g.meshProgram, "uNormalToEye"), 1, GL_FALSE,
                      glm::value_ptr(n2e));
   glUniform3f(glGetUniformLocation(g.meshProgram, "uOffset"), offset.x(), offset.y(), offset.z());
+  const int clips = static_cast<int>(std::min<std::size_t>(clip.size(), kMaxClipPlanes));
+  std::array<glm::vec4, kMaxClipPlanes> planes{};
+  for (int i = 0; i < clips; ++i)
+    planes[static_cast<std::size_t>(i)] =
+        glm::vec4(clip[static_cast<std::size_t>(i)].x(), clip[static_cast<std::size_t>(i)].y(),
+                  clip[static_cast<std::size_t>(i)].z(), clip[static_cast<std::size_t>(i)].w());
+  glUniform4fv(glGetUniformLocation(g.meshProgram, "uClip"), kMaxClipPlanes,
+               glm::value_ptr(planes[0]));
+  glUniform1i(glGetUniformLocation(g.meshProgram, "uClipCount"), clips);
+  for (int i = 0; i < kMaxClipPlanes; ++i)
+    (i < clips ? glEnable : glDisable)(GL_CLIP_DISTANCE0 + static_cast<GLenum>(i));
   for (int k = 0; k < count; ++k) {
     g.gbuffer->beginSurface(k);
     glBindVertexArray(g.vao[static_cast<std::size_t>(k)]);
@@ -119,6 +131,8 @@ Result<RenderedImage> MeshRenderer::render(const ViewMatrices &vm, const Eigen::
                    nullptr);
   }
   glDisable(GL_DEPTH_TEST);
+  for (int i = 0; i < clips; ++i)
+    glDisable(GL_CLIP_DISTANCE0 + static_cast<GLenum>(i));
 
   // The engine's shading pass, as Renderer runs it.
   g.gbuffer->shade(surfaces, background, phong);

@@ -44,11 +44,13 @@ public:
   /// Renders slots 0..surfaces.size()-1. `matrices` are the BT volume's (viewMatrices), so
   /// positions are shifted by -latticeOffset into its voxel coordinates first. The image has
   /// RGBA rows from the top; `distance` and `survivors` stay empty. With `toTexture` the image
-  /// is left in a texture instead (see RenderOptions::toTexture).
+  /// is left in a texture instead (see RenderOptions::toTexture). `clip`: the half-spaces of
+  /// voxel coordinates that stay (Clipping::latticeHalfSpaces); triangles are cut at them.
   Result<RenderedImage> render(const ViewMatrices &matrices, const Eigen::Vector3f &latticeOffset,
                                const std::vector<IsoSurface> &surfaces, int width, int height,
                                const Eigen::Vector4f &background, bool phong,
-                               bool toTexture = false);
+                               bool toTexture = false,
+                               const std::vector<Eigen::Vector4d> &clip = {});
   [[nodiscard]] std::uint64_t gpuBytes() const;
 
 private:

@@ -545,8 +545,7 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   const glm::vec3 dir(vm.directionLattice);
   const glm::vec3 eyeL(vm.eyeLattice);
 
-  const std::vector<Eigen::Vector4d> clipPlanes =
-      o.clipping.latticeHalfSpaces(g.model);
+  const std::vector<Eigen::Vector4d> clipPlanes = o.clipping.latticeHalfSpaces(g.model);
   // What the G-buffer will hold: a later frame with the same key continues it.
   Gl::FrameKey key;
   key.latticeToClip = l2c;
@@ -585,8 +584,8 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
                 static_cast<float>(h));
     std::array<glm::vec4, kMaxClipPlanes> clip{};
     for (std::size_t i = 0; i < clipPlanes.size() && i < clip.size(); ++i)
-      clip[i] = glm::vec4(clipPlanes[i].x(), clipPlanes[i].y(), clipPlanes[i].z(),
-                          clipPlanes[i].w());
+      clip[i] =
+          glm::vec4(clipPlanes[i].x(), clipPlanes[i].y(), clipPlanes[i].z(), clipPlanes[i].w());
     glUniform4fv(glGetUniformLocation(rp, "uClip"), kMaxClipPlanes, glm::value_ptr(clip[0]));
     glUniform1i(glGetUniformLocation(rp, "uClipCount"),
                 static_cast<int>(std::min<std::size_t>(clipPlanes.size(), kMaxClipPlanes)));

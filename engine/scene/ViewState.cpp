@@ -63,10 +63,15 @@ RenderOptions ViewState::renderOptions(int width, int height, const glm::vec4 &b
   RenderOptions o;
   o.width = width;
   o.height = height;
-  o.surfaces = settings.renderSurfaces();
-  o.phong = settings.phong;
+  settings.applyTo(o);
   o.background = {background.r, background.g, background.b, background.a};
   return o;
+}
+
+void ViewSettings::applyTo(RenderOptions &o) const {
+  o.surfaces = renderSurfaces();
+  o.phong = phong;
+  o.clipping = clipping;
 }
 
 } // namespace btv

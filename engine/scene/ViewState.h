@@ -47,7 +47,12 @@ struct ViewSettings {
   bool phong = false;            ///< Phong instead of Gooch cool-to-warm shading
   /// Show VTK's marching-cubes surface of the scan's samples instead of the BT volume's.
   bool marchingCubes = false;
+  /// What of the volume the view keeps: a crop box and a free plane (RenderOptions::clipping).
+  Clipping clipping;
   bool operator==(const ViewSettings &) const = default;
+  /// Puts what these settings say of a frame into `o`: isosurfaces, shading and clipping (the
+  /// one place a frame's settings are copied).
+  void applyTo(RenderOptions &o) const;
 
   /// What the user asked for (the choice a new scan is planned from).
   [[nodiscard]] FilterSpec askedChoice() const { return requested.value_or(choice); }

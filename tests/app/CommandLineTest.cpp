@@ -151,6 +151,19 @@ void CommandLineTest::mprCursorWindowAndOrientation() {
   QCOMPARE((*c.cursor)[2], -540.0);
   QCOMPARE(c.window, QStringLiteral("1500/-600"));
   QCOMPARE(c.orientation, QStringLiteral("LPI"));
+  const CommandLine clip = CommandLine::parse(
+      {QStringLiteral("--clip-box"), QStringLiteral("10"), QStringLiteral("-10"),
+       QStringLiteral("0"), QStringLiteral("50"), QStringLiteral("-600"), QStringLiteral("-500"),
+       QStringLiteral("--clip-plane"), QStringLiteral("0"), QStringLiteral("2"),
+       QStringLiteral("0"), QStringLiteral("30"), QStringLiteral("scan.nrrd")});
+  QVERIFY2(clip.error.isEmpty(), qPrintable(clip.error));
+  QCOMPARE(clip.path, QStringLiteral("scan.nrrd"));
+  QVERIFY(clip.clipping.box.has_value());
+  QCOMPARE(clip.clipping.box->first, Eigen::Vector3d(-10, 0, -600));
+  QCOMPARE(clip.clipping.box->second, Eigen::Vector3d(10, 50, -500));
+  QVERIFY(clip.clipping.plane.has_value());
+  QCOMPARE(clip.clipping.plane->normal, Eigen::Vector3d(0, 1, 0));
+  QCOMPARE(clip.clipping.plane->offset, 15.0);
   for (const QStringList &bad :
        {QStringList{QStringLiteral("--cursor"), QStringLiteral("1"), QStringLiteral("two"),
                     QStringLiteral("3")},

@@ -3,6 +3,7 @@
 
 #include "MainWindowTest.h"
 
+#include "ClipDialog.h"
 #include "io/Synthetic.h"
 #include "scene/Slice.h"
 
@@ -1381,13 +1382,13 @@ void MainWindowTest::clickPutsTheCursorOnTheExactSurface() {
   const Eigen::Vector3i s(static_cast<int>(std::lround(lattice[0])),
                           static_cast<int>(std::lround(lattice[1])),
                           static_cast<int>(std::lround(lattice[2])));
-  QCOMPARE(label->text(), QStringLiteral("Cursor: %1  voxel %2, %3, %4: %5")
-                              .arg(MainWindow::patientText(patient))
-                              .arg(s[0])
-                              .arg(s[1])
-                              .arg(s[2])
-                              .arg(QLocale().toString(static_cast<double>(scan.at(s[0], s[1], s[2])),
-                                                      'g', 6)));
+  QCOMPARE(label->text(),
+           QStringLiteral("Cursor: %1  voxel %2, %3, %4: %5")
+               .arg(MainWindow::patientText(patient))
+               .arg(s[0])
+               .arg(s[1])
+               .arg(s[2])
+               .arg(QLocale().toString(static_cast<double>(scan.at(s[0], s[1], s[2])), 'g', 6)));
   // A drag turns the camera and leaves the cursor where it was.
   const int before = static_cast<int>(moved.count());
   QTest::mousePress(v, Qt::LeftButton, Qt::NoModifier, QPoint(40, 40));
@@ -3253,13 +3254,63 @@ void MainWindowTest::batchWritesTheMprLayout() {
   // A bad window: status 2, naming it.
   QProcess bad;
   bad.setProcessEnvironment(env);
-  bad.start(QStringLiteral(BTVIEW_EXE),
-            {QStringLiteral("sphere:16"), QStringLiteral("--layout"), QStringLiteral("mpr"),
-             QStringLiteral("--screenshot"), out, QStringLiteral("--window"),
-             QStringLiteral("wide")});
+  bad.start(QStringLiteral(BTVIEW_EXE), {QStringLiteral("sphere:16"), QStringLiteral("--layout"),
+                                         QStringLiteral("mpr"), QStringLiteral("--screenshot"), out,
+                                         QStringLiteral("--window"), QStringLiteral("wide")});
   QVERIFY(bad.waitForFinished(kTimeout));
   QCOMPARE(bad.exitCode(), 2);
   QVERIFY(bad.readAllStandardError().contains("window 'wide'"));
+}
+
+} // namespace btview
+
+namespace btview {
+
+void MainWindowTest::clipDialogCutsTheViewsAndUndoes() {
+  // View > Clipping, "Facing the View": the plane cuts the near half of the sphere away in the
+  // view's settings; the frame drawn is of them; a click finds the surface behind the cut, never
+  // a point cut away; Edit > Undo takes the plane back. A new scan starts unclipped.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  openWith(w, QStringLiteral("sphere:40"), kBSpline, {Surface{12.0f}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  ViewWidget *v = w.view(0);
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering(), kTimeout);
+  QTest::mouseClick(v, Qt::LeftButton, Qt::NoModifier, QPoint(v->width() / 2, v->height() / 2));
+  QTRY_VERIFY_WITH_TIMEOUT(w.cursorPoint().has_value(), kTimeout);
+  const Eigen::Vector3d front = *w.cursorPoint();
+
+  w.findChild<QAction *>(QStringLiteral("clipAction"))->trigger();
+  auto *dialog = w.findChild<ClipDialog *>(QStringLiteral("clipDialog"));
+  QVERIFY(dialog);
+  dialog->findChild<QPushButton *>(QStringLiteral("facingView"))->click();
+  const btv::Clipping clip = v->config().clipping;
+  QVERIFY(clip.plane.has_value());
+  QVERIFY(!clip.keeps(front)); // the front of the sphere is cut away
+  QVERIFY(w.model().undoStack().canUndo());
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering() &&
+                               v->shownConfig().clipping == clip,
+                           kTimeout);
+  QSignalSpy moved(&w, &MainWindow::cursorChanged);
+  QTest::mouseClick(v, Qt::LeftButton, Qt::NoModifier, QPoint(v->width() / 2, v->height() / 2));
+  QTRY_VERIFY_WITH_TIMEOUT(moved.count() > 0, kTimeout);
+  QVERIFY(w.cursorPoint());
+  QVERIFY(clip.keeps(*w.cursorPoint(), 1e-6)); // behind the cut
+  QVERIFY((*w.cursorPoint() - front).norm() > 5.0);
+
+  w.model().undoStack().undo();
+  QVERIFY(!v->config().clipping.plane);
+  QVERIFY(!dialog->clipping().plane); // the dialog shows the undone state
+  dialog->close();
+
+  dialog = nullptr;
+  w.model().undoStack().redo();
+  QVERIFY(v->config().clipping.plane);
+  openWith(w, QStringLiteral("sphere:24"), kBSpline, {Surface{8.0f}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 2, kTimeout);
+  QVERIFY(v->config().clipping.empty());
 }
 
 } // namespace btview

@@ -54,6 +54,7 @@ private slots:
   void assumedOrientationIsMarkedAndCanBeChanged();
   void mprLayoutLinksTheSlicesAndTheCursor();
   void batchWritesTheMprLayout();
+  void clipDialogCutsTheViewsAndUndoes();
   void cancelInEveryPhase();
   void planFallbackIsPerScan();
   void viewsDrawTexturesWithoutReadback();

@@ -269,6 +269,35 @@ void ModelTest::meshExportFromBtVolume() {
   QVERIFY2(worst < 0.05, qPrintable(QString::number(worst)));
   auto bad = MeshExport::write(vol.value(), 4.0f, dir.filePath(QStringLiteral("x.txt")));
   QVERIFY(!bad.ok());
+
+  // Clipped by a plane and a box: no vertex beyond them, some on the plane (the cut), fewer
+  // triangles; a clipping that keeps nothing is an error.
+  btv::Clipping clip;
+  clip.plane = btv::ClipPlane{Eigen::Vector3d(1.0, 1.0, 0.0).normalized(), 0.0};
+  clip.plane->offset = clip.plane->normal.dot(Eigen::Vector3d(5.5, 5.5, 5.5)) + 0.7;
+  clip.box = {Eigen::Vector3d(-10.0, -10.0, 3.0), Eigen::Vector3d(20.0, 20.0, 20.0)};
+  const QString clipped = dir.filePath(QStringLiteral("clipped.obj"));
+  auto c = MeshExport::write(vol.value(), 4.0f, clipped, 2, {}, clip);
+  QVERIFY2(c.ok(), c.ok() ? "" : c.error().message.c_str());
+  QVERIFY(c.value() > 20);
+  QFile cut(clipped);
+  QVERIFY(cut.open(QIODevice::ReadOnly));
+  int onPlane = 0, kept = 0;
+  while (!cut.atEnd()) {
+    const QList<QByteArray> f = cut.readLine().simplified().split(' ');
+    if (f.size() != 4 || f[0] != "v")
+      continue;
+    const Eigen::Vector3d p(f[1].toDouble(), f[2].toDouble(), f[3].toDouble());
+    QVERIFY2(clip.keeps(p, 1e-5),
+             qPrintable(QStringLiteral("%1 %2 %3").arg(p.x()).arg(p.y()).arg(p.z())));
+    onPlane += std::abs(clip.plane->normal.dot(p) - clip.plane->offset) < 1e-5;
+    ++kept;
+  }
+  QVERIFY(kept > 20 && kept < vertices);
+  QVERIFY(onPlane > 4);
+  btv::Clipping none;
+  none.box = {Eigen::Vector3d(100, 100, 100), Eigen::Vector3d(101, 101, 101)};
+  QVERIFY(!MeshExport::write(vol.value(), 4.0f, clipped, 2, {}, none).ok());
 }
 
 void ModelTest::planFitsTheGpuBeforeConverting() {

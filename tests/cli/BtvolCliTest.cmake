@@ -272,6 +272,23 @@ else()
   message(STATUS "../shared/data not available: skipping the DICOM command-line checks")
 endif()
 
+# Clipping: the surfaces end at the planes, in both backends; bad planes exit 2.
+run(0 "render unclipped" render sphere:40 -o "${WORK}/unclipped.png" --size 48x48 --iso 12)
+run(0 "render clip plane" render sphere:40 -o "${WORK}/clipped.png" --size 48x48 --iso 12
+    --clip-plane 0 -1 0 -20 --clip-box 0 40 0 40 0 30)
+file(SHA256 "${WORK}/unclipped.png" unclipped)
+file(SHA256 "${WORK}/clipped.png" clipped)
+if(unclipped STREQUAL clipped)
+  message(SEND_ERROR "render --clip-plane: the image did not change")
+  math(EXPR failures "${failures} + 1")
+endif()
+run(0 "render clip plane gl" render sphere:40 -o "${WORK}/clipped-gl.png" --size 48x48 --iso 12
+    --clip-plane 0 -1 0 -20 --backend gl)
+run(2 "render clip plane zero" render sphere:40 -o "${WORK}/x.png" --clip-plane 0 0 0 1)
+expect_match("render clip plane zero says so" "the normal is zero" "${ERR}")
+run(2 "render clip box empty" render sphere:40 -o "${WORK}/x.png" --clip-box 0 40 5 5 0 30)
+expect_match("render clip box empty says so" "the box is empty along axis y" "${ERR}")
+
 # btvol slice: the plane in patient orientation, its letters, the window, and contours whose
 # every point is on the exact surface (sphere:24 holds distances: the 7 mm sphere).
 run(0 "slice sphere" slice sphere:24 --axis coronal --index 11 -o "${WORK}/slice.png" --iso 7

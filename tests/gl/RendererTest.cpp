@@ -545,9 +545,9 @@ TEST_F(RendererTest, ClippingIsTheCpuBackendsAndRunsNoCull) {
   ASSERT_TRUE(gl.value()->upload(v));
   const CpuRayCaster cpu(v);
   const glm::dmat4 toPatient = latticeToPatient(v);
-  const glm::dvec4 centre = toPatient * glm::dvec4(11.5 - v.latticeOffset()[0],
-                                                   11.5 - v.latticeOffset()[1],
-                                                   11.5 - v.latticeOffset()[2], 1.0);
+  const glm::dvec4 centre =
+      toPatient * glm::dvec4(11.5 - v.latticeOffset()[0], 11.5 - v.latticeOffset()[1],
+                             11.5 - v.latticeOffset()[2], 1.0);
   RenderOptions o;
   o.width = o.height = 48;
   o.surfaces = {IsoSurface{8.0f}};
