@@ -96,37 +96,37 @@ OpenGL: %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="122"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="126"/>
         <source>Who draws the exact isosurfaces: gl (the GPU, the default), cpu (the CPU ray caster) or auto (the CPU on software OpenGL).</source>
         <translation>Wer die exakten Isoflächen zeichnet: gl (die GPU, Standard), cpu (der CPU-Raycaster) oder auto (die CPU bei Software-OpenGL).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="225"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="229"/>
         <source>--backend takes gl, cpu or auto, not &apos;%1&apos;</source>
         <translation>--backend erwartet gl, cpu oder auto, nicht &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="247"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="251"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso erwartet WERT[:FARBE[:DECKKRAFT]], nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="260"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="264"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size erwartet BxH (1..16384), nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="266"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="270"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view erwartet anterior, posterior, left, right, superior oder inferior</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="283"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="287"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom erwartet einen Faktor zwischen 0,05 und 50, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="210"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="214"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>unbekannte Option „%1“</translation>
     </message>
@@ -172,151 +172,156 @@ OpenGL: %6</translation>
     </message>
     <message>
         <location filename="../app/workstation/CommandLine.cpp" line="85"/>
+        <source>Restore a saved session (its scan, views, slices, window and cursor).</source>
+        <translation>Eine gespeicherte Sitzung wiederherstellen (Aufnahme, Ansichten, Schichten, Fenster und Cursor).</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="89"/>
         <source>Keep the box X0 X1 Y0 Y1 Z0 Z1 (patient LPS, mm) of the volume: the surfaces end exactly at its faces.</source>
         <translation>Den Quader X0 X1 Y0 Y1 Z0 Z1 (Patient LPS, mm) des Volumens behalten: die Flächen enden genau an seinen Seiten.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="90"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="94"/>
         <source>Keep the half-space NX x + NY y + NZ z &lt;= D (patient LPS, mm).</source>
         <translation>Den Halbraum NX x + NY y + NZ z &lt;= D (Patient LPS, mm) behalten.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="94"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="98"/>
         <source>The slices&apos; window: WIDTH/LEVEL (400/40) or a preset (series, abdomen, brain, bone, lung; histogram for MR).</source>
         <translation>Das Fenster der Schichten: BREITE/LAGE (400/40) oder eine Vorgabe (series, abdomen, brain, bone, lung; histogram für MR).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="99"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="103"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Ein Filter je Ansicht des Layouts; &quot;mc&quot; ist die Marching-Cubes-Referenz (VTK Flying Edges der Aufnahme).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="103"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="107"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior oder inferior.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="107"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="111"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Die Ansicht um die Hochachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="110"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="114"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Die Ansicht um die Querachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="113"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="117"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Den Standardausschnitt vergrößern (0,05 bis 50).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="117"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="121"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Perspektivische Projektion (Standard: orthografisch).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="119"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="123"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Phong-Schattierung (Standard: Gooch kalt-warm).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="127"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="131"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Stapelbetrieb: ohne Fenster rendern, das PNG schreiben und beenden.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="130"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="134"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Stapelbetrieb: Bildgröße (Standard 800x600, bis 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="134"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="138"/>
         <source>Batch mode: transparent background.</source>
         <translation>Stapelbetrieb: transparenter Hintergrund.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="137"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="141"/>
         <source>For a scan whose file gives no orientation: the patient directions of its x, y and z axes, such as LPI (x left, y back, z down).</source>
         <translation>Für eine Aufnahme, deren Datei keine Orientierung angibt: die Patientenrichtungen ihrer x-, y- und z-Achse, etwa LPI (x nach links, y nach hinten, z nach unten).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="142"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="146"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Stapelmodus: die Orientierungsbuchstaben und die Beschriftungen weglassen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="145"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="149"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView: Isoflächen von CT- und MR-Aufnahmen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="151"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="155"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Eine Aufnahme: DICOM-Ordner oder -Datei, NRRD, MHD, NIfTI, SLC oder .btv.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="230"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="234"/>
         <source>--orientation: %1</source>
         <translation>--orientation: %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="235"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="239"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht „%1“ und „%2“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="240"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="244"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht --sample und &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="251"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="255"/>
         <source>at most %1 isosurfaces</source>
         <translation>höchstens %1 Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="276"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="280"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 erwartet Grad, nicht &apos;%2&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="297"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="301"/>
         <source>--layout takes 1, 1x2, 2x2 or mpr, not &apos;%1&apos;</source>
         <translation>--layout erwartet 1, 1x2, 2x2 oder mpr, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="306"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="310"/>
         <source>--cursor takes X Y Z in mm, not &apos;%1&apos;</source>
         <translation>--cursor erwartet X Y Z in mm, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="323"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="328"/>
         <source>--clip-box and --clip-plane take numbers (mm)</source>
         <translation>--clip-box und --clip-plane erwarten Zahlen (mm)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="337"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="342"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>unbekannte Zerlegung „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="343"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="348"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>unbekannte Stetigkeit „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="350"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="355"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>unbekannter Filter „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="362"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="367"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>unbekannter Filter „%1“ in --filters</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="366"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="371"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters nimmt höchstens 4 Filter</translation>
     </message>
@@ -723,344 +728,354 @@ OpenGL: %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="500"/>
+        <location filename="../app/btview/MainWindow.cpp" line="514"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Renderer</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="501"/>
+        <location filename="../app/btview/MainWindow.cpp" line="515"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatisch (CPU bei Software-OpenGL)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="502"/>
+        <location filename="../app/btview/MainWindow.cpp" line="516"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="503"/>
+        <location filename="../app/btview/MainWindow.cpp" line="517"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>&amp;CPU-Raycaster</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="792"/>
+        <location filename="../app/btview/MainWindow.cpp" line="808"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>CPU-Raycaster: %1 Threads</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="140"/>
+        <location filename="../app/btview/MainWindow.cpp" line="147"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="431"/>
+        <location filename="../app/btview/MainWindow.cpp" line="445"/>
         <source>%1  %2  %3 mm</source>
         <translation>%1  %2  %3 mm</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="447"/>
+        <location filename="../app/btview/MainWindow.cpp" line="461"/>
         <source>Cursor: %1</source>
         <translation>Cursor: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="456"/>
+        <location filename="../app/btview/MainWindow.cpp" line="470"/>
         <source>  voxel %1, %2, %3: %4</source>
         <translation>  Voxel %1, %2, %3: %4</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="473"/>
+        <location filename="../app/btview/MainWindow.cpp" line="487"/>
         <source>No surface under the pointer</source>
         <translation>Keine Fläche unter dem Zeiger</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="478"/>
+        <location filename="../app/btview/MainWindow.cpp" line="492"/>
         <source>Cursor at %1, on the surface at %2 (%3)</source>
         <translation>Cursor bei %1, auf der Fläche bei %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="487"/>
+        <location filename="../app/btview/MainWindow.cpp" line="501"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Rückgängig: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="487"/>
+        <location filename="../app/btview/MainWindow.cpp" line="501"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="488"/>
+        <location filename="../app/btview/MainWindow.cpp" line="502"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Wiederholen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="488"/>
+        <location filename="../app/btview/MainWindow.cpp" line="502"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="492"/>
-        <location filename="../app/btview/MainWindow.cpp" line="716"/>
+        <location filename="../app/btview/MainWindow.cpp" line="506"/>
+        <location filename="../app/btview/MainWindow.cpp" line="732"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="493"/>
+        <location filename="../app/btview/MainWindow.cpp" line="507"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="494"/>
+        <location filename="../app/btview/MainWindow.cpp" line="508"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="495"/>
+        <location filename="../app/btview/MainWindow.cpp" line="509"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="496"/>
+        <location filename="../app/btview/MainWindow.cpp" line="510"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="497"/>
+        <location filename="../app/btview/MainWindow.cpp" line="511"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="499"/>
+        <location filename="../app/btview/MainWindow.cpp" line="513"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="504"/>
+        <location filename="../app/btview/MainWindow.cpp" line="518"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="505"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="506"/>
+        <location filename="../app/btview/MainWindow.cpp" line="520"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="507"/>
+        <location filename="../app/btview/MainWindow.cpp" line="521"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="508"/>
+        <location filename="../app/btview/MainWindow.cpp" line="522"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="509"/>
+        <location filename="../app/btview/MainWindow.cpp" line="523"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="510"/>
+        <location filename="../app/btview/MainWindow.cpp" line="524"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="511"/>
+        <location filename="../app/btview/MainWindow.cpp" line="525"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="512"/>
+        <location filename="../app/btview/MainWindow.cpp" line="526"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="513"/>
+        <location filename="../app/btview/MainWindow.cpp" line="527"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="514"/>
+        <location filename="../app/btview/MainWindow.cpp" line="528"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Zuschneiden und A&amp;usdünnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="516"/>
+        <location filename="../app/btview/MainWindow.cpp" line="530"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Einen Quader der Messwerte behalten oder mehr Hintergrund von der GPU fernhalten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="517"/>
+        <location filename="../app/btview/MainWindow.cpp" line="531"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="518"/>
+        <location filename="../app/btview/MainWindow.cpp" line="532"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="519"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="519"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="519"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="520"/>
+        <location filename="../app/btview/MainWindow.cpp" line="534"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="520"/>
+        <location filename="../app/btview/MainWindow.cpp" line="534"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="520"/>
+        <location filename="../app/btview/MainWindow.cpp" line="534"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <location filename="../app/btview/MainWindow.cpp" line="537"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="524"/>
+        <location filename="../app/btview/MainWindow.cpp" line="538"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="525"/>
+        <location filename="../app/btview/MainWindow.cpp" line="539"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="526"/>
+        <location filename="../app/btview/MainWindow.cpp" line="540"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="527"/>
+        <location filename="../app/btview/MainWindow.cpp" line="541"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="528"/>
+        <location filename="../app/btview/MainWindow.cpp" line="542"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="529"/>
+        <location filename="../app/btview/MainWindow.cpp" line="543"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="530"/>
+        <location filename="../app/btview/MainWindow.cpp" line="544"/>
         <source>&amp;MPR + 3D (Axial, Sagittal, Coronal)</source>
         <translation>&amp;MPR + 3D (axial, sagittal, koronal)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="531"/>
+        <location filename="../app/btview/MainWindow.cpp" line="545"/>
         <source>&amp;Window/Level</source>
         <translation>&amp;Fenster/Lage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="533"/>
+        <location filename="../app/btview/MainWindow.cpp" line="547"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="534"/>
+        <location filename="../app/btview/MainWindow.cpp" line="548"/>
         <source>&amp;Orientation of Scans Without One…</source>
         <translation>&amp;Orientierung von Aufnahmen ohne Angabe…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="535"/>
+        <location filename="../app/btview/MainWindow.cpp" line="549"/>
         <source>&amp;Clipping…</source>
         <translation>&amp;Zuschnitt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="536"/>
+        <location filename="../app/btview/MainWindow.cpp" line="550"/>
+        <source>Save Sessio&amp;n…</source>
+        <translation>Sitzung &amp;speichern…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="551"/>
+        <source>Open Sess&amp;ion…</source>
+        <translation>Sitzung ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="552"/>
         <source>Crop box and clip plane: the surfaces end exactly at them</source>
         <translation>Zuschnittquader und Schnittebene: die Flächen enden genau an ihnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="537"/>
+        <location filename="../app/btview/MainWindow.cpp" line="553"/>
         <source>Flip or permute the axes of a scan whose file gives no orientation (its letters are marked with ?)</source>
         <translation>Die Achsen einer Aufnahme ohne Orientierungsangabe spiegeln oder vertauschen (ihre Buchstaben tragen ein ?)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="539"/>
+        <location filename="../app/btview/MainWindow.cpp" line="555"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="540"/>
+        <location filename="../app/btview/MainWindow.cpp" line="556"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="541"/>
+        <location filename="../app/btview/MainWindow.cpp" line="557"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="542"/>
+        <location filename="../app/btview/MainWindow.cpp" line="558"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="544"/>
+        <location filename="../app/btview/MainWindow.cpp" line="560"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="545"/>
+        <location filename="../app/btview/MainWindow.cpp" line="561"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="546"/>
+        <location filename="../app/btview/MainWindow.cpp" line="562"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="547"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="323"/>
+        <location filename="../app/btview/MainWindow.cpp" line="563"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="325"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="549"/>
+        <location filename="../app/btview/MainWindow.cpp" line="565"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="575"/>
+        <location filename="../app/btview/MainWindow.cpp" line="591"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="714"/>
+        <location filename="../app/btview/MainWindow.cpp" line="730"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="737"/>
+        <location filename="../app/btview/MainWindow.cpp" line="753"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n Importwarnung (alle im Tooltip)</numerusform>
@@ -1068,42 +1083,42 @@ OpenGL: %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="751"/>
+        <location filename="../app/btview/MainWindow.cpp" line="767"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="764"/>
+        <location filename="../app/btview/MainWindow.cpp" line="780"/>
         <source>The user guide is missing from this build.</source>
         <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="770"/>
+        <location filename="../app/btview/MainWindow.cpp" line="786"/>
         <source>BTView User Guide</source>
         <translation>BTView-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="793"/>
+        <location filename="../app/btview/MainWindow.cpp" line="809"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="798"/>
+        <location filename="../app/btview/MainWindow.cpp" line="814"/>
         <source>Memory: %1 MiB</source>
         <translation>Speicher: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="803"/>
+        <location filename="../app/btview/MainWindow.cpp" line="819"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="804"/>
+        <location filename="../app/btview/MainWindow.cpp" line="820"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="805"/>
+        <location filename="../app/btview/MainWindow.cpp" line="821"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -1133,62 +1148,63 @@ OpenGL: %6</translation>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="308"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="310"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="310"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="312"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="323"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="325"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="365"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="367"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="368"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="370"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="375"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="377"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="383"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="385"/>
+        <location filename="../app/btview/MainWindowSession.cpp" line="121"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="391"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="393"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="395"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="397"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="430"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="432"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="436"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="438"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="436"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="438"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
@@ -1308,23 +1324,23 @@ OpenGL: %6</translation>
         <translation>Öffnen Sie zuerst eine Aufnahme: der Zuschnitt liegt in ihrem Quader.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="443"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="445"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="462"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="469"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="464"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="472"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="459"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="461"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
@@ -1334,39 +1350,95 @@ OpenGL: %6</translation>
         <translation>%1, noch etwa %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="462"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="464"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="477"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="482"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="494"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="496"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="501"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="502"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="509"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="44"/>
+        <source>There is no scan to save a session of.</source>
+        <translation>Es gibt keine Aufnahme, deren Sitzung gespeichert werden könnte.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="50"/>
+        <source>session: cannot write %1</source>
+        <translation>Sitzung: %1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="53"/>
+        <source>Saved the session to %1</source>
+        <translation>Sitzung in %1 gespeichert</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="60"/>
+        <source>session %1: cannot read it</source>
+        <translation>Sitzung %1: nicht lesbar</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="73"/>
+        <source>session %1: its scan %2 is missing; the views are unchanged</source>
+        <translation>Sitzung %1: ihre Aufnahme %2 fehlt; die Ansichten bleiben unverändert</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="79"/>
+        <source>Opening the session %1</source>
+        <translation>Öffne die Sitzung %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="96"/>
+        <source>Warning: the series opened for the session is not the one it was saved with (%1)</source>
+        <translation>Warnung: die für die Sitzung geöffnete Serie ist nicht die gespeicherte (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="115"/>
+        <source>Restored the session %1</source>
+        <translation>Sitzung %1 wiederhergestellt</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="125"/>
+        <source>Save session</source>
+        <translation>Sitzung speichern</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="127"/>
+        <location filename="../app/btview/MainWindowSession.cpp" line="137"/>
+        <source>BTView sessions (*.json)</source>
+        <translation>BTView-Sitzungen (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="136"/>
+        <source>Open session</source>
+        <translation>Sitzung öffnen</translation>
     </message>
 </context>
 <context>

@@ -96,37 +96,37 @@ OpenGL : %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="122"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="126"/>
         <source>Who draws the exact isosurfaces: gl (the GPU, the default), cpu (the CPU ray caster) or auto (the CPU on software OpenGL).</source>
         <translation>Qui dessine les isosurfaces exactes : gl (le GPU, par défaut), cpu (le lancer de rayons sur CPU) ou auto (le CPU en OpenGL logiciel).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="225"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="229"/>
         <source>--backend takes gl, cpu or auto, not &apos;%1&apos;</source>
         <translation>--backend attend gl, cpu ou auto, pas &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="247"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="251"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso attend VALEUR[:COULEUR[:OPACITÉ]], pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="260"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="264"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size attend LxH (1..16384), pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="266"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="270"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view attend anterior, posterior, left, right, superior ou inferior</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="283"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="287"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom attend un facteur entre 0,05 et 50, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="210"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="214"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>option inconnue « %1 »</translation>
     </message>
@@ -172,151 +172,156 @@ OpenGL : %6</translation>
     </message>
     <message>
         <location filename="../app/workstation/CommandLine.cpp" line="85"/>
+        <source>Restore a saved session (its scan, views, slices, window and cursor).</source>
+        <translation>Restaurer une session enregistrée (examen, vues, coupes, fenêtre et curseur).</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="89"/>
         <source>Keep the box X0 X1 Y0 Y1 Z0 Z1 (patient LPS, mm) of the volume: the surfaces end exactly at its faces.</source>
         <translation>Garder la boîte X0 X1 Y0 Y1 Z0 Z1 (patient LPS, mm) du volume : les surfaces s’arrêtent exactement à ses faces.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="90"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="94"/>
         <source>Keep the half-space NX x + NY y + NZ z &lt;= D (patient LPS, mm).</source>
         <translation>Garder le demi-espace NX x + NY y + NZ z &lt;= D (patient LPS, mm).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="94"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="98"/>
         <source>The slices&apos; window: WIDTH/LEVEL (400/40) or a preset (series, abdomen, brain, bone, lung; histogram for MR).</source>
         <translation>La fenêtre des coupes : LARGEUR/NIVEAU (400/40) ou un préréglage (series, abdomen, brain, bone, lung ; histogram pour l’IRM).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="99"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="103"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Un filtre par vue de la disposition ; « mc » est la référence marching cubes (flying edges de VTK sur l’examen).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="103"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="107"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior ou inferior.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="107"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="111"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Tourner la vue autour de l’axe vertical de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="110"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="114"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Tourner la vue autour de l’axe horizontal de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="113"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="117"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Agrandir le cadrage standard (0,05 à 50).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="117"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="121"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Projection perspective (par défaut : orthographique).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="119"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="123"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Ombrage de Phong (par défaut : Gooch froid-chaud).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="127"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="131"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Mode batch : rendu hors écran, écrire le PNG et quitter (sans fenêtre).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="130"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="134"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Mode batch : taille de l’image (800x600 par défaut, jusqu’à 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="134"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="138"/>
         <source>Batch mode: transparent background.</source>
         <translation>Mode batch : fond transparent.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="137"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="141"/>
         <source>For a scan whose file gives no orientation: the patient directions of its x, y and z axes, such as LPI (x left, y back, z down).</source>
         <translation>Pour un examen dont le fichier ne donne pas d’orientation : les directions patient de ses axes x, y et z, par exemple LPI (x vers la gauche, y vers l’arrière, z vers le bas).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="142"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="146"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Mode batch : omettre les lettres d’orientation et les légendes.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="145"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="149"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView : isosurfaces d’examens CT et IRM.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="151"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="155"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Un examen : dossier ou fichier DICOM, NRRD, MHD, NIfTI, SLC ou .btv.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="230"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="234"/>
         <source>--orientation: %1</source>
         <translation>--orientation : %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="235"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="239"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>un seul examen peut être donné, pas « %1 » et « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="240"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="244"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>un seul examen possible, pas --sample et « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="251"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="255"/>
         <source>at most %1 isosurfaces</source>
         <translation>au plus %1 isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="276"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="280"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 attend des degrés, pas « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="297"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="301"/>
         <source>--layout takes 1, 1x2, 2x2 or mpr, not &apos;%1&apos;</source>
         <translation>--layout attend 1, 1x2, 2x2 ou mpr, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="306"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="310"/>
         <source>--cursor takes X Y Z in mm, not &apos;%1&apos;</source>
         <translation>--cursor attend X Y Z en mm, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="323"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="328"/>
         <source>--clip-box and --clip-plane take numbers (mm)</source>
         <translation>--clip-box et --clip-plane attendent des nombres (mm)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="337"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="342"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>partition inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="343"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="348"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>continuité inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="350"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="355"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>filtre inconnu « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="362"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="367"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>filtre inconnu « %1 » dans --filters</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="366"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="371"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters accepte au plus 4 filtres</translation>
     </message>
@@ -723,344 +728,354 @@ OpenGL : %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="500"/>
+        <location filename="../app/btview/MainWindow.cpp" line="514"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Rendu</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="501"/>
+        <location filename="../app/btview/MainWindow.cpp" line="515"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatique (CPU en OpenGL logiciel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="502"/>
+        <location filename="../app/btview/MainWindow.cpp" line="516"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="503"/>
+        <location filename="../app/btview/MainWindow.cpp" line="517"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>Lancer de rayons sur &amp;CPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="792"/>
+        <location filename="../app/btview/MainWindow.cpp" line="808"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>Lancer de rayons sur CPU : %1 fils</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="140"/>
+        <location filename="../app/btview/MainWindow.cpp" line="147"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Export du maillage annulé ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="431"/>
+        <location filename="../app/btview/MainWindow.cpp" line="445"/>
         <source>%1  %2  %3 mm</source>
         <translation>%1  %2  %3 mm</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="447"/>
+        <location filename="../app/btview/MainWindow.cpp" line="461"/>
         <source>Cursor: %1</source>
         <translation>Curseur : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="456"/>
+        <location filename="../app/btview/MainWindow.cpp" line="470"/>
         <source>  voxel %1, %2, %3: %4</source>
         <translation>  voxel %1, %2, %3 : %4</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="473"/>
+        <location filename="../app/btview/MainWindow.cpp" line="487"/>
         <source>No surface under the pointer</source>
         <translation>Aucune surface sous le pointeur</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="478"/>
+        <location filename="../app/btview/MainWindow.cpp" line="492"/>
         <source>Cursor at %1, on the surface at %2 (%3)</source>
         <translation>Curseur à %1, sur la surface à %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="487"/>
+        <location filename="../app/btview/MainWindow.cpp" line="501"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Annuler : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="487"/>
+        <location filename="../app/btview/MainWindow.cpp" line="501"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="488"/>
+        <location filename="../app/btview/MainWindow.cpp" line="502"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Rétablir : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="488"/>
+        <location filename="../app/btview/MainWindow.cpp" line="502"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="492"/>
-        <location filename="../app/btview/MainWindow.cpp" line="716"/>
+        <location filename="../app/btview/MainWindow.cpp" line="506"/>
+        <location filename="../app/btview/MainWindow.cpp" line="732"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="493"/>
+        <location filename="../app/btview/MainWindow.cpp" line="507"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="494"/>
+        <location filename="../app/btview/MainWindow.cpp" line="508"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="495"/>
+        <location filename="../app/btview/MainWindow.cpp" line="509"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="496"/>
+        <location filename="../app/btview/MainWindow.cpp" line="510"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="497"/>
+        <location filename="../app/btview/MainWindow.cpp" line="511"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="499"/>
+        <location filename="../app/btview/MainWindow.cpp" line="513"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="504"/>
+        <location filename="../app/btview/MainWindow.cpp" line="518"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="505"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="506"/>
+        <location filename="../app/btview/MainWindow.cpp" line="520"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="507"/>
+        <location filename="../app/btview/MainWindow.cpp" line="521"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="508"/>
+        <location filename="../app/btview/MainWindow.cpp" line="522"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="509"/>
+        <location filename="../app/btview/MainWindow.cpp" line="523"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="510"/>
+        <location filename="../app/btview/MainWindow.cpp" line="524"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="511"/>
+        <location filename="../app/btview/MainWindow.cpp" line="525"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="512"/>
+        <location filename="../app/btview/MainWindow.cpp" line="526"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>Copier la &amp;disposition dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="513"/>
+        <location filename="../app/btview/MainWindow.cpp" line="527"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="514"/>
+        <location filename="../app/btview/MainWindow.cpp" line="528"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Recadrage et é&amp;lagage…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="516"/>
+        <location filename="../app/btview/MainWindow.cpp" line="530"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Garder une boîte des échantillons du scan, ou laisser plus de fond hors du GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="517"/>
+        <location filename="../app/btview/MainWindow.cpp" line="531"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="518"/>
+        <location filename="../app/btview/MainWindow.cpp" line="532"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="519"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="519"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="519"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="520"/>
+        <location filename="../app/btview/MainWindow.cpp" line="534"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="520"/>
+        <location filename="../app/btview/MainWindow.cpp" line="534"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="520"/>
+        <location filename="../app/btview/MainWindow.cpp" line="534"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <location filename="../app/btview/MainWindow.cpp" line="537"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="524"/>
+        <location filename="../app/btview/MainWindow.cpp" line="538"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="525"/>
+        <location filename="../app/btview/MainWindow.cpp" line="539"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="526"/>
+        <location filename="../app/btview/MainWindow.cpp" line="540"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="527"/>
+        <location filename="../app/btview/MainWindow.cpp" line="541"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="528"/>
+        <location filename="../app/btview/MainWindow.cpp" line="542"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="529"/>
+        <location filename="../app/btview/MainWindow.cpp" line="543"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="530"/>
+        <location filename="../app/btview/MainWindow.cpp" line="544"/>
         <source>&amp;MPR + 3D (Axial, Sagittal, Coronal)</source>
         <translation>&amp;MPR + 3D (axiale, sagittale, coronale)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="531"/>
+        <location filename="../app/btview/MainWindow.cpp" line="545"/>
         <source>&amp;Window/Level</source>
         <translation>&amp;Fenêtre/niveau</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="533"/>
+        <location filename="../app/btview/MainWindow.cpp" line="547"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="534"/>
+        <location filename="../app/btview/MainWindow.cpp" line="548"/>
         <source>&amp;Orientation of Scans Without One…</source>
         <translation>&amp;Orientation des examens qui n’en ont pas…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="535"/>
+        <location filename="../app/btview/MainWindow.cpp" line="549"/>
         <source>&amp;Clipping…</source>
         <translation>&amp;Découpe…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="536"/>
+        <location filename="../app/btview/MainWindow.cpp" line="550"/>
+        <source>Save Sessio&amp;n…</source>
+        <translation>Enregistrer la sessio&amp;n…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="551"/>
+        <source>Open Sess&amp;ion…</source>
+        <translation>Ouvrir une sess&amp;ion…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="552"/>
         <source>Crop box and clip plane: the surfaces end exactly at them</source>
         <translation>Boîte et plan de découpe : les surfaces s’arrêtent exactement sur eux</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="537"/>
+        <location filename="../app/btview/MainWindow.cpp" line="553"/>
         <source>Flip or permute the axes of a scan whose file gives no orientation (its letters are marked with ?)</source>
         <translation>Retourner ou permuter les axes d’un examen sans orientation (ses lettres portent un ?)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="539"/>
+        <location filename="../app/btview/MainWindow.cpp" line="555"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="540"/>
+        <location filename="../app/btview/MainWindow.cpp" line="556"/>
         <source>BTView &amp;User Guide</source>
         <translation>&amp;Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="541"/>
+        <location filename="../app/btview/MainWindow.cpp" line="557"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="542"/>
+        <location filename="../app/btview/MainWindow.cpp" line="558"/>
         <source>Main toolbar</source>
         <translation>Barre d’outils principale</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="544"/>
+        <location filename="../app/btview/MainWindow.cpp" line="560"/>
         <source>Open a scan file (%1)</source>
         <translation>Ouvrir un fichier d’examen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="545"/>
+        <location filename="../app/btview/MainWindow.cpp" line="561"/>
         <source>Open the built-in sample head CT</source>
         <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="546"/>
+        <location filename="../app/btview/MainWindow.cpp" line="562"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="547"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="323"/>
+        <location filename="../app/btview/MainWindow.cpp" line="563"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="325"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="549"/>
+        <location filename="../app/btview/MainWindow.cpp" line="565"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="575"/>
+        <location filename="../app/btview/MainWindow.cpp" line="591"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="714"/>
+        <location filename="../app/btview/MainWindow.cpp" line="730"/>
         <source>Error: %1</source>
         <translation>Erreur : %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="737"/>
+        <location filename="../app/btview/MainWindow.cpp" line="753"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n avertissement d’importation (tous dans l’info-bulle)</numerusform>
@@ -1068,42 +1083,42 @@ OpenGL : %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="751"/>
+        <location filename="../app/btview/MainWindow.cpp" line="767"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL fait ici un rendu logiciel (%1) : les images exactes prennent des secondes, les glissements montrent un aperçu. Un pilote GPU rend les vues interactives.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="764"/>
+        <location filename="../app/btview/MainWindow.cpp" line="780"/>
         <source>The user guide is missing from this build.</source>
         <translation>Le guide de l’utilisateur manque dans cette version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="770"/>
+        <location filename="../app/btview/MainWindow.cpp" line="786"/>
         <source>BTView User Guide</source>
         <translation>Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="793"/>
+        <location filename="../app/btview/MainWindow.cpp" line="809"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="798"/>
+        <location filename="../app/btview/MainWindow.cpp" line="814"/>
         <source>Memory: %1 MiB</source>
         <translation>Mémoire : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="803"/>
+        <location filename="../app/btview/MainWindow.cpp" line="819"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="804"/>
+        <location filename="../app/btview/MainWindow.cpp" line="820"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="805"/>
+        <location filename="../app/btview/MainWindow.cpp" line="821"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
@@ -1133,62 +1148,63 @@ OpenGL : %6</translation>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="308"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="310"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="310"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="312"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="323"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="325"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="365"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="367"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="368"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="370"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="375"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="377"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="383"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="385"/>
+        <location filename="../app/btview/MainWindowSession.cpp" line="121"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="391"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="393"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="395"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="397"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="430"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="432"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="436"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="438"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="436"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="438"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
@@ -1308,23 +1324,23 @@ OpenGL : %6</translation>
         <translation>Ouvrez d’abord un examen : la découpe se règle dans sa boîte.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="443"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="445"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="462"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="469"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="464"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="472"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="459"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="461"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
@@ -1334,39 +1350,95 @@ OpenGL : %6</translation>
         <translation>%1, encore environ %2 s</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="462"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="464"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="477"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="480"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="482"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="494"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="496"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="501"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="502"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="509"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="44"/>
+        <source>There is no scan to save a session of.</source>
+        <translation>Il n’y a pas d’examen dont enregistrer la session.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="50"/>
+        <source>session: cannot write %1</source>
+        <translation>session : impossible d’écrire %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="53"/>
+        <source>Saved the session to %1</source>
+        <translation>Session enregistrée dans %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="60"/>
+        <source>session %1: cannot read it</source>
+        <translation>session %1 : illisible</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="73"/>
+        <source>session %1: its scan %2 is missing; the views are unchanged</source>
+        <translation>session %1 : son examen %2 est introuvable ; les vues sont inchangées</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="79"/>
+        <source>Opening the session %1</source>
+        <translation>Ouverture de la session %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="96"/>
+        <source>Warning: the series opened for the session is not the one it was saved with (%1)</source>
+        <translation>Avertissement : la série ouverte pour la session n’est pas celle avec laquelle elle a été enregistrée (%1)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="115"/>
+        <source>Restored the session %1</source>
+        <translation>Session %1 restaurée</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="125"/>
+        <source>Save session</source>
+        <translation>Enregistrer la session</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="127"/>
+        <location filename="../app/btview/MainWindowSession.cpp" line="137"/>
+        <source>BTView sessions (*.json)</source>
+        <translation>Sessions BTView (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowSession.cpp" line="136"/>
+        <source>Open session</source>
+        <translation>Ouvrir une session</translation>
     </message>
 </context>
 <context>

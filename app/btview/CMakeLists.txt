@@ -11,6 +11,7 @@ add_library(btview_lib STATIC
   MainWindowActions.cpp
   MainWindowConversion.cpp
   MainWindowRegion.cpp
+  MainWindowSession.cpp
   RawDialog.cpp
   RegionDialog.cpp
   ScreenshotDialog.cpp

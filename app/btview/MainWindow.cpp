@@ -112,6 +112,13 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   connect(&converter, &Converter::progress, this, &MainWindow::onProgress);
   connect(m_model.get(), &WorkstationModel::conversionEnded, this, [this](bool ok) {
     onConversionFinished();
+    // A session's scan is in: its views come back.
+    if (m_pendingRestore && !m_model->converter().busy()) {
+      if (ok && session().scan().samples)
+        applyRestore();
+      else if (!ok)
+        m_pendingRestore.reset();
+    }
     emit conversionEnded(ok);
   });
   connect(m_model.get(), &WorkstationModel::viewChanged, this, &MainWindow::onViewChanged);
@@ -216,6 +223,10 @@ void MainWindow::createActions() {
   make(m_openSampleAct, QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_O), &MainWindow::openSample);
   make(m_orientationAct, QKeySequence(), &MainWindow::assumedOrientationDialog);
   make(m_clipAct, QKeySequence(Qt::CTRL | Qt::Key_K), &MainWindow::clipDialog);
+  make(m_saveSessionAct, QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_S),
+       &MainWindow::saveSessionDialog);
+  make(m_openSessionAct, QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_L),
+       &MainWindow::openSessionDialog);
   m_clipAct->setObjectName(QStringLiteral("clipAction"));
   m_orientationAct->setObjectName(QStringLiteral("orientationAction"));
   make(m_undoAct, QKeySequence::Undo, [this] { m_model->undoStack().undo(); });
@@ -319,6 +330,9 @@ void MainWindow::createMenus() {
   m_fileMenu->addAction(m_openSampleAct);
   m_recentMenu = m_fileMenu->addMenu(QString());
   m_fileMenu->addAction(m_regionAct);
+  m_fileMenu->addSeparator();
+  m_fileMenu->addAction(m_openSessionAct);
+  m_fileMenu->addAction(m_saveSessionAct);
   m_fileMenu->addSeparator();
   m_fileMenu->addAction(m_screenshotAct);
   m_fileMenu->addAction(m_copyAct);
@@ -533,6 +547,8 @@ void MainWindow::retranslateUi() {
   m_linkAct->setText(tr("Lin&k Cameras"));
   m_orientationAct->setText(tr("&Orientation of Scans Without One…"));
   m_clipAct->setText(tr("&Clipping…"));
+  m_saveSessionAct->setText(tr("Save Sessio&n…"));
+  m_openSessionAct->setText(tr("Open Sess&ion…"));
   m_clipAct->setStatusTip(tr("Crop box and clip plane: the surfaces end exactly at them"));
   m_orientationAct->setStatusTip(tr("Flip or permute the axes of a scan whose file gives no "
                                     "orientation (its letters are marked with ?)"));

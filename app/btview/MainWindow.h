@@ -6,6 +6,7 @@
 #include "ControlPanel.h"
 #include "Converter.h"
 #include "Session.h"
+#include "SessionFile.h"
 #include "SliceWidget.h"
 #include "ViewWidget.h"
 #include "VolumeCache.h"
@@ -139,6 +140,14 @@ public:
   /// Applies `letters` (such as "LPI", btv::LoadOptions::orientation) to scans whose files give
   /// no orientation, from now on and to the scan shown if it is one (it opens again).
   void setAssumedOrientation(const QString &letters);
+  /// What reproduces the views now (File > Save Session).
+  [[nodiscard]] SessionFile currentSession() const;
+  /// Writes currentSession() to `path` as JSON (docs/session.md).
+  bool saveSession(const QString &path, QString *error = nullptr);
+  /// Opens `path`'s scan and, once it is converted, restores its views (sessionRestored). A
+  /// session that cannot be read, or whose scan is missing, says so and changes nothing.
+  bool restoreSession(const QString &path);
+
   /// The shown views keep only what `clipping` keeps (an undoable edit of each view's settings).
   void setClipping(const btv::Clipping &clipping);
 
@@ -174,6 +183,8 @@ signals:
   void cursorChanged();
   /// An error was shown to the user (dialog and log).
   void errorShown(const QString &message);
+  /// A session's views are back (restoreSession).
+  void sessionRestored();
   /// A background conversion ended; `ok` is false when it failed or was cancelled.
   void conversionEnded(bool ok);
 
@@ -242,6 +253,10 @@ private:
   void assumedOrientationDialog();
   /// View > Clipping: the crop box and the clip plane of the shown views (ClipDialog).
   void clipDialog();
+  void saveSessionDialog();
+  void openSessionDialog();
+  /// Gives the views the pending session's settings (its scan is converted).
+  void applyRestore();
   void showAbout();
   /// Help > User Guide: docs/user-guide.md, compiled in.
   void showUserGuide();
@@ -278,7 +293,8 @@ private:
           *m_perspectiveAct = nullptr, *m_goochAct = nullptr, *m_phongAct = nullptr,
           *m_linkAct = nullptr, *m_cancelAct = nullptr, *m_aboutAct = nullptr,
           *m_guideAct = nullptr, *m_logAct = nullptr, *m_panelAct = nullptr, *m_undoAct = nullptr,
-          *m_redoAct = nullptr, *m_orientationAct = nullptr, *m_clipAct = nullptr;
+          *m_redoAct = nullptr, *m_orientationAct = nullptr, *m_clipAct = nullptr,
+          *m_saveSessionAct = nullptr, *m_openSessionAct = nullptr;
   std::array<QAction *, 6> m_standardActs{};
   std::array<QAction *, 4> m_layoutActs{};
   std::array<SliceWidget *, 3> m_slices{}; ///< by btv::SliceAxis
@@ -288,7 +304,9 @@ private:
   std::array<QAction *, 3> m_languageActs{};
   QActionGroup *m_lightingGroup = nullptr;
 
-  QString m_pendingName; ///< display name of the scan being opened
+  QString m_pendingName;                       ///< display name of the scan being opened
+  std::optional<SessionFile> m_pendingRestore; ///< restoreSession: applied once its scan is in
+  QString m_restorePath;
   QStringList m_recent;
   QString m_lastSaveDir;
   QFutureWatcher<std::shared_ptr<btv::Result<btv::DicomScan>>> m_dicomWatcher;

@@ -179,7 +179,9 @@ void MainWindow::applyCommandLine(const CommandLine &cl) {
   m_model->setPendingClipping(cl.clipping);
   setLayoutMode(cl.mpr ? kMprLayout : cl.layout);
   m_panel->setConfig(view(session().active())->config());
-  if (!cl.path.isEmpty()) {
+  if (!cl.session.isEmpty()) {
+    restoreSession(cl.session);
+  } else if (!cl.path.isEmpty()) {
     if (!cl.series.isEmpty()) {
       ScanSource s{cl.path, {}, {}};
       s.load.series = cl.series.toStdString();

@@ -6,6 +6,7 @@
 #include "SampleScan.h"
 #include "ScanStats.h"
 #include "SceneRender.h"
+#include "SessionFile.h"
 #include "SliceRender.h"
 #include "SurfacePresets.h"
 
@@ -18,6 +19,7 @@
 #include "render/MeshRenderer.h"
 #include "render/Residency.h"
 
+#include <QFile>
 #include <QFileInfo>
 #include <QImage>
 #include <QPainter>
@@ -47,7 +49,43 @@ btv::ProgressSink terminal(std::string what) {
 
 } // namespace
 
-int BatchMode::run(const CommandLine &cl) {
+int BatchMode::run(const CommandLine &given) {
+  CommandLine cl = given;
+  if (!cl.session.isEmpty()) {
+    // The session's scan and views, as the window restores them.
+    QFile f(cl.session);
+    if (!f.open(QIODevice::ReadOnly))
+      return fail(QStringLiteral("session %1: cannot read it").arg(cl.session));
+    auto s = SessionFile::fromJson(f.readAll(), cl.session);
+    if (!s)
+      return fail(QString::fromStdString(s.error().message));
+    if (s->crop)
+      return fail(QStringLiteral("session %1: batch mode does not restore a crop; open it in the "
+                                 "window")
+                      .arg(cl.session));
+    cl.path = s->scanPath;
+    cl.series = s->series;
+    cl.orientation = s->orientation;
+    cl.mpr = s->layout == 5;
+    cl.layout = cl.mpr ? 1 : s->layout;
+    cl.filters.clear();
+    cl.cameras.clear();
+    for (int i = 0; i < cl.layout; ++i) {
+      cl.filters.push_back(s->views[static_cast<std::size_t>(i)].config.choice);
+      cl.cameras.push_back(s->views[static_cast<std::size_t>(i)].camera);
+    }
+    cl.partitionGiven = true;
+    cl.surfaces = s->views[0].config.surfaces;
+    cl.phong = s->views[0].config.phong;
+    cl.clipping = s->views[0].config.clipping;
+    cl.cursor = s->cursor;
+    if (s->window)
+      cl.window = QStringLiteral("%1/%2")
+                      .arg(s->window->width, 0, 'g', 17)
+                      .arg(s->window->level, 0, 'g', 17);
+    for (const SliceViewState &st : s->slices)
+      cl.slices.emplace_back(st.axis, st.index);
+  }
   QString path = cl.path;
   QString scanName = path;
   if (path.isEmpty() || SampleScan::isAlias(path)) {
@@ -185,6 +223,8 @@ int BatchMode::run(const CommandLine &cl) {
     btv::Camera camera = btv::Camera::standard(*vol, cl.view, cl.azimuth, cl.elevation);
     camera.zoom = cl.zoom;
     camera.perspective = cl.perspective;
+    if (static_cast<std::size_t>(i) < cl.cameras.size())
+      camera = cl.cameras[static_cast<std::size_t>(i)];
     config.choice = choices[static_cast<std::size_t>(i)];
     config.marchingCubes = std::find(cl.marchingCubesViews.begin(), cl.marchingCubesViews.end(),
                                      i) != cl.marchingCubesViews.end();
@@ -247,6 +287,9 @@ int BatchMode::run(const CommandLine &cl) {
                                                         *cl.cursor)
                                 .index
                           : -1;
+      for (const auto &[axis, index] : cl.slices)
+        if (axis == s.axis)
+          s.index = index;
       scene.planes.emplace_back(s.axis, sliceGeometry(*scanData, s).index);
     }
     QImage whole(cl.size, QImage::Format_RGBA8888);

@@ -17,6 +17,7 @@ add_library(btv_workstation STATIC
   SampleScan.cpp
   SceneRender.cpp
   Session.cpp
+  SessionFile.cpp
   SliceRender.cpp
   WorkstationModel.cpp
   SurfacePresets.cpp

@@ -80,6 +80,10 @@ struct Options {
       QStringLiteral("cursor"),
       CommandLine::tr("The cursor at the patient point X Y Z (LPS, mm): the slices go through it."),
       QStringLiteral("X Y Z")};
+  QCommandLineOption session{
+      QStringLiteral("session"),
+      CommandLine::tr("Restore a saved session (its scan, views, slices, window and cursor)."),
+      QStringLiteral("FILE.json")};
   QCommandLineOption clipBox{
       QStringLiteral("clip-box"),
       CommandLine::tr("Keep the box X0 X1 Y0 Y1 Z0 Z1 (patient LPS, mm) of the volume: the "
@@ -151,10 +155,10 @@ struct Options {
         CommandLine::tr("A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv."),
         QStringLiteral("[PATH]"));
     for (const QCommandLineOption *o :
-         {&sample,      &series,  &filter,  &partition,  &continuity, &iso,
-          &layout,      &filters, &view,    &azimuth,    &elevation,  &zoom,
-          &perspective, &phong,   &backend, &screenshot, &size,       &transparent,
-          &orientation, &cursor,  &window,  &clipBox,    &clipPlane,  &noOverlay})
+         {&sample,  &series,     &filter,  &partition,   &continuity,  &iso,         &layout,
+          &filters, &view,       &azimuth, &elevation,   &zoom,        &perspective, &phong,
+          &backend, &screenshot, &size,    &transparent, &orientation, &cursor,      &window,
+          &clipBox, &clipPlane,  &session, &noOverlay})
       p.addOption(*o);
   }
 };
@@ -307,6 +311,7 @@ CommandLine CommandLine::parse(const QStringList &args) {
     c.cursor = at;
   }
   c.window = p.value(o.window);
+  c.session = p.value(o.session);
   const auto numbers = [&](const QCommandLineOption &option, std::vector<double> &out) {
     if (!p.isSet(option))
       return true;

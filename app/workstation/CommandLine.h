@@ -7,6 +7,7 @@
 #include "ViewConfig.h"
 
 #include "render/Renderer.h"
+#include "scene/Slice.h"
 
 #include <Eigen/Core>
 #include <QCoreApplication>
@@ -54,7 +55,12 @@ public:
   std::optional<Eigen::Vector3d> cursor; ///< --cursor X Y Z (LPS, mm)
   QString window;                        ///< --window W/L or a preset's name
   btv::Clipping clipping;                ///< --clip-box, --clip-plane
-  std::vector<Surface> surfaces;         ///< --iso
+  QString session;                       ///< --session FILE.json
+  /// Batch mode: the views' cameras (a session's), instead of the standard view's.
+  std::vector<btv::Camera> cameras;
+  /// Batch mode: the slice views' slices (a session's; none: through the cursor or the middle).
+  std::vector<std::pair<btv::SliceAxis, int>> slices;
+  std::vector<Surface> surfaces; ///< --iso
   bool transparent = false, phong = false, perspective = false;
   bool overlay = true; ///< the orientation letters and captions (--no-overlay leaves them out)
   bool help = false, version = false;

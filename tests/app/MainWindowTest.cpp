@@ -4,6 +4,7 @@
 #include "MainWindowTest.h"
 
 #include "ClipDialog.h"
+#include "SessionFile.h"
 #include "io/Synthetic.h"
 #include "scene/Slice.h"
 
@@ -3260,6 +3261,35 @@ void MainWindowTest::batchWritesTheMprLayout() {
   QVERIFY(bad.waitForFinished(kTimeout));
   QCOMPARE(bad.exitCode(), 2);
   QVERIFY(bad.readAllStandardError().contains("window 'wide'"));
+
+  // btview --session FILE --screenshot OUT: the session's layout, slices, window and camera.
+  SessionFile s;
+  s.scanPath = QStringLiteral("sphere:32");
+  s.layout = MainWindow::kMprLayout;
+  for (SessionView &v : s.views) {
+    v.config.surfaces = {Surface{10.0f}};
+    v.camera.forward = {0.0, 1.0, 0.0};
+    v.camera.target = {15.5, 15.5, 15.5};
+    v.camera.halfHeight = 30.0;
+  }
+  s.slices[static_cast<std::size_t>(btv::SliceAxis::Axial)].index = 7;
+  s.window = btv::Window{40.0, 12.0};
+  const QString sessionPath = dir.filePath(QStringLiteral("s.json"));
+  QFile sf(sessionPath);
+  QVERIFY(sf.open(QIODevice::WriteOnly));
+  sf.write(s.toJson());
+  sf.close();
+  QProcess fromSession;
+  fromSession.setProcessEnvironment(env);
+  fromSession.start(QStringLiteral(BTVIEW_EXE),
+                    {QStringLiteral("--session"), sessionPath, QStringLiteral("--screenshot"), out,
+                     QStringLiteral("--size"), QStringLiteral("128x128")});
+  QVERIFY(fromSession.waitForFinished(kTimeout));
+  QVERIFY2(fromSession.exitCode() == 0, fromSession.readAllStandardError().constData());
+  QImage restored(out);
+  QCOMPARE(restored.text(QStringLiteral("Layout")), QStringLiteral("mpr"));
+  QCOMPARE(restored.text(QStringLiteral("Window")), QStringLiteral("40/12"));
+  QVERIFY(restored.text(QStringLiteral("Slices")).startsWith(QStringLiteral("axial 7/32")));
 }
 
 } // namespace btview
@@ -3311,6 +3341,83 @@ void MainWindowTest::clipDialogCutsTheViewsAndUndoes() {
   openWith(w, QStringLiteral("sphere:24"), kBSpline, {Surface{8.0f}});
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 2, kTimeout);
   QVERIFY(v->config().clipping.empty());
+}
+
+} // namespace btview
+
+namespace btview {
+
+void MainWindowTest::sessionRestoresTheViewsAndRefusesAMissingScan() {
+  // A session saved from one scan's views, restored after another scan was opened: the same
+  // scan, layout, isosurfaces, lighting, clipping, cameras, slices, window and cursor. A
+  // session whose scan is missing says so and leaves the views as they are.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  openWith(w, QStringLiteral("sphere:32"), kBSpline, {Surface{9.0f}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  w.setLayoutMode(MainWindow::kMprLayout);
+  ViewConfig c = w.view(0)->config();
+  c.surfaces[0].value = 10.5f;
+  c.phong = true;
+  c.clipping.plane = btv::ClipPlane{Eigen::Vector3d(0, -1, 0), -12.0};
+  w.applyConfig(0, c);
+  QTRY_VERIFY_WITH_TIMEOUT(!w.converter().busy(), kTimeout);
+  btv::Camera cam = w.view(0)->camera();
+  cam.zoom = 2.25;
+  w.model().setCamera(0, cam);
+  w.setCursorPoint(Eigen::Vector3d(14.0, 12.0, 18.0));
+  SliceViewState axial = w.model().slice(btv::SliceAxis::Axial);
+  axial.zoom = 1.5;
+  w.model().setSlice(btv::SliceAxis::Axial, axial);
+  w.model().setWindow(btv::Window{25.0, 8.0});
+  const SessionFile saved = w.currentSession();
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("s.json"));
+  QVERIFY(w.saveSession(path));
+
+  openWith(w, QStringLiteral("sphere:16"), kBSpline, {Surface{5.0f}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() >= 2 && !w.converter().busy(), kTimeout);
+  w.setLayoutMode(1);
+  QSignalSpy restored(&w, &MainWindow::sessionRestored);
+  QVERIFY(w.restoreSession(path));
+  QTRY_VERIFY_WITH_TIMEOUT(restored.count() == 1, kTimeout);
+  QTRY_VERIFY_WITH_TIMEOUT(!w.converter().busy(), kTimeout);
+  QCOMPARE(w.session().scan().source.path, QStringLiteral("sphere:32"));
+  QCOMPARE(w.layoutMode(), MainWindow::kMprLayout);
+  QCOMPARE(w.view(0)->config(), c);
+  QCOMPARE(w.view(0)->camera(), cam);
+  QVERIFY(w.cursorPoint());
+  QCOMPARE(*w.cursorPoint(), Eigen::Vector3d(14.0, 12.0, 18.0));
+  QVERIFY(w.model().slice(btv::SliceAxis::Axial) == axial);
+  QCOMPARE(w.model().window().width, 25.0);
+  const SessionFile again = w.currentSession();
+  QVERIFY(again.views == saved.views);
+  QVERIFY(again.slices == saved.slices);
+  QTRY_VERIFY_WITH_TIMEOUT(
+      w.view(0)->hasFrame() && !w.view(0)->rendering() && w.view(0)->shownConfig() == c, kTimeout);
+
+  // Its scan gone: an error naming it, nothing changes.
+  QFile f(path);
+  QVERIFY(f.open(QIODevice::ReadOnly));
+  QByteArray json = f.readAll();
+  f.close();
+  json.replace("\"sphere:32\"", "\"/nonexistent/chest\"");
+  const QString missing = dir.filePath(QStringLiteral("missing.json"));
+  QFile m(missing);
+  QVERIFY(m.open(QIODevice::WriteOnly));
+  m.write(json);
+  m.close();
+  QSignalSpy errors(&w, &MainWindow::errorShown);
+  const std::uint64_t id = w.scanId();
+  QVERIFY(!w.restoreSession(missing));
+  QCOMPARE(errors.count(), 1);
+  QVERIFY(
+      errors.first().first().toString().contains(QStringLiteral("/nonexistent/chest is missing")));
+  QCOMPARE(w.scanId(), id);
+  QCOMPARE(w.view(0)->config(), c);
+  QVERIFY(!w.converter().busy());
 }
 
 } // namespace btview

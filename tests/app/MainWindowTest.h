@@ -55,6 +55,7 @@ private slots:
   void mprLayoutLinksTheSlicesAndTheCursor();
   void batchWritesTheMprLayout();
   void clipDialogCutsTheViewsAndUndoes();
+  void sessionRestoresTheViewsAndRefusesAMissingScan();
   void cancelInEveryPhase();
   void planFallbackIsPerScan();
   void viewsDrawTexturesWithoutReadback();

@@ -7,6 +7,7 @@
 #include "MeshExport.h"
 #include "SceneRender.h"
 #include "Session.h"
+#include "SessionFile.h"
 #include "SurfacePresets.h"
 #include "ViewConfig.h"
 #include "VolumeCache.h"
@@ -661,6 +662,69 @@ void ModelTest::framePacingLearnsFromTheFramesShown() {
   QVERIFY(!fast.next(true, true).proxy && !fast.next(false, true).previewFirst);
   fast.shown(false, 1.0, 500.0, 0.5);
   QCOMPARE(fast.fullFrameMs(), 20.0);
+}
+
+} // namespace btview
+
+namespace btview {
+
+void ModelTest::sessionFileRoundTrip() {
+  // Everything a session holds survives its JSON; a bad file's error names it and the problem.
+  SessionFile s;
+  s.scanPath = QStringLiteral("/data/chest");
+  s.series = QStringLiteral("2");
+  s.seriesUid = QStringLiteral("1.2.3.4");
+  s.crop = btv::Region{{1, 2, 3}, {40, 50, 60}};
+  s.orientation = QStringLiteral("LPI");
+  s.layout = 5;
+  s.active = 0;
+  s.linked = false;
+  for (int i = 0; i < 4; ++i) {
+    SessionView &v = s.views[static_cast<std::size_t>(i)];
+    v.config.choice = FilterChoice::parse(i % 2 ? QStringLiteral("catmull-rom:face-divided:c0")
+                                                : QStringLiteral("gauss0.6:freudenthal:c1-soft"))
+                          .value();
+    v.config.surfaces = {Surface{-500.0f + i, {0.9f, 0.7f, 0.6f}, 0.3f, true},
+                         Surface{300.0f, {1.0f, 1.0f, 0.9f}, 1.0f, i != 2}};
+    v.config.phong = i == 1;
+    v.config.clipping.box = {Eigen::Vector3d(-10, -20, -30), Eigen::Vector3d(10, 20, 30 + i)};
+    v.config.clipping.plane = btv::ClipPlane{Eigen::Vector3d(0, 0.6, 0.8), 12.5};
+    v.camera.target = {1.5, -2.0, 3.25};
+    v.camera.forward = {0.0, 1.0, 0.0};
+    v.camera.up = {0.0, 0.0, 1.0};
+    v.camera.zoom = 1.75 + i;
+    v.camera.perspective = i == 3;
+  }
+  s.slices[1] = SliceViewState{btv::SliceAxis::Coronal, 17, 2.0, QPointF(5, -3), true};
+  s.window = btv::Window{1500.0, -600.0};
+  s.cursor = Eigen::Vector3d(-12.5, 40.0, -540.25);
+  auto back = SessionFile::fromJson(s.toJson(), QStringLiteral("a.json"));
+  QVERIFY2(back.ok(), back.ok() ? "" : back.error().message.c_str());
+  QCOMPARE(back->scanPath, s.scanPath);
+  QCOMPARE(back->series, s.series);
+  QCOMPARE(back->seriesUid, s.seriesUid);
+  QVERIFY(back->crop == s.crop);
+  QCOMPARE(back->orientation, s.orientation);
+  QCOMPARE(back->layout, 5);
+  QCOMPARE(back->linked, false);
+  QVERIFY(back->views == s.views);
+  QVERIFY(back->slices == s.slices);
+  QCOMPARE(back->window->width, 1500.0);
+  QCOMPARE(back->window->level, -600.0);
+  QCOMPARE(*back->cursor, *s.cursor);
+  const std::pair<QByteArray, const char *> bad[] = {
+      {"{ not json", "not JSON"},
+      {R"({"format": "other", "version": 1})", "not a BTView session"},
+      {R"({"format": "btview-session", "version": 9})", "version 9"},
+      {R"({"format": "btview-session", "version": 1, "scan": {"path": "x"}, "views": []})",
+       "0 views"}};
+  for (const auto &[text, why] : bad) {
+    auto r = SessionFile::fromJson(text, QStringLiteral("b.json"));
+    QVERIFY(!r.ok());
+    QVERIFY2(QString::fromStdString(r.error().message).contains(QStringLiteral("session b.json")),
+             r.error().message.c_str());
+    QVERIFY2(r.error().message.find(why) != std::string::npos, r.error().message.c_str());
+  }
 }
 
 } // namespace btview

@@ -17,6 +17,7 @@ private slots:
   void orientationLettersSupineAndProne();
   void orientationMarkerScalesWithExports();
   void orientationMarkerMarksAssumedLetters();
+  void sessionFileRoundTrip();
   void metadataNamesTheView();
   void meshExportFromBtVolume();
   void planFitsTheGpuBeforeConverting();

@@ -1,0 +1,249 @@
+#include "SessionFile.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <cmath>
+
+namespace btview {
+
+namespace {
+
+QJsonArray vec(const Eigen::Vector3d &v) {
+  return {v.x(), v.y(), v.z()};
+}
+QJsonArray vec(const glm::dvec3 &v) {
+  return {v.x, v.y, v.z};
+}
+
+/// The three numbers of `a`, or none.
+std::optional<Eigen::Vector3d> vec3(const QJsonValue &a) {
+  const QJsonArray arr = a.toArray();
+  if (arr.size() != 3)
+    return std::nullopt;
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) {
+    if (!arr[i].isDouble())
+      return std::nullopt;
+    v[i] = arr[i].toDouble();
+  }
+  return v;
+}
+
+const char *const kAxes[] = {"axial", "coronal", "sagittal"};
+
+} // namespace
+
+QByteArray SessionFile::toJson() const {
+  QJsonObject root;
+  root[QStringLiteral("format")] = QStringLiteral("btview-session");
+  root[QStringLiteral("version")] = kVersion;
+  QJsonObject scan{{QStringLiteral("path"), scanPath}};
+  if (!series.isEmpty())
+    scan[QStringLiteral("series")] = series;
+  if (!seriesUid.isEmpty())
+    scan[QStringLiteral("seriesUid")] = seriesUid;
+  if (crop)
+    scan[QStringLiteral("crop")] = QString::fromStdString(crop->text());
+  if (!orientation.isEmpty())
+    scan[QStringLiteral("orientation")] = orientation;
+  root[QStringLiteral("scan")] = scan;
+  root[QStringLiteral("layout")] = layout == 5   ? QStringLiteral("mpr")
+                                   : layout == 4 ? QStringLiteral("2x2")
+                                   : layout == 2 ? QStringLiteral("1x2")
+                                                 : QStringLiteral("1");
+  root[QStringLiteral("active")] = active;
+  root[QStringLiteral("linkCameras")] = linked;
+  QJsonArray vs;
+  for (const SessionView &v : views) {
+    QJsonObject o;
+    o[QStringLiteral("filter")] = FilterChoice(v.config.choice).id();
+    if (v.config.requested)
+      o[QStringLiteral("requestedFilter")] = FilterChoice(*v.config.requested).id();
+    QJsonArray surfaces;
+    for (const Surface &s : v.config.surfaces)
+      surfaces.append(
+          QJsonObject{{QStringLiteral("value"), s.value},
+                      {QStringLiteral("color"), QJsonArray{s.color.r, s.color.g, s.color.b}},
+                      {QStringLiteral("opacity"), s.opacity},
+                      {QStringLiteral("visible"), s.visible}});
+    o[QStringLiteral("isosurfaces")] = surfaces;
+    o[QStringLiteral("lighting")] =
+        v.config.phong ? QStringLiteral("phong") : QStringLiteral("gooch");
+    o[QStringLiteral("marchingCubes")] = v.config.marchingCubes;
+    QJsonObject clip;
+    if (v.config.clipping.box)
+      clip[QStringLiteral("box")] =
+          QJsonObject{{QStringLiteral("lo"), vec(v.config.clipping.box->first)},
+                      {QStringLiteral("hi"), vec(v.config.clipping.box->second)}};
+    if (v.config.clipping.plane)
+      clip[QStringLiteral("plane")] =
+          QJsonObject{{QStringLiteral("normal"), vec(v.config.clipping.plane->normal)},
+                      {QStringLiteral("offset"), v.config.clipping.plane->offset}};
+    o[QStringLiteral("clipping")] = clip;
+    const btv::Camera &c = v.camera;
+    o[QStringLiteral("camera")] = QJsonObject{{QStringLiteral("target"), vec(c.target)},
+                                              {QStringLiteral("forward"), vec(c.forward)},
+                                              {QStringLiteral("up"), vec(c.up)},
+                                              {QStringLiteral("halfHeight"), c.halfHeight},
+                                              {QStringLiteral("zoom"), c.zoom},
+                                              {QStringLiteral("perspective"), c.perspective},
+                                              {QStringLiteral("fovYDegrees"), c.fovYDegrees}};
+    vs.append(o);
+  }
+  root[QStringLiteral("views")] = vs;
+  QJsonArray ss;
+  for (const SliceViewState &s : slices)
+    ss.append(QJsonObject{{QStringLiteral("axis"), QLatin1String(kAxes[static_cast<int>(s.axis)])},
+                          {QStringLiteral("index"), s.index},
+                          {QStringLiteral("zoom"), s.zoom},
+                          {QStringLiteral("pan"), QJsonArray{s.pan.x(), s.pan.y()}},
+                          {QStringLiteral("reconstruction"), s.reconstruction}});
+  root[QStringLiteral("slices")] = ss;
+  if (window)
+    root[QStringLiteral("window")] = QJsonObject{{QStringLiteral("width"), window->width},
+                                                 {QStringLiteral("level"), window->level}};
+  if (cursor)
+    root[QStringLiteral("cursor")] = vec(*cursor);
+  return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+btv::Result<SessionFile> SessionFile::fromJson(const QByteArray &json, const QString &name) {
+  const auto bad = [&](const QString &why) {
+    return btv::makeError(QStringLiteral("session %1: %2").arg(name, why).toStdString());
+  };
+  QJsonParseError err;
+  const QJsonDocument doc = QJsonDocument::fromJson(json, &err);
+  if (doc.isNull())
+    return bad(QStringLiteral("not JSON (%1 at byte %2)").arg(err.errorString()).arg(err.offset));
+  const QJsonObject root = doc.object();
+  if (root.value(QStringLiteral("format")).toString() != QLatin1String("btview-session"))
+    return bad(QStringLiteral("not a BTView session (no \"format\": \"btview-session\")"));
+  if (root.value(QStringLiteral("version")).toInt() != kVersion)
+    return bad(QStringLiteral("version %1 is not supported (this BTView reads %2)")
+                   .arg(root.value(QStringLiteral("version")).toInt())
+                   .arg(kVersion));
+  SessionFile s;
+  const QJsonObject scan = root.value(QStringLiteral("scan")).toObject();
+  s.scanPath = scan.value(QStringLiteral("path")).toString();
+  if (s.scanPath.isEmpty())
+    return bad(QStringLiteral("no scan path"));
+  s.series = scan.value(QStringLiteral("series")).toString();
+  s.seriesUid = scan.value(QStringLiteral("seriesUid")).toString();
+  s.orientation = scan.value(QStringLiteral("orientation")).toString();
+  if (scan.contains(QStringLiteral("crop"))) {
+    auto r = btv::Region::parse(scan.value(QStringLiteral("crop")).toString().toStdString());
+    if (!r)
+      return bad(QString::fromStdString(r.error().message));
+    s.crop = r.value();
+  }
+  const QString layout = root.value(QStringLiteral("layout")).toString(QStringLiteral("1"));
+  s.layout = layout == QLatin1String("mpr")   ? 5
+             : layout == QLatin1String("2x2") ? 4
+             : layout == QLatin1String("1x2") ? 2
+                                              : 1;
+  s.active = std::clamp(root.value(QStringLiteral("active")).toInt(), 0, 3);
+  s.linked = root.value(QStringLiteral("linkCameras")).toBool(true);
+  const QJsonArray vs = root.value(QStringLiteral("views")).toArray();
+  if (vs.size() != 4)
+    return bad(QStringLiteral("it holds %1 views, not 4").arg(vs.size()));
+  for (int i = 0; i < 4; ++i) {
+    const QJsonObject o = vs[i].toObject();
+    SessionView &v = s.views[static_cast<std::size_t>(i)];
+    const auto f = FilterChoice::parse(o.value(QStringLiteral("filter")).toString());
+    if (!f)
+      return bad(QStringLiteral("view %1: unknown filter '%2'")
+                     .arg(i + 1)
+                     .arg(o.value(QStringLiteral("filter")).toString()));
+    v.config.choice = *f;
+    if (o.contains(QStringLiteral("requestedFilter")))
+      if (const auto r = FilterChoice::parse(o.value(QStringLiteral("requestedFilter")).toString()))
+        v.config.requested = *r;
+    for (const QJsonValue &sv : o.value(QStringLiteral("isosurfaces")).toArray()) {
+      const QJsonObject so = sv.toObject();
+      Surface surface;
+      surface.value = static_cast<float>(so.value(QStringLiteral("value")).toDouble());
+      const QJsonArray c = so.value(QStringLiteral("color")).toArray();
+      if (c.size() == 3)
+        surface.color = {static_cast<float>(c[0].toDouble()), static_cast<float>(c[1].toDouble()),
+                         static_cast<float>(c[2].toDouble())};
+      surface.opacity = static_cast<float>(so.value(QStringLiteral("opacity")).toDouble(1.0));
+      surface.visible = so.value(QStringLiteral("visible")).toBool(true);
+      v.config.surfaces.push_back(surface);
+    }
+    if (v.config.surfaces.size() > 4)
+      return bad(QStringLiteral("view %1: more than 4 isosurfaces").arg(i + 1));
+    v.config.phong = o.value(QStringLiteral("lighting")).toString() == QLatin1String("phong");
+    v.config.marchingCubes = o.value(QStringLiteral("marchingCubes")).toBool(false);
+    const QJsonObject clip = o.value(QStringLiteral("clipping")).toObject();
+    if (clip.contains(QStringLiteral("box"))) {
+      const auto lo = vec3(clip.value(QStringLiteral("box"))[QStringLiteral("lo")]);
+      const auto hi = vec3(clip.value(QStringLiteral("box"))[QStringLiteral("hi")]);
+      if (!lo || !hi)
+        return bad(
+            QStringLiteral("view %1: a clip box needs lo and hi of three numbers").arg(i + 1));
+      v.config.clipping.box = {*lo, *hi};
+    }
+    if (clip.contains(QStringLiteral("plane"))) {
+      const auto n = vec3(clip.value(QStringLiteral("plane"))[QStringLiteral("normal")]);
+      if (!n || n->norm() == 0.0)
+        return bad(QStringLiteral("view %1: a clip plane needs a normal").arg(i + 1));
+      v.config.clipping.plane =
+          btv::ClipPlane{n->normalized(),
+                         clip.value(QStringLiteral("plane"))[QStringLiteral("offset")].toDouble()};
+    }
+    const QJsonObject cam = o.value(QStringLiteral("camera")).toObject();
+    const auto target = vec3(cam.value(QStringLiteral("target")));
+    const auto forward = vec3(cam.value(QStringLiteral("forward")));
+    const auto up = vec3(cam.value(QStringLiteral("up")));
+    if (!target || !forward || !up || forward->norm() == 0.0 || up->norm() == 0.0)
+      return bad(QStringLiteral("view %1: the camera needs target, forward and up").arg(i + 1));
+    v.camera.target = {target->x(), target->y(), target->z()};
+    v.camera.forward = {forward->x(), forward->y(), forward->z()};
+    v.camera.up = {up->x(), up->y(), up->z()};
+    v.camera.halfHeight = cam.value(QStringLiteral("halfHeight")).toDouble(100.0);
+    v.camera.zoom = cam.value(QStringLiteral("zoom")).toDouble(1.0);
+    v.camera.perspective = cam.value(QStringLiteral("perspective")).toBool(false);
+    v.camera.fovYDegrees = cam.value(QStringLiteral("fovYDegrees")).toDouble(30.0);
+  }
+  const QJsonArray ss = root.value(QStringLiteral("slices")).toArray();
+  for (const QJsonValue &sv : ss) {
+    const QJsonObject o = sv.toObject();
+    const auto axis = btv::parseSliceAxis(o.value(QStringLiteral("axis")).toString().toStdString());
+    if (!axis)
+      return bad(QStringLiteral("unknown slice axis '%1'")
+                     .arg(o.value(QStringLiteral("axis")).toString()));
+    SliceViewState &st = s.slices[static_cast<std::size_t>(*axis)];
+    st.axis = *axis;
+    st.index = o.value(QStringLiteral("index")).toInt(-1);
+    st.zoom = o.value(QStringLiteral("zoom")).toDouble(1.0);
+    const QJsonArray pan = o.value(QStringLiteral("pan")).toArray();
+    if (pan.size() == 2)
+      st.pan = {pan[0].toDouble(), pan[1].toDouble()};
+    st.reconstruction = o.value(QStringLiteral("reconstruction")).toBool(false);
+  }
+  if (root.contains(QStringLiteral("window"))) {
+    const QJsonObject w = root.value(QStringLiteral("window")).toObject();
+    s.window = btv::Window{w.value(QStringLiteral("width")).toDouble(),
+                           w.value(QStringLiteral("level")).toDouble()};
+    if (!(s.window->width > 0.0))
+      return bad(QStringLiteral("the window's width is not positive"));
+  }
+  if (root.contains(QStringLiteral("cursor"))) {
+    s.cursor = vec3(root.value(QStringLiteral("cursor")));
+    if (!s.cursor)
+      return bad(QStringLiteral("the cursor is not three numbers"));
+  }
+  return s;
+}
+
+ScanSource SessionFile::source() const {
+  ScanSource s{scanPath, {}, {}};
+  s.load.series = series.toStdString();
+  s.load.crop = crop;
+  s.load.orientation = orientation.toStdString();
+  return s;
+}
+
+} // namespace btview
