@@ -222,7 +222,7 @@ void MainWindow::createActions() {
        &MainWindow::openFolderDialog);
   make(m_openSampleAct, QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_O), &MainWindow::openSample);
   make(m_orientationAct, QKeySequence(), &MainWindow::assumedOrientationDialog);
-  make(m_clipAct, QKeySequence(Qt::CTRL | Qt::Key_K), &MainWindow::clipDialog);
+  make(m_clipAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_K), &MainWindow::clipDialog);
   make(m_saveSessionAct, QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_S),
        &MainWindow::saveSessionDialog);
   make(m_openSessionAct, QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_L),
