@@ -25,6 +25,7 @@
 #include <QGridLayout>
 #include <QLabel>
 #include <QLibraryInfo>
+#include <QListWidget>
 #include <QLocale>
 #include <QMenu>
 #include <QMenuBar>
@@ -132,6 +133,8 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   connect(m_model.get(), &WorkstationModel::scanAdopted, this, &MainWindow::onScanAdopted);
   connect(m_model.get(), &WorkstationModel::sliceChanged, this, &MainWindow::updateWindowChecks);
   connect(m_model.get(), &WorkstationModel::cursorChanged, this, &MainWindow::onCursorChanged);
+  connect(m_model.get(), &WorkstationModel::measurementsChanged, this,
+          &MainWindow::onMeasurementsChanged);
   connect(m_model.get(), &WorkstationModel::message, this, &MainWindow::log);
   connect(m_model.get(), &WorkstationModel::notice, this, [this](const QString &text) {
     log(text);
@@ -203,6 +206,20 @@ void MainWindow::createDocks() {
   m_log->setObjectName(QStringLiteral("log"));
   m_log->setReadOnly(true);
   m_log->setMaximumBlockCount(5000);
+  m_measureDock = new QDockWidget(this);
+  m_measureDock->setObjectName(QStringLiteral("measureDock"));
+  auto *measures = new QWidget(m_measureDock);
+  auto *ml = new QVBoxLayout(measures);
+  m_measureList = new QListWidget(measures);
+  m_measureList->setObjectName(QStringLiteral("measurementList"));
+  m_removeMeasure = new QPushButton(measures);
+  m_removeMeasure->setObjectName(QStringLiteral("removeMeasurement"));
+  ml->addWidget(m_measureList);
+  ml->addWidget(m_removeMeasure);
+  m_measureDock->setWidget(measures);
+  addDockWidget(Qt::RightDockWidgetArea, m_measureDock);
+  connect(m_removeMeasure, &QPushButton::clicked, this,
+          [this] { m_model->removeMeasurement(m_measureList->currentRow()); });
   m_logDock = new QDockWidget(this);
   m_logDock->setObjectName(QStringLiteral("logDock"));
   m_logDock->setWidget(m_log);
@@ -223,6 +240,17 @@ void MainWindow::createActions() {
   make(m_openSampleAct, QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_O), &MainWindow::openSample);
   make(m_orientationAct, QKeySequence(), &MainWindow::assumedOrientationDialog);
   make(m_clipAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_K), &MainWindow::clipDialog);
+  auto *measureGroup = new QActionGroup(this);
+  const MeasureTool tools[] = {MeasureTool::None, MeasureTool::Distance, MeasureTool::Angle};
+  const char *const toolNames[] = {"pickCursor", "measureDistance", "measureAngle"};
+  for (std::size_t i = 0; i < m_measureActs.size(); ++i) {
+    const MeasureTool t = tools[i];
+    make(m_measureActs[i], QKeySequence(), [this, t] { m_model->setMeasureTool(t); });
+    m_measureActs[i]->setCheckable(true);
+    m_measureActs[i]->setObjectName(QString::fromLatin1(toolNames[i]));
+    measureGroup->addAction(m_measureActs[i]);
+  }
+  m_measureActs[0]->setChecked(true);
   make(m_saveSessionAct, QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_S),
        &MainWindow::saveSessionDialog);
   make(m_openSessionAct, QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_L),
@@ -363,6 +391,9 @@ void MainWindow::createMenus() {
   m_windowMenu = m_viewMenu->addMenu(QString());
   m_viewMenu->addAction(m_orientationAct);
   m_viewMenu->addAction(m_clipAct);
+  m_measureMenu = m_viewMenu->addMenu(QString());
+  for (QAction *a : m_measureActs)
+    m_measureMenu->addAction(a);
   m_backendMenu = m_viewMenu->addMenu(QString());
   for (QAction *a : m_backendActs)
     m_backendMenu->addAction(a);
@@ -489,6 +520,7 @@ void MainWindow::onPicked(ViewWidget *view, const PickResult &result) {
   }
   // The exact root of the cubic under the pointer, whichever backend draws the view.
   setCursorPoint(result.patient);
+  m_model->addMeasurePoint(result.patient); // when a measurement is being made
   log(tr("Cursor at %1, on the surface at %2 (%3)")
           .arg(patientText(result.patient), QLocale().toString(static_cast<double>(result.value)),
                FilterChoice(view->config().choice).caption()));
@@ -547,6 +579,12 @@ void MainWindow::retranslateUi() {
   m_linkAct->setText(tr("Lin&k Cameras"));
   m_orientationAct->setText(tr("&Orientation of Scans Without One…"));
   m_clipAct->setText(tr("&Clipping…"));
+  m_measureMenu->setTitle(tr("&Measure"));
+  m_measureActs[0]->setText(tr("&Cursor Only"));
+  m_measureActs[1]->setText(tr("&Distance (two picks)"));
+  m_measureActs[2]->setText(tr("&Angle (three picks, at the second)"));
+  m_measureDock->setWindowTitle(tr("Measurements"));
+  m_removeMeasure->setText(tr("&Remove"));
   m_saveSessionAct->setText(tr("Save Sessio&n…"));
   m_openSessionAct->setText(tr("Open Sess&ion…"));
   m_clipAct->setStatusTip(tr("Crop box and clip plane: the surfaces end exactly at them"));

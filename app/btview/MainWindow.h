@@ -29,6 +29,7 @@ class QActionGroup;
 class QDockWidget;
 class QGridLayout;
 class QLabel;
+class QListWidget;
 class QMenu;
 class QPlainTextEdit;
 class QProgressBar;
@@ -225,6 +226,8 @@ private:
   /// View `index` of the model changed: its widget draws the change.
   void onViewChanged(int index, const ViewChange &change);
   void onCursorChanged();
+  /// The measurements list, the views' drawings of them.
+  void onMeasurementsChanged();
   void onDicomScanned();
   /// Shows the scan's import warnings (tilt, uneven spacing, missing slices) in the status bar.
   void showScanWarnings();
@@ -299,7 +302,12 @@ private:
   std::array<QAction *, 4> m_layoutActs{};
   std::array<SliceWidget *, 3> m_slices{}; ///< by btv::SliceAxis
   int m_savedLayout = 1;
-  QMenu *m_windowMenu = nullptr;            ///< View > Window/Level: the scan's presets
+  QMenu *m_windowMenu = nullptr; ///< View > Window/Level: the scan's presets
+  QMenu *m_measureMenu = nullptr;
+  std::array<QAction *, 3> m_measureActs{}; ///< cursor only, distance, angle
+  QDockWidget *m_measureDock = nullptr;
+  QListWidget *m_measureList = nullptr;
+  QPushButton *m_removeMeasure = nullptr;
   std::array<QAction *, 3> m_backendActs{}; ///< View > Renderer: automatic, GPU, CPU
   std::array<QAction *, 3> m_languageActs{};
   QActionGroup *m_lightingGroup = nullptr;

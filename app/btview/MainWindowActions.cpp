@@ -352,6 +352,13 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
   if (metadata)
     *metadata = Compositor::metadata(session().scan().name, parts,
                                      views == 1 ? 0 : session().active(), drawnByCpu);
+  // The measurements, as the list names them.
+  if (metadata && !m_model->measurements().empty()) {
+    QStringList ms;
+    for (const Measurement &m : m_model->measurements())
+      ms << (m.isAngle() ? QStringLiteral("angle ") : QStringLiteral("distance ")) + m.text();
+    (*metadata)[QStringLiteral("Measurements")] = ms.join(QStringLiteral("; "));
+  }
   return Compositor::compose(size, background, parts);
 }
 

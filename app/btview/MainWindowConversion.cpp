@@ -5,6 +5,7 @@
 #include "SampleScan.h"
 
 #include <QLabel>
+#include <QListWidget>
 #include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
@@ -52,6 +53,23 @@ void MainWindow::onScanAdopted() {
 
 void MainWindow::onViewChanged(int index, const ViewChange &change) {
   view(index)->apply(change);
+}
+
+} // namespace btview
+
+namespace btview {
+
+void MainWindow::onMeasurementsChanged() {
+  std::vector<Measurement> shown = m_model->measurements();
+  if (!m_model->measurePending().empty())
+    shown.push_back(Measurement{m_model->measurePending()});
+  for (ViewWidget *v : m_views)
+    v->setMeasurements(shown);
+  m_measureList->clear();
+  for (const Measurement &m : m_model->measurements())
+    m_measureList->addItem(m.isAngle() ? tr("Angle %1").arg(m.text())
+                                       : tr("Distance %1").arg(m.text()));
+  m_removeMeasure->setEnabled(!m_model->measurements().empty());
 }
 
 } // namespace btview

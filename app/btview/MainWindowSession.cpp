@@ -35,6 +35,7 @@ SessionFile MainWindow::currentSession() const {
     s.slices[static_cast<std::size_t>(a)] = m_model->slice(a);
   s.window = m_model->window();
   s.cursor = m_model->cursor();
+  s.measurements = m_model->measurements();
   return s;
 }
 
@@ -112,6 +113,7 @@ void MainWindow::applyRestore() {
     m_model->setSlice(st.axis, st);
   if (s.window)
     m_model->setWindow(*s.window);
+  m_model->setMeasurements(s.measurements);
   log(tr("Restored the session %1").arg(m_restorePath));
   emit sessionRestored();
 }

@@ -95,8 +95,10 @@ void SliceWidget::mousePressEvent(QMouseEvent *event) {
   m_lastPos = m_pressPos = event->position().toPoint();
   m_windowAtPress = m_model->window();
   if (m_button == Qt::LeftButton)
-    if (auto p = patientAt(event->position()))
+    if (auto p = patientAt(event->position())) {
       m_model->setCursor(p);
+      m_model->addMeasurePoint(*p); // when a measurement is being made
+    }
 }
 
 void SliceWidget::mouseMoveEvent(QMouseEvent *event) {

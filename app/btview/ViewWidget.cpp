@@ -294,6 +294,26 @@ void ViewWidget::paintOverlay() {
     painter.drawText(rect().adjusted(16, 16, -16, -16), Qt::AlignCenter | Qt::TextWordWrap,
                      m_content.scanName.isEmpty() ? tr("Rendering…")
                                                   : tr("Rendering %1…").arg(m_content.scanName));
+  // The measurements: lines between their points, the value beside them.
+  if (drawn) {
+    painter.setRenderHint(QPainter::Antialiasing);
+    for (const Measurement &m : m_measurements) {
+      QPolygonF line;
+      for (const Eigen::Vector3d &p : m.points)
+        if (auto at = screenPoint(p))
+          line << *at;
+      if (line.size() != static_cast<int>(m.points.size()))
+        continue;
+      painter.setPen(QPen(QColor(80, 230, 255), 1.5));
+      painter.setBrush(Qt::NoBrush);
+      painter.drawPolyline(line);
+      for (const QPointF &q : line)
+        painter.drawEllipse(q, 3.0, 3.0);
+      if (m.points.size() >= 2)
+        painter.drawText(line[m.isAngle() ? 1 : 0] + QPointF(6, -6), m.text());
+    }
+    painter.setRenderHint(QPainter::Antialiasing, false);
+  }
   if (const auto at = drawn ? cursorOnScreen() : std::nullopt) {
     // The cursor: a ring with a cross, dark under light so that it shows on any surface.
     painter.setRenderHint(QPainter::Antialiasing);
@@ -479,13 +499,17 @@ void ViewWidget::setCursorPoint(const std::optional<Eigen::Vector3d> &patient) {
 }
 
 std::optional<QPointF> ViewWidget::cursorOnScreen() const {
-  if (!m_cursor || !m_content.volume || !m_hasFrame)
+  return m_cursor ? screenPoint(*m_cursor) : std::nullopt;
+}
+
+std::optional<QPointF> ViewWidget::screenPoint(const Eigen::Vector3d &patient) const {
+  if (!m_content.volume || !m_hasFrame)
     return std::nullopt;
   // The pose of the frame on screen, as the letters.
   const btv::ViewMatrices vm =
       btv::viewMatrices(m_shown.view.camera, *m_content.volume, width(), height());
-  const glm::dvec4 lattice = glm::inverse(vm.latticeToPatient) *
-                             glm::dvec4((*m_cursor)[0], (*m_cursor)[1], (*m_cursor)[2], 1.0);
+  const glm::dvec4 lattice =
+      glm::inverse(vm.latticeToPatient) * glm::dvec4(patient[0], patient[1], patient[2], 1.0);
   const glm::dvec4 clip = vm.latticeToClip * lattice;
   if (clip.w <= 0.0)
     return std::nullopt;

@@ -168,6 +168,14 @@ public:
   /// Where the cursor lies in this view's frame on screen, in widget pixels (none: no cursor,
   /// no frame, or behind the camera).
   [[nodiscard]] std::optional<QPointF> cursorOnScreen() const;
+  /// Where `patient` lies in this view's frame on screen (widget pixels; none without a frame
+  /// or behind the camera).
+  [[nodiscard]] std::optional<QPointF> screenPoint(const Eigen::Vector3d &patient) const;
+  /// The measurements drawn over the frame (and the points picked so far).
+  void setMeasurements(std::vector<Measurement> measurements) {
+    m_measurements = std::move(measurements);
+    update();
+  }
   /// Asks for the exact surface point under `pos` (widget pixels), as a click does: `picked`
   /// follows with the answer.
   void pickAt(QPointF pos);
@@ -238,6 +246,7 @@ private:
   QPoint m_pressPos;                       ///< where the button went down
   bool m_moved = false;                    ///< the pointer moved since: a drag, not a click
   std::optional<Eigen::Vector3d> m_cursor; ///< patient coordinates
+  std::vector<Measurement> m_measurements;
   // Interaction (drag, wheel, a linked view's drag): frames are rendered at a reduced resolution
   // chosen from the last full frame's time, so that a slow GPU (or software GL) keeps up; the
   // full resolution follows once the interaction has settled.

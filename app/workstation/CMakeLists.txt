@@ -12,6 +12,7 @@ add_library(btv_workstation STATIC
   FilterPlan.cpp
   FramePacing.cpp
   MarchingCubes.cpp
+  Measurement.cpp
   MeshExport.cpp
   RenderWorker.cpp
   SampleScan.cpp

@@ -106,6 +106,14 @@ QByteArray SessionFile::toJson() const {
                                                  {QStringLiteral("level"), window->level}};
   if (cursor)
     root[QStringLiteral("cursor")] = vec(*cursor);
+  QJsonArray ms;
+  for (const Measurement &m : measurements) {
+    QJsonArray points;
+    for (const Eigen::Vector3d &p : m.points)
+      points.append(vec(p));
+    ms.append(QJsonObject{{QStringLiteral("points"), points}});
+  }
+  root[QStringLiteral("measurements")] = ms;
   return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
@@ -234,6 +242,18 @@ btv::Result<SessionFile> SessionFile::fromJson(const QByteArray &json, const QSt
     s.cursor = vec3(root.value(QStringLiteral("cursor")));
     if (!s.cursor)
       return bad(QStringLiteral("the cursor is not three numbers"));
+  }
+  for (const QJsonValue &mv : root.value(QStringLiteral("measurements")).toArray()) {
+    Measurement m;
+    for (const QJsonValue &pv : mv.toObject().value(QStringLiteral("points")).toArray()) {
+      const auto p = vec3(pv);
+      if (!p)
+        return bad(QStringLiteral("a measurement's point is not three numbers"));
+      m.points.push_back(*p);
+    }
+    if (m.points.size() != 2 && m.points.size() != 3)
+      return bad(QStringLiteral("a measurement has %1 points, not 2 or 3").arg(m.points.size()));
+    s.measurements.push_back(m);
   }
   return s;
 }

@@ -6,6 +6,7 @@
 /// the slice views, their window, and the cursor.
 
 #include "Converter.h"
+#include "Measurement.h"
 #include "SliceRender.h"
 #include "ViewConfig.h"
 
@@ -45,6 +46,7 @@ struct SessionFile {
       {{btv::SliceAxis::Axial}, {btv::SliceAxis::Coronal}, {btv::SliceAxis::Sagittal}}};
   std::optional<btv::Window> window;
   std::optional<Eigen::Vector3d> cursor; ///< patient (LPS, mm)
+  std::vector<Measurement> measurements;
 
   /// The JSON text (UTF-8, indented).
   [[nodiscard]] QByteArray toJson() const;

@@ -110,6 +110,25 @@ SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSi
   for (const auto &[axis, index] : scene.planes)
     if (axis != state.axis)
       line(sliceGeometry(scan, SliceViewState{axis, index}), sliceColor(axis));
+  for (const Measurement &m : scene.measurements) {
+    QPolygonF line;
+    bool near = true;
+    for (const Eigen::Vector3d &pt : m.points) {
+      const Eigen::Vector2d px = g.pixel(pt);
+      line << frame.toView.map(QPointF(px.x(), px.y()));
+      near = near && std::abs(g.normal.dot(pt) - g.position()) <= g.spacingMm;
+    }
+    p.resetTransform();
+    QPen pen(QColor(80, 230, 255), 1.5, near ? Qt::SolidLine : Qt::DashLine);
+    p.setPen(pen);
+    p.setBrush(Qt::NoBrush);
+    p.drawPolyline(line);
+    for (const QPointF &q : line)
+      p.drawEllipse(q, 3.0, 3.0);
+    if (m.points.size() >= 2)
+      p.drawText(line[m.isAngle() ? 1 : 0] + QPointF(6, -6), m.text());
+    p.setTransform(frame.toView);
+  }
   if (scene.cursor) {
     const Eigen::Vector2d c = g.pixel(*scene.cursor);
     p.resetTransform();

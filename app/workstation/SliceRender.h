@@ -6,6 +6,7 @@
 /// letters. The window's slice views and batch mode draw through it; it needs no widget and
 /// runs on any thread.
 
+#include "Measurement.h"
 #include "ViewConfig.h"
 
 #include "core/BTVolume.h"
@@ -49,6 +50,8 @@ struct SliceScene {
   std::vector<Surface> surfaces;
   btv::Window window;
   std::optional<Eigen::Vector3d> cursor; ///< patient (LPS, mm)
+  /// Drawn projected onto the plane: solid where their points lie within a slice of it.
+  std::vector<Measurement> measurements;
   /// The other slice views' planes, drawn as lines in their colours (axis and index).
   std::vector<std::pair<btv::SliceAxis, int>> planes;
 };

@@ -109,6 +109,22 @@ private:
   btv::Window m_before, m_after;
 };
 
+/// Adds or removes one measurement.
+class MeasurementCommand : public QUndoCommand {
+public:
+  MeasurementCommand(WorkstationModel &model, std::vector<Measurement> before,
+                     std::vector<Measurement> after, const QString &text)
+      : m_model(model), m_before(std::move(before)), m_after(std::move(after)) {
+    setText(text);
+  }
+  void redo() override { m_model.setMeasurements(m_after); }
+  void undo() override { m_model.setMeasurements(m_before); }
+
+private:
+  WorkstationModel &m_model;
+  std::vector<Measurement> m_before, m_after;
+};
+
 } // namespace
 
 WorkstationModel::WorkstationModel(RenderWorker *renderer, QObject *parent)
@@ -179,6 +195,10 @@ WorkstationModel::adoptNewScan(const ConversionResult &result) {
   setCursor(std::nullopt); // a point of the previous scan
   // The edits were of the previous scan's views.
   m_undo.clear();
+  // Measurements were of the previous scan.
+  m_measurements.clear();
+  m_pending3.clear();
+  emit measurementsChanged();
   // The slice views: the middle slices, the scan's own window.
   for (SliceViewState &s : m_slices)
     s = SliceViewState{s.axis};
@@ -571,6 +591,49 @@ void WorkstationModel::setCursor(const std::optional<Eigen::Vector3d> &patient) 
   emit sliceChanged(-1);
 }
 
+// --- measurements ---------------------------------------------------------------------------
+
+void WorkstationModel::setMeasureTool(MeasureTool tool) {
+  m_tool = tool;
+  m_pending3.clear();
+  emit measurementsChanged();
+  emit sliceChanged(-1);
+}
+
+void WorkstationModel::addMeasurePoint(const Eigen::Vector3d &patient) {
+  if (m_tool == MeasureTool::None)
+    return;
+  m_pending3.push_back(patient);
+  const std::size_t needed = m_tool == MeasureTool::Angle ? 3 : 2;
+  if (m_pending3.size() < needed) {
+    emit measurementsChanged();
+    emit sliceChanged(-1);
+    return;
+  }
+  Measurement m{std::exchange(m_pending3, {})};
+  std::vector<Measurement> after = m_measurements;
+  after.push_back(m);
+  m_undo.push(new MeasurementCommand(*this, m_measurements, after,
+                                     m.isAngle() ? tr("angle %1").arg(m.text())
+                                                 : tr("distance %1").arg(m.text())));
+}
+
+void WorkstationModel::removeMeasurement(int index) {
+  if (index < 0 || index >= static_cast<int>(m_measurements.size()))
+    return;
+  std::vector<Measurement> after = m_measurements;
+  after.erase(after.begin() + index);
+  m_undo.push(new MeasurementCommand(
+      *this, m_measurements, after,
+      tr("remove %1").arg(m_measurements[static_cast<std::size_t>(index)].text())));
+}
+
+void WorkstationModel::setMeasurements(std::vector<Measurement> list) {
+  m_measurements = std::move(list);
+  emit measurementsChanged();
+  emit sliceChanged(-1);
+}
+
 // --- slice views ----------------------------------------------------------------------------
 
 void WorkstationModel::setMpr(bool on) {
@@ -629,6 +692,9 @@ SliceScene WorkstationModel::sliceScene(btv::SliceAxis axis) const {
       scene.surfaces.push_back(s);
   scene.window = m_window;
   scene.cursor = m_cursor;
+  scene.measurements = m_measurements;
+  if (!m_pending3.empty())
+    scene.measurements.push_back(Measurement{m_pending3});
   for (const SliceViewState &s : m_slices)
     if (s.axis != axis)
       scene.planes.emplace_back(

@@ -6,6 +6,7 @@
 /// through signals what changed.
 
 #include "Converter.h"
+#include "Measurement.h"
 #include "RenderWorker.h"
 #include "Session.h"
 #include "SliceRender.h"
@@ -190,6 +191,20 @@ public:
   /// bricks stream in) and isosurfaces, the window, the cursor and the other views' planes.
   [[nodiscard]] SliceScene sliceScene(btv::SliceAxis axis) const;
 
+  // --- measurements ---
+  [[nodiscard]] const std::vector<Measurement> &measurements() const { return m_measurements; }
+  /// What a pick adds to (a click on a surface or a slice); None: picks move the cursor only.
+  void setMeasureTool(MeasureTool tool);
+  [[nodiscard]] MeasureTool measureTool() const { return m_tool; }
+  /// The points picked so far for the measurement being made.
+  [[nodiscard]] const std::vector<Eigen::Vector3d> &measurePending() const { return m_pending3; }
+  /// A pick for the tool: the measurement is added (undoably) once it has its points.
+  void addMeasurePoint(const Eigen::Vector3d &patient);
+  /// Removes measurement `index` (undoable).
+  void removeMeasurement(int index);
+  /// Replaces the list (a session's; not undoable).
+  void setMeasurements(std::vector<Measurement> list);
+
   // --- cursor ---
   /// The cursor, in patient coordinates (LPS, mm); none before a pick or after a new scan.
   [[nodiscard]] const std::optional<Eigen::Vector3d> &cursor() const { return m_cursor; }
@@ -208,6 +223,8 @@ signals:
   void cursorChanged();
   /// The MPR layout was switched on or off.
   void mprChanged();
+  /// The measurements, the pending points or the tool changed.
+  void measurementsChanged();
   /// Slice view `axis` changed (its plane or framing), or what every slice view shows (-1).
   void sliceChanged(int axis);
   /// A new scan became the session's (its name, statistics and warnings).
@@ -247,6 +264,9 @@ private:
   std::array<std::optional<ViewContent>, kMaxViews> m_beforeStream;
   std::array<bool, kMaxViews> m_restored{};
   std::optional<Eigen::Vector3d> m_cursor;
+  std::vector<Measurement> m_measurements;
+  std::vector<Eigen::Vector3d> m_pending3;
+  MeasureTool m_tool = MeasureTool::None;
   bool m_mpr = false;
   std::array<SliceViewState, 3> m_slices{
       {{btv::SliceAxis::Axial}, {btv::SliceAxis::Coronal}, {btv::SliceAxis::Sagittal}}};

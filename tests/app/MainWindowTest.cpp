@@ -58,6 +58,7 @@
 #include <QPushButton>
 #include <QSettings>
 
+#include <QListWidget>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -3418,6 +3419,78 @@ void MainWindowTest::sessionRestoresTheViewsAndRefusesAMissingScan() {
   QCOMPARE(w.scanId(), id);
   QCOMPARE(w.view(0)->config(), c);
   QVERIFY(!w.converter().busy());
+}
+
+} // namespace btview
+
+namespace btview {
+
+void MainWindowTest::twoPicksMeasureAChordInMillimetres() {
+  // A sphere of radius 7 mm in a scan of anisotropic spacing (0.5, 1 and 2 mm): View › Measure ›
+  // Distance, then two clicks on the surface. Each pick is the exact surface point (the BT
+  // volume's value there is the isovalue) about 7 mm from the centre, and the measurement is the
+  // chord between them in millimetres, not in voxels. It is listed, drawn, written into the
+  // screenshot's text, and kept in the session.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  auto scan = std::make_shared<btv::ScalarVolume>();
+  scan->dims = {48, 24, 12};
+  scan->placement.spacing = {0.5, 1.0, 2.0};
+  scan->source = "anisotropic sphere";
+  const Eigen::Vector3d centre(11.75, 11.5, 11.0);
+  scan->data.resize(scan->sampleCount());
+  for (int k = 0; k < 12; ++k)
+    for (int j = 0; j < 24; ++j)
+      for (int i = 0; i < 48; ++i)
+        scan->data[scan->index(i, j, k)] = static_cast<float>(
+            (scan->placement.toPatient(Eigen::Vector3d(i, j, k)) - centre).norm());
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  ViewConfig c = w.view(0)->config();
+  c.surfaces = {Surface{7.0f}};
+  w.model().setPendingSurfaces(c.surfaces);
+  w.openScan(ScanSource{QStringLiteral("anisotropic-sphere"), {}, {}}, scan);
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QVERIFY(ended.first().first().toBool());
+  ViewWidget *v = w.view(0);
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering(), kTimeout);
+  w.findChild<QAction *>(QStringLiteral("measureDistance"))->trigger();
+  QSignalSpy picked(&w, &MainWindow::cursorChanged);
+  const QPoint a(v->width() / 2 - 10, v->height() / 2 - 4),
+      b(v->width() / 2 + 12, v->height() / 2 + 6);
+  QTest::mouseClick(v, Qt::LeftButton, Qt::NoModifier, a);
+  QTRY_VERIFY_WITH_TIMEOUT(picked.count() >= 1 && w.model().measurePending().size() == 1, kTimeout);
+  QTest::mouseClick(v, Qt::LeftButton, Qt::NoModifier, b);
+  QTRY_VERIFY_WITH_TIMEOUT(w.model().measurements().size() == 1, kTimeout);
+  const Measurement m = w.model().measurements().front();
+  const btv::BTVolume &vol = *v->volume();
+  for (const Eigen::Vector3d &p : m.points) {
+    QVERIFY(std::abs(vol.value(btv::patientToVoxel(vol, p)) - 7.0) < 1e-4); // exact picks
+    // The cubic B-spline approximates the distance rather than interpolating it: over its
+    // support (up to 4 mm along z here) the curvature of a 7 mm sphere moves the surface inwards
+    // by about 0.1 mm.
+    QVERIFY2(std::abs((p - centre).norm() - 7.0) < 0.25,
+             qPrintable(QString::number((p - centre).norm())));
+  }
+  const double mm = (m.points[1] - m.points[0]).norm();
+  QCOMPARE(m.value(), mm);
+  const Eigen::Vector3d voxels = (m.points[1] - m.points[0]).cwiseQuotient(scan->placement.spacing);
+  QVERIFY(std::abs(voxels.norm() - mm) > 0.05 * mm); // millimetres, not voxels
+  QVERIFY(mm > 1.0);
+  auto *list = w.findChild<QListWidget *>(QStringLiteral("measurementList"));
+  QVERIFY(list && list->count() == 1);
+  QVERIFY(list->item(0)->text().contains(m.text()));
+  std::map<QString, QString> text;
+  QVERIFY(w.renderScreenshot(QSize(64, 64), false, false, &text));
+  QCOMPARE(text[QStringLiteral("Measurements")], QStringLiteral("distance ") + m.text());
+  QCOMPARE(w.currentSession().measurements.size(), std::size_t{1});
+  // Removed from the panel, back by Undo.
+  list->setCurrentRow(0);
+  w.findChild<QPushButton *>(QStringLiteral("removeMeasurement"))->click();
+  QVERIFY(w.model().measurements().empty());
+  w.model().undoStack().undo();
+  QCOMPARE(w.model().measurements().size(), std::size_t{1});
+  w.findChild<QAction *>(QStringLiteral("pickCursor"))->trigger();
 }
 
 } // namespace btview

@@ -56,6 +56,7 @@ private slots:
   void batchWritesTheMprLayout();
   void clipDialogCutsTheViewsAndUndoes();
   void sessionRestoresTheViewsAndRefusesAMissingScan();
+  void twoPicksMeasureAChordInMillimetres();
   void cancelInEveryPhase();
   void planFallbackIsPerScan();
   void viewsDrawTexturesWithoutReadback();

@@ -219,3 +219,49 @@ void WorkstationModelTest::aNewScanClearsTheCursorAndTheUndoStack() {
 }
 
 } // namespace btview
+
+namespace btview {
+
+void WorkstationModelTest::measurementsAreUndoableCommands() {
+  WorkstationModel model(nullptr);
+  prepare(model);
+  QVERIFY(openAndWait(model, QStringLiteral("sphere:20")));
+  QSignalSpy changed(&model, &WorkstationModel::measurementsChanged);
+  // Without a tool, a pick measures nothing.
+  model.addMeasurePoint(Eigen::Vector3d(1, 2, 3));
+  QVERIFY(model.measurements().empty());
+  model.setMeasureTool(MeasureTool::Distance);
+  model.addMeasurePoint(Eigen::Vector3d(1, 2, 3));
+  QCOMPARE(model.measurePending().size(), std::size_t{1});
+  QVERIFY(model.measurements().empty());
+  model.addMeasurePoint(Eigen::Vector3d(4, 6, 3));
+  QCOMPARE(model.measurements().size(), std::size_t{1});
+  QVERIFY(model.measurePending().empty());
+  QCOMPARE(model.measurements()[0].value(), 5.0);
+  QVERIFY(model.measurements()[0].text().endsWith(QStringLiteral(" mm")));
+  model.setMeasureTool(MeasureTool::Angle);
+  for (const Eigen::Vector3d &p :
+       {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 2)})
+    model.addMeasurePoint(p);
+  QCOMPARE(model.measurements().size(), std::size_t{2});
+  QVERIFY(std::abs(model.measurements()[1].value() - 90.0) < 1e-12);
+  QVERIFY(changed.count() > 3);
+  // Undo and redo, a removal undone.
+  model.undoStack().undo();
+  QCOMPARE(model.measurements().size(), std::size_t{1});
+  model.undoStack().redo();
+  QCOMPARE(model.measurements().size(), std::size_t{2});
+  model.removeMeasurement(0);
+  QCOMPARE(model.measurements().size(), std::size_t{1});
+  QVERIFY(model.measurements()[0].isAngle());
+  model.undoStack().undo();
+  QCOMPARE(model.measurements().size(), std::size_t{2});
+  QCOMPARE(model.measurements()[0].value(), 5.0);
+  // The slices draw them.
+  QCOMPARE(model.sliceScene(btv::SliceAxis::Axial).measurements.size(), std::size_t{2});
+  // A new scan starts without them.
+  QVERIFY(openAndWait(model, QStringLiteral("sphere:16")));
+  QVERIFY(model.measurements().empty());
+}
+
+} // namespace btview

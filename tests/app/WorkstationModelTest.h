@@ -14,6 +14,7 @@ private slots:
   void aDragOfOneIsovalueIsOneUndoStep();
   void aNewLayoutCopiesTheFirstViewAndLinksCameras();
   void aNewScanClearsTheCursorAndTheUndoStack();
+  void measurementsAreUndoableCommands();
 };
 
 } // namespace btview
