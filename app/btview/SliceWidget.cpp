@@ -40,6 +40,11 @@ void SliceWidget::invalidate() {
   const QSize size = this->size() * devicePixelRatioF();
   m_watcher.setFuture(threads::runInPool(
       &m_watcher, [scene = m_model->sliceScene(m_axis), state = m_model->slice(m_axis), size] {
+        // The scan and volume were published complete by the thread that made them.
+        if (scene.scan)
+          threads::acquire(scene.scan.get());
+        if (scene.volume)
+          threads::acquire(scene.volume.get());
         return renderSlice(scene, state, size, true);
       }));
 }

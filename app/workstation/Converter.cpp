@@ -138,6 +138,12 @@ void Converter::onWorkerFinished() {
 
 ConversionResult Converter::run(ConversionRequest request, const btv::CancelToken *token,
                                 const Report &report, const Preview &preview) {
+  // The scan and the earlier volume were published complete by the run that made them.
+  for (const void *p : {static_cast<const void *>(request.scan.get()),
+                        static_cast<const void *>(request.uncropped.get()),
+                        static_cast<const void *>(request.base.get())})
+    if (p != nullptr)
+      threads::acquire(p);
   ConversionResult out;
   out.request = request;
   const std::string path = request.source.path.toStdString();
@@ -165,6 +171,7 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
         c.filter = *k;
     out.request.choices = {c};
     out.volumes.push_back(std::make_shared<const btv::BTVolume>(std::move(vol).value()));
+    threads::release(out.volumes.back().get()); // complete: readers on other threads acquire it
     if (token->cancelled())
       return cancelled();
     return out;
@@ -183,6 +190,7 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
         return out;
       }
       out.scan = std::make_shared<const btv::ScalarVolume>(std::move(cut).value());
+      threads::release(out.scan.get()); // complete: readers on other threads acquire it
       out.uncropped = request.uncropped;
     } else {
       out.scan = request.uncropped;
@@ -238,6 +246,7 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
       shared = std::make_shared<const btv::ScalarVolume>(std::move(cut).value());
     }
     report(loadShare, tr("Measuring the value range"), -1.0);
+    threads::release(shared.get()); // complete: readers on other threads acquire it
     out.scan = shared;
     out.stats = std::make_shared<const ScanStats>(ScanStats::compute(*shared));
   } else {
@@ -426,6 +435,7 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
       return out;
     }
     out.volumes.push_back(std::make_shared<const btv::BTVolume>(std::move(vol).value()));
+    threads::release(out.volumes.back().get()); // complete: readers on other threads acquire it
   }
   if (token->cancelled())
     return cancelled();
