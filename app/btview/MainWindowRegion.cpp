@@ -207,15 +207,7 @@ void MainWindow::clipDialog() {
     showError(tr("Open a scan first: the clipping is set within its box."));
     return;
   }
-  // The scan's bounding box in patient space.
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-  for (int c = 0; c < 8; ++c) {
-    const Eigen::Vector3d l((c & 1) ? scan->dims[0] - 1 : 0, (c & 2) ? scan->dims[1] - 1 : 0,
-                            (c & 4) ? scan->dims[2] - 1 : 0);
-    const Eigen::Vector3d p = scan->placement.toPatient(l);
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
+  const auto [lo, hi] = btv::patientBounds(scan->dims, scan->placement);
   auto *d = new ClipDialog(lo, hi, view(session().active())->config().clipping, this);
   d->setAttribute(Qt::WA_DeleteOnClose);
   d->setFacing([this] {

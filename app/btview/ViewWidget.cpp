@@ -304,13 +304,7 @@ void ViewWidget::paintOverlay() {
           line << *at;
       if (line.size() != static_cast<int>(m.points.size()))
         continue;
-      painter.setPen(QPen(QColor(80, 230, 255), 1.5));
-      painter.setBrush(Qt::NoBrush);
-      painter.drawPolyline(line);
-      for (const QPointF &q : line)
-        painter.drawEllipse(q, 3.0, 3.0);
-      if (m.points.size() >= 2)
-        painter.drawText(line[m.isAngle() ? 1 : 0] + QPointF(6, -6), m.text());
+      drawMeasurement(painter, line, m, true);
     }
     painter.setRenderHint(QPainter::Antialiasing, false);
   }

@@ -22,6 +22,16 @@ QColor sliceColor(btv::SliceAxis axis) {
   return {200, 200, 200};
 }
 
+void drawMeasurement(QPainter &p, const QPolygonF &at, const Measurement &m, bool solid) {
+  p.setPen(QPen(QColor(80, 230, 255), 1.5, solid ? Qt::SolidLine : Qt::DashLine));
+  p.setBrush(Qt::NoBrush);
+  p.drawPolyline(at);
+  for (const QPointF &q : at)
+    p.drawEllipse(q, 3.0, 3.0);
+  if (m.points.size() >= 2)
+    p.drawText(at[m.isAngle() ? 1 : 0] + QPointF(6, -6), m.text());
+}
+
 btv::SliceGeometry sliceGeometry(const btv::ScalarVolume &scan, const SliceViewState &state) {
   const btv::SliceGeometry first = btv::SliceGeometry::of(scan.dims, scan.placement, state.axis, 0);
   return btv::SliceGeometry::of(scan.dims, scan.placement, state.axis,
@@ -119,14 +129,7 @@ SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSi
       near = near && std::abs(g.normal.dot(pt) - g.position()) <= g.spacingMm;
     }
     p.resetTransform();
-    QPen pen(QColor(80, 230, 255), 1.5, near ? Qt::SolidLine : Qt::DashLine);
-    p.setPen(pen);
-    p.setBrush(Qt::NoBrush);
-    p.drawPolyline(line);
-    for (const QPointF &q : line)
-      p.drawEllipse(q, 3.0, 3.0);
-    if (m.points.size() >= 2)
-      p.drawText(line[m.isAngle() ? 1 : 0] + QPointF(6, -6), m.text());
+    drawMeasurement(p, line, m, near);
     p.setTransform(frame.toView);
   }
   if (scene.cursor) {

@@ -16,7 +16,9 @@
 #include <Eigen/Core>
 #include <QColor>
 #include <QImage>
+#include <QPainter>
 #include <QPointF>
+#include <QPolygonF>
 #include <QSize>
 #include <QString>
 #include <QTransform>
@@ -65,6 +67,10 @@ struct SliceFrame {
   std::size_t contourSegments = 0;
   double milliseconds = 0.0;
 };
+
+/// Draws `m` through its points `at` (view pixels, in order): the line, a ring at each point
+/// and the value beside it; dashed where `solid` is false. The 3D views and the slices alike.
+void drawMeasurement(QPainter &painter, const QPolygonF &at, const Measurement &m, bool solid);
 
 /// The geometry of `state`'s slice of `scan` (the middle one for index -1).
 btv::SliceGeometry sliceGeometry(const btv::ScalarVolume &scan, const SliceViewState &state);

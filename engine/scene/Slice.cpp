@@ -52,16 +52,8 @@ Eigen::Vector3d patientToLattice(const Placement &placement, const Eigen::Vector
   return m.inverse() * (patient - placement.origin);
 }
 
-Eigen::Vector3d patientToVoxel(const BTVolume &volume, const Eigen::Vector3d &patient) {
-  return patientToLattice(volume.placement, patient) - volume.latticeOffset().cast<double>();
-}
-
-SliceGeometry SliceGeometry::of(const Eigen::Vector3i &dims, const Placement &placement,
-                                SliceAxis axis, int index) {
-  SliceGeometry g;
-  g.axis = axis;
-  g.assumed = placement.assumed;
-  // The scan's bounding box in patient space: its eight corner samples.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> patientBounds(const Eigen::Vector3i &dims,
+                                                          const Placement &placement) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d hi = -lo;
   for (int c = 0; c < 8; ++c) {
@@ -71,6 +63,19 @@ SliceGeometry SliceGeometry::of(const Eigen::Vector3i &dims, const Placement &pl
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
+  return {lo, hi};
+}
+
+Eigen::Vector3d patientToVoxel(const BTVolume &volume, const Eigen::Vector3d &patient) {
+  return patientToLattice(volume.placement, patient) - volume.latticeOffset().cast<double>();
+}
+
+SliceGeometry SliceGeometry::of(const Eigen::Vector3i &dims, const Placement &placement,
+                                SliceAxis axis, int index) {
+  SliceGeometry g;
+  g.axis = axis;
+  g.assumed = placement.assumed;
+  const auto [lo, hi] = patientBounds(dims, placement);
   const int n = normalAxis(axis);
   g.spacingMm = std::max(spacingAlong(placement, n), 1e-6);
   g.count = static_cast<int>(std::floor((hi[n] - lo[n]) / g.spacingMm + 1e-6)) + 1;

@@ -30,6 +30,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace btv {
@@ -119,6 +120,11 @@ struct ContourSegment {
 /// (BTVolume::coverage), only cells inside converted bricks are followed.
 std::vector<ContourSegment> contours(const BTVolume &volume, const SliceGeometry &geometry,
                                      float isovalue, const std::vector<float> *values = nullptr);
+
+/// The patient-space bounding box (lo, hi corners, mm) of a scan of `dims` samples placed by
+/// `placement`: its eight corner samples'.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> patientBounds(const Eigen::Vector3i &dims,
+                                                          const Placement &placement);
 
 /// Patient (mm) → the volume's voxel coordinates (BTVolume::sample's argument).
 Eigen::Vector3d patientToVoxel(const BTVolume &volume, const Eigen::Vector3d &patient);

@@ -92,6 +92,14 @@ constexpr int kTimeout = 120000; // ms; software GL on a shared machine
 constexpr int kReleaseTimeout = 20000;
 
 /// Fraction of pixels that differ from the corner pixel (the background), and distinct colours.
+/// The environment of a batch-mode child: no display, so that it renders headless (EGL).
+QProcessEnvironment headlessEnvironment() {
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.remove(QStringLiteral("DISPLAY"));
+  env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+  return env;
+}
+
 std::pair<double, std::size_t> content(const QImage &image) {
   const QImage img = image.convertToFormat(QImage::Format_RGBA8888);
   const QRgb bg = img.pixel(0, 0);
@@ -2854,9 +2862,7 @@ void MainWindowTest::batchScreenshot() {
   QTemporaryDir dir;
   const QString out = dir.filePath(QStringLiteral("batch.png"));
   QProcess p;
-  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.remove(QStringLiteral("DISPLAY"));
-  env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+  const QProcessEnvironment env = headlessEnvironment();
   p.setProcessEnvironment(env);
   p.start(QStringLiteral(BTVIEW_EXE),
           {QStringLiteral("--screenshot"), out, QStringLiteral("--size"), QStringLiteral("192x160"),
@@ -2896,9 +2902,7 @@ void MainWindowTest::batchMatchesBtvolRender() {
   QTemporaryDir dir;
   const QString fromBatch = dir.filePath(QStringLiteral("batch.png")),
                 fromBtvol = dir.filePath(QStringLiteral("btvol.png"));
-  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.remove(QStringLiteral("DISPLAY"));
-  env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+  const QProcessEnvironment env = headlessEnvironment();
   auto run = [&](const QString &exe, const QStringList &args) {
     QProcess p;
     p.setProcessEnvironment(env);
@@ -3213,9 +3217,7 @@ void MainWindowTest::batchWritesTheMprLayout() {
   QTemporaryDir dir;
   const QString out = dir.filePath(QStringLiteral("mpr.png"));
   QProcess p;
-  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-  env.remove(QStringLiteral("DISPLAY"));
-  env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+  const QProcessEnvironment env = headlessEnvironment();
   p.setProcessEnvironment(env);
   // sphere:32: samples 0 … 31 at 1 mm from the origin; (10, 12, 20) mm is sample (10, 12, 20).
   p.start(QStringLiteral(BTVIEW_EXE),
