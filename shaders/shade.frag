@@ -1,6 +1,7 @@
 // Pass 3 (shade): deferred shading of up to four isosurfaces. Each surface's G-buffer holds the
 // normal and the distance of its first hit; the hits are sorted by distance and composited front
-// to back with each surface's colour and opacity. Gooch cool-to-warm or Phong lighting.
+// to back with each surface's colour and opacity (a translucent one more opaque where it is seen
+// at a slant: slantOpacity). Gooch cool-to-warm or Phong lighting.
 in vec2 vUv;
 out vec4 oColor;
 uniform sampler2D uNormal[4];
@@ -10,6 +11,7 @@ uniform vec4 uSurface[4];     // rgb, opacity
 uniform vec4 uBackground;     // rgb, alpha (0 for a transparent background)
 uniform bool uPhong;
 uniform vec3 uLightEye;       // unit vector towards the light, eye space
+uniform vec4 uGooch;          // blue, yellow, alpha, beta (GoochTones)
 uniform sampler2D uUnderlay;  // a frame still being refined: its preview, where nothing is drawn
 uniform bool uHasUnderlay;
 
@@ -21,9 +23,17 @@ vec3 shade(vec3 n, vec3 base) {
     vec3 h = normalize(uLightEye + vec3(0.0, 0.0, 1.0));
     return base * (0.15 + 0.85 * max(ndl, 0.0)) + vec3(0.3) * pow(max(dot(n, h), 0.0), 40.0);
   }
-  vec3 cool = vec3(0.0, 0.0, 0.55) + 0.25 * base;
-  vec3 warm = vec3(0.3, 0.3, 0.0) + 0.5 * base;
+  // Gooch et al. 1998: the cool and warm tones mix blue and yellow with the diffuse colour.
+  vec3 cool = vec3(0.0, 0.0, uGooch.x) + uGooch.z * base;
+  vec3 warm = vec3(uGooch.y, uGooch.y, 0.0) + uGooch.w * base;
   return mix(cool, warm, 0.5 * (1.0 + ndl));
+}
+
+float slantOpacity(float opacity, float cosView) {
+  if (opacity >= 1.0)
+    return 1.0;
+  float c = max(abs(cosView), 0.05);
+  return 1.0 - pow(1.0 - opacity, 1.0 / c);
 }
 
 void main() {
@@ -52,7 +62,7 @@ void main() {
   float alpha = 0.0;
   for (int i = 0; i < hits; ++i) {
     int k = order[i];
-    float a = uSurface[k].a * (1.0 - alpha);
+    float a = slantOpacity(uSurface[k].a, normal[k].z) * (1.0 - alpha);
     color += a * shade(normal[k], uSurface[k].rgb);
     alpha += a;
   }

@@ -2,6 +2,7 @@
 
 #include "core/BezierTet.h"
 #include "core/Progress.h"
+#include "render/Shading.h"
 
 #include <glm/glm.hpp>
 
@@ -160,8 +161,9 @@ Eigen::Vector3f shadeSurface(Eigen::Vector3f n, const Eigen::Vector3f &base, boo
     return base * (0.15f + 0.85f * std::max(ndl, 0.0f)) +
            Eigen::Vector3f::Constant(0.3f * std::pow(std::max(n.dot(h), 0.0f), 40.0f));
   }
-  const Eigen::Vector3f cool = Eigen::Vector3f(0.0f, 0.0f, 0.55f) + 0.25f * base;
-  const Eigen::Vector3f warm = Eigen::Vector3f(0.3f, 0.3f, 0.0f) + 0.5f * base;
+  const Eigen::Vector3f cool = Eigen::Vector3f(0.0f, 0.0f, kGooch.blue) + kGooch.alpha * base;
+  const Eigen::Vector3f warm =
+      Eigen::Vector3f(kGooch.yellow, kGooch.yellow, 0.0f) + kGooch.beta * base;
   const float s = 0.5f * (1.0f + ndl);
   return cool + s * (warm - cool);
 }
@@ -397,10 +399,10 @@ void CpuRayCaster::shadePixel(const Frame &f, int x, int y,
     const glm::dvec3 g(hits[k]->gradient.x(), hits[k]->gradient.y(), hits[k]->gradient.z());
     const glm::dvec3 ne = glm::normalize(f.toEye * g);
     const IsoSurface &s = o.surfaces[k];
-    const float a = std::clamp(s.opacity, 0.0f, 1.0f) * (1.0f - alpha);
-    color += a * shadeSurface(Eigen::Vector3f(static_cast<float>(ne.x), static_cast<float>(ne.y),
-                                              static_cast<float>(ne.z)),
-                              s.color, o.phong);
+    const Eigen::Vector3f n(static_cast<float>(ne.x), static_cast<float>(ne.y),
+                            static_cast<float>(ne.z));
+    const float a = slantOpacity(std::clamp(s.opacity, 0.0f, 1.0f), n.z()) * (1.0f - alpha);
+    color += a * shadeSurface(n, s.color, o.phong);
     alpha += a;
   }
   const float bgA = o.background.w() * (1.0f - alpha);

@@ -1,6 +1,7 @@
 #include "render/GBuffer.h"
 
 #include "render/GlProgram.h"
+#include "render/Shading.h"
 #include "render/ShaderSources.h"
 
 #include <epoxy/gl.h>
@@ -142,6 +143,8 @@ void GBuffer::shade(const std::vector<IsoSurface> &surfaces, const Eigen::Vector
   glUniform1i(glGetUniformLocation(sp, "uPhong"), phong ? 1 : 0);
   const Eigen::Vector3f light = lightEye();
   glUniform3f(glGetUniformLocation(sp, "uLightEye"), light.x(), light.y(), light.z());
+  glUniform4f(glGetUniformLocation(sp, "uGooch"), kGooch.blue, kGooch.yellow, kGooch.alpha,
+              kGooch.beta);
   glBindVertexArray(g.emptyVao);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);

@@ -59,11 +59,7 @@ bool isSoftwareRenderer(std::string_view description);
 /// reads none).
 std::uint64_t readbackCount();
 
-/// The unit vector towards the light in eye space, of both backends' shading (the deferred
-/// pass's uLightEye and shadeSurface).
-inline Eigen::Vector3f lightEye() {
-  return Eigen::Vector3f(-0.4f, 0.5f, 0.77f).normalized();
-}
+
 /// Survivors per ray-cast draw call on a software renderer (RenderOptions::rayDrawPart): one
 /// draw of a whole surface has llvmpipe bin it all before its threads rasterize it.
 inline constexpr std::size_t kSoftwareRayPart = std::size_t{1} << 16;

@@ -149,7 +149,7 @@ public:
                                                      int active, const std::string &software);
   /// "target=(x,y,z) forward=(..) up=(..) halfHeight=.. zoom=.. projection=ortho".
   static std::string describeCamera(const Camera &camera);
-  /// "-500:#f2bf9e:0.3 300:#f2ebd6:1" for the visible surfaces.
+  /// "-500:#eb9c7d:0.3 300:#f2eedf:1" for the visible surfaces.
   static std::string describeSurfaces(const ViewSettings &settings);
   /// "#rrggbb" for a colour of 0..1 channels.
   static std::string colorName(const glm::vec3 &color);

@@ -52,9 +52,9 @@ Result<IsoSpec> parseIsoSpec(const std::string &text) {
 
 std::optional<std::array<std::uint8_t, 3>> presetColor(const std::string &name) {
   if (name == "skin")
-    return std::array<std::uint8_t, 3>{242, 191, 158};
+    return std::array<std::uint8_t, 3>{235, 156, 125};
   if (name == "bone")
-    return std::array<std::uint8_t, 3>{242, 235, 214};
+    return std::array<std::uint8_t, 3>{242, 238, 223};
   return std::nullopt;
 }
 

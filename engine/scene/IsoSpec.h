@@ -30,7 +30,7 @@ struct IsoSpec {
 /// Parses "VALUE[:COLOR[:OPACITY]]" (OPACITY in 0..1). The error quotes the text.
 Result<IsoSpec> parseIsoSpec(const std::string &text);
 
-/// The colours of the skin-over-bone preset, as 8-bit sRGB: "skin" #f2bf9e and "bone" #f2ebd6
+/// The colours of the skin-over-bone preset, as 8-bit sRGB: "skin" #eb9c7d and "bone" #f2eedf
 /// (empty for any other name).
 std::optional<std::array<std::uint8_t, 3>> presetColor(const std::string &name);
 

@@ -4,6 +4,8 @@
 
 #include "core/BezierTet.h"
 #include "io/Synthetic.h"
+#include "render/Shading.h"
+#include "scene/IsoSpec.h"
 #include "scene/Pipeline.h"
 
 #include <Eigen/Geometry>
@@ -371,6 +373,102 @@ TEST(CpuRayCast, ClippingEndsTheSurfaceExactlyAtThePlanes) {
     EXPECT_GT(farBehindTheCut, 10);
     EXPECT_GT(cutAway, 10);
   }
+}
+
+} // namespace
+} // namespace btv
+
+namespace btv {
+namespace {
+
+Eigen::Vector3f presetRgb(const char *name) {
+  const auto c = presetColor(name).value();
+  return Eigen::Vector3f(c[0], c[1], c[2]) / 255.0f;
+}
+
+struct Disc {
+  Eigen::Vector3f brightest = Eigen::Vector3f::Zero(); ///< the most lit pixel's colour
+  Eigen::Vector3f mean = Eigen::Vector3f::Zero();      ///< over the pixels that hit
+  int centreAlpha = 0, rimAlpha = 0;
+};
+
+// A sphere of radius 4 seen from the front, 48×48: its shaded colours, and the alpha
+// at the centre (seen face-on) and at the rim (seen at a slant), over a transparent background.
+Disc renderDisc(const Eigen::Vector3f &color, float opacity) {
+  const BTVolume v = exactSphere(PartitionKind::Freudenthal, 12, {6.0, 6.0, 6.0}, 0.0);
+  const CpuRayCaster caster(v);
+  RenderOptions o;
+  o.width = o.height = 48;
+  o.surfaces = {IsoSurface{16.0f, color, opacity}};
+  o.background = Eigen::Vector4f::Zero();
+  const Camera cam = Camera::standard(v, StandardView::Anterior);
+  auto img = caster.render(cam, o);
+  EXPECT_TRUE(img) << img.error().message;
+  Disc d;
+  if (!img)
+    return d;
+  int hit = 0;
+  float best = -1.0f;
+  for (std::size_t i = 0; i < img->distance.size(); ++i) {
+    if (std::isnan(img->distance[i]))
+      continue;
+    const Eigen::Vector3f c(img->rgba[i * 4], img->rgba[i * 4 + 1], img->rgba[i * 4 + 2]);
+    d.mean += c / 255.0f;
+    ++hit;
+    if (c.sum() > best) {
+      best = c.sum();
+      d.brightest = c / 255.0f;
+    }
+  }
+  if (hit > 0)
+    d.mean /= static_cast<float>(hit);
+  // The sphere's centre projects to the image's centre; its radius in pixels from the camera.
+  const double pixelsPerVoxel = o.height / (2.0 * cam.halfHeight);
+  const int rim = 24 + static_cast<int>(std::floor(3.9 * pixelsPerVoxel));
+  d.centreAlpha = img->rgba[(24 * 48 + 24) * 4 + 3];
+  d.rimAlpha = img->rgba[(24 * 48 + rim) * 4 + 3];
+  return d;
+}
+
+float chromaDistance(const Eigen::Vector3f &a, const Eigen::Vector3f &b) {
+  return (a.normalized() - b.normalized()).norm();
+}
+
+// Gooch shading mixes the cool and warm tones with the surface's colour (Gooch et al. 1998): the
+// lit side keeps the surface's hue, and the skin and bone presets stay told apart once shaded,
+// which the blue-and-yellow tones of before turned into nearly the same colours.
+TEST(CpuRayCast, GoochShadingKeepsEachSurfacesColour) {
+  // The warm tone's yellow moves a saturated colour more than a pale one (the tones of before
+  // moved the presets by 0.13 and these two by 0.22 and 0.39).
+  const std::pair<Eigen::Vector3f, float> cases[] = {{presetRgb("skin"), 0.06f},
+                                                     {presetRgb("bone"), 0.06f},
+                                                     {Eigen::Vector3f(0.9f, 0.3f, 0.3f), 0.12f},
+                                                     {Eigen::Vector3f(0.3f, 0.5f, 0.9f), 0.12f}};
+  for (const auto &[base, within] : cases) {
+    const Disc d = renderDisc(base, 1.0f);
+    EXPECT_LT(chromaDistance(d.brightest, base), within)
+        << "base " << base.transpose() << " lit " << d.brightest.transpose();
+  }
+  const Disc skin = renderDisc(presetRgb("skin"), 1.0f);
+  const Disc bone = renderDisc(presetRgb("bone"), 1.0f);
+  EXPECT_GT(chromaDistance(skin.brightest, bone.brightest), 0.15f)
+      << skin.brightest.transpose() << " vs " << bone.brightest.transpose();
+  EXPECT_GT(chromaDistance(skin.mean, bone.mean), 0.15f)
+      << skin.mean.transpose() << " vs " << bone.mean.transpose();
+}
+
+// A translucent surface is a veil: its stated opacity face-on, more opaque where it is seen at a
+// slant (slantOpacity), so its outline reads on a black background.
+TEST(CpuRayCast, TranslucentSurfaceIsMoreOpaqueAtASlant) {
+  const Disc d = renderDisc(presetRgb("skin"), 0.3f);
+  EXPECT_NEAR(d.centreAlpha, 0.3 * 255.0, 3.0);
+  EXPECT_GT(d.rimAlpha, 0.6 * 255.0) << "centre " << d.centreAlpha;
+  const Disc opaque = renderDisc(presetRgb("skin"), 1.0f);
+  EXPECT_EQ(opaque.centreAlpha, 255);
+  EXPECT_EQ(opaque.rimAlpha, 255);
+  EXPECT_FLOAT_EQ(slantOpacity(0.3f, 1.0f), 0.3f);
+  EXPECT_FLOAT_EQ(slantOpacity(1.0f, 0.1f), 1.0f);
+  EXPECT_NEAR(slantOpacity(0.3f, 0.5f), 1.0f - 0.49f, 1e-6f);
 }
 
 } // namespace

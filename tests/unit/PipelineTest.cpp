@@ -264,13 +264,16 @@ TEST(Pipeline, OnDemandTouchesOnlyWhatTheBudgetCounts) {
     }
   }
   {
-    // No room beside what is held: refused, naming the budget.
+    // No room beside what is held: refused, naming the budget. The budget is half of what the
+    // process holds, not all of it: what the allocator gives back to the system between the
+    // reading and the conversion's own (earlier tests in the process leave freed memory) would
+    // otherwise leave room.
     const FilterSpec spec{FilterKind::BSpline, PartitionKind::Freudenthal, Continuity::C0};
     Pipeline::Options o;
     auto planA = Pipeline::planOnDemand(scan.value(), spec, {20.0f}, o, 0, 4);
     ASSERT_TRUE(planA);
     Pipeline::Options none = o;
-    none.memoryBudgetBytes = residentMemoryBytes();
+    none.memoryBudgetBytes = residentMemoryBytes() / 2;
     auto refused = Pipeline::convertOnDemand(scan.value(), spec, planA.value(), {20.0f}, none);
     ASSERT_FALSE(refused);
     EXPECT_NE(refused.error().message.find("memory budget"), std::string::npos)
@@ -350,14 +353,14 @@ TEST(IsoSpec, RefusesMalformedText) {
 }
 
 TEST(IsoSpec, PresetColoursAreSkinAndBone) {
-  EXPECT_EQ(presetColor("skin"), (std::array<std::uint8_t, 3>{242, 191, 158}));
-  EXPECT_EQ(presetColor("bone"), (std::array<std::uint8_t, 3>{242, 235, 214}));
+  EXPECT_EQ(presetColor("skin"), (std::array<std::uint8_t, 3>{235, 156, 125}));
+  EXPECT_EQ(presetColor("bone"), (std::array<std::uint8_t, 3>{242, 238, 223}));
   EXPECT_FALSE(presetColor("red"));
 }
 
 TEST(IsoSpec, ColoursOfBothCommandLines) {
   using Rgb = std::array<std::uint8_t, 3>;
-  EXPECT_EQ(parseColor("skin"), (Rgb{242, 191, 158}));
+  EXPECT_EQ(parseColor("skin"), (Rgb{235, 156, 125}));
   EXPECT_EQ(parseColor("Red"), (Rgb{255, 0, 0}));
   EXPECT_EQ(parseColor("steelblue"), (Rgb{70, 130, 180}));
   EXPECT_EQ(parseColor("#3366ff"), (Rgb{0x33, 0x66, 0xff}));
