@@ -1,8 +1,8 @@
 #include "render/GBuffer.h"
 
 #include "render/GlProgram.h"
-#include "render/Shading.h"
 #include "render/ShaderSources.h"
+#include "render/Shading.h"
 
 #include <epoxy/gl.h>
 

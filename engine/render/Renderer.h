@@ -59,7 +59,6 @@ bool isSoftwareRenderer(std::string_view description);
 /// reads none).
 std::uint64_t readbackCount();
 
-
 /// Survivors per ray-cast draw call on a software renderer (RenderOptions::rayDrawPart): one
 /// draw of a whole surface has llvmpipe bin it all before its threads rasterize it.
 inline constexpr std::size_t kSoftwareRayPart = std::size_t{1} << 16;
