@@ -132,6 +132,15 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   connect(m_model.get(), &WorkstationModel::activeChanged, this, &MainWindow::onActiveChanged);
   connect(m_model.get(), &WorkstationModel::scanAdopted, this, &MainWindow::onScanAdopted);
   connect(m_model.get(), &WorkstationModel::sliceChanged, this, &MainWindow::updateWindowChecks);
+  // The 3D view shows the slice views' planes in their colours.
+  const auto showPlanes = [this] {
+    const std::vector<PlaneOutline> planes = m_model->slicePlaneOutlines();
+    for (std::size_t i = 0; i < m_views.size(); ++i)
+      m_views[i]->setSlicePlanes(i == 0 ? planes : std::vector<PlaneOutline>{});
+  };
+  connect(m_model.get(), &WorkstationModel::sliceChanged, this, showPlanes);
+  connect(m_model.get(), &WorkstationModel::mprChanged, this, showPlanes);
+  connect(m_model.get(), &WorkstationModel::scanAdopted, this, showPlanes);
   connect(m_model.get(), &WorkstationModel::cursorChanged, this, &MainWindow::onCursorChanged);
   connect(m_model.get(), &WorkstationModel::measurementsChanged, this,
           &MainWindow::onMeasurementsChanged);

@@ -6,9 +6,11 @@
 #include "MeshExport.h"
 #include "RawDialog.h"
 #include "SampleScan.h"
+#include "SceneOverlay.h"
 #include "SceneRender.h"
 #include "ScreenshotDialog.h"
 #include "SeriesDialog.h"
+#include "SliceRender.h"
 #include "SurfacePresets.h"
 #include "Threads.h"
 
@@ -321,7 +323,10 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
   const QColor background = transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);
   // A large screenshot on a slow GPU takes a while: after half a second a progress dialog
   // offers Cancel (it renders tile by tile, so Cancel takes effect at the next tile).
-  const int views = wholeLayout ? session().layout() : 1;
+  // The MPR layout: the 3D view in a quarter, the slices in the others.
+  const bool mpr = wholeLayout && m_model->mpr();
+  const int views = wholeLayout && !mpr ? session().layout() : 1;
+  const QSize viewsSize = mpr ? QSize(size.width() / 2, size.height() / 2) : size;
   QProgressDialog dialog(tr("Rendering the screenshot…"), tr("Cancel"), 0, 1000, this);
   dialog.setWindowModality(Qt::WindowModal);
   dialog.setMinimumDuration(m_progressDelayMs);
@@ -338,14 +343,19 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
   std::vector<ComposedView> parts;
   const bool drawnByCpu = m_renderer->cpuBackend(); // the PNG's "Software" names who drew
   for (int i = 0; i < views; ++i) {
-    ViewWidget *v = views == 1 ? view(session().active()) : view(i);
-    const QRect tile = Compositor::tile(i, views, size);
+    ViewWidget *v = mpr ? view(0) : (views == 1 ? view(session().active()) : view(i));
+    const QRect tile = Compositor::tile(i, views, viewsSize);
     auto img = v->renderOffscreen(tile.width(), tile.height(), background, 2048, poll);
     if (dialog.wasCanceled()) // also when it came too late to stop the last tile
       return btv::makeError(SceneRender::kCancelled);
     if (!img)
       return img.error();
     ++done;
+    // The cursor, the measurements and the slices' planes, as the view shows them.
+    if (const SceneOverlay overlay = v->overlay(); !overlay.empty() && v->volume()) {
+      QPainter p(&img.value());
+      drawSceneOverlay(p, v->camera(), *v->volume(), img->size(), overlay);
+    }
     parts.push_back(ComposedView{std::move(img).value(), v->camera(), v->config(),
                                  v->volume() && v->volume()->placement.assumed});
   }
@@ -359,7 +369,23 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
       ms << (m.isAngle() ? QStringLiteral("angle ") : QStringLiteral("distance ")) + m.text();
     (*metadata)[QStringLiteral("Measurements")] = ms.join(QStringLiteral("; "));
   }
-  return Compositor::compose(size, background, parts);
+  QImage out = Compositor::compose(viewsSize, background, parts);
+  if (!mpr)
+    return out;
+  std::array<MprSlice, 3> slices;
+  const btv::SliceAxis axes[] = {btv::SliceAxis::Axial, btv::SliceAxis::Sagittal,
+                                 btv::SliceAxis::Coronal};
+  for (std::size_t k = 0; k < slices.size(); ++k)
+    slices[k] = MprSlice{m_model->sliceScene(axes[k]), m_model->slice(axes[k])};
+  QStringList names;
+  out = composeMprLayout(size, background, out, slices, true, &names);
+  if (metadata) {
+    (*metadata)[QStringLiteral("Layout")] = QStringLiteral("mpr");
+    (*metadata)[QStringLiteral("Slices")] = names.join(QStringLiteral(", "));
+    (*metadata)[QStringLiteral("Window")] =
+        QStringLiteral("%1/%2").arg(m_model->window().width).arg(m_model->window().level);
+  }
+  return out;
 }
 
 bool MainWindow::saveScreenshot(const QString &path, QSize size, bool wholeLayout, bool transparent,

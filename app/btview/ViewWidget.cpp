@@ -294,34 +294,10 @@ void ViewWidget::paintOverlay() {
     painter.drawText(rect().adjusted(16, 16, -16, -16), Qt::AlignCenter | Qt::TextWordWrap,
                      m_content.scanName.isEmpty() ? tr("Rendering…")
                                                   : tr("Rendering %1…").arg(m_content.scanName));
-  // The measurements: lines between their points, the value beside them.
-  if (drawn) {
-    painter.setRenderHint(QPainter::Antialiasing);
-    for (const Measurement &m : m_measurements) {
-      QPolygonF line;
-      for (const Eigen::Vector3d &p : m.points)
-        if (auto at = screenPoint(p))
-          line << *at;
-      if (line.size() != static_cast<int>(m.points.size()))
-        continue;
-      drawMeasurement(painter, line, m, true);
-    }
-    painter.setRenderHint(QPainter::Antialiasing, false);
-  }
-  if (const auto at = drawn ? cursorOnScreen() : std::nullopt) {
-    // The cursor: a ring with a cross, dark under light so that it shows on any surface.
-    painter.setRenderHint(QPainter::Antialiasing);
-    for (const auto &[colour, width] :
-         {std::pair{QColor(0, 0, 0, 160), 4.0}, std::pair{QColor(255, 230, 0), 1.5}}) {
-      painter.setPen(QPen(colour, width));
-      painter.drawEllipse(*at, 6.0, 6.0);
-      painter.drawLine(*at - QPointF(12, 0), *at - QPointF(7, 0));
-      painter.drawLine(*at + QPointF(7, 0), *at + QPointF(12, 0));
-      painter.drawLine(*at - QPointF(0, 12), *at - QPointF(0, 7));
-      painter.drawLine(*at + QPointF(0, 7), *at + QPointF(0, 12));
-    }
-    painter.setRenderHint(QPainter::Antialiasing, false);
-  }
+  // The slice views' planes, the measurements and the cursor, where they lie in the frame.
+  if (drawn && m_content.volume && m_hasFrame)
+    drawSceneOverlay(painter, m_shown.view.camera, *m_content.volume, size(),
+                     SceneOverlay{m_cursor, m_measurements, m_planes});
   if (m_active) {
     painter.setPen(QPen(palette().highlight().color(), 2));
     painter.drawRect(rect().adjusted(1, 1, -1, -1));
@@ -500,16 +476,7 @@ std::optional<QPointF> ViewWidget::screenPoint(const Eigen::Vector3d &patient) c
   if (!m_content.volume || !m_hasFrame)
     return std::nullopt;
   // The pose of the frame on screen, as the letters.
-  const btv::ViewMatrices vm =
-      btv::viewMatrices(m_shown.view.camera, *m_content.volume, width(), height());
-  const glm::dvec4 lattice =
-      glm::inverse(vm.latticeToPatient) * glm::dvec4(patient[0], patient[1], patient[2], 1.0);
-  const glm::dvec4 clip = vm.latticeToClip * lattice;
-  if (clip.w <= 0.0)
-    return std::nullopt;
-  const double x = (clip.x / clip.w + 1.0) * 0.5 * width();
-  const double y = (1.0 - clip.y / clip.w) * 0.5 * height();
-  return QPointF(x, y);
+  return projectToView(m_shown.view.camera, *m_content.volume, size(), patient);
 }
 
 void ViewWidget::mouseMoveEvent(QMouseEvent *event) {

@@ -5,6 +5,7 @@
 
 #include "FramePacing.h"
 #include "RenderWorker.h"
+#include "SceneOverlay.h"
 #include "Session.h"
 #include "ViewConfig.h"
 #include "WorkstationModel.h"
@@ -176,6 +177,17 @@ public:
     m_measurements = std::move(measurements);
     update();
   }
+  /// The slice views' planes drawn over the frame in their colours (none: outside the MPR
+  /// layout).
+  void setSlicePlanes(std::vector<PlaneOutline> planes) {
+    if (planes == m_planes)
+      return;
+    m_planes = std::move(planes);
+    update();
+  }
+  [[nodiscard]] const std::vector<PlaneOutline> &slicePlanes() const { return m_planes; }
+  /// What is drawn over the frame: the cursor, the measurements and the slices' planes.
+  [[nodiscard]] SceneOverlay overlay() const { return {m_cursor, m_measurements, m_planes}; }
   /// Asks for the exact surface point under `pos` (widget pixels), as a click does: `picked`
   /// follows with the answer.
   void pickAt(QPointF pos);
@@ -247,6 +259,7 @@ private:
   bool m_moved = false;                    ///< the pointer moved since: a drag, not a click
   std::optional<Eigen::Vector3d> m_cursor; ///< patient coordinates
   std::vector<Measurement> m_measurements;
+  std::vector<PlaneOutline> m_planes;
   // Interaction (drag, wheel, a linked view's drag): frames are rendered at a reduced resolution
   // chosen from the last full frame's time, so that a slow GPU (or software GL) keeps up; the
   // full resolution follows once the interaction has settled.

@@ -5,6 +5,7 @@
 #include "MarchingCubes.h"
 #include "SampleScan.h"
 #include "ScanStats.h"
+#include "SceneOverlay.h"
 #include "SceneRender.h"
 #include "SessionFile.h"
 #include "SliceRender.h"
@@ -85,6 +86,7 @@ int BatchMode::run(const CommandLine &given) {
                       .arg(s->window->level, 0, 'g', 17);
     for (const SliceViewState &st : s->slices)
       cl.slices.emplace_back(st.axis, st.index);
+    cl.measurements = s->measurements;
   }
   QString path = cl.path;
   QString scanName = path;
@@ -214,6 +216,27 @@ int BatchMode::run(const CommandLine &given) {
   config.clipping = cl.clipping;
   config.surfaces = surfaces.empty() ? std::vector<Surface>{Surface{}} : surfaces;
 
+  // The MPR layout's slices: through the cursor (or the middle ones), or the session's.
+  std::array<SliceViewState, 3> slices{
+      {{btv::SliceAxis::Axial}, {btv::SliceAxis::Sagittal}, {btv::SliceAxis::Coronal}}};
+  std::vector<std::pair<btv::SliceAxis, int>> planes;
+  if (cl.mpr)
+    for (SliceViewState &s : slices) {
+      s.index = cl.cursor ? btv::SliceGeometry::through(scanData->dims, scanData->placement, s.axis,
+                                                        *cl.cursor)
+                                .index
+                          : -1;
+      for (const auto &[axis, index] : cl.slices)
+        if (axis == s.axis)
+          s.index = index;
+      planes.emplace_back(s.axis, sliceGeometry(*scanData, s).index);
+    }
+  // Over the 3D views, as the window draws them: the cursor, the measurements and (MPR) the
+  // slices' planes.
+  SceneOverlay overlay{cl.cursor, cl.measurements, {}};
+  if (cl.mpr)
+    overlay.planes = planeOutlines(scanData->dims, scanData->placement, planes);
+
   const QColor background = cl.transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);
   btv::Residency gpu;
   ScanMeshes meshes;
@@ -258,6 +281,10 @@ int BatchMode::run(const CommandLine &given) {
     }
     if (!img)
       return fail(QString::fromStdString(img.error().message));
+    if (!overlay.empty()) {
+      QPainter p(&img.value());
+      drawSceneOverlay(p, camera, *vol, img->size(), overlay);
+    }
     parts.push_back(ComposedView{std::move(img).value(), camera, config, vol->placement.assumed});
   }
   QImage out = Compositor::compose(viewSize, background, parts, cl.overlay);
@@ -280,35 +307,13 @@ int BatchMode::run(const CommandLine &given) {
     scene.surfaces = config.surfaces;
     scene.window = window;
     scene.cursor = cl.cursor;
-    std::array<SliceViewState, 3> slices{
-        {{btv::SliceAxis::Axial}, {btv::SliceAxis::Sagittal}, {btv::SliceAxis::Coronal}}};
-    for (SliceViewState &s : slices) {
-      s.index = cl.cursor ? btv::SliceGeometry::through(scanData->dims, scanData->placement, s.axis,
-                                                        *cl.cursor)
-                                .index
-                          : -1;
-      for (const auto &[axis, index] : cl.slices)
-        if (axis == s.axis)
-          s.index = index;
-      scene.planes.emplace_back(s.axis, sliceGeometry(*scanData, s).index);
-    }
-    QImage whole(cl.size, QImage::Format_RGBA8888);
-    whole.fill(background);
-    QPainter p(&whole);
-    const int tiles[] = {0, 2, 3}; // axial top left, sagittal bottom left, coronal bottom right
+    scene.measurements = cl.measurements;
+    scene.planes = planes;
+    std::array<MprSlice, 3> mpr;
+    for (std::size_t k = 0; k < slices.size(); ++k)
+      mpr[k] = MprSlice{scene, slices[k]};
     QStringList names;
-    for (std::size_t k = 0; k < slices.size(); ++k) {
-      const QRect t = Compositor::tile(tiles[k], 4, cl.size);
-      const SliceFrame f = renderSlice(scene, slices[k], t.size(), cl.overlay);
-      p.drawImage(t.topLeft(), f.image);
-      names << QStringLiteral("%1 %2/%3")
-                   .arg(QString::fromLatin1(btv::sliceAxisName(slices[k].axis)))
-                   .arg(f.geometry.index)
-                   .arg(f.geometry.count);
-    }
-    p.drawImage(Compositor::tile(1, 4, cl.size).topLeft(), out);
-    p.end();
-    out = whole;
+    out = composeMprLayout(cl.size, background, out, mpr, cl.overlay, &names);
     text[QStringLiteral("Layout")] = QStringLiteral("mpr");
     text[QStringLiteral("Slices")] = names.join(QStringLiteral(", "));
     text[QStringLiteral("Window")] = QStringLiteral("%1/%2").arg(window.width).arg(window.level);

@@ -16,6 +16,7 @@ add_library(btv_workstation STATIC
   MeshExport.cpp
   RenderWorker.cpp
   SampleScan.cpp
+  SceneOverlay.cpp
   SceneRender.cpp
   Session.cpp
   SessionFile.cpp

@@ -4,6 +4,7 @@
 /// needs a display.
 
 #include "FilterChoice.h"
+#include "Measurement.h"
 #include "ViewConfig.h"
 
 #include "render/Renderer.h"
@@ -60,6 +61,8 @@ public:
   std::vector<btv::Camera> cameras;
   /// Batch mode: the slice views' slices (a session's; none: through the cursor or the middle).
   std::vector<std::pair<btv::SliceAxis, int>> slices;
+  /// Batch mode: the measurements drawn in the views (a session's).
+  std::vector<Measurement> measurements;
   std::vector<Surface> surfaces; ///< --iso
   bool transparent = false, phong = false, perspective = false;
   bool overlay = true; ///< the orientation letters and captions (--no-overlay leaves them out)

@@ -21,6 +21,7 @@
 #include <QPolygonF>
 #include <QSize>
 #include <QString>
+#include <QStringList>
 #include <QTransform>
 
 #include <array>
@@ -80,5 +81,19 @@ QTransform sliceToView(const btv::SliceGeometry &geometry, QSize size, const Sli
 /// scan's orientation is a guess) and the slice's name and number.
 SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSize size,
                        bool annotate = true);
+
+/// @brief One slice view of the MPR layout, as a picture is drawn from it.
+struct MprSlice {
+  SliceScene scene;
+  SliceViewState state;
+};
+/// The MPR layout's picture at `size`, as 3D Slicer's four-up: the axial slice at the top left,
+/// `view3d` (drawn at a quarter of `size`) at the top right, the sagittal slice at the bottom
+/// left and the coronal at the bottom right. `slices`: axial, sagittal, coronal. `names`, when
+/// given, gets the slices drawn ("axial 141/275"). The window's screenshots and batch mode
+/// draw it alike.
+QImage composeMprLayout(QSize size, const QColor &background, const QImage &view3d,
+                        const std::array<MprSlice, 3> &slices, bool annotate,
+                        QStringList *names = nullptr);
 
 } // namespace btview

@@ -702,4 +702,14 @@ SliceScene WorkstationModel::sliceScene(btv::SliceAxis axis) const {
   return scene;
 }
 
+std::vector<PlaneOutline> WorkstationModel::slicePlaneOutlines() const {
+  const auto &scan = m_session.scan().samples;
+  if (!m_mpr || !scan)
+    return {};
+  std::vector<std::pair<btv::SliceAxis, int>> planes;
+  for (const SliceViewState &s : m_slices)
+    planes.emplace_back(s.axis, sliceGeometry(*scan, s).index);
+  return planeOutlines(scan->dims, scan->placement, planes);
+}
+
 } // namespace btview

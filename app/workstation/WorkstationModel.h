@@ -8,6 +8,7 @@
 #include "Converter.h"
 #include "Measurement.h"
 #include "RenderWorker.h"
+#include "SceneOverlay.h"
 #include "Session.h"
 #include "SliceRender.h"
 #include "ViewConfig.h"
@@ -190,6 +191,9 @@ public:
   /// What slice view `axis` is drawn from: the scan, the first 3D view's volume (not while its
   /// bricks stream in) and isosurfaces, the window, the cursor and the other views' planes.
   [[nodiscard]] SliceScene sliceScene(btv::SliceAxis axis) const;
+  /// The slice views' planes where they cut the scan, for the 3D view (none outside the MPR
+  /// layout or without a scan's samples).
+  [[nodiscard]] std::vector<PlaneOutline> slicePlaneOutlines() const;
 
   // --- measurements ---
   [[nodiscard]] const std::vector<Measurement> &measurements() const { return m_measurements; }

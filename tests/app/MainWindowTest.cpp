@@ -3175,6 +3175,17 @@ void MainWindowTest::mprLayoutLinksTheSlicesAndTheCursor() {
   QCOMPARE(w.model().slice(btv::SliceAxis::Sagittal).index, through(btv::SliceAxis::Sagittal, c));
   const std::optional<QPointF> back = coronal->viewPoint(c);
   QVERIFY(back);
+  // The 3D view draws the three slices' planes, each through the cursor's slice.
+  {
+    const std::vector<PlaneOutline> &planes = w.view(0)->slicePlanes();
+    QCOMPARE(planes.size(), std::size_t{3});
+    for (const PlaneOutline &o : planes) {
+      const btv::SliceGeometry g =
+          btv::SliceGeometry::through(scan.dims, scan.placement, o.axis, c);
+      for (const Eigen::Vector3d &corner : o.corners)
+        QVERIFY(std::abs(g.normal.dot(corner) - g.position()) < 1e-6);
+    }
+  }
 
   // Keys scroll the slice under focus.
   axial->setFocus();
@@ -3199,11 +3210,43 @@ void MainWindowTest::mprLayoutLinksTheSlicesAndTheCursor() {
   QCOMPARE(w.model().window().level, before.level);
   QTRY_VERIFY_WITH_TIMEOUT(!axial->rendering(), kTimeout);
 
-  // Back to one view: the slices go.
+  // The window's screenshot of the whole layout holds the slices too: each in its quarter with
+  // its frame's colour, the 3D view in the fourth, and the text names them and the window.
+  {
+    QTemporaryDir dir;
+    const QString png = dir.filePath(QStringLiteral("mpr.png"));
+    QString error;
+    QVERIFY2(w.saveScreenshot(png, QSize(256, 256), true, false, &error), qPrintable(error));
+    const QImage shot(png);
+    QCOMPARE(shot.size(), QSize(256, 256));
+    QCOMPARE(shot.text(QStringLiteral("Layout")), QStringLiteral("mpr"));
+    const auto named = [&](btv::SliceAxis a) {
+      const btv::SliceGeometry g = sliceGeometry(scan, w.model().slice(a));
+      return QStringLiteral("%1 %2/%3")
+          .arg(QString::fromLatin1(btv::sliceAxisName(a)))
+          .arg(g.index)
+          .arg(g.count);
+    };
+    QCOMPARE(shot.text(QStringLiteral("Slices")),
+             QStringList({named(btv::SliceAxis::Axial), named(btv::SliceAxis::Sagittal),
+                          named(btv::SliceAxis::Coronal)})
+                 .join(QStringLiteral(", ")));
+    const auto near = [](QColor a, QColor b) {
+      return std::abs(a.red() - b.red()) < 30 && std::abs(a.green() - b.green()) < 30 &&
+             std::abs(a.blue() - b.blue()) < 30;
+    };
+    QVERIFY(near(shot.pixelColor(64, 1), sliceColor(btv::SliceAxis::Axial)));
+    QVERIFY(near(shot.pixelColor(64, 129), sliceColor(btv::SliceAxis::Sagittal)));
+    QVERIFY(near(shot.pixelColor(192, 129), sliceColor(btv::SliceAxis::Coronal)));
+    QVERIFY(content(shot.copy(128, 0, 128, 128)).first > 0.05);
+  }
+
+  // Back to one view: the slices go, and their planes with them.
   w.setLayoutMode(1);
   QCOMPARE(w.layoutMode(), 1);
   QVERIFY(!axial->isVisible());
   QVERIFY(w.view(0)->isVisible());
+  QVERIFY(w.view(0)->slicePlanes().empty());
 }
 
 } // namespace btview
@@ -3255,6 +3298,25 @@ void MainWindowTest::batchWritesTheMprLayout() {
   QVERIFY(near(img.pixelColor(64, 129), sliceColor(btv::SliceAxis::Sagittal)));
   QVERIFY(near(img.pixelColor(192, 129), sliceColor(btv::SliceAxis::Coronal)));
   QVERIFY(content(img.copy(128, 0, 128, 128)).first > 0.05);
+  // The 3D view shows the cursor's ring and the slices' planes (red, yellow and green lines) in
+  // their colours, as the window does.
+  {
+    // The axial plane is seen edge-on from the front: one long red row across the volume (the
+    // marker's red axis is a short one).
+    const QImage view3d = img.copy(128, 0, 128, 128);
+    int axialRow = 0, cursorInk = 0;
+    for (int y = 0; y < 128; ++y) {
+      int row = 0;
+      for (int x = 0; x < 128; ++x) {
+        const QColor c = view3d.pixelColor(x, y);
+        row += near(c, sliceColor(btv::SliceAxis::Axial));
+        cursorInk += near(c, QColor(255, 230, 0));
+      }
+      axialRow = std::max(axialRow, row);
+    }
+    QVERIFY2(axialRow > 40, qPrintable(QString::number(axialRow)));
+    QVERIFY2(cursorInk > 5, qPrintable(QString::number(cursorInk)));
+  }
   // A bad window: status 2, naming it.
   QProcess bad;
   bad.setProcessEnvironment(env);

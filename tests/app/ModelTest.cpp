@@ -5,9 +5,11 @@
 #include "FilterPlan.h"
 #include "FramePacing.h"
 #include "MeshExport.h"
+#include "SceneOverlay.h"
 #include "SceneRender.h"
 #include "Session.h"
 #include "SessionFile.h"
+#include "SliceRender.h"
 #include "SurfacePresets.h"
 #include "ViewConfig.h"
 #include "VolumeCache.h"
@@ -725,6 +727,66 @@ void ModelTest::sessionFileRoundTrip() {
              r.error().message.c_str());
     QVERIFY2(r.error().message.find(why) != std::string::npos, r.error().message.c_str());
   }
+}
+
+void ModelTest::sceneOverlayDrawsPlanesAndCursor() {
+  // A scan of 21³ samples, anisotropic and moved, seen from the front: its coronal slice is
+  // face-on (a green rectangle around the volume), its axial slice edge-on (a red line at its
+  // height), and the cursor a yellow ring about its projection.
+  btv::Placement placement;
+  placement.spacing = {0.8, 0.9, 1.5};
+  placement.origin = {-10.0, 5.0, 3.0};
+  const Eigen::Vector3i dims(21, 21, 21);
+  btv::BTVolume v(btv::PartitionKind::Freudenthal, btv::IVec3(20, 20, 20), btv::IVec3::Zero());
+  v.placement = placement;
+  const btv::Camera cam = btv::Camera::standard(v, btv::StandardView::Anterior);
+  const QSize size(200, 200);
+  const Eigen::Vector3d centre = placement.toPatient(Eigen::Vector3d(10, 10, 10));
+  const auto c = projectToView(cam, v, size, centre);
+  QVERIFY(c);
+  QVERIFY(std::abs(c->x() - 100.0) < 1.0 && std::abs(c->y() - 100.0) < 1.0);
+  // The axial slice 15 lies at z = 3 + 15·1.5 mm: above the centre on the screen.
+  const std::vector<PlaneOutline> planes =
+      planeOutlines(dims, placement, {{btv::SliceAxis::Axial, 15}, {btv::SliceAxis::Coronal, 10}});
+  QCOMPARE(planes.size(), std::size_t{2});
+  for (const Eigen::Vector3d &corner : planes[0].corners)
+    QVERIFY(std::abs(corner.z() - (3.0 + 15 * 1.5)) < 1e-9);
+  const Eigen::Vector3d cursor = placement.toPatient(Eigen::Vector3d(5, 10, 7));
+  QImage img(size, QImage::Format_ARGB32);
+  img.fill(Qt::black);
+  {
+    QPainter p(&img);
+    drawSceneOverlay(p, cam, v, size, SceneOverlay{cursor, {}, planes});
+  }
+  const auto near = [&](const QPointF &at, const QColor &want) {
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx) {
+        const QColor got = img.pixelColor(static_cast<int>(std::lround(at.x())) + dx,
+                                          static_cast<int>(std::lround(at.y())) + dy);
+        if (std::abs(got.red() - want.red()) < 60 && std::abs(got.green() - want.green()) < 60 &&
+            std::abs(got.blue() - want.blue()) < 60 && got.value() > 80)
+          return true;
+      }
+    return false;
+  };
+  // The coronal outline's edges, half-way along them; nothing of it inside.
+  const std::array<Eigen::Vector3d, 4> &k = planes[1].corners;
+  for (int e = 0; e < 4; ++e) {
+    const auto mid = projectToView(cam, v, size, 0.5 * (k[e] + k[(e + 1) % 4]));
+    QVERIFY(mid);
+    QVERIFY2(near(*mid, sliceColor(btv::SliceAxis::Coronal)), qPrintable(QString::number(e)));
+  }
+  // The axial line, at its height, a quarter across.
+  const auto axial =
+      projectToView(cam, v, size, 0.75 * planes[0].corners[0] + 0.25 * planes[0].corners[2]);
+  QVERIFY(axial && axial->y() < 100.0);
+  QVERIFY(near(*axial, sliceColor(btv::SliceAxis::Axial)));
+  // The cursor's ring, 6 pixels about it; its centre left clear.
+  const auto at = projectToView(cam, v, size, cursor);
+  QVERIFY(at);
+  QVERIFY(near(*at + QPointF(6.0, 0.0), QColor(255, 230, 0)) ||
+          near(*at - QPointF(6.0, 0.0), QColor(255, 230, 0)));
+  QCOMPARE(img.pixelColor(static_cast<int>(at->x()), static_cast<int>(at->y())), QColor(Qt::black));
 }
 
 } // namespace btview

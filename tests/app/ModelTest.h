@@ -28,6 +28,7 @@ private slots:
   void newScanSettingsFollowThePlanAndThePreset();
   void sessionPlansWhatItsViewsNeed();
   void framePacingLearnsFromTheFramesShown();
+  void sceneOverlayDrawsPlanesAndCursor();
 };
 
 } // namespace btview

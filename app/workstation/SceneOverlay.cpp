@@ -1,0 +1,77 @@
+#include "SceneOverlay.h"
+
+#include "SliceRender.h"
+
+#include <QPen>
+#include <QPolygonF>
+#include <glm/glm.hpp>
+
+namespace btview {
+
+std::vector<PlaneOutline> planeOutlines(const Eigen::Vector3i &dims,
+                                        const btv::Placement &placement,
+                                        const std::vector<std::pair<btv::SliceAxis, int>> &planes) {
+  std::vector<PlaneOutline> out;
+  for (const auto &[axis, index] : planes) {
+    const btv::SliceGeometry g = btv::SliceGeometry::of(dims, placement, axis, index);
+    const double w = g.width - 0.5, h = g.height - 0.5;
+    out.push_back(PlaneOutline{
+        axis, {g.patient(-0.5, -0.5), g.patient(w, -0.5), g.patient(w, h), g.patient(-0.5, h)}});
+  }
+  return out;
+}
+
+std::optional<QPointF> projectToView(const btv::Camera &camera, const btv::BTVolume &volume,
+                                     QSize size, const Eigen::Vector3d &patient) {
+  const btv::ViewMatrices vm = btv::viewMatrices(camera, volume, size.width(), size.height());
+  const glm::dvec4 lattice =
+      glm::inverse(vm.latticeToPatient) * glm::dvec4(patient[0], patient[1], patient[2], 1.0);
+  const glm::dvec4 clip = vm.latticeToClip * lattice;
+  if (clip.w <= 0.0)
+    return std::nullopt;
+  return QPointF((clip.x / clip.w + 1.0) * 0.5 * size.width(),
+                 (1.0 - clip.y / clip.w) * 0.5 * size.height());
+}
+
+void drawSceneOverlay(QPainter &painter, const btv::Camera &camera, const btv::BTVolume &volume,
+                      QSize size, const SceneOverlay &overlay) {
+  painter.save();
+  painter.setRenderHint(QPainter::Antialiasing);
+  const auto project = [&](const Eigen::Vector3d &p) {
+    return projectToView(camera, volume, size, p);
+  };
+  for (const PlaneOutline &plane : overlay.planes) {
+    QPolygonF outline;
+    for (const Eigen::Vector3d &c : plane.corners)
+      if (auto at = project(c))
+        outline << *at;
+    if (outline.size() != 4)
+      continue;
+    painter.setBrush(Qt::NoBrush);
+    painter.setPen(QPen(sliceColor(plane.axis), 1.5));
+    painter.drawPolygon(outline);
+  }
+  for (const Measurement &m : overlay.measurements) {
+    QPolygonF line;
+    for (const Eigen::Vector3d &p : m.points)
+      if (auto at = project(p))
+        line << *at;
+    if (line.size() == static_cast<int>(m.points.size()))
+      drawMeasurement(painter, line, m, true);
+  }
+  if (const auto at = overlay.cursor ? project(*overlay.cursor) : std::nullopt) {
+    painter.setBrush(Qt::NoBrush);
+    for (const auto &[colour, width] :
+         {std::pair{QColor(0, 0, 0, 160), 4.0}, std::pair{QColor(255, 230, 0), 1.5}}) {
+      painter.setPen(QPen(colour, width));
+      painter.drawEllipse(*at, 6.0, 6.0);
+      painter.drawLine(*at - QPointF(12, 0), *at - QPointF(7, 0));
+      painter.drawLine(*at + QPointF(7, 0), *at + QPointF(12, 0));
+      painter.drawLine(*at - QPointF(0, 12), *at - QPointF(0, 7));
+      painter.drawLine(*at + QPointF(0, 7), *at + QPointF(0, 12));
+    }
+  }
+  painter.restore();
+}
+
+} // namespace btview

@@ -1,0 +1,59 @@
+#pragma once
+/// @file SceneOverlay.h
+/// @brief What is drawn over a 3D view's frame, in patient space: the cursor, the
+/// measurements and the slice views' planes (each an outline in its view's colour). The
+/// window's 3D views and batch mode's screenshots draw it alike; it needs no widget.
+
+#include "Measurement.h"
+
+#include "core/BTVolume.h"
+#include "core/Placement.h"
+#include "render/Camera.h"
+#include "scene/Slice.h"
+
+#include <Eigen/Core>
+#include <QColor>
+#include <QPainter>
+#include <QPointF>
+#include <QSize>
+
+#include <array>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace btview {
+
+/// @brief A slice view's plane where it cuts the scan: a rectangle in patient space.
+struct PlaneOutline {
+  btv::SliceAxis axis = btv::SliceAxis::Axial;
+  std::array<Eigen::Vector3d, 4> corners; ///< patient (LPS, mm), in order around it
+  bool operator==(const PlaneOutline &) const = default;
+};
+
+/// The outlines of the slices `planes` (axis, index) of a scan of `dims` samples placed by
+/// `placement`: each slice's pixel grid's outer edges, as the slice views show it.
+std::vector<PlaneOutline> planeOutlines(const Eigen::Vector3i &dims,
+                                        const btv::Placement &placement,
+                                        const std::vector<std::pair<btv::SliceAxis, int>> &planes);
+
+/// @brief Everything drawn over a 3D frame.
+struct SceneOverlay {
+  std::optional<Eigen::Vector3d> cursor; ///< patient (LPS, mm)
+  std::vector<Measurement> measurements;
+  std::vector<PlaneOutline> planes;
+  [[nodiscard]] bool empty() const { return !cursor && measurements.empty() && planes.empty(); }
+};
+
+/// Where `patient` (LPS, mm) lies in a frame of `size` pixels of `volume` seen by `camera` (none:
+/// behind the camera).
+std::optional<QPointF> projectToView(const btv::Camera &camera, const btv::BTVolume &volume,
+                                     QSize size, const Eigen::Vector3d &patient);
+
+/// Draws `overlay` over a frame of `size` pixels of `volume` seen by `camera`: the planes'
+/// outlines in their slice views' colours, the measurements, and the cursor as a ring with a
+/// cross (dark under light, so that it shows on any surface).
+void drawSceneOverlay(QPainter &painter, const btv::Camera &camera, const btv::BTVolume &volume,
+                      QSize size, const SceneOverlay &overlay);
+
+} // namespace btview
