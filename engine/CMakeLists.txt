@@ -75,7 +75,7 @@ endforeach()
 
 # btv_cpu: what needs no GL: the camera and its view matrices, and the CPU ray caster of BT
 # volumes (render/CpuRayCaster), the backend where there is no GPU.
-add_library(btv_cpu STATIC render/Camera.cpp render/CpuRayCaster.cpp render/Frame.cpp)
+add_library(btv_cpu STATIC render/Camera.cpp render/Caps.cpp render/CpuRayCaster.cpp render/Frame.cpp)
 target_link_libraries(btv_cpu PUBLIC btv_core glm::glm)
 target_compile_options(btv_cpu PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(btv_cpu PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -92,41 +92,46 @@ OpenGL: %6</translation>
         <source>Along its normal:</source>
         <translation>Entlang ihrer Normalen:</translation>
     </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="78"/>
+        <source>Fill the cuts with the scan&apos;s values (the slices&apos; window)</source>
+        <translation>Schnittflächen mit den Werten des Scans füllen (Fenster der Schichten)</translation>
+    </message>
 </context>
 <context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="126"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="130"/>
         <source>Who draws the exact isosurfaces: gl (the GPU, the default), cpu (the CPU ray caster) or auto (the CPU on software OpenGL).</source>
         <translation>Wer die exakten Isoflächen zeichnet: gl (die GPU, Standard), cpu (der CPU-Raycaster) oder auto (die CPU bei Software-OpenGL).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="229"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="233"/>
         <source>--backend takes gl, cpu or auto, not &apos;%1&apos;</source>
         <translation>--backend erwartet gl, cpu oder auto, nicht &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="251"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="255"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso erwartet WERT[:FARBE[:DECKKRAFT]], nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="264"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="268"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size erwartet BxH (1..16384), nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="270"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="274"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view erwartet anterior, posterior, left, right, superior oder inferior</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="287"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="291"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom erwartet einen Faktor zwischen 0,05 und 50, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="214"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="218"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>unbekannte Option „%1“</translation>
     </message>
@@ -187,141 +192,146 @@ OpenGL: %6</translation>
     </message>
     <message>
         <location filename="../app/workstation/CommandLine.cpp" line="98"/>
+        <source>Fill the cuts of --clip-box and --clip-plane with the scan&apos;s values, under the slices&apos; window.</source>
+        <translation>Die Schnittflächen von --clip-box und --clip-plane mit den Werten des Scans füllen, im Fenster der Schichten.</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="102"/>
         <source>The slices&apos; window: WIDTH/LEVEL (400/40) or a preset (series, abdomen, brain, bone, lung; histogram for MR).</source>
         <translation>Das Fenster der Schichten: BREITE/LAGE (400/40) oder eine Vorgabe (series, abdomen, brain, bone, lung; histogram für MR).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="103"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="107"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Ein Filter je Ansicht des Layouts; &quot;mc&quot; ist die Marching-Cubes-Referenz (VTK Flying Edges der Aufnahme).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="107"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="111"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior oder inferior.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="111"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="115"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Die Ansicht um die Hochachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="114"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="118"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Die Ansicht um die Querachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="117"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="121"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Den Standardausschnitt vergrößern (0,05 bis 50).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="121"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="125"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Perspektivische Projektion (Standard: orthografisch).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="123"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="127"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Phong-Schattierung (Standard: Gooch kalt-warm).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="131"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="135"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Stapelbetrieb: ohne Fenster rendern, das PNG schreiben und beenden.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="134"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="138"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Stapelbetrieb: Bildgröße (Standard 800x600, bis 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="138"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="142"/>
         <source>Batch mode: transparent background.</source>
         <translation>Stapelbetrieb: transparenter Hintergrund.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="141"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="145"/>
         <source>For a scan whose file gives no orientation: the patient directions of its x, y and z axes, such as LPI (x left, y back, z down).</source>
         <translation>Für eine Aufnahme, deren Datei keine Orientierung angibt: die Patientenrichtungen ihrer x-, y- und z-Achse, etwa LPI (x nach links, y nach hinten, z nach unten).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="146"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="150"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Stapelmodus: die Orientierungsbuchstaben und die Beschriftungen weglassen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="149"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="153"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView: Isoflächen von CT- und MR-Aufnahmen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="155"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="159"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Eine Aufnahme: DICOM-Ordner oder -Datei, NRRD, MHD, NIfTI, SLC oder .btv.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="234"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="238"/>
         <source>--orientation: %1</source>
         <translation>--orientation: %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="239"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="243"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht „%1“ und „%2“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="244"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="248"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht --sample und &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="255"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="259"/>
         <source>at most %1 isosurfaces</source>
         <translation>höchstens %1 Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="280"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="284"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 erwartet Grad, nicht &apos;%2&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="301"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="305"/>
         <source>--layout takes 1, 1x2, 2x2 or mpr, not &apos;%1&apos;</source>
         <translation>--layout erwartet 1, 1x2, 2x2 oder mpr, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="310"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="314"/>
         <source>--cursor takes X Y Z in mm, not &apos;%1&apos;</source>
         <translation>--cursor erwartet X Y Z in mm, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="328"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="332"/>
         <source>--clip-box and --clip-plane take numbers (mm)</source>
         <translation>--clip-box und --clip-plane erwarten Zahlen (mm)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="342"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="347"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>unbekannte Zerlegung „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="348"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="353"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>unbekannte Stetigkeit „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="355"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="360"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>unbekannter Filter „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="367"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="372"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>unbekannter Filter „%1“ in --filters</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="371"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="376"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters nimmt höchstens 4 Filter</translation>
     </message>
@@ -440,53 +450,53 @@ OpenGL: %6</translation>
         <translation>%1 wird geöffnet…</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="151"/>
+        <location filename="../app/workstation/Converter.cpp" line="157"/>
         <source>Reading %1</source>
         <translation>%1 wird gelesen</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="178"/>
+        <location filename="../app/workstation/Converter.cpp" line="185"/>
         <source>Cropping</source>
         <translation>Zuschneiden</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="202"/>
+        <location filename="../app/workstation/Converter.cpp" line="210"/>
         <source>Reading slice %1 of %2</source>
         <translation>Schicht %1 von %2 wird gelesen</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="214"/>
+        <location filename="../app/workstation/Converter.cpp" line="222"/>
         <source>Reading %1 (%2 %)</source>
         <translation>%1 wird gelesen (%2 %)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="284"/>
+        <location filename="../app/workstation/Converter.cpp" line="293"/>
         <source>Planning the conversion</source>
         <translation>Konvertierung wird geplant</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="192"/>
-        <location filename="../app/workstation/Converter.cpp" line="240"/>
+        <location filename="../app/workstation/Converter.cpp" line="200"/>
+        <location filename="../app/workstation/Converter.cpp" line="248"/>
         <source>Measuring the value range</source>
         <translation>Wertebereich wird bestimmt</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="378"/>
+        <location filename="../app/workstation/Converter.cpp" line="388"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Umwandlung mit %1 (%2 von %3)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="382"/>
+        <location filename="../app/workstation/Converter.cpp" line="392"/>
         <source>Converting with %1</source>
         <translation>Umwandlung mit %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="410"/>
+        <location filename="../app/workstation/Converter.cpp" line="420"/>
         <source>%1: %2 %</source>
         <translation>%1: %2 %</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="432"/>
+        <location filename="../app/workstation/Converter.cpp" line="444"/>
         <source>Uploading to the GPU</source>
         <translation>Übertragung zur GPU</translation>
     </message>
@@ -728,384 +738,384 @@ OpenGL: %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="546"/>
+        <location filename="../app/btview/MainWindow.cpp" line="555"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Renderer</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="547"/>
+        <location filename="../app/btview/MainWindow.cpp" line="556"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatisch (CPU bei Software-OpenGL)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="548"/>
+        <location filename="../app/btview/MainWindow.cpp" line="557"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="549"/>
+        <location filename="../app/btview/MainWindow.cpp" line="558"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>&amp;CPU-Raycaster</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="846"/>
+        <location filename="../app/btview/MainWindow.cpp" line="855"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>CPU-Raycaster: %1 Threads</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="150"/>
+        <location filename="../app/btview/MainWindow.cpp" line="159"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="476"/>
+        <location filename="../app/btview/MainWindow.cpp" line="485"/>
         <source>%1  %2  %3 mm</source>
         <translation>%1  %2  %3 mm</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="492"/>
+        <location filename="../app/btview/MainWindow.cpp" line="501"/>
         <source>Cursor: %1</source>
         <translation>Cursor: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="501"/>
+        <location filename="../app/btview/MainWindow.cpp" line="510"/>
         <source>  voxel %1, %2, %3: %4</source>
         <translation>  Voxel %1, %2, %3: %4</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="518"/>
+        <location filename="../app/btview/MainWindow.cpp" line="527"/>
         <source>No surface under the pointer</source>
         <translation>Keine Fläche unter dem Zeiger</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="524"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>Cursor at %1, on the surface at %2 (%3)</source>
         <translation>Cursor bei %1, auf der Fläche bei %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="533"/>
+        <location filename="../app/btview/MainWindow.cpp" line="542"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Rückgängig: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="533"/>
+        <location filename="../app/btview/MainWindow.cpp" line="542"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="534"/>
+        <location filename="../app/btview/MainWindow.cpp" line="543"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Wiederholen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="534"/>
+        <location filename="../app/btview/MainWindow.cpp" line="543"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="538"/>
-        <location filename="../app/btview/MainWindow.cpp" line="770"/>
+        <location filename="../app/btview/MainWindow.cpp" line="547"/>
+        <location filename="../app/btview/MainWindow.cpp" line="779"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="539"/>
+        <location filename="../app/btview/MainWindow.cpp" line="548"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="540"/>
+        <location filename="../app/btview/MainWindow.cpp" line="549"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="541"/>
+        <location filename="../app/btview/MainWindow.cpp" line="550"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="542"/>
+        <location filename="../app/btview/MainWindow.cpp" line="551"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="543"/>
+        <location filename="../app/btview/MainWindow.cpp" line="552"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="545"/>
+        <location filename="../app/btview/MainWindow.cpp" line="554"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="550"/>
+        <location filename="../app/btview/MainWindow.cpp" line="559"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="551"/>
+        <location filename="../app/btview/MainWindow.cpp" line="560"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="552"/>
+        <location filename="../app/btview/MainWindow.cpp" line="561"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="553"/>
+        <location filename="../app/btview/MainWindow.cpp" line="562"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="554"/>
+        <location filename="../app/btview/MainWindow.cpp" line="563"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="555"/>
+        <location filename="../app/btview/MainWindow.cpp" line="564"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="556"/>
+        <location filename="../app/btview/MainWindow.cpp" line="565"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="557"/>
+        <location filename="../app/btview/MainWindow.cpp" line="566"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="558"/>
+        <location filename="../app/btview/MainWindow.cpp" line="567"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="559"/>
+        <location filename="../app/btview/MainWindow.cpp" line="568"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="560"/>
+        <location filename="../app/btview/MainWindow.cpp" line="569"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Zuschneiden und A&amp;usdünnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="562"/>
+        <location filename="../app/btview/MainWindow.cpp" line="571"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Einen Quader der Messwerte behalten oder mehr Hintergrund von der GPU fernhalten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="563"/>
+        <location filename="../app/btview/MainWindow.cpp" line="572"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="564"/>
+        <location filename="../app/btview/MainWindow.cpp" line="573"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="565"/>
+        <location filename="../app/btview/MainWindow.cpp" line="574"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="565"/>
+        <location filename="../app/btview/MainWindow.cpp" line="574"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="565"/>
+        <location filename="../app/btview/MainWindow.cpp" line="574"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="566"/>
+        <location filename="../app/btview/MainWindow.cpp" line="575"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="566"/>
+        <location filename="../app/btview/MainWindow.cpp" line="575"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="566"/>
+        <location filename="../app/btview/MainWindow.cpp" line="575"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="569"/>
+        <location filename="../app/btview/MainWindow.cpp" line="578"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="570"/>
+        <location filename="../app/btview/MainWindow.cpp" line="579"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="571"/>
+        <location filename="../app/btview/MainWindow.cpp" line="580"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="572"/>
+        <location filename="../app/btview/MainWindow.cpp" line="581"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="573"/>
+        <location filename="../app/btview/MainWindow.cpp" line="582"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="574"/>
+        <location filename="../app/btview/MainWindow.cpp" line="583"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="575"/>
+        <location filename="../app/btview/MainWindow.cpp" line="584"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="576"/>
+        <location filename="../app/btview/MainWindow.cpp" line="585"/>
         <source>&amp;MPR + 3D (Axial, Sagittal, Coronal)</source>
         <translation>&amp;MPR + 3D (axial, sagittal, koronal)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="577"/>
+        <location filename="../app/btview/MainWindow.cpp" line="586"/>
         <source>&amp;Window/Level</source>
         <translation>&amp;Fenster/Lage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="579"/>
+        <location filename="../app/btview/MainWindow.cpp" line="588"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="580"/>
+        <location filename="../app/btview/MainWindow.cpp" line="589"/>
         <source>&amp;Orientation of Scans Without One…</source>
         <translation>&amp;Orientierung von Aufnahmen ohne Angabe…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="581"/>
+        <location filename="../app/btview/MainWindow.cpp" line="590"/>
         <source>&amp;Clipping…</source>
         <translation>&amp;Zuschnitt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="582"/>
+        <location filename="../app/btview/MainWindow.cpp" line="591"/>
         <source>&amp;Measure</source>
         <translation>&amp;Messen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="583"/>
+        <location filename="../app/btview/MainWindow.cpp" line="592"/>
         <source>&amp;Cursor Only</source>
         <translation>Nur &amp;Cursor</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="584"/>
+        <location filename="../app/btview/MainWindow.cpp" line="593"/>
         <source>&amp;Distance (two picks)</source>
         <translation>&amp;Abstand (zwei Punkte)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="585"/>
+        <location filename="../app/btview/MainWindow.cpp" line="594"/>
         <source>&amp;Angle (three picks, at the second)</source>
         <translation>&amp;Winkel (drei Punkte, am zweiten)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="586"/>
+        <location filename="../app/btview/MainWindow.cpp" line="595"/>
         <source>Measurements</source>
         <translation>Messungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="587"/>
+        <location filename="../app/btview/MainWindow.cpp" line="596"/>
         <source>&amp;Remove</source>
         <translation>&amp;Entfernen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="588"/>
+        <location filename="../app/btview/MainWindow.cpp" line="597"/>
         <source>Save Sessio&amp;n…</source>
         <translation>Sitzung &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="589"/>
+        <location filename="../app/btview/MainWindow.cpp" line="598"/>
         <source>Open Sess&amp;ion…</source>
         <translation>Sitzung ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="590"/>
+        <location filename="../app/btview/MainWindow.cpp" line="599"/>
         <source>Crop box and clip plane: the surfaces end exactly at them</source>
         <translation>Zuschnittquader und Schnittebene: die Flächen enden genau an ihnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="591"/>
+        <location filename="../app/btview/MainWindow.cpp" line="600"/>
         <source>Flip or permute the axes of a scan whose file gives no orientation (its letters are marked with ?)</source>
         <translation>Die Achsen einer Aufnahme ohne Orientierungsangabe spiegeln oder vertauschen (ihre Buchstaben tragen ein ?)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="593"/>
+        <location filename="../app/btview/MainWindow.cpp" line="602"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="594"/>
+        <location filename="../app/btview/MainWindow.cpp" line="603"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="595"/>
+        <location filename="../app/btview/MainWindow.cpp" line="604"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="596"/>
+        <location filename="../app/btview/MainWindow.cpp" line="605"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="598"/>
+        <location filename="../app/btview/MainWindow.cpp" line="607"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="599"/>
+        <location filename="../app/btview/MainWindow.cpp" line="608"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="600"/>
+        <location filename="../app/btview/MainWindow.cpp" line="609"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="601"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="325"/>
+        <location filename="../app/btview/MainWindow.cpp" line="610"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="330"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="603"/>
+        <location filename="../app/btview/MainWindow.cpp" line="612"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="629"/>
+        <location filename="../app/btview/MainWindow.cpp" line="638"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="768"/>
+        <location filename="../app/btview/MainWindow.cpp" line="777"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="791"/>
+        <location filename="../app/btview/MainWindow.cpp" line="800"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n Importwarnung (alle im Tooltip)</numerusform>
@@ -1113,128 +1123,128 @@ OpenGL: %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="805"/>
+        <location filename="../app/btview/MainWindow.cpp" line="814"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="818"/>
+        <location filename="../app/btview/MainWindow.cpp" line="827"/>
         <source>The user guide is missing from this build.</source>
         <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="824"/>
+        <location filename="../app/btview/MainWindow.cpp" line="833"/>
         <source>BTView User Guide</source>
         <translation>BTView-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="847"/>
+        <location filename="../app/btview/MainWindow.cpp" line="856"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="852"/>
+        <location filename="../app/btview/MainWindow.cpp" line="861"/>
         <source>Memory: %1 MiB</source>
         <translation>Speicher: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="857"/>
+        <location filename="../app/btview/MainWindow.cpp" line="866"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="858"/>
+        <location filename="../app/btview/MainWindow.cpp" line="867"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="859"/>
+        <location filename="../app/btview/MainWindow.cpp" line="868"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="73"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="75"/>
         <source>%1: no such file or folder</source>
         <translation>%1: Datei oder Ordner nicht gefunden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="82"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="84"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Suche DICOM-Serien in %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="87"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="89"/>
         <source>Looking for DICOM series in %1…</source>
         <translation>Suche DICOM-Serien in %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="117"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="119"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>DICOM-Suche in %1 abgebrochen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="126"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="128"/>
         <source>Skipped %1</source>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="310"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="312"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="312"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="314"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="325"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="330"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="374"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="400"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="377"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="403"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="384"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="410"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="392"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="418"/>
         <location filename="../app/btview/MainWindowSession.cpp" line="123"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="400"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="426"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="404"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="430"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="439"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="465"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="445"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="445"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
@@ -1354,23 +1364,23 @@ OpenGL: %6</translation>
         <translation>Öffnen Sie zuerst eine Aufnahme: der Zuschnitt liegt in ihrem Quader.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="452"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="478"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="478"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="481"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="468"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="494"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
@@ -1390,37 +1400,37 @@ OpenGL: %6</translation>
         <translation>Abstand %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="486"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="512"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="489"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="515"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="529"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="536"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="537"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="518"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="544"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -1762,17 +1772,17 @@ OpenGL: %6</translation>
 <context>
     <name>btview::SliceRender</name>
     <message>
-        <location filename="../app/workstation/SliceRender.cpp" line="165"/>
+        <location filename="../app/workstation/SliceRender.cpp" line="168"/>
         <source>Axial</source>
         <translation>Axial</translation>
     </message>
     <message>
-        <location filename="../app/workstation/SliceRender.cpp" line="166"/>
+        <location filename="../app/workstation/SliceRender.cpp" line="169"/>
         <source>Coronal</source>
         <translation>Koronal</translation>
     </message>
     <message>
-        <location filename="../app/workstation/SliceRender.cpp" line="167"/>
+        <location filename="../app/workstation/SliceRender.cpp" line="170"/>
         <source>Sagittal</source>
         <translation>Sagittal</translation>
     </message>
@@ -1843,17 +1853,17 @@ OpenGL: %6</translation>
         <translation>%1 wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="456"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="426"/>
         <source>screenshot: no volume is shown</source>
         <translation>Bildschirmfoto: kein Volumen wird angezeigt</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="459"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="429"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>Bildschirmfoto: %1×%2 liegt außerhalb von 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="463"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="433"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>Bildschirmfoto: der Renderer wurde beendet</translation>
     </message>
@@ -1947,17 +1957,17 @@ OpenGL: %6</translation>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="617"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="623"/>
         <source>angle %1</source>
         <translation>Winkel %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="618"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="624"/>
         <source>distance %1</source>
         <translation>Abstand %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="628"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="634"/>
         <source>remove %1</source>
         <translation>%1 entfernen</translation>
     </message>

@@ -92,41 +92,46 @@ OpenGL : %6</translation>
         <source>Along its normal:</source>
         <translation>Le long de sa normale :</translation>
     </message>
+    <message>
+        <location filename="../app/btview/ClipDialog.cpp" line="78"/>
+        <source>Fill the cuts with the scan&apos;s values (the slices&apos; window)</source>
+        <translation>Remplir les coupes avec les valeurs du scan (fenêtre des coupes)</translation>
+    </message>
 </context>
 <context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="126"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="130"/>
         <source>Who draws the exact isosurfaces: gl (the GPU, the default), cpu (the CPU ray caster) or auto (the CPU on software OpenGL).</source>
         <translation>Qui dessine les isosurfaces exactes : gl (le GPU, par défaut), cpu (le lancer de rayons sur CPU) ou auto (le CPU en OpenGL logiciel).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="229"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="233"/>
         <source>--backend takes gl, cpu or auto, not &apos;%1&apos;</source>
         <translation>--backend attend gl, cpu ou auto, pas &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="251"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="255"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso attend VALEUR[:COULEUR[:OPACITÉ]], pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="264"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="268"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size attend LxH (1..16384), pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="270"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="274"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view attend anterior, posterior, left, right, superior ou inferior</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="287"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="291"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom attend un facteur entre 0,05 et 50, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="214"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="218"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>option inconnue « %1 »</translation>
     </message>
@@ -187,141 +192,146 @@ OpenGL : %6</translation>
     </message>
     <message>
         <location filename="../app/workstation/CommandLine.cpp" line="98"/>
+        <source>Fill the cuts of --clip-box and --clip-plane with the scan&apos;s values, under the slices&apos; window.</source>
+        <translation>Remplir les coupes de --clip-box et --clip-plane avec les valeurs du scan, dans la fenêtre des coupes.</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="102"/>
         <source>The slices&apos; window: WIDTH/LEVEL (400/40) or a preset (series, abdomen, brain, bone, lung; histogram for MR).</source>
         <translation>La fenêtre des coupes : LARGEUR/NIVEAU (400/40) ou un préréglage (series, abdomen, brain, bone, lung ; histogram pour l’IRM).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="103"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="107"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Un filtre par vue de la disposition ; « mc » est la référence marching cubes (flying edges de VTK sur l’examen).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="107"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="111"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior ou inferior.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="111"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="115"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Tourner la vue autour de l’axe vertical de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="114"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="118"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Tourner la vue autour de l’axe horizontal de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="117"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="121"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Agrandir le cadrage standard (0,05 à 50).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="121"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="125"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Projection perspective (par défaut : orthographique).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="123"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="127"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Ombrage de Phong (par défaut : Gooch froid-chaud).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="131"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="135"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Mode batch : rendu hors écran, écrire le PNG et quitter (sans fenêtre).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="134"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="138"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Mode batch : taille de l’image (800x600 par défaut, jusqu’à 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="138"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="142"/>
         <source>Batch mode: transparent background.</source>
         <translation>Mode batch : fond transparent.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="141"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="145"/>
         <source>For a scan whose file gives no orientation: the patient directions of its x, y and z axes, such as LPI (x left, y back, z down).</source>
         <translation>Pour un examen dont le fichier ne donne pas d’orientation : les directions patient de ses axes x, y et z, par exemple LPI (x vers la gauche, y vers l’arrière, z vers le bas).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="146"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="150"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Mode batch : omettre les lettres d’orientation et les légendes.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="149"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="153"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView : isosurfaces d’examens CT et IRM.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="155"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="159"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Un examen : dossier ou fichier DICOM, NRRD, MHD, NIfTI, SLC ou .btv.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="234"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="238"/>
         <source>--orientation: %1</source>
         <translation>--orientation : %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="239"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="243"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>un seul examen peut être donné, pas « %1 » et « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="244"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="248"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>un seul examen possible, pas --sample et « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="255"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="259"/>
         <source>at most %1 isosurfaces</source>
         <translation>au plus %1 isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="280"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="284"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 attend des degrés, pas « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="301"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="305"/>
         <source>--layout takes 1, 1x2, 2x2 or mpr, not &apos;%1&apos;</source>
         <translation>--layout attend 1, 1x2, 2x2 ou mpr, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="310"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="314"/>
         <source>--cursor takes X Y Z in mm, not &apos;%1&apos;</source>
         <translation>--cursor attend X Y Z en mm, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="328"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="332"/>
         <source>--clip-box and --clip-plane take numbers (mm)</source>
         <translation>--clip-box et --clip-plane attendent des nombres (mm)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="342"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="347"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>partition inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="348"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="353"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>continuité inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="355"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="360"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>filtre inconnu « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="367"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="372"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>filtre inconnu « %1 » dans --filters</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="371"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="376"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters accepte au plus 4 filtres</translation>
     </message>
@@ -440,53 +450,53 @@ OpenGL : %6</translation>
         <translation>Ouverture de %1…</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="151"/>
+        <location filename="../app/workstation/Converter.cpp" line="157"/>
         <source>Reading %1</source>
         <translation>Lecture de %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="178"/>
+        <location filename="../app/workstation/Converter.cpp" line="185"/>
         <source>Cropping</source>
         <translation>Recadrage</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="202"/>
+        <location filename="../app/workstation/Converter.cpp" line="210"/>
         <source>Reading slice %1 of %2</source>
         <translation>Lecture de la coupe %1 sur %2</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="214"/>
+        <location filename="../app/workstation/Converter.cpp" line="222"/>
         <source>Reading %1 (%2 %)</source>
         <translation>Lecture de %1 (%2 %)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="284"/>
+        <location filename="../app/workstation/Converter.cpp" line="293"/>
         <source>Planning the conversion</source>
         <translation>Planification de la conversion</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="192"/>
-        <location filename="../app/workstation/Converter.cpp" line="240"/>
+        <location filename="../app/workstation/Converter.cpp" line="200"/>
+        <location filename="../app/workstation/Converter.cpp" line="248"/>
         <source>Measuring the value range</source>
         <translation>Mesure de la plage des valeurs</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="378"/>
+        <location filename="../app/workstation/Converter.cpp" line="388"/>
         <source>Converting with %1 (%2 of %3)</source>
         <translation>Conversion avec %1 (%2 sur %3)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="382"/>
+        <location filename="../app/workstation/Converter.cpp" line="392"/>
         <source>Converting with %1</source>
         <translation>Conversion avec %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="410"/>
+        <location filename="../app/workstation/Converter.cpp" line="420"/>
         <source>%1: %2 %</source>
         <translation>%1 : %2 %</translation>
     </message>
     <message>
-        <location filename="../app/workstation/Converter.cpp" line="432"/>
+        <location filename="../app/workstation/Converter.cpp" line="444"/>
         <source>Uploading to the GPU</source>
         <translation>Transfert vers le GPU</translation>
     </message>
@@ -728,384 +738,384 @@ OpenGL : %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="546"/>
+        <location filename="../app/btview/MainWindow.cpp" line="555"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Rendu</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="547"/>
+        <location filename="../app/btview/MainWindow.cpp" line="556"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatique (CPU en OpenGL logiciel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="548"/>
+        <location filename="../app/btview/MainWindow.cpp" line="557"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="549"/>
+        <location filename="../app/btview/MainWindow.cpp" line="558"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>Lancer de rayons sur &amp;CPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="846"/>
+        <location filename="../app/btview/MainWindow.cpp" line="855"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>Lancer de rayons sur CPU : %1 fils</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="150"/>
+        <location filename="../app/btview/MainWindow.cpp" line="159"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Export du maillage annulé ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="476"/>
+        <location filename="../app/btview/MainWindow.cpp" line="485"/>
         <source>%1  %2  %3 mm</source>
         <translation>%1  %2  %3 mm</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="492"/>
+        <location filename="../app/btview/MainWindow.cpp" line="501"/>
         <source>Cursor: %1</source>
         <translation>Curseur : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="501"/>
+        <location filename="../app/btview/MainWindow.cpp" line="510"/>
         <source>  voxel %1, %2, %3: %4</source>
         <translation>  voxel %1, %2, %3 : %4</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="518"/>
+        <location filename="../app/btview/MainWindow.cpp" line="527"/>
         <source>No surface under the pointer</source>
         <translation>Aucune surface sous le pointeur</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="524"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>Cursor at %1, on the surface at %2 (%3)</source>
         <translation>Curseur à %1, sur la surface à %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="533"/>
+        <location filename="../app/btview/MainWindow.cpp" line="542"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Annuler : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="533"/>
+        <location filename="../app/btview/MainWindow.cpp" line="542"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="534"/>
+        <location filename="../app/btview/MainWindow.cpp" line="543"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Rétablir : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="534"/>
+        <location filename="../app/btview/MainWindow.cpp" line="543"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="538"/>
-        <location filename="../app/btview/MainWindow.cpp" line="770"/>
+        <location filename="../app/btview/MainWindow.cpp" line="547"/>
+        <location filename="../app/btview/MainWindow.cpp" line="779"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="539"/>
+        <location filename="../app/btview/MainWindow.cpp" line="548"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="540"/>
+        <location filename="../app/btview/MainWindow.cpp" line="549"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="541"/>
+        <location filename="../app/btview/MainWindow.cpp" line="550"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="542"/>
+        <location filename="../app/btview/MainWindow.cpp" line="551"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="543"/>
+        <location filename="../app/btview/MainWindow.cpp" line="552"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="545"/>
+        <location filename="../app/btview/MainWindow.cpp" line="554"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="550"/>
+        <location filename="../app/btview/MainWindow.cpp" line="559"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="551"/>
+        <location filename="../app/btview/MainWindow.cpp" line="560"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="552"/>
+        <location filename="../app/btview/MainWindow.cpp" line="561"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="553"/>
+        <location filename="../app/btview/MainWindow.cpp" line="562"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="554"/>
+        <location filename="../app/btview/MainWindow.cpp" line="563"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="555"/>
+        <location filename="../app/btview/MainWindow.cpp" line="564"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="556"/>
+        <location filename="../app/btview/MainWindow.cpp" line="565"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="557"/>
+        <location filename="../app/btview/MainWindow.cpp" line="566"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="558"/>
+        <location filename="../app/btview/MainWindow.cpp" line="567"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>Copier la &amp;disposition dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="559"/>
+        <location filename="../app/btview/MainWindow.cpp" line="568"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="560"/>
+        <location filename="../app/btview/MainWindow.cpp" line="569"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Recadrage et é&amp;lagage…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="562"/>
+        <location filename="../app/btview/MainWindow.cpp" line="571"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Garder une boîte des échantillons du scan, ou laisser plus de fond hors du GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="563"/>
+        <location filename="../app/btview/MainWindow.cpp" line="572"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="564"/>
+        <location filename="../app/btview/MainWindow.cpp" line="573"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="565"/>
+        <location filename="../app/btview/MainWindow.cpp" line="574"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="565"/>
+        <location filename="../app/btview/MainWindow.cpp" line="574"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="565"/>
+        <location filename="../app/btview/MainWindow.cpp" line="574"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="566"/>
+        <location filename="../app/btview/MainWindow.cpp" line="575"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="566"/>
+        <location filename="../app/btview/MainWindow.cpp" line="575"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="566"/>
+        <location filename="../app/btview/MainWindow.cpp" line="575"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="569"/>
+        <location filename="../app/btview/MainWindow.cpp" line="578"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="570"/>
+        <location filename="../app/btview/MainWindow.cpp" line="579"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="571"/>
+        <location filename="../app/btview/MainWindow.cpp" line="580"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="572"/>
+        <location filename="../app/btview/MainWindow.cpp" line="581"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="573"/>
+        <location filename="../app/btview/MainWindow.cpp" line="582"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="574"/>
+        <location filename="../app/btview/MainWindow.cpp" line="583"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="575"/>
+        <location filename="../app/btview/MainWindow.cpp" line="584"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="576"/>
+        <location filename="../app/btview/MainWindow.cpp" line="585"/>
         <source>&amp;MPR + 3D (Axial, Sagittal, Coronal)</source>
         <translation>&amp;MPR + 3D (axiale, sagittale, coronale)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="577"/>
+        <location filename="../app/btview/MainWindow.cpp" line="586"/>
         <source>&amp;Window/Level</source>
         <translation>&amp;Fenêtre/niveau</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="579"/>
+        <location filename="../app/btview/MainWindow.cpp" line="588"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="580"/>
+        <location filename="../app/btview/MainWindow.cpp" line="589"/>
         <source>&amp;Orientation of Scans Without One…</source>
         <translation>&amp;Orientation des examens qui n’en ont pas…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="581"/>
+        <location filename="../app/btview/MainWindow.cpp" line="590"/>
         <source>&amp;Clipping…</source>
         <translation>&amp;Découpe…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="582"/>
+        <location filename="../app/btview/MainWindow.cpp" line="591"/>
         <source>&amp;Measure</source>
         <translation>&amp;Mesurer</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="583"/>
+        <location filename="../app/btview/MainWindow.cpp" line="592"/>
         <source>&amp;Cursor Only</source>
         <translation>&amp;Curseur seul</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="584"/>
+        <location filename="../app/btview/MainWindow.cpp" line="593"/>
         <source>&amp;Distance (two picks)</source>
         <translation>&amp;Distance (deux points)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="585"/>
+        <location filename="../app/btview/MainWindow.cpp" line="594"/>
         <source>&amp;Angle (three picks, at the second)</source>
         <translation>&amp;Angle (trois points, au deuxième)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="586"/>
+        <location filename="../app/btview/MainWindow.cpp" line="595"/>
         <source>Measurements</source>
         <translation>Mesures</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="587"/>
+        <location filename="../app/btview/MainWindow.cpp" line="596"/>
         <source>&amp;Remove</source>
         <translation>&amp;Supprimer</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="588"/>
+        <location filename="../app/btview/MainWindow.cpp" line="597"/>
         <source>Save Sessio&amp;n…</source>
         <translation>Enregistrer la sessio&amp;n…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="589"/>
+        <location filename="../app/btview/MainWindow.cpp" line="598"/>
         <source>Open Sess&amp;ion…</source>
         <translation>Ouvrir une sess&amp;ion…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="590"/>
+        <location filename="../app/btview/MainWindow.cpp" line="599"/>
         <source>Crop box and clip plane: the surfaces end exactly at them</source>
         <translation>Boîte et plan de découpe : les surfaces s’arrêtent exactement sur eux</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="591"/>
+        <location filename="../app/btview/MainWindow.cpp" line="600"/>
         <source>Flip or permute the axes of a scan whose file gives no orientation (its letters are marked with ?)</source>
         <translation>Retourner ou permuter les axes d’un examen sans orientation (ses lettres portent un ?)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="593"/>
+        <location filename="../app/btview/MainWindow.cpp" line="602"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="594"/>
+        <location filename="../app/btview/MainWindow.cpp" line="603"/>
         <source>BTView &amp;User Guide</source>
         <translation>&amp;Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="595"/>
+        <location filename="../app/btview/MainWindow.cpp" line="604"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="596"/>
+        <location filename="../app/btview/MainWindow.cpp" line="605"/>
         <source>Main toolbar</source>
         <translation>Barre d’outils principale</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="598"/>
+        <location filename="../app/btview/MainWindow.cpp" line="607"/>
         <source>Open a scan file (%1)</source>
         <translation>Ouvrir un fichier d’examen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="599"/>
+        <location filename="../app/btview/MainWindow.cpp" line="608"/>
         <source>Open the built-in sample head CT</source>
         <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="600"/>
+        <location filename="../app/btview/MainWindow.cpp" line="609"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="601"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="325"/>
+        <location filename="../app/btview/MainWindow.cpp" line="610"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="330"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="603"/>
+        <location filename="../app/btview/MainWindow.cpp" line="612"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="629"/>
+        <location filename="../app/btview/MainWindow.cpp" line="638"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="768"/>
+        <location filename="../app/btview/MainWindow.cpp" line="777"/>
         <source>Error: %1</source>
         <translation>Erreur : %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="791"/>
+        <location filename="../app/btview/MainWindow.cpp" line="800"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n avertissement d’importation (tous dans l’info-bulle)</numerusform>
@@ -1113,128 +1123,128 @@ OpenGL : %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="805"/>
+        <location filename="../app/btview/MainWindow.cpp" line="814"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL fait ici un rendu logiciel (%1) : les images exactes prennent des secondes, les glissements montrent un aperçu. Un pilote GPU rend les vues interactives.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="818"/>
+        <location filename="../app/btview/MainWindow.cpp" line="827"/>
         <source>The user guide is missing from this build.</source>
         <translation>Le guide de l’utilisateur manque dans cette version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="824"/>
+        <location filename="../app/btview/MainWindow.cpp" line="833"/>
         <source>BTView User Guide</source>
         <translation>Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="847"/>
+        <location filename="../app/btview/MainWindow.cpp" line="856"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="852"/>
+        <location filename="../app/btview/MainWindow.cpp" line="861"/>
         <source>Memory: %1 MiB</source>
         <translation>Mémoire : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="857"/>
+        <location filename="../app/btview/MainWindow.cpp" line="866"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="858"/>
+        <location filename="../app/btview/MainWindow.cpp" line="867"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="859"/>
+        <location filename="../app/btview/MainWindow.cpp" line="868"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="73"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="75"/>
         <source>%1: no such file or folder</source>
         <translation>%1 : fichier ou dossier introuvable</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="82"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="84"/>
         <source>Looking for DICOM series in %1</source>
         <translation>Recherche de séries DICOM dans %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="87"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="89"/>
         <source>Looking for DICOM series in %1…</source>
         <translation>Recherche de séries DICOM dans %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="117"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="119"/>
         <source>DICOM search in %1 cancelled</source>
         <translation>Recherche DICOM dans %1 annulée</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="126"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="128"/>
         <source>Skipped %1</source>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="310"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="312"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="312"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="314"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="325"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="330"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="374"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="400"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="377"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="403"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="384"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="410"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="392"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="418"/>
         <location filename="../app/btview/MainWindowSession.cpp" line="123"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="400"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="426"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="404"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="430"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="439"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="465"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="445"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="445"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
@@ -1354,23 +1364,23 @@ OpenGL : %6</translation>
         <translation>Ouvrez d’abord un examen : la découpe se règle dans sa boîte.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="452"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="478"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="478"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="481"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="468"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="494"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
@@ -1390,37 +1400,37 @@ OpenGL : %6</translation>
         <translation>Distance %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="486"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="512"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="489"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="515"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="503"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="529"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="536"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="511"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="537"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="518"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="544"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -1762,17 +1772,17 @@ OpenGL : %6</translation>
 <context>
     <name>btview::SliceRender</name>
     <message>
-        <location filename="../app/workstation/SliceRender.cpp" line="165"/>
+        <location filename="../app/workstation/SliceRender.cpp" line="168"/>
         <source>Axial</source>
         <translation>Axiale</translation>
     </message>
     <message>
-        <location filename="../app/workstation/SliceRender.cpp" line="166"/>
+        <location filename="../app/workstation/SliceRender.cpp" line="169"/>
         <source>Coronal</source>
         <translation>Coronale</translation>
     </message>
     <message>
-        <location filename="../app/workstation/SliceRender.cpp" line="167"/>
+        <location filename="../app/workstation/SliceRender.cpp" line="170"/>
         <source>Sagittal</source>
         <translation>Sagittale</translation>
     </message>
@@ -1843,17 +1853,17 @@ OpenGL : %6</translation>
         <translation>Rendu de %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="456"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="426"/>
         <source>screenshot: no volume is shown</source>
         <translation>capture : aucun volume n’est affiché</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="459"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="429"/>
         <source>screenshot: %1x%2 is outside 1..16384</source>
         <translation>capture : %1×%2 sort de 1..16384</translation>
     </message>
     <message>
-        <location filename="../app/btview/ViewWidget.cpp" line="463"/>
+        <location filename="../app/btview/ViewWidget.cpp" line="433"/>
         <source>screenshot: the renderer has stopped</source>
         <translation>capture : le moteur de rendu s’est arrêté</translation>
     </message>
@@ -1947,17 +1957,17 @@ OpenGL : %6</translation>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="617"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="623"/>
         <source>angle %1</source>
         <translation>angle %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="618"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="624"/>
         <source>distance %1</source>
         <translation>distance %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="628"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="634"/>
         <source>remove %1</source>
         <translation>supprimer %1</translation>
     </message>

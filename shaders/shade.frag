@@ -14,6 +14,13 @@ uniform vec3 uLightEye;       // unit vector towards the light, eye space
 uniform vec4 uGooch;          // blue, yellow, alpha, beta (GoochTones)
 uniform sampler2D uUnderlay;  // a frame still being refined: its preview, where nothing is drawn
 uniform bool uHasUnderlay;
+// The cut faces (btv::Capper): where the ray enters through a clip plane, the scan's value there
+// (r, NaN: none) and the entry's distance (g). A surface whose isovalue the value reaches shows
+// it there, flat and windowed (width, level), instead of its hit.
+uniform sampler2D uCap;
+uniform bool uHasCaps;
+uniform vec2 uCapWindow;
+uniform float uIso[4];
 
 vec3 shade(vec3 n, vec3 base) {
   if (n.z < 0.0)
@@ -39,13 +46,20 @@ float slantOpacity(float opacity, float cosView) {
 void main() {
   float dist[4];
   vec3 normal[4];
+  bool capped[4];
   int order[4];
   int hits = 0;
+  vec2 cap = uHasCaps ? texture(uCap, vUv).rg : vec2(0.0);
   for (int k = 0; k < 4; ++k) {
     if (k >= uCount)
       break;
     vec4 n4 = texture(uNormal[k], vUv);
     float d = texture(uDistance[k], vUv).r;
+    capped[k] = uHasCaps && !isnan(cap.r) && cap.r >= uIso[k];
+    if (capped[k]) {
+      d = cap.g;
+      n4 = vec4(0.0, 0.0, 1.0, 1.0);
+    }
     if (n4.w == 0.0 || isnan(d))
       continue;
     // Insertion by distance.
@@ -62,6 +76,14 @@ void main() {
   float alpha = 0.0;
   for (int i = 0; i < hits; ++i) {
     int k = order[i];
+    if (capped[k]) {
+      // Flat, as a slice shows it: the cut face is not lit, and not a shell seen at a slant.
+      float a = uSurface[k].a * (1.0 - alpha);
+      float grey = clamp((cap.r - (uCapWindow.y - 0.5 * uCapWindow.x)) / uCapWindow.x, 0.0, 1.0);
+      color += a * vec3(grey);
+      alpha += a;
+      continue;
+    }
     float a = slantOpacity(uSurface[k].a, normal[k].z) * (1.0 - alpha);
     color += a * shade(normal[k], uSurface[k].rgb);
     alpha += a;

@@ -75,6 +75,10 @@ ClipDialog::ClipDialog(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi,
     emitEdited();
   });
   layout->addWidget(planeGroup);
+  m_capsOn = new QCheckBox(tr("Fill the cuts with the scan's values (the slices' window)"), this);
+  m_capsOn->setObjectName(QStringLiteral("capsOn"));
+  connect(m_capsOn, &QCheckBox::toggled, this, &ClipDialog::emitEdited);
+  layout->addWidget(m_capsOn);
   auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::close);
   layout->addWidget(buttons);
@@ -101,6 +105,7 @@ void ClipDialog::setClipping(const btv::Clipping &c) {
       m_box[static_cast<std::size_t>(2 * a + 1)]->setValue(c.box->second[a]);
     }
   m_planeOn->setChecked(c.plane.has_value());
+  m_capsOn->setChecked(c.caps);
   if (c.plane)
     m_normal = c.plane->normal;
   updatePlaneRange();
@@ -125,6 +130,7 @@ btv::Clipping ClipDialog::clipping() const {
   if (m_planeOn->isChecked())
     c.plane =
         btv::ClipPlane{m_normal, m_planeLo + (m_planeHi - m_planeLo) * m_offset->value() / 1000.0};
+  c.caps = m_capsOn->isChecked(); // under the slices' window (WorkstationModel::setConfig)
   return c;
 }
 

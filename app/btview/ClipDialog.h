@@ -1,8 +1,9 @@
 #pragma once
 /// @file ClipDialog.h
 /// @brief View > Clipping: the crop box (six planes, in patient millimetres) and one free
-/// plane, placed facing the view and moved along its normal. Each change applies at once and is
-/// one undoable edit; moving them runs no cull.
+/// plane, placed facing the view and moved along its normal, and whether the cuts are filled with
+/// the scan's values (caps). Each change applies at once and is one undoable edit; moving them
+/// runs no cull.
 
 #include "render/Frame.h"
 
@@ -48,7 +49,7 @@ private:
   void updatePlaneRange();
 
   Eigen::Vector3d m_lo, m_hi;
-  QCheckBox *m_boxOn = nullptr, *m_planeOn = nullptr;
+  QCheckBox *m_boxOn = nullptr, *m_planeOn = nullptr, *m_capsOn = nullptr;
   std::array<QDoubleSpinBox *, 6> m_box{};
   QSlider *m_offset = nullptr;
   Eigen::Vector3d m_normal = Eigen::Vector3d::UnitY();

@@ -15,6 +15,7 @@
 #include "scene/Pipeline.h"
 #include "scene/Planner.h"
 #include "scene/ScanStats.h"
+#include "scene/Slice.h"
 #include "scene/SurfacePresets.h"
 
 #include <filesystem>
@@ -44,6 +45,8 @@ struct RenderCli {
   std::string output, depth;
   std::vector<std::string> iso;
   std::vector<double> clipBox, clipPlane; ///< --clip-box, --clip-plane
+  bool caps = false;                      ///< --caps
+  std::string capWindow;                  ///< --cap-window W/L or a preset's name
   std::string view = "anterior";
   double azimuth = 0, elevation = 0;
   std::string size = "800x600";
@@ -215,6 +218,12 @@ void addRender(CLI::App &app, Action &action) {
   cmd->add_option("--clip-plane", o->clipPlane,
                   "Keep the half-space NX x + NY y + NZ z <= D (patient LPS, mm)")
       ->expected(4);
+  cmd->add_flag("--caps", o->caps,
+                "A scan: fill the cuts of --clip-box and --clip-plane with the scan's values on "
+                "the planes, where they open a surface");
+  cmd->add_option("--cap-window", o->capWindow,
+                  "The window of --caps: W/L, or a preset (series, abdomen, brain, bone, lung, "
+                  "histogram); default: the scan's first, as the slice views'");
   cmd->add_option(
       "--iso", o->iso,
       "Isosurface VALUE[:COLOR[:OPACITY]], repeatable (up to 4); default for a scan: skin over "
@@ -318,6 +327,10 @@ void addRender(CLI::App &app, Action &action) {
       std::optional<ScalarVolume> kept;     // the scan, for --then-iso's extension
       Pipeline::Options keptOptions;
       if (isBtv) {
+        if (o->caps)
+          return fail("render: --caps fills the cuts with a scan's values, which a .btv file "
+                      "does not hold",
+                      2);
         vol = readBtv(input);
       } else {
         // A scan: converted whole here, through the workstation's pipeline (fp16 above 128 MiB).
@@ -398,9 +411,25 @@ void addRender(CLI::App &app, Action &action) {
         }
         convolveSeconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (o->caps && vol) {
+          // The cut faces' values, under the slice views' default window or the one asked for.
+          const std::vector<WindowPreset> presets =
+              windowPresets(scan.value(), ScanStats::compute(scan.value()));
+          Window w = presets.front().window;
+          if (!o->capWindow.empty()) {
+            auto asked = parseWindow(o->capWindow, presets);
+            if (!asked)
+              return fail("render: --cap-window: " + asked.error().message, 2);
+            w = asked.value();
+          }
+          state.settings.clipping.caps = true;
+          state.settings.clipping.capWidth = w.width;
+          state.settings.clipping.capLevel = w.level;
+          vol->source = std::make_shared<const ScalarVolume>(std::move(scan).value());
+        }
         if (!o->thenIso.empty()) {
           keptOptions = po;
-          kept = std::move(scan).value();
+          kept = vol && vol->source ? *vol->source : std::move(scan).value();
         }
       }
       if (!vol)

@@ -152,7 +152,8 @@ int BatchMode::run(const CommandLine &given) {
     for (const Surface &s : surfaces)
       if (s.visible)
         isovalues.push_back(s.value);
-    if (!cl.marchingCubesViews.empty() || cl.mpr)
+    // Kept for the marching-cubes reference, the slices and the cut faces (--caps).
+    if (!cl.marchingCubesViews.empty() || cl.mpr || cl.clipping.caps)
       scanData = std::make_shared<const btv::ScalarVolume>(scan.value());
     const std::vector<FilterChoice> asked = choices;
     std::vector<FilterChoice> distinct;
@@ -202,6 +203,7 @@ int BatchMode::run(const CommandLine &given) {
       }
       if (!vol)
         return fail(QString::fromStdString(vol.error().message));
+      vol->source = scanData;
       volumes.push_back(std::make_shared<const btv::BTVolume>(std::move(vol).value()));
     }
   }
@@ -214,6 +216,20 @@ int BatchMode::run(const CommandLine &given) {
   ViewConfig config;
   config.phong = cl.phong;
   config.clipping = cl.clipping;
+  if (config.clipping.caps) {
+    // The cut faces under the slices' window: --window's, or the scan's first.
+    if (!scanData || !stats)
+      return fail(QStringLiteral("batch: --caps fills the cuts with a scan's values, which a .btv "
+                                 "file does not hold"),
+                  2);
+    const std::vector<btv::WindowPreset> presets = btv::windowPresets(*scanData, *stats);
+    btv::Window w = presets.front().window;
+    if (!cl.window.isEmpty())
+      if (auto asked = btv::parseWindow(cl.window.toStdString(), presets))
+        w = asked.value();
+    config.clipping.capWidth = w.width;
+    config.clipping.capLevel = w.level;
+  }
   config.surfaces = surfaces.empty() ? std::vector<Surface>{Surface{}} : surfaces;
 
   // The MPR layout's slices: through the cursor (or the middle ones), or the session's.

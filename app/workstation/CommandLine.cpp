@@ -93,6 +93,10 @@ struct Options {
       QStringLiteral("clip-plane"),
       CommandLine::tr("Keep the half-space NX x + NY y + NZ z <= D (patient LPS, mm)."),
       QStringLiteral("NX NY NZ D")};
+  QCommandLineOption caps{
+      QStringLiteral("caps"),
+      CommandLine::tr("Fill the cuts of --clip-box and --clip-plane with the scan's values, under "
+                      "the slices' window.")};
   QCommandLineOption window{
       QStringLiteral("window"),
       CommandLine::tr("The slices' window: WIDTH/LEVEL (400/40) or a preset (series, abdomen, "
@@ -158,7 +162,7 @@ struct Options {
          {&sample,  &series,     &filter,  &partition,   &continuity,  &iso,         &layout,
           &filters, &view,       &azimuth, &elevation,   &zoom,        &perspective, &phong,
           &backend, &screenshot, &size,    &transparent, &orientation, &cursor,      &window,
-          &clipBox, &clipPlane,  &session, &noOverlay})
+          &clipBox, &clipPlane,  &caps,    &session,     &noOverlay})
       p.addOption(*o);
   }
 };
@@ -330,6 +334,7 @@ CommandLine CommandLine::parse(const QStringList &args) {
   if (!clipping)
     return fail(QString::fromStdString(clipping.error().message));
   c.clipping = clipping.value();
+  c.clipping.caps = p.isSet(o.caps);
 
   const QString partition = p.value(o.partition), continuity = p.value(o.continuity),
                 filter = p.value(o.filter), filters = p.value(o.filters);

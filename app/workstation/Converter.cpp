@@ -357,6 +357,7 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
       btv::BTVolume placeholder(c.partition, out.scan->dims - btv::IVec3::Ones(),
                                 btv::IVec3::Zero(), c.continuity, plan.precision);
       placeholder.placement = out.scan->placement;
+      placeholder.source = out.scan;
       btv::BTVolume::Coverage none;
       none.brickSize = plan.brickSize;
       none.present = std::make_shared<const std::vector<std::uint8_t>>(plan.needed->size(), 0);
@@ -434,6 +435,7 @@ ConversionResult Converter::run(ConversionRequest request, const btv::CancelToke
       out.error = QString::fromStdString(vol.error().message);
       return out;
     }
+    vol->source = out.scan; // what the cut faces show (Clipping::caps)
     out.volumes.push_back(std::make_shared<const btv::BTVolume>(std::move(vol).value()));
     threads::release(out.volumes.back().get()); // complete: readers on other threads acquire it
   }

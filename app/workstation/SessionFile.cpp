@@ -81,6 +81,10 @@ QByteArray SessionFile::toJson() const {
       clip[QStringLiteral("plane")] =
           QJsonObject{{QStringLiteral("normal"), vec(v.config.clipping.plane->normal)},
                       {QStringLiteral("offset"), v.config.clipping.plane->offset}};
+    if (v.config.clipping.caps)
+      clip[QStringLiteral("caps")] =
+          QJsonObject{{QStringLiteral("width"), v.config.clipping.capWidth},
+                      {QStringLiteral("level"), v.config.clipping.capLevel}};
     o[QStringLiteral("clipping")] = clip;
     const btv::Camera &c = v.camera;
     o[QStringLiteral("camera")] = QJsonObject{{QStringLiteral("target"), vec(c.target)},
@@ -200,6 +204,16 @@ btv::Result<SessionFile> SessionFile::fromJson(const QByteArray &json, const QSt
       v.config.clipping.plane =
           btv::ClipPlane{n->normalized(),
                          clip.value(QStringLiteral("plane"))[QStringLiteral("offset")].toDouble()};
+    }
+    if (clip.contains(QStringLiteral("caps"))) {
+      const QJsonObject caps = clip.value(QStringLiteral("caps")).toObject();
+      const double width = caps.value(QStringLiteral("width")).toDouble(0.0);
+      if (!(width > 0.0) || !caps.value(QStringLiteral("level")).isDouble())
+        return bad(
+            QStringLiteral("view %1: caps need a window width above 0 and a level").arg(i + 1));
+      v.config.clipping.caps = true;
+      v.config.clipping.capWidth = width;
+      v.config.clipping.capLevel = caps.value(QStringLiteral("level")).toDouble();
     }
     const QJsonObject cam = o.value(QStringLiteral("camera")).toObject();
     const auto target = vec3(cam.value(QStringLiteral("target")));

@@ -490,8 +490,14 @@ void WorkstationModel::revertUnconverted() {
 
 // --- views ----------------------------------------------------------------------------------
 
-void WorkstationModel::setConfig(int index, const ViewConfig &c) {
+void WorkstationModel::setConfig(int index, const ViewConfig &asked) {
   btv::ViewState &state = m_session.viewState(index);
+  // The cut faces show the scan's values under the slices' window, whatever the edit held.
+  ViewConfig c = asked;
+  if (c.clipping.caps) {
+    c.clipping.capWidth = m_window.width;
+    c.clipping.capLevel = m_window.level;
+  }
   if (c == state.settings)
     return;
   ViewChange change;
@@ -668,6 +674,10 @@ void WorkstationModel::setWindow(const btv::Window &window) {
     return;
   m_window = window;
   emit sliceChanged(-1);
+  // The cut faces follow the window.
+  for (int i = 0; i < kMaxViews; ++i)
+    if (config(i).clipping.caps)
+      setConfig(i, config(i));
 }
 
 void WorkstationModel::editWindow(const btv::Window &before, const btv::Window &after) {

@@ -20,6 +20,7 @@
 #include "core/BezierTet.h"
 #include "core/Partition.h"
 #include "core/Placement.h"
+#include "core/ScalarVolume.h"
 
 #include <Eigen/Core>
 
@@ -146,6 +147,10 @@ public:
   }
 
   Placement placement;
+  /// The scan this volume was convolved from (none: not known, as for a .btv file): what the
+  /// renderers fill a clip plane's cut with (Clipping::caps), met in patient space through each
+  /// one's own placement.
+  std::shared_ptr<const ScalarVolume> source;
   /// Near-background pruning of bricks (see docs/format.md, chunk PRUN); empty when not pruned.
   struct Pruning {
     float background = 0.0f;

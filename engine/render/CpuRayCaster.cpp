@@ -379,6 +379,19 @@ void CpuRayCaster::shadePixel(const Frame &f, int x, int y,
   walk(ray, f.isovalues, hits, solved, f.clip);
   *distance =
       hits[0] ? static_cast<float>(hits[0]->distance) : std::numeric_limits<float>::quiet_NaN();
+  // A cut face: each surface whose solid the plane opens here shows the scan's value at the
+  // plane, nearer than any of its hits behind it.
+  std::array<bool, kMaxSurfaces> capped{};
+  float capGrey = 0.0f;
+  if (f.capper != nullptr)
+    if (const std::optional<CapHit> cap = f.capper->at(ray)) {
+      capGrey = f.capper->grey(cap->value);
+      for (std::size_t k = 0; k < n; ++k)
+        if (cap->value >= f.isovalues[k]) {
+          hits[k] = SurfaceHit{cap->distance, Eigen::Vector3d::Zero(), IVec3::Zero(), 0};
+          capped[k] = true;
+        }
+    }
   // Front to back, in depth order, as the deferred pass composites.
   std::array<int, kMaxSurfaces> order{};
   int count = 0;
@@ -396,6 +409,13 @@ void CpuRayCaster::shadePixel(const Frame &f, int x, int y,
   float alpha = 0.0f;
   for (int i = 0; i < count; ++i) {
     const auto k = static_cast<std::size_t>(order[i]);
+    if (capped[k]) {
+      // Flat, as a slice shows it: the cut face is not lit, and not a shell seen at a slant.
+      const float a = std::clamp(o.surfaces[k].opacity, 0.0f, 1.0f) * (1.0f - alpha);
+      color += a * Eigen::Vector3f::Constant(capGrey);
+      alpha += a;
+      continue;
+    }
     const glm::dvec3 g(hits[k]->gradient.x(), hits[k]->gradient.y(), hits[k]->gradient.z());
     const glm::dvec3 ne = glm::normalize(f.toEye * g);
     const IsoSurface &s = o.surfaces[k];
@@ -442,6 +462,11 @@ Result<RenderedImage> CpuRayCaster::render(const Camera &camera, const RenderOpt
   for (const IsoSurface &s : o.surfaces)
     f.isovalues.push_back(s.value);
   f.clip = o.clipping.latticeHalfSpaces(latticeToPatient(m_volume));
+  std::optional<Capper> capper;
+  if (Capper::wanted(m_volume.source.get(), o)) {
+    capper.emplace(m_volume, o.clipping);
+    f.capper = &*capper;
+  }
   const std::size_t n = f.isovalues.size();
 
   RenderedImage img;

@@ -22,6 +22,7 @@
 #include "core/Progress.h"
 #include "core/Result.h"
 #include "render/Camera.h"
+#include "render/Caps.h"
 #include "render/Frame.h"
 #include "render/Renderer.h"
 
@@ -107,6 +108,7 @@ private:
     glm::dmat3 toEye{1.0};
     std::vector<float> isovalues;
     std::vector<Eigen::Vector4d> clip; ///< RenderOptions::clipping in voxel coordinates
+    const Capper *capper = nullptr;    ///< the cut faces (Clipping::caps), where drawn
   };
   /// Pixel (x, y) of the whole image: its RGBA and first surface's distance.
   void shadePixel(const Frame &f, int x, int y, std::vector<std::optional<SurfaceHit>> &hits,

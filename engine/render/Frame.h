@@ -58,6 +58,12 @@ struct Clipping {
   /// The crop box, lo and hi corners in patient space (mm); none: no box.
   std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> box;
   std::optional<ClipPlane> plane;
+  /// Fill the cuts: where a plane opens a surface (the ray enters the kept region through a
+  /// plane, inside the surface's solid: the scan's value there at or above its isovalue), the
+  /// cut face shows the scan's values on the plane, greyed by this window (width, level), in
+  /// both backends. Only for a volume that knows its scan (BTVolume::source).
+  bool caps = false;
+  double capWidth = 400.0, capLevel = 40.0;
   bool operator==(const Clipping &) const = default;
   [[nodiscard]] bool empty() const { return !box && !plane; }
   /// The box's six planes and the free one.

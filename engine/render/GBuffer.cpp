@@ -22,6 +22,9 @@ struct GBuffer::Gl {
   // into every surface's again.
   GLuint depthTex[kMaxSurfaces] = {};
   GLuint shadeFbo = 0, colorTex = 0;
+  GLuint capTex = 0; ///< RG32F: the cut faces' value and distance (setCaps)
+  bool caps = false;
+  float capWidth = 400.0f, capLevel = 40.0f;
   int width = 0, height = 0;
 
   void release() {
@@ -33,7 +36,9 @@ struct GBuffer::Gl {
     glDeleteFramebuffers(1, &shadeFbo);
     glDeleteTextures(kMaxSurfaces, depthTex);
     glDeleteTextures(1, &colorTex);
+    glDeleteTextures(1, &capTex);
     shadeFbo = 0;
+    caps = false;
   }
 };
 
@@ -74,6 +79,7 @@ void GBuffer::ensure(int w, int h) {
     return t;
   };
   g.colorTex = makeTex(GL_RGBA8);
+  g.capTex = makeTex(GL_RG32F);
   for (int k = 0; k < kMaxSurfaces; ++k) {
     g.normalTex[k] = makeTex(GL_RGBA16F);
     g.distTex[k] = makeTex(GL_R32F);
@@ -108,6 +114,36 @@ void GBuffer::continueSurface(int k) {
   glBindFramebuffer(GL_FRAMEBUFFER, m_gl->fbo[k]);
 }
 
+void GBuffer::setCaps(const std::vector<float> &value, const std::vector<float> &distance,
+                      float width, float level) {
+  Gl &g = *m_gl;
+  const std::size_t n = static_cast<std::size_t>(g.width) * g.height;
+  if (value.size() != n || distance.size() != n) {
+    g.caps = false;
+    return;
+  }
+  // Interleaved, and rows from the bottom as GL has them.
+  std::vector<float> rg(2 * n);
+  for (int y = 0; y < g.height; ++y)
+    for (int x = 0; x < g.width; ++x) {
+      const std::size_t from = static_cast<std::size_t>(y) * g.width + x;
+      const std::size_t to = static_cast<std::size_t>(g.height - 1 - y) * g.width + x;
+      rg[2 * to] = value[from];
+      rg[2 * to + 1] = distance[from];
+    }
+  glBindTexture(GL_TEXTURE_2D, g.capTex);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, g.width, g.height, GL_RG, GL_FLOAT, rg.data());
+  glBindTexture(GL_TEXTURE_2D, 0);
+  g.caps = true;
+  g.capWidth = width;
+  g.capLevel = level;
+}
+
+void GBuffer::clearCaps() {
+  m_gl->caps = false;
+}
+
 void GBuffer::bindColor() const {
   glBindFramebuffer(GL_FRAMEBUFFER, m_gl->shadeFbo);
 }
@@ -131,7 +167,13 @@ void GBuffer::shade(const std::vector<IsoSurface> &surfaces, const Eigen::Vector
     const IsoSurface &s = surfaces[static_cast<std::size_t>(kk)];
     glUniform4f(glGetUniformLocation(sp, ("uSurface" + idx).c_str()), s.color.x(), s.color.y(),
                 s.color.z(), std::clamp(s.opacity, 0.0f, 1.0f));
+    glUniform1f(glGetUniformLocation(sp, ("uIso" + idx).c_str()), s.value);
   }
+  glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + 2 * kMaxSurfaces + 1));
+  glBindTexture(GL_TEXTURE_2D, g.capTex);
+  glUniform1i(glGetUniformLocation(sp, "uCap"), 2 * kMaxSurfaces + 1);
+  glUniform1i(glGetUniformLocation(sp, "uHasCaps"), g.caps ? 1 : 0);
+  glUniform2f(glGetUniformLocation(sp, "uCapWindow"), g.capWidth, g.capLevel);
   glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + 2 * kMaxSurfaces));
   glBindTexture(GL_TEXTURE_2D, underlay);
   glUniform1i(glGetUniformLocation(sp, "uUnderlay"), 2 * kMaxSurfaces);

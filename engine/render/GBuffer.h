@@ -47,6 +47,14 @@ public:
   /// an `underlay` texture, it shows where no surface is hit instead of the background.
   void shade(const std::vector<IsoSurface> &surfaces, const Eigen::Vector4f &background, bool phong,
              unsigned underlay = 0);
+  /// The cut faces of the next shade() (Capper::layer): per pixel of the targets' size, rows
+  /// from the top, the scan's value where the ray enters through a clip plane and that entry's
+  /// distance (NaN: none); `width` and `level` grey them. A surface whose isovalue the value
+  /// reaches shows it there, flat, instead of its hit.
+  void setCaps(const std::vector<float> &value, const std::vector<float> &distance, float width,
+               float level);
+  /// No cut faces in the next shade().
+  void clearCaps();
   /// Binds the colour target as the framebuffer.
   void bindColor() const;
   /// Reads the shaded colour target, RGBA8 rows from the top, into `out` (width x height x 4).

@@ -1,5 +1,6 @@
 #include "render/Renderer.h"
 
+#include "render/Caps.h"
 #include "render/GBuffer.h"
 #include "render/GlProgram.h"
 #include "render/RendererGl.h"
@@ -134,6 +135,7 @@ void Renderer::Gl::setVolume(const BTVolume &v, int B) {
   typeCount = v.partition().pointTypeCount();
   half = v.precision() == Precision::Float16;
   model = latticeToPatient(v);
+  source = v.source;
   brickShift = 0;
   while ((1 << brickShift) < B)
     ++brickShift;
@@ -546,6 +548,16 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   const glm::vec3 eyeL(vm.eyeLattice);
 
   const std::vector<Eigen::Vector4d> clipPlanes = o.clipping.latticeHalfSpaces(g.model);
+  // The cut faces, found on the CPU as the CPU backend finds them (Capper), for every shading of
+  // this frame (the refined ones too).
+  if (Capper::wanted(g.source.get(), o)) {
+    std::vector<float> value, distance;
+    Capper(g.source, g.dims, g.model, o.clipping).layer(vm, w, h, value, distance);
+    g.gbuffer->setCaps(value, distance, static_cast<float>(o.clipping.capWidth),
+                       static_cast<float>(o.clipping.capLevel));
+  } else {
+    g.gbuffer->clearCaps();
+  }
   // What the G-buffer will hold: a later frame with the same key continues it.
   Gl::FrameKey key;
   key.latticeToClip = l2c;

@@ -101,6 +101,7 @@ struct Renderer::Gl {
   int tetCount = 0, typeCount = 0;
   bool half = false;
   glm::dmat4 model{1.0};
+  std::shared_ptr<const ScalarVolume> source; ///< BTVolume::source: the cut faces' values
   std::uint64_t partitionTableBytes = 0;
   // A streamed upload (beginStream): every storage brick's place, reserved for the plan.
   std::vector<GLuint> streamOffsets;

@@ -164,6 +164,11 @@ void CommandLineTest::mprCursorWindowAndOrientation() {
   QVERIFY(clip.clipping.plane.has_value());
   QCOMPARE(clip.clipping.plane->normal, Eigen::Vector3d(0, 1, 0));
   QCOMPARE(clip.clipping.plane->offset, 15.0);
+  QVERIFY(!clip.clipping.caps);
+  QVERIFY(CommandLine::parse({QStringLiteral("--clip-plane"), QStringLiteral("0"),
+                              QStringLiteral("1"), QStringLiteral("0"), QStringLiteral("3"),
+                              QStringLiteral("--caps"), QStringLiteral("scan.nrrd")})
+              .clipping.caps);
   for (const QStringList &bad :
        {QStringList{QStringLiteral("--cursor"), QStringLiteral("1"), QStringLiteral("two"),
                     QStringLiteral("3")},

@@ -3395,6 +3395,27 @@ void MainWindowTest::clipDialogCutsTheViewsAndUndoes() {
   QVERIFY(clip.keeps(*w.cursorPoint(), 1e-6)); // behind the cut
   QVERIFY((*w.cursorPoint() - front).norm() > 5.0);
 
+  // "Fill the cuts": the caps take the slices' window, follow it, and change the frame; one
+  // undo takes them away.
+  const QImage uncapped = v->grabFramebuffer();
+  auto *caps = dialog->findChild<QCheckBox *>(QStringLiteral("capsOn"));
+  QVERIFY(caps);
+  caps->setChecked(true);
+  QVERIFY(v->config().clipping.caps);
+  QCOMPARE(v->config().clipping.capWidth, w.model().window().width);
+  QCOMPARE(v->config().clipping.capLevel, w.model().window().level);
+  w.model().setWindow(btv::Window{7.0, 3.0});
+  QCOMPARE(v->config().clipping.capWidth, 7.0);
+  QCOMPARE(v->config().clipping.capLevel, 3.0);
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering() &&
+                               v->shownConfig().clipping.caps &&
+                               v->shownConfig().clipping.capWidth == 7.0,
+                           kTimeout);
+  QVERIFY(v->grabFramebuffer() != uncapped);
+  w.model().undoStack().undo();
+  QVERIFY(!v->config().clipping.caps);
+  QVERIFY(v->config().clipping.plane);
+
   w.model().undoStack().undo();
   QVERIFY(!v->config().clipping.plane);
   QVERIFY(!dialog->clipping().plane); // the dialog shows the undone state

@@ -691,6 +691,11 @@ void ModelTest::sessionFileRoundTrip() {
     v.config.phong = i == 1;
     v.config.clipping.box = {Eigen::Vector3d(-10, -20, -30), Eigen::Vector3d(10, 20, 30 + i)};
     v.config.clipping.plane = btv::ClipPlane{Eigen::Vector3d(0, 0.6, 0.8), 12.5};
+    if (i % 2 == 0) {
+      v.config.clipping.caps = true;
+      v.config.clipping.capWidth = 350.0 + i;
+      v.config.clipping.capLevel = -40.5;
+    }
     v.camera.target = {1.5, -2.0, 3.25};
     v.camera.forward = {0.0, 1.0, 0.0};
     v.camera.up = {0.0, 0.0, 1.0};

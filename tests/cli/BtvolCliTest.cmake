@@ -284,6 +284,20 @@ if(unclipped STREQUAL clipped)
 endif()
 run(0 "render clip plane gl" render sphere:40 -o "${WORK}/clipped-gl.png" --size 48x48 --iso 12
     --clip-plane 0 -1 0 -20 --backend gl)
+# --caps: the cut's faces show the scan's values (sphere:40 holds distances: its solid is the
+# outside of the sphere, which the plane opens), under the window asked for; a .btv has no scan.
+run(0 "render caps" render sphere:40 -o "${WORK}/capped.png" --size 48x48 --iso 12
+    --clip-plane 0 -1 0 -20 --clip-box 0 40 0 40 0 30 --caps --cap-window 40/20)
+file(SHA256 "${WORK}/capped.png" capped)
+if(capped STREQUAL clipped)
+  message(SEND_ERROR "render --caps: the image did not change")
+endif()
+run(2 "render caps bad window" render sphere:40 -o "${WORK}/x.png" --clip-plane 0 -1 0 -20
+    --caps --cap-window wide)
+expect_match("render caps bad window says so" "--cap-window" "${ERR}")
+run(2 "render caps btv" render "${WORK}/sphere.btv" -o "${WORK}/x.png" --clip-plane 0 -1 0 -20
+    --caps)
+expect_match("render caps btv says so" "does not hold" "${ERR}")
 run(2 "render clip plane zero" render sphere:40 -o "${WORK}/x.png" --clip-plane 0 0 0 1)
 expect_match("render clip plane zero says so" "the normal is zero" "${ERR}")
 run(2 "render clip box empty" render sphere:40 -o "${WORK}/x.png" --clip-box 0 40 5 5 0 30)

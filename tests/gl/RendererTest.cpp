@@ -591,5 +591,49 @@ TEST_F(RendererTest, ClippingIsTheCpuBackendsAndRunsNoCull) {
   EXPECT_NE(moved->distance, a->distance);
 }
 
+// Caps on a block of the real head CT (skin at 500 over bone at 1150), cut by a plane through
+// it facing the camera, skin translucent: the GPU composites the cut faces as the CPU ray caster
+// does (the same layer, Capper), pixel for pixel within 2/255, and they change the image.
+TEST_F(RendererTest, CapsAreTheCpuBackends) {
+  auto scan = std::make_shared<ScalarVolume>(headScan(32, {16, 16, 30}));
+  BTVolume v = convertScan(*scan, FilterKind::BSpline, PartitionKind::FaceCentered, Continuity::C0,
+                           Precision::Float32);
+  v.source = scan;
+  const Camera cam = Camera::standard(v, StandardView::Anterior, 20, 10);
+  auto gl = Renderer::create();
+  ASSERT_TRUE(gl) << gl.error().message;
+  ASSERT_TRUE(gl.value()->upload(v));
+  const CpuRayCaster cpu(v);
+  const glm::dvec4 centre = latticeToPatient(v) * glm::dvec4(16.0, 16.0, 16.0, 1.0);
+  RenderOptions o;
+  o.width = o.height = 64;
+  o.surfaces = {IsoSurface{500.0f, Eigen::Vector3f(0.92f, 0.61f, 0.49f), 0.4f},
+                IsoSurface{1150.0f, Eigen::Vector3f(0.95f, 0.93f, 0.87f), 1.0f}};
+  ClipPlane plane;
+  plane.normal = -Eigen::Vector3d(cam.forward.x, cam.forward.y, cam.forward.z).normalized();
+  plane.offset = plane.normal.dot(Eigen::Vector3d(centre.x, centre.y, centre.z));
+  o.clipping.plane = plane;
+  o.clipping.capWidth = 1500.0;
+  o.clipping.capLevel = 900.0;
+  auto open = gl.value()->render(cam, o);
+  o.clipping.caps = true;
+  auto a = gl.value()->render(cam, o);
+  auto b = cpu.render(cam, o);
+  ASSERT_TRUE(open && a && b);
+  int differ = 0, capped = 0;
+  for (std::size_t i = 0; i < a->rgba.size(); i += 4) {
+    bool off = false;
+    for (int ch = 0; ch < 4; ++ch)
+      off = off || std::abs(a->rgba[i + ch] - b->rgba[i + ch]) > 2;
+    // Away from the surfaces' silhouettes, where the two backends may hit and miss apart.
+    const std::size_t p = i / 4;
+    const bool both = std::isnan(a->distance[p]) == std::isnan(b->distance[p]);
+    differ += off && both;
+    capped += a->rgba[i] != open->rgba[i] || a->rgba[i + 1] != open->rgba[i + 1];
+  }
+  EXPECT_LE(differ, 4) << "of " << o.width * o.height;
+  EXPECT_GT(capped, o.width * o.height / 8) << "the caps changed too little of the image";
+}
+
 } // namespace
 } // namespace btv

@@ -4,6 +4,7 @@
 
 #include "core/BezierTet.h"
 #include "io/Synthetic.h"
+#include "render/Caps.h"
 #include "render/Shading.h"
 #include "scene/IsoSpec.h"
 #include "scene/Pipeline.h"
@@ -469,6 +470,103 @@ TEST(CpuRayCast, TranslucentSurfaceIsMoreOpaqueAtASlant) {
   EXPECT_FLOAT_EQ(slantOpacity(0.3f, 1.0f), 0.3f);
   EXPECT_FLOAT_EQ(slantOpacity(1.0f, 0.1f), 1.0f);
   EXPECT_NEAR(slantOpacity(0.3f, 0.5f), 1.0f - 0.49f, 1e-6f);
+}
+
+} // namespace
+} // namespace btv
+
+namespace btv {
+namespace {
+
+// A solid ball of radius 8 on a 24³ lattice: values 8 − |x − c| (the surface at 0, the solid
+// inside it above 0), convolved, with the scan kept as its source.
+BTVolume solidBall(std::shared_ptr<const ScalarVolume> *scanOut = nullptr) {
+  auto scan = std::make_shared<ScalarVolume>();
+  scan->dims = Eigen::Vector3i(24, 24, 24);
+  scan->data.resize(scan->sampleCount());
+  const Eigen::Vector3d c(11.5, 11.5, 11.5);
+  for (int z = 0; z < 24; ++z)
+    for (int y = 0; y < 24; ++y)
+      for (int x = 0; x < 24; ++x)
+        scan->data[scan->index(x, y, z)] =
+            static_cast<float>(8.0 - (Eigen::Vector3d(x, y, z) - c).norm());
+  Pipeline::Options po;
+  po.precision = PrecisionPolicy::Float32;
+  auto v = Pipeline::convert(*scan, FilterSpec{}, po);
+  EXPECT_TRUE(v) << v.error().message;
+  BTVolume out = std::move(v).value();
+  out.source = scan;
+  if (scanOut)
+    *scanOut = scan;
+  return out;
+}
+
+// Caps (Clipping::caps): a plane through the ball's centre, facing the camera, opens it; the cut
+// face shows the scan's values on the plane under the window, flat (grey = value / 8 here),
+// where without caps the rays see the inside of the far wall, lit. The rim of the
+// face is where the scan's value meets the isovalue; beyond the ball, the background.
+TEST(CpuRayCast, CapsFillTheCutWithTheScansValues) {
+  std::shared_ptr<const ScalarVolume> scan;
+  const BTVolume v = solidBall(&scan);
+  const CpuRayCaster caster(v);
+  const Camera cam = Camera::standard(v, StandardView::Anterior);
+  const glm::dmat4 toPatient = latticeToPatient(v);
+  const glm::dvec4 centre =
+      toPatient * glm::dvec4(11.5 - v.latticeOffset()[0], 11.5 - v.latticeOffset()[1],
+                             11.5 - v.latticeOffset()[2], 1.0);
+  RenderOptions o;
+  o.width = o.height = 64;
+  o.surfaces = {IsoSurface{0.0f, Eigen::Vector3f(0.9f, 0.3f, 0.3f), 1.0f}};
+  ClipPlane plane;
+  plane.normal = -Eigen::Vector3d(cam.forward.x, cam.forward.y, cam.forward.z).normalized();
+  plane.offset = plane.normal.dot(Eigen::Vector3d(centre.x, centre.y, centre.z));
+  o.clipping.plane = plane;
+  o.clipping.capWidth = 8.0; // grey = value / 8
+  o.clipping.capLevel = 4.0;
+  const ViewMatrices vm = viewMatrices(cam, v, o.width, o.height);
+  const double pixelsPerVoxel = o.height / (2.0 * cam.halfHeight);
+  auto open = caster.render(cam, o);
+  o.clipping.caps = true;
+  auto capped = caster.render(cam, o);
+  ASSERT_TRUE(open && capped);
+  const auto px = [&](const RenderedImage &img, int x, int y) {
+    const std::uint8_t *p = &img.rgba[(static_cast<std::size_t>(y) * o.width + x) * 4];
+    return Eigen::Vector3i(p[0], p[1], p[2]);
+  };
+  // The centre: the scan's value there (about 7.1: the samples nearest the peak are 0.87 from
+  // it), grey (no red of the lit surface).
+  const auto centreCap = Capper(v, o.clipping).at(pixelRay(vm, 32, 32, o.width, o.height));
+  ASSERT_TRUE(centreCap);
+  EXPECT_GT(centreCap->value, 6.5f);
+  const Eigen::Vector3i mid = px(capped.value(), 32, 32);
+  EXPECT_NEAR(mid[0], std::lround(255.0 * centreCap->value / 8.0), 1) << mid.transpose();
+  EXPECT_LE(mid.maxCoeff() - mid.minCoeff(), 1) << mid.transpose();
+  const Eigen::Vector3i inside = px(open.value(), 32, 32);
+  EXPECT_GT(inside[0], inside[2] + 40) << "without caps, the far wall: " << inside.transpose();
+  // Half-way out (value about 4): mid-grey, as the scan's trilinear value there.
+  const int half = 32 + static_cast<int>(std::lround(4.0 * pixelsPerVoxel));
+  const PixelRay ray = pixelRay(vm, half, 32, o.width, o.height);
+  const auto cap = Capper(v, o.clipping).at(ray);
+  ASSERT_TRUE(cap);
+  const Eigen::Vector3i grey = px(capped.value(), half, 32);
+  EXPECT_NEAR(grey[0], std::lround(255.0 * cap->value / 8.0), 1) << grey.transpose();
+  EXPECT_NEAR(cap->value, 4.0, 0.6);
+  // The cut face lies in the plane, and the first surface's distance is the surface's own hit
+  // (the far wall), not the cap.
+  const Eigen::Vector3d at = ray.at(cap->distance);
+  const glm::dvec4 p = toPatient * glm::dvec4(at.x(), at.y(), at.z(), 1.0);
+  EXPECT_NEAR(plane.normal.dot(Eigen::Vector3d(p.x, p.y, p.z)), plane.offset, 1e-9);
+  const std::size_t i = 32 * 64 + 32;
+  EXPECT_FLOAT_EQ(capped->distance[i], open->distance[i]);
+  EXPECT_GT(capped->distance[i], cap->distance + 4.0);
+  // Beyond the ball: the background in both.
+  EXPECT_EQ(px(capped.value(), 1, 1), Eigen::Vector3i(0, 0, 0));
+  // No source scan (a .btv file): no caps.
+  BTVolume bare = v;
+  bare.source.reset();
+  auto none = CpuRayCaster(bare).render(cam, o);
+  ASSERT_TRUE(none);
+  EXPECT_EQ(none->rgba, open->rgba);
 }
 
 } // namespace
