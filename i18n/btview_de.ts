@@ -1359,7 +1359,7 @@ OpenGL: %6</translation>
         <translation>%1 (%2/%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="207"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="201"/>
         <source>Open a scan first: the clipping is set within its box.</source>
         <translation>Öffnen Sie zuerst eine Aufnahme: der Zuschnitt liegt in ihrem Quader.</translation>
     </message>
@@ -1772,17 +1772,17 @@ OpenGL: %6</translation>
 <context>
     <name>btview::SliceRender</name>
     <message>
-        <location filename="../app/workstation/SliceRender.cpp" line="168"/>
+        <location filename="../app/workstation/SliceRender.cpp" line="211"/>
         <source>Axial</source>
         <translation>Axial</translation>
     </message>
     <message>
-        <location filename="../app/workstation/SliceRender.cpp" line="169"/>
+        <location filename="../app/workstation/SliceRender.cpp" line="212"/>
         <source>Coronal</source>
         <translation>Koronal</translation>
     </message>
     <message>
-        <location filename="../app/workstation/SliceRender.cpp" line="170"/>
+        <location filename="../app/workstation/SliceRender.cpp" line="213"/>
         <source>Sagittal</source>
         <translation>Sagittal</translation>
     </message>
@@ -1957,17 +1957,22 @@ OpenGL: %6</translation>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="623"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="535"/>
+        <source>clipping</source>
+        <translation>Zuschnitt</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="644"/>
         <source>angle %1</source>
         <translation>Winkel %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="624"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="645"/>
         <source>distance %1</source>
         <translation>Abstand %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="634"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="655"/>
         <source>remove %1</source>
         <translation>%1 entfernen</translation>
     </message>

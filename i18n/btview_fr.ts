@@ -1359,7 +1359,7 @@ OpenGL : %6</translation>
         <translation>%1 (%2/%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="207"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="201"/>
         <source>Open a scan first: the clipping is set within its box.</source>
         <translation>Ouvrez d’abord un examen : la découpe se règle dans sa boîte.</translation>
     </message>
@@ -1772,17 +1772,17 @@ OpenGL : %6</translation>
 <context>
     <name>btview::SliceRender</name>
     <message>
-        <location filename="../app/workstation/SliceRender.cpp" line="168"/>
+        <location filename="../app/workstation/SliceRender.cpp" line="211"/>
         <source>Axial</source>
         <translation>Axiale</translation>
     </message>
     <message>
-        <location filename="../app/workstation/SliceRender.cpp" line="169"/>
+        <location filename="../app/workstation/SliceRender.cpp" line="212"/>
         <source>Coronal</source>
         <translation>Coronale</translation>
     </message>
     <message>
-        <location filename="../app/workstation/SliceRender.cpp" line="170"/>
+        <location filename="../app/workstation/SliceRender.cpp" line="213"/>
         <source>Sagittal</source>
         <translation>Sagittale</translation>
     </message>
@@ -1957,17 +1957,22 @@ OpenGL : %6</translation>
         <translation>%1 contient un volume déjà converti ; ouvrez l’examen d’origine pour utiliser un autre filtre.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="623"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="535"/>
+        <source>clipping</source>
+        <translation>découpe</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="644"/>
         <source>angle %1</source>
         <translation>angle %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="624"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="645"/>
         <source>distance %1</source>
         <translation>distance %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="634"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="655"/>
         <source>remove %1</source>
         <translation>supprimer %1</translation>
     </message>

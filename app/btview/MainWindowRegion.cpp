@@ -191,14 +191,8 @@ void MainWindow::updateWindowChecks() {
 namespace btview {
 
 void MainWindow::setClipping(const btv::Clipping &clipping) {
-  // Every shown view, as one look at the scan; each view's edit can be undone.
-  for (int i = 0; i < session().layout(); ++i) {
-    ViewConfig c = view(i)->config();
-    if (c.clipping == clipping)
-      continue;
-    c.clipping = clipping;
-    m_model->editConfig(i, c);
-  }
+  // Every shown view, as one look at the scan: one undo step.
+  m_model->editClipping(m_model->clipping(), clipping);
 }
 
 void MainWindow::clipDialog() {

@@ -7,6 +7,7 @@
 #include <QPainter>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
 
 namespace btview {
@@ -16,6 +17,7 @@ SliceWidget::SliceWidget(WorkstationModel *model, btv::SliceAxis axis, QWidget *
   setObjectName(QStringLiteral("slice-%1").arg(QString::fromLatin1(btv::sliceAxisName(axis))));
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(64, 64);
+  setMouseTracking(true); // the pointer over the crop box's edges
   connect(&m_watcher, &QFutureWatcherBase::finished, this, &SliceWidget::onRendered);
   connect(m_model, &WorkstationModel::sliceChanged, this, [this](int) { invalidate(); });
   connect(m_model, &WorkstationModel::viewChanged, this, [this](int index, const ViewChange &) {
@@ -93,12 +95,43 @@ std::optional<QPointF> SliceWidget::viewPoint(const Eigen::Vector3d &patient) co
   return m_frame.toView.map(QPointF(px.x(), px.y())) / devicePixelRatioF();
 }
 
+std::optional<CropEdge> SliceWidget::cropEdgeAt(QPointF pos) const {
+  const auto &box = m_model->clipping().box;
+  if (!box || m_frame.geometry.width == 0)
+    return std::nullopt;
+  std::optional<CropEdge> best;
+  double nearest = 6.0; // pixels
+  for (const CropEdge &e : cropBoxEdges(*box, m_frame.geometry)) {
+    const auto a = viewPoint(e.a), b = viewPoint(e.b);
+    if (!a || !b)
+      continue;
+    // The distance from pos to the segment a–b.
+    const QPointF ab = *b - *a;
+    const double len2 = QPointF::dotProduct(ab, ab);
+    const double t =
+        len2 > 0.0 ? std::clamp(QPointF::dotProduct(pos - *a, ab) / len2, 0.0, 1.0) : 0.0;
+    const QPointF d = pos - (*a + t * ab);
+    const double dist = std::hypot(d.x(), d.y());
+    if (dist < nearest) {
+      nearest = dist;
+      best = e;
+    }
+  }
+  return best;
+}
+
 void SliceWidget::mousePressEvent(QMouseEvent *event) {
   m_button = event->button();
   if (m_button == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier))
     m_button = Qt::MiddleButton;
   m_lastPos = m_pressPos = event->position().toPoint();
   m_windowAtPress = m_model->window();
+  m_boxEdge.reset();
+  if (m_button == Qt::LeftButton && m_model->measureTool() == MeasureTool::None)
+    if ((m_boxEdge = cropEdgeAt(event->position()))) {
+      m_clippingAtPress = m_model->clipping();
+      return;
+    }
   if (m_button == Qt::LeftButton)
     if (auto p = patientAt(event->position())) {
       m_model->setCursor(p);
@@ -110,7 +143,30 @@ void SliceWidget::mouseMoveEvent(QMouseEvent *event) {
   const QPoint pos = event->position().toPoint();
   const QPoint d = pos - m_lastPos;
   m_lastPos = pos;
-  if (m_button == Qt::LeftButton) {
+  if (m_button == Qt::NoButton) {
+    // Over an edge of the crop box, the pointer says it can be dragged.
+    if (const auto e = cropEdgeAt(event->position())) {
+      const auto a = viewPoint(e->a), b = viewPoint(e->b);
+      const bool vertical = a && b && std::abs(a->x() - b->x()) < std::abs(a->y() - b->y());
+      setCursor(vertical ? Qt::SizeHorCursor : Qt::SizeVerCursor);
+    } else {
+      unsetCursor();
+    }
+  } else if (m_button == Qt::LeftButton && m_boxEdge) {
+    // The face follows the pointer, at least 1 mm from the opposite one.
+    if (auto p = patientAt(event->position())) {
+      btv::Clipping c = m_model->clipping();
+      if (c.box) {
+        auto &[lo, hi] = *c.box;
+        const int a = m_boxEdge->axis;
+        if (m_boxEdge->high)
+          hi[a] = std::max((*p)[a], lo[a] + 1.0);
+        else
+          lo[a] = std::min((*p)[a], hi[a] - 1.0);
+        m_model->setClipping(c);
+      }
+    }
+  } else if (m_button == Qt::LeftButton) {
     if (auto p = patientAt(event->position()))
       m_model->setCursor(p);
   } else if (m_button == Qt::RightButton) {
@@ -130,6 +186,9 @@ void SliceWidget::mouseMoveEvent(QMouseEvent *event) {
 void SliceWidget::mouseReleaseEvent(QMouseEvent *) {
   if (m_button == Qt::RightButton) // one undo step for the drag
     m_model->editWindow(m_windowAtPress, m_model->window());
+  if (m_button == Qt::LeftButton && m_boxEdge && !(m_model->clipping() == m_clippingAtPress))
+    m_model->editClipping(m_clippingAtPress, m_model->clipping());
+  m_boxEdge.reset();
   m_button = Qt::NoButton;
 }
 

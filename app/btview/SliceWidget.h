@@ -17,7 +17,9 @@ namespace btview {
 /// itself: each change queues one render (the latest wins) on the thread pool, and the last
 /// frame stays on screen until the new one arrives.
 ///
-/// Mouse: a left click or drag puts the cursor there (the other views jump to it), a right drag
+/// Mouse: a left drag on an edge of the crop box (dashed, with a handle on each edge) moves that
+/// face of the box; elsewhere a left click or drag puts the cursor there (the other views jump
+/// to it), a right drag
 /// sets the window (across: width, up and down: level), a middle drag (or Shift + left) pans,
 /// the wheel scrolls through the slices, Ctrl + wheel zooms, a double click resets the framing.
 /// Keys: Up/Down and Page Up/Down scroll, Home and End go to the first and last slice.
@@ -44,6 +46,8 @@ public:
   [[nodiscard]] std::optional<Eigen::Vector3d> patientAt(QPointF pos) const;
   /// Where `patient` lies on the view (widget pixels), projected onto its plane.
   [[nodiscard]] std::optional<QPointF> viewPoint(const Eigen::Vector3d &patient) const;
+  /// The crop box's edge within a few pixels of `pos` (widget pixels), which a left drag moves.
+  [[nodiscard]] std::optional<CropEdge> cropEdgeAt(QPointF pos) const;
 
 signals:
   void frameRendered(btview::SliceWidget *view);
@@ -73,6 +77,10 @@ private:
   Qt::MouseButton m_button = Qt::NoButton;
   QPoint m_lastPos, m_pressPos;
   btv::Window m_windowAtPress;
+  /// The crop box's edge the press took (a drag moves that face of the box), and the clipping
+  /// when it began (one undo step at the release).
+  std::optional<CropEdge> m_boxEdge;
+  btv::Clipping m_clippingAtPress;
 };
 
 } // namespace btview

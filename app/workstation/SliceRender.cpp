@@ -50,6 +50,33 @@ QTransform sliceToView(const btv::SliceGeometry &g, QSize size, const SliceViewS
   return t;
 }
 
+QColor cropBoxColor() {
+  return {80, 200, 255};
+}
+
+std::vector<CropEdge> cropBoxEdges(const std::pair<Eigen::Vector3d, Eigen::Vector3d> &box,
+                                   const btv::SliceGeometry &g) {
+  // The slice planes are the patient's: its normal is one patient axis, the other two lie in it.
+  int n = 0;
+  g.normal.cwiseAbs().maxCoeff(&n);
+  const auto &[lo, hi] = box;
+  const double at = g.position() / g.normal[n];
+  if (at < lo[n] || at > hi[n])
+    return {};
+  const int u = (n + 1) % 3, v = (n + 2) % 3;
+  const auto point = [&](double pu, double pv) {
+    Eigen::Vector3d p;
+    p[n] = at;
+    p[u] = pu;
+    p[v] = pv;
+    return p;
+  };
+  return {CropEdge{u, false, point(lo[u], lo[v]), point(lo[u], hi[v])},
+          CropEdge{u, true, point(hi[u], lo[v]), point(hi[u], hi[v])},
+          CropEdge{v, false, point(lo[u], lo[v]), point(hi[u], lo[v])},
+          CropEdge{v, true, point(lo[u], hi[v]), point(hi[u], hi[v])}};
+}
+
 SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSize size,
                        bool annotate) {
   QElapsedTimer timer;
@@ -120,6 +147,22 @@ SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSi
   for (const auto &[axis, index] : scene.planes)
     if (axis != state.axis)
       line(sliceGeometry(scan, SliceViewState{axis, index}), sliceColor(axis));
+  if (scene.cropBox) {
+    // The crop box's section: dashed, a square handle at the middle of each edge.
+    p.resetTransform();
+    QPen pen(cropBoxColor(), 1.5, Qt::DashLine);
+    p.setBrush(Qt::NoBrush);
+    for (const CropEdge &e : cropBoxEdges(*scene.cropBox, g)) {
+      const Eigen::Vector2d a = g.pixel(e.a), b = g.pixel(e.b);
+      const QPointF va = frame.toView.map(QPointF(a.x(), a.y()));
+      const QPointF vb = frame.toView.map(QPointF(b.x(), b.y()));
+      p.setPen(pen);
+      p.drawLine(va, vb);
+      p.setPen(QPen(cropBoxColor(), 1.0));
+      p.fillRect(QRectF(0.5 * (va + vb) - QPointF(3, 3), QSizeF(6, 6)), cropBoxColor());
+    }
+    p.setTransform(frame.toView);
+  }
   for (const Measurement &m : scene.measurements) {
     QPolygonF line;
     bool near = true;

@@ -57,7 +57,23 @@ struct SliceScene {
   std::vector<Measurement> measurements;
   /// The other slice views' planes, drawn as lines in their colours (axis and index).
   std::vector<std::pair<btv::SliceAxis, int>> planes;
+  /// The crop box (Clipping::box, patient mm): its section with the plane, dashed, with a
+  /// handle on each edge to drag it by (cropBoxEdges).
+  std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> cropBox;
 };
+
+/// @brief One edge of the crop box's section with a slice: the box face it belongs to (patient
+/// axis and which end) and its ends in patient space.
+struct CropEdge {
+  int axis = 0;      ///< the patient axis the face is normal to (0 x, 1 y, 2 z)
+  bool high = false; ///< the face at the box's high end along it
+  Eigen::Vector3d a, b;
+};
+/// The four edges of `box`'s section with `geometry`'s plane (none where the plane misses it).
+std::vector<CropEdge> cropBoxEdges(const std::pair<Eigen::Vector3d, Eigen::Vector3d> &box,
+                                   const btv::SliceGeometry &geometry);
+/// The colour of the crop box on the slices.
+QColor cropBoxColor();
 
 /// @brief A drawn slice: the image, and where its plane lies in it.
 struct SliceFrame {

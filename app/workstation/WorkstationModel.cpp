@@ -520,6 +520,27 @@ void WorkstationModel::editConfig(int index, const ViewConfig &c) {
   m_undo.push(new ConfigCommand(*this, index, config(index), c));
 }
 
+void WorkstationModel::setClipping(const btv::Clipping &clipping) {
+  for (int i = 0; i < m_session.layout(); ++i) {
+    ViewConfig c = config(i);
+    c.clipping = clipping;
+    setConfig(i, c);
+  }
+}
+
+void WorkstationModel::editClipping(btv::Clipping before, btv::Clipping after) {
+  // (By value: either may be a reference to the clipping this changes.) Back to where the edit
+  // started (a drag's steps were not undoable), then one step to `after`.
+  setClipping(before);
+  m_undo.beginMacro(tr("clipping"));
+  for (int i = 0; i < m_session.layout(); ++i) {
+    ViewConfig c = config(i);
+    c.clipping = after;
+    editConfig(i, c);
+  }
+  m_undo.endMacro();
+}
+
 void WorkstationModel::showContent(int index, ViewContent next, const ViewConfig &c,
                                    bool resetCamera, bool continues) {
   const ViewChange change = assignContent(m_session.content(index), m_session.viewState(index),
@@ -702,6 +723,7 @@ SliceScene WorkstationModel::sliceScene(btv::SliceAxis axis) const {
       scene.surfaces.push_back(s);
   scene.window = m_window;
   scene.cursor = m_cursor;
+  scene.cropBox = config(0).clipping.box;
   scene.measurements = m_measurements;
   if (!m_pending3.empty())
     scene.measurements.push_back(Measurement{m_pending3});

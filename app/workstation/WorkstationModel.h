@@ -147,6 +147,13 @@ public:
   /// The user's edit of view `index`'s settings: an undoable command (applyConfig). The steps
   /// of one isovalue's drag merge into one.
   void editConfig(int index, const ViewConfig &config);
+  /// The clipping of the shown views (view 0's; they share one, as one look at the scan).
+  [[nodiscard]] const btv::Clipping &clipping() const { return config(0).clipping; }
+  /// Every shown view's clipping, not undoable (the steps of a drag).
+  void setClipping(const btv::Clipping &clipping);
+  /// The user's change of the shown views' clipping from `before`: one undoable step for all of
+  /// them ("clipping").
+  void editClipping(btv::Clipping before, btv::Clipping after);
   /// Shows `content` with `config` in view `index` (ViewWidget::setContent).
   void showContent(int index, ViewContent content, const ViewConfig &config, bool resetCamera,
                    bool continues = false);

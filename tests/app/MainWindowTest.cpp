@@ -3253,6 +3253,64 @@ void MainWindowTest::mprLayoutLinksTheSlicesAndTheCursor() {
 
 namespace btview {
 
+void MainWindowTest::sliceDragsTheCropBoxEdge() {
+  // A crop box shows on the slices as its section, dashed; a left drag on its right edge in the
+  // axial slice moves the box's face there to the patient point under the pointer (the cursor
+  // stays), every shown view's clipping follows, and one undo step takes the drag back.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  openWith(w, QStringLiteral("sphere:40"), kBSpline, {Surface{12.0f}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  w.setLayoutMode(MainWindow::kMprLayout);
+  const btv::ScalarVolume &scan = *w.scan();
+  const auto [lo, hi] = btv::patientBounds(scan.dims, scan.placement);
+  btv::Clipping clip;
+  const Eigen::Vector3d blo = lo + 0.25 * (hi - lo), bhi = hi - 0.25 * (hi - lo);
+  clip.box = {blo, bhi};
+  w.setClipping(clip);
+  QCOMPARE(w.model().clipping(), clip);
+  const int stepsBefore = w.model().undoStack().count();
+  SliceWidget *axial = w.sliceView(btv::SliceAxis::Axial);
+  QTRY_VERIFY_WITH_TIMEOUT(axial->frames() > 0 && !axial->rendering(), kTimeout);
+  // The box's section is drawn in its colour on the slice's middle.
+  const btv::SliceGeometry g = axial->frame().geometry;
+  const std::vector<CropEdge> edges = cropBoxEdges(*clip.box, g);
+  QCOMPARE(edges.size(), std::size_t{4});
+  // The edge on the box's high x face (the patient's left: the slice's right).
+  const auto edge = std::find_if(edges.begin(), edges.end(),
+                                 [](const CropEdge &e) { return e.axis == 0 && e.high; });
+  QVERIFY(edge != edges.end());
+  const std::optional<QPointF> at = axial->viewPoint(0.5 * (edge->a + edge->b));
+  QVERIFY(at);
+  QVERIFY(axial->cropEdgeAt(*at));
+  const QImage shown = axial->frame().image;
+  const QPointF px = *at * axial->devicePixelRatioF();
+  const QColor c = shown.pixelColor(static_cast<int>(std::lround(px.x())),
+                                    static_cast<int>(std::lround(px.y())));
+  QVERIFY2(std::abs(c.red() - cropBoxColor().red()) < 40 &&
+               std::abs(c.blue() - cropBoxColor().blue()) < 40,
+           qPrintable(c.name()));
+  const std::optional<Eigen::Vector3d> cursorBefore = w.cursorPoint();
+  // The drag, 20 pixels towards the slice's right edge.
+  const QPointF to = *at + QPointF(20.0, 0.0);
+  sendMouse(axial, QEvent::MouseButtonPress, *at, Qt::LeftButton, Qt::LeftButton);
+  sendMouse(axial, QEvent::MouseMove, *at + QPointF(10.0, 0.0), Qt::NoButton, Qt::LeftButton);
+  sendMouse(axial, QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton);
+  sendMouse(axial, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+  const btv::Clipping after = w.model().clipping();
+  QVERIFY(after.box);
+  QVERIFY(std::abs(after.box->second.x() - axial->patientAt(to)->x()) < 1e-9);
+  QVERIFY(after.box->second.x() > bhi.x() + 1.0);
+  QCOMPARE(after.box->first, blo);
+  QCOMPARE(w.view(0)->config().clipping, after);
+  QVERIFY(w.cursorPoint() == cursorBefore); // the drag moved the box, not the cursor
+  QCOMPARE(w.model().undoStack().count(), stepsBefore + 1);
+  w.model().undoStack().undo();
+  QCOMPARE(w.model().clipping(), clip);
+}
+
 void MainWindowTest::batchWritesTheMprLayout() {
   // `btview SCAN --layout mpr --screenshot OUT --cursor X Y Z --window W/L`: the slices through
   // the cursor in three quarters (their frames in their colours), the 3D view in the fourth, and

@@ -53,6 +53,7 @@ private slots:
   void editMenuUndoesThePanelsEdits();
   void assumedOrientationIsMarkedAndCanBeChanged();
   void mprLayoutLinksTheSlicesAndTheCursor();
+  void sliceDragsTheCropBoxEdge();
   void batchWritesTheMprLayout();
   void clipDialogCutsTheViewsAndUndoes();
   void sessionRestoresTheViewsAndRefusesAMissingScan();
