@@ -263,9 +263,9 @@ public:
   /// The preview under a streamed frame of `q`: kept while the view's camera, size and surfaces
   /// stay, rendered again otherwise.
   void prepareStreamUnderlay(const FrameRequest &q) {
-    StreamUnderlay key{q.client, q.view.camera, q.width, q.height, {}, 0};
-    for (const btv::IsoSurface &s : q.view.settings.renderSurfaces())
-      key.isovalues.push_back(s.value);
+    StreamUnderlay key{
+        q.client,
+        SceneRender::frame(q.view.camera, q.view.settings, q.width, q.height, q.background), 0};
     if (m_streamUnderlay.texture != 0 && m_streamUnderlay.same(key))
       return;
     dropStreamUnderlay();
@@ -287,14 +287,11 @@ private:
   };
   struct StreamUnderlay {
     int client = 0;
-    btv::Camera camera;
-    int width = 0, height = 0;
-    std::vector<float> isovalues; ///< of the surfaces it shows
+    btv::FrameSpec frame; ///< the frame it is the preview of
     unsigned texture = 0;
-    /// Whether it shows the frame `o` asks for.
+    /// Whether it shows where the surfaces of the frame `o` asks for lie.
     [[nodiscard]] bool same(const StreamUnderlay &o) const {
-      return client == o.client && camera == o.camera && width == o.width && height == o.height &&
-             isovalues == o.isovalues;
+      return client == o.client && frame.sameGeometry(o.frame);
     }
   };
   [[nodiscard]] const Streamed *streamFor(const FrameRequest &q) const {
@@ -820,8 +817,10 @@ bool RenderWorker::newerQueuedElsewhere(const FrameRequest &q) {
   const FrameRequest &next = it->second;
   // The volume alone may differ: the finished volume continues its placeholder's content
   // (the same identity) and its first frame continues this one.
-  return !(next.identity == q.identity) || !(next.view == q.view) || next.width != q.width ||
-         next.height != q.height || next.proxy != q.proxy || next.background != q.background ||
+  const auto frame = [](const FrameRequest &r) {
+    return SceneRender::frame(r.view.camera, r.view.settings, r.width, r.height, r.background);
+  };
+  return !(next.identity == q.identity) || !(frame(next) == frame(q)) || next.proxy != q.proxy ||
          !(next.upload == q.upload);
 }
 

@@ -22,8 +22,13 @@ QImage filled(int width, int height, const QColor &background) {
   return out;
 }
 
-btv::RenderOptions options(const ViewConfig &config, int width, int height,
-                           const QColor &background) {
+GpuFrame gpuFrame(const btv::RenderedImage &image) {
+  return GpuFrame{image.texture, image.fence, image.width, image.height, image.refined};
+}
+} // namespace
+
+btv::RenderOptions SceneRender::options(const ViewConfig &config, int width, int height,
+                                        const QColor &background) {
   btv::RenderOptions o;
   o.width = width;
   o.height = height;
@@ -31,11 +36,6 @@ btv::RenderOptions options(const ViewConfig &config, int width, int height,
   o.background = rgba(background);
   return o;
 }
-
-GpuFrame gpuFrame(const btv::RenderedImage &image) {
-  return GpuFrame{image.texture, image.fence, image.width, image.height, image.refined};
-}
-} // namespace
 
 btv::Result<QImage> SceneRender::render(btv::FrameRenderer &renderer, const btv::Camera &camera,
                                         const ViewConfig &config, int width, int height,

@@ -63,6 +63,17 @@ public:
   /// The error message of a tiled render that was cancelled.
   static constexpr const char *kCancelled = "screenshot: cancelled";
 
+  /// The one translation of a view's settings into a frame's options: its visible surfaces,
+  /// lighting and clipping (ViewSettings::applyTo), the size and the background.
+  static btv::RenderOptions options(const ViewConfig &config, int width, int height,
+                                    const QColor &background);
+  /// The frame a view with `config` and `camera` shows at that size on that background: what
+  /// every "same frame" comparison of the workstation compares.
+  static btv::FrameSpec frame(const btv::Camera &camera, const ViewConfig &config, int width,
+                              int height, const QColor &background) {
+    return btv::FrameSpec::of(camera, options(config, width, height, background));
+  }
+
   /// Renders the visible surfaces of `config` with either backend (btv::FrameRenderer: the
   /// GPU's passes or the CPU ray caster, the same image); with none visible the image is the
   /// background. `survivors`, when given, receives the renderer's solved tetrahedra per surface.

@@ -96,6 +96,7 @@ ViewMatrices viewMatrices(const Camera &camera, const BTVolume &volume, int widt
 struct PixelRect {
   int x = 0, y = 0, width = 0, height = 0;
   [[nodiscard]] bool empty() const { return width <= 0 || height <= 0; }
+  bool operator==(const PixelRect &) const = default;
 };
 
 /// @brief A pixel's view ray in the BT volume's voxel coordinates (lattice coordinates minus

@@ -70,4 +70,28 @@ Result<Clipping> Clipping::fromArguments(const std::vector<double> &box,
   return c;
 }
 
+FrameSpec FrameSpec::of(const Camera &camera, const RenderOptions &o) {
+  FrameSpec f;
+  f.camera = camera;
+  f.width = o.width;
+  f.height = o.height;
+  f.tile = o.tile.empty() ? PixelRect{0, 0, o.width, o.height} : o.tile;
+  f.surfaces = o.surfaces;
+  f.clipping = o.clipping;
+  f.background = o.background;
+  f.phong = o.phong;
+  return f;
+}
+
+bool FrameSpec::sameGeometry(const FrameSpec &o) const {
+  if (!(camera == o.camera) || width != o.width || height != o.height || !(tile == o.tile) ||
+      surfaces.size() != o.surfaces.size())
+    return false;
+  for (std::size_t k = 0; k < surfaces.size(); ++k)
+    if (surfaces[k].value != o.surfaces[k].value)
+      return false;
+  // The planes bound the rays; the caps are shading.
+  return clipping.box == o.clipping.box && clipping.plane == o.clipping.plane;
+}
+
 } // namespace btv

@@ -41,6 +41,7 @@ struct IsoSurface {
   float value = 0.5f;
   Eigen::Vector3f color{0.9f, 0.85f, 0.75f};
   float opacity = 1.0f;
+  bool operator==(const IsoSurface &) const = default;
 };
 
 /// @brief A half-space of patient space (LPS, mm) that stays: the points x with
@@ -130,6 +131,30 @@ struct RenderOptions {
   /// of a whole surface would hold gigabytes). The image is the same for any value; a GPU
   /// whose driver stops long draws may want parts too.
   std::size_t rayDrawPart = 0;
+};
+
+/// @brief What defines a frame's picture of a volume, as one comparable value: the camera, the
+/// image's size and tile, and the options that change its pixels (the isosurfaces, the
+/// clipping, the background, the lighting). Every "is it the same frame" test compares these, so
+/// that a field added here cannot be forgotten by one of them: the GPU renderer's G-buffer
+/// (continued only for the same geometry), the workstation's stream underlay and its queue of
+/// frames.
+struct FrameSpec {
+  Camera camera;
+  int width = 0, height = 0;
+  PixelRect tile;
+  std::vector<IsoSurface> surfaces;
+  Clipping clipping;
+  Eigen::Vector4f background = Eigen::Vector4f::Zero();
+  bool phong = false;
+
+  /// The frame `options` asks for of `camera` (its tile empty: the whole image).
+  static FrameSpec of(const Camera &camera, const RenderOptions &options);
+  bool operator==(const FrameSpec &) const = default;
+  /// Whether the two frames hit the same surfaces at the same pixels: the camera, the size and
+  /// the tile, the isovalues and the clipping agree. Their shading (colours, opacities, the
+  /// background, the lighting, the caps' window) may differ: that is what a G-buffer holds.
+  [[nodiscard]] bool sameGeometry(const FrameSpec &o) const;
 };
 
 /// @brief A rendered image: RGBA8 rows from the top, and the first isosurface's first-hit

@@ -558,16 +558,9 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   } else {
     g.gbuffer->clearCaps();
   }
-  // What the G-buffer will hold: a later frame with the same key continues it.
-  Gl::FrameKey key;
-  key.latticeToClip = l2c;
-  key.clipping = o.clipping;
-  key.width = o.width;
-  key.height = o.height;
-  key.tile = tile;
-  for (const IsoSurface &s : o.surfaces)
-    key.isovalues.push_back(s.value);
-  bool continuing = o.continueFrame && g.lastFrame && *g.lastFrame == key;
+  // What the G-buffer will hold: a later frame of the same geometry continues it.
+  const FrameSpec key = FrameSpec::of(camera, o);
+  bool continuing = o.continueFrame && g.lastFrame && g.lastFrame->sameGeometry(key);
   for (int k = 0; k < count && continuing; ++k)
     continuing = cached(k) && g.drawn[k] <= g.survivors[k];
   g.lastFrame.reset(); // until this frame is drawn whole

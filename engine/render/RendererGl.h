@@ -108,19 +108,9 @@ struct Renderer::Gl {
   std::vector<std::uint8_t> streamArrived; // per voxel brick: appended already
   // The frame the G-buffer holds (continued by RenderOptions::continueFrame): its view, size
   // and isovalues, and the survivors of each surface drawn into it.
-  struct FrameKey {
-    glm::mat4 latticeToClip{1.0f};
-    int width = 0, height = 0;
-    PixelRect tile;
-    std::vector<float> isovalues;
-    Clipping clipping;
-    bool operator==(const FrameKey &o) const {
-      return latticeToClip == o.latticeToClip && width == o.width && height == o.height &&
-             tile.x == o.tile.x && tile.y == o.tile.y && tile.width == o.tile.width &&
-             tile.height == o.tile.height && isovalues == o.isovalues && clipping == o.clipping;
-    }
-  };
-  std::optional<FrameKey> lastFrame;
+  /// The frame the G-buffer holds, drawn whole: a frame of the same geometry
+  /// (FrameSpec::sameGeometry) continues it (RenderOptions::continueFrame).
+  std::optional<FrameSpec> lastFrame;
   std::size_t drawn[kMaxSurfaces] = {};
 
   /// Draws `count` survivors from `first` with the bound ray program, in draw calls of `part`

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <random>
 
 namespace btv {
@@ -567,6 +568,66 @@ TEST(CpuRayCast, CapsFillTheCutWithTheScansValues) {
   auto none = CpuRayCaster(bare).render(cam, o);
   ASSERT_TRUE(none);
   EXPECT_EQ(none->rgba, open->rgba);
+}
+
+} // namespace
+} // namespace btv
+
+namespace btv {
+namespace {
+
+// One description of a frame (FrameSpec): every field that changes the picture makes another
+// frame; the geometry (what a G-buffer holds) ignores the shading alone.
+TEST(FrameSpec, EveryFieldCountsAndTheGeometryIgnoresTheShading) {
+  const BTVolume v(PartitionKind::Freudenthal, IVec3(8, 8, 8), IVec3::Zero());
+  RenderOptions o;
+  o.width = 64;
+  o.height = 48;
+  o.surfaces = {IsoSurface{3.0f}, IsoSurface{5.0f, Eigen::Vector3f(1, 0, 0), 0.5f}};
+  const Camera cam = Camera::standard(v, StandardView::Anterior);
+  const FrameSpec base = FrameSpec::of(cam, o);
+  EXPECT_EQ(base.tile, (PixelRect{0, 0, 64, 48})); // an empty tile is the whole image
+  EXPECT_EQ(FrameSpec::of(cam, o), base);
+  struct Change {
+    const char *what;
+    std::function<void(Camera &, RenderOptions &)> apply;
+    bool geometry; ///< changes where the surfaces are hit
+  };
+  const Change changes[] = {
+      {"camera", [](Camera &c, RenderOptions &) { c.zoom *= 1.5; }, true},
+      {"width", [](Camera &, RenderOptions &r) { r.width += 1; }, true},
+      {"tile",
+       [](Camera &, RenderOptions &r) {
+         r.tile = {0, 0, 32, 48};
+       },
+       true},
+      {"isovalue", [](Camera &, RenderOptions &r) { r.surfaces[1].value = 5.5f; }, true},
+      {"surfaces", [](Camera &, RenderOptions &r) { r.surfaces.pop_back(); }, true},
+      {"clip plane",
+       [](Camera &, RenderOptions &r) {
+         r.clipping.plane = ClipPlane{Eigen::Vector3d::UnitX(), 2.0};
+       },
+       true},
+      {"crop box",
+       [](Camera &, RenderOptions &r) {
+         r.clipping.box = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(4.0)};
+       },
+       true},
+      {"colour", [](Camera &, RenderOptions &r) { r.surfaces[1].color.x() = 0.5f; }, false},
+      {"opacity", [](Camera &, RenderOptions &r) { r.surfaces[0].opacity = 0.3f; }, false},
+      {"background", [](Camera &, RenderOptions &r) { r.background.w() = 0.0f; }, false},
+      {"lighting", [](Camera &, RenderOptions &r) { r.phong = true; }, false},
+      {"caps", [](Camera &, RenderOptions &r) { r.clipping.caps = true; }, false},
+      {"caps' window", [](Camera &, RenderOptions &r) { r.clipping.capLevel += 10.0; }, false},
+  };
+  for (const Change &c : changes) {
+    Camera cam2 = cam;
+    RenderOptions o2 = o;
+    c.apply(cam2, o2);
+    const FrameSpec other = FrameSpec::of(cam2, o2);
+    EXPECT_FALSE(other == base) << c.what;
+    EXPECT_EQ(other.sameGeometry(base), !c.geometry) << c.what;
+  }
 }
 
 } // namespace
