@@ -351,8 +351,11 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
     if (!img)
       return img.error();
     ++done;
-    // The cursor, the measurements and the slices' planes, as the view shows them.
-    if (const SceneOverlay overlay = v->overlay(); !overlay.empty() && v->volume()) {
+    // The cursor, the measurements and the slices' planes, as the view shows them (not the crop
+    // box's handles: a tool, not the picture).
+    SceneOverlay overlay = v->overlay();
+    overlay.cropBox.reset();
+    if (!overlay.empty() && v->volume()) {
       QPainter p(&img.value());
       drawSceneOverlay(p, v->camera(), *v->volume(), img->size(), overlay);
     }

@@ -294,10 +294,10 @@ void ViewWidget::paintOverlay() {
     painter.drawText(rect().adjusted(16, 16, -16, -16), Qt::AlignCenter | Qt::TextWordWrap,
                      m_content.scanName.isEmpty() ? tr("Rendering…")
                                                   : tr("Rendering %1…").arg(m_content.scanName));
-  // The slice views' planes, the measurements and the cursor, where they lie in the frame.
+  // The crop box, the slice views' planes, the measurements and the cursor, where they lie in
+  // the frame.
   if (drawn && m_content.volume && m_hasFrame)
-    drawSceneOverlay(painter, m_shown.view.camera, *m_content.volume, size(),
-                     SceneOverlay{m_cursor, m_measurements, m_planes});
+    drawSceneOverlay(painter, m_shown.view.camera, *m_content.volume, size(), overlay());
   if (m_active) {
     painter.setPen(QPen(palette().highlight().color(), 2));
     painter.drawRect(rect().adjusted(1, 1, -1, -1));
@@ -434,14 +434,41 @@ btv::Result<QImage> ViewWidget::renderOffscreen(int width, int height, const QCo
   return m_worker->renderAndWait(std::move(q), poll);
 }
 
+std::optional<CropFace> ViewWidget::cropFaceAt(QPointF pos) const {
+  const auto &box = m_state.settings.clipping.box;
+  if (!box)
+    return std::nullopt;
+  std::optional<CropFace> best;
+  double nearest = 7.0; // pixels
+  for (const CropFace &f : cropFaces(*box))
+    if (const auto at = screenPoint(f.centre)) {
+      const double d = std::hypot(at->x() - pos.x(), at->y() - pos.y());
+      if (d < nearest) {
+        nearest = d;
+        best = f;
+      }
+    }
+  return best;
+}
+
 void ViewWidget::mousePressEvent(QMouseEvent *event) {
   m_lastPos = event->position().toPoint();
   m_pressPos = m_lastPos;
   m_moved = false;
+  m_boxFace.reset();
+  if (event->button() == Qt::LeftButton && event->modifiers() == Qt::NoModifier)
+    if ((m_boxFace = cropFaceAt(event->position())))
+      m_clipAtPress = m_state.settings.clipping;
   emit activated(this);
 }
 
 void ViewWidget::mouseReleaseEvent(QMouseEvent *event) {
+  if (m_boxFace) {
+    m_boxFace.reset();
+    if (!(m_state.settings.clipping == m_clipAtPress))
+      emit clippingDragEnded(m_clipAtPress, m_state.settings.clipping);
+    return;
+  }
   // A click, not a drag, puts the cursor on the surface under it.
   if (event->button() == Qt::LeftButton && !m_moved && event->modifiers() == Qt::NoModifier &&
       !m_state.settings.marchingCubes)
@@ -486,6 +513,29 @@ void ViewWidget::mouseMoveEvent(QMouseEvent *event) {
   const QPoint d = pos - m_lastPos;
   m_lastPos = pos;
   m_moved = m_moved || (pos - m_pressPos).manhattanLength() > 3;
+  if (m_boxFace && (event->buttons() & Qt::LeftButton)) {
+    // The face follows the pointer along its normal as the screen shows it, at least 1 mm from
+    // the opposite face.
+    m_moved = true;
+    const Eigen::Vector3d c = m_boxFace->centre;
+    const auto p0 = screenPoint(c), p1 = screenPoint(c + Eigen::Vector3d::Unit(m_boxFace->axis));
+    if (!p0 || !p1 || !m_clipAtPress.box)
+      return;
+    const QPointF along = *p1 - *p0; // pixels per mm
+    const double len2 = QPointF::dotProduct(along, along);
+    if (len2 < 1e-6)
+      return; // the normal points at the viewer: no direction to drag it in
+    const double mm = QPointF::dotProduct(QPointF(pos - m_pressPos), along) / len2;
+    btv::Clipping clip = m_clipAtPress;
+    auto &[lo, hi] = *clip.box;
+    const int a = m_boxFace->axis;
+    if (m_boxFace->high)
+      hi[a] = std::max(hi[a] + mm, lo[a] + 1.0);
+    else
+      lo[a] = std::min(lo[a] + mm, hi[a] - 1.0);
+    emit clippingDragged(clip);
+    return;
+  }
   const bool pan =
       (event->buttons() & (Qt::RightButton | Qt::MiddleButton)) ||
       ((event->buttons() & Qt::LeftButton) && (event->modifiers() & Qt::ShiftModifier));

@@ -187,7 +187,12 @@ public:
   }
   [[nodiscard]] const std::vector<PlaneOutline> &slicePlanes() const { return m_planes; }
   /// What is drawn over the frame: the cursor, the measurements and the slices' planes.
-  [[nodiscard]] SceneOverlay overlay() const { return {m_cursor, m_measurements, m_planes}; }
+  [[nodiscard]] SceneOverlay overlay() const {
+    return {m_cursor, m_measurements, m_planes, m_state.settings.clipping.box};
+  }
+  /// The crop box's face whose handle lies within a few pixels of `pos` (widget pixels): a left
+  /// drag from it moves that face along its normal.
+  [[nodiscard]] std::optional<CropFace> cropFaceAt(QPointF pos) const;
   /// Asks for the exact surface point under `pos` (widget pixels), as a click does: `picked`
   /// follows with the answer.
   void pickAt(QPointF pos);
@@ -196,6 +201,10 @@ signals:
   void activated(btview::ViewWidget *view);
   /// A click (no drag) on the view found this exact surface point, or none (RenderWorker::pick).
   void picked(btview::ViewWidget *view, const btview::PickResult &result);
+  /// A drag of a crop box's face handle: the clipping so far (clippingDragged), then at the
+  /// release the clipping the drag began from and the one it ended with.
+  void clippingDragged(const btv::Clipping &clipping);
+  void clippingDragEnded(const btv::Clipping &before, const btv::Clipping &after);
   /// The user moved the camera (not emitted for setCamera).
   void cameraEdited(btview::ViewWidget *view);
   void frameRendered(btview::ViewWidget *view);
@@ -260,6 +269,8 @@ private:
   std::optional<Eigen::Vector3d> m_cursor; ///< patient coordinates
   std::vector<Measurement> m_measurements;
   std::vector<PlaneOutline> m_planes;
+  std::optional<CropFace> m_boxFace; ///< the crop box face being dragged
+  btv::Clipping m_clipAtPress;
   // Interaction (drag, wheel, a linked view's drag): frames are rendered at a reduced resolution
   // chosen from the last full frame's time, so that a slow GPU (or software GL) keeps up; the
   // full resolution follows once the interaction has settled.

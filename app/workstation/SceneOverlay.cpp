@@ -33,6 +33,18 @@ std::optional<QPointF> projectToView(const btv::Camera &camera, const btv::BTVol
                  (1.0 - clip.y / clip.w) * 0.5 * size.height());
 }
 
+std::vector<CropFace> cropFaces(const std::pair<Eigen::Vector3d, Eigen::Vector3d> &box) {
+  const auto &[lo, hi] = box;
+  std::vector<CropFace> out;
+  for (int a = 0; a < 3; ++a)
+    for (const bool high : {false, true}) {
+      Eigen::Vector3d c = 0.5 * (lo + hi);
+      c[a] = high ? hi[a] : lo[a];
+      out.push_back(CropFace{a, high, c});
+    }
+  return out;
+}
+
 void drawSceneOverlay(QPainter &painter, const btv::Camera &camera, const btv::BTVolume &volume,
                       QSize size, const SceneOverlay &overlay) {
   painter.save();
@@ -40,6 +52,23 @@ void drawSceneOverlay(QPainter &painter, const btv::Camera &camera, const btv::B
   const auto project = [&](const Eigen::Vector3d &p) {
     return projectToView(camera, volume, size, p);
   };
+  if (overlay.cropBox) {
+    // The box's twelve edges, dashed, and a square handle at each face's centre.
+    const auto &[lo, hi] = *overlay.cropBox;
+    const auto corner = [&](int i) {
+      return Eigen::Vector3d((i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1],
+                             (i & 4) ? hi[2] : lo[2]);
+    };
+    painter.setPen(QPen(cropBoxColor(), 1.2, Qt::DashLine));
+    for (int i = 0; i < 8; ++i)
+      for (int bit = 1; bit < 8; bit <<= 1)
+        if (!(i & bit))
+          if (auto a = project(corner(i)), b = project(corner(i | bit)); a && b)
+            painter.drawLine(*a, *b);
+    for (const CropFace &f : cropFaces(*overlay.cropBox))
+      if (auto at = project(f.centre))
+        painter.fillRect(QRectF(*at - QPointF(3.5, 3.5), QSizeF(7, 7)), cropBoxColor());
+  }
   for (const PlaneOutline &plane : overlay.planes) {
     QPolygonF outline;
     for (const Eigen::Vector3d &c : plane.corners)

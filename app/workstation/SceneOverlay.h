@@ -1,6 +1,6 @@
 #pragma once
 /// @file SceneOverlay.h
-/// @brief What is drawn over a 3D view's frame, in patient space: the cursor, the
+/// @brief What is drawn over a 3D view's frame, in patient space: the crop box, the cursor, the
 /// measurements and the slice views' planes (each an outline in its view's colour). The
 /// window's 3D views and batch mode's screenshots draw it alike; it needs no widget.
 
@@ -42,8 +42,21 @@ struct SceneOverlay {
   std::optional<Eigen::Vector3d> cursor; ///< patient (LPS, mm)
   std::vector<Measurement> measurements;
   std::vector<PlaneOutline> planes;
-  [[nodiscard]] bool empty() const { return !cursor && measurements.empty() && planes.empty(); }
+  /// The crop box (Clipping::box, patient mm): its edges dashed, a handle on each face.
+  std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> cropBox;
+  [[nodiscard]] bool empty() const {
+    return !cursor && measurements.empty() && planes.empty() && !cropBox;
+  }
 };
+
+/// @brief A face of the crop box: the patient axis it is normal to, which end, and its centre.
+struct CropFace {
+  int axis = 0;
+  bool high = false;
+  Eigen::Vector3d centre;
+};
+/// The six faces of `box` (lo, hi corners in patient mm), where their handles are drawn.
+std::vector<CropFace> cropFaces(const std::pair<Eigen::Vector3d, Eigen::Vector3d> &box);
 
 /// Where `patient` (LPS, mm) lies in a frame of `size` pixels of `volume` seen by `camera` (none:
 /// behind the camera).

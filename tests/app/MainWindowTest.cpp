@@ -3311,6 +3311,65 @@ void MainWindowTest::sliceDragsTheCropBoxEdge() {
   QCOMPARE(w.model().clipping(), clip);
 }
 
+void MainWindowTest::viewDragsTheCropBoxFace() {
+  // The crop box in 3D: its edges dashed and a handle at each face's centre; a left drag from
+  // the handle of the box's high x face moves that face along x by the drag's length along the
+  // face's normal on the screen (no orbit, no pick), every shown view follows, one undo step.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  openWith(w, QStringLiteral("sphere:40"), kBSpline, {Surface{12.0f}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  w.setLayoutMode(2);
+  ViewWidget *v = w.view(0);
+  // Seen from an angle, so that the x face's normal has a direction on the screen.
+  w.model().setCamera(0, btv::Camera::standard(*v->volume(), btv::StandardView::Anterior, 30, 20));
+  const btv::ScalarVolume &scan = *w.scan();
+  const auto [lo, hi] = btv::patientBounds(scan.dims, scan.placement);
+  btv::Clipping clip;
+  const Eigen::Vector3d blo = lo + 0.25 * (hi - lo), bhi = hi - 0.25 * (hi - lo);
+  clip.box = {blo, bhi};
+  w.setClipping(clip);
+  QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering() &&
+                               v->shownConfig().clipping == clip,
+                           kTimeout);
+  const int stepsBefore = w.model().undoStack().count();
+  const std::vector<CropFace> faces = cropFaces(*clip.box);
+  const auto face = std::find_if(faces.begin(), faces.end(),
+                                 [](const CropFace &f) { return f.axis == 0 && f.high; });
+  QVERIFY(face != faces.end());
+  const auto at = v->screenPoint(face->centre);
+  const auto further = v->screenPoint(face->centre + Eigen::Vector3d::UnitX());
+  QVERIFY(at && further);
+  QVERIFY(v->cropFaceAt(*at));
+  const QPointF along = *further - *at; // pixels per mm of x
+  const double perMm = std::hypot(along.x(), along.y());
+  QVERIFY(perMm > 0.1);
+  const QPointF to = *at + along * (12.0 / perMm); // 12 pixels along the normal
+  const btv::Camera before = v->camera();
+  const std::optional<Eigen::Vector3d> cursor = w.cursorPoint();
+  sendMouse(v, QEvent::MouseButtonPress, *at, Qt::LeftButton, Qt::LeftButton);
+  sendMouse(v, QEvent::MouseMove, *at + 0.5 * (to - *at), Qt::NoButton, Qt::LeftButton);
+  sendMouse(v, QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton);
+  sendMouse(v, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+  const btv::Clipping after = w.model().clipping();
+  QVERIFY(after.box);
+  // The widget reads whole pixels: the drag it saw is the rounded one.
+  const QPointF seen = QPointF(to.toPoint() - at->toPoint());
+  const double mm = QPointF::dotProduct(seen, along) / (perMm * perMm);
+  QVERIFY(mm > 3.0);
+  QVERIFY2(std::abs(after.box->second.x() - (bhi.x() + mm)) < 1e-6,
+           qPrintable(QString::number(after.box->second.x() - bhi.x())));
+  QCOMPARE(after.box->first, blo);
+  QCOMPARE(w.view(1)->config().clipping, after);
+  QVERIFY(v->camera() == before);     // no orbit
+  QVERIFY(w.cursorPoint() == cursor); // no pick
+  QCOMPARE(w.model().undoStack().count(), stepsBefore + 1);
+  w.model().undoStack().undo();
+  QCOMPARE(w.model().clipping(), clip);
+}
+
 void MainWindowTest::batchWritesTheMprLayout() {
   // `btview SCAN --layout mpr --screenshot OUT --cursor X Y Z --window W/L`: the slices through
   // the cursor in three quarters (their frames in their colours), the 3D view in the fourth, and

@@ -54,6 +54,7 @@ private slots:
   void assumedOrientationIsMarkedAndCanBeChanged();
   void mprLayoutLinksTheSlicesAndTheCursor();
   void sliceDragsTheCropBoxEdge();
+  void viewDragsTheCropBoxFace();
   void batchWritesTheMprLayout();
   void clipDialogCutsTheViewsAndUndoes();
   void sessionRestoresTheViewsAndRefusesAMissingScan();
