@@ -593,7 +593,8 @@ TEST_F(RendererTest, ClippingIsTheCpuBackendsAndRunsNoCull) {
 
 // Caps on a block of the real head CT (skin at 500 over bone at 1150), cut by a plane through
 // it facing the camera, skin translucent: the GPU composites the cut faces as the CPU ray caster
-// does (the same layer, Capper), pixel for pixel within 2/255, and they change the image.
+// does (the same layer, Capper), pixel for pixel within 2/255, in both projections and tile by
+// tile, and they change the image.
 TEST_F(RendererTest, CapsAreTheCpuBackends) {
   auto scan = std::make_shared<ScalarVolume>(headScan(32, {16, 16, 30}));
   BTVolume v = convertScan(*scan, FilterKind::BSpline, PartitionKind::FaceCentered, Continuity::C0,
@@ -615,24 +616,44 @@ TEST_F(RendererTest, CapsAreTheCpuBackends) {
   o.clipping.plane = plane;
   o.clipping.capWidth = 1500.0;
   o.clipping.capLevel = 900.0;
-  auto open = gl.value()->render(cam, o);
   o.clipping.caps = true;
-  auto a = gl.value()->render(cam, o);
-  auto b = cpu.render(cam, o);
-  ASSERT_TRUE(open && a && b);
-  int differ = 0, capped = 0;
-  for (std::size_t i = 0; i < a->rgba.size(); i += 4) {
-    bool off = false;
-    for (int ch = 0; ch < 4; ++ch)
-      off = off || std::abs(a->rgba[i + ch] - b->rgba[i + ch]) > 2;
-    // Away from the surfaces' silhouettes, where the two backends may hit and miss apart.
-    const std::size_t p = i / 4;
-    const bool both = std::isnan(a->distance[p]) == std::isnan(b->distance[p]);
-    differ += off && both;
-    capped += a->rgba[i] != open->rgba[i] || a->rgba[i + 1] != open->rgba[i + 1];
+  for (const bool perspective : {false, true}) {
+    SCOPED_TRACE(perspective ? "perspective" : "orthographic");
+    Camera c = cam;
+    c.perspective = perspective;
+    RenderOptions uncapped = o;
+    uncapped.clipping.caps = false;
+    auto open = gl.value()->render(c, uncapped);
+    auto a = gl.value()->render(c, o);
+    auto b = cpu.render(c, o);
+    ASSERT_TRUE(open && a && b);
+    int differ = 0, capped = 0;
+    for (std::size_t i = 0; i < a->rgba.size(); i += 4) {
+      bool off = false;
+      for (int ch = 0; ch < 4; ++ch)
+        off = off || std::abs(a->rgba[i + ch] - b->rgba[i + ch]) > 2;
+      // Away from the surfaces' silhouettes, where the two backends may hit and miss apart.
+      const std::size_t p = i / 4;
+      const bool both = std::isnan(a->distance[p]) == std::isnan(b->distance[p]);
+      differ += off && both;
+      capped += a->rgba[i] != open->rgba[i] || a->rgba[i + 1] != open->rgba[i + 1];
+    }
+    EXPECT_LE(differ, 4) << "of " << o.width * o.height;
+    EXPECT_GT(capped, o.width * o.height / 8) << "the caps changed too little of the image";
+    // Tiles: each tile's cut faces are the whole image's there.
+    RenderOptions tile = o;
+    tile.tile = {16, 8, 32, 40};
+    auto t = gl.value()->render(c, tile);
+    ASSERT_TRUE(t) << t.error().message;
+    int tileOff = 0;
+    for (int y = 0; y < 40; ++y)
+      for (int x = 0; x < 32; ++x)
+        for (int ch = 0; ch < 4; ++ch)
+          tileOff +=
+              std::abs(t->rgba[(static_cast<std::size_t>(y) * 32 + x) * 4 + ch] -
+                       a->rgba[(static_cast<std::size_t>(y + 8) * 64 + x + 16) * 4 + ch]) > 2;
+    EXPECT_LE(tileOff, 4);
   }
-  EXPECT_LE(differ, 4) << "of " << o.width * o.height;
-  EXPECT_GT(capped, o.width * o.height / 8) << "the caps changed too little of the image";
 }
 
 } // namespace
