@@ -5,6 +5,7 @@
 #include "Threads.h"
 
 #include "core/Convolve.h"
+#include "render/Caps.h"
 #include "render/MeshRenderer.h"
 #include "render/Residency.h"
 
@@ -395,8 +396,17 @@ public:
     const btv::ViewMatrices vm = btv::viewMatrices(view.camera, *volume, width, height);
     const btv::PixelRay ray = btv::pixelRay(vm, pixel.x(), pixel.y(), width, height);
     // A surface the clipping cuts away is not picked.
-    const auto hits = caster.firstHits(
+    auto hits = caster.firstHits(
         ray, values, view.settings.clipping.latticeHalfSpaces(btv::latticeToPatient(*volume)));
+    // A cut face is picked where it is drawn (Clipping::caps): on the plane.
+    btv::RenderOptions capped;
+    capped.clipping = view.settings.clipping;
+    if (btv::Capper::wanted(volume->source.get(), capped))
+      if (const auto cap = btv::Capper(*volume, capped.clipping).at(ray))
+        for (std::size_t i = 0; i < hits.size(); ++i)
+          if (cap->value >= values[i])
+            hits[i] =
+                btv::SurfaceHit{cap->distance, Eigen::Vector3d::Zero(), btv::IVec3::Zero(), 0};
     int best = -1;
     bool bestOpaque = false;
     for (int i = 0; i < static_cast<int>(hits.size()); ++i) {

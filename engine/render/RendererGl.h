@@ -106,10 +106,9 @@ struct Renderer::Gl {
   // A streamed upload (beginStream): every storage brick's place, reserved for the plan.
   std::vector<GLuint> streamOffsets;
   std::vector<std::uint8_t> streamArrived; // per voxel brick: appended already
-  // The frame the G-buffer holds (continued by RenderOptions::continueFrame): its view, size
-  // and isovalues, and the survivors of each surface drawn into it.
   /// The frame the G-buffer holds, drawn whole: a frame of the same geometry
-  /// (FrameSpec::sameGeometry) continues it (RenderOptions::continueFrame).
+  /// (FrameSpec::sameGeometry) continues it (RenderOptions::continueFrame), drawing only the
+  /// survivors beyond `drawn` of each surface.
   std::optional<FrameSpec> lastFrame;
   std::size_t drawn[kMaxSurfaces] = {};
 

@@ -30,6 +30,7 @@
 #include "scene/BrickStream.h"
 #include "scene/Pipeline.h"
 
+#include <Eigen/Geometry>
 #include <QApplication>
 #include <QCheckBox>
 #include <QClipboard>
@@ -3529,6 +3530,29 @@ void MainWindowTest::clipDialogCutsTheViewsAndUndoes() {
                                v->shownConfig().clipping.capWidth == 7.0,
                            kTimeout);
   QVERIFY(v->grabFramebuffer() != uncapped);
+  // A click on the cut face (the sphere holds distances: its solid is the outside, which the
+  // plane opens beside the sphere) puts the cursor on the plane, where the face is drawn.
+  {
+    const btv::Clipping capped = v->config().clipping;
+    // 16 mm from the sphere's centre (12 mm behind the front hit), to the side, on the plane.
+    const btv::Camera cam = v->camera();
+    const Eigen::Vector3d forward(cam.forward.x, cam.forward.y, cam.forward.z);
+    const Eigen::Vector3d up(cam.up.x, cam.up.y, cam.up.z);
+    const Eigen::Vector3d centre = front + 12.0 * forward.normalized();
+    Eigen::Vector3d q = centre + 16.0 * forward.cross(up).normalized();
+    q -= (capped.plane->normal.dot(q) - capped.plane->offset) * capped.plane->normal;
+    const std::optional<QPointF> onScreen = v->screenPoint(q);
+    QVERIFY(onScreen);
+    const QPoint beside = onScreen->toPoint();
+    QSignalSpy picked(&w, &MainWindow::cursorChanged);
+    QTest::mouseClick(v, Qt::LeftButton, Qt::NoModifier, beside);
+    QTRY_VERIFY_WITH_TIMEOUT(picked.count() > 0, kTimeout);
+    QVERIFY(w.cursorPoint());
+    QVERIFY2(std::abs(capped.plane->normal.dot(*w.cursorPoint()) - capped.plane->offset) < 1e-6,
+             qPrintable(QStringLiteral("%1 vs %2")
+                            .arg(capped.plane->normal.dot(*w.cursorPoint()))
+                            .arg(capped.plane->offset)));
+  }
   w.model().undoStack().undo();
   QVERIFY(!v->config().clipping.caps);
   QVERIFY(v->config().clipping.plane);
