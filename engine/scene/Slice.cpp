@@ -159,15 +159,37 @@ std::vector<float> sliceSamples(const ScalarVolume &scan, const SliceGeometry &g
   return out;
 }
 
+namespace {
+/// Whether voxel point `v` of `volume` lies in a converted brick (always, for a volume converted
+/// whole): an on-demand volume's other weights are zero, not the function, and reading them
+/// would make their pages resident beyond its memory budget.
+bool convertedAt(const BTVolume &volume, const Eigen::Vector3d &v) {
+  if (!volume.coverage || !volume.coverage->present || volume.coverage->present->empty())
+    return true;
+  const BTVolume::Coverage &cov = *volume.coverage;
+  const IVec3 &d = volume.dims();
+  const int bs = cov.brickSize;
+  const IVec3 nb = (d + IVec3::Constant(bs - 1)) / bs;
+  IVec3 b;
+  for (int a = 0; a < 3; ++a)
+    b[a] = std::clamp(static_cast<int>(std::floor(v[a])), 0, d[a] - 1) / bs;
+  return (*cov.present)[static_cast<std::size_t>(b[0]) +
+                        static_cast<std::size_t>(nb[0]) *
+                            (static_cast<std::size_t>(b[1]) +
+                             static_cast<std::size_t>(nb[1]) * b[2])] != 0;
+}
+} // namespace
+
 std::vector<float> sliceReconstruction(const BTVolume &volume, const SliceGeometry &g) {
+  // NaN outside the converted bricks too (convertedAt).
   std::vector<float> out(static_cast<std::size_t>(g.width) * g.height);
 #pragma omp parallel for schedule(dynamic, 8)
   for (int r = 0; r < g.height; ++r)
     for (int c = 0; c < g.width; ++c) {
       const Eigen::Vector3d v = patientToVoxel(volume, g.patient(c, r));
       out[static_cast<std::size_t>(r) * g.width + c] =
-          volume.contains(v) ? static_cast<float>(volume.value(v))
-                             : std::numeric_limits<float>::quiet_NaN();
+          volume.contains(v) && convertedAt(volume, v) ? static_cast<float>(volume.value(v))
+                                                       : std::numeric_limits<float>::quiet_NaN();
     }
   return out;
 }
@@ -293,24 +315,8 @@ std::vector<ContourSegment> contours(const BTVolume &volume, const SliceGeometry
   };
   // Only cells whose four corners lie in converted bricks (an on-demand volume's other weights
   // are zero, not the function).
-  const BTVolume::Coverage *cov =
-      volume.coverage && volume.coverage->present && !volume.coverage->present->empty()
-          ? &*volume.coverage
-          : nullptr;
   const auto converted = [&](int c, int r) {
-    if (!cov)
-      return true;
-    const Eigen::Vector3d v = patientToVoxel(volume, g.patient(c, r));
-    const IVec3 &d = volume.dims();
-    const int bs = cov->brickSize;
-    const IVec3 nb = (d + IVec3::Constant(bs - 1)) / bs;
-    IVec3 b;
-    for (int a = 0; a < 3; ++a)
-      b[a] = std::clamp(static_cast<int>(std::floor(v[a])), 0, d[a] - 1) / bs;
-    return (*cov->present)[static_cast<std::size_t>(b[0]) +
-                           static_cast<std::size_t>(nb[0]) *
-                               (static_cast<std::size_t>(b[1]) +
-                                static_cast<std::size_t>(nb[1]) * b[2])] != 0;
+    return convertedAt(volume, patientToVoxel(volume, g.patient(c, r)));
   };
   std::vector<std::vector<ContourSegment>> rows(
       static_cast<std::size_t>(std::max(g.height - 1, 0)));
@@ -330,8 +336,8 @@ std::vector<ContourSegment> contours(const BTVolume &volume, const SliceGeometry
         mask |= (v[k] > 0.0 ? 1 : 0) << k;
       if (mask == 0 || mask == 15)
         continue;
-      if (cov && !(converted(c, r) && converted(c + 1, r) && converted(c + 1, r + 1) &&
-                   converted(c, r + 1)))
+      if (!(converted(c, r) && converted(c + 1, r) && converted(c + 1, r + 1) &&
+            converted(c, r + 1)))
         continue;
       // The crossings on the edges k → k+1 whose ends differ in sign.
       std::array<std::optional<Eigen::Vector2d>, 4> x;

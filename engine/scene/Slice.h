@@ -81,7 +81,9 @@ struct SliceGeometry {
 /// The scan's samples at the pixels' centres, trilinearly interpolated; NaN outside the scan.
 std::vector<float> sliceSamples(const ScalarVolume &scan, const SliceGeometry &geometry);
 /// The BT volume's reconstruction at the pixels' centres (`placement`: the scan's, which the
-/// volume's lattice offset is counted from); NaN outside its domain.
+/// volume's lattice offset is counted from); NaN outside its domain and, for an on-demand
+/// volume, outside its converted bricks (whose weights are not the function's; they are not
+/// read, so that their pages stay out of memory).
 std::vector<float> sliceReconstruction(const BTVolume &volume, const SliceGeometry &geometry);
 
 /// @brief A window/level ramp: `level` ± width/2 maps to black … white.

@@ -228,6 +228,22 @@ TEST(Slice, ContoursFollowOnlyConvertedBricks) {
     unmasked.coverage.reset();
     EXPECT_FALSE(subsetOfWhole(contours(unmasked, g, iso), iso));
   }
+  // The reconstruction on the plane: the whole volume's value in the converted bricks, NaN in
+  // the others (their weights are not read).
+  const std::vector<float> part = sliceReconstruction(onDemand.value(), g);
+  const std::vector<float> all = sliceReconstruction(whole.value(), g);
+  ASSERT_EQ(part.size(), all.size());
+  std::size_t known = 0, unknown = 0;
+  for (std::size_t i = 0; i < part.size(); ++i) {
+    if (std::isnan(part[i])) {
+      ++unknown;
+      continue;
+    }
+    ++known;
+    EXPECT_NEAR(part[i], all[i], 1e-3f) << i;
+  }
+  EXPECT_GT(known, part.size() / 20);
+  EXPECT_GT(unknown, part.size() / 20);
 }
 
 // The real series of ../shared/data: the sagittal MR, supine and prone, whose sagittal slices
