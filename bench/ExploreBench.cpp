@@ -4,8 +4,9 @@
 //  - cursor: a new cursor, which redraws the three slices through it (renderSlice, with the
 //    isosurfaces' exact contours) at 400×400 each; the 3D view only moves its marker;
 //  - scroll: the axial slice one further, at 400×400;
-//  - clip_drag: the free clip plane moved by 1 mm, then the 3D view's exact frame on the CPU
-//    backend (no cull runs: the plane bounds each ray), at full resolution.
+//  - clipDrag: the free clip plane moved by 1 mm, then the 3D view's exact frame on the CPU
+//    backend (no cull runs: the plane bounds each ray), at full resolution; the third argument
+//    1 fills the cut (Clipping::caps).
 #include "SliceRender.h"
 
 #include "io/LoadScan.h"
@@ -79,6 +80,7 @@ const Chest *chest(std::string &why) {
   }
   c->window = windowPresets(scan.value(), stats).front().window;
   c->scan = std::make_shared<const ScalarVolume>(std::move(scan).value());
+  vol->source = c->scan; // what the cut faces show
   c->volume = std::make_shared<const BTVolume>(std::move(vol).value());
   c->caster = std::make_unique<CpuRayCaster>(*c->volume);
   cached = std::move(c);
@@ -160,6 +162,9 @@ void clipDrag(benchmark::State &state) {
   for (auto _ : state) {
     y = y + 1.0 > hi.y() - 60.0 ? lo.y() + 60.0 : y + 1.0;
     view.settings.clipping.plane = ClipPlane{Eigen::Vector3d(0.0, -1.0, 0.0), -y};
+    view.settings.clipping.caps = state.range(2) != 0; // and its cut filled
+    view.settings.clipping.capWidth = c->window.width;
+    view.settings.clipping.capLevel = c->window.level;
     auto img = c->caster->render(view.camera, view.renderOptions(width, height, {0, 0, 0, 1}));
     if (!img) {
       state.SkipWithError(img.error().message.c_str());
@@ -173,7 +178,12 @@ void clipDrag(benchmark::State &state) {
 
 BENCHMARK(cursor)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(scroll)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(clipDrag)->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(clipDrag)
+    ->Args({640, 480, 0})
+    ->Args({640, 480, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(3.0);
 
 // The slices draw their letters with Qt's fonts: a QGuiApplication (offscreen) first.
 int main(int argc, char **argv) {
