@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="519"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="526"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
     </message>
@@ -738,384 +738,384 @@ OpenGL: %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="555"/>
+        <location filename="../app/btview/MainWindow.cpp" line="499"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Renderer</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="556"/>
+        <location filename="../app/btview/MainWindow.cpp" line="500"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatisch (CPU bei Software-OpenGL)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="557"/>
+        <location filename="../app/btview/MainWindow.cpp" line="501"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="558"/>
+        <location filename="../app/btview/MainWindow.cpp" line="502"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>&amp;CPU-Raycaster</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="855"/>
+        <location filename="../app/btview/MainWindow.cpp" line="743"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>CPU-Raycaster: %1 Threads</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="159"/>
+        <location filename="../app/btview/MainWindow.cpp" line="163"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="485"/>
+        <location filename="../app/btview/MainWindowCursor.cpp" line="22"/>
         <source>%1  %2  %3 mm</source>
         <translation>%1  %2  %3 mm</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="501"/>
+        <location filename="../app/btview/MainWindowCursor.cpp" line="38"/>
         <source>Cursor: %1</source>
         <translation>Cursor: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowCursor.cpp" line="47"/>
         <source>  voxel %1, %2, %3: %4</source>
         <translation>  Voxel %1, %2, %3: %4</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="527"/>
+        <location filename="../app/btview/MainWindowCursor.cpp" line="64"/>
         <source>No surface under the pointer</source>
         <translation>Keine Fläche unter dem Zeiger</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="533"/>
+        <location filename="../app/btview/MainWindowCursor.cpp" line="70"/>
         <source>Cursor at %1, on the surface at %2 (%3)</source>
         <translation>Cursor bei %1, auf der Fläche bei %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="542"/>
+        <location filename="../app/btview/MainWindow.cpp" line="486"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Rückgängig: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="542"/>
+        <location filename="../app/btview/MainWindow.cpp" line="486"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="543"/>
+        <location filename="../app/btview/MainWindow.cpp" line="487"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Wiederholen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="543"/>
+        <location filename="../app/btview/MainWindow.cpp" line="487"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="547"/>
-        <location filename="../app/btview/MainWindow.cpp" line="779"/>
+        <location filename="../app/btview/MainWindow.cpp" line="491"/>
+        <location filename="../app/btview/MainWindowMessages.cpp" line="27"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="548"/>
+        <location filename="../app/btview/MainWindow.cpp" line="492"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="549"/>
+        <location filename="../app/btview/MainWindow.cpp" line="493"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="550"/>
+        <location filename="../app/btview/MainWindow.cpp" line="494"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="551"/>
+        <location filename="../app/btview/MainWindow.cpp" line="495"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="552"/>
+        <location filename="../app/btview/MainWindow.cpp" line="496"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="554"/>
+        <location filename="../app/btview/MainWindow.cpp" line="498"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="559"/>
+        <location filename="../app/btview/MainWindow.cpp" line="503"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="560"/>
+        <location filename="../app/btview/MainWindow.cpp" line="504"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="561"/>
+        <location filename="../app/btview/MainWindow.cpp" line="505"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="562"/>
+        <location filename="../app/btview/MainWindow.cpp" line="506"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="563"/>
+        <location filename="../app/btview/MainWindow.cpp" line="507"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="564"/>
+        <location filename="../app/btview/MainWindow.cpp" line="508"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="565"/>
+        <location filename="../app/btview/MainWindow.cpp" line="509"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="566"/>
+        <location filename="../app/btview/MainWindow.cpp" line="510"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="567"/>
+        <location filename="../app/btview/MainWindow.cpp" line="511"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="568"/>
+        <location filename="../app/btview/MainWindow.cpp" line="512"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="569"/>
+        <location filename="../app/btview/MainWindow.cpp" line="513"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Zuschneiden und A&amp;usdünnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="571"/>
+        <location filename="../app/btview/MainWindow.cpp" line="515"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Einen Quader der Messwerte behalten oder mehr Hintergrund von der GPU fernhalten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="572"/>
+        <location filename="../app/btview/MainWindow.cpp" line="516"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="573"/>
+        <location filename="../app/btview/MainWindow.cpp" line="517"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="574"/>
+        <location filename="../app/btview/MainWindow.cpp" line="518"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="574"/>
+        <location filename="../app/btview/MainWindow.cpp" line="518"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="574"/>
+        <location filename="../app/btview/MainWindow.cpp" line="518"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="575"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="575"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="575"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="578"/>
+        <location filename="../app/btview/MainWindow.cpp" line="522"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="579"/>
+        <location filename="../app/btview/MainWindow.cpp" line="523"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="580"/>
+        <location filename="../app/btview/MainWindow.cpp" line="524"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="581"/>
+        <location filename="../app/btview/MainWindow.cpp" line="525"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="582"/>
+        <location filename="../app/btview/MainWindow.cpp" line="526"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="583"/>
+        <location filename="../app/btview/MainWindow.cpp" line="527"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="584"/>
+        <location filename="../app/btview/MainWindow.cpp" line="528"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="585"/>
+        <location filename="../app/btview/MainWindow.cpp" line="529"/>
         <source>&amp;MPR + 3D (Axial, Sagittal, Coronal)</source>
         <translation>&amp;MPR + 3D (axial, sagittal, koronal)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="586"/>
+        <location filename="../app/btview/MainWindow.cpp" line="530"/>
         <source>&amp;Window/Level</source>
         <translation>&amp;Fenster/Lage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="588"/>
+        <location filename="../app/btview/MainWindow.cpp" line="532"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="589"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>&amp;Orientation of Scans Without One…</source>
         <translation>&amp;Orientierung von Aufnahmen ohne Angabe…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="590"/>
+        <location filename="../app/btview/MainWindow.cpp" line="534"/>
         <source>&amp;Clipping…</source>
         <translation>&amp;Zuschnitt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="591"/>
+        <location filename="../app/btview/MainWindow.cpp" line="535"/>
         <source>&amp;Measure</source>
         <translation>&amp;Messen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="592"/>
+        <location filename="../app/btview/MainWindow.cpp" line="536"/>
         <source>&amp;Cursor Only</source>
         <translation>Nur &amp;Cursor</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="593"/>
+        <location filename="../app/btview/MainWindow.cpp" line="537"/>
         <source>&amp;Distance (two picks)</source>
         <translation>&amp;Abstand (zwei Punkte)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="594"/>
+        <location filename="../app/btview/MainWindow.cpp" line="538"/>
         <source>&amp;Angle (three picks, at the second)</source>
         <translation>&amp;Winkel (drei Punkte, am zweiten)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="595"/>
+        <location filename="../app/btview/MainWindow.cpp" line="539"/>
         <source>Measurements</source>
         <translation>Messungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="596"/>
+        <location filename="../app/btview/MainWindow.cpp" line="540"/>
         <source>&amp;Remove</source>
         <translation>&amp;Entfernen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="597"/>
+        <location filename="../app/btview/MainWindow.cpp" line="541"/>
         <source>Save Sessio&amp;n…</source>
         <translation>Sitzung &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="598"/>
+        <location filename="../app/btview/MainWindow.cpp" line="542"/>
         <source>Open Sess&amp;ion…</source>
         <translation>Sitzung ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="599"/>
+        <location filename="../app/btview/MainWindow.cpp" line="543"/>
         <source>Crop box and clip plane: the surfaces end exactly at them</source>
         <translation>Zuschnittquader und Schnittebene: die Flächen enden genau an ihnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="600"/>
+        <location filename="../app/btview/MainWindow.cpp" line="544"/>
         <source>Flip or permute the axes of a scan whose file gives no orientation (its letters are marked with ?)</source>
         <translation>Die Achsen einer Aufnahme ohne Orientierungsangabe spiegeln oder vertauschen (ihre Buchstaben tragen ein ?)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="602"/>
+        <location filename="../app/btview/MainWindow.cpp" line="546"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="603"/>
+        <location filename="../app/btview/MainWindow.cpp" line="547"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="604"/>
+        <location filename="../app/btview/MainWindow.cpp" line="548"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="605"/>
+        <location filename="../app/btview/MainWindow.cpp" line="549"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="607"/>
+        <location filename="../app/btview/MainWindow.cpp" line="551"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="608"/>
+        <location filename="../app/btview/MainWindow.cpp" line="552"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="609"/>
+        <location filename="../app/btview/MainWindow.cpp" line="553"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="610"/>
+        <location filename="../app/btview/MainWindow.cpp" line="554"/>
         <location filename="../app/btview/MainWindowActions.cpp" line="330"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="612"/>
+        <location filename="../app/btview/MainWindow.cpp" line="556"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="638"/>
+        <location filename="../app/btview/MainWindow.cpp" line="582"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="777"/>
+        <location filename="../app/btview/MainWindowMessages.cpp" line="25"/>
         <source>Error: %1</source>
         <translation>Fehler: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/MainWindow.cpp" line="800"/>
+        <location filename="../app/btview/MainWindowMessages.cpp" line="48"/>
         <source>%n import warnings (hover for all)</source>
         <translation>
             <numerusform>%n Importwarnung (alle im Tooltip)</numerusform>
@@ -1123,42 +1123,42 @@ OpenGL: %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="814"/>
+        <location filename="../app/btview/MainWindowMessages.cpp" line="62"/>
         <source>OpenGL is software rendering here (%1): exact frames take seconds, drags show a preview. A GPU driver makes the views interactive.</source>
         <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="827"/>
+        <location filename="../app/btview/MainWindow.cpp" line="715"/>
         <source>The user guide is missing from this build.</source>
         <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="833"/>
+        <location filename="../app/btview/MainWindow.cpp" line="721"/>
         <source>BTView User Guide</source>
         <translation>BTView-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="856"/>
+        <location filename="../app/btview/MainWindow.cpp" line="744"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="861"/>
+        <location filename="../app/btview/MainWindow.cpp" line="749"/>
         <source>Memory: %1 MiB</source>
         <translation>Speicher: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="866"/>
+        <location filename="../app/btview/MainWindow.cpp" line="754"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="867"/>
+        <location filename="../app/btview/MainWindow.cpp" line="755"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="868"/>
+        <location filename="../app/btview/MainWindow.cpp" line="756"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -1203,48 +1203,48 @@ OpenGL: %6</translation>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="400"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="403"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="403"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="406"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="410"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="413"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="418"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="421"/>
         <location filename="../app/btview/MainWindowSession.cpp" line="123"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="426"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="429"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="430"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="433"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="465"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="468"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="471"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
@@ -1364,23 +1364,23 @@ OpenGL: %6</translation>
         <translation>Öffnen Sie zuerst eine Aufnahme: der Zuschnitt liegt in ihrem Quader.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="478"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="481"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="504"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="500"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="494"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
@@ -1400,37 +1400,37 @@ OpenGL: %6</translation>
         <translation>Abstand %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="500"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="512"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="515"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="515"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="518"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="529"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="532"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="536"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="539"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="537"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="540"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="544"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="547"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -1625,27 +1625,27 @@ OpenGL: %6</translation>
 <context>
     <name>btview::RenderWorker</name>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="51"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="52"/>
         <source>OpenGL: there is no context to share with the views (the application must set Qt::AA_ShareOpenGLContexts before it starts)</source>
         <translation>OpenGL: Es gibt keinen Kontext, den die Ansichten teilen können (die Anwendung muss Qt::AA_ShareOpenGLContexts vor dem Start setzen)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="57"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="58"/>
         <source>OpenGL: could not create a context shared with the views</source>
         <translation>OpenGL: Ein mit den Ansichten geteilter Kontext konnte nicht erzeugt werden</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="62"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="63"/>
         <source>OpenGL: BTView needs OpenGL 4.3 core; this driver gives %1</source>
         <translation>OpenGL: BTView braucht OpenGL 4.3 Core; dieser Treiber bietet %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="383"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="381"/>
         <source>No volume is shown.</source>
         <translation>Es wird kein Volumen gezeigt.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="487"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="494"/>
         <source>The GPU cannot take this view&apos;s volume, so the CPU ray caster draws it (the same image): %1</source>
         <translation>Die GPU kann das Volumen dieser Ansicht nicht aufnehmen, daher zeichnet es der CPU-Raycaster (dasselbe Bild): %1</translation>
     </message>

@@ -10,6 +10,8 @@ add_library(btview_lib STATIC
   MainWindow.cpp
   MainWindowActions.cpp
   MainWindowConversion.cpp
+  MainWindowCursor.cpp
+  MainWindowMessages.cpp
   MainWindowRegion.cpp
   MainWindowSession.cpp
   RawDialog.cpp

@@ -1,5 +1,6 @@
 // MainWindow: construction, menus, docks, status bar, translations and settings. The actions
-// themselves (opening, conversion, screenshots, export) are in MainWindowActions.cpp.
+// themselves (opening, conversion, screenshots, export) are in MainWindowActions.cpp, the
+// cursor in MainWindowCursor.cpp and the log and messages in MainWindowMessages.cpp.
 #include "MainWindow.h"
 
 #include "AboutDialog.h"
@@ -478,66 +479,6 @@ void MainWindow::createStatusBar() {
     statusBar()->addPermanentWidget(l);
 }
 
-QString MainWindow::patientText(const Eigen::Vector3d &p) {
-  // LPS: +x left, +y posterior, +z superior.
-  const auto axis = [](double v, QChar plus, QChar minus) {
-    return QStringLiteral("%1 %2")
-        .arg(v >= 0.0 ? plus : minus)
-        .arg(QLocale().toString(std::abs(v), 'f', 1));
-  };
-  return tr("%1  %2  %3 mm")
-      .arg(axis(p[0], QLatin1Char('L'), QLatin1Char('R')),
-           axis(p[1], QLatin1Char('P'), QLatin1Char('A')),
-           axis(p[2], QLatin1Char('S'), QLatin1Char('I')));
-}
-
-void MainWindow::setCursorPoint(const std::optional<Eigen::Vector3d> &patient) {
-  m_model->setCursor(patient);
-}
-
-void MainWindow::onCursorChanged() {
-  const std::optional<Eigen::Vector3d> &patient = m_model->cursor();
-  for (ViewWidget *v : m_views)
-    v->setCursorPoint(patient);
-  QString text;
-  if (patient) {
-    text = tr("Cursor: %1").arg(patientText(*patient));
-    // The sample nearest it, and the scan's value there.
-    if (const auto &scan = session().scan().samples) {
-      const Eigen::Vector3d l = btv::patientToLattice(scan->placement, *patient);
-      const Eigen::Vector3i i(static_cast<int>(std::lround(l[0])),
-                              static_cast<int>(std::lround(l[1])),
-                              static_cast<int>(std::lround(l[2])));
-      if ((i.array() >= 0).all() && (i.array() < scan->dims.array()).all())
-        text +=
-            tr("  voxel %1, %2, %3: %4")
-                .arg(i[0])
-                .arg(i[1])
-                .arg(i[2])
-                .arg(QLocale().toString(static_cast<double>(scan->at(i[0], i[1], i[2])), 'g', 6));
-    }
-  }
-  m_cursorLabel->setText(text);
-  emit cursorChanged();
-}
-
-void MainWindow::onPicked(ViewWidget *view, const PickResult &result) {
-  if (!result.error.isEmpty()) {
-    log(result.error);
-    return;
-  }
-  if (!result.hit) {
-    statusBar()->showMessage(tr("No surface under the pointer"), 3000);
-    return;
-  }
-  // The exact root of the cubic under the pointer, whichever backend draws the view.
-  setCursorPoint(result.patient);
-  m_model->addMeasurePoint(result.patient); // when a measurement is being made
-  log(tr("Cursor at %1, on the surface at %2 (%3)")
-          .arg(patientText(result.patient), QLocale().toString(static_cast<double>(result.value)),
-               FilterChoice(view->config().choice).caption()));
-}
-
 void MainWindow::updateUndoActions() {
   const QUndoStack &stack = m_model->undoStack();
   m_undoAct->setEnabled(stack.canUndo());
@@ -764,62 +705,6 @@ void MainWindow::dropEvent(QDropEvent *event) {
   if (!urls.isEmpty() && urls.first().isLocalFile()) {
     openPath(urls.first().toLocalFile());
     event->acceptProposedAction();
-  }
-}
-
-void MainWindow::log(const QString &message) {
-  m_log->appendPlainText(QDateTime::currentDateTime().toString(QStringLiteral("HH:mm:ss  ")) +
-                         message);
-}
-
-QString MainWindow::logText() const {
-  return m_log->toPlainText();
-}
-
-void MainWindow::showError(const QString &message) {
-  log(tr("Error: %1").arg(message));
-  // Non-modal for the event loop: open() returns at once, so background work and tests go on.
-  auto *box = new QMessageBox(QMessageBox::Warning, tr("BTView"), message, QMessageBox::Ok, this);
-  box->setObjectName(QStringLiteral("errorBox"));
-  box->setAttribute(Qt::WA_DeleteOnClose);
-  box->open();
-  emit errorShown(message);
-}
-
-void MainWindow::showAbout() {
-  AboutDialog d(m_renderer->glDescription(), this);
-  d.exec();
-}
-
-void MainWindow::showScanWarnings() {
-  // Tilt, uneven spacing, missing slices: in the status bar (all of them in its tooltip) and in
-  // the log, so that nobody reads the surface without knowing the slices were resampled.
-  m_warningLabel->setVisible(!session().scan().warnings.isEmpty());
-  if (session().scan().warnings.isEmpty())
-    return;
-  m_warningLabel->setText(QStringLiteral("⚠ ") +
-                          (session().scan().warnings.size() == 1
-                               ? session().scan().warnings.front()
-                               : tr("%n import warnings (hover for all)", nullptr,
-                                    static_cast<int>(session().scan().warnings.size()))));
-  m_warningLabel->setToolTip(session().scan().warnings.join(QLatin1Char('\n')));
-  m_warningLabel->setStyleSheet(QStringLiteral("color: #b36b00;"));
-}
-
-void MainWindow::noteSoftwareGl() {
-  if (m_softwareGlNoted)
-    return;
-  const QString gl = m_renderer->glDescription();
-  if (gl.isEmpty())
-    return;
-  m_softwareGlNoted = true;
-  if (m_renderer->softwareRendering()) {
-    const QString note = tr("OpenGL is software rendering here (%1): exact frames take "
-                            "seconds, drags show a preview. A GPU driver makes the views "
-                            "interactive.")
-                             .arg(gl);
-    log(note);
-    statusBar()->showMessage(note, 15000);
   }
 }
 
