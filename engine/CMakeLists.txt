@@ -4,6 +4,7 @@ add_library(btv_core STATIC
   core/Partition.cpp
   core/BezierTet.cpp
   core/BTVolume.cpp
+  core/ScalarVolume.cpp
   core/C1Conditions.cpp
   core/Kernels.cpp
   core/Fit.cpp

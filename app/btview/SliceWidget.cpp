@@ -157,12 +157,7 @@ void SliceWidget::mouseMoveEvent(QMouseEvent *event) {
     if (auto p = patientAt(event->position())) {
       btv::Clipping c = m_model->clipping();
       if (c.box) {
-        auto &[lo, hi] = *c.box;
-        const int a = m_boxEdge->axis;
-        if (m_boxEdge->high)
-          hi[a] = std::max((*p)[a], lo[a] + 1.0);
-        else
-          lo[a] = std::min((*p)[a], hi[a] - 1.0);
+        moveCropFace(*c.box, m_boxEdge->axis, m_boxEdge->high, (*p)[m_boxEdge->axis]);
         m_model->setClipping(c);
       }
     }

@@ -527,12 +527,8 @@ void ViewWidget::mouseMoveEvent(QMouseEvent *event) {
       return; // the normal points at the viewer: no direction to drag it in
     const double mm = QPointF::dotProduct(QPointF(pos - m_pressPos), along) / len2;
     btv::Clipping clip = m_clipAtPress;
-    auto &[lo, hi] = *clip.box;
-    const int a = m_boxFace->axis;
-    if (m_boxFace->high)
-      hi[a] = std::max(hi[a] + mm, lo[a] + 1.0);
-    else
-      lo[a] = std::min(lo[a] + mm, hi[a] - 1.0);
+    moveCropFace(*clip.box, m_boxFace->axis, m_boxFace->high,
+                 m_boxFace->centre[m_boxFace->axis] + mm);
     emit clippingDragged(clip);
     return;
   }

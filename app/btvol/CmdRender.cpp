@@ -31,6 +31,7 @@
 #include <map>
 #include <memory>
 #include <omp.h>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -342,10 +343,15 @@ void addRender(CLI::App &app, Action &action) {
         if (!scan)
           return fail(scan.error().message);
         printWarnings(scan.value());
+        std::optional<ScanStats> stats; // for the presets and the caps' window, computed once
+        const auto scanStats = [&]() -> const ScanStats & {
+          if (!stats)
+            stats = ScanStats::compute(scan.value());
+          return *stats;
+        };
         if (surfaces.empty()) {
           // No --iso: the workstation's preset for a new scan, skin over bone.
-          surfaces =
-              SurfacePresets::make(SurfacePresets::SkinOverBone, ScanStats::compute(scan.value()));
+          surfaces = SurfacePresets::make(SurfacePresets::SkinOverBone, scanStats());
           std::fprintf(stderr, "btvol: no --iso: skin over bone, at %g and %g\n",
                        static_cast<double>(surfaces[0].value),
                        static_cast<double>(surfaces[1].value));
@@ -413,18 +419,12 @@ void addRender(CLI::App &app, Action &action) {
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (o->caps && vol) {
           // The cut faces' values, under the slice views' default window or the one asked for.
-          const std::vector<WindowPreset> presets =
-              windowPresets(scan.value(), ScanStats::compute(scan.value()));
-          Window w = presets.front().window;
-          if (!o->capWindow.empty()) {
-            auto asked = parseWindow(o->capWindow, presets);
-            if (!asked)
-              return fail("render: --cap-window: " + asked.error().message, 2);
-            w = asked.value();
-          }
+          auto w = chooseWindow(windowPresets(scan.value(), scanStats()), o->capWindow);
+          if (!w)
+            return fail("render: --cap-window: " + w.error().message, 2);
           state.settings.clipping.caps = true;
-          state.settings.clipping.capWidth = w.width;
-          state.settings.clipping.capLevel = w.level;
+          state.settings.clipping.capWidth = w->width;
+          state.settings.clipping.capLevel = w->level;
           vol->source = std::make_shared<const ScalarVolume>(std::move(scan).value());
         }
         if (!o->thenIso.empty()) {

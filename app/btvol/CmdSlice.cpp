@@ -140,15 +140,11 @@ void addSlice(CLI::App &app, Action &action) {
       printWarnings(scan.value());
       const ScanStats stats = ScanStats::compute(scan.value());
       const std::vector<WindowPreset> presets = windowPresets(scan.value(), stats);
-      Window window = presets.front().window;
-      std::string windowName = presets.front().name;
-      if (!o->window.empty()) {
-        auto w = parseWindow(o->window, presets);
-        if (!w)
-          return fail("slice: --window: " + w.error().message, 2);
-        window = w.value();
-        windowName = o->window;
-      }
+      const auto chosen = chooseWindow(presets, o->window);
+      if (!chosen)
+        return fail("slice: --window: " + chosen.error().message, 2);
+      const Window window = chosen.value();
+      const std::string windowName = o->window.empty() ? presets.front().name : o->window;
       const SliceGeometry first = SliceGeometry::of(scan->dims, scan->placement, axis, 0);
       if (o->index >= first.count)
         return fail("slice: --index " + std::to_string(o->index) + " is beyond the " +

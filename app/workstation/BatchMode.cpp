@@ -216,17 +216,16 @@ int BatchMode::run(const CommandLine &given) {
   ViewConfig config;
   config.phong = cl.phong;
   config.clipping = cl.clipping;
+  if (config.clipping.caps && (!scanData || !stats))
+    return fail(QStringLiteral("batch: --caps fills the cuts with a scan's values, which a .btv "
+                               "file does not hold"),
+                2);
+  // The slices' window (and the cut faces'): --window's, or the scan's first preset.
+  const std::vector<btv::WindowPreset> presets =
+      scanData && stats ? btv::windowPresets(*scanData, *stats) : std::vector<btv::WindowPreset>{};
+  const btv::Result<btv::Window> window = btv::chooseWindow(presets, cl.window.toStdString());
   if (config.clipping.caps) {
-    // The cut faces under the slices' window: --window's, or the scan's first.
-    if (!scanData || !stats)
-      return fail(QStringLiteral("batch: --caps fills the cuts with a scan's values, which a .btv "
-                                 "file does not hold"),
-                  2);
-    const std::vector<btv::WindowPreset> presets = btv::windowPresets(*scanData, *stats);
-    btv::Window w = presets.front().window;
-    if (!cl.window.isEmpty())
-      if (auto asked = btv::parseWindow(cl.window.toStdString(), presets))
-        w = asked.value();
+    const btv::Window w = window ? window.value() : presets.front().window;
     config.clipping.capWidth = w.width;
     config.clipping.capLevel = w.level;
   }
@@ -308,20 +307,14 @@ int BatchMode::run(const CommandLine &given) {
   if (cl.mpr) {
     // The slices through the cursor (or the middle ones), under the window asked for (or the
     // scan's first preset), with the isosurfaces' contours on them.
-    const std::vector<btv::WindowPreset> presets = btv::windowPresets(*scanData, *stats);
-    btv::Window window = presets.front().window;
-    if (!cl.window.isEmpty()) {
-      auto w = btv::parseWindow(cl.window.toStdString(), presets);
-      if (!w)
-        return fail(QStringLiteral("--window: %1").arg(QString::fromStdString(w.error().message)),
-                    2);
-      window = w.value();
-    }
+    if (!window)
+      return fail(
+          QStringLiteral("--window: %1").arg(QString::fromStdString(window.error().message)), 2);
     SliceScene scene;
     scene.scan = scanData;
     scene.volume = volumes.front();
     scene.surfaces = config.surfaces;
-    scene.window = window;
+    scene.window = window.value();
     scene.cursor = cl.cursor;
     scene.measurements = cl.measurements;
     scene.planes = planes;
@@ -332,7 +325,7 @@ int BatchMode::run(const CommandLine &given) {
     out = composeMprLayout(cl.size, background, out, mpr, cl.overlay, &names);
     text[QStringLiteral("Layout")] = QStringLiteral("mpr");
     text[QStringLiteral("Slices")] = names.join(QStringLiteral(", "));
-    text[QStringLiteral("Window")] = QStringLiteral("%1/%2").arg(window.width).arg(window.level);
+    text[QStringLiteral("Window")] = QStringLiteral("%1/%2").arg(window->width).arg(window->level);
     if (cl.cursor)
       text[QStringLiteral("Cursor")] = QStringLiteral("%1 %2 %3 mm (LPS)")
                                            .arg((*cl.cursor)[0])

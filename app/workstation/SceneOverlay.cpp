@@ -4,6 +4,8 @@
 
 #include <QPen>
 #include <QPolygonF>
+
+#include <algorithm>
 #include <glm/glm.hpp>
 
 namespace btview {
@@ -43,6 +45,15 @@ std::vector<CropFace> cropFaces(const std::pair<Eigen::Vector3d, Eigen::Vector3d
       out.push_back(CropFace{a, high, c});
     }
   return out;
+}
+
+void moveCropFace(std::pair<Eigen::Vector3d, Eigen::Vector3d> &box, int axis, bool high,
+                  double to) {
+  auto &[lo, hi] = box;
+  if (high)
+    hi[axis] = std::max(to, lo[axis] + 1.0);
+  else
+    lo[axis] = std::min(to, hi[axis] - 1.0);
 }
 
 void drawSceneOverlay(QPainter &painter, const btv::Camera &camera, const btv::BTVolume &volume,

@@ -57,6 +57,9 @@ struct CropFace {
 };
 /// The six faces of `box` (lo, hi corners in patient mm), where their handles are drawn.
 std::vector<CropFace> cropFaces(const std::pair<Eigen::Vector3d, Eigen::Vector3d> &box);
+/// Moves the face of `box` normal to patient `axis` (its high or low end) to `to` (mm), at least
+/// 1 mm from the opposite face: what a drag of a crop handle does, in 3D and on the slices.
+void moveCropFace(std::pair<Eigen::Vector3d, Eigen::Vector3d> &box, int axis, bool high, double to);
 
 /// Where `patient` (LPS, mm) lies in a frame of `size` pixels of `volume` seen by `camera` (none:
 /// behind the camera).

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,9 @@ struct ScalarVolume {
                (static_cast<std::size_t>(j) + static_cast<std::size_t>(dims[1]) * k);
   }
   [[nodiscard]] float at(int i, int j, int k) const { return data[index(i, j, k)]; }
+  /// The samples interpolated trilinearly at lattice point `l` (sample (i, j, k) at (i, j, k));
+  /// none outside them (within 1e-6 of the edge counts as on it).
+  [[nodiscard]] std::optional<float> trilinear(const Eigen::Vector3d &l) const;
 };
 
 } // namespace btv

@@ -11,16 +11,21 @@
 
 namespace btv {
 
-glm::dmat4 latticeToPatient(const BTVolume &v) {
-  const Eigen::Matrix3d linear = v.placement.direction * v.placement.spacing.asDiagonal();
-  const Eigen::Vector3d origin =
-      v.placement.toPatient(v.latticeOffset().cast<double>()); // voxel coords -> patient
+glm::dmat4 latticeToPatient(const Placement &p) {
+  const Eigen::Matrix3d linear = p.direction * p.spacing.asDiagonal();
   glm::dmat4 m(1.0);
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r)
       m[c][r] = linear(r, c);
-  m[3] = glm::dvec4(origin.x(), origin.y(), origin.z(), 1.0);
+  m[3] = glm::dvec4(p.origin.x(), p.origin.y(), p.origin.z(), 1.0);
   return m;
+}
+
+glm::dmat4 latticeToPatient(const BTVolume &v) {
+  // Voxel coordinates start at the volume's lattice offset within the scan's lattice.
+  const Eigen::Vector3d o = v.latticeOffset().cast<double>();
+  return latticeToPatient(v.placement) *
+         glm::translate(glm::dmat4(1.0), glm::dvec3(o.x(), o.y(), o.z()));
 }
 
 Camera Camera::standard(const BTVolume &v, StandardView view, double azimuthDeg,

@@ -74,6 +74,8 @@ glm::dmat3 normalToEye(const ViewMatrices &vm);
 
 /// Voxel coordinates of the BT volume (lattice minus latticeOffset()) -> patient (LPS, mm).
 glm::dmat4 latticeToPatient(const BTVolume &volume);
+/// Lattice coordinates placed by `placement` (sample (i, j, k) at (i, j, k)) -> patient (mm).
+glm::dmat4 latticeToPatient(const Placement &placement);
 
 /// The view matrices for `camera` and a lattice -> patient matrix at `width` x `height`.
 ViewMatrices viewMatrices(const Camera &camera, const glm::dmat4 &latticeToPatient, int width,

@@ -6,44 +6,6 @@
 
 namespace btv {
 
-namespace {
-glm::dmat4 scanToPatient(const Placement &p) {
-  glm::dmat4 m(1.0);
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r)
-      m[c][r] = p.direction(r, c) * p.spacing[c];
-  m[3] = glm::dvec4(p.origin.x(), p.origin.y(), p.origin.z(), 1.0);
-  return m;
-}
-
-/// The scan's samples interpolated trilinearly at lattice point `s` (none outside them).
-std::optional<float> trilinear(const ScalarVolume &scan, const glm::dvec3 &s) {
-  const Eigen::Vector3i &n = scan.dims;
-  constexpr double slack = 1e-9;
-  for (int a = 0; a < 3; ++a)
-    if (!(s[a] >= -slack && s[a] <= n[a] - 1 + slack))
-      return std::nullopt;
-  int i[3];
-  double f[3];
-  for (int a = 0; a < 3; ++a) {
-    const double c = std::clamp(s[a], 0.0, static_cast<double>(n[a] - 1));
-    i[a] = std::min(static_cast<int>(std::floor(c)), std::max(n[a] - 2, 0));
-    f[a] = n[a] > 1 ? c - i[a] : 0.0;
-  }
-  const auto at = [&](int dx, int dy, int dz) {
-    return static_cast<double>(scan.at(std::min(i[0] + dx, n[0] - 1), std::min(i[1] + dy, n[1] - 1),
-                                       std::min(i[2] + dz, n[2] - 1)));
-  };
-  double v = 0.0;
-  for (int dz = 0; dz < 2; ++dz)
-    for (int dy = 0; dy < 2; ++dy)
-      for (int dx = 0; dx < 2; ++dx)
-        v += (dx ? f[0] : 1.0 - f[0]) * (dy ? f[1] : 1.0 - f[1]) * (dz ? f[2] : 1.0 - f[2]) *
-             at(dx, dy, dz);
-  return static_cast<float>(v);
-}
-} // namespace
-
 bool Capper::wanted(const ScalarVolume *scan, const RenderOptions &o) {
   return o.clipping.caps && !o.clipping.empty() && scan != nullptr && !scan->data.empty();
 }
@@ -54,7 +16,7 @@ Capper::Capper(std::shared_ptr<const ScalarVolume> scan, const IVec3 &dims,
       m_clip(clipping.latticeHalfSpaces(latticeToPatient)),
       m_width(std::max(clipping.capWidth, 1e-6)), m_level(clipping.capLevel) {
   if (m_scan)
-    m_latticeToScan = glm::inverse(scanToPatient(m_scan->placement)) * latticeToPatient;
+    m_latticeToScan = glm::inverse(btv::latticeToPatient(m_scan->placement)) * latticeToPatient;
 }
 
 std::optional<CapHit> Capper::at(const PixelRay &ray) const {
@@ -93,7 +55,7 @@ std::optional<CapHit> Capper::at(const PixelRay &ray) const {
     return std::nullopt;
   const glm::dvec3 p = o + c0 * d;
   const glm::dvec4 s = m_latticeToScan * glm::dvec4(p, 1.0);
-  const std::optional<float> v = trilinear(*m_scan, glm::dvec3(s));
+  const std::optional<float> v = m_scan->trilinear(Eigen::Vector3d(s.x, s.y, s.z));
   if (!v)
     return std::nullopt;
   return CapHit{c0, *v};

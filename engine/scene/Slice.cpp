@@ -129,33 +129,11 @@ std::vector<float> sliceSamples(const ScalarVolume &scan, const SliceGeometry &g
                          std::numeric_limits<float>::quiet_NaN());
   const Eigen::Matrix3d toLattice =
       (scan.placement.direction * scan.placement.spacing.asDiagonal()).inverse();
-  const Eigen::Vector3d max = (scan.dims - Eigen::Vector3i::Ones()).cast<double>();
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < g.height; ++r)
-    for (int c = 0; c < g.width; ++c) {
-      const Eigen::Vector3d l = toLattice * (g.patient(c, r) - scan.placement.origin);
-      // Within half a voxel's rounding of the scan's edge counts as on it.
-      if ((l.array() < -1e-6).any() || ((l - max).array() > 1e-6).any())
-        continue;
-      const Eigen::Vector3d q = l.cwiseMax(Eigen::Vector3d::Zero()).cwiseMin(max);
-      Eigen::Vector3i i0;
-      Eigen::Vector3d f;
-      for (int a = 0; a < 3; ++a) {
-        i0[a] = std::min(static_cast<int>(std::floor(q[a])), std::max(scan.dims[a] - 2, 0));
-        f[a] = q[a] - i0[a];
-      }
-      double v = 0.0;
-      for (int k = 0; k < 8; ++k) {
-        const Eigen::Vector3i o((k & 1) ? 1 : 0, (k & 2) ? 1 : 0, (k & 4) ? 1 : 0);
-        const Eigen::Vector3i s = (i0 + o).cwiseMin(scan.dims - Eigen::Vector3i::Ones());
-        double w = 1.0;
-        for (int a = 0; a < 3; ++a)
-          w *= o[a] ? f[a] : 1.0 - f[a];
-        if (w != 0.0)
-          v += w * scan.at(s[0], s[1], s[2]);
-      }
-      out[static_cast<std::size_t>(r) * g.width + c] = static_cast<float>(v);
-    }
+    for (int c = 0; c < g.width; ++c)
+      if (const auto v = scan.trilinear(toLattice * (g.patient(c, r) - scan.placement.origin)))
+        out[static_cast<std::size_t>(r) * g.width + c] = *v;
   return out;
 }
 
@@ -217,6 +195,12 @@ std::vector<WindowPreset> windowPresets(const ScalarVolume &scan, const ScanStat
     out.push_back({"histogram", {std::max(hi - lo, 1e-6), (hi + lo) / 2.0}});
   }
   return out;
+}
+
+Result<Window> chooseWindow(const std::vector<WindowPreset> &presets, const std::string &text) {
+  if (text.empty() && !presets.empty())
+    return presets.front().window;
+  return parseWindow(text, presets);
 }
 
 Result<Window> parseWindow(const std::string &text, const std::vector<WindowPreset> &presets) {
@@ -313,11 +297,8 @@ std::vector<ContourSegment> contours(const BTVolume &volume, const SliceGeometry
     return static_cast<double>((*values)[static_cast<std::size_t>(r) * g.width + c]) -
            static_cast<double>(isovalue);
   };
-  // Only cells whose four corners lie in converted bricks (an on-demand volume's other weights
-  // are zero, not the function).
-  const auto converted = [&](int c, int r) {
-    return convertedAt(volume, patientToVoxel(volume, g.patient(c, r)));
-  };
+  // Only cells whose four corners lie in converted bricks: the reconstruction is NaN at the
+  // others (an on-demand volume's other weights are zero, not the function).
   std::vector<std::vector<ContourSegment>> rows(
       static_cast<std::size_t>(std::max(g.height - 1, 0)));
 #pragma omp parallel for schedule(dynamic, 4)
@@ -335,9 +316,6 @@ std::vector<ContourSegment> contours(const BTVolume &volume, const SliceGeometry
       for (int k = 0; k < 4; ++k)
         mask |= (v[k] > 0.0 ? 1 : 0) << k;
       if (mask == 0 || mask == 15)
-        continue;
-      if (!(converted(c, r) && converted(c + 1, r) && converted(c + 1, r + 1) &&
-            converted(c, r + 1)))
         continue;
       // The crossings on the edges k → k+1 whose ends differ in sign.
       std::array<std::optional<Eigen::Vector2d>, 4> x;

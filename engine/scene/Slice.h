@@ -105,6 +105,10 @@ std::vector<WindowPreset> windowPresets(const ScalarVolume &scan, const ScanStat
 /// preset's name among `presets`.
 Result<Window> parseWindow(const std::string &text, const std::vector<WindowPreset> &presets = {});
 
+/// The window `text` names among `presets` (as parseWindow), or the first of them when `text` is
+/// empty: the choice of `--window` on both command lines.
+Result<Window> chooseWindow(const std::vector<WindowPreset> &presets, const std::string &text);
+
 /// Grey levels of `values` under `window` (NaN: 0).
 std::vector<std::uint8_t> windowed(const std::vector<float> &values, const Window &window);
 
@@ -119,7 +123,8 @@ struct ContourSegment {
 /// cell's edge, found to 1e-6 pixel, so every end point lies on the smooth surface itself, not
 /// on a piecewise-linear approximation of it. `values`: the reconstruction on the grid when the
 /// caller has it (sliceReconstruction), else computed. Where `volume` converted only some bricks
-/// (BTVolume::coverage), only cells inside converted bricks are followed.
+/// (BTVolume::coverage), only cells inside converted bricks are followed: the reconstruction is
+/// NaN at the others' corners.
 std::vector<ContourSegment> contours(const BTVolume &volume, const SliceGeometry &geometry,
                                      float isovalue, const std::vector<float> *values = nullptr);
 
