@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="526"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="534"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>Marching Cubes: die Referenz braucht die ursprüngliche Aufnahme, keine umgewandelte .btv-Datei</translation>
     </message>
@@ -101,237 +101,237 @@ OpenGL: %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="130"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="131"/>
         <source>Who draws the exact isosurfaces: gl (the GPU, the default), cpu (the CPU ray caster) or auto (the CPU on software OpenGL).</source>
         <translation>Wer die exakten Isoflächen zeichnet: gl (die GPU, Standard), cpu (der CPU-Raycaster) oder auto (die CPU bei Software-OpenGL).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="233"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="234"/>
         <source>--backend takes gl, cpu or auto, not &apos;%1&apos;</source>
         <translation>--backend erwartet gl, cpu oder auto, nicht &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="255"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="256"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso erwartet WERT[:FARBE[:DECKKRAFT]], nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="268"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="269"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size erwartet BxH (1..16384), nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="274"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="275"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view erwartet anterior, posterior, left, right, superior oder inferior</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="291"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="292"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom erwartet einen Faktor zwischen 0,05 und 50, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="218"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="219"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>unbekannte Option „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="56"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="57"/>
         <source>Open the bundled sample scan.</source>
         <translation>Die mitgelieferte Beispielaufnahme öffnen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="58"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="59"/>
         <source>DICOM series (1-based index or UID).</source>
         <translation>DICOM-Serie (Index ab 1 oder UID).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="62"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="63"/>
         <source>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optionally with partition and continuity.</source>
         <translation>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optional mit Zerlegung und Stetigkeit.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="66"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="67"/>
         <source>freudenthal, face-divided or face-centered.</source>
         <translation>freudenthal, face-divided oder face-centered.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="68"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="69"/>
         <source>c0, c1 or c1-soft.</source>
         <translation>c0, c1 oder c1-soft.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="71"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="72"/>
         <source>Up to 4 isosurfaces: --iso 500:skin:0.3 1150 (COLOR is skin, bone, a name or #rrggbb).</source>
         <translation>Bis zu 4 Isoflächen: --iso 500:skin:0.3 1150 (FARBE ist skin, bone, ein Name oder #rrggbb).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="76"/>
-        <source>Views side by side; mpr: the axial, sagittal and coronal slices beside the 3D view.</source>
-        <translation>Ansichten nebeneinander; mpr: die axiale, sagittale und koronale Schicht neben der 3D-Ansicht.</translation>
+        <location filename="../app/workstation/CommandLine.cpp" line="77"/>
+        <source>Views side by side; mpr: the axial, sagittal and coronal slices beside the 3D view; slice: the axial slice beside the 3D view.</source>
+        <translation>Ansichten nebeneinander; mpr: die axiale, sagittale und koronare Schicht neben der 3D-Ansicht; slice: die axiale Schicht neben der 3D-Ansicht.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="81"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="82"/>
         <source>The cursor at the patient point X Y Z (LPS, mm): the slices go through it.</source>
         <translation>Der Cursor am Patientenpunkt X Y Z (LPS, mm): die Schichten gehen durch ihn.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="85"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="86"/>
         <source>Restore a saved session (its scan, views, slices, window and cursor).</source>
         <translation>Eine gespeicherte Sitzung wiederherstellen (Aufnahme, Ansichten, Schichten, Fenster und Cursor).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="89"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="90"/>
         <source>Keep the box X0 X1 Y0 Y1 Z0 Z1 (patient LPS, mm) of the volume: the surfaces end exactly at its faces.</source>
         <translation>Den Quader X0 X1 Y0 Y1 Z0 Z1 (Patient LPS, mm) des Volumens behalten: die Flächen enden genau an seinen Seiten.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="94"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="95"/>
         <source>Keep the half-space NX x + NY y + NZ z &lt;= D (patient LPS, mm).</source>
         <translation>Den Halbraum NX x + NY y + NZ z &lt;= D (Patient LPS, mm) behalten.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="98"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="99"/>
         <source>Fill the cuts of --clip-box and --clip-plane with the scan&apos;s values, under the slices&apos; window.</source>
         <translation>Die Schnittflächen von --clip-box und --clip-plane mit den Werten des Scans füllen, im Fenster der Schichten.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="102"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="103"/>
         <source>The slices&apos; window: WIDTH/LEVEL (400/40) or a preset (series, abdomen, brain, bone, lung; histogram for MR).</source>
         <translation>Das Fenster der Schichten: BREITE/LAGE (400/40) oder eine Vorgabe (series, abdomen, brain, bone, lung; histogram für MR).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="107"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="108"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Ein Filter je Ansicht des Layouts; &quot;mc&quot; ist die Marching-Cubes-Referenz (VTK Flying Edges der Aufnahme).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="111"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="112"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior oder inferior.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="115"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="116"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Die Ansicht um die Hochachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="118"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="119"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Die Ansicht um die Querachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="121"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="122"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Den Standardausschnitt vergrößern (0,05 bis 50).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="125"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="126"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Perspektivische Projektion (Standard: orthografisch).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="127"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="128"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Phong-Schattierung (Standard: Gooch kalt-warm).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="135"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="136"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Stapelbetrieb: ohne Fenster rendern, das PNG schreiben und beenden.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="138"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="139"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Stapelbetrieb: Bildgröße (Standard 800x600, bis 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="142"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="143"/>
         <source>Batch mode: transparent background.</source>
         <translation>Stapelbetrieb: transparenter Hintergrund.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="145"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="146"/>
         <source>For a scan whose file gives no orientation: the patient directions of its x, y and z axes, such as LPI (x left, y back, z down).</source>
         <translation>Für eine Aufnahme, deren Datei keine Orientierung angibt: die Patientenrichtungen ihrer x-, y- und z-Achse, etwa LPI (x nach links, y nach hinten, z nach unten).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="150"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="151"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Stapelmodus: die Orientierungsbuchstaben und die Beschriftungen weglassen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="153"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="154"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView: Isoflächen von CT- und MR-Aufnahmen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="159"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="160"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Eine Aufnahme: DICOM-Ordner oder -Datei, NRRD, MHD, NIfTI, SLC oder .btv.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="238"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="239"/>
         <source>--orientation: %1</source>
         <translation>--orientation: %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="243"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="244"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht „%1“ und „%2“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="248"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="249"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht --sample und &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="259"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="260"/>
         <source>at most %1 isosurfaces</source>
         <translation>höchstens %1 Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="284"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="285"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 erwartet Grad, nicht &apos;%2&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="305"/>
-        <source>--layout takes 1, 1x2, 2x2 or mpr, not &apos;%1&apos;</source>
-        <translation>--layout erwartet 1, 1x2, 2x2 oder mpr, nicht „%1“</translation>
+        <location filename="../app/workstation/CommandLine.cpp" line="298"/>
+        <source>--layout takes 1, 1x2, 2x2, mpr or slice, not &apos;%1&apos;</source>
+        <translation>--layout nimmt 1, 1x2, 2x2, mpr oder slice, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="314"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="308"/>
         <source>--cursor takes X Y Z in mm, not &apos;%1&apos;</source>
         <translation>--cursor erwartet X Y Z in mm, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="332"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="326"/>
         <source>--clip-box and --clip-plane take numbers (mm)</source>
         <translation>--clip-box und --clip-plane erwarten Zahlen (mm)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="347"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="341"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>unbekannte Zerlegung „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="353"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="347"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>unbekannte Stetigkeit „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="360"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="354"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>unbekannter Filter „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="372"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="366"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>unbekannter Filter „%1“ in --filters</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="376"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="370"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters nimmt höchstens 4 Filter</translation>
     </message>
@@ -738,27 +738,27 @@ OpenGL: %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="499"/>
+        <location filename="../app/btview/MainWindow.cpp" line="503"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Renderer</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="500"/>
+        <location filename="../app/btview/MainWindow.cpp" line="504"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatisch (CPU bei Software-OpenGL)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="501"/>
+        <location filename="../app/btview/MainWindow.cpp" line="505"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="502"/>
+        <location filename="../app/btview/MainWindow.cpp" line="506"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>&amp;CPU-Raycaster</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="743"/>
+        <location filename="../app/btview/MainWindow.cpp" line="755"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>CPU-Raycaster: %1 Threads</translation>
     </message>
@@ -793,319 +793,324 @@ OpenGL: %6</translation>
         <translation>Cursor bei %1, auf der Fläche bei %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="486"/>
+        <location filename="../app/btview/MainWindow.cpp" line="490"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Rückgängig: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="486"/>
+        <location filename="../app/btview/MainWindow.cpp" line="490"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="487"/>
+        <location filename="../app/btview/MainWindow.cpp" line="491"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Wiederholen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="487"/>
+        <location filename="../app/btview/MainWindow.cpp" line="491"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="491"/>
+        <location filename="../app/btview/MainWindow.cpp" line="495"/>
         <location filename="../app/btview/MainWindowMessages.cpp" line="27"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="492"/>
+        <location filename="../app/btview/MainWindow.cpp" line="496"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="493"/>
+        <location filename="../app/btview/MainWindow.cpp" line="497"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="494"/>
+        <location filename="../app/btview/MainWindow.cpp" line="498"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="495"/>
+        <location filename="../app/btview/MainWindow.cpp" line="499"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="496"/>
+        <location filename="../app/btview/MainWindow.cpp" line="500"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="498"/>
+        <location filename="../app/btview/MainWindow.cpp" line="502"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="503"/>
+        <location filename="../app/btview/MainWindow.cpp" line="507"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="504"/>
+        <location filename="../app/btview/MainWindow.cpp" line="508"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="505"/>
+        <location filename="../app/btview/MainWindow.cpp" line="509"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="506"/>
+        <location filename="../app/btview/MainWindow.cpp" line="510"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="507"/>
+        <location filename="../app/btview/MainWindow.cpp" line="511"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="508"/>
+        <location filename="../app/btview/MainWindow.cpp" line="512"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="509"/>
+        <location filename="../app/btview/MainWindow.cpp" line="513"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="510"/>
+        <location filename="../app/btview/MainWindow.cpp" line="514"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="511"/>
+        <location filename="../app/btview/MainWindow.cpp" line="515"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="512"/>
+        <location filename="../app/btview/MainWindow.cpp" line="516"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="513"/>
+        <location filename="../app/btview/MainWindow.cpp" line="517"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Zuschneiden und A&amp;usdünnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="515"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Einen Quader der Messwerte behalten oder mehr Hintergrund von der GPU fernhalten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="516"/>
+        <location filename="../app/btview/MainWindow.cpp" line="520"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="517"/>
+        <location filename="../app/btview/MainWindow.cpp" line="521"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="518"/>
+        <location filename="../app/btview/MainWindow.cpp" line="522"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="518"/>
+        <location filename="../app/btview/MainWindow.cpp" line="522"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="518"/>
+        <location filename="../app/btview/MainWindow.cpp" line="522"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="519"/>
+        <location filename="../app/btview/MainWindow.cpp" line="523"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="519"/>
+        <location filename="../app/btview/MainWindow.cpp" line="523"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="519"/>
+        <location filename="../app/btview/MainWindow.cpp" line="523"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="522"/>
+        <location filename="../app/btview/MainWindow.cpp" line="526"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <location filename="../app/btview/MainWindow.cpp" line="527"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="524"/>
+        <location filename="../app/btview/MainWindow.cpp" line="528"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="525"/>
+        <location filename="../app/btview/MainWindow.cpp" line="529"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="526"/>
+        <location filename="../app/btview/MainWindow.cpp" line="532"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="527"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="528"/>
+        <location filename="../app/btview/MainWindow.cpp" line="534"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="529"/>
+        <location filename="../app/btview/MainWindow.cpp" line="535"/>
         <source>&amp;MPR + 3D (Axial, Sagittal, Coronal)</source>
         <translation>&amp;MPR + 3D (axial, sagittal, koronal)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="530"/>
+        <location filename="../app/btview/MainWindow.cpp" line="536"/>
+        <source>A&amp;xial Slice + 3D</source>
+        <translation>A&amp;xiale Schicht + 3D</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="538"/>
         <source>&amp;Window/Level</source>
         <translation>&amp;Fenster/Lage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="532"/>
+        <location filename="../app/btview/MainWindow.cpp" line="540"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="533"/>
+        <location filename="../app/btview/MainWindow.cpp" line="541"/>
         <source>&amp;Orientation of Scans Without One…</source>
         <translation>&amp;Orientierung von Aufnahmen ohne Angabe…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="534"/>
+        <location filename="../app/btview/MainWindow.cpp" line="542"/>
         <source>&amp;Clipping…</source>
         <translation>&amp;Zuschnitt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="535"/>
+        <location filename="../app/btview/MainWindow.cpp" line="543"/>
         <source>&amp;Measure</source>
         <translation>&amp;Messen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="536"/>
+        <location filename="../app/btview/MainWindow.cpp" line="544"/>
         <source>&amp;Cursor Only</source>
         <translation>Nur &amp;Cursor</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="537"/>
+        <location filename="../app/btview/MainWindow.cpp" line="545"/>
         <source>&amp;Distance (two picks)</source>
         <translation>&amp;Abstand (zwei Punkte)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="538"/>
+        <location filename="../app/btview/MainWindow.cpp" line="546"/>
         <source>&amp;Angle (three picks, at the second)</source>
         <translation>&amp;Winkel (drei Punkte, am zweiten)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="539"/>
+        <location filename="../app/btview/MainWindow.cpp" line="547"/>
         <source>Measurements</source>
         <translation>Messungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="540"/>
+        <location filename="../app/btview/MainWindow.cpp" line="548"/>
         <source>&amp;Remove</source>
         <translation>&amp;Entfernen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="541"/>
+        <location filename="../app/btview/MainWindow.cpp" line="549"/>
         <source>Save Sessio&amp;n…</source>
         <translation>Sitzung &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="542"/>
+        <location filename="../app/btview/MainWindow.cpp" line="550"/>
         <source>Open Sess&amp;ion…</source>
         <translation>Sitzung ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="543"/>
+        <location filename="../app/btview/MainWindow.cpp" line="551"/>
         <source>Crop box and clip plane: the surfaces end exactly at them</source>
         <translation>Zuschnittquader und Schnittebene: die Flächen enden genau an ihnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="544"/>
+        <location filename="../app/btview/MainWindow.cpp" line="552"/>
         <source>Flip or permute the axes of a scan whose file gives no orientation (its letters are marked with ?)</source>
         <translation>Die Achsen einer Aufnahme ohne Orientierungsangabe spiegeln oder vertauschen (ihre Buchstaben tragen ein ?)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="546"/>
+        <location filename="../app/btview/MainWindow.cpp" line="554"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="547"/>
+        <location filename="../app/btview/MainWindow.cpp" line="555"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="548"/>
+        <location filename="../app/btview/MainWindow.cpp" line="556"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="549"/>
+        <location filename="../app/btview/MainWindow.cpp" line="557"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="551"/>
+        <location filename="../app/btview/MainWindow.cpp" line="559"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="552"/>
+        <location filename="../app/btview/MainWindow.cpp" line="560"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="553"/>
+        <location filename="../app/btview/MainWindow.cpp" line="561"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="554"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="330"/>
+        <location filename="../app/btview/MainWindow.cpp" line="562"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="332"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="556"/>
+        <location filename="../app/btview/MainWindow.cpp" line="564"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="582"/>
+        <location filename="../app/btview/MainWindow.cpp" line="590"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
@@ -1128,37 +1133,37 @@ OpenGL: %6</translation>
         <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="715"/>
+        <location filename="../app/btview/MainWindow.cpp" line="727"/>
         <source>The user guide is missing from this build.</source>
         <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="721"/>
+        <location filename="../app/btview/MainWindow.cpp" line="733"/>
         <source>BTView User Guide</source>
         <translation>BTView-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="744"/>
+        <location filename="../app/btview/MainWindow.cpp" line="756"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="749"/>
+        <location filename="../app/btview/MainWindow.cpp" line="761"/>
         <source>Memory: %1 MiB</source>
         <translation>Speicher: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="754"/>
+        <location filename="../app/btview/MainWindow.cpp" line="766"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="755"/>
+        <location filename="../app/btview/MainWindow.cpp" line="767"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="756"/>
+        <location filename="../app/btview/MainWindow.cpp" line="768"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -1188,63 +1193,63 @@ OpenGL: %6</translation>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="312"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="310"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="314"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="312"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="330"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="332"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="403"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="408"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="406"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="411"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="413"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="418"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="421"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="426"/>
         <location filename="../app/btview/MainWindowSession.cpp" line="123"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="429"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="434"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="433"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="438"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="468"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="473"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
@@ -1364,23 +1369,23 @@ OpenGL: %6</translation>
         <translation>Öffnen Sie zuerst eine Aufnahme: der Zuschnitt liegt in ihrem Quader.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="481"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="486"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="500"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="505"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="512"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="515"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="502"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
@@ -1400,37 +1405,37 @@ OpenGL: %6</translation>
         <translation>Abstand %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="500"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="505"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="515"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="520"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="518"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="523"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="532"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="537"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="539"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="544"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="540"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="547"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="552"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -1640,12 +1645,12 @@ OpenGL: %6</translation>
         <translation>OpenGL: BTView braucht OpenGL 4.3 Core; dieser Treiber bietet %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="381"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="387"/>
         <source>No volume is shown.</source>
         <translation>Es wird kein Volumen gezeigt.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="494"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="501"/>
         <source>The GPU cannot take this view&apos;s volume, so the CPU ray caster draws it (the same image): %1</source>
         <translation>Die GPU kann das Volumen dieser Ansicht nicht aufnehmen, daher zeichnet es der CPU-Raycaster (dasselbe Bild): %1</translation>
     </message>
@@ -1962,17 +1967,17 @@ OpenGL: %6</translation>
         <translation>Zuschnitt</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="644"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="648"/>
         <source>angle %1</source>
         <translation>Winkel %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="645"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="649"/>
         <source>distance %1</source>
         <translation>Abstand %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="655"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="659"/>
         <source>remove %1</source>
         <translation>%1 entfernen</translation>
     </message>

@@ -4,7 +4,7 @@
 <context>
     <name>btv</name>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="526"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="534"/>
         <source>marching cubes: the reference needs the original scan, not a converted .btv file</source>
         <translation>marching cubes : la référence demande l’examen d’origine, pas un fichier .btv converti</translation>
     </message>
@@ -101,237 +101,237 @@ OpenGL : %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="130"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="131"/>
         <source>Who draws the exact isosurfaces: gl (the GPU, the default), cpu (the CPU ray caster) or auto (the CPU on software OpenGL).</source>
         <translation>Qui dessine les isosurfaces exactes : gl (le GPU, par défaut), cpu (le lancer de rayons sur CPU) ou auto (le CPU en OpenGL logiciel).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="233"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="234"/>
         <source>--backend takes gl, cpu or auto, not &apos;%1&apos;</source>
         <translation>--backend attend gl, cpu ou auto, pas &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="255"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="256"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso attend VALEUR[:COULEUR[:OPACITÉ]], pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="268"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="269"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size attend LxH (1..16384), pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="274"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="275"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view attend anterior, posterior, left, right, superior ou inferior</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="291"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="292"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom attend un facteur entre 0,05 et 50, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="218"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="219"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>option inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="56"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="57"/>
         <source>Open the bundled sample scan.</source>
         <translation>Ouvrir l’examen d’exemple fourni.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="58"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="59"/>
         <source>DICOM series (1-based index or UID).</source>
         <translation>Série DICOM (index à partir de 1 ou UID).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="62"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="63"/>
         <source>Filter (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), optionally with partition and continuity.</source>
         <translation>Filtre (bspline, catmull-rom, gauss0.5, gauss0.6, gauss0.7), avec partition et continuité en option.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="66"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="67"/>
         <source>freudenthal, face-divided or face-centered.</source>
         <translation>freudenthal, face-divided ou face-centered.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="68"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="69"/>
         <source>c0, c1 or c1-soft.</source>
         <translation>c0, c1 ou c1-soft.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="71"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="72"/>
         <source>Up to 4 isosurfaces: --iso 500:skin:0.3 1150 (COLOR is skin, bone, a name or #rrggbb).</source>
         <translation>Jusqu’à 4 isosurfaces : --iso 500:skin:0.3 1150 (COULEUR : skin, bone, un nom ou #rrggbb).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="76"/>
-        <source>Views side by side; mpr: the axial, sagittal and coronal slices beside the 3D view.</source>
-        <translation>Vues côte à côte ; mpr : les coupes axiale, sagittale et coronale à côté de la vue 3D.</translation>
+        <location filename="../app/workstation/CommandLine.cpp" line="77"/>
+        <source>Views side by side; mpr: the axial, sagittal and coronal slices beside the 3D view; slice: the axial slice beside the 3D view.</source>
+        <translation>Vues côte à côte ; mpr : les coupes axiale, sagittale et coronale à côté de la vue 3D ; slice : la coupe axiale à côté de la vue 3D.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="81"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="82"/>
         <source>The cursor at the patient point X Y Z (LPS, mm): the slices go through it.</source>
         <translation>Le curseur au point patient X Y Z (LPS, mm) : les coupes passent par lui.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="85"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="86"/>
         <source>Restore a saved session (its scan, views, slices, window and cursor).</source>
         <translation>Restaurer une session enregistrée (examen, vues, coupes, fenêtre et curseur).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="89"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="90"/>
         <source>Keep the box X0 X1 Y0 Y1 Z0 Z1 (patient LPS, mm) of the volume: the surfaces end exactly at its faces.</source>
         <translation>Garder la boîte X0 X1 Y0 Y1 Z0 Z1 (patient LPS, mm) du volume : les surfaces s’arrêtent exactement à ses faces.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="94"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="95"/>
         <source>Keep the half-space NX x + NY y + NZ z &lt;= D (patient LPS, mm).</source>
         <translation>Garder le demi-espace NX x + NY y + NZ z &lt;= D (patient LPS, mm).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="98"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="99"/>
         <source>Fill the cuts of --clip-box and --clip-plane with the scan&apos;s values, under the slices&apos; window.</source>
         <translation>Remplir les coupes de --clip-box et --clip-plane avec les valeurs du scan, dans la fenêtre des coupes.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="102"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="103"/>
         <source>The slices&apos; window: WIDTH/LEVEL (400/40) or a preset (series, abdomen, brain, bone, lung; histogram for MR).</source>
         <translation>La fenêtre des coupes : LARGEUR/NIVEAU (400/40) ou un préréglage (series, abdomen, brain, bone, lung ; histogram pour l’IRM).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="107"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="108"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Un filtre par vue de la disposition ; « mc » est la référence marching cubes (flying edges de VTK sur l’examen).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="111"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="112"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior ou inferior.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="115"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="116"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Tourner la vue autour de l’axe vertical de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="118"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="119"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Tourner la vue autour de l’axe horizontal de l’image.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="121"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="122"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Agrandir le cadrage standard (0,05 à 50).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="125"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="126"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Projection perspective (par défaut : orthographique).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="127"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="128"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Ombrage de Phong (par défaut : Gooch froid-chaud).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="135"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="136"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Mode batch : rendu hors écran, écrire le PNG et quitter (sans fenêtre).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="138"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="139"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Mode batch : taille de l’image (800x600 par défaut, jusqu’à 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="142"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="143"/>
         <source>Batch mode: transparent background.</source>
         <translation>Mode batch : fond transparent.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="145"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="146"/>
         <source>For a scan whose file gives no orientation: the patient directions of its x, y and z axes, such as LPI (x left, y back, z down).</source>
         <translation>Pour un examen dont le fichier ne donne pas d’orientation : les directions patient de ses axes x, y et z, par exemple LPI (x vers la gauche, y vers l’arrière, z vers le bas).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="150"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="151"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Mode batch : omettre les lettres d’orientation et les légendes.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="153"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="154"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView : isosurfaces d’examens CT et IRM.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="159"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="160"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Un examen : dossier ou fichier DICOM, NRRD, MHD, NIfTI, SLC ou .btv.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="238"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="239"/>
         <source>--orientation: %1</source>
         <translation>--orientation : %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="243"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="244"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>un seul examen peut être donné, pas « %1 » et « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="248"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="249"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>un seul examen possible, pas --sample et « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="259"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="260"/>
         <source>at most %1 isosurfaces</source>
         <translation>au plus %1 isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="284"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="285"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 attend des degrés, pas « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="305"/>
-        <source>--layout takes 1, 1x2, 2x2 or mpr, not &apos;%1&apos;</source>
-        <translation>--layout attend 1, 1x2, 2x2 ou mpr, pas « %1 »</translation>
+        <location filename="../app/workstation/CommandLine.cpp" line="298"/>
+        <source>--layout takes 1, 1x2, 2x2, mpr or slice, not &apos;%1&apos;</source>
+        <translation>--layout prend 1, 1x2, 2x2, mpr ou slice, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="314"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="308"/>
         <source>--cursor takes X Y Z in mm, not &apos;%1&apos;</source>
         <translation>--cursor attend X Y Z en mm, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="332"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="326"/>
         <source>--clip-box and --clip-plane take numbers (mm)</source>
         <translation>--clip-box et --clip-plane attendent des nombres (mm)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="347"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="341"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>partition inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="353"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="347"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>continuité inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="360"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="354"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>filtre inconnu « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="372"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="366"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>filtre inconnu « %1 » dans --filters</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="376"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="370"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters accepte au plus 4 filtres</translation>
     </message>
@@ -738,27 +738,27 @@ OpenGL : %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="499"/>
+        <location filename="../app/btview/MainWindow.cpp" line="503"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Rendu</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="500"/>
+        <location filename="../app/btview/MainWindow.cpp" line="504"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatique (CPU en OpenGL logiciel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="501"/>
+        <location filename="../app/btview/MainWindow.cpp" line="505"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="502"/>
+        <location filename="../app/btview/MainWindow.cpp" line="506"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>Lancer de rayons sur &amp;CPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="743"/>
+        <location filename="../app/btview/MainWindow.cpp" line="755"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>Lancer de rayons sur CPU : %1 fils</translation>
     </message>
@@ -793,319 +793,324 @@ OpenGL : %6</translation>
         <translation>Curseur à %1, sur la surface à %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="486"/>
+        <location filename="../app/btview/MainWindow.cpp" line="490"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Annuler : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="486"/>
+        <location filename="../app/btview/MainWindow.cpp" line="490"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="487"/>
+        <location filename="../app/btview/MainWindow.cpp" line="491"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Rétablir : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="487"/>
+        <location filename="../app/btview/MainWindow.cpp" line="491"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="491"/>
+        <location filename="../app/btview/MainWindow.cpp" line="495"/>
         <location filename="../app/btview/MainWindowMessages.cpp" line="27"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="492"/>
+        <location filename="../app/btview/MainWindow.cpp" line="496"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="493"/>
+        <location filename="../app/btview/MainWindow.cpp" line="497"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="494"/>
+        <location filename="../app/btview/MainWindow.cpp" line="498"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="495"/>
+        <location filename="../app/btview/MainWindow.cpp" line="499"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="496"/>
+        <location filename="../app/btview/MainWindow.cpp" line="500"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="498"/>
+        <location filename="../app/btview/MainWindow.cpp" line="502"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="503"/>
+        <location filename="../app/btview/MainWindow.cpp" line="507"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="504"/>
+        <location filename="../app/btview/MainWindow.cpp" line="508"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="505"/>
+        <location filename="../app/btview/MainWindow.cpp" line="509"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="506"/>
+        <location filename="../app/btview/MainWindow.cpp" line="510"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="507"/>
+        <location filename="../app/btview/MainWindow.cpp" line="511"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="508"/>
+        <location filename="../app/btview/MainWindow.cpp" line="512"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="509"/>
+        <location filename="../app/btview/MainWindow.cpp" line="513"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="510"/>
+        <location filename="../app/btview/MainWindow.cpp" line="514"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="511"/>
+        <location filename="../app/btview/MainWindow.cpp" line="515"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>Copier la &amp;disposition dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="512"/>
+        <location filename="../app/btview/MainWindow.cpp" line="516"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="513"/>
+        <location filename="../app/btview/MainWindow.cpp" line="517"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Recadrage et é&amp;lagage…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="515"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Garder une boîte des échantillons du scan, ou laisser plus de fond hors du GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="516"/>
+        <location filename="../app/btview/MainWindow.cpp" line="520"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="517"/>
+        <location filename="../app/btview/MainWindow.cpp" line="521"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="518"/>
+        <location filename="../app/btview/MainWindow.cpp" line="522"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="518"/>
+        <location filename="../app/btview/MainWindow.cpp" line="522"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="518"/>
+        <location filename="../app/btview/MainWindow.cpp" line="522"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="519"/>
+        <location filename="../app/btview/MainWindow.cpp" line="523"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="519"/>
+        <location filename="../app/btview/MainWindow.cpp" line="523"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="519"/>
+        <location filename="../app/btview/MainWindow.cpp" line="523"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="522"/>
+        <location filename="../app/btview/MainWindow.cpp" line="526"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <location filename="../app/btview/MainWindow.cpp" line="527"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="524"/>
+        <location filename="../app/btview/MainWindow.cpp" line="528"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="525"/>
+        <location filename="../app/btview/MainWindow.cpp" line="529"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="526"/>
+        <location filename="../app/btview/MainWindow.cpp" line="532"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="527"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="528"/>
+        <location filename="../app/btview/MainWindow.cpp" line="534"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="529"/>
+        <location filename="../app/btview/MainWindow.cpp" line="535"/>
         <source>&amp;MPR + 3D (Axial, Sagittal, Coronal)</source>
         <translation>&amp;MPR + 3D (axiale, sagittale, coronale)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="530"/>
+        <location filename="../app/btview/MainWindow.cpp" line="536"/>
+        <source>A&amp;xial Slice + 3D</source>
+        <translation>Coupe a&amp;xiale + 3D</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="538"/>
         <source>&amp;Window/Level</source>
         <translation>&amp;Fenêtre/niveau</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="532"/>
+        <location filename="../app/btview/MainWindow.cpp" line="540"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="533"/>
+        <location filename="../app/btview/MainWindow.cpp" line="541"/>
         <source>&amp;Orientation of Scans Without One…</source>
         <translation>&amp;Orientation des examens qui n’en ont pas…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="534"/>
+        <location filename="../app/btview/MainWindow.cpp" line="542"/>
         <source>&amp;Clipping…</source>
         <translation>&amp;Découpe…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="535"/>
+        <location filename="../app/btview/MainWindow.cpp" line="543"/>
         <source>&amp;Measure</source>
         <translation>&amp;Mesurer</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="536"/>
+        <location filename="../app/btview/MainWindow.cpp" line="544"/>
         <source>&amp;Cursor Only</source>
         <translation>&amp;Curseur seul</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="537"/>
+        <location filename="../app/btview/MainWindow.cpp" line="545"/>
         <source>&amp;Distance (two picks)</source>
         <translation>&amp;Distance (deux points)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="538"/>
+        <location filename="../app/btview/MainWindow.cpp" line="546"/>
         <source>&amp;Angle (three picks, at the second)</source>
         <translation>&amp;Angle (trois points, au deuxième)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="539"/>
+        <location filename="../app/btview/MainWindow.cpp" line="547"/>
         <source>Measurements</source>
         <translation>Mesures</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="540"/>
+        <location filename="../app/btview/MainWindow.cpp" line="548"/>
         <source>&amp;Remove</source>
         <translation>&amp;Supprimer</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="541"/>
+        <location filename="../app/btview/MainWindow.cpp" line="549"/>
         <source>Save Sessio&amp;n…</source>
         <translation>Enregistrer la sessio&amp;n…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="542"/>
+        <location filename="../app/btview/MainWindow.cpp" line="550"/>
         <source>Open Sess&amp;ion…</source>
         <translation>Ouvrir une sess&amp;ion…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="543"/>
+        <location filename="../app/btview/MainWindow.cpp" line="551"/>
         <source>Crop box and clip plane: the surfaces end exactly at them</source>
         <translation>Boîte et plan de découpe : les surfaces s’arrêtent exactement sur eux</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="544"/>
+        <location filename="../app/btview/MainWindow.cpp" line="552"/>
         <source>Flip or permute the axes of a scan whose file gives no orientation (its letters are marked with ?)</source>
         <translation>Retourner ou permuter les axes d’un examen sans orientation (ses lettres portent un ?)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="546"/>
+        <location filename="../app/btview/MainWindow.cpp" line="554"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="547"/>
+        <location filename="../app/btview/MainWindow.cpp" line="555"/>
         <source>BTView &amp;User Guide</source>
         <translation>&amp;Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="548"/>
+        <location filename="../app/btview/MainWindow.cpp" line="556"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="549"/>
+        <location filename="../app/btview/MainWindow.cpp" line="557"/>
         <source>Main toolbar</source>
         <translation>Barre d’outils principale</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="551"/>
+        <location filename="../app/btview/MainWindow.cpp" line="559"/>
         <source>Open a scan file (%1)</source>
         <translation>Ouvrir un fichier d’examen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="552"/>
+        <location filename="../app/btview/MainWindow.cpp" line="560"/>
         <source>Open the built-in sample head CT</source>
         <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="553"/>
+        <location filename="../app/btview/MainWindow.cpp" line="561"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="554"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="330"/>
+        <location filename="../app/btview/MainWindow.cpp" line="562"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="332"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="556"/>
+        <location filename="../app/btview/MainWindow.cpp" line="564"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="582"/>
+        <location filename="../app/btview/MainWindow.cpp" line="590"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
@@ -1128,37 +1133,37 @@ OpenGL : %6</translation>
         <translation>OpenGL fait ici un rendu logiciel (%1) : les images exactes prennent des secondes, les glissements montrent un aperçu. Un pilote GPU rend les vues interactives.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="715"/>
+        <location filename="../app/btview/MainWindow.cpp" line="727"/>
         <source>The user guide is missing from this build.</source>
         <translation>Le guide de l’utilisateur manque dans cette version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="721"/>
+        <location filename="../app/btview/MainWindow.cpp" line="733"/>
         <source>BTView User Guide</source>
         <translation>Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="744"/>
+        <location filename="../app/btview/MainWindow.cpp" line="756"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="749"/>
+        <location filename="../app/btview/MainWindow.cpp" line="761"/>
         <source>Memory: %1 MiB</source>
         <translation>Mémoire : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="754"/>
+        <location filename="../app/btview/MainWindow.cpp" line="766"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="755"/>
+        <location filename="../app/btview/MainWindow.cpp" line="767"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="756"/>
+        <location filename="../app/btview/MainWindow.cpp" line="768"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
@@ -1188,63 +1193,63 @@ OpenGL : %6</translation>
         <translation>Ignoré : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="312"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="310"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching cubes (flying edges de VTK)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="314"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="312"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(conversion en cours ; le filtre précédent est affiché)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="330"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="332"/>
         <source>Rendering the screenshot…</source>
         <translation>Rendu de la capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="403"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="408"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 enregistré (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="406"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="411"/>
         <source>screenshot: cannot write %1</source>
         <translation>capture : impossible d’écrire %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="413"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="418"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Capture annulée ; rien n’a été écrit.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="421"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="426"/>
         <location filename="../app/btview/MainWindowSession.cpp" line="123"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Rien à enregistrer : ouvrez d’abord un examen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="429"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="434"/>
         <source>Save screenshot</source>
         <translation>Enregistrer une capture</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="433"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="438"/>
         <source>PNG images (*.png)</source>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="468"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="473"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="474"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
@@ -1364,23 +1369,23 @@ OpenGL : %6</translation>
         <translation>Ouvrez d’abord un examen : la découpe se règle dans sa boîte.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="481"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="486"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="500"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="507"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="505"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="512"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="510"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="515"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="502"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
@@ -1400,37 +1405,37 @@ OpenGL : %6</translation>
         <translation>Distance %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="500"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="505"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="515"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="520"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="518"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="523"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="532"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="537"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="539"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="544"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="540"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="547"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="552"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -1640,12 +1645,12 @@ OpenGL : %6</translation>
         <translation>OpenGL : BTView nécessite OpenGL 4.3 core ; ce pilote fournit %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="381"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="387"/>
         <source>No volume is shown.</source>
         <translation>Aucun volume n’est affiché.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/RenderWorker.cpp" line="494"/>
+        <location filename="../app/workstation/RenderWorker.cpp" line="501"/>
         <source>The GPU cannot take this view&apos;s volume, so the CPU ray caster draws it (the same image): %1</source>
         <translation>Le GPU ne peut pas prendre le volume de cette vue ; le lancer de rayons CPU le dessine (la même image) : %1</translation>
     </message>
@@ -1962,17 +1967,17 @@ OpenGL : %6</translation>
         <translation>découpe</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="644"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="648"/>
         <source>angle %1</source>
         <translation>angle %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="645"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="649"/>
         <source>distance %1</source>
         <translation>distance %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="655"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="659"/>
         <source>remove %1</source>
         <translation>supprimer %1</translation>
     </message>

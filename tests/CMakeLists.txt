@@ -57,7 +57,7 @@ set_tests_properties(btvol_cli PROPERTIES LABELS cli)
 # Renderer tests against CPU references (label "gl"; headless EGL, Mesa llvmpipe in CI).
 if(BTV_HAVE_GL)
   add_executable(btv_gl_tests gl/CameraTest.cpp gl/RendererTest.cpp gl/RendererMatrixTest.cpp
-    gl/PruningTest.cpp gl/ResidencyTest.cpp gl/OnDemandTest.cpp gl/StreamTest.cpp gl/ViewStateTest.cpp gl/CompositorTest.cpp
+    gl/PassTest.cpp gl/PruningTest.cpp gl/ResidencyTest.cpp gl/OnDemandTest.cpp gl/StreamTest.cpp gl/ViewStateTest.cpp gl/CompositorTest.cpp
     gl/ImageBaselineTest.cpp gl/ImageCompare.cpp)
   find_package(PNG REQUIRED)
   target_link_libraries(btv_gl_tests PRIVATE btv_view btv_render btv_scene btv_filters GTest::gtest_main PNG::PNG)

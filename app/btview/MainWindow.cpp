@@ -143,7 +143,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
       m_views[i]->setSlicePlanes(i == 0 ? planes : std::vector<PlaneOutline>{});
   };
   connect(m_model.get(), &WorkstationModel::sliceChanged, this, showPlanes);
-  connect(m_model.get(), &WorkstationModel::mprChanged, this, showPlanes);
+  connect(m_model.get(), &WorkstationModel::layoutChanged, this, showPlanes);
   connect(m_model.get(), &WorkstationModel::scanAdopted, this, showPlanes);
   connect(m_model.get(), &WorkstationModel::cursorChanged, this, &MainWindow::onCursorChanged);
   connect(m_model.get(), &WorkstationModel::measurementsChanged, this,
@@ -169,7 +169,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
 
   loadSettings();
   retranslateUi();
-  setLayoutMode(m_savedLayout);
+  setViewLayout(m_savedLayout);
   setActiveView(0);
 }
 
@@ -296,13 +296,17 @@ void MainWindow::createActions() {
     make(m_standardActs[i], QKeySequence(Qt::CTRL | (Qt::Key_1 + static_cast<int>(i))),
          [this, sv] { setStandardView(sv); });
   }
-  const int layouts[] = {1, 2, 4, kMprLayout};
+  // Ctrl+Alt+1, 2, 4 for the 3D layouts as their views, then 5, 6 for those with slices.
+  const int keys[] = {1, 2, 4, 5, 6};
+  m_layoutActs.assign(layouts().size(), nullptr);
   for (std::size_t i = 0; i < m_layoutActs.size(); ++i) {
-    const int n = layouts[i];
+    const QString id = layouts()[i].id;
     make(m_layoutActs[i],
-         QKeySequence(Qt::CTRL | Qt::ALT | (Qt::Key_0 + (n == kMprLayout ? 5 : n))),
-         [this, n] { setLayoutMode(n); });
+         i < std::size(keys) ? QKeySequence(Qt::CTRL | Qt::ALT | (Qt::Key_0 + keys[i]))
+                             : QKeySequence(),
+         [this, id] { setViewLayout(id); });
     m_layoutActs[i]->setCheckable(true);
+    m_layoutActs[i]->setData(id);
   }
   auto *layoutGroup = new QActionGroup(this);
   for (QAction *a : m_layoutActs)
@@ -523,10 +527,14 @@ void MainWindow::retranslateUi() {
   m_perspectiveAct->setText(tr("&Perspective Projection"));
   m_goochAct->setText(tr("&Gooch Lighting"));
   m_phongAct->setText(tr("P&hong Lighting"));
-  m_layoutActs[0]->setText(tr("&Single View"));
-  m_layoutActs[1]->setText(tr("&1 × 2 Views"));
-  m_layoutActs[2]->setText(tr("&2 × 2 Views"));
-  m_layoutActs[3]->setText(tr("&MPR + 3D (Axial, Sagittal, Coronal)"));
+  for (QAction *a : m_layoutActs) {
+    const QString id = a->data().toString();
+    a->setText(id == QLatin1String("1")     ? tr("&Single View")
+               : id == QLatin1String("1x2") ? tr("&1 × 2 Views")
+               : id == QLatin1String("2x2") ? tr("&2 × 2 Views")
+               : id == QLatin1String("mpr") ? tr("&MPR + 3D (Axial, Sagittal, Coronal)")
+                                            : tr("A&xial Slice + 3D"));
+  }
   m_windowMenu->setTitle(tr("&Window/Level"));
   updateWindowMenu();
   m_linkAct->setText(tr("Lin&k Cameras"));
@@ -602,8 +610,12 @@ void MainWindow::loadSettings() {
   restoreGeometry(s.value(QStringLiteral("geometry")).toByteArray());
   restoreState(s.value(QStringLiteral("windowState")).toByteArray());
   m_recent = s.value(QStringLiteral("recentFiles")).toStringList();
-  m_savedLayout = std::clamp(s.value(QStringLiteral("layout"), 1).toInt(), 1, kMprLayout);
-  m_model->session().setLayout(std::min(m_savedLayout, 4));
+  // A layout id; older settings kept the count of 3D views, or 5 for the MPR layout.
+  const QString saved = s.value(QStringLiteral("layout"), QStringLiteral("1")).toString();
+  m_savedLayout = findLayout(saved)             ? saved
+                  : saved == QLatin1String("5") ? QStringLiteral("mpr")
+                                                : volumeLayout(saved.toInt()).id;
+  m_model->session().setLayout(findLayout(m_savedLayout)->volumeViews());
   m_model->session().setLinked(s.value(QStringLiteral("linkCameras"), true).toBool());
   m_linkAct->setChecked(session().linked());
   ViewConfig c = view(0)->config();
@@ -646,7 +658,7 @@ void MainWindow::saveSettings() {
   s.setValue(QStringLiteral("geometry"), saveGeometry());
   s.setValue(QStringLiteral("windowState"), saveState());
   s.setValue(QStringLiteral("recentFiles"), m_recent);
-  s.setValue(QStringLiteral("layout"), layoutMode());
+  s.setValue(QStringLiteral("layout"), viewLayout().id);
   s.setValue(QStringLiteral("linkCameras"), session().linked());
   const ViewConfig &c = view(0)->config();
   s.setValue(QStringLiteral("filter"), FilterChoice(c.askedChoice()).id());

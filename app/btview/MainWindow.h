@@ -48,7 +48,7 @@ namespace btview {
 ///   MainWindow w;
 ///   w.show();
 ///   w.openPath("/data/ct-folder");   // series picker, then background conversion
-///   w.setLayoutMode(4);              // 2x2 comparison
+///   w.setViewLayout(QStringLiteral("2x2")); // four 3D views to compare filters
 /// @endcode
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -69,13 +69,12 @@ public:
   /// Applies PATH, --filter, --iso, --layout, --filters, --view, --phong, --perspective.
   void applyCommandLine(const CommandLine &commandLine);
 
-  /// setLayoutMode's value of the MPR layout: the axial, sagittal and coronal slices beside the
-  /// first 3D view.
-  static constexpr int kMprLayout = 5;
-  /// 1, 2 (1x2) or 4 (2x2) 3D views, or kMprLayout.
-  void setLayoutMode(int views);
-  [[nodiscard]] int layoutMode() const { return m_model->mpr() ? kMprLayout : m_model->layout(); }
-  /// The slice view of `axis` (shown in the MPR layout).
+  /// Shows `layout` (Layout.h): its 3D and slice views in its grid.
+  void setViewLayout(const Layout &layout);
+  /// Shows the layout named `id` ("1", "1x2", "2x2", "mpr", "slice"); false for an unknown id.
+  bool setViewLayout(const QString &id);
+  [[nodiscard]] const Layout &viewLayout() const { return m_model->viewLayout(); }
+  /// The slice view of `axis` (shown in the layouts with slices).
   [[nodiscard]] SliceWidget *sliceView(btv::SliceAxis axis) const {
     return m_slices[static_cast<std::size_t>(axis)];
   }
@@ -299,10 +298,10 @@ private:
           *m_redoAct = nullptr, *m_orientationAct = nullptr, *m_clipAct = nullptr,
           *m_saveSessionAct = nullptr, *m_openSessionAct = nullptr;
   std::array<QAction *, 6> m_standardActs{};
-  std::array<QAction *, 4> m_layoutActs{};
-  std::array<SliceWidget *, 3> m_slices{}; ///< by btv::SliceAxis
-  int m_savedLayout = 1;
-  QMenu *m_windowMenu = nullptr; ///< View > Window/Level: the scan's presets
+  std::vector<QAction *> m_layoutActs;         ///< one per layout (btview::layouts())
+  std::array<SliceWidget *, 3> m_slices{};     ///< by btv::SliceAxis
+  QString m_savedLayout = QStringLiteral("1"); ///< the settings' layout id
+  QMenu *m_windowMenu = nullptr;               ///< View > Window/Level: the scan's presets
   QMenu *m_measureMenu = nullptr;
   std::array<QAction *, 3> m_measureActs{}; ///< cursor only, distance, angle
   QDockWidget *m_measureDock = nullptr;

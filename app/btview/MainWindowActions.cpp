@@ -179,7 +179,7 @@ void MainWindow::applyCommandLine(const CommandLine &cl) {
     m_model->setAssumedOrientation(cl.orientation.toStdString());
   m_model->setPendingView(cl.cursor, cl.window);
   m_model->setPendingClipping(cl.clipping);
-  setLayoutMode(cl.mpr ? kMprLayout : cl.layout);
+  setViewLayout(cl.layout);
   m_panel->setConfig(view(session().active())->config());
   if (!cl.session.isEmpty()) {
     restoreSession(cl.session);
@@ -201,42 +201,40 @@ std::vector<ViewWidget *> MainWindow::shownViews() const {
   return {m_views.begin(), m_views.begin() + session().layout()};
 }
 
-void MainWindow::setLayoutMode(int n) {
+bool MainWindow::setViewLayout(const QString &id) {
+  const Layout *layout = findLayout(id);
+  if (layout == nullptr)
+    return false;
+  setViewLayout(*layout);
+  return true;
+}
+
+void MainWindow::setViewLayout(const Layout &layout) {
   for (ViewWidget *v : m_views)
     m_grid->removeWidget(v);
   for (SliceWidget *s : m_slices)
     m_grid->removeWidget(s);
-  if (n == kMprLayout) {
-    // As 3D Slicer's four-up: axial | 3D over sagittal | coronal.
-    m_grid->addWidget(sliceView(btv::SliceAxis::Axial), 0, 0);
-    m_grid->addWidget(view(0), 0, 1);
-    m_grid->addWidget(sliceView(btv::SliceAxis::Sagittal), 1, 0);
-    m_grid->addWidget(sliceView(btv::SliceAxis::Coronal), 1, 1);
-    for (int i = 1; i < 4; ++i)
-      view(i)->hide();
-    view(0)->show();
-    for (SliceWidget *s : m_slices)
-      s->show();
-    m_layoutActs[3]->setChecked(true);
-    m_model->setMpr(true);
-    updateCaptions();
-    return;
+  // Each view of the layout at its cell, whatever its kind; the others hidden.
+  std::vector<QWidget *> shown;
+  for (const LayoutView &lv : layout.views) {
+    QWidget *w = nullptr;
+    if (const auto axis = sliceAxisOf(lv.kind))
+      w = sliceView(*axis);
+    else
+      w = view(lv.index);
+    m_grid->addWidget(w, lv.row, lv.column);
+    shown.push_back(w);
   }
-  m_model->setMpr(false);
+  const auto place = [&](QWidget *w) {
+    w->setVisible(std::find(shown.begin(), shown.end(), w) != shown.end());
+  };
+  for (ViewWidget *v : m_views)
+    place(v);
   for (SliceWidget *s : m_slices)
-    s->hide();
-  n = n >= 4 ? 4 : (n >= 2 ? 2 : 1);
-  for (int i = 0; i < 4; ++i) {
-    ViewWidget *v = m_views[static_cast<std::size_t>(i)];
-    if (i < n) {
-      m_grid->addWidget(v, n == 4 ? i / 2 : 0, n == 4 ? i % 2 : i);
-      v->show();
-    } else {
-      v->hide();
-    }
-  }
-  m_layoutActs[n == 1 ? 0 : (n == 2 ? 1 : 2)]->setChecked(true);
-  m_model->setLayout(n);
+    place(s);
+  for (QAction *a : m_layoutActs)
+    a->setChecked(a->data().toString() == layout.id);
+  m_model->setViewLayout(layout);
   updateCaptions();
 }
 
@@ -323,10 +321,14 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
   const QColor background = transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);
   // A large screenshot on a slow GPU takes a while: after half a second a progress dialog
   // offers Cancel (it renders tile by tile, so Cancel takes effect at the next tile).
-  // The MPR layout: the 3D view in a quarter, the slices in the others.
-  const bool mpr = wholeLayout && m_model->mpr();
-  const int views = wholeLayout && !mpr ? session().layout() : 1;
-  const QSize viewsSize = mpr ? QSize(size.width() / 2, size.height() / 2) : size;
+  // A layout with slices: each 3D view at its cell (composed alone), the slices in theirs.
+  const Layout &layout = viewLayout();
+  const bool slices = wholeLayout && layout.hasSlices();
+  const int views = wholeLayout ? session().layout() : 1;
+  std::vector<QSize> cellOf(static_cast<std::size_t>(views), size);
+  for (const LayoutView &lv : layout.views)
+    if (slices && lv.kind == ViewKind::Volume && lv.index < views)
+      cellOf[static_cast<std::size_t>(lv.index)] = layout.cell(lv, size).size();
   QProgressDialog dialog(tr("Rendering the screenshot…"), tr("Cancel"), 0, 1000, this);
   dialog.setWindowModality(Qt::WindowModal);
   dialog.setMinimumDuration(m_progressDelayMs);
@@ -343,8 +345,9 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
   std::vector<ComposedView> parts;
   const bool drawnByCpu = m_renderer->cpuBackend(); // the PNG's "Software" names who drew
   for (int i = 0; i < views; ++i) {
-    ViewWidget *v = mpr ? view(0) : (views == 1 ? view(session().active()) : view(i));
-    const QRect tile = Compositor::tile(i, views, viewsSize);
+    ViewWidget *v = views == 1 && !slices ? view(session().active()) : view(i);
+    const QRect tile = slices ? QRect(QPoint(0, 0), cellOf[static_cast<std::size_t>(i)])
+                              : Compositor::tile(i, views, size);
     auto img = v->renderOffscreen(tile.width(), tile.height(), background, 2048, poll);
     if (dialog.wasCanceled()) // also when it came too late to stop the last tile
       return btv::makeError(SceneRender::kCancelled);
@@ -372,18 +375,20 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
       ms << (m.isAngle() ? QStringLiteral("angle ") : QStringLiteral("distance ")) + m.text();
     (*metadata)[QStringLiteral("Measurements")] = ms.join(QStringLiteral("; "));
   }
-  QImage out = Compositor::compose(viewsSize, background, parts);
-  if (!mpr)
-    return out;
-  std::array<MprSlice, 3> slices;
-  const btv::SliceAxis axes[] = {btv::SliceAxis::Axial, btv::SliceAxis::Sagittal,
-                                 btv::SliceAxis::Coronal};
-  for (std::size_t k = 0; k < slices.size(); ++k)
-    slices[k] = MprSlice{m_model->sliceScene(axes[k]), m_model->slice(axes[k])};
+  if (!slices)
+    return Compositor::compose(size, background, parts);
+  std::vector<QImage> volumes;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    volumes.push_back(Compositor::compose(cellOf[i], background, {parts[i]}));
+  std::array<MprSlice, 3> drawn;
+  for (std::size_t k = 0; k < drawn.size(); ++k) {
+    const auto axis = static_cast<btv::SliceAxis>(k);
+    drawn[k] = MprSlice{m_model->sliceScene(axis), m_model->slice(axis)};
+  }
   QStringList names;
-  out = composeMprLayout(size, background, out, slices, true, &names);
+  QImage out = composeLayout(layout, size, background, volumes, drawn, true, &names);
   if (metadata) {
-    (*metadata)[QStringLiteral("Layout")] = QStringLiteral("mpr");
+    (*metadata)[QStringLiteral("Layout")] = layout.id;
     (*metadata)[QStringLiteral("Slices")] = names.join(QStringLiteral(", "));
     (*metadata)[QStringLiteral("Window")] =
         QStringLiteral("%1/%2").arg(m_model->window().width).arg(m_model->window().level);

@@ -25,7 +25,7 @@ SessionFile MainWindow::currentSession() const {
   if (scan.samples)
     if (auto it = scan.samples->metadata.find("series.uid"); it != scan.samples->metadata.end())
       s.seriesUid = QString::fromStdString(it->second);
-  s.layout = layoutMode();
+  s.layout = viewLayout().id;
   s.active = session().active();
   s.linked = session().linked();
   for (int i = 0; i < 4; ++i)
@@ -97,7 +97,7 @@ void MainWindow::applyRestore() {
       log(tr("Warning: the series opened for the session is not the one it was saved with (%1)")
               .arg(s.seriesUid));
   }
-  setLayoutMode(s.layout);
+  setViewLayout(s.layout);
   m_model->setLinked(false); // the cameras come back one by one
   for (int i = 0; i < 4; ++i) {
     m_model->applyConfig(i, s.views[static_cast<std::size_t>(i)].config);

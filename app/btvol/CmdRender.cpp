@@ -505,7 +505,7 @@ void addRender(CLI::App &app, Action &action) {
         // The GPU's cull pass first, timed on its own (it waits for its query results);
         // render() then reuses its output. The frame's time includes it.
         for (std::size_t k = 0; k < ro.surfaces.size(); ++k)
-          if (auto n = gl->cull(ro.surfaces[k].value, static_cast<int>(k)); !n)
+          if (auto n = gl->cull(ro.surfaces[k].value); !n)
             return fail(n.error().message);
         cullMs = msSince(f0);
       }

@@ -67,11 +67,10 @@ int BatchMode::run(const CommandLine &given) {
     cl.path = s->scanPath;
     cl.series = s->series;
     cl.orientation = s->orientation;
-    cl.mpr = s->layout == 5;
-    cl.layout = cl.mpr ? 1 : s->layout;
+    cl.layout = s->layout;
     cl.filters.clear();
     cl.cameras.clear();
-    for (int i = 0; i < cl.layout; ++i) {
+    for (int i = 0; i < findLayout(cl.layout)->volumeViews(); ++i) {
       cl.filters.push_back(s->views[static_cast<std::size_t>(i)].config.choice);
       cl.cameras.push_back(s->views[static_cast<std::size_t>(i)].camera);
     }
@@ -100,12 +99,17 @@ int BatchMode::run(const CommandLine &given) {
     scanName = QFileInfo(path).fileName();
   }
 
+  const Layout *layout = findLayout(cl.layout);
+  if (layout == nullptr)
+    return fail(QStringLiteral("batch: unknown layout '%1'").arg(cl.layout), 2);
+  const int views = layout->volumeViews();
+  const bool withSlices = layout->hasSlices();
   // One filter per view; views without their own take --filter.
   std::vector<FilterChoice> choices = cl.filters;
   const FilterChoice base = cl.filter.value_or(FilterChoice{});
-  while (static_cast<int>(choices.size()) < cl.layout)
+  while (static_cast<int>(choices.size()) < views)
     choices.push_back(choices.empty() ? base : choices.back());
-  choices.resize(static_cast<std::size_t>(cl.layout));
+  choices.resize(static_cast<std::size_t>(views));
 
   // The context first: conversions are planned for the backend that draws them, and `auto`
   // (the default) asks the context whether it is a software renderer.
@@ -153,7 +157,7 @@ int BatchMode::run(const CommandLine &given) {
       if (s.visible)
         isovalues.push_back(s.value);
     // Kept for the marching-cubes reference, the slices and the cut faces (--caps).
-    if (!cl.marchingCubesViews.empty() || cl.mpr || cl.clipping.caps)
+    if (!cl.marchingCubesViews.empty() || withSlices || cl.clipping.caps)
       scanData = std::make_shared<const btv::ScalarVolume>(scan.value());
     const std::vector<FilterChoice> asked = choices;
     std::vector<FilterChoice> distinct;
@@ -208,10 +212,14 @@ int BatchMode::run(const CommandLine &given) {
     }
   }
 
-  if (cl.mpr && !scanData)
-    return fail(QStringLiteral("batch: the MPR layout needs a scan's samples, not a .btv"));
-  // The MPR layout: the 3D view in the top-right quarter, the slices in the others.
-  const QSize viewSize = cl.mpr ? QSize(cl.size.width() / 2, cl.size.height() / 2) : cl.size;
+  if (withSlices && !scanData)
+    return fail(QStringLiteral("batch: the %1 layout's slices need a scan's samples, not a .btv")
+                    .arg(layout->id));
+  // A layout with slices: each 3D view at its cell, the slices in the others.
+  std::vector<QSize> cellOf(static_cast<std::size_t>(views), cl.size);
+  for (const LayoutView &lv : layout->views)
+    if (withSlices && lv.kind == ViewKind::Volume && lv.index < views)
+      cellOf[static_cast<std::size_t>(lv.index)] = layout->cell(lv, cl.size).size();
 
   ViewConfig config;
   config.phong = cl.phong;
@@ -231,12 +239,14 @@ int BatchMode::run(const CommandLine &given) {
   }
   config.surfaces = surfaces.empty() ? std::vector<Surface>{Surface{}} : surfaces;
 
-  // The MPR layout's slices: through the cursor (or the middle ones), or the session's.
+  // The layout's slices (by axis): through the cursor (or the middle ones), or the session's.
   std::array<SliceViewState, 3> slices{
-      {{btv::SliceAxis::Axial}, {btv::SliceAxis::Sagittal}, {btv::SliceAxis::Coronal}}};
+      {{btv::SliceAxis::Axial}, {btv::SliceAxis::Coronal}, {btv::SliceAxis::Sagittal}}};
   std::vector<std::pair<btv::SliceAxis, int>> planes;
-  if (cl.mpr)
+  if (withSlices)
     for (SliceViewState &s : slices) {
+      if (!layout->shows(s.axis))
+        continue;
       s.index = cl.cursor ? btv::SliceGeometry::through(scanData->dims, scanData->placement, s.axis,
                                                         *cl.cursor)
                                 .index
@@ -246,17 +256,17 @@ int BatchMode::run(const CommandLine &given) {
           s.index = index;
       planes.emplace_back(s.axis, sliceGeometry(*scanData, s).index);
     }
-  // Over the 3D views, as the window draws them: the cursor, the measurements and (MPR) the
+  // Over the 3D views, as the window draws them: the cursor, the measurements and the shown
   // slices' planes.
-  SceneOverlay overlay{cl.cursor, cl.measurements, {}};
-  if (cl.mpr)
+  SceneOverlay overlay{cl.cursor, cl.measurements, {}, {}};
+  if (withSlices)
     overlay.planes = planeOutlines(scanData->dims, scanData->placement, planes);
 
   const QColor background = cl.transparent ? QColor(0, 0, 0, 0) : QColor(0, 0, 0);
   btv::Residency gpu;
   ScanMeshes meshes;
   std::vector<ComposedView> parts;
-  for (int i = 0; i < cl.layout; ++i) {
+  for (int i = 0; i < views; ++i) {
     const auto &vol = volumes[static_cast<std::size_t>(i)];
     btv::Camera camera = btv::Camera::standard(*vol, cl.view, cl.azimuth, cl.elevation);
     camera.zoom = cl.zoom;
@@ -266,7 +276,8 @@ int BatchMode::run(const CommandLine &given) {
     config.choice = choices[static_cast<std::size_t>(i)];
     config.marchingCubes = std::find(cl.marchingCubesViews.begin(), cl.marchingCubesViews.end(),
                                      i) != cl.marchingCubesViews.end();
-    const QRect r = Compositor::tile(i, cl.layout, viewSize);
+    const QRect r = withSlices ? QRect(QPoint(0, 0), cellOf[static_cast<std::size_t>(i)])
+                               : Compositor::tile(i, views, cl.size);
     btv::Result<QImage> img = btv::makeError("batch: nothing rendered");
     if (config.marchingCubes) {
       if (!scanData)
@@ -302,9 +313,11 @@ int BatchMode::run(const CommandLine &given) {
     }
     parts.push_back(ComposedView{std::move(img).value(), camera, config, vol->placement.assumed});
   }
-  QImage out = Compositor::compose(viewSize, background, parts, cl.overlay);
+  QImage out;
   std::map<QString, QString> text = Compositor::metadata(scanName, parts, 0, cpu);
-  if (cl.mpr) {
+  if (!withSlices) {
+    out = Compositor::compose(cl.size, background, parts, cl.overlay);
+  } else {
     // The slices through the cursor (or the middle ones), under the window asked for (or the
     // scan's first preset), with the isosurfaces' contours on them.
     if (!window)
@@ -318,12 +331,15 @@ int BatchMode::run(const CommandLine &given) {
     scene.cursor = cl.cursor;
     scene.measurements = cl.measurements;
     scene.planes = planes;
-    std::array<MprSlice, 3> mpr;
+    std::array<MprSlice, 3> drawn;
     for (std::size_t k = 0; k < slices.size(); ++k)
-      mpr[k] = MprSlice{scene, slices[k]};
+      drawn[k] = MprSlice{scene, slices[k]};
+    std::vector<QImage> volumeImages;
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      volumeImages.push_back(Compositor::compose(cellOf[i], background, {parts[i]}, cl.overlay));
     QStringList names;
-    out = composeMprLayout(cl.size, background, out, mpr, cl.overlay, &names);
-    text[QStringLiteral("Layout")] = QStringLiteral("mpr");
+    out = composeLayout(*layout, cl.size, background, volumeImages, drawn, cl.overlay, &names);
+    text[QStringLiteral("Layout")] = layout->id;
     text[QStringLiteral("Slices")] = names.join(QStringLiteral(", "));
     text[QStringLiteral("Window")] = QStringLiteral("%1/%2").arg(window->width).arg(window->level);
     if (cl.cursor)

@@ -11,6 +11,7 @@ add_library(btv_workstation STATIC
   FilterChoice.cpp
   FilterPlan.cpp
   FramePacing.cpp
+  Layout.cpp
   MarchingCubes.cpp
   Measurement.cpp
   MeshExport.cpp

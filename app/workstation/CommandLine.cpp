@@ -1,5 +1,6 @@
 #include "CommandLine.h"
 
+#include "Layout.h"
 #include "SurfacePresets.h"
 
 #include "io/LoadScan.h"
@@ -74,8 +75,8 @@ struct Options {
   QCommandLineOption layout{
       QStringLiteral("layout"),
       CommandLine::tr("Views side by side; mpr: the axial, sagittal and coronal slices beside "
-                      "the 3D view."),
-      QStringLiteral("1|1x2|2x2|mpr")};
+                      "the 3D view; slice: the axial slice beside the 3D view."),
+      QStringLiteral("1|1x2|2x2|mpr|slice")};
   QCommandLineOption cursor{
       QStringLiteral("cursor"),
       CommandLine::tr("The cursor at the patient point X Y Z (LPS, mm): the slices go through it."),
@@ -293,16 +294,9 @@ CommandLine CommandLine::parse(const QStringList &args) {
   }
   if (p.isSet(o.layout)) {
     const QString v = p.value(o.layout);
-    if (v == QLatin1String("1"))
-      c.layout = 1;
-    else if (v == QLatin1String("1x2"))
-      c.layout = 2;
-    else if (v == QLatin1String("2x2"))
-      c.layout = 4;
-    else if (v == QLatin1String("mpr"))
-      c.layout = 1, c.mpr = true;
-    else
-      return fail(tr("--layout takes 1, 1x2, 2x2 or mpr, not '%1'").arg(v));
+    if (findLayout(v) == nullptr)
+      return fail(tr("--layout takes 1, 1x2, 2x2, mpr or slice, not '%1'").arg(v));
+    c.layout = v;
   }
   if (p.isSet(o.cursor)) {
     const QStringList xyz = p.value(o.cursor).split(QLatin1Char(' '), Qt::SkipEmptyParts);
@@ -374,8 +368,8 @@ CommandLine CommandLine::parse(const QStringList &args) {
     }
     if (c.filters.size() > 4)
       return fail(tr("--filters takes at most 4 filters"));
-    if (c.layout == 1)
-      c.layout = c.filters.size() <= 1 ? 1 : (c.filters.size() == 2 ? 2 : 4);
+    if (c.layout == QLatin1String("1"))
+      c.layout = volumeLayout(static_cast<int>(c.filters.size())).id;
   }
   return c;
 }

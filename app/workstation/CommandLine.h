@@ -51,8 +51,8 @@ public:
   bool partitionGiven = false;
   /// Views (indices into `filters`) given as "mc": the marching-cubes reference.
   std::vector<int> marchingCubesViews;
-  int layout = 1;                        ///< 1, 2 (1x2) or 4 (2x2)
-  bool mpr = false;                      ///< --layout mpr: slices beside the first 3D view
+  /// --layout: the id of a layout (btview::layouts(): "1", "1x2", "2x2", "mpr", "slice").
+  QString layout = QStringLiteral("1");
   std::optional<Eigen::Vector3d> cursor; ///< --cursor X Y Z (LPS, mm)
   QString window;                        ///< --window W/L or a preset's name
   btv::Clipping clipping;                ///< --clip-box, --clip-plane

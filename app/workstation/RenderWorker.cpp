@@ -95,6 +95,7 @@ public:
   }
 
   [[nodiscard]] std::uint64_t uploads() const { return m_gpu.uploads(); }
+  [[nodiscard]] std::uint64_t cullPasses() const { return m_gpu.cullPasses(); }
 
   /// Every upload once, and the meshes.
   [[nodiscard]] std::uint64_t gpuBytes() const { return m_gpu.gpuBytes() + m_meshes.gpuBytes(); }
@@ -342,6 +343,11 @@ private:
              std::any_of(m_streams.begin(), m_streams.end(),
                          [&](const Streamed &s) { return s.volume.lock().get() == &v; });
     });
+    // A view's pass (its G-buffer) stays only on the renderer of the volume it shows.
+    m_gpu.retainPasses([this](const btv::BTVolume &v, int client) {
+      const auto it = m_shows.find(client);
+      return it != m_shows.end() && it->second.lock().get() == &v;
+    });
     if (!m_meshes.empty() && (m_meshUsers.empty() || !m_meshes.holds())) {
       m_meshes.reset();
       ++freed;
@@ -458,8 +464,9 @@ private:
     sink.cancel = q.cancel.get();
     if (q.progress)
       sink.onProgress = [p = q.progress](double f) { *p = f; };
-    auto image = SceneRender::renderTiled(renderer, q.view.camera, q.view.settings, q.width,
-                                          q.height, q.background, q.maxTile, &out.survivors, sink);
+    auto image =
+        SceneRender::renderTiled(renderer, q.view.camera, q.view.settings, q.width, q.height,
+                                 q.background, q.maxTile, &out.survivors, sink, q.client);
     if (!image)
       return image.error();
     out.image = std::move(image).value();
@@ -504,6 +511,7 @@ private:
       // that the bricks appended since brought: the first frame of the finished volume, which
       // took the upload over, draws just the bricks no slab sent.
       Refinement local = refine != nullptr ? *refine : Refinement{};
+      local.pass = q.client; // each view its own G-buffer, the volume's cull outputs shared
       local.continueFrame = renderer.value()->streaming();
       if (streamed != nullptr) {
         local.partialVolume = true;
@@ -618,6 +626,7 @@ void RenderWorker::noteGpuState() {
   m_clientBytes = m_engine->clientBytes();
   m_totalBytes = m_engine->gpuBytes();
   m_uploads = m_engine->uploads();
+  m_cullPasses = m_engine->cullPasses();
 }
 
 void RenderWorker::submit(FrameRequest request) {

@@ -228,6 +228,9 @@ public:
                  std::shared_ptr<const btv::BTVolume> finished);
   /// Volumes uploaded so far (a second view of the same volume adds none).
   [[nodiscard]] std::uint64_t uploads() const { return m_uploads.load(); }
+  /// Cull passes of the uploads held now: views of one volume share its culls, so a view that
+  /// shows an isovalue another view shows runs none.
+  [[nodiscard]] std::uint64_t cullPasses() const { return m_cullPasses.load(); }
 
 signals:
   void frameReady(const btview::FrameResult &result);
@@ -293,6 +296,7 @@ private:
   int m_nextClient = 1;
   std::atomic<std::uint64_t> m_weightCapacity{0};
   std::atomic<std::uint64_t> m_uploads{0};
+  std::atomic<std::uint64_t> m_cullPasses{0};
   std::atomic<double> m_refineEveryMs{1000.0};
   std::atomic<Backend> m_backend{Backend::Auto};
   std::atomic<bool> m_contextMade{false}; ///< the render thread's start has run

@@ -41,10 +41,11 @@ btv::Result<QImage> SceneRender::render(btv::FrameRenderer &renderer, const btv:
                                         const ViewConfig &config, int width, int height,
                                         const QColor &background,
                                         std::vector<std::size_t> *survivors,
-                                        const btv::PixelRect &tile,
-                                        const btv::CancelToken *cancel) {
+                                        const btv::PixelRect &tile, const btv::CancelToken *cancel,
+                                        int pass) {
   btv::RenderOptions o = options(config, width, height, background);
   o.tile = tile;
+  o.pass = pass;
   if (survivors)
     survivors->clear();
   if (o.surfaces.empty()) {
@@ -105,6 +106,7 @@ btv::Result<GpuFrame> SceneRender::renderToTexture(btv::Renderer &renderer,
     o.refineFirstChunk = refine->firstChunk;
   }
   if (refine) {
+    o.pass = refine->pass;
     o.continueFrame = refine->continueFrame;
     o.partialVolume = refine->partialVolume;
     if (refine->partialVolume)
@@ -126,11 +128,11 @@ btv::Result<QImage> SceneRender::renderTiled(btv::FrameRenderer &renderer,
                                              const btv::Camera &camera, const ViewConfig &config,
                                              int width, int height, const QColor &background,
                                              int maxTile, std::vector<std::size_t> *survivors,
-                                             const btv::ProgressSink &progress) {
+                                             const btv::ProgressSink &progress, int pass) {
   const int tile = std::max(64, maxTile);
   if (width <= tile && height <= tile)
     return render(renderer, camera, config, width, height, background, survivors, {},
-                  progress.cancel);
+                  progress.cancel, pass);
   QImage out(width, height, QImage::Format_RGBA8888);
   QPainter painter(&out);
   painter.setCompositionMode(QPainter::CompositionMode_Source);
@@ -142,7 +144,7 @@ btv::Result<QImage> SceneRender::renderTiled(btv::FrameRenderer &renderer,
       const btv::PixelRect t{c * tile, r * tile, std::min(tile, width - c * tile),
                              std::min(tile, height - r * tile)};
       auto part = render(renderer, camera, config, width, height, background, survivors, t,
-                         progress.cancel);
+                         progress.cancel, pass);
       if (!part)
         return part.error();
       painter.drawImage(t.x, t.y, part.value());

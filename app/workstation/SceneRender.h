@@ -56,6 +56,8 @@ struct Refinement {
   /// btv::RenderOptions::partialVolume: bricks still arrive, the underlay shows through where
   /// nothing is drawn yet (without `onPartial` too).
   bool partialVolume = false;
+  /// btv::RenderOptions::pass: the view's pass on the GPU renderer.
+  int pass = 0;
 };
 
 class SceneRender {
@@ -78,13 +80,14 @@ public:
   /// GPU's passes or the CPU ray caster, the same image); with none visible the image is the
   /// background. `survivors`, when given, receives the renderer's solved tetrahedra per surface.
   /// With a `tile`, only that part of the width x height image is rendered (and returned).
-  /// `cancel` stops a backend that can stop midway (the CPU, between rows).
+  /// `cancel` stops a backend that can stop midway (the CPU, between rows). `pass` is the view's
+  /// pass on the GPU renderer (btv::RenderOptions::pass).
   static btv::Result<QImage> render(btv::FrameRenderer &renderer, const btv::Camera &camera,
                                     const ViewConfig &config, int width, int height,
                                     const QColor &background,
                                     std::vector<std::size_t> *survivors = nullptr,
                                     const btv::PixelRect &tile = {},
-                                    const btv::CancelToken *cancel = nullptr);
+                                    const btv::CancelToken *cancel = nullptr, int pass = 0);
 
   /// Renders like render(), in tiles of at most `maxTile` pixels a side when the image is larger
   /// (the G-buffers stay bounded whatever its size). Reports the fraction of tiles done to
@@ -93,7 +96,7 @@ public:
                                          const ViewConfig &config, int width, int height,
                                          const QColor &background, int maxTile,
                                          std::vector<std::size_t> *survivors = nullptr,
-                                         const btv::ProgressSink &progress = {});
+                                         const btv::ProgressSink &progress = {}, int pass = 0);
 
   /// Renders the visible surfaces of `config` from the meshes in `meshes` (slot k holds surface
   /// k, in the scan's lattice coordinates), in the same framing and shading as a BT view of

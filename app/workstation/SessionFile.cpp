@@ -1,5 +1,7 @@
 #include "SessionFile.h"
 
+#include "Layout.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -49,10 +51,7 @@ QByteArray SessionFile::toJson() const {
   if (!orientation.isEmpty())
     scan[QStringLiteral("orientation")] = orientation;
   root[QStringLiteral("scan")] = scan;
-  root[QStringLiteral("layout")] = layout == 5   ? QStringLiteral("mpr")
-                                   : layout == 4 ? QStringLiteral("2x2")
-                                   : layout == 2 ? QStringLiteral("1x2")
-                                                 : QStringLiteral("1");
+  root[QStringLiteral("layout")] = layout;
   root[QStringLiteral("active")] = active;
   root[QStringLiteral("linkCameras")] = linked;
   QJsonArray vs;
@@ -150,11 +149,9 @@ btv::Result<SessionFile> SessionFile::fromJson(const QByteArray &json, const QSt
       return bad(QString::fromStdString(r.error().message));
     s.crop = r.value();
   }
-  const QString layout = root.value(QStringLiteral("layout")).toString(QStringLiteral("1"));
-  s.layout = layout == QLatin1String("mpr")   ? 5
-             : layout == QLatin1String("2x2") ? 4
-             : layout == QLatin1String("1x2") ? 2
-                                              : 1;
+  s.layout = root.value(QStringLiteral("layout")).toString(QStringLiteral("1"));
+  if (findLayout(s.layout) == nullptr)
+    return bad(QStringLiteral("unknown layout '%1' (1, 1x2, 2x2, mpr or slice)").arg(s.layout));
   s.active = std::clamp(root.value(QStringLiteral("active")).toInt(), 0, 3);
   s.linked = root.value(QStringLiteral("linkCameras")).toBool(true);
   const QJsonArray vs = root.value(QStringLiteral("views")).toArray();

@@ -33,12 +33,12 @@ struct SessionView {
 /// @brief The contents of a session file.
 struct SessionFile {
   static constexpr int kVersion = 1;
-  QString scanPath;                ///< as opened (a folder, a file, "sphere:N", ":sample")
-  QString series;                  ///< DICOM: the series' 1-based index (LoadOptions)
-  QString seriesUid;               ///< DICOM: its SeriesInstanceUID, checked on restore
-  std::optional<btv::Region> crop; ///< the samples kept
-  QString orientation;             ///< LoadOptions::orientation
-  int layout = 1;                  ///< 1, 2, 4 or 5 (the MPR layout)
+  QString scanPath;                     ///< as opened (a folder, a file, "sphere:N", ":sample")
+  QString series;                       ///< DICOM: the series' 1-based index (LoadOptions)
+  QString seriesUid;                    ///< DICOM: its SeriesInstanceUID, checked on restore
+  std::optional<btv::Region> crop;      ///< the samples kept
+  QString orientation;                  ///< LoadOptions::orientation
+  QString layout = QStringLiteral("1"); ///< a layout's id (btview::layouts())
   int active = 0;
   bool linked = true;
   std::array<SessionView, 4> views;

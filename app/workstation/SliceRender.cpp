@@ -228,25 +228,27 @@ SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSi
   return frame;
 }
 
-QImage composeMprLayout(QSize size, const QColor &background, const QImage &view3d,
-                        const std::array<MprSlice, 3> &slices, bool annotate, QStringList *names) {
+QImage composeLayout(const Layout &layout, QSize size, const QColor &background,
+                     const std::vector<QImage> &volumes, const std::array<MprSlice, 3> &slices,
+                     bool annotate, QStringList *names) {
   QImage whole(size, QImage::Format_RGBA8888);
   whole.fill(background);
   QPainter p(&whole);
-  const QSize quarter(size.width() / 2, size.height() / 2);
-  // Axial top left, sagittal bottom left, coronal bottom right; the 3D view top right.
-  const std::array<QPoint, 3> at{QPoint(0, 0), QPoint(0, quarter.height()),
-                                 QPoint(quarter.width(), quarter.height())};
-  for (std::size_t k = 0; k < slices.size(); ++k) {
-    const SliceFrame f = renderSlice(slices[k].scene, slices[k].state, quarter, annotate);
-    p.drawImage(at[k], f.image);
-    if (names)
-      *names << QStringLiteral("%1 %2/%3")
-                    .arg(QString::fromLatin1(btv::sliceAxisName(slices[k].state.axis)))
-                    .arg(f.geometry.index)
-                    .arg(f.geometry.count);
+  for (const LayoutView &v : layout.views) {
+    const QRect cell = layout.cell(v, size);
+    if (const auto axis = sliceAxisOf(v.kind)) {
+      const MprSlice &s = slices[static_cast<std::size_t>(*axis)];
+      const SliceFrame f = renderSlice(s.scene, s.state, cell.size(), annotate);
+      p.drawImage(cell.topLeft(), f.image);
+      if (names)
+        *names << QStringLiteral("%1 %2/%3")
+                      .arg(QString::fromLatin1(btv::sliceAxisName(s.state.axis)))
+                      .arg(f.geometry.index)
+                      .arg(f.geometry.count);
+    } else if (static_cast<std::size_t>(v.index) < volumes.size()) {
+      p.drawImage(cell.topLeft(), volumes[static_cast<std::size_t>(v.index)]);
+    }
   }
-  p.drawImage(QPoint(quarter.width(), 0), view3d);
   p.end();
   return whole;
 }

@@ -6,6 +6,7 @@
 /// letters. The window's slice views and batch mode draw through it; it needs no widget and
 /// runs on any thread.
 
+#include "Layout.h"
 #include "Measurement.h"
 #include "ViewConfig.h"
 
@@ -98,18 +99,17 @@ QTransform sliceToView(const btv::SliceGeometry &geometry, QSize size, const Sli
 SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSize size,
                        bool annotate = true);
 
-/// @brief One slice view of the MPR layout, as a picture is drawn from it.
+/// @brief One slice view of a layout, as a picture is drawn from it.
 struct MprSlice {
   SliceScene scene;
   SliceViewState state;
 };
-/// The MPR layout's picture at `size`, as 3D Slicer's four-up: the axial slice at the top left,
-/// `view3d` (drawn at a quarter of `size`) at the top right, the sagittal slice at the bottom
-/// left and the coronal at the bottom right. `slices`: axial, sagittal, coronal. `names`, when
-/// given, gets the slices drawn ("axial 141/275"). The window's screenshots and batch mode
-/// draw it alike.
-QImage composeMprLayout(QSize size, const QColor &background, const QImage &view3d,
-                        const std::array<MprSlice, 3> &slices, bool annotate,
-                        QStringList *names = nullptr);
+/// The picture of `layout` at `size`: each of its views at its cell (Layout::cell). A 3D view
+/// is `volumes[index]`, drawn at its cell's size; a slice view is drawn from `slices[axis]`.
+/// `names`, when given, gets the slices drawn, in the layout's order ("axial 141/275"). The
+/// window's screenshots and batch mode draw a layout with slices alike.
+QImage composeLayout(const Layout &layout, QSize size, const QColor &background,
+                     const std::vector<QImage> &volumes, const std::array<MprSlice, 3> &slices,
+                     bool annotate, QStringList *names = nullptr);
 
 } // namespace btview

@@ -567,8 +567,10 @@ void WorkstationModel::cameraEdited(int index) {
 
 // --- layout ---------------------------------------------------------------------------------
 
-void WorkstationModel::setLayout(int n) {
-  n = n >= 4 ? 4 : (n >= 2 ? 2 : 1);
+void WorkstationModel::setViewLayout(const Layout &layout) {
+  const int n = layout.volumeViews();
+  const bool changed = !(m_viewLayout == layout);
+  m_viewLayout = layout;
   const int before = m_session.layout();
   const bool activeHidden = m_session.active() >= n;
   m_session.setLayout(n);
@@ -593,6 +595,8 @@ void WorkstationModel::setLayout(int n) {
     if (content(0).volume)
       setCamera(i, m_session.view(0).camera);
   requestMissing();
+  if (changed)
+    emit layoutChanged();
 }
 
 void WorkstationModel::setActive(int index) {
@@ -663,15 +667,6 @@ void WorkstationModel::setMeasurements(std::vector<Measurement> list) {
 
 // --- slice views ----------------------------------------------------------------------------
 
-void WorkstationModel::setMpr(bool on) {
-  if (on == m_mpr)
-    return;
-  m_mpr = on;
-  if (on)
-    setLayout(1);
-  emit mprChanged();
-}
-
 void WorkstationModel::setSlice(btv::SliceAxis axis, const SliceViewState &state) {
   SliceViewState &s = m_slices.at(static_cast<std::size_t>(axis));
   if (s == state)
@@ -728,7 +723,7 @@ SliceScene WorkstationModel::sliceScene(btv::SliceAxis axis) const {
   if (!m_pending3.empty())
     scene.measurements.push_back(Measurement{m_pending3});
   for (const SliceViewState &s : m_slices)
-    if (s.axis != axis)
+    if (s.axis != axis && showsSlice(s.axis))
       scene.planes.emplace_back(
           s.axis, m_session.scan().samples ? sliceGeometry(*m_session.scan().samples, s).index : 0);
   return scene;
@@ -736,11 +731,12 @@ SliceScene WorkstationModel::sliceScene(btv::SliceAxis axis) const {
 
 std::vector<PlaneOutline> WorkstationModel::slicePlaneOutlines() const {
   const auto &scan = m_session.scan().samples;
-  if (!m_mpr || !scan)
+  if (!slicesShown() || !scan)
     return {};
   std::vector<std::pair<btv::SliceAxis, int>> planes;
   for (const SliceViewState &s : m_slices)
-    planes.emplace_back(s.axis, sliceGeometry(*scan, s).index);
+    if (showsSlice(s.axis))
+      planes.emplace_back(s.axis, sliceGeometry(*scan, s).index);
   return planeOutlines(scan->dims, scan->placement, planes);
 }
 

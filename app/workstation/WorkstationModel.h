@@ -6,6 +6,7 @@
 /// through signals what changed.
 
 #include "Converter.h"
+#include "Layout.h"
 #include "Measurement.h"
 #include "RenderWorker.h"
 #include "SceneOverlay.h"
@@ -163,10 +164,16 @@ public:
   void cameraEdited(int index);
 
   // --- layout ---
+  /// The 3D views shown: views 0 .. layout() - 1.
   [[nodiscard]] int layout() const { return m_session.layout(); }
-  /// 1, 2 or 4 views: a view shown for the first time starts as a copy of the first one (its
-  /// restored settings excepted), and the shown views get their volumes.
-  void setLayout(int views);
+  /// The layout: its views of mixed kinds, 3D and slices, in their grid (Layout.h).
+  [[nodiscard]] const Layout &viewLayout() const { return m_viewLayout; }
+  /// Shows `layout`: its 3D views (a view shown for the first time starts as a copy of the
+  /// first one, its restored settings excepted, and the shown views get their volumes) and its
+  /// slice views.
+  void setViewLayout(const Layout &layout);
+  /// The 3D layout of 1, 2 or 4 views (volumeLayout).
+  void setLayout(int views) { setViewLayout(volumeLayout(views)); }
   [[nodiscard]] int active() const { return m_session.active(); }
   void setActive(int index);
   [[nodiscard]] bool linked() const { return m_session.linked(); }
@@ -177,11 +184,11 @@ public:
     m_restored.at(static_cast<std::size_t>(index)) = restored;
   }
 
-  // --- slice views (the MPR layout) ---
-  /// The MPR layout: the axial, sagittal and coronal slice views beside the first 3D view.
-  [[nodiscard]] bool mpr() const { return m_mpr; }
-  /// The MPR layout (the 3D views are then one), or back to the 3D layout of `setLayout`.
-  void setMpr(bool on);
+  // --- slice views (the MPR and slice layouts) ---
+  /// Whether the layout shows a slice view.
+  [[nodiscard]] bool slicesShown() const { return m_viewLayout.hasSlices(); }
+  /// Whether the layout shows the slice view of `axis`.
+  [[nodiscard]] bool showsSlice(btv::SliceAxis axis) const { return m_viewLayout.shows(axis); }
   [[nodiscard]] const SliceViewState &slice(btv::SliceAxis axis) const {
     return m_slices.at(static_cast<std::size_t>(axis));
   }
@@ -196,10 +203,11 @@ public:
   /// The windows the scan offers (btv::windowPresets), the default first.
   [[nodiscard]] const std::vector<btv::WindowPreset> &windowPresets() const { return m_presets; }
   /// What slice view `axis` is drawn from: the scan, the first 3D view's volume (not while its
-  /// bricks stream in) and isosurfaces, the window, the cursor and the other views' planes.
+  /// bricks stream in) and isosurfaces, the window, the cursor and the planes of the other
+  /// slice views the layout shows.
   [[nodiscard]] SliceScene sliceScene(btv::SliceAxis axis) const;
-  /// The slice views' planes where they cut the scan, for the 3D view (none outside the MPR
-  /// layout or without a scan's samples).
+  /// The shown slice views' planes where they cut the scan, for the 3D view (none in a layout
+  /// without slices or without a scan's samples).
   [[nodiscard]] std::vector<PlaneOutline> slicePlaneOutlines() const;
 
   // --- measurements ---
@@ -232,8 +240,8 @@ signals:
   void activeChanged();
   void linkingChanged();
   void cursorChanged();
-  /// The MPR layout was switched on or off.
-  void mprChanged();
+  /// The layout changed (setViewLayout): which 3D and slice views it shows.
+  void layoutChanged();
   /// The measurements, the pending points or the tool changed.
   void measurementsChanged();
   /// Slice view `axis` changed (its plane or framing), or what every slice view shows (-1).
@@ -278,7 +286,7 @@ private:
   std::vector<Measurement> m_measurements;
   std::vector<Eigen::Vector3d> m_pending3;
   MeasureTool m_tool = MeasureTool::None;
-  bool m_mpr = false;
+  Layout m_viewLayout = volumeLayout(1);
   std::array<SliceViewState, 3> m_slices{
       {{btv::SliceAxis::Axial}, {btv::SliceAxis::Coronal}, {btv::SliceAxis::Sagittal}}};
   btv::Window m_window;

@@ -131,6 +131,11 @@ struct RenderOptions {
   /// of a whole surface would hold gigabytes). The image is the same for any value; a GPU
   /// whose driver stops long draws may want parts too.
   std::size_t rayDrawPart = 0;
+  /// The GPU renderer's view pass that draws the frame: its G-buffer and the frame it continues
+  /// (continueFrame). The volume's upload and its cull outputs are shared by all passes; each
+  /// view of one volume draws in a pass of its own, so that its frames never disturb another
+  /// view's. Not part of the picture (FrameSpec); the CPU ray caster has no passes.
+  int pass = 0;
 };
 
 /// @brief What defines a frame's picture of a volume, as one comparable value: the camera, the
@@ -173,6 +178,9 @@ struct RenderedImage {
   void *fence = nullptr;
   /// The fraction of the survivors drawn (RenderOptions::onRefine): 1 for a complete image.
   double refined = 1.0;
+  /// The frame continued its pass's last one (RenderOptions::continueFrame): only the survivors
+  /// appended since were ray-cast. Always false for the CPU ray caster, which keeps no frame.
+  bool continued = false;
 };
 
 /// @brief The frame contract both backends keep: the same camera and RenderOptions give the

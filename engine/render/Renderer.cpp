@@ -191,6 +191,70 @@ Status Renderer::Gl::setPartition(const Partition &p) {
   return Ok{};
 }
 
+CullOutput *Renderer::Gl::culled(float iso) const {
+  for (const auto &c : culls)
+    if (c->complete && c->iso == iso)
+      return c.get();
+  return nullptr;
+}
+
+CullOutput &Renderer::Gl::output(float iso) {
+  for (const auto &c : culls)
+    if (c->iso == iso)
+      return *c;
+  auto made = std::make_unique<CullOutput>();
+  made->iso = iso;
+  glGenBuffers(1, &made->buffer);
+  culls.push_back(std::move(made));
+  return *culls.back();
+}
+
+void Renderer::Gl::trimCulls() {
+  auto drawnByAPass = [&](const CullOutput &c) {
+    return std::any_of(passes.begin(), passes.end(), [&](const auto &p) {
+      const std::vector<float> &isos = p.second.isovalues;
+      return std::find(isos.begin(), isos.end(), c.iso) != isos.end();
+    });
+  };
+  // The spares: the outputs no pass draws, most recently used first.
+  std::vector<CullOutput *> spare;
+  for (const auto &c : culls)
+    if (!drawnByAPass(*c))
+      spare.push_back(c.get());
+  if (spare.size() <= kSpareCulls)
+    return;
+  std::sort(spare.begin(), spare.end(),
+            [](const CullOutput *a, const CullOutput *b) { return a->used > b->used; });
+  spare.erase(spare.begin(), spare.begin() + static_cast<std::ptrdiff_t>(kSpareCulls));
+  std::erase_if(culls, [&](const std::unique_ptr<CullOutput> &c) {
+    if (std::find(spare.begin(), spare.end(), c.get()) == spare.end())
+      return false;
+    glDeleteBuffers(1, &c->buffer);
+    return true;
+  });
+}
+
+void Renderer::Gl::dropCulls() {
+  for (const auto &c : culls)
+    glDeleteBuffers(1, &c->buffer);
+  culls.clear();
+  for (auto &p : passes) {
+    p.second.lastFrame.reset();
+    p.second.isovalues.clear();
+  }
+}
+
+Result<ViewPass *> Renderer::Gl::pass(int id) {
+  if (auto it = passes.find(id); it != passes.end())
+    return &it->second;
+  auto gbuffer = GBuffer::create();
+  if (!gbuffer)
+    return gbuffer.error();
+  ViewPass &made = passes[id];
+  made.gbuffer = std::move(gbuffer).value();
+  return &made;
+}
+
 void Renderer::Gl::drawRays(std::size_t first, std::size_t count, std::size_t part) const {
   if (part == 0)
     part = software ? kSoftwareRayPart : count;
@@ -237,15 +301,17 @@ Result<std::unique_ptr<Renderer>> Renderer::create(CullPass pass) {
   if (!ray)
     return ray.error();
   g.rayProgram = ray.value();
-  auto gbuffer = GBuffer::create();
-  if (!gbuffer)
-    return gbuffer.error();
-  g.gbuffer = std::move(gbuffer).value();
   glGenVertexArrays(1, &g.vao);
   glGenVertexArrays(1, &g.rayVao);
   glGenTransformFeedbacks(1, &g.tf);
   glGenQueries(2, g.query);
-  glGenBuffers(kMaxSurfaces, g.feedback);
+  glGenRenderbuffers(1, &g.cullColor);
+  glBindRenderbuffer(GL_RENDERBUFFER, g.cullColor);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 1, 1);
+  glGenFramebuffers(1, &g.cullFbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, g.cullFbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.cullColor);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (auto s = glStatus("renderer set-up"); !s)
     return s.error();
   return r;
@@ -262,17 +328,35 @@ Renderer::~Renderer() {
   GLuint bufs[4] = {g.gather, g.geometry, g.brickOffsets, g.activeBricks};
   glDeleteBuffers(4, bufs);
   glDeleteBuffers(kMaxWeightChunks, g.weights);
-  glDeleteBuffers(kMaxSurfaces, g.feedback);
+  g.dropCulls();
+  g.passes.clear();
+  glDeleteFramebuffers(1, &g.cullFbo);
+  glDeleteRenderbuffers(1, &g.cullColor);
   glDeleteTransformFeedbacks(1, &g.tf);
   glDeleteQueries(2, g.query);
-  g.gbuffer.reset();
 }
 
 std::uint64_t Renderer::gpuBytes() const {
   std::uint64_t feedback = 0;
-  for (std::uint64_t c : m_gl->feedbackCapacity)
-    feedback += c * 4;
+  for (const auto &c : m_gl->culls)
+    feedback += c->capacity * 4;
   return m_gl->weightBytes + m_gl->tableBytes + feedback;
+}
+
+std::size_t Renderer::cullOutputs() const {
+  return m_gl->culls.size();
+}
+
+std::vector<int> Renderer::passIds() const {
+  std::vector<int> ids;
+  for (const auto &p : m_gl->passes)
+    ids.push_back(p.first);
+  return ids;
+}
+
+void Renderer::releasePass(int id) {
+  if (m_gl->passes.erase(id) > 0)
+    m_gl->trimCulls();
 }
 
 Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
@@ -389,7 +473,7 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
   // From here until the weights are in, the renderer holds no drawable volume: a failure
   // leaves it empty (cull and render refuse), not half the new volume's state.
   g.tetTotal = 0;
-  g.lastFrame.reset();
+  g.dropCulls();
   g.streamOffsets.clear();
   g.streamArrived.clear();
   std::vector<std::uint32_t *> dst(chunkFill.size(), nullptr);
@@ -467,14 +551,6 @@ Status Renderer::upload(const BTVolume &v, const UploadOptions &opt) {
   g.tableBytes = g.partitionTableBytes + (offsets.size() + g.brickKeep.size()) * 4;
   st.tableBytes = g.tableBytes;
   g.stats = st;
-  for (int k = 0; k < kMaxSurfaces; ++k) {
-    g.culled[k] = false;
-    if (g.feedbackCapacity[k] > st.keptTetrahedra) {
-      g.feedbackCapacity[k] = 0; // reallocated at the next cull, sized for this volume
-      glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, g.feedback[k]);
-      glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, 4, nullptr, GL_DYNAMIC_COPY);
-    }
-  }
   return glStatus("upload");
 }
 
@@ -519,24 +595,36 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
                      std::to_string(tile.y) + " lies outside the " + std::to_string(o.width) + "x" +
                      std::to_string(o.height) + " image");
   const int count = static_cast<int>(o.surfaces.size());
+  auto made = g.pass(o.pass);
+  if (!made)
+    return made.error();
+  ViewPass &vp = *made.value();
   RenderedImage img;
+  auto isoOf = [&](int k) { return o.surfaces[static_cast<std::size_t>(k)].value; };
   // A refined frame culls the isovalues not culled yet chunk by chunk, ray-casting each
   // chunk's survivors as they come (below).
-  auto cached = [&](int k) {
-    return g.culledFor(k, o.surfaces[static_cast<std::size_t>(k)].value);
-  };
+  auto cached = [&](int k) { return g.culled(isoOf(k)) != nullptr; };
   for (int k = 0; k < count; ++k) {
     if (o.onRefine && !cached(k)) {
       img.survivors.push_back(0);
       continue;
     }
-    auto n = cull(o.surfaces[static_cast<std::size_t>(k)].value, k);
+    auto n = cull(isoOf(k));
     if (!n)
       return n.error();
     img.survivors.push_back(n.value());
   }
+  // The cull outputs this frame draws; none is freed before the frame ends (trimCulls runs
+  // after it).
+  std::array<CullOutput *, kMaxSurfaces> outs{};
+  for (int k = 0; k < count; ++k) {
+    outs[static_cast<std::size_t>(k)] = &g.output(isoOf(k));
+    outs[static_cast<std::size_t>(k)]->used = ++g.useCounter;
+  }
+  auto out = [&](int k) -> CullOutput & { return *outs[static_cast<std::size_t>(k)]; };
   const int w = tile.width, h = tile.height;
-  g.gbuffer->ensure(w, h);
+  GBuffer &gb = *vp.gbuffer;
+  gb.ensure(w, h);
 
   ViewMatrices vm = viewMatrices(camera, g.model, o.width, o.height);
   if (!o.tile.empty())
@@ -553,17 +641,17 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
   if (Capper::wanted(g.source.get(), o)) {
     std::vector<float> value, distance;
     Capper(g.source, g.dims, g.model, o.clipping).layer(vm, w, h, value, distance);
-    g.gbuffer->setCaps(value, distance, static_cast<float>(o.clipping.capWidth),
-                       static_cast<float>(o.clipping.capLevel));
+    gb.setCaps(value, distance, static_cast<float>(o.clipping.capWidth),
+               static_cast<float>(o.clipping.capLevel));
   } else {
-    g.gbuffer->clearCaps();
+    gb.clearCaps();
   }
   // What the G-buffer will hold: a later frame of the same geometry continues it.
   const FrameSpec key = FrameSpec::of(camera, o);
-  bool continuing = o.continueFrame && g.lastFrame && g.lastFrame->sameGeometry(key);
+  bool continuing = o.continueFrame && vp.lastFrame && vp.lastFrame->sameGeometry(key);
   for (int k = 0; k < count && continuing; ++k)
-    continuing = cached(k) && g.drawn[k] <= g.survivors[k];
-  g.lastFrame.reset(); // until this frame is drawn whole
+    continuing = cached(k) && vp.drawn[k] <= out(k).survivors;
+  vp.lastFrame.reset(); // until this frame is drawn whole
 
   // Pass 2: ray casting, one G-buffer per isosurface.
   auto beginRays = [&] {
@@ -598,9 +686,8 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
     glEnableVertexAttribArray(0);
   };
   auto surfaceRays = [&](int k) {
-    glUniform1f(glGetUniformLocation(g.rayProgram, "uIso"),
-                o.surfaces[static_cast<std::size_t>(k)].value);
-    glBindBuffer(GL_ARRAY_BUFFER, g.feedback[k]);
+    glUniform1f(glGetUniformLocation(g.rayProgram, "uIso"), isoOf(k));
+    glBindBuffer(GL_ARRAY_BUFFER, out(k).buffer);
     glVertexAttribIPointer(0, 1, GL_UNSIGNED_INT, 4, nullptr);
   };
   auto endRays = [] {
@@ -608,34 +695,35 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
     glDisable(GL_DEPTH_TEST);
   };
   // Leaves the shaded image in `out`: a texture of the share group, or read back.
-  auto take = [&](RenderedImage &out, bool withDistance) {
-    out.width = w;
-    out.height = h;
+  auto take = [&](RenderedImage &image, bool withDistance) {
+    image.width = w;
+    image.height = h;
     if (o.toTexture) {
-      g.gbuffer->copyColor(out.texture, out.fence);
+      gb.copyColor(image.texture, image.fence);
     } else {
-      out.rgba.resize(static_cast<std::size_t>(w) * h * 4);
-      g.gbuffer->readColor(out.rgba.data());
+      image.rgba.resize(static_cast<std::size_t>(w) * h * 4);
+      gb.readColor(image.rgba.data());
       if (withDistance) {
-        out.distance.resize(static_cast<std::size_t>(w) * h);
-        g.gbuffer->readDistance(0, out.distance.data());
+        image.distance.resize(static_cast<std::size_t>(w) * h);
+        gb.readDistance(0, image.distance.data());
       }
     }
   };
   beginRays();
+  img.continued = continuing;
   if (continuing) {
     // Only the survivors that appended bricks added since the last frame.
     for (int k = 0; k < count; ++k) {
-      g.gbuffer->continueSurface(k);
+      gb.continueSurface(k);
       surfaceRays(k);
-      g.drawRays(g.drawn[k], g.survivors[k] - g.drawn[k], o.rayDrawPart);
-      img.survivors[static_cast<std::size_t>(k)] = g.survivors[k];
+      g.drawRays(vp.drawn[k], out(k).survivors - vp.drawn[k], o.rayDrawPart);
+      img.survivors[static_cast<std::size_t>(k)] = out(k).survivors;
     }
   } else if (!o.onRefine) {
     for (int k = 0; k < count; ++k) {
-      g.gbuffer->beginSurface(k);
+      gb.beginSurface(k);
       surfaceRays(k);
-      g.drawRays(0, g.survivors[k], o.rayDrawPart);
+      g.drawRays(0, out(k).survivors, o.rayDrawPart);
     }
   } else {
     // In chunks that each take about kChunkMs (measured: glFinish after each), nearest the
@@ -657,14 +745,14 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
     const bool fromTheEnd = looksDownZ(vm); // the last bricks are nearest
     const std::size_t brickTets = static_cast<std::size_t>(g.tetCount) << (3 * g.brickShift);
     for (int k = 0; k < count; ++k)
-      g.gbuffer->beginSurface(k); // partial images read every slot
-    std::size_t chunk = o.refineFirstChunk > 0    ? o.refineFirstChunk
-                        : g.survivorsPerChunk > 0 ? g.survivorsPerChunk
-                                                  : std::size_t{1} << 16;
+      gb.beginSurface(k); // partial images read every slot
+    std::size_t chunk = o.refineFirstChunk > 0     ? o.refineFirstChunk
+                        : vp.survivorsPerChunk > 0 ? vp.survivorsPerChunk
+                                                   : std::size_t{1} << 16;
     std::size_t bricksPerChunk = o.refineFirstChunk > 0
                                      ? std::max<std::size_t>(1, o.refineFirstChunk / brickTets)
-                                 : g.bricksPerChunk > 0 ? g.bricksPerChunk
-                                                        : 256;
+                                 : vp.bricksPerChunk > 0 ? vp.bricksPerChunk
+                                                         : 256;
     Clock::time_point shown = Clock::now();
     // After a chunk of surface k, `fraction` of it drawn: the image so far, about every
     // refineEveryMs. False when onRefine stops the frame.
@@ -672,7 +760,7 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
       if (msSince(shown) < o.refineEveryMs)
         return true;
       endRays();
-      g.gbuffer->shade(o.surfaces, o.background, o.phong, o.underlay);
+      gb.shade(o.surfaces, o.background, o.phong, o.underlay);
       RenderedImage partial;
       partial.survivors = img.survivors;
       partial.refined = (k + fraction) / count;
@@ -682,23 +770,23 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
         releaseFrameTexture(partial.texture, partial.fence);
         return st.error();
       }
-      g.survivorsPerChunk = chunk;
-      g.bricksPerChunk = bricksPerChunk;
+      vp.survivorsPerChunk = chunk;
+      vp.bricksPerChunk = bricksPerChunk;
       if (!o.onRefine(std::move(partial)))
         return false;
       shown = Clock::now();
       beginRays();
-      g.gbuffer->continueSurface(k);
+      gb.continueSurface(k);
       surfaceRays(k);
       return true;
     };
     for (int k = 0; k < count; ++k) {
       const bool lastSurface = k + 1 == count;
-      g.gbuffer->beginSurface(k);
+      gb.beginSurface(k);
       surfaceRays(k);
       Result<bool> goOn = true;
       if (cached(k)) {
-        const std::size_t n = g.survivors[k];
+        const std::size_t n = out(k).survivors;
         for (std::size_t drawn = 0; drawn < n && goOn && goOn.value();) {
           const std::size_t part = std::min(chunk, n - drawn);
           const std::size_t first = fromTheEnd ? n - drawn - part : drawn;
@@ -711,8 +799,7 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
             goOn = showSoFar(k, static_cast<double>(drawn) / static_cast<double>(n));
         }
       } else {
-        const float iso = o.surfaces[static_cast<std::size_t>(k)].value;
-        auto active = beginCull(iso, k);
+        auto active = beginCull(isoOf(k));
         if (!active)
           return active.error();
         const std::size_t bricks = active.value();
@@ -721,23 +808,24 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
           const std::size_t part = std::min(bricksPerChunk, bricks - done);
           const std::size_t first = fromTheEnd ? bricks - done - part : done;
           const Clock::time_point start = Clock::now();
-          auto n = cullBricks(k, first, part, written);
+          auto n = cullBricks(out(k), first, part, written);
           if (!n)
             return n.error();
           beginRays();
-          g.gbuffer->continueSurface(k);
+          gb.continueSurface(k);
           surfaceRays(k); // the cull output may have grown into a new buffer
           glDrawArrays(GL_POINTS, static_cast<GLint>(written), static_cast<GLsizei>(n.value()));
           glFinish();
           adapt(bricksPerChunk, part, msSince(start), 1);
           written += n.value();
+          out(k).survivors = written;
           done += part;
           img.survivors[static_cast<std::size_t>(k)] = written;
           if (done < bricks || !lastSurface)
             goOn = showSoFar(k, static_cast<double>(done) / static_cast<double>(bricks));
         }
         if (goOn && goOn.value())
-          g.markCulled(k, iso, written);
+          out(k).complete = true;
       }
       if (!goOn)
         return goOn.error();
@@ -748,16 +836,20 @@ Result<RenderedImage> Renderer::render(const Camera &camera, const RenderOptions
         return stopped;
       }
     }
-    g.survivorsPerChunk = chunk;
-    g.bricksPerChunk = bricksPerChunk;
+    vp.survivorsPerChunk = chunk;
+    vp.bricksPerChunk = bricksPerChunk;
   }
   endRays();
-  g.lastFrame = key;
-  for (int k = 0; k < count; ++k)
-    g.drawn[k] = img.survivors[static_cast<std::size_t>(k)];
+  vp.lastFrame = key;
+  vp.isovalues.clear();
+  for (int k = 0; k < count; ++k) {
+    vp.drawn[k] = img.survivors[static_cast<std::size_t>(k)];
+    vp.isovalues.push_back(isoOf(k));
+  }
+  g.trimCulls();
 
   // Pass 3: shading and compositing.
-  g.gbuffer->shade(o.surfaces, o.background, o.phong, o.partialVolume ? o.underlay : 0u);
+  gb.shade(o.surfaces, o.background, o.phong, o.partialVolume ? o.underlay : 0u);
 
   take(img, true);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -125,6 +125,13 @@ enum class CullPass {
   PerVoxel
 };
 
+/// Cull outputs a renderer keeps beyond those its passes' last frames draw (the most recently
+/// used): an isovalue that comes back (undo, a surface shown again, a view that compares) draws
+/// without a new cull.
+inline constexpr std::size_t kSpareCulls = 4;
+
+struct CullOutput;
+
 class Renderer final : public FrameRenderer {
 public:
   /// Compiles the shaders. Fails with the GLSL log if a stage does not compile or link.
@@ -141,25 +148,33 @@ public:
   /// precision (its weights are not read): room on the GPU for the planned bricks, none of them
   /// drawn yet. Refuses, as upload() does, a plan that would not fit.
   Status beginStream(const BTVolume &geometry, const StreamOptions &options);
-  /// Adds converted bricks to a streamed upload: their weights, and for each isosurface slot
-  /// already culled, the survivors of the bricks that hold its isovalue (appended to its cull
-  /// output; the next frame with continueFrame draws just those). Bricks may arrive in any
-  /// order; a storage brick sent again (its neighbours converted since) is overwritten. With
-  /// every planned brick appended, frames are the same as those of an upload() of the finished
-  /// volume. Returns the bricks kept.
+  /// Adds converted bricks to a streamed upload: their weights, and for each isovalue already
+  /// culled, the survivors of the bricks that hold it (appended to its cull output, which every
+  /// view pass drawing it shares; the next frame with continueFrame draws just those). Bricks may
+  /// arrive in any order; a storage brick sent again (its neighbours converted since) is
+  /// overwritten. With every planned brick appended, frames are the same as those of an upload() of
+  /// the finished volume. Returns the bricks kept.
   Result<std::size_t> append(const BrickBatch &batch);
   /// Whether the upload is a stream (beginStream).
   [[nodiscard]] bool streaming() const;
-  /// Runs the cull pass of isosurface slot `slot` for `iso` (only when that slot's isovalue
-  /// changed) and returns the survivors. Fails for an isovalue inside the pruned band.
-  Result<std::size_t> cull(float iso, int slot = 0);
-  /// The ids (voxel · tetrahedra per voxel + h) of slot `slot`'s survivors, in the order the
-  /// cull wrote them, read back from the GPU (during a frame culled chunk by chunk, those so
-  /// far). For tests and diagnostics.
-  [[nodiscard]] std::vector<std::uint32_t> survivorIds(int slot) const;
-  /// Cull passes begun since the upload (a frame that only moves the camera or the clipping
-  /// runs none).
+  /// Runs the cull pass for `iso` (only when no complete cull output of it is held) and returns
+  /// the survivors. The output belongs to the upload, not to a view: every pass that draws
+  /// `iso` shares it. Fails for an isovalue inside the pruned band.
+  Result<std::size_t> cull(float iso);
+  /// The ids (voxel · tetrahedra per voxel + h) of the survivors of `iso`, in the order the cull
+  /// wrote them, read back from the GPU (during a frame culled chunk by chunk, those so far;
+  /// none when `iso` has no cull output). For tests and diagnostics.
+  [[nodiscard]] std::vector<std::uint32_t> survivorIds(float iso) const;
+  /// Cull passes begun since the renderer was made (a frame that only moves the camera or the
+  /// clipping, or one of another view at isovalues already culled, runs none).
   [[nodiscard]] std::uint64_t cullPasses() const { return m_cullPasses; }
+  /// Cull outputs held: those the passes' last frames draw, and up to kSpareCulls more.
+  [[nodiscard]] std::size_t cullOutputs() const;
+  /// The view passes held (RenderOptions::pass), in increasing order.
+  [[nodiscard]] std::vector<int> passIds() const;
+  /// Frees pass `id`'s G-buffer (a view that no longer shows this volume), and the cull
+  /// outputs only it drew beyond the spares. Nothing to do for a pass not held.
+  void releasePass(int id);
   [[nodiscard]] const UploadStats &uploadStats() const;
   /// Whether an isosurface at `iso` can be drawn from the current upload (false inside the
   /// pruned background band).
@@ -170,16 +185,18 @@ public:
                                const CancelToken *cancel = nullptr) override;
   [[nodiscard]] RenderBackend backend() const override { return RenderBackend::Gl; }
 
-  /// Bytes of GPU buffers held for the uploaded volume (weights, tables, cull output).
+  /// Bytes of GPU buffers held for the uploaded volume (weights, tables, cull outputs; the
+  /// passes' G-buffers are the views' and not counted).
   [[nodiscard]] std::uint64_t gpuBytes() const;
 
 private:
   Renderer() = default;
-  /// The cull pass in parts: the checks and the active bricks of `iso` for slot `slot` (their
-  /// count), then the bricks [first, first + count) of them, written after `offset` survivors
-  /// (the output grows, keeping what is before `offset`); returns the survivors written.
-  Result<std::size_t> beginCull(float iso, int slot);
-  Result<std::size_t> cullBricks(int slot, std::size_t first, std::size_t count,
+  /// The cull pass in parts: the checks and the active bricks of `iso` (their count; `iso`'s
+  /// output is incomplete from then on), then the bricks [first, first + count) of them, written
+  /// into `out` after `offset` survivors (it grows, keeping what is before `offset`); returns
+  /// the survivors written.
+  Result<std::size_t> beginCull(float iso);
+  Result<std::size_t> cullBricks(CullOutput &out, std::size_t first, std::size_t count,
                                  std::size_t offset);
   struct Gl;
   std::unique_ptr<Gl> m_gl;

@@ -8,37 +8,39 @@
 
 namespace btv {
 
-Result<std::size_t> Renderer::cull(float iso, int slot) {
+Result<std::size_t> Renderer::cull(float iso) {
   Gl &g = *m_gl;
-  if (slot >= 0 && slot < kMaxSurfaces && g.culledFor(slot, iso))
-    return g.survivors[slot];
-  auto active = beginCull(iso, slot);
+  if (const CullOutput *done = g.culled(iso))
+    return done->survivors;
+  auto active = beginCull(iso);
   if (!active)
     return active.error();
-  auto n = cullBricks(slot, 0, active.value(), 0);
+  CullOutput &out = g.output(iso);
+  auto n = cullBricks(out, 0, active.value(), 0);
   if (!n)
     return n.error();
-  g.markCulled(slot, iso, n.value());
+  out.survivors = n.value();
+  out.complete = true;
   return n.value();
 }
 
-std::vector<std::uint32_t> Renderer::survivorIds(int slot) const {
+std::vector<std::uint32_t> Renderer::survivorIds(float iso) const {
   const Gl &g = *m_gl;
-  if (slot < 0 || slot >= kMaxSurfaces || g.survivors[slot] == 0)
+  const auto it = std::find_if(g.culls.begin(), g.culls.end(),
+                               [&](const std::unique_ptr<CullOutput> &c) { return c->iso == iso; });
+  if (it == g.culls.end() || (*it)->survivors == 0)
     return {};
-  std::vector<std::uint32_t> ids(g.survivors[slot]);
-  glBindBuffer(GL_COPY_READ_BUFFER, g.feedback[slot]);
+  std::vector<std::uint32_t> ids((*it)->survivors);
+  glBindBuffer(GL_COPY_READ_BUFFER, (*it)->buffer);
   glGetBufferSubData(GL_COPY_READ_BUFFER, 0, static_cast<GLsizeiptr>(ids.size() * 4), ids.data());
   return ids;
 }
 
-Result<std::size_t> Renderer::beginCull(float iso, int slot) {
+Result<std::size_t> Renderer::beginCull(float iso) {
   Gl &g = *m_gl;
   ++m_cullPasses;
   if (g.tetTotal == 0)
     return makeError("render: nothing uploaded");
-  if (slot < 0 || slot >= kMaxSurfaces)
-    return makeError("render: at most " + std::to_string(kMaxSurfaces) + " isosurfaces");
   if (!g.stats.activeFor.empty() && !canDraw(iso))
     return makeError("render: isovalue " + std::to_string(iso) +
                      " is not one the upload holds the active bricks of; upload again for it");
@@ -47,7 +49,9 @@ Result<std::size_t> Renderer::beginCull(float iso, int slot) {
                      " lies in the pruned background band (at or below " +
                      std::to_string(g.stats.background + g.stats.epsilon) +
                      "); upload without pruning or with a smaller epsilon");
-  g.culled[slot] = false; // until all of its bricks are culled
+  CullOutput &out = g.output(iso);
+  out.complete = false; // until all of its bricks are culled
+  out.survivors = 0;
   // Hierarchical cull: only the kept bricks whose weight range contains the isovalue go to the
   // per-tetrahedron pass.
   g.active.clear();
@@ -60,17 +64,17 @@ Result<std::size_t> Renderer::beginCull(float iso, int slot) {
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.activeBricks);
   glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLsizeiptr>(g.active.size() * 4),
                   g.active.data());
-  if (g.feedbackCapacity[slot] == 0) {
-    g.feedbackCapacity[slot] = std::min<std::uint64_t>(
+  if (out.capacity == 0) {
+    out.capacity = std::min<std::uint64_t>(
         g.stats.keptTetrahedra, std::max<std::uint64_t>(1u << 16, g.stats.keptTetrahedra / 8));
-    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, g.feedback[slot]);
-    glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER,
-                 static_cast<GLsizeiptr>(g.feedbackCapacity[slot] * 4), nullptr, GL_DYNAMIC_COPY);
+    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, out.buffer);
+    glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(out.capacity * 4), nullptr,
+                 GL_DYNAMIC_COPY);
   }
   return g.active.size();
 }
 
-Result<std::size_t> Renderer::cullBricks(int slot, std::size_t first, std::size_t count,
+Result<std::size_t> Renderer::cullBricks(CullOutput &out, std::size_t first, std::size_t count,
                                          std::size_t offset) {
   Gl &g = *m_gl;
   if (count == 0)
@@ -81,19 +85,17 @@ Result<std::size_t> Renderer::cullBricks(int slot, std::size_t first, std::size_
       g.cullPerVoxel ? std::uint64_t{1} << (3 * g.brickShift) : brickTets;
   // Drawing needs a complete framebuffer even with rasterization off (surfaceless contexts have
   // no default one).
-  if (!g.gbuffer->allocated())
-    g.gbuffer->ensure(16, 16);
-  g.gbuffer->bindColor();
+  glBindFramebuffer(GL_FRAMEBUFFER, g.cullFbo);
   for (int attempt = 0; attempt < 2; ++attempt) {
     g.setCommon(g.cullProgram);
     glUniform1f(glGetUniformLocation(g.cullProgram, "uIso"), g.activeIso);
     glBindVertexArray(g.vao);
     glEnable(GL_RASTERIZER_DISCARD);
     glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, g.tf);
-    const std::uint64_t room = g.feedbackCapacity[slot] - offset;
+    const std::uint64_t room = out.capacity - offset;
     GLuint64 generated = count * brickTets, written = 0; // room 0: grow first
     if (room > 0) {
-      glBindBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, g.feedback[slot],
+      glBindBufferRange(GL_TRANSFORM_FEEDBACK_BUFFER, 0, out.buffer,
                         static_cast<GLintptr>(offset * 4), static_cast<GLsizeiptr>(room * 4));
       glBeginQuery(GL_PRIMITIVES_GENERATED, g.query[0]);
       glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, g.query[1]);
@@ -119,22 +121,22 @@ Result<std::size_t> Renderer::cullBricks(int slot, std::size_t first, std::size_
     // A whole cull grows to what it produced; one in chunks at least doubles (fewer copies).
     const std::uint64_t capacity =
         offset == 0 ? generated
-                    : std::max<std::uint64_t>(offset + generated,
-                                              std::min<std::uint64_t>(2 * g.feedbackCapacity[slot],
-                                                                      g.stats.keptTetrahedra));
+                    : std::max<std::uint64_t>(
+                          offset + generated,
+                          std::min<std::uint64_t>(2 * out.capacity, g.stats.keptTetrahedra));
     GLuint grown = 0;
     glGenBuffers(1, &grown);
     glBindBuffer(GL_COPY_WRITE_BUFFER, grown);
     glBufferData(GL_COPY_WRITE_BUFFER, static_cast<GLsizeiptr>(capacity * 4), nullptr,
                  GL_DYNAMIC_COPY);
     if (offset > 0) {
-      glBindBuffer(GL_COPY_READ_BUFFER, g.feedback[slot]);
+      glBindBuffer(GL_COPY_READ_BUFFER, out.buffer);
       glCopyBufferSubData(GL_COPY_READ_BUFFER, GL_COPY_WRITE_BUFFER, 0, 0,
                           static_cast<GLsizeiptr>(offset * 4));
     }
-    glDeleteBuffers(1, &g.feedback[slot]);
-    g.feedback[slot] = grown;
-    g.feedbackCapacity[slot] = capacity;
+    glDeleteBuffers(1, &out.buffer);
+    out.buffer = grown;
+    out.capacity = capacity;
   }
   return makeError("render: the cull output did not fit its buffer");
 }

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -32,6 +33,34 @@ inline constexpr int kRayDrawsQueued = 4;
 // per voxel (cull.geom's BTV_MAX_VOXEL_CODES and BTV_MAX_VOXEL_TETS, its max_vertices).
 inline constexpr std::size_t kMaxVoxelCodes = 256;
 inline constexpr int kMaxVoxelTets = 24;
+
+/// @brief One isovalue's cull output: the ids of the tetrahedra that straddle it. Shared by
+/// every view pass that draws the isovalue, and grown by the bricks a stream appends.
+struct CullOutput {
+  float iso = 0.0f;
+  GLuint buffer = 0;
+  std::uint64_t capacity = 0; ///< tetrahedra the buffer holds
+  std::size_t survivors = 0;
+  /// Every active brick culled (a refined frame stopped midway leaves it incomplete: the next
+  /// frame culls it again).
+  bool complete = false;
+  std::uint64_t used = 0; ///< Gl::useCounter when a frame last drew it
+};
+
+/// @brief A view's pass: its G-buffer and the frame it holds. Views of one volume each have
+/// theirs (RenderOptions::pass), so that one view's frame never disturbs another's.
+struct ViewPass {
+  std::unique_ptr<GBuffer> gbuffer;
+  /// The frame the G-buffer holds, drawn whole: a frame of the same geometry
+  /// (FrameSpec::sameGeometry) continues it (RenderOptions::continueFrame), drawing only the
+  /// survivors beyond `drawn` of each surface.
+  std::optional<FrameSpec> lastFrame;
+  std::size_t drawn[kMaxSurfaces] = {};
+  std::vector<float> isovalues; ///< what the last frame drew: its cull outputs are kept
+  // Refinement: the survivors (and, culling as it draws, the active bricks) a chunk of about
+  // 100 ms held in this pass's last refined frame.
+  std::size_t survivorsPerChunk = 0, bricksPerChunk = 0;
+};
 
 /// @brief Where the weights of the stored storage bricks go: up to kMaxWeightChunks shader
 /// storage buffers, whole bricks each, so that a volume larger than one buffer may hold
@@ -69,7 +98,9 @@ std::uint64_t freeVideoBytes();
 
 struct Renderer::Gl {
   GLuint cullProgram = 0, rayProgram = 0;
-  std::unique_ptr<GBuffer> gbuffer; // pass 3 and the G-buffer it reads
+  // The cull's framebuffer (one pixel: drawing needs a complete one even with rasterization
+  // off, and surfaceless contexts have no default one).
+  GLuint cullFbo = 0, cullColor = 0;
   GLuint vao = 0, rayVao = 0;
   GLuint weights[kMaxWeightChunks] = {};
   GLuint gather = 0, geometry = 0, brickOffsets = 0, activeBricks = 0, tf = 0, query[2] = {0, 0};
@@ -86,15 +117,10 @@ struct Renderer::Gl {
   bool software = false;
   bool cullPerVoxel = false; // CullPass::PerVoxel
   UploadStats stats;
-  // Per isosurface slot: the cull output and the G-buffer.
-  GLuint feedback[kMaxSurfaces] = {};
-  std::uint64_t feedbackCapacity[kMaxSurfaces] = {}; // tetrahedra
-  std::size_t survivors[kMaxSurfaces] = {};
-  float culledIso[kMaxSurfaces] = {};
-  bool culled[kMaxSurfaces] = {};
-  // Refinement: the survivors (and, culling as it draws, the active bricks) a chunk of about
-  // 100 ms held in the last refined frame.
-  std::size_t survivorsPerChunk = 0, bricksPerChunk = 0;
+  // The residency's cull outputs, one per isovalue (stable addresses), and the views' passes.
+  std::vector<std::unique_ptr<CullOutput>> culls;
+  std::map<int, ViewPass> passes;
+  std::uint64_t useCounter = 0;
   std::uint64_t weightBytes = 0, tableBytes = 0;
   std::uint64_t tetTotal = 0;
   Eigen::Vector3i dims = Eigen::Vector3i::Zero();
@@ -106,11 +132,6 @@ struct Renderer::Gl {
   // A streamed upload (beginStream): every storage brick's place, reserved for the plan.
   std::vector<GLuint> streamOffsets;
   std::vector<std::uint8_t> streamArrived; // per voxel brick: appended already
-  /// The frame the G-buffer holds, drawn whole: a frame of the same geometry
-  /// (FrameSpec::sameGeometry) continues it (RenderOptions::continueFrame), drawing only the
-  /// survivors beyond `drawn` of each surface.
-  std::optional<FrameSpec> lastFrame;
-  std::size_t drawn[kMaxSurfaces] = {};
 
   /// Draws `count` survivors from `first` with the bound ray program, in draw calls of `part`
   /// survivors (0: RenderOptions::rayDrawPart's default), at most kRayDrawsQueued of them
@@ -124,14 +145,16 @@ struct Renderer::Gl {
   /// Uploads the partition's tables (the gather map and the tetrahedra's geometry).
   Status setPartition(const Partition &p);
 
-  /// Whether slot k's cull output is that of `iso` (complete).
-  [[nodiscard]] bool culledFor(int k, float iso) const { return culled[k] && culledIso[k] == iso; }
-  /// Slot k's cull output is complete: `n` survivors of `iso`.
-  void markCulled(int k, float iso, std::size_t n) {
-    survivors[k] = n;
-    culledIso[k] = iso;
-    culled[k] = true;
-  }
+  /// The complete cull output of `iso`, or null.
+  [[nodiscard]] CullOutput *culled(float iso) const;
+  /// The cull output of `iso`, made (empty, incomplete) when there is none.
+  CullOutput &output(float iso);
+  /// Frees the cull outputs that no pass's last frame draws, but the kSpareCulls used last.
+  void trimCulls();
+  /// Frees every cull output, and forgets every pass's last frame (a new upload).
+  void dropCulls();
+  /// The pass `id`, made when there is none (its G-buffer compiled then).
+  Result<ViewPass *> pass(int id);
 
   void setCommon(GLuint prog) const {
     glUseProgram(prog);

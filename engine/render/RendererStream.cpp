@@ -62,7 +62,7 @@ Status Renderer::beginStream(const BTVolume &v, const StreamOptions &opt) {
                      " of GPU memory but " + mib(free) + " are free");
   g.ensureBuffers();
   g.tetTotal = 0; // nothing drawable until the stream is set up
-  g.lastFrame.reset();
+  g.dropCulls();
   for (std::size_t c = 0; c < static_cast<std::size_t>(kMaxWeightChunks); ++c) {
     // An unused chunk gets a word, so that every binding has a buffer.
     const std::uint64_t words = c < layout.chunkFill.size() ? layout.words(c) : 1;
@@ -89,12 +89,6 @@ Status Renderer::beginStream(const BTVolume &v, const StreamOptions &opt) {
   st.tableBytes = g.tableBytes;
   g.stats = st;
   g.streamOffsets = std::move(layout.offsets);
-  for (int k = 0; k < kMaxSurfaces; ++k) {
-    g.culled[k] = false;
-    g.feedbackCapacity[k] = 0; // sized by the first cull
-    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, g.feedback[k]);
-    glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, 4, nullptr, GL_DYNAMIC_COPY);
-  }
   if (auto s = glStatus("stream"); !s)
     return s;
   g.tetTotal = tetTotal;
@@ -149,12 +143,15 @@ Result<std::size_t> Renderer::append(const BrickBatch &batch) {
                               std::min(B, dims[1] - y * B) * std::min(B, dims[2] - z * B) *
                               static_cast<std::uint64_t>(g.tetCount);
   }
-  // Each slot culled already gains the survivors of the new bricks that hold its isovalue,
-  // after the ones it has: a frame that continues draws just those.
-  for (int slot = 0; slot < kMaxSurfaces && !kept.empty(); ++slot) {
-    if (!g.culled[slot])
+  // Each isovalue culled already gains the survivors of the new bricks that hold it, after the
+  // ones it has: a frame that continues draws just those, in whichever view pass.
+  for (const auto &culled : g.culls) {
+    if (kept.empty())
+      break;
+    CullOutput &out = *culled;
+    if (!out.complete)
       continue;
-    const float iso = g.culledIso[slot];
+    const float iso = out.iso;
     g.active.clear();
     for (std::uint32_t b : kept)
       if (!g.brickCull || (g.brickLo[b] <= iso && iso <= g.brickHi[b]))
@@ -165,12 +162,12 @@ Result<std::size_t> Renderer::append(const BrickBatch &batch) {
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, g.activeBricks);
     glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, static_cast<GLsizeiptr>(g.active.size() * 4),
                     g.active.data());
-    auto n = cullBricks(slot, 0, g.active.size(), g.survivors[slot]);
+    auto n = cullBricks(out, 0, g.active.size(), out.survivors);
     if (!n) {
-      g.culled[slot] = false; // culled again, whole, by the next frame
+      out.complete = false; // culled again, whole, by the next frame
       return n.error();
     }
-    g.survivors[slot] += n.value();
+    out.survivors += n.value();
   }
   if (auto s = glStatus("append"); !s)
     return s.error();

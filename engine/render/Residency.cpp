@@ -78,8 +78,29 @@ bool Residency::adopt(const BTVolume *from, const std::shared_ptr<const BTVolume
 std::size_t Residency::retain(const std::function<bool(const BTVolume &)> &keep) {
   return std::erase_if(m_resident, [&](const Resident &r) {
     const std::shared_ptr<const BTVolume> v = r.volume.lock();
-    return !v || !keep(*v);
+    const bool freed = !v || !keep(*v);
+    if (freed)
+      m_freedCullPasses += r.renderer->cullPasses();
+    return freed;
   });
+}
+
+void Residency::retainPasses(const std::function<bool(const BTVolume &, int pass)> &keep) {
+  for (const Resident &r : m_resident) {
+    const std::shared_ptr<const BTVolume> v = r.volume.lock();
+    if (!v)
+      continue;
+    for (int id : r.renderer->passIds())
+      if (!keep(*v, id))
+        r.renderer->releasePass(id);
+  }
+}
+
+std::uint64_t Residency::cullPasses() const {
+  std::uint64_t n = m_freedCullPasses;
+  for (const Resident &r : m_resident)
+    n += r.renderer->cullPasses();
+  return n;
 }
 
 std::uint64_t Residency::gpuBytes() const {

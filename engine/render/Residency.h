@@ -1,7 +1,9 @@
 #pragma once
 /// @file Residency.h
 /// @brief Which BT volumes are on the GPU: one renderer and upload per volume, whoever draws
-/// it, freed when nothing shows the volume any more.
+/// it, freed when nothing shows the volume any more. The upload and its cull outputs are the
+/// volume's; each view that draws it has a pass of its own there (RenderOptions::pass: its
+/// G-buffer and the frame it continues), freed when the view moves on (retainPasses).
 ///
 /// Usage (a current OpenGL 4.3 context):
 /// @code
@@ -43,8 +45,14 @@ public:
   /// Frees the uploads of volumes that are gone, and of those for which `keep` is false; returns
   /// how many it freed.
   std::size_t retain(const std::function<bool(const BTVolume &)> &keep);
+  /// Frees the view passes (Renderer::releasePass) for which `keep(volume, pass)` is false: a
+  /// view that shows another volume now leaves its G-buffer on this one's renderer no longer.
+  void retainPasses(const std::function<bool(const BTVolume &, int pass)> &keep);
   /// Frees everything.
-  void clear() { m_resident.clear(); }
+  void clear() {
+    retain([](const BTVolume &) { return false; });
+    m_resident.clear();
+  }
 
   /// Bytes of GPU buffers of all uploads (each once).
   [[nodiscard]] std::uint64_t gpuBytes() const;
@@ -52,6 +60,8 @@ public:
   [[nodiscard]] std::uint64_t gpuBytes(const BTVolume *volume) const;
   /// Uploads made so far.
   [[nodiscard]] std::uint64_t uploads() const { return m_uploads; }
+  /// Cull passes run so far, by the uploads held now and by those freed (Renderer::cullPasses).
+  [[nodiscard]] std::uint64_t cullPasses() const;
   [[nodiscard]] std::size_t size() const { return m_resident.size(); }
 
 private:
@@ -63,6 +73,7 @@ private:
   };
   std::vector<Resident> m_resident;
   std::uint64_t m_uploads = 0;
+  std::uint64_t m_freedCullPasses = 0; ///< those of the renderers freed
 };
 
 } // namespace btv

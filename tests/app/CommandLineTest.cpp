@@ -55,7 +55,7 @@ void CommandLineTest::layoutFromFilters() {
        QStringLiteral("2x2"), QStringLiteral("--filters"),
        QStringLiteral("bspline,catmull-rom,gauss0.5,gauss0.7:face-divided")});
   QVERIFY2(c.error.isEmpty(), qPrintable(c.error));
-  QCOMPARE(c.layout, 4);
+  QCOMPARE(c.layout, QStringLiteral("2x2"));
   QCOMPARE(c.filters.size(), std::size_t{4});
   QVERIFY(c.filters[1].filter == btv::FilterKind::CatmullRom);
   QVERIFY(c.filters[1].partition == btv::PartitionKind::Freudenthal);
@@ -66,13 +66,13 @@ void CommandLineTest::layoutFromFilters() {
   const CommandLine mc =
       CommandLine::parse({QStringLiteral("--filters"), QStringLiteral("gauss0.7:face-divided,mc")});
   QVERIFY2(mc.error.isEmpty(), qPrintable(mc.error));
-  QCOMPARE(mc.layout, 2);
+  QCOMPARE(mc.layout, QStringLiteral("1x2"));
   QCOMPARE(mc.marchingCubesViews, std::vector<int>{1});
   QVERIFY(mc.filters[1] == mc.filters[0]);
   // Two filters and no --layout: side by side.
   const CommandLine two =
       CommandLine::parse({QStringLiteral("--filters"), QStringLiteral("bspline,catmull-rom")});
-  QCOMPARE(two.layout, 2);
+  QCOMPARE(two.layout, QStringLiteral("1x2"));
 }
 
 void CommandLineTest::isoLists() {
@@ -144,8 +144,7 @@ void CommandLineTest::mprCursorWindowAndOrientation() {
        QStringLiteral("--orientation"), QStringLiteral("lpi")});
   QVERIFY2(c.error.isEmpty(), qPrintable(c.error));
   QCOMPARE(c.path, QStringLiteral("chest")); // the cursor's three numbers are not the path
-  QVERIFY(c.mpr);
-  QCOMPARE(c.layout, 1);
+  QCOMPARE(c.layout, QStringLiteral("mpr"));
   QVERIFY(c.cursor.has_value());
   QCOMPARE((*c.cursor)[0], -12.5);
   QCOMPARE((*c.cursor)[2], -540.0);

@@ -234,7 +234,7 @@ std::unique_ptr<MainWindow> freshWindow() {
   w->show();
   if (!QTest::qWaitForWindowExposed(w.get()))
     return nullptr;
-  w->setLayoutMode(1);
+  w->setViewLayout(QStringLiteral("1"));
   ViewConfig c = w->view(0)->config();
   c.choice = kBSpline;
   c.marchingCubes = false;
@@ -475,8 +475,8 @@ void MainWindowTest::dragShowsPreviewThenExactFrame() {
 
 void MainWindowTest::layout2x2WithAnotherFilter() {
   MainWindow &w = *m_window;
-  w.setLayoutMode(4);
-  QCOMPARE(w.layoutMode(), 4);
+  w.setViewLayout(QStringLiteral("2x2"));
+  QCOMPARE(w.viewLayout().id, QStringLiteral("2x2"));
   // Views 2-4 start as copies of the first one and get its volume from the cache at once.
   for (int i = 1; i < 4; ++i) {
     QVERIFY(w.view(i)->isVisible());
@@ -622,8 +622,8 @@ void MainWindowTest::hiddenViewsReleaseTheGpu() {
   QVERIFY(window);
   MainWindow &w = *window;
   QVERIFY(openAndWait(w, QStringLiteral("sphere:24")));
-  w.setLayoutMode(4);
-  QCOMPARE(w.layoutMode(), 4);
+  w.setViewLayout(QStringLiteral("2x2"));
+  QCOMPARE(w.viewLayout().id, QStringLiteral("2x2"));
   const btv::FilterKind filters[] = {btv::FilterKind::BSpline, btv::FilterKind::CatmullRom,
                                      btv::FilterKind::Gauss05, btv::FilterKind::Gauss07};
   for (int i = 1; i < 4; ++i) {
@@ -646,7 +646,7 @@ void MainWindowTest::hiddenViewsReleaseTheGpu() {
   QTRY_VERIFY_WITH_TIMEOUT(ownVolumes(), kTimeout);
   const std::uint64_t shown = w.renderWorker()->gpuBytes();
   const int frames = w.view(3)->stats().frames;
-  w.setLayoutMode(1);
+  w.setViewLayout(QStringLiteral("1"));
   QVERIFY(!w.view(3)->isVisible());
   for (int i = 1; i < 4; ++i)
     QTRY_VERIFY2_WITH_TIMEOUT(
@@ -665,7 +665,7 @@ void MainWindowTest::hiddenViewsReleaseTheGpu() {
                           .arg(w.view(2)->config().choice.id().c_str())
                           .arg(w.view(3)->config().choice.id().c_str())));
   // Shown again, a view uploads anew and renders.
-  w.setLayoutMode(4);
+  w.setViewLayout(QStringLiteral("2x2"));
   QTRY_VERIFY_WITH_TIMEOUT(w.view(3)->gpuBytes() > 0 && w.view(3)->stats().frames > frames,
                            kTimeout);
   for (int i = 0; i < 4; ++i)
@@ -1286,7 +1286,7 @@ void MainWindowTest::automaticPlansForTheCpu() {
     w.setBackend(RenderWorker::Backend::Cpu);
   }
   w.setGpuBudget(64u << 10); // 64 KiB: the GPU would refuse every partition, even on demand
-  w.setLayoutMode(4);
+  w.setViewLayout(QStringLiteral("2x2"));
   std::array<FilterChoice, 4> asked;
   const btv::FilterKind filters[] = {btv::FilterKind::BSpline, btv::FilterKind::CatmullRom,
                                      btv::FilterKind::Gauss05, btv::FilterKind::Gauss07};
@@ -1617,7 +1617,7 @@ void MainWindowTest::planFallbackIsPerScan() {
   c.choice = asked;
   w.applyConfig(0, c);
   // A view hidden by the layout asks for the same: it is planned with the scan, not converted.
-  QCOMPARE(w.layoutMode(), 1);
+  QCOMPARE(w.viewLayout().id, QStringLiteral("1"));
   ViewConfig hidden = w.view(1)->config();
   hidden.choice = asked;
   hidden.marchingCubes = false;
@@ -1753,7 +1753,7 @@ void MainWindowTest::twoViewsOfOneVolumeUploadOnce() {
   auto window = freshWindow();
   QVERIFY(window);
   MainWindow &w = *window;
-  w.setLayoutMode(2);
+  w.setViewLayout(QStringLiteral("1x2"));
   const ViewConfig c = w.view(0)->config();
   w.applyConfig(1, c);
   RenderWorker *worker = w.renderWorker();
@@ -1793,8 +1793,59 @@ void MainWindowTest::twoViewsOfOneVolumeUploadOnce() {
                            kTimeout);
   QCOMPARE(worker->uploads(), uploads + 2);
   QVERIFY(worker->gpuBytes() > bytes);
-  w.setLayoutMode(1);
+  w.setViewLayout(QStringLiteral("1"));
   QTRY_VERIFY_WITH_TIMEOUT(worker->gpuBytes() == bytes, kTimeout);
+}
+
+void MainWindowTest::twoViewsOfOneVolumeShareItsCulls() {
+  // Two views of one volume, one at the skin and one at the skin and the bone, taking turns:
+  // each isovalue is culled once for both, and each view's frame is the frame it draws alone.
+  auto window = freshWindow();
+  QVERIFY(window);
+  RenderWorker *worker = window->renderWorker();
+  auto scan = btv::loadScan("sphere:32");
+  QVERIFY(scan);
+  auto converted = btv::Pipeline::convert(scan.value(), kBSpline.spec(), {});
+  QVERIFY(converted);
+  auto volume = std::make_shared<const btv::BTVolume>(std::move(converted).value());
+  const auto [lo, hi] = btv::valueRange(scan.value());
+  const float skin = lo + 0.3f * (hi - lo), bone = lo + 0.6f * (hi - lo);
+  FrameRequest a;
+  a.identity.scanId = 1;
+  a.volume = volume;
+  a.view.settings.choice = kBSpline;
+  a.view.settings.surfaces = {Surface{skin}};
+  a.view.camera = btv::Camera::standard(*volume, btv::StandardView::Anterior, 20.0, 10.0);
+  a.width = a.height = 64;
+  FrameRequest b = a;
+  b.view.settings.surfaces = {Surface{bone}, Surface{skin}};
+  b.view.camera = btv::Camera::standard(*volume, btv::StandardView::Left, -10.0, 30.0);
+  b.width = 48;
+  // Each alone first: a view of its own, of a copy of the volume (an upload of its own).
+  const auto copy = std::make_shared<const btv::BTVolume>(*volume);
+  std::vector<QImage> alone;
+  for (FrameRequest q : {a, b}) {
+    q.client = worker->addClient();
+    q.volume = copy;
+    auto image = worker->renderAndWait(q);
+    QVERIFY2(image, image ? "" : image.error().message.c_str());
+    alone.push_back(image.value());
+    worker->removeClient(q.client);
+  }
+  a.client = worker->addClient();
+  b.client = worker->addClient();
+  const std::uint64_t culls = worker->cullPasses();
+  for (int turn = 0; turn < 3; ++turn) {
+    auto imageA = worker->renderAndWait(a);
+    auto imageB = worker->renderAndWait(b);
+    QVERIFY(imageA && imageB);
+    QCOMPARE(differingFraction(imageA.value(), alone[0], 0), 0.0);
+    QCOMPARE(differingFraction(imageB.value(), alone[1], 0), 0.0);
+  }
+  // Both isovalues culled once, then never again while the two views take turns.
+  QCOMPARE(worker->cullPasses(), culls + 2);
+  worker->removeClient(a.client);
+  worker->removeClient(b.client);
 }
 
 void MainWindowTest::cropAndPruningFromMemory() {
@@ -2408,7 +2459,7 @@ void MainWindowTest::onDemandEvictsWithinTheBrickBudget() {
   // turn without end). Together their 4³ bricks fit neither the GPU (1.5 times the larger set)
   // nor the brick budget, so the volume is converted afresh in 2³ bricks, which fit both: they
   // follow the surfaces more closely and touch fewer pages.
-  w.setLayoutMode(2);
+  w.setViewLayout(QStringLiteral("1x2"));
   ViewWidget *second = w.view(1);
   QTRY_VERIFY_WITH_TIMEOUT(!w.converter().busy(), kTimeout);
   ViewConfig c = second->config();
@@ -2528,7 +2579,7 @@ void MainWindowTest::projectionLivesInTheCamera() {
   auto window = freshWindow();
   QVERIFY(window);
   MainWindow &w = *window;
-  w.setLayoutMode(2);
+  w.setViewLayout(QStringLiteral("1x2"));
   w.setCamerasLinked(true);
   QSignalSpy ended(&w, &MainWindow::conversionEnded);
   w.openScan(ScanSource{QStringLiteral("sphere:24"), {}, {}});
@@ -2982,7 +3033,7 @@ void MainWindowTest::cleanupTestCase() {
   QVERIFY(recent.first().endsWith(QStringLiteral("ball.raw")));
   QVERIFY(!recent.contains(QStringLiteral(":sample")));
   QVERIFY(recent.last().endsWith(QStringLiteral("quarter-lps.nhdr")));
-  QCOMPARE(settings.value(QStringLiteral("layout")).toInt(), 4);
+  QCOMPARE(settings.value(QStringLiteral("layout")).toString(), QStringLiteral("2x2"));
   QCOMPARE(settings.value(QStringLiteral("filter")).toString(),
            QStringLiteral("bspline:freudenthal:c0"));
   // Each view of the comparison layout keeps its own filter.
@@ -2992,7 +3043,7 @@ void MainWindowTest::cleanupTestCase() {
   {
     // A new window restores the layout and the views' filters.
     MainWindow again;
-    QCOMPARE(again.layoutMode(), 4);
+    QCOMPARE(again.viewLayout().id, QStringLiteral("2x2"));
     QVERIFY(again.view(0)->config().choice == kBSpline);
     QVERIFY(again.view(1)->config().choice == kCatmullRom);
     QVERIFY(again.view(2)->config().choice == kBSpline);
@@ -3129,8 +3180,8 @@ void MainWindowTest::mprLayoutLinksTheSlicesAndTheCursor() {
   QSignalSpy ended(&w, &MainWindow::conversionEnded);
   openWith(w, QStringLiteral("sphere:40"), kBSpline, {Surface{12.0f}});
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
-  w.setLayoutMode(MainWindow::kMprLayout);
-  QCOMPARE(w.layoutMode(), MainWindow::kMprLayout);
+  w.setViewLayout(QStringLiteral("mpr"));
+  QCOMPARE(w.viewLayout().id, QStringLiteral("mpr"));
   SliceWidget *axial = w.sliceView(btv::SliceAxis::Axial);
   SliceWidget *coronal = w.sliceView(btv::SliceAxis::Coronal);
   SliceWidget *sagittal = w.sliceView(btv::SliceAxis::Sagittal);
@@ -3243,8 +3294,8 @@ void MainWindowTest::mprLayoutLinksTheSlicesAndTheCursor() {
   }
 
   // Back to one view: the slices go, and their planes with them.
-  w.setLayoutMode(1);
-  QCOMPARE(w.layoutMode(), 1);
+  w.setViewLayout(QStringLiteral("1"));
+  QCOMPARE(w.viewLayout().id, QStringLiteral("1"));
   QVERIFY(!axial->isVisible());
   QVERIFY(w.view(0)->isVisible());
   QVERIFY(w.view(0)->slicePlanes().empty());
@@ -3264,7 +3315,7 @@ void MainWindowTest::sliceDragsTheCropBoxEdge() {
   QSignalSpy ended(&w, &MainWindow::conversionEnded);
   openWith(w, QStringLiteral("sphere:40"), kBSpline, {Surface{12.0f}});
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
-  w.setLayoutMode(MainWindow::kMprLayout);
+  w.setViewLayout(QStringLiteral("mpr"));
   const btv::ScalarVolume &scan = *w.scan();
   const auto [lo, hi] = btv::patientBounds(scan.dims, scan.placement);
   btv::Clipping clip;
@@ -3322,7 +3373,7 @@ void MainWindowTest::viewDragsTheCropBoxFace() {
   QSignalSpy ended(&w, &MainWindow::conversionEnded);
   openWith(w, QStringLiteral("sphere:40"), kBSpline, {Surface{12.0f}});
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
-  w.setLayoutMode(2);
+  w.setViewLayout(QStringLiteral("1x2"));
   ViewWidget *v = w.view(0);
   // Seen from an angle, so that the x face's normal has a direction on the screen.
   w.model().setCamera(0, btv::Camera::standard(*v->volume(), btv::StandardView::Anterior, 30, 20));
@@ -3369,6 +3420,78 @@ void MainWindowTest::viewDragsTheCropBoxFace() {
   QCOMPARE(w.model().undoStack().count(), stepsBefore + 1);
   w.model().undoStack().undo();
   QCOMPARE(w.model().clipping(), clip);
+}
+
+void MainWindowTest::sliceLayoutPutsTheAxialBesideThe3D() {
+  // A layout is a list of views of mixed kinds: "slice" is the axial slice beside the 3D view.
+  // The window builds its grid from the list, the 3D view outlines only the plane shown, the
+  // slice draws no hidden slice's plane, and the screenshot and batch mode draw the same cells.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  openWith(w, QStringLiteral("sphere:32"), kBSpline, {Surface{10.0f}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QVERIFY(w.setViewLayout(QStringLiteral("slice")));
+  QVERIFY(!w.setViewLayout(QStringLiteral("3x3"))); // not a layout: nothing changes
+  QCOMPARE(w.viewLayout().id, QStringLiteral("slice"));
+  SliceWidget *axial = w.sliceView(btv::SliceAxis::Axial);
+  QVERIFY(axial->isVisible());
+  QVERIFY(!w.sliceView(btv::SliceAxis::Coronal)->isVisible());
+  QVERIFY(!w.sliceView(btv::SliceAxis::Sagittal)->isVisible());
+  QVERIFY(w.view(0)->isVisible());
+  QVERIFY(!w.view(1)->isVisible());
+  QCOMPARE(w.session().layout(), 1);
+  // Side by side, the slice on the left.
+  QVERIFY(axial->geometry().right() < w.view(0)->geometry().left());
+  QCOMPARE(axial->geometry().top(), w.view(0)->geometry().top());
+  // Only the axial plane, in 3D and nowhere else.
+  const std::vector<PlaneOutline> planes = w.model().slicePlaneOutlines();
+  QCOMPARE(planes.size(), std::size_t{1});
+  QCOMPARE(planes.front().axis, btv::SliceAxis::Axial);
+  QVERIFY(w.model().sliceScene(btv::SliceAxis::Axial).planes.empty());
+  // The layout's checked action is its own.
+  int checked = 0;
+  for (QAction *a : w.findChildren<QAction *>())
+    if (a->isCheckable() && a->isChecked() && a->data().toString() == QLatin1String("slice"))
+      ++checked;
+  QCOMPARE(checked, 1);
+
+  // The whole layout's screenshot: the slice in the left half with its frame, the surface in the
+  // right half.
+  QTRY_VERIFY_WITH_TIMEOUT(axial->frames() > 0 && !axial->rendering(), kTimeout);
+  QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->hasFrame() && !w.view(0)->rendering(), kTimeout);
+  const auto near = [](QColor a, QColor b) {
+    return std::abs(a.red() - b.red()) < 30 && std::abs(a.green() - b.green()) < 30 &&
+           std::abs(a.blue() - b.blue()) < 30;
+  };
+  const auto expectSliceBeside3D = [&](const QImage &shot) {
+    QCOMPARE(shot.size(), QSize(256, 128));
+    QCOMPARE(shot.text(QStringLiteral("Layout")), QStringLiteral("slice"));
+    QVERIFY2(shot.text(QStringLiteral("Slices")).startsWith(QStringLiteral("axial ")),
+             qPrintable(shot.text(QStringLiteral("Slices"))));
+    QVERIFY(!shot.text(QStringLiteral("Slices")).contains(QStringLiteral(",")));
+    QVERIFY(near(shot.pixelColor(64, 1), sliceColor(btv::SliceAxis::Axial)));
+    QVERIFY(!near(shot.pixelColor(192, 1), sliceColor(btv::SliceAxis::Axial)));
+    QVERIFY(content(shot.copy(128, 0, 128, 128)).first > 0.05);
+  };
+  QTemporaryDir dir;
+  const QString png = dir.filePath(QStringLiteral("slice.png"));
+  QString error;
+  QVERIFY2(w.saveScreenshot(png, QSize(256, 128), true, false, &error), qPrintable(error));
+  expectSliceBeside3D(QImage(png));
+
+  // Batch mode draws the layout alike.
+  const QString out = dir.filePath(QStringLiteral("batch.png"));
+  QProcess p;
+  p.setProcessEnvironment(headlessEnvironment());
+  p.start(QStringLiteral(BTVIEW_EXE),
+          {QStringLiteral("sphere:32"), QStringLiteral("--layout"), QStringLiteral("slice"),
+           QStringLiteral("--screenshot"), out, QStringLiteral("--size"), QStringLiteral("256x128"),
+           QStringLiteral("--iso"), QStringLiteral("10")});
+  QVERIFY(p.waitForFinished(kTimeout));
+  QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+  expectSliceBeside3D(QImage(out));
 }
 
 void MainWindowTest::batchWritesTheMprLayout() {
@@ -3448,7 +3571,7 @@ void MainWindowTest::batchWritesTheMprLayout() {
   // btview --session FILE --screenshot OUT: the session's layout, slices, window and camera.
   SessionFile s;
   s.scanPath = QStringLiteral("sphere:32");
-  s.layout = MainWindow::kMprLayout;
+  s.layout = QStringLiteral("mpr");
   for (SessionView &v : s.views) {
     v.config.surfaces = {Surface{10.0f}};
     v.camera.forward = {0.0, 1.0, 0.0};
@@ -3584,7 +3707,7 @@ void MainWindowTest::sessionRestoresTheViewsAndRefusesAMissingScan() {
   QSignalSpy ended(&w, &MainWindow::conversionEnded);
   openWith(w, QStringLiteral("sphere:32"), kBSpline, {Surface{9.0f}});
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
-  w.setLayoutMode(MainWindow::kMprLayout);
+  w.setViewLayout(QStringLiteral("mpr"));
   ViewConfig c = w.view(0)->config();
   c.surfaces[0].value = 10.5f;
   c.phong = true;
@@ -3606,13 +3729,13 @@ void MainWindowTest::sessionRestoresTheViewsAndRefusesAMissingScan() {
 
   openWith(w, QStringLiteral("sphere:16"), kBSpline, {Surface{5.0f}});
   QTRY_VERIFY_WITH_TIMEOUT(ended.count() >= 2 && !w.converter().busy(), kTimeout);
-  w.setLayoutMode(1);
+  w.setViewLayout(QStringLiteral("1"));
   QSignalSpy restored(&w, &MainWindow::sessionRestored);
   QVERIFY(w.restoreSession(path));
   QTRY_VERIFY_WITH_TIMEOUT(restored.count() == 1, kTimeout);
   QTRY_VERIFY_WITH_TIMEOUT(!w.converter().busy(), kTimeout);
   QCOMPARE(w.session().scan().source.path, QStringLiteral("sphere:32"));
-  QCOMPARE(w.layoutMode(), MainWindow::kMprLayout);
+  QCOMPARE(w.viewLayout().id, QStringLiteral("mpr"));
   QCOMPARE(w.view(0)->config(), c);
   QCOMPARE(w.view(0)->camera(), cam);
   QVERIFY(w.cursorPoint());

@@ -56,6 +56,7 @@ private slots:
   void sliceDragsTheCropBoxEdge();
   void viewDragsTheCropBoxFace();
   void batchWritesTheMprLayout();
+  void sliceLayoutPutsTheAxialBesideThe3D();
   void clipDialogCutsTheViewsAndUndoes();
   void sessionRestoresTheViewsAndRefusesAMissingScan();
   void twoPicksMeasureAChordInMillimetres();
@@ -64,6 +65,7 @@ private slots:
   void viewsDrawTexturesWithoutReadback();
   void slowFramesRefineAndStopForNewerOnes();
   void twoViewsOfOneVolumeUploadOnce();
+  void twoViewsOfOneVolumeShareItsCulls();
   void cropAndPruningFromMemory();
   void largeScanConvertsOnDemand();
   void streamedBricksDrawAsTheyArrive();

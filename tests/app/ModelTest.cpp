@@ -4,6 +4,7 @@
 #include "FilterChoice.h"
 #include "FilterPlan.h"
 #include "FramePacing.h"
+#include "Layout.h"
 #include "MeshExport.h"
 #include "SceneOverlay.h"
 #include "SceneRender.h"
@@ -24,6 +25,8 @@
 #include <QTest>
 
 #include <cmath>
+#include <map>
+#include <set>
 
 namespace btview {
 
@@ -678,7 +681,7 @@ void ModelTest::sessionFileRoundTrip() {
   s.seriesUid = QStringLiteral("1.2.3.4");
   s.crop = btv::Region{{1, 2, 3}, {40, 50, 60}};
   s.orientation = QStringLiteral("LPI");
-  s.layout = 5;
+  s.layout = QStringLiteral("mpr");
   s.active = 0;
   s.linked = false;
   for (int i = 0; i < 4; ++i) {
@@ -712,7 +715,7 @@ void ModelTest::sessionFileRoundTrip() {
   QCOMPARE(back->seriesUid, s.seriesUid);
   QVERIFY(back->crop == s.crop);
   QCOMPARE(back->orientation, s.orientation);
-  QCOMPARE(back->layout, 5);
+  QCOMPARE(back->layout, QStringLiteral("mpr"));
   QCOMPARE(back->linked, false);
   QVERIFY(back->views == s.views);
   QVERIFY(back->slices == s.slices);
@@ -792,6 +795,74 @@ void ModelTest::sceneOverlayDrawsPlanesAndCursor() {
   QVERIFY(near(*at + QPointF(6.0, 0.0), QColor(255, 230, 0)) ||
           near(*at - QPointF(6.0, 0.0), QColor(255, 230, 0)));
   QCOMPARE(img.pixelColor(static_cast<int>(at->x()), static_cast<int>(at->y())), QColor(Qt::black));
+}
+
+} // namespace btview
+
+namespace btview {
+
+void ModelTest::layoutsListViewsOfMixedKinds() {
+  // Every layout: cells that do not overlap and cover its grid, 3D views numbered 0 .. n - 1,
+  // at most one view per slice axis; the ids are those sessions and --layout use.
+  QStringList ids;
+  for (const Layout &l : layouts()) {
+    ids << l.id;
+    QVERIFY(findLayout(l.id) == &l);
+    std::set<std::pair<int, int>> cells;
+    std::set<int> volumeIndices;
+    std::map<ViewKind, int> slices;
+    for (const LayoutView &v : l.views) {
+      QVERIFY2(cells.insert({v.row, v.column}).second, qPrintable(l.id));
+      if (v.kind == ViewKind::Volume)
+        volumeIndices.insert(v.index);
+      else
+        ++slices[v.kind];
+    }
+    QCOMPARE(static_cast<int>(cells.size()), l.rows() * l.columns());
+    QCOMPARE(static_cast<int>(volumeIndices.size()), l.volumeViews());
+    QVERIFY(l.volumeViews() >= 1);
+    QCOMPARE(*volumeIndices.rbegin(), l.volumeViews() - 1);
+    for (const auto &[kind, n] : slices) {
+      QCOMPARE(n, 1);
+      QVERIFY(l.shows(*sliceAxisOf(kind)));
+    }
+    QCOMPARE(l.hasSlices(), !slices.empty());
+    // The cells tile a picture of the layout.
+    const QSize size(300, 200);
+    QRect covered;
+    for (const LayoutView &v : l.views)
+      covered |= l.cell(v, size);
+    QCOMPARE(covered, QRect(0, 0, 300 / l.columns() * l.columns(), 200 / l.rows() * l.rows()));
+  }
+  QCOMPARE(ids, QStringList({QStringLiteral("1"), QStringLiteral("1x2"), QStringLiteral("2x2"),
+                             QStringLiteral("mpr"), QStringLiteral("slice")}));
+  QVERIFY(findLayout(QStringLiteral("3x3")) == nullptr);
+  QCOMPARE(volumeLayout(1).id, QStringLiteral("1"));
+  QCOMPARE(volumeLayout(3).id, QStringLiteral("1x2"));
+  QCOMPARE(volumeLayout(4).id, QStringLiteral("2x2"));
+  // The MPR layout as 3D Slicer's four-up: axial | 3D over sagittal | coronal.
+  const Layout &mpr = *findLayout(QStringLiteral("mpr"));
+  QCOMPARE(mpr.views.size(), std::size_t{4});
+  QCOMPARE(mpr.views[0], (LayoutView{ViewKind::Axial, 0, 0, 0}));
+  QCOMPARE(mpr.views[1], (LayoutView{ViewKind::Volume, 0, 0, 1}));
+  QCOMPARE(mpr.views[2], (LayoutView{ViewKind::Sagittal, 0, 1, 0}));
+  QCOMPARE(mpr.views[3], (LayoutView{ViewKind::Coronal, 0, 1, 1}));
+  const Layout &slice = *findLayout(QStringLiteral("slice"));
+  QVERIFY(slice.shows(btv::SliceAxis::Axial) && !slice.shows(btv::SliceAxis::Coronal));
+
+  // A session names its layout by id; one it does not know is refused, naming it.
+  SessionFile s;
+  s.scanPath = QStringLiteral("sphere:16");
+  s.layout = QStringLiteral("slice");
+  auto back = SessionFile::fromJson(s.toJson(), QStringLiteral("s.json"));
+  QVERIFY(back);
+  QCOMPARE(back->layout, QStringLiteral("slice"));
+  QByteArray json = s.toJson();
+  json.replace("\"slice\"", "\"3x3\"");
+  auto bad = SessionFile::fromJson(json, QStringLiteral("s.json"));
+  QVERIFY(!bad);
+  QVERIFY2(QString::fromStdString(bad.error().message).contains(QStringLiteral("'3x3'")),
+           bad.error().message.c_str());
 }
 
 } // namespace btview

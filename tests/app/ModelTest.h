@@ -29,6 +29,7 @@ private slots:
   void sessionPlansWhatItsViewsNeed();
   void framePacingLearnsFromTheFramesShown();
   void sceneOverlayDrawsPlanesAndCursor();
+  void layoutsListViewsOfMixedKinds();
 };
 
 } // namespace btview

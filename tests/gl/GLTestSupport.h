@@ -131,6 +131,17 @@ inline bool onBothSilhouettes(const std::vector<float> &a, const std::vector<flo
   return hitA && missA && hitB && missB;
 }
 
+/// Two frames have the same first-hit distances (to 1e-6 voxel) and misses.
+inline void expectSameDepth(const RenderedImage &a, const RenderedImage &b) {
+  ASSERT_EQ(a.distance.size(), b.distance.size());
+  for (std::size_t i = 0; i < a.distance.size(); ++i) {
+    const float da = a.distance[i], db = b.distance[i];
+    ASSERT_EQ(std::isnan(da), std::isnan(db)) << "pixel " << i;
+    if (!std::isnan(da))
+      ASSERT_LE(std::abs(da - db), 1e-6f) << "pixel " << i;
+  }
+}
+
 /// Renders `v` at `iso` and checks the first-hit depth against the CPU reference: within 1e-3
 /// voxel wherever both hit, and disagreements about hitting only on the silhouette.
 inline void compareWithCpu(const BTVolume &v, float iso, const Camera &cam, int size,

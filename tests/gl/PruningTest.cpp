@@ -61,7 +61,7 @@ TEST_F(RendererTest, PruningKeepsTheImageAndSavesMemory) {
   EXPECT_EQ(imgA->rgba, imgB->rgba);
 
   // An isovalue inside the pruned band cannot be drawn from the pruned upload: refused, clearly.
-  auto n = r.value()->cull(b.background + 0.5f * b.epsilon, 2);
+  auto n = r.value()->cull(b.background + 0.5f * b.epsilon);
   ASSERT_FALSE(n);
   EXPECT_NE(n.error().message.find("pruned background band"), std::string::npos)
       << n.error().message;

@@ -309,10 +309,11 @@ TEST_F(RendererTest, CullPerVoxelKeepsWhatTheCullPerTetrahedronKeeps) {
     ASSERT_TRUE(a) << a.error().message;
     ASSERT_TRUE(b) << b.error().message;
     for (int k = 0; k < 2; ++k) {
-      const std::vector<std::uint32_t> ids = perTet.value()->survivorIds(k);
+      const float iso = o.surfaces[static_cast<std::size_t>(k)].value;
+      const std::vector<std::uint32_t> ids = perTet.value()->survivorIds(iso);
       EXPECT_GT(ids.size(), 500u);
       EXPECT_EQ(ids.size(), a->survivors[static_cast<std::size_t>(k)]);
-      EXPECT_TRUE(ids == perVoxel.value()->survivorIds(k)) << "surface " << k;
+      EXPECT_TRUE(ids == perVoxel.value()->survivorIds(iso)) << "surface " << k;
     }
     EXPECT_EQ(a->survivors, b->survivors);
     EXPECT_EQ(a->rgba, b->rgba);
@@ -353,9 +354,9 @@ TEST_F(RendererTest, CullPerVoxelKeepsWhatTheCullPerTetrahedronKeeps) {
     ASSERT_TRUE(b) << b.error().message;
     if (refined)
       EXPECT_GE(partials, 4); // culled in chunks
-    const std::vector<std::uint32_t> ids = tets->survivorIds(0);
+    const std::vector<std::uint32_t> ids = tets->survivorIds(20.0f);
     EXPECT_GT(ids.size(), 65536u);
-    EXPECT_TRUE(ids == voxels->survivorIds(0));
+    EXPECT_TRUE(ids == voxels->survivorIds(20.0f));
     if (whole.empty())
       whole = ids;
     else

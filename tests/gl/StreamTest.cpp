@@ -21,16 +21,6 @@ std::size_t hitCount(const RenderedImage &image) {
   return n;
 }
 
-void expectSameDepth(const RenderedImage &a, const RenderedImage &b) {
-  ASSERT_EQ(a.distance.size(), b.distance.size());
-  for (std::size_t i = 0; i < a.distance.size(); ++i) {
-    const float da = a.distance[i], db = b.distance[i];
-    ASSERT_EQ(std::isnan(da), std::isnan(db)) << "pixel " << i;
-    if (!std::isnan(da))
-      ASSERT_LE(std::abs(da - db), 1e-6f) << "pixel " << i;
-  }
-}
-
 // `got`, a frame of `streamed` after every brick arrived, is the frame of a fresh upload of the
 // finished volume `v` drawn whole: the same survivors and depths, the same bricks and tetrahedra
 // kept.
