@@ -35,6 +35,14 @@ add_library(btv_io STATIC
 target_link_libraries(btv_io PUBLIC btv_core ZLIB::ZLIB
   PRIVATE DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls)
 
+# btv_net: DICOM networking with a PACS (echo, find, get, store); DCMTK's dcmnet is private to
+# it.
+add_library(btv_net STATIC net/Pacs.cpp)
+target_include_directories(btv_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(btv_net PUBLIC btv_core PRIVATE DCMTK::dcmnet DCMTK::dcmdata DCMTK::oflog)
+target_compile_options(btv_net PRIVATE -Wall -Wextra -Wpedantic)
+set_target_properties(btv_net PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # btv_filters: the prefit filter library, embedded from resources/filters/*.btv.
 file(GLOB BTV_FILTER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/filters/*.btv)
 list(SORT BTV_FILTER_FILES)

@@ -48,6 +48,14 @@ gtest_discover_tests(btv_unit_tests
   PROPERTIES LABELS thirdparty FIXTURES_REQUIRED pydicom
   DISCOVERY_TIMEOUT 60)
 
+# DICOM networking against a real Orthanc that the tests start on loopback (label "net"): one
+# process, so that the server starts once for the suite.
+add_executable(btv_net_tests net/PacsTest.cpp)
+target_link_libraries(btv_net_tests PRIVATE btv_net btv_io GTest::gtest_main)
+target_compile_definitions(btv_net_tests PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME pacs COMMAND btv_net_tests)
+set_tests_properties(pacs PROPERTIES LABELS net TIMEOUT 900)
+
 # Command-line contract tests for btvol (label "cli").
 add_test(NAME btvol_cli
   COMMAND ${CMAKE_COMMAND} -DBTVOL=$<TARGET_FILE:btvol> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli

@@ -8,10 +8,11 @@ add_executable(btvol
   CmdProbe.cpp
   CmdScan.cpp
   CmdSlice.cpp
+  CmdPacs.cpp
   Png.cpp
 )
 find_package(PNG REQUIRED)
-target_link_libraries(btvol PRIVATE btv_scene CLI11::CLI11 PNG::PNG)
+target_link_libraries(btvol PRIVATE btv_scene btv_net CLI11::CLI11 PNG::PNG)
 if(BTV_HAVE_GL)
   target_sources(btvol PRIVATE CmdRender.cpp CmdBench.cpp)
   target_link_libraries(btvol PRIVATE btv_view btv_render)

@@ -32,6 +32,7 @@ void addScan(CLI::App &app, Action &action);
 void addRender(CLI::App &app, Action &action);
 void addSlice(CLI::App &app, Action &action);
 void addBench(CLI::App &app, Action &action);
+void addPacs(CLI::App &app, Action &action);
 /// `bench mc` and `bench quality` (the VTK baselines), added to the `bench` subcommand.
 void addBenchVtk(CLI::App *bench, Action &action);
 

@@ -16,6 +16,7 @@ int main(int argc, char **argv) {
   btvol::addProbe(app, action);
   btvol::addScan(app, action);
   btvol::addSlice(app, action);
+  btvol::addPacs(app, action);
 #ifdef BTV_HAVE_GL
   btvol::addRender(app, action);
   btvol::addBench(app, action);

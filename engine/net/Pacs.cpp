@@ -1,0 +1,710 @@
+#include "net/Pacs.h"
+
+#include <dcmtk/config/osconfig.h> // first: DCMTK's configuration
+
+#include <dcmtk/dcmdata/dcdeftag.h>
+#include <dcmtk/dcmdata/dcfilefo.h>
+#include <dcmtk/dcmdata/dcuid.h>
+#include <dcmtk/dcmnet/diutil.h>
+#include <dcmtk/dcmnet/scu.h>
+#include <dcmtk/oflog/oflog.h>
+#include <dcmtk/oflog/spi/logevent.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+
+namespace btv {
+
+namespace {
+
+// --- what DCMTK says --------------------------------------------------------------------------
+// DcmSCU reports the reason of a rejected association only to its logger. Its messages go to a
+// per-thread buffer instead of the console: the error names the reason, and nothing else of
+// the exchange is printed or kept.
+thread_local std::string *t_capture = nullptr;
+
+class CaptureAppender final : public dcmtk::log4cplus::Appender {
+public:
+  ~CaptureAppender() override { destructorImpl(); }
+  void close() override {}
+
+protected:
+  void append(const dcmtk::log4cplus::spi::InternalLoggingEvent &event) override {
+    if (t_capture != nullptr) {
+      t_capture->append(event.getMessage().c_str());
+      t_capture->push_back('\n');
+    }
+  }
+};
+
+void captureDcmnetLog() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    dcmtk::log4cplus::Logger logger = dcmtk::log4cplus::Logger::getInstance("dcmtk.dcmnet");
+    logger.removeAllAppenders();
+    logger.setAdditivity(false);
+    logger.addAppender(dcmtk::log4cplus::SharedAppenderPtr(new CaptureAppender));
+    logger.setLogLevel(dcmtk::log4cplus::WARN_LOG_LEVEL);
+  });
+}
+
+/// Collects DCMTK's network messages on this thread while it lives.
+class Captured {
+public:
+  Captured() : m_previous(t_capture) { t_capture = &m_text; }
+  ~Captured() { t_capture = m_previous; }
+  Captured(const Captured &) = delete;
+  Captured &operator=(const Captured &) = delete;
+  [[nodiscard]] const std::string &text() const { return m_text; }
+
+private:
+  std::string m_text;
+  std::string *m_previous;
+};
+
+bool contains(std::string_view text, std::string_view part) {
+  return std::search(text.begin(), text.end(), part.begin(), part.end(), [](char a, char b) {
+           return std::tolower(static_cast<unsigned char>(a)) ==
+                  std::tolower(static_cast<unsigned char>(b));
+         }) != text.end();
+}
+
+/// The line of `log` after "Reason: " (the reject reason), or empty.
+std::string rejectReason(const std::string &log) {
+  const std::size_t at = log.find("Reason: ");
+  if (at == std::string::npos)
+    return {};
+  const std::size_t end = log.find('\n', at);
+  return log.substr(at + 8, end == std::string::npos ? std::string::npos : end - at - 8);
+}
+
+/// One message per case: refused, unknown AE titles, rejected (its reason), timeout, malformed.
+/// The condition says which; DCMTK's messages (`log`) give a rejection's reason.
+Error networkError(const DicomNode &node, const NetOptions &o, const std::string &what,
+                   const OFCondition &cond, const std::string &log) {
+  const std::string at = node.host + ":" + std::to_string(node.port);
+  const std::string text = cond.text();
+  if (cond == DUL_ASSOCIATIONREJECTED || contains(text, "Association Rejected")) {
+    const std::string reason = rejectReason(log);
+    if (contains(reason, "Called AE Title Not Recognized"))
+      return makeError(what + ": the server at " + at + " does not know the called AE title '" +
+                       node.calledAeTitle + "' (association rejected)");
+    if (contains(reason, "Calling AE Title Not Recognized"))
+      return makeError(what + ": the server at " + at + " does not accept our AE title '" +
+                       node.callingAeTitle +
+                       "' (association rejected); add it to the server's DICOM nodes");
+    return makeError(what + ": the server at " + at + " rejected the association" +
+                     (reason.empty() ? std::string{} : " (" + reason + ")"));
+  }
+  if (contains(text, "Connection refused"))
+    return makeError(what + ": nothing listens at " + at + " (connection refused)");
+  if (contains(text, "timeout") || contains(text, "timed out") || cond == DIMSE_NODATAAVAILABLE)
+    return makeError(
+        what + ": " + at + " did not answer within " +
+        std::to_string(contains(text, "TCP") ? o.connectTimeoutSeconds : o.timeoutSeconds) +
+        " s (timeout)");
+  if (contains(text, "Unknown host") || contains(text, "Name or service not known") ||
+      contains(text, "Temporary failure in name resolution"))
+    return makeError(what + ": unknown host '" + node.host + "'");
+  if (cond == DUL_ILLEGALPDU || cond == DUL_UNEXPECTEDPDU || cond == DIMSE_PARSEFAILED ||
+      contains(text, "PDU") || contains(text, "parse") || contains(text, "Illegal"))
+    return makeError(what + ": the server at " + at + " answered something malformed (" + text +
+                     ")");
+  if (cond == DUL_PEERABORTEDASSOCIATION || cond == DUL_PEERREQUESTEDRELEASE ||
+      contains(text, "Peer aborted") || contains(text, "closed") || contains(text, "Network"))
+    return makeError(what + ": the server at " + at +
+                     " closed the connection (a server that does not accept our AE title '" +
+                     node.callingAeTitle + "' for this service does so)");
+  return makeError(what + " with " + at + ": " + text);
+}
+
+std::string statusText(Uint16 status) {
+  char hex[8];
+  std::snprintf(hex, sizeof hex, "%04X", status);
+  return std::string("status 0x") + hex;
+}
+
+bool pending(Uint16 status) {
+  return status == STATUS_Pending || status == STATUS_FIND_Pending_WarningUnsupportedOptionalKeys;
+}
+
+// --- the association ----------------------------------------------------------------------------
+const OFList<OFString> &uncompressed() {
+  static const OFList<OFString> ts = [] {
+    OFList<OFString> l;
+    l.push_back(UID_LittleEndianExplicitTransferSyntax);
+    l.push_back(UID_LittleEndianImplicitTransferSyntax);
+    return l;
+  }();
+  return ts;
+}
+
+/// What the DICOM import decodes: the uncompressed syntaxes, and JPEG, JPEG-LS, RLE and
+/// deflate (DCMTK's codecs).
+const OFList<OFString> &decodable() {
+  static const OFList<OFString> ts = [] {
+    OFList<OFString> l = uncompressed();
+    for (const char *uid :
+         {UID_BigEndianExplicitTransferSyntax, UID_DeflatedExplicitVRLittleEndianTransferSyntax,
+          UID_JPEGProcess14SV1TransferSyntax, UID_JPEGProcess14TransferSyntax,
+          UID_JPEGProcess1TransferSyntax, UID_JPEGProcess2_4TransferSyntax,
+          UID_JPEGLSLosslessTransferSyntax, UID_JPEGLSLossyTransferSyntax,
+          UID_RLELosslessTransferSyntax})
+      l.push_back(uid);
+    return l;
+  }();
+  return ts;
+}
+
+/// DcmSCU, set up for one node, that stores the images a C-GET brings into a folder.
+class Scu final : public DcmSCU {
+public:
+  Scu(const DicomNode &node, const NetOptions &o) {
+    setAETitle(node.callingAeTitle.c_str());
+    setPeerAETitle(node.calledAeTitle.c_str());
+    setPeerHostName(node.host.c_str());
+    setPeerPort(static_cast<Uint16>(node.port));
+    setConnectionTimeout(o.connectTimeoutSeconds);
+    setACSETimeout(static_cast<Uint32>(o.timeoutSeconds));
+    setDIMSETimeout(static_cast<Uint32>(o.timeoutSeconds));
+    setDIMSEBlockingMode(DIMSE_NONBLOCKING);
+    setVerbosePCMode(OFFalse);
+  }
+  ~Scu() override {
+    if (isConnected())
+      releaseAssociation();
+  }
+  Scu(const Scu &) = delete;
+  Scu &operator=(const Scu &) = delete;
+
+  // A C-GET's images: where they go, and how many have come.
+  std::filesystem::path folder;
+  std::size_t expected = 0, have = 0, received = 0;
+  const ProgressSink *progress = nullptr;
+  std::string storeError;
+  bool stopped = false;
+
+  OFCondition handleSTORERequest(const T_ASC_PresentationContextID /*presID*/, DcmDataset *incoming,
+                                 OFBool &continueCGETSession, Uint16 &status) override {
+    const std::unique_ptr<DcmDataset> dataset(incoming); // ours to delete
+    continueCGETSession = OFTrue;
+    status = STATUS_Success;
+    if (progress != nullptr && progress->cancelled()) {
+      stopped = true;
+      continueCGETSession = OFFalse;
+      status = STATUS_STORE_Refused_OutOfResources;
+      return EC_Normal;
+    }
+    OFString sop;
+    if (!dataset || dataset->findAndGetOFString(DCM_SOPInstanceUID, sop).bad() || sop.empty() ||
+        sop.size() > 64 ||
+        std::any_of(sop.begin(), sop.end(), [](char c) { return c != '.' && !std::isdigit(c); })) {
+      storeError = "an image without a valid SOP Instance UID";
+      status = STATUS_STORE_Error_CannotUnderstand;
+      return EC_Normal;
+    }
+    const std::filesystem::path file = folder / (std::string(sop.c_str()) + ".dcm");
+    const std::filesystem::path part = folder / (std::string(sop.c_str()) + ".dcm.part");
+    DcmFileFormat ff(dataset.get());
+    const E_TransferSyntax xfer = dataset->getOriginalXfer();
+    if (OFCondition c =
+            ff.saveFile(part.c_str(), xfer == EXS_Unknown ? EXS_LittleEndianExplicit : xfer);
+        c.bad()) {
+      storeError = "cannot write " + part.string() + ": " + c.text();
+      status = STATUS_STORE_Refused_OutOfResources;
+      continueCGETSession = OFFalse;
+      return EC_Normal;
+    }
+    std::error_code ec;
+    std::filesystem::rename(part, file, ec);
+    if (ec) {
+      storeError = "cannot name " + file.string() + ": " + ec.message();
+      status = STATUS_STORE_Refused_OutOfResources;
+      continueCGETSession = OFFalse;
+      return EC_Normal;
+    }
+    ++received;
+    if (progress != nullptr && expected > 0)
+      progress->report(
+          std::min(1.0, static_cast<double>(have + received) / static_cast<double>(expected)));
+    return EC_Normal;
+  }
+};
+
+/// Opens `scu`'s association with the contexts added; the error names the case. DcmSCU gives a
+/// rejection's reason at the debug level only: that level holds while it negotiates.
+Status open(Scu &scu, const DicomNode &node, const NetOptions &o, const std::string &what) {
+  captureDcmnetLog();
+  const Captured log;
+  if (OFCondition c = scu.initNetwork(); c.bad())
+    return networkError(node, o, what, c, log.text());
+  dcmtk::log4cplus::Logger logger = dcmtk::log4cplus::Logger::getInstance("dcmtk.dcmnet");
+  logger.setLogLevel(dcmtk::log4cplus::DEBUG_LOG_LEVEL);
+  const OFCondition c = scu.negotiateAssociation();
+  logger.setLogLevel(dcmtk::log4cplus::WARN_LOG_LEVEL);
+  if (c.bad())
+    return networkError(node, o, what, c, log.text());
+  return Ok{};
+}
+
+/// The presentation context of `abstractSyntax`, or an error naming the service refused.
+Result<T_ASC_PresentationContextID> contextFor(Scu &scu, const char *abstractSyntax,
+                                               const DicomNode &node, const std::string &what) {
+  const T_ASC_PresentationContextID id = scu.findAnyPresentationContextID(abstractSyntax, "");
+  if (id == 0)
+    return makeError(what + ": the server at " + node.host + ":" + std::to_string(node.port) +
+                     " does not offer the service (" + dcmFindNameOfUID(abstractSyntax, "?") + ")");
+  return id;
+}
+
+/// An association for C-FIND (Study Root), open.
+struct FindAssociation {
+  std::unique_ptr<Scu> scu;
+  T_ASC_PresentationContextID pc = 0;
+};
+Result<FindAssociation> openFind(const DicomNode &node, const NetOptions &o,
+                                 const std::string &what) {
+  FindAssociation a{std::make_unique<Scu>(node, o), 0};
+  a.scu->addPresentationContext(UID_FINDStudyRootQueryRetrieveInformationModel, uncompressed());
+  if (auto s = open(*a.scu, node, o, what); !s)
+    return s.error();
+  auto pc = contextFor(*a.scu, UID_FINDStudyRootQueryRetrieveInformationModel, node, what);
+  if (!pc)
+    return pc.error();
+  a.pc = pc.value();
+  return a;
+}
+
+std::string value(DcmDataset *d, const DcmTagKey &tag) {
+  OFString s;
+  if (d != nullptr && d->findAndGetOFStringArray(tag, s).good())
+    return s.c_str();
+  return {};
+}
+
+/// Runs one C-FIND; `take` gets each match.
+Status runFind(Scu &scu, T_ASC_PresentationContextID pc, DcmDataset &query, const DicomNode &node,
+               const NetOptions &o, const std::string &what,
+               const std::function<void(DcmDataset *)> &take) {
+  const Captured log;
+  OFList<QRResponse *> responses;
+  const OFCondition c = scu.sendFINDRequest(pc, &query, &responses);
+  Status result = Ok{};
+  Uint16 final = STATUS_Success;
+  for (QRResponse *r : responses) {
+    if (pending(r->m_status) && r->m_dataset != nullptr)
+      take(r->m_dataset);
+    else if (!pending(r->m_status))
+      final = r->m_status;
+    delete r;
+  }
+  if (c.bad())
+    return networkError(node, o, what, c, log.text());
+  if (final != STATUS_Success)
+    return makeError(what + ": the server at " + node.host + ":" + std::to_string(node.port) +
+                     " refused the query (" + statusText(final) + ")");
+  return result;
+}
+
+void put(DcmDataset &d, const DcmTagKey &tag, const std::string &v) {
+  d.putAndInsertOFStringArray(tag, v.c_str());
+}
+
+std::size_t dicomFilesIn(const std::filesystem::path &folder, std::set<std::string> *sops) {
+  std::size_t n = 0;
+  std::error_code ec;
+  for (const auto &e : std::filesystem::directory_iterator(folder, ec)) {
+    if (!e.is_regular_file() || e.path().extension() != ".dcm")
+      continue;
+    ++n;
+    if (sops != nullptr)
+      sops->insert(e.path().stem().string());
+  }
+  return n;
+}
+
+} // namespace
+
+// --- DicomNode ----------------------------------------------------------------------------------
+Result<DicomNode> DicomNode::parse(std::string_view text, std::string_view callingAeTitle) {
+  const std::string quoted = "'" + std::string(text) + "'";
+  const std::size_t at = text.find('@');
+  const std::size_t colon = text.rfind(':');
+  if (at == std::string_view::npos || colon == std::string_view::npos || colon < at)
+    return makeError("DICOM node " + quoted + ": write it as AET@HOST:PORT");
+  DicomNode n;
+  n.calledAeTitle = std::string(text.substr(0, at));
+  n.host = std::string(text.substr(at + 1, colon - at - 1));
+  n.callingAeTitle = std::string(callingAeTitle);
+  const std::string_view port = text.substr(colon + 1);
+  int p = 0;
+  const auto [end, ec] = std::from_chars(port.data(), port.data() + port.size(), p);
+  if (ec != std::errc{} || end != port.data() + port.size() || p < 1 || p > 65535)
+    return makeError("DICOM node " + quoted + ": the port must be a number from 1 to 65535");
+  n.port = p;
+  for (const std::string *aet : {&n.calledAeTitle, &n.callingAeTitle})
+    if (aet->empty() || aet->size() > 16 || aet->find('\\') != std::string::npos ||
+        std::any_of(aet->begin(), aet->end(),
+                    [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
+      return makeError("DICOM node " + quoted + ": AE title '" + *aet +
+                       "' must have 1 to 16 characters, without a backslash");
+  if (n.host.empty())
+    return makeError("DICOM node " + quoted + ": the host is missing");
+  return n;
+}
+
+std::string DicomNode::text() const {
+  return calledAeTitle + "@" + host + ":" + std::to_string(port);
+}
+
+bool isCompleteRetrieve(const std::filesystem::path &folder) {
+  std::ifstream in(folder / kCompleteMarker);
+  std::string word;
+  std::size_t images = 0;
+  std::string series;
+  while (in >> word) {
+    if (word == "images")
+      in >> images;
+    else if (word == "series")
+      in >> series;
+  }
+  return in.eof() && !series.empty() && images > 0 && dicomFilesIn(folder, nullptr) == images;
+}
+
+// --- PacsClient ---------------------------------------------------------------------------------
+PacsClient::PacsClient(DicomNode node, NetOptions options)
+    : m_node(std::move(node)), m_options(options) {}
+
+Status PacsClient::echo() const {
+  const std::string what = "C-ECHO to " + m_node.text();
+  Scu scu(m_node, m_options);
+  scu.addPresentationContext(UID_VerificationSOPClass, uncompressed());
+  if (auto s = open(scu, m_node, m_options, what); !s)
+    return s;
+  auto pc = contextFor(scu, UID_VerificationSOPClass, m_node, what);
+  if (!pc)
+    return pc.error();
+  const Captured log;
+  if (OFCondition c = scu.sendECHORequest(pc.value()); c.bad())
+    return networkError(m_node, m_options, what, c, log.text());
+  return Ok{};
+}
+
+Result<std::vector<PacsStudy>> PacsClient::find(const PacsQuery &q) const {
+  const std::string what = "C-FIND on " + m_node.text();
+  auto assoc = openFind(m_node, m_options, what);
+  if (!assoc)
+    return assoc.error();
+  Scu &scu = *assoc->scu;
+  const T_ASC_PresentationContextID pc = assoc->pc;
+  DcmDataset study;
+  put(study, DCM_QueryRetrieveLevel, "STUDY");
+  put(study, DCM_StudyInstanceUID, q.studyUid);
+  put(study, DCM_PatientName, q.patientName);
+  put(study, DCM_PatientID, q.patientId);
+  put(study, DCM_StudyDate,
+      q.dateFrom.empty() && q.dateTo.empty() ? "" : q.dateFrom + "-" + q.dateTo);
+  put(study, DCM_AccessionNumber, q.accessionNumber);
+  put(study, DCM_StudyDescription, "");
+  put(study, DCM_ModalitiesInStudy, q.modality);
+  std::vector<PacsStudy> studies;
+  if (auto s = runFind(scu, pc, study, m_node, m_options, what,
+                       [&](DcmDataset *d) {
+                         PacsStudy st;
+                         st.studyUid = value(d, DCM_StudyInstanceUID);
+                         st.patientName = value(d, DCM_PatientName);
+                         st.patientId = value(d, DCM_PatientID);
+                         st.date = value(d, DCM_StudyDate);
+                         st.description = value(d, DCM_StudyDescription);
+                         st.accessionNumber = value(d, DCM_AccessionNumber);
+                         if (!st.studyUid.empty())
+                           studies.push_back(std::move(st));
+                       });
+      !s)
+    return s.error();
+  for (PacsStudy &st : studies) {
+    DcmDataset series;
+    put(series, DCM_QueryRetrieveLevel, "SERIES");
+    put(series, DCM_StudyInstanceUID, st.studyUid);
+    put(series, DCM_SeriesInstanceUID, "");
+    put(series, DCM_Modality, q.modality);
+    put(series, DCM_SeriesDescription, "");
+    put(series, DCM_SeriesNumber, "");
+    put(series, DCM_SeriesDate, "");
+    put(series, DCM_NumberOfSeriesRelatedInstances, "");
+    if (auto s =
+            runFind(scu, pc, series, m_node, m_options, what,
+                    [&](DcmDataset *d) {
+                      PacsSeries se;
+                      se.seriesUid = value(d, DCM_SeriesInstanceUID);
+                      se.modality = value(d, DCM_Modality);
+                      se.description = value(d, DCM_SeriesDescription);
+                      se.number = value(d, DCM_SeriesNumber);
+                      se.date = value(d, DCM_SeriesDate);
+                      const std::string n = value(d, DCM_NumberOfSeriesRelatedInstances);
+                      int images = -1;
+                      if (!n.empty() &&
+                          std::from_chars(n.data(), n.data() + n.size(), images).ec != std::errc{})
+                        images = -1;
+                      se.images = images;
+                      if (!se.seriesUid.empty())
+                        st.series.push_back(std::move(se));
+                    });
+        !s)
+      return s.error();
+  }
+  // A modality asked for: only the studies that hold such a series.
+  if (!q.modality.empty())
+    std::erase_if(studies, [](const PacsStudy &s) { return s.series.empty(); });
+  return studies;
+}
+
+Result<std::vector<std::string>> PacsClient::instances(const std::string &studyUid,
+                                                       const std::string &seriesUid) const {
+  const std::string what = "C-FIND of the images of series " + seriesUid + " on " + m_node.text();
+  auto assoc = openFind(m_node, m_options, what);
+  if (!assoc)
+    return assoc.error();
+  Scu &scu = *assoc->scu;
+  const T_ASC_PresentationContextID pc = assoc->pc;
+  DcmDataset q;
+  put(q, DCM_QueryRetrieveLevel, "IMAGE");
+  put(q, DCM_StudyInstanceUID, studyUid);
+  put(q, DCM_SeriesInstanceUID, seriesUid);
+  put(q, DCM_SOPInstanceUID, "");
+  std::vector<std::string> sops;
+  if (auto s = runFind(scu, pc, q, m_node, m_options, what,
+                       [&](DcmDataset *d) {
+                         if (std::string sop = value(d, DCM_SOPInstanceUID); !sop.empty())
+                           sops.push_back(std::move(sop));
+                       });
+      !s)
+    return s.error();
+  std::sort(sops.begin(), sops.end());
+  sops.erase(std::unique(sops.begin(), sops.end()), sops.end());
+  return sops;
+}
+
+Result<RetrieveStats> PacsClient::get(const std::string &seriesUid,
+                                      const std::filesystem::path &folder,
+                                      const ProgressSink &progress) const {
+  const std::string what = "C-GET of series " + seriesUid + " from " + m_node.text();
+  // Which study holds it, and which images it has.
+  auto found = [&]() -> Result<std::string> {
+    auto assoc = openFind(m_node, m_options, what);
+    if (!assoc)
+      return assoc.error();
+    Scu &scu = *assoc->scu;
+    const T_ASC_PresentationContextID pc = assoc->pc;
+    DcmDataset q;
+    put(q, DCM_QueryRetrieveLevel, "SERIES");
+    put(q, DCM_StudyInstanceUID, "");
+    put(q, DCM_SeriesInstanceUID, seriesUid);
+    std::string study;
+    if (auto s = runFind(scu, pc, q, m_node, m_options, what,
+                         [&](DcmDataset *d) { study = value(d, DCM_StudyInstanceUID); });
+        !s)
+      return s.error();
+    if (study.empty())
+      return makeError(what + ": the server has no such series");
+    return study;
+  }();
+  if (!found)
+    return found.error();
+  auto sops = instances(found.value(), seriesUid);
+  if (!sops)
+    return sops.error();
+  if (sops->empty())
+    return makeError(what + ": the series has no images on the server");
+
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec)
+    return makeError(what + ": cannot make the folder " + folder.string() + ": " + ec.message());
+  std::filesystem::remove(folder / kCompleteMarker, ec); // until every image is in
+  std::set<std::string> there;
+  dicomFilesIn(folder, &there);
+  std::vector<std::string> missing;
+  for (const std::string &sop : sops.value())
+    if (there.count(sop) == 0)
+      missing.push_back(sop);
+  RetrieveStats stats;
+  stats.expected = sops->size();
+  stats.kept = sops->size() - missing.size();
+  stats.folder = folder;
+
+  if (!missing.empty()) {
+    Scu scu(m_node, m_options);
+    scu.addPresentationContext(UID_GETStudyRootQueryRetrieveInformationModel, uncompressed());
+    // The images come back as C-STOREs on this association, in the SCP role.
+    for (int i = 0; i < numberOfDcmLongSCUStorageSOPClassUIDs && i < 120; ++i)
+      scu.addPresentationContext(dcmLongSCUStorageSOPClassUIDs[i], decodable(), ASC_SC_ROLE_SCP);
+    if (auto s = open(scu, m_node, m_options, what); !s)
+      return s.error();
+    auto pc = contextFor(scu, UID_GETStudyRootQueryRetrieveInformationModel, m_node, what);
+    if (!pc)
+      return pc.error();
+    scu.folder = folder;
+    scu.expected = stats.expected;
+    scu.have = stats.kept;
+    scu.progress = &progress;
+    progress.report(static_cast<double>(stats.kept) / static_cast<double>(stats.expected));
+    // One C-GET: the whole series (`sops` empty), or the images listed (UID list matching).
+    const auto run = [&](const std::string &sopList) -> Status {
+      DcmDataset q;
+      put(q, DCM_QueryRetrieveLevel, sopList.empty() ? "SERIES" : "IMAGE");
+      put(q, DCM_StudyInstanceUID, found.value());
+      put(q, DCM_SeriesInstanceUID, seriesUid);
+      if (!sopList.empty())
+        put(q, DCM_SOPInstanceUID, sopList);
+      const Captured log;
+      OFList<RetrieveResponse *> responses;
+      const OFCondition c = scu.sendCGETRequest(pc.value(), &q, &responses);
+      Uint16 final = STATUS_Success;
+      unsigned failed = 0;
+      for (RetrieveResponse *r : responses) {
+        if (r->m_status != STATUS_Pending) {
+          final = r->m_status;
+          failed = r->m_numberOfFailedSubops;
+        }
+        delete r;
+      }
+      stats.received = scu.received;
+      if (scu.stopped || progress.cancelled()) {
+        scu.abortAssociation();
+        return makeError(what + ": cancelled after " + std::to_string(stats.kept + scu.received) +
+                         " of " + std::to_string(stats.expected) +
+                         " images (the folder keeps them; a retrieve again resumes)");
+      }
+      if (!scu.storeError.empty())
+        return makeError(what + ": " + scu.storeError);
+      if (c.bad()) {
+        Error e = networkError(m_node, m_options, what, c, log.text());
+        e.message += " after " + std::to_string(stats.kept + scu.received) + " of " +
+                     std::to_string(stats.expected) +
+                     " images; the folder is not a complete series";
+        return e;
+      }
+      if (final != STATUS_Success &&
+          final != STATUS_GET_Warning_SubOperationsCompleteOneOrMoreFailures)
+        return makeError(what + ": the server ended the retrieve with " + statusText(final) +
+                         (failed > 0 ? " (" + std::to_string(failed) + " images failed)" : ""));
+      return Ok{};
+    };
+    if (stats.kept == 0) {
+      if (auto st = run(""); !st)
+        return st.error();
+    } else {
+      // The missing images, 200 to a request; then, for a server that matches one UID per
+      // request only, one request per image still missing.
+      for (std::size_t i = 0; i < missing.size(); i += 200) {
+        std::string list;
+        for (std::size_t j = i; j < std::min(missing.size(), i + 200); ++j)
+          list += (j > i ? "\\" : "") + missing[j];
+        if (auto st = run(list); !st)
+          return st.error();
+      }
+      std::set<std::string> now;
+      dicomFilesIn(folder, &now);
+      for (const std::string &m : missing)
+        if (now.count(m) == 0)
+          if (auto st = run(m); !st)
+            return st.error();
+    }
+  }
+  // Complete only with every image in.
+  std::set<std::string> now;
+  dicomFilesIn(folder, &now);
+  std::size_t in = 0;
+  for (const std::string &sop : sops.value())
+    in += now.count(sop);
+  if (in != stats.expected)
+    return makeError(what + ": " + std::to_string(in) + " of " + std::to_string(stats.expected) +
+                     " images arrived; the folder is not a complete series");
+  {
+    std::ofstream marker(folder / kCompleteMarker);
+    marker << "series " << seriesUid << "\nimages " << stats.expected << "\n";
+    if (!marker)
+      return makeError(what + ": cannot write " + (folder / kCompleteMarker).string());
+  }
+  progress.report(1.0);
+  return stats;
+}
+
+Result<std::size_t> PacsClient::store(const std::vector<std::filesystem::path> &files,
+                                      const ProgressSink &progress) const {
+  const std::string what = "C-STORE to " + m_node.text();
+  if (files.empty())
+    return std::size_t{0};
+  // Each file's SOP class and transfer syntax, from its meta header.
+  struct Item {
+    std::filesystem::path path;
+    std::string sopClass, transferSyntax;
+  };
+  std::vector<Item> items;
+  std::map<std::string, std::set<std::string>> syntaxes; // per SOP class
+  for (const std::filesystem::path &f : files) {
+    DcmFileFormat ff;
+    if (OFCondition c =
+            ff.loadFile(f.c_str(), EXS_Unknown, EGL_noChange, DCM_MaxReadLength, ERM_metaOnly);
+        c.bad())
+      return makeError(what + ": " + f.string() + " is not a DICOM file (" + c.text() + ")");
+    OFString sopClass, ts;
+    ff.getMetaInfo()->findAndGetOFString(DCM_MediaStorageSOPClassUID, sopClass);
+    ff.getMetaInfo()->findAndGetOFString(DCM_TransferSyntaxUID, ts);
+    if (sopClass.empty() || ts.empty())
+      return makeError(what + ": " + f.string() +
+                       " has no SOP class or transfer syntax in its meta header");
+    items.push_back({f, sopClass.c_str(), ts.c_str()});
+    syntaxes[sopClass.c_str()].insert(ts.c_str());
+  }
+  if (syntaxes.size() > 120)
+    return makeError(what + ": the files hold more than 120 SOP classes; send them in parts");
+  Scu scu(m_node, m_options);
+  for (const auto &[sopClass, tss] : syntaxes) {
+    OFList<OFString> l;
+    for (const std::string &ts : tss)
+      l.push_back(ts.c_str());
+    for (const OFString &ts : uncompressed())
+      if (tss.count(ts.c_str()) == 0)
+        l.push_back(ts);
+    scu.addPresentationContext(sopClass.c_str(), l);
+  }
+  if (auto s = open(scu, m_node, m_options, what); !s)
+    return s.error();
+  std::size_t sent = 0;
+  for (const Item &item : items) {
+    if (progress.cancelled())
+      return makeError(what + ": cancelled after " + std::to_string(sent) + " of " +
+                       std::to_string(items.size()) + " files");
+    T_ASC_PresentationContextID pc =
+        scu.findPresentationContextID(item.sopClass.c_str(), item.transferSyntax.c_str());
+    if (pc == 0)
+      pc = scu.findAnyPresentationContextID(item.sopClass.c_str(), "");
+    if (pc == 0)
+      return makeError(what + ": the server takes no " +
+                       dcmFindNameOfUID(item.sopClass.c_str(), item.sopClass.c_str()) + " (" +
+                       item.path.string() + ")");
+    const Captured log;
+    Uint16 status = 0;
+    const OFCondition c = scu.sendSTORERequest(pc, item.path.c_str(), nullptr, status);
+    if (c.bad())
+      return networkError(m_node, m_options, what + " of " + item.path.string(), c, log.text());
+    if ((status & 0xF000) != 0xB000 && status != STATUS_Success)
+      return makeError(what + ": the server refused " + item.path.string() + " (" +
+                       statusText(status) + ")");
+    ++sent;
+    progress.report(static_cast<double>(sent) / static_cast<double>(items.size()));
+  }
+  return sent;
+}
+
+} // namespace btv
