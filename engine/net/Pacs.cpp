@@ -403,8 +403,6 @@ Result<std::vector<PacsStudy>> PacsClient::find(const PacsQuery &q) const {
   auto assoc = openFind(m_node, m_options, what);
   if (!assoc)
     return assoc.error();
-  Scu &scu = *assoc->scu;
-  const T_ASC_PresentationContextID pc = assoc->pc;
   DcmDataset study;
   put(study, DCM_QueryRetrieveLevel, "STUDY");
   put(study, DCM_StudyInstanceUID, q.studyUid);
@@ -416,7 +414,7 @@ Result<std::vector<PacsStudy>> PacsClient::find(const PacsQuery &q) const {
   put(study, DCM_StudyDescription, "");
   put(study, DCM_ModalitiesInStudy, q.modality);
   std::vector<PacsStudy> studies;
-  if (auto s = runFind(scu, pc, study, m_node, m_options, what,
+  if (auto s = runFind(*assoc->scu, assoc->pc, study, m_node, m_options, what,
                        [&](DcmDataset *d) {
                          PacsStudy st;
                          st.studyUid = value(d, DCM_StudyInstanceUID);
@@ -441,7 +439,7 @@ Result<std::vector<PacsStudy>> PacsClient::find(const PacsQuery &q) const {
     put(series, DCM_SeriesDate, "");
     put(series, DCM_NumberOfSeriesRelatedInstances, "");
     if (auto s =
-            runFind(scu, pc, series, m_node, m_options, what,
+            runFind(*assoc->scu, assoc->pc, series, m_node, m_options, what,
                     [&](DcmDataset *d) {
                       PacsSeries se;
                       se.seriesUid = value(d, DCM_SeriesInstanceUID);
@@ -473,15 +471,13 @@ Result<std::vector<std::string>> PacsClient::instances(const std::string &studyU
   auto assoc = openFind(m_node, m_options, what);
   if (!assoc)
     return assoc.error();
-  Scu &scu = *assoc->scu;
-  const T_ASC_PresentationContextID pc = assoc->pc;
   DcmDataset q;
   put(q, DCM_QueryRetrieveLevel, "IMAGE");
   put(q, DCM_StudyInstanceUID, studyUid);
   put(q, DCM_SeriesInstanceUID, seriesUid);
   put(q, DCM_SOPInstanceUID, "");
   std::vector<std::string> sops;
-  if (auto s = runFind(scu, pc, q, m_node, m_options, what,
+  if (auto s = runFind(*assoc->scu, assoc->pc, q, m_node, m_options, what,
                        [&](DcmDataset *d) {
                          if (std::string sop = value(d, DCM_SOPInstanceUID); !sop.empty())
                            sops.push_back(std::move(sop));
@@ -502,14 +498,12 @@ Result<RetrieveStats> PacsClient::get(const std::string &seriesUid,
     auto assoc = openFind(m_node, m_options, what);
     if (!assoc)
       return assoc.error();
-    Scu &scu = *assoc->scu;
-    const T_ASC_PresentationContextID pc = assoc->pc;
     DcmDataset q;
     put(q, DCM_QueryRetrieveLevel, "SERIES");
     put(q, DCM_StudyInstanceUID, "");
     put(q, DCM_SeriesInstanceUID, seriesUid);
     std::string study;
-    if (auto s = runFind(scu, pc, q, m_node, m_options, what,
+    if (auto s = runFind(*assoc->scu, assoc->pc, q, m_node, m_options, what,
                          [&](DcmDataset *d) { study = value(d, DCM_StudyInstanceUID); });
         !s)
       return s.error();
