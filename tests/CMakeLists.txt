@@ -23,6 +23,7 @@ add_executable(btv_unit_tests
   unit/RegionTest.cpp
   unit/CpuRayCastTest.cpp
   unit/SliceTest.cpp
+  unit/SecondaryCaptureTest.cpp
 )
 target_link_libraries(btv_unit_tests PRIVATE btv_scene btv_cpu GTest::gtest_main
   DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls)

@@ -130,6 +130,27 @@ std::string lower(std::string s) {
   return s;
 }
 
+/// The patient and study attributes an image derived from a series carries (DicomSeries::
+/// patientStudy), by keyword.
+const std::vector<std::pair<std::string, DcmTagKey>> &patientStudyTags() {
+  static const std::vector<std::pair<std::string, DcmTagKey>> tags{
+      {"SpecificCharacterSet", DCM_SpecificCharacterSet},
+      {"PatientName", DCM_PatientName},
+      {"PatientID", DCM_PatientID},
+      {"IssuerOfPatientID", DCM_IssuerOfPatientID},
+      {"PatientBirthDate", DCM_PatientBirthDate},
+      {"PatientSex", DCM_PatientSex},
+      {"StudyInstanceUID", DCM_StudyInstanceUID},
+      {"StudyDate", DCM_StudyDate},
+      {"StudyTime", DCM_StudyTime},
+      {"StudyID", DCM_StudyID},
+      {"AccessionNumber", DCM_AccessionNumber},
+      {"ReferringPhysicianName", DCM_ReferringPhysicianName},
+      {"StudyDescription", DCM_StudyDescription},
+  };
+  return tags;
+}
+
 /// Series-level attributes taken from the first file of a series.
 void readSeriesAttributes(DcmDataset *ds, DicomSeries &s) {
   s.seriesUid = str(ds, DCM_SeriesInstanceUID);
@@ -153,6 +174,9 @@ void readSeriesAttributes(DcmDataset *ds, DicomSeries &s) {
     s.windowWidth = width;
   }
   s.transferSyntax = xferName(ds->getOriginalXfer());
+  for (const auto &[keyword, tag] : patientStudyTags())
+    if (std::string v = str(ds, tag); !v.empty())
+      s.patientStudy[keyword] = v;
 }
 
 /// The image planes of one dataset (one per frame), with per-frame geometry and rescale from the
@@ -692,6 +716,8 @@ Result<ScalarVolume> loadDicomSeries(const DicomSeries &series, const ProgressSi
     vol.metadata["window.width"] = std::to_string(series.windowWidth);
   }
   vol.metadata["transfer.syntax"] = series.transferSyntax;
+  for (const auto &[keyword, v] : series.patientStudy)
+    vol.metadata["dicom." + keyword] = v;
   if (series.modality == "CT")
     vol.metadata["units"] = "HU";
 

@@ -32,6 +32,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -66,6 +67,9 @@ struct DicomSeries {
   std::string seriesUid, studyUid, sopClassUid;
   std::string modality, description, date, time, patientPosition, bodyPart, transferSyntax;
   std::string patientId, patientName;
+  /// The patient and study attributes of its first file, by DICOM keyword (PatientName,
+  /// StudyInstanceUID, AccessionNumber, …): what an image derived from the series carries.
+  std::map<std::string, std::string> patientStudy;
   int seriesNumber = 0;
   /// The first WindowCenter and WindowWidth of the first file (0 width: none given).
   double windowCenter = 0.0, windowWidth = 0.0;

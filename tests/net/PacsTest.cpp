@@ -8,6 +8,7 @@
 
 #include "core/Progress.h"
 #include "io/LoadScan.h"
+#include "io/SecondaryCapture.h"
 #include "net/Pacs.h"
 
 #include <gtest/gtest.h>
@@ -280,6 +281,44 @@ TEST_F(PacsTest, GetsTheTiltedSeriesAsItsFolderLoads) {
         EXPECT_EQ(again->kept, files);
       }
   EXPECT_TRUE(found);
+}
+
+TEST_F(PacsTest, AStoredSecondaryCaptureIsFoundInItsSourcesStudy) {
+  auto scan = loadScan(dataPath(kTilted));
+  ASSERT_TRUE(scan) << scan.error().message;
+  SecondaryCapture sc;
+  sc.width = 64;
+  sc.height = 48;
+  sc.rgb.assign(64 * 48 * 3, 128);
+  sc.source = scan->metadata;
+  sc.seriesDescription = "BTView skin over bone";
+  sc.imageComments = "skin at -500 HU, bone at 300 HU";
+  test::TempDir dir;
+  const fs::path path = dir.path() / "shot.dcm";
+  auto written = writeSecondaryCapture(sc, path.string());
+  ASSERT_TRUE(written) << written.error().message;
+  auto sent = pacs().store({path});
+  ASSERT_TRUE(sent) << sent.error().message;
+  EXPECT_EQ(sent.value(), 1u);
+  // In the source's study, as a series of its own: modality OT, one image, our description.
+  PacsQuery q;
+  q.studyUid = scan->metadata.at("dicom.StudyInstanceUID");
+  auto studies = pacs().find(q);
+  ASSERT_TRUE(studies) << studies.error().message;
+  ASSERT_EQ(studies->size(), 1u);
+  EXPECT_EQ(studies->front().patientId, scan->metadata.at("dicom.PatientID"));
+  const PacsSeries *ot = nullptr;
+  for (const PacsSeries &se : studies->front().series)
+    if (se.modality == "OT")
+      ot = &se;
+  ASSERT_NE(ot, nullptr);
+  EXPECT_EQ(ot->description, sc.seriesDescription);
+  EXPECT_EQ(ot->images, 1);
+  EXPECT_NE(ot->seriesUid, scan->metadata.at("series.uid"));
+  // And it comes back as it went.
+  auto back = pacs().get(ot->seriesUid, dir.path() / "back");
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_TRUE(fs::exists(dir.path() / "back" / (written.value() + ".dcm")));
 }
 
 TEST_F(PacsTest, TheFullChestCtComesWholeAndACancelledRetrieveResumes) {
