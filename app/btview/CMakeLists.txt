@@ -12,11 +12,13 @@ add_library(btview_lib STATIC
   MainWindowConversion.cpp
   MainWindowCursor.cpp
   MainWindowMessages.cpp
+  MainWindowPacs.cpp
   MainWindowRegion.cpp
   MainWindowSession.cpp
   RawDialog.cpp
   RegionDialog.cpp
   ScreenshotDialog.cpp
+  PacsDialog.cpp
   SeriesDialog.cpp
   ClipDialog.cpp
   SliceWidget.cpp

@@ -281,6 +281,10 @@ void MainWindow::createActions() {
   make(m_copyLayoutAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C),
        [this] { copyToClipboard(true); });
   make(m_meshAct, QKeySequence(Qt::CTRL | Qt::Key_E), &MainWindow::exportMeshDialog);
+  make(m_pacsAct, QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_P), [this] { openFromPacs(); });
+  make(m_sendViewAct, QKeySequence(), [this] { sendToPacs(false); });
+  make(m_sendLayoutAct, QKeySequence(), [this] { sendToPacs(true); });
+  m_pacsAct->setObjectName(QStringLiteral("pacsAction"));
   make(m_regionAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_X), &MainWindow::regionDialog);
   make(m_quitAct, QKeySequence::Quit, &QWidget::close);
   make(m_cancelAct, QKeySequence(Qt::Key_Escape), [this] { cancelBackgroundWork(); });
@@ -373,6 +377,7 @@ void MainWindow::createMenus() {
   m_fileMenu->addAction(m_openAct);
   m_fileMenu->addAction(m_openFolderAct);
   m_fileMenu->addAction(m_openSampleAct);
+  m_fileMenu->addAction(m_pacsAct);
   m_recentMenu = m_fileMenu->addMenu(QString());
   m_fileMenu->addAction(m_regionAct);
   m_fileMenu->addSeparator();
@@ -383,6 +388,8 @@ void MainWindow::createMenus() {
   m_fileMenu->addAction(m_copyAct);
   m_fileMenu->addAction(m_copyLayoutAct);
   m_fileMenu->addAction(m_meshAct);
+  m_fileMenu->addAction(m_sendViewAct);
+  m_fileMenu->addAction(m_sendLayoutAct);
   m_fileMenu->addSeparator();
   m_fileMenu->addAction(m_cancelAct);
   m_fileMenu->addSeparator();
@@ -513,6 +520,9 @@ void MainWindow::retranslateUi() {
   m_screenshotAct->setText(tr("&Save Screenshot…"));
   m_copyAct->setText(tr("&Copy View to Clipboard"));
   m_copyLayoutAct->setText(tr("Copy &Layout to Clipboard"));
+  m_pacsAct->setText(tr("Open from &PACS…"));
+  m_sendViewAct->setText(tr("Send View to PACS"));
+  m_sendLayoutAct->setText(tr("Send Layout to PACS"));
   m_meshAct->setText(tr("&Export Isosurface Mesh…"));
   m_regionAct->setText(tr("C&rop and Pruning…"));
   m_regionAct->setStatusTip(

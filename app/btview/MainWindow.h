@@ -5,6 +5,7 @@
 #include "CommandLine.h"
 #include "ControlPanel.h"
 #include "Converter.h"
+#include "PacsDialog.h"
 #include "Session.h"
 #include "SessionFile.h"
 #include "SliceWidget.h"
@@ -20,6 +21,7 @@
 #include <QTranslator>
 
 #include <array>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -117,6 +119,12 @@ public:
   /// Renders the active view (or the layout) offscreen at `size` and writes a PNG with metadata.
   bool saveScreenshot(const QString &path, QSize size, bool wholeLayout, bool transparent,
                       QString *error = nullptr);
+  /// File › Open from PACS: the dialog (made on first use, kept); a series it retrieves opens.
+  PacsDialog *openFromPacs();
+  /// File › Send View (or Layout) to PACS: the picture at the window's size as a DICOM
+  /// Secondary Capture of the scan's patient and study, kept in the sent folder and stored on
+  /// the node in the background; pacsSent() tells how it ended.
+  void sendToPacs(bool wholeLayout);
   /// The image saveScreenshot would write.
   /// With `metadata`, also its PNG text (Compositor::metadata).
   btv::Result<QImage> renderScreenshot(QSize size, bool wholeLayout, bool transparent,
@@ -187,6 +195,8 @@ signals:
   void sessionRestored();
   /// A background conversion ended; `ok` is false when it failed or was cancelled.
   void conversionEnded(bool ok);
+  /// A Send to PACS ended: `message` names the file and the node, or why it failed.
+  void pacsSent(bool ok, const QString &message);
 
 protected:
   void closeEvent(QCloseEvent *event) override;
@@ -241,6 +251,11 @@ private:
   void openFileDialog();
   void openFolderDialog();
   void saveScreenshotDialog();
+  /// The active view, or the whole layout (`layout` says which it was), rendered at the window's
+  /// size; none when it was cancelled (`cancelled` logged) or failed (`fail` told why).
+  std::optional<QImage> pictureAtWindowSize(bool wholeLayout, bool &layout,
+                                            const QString &cancelled,
+                                            const std::function<void(QString)> &fail);
   /// Copies the active view, or the whole layout, at the window's size.
   void copyToClipboard(bool wholeLayout);
   void exportMeshDialog();
@@ -317,6 +332,9 @@ private:
   QStringList m_recent;
   QString m_lastSaveDir;
   QFutureWatcher<std::shared_ptr<btv::Result<btv::DicomScan>>> m_dicomWatcher;
+  PacsDialog *m_pacsDialog = nullptr;
+  QAction *m_pacsAct = nullptr, *m_sendViewAct = nullptr, *m_sendLayoutAct = nullptr;
+  QFutureWatcher<QString> m_sendWatcher; ///< a Send to PACS: its error, or empty
   /// Cancels the DICOM folder search (Esc, the Cancel button, closing the window).
   std::shared_ptr<btv::CancelToken> m_dicomCancel;
   QString m_dicomPath;

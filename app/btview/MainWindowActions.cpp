@@ -432,8 +432,8 @@ void MainWindow::saveScreenshotDialog() {
     return;
   const QString path = QFileDialog::getSaveFileName(
       this, tr("Save screenshot"),
-      suggestedFileName(d.wholeLayout() && session().layout() > 1 ? QStringLiteral("layout")
-                                                                  : QString(),
+      suggestedFileName(d.wholeLayout() && viewLayout().views.size() > 1 ? QStringLiteral("layout")
+                                                                         : QString(),
                         QStringLiteral("png")),
       tr("PNG images (*.png)"));
   if (path.isEmpty())
@@ -460,22 +460,33 @@ QString MainWindow::suggestedFileName(const QString &what, const QString &extens
   return QDir(dir).filePath(name + QLatin1Char('.') + extension);
 }
 
-void MainWindow::copyToClipboard(bool wholeLayout) {
-  if (!view(session().active())->volume())
-    return;
+std::optional<QImage> MainWindow::pictureAtWindowSize(bool wholeLayout, bool &layout,
+                                                      const QString &cancelled,
+                                                      const std::function<void(QString)> &fail) {
   const qreal dpr = devicePixelRatioF();
-  const bool layout = wholeLayout && session().layout() > 1;
+  layout = wholeLayout && viewLayout().views.size() > 1;
   const QSize size = (layout ? centralWidget()->size() : view(session().active())->size()) * dpr;
   auto img = renderScreenshot(size, layout, false);
   if (!img) {
     const QString why = QString::fromStdString(img.error().message);
     if (why == QLatin1String(SceneRender::kCancelled))
-      log(tr("Copy cancelled."));
+      log(cancelled);
     else
-      showError(why);
-    return;
+      fail(why);
+    return std::nullopt;
   }
-  QGuiApplication::clipboard()->setImage(img.value());
+  return std::move(img).value();
+}
+
+void MainWindow::copyToClipboard(bool wholeLayout) {
+  if (!view(session().active())->volume())
+    return;
+  bool layout = false;
+  const auto img = pictureAtWindowSize(wholeLayout, layout, tr("Copy cancelled."),
+                                       [this](const QString &why) { showError(why); });
+  if (!img)
+    return;
+  QGuiApplication::clipboard()->setImage(*img);
   log(layout ? tr("Copied the layout to the clipboard.") : tr("Copied the view to the clipboard."));
 }
 

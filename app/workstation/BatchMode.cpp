@@ -3,6 +3,7 @@
 #include "Compositor.h"
 #include "FilterPlan.h"
 #include "MarchingCubes.h"
+#include "PacsLink.h"
 #include "SampleScan.h"
 #include "ScanStats.h"
 #include "SceneOverlay.h"
@@ -128,6 +129,7 @@ int BatchMode::run(const CommandLine &given) {
   std::vector<std::shared_ptr<const btv::BTVolume>> volumes;
   std::optional<ScanStats> stats;
   std::vector<Surface> surfaces = cl.surfaces;
+  std::map<std::string, std::string> scanMetadata;   // its patient and study, for --send
   std::shared_ptr<const btv::ScalarVolume> scanData; // kept for the marching-cubes reference
   const std::string input = path.toStdString();
   if (path.endsWith(QLatin1String(".btv"), Qt::CaseInsensitive)) {
@@ -150,6 +152,7 @@ int BatchMode::run(const CommandLine &given) {
     for (const std::string &w : scan->warnings)
       std::fprintf(stderr, "btview: warning: %s\n", w.c_str());
     stats = ScanStats::compute(scan.value());
+    scanMetadata = scan->metadata;
     if (surfaces.empty())
       surfaces = SurfacePresets::make(SurfacePresets::SkinOverBone, *stats);
     std::vector<float> isovalues;
@@ -352,6 +355,32 @@ int BatchMode::run(const CommandLine &given) {
   if (!out.save(cl.screenshot, "PNG"))
     return fail(QStringLiteral("screenshot: cannot write %1").arg(cl.screenshot));
   std::printf("%s\n", cl.screenshot.toLocal8Bit().constData());
+  // The same picture as a DICOM Secondary Capture of the scan's patient and study, and sent.
+  if (!cl.secondaryCapture.isEmpty() || !cl.send.isEmpty()) {
+    std::vector<ViewConfig> shown;
+    for (const ComposedView &p : parts)
+      shown.push_back(p.config);
+    const QString dcm = !cl.secondaryCapture.isEmpty()
+                            ? cl.secondaryCapture
+                            : QFileInfo(cl.screenshot).path() + QLatin1Char('/') +
+                                  QFileInfo(cl.screenshot).completeBaseName() +
+                                  QStringLiteral(".dcm");
+    auto written =
+        btv::writeSecondaryCapture(secondaryCapture(out, scanMetadata, shown), dcm.toStdString());
+    if (!written)
+      return fail(QString::fromStdString(written.error().message));
+    std::printf("%s\n", dcm.toLocal8Bit().constData());
+    if (!cl.send.isEmpty()) {
+      auto node = btv::DicomNode::parse(cl.send.toStdString());
+      if (!node)
+        return fail(QStringLiteral("--send: %1").arg(QString::fromStdString(node.error().message)),
+                    2);
+      auto sent = btv::PacsClient(node.value()).store({dcm.toStdString()});
+      if (!sent)
+        return fail(QString::fromStdString(sent.error().message));
+      std::printf("sent %s to %s\n", dcm.toLocal8Bit().constData(), node->text().c_str());
+    }
+  }
   return 0;
 }
 

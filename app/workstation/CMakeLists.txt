@@ -12,6 +12,7 @@ add_library(btv_workstation STATIC
   FilterPlan.cpp
   FramePacing.cpp
   Layout.cpp
+  PacsLink.cpp
   MarchingCubes.cpp
   Measurement.cpp
   MeshExport.cpp
@@ -27,7 +28,7 @@ add_library(btv_workstation STATIC
   Threads.cpp
 )
 target_include_directories(btv_workstation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(btv_workstation PUBLIC btv_view btv_render btv_scene btv_mesh
+target_link_libraries(btv_workstation PUBLIC btv_view btv_render btv_scene btv_mesh btv_net
   Qt6::Core
   Qt6::Gui
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOGeometry VTK::IOPLY)

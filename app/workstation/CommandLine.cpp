@@ -135,6 +135,16 @@ struct Options {
       QStringLiteral("screenshot"),
       CommandLine::tr("Batch mode: render offscreen, write the PNG and exit (no window)."),
       QStringLiteral("OUT.png")};
+  QCommandLineOption secondaryCapture{
+      QStringLiteral("secondary-capture"),
+      CommandLine::tr("Batch mode: also write the picture as a DICOM Secondary Capture of the "
+                      "scan's patient and study."),
+      QStringLiteral("OUT.dcm")};
+  QCommandLineOption send{
+      QStringLiteral("send"),
+      CommandLine::tr("Batch mode: send the Secondary Capture (next to the PNG unless "
+                      "--secondary-capture names it) to a PACS by C-STORE."),
+      QStringLiteral("AET@HOST:PORT")};
   QCommandLineOption size{QStringLiteral("size"),
                           CommandLine::tr("Batch mode: image size (default 800x600, up to "
                                           "16384x16384)."),
@@ -159,11 +169,13 @@ struct Options {
         QStringLiteral("PATH"),
         CommandLine::tr("A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv."),
         QStringLiteral("[PATH]"));
-    for (const QCommandLineOption *o :
-         {&sample,  &series,     &filter,  &partition,   &continuity,  &iso,         &layout,
-          &filters, &view,       &azimuth, &elevation,   &zoom,        &perspective, &phong,
-          &backend, &screenshot, &size,    &transparent, &orientation, &cursor,      &window,
-          &clipBox, &clipPlane,  &caps,    &session,     &noOverlay})
+    for (const QCommandLineOption *o : {&sample,      &series,      &filter,           &partition,
+                                        &continuity,  &iso,         &layout,           &filters,
+                                        &view,        &azimuth,     &elevation,        &zoom,
+                                        &perspective, &phong,       &backend,          &screenshot,
+                                        &size,        &transparent, &orientation,      &cursor,
+                                        &window,      &clipBox,     &clipPlane,        &caps,
+                                        &session,     &noOverlay,   &secondaryCapture, &send})
       p.addOption(*o);
   }
 };
@@ -228,6 +240,10 @@ CommandLine CommandLine::parse(const QStringList &args) {
   c.phong = p.isSet(o.phong);
   c.perspective = p.isSet(o.perspective);
   c.screenshot = p.value(o.screenshot);
+  c.secondaryCapture = p.value(o.secondaryCapture);
+  c.send = p.value(o.send);
+  if ((!c.secondaryCapture.isEmpty() || !c.send.isEmpty()) && c.screenshot.isEmpty())
+    return fail(tr("--secondary-capture and --send go with --screenshot"));
   c.backend = p.value(o.backend);
   if (!c.backend.isEmpty() && c.backend != QLatin1String("gl") &&
       c.backend != QLatin1String("cpu") && c.backend != QLatin1String("auto"))

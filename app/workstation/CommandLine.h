@@ -33,10 +33,12 @@ struct CommandLine {
   Q_DECLARE_TR_FUNCTIONS(btview::CommandLine)
 
 public:
-  QString path;        ///< scan to open; empty: none (GUI) or the bundled sample (batch)
-  QString series;      ///< DICOM series (index or UID)
-  QString orientation; ///< --orientation (btv::LoadOptions::orientation)
-  QString screenshot;  ///< batch mode: write this PNG and exit
+  QString path;             ///< scan to open; empty: none (GUI) or the bundled sample (batch)
+  QString series;           ///< DICOM series (index or UID)
+  QString orientation;      ///< --orientation (btv::LoadOptions::orientation)
+  QString screenshot;       ///< batch mode: write this PNG and exit
+  QString secondaryCapture; ///< batch mode: also this DICOM Secondary Capture of the picture
+  QString send;             ///< batch mode: send the Secondary Capture to AET@HOST:PORT
   /// --backend: who draws the exact frames, "gl", "cpu" or "auto" (empty: auto, the CPU ray
   /// caster on a software renderer and the GPU otherwise).
   QString backend;

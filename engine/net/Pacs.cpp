@@ -379,6 +379,55 @@ bool isCompleteRetrieve(const std::filesystem::path &folder) {
   return in.eof() && !series.empty() && images > 0 && dicomFilesIn(folder, nullptr) == images;
 }
 
+void touchRetrieve(const std::filesystem::path &folder) {
+  std::error_code ec;
+  const auto now = std::filesystem::file_time_type::clock::now();
+  if (std::filesystem::exists(folder / kCompleteMarker, ec))
+    std::filesystem::last_write_time(folder / kCompleteMarker, now, ec);
+  std::filesystem::last_write_time(folder, now, ec);
+}
+
+std::vector<std::filesystem::path> trimRetrieveCache(const std::filesystem::path &root,
+                                                     std::uint64_t maxBytes,
+                                                     const std::filesystem::path &keep) {
+  struct Entry {
+    std::filesystem::path folder;
+    std::filesystem::file_time_type used;
+    std::uint64_t bytes = 0;
+  };
+  std::vector<Entry> entries;
+  std::uint64_t total = 0;
+  std::error_code ec;
+  for (const auto &e : std::filesystem::directory_iterator(root, ec)) {
+    if (!e.is_directory(ec))
+      continue;
+    Entry en{e.path(), std::filesystem::last_write_time(e.path(), ec), 0};
+    if (std::filesystem::exists(e.path() / kCompleteMarker, ec))
+      en.used = std::max(en.used, std::filesystem::last_write_time(e.path() / kCompleteMarker, ec));
+    for (const auto &f : std::filesystem::recursive_directory_iterator(e.path(), ec))
+      if (f.is_regular_file(ec))
+        en.bytes += f.file_size(ec);
+    total += en.bytes;
+    entries.push_back(std::move(en));
+  }
+  std::sort(entries.begin(), entries.end(),
+            [](const Entry &a, const Entry &b) { return a.used < b.used; });
+  std::vector<std::filesystem::path> removed;
+  const std::filesystem::path kept = keep.empty() ? keep : keep.lexically_normal();
+  for (const Entry &en : entries) {
+    if (total <= maxBytes)
+      break;
+    if (!kept.empty() && en.folder.lexically_normal() == kept)
+      continue;
+    std::filesystem::remove_all(en.folder, ec);
+    if (!ec) {
+      total -= en.bytes;
+      removed.push_back(en.folder);
+    }
+  }
+  return removed;
+}
+
 // --- PacsClient ---------------------------------------------------------------------------------
 PacsClient::PacsClient(DicomNode node, NetOptions options)
     : m_node(std::move(node)), m_options(options) {}
@@ -629,6 +678,7 @@ Result<RetrieveStats> PacsClient::get(const std::string &seriesUid,
     if (!marker)
       return makeError(what + ": cannot write " + (folder / kCompleteMarker).string());
   }
+  touchRetrieve(folder);
   progress.report(1.0);
   return stats;
 }

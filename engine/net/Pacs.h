@@ -20,6 +20,7 @@
 #include "core/Result.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -89,6 +90,14 @@ inline constexpr const char *kCompleteMarker = ".btview-complete";
 /// Whether `folder` holds a complete retrieve (every image the series holds, its marker
 /// written after the last one). An interrupted retrieve's folder is not.
 bool isCompleteRetrieve(const std::filesystem::path &folder);
+/// Marks a retrieve's folder as used now (the cache keeps the most recently used).
+void touchRetrieve(const std::filesystem::path &folder);
+/// Removes the least recently used series folders under `root` (touchRetrieve, else their own
+/// time) until those left hold at most `maxBytes`; `keep` is never removed. Returns the folders
+/// removed.
+std::vector<std::filesystem::path> trimRetrieveCache(const std::filesystem::path &root,
+                                                     std::uint64_t maxBytes,
+                                                     const std::filesystem::path &keep = {});
 
 class PacsClient {
 public:

@@ -13,6 +13,8 @@
 #include "AboutDialog.h"
 #include "HistogramWidget.h"
 #include "MainWindow.h"
+#include "PacsDialog.h"
+#include "PacsLink.h"
 #include "RawDialog.h"
 #include "RegionDialog.h"
 #include "SampleScan.h"
@@ -29,6 +31,8 @@
 #include "render/Renderer.h"
 #include "scene/BrickStream.h"
 #include "scene/Pipeline.h"
+
+#include "../net/OrthancServer.h"
 
 #include <Eigen/Geometry>
 #include <QApplication>
@@ -3420,6 +3424,116 @@ void MainWindowTest::viewDragsTheCropBoxFace() {
   QCOMPARE(w.model().undoStack().count(), stepsBefore + 1);
   w.model().undoStack().undo();
   QCOMPARE(w.model().clipping(), clip);
+}
+
+void MainWindowTest::pacsSearchRetrieveOpenAndSendBack() {
+  // The clinician's PACS round trip against a real Orthanc on loopback: set up the node, test
+  // it, search, retrieve a series and explore it, then send the view back as a Secondary
+  // Capture, from the window and from batch mode.
+  const QString tilted = QStringLiteral(BTV_SOURCE_DIR "/../shared/data/ct-head-ge-tilt-dcmqa");
+  if (!QFileInfo::exists(tilted))
+    QSKIP("../shared/data/ct-head-ge-tilt-dcmqa is not available");
+  btv::test::OrthancServer server;
+  std::string why;
+  QVERIFY2(server.start(&why), why.c_str());
+  std::vector<std::filesystem::path> files;
+  for (const QFileInfo &f : QDir(tilted).entryInfoList({QStringLiteral("*.dcm")}, QDir::Files))
+    files.push_back(f.absoluteFilePath().toStdString());
+  QVERIFY(btv::PacsClient(server.node()).store(files));
+  QTemporaryDir cache;
+  {
+    PacsSettings s = PacsSettings::load();
+    s.node = server.node();
+    s.node.port = btv::test::freePort(); // nothing there; the right one is set below
+    s.cacheFolder = cache.filePath(QStringLiteral("pacs"));
+    s.sentFolder = cache.filePath(QStringLiteral("sent"));
+    s.save();
+  }
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  PacsDialog *d = w.openFromPacs();
+  QVERIFY(d && d->isVisible());
+  QSignalSpy finished(d, &PacsDialog::finished);
+  auto *status = d->findChild<QLabel *>(QStringLiteral("pacsStatus"));
+  // Test Connection, first on a port with nothing there, then on the server's.
+  d->findChild<QPushButton *>(QStringLiteral("pacsEcho"))->click();
+  QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, kTimeout);
+  QCOMPARE(finished.takeFirst().at(0).toBool(), false);
+  QVERIFY2(status->text().contains(QStringLiteral("nothing listens")), qPrintable(status->text()));
+  d->findChild<QSpinBox *>(QStringLiteral("pacsPort"))->setValue(server.dicomPort());
+  d->findChild<QPushButton *>(QStringLiteral("pacsEcho"))->click();
+  QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, kTimeout);
+  QCOMPARE(finished.takeFirst().at(0).toBool(), true);
+  QCOMPARE(PacsSettings::load().node.port, server.dicomPort()); // kept in the settings
+  // Search by modality: the study and its series in the tree.
+  d->findChild<QComboBox *>(QStringLiteral("pacsModality"))->setCurrentText(QStringLiteral("CT"));
+  d->findChild<QPushButton *>(QStringLiteral("pacsSearch"))->click();
+  QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, kTimeout);
+  QCOMPARE(finished.takeFirst().at(0).toBool(), true);
+  auto *tree = d->findChild<QTreeWidget *>(QStringLiteral("pacsResults"));
+  QCOMPARE(tree->topLevelItemCount(), 1);
+  QTreeWidgetItem *series = tree->topLevelItem(0)->child(0);
+  QVERIFY(series);
+  QCOMPARE(series->text(1), QStringLiteral("CT"));
+  QCOMPARE(series->text(3).toInt(), static_cast<int>(files.size()));
+  // Retrieve and open: the series lands complete in the cache and opens as its folder does.
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  tree->setCurrentItem(series);
+  d->findChild<QPushButton *>(QStringLiteral("pacsRetrieve"))->click();
+  QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, kTimeout);
+  QVERIFY2(finished.takeFirst().at(0).toBool(), qPrintable(status->text()));
+  const QString folder = PacsSettings::load().folderFor(series->data(0, Qt::UserRole).toString());
+  QVERIFY(btv::isCompleteRetrieve(folder.toStdString()));
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QVERIFY(ended.first().first().toBool());
+  auto original = btv::loadScan(tilted.toStdString());
+  QVERIFY(original);
+  QCOMPARE(w.scan()->dims, original->dims);
+  QVERIFY(w.scan()->placement == original->placement);
+  QVERIFY(w.scan()->data == original->data);
+  QVERIFY(!d->isVisible()); // it steps aside for the scan
+
+  // Send the view back: a Secondary Capture in the sent folder, stored in the scan's study.
+  QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->hasFrame() && !w.view(0)->rendering(), kTimeout);
+  QSignalSpy sent(&w, &MainWindow::pacsSent);
+  w.sendToPacs(false);
+  QTRY_VERIFY_WITH_TIMEOUT(sent.count() == 1, kTimeout);
+  QVERIFY2(sent.first().at(0).toBool(), qPrintable(sent.first().at(1).toString()));
+  QCOMPARE(QDir(cache.filePath(QStringLiteral("sent"))).entryList({QStringLiteral("*.dcm")}).size(),
+           1);
+  btv::PacsQuery inStudy;
+  inStudy.studyUid = original->metadata.at("dicom.StudyInstanceUID");
+  inStudy.modality = "OT";
+  auto found = btv::PacsClient(server.node()).find(inStudy);
+  QVERIFY(found && found->size() == 1 && found->front().series.size() == 1);
+  QVERIFY2(QString::fromStdString(found->front().series.front().description)
+               .startsWith(QStringLiteral("BTView 3D")),
+           found->front().series.front().description.c_str());
+
+  // Batch mode: --send stores the screenshot's Secondary Capture too; dciodvfy takes it.
+  QTemporaryDir out;
+  const QString png = out.filePath(QStringLiteral("shot.png"));
+  QProcess p;
+  p.setProcessEnvironment(headlessEnvironment());
+  p.start(QStringLiteral(BTVIEW_EXE),
+          {tilted, QStringLiteral("--screenshot"), png, QStringLiteral("--size"),
+           QStringLiteral("128x128"), QStringLiteral("--send"),
+           QString::fromStdString(server.node().text())});
+  QVERIFY(p.waitForFinished(kTimeout));
+  QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+  const QString dcm = out.filePath(QStringLiteral("shot.dcm"));
+  QVERIFY(QFileInfo::exists(dcm));
+  QProcess v;
+  v.start(QStringLiteral("dciodvfy"), {dcm});
+  QVERIFY(v.waitForFinished(kTimeout));
+  const QString verdict =
+      QString::fromLocal8Bit(v.readAllStandardError() + v.readAllStandardOutput());
+  QVERIFY2(!verdict.contains(QStringLiteral("Error")), qPrintable(verdict));
+  auto again = btv::PacsClient(server.node()).find(inStudy);
+  QVERIFY(again && again->size() == 1);
+  QCOMPARE(again->front().series.size(), std::size_t{2});
+  QSettings().remove(QStringLiteral("pacs"));
 }
 
 void MainWindowTest::sliceLayoutPutsTheAxialBesideThe3D() {

@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <thread>
 
@@ -398,6 +399,41 @@ TEST(PacsServerStops, InTheMiddleOfARetrieve) {
   EXPECT_NE(got.error().message.find("not a complete series"), std::string::npos)
       << got.error().message;
   EXPECT_FALSE(isCompleteRetrieve(dir.path() / "s"));
+}
+
+} // namespace btv
+
+namespace btv {
+
+TEST(RetrieveCache, EvictsTheLeastRecentlyUsedSeriesButNeverTheOneKept) {
+  test::TempDir root;
+  const auto make = [&](const std::string &name, std::size_t bytes) {
+    const fs::path folder = root.path() / name;
+    fs::create_directories(folder);
+    std::ofstream(folder / "1.dcm") << std::string(bytes, 'x');
+    std::ofstream(folder / kCompleteMarker) << "series " << name << "\nimages 1\n";
+    return folder;
+  };
+  const fs::path a = make("1.1", 1000), b = make("1.2", 1000), c = make("1.3", 1000);
+  EXPECT_TRUE(isCompleteRetrieve(a));
+  // Used in the order b, a, c: b is the oldest.
+  const auto t0 = fs::file_time_type::clock::now() - std::chrono::hours(3);
+  for (const auto &[f, h] : {std::pair{b, 0}, std::pair{a, 1}, std::pair{c, 2}}) {
+    fs::last_write_time(f / kCompleteMarker, t0 + std::chrono::hours(h));
+    fs::last_write_time(f, t0 + std::chrono::hours(h));
+  }
+  EXPECT_TRUE(trimRetrieveCache(root.path(), 10000).empty()); // under the cap: nothing goes
+  auto removed = trimRetrieveCache(root.path(), 2500, b);     // b is kept, a goes
+  ASSERT_EQ(removed.size(), 1u);
+  EXPECT_EQ(removed.front(), a);
+  EXPECT_TRUE(fs::exists(b) && fs::exists(c) && !fs::exists(a));
+  touchRetrieve(b); // now the newest: c is the least recently used
+  removed = trimRetrieveCache(root.path(), 1500);
+  ASSERT_EQ(removed.size(), 1u);
+  EXPECT_EQ(removed.front(), c);
+  // A folder whose image count is not the marker's is not complete.
+  std::ofstream(b / "2.dcm") << "y";
+  EXPECT_FALSE(isCompleteRetrieve(b));
 }
 
 } // namespace btv
