@@ -106,32 +106,32 @@ OpenGL: %6</translation>
         <translation>Wer die exakten Isoflächen zeichnet: gl (die GPU, Standard), cpu (der CPU-Raycaster) oder auto (die CPU bei Software-OpenGL).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="234"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="250"/>
         <source>--backend takes gl, cpu or auto, not &apos;%1&apos;</source>
         <translation>--backend erwartet gl, cpu oder auto, nicht &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="256"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="272"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso erwartet WERT[:FARBE[:DECKKRAFT]], nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="269"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="285"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size erwartet BxH (1..16384), nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="275"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="291"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view erwartet anterior, posterior, left, right, superior oder inferior</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="292"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="308"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom erwartet einen Faktor zwischen 0,05 und 50, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="219"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="231"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>unbekannte Option „%1“</translation>
     </message>
@@ -241,97 +241,112 @@ OpenGL: %6</translation>
         <translation>Stapelbetrieb: ohne Fenster rendern, das PNG schreiben und beenden.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="139"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="140"/>
+        <source>Batch mode: also write the picture as a DICOM Secondary Capture of the scan&apos;s patient and study.</source>
+        <translation>Stapelbetrieb: das Bild auch als DICOM Secondary Capture mit Patient und Studie der Aufnahme schreiben.</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="145"/>
+        <source>Batch mode: send the Secondary Capture (next to the PNG unless --secondary-capture names it) to a PACS by C-STORE.</source>
+        <translation>Stapelbetrieb: das Secondary Capture (neben dem PNG, sofern --secondary-capture keinen Namen gibt) per C-STORE an ein PACS senden.</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="149"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Stapelbetrieb: Bildgröße (Standard 800x600, bis 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="143"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="153"/>
         <source>Batch mode: transparent background.</source>
         <translation>Stapelbetrieb: transparenter Hintergrund.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="146"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="156"/>
         <source>For a scan whose file gives no orientation: the patient directions of its x, y and z axes, such as LPI (x left, y back, z down).</source>
         <translation>Für eine Aufnahme, deren Datei keine Orientierung angibt: die Patientenrichtungen ihrer x-, y- und z-Achse, etwa LPI (x nach links, y nach hinten, z nach unten).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="151"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="161"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Stapelmodus: die Orientierungsbuchstaben und die Beschriftungen weglassen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="154"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="164"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView: Isoflächen von CT- und MR-Aufnahmen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="160"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="170"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Eine Aufnahme: DICOM-Ordner oder -Datei, NRRD, MHD, NIfTI, SLC oder .btv.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="239"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="246"/>
+        <source>--secondary-capture and --send go with --screenshot</source>
+        <translation>--secondary-capture und --send gehören zu --screenshot</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="255"/>
         <source>--orientation: %1</source>
         <translation>--orientation: %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="244"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="260"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht „%1“ und „%2“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="249"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="265"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht --sample und &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="260"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="276"/>
         <source>at most %1 isosurfaces</source>
         <translation>höchstens %1 Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="285"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="301"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 erwartet Grad, nicht &apos;%2&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="298"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="314"/>
         <source>--layout takes 1, 1x2, 2x2, mpr or slice, not &apos;%1&apos;</source>
         <translation>--layout nimmt 1, 1x2, 2x2, mpr oder slice, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="308"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="324"/>
         <source>--cursor takes X Y Z in mm, not &apos;%1&apos;</source>
         <translation>--cursor erwartet X Y Z in mm, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="326"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="342"/>
         <source>--clip-box and --clip-plane take numbers (mm)</source>
         <translation>--clip-box und --clip-plane erwarten Zahlen (mm)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="341"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="357"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>unbekannte Zerlegung „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="347"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="363"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>unbekannte Stetigkeit „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="354"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="370"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>unbekannter Filter „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="366"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="382"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>unbekannter Filter „%1“ in --filters</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="370"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="386"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters nimmt höchstens 4 Filter</translation>
     </message>
@@ -738,27 +753,27 @@ OpenGL: %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="503"/>
+        <location filename="../app/btview/MainWindow.cpp" line="510"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Renderer</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="504"/>
+        <location filename="../app/btview/MainWindow.cpp" line="511"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatisch (CPU bei Software-OpenGL)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="505"/>
+        <location filename="../app/btview/MainWindow.cpp" line="512"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="506"/>
+        <location filename="../app/btview/MainWindow.cpp" line="513"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>&amp;CPU-Raycaster</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="755"/>
+        <location filename="../app/btview/MainWindow.cpp" line="765"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>CPU-Raycaster: %1 Threads</translation>
     </message>
@@ -793,324 +808,339 @@ OpenGL: %6</translation>
         <translation>Cursor bei %1, auf der Fläche bei %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="490"/>
+        <location filename="../app/btview/MainWindow.cpp" line="497"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Rückgängig: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="490"/>
+        <location filename="../app/btview/MainWindow.cpp" line="497"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="491"/>
+        <location filename="../app/btview/MainWindow.cpp" line="498"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Wiederholen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="491"/>
+        <location filename="../app/btview/MainWindow.cpp" line="498"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="495"/>
+        <location filename="../app/btview/MainWindow.cpp" line="502"/>
         <location filename="../app/btview/MainWindowMessages.cpp" line="27"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="496"/>
+        <location filename="../app/btview/MainWindow.cpp" line="503"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="497"/>
+        <location filename="../app/btview/MainWindow.cpp" line="504"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="498"/>
+        <location filename="../app/btview/MainWindow.cpp" line="505"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="499"/>
+        <location filename="../app/btview/MainWindow.cpp" line="506"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="500"/>
+        <location filename="../app/btview/MainWindow.cpp" line="507"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="502"/>
+        <location filename="../app/btview/MainWindow.cpp" line="509"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="507"/>
+        <location filename="../app/btview/MainWindow.cpp" line="514"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="508"/>
+        <location filename="../app/btview/MainWindow.cpp" line="515"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="509"/>
+        <location filename="../app/btview/MainWindow.cpp" line="516"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="510"/>
+        <location filename="../app/btview/MainWindow.cpp" line="517"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="511"/>
+        <location filename="../app/btview/MainWindow.cpp" line="518"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="512"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="513"/>
+        <location filename="../app/btview/MainWindow.cpp" line="520"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="514"/>
+        <location filename="../app/btview/MainWindow.cpp" line="521"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="515"/>
+        <location filename="../app/btview/MainWindow.cpp" line="522"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="516"/>
+        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <source>Open from &amp;PACS…</source>
+        <translation>Aus &amp;PACS öffnen…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="524"/>
+        <source>Send View to PACS</source>
+        <translation>Ansicht an PACS senden</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="525"/>
+        <source>Send Layout to PACS</source>
+        <translation>Anordnung an PACS senden</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="526"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="517"/>
+        <location filename="../app/btview/MainWindow.cpp" line="527"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Zuschneiden und A&amp;usdünnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="519"/>
+        <location filename="../app/btview/MainWindow.cpp" line="529"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Einen Quader der Messwerte behalten oder mehr Hintergrund von der GPU fernhalten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="520"/>
+        <location filename="../app/btview/MainWindow.cpp" line="530"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="521"/>
+        <location filename="../app/btview/MainWindow.cpp" line="531"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="522"/>
+        <location filename="../app/btview/MainWindow.cpp" line="532"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="522"/>
+        <location filename="../app/btview/MainWindow.cpp" line="532"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="522"/>
+        <location filename="../app/btview/MainWindow.cpp" line="532"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="526"/>
+        <location filename="../app/btview/MainWindow.cpp" line="536"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="527"/>
+        <location filename="../app/btview/MainWindow.cpp" line="537"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="528"/>
+        <location filename="../app/btview/MainWindow.cpp" line="538"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="529"/>
+        <location filename="../app/btview/MainWindow.cpp" line="539"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="532"/>
+        <location filename="../app/btview/MainWindow.cpp" line="542"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="533"/>
+        <location filename="../app/btview/MainWindow.cpp" line="543"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="534"/>
+        <location filename="../app/btview/MainWindow.cpp" line="544"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="535"/>
+        <location filename="../app/btview/MainWindow.cpp" line="545"/>
         <source>&amp;MPR + 3D (Axial, Sagittal, Coronal)</source>
         <translation>&amp;MPR + 3D (axial, sagittal, koronal)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="536"/>
+        <location filename="../app/btview/MainWindow.cpp" line="546"/>
         <source>A&amp;xial Slice + 3D</source>
         <translation>A&amp;xiale Schicht + 3D</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="538"/>
+        <location filename="../app/btview/MainWindow.cpp" line="548"/>
         <source>&amp;Window/Level</source>
         <translation>&amp;Fenster/Lage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="540"/>
+        <location filename="../app/btview/MainWindow.cpp" line="550"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="541"/>
+        <location filename="../app/btview/MainWindow.cpp" line="551"/>
         <source>&amp;Orientation of Scans Without One…</source>
         <translation>&amp;Orientierung von Aufnahmen ohne Angabe…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="542"/>
+        <location filename="../app/btview/MainWindow.cpp" line="552"/>
         <source>&amp;Clipping…</source>
         <translation>&amp;Zuschnitt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="543"/>
+        <location filename="../app/btview/MainWindow.cpp" line="553"/>
         <source>&amp;Measure</source>
         <translation>&amp;Messen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="544"/>
+        <location filename="../app/btview/MainWindow.cpp" line="554"/>
         <source>&amp;Cursor Only</source>
         <translation>Nur &amp;Cursor</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="545"/>
+        <location filename="../app/btview/MainWindow.cpp" line="555"/>
         <source>&amp;Distance (two picks)</source>
         <translation>&amp;Abstand (zwei Punkte)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="546"/>
+        <location filename="../app/btview/MainWindow.cpp" line="556"/>
         <source>&amp;Angle (three picks, at the second)</source>
         <translation>&amp;Winkel (drei Punkte, am zweiten)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="547"/>
+        <location filename="../app/btview/MainWindow.cpp" line="557"/>
         <source>Measurements</source>
         <translation>Messungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="548"/>
+        <location filename="../app/btview/MainWindow.cpp" line="558"/>
         <source>&amp;Remove</source>
         <translation>&amp;Entfernen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="549"/>
+        <location filename="../app/btview/MainWindow.cpp" line="559"/>
         <source>Save Sessio&amp;n…</source>
         <translation>Sitzung &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="550"/>
+        <location filename="../app/btview/MainWindow.cpp" line="560"/>
         <source>Open Sess&amp;ion…</source>
         <translation>Sitzung ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="551"/>
+        <location filename="../app/btview/MainWindow.cpp" line="561"/>
         <source>Crop box and clip plane: the surfaces end exactly at them</source>
         <translation>Zuschnittquader und Schnittebene: die Flächen enden genau an ihnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="552"/>
+        <location filename="../app/btview/MainWindow.cpp" line="562"/>
         <source>Flip or permute the axes of a scan whose file gives no orientation (its letters are marked with ?)</source>
         <translation>Die Achsen einer Aufnahme ohne Orientierungsangabe spiegeln oder vertauschen (ihre Buchstaben tragen ein ?)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="554"/>
+        <location filename="../app/btview/MainWindow.cpp" line="564"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="555"/>
+        <location filename="../app/btview/MainWindow.cpp" line="565"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="556"/>
+        <location filename="../app/btview/MainWindow.cpp" line="566"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="557"/>
+        <location filename="../app/btview/MainWindow.cpp" line="567"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="559"/>
+        <location filename="../app/btview/MainWindow.cpp" line="569"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="560"/>
+        <location filename="../app/btview/MainWindow.cpp" line="570"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="561"/>
+        <location filename="../app/btview/MainWindow.cpp" line="571"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="562"/>
+        <location filename="../app/btview/MainWindow.cpp" line="572"/>
         <location filename="../app/btview/MainWindowActions.cpp" line="332"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="564"/>
+        <location filename="../app/btview/MainWindow.cpp" line="574"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="590"/>
+        <location filename="../app/btview/MainWindow.cpp" line="600"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
@@ -1133,37 +1163,37 @@ OpenGL: %6</translation>
         <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="727"/>
+        <location filename="../app/btview/MainWindow.cpp" line="737"/>
         <source>The user guide is missing from this build.</source>
         <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="733"/>
+        <location filename="../app/btview/MainWindow.cpp" line="743"/>
         <source>BTView User Guide</source>
         <translation>BTView-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="756"/>
+        <location filename="../app/btview/MainWindow.cpp" line="766"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="761"/>
+        <location filename="../app/btview/MainWindow.cpp" line="771"/>
         <source>Memory: %1 MiB</source>
         <translation>Speicher: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="766"/>
+        <location filename="../app/btview/MainWindow.cpp" line="776"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="767"/>
+        <location filename="../app/btview/MainWindow.cpp" line="777"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="768"/>
+        <location filename="../app/btview/MainWindow.cpp" line="778"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -1239,17 +1269,17 @@ OpenGL: %6</translation>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="473"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="485"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
@@ -1369,23 +1399,23 @@ OpenGL: %6</translation>
         <translation>Öffnen Sie zuerst eine Aufnahme: der Zuschnitt liegt in ihrem Quader.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="486"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="505"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="512"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="516"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="523"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="515"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="526"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="502"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
@@ -1405,37 +1435,37 @@ OpenGL: %6</translation>
         <translation>Abstand %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="505"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="516"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="520"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="531"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="523"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="534"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="537"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="548"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="544"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="555"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="556"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="552"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="563"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -1494,6 +1524,226 @@ OpenGL: %6</translation>
         <location filename="../app/btview/MainWindowSession.cpp" line="138"/>
         <source>Open session</source>
         <translation>Sitzung öffnen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="16"/>
+        <source>Opening the series retrieved into %1</source>
+        <translation>Öffne die nach %1 abgerufene Serie</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="21"/>
+        <source>PACS: %1</source>
+        <translation>PACS: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="35"/>
+        <source>Nothing to send yet: open a scan first.</source>
+        <translation>Noch nichts zu senden: zuerst eine Aufnahme öffnen.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="39"/>
+        <source>A picture is still being sent to the PACS.</source>
+        <translation>Es wird noch ein Bild an das PACS gesendet.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="43"/>
+        <source>Send to PACS cancelled.</source>
+        <translation>Senden an PACS abgebrochen.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="56"/>
+        <source>Cannot make the folder %1 for the sent pictures</source>
+        <translation>Der Ordner %1 für die gesendeten Bilder lässt sich nicht anlegen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="69"/>
+        <source>Sending %1 to %2…</source>
+        <translation>Sende %1 an %2…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="74"/>
+        <source>%1 (the picture is kept in %2)</source>
+        <translation>%1 (das Bild bleibt in %2)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="78"/>
+        <source>Sent %1 to %2.</source>
+        <translation>%1 an %2 gesendet.</translation>
+    </message>
+</context>
+<context>
+    <name>btview::PacsDialog</name>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="42"/>
+        <source>Open from PACS</source>
+        <translation>Aus PACS öffnen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="43"/>
+        <source>DICOM node</source>
+        <translation>DICOM-Knoten</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="57"/>
+        <source>Test Connection</source>
+        <translation>Verbindung testen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="59"/>
+        <source>AE title:</source>
+        <translation>AE-Titel:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="60"/>
+        <source>Host:</source>
+        <translation>Rechner:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="61"/>
+        <source>Port:</source>
+        <translation>Port:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="62"/>
+        <source>Our AE title:</source>
+        <translation>Eigener AE-Titel:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="65"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="82"/>
+        <source>Search</source>
+        <translation>Suchen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="69"/>
+        <source>DOE^JANE, or with * and ?</source>
+        <translation>MUSTER^ERIKA, oder mit * und ?</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="74"/>
+        <source>YYYYMMDD-YYYYMMDD (either may be left out)</source>
+        <translation>JJJJMMTT-JJJJMMTT (eine Seite darf fehlen)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="85"/>
+        <source>Patient name:</source>
+        <translation>Patientenname:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="86"/>
+        <source>Patient ID:</source>
+        <translation>Patienten-ID:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="87"/>
+        <source>Study dates:</source>
+        <translation>Studiendaten:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="88"/>
+        <source>Modality:</source>
+        <translation>Modalität:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="89"/>
+        <source>Accession number:</source>
+        <translation>Auftragsnummer:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
+        <source>Patient / series</source>
+        <translation>Patient / Serie</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
+        <source>ID / modality</source>
+        <translation>ID / Modalität</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
+        <source>Date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
+        <source>Images</source>
+        <translation>Bilder</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
+        <source>Description</source>
+        <translation>Beschreibung</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="99"/>
+        <source>Retrieve and Open</source>
+        <translation>Abrufen und öffnen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="102"/>
+        <source>Cancel Retrieve</source>
+        <translation>Abruf abbrechen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="183"/>
+        <source>Testing the connection to %1…</source>
+        <translation>Teste die Verbindung zu %1…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="185"/>
+        <source>%1 answers.</source>
+        <translation>%1 antwortet.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="202"/>
+        <source>Study dates: write YYYYMMDD-YYYYMMDD, not &apos;%1&apos;.</source>
+        <translation>Studiendaten: JJJJMMTT-JJJJMMTT schreiben, nicht „%1“.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="209"/>
+        <source>Searching %1…</source>
+        <translation>Durchsuche %1…</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/btview/PacsDialog.cpp" line="217"/>
+        <source>%n studies</source>
+        <translation>
+            <numerusform>%n Studie</numerusform>
+            <numerusform>%n Studien</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/btview/PacsDialog.cpp" line="218"/>
+        <source>%n series</source>
+        <translation>
+            <numerusform>%n Serie</numerusform>
+            <numerusform>%n Serien</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="236"/>
+        <source>Retrieving series %1 from %2…</source>
+        <translation>Rufe Serie %1 von %2 ab…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="242"/>
+        <source>Series %1 is in the cache.</source>
+        <translation>Serie %1 liegt im Zwischenspeicher.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="254"/>
+        <source>Series %1: %2 images (%3 received).</source>
+        <translation>Serie %1: %2 Bilder (%3 empfangen).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="277"/>
+        <source>Failed: %1</source>
+        <translation>Fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="296"/>
+        <source>Series %1</source>
+        <translation>Serie %1</translation>
     </message>
 </context>
 <context>

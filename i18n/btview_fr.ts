@@ -106,32 +106,32 @@ OpenGL : %6</translation>
         <translation>Qui dessine les isosurfaces exactes : gl (le GPU, par défaut), cpu (le lancer de rayons sur CPU) ou auto (le CPU en OpenGL logiciel).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="234"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="250"/>
         <source>--backend takes gl, cpu or auto, not &apos;%1&apos;</source>
         <translation>--backend attend gl, cpu ou auto, pas &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="256"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="272"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso attend VALEUR[:COULEUR[:OPACITÉ]], pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="269"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="285"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size attend LxH (1..16384), pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="275"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="291"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view attend anterior, posterior, left, right, superior ou inferior</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="292"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="308"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom attend un facteur entre 0,05 et 50, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="219"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="231"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>option inconnue « %1 »</translation>
     </message>
@@ -241,97 +241,112 @@ OpenGL : %6</translation>
         <translation>Mode batch : rendu hors écran, écrire le PNG et quitter (sans fenêtre).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="139"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="140"/>
+        <source>Batch mode: also write the picture as a DICOM Secondary Capture of the scan&apos;s patient and study.</source>
+        <translation>Mode lot : écrire aussi l’image en DICOM Secondary Capture avec le patient et l’étude de l’examen.</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="145"/>
+        <source>Batch mode: send the Secondary Capture (next to the PNG unless --secondary-capture names it) to a PACS by C-STORE.</source>
+        <translation>Mode lot : envoyer le Secondary Capture (à côté du PNG, sauf si --secondary-capture le nomme) à un PACS par C-STORE.</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="149"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Mode batch : taille de l’image (800x600 par défaut, jusqu’à 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="143"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="153"/>
         <source>Batch mode: transparent background.</source>
         <translation>Mode batch : fond transparent.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="146"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="156"/>
         <source>For a scan whose file gives no orientation: the patient directions of its x, y and z axes, such as LPI (x left, y back, z down).</source>
         <translation>Pour un examen dont le fichier ne donne pas d’orientation : les directions patient de ses axes x, y et z, par exemple LPI (x vers la gauche, y vers l’arrière, z vers le bas).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="151"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="161"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Mode batch : omettre les lettres d’orientation et les légendes.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="154"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="164"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView : isosurfaces d’examens CT et IRM.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="160"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="170"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Un examen : dossier ou fichier DICOM, NRRD, MHD, NIfTI, SLC ou .btv.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="239"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="246"/>
+        <source>--secondary-capture and --send go with --screenshot</source>
+        <translation>--secondary-capture et --send vont avec --screenshot</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/CommandLine.cpp" line="255"/>
         <source>--orientation: %1</source>
         <translation>--orientation : %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="244"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="260"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>un seul examen peut être donné, pas « %1 » et « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="249"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="265"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>un seul examen possible, pas --sample et « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="260"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="276"/>
         <source>at most %1 isosurfaces</source>
         <translation>au plus %1 isosurfaces</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="285"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="301"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 attend des degrés, pas « %2 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="298"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="314"/>
         <source>--layout takes 1, 1x2, 2x2, mpr or slice, not &apos;%1&apos;</source>
         <translation>--layout prend 1, 1x2, 2x2, mpr ou slice, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="308"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="324"/>
         <source>--cursor takes X Y Z in mm, not &apos;%1&apos;</source>
         <translation>--cursor attend X Y Z en mm, pas « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="326"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="342"/>
         <source>--clip-box and --clip-plane take numbers (mm)</source>
         <translation>--clip-box et --clip-plane attendent des nombres (mm)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="341"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="357"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>partition inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="347"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="363"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>continuité inconnue « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="354"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="370"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>filtre inconnu « %1 »</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="366"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="382"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>filtre inconnu « %1 » dans --filters</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="370"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="386"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters accepte au plus 4 filtres</translation>
     </message>
@@ -738,27 +753,27 @@ OpenGL : %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="503"/>
+        <location filename="../app/btview/MainWindow.cpp" line="510"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Rendu</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="504"/>
+        <location filename="../app/btview/MainWindow.cpp" line="511"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatique (CPU en OpenGL logiciel)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="505"/>
+        <location filename="../app/btview/MainWindow.cpp" line="512"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="506"/>
+        <location filename="../app/btview/MainWindow.cpp" line="513"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>Lancer de rayons sur &amp;CPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="755"/>
+        <location filename="../app/btview/MainWindow.cpp" line="765"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>Lancer de rayons sur CPU : %1 fils</translation>
     </message>
@@ -793,324 +808,339 @@ OpenGL : %6</translation>
         <translation>Curseur à %1, sur la surface à %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="490"/>
+        <location filename="../app/btview/MainWindow.cpp" line="497"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Annuler : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="490"/>
+        <location filename="../app/btview/MainWindow.cpp" line="497"/>
         <source>&amp;Undo</source>
         <translation>&amp;Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="491"/>
+        <location filename="../app/btview/MainWindow.cpp" line="498"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Rétablir : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="491"/>
+        <location filename="../app/btview/MainWindow.cpp" line="498"/>
         <source>&amp;Redo</source>
         <translation>&amp;Rétablir</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="495"/>
+        <location filename="../app/btview/MainWindow.cpp" line="502"/>
         <location filename="../app/btview/MainWindowMessages.cpp" line="27"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="496"/>
+        <location filename="../app/btview/MainWindow.cpp" line="503"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="497"/>
+        <location filename="../app/btview/MainWindow.cpp" line="504"/>
         <source>&amp;File</source>
         <translation>&amp;Fichier</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="498"/>
+        <location filename="../app/btview/MainWindow.cpp" line="505"/>
         <source>Open &amp;Recent</source>
         <translation>Fichiers &amp;récents</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="499"/>
+        <location filename="../app/btview/MainWindow.cpp" line="506"/>
         <source>&amp;View</source>
         <translation>&amp;Affichage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="500"/>
+        <location filename="../app/btview/MainWindow.cpp" line="507"/>
         <source>&amp;Edit</source>
         <translation>&amp;Édition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="502"/>
+        <location filename="../app/btview/MainWindow.cpp" line="509"/>
         <source>&amp;Layout</source>
         <translation>&amp;Disposition</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="507"/>
+        <location filename="../app/btview/MainWindow.cpp" line="514"/>
         <source>&amp;Settings</source>
         <translation>&amp;Paramètres</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="508"/>
+        <location filename="../app/btview/MainWindow.cpp" line="515"/>
         <source>&amp;Language</source>
         <translation>&amp;Langue</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="509"/>
+        <location filename="../app/btview/MainWindow.cpp" line="516"/>
         <source>&amp;Help</source>
         <translation>&amp;Aide</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="510"/>
+        <location filename="../app/btview/MainWindow.cpp" line="517"/>
         <source>&amp;Open Scan File…</source>
         <translation>&amp;Ouvrir un fichier d’examen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="511"/>
+        <location filename="../app/btview/MainWindow.cpp" line="518"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>Ouvrir un dossier &amp;DICOM…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="512"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>Open &amp;Sample Scan</source>
         <translation>Ouvrir l’&amp;exemple</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="513"/>
+        <location filename="../app/btview/MainWindow.cpp" line="520"/>
         <source>&amp;Save Screenshot…</source>
         <translation>&amp;Enregistrer une capture…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="514"/>
+        <location filename="../app/btview/MainWindow.cpp" line="521"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>&amp;Copier la vue dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="515"/>
+        <location filename="../app/btview/MainWindow.cpp" line="522"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>Copier la &amp;disposition dans le presse-papiers</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="516"/>
+        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <source>Open from &amp;PACS…</source>
+        <translation>Ouvrir depuis le &amp;PACS…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="524"/>
+        <source>Send View to PACS</source>
+        <translation>Envoyer la vue au PACS</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="525"/>
+        <source>Send Layout to PACS</source>
+        <translation>Envoyer la disposition au PACS</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="526"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>E&amp;xporter le maillage de l’isosurface…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="517"/>
+        <location filename="../app/btview/MainWindow.cpp" line="527"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Recadrage et é&amp;lagage…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="519"/>
+        <location filename="../app/btview/MainWindow.cpp" line="529"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Garder une boîte des échantillons du scan, ou laisser plus de fond hors du GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="520"/>
+        <location filename="../app/btview/MainWindow.cpp" line="530"/>
         <source>C&amp;ancel Conversion</source>
         <translation>&amp;Annuler la conversion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="521"/>
+        <location filename="../app/btview/MainWindow.cpp" line="531"/>
         <source>&amp;Quit</source>
         <translation>&amp;Quitter</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="522"/>
+        <location filename="../app/btview/MainWindow.cpp" line="532"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Antérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="522"/>
+        <location filename="../app/btview/MainWindow.cpp" line="532"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Postérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="522"/>
+        <location filename="../app/btview/MainWindow.cpp" line="532"/>
         <source>&amp;Left</source>
         <translation>&amp;Gauche</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>&amp;Right</source>
         <translation>&amp;Droite</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>&amp;Superior</source>
         <translation>&amp;Supérieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inférieure</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="526"/>
+        <location filename="../app/btview/MainWindow.cpp" line="536"/>
         <source>Reset &amp;Camera</source>
         <translation>Réinitialiser la &amp;caméra</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="527"/>
+        <location filename="../app/btview/MainWindow.cpp" line="537"/>
         <source>&amp;Perspective Projection</source>
         <translation>Projection en p&amp;erspective</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="528"/>
+        <location filename="../app/btview/MainWindow.cpp" line="538"/>
         <source>&amp;Gooch Lighting</source>
         <translation>Éclairage &amp;Gooch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="529"/>
+        <location filename="../app/btview/MainWindow.cpp" line="539"/>
         <source>P&amp;hong Lighting</source>
         <translation>Éclairage P&amp;hong</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="532"/>
+        <location filename="../app/btview/MainWindow.cpp" line="542"/>
         <source>&amp;Single View</source>
         <translation>Vue &amp;unique</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="533"/>
+        <location filename="../app/btview/MainWindow.cpp" line="543"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="534"/>
+        <location filename="../app/btview/MainWindow.cpp" line="544"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 vues</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="535"/>
+        <location filename="../app/btview/MainWindow.cpp" line="545"/>
         <source>&amp;MPR + 3D (Axial, Sagittal, Coronal)</source>
         <translation>&amp;MPR + 3D (axiale, sagittale, coronale)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="536"/>
+        <location filename="../app/btview/MainWindow.cpp" line="546"/>
         <source>A&amp;xial Slice + 3D</source>
         <translation>Coupe a&amp;xiale + 3D</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="538"/>
+        <location filename="../app/btview/MainWindow.cpp" line="548"/>
         <source>&amp;Window/Level</source>
         <translation>&amp;Fenêtre/niveau</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="540"/>
+        <location filename="../app/btview/MainWindow.cpp" line="550"/>
         <source>Lin&amp;k Cameras</source>
         <translation>&amp;Lier les caméras</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="541"/>
+        <location filename="../app/btview/MainWindow.cpp" line="551"/>
         <source>&amp;Orientation of Scans Without One…</source>
         <translation>&amp;Orientation des examens qui n’en ont pas…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="542"/>
+        <location filename="../app/btview/MainWindow.cpp" line="552"/>
         <source>&amp;Clipping…</source>
         <translation>&amp;Découpe…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="543"/>
+        <location filename="../app/btview/MainWindow.cpp" line="553"/>
         <source>&amp;Measure</source>
         <translation>&amp;Mesurer</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="544"/>
+        <location filename="../app/btview/MainWindow.cpp" line="554"/>
         <source>&amp;Cursor Only</source>
         <translation>&amp;Curseur seul</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="545"/>
+        <location filename="../app/btview/MainWindow.cpp" line="555"/>
         <source>&amp;Distance (two picks)</source>
         <translation>&amp;Distance (deux points)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="546"/>
+        <location filename="../app/btview/MainWindow.cpp" line="556"/>
         <source>&amp;Angle (three picks, at the second)</source>
         <translation>&amp;Angle (trois points, au deuxième)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="547"/>
+        <location filename="../app/btview/MainWindow.cpp" line="557"/>
         <source>Measurements</source>
         <translation>Mesures</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="548"/>
+        <location filename="../app/btview/MainWindow.cpp" line="558"/>
         <source>&amp;Remove</source>
         <translation>&amp;Supprimer</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="549"/>
+        <location filename="../app/btview/MainWindow.cpp" line="559"/>
         <source>Save Sessio&amp;n…</source>
         <translation>Enregistrer la sessio&amp;n…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="550"/>
+        <location filename="../app/btview/MainWindow.cpp" line="560"/>
         <source>Open Sess&amp;ion…</source>
         <translation>Ouvrir une sess&amp;ion…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="551"/>
+        <location filename="../app/btview/MainWindow.cpp" line="561"/>
         <source>Crop box and clip plane: the surfaces end exactly at them</source>
         <translation>Boîte et plan de découpe : les surfaces s’arrêtent exactement sur eux</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="552"/>
+        <location filename="../app/btview/MainWindow.cpp" line="562"/>
         <source>Flip or permute the axes of a scan whose file gives no orientation (its letters are marked with ?)</source>
         <translation>Retourner ou permuter les axes d’un examen sans orientation (ses lettres portent un ?)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="554"/>
+        <location filename="../app/btview/MainWindow.cpp" line="564"/>
         <source>&amp;About BTView</source>
         <translation>À &amp;propos de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="555"/>
+        <location filename="../app/btview/MainWindow.cpp" line="565"/>
         <source>BTView &amp;User Guide</source>
         <translation>&amp;Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="556"/>
+        <location filename="../app/btview/MainWindow.cpp" line="566"/>
         <source>Controls</source>
         <translation>Commandes</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="557"/>
+        <location filename="../app/btview/MainWindow.cpp" line="567"/>
         <source>Main toolbar</source>
         <translation>Barre d’outils principale</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="559"/>
+        <location filename="../app/btview/MainWindow.cpp" line="569"/>
         <source>Open a scan file (%1)</source>
         <translation>Ouvrir un fichier d’examen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="560"/>
+        <location filename="../app/btview/MainWindow.cpp" line="570"/>
         <source>Open the built-in sample head CT</source>
         <translation>Ouvrir l’exemple intégré de scanner de la tête</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="561"/>
+        <location filename="../app/btview/MainWindow.cpp" line="571"/>
         <source>Log</source>
         <translation>Journal</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="562"/>
+        <location filename="../app/btview/MainWindow.cpp" line="572"/>
         <location filename="../app/btview/MainWindowActions.cpp" line="332"/>
         <source>Cancel</source>
         <translation>Annuler</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="564"/>
+        <location filename="../app/btview/MainWindow.cpp" line="574"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Ouvrez un examen (Ctrl+O) ou un dossier DICOM (Ctrl+Maj+O), déposez un fichier ici, ou ouvrez l’exemple (Ctrl+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="590"/>
+        <location filename="../app/btview/MainWindow.cpp" line="600"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Pas de traduction pour « %1 » ; l’anglais est utilisé.</translation>
     </message>
@@ -1133,37 +1163,37 @@ OpenGL : %6</translation>
         <translation>OpenGL fait ici un rendu logiciel (%1) : les images exactes prennent des secondes, les glissements montrent un aperçu. Un pilote GPU rend les vues interactives.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="727"/>
+        <location filename="../app/btview/MainWindow.cpp" line="737"/>
         <source>The user guide is missing from this build.</source>
         <translation>Le guide de l’utilisateur manque dans cette version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="733"/>
+        <location filename="../app/btview/MainWindow.cpp" line="743"/>
         <source>BTView User Guide</source>
         <translation>Guide de l’utilisateur de BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="756"/>
+        <location filename="../app/btview/MainWindow.cpp" line="766"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="761"/>
+        <location filename="../app/btview/MainWindow.cpp" line="771"/>
         <source>Memory: %1 MiB</source>
         <translation>Mémoire : %1 Mio</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="766"/>
+        <location filename="../app/btview/MainWindow.cpp" line="776"/>
         <source>Triangles: %1</source>
         <translation>Triangles : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="767"/>
+        <location filename="../app/btview/MainWindow.cpp" line="777"/>
         <source>Tetrahedra: %1</source>
         <translation>Tétraèdres : %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="768"/>
+        <location filename="../app/btview/MainWindow.cpp" line="778"/>
         <source>Frame: %1 ms</source>
         <translation>Image : %1 ms</translation>
     </message>
@@ -1239,17 +1269,17 @@ OpenGL : %6</translation>
         <translation>Images PNG (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="473"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="485"/>
         <source>Copy cancelled.</source>
         <translation>Copie annulée.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
         <source>Copied the view to the clipboard.</source>
         <translation>La vue a été copiée dans le presse-papiers.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="479"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Disposition copiée dans le presse-papiers.</translation>
     </message>
@@ -1369,23 +1399,23 @@ OpenGL : %6</translation>
         <translation>Ouvrez d’abord un examen : la découpe se règle dans sa boîte.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="486"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Rien à exporter : ouvrez un examen et affichez une isosurface.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="505"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="512"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="516"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="523"/>
         <source>Export isosurface mesh</source>
         <translation>Exporter le maillage de l’isosurface</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="515"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="526"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Maillages (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="502"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isosurface %1 à %2</translation>
     </message>
@@ -1405,37 +1435,37 @@ OpenGL : %6</translation>
         <translation>Distance %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="505"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="516"/>
         <source>Isosurface to export:</source>
         <translation>Isosurface à exporter :</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="520"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="531"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Export de l’isosurface à %1 vers %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="523"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="534"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Export de l’isosurface à %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="537"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="548"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 triangles écrits dans %2</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="544"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="555"/>
         <source>Open scan</source>
         <translation>Ouvrir un examen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="545"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="556"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Examens (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Tous les fichiers (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="552"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="563"/>
         <source>Open DICOM folder</source>
         <translation>Ouvrir un dossier DICOM</translation>
     </message>
@@ -1494,6 +1524,226 @@ OpenGL : %6</translation>
         <location filename="../app/btview/MainWindowSession.cpp" line="138"/>
         <source>Open session</source>
         <translation>Ouvrir une session</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="16"/>
+        <source>Opening the series retrieved into %1</source>
+        <translation>Ouverture de la série récupérée dans %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="21"/>
+        <source>PACS: %1</source>
+        <translation>PACS : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="35"/>
+        <source>Nothing to send yet: open a scan first.</source>
+        <translation>Rien à envoyer : ouvrez d’abord un examen.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="39"/>
+        <source>A picture is still being sent to the PACS.</source>
+        <translation>Une image est encore en cours d’envoi au PACS.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="43"/>
+        <source>Send to PACS cancelled.</source>
+        <translation>Envoi au PACS annulé.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="56"/>
+        <source>Cannot make the folder %1 for the sent pictures</source>
+        <translation>Impossible de créer le dossier %1 des images envoyées</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="69"/>
+        <source>Sending %1 to %2…</source>
+        <translation>Envoi de %1 à %2…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="74"/>
+        <source>%1 (the picture is kept in %2)</source>
+        <translation>%1 (l’image est conservée dans %2)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindowPacs.cpp" line="78"/>
+        <source>Sent %1 to %2.</source>
+        <translation>%1 envoyé à %2.</translation>
+    </message>
+</context>
+<context>
+    <name>btview::PacsDialog</name>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="42"/>
+        <source>Open from PACS</source>
+        <translation>Ouvrir depuis le PACS</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="43"/>
+        <source>DICOM node</source>
+        <translation>Nœud DICOM</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="57"/>
+        <source>Test Connection</source>
+        <translation>Tester la connexion</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="59"/>
+        <source>AE title:</source>
+        <translation>Titre AE :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="60"/>
+        <source>Host:</source>
+        <translation>Hôte :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="61"/>
+        <source>Port:</source>
+        <translation>Port :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="62"/>
+        <source>Our AE title:</source>
+        <translation>Notre titre AE :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="65"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="82"/>
+        <source>Search</source>
+        <translation>Rechercher</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="69"/>
+        <source>DOE^JANE, or with * and ?</source>
+        <translation>DUPONT^JEANNE, ou avec * et ?</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="74"/>
+        <source>YYYYMMDD-YYYYMMDD (either may be left out)</source>
+        <translation>AAAAMMJJ-AAAAMMJJ (l’une ou l’autre peut manquer)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="85"/>
+        <source>Patient name:</source>
+        <translation>Nom du patient :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="86"/>
+        <source>Patient ID:</source>
+        <translation>ID du patient :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="87"/>
+        <source>Study dates:</source>
+        <translation>Dates d’étude :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="88"/>
+        <source>Modality:</source>
+        <translation>Modalité :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="89"/>
+        <source>Accession number:</source>
+        <translation>Numéro d’accès :</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
+        <source>Patient / series</source>
+        <translation>Patient / série</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
+        <source>ID / modality</source>
+        <translation>ID / modalité</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
+        <source>Date</source>
+        <translation>Date</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
+        <source>Images</source>
+        <translation>Images</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
+        <source>Description</source>
+        <translation>Description</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="99"/>
+        <source>Retrieve and Open</source>
+        <translation>Récupérer et ouvrir</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="102"/>
+        <source>Cancel Retrieve</source>
+        <translation>Annuler la récupération</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="183"/>
+        <source>Testing the connection to %1…</source>
+        <translation>Test de la connexion à %1…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="185"/>
+        <source>%1 answers.</source>
+        <translation>%1 répond.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="202"/>
+        <source>Study dates: write YYYYMMDD-YYYYMMDD, not &apos;%1&apos;.</source>
+        <translation>Dates d’étude : écrivez AAAAMMJJ-AAAAMMJJ, pas « %1 ».</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="209"/>
+        <source>Searching %1…</source>
+        <translation>Recherche dans %1…</translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/btview/PacsDialog.cpp" line="217"/>
+        <source>%n studies</source>
+        <translation>
+            <numerusform>%n étude</numerusform>
+            <numerusform>%n études</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <location filename="../app/btview/PacsDialog.cpp" line="218"/>
+        <source>%n series</source>
+        <translation>
+            <numerusform>%n série</numerusform>
+            <numerusform>%n séries</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="236"/>
+        <source>Retrieving series %1 from %2…</source>
+        <translation>Récupération de la série %1 depuis %2…</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="242"/>
+        <source>Series %1 is in the cache.</source>
+        <translation>La série %1 est dans le cache.</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="254"/>
+        <source>Series %1: %2 images (%3 received).</source>
+        <translation>Série %1 : %2 images (%3 reçues).</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="277"/>
+        <source>Failed: %1</source>
+        <translation>Échec : %1</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="296"/>
+        <source>Series %1</source>
+        <translation>Série %1</translation>
     </message>
 </context>
 <context>

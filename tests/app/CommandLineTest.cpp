@@ -117,6 +117,7 @@ void CommandLineTest::errors_data() {
   QTest::newRow("opacity") << QStringList{"--iso", "3:red:2"} << "--iso";
   QTest::newRow("five isos") << QStringList{"--iso", "1", "2", "3", "4", "5"} << "at most";
   QTest::newRow("layout") << QStringList{"--layout", "3x3"} << "--layout";
+  QTest::newRow("send alone") << QStringList{"--send", "A@h:104"} << "--screenshot";
   QTest::newRow("option") << QStringList{"--frobnicate"} << "--frobnicate";
   QTest::newRow("two paths") << QStringList{"a", "b"} << "only one scan";
   QTest::newRow("sample and path") << QStringList{"--sample", "a"} << "only one scan";
