@@ -4,6 +4,7 @@
 #   build/release/bench/btv_bench_import
 #   build/release/bench/btv_bench_drag   (a drag on the CPU backend, paced as in the window)
 #   build/release/bench/btv_bench_explore (the chest CT: cursor, slice scroll, clip-plane drag)
+#   build/release/bench/btv_bench_pacs   (the chest CT retrieved from a local Orthanc)
 add_executable(btv_bench_convolve ConvolveBench.cpp)
 target_link_libraries(btv_bench_convolve PRIVATE btv_filters benchmark::benchmark)
 target_compile_definitions(btv_bench_convolve PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -18,3 +19,6 @@ target_compile_definitions(btv_bench_drag PRIVATE BTV_SOURCE_DIR="${PROJECT_SOUR
 add_executable(btv_bench_explore ExploreBench.cpp)
 target_link_libraries(btv_bench_explore PRIVATE btv_workstation benchmark::benchmark)
 target_compile_definitions(btv_bench_explore PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(btv_bench_pacs PacsBench.cpp)
+target_link_libraries(btv_bench_pacs PRIVATE btv_net btv_io benchmark::benchmark)
+target_compile_definitions(btv_bench_pacs PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,7 +6,7 @@ packages=(cmake ninja-build ccache g++ pkg-config libeigen3-dev zlib1g-dev libcl
           libglm-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libpng-dev
           qt6-base-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libqt6opengl6-dev libgl-dev
           libvtk9-dev qt6-translations-l10n xvfb xauth lintian desktop-file-utils appstream dpkg-dev file
-          orthanc dicom3tools dcmtk)
+          orthanc dicom3tools dcmtk dcm2niix)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -71,7 +71,12 @@ SeriesDialog::SeriesDialog(const btv::DicomScan &scan, QWidget *parent) : QDialo
     }
     item->setText(1, s.seriesNumber ? QString::number(s.seriesNumber) : QString());
     item->setText(2, QString::fromStdString(s.modality));
-    item->setText(3, QString::fromStdString(s.description));
+    item->setText(3, s.volumes > 1 ? tr("%1 (volume %2 of %3: %4)")
+                                         .arg(QString::fromStdString(s.description))
+                                         .arg(s.volume)
+                                         .arg(s.volumes)
+                                         .arg(QString::fromStdString(s.volumeLabel))
+                                   : QString::fromStdString(s.description));
     item->setText(4, dateTime(s.date, s.time));
     item->setText(5, QString::fromStdString(s.patientPosition));
     if (s.geometry) {

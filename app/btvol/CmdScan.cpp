@@ -21,6 +21,8 @@ void printSeries(const btv::DicomSeries &s, std::size_t index, std::size_t count
   std::printf("  uid:          %s\n", s.seriesUid.c_str());
   std::printf("  modality:     %s\n", s.modality.c_str());
   std::printf("  description:  %s\n", s.description.c_str());
+  if (s.volumes > 1)
+    std::printf("  volume:       %d of %d (%s)\n", s.volume, s.volumes, s.volumeLabel.c_str());
   std::printf("  date:         %s%s%s\n", s.date.c_str(), s.time.empty() ? "" : " ",
               s.time.c_str());
   std::printf("  number:       %d\n", s.seriesNumber);

@@ -93,6 +93,10 @@ void addScanInput(CLI::App *cmd, ScanInput &in) {
       ->required();
   cmd->add_option("--series", in.series,
                   "DICOM: the series to use, by index (as 'btvol scan' lists) or UID");
+  cmd->add_option("--volume", in.volume,
+                  "DICOM: the volume of a series with several (echoes, magnitude and phase, time "
+                  "points), 1-based, as 'btvol scan' lists them")
+      ->check(CLI::Range(1, 100000));
   cmd->add_option("--dims", in.dims, "Raw input: samples per axis X Y Z")->expected(3);
   cmd->add_option("--type", in.type,
                   "Raw input: uint8|int8|uint16|int16|float32 (also uint32, int32, float64)");
@@ -111,6 +115,7 @@ void addScanInput(CLI::App *cmd, ScanInput &in) {
 btv::Result<btv::LoadOptions> loadOptions(const ScanInput &in) {
   btv::LoadOptions o;
   o.series = in.series;
+  o.volume = in.volume;
   if (!in.orientation.empty()) {
     if (auto m = btv::orientationMatrix(in.orientation); !m)
       return m.error();

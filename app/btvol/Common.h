@@ -41,6 +41,7 @@ void addBenchVtk(CLI::App *bench, Action &action);
 struct ScanInput {
   std::string input;
   std::string series;
+  int volume = 0; ///< --volume: of a series split into several (LoadOptions::volume)
   std::vector<int> dims;
   std::string type;
   std::string endian = "little";

@@ -24,6 +24,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstring>
@@ -223,6 +224,12 @@ Result<std::vector<DicomSlice>> extractSlices(DcmDataset *ds, const std::string 
     base.pixelSpacing = {ps1, ps0};
   number(ds, DCM_RescaleSlope, 0, base.slope);
   number(ds, DCM_RescaleIntercept, 0, base.intercept);
+  base.echo = integer(ds, DCM_EchoNumbers, -1);
+  number(ds, DCM_EchoTime, 0, base.echoTime);
+  base.temporal = integer(ds, DCM_TemporalPositionIdentifier, -1);
+  number(ds, DCM_TriggerTime, 0, base.triggerTime);
+  if (OFString kind; ds->findAndGetOFString(DCM_ImageType, kind, 2).good())
+    base.imageKind = kind.c_str();
   if (double scale = 0; sop == UID_RTDoseStorage && number(ds, DCM_DoseGridScaling, 0, scale))
     base.slope = scale;
 
@@ -264,6 +271,24 @@ Result<std::vector<DicomSlice>> extractSlices(DcmDataset *ds, const std::string 
       if (!number(m, DCM_PixelSpacing, 0, a) || !number(m, DCM_PixelSpacing, 1, b))
         return false;
       s.pixelSpacing = {b, a};
+      return true;
+    });
+    // Enhanced objects: the echo, the frame type and the temporal position of each frame.
+    g.find(DCM_MREchoSequence,
+           [&](DcmItem *m) { return number(m, DCM_EffectiveEchoTime, 0, s.echoTime); });
+    for (const DcmTagKey &frameType : {DCM_MRImageFrameTypeSequence, DCM_CTImageFrameTypeSequence})
+      g.find(frameType, [&](DcmItem *m) {
+        OFString kind;
+        if (m->findAndGetOFString(DCM_FrameType, kind, 2).bad())
+          return false;
+        s.imageKind = kind.c_str();
+        return true;
+      });
+    g.find(DCM_FrameContentSequence, [&](DcmItem *m) {
+      Uint32 t = 0;
+      if (m->findAndGetUint32(DCM_TemporalPositionIndex, t).bad())
+        return false;
+      s.temporal = static_cast<int>(t);
       return true;
     });
     g.find(DCM_PixelValueTransformationSequence, [&](DcmItem *m) {
@@ -519,6 +544,112 @@ bool looksLikeDicom(const std::string &path) {
   return false;
 }
 
+/// What one image of a multi-volume series is, rounded so that equal values compare equal
+/// (NaN as the lowest).
+struct VolumeKey {
+  int echo = -1;
+  long long echoTime = 0;
+  std::string kind;
+  int temporal = -1;
+  long long trigger = 0;
+  auto operator<=>(const VolumeKey &) const = default;
+};
+
+long long rounded(double v) {
+  return std::isnan(v) ? std::numeric_limits<long long>::min() : std::llround(v * 1000.0);
+}
+
+std::string kindName(const std::string &k) {
+  const std::string l = lower(k);
+  if (l == "m" || l == "magnitude")
+    return "magnitude";
+  if (l == "p" || l == "phase")
+    return "phase";
+  if (l == "r" || l == "real")
+    return "real";
+  if (l == "i" || l == "imaginary")
+    return "imaginary";
+  return l.empty() ? std::string("no image type") : l;
+}
+
+/// `s` split into its volumes when its images repeat positions and differ by echo, image type,
+/// temporal position or trigger time (dcm2niix's and Slicer's split); else `s` whole. The
+/// volumes are ordered by echo, image type, temporal position and trigger time.
+std::vector<DicomSeries> splitVolumes(DicomSeries s) {
+  std::map<std::array<long long, 3>, int> at;
+  bool repeats = false;
+  for (const DicomSlice &x : s.slices)
+    repeats = ++at[{std::llround(x.position[0] * 1e3), std::llround(x.position[1] * 1e3),
+                    std::llround(x.position[2] * 1e3)}] > 1 ||
+              repeats;
+  if (!repeats)
+    return {std::move(s)};
+  // The attributes that vary; the key holds only those.
+  const auto varies = [&](auto get) {
+    for (const DicomSlice &x : s.slices)
+      if (get(x) != get(s.slices.front()))
+        return true;
+    return false;
+  };
+  const bool echo = varies([](const DicomSlice &x) { return x.echo; });
+  const bool te = varies([](const DicomSlice &x) { return rounded(x.echoTime); });
+  const bool kind = varies([](const DicomSlice &x) { return x.imageKind; });
+  const bool temporal = varies([](const DicomSlice &x) { return x.temporal; });
+  const bool trigger = varies([](const DicomSlice &x) { return rounded(x.triggerTime); });
+  std::map<VolumeKey, std::vector<DicomSlice>> groups;
+  for (DicomSlice &x : s.slices) {
+    VolumeKey k;
+    if (echo || te) {
+      k.echo = x.echo;
+      k.echoTime = rounded(x.echoTime);
+    }
+    if (kind)
+      k.kind = x.imageKind;
+    if (temporal)
+      k.temporal = x.temporal;
+    if (trigger && !temporal)
+      k.trigger = rounded(x.triggerTime);
+    groups[k].push_back(std::move(x));
+  }
+  s.slices.clear();
+  if (groups.size() == 1) {
+    s.slices = std::move(groups.begin()->second);
+    return {std::move(s)};
+  }
+  std::vector<DicomSeries> out;
+  int n = 0;
+  for (auto &[key, slices] : groups) {
+    DicomSeries v = s;
+    v.slices = std::move(slices);
+    v.volume = ++n;
+    v.volumes = static_cast<int>(groups.size());
+    const DicomSlice &first = v.slices.front();
+    std::vector<std::string> parts;
+    if (echo || te) {
+      std::string e = first.echo >= 0 ? "echo " + std::to_string(first.echo) : "echo";
+      if (!std::isnan(first.echoTime)) {
+        std::ostringstream t;
+        t << e << (first.echo >= 0 ? ", " : " ") << "TE " << first.echoTime << " ms";
+        e = t.str();
+      }
+      parts.push_back(e);
+    }
+    if (kind)
+      parts.push_back(kindName(first.imageKind));
+    if (temporal)
+      parts.push_back("time point " + std::to_string(first.temporal));
+    if (trigger && !temporal) {
+      std::ostringstream t;
+      t << "trigger " << first.triggerTime << " ms";
+      parts.push_back(t.str());
+    }
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      v.volumeLabel += (i > 0 ? ", " : "") + parts[i];
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
 Result<DicomScan> scanDicom(const std::string &path, const ProgressSink &progress) {
   initDcmtk();
   std::error_code ec;
@@ -609,13 +740,14 @@ Result<DicomScan> scanDicom(const std::string &path, const ProgressSink &progres
     for (std::string &n : fileNotes)
       notes[key].push_back(std::move(n));
   }
-  for (auto &[key, s] : bySeries) {
-    s.geometry = planGeometry(s.slices);
-    if (s.geometry)
-      for (const std::string &n : notes[key])
-        s.geometry.value().warnings.push_back(n);
-    scan.series.push_back(std::move(s));
-  }
+  for (auto &[key, whole] : bySeries)
+    for (DicomSeries &s : splitVolumes(std::move(whole))) {
+      s.geometry = planGeometry(s.slices);
+      if (s.geometry)
+        for (const std::string &n : notes[key])
+          s.geometry.value().warnings.push_back(n);
+      scan.series.push_back(std::move(s));
+    }
   std::stable_sort(scan.series.begin(), scan.series.end(),
                    [](const DicomSeries &x, const DicomSeries &y) {
                      if (x.studyUid != y.studyUid)
@@ -637,28 +769,61 @@ Result<DicomScan> scanDicom(const std::string &path, const ProgressSink &progres
   return scan;
 }
 
-Result<const DicomSeries *> selectSeries(const DicomScan &scan, std::string_view selector) {
+Result<const DicomSeries *> selectSeries(const DicomScan &scan, std::string_view selector,
+                                         int volume) {
+  const auto entry = [](std::size_t i, const DicomSeries &s) {
+    return "\n  " + std::to_string(i + 1) + ": " + s.modality + " \"" + s.description + "\"" +
+           (s.volumes > 1 ? " volume " + std::to_string(s.volume) + " of " +
+                                std::to_string(s.volumes) + " (" + s.volumeLabel + ")"
+                          : std::string{}) +
+           ", " + std::to_string(s.slices.size()) + " slice(s), " + s.seriesUid;
+  };
+  // Volume `volume` of the series of `s` (itself without a volume asked for).
+  const auto pick = [&](const DicomSeries *s) -> Result<const DicomSeries *> {
+    if (volume <= 0 || (s->volumes == 1 && volume == 1))
+      return s;
+    for (const DicomSeries &v : scan.series)
+      if (v.seriesUid == s->seriesUid && v.volume == volume)
+        return &v;
+    return makeError("DICOM " + scan.path + ": series " + s->seriesUid + " has " +
+                     std::to_string(s->volumes) + " volume(s), not a volume " +
+                     std::to_string(volume));
+  };
   if (selector.empty()) {
     if (scan.series.size() == 1)
-      return &scan.series.front();
+      return pick(&scan.series.front());
+    // One series split into its volumes: --volume chooses.
+    const bool oneSeries =
+        std::all_of(scan.series.begin(), scan.series.end(),
+                    [&](const DicomSeries &s) { return s.seriesUid == scan.series[0].seriesUid; });
+    if (oneSeries && volume > 0)
+      return pick(&scan.series.front());
     std::string msg = "DICOM " + scan.path + ": holds " + std::to_string(scan.series.size()) +
-                      " series; choose one with --series INDEX or UID:";
-    for (std::size_t i = 0; i < scan.series.size(); ++i) {
-      const DicomSeries &s = scan.series[i];
-      msg += "\n  " + std::to_string(i + 1) + ": " + s.modality + " \"" + s.description + "\", " +
-             std::to_string(s.slices.size()) + " slice(s), " + s.seriesUid;
-    }
+                      (oneSeries ? " volumes of one series; choose one with --volume N or "
+                                   "--series INDEX:"
+                                 : " series; choose one with --series INDEX or UID:");
+    for (std::size_t i = 0; i < scan.series.size(); ++i)
+      msg += entry(i, scan.series[i]);
     return makeError(msg);
   }
   for (const DicomSeries &s : scan.series)
-    if (s.seriesUid == selector)
-      return &s;
+    if (s.seriesUid == selector) {
+      if (s.volumes > 1 && volume <= 0) {
+        std::string msg = "DICOM " + scan.path + ": series " + s.seriesUid + " holds " +
+                          std::to_string(s.volumes) + " volumes; choose one with --volume N:";
+        for (std::size_t i = 0; i < scan.series.size(); ++i)
+          if (scan.series[i].seriesUid == s.seriesUid)
+            msg += entry(i, scan.series[i]);
+        return makeError(msg);
+      }
+      return pick(&s);
+    }
   const std::string sel(selector);
   if (std::all_of(sel.begin(), sel.end(), [](unsigned char ch) { return std::isdigit(ch); }) &&
       sel.size() < 6) {
     const std::size_t index = std::stoul(sel);
     if (index >= 1 && index <= scan.series.size())
-      return &scan.series[index - 1];
+      return pick(&scan.series[index - 1]);
   }
   return makeError("DICOM " + scan.path + ": no series '" + sel + "' (there are " +
                    std::to_string(scan.series.size()) + "; give an index 1.." +
@@ -709,6 +874,11 @@ Result<ScalarVolume> loadDicomSeries(const DicomSeries &series, const ProgressSi
   vol.metadata["modality"] = series.modality;
   vol.metadata["series.description"] = series.description;
   vol.metadata["series.uid"] = series.seriesUid;
+  if (series.volumes > 1) {
+    vol.metadata["series.volume"] =
+        std::to_string(series.volume) + "/" + std::to_string(series.volumes);
+    vol.metadata["series.volume.label"] = series.volumeLabel;
+  }
   vol.metadata["series.date"] = series.date;
   vol.metadata["patient.position"] = series.patientPosition;
   if (series.windowWidth > 0.0) {

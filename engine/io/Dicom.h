@@ -32,6 +32,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <string_view>
@@ -51,6 +52,15 @@ struct DicomSlice {
   double slope = 1.0, intercept = 0.0;
   int instanceNumber = 0;
   bool hasPosition = false, hasOrientation = false;
+  /// What tells the volumes of a series with several images per position apart: the echo
+  /// (EchoNumbers, or -1) and its time (EchoTime / EffectiveEchoTime, ms, or NaN), the image
+  /// type's value 3 (M, P, MAGNITUDE, PHASE, …), the temporal position (TemporalPositionIdentifier
+  /// / TemporalPositionIndex, or -1) and the trigger time (ms, or NaN).
+  int echo = -1;
+  double echoTime = std::numeric_limits<double>::quiet_NaN();
+  std::string imageKind;
+  int temporal = -1;
+  double triggerTime = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// @brief The regular grid a series is loaded onto, worked out from its headers alone.
@@ -70,6 +80,11 @@ struct DicomSeries {
   /// The patient and study attributes of its first file, by DICOM keyword (PatientName,
   /// StudyInstanceUID, AccessionNumber, …): what an image derived from the series carries.
   std::map<std::string, std::string> patientStudy;
+  /// A series with several images per position is split into its volumes (by echo, image type,
+  /// temporal position or trigger time): this entry is volume `volume` (1-based) of `volumes`,
+  /// `volumeLabel` says what tells it apart ("echo 2, TE 80 ms"). One volume: 1 of 1, no label.
+  int volume = 1, volumes = 1;
+  std::string volumeLabel;
   int seriesNumber = 0;
   /// The first WindowCenter and WindowWidth of the first file (0 width: none given).
   double windowCenter = 0.0, windowWidth = 0.0;
@@ -98,9 +113,12 @@ bool looksLikeDicom(const std::string &path);
 Result<DicomScan> scanDicom(const std::string &path, const ProgressSink &progress = {});
 
 /// @brief Picks a series: `selector` is its SeriesInstanceUID or its 1-based index in the scan.
-/// An empty selector is accepted only when the scan holds exactly one series; otherwise the error
-/// lists the series and asks for one.
-Result<const DicomSeries *> selectSeries(const DicomScan &scan, std::string_view selector);
+/// An empty selector is accepted only when the scan holds exactly one series (or one series split
+/// into volumes, with `volume`); otherwise the error lists the series and asks for one. `volume`
+/// (1-based; 0: not given) picks a volume of a series split into several (DicomSeries::volume);
+/// a UID of such a series needs it.
+Result<const DicomSeries *> selectSeries(const DicomScan &scan, std::string_view selector,
+                                         int volume = 0);
 
 /// @brief Works out the regular grid for a set of slices (already sorted or not). Exposed for
 /// tests and for listing series without reading their pixels.

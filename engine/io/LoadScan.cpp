@@ -103,7 +103,7 @@ Result<ScalarVolume> loadWhole(const std::string &input, const LoadOptions &opti
     auto scan = scanDicom(input, scanSink);
     if (!scan)
       return scan.error();
-    auto series = selectSeries(scan.value(), options.series);
+    auto series = selectSeries(scan.value(), options.series, options.volume);
     if (!series)
       return series.error();
     ProgressSink loadSink{[&](double f) { progress.report(0.1 + 0.9 * f); }, progress.cancel};

@@ -36,6 +36,9 @@ struct LoadOptions {
   /// DICOM only: the series to load, by 1-based index or SeriesInstanceUID. May stay empty when
   /// the input holds a single series.
   std::string series;
+  /// DICOM only: the volume of a series split into several (echoes, magnitude and phase, time
+  /// points; DicomSeries::volume), 1-based; 0: not given.
+  int volume = 0;
   /// Keeps only these samples (cropScan): less memory and work for every later step.
   std::optional<Region> crop;
   /// For a file that gives no orientation (Placement::assumed): the patient directions its

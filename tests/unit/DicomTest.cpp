@@ -312,6 +312,184 @@ TEST(Dicom, EnhancedMultiFrameUsesPerFrameGroups) {
   }
 }
 
+// --- Series with several volumes ---------------------------------------------------------------
+
+namespace {
+
+/// A multi-echo series: `echoes` images at each of `s`'s positions, echo e's pixels shifted by
+/// 1000 e, with EchoNumbers and EchoTime (10 e ms), and (with `phase`) a phase image beside each
+/// magnitude one. File names interleave the volumes.
+void writeEchoes(const std::string &dir, const SeriesSpec &s, int echoes, bool phase) {
+  int n = 0;
+  for (int e = 1; e <= echoes; ++e)
+    for (int kind = 0; kind < (phase ? 2 : 1); ++kind)
+      for (int k = 0; k < s.slices; ++k) {
+        SeriesSpec v = s;
+        v.modality = "MR";
+        v.sopClass = UID_MRImageStorage;
+        v.value = [&s, e, kind](int i, int j, int kk) {
+          return s.value(i, j, kk) + 1000 * e + 500 * kind;
+        };
+        DcmFileFormat ff;
+        DcmDataset *ds = ff.getDataset();
+        test::fillImage(ds, v, k);
+        test::putPixels(ds, v, k);
+        ds->putAndInsertString(DCM_InstanceNumber, std::to_string(++n).c_str());
+        ds->putAndInsertString(DCM_EchoNumbers, std::to_string(e).c_str());
+        ds->putAndInsertString(DCM_EchoTime, std::to_string(10 * e).c_str());
+        ds->putAndInsertString(DCM_ImageType,
+                               kind == 0 ? "ORIGINAL\\PRIMARY\\M\\ND" : "ORIGINAL\\PRIMARY\\P\\ND");
+        const std::string name =
+            dir + "/im" + std::to_string((n * 37) % 101) + "_" + std::to_string(n) + ".dcm";
+        ASSERT_TRUE(ff.saveFile(name.c_str(), EXS_LittleEndianExplicit).good());
+      }
+}
+
+} // namespace
+
+TEST(Dicom, AMultiEchoSeriesSplitsIntoItsVolumes) {
+  test::TempDir dir;
+  SeriesSpec s;
+  s.slices = 4;
+  s.rowDir = Eigen::Vector3d(1, 0, 0);
+  s.columnDir = Eigen::Vector3d(0, std::cos(0.3), std::sin(0.3)); // oblique
+  s.step = s.rowDir.cross(s.columnDir) * 2.5;
+  writeEchoes(dir.str(), s, 3, true);
+  auto scan = scanDicom(dir.str());
+  ASSERT_TRUE(scan) << scan.error().message;
+  // Three echoes of magnitude and phase: six volumes of one series, in echo then type order.
+  ASSERT_EQ(scan->series.size(), 6u);
+  const std::vector<std::string> labels = {
+      "echo 1, TE 10 ms, magnitude", "echo 1, TE 10 ms, phase",     "echo 2, TE 20 ms, magnitude",
+      "echo 2, TE 20 ms, phase",     "echo 3, TE 30 ms, magnitude", "echo 3, TE 30 ms, phase"};
+  for (std::size_t i = 0; i < 6; ++i) {
+    const DicomSeries &v = scan->series[i];
+    EXPECT_EQ(v.seriesUid, s.seriesUid);
+    EXPECT_EQ(v.volume, static_cast<int>(i) + 1);
+    EXPECT_EQ(v.volumes, 6);
+    EXPECT_EQ(v.volumeLabel, labels[i]);
+    EXPECT_EQ(v.slices.size(), 4u);
+    ASSERT_TRUE(v.geometry) << v.geometry.error().message;
+  }
+  // Each loads on its own: --volume with the UID or with no series, or the entry's index.
+  for (int volume : {1, 4, 6}) {
+    LoadOptions o;
+    o.volume = volume;
+    auto vol = loadScan(dir.str(), o);
+    ASSERT_TRUE(vol) << vol.error().message;
+    const int e = (volume + 1) / 2, kind = (volume + 1) % 2;
+    EXPECT_EQ(vol->at(3, 2, 1), s.value(3, 2, 1) + 1000 * e + 500 * kind) << volume;
+    EXPECT_EQ(vol->metadata.at("series.volume"), std::to_string(volume) + "/6");
+    o.series = s.seriesUid;
+    auto byUid = loadScan(dir.str(), o);
+    ASSERT_TRUE(byUid);
+    EXPECT_EQ(byUid->data, vol->data);
+    LoadOptions byIndex;
+    byIndex.series = std::to_string(volume);
+    auto indexed = loadScan(dir.str(), byIndex);
+    ASSERT_TRUE(indexed);
+    EXPECT_EQ(indexed->data, vol->data);
+  }
+  // Without one, the error lists the volumes and what tells them apart.
+  auto which = loadScan(dir.str());
+  ASSERT_FALSE(which);
+  EXPECT_NE(which.error().message.find("--volume"), std::string::npos) << which.error().message;
+  EXPECT_NE(which.error().message.find("echo 2, TE 20 ms, phase"), std::string::npos);
+  LoadOptions seven;
+  seven.volume = 7;
+  auto none = loadScan(dir.str(), seven);
+  ASSERT_FALSE(none);
+  EXPECT_NE(none.error().message.find("not a volume 7"), std::string::npos) << none.error().message;
+}
+
+TEST(Dicom, AnEnhancedMultiEchoObjectSplitsByItsPerFrameEchoTimes) {
+  // One Enhanced MR file: 2 echoes at each of 3 positions, the echo in each frame's MR Echo
+  // macro (EffectiveEchoTime), frames interleaved.
+  test::TempDir dir;
+  SeriesSpec s;
+  s.slices = 3;
+  s.modality = "MR";
+  DcmFileFormat ff;
+  DcmDataset *ds = ff.getDataset();
+  test::fillImage(ds, s, 0);
+  ds->findAndDeleteElement(DCM_ImagePositionPatient);
+  ds->putAndInsertString(DCM_SOPClassUID, UID_EnhancedMRImageStorage);
+  ds->putAndInsertString(DCM_NumberOfFrames, "6");
+  DcmItem *m = nullptr;
+  std::vector<Uint16> all;
+  for (int f = 0; f < 6; ++f) {
+    const int k = f / 2, echo = f % 2;
+    DcmItem *pf = nullptr;
+    ASSERT_TRUE(ds->findOrCreateSequenceItem(DCM_PerFrameFunctionalGroupsSequence, pf, f).good());
+    pf->findOrCreateSequenceItem(DCM_PlanePositionSequence, m, 0);
+    m->putAndInsertString(DCM_ImagePositionPatient, test::ds3(s.position(k)).c_str());
+    pf->findOrCreateSequenceItem(DCM_MREchoSequence, m, 0);
+    m->putAndInsertString(DCM_EffectiveEchoTime, echo == 0 ? "12.5" : "40");
+    SeriesSpec v = s;
+    v.value = [&s, echo](int i, int j, int kk) { return s.value(i, j, kk) + 1000 * echo; };
+    const auto words = test::storedWords(v, k);
+    all.insert(all.end(), words.begin(), words.end());
+  }
+  ds->putAndInsertUint16Array(DCM_PixelData, all.data(), static_cast<unsigned long>(all.size()));
+  const std::string file = dir.str() + "/enhanced-me.dcm";
+  ASSERT_TRUE(ff.saveFile(file.c_str(), EXS_LittleEndianExplicit).good());
+  auto scan = scanDicom(file);
+  ASSERT_TRUE(scan) << scan.error().message;
+  ASSERT_EQ(scan->series.size(), 2u);
+  EXPECT_EQ(scan->series[0].volumeLabel, "echo TE 12.5 ms");
+  EXPECT_EQ(scan->series[1].volumeLabel, "echo TE 40 ms");
+  for (int e = 1; e <= 2; ++e) {
+    LoadOptions o;
+    o.volume = e;
+    auto vol = loadScan(file, o);
+    ASSERT_TRUE(vol) << vol.error().message;
+    EXPECT_EQ(vol->dims, Eigen::Vector3i(10, 8, 3));
+    EXPECT_EQ(vol->at(4, 5, 2), s.value(4, 5, 2) + 1000 * (e - 1));
+  }
+}
+
+TEST(Dicom, EachVolumesGeometryIsDcm2niixs) {
+  // dcm2niix (Debian's) converts the same files; each echo's NIfTI, read back, puts every voxel
+  // where ours does and holds its value.
+  std::string out;
+  if (std::system("command -v dcm2niix > /dev/null 2>&1") != 0)
+    FAIL() << "dcm2niix is not installed (Debian package dcm2niix; scripts/deps.sh installs it)";
+  test::TempDir dir, nifti;
+  SeriesSpec s;
+  s.slices = 5;
+  s.columnDir = Eigen::Vector3d(0, std::cos(0.2), std::sin(0.2));
+  s.step = s.rowDir.cross(s.columnDir) * 3.0;
+  writeEchoes(dir.str(), s, 2, false);
+  const std::string cmd =
+      "dcm2niix -z n -b n -f e%e -o " + nifti.str() + " " + dir.str() + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  for (int e = 1; e <= 2; ++e) {
+    SCOPED_TRACE(e);
+    LoadOptions o;
+    o.volume = e;
+    auto ours = loadScan(dir.str(), o);
+    ASSERT_TRUE(ours) << ours.error().message;
+    const std::string file = nifti.str() + "/e" + std::to_string(e) + ".nii";
+    ASSERT_TRUE(std::filesystem::exists(file)) << file;
+    auto theirs = loadScan(file);
+    ASSERT_TRUE(theirs) << theirs.error().message;
+    ASSERT_EQ(ours->sampleCount(), theirs->sampleCount());
+    // Every voxel of theirs lies on one of ours, with the same value.
+    const Eigen::Matrix3d toOurs =
+        (ours->placement.direction * ours->placement.spacing.asDiagonal()).inverse();
+    for (int k = 0; k < theirs->dims[2]; ++k)
+      for (int j = 0; j < theirs->dims[1]; ++j)
+        for (int i = 0; i < theirs->dims[0]; ++i) {
+          const Eigen::Vector3d p = theirs->placement.toPatient(Eigen::Vector3d(i, j, k));
+          const Eigen::Vector3d l = toOurs * (p - ours->placement.origin);
+          const Eigen::Vector3i n = l.array().round().cast<int>();
+          ASSERT_LT((l - n.cast<double>()).norm(), 1e-3) << "voxel " << i << " " << j << " " << k;
+          ASSERT_TRUE((n.array() >= 0).all() && (n.array() < ours->dims.array()).all());
+          ASSERT_EQ(theirs->at(i, j, k), ours->at(n[0], n[1], n[2]));
+        }
+  }
+}
+
 // --- Bad input -------------------------------------------------------------------------------
 
 std::string readAll(const std::string &path) {
