@@ -1,6 +1,7 @@
 // btvol pacs: DICOM networking from scripts (echo, find, get, store), the node as AET@HOST:PORT.
 #include "Common.h"
 
+#include "io/Dicom.h"
 #include "net/Pacs.h"
 
 #include <algorithm>
@@ -161,18 +162,27 @@ void addPacs(CLI::App &app, Action &action) {
       if (!pacs)
         return 2;
       std::vector<std::filesystem::path> files;
+      std::size_t skipped = 0;
       for (const std::string &f : o->files) {
         std::error_code ec;
         if (std::filesystem::is_directory(f, ec)) {
-          for (const auto &e : std::filesystem::recursive_directory_iterator(f, ec))
-            if (e.is_regular_file() && e.path().filename().string().front() != '.')
+          // A folder's DICOM files; the others (checksums, notes) are left out, and counted.
+          for (const auto &e : std::filesystem::recursive_directory_iterator(f, ec)) {
+            if (!e.is_regular_file() || e.path().filename().string().front() == '.')
+              continue;
+            if (btv::looksLikeDicom(e.path().string()))
               files.push_back(e.path());
+            else
+              ++skipped;
+          }
         } else if (std::filesystem::exists(f, ec)) {
           files.push_back(f);
         } else {
           return fail("pacs store: " + f + " does not exist", 2);
         }
       }
+      if (skipped > 0)
+        std::fprintf(stderr, "btvol: pacs store: left out %zu files that are not DICOM\n", skipped);
       std::sort(files.begin(), files.end());
       auto sent = pacs->store(files);
       if (!sent)

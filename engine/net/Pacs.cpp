@@ -176,6 +176,8 @@ public:
     setACSETimeout(static_cast<Uint32>(o.timeoutSeconds));
     setDIMSETimeout(static_cast<Uint32>(o.timeoutSeconds));
     setDIMSEBlockingMode(DIMSE_NONBLOCKING);
+    // The largest PDU DCMTK takes (ASC_MAXIMUMPDUSIZE): a 512 × 512 CT image in 4 PDUs, not 32.
+    setMaxReceivePDULength(ASC_MAXIMUMPDUSIZE);
     setVerbosePCMode(OFFalse);
   }
   ~Scu() override {
