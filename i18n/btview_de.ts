@@ -1584,128 +1584,143 @@ OpenGL: %6</translation>
         <translation>DICOM-Knoten</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="57"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="61"/>
+        <source>off (C-GET)</source>
+        <translation>aus (C-GET)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="62"/>
+        <source>Retrieve by C-MOVE to our own storage SCP on this port; the server must know our AE title with this computer&apos;s address and the port</source>
+        <translation>Per C-MOVE an den eigenen Speicherdienst (SCP) an diesem Port abrufen; der Server muss unseren AE-Titel mit der Adresse dieses Rechners und dem Port kennen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="64"/>
         <source>Test Connection</source>
         <translation>Verbindung testen</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="59"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="66"/>
         <source>AE title:</source>
         <translation>AE-Titel:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="60"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="67"/>
         <source>Host:</source>
         <translation>Rechner:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="61"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="68"/>
         <source>Port:</source>
         <translation>Port:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="62"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="69"/>
         <source>Our AE title:</source>
         <translation>Eigener AE-Titel:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="65"/>
-        <location filename="../app/btview/PacsDialog.cpp" line="82"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="70"/>
+        <source>C-MOVE to our port:</source>
+        <translation>C-MOVE an eigenen Port:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="73"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="90"/>
         <source>Search</source>
         <translation>Suchen</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="69"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="77"/>
         <source>DOE^JANE, or with * and ?</source>
         <translation>MUSTER^ERIKA, oder mit * und ?</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="74"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="82"/>
         <source>YYYYMMDD-YYYYMMDD (either may be left out)</source>
         <translation>JJJJMMTT-JJJJMMTT (eine Seite darf fehlen)</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="85"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="93"/>
         <source>Patient name:</source>
         <translation>Patientenname:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="86"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="94"/>
         <source>Patient ID:</source>
         <translation>Patienten-ID:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="87"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
         <source>Study dates:</source>
         <translation>Studiendaten:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="88"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="96"/>
         <source>Modality:</source>
         <translation>Modalität:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="89"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="97"/>
         <source>Accession number:</source>
         <translation>Auftragsnummer:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="103"/>
         <source>Patient / series</source>
         <translation>Patient / Serie</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="103"/>
         <source>ID / modality</source>
         <translation>ID / Modalität</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="103"/>
         <source>Date</source>
         <translation>Datum</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="103"/>
         <source>Images</source>
         <translation>Bilder</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="103"/>
         <source>Description</source>
         <translation>Beschreibung</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="99"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="107"/>
         <source>Retrieve and Open</source>
         <translation>Abrufen und öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="102"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="110"/>
         <source>Cancel Retrieve</source>
         <translation>Abruf abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="183"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="192"/>
         <source>Testing the connection to %1…</source>
         <translation>Teste die Verbindung zu %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="185"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="194"/>
         <source>%1 answers.</source>
         <translation>%1 antwortet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="202"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="211"/>
         <source>Study dates: write YYYYMMDD-YYYYMMDD, not &apos;%1&apos;.</source>
         <translation>Studiendaten: JJJJMMTT-JJJJMMTT schreiben, nicht „%1“.</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="209"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="218"/>
         <source>Searching %1…</source>
         <translation>Durchsuche %1…</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/PacsDialog.cpp" line="217"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="226"/>
         <source>%n studies</source>
         <translation>
             <numerusform>%n Studie</numerusform>
@@ -1713,7 +1728,7 @@ OpenGL: %6</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/PacsDialog.cpp" line="218"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="227"/>
         <source>%n series</source>
         <translation>
             <numerusform>%n Serie</numerusform>
@@ -1721,27 +1736,27 @@ OpenGL: %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="236"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="245"/>
         <source>Retrieving series %1 from %2…</source>
         <translation>Rufe Serie %1 von %2 ab…</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="242"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="251"/>
         <source>Series %1 is in the cache.</source>
         <translation>Serie %1 liegt im Zwischenspeicher.</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="254"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="265"/>
         <source>Series %1: %2 images (%3 received).</source>
         <translation>Serie %1: %2 Bilder (%3 empfangen).</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="277"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="288"/>
         <source>Failed: %1</source>
         <translation>Fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="296"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="307"/>
         <source>Series %1</source>
         <translation>Serie %1</translation>
     </message>
@@ -2022,6 +2037,11 @@ OpenGL: %6</translation>
         <location filename="../app/btview/SeriesDialog.cpp" line="61"/>
         <source>Patient ID</source>
         <translation>Patienten-ID</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/SeriesDialog.cpp" line="74"/>
+        <source>%1 (volume %2 of %3: %4)</source>
+        <translation>%1 (Volumen %2 von %3: %4)</translation>
     </message>
 </context>
 <context>

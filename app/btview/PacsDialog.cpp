@@ -54,12 +54,20 @@ PacsDialog::PacsDialog(QWidget *parent) : QDialog(parent), m_base(PacsSettings::
   m_ourAeTitle = new QLineEdit(qs(m_base.node.callingAeTitle), server);
   m_ourAeTitle->setObjectName(QStringLiteral("pacsOurAeTitle"));
   m_ourAeTitle->setMaxLength(16);
+  m_movePort = new QSpinBox(server);
+  m_movePort->setObjectName(QStringLiteral("pacsMovePort"));
+  m_movePort->setRange(0, 65535);
+  m_movePort->setValue(m_base.movePort);
+  m_movePort->setSpecialValueText(tr("off (C-GET)"));
+  m_movePort->setToolTip(tr("Retrieve by C-MOVE to our own storage SCP on this port; the server "
+                            "must know our AE title with this computer's address and the port"));
   m_echo = new QPushButton(tr("Test Connection"), server);
   m_echo->setObjectName(QStringLiteral("pacsEcho"));
   sf->addRow(tr("AE title:"), m_aeTitle);
   sf->addRow(tr("Host:"), m_host);
   sf->addRow(tr("Port:"), m_port);
   sf->addRow(tr("Our AE title:"), m_ourAeTitle);
+  sf->addRow(tr("C-MOVE to our port:"), m_movePort);
   sf->addRow(QString(), m_echo);
 
   auto *query = new QGroupBox(tr("Search"), this);
@@ -161,6 +169,7 @@ PacsSettings PacsDialog::settings() const {
   s.node.host = m_host->text().trimmed().toStdString();
   s.node.port = m_port->value();
   s.node.callingAeTitle = m_ourAeTitle->text().trimmed().toStdString();
+  s.movePort = m_movePort->value();
   return s;
 }
 
@@ -244,7 +253,9 @@ void PacsDialog::retrieve() {
     btv::ProgressSink sink;
     sink.cancel = token.get();
     sink.onProgress = [fraction](double f) { fraction->store(f); };
-    auto got = btv::PacsClient(s.node).get(uid.toStdString(), path, sink);
+    const btv::PacsClient pacs(s.node);
+    auto got = s.movePort > 0 ? pacs.move(uid.toStdString(), path, s.movePort, sink)
+                              : pacs.get(uid.toStdString(), path, sink);
     if (!got)
       return Outcome{false, qs(got.error().message), {}, {}};
     btv::trimRetrieveCache(s.cacheFolder.toStdString(),

@@ -74,7 +74,7 @@ private:
   void showStudies(const std::vector<btv::PacsStudy> &studies);
 
   QLineEdit *m_aeTitle = nullptr, *m_host = nullptr, *m_ourAeTitle = nullptr;
-  QSpinBox *m_port = nullptr;
+  QSpinBox *m_port = nullptr, *m_movePort = nullptr;
   QLineEdit *m_patient = nullptr, *m_patientId = nullptr, *m_dates = nullptr,
             *m_accession = nullptr;
   QComboBox *m_modality = nullptr;

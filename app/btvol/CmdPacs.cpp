@@ -23,6 +23,7 @@ struct PacsOpts {
   std::string patient, patientId, modality, date, accession;
   // get
   std::string series, out;
+  int movePort = 0;
   // store
   std::vector<std::string> files;
 };
@@ -130,6 +131,10 @@ void addPacs(CLI::App &app, Action &action) {
   addNodeOptions(get, *o);
   get->add_option("series", o->series, "The SeriesInstanceUID")->required();
   get->add_option("-o,--output", o->out, "The folder")->required();
+  get->add_option("--move-port", o->movePort,
+                  "Retrieve by C-MOVE to our own storage SCP on this port instead (the server "
+                  "must know our AE title with this host and port)")
+      ->check(CLI::Range(1, 65535));
   get->callback([o, &action] {
     action = [o]() -> int {
       auto pacs = client(*o);
@@ -143,7 +148,8 @@ void addPacs(CLI::App &app, Action &action) {
           std::fprintf(stderr, "btvol: pacs get: %d %%\n", pct);
         }
       };
-      auto got = pacs->get(o->series, o->out, sink);
+      auto got = o->movePort > 0 ? pacs->move(o->series, o->out, o->movePort, sink)
+                                 : pacs->get(o->series, o->out, sink);
       if (!got)
         return fail(got.error().message);
       std::printf("%s: %zu images (%zu received, %zu kept from before)\n", o->out.c_str(),

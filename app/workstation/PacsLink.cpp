@@ -28,6 +28,7 @@ PacsSettings PacsSettings::load() {
   p.cacheFolder =
       s.value(QStringLiteral("pacs/cacheFolder"), cache + QStringLiteral("/pacs")).toString();
   p.cacheMiB = s.value(QStringLiteral("pacs/cacheMiB"), p.cacheMiB).toLongLong();
+  p.movePort = s.value(QStringLiteral("pacs/movePort"), 0).toInt();
   const QString data = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
   p.sentFolder =
       s.value(QStringLiteral("pacs/sentFolder"), data + QStringLiteral("/sent")).toString();
@@ -42,6 +43,7 @@ void PacsSettings::save() const {
   s.setValue(QStringLiteral("pacs/ourAeTitle"), QString::fromStdString(node.callingAeTitle));
   s.setValue(QStringLiteral("pacs/cacheFolder"), cacheFolder);
   s.setValue(QStringLiteral("pacs/cacheMiB"), cacheMiB);
+  s.setValue(QStringLiteral("pacs/movePort"), movePort);
   s.setValue(QStringLiteral("pacs/sentFolder"), sentFolder);
 }
 

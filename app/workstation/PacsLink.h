@@ -34,6 +34,9 @@ struct PacsSettings {
   QString cacheFolder;    ///< where retrieved series go (default: the user's cache folder)
   qint64 cacheMiB = 4096; ///< the most the cache holds; the least recently used series go
   QString sentFolder;     ///< where sent Secondary Captures are kept too
+  /// Retrieve by C-MOVE to our own storage SCP on this port (the server must know our AE title
+  /// with this host and port); 0: by C-GET.
+  int movePort = 0;
 
   static PacsSettings load();
   void save() const;

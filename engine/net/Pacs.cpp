@@ -6,11 +6,13 @@
 #include <dcmtk/dcmdata/dcfilefo.h>
 #include <dcmtk/dcmdata/dcuid.h>
 #include <dcmtk/dcmnet/diutil.h>
+#include <dcmtk/dcmnet/dstorscp.h>
 #include <dcmtk/dcmnet/scu.h>
 #include <dcmtk/oflog/oflog.h>
 #include <dcmtk/oflog/spi/logevent.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <charconv>
 #include <cstdio>
@@ -20,6 +22,7 @@
 #include <memory>
 #include <mutex>
 #include <set>
+#include <thread>
 
 namespace btv {
 
@@ -540,10 +543,44 @@ Result<std::vector<std::string>> PacsClient::instances(const std::string &studyU
   return sops;
 }
 
-Result<RetrieveStats> PacsClient::get(const std::string &seriesUid,
+namespace {
+
+/// The keys of a C-GET or C-MOVE: the whole series (`sopList` empty), or the images listed
+/// (UID list matching, backslash-separated).
+void retrieveKeys(DcmDataset &q, const std::string &study, const std::string &series,
+                  const std::string &sopList) {
+  put(q, DCM_QueryRetrieveLevel, sopList.empty() ? "SERIES" : "IMAGE");
+  put(q, DCM_StudyInstanceUID, study);
+  put(q, DCM_SeriesInstanceUID, series);
+  if (!sopList.empty())
+    put(q, DCM_SOPInstanceUID, sopList);
+}
+
+/// The final status of a C-GET or C-MOVE and its failed sub-operations; frees the responses.
+std::pair<Uint16, unsigned> finalStatus(OFList<RetrieveResponse *> &responses) {
+  std::pair<Uint16, unsigned> out{STATUS_Success, 0};
+  for (RetrieveResponse *r : responses) {
+    if (r->m_status != STATUS_Pending)
+      out = {r->m_status, r->m_numberOfFailedSubops};
+    delete r;
+  }
+  responses.clear();
+  return out;
+}
+
+} // namespace
+
+/// What a retrieve of a series into a folder starts from: its study, its images on the server,
+/// those the folder lacks, and the folder made (and marked incomplete until the end).
+struct RetrievePlan {
+  std::string study;
+  std::vector<std::string> sops, missing;
+  RetrieveStats stats;
+};
+
+Result<RetrievePlan> PacsClient::plan(const std::string &seriesUid,
                                       const std::filesystem::path &folder,
-                                      const ProgressSink &progress) const {
-  const std::string what = "C-GET of series " + seriesUid + " from " + m_node.text();
+                                      const std::string &what) const {
   // Which study holds it, and which images it has.
   auto found = [&]() -> Result<std::string> {
     auto assoc = openFind(m_node, m_options, what);
@@ -586,6 +623,44 @@ Result<RetrieveStats> PacsClient::get(const std::string &seriesUid,
   stats.kept = sops->size() - missing.size();
   stats.folder = folder;
 
+  return RetrievePlan{found.value(), std::move(sops).value(), std::move(missing), stats};
+}
+
+Result<RetrieveStats> PacsClient::finish(const RetrievePlan &plan, const std::string &seriesUid,
+                                         const std::filesystem::path &folder,
+                                         const std::string &what,
+                                         const ProgressSink &progress) const {
+  RetrieveStats stats = plan.stats;
+  // Complete only with every image in.
+  std::set<std::string> now;
+  dicomFilesIn(folder, &now);
+  std::size_t in = 0;
+  for (const std::string &sop : plan.sops)
+    in += now.count(sop);
+  if (in != stats.expected)
+    return makeError(what + ": " + std::to_string(in) + " of " + std::to_string(stats.expected) +
+                     " images arrived; the folder is not a complete series");
+  {
+    std::ofstream marker(folder / kCompleteMarker);
+    marker << "series " << seriesUid << "\nimages " << stats.expected << "\n";
+    if (!marker)
+      return makeError(what + ": cannot write " + (folder / kCompleteMarker).string());
+  }
+  touchRetrieve(folder);
+  progress.report(1.0);
+  return stats;
+}
+
+Result<RetrieveStats> PacsClient::get(const std::string &seriesUid,
+                                      const std::filesystem::path &folder,
+                                      const ProgressSink &progress) const {
+  const std::string what = "C-GET of series " + seriesUid + " from " + m_node.text();
+  auto planned = plan(seriesUid, folder, what);
+  if (!planned)
+    return planned.error();
+  RetrievePlan &p = planned.value();
+  const std::vector<std::string> &missing = p.missing;
+  RetrieveStats &stats = p.stats;
   if (!missing.empty()) {
     Scu scu(m_node, m_options);
     scu.addPresentationContext(UID_GETStudyRootQueryRetrieveInformationModel, uncompressed());
@@ -605,23 +680,11 @@ Result<RetrieveStats> PacsClient::get(const std::string &seriesUid,
     // One C-GET: the whole series (`sops` empty), or the images listed (UID list matching).
     const auto run = [&](const std::string &sopList) -> Status {
       DcmDataset q;
-      put(q, DCM_QueryRetrieveLevel, sopList.empty() ? "SERIES" : "IMAGE");
-      put(q, DCM_StudyInstanceUID, found.value());
-      put(q, DCM_SeriesInstanceUID, seriesUid);
-      if (!sopList.empty())
-        put(q, DCM_SOPInstanceUID, sopList);
+      retrieveKeys(q, p.study, seriesUid, sopList);
       const Captured log;
       OFList<RetrieveResponse *> responses;
       const OFCondition c = scu.sendCGETRequest(pc.value(), &q, &responses);
-      Uint16 final = STATUS_Success;
-      unsigned failed = 0;
-      for (RetrieveResponse *r : responses) {
-        if (r->m_status != STATUS_Pending) {
-          final = r->m_status;
-          failed = r->m_numberOfFailedSubops;
-        }
-        delete r;
-      }
+      const auto [final, failed] = finalStatus(responses);
       stats.received = scu.received;
       if (scu.stopped || progress.cancelled()) {
         scu.abortAssociation();
@@ -665,24 +728,145 @@ Result<RetrieveStats> PacsClient::get(const std::string &seriesUid,
             return st.error();
     }
   }
-  // Complete only with every image in.
-  std::set<std::string> now;
-  dicomFilesIn(folder, &now);
-  std::size_t in = 0;
-  for (const std::string &sop : sops.value())
-    in += now.count(sop);
-  if (in != stats.expected)
-    return makeError(what + ": " + std::to_string(in) + " of " + std::to_string(stats.expected) +
-                     " images arrived; the folder is not a complete series");
-  {
-    std::ofstream marker(folder / kCompleteMarker);
-    marker << "series " << seriesUid << "\nimages " << stats.expected << "\n";
-    if (!marker)
-      return makeError(what + ": cannot write " + (folder / kCompleteMarker).string());
+  return finish(p, seriesUid, folder, what, progress);
+}
+
+namespace {
+
+/// Our storage SCP for a C-MOVE: it takes the images into the folder (each written whole before
+/// it is named, as a C-GET's) and stops once told.
+class Receiver final : public DcmStorageSCP {
+public:
+  Receiver(const DicomNode &node, int port, std::filesystem::path folder,
+           const ProgressSink &progress, std::size_t expected, std::size_t have)
+      : m_folder(std::move(folder)), m_progress(progress), m_expected(expected), m_have(have) {
+    setAETitle(node.callingAeTitle.c_str());
+    setPort(static_cast<Uint16>(port));
+    setConnectionBlockingMode(DUL_NOBLOCK);
+    setConnectionTimeout(1);
+    setVerbosePCMode(OFFalse);
+    // The storage classes, at most 120 (more make DCMTK refuse the profile).
+    for (int i = 0; i < numberOfDcmLongSCUStorageSOPClassUIDs && i < 120; ++i)
+      addPresentationContext(dcmLongSCUStorageSOPClassUIDs[i], decodable());
+    if (OFCondition c = setAndCheckAssociationProfile("DEFAULT"); c.bad())
+      profileError = c.text();
   }
-  touchRetrieve(folder);
-  progress.report(1.0);
-  return stats;
+  std::string profileError; ///< why the presentation contexts cannot be offered
+  std::atomic<bool> stop{false};
+  std::atomic<std::size_t> received{0};
+  std::atomic<bool> cancelled{false};
+
+protected:
+  OFBool stopAfterConnectionTimeout() override { return stop.load(); }
+  OFBool stopAfterCurrentAssociation() override { return stop.load(); }
+  Uint16 checkAndProcessSTORERequest(const T_DIMSE_C_StoreRQ &req, DcmFileFormat &file) override {
+    if (m_progress.cancelled()) {
+      cancelled = true;
+      return STATUS_STORE_Refused_OutOfResources; // the server gives up the rest
+    }
+    const std::string sop = req.AffectedSOPInstanceUID;
+    if (sop.empty() || sop.size() > 64 ||
+        std::any_of(sop.begin(), sop.end(), [](char c) { return c != '.' && !std::isdigit(c); }))
+      return STATUS_STORE_Error_CannotUnderstand;
+    const std::filesystem::path part = m_folder / (sop + ".dcm.part");
+    const std::filesystem::path done = m_folder / (sop + ".dcm");
+    DcmDataset *d = file.getDataset();
+    const E_TransferSyntax xfer = d->getOriginalXfer();
+    if (file.saveFile(part.c_str(), xfer == EXS_Unknown ? EXS_LittleEndianExplicit : xfer).bad())
+      return STATUS_STORE_Refused_OutOfResources;
+    std::error_code ec;
+    std::filesystem::rename(part, done, ec);
+    if (ec)
+      return STATUS_STORE_Refused_OutOfResources;
+    const std::size_t n = ++received;
+    if (m_expected > 0)
+      m_progress.report(
+          std::min(1.0, static_cast<double>(m_have + n) / static_cast<double>(m_expected)));
+    return STATUS_Success;
+  }
+
+private:
+  std::filesystem::path m_folder;
+  const ProgressSink &m_progress;
+  std::size_t m_expected, m_have;
+};
+
+} // namespace
+
+Result<RetrieveStats> PacsClient::move(const std::string &seriesUid,
+                                       const std::filesystem::path &folder, int ourPort,
+                                       const ProgressSink &progress) const {
+  const std::string what = "C-MOVE of series " + seriesUid + " from " + m_node.text() + " to " +
+                           m_node.callingAeTitle + " (port " + std::to_string(ourPort) + ")";
+  if (ourPort < 1 || ourPort > 65535)
+    return makeError(what + ": our port must be a number from 1 to 65535");
+  auto planned = plan(seriesUid, folder, what);
+  if (!planned)
+    return planned.error();
+  RetrievePlan &p = planned.value();
+  if (!p.missing.empty()) {
+    captureDcmnetLog();
+    Receiver receiver(m_node, ourPort, folder, progress, p.stats.expected, p.stats.kept);
+    std::string listenError = receiver.profileError;
+    std::thread listening([&] {
+      if (!listenError.empty())
+        return;
+      const Captured log;
+      if (OFCondition c = receiver.listen(); c.bad() && !receiver.stop.load())
+        listenError = c.text();
+    });
+    const auto stopListening = [&] {
+      receiver.stop = true;
+      listening.join();
+    };
+    Scu scu(m_node, m_options);
+    scu.addPresentationContext(UID_MOVEStudyRootQueryRetrieveInformationModel, uncompressed());
+    if (auto s = open(scu, m_node, m_options, what); !s) {
+      stopListening();
+      return s.error();
+    }
+    auto pc = contextFor(scu, UID_MOVEStudyRootQueryRetrieveInformationModel, m_node, what);
+    if (!pc) {
+      stopListening();
+      return pc.error();
+    }
+    progress.report(static_cast<double>(p.stats.kept) / static_cast<double>(p.stats.expected));
+    std::string list;
+    for (std::size_t j = 0; j < p.missing.size() && p.stats.kept > 0; ++j)
+      list += (j > 0 ? "\\" : "") + p.missing[j];
+    DcmDataset q;
+    retrieveKeys(q, p.study, seriesUid, list);
+    const Captured log;
+    OFList<RetrieveResponse *> responses;
+    const OFCondition c =
+        scu.sendMOVERequest(pc.value(), m_node.callingAeTitle.c_str(), &q, &responses);
+    const auto [final, failed] = finalStatus(responses);
+    stopListening();
+    p.stats.received = receiver.received.load();
+    if (receiver.cancelled || progress.cancelled())
+      return makeError(what + ": cancelled after " +
+                       std::to_string(p.stats.kept + p.stats.received) + " of " +
+                       std::to_string(p.stats.expected) +
+                       " images (the folder keeps them; a retrieve again resumes)");
+    if (!listenError.empty())
+      return makeError(what + ": our storage SCP could not listen on port " +
+                       std::to_string(ourPort) + " (" + listenError + ")");
+    if (c.bad()) {
+      Error e = networkError(m_node, m_options, what, c, log.text());
+      e.message += " after " + std::to_string(p.stats.kept + p.stats.received) + " of " +
+                   std::to_string(p.stats.expected) +
+                   " images; the folder is not a complete series";
+      return e;
+    }
+    if (final == STATUS_MOVE_Failed_MoveDestinationUnknown)
+      return makeError(what + ": the server does not know our AE title '" + m_node.callingAeTitle +
+                       "' as a move destination; add it with this host and port");
+    if (final != STATUS_Success &&
+        final != STATUS_MOVE_Warning_SubOperationsCompleteOneOrMoreFailures)
+      return makeError(what + ": the server ended the retrieve with " + statusText(final) +
+                       (failed > 0 ? " (" + std::to_string(failed) + " images failed)" : ""));
+  }
+  return finish(p, seriesUid, folder, what, progress);
 }
 
 Result<std::size_t> PacsClient::store(const std::vector<std::filesystem::path> &files,

@@ -118,6 +118,13 @@ public:
   [[nodiscard]] Result<RetrieveStats> get(const std::string &seriesUid,
                                           const std::filesystem::path &folder,
                                           const ProgressSink &progress = {}) const;
+  /// C-MOVE of series `seriesUid` to our own storage SCP, which listens on `ourPort` (for our
+  /// AE title) while the server sends the images: for a server that is set up to send to this
+  /// workstation (it knows our AE title, host and port). The folder is kept as get() keeps it:
+  /// complete only with every image in, resumed where images are already there.
+  [[nodiscard]] Result<RetrieveStats> move(const std::string &seriesUid,
+                                           const std::filesystem::path &folder, int ourPort,
+                                           const ProgressSink &progress = {}) const;
   /// C-STORE of `files`, on one association; returns how many the server took. Fails, naming
   /// the file, for a file that is not DICOM or that the server refused.
   [[nodiscard]] Result<std::size_t> store(const std::vector<std::filesystem::path> &files,
@@ -126,6 +133,16 @@ public:
   [[nodiscard]] const DicomNode &node() const { return m_node; }
 
 private:
+  /// The series' study, its images and those `folder` lacks; `finish` checks that every image is
+  /// in and marks the folder complete.
+  [[nodiscard]] Result<struct RetrievePlan> plan(const std::string &seriesUid,
+                                                 const std::filesystem::path &folder,
+                                                 const std::string &what) const;
+  [[nodiscard]] Result<RetrieveStats> finish(const struct RetrievePlan &plan,
+                                             const std::string &seriesUid,
+                                             const std::filesystem::path &folder,
+                                             const std::string &what,
+                                             const ProgressSink &progress) const;
   DicomNode m_node;
   NetOptions m_options;
 };

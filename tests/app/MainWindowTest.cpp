@@ -3493,6 +3493,18 @@ void MainWindowTest::pacsSearchRetrieveOpenAndSendBack() {
   QVERIFY(w.scan()->placement == original->placement);
   QVERIFY(w.scan()->data == original->data);
   QVERIFY(!d->isVisible()); // it steps aside for the scan
+  // Again by C-MOVE to our own storage SCP (the cache emptied first).
+  QVERIFY(QDir(folder).removeRecursively());
+  w.openFromPacs();
+  d->findChild<QSpinBox *>(QStringLiteral("pacsMovePort"))->setValue(server.movePort());
+  tree->setCurrentItem(series);
+  d->findChild<QPushButton *>(QStringLiteral("pacsRetrieve"))->click();
+  QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, kTimeout);
+  QVERIFY2(finished.takeFirst().at(0).toBool(), qPrintable(status->text()));
+  QVERIFY(btv::isCompleteRetrieve(folder.toStdString()));
+  QCOMPARE(PacsSettings::load().movePort, server.movePort());
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 2, kTimeout);
+  QVERIFY(w.scan()->data == original->data);
 
   // Send the view back: a Secondary Capture in the sent folder, stored in the scan's study.
   QTRY_VERIFY_WITH_TIMEOUT(w.view(0)->hasFrame() && !w.view(0)->rendering(), kTimeout);

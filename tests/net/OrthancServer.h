@@ -60,6 +60,7 @@ public:
     m_dir = ::mkdtemp(tmpl);
     m_dicomPort = freePort();
     m_httpPort = freePort();
+    m_movePort = freePort();
     std::ofstream config(m_dir / "orthanc.json");
     config << "{\n"
            << "  \"Name\": \"btview-test\",\n"
@@ -69,8 +70,8 @@ public:
            << "  \"DicomPort\": " << m_dicomPort << ",\n"
            << "  \"DicomAet\": \"" << kAeTitle << "\",\n"
            << "  \"DicomCheckCalledAet\": true,\n"
-           << "  \"DicomModalities\": { \"btview\": [\"" << kOurAeTitle
-           << "\", \"127.0.0.1\", 11112] },\n"
+           << "  \"DicomModalities\": { \"btview\": [\"" << kOurAeTitle << "\", \"127.0.0.1\", "
+           << m_movePort << "] },\n"
            << "  \"DicomAlwaysAllowEcho\": true,\n"
            << "  \"RemoteAccessAllowed\": false,\n"
            << "  \"AuthenticationEnabled\": false,\n"
@@ -155,10 +156,12 @@ public:
     return n;
   }
   [[nodiscard]] int dicomPort() const { return m_dicomPort; }
+  /// The port Orthanc sends a C-MOVE to (our AE title's entry in its DicomModalities).
+  [[nodiscard]] int movePort() const { return m_movePort; }
 
 private:
   std::filesystem::path m_dir;
-  int m_dicomPort = 0, m_httpPort = 0;
+  int m_dicomPort = 0, m_httpPort = 0, m_movePort = 0;
   pid_t m_pid = 0;
 };
 

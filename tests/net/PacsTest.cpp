@@ -322,6 +322,43 @@ TEST_F(PacsTest, AStoredSecondaryCaptureIsFoundInItsSourcesStudy) {
   EXPECT_TRUE(fs::exists(dir.path() / "back" / (written.value() + ".dcm")));
 }
 
+TEST_F(PacsTest, MovesTheTiltedSeriesToOurOwnStorageScp) {
+  auto studies = pacs().find(PacsQuery{});
+  ASSERT_TRUE(studies);
+  const std::size_t files = filesIn(dataPath(kTilted)).size();
+  std::string uid;
+  for (const PacsStudy &s : studies.value())
+    for (const PacsSeries &se : s.series)
+      if (static_cast<std::size_t>(se.images) == files)
+        uid = se.seriesUid;
+  ASSERT_FALSE(uid.empty());
+  test::TempDir dir;
+  const fs::path folder = dir.path() / "moved";
+  auto moved = pacs().move(uid, folder, s_server->movePort());
+  ASSERT_TRUE(moved) << moved.error().message;
+  EXPECT_EQ(moved->received, files);
+  EXPECT_TRUE(isCompleteRetrieve(folder));
+  expectSameScan(folder.string(), dataPath(kTilted));
+  // Three images gone: a move again brings just those.
+  const std::vector<fs::path> in = filesIn(folder);
+  for (int i = 0; i < 3; ++i)
+    fs::remove(in[static_cast<std::size_t>(i * 5)]);
+  auto resumed = pacs().move(uid, folder, s_server->movePort());
+  ASSERT_TRUE(resumed) << resumed.error().message;
+  EXPECT_EQ(resumed->received, 3u);
+  EXPECT_EQ(resumed->kept, files - 3);
+  expectSameScan(folder.string(), dataPath(kTilted));
+  // A destination the server does not know: its own message.
+  DicomNode stranger = s_server->node();
+  stranger.callingAeTitle = "STRANGER";
+  fs::remove(in[1]);
+  auto refused = PacsClient(stranger).move(uid, folder, test::freePort());
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("'STRANGER'"), std::string::npos)
+      << refused.error().message;
+  EXPECT_FALSE(isCompleteRetrieve(folder));
+}
+
 TEST_F(PacsTest, TheFullChestCtComesWholeAndACancelledRetrieveResumes) {
   if (!fs::exists(dataPath(kChest)))
     GTEST_SKIP() << "../shared/data/" << kChest << " is not available; skipping";
