@@ -53,9 +53,11 @@ gtest_discover_tests(btv_unit_tests
 # process, so that the server starts once for the suite.
 add_executable(btv_net_tests net/PacsTest.cpp)
 target_link_libraries(btv_net_tests PRIVATE btv_net btv_io GTest::gtest_main)
-target_compile_definitions(btv_net_tests PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(btv_net_tests PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BTV_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_test(NAME pacs COMMAND btv_net_tests)
-set_tests_properties(pacs PROPERTIES LABELS net TIMEOUT 900)
+# pydicom's dicomdirtests tree (2 patients, 6 studies, 13 series) is a multi-patient test set.
+set_tests_properties(pacs PROPERTIES LABELS net TIMEOUT 900 FIXTURES_REQUIRED pydicom)
 
 # Command-line contract tests for btvol (label "cli").
 add_test(NAME btvol_cli

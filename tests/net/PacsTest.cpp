@@ -7,6 +7,7 @@
 #include "../unit/TestUtil.h"
 
 #include "core/Progress.h"
+#include "io/Dicom.h"
 #include "io/LoadScan.h"
 #include "io/SecondaryCapture.h"
 #include "net/Pacs.h"
@@ -19,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <set>
 #include <thread>
 
 namespace btv {
@@ -404,6 +406,74 @@ TEST_F(PacsTest, TheFullChestCtComesWholeAndACancelledRetrieveResumes) {
   EXPECT_EQ(resumed->kept + resumed->received, files.size());
   EXPECT_TRUE(isCompleteRetrieve(folder));
   expectSameScan(folder.string(), dataPath(kChest));
+}
+
+TEST(PacsDicomdirTests, FindsEachPatientsStudiesAndSeries) {
+  // pydicom's dicomdirtests tree, stored into a server of its own: 2 patients, 6 studies and
+  // 13 series, as its DICOMDIRs list them.
+  const fs::path tree = fs::path(BTV_BINARY_DIR) /
+                        "thirdparty/pydicom/usr/lib/python3/dist-packages/pydicom/data/"
+                        "test_files/dicomdirtests";
+  if (!fs::exists(tree))
+    GTEST_SKIP() << tree << " is not available (tests/thirdparty/fetch-pydicom.sh fetches it)";
+  test::OrthancServer server;
+  std::string why;
+  ASSERT_TRUE(server.start(&why)) << why;
+  std::vector<fs::path> files;
+  // The images of the patient folders its DICOMDIRs index (not TINY_ALPHA, a set of its own).
+  for (const char *patient : {"77654033", "98892001", "98892003"})
+    for (const auto &e : fs::recursive_directory_iterator(tree / patient))
+      if (e.is_regular_file() && looksLikeDicom(e.path().string()))
+        files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  const PacsClient pacs(server.node());
+  auto stored = pacs.store(files);
+  ASSERT_TRUE(stored) << stored.error().message;
+  EXPECT_EQ(stored.value(), files.size());
+  auto all = pacs.find(PacsQuery{});
+  ASSERT_TRUE(all) << all.error().message;
+  std::set<std::string> patients;
+  std::size_t series = 0, images = 0;
+  for (const PacsStudy &s : all.value()) {
+    patients.insert(s.patientId);
+    series += s.series.size();
+    for (const PacsSeries &se : s.series)
+      images += static_cast<std::size_t>(std::max(se.images, 0));
+  }
+  EXPECT_EQ(patients.size(), 2u);
+  EXPECT_EQ(all->size(), 6u);
+  EXPECT_EQ(series, 13u);
+  EXPECT_EQ(images, files.size());
+  // One patient's studies only, by ID and by name.
+  for (const std::string &id : patients) {
+    PacsQuery byId;
+    byId.patientId = id;
+    auto mine = pacs.find(byId);
+    ASSERT_TRUE(mine);
+    ASSERT_FALSE(mine->empty());
+    for (const PacsStudy &s : mine.value())
+      EXPECT_EQ(s.patientId, id);
+    PacsQuery byName;
+    byName.patientName = mine->front().patientName;
+    auto named = pacs.find(byName);
+    ASSERT_TRUE(named);
+    EXPECT_EQ(named->size(), mine->size());
+  }
+  // By modality: the studies holding such a series, with only those series.
+  std::size_t byModality = 0;
+  for (const char *m : {"CT", "MR", "CR"}) {
+    PacsQuery q;
+    q.modality = m;
+    auto found = pacs.find(q);
+    ASSERT_TRUE(found);
+    for (const PacsStudy &s : found.value())
+      for (const PacsSeries &se : s.series) {
+        EXPECT_EQ(se.modality, m);
+        ++byModality;
+      }
+  }
+  EXPECT_GT(byModality, 0u);
+  EXPECT_LE(byModality, series);
 }
 
 TEST(PacsServerStops, InTheMiddleOfARetrieve) {
