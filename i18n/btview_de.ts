@@ -1599,128 +1599,143 @@ OpenGL: %6</translation>
         <translation>Verbindung testen</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="66"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="68"/>
+        <source>Add Node</source>
+        <translation>Knoten hinzufügen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="70"/>
+        <source>Remove Node</source>
+        <translation>Knoten entfernen</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="76"/>
+        <source>Node:</source>
+        <translation>Knoten:</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/PacsDialog.cpp" line="82"/>
         <source>AE title:</source>
         <translation>AE-Titel:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="67"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="83"/>
         <source>Host:</source>
         <translation>Rechner:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="68"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="84"/>
         <source>Port:</source>
         <translation>Port:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="69"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="85"/>
         <source>Our AE title:</source>
         <translation>Eigener AE-Titel:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="70"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="86"/>
         <source>C-MOVE to our port:</source>
         <translation>C-MOVE an eigenen Port:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="73"/>
-        <location filename="../app/btview/PacsDialog.cpp" line="90"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="89"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="106"/>
         <source>Search</source>
         <translation>Suchen</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="77"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="93"/>
         <source>DOE^JANE, or with * and ?</source>
         <translation>MUSTER^ERIKA, oder mit * und ?</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="82"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="98"/>
         <source>YYYYMMDD-YYYYMMDD (either may be left out)</source>
         <translation>JJJJMMTT-JJJJMMTT (eine Seite darf fehlen)</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="93"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="109"/>
         <source>Patient name:</source>
         <translation>Patientenname:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="94"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="110"/>
         <source>Patient ID:</source>
         <translation>Patienten-ID:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="95"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="111"/>
         <source>Study dates:</source>
         <translation>Studiendaten:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="96"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="112"/>
         <source>Modality:</source>
         <translation>Modalität:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="97"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="113"/>
         <source>Accession number:</source>
         <translation>Auftragsnummer:</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="103"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="119"/>
         <source>Patient / series</source>
         <translation>Patient / Serie</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="103"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="119"/>
         <source>ID / modality</source>
         <translation>ID / Modalität</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="103"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="119"/>
         <source>Date</source>
         <translation>Datum</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="103"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="119"/>
         <source>Images</source>
         <translation>Bilder</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="103"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="119"/>
         <source>Description</source>
         <translation>Beschreibung</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="107"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="123"/>
         <source>Retrieve and Open</source>
         <translation>Abrufen und öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="110"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="126"/>
         <source>Cancel Retrieve</source>
         <translation>Abruf abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="192"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="242"/>
         <source>Testing the connection to %1…</source>
         <translation>Teste die Verbindung zu %1…</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="194"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="244"/>
         <source>%1 answers.</source>
         <translation>%1 antwortet.</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="211"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="261"/>
         <source>Study dates: write YYYYMMDD-YYYYMMDD, not &apos;%1&apos;.</source>
         <translation>Studiendaten: JJJJMMTT-JJJJMMTT schreiben, nicht „%1“.</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="218"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="268"/>
         <source>Searching %1…</source>
         <translation>Durchsuche %1…</translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/PacsDialog.cpp" line="226"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="276"/>
         <source>%n studies</source>
         <translation>
             <numerusform>%n Studie</numerusform>
@@ -1728,7 +1743,7 @@ OpenGL: %6</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../app/btview/PacsDialog.cpp" line="227"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="277"/>
         <source>%n series</source>
         <translation>
             <numerusform>%n Serie</numerusform>
@@ -1736,27 +1751,27 @@ OpenGL: %6</translation>
         </translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="245"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="295"/>
         <source>Retrieving series %1 from %2…</source>
         <translation>Rufe Serie %1 von %2 ab…</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="251"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="301"/>
         <source>Series %1 is in the cache.</source>
         <translation>Serie %1 liegt im Zwischenspeicher.</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="265"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="315"/>
         <source>Series %1: %2 images (%3 received).</source>
         <translation>Serie %1: %2 Bilder (%3 empfangen).</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="288"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="338"/>
         <source>Failed: %1</source>
         <translation>Fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/PacsDialog.cpp" line="307"/>
+        <location filename="../app/btview/PacsDialog.cpp" line="357"/>
         <source>Series %1</source>
         <translation>Serie %1</translation>
     </message>

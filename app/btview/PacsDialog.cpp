@@ -63,6 +63,22 @@ PacsDialog::PacsDialog(QWidget *parent) : QDialog(parent), m_base(PacsSettings::
                             "must know our AE title with this computer's address and the port"));
   m_echo = new QPushButton(tr("Test Connection"), server);
   m_echo->setObjectName(QStringLiteral("pacsEcho"));
+  m_nodes = new QComboBox(server);
+  m_nodes->setObjectName(QStringLiteral("pacsNodes"));
+  m_addNode = new QPushButton(tr("Add Node"), server);
+  m_addNode->setObjectName(QStringLiteral("pacsAddNode"));
+  m_removeNode = new QPushButton(tr("Remove Node"), server);
+  m_removeNode->setObjectName(QStringLiteral("pacsRemoveNode"));
+  auto *nodeRow = new QHBoxLayout;
+  nodeRow->addWidget(m_nodes, 1);
+  nodeRow->addWidget(m_addNode);
+  nodeRow->addWidget(m_removeNode);
+  sf->addRow(tr("Node:"), nodeRow);
+  m_nodeList = m_base.nodes;
+  for (const btv::DicomNode &n : m_nodeList)
+    m_nodes->addItem(qs(n.text()));
+  m_nodes->setCurrentIndex(static_cast<int>(
+      std::find(m_nodeList.begin(), m_nodeList.end(), m_base.node) - m_nodeList.begin()));
   sf->addRow(tr("AE title:"), m_aeTitle);
   sf->addRow(tr("Host:"), m_host);
   sf->addRow(tr("Port:"), m_port);
@@ -142,6 +158,30 @@ PacsDialog::PacsDialog(QWidget *parent) : QDialog(parent), m_base(PacsSettings::
       m_progress->setValue(static_cast<int>(1000.0 * m_fraction->load()));
   });
   connect(&m_watcher, &QFutureWatcherBase::finished, this, &PacsDialog::done);
+  connect(m_nodes, &QComboBox::currentIndexChanged, this, [this](int i) {
+    if (i < 0 || i >= static_cast<int>(m_nodeList.size()))
+      return;
+    const btv::DicomNode &n = m_nodeList[static_cast<std::size_t>(i)];
+    m_aeTitle->setText(qs(n.calledAeTitle));
+    m_host->setText(qs(n.host));
+    m_port->setValue(n.port);
+    m_ourAeTitle->setText(qs(n.callingAeTitle));
+  });
+  connect(m_addNode, &QPushButton::clicked, this, [this] {
+    // The fields as a node of its own; the node they were edited from keeps what it had.
+    const btv::DicomNode n = settings().node;
+    m_nodeList.push_back(n);
+    m_nodes->addItem(qs(n.text()));
+    m_nodes->setCurrentIndex(m_nodes->count() - 1);
+  });
+  connect(m_removeNode, &QPushButton::clicked, this, [this] {
+    const int i = m_nodes->currentIndex();
+    if (i < 0 || m_nodes->count() <= 1)
+      return;
+    m_nodeList.erase(m_nodeList.begin() + i);
+    m_nodes->removeItem(i);
+    settings().save();
+  });
   connect(m_echo, &QPushButton::clicked, this, &PacsDialog::testConnection);
   connect(m_search, &QPushButton::clicked, this, &PacsDialog::search);
   connect(m_retrieve, &QPushButton::clicked, this, &PacsDialog::retrieve);
@@ -170,6 +210,12 @@ PacsSettings PacsDialog::settings() const {
   s.node.port = m_port->value();
   s.node.callingAeTitle = m_ourAeTitle->text().trimmed().toStdString();
   s.movePort = m_movePort->value();
+  // The list, with the node the fields edit as they show it.
+  s.nodes = m_nodeList;
+  if (const int i = m_nodes->currentIndex(); i >= 0 && i < static_cast<int>(s.nodes.size()))
+    s.nodes[static_cast<std::size_t>(i)] = s.node;
+  else
+    s.nodes.push_back(s.node);
   return s;
 }
 
@@ -180,7 +226,11 @@ bool PacsDialog::busy() const {
 void PacsDialog::run(const QString &what, std::function<Outcome()> work) {
   if (busy())
     return;
-  settings().save();
+  const PacsSettings used = settings();
+  used.save();
+  m_nodeList = used.nodes;
+  if (const int i = m_nodes->currentIndex(); i >= 0)
+    m_nodes->setItemText(i, qs(used.node.text()));
   m_status->setText(what);
   for (QPushButton *b : {m_echo, m_search, m_retrieve})
     b->setEnabled(false);

@@ -42,7 +42,8 @@ public:
   explicit PacsDialog(QWidget *parent = nullptr);
   ~PacsDialog() override;
 
-  /// The node and cache as the fields give them (saved to the settings when they are used).
+  /// The node and cache as the fields give them, and the nodes set up (saved to the settings
+  /// when they are used). The fields edit the node the list shows.
   [[nodiscard]] PacsSettings settings() const;
   /// C-ECHO the node (Test Connection).
   void testConnection();
@@ -77,7 +78,9 @@ private:
   QSpinBox *m_port = nullptr, *m_movePort = nullptr;
   QLineEdit *m_patient = nullptr, *m_patientId = nullptr, *m_dates = nullptr,
             *m_accession = nullptr;
-  QComboBox *m_modality = nullptr;
+  QComboBox *m_modality = nullptr, *m_nodes = nullptr;
+  QPushButton *m_addNode = nullptr, *m_removeNode = nullptr;
+  std::vector<btv::DicomNode> m_nodeList; ///< the nodes set up, as m_nodes lists them
   QTreeWidget *m_results = nullptr;
   QPushButton *m_echo = nullptr, *m_search = nullptr, *m_retrieve = nullptr, *m_cancel = nullptr;
   QProgressBar *m_progress = nullptr;

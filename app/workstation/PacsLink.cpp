@@ -5,25 +5,53 @@
 #include <QSettings>
 #include <QStandardPaths>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace btview {
 
+namespace {
+
+btv::DicomNode readNode(QSettings &s, const btv::DicomNode &fallback) {
+  btv::DicomNode n;
+  n.calledAeTitle =
+      s.value(QStringLiteral("aeTitle"), QString::fromStdString(fallback.calledAeTitle))
+          .toString()
+          .toStdString();
+  n.host = s.value(QStringLiteral("host"), QString::fromStdString(fallback.host))
+               .toString()
+               .toStdString();
+  n.port = s.value(QStringLiteral("port"), fallback.port).toInt();
+  n.callingAeTitle =
+      s.value(QStringLiteral("ourAeTitle"), QString::fromStdString(fallback.callingAeTitle))
+          .toString()
+          .toStdString();
+  return n;
+}
+
+void writeNode(QSettings &s, const btv::DicomNode &n) {
+  s.setValue(QStringLiteral("aeTitle"), QString::fromStdString(n.calledAeTitle));
+  s.setValue(QStringLiteral("host"), QString::fromStdString(n.host));
+  s.setValue(QStringLiteral("port"), n.port);
+  s.setValue(QStringLiteral("ourAeTitle"), QString::fromStdString(n.callingAeTitle));
+}
+
+} // namespace
+
 PacsSettings PacsSettings::load() {
   QSettings s;
   PacsSettings p;
-  p.node.calledAeTitle =
-      s.value(QStringLiteral("pacs/aeTitle"), QString::fromStdString(p.node.calledAeTitle))
-          .toString()
-          .toStdString();
-  p.node.host = s.value(QStringLiteral("pacs/host"), QString::fromStdString(p.node.host))
-                    .toString()
-                    .toStdString();
-  p.node.port = s.value(QStringLiteral("pacs/port"), p.node.port).toInt();
-  p.node.callingAeTitle =
-      s.value(QStringLiteral("pacs/ourAeTitle"), QString::fromStdString(p.node.callingAeTitle))
-          .toString()
-          .toStdString();
+  s.beginGroup(QStringLiteral("pacs"));
+  p.node = readNode(s, p.node); // the node in use
+  const int n = s.beginReadArray(QStringLiteral("nodes"));
+  for (int i = 0; i < n; ++i) {
+    s.setArrayIndex(i);
+    p.nodes.push_back(readNode(s, p.node));
+  }
+  s.endArray();
+  s.endGroup();
+  if (std::find(p.nodes.begin(), p.nodes.end(), p.node) == p.nodes.end())
+    p.nodes.insert(p.nodes.begin(), p.node);
   const QString cache = QStandardPaths::writableLocation(QStandardPaths::CacheLocation);
   p.cacheFolder =
       s.value(QStringLiteral("pacs/cacheFolder"), cache + QStringLiteral("/pacs")).toString();
@@ -37,10 +65,16 @@ PacsSettings PacsSettings::load() {
 
 void PacsSettings::save() const {
   QSettings s;
-  s.setValue(QStringLiteral("pacs/aeTitle"), QString::fromStdString(node.calledAeTitle));
-  s.setValue(QStringLiteral("pacs/host"), QString::fromStdString(node.host));
-  s.setValue(QStringLiteral("pacs/port"), node.port);
-  s.setValue(QStringLiteral("pacs/ourAeTitle"), QString::fromStdString(node.callingAeTitle));
+  s.beginGroup(QStringLiteral("pacs"));
+  writeNode(s, node);
+  s.remove(QStringLiteral("nodes"));
+  s.beginWriteArray(QStringLiteral("nodes"), static_cast<int>(nodes.size()));
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    s.setArrayIndex(static_cast<int>(i));
+    writeNode(s, nodes[i]);
+  }
+  s.endArray();
+  s.endGroup();
   s.setValue(QStringLiteral("pacs/cacheFolder"), cacheFolder);
   s.setValue(QStringLiteral("pacs/cacheMiB"), cacheMiB);
   s.setValue(QStringLiteral("pacs/movePort"), movePort);

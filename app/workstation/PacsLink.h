@@ -30,7 +30,9 @@ namespace btview {
 
 /// @brief The DICOM node and the retrieve cache (QSettings "pacs/…").
 struct PacsSettings {
-  btv::DicomNode node{"ORTHANC", "localhost", 4242, "BTVIEW"};
+  btv::DicomNode node{"ORTHANC", "localhost", 4242, "BTVIEW"}; ///< the node in use
+  /// Every node set up (the one in use among them), in the order they were added.
+  std::vector<btv::DicomNode> nodes;
   QString cacheFolder;    ///< where retrieved series go (default: the user's cache folder)
   qint64 cacheMiB = 4096; ///< the most the cache holds; the least recently used series go
   QString sentFolder;     ///< where sent Secondary Captures are kept too

@@ -3445,6 +3445,7 @@ void MainWindowTest::pacsSearchRetrieveOpenAndSendBack() {
     PacsSettings s = PacsSettings::load();
     s.node = server.node();
     s.node.port = btv::test::freePort(); // nothing there; the right one is set below
+    s.nodes = {s.node};
     s.cacheFolder = cache.filePath(QStringLiteral("pacs"));
     s.sentFolder = cache.filePath(QStringLiteral("sent"));
     s.save();
@@ -3461,11 +3462,24 @@ void MainWindowTest::pacsSearchRetrieveOpenAndSendBack() {
   QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, kTimeout);
   QCOMPARE(finished.takeFirst().at(0).toBool(), false);
   QVERIFY2(status->text().contains(QStringLiteral("nothing listens")), qPrintable(status->text()));
+  // A second node, the server's: both are kept in the settings, each with its own port.
+  auto *nodes = d->findChild<QComboBox *>(QStringLiteral("pacsNodes"));
+  QCOMPARE(nodes->count(), 1);
+  const int wrongPort = d->findChild<QSpinBox *>(QStringLiteral("pacsPort"))->value();
+  d->findChild<QPushButton *>(QStringLiteral("pacsAddNode"))->click();
+  QCOMPARE(nodes->count(), 2);
+  QCOMPARE(nodes->currentIndex(), 1);
   d->findChild<QSpinBox *>(QStringLiteral("pacsPort"))->setValue(server.dicomPort());
   d->findChild<QPushButton *>(QStringLiteral("pacsEcho"))->click();
   QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, kTimeout);
   QCOMPARE(finished.takeFirst().at(0).toBool(), true);
   QCOMPARE(PacsSettings::load().node.port, server.dicomPort()); // kept in the settings
+  QCOMPARE(PacsSettings::load().nodes.size(), std::size_t{2});
+  QCOMPARE(PacsSettings::load().nodes[0].port, wrongPort);
+  nodes->setCurrentIndex(0);
+  QCOMPARE(d->findChild<QSpinBox *>(QStringLiteral("pacsPort"))->value(), wrongPort);
+  nodes->setCurrentIndex(1);
+  QCOMPARE(d->findChild<QSpinBox *>(QStringLiteral("pacsPort"))->value(), server.dicomPort());
   // Search by modality: the study and its series in the tree.
   d->findChild<QComboBox *>(QStringLiteral("pacsModality"))->setCurrentText(QStringLiteral("CT"));
   d->findChild<QPushButton *>(QStringLiteral("pacsSearch"))->click();
