@@ -35,6 +35,7 @@
 #include <memory>
 #include <mutex>
 #include <numeric>
+#include <set>
 #include <sstream>
 
 namespace btv {
@@ -285,9 +286,15 @@ Result<std::vector<DicomSlice>> extractSlices(DcmDataset *ds, const std::string 
         return true;
       });
     g.find(DCM_FrameContentSequence, [&](DcmItem *m) {
+      for (unsigned long i = 0;; ++i) {
+        Uint32 v = 0;
+        if (m->findAndGetUint32(DCM_DimensionIndexValues, v, i).bad())
+          break;
+        s.dimensionIndex.push_back(static_cast<int>(v));
+      }
       Uint32 t = 0;
       if (m->findAndGetUint32(DCM_TemporalPositionIndex, t).bad())
-        return false;
+        return !s.dimensionIndex.empty();
       s.temporal = static_cast<int>(t);
       return true;
     });
@@ -614,6 +621,46 @@ std::vector<DicomSeries> splitVolumes(DicomSeries s) {
   s.slices.clear();
   if (groups.size() == 1) {
     s.slices = std::move(groups.begin()->second);
+    // Nothing else tells them apart: an enhanced object's dimension index may. Its component
+    // that runs through the positions (the in-stack position) is left out; the others make the
+    // volumes.
+    const std::size_t dims = s.slices.front().dimensionIndex.size();
+    const bool indexed =
+        dims >= 2 && std::all_of(s.slices.begin(), s.slices.end(), [&](const DicomSlice &x) {
+          return x.dimensionIndex.size() == dims;
+        });
+    for (std::size_t skip = 0; indexed && skip < dims; ++skip) {
+      std::map<std::vector<int>, std::vector<DicomSlice>> byIndex;
+      for (const DicomSlice &x : s.slices) {
+        std::vector<int> key = x.dimensionIndex;
+        key.erase(key.begin() + static_cast<std::ptrdiff_t>(skip));
+        byIndex[key].push_back(x);
+      }
+      const bool unique = std::all_of(byIndex.begin(), byIndex.end(), [](const auto &g) {
+        std::set<std::array<long long, 3>> seen;
+        for (const DicomSlice &x : g.second)
+          if (!seen.insert({std::llround(x.position[0] * 1e3), std::llround(x.position[1] * 1e3),
+                            std::llround(x.position[2] * 1e3)})
+                   .second)
+            return false;
+        return true;
+      });
+      if (byIndex.size() < 2 || !unique)
+        continue;
+      std::vector<DicomSeries> out;
+      int n = 0;
+      for (auto &[key, slices] : byIndex) {
+        DicomSeries v = s;
+        v.slices = std::move(slices);
+        v.volume = ++n;
+        v.volumes = static_cast<int>(byIndex.size());
+        v.volumeLabel = "dimension index";
+        for (std::size_t i = 0; i < key.size(); ++i)
+          v.volumeLabel += (i == 0 ? " " : "/") + std::to_string(key[i]);
+        out.push_back(std::move(v));
+      }
+      return out;
+    }
     return {std::move(s)};
   }
   std::vector<DicomSeries> out;

@@ -61,6 +61,8 @@ struct DicomSlice {
   std::string imageKind;
   int temporal = -1;
   double triggerTime = std::numeric_limits<double>::quiet_NaN();
+  /// Enhanced objects: the frame's DimensionIndexValues (empty when absent).
+  std::vector<int> dimensionIndex;
 };
 
 /// @brief The regular grid a series is loaded onto, worked out from its headers alone.

@@ -448,6 +448,54 @@ TEST(Dicom, AnEnhancedMultiEchoObjectSplitsByItsPerFrameEchoTimes) {
   }
 }
 
+TEST(Dicom, AnEnhancedObjectSplitsByItsDimensionIndexWhenNothingElseDiffers) {
+  // Two volumes at each of 3 positions told apart only by the dimension index (in-stack
+  // position, then a volume index, as a diffusion series may be), frames interleaved.
+  test::TempDir dir;
+  SeriesSpec s;
+  s.slices = 3;
+  s.modality = "MR";
+  DcmFileFormat ff;
+  DcmDataset *ds = ff.getDataset();
+  test::fillImage(ds, s, 0);
+  ds->findAndDeleteElement(DCM_ImagePositionPatient);
+  ds->putAndInsertString(DCM_SOPClassUID, UID_EnhancedMRImageStorage);
+  ds->putAndInsertString(DCM_NumberOfFrames, "6");
+  DcmItem *m = nullptr;
+  std::vector<Uint16> all;
+  for (int f = 0; f < 6; ++f) {
+    const int k = f % 3, volume = f / 3;
+    DcmItem *pf = nullptr;
+    ASSERT_TRUE(ds->findOrCreateSequenceItem(DCM_PerFrameFunctionalGroupsSequence, pf, f).good());
+    pf->findOrCreateSequenceItem(DCM_PlanePositionSequence, m, 0);
+    m->putAndInsertString(DCM_ImagePositionPatient, test::ds3(s.position(2 - k)).c_str());
+    pf->findOrCreateSequenceItem(DCM_FrameContentSequence, m, 0);
+    const Uint32 index[2] = {static_cast<Uint32>(3 - k), static_cast<Uint32>(volume + 1)};
+    m->putAndInsertUint32Array(DCM_DimensionIndexValues, index, 2);
+    SeriesSpec v = s;
+    v.value = [&s, volume](int i, int j, int kk) { return s.value(i, j, kk) + 700 * volume; };
+    const auto words = test::storedWords(v, 2 - k);
+    all.insert(all.end(), words.begin(), words.end());
+  }
+  ds->putAndInsertUint16Array(DCM_PixelData, all.data(), static_cast<unsigned long>(all.size()));
+  const std::string file = dir.str() + "/enhanced-dim.dcm";
+  ASSERT_TRUE(ff.saveFile(file.c_str(), EXS_LittleEndianExplicit).good());
+  auto scan = scanDicom(file);
+  ASSERT_TRUE(scan) << scan.error().message;
+  ASSERT_EQ(scan->series.size(), 2u);
+  EXPECT_EQ(scan->series[0].volumeLabel, "dimension index 1");
+  EXPECT_EQ(scan->series[1].volumeLabel, "dimension index 2");
+  for (int volume = 1; volume <= 2; ++volume) {
+    LoadOptions o;
+    o.volume = volume;
+    auto vol = loadScan(file, o);
+    ASSERT_TRUE(vol) << vol.error().message;
+    EXPECT_EQ(vol->dims[2], 3);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(vol->at(4, 5, k), s.value(4, 5, k) + 700 * (volume - 1)) << k;
+  }
+}
+
 TEST(Dicom, EachVolumesGeometryIsDcm2niixs) {
   // dcm2niix (Debian's) converts the same files; each echo's NIfTI, read back, puts every voxel
   // where ours does and holds its value.
