@@ -579,6 +579,24 @@ std::string kindName(const std::string &k) {
   return l.empty() ? std::string("no image type") : l;
 }
 
+/// The volumes of `s` from `groups` of its slices (in the map's order), each labelled by
+/// `label(key, its first slice)`.
+template <class Key, class Label>
+std::vector<DicomSeries> volumesOf(const DicomSeries &s,
+                                   std::map<Key, std::vector<DicomSlice>> &groups, Label label) {
+  std::vector<DicomSeries> out;
+  int n = 0;
+  for (auto &[key, slices] : groups) {
+    DicomSeries v = s;
+    v.slices = std::move(slices);
+    v.volume = ++n;
+    v.volumes = static_cast<int>(groups.size());
+    v.volumeLabel = label(key, v.slices.front());
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
 /// `s` split into its volumes when its images repeat positions and differ by echo, image type,
 /// temporal position or trigger time (dcm2niix's and Slicer's split); else `s` whole. The
 /// volumes are ordered by echo, image type, temporal position and trigger time.
@@ -647,30 +665,17 @@ std::vector<DicomSeries> splitVolumes(DicomSeries s) {
       });
       if (byIndex.size() < 2 || !unique)
         continue;
-      std::vector<DicomSeries> out;
-      int n = 0;
-      for (auto &[key, slices] : byIndex) {
-        DicomSeries v = s;
-        v.slices = std::move(slices);
-        v.volume = ++n;
-        v.volumes = static_cast<int>(byIndex.size());
-        v.volumeLabel = "dimension index";
+      return volumesOf(s, byIndex, [](const std::vector<int> &key, const DicomSlice &) {
+        std::string label = "dimension index";
         for (std::size_t i = 0; i < key.size(); ++i)
-          v.volumeLabel += (i == 0 ? " " : "/") + std::to_string(key[i]);
-        out.push_back(std::move(v));
-      }
-      return out;
+          label += (i == 0 ? " " : "/") + std::to_string(key[i]);
+        return label;
+      });
     }
     return {std::move(s)};
   }
-  std::vector<DicomSeries> out;
-  int n = 0;
-  for (auto &[key, slices] : groups) {
-    DicomSeries v = s;
-    v.slices = std::move(slices);
-    v.volume = ++n;
-    v.volumes = static_cast<int>(groups.size());
-    const DicomSlice &first = v.slices.front();
+  return volumesOf(s, groups, [&](const VolumeKey &, const DicomSlice &first) {
+    std::string label;
     std::vector<std::string> parts;
     if (echo || te) {
       std::string e = first.echo >= 0 ? "echo " + std::to_string(first.echo) : "echo";
@@ -691,10 +696,9 @@ std::vector<DicomSeries> splitVolumes(DicomSeries s) {
       parts.push_back(t.str());
     }
     for (std::size_t i = 0; i < parts.size(); ++i)
-      v.volumeLabel += (i > 0 ? ", " : "") + parts[i];
-    out.push_back(std::move(v));
-  }
-  return out;
+      label += (i > 0 ? ", " : "") + parts[i];
+    return label;
+  });
 }
 
 Result<DicomScan> scanDicom(const std::string &path, const ProgressSink &progress) {

@@ -402,6 +402,14 @@ TEST(Dicom, AMultiEchoSeriesSplitsIntoItsVolumes) {
   EXPECT_NE(none.error().message.find("not a volume 7"), std::string::npos) << none.error().message;
 }
 
+/// The header of an Enhanced MR object of `frames` frames of `s`'s images (no positions yet).
+void enhancedMrHeader(DcmDataset *ds, const SeriesSpec &s, int frames) {
+  test::fillImage(ds, s, 0);
+  ds->findAndDeleteElement(DCM_ImagePositionPatient);
+  ds->putAndInsertString(DCM_SOPClassUID, UID_EnhancedMRImageStorage);
+  ds->putAndInsertString(DCM_NumberOfFrames, std::to_string(frames).c_str());
+}
+
 TEST(Dicom, AnEnhancedMultiEchoObjectSplitsByItsPerFrameEchoTimes) {
   // One Enhanced MR file: 2 echoes at each of 3 positions, the echo in each frame's MR Echo
   // macro (EffectiveEchoTime), frames interleaved.
@@ -411,10 +419,7 @@ TEST(Dicom, AnEnhancedMultiEchoObjectSplitsByItsPerFrameEchoTimes) {
   s.modality = "MR";
   DcmFileFormat ff;
   DcmDataset *ds = ff.getDataset();
-  test::fillImage(ds, s, 0);
-  ds->findAndDeleteElement(DCM_ImagePositionPatient);
-  ds->putAndInsertString(DCM_SOPClassUID, UID_EnhancedMRImageStorage);
-  ds->putAndInsertString(DCM_NumberOfFrames, "6");
+  enhancedMrHeader(ds, s, 6);
   DcmItem *m = nullptr;
   std::vector<Uint16> all;
   for (int f = 0; f < 6; ++f) {
@@ -457,10 +462,7 @@ TEST(Dicom, AnEnhancedObjectSplitsByItsDimensionIndexWhenNothingElseDiffers) {
   s.modality = "MR";
   DcmFileFormat ff;
   DcmDataset *ds = ff.getDataset();
-  test::fillImage(ds, s, 0);
-  ds->findAndDeleteElement(DCM_ImagePositionPatient);
-  ds->putAndInsertString(DCM_SOPClassUID, UID_EnhancedMRImageStorage);
-  ds->putAndInsertString(DCM_NumberOfFrames, "6");
+  enhancedMrHeader(ds, s, 6);
   DcmItem *m = nullptr;
   std::vector<Uint16> all;
   for (int f = 0; f < 6; ++f) {
