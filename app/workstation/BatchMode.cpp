@@ -236,9 +236,12 @@ int BatchMode::run(const CommandLine &given) {
       scanData && stats ? btv::windowPresets(*scanData, *stats) : std::vector<btv::WindowPreset>{};
   const btv::Result<btv::Window> window = btv::chooseWindow(presets, cl.window.toStdString());
   if (config.clipping.caps) {
-    const btv::Window w = window ? window.value() : presets.front().window;
-    config.clipping.capWidth = w.width;
-    config.clipping.capLevel = w.level;
+    // The cut faces follow --window as the slices do: a window that is none is refused.
+    if (!window)
+      return fail(
+          QStringLiteral("--window: %1").arg(QString::fromStdString(window.error().message)), 2);
+    config.clipping.capWidth = window->width;
+    config.clipping.capLevel = window->level;
   }
   config.surfaces = surfaces.empty() ? std::vector<Surface>{Surface{}} : surfaces;
 

@@ -3707,6 +3707,17 @@ void MainWindowTest::batchWritesTheMprLayout() {
   QVERIFY(bad.waitForFinished(kTimeout));
   QCOMPARE(bad.exitCode(), 2);
   QVERIFY(bad.readAllStandardError().contains("window 'wide'"));
+  // The cut faces follow --window too: in any layout, a bad one is refused the same way.
+  QProcess badCaps;
+  badCaps.setProcessEnvironment(env);
+  badCaps.start(QStringLiteral(BTVIEW_EXE),
+                {QStringLiteral("sphere:16"), QStringLiteral("--clip-plane"), QStringLiteral("0"),
+                 QStringLiteral("0"), QStringLiteral("1"), QStringLiteral("8"),
+                 QStringLiteral("--caps"), QStringLiteral("--screenshot"), out,
+                 QStringLiteral("--window"), QStringLiteral("wide")});
+  QVERIFY(badCaps.waitForFinished(kTimeout));
+  QCOMPARE(badCaps.exitCode(), 2);
+  QVERIFY(badCaps.readAllStandardError().contains("window 'wide'"));
 
   // btview --session FILE --screenshot OUT: the session's layout, slices, window and camera.
   SessionFile s;
