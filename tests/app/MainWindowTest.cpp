@@ -3429,16 +3429,28 @@ void MainWindowTest::viewDragsTheCropBoxFace() {
 void MainWindowTest::pacsSearchRetrieveOpenAndSendBack() {
   // The clinician's PACS round trip against a real Orthanc on loopback: set up the node, test
   // it, search, retrieve a series and explore it, then send the view back as a Secondary
-  // Capture, from the window and from batch mode.
-  const QString tilted = QStringLiteral(BTV_SOURCE_DIR "/../shared/data/ct-head-ge-tilt-dcmqa");
-  if (!QFileInfo::exists(tilted))
-    QSKIP("../shared/data/ct-head-ge-tilt-dcmqa is not available");
+  // Capture, from the window and from batch mode. The series is a small synthetic CT (a ball in
+  // 24 × 20 × 12 voxels, oblique), so that the sanitizer builds run it in time; the real scans'
+  // retrieves are tests/net's.
+  QTemporaryDir seriesDir;
+  btv::test::SeriesSpec spec;
+  spec.rows = 20;
+  spec.columns = 24;
+  spec.slices = 12;
+  spec.columnDir = Eigen::Vector3d(0, std::cos(0.2), std::sin(0.2));
+  spec.step = spec.rowDir.cross(spec.columnDir) * 1.5;
+  spec.value = [](int i, int j, int k) {
+    const double r = std::hypot(i - 12.0, j - 10.0, (k - 6.0) * 2.0);
+    return static_cast<std::int32_t>(r < 7.0 ? 600 : -800);
+  };
+  const std::vector<std::string> names =
+      btv::test::writeSeries(seriesDir.path().toStdString(), spec);
+  QCOMPARE(names.size(), std::size_t{12});
+  const QString tilted = seriesDir.path();
   btv::test::OrthancServer server;
   std::string why;
   QVERIFY2(server.start(&why), why.c_str());
-  std::vector<std::filesystem::path> files;
-  for (const QFileInfo &f : QDir(tilted).entryInfoList({QStringLiteral("*.dcm")}, QDir::Files))
-    files.push_back(f.absoluteFilePath().toStdString());
+  const std::vector<std::filesystem::path> files(names.begin(), names.end());
   QVERIFY(btv::PacsClient(server.node()).store(files));
   QTemporaryDir cache;
   {
