@@ -728,6 +728,8 @@ Result<DicomScan> scanDicom(const std::string &path, const ProgressSink &progres
       }
       if (isDicomdir(p.string()))
         continue; // the files it references are found by the walk itself
+      if (p.filename().string().front() == '.')
+        continue; // hidden: a retrieve's marker, a file system's own (.DS_Store, ._*)
       files.push_back(p.string());
     }
     std::sort(files.begin(), files.end());

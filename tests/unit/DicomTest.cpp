@@ -551,6 +551,21 @@ void writeAll(const std::string &path, const std::string &bytes) {
       .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
+TEST(Dicom, HiddenFilesArePassedOver) {
+  // A retrieve's marker and a file system's own files are not reported as foreign files.
+  test::TempDir dir;
+  SeriesSpec s;
+  ASSERT_EQ(test::writeSeries(dir.str(), s).size(), 5u);
+  writeAll(dir.str() + "/.btview-complete", "series 1.2.3\nimages 5\n");
+  writeAll(dir.str() + "/._im_0", "AppleDouble");
+  writeAll(dir.str() + "/notes.txt", "not DICOM");
+  auto scan = scanDicom(dir.str());
+  ASSERT_TRUE(scan) << scan.error().message;
+  ASSERT_EQ(scan->skipped.size(), 1u);
+  EXPECT_NE(scan->skipped.front().find("notes.txt"), std::string::npos);
+  EXPECT_EQ(scan->series.size(), 1u);
+}
+
 TEST(Dicom, TruncatedFilesFailWithTheirName) {
   test::TempDir dir;
   SeriesSpec s;
