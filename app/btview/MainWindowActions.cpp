@@ -325,10 +325,7 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
   const Layout &layout = viewLayout();
   const bool slices = wholeLayout && layout.hasSlices();
   const int views = wholeLayout ? session().layout() : 1;
-  std::vector<QSize> cellOf(static_cast<std::size_t>(views), size);
-  for (const LayoutView &lv : layout.views)
-    if (slices && lv.kind == ViewKind::Volume && lv.index < views)
-      cellOf[static_cast<std::size_t>(lv.index)] = layout.cell(lv, size).size();
+  const std::vector<QSize> cells = slices ? layout.volumeCells(size) : std::vector<QSize>{};
   QProgressDialog dialog(tr("Rendering the screenshot…"), tr("Cancel"), 0, 1000, this);
   dialog.setWindowModality(Qt::WindowModal);
   dialog.setMinimumDuration(m_progressDelayMs);
@@ -346,7 +343,7 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
   const bool drawnByCpu = m_renderer->cpuBackend(); // the PNG's "Software" names who drew
   for (int i = 0; i < views; ++i) {
     ViewWidget *v = views == 1 && !slices ? view(session().active()) : view(i);
-    const QRect tile = slices ? QRect(QPoint(0, 0), cellOf[static_cast<std::size_t>(i)])
+    const QRect tile = slices ? QRect(QPoint(0, 0), cells[static_cast<std::size_t>(i)])
                               : Compositor::tile(i, views, size);
     auto img = v->renderOffscreen(tile.width(), tile.height(), background, 2048, poll);
     if (dialog.wasCanceled()) // also when it came too late to stop the last tile
@@ -377,16 +374,13 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
   }
   if (!slices)
     return Compositor::compose(size, background, parts);
-  std::vector<QImage> volumes;
-  for (std::size_t i = 0; i < parts.size(); ++i)
-    volumes.push_back(Compositor::compose(cellOf[i], background, {parts[i]}));
   std::array<MprSlice, 3> drawn;
   for (std::size_t k = 0; k < drawn.size(); ++k) {
     const auto axis = static_cast<btv::SliceAxis>(k);
     drawn[k] = MprSlice{m_model->sliceScene(axis), m_model->slice(axis)};
   }
   QStringList names;
-  QImage out = composeLayout(layout, size, background, volumes, drawn, true, &names);
+  QImage out = composeLayout(layout, size, background, parts, drawn, true, &names);
   if (metadata) {
     (*metadata)[QStringLiteral("Layout")] = layout.id;
     (*metadata)[QStringLiteral("Slices")] = names.join(QStringLiteral(", "));

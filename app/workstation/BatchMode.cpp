@@ -219,10 +219,7 @@ int BatchMode::run(const CommandLine &given) {
     return fail(QStringLiteral("batch: the %1 layout's slices need a scan's samples, not a .btv")
                     .arg(layout->id));
   // A layout with slices: each 3D view at its cell, the slices in the others.
-  std::vector<QSize> cellOf(static_cast<std::size_t>(views), cl.size);
-  for (const LayoutView &lv : layout->views)
-    if (withSlices && lv.kind == ViewKind::Volume && lv.index < views)
-      cellOf[static_cast<std::size_t>(lv.index)] = layout->cell(lv, cl.size).size();
+  const std::vector<QSize> cells = withSlices ? layout->volumeCells(cl.size) : std::vector<QSize>{};
 
   ViewConfig config;
   config.phong = cl.phong;
@@ -282,7 +279,7 @@ int BatchMode::run(const CommandLine &given) {
     config.choice = choices[static_cast<std::size_t>(i)];
     config.marchingCubes = std::find(cl.marchingCubesViews.begin(), cl.marchingCubesViews.end(),
                                      i) != cl.marchingCubesViews.end();
-    const QRect r = withSlices ? QRect(QPoint(0, 0), cellOf[static_cast<std::size_t>(i)])
+    const QRect r = withSlices ? QRect(QPoint(0, 0), cells[static_cast<std::size_t>(i)])
                                : Compositor::tile(i, views, cl.size);
     btv::Result<QImage> img = btv::makeError("batch: nothing rendered");
     if (config.marchingCubes) {
@@ -340,11 +337,8 @@ int BatchMode::run(const CommandLine &given) {
     std::array<MprSlice, 3> drawn;
     for (std::size_t k = 0; k < slices.size(); ++k)
       drawn[k] = MprSlice{scene, slices[k]};
-    std::vector<QImage> volumeImages;
-    for (std::size_t i = 0; i < parts.size(); ++i)
-      volumeImages.push_back(Compositor::compose(cellOf[i], background, {parts[i]}, cl.overlay));
     QStringList names;
-    out = composeLayout(*layout, cl.size, background, volumeImages, drawn, cl.overlay, &names);
+    out = composeLayout(*layout, cl.size, background, parts, drawn, cl.overlay, &names);
     text[QStringLiteral("Layout")] = layout->id;
     text[QStringLiteral("Slices")] = names.join(QStringLiteral(", "));
     text[QStringLiteral("Window")] = QStringLiteral("%1/%2").arg(window->width).arg(window->level);

@@ -31,9 +31,8 @@ ViewKind sliceKind(btv::SliceAxis axis) {
 }
 
 int Layout::volumeViews() const {
-  return static_cast<int>(std::count_if(views.begin(), views.end(), [](const LayoutView &v) {
-    return v.kind == ViewKind::Volume;
-  }));
+  return static_cast<int>(std::count_if(
+      views.begin(), views.end(), [](const LayoutView &v) { return v.kind == ViewKind::Volume; }));
 }
 
 bool Layout::shows(btv::SliceAxis axis) const {
@@ -64,6 +63,14 @@ int Layout::columns() const {
 QRect Layout::cell(const LayoutView &view, QSize size) const {
   const int w = size.width() / std::max(1, columns()), h = size.height() / std::max(1, rows());
   return {view.column * w, view.row * h, w, h};
+}
+
+std::vector<QSize> Layout::volumeCells(QSize size) const {
+  std::vector<QSize> cells(static_cast<std::size_t>(volumeViews()), size);
+  for (const LayoutView &v : views)
+    if (v.kind == ViewKind::Volume && v.index >= 0 && v.index < volumeViews())
+      cells[static_cast<std::size_t>(v.index)] = cell(v, size).size();
+  return cells;
 }
 
 const std::vector<Layout> &layouts() {

@@ -57,6 +57,9 @@ struct Layout {
   /// The rectangle of `view` in a picture of the whole layout at `size` (cells of equal size,
   /// the picture's remainder, if any, on the right and at the bottom).
   [[nodiscard]] QRect cell(const LayoutView &view, QSize size) const;
+  /// The size of each 3D view's cell (by its index, 0 .. volumeViews() - 1) in a picture of the
+  /// layout at `size`.
+  [[nodiscard]] std::vector<QSize> volumeCells(QSize size) const;
   bool operator==(const Layout &) const = default;
 };
 

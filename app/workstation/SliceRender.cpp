@@ -229,8 +229,8 @@ SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSi
 }
 
 QImage composeLayout(const Layout &layout, QSize size, const QColor &background,
-                     const std::vector<QImage> &volumes, const std::array<MprSlice, 3> &slices,
-                     bool annotate, QStringList *names) {
+                     const std::vector<ComposedView> &volumes,
+                     const std::array<MprSlice, 3> &slices, bool annotate, QStringList *names) {
   QImage whole(size, QImage::Format_RGBA8888);
   whole.fill(background);
   QPainter p(&whole);
@@ -246,7 +246,9 @@ QImage composeLayout(const Layout &layout, QSize size, const QColor &background,
                       .arg(f.geometry.index)
                       .arg(f.geometry.count);
     } else if (static_cast<std::size_t>(v.index) < volumes.size()) {
-      p.drawImage(cell.topLeft(), volumes[static_cast<std::size_t>(v.index)]);
+      p.drawImage(cell.topLeft(),
+                  Compositor::compose(cell.size(), background,
+                                      {volumes[static_cast<std::size_t>(v.index)]}, annotate));
     }
   }
   p.end();

@@ -6,6 +6,7 @@
 /// letters. The window's slice views and batch mode draw through it; it needs no widget and
 /// runs on any thread.
 
+#include "Compositor.h"
 #include "Layout.h"
 #include "Measurement.h"
 #include "ViewConfig.h"
@@ -105,11 +106,13 @@ struct MprSlice {
   SliceViewState state;
 };
 /// The picture of `layout` at `size`: each of its views at its cell (Layout::cell). A 3D view
-/// is `volumes[index]`, drawn at its cell's size; a slice view is drawn from `slices[axis]`.
-/// `names`, when given, gets the slices drawn, in the layout's order ("axial 141/275"). The
-/// window's screenshots and batch mode draw a layout with slices alike.
+/// is `volumes[index]` (rendered at its cell's size, Layout::volumeCells), composed alone with
+/// its caption and letters (Compositor::compose, `annotate`); a slice view is drawn from
+/// `slices[axis]`. `names`, when given, gets the slices drawn, in the layout's order ("axial
+/// 141/275"). The window's screenshots and batch mode draw a layout with slices alike.
 QImage composeLayout(const Layout &layout, QSize size, const QColor &background,
-                     const std::vector<QImage> &volumes, const std::array<MprSlice, 3> &slices,
-                     bool annotate, QStringList *names = nullptr);
+                     const std::vector<ComposedView> &volumes,
+                     const std::array<MprSlice, 3> &slices, bool annotate,
+                     QStringList *names = nullptr);
 
 } // namespace btview

@@ -847,6 +847,11 @@ void ModelTest::layoutsListViewsOfMixedKinds() {
   QCOMPARE(mpr.views[1], (LayoutView{ViewKind::Volume, 0, 0, 1}));
   QCOMPARE(mpr.views[2], (LayoutView{ViewKind::Sagittal, 0, 1, 0}));
   QCOMPARE(mpr.views[3], (LayoutView{ViewKind::Coronal, 0, 1, 1}));
+  // Each 3D view's cell, by its index.
+  QCOMPARE(mpr.volumeCells(QSize(300, 200)), std::vector<QSize>{QSize(150, 100)});
+  QCOMPARE(findLayout(QStringLiteral("1x2"))->volumeCells(QSize(300, 200)),
+           (std::vector<QSize>{QSize(150, 200), QSize(150, 200)}));
+  QCOMPARE(volumeLayout(1).volumeCells(QSize(300, 200)), std::vector<QSize>{QSize(300, 200)});
   const Layout &slice = *findLayout(QStringLiteral("slice"));
   QVERIFY(slice.shows(btv::SliceAxis::Axial) && !slice.shows(btv::SliceAxis::Coronal));
 

@@ -34,7 +34,8 @@ TEST_F(RendererTest, ViewsOfOneVolumeShareItsCullsAndKeepTheirOwnPasses) {
   front.pass = 1;
   side.width = 40;
   side.height = 56;
-  side.surfaces = {IsoSurface{8.0f, {0.9f, 0.9f, 0.8f}, 1.0f}, IsoSurface{5.0f, {1, 0.6f, 0.5f}, 0.4f}};
+  side.surfaces = {IsoSurface{8.0f, {0.9f, 0.9f, 0.8f}, 1.0f},
+                   IsoSurface{5.0f, {1, 0.6f, 0.5f}, 0.4f}};
   side.pass = 2;
   const Camera frontCam = Camera::standard(v, StandardView::Anterior, 20.0, 10.0);
   const Camera sideCam = Camera::standard(v, StandardView::Left, -15.0, 30.0);
