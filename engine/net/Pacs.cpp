@@ -167,6 +167,31 @@ const OFList<OFString> &decodable() {
   return ts;
 }
 
+/// Whether `sop` can name a file: a UID of digits and dots, 1 to 64 characters.
+bool validSop(const std::string &sop) {
+  return !sop.empty() && sop.size() <= 64 &&
+         std::all_of(sop.begin(), sop.end(), [](char c) { return c == '.' || std::isdigit(c); });
+}
+
+/// Keeps a received image in `folder` as <sop>.dcm, in its own transfer syntax, written whole
+/// before it is named (.part, then renamed): a C-GET's and a C-MOVE's alike. Returns why it could
+/// not, or nothing.
+std::string keepImage(DcmFileFormat &file, const std::string &sop,
+                      const std::filesystem::path &folder) {
+  const std::filesystem::path done = folder / (sop + ".dcm");
+  const std::filesystem::path part = folder / (sop + ".dcm.part");
+  const E_TransferSyntax xfer = file.getDataset()->getOriginalXfer();
+  if (OFCondition c =
+          file.saveFile(part.c_str(), xfer == EXS_Unknown ? EXS_LittleEndianExplicit : xfer);
+      c.bad())
+    return "cannot write " + part.string() + ": " + c.text();
+  std::error_code ec;
+  std::filesystem::rename(part, done, ec);
+  if (ec)
+    return "cannot name " + done.string() + ": " + ec.message();
+  return {};
+}
+
 /// DcmSCU, set up for one node, that stores the images a C-GET brings into a folder.
 class Scu final : public DcmSCU {
 public:
@@ -209,29 +234,15 @@ public:
       return EC_Normal;
     }
     OFString sop;
-    if (!dataset || dataset->findAndGetOFString(DCM_SOPInstanceUID, sop).bad() || sop.empty() ||
-        sop.size() > 64 ||
-        std::any_of(sop.begin(), sop.end(), [](char c) { return c != '.' && !std::isdigit(c); })) {
+    if (!dataset || dataset->findAndGetOFString(DCM_SOPInstanceUID, sop).bad() ||
+        !validSop(sop.c_str())) {
       storeError = "an image without a valid SOP Instance UID";
       status = STATUS_STORE_Error_CannotUnderstand;
       return EC_Normal;
     }
-    const std::filesystem::path file = folder / (std::string(sop.c_str()) + ".dcm");
-    const std::filesystem::path part = folder / (std::string(sop.c_str()) + ".dcm.part");
     DcmFileFormat ff(dataset.get());
-    const E_TransferSyntax xfer = dataset->getOriginalXfer();
-    if (OFCondition c =
-            ff.saveFile(part.c_str(), xfer == EXS_Unknown ? EXS_LittleEndianExplicit : xfer);
-        c.bad()) {
-      storeError = "cannot write " + part.string() + ": " + c.text();
-      status = STATUS_STORE_Refused_OutOfResources;
-      continueCGETSession = OFFalse;
-      return EC_Normal;
-    }
-    std::error_code ec;
-    std::filesystem::rename(part, file, ec);
-    if (ec) {
-      storeError = "cannot name " + file.string() + ": " + ec.message();
+    if (std::string why = keepImage(ff, sop.c_str(), folder); !why.empty()) {
+      storeError = why;
       status = STATUS_STORE_Refused_OutOfResources;
       continueCGETSession = OFFalse;
       return EC_Normal;
@@ -765,18 +776,9 @@ protected:
       return STATUS_STORE_Refused_OutOfResources; // the server gives up the rest
     }
     const std::string sop = req.AffectedSOPInstanceUID;
-    if (sop.empty() || sop.size() > 64 ||
-        std::any_of(sop.begin(), sop.end(), [](char c) { return c != '.' && !std::isdigit(c); }))
+    if (!validSop(sop))
       return STATUS_STORE_Error_CannotUnderstand;
-    const std::filesystem::path part = m_folder / (sop + ".dcm.part");
-    const std::filesystem::path done = m_folder / (sop + ".dcm");
-    DcmDataset *d = file.getDataset();
-    const E_TransferSyntax xfer = d->getOriginalXfer();
-    if (file.saveFile(part.c_str(), xfer == EXS_Unknown ? EXS_LittleEndianExplicit : xfer).bad())
-      return STATUS_STORE_Refused_OutOfResources;
-    std::error_code ec;
-    std::filesystem::rename(part, done, ec);
-    if (ec)
+    if (!keepImage(file, sop, m_folder).empty())
       return STATUS_STORE_Refused_OutOfResources;
     const std::size_t n = ++received;
     if (m_expected > 0)
