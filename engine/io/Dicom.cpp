@@ -579,6 +579,17 @@ std::string kindName(const std::string &k) {
   return l.empty() ? std::string("no image type") : l;
 }
 
+/// Whether two of `slices` lie at the same position (to the micrometre).
+bool repeatsPositions(const std::vector<DicomSlice> &slices) {
+  std::set<std::array<long long, 3>> seen;
+  for (const DicomSlice &x : slices)
+    if (!seen.insert({std::llround(x.position[0] * 1e3), std::llround(x.position[1] * 1e3),
+                      std::llround(x.position[2] * 1e3)})
+             .second)
+      return true;
+  return false;
+}
+
 /// The volumes of `s` from `groups` of its slices (in the map's order), each labelled by
 /// `label(key, its first slice)`.
 template <class Key, class Label>
@@ -601,13 +612,7 @@ std::vector<DicomSeries> volumesOf(const DicomSeries &s,
 /// temporal position or trigger time (dcm2niix's and Slicer's split); else `s` whole. The
 /// volumes are ordered by echo, image type, temporal position and trigger time.
 std::vector<DicomSeries> splitVolumes(DicomSeries s) {
-  std::map<std::array<long long, 3>, int> at;
-  bool repeats = false;
-  for (const DicomSlice &x : s.slices)
-    repeats = ++at[{std::llround(x.position[0] * 1e3), std::llround(x.position[1] * 1e3),
-                    std::llround(x.position[2] * 1e3)}] > 1 ||
-              repeats;
-  if (!repeats)
+  if (!repeatsPositions(s.slices))
     return {std::move(s)};
   // The attributes that vary; the key holds only those.
   const auto varies = [&](auto get) {
@@ -654,15 +659,8 @@ std::vector<DicomSeries> splitVolumes(DicomSeries s) {
         key.erase(key.begin() + static_cast<std::ptrdiff_t>(skip));
         byIndex[key].push_back(x);
       }
-      const bool unique = std::all_of(byIndex.begin(), byIndex.end(), [](const auto &g) {
-        std::set<std::array<long long, 3>> seen;
-        for (const DicomSlice &x : g.second)
-          if (!seen.insert({std::llround(x.position[0] * 1e3), std::llround(x.position[1] * 1e3),
-                            std::llround(x.position[2] * 1e3)})
-                   .second)
-            return false;
-        return true;
-      });
+      const bool unique = std::none_of(byIndex.begin(), byIndex.end(),
+                                       [](const auto &g) { return repeatsPositions(g.second); });
       if (byIndex.size() < 2 || !unique)
         continue;
       return volumesOf(s, byIndex, [](const std::vector<int> &key, const DicomSlice &) {
