@@ -410,6 +410,16 @@ void enhancedMrHeader(DcmDataset *ds, const SeriesSpec &s, int frames) {
   ds->putAndInsertString(DCM_NumberOfFrames, std::to_string(frames).c_str());
 }
 
+/// Puts `frames` as the pixel data, saves `ff` to `file` and scans it.
+Result<DicomScan> saveAndScan(DcmFileFormat &ff, const std::vector<Uint16> &frames,
+                              const std::string &file) {
+  ff.getDataset()->putAndInsertUint16Array(DCM_PixelData, frames.data(),
+                                           static_cast<unsigned long>(frames.size()));
+  if (ff.saveFile(file.c_str(), EXS_LittleEndianExplicit).bad())
+    return makeError("cannot write " + file);
+  return scanDicom(file);
+}
+
 TEST(Dicom, AnEnhancedMultiEchoObjectSplitsByItsPerFrameEchoTimes) {
   // One Enhanced MR file: 2 echoes at each of 3 positions, the echo in each frame's MR Echo
   // macro (EffectiveEchoTime), frames interleaved.
@@ -435,10 +445,8 @@ TEST(Dicom, AnEnhancedMultiEchoObjectSplitsByItsPerFrameEchoTimes) {
     const auto words = test::storedWords(v, k);
     all.insert(all.end(), words.begin(), words.end());
   }
-  ds->putAndInsertUint16Array(DCM_PixelData, all.data(), static_cast<unsigned long>(all.size()));
   const std::string file = dir.str() + "/enhanced-me.dcm";
-  ASSERT_TRUE(ff.saveFile(file.c_str(), EXS_LittleEndianExplicit).good());
-  auto scan = scanDicom(file);
+  auto scan = saveAndScan(ff, all, file);
   ASSERT_TRUE(scan) << scan.error().message;
   ASSERT_EQ(scan->series.size(), 2u);
   EXPECT_EQ(scan->series[0].volumeLabel, "echo TE 12.5 ms");
@@ -479,10 +487,8 @@ TEST(Dicom, AnEnhancedObjectSplitsByItsDimensionIndexWhenNothingElseDiffers) {
     const auto words = test::storedWords(v, 2 - k);
     all.insert(all.end(), words.begin(), words.end());
   }
-  ds->putAndInsertUint16Array(DCM_PixelData, all.data(), static_cast<unsigned long>(all.size()));
   const std::string file = dir.str() + "/enhanced-dim.dcm";
-  ASSERT_TRUE(ff.saveFile(file.c_str(), EXS_LittleEndianExplicit).good());
-  auto scan = scanDicom(file);
+  auto scan = saveAndScan(ff, all, file);
   ASSERT_TRUE(scan) << scan.error().message;
   ASSERT_EQ(scan->series.size(), 2u);
   EXPECT_EQ(scan->series[0].volumeLabel, "dimension index 1");
