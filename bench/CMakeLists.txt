@@ -5,6 +5,8 @@
 #   build/release/bench/btv_bench_drag   (a drag on the CPU backend, paced as in the window)
 #   build/release/bench/btv_bench_explore (the chest CT: cursor, slice scroll, clip-plane drag)
 #   build/release/bench/btv_bench_pacs   (the chest CT retrieved from a local Orthanc)
+#   xvfb-run -a -s "-screen 0 1280x1024x24" build/release/bench/btv_bench_window
+#                                        (the running window on the chest CT: event to frame on screen)
 add_executable(btv_bench_convolve ConvolveBench.cpp)
 target_link_libraries(btv_bench_convolve PRIVATE btv_filters benchmark::benchmark)
 target_compile_definitions(btv_bench_convolve PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -22,3 +24,6 @@ target_compile_definitions(btv_bench_explore PRIVATE BTV_SOURCE_DIR="${PROJECT_S
 add_executable(btv_bench_pacs PacsBench.cpp)
 target_link_libraries(btv_bench_pacs PRIVATE btv_net btv_io benchmark::benchmark)
 target_compile_definitions(btv_bench_pacs PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(btv_bench_window WindowBench.cpp)
+target_link_libraries(btv_bench_window PRIVATE btview_lib benchmark::benchmark)
+target_compile_definitions(btv_bench_window PRIVATE BTV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -64,6 +64,12 @@ ClipDialog::ClipDialog(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi,
   pv->addWidget(m_offset);
   connect(m_planeOn, &QCheckBox::toggled, this, &ClipDialog::emitEdited);
   connect(m_offset, &QSlider::valueChanged, this, &ClipDialog::emitEdited);
+  // A drag of the slider moves the plane at the drag's reduced resolution, one undo step.
+  connect(m_offset, &QSlider::sliderPressed, this, [this] { m_atPress = this->clipping(); });
+  connect(m_offset, &QSlider::sliderReleased, this, [this] {
+    if (!m_updating)
+      emit clippingDragEnded(m_atPress, this->clipping());
+  });
   connect(facing, &QPushButton::clicked, this, [this] {
     if (m_facing)
       m_normal = m_facing().normalized();
@@ -135,7 +141,11 @@ btv::Clipping ClipDialog::clipping() const {
 }
 
 void ClipDialog::emitEdited() {
-  if (!m_updating)
+  if (m_updating)
+    return;
+  if (m_offset->isSliderDown())
+    emit clippingDragged(clipping());
+  else
     emit clippingEdited(clipping());
 }
 

@@ -42,7 +42,12 @@ public:
   void setClipping(const btv::Clipping &clipping);
 
 signals:
+  /// An edit of its own: one undo step.
   void clippingEdited(const btv::Clipping &clipping);
+  /// A step of the clip plane's slider drag (not undoable), then the drag's end: one undo step
+  /// from where it began.
+  void clippingDragged(const btv::Clipping &clipping);
+  void clippingDragEnded(const btv::Clipping &before, const btv::Clipping &after);
 
 private:
   void emitEdited();
@@ -56,6 +61,7 @@ private:
   double m_planeLo = 0.0, m_planeHi = 1.0;
   std::function<Eigen::Vector3d()> m_facing;
   bool m_updating = false;
+  btv::Clipping m_atPress; ///< the clipping when the slider's drag began
 };
 
 } // namespace btview

@@ -76,7 +76,8 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
     connect(v, &ViewWidget::renderNote, this, [this](const QString &m) { log(m); });
     connect(v, &ViewWidget::picked, this, &MainWindow::onPicked);
     // A drag of the crop box's handles: every shown view follows, one undo step at the end.
-    connect(v, &ViewWidget::clippingDragged, m_model.get(), &WorkstationModel::setClipping);
+    connect(v, &ViewWidget::clippingDragged, m_model.get(),
+            [this](const btv::Clipping &c) { m_model->setClipping(c, true); });
     connect(v, &ViewWidget::clippingDragEnded, m_model.get(), &WorkstationModel::editClipping);
     m_views[i] = v;
   }

@@ -209,6 +209,9 @@ void MainWindow::clipDialog() {
     return Eigen::Vector3d(-f.x, -f.y, -f.z); // towards the viewer: that side is cut away
   });
   connect(d, &ClipDialog::clippingEdited, this, &MainWindow::setClipping);
+  connect(d, &ClipDialog::clippingDragged, m_model.get(),
+          [this](const btv::Clipping &c) { m_model->setClipping(c, true); });
+  connect(d, &ClipDialog::clippingDragEnded, m_model.get(), &WorkstationModel::editClipping);
   // An undo or a new scan shows in the dialog.
   connect(m_model.get(), &WorkstationModel::activeConfigChanged, d,
           [this, d] { d->setClipping(view(session().active())->config().clipping); });

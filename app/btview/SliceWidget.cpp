@@ -158,7 +158,7 @@ void SliceWidget::mouseMoveEvent(QMouseEvent *event) {
       btv::Clipping c = m_model->clipping();
       if (c.box) {
         moveCropFace(*c.box, m_boxEdge->axis, m_boxEdge->high, (*p)[m_boxEdge->axis]);
-        m_model->setClipping(c);
+        m_model->setClipping(c, true);
       }
     }
   } else if (m_button == Qt::LeftButton) {

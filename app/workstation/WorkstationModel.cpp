@@ -490,7 +490,7 @@ void WorkstationModel::revertUnconverted() {
 
 // --- views ----------------------------------------------------------------------------------
 
-void WorkstationModel::setConfig(int index, const ViewConfig &asked) {
+void WorkstationModel::setConfig(int index, const ViewConfig &asked, bool interacting) {
   btv::ViewState &state = m_session.viewState(index);
   // The cut faces show the scan's values under the slices' window, whatever the edit held.
   ViewConfig c = asked;
@@ -502,6 +502,7 @@ void WorkstationModel::setConfig(int index, const ViewConfig &asked) {
     return;
   ViewChange change;
   change.kindChanged = c.marchingCubes != state.settings.marchingCubes;
+  change.interacting = interacting;
   state.settings = c;
   emit viewChanged(index, change);
 }
@@ -520,11 +521,11 @@ void WorkstationModel::editConfig(int index, const ViewConfig &c) {
   m_undo.push(new ConfigCommand(*this, index, config(index), c));
 }
 
-void WorkstationModel::setClipping(const btv::Clipping &clipping) {
+void WorkstationModel::setClipping(const btv::Clipping &clipping, bool interacting) {
   for (int i = 0; i < m_session.layout(); ++i) {
     ViewConfig c = config(i);
     c.clipping = clipping;
-    setConfig(i, c);
+    setConfig(i, c, interacting);
   }
 }
 

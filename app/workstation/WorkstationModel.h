@@ -140,8 +140,9 @@ public:
   // --- views ---
   [[nodiscard]] const ViewConfig &config(int index) const { return m_session.view(index).settings; }
   [[nodiscard]] const ViewContent &content(int index) const { return m_session.content(index); }
-  /// Replaces view `index`'s settings as the programme does (not undoable), without converting.
-  void setConfig(int index, const ViewConfig &config);
+  /// Replaces view `index`'s settings as the programme does (not undoable), without converting;
+  /// `interacting`: a step of a drag, drawn at the drag's reduced resolution.
+  void setConfig(int index, const ViewConfig &config, bool interacting = false);
   /// View `index`'s settings, then the volumes the shown views lack (converting in the
   /// background); not undoable.
   void applyConfig(int index, const ViewConfig &config);
@@ -150,8 +151,9 @@ public:
   void editConfig(int index, const ViewConfig &config);
   /// The clipping of the shown views (view 0's; they share one, as one look at the scan).
   [[nodiscard]] const btv::Clipping &clipping() const { return config(0).clipping; }
-  /// Every shown view's clipping, not undoable (the steps of a drag).
-  void setClipping(const btv::Clipping &clipping);
+  /// Every shown view's clipping, not undoable; `interacting`: a step of a drag (the crop box's
+  /// handles, the clip plane's slider), drawn at the drag's reduced resolution.
+  void setClipping(const btv::Clipping &clipping, bool interacting = false);
   /// The user's change of the shown views' clipping from `before`: one undoable step for all of
   /// them ("clipping").
   void editClipping(btv::Clipping before, btv::Clipping after);

@@ -65,6 +65,7 @@
 
 #include <QListWidget>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -3386,10 +3387,18 @@ void MainWindowTest::viewDragsTheCropBoxFace() {
   btv::Clipping clip;
   const Eigen::Vector3d blo = lo + 0.25 * (hi - lo), bhi = hi - 0.25 * (hi - lo);
   clip.box = {blo, bhi};
+  // Exact frames as slow as on software GL, whatever this machine: the drag's steps draw at
+  // the drag's reduced resolution (or the preview), as a camera drag does.
+  const SlowRenderer slow(w);
   w.setClipping(clip);
   QTRY_VERIFY_WITH_TIMEOUT(v->hasFrame() && !v->showingProxy() && !v->rendering() &&
-                               v->shownConfig().clipping == clip,
+                               v->shownConfig().clipping == clip && v->frameScale() == 1.0,
                            kTimeout);
+  std::optional<bool> firstStepReduced;
+  auto watch = connect(v, &ViewWidget::frameRendered, v, [&](ViewWidget *) {
+    if (!firstStepReduced && v->shownConfig().clipping != clip)
+      firstStepReduced = v->showingProxy() || v->frameScale() < 1.0;
+  });
   const int stepsBefore = w.model().undoStack().count();
   const std::vector<CropFace> faces = cropFaces(*clip.box);
   const auto face = std::find_if(faces.begin(), faces.end(),
@@ -3408,6 +3417,9 @@ void MainWindowTest::viewDragsTheCropBoxFace() {
   sendMouse(v, QEvent::MouseButtonPress, *at, Qt::LeftButton, Qt::LeftButton);
   sendMouse(v, QEvent::MouseMove, *at + 0.5 * (to - *at), Qt::NoButton, Qt::LeftButton);
   sendMouse(v, QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton);
+  QTRY_VERIFY_WITH_TIMEOUT(firstStepReduced.has_value(), kTimeout);
+  disconnect(watch);
+  QVERIFY2(*firstStepReduced, "a step of the drag was drawn at full resolution");
   sendMouse(v, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
   const btv::Clipping after = w.model().clipping();
   QVERIFY(after.box);
@@ -3842,6 +3854,25 @@ void MainWindowTest::clipDialogCutsTheViewsAndUndoes() {
   w.model().undoStack().undo();
   QVERIFY(!v->config().clipping.caps);
   QVERIFY(v->config().clipping.plane);
+
+  // A drag of the plane's slider moves the plane in every step and is one undo step.
+  {
+    auto *slider = dialog->findChild<QSlider *>(QStringLiteral("planeOffset"));
+    QVERIFY(slider);
+    const btv::Clipping before = v->config().clipping;
+    const int steps = w.model().undoStack().index();
+    slider->setSliderDown(true);
+    slider->setValue(slider->value() + 20);
+    const double first = v->config().clipping.plane->offset;
+    QVERIFY(first > before.plane->offset);
+    slider->setValue(slider->value() + 20);
+    QVERIFY(v->config().clipping.plane->offset > first);
+    QCOMPARE(w.model().undoStack().index(), steps); // the steps are not undoable one by one
+    slider->setSliderDown(false);
+    QCOMPARE(w.model().undoStack().index(), steps + 1);
+    w.model().undoStack().undo();
+    QCOMPARE(v->config().clipping, before);
+  }
 
   w.model().undoStack().undo();
   QVERIFY(!v->config().clipping.plane);
