@@ -262,7 +262,7 @@ void scrollSlice(benchmark::State &state) {
   int n = 0;
   for (auto _ : state) {
     const int step = n % 2 ? -1 : 1;
-    const int index = w.model().slice(btv::SliceAxis::Axial).index;
+    const int index = w.model().slice(win.axial->view()).index;
     const int a = win.axial->frames();
     OnScreen axial(
         win.axial, [&] { return sliceDone(win.axial, a); }, clock);
@@ -274,7 +274,7 @@ void scrollSlice(benchmark::State &state) {
                   Qt::NoModifier, Qt::NoScrollPhase, false);
     clock.start();
     QCoreApplication::sendEvent(win.axial, &e);
-    if (w.model().slice(btv::SliceAxis::Axial).index == index) {
+    if (w.model().slice(win.axial->view()).index == index) {
       state.SkipWithError("the wheel did not scroll the axial slice");
       return;
     }

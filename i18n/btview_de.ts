@@ -93,7 +93,7 @@ OpenGL: %6</translation>
         <translation>Entlang ihrer Normalen:</translation>
     </message>
     <message>
-        <location filename="../app/btview/ClipDialog.cpp" line="78"/>
+        <location filename="../app/btview/ClipDialog.cpp" line="84"/>
         <source>Fill the cuts with the scan&apos;s values (the slices&apos; window)</source>
         <translation>Schnittflächen mit den Werten des Scans füllen (Fenster der Schichten)</translation>
     </message>
@@ -101,37 +101,37 @@ OpenGL: %6</translation>
 <context>
     <name>btview::CommandLine</name>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="131"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="132"/>
         <source>Who draws the exact isosurfaces: gl (the GPU, the default), cpu (the CPU ray caster) or auto (the CPU on software OpenGL).</source>
         <translation>Wer die exakten Isoflächen zeichnet: gl (die GPU, Standard), cpu (der CPU-Raycaster) oder auto (die CPU bei Software-OpenGL).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="250"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="251"/>
         <source>--backend takes gl, cpu or auto, not &apos;%1&apos;</source>
         <translation>--backend erwartet gl, cpu oder auto, nicht &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="272"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="273"/>
         <source>--iso takes VALUE[:COLOR[:OPACITY]], not &apos;%1&apos;</source>
         <translation>--iso erwartet WERT[:FARBE[:DECKKRAFT]], nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="285"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="286"/>
         <source>--size takes WxH (1..16384), not &apos;%1&apos;</source>
         <translation>--size erwartet BxH (1..16384), nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="291"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="292"/>
         <source>--view takes anterior, posterior, left, right, superior or inferior</source>
         <translation>--view erwartet anterior, posterior, left, right, superior oder inferior</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="308"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="309"/>
         <source>--zoom takes a factor between 0.05 and 50, not &apos;%1&apos;</source>
         <translation>--zoom erwartet einen Faktor zwischen 0,05 und 50, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="231"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="232"/>
         <source>unknown option &apos;%1&apos;</source>
         <translation>unbekannte Option „%1“</translation>
     </message>
@@ -167,186 +167,186 @@ OpenGL: %6</translation>
     </message>
     <message>
         <location filename="../app/workstation/CommandLine.cpp" line="77"/>
-        <source>Views side by side; mpr: the axial, sagittal and coronal slices beside the 3D view; slice: the axial slice beside the 3D view.</source>
-        <translation>Ansichten nebeneinander; mpr: die axiale, sagittale und koronare Schicht neben der 3D-Ansicht; slice: die axiale Schicht neben der 3D-Ansicht.</translation>
+        <source>Views side by side; mpr: the axial, sagittal and coronal slices beside the 3D view; slice: the axial slice beside the 3D view; compare: the axial slice&apos;s samples and its BT reconstruction beside the 3D view.</source>
+        <translation>Ansichten nebeneinander; mpr: die axiale, sagittale und koronale Schicht neben der 3D-Ansicht; slice: die axiale Schicht neben der 3D-Ansicht; compare: die Messwerte der axialen Schicht und ihre BT-Rekonstruktion neben der 3D-Ansicht.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="82"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="83"/>
         <source>The cursor at the patient point X Y Z (LPS, mm): the slices go through it.</source>
         <translation>Der Cursor am Patientenpunkt X Y Z (LPS, mm): die Schichten gehen durch ihn.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="86"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="87"/>
         <source>Restore a saved session (its scan, views, slices, window and cursor).</source>
         <translation>Eine gespeicherte Sitzung wiederherstellen (Aufnahme, Ansichten, Schichten, Fenster und Cursor).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="90"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="91"/>
         <source>Keep the box X0 X1 Y0 Y1 Z0 Z1 (patient LPS, mm) of the volume: the surfaces end exactly at its faces.</source>
         <translation>Den Quader X0 X1 Y0 Y1 Z0 Z1 (Patient LPS, mm) des Volumens behalten: die Flächen enden genau an seinen Seiten.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="95"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="96"/>
         <source>Keep the half-space NX x + NY y + NZ z &lt;= D (patient LPS, mm).</source>
         <translation>Den Halbraum NX x + NY y + NZ z &lt;= D (Patient LPS, mm) behalten.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="99"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="100"/>
         <source>Fill the cuts of --clip-box and --clip-plane with the scan&apos;s values, under the slices&apos; window.</source>
         <translation>Die Schnittflächen von --clip-box und --clip-plane mit den Werten des Scans füllen, im Fenster der Schichten.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="103"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="104"/>
         <source>The slices&apos; window: WIDTH/LEVEL (400/40) or a preset (series, abdomen, brain, bone, lung; histogram for MR).</source>
         <translation>Das Fenster der Schichten: BREITE/LAGE (400/40) oder eine Vorgabe (series, abdomen, brain, bone, lung; histogram für MR).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="108"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="109"/>
         <source>One filter per view of the layout; &quot;mc&quot; is the marching-cubes reference (VTK flying edges of the scan).</source>
         <translation>Ein Filter je Ansicht des Layouts; &quot;mc&quot; ist die Marching-Cubes-Referenz (VTK Flying Edges der Aufnahme).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="112"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="113"/>
         <source>anterior, posterior, left, right, superior or inferior.</source>
         <translation>anterior, posterior, left, right, superior oder inferior.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="116"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="117"/>
         <source>Turn the view about the image&apos;s up axis.</source>
         <translation>Die Ansicht um die Hochachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="119"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="120"/>
         <source>Turn the view about the image&apos;s right axis.</source>
         <translation>Die Ansicht um die Querachse des Bildes drehen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="122"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="123"/>
         <source>Magnify the standard framing (0.05 to 50).</source>
         <translation>Den Standardausschnitt vergrößern (0,05 bis 50).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="126"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="127"/>
         <source>Perspective projection (default: orthographic).</source>
         <translation>Perspektivische Projektion (Standard: orthografisch).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="128"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="129"/>
         <source>Phong shading (default: Gooch cool-to-warm).</source>
         <translation>Phong-Schattierung (Standard: Gooch kalt-warm).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="136"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="137"/>
         <source>Batch mode: render offscreen, write the PNG and exit (no window).</source>
         <translation>Stapelbetrieb: ohne Fenster rendern, das PNG schreiben und beenden.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="140"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="141"/>
         <source>Batch mode: also write the picture as a DICOM Secondary Capture of the scan&apos;s patient and study.</source>
         <translation>Stapelbetrieb: das Bild auch als DICOM Secondary Capture mit Patient und Studie der Aufnahme schreiben.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="145"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="146"/>
         <source>Batch mode: send the Secondary Capture (next to the PNG unless --secondary-capture names it) to a PACS by C-STORE.</source>
         <translation>Stapelbetrieb: das Secondary Capture (neben dem PNG, sofern --secondary-capture keinen Namen gibt) per C-STORE an ein PACS senden.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="149"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="150"/>
         <source>Batch mode: image size (default 800x600, up to 16384x16384).</source>
         <translation>Stapelbetrieb: Bildgröße (Standard 800x600, bis 16384x16384).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="153"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="154"/>
         <source>Batch mode: transparent background.</source>
         <translation>Stapelbetrieb: transparenter Hintergrund.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="156"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="157"/>
         <source>For a scan whose file gives no orientation: the patient directions of its x, y and z axes, such as LPI (x left, y back, z down).</source>
         <translation>Für eine Aufnahme, deren Datei keine Orientierung angibt: die Patientenrichtungen ihrer x-, y- und z-Achse, etwa LPI (x nach links, y nach hinten, z nach unten).</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="161"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="162"/>
         <source>Batch mode: leave out the orientation letters and the captions.</source>
         <translation>Stapelmodus: die Orientierungsbuchstaben und die Beschriftungen weglassen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="164"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="165"/>
         <source>BTView: isosurfaces of CT and MR scans.</source>
         <translation>BTView: Isoflächen von CT- und MR-Aufnahmen.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="170"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="171"/>
         <source>A scan: DICOM folder or file, NRRD, MHD, NIfTI, SLC or .btv.</source>
         <translation>Eine Aufnahme: DICOM-Ordner oder -Datei, NRRD, MHD, NIfTI, SLC oder .btv.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="246"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="247"/>
         <source>--secondary-capture and --send go with --screenshot</source>
         <translation>--secondary-capture und --send gehören zu --screenshot</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="255"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="256"/>
         <source>--orientation: %1</source>
         <translation>--orientation: %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="260"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="261"/>
         <source>only one scan can be given, not &apos;%1&apos; and &apos;%2&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht „%1“ und „%2“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="265"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="266"/>
         <source>only one scan can be given, not --sample and &apos;%1&apos;</source>
         <translation>nur eine Aufnahme ist möglich, nicht --sample und &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="276"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="277"/>
         <source>at most %1 isosurfaces</source>
         <translation>höchstens %1 Isoflächen</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="301"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="302"/>
         <source>--%1 takes degrees, not &apos;%2&apos;</source>
         <translation>--%1 erwartet Grad, nicht &apos;%2&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="314"/>
-        <source>--layout takes 1, 1x2, 2x2, mpr or slice, not &apos;%1&apos;</source>
-        <translation>--layout nimmt 1, 1x2, 2x2, mpr oder slice, nicht „%1“</translation>
+        <location filename="../app/workstation/CommandLine.cpp" line="315"/>
+        <source>--layout takes 1, 1x2, 2x2, mpr, slice or compare, not &apos;%1&apos;</source>
+        <translation>--layout nimmt 1, 1x2, 2x2, mpr, slice oder compare, nicht &apos;%1&apos;</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="324"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="325"/>
         <source>--cursor takes X Y Z in mm, not &apos;%1&apos;</source>
         <translation>--cursor erwartet X Y Z in mm, nicht „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="342"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="343"/>
         <source>--clip-box and --clip-plane take numbers (mm)</source>
         <translation>--clip-box und --clip-plane erwarten Zahlen (mm)</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="357"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="358"/>
         <source>unknown partition &apos;%1&apos;</source>
         <translation>unbekannte Zerlegung „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="363"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="364"/>
         <source>unknown continuity &apos;%1&apos;</source>
         <translation>unbekannte Stetigkeit „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="370"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="371"/>
         <source>unknown filter &apos;%1&apos;</source>
         <translation>unbekannter Filter „%1“</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="382"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="383"/>
         <source>unknown filter &apos;%1&apos; in --filters</source>
         <translation>unbekannter Filter „%1“ in --filters</translation>
     </message>
     <message>
-        <location filename="../app/workstation/CommandLine.cpp" line="386"/>
+        <location filename="../app/workstation/CommandLine.cpp" line="387"/>
         <source>--filters takes at most 4 filters</source>
         <translation>--filters nimmt höchstens 4 Filter</translation>
     </message>
@@ -753,32 +753,32 @@ OpenGL: %6</translation>
 <context>
     <name>btview::MainWindow</name>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="510"/>
+        <location filename="../app/btview/MainWindow.cpp" line="523"/>
         <source>&amp;Renderer</source>
         <translation>&amp;Renderer</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="511"/>
+        <location filename="../app/btview/MainWindow.cpp" line="524"/>
         <source>&amp;Automatic (CPU on software OpenGL)</source>
         <translation>&amp;Automatisch (CPU bei Software-OpenGL)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="512"/>
+        <location filename="../app/btview/MainWindow.cpp" line="525"/>
         <source>&amp;GPU</source>
         <translation>&amp;GPU</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="513"/>
+        <location filename="../app/btview/MainWindow.cpp" line="526"/>
         <source>&amp;CPU Ray Caster</source>
         <translation>&amp;CPU-Raycaster</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="765"/>
+        <location filename="../app/btview/MainWindow.cpp" line="784"/>
         <source>CPU ray caster: %1 threads</source>
         <translation>CPU-Raycaster: %1 Threads</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="163"/>
+        <location filename="../app/btview/MainWindow.cpp" line="170"/>
         <source>Mesh export cancelled; nothing was written.</source>
         <translation>Netzexport abgebrochen; nichts wurde geschrieben.</translation>
     </message>
@@ -808,339 +808,354 @@ OpenGL: %6</translation>
         <translation>Cursor bei %1, auf der Fläche bei %2 (%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="497"/>
+        <location filename="../app/btview/MainWindow.cpp" line="510"/>
         <source>&amp;Undo %1</source>
         <translation>&amp;Rückgängig: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="497"/>
+        <location filename="../app/btview/MainWindow.cpp" line="510"/>
         <source>&amp;Undo</source>
         <translation>&amp;Rückgängig</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="498"/>
+        <location filename="../app/btview/MainWindow.cpp" line="511"/>
         <source>&amp;Redo %1</source>
         <translation>&amp;Wiederholen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="498"/>
+        <location filename="../app/btview/MainWindow.cpp" line="511"/>
         <source>&amp;Redo</source>
         <translation>&amp;Wiederholen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="502"/>
+        <location filename="../app/btview/MainWindow.cpp" line="515"/>
         <location filename="../app/btview/MainWindowMessages.cpp" line="27"/>
         <source>BTView</source>
         <translation>BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="503"/>
+        <location filename="../app/btview/MainWindow.cpp" line="516"/>
         <source>%1 — BTView</source>
         <translation>%1 — BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="504"/>
+        <location filename="../app/btview/MainWindow.cpp" line="517"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="505"/>
+        <location filename="../app/btview/MainWindow.cpp" line="518"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="506"/>
+        <location filename="../app/btview/MainWindow.cpp" line="519"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="507"/>
+        <location filename="../app/btview/MainWindow.cpp" line="520"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="509"/>
+        <location filename="../app/btview/MainWindow.cpp" line="522"/>
         <source>&amp;Layout</source>
         <translation>An&amp;ordnung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="514"/>
+        <location filename="../app/btview/MainWindow.cpp" line="527"/>
         <source>&amp;Settings</source>
         <translation>&amp;Einstellungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="515"/>
+        <location filename="../app/btview/MainWindow.cpp" line="528"/>
         <source>&amp;Language</source>
         <translation>&amp;Sprache</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="516"/>
+        <location filename="../app/btview/MainWindow.cpp" line="529"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="517"/>
+        <location filename="../app/btview/MainWindow.cpp" line="530"/>
         <source>&amp;Open Scan File…</source>
         <translation>Aufnahme&amp;datei öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="518"/>
+        <location filename="../app/btview/MainWindow.cpp" line="531"/>
         <source>Open &amp;DICOM Folder…</source>
         <translation>&amp;DICOM-Ordner öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="519"/>
+        <location filename="../app/btview/MainWindow.cpp" line="532"/>
         <source>Open &amp;Sample Scan</source>
         <translation>&amp;Beispielaufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="520"/>
+        <location filename="../app/btview/MainWindow.cpp" line="533"/>
         <source>&amp;Save Screenshot…</source>
         <translation>Bildschirmfoto &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="521"/>
+        <location filename="../app/btview/MainWindow.cpp" line="534"/>
         <source>&amp;Copy View to Clipboard</source>
         <translation>Ansicht in die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="522"/>
+        <location filename="../app/btview/MainWindow.cpp" line="535"/>
         <source>Copy &amp;Layout to Clipboard</source>
         <translation>&amp;Layout in die Zwischenablage kopieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="523"/>
+        <location filename="../app/btview/MainWindow.cpp" line="536"/>
         <source>Open from &amp;PACS…</source>
         <translation>Aus &amp;PACS öffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="524"/>
+        <location filename="../app/btview/MainWindow.cpp" line="537"/>
         <source>Send View to PACS</source>
         <translation>Ansicht an PACS senden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="525"/>
+        <location filename="../app/btview/MainWindow.cpp" line="538"/>
         <source>Send Layout to PACS</source>
         <translation>Anordnung an PACS senden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="526"/>
+        <location filename="../app/btview/MainWindow.cpp" line="539"/>
         <source>&amp;Export Isosurface Mesh…</source>
         <translation>Isoflächen-Netz &amp;exportieren…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="527"/>
+        <location filename="../app/btview/MainWindow.cpp" line="540"/>
         <source>C&amp;rop and Pruning…</source>
         <translation>Zuschneiden und A&amp;usdünnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="529"/>
+        <location filename="../app/btview/MainWindow.cpp" line="542"/>
         <source>Keep a box of the scan&apos;s samples, or leave more of the background off the GPU</source>
         <translation>Einen Quader der Messwerte behalten oder mehr Hintergrund von der GPU fernhalten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="530"/>
+        <location filename="../app/btview/MainWindow.cpp" line="543"/>
         <source>C&amp;ancel Conversion</source>
         <translation>Umwandlung a&amp;bbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="531"/>
+        <location filename="../app/btview/MainWindow.cpp" line="544"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="532"/>
+        <location filename="../app/btview/MainWindow.cpp" line="545"/>
         <source>&amp;Anterior</source>
         <translation>&amp;Anterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="532"/>
+        <location filename="../app/btview/MainWindow.cpp" line="545"/>
         <source>&amp;Posterior</source>
         <translation>&amp;Posterior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="532"/>
+        <location filename="../app/btview/MainWindow.cpp" line="545"/>
         <source>&amp;Left</source>
         <translation>&amp;Links</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="533"/>
+        <location filename="../app/btview/MainWindow.cpp" line="546"/>
         <source>&amp;Right</source>
         <translation>&amp;Rechts</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="533"/>
+        <location filename="../app/btview/MainWindow.cpp" line="546"/>
         <source>&amp;Superior</source>
         <translation>&amp;Superior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="533"/>
+        <location filename="../app/btview/MainWindow.cpp" line="546"/>
         <source>&amp;Inferior</source>
         <translation>&amp;Inferior</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="536"/>
+        <location filename="../app/btview/MainWindow.cpp" line="549"/>
         <source>Reset &amp;Camera</source>
         <translation>&amp;Kamera zurücksetzen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="537"/>
+        <location filename="../app/btview/MainWindow.cpp" line="550"/>
         <source>&amp;Perspective Projection</source>
         <translation>P&amp;erspektivische Projektion</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="538"/>
+        <location filename="../app/btview/MainWindow.cpp" line="551"/>
         <source>&amp;Gooch Lighting</source>
         <translation>&amp;Gooch-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="539"/>
+        <location filename="../app/btview/MainWindow.cpp" line="552"/>
         <source>P&amp;hong Lighting</source>
         <translation>P&amp;hong-Beleuchtung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="542"/>
+        <location filename="../app/btview/MainWindow.cpp" line="555"/>
         <source>&amp;Single View</source>
         <translation>&amp;Einzelansicht</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="543"/>
+        <location filename="../app/btview/MainWindow.cpp" line="556"/>
         <source>&amp;1 × 2 Views</source>
         <translation>&amp;1 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="544"/>
+        <location filename="../app/btview/MainWindow.cpp" line="557"/>
         <source>&amp;2 × 2 Views</source>
         <translation>&amp;2 × 2 Ansichten</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="545"/>
+        <location filename="../app/btview/MainWindow.cpp" line="558"/>
         <source>&amp;MPR + 3D (Axial, Sagittal, Coronal)</source>
         <translation>&amp;MPR + 3D (axial, sagittal, koronal)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="546"/>
+        <location filename="../app/btview/MainWindow.cpp" line="560"/>
         <source>A&amp;xial Slice + 3D</source>
         <translation>A&amp;xiale Schicht + 3D</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="548"/>
+        <location filename="../app/btview/MainWindow.cpp" line="561"/>
+        <source>Axial Samples and &amp;Reconstruction + 3D</source>
+        <translation>Axiale Messwerte und &amp;Rekonstruktion + 3D</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="563"/>
         <source>&amp;Window/Level</source>
         <translation>&amp;Fenster/Lage</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="550"/>
+        <location filename="../app/btview/MainWindow.cpp" line="565"/>
         <source>Lin&amp;k Cameras</source>
         <translation>Kameras &amp;verknüpfen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="551"/>
+        <location filename="../app/btview/MainWindow.cpp" line="566"/>
         <source>&amp;Orientation of Scans Without One…</source>
         <translation>&amp;Orientierung von Aufnahmen ohne Angabe…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="552"/>
+        <location filename="../app/btview/MainWindow.cpp" line="567"/>
         <source>&amp;Clipping…</source>
         <translation>&amp;Zuschnitt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="553"/>
+        <location filename="../app/btview/MainWindow.cpp" line="568"/>
+        <source>Slice Shows the BT &amp;Reconstruction</source>
+        <translation>Schicht zeigt die BT-&amp;Rekonstruktion</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="570"/>
+        <source>The slice view last clicked shows the BT reconstruction of the first 3D view&apos;s filter instead of the scan&apos;s samples (R in a slice view)</source>
+        <translation>Die zuletzt angeklickte Schichtansicht zeigt die BT-Rekonstruktion mit dem Filter der ersten 3D-Ansicht statt der Messwerte des Scans (R in einer Schichtansicht)</translation>
+    </message>
+    <message>
+        <location filename="../app/btview/MainWindow.cpp" line="572"/>
         <source>&amp;Measure</source>
         <translation>&amp;Messen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="554"/>
+        <location filename="../app/btview/MainWindow.cpp" line="573"/>
         <source>&amp;Cursor Only</source>
         <translation>Nur &amp;Cursor</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="555"/>
+        <location filename="../app/btview/MainWindow.cpp" line="574"/>
         <source>&amp;Distance (two picks)</source>
         <translation>&amp;Abstand (zwei Punkte)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="556"/>
+        <location filename="../app/btview/MainWindow.cpp" line="575"/>
         <source>&amp;Angle (three picks, at the second)</source>
         <translation>&amp;Winkel (drei Punkte, am zweiten)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="557"/>
+        <location filename="../app/btview/MainWindow.cpp" line="576"/>
         <source>Measurements</source>
         <translation>Messungen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="558"/>
+        <location filename="../app/btview/MainWindow.cpp" line="577"/>
         <source>&amp;Remove</source>
         <translation>&amp;Entfernen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="559"/>
+        <location filename="../app/btview/MainWindow.cpp" line="578"/>
         <source>Save Sessio&amp;n…</source>
         <translation>Sitzung &amp;speichern…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="560"/>
+        <location filename="../app/btview/MainWindow.cpp" line="579"/>
         <source>Open Sess&amp;ion…</source>
         <translation>Sitzung ö&amp;ffnen…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="561"/>
+        <location filename="../app/btview/MainWindow.cpp" line="580"/>
         <source>Crop box and clip plane: the surfaces end exactly at them</source>
         <translation>Zuschnittquader und Schnittebene: die Flächen enden genau an ihnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="562"/>
+        <location filename="../app/btview/MainWindow.cpp" line="581"/>
         <source>Flip or permute the axes of a scan whose file gives no orientation (its letters are marked with ?)</source>
         <translation>Die Achsen einer Aufnahme ohne Orientierungsangabe spiegeln oder vertauschen (ihre Buchstaben tragen ein ?)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="564"/>
+        <location filename="../app/btview/MainWindow.cpp" line="583"/>
         <source>&amp;About BTView</source>
         <translation>Ü&amp;ber BTView</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="565"/>
+        <location filename="../app/btview/MainWindow.cpp" line="584"/>
         <source>BTView &amp;User Guide</source>
         <translation>BTView-&amp;Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="566"/>
+        <location filename="../app/btview/MainWindow.cpp" line="585"/>
         <source>Controls</source>
         <translation>Steuerung</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="567"/>
+        <location filename="../app/btview/MainWindow.cpp" line="586"/>
         <source>Main toolbar</source>
         <translation>Hauptwerkzeugleiste</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="569"/>
+        <location filename="../app/btview/MainWindow.cpp" line="588"/>
         <source>Open a scan file (%1)</source>
         <translation>Eine Aufnahmedatei öffnen (%1)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="570"/>
+        <location filename="../app/btview/MainWindow.cpp" line="589"/>
         <source>Open the built-in sample head CT</source>
         <translation>Das eingebaute Beispiel-Kopf-CT öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="571"/>
+        <location filename="../app/btview/MainWindow.cpp" line="590"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="572"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="332"/>
+        <location filename="../app/btview/MainWindow.cpp" line="591"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="340"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="574"/>
+        <location filename="../app/btview/MainWindow.cpp" line="593"/>
         <source>Open a scan (Ctrl+O), a DICOM folder (Ctrl+Shift+O), drop a file here, or open the sample scan (Ctrl+Alt+O).</source>
         <translation>Öffnen Sie eine Aufnahme (Strg+O) oder einen DICOM-Ordner (Strg+Umschalt+O), ziehen Sie eine Datei hierher oder öffnen Sie die Beispielaufnahme (Strg+Alt+O).</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="600"/>
+        <location filename="../app/btview/MainWindow.cpp" line="619"/>
         <source>No translation for &apos;%1&apos;; using English.</source>
         <translation>Keine Übersetzung für „%1“; Englisch wird verwendet.</translation>
     </message>
@@ -1163,37 +1178,37 @@ OpenGL: %6</translation>
         <translation>OpenGL rendert hier in Software (%1): exakte Bilder dauern Sekunden, beim Ziehen erscheint eine Vorschau. Ein GPU-Treiber macht die Ansichten interaktiv.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="737"/>
+        <location filename="../app/btview/MainWindow.cpp" line="756"/>
         <source>The user guide is missing from this build.</source>
         <translation>Das Benutzerhandbuch fehlt in dieser Version.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="743"/>
+        <location filename="../app/btview/MainWindow.cpp" line="762"/>
         <source>BTView User Guide</source>
         <translation>BTView-Benutzerhandbuch</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="766"/>
+        <location filename="../app/btview/MainWindow.cpp" line="785"/>
         <source>GPU: %1 MiB</source>
         <translation>GPU: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="771"/>
+        <location filename="../app/btview/MainWindow.cpp" line="790"/>
         <source>Memory: %1 MiB</source>
         <translation>Speicher: %1 MiB</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="776"/>
+        <location filename="../app/btview/MainWindow.cpp" line="795"/>
         <source>Triangles: %1</source>
         <translation>Dreiecke: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="777"/>
+        <location filename="../app/btview/MainWindow.cpp" line="796"/>
         <source>Tetrahedra: %1</source>
         <translation>Tetraeder: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindow.cpp" line="778"/>
+        <location filename="../app/btview/MainWindow.cpp" line="797"/>
         <source>Frame: %1 ms</source>
         <translation>Bild: %1 ms</translation>
     </message>
@@ -1223,63 +1238,63 @@ OpenGL: %6</translation>
         <translation>Übersprungen: %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="310"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="321"/>
         <source>Marching cubes (VTK flying edges)</source>
         <translation>Marching Cubes (VTK Flying Edges)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="312"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="323"/>
         <source>(converting; showing the previous filter)</source>
         <translation>(wird umgewandelt; der vorige Filter wird gezeigt)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="332"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="340"/>
         <source>Rendering the screenshot…</source>
         <translation>Bildschirmfoto wird dargestellt…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="408"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="411"/>
         <source>Saved %1 (%2 × %3)</source>
         <translation>%1 gespeichert (%2 × %3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="411"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="414"/>
         <source>screenshot: cannot write %1</source>
         <translation>Bildschirmfoto: %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="418"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="421"/>
         <source>Screenshot cancelled; nothing was written.</source>
         <translation>Bildschirmfoto abgebrochen; nichts wurde geschrieben.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="426"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="429"/>
         <location filename="../app/btview/MainWindowSession.cpp" line="123"/>
         <source>Nothing to save yet: open a scan first.</source>
         <translation>Noch nichts zu speichern: öffnen Sie zuerst eine Aufnahme.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="434"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="437"/>
         <source>Save screenshot</source>
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="438"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="441"/>
         <source>PNG images (*.png)</source>
         <translation>PNG-Bilder (*.png)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="485"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="488"/>
         <source>Copy cancelled.</source>
         <translation>Kopieren abgebrochen.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="493"/>
         <source>Copied the view to the clipboard.</source>
         <translation>Die Ansicht wurde in die Zwischenablage kopiert.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="490"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="493"/>
         <source>Copied the layout to the clipboard.</source>
         <translation>Layout in die Zwischenablage kopiert.</translation>
     </message>
@@ -1394,28 +1409,28 @@ OpenGL: %6</translation>
         <translation>%1 (%2/%3)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowRegion.cpp" line="201"/>
+        <location filename="../app/btview/MainWindowRegion.cpp" line="215"/>
         <source>Open a scan first: the clipping is set within its box.</source>
         <translation>Öffnen Sie zuerst eine Aufnahme: der Zuschnitt liegt in ihrem Quader.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="497"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="500"/>
         <source>Nothing to export: open a scan and show an isosurface first.</source>
         <translation>Nichts zu exportieren: öffnen Sie eine Aufnahme und zeigen Sie eine Isofläche.</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="516"/>
-        <location filename="../app/btview/MainWindowActions.cpp" line="523"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="519"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="526"/>
         <source>Export isosurface mesh</source>
         <translation>Isoflächen-Netz exportieren</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="526"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="529"/>
         <source>Meshes (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</source>
         <translation>Netze (*.stl *.ply *.obj);;STL (*.stl);;PLY (*.ply);;OBJ (*.obj)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="513"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="516"/>
         <source>Isosurface %1 at %2</source>
         <translation>Isofläche %1 bei %2</translation>
     </message>
@@ -1435,37 +1450,37 @@ OpenGL: %6</translation>
         <translation>Abstand %1</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="516"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="519"/>
         <source>Isosurface to export:</source>
         <translation>Zu exportierende Isofläche:</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="531"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="534"/>
         <source>Exporting the isosurface at %1 to %2…</source>
         <translation>Exportiere die Isofläche bei %1 nach %2…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="534"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="537"/>
         <source>Exporting the isosurface at %1…</source>
         <translation>Isofläche bei %1 wird exportiert…</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="548"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="551"/>
         <source>Wrote %1 triangles to %2</source>
         <translation>%1 Dreiecke nach %2 geschrieben</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="555"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="558"/>
         <source>Open scan</source>
         <translation>Aufnahme öffnen</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="556"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="559"/>
         <source>Scans (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;All files (*)</source>
         <translation>Aufnahmen (*.nrrd *.nhdr *.mhd *.mha *.nii *.nii.gz *.slc *.btv *.dcm *.raw *.img *.dat);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location filename="../app/btview/MainWindowActions.cpp" line="563"/>
+        <location filename="../app/btview/MainWindowActions.cpp" line="566"/>
         <source>Open DICOM folder</source>
         <translation>DICOM-Ordner öffnen</translation>
     </message>
@@ -2062,19 +2077,29 @@ OpenGL: %6</translation>
 <context>
     <name>btview::SliceRender</name>
     <message>
-        <location filename="../app/workstation/SliceRender.cpp" line="211"/>
+        <location filename="../app/workstation/SliceRender.cpp" line="239"/>
         <source>Axial</source>
         <translation>Axial</translation>
     </message>
     <message>
-        <location filename="../app/workstation/SliceRender.cpp" line="212"/>
+        <location filename="../app/workstation/SliceRender.cpp" line="240"/>
         <source>Coronal</source>
         <translation>Koronal</translation>
     </message>
     <message>
-        <location filename="../app/workstation/SliceRender.cpp" line="213"/>
+        <location filename="../app/workstation/SliceRender.cpp" line="241"/>
         <source>Sagittal</source>
         <translation>Sagittal</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/SliceRender.cpp" line="253"/>
+        <source>BT reconstruction (dimmed: samples, not converted)</source>
+        <translation>BT-Rekonstruktion (abgedunkelt: Messwerte, nicht konvertiert)</translation>
+    </message>
+    <message>
+        <location filename="../app/workstation/SliceRender.cpp" line="257"/>
+        <source>BT reconstruction</source>
+        <translation>BT-Rekonstruktion</translation>
     </message>
 </context>
 <context>
@@ -2247,22 +2272,22 @@ OpenGL: %6</translation>
         <translation>%1 enthält ein bereits umgewandeltes Volumen; öffnen Sie die ursprüngliche Aufnahme, um einen anderen Filter zu verwenden.</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="535"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="538"/>
         <source>clipping</source>
         <translation>Zuschnitt</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="648"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="652"/>
         <source>angle %1</source>
         <translation>Winkel %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="649"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="653"/>
         <source>distance %1</source>
         <translation>Abstand %1</translation>
     </message>
     <message>
-        <location filename="../app/workstation/WorkstationModel.cpp" line="659"/>
+        <location filename="../app/workstation/WorkstationModel.cpp" line="663"/>
         <source>remove %1</source>
         <translation>%1 entfernen</translation>
     </message>

@@ -81,11 +81,14 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
     connect(v, &ViewWidget::clippingDragEnded, m_model.get(), &WorkstationModel::editClipping);
     m_views[i] = v;
   }
-  for (btv::SliceAxis axis :
-       {btv::SliceAxis::Axial, btv::SliceAxis::Coronal, btv::SliceAxis::Sagittal}) {
-    auto *s = new SliceWidget(m_model.get(), axis, central);
+  for (int i = 0; i < m_model->sliceViews(); ++i) {
+    auto *s = new SliceWidget(m_model.get(), i, central);
     s->hide();
-    m_slices[static_cast<std::size_t>(axis)] = s;
+    connect(s, &SliceWidget::activated, this, [this](int view) {
+      m_lastSlice = view;
+      updateSliceChecks();
+    });
+    m_slices.push_back(s);
   }
   setCentralWidget(central);
 
@@ -137,6 +140,9 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent) {
   connect(m_model.get(), &WorkstationModel::activeChanged, this, &MainWindow::onActiveChanged);
   connect(m_model.get(), &WorkstationModel::scanAdopted, this, &MainWindow::onScanAdopted);
   connect(m_model.get(), &WorkstationModel::sliceChanged, this, &MainWindow::updateWindowChecks);
+  connect(m_model.get(), &WorkstationModel::sliceChanged, this, &MainWindow::updateSliceChecks);
+  connect(m_model.get(), &WorkstationModel::layoutChanged, this, &MainWindow::updateSliceChecks);
+  updateSliceChecks();
   // The 3D view shows the slice views' planes in their colours.
   const auto showPlanes = [this] {
     const std::vector<PlaneOutline> planes = m_model->slicePlaneOutlines();
@@ -254,6 +260,10 @@ void MainWindow::createActions() {
   make(m_openSampleAct, QKeySequence(Qt::CTRL | Qt::ALT | Qt::Key_O), &MainWindow::openSample);
   make(m_orientationAct, QKeySequence(), &MainWindow::assumedOrientationDialog);
   make(m_clipAct, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_K), &MainWindow::clipDialog);
+  make(m_sliceReconAct, QKeySequence(),
+       [this](bool on) { m_model->setSliceReconstruction(currentSliceView(), on); });
+  m_sliceReconAct->setCheckable(true);
+  m_sliceReconAct->setObjectName(QStringLiteral("sliceReconstructionAction"));
   auto *measureGroup = new QActionGroup(this);
   const MeasureTool tools[] = {MeasureTool::None, MeasureTool::Distance, MeasureTool::Angle};
   const char *const toolNames[] = {"pickCursor", "measureDistance", "measureAngle"};
@@ -301,8 +311,8 @@ void MainWindow::createActions() {
     make(m_standardActs[i], QKeySequence(Qt::CTRL | (Qt::Key_1 + static_cast<int>(i))),
          [this, sv] { setStandardView(sv); });
   }
-  // Ctrl+Alt+1, 2, 4 for the 3D layouts as their views, then 5, 6 for those with slices.
-  const int keys[] = {1, 2, 4, 5, 6};
+  // Ctrl+Alt+1, 2, 4 for the 3D layouts as their views, then 5, 6, 7 for those with slices.
+  const int keys[] = {1, 2, 4, 5, 6, 7};
   m_layoutActs.assign(layouts().size(), nullptr);
   for (std::size_t i = 0; i < m_layoutActs.size(); ++i) {
     const QString id = layouts()[i].id;
@@ -414,6 +424,7 @@ void MainWindow::createMenus() {
     m_layoutMenu->addAction(a);
   m_viewMenu->addAction(m_linkAct);
   m_windowMenu = m_viewMenu->addMenu(QString());
+  m_viewMenu->addAction(m_sliceReconAct);
   m_viewMenu->addAction(m_orientationAct);
   m_viewMenu->addAction(m_clipAct);
   m_measureMenu = m_viewMenu->addMenu(QString());
@@ -540,17 +551,22 @@ void MainWindow::retranslateUi() {
   m_phongAct->setText(tr("P&hong Lighting"));
   for (QAction *a : m_layoutActs) {
     const QString id = a->data().toString();
-    a->setText(id == QLatin1String("1")     ? tr("&Single View")
-               : id == QLatin1String("1x2") ? tr("&1 × 2 Views")
-               : id == QLatin1String("2x2") ? tr("&2 × 2 Views")
-               : id == QLatin1String("mpr") ? tr("&MPR + 3D (Axial, Sagittal, Coronal)")
-                                            : tr("A&xial Slice + 3D"));
+    a->setText(id == QLatin1String("1")       ? tr("&Single View")
+               : id == QLatin1String("1x2")   ? tr("&1 × 2 Views")
+               : id == QLatin1String("2x2")   ? tr("&2 × 2 Views")
+               : id == QLatin1String("mpr")   ? tr("&MPR + 3D (Axial, Sagittal, Coronal)")
+               : id == QLatin1String("slice") ? tr("A&xial Slice + 3D")
+                                              : tr("Axial Samples and &Reconstruction + 3D"));
   }
   m_windowMenu->setTitle(tr("&Window/Level"));
   updateWindowMenu();
   m_linkAct->setText(tr("Lin&k Cameras"));
   m_orientationAct->setText(tr("&Orientation of Scans Without One…"));
   m_clipAct->setText(tr("&Clipping…"));
+  m_sliceReconAct->setText(tr("Slice Shows the BT &Reconstruction"));
+  m_sliceReconAct->setStatusTip(
+      tr("The slice view last clicked shows the BT reconstruction of the first 3D view's filter "
+         "instead of the scan's samples (R in a slice view)"));
   m_measureMenu->setTitle(tr("&Measure"));
   m_measureActs[0]->setText(tr("&Cursor Only"));
   m_measureActs[1]->setText(tr("&Distance (two picks)"));

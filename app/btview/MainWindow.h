@@ -73,12 +73,15 @@ public:
 
   /// Shows `layout` (Layout.h): its 3D and slice views in its grid.
   void setViewLayout(const Layout &layout);
-  /// Shows the layout named `id` ("1", "1x2", "2x2", "mpr", "slice"); false for an unknown id.
+  /// Shows the layout named `id` ("1", "1x2", "2x2", "mpr", "slice", "compare"); false for an
+  /// unknown id.
   bool setViewLayout(const QString &id);
   [[nodiscard]] const Layout &viewLayout() const { return m_model->viewLayout(); }
-  /// The slice view of `axis` (shown in the layouts with slices).
-  [[nodiscard]] SliceWidget *sliceView(btv::SliceAxis axis) const {
-    return m_slices[static_cast<std::size_t>(axis)];
+  /// The first slice view of `axis` that the layout shows (else the first of that axis).
+  [[nodiscard]] SliceWidget *sliceView(btv::SliceAxis axis) const;
+  /// The widget of the model's slice view `view` (0 .. kSliceViews - 1).
+  [[nodiscard]] SliceWidget *sliceViewAt(int view) const {
+    return m_slices.at(static_cast<std::size_t>(view));
   }
   [[nodiscard]] ViewWidget *view(int index) const {
     return m_views[static_cast<std::size_t>(index)];
@@ -218,6 +221,11 @@ private:
   /// View > Window/Level: the scan's presets (btv::windowPresets), the one in use checked.
   void updateWindowMenu();
   void updateWindowChecks();
+  /// View > Slice Shows the BT Reconstruction: of the slice view last used that the layout
+  /// shows (else its first), enabled where the layout has slices.
+  void updateSliceChecks();
+  /// The slice view the window's slice actions act on.
+  [[nodiscard]] int currentSliceView() const;
   void loadSettings();
   void saveSettings();
   void updateRecentMenu();
@@ -311,10 +319,11 @@ private:
           *m_linkAct = nullptr, *m_cancelAct = nullptr, *m_aboutAct = nullptr,
           *m_guideAct = nullptr, *m_logAct = nullptr, *m_panelAct = nullptr, *m_undoAct = nullptr,
           *m_redoAct = nullptr, *m_orientationAct = nullptr, *m_clipAct = nullptr,
-          *m_saveSessionAct = nullptr, *m_openSessionAct = nullptr;
+          *m_sliceReconAct = nullptr, *m_saveSessionAct = nullptr, *m_openSessionAct = nullptr;
   std::array<QAction *, 6> m_standardActs{};
   std::vector<QAction *> m_layoutActs;         ///< one per layout (btview::layouts())
-  std::array<SliceWidget *, 3> m_slices{};     ///< by btv::SliceAxis
+  std::vector<SliceWidget *> m_slices;         ///< by the model's slice view
+  int m_lastSlice = 0;                         ///< the slice view last clicked or focused
   QString m_savedLayout = QStringLiteral("1"); ///< the settings' layout id
   QMenu *m_windowMenu = nullptr;               ///< View > Window/Level: the scan's presets
   QMenu *m_measureMenu = nullptr;

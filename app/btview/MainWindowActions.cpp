@@ -201,6 +201,17 @@ std::vector<ViewWidget *> MainWindow::shownViews() const {
   return {m_views.begin(), m_views.begin() + session().layout()};
 }
 
+SliceWidget *MainWindow::sliceView(btv::SliceAxis axis) const {
+  SliceWidget *first = nullptr;
+  for (SliceWidget *s : m_slices)
+    if (s->axis() == axis) {
+      if (m_model->showsSliceView(s->view()))
+        return s;
+      first = first ? first : s;
+    }
+  return first;
+}
+
 bool MainWindow::setViewLayout(const QString &id) {
   const Layout *layout = findLayout(id);
   if (layout == nullptr)
@@ -218,8 +229,8 @@ void MainWindow::setViewLayout(const Layout &layout) {
   std::vector<QWidget *> shown;
   for (const LayoutView &lv : layout.views) {
     QWidget *w = nullptr;
-    if (const auto axis = sliceAxisOf(lv.kind))
-      w = sliceView(*axis);
+    if (lv.kind != ViewKind::Volume)
+      w = sliceViewAt(lv.index);
     else
       w = view(lv.index);
     m_grid->addWidget(w, lv.row, lv.column);
@@ -374,11 +385,9 @@ btv::Result<QImage> MainWindow::renderScreenshot(QSize size, bool wholeLayout, b
   }
   if (!slices)
     return Compositor::compose(size, background, parts);
-  std::array<MprSlice, 3> drawn;
-  for (std::size_t k = 0; k < drawn.size(); ++k) {
-    const auto axis = static_cast<btv::SliceAxis>(k);
-    drawn[k] = MprSlice{m_model->sliceScene(axis), m_model->slice(axis)};
-  }
+  std::vector<MprSlice> drawn;
+  for (int k = 0; k < m_model->sliceViews(); ++k)
+    drawn.push_back(MprSlice{m_model->sliceScene(k), m_model->slice(k)});
   QStringList names;
   QImage out = composeLayout(layout, size, background, parts, drawn, true, &names);
   if (metadata) {

@@ -180,6 +180,20 @@ void MainWindow::updateWindowMenu() {
   m_windowMenu->setEnabled(!m_model->windowPresets().empty());
 }
 
+int MainWindow::currentSliceView() const {
+  if (m_model->showsSliceView(m_lastSlice))
+    return m_lastSlice;
+  for (const LayoutView &v : viewLayout().views)
+    if (v.kind != ViewKind::Volume)
+      return v.index;
+  return m_lastSlice;
+}
+
+void MainWindow::updateSliceChecks() {
+  m_sliceReconAct->setEnabled(m_model->slicesShown());
+  m_sliceReconAct->setChecked(m_model->slice(currentSliceView()).reconstruction);
+}
+
 void MainWindow::updateWindowChecks() {
   const btv::Window now = m_model->window();
   for (QAction *a : m_windowMenu->actions())

@@ -30,9 +30,9 @@ SessionFile MainWindow::currentSession() const {
   s.linked = session().linked();
   for (int i = 0; i < 4; ++i)
     s.views[static_cast<std::size_t>(i)] = {session().view(i).settings, session().view(i).camera};
-  for (btv::SliceAxis a :
-       {btv::SliceAxis::Axial, btv::SliceAxis::Coronal, btv::SliceAxis::Sagittal})
-    s.slices[static_cast<std::size_t>(a)] = m_model->slice(a);
+  s.slices.clear();
+  for (int i = 0; i < m_model->sliceViews(); ++i)
+    s.slices.push_back(m_model->slice(i));
   s.window = m_model->window();
   s.cursor = m_model->cursor();
   s.measurements = m_model->measurements();
@@ -109,8 +109,8 @@ void MainWindow::applyRestore() {
     setActiveView(s.active);
   // The cursor first: it moves the slices, which the session then sets as they were.
   m_model->setCursor(s.cursor);
-  for (const SliceViewState &st : s.slices)
-    m_model->setSlice(st.axis, st);
+  for (std::size_t i = 0; i < s.slices.size(); ++i)
+    m_model->setSlice(static_cast<int>(i), s.slices[i]);
   if (s.window)
     m_model->setWindow(*s.window);
   m_model->setMeasurements(s.measurements);

@@ -12,9 +12,15 @@
 
 namespace btview {
 
-SliceWidget::SliceWidget(WorkstationModel *model, btv::SliceAxis axis, QWidget *parent)
-    : QOpenGLWidget(parent), m_model(model), m_axis(axis) {
-  setObjectName(QStringLiteral("slice-%1").arg(QString::fromLatin1(btv::sliceAxisName(axis))));
+SliceWidget::SliceWidget(WorkstationModel *model, int view, QWidget *parent)
+    : QOpenGLWidget(parent), m_model(model), m_view(view) {
+  // slice-axial, slice-coronal, slice-sagittal for the first view of each axis, then
+  // slice-axial-3 and so on.
+  const QString name = QString::fromLatin1(btv::sliceAxisName(axis()));
+  const bool first = std::find(std::begin(kSliceViewAxes), std::begin(kSliceViewAxes) + view,
+                               axis()) == std::begin(kSliceViewAxes) + view;
+  setObjectName(first ? QStringLiteral("slice-%1").arg(name)
+                      : QStringLiteral("slice-%1-%2").arg(name).arg(view));
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(64, 64);
   setMouseTracking(true); // the pointer over the crop box's edges
@@ -41,7 +47,7 @@ void SliceWidget::invalidate() {
   m_dirty = false;
   const QSize size = this->size() * devicePixelRatioF();
   m_watcher.setFuture(threads::runInPool(
-      &m_watcher, [scene = m_model->sliceScene(m_axis), state = m_model->slice(m_axis), size] {
+      &m_watcher, [scene = m_model->sliceScene(m_view), state = m_model->slice(m_view), size] {
         // The scan and volume were published complete by the thread that made them.
         if (scene.scan)
           threads::acquire(scene.scan.get());
@@ -120,7 +126,13 @@ std::optional<CropEdge> SliceWidget::cropEdgeAt(QPointF pos) const {
   return best;
 }
 
+void SliceWidget::focusInEvent(QFocusEvent *event) {
+  QOpenGLWidget::focusInEvent(event);
+  emit activated(m_view);
+}
+
 void SliceWidget::mousePressEvent(QMouseEvent *event) {
+  emit activated(m_view);
   m_button = event->button();
   if (m_button == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier))
     m_button = Qt::MiddleButton;
@@ -172,9 +184,9 @@ void SliceWidget::mouseMoveEvent(QMouseEvent *event) {
     w.level -= d.y() * step;
     m_model->setWindow(w);
   } else if (m_button == Qt::MiddleButton) {
-    SliceViewState s = m_model->slice(m_axis);
+    SliceViewState s = m_model->slice(m_view);
     s.pan += QPointF(d) * devicePixelRatioF();
-    m_model->setSlice(m_axis, s);
+    m_model->setSlice(m_view, s);
   }
 }
 
@@ -188,10 +200,10 @@ void SliceWidget::mouseReleaseEvent(QMouseEvent *) {
 }
 
 void SliceWidget::mouseDoubleClickEvent(QMouseEvent *) {
-  SliceViewState s = m_model->slice(m_axis);
+  SliceViewState s = m_model->slice(m_view);
   s.zoom = 1.0;
   s.pan = {};
-  m_model->setSlice(m_axis, s);
+  m_model->setSlice(m_view, s);
 }
 
 void SliceWidget::wheelEvent(QWheelEvent *event) {
@@ -199,11 +211,11 @@ void SliceWidget::wheelEvent(QWheelEvent *event) {
   if (steps == 0)
     return;
   if (event->modifiers() & Qt::ControlModifier) {
-    SliceViewState s = m_model->slice(m_axis);
+    SliceViewState s = m_model->slice(m_view);
     s.zoom = std::clamp(s.zoom * std::pow(1.15, steps), 0.25, 32.0);
-    m_model->setSlice(m_axis, s);
+    m_model->setSlice(m_view, s);
   } else {
-    m_model->scrollSlice(m_axis, steps);
+    m_model->scrollSlice(m_view, steps);
   }
   event->accept();
 }
@@ -211,22 +223,25 @@ void SliceWidget::wheelEvent(QWheelEvent *event) {
 void SliceWidget::keyPressEvent(QKeyEvent *event) {
   switch (event->key()) {
   case Qt::Key_Up:
-    m_model->scrollSlice(m_axis, 1);
+    m_model->scrollSlice(m_view, 1);
     break;
   case Qt::Key_Down:
-    m_model->scrollSlice(m_axis, -1);
+    m_model->scrollSlice(m_view, -1);
     break;
   case Qt::Key_PageUp:
-    m_model->scrollSlice(m_axis, 10);
+    m_model->scrollSlice(m_view, 10);
     break;
   case Qt::Key_PageDown:
-    m_model->scrollSlice(m_axis, -10);
+    m_model->scrollSlice(m_view, -10);
     break;
   case Qt::Key_Home:
-    m_model->scrollSlice(m_axis, -(1 << 20));
+    m_model->scrollSlice(m_view, -(1 << 20));
     break;
   case Qt::Key_End:
-    m_model->scrollSlice(m_axis, 1 << 20);
+    m_model->scrollSlice(m_view, 1 << 20);
+    break;
+  case Qt::Key_R:
+    m_model->setSliceReconstruction(m_view, !m_model->slice(m_view).reconstruction);
     break;
   default:
     QOpenGLWidget::keyPressEvent(event);

@@ -1,7 +1,7 @@
 #pragma once
 /// @file SliceWidget.h
-/// @brief One slice view of the MPR layout, a QOpenGLWidget: the model's axial, coronal or
-/// sagittal slice drawn by renderSlice on a worker thread, with the mouse and keys of a
+/// @brief One slice view of a layout, a QOpenGLWidget: one of the model's slice views (axial,
+/// coronal or sagittal) drawn by renderSlice on a worker thread, with the mouse and keys of a
 /// clinical viewer.
 
 #include "SliceRender.h"
@@ -13,7 +13,7 @@
 
 namespace btview {
 
-/// @brief Shows slice view `axis` of a WorkstationModel. The GUI thread never draws a slice
+/// @brief Shows slice view `view` of a WorkstationModel. The GUI thread never draws a slice
 /// itself: each change queues one render (the latest wins) on the thread pool, and the last
 /// frame stays on screen until the new one arrives.
 ///
@@ -22,20 +22,23 @@ namespace btview {
 /// to it), a right drag
 /// sets the window (across: width, up and down: level), a middle drag (or Shift + left) pans,
 /// the wheel scrolls through the slices, Ctrl + wheel zooms, a double click resets the framing.
-/// Keys: Up/Down and Page Up/Down scroll, Home and End go to the first and last slice.
+/// Keys: Up/Down and Page Up/Down scroll, Home and End go to the first and last slice, R shows
+/// the BT reconstruction or the samples.
 ///
 /// Usage:
 /// @code
-///   auto *axial = new SliceWidget(&model, btv::SliceAxis::Axial, parent);
+///   auto *axial = new SliceWidget(&model, 0, parent); // kSliceViewAxes[0]: axial
 /// @endcode
 class SliceWidget : public QOpenGLWidget {
   Q_OBJECT
 
 public:
-  SliceWidget(WorkstationModel *model, btv::SliceAxis axis, QWidget *parent = nullptr);
+  SliceWidget(WorkstationModel *model, int view, QWidget *parent = nullptr);
   ~SliceWidget() override;
 
-  [[nodiscard]] btv::SliceAxis axis() const { return m_axis; }
+  /// The model's slice view it shows.
+  [[nodiscard]] int view() const { return m_view; }
+  [[nodiscard]] btv::SliceAxis axis() const { return m_model->slice(m_view).axis; }
   /// The frame on screen (its image, geometry and contour count); empty before the first.
   [[nodiscard]] const SliceFrame &frame() const { return m_frame; }
   /// Frames shown so far.
@@ -51,11 +54,14 @@ public:
 
 signals:
   void frameRendered(btview::SliceWidget *view);
+  /// The user clicked the view or gave it the focus (the window's slice actions act on it).
+  void activated(int view);
 
 protected:
   void paintGL() override;
   void resizeGL(int width, int height) override;
   void mousePressEvent(QMouseEvent *event) override;
+  void focusInEvent(QFocusEvent *event) override;
   void mouseMoveEvent(QMouseEvent *event) override;
   void mouseReleaseEvent(QMouseEvent *event) override;
   void mouseDoubleClickEvent(QMouseEvent *event) override;
@@ -69,7 +75,7 @@ private:
   void onRendered();
 
   WorkstationModel *m_model;
-  btv::SliceAxis m_axis;
+  int m_view;
   QFutureWatcher<SliceFrame> m_watcher;
   bool m_dirty = false;
   SliceFrame m_frame;

@@ -84,8 +84,7 @@ int BatchMode::run(const CommandLine &given) {
       cl.window = QStringLiteral("%1/%2")
                       .arg(s->window->width, 0, 'g', 17)
                       .arg(s->window->level, 0, 'g', 17);
-    for (const SliceViewState &st : s->slices)
-      cl.slices.emplace_back(st.axis, st.index);
+    cl.slices = s->slices;
     cl.measurements = s->measurements;
   }
   QString path = cl.path;
@@ -242,22 +241,23 @@ int BatchMode::run(const CommandLine &given) {
   }
   config.surfaces = surfaces.empty() ? std::vector<Surface>{Surface{}} : surfaces;
 
-  // The layout's slices (by axis): through the cursor (or the middle ones), or the session's.
-  std::array<SliceViewState, 3> slices{
-      {{btv::SliceAxis::Axial}, {btv::SliceAxis::Coronal}, {btv::SliceAxis::Sagittal}}};
+  // The layout's slice views: the session's, or through the cursor (or the middle ones).
+  std::vector<SliceViewState> slices = initialSliceViews();
   std::vector<std::pair<btv::SliceAxis, int>> planes;
   if (withSlices)
-    for (SliceViewState &s : slices) {
-      if (!layout->shows(s.axis))
+    for (std::size_t i = 0; i < slices.size(); ++i) {
+      SliceViewState &s = slices[i];
+      if (!layout->showsSliceView(static_cast<int>(i)))
         continue;
-      s.index = cl.cursor ? btv::SliceGeometry::through(scanData->dims, scanData->placement, s.axis,
-                                                        *cl.cursor)
-                                .index
-                          : -1;
-      for (const auto &[axis, index] : cl.slices)
-        if (axis == s.axis)
-          s.index = index;
-      planes.emplace_back(s.axis, sliceGeometry(*scanData, s).index);
+      if (i < cl.slices.size() && cl.slices[i].axis == s.axis)
+        s = cl.slices[i];
+      else if (cl.cursor)
+        s.index =
+            btv::SliceGeometry::through(scanData->dims, scanData->placement, s.axis, *cl.cursor)
+                .index;
+      const std::pair<btv::SliceAxis, int> plane(s.axis, sliceGeometry(*scanData, s).index);
+      if (std::find(planes.begin(), planes.end(), plane) == planes.end())
+        planes.push_back(plane);
     }
   // Over the 3D views, as the window draws them: the cursor, the measurements and the shown
   // slices' planes.
@@ -334,9 +334,9 @@ int BatchMode::run(const CommandLine &given) {
     scene.cursor = cl.cursor;
     scene.measurements = cl.measurements;
     scene.planes = planes;
-    std::array<MprSlice, 3> drawn;
-    for (std::size_t k = 0; k < slices.size(); ++k)
-      drawn[k] = MprSlice{scene, slices[k]};
+    std::vector<MprSlice> drawn;
+    for (const SliceViewState &s : slices)
+      drawn.push_back(MprSlice{scene, s});
     QStringList names;
     out = composeLayout(*layout, cl.size, background, parts, drawn, cl.overlay, &names);
     text[QStringLiteral("Layout")] = layout->id;

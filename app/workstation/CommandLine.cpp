@@ -75,8 +75,9 @@ struct Options {
   QCommandLineOption layout{
       QStringLiteral("layout"),
       CommandLine::tr("Views side by side; mpr: the axial, sagittal and coronal slices beside "
-                      "the 3D view; slice: the axial slice beside the 3D view."),
-      QStringLiteral("1|1x2|2x2|mpr|slice")};
+                      "the 3D view; slice: the axial slice beside the 3D view; compare: the "
+                      "axial slice's samples and its BT reconstruction beside the 3D view."),
+      QStringLiteral("1|1x2|2x2|mpr|slice|compare")};
   QCommandLineOption cursor{
       QStringLiteral("cursor"),
       CommandLine::tr("The cursor at the patient point X Y Z (LPS, mm): the slices go through it."),
@@ -311,7 +312,7 @@ CommandLine CommandLine::parse(const QStringList &args) {
   if (p.isSet(o.layout)) {
     const QString v = p.value(o.layout);
     if (findLayout(v) == nullptr)
-      return fail(tr("--layout takes 1, 1x2, 2x2, mpr or slice, not '%1'").arg(v));
+      return fail(tr("--layout takes 1, 1x2, 2x2, mpr, slice or compare, not '%1'").arg(v));
     c.layout = v;
   }
   if (p.isSet(o.cursor)) {

@@ -5,6 +5,7 @@
 
 #include "FilterChoice.h"
 #include "Measurement.h"
+#include "SliceRender.h"
 #include "ViewConfig.h"
 
 #include "render/Renderer.h"
@@ -61,8 +62,9 @@ public:
   QString session;                       ///< --session FILE.json
   /// Batch mode: the views' cameras (a session's), instead of the standard view's.
   std::vector<btv::Camera> cameras;
-  /// Batch mode: the slice views' slices (a session's; none: through the cursor or the middle).
-  std::vector<std::pair<btv::SliceAxis, int>> slices;
+  /// Batch mode: the slice views, by the model's index (a session's; none: through the cursor
+  /// or the middle ones).
+  std::vector<SliceViewState> slices;
   /// Batch mode: the measurements drawn in the views (a session's).
   std::vector<Measurement> measurements;
   std::vector<Surface> surfaces; ///< --iso

@@ -46,6 +46,12 @@ bool Layout::hasSlices() const {
                      [](const LayoutView &v) { return v.kind != ViewKind::Volume; });
 }
 
+bool Layout::showsSliceView(int index) const {
+  return std::any_of(views.begin(), views.end(), [&](const LayoutView &v) {
+    return v.kind != ViewKind::Volume && v.index == index;
+  });
+}
+
 int Layout::rows() const {
   int n = 0;
   for (const LayoutView &v : views)
@@ -82,9 +88,13 @@ const std::vector<Layout> &layouts() {
        {{K::Volume, 0, 0, 0}, {K::Volume, 1, 0, 1}, {K::Volume, 2, 1, 0}, {K::Volume, 3, 1, 1}}},
       // As 3D Slicer's four-up: axial | 3D over sagittal | coronal.
       {QStringLiteral("mpr"),
-       {{K::Axial, 0, 0, 0}, {K::Volume, 0, 0, 1}, {K::Sagittal, 0, 1, 0}, {K::Coronal, 0, 1, 1}}},
+       {{K::Axial, 0, 0, 0}, {K::Volume, 0, 0, 1}, {K::Sagittal, 2, 1, 0}, {K::Coronal, 1, 1, 1}}},
       // One slice beside the 3D view: the axial slice and the surface it cuts.
       {QStringLiteral("slice"), {{K::Axial, 0, 0, 0}, {K::Volume, 0, 0, 1}}},
+      // The filter compared on the slice: the axial samples, the same slice of the BT
+      // reconstruction, and the 3D view.
+      {QStringLiteral("compare"),
+       {{K::Axial, 0, 0, 0}, {K::Axial, 3, 0, 1, true}, {K::Volume, 0, 0, 2}}},
   };
   return all;
 }

@@ -33,16 +33,26 @@ ViewKind sliceKind(btv::SliceAxis axis);
 /// @brief One view of a layout at its cell of the grid.
 struct LayoutView {
   ViewKind kind = ViewKind::Volume;
-  /// Volume: which 3D view (0 to 3), in the order a layout with fewer views keeps. Slices: the
-  /// axis's view (one per axis, index unused).
+  /// Volume: which 3D view (0 to 3), in the order a layout with fewer views keeps. Slices:
+  /// which slice view of the model (WorkstationModel::slice), so that a layout may show two
+  /// views of one axis; every layout gives a slice view the same axis (kSliceViewAxes).
   int index = 0;
   int row = 0, column = 0;
+  /// A slice view's first content: the BT reconstruction rather than the samples.
+  bool reconstruction = false;
   bool operator==(const LayoutView &) const = default;
 };
 
+/// The axis of each slice view, by its index: the layouts agree on them, so that a slice view
+/// keeps its slice and framing from one layout to the next.
+inline constexpr btv::SliceAxis kSliceViewAxes[] = {btv::SliceAxis::Axial, btv::SliceAxis::Coronal,
+                                                    btv::SliceAxis::Sagittal,
+                                                    btv::SliceAxis::Axial};
+inline constexpr int kSliceViews = 4;
+
 /// @brief A layout: its views of mixed kinds, in a grid of equal cells.
 struct Layout {
-  /// How sessions, settings and --layout name it: "1", "1x2", "2x2", "mpr", "slice".
+  /// How sessions, settings and --layout name it: "1", "1x2", "2x2", "mpr", "slice", "compare".
   QString id;
   std::vector<LayoutView> views;
 
@@ -52,6 +62,8 @@ struct Layout {
   [[nodiscard]] bool shows(btv::SliceAxis axis) const;
   /// Whether it shows a slice view.
   [[nodiscard]] bool hasSlices() const;
+  /// Whether it shows slice view `index`.
+  [[nodiscard]] bool showsSliceView(int index) const;
   [[nodiscard]] int rows() const;
   [[nodiscard]] int columns() const;
   /// The rectangle of `view` in a picture of the whole layout at `size` (cells of equal size,

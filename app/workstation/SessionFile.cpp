@@ -226,15 +226,25 @@ btv::Result<SessionFile> SessionFile::fromJson(const QByteArray &json, const QSt
     v.camera.perspective = cam.value(QStringLiteral("perspective")).toBool(false);
     v.camera.fovYDegrees = cam.value(QStringLiteral("fovYDegrees")).toDouble(30.0);
   }
+  // The slice views in the model's order, each of its axis (kSliceViewAxes); the ones a file
+  // leaves out start as they do in a new window.
   const QJsonArray ss = root.value(QStringLiteral("slices")).toArray();
-  for (const QJsonValue &sv : ss) {
-    const QJsonObject o = sv.toObject();
+  if (ss.size() > static_cast<qsizetype>(s.slices.size()))
+    return bad(QStringLiteral("%1 slice views, more than the %2 there are")
+                   .arg(ss.size())
+                   .arg(s.slices.size()));
+  for (qsizetype i = 0; i < ss.size(); ++i) {
+    const QJsonObject o = ss[i].toObject();
     const auto axis = btv::parseSliceAxis(o.value(QStringLiteral("axis")).toString().toStdString());
     if (!axis)
       return bad(QStringLiteral("unknown slice axis '%1'")
                      .arg(o.value(QStringLiteral("axis")).toString()));
-    SliceViewState &st = s.slices[static_cast<std::size_t>(*axis)];
-    st.axis = *axis;
+    SliceViewState &st = s.slices[static_cast<std::size_t>(i)];
+    if (*axis != st.axis)
+      return bad(QStringLiteral("slice view %1 is %2, not %3")
+                     .arg(i + 1)
+                     .arg(QString::fromLatin1(btv::sliceAxisName(st.axis)),
+                          o.value(QStringLiteral("axis")).toString()));
     st.index = o.value(QStringLiteral("index")).toInt(-1);
     st.zoom = o.value(QStringLiteral("zoom")).toDouble(1.0);
     const QJsonArray pan = o.value(QStringLiteral("pan")).toArray();

@@ -42,8 +42,8 @@ struct SessionFile {
   int active = 0;
   bool linked = true;
   std::array<SessionView, 4> views;
-  std::array<SliceViewState, 3> slices{
-      {{btv::SliceAxis::Axial}, {btv::SliceAxis::Coronal}, {btv::SliceAxis::Sagittal}}};
+  /// The slice views, by the model's index (initialSliceViews()).
+  std::vector<SliceViewState> slices = initialSliceViews();
   std::optional<btv::Window> window;
   std::optional<Eigen::Vector3d> cursor; ///< patient (LPS, mm)
   std::vector<Measurement> measurements;

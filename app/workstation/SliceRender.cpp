@@ -77,6 +77,17 @@ std::vector<CropEdge> cropBoxEdges(const std::pair<Eigen::Vector3d, Eigen::Vecto
           CropEdge{v, true, point(lo[u], hi[v]), point(hi[u], hi[v])}};
 }
 
+std::vector<SliceViewState> initialSliceViews() {
+  std::vector<SliceViewState> slices;
+  for (const btv::SliceAxis axis : kSliceViewAxes)
+    slices.push_back(SliceViewState{axis});
+  for (const Layout &l : layouts())
+    for (const LayoutView &v : l.views)
+      if (v.kind != ViewKind::Volume && v.reconstruction)
+        slices.at(static_cast<std::size_t>(v.index)).reconstruction = true;
+  return slices;
+}
+
 SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSize size,
                        bool annotate) {
   QElapsedTimer timer;
@@ -93,11 +104,28 @@ SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSi
 
   // The grey values: the samples, or the BT reconstruction where there is a volume.
   const bool bt = state.reconstruction && scene.volume;
+  frame.reconstruction = bt;
   std::vector<float> reconstruction;
   if (scene.volume && (bt || !scene.surfaces.empty()))
     reconstruction = btv::sliceReconstruction(*scene.volume, g);
-  const std::vector<std::uint8_t> grey =
-      btv::windowed(bt ? reconstruction : btv::sliceSamples(scan, g), scene.window);
+  std::vector<float> values = btv::sliceSamples(scan, g);
+  // An on-demand volume holds the reconstruction only in its converted bricks (about the
+  // isosurfaces): elsewhere the samples show, dimmed, and the caption says so.
+  std::vector<bool> unconverted;
+  if (bt) {
+    unconverted.assign(values.size(), false);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (std::isnan(reconstruction[i]))
+        unconverted[i] = true;
+      else
+        values[i] = reconstruction[i];
+    }
+    frame.unconverted = std::count(unconverted.begin(), unconverted.end(), true) > 0;
+  }
+  std::vector<std::uint8_t> grey = btv::windowed(values, scene.window);
+  for (std::size_t i = 0; i < unconverted.size(); ++i)
+    if (unconverted[i])
+      grey[i] = static_cast<std::uint8_t>(grey[i] / 2);
   QImage plane(g.width, g.height, QImage::Format_Grayscale8);
   for (int r = 0; r < g.height; ++r)
     std::copy_n(grey.data() + static_cast<std::size_t>(r) * g.width, g.width, plane.scanLine(r));
@@ -211,12 +239,23 @@ SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSi
     static const char *const names[] = {QT_TRANSLATE_NOOP("btview::SliceRender", "Axial"),
                                         QT_TRANSLATE_NOOP("btview::SliceRender", "Coronal"),
                                         QT_TRANSLATE_NOOP("btview::SliceRender", "Sagittal")};
-    p.drawText(area, Qt::AlignLeft | Qt::AlignTop,
-               QStringLiteral("%1 %2/%3")
-                   .arg(QCoreApplication::translate("btview::SliceRender",
-                                                    names[static_cast<int>(state.axis)]))
-                   .arg(g.index + 1)
-                   .arg(g.count));
+    // "Axial 137/275", and what the grey values are where they are the BT reconstruction
+    // (asked for without a volume, the samples show, and say nothing).
+    p.drawText(
+        area, Qt::AlignLeft | Qt::AlignTop,
+        QStringLiteral("%1 %2/%3%4")
+            .arg(QCoreApplication::translate("btview::SliceRender",
+                                             names[static_cast<int>(state.axis)]))
+            .arg(g.index + 1)
+            .arg(g.count)
+            .arg(!bt ? QString()
+                 : frame.unconverted
+                     ? QStringLiteral("\n") +
+                           QCoreApplication::translate(
+                               "btview::SliceRender",
+                               "BT reconstruction (dimmed: samples, not converted)")
+                     : QStringLiteral("\n") + QCoreApplication::translate("btview::SliceRender",
+                                                                          "BT reconstruction")));
     // The frame in the view's colour.
     QPen frame(sliceColor(state.axis), 2.0);
     p.setPen(frame);
@@ -229,22 +268,25 @@ SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSi
 }
 
 QImage composeLayout(const Layout &layout, QSize size, const QColor &background,
-                     const std::vector<ComposedView> &volumes,
-                     const std::array<MprSlice, 3> &slices, bool annotate, QStringList *names) {
+                     const std::vector<ComposedView> &volumes, const std::vector<MprSlice> &slices,
+                     bool annotate, QStringList *names) {
   QImage whole(size, QImage::Format_RGBA8888);
   whole.fill(background);
   QPainter p(&whole);
   for (const LayoutView &v : layout.views) {
     const QRect cell = layout.cell(v, size);
-    if (const auto axis = sliceAxisOf(v.kind)) {
-      const MprSlice &s = slices[static_cast<std::size_t>(*axis)];
+    if (v.kind != ViewKind::Volume) {
+      if (v.index < 0 || static_cast<std::size_t>(v.index) >= slices.size())
+        continue;
+      const MprSlice &s = slices[static_cast<std::size_t>(v.index)];
       const SliceFrame f = renderSlice(s.scene, s.state, cell.size(), annotate);
       p.drawImage(cell.topLeft(), f.image);
       if (names)
-        *names << QStringLiteral("%1 %2/%3")
+        *names << QStringLiteral("%1 %2/%3%4")
                       .arg(QString::fromLatin1(btv::sliceAxisName(s.state.axis)))
                       .arg(f.geometry.index)
-                      .arg(f.geometry.count);
+                      .arg(f.geometry.count)
+                      .arg(f.reconstruction ? QStringLiteral(" reconstruction") : QString());
     } else if (static_cast<std::size_t>(v.index) < volumes.size()) {
       p.drawImage(cell.topLeft(),
                   Compositor::compose(cell.size(), background,

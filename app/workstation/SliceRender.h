@@ -43,6 +43,10 @@ struct SliceViewState {
   bool operator==(const SliceViewState &) const = default;
 };
 
+/// The model's slice views as they start, by index: each of its axis (kSliceViewAxes), the
+/// middle slice, showing what the layouts give it first (LayoutView::reconstruction).
+std::vector<SliceViewState> initialSliceViews();
+
 /// The colour of each slice view's frame and plane: axial red, sagittal yellow, coronal green
 /// (as 3D Slicer's).
 QColor sliceColor(btv::SliceAxis axis);
@@ -84,6 +88,9 @@ struct SliceFrame {
   /// Slice pixel coordinates (SliceGeometry::pixel) → view pixels.
   QTransform toView;
   std::size_t contourSegments = 0;
+  bool reconstruction = false; ///< the grey values are the BT reconstruction, not the samples
+  /// Some of them lie outside an on-demand volume's converted bricks: the samples, dimmed.
+  bool unconverted = false;
   double milliseconds = 0.0;
 };
 
@@ -108,11 +115,11 @@ struct MprSlice {
 /// The picture of `layout` at `size`: each of its views at its cell (Layout::cell). A 3D view
 /// is `volumes[index]` (rendered at its cell's size, Layout::volumeCells), composed alone with
 /// its caption and letters (Compositor::compose, `annotate`); a slice view is drawn from
-/// `slices[axis]`. `names`, when given, gets the slices drawn, in the layout's order ("axial
-/// 141/275"). The window's screenshots and batch mode draw a layout with slices alike.
+/// `slices[index]` (the model's slice view). `names`, when given, gets the slices drawn, in the
+/// layout's order ("axial 141/275", "axial 141/275 reconstruction"). The window's screenshots
+/// and batch mode draw a layout with slices alike.
 QImage composeLayout(const Layout &layout, QSize size, const QColor &background,
-                     const std::vector<ComposedView> &volumes,
-                     const std::array<MprSlice, 3> &slices, bool annotate,
-                     QStringList *names = nullptr);
+                     const std::vector<ComposedView> &volumes, const std::vector<MprSlice> &slices,
+                     bool annotate, QStringList *names = nullptr);
 
 } // namespace btview

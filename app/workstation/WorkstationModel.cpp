@@ -199,9 +199,9 @@ WorkstationModel::adoptNewScan(const ConversionResult &result) {
   m_measurements.clear();
   m_pending3.clear();
   emit measurementsChanged();
-  // The slice views: the middle slices, the scan's own window.
+  // The slice views: the middle slices, the scan's own window; each shows what it showed.
   for (SliceViewState &s : m_slices)
-    s = SliceViewState{s.axis};
+    s = SliceViewState{s.axis, -1, 1.0, {}, s.reconstruction};
   m_presets = m_session.scan().samples && m_session.scan().stats
                   ? btv::windowPresets(*m_session.scan().samples, *m_session.scan().stats)
                   : std::vector<btv::WindowPreset>{};
@@ -530,14 +530,17 @@ void WorkstationModel::setClipping(const btv::Clipping &clipping, bool interacti
 }
 
 void WorkstationModel::editClipping(btv::Clipping before, btv::Clipping after) {
-  // (By value: either may be a reference to the clipping this changes.) Back to where the edit
-  // started (a drag's steps were not undoable), then one step to `after`.
-  setClipping(before);
+  // (By value: either may be a reference to the clipping this changes.) One step from where
+  // the edit started (a drag's steps were not undoable) to `after`. The views are not taken
+  // back to `before` on the way: where a drag left them at `after`, no frame is drawn again.
+  if (before == after)
+    return;
   m_undo.beginMacro(tr("clipping"));
   for (int i = 0; i < m_session.layout(); ++i) {
-    ViewConfig c = config(i);
-    c.clipping = after;
-    editConfig(i, c);
+    ViewConfig from = config(i), to = config(i);
+    from.clipping = before;
+    to.clipping = after;
+    m_undo.push(new ConfigCommand(*this, i, from, to));
   }
   m_undo.endMacro();
 }
@@ -668,22 +671,29 @@ void WorkstationModel::setMeasurements(std::vector<Measurement> list) {
 
 // --- slice views ----------------------------------------------------------------------------
 
-void WorkstationModel::setSlice(btv::SliceAxis axis, const SliceViewState &state) {
-  SliceViewState &s = m_slices.at(static_cast<std::size_t>(axis));
-  if (s == state)
+void WorkstationModel::setSlice(int view, const SliceViewState &state) {
+  SliceViewState &s = m_slices.at(static_cast<std::size_t>(view));
+  SliceViewState next = state;
+  next.axis = s.axis;
+  if (s == next)
     return;
-  s = state;
-  s.axis = axis;
+  s = next;
   emit sliceChanged(-1); // the others draw its plane
 }
 
-void WorkstationModel::scrollSlice(btv::SliceAxis axis, int steps) {
+void WorkstationModel::scrollSlice(int view, int steps) {
   if (!m_session.scan().samples)
     return;
-  SliceViewState s = slice(axis);
+  SliceViewState s = slice(view);
   const btv::SliceGeometry g = sliceGeometry(*m_session.scan().samples, s);
   s.index = std::clamp(g.index + steps, 0, g.count - 1);
-  setSlice(axis, s);
+  setSlice(view, s);
+}
+
+void WorkstationModel::setSliceReconstruction(int view, bool reconstruction) {
+  SliceViewState s = slice(view);
+  s.reconstruction = reconstruction;
+  setSlice(view, s);
 }
 
 void WorkstationModel::setWindow(const btv::Window &window) {
@@ -703,7 +713,8 @@ void WorkstationModel::editWindow(const btv::Window &before, const btv::Window &
   m_undo.push(new WindowCommand(*this, before, after));
 }
 
-SliceScene WorkstationModel::sliceScene(btv::SliceAxis axis) const {
+SliceScene WorkstationModel::sliceScene(int view) const {
+  const btv::SliceAxis axis = slice(view).axis;
   SliceScene scene;
   scene.scan = m_session.scan().samples;
   const ViewContent &c = content(0);
@@ -723,10 +734,11 @@ SliceScene WorkstationModel::sliceScene(btv::SliceAxis axis) const {
   scene.measurements = m_measurements;
   if (!m_pending3.empty())
     scene.measurements.push_back(Measurement{m_pending3});
-  for (const SliceViewState &s : m_slices)
-    if (s.axis != axis && showsSlice(s.axis))
+  for (int i = 0; i < sliceViews(); ++i)
+    if (slice(i).axis != axis && showsSliceView(i))
       scene.planes.emplace_back(
-          s.axis, m_session.scan().samples ? sliceGeometry(*m_session.scan().samples, s).index : 0);
+          slice(i).axis,
+          m_session.scan().samples ? sliceGeometry(*m_session.scan().samples, slice(i)).index : 0);
   return scene;
 }
 
@@ -734,10 +746,13 @@ std::vector<PlaneOutline> WorkstationModel::slicePlaneOutlines() const {
   const auto &scan = m_session.scan().samples;
   if (!slicesShown() || !scan)
     return {};
+  // Two views of one slice draw one plane.
   std::vector<std::pair<btv::SliceAxis, int>> planes;
-  for (const SliceViewState &s : m_slices)
-    if (showsSlice(s.axis))
-      planes.emplace_back(s.axis, sliceGeometry(*scan, s).index);
+  for (int i = 0; i < sliceViews(); ++i) {
+    const std::pair<btv::SliceAxis, int> plane(slice(i).axis, sliceGeometry(*scan, slice(i)).index);
+    if (showsSliceView(i) && std::find(planes.begin(), planes.end(), plane) == planes.end())
+      planes.push_back(plane);
+  }
   return planeOutlines(scan->dims, scan->placement, planes);
 }
 

@@ -186,17 +186,26 @@ public:
     m_restored.at(static_cast<std::size_t>(index)) = restored;
   }
 
-  // --- slice views (the MPR and slice layouts) ---
+  // --- slice views (the layouts with slices) ---
   /// Whether the layout shows a slice view.
   [[nodiscard]] bool slicesShown() const { return m_viewLayout.hasSlices(); }
-  /// Whether the layout shows the slice view of `axis`.
+  /// Whether the layout shows a slice view of `axis`.
   [[nodiscard]] bool showsSlice(btv::SliceAxis axis) const { return m_viewLayout.shows(axis); }
-  [[nodiscard]] const SliceViewState &slice(btv::SliceAxis axis) const {
-    return m_slices.at(static_cast<std::size_t>(axis));
+  /// Whether the layout shows slice view `view`.
+  [[nodiscard]] bool showsSliceView(int view) const { return m_viewLayout.showsSliceView(view); }
+  /// The slice views, kSliceViews of them, each of its axis (kSliceViewAxes): a layout shows
+  /// some of them (LayoutView::index), two of one axis if it likes.
+  [[nodiscard]] int sliceViews() const { return static_cast<int>(m_slices.size()); }
+  [[nodiscard]] const SliceViewState &slice(int view) const {
+    return m_slices.at(static_cast<std::size_t>(view));
   }
-  void setSlice(btv::SliceAxis axis, const SliceViewState &state);
-  /// Moves slice view `axis` by `steps` slices (within the scan).
-  void scrollSlice(btv::SliceAxis axis, int steps);
+  /// Slice view `view`'s slice, framing and what it shows (its axis stays).
+  void setSlice(int view, const SliceViewState &state);
+  /// Moves slice view `view` by `steps` slices (within the scan).
+  void scrollSlice(int view, int steps);
+  /// Slice view `view` shows the BT reconstruction of the first 3D view's filter (or the
+  /// scan's samples).
+  void setSliceReconstruction(int view, bool reconstruction);
   /// The slice views' window (shared by the three): the scan's first preset until one is set.
   [[nodiscard]] const btv::Window &window() const { return m_window; }
   void setWindow(const btv::Window &window);
@@ -204,10 +213,10 @@ public:
   void editWindow(const btv::Window &before, const btv::Window &after);
   /// The windows the scan offers (btv::windowPresets), the default first.
   [[nodiscard]] const std::vector<btv::WindowPreset> &windowPresets() const { return m_presets; }
-  /// What slice view `axis` is drawn from: the scan, the first 3D view's volume (not while its
+  /// What slice view `view` is drawn from: the scan, the first 3D view's volume (not while its
   /// bricks stream in) and isosurfaces, the window, the cursor and the planes of the other
-  /// slice views the layout shows.
-  [[nodiscard]] SliceScene sliceScene(btv::SliceAxis axis) const;
+  /// slice views the layout shows (those of another axis).
+  [[nodiscard]] SliceScene sliceScene(int view) const;
   /// The shown slice views' planes where they cut the scan, for the 3D view (none in a layout
   /// without slices or without a scan's samples).
   [[nodiscard]] std::vector<PlaneOutline> slicePlaneOutlines() const;
@@ -246,8 +255,9 @@ signals:
   void layoutChanged();
   /// The measurements, the pending points or the tool changed.
   void measurementsChanged();
-  /// Slice view `axis` changed (its plane or framing), or what every slice view shows (-1).
-  void sliceChanged(int axis);
+  /// Slice view `view` changed (its plane, framing or what it shows), or what every slice view
+  /// shows (-1).
+  void sliceChanged(int view);
   /// A new scan became the session's (its name, statistics and warnings).
   void scanAdopted();
   /// For the log.
@@ -289,8 +299,7 @@ private:
   std::vector<Eigen::Vector3d> m_pending3;
   MeasureTool m_tool = MeasureTool::None;
   Layout m_viewLayout = volumeLayout(1);
-  std::array<SliceViewState, 3> m_slices{
-      {{btv::SliceAxis::Axial}, {btv::SliceAxis::Coronal}, {btv::SliceAxis::Sagittal}}};
+  std::vector<SliceViewState> m_slices = initialSliceViews();
   btv::Window m_window;
   std::vector<btv::WindowPreset> m_presets;
   std::optional<bool> m_streamBricks;

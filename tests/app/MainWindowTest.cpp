@@ -3213,7 +3213,7 @@ void MainWindowTest::mprLayoutLinksTheSlicesAndTheCursor() {
   Eigen::Vector3d c = *w.cursorPoint();
   for (btv::SliceAxis a :
        {btv::SliceAxis::Axial, btv::SliceAxis::Coronal, btv::SliceAxis::Sagittal})
-    QCOMPARE(w.model().slice(a).index, through(a, c));
+    QCOMPARE(w.model().slice(w.sliceView(a)->view()).index, through(a, c));
   QVERIFY(w.findChild<QLabel *>(QStringLiteral("cursorLabel"))
               ->text()
               .contains(QStringLiteral("voxel")));
@@ -3226,10 +3226,12 @@ void MainWindowTest::mprLayoutLinksTheSlicesAndTheCursor() {
   QTest::mouseClick(axial, Qt::LeftButton, Qt::NoModifier, at.toPoint());
   c = *w.cursorPoint();
   QVERIFY((c - *axial->patientAt(at.toPoint())).norm() < 1e-9);
-  const int axialIndex = w.model().slice(btv::SliceAxis::Axial).index;
+  const int axialIndex = w.model().slice(w.sliceView(btv::SliceAxis::Axial)->view()).index;
   QCOMPARE(axialIndex, through(btv::SliceAxis::Axial, c));
-  QCOMPARE(w.model().slice(btv::SliceAxis::Coronal).index, through(btv::SliceAxis::Coronal, c));
-  QCOMPARE(w.model().slice(btv::SliceAxis::Sagittal).index, through(btv::SliceAxis::Sagittal, c));
+  QCOMPARE(w.model().slice(w.sliceView(btv::SliceAxis::Coronal)->view()).index,
+           through(btv::SliceAxis::Coronal, c));
+  QCOMPARE(w.model().slice(w.sliceView(btv::SliceAxis::Sagittal)->view()).index,
+           through(btv::SliceAxis::Sagittal, c));
   const std::optional<QPointF> back = coronal->viewPoint(c);
   QVERIFY(back);
   // The 3D view draws the three slices' planes, each through the cursor's slice.
@@ -3247,9 +3249,9 @@ void MainWindowTest::mprLayoutLinksTheSlicesAndTheCursor() {
   // Keys scroll the slice under focus.
   axial->setFocus();
   QTest::keyClick(axial, Qt::Key_Up);
-  QCOMPARE(w.model().slice(btv::SliceAxis::Axial).index, axialIndex + 1);
+  QCOMPARE(w.model().slice(w.sliceView(btv::SliceAxis::Axial)->view()).index, axialIndex + 1);
   QTest::keyClick(axial, Qt::Key_Home);
-  QCOMPARE(w.model().slice(btv::SliceAxis::Axial).index, 0);
+  QCOMPARE(w.model().slice(w.sliceView(btv::SliceAxis::Axial)->view()).index, 0);
 
   // A right drag sets the window of all three; one undo step takes it back.
   const btv::Window before = w.model().window();
@@ -3278,7 +3280,7 @@ void MainWindowTest::mprLayoutLinksTheSlicesAndTheCursor() {
     QCOMPARE(shot.size(), QSize(256, 256));
     QCOMPARE(shot.text(QStringLiteral("Layout")), QStringLiteral("mpr"));
     const auto named = [&](btv::SliceAxis a) {
-      const btv::SliceGeometry g = sliceGeometry(scan, w.model().slice(a));
+      const btv::SliceGeometry g = sliceGeometry(scan, w.model().slice(w.sliceView(a)->view()));
       return QStringLiteral("%1 %2/%3")
           .arg(QString::fromLatin1(btv::sliceAxisName(a)))
           .arg(g.index)
@@ -3613,7 +3615,7 @@ void MainWindowTest::sliceLayoutPutsTheAxialBesideThe3D() {
   const std::vector<PlaneOutline> planes = w.model().slicePlaneOutlines();
   QCOMPARE(planes.size(), std::size_t{1});
   QCOMPARE(planes.front().axis, btv::SliceAxis::Axial);
-  QVERIFY(w.model().sliceScene(btv::SliceAxis::Axial).planes.empty());
+  QVERIFY(w.model().sliceScene(w.sliceView(btv::SliceAxis::Axial)->view()).planes.empty());
   // The layout's checked action is its own.
   int checked = 0;
   for (QAction *a : w.findChildren<QAction *>())
@@ -3656,6 +3658,133 @@ void MainWindowTest::sliceLayoutPutsTheAxialBesideThe3D() {
   QVERIFY(p.waitForFinished(kTimeout));
   QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
   expectSliceBeside3D(QImage(out));
+}
+
+namespace {
+/// The mean difference of two pictures' grey values, both scaled to 64×64.
+double meanGreyDifference(const QImage &a, const QImage &b) {
+  const auto grey = [](const QImage &i) {
+    return i.scaled(64, 64, Qt::IgnoreAspectRatio, Qt::SmoothTransformation)
+        .convertToFormat(QImage::Format_Grayscale8);
+  };
+  const QImage x = grey(a), y = grey(b);
+  double sum = 0.0;
+  for (int r = 0; r < 64; ++r)
+    for (int c = 0; c < 64; ++c)
+      sum += std::abs(x.constScanLine(r)[c] - y.constScanLine(r)[c]);
+  return sum / (64.0 * 64.0);
+}
+} // namespace
+
+void MainWindowTest::compareLayoutShowsTheSamplesBesideTheReconstruction() {
+  // "compare": two axial slice views of the model beside the 3D view, the scan's samples and
+  // the same slice of the BT reconstruction, so that the filter is judged on the grey values.
+  // Each is a view of its own (its slice, its content: R switches it), the cursor moves both,
+  // and sessions and screenshots keep them apart.
+  auto window = freshWindow();
+  QVERIFY(window);
+  MainWindow &w = *window;
+  w.resize(780, 400);
+  QSignalSpy ended(&w, &MainWindow::conversionEnded);
+  // The Marschner–Lobb signal: the B-spline's reconstruction differs from its samples.
+  openWith(w, QStringLiteral("ml:41"), kBSpline, {Surface{0.5f}});
+  QTRY_VERIFY_WITH_TIMEOUT(ended.count() == 1, kTimeout);
+  QVERIFY(w.setViewLayout(QStringLiteral("compare")));
+  SliceWidget *samples = w.sliceViewAt(0), *bt = w.sliceViewAt(3);
+  QVERIFY(samples != bt);
+  QCOMPARE(samples->axis(), btv::SliceAxis::Axial);
+  QCOMPARE(bt->axis(), btv::SliceAxis::Axial);
+  QCOMPARE(bt->objectName(), QStringLiteral("slice-axial-3"));
+  QVERIFY(samples->isVisible() && bt->isVisible() && w.view(0)->isVisible());
+  QVERIFY(!w.sliceView(btv::SliceAxis::Coronal)->isVisible());
+  QVERIFY(samples->geometry().right() < bt->geometry().left());
+  QVERIFY(bt->geometry().right() < w.view(0)->geometry().left());
+  const auto drawn = [&] {
+    return samples->frames() > 0 && !samples->rendering() && bt->frames() > 0 && !bt->rendering();
+  };
+  QTRY_VERIFY_WITH_TIMEOUT(drawn(), kTimeout);
+  QVERIFY(!samples->frame().reconstruction);
+  QVERIFY(bt->frame().reconstruction);
+  QCOMPARE(samples->frame().geometry.index, bt->frame().geometry.index);
+  const double apart = meanGreyDifference(samples->frame().image, bt->frame().image);
+  // One plane in 3D for the two views of one slice.
+  QCOMPARE(w.model().slicePlaneOutlines().size(), std::size_t{1});
+
+  // R shows the samples in the second view too: then the two show the same.
+  const QPoint middle(bt->width() / 2, bt->height() / 2);
+  QTest::mouseClick(bt, Qt::LeftButton, Qt::NoModifier, middle); // the view last used
+  QTRY_VERIFY_WITH_TIMEOUT(drawn(), kTimeout);
+  QTest::keyClick(bt, Qt::Key_R);
+  QVERIFY(!w.model().slice(3).reconstruction);
+  QTRY_VERIFY_WITH_TIMEOUT(!bt->rendering() && !bt->frame().reconstruction, kTimeout);
+  const double same = meanGreyDifference(samples->frame().image, bt->frame().image);
+  qInfo("mean grey difference: samples vs reconstruction %.2f, samples vs samples %.2f", apart,
+        same);
+  QVERIFY2(apart > 4.0 * same + 1.0,
+           qPrintable(QStringLiteral("samples vs reconstruction %1, samples vs samples %2")
+                          .arg(apart)
+                          .arg(same)));
+  QTest::keyClick(bt, Qt::Key_R);
+  QVERIFY(w.model().slice(3).reconstruction);
+  // View > Slice Shows the BT Reconstruction shows and sets it for the view last used.
+  auto *recon = w.findChild<QAction *>(QStringLiteral("sliceReconstructionAction"));
+  QVERIFY(recon && recon->isEnabled() && recon->isChecked());
+  QTest::mouseClick(samples, Qt::LeftButton, Qt::NoModifier, middle);
+  QVERIFY(!recon->isChecked());
+  recon->trigger();
+  QVERIFY(w.model().slice(0).reconstruction);
+  recon->trigger();
+  QVERIFY(!w.model().slice(0).reconstruction);
+  QVERIFY(w.model().slice(3).reconstruction);
+
+  // Each scrolls alone; the cursor moves both to its slice.
+  const int index = w.model().slice(0).index;
+  QTest::keyClick(bt, Qt::Key_Up);
+  QCOMPARE(w.model().slice(3).index, bt->frame().geometry.index + 1);
+  QCOMPARE(w.model().slice(0).index, index);
+  QTRY_VERIFY_WITH_TIMEOUT(drawn(), kTimeout);
+  QCOMPARE(w.model().slicePlaneOutlines().size(), std::size_t{2});
+  const QPointF at(samples->width() * 0.5, samples->height() * 0.5);
+  QTest::mouseClick(samples, Qt::LeftButton, Qt::NoModifier, at.toPoint());
+  QVERIFY(w.cursorPoint());
+  QCOMPARE(w.model().slice(3).index, w.model().slice(0).index);
+  QTRY_VERIFY_WITH_TIMEOUT(drawn(), kTimeout);
+
+  // The screenshot names both; a session keeps them apart.
+  QTemporaryDir dir;
+  const QString png = dir.filePath(QStringLiteral("compare.png"));
+  QString error;
+  QVERIFY2(w.saveScreenshot(png, QSize(384, 128), true, false, &error), qPrintable(error));
+  const QString names = QImage(png).text(QStringLiteral("Slices"));
+  const QStringList both = names.split(QStringLiteral(", "));
+  QCOMPARE(both.size(), 2);
+  QVERIFY2(!both[0].contains(QStringLiteral("reconstruction")), qPrintable(names));
+  QVERIFY2(both[1].endsWith(QStringLiteral(" reconstruction")), qPrintable(names));
+  const QString json = dir.filePath(QStringLiteral("compare.json"));
+  QVERIFY2(w.saveSession(json, &error), qPrintable(error));
+  const SliceViewState kept = w.model().slice(3);
+  w.model().setSliceReconstruction(3, false);
+  w.model().scrollSlice(3, 2);
+  QSignalSpy restored(&w, &MainWindow::sessionRestored);
+  QVERIFY(w.restoreSession(json));
+  QTRY_VERIFY_WITH_TIMEOUT(restored.count() == 1, kTimeout);
+  QCOMPARE(w.viewLayout().id, QStringLiteral("compare"));
+  QVERIFY(w.model().slice(3) == kept);
+
+  // Batch mode draws the layout alike.
+  const QString out = dir.filePath(QStringLiteral("batch.png"));
+  QProcess p;
+  p.setProcessEnvironment(headlessEnvironment());
+  p.start(QStringLiteral(BTVIEW_EXE),
+          {QStringLiteral("ml:41"), QStringLiteral("--layout"), QStringLiteral("compare"),
+           QStringLiteral("--screenshot"), out, QStringLiteral("--size"), QStringLiteral("384x128"),
+           QStringLiteral("--iso"), QStringLiteral("0.5")});
+  QVERIFY(p.waitForFinished(kTimeout));
+  QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+  const QStringList batch = QImage(out).text(QStringLiteral("Slices")).split(QStringLiteral(", "));
+  QCOMPARE(batch.size(), 2);
+  QVERIFY(!batch[0].contains(QStringLiteral("reconstruction")));
+  QVERIFY(batch[1].endsWith(QStringLiteral(" reconstruction")));
 }
 
 void MainWindowTest::batchWritesTheMprLayout() {
@@ -3912,9 +4041,9 @@ void MainWindowTest::sessionRestoresTheViewsAndRefusesAMissingScan() {
   cam.zoom = 2.25;
   w.model().setCamera(0, cam);
   w.setCursorPoint(Eigen::Vector3d(14.0, 12.0, 18.0));
-  SliceViewState axial = w.model().slice(btv::SliceAxis::Axial);
+  SliceViewState axial = w.model().slice(w.sliceView(btv::SliceAxis::Axial)->view());
   axial.zoom = 1.5;
-  w.model().setSlice(btv::SliceAxis::Axial, axial);
+  w.model().setSlice(w.sliceView(btv::SliceAxis::Axial)->view(), axial);
   w.model().setWindow(btv::Window{25.0, 8.0});
   const SessionFile saved = w.currentSession();
   QTemporaryDir dir;
@@ -3934,7 +4063,7 @@ void MainWindowTest::sessionRestoresTheViewsAndRefusesAMissingScan() {
   QCOMPARE(w.view(0)->camera(), cam);
   QVERIFY(w.cursorPoint());
   QCOMPARE(*w.cursorPoint(), Eigen::Vector3d(14.0, 12.0, 18.0));
-  QVERIFY(w.model().slice(btv::SliceAxis::Axial) == axial);
+  QVERIFY(w.model().slice(w.sliceView(btv::SliceAxis::Axial)->view()) == axial);
   QCOMPARE(w.model().window().width, 25.0);
   const SessionFile again = w.currentSession();
   QVERIFY(again.views == saved.views);

@@ -57,6 +57,7 @@ private slots:
   void viewDragsTheCropBoxFace();
   void batchWritesTheMprLayout();
   void sliceLayoutPutsTheAxialBesideThe3D();
+  void compareLayoutShowsTheSamplesBesideTheReconstruction();
   void pacsSearchRetrieveOpenAndSendBack();
   void clipDialogCutsTheViewsAndUndoes();
   void sessionRestoresTheViewsAndRefusesAMissingScan();

@@ -18,8 +18,13 @@
 #include "core/Convolve.h"
 #include "filters/FilterLibrary.h"
 #include "io/LoadScan.h"
+#include "scene/Pipeline.h"
+#include "scene/Slice.h"
 
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QPainter>
 #include <QTemporaryDir>
 #include <QTest>
@@ -706,6 +711,7 @@ void ModelTest::sessionFileRoundTrip() {
     v.camera.perspective = i == 3;
   }
   s.slices[1] = SliceViewState{btv::SliceAxis::Coronal, 17, 2.0, QPointF(5, -3), true};
+  s.slices[3] = SliceViewState{btv::SliceAxis::Axial, 4, 1.5, QPointF(0, 2), false};
   s.window = btv::Window{1500.0, -600.0};
   s.cursor = Eigen::Vector3d(-12.5, 40.0, -540.25);
   auto back = SessionFile::fromJson(s.toJson(), QStringLiteral("a.json"));
@@ -722,6 +728,28 @@ void ModelTest::sessionFileRoundTrip() {
   QCOMPARE(back->window->width, 1500.0);
   QCOMPARE(back->window->level, -600.0);
   QCOMPARE(*back->cursor, *s.cursor);
+  {
+    // A file of the three slice views of one per axis (the slices before there were two of one
+    // axis): those three as written, the fourth as in a new window.
+    QJsonObject o = QJsonDocument::fromJson(s.toJson()).object();
+    QJsonArray slices = o.value(QStringLiteral("slices")).toArray();
+    slices.removeLast();
+    o[QStringLiteral("slices")] = slices;
+    auto three = SessionFile::fromJson(QJsonDocument(o).toJson(), QStringLiteral("c.json"));
+    QVERIFY2(three.ok(), three.ok() ? "" : three.error().message.c_str());
+    QCOMPARE(three->slices.size(), std::size_t{kSliceViews});
+    QVERIFY(three->slices[1] == s.slices[1]);
+    QVERIFY(three->slices[3] == initialSliceViews()[3]);
+    // A slice view of another axis than its index's is refused, naming it.
+    QJsonObject wrong = slices[0].toObject();
+    wrong[QStringLiteral("axis")] = QStringLiteral("sagittal");
+    slices[0] = wrong;
+    o[QStringLiteral("slices")] = slices;
+    auto bad = SessionFile::fromJson(QJsonDocument(o).toJson(), QStringLiteral("d.json"));
+    QVERIFY(!bad.ok());
+    QVERIFY2(bad.error().message.find("slice view 1 is axial, not sagittal") != std::string::npos,
+             bad.error().message.c_str());
+  }
   const std::pair<QByteArray, const char *> bad[] = {
       {"{ not json", "not JSON"},
       {R"({"format": "other", "version": 1})", "not a BTView session"},
@@ -803,7 +831,9 @@ namespace btview {
 
 void ModelTest::layoutsListViewsOfMixedKinds() {
   // Every layout: cells that do not overlap and cover its grid, 3D views numbered 0 .. n - 1,
-  // at most one view per slice axis; the ids are those sessions and --layout use.
+  // each slice view at most once and of its index's axis (so that it keeps its slice from one
+  // layout to the next), two of one axis where a layout likes; the ids are those sessions and
+  // --layout use.
   QStringList ids;
   for (const Layout &l : layouts()) {
     ids << l.id;
@@ -811,21 +841,27 @@ void ModelTest::layoutsListViewsOfMixedKinds() {
     std::set<std::pair<int, int>> cells;
     std::set<int> volumeIndices;
     std::map<ViewKind, int> slices;
+    std::set<int> sliceIndices;
     for (const LayoutView &v : l.views) {
       QVERIFY2(cells.insert({v.row, v.column}).second, qPrintable(l.id));
-      if (v.kind == ViewKind::Volume)
+      if (v.kind == ViewKind::Volume) {
         volumeIndices.insert(v.index);
-      else
+      } else {
         ++slices[v.kind];
+        QVERIFY2(v.index >= 0 && v.index < kSliceViews, qPrintable(l.id));
+        QVERIFY2(sliceIndices.insert(v.index).second, qPrintable(l.id));
+        QCOMPARE(sliceAxisOf(v.kind), std::optional(kSliceViewAxes[v.index]));
+        QVERIFY(l.showsSliceView(v.index));
+      }
     }
     QCOMPARE(static_cast<int>(cells.size()), l.rows() * l.columns());
     QCOMPARE(static_cast<int>(volumeIndices.size()), l.volumeViews());
     QVERIFY(l.volumeViews() >= 1);
     QCOMPARE(*volumeIndices.rbegin(), l.volumeViews() - 1);
-    for (const auto &[kind, n] : slices) {
-      QCOMPARE(n, 1);
+    for (const auto &[kind, n] : slices)
       QVERIFY(l.shows(*sliceAxisOf(kind)));
-    }
+    for (int i = 0; i < kSliceViews; ++i)
+      QCOMPARE(l.showsSliceView(i), sliceIndices.count(i) == 1);
     QCOMPARE(l.hasSlices(), !slices.empty());
     // The cells tile a picture of the layout.
     const QSize size(300, 200);
@@ -835,7 +871,8 @@ void ModelTest::layoutsListViewsOfMixedKinds() {
     QCOMPARE(covered, QRect(0, 0, 300 / l.columns() * l.columns(), 200 / l.rows() * l.rows()));
   }
   QCOMPARE(ids, QStringList({QStringLiteral("1"), QStringLiteral("1x2"), QStringLiteral("2x2"),
-                             QStringLiteral("mpr"), QStringLiteral("slice")}));
+                             QStringLiteral("mpr"), QStringLiteral("slice"),
+                             QStringLiteral("compare")}));
   QVERIFY(findLayout(QStringLiteral("3x3")) == nullptr);
   QCOMPARE(volumeLayout(1).id, QStringLiteral("1"));
   QCOMPARE(volumeLayout(3).id, QStringLiteral("1x2"));
@@ -845,8 +882,8 @@ void ModelTest::layoutsListViewsOfMixedKinds() {
   QCOMPARE(mpr.views.size(), std::size_t{4});
   QCOMPARE(mpr.views[0], (LayoutView{ViewKind::Axial, 0, 0, 0}));
   QCOMPARE(mpr.views[1], (LayoutView{ViewKind::Volume, 0, 0, 1}));
-  QCOMPARE(mpr.views[2], (LayoutView{ViewKind::Sagittal, 0, 1, 0}));
-  QCOMPARE(mpr.views[3], (LayoutView{ViewKind::Coronal, 0, 1, 1}));
+  QCOMPARE(mpr.views[2], (LayoutView{ViewKind::Sagittal, 2, 1, 0}));
+  QCOMPARE(mpr.views[3], (LayoutView{ViewKind::Coronal, 1, 1, 1}));
   // Each 3D view's cell, by its index.
   QCOMPARE(mpr.volumeCells(QSize(300, 200)), std::vector<QSize>{QSize(150, 100)});
   QCOMPARE(findLayout(QStringLiteral("1x2"))->volumeCells(QSize(300, 200)),
@@ -854,6 +891,18 @@ void ModelTest::layoutsListViewsOfMixedKinds() {
   QCOMPARE(volumeLayout(1).volumeCells(QSize(300, 200)), std::vector<QSize>{QSize(300, 200)});
   const Layout &slice = *findLayout(QStringLiteral("slice"));
   QVERIFY(slice.shows(btv::SliceAxis::Axial) && !slice.shows(btv::SliceAxis::Coronal));
+  // The filter compared on one slice: two axial views, the second of the reconstruction.
+  const Layout &compare = *findLayout(QStringLiteral("compare"));
+  QCOMPARE(compare.views.size(), std::size_t{3});
+  QCOMPARE(compare.views[0], (LayoutView{ViewKind::Axial, 0, 0, 0}));
+  QCOMPARE(compare.views[1], (LayoutView{ViewKind::Axial, 3, 0, 1, true}));
+  QCOMPARE(compare.views[2], (LayoutView{ViewKind::Volume, 0, 0, 2}));
+  const std::vector<SliceViewState> first = initialSliceViews();
+  QCOMPARE(first.size(), std::size_t{kSliceViews});
+  for (int i = 0; i < kSliceViews; ++i) {
+    QCOMPARE(first[static_cast<std::size_t>(i)].axis, kSliceViewAxes[i]);
+    QCOMPARE(first[static_cast<std::size_t>(i)].reconstruction, i == 3);
+  }
 
   // A session names its layout by id; one it does not know is refused, naming it.
   SessionFile s;
@@ -868,6 +917,70 @@ void ModelTest::layoutsListViewsOfMixedKinds() {
   QVERIFY(!bad);
   QVERIFY2(QString::fromStdString(bad.error().message).contains(QStringLiteral("'3x3'")),
            bad.error().message.c_str());
+}
+
+void ModelTest::sliceOfAnOnDemandVolumeDimsWhatIsNotConverted() {
+  // A slice of the BT reconstruction of a volume converted on demand for one isovalue: near the
+  // isosurface its converted bricks give the reconstruction; elsewhere it has none, and the
+  // samples show dimmed (never black, as zero weights would), the caption saying so. A volume
+  // converted whole is the reconstruction everywhere.
+  auto loaded = btv::loadScan("sphere:32");
+  QVERIFY(loaded);
+  auto scan = std::make_shared<const btv::ScalarVolume>(std::move(loaded).value());
+  const btv::FilterSpec spec{btv::FilterKind::BSpline, btv::PartitionKind::Freudenthal,
+                             btv::Continuity::C0};
+  btv::Pipeline::Options po;
+  auto partial = btv::Pipeline::convertFor(*scan, spec, {10.0f}, po);
+  QVERIFY(partial && partial->coverage);
+  auto whole = btv::Pipeline::convert(*scan, spec, po);
+  QVERIFY(whole);
+  SliceScene scene;
+  scene.scan = scan;
+  scene.window = btv::Window{40.0, 10.0};
+  const SliceViewState axial{btv::SliceAxis::Axial, 16, 1.0, {}, true};
+  const QSize size(128, 128);
+  SliceViewState samplesOnly = axial;
+  samplesOnly.reconstruction = false;
+  const SliceFrame samples = renderSlice(scene, samplesOnly, size, false);
+  QVERIFY(!samples.reconstruction);
+  scene.volume = std::make_shared<const btv::BTVolume>(std::move(partial).value());
+  const SliceFrame part = renderSlice(scene, axial, size, false);
+  QVERIFY(part.reconstruction && part.unconverted);
+  // A slice pixel outside the converted bricks and one inside them (each with its eight
+  // neighbours alike, so that the view's smooth scaling mixes in no other), in view pixels.
+  const btv::SliceGeometry &g = part.geometry;
+  const std::vector<float> rec = btv::sliceReconstruction(*scene.volume, g);
+  const auto alike = [&](int c, int r, bool converted) {
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc)
+        if (std::isnan(rec[static_cast<std::size_t>(r + dr) * g.width + (c + dc)]) == converted)
+          return false;
+    return true;
+  };
+  std::optional<QPoint> outside, inside;
+  for (int r = 1; r + 1 < g.height; ++r)
+    for (int c = 1; c + 1 < g.width; ++c) {
+      const QPoint v = part.toView.map(QPointF(c, r)).toPoint();
+      if (!outside && alike(c, r, false))
+        outside = v;
+      if (!inside && alike(c, r, true))
+        inside = v;
+    }
+  QVERIFY(outside && inside);
+  const auto grey = [](const SliceFrame &f, QPoint p) { return qGray(f.image.pixel(p)); };
+  // Outside: the samples at half their grey.
+  QVERIFY(grey(samples, *outside) > 20);
+  QVERIFY2(std::abs(grey(part, *outside) - grey(samples, *outside) / 2) <= 1,
+           qPrintable(
+               QStringLiteral("%1 vs %2").arg(grey(part, *outside)).arg(grey(samples, *outside))));
+  // Inside: the reconstruction at its full grey, near the samples'.
+  QVERIFY2(
+      std::abs(grey(part, *inside) - grey(samples, *inside)) < 20,
+      qPrintable(QStringLiteral("%1 vs %2").arg(grey(part, *inside)).arg(grey(samples, *inside))));
+  scene.volume = std::make_shared<const btv::BTVolume>(std::move(whole).value());
+  const SliceFrame full = renderSlice(scene, axial, size, false);
+  QVERIFY(full.reconstruction && !full.unconverted);
+  QVERIFY(std::abs(grey(full, *outside) - grey(samples, *outside)) < 20);
 }
 
 } // namespace btview

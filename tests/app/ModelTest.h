@@ -30,6 +30,7 @@ private slots:
   void framePacingLearnsFromTheFramesShown();
   void sceneOverlayDrawsPlanesAndCursor();
   void layoutsListViewsOfMixedKinds();
+  void sliceOfAnOnDemandVolumeDimsWhatIsNotConverted();
 };
 
 } // namespace btview

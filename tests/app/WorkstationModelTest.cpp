@@ -258,7 +258,7 @@ void WorkstationModelTest::measurementsAreUndoableCommands() {
   QCOMPARE(model.measurements().size(), std::size_t{2});
   QCOMPARE(model.measurements()[0].value(), 5.0);
   // The slices draw them.
-  QCOMPARE(model.sliceScene(btv::SliceAxis::Axial).measurements.size(), std::size_t{2});
+  QCOMPARE(model.sliceScene(0).measurements.size(), std::size_t{2});
   // A new scan starts without them.
   QVERIFY(openAndWait(model, QStringLiteral("sphere:16")));
   QVERIFY(model.measurements().empty());
