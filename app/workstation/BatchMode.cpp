@@ -243,7 +243,7 @@ int BatchMode::run(const CommandLine &given) {
 
   // The layout's slice views: the session's, or through the cursor (or the middle ones).
   std::vector<SliceViewState> slices = initialSliceViews();
-  std::vector<std::pair<btv::SliceAxis, int>> planes;
+  std::vector<SlicePlane> planes;
   if (withSlices)
     for (std::size_t i = 0; i < slices.size(); ++i) {
       SliceViewState &s = slices[i];
@@ -255,8 +255,12 @@ int BatchMode::run(const CommandLine &given) {
         s.index =
             btv::SliceGeometry::through(scanData->dims, scanData->placement, s.axis, *cl.cursor)
                 .index;
-      const std::pair<btv::SliceAxis, int> plane(s.axis, sliceGeometry(*scanData, s).index);
-      if (std::find(planes.begin(), planes.end(), plane) == planes.end())
+      const SlicePlane plane{s.axis, sliceGeometry(*scanData, s).index,
+                             sliceViewColor(static_cast<int>(i))};
+      const bool drawn = std::any_of(planes.begin(), planes.end(), [&](const SlicePlane &p) {
+        return p.axis == plane.axis && p.index == plane.index;
+      });
+      if (!drawn)
         planes.push_back(plane);
     }
   // Over the 3D views, as the window draws them: the cursor, the measurements and the shown
@@ -335,8 +339,10 @@ int BatchMode::run(const CommandLine &given) {
     scene.measurements = cl.measurements;
     scene.planes = planes;
     std::vector<MprSlice> drawn;
-    for (const SliceViewState &s : slices)
-      drawn.push_back(MprSlice{scene, s});
+    for (std::size_t i = 0; i < slices.size(); ++i) {
+      scene.color = sliceViewColor(static_cast<int>(i));
+      drawn.push_back(MprSlice{scene, slices[i]});
+    }
     QStringList names;
     out = composeLayout(*layout, cl.size, background, parts, drawn, cl.overlay, &names);
     text[QStringLiteral("Layout")] = layout->id;

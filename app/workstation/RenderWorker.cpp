@@ -408,11 +408,7 @@ public:
     btv::RenderOptions capped;
     capped.clipping = view.settings.clipping;
     if (btv::Capper::wanted(volume->source.get(), capped))
-      if (const auto cap = btv::Capper(*volume, capped.clipping).at(ray))
-        for (std::size_t i = 0; i < hits.size(); ++i)
-          if (cap->value >= values[i])
-            hits[i] =
-                btv::SurfaceHit{cap->distance, Eigen::Vector3d::Zero(), btv::IVec3::Zero(), 0};
+      btv::putCutFace(btv::Capper(*volume, capped.clipping), ray, values, hits);
     int best = -1;
     bool bestOpaque = false;
     for (int i = 0; i < static_cast<int>(hits.size()); ++i) {

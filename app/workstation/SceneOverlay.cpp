@@ -12,13 +12,15 @@ namespace btview {
 
 std::vector<PlaneOutline> planeOutlines(const Eigen::Vector3i &dims,
                                         const btv::Placement &placement,
-                                        const std::vector<std::pair<btv::SliceAxis, int>> &planes) {
+                                        const std::vector<SlicePlane> &planes) {
   std::vector<PlaneOutline> out;
-  for (const auto &[axis, index] : planes) {
-    const btv::SliceGeometry g = btv::SliceGeometry::of(dims, placement, axis, index);
+  for (const SlicePlane &p : planes) {
+    const btv::SliceGeometry g = btv::SliceGeometry::of(dims, placement, p.axis, p.index);
     const double w = g.width - 0.5, h = g.height - 0.5;
     out.push_back(PlaneOutline{
-        axis, {g.patient(-0.5, -0.5), g.patient(w, -0.5), g.patient(w, h), g.patient(-0.5, h)}});
+        p.axis,
+        {g.patient(-0.5, -0.5), g.patient(w, -0.5), g.patient(w, h), g.patient(-0.5, h)},
+        p.color.isValid() ? p.color : sliceColor(p.axis)});
   }
   return out;
 }
@@ -88,7 +90,7 @@ void drawSceneOverlay(QPainter &painter, const btv::Camera &camera, const btv::B
     if (outline.size() != 4)
       continue;
     painter.setBrush(Qt::NoBrush);
-    painter.setPen(QPen(sliceColor(plane.axis), 1.5));
+    painter.setPen(QPen(plane.color.isValid() ? plane.color : sliceColor(plane.axis), 1.5));
     painter.drawPolygon(outline);
   }
   for (const Measurement &m : overlay.measurements) {

@@ -24,18 +24,29 @@
 
 namespace btview {
 
-/// @brief A slice view's plane where it cuts the scan: a rectangle in patient space.
+/// @brief A slice view's plane: its axis, its slice and the view's colour (none: its axis's,
+/// sliceColor).
+struct SlicePlane {
+  btv::SliceAxis axis = btv::SliceAxis::Axial;
+  int index = 0;
+  QColor color;
+  bool operator==(const SlicePlane &) const = default;
+};
+
+/// @brief A slice view's plane where it cuts the scan: a rectangle in patient space, drawn in
+/// the view's colour.
 struct PlaneOutline {
   btv::SliceAxis axis = btv::SliceAxis::Axial;
   std::array<Eigen::Vector3d, 4> corners; ///< patient (LPS, mm), in order around it
+  QColor color;
   bool operator==(const PlaneOutline &) const = default;
 };
 
-/// The outlines of the slices `planes` (axis, index) of a scan of `dims` samples placed by
-/// `placement`: each slice's pixel grid's outer edges, as the slice views show it.
+/// The outlines of the slices `planes` of a scan of `dims` samples placed by `placement`: each
+/// slice's pixel grid's outer edges, as the slice views show it.
 std::vector<PlaneOutline> planeOutlines(const Eigen::Vector3i &dims,
                                         const btv::Placement &placement,
-                                        const std::vector<std::pair<btv::SliceAxis, int>> &planes);
+                                        const std::vector<SlicePlane> &planes);
 
 /// @brief Everything drawn over a 3D frame.
 struct SceneOverlay {

@@ -22,6 +22,12 @@ QColor sliceColor(btv::SliceAxis axis) {
   return {200, 200, 200};
 }
 
+QColor sliceViewColor(int view) {
+  if (view >= 0 && view < 3)
+    return sliceColor(kSliceViewAxes[view]);
+  return {200, 110, 240};
+}
+
 void drawMeasurement(QPainter &p, const QPolygonF &at, const Measurement &m, bool solid) {
   p.setPen(QPen(QColor(80, 230, 255), 1.5, solid ? Qt::SolidLine : Qt::DashLine));
   p.setBrush(Qt::NoBrush);
@@ -172,9 +178,10 @@ SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSi
       p.drawLine(QPointF(-0.5, r), QPointF(g.width - 0.5, r));
     }
   };
-  for (const auto &[axis, index] : scene.planes)
-    if (axis != state.axis)
-      line(sliceGeometry(scan, SliceViewState{axis, index}), sliceColor(axis));
+  for (const SlicePlane &other : scene.planes)
+    if (other.axis != state.axis)
+      line(sliceGeometry(scan, SliceViewState{other.axis, other.index}),
+           other.color.isValid() ? other.color : sliceColor(other.axis));
   if (scene.cropBox) {
     // The crop box's section: dashed, a square handle at the middle of each edge.
     p.resetTransform();
@@ -235,7 +242,8 @@ SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSi
     f.setBold(false);
     f.setPixelSize(std::clamp(size.height() / 28, 9, 14));
     p.setFont(f);
-    p.setPen(sliceColor(state.axis));
+    const QColor own = scene.color.isValid() ? scene.color : sliceColor(state.axis);
+    p.setPen(own);
     static const char *const names[] = {QT_TRANSLATE_NOOP("btview::SliceRender", "Axial"),
                                         QT_TRANSLATE_NOOP("btview::SliceRender", "Coronal"),
                                         QT_TRANSLATE_NOOP("btview::SliceRender", "Sagittal")};
@@ -257,7 +265,7 @@ SliceFrame renderSlice(const SliceScene &scene, const SliceViewState &state, QSi
                      : QStringLiteral("\n") + QCoreApplication::translate("btview::SliceRender",
                                                                           "BT reconstruction")));
     // The frame in the view's colour.
-    QPen frame(sliceColor(state.axis), 2.0);
+    QPen frame(own, 2.0);
     p.setPen(frame);
     p.setBrush(Qt::NoBrush);
     p.drawRect(QRectF(1, 1, size.width() - 2, size.height() - 2));

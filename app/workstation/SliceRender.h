@@ -9,6 +9,7 @@
 #include "Compositor.h"
 #include "Layout.h"
 #include "Measurement.h"
+#include "SceneOverlay.h"
 #include "ViewConfig.h"
 
 #include "core/BTVolume.h"
@@ -47,9 +48,12 @@ struct SliceViewState {
 /// middle slice, showing what the layouts give it first (LayoutView::reconstruction).
 std::vector<SliceViewState> initialSliceViews();
 
-/// The colour of each slice view's frame and plane: axial red, sagittal yellow, coronal green
-/// (as 3D Slicer's).
+/// The colour of each axis's first slice view's frame and plane: axial red, sagittal yellow,
+/// coronal green (as 3D Slicer's).
 QColor sliceColor(btv::SliceAxis axis);
+/// The colour of slice view `view`'s frame and plane, its own: its axis's for the first view of
+/// an axis (sliceColor), violet for the second axial one.
+QColor sliceViewColor(int view);
 
 /// @brief Everything a slice is drawn from (shared, immutable while drawn).
 struct SliceScene {
@@ -61,8 +65,10 @@ struct SliceScene {
   std::optional<Eigen::Vector3d> cursor; ///< patient (LPS, mm)
   /// Drawn projected onto the plane: solid where their points lie within a slice of it.
   std::vector<Measurement> measurements;
-  /// The other slice views' planes, drawn as lines in their colours (axis and index).
-  std::vector<std::pair<btv::SliceAxis, int>> planes;
+  /// The other slice views' planes, drawn as lines in their colours (those of another axis).
+  std::vector<SlicePlane> planes;
+  /// The view's own colour, of its frame and name (none: its axis's, sliceColor).
+  QColor color;
   /// The crop box (Clipping::box, patient mm): its section with the plane, dashed, with a
   /// handle on each edge to drag it by (cropBoxEdges).
   std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> cropBox;

@@ -734,11 +734,13 @@ SliceScene WorkstationModel::sliceScene(int view) const {
   scene.measurements = m_measurements;
   if (!m_pending3.empty())
     scene.measurements.push_back(Measurement{m_pending3});
+  scene.color = sliceViewColor(view);
   for (int i = 0; i < sliceViews(); ++i)
     if (slice(i).axis != axis && showsSliceView(i))
-      scene.planes.emplace_back(
+      scene.planes.push_back(SlicePlane{
           slice(i).axis,
-          m_session.scan().samples ? sliceGeometry(*m_session.scan().samples, slice(i)).index : 0);
+          m_session.scan().samples ? sliceGeometry(*m_session.scan().samples, slice(i)).index : 0,
+          sliceViewColor(i)});
   return scene;
 }
 
@@ -746,11 +748,14 @@ std::vector<PlaneOutline> WorkstationModel::slicePlaneOutlines() const {
   const auto &scan = m_session.scan().samples;
   if (!slicesShown() || !scan)
     return {};
-  // Two views of one slice draw one plane.
-  std::vector<std::pair<btv::SliceAxis, int>> planes;
+  // Two views of one slice draw one plane, in the first one's colour.
+  std::vector<SlicePlane> planes;
   for (int i = 0; i < sliceViews(); ++i) {
-    const std::pair<btv::SliceAxis, int> plane(slice(i).axis, sliceGeometry(*scan, slice(i)).index);
-    if (showsSliceView(i) && std::find(planes.begin(), planes.end(), plane) == planes.end())
+    const SlicePlane plane{slice(i).axis, sliceGeometry(*scan, slice(i)).index, sliceViewColor(i)};
+    const bool drawn = std::any_of(planes.begin(), planes.end(), [&](const SlicePlane &p) {
+      return p.axis == plane.axis && p.index == plane.index;
+    });
+    if (showsSliceView(i) && !drawn)
       planes.push_back(plane);
   }
   return planeOutlines(scan->dims, scan->placement, planes);

@@ -59,6 +59,31 @@ void captureDcmnetLog() {
   });
 }
 
+/// Holds dcmnet's log level (one for every thread) at debug while any thread negotiates an
+/// association: the first to begin raises it, the last to end lowers it again, so that no
+/// thread's negotiation loses the rejection's reason to another's end.
+class DebugWhileNegotiating {
+public:
+  DebugWhileNegotiating() {
+    const std::lock_guard lock(s_mutex);
+    if (s_negotiating++ == 0)
+      dcmtk::log4cplus::Logger::getInstance("dcmtk.dcmnet")
+          .setLogLevel(dcmtk::log4cplus::DEBUG_LOG_LEVEL);
+  }
+  ~DebugWhileNegotiating() {
+    const std::lock_guard lock(s_mutex);
+    if (--s_negotiating == 0)
+      dcmtk::log4cplus::Logger::getInstance("dcmtk.dcmnet")
+          .setLogLevel(dcmtk::log4cplus::WARN_LOG_LEVEL);
+  }
+  DebugWhileNegotiating(const DebugWhileNegotiating &) = delete;
+  DebugWhileNegotiating &operator=(const DebugWhileNegotiating &) = delete;
+
+private:
+  static inline std::mutex s_mutex;
+  static inline int s_negotiating = 0;
+};
+
 /// Collects DCMTK's network messages on this thread while it lives.
 class Captured {
 public:
@@ -262,10 +287,11 @@ Status open(Scu &scu, const DicomNode &node, const NetOptions &o, const std::str
   const Captured log;
   if (OFCondition c = scu.initNetwork(); c.bad())
     return networkError(node, o, what, c, log.text());
-  dcmtk::log4cplus::Logger logger = dcmtk::log4cplus::Logger::getInstance("dcmtk.dcmnet");
-  logger.setLogLevel(dcmtk::log4cplus::DEBUG_LOG_LEVEL);
-  const OFCondition c = scu.negotiateAssociation();
-  logger.setLogLevel(dcmtk::log4cplus::WARN_LOG_LEVEL);
+  OFCondition c;
+  {
+    const DebugWhileNegotiating debug;
+    c = scu.negotiateAssociation();
+  }
   if (c.bad())
     return networkError(node, o, what, c, log.text());
   return Ok{};

@@ -24,33 +24,15 @@ std::optional<CapHit> Capper::at(const PixelRay &ray) const {
     return std::nullopt;
   const glm::dvec3 o = ray.origin, d = ray.direction;
   // The ray's segment within the lattice.
-  double t0 = 0.0, t1 = ray.length;
-  for (int a = 0; a < 3; ++a) {
-    if (d[a] == 0.0) {
-      if (o[a] < 0.0 || o[a] > m_dims[a])
-        return std::nullopt;
-      continue;
-    }
-    double ta = (0.0 - o[a]) / d[a], tb = (m_dims[a] - o[a]) / d[a];
-    if (ta > tb)
-      std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  }
+  const auto [t0, t1] = segmentInBox(o, d, glm::dvec3(0.0), m_dims, 0.0, ray.length);
+  if (t0 > t1)
+    return std::nullopt;
   // Within the planes' kept region: the entry is a plane's where one of them raises it.
-  double c0 = -std::numeric_limits<double>::infinity(), c1 = ray.length;
-  for (const Eigen::Vector4d &h : m_clip) {
-    const double at = h.x() * o.x + h.y() * o.y + h.z() * o.z + h.w();
-    const double rate = h.x() * d.x + h.y() * d.y + h.z() * d.z;
-    if (rate == 0.0) {
-      if (at < 0.0)
-        return std::nullopt;
-    } else if (rate > 0.0) {
-      c0 = std::max(c0, -at / rate);
-    } else {
-      c1 = std::min(c1, -at / rate);
-    }
-  }
+  const std::optional<std::pair<double, double>> kept =
+      keptInterval(o, d, m_clip, -std::numeric_limits<double>::infinity(), ray.length);
+  if (!kept)
+    return std::nullopt;
+  const auto [c0, c1] = *kept;
   if (!(c0 > t0) || c0 > std::min(t1, c1))
     return std::nullopt;
   const glm::dvec3 p = o + c0 * d;

@@ -54,24 +54,6 @@ double bisect(const std::array<double, 4> &k) {
   return 0.5 * (l + r);
 }
 
-// The segment of `ray` inside the box [lo, hi]: [t0, t1], empty when t0 > t1.
-std::pair<double, double> clipToBox(const glm::dvec3 &o, const glm::dvec3 &d, const glm::dvec3 &lo,
-                                    const glm::dvec3 &hi, double t0, double t1) {
-  for (int a = 0; a < 3; ++a) {
-    if (d[a] == 0.0) {
-      if (o[a] < lo[a] || o[a] > hi[a])
-        return {1.0, 0.0};
-      continue;
-    }
-    double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
-    if (ta > tb)
-      std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  }
-  return {t0, t1};
-}
-
 /// Visits, front to back, the cells of edge `cell` of the grid [lo, hi) (cell units from `lo`;
 /// `cells` per axis) that the ray crosses within [t0, t1], with the parameter where it enters
 /// each. `visit(cell, tEnter, tExit)` returns false to stop.
@@ -168,6 +150,21 @@ Eigen::Vector3f shadeSurface(Eigen::Vector3f n, const Eigen::Vector3f &base, boo
   return cool + s * (warm - cool);
 }
 
+std::optional<CapHit> putCutFace(const Capper &capper, const PixelRay &ray,
+                                 const std::vector<float> &isovalues,
+                                 std::vector<std::optional<SurfaceHit>> &hits, bool *capped) {
+  const std::optional<CapHit> cap = capper.at(ray);
+  if (!cap)
+    return std::nullopt;
+  for (std::size_t k = 0; k < isovalues.size() && k < hits.size(); ++k)
+    if (cap->value >= isovalues[k]) {
+      hits[k] = SurfaceHit{cap->distance, Eigen::Vector3d::Zero(), IVec3::Zero(), 0};
+      if (capped != nullptr)
+        capped[k] = true;
+    }
+  return cap;
+}
+
 CpuRayCaster::CpuRayCaster(const BTVolume &volume, int brickSize)
     : m_volume(volume),
       m_ranges(volume.coverage && volume.coverage->present
@@ -205,21 +202,12 @@ void CpuRayCaster::walk(const PixelRay &ray, const std::vector<float> &isovalues
   const glm::dvec3 o = ray.origin, d = ray.direction;
   hits.assign(isovalues.size(), std::nullopt);
   auto [t0, t1] =
-      clipToBox(o, d, glm::dvec3(0.0), glm::dvec3(dims[0], dims[1], dims[2]), 0.0, ray.length);
+      segmentInBox(o, d, glm::dvec3(0.0), glm::dvec3(dims[0], dims[1], dims[2]), 0.0, ray.length);
   // The clip planes bound the interval: no root is sought beyond them.
-  double c0 = 0.0, c1 = ray.length;
-  for (const Eigen::Vector4d &h : clip) {
-    const double at = h.x() * o.x + h.y() * o.y + h.z() * o.z + h.w();
-    const double rate = h.x() * d.x + h.y() * d.y + h.z() * d.z;
-    if (rate == 0.0) {
-      if (at < 0.0)
-        return; // parallel, and outside
-    } else if (rate > 0.0) {
-      c0 = std::max(c0, -at / rate);
-    } else {
-      c1 = std::min(c1, -at / rate);
-    }
-  }
+  const std::optional<std::pair<double, double>> kept = keptInterval(o, d, clip, 0.0, ray.length);
+  if (!kept)
+    return;
+  const auto [c0, c1] = *kept;
   t0 = std::max(t0, c0);
   t1 = std::min(t1, c1);
   if (t0 > t1 || isovalues.empty())
@@ -384,14 +372,9 @@ void CpuRayCaster::shadePixel(const Frame &f, int x, int y,
   std::array<bool, kMaxSurfaces> capped{};
   float capGrey = 0.0f;
   if (f.capper != nullptr)
-    if (const std::optional<CapHit> cap = f.capper->at(ray)) {
+    if (const std::optional<CapHit> cap =
+            putCutFace(*f.capper, ray, f.isovalues, hits, capped.data()))
       capGrey = f.capper->grey(cap->value);
-      for (std::size_t k = 0; k < n; ++k)
-        if (cap->value >= f.isovalues[k]) {
-          hits[k] = SurfaceHit{cap->distance, Eigen::Vector3d::Zero(), IVec3::Zero(), 0};
-          capped[k] = true;
-        }
-    }
   // Front to back, in depth order, as the deferred pass composites.
   std::array<int, kMaxSurfaces> order{};
   int count = 0;

@@ -43,6 +43,16 @@ struct SurfaceHit {
   int tet = 0; ///< the partition's tetrahedron within that voxel
 };
 
+/// Puts the cut face that `capper` finds on `ray` into `hits` (one per value of `isovalues`):
+/// each surface whose solid the plane opens there (the scan's value at or above its isovalue)
+/// is hit at the plane, nearer than any hit of it behind. The frames draw it so, and a pick
+/// finds it there. Returns the cut face (none: the ray meets none); `capped`, when given (as
+/// many as `hits`), marks the surfaces it replaced.
+std::optional<CapHit> putCutFace(const Capper &capper, const PixelRay &ray,
+                                 const std::vector<float> &isovalues,
+                                 std::vector<std::optional<SurfaceHit>> &hits,
+                                 bool *capped = nullptr);
+
 /// The smallest root in [0, 1] of the cubic with Bernstein coefficients `c`, or a negative value
 /// where there is none: the GPU ray pass's method (Descartes' rule of signs on subdivided
 /// Bernstein coefficients, then bisection on an interval with exactly one root), so that double

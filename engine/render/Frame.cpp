@@ -94,4 +94,40 @@ bool FrameSpec::sameGeometry(const FrameSpec &o) const {
   return clipping.box == o.clipping.box && clipping.plane == o.clipping.plane;
 }
 
+std::pair<double, double> segmentInBox(const glm::dvec3 &o, const glm::dvec3 &d,
+                                       const glm::dvec3 &lo, const glm::dvec3 &hi, double t0,
+                                       double t1) {
+  for (int a = 0; a < 3; ++a) {
+    if (d[a] == 0.0) {
+      if (o[a] < lo[a] || o[a] > hi[a])
+        return {1.0, 0.0};
+      continue;
+    }
+    double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+    if (ta > tb)
+      std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return {t0, t1};
+}
+
+std::optional<std::pair<double, double>> keptInterval(const glm::dvec3 &o, const glm::dvec3 &d,
+                                                      const std::vector<Eigen::Vector4d> &clip,
+                                                      double c0, double c1) {
+  for (const Eigen::Vector4d &h : clip) {
+    const double at = h.x() * o.x + h.y() * o.y + h.z() * o.z + h.w();
+    const double rate = h.x() * d.x + h.y() * d.y + h.z() * d.z;
+    if (rate == 0.0) {
+      if (at < 0.0)
+        return std::nullopt; // parallel, and outside
+    } else if (rate > 0.0) {
+      c0 = std::max(c0, -at / rate);
+    } else {
+      c1 = std::min(c1, -at / rate);
+    }
+  }
+  return std::pair{c0, c1};
+}
+
 } // namespace btv

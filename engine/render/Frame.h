@@ -84,6 +84,20 @@ struct Clipping {
 /// The most clip planes a frame takes (a box and one plane).
 inline constexpr int kMaxClipPlanes = 7;
 
+/// The part of [t0, t1] where the ray o + t·d lies inside the box [lo, hi]: empty when the
+/// result's first is above its second.
+std::pair<double, double> segmentInBox(const glm::dvec3 &o, const glm::dvec3 &d,
+                                       const glm::dvec3 &lo, const glm::dvec3 &hi, double t0,
+                                       double t1);
+/// The part of [c0, c1] where the ray o + t·d stays in the half spaces `clip` (rows (a, b)
+/// keeping a · v + b ≥ 0, as Clipping::latticeHalfSpaces gives them): a plane the ray enters
+/// the kept region through raises c0 to it, one it leaves through lowers c1. None where the ray
+/// runs parallel to a plane, outside it. Both backends bound their rays by it, and the cut
+/// faces are where it raised c0.
+std::optional<std::pair<double, double>> keptInterval(const glm::dvec3 &o, const glm::dvec3 &d,
+                                                      const std::vector<Eigen::Vector4d> &clip,
+                                                      double c0, double c1);
+
 struct RenderedImage;
 
 /// @brief What to draw.

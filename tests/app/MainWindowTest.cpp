@@ -3661,10 +3661,14 @@ void MainWindowTest::sliceLayoutPutsTheAxialBesideThe3D() {
 }
 
 namespace {
-/// The mean difference of two pictures' grey values, both scaled to 64×64.
+/// The mean difference of two slice views' grey values within their frames and captions (the
+/// middle 70 % each way), both scaled to 64×64.
 double meanGreyDifference(const QImage &a, const QImage &b) {
   const auto grey = [](const QImage &i) {
-    return i.scaled(64, 64, Qt::IgnoreAspectRatio, Qt::SmoothTransformation)
+    const QRect inner(i.width() * 15 / 100, i.height() * 15 / 100, i.width() * 70 / 100,
+                      i.height() * 70 / 100);
+    return i.copy(inner)
+        .scaled(64, 64, Qt::IgnoreAspectRatio, Qt::SmoothTransformation)
         .convertToFormat(QImage::Format_Grayscale8);
   };
   const QImage x = grey(a), y = grey(b);
@@ -3743,7 +3747,14 @@ void MainWindowTest::compareLayoutShowsTheSamplesBesideTheReconstruction() {
   QCOMPARE(w.model().slice(3).index, bt->frame().geometry.index + 1);
   QCOMPARE(w.model().slice(0).index, index);
   QTRY_VERIFY_WITH_TIMEOUT(drawn(), kTimeout);
-  QCOMPARE(w.model().slicePlaneOutlines().size(), std::size_t{2});
+  {
+    // Each view's plane in 3D in the view's own colour: two axial views, two colours.
+    const std::vector<PlaneOutline> planes = w.model().slicePlaneOutlines();
+    QCOMPARE(planes.size(), std::size_t{2});
+    QCOMPARE(planes[0].color, sliceViewColor(0));
+    QCOMPARE(planes[1].color, sliceViewColor(3));
+    QVERIFY(sliceViewColor(3) != sliceViewColor(0));
+  }
   const QPointF at(samples->width() * 0.5, samples->height() * 0.5);
   QTest::mouseClick(samples, Qt::LeftButton, Qt::NoModifier, at.toPoint());
   QVERIFY(w.cursorPoint());
@@ -3755,6 +3766,17 @@ void MainWindowTest::compareLayoutShowsTheSamplesBesideTheReconstruction() {
   const QString png = dir.filePath(QStringLiteral("compare.png"));
   QString error;
   QVERIFY2(w.saveScreenshot(png, QSize(384, 128), true, false, &error), qPrintable(error));
+  {
+    // Each slice view framed in its own colour.
+    const QImage shot(png);
+    const auto near = [](QColor a, QColor b) {
+      return std::abs(a.red() - b.red()) < 30 && std::abs(a.green() - b.green()) < 30 &&
+             std::abs(a.blue() - b.blue()) < 30;
+    };
+    QVERIFY(near(shot.pixelColor(64, 1), sliceViewColor(0)));
+    QVERIFY2(near(shot.pixelColor(192, 1), sliceViewColor(3)),
+             qPrintable(shot.pixelColor(192, 1).name()));
+  }
   const QString names = QImage(png).text(QStringLiteral("Slices"));
   const QStringList both = names.split(QStringLiteral(", "));
   QCOMPARE(both.size(), 2);
