@@ -659,7 +659,7 @@ void MainWindow::loadSettings() {
     view(i)->setPerspective(perspective);
   }
   // The other views of a comparison layout: their own filter, reference and lighting.
-  for (int i = 1; i < 4; ++i) {
+  for (int i = 1; i < Session::kMaxViews; ++i) {
     const QString key = QStringLiteral("views/%1/").arg(i);
     const auto f = FilterChoice::parse(s.value(key + QStringLiteral("filter")).toString());
     if (!f || !f->usable())
@@ -695,7 +695,7 @@ void MainWindow::saveSettings() {
   s.setValue(QStringLiteral("colors"), colors);
   s.setValue(QStringLiteral("phong"), c.phong);
   s.setValue(QStringLiteral("perspective"), view(0)->perspective());
-  for (int i = 1; i < 4; ++i) {
+  for (int i = 1; i < Session::kMaxViews; ++i) {
     const QString key = QStringLiteral("views/%1/").arg(i);
     const ViewConfig &vc = view(i)->config();
     s.setValue(key + QStringLiteral("filter"), FilterChoice(vc.askedChoice()).id());

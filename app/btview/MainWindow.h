@@ -288,7 +288,7 @@ private:
   /// Says once, in the log and the status bar, when OpenGL is software rendering.
   void noteSoftwareGl();
 
-  std::array<ViewWidget *, 4> m_views{};
+  std::vector<ViewWidget *> m_views = std::vector<ViewWidget *>(Session::kMaxViews);
   RenderWorker *m_renderer = nullptr; ///< renders every view (created before them)
   /// The model: session, conversions, layout, linking, cursor and undo. Created before the
   /// views, which draw its view states.

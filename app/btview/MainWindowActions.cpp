@@ -254,7 +254,7 @@ void MainWindow::setActiveView(int index) {
 }
 
 void MainWindow::onActiveChanged() {
-  for (int i = 0; i < 4; ++i)
+  for (int i = 0; i < Session::kMaxViews; ++i)
     view(i)->setActive(session().layout() > 1 && i == session().active());
   const ViewConfig &c = view(session().active())->config();
   m_panel->setConfig(c);

@@ -28,7 +28,7 @@ SessionFile MainWindow::currentSession() const {
   s.layout = viewLayout().id;
   s.active = session().active();
   s.linked = session().linked();
-  for (int i = 0; i < 4; ++i)
+  for (int i = 0; i < Session::kMaxViews; ++i)
     s.views[static_cast<std::size_t>(i)] = {session().view(i).settings, session().view(i).camera};
   s.slices.clear();
   for (int i = 0; i < m_model->sliceViews(); ++i)
@@ -99,7 +99,7 @@ void MainWindow::applyRestore() {
   }
   setViewLayout(s.layout);
   m_model->setLinked(false); // the cameras come back one by one
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < Session::kMaxViews; ++i) {
     m_model->applyConfig(i, s.views[static_cast<std::size_t>(i)].config);
     m_model->setCamera(i, s.views[static_cast<std::size_t>(i)].camera);
   }

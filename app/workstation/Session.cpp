@@ -19,8 +19,8 @@ void Session::setScan(const ConversionResult &result, const QString &name) {
   m_cache.retainSource(m_scan.source.id().toStdString());
 }
 
-std::array<ViewConfig, Session::kMaxViews>
-Session::settingsForNewScan(std::array<ViewConfig, kMaxViews> views, const ConversionResult &result,
+std::vector<ViewConfig>
+Session::settingsForNewScan(std::vector<ViewConfig> views, const ConversionResult &result,
                             const std::optional<std::vector<Surface>> &surfaces) {
   for (ViewConfig &c : views)
     c = c.forNewScan();

@@ -75,6 +75,7 @@ struct ConversionBudgets {
 /// @endcode
 class Session {
 public:
+  /// The 3D views a layout may show (views 0 .. kMaxViews - 1).
   static constexpr int kMaxViews = 4;
 
   [[nodiscard]] const SessionScan &scan() const { return m_scan; }
@@ -85,8 +86,8 @@ public:
   /// view's own filter again (not the previous scan's replacement), a `.btv` file's own, the
   /// plan's replacements for this scan, and new isosurfaces in four slots: `surfaces` (--iso)
   /// when given, else the preset skin over bone from the scan's statistics.
-  static std::array<ViewConfig, kMaxViews>
-  settingsForNewScan(std::array<ViewConfig, kMaxViews> views, const ConversionResult &result,
+  static std::vector<ViewConfig>
+  settingsForNewScan(std::vector<ViewConfig> views, const ConversionResult &result,
                      const std::optional<std::vector<Surface>> &surfaces);
   /// The conversion that opens `source` (`inMemory`: the whole scan already read, cropped to the
   /// source's crop instead of reading the file again): the shown views' filters as the user
@@ -125,12 +126,20 @@ public:
 
   /// View `index`'s state. Mutable only for the ViewWidget that draws it (which re-renders on
   /// each change); everyone else edits it through that widget.
-  [[nodiscard]] btv::ViewState &viewState(int index) { return m_views.at(index); }
-  [[nodiscard]] const btv::ViewState &view(int index) const { return m_views.at(index); }
+  [[nodiscard]] btv::ViewState &viewState(int index) {
+    return m_views.at(static_cast<std::size_t>(index));
+  }
+  [[nodiscard]] const btv::ViewState &view(int index) const {
+    return m_views.at(static_cast<std::size_t>(index));
+  }
   /// What view `index` shows. Mutable only for the ViewWidget that draws it (ViewWidget::
   /// setContent); everyone else reads it.
-  [[nodiscard]] ViewContent &content(int index) { return m_content.at(index); }
-  [[nodiscard]] const ViewContent &content(int index) const { return m_content.at(index); }
+  [[nodiscard]] ViewContent &content(int index) {
+    return m_content.at(static_cast<std::size_t>(index));
+  }
+  [[nodiscard]] const ViewContent &content(int index) const {
+    return m_content.at(static_cast<std::size_t>(index));
+  }
   /// The filter view `index`'s volume was converted with (none while it waits for one).
   [[nodiscard]] std::optional<FilterChoice> shownChoice(int index) const {
     const ViewContent &c = m_content.at(index);
@@ -152,8 +161,9 @@ public:
 private:
   SessionScan m_scan;
   VolumeCache m_cache;
-  std::array<btv::ViewState, kMaxViews> m_views;
-  std::array<ViewContent, kMaxViews> m_content;
+  // The 3D views, kMaxViews of them, made once: their widgets draw them by reference.
+  std::vector<btv::ViewState> m_views = std::vector<btv::ViewState>(kMaxViews);
+  std::vector<ViewContent> m_content = std::vector<ViewContent>(kMaxViews);
   int m_layout = 1, m_active = 0;
   bool m_linked = true;
   btv::UploadOptions m_upload;

@@ -152,12 +152,12 @@ btv::Result<SessionFile> SessionFile::fromJson(const QByteArray &json, const QSt
   s.layout = root.value(QStringLiteral("layout")).toString(QStringLiteral("1"));
   if (findLayout(s.layout) == nullptr)
     return bad(QStringLiteral("unknown layout '%1' (1, 1x2, 2x2, mpr or slice)").arg(s.layout));
-  s.active = std::clamp(root.value(QStringLiteral("active")).toInt(), 0, 3);
+  s.active = std::clamp(root.value(QStringLiteral("active")).toInt(), 0, Session::kMaxViews - 1);
   s.linked = root.value(QStringLiteral("linkCameras")).toBool(true);
   const QJsonArray vs = root.value(QStringLiteral("views")).toArray();
-  if (vs.size() != 4)
-    return bad(QStringLiteral("it holds %1 views, not 4").arg(vs.size()));
-  for (int i = 0; i < 4; ++i) {
+  if (vs.size() != Session::kMaxViews)
+    return bad(QStringLiteral("it holds %1 views, not %2").arg(vs.size()).arg(Session::kMaxViews));
+  for (int i = 0; i < Session::kMaxViews; ++i) {
     const QJsonObject o = vs[i].toObject();
     SessionView &v = s.views[static_cast<std::size_t>(i)];
     const auto f = FilterChoice::parse(o.value(QStringLiteral("filter")).toString());

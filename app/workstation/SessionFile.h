@@ -7,6 +7,7 @@
 
 #include "Converter.h"
 #include "Measurement.h"
+#include "Session.h"
 #include "SliceRender.h"
 #include "ViewConfig.h"
 
@@ -41,7 +42,8 @@ struct SessionFile {
   QString layout = QStringLiteral("1"); ///< a layout's id (btview::layouts())
   int active = 0;
   bool linked = true;
-  std::array<SessionView, 4> views;
+  /// The 3D views, Session::kMaxViews of them (the hidden ones' too).
+  std::vector<SessionView> views = std::vector<SessionView>(Session::kMaxViews);
   /// The slice views, by the model's index (initialSliceViews()).
   std::vector<SliceViewState> slices = initialSliceViews();
   std::optional<btv::Window> window;

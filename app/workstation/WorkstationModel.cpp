@@ -185,9 +185,8 @@ void WorkstationModel::openScan(const ScanSource &given,
   m_converter.start(std::move(r));
 }
 
-std::array<ViewConfig, WorkstationModel::kMaxViews>
-WorkstationModel::adoptNewScan(const ConversionResult &result) {
-  std::array<ViewConfig, kMaxViews> configs;
+std::vector<ViewConfig> WorkstationModel::adoptNewScan(const ConversionResult &result) {
+  std::vector<ViewConfig> configs(kMaxViews);
   for (int i = 0; i < kMaxViews; ++i)
     configs[static_cast<std::size_t>(i)] = config(i);
   m_session.setScan(result, m_pendingName);
@@ -251,7 +250,7 @@ void WorkstationModel::onPreview(const ConversionResult &preview) {
     return;
   for (const QString &w : preview.warnings)
     emit message(tr("Warning: %1").arg(w));
-  std::array<ViewConfig, kMaxViews> configs = adoptNewScan(preview);
+  std::vector<ViewConfig> configs = adoptNewScan(preview);
   m_previewAdopted = true;
   // The placeholders (no brick converted) go to the views, not to the cache.
   std::map<QString, std::shared_ptr<const btv::BTVolume>> placeholders;
@@ -260,7 +259,7 @@ void WorkstationModel::onPreview(const ConversionResult &preview) {
   // Their bricks are drawn as they convert, slab by slab, over the preview (attached first:
   // the views' first frames of the placeholders find their streams).
   attachStreams(preview);
-  m_beforeStream = {};
+  m_beforeStream.assign(kMaxViews, std::nullopt);
   assignVolumes(true, &configs, placeholders);
   emit activeConfigChanged();
   emit message(
@@ -281,7 +280,7 @@ void WorkstationModel::onStreamPreview(const ConversionResult &preview) {
     placeholders[preview.request.choices[i].id()] = preview.volumes[i];
   // What the views of those filters show now, exactly, comes back if the conversion does not
   // finish (a volume of another filter keeps its own name).
-  m_beforeStream = {};
+  m_beforeStream.assign(kMaxViews, std::nullopt);
   for (int i = 0; i < m_session.layout(); ++i)
     if (placeholders.count(FilterChoice(config(i).choice).id()) != 0 &&
         content(i).scanId == m_session.scan().id)
@@ -339,7 +338,7 @@ void WorkstationModel::endStreams(const ConversionResult &result) {
     }
   }
   m_pending.clear();
-  m_beforeStream = {};
+  m_beforeStream.assign(kMaxViews, std::nullopt);
 }
 
 void WorkstationModel::onFinished(const ConversionResult &result) {
@@ -370,7 +369,7 @@ void WorkstationModel::onFinished(const ConversionResult &result) {
   const bool newScan = result.request.tag == NewScan && !adopted;
   // A refilter of a scan that is no longer the one named goes into the cache only.
   const bool current = newScan || m_session.isCurrent(result);
-  std::array<ViewConfig, kMaxViews> configs;
+  std::vector<ViewConfig> configs(kMaxViews);
   for (int i = 0; i < kMaxViews; ++i)
     configs[static_cast<std::size_t>(i)] = config(i);
   if (newScan)
@@ -411,7 +410,7 @@ void WorkstationModel::onFinished(const ConversionResult &result) {
 }
 
 void WorkstationModel::assignVolumes(
-    bool resetCameras, const std::array<ViewConfig, kMaxViews> *configs,
+    bool resetCameras, const std::vector<ViewConfig> *configs,
     const std::map<QString, std::shared_ptr<const btv::BTVolume>> &converted) {
   const SessionScan &scan = m_session.scan();
   for (int i = 0; i < kMaxViews; ++i) {

@@ -276,11 +276,11 @@ private:
   void attachStreams(const ConversionResult &preview);
   void endStreams(const ConversionResult &result);
   /// Makes `result`'s scan the session's; returns the views' new settings.
-  std::array<ViewConfig, kMaxViews> adoptNewScan(const ConversionResult &result);
+  std::vector<ViewConfig> adoptNewScan(const ConversionResult &result);
   /// Gives every shown view the volume of the current scan for its filter (`converted` first,
   /// then the pending volumes, then the cache) with its configuration (`configs`, or its own).
   /// A view left without one never keeps another scan's volume: it waits, naming the scan.
-  void assignVolumes(bool resetCameras, const std::array<ViewConfig, kMaxViews> *configs,
+  void assignVolumes(bool resetCameras, const std::vector<ViewConfig> *configs,
                      const std::map<QString, std::shared_ptr<const btv::BTVolume>> &converted);
   /// Views whose new filter never arrived go back to the filter of the volume they show.
   void revertUnconverted();
@@ -292,8 +292,9 @@ private:
   QUndoStack m_undo;
   std::vector<PendingVolume> m_pending;
   /// Per view, for a refilter or an extension while it streams: what it showed before.
-  std::array<std::optional<ViewContent>, kMaxViews> m_beforeStream;
-  std::array<bool, kMaxViews> m_restored{};
+  std::vector<std::optional<ViewContent>> m_beforeStream =
+      std::vector<std::optional<ViewContent>>(kMaxViews);
+  std::vector<bool> m_restored = std::vector<bool>(kMaxViews, false);
   std::optional<Eigen::Vector3d> m_cursor;
   std::vector<Measurement> m_measurements;
   std::vector<Eigen::Vector3d> m_pending3;

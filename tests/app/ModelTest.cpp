@@ -507,7 +507,7 @@ void ModelTest::newScanSettingsFollowThePlanAndThePreset() {
   FilterChoice asked; // face-centred
   FilterChoice coarser = asked;
   coarser.partition = btv::PartitionKind::Freudenthal;
-  std::array<ViewConfig, Session::kMaxViews> views;
+  std::vector<ViewConfig> views(Session::kMaxViews);
   views[0].choice = coarser;
   views[0].requested = asked; // replaced for the previous scan
   const FilterChoice catmullRom{btv::FilterKind::CatmullRom, btv::PartitionKind::FaceDivided,
