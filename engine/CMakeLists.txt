@@ -31,6 +31,7 @@ add_library(btv_io STATIC
   io/LoadScan.cpp
   io/Dicom.cpp
   io/DicomGeometry.cpp
+  io/DicomPixels.cpp
   io/DicomVolumes.cpp
   io/SecondaryCapture.cpp
 )

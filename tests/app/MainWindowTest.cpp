@@ -3703,6 +3703,10 @@ void MainWindowTest::compareLayoutShowsTheSamplesBesideTheReconstruction() {
   QVERIFY(!w.sliceView(btv::SliceAxis::Coronal)->isVisible());
   QVERIFY(samples->geometry().right() < bt->geometry().left());
   QVERIFY(bt->geometry().right() < w.view(0)->geometry().left());
+  // Of one size, so that the two pictures compare pixel by pixel (a grid of three columns may
+  // give them widths a pixel apart).
+  samples->setFixedSize(200, 200);
+  bt->setFixedSize(200, 200);
   const auto drawn = [&] {
     return samples->frames() > 0 && !samples->rendering() && bt->frames() > 0 && !bt->rendering();
   };
