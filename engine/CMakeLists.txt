@@ -40,7 +40,7 @@ target_link_libraries(btv_io PUBLIC btv_core ZLIB::ZLIB
 
 # btv_net: DICOM networking with a PACS (echo, find, get, store); DCMTK's dcmnet is private to
 # it.
-add_library(btv_net STATIC net/Pacs.cpp)
+add_library(btv_net STATIC net/Pacs.cpp net/PacsFolders.cpp net/PacsLog.cpp)
 target_include_directories(btv_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(btv_net PUBLIC btv_core PRIVATE DCMTK::dcmnet DCMTK::dcmdata DCMTK::oflog)
 target_compile_options(btv_net PRIVATE -Wall -Wextra -Wpedantic)

@@ -1,5 +1,7 @@
 #include "net/Pacs.h"
 
+#include "net/PacsLog.h"
+
 #include <dcmtk/config/osconfig.h> // first: DCMTK's configuration
 
 #include <dcmtk/dcmdata/dcdeftag.h>
@@ -27,132 +29,6 @@
 namespace btv {
 
 namespace {
-
-// --- what DCMTK says --------------------------------------------------------------------------
-// DcmSCU reports the reason of a rejected association only to its logger. Its messages go to a
-// per-thread buffer instead of the console: the error names the reason, and nothing else of
-// the exchange is printed or kept.
-thread_local std::string *t_capture = nullptr;
-
-class CaptureAppender final : public dcmtk::log4cplus::Appender {
-public:
-  ~CaptureAppender() override { destructorImpl(); }
-  void close() override {}
-
-protected:
-  void append(const dcmtk::log4cplus::spi::InternalLoggingEvent &event) override {
-    if (t_capture != nullptr) {
-      t_capture->append(event.getMessage().c_str());
-      t_capture->push_back('\n');
-    }
-  }
-};
-
-void captureDcmnetLog() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    dcmtk::log4cplus::Logger logger = dcmtk::log4cplus::Logger::getInstance("dcmtk.dcmnet");
-    logger.removeAllAppenders();
-    logger.setAdditivity(false);
-    logger.addAppender(dcmtk::log4cplus::SharedAppenderPtr(new CaptureAppender));
-    logger.setLogLevel(dcmtk::log4cplus::WARN_LOG_LEVEL);
-  });
-}
-
-/// Holds dcmnet's log level (one for every thread) at debug while any thread negotiates an
-/// association: the first to begin raises it, the last to end lowers it again, so that no
-/// thread's negotiation loses the rejection's reason to another's end.
-class DebugWhileNegotiating {
-public:
-  DebugWhileNegotiating() {
-    const std::lock_guard lock(s_mutex);
-    if (s_negotiating++ == 0)
-      dcmtk::log4cplus::Logger::getInstance("dcmtk.dcmnet")
-          .setLogLevel(dcmtk::log4cplus::DEBUG_LOG_LEVEL);
-  }
-  ~DebugWhileNegotiating() {
-    const std::lock_guard lock(s_mutex);
-    if (--s_negotiating == 0)
-      dcmtk::log4cplus::Logger::getInstance("dcmtk.dcmnet")
-          .setLogLevel(dcmtk::log4cplus::WARN_LOG_LEVEL);
-  }
-  DebugWhileNegotiating(const DebugWhileNegotiating &) = delete;
-  DebugWhileNegotiating &operator=(const DebugWhileNegotiating &) = delete;
-
-private:
-  static inline std::mutex s_mutex;
-  static inline int s_negotiating = 0;
-};
-
-/// Collects DCMTK's network messages on this thread while it lives.
-class Captured {
-public:
-  Captured() : m_previous(t_capture) { t_capture = &m_text; }
-  ~Captured() { t_capture = m_previous; }
-  Captured(const Captured &) = delete;
-  Captured &operator=(const Captured &) = delete;
-  [[nodiscard]] const std::string &text() const { return m_text; }
-
-private:
-  std::string m_text;
-  std::string *m_previous;
-};
-
-bool contains(std::string_view text, std::string_view part) {
-  return std::search(text.begin(), text.end(), part.begin(), part.end(), [](char a, char b) {
-           return std::tolower(static_cast<unsigned char>(a)) ==
-                  std::tolower(static_cast<unsigned char>(b));
-         }) != text.end();
-}
-
-/// The line of `log` after "Reason: " (the reject reason), or empty.
-std::string rejectReason(const std::string &log) {
-  const std::size_t at = log.find("Reason: ");
-  if (at == std::string::npos)
-    return {};
-  const std::size_t end = log.find('\n', at);
-  return log.substr(at + 8, end == std::string::npos ? std::string::npos : end - at - 8);
-}
-
-/// One message per case: refused, unknown AE titles, rejected (its reason), timeout, malformed.
-/// The condition says which; DCMTK's messages (`log`) give a rejection's reason.
-Error networkError(const DicomNode &node, const NetOptions &o, const std::string &what,
-                   const OFCondition &cond, const std::string &log) {
-  const std::string at = node.host + ":" + std::to_string(node.port);
-  const std::string text = cond.text();
-  if (cond == DUL_ASSOCIATIONREJECTED || contains(text, "Association Rejected")) {
-    const std::string reason = rejectReason(log);
-    if (contains(reason, "Called AE Title Not Recognized"))
-      return makeError(what + ": the server at " + at + " does not know the called AE title '" +
-                       node.calledAeTitle + "' (association rejected)");
-    if (contains(reason, "Calling AE Title Not Recognized"))
-      return makeError(what + ": the server at " + at + " does not accept our AE title '" +
-                       node.callingAeTitle +
-                       "' (association rejected); add it to the server's DICOM nodes");
-    return makeError(what + ": the server at " + at + " rejected the association" +
-                     (reason.empty() ? std::string{} : " (" + reason + ")"));
-  }
-  if (contains(text, "Connection refused"))
-    return makeError(what + ": nothing listens at " + at + " (connection refused)");
-  if (contains(text, "timeout") || contains(text, "timed out") || cond == DIMSE_NODATAAVAILABLE)
-    return makeError(
-        what + ": " + at + " did not answer within " +
-        std::to_string(contains(text, "TCP") ? o.connectTimeoutSeconds : o.timeoutSeconds) +
-        " s (timeout)");
-  if (contains(text, "Unknown host") || contains(text, "Name or service not known") ||
-      contains(text, "Temporary failure in name resolution"))
-    return makeError(what + ": unknown host '" + node.host + "'");
-  if (cond == DUL_ILLEGALPDU || cond == DUL_UNEXPECTEDPDU || cond == DIMSE_PARSEFAILED ||
-      contains(text, "PDU") || contains(text, "parse") || contains(text, "Illegal"))
-    return makeError(what + ": the server at " + at + " answered something malformed (" + text +
-                     ")");
-  if (cond == DUL_PEERABORTEDASSOCIATION || cond == DUL_PEERREQUESTEDRELEASE ||
-      contains(text, "Peer aborted") || contains(text, "closed") || contains(text, "Network"))
-    return makeError(what + ": the server at " + at +
-                     " closed the connection (a server that does not accept our AE title '" +
-                     node.callingAeTitle + "' for this service does so)");
-  return makeError(what + " with " + at + ": " + text);
-}
 
 std::string statusText(Uint16 status) {
   char hex[8];
@@ -360,115 +236,7 @@ void put(DcmDataset &d, const DcmTagKey &tag, const std::string &v) {
   d.putAndInsertOFStringArray(tag, v.c_str());
 }
 
-std::size_t dicomFilesIn(const std::filesystem::path &folder, std::set<std::string> *sops) {
-  std::size_t n = 0;
-  std::error_code ec;
-  for (const auto &e : std::filesystem::directory_iterator(folder, ec)) {
-    if (!e.is_regular_file() || e.path().extension() != ".dcm")
-      continue;
-    ++n;
-    if (sops != nullptr)
-      sops->insert(e.path().stem().string());
-  }
-  return n;
-}
-
 } // namespace
-
-// --- DicomNode ----------------------------------------------------------------------------------
-Result<DicomNode> DicomNode::parse(std::string_view text, std::string_view callingAeTitle) {
-  const std::string quoted = "'" + std::string(text) + "'";
-  const std::size_t at = text.find('@');
-  const std::size_t colon = text.rfind(':');
-  if (at == std::string_view::npos || colon == std::string_view::npos || colon < at)
-    return makeError("DICOM node " + quoted + ": write it as AET@HOST:PORT");
-  DicomNode n;
-  n.calledAeTitle = std::string(text.substr(0, at));
-  n.host = std::string(text.substr(at + 1, colon - at - 1));
-  n.callingAeTitle = std::string(callingAeTitle);
-  const std::string_view port = text.substr(colon + 1);
-  int p = 0;
-  const auto [end, ec] = std::from_chars(port.data(), port.data() + port.size(), p);
-  if (ec != std::errc{} || end != port.data() + port.size() || p < 1 || p > 65535)
-    return makeError("DICOM node " + quoted + ": the port must be a number from 1 to 65535");
-  n.port = p;
-  for (const std::string *aet : {&n.calledAeTitle, &n.callingAeTitle})
-    if (aet->empty() || aet->size() > 16 || aet->find('\\') != std::string::npos ||
-        std::any_of(aet->begin(), aet->end(),
-                    [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
-      return makeError("DICOM node " + quoted + ": AE title '" + *aet +
-                       "' must have 1 to 16 characters, without a backslash");
-  if (n.host.empty())
-    return makeError("DICOM node " + quoted + ": the host is missing");
-  return n;
-}
-
-std::string DicomNode::text() const {
-  return calledAeTitle + "@" + host + ":" + std::to_string(port);
-}
-
-bool isCompleteRetrieve(const std::filesystem::path &folder) {
-  std::ifstream in(folder / kCompleteMarker);
-  std::string word;
-  std::size_t images = 0;
-  std::string series;
-  while (in >> word) {
-    if (word == "images")
-      in >> images;
-    else if (word == "series")
-      in >> series;
-  }
-  return in.eof() && !series.empty() && images > 0 && dicomFilesIn(folder, nullptr) == images;
-}
-
-void touchRetrieve(const std::filesystem::path &folder) {
-  std::error_code ec;
-  const auto now = std::filesystem::file_time_type::clock::now();
-  if (std::filesystem::exists(folder / kCompleteMarker, ec))
-    std::filesystem::last_write_time(folder / kCompleteMarker, now, ec);
-  std::filesystem::last_write_time(folder, now, ec);
-}
-
-std::vector<std::filesystem::path> trimRetrieveCache(const std::filesystem::path &root,
-                                                     std::uint64_t maxBytes,
-                                                     const std::filesystem::path &keep) {
-  struct Entry {
-    std::filesystem::path folder;
-    std::filesystem::file_time_type used;
-    std::uint64_t bytes = 0;
-  };
-  std::vector<Entry> entries;
-  std::uint64_t total = 0;
-  std::error_code ec;
-  for (const auto &e : std::filesystem::directory_iterator(root, ec)) {
-    if (!e.is_directory(ec))
-      continue;
-    Entry en{e.path(), std::filesystem::last_write_time(e.path(), ec), 0};
-    if (std::filesystem::exists(e.path() / kCompleteMarker, ec))
-      en.used = std::max(en.used, std::filesystem::last_write_time(e.path() / kCompleteMarker, ec));
-    for (const auto &f : std::filesystem::recursive_directory_iterator(e.path(), ec))
-      if (f.is_regular_file(ec))
-        en.bytes += f.file_size(ec);
-    total += en.bytes;
-    entries.push_back(std::move(en));
-  }
-  std::sort(entries.begin(), entries.end(),
-            [](const Entry &a, const Entry &b) { return a.used < b.used; });
-  std::vector<std::filesystem::path> removed;
-  const std::filesystem::path kept = keep.empty() ? keep : keep.lexically_normal();
-  for (const Entry &en : entries) {
-    if (total <= maxBytes)
-      break;
-    if (!kept.empty() && en.folder.lexically_normal() == kept)
-      continue;
-    std::filesystem::remove_all(en.folder, ec);
-    if (!ec) {
-      total -= en.bytes;
-      removed.push_back(en.folder);
-    }
-  }
-  return removed;
-}
 
 // --- PacsClient ---------------------------------------------------------------------------------
 PacsClient::PacsClient(DicomNode node, NetOptions options)
@@ -650,7 +418,7 @@ Result<RetrievePlan> PacsClient::plan(const std::string &seriesUid,
     return makeError(what + ": cannot make the folder " + folder.string() + ": " + ec.message());
   std::filesystem::remove(folder / kCompleteMarker, ec); // until every image is in
   std::set<std::string> there;
-  dicomFilesIn(folder, &there);
+  retrievedImages(folder, &there);
   std::vector<std::string> missing;
   for (const std::string &sop : sops.value())
     if (there.count(sop) == 0)
@@ -670,7 +438,7 @@ Result<RetrieveStats> PacsClient::finish(const RetrievePlan &plan, const std::st
   RetrieveStats stats = plan.stats;
   // Complete only with every image in.
   std::set<std::string> now;
-  dicomFilesIn(folder, &now);
+  retrievedImages(folder, &now);
   std::size_t in = 0;
   for (const std::string &sop : plan.sops)
     in += now.count(sop);
@@ -758,7 +526,7 @@ Result<RetrieveStats> PacsClient::get(const std::string &seriesUid,
           return st.error();
       }
       std::set<std::string> now;
-      dicomFilesIn(folder, &now);
+      retrievedImages(folder, &now);
       for (const std::string &m : missing)
         if (now.count(m) == 0)
           if (auto st = run(m); !st)

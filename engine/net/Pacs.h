@@ -22,6 +22,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -90,6 +91,10 @@ inline constexpr const char *kCompleteMarker = ".btview-complete";
 /// Whether `folder` holds a complete retrieve (every image the series holds, its marker
 /// written after the last one). An interrupted retrieve's folder is not.
 bool isCompleteRetrieve(const std::filesystem::path &folder);
+/// The images a retrieve's folder holds (its `<SOPInstanceUID>.dcm` files, never a `.part`
+/// being written), and their UIDs into `sops` when given.
+std::size_t retrievedImages(const std::filesystem::path &folder,
+                            std::set<std::string> *sops = nullptr);
 /// Marks a retrieve's folder as used now (the cache keeps the most recently used).
 void touchRetrieve(const std::filesystem::path &folder);
 /// Removes the least recently used series folders under `root` (touchRetrieve, else their own
