@@ -16,6 +16,7 @@ add_library(btv_workstation STATIC
   MarchingCubes.cpp
   Measurement.cpp
   MeshExport.cpp
+  RenderEngine.cpp
   RenderWorker.cpp
   SampleScan.cpp
   SceneOverlay.cpp
