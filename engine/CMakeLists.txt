@@ -107,6 +107,7 @@ if(BTV_HAVE_GL)
     VERBATIM)
   add_library(btv_render STATIC render/HeadlessContext.cpp render/Renderer.cpp render/RendererCull.cpp
     render/RendererStream.cpp
+    render/RendererUpload.cpp
     render/MeshRenderer.cpp render/Residency.cpp render/FramePresenter.cpp
     render/GBuffer.cpp render/GlProgram.cpp
     ${BTV_SHADER_CPP})
