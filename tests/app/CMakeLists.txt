@@ -7,7 +7,12 @@ add_executable(btv_app_tests
   AppTestMain.cpp
   CommandLineTest.cpp
   ModelTest.cpp
+  MainWindowBatchTest.cpp
+  MainWindowSessionTest.cpp
+  MainWindowSlicesTest.cpp
+  MainWindowStreamTest.cpp
   MainWindowTest.cpp
+  MainWindowViewsTest.cpp
   WorkstationModelTest.cpp
 )
 target_link_libraries(btv_app_tests PRIVATE btview_lib Qt6::Test
