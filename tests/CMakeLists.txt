@@ -13,7 +13,10 @@ add_executable(btv_unit_tests
   unit/FilterLibraryTest.cpp
   unit/RawReaderTest.cpp
   unit/NrrdReaderTest.cpp
-  unit/FormatReadersTest.cpp
+  unit/MetaImageReaderTest.cpp
+  unit/NiftiReaderTest.cpp
+  unit/SlcReaderTest.cpp
+  unit/SyntheticTest.cpp
   unit/DicomTest.cpp
   unit/ImportSharedDataTest.cpp
   unit/ThirdPartyDicomTest.cpp

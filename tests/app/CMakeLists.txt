@@ -6,6 +6,7 @@ set(CMAKE_AUTOMOC ON)
 add_executable(btv_app_tests
   AppTestMain.cpp
   CommandLineTest.cpp
+  ModelSliceTest.cpp
   ModelTest.cpp
   MainWindowBatchTest.cpp
   MainWindowSessionTest.cpp
