@@ -244,7 +244,7 @@ int BatchMode::run(const CommandLine &given) {
   // The layout's slice views: the session's, or through the cursor (or the middle ones).
   std::vector<SliceViewState> slices = initialSliceViews();
   std::vector<SlicePlane> planes;
-  if (withSlices)
+  if (withSlices) {
     for (std::size_t i = 0; i < slices.size(); ++i) {
       SliceViewState &s = slices[i];
       if (!layout->showsSliceView(static_cast<int>(i)))
@@ -255,14 +255,9 @@ int BatchMode::run(const CommandLine &given) {
         s.index =
             btv::SliceGeometry::through(scanData->dims, scanData->placement, s.axis, *cl.cursor)
                 .index;
-      const SlicePlane plane{s.axis, sliceGeometry(*scanData, s).index,
-                             sliceViewColor(static_cast<int>(i))};
-      const bool drawn = std::any_of(planes.begin(), planes.end(), [&](const SlicePlane &p) {
-        return p.axis == plane.axis && p.index == plane.index;
-      });
-      if (!drawn)
-        planes.push_back(plane);
     }
+    planes = shownSlicePlanes(*scanData, *layout, slices);
+  }
   // Over the 3D views, as the window draws them: the cursor, the measurements and the shown
   // slices' planes.
   SceneOverlay overlay{cl.cursor, cl.measurements, {}, {}};

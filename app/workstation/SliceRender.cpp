@@ -28,6 +28,23 @@ QColor sliceViewColor(int view) {
   return {200, 110, 240};
 }
 
+std::vector<SlicePlane> shownSlicePlanes(const btv::ScalarVolume &scan, const Layout &layout,
+                                         const std::vector<SliceViewState> &slices) {
+  std::vector<SlicePlane> planes;
+  for (std::size_t i = 0; i < slices.size(); ++i) {
+    if (!layout.showsSliceView(static_cast<int>(i)))
+      continue;
+    const SlicePlane plane{slices[i].axis, sliceGeometry(scan, slices[i]).index,
+                           sliceViewColor(static_cast<int>(i))};
+    const bool drawn = std::any_of(planes.begin(), planes.end(), [&](const SlicePlane &p) {
+      return p.axis == plane.axis && p.index == plane.index;
+    });
+    if (!drawn)
+      planes.push_back(plane);
+  }
+  return planes;
+}
+
 void drawMeasurement(QPainter &p, const QPolygonF &at, const Measurement &m, bool solid) {
   p.setPen(QPen(QColor(80, 230, 255), 1.5, solid ? Qt::SolidLine : Qt::DashLine));
   p.setBrush(Qt::NoBrush);

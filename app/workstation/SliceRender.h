@@ -48,6 +48,12 @@ struct SliceViewState {
 /// middle slice, showing what the layouts give it first (LayoutView::reconstruction).
 std::vector<SliceViewState> initialSliceViews();
 
+/// The planes of the slice views `slices` (by index) that `layout` shows, in their views'
+/// colours: two views of one slice give one plane, in the first one's colour. The 3D views
+/// draw them (WorkstationModel::slicePlaneOutlines, batch mode).
+std::vector<SlicePlane> shownSlicePlanes(const btv::ScalarVolume &scan, const Layout &layout,
+                                         const std::vector<SliceViewState> &slices);
+
 /// The colour of each axis's first slice view's frame and plane: axial red, sagittal yellow,
 /// coronal green (as 3D Slicer's).
 QColor sliceColor(btv::SliceAxis axis);

@@ -747,17 +747,8 @@ std::vector<PlaneOutline> WorkstationModel::slicePlaneOutlines() const {
   const auto &scan = m_session.scan().samples;
   if (!slicesShown() || !scan)
     return {};
-  // Two views of one slice draw one plane, in the first one's colour.
-  std::vector<SlicePlane> planes;
-  for (int i = 0; i < sliceViews(); ++i) {
-    const SlicePlane plane{slice(i).axis, sliceGeometry(*scan, slice(i)).index, sliceViewColor(i)};
-    const bool drawn = std::any_of(planes.begin(), planes.end(), [&](const SlicePlane &p) {
-      return p.axis == plane.axis && p.index == plane.index;
-    });
-    if (showsSliceView(i) && !drawn)
-      planes.push_back(plane);
-  }
-  return planeOutlines(scan->dims, scan->placement, planes);
+  return planeOutlines(scan->dims, scan->placement,
+                       shownSlicePlanes(*scan, m_viewLayout, m_slices));
 }
 
 } // namespace btview
