@@ -303,6 +303,53 @@ bool setCropBox(Window &win) {
   return spinUntil([&] { return exactOf(v, w.model().clipping()) && !win.axial->rendering(); });
 }
 
+/// A drag of the crop box by one step on `on` (the 3D view or a slice), from its handle at
+/// `at` to `to`, then the release.
+struct DragTimes {
+  qint64 first = -1;  ///< the 3D view's first frame with the moved box on screen
+  qint64 slices = -1; ///< the last of `slices` with the box's moved section on screen
+  qint64 exact = -1;  ///< the 3D view's exact frame after the release
+};
+std::optional<DragTimes> timeCropDrag(Window &win, QWidget *on, QPointF at, QPointF to,
+                                      const std::vector<SliceWidget *> &slices, std::string &why) {
+  MainWindow &w = *win.w;
+  ViewWidget *v = win.view;
+  QElapsedTimer clock;
+  const btv::Clipping before = w.model().clipping();
+  btv::Clipping moved;
+  OnScreen first(
+      v, [&] { return v->shownConfig().clipping == moved; }, clock);
+  OnScreen full(
+      v, [&] { return exactOf(v, moved); }, clock);
+  std::vector<std::unique_ptr<OnScreen>> sections;
+  for (SliceWidget *s : slices)
+    sections.push_back(std::make_unique<OnScreen>(
+        s, [s, n = s->frames()] { return sliceDone(s, n); }, clock));
+  const auto sectionsShown = [&] {
+    return std::all_of(sections.begin(), sections.end(),
+                       [](const auto &o) { return o->at() >= 0; });
+  };
+  sendMouse(on, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+  clock.start();
+  sendMouse(on, QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton);
+  moved = w.model().clipping();
+  if (moved == before) {
+    sendMouse(on, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+    why = "the drag did not move the crop box";
+    return std::nullopt;
+  }
+  const bool shown = spinUntil([&] { return first.at() >= 0 && sectionsShown(); });
+  sendMouse(on, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+  if (!shown || !spinUntil([&] { return full.at() >= 0; })) {
+    why = "the moved crop box never showed";
+    return std::nullopt;
+  }
+  DragTimes t{first.at(), 0, full.at()};
+  for (const auto &o : sections)
+    t.slices = std::max(t.slices, o->at());
+  return t;
+}
+
 void clip3D(benchmark::State &state) {
   BTV_WINDOW_OR_SKIP(state, win);
   MainWindow &w = *win.w;
@@ -311,55 +358,25 @@ void clip3D(benchmark::State &state) {
   w.model().setCamera(0, btv::Camera::standard(*v->volume(), btv::StandardView::Anterior, 30, 20));
   if (!setCropBox(win))
     return state.SkipWithError("the crop box was never drawn");
-  QElapsedTimer clock;
   double own = 0, exact = 0;
   int n = 0;
   for (auto _ : state) {
-    const btv::Clipping before = w.model().clipping();
-    const std::vector<CropFace> faces = cropFaces(*before.box);
+    const std::vector<CropFace> faces = cropFaces(*w.model().clipping().box);
     const auto face = std::find_if(faces.begin(), faces.end(),
                                    [](const CropFace &f) { return f.axis == 0 && f.high; });
     const auto at = v->screenPoint(face->centre);
     const auto further = v->screenPoint(face->centre + Eigen::Vector3d::UnitX());
-    if (!at || !further || !v->cropFaceAt(*at)) {
-      state.SkipWithError("the crop box's face is not under its handle");
-      return;
-    }
+    if (!at || !further || !v->cropFaceAt(*at))
+      return state.SkipWithError("the crop box's face is not under its handle");
     const QPointF along = *further - *at;
     const QPointF to = *at + along * ((n % 2 ? -12.0 : 12.0) / std::hypot(along.x(), along.y()));
-    const int a = win.axial->frames(), c = win.coronal->frames(), s = win.sagittal->frames();
-    btv::Clipping moved;
-    OnScreen first(
-        v, [&] { return v->shownConfig().clipping == moved; }, clock);
-    OnScreen full(
-        v, [&] { return exactOf(v, moved); }, clock);
-    OnScreen axial(
-        win.axial, [&] { return sliceDone(win.axial, a); }, clock);
-    OnScreen coronal(
-        win.coronal, [&] { return sliceDone(win.coronal, c); }, clock);
-    OnScreen sagittal(
-        win.sagittal, [&] { return sliceDone(win.sagittal, s); }, clock);
-    sendMouse(v, QEvent::MouseButtonPress, *at, Qt::LeftButton, Qt::LeftButton);
-    clock.start();
-    sendMouse(v, QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton);
-    moved = w.model().clipping();
-    if (moved == before) {
-      state.SkipWithError("the drag did not move the crop box");
-      return;
-    }
-    const bool shown = spinUntil([&] {
-      return first.at() >= 0 && axial.at() >= 0 && coronal.at() >= 0 && sagittal.at() >= 0;
-    });
-    sendMouse(v, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
-    if (!shown || !spinUntil([&] { return full.at() >= 0; })) {
-      state.SkipWithError("the moved crop box never showed");
-      return;
-    }
-    state.SetIterationTime(
-        static_cast<double>(std::max({first.at(), axial.at(), coronal.at(), sagittal.at()})) /
-        1000.0);
-    own += static_cast<double>(first.at());
-    exact += static_cast<double>(full.at());
+    std::string why;
+    const auto t = timeCropDrag(win, v, *at, to, {win.axial, win.coronal, win.sagittal}, why);
+    if (!t)
+      return state.SkipWithError(why.c_str());
+    state.SetIterationTime(static_cast<double>(std::max(t->first, t->slices)) / 1000.0);
+    own += static_cast<double>(t->first);
+    exact += static_cast<double>(t->exact);
     ++n;
   }
   report(state, own, exact, n);
@@ -368,49 +385,27 @@ void clip3D(benchmark::State &state) {
 void clipSlice(benchmark::State &state) {
   BTV_WINDOW_OR_SKIP(state, win);
   MainWindow &w = *win.w;
-  ViewWidget *v = win.view;
   if (!setCropBox(win))
     return state.SkipWithError("the crop box was never drawn");
-  QElapsedTimer clock;
   double own = 0, exact = 0;
   int n = 0;
   for (auto _ : state) {
-    const btv::Clipping before = w.model().clipping();
-    const std::vector<CropEdge> edges = cropBoxEdges(*before.box, win.axial->frame().geometry);
+    const std::vector<CropEdge> edges =
+        cropBoxEdges(*w.model().clipping().box, win.axial->frame().geometry);
     const auto edge = std::find_if(edges.begin(), edges.end(),
                                    [](const CropEdge &e) { return e.axis == 0 && e.high; });
     const std::optional<QPointF> at =
         edge == edges.end() ? std::nullopt : win.axial->viewPoint(0.5 * (edge->a + edge->b));
-    if (!at || !win.axial->cropEdgeAt(*at)) {
-      state.SkipWithError("the crop box's edge is not under its handle");
-      return;
-    }
+    if (!at || !win.axial->cropEdgeAt(*at))
+      return state.SkipWithError("the crop box's edge is not under its handle");
     const QPointF to = *at + QPointF(n % 2 ? -15.0 : 15.0, 0.0);
-    const int a = win.axial->frames();
-    btv::Clipping moved;
-    OnScreen axial(
-        win.axial, [&] { return sliceDone(win.axial, a); }, clock);
-    OnScreen first(
-        v, [&] { return v->shownConfig().clipping == moved; }, clock);
-    OnScreen full(
-        v, [&] { return exactOf(v, moved); }, clock);
-    sendMouse(win.axial, QEvent::MouseButtonPress, *at, Qt::LeftButton, Qt::LeftButton);
-    clock.start();
-    sendMouse(win.axial, QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton);
-    moved = w.model().clipping();
-    if (moved == before) {
-      state.SkipWithError("the drag did not move the crop box");
-      return;
-    }
-    const bool shown = spinUntil([&] { return axial.at() >= 0 && first.at() >= 0; });
-    sendMouse(win.axial, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
-    if (!shown || !spinUntil([&] { return full.at() >= 0; })) {
-      state.SkipWithError("the moved crop box never showed");
-      return;
-    }
-    state.SetIterationTime(static_cast<double>(std::max(axial.at(), first.at())) / 1000.0);
-    own += static_cast<double>(axial.at());
-    exact += static_cast<double>(full.at());
+    std::string why;
+    const auto t = timeCropDrag(win, win.axial, *at, to, {win.axial}, why);
+    if (!t)
+      return state.SkipWithError(why.c_str());
+    state.SetIterationTime(static_cast<double>(std::max(t->first, t->slices)) / 1000.0);
+    own += static_cast<double>(t->slices);
+    exact += static_cast<double>(t->exact);
     ++n;
   }
   report(state, own, exact, n);
