@@ -1,5 +1,6 @@
 #include "io/NrrdReader.h"
 
+#include "ReaderTestSupport.h"
 #include "TestUtil.h"
 
 #include <gtest/gtest.h>
@@ -19,12 +20,7 @@
 namespace btv {
 namespace {
 
-namespace fs = std::filesystem;
-
-void writeFile(const std::string &path, const std::string &bytes) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
+using namespace test;
 
 /// Appends one gzip member holding `bytes` to `path` (creating it if needed).
 void appendGzip(const std::string &path, const std::string &bytes) {
@@ -37,28 +33,12 @@ void appendGzip(const std::string &path, const std::string &bytes) {
   ASSERT_EQ(gzclose(f), Z_OK);
 }
 
+/// `values` as 16-bit integers in the given byte order.
 std::string int16Bytes(const std::vector<int> &values, bool bigEndian) {
-  std::string out;
-  for (int v : values) {
-    const auto u = static_cast<std::uint16_t>(static_cast<std::int16_t>(v));
-    const char hi = static_cast<char>(u >> 8);
-    const char lo = static_cast<char>(u & 0xff);
-    out += bigEndian ? std::string{hi, lo} : std::string{lo, hi};
-  }
-  return out;
-}
-
-std::string float32Bytes(const std::vector<float> &values, bool bigEndian) {
-  std::string out;
-  for (float v : values) {
-    std::uint32_t u = 0;
-    std::memcpy(&u, &v, 4);
-    for (int i = 0; i < 4; ++i) {
-      const int shift = 8 * (bigEndian ? 3 - i : i);
-      out.push_back(static_cast<char>((u >> shift) & 0xff));
-    }
-  }
-  return out;
+  std::vector<std::int16_t> words;
+  for (int v : values)
+    words.push_back(static_cast<std::int16_t>(v));
+  return bytesOf(words, bigEndian);
 }
 
 std::vector<int> ramp(int n, int start, int step) {
@@ -68,13 +48,10 @@ std::vector<int> ramp(int n, int start, int step) {
   return v;
 }
 
-std::vector<float> toFloats(const std::vector<int> &v) {
-  return {v.begin(), v.end()};
-}
-
-/// Expects `r` to be an error whose message names `path` and contains `fragment`.
-void expectError(const Result<ScalarVolume> &r, const std::string &path,
-                 const std::string &fragment) {
+/// Expects `r` to be an error whose message names `path` (as "NRRD <path>: ") and contains
+/// `fragment`.
+void expectNrrdError(const Result<ScalarVolume> &r, const std::string &path,
+                     const std::string &fragment) {
   ASSERT_FALSE(r) << "expected an error containing '" << fragment << "'";
   const std::string &m = r.error().message;
   EXPECT_NE(m.find("NRRD " + path + ": "), std::string::npos) << m;
@@ -133,8 +110,7 @@ TEST(NrrdReader, LittleAndBigEndianFloat32) {
   for (bool big : {false, true}) {
     const std::string path = dir.file(big ? "f32be.nrrd" : "f32le.nrrd");
     writeFile(path, std::string("NRRD0005\ntype: float\ndimension: 3\nsizes: 2 2 2\nendian: ") +
-                        (big ? "big" : "little") + "\nencoding: raw\n\n" +
-                        float32Bytes(values, big));
+                        (big ? "big" : "little") + "\nencoding: raw\n\n" + bytesOf(values, big));
     Result<ScalarVolume> r = readNrrd(path);
     ASSERT_TRUE(r) << r.error().message;
     EXPECT_EQ(r->data, values);
@@ -160,7 +136,7 @@ TEST(NrrdReader, GzipAttached) {
     values[i] = static_cast<float>(i) * 0.5f - 3.0f;
   writeFile(path, "NRRD0004\ntype: float\ndimension: 3\nsizes: 5 4 3\nendian: little\n"
                   "encoding: gzip\n\n");
-  appendGzip(path, float32Bytes(values, false));
+  appendGzip(path, bytesOf(values, false));
   Result<ScalarVolume> r = readNrrd(path);
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_EQ(r->dims, Eigen::Vector3i(5, 4, 3));
@@ -302,7 +278,7 @@ TEST(NrrdReader, LongHeaders) {
 
   // A "header" of more than 16 MiB with no blank line.
   writeFile(path, "NRRD0004\n" + std::string((std::size_t{16} << 20) + 10, 'a'));
-  expectError(readNrrd(path), path, "header is longer than 16 MiB");
+  expectNrrdError(readNrrd(path), path, "header is longer than 16 MiB");
 }
 
 TEST(NrrdReader, FourDimensionalWithSingletonFirstAxis) {
@@ -385,7 +361,7 @@ TEST(NrrdReader, ReportsProgressAndHonoursCancel) {
                       std::string(std::size_t{9} << 20, '\x05'));
   auto runs =
       test::runWithProgressThenCancel([&](const ProgressSink &s) { return readNrrd(path, s); }, 3);
-  expectError(runs.cancelled, path, "cancelled");
+  expectNrrdError(runs.cancelled, path, "cancelled");
 }
 
 TEST(NrrdReader, TypeNames) {
@@ -413,7 +389,7 @@ TEST(NrrdReader, TruncatedAttachedData) {
   writeFile(path, "NRRD0004\ntype: short\ndimension: 3\nsizes: 4 4 4\nendian: little\n"
                   "encoding: raw\n\n" +
                       std::string(100, '\0'));
-  expectError(readNrrd(path), path, "attached data has 100 bytes, 128 expected");
+  expectNrrdError(readNrrd(path), path, "attached data has 100 bytes, 128 expected");
 }
 
 TEST(NrrdReader, TruncatedDetachedSlice) {
@@ -423,7 +399,7 @@ TEST(NrrdReader, TruncatedDetachedSlice) {
   const std::string path = dir.file("quarter.nhdr");
   writeFile(path, "NRRD0004\ndimension: 3\nsizes: 64 64 3\nendian: little\ntype: short\n"
                   "encoding: raw\ndata file: quarter.%d 1 3 1\n");
-  expectError(readNrrd(path), path, "data file quarter.2 has 100 bytes, 8192 expected");
+  expectNrrdError(readNrrd(path), path, "data file quarter.2 has 100 bytes, 8192 expected");
 }
 
 TEST(NrrdReader, TruncatedGzip) {
@@ -433,17 +409,17 @@ TEST(NrrdReader, TruncatedGzip) {
   const std::string path = dir.file("t.nhdr");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 10 10 50\nencoding: gzip\n"
                   "data file: t.gz\n");
-  expectError(readNrrd(path), path, "gzip data in data file t.gz ends after 4000 bytes, 5000");
+  expectNrrdError(readNrrd(path), path, "gzip data in data file t.gz ends after 4000 bytes, 5000");
 
   // Cut the compressed stream in half.
   std::ifstream in(gz, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   writeFile(gz, bytes.substr(0, bytes.size() / 2));
   Result<ScalarVolume> r = readNrrd(path);
-  expectError(r, path, "t.gz");
+  expectNrrdError(r, path, "t.gz");
 
   writeFile(gz, "this is not gzip data at all, not even close, definitely not");
-  expectError(readNrrd(path), path, "corrupt");
+  expectNrrdError(readNrrd(path), path, "corrupt");
 }
 
 TEST(NrrdReader, MissingDataFile) {
@@ -451,18 +427,18 @@ TEST(NrrdReader, MissingDataFile) {
   const std::string path = dir.file("missing.nhdr");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
                   "data file: nowhere.raw\n");
-  expectError(readNrrd(path), path, "data file nowhere.raw not found");
+  expectNrrdError(readNrrd(path), path, "data file nowhere.raw not found");
 
   writeFile(dir.file("p1"), std::string(4, '\0'));
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
                   "data file: p%d 1 2 1\n");
-  expectError(readNrrd(path), path, "data file p2 not found");
+  expectNrrdError(readNrrd(path), path, "data file p2 not found");
 }
 
 TEST(NrrdReader, MissingHeaderFile) {
   test::TempDir dir;
   const std::string path = dir.file("absent.nrrd");
-  expectError(readNrrd(path), path, "not found");
+  expectNrrdError(readNrrd(path), path, "not found");
 }
 
 TEST(NrrdReader, MalformedSizes) {
@@ -475,17 +451,17 @@ TEST(NrrdReader, MalformedSizes) {
     writeFile(path, std::string("NRRD0004\ntype: uchar\ndimension: 3\nsizes: ") + sizes +
                         "\nencoding: raw\n\n" + std::string(16, '\0'));
     SCOPED_TRACE(sizes);
-    expectError(readNrrd(path), path, "sizes");
+    expectNrrdError(readNrrd(path), path, "sizes");
   }
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 100000 100000 100000\n"
                   "encoding: raw\n\n");
-  expectError(readNrrd(path), path, "too large");
+  expectNrrdError(readNrrd(path), path, "too large");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 5\nsizes: 2 2 2 2 2\nencoding: raw\n\n");
-  expectError(readNrrd(path), path, "dimension 5 is not supported");
+  expectNrrdError(readNrrd(path), path, "dimension 5 is not supported");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 4\nsizes: 2 2 2 2\nencoding: raw\n\n");
-  expectError(readNrrd(path), path, "dimension 4 is not supported");
+  expectNrrdError(readNrrd(path), path, "dimension 4 is not supported");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: three\nsizes: 2 2 2\nencoding: raw\n\n");
-  expectError(readNrrd(path), path, "bad dimension");
+  expectNrrdError(readNrrd(path), path, "bad dimension");
 }
 
 TEST(NrrdReader, UnknownOrUnsupportedType) {
@@ -493,32 +469,32 @@ TEST(NrrdReader, UnknownOrUnsupportedType) {
   const std::string path = dir.file("type.nrrd");
   writeFile(path, "NRRD0004\ntype: quaternion\ndimension: 3\nsizes: 1 1 1\nencoding: raw\n\n"
                   "\x01");
-  expectError(readNrrd(path), path, "unknown type 'quaternion'");
+  expectNrrdError(readNrrd(path), path, "unknown type 'quaternion'");
   writeFile(path, "NRRD0004\ntype: int64\ndimension: 3\nsizes: 1 1 1\nendian: little\n"
                   "encoding: raw\n\n12345678");
-  expectError(readNrrd(path), path, "type 'int64' is not supported");
+  expectNrrdError(readNrrd(path), path, "type 'int64' is not supported");
 }
 
 TEST(NrrdReader, UnsupportedEncodingAndMissingFields) {
   test::TempDir dir;
   const std::string path = dir.file("enc.nrrd");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nencoding: bzip2\n\nBZ");
-  expectError(readNrrd(path), path, "encoding 'bzip2' is not supported");
+  expectNrrdError(readNrrd(path), path, "encoding 'bzip2' is not supported");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nencoding: zstd\n\nBZ");
-  expectError(readNrrd(path), path, "unknown encoding");
+  expectNrrdError(readNrrd(path), path, "unknown encoding");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nencoding: raw\n\n\x01");
-  expectError(readNrrd(path), path, "missing field 'sizes'");
+  expectNrrdError(readNrrd(path), path, "missing field 'sizes'");
   writeFile(path, "NRRD0004\ndimension: 3\nsizes: 1 1 1\nencoding: raw\n\n\x01");
-  expectError(readNrrd(path), path, "missing field 'type'");
+  expectNrrdError(readNrrd(path), path, "missing field 'type'");
   writeFile(path, "NRRD0004\ntype: short\ndimension: 3\nsizes: 1 1 1\nencoding: raw\n\n\x01\x02");
-  expectError(readNrrd(path), path, "missing field 'endian'");
+  expectNrrdError(readNrrd(path), path, "missing field 'endian'");
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nencoding: raw\n");
-  expectError(readNrrd(path), path, "no data");
+  expectNrrdError(readNrrd(path), path, "no data");
   writeFile(path, "NRRD0004\ntype: uchar\ntype: uchar\ndimension: 3\nsizes: 1 1 1\n"
                   "encoding: raw\n\n\x01");
-  expectError(readNrrd(path), path, "given twice");
+  expectNrrdError(readNrrd(path), path, "given twice");
   writeFile(path, "NRRD0004\ntype: uchar\nthis line has no colon\n\n\x01");
-  expectError(readNrrd(path), path, "not 'field: value'");
+  expectNrrdError(readNrrd(path), path, "not 'field: value'");
 }
 
 TEST(NrrdReader, BadOrientationAndDataFileFields) {
@@ -550,35 +526,35 @@ TEST(NrrdReader, BadOrientationAndDataFileFields) {
   for (const auto &[extra, fragment] : cases) {
     SCOPED_TRACE(extra);
     writeFile(path, head + extra + "\n\x01");
-    expectError(readNrrd(path), path, fragment);
+    expectNrrdError(readNrrd(path), path, fragment);
   }
   // A pattern naming too many files for the sizes.
   writeFile(path, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
                   "data file: x%d 1 3 1\n");
-  expectError(readNrrd(path), path, "gives 3 files");
+  expectNrrdError(readNrrd(path), path, "gives 3 files");
   // A range naming millions of files is refused on its count, before any name is made (the
   // fuzzer found one that took 15 s to list).
   writeFile(path, "NRRD0004\ntype: short\ndimension: 3\nsizes: 256 512 113\nencoding: raw\n"
                   "endian: little\ndata file: CT.%d 2 8888106 1\n");
-  expectError(readNrrd(path), path, "gives 8888105 files, sizes '256 512 113' need 113");
+  expectNrrdError(readNrrd(path), path, "gives 8888105 files, sizes '256 512 113' need 113");
 }
 
 TEST(NrrdReader, ZeroLengthFile) {
   test::TempDir dir;
   const std::string path = dir.file("empty.nrrd");
   writeFile(path, "");
-  expectError(readNrrd(path), path, "empty");
+  expectNrrdError(readNrrd(path), path, "empty");
 }
 
 TEST(NrrdReader, NotANrrdFile) {
   test::TempDir dir;
   const std::string path = dir.file("image.png");
   writeFile(path, "\x89PNG\r\n\x1a\n" + std::string(64, '\0'));
-  expectError(readNrrd(path), path, "not a NRRD file");
+  expectNrrdError(readNrrd(path), path, "not a NRRD file");
   writeFile(path, "NRRD0009\n");
-  expectError(readNrrd(path), path, "unsupported NRRD version");
+  expectNrrdError(readNrrd(path), path, "unsupported NRRD version");
   writeFile(path, "NRRD");
-  expectError(readNrrd(path), path, "NRRD");
+  expectNrrdError(readNrrd(path), path, "NRRD");
 }
 
 TEST(NrrdReader, SurvivesMutatedHeaders) {
