@@ -12,7 +12,7 @@ QString tr(const char *text) {
 }
 
 /// The GL backend's budgets (what plan() and planOnDemand() weigh).
-btv::PlanBudget glBudget(std::uint64_t gpuBytes, std::uint64_t cpuBytes) {
+btv::PlanBudget gpuPlanBudget(std::uint64_t gpuBytes, std::uint64_t cpuBytes) {
   btv::PlanBudget b;
   b.backend = btv::RenderBackend::Gl;
   b.gpuBytes = gpuBytes;
@@ -79,7 +79,7 @@ QString FilterPlanner::mib(std::uint64_t bytes) {
 
 FilterCost FilterPlanner::cost(const btv::IVec3 &dims, const FilterChoice &choice,
                                std::uint64_t gpuBytes, std::uint64_t cpuBytes) {
-  return costOf(btv::Planner::whole(dims, choice.spec(), glBudget(gpuBytes, cpuBytes)));
+  return costOf(btv::Planner::whole(dims, choice.spec(), gpuPlanBudget(gpuBytes, cpuBytes)));
 }
 
 QString FilterPlanner::message(const btv::ConversionPlan &p) {
@@ -131,7 +131,7 @@ QString FilterPlanner::message(const btv::ConversionPlan &p) {
 
 FilterPlan FilterPlanner::plan(const btv::IVec3 &dims, const FilterChoice &requested,
                                std::uint64_t gpuBytes, std::uint64_t cpuBytes) {
-  const btv::PlanBudget budget = glBudget(gpuBytes, cpuBytes);
+  const btv::PlanBudget budget = gpuPlanBudget(gpuBytes, cpuBytes);
   FilterPlan p;
   // Every partition's cost, for the panel's marks and the messages.
   for (btv::PartitionKind kind : {btv::PartitionKind::FaceCentered, btv::PartitionKind::FaceDivided,
@@ -165,7 +165,7 @@ OnDemandChoice FilterPlanner::planOnDemand(const btv::ScalarVolume &scan,
   q.mode = btv::PlanMode::OnDemand;
   q.isovalues = isovalues;
   q.brickSize = brickSize;
-  const btv::ConversionPlan p = btv::Planner::plan(scan, q, glBudget(gpuBytes, 0));
+  const btv::ConversionPlan p = btv::Planner::plan(scan, q, gpuPlanBudget(gpuBytes, 0));
   OnDemandChoice out;
   out.possible = p.possible();
   out.message = message(p);
